@@ -1,0 +1,265 @@
+"""Headless GL backends: a core-profile context moderngl can drive.
+
+Two ways to get one without a display:
+
+* ``egl``: moderngl's standalone EGL context (glcontext), on Mesa this is
+  llvmpipe through EGL's device/surfaceless platform.
+* ``osmesa``: libOSMesa's OSMesaCreateContextAttribs with a 3.3 core profile;
+  moderngl attaches to it through ``moderngl.init_context(loader=...)`` with
+  OSMesaGetProcAddress as the loader.
+
+Both render into framebuffer objects fixedfunc owns (see context.py), so
+nothing here depends on a window-system surface.
+
+Two Mesa contexts from different libraries can share libglapi's dispatch in
+one process, so a backend is always made current explicitly, and the one that
+was current before is released first (see :func:`_switch_to`).
+"""
+import ctypes
+import ctypes.util
+import os
+
+from .errors import BackendUnavailable
+
+BACKENDS = ("egl", "osmesa")
+
+_FIX = (
+    "On Debian/Ubuntu install the Mesa drivers: "
+    "`apt-get install libegl1 libgl1-mesa-dri libosmesa6`."
+)
+
+_active = None  # the backend whose context is current on this thread
+
+
+def _switch_to(backend):
+    global _active
+    if _active is not None and _active is not backend:
+        _active.release_current()
+    _active = backend
+
+
+class Backend:
+    name = "?"
+    mgl = None
+
+    def get_proc_address(self, name):
+        raise NotImplementedError
+
+    def make_current(self):
+        raise NotImplementedError
+
+    def release_current(self):
+        raise NotImplementedError
+
+    def destroy(self):
+        global _active
+        if _active is self:
+            _active = None
+
+
+def _load_moderngl():
+    try:
+        import moderngl
+    except ImportError as exc:  # pragma: no cover - a broken install
+        raise BackendUnavailable(
+            f"moderngl is not importable ({exc}); `pip install moderngl`."
+        ) from None
+    return moderngl
+
+
+class EGLBackend(Backend):
+    """moderngl.create_standalone_context(backend='egl')."""
+
+    name = "egl"
+
+    def __init__(self):
+        moderngl = _load_moderngl()
+        libegl = ctypes.util.find_library("EGL")
+        if libegl is None:
+            raise BackendUnavailable("libEGL.so was not found. " + _FIX)
+        try:
+            self.mgl = moderngl.create_standalone_context(backend="egl", require=330)
+        except Exception as exc:
+            raise BackendUnavailable(
+                f"EGL could not create an OpenGL 3.3 core context ({exc}). " + _FIX
+            ) from None
+        egl = ctypes.CDLL(libegl)
+        self._getproc = egl.eglGetProcAddress
+        self._getproc.restype = ctypes.c_void_p
+        self._getproc.argtypes = [ctypes.c_char_p]
+        self._egl = egl
+        egl.eglGetCurrentContext.restype = ctypes.c_void_p
+        egl.eglGetCurrentDisplay.restype = ctypes.c_void_p
+        # glcontext made it current; remember its handles to re-enter it.
+        self._display = egl.eglGetCurrentDisplay()
+        self._context = egl.eglGetCurrentContext()
+        egl.eglMakeCurrent.argtypes = [ctypes.c_void_p] * 4
+        _switch_to(self)
+
+    def get_proc_address(self, name):
+        return self._getproc(name.encode()) or 0
+
+    def make_current(self):
+        _switch_to(self)
+        if self._egl.eglGetCurrentContext() != self._context:
+            if not self._egl.eglMakeCurrent(self._display, None, None, self._context):
+                raise BackendUnavailable("eglMakeCurrent failed for a fixedfunc context")
+
+    def release_current(self):
+        if self._egl.eglGetCurrentContext() == self._context:
+            self._egl.eglMakeCurrent(self._display, None, None, None)
+
+    def destroy(self):
+        if self.mgl is not None:
+            self.make_current()
+            self.mgl.release()
+            self.mgl = None
+        super().destroy()
+
+
+# OSMesa's attribute names (GL/osmesa.h).
+OSMESA_FORMAT = 0x22
+OSMESA_RGBA = 0x1908
+OSMESA_DEPTH_BITS = 0x30
+OSMESA_STENCIL_BITS = 0x31
+OSMESA_PROFILE = 0x33
+OSMESA_CORE_PROFILE = 0x34
+OSMESA_CONTEXT_MAJOR_VERSION = 0x36
+OSMESA_CONTEXT_MINOR_VERSION = 0x37
+GL_UNSIGNED_BYTE = 0x1401
+
+_osmesa_lib = None
+
+
+def _load_osmesa():
+    global _osmesa_lib
+    if _osmesa_lib is not None:
+        return _osmesa_lib
+    names = [os.environ.get("FIXEDFUNC_OSMESA_LIBRARY"), ctypes.util.find_library("OSMesa"),
+             "libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"]
+    lib = None
+    for name in names:
+        if not name:
+            continue
+        try:
+            lib = ctypes.CDLL(name)
+            break
+        except OSError:
+            continue
+    if lib is None:
+        raise BackendUnavailable("libOSMesa was not found. " + _FIX)
+    if not hasattr(lib, "OSMesaCreateContextAttribs"):
+        raise BackendUnavailable(
+            "this libOSMesa has no OSMesaCreateContextAttribs, so it cannot make a core "
+            "profile context; install Mesa 12 or newer (`apt-get install libosmesa6`)."
+        )
+    lib.OSMesaCreateContextAttribs.restype = ctypes.c_void_p
+    lib.OSMesaCreateContextAttribs.argtypes = [ctypes.POINTER(ctypes.c_int), ctypes.c_void_p]
+    lib.OSMesaMakeCurrent.restype = ctypes.c_ubyte
+    lib.OSMesaMakeCurrent.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_uint,
+                                      ctypes.c_int, ctypes.c_int]
+    lib.OSMesaGetCurrentContext.restype = ctypes.c_void_p
+    lib.OSMesaDestroyContext.argtypes = [ctypes.c_void_p]
+    lib.OSMesaGetProcAddress.restype = ctypes.c_void_p
+    lib.OSMesaGetProcAddress.argtypes = [ctypes.c_char_p]
+    _osmesa_lib = lib
+    return lib
+
+
+class _OSMesaLoader:
+    """The loader object moderngl.init_context expects."""
+
+    def __init__(self, lib):
+        self._lib = lib
+
+    def load_opengl_function(self, name):
+        return self._lib.OSMesaGetProcAddress(name.encode()) or 0
+
+    def release(self):
+        pass
+
+
+class OSMesaBackend(Backend):
+    name = "osmesa"
+
+    def __init__(self):
+        moderngl = _load_moderngl()
+        lib = _load_osmesa()
+        attrs = (ctypes.c_int * 13)(
+            OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
+            OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+            OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0,
+        )
+        self._ctx = lib.OSMesaCreateContextAttribs(attrs, None)
+        if not self._ctx:
+            raise BackendUnavailable(
+                "OSMesaCreateContextAttribs could not make a 3.3 core profile context "
+                "(a Gallium libOSMesa is needed). " + _FIX
+            )
+        self._lib = lib
+        # OSMesa insists on a colour buffer even though fixedfunc draws into
+        # its own framebuffer objects; a 1x1 one is enough.
+        self._buffer = (ctypes.c_ubyte * 4)()
+        self.make_current()
+        moderngl.init_context(loader=_OSMesaLoader(lib))
+        self.mgl = moderngl.get_context()
+        self._getproc = lib.OSMesaGetProcAddress
+
+    def get_proc_address(self, name):
+        return self._getproc(name.encode()) or 0
+
+    def make_current(self):
+        _switch_to(self)
+        if self._lib.OSMesaGetCurrentContext() != self._ctx:
+            if not self._lib.OSMesaMakeCurrent(self._ctx, self._buffer, GL_UNSIGNED_BYTE, 1, 1):
+                raise BackendUnavailable("OSMesaMakeCurrent failed for a fixedfunc context")
+
+    def release_current(self):
+        if self._lib.OSMesaGetCurrentContext() == self._ctx:
+            self._lib.OSMesaMakeCurrent(None, None, GL_UNSIGNED_BYTE, 0, 0)
+
+    def destroy(self):
+        if self._ctx:
+            self.make_current()
+            if self.mgl is not None:
+                self.mgl.release()
+                self.mgl = None
+            self.release_current()
+            self._lib.OSMesaDestroyContext(self._ctx)
+            self._ctx = None
+        super().destroy()
+
+
+_FACTORIES = {"egl": EGLBackend, "osmesa": OSMesaBackend}
+
+
+def create(backend="auto"):
+    """Start a backend by name, or the first that works for ``"auto"``."""
+    if backend == "auto":
+        failures = []
+        for name in BACKENDS:
+            try:
+                return _FACTORIES[name]()
+            except BackendUnavailable as exc:
+                failures.append(f"  {name}: {exc}")
+        raise BackendUnavailable(
+            "no headless OpenGL backend could start:\n" + "\n".join(failures)
+        )
+    try:
+        factory = _FACTORIES[backend]
+    except KeyError:
+        raise ValueError(f"unknown backend {backend!r}; choose one of {('auto',) + BACKENDS}") from None
+    return factory()
+
+
+def available():
+    """Names of the backends that start on this machine (each is tried)."""
+    names = []
+    for name in BACKENDS:
+        try:
+            b = _FACTORIES[name]()
+        except BackendUnavailable:
+            continue
+        b.destroy()
+        names.append(name)
+    return names

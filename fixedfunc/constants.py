@@ -1,0 +1,51 @@
+"""GL enums as named ints.
+
+Every constant is a :class:`GLenum`: an ``int`` whose ``repr`` is its name, so
+error messages read ``GL_LIGHT0`` rather than ``16384``.  The table itself is
+generated (see ``_enums.py``); this module only wraps it.
+"""
+from ._enums import ENUMS
+
+
+class GLenum(int):
+    """An int that remembers its GL name (like PyOpenGL's IntConstant)."""
+
+    def __new__(cls, name, value):
+        self = int.__new__(cls, value)
+        self.name = name
+        return self
+
+    def __repr__(self):
+        return self.name
+
+    __str__ = __repr__
+
+    def __reduce__(self):
+        return (GLenum, (self.name, int(self)))
+
+
+CONSTANTS = {name: GLenum(name, value) for name, value in ENUMS}
+
+# Reverse lookup for messages.  Many names share a value (GL_ZERO, GL_POINTS,
+# GL_NONE, GL_FALSE are all 0); the first name in the table wins unless a
+# caller passes the names it expects.
+_BY_VALUE = {}
+for _name, _value in ENUMS:
+    _BY_VALUE.setdefault(_value, _name)
+
+
+def enum_name(value, candidates=None):
+    """Return a readable name for ``value``: one of ``candidates`` if given."""
+    if isinstance(value, GLenum):
+        return value.name
+    if candidates:
+        for name in candidates:
+            if CONSTANTS[name] == value:
+                return name
+    try:
+        return _BY_VALUE.get(int(value), f"0x{int(value):X}")
+    except (TypeError, ValueError):
+        return repr(value)
+
+
+globals().update(CONSTANTS)

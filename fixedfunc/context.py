@@ -1,0 +1,208 @@
+"""A fixedfunc context: a core-profile GL context plus fixed-function state.
+
+``fixedfunc.headless(w, h)`` makes one and makes it current.  Entering it
+with ``with ctx:`` makes it current for the ``fixedfunc.gl`` functions and,
+on leaving, restores whichever fixedfunc context was current before, so
+several contexts can be used side by side.
+"""
+import numpy as np
+
+from . import backends
+from .rawgl import RawGL
+from .renderer import Renderer
+from .state import State
+
+_current = None  # the fixedfunc context the gl functions talk to
+
+
+def current():
+    return _current
+
+
+def _error_checking():
+    import fixedfunc
+    return fixedfunc.ERROR_CHECKING
+
+
+class Context:
+    """Fixed-function GL on a core-profile context.
+
+    Draws into an offscreen framebuffer of ``width`` x ``height`` RGBA8 with
+    a 24-bit depth buffer (multisampled when ``samples`` > 0).
+    """
+
+    def __init__(self, width, height, *, backend="auto", samples=0):
+        width, height, samples = int(width), int(height), int(samples)
+        if width <= 0 or height <= 0:
+            raise ValueError(f"width and height must be positive, not {width}x{height}")
+        if samples < 0:
+            raise ValueError("samples must be 0 or more")
+        self._backend = backends.create(backend)
+        self._released = False
+        self.width, self.height, self.samples = width, height, samples
+        self._prev = []
+        mgl = self._backend.mgl
+        self._mgl = mgl
+        self.raw = RawGL(self._backend.get_proc_address)
+        size = (width, height)
+        if samples:
+            max_samples = mgl.max_samples
+            if samples > max_samples:
+                raise ValueError(f"samples={samples} exceeds this context's limit of {max_samples}")
+        self._color_rb = mgl.renderbuffer(size, 4, samples=samples)
+        self._depth_rb = mgl.depth_renderbuffer(size, samples=samples)
+        self.fbo = mgl.framebuffer([self._color_rb], self._depth_rb)
+        if samples:
+            self._resolve_rb = mgl.renderbuffer(size, 4)
+            self._resolve_fbo = mgl.framebuffer([self._resolve_rb])
+        else:
+            self._resolve_fbo = None
+        self.fbo.use()
+        self.state = State(width, height, _error_checking)
+        self._query_limits()
+        self.renderer = Renderer(mgl, self.raw, self.state)
+        self.state.renderer = self.renderer
+        self.renderer.invalidate()
+        self.make_current()
+        # Start with the GL defaults on screen: glClear's default values.
+        self.renderer.clear(0x4000 | 0x0100)
+
+    def _query_limits(self):
+        raw, s = self.raw, self.state
+        s.max_viewport = tuple(raw.get_integers(0x0D3A, 2))  # GL_MAX_VIEWPORT_DIMS
+        s.point_size_range = tuple(raw.get_floats(0x846D, 2))  # ALIASED_POINT_SIZE_RANGE
+        s.line_width_range = tuple(raw.get_floats(0x846E, 2))  # ALIASED_LINE_WIDTH_RANGE
+
+    # -- current context ----------------------------------------------------
+    @property
+    def backend(self):
+        return self._backend.name
+
+    def make_current(self):
+        global _current
+        self._check_alive()
+        self._backend.make_current()
+        if _current is not self:
+            _current = self
+            from . import gl
+            gl._bind(self)
+
+    def __enter__(self):
+        self._prev.append(_current)
+        self.make_current()
+        return self
+
+    def __exit__(self, *exc):
+        global _current
+        prev = self._prev.pop() if self._prev else None
+        self.renderer.flush()
+        if prev is not None and not prev._released:
+            prev.make_current()
+        elif _current is self:
+            _current = None
+            from . import gl
+            gl._bind(None)
+        return False
+
+    def _check_alive(self):
+        if self._released:
+            raise RuntimeError("this fixedfunc context has been released")
+
+    # -- moderngl interop ---------------------------------------------------
+    @property
+    def mgl(self):
+        """The moderngl context, for modern code drawing into the same frame.
+
+        Pending fixedfunc drawing is flushed first, and fixedfunc forgets
+        the GL state it set, since moderngl code may change it.
+        """
+        self._check_alive()
+        self.renderer.flush()
+        self.renderer.invalidate()
+        return self._mgl
+
+    @property
+    def stats(self):
+        """Program cache and draw counters."""
+        r = self.renderer
+        return {
+            "programs": len(r.programs),
+            "hits": r.programs.hits,
+            "misses": r.programs.misses,
+            "compiles": r.programs.compiles,
+            "batches": r.batches,
+            "draws": r.draws,
+        }
+
+    @property
+    def info(self):
+        """GL_RENDERER, GL_VERSION and GL_VENDOR of the core context."""
+        raw = self.raw
+        return {name: (raw.glGetString(code) or b"").decode()
+                for name, code in (("GL_RENDERER", 0x1F01), ("GL_VERSION", 0x1F02),
+                                   ("GL_VENDOR", 0x1F00))}
+
+    # -- reading the frame --------------------------------------------------
+    def _read_fbo(self):
+        """The framebuffer to read from, resolved when multisampled."""
+        self.make_current()
+        self.renderer.flush()
+        if self._resolve_fbo is None:
+            return self.fbo
+        self._mgl.copy_framebuffer(self._resolve_fbo, self.fbo)
+        return self._resolve_fbo
+
+    def read_pixels(self, x, y, width, height, components=4, dtype="f1", depth=False):
+        """Raw bottom-up pixel rows, as glReadPixels returns them."""
+        fbo = self._read_fbo()
+        if depth:
+            if self._resolve_fbo is not None:
+                raise ValueError("reading depth from a multisampled context is not supported")
+            return fbo.read((x, y, width, height), attachment=-1, dtype="f4", alignment=1)
+        return fbo.read((x, y, width, height), components=components, dtype=dtype, alignment=1)
+
+    def read_array(self):
+        """The frame as uint8 (height, width, 4), top row first."""
+        data = self.read_pixels(0, 0, self.width, self.height)
+        return np.frombuffer(data, np.uint8).reshape(self.height, self.width, 4)[::-1].copy()
+
+    def read_image(self):
+        from PIL import Image
+        return Image.fromarray(self.read_array(), "RGBA")
+
+    def save(self, path):
+        """Write the frame as a PNG."""
+        self.read_image().save(path, format="PNG")
+        return path
+
+    # -- teardown -------------------------------------------------------------
+    def release(self):
+        global _current
+        if self._released:
+            return
+        self._backend.make_current()
+        self.renderer.release()
+        for obj in (self.fbo, self._color_rb, self._depth_rb):
+            obj.release()
+        if self._resolve_fbo is not None:
+            self._resolve_fbo.release()
+            self._resolve_rb.release()
+        self._backend.destroy()
+        self._released = True
+        if _current is self:
+            _current = None
+            from . import gl
+            gl._bind(None)
+
+    def __repr__(self):
+        state = "released" if self._released else self._backend.name
+        return f"<fixedfunc.Context {self.width}x{self.height} {state}>"
+
+
+def headless(width, height, *, backend="auto", samples=0):
+    """A headless fixedfunc context, already current.
+
+    ``backend`` is ``"egl"``, ``"osmesa"`` or ``"auto"`` (EGL, then OSMesa).
+    Use it as a context manager to make it current for a block.
+    """
+    return Context(width, height, backend=backend, samples=samples)

@@ -1,0 +1,124 @@
+"""Errors: GL error codes the way PyOpenGL reports them, and fixedfunc's own.
+
+GL records an error and ignores the call that caused it.  PyOpenGL checks
+glGetError after each call and raises ``OpenGL.error.GLError``.  fixedfunc does
+the same by default (``fixedfunc.ERROR_CHECKING = True``): the offending call
+raises :class:`GLError`; with checking off the code is recorded for glGetError.
+Either way the call changes no state: every state method validates fully
+before it writes anything.
+"""
+import sys
+
+from .constants import CONSTANTS
+
+GL_NO_ERROR = 0
+GL_INVALID_ENUM = 0x0500
+GL_INVALID_VALUE = 0x0501
+GL_INVALID_OPERATION = 0x0502
+GL_STACK_OVERFLOW = 0x0503
+GL_STACK_UNDERFLOW = 0x0504
+GL_OUT_OF_MEMORY = 0x0505
+
+# gluErrorString's wording, which PyOpenGL puts in GLError.description.
+DESCRIPTIONS = {
+    GL_NO_ERROR: b"no error",
+    GL_INVALID_ENUM: b"invalid enumerant",
+    GL_INVALID_VALUE: b"invalid value",
+    GL_INVALID_OPERATION: b"invalid operation",
+    GL_STACK_OVERFLOW: b"stack overflow",
+    GL_STACK_UNDERFLOW: b"stack underflow",
+    GL_OUT_OF_MEMORY: b"out of memory",
+}
+
+
+class Error(Exception):
+    """Base class of fixedfunc's own errors."""
+
+
+class GLError(Error):
+    """A GL error raised by a call, shaped like PyOpenGL's ``GLError``.
+
+    ``err`` is the GL code, ``baseOperation`` the gl function, ``pyArgs`` the
+    arguments it was given and ``description`` gluErrorString's text.
+    """
+
+    def __init__(self, err, baseOperation=None, pyArgs=(), cArguments=None, description=None, result=None):
+        self.err = CONSTANTS_BY_CODE.get(err, err)
+        self.baseOperation = baseOperation
+        self.pyArgs = tuple(pyArgs)
+        self.cArguments = self.pyArgs if cArguments is None else tuple(cArguments)
+        self.description = DESCRIPTIONS.get(err, b"unknown error") if description is None else description
+        self.result = result
+        super().__init__(err)
+
+    def __str__(self):
+        name = getattr(self.baseOperation, "__name__", self.baseOperation)
+        lines = [
+            f"\terr = {int(self.err)} ({self.err!r})",
+            f"\tdescription = {self.description!r}",
+            f"\tbaseOperation = {name}",
+            f"\tpyArgs = {self.pyArgs!r}",
+        ]
+        return "GLError(\n" + ",\n".join(lines) + "\n)"
+
+    __repr__ = __str__
+
+
+CONSTANTS_BY_CODE = {
+    int(CONSTANTS[n]): CONSTANTS[n]
+    for n in ("GL_INVALID_ENUM", "GL_INVALID_VALUE", "GL_INVALID_OPERATION",
+              "GL_STACK_OVERFLOW", "GL_STACK_UNDERFLOW", "GL_OUT_OF_MEMORY")
+}
+
+
+class NoCurrentContextError(Error):
+    """A gl function was called while no fixedfunc context is current."""
+
+    def __init__(self, what="this call"):
+        super().__init__(
+            f"{what} needs a current fixedfunc context: create one with "
+            "fixedfunc.headless(width, height) (it becomes current), or enter "
+            "an existing one with `with ctx:`"
+        )
+
+
+class BackendUnavailable(Error):
+    """No headless backend could be started; the message names the fix."""
+
+
+class ShaderCompileError(Error):
+    """A generated program failed to compile or link (a fixedfunc bug)."""
+
+
+_SURFACE_MODULES = ("fixedfunc.gl", "fixedfunc.glu")
+
+
+def calling_function():
+    """Find the public gl/glu function a failing call came through.
+
+    Walks out from the point of failure to the outermost frame still inside
+    fixedfunc.gl / fixedfunc.glu, so the report names what the user called
+    (glu functions call gl ones) and the arguments they passed.  Only runs when
+    an error is reported, so the hot path pays nothing for it.
+    """
+    frame = sys._getframe(1)
+    found = None
+    while frame is not None:
+        if frame.f_globals.get("__name__") in _SURFACE_MODULES:
+            found = frame
+        elif found is not None:
+            break
+        frame = frame.f_back
+    if found is None:
+        return None, ()
+    code = found.f_code
+    func = found.f_globals.get(code.co_name, code.co_name)
+    nargs = code.co_argcount + (1 if code.co_flags & 0x04 else 0)
+    args = []
+    for name in code.co_varnames[:nargs]:
+        value = found.f_locals.get(name)
+        if code.co_flags & 0x04 and name == code.co_varnames[code.co_argcount]:
+            args.extend(value or ())
+        else:
+            args.append(value)
+    return func, tuple(args)

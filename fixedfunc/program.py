@@ -1,0 +1,199 @@
+"""State key -> GLSL -> cached program.
+
+The *key* says what changes the shape of the generated code and nothing
+else: values (colors, matrices, sizes) travel as uniforms, so changing them
+never compiles anything.  Keys are canonical: fields that cannot matter in a
+state are zeroed by :func:`make_key`, so equivalent states share a program
+(the approach of Mesa's ffvertex_prog.c).
+
+GLSL comes from the chunks in ``shaders/`` (shipped as ``fixedfunc.shaders``):
+a template per stage that is mostly ``#include <chunk>`` lines, preceded by a
+``#define`` block generated from the key, one line per feature.
+"""
+import re
+from collections import namedtuple
+from importlib import resources
+from pathlib import Path
+
+from .errors import ShaderCompileError
+
+GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
+
+# flat: glShadeModel(GL_FLAT).  unfilled: 0, or GL_LINE / GL_POINT for a
+# pass drawing polygons in that glPolygonMode (needs the geometry stage).
+ProgramKey = namedtuple("ProgramKey", "flat unfilled")
+
+# Vertex attributes in the order they are packed, with their widths.
+ATTRIBUTES = (("a_position", 4), ("a_color", 4), ("a_edge", 1))
+
+
+def make_key(flat, unfilled=0):
+    return ProgramKey(int(bool(flat)), int(unfilled))
+
+
+def defines(key):
+    """The #define block for ``key``: one line per feature that is on."""
+    lines = []
+    if key.flat:
+        lines.append("#define FF_FLAT 1")
+    if key.unfilled:
+        lines.append("#define FF_MODE_LINE 1")
+        lines.append("#define FF_MODE_POINT 2")
+        lines.append("#define FF_UNFILLED " + ("1" if key.unfilled == GL_LINE else "2"))
+    return "\n".join(lines)
+
+
+def attributes(key):
+    """The attributes a program for ``key`` reads, in packing order."""
+    names = ["a_position", "a_color"]
+    if key.unfilled:
+        names.append("a_edge")
+    return [(n, w) for n, w in ATTRIBUTES if n in names]
+
+
+# --- chunks -------------------------------------------------------------
+
+_INCLUDE = re.compile(r"^[ \t]*#include\s+<([\w.]+)>[ \t]*$", re.M)
+_chunk_cache = {}
+
+
+def _shader_dir():
+    try:
+        root = resources.files("fixedfunc.shaders")
+        if root.joinpath("common.glsl").is_file():
+            return root
+    except ModuleNotFoundError:
+        pass
+    # Running from a source checkout without installing.
+    return Path(__file__).resolve().parent.parent / "shaders"
+
+
+def load_chunk(name):
+    if name not in _chunk_cache:
+        path = _shader_dir().joinpath(name + ".glsl")
+        try:
+            _chunk_cache[name] = path.read_text(encoding="utf-8")
+        except FileNotFoundError:
+            raise ShaderCompileError(f"no GLSL chunk named {name!r} in shaders/") from None
+    return _chunk_cache[name]
+
+
+def resolve_includes(name, _stack=()):
+    """Expand ``#include <chunk>`` recursively, refusing cycles."""
+    if name in _stack:
+        chain = " -> ".join(_stack + (name,))
+        raise ShaderCompileError(f"#include cycle in GLSL chunks: {chain}")
+    text = load_chunk(name)
+
+    def expand(match):
+        child = match.group(1)
+        try:
+            return resolve_includes(child, _stack + (name,))
+        except ShaderCompileError as exc:
+            if str(exc).startswith("no GLSL chunk"):
+                raise ShaderCompileError(f"{exc} (included from {name}.glsl)") from None
+            raise
+
+    return _INCLUDE.sub(expand, text)
+
+
+def compose(key):
+    """GLSL sources (vertex, geometry or None, fragment) for ``key``."""
+    head = "#version 330 core\n" + defines(key) + "\n"
+    vs = head + resolve_includes("ff_vertex")
+    gs = head + resolve_includes("unfilled_geometry") if key.unfilled else None
+    fs = head + resolve_includes("ff_fragment")
+    return vs, gs, fs
+
+
+def format_compile_error(message, sources, key):
+    """The compiler's complaint with each failing line shown in context."""
+    out = [f"fixedfunc generated GLSL that failed to build (key {key}):", message.strip()]
+    # moderngl names the failing stage ("geometry_shader"); show only that one.
+    named = [stage for stage in sources if f"{stage}_shader" in message]
+    for stage, src in sources.items():
+        if src is None or (named and stage not in named):
+            continue
+        lines = src.splitlines()
+        # Mesa reports "0:LINE(COL): error"; other compilers "ERROR: 0:LINE:".
+        for m in re.finditer(r"0[:(](\d+)[):(]", message):
+            bad = int(m.group(1))
+            if not 1 <= bad <= len(lines):
+                continue
+            out.append(f"--- {stage} shader, line {bad} ---")
+            for n in range(max(1, bad - 6), min(len(lines), bad + 6) + 1):
+                mark = ">" if n == bad else " "
+                out.append(f"{mark}{n:4d}: {lines[n - 1]}")
+    return "\n".join(out)
+
+
+class Program:
+    """A compiled program and what the renderer needs to feed it."""
+
+    def __init__(self, mgl, key):
+        vs, gs, fs = compose(key)
+        try:
+            self.mgl = mgl.program(vertex_shader=vs, geometry_shader=gs, fragment_shader=fs)
+        except Exception as exc:  # moderngl raises a plain Error
+            sources = {"vertex": vs, "geometry": gs, "fragment": fs}
+            raise ShaderCompileError(format_compile_error(str(exc), sources, key)) from None
+        self.key = key
+        self.attributes = attributes(key)
+        self.stride = sum(w for _, w in self.attributes)
+        self.uniforms = {name: self.mgl[name] for name in self.mgl
+                         if name.startswith("u_")}
+        self.uploaded = {}  # uniform name -> serial/value last written
+        self.vaos = {}
+
+    def set(self, name, serial, data):
+        """Write uniform ``name`` unless ``serial`` says it already holds it."""
+        if self.uploaded.get(name) != serial:
+            uniform = self.uniforms.get(name)
+            if uniform is not None:
+                uniform.write(data)
+            self.uploaded[name] = serial
+
+    def release(self):
+        for vao in self.vaos.values():
+            vao.release()
+        self.mgl.release()
+
+
+class ProgramCache:
+    """Programs by key, with a last-hit fast path and visible counters."""
+
+    def __init__(self, mgl):
+        self._mgl = mgl
+        self._programs = {}
+        self._last_key = None
+        self._last = None
+        self.hits = 0
+        self.misses = 0
+        self.compiles = 0
+
+    def get(self, key):
+        if key == self._last_key:
+            self.hits += 1
+            return self._last
+        program = self._programs.get(key)
+        if program is None:
+            self.misses += 1
+            program = Program(self._mgl, key)
+            self.compiles += 1
+            self._programs[key] = program
+        else:
+            self.hits += 1
+        self._last_key, self._last = key, program
+        return program
+
+    def __len__(self):
+        return len(self._programs)
+
+    def keys(self):
+        return list(self._programs)
+
+    def release(self):
+        for program in self._programs.values():
+            program.release()
+        self._programs.clear()
+        self._last_key = self._last = None

@@ -1,0 +1,121 @@
+"""glGet*: state values converted and shaped the way Mesa and PyOpenGL do.
+
+Each pname maps to a getter and a *kind* that decides the conversions of
+GL 2.1 section 6.1.2, as Mesa implements them (src/mesa/main/get.c):
+
+``b``  boolean            ``i``  integer            ``e``  enum
+``f``  float (to int: rounded half away from zero, Mesa's IROUND)
+``n``  normalized float, colors and depths (to int: x * (2^31 - 1),
+       truncated, Mesa's FLOAT_TO_INT; out of range gives INT_MIN as x86
+       does); Mesa treats matrices this way too.
+
+PyOpenGL returns a numpy scalar for one value, a (4, 4) array for a matrix
+and a 1-D array otherwise; so does this module.
+"""
+import math
+
+import numpy as np
+
+from .constants import CONSTANTS as C
+from .errors import GL_INVALID_ENUM
+from .state import (HELD_CAPS, MAX_LIGHTS, MAX_MODELVIEW_STACK_DEPTH,
+                    MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_STACK_DEPTH,
+                    RENDERED_CAPS)
+
+INT_MIN = -2147483648
+
+
+def _float_to_int_normalized(x):
+    v = float(x) * 2147483647.0
+    if not -2147483649.0 < v < 2147483648.0 or math.isnan(v):
+        return INT_MIN
+    return int(v)  # truncates toward zero, like a C cast
+
+
+def _iround(x):
+    x = float(x)
+    return int(x + 0.5) if x >= 0.0 else int(x - 0.5)
+
+
+def _table():
+    t = {}
+
+    def add(name, kind, getter):
+        t[int(C[name])] = (kind, getter)
+
+    add("GL_MODELVIEW_MATRIX", "m", lambda s: s.modelview.top)
+    add("GL_PROJECTION_MATRIX", "m", lambda s: s.projection.top)
+    add("GL_TEXTURE_MATRIX", "m", lambda s: s.texture.top)
+    add("GL_MODELVIEW_STACK_DEPTH", "i", lambda s: (s.modelview.depth,))
+    add("GL_PROJECTION_STACK_DEPTH", "i", lambda s: (s.projection.depth,))
+    add("GL_TEXTURE_STACK_DEPTH", "i", lambda s: (s.texture.depth,))
+    add("GL_MAX_MODELVIEW_STACK_DEPTH", "i", lambda s: (MAX_MODELVIEW_STACK_DEPTH,))
+    add("GL_MAX_PROJECTION_STACK_DEPTH", "i", lambda s: (MAX_PROJECTION_STACK_DEPTH,))
+    add("GL_MAX_TEXTURE_STACK_DEPTH", "i", lambda s: (MAX_TEXTURE_STACK_DEPTH,))
+    add("GL_MAX_LIGHTS", "i", lambda s: (MAX_LIGHTS,))
+    add("GL_MATRIX_MODE", "e", lambda s: (s.matrix_mode_value,))
+    add("GL_CURRENT_COLOR", "n", lambda s: s.asm.current(s.asm.color_log))
+    add("GL_CURRENT_NORMAL", "n", lambda s: s.asm.current(s.asm.normal_log))
+    add("GL_CURRENT_TEXTURE_COORDS", "f", lambda s: s.asm.current(s.asm.texcoord_log))
+    add("GL_SHADE_MODEL", "e", lambda s: (s.shade_model,))
+    add("GL_VIEWPORT", "i", lambda s: s.viewport)
+    add("GL_MAX_VIEWPORT_DIMS", "i", lambda s: s.max_viewport)
+    add("GL_DEPTH_RANGE", "n", lambda s: s.depth_range)
+    add("GL_COLOR_CLEAR_VALUE", "n", lambda s: s.clear_color)
+    add("GL_DEPTH_CLEAR_VALUE", "n", lambda s: (s.clear_depth,))
+    add("GL_DEPTH_FUNC", "e", lambda s: (s.depth_func,))
+    add("GL_DEPTH_WRITEMASK", "b", lambda s: (s.depth_mask,))
+    add("GL_COLOR_WRITEMASK", "b", lambda s: s.color_mask)
+    add("GL_BLEND_SRC", "e", lambda s: (s.blend_func[0],))
+    add("GL_BLEND_DST", "e", lambda s: (s.blend_func[1],))
+    add("GL_BLEND_SRC_RGB", "e", lambda s: (s.blend_func[0],))
+    add("GL_BLEND_DST_RGB", "e", lambda s: (s.blend_func[1],))
+    add("GL_BLEND_SRC_ALPHA", "e", lambda s: (s.blend_func[0],))
+    add("GL_BLEND_DST_ALPHA", "e", lambda s: (s.blend_func[1],))
+    add("GL_CULL_FACE_MODE", "e", lambda s: (s.cull_face_mode,))
+    add("GL_FRONT_FACE", "e", lambda s: (s.front_face,))
+    add("GL_POINT_SIZE", "f", lambda s: (s.point_size,))
+    add("GL_LINE_WIDTH", "f", lambda s: (s.line_width,))
+    add("GL_POINT_SIZE_RANGE", "f", lambda s: s.point_size_range)
+    add("GL_LINE_WIDTH_RANGE", "f", lambda s: s.line_width_range)
+    add("GL_ALIASED_POINT_SIZE_RANGE", "f", lambda s: s.point_size_range)
+    add("GL_ALIASED_LINE_WIDTH_RANGE", "f", lambda s: s.line_width_range)
+    add("GL_POLYGON_MODE", "e", lambda s: s.polygon_mode)
+    for name in list(RENDERED_CAPS) + HELD_CAPS:
+        cap = int(C[name])
+        add(name, "b", lambda s, cap=cap: (s.caps[cap],))
+    return t
+
+
+TABLE = _table()
+MATRIX_PNAMES = frozenset(p for p, (k, _) in TABLE.items() if k == "m")
+
+
+def _convert(kind, values, target):
+    if target == "b":
+        return np.array([1 if v else 0 for v in values], np.uint8)
+    if target in ("f", "d"):
+        dtype = np.float32 if target == "f" else np.float64
+        return np.array([float(v) for v in values], dtype)
+    # integers
+    if kind in ("n", "m"):
+        return np.array([_float_to_int_normalized(np.float32(v)) for v in values], np.int32)
+    if kind == "f":
+        return np.array([_iround(v) for v in values], np.int32)
+    return np.array([int(v) for v in values], np.int32)
+
+
+def get(state, pname, target):
+    """glGet{Boolean,Integer,Float,Double}v; ``target`` is b, i, f or d."""
+    if not state.outside_begin_end():
+        return None
+    entry = TABLE.get(pname)
+    if entry is None:
+        return state.error(GL_INVALID_ENUM)
+    kind, getter = entry
+    out = _convert(kind, getter(state), target)
+    if pname in MATRIX_PNAMES:
+        return out.reshape(4, 4)
+    if len(out) == 1:
+        return out[0]
+    return out

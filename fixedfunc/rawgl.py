@@ -1,0 +1,63 @@
+"""The handful of core GL entry points fixedfunc calls directly.
+
+moderngl owns buffers, programs, vertex arrays and framebuffers.  Fixed-
+function *raster* state (viewport, depth, blending, culling, polygon mode...)
+is set here through ctypes, because moderngl either lacks the call
+(glPolygonMode with GL_POINT, glDepthRange) or re-applies its own copy of the
+state when it binds a framebuffer.  Function pointers come from the backend's
+GetProcAddress, so this works the same on EGL, OSMesa and glfw.
+"""
+import ctypes
+from ctypes import c_double, c_float, c_int, c_ubyte, c_uint, c_void_p
+
+_SIGNATURES = {
+    "glViewport": (None, c_int, c_int, c_int, c_int),
+    "glDepthRange": (None, c_double, c_double),
+    "glClearColor": (None, c_float, c_float, c_float, c_float),
+    "glClearDepth": (None, c_double),
+    "glClear": (None, c_uint),
+    "glEnable": (None, c_uint),
+    "glDisable": (None, c_uint),
+    "glIsEnabled": (c_ubyte, c_uint),
+    "glDepthFunc": (None, c_uint),
+    "glDepthMask": (None, c_ubyte),
+    "glBlendFunc": (None, c_uint, c_uint),
+    "glCullFace": (None, c_uint),
+    "glFrontFace": (None, c_uint),
+    "glPointSize": (None, c_float),
+    "glLineWidth": (None, c_float),
+    "glPolygonMode": (None, c_uint, c_uint),
+    "glColorMask": (None, c_ubyte, c_ubyte, c_ubyte, c_ubyte),
+    "glFinish": (None,),
+    "glFlush": (None,),
+    "glGetError": (c_uint,),
+    "glGetIntegerv": (None, c_uint, c_void_p),
+    "glGetFloatv": (None, c_uint, c_void_p),
+    "glGetString": (ctypes.c_char_p, c_uint),
+    "glBindFramebuffer": (None, c_uint, c_uint),
+    "glReadPixels": (None, c_int, c_int, c_int, c_int, c_uint, c_uint, c_void_p),
+    "glPixelStorei": (None, c_uint, c_int),
+    "glBlitFramebuffer": (None, c_int, c_int, c_int, c_int, c_int, c_int, c_int, c_int, c_uint, c_uint),
+}
+
+
+class RawGL:
+    """Attribute access gives a ctypes function: ``raw.glEnable(0x0B71)``."""
+
+    def __init__(self, get_proc_address):
+        for name, (restype, *argtypes) in _SIGNATURES.items():
+            addr = get_proc_address(name)
+            if not addr:
+                raise RuntimeError(f"the GL context does not provide {name}")
+            proto = ctypes.CFUNCTYPE(restype, *argtypes)
+            setattr(self, name, proto(addr))
+
+    def get_integers(self, pname, count=1):
+        out = (c_int * max(count, 4))()
+        self.glGetIntegerv(pname, out)
+        return list(out[:count])
+
+    def get_floats(self, pname, count=1):
+        out = (c_float * max(count, 4))()
+        self.glGetFloatv(pname, out)
+        return list(out[:count])

@@ -1,0 +1,201 @@
+"""Draw time: batch -> key -> cached program -> dirty uniforms -> one draw.
+
+The renderer turns the assembler's batch into core GL.  Raster state is
+mirrored: ``_set`` issues a GL call only when the wanted value differs from
+the one last applied, and the whole mirror is forgotten (``invalidate``)
+when user code may have touched GL behind fixedfunc's back through
+``ctx.mgl``.
+"""
+import struct
+
+import numpy as np
+
+from . import matrix
+from .primitives import TRIANGLE_CLASS, decompose
+from .program import GL_FILL, GL_LINE, GL_POINT, ProgramCache, make_key
+
+GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE = 0x0B71, 0x0BE2, 0x0B44
+GL_PROGRAM_POINT_SIZE = 0x8642
+GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
+GL_CCW = 0x0901
+GL_FRONT_AND_BACK_MODE = 0x0408
+GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT = 0x4000, 0x0100
+
+_FACE_BITS = {GL_FRONT: 1, GL_BACK: 2}
+
+
+class Renderer:
+    def __init__(self, mgl, raw, state):
+        self.mgl = mgl
+        self.raw = raw
+        self.state = state
+        self.asm = state.asm
+        self.programs = ProgramCache(mgl)
+        self.vbo = mgl.buffer(reserve=1 << 16, dynamic=True)
+        self.ibo = mgl.buffer(reserve=1 << 14, dynamic=True)
+        self.draws = 0
+        self.batches = 0
+        self._applied = {}
+        self._mvp_serial = None
+        self._mvp_bytes = None
+        self._init_gl()
+
+    def _init_gl(self):
+        # Points take their size from glPointSize, as in GL 1.x.
+        self.raw.glDisable(GL_PROGRAM_POINT_SIZE)
+
+    def invalidate(self):
+        """Forget what GL state was applied; the next draw sets it all."""
+        self._applied.clear()
+        self._init_gl()
+
+    # -- raster state mirror ----------------------------------------------
+    def _set(self, name, value, apply):
+        if self._applied.get(name) != value:
+            apply(value)
+            self._applied[name] = value
+
+    def _enable(self, cap, on):
+        if self._applied.get(cap) != on:
+            (self.raw.glEnable if on else self.raw.glDisable)(cap)
+            self._applied[cap] = on
+
+    def sync_common(self):
+        """Apply the state every draw and clear shares."""
+        s, raw = self.state, self.raw
+        self._set("viewport", s.viewport, lambda v: raw.glViewport(*v))
+        self._set("color_mask", s.color_mask, lambda v: raw.glColorMask(*v))
+        self._set("depth_mask", s.depth_mask, raw.glDepthMask)
+
+    def _sync_draw(self):
+        s, raw = self.state, self.raw
+        self.sync_common()
+        self._set("depth_range", s.depth_range, lambda v: raw.glDepthRange(*v))
+        self._enable(GL_DEPTH_TEST, s.enabled(GL_DEPTH_TEST))
+        self._set("depth_func", s.depth_func, raw.glDepthFunc)
+        self._enable(GL_BLEND, s.enabled(GL_BLEND))
+        self._set("blend_func", s.blend_func, lambda v: raw.glBlendFunc(*v))
+        self._set("front_face", s.front_face, raw.glFrontFace)
+        self._set("point_size", s.point_size, raw.glPointSize)
+        self._set("line_width", s.line_width, raw.glLineWidth)
+
+    def _set_cull(self, face):
+        """Native culling for this pass: None (off) or GL_FRONT/BACK/FRONT_AND_BACK."""
+        self._enable(GL_CULL_FACE, face is not None)
+        if face is not None:
+            self._set("cull_face", face, self.raw.glCullFace)
+
+    # -- clearing -----------------------------------------------------------
+    def clear(self, mask):
+        self.flush()
+        s, raw = self.state, self.raw
+        self.sync_common()
+        self._set("clear_color", s.clear_color, lambda v: raw.glClearColor(*v))
+        self._set("clear_depth", s.clear_depth, raw.glClearDepth)
+        raw.glClear(mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT))
+
+    # -- drawing ----------------------------------------------------------
+    def flush(self):
+        """Draw the pending batch, if any."""
+        asm = self.asm
+        if not asm.segments:
+            return
+        try:
+            self._draw_batch()
+        finally:
+            asm.reset()
+
+    def _mvp(self):
+        s = self.state
+        serial = (s.modelview.serial, s.projection.serial, id(s.modelview), id(s.projection))
+        if serial != self._mvp_serial:
+            mvp = matrix.multiply(s.projection.top, s.modelview.top)
+            self._mvp_bytes = struct.pack("16f", *mvp)
+            self._mvp_serial = serial
+        return serial, self._mvp_bytes
+
+    def _draw_batch(self):
+        asm, s = self.asm, self.state
+        cls = asm.batch_class
+        columns = {"a_position": asm.positions(), "a_color": asm.expand(asm.color_log, 4)}
+        parts, edge_parts = [], []
+        for mode, first, count in asm.segments:
+            idx, edges = decompose(mode, count)
+            parts.append(idx + np.uint32(first) if first else idx)
+            if edges is not None:
+                edge_parts.append(edges)
+        indices = np.concatenate(parts) if len(parts) > 1 else parts[0]
+        self.batches += 1
+        self._sync_draw()
+        flat = s.shade_model_flat
+        if cls != TRIANGLE_CLASS:
+            self._set_cull(None)
+            self._draw(make_key(flat), cls, columns, indices)
+            return
+        front_mode, back_mode = s.polygon_mode
+        culled = s.cull_face_mode if s.enabled(GL_CULL_FACE) else None
+        if front_mode == back_mode == GL_FILL:
+            self._set_cull(culled)
+            self._draw(make_key(flat), cls, columns, indices)
+            return
+        # Front and back faces differ, or are not filled: one pass per
+        # distinct mode, each pass drawing only the faces in that mode.
+        edges = np.concatenate(edge_parts) if len(edge_parts) > 1 else edge_parts[0]
+        drawn = {GL_FRONT: culled not in (GL_FRONT, GL_FRONT_AND_BACK),
+                 GL_BACK: culled not in (GL_BACK, GL_FRONT_AND_BACK)}
+        for mode in dict.fromkeys((front_mode, back_mode)):
+            faces = [f for f, m in ((GL_FRONT, front_mode), (GL_BACK, back_mode))
+                     if m == mode and drawn[f]]
+            if not faces:
+                continue
+            if mode == GL_FILL:
+                other = GL_BACK if faces == [GL_FRONT] else GL_FRONT
+                self._set_cull(None if len(faces) == 2 else other)
+                self._draw(make_key(flat), cls, columns, indices)
+            else:
+                self._set_cull(None)
+                mask = sum(_FACE_BITS[f] for f in faces)
+                unfilled = {name: np.asarray(col)[indices] for name, col in columns.items()}
+                unfilled["a_edge"] = edges.astype(np.float32).reshape(-1, 1)
+                self._draw(make_key(flat, mode), cls, unfilled, None, face_mask=mask)
+
+    def _draw(self, key, cls, columns, indices, face_mask=0):
+        program = self.programs.get(key)
+        n = len(columns["a_position"])
+        data = np.empty((n, program.stride), np.float32)
+        col = 0
+        for name, width in program.attributes:
+            data[:, col:col + width] = columns[name]
+            col += width
+        self.vbo.orphan(data.nbytes)
+        self.vbo.write(data)
+        serial, mvp = self._mvp()
+        program.set("u_mvp", serial, mvp)
+        if key.unfilled:
+            s = self.state
+            program.set("u_face_mask", face_mask, struct.pack("i", face_mask))
+            ccw = int(s.front_face == GL_CCW)
+            program.set("u_front_ccw", ccw, struct.pack("i", ccw))
+        indexed = indices is not None
+        vao = program.vaos.get(indexed)
+        if vao is None:
+            fmt = " ".join(f"{w}f" for _, w in program.attributes)
+            content = [(self.vbo, fmt, *[name for name, _ in program.attributes])]
+            if indexed:
+                vao = self.mgl.vertex_array(program.mgl, content, self.ibo,
+                                            index_element_size=4, skip_errors=True)
+            else:
+                vao = self.mgl.vertex_array(program.mgl, content, skip_errors=True)
+            program.vaos[indexed] = vao
+        if indexed:
+            self.ibo.orphan(indices.nbytes)
+            self.ibo.write(indices)
+            vao.render(cls, vertices=len(indices))
+        else:
+            vao.render(cls, vertices=n)
+        self.draws += 1
+
+    def release(self):
+        self.programs.release()
+        self.vbo.release()
+        self.ibo.release()

@@ -1,0 +1,224 @@
+"""Testing helpers: Mesa's own fixed-function pipeline as the reference.
+
+Every behaviour is checked by running the *same* scene twice: once through
+PyOpenGL on Mesa's compatibility profile (an EGL pbuffer on the surfaceless
+platform; a fresh context per run) and once through fixedfunc on a core
+profile.  A scene is a function ``scene(gl, glu)`` that uses only names both
+``OpenGL.GL`` and ``fixedfunc.gl`` provide.
+
+Images are compared with :func:`compare_images`, which refuses blank frames
+and, on failure, writes ``name-expected.png``, ``name.png`` and an amplified
+``name-failed-diff.png`` into a results folder (matplotlib's layout).
+"""
+import ctypes
+import os
+from pathlib import Path
+
+import numpy as np
+
+# Tolerances of the reference tests (issue [1]): at most 1% of the pixels may
+# differ by more than 3/255 in any channel, and the mean absolute difference
+# over all channels must stay under 1/255.
+MAX_OFF_FRACTION = 0.01
+OFF_THRESHOLD = 3
+MAX_MEAN = 1.0
+
+RESULTS_DIR = Path(os.environ.get("FIXEDFUNC_RESULTS", "test-results"))
+
+
+class ImageMismatch(AssertionError):
+    pass
+
+
+def image_is_blank(img):
+    """True when every pixel has one colour: such a frame proves nothing."""
+    img = np.asarray(img)
+    flat = img.reshape(-1, img.shape[-1])
+    return bool((flat == flat[0]).all())
+
+
+def _save(img, path):
+    from PIL import Image
+    path.parent.mkdir(parents=True, exist_ok=True)
+    Image.fromarray(np.ascontiguousarray(img, dtype=np.uint8), "RGBA").save(path)
+
+
+def compare_images(expected, actual, name="image", *, max_off_fraction=MAX_OFF_FRACTION,
+                   off_threshold=OFF_THRESHOLD, max_mean=MAX_MEAN, allow_blank=False,
+                   results_dir=None):
+    """None when ``actual`` matches ``expected``, else a report string.
+
+    Both are uint8 (H, W, 4) arrays.  On a mismatch the three PNGs are written
+    to ``results_dir`` (default ``test-results/``) and named in the report.
+    """
+    expected = np.asarray(expected)
+    actual = np.asarray(actual)
+    problems = []
+    if expected.shape != actual.shape:
+        problems.append(f"shapes differ: expected {expected.shape}, got {actual.shape}")
+    else:
+        if not allow_blank:
+            if image_is_blank(expected):
+                problems.append("the expected (Mesa) frame is blank: the scene tests nothing")
+            if image_is_blank(actual):
+                problems.append("the fixedfunc frame is blank")
+        diff = np.abs(expected.astype(np.int16) - actual.astype(np.int16))
+        off = (diff > off_threshold).any(axis=-1)
+        frac = float(off.mean())
+        mean = float(diff.mean())
+        if frac > max_off_fraction:
+            problems.append(f"{frac:.2%} of pixels differ by more than {off_threshold}/255 "
+                            f"(allowed {max_off_fraction:.2%}); max difference {int(diff.max())}")
+        if mean >= max_mean:
+            problems.append(f"mean difference {mean:.3f}/255 (allowed < {max_mean})")
+    if not problems:
+        return None
+    out = Path(results_dir) if results_dir is not None else RESULTS_DIR
+    _save(expected, out / f"{name}-expected.png")
+    _save(actual if actual.shape[-1:] == (4,) else expected * 0, out / f"{name}.png")
+    if expected.shape == actual.shape:
+        amp = np.clip(np.abs(expected.astype(np.int16) - actual.astype(np.int16)) * 10, 0, 255)
+        amp[..., 3] = 255
+        _save(amp, out / f"{name}-failed-diff.png")
+    return f"{name}: " + "; ".join(problems) + f" (images in {out}/)"
+
+
+def assert_images_match(expected, actual, name="image", **kw):
+    report = compare_images(expected, actual, name, **kw)
+    if report is not None:
+        raise ImageMismatch(report)
+
+
+# -- the reference: Mesa's compatibility profile through PyOpenGL --------------
+_egl = None
+
+
+class _MesaEGL:
+    """One EGL display on the surfaceless platform, PyOpenGL bound to it."""
+
+    def __init__(self):
+        if os.environ.get("PYOPENGL_PLATFORM", "egl") != "egl":
+            raise RuntimeError("the Mesa reference needs PYOPENGL_PLATFORM=egl")
+        os.environ["PYOPENGL_PLATFORM"] = "egl"
+        os.environ.setdefault("EGL_PLATFORM", "surfaceless")
+        import OpenGL
+        if not OpenGL.ERROR_CHECKING:
+            raise RuntimeError("import OpenGL with ERROR_CHECKING on: PyOpenGL's EGL "
+                               "module cannot be imported without it")
+        from OpenGL import EGL, GL, GLU
+        self.EGL, self.GL, self.GLU = EGL, GL, GLU
+        self.display = EGL.eglGetDisplay(EGL.EGL_DEFAULT_DISPLAY)
+        major, minor = EGL.EGLint(), EGL.EGLint()
+        if not EGL.eglInitialize(self.display, ctypes.pointer(major), ctypes.pointer(minor)):
+            raise RuntimeError("eglInitialize failed for the Mesa reference")
+
+    def _config(self, samples):
+        EGL = self.EGL
+        attrs = [EGL.EGL_SURFACE_TYPE, EGL.EGL_PBUFFER_BIT,
+                 EGL.EGL_RED_SIZE, 8, EGL.EGL_GREEN_SIZE, 8, EGL.EGL_BLUE_SIZE, 8,
+                 EGL.EGL_ALPHA_SIZE, 8, EGL.EGL_DEPTH_SIZE, 24,
+                 EGL.EGL_RENDERABLE_TYPE, EGL.EGL_OPENGL_BIT]
+        if samples:
+            attrs += [EGL.EGL_SAMPLE_BUFFERS, 1, EGL.EGL_SAMPLES, samples]
+        attrs.append(EGL.EGL_NONE)
+        configs = (EGL.EGLConfig * 1)()
+        count = EGL.EGLint()
+        EGL.eglChooseConfig(self.display, (EGL.EGLint * len(attrs))(*attrs), configs, 1,
+                            ctypes.pointer(count))
+        if count.value < 1:
+            raise RuntimeError(f"no EGL config for the Mesa reference (samples={samples})")
+        return configs[0]
+
+    def run(self, fn, width, height, samples=0):
+        """Call ``fn(GL, GLU)`` in a fresh compatibility context; its result."""
+        EGL = self.EGL
+        config = self._config(samples)
+        surface = EGL.eglCreatePbufferSurface(
+            self.display, config,
+            (EGL.EGLint * 5)(EGL.EGL_WIDTH, width, EGL.EGL_HEIGHT, height, EGL.EGL_NONE))
+        EGL.eglBindAPI(EGL.EGL_OPENGL_API)
+        context = EGL.eglCreateContext(self.display, config, EGL.EGL_NO_CONTEXT, None)
+        if not context or not EGL.eglMakeCurrent(self.display, surface, surface, context):
+            raise RuntimeError("could not make a Mesa compatibility context current")
+        try:
+            return fn(self.GL, self.GLU)
+        finally:
+            EGL.eglMakeCurrent(self.display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE,
+                               EGL.EGL_NO_CONTEXT)
+            EGL.eglDestroyContext(self.display, context)
+            EGL.eglDestroySurface(self.display, surface)
+
+
+def mesa():
+    global _egl
+    if _egl is None:
+        from . import backends
+        backends._switch_to(None)
+        _egl = _MesaEGL()
+    return _egl
+
+
+def _read_top_down(GL, width, height):
+    GL.glFinish()
+    data = GL.glReadPixels(0, 0, width, height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+    return np.frombuffer(data, np.uint8).reshape(height, width, 4)[::-1].copy()
+
+
+def _prepare_mesa(GL, width, height):
+    # What a fresh fixedfunc context starts with: the viewport covers the
+    # frame and the frame is cleared to the default clear values.
+    GL.glViewport(0, 0, width, height)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+
+
+def render_mesa(scene, width, height, samples=0):
+    """The scene through Mesa's fixed-function pipeline: uint8 (H, W, 4)."""
+    from . import backends
+
+    def run(GL, GLU):
+        _prepare_mesa(GL, width, height)
+        scene(GL, GLU)
+        return _read_top_down(GL, width, height)
+
+    backends._switch_to(None)
+    return mesa().run(run, width, height, samples)
+
+
+def run_mesa(fn, width=16, height=16):
+    """``fn(GL, GLU)`` on a fresh Mesa compatibility context; its result."""
+    from . import backends
+    backends._switch_to(None)
+    return mesa().run(fn, width, height)
+
+
+def render_fixedfunc(scene, width, height, backend="auto", samples=0):
+    """The same scene through fixedfunc on a core profile: uint8 (H, W, 4)."""
+    from . import gl, glu
+    from .context import Context
+    ctx = Context(width, height, backend=backend, samples=samples)
+    try:
+        with ctx:
+            scene(gl, glu)
+            return ctx.read_array()
+    finally:
+        ctx.release()
+
+
+def run_fixedfunc(fn, backend="auto", width=16, height=16):
+    from . import gl, glu
+    from .context import Context
+    ctx = Context(width, height, backend=backend)
+    try:
+        with ctx:
+            return fn(gl, glu)
+    finally:
+        ctx.release()
+
+
+def check_scene(scene, width=64, height=64, backend="auto", name=None, samples=0, **tolerances):
+    """Render ``scene`` on Mesa and on fixedfunc and assert they match."""
+    name = name or getattr(scene, "__name__", "scene")
+    expected = render_mesa(scene, width, height, samples)
+    actual = render_fixedfunc(scene, width, height, backend, samples)
+    assert_images_match(expected, actual, f"{name}-{backend}", **tolerances)
+    return expected, actual

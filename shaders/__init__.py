@@ -1,0 +1,1 @@
+# GLSL chunks for fixedfunc, shipped inside the wheel as fixedfunc.shaders.

@@ -1,0 +1,1 @@
+    v_edge = a_edge;

@@ -1,0 +1,14 @@
+#include <common>
+#include <transform_pars_vertex>
+#include <color_pars_vertex>
+#ifdef FF_UNFILLED
+#include <edge_pars_vertex>
+#endif
+
+void main() {
+#include <transform_vertex>
+#include <color_vertex>
+#ifdef FF_UNFILLED
+#include <edge_vertex>
+#endif
+}

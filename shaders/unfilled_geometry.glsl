@@ -1,0 +1,57 @@
+// glPolygonMode(GL_LINE / GL_POINT), GL 2.1 section 3.5.4.
+//
+// Core GL only knows glPolygonMode(GL_FRONT_AND_BACK, ...) and has no edge
+// flags, so polygons drawn in line or point mode come through here as
+// de-indexed triangles, each corner carrying the flag of the edge it starts.
+// The facing is decided as the rasterizer would (the sign of the
+// homogeneous determinant of x, y, w, which stays right for triangles that
+// cross w = 0); faces that are culled or that this pass does not draw
+// are dropped; boundary edges become lines (or their first vertices points).
+// Under flat shading every edge takes the polygon's provoking vertex (the
+// last corner), as Mesa's flatshade stage runs before its unfilled stage.
+#include <common>
+
+layout(triangles) in;
+#if FF_UNFILLED == FF_MODE_LINE
+layout(line_strip, max_vertices = 6) out;
+#else
+layout(points, max_vertices = 3) out;
+#endif
+
+in FF_VERTEX_BLOCK ff_in[];
+in float v_edge[];
+out FF_VERTEX_BLOCK ff_out;
+
+uniform int u_face_mask;   // bit 0: draw front faces, bit 1: back faces
+uniform int u_front_ccw;   // glFrontFace(GL_CCW)
+
+void ff_emit(int i, int provoking) {
+    gl_Position = gl_in[i].gl_Position;
+#ifdef FF_FLAT
+    ff_out.color = ff_in[provoking].color;
+#else
+    ff_out.color = ff_in[i].color;
+#endif
+    EmitVertex();
+}
+
+void main() {
+    float det = determinant(mat3(gl_in[0].gl_Position.xyw,
+                                 gl_in[1].gl_Position.xyw,
+                                 gl_in[2].gl_Position.xyw));
+    bool ccw = det > 0.0;
+    bool front = (ccw == (u_front_ccw != 0));
+    if ((u_face_mask & (front ? 1 : 2)) == 0)
+        return;
+    for (int i = 0; i < 3; ++i) {
+        if (v_edge[i] < 0.5)
+            continue;
+#if FF_UNFILLED == FF_MODE_LINE
+        ff_emit(i, 2);
+        ff_emit((i + 1) % 3, 2);
+#else
+        ff_emit(i, 2);
+#endif
+        EndPrimitive();
+    }
+}
