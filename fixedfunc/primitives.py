@@ -20,7 +20,12 @@ POLYGON            1                           (i+1, i+2, 1)
 
 The triangle orders are those of Mesa's draw module (draw_decompose_tmp.h),
 so interpolation across a quad's diagonal matches the reference exactly, and
-winding is preserved.  Each triangle also carries *edge flags* (which of its
+winding is preserved.  Which diagonal a quad is split along shows under
+smooth shading, and there llvmpipe has two paths: its draw pipeline (engaged
+for unfilled polygons) uses the order above, while its direct setup path
+splits quads as a fan from their first vertex: (1, 2, 3), (1, 3, 4) for
+QUADS and (1, 2, 4), (1, 4, 3) for QUAD_STRIP (both measured against
+Mesa 22).  ``decompose(..., provoking_last=False)`` gives the latter.  Each triangle also carries *edge flags* (which of its
 edges v0-v1, v1-v2, v2-v0 lie on the original polygon's boundary) so that
 glPolygonMode(GL_LINE) outlines a quad without its diagonal.  Incomplete
 primitives are dropped (GL 2.1 section 2.6.1).
@@ -50,8 +55,11 @@ def _tri_edges(n_tris):
 
 
 @lru_cache(maxsize=1024)
-def decompose(mode, n):
+def decompose(mode, n, provoking_last=True):
     """(indices, edge_flags) for ``n`` vertices of ``mode``, counted from 0.
+
+    ``provoking_last`` selects the quad split that keeps the provoking vertex
+    last (needed for flat shading); False gives llvmpipe's direct split.
 
     ``indices`` is a read-only uint32 array in core primitive order;
     ``edge_flags`` (triangles only, else None) holds one flag per index: the
@@ -95,20 +103,32 @@ def decompose(mode, n):
             edges = _tri_edges(n - 2)
     elif mode == GL_QUADS:
         q = np.arange(n // 4) * 4
-        tris = np.stack([q, q + 1, q + 3, q + 1, q + 2, q + 3], axis=1)
+        if provoking_last:
+            # (0,1,3): edges 0-1 and 3-0 are the quad's; (1,2,3): 1-2, 2-3.
+            tris = np.stack([q, q + 1, q + 3, q + 1, q + 2, q + 3], axis=1)
+            flags = [1, 0, 1, 1, 1, 0]
+        else:
+            # (0,1,2): edges 0-1, 1-2; (0,2,3): edges 2-3, 3-0.
+            tris = np.stack([q, q + 1, q + 2, q, q + 2, q + 3], axis=1)
+            flags = [1, 1, 0, 0, 1, 1]
         idx = tris.ravel()
-        # (0,1,3): edges 0-1 and 3-0 are the quad's; (1,2,3): 1-2 and 2-3.
-        edges = np.tile(np.array([1, 0, 1, 1, 1, 0], np.uint8), len(q))
+        edges = np.tile(np.array(flags, np.uint8), len(q))
     elif mode == GL_QUAD_STRIP:
         m = n - n % 2
         if m < 4:
             idx = _EMPTY
         else:
             a = np.arange((m - 2) // 2) * 2
-            tris = np.stack([a + 2, a, a + 3, a, a + 1, a + 3], axis=1)
+            if provoking_last:
+                # (2,0,3): edges 2-0 and 3-2; (0,1,3): edges 0-1 and 1-3.
+                tris = np.stack([a + 2, a, a + 3, a, a + 1, a + 3], axis=1)
+                flags = [1, 0, 1, 1, 1, 0]
+            else:
+                # (0,1,3): edges 0-1 and 1-3; (0,3,2): edges 3-2 and 2-0.
+                tris = np.stack([a, a + 1, a + 3, a, a + 3, a + 2], axis=1)
+                flags = [1, 1, 0, 0, 1, 1]
             idx = tris.ravel()
-            # (2,0,3): edges 2-0 and 3-2; (0,1,3): edges 0-1 and 1-3.
-            edges = np.tile(np.array([1, 0, 1, 1, 1, 0], np.uint8), len(a))
+            edges = np.tile(np.array(flags, np.uint8), len(a))
     elif mode == GL_POLYGON:
         if n < 3:
             idx = _EMPTY

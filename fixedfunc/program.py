@@ -21,14 +21,15 @@ GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
 
 # flat: glShadeModel(GL_FLAT).  unfilled: 0, or GL_LINE / GL_POINT for a
 # pass drawing polygons in that glPolygonMode (needs the geometry stage).
-ProgramKey = namedtuple("ProgramKey", "flat unfilled")
+# points: the draw rasterizes points (snapped to the GL 1.x point grid).
+ProgramKey = namedtuple("ProgramKey", "flat unfilled points")
 
 # Vertex attributes in the order they are packed, with their widths.
 ATTRIBUTES = (("a_position", 4), ("a_color", 4), ("a_edge", 1))
 
 
-def make_key(flat, unfilled=0):
-    return ProgramKey(int(bool(flat)), int(unfilled))
+def make_key(flat, unfilled=0, points=False):
+    return ProgramKey(int(bool(flat)), int(unfilled), int(bool(points or unfilled == GL_POINT)))
 
 
 def defines(key):
@@ -40,6 +41,8 @@ def defines(key):
         lines.append("#define FF_MODE_LINE 1")
         lines.append("#define FF_MODE_POINT 2")
         lines.append("#define FF_UNFILLED " + ("1" if key.unfilled == GL_LINE else "2"))
+    if key.points:
+        lines.append("#define FF_POINTS 1")
     return "\n".join(lines)
 
 

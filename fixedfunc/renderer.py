@@ -11,7 +11,7 @@ import struct
 import numpy as np
 
 from . import matrix
-from .primitives import TRIANGLE_CLASS, decompose
+from .primitives import POINT_CLASS, TRIANGLE_CLASS, decompose
 from .program import GL_FILL, GL_LINE, GL_POINT, ProgramCache, make_key
 
 GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE = 0x0B71, 0x0BE2, 0x0B44
@@ -76,7 +76,7 @@ class Renderer:
         self._enable(GL_BLEND, s.enabled(GL_BLEND))
         self._set("blend_func", s.blend_func, lambda v: raw.glBlendFunc(*v))
         self._set("front_face", s.front_face, raw.glFrontFace)
-        self._set("point_size", s.point_size, raw.glPointSize)
+        self._set("point_size", s.point_size_int, raw.glPointSize)
         self._set("line_width", s.line_width, raw.glLineWidth)
 
     def _set_cull(self, face):
@@ -118,23 +118,27 @@ class Renderer:
         asm, s = self.asm, self.state
         cls = asm.batch_class
         columns = {"a_position": asm.positions(), "a_color": asm.expand(asm.color_log, 4)}
+        flat = s.shade_model_flat
+        filled = s.polygon_mode == (GL_FILL, GL_FILL)
+        # Mesa splits quads differently when its draw pipeline is engaged
+        # (unfilled polygons) and when it is not; see primitives.py.
+        provoking_last = flat or not filled
         parts, edge_parts = [], []
         for mode, first, count in asm.segments:
-            idx, edges = decompose(mode, count)
+            idx, edges = decompose(mode, count, provoking_last)
             parts.append(idx + np.uint32(first) if first else idx)
             if edges is not None:
                 edge_parts.append(edges)
         indices = np.concatenate(parts) if len(parts) > 1 else parts[0]
         self.batches += 1
         self._sync_draw()
-        flat = s.shade_model_flat
         if cls != TRIANGLE_CLASS:
             self._set_cull(None)
-            self._draw(make_key(flat), cls, columns, indices)
+            self._draw(make_key(flat, points=cls == POINT_CLASS), cls, columns, indices)
             return
         front_mode, back_mode = s.polygon_mode
         culled = s.cull_face_mode if s.enabled(GL_CULL_FACE) else None
-        if front_mode == back_mode == GL_FILL:
+        if filled:
             self._set_cull(culled)
             self._draw(make_key(flat), cls, columns, indices)
             return
@@ -171,8 +175,11 @@ class Renderer:
         self.vbo.write(data)
         serial, mvp = self._mvp()
         program.set("u_mvp", serial, mvp)
+        s = self.state
+        if key.points:
+            program.set("u_viewport", s.viewport, struct.pack("4f", *s.viewport))
+            program.set("u_point_size", s.point_size_int, struct.pack("f", s.point_size_int))
         if key.unfilled:
-            s = self.state
             program.set("u_face_mask", face_mask, struct.pack("i", face_mask))
             ccw = int(s.front_face == GL_CCW)
             program.set("u_front_ccw", ccw, struct.pack("i", ccw))

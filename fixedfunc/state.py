@@ -6,6 +6,7 @@ anything, so an erroneous call changes nothing.  Anything a pending batch
 would be drawn with must not change under it: :meth:`State._touch` draws the
 batch first.
 """
+import math
 import warnings
 
 from . import matrix
@@ -67,6 +68,15 @@ HELD_CAPS = [
 ] + [f"GL_CLIP_PLANE{i}" for i in range(6)] + [f"GL_LIGHT{i}" for i in range(MAX_LIGHTS)]
 
 
+def legacy_point_size(size, largest):
+    """The integer width a non-antialiased point rasterizes at.
+
+    Measured on Mesa's llvmpipe: sizes round to nearest with halves going
+    down (2.5 draws 2 pixels wide, 2.6 draws 3), and never below one pixel.
+    """
+    return float(min(max(1, math.ceil(size - 0.5)), int(largest)))
+
+
 class NotEmulatedWarning(UserWarning):
     """A GL feature is accepted and recorded but not rendered (yet)."""
 
@@ -107,6 +117,7 @@ class State:
         self.cull_face_mode = GL_BACK
         self.front_face = GL_CCW
         self.point_size = 1.0
+        self.point_size_int = 1.0
         self.line_width = 1.0
         self.point_size_range = (1.0, 255.0)
         self.line_width_range = (1.0, 255.0)
@@ -329,6 +340,7 @@ class State:
             return self.error(GL_INVALID_VALUE)
         self._touch()
         self.point_size = _f32(size)
+        self.point_size_int = legacy_point_size(self.point_size, self.point_size_range[1])
 
     def set_line_width(self, width):
         if not self.outside_begin_end():

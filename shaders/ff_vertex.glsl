@@ -4,10 +4,16 @@
 #ifdef FF_UNFILLED
 #include <edge_pars_vertex>
 #endif
+#ifdef FF_POINTS
+#include <point_pars_vertex>
+#endif
 
 void main() {
 #include <transform_vertex>
 #include <color_vertex>
+#ifdef FF_POINTS
+#include <point_vertex>
+#endif
 #ifdef FF_UNFILLED
 #include <edge_vertex>
 #endif

@@ -43,15 +43,23 @@ void main() {
     bool front = (ccw == (u_front_ccw != 0));
     if ((u_face_mask & (front ? 1 : 2)) == 0)
         return;
+#if FF_UNFILLED == FF_MODE_LINE
+    // Mesa's unfilled stage draws edge 2-0 first, then 0-1 and 1-2; the
+    // order and direction decide which line wins where lines overlap.
+    for (int k = 0; k < 3; ++k) {
+        int i = (k + 2) % 3;
+        if (v_edge[i] < 0.5)
+            continue;
+        ff_emit(i, 2);
+        ff_emit((i + 1) % 3, 2);
+        EndPrimitive();
+    }
+#else
     for (int i = 0; i < 3; ++i) {
         if (v_edge[i] < 0.5)
             continue;
-#if FF_UNFILLED == FF_MODE_LINE
         ff_emit(i, 2);
-        ff_emit((i + 1) % 3, 2);
-#else
-        ff_emit(i, 2);
-#endif
         EndPrimitive();
     }
+#endif
 }

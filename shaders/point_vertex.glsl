@@ -1,0 +1,1 @@
+    gl_Position = ff_snap_point(gl_Position);
