@@ -158,7 +158,8 @@ class Context:
         if depth:
             if self._resolve_fbo is not None:
                 raise ValueError("reading depth from a multisampled context is not supported")
-            return fbo.read((x, y, width, height), attachment=-1, dtype="f4", alignment=1)
+            return fbo.read((x, y, width, height), attachment=-1, components=1,
+                            dtype="f4", alignment=1)
         return fbo.read((x, y, width, height), components=components, dtype=dtype, alignment=1)
 
     def read_array(self):

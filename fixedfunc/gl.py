@@ -420,6 +420,17 @@ _READ_FORMATS = {  # format -> (components read, channel slice)
     int(GL_BLUE): (4, slice(2, 3)), int(GL_ALPHA): (4, slice(3, 4)),
 }
 _READ_TYPES = {int(GL_UNSIGNED_BYTE): "f1", int(GL_FLOAT): "f4"}
+# What GL 2.1 defines, so that the error matches Mesa's even where fixedfunc
+# cannot (yet) deliver the pixels.
+_GL_FORMATS = frozenset(int(v) for v in (
+    GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_RGB, GL_RGBA, GL_BGR, GL_BGRA, GL_LUMINANCE,
+    GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT))
+_GL_TYPES = frozenset(int(v) for v in (
+    GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT,
+    GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_BYTE_2_3_3_REV, GL_UNSIGNED_SHORT_5_6_5,
+    GL_UNSIGNED_SHORT_5_6_5_REV, GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_SHORT_4_4_4_4_REV,
+    GL_UNSIGNED_SHORT_5_5_5_1, GL_UNSIGNED_SHORT_1_5_5_5_REV, GL_UNSIGNED_INT_8_8_8_8,
+    GL_UNSIGNED_INT_8_8_8_8_REV, GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_2_10_10_10_REV))
 
 
 def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes):
@@ -430,14 +441,21 @@ def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes
     state = _s
     if not state.outside_begin_end():
         return None
-    depth = format == GL_DEPTH_COMPONENT
-    if (not depth and format not in _READ_FORMATS) or type not in _READ_TYPES:
-        return state.error(GL_INVALID_ENUM)
+    # Mesa's order: the size, then the format (an unknown one, or one with
+    # no buffer behind it, is GL_INVALID_OPERATION), then the type.
     if width < 0 or height < 0:
         return state.error(GL_INVALID_VALUE)
+    if format not in _GL_FORMATS:
+        return state.error(GL_INVALID_OPERATION)
+    if type not in _GL_TYPES:
+        return state.error(GL_INVALID_ENUM)
+    depth = format == GL_DEPTH_COMPONENT
+    if (depth and type != GL_FLOAT) or (not depth and (format not in _READ_FORMATS
+                                                        or type not in _READ_TYPES)):
+        raise NotImplementedError(
+            "fixedfunc's glReadPixels reads GL_RGBA, GL_RGB, GL_RED, GL_GREEN, GL_BLUE and "
+            "GL_ALPHA as GL_UNSIGNED_BYTE or GL_FLOAT, and GL_DEPTH_COMPONENT as GL_FLOAT")
     if depth:
-        if type != GL_FLOAT:
-            return state.error(GL_INVALID_ENUM)  # depth reads are GL_FLOAT here
         data = _ctx.read_pixels(x, y, width, height, depth=True)
         return np.frombuffer(data, np.float32).reshape(width, height).copy()
     comps, channels = _READ_FORMATS[int(format)]

@@ -7,7 +7,9 @@ GL 2.1 section 6.1.2, as Mesa implements them (src/mesa/main/get.c):
 ``f``  float (to int: rounded half away from zero, Mesa's IROUND)
 ``n``  normalized float, colors and depths (to int: x * (2^31 - 1),
        truncated, Mesa's FLOAT_TO_INT; out of range gives INT_MIN as x86
-       does); Mesa treats matrices this way too.
+       does); Mesa treats matrices this way too.  GL stores these as
+       float32, and the conversion starts from that.
+``N``  the same for state Mesa keeps in double precision (the clear depth).
 
 PyOpenGL returns a numpy scalar for one value, a (4, 4) array for a matrix
 and a 1-D array otherwise; so does this module.
@@ -61,8 +63,10 @@ def _table():
     add("GL_VIEWPORT", "i", lambda s: s.viewport)
     add("GL_MAX_VIEWPORT_DIMS", "i", lambda s: s.max_viewport)
     add("GL_DEPTH_RANGE", "n", lambda s: s.depth_range)
-    add("GL_COLOR_CLEAR_VALUE", "n", lambda s: s.clear_color)
-    add("GL_DEPTH_CLEAR_VALUE", "n", lambda s: (s.clear_depth,))
+    # Stored unclamped, reported clamped: the framebuffer is fixed-point
+    # (Mesa clamps on query whenever fragment color clamping applies).
+    add("GL_COLOR_CLEAR_VALUE", "n", lambda s: [min(max(v, 0.0), 1.0) for v in s.clear_color])
+    add("GL_DEPTH_CLEAR_VALUE", "N", lambda s: (s.clear_depth,))
     add("GL_DEPTH_FUNC", "e", lambda s: (s.depth_func,))
     add("GL_DEPTH_WRITEMASK", "b", lambda s: (s.depth_mask,))
     add("GL_COLOR_WRITEMASK", "b", lambda s: s.color_mask)
@@ -100,6 +104,8 @@ def _convert(kind, values, target):
     # integers
     if kind in ("n", "m"):
         return np.array([_float_to_int_normalized(np.float32(v)) for v in values], np.int32)
+    if kind == "N":
+        return np.array([_float_to_int_normalized(v) for v in values], np.int32)
     if kind == "f":
         return np.array([_iround(v) for v in values], np.int32)
     return np.array([int(v) for v in values], np.int32)

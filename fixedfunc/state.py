@@ -279,7 +279,7 @@ class State:
         if not self.outside_begin_end():
             return
         self._touch()
-        self.depth_range = (min(max(float(n), 0.0), 1.0), min(max(float(f), 0.0), 1.0))
+        self.depth_range = (_f32(min(max(float(n), 0.0), 1.0)), _f32(min(max(float(f), 0.0), 1.0)))
 
     def set_clear_color(self, r, g, b, a):
         if self.outside_begin_end():
