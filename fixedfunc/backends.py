@@ -9,7 +9,8 @@ Two ways to get one without a display:
   OSMesaGetProcAddress as the loader.
 
 Both render into framebuffer objects fixedfunc owns (see context.py), so
-nothing here depends on a window-system surface.
+nothing here depends on a window-system surface.  FIXEDFUNC_EGL_LIBRARY and
+FIXEDFUNC_OSMESA_LIBRARY name the libraries to load instead of searching.
 
 Two Mesa contexts from different libraries can share libglapi's dispatch in
 one process, so a backend is always made current explicitly, and the one that
@@ -74,16 +75,20 @@ class EGLBackend(Backend):
 
     def __init__(self):
         moderngl = _load_moderngl()
-        libegl = ctypes.util.find_library("EGL")
+        libegl = os.environ.get("FIXEDFUNC_EGL_LIBRARY") or ctypes.util.find_library("EGL")
         if libegl is None:
             raise BackendUnavailable("libEGL.so was not found. " + _FIX)
         try:
-            self.mgl = moderngl.create_standalone_context(backend="egl", require=330)
+            egl = ctypes.CDLL(libegl)
+        except OSError as exc:
+            raise BackendUnavailable(f"libEGL could not be loaded ({exc}). " + _FIX) from None
+        try:
+            self.mgl = moderngl.create_standalone_context(backend="egl", require=330,
+                                                          libegl=libegl)
         except Exception as exc:
             raise BackendUnavailable(
                 f"EGL could not create an OpenGL 3.3 core context ({exc}). " + _FIX
             ) from None
-        egl = ctypes.CDLL(libegl)
         self._getproc = egl.eglGetProcAddress
         self._getproc.restype = ctypes.c_void_p
         self._getproc.argtypes = [ctypes.c_char_p]
@@ -135,8 +140,9 @@ def _load_osmesa():
     global _osmesa_lib
     if _osmesa_lib is not None:
         return _osmesa_lib
-    names = [os.environ.get("FIXEDFUNC_OSMESA_LIBRARY"), ctypes.util.find_library("OSMesa"),
-             "libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"]
+    override = os.environ.get("FIXEDFUNC_OSMESA_LIBRARY")
+    names = [override] if override else [ctypes.util.find_library("OSMesa"), "libOSMesa.so.8",
+                                          "libOSMesa.so.6", "libOSMesa.so"]
     lib = None
     for name in names:
         if not name:

@@ -9,11 +9,11 @@ The vertex calls are the hot path of immediate mode.  They reach the current
 context's assembler through module globals that :func:`_bind` rebinds when a
 context becomes current, so a glVertex3f is one tuple and one list.extend.
 """
-from . import queries
-from .constants import CONSTANTS
-from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE, NoCurrentContextError
+from . import queries as _queries
+from .constants import CONSTANTS as _CONSTANTS
+from .errors import NoCurrentContextError as _NoCurrentContextError
 
-globals().update(CONSTANTS)
+globals().update(_CONSTANTS)
 
 _len = len
 
@@ -23,14 +23,14 @@ class _NoContext:
     """Stands in for the state and the assembler lists while none is current."""
 
     def __getattr__(self, name):
-        raise NoCurrentContextError("fixedfunc.gl")
+        raise _NoCurrentContextError("fixedfunc.gl")
 
     def __len__(self):
-        raise NoCurrentContextError("fixedfunc.gl")
+        raise _NoCurrentContextError("fixedfunc.gl")
 
 
 def _no_context(*args):
-    raise NoCurrentContextError("fixedfunc.gl")
+    raise _NoCurrentContextError("fixedfunc.gl")
 
 
 _NONE = _NoContext()
@@ -471,7 +471,7 @@ def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes
 
 # -- queries -----------------------------------------------------------------
 def _get(pname, params, target):
-    value = queries.get(_s, pname, target)
+    value = _queries.get(_s, pname, target)
     if params is not None and value is not None:
         import numpy as np
         np.asarray(params).reshape(-1)[: np.size(value)] = np.ravel(value)
@@ -514,3 +514,8 @@ def glGetString(name):
     if name not in strings:
         return _s.error(GL_INVALID_ENUM)
     return strings[int(name)].encode()
+
+
+__all__ = sorted(list(_CONSTANTS) + [
+    _n for _n, _v in list(globals().items())
+    if _n.startswith(("gl", "GL")) and callable(_v) and not _n.startswith("GL_")])

@@ -171,17 +171,40 @@ def _prepare_mesa(GL, width, height):
     GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
 
 
+def _msaa_framebuffer(GL, width, height, samples):
+    """A multisampled colour+depth FBO; Mesa's MSAA pbuffers do not resolve
+    on glReadPixels, so the reference renders where fixedfunc does."""
+    fbo = GL.glGenFramebuffers(1)
+    color, depth = GL.glGenRenderbuffers(2)
+    GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, color)
+    GL.glRenderbufferStorageMultisample(GL.GL_RENDERBUFFER, samples, GL.GL_RGBA8, width, height)
+    GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, depth)
+    GL.glRenderbufferStorageMultisample(GL.GL_RENDERBUFFER, samples, GL.GL_DEPTH_COMPONENT24,
+                                        width, height)
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo)
+    GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0, GL.GL_RENDERBUFFER, color)
+    GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_ATTACHMENT, GL.GL_RENDERBUFFER, depth)
+    return fbo
+
+
 def render_mesa(scene, width, height, samples=0):
     """The scene through Mesa's fixed-function pipeline: uint8 (H, W, 4)."""
     from . import backends
 
     def run(GL, GLU):
+        fbo = _msaa_framebuffer(GL, width, height, samples) if samples else None
         _prepare_mesa(GL, width, height)
         scene(GL, GLU)
+        if fbo is not None:
+            GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, fbo)
+            GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, 0)
+            GL.glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
+                                 GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
         return _read_top_down(GL, width, height)
 
     backends._switch_to(None)
-    return mesa().run(run, width, height, samples)
+    return mesa().run(run, width, height)
 
 
 def run_mesa(fn, width=16, height=16):
