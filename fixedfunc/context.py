@@ -59,6 +59,7 @@ class Context:
             self._resolve_fbo = None
         self.fbo.use()
         self.state = State(width, height, _error_checking)
+        self.state.context = self
         self._query_limits()
         self.renderer = Renderer(mgl, self.raw, self.state)
         self.state.renderer = self.renderer
@@ -161,6 +162,29 @@ class Context:
             return fbo.read((x, y, width, height), attachment=-1, components=1,
                             dtype="f4", alignment=1)
         return fbo.read((x, y, width, height), components=components, dtype=dtype, alignment=1)
+
+    # glReadPixels formats fixedfunc delivers: format -> (components read,
+    # the channels kept).
+    _READ_FORMATS = {0x1908: (4, slice(0, 4)), 0x1907: (3, slice(0, 3)),  # RGBA, RGB
+                     0x1903: (4, slice(0, 1)), 0x1904: (4, slice(1, 2)),  # RED, GREEN
+                     0x1905: (4, slice(2, 3)), 0x1906: (4, slice(3, 4))}  # BLUE, ALPHA
+    _READ_TYPES = {0x1401: "f1", 0x1406: "f4"}  # GL_UNSIGNED_BYTE, GL_FLOAT
+
+    def read_pixels_as(self, x, y, width, height, format, type):
+        """glReadPixels' pixels as an (n, components) numpy array, bottom-up."""
+        if format == 0x1902 and type == 0x1406:  # GL_DEPTH_COMPONENT, GL_FLOAT
+            data = self.read_pixels(x, y, width, height, depth=True)
+            return np.frombuffer(data, np.float32).reshape(-1, 1).copy()
+        if format not in self._READ_FORMATS or type not in self._READ_TYPES:
+            raise NotImplementedError(
+                "fixedfunc's glReadPixels reads GL_RGBA, GL_RGB, GL_RED, GL_GREEN, GL_BLUE "
+                "and GL_ALPHA as GL_UNSIGNED_BYTE or GL_FLOAT, and GL_DEPTH_COMPONENT as "
+                "GL_FLOAT")
+        comps, channels = self._READ_FORMATS[format]
+        dtype = self._READ_TYPES[type]
+        raw = self.read_pixels(x, y, width, height, components=comps, dtype=dtype)
+        pixels = np.frombuffer(raw, np.uint8 if dtype == "f1" else np.float32)
+        return pixels.reshape(-1, comps)[:, channels].copy()
 
     def read_array(self):
         """The frame as uint8 (height, width, 4), top row first."""

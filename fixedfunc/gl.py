@@ -6,17 +6,14 @@ each function checks and converts its arguments and calls into the current
 context's :class:`~fixedfunc.state.State`; nothing here renders.
 
 The vertex calls are the hot path of immediate mode.  They reach the current
-context's assembler through module globals that :func:`_bind` rebinds when a
-context becomes current, so a glVertex3f is one tuple and one list.extend.
+context's assembler through a module global that :func:`_bind` rebinds when a
+context becomes current, so a glVertex3f or a glColor3f is one five-float
+record tuple and one list.extend (see immediate.py for the record format).
 """
-from . import queries as _queries
 from .constants import CONSTANTS as _CONSTANTS
 from .errors import NoCurrentContextError as _NoCurrentContextError
 
 globals().update(_CONSTANTS)
-
-_len = len
-
 
 # -- the current context ---------------------------------------------------
 class _NoContext:
@@ -36,23 +33,20 @@ def _no_context(*args):
 _NONE = _NoContext()
 _ctx = _NONE
 _s = _NONE
-_pos = _NONE
-_vx = _col = _nrm = _tex = _no_context
+_emit = _no_context
 
 
 def _bind(ctx):
     """Point the gl functions at ``ctx`` (None: no current context)."""
-    global _ctx, _s, _pos, _vx, _col, _nrm, _tex
+    global _ctx, _s, _emit
     if ctx is None:
-        _ctx = _s = _pos = _NONE
-        _vx = _col = _nrm = _tex = _no_context
+        _ctx = _s = _NONE
+        _emit = _no_context
         return
-    asm = ctx.state.asm
-    _ctx, _s, _pos = ctx, ctx.state, asm.pos
-    _vx = asm.pos.extend
-    _col = asm.color_log.append
-    _nrm = asm.normal_log.append
-    _tex = asm.texcoord_log.append
+    state = ctx.state
+    _ctx = ctx
+    _s = state if state.asm.mode is None else state.inside
+    _emit = state.asm.stream.extend
 
 
 def _alias(func, name):
@@ -70,56 +64,60 @@ def _matrix16(m, name):
         flat = [float(v) for row in m for v in (row if hasattr(row, "__len__") else (row,))]
     except TypeError:
         raise TypeError(f"{name} needs 16 numbers") from None
-    if _len(flat) != 16:
-        raise ValueError(f"{name} needs 16 numbers, got {_len(flat)}")
+    if len(flat) != 16:
+        raise ValueError(f"{name} needs 16 numbers, got {len(flat)}")
     return flat
 
 
 # -- immediate mode --------------------------------------------------------
 def glBegin(mode):
-    _s.begin(mode)
+    global _s
+    if _s.begin(mode):
+        _s = _s.inside  # until glEnd, only what GL allows there gets through
 
 
 def glEnd():
-    _s.end()
+    global _s
+    if _s.end():
+        _s = _s.outside
 
 
 def glVertex2f(x, y):
-    _vx((x, y, 0.0, 1.0))
+    _emit((0.0, x, y, 0.0, 1.0))
 
 
 def glVertex3f(x, y, z):
-    _vx((x, y, z, 1.0))
+    _emit((0.0, x, y, z, 1.0))
 
 
 def glVertex4f(x, y, z, w):
-    _vx((x, y, z, w))
+    _emit((0.0, x, y, z, w))
 
 
 def glVertex2fv(v):
-    _vx((v[0], v[1], 0.0, 1.0))
+    _emit((0.0, v[0], v[1], 0.0, 1.0))
 
 
 def glVertex3fv(v):
-    _vx((v[0], v[1], v[2], 1.0))
+    _emit((0.0, v[0], v[1], v[2], 1.0))
 
 
 def glVertex4fv(v):
-    _vx((v[0], v[1], v[2], v[3]))
+    _emit((0.0, v[0], v[1], v[2], v[3]))
 
 
 def glNormal3f(nx, ny, nz):
-    _nrm((_len(_pos), nx, ny, nz))
+    _emit((2.0, nx, ny, nz, 0.0))
 
 
 def glNormal3fv(v):
-    _nrm((_len(_pos), v[0], v[1], v[2]))
+    _emit((2.0, v[0], v[1], v[2], 0.0))
 
 
 # Signed integer normals and colors map to [-1, 1] as (2c + 1) / (2^b - 1)
 # (GL 2.1 table 2.9), which is what Mesa's compatibility profile does.
 def glNormal3b(nx, ny, nz):
-    _nrm((_len(_pos), (2 * nx + 1) / 255.0, (2 * ny + 1) / 255.0, (2 * nz + 1) / 255.0))
+    _emit((2.0, (2 * nx + 1) / 255.0, (2 * ny + 1) / 255.0, (2 * nz + 1) / 255.0, 0.0))
 
 
 def glNormal3bv(v):
@@ -127,7 +125,7 @@ def glNormal3bv(v):
 
 
 def glNormal3s(nx, ny, nz):
-    _nrm((_len(_pos), (2 * nx + 1) / 65535.0, (2 * ny + 1) / 65535.0, (2 * nz + 1) / 65535.0))
+    _emit((2.0, (2 * nx + 1) / 65535.0, (2 * ny + 1) / 65535.0, (2 * nz + 1) / 65535.0, 0.0))
 
 
 def glNormal3sv(v):
@@ -135,8 +133,8 @@ def glNormal3sv(v):
 
 
 def glNormal3i(nx, ny, nz):
-    _nrm((_len(_pos), (2 * nx + 1) / 4294967295.0, (2 * ny + 1) / 4294967295.0,
-          (2 * nz + 1) / 4294967295.0))
+    _emit((2.0, (2 * nx + 1) / 4294967295.0, (2 * ny + 1) / 4294967295.0,
+          (2 * nz + 1) / 4294967295.0, 0.0))
 
 
 def glNormal3iv(v):
@@ -144,52 +142,52 @@ def glNormal3iv(v):
 
 
 def glColor3f(red, green, blue):
-    _col((_len(_pos), red, green, blue, 1.0))
+    _emit((1.0, red, green, blue, 1.0))
 
 
 def glColor4f(red, green, blue, alpha):
-    _col((_len(_pos), red, green, blue, alpha))
+    _emit((1.0, red, green, blue, alpha))
 
 
 def glColor3fv(v):
-    _col((_len(_pos), v[0], v[1], v[2], 1.0))
+    _emit((1.0, v[0], v[1], v[2], 1.0))
 
 
 def glColor4fv(v):
-    _col((_len(_pos), v[0], v[1], v[2], v[3]))
+    _emit((1.0, v[0], v[1], v[2], v[3]))
 
 
 def glColor3ub(red, green, blue):
-    _col((_len(_pos), red / 255.0, green / 255.0, blue / 255.0, 1.0))
+    _emit((1.0, red / 255.0, green / 255.0, blue / 255.0, 1.0))
 
 
 def glColor4ub(red, green, blue, alpha):
-    _col((_len(_pos), red / 255.0, green / 255.0, blue / 255.0, alpha / 255.0))
+    _emit((1.0, red / 255.0, green / 255.0, blue / 255.0, alpha / 255.0))
 
 
 def glColor3ubv(v):
-    _col((_len(_pos), v[0] / 255.0, v[1] / 255.0, v[2] / 255.0, 1.0))
+    _emit((1.0, v[0] / 255.0, v[1] / 255.0, v[2] / 255.0, 1.0))
 
 
 def glColor4ubv(v):
-    _col((_len(_pos), v[0] / 255.0, v[1] / 255.0, v[2] / 255.0, v[3] / 255.0))
+    _emit((1.0, v[0] / 255.0, v[1] / 255.0, v[2] / 255.0, v[3] / 255.0))
 
 
 def _color_normalized(unsigned_max):
     """glColor for one integer type: (c) / max unsigned, (2c + 1) / max signed."""
     def unsigned3(red, green, blue):
-        _col((_len(_pos), red / unsigned_max, green / unsigned_max, blue / unsigned_max, 1.0))
+        _emit((1.0, red / unsigned_max, green / unsigned_max, blue / unsigned_max, 1.0))
 
     def unsigned4(red, green, blue, alpha):
-        _col((_len(_pos), red / unsigned_max, green / unsigned_max, blue / unsigned_max,
+        _emit((1.0, red / unsigned_max, green / unsigned_max, blue / unsigned_max,
               alpha / unsigned_max))
 
     def signed3(red, green, blue):
-        _col((_len(_pos), (2 * red + 1) / unsigned_max, (2 * green + 1) / unsigned_max,
+        _emit((1.0, (2 * red + 1) / unsigned_max, (2 * green + 1) / unsigned_max,
               (2 * blue + 1) / unsigned_max, 1.0))
 
     def signed4(red, green, blue, alpha):
-        _col((_len(_pos), (2 * red + 1) / unsigned_max, (2 * green + 1) / unsigned_max,
+        _emit((1.0, (2 * red + 1) / unsigned_max, (2 * green + 1) / unsigned_max,
               (2 * blue + 1) / unsigned_max, (2 * alpha + 1) / unsigned_max))
 
     return unsigned3, unsigned4, signed3, signed4
@@ -212,35 +210,35 @@ def _vector_form(func, n, name):
 
 
 def glTexCoord1f(s):
-    _tex((_len(_pos), s, 0.0, 0.0, 1.0))
+    _emit((3.0, s, 0.0, 0.0, 1.0))
 
 
 def glTexCoord2f(s, t):
-    _tex((_len(_pos), s, t, 0.0, 1.0))
+    _emit((3.0, s, t, 0.0, 1.0))
 
 
 def glTexCoord3f(s, t, r):
-    _tex((_len(_pos), s, t, r, 1.0))
+    _emit((3.0, s, t, r, 1.0))
 
 
 def glTexCoord4f(s, t, r, q):
-    _tex((_len(_pos), s, t, r, q))
+    _emit((3.0, s, t, r, q))
 
 
 def glTexCoord1fv(v):
-    _tex((_len(_pos), v[0], 0.0, 0.0, 1.0))
+    _emit((3.0, v[0], 0.0, 0.0, 1.0))
 
 
 def glTexCoord2fv(v):
-    _tex((_len(_pos), v[0], v[1], 0.0, 1.0))
+    _emit((3.0, v[0], v[1], 0.0, 1.0))
 
 
 def glTexCoord3fv(v):
-    _tex((_len(_pos), v[0], v[1], v[2], 1.0))
+    _emit((3.0, v[0], v[1], v[2], 1.0))
 
 
 def glTexCoord4fv(v):
-    _tex((_len(_pos), v[0], v[1], v[2], v[3]))
+    _emit((3.0, v[0], v[1], v[2], v[3]))
 
 
 def _register_variants():
@@ -298,7 +296,7 @@ def glMultTransposeMatrixf(m):
 
 
 def glTranslatef(x, y, z):
-    _s.translate(float(x), float(y), float(z))
+    _s.translate(x, y, z)
 
 
 def glScalef(x, y, z):
@@ -306,7 +304,7 @@ def glScalef(x, y, z):
 
 
 def glRotatef(angle, x, y, z):
-    _s.rotate(float(angle), float(x), float(y), float(z))
+    _s.rotate(angle, x, y, z)
 
 
 def glFrustum(left, right, bottom, top, zNear, zFar):
@@ -414,64 +412,21 @@ glDepthRangef = _alias(glDepthRange, "glDepthRangef")
 
 
 # -- reading back ------------------------------------------------------------
-_READ_FORMATS = {  # format -> (components read, channel slice)
-    int(GL_RGBA): (4, slice(0, 4)), int(GL_RGB): (3, slice(0, 3)),
-    int(GL_RED): (4, slice(0, 1)), int(GL_GREEN): (4, slice(1, 2)),
-    int(GL_BLUE): (4, slice(2, 3)), int(GL_ALPHA): (4, slice(3, 4)),
-}
-_READ_TYPES = {int(GL_UNSIGNED_BYTE): "f1", int(GL_FLOAT): "f4"}
-# What GL 2.1 defines, so that the error matches Mesa's even where fixedfunc
-# cannot (yet) deliver the pixels.
-_GL_FORMATS = frozenset(int(v) for v in (
-    GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_RGB, GL_RGBA, GL_BGR, GL_BGRA, GL_LUMINANCE,
-    GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT))
-_GL_TYPES = frozenset(int(v) for v in (
-    GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT,
-    GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_BYTE_2_3_3_REV, GL_UNSIGNED_SHORT_5_6_5,
-    GL_UNSIGNED_SHORT_5_6_5_REV, GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_SHORT_4_4_4_4_REV,
-    GL_UNSIGNED_SHORT_5_5_5_1, GL_UNSIGNED_SHORT_1_5_5_5_REV, GL_UNSIGNED_INT_8_8_8_8,
-    GL_UNSIGNED_INT_8_8_8_8_REV, GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_2_10_10_10_REV))
-
-
 def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes):
     """Pixels from the frame, bottom row first, packed tightly (PyOpenGL's
-    default transfer mode).  GL_UNSIGNED_BYTE gives bytes; GL_FLOAT a numpy
-    array shaped (width, height[, components]) as PyOpenGL shapes it."""
-    import numpy as np
-    state = _s
-    if not state.outside_begin_end():
-        return None
-    # Mesa's order: the size, then the format (an unknown one, or one with
-    # no buffer behind it, is GL_INVALID_OPERATION), then the type.
-    if width < 0 or height < 0:
-        return state.error(GL_INVALID_VALUE)
-    if format not in _GL_FORMATS:
-        return state.error(GL_INVALID_OPERATION)
-    if type not in _GL_TYPES:
-        return state.error(GL_INVALID_ENUM)
-    depth = format == GL_DEPTH_COMPONENT
-    if (depth and type != GL_FLOAT) or (not depth and (format not in _READ_FORMATS
-                                                        or type not in _READ_TYPES)):
-        raise NotImplementedError(
-            "fixedfunc's glReadPixels reads GL_RGBA, GL_RGB, GL_RED, GL_GREEN, GL_BLUE and "
-            "GL_ALPHA as GL_UNSIGNED_BYTE or GL_FLOAT, and GL_DEPTH_COMPONENT as GL_FLOAT")
-    if depth:
-        data = _ctx.read_pixels(x, y, width, height, depth=True)
-        return np.frombuffer(data, np.float32).reshape(width, height).copy()
-    comps, channels = _READ_FORMATS[int(format)]
-    dtype = _READ_TYPES[int(type)]
-    raw = _ctx.read_pixels(x, y, width, height, components=comps, dtype=dtype)
-    pixels = np.frombuffer(raw, np.uint8 if dtype == "f1" else np.float32)
-    pixels = pixels.reshape(-1, comps)[:, channels]
-    if dtype == "f1" and outputType is bytes:
-        return pixels.tobytes()
-    n = pixels.shape[1]
-    return pixels.reshape((width, height, n) if n > 1 else (width, height)).copy()
+    default transfer mode).  GL_UNSIGNED_BYTE gives bytes (an array when
+    ``outputType`` is not bytes); GL_FLOAT a numpy array shaped
+    (width, height[, components]), as PyOpenGL shapes it."""
+    pixels = _s.read_pixels(x, y, width, height, format, type)
+    if pixels is None or (pixels.dtype.kind == "u" and outputType is bytes):
+        return None if pixels is None else pixels.tobytes()
+    n = pixels.shape[-1]
+    return pixels.reshape((width, height, n) if n > 1 else (width, height))
 
 
 # -- queries -----------------------------------------------------------------
 def _get(pname, params, target):
-    value = _queries.get(_s, pname, target)
+    value = _s.get(pname, target)
     if params is not None and value is not None:
         import numpy as np
         np.asarray(params).reshape(-1)[: np.size(value)] = np.ravel(value)
@@ -501,19 +456,7 @@ def glGetError():
 def glGetString(name):
     """GL_VERSION reports the emulated 2.1 and the core context beneath."""
     from . import __version__
-    if not _s.outside_begin_end():
-        return None
-    info = _ctx.info
-    strings = {
-        int(GL_VENDOR): "fixedfunc",
-        int(GL_RENDERER): info["GL_RENDERER"],
-        int(GL_VERSION): f"2.1 fixedfunc {__version__} (on {info['GL_VERSION']})",
-        int(GL_SHADING_LANGUAGE_VERSION): "1.20",
-        int(GL_EXTENSIONS): "",
-    }
-    if name not in strings:
-        return _s.error(GL_INVALID_ENUM)
-    return strings[int(name)].encode()
+    return _s.get_string(name, __version__)
 
 
 __all__ = sorted(list(_CONSTANTS) + [

@@ -1,119 +1,131 @@
 """The immediate-mode vertex assembler: glBegin/glVertex/glEnd into batches.
 
-The hot path is Python function calls, so per call it does the least
-possible: glVertex* extends one flat list with (x, y, z, w); glColor*,
-glNormal* and glTexCoord* append one tuple to that attribute's *change log*,
-stamped with the flat index at which the next vertex will land.  Nothing is
-converted per vertex.  At draw time (see renderer.py) each log becomes a
-per-vertex array in one vectorized step: vertex i takes the newest change
-stamped at or before it.
+The hot path is Python function calls, so each call does the least possible:
+every glVertex*, glColor*, glNormal* and glTexCoord* extends one flat list,
+the *command stream*, with a five-float record ``(tag, a, b, c, d)``.  There
+is no per-call bookkeeping and nothing is converted per vertex.  At draw time
+:meth:`Assembler.build` turns the stream into arrays in a few vectorized
+steps: each vertex record takes, for every attribute, the newest record of
+that attribute before it, which is exactly GL's notion of "current" values.
 
 Consecutive glBegin/glEnd pairs that need the same state and the same core
-primitive class accumulate in one batch and are drawn with one call.
+primitive class accumulate in one batch and are drawn with one call.  Matrix
+changes do not end a batch: each glBegin records the *matrix slot* it was
+issued under (see renderer.py), and the vertex stage picks its matrix by slot.
 """
 import numpy as np
 
-from .primitives import PRIMITIVE_CLASS, decompose
+from .primitives import PRIMITIVE_CLASS
 
-DEFAULT_COLOR = (1.0, 1.0, 1.0, 1.0)
-DEFAULT_NORMAL = (0.0, 0.0, 1.0)
-DEFAULT_TEXCOORD = (0.0, 0.0, 0.0, 1.0)
+RECORD = 5  # floats per stream record
+VERTEX, COLOR, NORMAL, TEXCOORD = 0.0, 1.0, 2.0, 3.0
+ATTRIBUTE_TAGS = (COLOR, NORMAL, TEXCOORD)
+
+DEFAULTS = {
+    COLOR: (COLOR, 1.0, 1.0, 1.0, 1.0),
+    NORMAL: (NORMAL, 0.0, 0.0, 1.0, 0.0),
+    TEXCOORD: (TEXCOORD, 0.0, 0.0, 0.0, 1.0),
+}
+
+
+class Batch:
+    """One batch as arrays: what the renderer draws."""
+
+    __slots__ = ("positions", "attributes", "segments")
+
+    def __init__(self, positions, attributes, segments):
+        self.positions = positions  # (n, 4) float32
+        self.attributes = attributes  # tag -> (n, 4) float32
+        self.segments = segments  # (mode, first vertex, vertex count, slot)
 
 
 class Assembler:
     def __init__(self):
-        self.pos = []  # x, y, z, w for every vertex of the batch, flat
-        self.color_log = [(0,) + DEFAULT_COLOR]
-        self.normal_log = [(0,) + DEFAULT_NORMAL]
-        self.texcoord_log = [(0,) + DEFAULT_TEXCOORD]
-        self.logs = (self.color_log, self.normal_log, self.texcoord_log)
-        self.segments = []  # (mode, first vertex, vertex count) per glEnd
+        self.stream = []
+        for tag in ATTRIBUTE_TAGS:
+            self.stream.extend(DEFAULTS[tag])
+        self.segments = []  # (mode, first record, end record, slot) per glEnd
         self.batch_class = None
         self.mode = None  # the glBegin mode while inside glBegin/glEnd
-        self.start = 0  # flat index of the open glBegin's first vertex
-        self.committed = 0  # flat length of pos that belongs to segments
+        self.slot = 0  # the matrix slot of the open glBegin
+        self.start = 0  # record index of the open glBegin
+        self._newest = None  # each attribute's newest record, found by build()
 
     # -- current values -------------------------------------------------
     @property
     def inside(self):
         return self.mode is not None
 
-    def current(self, log):
-        return log[-1][1:]
-
-    def set_current(self, log, values):
-        log.append((len(self.pos),) + tuple(values))
+    def current(self, tag):
+        """The current value of an attribute: its newest record."""
+        stream = self.stream
+        # Usually it is near the end; otherwise let numpy find it.
+        stop = max(len(stream) - 64 * RECORD, 0)
+        for i in range(len(stream) - RECORD, stop - 1, -RECORD):
+            if stream[i] == tag:
+                return tuple(stream[i + 1:i + RECORD])
+        tags = np.fromiter(stream[0:stop:RECORD], np.float64, stop // RECORD)
+        i = RECORD * int(np.flatnonzero(tags == tag)[-1])
+        return tuple(stream[i + 1:i + RECORD])
 
     # -- glBegin / glEnd ------------------------------------------------
-    def begin(self, mode):
-        if len(self.pos) != self.committed:
-            # glVertex outside glBegin/glEnd has no effect (GL 2.1 2.6.3).
-            self._truncate(self.committed)
-        if not self.segments:
-            self._compact()
+    def begin(self, mode, slot):
         self.mode = mode
-        self.start = self.committed
+        self.slot = slot
+        self.start = len(self.stream) // RECORD
 
     def end(self):
-        mode, start = self.mode, self.start
+        self.segments.append((self.mode, self.start, len(self.stream) // RECORD, self.slot))
+        self.batch_class = PRIMITIVE_CLASS[self.mode]
         self.mode = None
-        extra = (len(self.pos) - start) % 4
-        if extra:  # pragma: no cover - every glVertex adds four values
-            self._truncate(len(self.pos) - extra)
-        n = (len(self.pos) - start) // 4
-        if len(decompose(mode, n)[0]):
-            self.segments.append((mode, start // 4, n))
-            self.batch_class = PRIMITIVE_CLASS[mode]
-            self.committed = len(self.pos)
-        else:
-            # Not even one whole primitive: nothing is drawn.
-            self._truncate(start)
 
-    def _truncate(self, length):
-        del self.pos[length:]
-        for log in self.logs:
-            for j in range(len(log) - 1, 0, -1):
-                if log[j][0] <= length:
-                    break
-                log[j] = (length,) + log[j][1:]
-
-    def _compact(self):
-        for log in self.logs:
-            if len(log) > 1 or log[0][0] != 0:
-                log[:] = [(0,) + log[-1][1:]]
+    @property
+    def pending(self):
+        return bool(self.segments)
 
     # -- draw time ------------------------------------------------------
-    def vertex_count(self):
-        return self.committed // 4
-
-    def positions(self):
-        n = self.committed // 4
+    def build(self):
+        """The pending batch as arrays (see :class:`Batch`)."""
+        stream = self.stream
         try:
-            return np.array(self.pos[: self.committed], dtype=np.float32).reshape(n, 4)
+            rec = np.fromiter(stream, np.float32, len(stream)).reshape(-1, RECORD)
         except (TypeError, ValueError) as exc:
             self.reset()
-            raise TypeError(f"glVertex was given a value that is not a number ({exc})") from None
-
-    def expand(self, log, width):
-        """Per-vertex values of one attribute, from its change log."""
-        n = self.committed // 4
-        try:
-            if len(log) == 1:
-                row = np.array(log[0][1:], dtype=np.float32)
-                return np.broadcast_to(row, (n, width))
-            table = np.array(log, dtype=np.float64)
-        except (TypeError, ValueError) as exc:
-            self.reset()
-            raise TypeError(f"a glColor/glNormal/glTexCoord value is not a number ({exc})") from None
-        stamps = table[:, 0]
-        pick = np.searchsorted(stamps, np.arange(n, dtype=np.float64) * 4.0, side="right") - 1
-        return table[pick, 1:].astype(np.float32)
+            raise TypeError(f"a glVertex/glColor/glNormal/glTexCoord value is not a number "
+                            f"({exc})") from None
+        tag = rec[:, 0]
+        is_vertex = tag == VERTEX
+        order = np.arange(len(rec))
+        attributes = {}
+        self._newest = {}
+        for t in ATTRIBUTE_TAGS:
+            # Forward fill: the index of the newest record of this attribute.
+            newest = np.where(tag == t, order, 0)
+            np.maximum.accumulate(newest, out=newest)
+            attributes[t] = rec[newest[is_vertex], 1:]
+            self._newest[t] = stream[RECORD * int(newest[-1]):RECORD * int(newest[-1]) + RECORD]
+        positions = rec[is_vertex, 1:]
+        # Vertices before each record, to turn record ranges into vertex ranges.
+        before = np.concatenate(([0], np.cumsum(is_vertex)))
+        segments = [(mode, int(before[a]), int(before[b] - before[a]), slot)
+                    for mode, a, b, slot in self.segments]
+        return Batch(positions, attributes, segments)
 
     def reset(self):
         """Forget the drawn batch; the current values carry over."""
-        self.pos.clear()
+        newest = self._newest or {tag: (tag,) + self.current(tag) for tag in ATTRIBUTE_TAGS}
+        self._newest = None
+        self.stream.clear()
+        for tag in ATTRIBUTE_TAGS:
+            self.stream.extend(newest[tag])
         self.segments.clear()
         self.batch_class = None
-        self.committed = 0
-        self.start = 0
-        self._compact()
+
+    def compact(self):
+        """Drop what accumulated outside glBegin/glEnd with nothing to draw.
+
+        glVertex outside glBegin/glEnd has no effect (GL 2.1 section 2.6.3)
+        and attribute changes only matter through their newest value.
+        """
+        if not self.segments and len(self.stream) > RECORD * (len(ATTRIBUTE_TAGS) + 64):
+            self.reset()

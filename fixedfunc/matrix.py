@@ -3,10 +3,12 @@
 Matrices are flat lists of 16 floats in GL's column-major order (element
 (row r, column c) at index ``c*4 + r``), which is what glLoadMatrix takes and
 glGet returns.  Matrix calls are frequent and tiny, so this stays in pure
-Python: a numpy call per glTranslatef costs more than the arithmetic.
-Builders follow the GL 2.1 specification, section 2.11.2.
+Python with the common products written out: a numpy call per glTranslatef
+costs more than the arithmetic.  Formulas: GL 2.1 specification, 2.11.2.
 """
 import math
+
+from .errors import GL_INVALID_VALUE, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
 
 IDENTITY = (1.0, 0.0, 0.0, 0.0,
             0.0, 1.0, 0.0, 0.0,
@@ -35,22 +37,22 @@ def transform_point(m, x, y, z, w):
             m[3] * x + m[7] * y + m[11] * z + m[15] * w)
 
 
-def rotation(angle, x, y, z):
-    """glRotate: ``angle`` degrees about (x, y, z), normalized (GL 2.1 eq. 2.7).
+_NO_ROTATION = ()
+_rotations = {}  # recent glRotate arguments -> rotation3(); programs repeat them
 
-    A zero axis leaves the matrix unchanged, as Mesa's _math_matrix_rotate does.
-    """
+
+def rotation3(angle, x, y, z):
+    """The upper 3x3 of glRotate's matrix, column-major (GL 2.1 eq. 2.7)."""
     mag = math.sqrt(x * x + y * y + z * z)
     if mag <= 1.0e-4:
-        return None
+        return _NO_ROTATION
     x, y, z = x / mag, y / mag, z / mag
-    rad = math.radians(angle)
+    rad = angle * (math.pi / 180.0)
     s, c = math.sin(rad), math.cos(rad)
     t = 1.0 - c
-    return (x * x * t + c, y * x * t + z * s, x * z * t - y * s, 0.0,
-            x * y * t - z * s, y * y * t + c, y * z * t + x * s, 0.0,
-            x * z * t + y * s, y * z * t - x * s, z * z * t + c, 0.0,
-            0.0, 0.0, 0.0, 1.0)
+    return (x * x * t + c, y * x * t + z * s, x * z * t - y * s,
+            x * y * t - z * s, y * y * t + c, y * z * t + x * s,
+            x * z * t + y * s, y * z * t - x * s, z * z * t + c)
 
 
 def frustum(l, r, b, t, n, f):
@@ -69,9 +71,7 @@ def ortho(l, r, b, t, n, f):
             -(r + l) / (r - l), -(t + b) / (t - b), -(f + n) / (f - n), 1.0)
 
 
-def inverse(m):
-    """General 4x4 inverse by cofactors; None when singular."""
-    a = m
+def _cofactor_inverse(a):
     inv = [0.0] * 16
     inv[0] = (a[5] * a[10] * a[15] - a[5] * a[11] * a[14] - a[9] * a[6] * a[15]
               + a[9] * a[7] * a[14] + a[13] * a[6] * a[11] - a[13] * a[7] * a[10])
@@ -105,7 +105,12 @@ def inverse(m):
                - a[4] * a[3] * a[9] - a[8] * a[1] * a[7] + a[8] * a[3] * a[5])
     inv[15] = (a[0] * a[5] * a[10] - a[0] * a[6] * a[9] - a[4] * a[1] * a[10]
                + a[4] * a[2] * a[9] + a[8] * a[1] * a[6] - a[8] * a[2] * a[5])
-    det = a[0] * inv[0] + a[1] * inv[4] + a[2] * inv[8] + a[3] * inv[12]
+    return inv, a[0] * inv[0] + a[1] * inv[4] + a[2] * inv[8] + a[3] * inv[12]
+
+
+def inverse(m):
+    """General 4x4 inverse by cofactors; None when singular."""
+    inv, det = _cofactor_inverse(m)
     if det == 0.0:
         return None
     d = 1.0 / det
@@ -113,24 +118,31 @@ def inverse(m):
 
 
 class MatrixStack:
-    """One matrix stack (GL 2.1 section 2.11.2).
+    """One matrix stack (GL 2.1 section 2.11.2) and the calls that change it.
 
     ``top`` is the current matrix, ``saved`` the pushed ones below it.
     ``serial`` increases on every change so the renderer can tell, with one
-    comparison, whether a uniform needs uploading again.
+    comparison, whether a matrix changed.  The methods are GL calls: the
+    state exposes the current stack's methods as its own (see
+    State.matrix_mode), and ``error`` reports GL errors for them.
     """
 
-    __slots__ = ("top", "saved", "max_depth", "serial")
+    __slots__ = ("top", "saved", "max_depth", "serial", "error")
 
-    def __init__(self, max_depth):
+    def __init__(self, max_depth, error):
         self.top = list(IDENTITY)
         self.saved = []
         self.max_depth = max_depth
         self.serial = 0
+        self.error = error
 
     @property
     def depth(self):
         return len(self.saved) + 1
+
+    def load_identity(self):
+        self.top = list(IDENTITY)
+        self.serial += 1
 
     def load(self, m):
         self.top = list(m)
@@ -141,33 +153,68 @@ class MatrixStack:
         self.serial += 1
 
     def translate(self, x, y, z):
+        """top @ T(x, y, z): only the last column changes."""
         m = self.top
-        for r in range(4):
-            m[12 + r] = m[r] * x + m[4 + r] * y + m[8 + r] * z + m[12 + r]
+        m[12] = m[0] * x + m[4] * y + m[8] * z + m[12]
+        m[13] = m[1] * x + m[5] * y + m[9] * z + m[13]
+        m[14] = m[2] * x + m[6] * y + m[10] * z + m[14]
+        m[15] = m[3] * x + m[7] * y + m[11] * z + m[15]
         self.serial += 1
 
     def scale(self, x, y, z):
         m = self.top
-        for r in range(4):
-            m[r] *= x
-            m[4 + r] *= y
-            m[8 + r] *= z
+        m[0] *= x; m[1] *= x; m[2] *= x; m[3] *= x  # noqa: E702
+        m[4] *= y; m[5] *= y; m[6] *= y; m[7] *= y  # noqa: E702
+        m[8] *= z; m[9] *= z; m[10] *= z; m[11] *= z  # noqa: E702
         self.serial += 1
+
+    def rotate(self, angle, x, y, z):
+        """top @ R: ``angle`` degrees about (x, y, z), normalized (eq. 2.7).
+
+        A zero axis leaves the matrix unchanged, as Mesa's _math_matrix_rotate
+        does.  R only has an upper 3x3, so the product is 36 multiplies; the
+        3x3 itself is cached, since programs rotate by the same angles.
+        """
+        key = (angle, x, y, z)
+        r = _rotations.get(key)
+        if r is None:
+            r = _rotations[key] = rotation3(angle, x, y, z)
+            if len(_rotations) > 512:
+                _rotations.clear()
+        if r is _NO_ROTATION:
+            return
+        r0, r1, r2, r4, r5, r6, r8, r9, r10 = r
+        m = self.top
+        a, b, d = m[0], m[4], m[8]
+        m[0], m[4], m[8] = a * r0 + b * r1 + d * r2, a * r4 + b * r5 + d * r6, a * r8 + b * r9 + d * r10
+        a, b, d = m[1], m[5], m[9]
+        m[1], m[5], m[9] = a * r0 + b * r1 + d * r2, a * r4 + b * r5 + d * r6, a * r8 + b * r9 + d * r10
+        a, b, d = m[2], m[6], m[10]
+        m[2], m[6], m[10] = a * r0 + b * r1 + d * r2, a * r4 + b * r5 + d * r6, a * r8 + b * r9 + d * r10
+        a, b, d = m[3], m[7], m[11]
+        m[3], m[7], m[11] = a * r0 + b * r1 + d * r2, a * r4 + b * r5 + d * r6, a * r8 + b * r9 + d * r10
+        self.serial += 1
+
+    def frustum(self, l, r, b, t, n, f):
+        if n <= 0.0 or f <= 0.0 or n == f or l == r or t == b:
+            return self.error(GL_INVALID_VALUE)
+        self.multiply(frustum(l, r, b, t, n, f))
+
+    def ortho(self, l, r, b, t, n, f):
+        if l == r or b == t or n == f:
+            return self.error(GL_INVALID_VALUE)
+        self.multiply(ortho(l, r, b, t, n, f))
 
     def push(self):
-        """False on overflow (the caller reports GL_STACK_OVERFLOW)."""
         if len(self.saved) + 1 >= self.max_depth:
-            return False
+            return self.error(GL_STACK_OVERFLOW)
         self.saved.append(list(self.top))
-        return True
 
     def pop(self):
-        """False on underflow (the caller reports GL_STACK_UNDERFLOW)."""
         if not self.saved:
-            return False
+            return self.error(GL_STACK_UNDERFLOW)
         self.top = self.saved.pop()
         self.serial += 1
-        return True
 
     def snapshot(self):
         return (list(self.top), [list(m) for m in self.saved])

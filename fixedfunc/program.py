@@ -24,8 +24,10 @@ GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
 # points: the draw rasterizes points (snapped to the GL 1.x point grid).
 ProgramKey = namedtuple("ProgramKey", "flat unfilled points")
 
+MAX_MATRIX_SLOTS = 128
+
 # Vertex attributes in the order they are packed, with their widths.
-ATTRIBUTES = (("a_position", 4), ("a_color", 4), ("a_edge", 1))
+ATTRIBUTES = (("a_position", 4), ("a_color", 4), ("a_slot", 1), ("a_edge", 1))
 
 
 def make_key(flat, unfilled=0, points=False):
@@ -48,7 +50,7 @@ def defines(key):
 
 def attributes(key):
     """The attributes a program for ``key`` reads, in packing order."""
-    names = ["a_position", "a_color"]
+    names = ["a_position", "a_color", "a_slot"]
     if key.unfilled:
         names.append("a_edge")
     return [(n, w) for n, w in ATTRIBUTES if n in names]
@@ -100,9 +102,14 @@ def resolve_includes(name, _stack=()):
     return _INCLUDE.sub(expand, text)
 
 
-def compose(key):
-    """GLSL sources (vertex, geometry or None, fragment) for ``key``."""
-    head = "#version 330 core\n" + defines(key) + "\n"
+def compose(key, matrix_slots=1):
+    """GLSL sources (vertex, geometry or None, fragment) for ``key``.
+
+    ``matrix_slots`` is a property of the context (how many matrices one
+    draw can use), not of the state, so it is not part of the key.
+    """
+    head = (f"#version 330 core\n#define FF_MATRIX_SLOTS {int(matrix_slots)}\n"
+            + defines(key) + "\n")
     vs = head + resolve_includes("ff_vertex")
     gs = head + resolve_includes("unfilled_geometry") if key.unfilled else None
     fs = head + resolve_includes("ff_fragment")
@@ -133,8 +140,8 @@ def format_compile_error(message, sources, key):
 class Program:
     """A compiled program and what the renderer needs to feed it."""
 
-    def __init__(self, mgl, key):
-        vs, gs, fs = compose(key)
+    def __init__(self, mgl, key, matrix_slots):
+        vs, gs, fs = compose(key, matrix_slots)
         try:
             self.mgl = mgl.program(vertex_shader=vs, geometry_shader=gs, fragment_shader=fs)
         except Exception as exc:  # moderngl raises a plain Error
@@ -143,7 +150,7 @@ class Program:
         self.key = key
         self.attributes = attributes(key)
         self.stride = sum(w for _, w in self.attributes)
-        self.uniforms = {name: self.mgl[name] for name in self.mgl
+        self.uniforms = {name.split("[")[0]: self.mgl[name] for name in self.mgl
                          if name.startswith("u_")}
         self.uploaded = {}  # uniform name -> serial/value last written
         self.vaos = {}
@@ -167,6 +174,10 @@ class ProgramCache:
 
     def __init__(self, mgl):
         self._mgl = mgl
+        # Matrices one draw can carry (see renderer.matrix_slot): as many as
+        # the vertex stage's uniform space allows, keeping room for the rest.
+        components = mgl.info.get("GL_MAX_VERTEX_UNIFORM_COMPONENTS", 1024)
+        self.matrix_slots = max(1, min(MAX_MATRIX_SLOTS, (components - 512) // 16))
         self._programs = {}
         self._last_key = None
         self._last = None
@@ -181,7 +192,7 @@ class ProgramCache:
         program = self._programs.get(key)
         if program is None:
             self.misses += 1
-            program = Program(self._mgl, key)
+            program = Program(self._mgl, key, self.matrix_slots)
             self.compiles += 1
             self._programs[key] = program
         else:

@@ -20,9 +20,10 @@ import numpy as np
 
 from .constants import CONSTANTS as C
 from .errors import GL_INVALID_ENUM
-from .state import (HELD_CAPS, MAX_LIGHTS, MAX_MODELVIEW_STACK_DEPTH,
-                    MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_STACK_DEPTH,
-                    RENDERED_CAPS)
+from .immediate import COLOR, NORMAL, TEXCOORD
+from .capabilities import (HELD_CAPS, MAX_LIGHTS, MAX_MODELVIEW_STACK_DEPTH,
+                           MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_STACK_DEPTH,
+                           RENDERED_CAPS)
 
 INT_MIN = -2147483648
 
@@ -56,9 +57,9 @@ def _table():
     add("GL_MAX_TEXTURE_STACK_DEPTH", "i", lambda s: (MAX_TEXTURE_STACK_DEPTH,))
     add("GL_MAX_LIGHTS", "i", lambda s: (MAX_LIGHTS,))
     add("GL_MATRIX_MODE", "e", lambda s: (s.matrix_mode_value,))
-    add("GL_CURRENT_COLOR", "n", lambda s: s.asm.current(s.asm.color_log))
-    add("GL_CURRENT_NORMAL", "n", lambda s: s.asm.current(s.asm.normal_log))
-    add("GL_CURRENT_TEXTURE_COORDS", "f", lambda s: s.asm.current(s.asm.texcoord_log))
+    add("GL_CURRENT_COLOR", "n", lambda s: s.asm.current(COLOR))
+    add("GL_CURRENT_NORMAL", "n", lambda s: s.asm.current(NORMAL)[:3])
+    add("GL_CURRENT_TEXTURE_COORDS", "f", lambda s: s.asm.current(TEXCOORD))
     add("GL_SHADE_MODEL", "e", lambda s: (s.shade_model,))
     add("GL_VIEWPORT", "i", lambda s: s.viewport)
     add("GL_MAX_VIEWPORT_DIMS", "i", lambda s: s.max_viewport)
@@ -113,8 +114,6 @@ def _convert(kind, values, target):
 
 def get(state, pname, target):
     """glGet{Boolean,Integer,Float,Double}v; ``target`` is b, i, f or d."""
-    if not state.outside_begin_end():
-        return None
     entry = TABLE.get(pname)
     if entry is None:
         return state.error(GL_INVALID_ENUM)

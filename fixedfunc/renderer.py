@@ -10,7 +10,7 @@ import struct
 
 import numpy as np
 
-from . import matrix
+from .immediate import COLOR
 from .primitives import POINT_CLASS, TRIANGLE_CLASS, decompose
 from .program import GL_FILL, GL_LINE, GL_POINT, ProgramCache, make_key
 
@@ -36,8 +36,16 @@ class Renderer:
         self.draws = 0
         self.batches = 0
         self._applied = {}
-        self._mvp_serial = None
-        self._mvp_bytes = None
+        # Matrix slots: the MVP matrices the pending batch's segments were
+        # issued under, one per distinct state of the matrix stacks.
+        self.max_slots = self.programs.matrix_slots
+        self._slot_modelview = []  # per slot: a copy of the modelview matrix
+        self._slot_projection = []  # per slot: a copy of the projection matrix
+        self._slot_count = 0
+        self._slot_serial = None
+        self._batch_id = 0
+        self._mvp_for = None
+        self._mvp_bytes = b""
         self._init_gl()
 
     def _init_gl(self):
@@ -104,32 +112,63 @@ class Renderer:
             self._draw_batch()
         finally:
             asm.reset()
+            self._slot_count = 0
+            self._slot_modelview.clear()
+            self._slot_projection.clear()
+            self._batch_id += 1
 
-    def _mvp(self):
+    def matrix_slot(self):
+        """The slot holding the current matrices, for the glBegin being issued.
+
+        A new slot is taken only when a matrix changed since the last one; when
+        all are taken, the batch is drawn first.
+        """
         s = self.state
-        serial = (s.modelview.serial, s.projection.serial, id(s.modelview), id(s.projection))
-        if serial != self._mvp_serial:
-            mvp = matrix.multiply(s.projection.top, s.modelview.top)
-            self._mvp_bytes = struct.pack("16f", *mvp)
-            self._mvp_serial = serial
-        return serial, self._mvp_bytes
+        serial = (s.modelview.serial, s.projection.serial)
+        if serial != self._slot_serial or not self._slot_count:
+            if self._slot_count == self.max_slots:
+                self.flush()
+            # Copies: the stacks' tops change in place.  The products are
+            # formed for all slots at once when the batch is drawn.
+            self._slot_modelview.append(list(s.modelview.top))
+            self._slot_projection.append(list(s.projection.top))
+            self._slot_count += 1
+            self._slot_serial = serial
+        return self._slot_count - 1
+
+    def _slot_mvp_bytes(self):
+        """projection @ modelview for every slot, as the u_mvp[] array."""
+        k = self._slot_count
+        # A flat column-major GL matrix read row-major is its transpose, and
+        # (P M)^T = M^T P^T: so this is the column-major layout GLSL wants.
+        mv_t = np.array(self._slot_modelview, np.float64).reshape(k, 4, 4)
+        p_t = np.array(self._slot_projection, np.float64).reshape(k, 4, 4)
+        mvp = np.zeros((self.max_slots, 4, 4), np.float32)
+        np.matmul(mv_t, p_t, out=mvp[:k], casting="same_kind")
+        return mvp.tobytes()
 
     def _draw_batch(self):
         asm, s = self.asm, self.state
         cls = asm.batch_class
-        columns = {"a_position": asm.positions(), "a_color": asm.expand(asm.color_log, 4)}
+        batch = asm.build()
+        columns = {"a_position": batch.positions, "a_color": batch.attributes[COLOR]}
         flat = s.shade_model_flat
         filled = s.polygon_mode == (GL_FILL, GL_FILL)
         # Mesa splits quads differently when its draw pipeline is engaged
         # (unfilled polygons) and when it is not; see primitives.py.
         provoking_last = flat or not filled
         parts, edge_parts = [], []
-        for mode, first, count in asm.segments:
+        for mode, first, count, _ in batch.segments:
             idx, edges = decompose(mode, count, provoking_last)
+            if not len(idx):
+                continue
             parts.append(idx + np.uint32(first) if first else idx)
             if edges is not None:
                 edge_parts.append(edges)
+        if not parts:
+            return  # only incomplete primitives: nothing to draw
         indices = np.concatenate(parts) if len(parts) > 1 else parts[0]
+        columns["a_slot"] = self._slot_column(batch)
         self.batches += 1
         self._sync_draw()
         if cls != TRIANGLE_CLASS:
@@ -163,6 +202,17 @@ class Renderer:
                 unfilled["a_edge"] = edges.astype(np.float32).reshape(-1, 1)
                 self._draw(make_key(flat, mode), cls, unfilled, None, face_mask=mask)
 
+    def _slot_column(self, batch):
+        """Per-vertex matrix slot numbers, from the segments' slots."""
+        n = len(batch.positions)
+        if self._slot_count == 1:
+            return np.zeros((n, 1), np.float32)
+        firsts = np.array([seg[1] for seg in batch.segments])
+        slots = np.array([seg[3] for seg in batch.segments], np.float32)
+        # Vertices outside any segment (never drawn) take a neighbour's slot.
+        owner = np.maximum(np.searchsorted(firsts, np.arange(n), side="right") - 1, 0)
+        return slots[owner].reshape(n, 1)
+
     def _draw(self, key, cls, columns, indices, face_mask=0):
         program = self.programs.get(key)
         n = len(columns["a_position"])
@@ -173,8 +223,10 @@ class Renderer:
             col += width
         self.vbo.orphan(data.nbytes)
         self.vbo.write(data)
-        serial, mvp = self._mvp()
-        program.set("u_mvp", serial, mvp)
+        if self._mvp_for != self._batch_id:
+            self._mvp_bytes = self._slot_mvp_bytes()
+            self._mvp_for = self._batch_id
+        program.set("u_mvp", self._batch_id, self._mvp_bytes)
         s = self.state
         if key.points:
             program.set("u_viewport", s.viewport, struct.pack("4f", *s.viewport))

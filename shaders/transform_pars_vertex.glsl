@@ -1,4 +1,7 @@
 // Vertex transformation, GL 2.1 section 2.11: clip = P * M * object.
-// u_mvp is projection * modelview, formed once per change on the CPU.
+// One draw carries several matrix states (a glTranslate between two
+// glBegin/glEnd pairs does not end a batch): u_mvp holds projection *
+// modelview for each, formed on the CPU, and a_slot says which applies.
 in vec4 a_position;
-uniform mat4 u_mvp;
+in float a_slot;
+uniform mat4 u_mvp[FF_MATRIX_SLOTS];

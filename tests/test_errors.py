@@ -246,8 +246,11 @@ def test_bad_python_values_raise_clear_errors(backend):
     with fixedfunc.headless(8, 8, backend=backend) as ctx:
         with pytest.raises(ValueError, match="16 numbers"):
             gl.glLoadMatrixf([1, 2, 3])
-        with pytest.raises(ValueError):
+        with pytest.raises(TypeError):
             gl.glTranslatef("a", 0, 0)
+        with pytest.raises(ValueError):
+            gl.glScalef(1, "b", 1)
+        np.testing.assert_array_equal(gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX), np.eye(4))
         gl.glBegin(gl.GL_TRIANGLES)
         gl.glVertex3f("x", 0, 0)
         gl.glVertex3f(1, 0, 0)

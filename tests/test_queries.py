@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from fixedfunc import testing
-from fixedfunc.state import HELD_CAPS, RENDERED_CAPS
+from fixedfunc.capabilities import HELD_CAPS, RENDERED_CAPS
 
 PNAMES = [
     "GL_MODELVIEW_MATRIX", "GL_PROJECTION_MATRIX", "GL_TEXTURE_MATRIX",

@@ -1,0 +1,98 @@
+"""Immediate mode, side by side: PyOpenGL + Mesa's fixed function vs fixedfunc.
+
+Both run the same scene functions in one process, on the same llvmpipe, and
+the result is a ratio (these machines are shared and noisy: absolute times
+mean little).  Run:  python3 benchmarks/immediate.py [--frames N]
+"""
+import argparse
+import os
+import time
+
+os.environ["PYOPENGL_PLATFORM"] = "egl"
+os.environ.setdefault("EGL_PLATFORM", "surfaceless")
+
+import fixedfunc  # noqa: E402
+from fixedfunc import testing  # noqa: E402
+
+W = H = 256
+
+
+def quads_grid(gl, n=40):
+    """n*n quads, a colour per vertex: 4 n^2 glVertex + 4 n^2 glColor."""
+    step = 2.0 / n
+    gl.glBegin(gl.GL_QUADS)
+    for i in range(n):
+        x = -1.0 + i * step
+        for j in range(n):
+            y = -1.0 + j * step
+            gl.glColor3f(i / n, j / n, 0.5)
+            gl.glVertex2f(x, y)
+            gl.glColor3f(i / n, 0.5, j / n)
+            gl.glVertex2f(x + step, y)
+            gl.glColor3f(0.5, i / n, j / n)
+            gl.glVertex2f(x + step, y + step)
+            gl.glColor3f(j / n, i / n, 0.5)
+            gl.glVertex2f(x, y + step)
+    gl.glEnd()
+
+
+def many_small_objects(gl, n=300):
+    """n objects, each with its own matrix and glBegin/glEnd (NeHe style)."""
+    for k in range(n):
+        gl.glPushMatrix()
+        gl.glTranslatef(-0.9 + 1.8 * (k % 20) / 20, -0.9 + 1.8 * (k // 20) / 15, 0)
+        gl.glRotatef(k * 7.0, 0, 0, 1)
+        gl.glScalef(0.05, 0.05, 1)
+        gl.glBegin(gl.GL_TRIANGLE_FAN)
+        gl.glColor3f(1, 1, 1)
+        gl.glVertex2f(0, 0)
+        for a in range(9):
+            gl.glColor3f(a / 8, 1 - a / 8, 0.5)
+            gl.glVertex2f((-1, 1, 1, -1, -1, 0, 1, 0, -1)[a], (-1, -1, 1, 1, -1, 0.5, 0, -0.5, -1)[a])
+        gl.glEnd()
+        gl.glPopMatrix()
+
+
+SCENES = {"quads_grid": quads_grid, "many_small_objects": many_small_objects}
+
+
+def _frames(gl, scene, frames):
+    t0 = time.perf_counter()
+    for _ in range(frames):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        scene(gl)
+        gl.glFinish()
+    return time.perf_counter() - t0
+
+
+def bench_mesa(scene, frames):
+    return testing.mesa().run(lambda GL, GLU: (_frames(GL, scene, 1), _frames(GL, scene, frames))[1],
+                              W, H)
+
+
+def bench_fixedfunc(scene, frames, backend):
+    from fixedfunc import gl
+    ctx = fixedfunc.headless(W, H, backend=backend)
+    try:
+        _frames(gl, scene, 1)  # compile outside the timing
+        return _frames(gl, scene, frames)
+    finally:
+        ctx.release()
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--frames", type=int, default=20)
+    parser.add_argument("--rounds", type=int, default=3, help="best of this many rounds")
+    args = parser.parse_args()
+    print(f"{'scene':22s} {'PyOpenGL+Mesa':>14s} {'fixedfunc egl':>14s} {'osmesa':>10s}  speed-up")
+    for name, scene in SCENES.items():
+        mesa = min(bench_mesa(scene, args.frames) for _ in range(args.rounds))
+        egl = min(bench_fixedfunc(scene, args.frames, "egl") for _ in range(args.rounds))
+        osm = min(bench_fixedfunc(scene, args.frames, "osmesa") for _ in range(args.rounds))
+        print(f"{name:22s} {mesa / args.frames * 1e3:11.2f} ms {egl / args.frames * 1e3:11.2f} ms"
+              f" {osm / args.frames * 1e3:7.2f} ms  x{mesa / egl:.2f} (egl), x{mesa / osm:.2f} (osmesa)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,43 @@
+"""glEnable capabilities and implementation limits (Mesa's values)."""
+from .constants import CONSTANTS as C
+
+# Mesa's limits (src/mesa/main/config.h).
+MAX_MODELVIEW_STACK_DEPTH = 32
+MAX_PROJECTION_STACK_DEPTH = 32
+MAX_TEXTURE_STACK_DEPTH = 10
+MAX_LIGHTS = 8
+
+# Capabilities fixedfunc renders, with their defaults.
+RENDERED_CAPS = {
+    "GL_DEPTH_TEST": False, "GL_BLEND": False, "GL_CULL_FACE": False,
+    "GL_DITHER": True, "GL_MULTISAMPLE": True,
+}
+# The others GL 2.1 defines: held for glIsEnabled so that programs run, with
+# one NotEmulatedWarning saying they are not rendered yet.
+HELD_CAPS = [
+    "GL_ALPHA_TEST", "GL_AUTO_NORMAL", "GL_COLOR_LOGIC_OP", "GL_COLOR_MATERIAL",
+    "GL_COLOR_SUM", "GL_FOG", "GL_INDEX_LOGIC_OP", "GL_LIGHTING", "GL_LINE_SMOOTH",
+    "GL_LINE_STIPPLE", "GL_NORMALIZE", "GL_POINT_SMOOTH", "GL_POINT_SPRITE",
+    "GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT",
+    "GL_POLYGON_SMOOTH", "GL_POLYGON_STIPPLE", "GL_RESCALE_NORMAL",
+    "GL_SAMPLE_ALPHA_TO_COVERAGE", "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE",
+    "GL_SCISSOR_TEST", "GL_STENCIL_TEST", "GL_TEXTURE_1D", "GL_TEXTURE_2D",
+    "GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_GEN_Q", "GL_TEXTURE_GEN_R",
+    "GL_TEXTURE_GEN_S", "GL_TEXTURE_GEN_T", "GL_VERTEX_PROGRAM_POINT_SIZE",
+    "GL_VERTEX_PROGRAM_TWO_SIDE",
+    "GL_MAP1_COLOR_4", "GL_MAP1_INDEX", "GL_MAP1_NORMAL", "GL_MAP1_TEXTURE_COORD_1",
+    "GL_MAP1_TEXTURE_COORD_2", "GL_MAP1_TEXTURE_COORD_3", "GL_MAP1_TEXTURE_COORD_4",
+    "GL_MAP1_VERTEX_3", "GL_MAP1_VERTEX_4", "GL_MAP2_COLOR_4", "GL_MAP2_INDEX",
+    "GL_MAP2_NORMAL", "GL_MAP2_TEXTURE_COORD_1", "GL_MAP2_TEXTURE_COORD_2",
+    "GL_MAP2_TEXTURE_COORD_3", "GL_MAP2_TEXTURE_COORD_4", "GL_MAP2_VERTEX_3",
+    "GL_MAP2_VERTEX_4",
+] + [f"GL_CLIP_PLANE{i}" for i in range(6)] + [f"GL_LIGHT{i}" for i in range(MAX_LIGHTS)]
+
+
+def default_caps():
+    caps = {int(C[n]): v for n, v in RENDERED_CAPS.items()}
+    caps.update({int(C[n]): False for n in HELD_CAPS})
+    return caps
+
+
+RENDERED = frozenset(int(C[n]) for n in RENDERED_CAPS)
