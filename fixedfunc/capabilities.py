@@ -2,6 +2,7 @@
 from .constants import CONSTANTS as C
 
 # Mesa's limits (src/mesa/main/config.h).
+MAX_ATTRIB_STACK_DEPTH = 16
 MAX_MODELVIEW_STACK_DEPTH = 32
 MAX_PROJECTION_STACK_DEPTH = 32
 MAX_TEXTURE_STACK_DEPTH = 10
@@ -10,16 +11,18 @@ MAX_LIGHTS = 8
 # Capabilities fixedfunc renders, with their defaults.
 RENDERED_CAPS = {
     "GL_DEPTH_TEST": False, "GL_BLEND": False, "GL_CULL_FACE": False,
-    "GL_DITHER": True, "GL_MULTISAMPLE": True,
+    "GL_DITHER": True, "GL_MULTISAMPLE": True, "GL_LIGHTING": False,
+    "GL_COLOR_MATERIAL": False, "GL_NORMALIZE": False, "GL_RESCALE_NORMAL": False,
 }
+RENDERED_CAPS.update({f"GL_LIGHT{i}": False for i in range(MAX_LIGHTS)})
 # The others GL 2.1 defines: held for glIsEnabled so that programs run, with
 # one NotEmulatedWarning saying they are not rendered yet.
 HELD_CAPS = [
-    "GL_ALPHA_TEST", "GL_AUTO_NORMAL", "GL_COLOR_LOGIC_OP", "GL_COLOR_MATERIAL",
-    "GL_COLOR_SUM", "GL_FOG", "GL_INDEX_LOGIC_OP", "GL_LIGHTING", "GL_LINE_SMOOTH",
-    "GL_LINE_STIPPLE", "GL_NORMALIZE", "GL_POINT_SMOOTH", "GL_POINT_SPRITE",
+    "GL_ALPHA_TEST", "GL_AUTO_NORMAL", "GL_COLOR_LOGIC_OP",
+    "GL_COLOR_SUM", "GL_FOG", "GL_INDEX_LOGIC_OP", "GL_LINE_SMOOTH",
+    "GL_LINE_STIPPLE", "GL_POINT_SMOOTH", "GL_POINT_SPRITE",
     "GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT",
-    "GL_POLYGON_SMOOTH", "GL_POLYGON_STIPPLE", "GL_RESCALE_NORMAL",
+    "GL_POLYGON_SMOOTH", "GL_POLYGON_STIPPLE",
     "GL_SAMPLE_ALPHA_TO_COVERAGE", "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE",
     "GL_SCISSOR_TEST", "GL_STENCIL_TEST", "GL_TEXTURE_1D", "GL_TEXTURE_2D",
     "GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_GEN_Q", "GL_TEXTURE_GEN_R",
@@ -31,7 +34,7 @@ HELD_CAPS = [
     "GL_MAP2_NORMAL", "GL_MAP2_TEXTURE_COORD_1", "GL_MAP2_TEXTURE_COORD_2",
     "GL_MAP2_TEXTURE_COORD_3", "GL_MAP2_TEXTURE_COORD_4", "GL_MAP2_VERTEX_3",
     "GL_MAP2_VERTEX_4",
-] + [f"GL_CLIP_PLANE{i}" for i in range(6)] + [f"GL_LIGHT{i}" for i in range(MAX_LIGHTS)]
+] + [f"GL_CLIP_PLANE{i}" for i in range(6)]
 
 
 def default_caps():

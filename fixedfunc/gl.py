@@ -329,6 +329,101 @@ for _f in ("glLoadMatrix", "glMultMatrix", "glLoadTransposeMatrix", "glMultTrans
 del _f
 
 
+# -- lighting ----------------------------------------------------------------
+# Integer forms convert colors as normalized integers ((2i + 1) / (2^32 - 1),
+# Mesa's INT_TO_FLOAT) and everything else as plain numbers.  The scalar
+# forms pass (param, 0, 0, 0), as Mesa's glLightf and glMaterialf do, so a
+# vector pname given one value is accepted there too.
+_LIGHT_COLOR_PNAMES = (GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR)
+_MATERIAL_COLOR_PNAMES = (GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_AMBIENT_AND_DIFFUSE)
+
+
+def _ints(params, colors, pname):
+    if pname in colors:
+        return [(2.0 * v + 1.0) / 4294967295.0 for v in params]
+    return [float(v) for v in params]
+
+
+def _seq(params):
+    return params if hasattr(params, "__len__") else (params,)
+
+
+def glLightf(light, pname, param):
+    _s.light(light, pname, (param, 0.0, 0.0, 0.0))
+
+
+def glLighti(light, pname, param):
+    _s.light(light, pname, _ints((param, 0, 0, 0), _LIGHT_COLOR_PNAMES, pname))
+
+
+def glLightfv(light, pname, params):
+    _s.light(light, pname, _seq(params))
+
+
+def glLightiv(light, pname, params):
+    _s.light(light, pname, _ints(_seq(params), _LIGHT_COLOR_PNAMES, pname))
+
+
+def glLightModelf(pname, param):
+    _s.light_model(pname, (param, 0.0, 0.0, 0.0))
+
+
+def glLightModeli(pname, param):
+    _s.light_model(pname, _ints((param, 0, 0, 0), (GL_LIGHT_MODEL_AMBIENT,), pname))
+
+
+def glLightModelfv(pname, params):
+    _s.light_model(pname, _seq(params))
+
+
+def glLightModeliv(pname, params):
+    _s.light_model(pname, _ints(_seq(params), (GL_LIGHT_MODEL_AMBIENT,), pname))
+
+
+def glMaterialf(face, pname, param):
+    _s.material(face, pname, (param, 0.0, 0.0, 0.0))
+
+
+def glMateriali(face, pname, param):
+    _s.material(face, pname, _ints((param, 0, 0, 0), _MATERIAL_COLOR_PNAMES, pname))
+
+
+def glMaterialfv(face, pname, params):
+    _s.material(face, pname, _seq(params))
+
+
+def glMaterialiv(face, pname, params):
+    _s.material(face, pname, _ints(_seq(params), _MATERIAL_COLOR_PNAMES, pname))
+
+
+def glColorMaterial(face, mode):
+    _s.color_material(face, mode)
+
+
+def glGetLightfv(light, pname, params=None):
+    return _fill(params, _s.get_light_values(light, pname, False))
+
+
+def glGetLightiv(light, pname, params=None):
+    return _fill(params, _s.get_light_values(light, pname, True))
+
+
+def glGetMaterialfv(face, pname, params=None):
+    return _fill(params, _s.get_material_values(face, pname, False))
+
+
+def glGetMaterialiv(face, pname, params=None):
+    return _fill(params, _s.get_material_values(face, pname, True))
+
+
+def glPushAttrib(mask):
+    _s.push_attrib(mask)
+
+
+def glPopAttrib():
+    _s.pop_attrib()
+
+
 # -- enables ---------------------------------------------------------------
 def glEnable(cap):
     _s.set_capability(cap, True)
@@ -425,12 +520,16 @@ def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes
 
 
 # -- queries -----------------------------------------------------------------
-def _get(pname, params, target):
-    value = _s.get(pname, target)
+def _fill(params, value):
+    """PyOpenGL's optional output array: filled as well as returned."""
     if params is not None and value is not None:
         import numpy as np
         np.asarray(params).reshape(-1)[: np.size(value)] = np.ravel(value)
     return value
+
+
+def _get(pname, params, target):
+    return _fill(params, _s.get(pname, target))
 
 
 def glGetBooleanv(pname, params=None):

@@ -20,6 +20,14 @@ from .primitives import PRIMITIVE_CLASS
 RECORD = 5  # floats per stream record
 VERTEX, COLOR, NORMAL, TEXCOORD = 0.0, 1.0, 2.0, 3.0
 ATTRIBUTE_TAGS = (COLOR, NORMAL, TEXCOORD)
+# glMaterial between glBegin and glEnd: one tag per (face, property), the
+# property numbered as in lighting.py (emission, ambient, diffuse, specular,
+# shininess).
+MATERIAL_TAG0 = 16
+
+
+def material_tag(face, prop):
+    return float(MATERIAL_TAG0 + face * 5 + prop)
 
 DEFAULTS = {
     COLOR: (COLOR, 1.0, 1.0, 1.0, 1.0),
@@ -31,11 +39,12 @@ DEFAULTS = {
 class Batch:
     """One batch as arrays: what the renderer draws."""
 
-    __slots__ = ("positions", "attributes", "segments")
+    __slots__ = ("positions", "attributes", "materials", "segments")
 
-    def __init__(self, positions, attributes, segments):
+    def __init__(self, positions, attributes, materials, segments):
         self.positions = positions  # (n, 4) float32
         self.attributes = attributes  # tag -> (n, 4) float32
+        self.materials = materials  # face * 5 + property -> (n, 4), per-vertex glMaterial
         self.segments = segments  # (mode, first vertex, vertex count, slot)
 
 
@@ -50,6 +59,9 @@ class Assembler:
         self.slot = 0  # the matrix slot of the open glBegin
         self.start = 0  # record index of the open glBegin
         self._newest = None  # each attribute's newest record, found by build()
+        # face * 5 + property -> value before the batch's first glMaterial
+        # for it between glBegin and glEnd.
+        self.material_start = {}
 
     # -- current values -------------------------------------------------
     @property
@@ -83,6 +95,19 @@ class Assembler:
     def pending(self):
         return bool(self.segments)
 
+    def material(self, face, prop, values, previous):
+        """glMaterial between glBegin and glEnd: from this vertex on."""
+        index = face * 5 + prop
+        self.material_start.setdefault(index, previous)
+        self.stream.extend((float(MATERIAL_TAG0 + index),) + tuple(values) + (0.0,) * (4 - len(values)))
+
+    @property
+    def vertex_material_mask(self):
+        mask = 0
+        for index in self.material_start:
+            mask |= 1 << index
+        return mask
+
     # -- draw time ------------------------------------------------------
     def build(self):
         """The pending batch as arrays (see :class:`Batch`)."""
@@ -104,12 +129,21 @@ class Assembler:
             np.maximum.accumulate(newest, out=newest)
             attributes[t] = rec[newest[is_vertex], 1:]
             self._newest[t] = stream[RECORD * int(newest[-1]):RECORD * int(newest[-1]) + RECORD]
+        materials = {}
+        for index, start in self.material_start.items():
+            newest = np.where(tag == MATERIAL_TAG0 + index, order, -1)
+            np.maximum.accumulate(newest, out=newest)
+            picked = newest[is_vertex]
+            values = rec[np.maximum(picked, 0), 1:]
+            start = tuple(start) + (0.0,) * (4 - len(start))
+            values[picked < 0] = np.array(start, np.float32)
+            materials[index] = values
         positions = rec[is_vertex, 1:]
         # Vertices before each record, to turn record ranges into vertex ranges.
         before = np.concatenate(([0], np.cumsum(is_vertex)))
         segments = [(mode, int(before[a]), int(before[b] - before[a]), slot)
                     for mode, a, b, slot in self.segments]
-        return Batch(positions, attributes, segments)
+        return Batch(positions, attributes, materials, segments)
 
     def reset(self):
         """Forget the drawn batch; the current values carry over."""
@@ -120,6 +154,7 @@ class Assembler:
             self.stream.extend(newest[tag])
         self.segments.clear()
         self.batch_class = None
+        self.material_start.clear()
 
     def compact(self):
         """Drop what accumulated outside glBegin/glEnd with nothing to draw.

@@ -22,16 +22,39 @@ GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
 # flat: glShadeModel(GL_FLAT).  unfilled: 0, or GL_LINE / GL_POINT for a
 # pass drawing polygons in that glPolygonMode (needs the geometry stage).
 # points: the draw rasterizes points (snapped to the GL 1.x point grid).
-ProgramKey = namedtuple("ProgramKey", "flat unfilled points")
+# lighting: None with GL_LIGHTING off, else a LightingKey.
+ProgramKey = namedtuple("ProgramKey", "flat unfilled points lighting")
+
+# lights: (GL light number, directional, spot, attenuated) per enabled light.
+# color_material / vertex_material: bitmasks of (face * 5 + property) taken
+# from the current color / from per-vertex glMaterial calls.  normals: 0 as
+# given, 1 GL_RESCALE_NORMAL, 2 GL_NORMALIZE.  shininess_zero: no specular
+# exponent anywhere, so no half vector (Mesa's material_shininess_is_zero).
+LightingKey = namedtuple("LightingKey", "lights local_viewer two_side separate_specular "
+                                        "color_material vertex_material normals shininess_zero")
 
 MAX_MATRIX_SLOTS = 128
+MATERIAL_PROPERTIES = ("EMISSION", "AMBIENT", "DIFFUSE", "SPECULAR", "SHININESS")
+_UNIFORM_MATERIAL = ("u_mat_emission[{f}]", "u_mat_ambient[{f}]", "u_mat_diffuse[{f}]",
+                     "u_mat_specular[{f}]", "u_mat_shininess[{f}]")
 
 # Vertex attributes in the order they are packed, with their widths.
-ATTRIBUTES = (("a_position", 4), ("a_color", 4), ("a_slot", 1), ("a_edge", 1))
+ATTRIBUTES = (("a_position", 4), ("a_color", 4), ("a_normal", 3), ("a_slot", 1),
+              ("a_edge", 1)) + tuple((f"a_mat{i}", 4) for i in range(10))
 
 
-def make_key(flat, unfilled=0, points=False):
-    return ProgramKey(int(bool(flat)), int(unfilled), int(bool(points or unfilled == GL_POINT)))
+def make_key(flat, unfilled=0, points=False, lighting=None):
+    return ProgramKey(int(bool(flat)), int(unfilled), int(bool(points or unfilled == GL_POINT)),
+                      lighting)
+
+
+def _material_source(face, prop, lighting):
+    bit = 1 << (face * 5 + prop)
+    if lighting.color_material & bit:
+        return "a_color"
+    if lighting.vertex_material & bit:
+        return f"a_mat{face * 5 + prop}" + (".x" if prop == 4 else "")
+    return _UNIFORM_MATERIAL[prop].format(f=face)
 
 
 def defines(key):
@@ -45,14 +68,42 @@ def defines(key):
         lines.append("#define FF_UNFILLED " + ("1" if key.unfilled == GL_LINE else "2"))
     if key.points:
         lines.append("#define FF_POINTS 1")
+    lt = key.lighting
+    if lt is not None:
+        lines.append("#define FF_LIGHTING 1")
+        calls = " ".join(
+            f"ff_light({i}, {'true' if d else 'false'}, {'true' if sp else 'false'}, "
+            f"{'true' if at else 'false'}, eye, n, front, back);"
+            for i, d, sp, at in lt.lights)
+        lines.append("#define FF_LIGHTS " + calls)
+        if lt.local_viewer:
+            lines.append("#define FF_LOCAL_VIEWER 1")
+        if lt.two_side:
+            lines.append("#define FF_TWO_SIDE 1")
+        if lt.separate_specular:
+            lines.append("#define FF_SEPARATE_SPECULAR 1")
+        if lt.shininess_zero:
+            lines.append("#define FF_SHININESS_ZERO 1")
+        if lt.vertex_material:
+            lines.append("#define FF_VERTEX_MATERIAL 1")
+        lines.append(f"#define FF_NORMALS {lt.normals}")
+        for face, face_name in ((0, "FRONT"), (1, "BACK")):
+            for prop, prop_name in enumerate(MATERIAL_PROPERTIES):
+                lines.append(f"#define FF_{face_name}_{prop_name} "
+                             + _material_source(face, prop, lt))
     return "\n".join(lines)
 
 
 def attributes(key):
     """The attributes a program for ``key`` reads, in packing order."""
-    names = ["a_position", "a_color", "a_slot"]
+    names = {"a_position", "a_color", "a_slot"}
     if key.unfilled:
-        names.append("a_edge")
+        names.add("a_edge")
+    if key.lighting is not None:
+        names.add("a_normal")
+        for i in range(10):
+            if key.lighting.vertex_material & (1 << i):
+                names.add(f"a_mat{i}")
     return [(n, w) for n, w in ATTRIBUTES if n in names]
 
 
@@ -150,17 +201,22 @@ class Program:
         self.key = key
         self.attributes = attributes(key)
         self.stride = sum(w for _, w in self.attributes)
-        self.uniforms = {name.split("[")[0]: self.mgl[name] for name in self.mgl
-                         if name.startswith("u_")}
+        # name -> (uniform, bytes it takes).  The linker keeps an array only
+        # up to its highest used element, so the size comes from GL.
+        self.uniforms = {}
+        for name in self.mgl:
+            if name.startswith("u_"):
+                u = self.mgl[name]
+                self.uniforms[name.split("[")[0]] = (u, 4 * u.dimension * u.array_length)
         self.uploaded = {}  # uniform name -> serial/value last written
         self.vaos = {}
 
     def set(self, name, serial, data):
         """Write uniform ``name`` unless ``serial`` says it already holds it."""
         if self.uploaded.get(name) != serial:
-            uniform = self.uniforms.get(name)
-            if uniform is not None:
-                uniform.write(data)
+            entry = self.uniforms.get(name)
+            if entry is not None:
+                entry[0].write(data[:entry[1]])
             self.uploaded[name] = serial
 
     def release(self):
@@ -176,8 +232,9 @@ class ProgramCache:
         self._mgl = mgl
         # Matrices one draw can carry (see renderer.matrix_slot): as many as
         # the vertex stage's uniform space allows, keeping room for the rest.
+        # Three mat4 per slot when lighting (MVP, modelview, normal matrix).
         components = mgl.info.get("GL_MAX_VERTEX_UNIFORM_COMPONENTS", 1024)
-        self.matrix_slots = max(1, min(MAX_MATRIX_SLOTS, (components - 512) // 16))
+        self.matrix_slots = max(1, min(MAX_MATRIX_SLOTS, (components - 1024) // 48))
         self._programs = {}
         self._last_key = None
         self._last = None

@@ -21,7 +21,8 @@ import numpy as np
 from .constants import CONSTANTS as C
 from .errors import GL_INVALID_ENUM
 from .immediate import COLOR, NORMAL, TEXCOORD
-from .capabilities import (HELD_CAPS, MAX_LIGHTS, MAX_MODELVIEW_STACK_DEPTH,
+from .capabilities import (HELD_CAPS, MAX_ATTRIB_STACK_DEPTH, MAX_LIGHTS,
+                           MAX_MODELVIEW_STACK_DEPTH,
                            MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_STACK_DEPTH,
                            RENDERED_CAPS)
 
@@ -86,6 +87,14 @@ def _table():
     add("GL_ALIASED_POINT_SIZE_RANGE", "f", lambda s: s.point_size_range)
     add("GL_ALIASED_LINE_WIDTH_RANGE", "f", lambda s: s.line_width_range)
     add("GL_POLYGON_MODE", "e", lambda s: s.polygon_mode)
+    add("GL_LIGHT_MODEL_AMBIENT", "n", lambda s: s.lighting.model_ambient)
+    add("GL_LIGHT_MODEL_LOCAL_VIEWER", "b", lambda s: (s.lighting.local_viewer,))
+    add("GL_LIGHT_MODEL_TWO_SIDE", "b", lambda s: (s.lighting.two_side,))
+    add("GL_LIGHT_MODEL_COLOR_CONTROL", "e", lambda s: (s.lighting.color_control,))
+    add("GL_COLOR_MATERIAL_FACE", "e", lambda s: (s.lighting.color_material_face,))
+    add("GL_COLOR_MATERIAL_PARAMETER", "e", lambda s: (s.lighting.color_material_mode,))
+    add("GL_MAX_ATTRIB_STACK_DEPTH", "i", lambda s: (MAX_ATTRIB_STACK_DEPTH,))
+    add("GL_ATTRIB_STACK_DEPTH", "i", lambda s: (len(s.attrib_stack),))
     for name in list(RENDERED_CAPS) + HELD_CAPS:
         cap = int(C[name])
         add(name, "b", lambda s, cap=cap: (s.caps[cap],))
@@ -110,6 +119,38 @@ def _convert(kind, values, target):
     if kind == "f":
         return np.array([_iround(v) for v in values], np.int32)
     return np.array([int(v) for v in values], np.int32)
+
+
+def _shaped(out):
+    return out[0] if len(out) == 1 else out
+
+
+_LIGHT_COLORS = (0x1200, 0x1201, 0x1202)  # GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR
+_MATERIAL_COLORS = (0x1200, 0x1201, 0x1202, 0x1600)  # ... and GL_EMISSION
+
+
+def get_light(state, light, pname, integer):
+    """glGetLightfv / glGetLightiv (Mesa's light.c: colors as normalized
+    integers, everything else truncated towards zero)."""
+    values = state.get_light(light, pname)
+    if values is None:
+        return None
+    if not integer:
+        return _shaped(np.array(values, np.float32))
+    if pname in _LIGHT_COLORS:
+        return _shaped(_convert("n", values, "i"))
+    return _shaped(np.array([int(v) for v in values], np.int32))
+
+
+def get_material(state, face, pname, integer):
+    """glGetMaterialfv / glGetMaterialiv (colors as normalized integers,
+    shininess and color indexes rounded)."""
+    values = state.get_material(face, pname)
+    if values is None:
+        return None
+    if not integer:
+        return _shaped(np.array(values, np.float32))
+    return _shaped(_convert("n" if pname in _MATERIAL_COLORS else "f", values, "i"))
 
 
 def get(state, pname, target):

@@ -10,15 +10,15 @@ import struct
 
 import numpy as np
 
-from .immediate import COLOR
+from . import uniforms
+from .immediate import COLOR, NORMAL
 from .primitives import POINT_CLASS, TRIANGLE_CLASS, decompose
-from .program import GL_FILL, GL_LINE, GL_POINT, ProgramCache, make_key
+from .program import GL_FILL, LightingKey, ProgramCache, make_key
 
-GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE = 0x0B71, 0x0BE2, 0x0B44
+GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_LIGHTING = 0x0B71, 0x0BE2, 0x0B44, 0x0B50
 GL_PROGRAM_POINT_SIZE = 0x8642
 GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
 GL_CCW = 0x0901
-GL_FRONT_AND_BACK_MODE = 0x0408
 GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT = 0x4000, 0x0100
 
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2}
@@ -44,8 +44,10 @@ class Renderer:
         self._slot_count = 0
         self._slot_serial = None
         self._batch_id = 0
-        self._mvp_for = None
-        self._mvp_bytes = b""
+        self._matrices_for = None
+        self._matrices = {}
+        self._lighting_for = None
+        self._lighting = {}
         self._init_gl()
 
     def _init_gl(self):
@@ -136,27 +138,31 @@ class Renderer:
             self._slot_serial = serial
         return self._slot_count - 1
 
-    def _slot_mvp_bytes(self):
-        """projection @ modelview for every slot, as the u_mvp[] array."""
-        k = self._slot_count
-        # A flat column-major GL matrix read row-major is its transpose, and
-        # (P M)^T = M^T P^T: so this is the column-major layout GLSL wants.
-        mv_t = np.array(self._slot_modelview, np.float64).reshape(k, 4, 4)
-        p_t = np.array(self._slot_projection, np.float64).reshape(k, 4, 4)
-        mvp = np.zeros((self.max_slots, 4, 4), np.float32)
-        np.matmul(mv_t, p_t, out=mvp[:k], casting="same_kind")
-        return mvp.tobytes()
+    def _key(self, cls, unfilled=0):
+        """The canonical program key for drawing this batch's class."""
+        s = self.state
+        lighting = None
+        if s.caps[GL_LIGHTING]:
+            lights, local_viewer, two_side, separate, cm, normals = \
+                s.lighting.key_fields(cls == TRIANGLE_CLASS)
+            vm = self.asm.vertex_material_mask & ~cm
+            lighting = LightingKey(lights, local_viewer, two_side, separate, cm, vm, normals,
+                                   int(s.lighting.shininess_is_zero(two_side, vm)))
+        return make_key(s.shade_model_flat, unfilled, cls == POINT_CLASS, lighting)
 
     def _draw_batch(self):
         asm, s = self.asm, self.state
         cls = asm.batch_class
         batch = asm.build()
-        columns = {"a_position": batch.positions, "a_color": batch.attributes[COLOR]}
-        flat = s.shade_model_flat
+        columns = {"a_position": batch.positions, "a_color": batch.attributes[COLOR],
+                   "a_normal": batch.attributes[NORMAL][:, :3]}
+        for index, values in batch.materials.items():
+            columns[f"a_mat{index}"] = values
+        key = self._key(cls)
         filled = s.polygon_mode == (GL_FILL, GL_FILL)
-        # Mesa splits quads differently when its draw pipeline is engaged
-        # (unfilled polygons) and when it is not; see primitives.py.
-        provoking_last = flat or not filled
+        # llvmpipe splits quads differently when its draw pipeline is engaged
+        # (unfilled polygons) than when it is not; see primitives.py.
+        provoking_last = bool(key.flat or not filled)
         parts, edge_parts = [], []
         for mode, first, count, _ in batch.segments:
             idx, edges = decompose(mode, count, provoking_last)
@@ -173,13 +179,13 @@ class Renderer:
         self._sync_draw()
         if cls != TRIANGLE_CLASS:
             self._set_cull(None)
-            self._draw(make_key(flat, points=cls == POINT_CLASS), cls, columns, indices)
+            self._draw(key, cls, columns, indices)
             return
         front_mode, back_mode = s.polygon_mode
         culled = s.cull_face_mode if s.enabled(GL_CULL_FACE) else None
         if filled:
             self._set_cull(culled)
-            self._draw(make_key(flat), cls, columns, indices)
+            self._draw(key, cls, columns, indices)
             return
         # Front and back faces differ, or are not filled: one pass per
         # distinct mode, each pass drawing only the faces in that mode.
@@ -194,13 +200,13 @@ class Renderer:
             if mode == GL_FILL:
                 other = GL_BACK if faces == [GL_FRONT] else GL_FRONT
                 self._set_cull(None if len(faces) == 2 else other)
-                self._draw(make_key(flat), cls, columns, indices)
+                self._draw(key, cls, columns, indices)
             else:
                 self._set_cull(None)
                 mask = sum(_FACE_BITS[f] for f in faces)
                 unfilled = {name: np.asarray(col)[indices] for name, col in columns.items()}
                 unfilled["a_edge"] = edges.astype(np.float32).reshape(-1, 1)
-                self._draw(make_key(flat, mode), cls, unfilled, None, face_mask=mask)
+                self._draw(self._key(cls, mode), cls, unfilled, None, face_mask=mask)
 
     def _slot_column(self, batch):
         """Per-vertex matrix slot numbers, from the segments' slots."""
@@ -213,6 +219,30 @@ class Renderer:
         owner = np.maximum(np.searchsorted(firsts, np.arange(n), side="right") - 1, 0)
         return slots[owner].reshape(n, 1)
 
+    def _upload(self, program, key, face_mask):
+        """Write the uniforms ``program`` needs that changed since it last had them."""
+        s = self.state
+        lit = key.lighting is not None
+        if self._matrices_for != (self._batch_id, lit):
+            self._matrices = uniforms.slot_matrices(self._slot_modelview, self._slot_projection,
+                                                    self.max_slots, lit)
+            self._matrices_for = (self._batch_id, lit)
+        for name, data in self._matrices.items():
+            program.set(name, self._batch_id, data)
+        if lit:
+            if self._lighting_for != s.lighting.serial:
+                self._lighting = uniforms.lighting_values(s.lighting)
+                self._lighting_for = s.lighting.serial
+            for name, data in self._lighting.items():
+                program.set(name, s.lighting.serial, data)
+        if key.points:
+            program.set("u_viewport", s.viewport, struct.pack("4f", *s.viewport))
+            program.set("u_point_size", s.point_size_int, struct.pack("f", s.point_size_int))
+        if key.unfilled:
+            program.set("u_face_mask", face_mask, struct.pack("i", face_mask))
+            ccw = int(s.front_face == GL_CCW)
+            program.set("u_front_ccw", ccw, struct.pack("i", ccw))
+
     def _draw(self, key, cls, columns, indices, face_mask=0):
         program = self.programs.get(key)
         n = len(columns["a_position"])
@@ -223,18 +253,7 @@ class Renderer:
             col += width
         self.vbo.orphan(data.nbytes)
         self.vbo.write(data)
-        if self._mvp_for != self._batch_id:
-            self._mvp_bytes = self._slot_mvp_bytes()
-            self._mvp_for = self._batch_id
-        program.set("u_mvp", self._batch_id, self._mvp_bytes)
-        s = self.state
-        if key.points:
-            program.set("u_viewport", s.viewport, struct.pack("4f", *s.viewport))
-            program.set("u_point_size", s.point_size_int, struct.pack("f", s.point_size_int))
-        if key.unfilled:
-            program.set("u_face_mask", face_mask, struct.pack("i", face_mask))
-            ccw = int(s.front_face == GL_CCW)
-            program.set("u_front_ccw", ccw, struct.pack("i", ccw))
+        self._upload(program, key, face_mask)
         indexed = indices is not None
         vao = program.vaos.get(indexed)
         if vao is None:

@@ -15,7 +15,7 @@ import math
 import struct
 import warnings
 
-from . import capabilities, queries
+from . import attribs, capabilities, queries
 from .capabilities import (MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH,
                            MAX_TEXTURE_STACK_DEPTH)
 from .constants import CONSTANTS as C
@@ -23,6 +23,7 @@ from .constants import enum_name
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE,
                      GL_NO_ERROR, GLError, calling_function)
 from .immediate import Assembler
+from .lighting import LightingState
 from .matrix import MatrixStack
 from .primitives import PRIMITIVE_CLASS
 
@@ -31,6 +32,7 @@ GL_FLAT, GL_SMOOTH = 0x1D00, 0x1D01
 GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
 GL_CW, GL_CCW = 0x0900, 0x0901
 GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
+GL_COLOR_MATERIAL = 0x0B57
 
 DEPTH_FUNCS = frozenset(range(0x0200, 0x0208))  # GL_NEVER .. GL_ALWAYS
 BLEND_FACTORS = frozenset(int(C[n]) for n in (
@@ -92,6 +94,10 @@ class State:
                        GL_TEXTURE: self.texture}
         self._select_stack(GL_MODELVIEW)
         self.caps = capabilities.default_caps()
+        self.lighting = lt = LightingState(self)
+        self.light, self.get_light = lt.light, lt.get_light
+        self.light_model, self.color_material = lt.light_model, lt.color_material
+        self.material, self.get_material = lt.material, lt.get_material
         self._warned = set()
         self.viewport = (0, 0, width, height)
         self.max_viewport = (16384, 16384)
@@ -112,6 +118,7 @@ class State:
         self.color_mask = (1, 1, 1, 1)
         self.shade_model = GL_SMOOTH
         self.shade_model_flat = False
+        self.attrib_stack = []
 
     # -- errors -------------------------------------------------------------
     def error(self, code):
@@ -173,6 +180,13 @@ class State:
             self._warned.add(cap)
             warnings.warn(f"{enum_name(cap)} is recorded but fixedfunc does not render it yet",
                           NotEmulatedWarning, stacklevel=3)
+        if cap == GL_COLOR_MATERIAL:
+            # Enabling copies the current color in at once; disabling keeps
+            # what was tracked last (GL 2.1 section 2.14.3).
+            self.lighting.sync_color_material()
+            self.caps[cap] = on
+            self.lighting.sync_color_material()
+            return
         self.caps[cap] = on
 
     def is_enabled(self, cap):
@@ -289,9 +303,22 @@ class State:
     def end(self):
         return self.error(GL_INVALID_OPERATION)  # glEnd without glBegin
 
+    # -- the attribute stack ------------------------------------------------
+    def push_attrib(self, mask):
+        attribs.push(self, int(mask))
+
+    def pop_attrib(self):
+        attribs.pop(self)
+
     # -- queries ------------------------------------------------------------
     def get(self, pname, target):
         return queries.get(self, pname, target)
+
+    def get_light_values(self, light, pname, integer):
+        return queries.get_light(self, light, pname, integer)
+
+    def get_material_values(self, face, pname, integer):
+        return queries.get_material(self, face, pname, integer)
 
     def get_string(self, name, version):
         info = self.context.info
@@ -338,7 +365,7 @@ class InsideBeginEnd:
     Every call GL does not allow there records GL_INVALID_OPERATION and
     does nothing else (GL 2.1 section 2.6.3).  The vertex attribute calls
     never reach the state, so only the other allowed calls are defined here:
-    glEnd (and, as they arrive, glMaterial, glEdgeFlag and glCallList).
+    glEnd and glMaterial (and, as they arrive, glEdgeFlag and glCallList).
     """
 
     def __init__(self, state):
@@ -348,6 +375,9 @@ class InsideBeginEnd:
         """glEnd; True, so the gl functions go back to the state itself."""
         self.outside.asm.end()
         return True
+
+    def material(self, face, pname, params):
+        self.outside.lighting.material_inside(face, pname, params)
 
     def __getattr__(self, name):
         if name.startswith("__"):

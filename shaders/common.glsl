@@ -9,5 +9,10 @@
 #define FF_INTERP
 #endif
 
-// What one vertex carries from stage to stage (matched by block name).
-#define FF_VERTEX_BLOCK FFVertex { FF_INTERP vec4 color; }
+// What one vertex carries from stage to stage (matched by block name): the
+// primary and secondary colors of the front face and of the back face
+// (GL 2.1 section 2.14.1; the back ones only matter with two-sided lighting,
+// the secondary ones only with GL_SEPARATE_SPECULAR_COLOR).
+#define FF_VERTEX_BLOCK FFVertex { \
+    FF_INTERP vec4 color; FF_INTERP vec4 secondary; \
+    FF_INTERP vec4 back_color; FF_INTERP vec4 back_secondary; }

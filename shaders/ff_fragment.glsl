@@ -4,5 +4,20 @@ in FF_VERTEX_BLOCK ff_in;
 out vec4 frag_color;
 
 void main() {
-    frag_color = ff_in.color;
+    vec4 primary = ff_in.color;
+    vec4 secondary = ff_in.secondary;
+#ifdef FF_TWO_SIDE
+    // Each polygon shows the color of the side it faces (glFrontFace decides
+    // which is which).  Points and lines count as front facing.
+    if (!gl_FrontFacing) {
+        primary = ff_in.back_color;
+        secondary = ff_in.back_secondary;
+    }
+#endif
+#ifdef FF_SEPARATE_SPECULAR
+    // The color sum (GL 2.1 section 3.9): with no texturing, primary plus
+    // the secondary color's RGB, then clamped.
+    primary.rgb += secondary.rgb;
+#endif
+    frag_color = clamp(primary, 0.0, 1.0);
 }

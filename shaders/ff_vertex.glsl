@@ -1,6 +1,11 @@
 #include <common>
 #include <transform_pars_vertex>
 #include <color_pars_vertex>
+#ifdef FF_LIGHTING
+#include <normal_pars_vertex>
+#include <material_pars_vertex>
+#include <lighting_pars>
+#endif
 #ifdef FF_UNFILLED
 #include <edge_pars_vertex>
 #endif
@@ -10,11 +15,15 @@
 
 void main() {
 #include <transform_vertex>
-#include <color_vertex>
-#ifdef FF_POINTS
-#include <point_vertex>
+#ifdef FF_LIGHTING
+#include <normal_vertex>
+#include <lighting_vertex>
 #endif
+#include <color_vertex>
 #ifdef FF_UNFILLED
 #include <edge_vertex>
+#endif
+#ifdef FF_POINTS
+#include <point_vertex>
 #endif
 }

@@ -25,13 +25,21 @@ out FF_VERTEX_BLOCK ff_out;
 uniform int u_face_mask;   // bit 0: draw front faces, bit 1: back faces
 uniform int u_front_ccw;   // glFrontFace(GL_CCW)
 
+bool ff_back_facing;
+
 void ff_emit(int i, int provoking) {
     gl_Position = gl_in[i].gl_Position;
 #ifdef FF_FLAT
-    ff_out.color = ff_in[provoking].color;
+    int c = provoking;
 #else
-    ff_out.color = ff_in[i].color;
+    int c = i;
 #endif
+    // Lines and points have no facing of their own, so the polygon's side
+    // picks its color here (two-sided lighting).
+    ff_out.color = ff_back_facing ? ff_in[c].back_color : ff_in[c].color;
+    ff_out.secondary = ff_back_facing ? ff_in[c].back_secondary : ff_in[c].secondary;
+    ff_out.back_color = ff_out.color;
+    ff_out.back_secondary = ff_out.secondary;
     EmitVertex();
 }
 
@@ -43,6 +51,11 @@ void main() {
     bool front = (ccw == (u_front_ccw != 0));
     if ((u_face_mask & (front ? 1 : 2)) == 0)
         return;
+#ifdef FF_TWO_SIDE
+    ff_back_facing = !front;
+#else
+    ff_back_facing = false;
+#endif
 #if FF_UNFILLED == FF_MODE_LINE
     // Mesa's unfilled stage draws edge 2-0 first, then 0-1 and 1-2; the
     // order and direction decide which line wins where lines overlap.

@@ -1,0 +1,110 @@
+"""glPushAttrib / glPopAttrib: the server attribute stack (GL 2.1 section 6.1.14).
+
+Each attribute group is a pair of functions, one taking a snapshot of the
+group's state and one putting it back; a pushed entry is the list of
+snapshots for the groups in the mask.  Which state belongs to which group
+follows GL 2.1 tables 6.5 - 6.32.
+"""
+from .capabilities import MAX_ATTRIB_STACK_DEPTH
+from .constants import CONSTANTS as C
+from .errors import GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
+from .immediate import ATTRIBUTE_TAGS
+
+GL_CURRENT_BIT, GL_POINT_BIT, GL_LINE_BIT, GL_POLYGON_BIT = 0x1, 0x2, 0x4, 0x8
+GL_LIGHTING_BIT, GL_FOG_BIT, GL_DEPTH_BUFFER_BIT = 0x40, 0x80, 0x100
+GL_STENCIL_BUFFER_BIT, GL_VIEWPORT_BIT, GL_TRANSFORM_BIT = 0x400, 0x800, 0x1000
+GL_ENABLE_BIT, GL_COLOR_BUFFER_BIT, GL_SCISSOR_BIT = 0x2000, 0x4000, 0x80000
+GL_TEXTURE_BIT, GL_MULTISAMPLE_BIT = 0x40000, 0x20000000
+
+
+def _caps(*names):
+    return tuple(int(C[n]) for n in names)
+
+
+# The enables each group saves besides ENABLE_BIT (which saves them all).
+GROUP_CAPS = {
+    GL_POINT_BIT: _caps("GL_POINT_SMOOTH", "GL_POINT_SPRITE"),
+    GL_LINE_BIT: _caps("GL_LINE_SMOOTH", "GL_LINE_STIPPLE"),
+    GL_POLYGON_BIT: _caps("GL_CULL_FACE", "GL_POLYGON_SMOOTH", "GL_POLYGON_STIPPLE",
+                          "GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE",
+                          "GL_POLYGON_OFFSET_POINT"),
+    GL_LIGHTING_BIT: _caps("GL_LIGHTING", "GL_COLOR_MATERIAL",
+                           *[f"GL_LIGHT{i}" for i in range(8)]),
+    GL_FOG_BIT: _caps("GL_FOG"),
+    GL_DEPTH_BUFFER_BIT: _caps("GL_DEPTH_TEST"),
+    GL_STENCIL_BUFFER_BIT: _caps("GL_STENCIL_TEST"),
+    GL_TRANSFORM_BIT: _caps("GL_NORMALIZE", "GL_RESCALE_NORMAL",
+                            *[f"GL_CLIP_PLANE{i}" for i in range(6)]),
+    GL_COLOR_BUFFER_BIT: _caps("GL_ALPHA_TEST", "GL_BLEND", "GL_DITHER", "GL_COLOR_LOGIC_OP",
+                               "GL_INDEX_LOGIC_OP"),
+    GL_SCISSOR_BIT: _caps("GL_SCISSOR_TEST"),
+    GL_TEXTURE_BIT: _caps("GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_TEXTURE_3D",
+                          "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_GEN_S", "GL_TEXTURE_GEN_T",
+                          "GL_TEXTURE_GEN_R", "GL_TEXTURE_GEN_Q"),
+    GL_MULTISAMPLE_BIT: _caps("GL_MULTISAMPLE", "GL_SAMPLE_ALPHA_TO_COVERAGE",
+                              "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE"),
+}
+
+# group bit -> (state attributes saved as they are)
+GROUP_FIELDS = {
+    GL_POINT_BIT: ("point_size", "point_size_int"),
+    GL_LINE_BIT: ("line_width",),
+    GL_POLYGON_BIT: ("cull_face_mode", "front_face", "polygon_mode"),
+    GL_LIGHTING_BIT: ("shade_model", "shade_model_flat"),
+    GL_DEPTH_BUFFER_BIT: ("depth_func", "clear_depth", "depth_mask"),
+    GL_VIEWPORT_BIT: ("viewport", "depth_range"),
+    GL_TRANSFORM_BIT: ("matrix_mode_value",),
+    GL_COLOR_BUFFER_BIT: ("blend_func", "color_mask", "clear_color"),
+}
+
+
+def _save_current(state):
+    state.lighting.sync_color_material()
+    return [(tag,) + state.asm.current(tag) for tag in ATTRIBUTE_TAGS]
+
+
+def _restore_current(state, records):
+    for record in records:
+        state.asm.stream.extend(record)
+
+
+def push(state, mask):
+    if len(state.attrib_stack) >= MAX_ATTRIB_STACK_DEPTH:
+        return state.error(GL_STACK_OVERFLOW)
+    entry = []
+    caps = set()
+    if mask & GL_ENABLE_BIT:
+        caps.update(state.caps)
+    for bit, group in GROUP_CAPS.items():
+        if mask & bit:
+            caps.update(group)
+    if caps:
+        entry.append(("caps", {c: state.caps[c] for c in caps}))
+    for bit, fields in GROUP_FIELDS.items():
+        if mask & bit:
+            entry.append(("fields", {f: getattr(state, f) for f in fields}))
+    if mask & GL_CURRENT_BIT:
+        entry.append(("current", _save_current(state)))
+    if mask & GL_LIGHTING_BIT:
+        entry.append(("lighting", state.lighting.snapshot()))
+    state.attrib_stack.append(entry)
+
+
+def pop(state):
+    if not state.attrib_stack:
+        return state.error(GL_STACK_UNDERFLOW)
+    state._touch()
+    entry = state.attrib_stack.pop()
+    for kind, saved in entry:
+        if kind == "caps":
+            state.caps.update(saved)
+        elif kind == "fields":
+            for name, value in saved.items():
+                setattr(state, name, value)
+            if "matrix_mode_value" in saved:
+                state.matrix_mode(saved["matrix_mode_value"])
+        elif kind == "current":
+            _restore_current(state, saved)
+        elif kind == "lighting":
+            state.lighting.restore(saved)
+    state.lighting.serial += 1

@@ -1,0 +1,369 @@
+"""Lights, materials, the light model and color material (GL 2.1 section 2.14).
+
+State only: validation the way Mesa validates (src/mesa/main/light.c), the
+values GL stores, and the glGetLight / glGetMaterial answers.  The equation
+itself is GLSL (shaders/lighting_pars.glsl); what shapes that code goes into
+the program key (see :meth:`LightingState.key_fields`).
+
+Every change bumps ``serial`` so the renderer uploads lighting uniforms only
+when something changed.
+"""
+import math
+
+from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE
+
+GL_LIGHT0 = 0x4000
+GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION = 0x1200, 0x1201, 0x1202, 0x1203
+GL_SPOT_DIRECTION, GL_SPOT_EXPONENT, GL_SPOT_CUTOFF = 0x1204, 0x1205, 0x1206
+GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION = 0x1207, 0x1208, 0x1209
+GL_EMISSION, GL_SHININESS, GL_AMBIENT_AND_DIFFUSE, GL_COLOR_INDEXES = 0x1600, 0x1601, 0x1602, 0x1603
+GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE = 0x0B51, 0x0B52
+GL_LIGHT_MODEL_AMBIENT, GL_LIGHT_MODEL_COLOR_CONTROL = 0x0B53, 0x81F8
+GL_SINGLE_COLOR, GL_SEPARATE_SPECULAR_COLOR = 0x81F9, 0x81FA
+GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
+
+MAX_LIGHTS = 8
+LIGHT_PNAMES = {  # pname -> number of values
+    GL_AMBIENT: 4, GL_DIFFUSE: 4, GL_SPECULAR: 4, GL_POSITION: 4, GL_SPOT_DIRECTION: 3,
+    GL_SPOT_EXPONENT: 1, GL_SPOT_CUTOFF: 1, GL_CONSTANT_ATTENUATION: 1,
+    GL_LINEAR_ATTENUATION: 1, GL_QUADRATIC_ATTENUATION: 1,
+}
+LIGHT_COLORS = (GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR)
+MATERIAL_PNAMES = {
+    GL_AMBIENT: 4, GL_DIFFUSE: 4, GL_SPECULAR: 4, GL_EMISSION: 4, GL_SHININESS: 1,
+    GL_AMBIENT_AND_DIFFUSE: 4, GL_COLOR_INDEXES: 3,
+}
+MATERIAL_COLORS = (GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_AMBIENT_AND_DIFFUSE)
+LIGHT_MODEL_PNAMES = {
+    GL_LIGHT_MODEL_AMBIENT: 4, GL_LIGHT_MODEL_LOCAL_VIEWER: 1, GL_LIGHT_MODEL_TWO_SIDE: 1,
+    GL_LIGHT_MODEL_COLOR_CONTROL: 1,
+}
+COLOR_MATERIAL_MODES = (GL_EMISSION, GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_AMBIENT_AND_DIFFUSE)
+FACES = (GL_FRONT, GL_BACK, GL_FRONT_AND_BACK)
+
+# Material properties, in the order the key and the shaders number them.
+EMISSION, AMBIENT, DIFFUSE, SPECULAR, SHININESS = range(5)
+PROPERTY = {GL_EMISSION: (EMISSION,), GL_AMBIENT: (AMBIENT,), GL_DIFFUSE: (DIFFUSE,),
+            GL_SPECULAR: (SPECULAR,), GL_SHININESS: (SHININESS,),
+            GL_AMBIENT_AND_DIFFUSE: (AMBIENT, DIFFUSE)}
+PROPERTY_NAMES = ("EMISSION", "AMBIENT", "DIFFUSE", "SPECULAR", "SHININESS")
+FACE_INDEXES = {GL_FRONT: (0,), GL_BACK: (1,), GL_FRONT_AND_BACK: (0, 1)}
+
+
+def int_to_float(i):
+    """A GLint color component as a float: (2i + 1) / (2^32 - 1), as Mesa."""
+    return (2.0 * i + 1.0) / 4294967295.0
+
+
+def _f32(x):
+    import struct
+    return struct.unpack("f", struct.pack("f", float(x)))[0]
+
+
+def _transform_point(m, p):
+    x, y, z, w = p
+    return tuple(_f32(m[r] * x + m[4 + r] * y + m[8 + r] * z + m[12 + r] * w) for r in range(4))
+
+
+def _transform_direction(m, d):
+    x, y, z = d
+    return tuple(_f32(m[r] * x + m[4 + r] * y + m[8 + r] * z) for r in range(3))
+
+
+class Light:
+    __slots__ = ("ambient", "diffuse", "specular", "position", "spot_direction",
+                 "spot_exponent", "spot_cutoff", "attenuation")
+
+    def __init__(self, index):
+        # GL 2.1 table 6.11: light 0 is white, the others black.
+        on = 1.0 if index == 0 else 0.0
+        self.ambient = (0.0, 0.0, 0.0, 1.0)
+        self.diffuse = (on, on, on, 1.0)
+        self.specular = (on, on, on, 1.0)
+        self.position = (0.0, 0.0, 1.0, 0.0)
+        self.spot_direction = (0.0, 0.0, -1.0)
+        self.spot_exponent = 0.0
+        self.spot_cutoff = 180.0
+        self.attenuation = (1.0, 0.0, 0.0)
+
+    def copy(self):
+        other = Light.__new__(Light)
+        for name in Light.__slots__:
+            setattr(other, name, getattr(self, name))
+        return other
+
+    # What changes the shape of the lighting code for this light.
+    @property
+    def directional(self):
+        return self.position[3] == 0.0
+
+    @property
+    def spot(self):
+        return self.spot_cutoff != 180.0
+
+    @property
+    def attenuated(self):
+        return self.attenuation != (1.0, 0.0, 0.0)
+
+
+class Material:
+    __slots__ = ("props", "color_indexes")
+
+    def __init__(self):
+        # GL 2.1 table 6.12, indexed by EMISSION, AMBIENT, DIFFUSE, SPECULAR,
+        # SHININESS (shininess is a 1-tuple).
+        self.props = [(0.0, 0.0, 0.0, 1.0), (0.2, 0.2, 0.2, 1.0), (0.8, 0.8, 0.8, 1.0),
+                      (0.0, 0.0, 0.0, 1.0), (0.0,)]
+        self.color_indexes = (0.0, 1.0, 1.0)
+
+    def copy(self):
+        other = Material.__new__(Material)
+        other.props = list(self.props)
+        other.color_indexes = self.color_indexes
+        return other
+
+
+class LightingState:
+    """glLight, glLightModel, glMaterial, glColorMaterial and their queries."""
+
+    def __init__(self, state):
+        self.state = state  # for errors, the modelview and the current color
+        self.lights = [Light(i) for i in range(MAX_LIGHTS)]
+        self.materials = [Material(), Material()]  # front, back
+        self.model_ambient = (0.2, 0.2, 0.2, 1.0)
+        self.local_viewer = False
+        self.two_side = False
+        self.color_control = GL_SINGLE_COLOR
+        self.color_material_face = GL_FRONT_AND_BACK
+        self.color_material_mode = GL_AMBIENT_AND_DIFFUSE
+        self.serial = 0
+
+    # -- helpers --------------------------------------------------------------
+    def _changed(self):
+        self.state._touch()
+        self.serial += 1
+
+    def tracked(self):
+        """(face index, property) pairs GL_COLOR_MATERIAL currently drives."""
+        if not self.state.caps[0x0B57]:  # GL_COLOR_MATERIAL
+            return ()
+        return tuple((f, p) for f in FACE_INDEXES[self.color_material_face]
+                     for p in PROPERTY[self.color_material_mode])
+
+    def sync_color_material(self):
+        """Copy the current color into the tracked material properties.
+
+        GL says the tracked properties *are* the current color while color
+        material is on; fixedfunc draws them from the color attribute and
+        writes them back here whenever the stored values become visible (a
+        query, a change of mode, disabling it, pushing attributes).
+        """
+        tracked = self.tracked()
+        if tracked:
+            color = tuple(_f32(v) for v in self.state.asm.current(1.0))
+            for face, prop in tracked:
+                self.materials[face].props[prop] = color
+            self.serial += 1
+
+    # -- glLight --------------------------------------------------------------
+    def light(self, light, pname, params):
+        """glLight*v with float params (already converted from ints)."""
+        index = light - GL_LIGHT0
+        if not 0 <= index < MAX_LIGHTS or pname not in LIGHT_PNAMES:
+            return self.state.error(GL_INVALID_ENUM)
+        n = LIGHT_PNAMES[pname]
+        params = tuple(float(v) for v in params[:n])
+        if len(params) < n:
+            raise ValueError(f"glLight with {n}-value pname got {len(params)} values")
+        v = params[0]
+        if pname == GL_SPOT_EXPONENT and not 0.0 <= v <= 128.0:
+            return self.state.error(GL_INVALID_VALUE)
+        if pname == GL_SPOT_CUTOFF and not (0.0 <= v <= 90.0 or v == 180.0):
+            return self.state.error(GL_INVALID_VALUE)
+        if pname in (GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION,
+                     GL_QUADRATIC_ATTENUATION) and v < 0.0:
+            return self.state.error(GL_INVALID_VALUE)
+        self._changed()
+        lt = self.lights[index]
+        if pname == GL_AMBIENT:
+            lt.ambient = tuple(_f32(c) for c in params)
+        elif pname == GL_DIFFUSE:
+            lt.diffuse = tuple(_f32(c) for c in params)
+        elif pname == GL_SPECULAR:
+            lt.specular = tuple(_f32(c) for c in params)
+        elif pname == GL_POSITION:
+            # Stored in eye space, with the modelview of the moment (2.14.1).
+            lt.position = _transform_point(self.state.modelview.top, params)
+        elif pname == GL_SPOT_DIRECTION:
+            lt.spot_direction = _transform_direction(self.state.modelview.top, params)
+        elif pname == GL_SPOT_EXPONENT:
+            lt.spot_exponent = _f32(v)
+        elif pname == GL_SPOT_CUTOFF:
+            lt.spot_cutoff = _f32(v)
+        else:
+            k = pname - GL_CONSTANT_ATTENUATION
+            att = list(lt.attenuation)
+            att[k] = _f32(v)
+            lt.attenuation = tuple(att)
+
+    def get_light(self, light, pname):
+        """glGetLightfv's values, or None after an error."""
+        index = light - GL_LIGHT0
+        if not 0 <= index < MAX_LIGHTS or pname not in LIGHT_PNAMES:
+            return self.state.error(GL_INVALID_ENUM)
+        lt = self.lights[index]
+        return {
+            GL_AMBIENT: lt.ambient, GL_DIFFUSE: lt.diffuse, GL_SPECULAR: lt.specular,
+            GL_POSITION: lt.position, GL_SPOT_DIRECTION: lt.spot_direction,
+            GL_SPOT_EXPONENT: (lt.spot_exponent,), GL_SPOT_CUTOFF: (lt.spot_cutoff,),
+            GL_CONSTANT_ATTENUATION: lt.attenuation[0:1],
+            GL_LINEAR_ATTENUATION: lt.attenuation[1:2],
+            GL_QUADRATIC_ATTENUATION: lt.attenuation[2:3],
+        }[int(pname)]
+
+    # -- glLightModel -------------------------------------------------------------
+    def light_model(self, pname, params):
+        if pname not in LIGHT_MODEL_PNAMES:
+            return self.state.error(GL_INVALID_ENUM)
+        if pname == GL_LIGHT_MODEL_COLOR_CONTROL:
+            if params[0] not in (GL_SINGLE_COLOR, GL_SEPARATE_SPECULAR_COLOR):
+                return self.state.error(GL_INVALID_ENUM)
+            self._changed()
+            self.color_control = int(params[0])
+        elif pname == GL_LIGHT_MODEL_AMBIENT:
+            self._changed()
+            self.model_ambient = tuple(_f32(c) for c in params[:4])
+        elif pname == GL_LIGHT_MODEL_LOCAL_VIEWER:
+            self._changed()
+            self.local_viewer = params[0] != 0
+        else:
+            self._changed()
+            self.two_side = params[0] != 0
+
+    # -- glMaterial -----------------------------------------------------------
+    def check_material(self, face, pname, params):
+        """Validate a glMaterial call: (face indexes, properties, values) or None."""
+        if face not in FACES or pname not in MATERIAL_PNAMES:
+            return self.state.error(GL_INVALID_ENUM)
+        n = MATERIAL_PNAMES[pname]
+        values = tuple(float(v) for v in params[:n])
+        if len(values) < n:
+            raise ValueError(f"glMaterial with a {n}-value pname got {len(values)} values")
+        if pname == GL_SHININESS and not 0.0 <= values[0] <= 128.0:
+            return self.state.error(GL_INVALID_VALUE)
+        return FACE_INDEXES[face], PROPERTY.get(pname, ()), tuple(_f32(v) for v in values)
+
+    def material(self, face, pname, params):
+        """glMaterial outside glBegin/glEnd: a state change."""
+        checked = self.check_material(face, pname, params)
+        if checked is None:
+            return
+        faces, props, values = checked
+        self._changed()
+        self.store_material(faces, props, values, pname)
+
+    def store_material(self, faces, props, values, pname=None):
+        tracked = self.tracked()
+        for f in faces:
+            if pname == GL_COLOR_INDEXES:
+                self.materials[f].color_indexes = values
+            for p in props:
+                # Mesa ignores glMaterial for what color material tracks.
+                if (f, p) not in tracked:
+                    self.materials[f].props[p] = values
+        self.serial += 1
+
+    def get_material(self, face, pname):
+        if face not in (GL_FRONT, GL_BACK) or pname not in MATERIAL_PNAMES \
+                or pname == GL_AMBIENT_AND_DIFFUSE:
+            return self.state.error(GL_INVALID_ENUM)
+        self.sync_color_material()
+        m = self.materials[0 if face == GL_FRONT else 1]
+        if pname == GL_COLOR_INDEXES:
+            return m.color_indexes
+        return m.props[PROPERTY[pname][0]]
+
+    # -- glColorMaterial ------------------------------------------------------
+    def color_material(self, face, mode):
+        if face not in FACES or mode not in COLOR_MATERIAL_MODES:
+            return self.state.error(GL_INVALID_ENUM)
+        self.sync_color_material()  # what stops being tracked keeps the color
+        self._changed()
+        self.color_material_face = int(face)
+        self.color_material_mode = int(mode)
+        self.sync_color_material()
+
+    def material_inside(self, face, pname, params):
+        """glMaterial between glBegin and glEnd: from the next vertex on.
+
+        The change goes into the vertex stream (the batch carries the
+        property per vertex, so strips and fans are not broken) and into the
+        state, which is what glGetMaterial reports after glEnd.
+        """
+        checked = self.check_material(face, pname, params)
+        if checked is None:
+            return
+        faces, props, values = checked
+        tracked = self.tracked()
+        asm = self.state.asm
+        for f in faces:
+            for p in props:
+                if (f, p) not in tracked:
+                    asm.material(f, p, values, self.materials[f].props[p])
+        self.store_material(faces, props, values, pname)
+
+    def shininess_is_zero(self, two_side, vertex_material):
+        """Mesa's material_shininess_is_zero: no exponent on any face lit."""
+        front = self.materials[0].props[SHININESS][0] == 0.0 and not vertex_material & (1 << 4)
+        back = self.materials[1].props[SHININESS][0] == 0.0 and not vertex_material & (1 << 9)
+        return front and (back or not two_side)
+
+    # -- the program key --------------------------------------------------------
+    def key_fields(self, cls_is_triangles):
+        """The lighting part of the program key, canonical.
+
+        Per enabled light (in GL_LIGHTi order): its number and whether it is
+        directional, a spot, and attenuated; then local viewer, two-sided
+        (only for polygons: points and lines always show the front color),
+        separate specular, the color-material bitmask and the normal mode.
+        Directional lights are never distance-attenuated (though they can
+        be spots, in Mesa's pipeline as in the spec), so that bit is zeroed
+        for them.
+        """
+        caps = self.state.caps
+        lights = []
+        for i, lt in enumerate(self.lights):
+            if caps[GL_LIGHT0 + i]:
+                directional = lt.directional
+                lights.append((i, int(directional), int(lt.spot),
+                               int(lt.attenuated and not directional)))
+        cm_mask = 0
+        for face, prop in self.tracked():
+            cm_mask |= 1 << (face * 5 + prop)
+        if caps[0x0BA1]:  # GL_NORMALIZE
+            normals = 2
+        elif caps[0x803A]:  # GL_RESCALE_NORMAL
+            normals = 1
+        else:
+            normals = 0
+        two_side = int(self.two_side and cls_is_triangles)
+        return (tuple(lights), int(self.local_viewer), two_side,
+                int(self.color_control == GL_SEPARATE_SPECULAR_COLOR), cm_mask, normals)
+
+    # -- glPushAttrib(GL_LIGHTING_BIT) ------------------------------------------
+    def snapshot(self):
+        self.sync_color_material()
+        return ([lt.copy() for lt in self.lights], [m.copy() for m in self.materials],
+                self.model_ambient, self.local_viewer, self.two_side, self.color_control,
+                self.color_material_face, self.color_material_mode)
+
+    def restore(self, snap):
+        self._changed()
+        (lights, materials, self.model_ambient, self.local_viewer, self.two_side,
+         self.color_control, self.color_material_face, self.color_material_mode) = snap
+        self.lights = [lt.copy() for lt in lights]
+        self.materials = [m.copy() for m in materials]
+
+
+def cos_cutoff(cutoff):
+    return math.cos(math.radians(cutoff))

@@ -1,0 +1,119 @@
+// The lighting equation, GL 2.1 section 2.14.1 (equation 2.5), evaluated the
+// way Mesa's fixed-function program generator (ffvertex_prog.c) does, so
+// that results match it to the last bit where the arithmetic is the same.
+// Written for any stage: the vertex stage calls it for flat and Gouraud
+// shading; a fragment stage can call it for per-pixel lighting.
+//
+// The generated FF_LIGHTS define expands to one ff_light() call per enabled
+// light, with constant flags, so each program holds only the code its
+// lights need (directional or positional, spot or not, attenuated or not).
+
+struct FFMaterial {
+    vec4 emission;
+    vec4 ambient;
+    vec4 diffuse;
+    vec4 specular;
+    float shininess;
+};
+
+uniform vec4 u_scene_ambient;             // GL_LIGHT_MODEL_AMBIENT
+uniform vec4 u_light_ambient[8];
+uniform vec4 u_light_diffuse[8];
+uniform vec4 u_light_specular[8];
+uniform vec4 u_light_position[8];         // eye space; xyz unit length when w == 0
+uniform vec4 u_light_half[8];             // directional lights: normalize(VP + (0,0,1))
+uniform vec4 u_light_spot[8];             // unit eye-space spot direction, cos(cutoff)
+uniform vec4 u_light_attenuation[8];      // constant, linear, quadratic, spot exponent
+
+vec4 ff_front_primary;
+vec4 ff_front_secondary;
+vec4 ff_back_primary;
+vec4 ff_back_secondary;
+
+// Mesa's LIT: (1, max(n.l, 0), n.l > 0 ? max(n.h, 0)^clamp(s, -128, 128) : 0).
+vec3 ff_lit(float n_dot_l, float n_dot_h, float shininess) {
+    float specular = n_dot_l > 0.0
+        ? pow(max(n_dot_h, 0.0), clamp(shininess, -128.0, 128.0)) : 0.0;
+    return vec3(1.0, max(n_dot_l, 0.0), specular);
+}
+
+vec3 ff_face(FFMaterial m, int i, float n_dot_l, float n_dot_h, bool has_att, float att,
+             inout vec4 primary) {
+    vec3 lit;
+#ifdef FF_SHININESS_ZERO
+    // No specular exponent: Mesa skips the half vector.  Attenuated lights
+    // still go through LIT, with n.l standing in for n.h and the exponent.
+    if (has_att)
+        lit = ff_lit(n_dot_l, n_dot_l, n_dot_l);
+    else
+        lit = vec3(1.0, max(n_dot_l, 0.0), n_dot_l > 0.0 ? 1.0 : 0.0);
+#else
+    lit = ff_lit(n_dot_l, n_dot_h, m.shininess);
+#endif
+    if (has_att)
+        lit *= att;
+    primary.rgb += lit.x * (u_light_ambient[i].rgb * m.ambient.rgb)
+                 + lit.y * (u_light_diffuse[i].rgb * m.diffuse.rgb);
+    return lit.z * (u_light_specular[i].rgb * m.specular.rgb);
+}
+
+void ff_light(int i, bool directional, bool spot, bool attenuated,
+              vec3 eye, vec3 n, FFMaterial front, FFMaterial back) {
+    vec3 VP;
+    float dist_rsq = 0.0;
+    if (directional) {
+        VP = u_light_position[i].xyz;
+    } else {
+        VP = u_light_position[i].xyz - eye;
+        dist_rsq = inversesqrt(dot(VP, VP));
+        VP *= dist_rsq;
+    }
+    // Spot and distance attenuation (Mesa: calculate_light_attenuation).
+    bool has_att = spot || (attenuated && !directional);
+    float att = 1.0;
+    if (spot) {
+        float d = dot(-VP, u_light_spot[i].xyz);
+        att = (u_light_spot[i].w < d ? 1.0 : 0.0) * pow(abs(d), u_light_attenuation[i].w);
+    }
+    if (attenuated && !directional) {
+        float dist = 1.0 / dist_rsq;
+        float k = dot(u_light_attenuation[i].xyz, vec3(dist_rsq * dist, dist, dist * dist));
+        att = spot ? att * (1.0 / k) : 1.0 / k;
+    }
+    vec3 h = vec3(0.0);
+#ifndef FF_SHININESS_ZERO
+#ifdef FF_LOCAL_VIEWER
+    h = normalize(VP - normalize(eye));
+#else
+    h = directional ? u_light_half[i].xyz : normalize(VP + vec3(0.0, 0.0, 1.0));
+#endif
+#endif
+    float n_dot_l = dot(n, VP);
+    float n_dot_h = dot(n, h);
+    vec3 spec = ff_face(front, i, n_dot_l, n_dot_h, has_att, att, ff_front_primary);
+#ifdef FF_SEPARATE_SPECULAR
+    ff_front_secondary.rgb += spec;
+#else
+    ff_front_primary.rgb += spec;
+#endif
+#ifdef FF_TWO_SIDE
+    // The back face: the back material and the negated normal.
+    spec = ff_face(back, i, -n_dot_l, -n_dot_h, has_att, att, ff_back_primary);
+#ifdef FF_SEPARATE_SPECULAR
+    ff_back_secondary.rgb += spec;
+#else
+    ff_back_primary.rgb += spec;
+#endif
+#endif
+}
+
+void ff_lighting(vec3 eye, vec3 n, FFMaterial front, FFMaterial back) {
+    // e + a * a_cs, with the diffuse alpha: the color with no lights at all.
+    ff_front_primary = vec4(front.emission.rgb + u_scene_ambient.rgb * front.ambient.rgb,
+                            front.diffuse.a);
+    ff_front_secondary = vec4(0.0, 0.0, 0.0, 1.0);
+    ff_back_primary = vec4(back.emission.rgb + u_scene_ambient.rgb * back.ambient.rgb,
+                           back.diffuse.a);
+    ff_back_secondary = vec4(0.0, 0.0, 0.0, 1.0);
+    FF_LIGHTS
+}
