@@ -64,8 +64,12 @@ def _save_current(state):
 
 
 def _restore_current(state, records):
+    # Mesa restores the current values without color material seeing them:
+    # the tracked material keeps its last color until glColor is called.
+    state.lighting.sync_color_material()
     for record in records:
         state.asm.stream.extend(record)
+    state.asm.color_frozen_at = len(state.asm.stream)
 
 
 def push(state, mask):
@@ -94,10 +98,14 @@ def pop(state):
     if not state.attrib_stack:
         return state.error(GL_STACK_UNDERFLOW)
     state._touch()
+    # What color material tracked so far is material state now; a restored
+    # GL_COLOR_MATERIAL enable then copies the current color, as glEnable does.
+    state.lighting.sync_color_material()
     entry = state.attrib_stack.pop()
     for kind, saved in entry:
         if kind == "caps":
             state.caps.update(saved)
+            state.lighting.sync_color_material()
         elif kind == "fields":
             for name, value in saved.items():
                 setattr(state, name, value)

@@ -62,23 +62,35 @@ class Assembler:
         # face * 5 + property -> value before the batch's first glMaterial
         # for it between glBegin and glEnd.
         self.material_start = {}
+        # Stream offset after a color restored by glPopAttrib: color material
+        # does not track such a color, only ones glColor sets after it.
+        self.color_frozen_at = None
 
     # -- current values -------------------------------------------------
     @property
     def inside(self):
         return self.mode is not None
 
-    def current(self, tag):
-        """The current value of an attribute: its newest record."""
+    def newest(self, tag):
+        """The stream offset of an attribute's newest record."""
         stream = self.stream
         # Usually it is near the end; otherwise let numpy find it.
         stop = max(len(stream) - 64 * RECORD, 0)
         for i in range(len(stream) - RECORD, stop - 1, -RECORD):
             if stream[i] == tag:
-                return tuple(stream[i + 1:i + RECORD])
+                return i
         tags = np.fromiter(stream[0:stop:RECORD], np.float64, stop // RECORD)
-        i = RECORD * int(np.flatnonzero(tags == tag)[-1])
-        return tuple(stream[i + 1:i + RECORD])
+        return RECORD * int(np.flatnonzero(tags == tag)[-1])
+
+    def current(self, tag):
+        """The current value of an attribute: its newest record."""
+        i = self.newest(tag)
+        return tuple(self.stream[i + 1:i + RECORD])
+
+    @property
+    def color_set_since_freeze(self):
+        """Whether glColor was called since :attr:`color_frozen_at` was set."""
+        return self.color_frozen_at is None or self.newest(COLOR) >= self.color_frozen_at
 
     # -- glBegin / glEnd ------------------------------------------------
     def begin(self, mode, slot):
@@ -149,6 +161,9 @@ class Assembler:
         """Forget the drawn batch; the current values carry over."""
         newest = self._newest or {tag: (tag,) + self.current(tag) for tag in ATTRIBUTE_TAGS}
         self._newest = None
+        if self.color_frozen_at is not None:
+            # Re-seeded records count as older than the freeze point.
+            self.color_frozen_at = None if self.color_set_since_freeze else RECORD * 3
         self.stream.clear()
         for tag in ATTRIBUTE_TAGS:
             self.stream.extend(newest[tag])

@@ -159,7 +159,7 @@ class LightingState:
         query, a change of mode, disabling it, pushing attributes).
         """
         tracked = self.tracked()
-        if tracked:
+        if tracked and self.state.asm.color_set_since_freeze:
             color = tuple(_f32(v) for v in self.state.asm.current(1.0))
             for face, prop in tracked:
                 self.materials[face].props[prop] = color
@@ -338,8 +338,9 @@ class LightingState:
                 lights.append((i, int(directional), int(lt.spot),
                                int(lt.attenuated and not directional)))
         cm_mask = 0
-        for face, prop in self.tracked():
-            cm_mask |= 1 << (face * 5 + prop)
+        if self.state.asm.color_set_since_freeze:
+            for face, prop in self.tracked():
+                cm_mask |= 1 << (face * 5 + prop)
         if caps[0x0BA1]:  # GL_NORMALIZE
             normals = 2
         elif caps[0x803A]:  # GL_RESCALE_NORMAL

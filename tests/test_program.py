@@ -83,3 +83,66 @@ def test_compile_error_shows_the_failing_lines_and_key(backend, monkeypatch):
     marked = [line for line in text.splitlines() if line.startswith(">")]
     assert marked and "this is not glsl" in "\n".join(text.splitlines())
     assert sum(1 for line in text.splitlines() if line[:1] in (" ", ">") and ":" in line) >= 7
+
+
+def _lit_frame(gl, k):
+    gl.glLoadIdentity()
+    gl.glRotatef(7 * k, 0, 1, 0)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_LIGHT1)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, [k / 10, 0.5, 1 - k / 10, 1])
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [k - 5, 1, 2, 0])         # stays directional
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_POSITION, [1, k - 5, 2, 1])         # stays positional
+    gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, 20 + k)                 # stays a spot
+    gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_EXPONENT, k)
+    gl.glLightf(gl.GL_LIGHT1, gl.GL_LINEAR_ATTENUATION, 0.1 + k / 10)    # stays attenuated
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, [0.1 * k, 0.1, 0.1, 1])
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, [0.5, k / 10, 0.5, 1])
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 5 + k)                  # stays non-zero
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glNormal3f(0, 0, 1)
+    gl.glVertex3f(-1, -1, 0)
+    gl.glVertex3f(1, -1, 0)
+    gl.glVertex3f(0, 1, 0)
+    gl.glEnd()
+    gl.glFinish()
+
+
+def test_lighting_value_changes_never_compile(backend):
+    with fixedfunc.headless(32, 32, backend=backend) as ctx:
+        _lit_frame(gl, 1)
+        compiled = ctx.stats["compiles"]
+        for k in range(2, 10):
+            _lit_frame(gl, k)
+        assert ctx.stats["compiles"] == compiled
+        # Shape changes do compile: light 0 becomes positional...
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [0, 0, 1, 1])
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glVertex2f(-1, -1)
+        gl.glVertex2f(1, -1)
+        gl.glVertex2f(0, 1)
+        gl.glEnd()
+        gl.glFinish()
+        assert ctx.stats["compiles"] == compiled + 1
+        # ... and the same state again is a cache hit.
+        _lit_frame(gl, 3)
+        assert ctx.stats["compiles"] == compiled + 1
+    ctx.release()
+
+
+def test_lighting_keys_are_canonical(backend):
+    """Lighting off: no lighting field; light bits that cannot matter are zeroed."""
+    from fixedfunc.primitives import LINE_CLASS, TRIANGLE_CLASS
+    with fixedfunc.headless(8, 8, backend=backend) as ctx:
+        r = ctx.renderer
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        assert r._key(TRIANGLE_CLASS).lighting is None
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glLightf(gl.GL_LIGHT0, gl.GL_LINEAR_ATTENUATION, 0.5)  # directional: no effect
+        lit = r._key(TRIANGLE_CLASS).lighting
+        assert lit.lights == ((0, 1, 0, 0),) and lit.two_side == 1
+        assert r._key(LINE_CLASS).lighting.two_side == 0  # lines show the front color
+    ctx.release()
