@@ -53,13 +53,44 @@ def many_small_objects(gl, n=300):
         gl.glPopMatrix()
 
 
-SCENES = {"quads_grid": quads_grid, "many_small_objects": many_small_objects}
+def lit_spheres(gl, n=4, stacks=16, slices=24):
+    """n*n lit spheres (normal + vertex per point), Red Book style materials."""
+    import math
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [1.0, 1.0, 2.0, 0.0])
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, [1.0, 1.0, 1.0, 1.0])
+    for k in range(n * n):
+        gl.glPushMatrix()
+        gl.glTranslatef(-0.75 + 1.5 * (k % n) / (n - 1), -0.75 + 1.5 * (k // n) / (n - 1), 0)
+        gl.glScalef(0.2, 0.2, 0.2)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, [k / (n * n), 0.5, 1 - k / (n * n), 1])
+        gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 5.0 + 8 * k)
+        for i in range(stacks):
+            t0 = math.pi * i / stacks - math.pi / 2
+            t1 = t0 + math.pi / stacks
+            gl.glBegin(gl.GL_QUAD_STRIP)
+            for j in range(slices + 1):
+                p = 2 * math.pi * j / slices
+                for t in (t1, t0):
+                    x, y, z = math.cos(t) * math.cos(p), math.sin(t), math.cos(t) * math.sin(p)
+                    gl.glNormal3f(x, y, z)
+                    gl.glVertex3f(x, y, z)
+            gl.glEnd()
+        gl.glPopMatrix()
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glDisable(gl.GL_DEPTH_TEST)
+
+
+SCENES = {"quads_grid": quads_grid, "many_small_objects": many_small_objects,
+          "lit_spheres": lit_spheres}
 
 
 def _frames(gl, scene, frames):
     t0 = time.perf_counter()
     for _ in range(frames):
-        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
         scene(gl)
         gl.glFinish()
     return time.perf_counter() - t0

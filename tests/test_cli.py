@@ -4,10 +4,11 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 from PIL import Image
 
 from fixedfunc import testing
-from fixedfunc.scenes import SCENES
+from fixedfunc.scenes import DEFAULT, SCENES
 
 
 def _run(*args):
@@ -31,15 +32,19 @@ def test_console_script_is_installed():
     assert r.returncode == 0 and "backends available: egl, osmesa" in r.stdout
 
 
-def test_render_writes_the_demo_as_mesa_draws_it(tmp_path, backend):
+@pytest.mark.parametrize("scene", sorted(SCENES))
+def test_render_writes_the_demo_as_mesa_draws_it(tmp_path, backend, scene):
     out = tmp_path / "demo.png"
-    r = _run("render", str(out), "--size", "160x120", "--backend", backend)
+    args = ["render", str(out), "--size", "160x120", "--backend", backend]
+    if scene != DEFAULT:
+        args += ["--scene", scene]
+    r = _run(*args)
     assert r.returncode == 0, r.stderr
     with Image.open(out) as img:
         assert img.format == "PNG" and img.size == (160, 120)
         actual = np.asarray(img.convert("RGBA"))
-    expected = testing.render_mesa(lambda gl, glu: SCENES["cubes"](gl, glu, 160, 120), 160, 120)
-    testing.assert_images_match(expected, actual, f"cli-demo-{backend}")
+    expected = testing.render_mesa(lambda gl, glu: SCENES[scene](gl, glu, 160, 120), 160, 120)
+    testing.assert_images_match(expected, actual, f"cli-{scene}-{backend}")
 
 
 def test_render_rejects_a_bad_size(tmp_path):
