@@ -39,8 +39,8 @@ _UNIFORM_MATERIAL = ("u_mat_emission[{f}]", "u_mat_ambient[{f}]", "u_mat_diffuse
                      "u_mat_specular[{f}]", "u_mat_shininess[{f}]")
 
 # Vertex attributes in the order they are packed, with their widths.
-ATTRIBUTES = (("a_position", 4), ("a_color", 4), ("a_normal", 3), ("a_slot", 1),
-              ("a_edge", 1)) + tuple((f"a_mat{i}", 4) for i in range(10))
+ATTRIBUTES = (("a_position", 4), ("a_color", 4), ("a_normal", 3), ("a_texcoord", 4),
+              ("a_slot", 1), ("a_edge", 1)) + tuple((f"a_mat{i}", 4) for i in range(10))
 
 
 def make_key(flat, unfilled=0, points=False, lighting=None):
@@ -200,7 +200,9 @@ class Program:
             raise ShaderCompileError(format_compile_error(str(exc), sources, key)) from None
         self.key = key
         self.attributes = attributes(key)
-        self.stride = sum(w for _, w in self.attributes)
+        # Locations of the attributes the linker kept (for constant values).
+        self.locations = {name: self.mgl[name].location for name, _ in self.attributes
+                          if name in self.mgl}
         # name -> (uniform, bytes it takes).  The linker keeps an array only
         # up to its highest used element, so the size comes from GL.
         self.uniforms = {}

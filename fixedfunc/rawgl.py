@@ -37,6 +37,7 @@ _SIGNATURES = {
     "glBindFramebuffer": (None, c_uint, c_uint),
     "glReadPixels": (None, c_int, c_int, c_int, c_int, c_uint, c_uint, c_void_p),
     "glPixelStorei": (None, c_uint, c_int),
+    "glVertexAttrib4f": (None, c_uint, c_float, c_float, c_float, c_float),
     "glBlitFramebuffer": (None, c_int, c_int, c_int, c_int, c_int, c_int, c_int, c_int, c_uint, c_uint),
 }
 

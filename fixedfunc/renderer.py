@@ -11,9 +11,10 @@ import struct
 import numpy as np
 
 from . import uniforms
-from .immediate import COLOR, NORMAL
+from .immediate import COLOR, NORMAL, TEXCOORD
 from .primitives import POINT_CLASS, TRIANGLE_CLASS, decompose
 from .program import GL_FILL, LightingKey, ProgramCache, make_key
+from .sources import StreamSource
 
 GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_LIGHTING = 0x0B71, 0x0BE2, 0x0B44, 0x0B50
 GL_PROGRAM_POINT_SIZE = 0x8642
@@ -106,18 +107,35 @@ class Renderer:
 
     # -- drawing ----------------------------------------------------------
     def flush(self):
-        """Draw the pending batch, if any."""
+        """Draw the pending immediate-mode batch, if any."""
         asm = self.asm
         if not asm.segments:
             return
         try:
-            self._draw_batch()
+            batch = asm.build()
+            columns = {"a_position": batch.positions, "a_color": batch.attributes[COLOR],
+                       "a_normal": batch.attributes[NORMAL][:, :3],
+                       "a_texcoord": batch.attributes[TEXCOORD]}
+            for index, values in batch.materials.items():
+                columns[f"a_mat{index}"] = values
+            segments = [seg[:3] for seg in batch.segments]
+            columns["a_slot"] = self._slot_column(batch)
+            source = StreamSource(columns, segments, asm.vertex_material_mask)
+            self.draw(asm.batch_class, source,
+                      (self._slot_modelview, self._slot_projection), self._batch_id)
         finally:
             asm.reset()
             self._slot_count = 0
-            self._slot_modelview.clear()
-            self._slot_projection.clear()
+            self._slot_modelview = []
+            self._slot_projection = []
             self._batch_id += 1
+
+    def draw_now(self, cls, source):
+        """Draw ``source`` with the current matrices (arrays, display lists)."""
+        self.flush()
+        s = self.state
+        self._batch_id += 1
+        self.draw(cls, source, ([s.modelview.top], [s.projection.top]), self._batch_id)
 
     def matrix_slot(self):
         """The slot holding the current matrices, for the glBegin being issued.
@@ -138,58 +156,44 @@ class Renderer:
             self._slot_serial = serial
         return self._slot_count - 1
 
-    def _key(self, cls, unfilled=0):
-        """The canonical program key for drawing this batch's class."""
+    def _key(self, cls, vertex_material=0, unfilled=0):
+        """The canonical program key for drawing this primitive class now."""
         s = self.state
         lighting = None
         if s.caps[GL_LIGHTING]:
             lights, local_viewer, two_side, separate, cm, normals = \
                 s.lighting.key_fields(cls == TRIANGLE_CLASS)
-            vm = self.asm.vertex_material_mask & ~cm
+            vm = vertex_material & ~cm
             lighting = LightingKey(lights, local_viewer, two_side, separate, cm, vm, normals,
                                    int(s.lighting.shininess_is_zero(two_side, vm)))
         return make_key(s.shade_model_flat, unfilled, cls == POINT_CLASS, lighting)
 
-    def _draw_batch(self):
-        asm, s = self.asm, self.state
-        cls = asm.batch_class
-        batch = asm.build()
-        columns = {"a_position": batch.positions, "a_color": batch.attributes[COLOR],
-                   "a_normal": batch.attributes[NORMAL][:, :3]}
-        for index, values in batch.materials.items():
-            columns[f"a_mat{index}"] = values
-        key = self._key(cls)
+    def draw(self, cls, source, slots, slot_serial):
+        """Draw ``source`` as primitive class ``cls`` with the current state."""
+        s = self.state
+        key = self._key(cls, source.vertex_material_mask)
         filled = s.polygon_mode == (GL_FILL, GL_FILL)
         # llvmpipe splits quads differently when its draw pipeline is engaged
         # (unfilled polygons) than when it is not; see primitives.py.
         provoking_last = bool(key.flat or not filled)
-        parts, edge_parts = [], []
-        for mode, first, count, _ in batch.segments:
-            idx, edges = decompose(mode, count, provoking_last)
-            if not len(idx):
-                continue
-            parts.append(idx + np.uint32(first) if first else idx)
-            if edges is not None:
-                edge_parts.append(edges)
-        if not parts:
+        indices, edges = source.indices(provoking_last)
+        if indices is None:
             return  # only incomplete primitives: nothing to draw
-        indices = np.concatenate(parts) if len(parts) > 1 else parts[0]
-        columns["a_slot"] = self._slot_column(batch)
         self.batches += 1
+        self._slots, self._slots_serial = slots, slot_serial
         self._sync_draw()
         if cls != TRIANGLE_CLASS:
             self._set_cull(None)
-            self._draw(key, cls, columns, indices)
+            self._draw(key, cls, source, provoking_last, False)
             return
         front_mode, back_mode = s.polygon_mode
         culled = s.cull_face_mode if s.enabled(GL_CULL_FACE) else None
         if filled:
             self._set_cull(culled)
-            self._draw(key, cls, columns, indices)
+            self._draw(key, cls, source, provoking_last, False)
             return
         # Front and back faces differ, or are not filled: one pass per
         # distinct mode, each pass drawing only the faces in that mode.
-        edges = np.concatenate(edge_parts) if len(edge_parts) > 1 else edge_parts[0]
         drawn = {GL_FRONT: culled not in (GL_FRONT, GL_FRONT_AND_BACK),
                  GL_BACK: culled not in (GL_BACK, GL_FRONT_AND_BACK)}
         for mode in dict.fromkeys((front_mode, back_mode)):
@@ -200,13 +204,12 @@ class Renderer:
             if mode == GL_FILL:
                 other = GL_BACK if faces == [GL_FRONT] else GL_FRONT
                 self._set_cull(None if len(faces) == 2 else other)
-                self._draw(key, cls, columns, indices)
+                self._draw(key, cls, source, provoking_last, False)
             else:
                 self._set_cull(None)
                 mask = sum(_FACE_BITS[f] for f in faces)
-                unfilled = {name: np.asarray(col)[indices] for name, col in columns.items()}
-                unfilled["a_edge"] = edges.astype(np.float32).reshape(-1, 1)
-                self._draw(self._key(cls, mode), cls, unfilled, None, face_mask=mask)
+                unfilled_key = self._key(cls, source.vertex_material_mask, mode)
+                self._draw(unfilled_key, cls, source, provoking_last, True, face_mask=mask)
 
     def _slot_column(self, batch):
         """Per-vertex matrix slot numbers, from the segments' slots."""
@@ -219,16 +222,53 @@ class Renderer:
         owner = np.maximum(np.searchsorted(firsts, np.arange(n), side="right") - 1, 0)
         return slots[owner].reshape(n, 1)
 
+    def make_vao(self, program, vbo, layout, ibo):
+        """A vertex array reading ``layout`` from ``vbo`` for ``program``;
+        columns the program does not read are skipped as padding."""
+        used = {name for name, _ in program.attributes}
+        fmt, names = [], []
+        for name, width in layout:
+            if name in used:
+                fmt.append(f"{width}f")
+                names.append(name)
+            else:
+                fmt.append(f"{4 * width}x")
+        content = [(vbo, " ".join(fmt), *names)]
+        if ibo is None:
+            return self.mgl.vertex_array(program.mgl, content, skip_errors=True)
+        return self.mgl.vertex_array(program.mgl, content, ibo, index_element_size=4,
+                                     skip_errors=True)
+
+    def _constants(self, program, present):
+        """Current values for what the program reads but the source lacks."""
+        asm = self.asm
+        for name, width in program.attributes:
+            if name in present or name not in program.locations:
+                continue
+            if name == "a_slot":
+                value = (0.0, 0.0, 0.0, 1.0)
+            elif name == "a_color":
+                value = asm.current(COLOR)
+            elif name == "a_normal":
+                value = asm.current(NORMAL)[:3] + (1.0,)
+            elif name == "a_texcoord":
+                value = asm.current(TEXCOORD)
+            else:  # a material property, as the state holds it now
+                index = int(name[5:])
+                props = self.state.lighting.materials[index // 5].props[index % 5]
+                value = tuple(props) + (0.0, 0.0, 0.0, 1.0)[len(props):]
+            self.raw.glVertexAttrib4f(program.locations[name], *value)
+
     def _upload(self, program, key, face_mask):
         """Write the uniforms ``program`` needs that changed since it last had them."""
         s = self.state
         lit = key.lighting is not None
-        if self._matrices_for != (self._batch_id, lit):
-            self._matrices = uniforms.slot_matrices(self._slot_modelview, self._slot_projection,
-                                                    self.max_slots, lit)
-            self._matrices_for = (self._batch_id, lit)
+        if self._matrices_for != (self._slots_serial, lit):
+            modelviews, projections = self._slots
+            self._matrices = uniforms.slot_matrices(modelviews, projections, self.max_slots, lit)
+            self._matrices_for = (self._slots_serial, lit)
         for name, data in self._matrices.items():
-            program.set(name, self._batch_id, data)
+            program.set(name, self._slots_serial, data)
         if lit:
             if self._lighting_for != s.lighting.serial:
                 self._lighting = uniforms.lighting_values(s.lighting)
@@ -243,34 +283,12 @@ class Renderer:
             ccw = int(s.front_face == GL_CCW)
             program.set("u_front_ccw", ccw, struct.pack("i", ccw))
 
-    def _draw(self, key, cls, columns, indices, face_mask=0):
+    def _draw(self, key, cls, source, provoking_last, unfilled, face_mask=0):
         program = self.programs.get(key)
-        n = len(columns["a_position"])
-        data = np.empty((n, program.stride), np.float32)
-        col = 0
-        for name, width in program.attributes:
-            data[:, col:col + width] = columns[name]
-            col += width
-        self.vbo.orphan(data.nbytes)
-        self.vbo.write(data)
+        vao, count, present = source.bind(self, program, provoking_last, unfilled)
         self._upload(program, key, face_mask)
-        indexed = indices is not None
-        vao = program.vaos.get(indexed)
-        if vao is None:
-            fmt = " ".join(f"{w}f" for _, w in program.attributes)
-            content = [(self.vbo, fmt, *[name for name, _ in program.attributes])]
-            if indexed:
-                vao = self.mgl.vertex_array(program.mgl, content, self.ibo,
-                                            index_element_size=4, skip_errors=True)
-            else:
-                vao = self.mgl.vertex_array(program.mgl, content, skip_errors=True)
-            program.vaos[indexed] = vao
-        if indexed:
-            self.ibo.orphan(indices.nbytes)
-            self.ibo.write(indices)
-            vao.render(cls, vertices=len(indices))
-        else:
-            vao.render(cls, vertices=n)
+        self._constants(program, present)
+        vao.render(cls, vertices=count)
         self.draws += 1
 
     def release(self):
