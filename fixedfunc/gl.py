@@ -424,6 +424,113 @@ def glPopAttrib():
     _s.pop_attrib()
 
 
+# -- client vertex arrays ------------------------------------------------------
+def glVertexPointer(size, type, stride, pointer):
+    _s.array_pointer(GL_VERTEX_ARRAY, size, type, stride, pointer)
+
+
+def glNormalPointer(type, stride, pointer):
+    _s.array_pointer(GL_NORMAL_ARRAY, 3, type, stride, pointer)
+
+
+def glColorPointer(size, type, stride, pointer):
+    _s.array_pointer(GL_COLOR_ARRAY, size, type, stride, pointer)
+
+
+def glTexCoordPointer(size, type, stride, pointer):
+    _s.array_pointer(GL_TEXTURE_COORD_ARRAY, size, type, stride, pointer)
+
+
+def _pointer_helper(array, gl_type, name):
+    """PyOpenGL's glXxxPointer<t>(array): the type is fixed, the size is the
+    array's last dimension, the stride 0."""
+    import numpy as np
+
+    def helper(pointer):
+        data = np.asarray(pointer, dtype=_DTYPES[gl_type])
+        size = data.shape[-1] if data.ndim else 1
+        _s.array_pointer(array, 3 if array == GL_NORMAL_ARRAY else size, gl_type, 0, data)
+    return _alias(helper, name)
+
+
+def _register_pointer_helpers():
+    g = globals()
+    # PyOpenGL's table (OpenGL/GL/pointers.py), quirks included: the b forms
+    # of glVertexPointer and glTexCoordPointer use GL_INT and GL_BYTE.
+    table = {
+        "glVertexPointer": (GL_VERTEX_ARRAY, {"d": GL_DOUBLE, "f": GL_FLOAT, "i": GL_INT,
+                                              "b": GL_INT, "s": GL_SHORT}),
+        "glNormalPointer": (GL_NORMAL_ARRAY, {"d": GL_DOUBLE, "f": GL_FLOAT, "i": GL_INT,
+                                              "b": GL_BYTE, "s": GL_SHORT}),
+        "glColorPointer": (GL_COLOR_ARRAY, {"d": GL_DOUBLE, "f": GL_FLOAT, "i": GL_INT,
+                                            "s": GL_SHORT, "ub": GL_UNSIGNED_BYTE, "b": GL_BYTE,
+                                            "ui": GL_UNSIGNED_INT, "us": GL_UNSIGNED_SHORT}),
+        "glTexCoordPointer": (GL_TEXTURE_COORD_ARRAY, {"d": GL_DOUBLE, "f": GL_FLOAT,
+                                                       "i": GL_INT, "b": GL_BYTE,
+                                                       "s": GL_SHORT}),
+    }
+    for base, (array, types) in table.items():
+        for suffix, gl_type in types.items():
+            g[base + suffix] = _pointer_helper(array, gl_type, base + suffix)
+
+
+def glEnableClientState(cap):
+    _s.enable_client_state(cap, True)
+
+
+def glDisableClientState(cap):
+    _s.enable_client_state(cap, False)
+
+
+def glDrawArrays(mode, first, count):
+    _s.draw_arrays(mode, first, count)
+
+
+def glMultiDrawArrays(mode, first, count, drawcount):
+    _s.multi_draw_arrays(mode, list(first)[:drawcount], list(count)[:drawcount])
+
+
+def glDrawElements(mode, count, type, indices):
+    _s.draw_elements(mode, count, type, indices)
+
+
+def _elements_helper(gl_type, name):
+    import numpy as np
+
+    def helper(mode, indices):
+        data = np.asarray(indices, dtype=_DTYPES[gl_type]).reshape(-1)
+        _s.draw_elements(mode, len(data), gl_type, data)
+    return _alias(helper, name)
+
+
+def glArrayElement(i):
+    _s.array_element(i)
+
+
+def glInterleavedArrays(format, stride, pointer):
+    _s.interleaved_arrays(format, stride, pointer)
+
+
+def glPushClientAttrib(mask):
+    _s.push_client_attrib(mask)
+
+
+def glPopClientAttrib():
+    _s.pop_client_attrib()
+
+
+def _dtypes():
+    from .arrays import DTYPES
+    return DTYPES
+
+
+_DTYPES = _dtypes()
+_register_pointer_helpers()
+glDrawElementsub = _elements_helper(GL_UNSIGNED_BYTE, "glDrawElementsub")
+glDrawElementsus = _elements_helper(GL_UNSIGNED_SHORT, "glDrawElementsus")
+glDrawElementsui = _elements_helper(GL_UNSIGNED_INT, "glDrawElementsui")
+
+
 # -- enables ---------------------------------------------------------------
 def glEnable(cap):
     _s.set_capability(cap, True)

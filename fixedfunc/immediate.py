@@ -103,6 +103,18 @@ class Assembler:
         self.batch_class = PRIMITIVE_CLASS[self.mode]
         self.mode = None
 
+    _ELEMENT_TAGS = (("a_color", COLOR), ("a_normal", NORMAL), ("a_texcoord", TEXCOORD))
+
+    def emit_element(self, values):
+        """Records for one glArrayElement: attributes first, then the vertex."""
+        extend = self.stream.extend
+        for name, tag in self._ELEMENT_TAGS:
+            if name in values:
+                v = values[name]
+                extend((tag,) + v + (0.0,) * (4 - len(v)))
+        if "a_position" in values:
+            extend((VERTEX,) + values["a_position"])
+
     @property
     def pending(self):
         return bool(self.segments)

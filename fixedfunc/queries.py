@@ -21,7 +21,8 @@ import numpy as np
 from .constants import CONSTANTS as C
 from .errors import GL_INVALID_ENUM
 from .immediate import COLOR, NORMAL, TEXCOORD
-from .capabilities import (HELD_CAPS, MAX_ATTRIB_STACK_DEPTH, MAX_LIGHTS,
+from .capabilities import (HELD_CAPS, MAX_ATTRIB_STACK_DEPTH, MAX_CLIENT_ATTRIB_STACK_DEPTH,
+                           MAX_LIGHTS,
                            MAX_MODELVIEW_STACK_DEPTH,
                            MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_STACK_DEPTH,
                            RENDERED_CAPS)
@@ -95,6 +96,15 @@ def _table():
     add("GL_COLOR_MATERIAL_PARAMETER", "e", lambda s: (s.lighting.color_material_mode,))
     add("GL_MAX_ATTRIB_STACK_DEPTH", "i", lambda s: (MAX_ATTRIB_STACK_DEPTH,))
     add("GL_ATTRIB_STACK_DEPTH", "i", lambda s: (len(s.attrib_stack),))
+    for cap, prefix in ((0x8074, "GL_VERTEX_ARRAY"), (0x8075, "GL_NORMAL_ARRAY"),
+                        (0x8076, "GL_COLOR_ARRAY"), (0x8078, "GL_TEXTURE_COORD_ARRAY")):
+        add(prefix, "b", lambda s, cap=cap: (s.client.enabled[cap],))
+        if cap != 0x8075:
+            add(prefix + "_SIZE", "i", lambda s, cap=cap: (s.client.arrays[cap].size,))
+        add(prefix + "_TYPE", "e", lambda s, cap=cap: (s.client.arrays[cap].type,))
+        add(prefix + "_STRIDE", "i", lambda s, cap=cap: (s.client.arrays[cap].stride,))
+    add("GL_CLIENT_ATTRIB_STACK_DEPTH", "i", lambda s: (len(s.client.stack),))
+    add("GL_MAX_CLIENT_ATTRIB_STACK_DEPTH", "i", lambda s: (MAX_CLIENT_ATTRIB_STACK_DEPTH,))
     for name in list(RENDERED_CAPS) + HELD_CAPS:
         cap = int(C[name])
         add(name, "b", lambda s, cap=cap: (s.caps[cap],))

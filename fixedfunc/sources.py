@@ -61,16 +61,20 @@ class StreamSource:
     vertex arrays at all: the renderer gives the program the current value.
     """
 
-    def __init__(self, columns, segments, vertex_material_mask=0):
+    def __init__(self, columns, segments, vertex_material_mask=0, indexed=False):
         self.columns = columns
         self.segments = segments
         self.vertex_material_mask = vertex_material_mask
         self.present = frozenset(columns)
+        # Mesa's indexed draws (glDrawElements) split quads the draw-pipeline
+        # way even when shading smooth (measured against llvmpipe).
+        self.indexed = indexed
         self._decomposed = {}
 
     def indices(self, provoking_last):
         if provoking_last not in self._decomposed:
-            self._decomposed[provoking_last] = decompose_segments(self.segments, provoking_last)
+            self._decomposed[provoking_last] = decompose_segments(
+                self.segments, provoking_last or self.indexed)
         return self._decomposed[provoking_last]
 
     def bind(self, renderer, program, provoking_last, unfilled):

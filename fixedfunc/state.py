@@ -15,7 +15,10 @@ import math
 import struct
 import warnings
 
-from . import attribs, capabilities, queries
+import numpy as np
+
+from . import arrays, attribs, capabilities, queries
+from .arrays import ClientArrays
 from .capabilities import (MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH,
                            MAX_TEXTURE_STACK_DEPTH)
 from .constants import CONSTANTS as C
@@ -26,6 +29,7 @@ from .immediate import Assembler
 from .lighting import LightingState
 from .matrix import MatrixStack
 from .primitives import PRIMITIVE_CLASS
+from .sources import StreamSource
 
 GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE = 0x1700, 0x1701, 0x1702
 GL_FLAT, GL_SMOOTH = 0x1D00, 0x1D01
@@ -42,6 +46,7 @@ BLEND_FACTORS = frozenset(int(C[n]) for n in (
     "GL_CONSTANT_ALPHA", "GL_ONE_MINUS_CONSTANT_ALPHA", "GL_SRC_ALPHA_SATURATE"))
 CLEAR_BITS = 0x4000 | 0x0100 | 0x0400 | 0x0200  # color, depth, stencil, accum
 FACES = (GL_FRONT, GL_BACK, GL_FRONT_AND_BACK)
+ELEMENT_TYPES = (0x1401, 0x1403, 0x1405)  # GL_UNSIGNED_BYTE, _SHORT, _INT
 
 # Mesa's glReadPixels checks: what GL 2.1 defines, so the error matches even
 # where fixedfunc cannot (yet) deliver the pixels.
@@ -98,6 +103,7 @@ class State:
         self.light, self.get_light = lt.light, lt.get_light
         self.light_model, self.color_material = lt.light_model, lt.color_material
         self.material, self.get_material = lt.material, lt.get_material
+        self.client = ClientArrays(self)
         self._warned = set()
         self.viewport = (0, 0, width, height)
         self.max_viewport = (16384, 16384)
@@ -190,6 +196,8 @@ class State:
         self.caps[cap] = on
 
     def is_enabled(self, cap):
+        if cap in self.client.enabled:
+            return 1 if self.client.enabled[cap] else 0
         if cap not in self.caps:
             self.error(GL_INVALID_ENUM)
             return 0
@@ -303,6 +311,67 @@ class State:
     def end(self):
         return self.error(GL_INVALID_OPERATION)  # glEnd without glBegin
 
+    # -- client arrays ------------------------------------------------------
+    def array_pointer(self, array, size, type_, stride, pointer):
+        self.client.set_pointer(array, size, type_, stride, pointer)
+
+    def enable_client_state(self, cap, on):
+        self.client.enable(cap, on)
+
+    def interleaved_arrays(self, fmt, stride, pointer):
+        arrays.set_interleaved(self.client, fmt, stride, pointer)
+
+    def push_client_attrib(self, mask):
+        self.client.push(int(mask))
+
+    def pop_client_attrib(self):
+        self.client.pop()
+
+    def _draw_vertices(self, mode, indices, indexed=False):
+        """Draw the enabled arrays' elements ``indices`` as one primitive."""
+        if not self.client.enabled[arrays.GL_VERTEX_ARRAY]:
+            return  # GL draws nothing without the vertex array
+        columns = self.client.columns(indices)
+        self.renderer.draw_now(PRIMITIVE_CLASS[mode], StreamSource(
+            columns, [(int(mode), 0, len(indices))], indexed=indexed))
+
+    def draw_arrays(self, mode, first, count):
+        if mode not in PRIMITIVE_CLASS:
+            return self.error(GL_INVALID_ENUM)
+        if count < 0:
+            return self.error(GL_INVALID_VALUE)
+        # A negative first is no GL error in Mesa; reading before the array
+        # is an IndexError here (see arrays.Array.fetch).
+        self._draw_vertices(mode, np.arange(first, first + count))
+
+    def multi_draw_arrays(self, mode, firsts, counts):
+        if mode not in PRIMITIVE_CLASS:
+            return self.error(GL_INVALID_ENUM)
+        if any(c < 0 for c in counts):
+            return self.error(GL_INVALID_VALUE)
+        for first, count in zip(firsts, counts):
+            self._draw_vertices(mode, np.arange(first, first + count))
+
+    def draw_elements(self, mode, count, type_, indices):
+        if mode not in PRIMITIVE_CLASS or type_ not in ELEMENT_TYPES:
+            return self.error(GL_INVALID_ENUM)
+        if count < 0:
+            return self.error(GL_INVALID_VALUE)
+        picked = arrays.as_client_array(indices, type_).reshape(-1)
+        if isinstance(indices, (bytes, bytearray, memoryview)):
+            picked = picked.view(arrays.DTYPES[type_])
+        if len(picked) < count:
+            raise IndexError(f"glDrawElements: count is {count} but only {len(picked)} "
+                             "indices were given; nothing was drawn")
+        self._draw_vertices(mode, picked[:count].astype(np.int64), indexed=True)
+
+    def array_element(self, i):
+        """glArrayElement outside glBegin/glEnd: the attribute arrays set the
+        current values (the vertex array, if on, has no effect)."""
+        values = self.client.element(i)
+        values.pop("a_position", None)
+        self.asm.emit_element(values)
+
     # -- the attribute stack ------------------------------------------------
     def push_attrib(self, mask):
         attribs.push(self, int(mask))
@@ -365,7 +434,8 @@ class InsideBeginEnd:
     Every call GL does not allow there records GL_INVALID_OPERATION and
     does nothing else (GL 2.1 section 2.6.3).  The vertex attribute calls
     never reach the state, so only the other allowed calls are defined here:
-    glEnd and glMaterial (and, as they arrive, glEdgeFlag and glCallList).
+    glEnd, glMaterial and glArrayElement (and, as they arrive, glEdgeFlag
+    and glCallList).
     """
 
     def __init__(self, state):
@@ -378,6 +448,10 @@ class InsideBeginEnd:
 
     def material(self, face, pname, params):
         self.outside.lighting.material_inside(face, pname, params)
+
+    def array_element(self, i):
+        """glArrayElement: one vertex from the enabled arrays."""
+        self.outside.asm.emit_element(self.outside.client.element(i))
 
     def __getattr__(self, name):
         if name.startswith("__"):

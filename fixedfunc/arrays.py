@@ -1,0 +1,244 @@
+"""Client vertex arrays (GL 2.1 section 2.8): pointers, enables, fetching.
+
+The arrays live in client memory, as in GL: a pointer call keeps a reference
+to the caller's numpy array (converted to the declared type only when it is
+not that type already, as PyOpenGL does), and a draw reads it then.  Every
+read is bounds-checked: an index past the end of an array raises IndexError
+instead of reading past it.
+"""
+import numpy as np
+
+from .capabilities import MAX_CLIENT_ATTRIB_STACK_DEPTH
+from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
+
+GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT = 0x1400, 0x1401, 0x1402, 0x1403
+GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE = 0x1404, 0x1405, 0x1406, 0x140A
+DTYPES = {GL_BYTE: np.int8, GL_UNSIGNED_BYTE: np.uint8, GL_SHORT: np.int16,
+          GL_UNSIGNED_SHORT: np.uint16, GL_INT: np.int32, GL_UNSIGNED_INT: np.uint32,
+          GL_FLOAT: np.float32, GL_DOUBLE: np.float64}
+# Normalized integer colors and normals map c to [-1, 1] / [0, 1].
+UNSIGNED_MAX = {GL_UNSIGNED_BYTE: 255.0, GL_UNSIGNED_SHORT: 65535.0,
+                GL_UNSIGNED_INT: 4294967295.0}
+SIGNED_MAX = {GL_BYTE: 127.0, GL_SHORT: 32767.0, GL_INT: 2147483647.0}
+
+GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY = 0x8074, 0x8075, 0x8076
+GL_INDEX_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_EDGE_FLAG_ARRAY = 0x8077, 0x8078, 0x8079
+GL_FOG_COORD_ARRAY, GL_SECONDARY_COLOR_ARRAY = 0x8457, 0x845E
+CLIENT_CAPS = (GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_INDEX_ARRAY,
+               GL_TEXTURE_COORD_ARRAY, GL_EDGE_FLAG_ARRAY, GL_FOG_COORD_ARRAY,
+               GL_SECONDARY_COLOR_ARRAY)
+
+# array -> (allowed sizes, allowed types, default size for "size" queries)
+SPECS = {
+    GL_VERTEX_ARRAY: ((2, 3, 4), (GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE), 4),
+    GL_NORMAL_ARRAY: ((3,), (GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE), 3),
+    GL_COLOR_ARRAY: ((3, 4), tuple(DTYPES), 4),
+    GL_TEXTURE_COORD_ARRAY: ((1, 2, 3, 4), (GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE), 4),
+}
+# What a missing component reads as (GL 2.1 section 2.8).
+FILL = {GL_VERTEX_ARRAY: (0.0, 0.0, 0.0, 1.0), GL_NORMAL_ARRAY: (0.0, 0.0, 0.0, 0.0),
+        GL_COLOR_ARRAY: (0.0, 0.0, 0.0, 1.0), GL_TEXTURE_COORD_ARRAY: (0.0, 0.0, 0.0, 1.0)}
+COLUMN = {GL_VERTEX_ARRAY: "a_position", GL_NORMAL_ARRAY: "a_normal",
+          GL_COLOR_ARRAY: "a_color", GL_TEXTURE_COORD_ARRAY: "a_texcoord"}
+
+
+class Array:
+    __slots__ = ("size", "type", "stride", "data", "normalized")
+
+    def __init__(self, size, type_):
+        self.size, self.type, self.stride = size, type_, 0
+        self.data = None  # the caller's array, as bytes-compatible numpy
+        self.normalized = False
+
+    def copy(self):
+        other = Array(self.size, self.type)
+        other.stride, other.data, other.normalized = self.stride, self.data, self.normalized
+        return other
+
+    @property
+    def element_bytes(self):
+        return self.size * np.dtype(DTYPES[self.type]).itemsize
+
+    def count(self):
+        """How many elements the array holds."""
+        if self.data is None:
+            return 0
+        nbytes = self.data.nbytes
+        step = self.stride or self.element_bytes
+        return 0 if nbytes < self.element_bytes else (nbytes - self.element_bytes) // step + 1
+
+    def fetch(self, indices, what):
+        """Elements ``indices`` as float32 (n, size), bounds-checked."""
+        if self.data is None:
+            raise ValueError(f"{what} is enabled but has no data: call its pointer function")
+        n = self.count()
+        if len(indices) and (int(indices.max()) >= n or int(indices.min()) < 0):
+            if int(indices.min()) < 0:
+                raise IndexError(f"vertex {int(indices.min())} is before the start of the "
+                                 f"{what}; nothing was drawn")
+            raise IndexError(f"vertex {int(indices.max())} is past the end of the {what} "
+                             f"({n} elements); nothing was drawn")
+        raw = np.frombuffer(self.data, np.uint8) if not isinstance(self.data, np.ndarray) \
+            else self.data.reshape(-1).view(np.uint8)
+        step = self.stride or self.element_bytes
+        rows = np.lib.stride_tricks.as_strided(raw, shape=(n, self.element_bytes),
+                                               strides=(step, 1), writeable=False)
+        picked = np.ascontiguousarray(rows[indices]).view(DTYPES[self.type])
+        values = picked.reshape(len(indices), self.size).astype(np.float32)
+        if self.normalized and self.type in UNSIGNED_MAX:
+            values /= np.float32(UNSIGNED_MAX[self.type])
+        elif self.normalized and self.type in SIGNED_MAX:
+            values = np.maximum(values / np.float32(SIGNED_MAX[self.type]), np.float32(-1.0))
+        return values
+
+
+def as_client_array(pointer, type_):
+    """The caller's data as a numpy array of ``type_`` (no copy when it is one).
+
+    bytes-like objects are taken as raw memory, as C would.
+    """
+    if isinstance(pointer, (bytes, bytearray, memoryview)):
+        return np.frombuffer(pointer, np.uint8)
+    if pointer is None or isinstance(pointer, int):
+        raise TypeError("fixedfunc has no buffer objects: pass the vertex data itself "
+                        "(a numpy array or a sequence), not an offset")
+    return np.ascontiguousarray(pointer, dtype=DTYPES[type_])
+
+
+class ClientArrays:
+    """The client array state of one context."""
+
+    def __init__(self, state):
+        self.state = state
+        self.arrays = {a: Array(spec[2], GL_FLOAT) for a, spec in SPECS.items()}
+        self.arrays[GL_COLOR_ARRAY].normalized = True
+        self.arrays[GL_NORMAL_ARRAY].normalized = True
+        self.enabled = {cap: False for cap in CLIENT_CAPS}
+        self.stack = []
+
+    def set_pointer(self, array, size, type_, stride, pointer):
+        sizes, types, _ = SPECS[array]
+        if stride < 0:
+            return self.state.error(GL_INVALID_VALUE)
+        if type_ not in types:
+            return self.state.error(GL_INVALID_ENUM)
+        if size not in sizes:
+            return self.state.error(GL_INVALID_VALUE)
+        data = as_client_array(pointer, type_)
+        a = self.arrays[array]
+        a.size, a.type, a.stride, a.data = int(size), int(type_), int(stride), data
+
+    def enable(self, cap, on):
+        if cap not in self.enabled:
+            return self.state.error(GL_INVALID_ENUM)
+        self.enabled[cap] = bool(on)
+
+    def columns(self, indices):
+        """Columns for the vertices ``indices`` of the enabled arrays.
+
+        Attributes whose array is off are left out: they take the current
+        value, as GL says.
+        """
+        indices = np.asarray(indices, np.int64)
+        out = {}
+        for cap, name in COLUMN.items():
+            if not self.enabled[cap]:
+                continue
+            a = self.arrays[cap]
+            values = a.fetch(indices, _ARRAY_NAMES[cap])
+            width = 3 if cap == GL_NORMAL_ARRAY else 4
+            if values.shape[1] < width:
+                fill = np.tile(np.array(FILL[cap][values.shape[1]:width], np.float32),
+                               (len(values), 1))
+                values = np.hstack([values, fill])
+            out[name] = values
+        return out
+
+    def element(self, i):
+        """glArrayElement's values: {column: tuple} for the enabled arrays."""
+        return {name: tuple(float(v) for v in values[0])
+                for name, values in self.columns(np.array([i])).items()}
+
+    # -- glPushClientAttrib / glPopClientAttrib ---------------------------------
+    def push(self, mask):
+        if len(self.stack) >= MAX_CLIENT_ATTRIB_STACK_DEPTH:
+            return self.state.error(GL_STACK_OVERFLOW)
+        saved = None
+        if mask & 0x2:  # GL_CLIENT_VERTEX_ARRAY_BIT
+            saved = ({k: a.copy() for k, a in self.arrays.items()}, dict(self.enabled))
+        self.stack.append(saved)
+
+    def pop(self):
+        if not self.stack:
+            return self.state.error(GL_STACK_UNDERFLOW)
+        saved = self.stack.pop()
+        if saved is not None:
+            arrays, enabled = saved
+            self.arrays = arrays
+            self.enabled = enabled
+
+
+_ARRAY_NAMES = {GL_VERTEX_ARRAY: "vertex array", GL_NORMAL_ARRAY: "normal array",
+                GL_COLOR_ARRAY: "color array", GL_TEXTURE_COORD_ARRAY: "texture coordinate array"}
+
+# glInterleavedArrays formats (GL 2.1 table 2.5): texcoord size, color size
+# and type, normal?, vertex size.
+_F, _UB = GL_FLOAT, GL_UNSIGNED_BYTE
+INTERLEAVED = {
+    0x2A20: (0, 0, None, False, 2),  # GL_V2F
+    0x2A21: (0, 0, None, False, 3),  # GL_V3F
+    0x2A22: (0, 4, _UB, False, 2),  # GL_C4UB_V2F
+    0x2A23: (0, 4, _UB, False, 3),  # GL_C4UB_V3F
+    0x2A24: (0, 3, _F, False, 3),  # GL_C3F_V3F
+    0x2A25: (0, 0, None, True, 3),  # GL_N3F_V3F
+    0x2A26: (0, 4, _F, True, 3),  # GL_C4F_N3F_V3F
+    0x2A27: (2, 0, None, False, 3),  # GL_T2F_V3F
+    0x2A28: (4, 0, None, False, 4),  # GL_T4F_V4F
+    0x2A29: (2, 4, _UB, False, 3),  # GL_T2F_C4UB_V3F
+    0x2A2A: (2, 3, _F, False, 3),  # GL_T2F_C3F_V3F
+    0x2A2B: (2, 0, None, True, 3),  # GL_T2F_N3F_V3F
+    0x2A2C: (2, 4, _F, True, 3),  # GL_T2F_C4F_N3F_V3F
+    0x2A2D: (4, 4, _F, True, 4),  # GL_T4F_C4F_N3F_V4F
+}
+
+
+def interleaved_layout(fmt):
+    """(arrays to enable with (size, type, byte offset), default stride)."""
+    tex, csize, ctype, normal, vsize = INTERLEAVED[fmt]
+    offset = 0
+    layout = {}
+    if tex:
+        layout[GL_TEXTURE_COORD_ARRAY] = (tex, GL_FLOAT, offset)
+        offset += 4 * tex
+    if csize:
+        layout[GL_COLOR_ARRAY] = (csize, ctype, offset)
+        offset += csize * (1 if ctype == _UB else 4)
+    if normal:
+        layout[GL_NORMAL_ARRAY] = (3, GL_FLOAT, offset)
+        offset += 12
+    layout[GL_VERTEX_ARRAY] = (vsize, GL_FLOAT, offset)
+    offset += 4 * vsize
+    return layout, offset
+
+
+def set_interleaved(client, fmt, stride, pointer):
+    if stride < 0:
+        return client.state.error(GL_INVALID_VALUE)
+    if fmt not in INTERLEAVED:
+        return client.state.error(GL_INVALID_ENUM)
+    layout, size = interleaved_layout(fmt)
+    if isinstance(pointer, np.ndarray):
+        raw = np.ascontiguousarray(pointer).reshape(-1).view(np.uint8)
+    else:
+        raw = as_client_array(pointer, GL_FLOAT).reshape(-1).view(np.uint8)
+    stride = stride or size
+    for cap in (GL_EDGE_FLAG_ARRAY, GL_INDEX_ARRAY, GL_FOG_COORD_ARRAY, GL_SECONDARY_COLOR_ARRAY):
+        client.enabled[cap] = False
+    for cap in SPECS:
+        on = cap in layout
+        client.enabled[cap] = on
+        if on:
+            n, type_, offset = layout[cap]
+            a = client.arrays[cap]
+            a.size, a.type, a.stride = n, type_, stride
+            a.data = raw[offset:]
