@@ -43,10 +43,14 @@ def _bind(ctx):
         _ctx = _s = _NONE
         _emit = _no_context
         return
-    state = ctx.state
     _ctx = ctx
-    _s = state if state.asm.mode is None else state.inside
-    _emit = state.asm.stream.extend
+    _s, _emit = ctx.state.dispatch()
+
+
+def _rebind():
+    """After a call that may change who gl calls talk to (display lists)."""
+    global _s, _emit
+    _s, _emit = _ctx.state.dispatch()
 
 
 def _alias(func, name):
@@ -529,6 +533,74 @@ _register_pointer_helpers()
 glDrawElementsub = _elements_helper(GL_UNSIGNED_BYTE, "glDrawElementsub")
 glDrawElementsus = _elements_helper(GL_UNSIGNED_SHORT, "glDrawElementsus")
 glDrawElementsui = _elements_helper(GL_UNSIGNED_INT, "glDrawElementsui")
+
+
+# -- display lists -----------------------------------------------------------
+def glNewList(list, mode):
+    if _s.new_list(list, mode):
+        _rebind()  # from now on the gl calls are recorded
+
+
+def glEndList():
+    if _s.end_list():
+        _rebind()
+
+
+def glCallList(list):
+    _s.call_list(list)
+    _rebind()  # a list may open or close a glBegin
+
+
+def glCallLists(*args):
+    """glCallLists(lists) as PyOpenGL takes it (a sequence, or bytes), or the
+    C form glCallLists(n, type, lists)."""
+    import numpy as np
+    if len(args) == 1:
+        lists = args[0]
+        names = np.frombuffer(lists, np.uint8) if isinstance(lists, (bytes, bytearray)) \
+            else np.asarray(lists, np.int64).reshape(-1)
+    elif len(args) == 3:
+        n, type_, lists = args
+        names = _call_lists_names(n, type_, lists)
+        if names is None:
+            return
+    else:
+        raise TypeError("glCallLists(lists) or glCallLists(n, type, lists)")
+    _s.call_lists([int(v) for v in names])
+    _rebind()
+
+
+def _call_lists_names(n, type_, lists):
+    import numpy as np
+    if n < 0:
+        return _s.error(GL_INVALID_VALUE)
+    raw = np.frombuffer(lists, np.uint8) if isinstance(lists, (bytes, bytearray)) else None
+    if type_ in _DTYPES and type_ != GL_DOUBLE:
+        data = raw.view(_DTYPES[type_]) if raw is not None else np.asarray(lists, _DTYPES[type_])
+        return data.reshape(-1)[:n].astype(np.int64)
+    widths = {int(GL_2_BYTES): 2, int(GL_3_BYTES): 3, int(GL_4_BYTES): 4}
+    if type_ in widths:
+        w = widths[int(type_)]
+        b = raw if raw is not None else np.asarray(lists, np.uint8).reshape(-1)
+        b = b[: n * w].reshape(n, w).astype(np.int64)
+        return sum(b[:, k] << (8 * (w - 1 - k)) for k in range(w))
+    return _s.error(GL_INVALID_ENUM)
+
+
+def glGenLists(range):
+    return _s.gen_lists(range)
+
+
+def glDeleteLists(list, range):
+    _s.delete_lists(list, range)
+
+
+def glIsList(list):
+    return _s.is_list(list)
+
+
+def glListBase(base):
+    _s.list_base(base)
 
 
 # -- enables ---------------------------------------------------------------

@@ -36,6 +36,20 @@ DEFAULTS = {
 }
 
 
+_ELEMENT_TAGS = (("a_color", COLOR), ("a_normal", NORMAL), ("a_texcoord", TEXCOORD))
+
+
+def emit_element(stream, values):
+    """Records for one glArrayElement: attributes first, then the vertex."""
+    extend = stream.extend
+    for name, tag in _ELEMENT_TAGS:
+        if name in values:
+            v = values[name]
+            extend((tag,) + v + (0.0,) * (4 - len(v)))
+    if "a_position" in values:
+        extend((VERTEX,) + values["a_position"])
+
+
 class Batch:
     """One batch as arrays: what the renderer draws."""
 
@@ -103,17 +117,8 @@ class Assembler:
         self.batch_class = PRIMITIVE_CLASS[self.mode]
         self.mode = None
 
-    _ELEMENT_TAGS = (("a_color", COLOR), ("a_normal", NORMAL), ("a_texcoord", TEXCOORD))
-
     def emit_element(self, values):
-        """Records for one glArrayElement: attributes first, then the vertex."""
-        extend = self.stream.extend
-        for name, tag in self._ELEMENT_TAGS:
-            if name in values:
-                v = values[name]
-                extend((tag,) + v + (0.0,) * (4 - len(v)))
-        if "a_position" in values:
-            extend((VERTEX,) + values["a_position"])
+        emit_element(self.stream, values)
 
     @property
     def pending(self):

@@ -22,7 +22,7 @@ from .constants import CONSTANTS as C
 from .errors import GL_INVALID_ENUM
 from .immediate import COLOR, NORMAL, TEXCOORD
 from .capabilities import (HELD_CAPS, MAX_ATTRIB_STACK_DEPTH, MAX_CLIENT_ATTRIB_STACK_DEPTH,
-                           MAX_LIGHTS,
+                           MAX_LIGHTS, MAX_LIST_NESTING,
                            MAX_MODELVIEW_STACK_DEPTH,
                            MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_STACK_DEPTH,
                            RENDERED_CAPS)
@@ -103,6 +103,10 @@ def _table():
             add(prefix + "_SIZE", "i", lambda s, cap=cap: (s.client.arrays[cap].size,))
         add(prefix + "_TYPE", "e", lambda s, cap=cap: (s.client.arrays[cap].type,))
         add(prefix + "_STRIDE", "i", lambda s, cap=cap: (s.client.arrays[cap].stride,))
+    add("GL_LIST_BASE", "i", lambda s: (s.lists.base,))
+    add("GL_LIST_INDEX", "i", lambda s: (s.lists.recorder.name if s.lists.recorder else 0,))
+    add("GL_LIST_MODE", "e", lambda s: (s.lists.recorder.mode if s.lists.recorder else 0,))
+    add("GL_MAX_LIST_NESTING", "i", lambda s: (MAX_LIST_NESTING,))
     add("GL_CLIENT_ATTRIB_STACK_DEPTH", "i", lambda s: (len(s.client.stack),))
     add("GL_MAX_CLIENT_ATTRIB_STACK_DEPTH", "i", lambda s: (MAX_CLIENT_ATTRIB_STACK_DEPTH,))
     for name in list(RENDERED_CAPS) + HELD_CAPS:

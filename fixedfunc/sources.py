@@ -61,20 +61,21 @@ class StreamSource:
     vertex arrays at all: the renderer gives the program the current value.
     """
 
-    def __init__(self, columns, segments, vertex_material_mask=0, indexed=False):
+    def __init__(self, columns, segments, vertex_material_mask=0, quads_split_last=False):
         self.columns = columns
         self.segments = segments
         self.vertex_material_mask = vertex_material_mask
         self.present = frozenset(columns)
-        # Mesa's indexed draws (glDrawElements) split quads the draw-pipeline
-        # way even when shading smooth (measured against llvmpipe).
-        self.indexed = indexed
+        # Mesa's indexed draws (glDrawElements) and display lists split quads
+        # the provoking-last way even when shading smooth (measured against
+        # llvmpipe; see primitives.py).
+        self.quads_split_last = quads_split_last
         self._decomposed = {}
 
     def indices(self, provoking_last):
         if provoking_last not in self._decomposed:
             self._decomposed[provoking_last] = decompose_segments(
-                self.segments, provoking_last or self.indexed)
+                self.segments, provoking_last or self.quads_split_last)
         return self._decomposed[provoking_last]
 
     def bind(self, renderer, program, provoking_last, unfilled):
@@ -115,8 +116,9 @@ class StaticSource:
     and the renderer supplies the current value when it draws.
     """
 
-    def __init__(self, mgl, columns, segments, vertex_material_mask=0):
+    def __init__(self, mgl, columns, segments, vertex_material_mask=0, quads_split_last=True):
         self.mgl = mgl
+        self.quads_split_last = quads_split_last
         self.segments = segments
         self.vertex_material_mask = vertex_material_mask
         self.present = frozenset(columns)
@@ -131,7 +133,8 @@ class StaticSource:
     def indices(self, provoking_last):
         entry = self._indices.get(provoking_last)
         if entry is None:
-            indices, edges = decompose_segments(self.segments, provoking_last)
+            indices, edges = decompose_segments(self.segments,
+                                                provoking_last or self.quads_split_last)
             ibo = self.mgl.buffer(indices.tobytes()) if indices is not None else None
             entry = self._indices[provoking_last] = (indices, edges, ibo)
         return entry[0], entry[1]

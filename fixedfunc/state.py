@@ -19,6 +19,7 @@ import numpy as np
 
 from . import arrays, attribs, capabilities, queries
 from .arrays import ClientArrays
+from .dlist import DisplayLists
 from .capabilities import (MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH,
                            MAX_TEXTURE_STACK_DEPTH)
 from .constants import CONSTANTS as C
@@ -104,6 +105,7 @@ class State:
         self.light_model, self.color_material = lt.light_model, lt.color_material
         self.material, self.get_material = lt.material, lt.get_material
         self.client = ClientArrays(self)
+        self.lists = DisplayLists(self)
         self._warned = set()
         self.viewport = (0, 0, width, height)
         self.max_viewport = (16384, 16384)
@@ -333,7 +335,7 @@ class State:
             return  # GL draws nothing without the vertex array
         columns = self.client.columns(indices)
         self.renderer.draw_now(PRIMITIVE_CLASS[mode], StreamSource(
-            columns, [(int(mode), 0, len(indices))], indexed=indexed))
+            columns, [(int(mode), 0, len(indices))], quads_split_last=indexed))
 
     def draw_arrays(self, mode, first, count):
         if mode not in PRIMITIVE_CLASS:
@@ -371,6 +373,60 @@ class State:
         values = self.client.element(i)
         values.pop("a_position", None)
         self.asm.emit_element(values)
+
+    def compile_arrays(self, method, args):
+        """A glDrawArrays/glDrawElements met while compiling a list: checked
+        now, its vertices read now.  (mode, columns), or None."""
+        if method == "draw_arrays":
+            mode, first, count = args
+            if mode not in PRIMITIVE_CLASS:
+                return self.error(GL_INVALID_ENUM)
+            if count < 0:
+                return self.error(GL_INVALID_VALUE)
+            indices = np.arange(first, first + count)
+        else:
+            mode, count, type_, indices = args
+            if mode not in PRIMITIVE_CLASS or type_ not in ELEMENT_TYPES:
+                return self.error(GL_INVALID_ENUM)
+            if count < 0:
+                return self.error(GL_INVALID_VALUE)
+            indices = arrays.as_client_array(indices, type_).reshape(-1)[:count].astype(np.int64)
+        if not self.client.enabled[arrays.GL_VERTEX_ARRAY] or not len(indices):
+            return None
+        return int(mode), self.client.columns(indices)
+
+    # -- display lists ------------------------------------------------------
+    def dispatch(self):
+        """(what the gl functions call, where vertex records go) right now."""
+        recorder = self.lists.recorder
+        if recorder is not None:
+            return recorder, recorder.stream.extend
+        target = self if self.asm.mode is None else self.inside
+        return target, self.asm.stream.extend
+
+    def new_list(self, name, mode):
+        return self.lists.new(name, mode)
+
+    def end_list(self):
+        return self.error(GL_INVALID_OPERATION)  # not compiling a list
+
+    def call_list(self, name):
+        self.lists.call(name)
+
+    def call_lists(self, names):
+        self.lists.call_many(names)
+
+    def gen_lists(self, count):
+        return self.lists.gen(count)
+
+    def delete_lists(self, first, count):
+        self.lists.delete(first, count)
+
+    def is_list(self, name):
+        return self.lists.is_list(name)
+
+    def list_base(self, base):
+        self.lists.list_base(base)
 
     # -- the attribute stack ------------------------------------------------
     def push_attrib(self, mask):
@@ -434,8 +490,8 @@ class InsideBeginEnd:
     Every call GL does not allow there records GL_INVALID_OPERATION and
     does nothing else (GL 2.1 section 2.6.3).  The vertex attribute calls
     never reach the state, so only the other allowed calls are defined here:
-    glEnd, glMaterial and glArrayElement (and, as they arrive, glEdgeFlag
-    and glCallList).
+    glEnd, glMaterial, glArrayElement and glCallList(s) (and, as they
+    arrive, glEdgeFlag and glEvalCoord).
     """
 
     def __init__(self, state):
@@ -452,6 +508,12 @@ class InsideBeginEnd:
     def array_element(self, i):
         """glArrayElement: one vertex from the enabled arrays."""
         self.outside.asm.emit_element(self.outside.client.element(i))
+
+    def call_list(self, name):
+        self.outside.lists.call(name)
+
+    def call_lists(self, names):
+        self.outside.lists.call_many(names)
 
     def __getattr__(self, name):
         if name.startswith("__"):

@@ -1,0 +1,391 @@
+"""Display lists (GL 2.1 section 5.4).
+
+While a list is being compiled, the gl functions talk to a
+:class:`ListRecorder` instead of the state.  It records each command in
+order; commands GL never compiles (queries, client-array state, list
+management, glFinish...) run at once instead.  Vertices go into the
+recorder's own command stream, in the assembler's record format.
+
+At glEndList the recording is compiled: runs of glBegin/glEnd pairs with no
+state change between them become one *geometry chunk*, built once into a
+:class:`~fixedfunc.sources.StaticSource` on the GPU, so calling the list
+costs no Python work per vertex.  Attributes the chunk never sets take the
+value current when the list is called (a vertex attribute constant), and
+after the chunk the state's current values are those it left, as if its
+commands had run.  A chunk that cannot be prebuilt (a primitive left open
+across the list's end, glMaterial between glBegin and glEnd, a color set
+only after some vertices) is replayed through the assembler instead, which
+is what GL does anyway.
+"""
+import numpy as np
+
+from .capabilities import MAX_LIST_NESTING
+from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
+from .immediate import ATTRIBUTE_TAGS, RECORD, VERTEX, Assembler, emit_element
+from .primitives import PRIMITIVE_CLASS
+from .sources import StaticSource
+
+GL_COMPILE, GL_COMPILE_AND_EXECUTE = 0x1300, 0x1301
+
+# State methods GL never compiles into a list: they act when called.
+IMMEDIATE = frozenset({
+    "get", "get_light_values", "get_material_values", "get_error", "is_enabled",
+    "get_string", "read_pixels", "finish", "flush", "array_pointer", "enable_client_state",
+    "interleaved_arrays", "push_client_attrib", "pop_client_attrib", "gen_lists",
+    "delete_lists", "is_list",
+})
+
+_STATE, _CALL, _CALL_LISTS, _CHUNK, _ARRAYS = range(5)
+
+
+class Chunk:
+    """Recorded immediate-mode geometry between two state commands."""
+
+    def __init__(self, start):
+        self.start = start  # first record of the chunk in the recorder's stream
+        self.events = []  # ("begin", mode, record index) / ("end", record index) /
+        #                   ("material", record index, face, pname, params)
+        self.open = None  # mode of a glBegin not yet matched by glEnd
+        self.cls = None
+        self.static = None  # a StaticSource, when it could be prebuilt
+        self.finals = ()  # records that set the current values after the chunk
+        self.records = None  # float32 (n, 5): the stream, for replay
+
+    def mixes(self, mode):
+        """Whether a glBegin of ``mode`` cannot join this chunk's draw."""
+        return self.cls is not None and PRIMITIVE_CLASS.get(mode) != self.cls
+
+    def compile(self, mgl, stream):
+        """Take the chunk's records out of ``stream`` (flat) and prebuild."""
+        # Event positions become relative to the chunk.
+        s0 = self.start
+        self.events = [(e[0], e[1], e[2] - s0) if e[0] == "begin" else
+                       (e[0], e[1] - s0) + tuple(e[2:]) for e in self.events]
+        self.records = np.array(stream, np.float32).reshape(-1, RECORD) if stream else \
+            np.zeros((0, RECORD), np.float32)
+        finals = []
+        for tag in ATTRIBUTE_TAGS:
+            for i in range(len(stream) - RECORD, -1, -RECORD):
+                if stream[i] == tag:
+                    finals.append(tuple(stream[i:i + RECORD]))
+                    break
+        self.finals = tuple(finals)
+        if self._prebuildable():
+            self.static = self._build(mgl)
+
+    def _prebuildable(self):
+        if self.open is not None or any(e[0] == "material" for e in self.events):
+            return False
+        if not self.events or self.cls is None:
+            return False
+        # Every vertex inside a glBegin/glEnd, and each attribute either set
+        # before the first vertex or never.
+        tags = self.records[:, 0]
+        inside = np.zeros(len(tags), bool)
+        begin = None
+        for event in self.events:
+            if event[0] == "begin":
+                begin = event[2]
+            elif event[0] == "end":
+                inside[begin:event[1]] = True
+        vertices = np.flatnonzero(tags == VERTEX)
+        if not len(vertices) or not inside[vertices].all():
+            return False
+        first_vertex = vertices[0]
+        for tag in ATTRIBUTE_TAGS:
+            hits = np.flatnonzero(tags == tag)
+            if len(hits) and hits[0] > first_vertex:
+                return False
+        return True
+
+    def _build(self, mgl):
+        asm = Assembler()
+        asm.stream[:] = []  # no seeds: unset attributes are left out below
+        tags = self.records[:, 0]
+        # Seed each attribute the chunk sets with its first value, so the
+        # assembler's forward fill has a value for every vertex.
+        seeds = []
+        present = []
+        for tag in ATTRIBUTE_TAGS:
+            hits = np.flatnonzero(tags == tag)
+            if len(hits):
+                seeds.extend(self.records[hits[0]].tolist())
+                present.append(tag)
+            else:
+                seeds.extend((tag,) + _NEUTRAL[tag])
+        offset = len(seeds) // RECORD
+        asm.stream.extend(seeds)
+        asm.stream.extend(self.records.reshape(-1).tolist())
+        for event in self.events:
+            if event[0] == "begin":
+                mode, start = event[1], event[2] + offset
+            elif event[0] == "end":
+                asm.segments.append((mode, start, event[1] + offset, 0))
+        batch = asm.build()
+        columns = {"a_position": batch.positions}
+        names = {1.0: "a_color", 2.0: "a_normal", 3.0: "a_texcoord"}
+        for tag in present:
+            values = batch.attributes[tag]
+            columns[names[tag]] = values[:, :3] if tag == 2.0 else values
+        segments = [seg[:3] for seg in batch.segments]
+        return StaticSource(mgl, columns, segments)
+
+    def release(self):
+        if self.static is not None:
+            self.static.release()
+            self.static = None
+
+
+_NEUTRAL = {1.0: (1.0, 1.0, 1.0, 1.0), 2.0: (0.0, 0.0, 1.0, 0.0), 3.0: (0.0, 0.0, 0.0, 1.0)}
+
+
+class CompiledList:
+    def __init__(self, items=()):
+        self.items = list(items)
+
+    def release(self):
+        for item in self.items:
+            if item[0] in (_CHUNK, _ARRAYS):
+                item[1].release()
+
+
+class ArraysItem:
+    """glDrawArrays / glDrawElements compiled: the data as read at compile time."""
+
+    def __init__(self, mgl, mode, columns):
+        self.mode = mode
+        self.cls = PRIMITIVE_CLASS[mode]
+        n = len(columns["a_position"])
+        self.source = StaticSource(mgl, columns, [(mode, 0, n)])
+
+    def release(self):
+        self.source.release()
+
+
+class ListRecorder:
+    """What the gl functions talk to while a list is being compiled."""
+
+    def __init__(self, lists, name, mode):
+        self.lists = lists
+        self.state = lists.state
+        self.name = name
+        self.mode = mode
+        self.items = []
+        # One stream for the whole recording (the gl vertex calls extend it);
+        # chunks are ranges of it.
+        self.stream = []
+        self._open_chunk()
+
+    # -- vertex stream bookkeeping --------------------------------------------
+    def _open_chunk(self):
+        self.chunk = Chunk(len(self.stream) // RECORD)
+
+    def _close_chunk(self):
+        chunk = self.chunk
+        if chunk.events or len(self.stream) // RECORD > chunk.start:
+            chunk.compile(self.state.renderer.mgl, self.stream[chunk.start * RECORD:])
+            self.items.append((_CHUNK, chunk))
+        self._open_chunk()
+
+    # -- recorded commands -----------------------------------------------------
+    def begin(self, mode):
+        chunk = self.chunk
+        if chunk.open is None and chunk.mixes(mode):
+            self._close_chunk()
+            chunk = self.chunk
+        if chunk.open is None and chunk.cls is None:
+            chunk.cls = PRIMITIVE_CLASS.get(mode)
+        chunk.events.append(("begin", mode, len(self.stream) // RECORD))
+        chunk.open = mode
+        return None  # the gl functions keep talking to the recorder
+
+    def end(self):
+        self.chunk.events.append(("end", len(self.stream) // RECORD))
+        self.chunk.open = None
+        return None
+
+    def material(self, face, pname, params):
+        if self.chunk.open is not None:
+            self.chunk.events.append(("material", len(self.stream) // RECORD, face, pname,
+                                      tuple(params)))
+            return
+        self._record("material", (face, pname, tuple(params)))
+
+    def array_element(self, i):
+        """Compiled with the array values as they are now."""
+        emit_element(self.stream, self.state.client.element(i))
+
+    def draw_arrays(self, mode, first, count):
+        self._arrays("draw_arrays", (mode, first, count))
+
+    def draw_elements(self, mode, count, type_, indices):
+        self._arrays("draw_elements", (mode, count, type_, indices))
+
+    def multi_draw_arrays(self, mode, firsts, counts):
+        for first, count in zip(firsts, counts):
+            self._arrays("draw_arrays", (mode, first, count))
+
+    def _arrays(self, method, args):
+        """Arrays are read now (GL 2.1 section 5.4), drawn when called."""
+        compiled = self.state.compile_arrays(method, args)
+        if compiled is not None:
+            self._close_chunk()
+            mode, columns = compiled
+            self.items.append((_ARRAYS, ArraysItem(self.state.renderer.mgl, mode, columns)))
+
+    def call_list(self, name):
+        self._close_chunk()
+        self.items.append((_CALL, int(name)))
+
+    def call_lists(self, names):
+        self._close_chunk()
+        self.items.append((_CALL_LISTS, tuple(int(n) for n in names)))
+
+    def new_list(self, name, mode):
+        return self.state.error(GL_INVALID_OPERATION)  # no nesting of glNewList
+
+    def end_list(self):
+        self._close_chunk()
+        return self.lists.finish_compile(self)
+
+    def _record(self, method, args):
+        self._close_chunk()
+        self.items.append((_STATE, method, args))
+
+    def __getattr__(self, method):
+        if method.startswith("__"):
+            raise AttributeError(method)
+        if method in IMMEDIATE:
+            return getattr(self.state, method)
+
+        def record(*args):
+            self._record(method, tuple(tuple(a) if isinstance(a, (list, np.ndarray)) else a
+                                       for a in args))
+        return record
+
+
+class DisplayLists:
+    """The lists of one context, and running them."""
+
+    def __init__(self, state):
+        self.state = state
+        self.lists = {}
+        self.highest = 0  # the highest list name ever used
+        self.base = 0
+        self.recorder = None
+        self.depth = 0
+
+    # -- names ------------------------------------------------------------------
+    def gen(self, count):
+        if count < 0:
+            self.state.error(GL_INVALID_VALUE)
+            return 0
+        if count == 0:
+            return 0
+        # Mesa hands out the names after the highest one ever used (its hash
+        # table's quick path), and makes them empty lists at once.
+        first = self.highest + 1
+        for i in range(count):
+            self.lists[first + i] = CompiledList()
+        self.highest = first + count - 1
+        return first
+
+    def delete(self, first, count):
+        if count < 0:
+            return self.state.error(GL_INVALID_VALUE)
+        for name in range(first, first + count):
+            lst = self.lists.pop(name, None)
+            if lst is not None:
+                lst.release()
+
+    def is_list(self, name):
+        return 1 if name in self.lists else 0
+
+    def list_base(self, base):
+        self.base = int(base)
+
+    # -- compiling --------------------------------------------------------------
+    def new(self, name, mode):
+        if name == 0:
+            return self.state.error(GL_INVALID_VALUE)
+        if mode not in (GL_COMPILE, GL_COMPILE_AND_EXECUTE):
+            return self.state.error(GL_INVALID_ENUM)
+        self.recorder = ListRecorder(self, int(name), int(mode))
+        return True
+
+    def finish_compile(self, recorder):
+        old = self.lists.get(recorder.name)
+        self.lists[recorder.name] = CompiledList(recorder.items)
+        self.highest = max(self.highest, recorder.name)
+        if old is not None and old is not self.lists[recorder.name]:
+            old.release()
+        self.recorder = None
+        if recorder.mode == GL_COMPILE_AND_EXECUTE:
+            self.call(recorder.name)
+        return True
+
+    # -- running ------------------------------------------------------------------
+    def call(self, name):
+        lst = self.lists.get(int(name))
+        if lst is None or self.depth >= MAX_LIST_NESTING:
+            return  # an undefined list does nothing; too deep nesting stops
+        self.depth += 1
+        try:
+            for item in lst.items:
+                self._run(item)
+        finally:
+            self.depth -= 1
+
+    def call_many(self, names):
+        for n in names:
+            self.call(self.base + int(n))
+
+    def _target(self):
+        state = self.state
+        return state.inside if state.asm.mode is not None else state
+
+    def _run(self, item):
+        kind = item[0]
+        state = self.state
+        if kind == _STATE:
+            getattr(self._target(), item[1])(*item[2])
+        elif kind == _CHUNK:
+            self._run_chunk(item[1])
+        elif kind == _ARRAYS:
+            arrays = item[1]
+            if state.asm.mode is not None:
+                return state.error(GL_INVALID_OPERATION)
+            state.renderer.draw_now(arrays.cls, arrays.source)
+        elif kind == _CALL:
+            self.call(item[1])
+        else:
+            self.call_many(item[1])
+
+    def _run_chunk(self, chunk):
+        state = self.state
+        asm = state.asm
+        if chunk.static is not None and asm.mode is None:
+            state.renderer.draw_now(chunk.cls, chunk.static)
+            for record in chunk.finals:
+                asm.stream.extend(record)
+            return
+        # Replay: the chunk's commands through the assembler, in order.
+        records = chunk.records
+        position = 0
+        for event in chunk.events:
+            at = event[1] if event[0] != "begin" else event[2]
+            asm.stream.extend(records[position:at].reshape(-1).tolist())
+            position = at
+            if event[0] == "begin":
+                self._target().begin(event[1])
+            elif event[0] == "end":
+                self._target().end()
+            else:
+                _, _, face, pname, params = event
+                self._target().material(face, pname, params)
+        asm.stream.extend(records[position:].reshape(-1).tolist())
+
+    def release(self):
+        for lst in self.lists.values():
+            lst.release()
+        self.lists.clear()
