@@ -2,7 +2,8 @@
 
 Both run the same scene functions in one process, on the same llvmpipe, and
 the result is a ratio (these machines are shared and noisy: absolute times
-mean little).  Run:  python3 benchmarks/immediate.py [--frames N]
+mean little).  The *_list scenes compile the scene into a display list once
+and call it every frame.  Run:  python3 benchmarks/immediate.py [--frames N]
 """
 import argparse
 import os
@@ -83,8 +84,25 @@ def lit_spheres(gl, n=4, stacks=16, slices=24):
     gl.glDisable(gl.GL_DEPTH_TEST)
 
 
+def _list_of(scene):
+    """The scene compiled into a display list once, then called each frame."""
+    made = []
+
+    def call(gl):
+        if not made:  # each benchmark run starts with a fresh context
+            made.append(gl.glGenLists(1))
+            gl.glNewList(made[0], gl.GL_COMPILE)
+            scene(gl)
+            gl.glEndList()
+        gl.glCallList(made[0])
+    call.__name__ = scene.__name__ + "_list"
+    call.reset = made.clear
+    return call
+
+
 SCENES = {"quads_grid": quads_grid, "many_small_objects": many_small_objects,
-          "lit_spheres": lit_spheres}
+          "lit_spheres": lit_spheres, "lit_spheres_list": _list_of(lit_spheres),
+          "quads_grid_list": _list_of(quads_grid)}
 
 
 def _frames(gl, scene, frames):
@@ -97,12 +115,14 @@ def _frames(gl, scene, frames):
 
 
 def bench_mesa(scene, frames):
+    getattr(scene, "reset", lambda: None)()
     return testing.mesa().run(lambda GL, GLU: (_frames(GL, scene, 1), _frames(GL, scene, frames))[1],
                               W, H)
 
 
 def bench_fixedfunc(scene, frames, backend):
     from fixedfunc import gl
+    getattr(scene, "reset", lambda: None)()
     ctx = fixedfunc.headless(W, H, backend=backend)
     try:
         _frames(gl, scene, 1)  # compile outside the timing

@@ -116,3 +116,4 @@ def pop(state):
         elif kind == "lighting":
             state.lighting.restore(saved)
     state.lighting.serial += 1
+    state.lighting.material_serial += 1

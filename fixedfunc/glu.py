@@ -1,13 +1,31 @@
-"""The GLU matrix helpers, built on fixedfunc.gl (SGI libGLU's formulas)."""
+"""GLU on fixedfunc.gl: the matrix helpers, projection and the quadrics.
+
+Written from what SGI's libGLU (the one Mesa ships) does, so the results
+match it: the quadrics emit the same primitives with the same vertices,
+normals and texture coordinates, in the same order.  libGLU computes them
+in single precision (GLfloat caches and temporaries); so does this module,
+rounding where the C code stores to a GLfloat (``_f``), so that vertices are
+equal to the last bit.
+"""
 import math
 
 from . import gl
 
+from ._quadrics import (GLU_ERROR, GLU_EXTENSIONS, GLU_FALSE, GLU_FILL,  # noqa: F401
+                        GLU_FLAT, GLU_INCOMPATIBLE_GL_VERSION, GLU_INSIDE, GLU_INVALID_ENUM,
+                        GLU_INVALID_OPERATION, GLU_INVALID_VALUE, GLU_LINE, GLU_NONE,
+                        GLU_OUT_OF_MEMORY, GLU_OUTSIDE, GLU_POINT, GLU_SILHOUETTE, GLU_SMOOTH,
+                        GLU_TRUE, GLU_VERSION, GLUquadric, GLUquadricObj, _f, _PI,
+                        gluCylinder, gluDeleteQuadric, gluDisk, gluNewQuadric, gluPartialDisk,
+                        gluQuadricCallback, gluQuadricDrawStyle, gluQuadricNormals,
+                        gluQuadricOrientation, gluQuadricTexture, gluSphere)
 
+
+# -- matrices -----------------------------------------------------------------
 def gluPerspective(fovy, aspect, zNear, zFar):
-    """libGLU's gluPerspective: a glMultMatrix; silently nothing when
-    degenerate (zero depth range, zero sine or zero aspect), as libGLU does."""
-    radians = math.radians(fovy / 2.0)
+    """A glMultMatrix; silently nothing when degenerate (zero depth range,
+    zero sine or zero aspect), as libGLU does."""
+    radians = fovy / 2.0 * _PI / 180.0
     delta_z = zFar - zNear
     sine = math.sin(radians)
     if delta_z == 0 or sine == 0 or aspect == 0:
@@ -32,10 +50,12 @@ def _cross(a, b):
 
 
 def gluLookAt(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
-    """libGLU's gluLookAt: a rotation then a translation by -eye."""
-    forward = _normalize([centerX - eyeX, centerY - eyeY, centerZ - eyeZ])
-    side = _normalize(_cross(forward, [upX, upY, upZ]))
-    up = _cross(side, forward)
+    """A rotation, then a translation by -eye (libGLU works in floats here)."""
+    forward = [_f(centerX - eyeX), _f(centerY - eyeY), _f(centerZ - eyeZ)]
+    up = [_f(upX), _f(upY), _f(upZ)]
+    forward = [_f(c) for c in _normalize(forward)]
+    side = [_f(c) for c in _normalize([_f(c) for c in _cross(forward, up)])]
+    up = [_f(c) for c in _cross(side, forward)]
     m = [side[0], up[0], -forward[0], 0.0,
          side[1], up[1], -forward[1], 0.0,
          side[2], up[2], -forward[2], 0.0,
@@ -46,3 +66,161 @@ def gluLookAt(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
 
 def gluOrtho2D(left, right, bottom, top):
     gl.glOrtho(left, right, bottom, top, -1.0, 1.0)
+
+
+def gluPickMatrix(x, y, deltaX, deltaY, viewport):
+    """Restrict drawing to a deltaX x deltaY region around (x, y)."""
+    if deltaX <= 0 or deltaY <= 0:
+        return
+    vx, vy, vw, vh = (viewport[0], viewport[1], viewport[2], viewport[3])
+    gl.glTranslatef((vw - 2 * (x - vx)) / deltaX, (vh - 2 * (y - vy)) / deltaY, 0)
+    gl.glScalef(vw / deltaX, vh / deltaY, 1.0)
+
+
+def _mat(m):
+    """A 16-element column-major list from a flat or 4x4 matrix."""
+    flat = []
+    for row in m:
+        if hasattr(row, "__len__"):
+            flat.extend(float(v) for v in row)
+        else:
+            flat.append(float(row))
+    return flat
+
+
+def _mult_vec(m, v):
+    return [v[0] * m[i] + v[1] * m[4 + i] + v[2] * m[8 + i] + v[3] * m[12 + i]
+            for i in range(4)]
+
+
+def _mult_mat(a, b):
+    """libGLU's __gluMultMatricesd: r = a * b (as it defines the order)."""
+    return [a[i * 4 + 0] * b[0 * 4 + j] + a[i * 4 + 1] * b[1 * 4 + j]
+            + a[i * 4 + 2] * b[2 * 4 + j] + a[i * 4 + 3] * b[3 * 4 + j]
+            for i in range(4) for j in range(4)]
+
+
+def _invert(m):
+    """libGLU's __gluInvertMatrixd (cofactors); None when singular."""
+    inv = [0.0] * 16
+    inv[0] = (m[5] * m[10] * m[15] - m[5] * m[11] * m[14] - m[9] * m[6] * m[15]
+              + m[9] * m[7] * m[14] + m[13] * m[6] * m[11] - m[13] * m[7] * m[10])
+    inv[4] = (-m[4] * m[10] * m[15] + m[4] * m[11] * m[14] + m[8] * m[6] * m[15]
+              - m[8] * m[7] * m[14] - m[12] * m[6] * m[11] + m[12] * m[7] * m[10])
+    inv[8] = (m[4] * m[9] * m[15] - m[4] * m[11] * m[13] - m[8] * m[5] * m[15]
+              + m[8] * m[7] * m[13] + m[12] * m[5] * m[11] - m[12] * m[7] * m[9])
+    inv[12] = (-m[4] * m[9] * m[14] + m[4] * m[10] * m[13] + m[8] * m[5] * m[14]
+               - m[8] * m[6] * m[13] - m[12] * m[5] * m[10] + m[12] * m[6] * m[9])
+    inv[1] = (-m[1] * m[10] * m[15] + m[1] * m[11] * m[14] + m[9] * m[2] * m[15]
+              - m[9] * m[3] * m[14] - m[13] * m[2] * m[11] + m[13] * m[3] * m[10])
+    inv[5] = (m[0] * m[10] * m[15] - m[0] * m[11] * m[14] - m[8] * m[2] * m[15]
+              + m[8] * m[3] * m[14] + m[12] * m[2] * m[11] - m[12] * m[3] * m[10])
+    inv[9] = (-m[0] * m[9] * m[15] + m[0] * m[11] * m[13] + m[8] * m[1] * m[15]
+              - m[8] * m[3] * m[13] - m[12] * m[1] * m[11] + m[12] * m[3] * m[9])
+    inv[13] = (m[0] * m[9] * m[14] - m[0] * m[10] * m[13] - m[8] * m[1] * m[14]
+               + m[8] * m[2] * m[13] + m[12] * m[1] * m[10] - m[12] * m[2] * m[9])
+    inv[2] = (m[1] * m[6] * m[15] - m[1] * m[7] * m[14] - m[5] * m[2] * m[15]
+              + m[5] * m[3] * m[14] + m[13] * m[2] * m[7] - m[13] * m[3] * m[6])
+    inv[6] = (-m[0] * m[6] * m[15] + m[0] * m[7] * m[14] + m[4] * m[2] * m[15]
+              - m[4] * m[3] * m[14] - m[12] * m[2] * m[7] + m[12] * m[3] * m[6])
+    inv[10] = (m[0] * m[5] * m[15] - m[0] * m[7] * m[13] - m[4] * m[1] * m[15]
+               + m[4] * m[3] * m[13] + m[12] * m[1] * m[7] - m[12] * m[3] * m[5])
+    inv[14] = (-m[0] * m[5] * m[14] + m[0] * m[6] * m[13] + m[4] * m[1] * m[14]
+               - m[4] * m[2] * m[13] - m[12] * m[1] * m[6] + m[12] * m[2] * m[5])
+    inv[3] = (-m[1] * m[6] * m[11] + m[1] * m[7] * m[10] + m[5] * m[2] * m[11]
+              - m[5] * m[3] * m[10] - m[9] * m[2] * m[7] + m[9] * m[3] * m[6])
+    inv[7] = (m[0] * m[6] * m[11] - m[0] * m[7] * m[10] - m[4] * m[2] * m[11]
+              + m[4] * m[3] * m[10] + m[8] * m[2] * m[7] - m[8] * m[3] * m[6])
+    inv[11] = (-m[0] * m[5] * m[11] + m[0] * m[7] * m[9] + m[4] * m[1] * m[11]
+               - m[4] * m[3] * m[9] - m[8] * m[1] * m[7] + m[8] * m[3] * m[5])
+    inv[15] = (m[0] * m[5] * m[10] - m[0] * m[6] * m[9] - m[4] * m[1] * m[10]
+               + m[4] * m[2] * m[9] + m[8] * m[1] * m[6] - m[8] * m[2] * m[5])
+    det = m[0] * inv[0] + m[1] * inv[4] + m[2] * inv[8] + m[3] * inv[12]
+    if det == 0:
+        return None
+    det = 1.0 / det
+    return [v * det for v in inv]
+
+
+def _matrices(model, proj, view):
+    if model is None:
+        model = gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX)
+    if proj is None:
+        proj = gl.glGetDoublev(gl.GL_PROJECTION_MATRIX)
+    if view is None:
+        view = gl.glGetIntegerv(gl.GL_VIEWPORT)
+    return _mat(model), _mat(proj), [float(v) for v in view]
+
+
+def gluProject(objX, objY, objZ, model=None, proj=None, view=None):
+    """Object to window coordinates: (winX, winY, winZ).  As PyOpenGL, the
+    matrices and viewport default to the current ones, and a failure raises
+    ValueError."""
+    model, proj, view = _matrices(model, proj, view)
+    v = _mult_vec(proj, _mult_vec(model, [objX, objY, objZ, 1.0]))
+    if v[3] == 0.0:
+        raise ValueError("Projection failed!")
+    x, y, z = (v[0] / v[3]) * 0.5 + 0.5, (v[1] / v[3]) * 0.5 + 0.5, (v[2] / v[3]) * 0.5 + 0.5
+    return x * view[2] + view[0], y * view[3] + view[1], z
+
+
+def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
+    """Window to object coordinates: (objX, objY, objZ)."""
+    model, proj, view = _matrices(model, proj, view)
+    final = _invert(_mult_mat(model, proj))
+    if final is None:
+        raise ValueError("Projection failed!")
+    v = [(winX - view[0]) / view[2], (winY - view[1]) / view[3], winZ, 1.0]
+    v = [c * 2 - 1 for c in v[:3]] + [1.0]
+    out = _mult_vec(final, v)
+    if out[3] == 0.0:
+        raise ValueError("Projection failed!")
+    return out[0] / out[3], out[1] / out[3], out[2] / out[3]
+
+
+# -- error strings ----------------------------------------------------------------
+_ERRORS = {
+    0: b"no error", 0x0500: b"invalid enumerant", 0x0501: b"invalid value",
+    0x0502: b"invalid operation", 0x0503: b"stack overflow", 0x0504: b"stack underflow",
+    0x0505: b"out of memory", 0x0506: b"invalid framebuffer operation",
+    GLU_INVALID_ENUM: b"invalid enumerant", GLU_INVALID_VALUE: b"invalid value",
+    GLU_OUT_OF_MEMORY: b"out of memory", GLU_INCOMPATIBLE_GL_VERSION: b"incompatible gl version",
+    GLU_INVALID_OPERATION: b"invalid operation",
+}
+# The tessellator's and the NURBS library's messages, as libGLU has them.
+_TESS_ERRORS = (b"gluTessBeginPolygon() must precede a gluTessEndPolygon()",
+                b"gluTessBeginContour() must precede a gluTessEndContour()",
+                b"gluTessEndPolygon() must follow a gluTessBeginPolygon()",
+                b"gluTessEndContour() must follow a gluTessBeginContour()",
+                b"a coordinate is too large", b"need combine callback")
+_NURBS_ERRORS = (
+    b"spline order un-supported", b"too few knots", b"valid knot range is empty",
+    b"decreasing knot sequence knot", b"knot multiplicity greater than order of spline",
+    b"gluEndCurve() must follow gluBeginCurve()", b"gluBeginCurve() must precede gluEndCurve()",
+    b"missing or extra geometric data", b"can't draw piecewise linear trimming curves",
+    b"missing or extra domain data", b"missing or extra domain data",
+    b"gluEndTrim() must precede gluEndSurface()",
+    b"gluBeginSurface() must precede gluEndSurface()",
+    b"curve of improper type passed as trim curve",
+    b"gluBeginSurface() must precede gluBeginTrim()", b"gluEndTrim() must follow gluBeginTrim()",
+    b"gluBeginTrim() must precede gluEndTrim()", b"invalid or missing trim curve",
+    b"gluBeginTrim() must precede gluPwlCurve()",
+    b"piecewise linear trimming curve referenced twice",
+    b"piecewise linear trimming curve and nurbs curve mixed",
+    b"improper usage of trim data type", b"nurbs curve referenced twice",
+    b"nurbs curve and piecewise linear trimming curve mixed", b"nurbs surface referenced twice",
+    b"invalid property", b"gluEndSurface() must follow gluBeginSurface()",
+    b"intersecting or misoriented trim curves", b"intersecting trim curves", b"UNUSED",
+    b"unconnected trim curves", b"unknown knot error", b"negative vertex count encountered",
+    b"negative byte-stride encounteed", b"unknown type descriptor",
+    b"null control point reference", b"duplicate point on piecewise linear trimming curve")
+_ERRORS.update({100151 + i: s for i, s in enumerate(_TESS_ERRORS)})
+_ERRORS.update({100251 + i: s for i, s in enumerate(_NURBS_ERRORS)})
+
+
+def gluErrorString(errCode):
+    """The message for a GL or GLU error code (None for an unknown one)."""
+    return _ERRORS.get(int(errCode))
+
+
+__all__ = sorted(n for n in list(globals()) if n.startswith(("glu", "GLU")))

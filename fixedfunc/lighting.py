@@ -5,8 +5,9 @@ values GL stores, and the glGetLight / glGetMaterial answers.  The equation
 itself is GLSL (shaders/lighting_pars.glsl); what shapes that code goes into
 the program key (see :meth:`LightingState.key_fields`).
 
-Every change bumps ``serial`` so the renderer uploads lighting uniforms only
-when something changed.
+Changes bump ``serial`` (lights and light model) or ``material_serial``
+(materials), so the renderer recomputes and uploads only what changed:
+programs that switch materials between objects keep their light uniforms.
 """
 import math
 
@@ -137,11 +138,15 @@ class LightingState:
         self.color_material_face = GL_FRONT_AND_BACK
         self.color_material_mode = GL_AMBIENT_AND_DIFFUSE
         self.serial = 0
+        self.material_serial = 0
 
     # -- helpers --------------------------------------------------------------
-    def _changed(self):
+    def _changed(self, materials=False):
         self.state._touch()
-        self.serial += 1
+        if materials:
+            self.material_serial += 1
+        else:
+            self.serial += 1
 
     def tracked(self):
         """(face index, property) pairs GL_COLOR_MATERIAL currently drives."""
@@ -163,7 +168,7 @@ class LightingState:
             color = tuple(_f32(v) for v in self.state.asm.current(1.0))
             for face, prop in tracked:
                 self.materials[face].props[prop] = color
-            self.serial += 1
+            self.material_serial += 1
 
     # -- glLight --------------------------------------------------------------
     def light(self, light, pname, params):
@@ -259,7 +264,7 @@ class LightingState:
         if checked is None:
             return
         faces, props, values = checked
-        self._changed()
+        self._changed(materials=True)
         self.store_material(faces, props, values, pname)
 
     def store_material(self, faces, props, values, pname=None):
@@ -271,7 +276,7 @@ class LightingState:
                 # Mesa ignores glMaterial for what color material tracks.
                 if (f, p) not in tracked:
                     self.materials[f].props[p] = values
-        self.serial += 1
+        self.material_serial += 1
 
     def get_material(self, face, pname):
         if face not in (GL_FRONT, GL_BACK) or pname not in MATERIAL_PNAMES \
@@ -360,6 +365,7 @@ class LightingState:
 
     def restore(self, snap):
         self._changed()
+        self.material_serial += 1
         (lights, materials, self.model_ambient, self.local_viewer, self.two_side,
          self.color_control, self.color_material_face, self.color_material_mode) = snap
         self.lights = [lt.copy() for lt in lights]

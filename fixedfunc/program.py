@@ -23,7 +23,9 @@ GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
 # pass drawing polygons in that glPolygonMode (needs the geometry stage).
 # points: the draw rasterizes points (snapped to the GL 1.x point grid).
 # lighting: None with GL_LIGHTING off, else a LightingKey.
-ProgramKey = namedtuple("ProgramKey", "flat unfilled points lighting")
+# palette: the draw's vertices use several matrix slots (see renderer.py);
+# without it the vertex stage reads slot 0 and needs no per-vertex index.
+ProgramKey = namedtuple("ProgramKey", "flat unfilled points lighting palette")
 
 # lights: (GL light number, directional, spot, attenuated) per enabled light.
 # color_material / vertex_material: bitmasks of (face * 5 + property) taken
@@ -43,9 +45,9 @@ ATTRIBUTES = (("a_position", 4), ("a_color", 4), ("a_normal", 3), ("a_texcoord",
               ("a_slot", 1), ("a_edge", 1)) + tuple((f"a_mat{i}", 4) for i in range(10))
 
 
-def make_key(flat, unfilled=0, points=False, lighting=None):
+def make_key(flat, unfilled=0, points=False, lighting=None, palette=False):
     return ProgramKey(int(bool(flat)), int(unfilled), int(bool(points or unfilled == GL_POINT)),
-                      lighting)
+                      lighting, int(bool(palette)))
 
 
 def _material_source(face, prop, lighting):
@@ -68,6 +70,8 @@ def defines(key):
         lines.append("#define FF_UNFILLED " + ("1" if key.unfilled == GL_LINE else "2"))
     if key.points:
         lines.append("#define FF_POINTS 1")
+    if key.palette:
+        lines.append("#define FF_PALETTE 1")
     lt = key.lighting
     if lt is not None:
         lines.append("#define FF_LIGHTING 1")
@@ -96,7 +100,9 @@ def defines(key):
 
 def attributes(key):
     """The attributes a program for ``key`` reads, in packing order."""
-    names = {"a_position", "a_color", "a_slot"}
+    names = {"a_position", "a_color"}
+    if key.palette:
+        names.add("a_slot")
     if key.unfilled:
         names.add("a_edge")
     if key.lighting is not None:

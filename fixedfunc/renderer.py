@@ -47,8 +47,8 @@ class Renderer:
         self._batch_id = 0
         self._matrices_for = None
         self._matrices = {}
-        self._lighting_for = None
-        self._lighting = {}
+        self._lights_for = self._materials_for = None
+        self._lights = self._materials = {}
         self._init_gl()
 
     def _init_gl(self):
@@ -156,7 +156,7 @@ class Renderer:
             self._slot_serial = serial
         return self._slot_count - 1
 
-    def _key(self, cls, vertex_material=0, unfilled=0):
+    def _key(self, cls, vertex_material=0, unfilled=0, palette=False):
         """The canonical program key for drawing this primitive class now."""
         s = self.state
         lighting = None
@@ -166,12 +166,13 @@ class Renderer:
             vm = vertex_material & ~cm
             lighting = LightingKey(lights, local_viewer, two_side, separate, cm, vm, normals,
                                    int(s.lighting.shininess_is_zero(two_side, vm)))
-        return make_key(s.shade_model_flat, unfilled, cls == POINT_CLASS, lighting)
+        return make_key(s.shade_model_flat, unfilled, cls == POINT_CLASS, lighting, palette)
 
     def draw(self, cls, source, slots, slot_serial):
         """Draw ``source`` as primitive class ``cls`` with the current state."""
         s = self.state
-        key = self._key(cls, source.vertex_material_mask)
+        palette = len(slots[0]) > 1
+        key = self._key(cls, source.vertex_material_mask, palette=palette)
         filled = s.polygon_mode == (GL_FILL, GL_FILL)
         # llvmpipe splits quads differently when its draw pipeline is engaged
         # (unfilled polygons) than when it is not; see primitives.py.
@@ -208,7 +209,7 @@ class Renderer:
             else:
                 self._set_cull(None)
                 mask = sum(_FACE_BITS[f] for f in faces)
-                unfilled_key = self._key(cls, source.vertex_material_mask, mode)
+                unfilled_key = self._key(cls, source.vertex_material_mask, mode, palette)
                 self._draw(unfilled_key, cls, source, provoking_last, True, face_mask=mask)
 
     def _slot_column(self, batch):
@@ -270,11 +271,17 @@ class Renderer:
         for name, data in self._matrices.items():
             program.set(name, self._slots_serial, data)
         if lit:
-            if self._lighting_for != s.lighting.serial:
-                self._lighting = uniforms.lighting_values(s.lighting)
-                self._lighting_for = s.lighting.serial
-            for name, data in self._lighting.items():
-                program.set(name, s.lighting.serial, data)
+            lt = s.lighting
+            if self._lights_for != lt.serial:
+                self._lights = uniforms.light_values(lt)
+                self._lights_for = lt.serial
+            for name, data in self._lights.items():
+                program.set(name, lt.serial, data)
+            if self._materials_for != lt.material_serial:
+                self._materials = uniforms.material_values(lt)
+                self._materials_for = lt.material_serial
+            for name, data in self._materials.items():
+                program.set(name, lt.material_serial, data)
         if key.points:
             program.set("u_viewport", s.viewport, struct.pack("4f", *s.viewport))
             program.set("u_point_size", s.point_size_int, struct.pack("f", s.point_size_int))

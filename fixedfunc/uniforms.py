@@ -66,8 +66,8 @@ def _normalized(v):
     return tuple(c / n for c in v) if n else tuple(v)
 
 
-def lighting_values(lt):
-    """The lighting uniforms for a LightingState, as bytes by name."""
+def light_values(lt):
+    """The light and light-model uniforms of a LightingState, as bytes by name."""
     amb = np.zeros((8, 4), np.float32)
     dif = np.zeros((8, 4), np.float32)
     spe = np.zeros((8, 4), np.float32)
@@ -91,14 +91,20 @@ def lighting_values(lt):
         spot[i, :3] = _normalized(light.spot_direction)
         spot[i, 3] = math.cos(math.radians(light.spot_cutoff))
         att[i] = light.attenuation + (light.spot_exponent,)
-    mats = lt.materials
-    prop = lambda p: np.array([mats[0].props[p], mats[1].props[p]], np.float32)  # noqa: E731
     return {
         "u_light_ambient": amb.tobytes(), "u_light_diffuse": dif.tobytes(),
         "u_light_specular": spe.tobytes(), "u_light_position": pos.tobytes(),
         "u_light_half": half.tobytes(), "u_light_spot": spot.tobytes(),
         "u_light_attenuation": att.tobytes(),
         "u_scene_ambient": np.array(lt.model_ambient, np.float32).tobytes(),
+    }
+
+
+def material_values(lt):
+    """The front and back material uniforms, as bytes by name."""
+    mats = lt.materials
+    prop = lambda p: np.array([mats[0].props[p], mats[1].props[p]], np.float32)  # noqa: E731
+    return {
         "u_mat_emission": prop(EMISSION).tobytes(), "u_mat_ambient": prop(AMBIENT).tobytes(),
         "u_mat_diffuse": prop(DIFFUSE).tobytes(), "u_mat_specular": prop(SPECULAR).tobytes(),
         "u_mat_shininess": np.array([mats[0].props[SHININESS][0], mats[1].props[SHININESS][0]],

@@ -1,4 +1,4 @@
-    int ff_slot = int(a_slot);
+    int ff_slot = FF_SLOT;
     vec4 ff_eye = u_modelview[ff_slot] * a_position;
     // Without GL_NORMALIZE or GL_RESCALE_NORMAL the transformed normal is
     // used as it is, not unit length: a scaled modelview brightens or darkens.

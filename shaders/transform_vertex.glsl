@@ -1,1 +1,1 @@
-    gl_Position = u_mvp[int(a_slot)] * a_position;
+    gl_Position = u_mvp[FF_SLOT] * a_position;

@@ -58,7 +58,7 @@ def test_defines_one_line_per_feature():
 
 def test_include_resolution_and_errors(monkeypatch):
     src = program.resolve_includes("ff_vertex")
-    assert "#include" not in src and "gl_Position = u_mvp[int(a_slot)] * a_position;" in src
+    assert "#include" not in src and "gl_Position = u_mvp[FF_SLOT] * a_position;" in src
     monkeypatch.setitem(program._chunk_cache, "loop_a", "#include <loop_b>\n")
     monkeypatch.setitem(program._chunk_cache, "loop_b", "#include <loop_a>\n")
     with pytest.raises(ShaderCompileError, match="loop_a -> loop_b -> loop_a"):

@@ -66,9 +66,17 @@ def test_arity_matches_pyopengl(name):
         assert len(required) == len(pyopengl_required), (name, ours, arg_names)
 
 
-def test_glu_names():
-    for name in ("gluPerspective", "gluLookAt", "gluOrtho2D"):
-        assert callable(getattr(glu, name))
+def test_glu_names_exist_in_pyopengl():
+    import OpenGL.GLU as pyglu
+    expected = {"gluPerspective", "gluLookAt", "gluOrtho2D", "gluPickMatrix", "gluProject",
+                "gluUnProject", "gluNewQuadric", "gluDeleteQuadric", "gluQuadricNormals",
+                "gluQuadricOrientation", "gluQuadricDrawStyle", "gluQuadricTexture",
+                "gluQuadricCallback", "gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk",
+                "gluErrorString"}
+    functions = {n for n in glu.__all__ if n.startswith("glu")}
+    assert functions == expected
+    for name in glu.__all__:
+        assert hasattr(pyglu, name), name
 
 
 def test_package_exports():
