@@ -14,6 +14,7 @@ os.environ.setdefault("EGL_PLATFORM", "surfaceless")
 
 import fixedfunc  # noqa: E402
 from fixedfunc import testing  # noqa: E402
+from fixedfunc.scenes import _sphere as sphere  # noqa: E402
 
 W = H = 256
 
@@ -54,9 +55,8 @@ def many_small_objects(gl, n=300):
         gl.glPopMatrix()
 
 
-def lit_spheres(gl, n=4, stacks=16, slices=24):
+def lit_spheres(gl, n=4):
     """n*n lit spheres (normal + vertex per point), Red Book style materials."""
-    import math
     gl.glEnable(gl.GL_LIGHTING)
     gl.glEnable(gl.GL_LIGHT0)
     gl.glEnable(gl.GL_DEPTH_TEST)
@@ -68,17 +68,7 @@ def lit_spheres(gl, n=4, stacks=16, slices=24):
         gl.glScalef(0.2, 0.2, 0.2)
         gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, [k / (n * n), 0.5, 1 - k / (n * n), 1])
         gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 5.0 + 8 * k)
-        for i in range(stacks):
-            t0 = math.pi * i / stacks - math.pi / 2
-            t1 = t0 + math.pi / stacks
-            gl.glBegin(gl.GL_QUAD_STRIP)
-            for j in range(slices + 1):
-                p = 2 * math.pi * j / slices
-                for t in (t1, t0):
-                    x, y, z = math.cos(t) * math.cos(p), math.sin(t), math.cos(t) * math.sin(p)
-                    gl.glNormal3f(x, y, z)
-                    gl.glVertex3f(x, y, z)
-            gl.glEnd()
+        sphere(gl, 16, 24)
         gl.glPopMatrix()
     gl.glDisable(gl.GL_LIGHTING)
     gl.glDisable(gl.GL_DEPTH_TEST)
