@@ -224,7 +224,11 @@ class Program:
         if self.uploaded.get(name) != serial:
             entry = self.uniforms.get(name)
             if entry is not None:
-                entry[0].write(data[:entry[1]])
+                size = entry[1]
+                # Arrays come as long as the draw needs; the program may have
+                # kept more (or fewer) elements than that.
+                entry[0].write(data[:size] if len(data) >= size
+                               else data + bytes(size - len(data)))
             self.uploaded[name] = serial
 
     def release(self):

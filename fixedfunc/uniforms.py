@@ -6,10 +6,36 @@ Where Mesa precomputes a value on the CPU (normalized light directions, the
 infinite half vector, cos(cutoff)), so does this module, the same way.
 """
 import math
+import struct
 
 import numpy as np
 
+from . import matrix
 from .lighting import (AMBIENT, DIFFUSE, EMISSION, SHININESS, SPECULAR)
+
+
+_MAT4 = struct.Struct("16f")
+
+
+def single_slot_matrices(modelview, projection, lighting):
+    """The one-slot case in plain Python: numpy costs more than the math.
+
+    Programs drawn with one slot read only element 0 of each array, so one
+    matrix each is all they take.
+    """
+    out = {"u_mvp": _MAT4.pack(*matrix.multiply(projection, modelview))}
+    if lighting:
+        out["u_modelview"] = _MAT4.pack(*modelview)
+        inv = matrix.inverse(modelview) or list(matrix.IDENTITY)
+        # Column-major, GLSL's mat3(u_normal) must be inv^T: its columns are
+        # the rows of inv.  [3][3] holds GL_RESCALE_NORMAL's factor.
+        f = inv[2] * inv[2] + inv[6] * inv[6] + inv[10] * inv[10]
+        scale = 1.0 / math.sqrt(f if f >= 1e-12 else 1.0)
+        out["u_normal"] = _MAT4.pack(inv[0], inv[4], inv[8], 0.0,
+                                     inv[1], inv[5], inv[9], 0.0,
+                                     inv[2], inv[6], inv[10], 0.0,
+                                     0.0, 0.0, 0.0, scale)
+    return out
 
 
 def slot_matrices(modelviews, projections, max_slots, lighting):
@@ -20,6 +46,8 @@ def slot_matrices(modelviews, projections, max_slots, lighting):
     layout GLSL wants.
     """
     k = len(modelviews)
+    if k == 1:
+        return single_slot_matrices(modelviews[0], projections[0], lighting)
     mv_t = np.array(modelviews, np.float64).reshape(k, 4, 4)
     p_t = np.array(projections, np.float64).reshape(k, 4, 4)
     out = {}
