@@ -8,7 +8,7 @@ follows GL 2.1 tables 6.5 - 6.32.
 from .capabilities import MAX_ATTRIB_STACK_DEPTH
 from .constants import CONSTANTS as C
 from .errors import GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
-from .immediate import ATTRIBUTE_TAGS
+from .immediate import ATTRIBUTE_TAGS, EDGE
 
 GL_CURRENT_BIT, GL_POINT_BIT, GL_LINE_BIT, GL_POLYGON_BIT = 0x1, 0x2, 0x4, 0x8
 GL_LIGHTING_BIT, GL_FOG_BIT, GL_DEPTH_BUFFER_BIT = 0x40, 0x80, 0x100
@@ -60,7 +60,8 @@ GROUP_FIELDS = {
 
 def _save_current(state):
     state.lighting.sync_color_material()
-    return [(tag,) + state.asm.current(tag) for tag in ATTRIBUTE_TAGS]
+    return [(tag,) + state.asm.current(tag) for tag in ATTRIBUTE_TAGS] + \
+        [(EDGE, state.asm.current_edge_flag(), 0.0, 0.0, 0.0)]
 
 
 def _restore_current(state, records):

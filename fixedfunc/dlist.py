@@ -21,7 +21,7 @@ import numpy as np
 
 from .capabilities import MAX_LIST_NESTING
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
-from .immediate import ATTRIBUTE_TAGS, RECORD, VERTEX, Assembler, emit_element
+from .immediate import ATTRIBUTE_TAGS, EDGE, RECORD, VERTEX, Assembler, emit_element
 from .primitives import PRIMITIVE_CLASS
 from .sources import StaticSource
 
@@ -89,8 +89,8 @@ class Chunk:
             elif event[0] == "end":
                 inside[begin:event[1]] = True
         vertices = np.flatnonzero(tags == VERTEX)
-        if not len(vertices) or not inside[vertices].all():
-            return False
+        if not len(vertices) or not inside[vertices].all() or (tags == EDGE).any():
+            return False  # (edge flags are replayed: they only matter unfilled)
         first_vertex = vertices[0]
         for tag in ATTRIBUTE_TAGS:
             hits = np.flatnonzero(tags == tag)

@@ -266,6 +266,14 @@ def _register_variants():
 _register_variants()
 
 
+def glEdgeFlag(flag):
+    _emit((4.0, 1.0 if flag else 0.0, 0.0, 0.0, 0.0))
+
+
+def glEdgeFlagv(flag):
+    _emit((4.0, 1.0 if flag[0] else 0.0, 0.0, 0.0, 0.0))
+
+
 def glShadeModel(mode):
     _s.set_shade_model(mode)
 

@@ -18,8 +18,10 @@ import numpy as np
 from .primitives import PRIMITIVE_CLASS
 
 RECORD = 5  # floats per stream record
-VERTEX, COLOR, NORMAL, TEXCOORD = 0.0, 1.0, 2.0, 3.0
+VERTEX, COLOR, NORMAL, TEXCOORD, EDGE = 0.0, 1.0, 2.0, 3.0, 4.0
 ATTRIBUTE_TAGS = (COLOR, NORMAL, TEXCOORD)
+# glEdgeFlag records are rare, so they are not among the seeded attributes:
+# the flag current at the start of the stream is kept on the assembler.
 # glMaterial between glBegin and glEnd: one tag per (face, property), the
 # property numbered as in lighting.py (emission, ambient, diffuse, specular,
 # shininess).
@@ -53,13 +55,14 @@ def emit_element(stream, values):
 class Batch:
     """One batch as arrays: what the renderer draws."""
 
-    __slots__ = ("positions", "attributes", "materials", "segments")
+    __slots__ = ("positions", "attributes", "materials", "segments", "edge_flags")
 
-    def __init__(self, positions, attributes, materials, segments):
+    def __init__(self, positions, attributes, materials, segments, edge_flags=None):
         self.positions = positions  # (n, 4) float32
         self.attributes = attributes  # tag -> (n, 4) float32
         self.materials = materials  # face * 5 + property -> (n, 4), per-vertex glMaterial
         self.segments = segments  # (mode, first vertex, vertex count, slot)
+        self.edge_flags = edge_flags  # (n,) float32 from glEdgeFlag, or None if all set
 
 
 class Assembler:
@@ -79,6 +82,7 @@ class Assembler:
         # Stream offset after a color restored by glPopAttrib: color material
         # does not track such a color, only ones glColor sets after it.
         self.color_frozen_at = None
+        self.edge_flag = 1.0  # the glEdgeFlag value at the start of the stream
 
     # -- current values -------------------------------------------------
     @property
@@ -100,6 +104,13 @@ class Assembler:
         """The current value of an attribute: its newest record."""
         i = self.newest(tag)
         return tuple(self.stream[i + 1:i + RECORD])
+
+    def current_edge_flag(self):
+        stream = self.stream
+        for i in range(len(stream) - RECORD, -1, -RECORD):
+            if stream[i] == EDGE:
+                return stream[i + 1]
+        return self.edge_flag
 
     @property
     def color_set_since_freeze(self):
@@ -167,17 +178,27 @@ class Assembler:
             start = tuple(start) + (0.0,) * (4 - len(start))
             values[picked < 0] = np.array(start, np.float32)
             materials[index] = values
+        edge_flags = None
+        if (tag == EDGE).any():
+            newest = np.where(tag == EDGE, order, -1)
+            np.maximum.accumulate(newest, out=newest)
+            picked = newest[is_vertex]
+            edge_flags = np.where(picked < 0, np.float32(self.edge_flag),
+                                  rec[np.maximum(picked, 0), 1])
+        elif self.edge_flag != 1.0:
+            edge_flags = np.zeros(int(is_vertex.sum()), np.float32)
         positions = rec[is_vertex, 1:]
         # Vertices before each record, to turn record ranges into vertex ranges.
         before = np.concatenate(([0], np.cumsum(is_vertex)))
         segments = [(mode, int(before[a]), int(before[b] - before[a]), slot)
                     for mode, a, b, slot in self.segments]
-        return Batch(positions, attributes, materials, segments)
+        return Batch(positions, attributes, materials, segments, edge_flags)
 
     def reset(self):
         """Forget the drawn batch; the current values carry over."""
         newest = self._newest or {tag: (tag,) + self.current(tag) for tag in ATTRIBUTE_TAGS}
         self._newest = None
+        self.edge_flag = self.current_edge_flag()
         if self.color_frozen_at is not None:
             # Re-seeded records count as older than the freeze point.
             self.color_frozen_at = None if self.color_set_since_freeze else RECORD * 3

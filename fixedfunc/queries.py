@@ -63,6 +63,7 @@ def _table():
     add("GL_CURRENT_NORMAL", "n", lambda s: s.asm.current(NORMAL)[:3])
     add("GL_CURRENT_TEXTURE_COORDS", "f", lambda s: s.asm.current(TEXCOORD))
     add("GL_SHADE_MODEL", "e", lambda s: (s.shade_model,))
+    add("GL_EDGE_FLAG", "b", lambda s: (s.asm.current_edge_flag(),))
     add("GL_VIEWPORT", "i", lambda s: s.viewport)
     add("GL_MAX_VIEWPORT_DIMS", "i", lambda s: s.max_viewport)
     add("GL_DEPTH_RANGE", "n", lambda s: s.depth_range)

@@ -120,7 +120,10 @@ class Renderer:
                 columns[f"a_mat{index}"] = values
             segments = [seg[:3] for seg in batch.segments]
             columns["a_slot"] = self._slot_column(batch)
-            source = StreamSource(columns, segments, asm.vertex_material_mask)
+            # glEdgeFlag: the spec keeps edge flags to polygons, triangles and
+            # quads, but Mesa applies them to strips and fans too: so do we.
+            source = StreamSource(columns, segments, asm.vertex_material_mask,
+                                  edge_flags=batch.edge_flags)
             self.draw(asm.batch_class, source,
                       (self._slot_modelview, self._slot_projection), self._batch_id)
         finally:

@@ -61,8 +61,10 @@ class StreamSource:
     vertex arrays at all: the renderer gives the program the current value.
     """
 
-    def __init__(self, columns, segments, vertex_material_mask=0, quads_split_last=False):
+    def __init__(self, columns, segments, vertex_material_mask=0, quads_split_last=False,
+                 edge_flags=None):
         self.columns = columns
+        self.edge_flags = edge_flags  # per vertex, from glEdgeFlag (None: all boundary)
         self.segments = segments
         self.vertex_material_mask = vertex_material_mask
         self.present = frozenset(columns)
@@ -89,7 +91,12 @@ class StreamSource:
         columns = self.columns
         if unfilled:
             columns = {name: np.asarray(col)[indices] for name, col in columns.items()}
-            columns["a_edge"] = edges.astype(np.float32).reshape(-1, 1)
+            flags = edges.astype(np.float32)
+            if self.edge_flags is not None:
+                # An edge is drawn when the polygon has it and the vertex it
+                # starts at was flagged (GL 2.1 section 2.6.2).
+                flags *= self.edge_flags[indices]
+            columns["a_edge"] = flags.reshape(-1, 1)
         layout = [(n, w) for n, w in program.attributes if n in columns]
         n = len(columns["a_position"])
         data = interleave(columns, layout, n)

@@ -433,3 +433,21 @@ def test_calling_a_200k_triangle_list_runs_no_python_per_vertex(backend):
     ctx.release()
     assert calls < 300, f"{calls} Python function calls for one glCallList"
     assert not testing.image_is_blank(frame)
+
+
+def test_edge_flags_in_a_list(check):
+    def scene(gl, glu):
+        gl.glNewList(4, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_POLYGON)
+        for k in range(6):
+            a = math.radians(60 * k)
+            gl.glEdgeFlag(k % 2 == 0)
+            gl.glColor3f(0.5 + 0.5 * math.cos(a), 0.5, 0.5 + 0.5 * math.sin(a))
+            gl.glVertex2f(0.8 * math.cos(a), 0.8 * math.sin(a))
+        gl.glEnd()
+        gl.glEdgeFlag(True)
+        gl.glEndList()
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        gl.glLineWidth(3)
+        gl.glCallList(4)
+    check(scene)

@@ -189,3 +189,40 @@ def test_vertex_forms_2_3_4(check):
         gl.glVertex4iv([-1, 2, 0, 2])
         gl.glEnd()
     check(scene)
+
+
+@pytest.mark.parametrize("mode", ["GL_POLYGON", "GL_QUADS", "GL_TRIANGLES", "GL_TRIANGLE_FAN",
+                                  "GL_TRIANGLE_STRIP", "GL_QUAD_STRIP"])
+@pytest.mark.parametrize("polygon_mode", ["GL_LINE", "GL_POINT"])
+def test_edge_flags(check, mode, polygon_mode):
+    """glEdgeFlag hides the edges that start at unflagged vertices (the spec
+    says strips and fans ignore it; Mesa applies it to them as well)."""
+    def scene(gl, glu):
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, polygon_mode))
+        gl.glPointSize(4)
+        gl.glLineWidth(2)
+        vs = _vertices(mode)
+        gl.glBegin(getattr(gl, mode))
+        for i, (x, y) in enumerate(vs):
+            gl.glEdgeFlag(gl.GL_FALSE if i % 3 == 1 else gl.GL_TRUE)
+            gl.glColor3f(*PALETTE[i % len(PALETTE)])
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+        gl.glEdgeFlag(gl.GL_TRUE)
+    check(scene)
+
+
+def test_edge_flag_state(backend):
+    from fixedfunc import testing
+
+    def fn(gl, glu):
+        out = [gl.glGetBooleanv(gl.GL_EDGE_FLAG)]
+        gl.glEdgeFlag(gl.GL_FALSE)
+        out.append(gl.glGetBooleanv(gl.GL_EDGE_FLAG))
+        gl.glPushAttrib(gl.GL_CURRENT_BIT)
+        gl.glEdgeFlagv([1])
+        out.append(gl.glGetBooleanv(gl.GL_EDGE_FLAG))
+        gl.glPopAttrib()
+        out.append(gl.glGetBooleanv(gl.GL_EDGE_FLAG))
+        return [int(v) for v in out]
+    assert testing.run_mesa(fn) == testing.run_fixedfunc(fn, backend) == [1, 0, 1, 0]
