@@ -12,7 +12,7 @@ import numpy as np
 
 from . import uniforms
 from .immediate import COLOR, NORMAL, TEXCOORD
-from .primitives import POINT_CLASS, TRIANGLE_CLASS, decompose
+from .primitives import POINT_CLASS, TRIANGLE_CLASS
 from .program import GL_FILL, LightingKey, ProgramCache, make_key
 from .sources import StreamSource
 
@@ -246,7 +246,7 @@ class Renderer:
     def _constants(self, program, present):
         """Current values for what the program reads but the source lacks."""
         asm = self.asm
-        for name, width in program.attributes:
+        for name, _ in program.attributes:
             if name in present or name not in program.locations:
                 continue
             if name == "a_slot":

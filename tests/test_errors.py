@@ -5,7 +5,7 @@ import pytest
 import fixedfunc
 from fixedfunc import testing
 
-from test_queries import PNAMES, _snapshot, assert_same_values
+from test_queries import _snapshot, assert_same_values
 
 BAD = 0x1234  # no GL enum has this value
 

@@ -1,5 +1,4 @@
 """GLU against the real libGLU: matrices, projection, quadrics, error strings."""
-import math
 
 import numpy as np
 import pytest
@@ -7,7 +6,6 @@ import pytest
 import fixedfunc
 from fixedfunc import _quadrics, glu as ffglu, testing
 
-from test_queries import assert_same_values
 
 STYLES = ["GLU_FILL", "GLU_LINE", "GLU_SILHOUETTE", "GLU_POINT"]
 NORMALS = ["GLU_SMOOTH", "GLU_FLAT", "GLU_NONE"]

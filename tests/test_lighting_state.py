@@ -5,7 +5,6 @@ import pytest
 import fixedfunc
 from fixedfunc import testing
 
-from test_errors import _run_case
 from test_queries import _snapshot, assert_same_values
 
 LIGHT_PNAMES = ["GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_POSITION", "GL_SPOT_DIRECTION",

@@ -99,8 +99,7 @@ def test_viewports_and_clears(check):
     def scene(gl, glu):
         gl.glClearColor(0.2, 0.1, 0.4, 1.0)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT)
-        for i, (x, y, w, h) in enumerate([(0, 0, 32, 32), (32, 0, 32, 16), (8, 36, 20, 28),
-                                          (40, 30, 60, 60)]):
+        for x, y, w, h in [(0, 0, 32, 32), (32, 0, 32, 16), (8, 36, 20, 28), (40, 30, 60, 60)]:
             gl.glViewport(x, y, w, h)
             gl.glRotatef(15, 0, 0, 1)
             _overlap(gl)
