@@ -160,15 +160,22 @@ class Assembler:
                             f"({exc})") from None
         tag = rec[:, 0]
         is_vertex = tag == VERTEX
+        n = int(np.count_nonzero(is_vertex))
         order = np.arange(len(rec))
         attributes = {}
         self._newest = {}
         for t in ATTRIBUTE_TAGS:
+            hits = np.flatnonzero(tag == t)
+            last = int(hits[-1])
+            self._newest[t] = stream[RECORD * last:RECORD * last + RECORD]
+            if len(hits) == 1:  # constant over the batch (often: normals, texcoords)
+                attributes[t] = np.broadcast_to(rec[last, 1:], (n, RECORD - 1))
+                continue
             # Forward fill: the index of the newest record of this attribute.
-            newest = np.where(tag == t, order, 0)
+            newest = np.zeros(len(rec), np.intp)
+            newest[hits] = hits
             np.maximum.accumulate(newest, out=newest)
             attributes[t] = rec[newest[is_vertex], 1:]
-            self._newest[t] = stream[RECORD * int(newest[-1]):RECORD * int(newest[-1]) + RECORD]
         materials = {}
         for index, start in self.material_start.items():
             newest = np.where(tag == MATERIAL_TAG0 + index, order, -1)
@@ -186,7 +193,7 @@ class Assembler:
             edge_flags = np.where(picked < 0, np.float32(self.edge_flag),
                                   rec[np.maximum(picked, 0), 1])
         elif self.edge_flag != 1.0:
-            edge_flags = np.zeros(int(is_vertex.sum()), np.float32)
+            edge_flags = np.zeros(n, np.float32)
         positions = rec[is_vertex, 1:]
         # Vertices before each record, to turn record ranges into vertex ranges.
         before = np.concatenate(([0], np.cumsum(is_vertex)))
