@@ -8,9 +8,9 @@ the sphere's and cylinder's silhouette) this fills the cache the obvious
 way instead of reproducing stack garbage.
 """
 import math
-import struct
 
 from . import gl
+from .matrix import f32 as _f
 
 # glu.h
 GLU_FALSE, GLU_TRUE = 0, 1
@@ -24,14 +24,6 @@ GLU_ERROR = 100103
 
 _PI = 3.14159265358979323846
 _CACHE_SIZE = 240  # libGLU's cache of sines and cosines
-_F32 = struct.Struct("f")
-
-
-def _f(x):
-    """x stored to a GLfloat."""
-    return _F32.unpack(_F32.pack(x))[0]
-
-
 # libGLU's SIN and COS: the double-precision sin and cos of the (float)
 # angle; where the result is kept in a GLfloat, callers round it.
 _S = math.sin

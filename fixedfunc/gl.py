@@ -346,8 +346,8 @@ del _f
 # Mesa's INT_TO_FLOAT) and everything else as plain numbers.  The scalar
 # forms pass (param, 0, 0, 0), as Mesa's glLightf and glMaterialf do, so a
 # vector pname given one value is accepted there too.
-_LIGHT_COLOR_PNAMES = (GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR)
-_MATERIAL_COLOR_PNAMES = (GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_AMBIENT_AND_DIFFUSE)
+from .lighting import LIGHT_COLORS as _LIGHT_COLOR_PNAMES  # noqa: E402
+from .lighting import MATERIAL_COLORS as _MATERIAL_COLOR_PNAMES  # noqa: E402
 
 
 def _ints(params, colors, pname):

@@ -131,10 +131,6 @@ class Assembler:
     def emit_element(self, values):
         emit_element(self.stream, values)
 
-    @property
-    def pending(self):
-        return bool(self.segments)
-
     def material(self, face, prop, values, previous):
         """glMaterial between glBegin and glEnd: from this vertex on."""
         index = face * 5 + prop

@@ -9,9 +9,9 @@ Changes bump ``serial`` (lights and light model) or ``material_serial``
 (materials), so the renderer recomputes and uploads only what changed:
 programs that switch materials between objects keep their light uniforms.
 """
-import math
-
 from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE
+from .immediate import COLOR
+from .matrix import f32, transform_direction, transform_point
 
 GL_LIGHT0 = 0x4000
 GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION = 0x1200, 0x1201, 0x1202, 0x1203
@@ -51,24 +51,8 @@ PROPERTY_NAMES = ("EMISSION", "AMBIENT", "DIFFUSE", "SPECULAR", "SHININESS")
 FACE_INDEXES = {GL_FRONT: (0,), GL_BACK: (1,), GL_FRONT_AND_BACK: (0, 1)}
 
 
-def int_to_float(i):
-    """A GLint color component as a float: (2i + 1) / (2^32 - 1), as Mesa."""
-    return (2.0 * i + 1.0) / 4294967295.0
-
-
 def _f32(x):
-    import struct
-    return struct.unpack("f", struct.pack("f", float(x)))[0]
-
-
-def _transform_point(m, p):
-    x, y, z, w = p
-    return tuple(_f32(m[r] * x + m[4 + r] * y + m[8 + r] * z + m[12 + r] * w) for r in range(4))
-
-
-def _transform_direction(m, d):
-    x, y, z = d
-    return tuple(_f32(m[r] * x + m[4 + r] * y + m[8 + r] * z) for r in range(3))
+    return f32(float(x))
 
 
 class Light:
@@ -165,7 +149,7 @@ class LightingState:
         """
         tracked = self.tracked()
         if tracked and self.state.asm.color_set_since_freeze:
-            color = tuple(_f32(v) for v in self.state.asm.current(1.0))
+            color = tuple(_f32(v) for v in self.state.asm.current(COLOR))
             for face, prop in tracked:
                 self.materials[face].props[prop] = color
             self.material_serial += 1
@@ -198,9 +182,11 @@ class LightingState:
             lt.specular = tuple(_f32(c) for c in params)
         elif pname == GL_POSITION:
             # Stored in eye space, with the modelview of the moment (2.14.1).
-            lt.position = _transform_point(self.state.modelview.top, params)
+            lt.position = tuple(_f32(v) for v in transform_point(self.state.modelview.top,
+                                                                 *params))
         elif pname == GL_SPOT_DIRECTION:
-            lt.spot_direction = _transform_direction(self.state.modelview.top, params)
+            lt.spot_direction = tuple(_f32(v) for v in transform_direction(
+                self.state.modelview.top, *params))
         elif pname == GL_SPOT_EXPONENT:
             lt.spot_exponent = _f32(v)
         elif pname == GL_SPOT_CUTOFF:
@@ -371,6 +357,3 @@ class LightingState:
         self.lights = [lt.copy() for lt in lights]
         self.materials = [m.copy() for m in materials]
 
-
-def cos_cutoff(cutoff):
-    return math.cos(math.radians(cutoff))

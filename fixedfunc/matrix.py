@@ -7,6 +7,7 @@ Python with the common products written out: a numpy call per glTranslatef
 costs more than the arithmetic.  Formulas: GL 2.1 specification, 2.11.2.
 """
 import math
+import struct
 
 from .errors import GL_INVALID_VALUE, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
 
@@ -29,12 +30,27 @@ def multiply(a, b):
     return out
 
 
+_F32 = struct.Struct("f")
+
+
+def f32(x):
+    """x rounded to float32, the precision GL (and libGLU) store values in."""
+    return _F32.unpack(_F32.pack(x))[0]
+
+
 def transform_point(m, x, y, z, w):
     """m @ (x, y, z, w)."""
     return (m[0] * x + m[4] * y + m[8] * z + m[12] * w,
             m[1] * x + m[5] * y + m[9] * z + m[13] * w,
             m[2] * x + m[6] * y + m[10] * z + m[14] * w,
             m[3] * x + m[7] * y + m[11] * z + m[15] * w)
+
+
+def transform_direction(m, x, y, z):
+    """The upper 3x3 of m @ (x, y, z)."""
+    return (m[0] * x + m[4] * y + m[8] * z,
+            m[1] * x + m[5] * y + m[9] * z,
+            m[2] * x + m[6] * y + m[10] * z)
 
 
 _NO_ROTATION = ()
@@ -214,13 +230,4 @@ class MatrixStack:
         if not self.saved:
             return self.error(GL_STACK_UNDERFLOW)
         self.top = self.saved.pop()
-        self.serial += 1
-
-    def snapshot(self):
-        return (list(self.top), [list(m) for m in self.saved])
-
-    def restore(self, snap):
-        top, saved = snap
-        self.top = list(top)
-        self.saved = [list(m) for m in saved]
         self.serial += 1

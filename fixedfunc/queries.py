@@ -21,6 +21,7 @@ import numpy as np
 from .constants import CONSTANTS as C
 from .errors import GL_INVALID_ENUM
 from .immediate import COLOR, NORMAL, TEXCOORD
+from .lighting import LIGHT_COLORS, MATERIAL_COLORS
 from .capabilities import (HELD_CAPS, MAX_ATTRIB_STACK_DEPTH, MAX_CLIENT_ATTRIB_STACK_DEPTH,
                            MAX_LIGHTS, MAX_LIST_NESTING,
                            MAX_MODELVIEW_STACK_DEPTH,
@@ -140,8 +141,6 @@ def _shaped(out):
     return out[0] if len(out) == 1 else out
 
 
-_LIGHT_COLORS = (0x1200, 0x1201, 0x1202)  # GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR
-_MATERIAL_COLORS = (0x1200, 0x1201, 0x1202, 0x1600)  # ... and GL_EMISSION
 
 
 def get_light(state, light, pname, integer):
@@ -152,7 +151,7 @@ def get_light(state, light, pname, integer):
         return None
     if not integer:
         return _shaped(np.array(values, np.float32))
-    if pname in _LIGHT_COLORS:
+    if pname in LIGHT_COLORS:
         return _shaped(_convert("n", values, "i"))
     return _shaped(np.array([int(v) for v in values], np.int32))
 
@@ -165,7 +164,7 @@ def get_material(state, face, pname, integer):
         return None
     if not integer:
         return _shaped(np.array(values, np.float32))
-    return _shaped(_convert("n" if pname in _MATERIAL_COLORS else "f", values, "i"))
+    return _shaped(_convert("n" if pname in MATERIAL_COLORS else "f", values, "i"))
 
 
 def get(state, pname, target):

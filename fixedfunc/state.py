@@ -12,7 +12,6 @@ instead, which refuses everything GL refuses there.  That is Mesa's approach
 method and off the hot path.
 """
 import math
-import struct
 import warnings
 
 import numpy as np
@@ -28,7 +27,7 @@ from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE,
                      GL_NO_ERROR, GLError, calling_function)
 from .immediate import Assembler
 from .lighting import LightingState
-from .matrix import MatrixStack
+from .matrix import MatrixStack, f32
 from .primitives import PRIMITIVE_CLASS
 from .sources import StreamSource
 
@@ -62,12 +61,8 @@ READ_TYPES = frozenset(int(C[n]) for n in (
     "GL_UNSIGNED_SHORT_1_5_5_5_REV", "GL_UNSIGNED_INT_8_8_8_8", "GL_UNSIGNED_INT_8_8_8_8_REV",
     "GL_UNSIGNED_INT_10_10_10_2", "GL_UNSIGNED_INT_2_10_10_10_REV"))
 
-_F32 = struct.Struct("f")
-
-
 def _f32(x):
-    """Round to float32, the precision GL stores state in."""
-    return _F32.unpack(_F32.pack(float(x)))[0]
+    return f32(float(x))
 
 
 def legacy_point_size(size, largest):
