@@ -204,17 +204,23 @@ class State:
         return self.caps[cap]
 
     # -- raster state -----------------------------------------------------------
+    def _assign(self, name, value):
+        """Set a piece of raster state; the pending batch is drawn first only
+        if the value really changes (programs re-set state between objects)."""
+        if getattr(self, name) != value:
+            self._touch()
+            setattr(self, name, value)
+
     def set_viewport(self, x, y, w, h):
         if w < 0 or h < 0:
             return self.error(GL_INVALID_VALUE)
         w = min(int(w), self.max_viewport[0])
         h = min(int(h), self.max_viewport[1])
-        self._touch()
-        self.viewport = (int(x), int(y), w, h)
+        self._assign("viewport", (int(x), int(y), w, h))
 
     def set_depth_range(self, n, f):
-        self._touch()
-        self.depth_range = (_f32(min(max(float(n), 0.0), 1.0)), _f32(min(max(float(f), 0.0), 1.0)))
+        self._assign("depth_range", (_f32(min(max(float(n), 0.0), 1.0)),
+                                     _f32(min(max(float(f), 0.0), 1.0))))
 
     def set_clear_color(self, r, g, b, a):
         self.clear_color = (_f32(r), _f32(g), _f32(b), _f32(a))
@@ -230,58 +236,49 @@ class State:
     def set_depth_func(self, func):
         if func not in DEPTH_FUNCS:
             return self.error(GL_INVALID_ENUM)
-        self._touch()
-        self.depth_func = int(func)
+        self._assign("depth_func", int(func))
 
     def set_depth_mask(self, flag):
-        self._touch()
-        self.depth_mask = 1 if flag else 0
+        self._assign("depth_mask", 1 if flag else 0)
 
     def set_blend_func(self, src, dst):
         if src not in BLEND_FACTORS or dst not in BLEND_FACTORS:
             return self.error(GL_INVALID_ENUM)
-        self._touch()
-        self.blend_func = (int(src), int(dst))
+        self._assign("blend_func", (int(src), int(dst)))
 
     def set_cull_face(self, face):
         if face not in FACES:
             return self.error(GL_INVALID_ENUM)
-        self._touch()
-        self.cull_face_mode = int(face)
+        self._assign("cull_face_mode", int(face))
 
     def set_front_face(self, mode):
         if mode not in (GL_CW, GL_CCW):
             return self.error(GL_INVALID_ENUM)
-        self._touch()
-        self.front_face = int(mode)
+        self._assign("front_face", int(mode))
 
     def set_point_size(self, size):
         if not size > 0.0:
             return self.error(GL_INVALID_VALUE)
-        self._touch()
-        self.point_size = _f32(size)
+        self._assign("point_size", _f32(size))
         self.point_size_int = legacy_point_size(self.point_size, self.point_size_range[1])
 
     def set_line_width(self, width):
         if not width > 0.0:
             return self.error(GL_INVALID_VALUE)
-        self._touch()
-        self.line_width = _f32(width)
+        self._assign("line_width", _f32(width))
 
     def set_polygon_mode(self, face, mode):
         if face not in FACES or mode not in (GL_POINT, GL_LINE, GL_FILL):
             return self.error(GL_INVALID_ENUM)
-        self._touch()
         front, back = self.polygon_mode
         if face != GL_BACK:
             front = int(mode)
         if face != GL_FRONT:
             back = int(mode)
-        self.polygon_mode = (front, back)
+        self._assign("polygon_mode", (front, back))
 
     def set_color_mask(self, r, g, b, a):
-        self._touch()
-        self.color_mask = tuple(1 if v else 0 for v in (r, g, b, a))
+        self._assign("color_mask", tuple(1 if v else 0 for v in (r, g, b, a)))
 
     def set_shade_model(self, mode):
         if mode not in (GL_FLAT, GL_SMOOTH):

@@ -79,12 +79,18 @@ def test_too_few_vertices_draw_nothing_but_keep_state(check, mode, count):
 
 
 def test_many_pairs_batch_into_one_draw(backend):
-    """Consecutive glBegin/glEnd pairs with equal state are one draw call."""
+    """Consecutive glBegin/glEnd pairs with equal state are one draw call,
+    even when the program sets that state again between them."""
     import fixedfunc
     from fixedfunc import gl, testing
 
     def scene(gl_, glu):
         for k in range(50):
+            gl_.glViewport(0, 0, 64, 64)
+            gl_.glDepthMask(gl_.GL_TRUE)
+            gl_.glPolygonMode(gl_.GL_FRONT_AND_BACK, gl_.GL_FILL)
+            gl_.glShadeModel(gl_.GL_SMOOTH)
+            gl_.glTranslatef(0.0, 0.0, 0.0)  # matrices never end a batch
             x = -1 + 0.04 * k
             gl_.glBegin(gl_.GL_QUADS)
             gl_.glColor3f(k / 50.0, 0.5, 1 - k / 50.0)
