@@ -102,6 +102,12 @@ class _MesaEGL:
         os.environ["PYOPENGL_PLATFORM"] = "egl"
         os.environ.setdefault("EGL_PLATFORM", "surfaceless")
         import OpenGL
+        # PyOpenGL 4 reads errors through a GL_KHR_debug callback per
+        # context, keyed by the context's handle.  The reference makes a fresh
+        # context per scene, and a new one at a freed one's address is taken
+        # for the old (already offered) one: its errors are then never read.
+        # glGetError after every call is the classic, always-right check.
+        OpenGL.ERROR_DEBUG_OUTPUT = False
         if not OpenGL.ERROR_CHECKING:
             raise RuntimeError("import OpenGL with ERROR_CHECKING on: PyOpenGL's EGL "
                                "module cannot be imported without it")
