@@ -44,6 +44,11 @@ class Renderer:
         self._slot_projection = []  # per slot: a copy of the projection matrix
         self._slot_count = 0
         self._slot_serial = None
+        # What identifies the matrices a draw's slots hold, for the uniform
+        # caches: ("batch", n) for the n-th immediate-mode batch, ("now",
+        # modelview serial, projection serial) for a draw under the current
+        # matrices.  The two kinds never compare equal, so a batch drawn after
+        # an array or list draw never takes that draw's matrices for its own.
         self._batch_id = 0
         self._matrices_for = None
         self._matrices = {}
@@ -125,7 +130,7 @@ class Renderer:
             source = StreamSource(columns, segments, asm.vertex_material_mask,
                                   edge_flags=batch.edge_flags)
             self.draw(asm.batch_class, source,
-                      (self._slot_modelview, self._slot_projection), self._batch_id)
+                      (self._slot_modelview, self._slot_projection), ("batch", self._batch_id))
         finally:
             asm.reset()
             self._slot_count = 0
@@ -137,8 +142,8 @@ class Renderer:
         """Draw ``source`` with the current matrices (arrays, display lists)."""
         self.flush()
         s = self.state
-        self._batch_id += 1
-        self.draw(cls, source, ([s.modelview.top], [s.projection.top]), self._batch_id)
+        self.draw(cls, source, ([s.modelview.top], [s.projection.top]),
+                  ("now", s.modelview.serial, s.projection.serial))
 
     def matrix_slot(self):
         """The slot holding the current matrices, for the glBegin being issued.
