@@ -9,7 +9,7 @@ way instead of reproducing stack garbage.
 """
 import math
 
-from . import gl
+from .gl import _unchecked as gl
 from .matrix import f32 as _f
 
 # glu.h

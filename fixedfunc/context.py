@@ -19,11 +19,6 @@ def current():
     return _current
 
 
-def _error_checking():
-    import fixedfunc
-    return fixedfunc.ERROR_CHECKING
-
-
 class Context:
     """Fixed-function GL on a core-profile context.
 
@@ -58,7 +53,7 @@ class Context:
         else:
             self._resolve_fbo = None
         self.fbo.use()
-        self.state = State(width, height, _error_checking)
+        self.state = State(width, height)
         self.state.context = self
         self._query_limits()
         self.renderer = Renderer(mgl, self.raw, self.state)

@@ -2,13 +2,12 @@
 
 GL records an error and ignores the call that caused it.  PyOpenGL checks
 glGetError after each call and raises ``OpenGL.error.GLError``.  fixedfunc does
-the same by default (``fixedfunc.ERROR_CHECKING = True``): the offending call
-raises :class:`GLError`; with checking off the code is recorded for glGetError.
-Either way the call changes no state: every state method validates fully
-before it writes anything.
+the same by default (``fixedfunc.ERROR_CHECKING = True``): the state records the
+error, and the gl function raises :class:`GLError` once the call has run (at
+glEnd for errors made between glBegin and glEnd, as PyOpenGL); with checking
+off the code stays recorded for glGetError.  Either way the call changes no
+state: every state method validates fully before it writes anything.
 """
-import sys
-
 from .constants import CONSTANTS
 
 GL_NO_ERROR = 0
@@ -88,37 +87,3 @@ class BackendUnavailable(Error):
 
 class ShaderCompileError(Error):
     """A generated program failed to compile or link (a fixedfunc bug)."""
-
-
-_SURFACE_MODULES = ("fixedfunc.gl", "fixedfunc.glu")
-
-
-def calling_function():
-    """Find the public gl/glu function a failing call came through.
-
-    Walks out from the point of failure to the outermost frame still inside
-    fixedfunc.gl / fixedfunc.glu, so the report names what the user called
-    (glu functions call gl ones) and the arguments they passed.  Only runs when
-    an error is reported, so the hot path pays nothing for it.
-    """
-    frame = sys._getframe(1)
-    found = None
-    while frame is not None:
-        if frame.f_globals.get("__name__") in _SURFACE_MODULES:
-            found = frame
-        elif found is not None:
-            break
-        frame = frame.f_back
-    if found is None:
-        return None, ()
-    code = found.f_code
-    func = found.f_globals.get(code.co_name, code.co_name)
-    nargs = code.co_argcount + (1 if code.co_flags & 0x04 else 0)
-    args = []
-    for name in code.co_varnames[:nargs]:
-        value = found.f_locals.get(name)
-        if code.co_flags & 0x04 and name == code.co_varnames[code.co_argcount]:
-            args.extend(value or ())
-        else:
-            args.append(value)
-    return func, tuple(args)

@@ -45,6 +45,9 @@ def _bind(ctx):
         return
     _ctx = ctx
     _s, _emit = ctx.state.dispatch()
+    ctx.state.on_error = _mark_pending
+    global _pending
+    _pending = ctx.state.error_flag != 0
 
 
 def _rebind():
@@ -73,17 +76,68 @@ def _matrix16(m, name):
     return flat
 
 
+# -- errors, raised the way PyOpenGL raises them ------------------------------
+# The state only records errors (first one sticks, as in Mesa).  Like
+# PyOpenGL's glCheckError, the gl functions read the error after the call has
+# run and raise it then.  Between glBegin and glEnd PyOpenGL checks nothing
+# (its onBegin/onEnd), so an error made there surfaces at glEnd; GLU
+# functions are not checked either, so theirs surface at the next gl call.
+_pending = False  # an error was recorded since the last check
+_suspended = False  # from glBegin (even a failing one) to glEnd, as PyOpenGL
+
+
+def _mark_pending():
+    global _pending
+    _pending = True
+
+
+def _check(func, args, result=None):
+    """Raise the recorded error, if any, as PyOpenGL's check after a call."""
+    global _pending
+    if _suspended:
+        return
+    import fixedfunc
+    if not fixedfunc.ERROR_CHECKING:
+        _pending = False  # kept for glGetError
+        return
+    state = _ctx.state
+    if state.asm.mode is not None:
+        # A display list opened a glBegin that PyOpenGL does not know about:
+        # its glGetError there is itself GL_INVALID_OPERATION (and reads 0).
+        state.error(GL_INVALID_OPERATION)
+        return
+    code = state.get_error()
+    _pending = False
+    if code:
+        from .errors import GLError
+        raise GLError(code, baseOperation=func, pyArgs=args, result=result)
+
+
 # -- immediate mode --------------------------------------------------------
-def glBegin(mode):
+def _begin(mode):
     global _s
     if _s.begin(mode):
         _s = _s.inside  # until glEnd, only what GL allows there gets through
 
 
-def glEnd():
+def _end():
     global _s
     if _s.end():
         _s = _s.outside
+
+
+def glBegin(mode):
+    global _suspended
+    _suspended = True  # PyOpenGL's onBegin, whether or not glBegin succeeds
+    _begin(mode)
+
+
+def glEnd():
+    global _suspended
+    _end()
+    _suspended = False
+    if _pending:
+        _check(glEnd, ())
 
 
 def glVertex2f(x, y):
@@ -744,6 +798,52 @@ def glGetString(name):
     from . import __version__
     return _s.get_string(name, __version__)
 
+
+# -- the checks ------------------------------------------------------------------
+# The vertex attribute calls never fail (and are the hot path): unchecked.
+# Everything else is checked after the call; list calls always, since a list
+# may leave a glBegin open behind PyOpenGL's back.
+import re as _re  # noqa: E402
+import types as _types  # noqa: E402
+
+_UNCHECKED = _re.compile(r"gl(Vertex[234]|Normal3|Color[34]|TexCoord[1-4])[a-z]*$|glEdgeFlagv?$"
+                         r"|glBegin$|glEnd$|glGetError$")
+_ALWAYS_CHECKED = ("glCallList", "glCallLists", "glEndList")
+
+
+def _checked(func, always):
+    import functools
+
+    if always:
+        def checked(*args, **kwargs):
+            result = func(*args, **kwargs)
+            _check(checked, args + tuple(kwargs.values()), result)
+            return result
+    else:
+        def checked(*args, **kwargs):
+            result = func(*args, **kwargs)
+            if _pending:
+                _check(checked, args + tuple(kwargs.values()), result)
+            return result
+    return functools.wraps(func)(checked)
+
+
+def _install_checks():
+    g = globals()
+    plain = {}
+    for name, value in list(g.items()):
+        if not name.startswith("gl") or not callable(value) or isinstance(value, type):
+            continue
+        plain[name] = value
+        if not _UNCHECKED.match(name):
+            g[name] = _checked(value, name in _ALWAYS_CHECKED)
+    plain.update(glBegin=_begin, glEnd=_end)
+    return _types.SimpleNamespace(**_CONSTANTS, **plain)
+
+
+#: The gl functions without PyOpenGL's checks, for GLU (whose C functions
+#: PyOpenGL does not check either).
+_unchecked = _install_checks()
 
 __all__ = sorted(list(_CONSTANTS) + [
     _n for _n, _v in list(globals().items())

@@ -9,7 +9,8 @@ equal to the last bit.
 """
 import math
 
-from . import gl, matrix
+from . import matrix
+from .gl import _unchecked as gl
 
 from ._quadrics import (GLU_ERROR, GLU_EXTENSIONS, GLU_FALSE, GLU_FILL,  # noqa: F401
                         GLU_FLAT, GLU_INCOMPATIBLE_GL_VERSION, GLU_INSIDE, GLU_INVALID_ENUM,

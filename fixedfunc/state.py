@@ -24,7 +24,7 @@ from .capabilities import (MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH
 from .constants import CONSTANTS as C
 from .constants import enum_name
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE,
-                     GL_NO_ERROR, GLError, calling_function)
+                     GL_NO_ERROR)
 from .immediate import Assembler
 from .lighting import LightingState
 from .matrix import MatrixStack, f32
@@ -61,6 +61,10 @@ READ_TYPES = frozenset(int(C[n]) for n in (
     "GL_UNSIGNED_SHORT_1_5_5_5_REV", "GL_UNSIGNED_INT_8_8_8_8", "GL_UNSIGNED_INT_8_8_8_8_REV",
     "GL_UNSIGNED_INT_10_10_10_2", "GL_UNSIGNED_INT_2_10_10_10_REV"))
 
+def _ignore():
+    pass
+
+
 def _f32(x):
     return f32(float(x))
 
@@ -81,9 +85,9 @@ class NotEmulatedWarning(UserWarning):
 class State:
     """All the fixed-function state of one context."""
 
-    def __init__(self, width, height, error_checking):
-        self._error_checking = error_checking  # callable returning the switch
+    def __init__(self, width, height):
         self.error_flag = GL_NO_ERROR
+        self.on_error = _ignore  # the gl surface's hook: an error is pending
         self.asm = Assembler()
         self.inside = InsideBeginEnd(self)
         self.renderer = None  # set by the context
@@ -125,17 +129,18 @@ class State:
 
     # -- errors -------------------------------------------------------------
     def error(self, code):
-        """Report GL error ``code`` for the call in progress.
+        """Record GL error ``code`` for the call in progress.
 
-        Raises :class:`GLError` (the default) or records the code for
-        glGetError; the first error recorded sticks until it is read, as
-        Mesa does.  Returns None so callers can ``return self.error(...)``.
+        Only records, as GL does: the first error sticks until glGetError
+        reads it (Mesa's behaviour), and the call goes on being ignored, so a
+        failing command inside a display list skips only itself.  Raising is
+        the gl surface's business: like PyOpenGL's glCheckError it reads the
+        error after the call returns (see gl.py).  Returns None so callers
+        can ``return self.error(...)``.
         """
-        if self._error_checking():
-            func, args = calling_function()
-            raise GLError(code, baseOperation=func, pyArgs=args)
         if self.error_flag == GL_NO_ERROR:
             self.error_flag = code
+        self.on_error()
         return None
 
     def get_error(self):

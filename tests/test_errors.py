@@ -11,9 +11,8 @@ BAD = 0x1234  # no GL enum has this value
 
 # Each case is (setup steps, bad steps), a step being (function, args); the
 # error is the first one any bad step raises.  PyOpenGL does not check errors
-# between glBegin and glEnd, so on Mesa an error made there surfaces at glEnd;
-# fixedfunc raises it at the offending call.  Either way the code must be the
-# same.  Functions named "raw:..." are called on Mesa through PyOpenGL's raw
+# between glBegin and glEnd, so an error made there surfaces at glEnd, on Mesa
+# and on fixedfunc alike (test_semantics.py pins which call raises).  Functions named "raw:..." are called on Mesa through PyOpenGL's raw
 # entry points, because PyOpenGL's wrappers refuse those arguments themselves.
 CASES = {
     # 10-13 are GL 3.2's adjacency modes, which Mesa's 4.5 compatibility
@@ -217,19 +216,6 @@ def test_glerror_is_shaped_like_pyopengl(backend):
     assert exc.pyArgs == (-1, 1, -1, 1, 0, 10)
     assert exc.description == b"invalid value"
     assert "glFrustum" in str(exc)
-
-
-def test_glu_error_names_the_glu_call(backend):
-    def fn(gl, glu):
-        gl.glBegin(gl.GL_POINTS)
-        try:
-            glu.gluOrtho2D(-1, 1, -1, 1)
-        except fixedfunc.GLError as exc:
-            return exc
-        finally:
-            gl.glEnd()
-    exc = testing.run_fixedfunc(fn, backend)
-    assert exc.err == 0x0502 and exc.baseOperation.__name__ == "gluOrtho2D"
 
 
 def test_no_current_context():

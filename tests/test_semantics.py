@@ -4,6 +4,9 @@ Each test runs the same calls through Mesa's compatibility profile and
 through fixedfunc and compares what GL reports or draws.
 """
 import numpy as np
+import pytest
+
+from fixedfunc import testing
 
 
 
@@ -71,3 +74,139 @@ def test_quadric_after_array_draw_takes_the_new_matrices(check):
         glu.gluDisk(q, 0.0, 0.3, 12, 2)
         glu.gluDeleteQuadric(q)
     check(scene)
+
+
+# -- error timing: which call raises, with which code -------------------------
+# A step is (function, args); "L0".."L3" in args name lists from glGenLists,
+# "GL_..." strings are enums, "glu." functions are GLU's.  The timeline is,
+# for every step, None or (GL error code, the function that raised it), and
+# then the state at the end.  PyOpenGL reads glGetError after each call, does
+# not check between glBegin and glEnd (the error surfaces at glEnd, even when
+# glBegin itself failed) and does not check GLU calls.
+BAD = 0x1234
+
+TIMELINES = {
+    "inside_begin_surfaces_at_end": [
+        ("glBegin", ("GL_TRIANGLES",)), ("glEnable", ("GL_DEPTH_TEST",)),
+        ("glVertex3f", (0, 0, 0)), ("glTranslatef", (1, 0, 0)), ("glEnd", ()),
+        ("glIsEnabled", ("GL_DEPTH_TEST",))],
+    "failed_begin_suspends_checks_until_end": [
+        ("glBegin", (15,)), ("glPopMatrix", ()), ("glEnable", ("GL_DEPTH_TEST",)),
+        ("glTranslatef", (0.25, 0, 0)), ("glEnd", ()), ("glPopMatrix", ())],
+    "nested_begin": [
+        ("glBegin", ("GL_POINTS",)), ("glBegin", ("GL_LINES",)), ("glEnd", ()), ("glEnd", ())],
+    "list_leaves_begin_open": [
+        ("glNewList", ("L0", "GL_COMPILE")), ("glBegin", ("GL_TRIANGLES",)), ("glEndList", ()),
+        ("glNewList", ("L1", "GL_COMPILE")), ("glEnd", ()), ("glEndList", ()),
+        ("glCallList", ("L0",)), ("glVertex3f", (0, 0, 0)), ("glColor3f", (1, 0, 0)),
+        ("glMaterialf", ("GL_FRONT", "GL_SHININESS", 500.0)),
+        ("glCallList", ("L1",)), ("glIsEnabled", ("GL_LIGHTING",))],
+    "error_in_a_list_skips_only_that_command": [
+        ("glNewList", ("L0", "GL_COMPILE")), ("glPopMatrix", ()), ("glEnable", (BAD,)),
+        ("glTranslatef", (0.5, 0, 0)), ("glEnable", ("GL_CULL_FACE",)), ("glEndList", ()),
+        ("glNewList", ("L1", "GL_COMPILE")), ("glRotatef", (30, 0, 0, 1)), ("glEndList", ()),
+        ("glCallList", ("L0",)), ("glCallLists", (["L0", "L1"],)), ("glIsEnabled", ("GL_CULL_FACE",))],
+    "error_in_a_list_inside_a_primitive": [
+        ("glNewList", ("L0", "GL_COMPILE")), ("glBegin", ("GL_TRIANGLES",)),
+        ("glEnable", ("GL_DEPTH_TEST",)), ("glVertex3f", (0, 0, 0)), ("glEnd", ()),
+        ("glScalef", (2, 2, 2)), ("glEndList", ()), ("glCallList", ("L0",)),
+        ("glIsEnabled", ("GL_DEPTH_TEST",))],
+    "errors_while_compiling_come_when_called": [
+        ("glNewList", ("L0", "GL_COMPILE")), ("glPopMatrix", ()), ("glEnable", (BAD,)),
+        ("glDrawArrays", ("GL_TRIANGLES", 0, -1)), ("glBegin", ("GL_TRIANGLES",)),
+        ("glBegin", ("GL_TRIANGLES",)), ("glEnd", ()), ("glEnd", ()),
+        ("glNewList", ("L1", "GL_COMPILE")), ("glEndList", ()), ("glCallList", ("L0",)),
+        ("glGetError", ())],
+    "compile_and_execute_errors_at_the_call": [
+        ("glNewList", ("L0", "GL_COMPILE_AND_EXECUTE")), ("glTranslatef", (0.5, 0, 0)),
+        ("glPopMatrix", ()), ("glEnable", (BAD,)), ("glScalef", (2, 1, 1)), ("glEndList", ()),
+        ("glCallList", ("L0",))],
+    "glu_inside_begin_surfaces_at_end": [
+        ("glBegin", ("GL_POINTS",)), ("glu.gluOrtho2D", (-1, 1, -1, 1)), ("glEnd", ())],
+    "glu_error_surfaces_at_the_next_gl_call": [
+        ("glNewList", ("L0", "GL_COMPILE")), ("glBegin", ("GL_POINTS",)), ("glEndList", ()),
+        ("glNewList", ("L1", "GL_COMPILE")), ("glEnd", ()), ("glEndList", ()),
+        ("glCallList", ("L0",)), ("glu.gluPerspective", (40, 1, 1, 10)), ("glCallList", ("L1",)),
+        ("glLoadIdentity", ())],
+}
+TIMELINE_STATE = ["GL_MODELVIEW_MATRIX", "GL_MODELVIEW_STACK_DEPTH", "GL_CURRENT_COLOR",
+                  "GL_DEPTH_TEST", "GL_CULL_FACE", "GL_LIST_INDEX", "GL_LIST_MODE"]
+
+
+def _timeline(steps, checking=True):
+    def fn(gl, glu):
+        import fixedfunc
+        from OpenGL.error import GLError as PyGLError
+        lists = gl.glGenLists(4)
+        names = {f"L{i}": lists + i for i in range(4)}
+
+        def arg(a):
+            if isinstance(a, list):
+                return [arg(x) for x in a]
+            if isinstance(a, str):
+                return names[a] if a in names else getattr(gl, a)
+            return a
+        out = []
+        if not checking:
+            fixedfunc.ERROR_CHECKING = False
+        try:
+            for func, args in steps:
+                target = getattr(glu, func[4:]) if func.startswith("glu.") else getattr(gl, func)
+                try:
+                    result = target(*[arg(a) for a in args])
+                    out.append(("ok", None if result is None else np.asarray(result).tolist()))
+                except (PyGLError, fixedfunc.GLError) as exc:
+                    out.append((int(exc.err), getattr(exc.baseOperation, "__name__", None)))
+        finally:
+            fixedfunc.ERROR_CHECKING = True
+        gl.glGetError()
+        state = {n: np.asarray(gl.glGetFloatv(getattr(gl, n))).tolist() for n in TIMELINE_STATE}
+        return out, state
+    return fn
+
+
+@pytest.mark.parametrize("name", sorted(TIMELINES))
+def test_errors_are_raised_when_pyopengl_raises_them(backend, name):
+    fn = _timeline(TIMELINES[name])
+    expected = testing.run_mesa(fn)
+    assert any(isinstance(step[0], int) for step in expected[0]), "no error on Mesa"
+    actual = testing.run_fixedfunc(fn, backend)
+    assert actual[0] == expected[0]
+    assert actual[1] == expected[1]
+
+
+# Where a list leaves a glBegin open, PyOpenGL's own glGetError is an error
+# (that only happens with checking on), so those timelines differ by design.
+UNCHECKED_TIMELINES = sorted(set(TIMELINES) - {"list_leaves_begin_open",
+                                               "glu_error_surfaces_at_the_next_gl_call"})
+
+
+@pytest.mark.parametrize("name", UNCHECKED_TIMELINES)
+def test_errors_are_recorded_when_checking_is_off(backend, name):
+    """With checking off nothing raises; each glGetError returns the first
+    error recorded since the last one, and the state ends up the same."""
+    # glGetError after every call outside glBegin/glEnd, where PyOpenGL
+    # would have read it.
+    steps, depth = [], 0
+    for step in TIMELINES[name]:
+        steps.append(step)
+        depth = max(depth + {"glBegin": 1, "glEnd": -1}.get(step[0], 0), 0)
+        if depth == 0 and not step[0].startswith("glu.") and step[0] != "glGetError":
+            steps.append(("glGetError", ()))
+    expected = testing.run_mesa(_timeline(steps))
+    actual = testing.run_fixedfunc(_timeline(steps, checking=False), backend)
+    assert all(status == "ok" for status, _ in actual[0])
+    got = [value for (func, _), (_, value) in zip(steps, actual[0]) if func == "glGetError"]
+    # What Mesa raised through PyOpenGL is what fixedfunc must record: the
+    # first error since the last glGetError.
+    want, first = [], 0
+    for (func, _), (status, _) in zip(steps, expected[0]):
+        code = status if isinstance(status, int) else 0
+        if func == "glGetError":
+            want.append(first)
+            first = 0
+        elif not first:
+            first = code
+    assert any(want)
+    assert got == want
+    assert actual[1] == expected[1]
