@@ -23,6 +23,14 @@ MAX_OFF_FRACTION = 0.01
 OFF_THRESHOLD = 3
 MAX_MEAN = 1.0
 
+# PyOpenGL 4 reads errors through a GL_KHR_debug callback per context, keyed
+# by the context's handle.  The reference makes a fresh context per scene,
+# and one made at a freed one's address is taken for the old (already
+# offered) one: its errors are then never read.  glGetError after every call,
+# PyOpenGL's classic check, is always right.  PyOpenGL reads this when it is
+# first imported.
+os.environ.setdefault("PYOPENGL_ERROR_DEBUG_OUTPUT", "0")
+
 RESULTS_DIR = Path(os.environ.get("FIXEDFUNC_RESULTS", "test-results"))
 
 
@@ -102,12 +110,15 @@ class _MesaEGL:
         os.environ["PYOPENGL_PLATFORM"] = "egl"
         os.environ.setdefault("EGL_PLATFORM", "surfaceless")
         import OpenGL
-        # PyOpenGL 4 reads errors through a GL_KHR_debug callback per
-        # context, keyed by the context's handle.  The reference makes a fresh
-        # context per scene, and a new one at a freed one's address is taken
-        # for the old (already offered) one: its errors are then never read.
-        # glGetError after every call is the classic, always-right check.
-        OpenGL.ERROR_DEBUG_OUTPUT = False
+        if getattr(OpenGL, "ERROR_DEBUG_OUTPUT", False):
+            import warnings
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                OpenGL.ERROR_DEBUG_OUTPUT = False
+            if caught:
+                raise RuntimeError(
+                    "the Mesa reference needs PyOpenGL's glGetError checks: import "
+                    "fixedfunc.testing before OpenGL, or set PYOPENGL_ERROR_DEBUG_OUTPUT=0")
         if not OpenGL.ERROR_CHECKING:
             raise RuntimeError("import OpenGL with ERROR_CHECKING on: PyOpenGL's EGL "
                                "module cannot be imported without it")
