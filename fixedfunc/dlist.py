@@ -16,6 +16,13 @@ commands had run.  A chunk that cannot be prebuilt (a primitive left open
 across the list's end, glMaterial between glBegin and glEnd, a color set
 only after some vertices) is replayed through the assembler instead, which
 is what GL does anyway.
+
+Errors follow Mesa's list compiler (vbo_save_api.c, dlist.c): what can be
+checked at compile time (a bad glBegin mode, a glBegin inside a compiled
+primitive, a bad glDrawArrays/glDrawElements) is compiled as an error and
+reported each time the list runs, and the erroneous command is dropped.
+With GL_COMPILE_AND_EXECUTE every command also runs as it is compiled, so
+its errors come at once and a glGet in the middle sees the state of then.
 """
 import numpy as np
 
@@ -35,7 +42,8 @@ IMMEDIATE = frozenset({
     "delete_lists", "is_list",
 })
 
-_STATE, _CALL, _CALL_LISTS, _CHUNK, _ARRAYS = range(5)
+_STATE, _CALL, _CALL_LISTS, _CHUNK, _ARRAYS, _ERROR = range(6)
+_ELEMENT_TYPES = (0x1401, 0x1403, 0x1405)  # GL_UNSIGNED_BYTE, _SHORT, _INT
 
 
 class Chunk:
@@ -44,11 +52,14 @@ class Chunk:
     def __init__(self, start):
         self.start = start  # first record of the chunk in the recorder's stream
         self.events = []  # ("begin", mode, record index) / ("end", record index) /
-        #                   ("material", record index, face, pname, params)
+        #                   ("material", record index, face, pname, params) /
+        #                   ("error", record index, code): a compiled error
         self.open = None  # mode of a glBegin not yet matched by glEnd
         self.cls = None
         self.static = None  # a StaticSource, when it could be prebuilt
         self.finals = ()  # records that set the current values after the chunk
+        self.errors = ()  # compiled errors, reported when the chunk runs
+        self.begins = False  # whether the chunk starts with a glBegin
         self.records = None  # float32 (n, 5): the stream, for replay
 
     def mixes(self, mode):
@@ -61,6 +72,8 @@ class Chunk:
         s0 = self.start
         self.events = [(e[0], e[1], e[2] - s0) if e[0] == "begin" else
                        (e[0], e[1] - s0) + tuple(e[2:]) for e in self.events]
+        self.errors = tuple(e[2] for e in self.events if e[0] == "error")
+        self.begins = bool(self.events) and self.events[0][0] == "begin"
         self.records = np.array(stream, np.float32).reshape(-1, RECORD) if stream else \
             np.zeros((0, RECORD), np.float32)
         finals = []
@@ -76,7 +89,7 @@ class Chunk:
     def _prebuildable(self):
         if self.open is not None or any(e[0] == "material" for e in self.events):
             return False
-        if not self.events or self.cls is None:
+        if not any(e[0] == "begin" for e in self.events) or self.cls is None:
             return False
         # Every vertex inside a glBegin/glEnd, and each attribute either set
         # before the first vertex or never.
@@ -121,6 +134,7 @@ class Chunk:
                 mode, start = event[1], event[2] + offset
             elif event[0] == "end":
                 asm.segments.append((mode, start, event[1] + offset, 0))
+            # (compiled errors are reported before the chunk is drawn)
         batch = asm.build()
         columns = {"a_position": batch.positions}
         names = {1.0: "a_color", 2.0: "a_normal", 3.0: "a_texcoord"}
@@ -163,18 +177,38 @@ class ArraysItem:
 
 
 class ListRecorder:
-    """What the gl functions talk to while a list is being compiled."""
+    """What the gl functions talk to while a list is being compiled.
+
+    Each command is recorded as Mesa's compiler records it; with
+    GL_COMPILE_AND_EXECUTE (``self.execute``) it also runs at once, on the
+    state or, inside glBegin/glEnd, on what the state allows there.
+    """
 
     def __init__(self, lists, name, mode):
         self.lists = lists
         self.state = lists.state
         self.name = name
         self.mode = mode
+        self.execute = mode == GL_COMPILE_AND_EXECUTE
         self.items = []
         # One stream for the whole recording (the gl vertex calls extend it);
         # chunks are ranges of it.
         self.stream = []
         self._open_chunk()
+
+    def emitter(self):
+        """Where the gl vertex calls put their records while compiling."""
+        if not self.execute:
+            return self.stream.extend
+        record, run = self.stream.extend, self.state.asm.stream.extend
+
+        def both(values):
+            record(values)
+            run(values)
+        return both
+
+    def _target(self):
+        return self.lists.target()
 
     # -- vertex stream bookkeeping --------------------------------------------
     def _open_chunk(self):
@@ -187,33 +221,62 @@ class ListRecorder:
             self.items.append((_CHUNK, chunk))
         self._open_chunk()
 
+    def _compile_error(self, code):
+        """An error Mesa compiles into the list (and, executing, reports now)."""
+        if self.chunk.open is not None:
+            self.chunk.events.append(("error", len(self.stream) // RECORD, code))
+        else:
+            self._close_chunk()
+            self.items.append((_ERROR, code))
+        if self.execute:
+            self.state.error(code)
+
     # -- recorded commands -----------------------------------------------------
     def begin(self, mode):
         chunk = self.chunk
-        if chunk.open is None and chunk.mixes(mode):
+        if mode not in PRIMITIVE_CLASS:
+            return self._compile_error(GL_INVALID_ENUM)
+        if chunk.open is not None:
+            # A glBegin inside a compiled primitive is dropped (Mesa's
+            # "recursive glBegin"); the primitive goes on in its first mode.
+            return self._compile_error(GL_INVALID_OPERATION)
+        if chunk.mixes(mode):
             self._close_chunk()
             chunk = self.chunk
-        if chunk.open is None and chunk.cls is None:
-            chunk.cls = PRIMITIVE_CLASS.get(mode)
+        if chunk.cls is None:
+            chunk.cls = PRIMITIVE_CLASS[mode]
         chunk.events.append(("begin", mode, len(self.stream) // RECORD))
         chunk.open = mode
+        if self.execute:
+            self._target().begin(mode)
         return None  # the gl functions keep talking to the recorder
 
     def end(self):
+        if self.chunk.open is None:
+            # A glEnd with no glBegin in the list: it ends whatever
+            # primitive is open when the list runs (or is an error then).
+            return self._record("end", ())
         self.chunk.events.append(("end", len(self.stream) // RECORD))
         self.chunk.open = None
+        if self.execute:
+            self._target().end()
         return None
 
     def material(self, face, pname, params):
         if self.chunk.open is not None:
             self.chunk.events.append(("material", len(self.stream) // RECORD, face, pname,
                                       tuple(params)))
+            if self.execute:
+                self._target().material(face, pname, params)
             return
         self._record("material", (face, pname, tuple(params)))
 
     def array_element(self, i):
         """Compiled with the array values as they are now."""
-        emit_element(self.stream, self.state.client.element(i))
+        values = self.state.client.element(i)
+        emit_element(self.stream, values)
+        if self.execute:
+            self._target().array_element(i)
 
     def draw_arrays(self, mode, first, count):
         self._arrays("draw_arrays", (mode, first, count))
@@ -226,20 +289,41 @@ class ListRecorder:
             self._arrays("draw_arrays", (mode, first, count))
 
     def _arrays(self, method, args):
-        """Arrays are read now (GL 2.1 section 5.4), drawn when called."""
+        """Arrays are read now (GL 2.1 section 5.4), drawn when called.
+
+        Checked as Mesa's compiler checks them (save_DrawArrays,
+        save_DrawElements): a bad mode is GL_INVALID_ENUM, a negative count
+        and, for glDrawElements, a bad index type GL_INVALID_VALUE, each
+        compiled as an error.
+        """
+        mode, count = args[0], args[2] if method == "draw_arrays" else args[1]
+        if mode not in PRIMITIVE_CLASS:
+            return self._compile_error(GL_INVALID_ENUM)
+        if count < 0:
+            return self._compile_error(GL_INVALID_VALUE)
+        if method == "draw_elements" and args[2] not in _ELEMENT_TYPES:
+            return self._compile_error(GL_INVALID_VALUE)
+        if self.chunk.open is not None:
+            return self._compile_error(GL_INVALID_OPERATION)
         compiled = self.state.compile_arrays(method, args)
         if compiled is not None:
             self._close_chunk()
             mode, columns = compiled
             self.items.append((_ARRAYS, ArraysItem(self.state.renderer.mgl, mode, columns)))
+        if self.execute:
+            getattr(self._target(), method)(*args)
 
     def call_list(self, name):
         self._close_chunk()
         self.items.append((_CALL, int(name)))
+        if self.execute:
+            self.lists.call(name)
 
     def call_lists(self, names):
         self._close_chunk()
         self.items.append((_CALL_LISTS, tuple(int(n) for n in names)))
+        if self.execute:
+            self.lists.call_many(names)
 
     def new_list(self, name, mode):
         return self.state.error(GL_INVALID_OPERATION)  # no nesting of glNewList
@@ -251,6 +335,8 @@ class ListRecorder:
     def _record(self, method, args):
         self._close_chunk()
         self.items.append((_STATE, method, args))
+        if self.execute:
+            getattr(self._target(), method)(*args)
 
     def __getattr__(self, method):
         if method.startswith("__"):
@@ -320,8 +406,6 @@ class DisplayLists:
         if old is not None and old is not self.lists[recorder.name]:
             old.release()
         self.recorder = None
-        if recorder.mode == GL_COMPILE_AND_EXECUTE:
-            self.call(recorder.name)
         return True
 
     # -- running ------------------------------------------------------------------
@@ -340,7 +424,9 @@ class DisplayLists:
         for n in names:
             self.call(self.base + int(n))
 
-    def _target(self):
+    def target(self):
+        """Who runs commands now: the state, or inside glBegin/glEnd what
+        the state allows there."""
         state = self.state
         return state.inside if state.asm.mode is not None else state
 
@@ -348,7 +434,7 @@ class DisplayLists:
         kind = item[0]
         state = self.state
         if kind == _STATE:
-            getattr(self._target(), item[1])(*item[2])
+            getattr(self.target(), item[1])(*item[2])
         elif kind == _CHUNK:
             self._run_chunk(item[1])
         elif kind == _ARRAYS:
@@ -356,6 +442,8 @@ class DisplayLists:
             if state.asm.mode is not None:
                 return state.error(GL_INVALID_OPERATION)
             state.renderer.draw_now(arrays.cls, arrays.source)
+        elif kind == _ERROR:
+            state.error(item[1])
         elif kind == _CALL:
             self.call(item[1])
         else:
@@ -364,7 +452,13 @@ class DisplayLists:
     def _run_chunk(self, chunk):
         state = self.state
         asm = state.asm
+        if chunk.begins and asm.mode is not None:
+            # Compiled primitives cannot run inside glBegin/glEnd: Mesa skips
+            # the whole vertex list ("recursive" draw).
+            return state.error(GL_INVALID_OPERATION)
         if chunk.static is not None and asm.mode is None:
+            for code in chunk.errors:
+                state.error(code)
             state.renderer.draw_now(chunk.cls, chunk.static)
             for record in chunk.finals:
                 asm.stream.extend(record)
@@ -377,12 +471,14 @@ class DisplayLists:
             asm.stream.extend(records[position:at].reshape(-1).tolist())
             position = at
             if event[0] == "begin":
-                self._target().begin(event[1])
+                self.target().begin(event[1])
             elif event[0] == "end":
-                self._target().end()
+                self.target().end()
+            elif event[0] == "error":
+                state.error(event[2])
             else:
                 _, _, face, pname, params = event
-                self._target().material(face, pname, params)
+                self.target().material(face, pname, params)
         asm.stream.extend(records[position:].reshape(-1).tolist())
 
     def release(self):

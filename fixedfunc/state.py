@@ -312,7 +312,7 @@ class State:
 
     # -- client arrays ------------------------------------------------------
     def array_pointer(self, array, size, type_, stride, pointer):
-        self.client.set_pointer(array, size, type_, stride, pointer)
+        return self.client.set_pointer(array, size, type_, stride, pointer)
 
     def enable_client_state(self, cap, on):
         self.client.enable(cap, on)
@@ -372,21 +372,14 @@ class State:
         self.asm.emit_element(values)
 
     def compile_arrays(self, method, args):
-        """A glDrawArrays/glDrawElements met while compiling a list: checked
-        now, its vertices read now.  (mode, columns), or None."""
+        """A glDrawArrays/glDrawElements met while compiling a list (the
+        recorder has checked it as Mesa does): its vertices, read now.
+        (mode, columns), or None when it draws nothing."""
         if method == "draw_arrays":
             mode, first, count = args
-            if mode not in PRIMITIVE_CLASS:
-                return self.error(GL_INVALID_ENUM)
-            if count < 0:
-                return self.error(GL_INVALID_VALUE)
             indices = np.arange(first, first + count)
         else:
             mode, count, type_, indices = args
-            if mode not in PRIMITIVE_CLASS or type_ not in ELEMENT_TYPES:
-                return self.error(GL_INVALID_ENUM)
-            if count < 0:
-                return self.error(GL_INVALID_VALUE)
             indices = arrays.as_client_array(indices, type_).reshape(-1)[:count].astype(np.int64)
         if not self.client.enabled[arrays.GL_VERTEX_ARRAY] or not len(indices):
             return None
@@ -397,7 +390,7 @@ class State:
         """(what the gl functions call, where vertex records go) right now."""
         recorder = self.lists.recorder
         if recorder is not None:
-            return recorder, recorder.stream.extend
+            return recorder, recorder.emitter()
         target = self if self.asm.mode is None else self.inside
         return target, self.asm.stream.extend
 

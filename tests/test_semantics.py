@@ -133,7 +133,7 @@ TIMELINE_STATE = ["GL_MODELVIEW_MATRIX", "GL_MODELVIEW_STACK_DEPTH", "GL_CURRENT
                   "GL_DEPTH_TEST", "GL_CULL_FACE", "GL_LIST_INDEX", "GL_LIST_MODE"]
 
 
-def _timeline(steps, checking=True):
+def _timeline(steps, checking=True, pixels=False):
     def fn(gl, glu):
         import fixedfunc
         from OpenGL.error import GLError as PyGLError
@@ -145,8 +145,13 @@ def _timeline(steps, checking=True):
                 return [arg(x) for x in a]
             if isinstance(a, str):
                 return names[a] if a in names else getattr(gl, a)
+            if isinstance(a, np.ndarray):
+                return a
             return a
         out = []
+        if pixels:
+            gl.glClearColor(0.0, 0.0, 0.25, 1.0)
+            gl.glClear(gl.GL_COLOR_BUFFER_BIT)
         if not checking:
             fixedfunc.ERROR_CHECKING = False
         try:
@@ -161,6 +166,10 @@ def _timeline(steps, checking=True):
             fixedfunc.ERROR_CHECKING = True
         gl.glGetError()
         state = {n: np.asarray(gl.glGetFloatv(getattr(gl, n))).tolist() for n in TIMELINE_STATE}
+        if pixels:
+            gl.glFinish()
+            data = gl.glReadPixels(0, 0, 32, 32, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+            return out, state, np.frombuffer(data, np.uint8).reshape(32, 32, 4)[::-1].copy()
         return out, state
     return fn
 
@@ -210,3 +219,81 @@ def test_errors_are_recorded_when_checking_is_off(backend, name):
     assert any(want)
     assert got == want
     assert actual[1] == expected[1]
+
+
+# -- display lists: what Mesa's list compiler does with bad nesting ------------
+TRIANGLE = [("glVertex3f", (-0.5, -0.5, 0)), ("glVertex3f", (0.5, -0.5, 0)),
+            ("glVertex3f", (0.0, 0.5, 0))]
+LIST_TIMELINES = {
+    # A stray glEnd is compiled; when the list runs outside glBegin/glEnd it
+    # is GL_INVALID_OPERATION, and the rest of the list still draws.
+    "stray_end_then_primitive": [("glNewList", ("L0", "GL_COMPILE")), ("glEnd", ()),
+                                 ("glColor3f", (1, 0, 0)), ("glBegin", ("GL_TRIANGLES",))]
+    + TRIANGLE + [("glEnd", ()), ("glEndList", ()), ("glCallList", ("L0",))],
+    "primitive_then_stray_end": [("glNewList", ("L0", "GL_COMPILE")),
+                                 ("glBegin", ("GL_TRIANGLES",))] + TRIANGLE
+    + [("glEnd", ()), ("glEnd", ()), ("glEndList", ()), ("glCallList", ("L0",))],
+    # A glBegin inside a compiled primitive: GL_INVALID_OPERATION when the
+    # list runs, and the primitive goes on in its first mode.
+    "nested_begin_same_mode": [("glNewList", ("L0", "GL_COMPILE")),
+                               ("glBegin", ("GL_TRIANGLES",)), ("glBegin", ("GL_TRIANGLES",))]
+    + TRIANGLE + [("glEnd", ()), ("glEndList", ()), ("glCallList", ("L0",))],
+    "nested_begin_other_mode": [("glNewList", ("L0", "GL_COMPILE")),
+                                ("glBegin", ("GL_LINES",)), ("glBegin", ("GL_TRIANGLES",))]
+    + TRIANGLE + [("glEnd", ()), ("glTranslatef", (0.1, 0, 0)), ("glEndList", ()),
+                  ("glCallList", ("L0",))],
+    "bad_begin_mode": [("glNewList", ("L0", "GL_COMPILE")), ("glBegin", (15,))] + TRIANGLE
+    + [("glEnd", ()), ("glScalef", (0.5, 0.5, 1)), ("glBegin", ("GL_TRIANGLES",))] + TRIANGLE
+    + [("glEnd", ()), ("glEndList", ()), ("glCallList", ("L0",))],
+    # A list whose primitive runs inside the caller's glBegin/glEnd: Mesa
+    # skips its whole vertex list with GL_INVALID_OPERATION.
+    "list_primitive_inside_begin": [("glNewList", ("L0", "GL_COMPILE")),
+                                    ("glBegin", ("GL_TRIANGLES",))] + TRIANGLE
+    + [("glEnd", ()), ("glEndList", ()), ("glBegin", ("GL_POINTS",)), ("glCallList", ("L0",)),
+       ("glEnd", ())],
+    # Vertices without a glBegin join the caller's primitive.
+    "list_vertices_inside_begin": [("glNewList", ("L0", "GL_COMPILE"))] + TRIANGLE
+    + [("glEndList", ()), ("glBegin", ("GL_TRIANGLES",)), ("glCallList", ("L0",)), ("glEnd", ())],
+    "list_opens_caller_closes": [("glNewList", ("L0", "GL_COMPILE")),
+                                 ("glBegin", ("GL_TRIANGLES",))] + TRIANGLE[:2]
+    + [("glEndList", ()), ("glCallList", ("L0",))] + TRIANGLE[2:] + [("glEnd", ())],
+    # Arrays compiled into a list are checked as Mesa's compiler checks them.
+    "arrays_checked_when_called": [
+        ("glEnableClientState", ("GL_VERTEX_ARRAY",)),
+        ("glVertexPointer", (3, "GL_FLOAT", 0, np.array([v[1] for v in TRIANGLE], np.float32))),
+        ("glNewList", ("L0", "GL_COMPILE")),
+        ("glDrawElements", ("GL_TRIANGLES", 3, "GL_FLOAT", np.arange(3, dtype=np.uint32))),
+        ("glDrawArrays", (77, 0, 3)), ("glDrawElements", ("GL_TRIANGLES", -1, "GL_UNSIGNED_INT",
+                                                          np.arange(3, dtype=np.uint32))),
+        ("glDrawArrays", ("GL_TRIANGLES", 0, 3)), ("glEndList", ()),
+        ("glCallList", ("L0",)), ("glNewList", ("L1", "GL_COMPILE")),
+        ("glDrawArrays", (77, 0, 3)), ("glEndList", ()), ("glCallList", ("L1",))],
+    "arrays_compile_and_execute": [
+        ("glEnableClientState", ("GL_VERTEX_ARRAY",)),
+        ("glVertexPointer", (3, "GL_FLOAT", 0, np.array([v[1] for v in TRIANGLE], np.float32))),
+        ("glNewList", ("L0", "GL_COMPILE_AND_EXECUTE")),
+        ("glDrawArrays", ("GL_TRIANGLES", 0, -1)),
+        ("glDrawElements", ("GL_TRIANGLES", 3, "GL_FLOAT", np.arange(3, dtype=np.uint32))),
+        ("glTranslatef", (0.2, 0, 0)), ("glDrawArrays", ("GL_TRIANGLES", 0, 3)), ("glEndList", ()),
+        ("glCallList", ("L0",))],
+    # GL_COMPILE_AND_EXECUTE runs each command as it is compiled: queries in
+    # the middle see the state of then.
+    "compile_and_execute_queries_in_between": [
+        ("glNewList", ("L0", "GL_COMPILE_AND_EXECUTE")), ("glTranslatef", (0.5, 0, 0)),
+        ("glGetFloatv", ("GL_MODELVIEW_MATRIX",)), ("glColor3f", (0, 1, 0)),
+        ("glGetFloatv", ("GL_CURRENT_COLOR",)), ("glBegin", ("GL_TRIANGLES",))] + TRIANGLE
+    + [("glEnd", ()), ("glEnable", ("GL_CULL_FACE",)), ("glIsEnabled", ("GL_CULL_FACE",)),
+       ("glPopMatrix", ()), ("glEndList", ()), ("glGetFloatv", ("GL_MODELVIEW_MATRIX",))],
+}
+
+
+@pytest.mark.parametrize("name", sorted(LIST_TIMELINES))
+def test_list_nesting_and_errors_match_mesa(backend, name):
+    fn = _timeline(LIST_TIMELINES[name], pixels=True)
+    expected = testing.run_mesa(fn, 32, 32)
+    actual = testing.run_fixedfunc(fn, backend, 32, 32)
+    assert actual[0] == expected[0]
+    assert actual[1] == expected[1]
+    testing.assert_images_match(expected[2], actual[2], f"{name}-{backend}",
+                                allow_blank=name == "list_primitive_inside_begin",
+                                max_off_fraction=0, off_threshold=0, max_mean=1e-9)
