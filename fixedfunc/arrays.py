@@ -127,6 +127,7 @@ class ClientArrays:
         data = as_client_array(pointer, type_)
         a = self.arrays[array]
         a.size, a.type, a.stride, a.data = int(size), int(type_), int(stride), data
+        return data  # PyOpenGL's pointer functions return the array they keep
 
     def enable(self, cap, on):
         if cap not in self.enabled:

@@ -492,19 +492,19 @@ def glPopAttrib():
 
 # -- client vertex arrays ------------------------------------------------------
 def glVertexPointer(size, type, stride, pointer):
-    _s.array_pointer(GL_VERTEX_ARRAY, size, type, stride, pointer)
+    return _s.array_pointer(GL_VERTEX_ARRAY, size, type, stride, pointer)
 
 
 def glNormalPointer(type, stride, pointer):
-    _s.array_pointer(GL_NORMAL_ARRAY, 3, type, stride, pointer)
+    return _s.array_pointer(GL_NORMAL_ARRAY, 3, type, stride, pointer)
 
 
 def glColorPointer(size, type, stride, pointer):
-    _s.array_pointer(GL_COLOR_ARRAY, size, type, stride, pointer)
+    return _s.array_pointer(GL_COLOR_ARRAY, size, type, stride, pointer)
 
 
 def glTexCoordPointer(size, type, stride, pointer):
-    _s.array_pointer(GL_TEXTURE_COORD_ARRAY, size, type, stride, pointer)
+    return _s.array_pointer(GL_TEXTURE_COORD_ARRAY, size, type, stride, pointer)
 
 
 def _pointer_helper(array, gl_type, name):
@@ -515,7 +515,7 @@ def _pointer_helper(array, gl_type, name):
     def helper(pointer):
         data = np.asarray(pointer, dtype=_DTYPES[gl_type])
         size = data.shape[-1] if data.ndim else 1
-        _s.array_pointer(array, 3 if array == GL_NORMAL_ARRAY else size, gl_type, 0, data)
+        return _s.array_pointer(array, 3 if array == GL_NORMAL_ARRAY else size, gl_type, 0, data)
     return _alias(helper, name)
 
 
@@ -558,6 +558,10 @@ def glMultiDrawArrays(mode, first, count, drawcount):
 
 def glDrawElements(mode, count, type, indices):
     _s.draw_elements(mode, count, type, indices)
+    if type in _DTYPES and not isinstance(indices, (bytes, bytearray, memoryview)):
+        import numpy as np
+        return np.ascontiguousarray(indices, _DTYPES[type])  # as PyOpenGL returns it
+    return None
 
 
 def _elements_helper(gl_type, name):
