@@ -398,8 +398,9 @@ del _f
 # -- lighting ----------------------------------------------------------------
 # Integer forms convert colors as normalized integers ((2i + 1) / (2^32 - 1),
 # Mesa's INT_TO_FLOAT) and everything else as plain numbers.  The scalar
-# forms pass (param, 0, 0, 0), as Mesa's glLightf and glMaterialf do, so a
-# vector pname given one value is accepted there too.
+# forms pass (param, 0, 0, 0), as Mesa's glLightf does, so a vector pname
+# given one value is accepted there too.  (Mesa's glMaterialf reads three
+# floats of uninitialized memory past its one: see the README.)
 from .lighting import LIGHT_COLORS as _LIGHT_COLOR_PNAMES  # noqa: E402
 from .lighting import MATERIAL_COLORS as _MATERIAL_COLOR_PNAMES  # noqa: E402
 

@@ -242,6 +242,10 @@ LIST_TIMELINES = {
                                 ("glBegin", ("GL_LINES",)), ("glBegin", ("GL_TRIANGLES",))]
     + TRIANGLE + [("glEnd", ()), ("glTranslatef", (0.1, 0, 0)), ("glEndList", ()),
                   ("glCallList", ("L0",))],
+    "nested_begin_after_a_vertex": [("glNewList", ("L0", "GL_COMPILE")),
+                                    ("glBegin", ("GL_QUADS",)), TRIANGLE[0],
+                                    ("glBegin", ("GL_TRIANGLES",))]
+    + TRIANGLE + [("glEnd", ()), ("glEndList", ()), ("glCallList", ("L0",))],
     "bad_begin_mode": [("glNewList", ("L0", "GL_COMPILE")), ("glBegin", (15,))] + TRIANGLE
     + [("glEnd", ()), ("glScalef", (0.5, 0.5, 1)), ("glBegin", ("GL_TRIANGLES",))] + TRIANGLE
     + [("glEnd", ()), ("glEndList", ()), ("glCallList", ("L0",))],
