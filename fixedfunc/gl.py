@@ -817,20 +817,35 @@ _ALWAYS_CHECKED = ("glCallList", "glCallLists", "glEndList")
 
 
 def _checked(func, always):
-    import functools
+    """``func`` with PyOpenGL's check after it, under the same signature.
 
-    if always:
-        def checked(*args, **kwargs):
-            result = func(*args, **kwargs)
-            _check(checked, args + tuple(kwargs.values()), result)
-            return result
+    Generated with the parameters spelled out, because packing ``*args``
+    costs about as much as glTranslatef itself.
+    """
+    import functools
+    import inspect
+
+    params = list(inspect.signature(func).parameters.values())
+    if all(p.kind == p.POSITIONAL_OR_KEYWORD for p in params):
+        signature = ", ".join(p.name if p.default is p.empty else f"{p.name}=_d[{i}]"
+                              for i, p in enumerate(params))
+        args = "".join(f"{p.name}, " for p in params)
+        call, packed = args, f"({args})"
     else:
-        def checked(*args, **kwargs):
-            result = func(*args, **kwargs)
-            if _pending:
-                _check(checked, args + tuple(kwargs.values()), result)
-            return result
-    return functools.wraps(func)(checked)
+        signature, call, packed = "*args", "*args", "args"
+    name = func.__name__
+    test = "" if always else "if _pending:\n            "
+    source = (f"def _make(_func, _d):\n"
+              f"    def {name}({signature}):\n"
+              f"        result = _func({call})\n"
+              f"        {test}_check({name}, {packed}, result)\n"
+              f"        return result\n"
+              f"    return {name}\n")
+    scope = {}
+    # The module's globals, so that _pending and _check are read at each call.
+    exec(compile(source, f"<checked {name}>", "exec"), globals(), scope)  # noqa: S102
+    defaults = [p.default for p in params]
+    return functools.wraps(func)(scope["_make"](func, defaults))
 
 
 def _install_checks():
