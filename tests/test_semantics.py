@@ -272,6 +272,14 @@ LIST_TIMELINES = {
         ("glDrawArrays", ("GL_TRIANGLES", 0, 3)), ("glEndList", ()),
         ("glCallList", ("L0",)), ("glNewList", ("L1", "GL_COMPILE")),
         ("glDrawArrays", (77, 0, 3)), ("glEndList", ()), ("glCallList", ("L1",))],
+    # Inside a compiled primitive, glDrawArrays gets a primitive of its own,
+    # which ends the open one: the list's glEnd is then a stray one.
+    "arrays_inside_a_compiled_primitive": [
+        ("glEnableClientState", ("GL_VERTEX_ARRAY",)),
+        ("glVertexPointer", (3, "GL_FLOAT", 0, np.array([v[1] for v in TRIANGLE], np.float32))),
+        ("glNewList", ("L0", "GL_COMPILE")), ("glBegin", ("GL_POINTS",)),
+        ("glVertex3f", (0.7, 0.7, 0)), ("glDrawArrays", ("GL_TRIANGLES", 0, 3)),
+        ("glVertex3f", (0.8, 0.1, 0)), ("glEnd", ()), ("glEndList", ()), ("glCallList", ("L0",))],
     "arrays_compile_and_execute": [
         ("glEnableClientState", ("GL_VERTEX_ARRAY",)),
         ("glVertexPointer", (3, "GL_FLOAT", 0, np.array([v[1] for v in TRIANGLE], np.float32))),
