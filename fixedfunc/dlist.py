@@ -303,11 +303,14 @@ class ListRecorder:
             return self._compile_error(GL_INVALID_VALUE)
         if method == "draw_elements" and args[2] not in _ELEMENT_TYPES:
             return self._compile_error(GL_INVALID_VALUE)
-        if self.chunk.open is not None:
-            # Mesa's compiler gives the arrays a primitive of their own and
-            # so ends the open one (the list's glEnd is then a stray one).
-            self.chunk.events.append(("end", len(self.stream) // RECORD))
-            self.chunk.open = None
+        chunk = self.chunk
+        if chunk.open is not None:
+            # Mesa's compiler gives the arrays a primitive of their own, and
+            # the open one is lost with its vertices (the list's glEnd is
+            # then a stray one).
+            last = max(i for i, e in enumerate(chunk.events) if e[0] == "begin")
+            del chunk.events[last]
+            chunk.open = None
         compiled = self.state.compile_arrays(method, args)
         if compiled is not None:
             self._close_chunk()

@@ -273,7 +273,7 @@ LIST_TIMELINES = {
         ("glCallList", ("L0",)), ("glNewList", ("L1", "GL_COMPILE")),
         ("glDrawArrays", (77, 0, 3)), ("glEndList", ()), ("glCallList", ("L1",))],
     # Inside a compiled primitive, glDrawArrays gets a primitive of its own,
-    # which ends the open one: the list's glEnd is then a stray one.
+    # and the open one is lost: the list's glEnd is then a stray one.
     "arrays_inside_a_compiled_primitive": [
         ("glEnableClientState", ("GL_VERTEX_ARRAY",)),
         ("glVertexPointer", (3, "GL_FLOAT", 0, np.array([v[1] for v in TRIANGLE], np.float32))),
