@@ -134,7 +134,6 @@ class Chunk:
                 mode, start = event[1], event[2] + offset
             elif event[0] == "end":
                 asm.segments.append((mode, start, event[1] + offset, 0))
-            # (compiled errors are reported before the chunk is drawn)
         batch = asm.build()
         columns = {"a_position": batch.positions}
         names = {1.0: "a_color", 2.0: "a_normal", 3.0: "a_texcoord"}
