@@ -22,10 +22,14 @@ The triangle orders are those of Mesa's draw module (draw_decompose_tmp.h),
 so interpolation across a quad's diagonal matches the reference exactly, and
 winding is preserved.  Which diagonal a quad is split along shows under
 smooth shading, and there llvmpipe has two paths: its draw pipeline (engaged
-for unfilled polygons) uses the order above, while its direct setup path
-splits quads as a fan from their first vertex: (1, 2, 3), (1, 3, 4) for
-QUADS and (1, 2, 4), (1, 4, 3) for QUAD_STRIP (both measured against
-Mesa 22).  ``decompose(..., provoking_last=False)`` gives the latter.  Each triangle also carries *edge flags* (which of its
+for unfilled polygons, indexed draws and vertex chunks that cross the clip
+volume, see sources.py) uses the order above, while its direct setup path
+(lp_setup_draw_arrays) splits quads as a fan from their first vertex,
+(1, 2, 3), (1, 3, 4), and quad strips' quads as (1, 2, 4), (3, 1, 4): the
+same triangles as above in another order and vertex rotation, which shows
+where a strip overlaps itself and in the last bit of interpolated colors
+(both measured against Mesa 22.3).  ``decompose(..., provoking_last=False)``
+gives the latter.  Each triangle also carries *edge flags* (which of its
 edges v0-v1, v1-v2, v2-v0 lie on the original polygon's boundary) so that
 glPolygonMode(GL_LINE) outlines a quad without its diagonal.  Incomplete
 primitives are dropped (GL 2.1 section 2.6.1).
@@ -124,9 +128,10 @@ def decompose(mode, n, provoking_last=True):
                 tris = np.stack([a + 2, a, a + 3, a, a + 1, a + 3], axis=1)
                 flags = [1, 0, 1, 1, 1, 0]
             else:
-                # (0,1,3): edges 0-1 and 1-3; (0,3,2): edges 3-2 and 2-0.
-                tris = np.stack([a, a + 1, a + 3, a, a + 3, a + 2], axis=1)
-                flags = [1, 1, 0, 0, 1, 1]
+                # lp_setup_draw_arrays: (i-3, i-2, i), (i-1, i-3, i).
+                # (0,1,3): edges 0-1 and 1-3; (2,0,3): edges 2-0 and 3-2.
+                tris = np.stack([a, a + 1, a + 3, a + 2, a, a + 3], axis=1)
+                flags = [1, 1, 0, 1, 0, 1]
             idx = tris.ravel()
             edges = np.tile(np.array(flags, np.uint8), len(a))
     elif mode == GL_POLYGON:

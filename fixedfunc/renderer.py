@@ -128,7 +128,8 @@ class Renderer:
             # glEdgeFlag: the spec keeps edge flags to polygons, triangles and
             # quads, but Mesa applies them to strips and fans too: so do we.
             source = StreamSource(columns, segments, asm.vertex_material_mask,
-                                  edge_flags=batch.edge_flags)
+                                  edge_flags=batch.edge_flags,
+                                  segment_slots=[seg[3] for seg in batch.segments])
             self.draw(asm.batch_class, source,
                       (self._slot_modelview, self._slot_projection), ("batch", self._batch_id))
         finally:
@@ -183,9 +184,10 @@ class Renderer:
         key = self._key(cls, source.vertex_material_mask, palette=palette)
         filled = s.polygon_mode == (GL_FILL, GL_FILL)
         # llvmpipe splits quads differently when its draw pipeline is engaged
-        # (unfilled polygons) than when it is not; see primitives.py.
+        # (unfilled polygons, or vertices outside the clip volume: the clip
+        # test needs the slots' matrices) than when it is not; see sources.py.
         provoking_last = bool(key.flat or not filled)
-        indices, edges = source.indices(provoking_last)
+        indices, edges = source.indices(provoking_last, slots)
         if indices is None:
             return  # only incomplete primitives: nothing to draw
         self.batches += 1

@@ -12,10 +12,27 @@ a program.  Two kinds:
 Both decompose their segments with :func:`primitives.decompose` for the
 provoking-vertex order in force at draw time, and de-index for the
 unfilled-polygon pass, which needs per-corner edge flags.
+
+How a smooth-shaded, filled quad is split follows llvmpipe, which draws a
+vertex chunk either directly (lp_setup_vbuf.c) or, when the draw module's
+clip test finds one of its vertices outside the clip volume, through its
+draw pipeline (draw_pt_fetch_shade_pipeline_llvm.c: ``if (clipped) opt |=
+PT_PIPELINE``), which decomposes as draw_decompose_tmp.h does:
+
+* GL_QUADS: the pipeline splits provoking-last; the direct path does too
+  for indexed draws (glDrawElements, display lists, which Mesa compiles into
+  indexed draws) but as a fan for non-indexed ones (immediate mode,
+  glDrawArrays).  So only non-indexed quads depend on the clip test.
+* GL_QUAD_STRIP: the same triangles either way, in another order, which
+  shows where a strip overlaps itself: the direct order for every kind of
+  draw unless the chunk is clipped.
+
+:func:`mesa_quad_splits` reproduces the decision; see it for the rule.
 """
 import numpy as np
 
-from .primitives import decompose
+from . import matrix
+from .primitives import GL_QUAD_STRIP, GL_QUADS, decompose
 
 # Every column a program may read, with its width, in packing order.  The
 # static layout always holds the first four; materials only when present.
@@ -24,11 +41,142 @@ COLUMNS = (("a_position", 4), ("a_color", 4), ("a_normal", 3), ("a_texcoord", 4)
 WIDTH = dict(COLUMNS)
 
 
-def decompose_segments(segments, provoking_last):
-    """(indices, edge flags or None) for a list of (mode, first, count)."""
+# llvmpipe's draw module shades and clip-tests a draw a chunk at a time
+# (draw_pt_vsplit.c, draw_split_tmp.h): a non-indexed draw 4096 vertices at a
+# time (llvm_middle_end_prepare's max_vertices), an indexed one 1024 indices
+# at a time (SEGMENT_SIZE); a quad strip's chunks overlap by two vertices.
+LINEAR_CHUNK = 4096
+INDEXED_CHUNK = 1024
+_QUAD_MODES = frozenset((GL_QUADS, GL_QUAD_STRIP))
+
+
+def needs_clip_test(segments, indexed):
+    """Whether a smooth, filled draw of ``segments`` has quads whose split
+    depends on the clip test."""
+    for segment in segments:
+        mode = segment[0]
+        if mode == GL_QUAD_STRIP or (mode == GL_QUADS and not indexed):
+            return True
+    return False
+
+
+def _mvp_transposed(modelview, projection):
+    """(P M)^T as float64, from P M rounded to float32 (the u_mvp uniform).
+
+    A flat column-major matrix read row-major is its transpose, and
+    clip^T = v^T (P M)^T."""
+    mvp = np.array(matrix.multiply(projection, modelview), np.float32)
+    return mvp.astype(np.float64).reshape(4, 4)
+
+
+def outside_clip_volume(positions, vertex_slots, modelviews, projections):
+    """Per vertex: True where the clip-space position lies outside the clip
+    volume, by the draw module's clip test (draw_llvm.c generate_clipmask:
+    x > w or 0 > x + w, the same for y and z; no guard band), which is
+    max(|x|, |y|, |z|) > w.
+
+    ``modelviews``/``projections`` are the matrices of each slot (flat
+    column-major lists) and ``vertex_slots`` each vertex's slot (None: all 0).
+    """
+    pos = np.asarray(positions, np.float64)
+    if len(modelviews) == 1 or vertex_slots is None:
+        clip = _mvp_transposed(modelviews[0], projections[0]).T @ pos.T  # (4, n)
+    else:
+        mvp_t = np.array([_mvp_transposed(m, p) for m, p in zip(modelviews, projections)])
+        slots = np.asarray(vertex_slots).reshape(-1).astype(np.intp)
+        clip = np.einsum("ni,nij->jn", pos, mvp_t[slots])
+    return np.abs(clip[:3]).max(axis=0) > clip[3]
+
+
+def mesa_quad_splits(segments, segment_slots, outside, indexed=False):
+    """How Mesa splits the quads of a smooth, filled batch.
+
+    Per segment: None (not quads, or indexed GL_QUADS: decompose as usual),
+    True (the pipeline's split), False (the direct path's) or, for a segment
+    spanning several chunks, a bool per quad.  The rule, as Mesa 22.3 does it:
+
+    * Mesa's draws: each glDrawArrays/glDrawElements is one, and so is each
+      glBegin/glEnd pair, except that consecutive GL_QUADS pairs merge into
+      one draw when contiguous and the earlier holds a multiple of 4 vertices
+      (vbo_merge_draws).  A matrix change flushes, so segments of different
+      matrix slots never merge.  A display list's glBegin/glEnd pairs are
+      draws of their own.
+    * A draw's complete primitives (draw_pt_trim_count) are cut into chunks
+      from its first vertex: LINEAR_CHUNK vertices, or INDEXED_CHUNK indices,
+      a quad strip's chunks overlapping the previous by two vertices.
+    * A chunk with any vertex outside the clip volume (``outside``, per
+      vertex of the batch) goes through the pipeline; one wholly inside is
+      drawn directly.
+    """
+    cumulative = np.concatenate(([0], np.cumsum(outside, dtype=np.int64)))
+    splits = [None] * len(segments)
+    runs = []
+    run = None
+    last_count = 0
+    for i, (mode, first, count) in enumerate(segments):
+        if mode not in _QUAD_MODES or (indexed and mode == GL_QUADS):
+            run = None
+            continue
+        slot = segment_slots[i] if segment_slots is not None else 0
+        if (run is not None and not indexed and mode == GL_QUADS and run[0] == GL_QUADS
+                and run[4] == slot and run[1] + run[2] == first and last_count % 4 == 0):
+            run[2] += count
+            run[3].append(i)
+        else:
+            run = [mode, first, count, [i], slot]
+            runs.append(run)
+        last_count = count
+    chunk = INDEXED_CHUNK if indexed else LINEAR_CHUNK
+    for mode, start, total, members, _ in runs:
+        if mode == GL_QUADS:
+            n = total - total % 4
+        else:
+            n = total - total % 2 if total >= 4 else 0
+        if n <= chunk:
+            flag = bool(cumulative[start + n] > cumulative[start])
+            for i in members:
+                splits[i] = flag
+            continue
+        step = chunk if mode == GL_QUADS else chunk - 2
+        for i in members:
+            _, first, count = segments[i]
+            if mode == GL_QUADS:
+                quads = first + 4 * np.arange(count // 4)
+            else:
+                quads = first + 2 * np.arange(max((count - count % 2 - 2) // 2, 0))
+            begin = start + (quads - start) // step * step
+            end = np.minimum(begin + chunk, start + n)
+            flags = cumulative[end] > cumulative[begin]
+            splits[i] = bool(flags[0]) if len(flags) and (flags == flags[0]).all() else flags
+    return splits
+
+
+def _mixed_split(mode, count, per_quad):
+    """Decompose a quad segment whose quads split differently, quad by quad."""
+    fan, fan_edges = decompose(mode, count, False)
+    last, last_edges = decompose(mode, count, True)
+    pick = np.repeat(per_quad, 6)
+    return np.where(pick, last, fan), np.where(pick, last_edges, fan_edges)
+
+
+def decompose_segments(segments, provoking_last, quad_splits=None, indexed=False):
+    """(indices, edge flags or None) for a list of (mode, first, count).
+
+    ``indexed``: the draw is indexed in Mesa, so its GL_QUADS split
+    provoking-last whatever ``provoking_last`` says.  ``quad_splits`` (from
+    :func:`mesa_quad_splits`), when given, overrides both for the segments it
+    decides.
+    """
     parts, edge_parts = [], []
-    for mode, first, count in segments:
-        idx, edges = decompose(mode, count, provoking_last)
+    for i, (mode, first, count) in enumerate(segments):
+        split = quad_splits[i] if quad_splits is not None else None
+        if split is None:
+            idx, edges = decompose(mode, count,
+                                   provoking_last or (indexed and mode == GL_QUADS))
+        elif split is True or split is False:
+            idx, edges = decompose(mode, count, split)
+        else:
+            idx, edges = _mixed_split(mode, count, split)
         if not len(idx):
             continue
         parts.append(idx + np.uint32(first) if first else idx)
@@ -62,22 +210,34 @@ class StreamSource:
     """
 
     def __init__(self, columns, segments, vertex_material_mask=0, quads_split_last=False,
-                 edge_flags=None):
+                 edge_flags=None, segment_slots=None):
         self.columns = columns
         self.edge_flags = edge_flags  # per vertex, from glEdgeFlag (None: all boundary)
         self.segments = segments
+        self.segment_slots = segment_slots  # each segment's matrix slot (None: all 0)
         self.vertex_material_mask = vertex_material_mask
         self.present = frozenset(columns)
-        # Mesa's indexed draws (glDrawElements) and display lists split quads
-        # the provoking-last way even when shading smooth (measured against
-        # llvmpipe; see primitives.py).
+        # Indexed in Mesa (glDrawElements): GL_QUADS always split
+        # provoking-last (see the module docstring).
         self.quads_split_last = quads_split_last
         self._decomposed = {}
 
-    def indices(self, provoking_last):
+    def indices(self, provoking_last, slots=None):
+        """(indices, edges) for the split in force; ``slots`` holds the
+        (modelviews, projections) of the matrix slots the draw uses, for the
+        clip test that decides a smooth quad's split."""
         if provoking_last not in self._decomposed:
+            indexed = self.quads_split_last
+            splits = None
+            if not provoking_last and slots is not None \
+                    and needs_clip_test(self.segments, indexed):
+                outside = outside_clip_volume(self.columns["a_position"],
+                                              self.columns.get("a_slot"), *slots)
+                if outside.any():
+                    splits = mesa_quad_splits(self.segments, self.segment_slots, outside,
+                                              indexed)
             self._decomposed[provoking_last] = decompose_segments(
-                self.segments, provoking_last or self.quads_split_last)
+                self.segments, provoking_last, splits, indexed)
         return self._decomposed[provoking_last]
 
     def bind(self, renderer, program, provoking_last, unfilled):
@@ -121,7 +281,16 @@ class StaticSource:
     Drawing it again uploads nothing.  Columns the geometry never set (a
     display list that draws with whatever color is current) are left out,
     and the renderer supplies the current value when it draws.
+
+    Display lists are indexed draws in Mesa, so their GL_QUADS always split
+    provoking-last; their smooth quad strips split the direct way unless a
+    chunk crosses the clip volume, which depends on the matrices of each call.
+    For that test the bounding box of each quad strip is kept: when its
+    corners are inside the clip volume, so is the strip (the volume is
+    convex), and only strips whose box is not are tested vertex by vertex.
     """
+
+    MAX_PATTERNS = 8  # index lists kept for clipped quad strip patterns
 
     def __init__(self, mgl, columns, segments, vertex_material_mask=0, quads_split_last=True):
         self.mgl = mgl
@@ -133,22 +302,81 @@ class StaticSource:
         self.n = len(columns["a_position"])
         self.vbo = mgl.buffer(interleave(columns, self.layout, self.n).tobytes())
         self._columns = columns  # for the unfilled pass, made on first use
-        self._indices = {}  # provoking_last -> (indices, edges, index buffer)
+        self._indices = {}  # split key -> (indices, edges, index buffer)
         self._unfilled = {}  # provoking_last -> (vertex buffer, layout, count)
         self._vaos = {}
+        self._key = None  # the split key of the last indices() call, for bind()
+        self._strips = [i for i, (mode, _, count) in enumerate(segments)
+                        if mode == GL_QUAD_STRIP and count >= 4]
+        self._corners = None
+        self._split_for = None  # (modelview, projection, splits) of the last call
+        if self._strips:
+            pos = np.asarray(columns["a_position"], np.float64)
+            lo = np.array([pos[f:f + c].min(axis=0) for _, f, c in
+                           (segments[i] for i in self._strips)])
+            hi = np.array([pos[f:f + c].max(axis=0) for _, f, c in
+                           (segments[i] for i in self._strips)])
+            pick = ((np.arange(16)[:, None] >> np.arange(4)) & 1).astype(bool)  # (16, 4)
+            self._corners = np.where(pick[None], hi[:, None, :], lo[:, None, :]).reshape(-1, 4)
 
-    def indices(self, provoking_last):
-        entry = self._indices.get(provoking_last)
+    def _strip_splits(self, slots):
+        """mesa_quad_splits for this call's matrices, or None when no quad
+        strip crosses the clip volume.  Lists are called with the same
+        matrices frame after frame: the last answer is kept."""
+        modelviews, projections = slots
+        if self._split_for is not None and self._split_for[0] == modelviews[0] \
+                and self._split_for[1] == projections[0]:
+            return self._split_for[2]
+        splits = self._find_strip_splits(modelviews, projections)
+        self._split_for = (list(modelviews[0]), list(projections[0]), splits)
+        return splits
+
+    def _find_strip_splits(self, modelviews, projections):
+        corners_out = outside_clip_volume(self._corners, None, modelviews[:1], projections[:1])
+        crossing = corners_out.reshape(-1, 16).any(axis=1)
+        if not crossing.any():
+            return None
+        outside = np.zeros(self.n, bool)
+        positions = self._columns["a_position"]
+        for k in np.flatnonzero(crossing):
+            _, first, count = self.segments[self._strips[k]]
+            outside[first:first + count] = outside_clip_volume(
+                positions[first:first + count], None, modelviews[:1], projections[:1])
+        if not outside.any():
+            return None
+        return mesa_quad_splits(self.segments, None, outside, indexed=True)
+
+    def indices(self, provoking_last, slots=None):
+        key = provoking_last
+        splits = None
+        if not provoking_last and self._strips and slots is not None:
+            splits = self._strip_splits(slots)
+            if splits is not None:
+                key = tuple(None if v is None else v if isinstance(v, bool) else v.tobytes()
+                            for v in splits)
+        entry = self._indices.get(key)
         if entry is None:
-            indices, edges = decompose_segments(self.segments,
-                                                provoking_last or self.quads_split_last)
+            if not isinstance(key, bool) and len(self._indices) >= self.MAX_PATTERNS + 2:
+                self._forget_patterns()
+            indices, edges = decompose_segments(self.segments, provoking_last, splits,
+                                                self.quads_split_last)
             ibo = self.mgl.buffer(indices.tobytes()) if indices is not None else None
-            entry = self._indices[provoking_last] = (indices, edges, ibo)
+            entry = self._indices[key] = (indices, edges, ibo)
+        self._key = key
         return entry[0], entry[1]
 
+    def _forget_patterns(self):
+        for key in [k for k in self._indices if not isinstance(k, bool)]:
+            ibo = self._indices.pop(key)[2]
+            if ibo is not None:
+                ibo.release()
+            for vao_key in [v for v in self._vaos if v[1] == key]:
+                self._vaos.pop(vao_key).release()
+
     def bind(self, renderer, program, provoking_last, unfilled):
-        indices, edges, ibo = self._indices[provoking_last]
-        key = (program.key, provoking_last, unfilled)
+        split_key = self._key if self._key in self._indices else provoking_last
+        indices, edges, ibo = self._indices[split_key]
+        key = (program.key, split_key, unfilled)
         if not unfilled:
             vao = self._vaos.get(key)
             if vao is None:

@@ -232,3 +232,345 @@ def test_edge_flag_state(backend):
         out.append(gl.glGetBooleanv(gl.GL_EDGE_FLAG))
         return [int(v) for v in out]
     assert testing.run_mesa(fn) == testing.run_fixedfunc(fn, backend) == [1, 0, 1, 0]
+
+
+# -- which diagonal a smooth quad is split along, clipped or not ---------------
+#
+# llvmpipe splits a smooth, filled quad along one diagonal when it draws it
+# directly and along the other when the quad goes through its draw pipeline,
+# which happens for indexed draws (glDrawElements, display lists) and for the
+# vertex chunks of non-indexed ones (immediate mode, glDrawArrays) that hold a
+# vertex outside the clip volume.  These scenes give every vertex a very
+# different colour, so a quad split the wrong way differs over half its area.
+#
+# They are compared exactly, with the reference drawn into a framebuffer
+# object as fixedfunc draws: into the default (pbuffer) framebuffer Mesa's
+# viewport is not flipped, and llvmpipe's fixed-point triangle setup then
+# rounds a few interpolated colours by 1/255 the other way (about 0.3% of a
+# quad grid's pixels, for either split), which the default tolerance hides.
+
+QUAD_COLOURS = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1), (1, 1, 0), (0, 1, 1), (1, 0, 1),
+                (0.2, 0.2, 0.2)]
+
+
+def render_mesa_fbo(scene, width, height):
+    from fixedfunc import backends, testing
+
+    def run(GL, GLU):
+        fbo = testing._msaa_framebuffer(GL, width, height, 0)  # 0 samples: plain RGBA8
+        testing._prepare_mesa(GL, width, height)
+        scene(GL, GLU)
+        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, fbo)
+        GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, 0)
+        GL.glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
+                             GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+        return testing._read_top_down(GL, width, height)
+
+    backends._switch_to(None)
+    return testing.mesa().run(run, width, height)
+
+
+def check_exact(scene, backend, name, width=96, height=96):
+    from fixedfunc import testing
+    expected = render_mesa_fbo(scene, width, height)
+    actual = testing.render_fixedfunc(scene, width, height, backend)
+    testing.assert_images_match(expected, actual, f"{name}-{backend}", max_off_fraction=0.0,
+                                off_threshold=0, max_mean=1.0)
+
+
+def _quad_grid(poke=None):
+    """16 quads in a 4x4 grid; ``poke`` = (quad, vertex, axis, value) moves
+    one vertex (x, y, z or w) out of the clip volume."""
+    quads = []
+    for k in range(16):
+        r, c = divmod(k, 4)
+        x0, y0 = -1 + 0.5 * c, -1 + 0.5 * r
+        quads.append([[x0 + 0.05, y0 + 0.05, 0, 1], [x0 + 0.45, y0 + 0.1, 0, 1],
+                      [x0 + 0.4, y0 + 0.45, 0, 1], [x0 + 0.1, y0 + 0.4, 0, 1]])
+    if poke is not None:
+        quad, vertex, axis, value = poke
+        quads[quad][vertex][axis] = value
+    return quads
+
+
+def _draw_quads(gl, quads, mode, how):
+    m = getattr(gl, mode)
+    verts = [v for q in quads for v in q]
+    colours = [QUAD_COLOURS[i % 8] for i in range(len(verts))]
+    if how in ("immediate", "pairs", "list"):
+        groups = [quads] if how != "pairs" else [[q] for q in quads]
+        for group in groups:
+            gl.glBegin(m)
+            for i, v in enumerate(v for q in group for v in q):
+                gl.glColor3f(*QUAD_COLOURS[i % 8])
+                gl.glVertex4f(*v)
+            gl.glEnd()
+        return
+    import numpy as np
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glVertexPointer(4, gl.GL_FLOAT, 0, np.array(verts, np.float32))
+    gl.glColorPointer(3, gl.GL_FLOAT, 0, np.array(colours, np.float32))
+    if mode == "GL_QUAD_STRIP":  # one strip per quad
+        for k in range(len(quads)):
+            if how == "arrays":
+                gl.glDrawArrays(m, 4 * k, 4)
+            else:
+                gl.glDrawElements(m, 4, gl.GL_UNSIGNED_INT,
+                                  np.arange(4 * k, 4 * k + 4, dtype=np.uint32))
+    elif how == "arrays":
+        gl.glDrawArrays(m, 0, len(verts))
+    else:
+        gl.glDrawElements(m, len(verts), gl.GL_UNSIGNED_INT, np.arange(len(verts), dtype=np.uint32))
+
+
+POKES = {"inside": None, "x": (15, 2, 0, 1.3), "y": (14, 2, 1, 1.3), "near": (5, 2, 2, -1.5),
+         "far": (5, 2, 2, 1.5), "w<0": (5, 2, 3, -0.5)}
+
+
+@pytest.mark.parametrize("how", ["immediate", "pairs", "arrays", "elements", "list"])
+@pytest.mark.parametrize("mode", ["GL_QUADS", "GL_QUAD_STRIP"])
+@pytest.mark.parametrize("poke", sorted(POKES))
+def test_quads_split_like_mesa_clipped_or_not(backend, poke, mode, how):
+    """One vertex outside the clip volume (on x, y, the near or far plane, or
+    behind the eye) makes Mesa split every quad of that draw the pipeline's
+    way; drawn as quad strips the split shows where the strip overlaps itself
+    (bow-tie quads)."""
+    # As a quad strip, a, b, c, d is the quad a, b, d, c: its two triangles
+    # overlap, and which is drawn last shows.
+    quads = _quad_grid(POKES[poke])
+    if mode == "GL_QUAD_STRIP" and how == "immediate":
+        pytest.skip("one strip per quad: the pairs case covers it")
+
+    def scene(gl, glu):
+        if how == "list":
+            n = gl.glGenLists(1)
+            gl.glNewList(n, gl.GL_COMPILE)
+            _draw_quads(gl, quads, mode, "immediate" if mode == "GL_QUADS" else "pairs")
+            gl.glEndList()
+            gl.glCallList(n)
+        else:
+            _draw_quads(gl, quads, mode, how)
+    check_exact(scene, backend, f"quad-split-{poke}-{mode}-{how}")
+
+
+_A = [(-0.9, -0.9, 0, 1), (-0.1, -0.8, 0, 1), (-0.2, -0.1, 0, 1), (-0.8, -0.2, 0, 1)]
+_B = [(0.1, 0.1, 0, 1), (0.9, 0.2, 0, 1), (0.8, 1.3, 0, 1), (0.2, 0.8, 0, 1)]  # y = 1.3: clipped
+_B_INSIDE = [(0.1, 0.1, 0, 1), (0.9, 0.2, 0, 1), (0.8, 0.9, 0, 1), (0.2, 0.8, 0, 1)]
+
+
+def _emit(gl, vertices, k=0):
+    for i, v in enumerate(vertices):
+        gl.glColor3f(*QUAD_COLOURS[(i + k) % 8])
+        gl.glVertex4f(*v)
+
+
+def _quads(gl, vertices, k=0):
+    gl.glBegin(gl.GL_QUADS)
+    _emit(gl, vertices, k)
+    gl.glEnd()
+
+
+def _arrays(gl, vertices):
+    import numpy as np
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glVertexPointer(4, gl.GL_FLOAT, 0, np.array(vertices, np.float32))
+    gl.glColorPointer(3, gl.GL_FLOAT, 0,
+                      np.array([QUAD_COLOURS[i % 8] for i in range(len(vertices))], np.float32))
+
+
+def _merged(gl):  # one Mesa draw: both quads split the pipeline's way
+    _quads(gl, _A)
+    _quads(gl, _B, 3)
+
+
+def _leftover_breaks_merge(gl):  # 6 vertices: not merged, A is drawn directly
+    _quads(gl, _A + _A[:2])
+    _quads(gl, _B, 3)
+
+
+def _matrix_change_flushes(gl):
+    _quads(gl, _A)
+    gl.glTranslatef(0, 0, 0)
+    _quads(gl, _B, 3)
+
+
+def _other_mode_between(gl):
+    _quads(gl, _A)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glEnd()
+    _quads(gl, _B, 3)
+
+
+def _leftover_outside(gl):  # incomplete quads are not drawn, nor clip-tested
+    _quads(gl, _A + [(0, 5, 0, 1), (0, 6, 0, 1), (1, 5, 0, 1)])
+
+
+def _own_matrix_moves_out(gl):  # each glBegin/glEnd is tested under its matrices
+    _quads(gl, _A)
+    gl.glPushMatrix()
+    gl.glTranslatef(0, 0.3, 0)
+    _quads(gl, _B_INSIDE, 3)
+    gl.glPopMatrix()
+    _quads(gl, [(x + 1.0, y, z, w) for x, y, z, w in _A], 5)
+
+
+def _own_matrix_moves_in(gl):
+    gl.glPushMatrix()
+    gl.glTranslatef(0, -0.45, 0)
+    _quads(gl, _B, 3)
+    gl.glPopMatrix()
+    _quads(gl, _A)
+
+
+def _perspective(gl):
+    """Corners outside x and y, a vertex in front of the near plane.
+
+    glFrustum(-1, 1, -1, 1, 1, 10) times glTranslatef(0, 0, -2), loaded as
+    one matrix: Mesa forms projection x modelview in float32, fixedfunc
+    rounds the double product, and where clipping makes new vertices from
+    clip coordinates that differ in the last bit, a pixel or two come out
+    1/255 apart (measured); with one matrix both products are exact."""
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadMatrixf([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -11 / 9, -1, 0, 0, 2 * 11 / 9 - 20 / 9, 2])
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    _quads(gl, [(-1.5, -1.5, 0, 1), (1.2, -1.4, 0, 1), (1.4, 1.6, 0, 1), (-1.6, 1.2, 0, 1),
+                (-0.5, -0.5, 0.5, 1), (0.5, -0.5, 0.5, 1), (0.5, 0.5, 1.2, 1), (-0.5, 0.5, 0.5, 1)])
+
+
+def _multi_draw(gl):  # each draw of glMultiDrawArrays decides for itself
+    _arrays(gl, _A + _B)
+    gl.glMultiDrawArrays(gl.GL_QUADS, [0, 4], [4, 4], 2)
+
+
+def _one_draw_arrays(gl):
+    _arrays(gl, _A + _B)
+    gl.glDrawArrays(gl.GL_QUADS, 0, 8)
+
+
+def _array_elements(gl):
+    _arrays(gl, _A + _B)
+    gl.glBegin(gl.GL_QUADS)
+    for i in range(8):
+        gl.glArrayElement(i)
+    gl.glEnd()
+
+
+def _lit(gl):
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glNormal3f(0.3, 0.2, 1)
+    _merged(gl)
+
+
+def _list_called_inside_begin_end(gl):  # Mesa replays it as immediate mode
+    n = gl.glGenLists(1)
+    gl.glNewList(n, gl.GL_COMPILE)
+    _emit(gl, _A + _B)
+    gl.glEndList()
+    gl.glBegin(gl.GL_QUADS)
+    gl.glCallList(n)
+    gl.glEnd()
+
+
+DRAW_RULES = [_merged, _leftover_breaks_merge, _matrix_change_flushes, _other_mode_between,
+              _leftover_outside, _own_matrix_moves_out, _own_matrix_moves_in, _perspective,
+              _multi_draw, _one_draw_arrays, _array_elements, _lit, _list_called_inside_begin_end]
+
+
+@pytest.mark.parametrize("scene", DRAW_RULES, ids=[f.__name__.strip("_") for f in DRAW_RULES])
+def test_clip_test_decides_per_mesa_draw(backend, scene):
+    """The clip test that picks a quad's split covers one Mesa draw: a
+    glDrawArrays, or a glBegin/glEnd pair merged with the GL_QUADS pairs
+    before it (vbo_merge_draws), under its own matrices."""
+    check_exact(lambda gl, glu: scene(gl), backend, f"clip-draw-{scene.__name__}")
+
+
+_P = (0.0, 0.0, 0.0, 1.0)
+# Quad strips a, b, c, d draw the quad a, b, d, c; these two overlap themselves.
+_STRIP_A = [(-0.9, -0.9, 0, 1), (-0.2, -0.6, 0, 1), (-0.4, -0.75, 0, 1), _P]
+_STRIP_B = [_P, (0.6, 0.2, 0, 1), (0.4, 0.05, 0, 1), (0.7, 1.3, 0, 1)]  # clipped
+
+
+@pytest.mark.parametrize("mode,how,pad", [
+    ("GL_QUADS", "arrays", 1022), ("GL_QUADS", "arrays", 1023),  # 4096 vertices, or 4100
+    ("GL_QUADS", "immediate", 1023),
+    ("GL_QUAD_STRIP", "arrays", 4092), ("GL_QUAD_STRIP", "arrays", 4094),  # chunks overlap by 2
+    ("GL_QUAD_STRIP", "elements", 1020), ("GL_QUAD_STRIP", "elements", 1022),  # 1024 indices
+    ("GL_QUAD_STRIP", "list", 1020), ("GL_QUAD_STRIP", "list", 1022)])
+def test_clip_test_decides_per_vertex_chunk(backend, mode, how, pad):
+    """Mesa clip-tests a draw a chunk at a time: 4096 vertices of a
+    glDrawArrays or immediate-mode draw, 1024 indices of an indexed one (a
+    display list's too), quad strip chunks overlapping by two vertices.  A
+    quad a chunk before the clipped one is drawn directly."""
+    import numpy as np
+    if mode == "GL_QUADS":  # A, pad empty quads (degenerate, inside), B
+        zero = [_P] * 4
+        verts = _A + zero * pad + _B
+    else:  # A starts at vertex pad; degenerate quads around it
+        verts = [_STRIP_A[0]] * pad + _STRIP_A + [_P] * 100 + _STRIP_B
+    colours = np.array([QUAD_COLOURS[i % 8] for i in range(len(verts))], np.float32)
+    m = mode
+
+    def scene(gl, glu):
+        if how in ("immediate", "list"):
+            if how == "list":
+                n = gl.glGenLists(1)
+                gl.glNewList(n, gl.GL_COMPILE)
+            gl.glBegin(getattr(gl, m))
+            for c, v in zip(colours, verts):
+                gl.glColor3f(*c)
+                gl.glVertex4f(*v)
+            gl.glEnd()
+            if how == "list":
+                gl.glEndList()
+                gl.glCallList(n)
+            return
+        _arrays(gl, verts)
+        if how == "arrays":
+            gl.glDrawArrays(getattr(gl, m), 0, len(verts))
+        else:
+            gl.glDrawElements(getattr(gl, m), len(verts), gl.GL_UNSIGNED_INT,
+                              np.arange(len(verts), dtype=np.uint32))
+    check_exact(scene, backend, f"clip-chunk-{mode}-{how}-{pad}")
+
+
+@pytest.mark.parametrize("how", ["immediate", "arrays", "elements", "list"])
+@pytest.mark.parametrize("seed", range(4))
+def test_quad_strip_triangle_order_unclipped(backend, how, seed):
+    """Inside the clip volume llvmpipe draws a quad strip's quad as (1, 2, 4)
+    then (3, 1, 4), for every kind of draw; random strips overlap themselves
+    and show the order, and the vertex rotation shows in the last bit of the
+    interpolated colours."""
+    import numpy as np
+    rng = np.random.default_rng(seed)
+    verts = rng.uniform(-0.95, 0.95, (12, 4)).astype(np.float32)
+    verts[:, 2], verts[:, 3] = 0.0, 1.0
+    colours = rng.uniform(0, 1, (12, 3)).astype(np.float32)
+
+    def scene(gl, glu):
+        if how in ("immediate", "list"):
+            if how == "list":
+                n = gl.glGenLists(1)
+                gl.glNewList(n, gl.GL_COMPILE)
+            gl.glBegin(gl.GL_QUAD_STRIP)
+            for c, v in zip(colours, verts):
+                gl.glColor3f(*c)
+                gl.glVertex4f(*v)
+            gl.glEnd()
+            if how == "list":
+                gl.glEndList()
+                gl.glCallList(n)
+            return
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+        gl.glVertexPointer(4, gl.GL_FLOAT, 0, verts)
+        gl.glColorPointer(3, gl.GL_FLOAT, 0, colours)
+        if how == "arrays":
+            gl.glDrawArrays(gl.GL_QUAD_STRIP, 0, 12)
+        else:
+            gl.glDrawElements(gl.GL_QUAD_STRIP, 12, gl.GL_UNSIGNED_INT, np.arange(12, dtype=np.uint32))
+    check_exact(scene, backend, f"strip-order-{how}-{seed}")
