@@ -1,0 +1,2066 @@
+"""Differential fuzzing: random legacy GL programs on Mesa and on fixedfunc.
+
+A *program* is plain data: a list of call *groups*, a group a list of
+``(function name, args)`` pairs.  Arguments are JSON/pickle-friendly:
+
+- ``"GL_..."`` / ``"GLU_..."`` strings name constants of the side's module;
+- ``("np", dtype, shape, values)`` is a numpy array, ``("packed", fields,
+  rows)`` the bytes of an interleaved array (``fields`` a list of
+  ``(dtype, count)``), ``("Q", k)`` the program's k-th GLU quadric;
+- anything else (numbers, lists of numbers) is passed as it is.
+
+:func:`generate` makes a random, plausible program from a seed: matrices,
+enables, lights and materials, raster state, geometry in all ten modes through
+immediate mode, client arrays, display lists and GLU quadrics, and now and then
+a bad call.  Geometry stays in the unit cube, which every projection the
+generator sets up shows, so most of it lands on the 48x48 frame.
+
+:class:`Fuzzer` runs a program on Mesa (PyOpenGL on an EGL pbuffer,
+compatibility profile) and on fixedfunc (EGL or OSMesa), each side in its own
+long-lived worker process and each program in a fresh context; :func:`compare`
+lists the divergences: the error each call raised (this pins PyOpenGL's error
+*timing*: after the call, and at glEnd for what happened between glBegin and
+glEnd), query results, a final state snapshot, the pixels, and any other
+Python exception.  With ``checking="off"`` fixedfunc runs with
+``fixedfunc.ERROR_CHECKING = False`` and its glGetError at the end of each
+group is compared with the first error Mesa raised in that group (PyOpenGL on
+EGL cannot run unchecked).
+
+:func:`shrink` reduces a divergent program while the same kind of divergence
+persists; :func:`repro` prints it as a standalone script.  :data:`KNOWN` is
+the table of deviations that are documented on purpose (README) with a
+predicate over the program each; the generator steers around them, and the
+shrinker refuses to wander into one.
+"""
+import math
+import os
+import random
+import sys
+import time
+import traceback
+from dataclasses import dataclass, field
+
+import numpy as np
+
+WIDTH = HEIGHT = 48
+SIDES = ("mesa", "egl", "osmesa")
+BAD = 0x1234  # no GL enum has this value
+
+# -- the calls the generator uses ---------------------------------------------
+QUERIES = frozenset({
+    "glGetFloatv", "glGetIntegerv", "glGetBooleanv", "glGetDoublev", "glIsEnabled",
+    "glGetLightfv", "glGetLightiv", "glGetMaterialfv", "glGetMaterialiv", "glIsList",
+    "glGetError", "glGenLists",
+})
+COLOR3 = ("glColor3f", "glColor3d", "glColor3ub", "glColor3b", "glColor3s", "glColor3us",
+          "glColor3i", "glColor3ui", "glColor3fv", "glColor3ubv", "glColor3dv")
+COLOR4 = ("glColor4f", "glColor4d", "glColor4ub", "glColor4b", "glColor4s", "glColor4us",
+          "glColor4i", "glColor4ui", "glColor4fv", "glColor4ubv", "glColor4dv")
+NORMALS = ("glNormal3f", "glNormal3d", "glNormal3b", "glNormal3s", "glNormal3i",
+           "glNormal3fv", "glNormal3bv", "glNormal3dv")
+# Per integer color/normal suffix: (min, max) of the type.
+INT_RANGE = {"b": (-128, 127), "ub": (0, 255), "s": (-32768, 32767), "us": (0, 65535),
+             "i": (-2 ** 31, 2 ** 31 - 1), "ui": (0, 2 ** 32 - 1)}
+MODES = ("GL_POINTS", "GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP", "GL_TRIANGLES",
+         "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON")
+CAPS = ("GL_DEPTH_TEST", "GL_BLEND", "GL_CULL_FACE", "GL_DITHER", "GL_MULTISAMPLE",
+        "GL_LIGHTING", "GL_COLOR_MATERIAL", "GL_NORMALIZE", "GL_RESCALE_NORMAL") + tuple(
+            f"GL_LIGHT{i}" for i in range(8))
+CLIENT_CAPS = ("GL_VERTEX_ARRAY", "GL_NORMAL_ARRAY", "GL_COLOR_ARRAY", "GL_TEXTURE_COORD_ARRAY")
+BLEND_FACTORS = ("GL_ZERO", "GL_ONE", "GL_SRC_COLOR", "GL_ONE_MINUS_SRC_COLOR", "GL_DST_COLOR",
+                 "GL_ONE_MINUS_DST_COLOR", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA",
+                 "GL_DST_ALPHA", "GL_ONE_MINUS_DST_ALPHA", "GL_SRC_ALPHA_SATURATE")
+DEPTH_FUNCS = ("GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER", "GL_NOTEQUAL",
+               "GL_GEQUAL", "GL_ALWAYS")
+MATERIAL_COLOR_PNAMES = ("GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_EMISSION",
+                         "GL_AMBIENT_AND_DIFFUSE")
+ATTRIB_BITS = {"GL_CURRENT_BIT": 0x1, "GL_POINT_BIT": 0x2, "GL_LINE_BIT": 0x4,
+               "GL_POLYGON_BIT": 0x8, "GL_LIGHTING_BIT": 0x40, "GL_DEPTH_BUFFER_BIT": 0x100,
+               "GL_VIEWPORT_BIT": 0x800, "GL_TRANSFORM_BIT": 0x1000, "GL_ENABLE_BIT": 0x2000,
+               "GL_COLOR_BUFFER_BIT": 0x4000}
+ALL_ATTRIB_BITS = 0x000FFFFF
+LIGHTING_BIT, ENABLE_BIT = 0x40, 0x2000
+# glInterleavedArrays formats: (texcoord, color, normal, vertex) as (dtype, count).
+INTERLEAVED = {
+    "GL_V2F": [("f4", 2)], "GL_V3F": [("f4", 3)],
+    "GL_C4UB_V2F": [("u1", 4), ("f4", 2)], "GL_C4UB_V3F": [("u1", 4), ("f4", 3)],
+    "GL_C3F_V3F": [("f4", 3), ("f4", 3)], "GL_N3F_V3F": [("f4", 3), ("f4", 3)],
+    "GL_C4F_N3F_V3F": [("f4", 4), ("f4", 3), ("f4", 3)],
+    "GL_T2F_V3F": [("f4", 2), ("f4", 3)], "GL_T4F_V4F": [("f4", 4), ("f4", 4)],
+    "GL_T2F_C4UB_V3F": [("f4", 2), ("u1", 4), ("f4", 3)],
+    "GL_T2F_C3F_V3F": [("f4", 2), ("f4", 3), ("f4", 3)],
+    "GL_T2F_N3F_V3F": [("f4", 2), ("f4", 3), ("f4", 3)],
+    "GL_T2F_C4F_N3F_V3F": [("f4", 2), ("f4", 4), ("f4", 3), ("f4", 3)],
+    "GL_T4F_C4F_N3F_V4F": [("f4", 4), ("f4", 4), ("f4", 3), ("f4", 4)],
+}
+GL_TYPES = {"GL_BYTE": "i1", "GL_UNSIGNED_BYTE": "u1", "GL_SHORT": "i2",
+            "GL_UNSIGNED_SHORT": "u2", "GL_INT": "i4", "GL_UNSIGNED_INT": "u4",
+            "GL_FLOAT": "f4", "GL_DOUBLE": "f8"}
+
+
+def _is_color(name):
+    """An immediate-mode glColor call (not glColorPointer, glColorMaterial...)."""
+    return name.startswith("glColor") and name[7:8] in ("3", "4")
+
+
+def _color_arity(name):
+    return int(name[7])
+
+
+def _scalar_alpha(name, args):
+    """The alpha a glColor4 call sets, as a fraction of its type's maximum."""
+    vals = list(args[0]) if name.endswith("v") else list(args)
+    alpha = vals[3]
+    suffix = name[8:].rstrip("v")
+    if suffix in ("f", "d"):
+        return float(alpha)
+    return float(alpha) / INT_RANGE[suffix][1]
+
+
+# -- the generator --------------------------------------------------------------
+# Generator features that --avoid / avoid= can leave out, to look past a
+# divergence already found.
+FEATURES = {
+    "int_colors": "integer forms of glColor and glNormal (b, ub, s, us, i, ui)",
+    "signed_arrays": "GL_BYTE/GL_SHORT/GL_INT color and normal arrays",
+    "list_errors": "bad calls compiled into display lists",
+    "inside_begin_errors": "calls not allowed between glBegin and glEnd",
+    "bad_calls": "bad-call groups (bad enums, values, stack overflow/underflow, nesting)",
+    "compile_and_execute": "GL_COMPILE_AND_EXECUTE lists (GL_COMPILE only)",
+    "lookat": "gluLookAt",
+    "quads": "GL_QUADS and GL_QUAD_STRIP",
+    "arrays_in_lists": "array draws compiled into lists",
+    "materials_in_begin": "glMaterial between glBegin and glEnd",
+    "polygon_mode": "glPolygonMode other than GL_FILL",
+    "attrib_stack": "glPushAttrib / glPopAttrib blocks",
+    "get_double": "glGetDoublev queries",
+}
+
+
+class _Gen:
+    """One program.  Tracks just enough state to keep calls plausible (the
+    matrix mode, the color policy, which lists exist) and steers around the
+    deviations in :data:`KNOWN`."""
+
+    def __init__(self, seed, errors=0.08, avoid=()):
+        self.rng = random.Random(seed)
+        self.avoid = frozenset(avoid)
+        self.errors = 0 if "bad_calls" in self.avoid else errors
+        # Mesa keeps an earlier alpha for glColor3 after glColor4 in some
+        # sequences (KNOWN["color3_after_color4"]): a program either sets
+        # every color with four components, or keeps every alpha at 1.
+        self.rgba = self.rng.random() < 0.5
+        self.lists = set()
+        self.nquadrics = 0
+
+    # values
+    def f(self, lo, hi, nd=3):
+        return round(self.rng.uniform(lo, hi), nd)
+
+    def chance(self, p):
+        return self.rng.random() < p
+
+    def pick(self, seq):
+        return seq[self.rng.randrange(len(seq))]
+
+    def color_call(self, arity=None):
+        rng = self.rng
+        if arity is None:
+            arity = 4 if self.rgba or self.chance(0.15) else 3
+        name = self.pick(COLOR4 if arity == 4 else COLOR3)
+        if "int_colors" in self.avoid:
+            name = self.pick(tuple(n for n in (COLOR4 if arity == 4 else COLOR3)
+                                   if n[8:].rstrip("v") in ("f", "d")))
+        suffix = name[8:].rstrip("v")
+        rgba = [self.f(0, 1) for _ in range(3)] + [self.f(0.2, 1) if self.rgba else 1.0]
+        if suffix in ("f", "d"):
+            if self.chance(0.1):
+                rgba[rng.randrange(3)] = self.f(-0.5, 1.5)  # out of range: clamped when drawn
+            vals = rgba[:arity]
+        else:
+            lo, hi = INT_RANGE[suffix]
+            vals = [int(round(v * hi)) if v >= 0 or lo == 0 else int(round(v * -lo))
+                    for v in rgba[:3]]
+            if lo < 0 and self.chance(0.2):
+                vals[rng.randrange(3)] = rng.randint(lo, 0)
+            if arity == 4:
+                vals.append(hi if rgba[3] == 1.0 else int(round(rgba[3] * hi)))
+        return (name, (list(vals),)) if name.endswith("v") else (name, tuple(vals))
+
+    def normal_call(self):
+        name = self.pick(NORMALS)
+        if "int_colors" in self.avoid:
+            name = self.pick(("glNormal3f", "glNormal3d", "glNormal3fv", "glNormal3dv"))
+        v = [self.f(-1, 1) for _ in range(3)]
+        if all(abs(c) < 0.1 for c in v):
+            v[2] = 1.0
+        if self.chance(0.2):
+            v = [round(c * self.f(0.3, 3), 3) for c in v]  # unnormalized
+        suffix = name[9:].rstrip("v")
+        if suffix in INT_RANGE:
+            hi = INT_RANGE[suffix][1]
+            v = [max(INT_RANGE[suffix][0], min(hi, int(c * hi * 0.9))) for c in v]
+        return (name, (v,)) if name.endswith("v") else (name, tuple(v))
+
+    def vertex_call(self, x, y, z, w=1.0):
+        r = self.rng.random()
+        if r < 0.35:
+            return ("glVertex3f", (x, y, z))
+        if r < 0.5:
+            return ("glVertex2f", (x, y))
+        if r < 0.6:
+            return ("glVertex3d", (x, y, z))
+        if r < 0.68:
+            return ("glVertex4f", (x * w, y * w, z * w, w))
+        if r < 0.76:
+            return ("glVertex3fv", ([x, y, z],))
+        if r < 0.82:
+            return ("glVertex2d", (x, y))
+        if r < 0.88:
+            return ("glVertex4dv", ([x * w, y * w, z * w, w],))
+        if r < 0.94:
+            return ("glVertex2dv", ([x, y],))
+        # integer forms: on a corner of the clip square
+        return (self.pick(("glVertex2i", "glVertex2s")), (int(round(x)), int(round(y))))
+
+    # geometry
+    def positions(self, mode, n):
+        """n positions for ``mode`` that make well-formed primitives."""
+        f = self.f
+        cx, cy, cz = f(-0.4, 0.4), f(-0.4, 0.4), f(-0.5, 0.5)
+        if mode in ("GL_POLYGON", "GL_QUADS"):
+            # convex and planar: points on a circle, in order
+            pts = []
+            per = n if mode == "GL_POLYGON" else 4
+            for k in range(n):
+                if k % per == 0:
+                    cx, cy, cz = f(-0.4, 0.4), f(-0.4, 0.4), f(-0.5, 0.5)
+                    r = f(0.3, 0.7)
+                    a0 = f(0, 6.28)
+                    step = sorted(self.rng.uniform(0.4, 6.28 / per * 1.4) for _ in range(per))
+                    angles = [a0 + sum(step[:i + 1]) * (6.0 / max(sum(step), 6.0)) for i in range(per)]
+                    if self.chance(0.5):
+                        angles.reverse()
+                pts.append((round(cx + r * math.cos(angles[k % per]), 3),
+                            round(cy + r * math.sin(angles[k % per]), 3), cz))
+            return pts
+        if mode == "GL_QUAD_STRIP":
+            pts = []
+            x0, dx = f(-0.9, -0.3), f(0.15, 0.4)
+            y0, y1 = f(-0.8, -0.1), f(0.1, 0.8)
+            for k in range(n // 2 + n % 2):
+                x = round(x0 + k * dx + f(-0.05, 0.05), 3)
+                pts += [(x, round(y0 + f(-0.1, 0.1), 3), cz), (x, round(y1 + f(-0.1, 0.1), 3), cz)]
+            return pts[:n]
+        return [(f(-0.9, 0.9), f(-0.9, 0.9), f(-0.9, 0.9)) for _ in range(n)]
+
+    def count(self, mode):
+        base = {"GL_POINTS": (1, 8), "GL_LINES": (2, 8), "GL_LINE_STRIP": (2, 6),
+                "GL_LINE_LOOP": (2, 6), "GL_TRIANGLES": (3, 9), "GL_TRIANGLE_STRIP": (3, 8),
+                "GL_TRIANGLE_FAN": (3, 8), "GL_QUADS": (4, 8), "GL_QUAD_STRIP": (4, 8),
+                "GL_POLYGON": (3, 7)}[mode]
+        n = self.rng.randint(*base)
+        if mode in ("GL_TRIANGLES", "GL_QUADS", "GL_LINES") and not self.chance(0.15):
+            unit = {"GL_TRIANGLES": 3, "GL_QUADS": 4, "GL_LINES": 2}[mode]
+            n = max(unit, n - n % unit)
+        return n
+
+    def mode(self):
+        modes = MODES
+        if "quads" in self.avoid:
+            modes = tuple(m for m in MODES if "QUAD" not in m)
+        return self.pick(modes)
+
+    def primitive(self, in_list=False):
+        """glBegin .. glEnd with per-vertex attributes and materials."""
+        mode = self.mode()
+        n = self.count(mode)
+        pts = self.positions(mode, n)
+        # Which attribute each vertex sets: none, only before the first
+        # vertex, or at every vertex.  Inside a list, a new attribute first
+        # set in the middle of a strip is KNOWN["list_new_attribute_mid_strip"]:
+        # only "first" and "all" there.
+        patterns = ("none", "first", "all") if in_list else ("none", "first", "all", "some")
+        pat = {a: self.pick(patterns) for a in ("color", "normal", "material", "edge")}
+        if not self.chance(0.15) or "materials_in_begin" in self.avoid:
+            pat["material"] = "none"
+        if not self.chance(0.1):
+            pat["edge"] = "none"
+        calls = [("glBegin", (mode,))]
+        # In a list, a vertex size that grows within a primitive is
+        # KNOWN["list_vertex_size_upgrade"]: one vertex form per primitive there.
+        form = self.vertex_call(0.0, 0.0, 0.0)[0] if in_list else None
+        material = self.material_call
+        if in_list:
+            # Mesa tells each material property of each face apart: a new one
+            # in the middle is a new attribute too.
+            face, pname = self.pick(("GL_FRONT", "GL_BACK")), self.pick(MATERIAL_COLOR_PNAMES[:4])
+            material = lambda: self.material_call(face=face, pname=pname)  # noqa: E731
+        if in_list == "uniform":
+            form = self.list_form
+            pat = {"color": "all", "normal": "all", "material": "none", "edge": "none"}
+        for k, (x, y, z) in enumerate(pts):
+            for attr, make in (("color", self.color_call), ("normal", self.normal_call),
+                               ("material", material),
+                               ("edge", lambda: ("glEdgeFlag", (int(self.chance(0.6)),)))):
+                p = pat[attr]
+                if (p == "first" and k == 0) or p == "all" or (p == "some" and self.chance(0.5)):
+                    calls.append(make())
+            if (in_list is False and self.chance(0.02) and self.errors
+                    and "inside_begin_errors" not in self.avoid):
+                calls.append(self.inside_begin_bad())
+            v = self.vertex_call(x, y, z, self.f(0.6, 1.6))
+            while form is not None and v[0] != form:
+                v = self.vertex_call(x, y, z, self.f(0.6, 1.6))
+            calls.append(v)
+        calls.append(("glEnd", ()))
+        return calls
+
+    def material_call(self, inside=True, face=None, pname=None):
+        if face is not None:
+            vals = [self.f(0, 1) for _ in range(3)] + [self.f(0.3, 1) if self.rgba else 1.0]
+            return ("glMaterialfv", (face, pname, vals))
+        face = self.pick(("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK"))
+        if self.chance(0.2):
+            # glMaterialf with a vector pname reads uninitialized memory in
+            # Mesa (KNOWN["materialf_vector_pname"]): scalar forms only for
+            # GL_SHININESS.
+            form = self.pick(("glMaterialf", "glMateriali"))
+            return (form, (face, "GL_SHININESS", self.f(0, 128, 1) if form == "glMaterialf"
+                           else self.rng.randint(0, 128)))
+        if self.chance(0.15):
+            return ("glMaterialfv", (face, "GL_SHININESS", [self.f(0, 128, 1)]))
+        pname = self.pick(MATERIAL_COLOR_PNAMES)
+        vals = [self.f(0, 1) for _ in range(3)] + [self.f(0.3, 1) if self.rgba else 1.0]
+        if self.chance(0.2) and "int_colors" not in self.avoid:
+            return ("glMaterialiv", (face, pname, [int(v * (2 ** 31 - 1)) for v in vals]))
+        return ("glMaterialfv", (face, pname, vals))
+
+    def inside_begin_bad(self):
+        return self.pick([("glEnable", ("GL_DEPTH_TEST",)), ("glTranslatef", (0.1, 0, 0)),
+                          ("glPushMatrix", ()), ("glShadeModel", ("GL_FLAT",)),
+                          ("glPointSize", (2.0,)), ("glLoadIdentity", ()),
+                          ("glLightfv", ("GL_LIGHT0", "GL_DIFFUSE", [1, 0, 0, 1])),
+                          ("glColorMaterial", ("GL_FRONT", "GL_DIFFUSE")),
+                          ("glLightModeli", ("GL_LIGHT_MODEL_TWO_SIDE", 1)),
+                          ("glNewList", (30, "GL_COMPILE")), ("glEndList", ()),
+                          ("glClear", (0x4000,)), ("glBlendFunc", ("GL_ONE", "GL_ONE"))])
+
+    # groups
+    def setup(self):
+        g = [("glMatrixMode", ("GL_PROJECTION",)), ("glLoadIdentity", ())]
+        r = self.rng.random()
+        post = []
+        if r < 0.35:
+            s = self.f(1.1, 1.6)
+            g.append(("glOrtho" if self.chance(0.7) else "gluOrtho2D",
+                      (-s, s, -s, s, -3.0, 3.0)))
+            if g[-1][0] == "gluOrtho2D":
+                g[-1] = ("gluOrtho2D", (-s, s, -s, s))
+        elif r < 0.6:
+            s = self.f(0.35, 0.5)
+            g.append(("glFrustum", (-s, s, -s, s, 1.0, self.f(5, 10))))
+            post = [("glTranslatef", (0.0, 0.0, -2.5))]
+        elif r < 0.85:
+            g.append(("gluPerspective", (self.f(35, 50), 1.0, self.f(0.3, 1.0), self.f(6, 12))))
+            post = [("glTranslated", (0.0, 0.0, self.f(-3.2, -2.6)))]
+        elif "lookat" not in self.avoid:
+            g.append(("gluPerspective", (45.0, 1.0, 0.5, 10.0)))
+            post = [("gluLookAt", (self.f(-1, 1), self.f(-1, 1), 3.0, 0, 0, 0, 0, 1, 0))]
+        else:
+            g.append(("glOrtho", (-1.2, 1.2, -1.2, 1.2, -3.0, 3.0)))
+        g += [("glMatrixMode", ("GL_MODELVIEW",)), ("glLoadIdentity", ())] + post
+        return g
+
+    def transform_calls(self, k):
+        out = []
+        for _ in range(k):
+            r = self.rng.random()
+            t = "f" if self.chance(0.6) else "d"
+            if r < 0.3:
+                out.append((f"glRotate{t}", (self.f(-180, 180, 1), self.f(-1, 1), self.f(-1, 1),
+                                             self.f(0.1, 1))))
+            elif r < 0.55:
+                out.append((f"glTranslate{t}", (self.f(-0.3, 0.3), self.f(-0.3, 0.3),
+                                                self.f(-0.3, 0.3))))
+            elif r < 0.75:
+                s = self.f(0.6, 1.3)
+                out.append((f"glScale{t}", (s, s if self.chance(0.6) else self.f(0.6, 1.3),
+                                            s if self.chance(0.6) else self.f(0.6, 1.3))))
+            elif r < 0.85:
+                m = np.eye(4) + np.array([[self.f(-0.2, 0.2) for _ in range(4)]
+                                          for _ in range(4)]) * np.array([1, 1, 1, 0])[:, None]
+                m[3] = [self.f(-0.2, 0.2), self.f(-0.2, 0.2), self.f(-0.2, 0.2), 1.0]
+                out.append((self.pick(("glMultMatrixf", "glMultMatrixd")),
+                            ([round(float(v), 3) for v in m.reshape(-1)],)))
+            elif r < 0.92:
+                out.append(("glMatrixMode", ("GL_TEXTURE",)))
+                out.append(("glRotatef", (self.f(0, 90, 1), 0, 0, 1)))
+                out.append(("glMatrixMode", ("GL_MODELVIEW",)))
+            else:
+                out.append(("glPushMatrix", ()))
+                out += self.transform_calls(1)
+                out.append(("glPopMatrix", ()))
+        return out
+
+    def enable_calls(self):
+        out = []
+        for _ in range(self.rng.randint(1, 3)):
+            cap = self.pick(CAPS)
+            on = self.chance(0.7)
+            out.append(("glEnable" if on else "glDisable", (cap,)))
+            if cap == "GL_COLOR_MATERIAL":
+                # fixedfunc copies the current color into the material at
+                # once, Mesa at the next glColor (KNOWN["color_material_copy"]).
+                out.append(self.color_call())
+        return out
+
+    def light_calls(self):
+        out = []
+        for _ in range(self.rng.randint(1, 4)):
+            r = self.rng.random()
+            light = f"GL_LIGHT{self.rng.randrange(8) if self.chance(0.5) else self.rng.randrange(2)}"
+            if r < 0.3:
+                pname = self.pick(("GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR"))
+                vals = [self.f(0, 1) for _ in range(3)] + [1.0]
+                if self.chance(0.2) and "int_colors" not in self.avoid:
+                    out.append(("glLightiv", (light, pname, [int(v * (2 ** 31 - 1)) for v in vals])))
+                else:
+                    out.append(("glLightfv", (light, pname, vals)))
+            elif r < 0.5:
+                w = self.pick((0.0, 1.0, 1.0, 0.5))
+                out.append(("glLightfv", (light, "GL_POSITION",
+                                          [self.f(-2, 2), self.f(-2, 2), self.f(0.5, 3), w])))
+            elif r < 0.6:
+                out.append(("glLightfv", (light, "GL_SPOT_DIRECTION",
+                                          [self.f(-1, 1), self.f(-1, 1), self.f(-1, -0.2)])))
+            elif r < 0.75:
+                pname, val = self.pick([("GL_SPOT_CUTOFF", self.pick((180.0, self.f(10, 90, 1)))),
+                                        ("GL_SPOT_EXPONENT", self.f(0, 50, 1)),
+                                        ("GL_CONSTANT_ATTENUATION", self.f(0.5, 2)),
+                                        ("GL_LINEAR_ATTENUATION", self.f(0, 1)),
+                                        ("GL_QUADRATIC_ATTENUATION", self.f(0, 0.5))])
+                if self.chance(0.3):
+                    out.append(("glLightfv", (light, pname, [val])))
+                elif self.chance(0.2):
+                    out.append(("glLighti", (light, pname, int(val))))
+                else:
+                    out.append(("glLightf", (light, pname, val)))
+            elif r < 0.85:
+                pname, val = self.pick([("GL_LIGHT_MODEL_LOCAL_VIEWER", self.rng.randint(0, 1)),
+                                        ("GL_LIGHT_MODEL_TWO_SIDE", self.rng.randint(0, 1)),
+                                        ("GL_LIGHT_MODEL_COLOR_CONTROL",
+                                         self.pick(("GL_SINGLE_COLOR", "GL_SEPARATE_SPECULAR_COLOR")))])
+                out.append(("glLightModeli", (pname, val)))
+                if self.chance(0.3):
+                    out.append(("glLightModelfv", ("GL_LIGHT_MODEL_AMBIENT",
+                                                   [self.f(0, 0.5) for _ in range(3)] + [1.0])))
+            elif r < 0.93:
+                out.append(self.material_call())
+            else:
+                # GL_BACK is KNOWN["color_material_back"].
+                out.append(("glColorMaterial", (self.pick(("GL_FRONT", "GL_FRONT_AND_BACK")),
+                                                self.pick(MATERIAL_COLOR_PNAMES))))
+                out.append(self.color_call())
+        return out
+
+    def lights_on(self):
+        return [("glEnable", ("GL_LIGHTING",)), ("glEnable", (f"GL_LIGHT{self.rng.randrange(3)}",))]
+
+    def raster_calls(self):
+        out = []
+        for _ in range(self.rng.randint(1, 3)):
+            r = self.rng.random()
+            if r < 0.15:
+                out.append(("glShadeModel", (self.pick(("GL_FLAT", "GL_SMOOTH")),)))
+            elif r < 0.27:
+                out.append(("glPolygonMode", (self.pick(("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK")),
+                                              "GL_FILL" if "polygon_mode" in self.avoid else
+                                              self.pick(("GL_FILL", "GL_FILL", "GL_LINE", "GL_POINT")))))
+            elif r < 0.35:
+                out.append(("glFrontFace", (self.pick(("GL_CW", "GL_CCW")),)))
+            elif r < 0.43:
+                out.append(("glCullFace", (self.pick(("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK")),)))
+            elif r < 0.5:
+                out.append(("glPointSize", (self.pick((1.0, 2.0, 3.0, 4.0, 2.5, 1.5)),)))
+            elif r < 0.53:
+                out.append(("glLineWidth", (1.0,)))
+            elif r < 0.62:
+                out.append(("glDepthFunc", (self.pick(DEPTH_FUNCS),)))
+            elif r < 0.67:
+                out.append(("glDepthMask", (self.rng.randint(0, 1),)))
+            elif r < 0.77:
+                out.append(("glBlendFunc", (self.pick(BLEND_FACTORS[:10]), self.pick(BLEND_FACTORS[:10]))))
+            elif r < 0.82:
+                out.append(("glColorMask", tuple(1 if self.chance(0.8) else 0 for _ in range(4))))
+            elif r < 0.9:
+                out.append(("glClearColor", (self.f(0, 1), self.f(0, 1), self.f(0, 1), self.f(0, 1))))
+                out.append(("glClear", (self.pick((0x4000, 0x4100, 0x100)),)))
+            elif r < 0.95:
+                out.append(("glDepthRange", (self.f(0, 0.3), self.f(0.7, 1))))
+            else:
+                out.append(("glClearDepth", (self.f(0.5, 1),)))
+                out.append(("glClear", (0x100,)))
+        return out
+
+    def draw_group(self, in_list=False):
+        g = [("glPushMatrix", ())] if self.chance(0.6) else []
+        g += self.transform_calls(self.rng.randint(0, 2))
+        g += self.primitive(in_list)
+        if g[0] == ("glPushMatrix", ()):
+            g.append(("glPopMatrix", ()))
+        return g
+
+    def array_group(self, in_list=False):
+        """Pointers set, enabled, drawn in bounds, (mostly) disabled again."""
+        rng = self.rng
+        n = rng.randint(3, 12)
+        out = []
+        push = self.chance(0.2) and not in_list
+        if push:
+            out.append(("glPushClientAttrib", (self.pick((0x1, 0x2, 0xFFFFFFFF)),)))
+        used = ["GL_VERTEX_ARRAY"]
+        mode = self.mode()
+        pts = self.positions(mode, n)
+        if self.chance(0.2):
+            fmt = self.pick(sorted(INTERLEAVED))
+            spec = INTERLEAVED[fmt]
+            pad = self.pick((0, 0, 4, 8))
+            rows = []
+            for (x, y, z) in pts:
+                row = []
+                for i, (dt, cnt) in enumerate(spec):
+                    last = i == len(spec) - 1
+                    if last:
+                        row.append([x, y, z, 1.0][:cnt] if cnt < 4 else [x, y, z, 1.0])
+                    elif dt == "u1":
+                        row.append([rng.randint(0, 255) for _ in range(3)]
+                                   + [rng.randint(50, 255) if self.rgba else 255])
+                    elif cnt == 3 and "N3F" in fmt and i == len(spec) - 2:
+                        row.append([self.f(-1, 1), self.f(-1, 1), self.f(0.2, 1)])
+                    elif cnt in (3, 4) and ("C3F" in fmt or "C4F" in fmt) and (
+                            i == (1 if fmt.startswith("GL_T") else 0)):
+                        row.append([self.f(0, 1) for _ in range(3)]
+                                   + ([self.f(0.2, 1) if self.rgba else 1.0] if cnt == 4 else []))
+                    else:
+                        row.append([self.f(0, 1) for _ in range(cnt)])
+                rows.append(row)
+            fields = list(spec)
+            if pad:
+                fields.append(("u1", pad))
+                rows = [r + [[0] * pad] for r in rows]
+            stride = 0
+            if pad:
+                stride = sum(np.dtype(dt).itemsize * c for dt, c in fields)
+            if not self.rgba and ("C3F" in fmt):
+                pass
+            out.append(("glInterleavedArrays", (fmt, stride, ("packed", fields, rows))))
+            used = None
+        else:
+            size = self.pick((2, 3, 3, 4))
+            vtype = self.pick(("GL_FLOAT", "GL_FLOAT", "GL_DOUBLE", "GL_SHORT", "GL_INT"))
+            if vtype in ("GL_SHORT", "GL_INT"):
+                vals = [[int(round(c)) for c in p] for p in pts]
+            else:
+                vals = [list(p) for p in pts]
+            vals = [(v + [1.0])[:size] if size < 4 else v + [1.0] for v in vals]
+            if size == 4 and vtype in ("GL_FLOAT", "GL_DOUBLE") and self.chance(0.3):
+                w = self.f(0.6, 1.5)
+                vals = [[round(c * w, 3) for c in v[:3]] + [w] for v in vals]
+            out.append(self.pointer("glVertexPointer", size, vtype, vals))
+            if self.chance(0.6):
+                csize = 4 if self.rgba else self.pick((3, 3, 4))
+                ctype = self.pick(("GL_FLOAT", "GL_UNSIGNED_BYTE", "GL_DOUBLE", "GL_UNSIGNED_SHORT",
+                                   "GL_UNSIGNED_INT", "GL_FLOAT", "GL_UNSIGNED_BYTE")
+                                  + (("GL_BYTE", "GL_SHORT", "GL_INT") if self.chance(0.15)
+                                     and "signed_arrays" not in self.avoid else ()))
+                cvals = []
+                for _ in range(n):
+                    c = [self.f(0, 1) for _ in range(3)] + [self.f(0.2, 1) if self.rgba else 1.0]
+                    c = c[:csize]
+                    if ctype in GL_TYPES and GL_TYPES[ctype][0] in "iu":
+                        info = np.iinfo(GL_TYPES[ctype])
+                        c = [int(v * info.max) for v in c]
+                    cvals.append(c)
+                out.append(self.pointer("glColorPointer", csize, ctype, cvals))
+                used.append("GL_COLOR_ARRAY")
+            if self.chance(0.4):
+                ntype = self.pick(("GL_FLOAT", "GL_DOUBLE") if "signed_arrays" in self.avoid
+                                  else ("GL_FLOAT", "GL_DOUBLE", "GL_BYTE", "GL_SHORT", "GL_INT"))
+                nvals = []
+                for _ in range(n):
+                    v = [self.f(-1, 1), self.f(-1, 1), self.f(0.1, 1)]
+                    if GL_TYPES[ntype][0] == "i":
+                        info = np.iinfo(GL_TYPES[ntype])
+                        v = [int(c * info.max) for c in v]
+                    nvals.append(v)
+                out.append(self.pointer("glNormalPointer", 3, ntype, nvals))
+                used.append("GL_NORMAL_ARRAY")
+            for cap in CLIENT_CAPS:
+                if cap in used:
+                    out.append(("glEnableClientState", (cap,)))
+                else:
+                    out.append(("glDisableClientState", (cap,)))
+        out += self.array_draw(mode, n)
+        if out[-1][0] in ("glDrawArrays", "glDrawElements"):
+            # The current values of enabled arrays are indeterminate after
+            # glDrawArrays / glDrawElements (GL 2.1 section 2.8):
+            # KNOWN["current_after_array_draw"].
+            out += self.reset()
+        if used is not None and self.chance(0.8) and not push:
+            for cap in used:
+                out.append(("glDisableClientState", (cap,)))
+        if used is None and self.chance(0.8) and not push:
+            for cap in CLIENT_CAPS:
+                out.append(("glDisableClientState", (cap,)))
+        if push:
+            out.append(("glPopClientAttrib", ()))
+        return out
+
+    def pointer(self, func, size, gltype, rows):
+        dt = GL_TYPES[gltype]
+        pad = self.pick((0, 0, 0, 1, 2))
+        data = [list(r) + [0] * pad for r in rows]
+        stride = (size + pad) * np.dtype(dt).itemsize if pad or self.chance(0.2) else 0
+        arr = ("np", dt, [len(data), size + pad], [v for r in data for v in r])
+        if func == "glNormalPointer":
+            return (func, (gltype, stride, arr))
+        return (func, (size, gltype, stride, arr))
+
+    def array_draw(self, mode, n):
+        r = self.rng.random()
+        if r < 0.45:
+            first = self.rng.randint(0, max(0, n - 3))
+            count = self.rng.randint(1, n - first)
+            if mode in ("GL_QUADS", "GL_POLYGON", "GL_QUAD_STRIP"):
+                first, count = 0, n
+            return [("glDrawArrays", (mode, first, count))]
+        if r < 0.8:
+            if mode in ("GL_QUADS", "GL_POLYGON", "GL_QUAD_STRIP"):
+                idx = list(range(n))
+            else:
+                idx = [self.rng.randrange(n) for _ in range(self.rng.randint(1, 2 * n))]
+            itype = self.pick(("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_INT"))
+            return [("glDrawElements", (mode, len(idx), itype, ("np", GL_TYPES[itype], [len(idx)], idx)))]
+        out = [("glBegin", (mode,))]
+        order = list(range(n)) if mode in ("GL_QUADS", "GL_POLYGON", "GL_QUAD_STRIP") else \
+            [self.rng.randrange(n) for _ in range(n)]
+        for i in order:
+            out.append(("glArrayElement", (i,)))
+        out.append(("glEnd", ()))
+        return out
+
+    def list_group(self):
+        name = self.rng.randint(1, 8)
+        mode = "GL_COMPILE" if self.chance(0.65) or "compile_and_execute" in self.avoid \
+            else "GL_COMPILE_AND_EXECUTE"
+        g = [("glNewList", (name, mode))]
+        # In GL_COMPILE_AND_EXECUTE, a primitive using an attribute (or a
+        # vertex size) the list's earlier ones did not makes Mesa take the
+        # next command for one between glBegin and glEnd
+        # (KNOWN["cae_format_upgrade"]): such lists draw with one vertex
+        # format, colors and normals at every vertex, and nothing else.
+        uniform = mode == "GL_COMPILE_AND_EXECUTE"
+        self.list_form = self.vertex_call(0.0, 0.0, 0.0)[0]
+        if uniform:
+            g += [self.color_call(), self.normal_call()]
+        for _ in range(self.rng.randint(1, 4)):
+            r = self.rng.random()
+            if uniform and (0.65 <= r < 0.72 or r >= 0.8):
+                r = 0.0
+            if r < 0.4:
+                g += self.draw_group(in_list="uniform" if uniform else True)
+            elif r < 0.55:
+                g += self.transform_calls(2)
+            elif r < 0.65:
+                g += self.raster_calls()
+            elif r < 0.72:
+                g += self.light_calls()
+            elif r < 0.8 and "arrays_in_lists" not in self.avoid:
+                g += self.array_group(in_list=True)
+            elif r < 0.88 and self.lists:
+                g.append(("glCallList", (self.pick(sorted(self.lists)),)))
+            elif r < 0.94:
+                g += self.quadric_calls()
+            elif self.errors and "list_errors" not in self.avoid:
+                g.append(self.pick([("glEnable", (BAD,)), ("glPopMatrix", ()),
+                                    ("glNewList", (name + 1, "GL_COMPILE")),
+                                    ("glLightf", ("GL_LIGHT0", "GL_SPOT_CUTOFF", 95.0)),
+                                    ("glDrawArrays", ("GL_TRIANGLES", 0, -1)),
+                                    ("glBegin", (BAD,)), ("glEnd", ()),
+                                    ("glMatrixMode", (BAD,))]))
+        g.append(("glEndList", ()))
+        self.lists.add(name)
+        if mode == "GL_COMPILE_AND_EXECUTE" or self.chance(0.5):
+            if mode == "GL_COMPILE":
+                g.append(("glCallList", (name,)))
+            g += self.after_list()
+        return g
+
+    def after_list(self):
+        # Current values set inside a compiled primitive are lost after the
+        # list in Mesa (KNOWN["list_current_values"]): set them again.
+        return self.reset()
+
+    def reset(self):
+        """Color, normal, texture coordinates, edge flag set again (see _reset_follows)."""
+        return [self.color_call(), self.normal_call(),
+                ("glTexCoord4f", (self.f(0, 1), self.f(0, 1), 0.0, 1.0)), ("glEdgeFlag", (1,))]
+
+    def call_group(self):
+        if not self.lists:
+            return self.list_group()
+        r = self.rng.random()
+        names = sorted(self.lists)
+        if r < 0.45:
+            g = [("glCallList", (self.pick(names),))]
+        elif r < 0.75:
+            base = self.pick((0, 0, 1, 2))
+            g = [("glListBase", (base,)),
+                 ("glCallLists", ([max(0, self.pick(names) - base) for _ in range(self.rng.randint(1, 3))],))]
+            g.append(("glListBase", (0,)))
+        elif r < 0.88:
+            n = self.pick(names)
+            g = [("glDeleteLists", (n, self.rng.randint(1, 2))), ("glIsList", (n,))]
+            self.lists.discard(n)
+            return g
+        else:
+            return [("glIsList", (self.rng.randint(0, 9),)), ("glGenLists", (self.rng.randint(1, 3),))]
+        return g + self.after_list()
+
+    def quadric_calls(self):
+        q = ("Q", self.rng.randrange(2))
+        out = []
+        shape = self.pick(("gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk"))
+        style = self.pick(("GLU_FILL", "GLU_FILL", "GLU_LINE", "GLU_POINT", "GLU_SILHOUETTE"))
+        normals = self.pick(("GLU_SMOOTH", "GLU_SMOOTH", "GLU_FLAT", "GLU_NONE"))
+        # libGLU reads uninitialized normals for flat normals with the point
+        # style and for the silhouette of spheres and cylinders
+        # (KNOWN["glu_uninitialized_normals"]).
+        if style == "GLU_POINT" and normals == "GLU_FLAT":
+            normals = "GLU_SMOOTH"
+        if style == "GLU_SILHOUETTE" and shape in ("gluSphere", "gluCylinder"):
+            style = "GLU_LINE"
+        out += [("gluQuadricDrawStyle", (q, style)), ("gluQuadricNormals", (q, normals))]
+        if self.chance(0.3):
+            out.append(("gluQuadricOrientation", (q, self.pick(("GLU_OUTSIDE", "GLU_INSIDE")))))
+        if self.chance(0.4):
+            out.append(self.color_call())
+        out.append(("glPushMatrix", ()))
+        out += self.transform_calls(self.rng.randint(0, 2))
+        sl, st = self.rng.randint(3, 12), self.rng.randint(1, 6)
+        if shape == "gluSphere":
+            out.append((shape, (q, self.f(0.2, 0.8), sl, max(2, st))))
+        elif shape == "gluCylinder":
+            out.append((shape, (q, self.f(0.1, 0.6), self.f(0, 0.6), self.f(0.3, 1.2), sl, st)))
+        elif shape == "gluDisk":
+            out.append((shape, (q, self.f(0, 0.3), self.f(0.4, 0.8), sl, st)))
+        else:
+            out.append((shape, (q, self.f(0, 0.3), self.f(0.4, 0.8), sl, st, self.f(-180, 180, 1),
+                                self.f(-360, 360, 1))))
+        out.append(("glPopMatrix", ()))
+        return out
+
+    def query_calls(self):
+        out = []
+        for _ in range(self.rng.randint(1, 3)):
+            r = self.rng.random()
+            if r < 0.45:
+                getter = self.pick(("glGetFloatv", "glGetIntegerv", "glGetBooleanv")
+                                   + (() if "get_double" in self.avoid else ("glGetDoublev",)))
+                pname = self.pick(SNAP_PNAMES)
+                if getter == "glGetIntegerv" and "MATRIX" in pname:
+                    getter = "glGetFloatv"  # integer matrices: see _MATRIX_INT_TOL
+                out.append((getter, (pname,)))
+            elif r < 0.6:
+                out.append(("glIsEnabled", (self.pick(CAPS + CLIENT_CAPS),)))
+            elif r < 0.75:
+                out.append((self.pick(("glGetLightfv", "glGetLightiv")),
+                            (f"GL_LIGHT{self.rng.randrange(8)}", self.pick(LIGHT_QUERY_PNAMES))))
+            elif r < 0.9:
+                out.append((self.pick(("glGetMaterialfv", "glGetMaterialiv")),
+                            (self.pick(("GL_FRONT", "GL_BACK")), self.pick(MATERIAL_QUERY_PNAMES))))
+            else:
+                out.append(("glGetError", ()))
+        return out
+
+    def attrib_group(self):
+        mask_name = self.pick(sorted(ATTRIB_BITS) + ["GL_ALL_ATTRIB_BITS"])
+        mask = ALL_ATTRIB_BITS if mask_name == "GL_ALL_ATTRIB_BITS" else ATTRIB_BITS[mask_name]
+        if self.chance(0.3):
+            mask |= ATTRIB_BITS[self.pick(sorted(ATTRIB_BITS))]
+        g = [("glPushAttrib", (mask,))]
+        for _ in range(self.rng.randint(1, 3)):
+            # glPopAttrib(GL_LIGHTING_BIT) restores materials in fixedfunc,
+            # not in Mesa 22.3 (KNOWN["pop_lighting_materials"]), and an
+            # GL_ENABLE_BIT pop the GL_LIGHTi enables
+            # (KNOWN["pop_enable_lights"]): nothing touching those in between.
+            if mask & LIGHTING_BIT:
+                g += self.pick((self.raster_calls, lambda: self.transform_calls(2)))()
+                if self.chance(0.4):
+                    g.append(("glLightfv", ("GL_LIGHT0", "GL_DIFFUSE", [self.f(0, 1) for _ in range(3)] + [1.0])))
+            else:
+                g += self.pick((self.raster_calls, lambda: self.transform_calls(2), self.draw_group,
+                                self.safe_enables))()
+        if self.chance(0.3):
+            g += self.query_calls()
+        g.append(("glPopAttrib", ()))
+        return g
+
+    def safe_enables(self):
+        caps = [c for c in CAPS if not c.startswith("GL_LIGHT") and c != "GL_COLOR_MATERIAL"]
+        return [(self.pick(("glEnable", "glDisable")), (self.pick(caps),))]
+
+    def bad_group(self):
+        r = self.rng.random()
+        p = self.pick
+        if r < 0.5:
+            return [p([
+                ("glEnable", (BAD,)), ("glDisable", ("GL_TRIANGLES",)), ("glIsEnabled", (BAD,)),
+                ("glMatrixMode", ("GL_LIGHT0",)), ("glPopMatrix", ()),
+                ("glFrustum", (-1, 1, -1, 1, 0, 10)), ("glFrustum", (1, 1, -1, 1, 1, 10)),
+                ("glOrtho", (-1, 1, -1, 1, 2, 2)), ("glPointSize", (0.0,)), ("glLineWidth", (-1.0,)),
+                ("glClear", (0x4001,)), ("glViewport", (0, 0, -1, 10)), ("glDepthFunc", ("GL_LINES",)),
+                ("glBlendFunc", (BAD, "GL_ONE")), ("glCullFace", ("GL_CW",)),
+                ("glFrontFace", ("GL_FRONT",)), ("glShadeModel", ("GL_FILL",)),
+                ("glPolygonMode", ("GL_LEFT", "GL_LINE")), ("glPolygonMode", ("GL_FRONT", "GL_FLAT")),
+                ("glLightf", ("GL_LIGHT0", "GL_SPOT_CUTOFF", 100.0)),
+                ("glLightf", ("GL_LIGHT0", "GL_SPOT_EXPONENT", 200.0)),
+                ("glLightfv", ("GL_LIGHT0", "GL_LINEAR_ATTENUATION", [-1.0])),
+                ("glLightfv", (0x4008, "GL_DIFFUSE", [1, 1, 1, 1])),
+                ("glLightfv", ("GL_LIGHT1", BAD, [1, 1, 1, 1])),
+                ("glMaterialf", ("GL_FRONT", "GL_SHININESS", 129.0)),
+                ("glMaterialfv", (BAD, "GL_DIFFUSE", [1, 1, 1, 1])),
+                ("glMaterialfv", ("GL_FRONT", BAD, [1, 1, 1, 1])),
+                ("glLightModeli", (BAD, 1)), ("glColorMaterial", ("GL_FRONT", "GL_SHININESS")),
+                ("glColorMaterial", (BAD, "GL_DIFFUSE")),
+                # (glGet* of a bad pname: PyOpenGL raises KeyError itself)
+                ("glEndList", ()), ("glNewList", (0, "GL_COMPILE")), ("glNewList", (3, BAD)),
+                ("glGenLists", (-1,)), ("glDeleteLists", (1, -1)), ("glCallLists", ([],)),
+                ("glDrawArrays", (BAD, 0, 3)), ("glDrawArrays", ("GL_POINTS", 0, -2)),
+                ("glDrawElements", ("GL_POINTS", 2, "GL_FLOAT", ("np", "f4", [2], [0, 1]))),
+                ("glPopAttrib", ()), ("glPopClientAttrib", ()), ("glPushAttrib", (0,)),
+                ("glInterleavedArrays", (BAD, 0, ("packed", [("f4", 3)], [[[0, 0, 0]]]))),
+                ("glVertexPointer", (1, "GL_FLOAT", 0, ("np", "f4", [4], [0, 0, 0, 0]))),
+                ("glVertexPointer", (3, "GL_UNSIGNED_BYTE", 0, ("np", "u1", [6], [0] * 6))),
+                ("glColorPointer", (2, "GL_FLOAT", 0, ("np", "f4", [4], [0] * 4))),
+                ("glNormalPointer", ("GL_UNSIGNED_BYTE", 0, ("np", "u1", [6], [0] * 6))),
+                ("glEnableClientState", (BAD,)), ("glDepthRange", (0.2, 0.1)),
+            ])]
+        if r < 0.6:
+            return [("glBegin", (p(("GL_POINTS", "GL_TRIANGLES")),)),
+                    ("glVertex2f", (0.1, 0.2)), ("glBegin", ("GL_LINES",)), ("glVertex2f", (0.3, 0.1)),
+                    ("glEnd", ())]
+        if r < 0.67:
+            return [("glBegin", (p((15, BAD, -1 & 0xFFFFFFFF)),)), ("glVertex2f", (0.1, 0.2)), ("glEnd", ())]
+        if r < 0.72:
+            return [("glEnd", ())]
+        if r < 0.85:
+            mode = p(("GL_MODELVIEW", "GL_PROJECTION", "GL_TEXTURE"))
+            k = {"GL_MODELVIEW": 32, "GL_PROJECTION": 32, "GL_TEXTURE": 10}[mode] + self.rng.randint(-1, 1)
+            return ([("glMatrixMode", (mode,))] + [("glPushMatrix", ())] * k + [("glPopMatrix", ())] * k
+                    + [("glMatrixMode", ("GL_MODELVIEW",))])
+        if r < 0.92:
+            k = 16 + self.rng.randint(-1, 1)
+            return [("glPushAttrib", (0x1,))] * k + [("glPopAttrib", ())] * k
+        return [("glNewList", (20, "GL_COMPILE")), ("glNewList", (21, "GL_COMPILE")),
+                ("glTranslatef", (0.1, 0, 0)), ("glEndList", ()), ("glEndList", ()),
+                ("glIsList", (20,)), ("glIsList", (21,))]
+
+    def program(self, ngroups):
+        rng = self.rng
+        groups = [self.setup()] if self.chance(0.85) else []
+        if self.chance(0.5):
+            groups.append(self.lights_on())
+        makers = [(self.draw_group, 22), (self.array_group, 10), (self.list_group, 8),
+                  (self.call_group, 6), (self.quadric_calls, 6), (self.transform_calls_group, 6),
+                  (self.enable_calls, 7), (self.light_calls, 8), (self.raster_calls, 8),
+                  (self.query_calls, 6), (self.attrib_group, 0 if "attrib_stack" in self.avoid else 4),
+                  (self.bad_group, 100 * self.errors)]
+        total = sum(w for _, w in makers)
+        for _ in range(ngroups):
+            x = rng.uniform(0, total)
+            for make, w in makers:
+                x -= w
+                if x <= 0:
+                    break
+            groups.append(make())
+        return [g for g in groups if g]
+
+    def transform_calls_group(self):
+        return self.transform_calls(self.rng.randint(1, 3))
+
+
+def generate(seed, groups=None, errors=0.08, avoid=()):
+    """A random program (a list of call groups) from ``seed``; ``avoid``
+    names :data:`FEATURES` to leave out."""
+    gen = _Gen(seed, errors, avoid)
+    n = groups if groups is not None else gen.rng.randint(4, 16)
+    return gen.program(n)
+
+
+# -- what is compared at the end -------------------------------------------------
+SNAP_PNAMES = [
+    "GL_MODELVIEW_MATRIX", "GL_PROJECTION_MATRIX", "GL_TEXTURE_MATRIX",
+    "GL_MODELVIEW_STACK_DEPTH", "GL_PROJECTION_STACK_DEPTH", "GL_TEXTURE_STACK_DEPTH",
+    "GL_MATRIX_MODE", "GL_CURRENT_COLOR", "GL_CURRENT_NORMAL", "GL_CURRENT_TEXTURE_COORDS",
+    "GL_SHADE_MODEL", "GL_EDGE_FLAG", "GL_VIEWPORT", "GL_DEPTH_RANGE", "GL_COLOR_CLEAR_VALUE",
+    "GL_DEPTH_CLEAR_VALUE", "GL_DEPTH_FUNC", "GL_DEPTH_WRITEMASK", "GL_COLOR_WRITEMASK",
+    "GL_BLEND_SRC", "GL_BLEND_DST", "GL_CULL_FACE_MODE", "GL_FRONT_FACE", "GL_POINT_SIZE",
+    "GL_LINE_WIDTH", "GL_POLYGON_MODE", "GL_LIGHT_MODEL_AMBIENT", "GL_LIGHT_MODEL_LOCAL_VIEWER",
+    "GL_LIGHT_MODEL_TWO_SIDE", "GL_LIGHT_MODEL_COLOR_CONTROL", "GL_COLOR_MATERIAL_FACE",
+    "GL_COLOR_MATERIAL_PARAMETER", "GL_ATTRIB_STACK_DEPTH", "GL_CLIENT_ATTRIB_STACK_DEPTH",
+    "GL_LIST_BASE", "GL_LIST_INDEX", "GL_LIST_MODE",
+    "GL_VERTEX_ARRAY_SIZE", "GL_VERTEX_ARRAY_TYPE", "GL_VERTEX_ARRAY_STRIDE",
+    "GL_COLOR_ARRAY_SIZE", "GL_COLOR_ARRAY_TYPE", "GL_COLOR_ARRAY_STRIDE",
+    "GL_NORMAL_ARRAY_TYPE", "GL_NORMAL_ARRAY_STRIDE",
+    "GL_TEXTURE_COORD_ARRAY_SIZE", "GL_TEXTURE_COORD_ARRAY_TYPE",
+]
+LIGHT_QUERY_PNAMES = ["GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_POSITION",
+                      "GL_SPOT_DIRECTION", "GL_SPOT_EXPONENT", "GL_SPOT_CUTOFF",
+                      "GL_CONSTANT_ATTENUATION", "GL_LINEAR_ATTENUATION",
+                      "GL_QUADRATIC_ATTENUATION"]
+MATERIAL_QUERY_PNAMES = ["GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_EMISSION", "GL_SHININESS"]
+# Values computed in float math, where Mesa works in float32 and fixedfunc in
+# doubles (matrices, and what they transform: light positions and spot
+# directions): compared to a tiny relative tolerance.  Everything else is
+# stored as given (converted once to float32) and must be exact.
+FLOAT_MATH = ("MATRIX", "GL_POSITION", "GL_SPOT_DIRECTION")
+RTOL, ATOL = 4e-6, 2e-6
+
+
+def _snapshot_queries():
+    out = []
+    for pname in SNAP_PNAMES:
+        getter = "glGetFloatv" if ("MATRIX" in pname or "COLOR" in pname.replace("COLOR_MATERIAL", "")
+                                   or pname in ("GL_CURRENT_NORMAL", "GL_CURRENT_TEXTURE_COORDS",
+                                                "GL_DEPTH_RANGE", "GL_DEPTH_CLEAR_VALUE",
+                                                "GL_POINT_SIZE", "GL_LINE_WIDTH",
+                                                "GL_LIGHT_MODEL_AMBIENT")) else "glGetIntegerv"
+        if pname in ("GL_COLOR_WRITEMASK", "GL_LIGHT_MODEL_COLOR_CONTROL", "GL_COLOR_ARRAY_SIZE",
+                     "GL_COLOR_ARRAY_TYPE", "GL_COLOR_ARRAY_STRIDE", "GL_COLOR_MATERIAL_FACE",
+                     "GL_COLOR_MATERIAL_PARAMETER"):
+            getter = "glGetIntegerv"
+        out.append((getter, (pname,)))
+    out += [("glIsEnabled", (cap,)) for cap in CAPS + CLIENT_CAPS]
+    for i in range(8):
+        out += [("glGetLightfv", (f"GL_LIGHT{i}", p)) for p in LIGHT_QUERY_PNAMES]
+    for face in ("GL_FRONT", "GL_BACK"):
+        out += [("glGetMaterialfv", (face, p)) for p in MATERIAL_QUERY_PNAMES]
+    out += [("glIsList", (n,)) for n in range(1, 12)] + [("glIsList", (20,)), ("glIsList", (21,))]
+    out.append(("glGetError", ()))
+    return out
+
+
+SNAPSHOT = _snapshot_queries()
+
+
+# -- running a program on one side ------------------------------------------------
+def _value(r):
+    """A query's result as plain data: (type, dtype, shape, values)."""
+    if r is None:
+        return None
+    if isinstance(r, (bytes, bytearray)):
+        return ("bytes", len(r), bytes(r))
+    a = np.asarray(r)
+    return (type(r).__name__, a.dtype.str, a.shape, a.ravel().tolist())
+
+
+class _Env:
+    def __init__(self, gl, glu, mesa):
+        self.gl, self.glu, self.mesa = gl, glu, mesa
+        self.quadrics = {}
+        self.keep = []  # arrays PyOpenGL may point at
+
+    def arg(self, a):
+        if isinstance(a, str):
+            return getattr(self.glu if a.startswith("GLU_") else self.gl, a)
+        if isinstance(a, tuple) and a and isinstance(a[0], str):
+            tag = a[0]
+            if tag == "np":
+                arr = np.array(a[3], dtype=a[1]).reshape(a[2])
+                self.keep.append(arr)
+                return arr
+            if tag == "packed":
+                return packed_bytes(a[1], a[2])
+            if tag == "Q":
+                if a[1] not in self.quadrics:
+                    self.quadrics[a[1]] = self.glu.gluNewQuadric()
+                return self.quadrics[a[1]]
+        if isinstance(a, tuple):
+            return tuple(self.arg(x) for x in a)
+        return a
+
+    def func(self, name):
+        return getattr(self.glu if name.startswith("glu") else self.gl, name)
+
+
+def packed_bytes(fields, rows):
+    out = bytearray()
+    for row in rows:
+        for (dt, cnt), vals in zip(fields, row):
+            out += np.asarray(vals[:cnt] + [0] * (cnt - len(vals)), dtype=dt).tobytes()
+    return bytes(out)
+
+
+def execute(gl, glu, program, checking="on", mesa=False, width=WIDTH, height=HEIGHT):
+    """Run ``program`` in the current context; a plain-data record of it."""
+    import fixedfunc
+    errors = _gl_errors(gl)
+    env = _Env(gl, glu, mesa)
+    off = checking == "off"
+    calls, group_errors = [], []
+    for group in program:
+        out = []
+        first = None  # Mesa, checking off: the first error of the group
+        if off and not mesa:
+            fixedfunc.ERROR_CHECKING = False
+        for name, args in group:
+            try:
+                r = env.func(name)(*[env.arg(a) for a in args])
+                if off and mesa and name == "glGetError":
+                    r, first = (first or 0), None
+                out.append(("ok", _value(r) if name in QUERIES else None))
+            except errors as exc:
+                if off and mesa:
+                    first = first or int(exc.err)
+                    out.append(("erred", None))  # what was returned is undefined
+                else:
+                    out.append(("err", int(exc.err)))
+            except Exception as exc:  # noqa: BLE001 - any other exception is a divergence
+                out.append(("exc", type(exc).__name__, str(exc)[:300]))
+        if off:
+            if mesa:
+                group_errors.append(first or 0)
+            else:
+                group_errors.append(int(gl.glGetError()))
+                fixedfunc.ERROR_CHECKING = True
+        calls.append(out)
+    fixedfunc.ERROR_CHECKING = True
+    state = {}
+    for name, args in SNAPSHOT:
+        key = name + "(" + ", ".join(map(str, args)) + ")"
+        try:
+            state[key] = ("ok", _value(env.func(name)(*[env.arg(a) for a in args])))
+        except errors as exc:
+            state[key] = ("err", int(exc.err))
+        except Exception as exc:  # noqa: BLE001
+            state[key] = ("exc", type(exc).__name__, str(exc)[:300])
+    try:
+        gl.glFinish()
+        px = gl.glReadPixels(0, 0, width, height, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+        pixels = bytes(px)
+    except Exception as exc:  # noqa: BLE001
+        pixels = ("exc", type(exc).__name__, str(exc)[:300])
+    return {"calls": calls, "group_errors": group_errors, "state": state, "pixels": pixels}
+
+
+def _gl_errors(gl):
+    import fixedfunc
+    if gl.__name__.startswith("OpenGL"):
+        from OpenGL.error import GLError
+        return (GLError, fixedfunc.GLError)
+    return (fixedfunc.GLError,)
+
+
+def run_local(side, program, checking="on", width=WIDTH, height=HEIGHT):
+    """Run ``program`` in this process on ``side`` ("mesa", "egl", "osmesa")."""
+    from . import testing
+    if side == "mesa":
+        def fn(gl, glu):
+            testing._prepare_mesa(gl, width, height)
+            return execute(gl, glu, program, checking, mesa=True, width=width, height=height)
+        return testing.run_mesa(fn, width, height)
+    return testing.run_fixedfunc(
+        lambda gl, glu: execute(gl, glu, program, checking, width=width, height=height),
+        side, width, height)
+
+
+def _prepare_process(side):
+    if side == "mesa":
+        os.environ["PYOPENGL_PLATFORM"] = "egl"
+        os.environ.setdefault("EGL_PLATFORM", "surfaceless")
+    import warnings
+    from .state import NotEmulatedWarning
+    # As under pytest: a capability fixedfunc does not render is an error.
+    warnings.simplefilter("error", NotEmulatedWarning)
+
+
+def _worker_main(side, conn):
+    _prepare_process(side)
+    while True:
+        try:
+            msg = conn.recv()
+        except EOFError:
+            return
+        if msg is None:
+            return
+        program, checking = msg
+        try:
+            res = run_local(side, program, checking)
+        except BaseException:  # noqa: BLE001
+            res = {"fatal": traceback.format_exc()[-2000:]}
+        conn.send(res)
+
+
+class Worker:
+    """One long-lived process running programs on one side."""
+
+    def __init__(self, side, timeout=60.0):
+        self.side, self.timeout = side, timeout
+        self.proc = self.conn = None
+        self.restarts = 0
+
+    def start(self):
+        import multiprocessing as mp
+        ctx = mp.get_context("spawn")
+        parent, child = ctx.Pipe()
+        self.proc = ctx.Process(target=_worker_main, args=(self.side, child), daemon=True,
+                                name=f"fuzz-{self.side}")
+        self.proc.start()
+        child.close()
+        self.conn = parent
+
+    def send(self, program, checking):
+        if self.proc is None or not self.proc.is_alive():
+            if self.proc is not None:
+                self.restarts += 1
+            self.start()
+        self.conn.send((program, checking))
+
+    def receive(self):
+        try:
+            if self.conn.poll(self.timeout):
+                return self.conn.recv()
+            why = f"timed out after {self.timeout:.0f} s"
+        except (EOFError, OSError):
+            why = "died"
+        code = self.kill()
+        return {"crash": f"the {self.side} worker {why} (exit code {code})"}
+
+    def run(self, program, checking="on"):
+        self.send(program, checking)
+        return self.receive()
+
+    def kill(self):
+        code = None
+        if self.proc is not None:
+            if self.proc.is_alive():
+                self.proc.kill()
+            self.proc.join(5)
+            code = self.proc.exitcode
+        self.proc = None
+        return code
+
+    def close(self):
+        if self.proc is not None and self.proc.is_alive():
+            try:
+                self.conn.send(None)
+                self.proc.join(5)
+            except (OSError, BrokenPipeError):
+                pass
+        self.kill()
+
+
+# -- comparing ----------------------------------------------------------------------
+@dataclass
+class Divergence:
+    kind: tuple          # what the shrinker keeps: position-independent
+    where: str           # "group 3, call 2 (glEnd)", "state ...", "pixels"
+    mesa: object
+    fixedfunc: object
+
+    def __str__(self):
+        return f"{self.where}: Mesa {_fmt(self.mesa)} / fixedfunc {_fmt(self.fixedfunc)}"
+
+
+def _fmt(v):
+    if isinstance(v, tuple) and v and v[0] == "err":
+        return _ERROR_NAMES.get(v[1], hex(v[1]))
+    if isinstance(v, tuple) and v and v[0] == "ok" and len(v) == 2:
+        if v[1] is None:
+            return "no error"
+        t = v[1]
+        if isinstance(t, tuple) and len(t) == 4:
+            vals = t[3]
+            return f"{t[0]}[{t[1]}]{list(t[2]) if t[2] else ''} {vals if len(vals) != 1 else vals[0]}"
+        return repr(t)
+    if isinstance(v, int):
+        return _ERROR_NAMES.get(v, hex(v)) if v else "no error"
+    return repr(v)[:400]
+
+
+_ERROR_NAMES = {0x500: "GL_INVALID_ENUM", 0x501: "GL_INVALID_VALUE", 0x502: "GL_INVALID_OPERATION",
+                0x503: "GL_STACK_OVERFLOW", 0x504: "GL_STACK_UNDERFLOW", 0x505: "GL_OUT_OF_MEMORY"}
+
+
+def _tolerant(key):
+    return any(s in key for s in FLOAT_MATH)
+
+
+def _same_value(e, a, key):
+    if e == a:
+        return True
+    if not (isinstance(e, tuple) and isinstance(a, tuple) and e[0] == a[0] == "ok"):
+        return False
+    e, a = e[1], a[1]
+    if not (isinstance(e, tuple) and isinstance(a, tuple) and len(e) == len(a) == 4):
+        return False
+    if e[:3] != a[:3]:
+        return False
+    if not _tolerant(key):
+        return False
+    ev, av = np.array(e[3], np.float64), np.array(a[3], np.float64)
+    if ev.dtype.kind != "f" and e[1][1] != "f":
+        if "MATRIX" in key and e[1].endswith("i4"):
+            # Mesa reports matrices as normalized integers from float32.
+            return bool(np.allclose(av, ev, rtol=0, atol=2 ** 31 * 4e-7))
+        return False
+    return bool(np.allclose(av, ev, rtol=RTOL, atol=ATOL))
+
+
+def _signature_args(name, args):
+    """The enum arguments of a call, which say what kind of call it is."""
+    return tuple(a for a in args if isinstance(a, str))[:2]
+
+
+def compare(program, mesa, ff, checking="on", pixel_threshold=0):
+    """The divergences between two records of ``program``, first first."""
+    out = []
+    for side, res in (("mesa", mesa), ("fixedfunc", ff)):
+        if "crash" in res or "fatal" in res:
+            out.append(Divergence(("crash", side), f"{side} worker",
+                                  res.get("crash") or res.get("fatal"), None))
+    if out:
+        return out
+    for gi, (group, ecalls, acalls) in enumerate(zip(program, mesa["calls"], ff["calls"])):
+        for ci, ((name, args), e, a) in enumerate(zip(group, ecalls, acalls)):
+            where = f"group {gi}, call {ci} ({name})"
+            if e[0] == "exc" or a[0] == "exc":
+                if e != a:
+                    side = "fixedfunc" if a[0] == "exc" else "mesa"
+                    exc = a if a[0] == "exc" else e
+                    out.append(Divergence(("exception", name, side, exc[1]), where, e, a))
+                continue
+            if checking == "off":
+                if e[0] == "erred":
+                    continue  # the value of a failed query is undefined
+                if a[0] == "err":  # fixedfunc raised with checking off
+                    out.append(Divergence(("raised_unchecked", name), where, e, a))
+                    continue
+            if e[0] != a[0] or (e[0] == "err" and e[1] != a[1]):
+                ecode = e[1] if e[0] == "err" else 0
+                acode = a[1] if a[0] == "err" else 0
+                out.append(Divergence(("error", name, ecode, acode), where, e, a))
+            elif e[0] == "ok" and not _same_value(e, a, name + str(args)):
+                out.append(Divergence(("query", name) + _signature_args(name, args), where, e, a))
+        if checking == "off" and gi < len(mesa["group_errors"]):
+            ge, ga = mesa["group_errors"][gi], ff["group_errors"][gi]
+            if ge != ga:
+                out.append(Divergence(("group_error", ge, ga), f"group {gi}: glGetError at its end",
+                                      ge, ga))
+    for key, e in mesa["state"].items():
+        a = ff["state"].get(key)
+        if not _same_value(e, a, key):
+            out.append(Divergence(("state", key), f"state {key}", e, a))
+    pe, pa = mesa["pixels"], ff["pixels"]
+    if isinstance(pe, bytes) and isinstance(pa, bytes) and len(pe) == len(pa):
+        d = np.abs(np.frombuffer(pe, np.uint8).astype(np.int16)
+                   - np.frombuffer(pa, np.uint8).astype(np.int16)).reshape(-1, 4)
+        off = (d > pixel_threshold).any(axis=1)
+        if off.any():
+            out.append(Divergence(("pixels",), "pixels",
+                                  f"{int(off.sum())} of {len(off)} pixels differ",
+                                  f"max difference {int(d.max())}"))
+    elif pe != pa:
+        out.append(Divergence(("pixels",), "pixels", repr(pe)[:200], repr(pa)[:200]))
+    return out
+
+
+# -- documented deviations ------------------------------------------------------------
+def _flat(program):
+    return [c for g in program for c in g]
+
+
+def _calls_between(calls, start, stop_name):
+    out = []
+    for name, args in calls[start + 1:]:
+        if name == stop_name:
+            break
+        out.append((name, args))
+    return out
+
+
+def _pred_adjacency(program):
+    return any(n in ("glBegin", "glDrawArrays", "glDrawElements") and a and a[0] in (10, 11, 12, 13)
+               for n, a in _flat(program))
+
+
+def _pred_color_material_back(program):
+    return any(n == "glColorMaterial" and a[0] == "GL_BACK" for n, a in _flat(program))
+
+
+def _attrib_blocks(program):
+    """(mask, calls in between) for each glPushAttrib .. glPopAttrib pair."""
+    calls = _flat(program)
+    stack, out = [], []
+    for i, (n, a) in enumerate(calls):
+        if n == "glPushAttrib":
+            stack.append((i, a[0]))
+        elif n == "glPopAttrib" and stack:
+            j, mask = stack.pop()
+            out.append((mask if isinstance(mask, int) else 0, calls[j + 1:i]))
+    return out
+
+
+def _pred_pop_enable_lights(program):
+    return any(mask & ENABLE_BIT and not mask & LIGHTING_BIT and any(
+        (n in ("glEnable", "glDisable") and str(a[0]).startswith("GL_LIGHT") and a[0] != "GL_LIGHTING")
+        or n in ("glCallList", "glCallLists") for n, a in inner)
+        for mask, inner in _attrib_blocks(program))
+
+
+_MATERIAL_CHANGERS = ("glMaterial", "glColor", "glCallList", "glDrawArrays", "glDrawElements",
+                      "glArrayElement", "glColorMaterial", "glu")
+
+
+def _pred_pop_lighting_materials(program):
+    return any(mask & LIGHTING_BIT and any(n.startswith(_MATERIAL_CHANGERS) for n, _ in inner)
+               for mask, inner in _attrib_blocks(program))
+
+
+def _pred_negative_stride(program):
+    return any(n.endswith("Pointer") and len(a) >= 3 and isinstance(a[-2], int) and a[-2] < 0
+               for n, a in _flat(program))
+
+
+def _list_blocks(program):
+    calls = _flat(program)
+    out, start = [], None
+    for i, (n, a) in enumerate(calls):
+        if n == "glNewList" and start is None:
+            start = i
+        elif n == "glEndList" and start is not None:
+            out.append((calls[start], calls[start + 1:i], i))
+            start = None
+    return out
+
+
+_ATTR_KIND = {"glColor": "color", "glNormal": "normal", "glMaterial": "material",
+              "glEdgeFlag": "edge", "glTexCoord": "texcoord"}
+
+
+def _attr_kind(name):
+    for prefix, kind in _ATTR_KIND.items():
+        if name.startswith(prefix) and (prefix != "glColor" or _is_color(name)):
+            return kind
+    return None
+
+
+def _attr_ids(name, args):
+    """The attributes a call sets, as Mesa's vbo tells them apart (each
+    material property of each face is one)."""
+    kind = _attr_kind(name)
+    if kind != "material":
+        return {kind} if kind else set()
+    faces = {"GL_FRONT": ("F",), "GL_BACK": ("B",)}.get(args[0], ("F", "B"))
+    pnames = ("GL_AMBIENT", "GL_DIFFUSE") if args[1] == "GL_AMBIENT_AND_DIFFUSE" else (args[1],)
+    return {("material", f, p) for f in faces for p in pnames}
+
+
+def _pred_list_mid_strip(program):
+    for _, inner, _ in _list_blocks(program):
+        seen = set()
+        inside, vertices, before = False, 0, set()
+        for n, _a in inner:
+            if n == "glBegin":
+                inside, vertices, before = True, 0, set()
+            elif n == "glEnd":
+                inside = False
+            for kind in _attr_ids(n, _a):
+                if inside and vertices and kind not in before and kind not in seen:
+                    return True
+                if inside and not vertices:
+                    before.add(kind)
+                seen.add(kind)
+            if inside and (n.startswith("glVertex") or n == "glArrayElement"):
+                vertices += 1
+    return False
+
+
+def _pred_list_current_values(program):
+    calls = _flat(program)
+    risky = set()
+    for (_, (name, mode)), inner, end in _list_blocks(program):
+        inside = False
+        for n, _a in inner:
+            if n == "glBegin":
+                inside = True
+            elif n == "glEnd":
+                inside = False
+            elif inside and (_attr_kind(n) or n == "glArrayElement"):
+                risky.add(name)
+                if mode == "GL_COMPILE_AND_EXECUTE" and not _reset_follows(calls, end):
+                    return True
+        if name in risky and any(n == "glCallList" and a[0] == name for n, a in inner):
+            pass
+    if not risky:
+        return False
+    for i, (n, a) in enumerate(calls):
+        if n in ("glCallList", "glCallLists") and not _reset_follows(calls, i):
+            return True
+    return False
+
+
+def _reset_follows(calls, i):
+    """Calls i+1.. set the color, the normal, the texture coordinates and the edge flag."""
+    nxt = [n for n, _ in calls[i + 1:i + 5]]
+    return (len(nxt) == 4 and _is_color(nxt[0]) and nxt[1].startswith("glNormal")
+            and nxt[2].startswith("glTexCoord") and nxt[3].startswith("glEdgeFlag"))
+
+
+def _pred_color_material_copy(program):
+    calls = _flat(program)
+    for i, (n, a) in enumerate(calls):
+        if (n == "glEnable" and a[0] == "GL_COLOR_MATERIAL") or n == "glColorMaterial":
+            if i + 1 >= len(calls) or not calls[i + 1][0].startswith("glColor"):
+                return True
+    return any(any(n == "glColorMaterial" or (n in ("glEnable", "glDisable") and a[0] == "GL_COLOR_MATERIAL")
+                   for n, a in inner) for _, inner in _attrib_blocks(program))
+
+
+def _pred_color3_after_color4(program):
+    seen4 = False
+    for n, a in _flat(program):
+        if _is_color(n):
+            if _color_arity(n) == 4 and _scalar_alpha(n, a) != 1.0:
+                seen4 = True
+            elif _color_arity(n) == 3 and seen4:
+                return True
+        elif n == "glColorPointer" or n == "glInterleavedArrays":
+            if n == "glColorPointer" and a[0] == 3 and seen4:
+                return True
+            if n == "glColorPointer" and a[0] == 4:
+                seen4 = True
+            if n == "glInterleavedArrays" and ("C4" in str(a[0])):
+                seen4 = True
+            if n == "glInterleavedArrays" and ("C3F" in str(a[0])) and seen4:
+                return True
+    return False
+
+
+def _pred_materialf_vector(program):
+    return any(n in ("glMaterialf", "glMateriali") and a[1] != "GL_SHININESS"
+               for n, a in _flat(program))
+
+
+def _pred_glu_normals(program):
+    style, normals = {}, {}
+    for n, a in _flat(program):
+        if n == "gluQuadricDrawStyle":
+            style[a[0]] = a[1]
+        elif n == "gluQuadricNormals":
+            normals[a[0]] = a[1]
+        elif n.startswith("glu") and n in ("gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk"):
+            s, nm = style.get(a[0], "GLU_FILL"), normals.get(a[0], "GLU_SMOOTH")
+            if s == "GLU_POINT" and nm == "GLU_FLAT":
+                return True
+            if s == "GLU_SILHOUETTE" and n in ("gluSphere", "gluCylinder") and nm != "GLU_NONE":
+                return True
+    return False
+
+
+def _list_primitives(program):
+    """The calls of each glBegin .. glEnd compiled into a list."""
+    for _, inner, _ in _list_blocks(program):
+        prim = None
+        for n, a in inner:
+            if n == "glBegin":
+                prim = []
+            elif n == "glEnd" and prim is not None:
+                yield prim
+                prim = None
+            elif prim is not None:
+                prim.append((n, a))
+
+
+def _vertex_size(name, args):
+    if name == "glArrayElement":
+        return None
+    if name.startswith("glVertex") and name[8:9] in ("2", "3", "4"):
+        return int(name[8])
+    return None
+
+
+def _pred_cae_format_upgrade(program):
+    """A GL_COMPILE_AND_EXECUTE list whose primitives do not all use the same
+    attributes and vertex size (array draws and quadrics count as unknown)."""
+    for (_, args), inner, _ in _list_blocks(program):
+        if args[1] != "GL_COMPILE_AND_EXECUTE":
+            continue
+        # the list's vertex format so far: attributes set outside primitives,
+        # and the first vertex's size
+        known, size, inside = set(), None, False
+        for n, a in inner:
+            if n in ("glDrawArrays", "glDrawElements", "glCallList", "glCallLists",
+                     "glArrayElement") or n.startswith("glu"):
+                return True
+            if n == "glBegin":
+                inside = True
+            elif n == "glEnd":
+                inside = False
+            elif _vertex_size(n, a):
+                if size is not None and _vertex_size(n, a) != size:
+                    return True
+                size = _vertex_size(n, a)
+            elif _attr_ids(n, a) - known:
+                if inside:
+                    return True
+                known |= _attr_ids(n, a)
+    return False
+
+
+def _pred_list_vertex_size_upgrade(program):
+    for prim in _list_primitives(program):
+        sizes = [_vertex_size(n, a) for n, a in prim if _vertex_size(n, a)]
+        if sizes and max(sizes) > sizes[0]:
+            return True
+    return False
+
+
+def _pred_list_dangling_attribute(program):
+    for prim in _list_primitives(program):
+        last_vertex = max([i for i, (n, _) in enumerate(prim)
+                           if n.startswith("glVertex") or n == "glArrayElement"], default=-1)
+        if any(_attr_kind(n) for n, _ in prim[last_vertex + 1:]):
+            return True
+    return False
+
+
+def _pred_current_after_array_draw(program):
+    calls = _flat(program)
+    return any(n in ("glDrawArrays", "glDrawElements") and not _reset_follows(calls, i)
+               for i, (n, _) in enumerate(calls))
+
+
+@dataclass
+class Known:
+    name: str
+    reason: str
+    predicate: object = field(repr=False)
+
+
+# The deviations documented on purpose (README, "Where fixedfunc and Mesa 22.3
+# differ") and the ones being added now.  The generator steers around each
+# (see the comments naming them in _Gen); a divergent program that matches a
+# predicate is reported as known, not as a bug.
+KNOWN = {k.name: k for k in [
+    Known("adjacency_modes", "glBegin rejects GL 3.2's adjacency modes (fixedfunc is GL 2.1); "
+          "Mesa's compatibility profile accepts them", _pred_adjacency),
+    Known("color_material_back", "glColorMaterial(GL_BACK, ...) with a light on: Mesa's back "
+          "faces come out with saturated green and blue", _pred_color_material_back),
+    Known("pop_enable_lights", "glPopAttrib of GL_ENABLE_BIT restores the GL_LIGHTi enables "
+          "(the spec); Mesa leaves them", _pred_pop_enable_lights),
+    Known("negative_stride", "a negative stride is GL_INVALID_VALUE in both, but Mesa still "
+          "stores the size and type", _pred_negative_stride),
+    Known("list_new_attribute_mid_strip", "a list that sets a new attribute in the middle of a "
+          "strip: Mesa drops a triangle there", _pred_list_mid_strip),
+    Known("glu_uninitialized_normals", "libGLU reads normals it never computed (flat normals "
+          "with the point style; silhouettes of spheres and cylinders)", _pred_glu_normals),
+    Known("color_material_copy", "glEnable(GL_COLOR_MATERIAL) / glColorMaterial copy the "
+          "current color into the material at once; Mesa waits for the next glColor",
+          _pred_color_material_copy),
+    Known("pop_lighting_materials", "glPopAttrib(GL_LIGHTING_BIT) restores the materials; "
+          "Mesa 22.3 does not", _pred_pop_lighting_materials),
+    Known("color3_after_color4", "glColor3 after glColor4 keeps the earlier alpha in some "
+          "sequences in Mesa", _pred_color3_after_color4),
+    Known("list_current_values", "current values set inside a compiled primitive are lost "
+          "after the list in Mesa", _pred_list_current_values),
+    Known("materialf_vector_pname", "Mesa's glMaterialf with a vector pname reads "
+          "uninitialized memory", _pred_materialf_vector),
+    # Found by this fuzzer; Mesa 22.3 bugs in its display-list compiler
+    # (vbo_save), where fixedfunc does what the spec says:
+    Known("cae_format_upgrade", "a GL_COMPILE_AND_EXECUTE list whose primitive uses an "
+          "attribute or a vertex size its earlier ones did not: Mesa then takes the next "
+          "command for one inside glBegin/glEnd (GL_INVALID_OPERATION)", _pred_cae_format_upgrade),
+    Known("list_vertex_size_upgrade", "a list primitive whose vertex size grows (glVertex3f "
+          "then glVertex4f), the same as a new attribute in the middle of a strip",
+          _pred_list_vertex_size_upgrade),
+    Known("list_dangling_attribute", "a list primitive that sets an attribute after its last "
+          "vertex (or has no vertex): Mesa drops the list's next primitive after a matrix "
+          "change", _pred_list_dangling_attribute),
+    # Undefined by the spec, so not compared:
+    Known("current_after_array_draw", "the current values of enabled arrays are indeterminate "
+          "after glDrawArrays/glDrawElements (GL 2.1 section 2.8); Mesa leaves the last "
+          "element's, fixedfunc the previous ones", _pred_current_after_array_draw),
+]}
+
+
+def known_deviations(program):
+    """Names of the KNOWN deviations ``program`` may hit."""
+    return [k.name for k in KNOWN.values() if k.predicate(program)]
+
+
+# -- well-formedness (what the shrinker may produce) -------------------------------------
+def _array_count(arg, size, gltype, stride):
+    if not (isinstance(arg, tuple) and arg and arg[0] == "np"):
+        return None
+    itemsize = np.dtype(arg[1]).itemsize
+    nbytes = len(arg[3]) * itemsize
+    elem = size * np.dtype(GL_TYPES.get(gltype, "f4")).itemsize
+    step = stride or elem
+    return 0 if nbytes < elem else (nbytes - elem) // step + 1
+
+
+def _interleaved_counts(fmt, stride, arg):
+    spec = INTERLEAVED.get(fmt)
+    if spec is None or not (isinstance(arg, tuple) and arg[0] == "packed"):
+        return None
+    natural = sum(np.dtype(dt).itemsize * c for dt, c in spec)
+    nbytes = len(packed_bytes(arg[1], arg[2]))
+    step = stride or natural
+    n = 0 if nbytes < natural else (nbytes - natural) // step + 1
+    names = ["GL_VERTEX_ARRAY"]
+    if "N3F" in fmt:
+        names.append("GL_NORMAL_ARRAY")
+    if "C3F" in fmt or "C4" in fmt:
+        names.append("GL_COLOR_ARRAY")
+    if fmt.startswith("GL_T"):
+        names.append("GL_TEXTURE_COORD_ARRAY")
+    return {c: (n if c in names else None) for c in CLIENT_CAPS}, names
+
+
+def problems(program):
+    """What makes a program unfit to compare (a set of strings): an open
+    glBegin or list at a group's end, a query between glBegin and glEnd,
+    an array read out of bounds or from an enabled array with no pointer."""
+    out = set()
+    counts = {c: None for c in CLIENT_CAPS}
+    enabled = {c: False for c in CLIENT_CAPS}
+    client_stack = []
+    for gi, group in enumerate(program):
+        begin = listing = list_begin = False
+        list_vertices = 0
+        for name, args in group:
+            inside = list_begin if listing else begin
+            if name == "glNewList":
+                if not begin and not listing:
+                    listing = True
+            elif name == "glEndList":
+                if listing and list_begin:
+                    out.add("open glBegin at glEndList")
+                listing = False if not begin else listing
+            elif name == "glBegin":
+                if listing:
+                    list_begin, list_vertices = True, 0
+                elif not begin:
+                    begin = True
+            elif name == "glEnd":
+                if listing:
+                    if list_begin and not list_vertices:
+                        # Mesa drops the next primitive after a state change
+                        # that follows an empty one in a list: a different bug
+                        # the shrinker must not wander into.
+                        out.add("empty primitive in a list")
+                    list_begin = False
+                else:
+                    begin = False
+            elif listing and list_begin and (name.startswith("glVertex") or name == "glArrayElement"):
+                list_vertices += 1
+            elif name in QUERIES and inside:
+                out.add("query inside glBegin")
+            try:
+                _check_arrays(name, args, counts, enabled, client_stack, out)
+            except (TypeError, IndexError, KeyError, ValueError):
+                out.add("arrays")
+        if begin:
+            out.add("open glBegin at group end")
+        if listing:
+            out.add("open list at group end")
+    return out
+
+
+def _check_arrays(name, args, counts, enabled, stack, out):
+    cap_of = {"glVertexPointer": "GL_VERTEX_ARRAY", "glColorPointer": "GL_COLOR_ARRAY",
+              "glNormalPointer": "GL_NORMAL_ARRAY"}
+    if name in cap_of:
+        if name == "glNormalPointer":
+            gltype, stride, arr = args
+            size = 3
+        else:
+            size, gltype, stride, arr = args
+        if gltype in GL_TYPES and isinstance(size, int) and isinstance(stride, int) and stride >= 0:
+            valid = {"glVertexPointer": (2, 3, 4), "glColorPointer": (3, 4), "glNormalPointer": (3,)}
+            if size in valid[name] and not (name == "glVertexPointer" and gltype in (
+                    "GL_BYTE", "GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_INT")) and not (
+                    name == "glNormalPointer" and gltype.startswith("GL_UNSIGNED")):
+                counts[cap_of[name]] = _array_count(arr, size, gltype, stride)
+    elif name == "glInterleavedArrays":
+        res = _interleaved_counts(args[0], args[1], args[2])
+        if res is not None:
+            new, names = res
+            counts.update(new)
+            for c in CLIENT_CAPS:
+                enabled[c] = c in names
+    elif name in ("glEnableClientState", "glDisableClientState") and args[0] in enabled:
+        enabled[args[0]] = name == "glEnableClientState"
+    elif name == "glPushClientAttrib":
+        stack.append((dict(counts), dict(enabled)))
+    elif name == "glPopClientAttrib" and stack:
+        c, e = stack.pop()
+        counts.update(c)
+        enabled.update(e)
+    elif name in ("glDrawArrays", "glDrawElements", "glArrayElement"):
+        if name == "glDrawArrays":
+            if not (isinstance(args[1], int) and isinstance(args[2], int)) or args[2] < 0 or args[1] < 0:
+                return
+            hi = args[1] + args[2] - 1 if args[2] else -1
+        elif name == "glDrawElements":
+            if not isinstance(args[3], tuple) or args[2] not in ("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT",
+                                                                   "GL_UNSIGNED_INT"):
+                return
+            idx = args[3][3][:args[1]]
+            if args[1] > len(args[3][3]):
+                out.add("arrays")
+            hi = max(idx) if idx else -1
+        else:
+            hi = args[0]
+        if hi < 0 or not enabled["GL_VERTEX_ARRAY"]:
+            return
+        for cap in CLIENT_CAPS:
+            if enabled[cap] and (counts[cap] is None or hi >= counts[cap]):
+                out.add("arrays")
+
+
+# -- the fuzzer -------------------------------------------------------------------------
+@dataclass
+class Finding:
+    seed: object
+    backend: str
+    checking: str
+    program: list
+    divergences: list
+    known: list = field(default_factory=list)
+    shrunk: list = None
+    shrunk_divergences: list = None
+
+    @property
+    def primary(self):
+        return (self.shrunk_divergences or self.divergences)[0]
+
+
+class Fuzzer:
+    """Workers for Mesa and the fixedfunc backends; runs and compares."""
+
+    def __init__(self, backends=("egl", "osmesa"), timeout=60.0, pixel_threshold=0):
+        self.backends = tuple(backends)
+        self.workers = {side: Worker(side, timeout) for side in ("mesa",) + self.backends}
+        self.pixel_threshold = pixel_threshold
+        self.runs = 0
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def close(self):
+        for w in self.workers.values():
+            w.close()
+
+    def run(self, program, checking="on", backends=None):
+        """{side: record}, the sides running in parallel."""
+        sides = ("mesa",) + tuple(backends or self.backends)
+        for side in sides:
+            self.workers[side].send(program, checking)
+        self.runs += 1
+        return {side: self.workers[side].receive() for side in sides}
+
+    def divergences(self, program, checking="on", backends=None):
+        """{backend: [Divergence]} for the backends that diverge."""
+        res = self.run(program, checking, backends)
+        out = {}
+        for b in backends or self.backends:
+            d = compare(program, res["mesa"], res[b], checking, self.pixel_threshold)
+            if d:
+                out[b] = d
+        return out
+
+    def check(self, seed, checking="on", shrink=True, groups=None, errors=0.08, deadline=None,
+              avoid=()):
+        """Findings for one seed (one per diverging backend)."""
+        program = generate(seed, groups, errors, avoid)
+        found = []
+        for backend, divs in self.divergences(program, checking).items():
+            f = Finding(seed, backend, checking, program, divs, known_deviations(program))
+            if shrink:
+                f.shrunk, f.shrunk_divergences = self.shrink(program, divs[0].kind, backend, checking,
+                                                             deadline=deadline)
+                f.known = known_deviations(f.shrunk)
+            found.append(f)
+        return found
+
+    def shrink(self, program, kind, backend, checking="on", deadline=None, max_runs=600):
+        """The smallest program found that still shows divergence ``kind``."""
+        base_problems = problems(program)
+        base_known = set(known_deviations(program))
+        runs = [0]
+
+        def interesting(p):
+            if not p or runs[0] >= max_runs or (deadline and time.monotonic() > deadline):
+                return None
+            if problems(p) - base_problems:
+                return None
+            if set(known_deviations(p)) - base_known:
+                return None  # do not wander into a documented deviation
+            runs[0] += 1
+            divs = self.divergences(p, checking, (backend,)).get(backend, [])
+            return divs if divs and divs[0].kind == kind else None
+
+        best = [list(map(list, program))]
+        best_divs = interesting(best[0])
+        if best_divs is None:  # flaky, or out of budget: keep the original
+            return program, None
+
+        def attempt(p):
+            nonlocal best_divs
+            d = interesting(p)
+            if d is not None:
+                best[0], best_divs = p, d
+                return True
+            return False
+
+        # 1. groups, then calls within groups (ddmin-style chunks)
+        for level in ("groups", "calls"):
+            changed = True
+            while changed:
+                changed = False
+                if level == "groups":
+                    units = len(best[0])
+                    n = max(1, units // 2)
+                    while n >= 1:
+                        i = 0
+                        while i < len(best[0]):
+                            cand = best[0][:i] + best[0][i + n:]
+                            if attempt(cand):
+                                changed = True
+                            else:
+                                i += n
+                        n //= 2
+                else:
+                    for gi in range(len(best[0])):
+                        if gi >= len(best[0]):
+                            break
+                        n = max(1, len(best[0][gi]) // 2)
+                        while n >= 1:
+                            ci = 0
+                            while ci < len(best[0][gi]):
+                                g = best[0][gi]
+                                ng = g[:ci] + g[ci + n:]
+                                cand = best[0][:gi] + ([ng] if ng else []) + best[0][gi + 1:]
+                                if attempt(cand):
+                                    changed = True
+                                    if not ng:
+                                        break
+                                else:
+                                    ci += n
+                            if gi >= len(best[0]) or not ng and best[0] is cand:
+                                break
+                            n //= 2
+        # 2. merge all groups into one (a shorter repro), if that still holds
+        if len(best[0]) > 1 and checking == "on":
+            attempt([[c for g in best[0] for c in g]])
+        # 3. simpler arguments
+        for gi in range(len(best[0])):
+            for ci in range(len(best[0][gi])):
+                name, args = best[0][gi][ci]
+                for ai, a in enumerate(args):
+                    for simpler in _simpler(a):
+                        nargs = args[:ai] + (simpler,) + args[ai + 1:]
+                        cand = [list(g) for g in best[0]]
+                        cand[gi][ci] = (name, nargs)
+                        if attempt(cand):
+                            args = nargs
+                            break
+        return best[0], best_divs
+
+
+def _simpler(a):
+    if isinstance(a, bool) or not isinstance(a, (int, float)):
+        if isinstance(a, list) and a and all(isinstance(v, (int, float)) for v in a):
+            outs = []
+            r1 = [round(v, 1) if isinstance(v, float) else v for v in a]
+            if r1 != a:
+                outs.append(r1)
+            return outs
+        return []
+    if isinstance(a, float):
+        outs = [float(round(a))] if round(a) != a else []
+        if round(a, 1) != a and round(a, 1) not in outs:
+            outs.append(round(a, 1))
+        return outs
+    return []
+
+
+# -- printing a repro --------------------------------------------------------------------
+def _arg_src(a):
+    if isinstance(a, str):
+        return ("glu." if a.startswith("GLU_") else "gl.") + a
+    if isinstance(a, tuple) and a and isinstance(a[0], str):
+        if a[0] == "np":
+            vals = a[3]
+            shape = tuple(a[2])
+            return f"np.array({vals!r}, np.{np.dtype(a[1]).name}).reshape{shape!r}"
+        if a[0] == "packed":
+            return f"packed({a[1]!r}, {a[2]!r})"
+        if a[0] == "Q":
+            return f"q[{a[1]}]"
+    if isinstance(a, int) and a == BAD:
+        return "0x1234"
+    return repr(a)
+
+
+def _call_src(name, args):
+    mod = "glu" if name.startswith("glu") else "gl"
+    return f"{mod}.{name}({', '.join(_arg_src(a) for a in args)})"
+
+
+def repro(program, divergences=(), backend="egl", checking="on", title=""):
+    """A standalone script showing ``program`` on Mesa and on fixedfunc."""
+    marks = {}
+    for d in divergences:
+        if d.where.startswith("group "):
+            try:
+                g, c = d.where.split(",")[:2]
+                marks[(int(g.split()[1]), int(c.split()[1]))] = str(d)
+            except (ValueError, IndexError):
+                pass
+    lines = [
+        f'"""fixedfunc fuzz repro{": " + title if title else ""}',
+        "",
+        *[f"    {d}" for d in divergences[:8]],
+        '"""',
+        "import os",
+        "import sys",
+        "",
+        'os.environ["PYOPENGL_PLATFORM"] = "egl"',
+        'os.environ.setdefault("EGL_PLATFORM", "surfaceless")',
+        "import numpy as np  # noqa: E402,F401",
+        "",
+        "from fixedfunc.fuzz import packed, show  # noqa: E402,F401",
+        "",
+        "",
+        "def scene(gl, glu, call):",
+        "    q = {k: glu.gluNewQuadric() for k in (0, 1)}  # noqa: F841",
+    ]
+    for gi, group in enumerate(program):
+        if len(program) > 1:
+            lines.append(f"    # group {gi}")
+        for ci, (name, args) in enumerate(group):
+            src = _call_src(name, args)
+            lam = f"lambda: {src}"
+            line = f"    call({src.split('(')[0]!r}, {lam})"
+            if len(line) > 100:
+                line = f"    call({src.split('(')[0]!r},\n         {lam})"
+            if (gi, ci) in marks:
+                line += f"  # <- {marks[(gi, ci)]}"
+            lines.append(line)
+        if checking == "off":
+            lines.append("    call.group_end()")
+    lines += [
+        "",
+        "",
+        'if __name__ == "__main__":',
+        f"    show(scene, backends=sys.argv[1:] or [{backend!r}], checking={checking!r})",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def packed(fields, rows):
+    """The bytes of an interleaved array (used by repro scripts)."""
+    return packed_bytes(fields, rows)
+
+
+class _Caller:
+    """The ``call`` of a repro scene: runs one call, logs what it raised
+    and what it returned."""
+
+    def __init__(self, gl, checking):
+        import fixedfunc
+        self.gl, self.checking, self.errors = gl, checking, _gl_errors(gl)
+        self.mesa = gl.__name__.startswith("OpenGL")
+        self.log, self.first = [], None
+        if checking == "off" and not self.mesa:
+            fixedfunc.ERROR_CHECKING = False
+
+    def __call__(self, name, fn):
+        try:
+            r = fn()
+            self.log.append((name, "ok", _value(r) if name in QUERIES else None))
+        except self.errors as exc:
+            self.first = self.first or int(exc.err)
+            self.log.append((name, _ERROR_NAMES.get(int(exc.err), hex(int(exc.err)))))
+        except Exception as exc:  # noqa: BLE001
+            self.log.append((name, "exception", f"{type(exc).__name__}: {exc}"[:200]))
+
+    def group_end(self):
+        code = (self.first or 0) if self.mesa else int(self.gl.glGetError())
+        self.log.append(("glGetError at group end", _ERROR_NAMES.get(code, code)))
+        self.first = None
+
+
+def show(scene, backends=("egl",), checking="on", width=WIDTH, height=HEIGHT):
+    """Run a repro scene on Mesa and on fixedfunc and print where they differ."""
+    import fixedfunc
+    from . import testing
+
+    def run(gl, glu):
+        if gl.__name__.startswith("OpenGL"):
+            testing._prepare_mesa(gl, width, height)
+        call = _Caller(gl, checking)
+        try:
+            scene(gl, glu, call)
+        finally:
+            fixedfunc.ERROR_CHECKING = True
+        state = execute(gl, glu, [], "on", mesa=call.mesa, width=width, height=height)
+        return call.log, state
+
+    _prepare_process("mesa")
+    results = {"mesa": testing.run_mesa(run, width, height)}
+    for b in backends:
+        results[b] = testing.run_fixedfunc(run, b, width, height)
+    mlog, mstate = results["mesa"]
+    same = True
+    for b in backends:
+        log, st = results[b]
+        for i, (e, a) in enumerate(zip(mlog, log)):
+            if e != a:
+                same = False
+                print(f"call {i} {e[0]}: Mesa {e[1:]} / fixedfunc-{b} {a[1:]}")
+        for d in compare([], mstate, st):
+            same = False
+            print(f"fixedfunc-{b}: {d}")
+    if same:
+        print("no divergence")
+    return results
+
+
+def describe(finding):
+    """A finding as text: where, what, which known deviation, the repro."""
+    divs = finding.shrunk_divergences or finding.divergences
+    prog = finding.shrunk or finding.program
+    head = (f"seed {finding.seed} [{finding.backend}, checking {finding.checking}]: "
+            f"{divs[0]}")
+    if finding.known:
+        head += f"\n  known deviation(s): {', '.join(finding.known)}"
+    return head + "\n" + repro(prog, divs, finding.backend, finding.checking,
+                               title=f"seed {finding.seed}, {finding.backend}")
+
+
+def kind_name(kind):
+    return ":".join(str(k) if not isinstance(k, int) or k == 0 else _ERROR_NAMES.get(k, hex(k))
+                    for k in kind)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit("use tools/fuzz.py")
