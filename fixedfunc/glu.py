@@ -40,29 +40,55 @@ def gluPerspective(fovy, aspect, zNear, zFar):
 
 
 def _normalize(v):
-    r = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+    """libGLU's normalize() on a float[3]: the sum of squares in float, its
+    square root rounded to a float, then three float divisions."""
+    r = _f(math.sqrt(_f(_f(_f(v[0] * v[0]) + _f(v[1] * v[1])) + _f(v[2] * v[2]))))
     if r == 0.0:
         return v
-    return [v[0] / r, v[1] / r, v[2] / r]
+    return [_f(v[0] / r), _f(v[1] / r), _f(v[2] / r)]
 
 
 def _cross(a, b):
-    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    """libGLU's cross() on float[3]s: each product and difference a float."""
+    return [_f(_f(a[1] * b[2]) - _f(a[2] * b[1])), _f(_f(a[2] * b[0]) - _f(a[0] * b[2])),
+            _f(_f(a[0] * b[1]) - _f(a[1] * b[0]))]
+
+
+_MATRIX_OF_MODE = {0x1700: 0x0BA6, 0x1701: 0x0BA7, 0x1702: 0x0BA8}  # mode -> its GL_*_MATRIX
 
 
 def gluLookAt(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
-    """A rotation, then a translation by -eye (libGLU works in floats here)."""
+    """libGLU's gluLookAt, to the last bit of what Mesa then holds.
+
+    libGLU computes the rotation in GLfloat and calls glMultMatrixf(m) then
+    glTranslated(-eye); Mesa multiplies and translates in GLfloat (matmul4,
+    _math_matrix_translate).  fixedfunc's matrix stacks compute in double,
+    so the product is formed here the way Mesa forms it and loaded: that
+    makes the translation exactly 0.0 where Mesa's is (eye on the view axis,
+    say), not 1e-9.  While a display list is being compiled the list gets
+    libGLU's two calls, to apply to whatever matrix is current when it runs.
+    """
     forward = [_f(centerX - eyeX), _f(centerY - eyeY), _f(centerZ - eyeZ)]
     up = [_f(upX), _f(upY), _f(upZ)]
-    forward = [_f(c) for c in _normalize(forward)]
-    side = [_f(c) for c in _normalize([_f(c) for c in _cross(forward, up)])]
-    up = [_f(c) for c in _cross(side, forward)]
+    forward = _normalize(forward)
+    side = _normalize(_cross(forward, up))
+    up = _cross(side, forward)
     m = [side[0], up[0], -forward[0], 0.0,
          side[1], up[1], -forward[1], 0.0,
          side[2], up[2], -forward[2], 0.0,
          0.0, 0.0, 0.0, 1.0]
-    gl.glMultMatrixf(m)
-    gl.glTranslated(-eyeX, -eyeY, -eyeZ)
+    if gl.glGetIntegerv(gl.GL_LIST_INDEX):
+        gl.glMultMatrixf(m)
+        gl.glTranslated(-eyeX, -eyeY, -eyeZ)
+        return
+    which = _MATRIX_OF_MODE.get(int(gl.glGetIntegerv(gl.GL_MATRIX_MODE)))
+    if which is None:  # a matrix mode fixedfunc does not know: as libGLU does
+        gl.glMultMatrixf(m)
+        gl.glTranslated(-eyeX, -eyeY, -eyeZ)
+        return
+    top = [float(v) for v in gl.glGetFloatv(which).reshape(-1)]  # column-major, float32
+    result = matrix.translate_f32(matrix.multiply_f32(top, m), -eyeX, -eyeY, -eyeZ)
+    gl.glLoadMatrixf(result)
 
 
 def gluOrtho2D(left, right, bottom, top):

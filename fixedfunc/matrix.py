@@ -8,6 +8,7 @@ costs more than the arithmetic.  Formulas: GL 2.1 specification, 2.11.2.
 """
 import math
 import struct
+from array import array
 
 from .errors import GL_INVALID_VALUE, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
 
@@ -36,6 +37,41 @@ _F32 = struct.Struct("f")
 def f32(x):
     """x rounded to float32, the precision GL (and libGLU) store values in."""
     return _F32.unpack(_F32.pack(x))[0]
+
+
+def _round_all(values):
+    """float32 rounding of many doubles at once (array('f') converts in C)."""
+    return array("f", values).tolist()
+
+
+def multiply_f32(a, b):
+    """a @ b exactly as Mesa's matmul4 (m_matrix.c) forms it in GLfloat:
+    P(i,j) = ((A(i,0) B(0,j) + A(i,1) B(1,j)) + A(i,2) B(2,j)) + A(i,3) B(3,j),
+    every product and sum rounded to float32.  ``a`` and ``b`` hold float32
+    values.  Products of two float32 values are exact in double and a double
+    sum of two float32 values rounds to float32 correctly, so each step is
+    one double operation and one rounding.
+    """
+    # terms[k][c*4 + r] = A(r, k) * B(k, c)
+    terms = [_round_all([a[k * 4 + r] * b[c * 4 + k] for c in range(4) for r in range(4)])
+             for k in range(4)]
+    acc = terms[0]
+    for k in (1, 2, 3):
+        acc = _round_all([x + y for x, y in zip(acc, terms[k])])
+    return acc
+
+
+def translate_f32(m, x, y, z):
+    """m @ T(x, y, z) as Mesa's _math_matrix_translate does it in GLfloat:
+    m[12+i] = ((m[i] x + m[4+i] y) + m[8+i] z) + m[12+i], rounded at each step."""
+    x, y, z = _round_all((x, y, z))
+    px = _round_all([m[i] * x for i in range(4)])
+    py = _round_all([m[4 + i] * y for i in range(4)])
+    pz = _round_all([m[8 + i] * z for i in range(4)])
+    col = _round_all([px[i] + py[i] for i in range(4)])
+    col = _round_all([col[i] + pz[i] for i in range(4)])
+    col = _round_all([col[i] + m[12 + i] for i in range(4)])
+    return list(m[:12]) + col
 
 
 def transform_point(m, x, y, z, w):

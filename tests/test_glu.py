@@ -274,3 +274,53 @@ def test_glu_constants_match_pyopengl():
     for name in dir(ffglu):
         if name.startswith("GLU_"):
             assert getattr(ffglu, name) == getattr(GLU, name), name
+
+
+def test_look_at_is_bit_identical_to_libglu_on_mesa(backend):
+    """gluLookAt on top of a random current matrix (either stack) leaves
+    exactly what libGLU + Mesa leave: libGLU computes the rotation in floats
+    and Mesa multiplies and translates in floats, in their order.  Eyes on a
+    view axis give translations that are exactly 0.0 there, and here."""
+    rng = np.random.default_rng(7)
+    cases = []
+    for k in range(120):
+        top = (rng.normal(0, 2, 16) if k % 3 else np.eye(4).reshape(-1)).astype(np.float32)
+        if k % 4 == 0:  # looking at the origin
+            args = list(rng.normal(0, 5, 3)) + [0.0, 0.0, 0.0] + list(rng.normal(0, 1, 3))
+        elif k % 4 == 1:  # on the grid, up the y axis
+            args = list(rng.integers(-5, 5, 3).astype(float)) + [0.0, 0.0, 0.0, 0.0, 1.0, 0.0]
+        else:
+            args = list(rng.normal(0, 5, 9))
+        cases.append((top, [float(a) for a in args], k % 5 == 2))
+
+    def fn(gl, glu):
+        out = []
+        for top, args, projection in cases:
+            gl.glMatrixMode(gl.GL_PROJECTION if projection else gl.GL_MODELVIEW)
+            gl.glLoadMatrixf(top)
+            glu.gluLookAt(*args)
+            out.append(np.array(gl.glGetDoublev(
+                gl.GL_PROJECTION_MATRIX if projection else gl.GL_MODELVIEW_MATRIX)).reshape(-1))
+        return np.array(out)
+    expected, actual = testing.run_mesa(fn), testing.run_fixedfunc(fn, backend)
+    assert (expected[:, 12:15] == 0.0).sum() >= 10  # the exact zeros are exercised
+    np.testing.assert_array_equal(actual, expected)
+
+
+def test_look_at_in_a_display_list_applies_when_called(backend):
+    """Compiled, gluLookAt is libGLU's glMultMatrixf + glTranslated: the list
+    applies them to whatever matrix is current when it is called."""
+    def fn(gl, glu):
+        n = gl.glGenLists(1)
+        gl.glNewList(n, gl.GL_COMPILE)
+        glu.gluLookAt(3, -2, 1, 0.5, 0.5, 0, 0.2, 0.1, 1)
+        gl.glEndList()
+        unchanged = np.array(gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX))
+        gl.glTranslatef(1, 2, 3)
+        gl.glCallList(n)
+        return unchanged, np.array(gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX))
+    (e_unchanged, expected), (a_unchanged, actual) = (testing.run_mesa(fn),
+                                                      testing.run_fixedfunc(fn, backend))
+    np.testing.assert_array_equal(a_unchanged, e_unchanged)
+    # Replayed by fixedfunc's double-precision stack, not Mesa's float one.
+    np.testing.assert_allclose(actual, expected, rtol=1e-6, atol=1e-6)
