@@ -16,7 +16,17 @@ GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE = 0x1404, 0x1405, 0x1406, 0x140A
 DTYPES = {GL_BYTE: np.int8, GL_UNSIGNED_BYTE: np.uint8, GL_SHORT: np.int16,
           GL_UNSIGNED_SHORT: np.uint16, GL_INT: np.int32, GL_UNSIGNED_INT: np.uint32,
           GL_FLOAT: np.float32, GL_DOUBLE: np.float64}
-# Normalized integer colors and normals map c to [-1, 1] / [0, 1].
+# Normalized integer colors and normals map c to [0, 1] / [-1, 1], and Mesa
+# converts them two ways, depending on the path a value takes (measured
+# against Mesa 22.3):
+#
+# * read on the CPU -- glArrayElement, and arrays read into a display list
+#   (vbo_save replays them element by element) -- with main/macros.h's
+#   conversions, GL 2.1 table 2.9: c / (2^b - 1) unsigned, (2c + 1) /
+#   (2^b - 1) signed, as glColor3b and glNormal3s themselves;
+# * fetched by the GPU -- glDrawArrays, glDrawElements -- through gallium's
+#   UNORM/SNORM vertex formats: signed ones as max(c / (2^(b-1) - 1), -1),
+#   GL 4.2's rule, not GL 2.1's.
 UNSIGNED_MAX = {GL_UNSIGNED_BYTE: 255.0, GL_UNSIGNED_SHORT: 65535.0,
                 GL_UNSIGNED_INT: 4294967295.0}
 SIGNED_MAX = {GL_BYTE: 127.0, GL_SHORT: 32767.0, GL_INT: 2147483647.0}
@@ -67,8 +77,11 @@ class Array:
         step = self.stride or self.element_bytes
         return 0 if nbytes < self.element_bytes else (nbytes - self.element_bytes) // step + 1
 
-    def fetch(self, indices, what):
-        """Elements ``indices`` as float32 (n, size), bounds-checked."""
+    def fetch(self, indices, what, snorm=True):
+        """Elements ``indices`` as float32 (n, size), bounds-checked.
+
+        ``snorm``: normalized values as the GPU fetches them (draws); False:
+        as Mesa converts them on the CPU (glArrayElement, display lists)."""
         if self.data is None:
             raise ValueError(f"{what} is enabled but has no data: call its pointer function")
         n = self.count()
@@ -84,12 +97,39 @@ class Array:
         rows = np.lib.stride_tricks.as_strided(raw, shape=(n, self.element_bytes),
                                                strides=(step, 1), writeable=False)
         picked = np.ascontiguousarray(rows[indices]).view(DTYPES[self.type])
-        values = picked.reshape(len(indices), self.size).astype(np.float32)
+        raw = picked.reshape(len(indices), self.size)
+        if self.normalized and not snorm and self.type in _CPU_CONVERSIONS:
+            return _CPU_CONVERSIONS[self.type](raw)
+        values = raw.astype(np.float32)
         if self.normalized and self.type in UNSIGNED_MAX:
             values /= np.float32(UNSIGNED_MAX[self.type])
         elif self.normalized and self.type in SIGNED_MAX:
             values = np.maximum(values / np.float32(SIGNED_MAX[self.type]), np.float32(-1.0))
         return values
+
+
+# Mesa's CPU conversions of normalized integers (main/macros.h), operation
+# for operation: GLfloat arithmetic where the macro's operands are floats,
+# double where one is a double constant.  Checked bit for bit against
+# glArrayElement + glGetFloatv(GL_CURRENT_COLOR) on Mesa 22.3.
+_F1 = np.float32(1.0)
+_F2 = np.float32(2.0)
+_CPU_CONVERSIONS = {
+    # UBYTE_TO_FLOAT: a table of (float) u / 255.0F
+    GL_UNSIGNED_BYTE: lambda c: c.astype(np.float32) / np.float32(255.0),
+    # BYTE_TO_FLOAT: (2.0F * b + 1.0F) * (1.0F / 255.0F)
+    GL_BYTE: lambda c: (_F2 * c.astype(np.float32) + _F1) * (_F1 / np.float32(255.0)),
+    # USHORT_TO_FLOAT: (GLfloat) s * (1.0F / 65535.0F)
+    GL_UNSIGNED_SHORT: lambda c: c.astype(np.float32) * (_F1 / np.float32(65535.0)),
+    # SHORT_TO_FLOAT: (2.0F * s + 1.0F) * (1.0F / 65535.0F)
+    GL_SHORT: lambda c: (_F2 * c.astype(np.float32) + _F1) * (_F1 / np.float32(65535.0)),
+    # UINT_TO_FLOAT: (GLfloat) (u * (1.0F / 4294967295.0)), the product in double
+    GL_UNSIGNED_INT: lambda c: (c.astype(np.float64) * (1.0 / 4294967295.0)).astype(np.float32),
+    # INT_TO_FLOAT: (GLfloat) ((2.0F * i + 1.0F) * (1.0F / 4294967295.0)): the
+    # sum in float (i rounded to float first), the product in double
+    GL_INT: lambda c: ((_F2 * c.astype(np.float32) + _F1).astype(np.float64)
+                       * (1.0 / 4294967295.0)).astype(np.float32),
+}
 
 
 def as_client_array(pointer, type_):
@@ -134,11 +174,13 @@ class ClientArrays:
             return self.state.error(GL_INVALID_ENUM)
         self.enabled[cap] = bool(on)
 
-    def columns(self, indices):
+    def columns(self, indices, snorm=True):
         """Columns for the vertices ``indices`` of the enabled arrays.
 
         Attributes whose array is off are left out: they take the current
-        value, as GL says.
+        value, as GL says.  ``snorm``: convert signed normalized values as a
+        draw's GPU fetch does; False as glArrayElement and display lists do
+        (see UNSIGNED_MAX).
         """
         indices = np.asarray(indices, np.int64)
         out = {}
@@ -146,7 +188,7 @@ class ClientArrays:
             if not self.enabled[cap]:
                 continue
             a = self.arrays[cap]
-            values = a.fetch(indices, _ARRAY_NAMES[cap])
+            values = a.fetch(indices, _ARRAY_NAMES[cap], snorm)
             width = 3 if cap == GL_NORMAL_ARRAY else 4
             if values.shape[1] < width:
                 fill = np.tile(np.array(FILL[cap][values.shape[1]:width], np.float32),
@@ -158,7 +200,7 @@ class ClientArrays:
     def element(self, i):
         """glArrayElement's values: {column: tuple} for the enabled arrays."""
         return {name: tuple(float(v) for v in values[0])
-                for name, values in self.columns(np.array([i])).items()}
+                for name, values in self.columns(np.array([i]), snorm=False).items()}
 
     # -- glPushClientAttrib / glPopClientAttrib ---------------------------------
     def push(self, mask):

@@ -383,7 +383,9 @@ class State:
             indices = arrays.as_client_array(indices, type_).reshape(-1)[:count].astype(np.int64)
         if not self.client.enabled[arrays.GL_VERTEX_ARRAY] or not len(indices):
             return None
-        return int(mode), self.client.columns(indices)
+        # Read now, converted as Mesa's display lists convert (vbo_save replays
+        # arrays element by element: GL 2.1's signed normalized rule).
+        return int(mode), self.client.columns(indices, snorm=False)
 
     # -- display lists ------------------------------------------------------
     def dispatch(self):

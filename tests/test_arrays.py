@@ -499,3 +499,107 @@ def test_array_errors_match_mesa(backend, name):
         assert_same_values(expected["after"], actual["after"])
     if "push" not in name:
         assert_same_values(actual["before"], actual["after"])
+
+
+# -- normalized integers: Mesa converts them two ways ----------------------------
+NORMALIZED = ["GL_UNSIGNED_BYTE", "GL_BYTE", "GL_UNSIGNED_SHORT", "GL_SHORT",
+              "GL_UNSIGNED_INT", "GL_INT"]
+
+
+def _normalized_values(type_):
+    """Every byte value, and random others with the extremes and 0, -1, 1."""
+    dtype = DTYPE[type_]
+    info = np.iinfo(dtype)
+    if info.bits == 8:
+        vals = np.arange(info.min, info.max + 1)
+    else:
+        vals = np.random.default_rng(3).integers(info.min, info.max, 252, endpoint=True)
+        vals = np.concatenate([vals, [info.min, info.max, 0, 1]])
+    return vals.astype(dtype).reshape(-1, 4)
+
+
+@pytest.mark.parametrize("type_", NORMALIZED)
+def test_array_element_converts_normalized_values_like_mesa(backend, type_):
+    """glArrayElement converts on the CPU, with Mesa's macros: GL 2.1 table 2.9,
+    (2c + 1) / (2^b - 1) for signed types, to the last bit of GL_CURRENT_COLOR
+    and GL_CURRENT_NORMAL."""
+    vals = _normalized_values(type_)
+
+    def fn(gl, glu):
+        t = getattr(gl, type_)
+        colors, normals = [], []
+        gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+        gl.glColorPointer(4, t, 0, vals)
+        for i in range(len(vals)):
+            gl.glArrayElement(i)
+            colors.append(np.array(gl.glGetFloatv(gl.GL_CURRENT_COLOR)))
+        gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+        if type_ in ("GL_BYTE", "GL_SHORT", "GL_INT"):  # the normal array's types
+            gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+            gl.glNormalPointer(t, vals.itemsize * 4, vals)  # x, y, z of each row
+            for i in range(len(vals)):
+                gl.glArrayElement(i)
+                normals.append(np.array(gl.glGetFloatv(gl.GL_CURRENT_NORMAL)))
+        return np.array(colors), np.array(normals)
+    (e_colors, e_normals), (a_colors, a_normals) = testing.run_mesa(fn), testing.run_fixedfunc(
+        fn, backend)
+    np.testing.assert_array_equal(a_colors, e_colors)
+    np.testing.assert_array_equal(a_normals, e_normals)
+
+
+_SNORM_PATHS = ["array_element", "draw_arrays", "draw_elements", "list_draw_arrays",
+                "list_draw_elements", "list_array_element"]
+
+
+@pytest.mark.parametrize("path", _SNORM_PATHS)
+@pytest.mark.parametrize("attribute", ["color", "normal"])
+@pytest.mark.parametrize("type_", ["GL_BYTE", "GL_SHORT"])
+def test_signed_normalized_arrays_per_path(check, type_, attribute, path):
+    """Signed normalized colors and normals: glArrayElement and arrays read
+    into a display list take GL 2.1's (2c + 1) / (2^b - 1), while Mesa's
+    glDrawArrays and glDrawElements fetch them as gallium SNORM formats,
+    max(c / (2^(b-1) - 1), -1), GL 4.2's rule.  A bright light makes the
+    difference visible: 0 is 1/255 one way and 0 the other."""
+    dtype = DTYPE[type_]
+    big = 64.0 if dtype == np.int8 else 20000.0  # light diffuse: scales 1/(2^b - 1) up
+    quad = np.array([[-1, -1, 0], [0.5, -1, 0], [0.5, 1, 0], [-1, 1, 0]], np.float32)
+    if attribute == "color":
+        data = np.array([[0, 1, -1, np.iinfo(dtype).max]] * 4, dtype)
+    else:
+        data = np.array([[0, 0, 1]] * 4, dtype)
+
+    def scene(gl, glu):
+        t = getattr(gl, type_)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, [0, 0, 0, 1])
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, [big, big, big, 1])
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [0, 0, 1, 0])
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, quad)
+        if attribute == "color":
+            gl.glEnable(gl.GL_COLOR_MATERIAL)
+            gl.glNormal3f(0, 0, 1)
+            gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+            gl.glColorPointer(4, t, 0, data)
+        else:
+            gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT, [0, 0, 0, 1])
+            gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, [1, 0.5, 0.25, 1])
+            gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+            gl.glNormalPointer(t, 0, data)
+        if path.startswith("list"):
+            n = gl.glGenLists(1)
+            gl.glNewList(n, gl.GL_COMPILE)
+        if path.endswith("draw_arrays"):
+            gl.glDrawArrays(gl.GL_QUADS, 0, 4)
+        elif path.endswith("draw_elements"):
+            gl.glDrawElements(gl.GL_QUADS, 4, gl.GL_UNSIGNED_INT, np.arange(4, dtype=np.uint32))
+        else:
+            gl.glBegin(gl.GL_QUADS)
+            for i in range(4):
+                gl.glArrayElement(i)
+            gl.glEnd()
+        if path.startswith("list"):
+            gl.glEndList()
+            gl.glCallList(n)
+    check(scene, 16, 16, max_off_fraction=0.0, off_threshold=0)
