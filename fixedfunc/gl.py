@@ -12,6 +12,7 @@ record tuple and one list.extend (see immediate.py for the record format).
 """
 from .constants import CONSTANTS as _CONSTANTS
 from .errors import NoCurrentContextError as _NoCurrentContextError
+from numpy import float32 as _f32
 
 globals().update(_CONSTANTS)
 
@@ -172,10 +173,28 @@ def glNormal3fv(v):
     _emit((2.0, v[0], v[1], v[2], 0.0))
 
 
-# Signed integer normals and colors map to [-1, 1] as (2c + 1) / (2^b - 1)
-# (GL 2.1 table 2.9), which is what Mesa's compatibility profile does.
+# Integer normals and colors are normalized with Mesa's conversions
+# (main/macros.h), which are GL 2.1 table 2.9: c / (2^b - 1) unsigned, (2c + 1)
+# / (2^b - 1) signed, computed operation for operation: in GLfloat for bytes
+# and shorts -- a product with the GLfloat reciprocal, exact in a Python
+# float and rounded to float32 where the batch is converted -- and in double
+# for 32-bit integers.
+# (GLubyte colors are a division, (float) u / 255.0F, as Mesa's table has it.)
+_SIGNED_BYTE_SCALE = float(_f32(1.0) / _f32(255.0))
+_SHORT_SCALE = float(_f32(1.0) / _f32(65535.0))
+_INT_SCALE = 1.0 / 4294967295.0
+
+
+def _int_to_float(i):
+    """INT_TO_FLOAT: (2.0F * i + 1.0F) in GLfloat, times a double."""
+    if -0x400000 < i < 0x400000:
+        return (2 * i + 1) * _INT_SCALE  # 2i + 1 is exact in a float
+    return float(_f32(2.0 * float(_f32(i)) + 1.0)) * _INT_SCALE
+
+
 def glNormal3b(nx, ny, nz):
-    _emit((2.0, (2 * nx + 1) / 255.0, (2 * ny + 1) / 255.0, (2 * nz + 1) / 255.0, 0.0))
+    _emit((2.0, (2 * nx + 1) * _SIGNED_BYTE_SCALE, (2 * ny + 1) * _SIGNED_BYTE_SCALE,
+           (2 * nz + 1) * _SIGNED_BYTE_SCALE, 0.0))
 
 
 def glNormal3bv(v):
@@ -183,7 +202,8 @@ def glNormal3bv(v):
 
 
 def glNormal3s(nx, ny, nz):
-    _emit((2.0, (2 * nx + 1) / 65535.0, (2 * ny + 1) / 65535.0, (2 * nz + 1) / 65535.0, 0.0))
+    _emit((2.0, (2 * nx + 1) * _SHORT_SCALE, (2 * ny + 1) * _SHORT_SCALE,
+           (2 * nz + 1) * _SHORT_SCALE, 0.0))
 
 
 def glNormal3sv(v):
@@ -191,8 +211,7 @@ def glNormal3sv(v):
 
 
 def glNormal3i(nx, ny, nz):
-    _emit((2.0, (2 * nx + 1) / 4294967295.0, (2 * ny + 1) / 4294967295.0,
-          (2 * nz + 1) / 4294967295.0, 0.0))
+    _emit((2.0, _int_to_float(nx), _int_to_float(ny), _int_to_float(nz), 0.0))
 
 
 def glNormal3iv(v):
@@ -231,29 +250,28 @@ def glColor4ubv(v):
     _emit((1.0, v[0] / 255.0, v[1] / 255.0, v[2] / 255.0, v[3] / 255.0))
 
 
-def _color_normalized(unsigned_max):
-    """glColor for one integer type: (c) / max unsigned, (2c + 1) / max signed."""
+def _color_normalized(unsigned, signed):
+    """glColor for one integer type, from its two conversions."""
     def unsigned3(red, green, blue):
-        _emit((1.0, red / unsigned_max, green / unsigned_max, blue / unsigned_max, 1.0))
+        _emit((1.0, unsigned(red), unsigned(green), unsigned(blue), 1.0))
 
     def unsigned4(red, green, blue, alpha):
-        _emit((1.0, red / unsigned_max, green / unsigned_max, blue / unsigned_max,
-              alpha / unsigned_max))
+        _emit((1.0, unsigned(red), unsigned(green), unsigned(blue), unsigned(alpha)))
 
     def signed3(red, green, blue):
-        _emit((1.0, (2 * red + 1) / unsigned_max, (2 * green + 1) / unsigned_max,
-              (2 * blue + 1) / unsigned_max, 1.0))
+        _emit((1.0, signed(red), signed(green), signed(blue), 1.0))
 
     def signed4(red, green, blue, alpha):
-        _emit((1.0, (2 * red + 1) / unsigned_max, (2 * green + 1) / unsigned_max,
-              (2 * blue + 1) / unsigned_max, (2 * alpha + 1) / unsigned_max))
+        _emit((1.0, signed(red), signed(green), signed(blue), signed(alpha)))
 
     return unsigned3, unsigned4, signed3, signed4
 
 
-glColor3us, glColor4us, glColor3s, glColor4s = _color_normalized(65535.0)
-glColor3ui, glColor4ui, glColor3i, glColor4i = _color_normalized(4294967295.0)
-glColor3b, glColor4b = _color_normalized(255.0)[2:]
+glColor3us, glColor4us, glColor3s, glColor4s = _color_normalized(
+    lambda c: c * _SHORT_SCALE, lambda c: (2 * c + 1) * _SHORT_SCALE)
+glColor3ui, glColor4ui, glColor3i, glColor4i = _color_normalized(
+    lambda c: c * _INT_SCALE, _int_to_float)
+glColor3b, glColor4b = _color_normalized(None, lambda c: (2 * c + 1) * _SIGNED_BYTE_SCALE)[2:]
 
 
 def _vector_form(func, n, name):
@@ -407,7 +425,7 @@ from .lighting import MATERIAL_COLORS as _MATERIAL_COLOR_PNAMES  # noqa: E402
 
 def _ints(params, colors, pname):
     if pname in colors:
-        return [(2.0 * v + 1.0) / 4294967295.0 for v in params]
+        return [_int_to_float(v) for v in params]
     return [float(v) for v in params]
 
 

@@ -20,6 +20,10 @@ import numpy as np
 
 from .constants import CONSTANTS as C
 from .errors import GL_INVALID_ENUM
+
+
+def _float32s(values):
+    return tuple(float(v) for v in np.asarray(values, np.float32))
 from .immediate import COLOR, NORMAL, TEXCOORD
 from .lighting import LIGHT_COLORS, MATERIAL_COLORS
 from .capabilities import (HELD_CAPS, MAX_ATTRIB_STACK_DEPTH, MAX_CLIENT_ATTRIB_STACK_DEPTH,
@@ -60,9 +64,10 @@ def _table():
     add("GL_MAX_TEXTURE_STACK_DEPTH", "i", lambda s: (MAX_TEXTURE_STACK_DEPTH,))
     add("GL_MAX_LIGHTS", "i", lambda s: (MAX_LIGHTS,))
     add("GL_MATRIX_MODE", "e", lambda s: (s.matrix_mode_value,))
-    add("GL_CURRENT_COLOR", "n", lambda s: s.asm.current(COLOR))
-    add("GL_CURRENT_NORMAL", "n", lambda s: s.asm.current(NORMAL)[:3])
-    add("GL_CURRENT_TEXTURE_COORDS", "f", lambda s: s.asm.current(TEXCOORD))
+    # Current values are GLfloat state: the stream may hold them unrounded.
+    add("GL_CURRENT_COLOR", "n", lambda s: _float32s(s.asm.current(COLOR)))
+    add("GL_CURRENT_NORMAL", "n", lambda s: _float32s(s.asm.current(NORMAL)[:3]))
+    add("GL_CURRENT_TEXTURE_COORDS", "f", lambda s: _float32s(s.asm.current(TEXCOORD)))
     add("GL_SHADE_MODEL", "e", lambda s: (s.shade_model,))
     add("GL_EDGE_FLAG", "b", lambda s: (s.asm.current_edge_flag(),))
     add("GL_VIEWPORT", "i", lambda s: s.viewport)

@@ -309,3 +309,49 @@ def test_list_nesting_and_errors_match_mesa(backend, name):
     testing.assert_images_match(expected[2], actual[2], f"{name}-{backend}",
                                 allow_blank=name == "list_primitive_inside_begin",
                                 max_off_fraction=0, off_threshold=0, max_mean=1e-9)
+
+
+# -- normalized integers: Mesa's conversions, bit for bit --------------------------
+INTEGER_FORMS = [("glColor4b", "GL_CURRENT_COLOR", -128, 128, 4),
+                 ("glColor4s", "GL_CURRENT_COLOR", -32768, 32768, 4),
+                 ("glColor4i", "GL_CURRENT_COLOR", -2**31, 2**31, 4),
+                 ("glColor4ub", "GL_CURRENT_COLOR", 0, 256, 4),
+                 ("glColor4us", "GL_CURRENT_COLOR", 0, 65536, 4),
+                 ("glColor4ui", "GL_CURRENT_COLOR", 0, 2**32, 4),
+                 ("glColor3b", "GL_CURRENT_COLOR", -128, 128, 3),
+                 ("glNormal3b", "GL_CURRENT_NORMAL", -128, 128, 3),
+                 ("glNormal3s", "GL_CURRENT_NORMAL", -32768, 32768, 3),
+                 ("glNormal3i", "GL_CURRENT_NORMAL", -2**31, 2**31, 3)]
+
+
+@pytest.mark.parametrize("func,pname,low,high,n", INTEGER_FORMS)
+def test_integer_colors_and_normals_convert_as_mesa_does(backend, func, pname, low, high, n):
+    """GL 2.1 table 2.9, in Mesa's float arithmetic: the current value read
+    back as float and as double is Mesa's to the last bit."""
+    values = np.random.default_rng(7).integers(low, high, (40, n)).tolist()
+    values += [[low] * n, [high - 1] * n, [0] * n, [-1 if low else 1] * n]
+
+    def fn(gl, glu):
+        out = []
+        for v in values:
+            getattr(gl, func)(*v)
+            out.append((gl.glGetFloatv(getattr(gl, pname)).tolist(),
+                        gl.glGetDoublev(getattr(gl, pname)).tolist()))
+        return out
+    assert testing.run_fixedfunc(fn, backend) == testing.run_mesa(fn)
+
+
+def test_integer_light_and_material_colors_convert_as_mesa_does(backend):
+    values = np.random.default_rng(8).integers(-2**31, 2**31, (30, 4)).tolist()
+
+    def fn(gl, glu):
+        out = []
+        for v in values:
+            gl.glLightiv(gl.GL_LIGHT0, gl.GL_DIFFUSE, v)
+            gl.glMaterialiv(gl.GL_FRONT, gl.GL_AMBIENT, v)
+            gl.glLightModeliv(gl.GL_LIGHT_MODEL_AMBIENT, v)
+            out.append((gl.glGetLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE).tolist(),
+                        gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT).tolist(),
+                        gl.glGetFloatv(gl.GL_LIGHT_MODEL_AMBIENT).tolist()))
+        return out
+    assert testing.run_fixedfunc(fn, backend) == testing.run_mesa(fn)
