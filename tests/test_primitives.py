@@ -329,8 +329,9 @@ POKES = {"inside": None, "x": (15, 2, 0, 1.3), "y": (14, 2, 1, 1.3), "near": (5,
          "far": (5, 2, 2, 1.5), "w<0": (5, 2, 3, -0.5)}
 
 
-@pytest.mark.parametrize("how", ["immediate", "pairs", "arrays", "elements", "list"])
-@pytest.mark.parametrize("mode", ["GL_QUADS", "GL_QUAD_STRIP"])
+@pytest.mark.parametrize("mode,how", [(m, h) for m in ("GL_QUADS", "GL_QUAD_STRIP")
+                                      for h in ("immediate", "pairs", "arrays", "elements", "list")
+                                      if (m, h) != ("GL_QUAD_STRIP", "immediate")])
 @pytest.mark.parametrize("poke", sorted(POKES))
 def test_quads_split_like_mesa_clipped_or_not(backend, poke, mode, how):
     """One vertex outside the clip volume (on x, y, the near or far plane, or
@@ -339,9 +340,8 @@ def test_quads_split_like_mesa_clipped_or_not(backend, poke, mode, how):
     (bow-tie quads)."""
     # As a quad strip, a, b, c, d is the quad a, b, d, c: its two triangles
     # overlap, and which is drawn last shows.
+    # (Quad strips are one strip per quad: "pairs" draws them in one batch.)
     quads = _quad_grid(POKES[poke])
-    if mode == "GL_QUAD_STRIP" and how == "immediate":
-        pytest.skip("one strip per quad: the pairs case covers it")
 
     def scene(gl, glu):
         if how == "list":
