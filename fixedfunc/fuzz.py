@@ -151,7 +151,15 @@ class _Gen:
         # every color with four components, or keeps every alpha at 1.
         self.rgba = self.rng.random() < 0.5
         self.lists = set()
-        self.nquadrics = 0
+        self.graph = {}  # list -> the lists it calls
+
+    def reach(self, name, seen=None):
+        seen = set() if seen is None else seen
+        if name not in seen:
+            seen.add(name)
+            for m in self.graph.get(name, ()):
+                self.reach(m, seen)
+        return seen
 
     # values
     def f(self, lo, hi, nd=3):
@@ -298,7 +306,7 @@ class _Gen:
             material = lambda: self.material_call(face=face, pname=pname)  # noqa: E731
         if in_list == "uniform":
             form = self.list_form
-            pat = {"color": "all", "normal": "all", "material": "none", "edge": "none"}
+            pat = {"color": "first", "normal": "first", "material": "none", "edge": "none"}
         for k, (x, y, z) in enumerate(pts):
             for attr, make in (("color", self.color_call), ("normal", self.normal_call),
                                ("material", material),
@@ -523,7 +531,9 @@ class _Gen:
         mode = self.mode()
         pts = self.positions(mode, n)
         if self.chance(0.2):
-            fmt = self.pick(sorted(INTERLEAVED))
+            # KNOWN["color3_after_color4"]: no 3-component colors where
+            # alphas vary
+            fmt = self.pick(sorted(f for f in INTERLEAVED if not (self.rgba and "C3F" in f)))
             spec = INTERLEAVED[fmt]
             pad = self.pick((0, 0, 4, 8))
             rows = []
@@ -655,19 +665,21 @@ class _Gen:
         mode = "GL_COMPILE" if self.chance(0.65) or "compile_and_execute" in self.avoid \
             else "GL_COMPILE_AND_EXECUTE"
         g = [("glNewList", (name, mode))]
-        # In GL_COMPILE_AND_EXECUTE, a primitive using an attribute (or a
-        # vertex size) the list's earlier ones did not makes Mesa take the
-        # next command for one between glBegin and glEnd
-        # (KNOWN["cae_format_upgrade"]): such lists draw with one vertex
-        # format, colors and normals at every vertex, and nothing else.
+        # In GL_COMPILE_AND_EXECUTE, an attribute set after a primitive's
+        # first vertex, or one (or a vertex size) the list's earlier
+        # primitives did not use, makes Mesa take the next command for one
+        # between glBegin and glEnd (KNOWN["cae_format_upgrade"]): such lists
+        # set a color and a normal first, then draw with one vertex form,
+        # colors and normals only before the first vertex, and nothing else.
         uniform = mode == "GL_COMPILE_AND_EXECUTE"
+        callees = set()
         self.list_form = self.vertex_call(0.0, 0.0, 0.0)[0]
         if uniform:
             g += [self.color_call(), self.normal_call()]
         for _ in range(self.rng.randint(1, 4)):
             r = self.rng.random()
-            if uniform and (0.65 <= r < 0.72 or r >= 0.8):
-                r = 0.0
+            if uniform and 0.72 <= r < 0.94:
+                r = 0.0  # no arrays, nested calls or quadrics there
             if r < 0.4:
                 g += self.draw_group(in_list="uniform" if uniform else True)
             elif r < 0.55:
@@ -679,7 +691,14 @@ class _Gen:
             elif r < 0.8 and "arrays_in_lists" not in self.avoid:
                 g += self.array_group(in_list=True)
             elif r < 0.88 and self.lists:
-                g.append(("glCallList", (self.pick(sorted(self.lists)),)))
+                # no cycles: a list calling itself twice through another
+                # would run 2^64 times before the nesting limit
+                ok = [m for m in sorted(self.lists) if name not in self.reach(m)]
+                if ok:
+                    m = self.pick(ok)
+                    callees.add(m)
+                    g.append(("glCallList", (m,)))
+                    g += self.after_list()
             elif r < 0.94:
                 g += self.quadric_calls()
             elif self.errors and "list_errors" not in self.avoid:
@@ -691,6 +710,7 @@ class _Gen:
                                     ("glMatrixMode", (BAD,))]))
         g.append(("glEndList", ()))
         self.lists.add(name)
+        self.graph[name] = callees
         if mode == "GL_COMPILE_AND_EXECUTE" or self.chance(0.5):
             if mode == "GL_COMPILE":
                 g.append(("glCallList", (name,)))
@@ -718,7 +738,7 @@ class _Gen:
             base = self.pick((0, 0, 1, 2))
             g = [("glListBase", (base,)),
                  ("glCallLists", ([max(0, self.pick(names) - base) for _ in range(self.rng.randint(1, 3))],))]
-            g.append(("glListBase", (0,)))
+            return g + self.after_list() + [("glListBase", (0,))]
         elif r < 0.88:
             n = self.pick(names)
             g = [("glDeleteLists", (n, self.rng.randint(1, 2))), ("glIsList", (n,))]
@@ -1320,12 +1340,13 @@ def _pred_pop_enable_lights(program):
         for mask, inner in _attrib_blocks(program))
 
 
-_MATERIAL_CHANGERS = ("glMaterial", "glColor", "glCallList", "glDrawArrays", "glDrawElements",
+_MATERIAL_CHANGERS = ("glMaterial", "glCallList", "glDrawArrays", "glDrawElements",
                       "glArrayElement", "glColorMaterial", "glu")
 
 
 def _pred_pop_lighting_materials(program):
-    return any(mask & LIGHTING_BIT and any(n.startswith(_MATERIAL_CHANGERS) for n, _ in inner)
+    return any(mask & LIGHTING_BIT and any(n.startswith(_MATERIAL_CHANGERS) or _is_color(n)
+                                           for n, _ in inner)
                for mask, inner in _attrib_blocks(program))
 
 
@@ -1335,10 +1356,17 @@ def _pred_negative_stride(program):
 
 
 def _list_blocks(program):
+    """(glNewList call, calls compiled, index of glEndList) for each list
+    that really opens (a valid glNewList outside glBegin/glEnd)."""
     calls = _flat(program)
-    out, start = [], None
+    out, start, inside = [], None, False
     for i, (n, a) in enumerate(calls):
-        if n == "glNewList" and start is None:
+        if start is None and n == "glBegin" and a[0] in MODES:
+            inside = True
+        elif start is None and n == "glEnd":
+            inside = False
+        if n == "glNewList" and start is None and not inside and isinstance(a[0], int) and a[0] > 0 \
+                and a[1] in ("GL_COMPILE", "GL_COMPILE_AND_EXECUTE"):
             start = i
         elif n == "glEndList" and start is not None:
             out.append((calls[start], calls[start + 1:i], i))
@@ -1407,7 +1435,8 @@ def _pred_list_current_values(program):
     if not risky:
         return False
     for i, (n, a) in enumerate(calls):
-        if n in ("glCallList", "glCallLists") and not _reset_follows(calls, i):
+        if ((n == "glCallList" and a[0] in risky) or (n == "glCallLists" and a[0])) \
+                and not _reset_follows(calls, i):
             return True
     return False
 
@@ -1421,17 +1450,59 @@ def _reset_follows(calls, i):
 
 def _pred_color_material_copy(program):
     calls = _flat(program)
+    inside = False
     for i, (n, a) in enumerate(calls):
+        if n in ("glBegin", "glEnd"):
+            inside = n == "glBegin" and a[0] in MODES
+        if inside:
+            continue  # an error there, which changes nothing
+        if n == "glColorMaterial" and not (a[0] in ("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK")
+                                           and a[1] in MATERIAL_COLOR_PNAMES):
+            continue
         if (n == "glEnable" and a[0] == "GL_COLOR_MATERIAL") or n == "glColorMaterial":
             if i + 1 >= len(calls) or not calls[i + 1][0].startswith("glColor"):
                 return True
-    return any(any(n == "glColorMaterial" or (n in ("glEnable", "glDisable") and a[0] == "GL_COLOR_MATERIAL")
-                   for n, a in inner) for _, inner in _attrib_blocks(program))
+    return any(_pred_color_material_copy_in(inner) for _, inner in _attrib_blocks(program))
+
+
+def _pred_color_material_copy_in(calls):
+    """A valid color-material change outside glBegin/glEnd among ``calls``."""
+    inside = False
+    for n, a in calls:
+        if n in ("glBegin", "glEnd"):
+            inside = n == "glBegin" and a[0] in MODES
+        elif not inside and ((n == "glColorMaterial" and a[1] in MATERIAL_COLOR_PNAMES)
+                             or (n in ("glEnable", "glDisable") and a[0] == "GL_COLOR_MATERIAL")):
+            return True
+    return False
+
+
+def _array_alphas_max(arg, gltype, stride_elems=None):
+    """Whether every alpha of a size-4 color array is its type's maximum."""
+    try:
+        if arg[0] == "np":
+            rowlen = arg[2][1] if len(arg[2]) > 1 else 4
+            alphas = arg[3][3::rowlen]
+            hi = 1.0 if np.dtype(arg[1]).kind == "f" else np.iinfo(arg[1]).max
+            return all(v == hi for v in alphas)
+        if arg[0] == "packed":
+            for i, (dt, cnt) in enumerate(arg[1]):
+                if cnt == 4 and i < len(arg[1]) - 1 and not (dt == "f4" and i == 0 and len(arg[1]) > 2
+                                                            and arg[1][1][1] == 4):
+                    hi = 255 if dt == "u1" else 1.0
+                    return all(row[i][3] == hi for row in arg[2])
+    except (TypeError, IndexError, ValueError, KeyError):
+        return False
+    return True
 
 
 def _pred_color3_after_color4(program):
     seen4 = False
     for n, a in _flat(program):
+        if n == "glColorPointer" and a[0] == 4 and _array_alphas_max(a[3], a[1]):
+            continue
+        if n == "glInterleavedArrays" and "C4" in str(a[0]) and _array_alphas_max(a[2], None):
+            continue
         if _is_color(n):
             if _color_arity(n) == 4 and _scalar_alpha(n, a) != 1.0:
                 seen4 = True
@@ -1500,16 +1571,19 @@ def _pred_cae_format_upgrade(program):
             continue
         # the list's vertex format so far: attributes set outside primitives,
         # and the first vertex's size
-        known, size, inside = set(), None, False
+        known, size, inside, vertices = set(), None, False, 0
         for n, a in inner:
-            if n in ("glDrawArrays", "glDrawElements", "glCallList", "glCallLists",
-                     "glArrayElement") or n.startswith("glu"):
+            if inside and vertices and _attr_ids(n, a):
+                return True  # an attribute after a vertex
+            if _valid_draw(n, a) or n in ("glCallList", "glCallLists", "glArrayElement") \
+                    or n.startswith("glu"):
                 return True
             if n == "glBegin":
-                inside = True
+                inside, vertices = True, 0
             elif n == "glEnd":
                 inside = False
             elif _vertex_size(n, a):
+                vertices += 1
                 if size is not None and _vertex_size(n, a) != size:
                     return True
                 size = _vertex_size(n, a)
@@ -1528,8 +1602,21 @@ def _pred_list_vertex_size_upgrade(program):
     return False
 
 
-def _pred_list_dangling_attribute(program):
-    for prim in _list_primitives(program):
+def _all_primitives(program):
+    """The calls of each glBegin .. glEnd, immediate or compiled."""
+    prim = None
+    for n, a in _flat(program):
+        if n == "glBegin" and a[0] in MODES:
+            prim = []
+        elif n == "glEnd" and prim is not None:
+            yield prim
+            prim = None
+        elif prim is not None:
+            prim.append((n, a))
+
+
+def _pred_dangling_attribute(program):
+    for prim in _all_primitives(program):
         last_vertex = max([i for i, (n, _) in enumerate(prim)
                            if n.startswith("glVertex") or n == "glArrayElement"], default=-1)
         if any(_attr_kind(n) for n, _ in prim[last_vertex + 1:]):
@@ -1539,8 +1626,16 @@ def _pred_list_dangling_attribute(program):
 
 def _pred_current_after_array_draw(program):
     calls = _flat(program)
-    return any(n in ("glDrawArrays", "glDrawElements") and not _reset_follows(calls, i)
-               for i, (n, _) in enumerate(calls))
+    return any(_valid_draw(n, a) and not _reset_follows(calls, i) for i, (n, a) in enumerate(calls))
+
+
+def _valid_draw(n, a):
+    if n == "glDrawArrays":
+        return a[0] in MODES and isinstance(a[2], int) and a[2] >= 0 and a[1] >= 0
+    if n == "glDrawElements":
+        return a[0] in MODES and a[1] >= 0 and a[2] in ("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT",
+                                                         "GL_UNSIGNED_INT")
+    return False
 
 
 @dataclass
@@ -1580,15 +1675,17 @@ KNOWN = {k.name: k for k in [
           "uninitialized memory", _pred_materialf_vector),
     # Found by this fuzzer; Mesa 22.3 bugs in its display-list compiler
     # (vbo_save), where fixedfunc does what the spec says:
-    Known("cae_format_upgrade", "a GL_COMPILE_AND_EXECUTE list whose primitive uses an "
-          "attribute or a vertex size its earlier ones did not: Mesa then takes the next "
-          "command for one inside glBegin/glEnd (GL_INVALID_OPERATION)", _pred_cae_format_upgrade),
+    Known("cae_format_upgrade", "in a GL_COMPILE_AND_EXECUTE list, an attribute set after a "
+          "primitive's first vertex, or one (or a vertex size) the list's earlier primitives did "
+          "not use: Mesa then takes the next command for one inside glBegin/glEnd and rejects it "
+          "(GL_INVALID_OPERATION)", _pred_cae_format_upgrade),
     Known("list_vertex_size_upgrade", "a list primitive whose vertex size grows (glVertex3f "
           "then glVertex4f), the same as a new attribute in the middle of a strip",
           _pred_list_vertex_size_upgrade),
-    Known("list_dangling_attribute", "a list primitive that sets an attribute after its last "
-          "vertex (or has no vertex): Mesa drops the list's next primitive after a matrix "
-          "change", _pred_list_dangling_attribute),
+    Known("dangling_attribute", "an attribute set after a primitive's last vertex (or in one "
+          "with no vertex): in a list, Mesa drops the list's next primitive after a matrix "
+          "change; in immediate mode, glMaterial(GL_FRONT_AND_BACK) there drops a "
+          "GL_LINE_LOOP's closing segment", _pred_dangling_attribute),
     # Undefined by the spec, so not compared:
     Known("current_after_array_draw", "the current values of enabled arrays are indeterminate "
           "after glDrawArrays/glDrawElements (GL 2.1 section 2.8); Mesa leaves the last "
@@ -1644,14 +1741,17 @@ def problems(program):
         for name, args in group:
             inside = list_begin if listing else begin
             if name == "glNewList":
-                if not begin and not listing:
+                if not begin and not listing and args[1] in ("GL_COMPILE", "GL_COMPILE_AND_EXECUTE") \
+                        and isinstance(args[0], int) and args[0] > 0:
                     listing = True
             elif name == "glEndList":
                 if listing and list_begin:
                     out.add("open glBegin at glEndList")
                 listing = False if not begin else listing
             elif name == "glBegin":
-                if listing:
+                if args[0] not in MODES:
+                    pass  # an error: nothing begins
+                elif listing:
                     list_begin, list_vertices = True, 0
                 elif not begin:
                     begin = True
@@ -1677,7 +1777,47 @@ def problems(program):
             out.add("open glBegin at group end")
         if listing:
             out.add("open list at group end")
+    if _list_work(program) > 20000:
+        out.add("display lists calling each other too often")
     return out
+
+
+def _list_work(program):
+    """About how many list executions the program's glCallList calls make
+    (nesting stops at depth 64, as in Mesa)."""
+    defs, current, total, base = {}, None, 0, 0
+    memo = {}
+
+    def cost(name, depth):
+        if depth >= 64 or name not in defs:
+            return 1
+        key = (name, depth, id(defs[name]))
+        if key not in memo:
+            memo[key] = 1
+            memo[key] = min(10 ** 9, 1 + sum(cost(m, depth + 1) for m in defs[name]))
+        return memo[key]
+
+    for name, args in _flat(program):
+        if name == "glNewList" and current is None and isinstance(args[0], int):
+            current = (args[0], [], args[1])
+        elif name == "glEndList" and current is not None:
+            defs[current[0]] = current[1]
+            memo.clear()
+            if current[2] == "GL_COMPILE_AND_EXECUTE":
+                total += cost(current[0], 0)
+            current = None
+        elif name == "glListBase" and isinstance(args[0], int):
+            base = args[0]
+        elif name in ("glCallList", "glCallLists"):
+            names = [args[0]] if name == "glCallList" else [base + v for v in args[0] if isinstance(v, int)] \
+                if isinstance(args[0], list) else []
+            if current is not None:
+                current[1].extend(names)
+            else:
+                total += sum(cost(n, 1) for n in names if isinstance(n, int))
+        if total > 10 ** 6:
+            break
+    return total
 
 
 def _check_arrays(name, args, counts, enabled, stack, out):
@@ -1752,8 +1892,11 @@ class Finding:
 class Fuzzer:
     """Workers for Mesa and the fixedfunc backends; runs and compares."""
 
-    def __init__(self, backends=("egl", "osmesa"), timeout=60.0, pixel_threshold=0):
+    def __init__(self, backends=("egl", "osmesa"), timeout=60.0, pixel_threshold=0, mutate=None):
+        """``mutate(program)``, when given, changes what the fixedfunc sides
+        run (the fuzzer's own tests plant divergences with it)."""
         self.backends = tuple(backends)
+        self.mutate = mutate
         self.workers = {side: Worker(side, timeout) for side in ("mesa",) + self.backends}
         self.pixel_threshold = pixel_threshold
         self.runs = 0
@@ -1772,7 +1915,8 @@ class Fuzzer:
         """{side: record}, the sides running in parallel."""
         sides = ("mesa",) + tuple(backends or self.backends)
         for side in sides:
-            self.workers[side].send(program, checking)
+            mine = program if side == "mesa" or self.mutate is None else self.mutate(program)
+            self.workers[side].send(mine, checking)
         self.runs += 1
         return {side: self.workers[side].receive() for side in sides}
 
@@ -1800,8 +1944,10 @@ class Fuzzer:
             found.append(f)
         return found
 
-    def shrink(self, program, kind, backend, checking="on", deadline=None, max_runs=600):
-        """The smallest program found that still shows divergence ``kind``."""
+    def shrink(self, program, kind, backend, checking="on", deadline=None, max_runs=600,
+               anywhere=False):
+        """The smallest program found that still shows divergence ``kind``
+        first (``anywhere``: among its divergences)."""
         base_problems = problems(program)
         base_known = set(known_deviations(program))
         runs = [0]
@@ -1815,6 +1961,8 @@ class Fuzzer:
                 return None  # do not wander into a documented deviation
             runs[0] += 1
             divs = self.divergences(p, checking, (backend,)).get(backend, [])
+            if anywhere:
+                return divs if any(d.kind == kind for d in divs) else None
             return divs if divs and divs[0].kind == kind else None
 
         best = [list(map(list, program))]
@@ -1870,8 +2018,10 @@ class Fuzzer:
         # 2. merge all groups into one (a shorter repro), if that still holds
         if len(best[0]) > 1 and checking == "on":
             attempt([[c for g in best[0] for c in g]])
-        # 3. simpler arguments
-        for gi in range(len(best[0])):
+        # 3. simpler arguments; not for pixel divergences, where round
+        # coordinates put edges on pixel boundaries and the shrinker would
+        # drift into rounding ties
+        for gi in range(len(best[0]) if kind != ("pixels",) else 0):
             for ci in range(len(best[0][gi])):
                 name, args = best[0][gi][ci]
                 for ai, a in enumerate(args):

@@ -1,0 +1,213 @@
+"""Random legacy GL programs give what Mesa gives (issue [4]), and the
+fuzzer that checks it can tell when they do not.
+
+The seeded runs use fixedfunc/fuzz.py: each program runs on Mesa and on a
+fixedfunc backend in worker processes; per-call errors, query results, the
+final state and the pixels must agree.  A divergence fails the test with the
+shrunk, standalone repro of every failing seed.  ``python3 tools/fuzz.py``
+runs the same fuzzer for longer.
+"""
+import pickle
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from fixedfunc import fuzz
+
+ROOT = Path(__file__).resolve().parent.parent
+# Fixed seeds: checking on (per-call errors, PyOpenGL's timing) and off
+# (glGetError at each group's end).  Together about 25 s on 2 cores.
+SEEDS = {"on": range(0, 60), "off": range(1000, 1025)}
+# Pixels may differ by 1/255: llvmpipe interpolates colors in the core
+# profile with slightly different rounding than in Mesa's own fixed-function
+# path (perspective-correct colors, w != 1).  Anything more is a divergence.
+PIXEL_THRESHOLD = 1
+SHRINK_SECONDS = 60  # per test, for all its failing seeds together
+
+
+@pytest.fixture(scope="module")
+def fuzzer():
+    with fuzz.Fuzzer(("egl", "osmesa"), pixel_threshold=PIXEL_THRESHOLD) as fz:
+        yield fz
+
+
+@pytest.mark.parametrize("checking", sorted(SEEDS))
+@pytest.mark.parametrize("backend", ["egl", "osmesa"])
+def test_random_programs_match_mesa(fuzzer, backend, checking):
+    failures = []
+    deadline = time.monotonic() + SHRINK_SECONDS
+    for seed in SEEDS[checking]:
+        program = fuzz.generate(seed)
+        divs = fuzzer.divergences(program, checking, (backend,)).get(backend)
+        if not divs:
+            continue
+        f = fuzz.Finding(seed, backend, checking, program, divs, fuzz.known_deviations(program))
+        if time.monotonic() < deadline:
+            f.shrunk, f.shrunk_divergences = fuzzer.shrink(program, divs[0].kind, backend, checking,
+                                                           deadline=deadline, max_runs=300)
+            f.known = fuzz.known_deviations(f.shrunk)
+        failures.append(f)
+    if failures:
+        summary = ", ".join(f"{f.seed} ({fuzz.kind_name(f.primary.kind)})" for f in failures)
+        pytest.fail(f"{len(failures)} of {len(SEEDS[checking])} seeds diverge from Mesa on "
+                    f"{backend}, checking {checking}: {summary}\n\n"
+                    + "\n\n".join(fuzz.describe(f) for f in failures), pytrace=False)
+
+
+# -- the fuzzer itself ----------------------------------------------------------
+CLEAN = [[("glColor3f", (1.0, 0.5, 0.25)), ("glBegin", ("GL_TRIANGLES",)),
+          ("glVertex2f", (-0.61, -0.53)), ("glVertex2f", (0.57, -0.49)), ("glVertex2f", (0.03, 0.71)),
+          ("glEnd", ())],
+         [("glGetFloatv", ("GL_CURRENT_COLOR",)), ("glIsEnabled", ("GL_LIGHTING",))]]
+
+
+def test_detects_a_different_program(fuzzer):
+    """Mesa running one program and fixedfunc another must diverge, in the
+    pixels, the state and the queries (a comparison that cannot fail would
+    prove nothing)."""
+    other = [[("glColor3f", (0.0, 0.5, 0.25))] + CLEAN[0][1:], CLEAN[1]]
+    mesa = fuzzer.workers["mesa"].run(CLEAN)
+    ff = fuzzer.workers["egl"].run(other)
+    kinds = {d.kind for d in fuzz.compare(CLEAN, mesa, ff)}
+    assert ("pixels",) in kinds
+    assert ("state", "glGetFloatv(GL_CURRENT_COLOR)") in kinds
+    assert ("query", "glGetFloatv", "GL_CURRENT_COLOR") in kinds
+    # ...and the same program does not
+    assert fuzz.compare(CLEAN, mesa, fuzzer.workers["egl"].run(CLEAN)) == []
+
+
+def test_detects_error_timing_and_exceptions(fuzzer):
+    program = [[("glPopMatrix", ())], [("glEnable", ("GL_DEPTH_TEST",))]]
+    mesa = fuzzer.workers["mesa"].run(program)
+    assert mesa["calls"][0] == [("err", 0x0504)]
+    ff = fuzzer.workers["egl"].run([[("glPushMatrix", ())], program[1]])
+    [d] = [d for d in fuzz.compare(program, mesa, ff) if d.kind[0] == "error"]
+    assert d.kind == ("error", "glPopMatrix", 0x0504, 0) and d.where.startswith("group 0, call 0")
+    # A Python exception on one side is a divergence too.
+    bad = [[("glVertexPointer", (3, "GL_FLOAT", 0, ("np", "f4", [2, 3], [0.0] * 6))),
+            ("glEnableClientState", ("GL_VERTEX_ARRAY",)), ("glDrawArrays", ("GL_POINTS", 0, 5))]]
+    assert "arrays" in fuzz.problems(bad)  # the generator never reads out of bounds
+    ff = fuzzer.workers["egl"].run(bad)
+    assert ff["calls"][0][2][:2] == ("exc", "IndexError")
+    divs = fuzz.compare(bad, {**ff, "calls": [[("ok", None)] * 3]}, ff)
+    assert divs[0].kind == ("exception", "glDrawArrays", "fixedfunc", "IndexError")
+
+
+def test_checking_off_compares_group_errors(fuzzer):
+    program = [[("glEnable", (fuzz.BAD,)), ("glPopMatrix", ())], [("glGetError", ())]]
+    mesa = fuzzer.workers["mesa"].run(program, "off")
+    ff = fuzzer.workers["egl"].run(program, "off")
+    assert mesa["group_errors"] == [0x0500, 0] == ff["group_errors"]
+    assert ff["calls"][0] == [("ok", None), ("ok", None)]  # nothing raised
+    assert fuzz.compare(program, mesa, ff, "off") == []
+    ff = fuzzer.workers["egl"].run([[("glPopMatrix", ())], program[1]], "off")
+    assert [d.kind for d in fuzz.compare(program, mesa, ff, "off")][0] == ("group_error", 0x0500, 0x0504)
+
+
+def test_shrinker_reduces_a_planted_divergence():
+    """fixedfunc runs glPointSize(2) where the program says glPointSize(3):
+    the shrinker must find that one call in a big random program."""
+    planted = ("glPointSize", (3.0,))
+
+    def mutate(program):
+        return [[("glPointSize", (2.0,)) if c == planted else c for c in g] for g in program]
+
+    program = fuzz.generate(7, groups=12, avoid=fuzz.FEATURES)
+    program.insert(len(program) // 2, [planted])
+    with fuzz.Fuzzer(("egl",), mutate=mutate) as fz:
+        divs = fz.divergences(program)["egl"]
+        kind = ("state", "glGetFloatv(GL_POINT_SIZE)")
+        assert kind in [d.kind for d in divs]
+        shrunk, shrunk_divs = fz.shrink(program, kind, "egl", anywhere=True)
+    assert [c for g in shrunk for c in g] == [planted]
+    assert shrunk_divs[0].kind == kind
+    script = fuzz.repro(shrunk, shrunk_divs, "egl")
+    assert "gl.glPointSize(3.0)" in script and "GL_POINT_SIZE" in script
+
+
+def test_repro_script_runs_on_both_sides(tmp_path):
+    script = tmp_path / "repro.py"
+    script.write_text(fuzz.repro(CLEAN, title="clean"))
+    out = subprocess.run([sys.executable, str(script), "egl"], capture_output=True, text=True,
+                         cwd=ROOT, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip().splitlines()[-1] == "no divergence"
+
+
+def test_a_worker_that_dies_is_restarted(fuzzer):
+    worker = fuzzer.workers["egl"]
+    worker.run(CLEAN)
+    worker.proc.kill()
+    worker.proc.join()
+    before = worker.restarts
+    res = worker.run(CLEAN)
+    assert "calls" in res and worker.restarts == before + 1
+    # a worker that dies during a program is reported as a crash
+    worker.send(CLEAN, "on")
+    worker.proc.kill()
+    assert "crash" in worker.receive()
+
+
+def test_programs_are_plain_data():
+    for seed in range(20):
+        program = fuzz.generate(seed)
+        assert pickle.loads(pickle.dumps(program)) == program
+        assert eval(repr(program)) == program  # noqa: S307 - our own data
+
+
+def test_generator_steers_around_known_deviations():
+    for seed in range(300):
+        program = fuzz.generate(seed)
+        assert fuzz.known_deviations(program) == [], seed
+        assert fuzz.problems(program) == set(), seed
+
+
+# One program per KNOWN entry that shows it: the predicates must fire there.
+KNOWN_EXAMPLES = {
+    "adjacency_modes": [[("glBegin", (10,)), ("glEnd", ())]],
+    "color_material_back": [[("glColorMaterial", ("GL_BACK", "GL_DIFFUSE")), ("glColor3f", (1, 0, 0))]],
+    "pop_enable_lights": [[("glPushAttrib", (0x2000,)), ("glEnable", ("GL_LIGHT1",)), ("glPopAttrib", ())]],
+    "negative_stride": [[("glVertexPointer", (3, "GL_FLOAT", -4, ("np", "f4", [3], [0, 0, 0])))]],
+    "list_new_attribute_mid_strip": [[
+        ("glNewList", (1, "GL_COMPILE")), ("glBegin", ("GL_TRIANGLE_STRIP",)),
+        ("glVertex2f", (0, 0)), ("glColor3f", (1, 0, 0)), ("glVertex2f", (1, 0)),
+        ("glVertex2f", (0, 1)), ("glEnd", ()), ("glEndList", ())]],
+    "glu_uninitialized_normals": [[("gluQuadricDrawStyle", (("Q", 0), "GLU_SILHOUETTE")),
+                                   ("gluSphere", (("Q", 0), 0.5, 8, 4))]],
+    "color_material_copy": [[("glEnable", ("GL_COLOR_MATERIAL",)), ("glBegin", ("GL_POINTS",)),
+                             ("glVertex2f", (0, 0)), ("glEnd", ())]],
+    "pop_lighting_materials": [[("glPushAttrib", (0x40,)),
+                                ("glMaterialfv", ("GL_FRONT", "GL_DIFFUSE", [1, 0, 0, 1])),
+                                ("glPopAttrib", ())]],
+    "color3_after_color4": [[("glColor4f", (1, 0, 0, 0.5)), ("glColor3f", (0, 1, 0))]],
+    "list_current_values": [[
+        ("glNewList", (1, "GL_COMPILE")), ("glBegin", ("GL_POINTS",)), ("glColor3f", (1, 0, 0)),
+        ("glVertex2f", (0, 0)), ("glEnd", ()), ("glEndList", ()), ("glCallList", (1,))]],
+    "materialf_vector_pname": [[("glMaterialf", ("GL_FRONT", "GL_DIFFUSE", 0.5))]],
+    "cae_format_upgrade": [[
+        ("glNewList", (1, "GL_COMPILE_AND_EXECUTE")), ("glBegin", ("GL_LINES",)),
+        ("glVertex2f", (0, 0)), ("glNormal3f", (0, 1, 0)), ("glVertex2f", (1, 0)), ("glEnd", ()),
+        ("glShadeModel", ("GL_FLAT",)), ("glEndList", ())]],
+    "list_vertex_size_upgrade": [[
+        ("glNewList", (1, "GL_COMPILE")), ("glBegin", ("GL_LINES",)), ("glVertex2f", (0, 0)),
+        ("glVertex4f", (1, 0, 0, 1)), ("glEnd", ()), ("glEndList", ())]],
+    "dangling_attribute": [[("glBegin", ("GL_LINE_LOOP",)), ("glVertex2f", (0, 0)),
+                            ("glVertex2f", (0.5, 0)), ("glVertex2f", (0, 0.5)),
+                            ("glMaterialf", ("GL_FRONT_AND_BACK", "GL_SHININESS", 5.0)), ("glEnd", ())]],
+    "current_after_array_draw": [[
+        ("glVertexPointer", (2, "GL_FLOAT", 0, ("np", "f4", [3, 2], [0] * 6))),
+        ("glEnableClientState", ("GL_VERTEX_ARRAY",)), ("glDrawArrays", ("GL_POINTS", 0, 3))]],
+}
+
+
+def test_every_known_deviation_has_an_example():
+    assert sorted(KNOWN_EXAMPLES) == sorted(fuzz.KNOWN)
+
+
+@pytest.mark.parametrize("name", sorted(KNOWN_EXAMPLES))
+def test_known_deviation_predicates(name):
+    assert name in fuzz.known_deviations(KNOWN_EXAMPLES[name])
+    assert fuzz.KNOWN[name].reason
