@@ -706,7 +706,8 @@ class _Gen:
                                     ("glNewList", (name + 1, "GL_COMPILE")),
                                     ("glLightf", ("GL_LIGHT0", "GL_SPOT_CUTOFF", 95.0)),
                                     ("glDrawArrays", ("GL_TRIANGLES", 0, -1)),
-                                    ("glBegin", (BAD,)), ("glEnd", ()),
+                                    # (no lone glBegin: KNOWN["pyopengl_compiled_begin"])
+                                    ("glEnd", ()),
                                     ("glMatrixMode", (BAD,))]))
         g.append(("glEndList", ()))
         self.lists.add(name)
@@ -1051,7 +1052,8 @@ def execute(gl, glu, program, checking="on", mesa=False, width=WIDTH, height=HEI
                 out.append(("exc", type(exc).__name__, str(exc)[:300]))
         if off:
             if mesa:
-                group_errors.append(first or 0)
+                # what PyOpenGL did not read (its checks were suspended)
+                group_errors.append(first or int(gl.glGetError()))
             else:
                 group_errors.append(int(gl.glGetError()))
                 fixedfunc.ERROR_CHECKING = True
@@ -1088,12 +1090,23 @@ def run_local(side, program, checking="on", width=WIDTH, height=HEIGHT):
     from . import testing
     if side == "mesa":
         def fn(gl, glu):
+            _resume_pyopengl_checking()
             testing._prepare_mesa(gl, width, height)
             return execute(gl, glu, program, checking, mesa=True, width=width, height=height)
         return testing.run_mesa(fn, width, height)
     return testing.run_fixedfunc(
         lambda gl, glu: execute(gl, glu, program, checking, width=width, height=height),
         side, width, height)
+
+
+def _resume_pyopengl_checking():
+    """PyOpenGL suspends its error checks from a glBegin to the next glEnd,
+    in a flag of the process, not of the context: a glBegin compiled into a
+    list without its glEnd leaves them off for the programs that follow."""
+    from OpenGL.GL import exceptional
+    if hasattr(exceptional, "_block_checking"):
+        exceptional._block_checking("onEnd")
+        exceptional._suspend_c_checking(False)
 
 
 def _prepare_process(side):
@@ -1615,6 +1628,19 @@ def _all_primitives(program):
             prim.append((n, a))
 
 
+def _pred_pyopengl_compiled_begin(program):
+    for _, inner, _ in _list_blocks(program):
+        depth = 0
+        for n, a in inner:
+            if n == "glBegin":
+                depth = 1
+            elif n == "glEnd":
+                depth = 0
+        if depth:
+            return True
+    return False
+
+
 def _pred_dangling_attribute(program):
     for prim in _all_primitives(program):
         last_vertex = max([i for i, (n, _) in enumerate(prim)
@@ -1686,6 +1712,10 @@ KNOWN = {k.name: k for k in [
           "with no vertex): in a list, Mesa drops the list's next primitive after a matrix "
           "change; in immediate mode, glMaterial(GL_FRONT_AND_BACK) there drops a "
           "GL_LINE_LOOP's closing segment", _pred_dangling_attribute),
+    # PyOpenGL's bookkeeping, not GL's:
+    Known("pyopengl_compiled_begin", "a list that compiles a glBegin without its glEnd: PyOpenGL "
+          "suspends its error checks at any glBegin, compiled or not, until the next glEnd, so "
+          "Mesa's errors surface there (or never)", _pred_pyopengl_compiled_begin),
     # Undefined by the spec, so not compared:
     Known("current_after_array_draw", "the current values of enabled arrays are indeterminate "
           "after glDrawArrays/glDrawElements (GL 2.1 section 2.8); Mesa leaves the last "

@@ -197,6 +197,8 @@ KNOWN_EXAMPLES = {
     "dangling_attribute": [[("glBegin", ("GL_LINE_LOOP",)), ("glVertex2f", (0, 0)),
                             ("glVertex2f", (0.5, 0)), ("glVertex2f", (0, 0.5)),
                             ("glMaterialf", ("GL_FRONT_AND_BACK", "GL_SHININESS", 5.0)), ("glEnd", ())]],
+    "pyopengl_compiled_begin": [[("glNewList", (1, "GL_COMPILE")), ("glBegin", ("GL_POINTS",)),
+                                 ("glEndList", ())]],
     "current_after_array_draw": [[
         ("glVertexPointer", (2, "GL_FLOAT", 0, ("np", "f4", [3, 2], [0] * 6))),
         ("glEnableClientState", ("GL_VERTEX_ARRAY",)), ("glDrawArrays", ("GL_POINTS", 0, 3))]],
