@@ -91,13 +91,18 @@ class Light:
         return self.attenuation != (1.0, 0.0, 0.0)
 
 
+_F02, _F08 = _f32(0.2), _f32(0.8)
+
+
 class Material:
     __slots__ = ("props", "color_indexes")
 
     def __init__(self):
         # GL 2.1 table 6.12, indexed by EMISSION, AMBIENT, DIFFUSE, SPECULAR,
         # SHININESS (shininess is a 1-tuple).
-        self.props = [(0.0, 0.0, 0.0, 1.0), (0.2, 0.2, 0.2, 1.0), (0.8, 0.8, 0.8, 1.0),
+        # GLfloat state: 0.2 and 0.8 are the float32 values (glGetDoublev
+        # shows 0.20000000298...).
+        self.props = [(0.0, 0.0, 0.0, 1.0), (_F02, _F02, _F02, 1.0), (_F08, _F08, _F08, 1.0),
                       (0.0, 0.0, 0.0, 1.0), (0.0,)]
         self.color_indexes = (0.0, 1.0, 1.0)
 
@@ -115,7 +120,7 @@ class LightingState:
         self.state = state  # for errors, the modelview and the current color
         self.lights = [Light(i) for i in range(MAX_LIGHTS)]
         self.materials = [Material(), Material()]  # front, back
-        self.model_ambient = (0.2, 0.2, 0.2, 1.0)
+        self.model_ambient = (_F02, _F02, _F02, 1.0)
         self.local_viewer = False
         self.two_side = False
         self.color_control = GL_SINGLE_COLOR

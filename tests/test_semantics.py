@@ -355,3 +355,13 @@ def test_integer_light_and_material_colors_convert_as_mesa_does(backend):
                         gl.glGetFloatv(gl.GL_LIGHT_MODEL_AMBIENT).tolist()))
         return out
     assert testing.run_fixedfunc(fn, backend) == testing.run_mesa(fn)
+
+
+def test_float_defaults_are_float32_state(backend):
+    """0.2 and 0.8 defaults are GLfloat values: glGetDoublev shows 0.2000000029."""
+    def fn(gl, glu):
+        return [gl.glGetDoublev(gl.GL_LIGHT_MODEL_AMBIENT).tolist(),
+                gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT).tolist(),
+                gl.glGetMaterialiv(gl.GL_BACK, gl.GL_DIFFUSE).tolist(),
+                gl.glGetIntegerv(gl.GL_LIGHT_MODEL_AMBIENT).tolist()]
+    assert testing.run_fixedfunc(fn, backend) == testing.run_mesa(fn)
