@@ -417,10 +417,6 @@ class _Gen:
             cap = self.pick(CAPS)
             on = self.chance(0.7)
             out.append(("glEnable" if on else "glDisable", (cap,)))
-            if cap == "GL_COLOR_MATERIAL":
-                # fixedfunc copies the current color into the material at
-                # once, Mesa at the next glColor (KNOWN["color_material_copy"]).
-                out.append(self.color_call())
         return out
 
     def light_calls(self):
@@ -1461,35 +1457,6 @@ def _reset_follows(calls, i):
             and nxt[2].startswith("glTexCoord") and nxt[3].startswith("glEdgeFlag"))
 
 
-def _pred_color_material_copy(program):
-    calls = _flat(program)
-    inside = False
-    for i, (n, a) in enumerate(calls):
-        if n in ("glBegin", "glEnd"):
-            inside = n == "glBegin" and a[0] in MODES
-        if inside:
-            continue  # an error there, which changes nothing
-        if n == "glColorMaterial" and not (a[0] in ("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK")
-                                           and a[1] in MATERIAL_COLOR_PNAMES):
-            continue
-        if (n == "glEnable" and a[0] == "GL_COLOR_MATERIAL") or n == "glColorMaterial":
-            if i + 1 >= len(calls) or not calls[i + 1][0].startswith("glColor"):
-                return True
-    return any(_pred_color_material_copy_in(inner) for _, inner in _attrib_blocks(program))
-
-
-def _pred_color_material_copy_in(calls):
-    """A valid color-material change outside glBegin/glEnd among ``calls``."""
-    inside = False
-    for n, a in calls:
-        if n in ("glBegin", "glEnd"):
-            inside = n == "glBegin" and a[0] in MODES
-        elif not inside and ((n == "glColorMaterial" and a[1] in MATERIAL_COLOR_PNAMES)
-                             or (n in ("glEnable", "glDisable") and a[0] == "GL_COLOR_MATERIAL")):
-            return True
-    return False
-
-
 def _array_alphas_max(arg, gltype, stride_elems=None):
     """Whether every alpha of a size-4 color array is its type's maximum."""
     try:
@@ -1688,9 +1655,6 @@ KNOWN = {k.name: k for k in [
           "strip: Mesa drops a triangle there", _pred_list_mid_strip),
     Known("glu_uninitialized_normals", "libGLU reads normals it never computed (flat normals "
           "with the point style; silhouettes of spheres and cylinders)", _pred_glu_normals),
-    Known("color_material_copy", "glEnable(GL_COLOR_MATERIAL) / glColorMaterial copy the "
-          "current color into the material at once; Mesa waits for the next glColor",
-          _pred_color_material_copy),
     Known("pop_lighting_materials", "glPopAttrib(GL_LIGHTING_BIT) restores the materials; "
           "Mesa 22.3 does not", _pred_pop_lighting_materials),
     Known("color3_after_color4", "glColor3 after glColor4 keeps the earlier alpha in some "

@@ -157,3 +157,152 @@ def test_three_vertex_quads_in_a_list_draw_nothing(backend, mode):
     actual = testing.run_fixedfunc(_timeline(listed), backend, 32, 32)[2]
     testing.assert_images_match(expected, actual, f"three-vertex-{mode}-{backend}",
                                 max_off_fraction=0, off_threshold=0, max_mean=1e-9)
+
+
+# -- Mesa's display-list compiler (vbo_save), found by the fuzzer ----------------------
+def _lines_list(mode, call):
+    """A list whose primitive sets a normal only after its first vertex."""
+    def fn(gl, glu):
+        from OpenGL.error import GLError as PyGLError
+        import fixedfunc
+        out = []
+        gl.glNewList(1, getattr(gl, mode))
+        gl.glBegin(gl.GL_LINES)
+        gl.glColor3f(1.0, 0.5, 0.0)
+        gl.glVertex2f(-0.9, -0.5)
+        gl.glNormal3f(0, 1, 0)
+        gl.glVertex2f(0.9, 0.5)
+        gl.glEnd()
+        try:
+            gl.glShadeModel(gl.GL_FLAT)
+            out.append(None)
+        except (PyGLError, fixedfunc.GLError) as exc:
+            out.append(int(exc.err))
+        gl.glEndList()
+        if call:
+            gl.glCallList(1)
+        out.append(int(gl.glGetIntegerv(gl.GL_SHADE_MODEL)))
+        return out
+    return fn
+
+
+def test_compile_and_execute_with_a_new_attribute_mid_primitive(backend):
+    """GL_COMPILE_AND_EXECUTE runs each command as it is compiled.  Mesa 22.3,
+    when a primitive of such a list sets an attribute after its first vertex
+    (or one, or a vertex size, its earlier primitives did not use), takes the
+    next command for one inside glBegin/glEnd and rejects it.  The reference
+    compiles the same list with GL_COMPILE and calls it."""
+    assert testing.run_mesa(_lines_list("GL_COMPILE_AND_EXECUTE", False)) == [0x0502, 0x1D01]
+    expected = testing.run_mesa(_lines_list("GL_COMPILE", True))
+    assert expected == [None, 0x1D00]
+    assert testing.run_fixedfunc(_lines_list("GL_COMPILE_AND_EXECUTE", False), backend) == expected
+    testing.assert_images_match(
+        testing.render_mesa(_lines_list("GL_COMPILE", True), 32, 32),
+        testing.render_fixedfunc(_lines_list("GL_COMPILE_AND_EXECUTE", False), 32, 32, backend),
+        f"cae-new-attribute-{backend}", max_off_fraction=0, off_threshold=0, max_mean=1e-9)
+
+
+def _dangling(inside):
+    """A color set in a primitive with no vertex, then a matrix change and
+    a triangle, all in a list."""
+    def scene(gl, glu):
+        gl.glNewList(2, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_LINE_LOOP)
+        if inside:
+            gl.glColor4f(0.4, 0.7, 0.8, 0.8)
+        gl.glEnd()
+        if not inside:
+            gl.glColor4f(0.4, 0.7, 0.8, 0.8)
+        gl.glRotatef(-42, 1, 0, 1)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glVertex2f(-0.5, -0.5)
+        gl.glVertex2f(0.5, -0.5)
+        gl.glVertex2f(0.0, 0.5)
+        gl.glEnd()
+        gl.glEndList()
+        gl.glCallList(2)
+        return gl.glGetFloatv(gl.GL_CURRENT_COLOR).tolist()
+    return scene
+
+
+def test_attribute_in_an_empty_list_primitive_is_current(backend):
+    """An attribute between glBegin and glEnd sets the current value, vertex
+    or not (GL 2.1 section 2.7).  In a list, Mesa 22.3 leaves garbage as the
+    current color there (and draws the next primitive with it) once a matrix
+    change follows; the reference sets the color outside the primitive."""
+    buggy = testing.run_mesa(_dangling(True))
+    expected = testing.run_mesa(_dangling(False))
+    assert buggy != expected
+    assert testing.run_fixedfunc(_dangling(True), backend) == expected
+    testing.assert_images_match(
+        testing.render_mesa(_dangling(False), 32, 32),
+        testing.render_fixedfunc(_dangling(True), 32, 32, backend),
+        f"dangling-attribute-{backend}", max_off_fraction=0, off_threshold=0, max_mean=1e-9)
+
+
+def _line_loop(material_inside):
+    def scene(gl, glu):
+        gl.glBegin(gl.GL_LINE_LOOP)
+        gl.glVertex2f(-0.038, 0.826)
+        gl.glVertex2f(0.787, -0.195)
+        gl.glVertex2f(-0.253, 0.387)
+        if material_inside:
+            gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 22.7)
+        gl.glEnd()
+        if not material_inside:
+            gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 22.7)
+    return scene
+
+
+def test_material_after_the_last_vertex_keeps_the_line_loop_closed(backend):
+    """Mesa 22.3 drops a GL_LINE_LOOP's closing segment when
+    glMaterial(GL_FRONT_AND_BACK, ...) follows its last vertex; the reference
+    calls glMaterial after glEnd (no vertex follows it either way)."""
+    buggy = testing.render_mesa(_line_loop(True), 32, 32)
+    expected = testing.render_mesa(_line_loop(False), 32, 32)
+    assert (buggy != expected).any()
+    testing.assert_images_match(expected, testing.render_fixedfunc(_line_loop(True), 32, 32, backend),
+                                f"line-loop-material-{backend}", max_off_fraction=0,
+                                off_threshold=0, max_mean=1e-9)
+
+
+def _list_color(reset_after):
+    """A color before a matrix change and a primitive that sets another."""
+    def scene(gl, glu):
+        gl.glNewList(7, gl.GL_COMPILE)
+        gl.glColor3f(0.16, 0.22, 0.45)
+        gl.glPushMatrix()
+        gl.glTranslatef(0.0, 0.0, 0.0)
+        gl.glBegin(gl.GL_TRIANGLE_FAN)
+        gl.glColor4f(0.8, 0.1, 0.25, 1.0)
+        gl.glVertex2f(-0.9, -0.9)
+        gl.glVertex2f(0.0, -0.9)
+        gl.glVertex2f(-0.45, 0.0)
+        gl.glEnd()
+        gl.glPopMatrix()
+        gl.glEndList()
+        gl.glCallList(7)
+        if reset_after:
+            gl.glColor4f(0.8, 0.1, 0.25, 1.0)
+        # Drawn with the current color: the primitive's last one.
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glVertex2f(0.1, 0.1)
+        gl.glVertex2f(0.9, 0.1)
+        gl.glVertex2f(0.5, 0.9)
+        gl.glEnd()
+        return gl.glGetFloatv(gl.GL_CURRENT_COLOR).tolist()
+    return scene
+
+
+def test_current_values_set_in_a_list_primitive_last(backend):
+    """After a list, the current values are the last ones it set.  Mesa 22.3
+    reverts to a color the list set before a matrix change and its primitive;
+    the reference sets the primitive's color again after the call."""
+    buggy = testing.run_mesa(_list_color(False))
+    expected = testing.run_mesa(_list_color(True))
+    assert buggy != expected
+    assert testing.run_fixedfunc(_list_color(False), backend) == expected
+    testing.assert_images_match(
+        testing.render_mesa(_list_color(True), 32, 32),
+        testing.render_fixedfunc(_list_color(False), 32, 32, backend),
+        f"list-current-values-{backend}", max_off_fraction=0, off_threshold=0, max_mean=1e-9)

@@ -177,8 +177,6 @@ KNOWN_EXAMPLES = {
         ("glVertex2f", (0, 1)), ("glEnd", ()), ("glEndList", ())]],
     "glu_uninitialized_normals": [[("gluQuadricDrawStyle", (("Q", 0), "GLU_SILHOUETTE")),
                                    ("gluSphere", (("Q", 0), 0.5, 8, 4))]],
-    "color_material_copy": [[("glEnable", ("GL_COLOR_MATERIAL",)), ("glBegin", ("GL_POINTS",)),
-                             ("glVertex2f", (0, 0)), ("glEnd", ())]],
     "pop_lighting_materials": [[("glPushAttrib", (0x40,)),
                                 ("glMaterialfv", ("GL_FRONT", "GL_DIFFUSE", [1, 0, 0, 1])),
                                 ("glPopAttrib", ())]],
