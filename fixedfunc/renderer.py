@@ -25,11 +25,27 @@ GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT = 0x4000, 0x0100
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2}
 
 
+def point_xform(viewport, frame_height):
+    """Mesa's viewport transform for a window-system frame (y down), as the
+    point shader reads it: scale x, translate x, scale y, translate y.
+
+    _mesa_get_viewport_xform gives scale (w/2, h/2) and translation
+    (x + w/2, y + h/2); st_atom_viewport flips y for a window (Y_0_TOP):
+    scale -h/2, translation frame height - (y + h/2).  All exact in float.
+    """
+    x, y, w, h = viewport
+    half_w, half_h = 0.5 * w, 0.5 * h
+    return struct.pack("4f", half_w, half_w + x, -half_h, frame_height - (half_h + y))
+
+
 class Renderer:
     def __init__(self, mgl, raw, state):
         self.mgl = mgl
         self.raw = raw
         self.state = state
+        # The frame's height: Mesa draws into a window with y flipped, and
+        # points land where that arithmetic puts them (point_xform).
+        self.frame_width, self.frame_height = state.viewport[2:]
         self.asm = state.asm
         self.programs = ProgramCache(mgl)
         self.vbo = mgl.buffer(reserve=1 << 16, dynamic=True)
@@ -53,6 +69,7 @@ class Renderer:
         self._matrices_for = None
         self._matrices = {}
         self._lights_for = self._materials_for = None
+        self._point_for, self._point_values = None, {}
         self._lights = self._materials = {}
         self._init_gl()
 
@@ -293,15 +310,33 @@ class Renderer:
             for name, data in self._materials.items():
                 program.set(name, lt.material_serial, data)
         if key.points:
-            program.set("u_viewport", s.viewport, struct.pack("4f", *s.viewport))
-            program.set("u_point_size", s.point_size_int, struct.pack("f", s.point_size_int))
+            if self._point_for != (s.viewport, s.point_size_int):
+                native = self._point_viewport()
+                self._point_for = (s.viewport, s.point_size_int)
+                self._point_values = {
+                    "u_viewport": struct.pack("4f", *native),
+                    "u_point_xform": point_xform(s.viewport, self.frame_height),
+                    "u_point": struct.pack("2f", s.point_size_int, self.frame_height)}
+            for name, data in self._point_values.items():
+                program.set(name, self._point_for, data)
         if key.unfilled:
             program.set("u_face_mask", face_mask, struct.pack("i", face_mask))
             ccw = int(s.front_face == GL_CCW)
             program.set("u_front_ccw", ccw, struct.pack("i", ccw))
 
+    def _point_viewport(self):
+        """The native viewport of point draws: the frame and a margin wider
+        than a point, so that core GL never clips a snapped point that Mesa
+        draws (see point_pars_vertex.glsl)."""
+        m = int(self.state.point_size_int) + 2
+        return (-m, -m, self.frame_width + 2 * m, self.frame_height + 2 * m)
+
     def _draw(self, key, cls, source, provoking_last, unfilled, face_mask=0):
         program = self.programs.get(key)
+        # Point passes draw under their own viewport; the other passes of the
+        # same draw (glPolygonMode(GL_FRONT, GL_POINT)) under the GL one.
+        viewport = self._point_viewport() if key.points else self.state.viewport
+        self._set("viewport", viewport, lambda v: self.raw.glViewport(*v))
         vao, count, present = source.bind(self, program, provoking_last, unfilled)
         self._upload(program, key, face_mask)
         self._constants(program, present)

@@ -9,7 +9,7 @@
 #ifdef FF_UNFILLED
 #include <edge_pars_vertex>
 #endif
-#ifdef FF_POINTS
+#if defined(FF_POINTS) && !defined(FF_UNFILLED)
 #include <point_pars_vertex>
 #endif
 
@@ -23,7 +23,7 @@ void main() {
 #ifdef FF_UNFILLED
 #include <edge_vertex>
 #endif
-#ifdef FF_POINTS
+#if defined(FF_POINTS) && !defined(FF_UNFILLED)
 #include <point_vertex>
 #endif
 }

@@ -6,7 +6,8 @@
 // The facing is decided as the rasterizer would (the sign of the
 // homogeneous determinant of x, y, w, which stays right for triangles that
 // cross w = 0); faces that are culled or that this pass does not draw
-// are dropped; boundary edges become lines (or their first vertices points).
+// are dropped; boundary edges become lines (or their first vertices points,
+// snapped to the point grid here, after the facing is known).
 // Under flat shading every edge takes the polygon's provoking vertex (the
 // last corner), as Mesa's flatshade stage runs before its unfilled stage.
 #include <common>
@@ -16,6 +17,7 @@ layout(triangles) in;
 layout(line_strip, max_vertices = 6) out;
 #else
 layout(points, max_vertices = 3) out;
+#include <point_pars_vertex>
 #endif
 
 in FF_VERTEX_BLOCK ff_in[];
@@ -28,7 +30,13 @@ uniform int u_front_ccw;   // glFrontFace(GL_CCW)
 bool ff_back_facing;
 
 void ff_emit(int i, int provoking) {
+#if FF_UNFILLED == FF_MODE_LINE
     gl_Position = gl_in[i].gl_Position;
+#else
+    // Points of polygons are not clipped in x and y: Mesa's clip stage lets
+    // the polygon through its guard band whole, and its points after it.
+    gl_Position = ff_snap_point(gl_in[i].gl_Position);
+#endif
 #ifdef FF_FLAT
     int c = provoking;
 #else

@@ -324,3 +324,24 @@ def test_look_at_in_a_display_list_applies_when_called(backend):
     np.testing.assert_array_equal(a_unchanged, e_unchanged)
     # Replayed by fixedfunc's double-precision stack, not Mesa's float one.
     np.testing.assert_allclose(actual, expected, rtol=1e-6, atol=1e-6)
+
+
+@pytest.mark.parametrize("draw", ["disk", "sphere", "cylinder"])
+def test_point_style_quadrics_exactly(backend, draw):
+    """GLU_POINT quadrics are GL_POINTS: each lands on llvmpipe's pixel
+    (found by the fuzzer: whole points one pixel off)."""
+    from fixedfunc import testing
+
+    def scene(gl, glu):
+        q = glu.gluNewQuadric()
+        glu.gluQuadricDrawStyle(q, glu.GLU_POINT)
+        if draw == "disk":
+            glu.gluDisk(q, 0.033, 0.565, 12, 6)
+            glu.gluDisk(q, 0.197, 0.794, 12, 6)
+        elif draw == "sphere":
+            glu.gluSphere(q, 0.772, 6, 6)
+        else:
+            glu.gluCylinder(q, 0.483, 0.358, 0.584, 12, 6)
+        glu.gluDeleteQuadric(q)
+    testing.check_scene(scene, 48, 48, backend, name=f"glu-points-{draw}", max_off_fraction=0.0,
+                        off_threshold=0, max_mean=1.0)

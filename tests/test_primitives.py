@@ -574,3 +574,101 @@ def test_quad_strip_triangle_order_unclipped(backend, how, seed):
         else:
             gl.glDrawElements(gl.GL_QUAD_STRIP, 12, gl.GL_UNSIGNED_INT, np.arange(12, dtype=np.uint32))
     check_exact(scene, backend, f"strip-order-{how}-{seed}")
+
+
+# -- where a legacy point lands, to the pixel ----------------------------------
+#
+# llvmpipe places a non-sprite point from its window position in 1/256 pixel
+# fixed point, rounded to nearest, after a viewport transform done with a
+# fused multiply-add in the window's y-down frame (lp_setup_point.c,
+# draw_llvm.c).  A point within 1/512 pixel below a pixel edge lands past it;
+# these scenes put points on both sides of that line, and of the lines where
+# fused and unfused arithmetic disagree, and compare exactly with Mesa's
+# window (pbuffer) rendering.
+
+def check_points_exact(scene, backend, name, width=48, height=48):
+    from fixedfunc import testing
+    testing.check_scene(scene, width, height, backend, name=f"{name}", max_off_fraction=0.0,
+                        off_threshold=0, max_mean=1.0)
+
+
+# x (NDC, a 48-pixel viewport) where x * 24 + 24 rounded once and rounded
+# twice put the point in different pixels (found by search, float32 values).
+FMA_SENSITIVE_X = (-0.8750814, -0.83341473, -0.20841476, -0.083414756, 0.20825191,
+                   0.37491852, 0.6249185, 0.8749185)
+
+
+def _edge_points(w):
+    """(x, y, z, w) clip positions around pixel edges of a 48x48 window."""
+    pts = []
+    offsets = (-1 / 512 - 1e-5, -1 / 512 + 1e-5, -1e-4, 0.0, 1e-4, 1 / 512)
+    for i, dx in enumerate(offsets):
+        for j, dy in enumerate(offsets):
+            xw, yw = 4 + 7 * i + dx, 4 + 7 * j + dy
+            pts.append(((xw / 24 - 1) * w, (yw / 24 - 1) * w, 0.0, w))
+    for k, x in enumerate(FMA_SENSITIVE_X):
+        y = (44 + 0.5 - 24) / 24 if k % 2 else (2 + 0.5 - 24) / 24
+        pts.append((x, y, 0.0, 1.0))
+    return pts
+
+
+@pytest.mark.parametrize("w", [1.0, 1.37])
+@pytest.mark.parametrize("size", [1.0, 2.0, 3.0, 4.0])
+def test_points_land_on_llvmpipes_pixels(backend, size, w):
+    pts = _edge_points(w)
+
+    def scene(gl, glu):
+        gl.glPointSize(size)
+        gl.glBegin(gl.GL_POINTS)
+        for k, p in enumerate(pts):
+            gl.glColor3f(*PALETTE[k % len(PALETTE)])
+            gl.glVertex4f(*p)
+        gl.glEnd()
+    check_points_exact(scene, backend, f"points-edges-{size}-{w}")
+
+
+@pytest.mark.parametrize("size", [1.0, 2.0, 3.0])
+def test_points_at_the_viewports_edges(backend, size):
+    """A point just inside the viewport's edge may round past it, and Mesa
+    draws it there; one just outside is clipped, whatever its size."""
+    vx, vy, vw, vh = 5, 7, 31, 33
+
+    def ndc(win, origin, extent):
+        return (win - origin) / extent * 2 - 1
+
+    def scene(gl, glu):
+        gl.glViewport(vx, vy, vw, vh)
+        gl.glPointSize(size)
+        gl.glBegin(gl.GL_POINTS)
+        for k, d in enumerate((-1e-3, -1e-4, 1e-4, 1e-3)):
+            gl.glColor3f(*PALETTE[k])
+            for t in (9.5, 15.5, 21.5 + k):
+                gl.glVertex2f(ndc(vx + vw + d, vx, vw), ndc(vy + t, vy, vh))   # right
+                gl.glVertex2f(ndc(vx + d, vx, vw), ndc(vy + t + 2, vy, vh))    # left
+                gl.glVertex2f(ndc(vx + t, vx, vw), ndc(vy + vh + d, vy, vh))   # top
+                gl.glVertex2f(ndc(vx + t + 2, vx, vw), ndc(vy + d, vy, vh))    # bottom
+        gl.glEnd()
+    check_points_exact(scene, backend, f"points-viewport-edges-{size}")
+
+
+@pytest.mark.parametrize("size", [1.0, 2.0, 3.0])
+def test_polygon_points_land_on_llvmpipes_pixels(backend, size):
+    """glPolygonMode(GL_POINT) puts its points where GL_POINTS would; with
+    the back faces filled, the fill pass keeps the GL viewport."""
+    pts = _edge_points(1.0)[:36]
+
+    def scene(gl, glu):
+        gl.glPolygonMode(gl.GL_FRONT, gl.GL_POINT)
+        gl.glPointSize(size)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for k in range(2, 30, 6):
+            gl.glColor3f(*PALETTE[k % len(PALETTE)])
+            for p in (pts[k], pts[k + 6], pts[k + 1]):   # counter-clockwise: front
+                gl.glVertex4f(*p)
+        gl.glEnd()
+        gl.glBegin(gl.GL_TRIANGLES)                       # clockwise: back, filled
+        gl.glColor3f(0.3, 0.6, 0.9)
+        for x, y in ((0.5, -0.9), (0.5, -0.5), (0.9, -0.9)):
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    check_points_exact(scene, backend, f"polygon-points-{size}")
