@@ -478,3 +478,82 @@ def test_lighting_off_ignores_normals_and_materials(check):
         gl.glColor3f(0.2, 0.6, 0.9)
         sphere(gl)
     check(scene)
+
+
+EXACT = dict(max_off_fraction=0.0, off_threshold=0, max_mean=1e-9)
+
+
+def test_nan_lit_color_clamps_to_one(check):
+    """A specular power that overflows float32 (a long, unnormalized eye
+    normal under a shrinking modelview, shininess 70.1) is +inf; times a zero
+    specular product (the default material specular) it is NaN.  Mesa's
+    vertex color clamp turns a NaN component into 1.0, so the polygon is
+    white; GLSL's clamp() on llvmpipe made it 0.0 (black)."""
+    def scene(gl, glu):
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT2)
+        gl.glScaled(0.631, 1.073, 0.631)
+        gl.glRotated(-153.7, -0.697, 0.445, 0.745)
+        gl.glScalef(0.794, 1.201, 0.794)
+        gl.glScalef(0.81, 0.81, 0.81)
+        gl.glBegin(gl.GL_POLYGON)
+        gl.glNormal3f(-2.371, 0.311, -1.647)
+        gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 70.1)
+        gl.glVertex3f(-0.49, 0.543, 0.356)
+        gl.glVertex3d(0.357, -0.035, 0.356)
+        gl.glVertex2f(0.062, -0.475)
+        gl.glEnd()
+    expected, _ = check(scene, 48, 48, **EXACT)
+    assert (expected == (255, 255, 255, 255)).all(axis=-1).sum() == 7
+
+
+@pytest.mark.parametrize("two_side,separate", [(False, True), (True, False)])
+def test_nan_lit_color_secondary_and_back(check, two_side, separate):
+    """The same NaN in the secondary color (GL_SEPARATE_SPECULAR_COLOR) and
+    in the back color of a two-sided, back-facing triangle: white, where the
+    primary color alone would be the scene ambient's 10/255."""
+    def scene(gl, glu):
+        lights_on(gl, 0)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, [0.0, 0.0, 0.0, 1.0])
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, [0.0, 0.0, 0.0, 1.0])
+        if two_side:
+            gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, gl.GL_TRUE)
+        if separate:
+            gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR)
+        shiny(gl, face="GL_FRONT_AND_BACK", shininess=128.0)
+        gl.glScalef(0.5, 0.5, 0.5)  # the eye normal is 10 long: 10^128 overflows
+        gl.glBegin(gl.GL_TRIANGLES)
+        # Back-facing (clockwise) with two-sided lighting: the back face's
+        # normal is the negated one, (0, 0, 5).
+        gl.glNormal3f(0.0, 0.0, -5.0 if two_side else 5.0)
+        gl.glVertex2f(-1.5, -1.5)
+        gl.glVertex2f(*((0.0, 1.5) if two_side else (1.5, -1.5)))
+        gl.glVertex2f(*((1.5, -1.5) if two_side else (0.0, 1.5)))
+        gl.glEnd()
+    expected, _ = check(scene, 32, 32, **EXACT)
+    assert (expected == (255, 255, 255, 255)).all(axis=-1).any()
+
+
+@pytest.mark.parametrize("shade", ["GL_FLAT", "GL_SMOOTH"])
+def test_nan_vertex_colors_clamp_to_one(check, shade):
+    """Unlit: a NaN component of glColor is 1.0 after the vertex color clamp,
+    per vertex, before interpolation (one NaN vertex shades a gradient)."""
+    nan = float("nan")
+    smooth = shade == "GL_SMOOTH"
+
+    def scene(gl, glu):
+        gl.glShadeModel(getattr(gl, shade))
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor4f(nan, 0.0, 0.0, 1.0)
+        gl.glVertex2f(-0.9, -0.9)
+        gl.glColor4f(0.0, 0.0, 0.0, 1.0)
+        gl.glVertex2f(0.9, -0.9)
+        if smooth:
+            gl.glColor4f(0.0, 0.0, 0.0, 1.0)
+        else:
+            gl.glColor4f(nan, float("-inf"), 0.4, nan)
+        gl.glVertex2f(0.0, 0.9)
+        gl.glEnd()
+    expected, _ = check(scene, 48, 48, **EXACT)
+    if smooth:
+        assert len({tuple(p) for p in expected.reshape(-1, 4)}) > 20  # a red gradient
