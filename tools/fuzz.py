@@ -59,7 +59,7 @@ def main(argv=None):
     examples = {}
     seeds = 0
     start = time.monotonic()
-    with fuzz.Fuzzer(backends) as fz:
+    with fuzz.Fuzzer(backends, pixel_threshold=args.pixel_threshold) as fz:
         seed = args.seed
         while (count is None or seed < args.seed + count) and (deadline is None or time.monotonic() < deadline):
             for mode in modes:
