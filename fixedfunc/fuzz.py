@@ -292,6 +292,8 @@ class _Gen:
         pat = {a: self.pick(patterns) for a in ("color", "normal", "material", "edge")}
         if not self.chance(0.15) or "materials_in_begin" in self.avoid:
             pat["material"] = "none"
+        if mode == "GL_LINE_LOOP" and pat["material"] in ("all", "some"):
+            pat["material"] = "first"  # KNOWN["line_loop_material"]
         if not self.chance(0.1):
             pat["edge"] = "none"
         calls = [("glBegin", (mode,))]
@@ -634,6 +636,8 @@ class _Gen:
         return (func, (size, gltype, stride, arr))
 
     def array_draw(self, mode, n):
+        if mode in ("GL_QUADS", "GL_QUAD_STRIP") and n == 3:
+            mode = "GL_TRIANGLES"  # KNOWN["three_vertex_quads_in_list"]
         r = self.rng.random()
         if r < 0.45:
             first = self.rng.randint(0, max(0, n - 3))
@@ -1617,6 +1621,43 @@ def _pred_dangling_attribute(program):
     return False
 
 
+def _pred_line_loop_material(program):
+    """glMaterial between glBegin(GL_LINE_LOOP) and glEnd after three vertices."""
+    mode, vertices = None, 0
+    for n, a in _flat(program):
+        if n == "glBegin":
+            mode, vertices = a[0], 0
+        elif n == "glEnd":
+            mode = None
+        elif mode == "GL_LINE_LOOP":
+            if n.startswith("glVertex") or n == "glArrayElement":
+                vertices += 1
+            elif n.startswith("glMaterial") and vertices >= 3:
+                return True
+    return False
+
+
+def _pred_three_vertex_quads_in_list(program):
+    """A GL_QUADS or GL_QUAD_STRIP of exactly three vertices in a list."""
+    quads = ("GL_QUADS", "GL_QUAD_STRIP")
+    for _, inner, _ in _list_blocks(program):
+        mode, vertices = None, 0
+        for n, a in inner:
+            if n == "glBegin":
+                mode, vertices = a[0], 0
+            elif n == "glEnd":
+                if mode in quads and vertices == 3:
+                    return True
+                mode = None
+            elif mode is not None and (n.startswith("glVertex") or n == "glArrayElement"):
+                vertices += 1
+            elif n == "glDrawArrays" and a[0] in quads and a[2] == 3:
+                return True
+            elif n == "glDrawElements" and a[0] in quads and a[1] == 3:
+                return True
+    return False
+
+
 def _pred_current_after_array_draw(program):
     calls = _flat(program)
     return any(_valid_draw(n, a) and not _reset_follows(calls, i) for i, (n, a) in enumerate(calls))
@@ -1676,6 +1717,12 @@ KNOWN = {k.name: k for k in [
           "with no vertex): in a list, Mesa drops the list's next primitive after a matrix "
           "change; in immediate mode, glMaterial(GL_FRONT_AND_BACK) there drops a "
           "GL_LINE_LOOP's closing segment", _pred_dangling_attribute),
+    Known("line_loop_material", "glMaterial inside a GL_LINE_LOOP after its third vertex: "
+          "Mesa loses or changes segments of the loop", _pred_line_loop_material),
+    Known("three_vertex_quads_in_list", "a GL_QUADS or GL_QUAD_STRIP of exactly three "
+          "vertices in a display list: Mesa draws a list whose only primitive it is as a "
+          "triangle (an incomplete quad is dropped, GL 2.1 section 2.6.1)",
+          _pred_three_vertex_quads_in_list),
     # PyOpenGL's bookkeeping, not GL's:
     Known("pyopengl_compiled_begin", "a list that compiles a glBegin without its glEnd: PyOpenGL "
           "suspends its error checks at any glBegin, compiled or not, until the next glEnd, so "

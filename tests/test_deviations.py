@@ -240,29 +240,35 @@ def test_attribute_in_an_empty_list_primitive_is_current(backend):
         f"dangling-attribute-{backend}", max_off_fraction=0, off_threshold=0, max_mean=1e-9)
 
 
-def _line_loop(material_inside):
+def _line_loop(material_at):
+    """A line loop with a glMaterial before vertex ``material_at`` (4: after
+    the last one; None: after glEnd)."""
     def scene(gl, glu):
         gl.glBegin(gl.GL_LINE_LOOP)
-        gl.glVertex2f(-0.038, 0.826)
-        gl.glVertex2f(0.787, -0.195)
-        gl.glVertex2f(-0.253, 0.387)
-        if material_inside:
+        for i, (x, y) in enumerate(((-0.038, 0.826), (0.787, -0.195), (-0.253, 0.387),
+                                    (-0.7, -0.6))):
+            if i == material_at:
+                gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 22.7)
+            gl.glVertex2f(x, y)
+        if material_at == 4:
             gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 22.7)
         gl.glEnd()
-        if not material_inside:
+        if material_at is None:
             gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 22.7)
     return scene
 
 
-def test_material_after_the_last_vertex_keeps_the_line_loop_closed(backend):
-    """Mesa 22.3 drops a GL_LINE_LOOP's closing segment when
-    glMaterial(GL_FRONT_AND_BACK, ...) follows its last vertex; the reference
-    calls glMaterial after glEnd (no vertex follows it either way)."""
-    buggy = testing.render_mesa(_line_loop(True), 32, 32)
-    expected = testing.render_mesa(_line_loop(False), 32, 32)
+@pytest.mark.parametrize("material_at", [3, 4])
+def test_material_inside_a_line_loop_keeps_it_whole(backend, material_at):
+    """Mesa 22.3 loses segments of a GL_LINE_LOOP when glMaterial comes
+    after its third vertex; the reference calls glMaterial after glEnd (with
+    lighting off the material changes nothing drawn)."""
+    buggy = testing.render_mesa(_line_loop(material_at), 32, 32)
+    expected = testing.render_mesa(_line_loop(None), 32, 32)
     assert (buggy != expected).any()
-    testing.assert_images_match(expected, testing.render_fixedfunc(_line_loop(True), 32, 32, backend),
-                                f"line-loop-material-{backend}", max_off_fraction=0,
+    testing.assert_images_match(expected, testing.render_fixedfunc(_line_loop(material_at), 32, 32,
+                                                                   backend),
+                                f"line-loop-material-{material_at}-{backend}", max_off_fraction=0,
                                 off_threshold=0, max_mean=1e-9)
 
 

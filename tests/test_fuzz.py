@@ -216,6 +216,13 @@ KNOWN_EXAMPLES = {
     "dangling_attribute": [[("glBegin", ("GL_LINE_LOOP",)), ("glVertex2f", (0, 0)),
                             ("glVertex2f", (0.5, 0)), ("glVertex2f", (0, 0.5)),
                             ("glMaterialf", ("GL_FRONT_AND_BACK", "GL_SHININESS", 5.0)), ("glEnd", ())]],
+    "line_loop_material": [[("glBegin", ("GL_LINE_LOOP",)), ("glVertex2f", (0, 0)),
+                            ("glVertex2f", (0.5, 0)), ("glVertex2f", (0, 0.5)),
+                            ("glMaterialfv", ("GL_FRONT", "GL_AMBIENT", [1, 0, 0, 1])),
+                            ("glVertex2f", (-0.5, 0)), ("glEnd", ())]],
+    "three_vertex_quads_in_list": [[
+        ("glNewList", (1, "GL_COMPILE")), ("glBegin", ("GL_QUADS",)), ("glVertex2f", (0, 0)),
+        ("glVertex2f", (0.5, 0)), ("glVertex2f", (0, 0.5)), ("glEnd", ()), ("glEndList", ())]],
     "pyopengl_compiled_begin": [[("glNewList", (1, "GL_COMPILE")), ("glBegin", ("GL_POINTS",)),
                                  ("glEndList", ())]],
     "current_after_array_draw": [[
