@@ -14,7 +14,7 @@ from . import uniforms
 from .immediate import COLOR, NORMAL, TEXCOORD
 from .primitives import POINT_CLASS, TRIANGLE_CLASS
 from .program import GL_FILL, LightingKey, ProgramCache, make_key
-from .sources import StreamSource
+from .sources import StreamSource, facing_runs
 
 GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_LIGHTING = 0x0B71, 0x0BE2, 0x0B44, 0x0B50
 GL_PROGRAM_POINT_SIZE = 0x8642
@@ -49,6 +49,8 @@ class Renderer:
         self.asm = state.asm
         self.programs = ProgramCache(mgl)
         self.vbo = mgl.buffer(reserve=1 << 16, dynamic=True)
+        # The unfilled pass's de-indexed vertices (see StreamSource.bind).
+        self.unfilled_vbo = mgl.buffer(reserve=1 << 16, dynamic=True)
         self.ibo = mgl.buffer(reserve=1 << 14, dynamic=True)
         self.draws = 0
         self.batches = 0
@@ -224,20 +226,56 @@ class Renderer:
         # distinct mode, each pass drawing only the faces in that mode.
         drawn = {GL_FRONT: culled not in (GL_FRONT, GL_FRONT_AND_BACK),
                  GL_BACK: culled not in (GL_BACK, GL_FRONT_AND_BACK)}
+        if front_mode != back_mode and drawn[GL_FRONT] and drawn[GL_BACK]:
+            self._draw_in_order(key, cls, source, provoking_last, palette, indices, slots)
+            return
         for mode in dict.fromkeys((front_mode, back_mode)):
             faces = [f for f, m in ((GL_FRONT, front_mode), (GL_BACK, back_mode))
                      if m == mode and drawn[f]]
             if not faces:
                 continue
-            if mode == GL_FILL:
-                other = GL_BACK if faces == [GL_FRONT] else GL_FRONT
-                self._set_cull(None if len(faces) == 2 else other)
-                self._draw(key, cls, source, provoking_last, False)
-            else:
-                self._set_cull(None)
-                mask = sum(_FACE_BITS[f] for f in faces)
-                unfilled_key = self._key(cls, source.vertex_material_mask, mode, palette)
-                self._draw(unfilled_key, cls, source, provoking_last, True, face_mask=mask)
+            self._draw_pass(key, cls, source, provoking_last, palette, mode, faces)
+
+    def _pass(self, key, cls, source, palette, mode, faces):
+        """(program key, unfilled, face mask) of the pass drawing ``faces``
+        in ``mode``, with the cull state it needs applied."""
+        if mode == GL_FILL:
+            other = GL_BACK if faces == [GL_FRONT] else GL_FRONT
+            self._set_cull(None if len(faces) == 2 else other)
+            return key, False, 0
+        self._set_cull(None)
+        mask = sum(_FACE_BITS[f] for f in faces)
+        return self._key(cls, source.vertex_material_mask, mode, palette), True, mask
+
+    def _draw_pass(self, key, cls, source, provoking_last, palette, mode, faces):
+        pass_key, unfilled, mask = self._pass(key, cls, source, palette, mode, faces)
+        self._draw(pass_key, cls, source, provoking_last, unfilled, face_mask=mask)
+
+    def _draw_in_order(self, key, cls, source, provoking_last, palette, indices, slots):
+        """Front and back faces both drawn, in different modes: Mesa draws
+        triangle by triangle (its unfilled stage picks each one's mode), so
+        where the faces overlap the later triangle wins.  The triangles are
+        drawn in runs of one facing, in order, each by its face's pass."""
+        s = self.state
+        runs = facing_runs(indices, source.clip_coordinates(slots), s.front_face == GL_CCW)
+        modes = {True: s.polygon_mode[0], False: s.polygon_mode[1]}
+        if len(runs) == 1:
+            face = GL_FRONT if runs[0][2] else GL_BACK
+            self._draw_pass(key, cls, source, provoking_last, palette, modes[runs[0][2]], [face])
+            return
+        # Each pass is bound once and drawn a run at a time; the filled and
+        # unfilled passes use different buffers, so they can take turns.  Two
+        # unfilled modes (points and lines) share one and rebind in turn.
+        bound = {}  # unfilled -> (front, program, vao, present)
+        for first, count, front in runs:
+            pass_key, unfilled, mask = self._pass(key, cls, source, palette, modes[front],
+                                                  [GL_FRONT if front else GL_BACK])
+            entry = bound.get(unfilled)
+            if entry is None or entry[0] != front:
+                program = self.programs.get(pass_key)
+                vao, _, present = source.bind(self, program, provoking_last, unfilled)
+                entry = bound[unfilled] = (front, program, vao, present)
+            self._render(pass_key, cls, entry[1], entry[2], entry[3], mask, first, count)
 
     def _slot_column(self, batch):
         """Per-vertex matrix slot numbers, from the segments' slots."""
@@ -333,17 +371,21 @@ class Renderer:
 
     def _draw(self, key, cls, source, provoking_last, unfilled, face_mask=0):
         program = self.programs.get(key)
+        vao, count, present = source.bind(self, program, provoking_last, unfilled)
+        self._render(key, cls, program, vao, present, face_mask, 0, count)
+
+    def _render(self, key, cls, program, vao, present, face_mask, first, count):
         # Point passes draw under their own viewport; the other passes of the
         # same draw (glPolygonMode(GL_FRONT, GL_POINT)) under the GL one.
         viewport = self._point_viewport() if key.points else self.state.viewport
         self._set("viewport", viewport, lambda v: self.raw.glViewport(*v))
-        vao, count, present = source.bind(self, program, provoking_last, unfilled)
         self._upload(program, key, face_mask)
         self._constants(program, present)
-        vao.render(cls, vertices=count)
+        vao.render(cls, vertices=count, first=first)
         self.draws += 1
 
     def release(self):
         self.programs.release()
         self.vbo.release()
+        self.unfilled_vbo.release()
         self.ibo.release()

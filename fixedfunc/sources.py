@@ -78,14 +78,41 @@ def outside_clip_volume(positions, vertex_slots, modelviews, projections):
     ``modelviews``/``projections`` are the matrices of each slot (flat
     column-major lists) and ``vertex_slots`` each vertex's slot (None: all 0).
     """
+    clip = clip_coordinates(positions, vertex_slots, modelviews, projections)
+    return np.abs(clip[:3]).max(axis=0) > clip[3]
+
+
+def clip_coordinates(positions, vertex_slots, modelviews, projections):
+    """(4, n) clip-space positions, float64 from each slot's float32 MVP;
+    arguments as for :func:`outside_clip_volume`."""
     pos = np.asarray(positions, np.float64)
     if len(modelviews) == 1 or vertex_slots is None:
-        clip = _mvp_transposed(modelviews[0], projections[0]).T @ pos.T  # (4, n)
-    else:
-        mvp_t = np.array([_mvp_transposed(m, p) for m, p in zip(modelviews, projections)])
-        slots = np.asarray(vertex_slots).reshape(-1).astype(np.intp)
-        clip = np.einsum("ni,nij->jn", pos, mvp_t[slots])
-    return np.abs(clip[:3]).max(axis=0) > clip[3]
+        return _mvp_transposed(modelviews[0], projections[0]).T @ pos.T
+    mvp_t = np.array([_mvp_transposed(m, p) for m, p in zip(modelviews, projections)])
+    slots = np.asarray(vertex_slots).reshape(-1).astype(np.intp)
+    return np.einsum("ni,nij->jn", pos, mvp_t[slots])
+
+
+def facing_runs(indices, clip, front_ccw):
+    """Maximal runs of consecutive triangles of one facing, in order, as
+    (first index, index count, front) - for drawing front and back faces in
+    different polygon modes in primitive order.
+
+    The facing is decided as unfilled_geometry.glsl and the rasterizer decide
+    it: the sign of the homogeneous determinant of each triangle's clip-space
+    (x, y, w), which is the window-space winding for triangles wholly in
+    front of the eye and stays the winding of the visible, clipped part for
+    triangles that cross w = 0.  Zero counts as clockwise.
+    """
+    tri = np.asarray(indices, np.intp).reshape(-1, 3)
+    x, y, w = clip[0][tri], clip[1][tri], clip[3][tri]  # (t, 3) each
+    det = (x[:, 0] * (y[:, 1] * w[:, 2] - w[:, 1] * y[:, 2])
+           - y[:, 0] * (x[:, 1] * w[:, 2] - w[:, 1] * x[:, 2])
+           + w[:, 0] * (x[:, 1] * y[:, 2] - y[:, 1] * x[:, 2]))
+    front = (det > 0) == bool(front_ccw)
+    starts = np.concatenate(([0], np.flatnonzero(front[1:] != front[:-1]) + 1))
+    ends = np.append(starts[1:], len(front))
+    return [(3 * int(a), 3 * int(b - a), bool(front[a])) for a, b in zip(starts, ends)]
 
 
 def mesa_quad_splits(segments, segment_slots, outside, indexed=False):
@@ -240,12 +267,18 @@ class StreamSource:
                 self.segments, provoking_last, splits, indexed)
         return self._decomposed[provoking_last]
 
+    def clip_coordinates(self, slots):
+        """(4, n) clip-space positions of the vertices under ``slots``."""
+        return clip_coordinates(self.columns["a_position"], self.columns.get("a_slot"), *slots)
+
     def bind(self, renderer, program, provoking_last, unfilled):
         """A vertex array for ``program``, the vertex count to draw and the
         columns it holds.
 
         For the unfilled pass the columns are de-indexed and carry per-corner
-        edge flags; otherwise the index list is used.
+        edge flags, in a buffer of their own (so that a draw's filled and
+        unfilled passes can take turns without uploading again); otherwise
+        the index list is used.
         """
         indices, edges = self.indices(provoking_last)
         columns = self.columns
@@ -260,13 +293,13 @@ class StreamSource:
         layout = [(n, w) for n, w in program.attributes if n in columns]
         n = len(columns["a_position"])
         data = interleave(columns, layout, n)
-        renderer.vbo.orphan(data.nbytes)
-        renderer.vbo.write(data)
+        vbo = renderer.unfilled_vbo if unfilled else renderer.vbo
+        vbo.orphan(data.nbytes)
+        vbo.write(data)
         key = (tuple(name for name, _ in layout), not unfilled)
         vao = program.vaos.get(key)
         if vao is None:
-            vao = renderer.make_vao(program, renderer.vbo, layout,
-                                    None if unfilled else renderer.ibo)
+            vao = renderer.make_vao(program, vbo, layout, None if unfilled else renderer.ibo)
             program.vaos[key] = vao
         if unfilled:
             return vao, n, columns.keys()
@@ -364,6 +397,10 @@ class StaticSource:
             entry = self._indices[key] = (indices, edges, ibo)
         self._key = key
         return entry[0], entry[1]
+
+    def clip_coordinates(self, slots):
+        """(4, n) clip-space positions of the vertices under ``slots``."""
+        return clip_coordinates(self._columns["a_position"], None, slots[0][:1], slots[1][:1])
 
     def _forget_patterns(self):
         for key in [k for k in self._indices if not isinstance(k, bool)]:
