@@ -1621,6 +1621,23 @@ def _pred_dangling_attribute(program):
     return False
 
 
+def _pred_color_material_mode_change(program):
+    """glColorMaterial while color material is on, after a glColor with no
+    vertex since."""
+    on, colored = False, False
+    for n, a in _flat(program):
+        if n in ("glEnable", "glDisable") and a[0] == "GL_COLOR_MATERIAL":
+            on = n == "glEnable"
+        elif _is_color(n):
+            colored = True
+        elif n.startswith("glVertex") or n in ("glArrayElement", "glDrawArrays", "glDrawElements",
+                                                "glCallList", "glCallLists") or n.startswith("glu"):
+            colored = False
+        elif n == "glColorMaterial" and on and colored:
+            return True
+    return False
+
+
 def _pred_line_loop_material(program):
     """glMaterial between glBegin(GL_LINE_LOOP) and glEnd after three vertices."""
     mode, vertices = None, 0
@@ -1717,6 +1734,10 @@ KNOWN = {k.name: k for k in [
           "with no vertex): in a list, Mesa drops the list's next primitive after a matrix "
           "change; in immediate mode, glMaterial(GL_FRONT_AND_BACK) there drops a "
           "GL_LINE_LOOP's closing segment", _pred_dangling_attribute),
+    Known("color_material_mode_change", "glColorMaterial while color material is on, after a "
+          "glColor with no vertex since: the property that stops tracking keeps the last "
+          "color (GL 2.1 section 2.14.3); Mesa's reverts to the one before that glColor",
+          _pred_color_material_mode_change),
     Known("line_loop_material", "glMaterial inside a GL_LINE_LOOP after its third vertex: "
           "Mesa loses or changes segments of the loop", _pred_line_loop_material),
     Known("three_vertex_quads_in_list", "a GL_QUADS or GL_QUAD_STRIP of exactly three "

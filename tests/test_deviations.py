@@ -312,3 +312,38 @@ def test_current_values_set_in_a_list_primitive_last(backend):
         testing.render_mesa(_list_color(True), 32, 32),
         testing.render_fixedfunc(_list_color(False), 32, 32, backend),
         f"list-current-values-{backend}", max_off_fraction=0, off_threshold=0, max_mean=1e-9)
+
+
+# -- glColorMaterial right after a glColor --------------------------------------
+def _color_material_change(draw_between):
+    def fn(gl, glu):
+        gl.glEnable(gl.GL_COLOR_MATERIAL)  # tracks ambient and diffuse
+        gl.glColor4f(0.6, 0.3, 0.2, 0.5)
+        if draw_between:
+            gl.glBegin(gl.GL_POINTS)
+            gl.glVertex2f(2.0, 2.0)  # outside the frame
+            gl.glEnd()
+        gl.glColorMaterial(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE)  # ambient stops tracking
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_AMBIENT, [1.0, 1.0, 1.0, 1.0])
+        gl.glColor4f(0.1, 0.1, 0.1, 1.0)
+        _quad(gl, -0.9, -0.9, 0.9, 0.9)
+        return np.asarray(gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT)).tolist()
+    return fn
+
+
+def test_color_material_keeps_the_last_tracked_color(backend):
+    """A property that stops tracking the current color keeps the last color
+    it tracked (GL 2.1 section 2.14.3).  Mesa 22.3 updates tracked materials
+    lazily: when glColorMaterial follows a glColor with no vertex between, the
+    property reverts to the color before it (here the default white).  The
+    reference draws an off-screen point between the two."""
+    assert testing.run_mesa(_color_material_change(False)) == [1.0, 1.0, 1.0, 1.0]
+    expected = testing.run_mesa(_color_material_change(True))
+    assert expected == pytest.approx([0.6, 0.3, 0.2, 0.5])
+    assert testing.run_fixedfunc(_color_material_change(False), backend) == expected
+    testing.assert_images_match(
+        testing.render_mesa(_color_material_change(True), 32, 32),
+        testing.render_fixedfunc(_color_material_change(False), 32, 32, backend),
+        f"color-material-change-{backend}", max_off_fraction=0, off_threshold=0, max_mean=1e-9)
