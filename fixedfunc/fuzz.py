@@ -304,7 +304,7 @@ class _Gen:
         if in_list:
             # Mesa tells each material property of each face apart: a new one
             # in the middle is a new attribute too.
-            face, pname = self.pick(("GL_FRONT", "GL_BACK")), self.pick(MATERIAL_COLOR_PNAMES[:4])
+            face, pname = "GL_FRONT", self.pick(MATERIAL_COLOR_PNAMES[:4])
             material = lambda: self.material_call(face=face, pname=pname)  # noqa: E731
         if in_list == "uniform":
             form = self.list_form
@@ -330,7 +330,10 @@ class _Gen:
         if face is not None:
             vals = [self.f(0, 1) for _ in range(3)] + [self.f(0.3, 1) if self.rgba else 1.0]
             return ("glMaterialfv", (face, pname, vals))
-        face = self.pick(("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK"))
+        # A back material between glBegin and glEnd is Mesa's saturated back
+        # faces (KNOWN["color_material_back"]): not inside.
+        face = self.pick(("GL_FRONT", "GL_FRONT_AND_BACK") if inside else
+                         ("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK"))
         if self.chance(0.2):
             # glMaterialf with a vector pname reads uninitialized memory in
             # Mesa (KNOWN["materialf_vector_pname"]): scalar forms only for
@@ -462,11 +465,15 @@ class _Gen:
                     out.append(("glLightModelfv", ("GL_LIGHT_MODEL_AMBIENT",
                                                    [self.f(0, 0.5) for _ in range(3)] + [1.0])))
             elif r < 0.93:
-                out.append(self.material_call())
+                out.append(self.material_call(inside=False))
             else:
-                # GL_BACK is KNOWN["color_material_back"].
+                # GL_BACK is KNOWN["color_material_back"].  A new mode while
+                # tracking, right after a glColor, is
+                # KNOWN["color_material_mode_change"]: switched with it off.
+                out.append(("glDisable", ("GL_COLOR_MATERIAL",)))
                 out.append(("glColorMaterial", (self.pick(("GL_FRONT", "GL_FRONT_AND_BACK")),
                                                 self.pick(MATERIAL_COLOR_PNAMES))))
+                out.append(("glEnable", ("GL_COLOR_MATERIAL",)))
                 out.append(self.color_call())
         return out
 
@@ -1330,7 +1337,15 @@ def _pred_adjacency(program):
 
 
 def _pred_color_material_back(program):
-    return any(n == "glColorMaterial" and a[0] == "GL_BACK" for n, a in _flat(program))
+    if any(n == "glColorMaterial" and a[0] == "GL_BACK" for n, a in _flat(program)):
+        return True
+    # The same Mesa bug through glMaterial(GL_BACK, ...) between glBegin and
+    # glEnd, with two-sided lighting (back faces only show its back colors).
+    calls = _flat(program)
+    two_side = any(n.startswith("glLightModel") and a[0] == "GL_LIGHT_MODEL_TWO_SIDE"
+                   and np.any(np.asarray(a[1], dtype=float) != 0) for n, a in calls)
+    return two_side and any(n.startswith("glMaterial") and a[0] == "GL_BACK"
+                            for prim in _all_primitives(program) for n, a in prim)
 
 
 def _attrib_blocks(program):
@@ -1624,8 +1639,12 @@ def _pred_dangling_attribute(program):
 def _pred_color_material_mode_change(program):
     """glColorMaterial while color material is on, after a glColor with no
     vertex since."""
-    on, colored = False, False
+    on, colored, inside = False, False, False
     for n, a in _flat(program):
+        if n in ("glBegin", "glEnd"):
+            inside = n == "glBegin" and a[0] in MODES
+        if inside and n == "glColorMaterial":
+            continue  # refused there
         if n in ("glEnable", "glDisable") and a[0] == "GL_COLOR_MATERIAL":
             on = n == "glEnable"
         elif _is_color(n):
@@ -1633,7 +1652,9 @@ def _pred_color_material_mode_change(program):
         elif n.startswith("glVertex") or n in ("glArrayElement", "glDrawArrays", "glDrawElements",
                                                 "glCallList", "glCallLists") or n.startswith("glu"):
             colored = False
-        elif n == "glColorMaterial" and on and colored:
+        elif (n == "glColorMaterial" and on and colored
+              and a[0] in ("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK")
+              and a[1] in MATERIAL_COLOR_PNAMES):
             return True
     return False
 
@@ -1703,8 +1724,9 @@ class Known:
 KNOWN = {k.name: k for k in [
     Known("adjacency_modes", "glBegin rejects GL 3.2's adjacency modes (fixedfunc is GL 2.1); "
           "Mesa's compatibility profile accepts them", _pred_adjacency),
-    Known("color_material_back", "glColorMaterial(GL_BACK, ...) with a light on: Mesa's back "
-          "faces come out with saturated green and blue", _pred_color_material_back),
+    Known("color_material_back", "glColorMaterial(GL_BACK, ...), or glMaterial(GL_BACK, ...) "
+          "between glBegin and glEnd, with a light on: Mesa's back faces come out with "
+          "saturated green and blue", _pred_color_material_back),
     Known("pop_enable_lights", "glPopAttrib of GL_ENABLE_BIT restores the GL_LIGHTi enables "
           "(the spec); Mesa leaves them", _pred_pop_enable_lights),
     Known("negative_stride", "a negative stride is GL_INVALID_VALUE in both, but Mesa still "

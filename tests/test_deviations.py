@@ -347,3 +347,36 @@ def test_color_material_keeps_the_last_tracked_color(backend):
         testing.render_mesa(_color_material_change(True), 32, 32),
         testing.render_fixedfunc(_color_material_change(False), 32, 32, backend),
         f"color-material-change-{backend}", max_off_fraction=0, off_threshold=0, max_mean=1e-9)
+
+
+def _back_material_inside(inside):
+    def scene(gl, glu):
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+        if not inside:
+            gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, [0.319, 0.558, 0.349, 1.0])
+        gl.glBegin(gl.GL_TRIANGLES)  # clockwise: its back faces the viewer
+        gl.glVertex2f(-0.9, 0.9)
+        if inside:
+            gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, [0.319, 0.558, 0.349, 1.0])
+        gl.glVertex2f(0.0, 0.0)
+        gl.glVertex2f(-0.9, 0.0)
+        gl.glEnd()
+    return scene
+
+
+def test_back_material_between_begin_and_end(backend):
+    """A back material set between glBegin and glEnd applies from the next
+    vertex on; here the whole triangle's back is seen unlit by light 0
+    (ambient only).  Mesa 22.3's back faces come out saturated green and
+    blue; the reference sets the same material before glBegin (the first
+    vertex's back color then differs from the spec's in neither: the light
+    does not reach the back, so the diffuse does not show)."""
+    buggy = testing.render_mesa(_back_material_inside(True), 32, 32)
+    expected = testing.render_mesa(_back_material_inside(False), 32, 32)
+    assert (buggy != expected).any()
+    testing.assert_images_match(expected, testing.render_fixedfunc(_back_material_inside(True),
+                                                                   32, 32, backend),
+                                f"back-material-inside-{backend}", max_off_fraction=0,
+                                off_threshold=0, max_mean=1e-9)
