@@ -193,6 +193,10 @@ class State:
             # what was tracked last (GL 2.1 section 2.14.3).
             self.lighting.sync_color_material()
             self.caps[cap] = on
+            if on:
+                # ...even a color glPopAttrib restored, which Mesa's color
+                # material otherwise ignores until the next glColor.
+                self.asm.color_frozen_at = None
             self.lighting.sync_color_material()
             return
         self.caps[cap] = on

@@ -365,3 +365,18 @@ def test_float_defaults_are_float32_state(backend):
                 gl.glGetMaterialiv(gl.GL_BACK, gl.GL_DIFFUSE).tolist(),
                 gl.glGetIntegerv(gl.GL_LIGHT_MODEL_AMBIENT).tolist()]
     assert testing.run_fixedfunc(fn, backend) == testing.run_mesa(fn)
+
+
+@pytest.mark.parametrize("restored", [(1.0, 1.0, 1.0, 1.0), (0.3, 0.6, 0.9, 0.5)])
+def test_enabling_color_material_copies_a_restored_color(backend, restored):
+    """glEnable(GL_COLOR_MATERIAL) copies the current color, even one that
+    glPopAttrib(GL_CURRENT_BIT) restored (found by the fuzzer)."""
+    def fn(gl, glu):
+        gl.glColor4f(*restored)
+        gl.glPushAttrib(gl.GL_CURRENT_BIT)
+        gl.glColor4f(0.1, 0.2, 0.3, 1.0)
+        gl.glPopAttrib()
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        return [gl.glGetMaterialfv(face, pname).tolist() for face in (gl.GL_FRONT, gl.GL_BACK)
+                for pname in (gl.GL_AMBIENT, gl.GL_DIFFUSE)]
+    assert testing.run_fixedfunc(fn, backend) == testing.run_mesa(fn)
