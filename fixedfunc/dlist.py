@@ -350,9 +350,20 @@ class ListRecorder:
             return getattr(self.state, method)
 
         def record(*args):
-            self._record(method, tuple(tuple(a) if isinstance(a, (list, np.ndarray)) else a
-                                       for a in args))
+            self._record(method, tuple(_stored(a) for a in args))
         return record
+
+
+def _stored(arg):
+    """An argument as Mesa's list compiler keeps it: its nodes hold GLfloat
+    (save_ClearDepth, save_LoadMatrixd, save_Frustum... cast doubles to
+    float), so a double argument is rounded to float32 when compiled."""
+    if isinstance(arg, float):
+        return float(np.float32(arg))
+    if isinstance(arg, (list, tuple, np.ndarray)):
+        return tuple(float(np.float32(v)) if isinstance(v, (float, np.floating)) else v
+                     for v in (arg.tolist() if isinstance(arg, np.ndarray) else arg))
+    return arg
 
 
 class DisplayLists:

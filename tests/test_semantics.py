@@ -380,3 +380,18 @@ def test_enabling_color_material_copies_a_restored_color(backend, restored):
         return [gl.glGetMaterialfv(face, pname).tolist() for face in (gl.GL_FRONT, gl.GL_BACK)
                 for pname in (gl.GL_AMBIENT, gl.GL_DIFFUSE)]
     assert testing.run_fixedfunc(fn, backend) == testing.run_mesa(fn)
+
+
+def test_list_arguments_are_kept_as_floats(backend):
+    """Mesa's list nodes hold GLfloat: a double argument compiled into a list
+    comes back rounded to float32 (found by the fuzzer with glClearDepth)."""
+    def fn(gl, glu):
+        gl.glNewList(1, gl.GL_COMPILE)
+        gl.glClearDepth(0.7)
+        gl.glDepthRange(0.1, 0.9)
+        gl.glClearColor(0.3, 0.6, 0.9, 0.2)
+        gl.glEndList()
+        gl.glCallList(1)
+        return [gl.glGetDoublev(getattr(gl, n)).tolist() for n in
+                ("GL_DEPTH_CLEAR_VALUE", "GL_DEPTH_RANGE", "GL_COLOR_CLEAR_VALUE")]
+    assert testing.run_fixedfunc(fn, backend) == testing.run_mesa(fn)
