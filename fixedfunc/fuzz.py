@@ -717,6 +717,10 @@ class _Gen:
                                     ("glEnd", ()),
                                     ("glMatrixMode", (BAD,))]))
         g.append(("glEndList", ()))
+        if _pred_list_new_normal_via_glu([g]):
+            # A quadric's normals after geometry without any in the list are
+            # KNOWN["list_new_normal_via_glu"]: a normal first.
+            g.insert(1, self.normal_call())
         self.lists.add(name)
         self.graph[name] = callees
         if mode == "GL_COMPILE_AND_EXECUTE" or self.chance(0.5):
@@ -1659,6 +1663,35 @@ def _pred_color_material_mode_change(program):
     return False
 
 
+_QUADRIC_DRAWS = ("gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk")
+
+
+def _pred_list_new_normal_via_glu(program):
+    """The new-attribute-mid-strip bug reached through GLU: in a list, a
+    quadric that sets normals after geometry that had none in the list."""
+    normals = {}  # quadric -> gluQuadricNormals mode (GLU_SMOOTH by default)
+    for n, a in _flat(program):
+        if n == "gluQuadricNormals":
+            normals[a[0]] = a[1]
+    for _, inner, _ in _list_blocks(program):
+        modes, normal_set, geometry = {}, False, False
+        for n, a in inner:
+            if n == "gluQuadricNormals":
+                modes[a[0]] = a[1]
+            elif n.startswith("glNormal"):
+                normal_set = True
+            elif n in _QUADRIC_DRAWS:
+                with_normals = modes.get(a[0], normals.get(a[0], "GLU_SMOOTH")) != "GLU_NONE"
+                if with_normals and geometry and not normal_set:
+                    return True
+                geometry = True
+                normal_set = normal_set or with_normals
+            elif n.startswith("glVertex") or n in ("glArrayElement", "glDrawArrays",
+                                                    "glDrawElements"):
+                geometry = True
+    return False
+
+
 def _pred_line_loop_material(program):
     """glMaterial between glBegin(GL_LINE_LOOP) and glEnd after three vertices."""
     mode, vertices = None, 0
@@ -1760,6 +1793,9 @@ KNOWN = {k.name: k for k in [
           "glColor with no vertex since: the property that stops tracking keeps the last "
           "color (GL 2.1 section 2.14.3); Mesa's reverts to the one before that glColor",
           _pred_color_material_mode_change),
+    Known("list_new_normal_via_glu", "a list whose quadric sets normals after geometry that "
+          "had none in the list: the new-attribute-mid-strip bug, through GLU",
+          _pred_list_new_normal_via_glu),
     Known("line_loop_material", "glMaterial inside a GL_LINE_LOOP after its third vertex: "
           "Mesa loses or changes segments of the loop", _pred_line_loop_material),
     Known("three_vertex_quads_in_list", "a GL_QUADS or GL_QUAD_STRIP of exactly three "

@@ -380,3 +380,31 @@ def test_back_material_between_begin_and_end(backend):
                                                                    32, 32, backend),
                                 f"back-material-inside-{backend}", max_off_fraction=0,
                                 off_threshold=0, max_mean=1e-9)
+
+
+def _spheres_in_a_list(normal_first):
+    def scene(gl, glu):
+        bare, flat = glu.gluNewQuadric(), glu.gluNewQuadric()
+        glu.gluQuadricNormals(bare, glu.GLU_NONE)
+        glu.gluQuadricNormals(flat, glu.GLU_FLAT)
+        gl.glNewList(7, gl.GL_COMPILE)
+        if normal_first:
+            gl.glNormal3f(0.0, 0.0, 1.0)  # unlit: changes nothing drawn
+        glu.gluSphere(bare, 0.474, 10, 5)
+        glu.gluSphere(flat, 0.349, 6, 4)
+        gl.glEndList()
+        gl.glCallList(7)
+    return scene
+
+
+def test_quadric_normals_after_geometry_without_in_a_list(backend):
+    """The README's new-attribute-in-a-list bug reached through GLU: a
+    quadric with normals after one without, in one list, loses Mesa some
+    triangles; the reference sets a normal at the start of the list."""
+    buggy = testing.render_mesa(_spheres_in_a_list(False), 48, 48)
+    expected = testing.render_mesa(_spheres_in_a_list(True), 48, 48)
+    assert (buggy != expected).any()
+    testing.assert_images_match(expected, testing.render_fixedfunc(_spheres_in_a_list(False),
+                                                                   48, 48, backend),
+                                f"glu-normals-in-list-{backend}", max_off_fraction=0,
+                                off_threshold=0, max_mean=1e-9)

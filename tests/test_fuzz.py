@@ -219,6 +219,10 @@ KNOWN_EXAMPLES = {
     "color_material_mode_change": [[("glEnable", ("GL_COLOR_MATERIAL",)),
                                     ("glColor3f", (1, 0, 0)),
                                     ("glColorMaterial", ("GL_FRONT", "GL_DIFFUSE"))]],
+    "list_new_normal_via_glu": [[
+        ("glNewList", (1, "GL_COMPILE")), ("gluQuadricNormals", (("Q", 0), "GLU_NONE")),
+        ("gluSphere", (("Q", 0), 0.5, 8, 4)), ("gluSphere", (("Q", 1), 0.3, 6, 4)),
+        ("glEndList", ())]],
     "line_loop_material": [[("glBegin", ("GL_LINE_LOOP",)), ("glVertex2f", (0, 0)),
                             ("glVertex2f", (0.5, 0)), ("glVertex2f", (0, 0.5)),
                             ("glMaterialfv", ("GL_FRONT", "GL_AMBIENT", [1, 0, 0, 1])),
