@@ -1544,18 +1544,23 @@ def _pred_glu_normals(program):
     return False
 
 
+def _primitives(calls):
+    """The calls of each glBegin .. glEnd among ``calls``."""
+    prim = None
+    for n, a in calls:
+        if n == "glBegin" and a[0] in MODES:
+            prim = []
+        elif n == "glEnd" and prim is not None:
+            yield prim
+            prim = None
+        elif prim is not None:
+            prim.append((n, a))
+
+
 def _list_primitives(program):
     """The calls of each glBegin .. glEnd compiled into a list."""
     for _, inner, _ in _list_blocks(program):
-        prim = None
-        for n, a in inner:
-            if n == "glBegin":
-                prim = []
-            elif n == "glEnd" and prim is not None:
-                yield prim
-                prim = None
-            elif prim is not None:
-                prim.append((n, a))
+        yield from _primitives(inner)
 
 
 def _vertex_size(name, args):
@@ -1607,15 +1612,7 @@ def _pred_list_vertex_size_upgrade(program):
 
 def _all_primitives(program):
     """The calls of each glBegin .. glEnd, immediate or compiled."""
-    prim = None
-    for n, a in _flat(program):
-        if n == "glBegin" and a[0] in MODES:
-            prim = []
-        elif n == "glEnd" and prim is not None:
-            yield prim
-            prim = None
-        elif prim is not None:
-            prim.append((n, a))
+    return _primitives(_flat(program))
 
 
 def _pred_pyopengl_compiled_begin(program):
