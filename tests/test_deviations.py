@@ -28,6 +28,22 @@ def _material(gl):
     return np.asarray(gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE)).tolist()
 
 
+def _matches_reference(backend, name, scene, reference, query=True, size=32):
+    """Mesa draws ``scene`` (and, with ``query``, answers its queries)
+    differently from ``reference``, a form of it that avoids the bug; and
+    fixedfunc's ``scene`` is Mesa's ``reference``, exactly."""
+    if query:
+        expected = testing.run_mesa(reference)
+        assert testing.run_mesa(scene) != expected
+        assert testing.run_fixedfunc(scene, backend) == expected
+    expected_pixels = testing.render_mesa(reference, size, size)
+    if not query:
+        assert (testing.render_mesa(scene, size, size) != expected_pixels).any()
+    testing.assert_images_match(expected_pixels, testing.render_fixedfunc(scene, size, size, backend),
+                                f"{name}-{backend}", max_off_fraction=0, off_threshold=0,
+                                max_mean=1e-9)
+
+
 # -- glPopAttrib(GL_LIGHTING_BIT) and the materials ----------------------------
 def _pop_lighting(change_material=True):
     def scene(gl, glu):
@@ -230,14 +246,7 @@ def test_attribute_in_an_empty_list_primitive_is_current(backend):
     or not (GL 2.1 section 2.7).  In a list, Mesa 22.3 leaves garbage as the
     current color there (and draws the next primitive with it) once a matrix
     change follows; the reference sets the color outside the primitive."""
-    buggy = testing.run_mesa(_dangling(True))
-    expected = testing.run_mesa(_dangling(False))
-    assert buggy != expected
-    assert testing.run_fixedfunc(_dangling(True), backend) == expected
-    testing.assert_images_match(
-        testing.render_mesa(_dangling(False), 32, 32),
-        testing.render_fixedfunc(_dangling(True), 32, 32, backend),
-        f"dangling-attribute-{backend}", max_off_fraction=0, off_threshold=0, max_mean=1e-9)
+    _matches_reference(backend, "dangling-attribute", _dangling(True), _dangling(False))
 
 
 def _line_loop(material_at):
@@ -263,13 +272,8 @@ def test_material_inside_a_line_loop_keeps_it_whole(backend, material_at):
     """Mesa 22.3 loses segments of a GL_LINE_LOOP when glMaterial comes
     after its third vertex; the reference calls glMaterial after glEnd (with
     lighting off the material changes nothing drawn)."""
-    buggy = testing.render_mesa(_line_loop(material_at), 32, 32)
-    expected = testing.render_mesa(_line_loop(None), 32, 32)
-    assert (buggy != expected).any()
-    testing.assert_images_match(expected, testing.render_fixedfunc(_line_loop(material_at), 32, 32,
-                                                                   backend),
-                                f"line-loop-material-{material_at}-{backend}", max_off_fraction=0,
-                                off_threshold=0, max_mean=1e-9)
+    _matches_reference(backend, f"line-loop-material-{material_at}", _line_loop(material_at),
+                       _line_loop(None), query=False)
 
 
 def _list_color(reset_after):
@@ -304,14 +308,7 @@ def test_current_values_set_in_a_list_primitive_last(backend):
     """After a list, the current values are the last ones it set.  Mesa 22.3
     reverts to a color the list set before a matrix change and its primitive;
     the reference sets the primitive's color again after the call."""
-    buggy = testing.run_mesa(_list_color(False))
-    expected = testing.run_mesa(_list_color(True))
-    assert buggy != expected
-    assert testing.run_fixedfunc(_list_color(False), backend) == expected
-    testing.assert_images_match(
-        testing.render_mesa(_list_color(True), 32, 32),
-        testing.render_fixedfunc(_list_color(False), 32, 32, backend),
-        f"list-current-values-{backend}", max_off_fraction=0, off_threshold=0, max_mean=1e-9)
+    _matches_reference(backend, "list-current-values", _list_color(False), _list_color(True))
 
 
 # -- glColorMaterial right after a glColor --------------------------------------
@@ -373,13 +370,8 @@ def test_back_material_between_begin_and_end(backend):
     blue; the reference sets the same material before glBegin (the first
     vertex's back color then differs from the spec's in neither: the light
     does not reach the back, so the diffuse does not show)."""
-    buggy = testing.render_mesa(_back_material_inside(True), 32, 32)
-    expected = testing.render_mesa(_back_material_inside(False), 32, 32)
-    assert (buggy != expected).any()
-    testing.assert_images_match(expected, testing.render_fixedfunc(_back_material_inside(True),
-                                                                   32, 32, backend),
-                                f"back-material-inside-{backend}", max_off_fraction=0,
-                                off_threshold=0, max_mean=1e-9)
+    _matches_reference(backend, "back-material-inside", _back_material_inside(True),
+                       _back_material_inside(False), query=False)
 
 
 def _spheres_in_a_list(normal_first):
@@ -401,10 +393,5 @@ def test_quadric_normals_after_geometry_without_in_a_list(backend):
     """The README's new-attribute-in-a-list bug reached through GLU: a
     quadric with normals after one without, in one list, loses Mesa some
     triangles; the reference sets a normal at the start of the list."""
-    buggy = testing.render_mesa(_spheres_in_a_list(False), 48, 48)
-    expected = testing.render_mesa(_spheres_in_a_list(True), 48, 48)
-    assert (buggy != expected).any()
-    testing.assert_images_match(expected, testing.render_fixedfunc(_spheres_in_a_list(False),
-                                                                   48, 48, backend),
-                                f"glu-normals-in-list-{backend}", max_off_fraction=0,
-                                off_threshold=0, max_mean=1e-9)
+    _matches_reference(backend, "glu-normals-in-list", _spheres_in_a_list(False),
+                       _spheres_in_a_list(True), query=False, size=48)

@@ -372,6 +372,34 @@ def _quads(gl, vertices, k=0):
     gl.glEnd()
 
 
+def _draw_by(gl, how, mode, colours, verts):
+    """``verts`` (n, 4) with ``colours`` (n, 3) as one ``mode`` primitive:
+    immediate mode, glDrawArrays, glDrawElements or a display list."""
+    import numpy as np
+    if how in ("immediate", "list"):
+        if how == "list":
+            n = gl.glGenLists(1)
+            gl.glNewList(n, gl.GL_COMPILE)
+        gl.glBegin(getattr(gl, mode))
+        for c, v in zip(colours, verts):
+            gl.glColor3f(*c)
+            gl.glVertex4f(*v)
+        gl.glEnd()
+        if how == "list":
+            gl.glEndList()
+            gl.glCallList(n)
+        return
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glVertexPointer(4, gl.GL_FLOAT, 0, np.asarray(verts, np.float32))
+    gl.glColorPointer(3, gl.GL_FLOAT, 0, np.asarray(colours, np.float32))
+    if how == "arrays":
+        gl.glDrawArrays(getattr(gl, mode), 0, len(verts))
+    else:
+        gl.glDrawElements(getattr(gl, mode), len(verts), gl.GL_UNSIGNED_INT,
+                          np.arange(len(verts), dtype=np.uint32))
+
+
 def _arrays(gl, vertices):
     import numpy as np
     gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
@@ -513,28 +541,9 @@ def test_clip_test_decides_per_vertex_chunk(backend, mode, how, pad):
     else:  # A starts at vertex pad; degenerate quads around it
         verts = [_STRIP_A[0]] * pad + _STRIP_A + [_P] * 100 + _STRIP_B
     colours = np.array([QUAD_COLOURS[i % 8] for i in range(len(verts))], np.float32)
-    m = mode
 
     def scene(gl, glu):
-        if how in ("immediate", "list"):
-            if how == "list":
-                n = gl.glGenLists(1)
-                gl.glNewList(n, gl.GL_COMPILE)
-            gl.glBegin(getattr(gl, m))
-            for c, v in zip(colours, verts):
-                gl.glColor3f(*c)
-                gl.glVertex4f(*v)
-            gl.glEnd()
-            if how == "list":
-                gl.glEndList()
-                gl.glCallList(n)
-            return
-        _arrays(gl, verts)
-        if how == "arrays":
-            gl.glDrawArrays(getattr(gl, m), 0, len(verts))
-        else:
-            gl.glDrawElements(getattr(gl, m), len(verts), gl.GL_UNSIGNED_INT,
-                              np.arange(len(verts), dtype=np.uint32))
+        _draw_by(gl, how, mode, colours, verts)
     check_exact(scene, backend, f"clip-chunk-{mode}-{how}-{pad}")
 
 
@@ -552,27 +561,7 @@ def test_quad_strip_triangle_order_unclipped(backend, how, seed):
     colours = rng.uniform(0, 1, (12, 3)).astype(np.float32)
 
     def scene(gl, glu):
-        if how in ("immediate", "list"):
-            if how == "list":
-                n = gl.glGenLists(1)
-                gl.glNewList(n, gl.GL_COMPILE)
-            gl.glBegin(gl.GL_QUAD_STRIP)
-            for c, v in zip(colours, verts):
-                gl.glColor3f(*c)
-                gl.glVertex4f(*v)
-            gl.glEnd()
-            if how == "list":
-                gl.glEndList()
-                gl.glCallList(n)
-            return
-        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
-        gl.glEnableClientState(gl.GL_COLOR_ARRAY)
-        gl.glVertexPointer(4, gl.GL_FLOAT, 0, verts)
-        gl.glColorPointer(3, gl.GL_FLOAT, 0, colours)
-        if how == "arrays":
-            gl.glDrawArrays(gl.GL_QUAD_STRIP, 0, 12)
-        else:
-            gl.glDrawElements(gl.GL_QUAD_STRIP, 12, gl.GL_UNSIGNED_INT, np.arange(12, dtype=np.uint32))
+        _draw_by(gl, how, "GL_QUAD_STRIP", colours, verts)
     check_exact(scene, backend, f"strip-order-{how}-{seed}")
 
 
