@@ -178,7 +178,8 @@ def glNormal3fv(v):
 # / (2^b - 1) signed, computed operation for operation: in GLfloat for bytes
 # and shorts -- a product with the GLfloat reciprocal, exact in a Python
 # float and rounded to float32 where the batch is converted -- and in double
-# for 32-bit integers.
+# for 32-bit integers.  (arrays._CPU_CONVERSIONS are the same macros over
+# whole arrays; these stay scalar, since numpy per call would cost more.)
 # (GLubyte colors are a division, (float) u / 255.0F, as Mesa's table has it.)
 _SIGNED_BYTE_SCALE = float(_f32(1.0) / _f32(255.0))
 _SHORT_SCALE = float(_f32(1.0) / _f32(65535.0))
