@@ -42,3 +42,10 @@ def _clean_state():
     if leaked is not None:
         leaked.release()
         pytest.fail(f"test left a current fixedfunc context behind: {leaked!r}")
+
+
+@pytest.fixture(scope="session")
+def xdisplay():
+    """A running Xvfb (installed on first use, see tests/xvfb.py); its $DISPLAY."""
+    import xvfb
+    return xvfb.display()
