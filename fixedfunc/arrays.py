@@ -209,12 +209,15 @@ class ClientArrays:
         saved = None
         if mask & 0x2:  # GL_CLIENT_VERTEX_ARRAY_BIT
             saved = ({k: a.copy() for k, a in self.arrays.items()}, dict(self.enabled))
-        self.stack.append(saved)
+        pixel_store = self.state.raster.snapshot_pixel_store() if mask & 0x1 else None
+        self.stack.append((saved, pixel_store))  # 0x1: GL_CLIENT_PIXEL_STORE_BIT
 
     def pop(self):
         if not self.stack:
             return self.state.error(GL_STACK_UNDERFLOW)
-        saved = self.stack.pop()
+        saved, pixel_store = self.stack.pop()
+        if pixel_store is not None:
+            self.state.raster.restore_pixel_store(pixel_store)
         if saved is not None:
             arrays, enabled = saved
             self.arrays = arrays

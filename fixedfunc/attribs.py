@@ -90,6 +90,7 @@ def push(state, mask):
             entry.append(("fields", {f: getattr(state, f) for f in fields}))
     if mask & GL_CURRENT_BIT:
         entry.append(("current", _save_current(state)))
+        entry.append(("raster", state.raster.snapshot()))
     if mask & GL_LIGHTING_BIT:
         entry.append(("lighting", state.lighting.snapshot()))
     state.attrib_stack.append(entry)
@@ -114,6 +115,8 @@ def pop(state):
                 state.matrix_mode(saved["matrix_mode_value"])
         elif kind == "current":
             _restore_current(state, saved)
+        elif kind == "raster":
+            state.raster.restore(saved)
         elif kind == "lighting":
             state.lighting.restore(saved)
     state.lighting.serial += 1

@@ -39,7 +39,7 @@ IMMEDIATE = frozenset({
     "get", "get_light_values", "get_material_values", "get_error", "is_enabled",
     "get_string", "read_pixels", "finish", "flush", "array_pointer", "enable_client_state",
     "interleaved_arrays", "push_client_attrib", "pop_client_attrib", "gen_lists",
-    "delete_lists", "is_list",
+    "delete_lists", "is_list", "pixel_store",
 })
 
 _STATE, _CALL, _CALL_LISTS, _CHUNK, _ARRAYS, _ERROR = range(6)

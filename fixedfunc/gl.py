@@ -887,3 +887,4 @@ _unchecked = _install_checks()
 __all__ = sorted(list(_CONSTANTS) + [
     _n for _n, _v in list(globals().items())
     if _n.startswith(("gl", "GL")) and callable(_v) and not _n.startswith("GL_")])
+from .raster import *  # noqa: E402,F401,F403  glRasterPos*, glWindowPos*, glBitmap, glPixelStore* (raster.py adds them to __all__)

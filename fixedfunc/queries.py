@@ -184,3 +184,9 @@ def get(state, pname, target):
     if len(out) == 1:
         return out[0]
     return out
+
+
+def register(entries):
+    """Add pnames kept by another module: {name: (kind, getter)} (raster.py)."""
+    for name, entry in entries.items():
+        TABLE[int(C[name]) if isinstance(name, str) else int(name)] = entry

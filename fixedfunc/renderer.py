@@ -73,6 +73,8 @@ class Renderer:
         self._lights_for = self._materials_for = None
         self._point_for, self._point_values = None, {}
         self._lights = self._materials = {}
+        self.bitmaps = []  # glBitmap quads waiting to be drawn: 6 vertices of 9 floats each
+        self._glyphs = None  # the glyph atlas of glBitmap (see bitmap())
         self._init_gl()
 
     def _init_gl(self):
@@ -132,6 +134,8 @@ class Renderer:
     # -- drawing ----------------------------------------------------------
     def flush(self):
         """Draw the pending immediate-mode batch, if any."""
+        if self.bitmaps:
+            self._draw_bitmaps()  # (glBitmap drew what was pending before them)
         asm = self.asm
         if not asm.segments:
             return
@@ -384,8 +388,120 @@ class Renderer:
         vao.render(cls, vertices=count, first=first)
         self.draws += 1
 
+    # -- glBitmap ----------------------------------------------------------
+    def bitmap(self, x, y, width, height, bits, color, z):
+        """Queue one glBitmap: its set bits drawn at window (x, y) upwards in
+        ``color`` at depth ``z``, through the fragment stage of every draw.
+        Each distinct bitmap is uploaded once, into a glyph atlas; the quads
+        queue until something else is drawn or the state changes (state.py's
+        _touch), so a string of glyphs is one draw."""
+        if not bits:
+            return
+        if self.asm.segments:
+            self.flush()  # what came first is drawn first
+        if self._glyphs is None:
+            self._glyphs = GlyphAtlas(self.mgl)
+        place = self._glyphs.place(width, height, bits)
+        if place is None:  # the atlas is full: draw what uses it, start afresh
+            self._draw_bitmaps()
+            self._glyphs.reset()
+            place = self._glyphs.place(width, height, bits)
+        if place is None:  # larger than the atlas: in pieces
+            return self._bitmap_in_pieces(x, y, width, height, bits, color, z)
+        u, v = place
+        r, g, b, a = color
+        x1, y1, u1, v1 = x + width, y + height, u + width, v + height
+        for px, py, pu, pv in ((x, y, u, v), (x1, y, u1, v), (x1, y1, u1, v1),
+                               (x, y, u, v), (x1, y1, u1, v1), (x, y1, u, v1)):
+            self.bitmaps += (px, py, z, pu, pv, r, g, b, a)
+
+    def _bitmap_in_pieces(self, x, y, width, height, bits, color, z):
+        rows = np.frombuffer(bits, np.uint8).reshape(height, -1)
+        full = np.unpackbits(rows, axis=1)[:, :width]
+        step = GlyphAtlas.SIZE
+        for y0 in range(0, height, step):
+            for x0 in range(0, width, step):
+                piece = full[y0:y0 + step, x0:x0 + step]
+                self.bitmap(x + x0, y + y0, piece.shape[1], piece.shape[0],
+                            np.packbits(piece, axis=1).tobytes(), color, z)
+
+    def _draw_bitmaps(self):
+        data = np.array(self.bitmaps, np.float32)
+        self.bitmaps = []
+        glyphs = self._glyphs
+        program = glyphs.program
+        if glyphs.vbo.size < data.nbytes:
+            glyphs.vbo.orphan(max(data.nbytes, 2 * glyphs.vbo.size))
+        glyphs.vbo.write(data)
+        self._sync_draw()
+        self._set_cull(None)
+        # Window coordinates over the whole frame; the raster z is a depth.
+        frame = (0, 0, self.frame_width, self.frame_height)
+        self._set("viewport", frame, lambda v: self.raw.glViewport(*v))
+        self._set("depth_range", (0.0, 1.0), lambda v: self.raw.glDepthRange(*v))
+        program["u_frame"].value = (float(self.frame_width), float(self.frame_height))
+        glyphs.texture.use(GlyphAtlas.UNIT)
+        glyphs.vao.render(TRIANGLE_CLASS, vertices=len(data) // 9)
+        self.draws += 1
+
     def release(self):
+        if self._glyphs is not None:
+            self._glyphs.release()
         self.programs.release()
         self.vbo.release()
         self.unfilled_vbo.release()
         self.ibo.release()
+
+
+class GlyphAtlas:
+    """glBitmap's bitmaps as texels of one R8 texture (255 where a bit is
+    set), placed on shelves; the program that draws them (shaders/
+    bitmap_vertex.glsl, bitmap_fragment.glsl: ff_fragment behind a discard)."""
+
+    SIZE = 1024
+    UNIT = 15  # a texture unit of its own
+
+    def __init__(self, mgl):
+        from .program import resolve_includes
+        self.texture = mgl.texture((self.SIZE, self.SIZE), 1, dtype="f1")
+        self.texture.filter = (0x2600, 0x2600)  # GL_NEAREST (texelFetch anyway)
+        head = "#version 330 core\n"
+        self.program = mgl.program(vertex_shader=head + resolve_includes("bitmap_vertex"),
+                                   fragment_shader=head + resolve_includes("bitmap_fragment"))
+        self.program["u_bitmap"].value = self.UNIT
+        self.vbo = mgl.buffer(reserve=1 << 14, dynamic=True)
+        self.vao = mgl.vertex_array(self.program, [(self.vbo, "3f 2f 4f", "a_window",
+                                                    "a_texel", "a_color")])
+        self.reset()
+
+    def reset(self):
+        self.places = {}  # (width, height, bits) -> (u, v)
+        self.x = self.y = self.shelf = 0
+
+    def place(self, width, height, bits):
+        """Where the bitmap's texels are, uploading it if new; None when it
+        does not fit (any more)."""
+        key = (width, height, bits)
+        where = self.places.get(key)
+        if where is not None:
+            return where
+        if width > self.SIZE or height > self.SIZE:
+            return None
+        if self.x + width > self.SIZE:
+            self.x, self.y, self.shelf = 0, self.y + self.shelf, 0
+        if self.y + height > self.SIZE:
+            return None
+        rows = np.frombuffer(bits, np.uint8).reshape(height, -1)
+        texels = np.unpackbits(rows, axis=1)[:, :width] * np.uint8(255)
+        self.texture.write(np.ascontiguousarray(texels).tobytes(),
+                           viewport=(self.x, self.y, width, height), alignment=1)
+        where = self.places[key] = (self.x, self.y)
+        self.x += width
+        self.shelf = max(self.shelf, height)
+        return where
+
+    def release(self):
+        self.vao.release()
+        self.vbo.release()
+        self.program.release()
+        self.texture.release()

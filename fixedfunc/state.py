@@ -126,6 +126,10 @@ class State:
         self.shade_model = GL_SMOOTH
         self.shade_model_flat = False
         self.attrib_stack = []
+        from .raster import Raster  # (here: raster.py imports fixedfunc.gl)
+        self.raster = rs = Raster(self)
+        self.raster_pos, self.window_pos, self.bitmap = rs.raster_pos, rs.window_pos, rs.bitmap
+        self.pixel_store = rs.set_pixel_store
 
     # -- errors -------------------------------------------------------------
     def error(self, code):
@@ -149,7 +153,7 @@ class State:
 
     def _touch(self):
         """State the pending batch depends on is about to change: draw it."""
-        if self.asm.segments:
+        if self.asm.segments or self.renderer.bitmaps:
             self.renderer.flush()
 
     # -- matrices -----------------------------------------------------------
@@ -305,7 +309,7 @@ class State:
         if cls is None:
             return self.error(GL_INVALID_ENUM)
         asm = self.asm
-        if asm.segments and asm.batch_class != cls:
+        if (asm.segments and asm.batch_class != cls) or self.renderer.bitmaps:
             self.renderer.flush()
         asm.compact()
         asm.begin(int(mode), self.renderer.matrix_slot())

@@ -1,0 +1,485 @@
+"""The current raster position, glBitmap and glPixelStore (GL 2.1 sections 2.13, 3.6.1, 3.7).
+
+Two halves, as elsewhere in fixedfunc: the *state* side (:class:`Raster`,
+whose methods the :class:`~fixedfunc.state.State` exposes as its own, so
+display lists record them and glBegin/glEnd refuses them like any other
+state call) and, at the bottom, the thin *gl* functions with PyOpenGL's
+names and argument forms, re-exported by ``fixedfunc.gl``.
+
+The arithmetic is Mesa's (src/mesa/main/rastpos.c, which gallium uses for
+glRasterPos under the fixed-function pipeline): GLfloat throughout, every
+product and sum rounded to float32 in the order the C code forms it, so the
+raster position and its color read back with glGet as Mesa's do.  Two
+places follow the spec where Mesa does not, see ``_shade``: the vertex
+lit is the eye-space position (Mesa passes the object-space one), and
+GL_NORMALIZE / GL_RESCALE_NORMAL apply to the normal (Mesa ignores them).
+
+glBitmap unpacks its bits with the GL_UNPACK_* state into one canonical
+form (rows bottom first, each ceil(width / 8) bytes, most significant bit
+first: what freeglut's font tables hold), which is what display lists keep
+and what the renderer caches its glyph textures by.
+"""
+import math
+from array import array
+
+import numpy as np
+
+from . import queries
+from .constants import CONSTANTS as C
+from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE
+from .immediate import COLOR, NORMAL, TEXCOORD
+from .matrix import f32, inverse
+
+GL_LIGHTING, GL_NORMALIZE, GL_RESCALE_NORMAL = 0x0B50, 0x0BA1, 0x803A
+GL_SEPARATE_SPECULAR_COLOR = 0x81FA
+GL_LIGHT0 = 0x4000
+
+
+def _round(values):
+    """float32 rounding of a few doubles (array('f') converts in C)."""
+    return array("f", values).tolist()
+
+
+# -- glPixelStore ----------------------------------------------------------------
+def _pname(name):
+    return int(C[name])
+
+
+# pname -> (attribute index, kind): b boolean, n non-negative, a alignment.
+_STORE_FIELDS = ("swap_bytes", "lsb_first", "row_length", "image_height", "skip_pixels",
+                 "skip_rows", "skip_images", "alignment")
+_STORE_KINDS = ("b", "b", "n", "n", "n", "n", "n", "a")
+PIXEL_STORE = {}
+for _side, _prefix in ((0, "GL_PACK_"), (1, "GL_UNPACK_")):
+    for _i, (_field, _kind) in enumerate(zip(_STORE_FIELDS, _STORE_KINDS)):
+        PIXEL_STORE[_pname(_prefix + _field.upper())] = (_side, _i, _kind)
+del _side, _prefix, _i, _field, _kind
+PIXEL_STORE_DEFAULTS = (0, 0, 0, 0, 0, 0, 0, 4)
+
+
+def unpack_bitmap(width, height, data, store):
+    """glBitmap's bits in canonical form (see the module doc) as bytes.
+
+    ``store`` is the GL_UNPACK_* tuple (swap bytes, LSB first, row length,
+    image height, skip pixels, skip rows, skip images, alignment), applied
+    as Mesa's _mesa_unpack_bitmap does: rows of ceil(row length / 8) bytes
+    padded to the alignment, skipped rows and pixels counted in bits.  Data
+    shorter than that reads as zero bits (C would read past the buffer).
+    """
+    _, lsb_first, row_length, _, skip_pixels, skip_rows, _, alignment = store
+    if width <= 0 or height <= 0:
+        return b""
+    if isinstance(data, (bytes, bytearray, memoryview)):
+        raw = np.frombuffer(data, np.uint8)
+    elif hasattr(data, "_type_") or hasattr(data, "_length_"):  # a ctypes array or pointer
+        import ctypes
+        raw = np.frombuffer(bytes(memoryview(data).cast("B")), np.uint8) \
+            if hasattr(data, "_length_") else None
+        if raw is None:
+            raise TypeError("glBitmap: pass the bitmap as bytes, an array or a ctypes array")
+        del ctypes
+    else:
+        raw = np.asarray(data)
+        if raw.dtype != np.uint8:
+            raw = raw.astype(np.uint8)
+        raw = raw.reshape(-1)
+    pixels_per_row = row_length if row_length > 0 else width
+    stride = alignment * -(-pixels_per_row // (8 * alignment))
+    first_bit = skip_pixels
+    span = (first_bit % 8 + width + 7) // 8  # bytes a row's bits touch
+    starts = (skip_rows + np.arange(height)) * stride + first_bit // 8
+    need = int(starts[-1]) + span
+    if len(raw) < need:
+        raw = np.concatenate([raw, np.zeros(need - len(raw), np.uint8)])
+    rows = raw[starts[:, None] + np.arange(span)]
+    bits = np.unpackbits(rows, axis=1, bitorder="little" if lsb_first else "big")
+    bits = bits[:, first_bit % 8:first_bit % 8 + width]
+    return np.packbits(bits, axis=1).tobytes()
+
+
+# -- the raster position ------------------------------------------------------------
+class Raster:
+    """The current raster position and what goes with it (GL 2.1 table 6.5)."""
+
+    FIELDS = ("position", "valid", "color", "secondary", "texcoord", "distance", "index")
+
+    def __init__(self, state):
+        self.state = state
+        self.position = (0.0, 0.0, 0.0, 1.0)
+        self.valid = True
+        self.color = (1.0, 1.0, 1.0, 1.0)
+        self.secondary = (0.0, 0.0, 0.0, 1.0)
+        self.texcoord = (0.0, 0.0, 0.0, 1.0)
+        self.distance = 0.0
+        self.index = 1.0
+        # glPixelStore: [pack, unpack], each a tuple in _STORE_FIELDS order.
+        self.pixel_store = [PIXEL_STORE_DEFAULTS, PIXEL_STORE_DEFAULTS]
+
+    # -- glPushAttrib(GL_CURRENT_BIT) -----------------------------------------
+    def snapshot(self):
+        return tuple(getattr(self, name) for name in self.FIELDS)
+
+    def restore(self, saved):
+        for name, value in zip(self.FIELDS, saved):
+            setattr(self, name, value)
+
+    # -- glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT) ------------------------------
+    def snapshot_pixel_store(self):
+        return tuple(self.pixel_store)
+
+    def restore_pixel_store(self, saved):
+        self.pixel_store = list(saved)
+
+    # -- glRasterPos ----------------------------------------------------------
+    def raster_pos(self, x, y, z, w):
+        """glRasterPos4f: the point goes through the vertex pipeline
+        (rastpos.c, _mesa_RasterPos)."""
+        s = self.state
+        obj = _round((x, y, z, w))
+        eye = _transform(s.modelview.top, obj)
+        clip = _transform(s.projection.top, eye)
+        cx, cy, cz, cw = clip
+        # Outside the clip volume (x, y and both z planes): invalid, and
+        # nothing else changes.  (Mesa has no depth clamp here by default.)
+        if cz < -cw or cz > cw or cx > cw or cx < -cw or cy > cw or cy < -cw:
+            self.valid = False
+            return
+        d = 1.0 if cw == 0.0 else f32(1.0 / cw)
+        ndc = _round((cx * d, cy * d, cz * d))
+        self.position = self._window(ndc) + (cw,)
+        self.distance = f32(math.sqrt(f32(f32(f32(eye[0] * eye[0]) + f32(eye[1] * eye[1]))
+                                          + f32(eye[2] * eye[2]))))
+        asm = s.asm
+        if s.caps[GL_LIGHTING]:
+            self.color, self.secondary = self._shade(eye)
+        else:
+            self.color = tuple(_round(asm.current(COLOR)))
+            self.secondary = (0.0, 0.0, 0.0, 1.0)  # the current secondary color (not settable yet)
+        self.texcoord = tuple(_transform(s.texture.top, _round(asm.current(TEXCOORD))))
+        self.valid = True
+
+    def _window(self, ndc):
+        """Mesa's viewport transform (_mesa_get_viewport_xform), in GLfloat."""
+        vx, vy, vw, vh = self.state.viewport
+        near, far = self.state.depth_range
+        half_w, half_h = f32(vw / 2.0), f32(vh / 2.0)
+        scale = (half_w, half_h, f32((far - near) / 2.0))
+        translate = (f32(half_w + vx), f32(half_h + vy), f32(f32(far + near) / 2.0))
+        return tuple(f32(f32(n * k) + t) for n, k, t in zip(ndc, scale, translate))
+
+    def window_pos(self, x, y, z):
+        """glWindowPos3f (GL 1.4): window coordinates as given, always valid,
+        the current color unlit (rastpos.c, window_pos3f)."""
+        s = self.state
+        near, far = s.depth_range
+        z = min(max(f32(z), 0.0), 1.0)
+        z2 = f32(f32(z * f32(far - near)) + near)
+        self.position = (f32(x), f32(y), z2, 1.0)
+        self.valid = True
+        self.distance = 0.0  # the fog coordinate
+        self.color = tuple(min(max(v, 0.0), 1.0) for v in _round(s.asm.current(COLOR)))
+        self.secondary = (0.0, 0.0, 0.0, 1.0)
+        self.texcoord = tuple(_round(s.asm.current(TEXCOORD)))
+
+    # -- lighting the raster position ------------------------------------------------
+    def _normal(self):
+        """The eye-space normal: the inverse transpose of the modelview."""
+        s = self.state
+        nx, ny, nz = _round(s.asm.current(NORMAL)[:3])
+        inv = inverse(s.modelview.top)
+        if inv is None:
+            inv = s.modelview.top
+        inv = _round(inv)
+        # TRANSFORM_NORMAL: n times the inverse's rows.
+        n = [f32(f32(f32(nx * inv[4 * r]) + f32(ny * inv[4 * r + 1])) + f32(nz * inv[4 * r + 2]))
+             for r in range(3)]
+        if s.caps[GL_NORMALIZE]:
+            n = _normalize(n)
+        elif s.caps[GL_RESCALE_NORMAL]:
+            f = f32(f32(f32(inv[2] * inv[2]) + f32(inv[6] * inv[6])) + f32(inv[10] * inv[10]))
+            scale = f32(1.0 / f32(math.sqrt(f))) if f >= 1e-12 else 1.0
+            n = [f32(v * scale) for v in n]
+        return n
+
+    def _shade(self, eye):
+        """The front color and secondary color of the raster position,
+        as Mesa's shade_rastpos forms them (GLfloat, in its order)."""
+        s = self.state
+        lt = s.lighting
+        lt.sync_color_material()
+        front = lt.materials[0].props
+        emission, ambient, diffuse, specular = front[0], front[1], front[2], front[3]
+        shine = front[4][0]
+        model = lt.model_ambient
+        normal = self._normal()
+        vertex = eye[:3]
+        separate = lt.color_control == GL_SEPARATE_SPECULAR_COLOR
+        # _BaseColor: emission + material ambient * scene ambient.
+        color = [f32(emission[i] + f32(ambient[i] * model[i])) for i in range(3)]
+        alpha = min(max(diffuse[3], 0.0), 1.0)
+        spec = [0.0, 0.0, 0.0]
+        for i, light in enumerate(lt.lights):
+            if not s.caps[GL_LIGHT0 + i]:
+                continue
+            mat_ambient = _round(light.ambient[k] * ambient[k] for k in range(3))
+            mat_diffuse = _round(light.diffuse[k] * diffuse[k] for k in range(3))
+            mat_specular = _round(light.specular[k] * specular[k] for k in range(3))
+            position = light.position
+            # Mesa normalizes the spot direction twice (compute_light_positions).
+            spot_dir = _normalize(_normalize(light.spot_direction)) if light.spot else None
+            cos_cutoff = max(f32(math.cos(light.spot_cutoff * math.pi / 180.0)), 0.0)
+            attenuation = 1.0
+            if position[3] == 0.0:
+                vp = _normalize(position[:3])
+                if spot_dir is not None:
+                    pv_dot_dir = -_dot(vp, spot_dir)
+                    attenuation = _powf(pv_dot_dir, light.spot_exponent) \
+                        if pv_dot_dir > cos_cutoff else 0.0
+            else:
+                w_inv = f32(1.0 / position[3])
+                pos = _round(position[k] * w_inv for k in range(3))
+                vp = _round(pos[k] - vertex[k] for k in range(3))
+                dist = f32(math.sqrt(_dot(vp, vp)))
+                if dist > 1.0e-6:
+                    inv_d = f32(1.0 / dist)
+                    vp = _round(v * inv_d for v in vp)
+                k0, k1, k2 = light.attenuation
+                attenuation = f32(1.0 / f32(k0 + f32(dist * f32(k1 + f32(dist * k2)))))
+                if spot_dir is not None:
+                    pv_dot_dir = -_dot(vp, spot_dir)
+                    if pv_dot_dir < cos_cutoff:
+                        continue
+                    attenuation = f32(attenuation * _powf(pv_dot_dir, light.spot_exponent))
+            if attenuation < 1e-3:
+                continue
+            n_dot_vp = _dot(normal, vp)
+            if n_dot_vp < 0.0:
+                color = _round(color[k] + f32(attenuation * mat_ambient[k]) for k in range(3))
+                continue
+            contrib = _round(mat_ambient[k] + f32(n_dot_vp * mat_diffuse[k]) for k in range(3))
+            spec_contrib = [0.0, 0.0, 0.0]
+            if lt.local_viewer:
+                v = _normalize(vertex)
+                h = _normalize(_round(vp[k] - v[k] for k in range(3)))
+            else:  # the eye direction (0, 0, 1)
+                h = _normalize(_round((vp[0], vp[1], vp[2] + 1.0)))
+            n_dot_h = _dot(normal, h)
+            if n_dot_h > 0.0:
+                coef = _powf(n_dot_h, shine)
+                if coef > 1.0e-10:
+                    if separate:
+                        spec_contrib = _round(spec_contrib[k] + f32(coef * mat_specular[k])
+                                              for k in range(3))
+                    else:
+                        contrib = _round(contrib[k] + f32(coef * mat_specular[k])
+                                         for k in range(3))
+            color = _round(color[k] + f32(attenuation * contrib[k]) for k in range(3))
+            spec = _round(spec[k] + f32(attenuation * spec_contrib[k]) for k in range(3))
+        primary = tuple(min(max(c, 0.0), 1.0) for c in color) + (alpha,)
+        secondary = tuple(min(max(c, 0.0), 1.0) for c in spec) + (1.0,)
+        return primary, secondary
+
+    # -- glBitmap ---------------------------------------------------------------
+    def bitmap(self, width, height, xorig, yorig, xmove, ymove, bits):
+        """glBitmap with its bits already unpacked (canonical form)."""
+        if width < 0 or height < 0:
+            return self.state.error(GL_INVALID_VALUE)
+        if not self.valid:
+            return  # draws nothing and does not move (drawpix.c)
+        x, y = self.position[0], self.position[1]
+        if width > 0 and height > 0:
+            # Mesa's pixel rounding: floor(raster + 0.0001 - origin), in GLfloat.
+            wx = math.floor(f32(f32(x + f32(0.0001)) - xorig))
+            wy = math.floor(f32(f32(y + f32(0.0001)) - yorig))
+            self.state.renderer.bitmap(wx, wy, int(width), int(height), bits, self.color,
+                                       self.position[2])
+        self.position = (f32(x + xmove), f32(y + ymove)) + self.position[2:]
+
+    # -- glPixelStore ---------------------------------------------------------------
+    def set_pixel_store(self, pname, value):
+        entry = PIXEL_STORE.get(pname)
+        if entry is None:
+            return self.state.error(GL_INVALID_ENUM)
+        side, index, kind = entry
+        if kind == "b":
+            value = 1 if value else 0
+        elif kind == "n" and value < 0:
+            return self.state.error(GL_INVALID_VALUE)
+        elif kind == "a" and value not in (1, 2, 4, 8):
+            return self.state.error(GL_INVALID_VALUE)
+        values = list(self.pixel_store[side])
+        values[index] = int(value)
+        self.pixel_store[side] = tuple(values)
+
+
+def _transform(m, p):
+    """TRANSFORM_POINT: m @ p in GLfloat, ((m0 p0 + m4 p1) + m8 p2) + m12 p3."""
+    m = _round(m)
+    x, y, z, w = p
+    out = []
+    for r in range(4):
+        acc = f32(f32(m[r] * x) + f32(m[4 + r] * y))
+        acc = f32(acc + f32(m[8 + r] * z))
+        out.append(f32(acc + f32(m[12 + r] * w)))
+    return out
+
+
+def _powf(x, y):
+    """C's powf (numpy's float32 power calls it)."""
+    return float(np.power(np.float32(x), np.float32(y)))
+
+
+def _dot(a, b):
+    return f32(f32(f32(a[0] * b[0]) + f32(a[1] * b[1])) + f32(a[2] * b[2]))
+
+
+def _normalize(v):
+    """NORMALIZE_3FV: v times 1 / sqrt(v . v), unless that is zero."""
+    length = _dot(v, v)
+    if not length:
+        return list(v)
+    inv = f32(1.0 / f32(math.sqrt(length)))
+    return _round(c * inv for c in v)
+
+
+def _register_queries():
+    queries.register({
+        "GL_CURRENT_RASTER_POSITION": ("f", lambda s: s.raster.position),
+        "GL_CURRENT_RASTER_POSITION_VALID": ("b", lambda s: (s.raster.valid,)),
+        "GL_CURRENT_RASTER_COLOR": ("n", lambda s: s.raster.color),
+        "GL_CURRENT_RASTER_SECONDARY_COLOR": ("n", lambda s: s.raster.secondary),
+        "GL_CURRENT_RASTER_TEXTURE_COORDS": ("f", lambda s: s.raster.texcoord),
+        "GL_CURRENT_RASTER_DISTANCE": ("f", lambda s: (s.raster.distance,)),
+        "GL_CURRENT_RASTER_INDEX": ("f", lambda s: (s.raster.index,)),
+    })
+    for pname, (side, index, kind) in PIXEL_STORE.items():
+        queries.register({pname: ("b" if kind == "b" else "i",
+                                  lambda s, side=side, index=index:
+                                  (s.raster.pixel_store[side][index],))})
+
+
+_register_queries()
+
+
+# -- the gl functions ---------------------------------------------------------------
+# Each converts its arguments to GLfloat as Mesa's entry points do and calls
+# the state through fixedfunc.gl's current dispatch target (``_gl._s``: the
+# state, what glBegin/glEnd allows, or the list recorder).  Errors are raised
+# after the call, the way the rest of fixedfunc.gl raises them.
+def glRasterPos4f(x, y, z, w):
+    _gl._s.raster_pos(float(x), float(y), float(z), float(w))
+
+
+def glRasterPos3f(x, y, z):
+    _gl._s.raster_pos(float(x), float(y), float(z), 1.0)
+
+
+def glRasterPos2f(x, y):
+    _gl._s.raster_pos(float(x), float(y), 0.0, 1.0)
+
+
+def glRasterPos4fv(v):
+    _gl._s.raster_pos(float(v[0]), float(v[1]), float(v[2]), float(v[3]))
+
+
+def glRasterPos3fv(v):
+    _gl._s.raster_pos(float(v[0]), float(v[1]), float(v[2]), 1.0)
+
+
+def glRasterPos2fv(v):
+    _gl._s.raster_pos(float(v[0]), float(v[1]), 0.0, 1.0)
+
+
+def glWindowPos3f(x, y, z):
+    _gl._s.window_pos(float(x), float(y), float(z))
+
+
+def glWindowPos2f(x, y):
+    _gl._s.window_pos(float(x), float(y), 0.0)
+
+
+def glWindowPos3fv(v):
+    _gl._s.window_pos(float(v[0]), float(v[1]), float(v[2]))
+
+
+def glWindowPos2fv(v):
+    _gl._s.window_pos(float(v[0]), float(v[1]), 0.0)
+
+
+def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
+    """glBitmap; ``bitmap`` as PyOpenGL takes it (bytes, a numpy or ctypes
+    array, a list of byte values), or None with nothing to draw.  It is
+    unpacked now, with the current GL_UNPACK_* state (also when compiling a
+    list: GL 2.1 section 5.4)."""
+    bits = b""
+    if bitmap is not None and width > 0 and height > 0:
+        bits = unpack_bitmap(int(width), int(height), bitmap,
+                             _gl._ctx.state.raster.pixel_store[1])
+    _gl._s.bitmap(int(width), int(height), f32(xorig), f32(yorig), f32(xmove), f32(ymove), bits)
+
+
+def bitmap_packed(width, height, xorig, yorig, xmove, ymove, bits):
+    """glBitmap with ``bits`` in canonical form, whatever GL_UNPACK_* says:
+    what freeglut's glutBitmapCharacter amounts to (it sets the unpack
+    state to the canonical one around its glBitmap)."""
+    _gl._s.bitmap(width, height, xorig, yorig, xmove, ymove, bits)
+    if _gl._pending:
+        _gl._check(glBitmap, (width, height, xorig, yorig, xmove, ymove, bits))
+
+
+def glPixelStorei(pname, param):
+    _gl._s.pixel_store(pname, int(param))
+
+
+def glPixelStoref(pname, param):
+    # Mesa: glPixelStorei(pname, IROUND(param)).
+    param = float(param)
+    _gl._s.pixel_store(pname, int(param + 0.5) if param >= 0.0 else int(param - 0.5))
+
+
+def _variants():
+    """The s, i and d forms: Mesa converts them all to GLfloat."""
+    g = globals()
+    for base in ("glRasterPos2", "glRasterPos3", "glRasterPos4", "glWindowPos2", "glWindowPos3"):
+        for t in ("d", "i", "s"):
+            for v in ("", "v"):
+                func = g[base + "f" + v]
+                code = func.__code__.replace(co_name=base + t + v)
+                clone = type(func)(code, func.__globals__, base + t + v)
+                clone.__qualname__ = clone.__name__
+                clone.__doc__ = func.__doc__
+                g[base + t + v] = clone
+
+
+_variants()
+
+
+def _checked(func):
+    """``func`` with fixedfunc.gl's PyOpenGL-style check after it (see
+    gl._checked; ``_gl`` is read at call time, so this module can be
+    imported before fixedfunc.gl finishes importing)."""
+    import functools
+    import inspect
+    params = list(inspect.signature(func).parameters)
+    args = ", ".join(params)
+    name = func.__name__
+    source = (f"def _make(_func):\n"
+              f"    def {name}({args}):\n"
+              f"        result = _func({args})\n"
+              f"        if _gl._pending:\n"
+              f"            _gl._check({name}, ({args}{',' if len(params) == 1 else ''}), result)\n"
+              f"        return result\n"
+              f"    return {name}\n")
+    scope = {}
+    exec(compile(source, f"<checked {name}>", "exec"), globals(), scope)  # noqa: S102
+    return functools.wraps(func)(scope["_make"](func))
+
+
+__all__ = sorted(n for n in list(globals()) if n.startswith("gl") and callable(globals()[n]))
+for _n in __all__:
+    globals()[_n] = _checked(globals()[_n])
+del _n
+
+from . import gl as _gl  # noqa: E402  (at the bottom: gl re-exports this module)
+
+_gl.__all__ = sorted(set(_gl.__all__).union(__all__))

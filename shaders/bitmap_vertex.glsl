@@ -1,0 +1,21 @@
+// glBitmap (GL 2.1 section 3.7): one quad per bitmap, in window
+// coordinates, covering the pixels [x, x + width) x [y, y + height) with
+// texel centers on pixel centers; the vertex carries the raster color and
+// the raster z.  What ff_fragment reads comes out as for a point: the
+// primary color on both faces, no secondary color.
+#include <common>
+in vec3 a_window;   // window x, y; the raster position's z (a depth in [0, 1])
+in vec2 a_texel;    // the bitmap's place in the glyph atlas, in texels
+in vec4 a_color;    // the raster color (clamped in the fragment stage, as Mesa does)
+uniform vec2 u_frame;
+out FF_VERTEX_BLOCK ff_out;
+out vec2 v_texel;
+
+void main() {
+    gl_Position = vec4(a_window.xy / u_frame * 2.0 - 1.0, a_window.z * 2.0 - 1.0, 1.0);
+    v_texel = a_texel;
+    ff_out.color = a_color;
+    ff_out.secondary = vec4(0.0, 0.0, 0.0, 1.0);
+    ff_out.back_color = ff_out.color;
+    ff_out.back_secondary = ff_out.secondary;
+}
