@@ -13,8 +13,12 @@ record tuple and one list.extend (see immediate.py for the record format).
 from .constants import CONSTANTS as _CONSTANTS
 from .errors import NoCurrentContextError as _NoCurrentContextError
 from numpy import float32 as _f32
+from .pytypes import *  # noqa: F401,F403  PyOpenGL's GLfloat, GLfloat_3, sizeof, as_8_bit...
+from .pytypes import __all__ as _PYTYPES
+from .errors import Error, GLError  # noqa: F401  (OpenGL.GL exports both, and GLerror)
 
 globals().update(_CONSTANTS)
+GLerror = GLError
 
 # -- the current context ---------------------------------------------------
 class _NoContext:
@@ -75,6 +79,38 @@ def _matrix16(m, name):
     if len(flat) != 16:
         raise ValueError(f"{name} needs 16 numbers, got {len(flat)}")
     return flat
+
+
+# -- vector arguments, read as PyOpenGL reads them ---------------------------------
+# PyOpenGL turns a vector argument into a C array of the function's type:
+# lists, tuples, numpy arrays of any shape (flattened) and ctypes arrays or
+# scalars all work, and a count other than the function's is a ValueError.
+# The vector calls try a plain unpack first (no cheaper way to read three
+# numbers) and come here only for the other forms.
+def _flat_any(v):
+    """Every number in ``v``, flattened (a ctypes scalar is its value)."""
+    if hasattr(v, "__len__"):
+        if type(v) in (tuple, list) and not any(hasattr(x, "__len__") for x in v):
+            return list(v)
+        import numpy as np
+        return np.ravel(np.asarray(v)).tolist()
+    return [getattr(v, "value", v)]
+
+
+def _flat(v, n):
+    """The ``n`` numbers of a vector argument; another count is PyOpenGL's ValueError."""
+    values = _flat_any(v)
+    if len(values) != n:
+        raise ValueError(f"Expected {n} values, got {len(values)}: {v!r}")
+    return values
+
+
+def _flat3(v):
+    try:
+        x, y, z = v
+        return x, y, z
+    except (TypeError, ValueError):
+        return _flat(v, 3)
 
 
 # -- errors, raised the way PyOpenGL raises them ------------------------------
@@ -154,15 +190,27 @@ def glVertex4f(x, y, z, w):
 
 
 def glVertex2fv(v):
-    _emit((0.0, v[0], v[1], 0.0, 1.0))
+    try:
+        x, y = v
+    except (TypeError, ValueError):
+        x, y = _flat(v, 2)
+    _emit((0.0, x, y, 0.0, 1.0))
 
 
 def glVertex3fv(v):
-    _emit((0.0, v[0], v[1], v[2], 1.0))
+    try:
+        x, y, z = v
+    except (TypeError, ValueError):
+        x, y, z = _flat(v, 3)
+    _emit((0.0, x, y, z, 1.0))
 
 
 def glVertex4fv(v):
-    _emit((0.0, v[0], v[1], v[2], v[3]))
+    try:
+        x, y, z, w = v
+    except (TypeError, ValueError):
+        x, y, z, w = _flat(v, 4)
+    _emit((0.0, x, y, z, w))
 
 
 def glNormal3f(nx, ny, nz):
@@ -170,7 +218,11 @@ def glNormal3f(nx, ny, nz):
 
 
 def glNormal3fv(v):
-    _emit((2.0, v[0], v[1], v[2], 0.0))
+    try:
+        x, y, z = v
+    except (TypeError, ValueError):
+        x, y, z = _flat(v, 3)
+    _emit((2.0, x, y, z, 0.0))
 
 
 # Integer normals and colors are normalized with Mesa's conversions
@@ -199,7 +251,7 @@ def glNormal3b(nx, ny, nz):
 
 
 def glNormal3bv(v):
-    glNormal3b(v[0], v[1], v[2])
+    glNormal3b(*_flat3(v))
 
 
 def glNormal3s(nx, ny, nz):
@@ -208,7 +260,7 @@ def glNormal3s(nx, ny, nz):
 
 
 def glNormal3sv(v):
-    glNormal3s(v[0], v[1], v[2])
+    glNormal3s(*_flat3(v))
 
 
 def glNormal3i(nx, ny, nz):
@@ -216,7 +268,7 @@ def glNormal3i(nx, ny, nz):
 
 
 def glNormal3iv(v):
-    glNormal3i(v[0], v[1], v[2])
+    glNormal3i(*_flat3(v))
 
 
 def glColor3f(red, green, blue):
@@ -228,11 +280,19 @@ def glColor4f(red, green, blue, alpha):
 
 
 def glColor3fv(v):
-    _emit((1.0, v[0], v[1], v[2], 1.0))
+    try:
+        r, g, b = v
+    except (TypeError, ValueError):
+        r, g, b = _flat(v, 3)
+    _emit((1.0, r, g, b, 1.0))
 
 
 def glColor4fv(v):
-    _emit((1.0, v[0], v[1], v[2], v[3]))
+    try:
+        r, g, b, a = v
+    except (TypeError, ValueError):
+        r, g, b, a = _flat(v, 4)
+    _emit((1.0, r, g, b, a))
 
 
 def glColor3ub(red, green, blue):
@@ -244,11 +304,19 @@ def glColor4ub(red, green, blue, alpha):
 
 
 def glColor3ubv(v):
-    _emit((1.0, v[0] / 255.0, v[1] / 255.0, v[2] / 255.0, 1.0))
+    try:
+        r, g, b = v
+    except (TypeError, ValueError):
+        r, g, b = _flat(v, 3)
+    _emit((1.0, r / 255.0, g / 255.0, b / 255.0, 1.0))
 
 
 def glColor4ubv(v):
-    _emit((1.0, v[0] / 255.0, v[1] / 255.0, v[2] / 255.0, v[3] / 255.0))
+    try:
+        r, g, b, a = v
+    except (TypeError, ValueError):
+        r, g, b, a = _flat(v, 4)
+    _emit((1.0, r / 255.0, g / 255.0, b / 255.0, a / 255.0))
 
 
 def _color_normalized(unsigned, signed):
@@ -277,12 +345,8 @@ glColor3b, glColor4b = _color_normalized(None, lambda c: (2 * c + 1) * _SIGNED_B
 
 def _vector_form(func, n, name):
     """glXxxNtv(v) in terms of glXxxNt(*v[:n])."""
-    if n == 3:
-        def vector(v):
-            func(v[0], v[1], v[2])
-    else:
-        def vector(v):
-            func(v[0], v[1], v[2], v[3])
+    def vector(v):
+        func(*(v if type(v) in (tuple, list) and len(v) == n else _flat(v, n)))
     return _alias(vector, name)
 
 
@@ -303,19 +367,35 @@ def glTexCoord4f(s, t, r, q):
 
 
 def glTexCoord1fv(v):
-    _emit((3.0, v[0], 0.0, 0.0, 1.0))
+    try:
+        s, = v
+    except (TypeError, ValueError):
+        s, = _flat(v, 1)
+    _emit((3.0, s, 0.0, 0.0, 1.0))
 
 
 def glTexCoord2fv(v):
-    _emit((3.0, v[0], v[1], 0.0, 1.0))
+    try:
+        s, t = v
+    except (TypeError, ValueError):
+        s, t = _flat(v, 2)
+    _emit((3.0, s, t, 0.0, 1.0))
 
 
 def glTexCoord3fv(v):
-    _emit((3.0, v[0], v[1], v[2], 1.0))
+    try:
+        s, t, r = v
+    except (TypeError, ValueError):
+        s, t, r = _flat(v, 3)
+    _emit((3.0, s, t, r, 1.0))
 
 
 def glTexCoord4fv(v):
-    _emit((3.0, v[0], v[1], v[2], v[3]))
+    try:
+        s, t, r, q = v
+    except (TypeError, ValueError):
+        s, t, r, q = _flat(v, 4)
+    _emit((3.0, s, t, r, q))
 
 
 def _register_variants():
@@ -431,7 +511,15 @@ def _ints(params, colors, pname):
 
 
 def _seq(params):
-    return params if hasattr(params, "__len__") else (params,)
+    """A glLight/glLightModel/glMaterial vector as Mesa receives it through
+    PyOpenGL: flattened, and at least four values.  PyOpenGL passes a short
+    array as it is and Mesa reads four values for a color or a position; the
+    memory after a small array reads zero there (GL_DIFFUSE given three
+    values stores alpha 0), so fixedfunc pads with zeros."""
+    if type(params) in (tuple, list) and len(params) >= 4:
+        return params
+    values = _flat_any(params)
+    return values + [0] * (4 - len(values)) if len(values) < 4 else values
 
 
 def glLightf(light, pname, param):
@@ -771,6 +859,73 @@ glClearDepthf = _alias(glClearDepth, "glClearDepthf")
 glDepthRangef = _alias(glDepthRange, "glDepthRangef")
 
 
+# -- hints, the stencil clear value, color index: state only glGet reads ---------
+def glHint(target, mode):
+    _s.set_held("hint", target, mode)
+
+
+def glClearStencil(s):
+    _s.set_held("clear_stencil", s)
+
+
+def glClearIndex(c):
+    _s.set_held("clear_index", c)
+
+
+def glIndexMask(mask):
+    _s.set_held("index_mask", mask)
+
+
+def glIndexf(c):
+    """The current color index: kept for glGet (an RGBA frame ignores it, as Mesa's does)."""
+    _s.set_held("index", c)
+
+
+def glIndexfv(c):
+    _s.set_held("index", *_flat(c, 1))
+
+
+for _t in ("d", "i", "s", "ub"):
+    globals()["glIndex" + _t] = _alias(glIndexf, "glIndex" + _t)
+    globals()["glIndex" + _t + "v"] = _alias(glIndexfv, "glIndex" + _t + "v")
+del _t
+
+
+# -- glRect ------------------------------------------------------------------------
+from .dlist import ListRecorder as _ListRecorder  # noqa: E402
+from .state import InsideBeginEnd as _InsideBeginEnd  # noqa: E402
+
+
+def glRectf(x1, y1, x2, y2):
+    """GL 2.1 section 2.10: the four corners as one polygon.  Mesa draws them
+    as a GL_QUADS (vbo_exec_api.c), which fills the same pixels; so does this."""
+    if isinstance(_s, _InsideBeginEnd):
+        return _s.rect()  # refused there: GL_INVALID_OPERATION
+    if isinstance(_s, _ListRecorder) and _s.chunk.open is not None:
+        return _s._compile_error(GL_INVALID_OPERATION)  # Mesa's list reports it when run
+    _begin(GL_QUADS)
+    _emit((0.0, x1, y1, 0.0, 1.0))
+    _emit((0.0, x2, y1, 0.0, 1.0))
+    _emit((0.0, x2, y2, 0.0, 1.0))
+    _emit((0.0, x1, y2, 0.0, 1.0))
+    _end()
+
+
+def glRectfv(v1, v2):
+    try:
+        x1, y1 = v1
+        x2, y2 = v2
+    except (TypeError, ValueError):
+        (x1, y1), (x2, y2) = _flat(v1, 2), _flat(v2, 2)
+    glRectf(x1, y1, x2, y2)
+
+
+for _t in ("d", "i", "s"):
+    globals()["glRect" + _t] = _alias(glRectf, "glRect" + _t)
+    globals()["glRect" + _t + "v"] = _alias(glRectfv, "glRect" + _t + "v")
+del _t
+
+
 # -- reading back ------------------------------------------------------------
 def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes):
     """Pixels from the frame, bottom row first, packed tightly (PyOpenGL's
@@ -884,7 +1039,77 @@ def _install_checks():
 #: PyOpenGL does not check either).
 _unchecked = _install_checks()
 
-__all__ = sorted(list(_CONSTANTS) + [
+
+# -- PyOpenGL's polymorphic names (OpenGL/GL/__init__.py, exceptional.py) ----------
+# Plain Python, unchecked themselves, as in PyOpenGL: they call the checked
+# functions (the vertex ones are never checked), and the plain aliases are
+# the very same function objects, glLight is glLightfv.
+def glVertex(*args):
+    """glVertex(x, y[, z[, w]]) or glVertex(v): glVertex2/3/4 by the count."""
+    if len(args) == 1:
+        args = args[0]
+    n = len(args)
+    if n == 3:
+        x, y, z = args
+        _emit((0.0, x, y, z, 1.0))
+    elif n == 2:
+        x, y = args
+        _emit((0.0, x, y, 0.0, 1.0))
+    elif n == 4:
+        x, y, z, w = args
+        _emit((0.0, x, y, z, w))
+    else:
+        raise KeyError(n)  # PyOpenGL's lookup in its table of 2, 3 and 4
+
+
+def glColor(*args):
+    """glColor(r, g, b[, a]), or glColor(v) with three or four values (any
+    array shape, flattened: glColor3fv or glColor4fv)."""
+    n = len(args)
+    if n == 1:
+        v = args[0]
+        if type(v) not in (tuple, list) or len(v) not in (3, 4):
+            v = _flat_any(v)
+        if len(v) == 3:
+            r, g, b = v
+            _emit((1.0, r, g, b, 1.0))
+        elif len(v) == 4:
+            r, g, b, a = v
+            _emit((1.0, r, g, b, a))
+        else:
+            raise KeyError(len(v))
+    elif n == 3:
+        _emit((1.0, args[0], args[1], args[2], 1.0))
+    elif n == 4:
+        _emit((1.0, args[0], args[1], args[2], args[3]))
+    elif n == 2:
+        # PyOpenGL dispatches two numbers to a glColor2d GL does not have.
+        raise AttributeError("glColor takes 3 or 4 values: GL has no glColor2d")
+    else:
+        raise ValueError("Don't know how to handle arguments: %s" % (args,))
+
+
+def glMaterial(faces, constant, *args):
+    """glMaterialfv(faces, constant, v) for one argument, else glMaterialf."""
+    if len(args) == 1:
+        if args[0] is None:
+            raise ValueError("Null value in glMaterial: %s" % (args,))
+        return glMaterialfv(faces, constant, args[0])
+    return glMaterialf(faces, constant, *args)
+
+
+glNormal = glNormal3d
+glTexCoord = glTexCoord2d
+glRotate = glRotated
+glTranslate = glTranslated
+glScale = glScaled
+glLight = glLightfv
+glGetBoolean = glGetBooleanv
+glGetDouble = glGetDoublev
+glGetFloat = glGetFloatv
+glGetInteger = glGetIntegerv
+
+__all__ = sorted(set(list(_CONSTANTS) + _PYTYPES + ["GLError", "GLerror", "Error"] + [
     _n for _n, _v in list(globals().items())
-    if _n.startswith(("gl", "GL")) and callable(_v) and not _n.startswith("GL_")])
+    if _n.startswith(("gl", "GL")) and callable(_v) and not _n.startswith("GL_")]))
 from .raster import *  # noqa: E402,F401,F403  glRasterPos*, glWindowPos*, glBitmap, glPixelStore* (raster.py adds them to __all__)

@@ -19,7 +19,7 @@ import math
 import numpy as np
 
 from .constants import CONSTANTS as C
-from .errors import GL_INVALID_ENUM
+from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION
 
 
 def _float32s(values):
@@ -45,6 +45,100 @@ def _float_to_int_normalized(x):
 def _iround(x):
     x = float(x)
     return int(x + 0.5) if x >= 0.0 else int(x - 0.5)
+
+
+# Mesa 22.3's implementation-dependent values (GL 2.1 tables 6.46-6.50, as
+# llvmpipe reports them through its compatibility profile), for the limits
+# that capabilities.py does not already hold.  ``kind`` as below; each is
+# one value unless it is a tuple.
+LIMITS = {
+    "GL_MAX_CLIP_PLANES": ("i", 8), "GL_SUBPIXEL_BITS": ("i", 8),
+    "GL_MAX_TEXTURE_SIZE": ("i", 16384), "GL_MAX_3D_TEXTURE_SIZE": ("i", 2048),
+    "GL_MAX_CUBE_MAP_TEXTURE_SIZE": ("i", 16384), "GL_MAX_TEXTURE_LOD_BIAS": ("f", 16.0),
+    "GL_MAX_PIXEL_MAP_TABLE": ("i", 256), "GL_MAX_NAME_STACK_DEPTH": ("i", 64),
+    "GL_MAX_EVAL_ORDER": ("i", 30), "GL_AUX_BUFFERS": ("i", 0),
+    "GL_RGBA_MODE": ("b", 1), "GL_INDEX_MODE": ("b", 0), "GL_DOUBLEBUFFER": ("b", 0),
+    "GL_STEREO": ("b", 0),
+    "GL_POINT_SIZE_GRANULARITY": ("f", float(np.float32(0.1))),
+    "GL_LINE_WIDTH_GRANULARITY": ("f", float(np.float32(0.1))),
+    "GL_MAX_ELEMENTS_INDICES": ("i", 3000), "GL_MAX_ELEMENTS_VERTICES": ("i", 3000),
+    "GL_MAX_TEXTURE_UNITS": ("i", 8), "GL_MAX_TEXTURE_COORDS": ("i", 8),
+    "GL_MAX_TEXTURE_IMAGE_UNITS": ("i", 32), "GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS": ("i", 32),
+    "GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS": ("i", 192), "GL_MAX_VERTEX_ATTRIBS": ("i", 16),
+    "GL_MAX_VERTEX_UNIFORM_COMPONENTS": ("i", 16384),
+    "GL_MAX_FRAGMENT_UNIFORM_COMPONENTS": ("i", 16384), "GL_MAX_VARYING_FLOATS": ("i", 128),
+    "GL_MAX_DRAW_BUFFERS": ("i", 8),
+    # fixedfunc's framebuffer: RGBA8 and depth24, nothing else.
+    "GL_RED_BITS": ("i", 8), "GL_GREEN_BITS": ("i", 8), "GL_BLUE_BITS": ("i", 8),
+    "GL_ALPHA_BITS": ("i", 8), "GL_DEPTH_BITS": ("i", 24), "GL_STENCIL_BITS": ("i", 0),
+    "GL_INDEX_BITS": ("i", 0), "GL_ACCUM_RED_BITS": ("i", 0), "GL_ACCUM_GREEN_BITS": ("i", 0),
+    "GL_ACCUM_BLUE_BITS": ("i", 0), "GL_ACCUM_ALPHA_BITS": ("i", 0),
+}
+
+# -- state only glGet reads --------------------------------------------------------
+# Hints, the stencil clear value and the color-index state are kept (and
+# compiled into lists) so that programs that set them run and read them
+# back as on Mesa; nothing draws with them.  They live on the state as
+# immutable values, so glPushAttrib can save them as they are.
+HINT_TARGETS = tuple(int(C[n]) for n in (
+    "GL_PERSPECTIVE_CORRECTION_HINT", "GL_POINT_SMOOTH_HINT", "GL_LINE_SMOOTH_HINT",
+    "GL_POLYGON_SMOOTH_HINT", "GL_FOG_HINT", "GL_GENERATE_MIPMAP_HINT",
+    "GL_TEXTURE_COMPRESSION_HINT", "GL_FRAGMENT_SHADER_DERIVATIVE_HINT"))
+HINT_MODES = frozenset(int(C[n]) for n in ("GL_FASTEST", "GL_NICEST", "GL_DONT_CARE"))
+GL_DONT_CARE = int(C["GL_DONT_CARE"])
+
+
+def init_held(state):
+    state.hints = (GL_DONT_CARE,) * len(HINT_TARGETS)
+    state.clear_stencil = 0
+    state.current_index = 1.0
+    state.clear_index = 0
+    state.index_mask = 0xFFFFFFFF
+
+
+def _hint(state, target, mode):
+    # Mesa's _mesa_Hint: a bad mode or target are both GL_INVALID_ENUM.
+    if mode not in HINT_MODES or target not in HINT_TARGETS:
+        return state.error(GL_INVALID_ENUM)
+    hints = list(state.hints)
+    hints[HINT_TARGETS.index(target)] = int(mode)
+    state.hints = tuple(hints)
+
+
+def _clear_stencil(state, s):
+    state.clear_stencil = int(s) & 0xFFFFFFFF  # Mesa keeps a GLuint
+
+
+def _index(state, c):
+    state.current_index = float(np.float32(c))
+
+
+def _clear_index(state, c):
+    state.clear_index = int(c) & 0xFFFFFFFF  # Mesa keeps a GLuint, truncated
+
+
+def _index_mask(state, mask):
+    state.index_mask = int(mask) & 0xFFFFFFFF
+
+
+_HELD = {"hint": _hint, "clear_stencil": _clear_stencil, "index": _index,
+         "clear_index": _clear_index, "index_mask": _index_mask}
+
+
+def set_held(state, name, args):
+    """The glHint / glClearStencil / glIndex / glClearIndex / glIndexMask call ``name``."""
+    _HELD[name](state, *args)
+
+
+def set_held_inside(state, name, args):
+    """The same between glBegin and glEnd, where only glIndex is allowed."""
+    if name != "index":
+        return state.error(GL_INVALID_OPERATION)
+    _index(state, *args)
+
+
+def _as_signed(u):
+    return u - (1 << 32) if u & 0x80000000 else u
 
 
 def _table():
@@ -116,6 +210,16 @@ def _table():
     add("GL_MAX_LIST_NESTING", "i", lambda s: (MAX_LIST_NESTING,))
     add("GL_CLIENT_ATTRIB_STACK_DEPTH", "i", lambda s: (len(s.client.stack),))
     add("GL_MAX_CLIENT_ATTRIB_STACK_DEPTH", "i", lambda s: (MAX_CLIENT_ATTRIB_STACK_DEPTH,))
+    for name, (kind, value) in LIMITS.items():
+        add(name, kind, lambda s, v=value: v if isinstance(v, tuple) else (v,))
+    add("GL_SAMPLE_BUFFERS", "i", lambda s: (1 if s.context is not None and s.context.samples else 0,))
+    add("GL_SAMPLES", "i", lambda s: (s.context.samples if s.context is not None else 0,))
+    for i, target in enumerate(HINT_TARGETS):
+        t[target] = ("e", lambda s, i=i: (s.hints[i],))
+    add("GL_STENCIL_CLEAR_VALUE", "i", lambda s: (_as_signed(s.clear_stencil),))
+    add("GL_CURRENT_INDEX", "f", lambda s: (s.current_index,))
+    add("GL_INDEX_CLEAR_VALUE", "i", lambda s: (_as_signed(s.clear_index),))
+    add("GL_INDEX_WRITEMASK", "i", lambda s: (_as_signed(s.index_mask),))
     for name in list(RENDERED_CAPS) + HELD_CAPS:
         cap = int(C[name])
         add(name, "b", lambda s, cap=cap: (s.caps[cap],))

@@ -130,6 +130,7 @@ class State:
         self.raster = rs = Raster(self)
         self.raster_pos, self.window_pos, self.bitmap = rs.raster_pos, rs.window_pos, rs.bitmap
         self.pixel_store = rs.set_pixel_store
+        queries.init_held(self)
 
     # -- errors -------------------------------------------------------------
     def error(self, code):
@@ -436,6 +437,10 @@ class State:
         attribs.pop(self)
 
     # -- queries ------------------------------------------------------------
+    def set_held(self, name, *args):
+        """glHint, glClearStencil, glIndex...: state only glGet reads (queries.py)."""
+        queries.set_held(self, name, args)
+
     def get(self, pname, target):
         return queries.get(self, pname, target)
 
@@ -514,6 +519,9 @@ class InsideBeginEnd:
 
     def call_lists(self, names):
         self.outside.lists.call_many(names)
+
+    def set_held(self, name, *args):
+        queries.set_held_inside(self.outside, name, args)  # glIndex only
 
     def __getattr__(self, name):
         if name.startswith("__"):
