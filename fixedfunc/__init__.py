@@ -22,9 +22,10 @@ from .context import Context, headless  # noqa: E402
 from .errors import (BackendUnavailable, Error, GLError,  # noqa: E402
                      NoCurrentContextError, ShaderCompileError)
 from .state import NotEmulatedWarning  # noqa: E402
+from .window import Window, window  # noqa: E402
 
 __all__ = [
-    "ERROR_CHECKING", "Context", "headless", "available_backends", "GLError", "Error",
+    "ERROR_CHECKING", "Context", "headless", "Window", "window", "available_backends", "GLError", "Error",
     "BackendUnavailable", "NoCurrentContextError", "ShaderCompileError",
     "NotEmulatedWarning", "__version__",
 ]

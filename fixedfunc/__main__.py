@@ -10,7 +10,10 @@ def _info(args):
     working = []
     for name in backends.BACKENDS:
         try:
-            ctx = fixedfunc.headless(4, 4, backend=name)
+            if name in backends.HEADLESS:
+                ctx = fixedfunc.headless(4, 4, backend=name)
+            else:  # glfw: a hidden window
+                ctx = fixedfunc.window(4, 4, visible=False, backend=name)
         except fixedfunc.BackendUnavailable as exc:
             print(f"backend {name}: unavailable: {exc}")
             continue

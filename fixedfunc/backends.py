@@ -1,6 +1,6 @@
-"""Headless GL backends: a core-profile context moderngl can drive.
+"""GL backends: a core-profile context moderngl can drive.
 
-Two ways to get one without a display:
+Two ways to get one without a display (``fixedfunc.headless``):
 
 * ``egl``: moderngl's standalone EGL context (glcontext), on Mesa this is
   llvmpipe through EGL's device/surfaceless platform.
@@ -8,21 +8,33 @@ Two ways to get one without a display:
   moderngl attaches to it through ``moderngl.init_context(loader=...)`` with
   OSMesaGetProcAddress as the loader.
 
-Both render into framebuffer objects fixedfunc owns (see context.py), so
-nothing here depends on a window-system surface.  FIXEDFUNC_EGL_LIBRARY and
+And one with a display (``fixedfunc.window``):
+
+* ``glfw``: a glfw window with a 3.3 core context (GLX on X11, EGL on
+  Wayland, NSGL on macOS, WGL on Windows); moderngl attaches to it through
+  ``moderngl.init_context`` with glfwGetProcAddress as the loader.
+
+All render into framebuffer objects fixedfunc owns (see context.py), so the
+frame never depends on a window-system surface; a window shows it when the
+program swaps (window.py).  FIXEDFUNC_EGL_LIBRARY and
 FIXEDFUNC_OSMESA_LIBRARY name the libraries to load instead of searching.
 
 Two Mesa contexts from different libraries can share libglapi's dispatch in
 one process, so a backend is always made current explicitly, and the one that
 was current before is released first (see :func:`_switch_to`).
 """
+import atexit
 import ctypes
 import ctypes.util
 import os
+import sys
 
 from .errors import BackendUnavailable
 
-BACKENDS = ("egl", "osmesa")
+#: The backends ``fixedfunc.headless`` tries for "auto", in order.
+HEADLESS = ("egl", "osmesa")
+#: Every backend: the headless ones, then the windowed one.
+BACKENDS = HEADLESS + ("glfw",)
 
 _FIX = (
     "On Debian/Ubuntu install the Mesa drivers: "
@@ -82,10 +94,16 @@ class EGLBackend(Backend):
             egl = ctypes.CDLL(libegl)
         except OSError as exc:
             raise BackendUnavailable(f"libEGL could not be loaded ({exc}). " + _FIX) from None
+        previous = _active
+        # A context of another window-system library (glfw's GLX) may be
+        # current on this thread: release it before EGL makes its own current.
+        _switch_to(None)
         try:
             self.mgl = moderngl.create_standalone_context(backend="egl", require=330,
                                                           libegl=libegl)
         except Exception as exc:
+            if previous is not None:
+                previous.make_current()
             raise BackendUnavailable(
                 f"EGL could not create an OpenGL 3.3 core context ({exc}). " + _FIX
             ) from None
@@ -119,6 +137,12 @@ class EGLBackend(Backend):
             self.make_current()
             self.mgl.release()
             self.mgl = None
+            # glcontext destroys the context but leaves it current, and a
+            # context current in EGL makes GLX (a glfw window) fail to make
+            # its own current: unbind it.
+            if self._egl.eglGetCurrentContext() == self._context:
+                if not self._egl.eglMakeCurrent(self._display, None, None, None):
+                    self._egl.eglReleaseThread()
         super().destroy()
 
 
@@ -236,14 +260,195 @@ class OSMesaBackend(Backend):
         super().destroy()
 
 
-_FACTORIES = {"egl": EGLBackend, "osmesa": OSMesaBackend}
+# -- glfw: a window ------------------------------------------------------------
+_NO_DISPLAY = (
+    "fixedfunc.window() needs a display and {why}; draw offscreen with "
+    "fixedfunc.headless(width, height) instead, or run the program under a virtual "
+    "X server: `xvfb-run python3 program.py`."
+)
+_glfw_ready = False
 
 
-def create(backend="auto"):
-    """Start a backend by name, or the first that works for ``"auto"``."""
+def _load_glfw():
+    """The glfw module, or BackendUnavailable naming the fix."""
+    try:
+        import glfw
+    except ModuleNotFoundError as exc:
+        if exc.name != "glfw":
+            raise
+        raise BackendUnavailable(
+            "the glfw package is not installed: `pip install glfw` (its wheels bundle "
+            "libglfw)."
+        ) from None
+    except ImportError as exc:  # pyglfw found no libglfw
+        raise BackendUnavailable(
+            f"libglfw could not be loaded ({exc}): `pip install --force-reinstall glfw` "
+            "(its wheels bundle libglfw), or `apt-get install libglfw3`, or set "
+            "PYGLFW_LIBRARY to the library's path."
+        ) from None
+    return glfw
+
+
+def _glfw_call(glfw, fn, *args):
+    """``fn(*args)`` with glfw's error warnings held back: (result, last error)."""
+    glfw.get_error()  # forget older errors
+    saved = glfw.ERROR_REPORTING
+    glfw.ERROR_REPORTING = "ignore"
+    try:
+        result = fn(*args)
+    finally:
+        glfw.ERROR_REPORTING = saved
+    code, description = glfw.get_error()
+    if isinstance(description, bytes):
+        description = description.decode(errors="replace")
+    return result, (description if code else None)
+
+
+def _no_display_reason():
+    """Why there is no display, on systems where one is named by the environment."""
+    if sys.platform in ("darwin", "win32", "cygwin"):
+        return None
+    if os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"):
+        return None
+    return "there is none ($DISPLAY and $WAYLAND_DISPLAY are unset)"
+
+
+def _init_glfw():
+    """Load and initialize glfw once; BackendUnavailable with one line if it cannot."""
+    global _glfw_ready
+    glfw = _load_glfw()
+    if _glfw_ready:
+        return glfw
+    why = _no_display_reason()
+    if why:
+        raise BackendUnavailable(_NO_DISPLAY.format(why=why))
+    ok, error = _glfw_call(glfw, glfw.init)
+    if not ok:
+        display = os.environ.get("WAYLAND_DISPLAY") or os.environ.get("DISPLAY") or ""
+        error = error or "glfwInit failed"
+        if display and display not in error:
+            error += f"; display {display}"
+        raise BackendUnavailable(_NO_DISPLAY.format(why=f"glfw could not open one ({error})"))
+    _glfw_ready = True
+    atexit.register(_terminate_glfw)
+    return glfw
+
+
+def _terminate_glfw():
+    global _glfw_ready
+    if _glfw_ready:
+        import glfw
+        glfw.terminate()
+        _glfw_ready = False
+
+
+def _window_address(window):
+    return ctypes.cast(window, ctypes.c_void_p).value if window else None
+
+
+class _GLFWLoader:
+    """The loader object moderngl.init_context expects."""
+
+    def __init__(self, glfw):
+        self._glfw = glfw
+
+    def load_opengl_function(self, name):
+        return self._glfw.get_proc_address(name) or 0
+
+    def release(self):
+        pass
+
+
+class GLFWBackend(Backend):
+    """A glfw window with an OpenGL 3.3 core context.
+
+    The window's default framebuffer only shows frames (see window.py); the
+    context draws into fixedfunc's framebuffer objects like the others.
+    """
+
+    name = "glfw"
+
+    def __init__(self, width=64, height=64, title="fixedfunc", visible=False):
+        moderngl = _load_moderngl()
+        glfw = _init_glfw()
+        self._glfw = glfw
+        self.window = None
+        previous = _active
+        # glfwCreateWindow makes the new context current for a moment and
+        # then restores glfw's previous one: release any other first.
+        _switch_to(None)
+        try:
+            glfw.default_window_hints()
+            for hint, value in (
+                    (glfw.CONTEXT_VERSION_MAJOR, 3), (glfw.CONTEXT_VERSION_MINOR, 3),
+                    (glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE),
+                    (glfw.OPENGL_FORWARD_COMPAT, True),
+                    # fixedfunc's framebuffer holds depth and samples; the
+                    # window's only receives finished frames.
+                    (glfw.DEPTH_BITS, 0), (glfw.STENCIL_BITS, 0), (glfw.SAMPLES, 0),
+                    (glfw.DOUBLEBUFFER, True), (glfw.VISIBLE, bool(visible))):
+                glfw.window_hint(hint, value)
+            window, error = _glfw_call(glfw, glfw.create_window, int(width), int(height),
+                                       str(title), None, None)
+            glfw.default_window_hints()
+            if not window:
+                raise BackendUnavailable(
+                    f"glfw could not open a window with an OpenGL 3.3 core context "
+                    f"({error or 'glfwCreateWindow failed'}); draw offscreen with "
+                    "fixedfunc.headless(width, height) instead.")
+            self.window = window
+            self._address = _window_address(window)
+            self.make_current()
+            try:
+                moderngl.init_context(loader=_GLFWLoader(glfw))
+                self.mgl = moderngl.get_context()
+            except Exception as exc:
+                self.destroy()
+                raise BackendUnavailable(
+                    f"moderngl could not use the glfw window's context ({exc})") from None
+        except BaseException:
+            if previous is not None and previous is not self:
+                previous.make_current()
+            raise
+
+    def get_proc_address(self, name):
+        return self._glfw.get_proc_address(name) or 0
+
+    def _is_current(self):
+        return _window_address(self._glfw.get_current_context()) == self._address
+
+    def make_current(self):
+        _switch_to(self)
+        if not self._is_current():
+            self._glfw.make_context_current(self.window)
+
+    def release_current(self):
+        if self.window is not None and self._is_current():
+            self._glfw.make_context_current(None)
+
+    def destroy(self):
+        if self.window is not None:
+            self.make_current()
+            if self.mgl is not None:
+                self.mgl.release()
+                self.mgl = None
+            self.release_current()
+            self._glfw.destroy_window(self.window)
+            self.window = None
+        super().destroy()
+
+
+_FACTORIES = {"egl": EGLBackend, "osmesa": OSMesaBackend, "glfw": GLFWBackend}
+
+
+def create(backend="auto", **options):
+    """Start a backend by name, or the first headless one that works for ``"auto"``.
+
+    ``options`` go to the backend (the glfw window's size, title, visibility).
+    """
     if backend == "auto":
         failures = []
-        for name in BACKENDS:
+        for name in HEADLESS:
             try:
                 return _FACTORIES[name]()
             except BackendUnavailable as exc:
@@ -255,11 +460,12 @@ def create(backend="auto"):
         factory = _FACTORIES[backend]
     except KeyError:
         raise ValueError(f"unknown backend {backend!r}; choose one of {('auto',) + BACKENDS}") from None
-    return factory()
+    return factory(**options)
 
 
 def available():
-    """Names of the backends that start on this machine (each is tried)."""
+    """Names of the backends that start on this machine (each is tried; glfw
+    with a hidden window)."""
     names = []
     for name in BACKENDS:
         try:

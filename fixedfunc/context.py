@@ -1,6 +1,8 @@
 """A fixedfunc context: a core-profile GL context plus fixed-function state.
 
-``fixedfunc.headless(w, h)`` makes one and makes it current.  Entering it
+``fixedfunc.headless(w, h)`` makes one and makes it current;
+``fixedfunc.window(w, h)`` (window.py) makes one that also shows its frame
+in a glfw window.  Entering it
 with ``with ctx:`` makes it current for the ``fixedfunc.gl`` functions and,
 on leaving, restores whichever fixedfunc context was current before, so
 several contexts can be used side by side.
@@ -32,27 +34,18 @@ class Context:
             raise ValueError(f"width and height must be positive, not {width}x{height}")
         if samples < 0:
             raise ValueError("samples must be 0 or more")
-        self._backend = backends.create(backend)
+        self._backend = self._open_backend(backend, width, height)
         self._released = False
         self.width, self.height, self.samples = width, height, samples
         self._prev = []
         mgl = self._backend.mgl
         self._mgl = mgl
         self.raw = RawGL(self._backend.get_proc_address)
-        size = (width, height)
         if samples:
             max_samples = mgl.max_samples
             if samples > max_samples:
                 raise ValueError(f"samples={samples} exceeds this context's limit of {max_samples}")
-        self._color_rb = mgl.renderbuffer(size, 4, samples=samples)
-        self._depth_rb = mgl.depth_renderbuffer(size, samples=samples)
-        self.fbo = mgl.framebuffer([self._color_rb], self._depth_rb)
-        if samples:
-            self._resolve_rb = mgl.renderbuffer(size, 4)
-            self._resolve_fbo = mgl.framebuffer([self._resolve_rb])
-        else:
-            self._resolve_fbo = None
-        self.fbo.use()
+        self._make_framebuffers(width, height)
         self.state = State(width, height)
         self.state.context = self
         self._query_limits()
@@ -62,6 +55,50 @@ class Context:
         self.make_current()
         # Start with the GL defaults on screen: glClear's default values.
         self.renderer.clear(0x4000 | 0x0100)
+
+    def _open_backend(self, backend, width, height):
+        if backend == "glfw":
+            raise ValueError("headless contexts draw offscreen; for a glfw window use "
+                             "fixedfunc.window(width, height)")
+        if backend not in ("auto",) + backends.HEADLESS:
+            raise ValueError(f"unknown backend {backend!r}; choose one of "
+                             f"{('auto',) + backends.HEADLESS}")
+        return backends.create(backend)
+
+    def _make_framebuffers(self, width, height):
+        """The frame: RGBA8 + depth24 renderbuffers (and a resolve target when
+        multisampled), bound for drawing."""
+        mgl, samples, size = self._mgl, self.samples, (width, height)
+        self._color_rb = mgl.renderbuffer(size, 4, samples=samples)
+        self._depth_rb = mgl.depth_renderbuffer(size, samples=samples)
+        self.fbo = mgl.framebuffer([self._color_rb], self._depth_rb)
+        if samples:
+            self._resolve_rb = mgl.renderbuffer(size, 4)
+            self._resolve_fbo = mgl.framebuffer([self._resolve_rb])
+        else:
+            self._resolve_fbo = None
+        self.fbo.use()
+
+    def _release_framebuffers(self):
+        for obj in (self.fbo, self._color_rb, self._depth_rb):
+            obj.release()
+        if self._resolve_fbo is not None:
+            self._resolve_fbo.release()
+            self._resolve_rb.release()
+
+    def _resize_frame(self, width, height):
+        """A new frame of ``width`` x ``height``; the GL state (viewport
+        included) stays as it is.  The new frame's pixels are undefined in
+        GL; here they start cleared to 0 with depth 1."""
+        self.make_current()
+        self.renderer.flush()
+        self._release_framebuffers()
+        self._make_framebuffers(width, height)
+        self.width, self.height = width, height
+        self.renderer.frame_width, self.renderer.frame_height = width, height
+        self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        # moderngl set its own viewport, masks and clear values: re-apply ours.
+        self.renderer.invalidate()
 
     def _query_limits(self):
         raw, s = self.raw, self.state
@@ -202,11 +239,7 @@ class Context:
             return
         self._backend.make_current()
         self.renderer.release()
-        for obj in (self.fbo, self._color_rb, self._depth_rb):
-            obj.release()
-        if self._resolve_fbo is not None:
-            self._resolve_fbo.release()
-            self._resolve_rb.release()
+        self._release_framebuffers()
         self._backend.destroy()
         self._released = True
         if _current is self:
