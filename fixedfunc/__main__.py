@@ -1,4 +1,4 @@
-"""The ``fixedfunc`` command: ``info`` and ``render``."""
+"""The ``fixedfunc`` command: ``info``, ``render``, ``run`` and ``check``."""
 import argparse
 import sys
 
@@ -45,10 +45,50 @@ def _render(args):
     return 0
 
 
+def _size(text):
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--size wants WIDTHxHEIGHT, not {text!r}") from None
+    if w <= 0 or h <= 0:
+        raise argparse.ArgumentTypeError(f"--size wants a positive WIDTHxHEIGHT, not {text!r}")
+    return w, h
+
+
+def _positive(text):
+    try:
+        n = int(text)
+    except ValueError:
+        n = 0
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"--frames wants a whole number of 1 or more, not {text!r}")
+    return n
+
+
+def _run(args):
+    from fixedfunc.run import run_script
+    mode = "headless" if args.headless else "window" if args.window else "auto"
+    return run_script(args.script, args.args, mode=mode, frames=args.frames, out=args.out,
+                      size=args.size, backend=args.backend, seed=args.seed)
+
+
+def _check(args):
+    from fixedfunc.check import main as check_main
+    return check_main(args.scripts)
+
+
+class _Parser(argparse.ArgumentParser):
+    """Usage errors in one line, naming where the help is."""
+
+    def error(self, message):
+        print(f"{self.prog}: {message} (see `{self.prog} --help`)", file=sys.stderr)
+        sys.exit(2)
+
+
 def main(argv=None):
     from fixedfunc.scenes import DEFAULT, SCENES
-    parser = argparse.ArgumentParser(prog="fixedfunc", description=__doc__)
-    sub = parser.add_subparsers(dest="command", required=True)
+    parser = _Parser(prog="fixedfunc", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     p = sub.add_parser("info", help="backends, GL renderer and version, fixedfunc version")
     p.set_defaults(func=_info)
     p = sub.add_parser("render", help="render a demo scene headless to a PNG")
@@ -58,6 +98,34 @@ def main(argv=None):
     p.add_argument("--backend", choices=["auto", "egl", "osmesa"], default="auto")
     p.add_argument("--samples", type=int, default=0)
     p.set_defaults(func=_render)
+    p = sub.add_parser(
+        "run", help="run a PyOpenGL + GLUT program unchanged on fixedfunc",
+        description="Run a PyOpenGL program unchanged: its imports of OpenGL, OpenGL.GL, "
+                    "OpenGL.GLU, OpenGL.GLUT... get fixedfunc.  GLUT opens a window when "
+                    "there is a display, else runs headless.")
+    how = p.add_mutually_exclusive_group()
+    how.add_argument("--headless", action="store_true",
+                     help="no window: reshape, display, then idle and timers on a virtual "
+                          "clock (the default when there is no display)")
+    how.add_argument("--window", action="store_true", help="a glfw window (needs a display)")
+    p.add_argument("--frames", type=_positive, default=None, metavar="N",
+                   help="end after N frames (default: 1 headless, no limit in a window)")
+    p.add_argument("--out", metavar="PATH",
+                   help="write frames as PNG: every frame with {frame} in PATH "
+                        "(shot-{frame:03d}.png), else the last one")
+    p.add_argument("--size", type=_size, default=None, metavar="WxH",
+                   help="the first window's size instead of the program's")
+    p.add_argument("--backend", choices=["auto", "egl", "osmesa"], default="auto",
+                   help="headless backend")
+    p.add_argument("--seed", type=int, default=None, help="seed random and numpy.random")
+    p.add_argument("script", metavar="SCRIPT")
+    p.add_argument("args", nargs=argparse.REMAINDER, metavar="ARGS",
+                   help="the program's own arguments (sys.argv[1:])")
+    p.set_defaults(func=_run)
+    p = sub.add_parser("check", help="list the GL, GLU and GLUT names a program uses that "
+                                     "fixedfunc lacks, without running it")
+    p.add_argument("scripts", nargs="+", metavar="SCRIPT")
+    p.set_defaults(func=_check)
     args = parser.parse_args(argv)
     import fixedfunc
     try:
