@@ -3,6 +3,7 @@ helpers, argument forms, and the remaining GL 1.x state calls, each against
 PyOpenGL + Mesa's compatibility profile."""
 import ctypes
 import importlib
+import types
 
 import numpy as np
 import pytest
@@ -74,7 +75,9 @@ def test_type_names_are_pyopengls_objects():
 
 def test_helpers_are_pyopengls():
     pygl = _pygl()
-    extras = [n for n in dir(pygl) if not n.startswith(("gl", "GL_", "_"))]
+    # Submodules are PyOpenGL's own (and appear as other tests import them).
+    extras = [n for n in dir(pygl) if not n.startswith(("gl", "GL_", "_"))
+              and not isinstance(getattr(pygl, n), types.ModuleType)]
     missing = [n for n in extras if n not in NOT_EXPORTED and not hasattr(gl, n)]
     assert missing == []
     for value in (b"abc", "abc", "h\u00e9", 12, None):
