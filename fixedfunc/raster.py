@@ -69,32 +69,32 @@ def unpack_bitmap(width, height, data, store):
     _, lsb_first, row_length, _, skip_pixels, skip_rows, _, alignment = store
     if width <= 0 or height <= 0:
         return b""
-    if isinstance(data, (bytes, bytearray, memoryview)):
-        raw = np.frombuffer(data, np.uint8)
-    elif hasattr(data, "_type_") or hasattr(data, "_length_"):  # a ctypes array or pointer
-        import ctypes
-        raw = np.frombuffer(bytes(memoryview(data).cast("B")), np.uint8) \
-            if hasattr(data, "_length_") else None
-        if raw is None:
-            raise TypeError("glBitmap: pass the bitmap as bytes, an array or a ctypes array")
-        del ctypes
-    else:
-        raw = np.asarray(data)
-        if raw.dtype != np.uint8:
-            raw = raw.astype(np.uint8)
-        raw = raw.reshape(-1)
     pixels_per_row = row_length if row_length > 0 else width
     stride = alignment * -(-pixels_per_row // (8 * alignment))
     first_bit = skip_pixels
     span = (first_bit % 8 + width + 7) // 8  # bytes a row's bits touch
     starts = (skip_rows + np.arange(height)) * stride + first_bit // 8
     need = int(starts[-1]) + span
+    raw = _bytes_of(data, need)
     if len(raw) < need:
         raw = np.concatenate([raw, np.zeros(need - len(raw), np.uint8)])
     rows = raw[starts[:, None] + np.arange(span)]
     bits = np.unpackbits(rows, axis=1, bitorder="little" if lsb_first else "big")
     bits = bits[:, first_bit % 8:first_bit % 8 + width]
     return np.packbits(bits, axis=1).tobytes()
+
+
+def _bytes_of(data, need):
+    """The bitmap's bytes as a flat uint8 array, from any of PyOpenGL's forms."""
+    if isinstance(data, (bytes, bytearray, memoryview)):
+        return np.frombuffer(data, np.uint8)
+    if hasattr(data, "contents"):  # a ctypes pointer: read what GL would read
+        import ctypes
+        return np.frombuffer(ctypes.string_at(data, need), np.uint8)
+    if hasattr(data, "_length_"):  # a ctypes array
+        return np.frombuffer(bytes(memoryview(data).cast("B")), np.uint8)
+    raw = np.asarray(data)
+    return (raw if raw.dtype == np.uint8 else raw.astype(np.uint8)).reshape(-1)
 
 
 # -- the raster position ------------------------------------------------------------
@@ -324,9 +324,26 @@ def _transform(m, p):
     return out
 
 
+def _libm_powf():
+    import ctypes
+    import ctypes.util
+    try:
+        powf = ctypes.CDLL(ctypes.util.find_library("m") or "libm.so.6").powf
+    except (OSError, AttributeError):
+        return None
+    powf.restype, powf.argtypes = ctypes.c_float, [ctypes.c_float, ctypes.c_float]
+    return powf
+
+
+_POWF = _libm_powf()
+
+
 def _powf(x, y):
-    """C's powf (numpy's float32 power calls it)."""
-    return float(np.power(np.float32(x), np.float32(y)))
+    """C's powf, as shade_rastpos calls it: the C library's own (numpy's
+    float32 power has its own, differently rounded, implementation)."""
+    if _POWF is not None:
+        return _POWF(x, y)
+    return f32(f32(x) ** f32(y))
 
 
 def _dot(a, b):
