@@ -120,9 +120,15 @@ def _char(character):
 
 
 # -- bitmap fonts ------------------------------------------------------------------
+_GL = []
+
+
 def _gl():
-    from . import gl
-    return gl
+    """fixedfunc.gl, imported on first use (it imports this module's users)."""
+    if not _GL:
+        from . import gl
+        _GL.append(gl)
+    return _GL[0]
 
 
 def glutBitmapCharacter(font, character):
