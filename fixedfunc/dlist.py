@@ -60,6 +60,7 @@ class Chunk:
         self.finals = ()  # records that set the current values after the chunk
         self.errors = ()  # compiled errors, reported when the chunk runs
         self.begins = False  # whether the chunk starts with a glBegin
+        self.draws = False  # whether it has a glBegin at all
         self.records = None  # float32 (n, 5): the stream, for replay
 
     def mixes(self, mode):
@@ -74,6 +75,7 @@ class Chunk:
                        (e[0], e[1] - s0) + tuple(e[2:]) for e in self.events]
         self.errors = tuple(e[2] for e in self.events if e[0] == "error")
         self.begins = bool(self.events) and self.events[0][0] == "begin"
+        self.draws = any(e[0] == "begin" for e in self.events)
         self.records = np.array(stream, np.float32).reshape(-1, RECORD) if stream else \
             np.zeros((0, RECORD), np.float32)
         finals = []
@@ -479,7 +481,12 @@ class DisplayLists:
             for record in chunk.finals:
                 asm.stream.extend(record)
             return
-        # Replay: the chunk's commands through the assembler, in order.
+        # Replay: the chunk's commands through the assembler, in order, as a
+        # draw of its own.  Mesa compiles the list's primitives into indexed
+        # draws whatever they hold (vbo_save), so they split as those do.
+        replay_alone = asm.mode is None and chunk.draws
+        if replay_alone:
+            state.renderer.flush()
         records = chunk.records
         position = 0
         for event in chunk.events:
@@ -496,6 +503,8 @@ class DisplayLists:
                 _, _, face, pname, params = event
                 self.target().material(face, pname, params)
         asm.stream.extend(records[position:].reshape(-1).tolist())
+        if replay_alone and asm.mode is None:
+            state.renderer.flush(list_draw=True)
 
     def release(self):
         for lst in self.lists.values():

@@ -152,6 +152,11 @@ class _Gen:
         self.rgba = self.rng.random() < 0.5
         self.lists = set()
         self.graph = {}  # list -> the lists it calls
+        # Inside a list, every glColor has the size Mesa's vbo gives it (3 for
+        # glColor3f, 4 for the other forms, see _vbo_sizes): a color that grows
+        # the vertex format in the middle of a primitive is
+        # KNOWN["list_new_attribute_mid_strip"] (and "cae_format_upgrade").
+        self.color_size = None
 
     def reach(self, name, seen=None):
         seen = set() if seen is None else seen
@@ -175,10 +180,14 @@ class _Gen:
         rng = self.rng
         if arity is None:
             arity = 4 if self.rgba or self.chance(0.15) else 3
-        name = self.pick(COLOR4 if arity == 4 else COLOR3)
+        if self.color_size == 3:
+            arity = 3
+        names = COLOR4 if arity == 4 else COLOR3
+        if self.color_size:
+            names = tuple(n for n in names if _vbo_sizes(n, ())["color"] == self.color_size)
         if "int_colors" in self.avoid:
-            name = self.pick(tuple(n for n in (COLOR4 if arity == 4 else COLOR3)
-                                   if n[8:].rstrip("v") in ("f", "d")))
+            names = tuple(n for n in names if n[8:].rstrip("v") in ("f", "d")) or names
+        name = self.pick(names)
         suffix = name[8:].rstrip("v")
         rgba = [self.f(0, 1) for _ in range(3)] + [self.f(0.2, 1) if self.rgba else 1.0]
         if suffix in ("f", "d"):
@@ -300,6 +309,9 @@ class _Gen:
         # In a list, a vertex size that grows within a primitive is
         # KNOWN["list_vertex_size_upgrade"]: one vertex form per primitive there.
         form = self.vertex_call(0.0, 0.0, 0.0)[0] if in_list else None
+        if mode == "GL_LINE_LOOP":
+            # nor in a line loop: KNOWN["line_loop_vertex_upgrade"]
+            form = self.vertex_call(0.0, 0.0, 0.0)[0]
         material = self.material_call
         if in_list:
             # Mesa tells each material property of each face apart: a new one
@@ -680,6 +692,7 @@ class _Gen:
         # colors and normals only before the first vertex, and nothing else.
         uniform = mode == "GL_COMPILE_AND_EXECUTE"
         callees = set()
+        self.color_size = 4 if self.rgba or self.chance(0.5) else 3
         self.list_form = self.vertex_call(0.0, 0.0, 0.0)[0]
         if uniform:
             g += [self.color_call(), self.normal_call()]
@@ -717,6 +730,7 @@ class _Gen:
                                     ("glEnd", ()),
                                     ("glMatrixMode", (BAD,))]))
         g.append(("glEndList", ()))
+        self.color_size = None
         if _pred_list_new_normal_via_glu([g]):
             # A quadric's normals after geometry without any in the list are
             # KNOWN["list_new_normal_via_glu"]: a normal first.
@@ -1428,23 +1442,80 @@ def _attr_ids(name, args):
     return {("material", f, p) for f in faces for p in pnames}
 
 
-def _pred_list_mid_strip(program):
-    for _, inner, _ in _list_blocks(program):
-        seen = set()
-        inside, vertices, before = False, 0, set()
-        for n, _a in inner:
-            if n == "glBegin":
-                inside, vertices, before = True, 0, set()
-            elif n == "glEnd":
-                inside = False
-            for kind in _attr_ids(n, _a):
-                if inside and vertices and kind not in before and kind not in seen:
-                    return True
-                if inside and not vertices:
-                    before.add(kind)
-                seen.add(kind)
-            if inside and (n.startswith("glVertex") or n == "glArrayElement"):
+def _vbo_sizes(name, args):
+    """The vertex-format slots a call fills and their sizes, as Mesa's vbo
+    module (vbo_exec in immediate mode, vbo_save in lists) sizes them.  Its
+    attribute macros store glColor3f/glColor3fv as three components and every
+    other glColor3 (the integer and the double forms) as four, with alpha 1:
+    so glColor3ub after glColor3f grows the format, as a new attribute does."""
+    if name.startswith("glVertex") and name[8:9] in ("2", "3", "4"):
+        return {"position": int(name[8])}
+    kind = _attr_kind(name)
+    if kind == "color":
+        return {"color": 3 if name in ("glColor3f", "glColor3fv") else 4}
+    if kind == "normal":
+        return {"normal": 3}
+    if kind == "texcoord":
+        return {"texcoord": int(name[10])} if name[10:11].isdigit() else {"texcoord": 4}
+    if kind == "edge":
+        return {"edge": 1}
+    if kind == "material":
+        size = 1 if args[1] == "GL_SHININESS" else (3 if args[1] == "GL_COLOR_INDEXES" else 4)
+        return {i: size for i in _attr_ids(name, args)}
+    return {}
+
+
+def _format_grows(fmt, name, args):
+    """Whether ``name(*args)`` grows the vbo vertex format ``fmt`` (updated)."""
+    grows = False
+    for slot, size in _vbo_sizes(name, args).items():
+        if size > fmt.get(slot, 0):
+            grows = True
+            fmt[slot] = size
+    return grows
+
+
+def _unknown_format(name, args):
+    """List commands whose vertex format the predicates do not model: array
+    draws (vbo_save turns them into vertices of the arrays' formats), nested
+    lists and quadrics."""
+    return (_valid_draw(name, args) or name in ("glCallList", "glCallLists", "glArrayElement")
+            or name.startswith("glu"))
+
+
+def _save_upgrades(inner):
+    """Walk a list's commands the way vbo_save builds its vertex store; yield
+    (vertices of the open primitive, vertices in the store) at each point where
+    the vertex format grows, and (None, None) where the format is unknown.
+    The store, and with it the format, starts afresh at every command that is
+    not glBegin, glEnd or one inside them: those flush it (SAVE_FLUSH_VERTICES),
+    attributes set between primitives included (they compile to their own
+    nodes)."""
+    fmt, stored, inside, vertices = {}, 0, False, 0
+    for n, a in inner:
+        if _unknown_format(n, a):
+            yield None, None
+            fmt, stored = {}, 0
+        elif n == "glBegin":
+            inside, vertices = True, 0
+        elif n == "glEnd":
+            inside = False
+        elif not inside:
+            fmt, stored = {}, 0
+        else:
+            if _format_grows(fmt, n, a):
+                yield vertices, stored
+            if n.startswith("glVertex"):
                 vertices += 1
+                stored += 1
+
+
+def _pred_list_mid_strip(program):
+    """In a list, the vertex format grows after a primitive's first vertex."""
+    for _, inner, _ in _list_blocks(program):
+        for vertices, _stored in _save_upgrades(inner):
+            if vertices:
+                return True
     return False
 
 
@@ -1572,33 +1643,17 @@ def _vertex_size(name, args):
 
 
 def _pred_cae_format_upgrade(program):
-    """A GL_COMPILE_AND_EXECUTE list whose primitives do not all use the same
-    attributes and vertex size (array draws and quadrics count as unknown)."""
+    """A GL_COMPILE_AND_EXECUTE list whose vertex format grows while vbo_save's
+    store holds vertices: of the open primitive, or of earlier primitives with
+    no other command since (array draws, nested lists and quadrics count as
+    unknown).  Mesa runs each finished store through its loopback at once and
+    the primitive that was open at the growth loses its glBegin there."""
     for (_, args), inner, _ in _list_blocks(program):
         if args[1] != "GL_COMPILE_AND_EXECUTE":
             continue
-        # the list's vertex format so far: attributes set outside primitives,
-        # and the first vertex's size
-        known, size, inside, vertices = set(), None, False, 0
-        for n, a in inner:
-            if inside and vertices and _attr_ids(n, a):
-                return True  # an attribute after a vertex
-            if _valid_draw(n, a) or n in ("glCallList", "glCallLists", "glArrayElement") \
-                    or n.startswith("glu"):
+        for _vertices, stored in _save_upgrades(inner):
+            if stored is None or stored:
                 return True
-            if n == "glBegin":
-                inside, vertices = True, 0
-            elif n == "glEnd":
-                inside = False
-            elif _vertex_size(n, a):
-                vertices += 1
-                if size is not None and _vertex_size(n, a) != size:
-                    return True
-                size = _vertex_size(n, a)
-            elif _attr_ids(n, a) - known:
-                if inside:
-                    return True
-                known |= _attr_ids(n, a)
     return False
 
 
@@ -1705,6 +1760,27 @@ def _pred_line_loop_material(program):
     return False
 
 
+def _pred_line_loop_vertex_upgrade(program):
+    """A GL_LINE_LOOP whose vertex size grows at its fourth vertex or later
+    with an attribute set since the vertex before (vbo_exec wraps the loop
+    there and loses a segment)."""
+    mode = None
+    for n, a in _flat(program):
+        if n == "glBegin":
+            mode, vertices, size, pending = a[0], 0, 0, False
+        elif n == "glEnd":
+            mode = None
+        elif mode == "GL_LINE_LOOP":
+            s = _vertex_size(n, a)
+            if s:
+                if vertices >= 3 and s > size and pending:
+                    return True
+                vertices, size, pending = vertices + 1, max(size, s), False
+            elif _attr_kind(n) or n == "glArrayElement":
+                pending = True
+    return False
+
+
 def _pred_three_vertex_quads_in_list(program):
     """A GL_QUADS or GL_QUAD_STRIP of exactly three vertices in a list."""
     quads = ("GL_QUADS", "GL_QUAD_STRIP")
@@ -1795,6 +1871,9 @@ KNOWN = {k.name: k for k in [
           _pred_list_new_normal_via_glu),
     Known("line_loop_material", "glMaterial inside a GL_LINE_LOOP after its third vertex: "
           "Mesa loses or changes segments of the loop", _pred_line_loop_material),
+    Known("line_loop_vertex_upgrade", "a GL_LINE_LOOP whose vertex size grows (glVertex2f, "
+          "then glVertex3f) at its fourth vertex or later, with a color or normal set just "
+          "before: Mesa loses a segment of the loop", _pred_line_loop_vertex_upgrade),
     Known("three_vertex_quads_in_list", "a GL_QUADS or GL_QUAD_STRIP of exactly three "
           "vertices in a display list: Mesa draws a list whose only primitive it is as a "
           "triangle (an incomplete quad is dropped, GL 2.1 section 2.6.1)",

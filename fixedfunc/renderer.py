@@ -132,8 +132,11 @@ class Renderer:
         raw.glClear(mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT))
 
     # -- drawing ----------------------------------------------------------
-    def flush(self):
-        """Draw the pending immediate-mode batch, if any."""
+    def flush(self, list_draw=False):
+        """Draw the pending immediate-mode batch, if any.
+
+        ``list_draw``: the batch is a display list's replayed geometry, which
+        Mesa draws as indexed draws (GL_QUADS split provoking-last)."""
         if self.bitmaps:
             self._draw_bitmaps()  # (glBitmap drew what was pending before them)
         asm = self.asm
@@ -151,7 +154,7 @@ class Renderer:
             # glEdgeFlag: the spec keeps edge flags to polygons, triangles and
             # quads, but Mesa applies them to strips and fans too: so do we.
             source = StreamSource(columns, segments, asm.vertex_material_mask,
-                                  edge_flags=batch.edge_flags,
+                                  quads_split_last=list_draw, edge_flags=batch.edge_flags,
                                   segment_slots=[seg[3] for seg in batch.segments])
             self.draw(asm.batch_class, source,
                       (self._slot_modelview, self._slot_projection), ("batch", self._batch_id))

@@ -33,10 +33,14 @@ SHRINK_SECONDS = 60  # per test, for all its failing seeds together
 # In-suite seeds whose divergence is open, with what is known of it.  They
 # are left out of the run above and pinned below: each must still diverge,
 # so the entry goes (and the seed comes back) when it is fixed.
+_CLIP_FIRST = ("a polygon drawn with glPolygonMode(GL_LINE) that crosses the clip volume "
+               "(here the far plane): Mesa's draw module clips the triangle before its unfilled "
+               "stage, so it draws the edges of the clipped polygon in the clipper's order; "
+               "fixedfunc draws the triangle's edges and lets the lines be clipped.  The pixel "
+               "where two edges meet takes the other edge's color (up to 10/255)")
 OPEN = {
-    ("on", 14): "lit GL_TRIANGLE_FAN drawn with glPolygonMode(GL_LINE) under a non-affine "
-                "modelview: one pixel 2/255 off.  Unlit, or filled, the same scene is exact, "
-                "so the lit colors of the unfilled pass differ in the last bits; not analysed",
+    ("on", 10): _CLIP_FIRST,
+    ("on", 14): _CLIP_FIRST,
 }
 
 
@@ -227,6 +231,10 @@ KNOWN_EXAMPLES = {
                             ("glVertex2f", (0.5, 0)), ("glVertex2f", (0, 0.5)),
                             ("glMaterialfv", ("GL_FRONT", "GL_AMBIENT", [1, 0, 0, 1])),
                             ("glVertex2f", (-0.5, 0)), ("glEnd", ())]],
+    "line_loop_vertex_upgrade": [[
+        ("glBegin", ("GL_LINE_LOOP",)), ("glVertex2f", (0.64, 0.4)), ("glVertex2f", (0.7, -0.16)),
+        ("glVertex2f", (0.72, 0.56)), ("glColor3f", (0.4, 0.9, 0.1)),
+        ("glVertex3f", (-0.66, 0.26, -0.35)), ("glEnd", ())]],
     "three_vertex_quads_in_list": [[
         ("glNewList", (1, "GL_COMPILE")), ("glBegin", ("GL_QUADS",)), ("glVertex2f", (0, 0)),
         ("glVertex2f", (0.5, 0)), ("glVertex2f", (0, 0.5)), ("glEnd", ()), ("glEndList", ())]],
@@ -236,6 +244,33 @@ KNOWN_EXAMPLES = {
         ("glVertexPointer", (2, "GL_FLOAT", 0, ("np", "f4", [3, 2], [0] * 6))),
         ("glEnableClientState", ("GL_VERTEX_ARRAY",)), ("glDrawArrays", ("GL_POINTS", 0, 3))]],
 }
+
+
+# Mesa's vbo sizes glColor3f as three components and every other glColor3 as
+# four (fuzz._vbo_sizes): these programs grow the vertex format where Mesa
+# mishandles it, and their twins, the same with glColor3f, do not.
+_POINTS_THEN_LINES = [("glNewList", (1, "GL_COMPILE_AND_EXECUTE")), ("glBegin", ("GL_POINTS",)),
+                      ("glColor3f", (0.1, 0.2, 0.3)), ("glVertex2f", (0.1, 0.1)), ("glEnd", ()),
+                      ("glBegin", ("GL_LINES",)), "COLOR", ("glVertex2f", (0.3, 0.1)),
+                      ("glVertex2f", (0.3, 0.5)), ("glEnd", ()), ("glEndList", ()),
+                      ("glColor3f", (1, 1, 1))]
+_MID_STRIP = [("glNewList", (2, "GL_COMPILE")), ("glBegin", ("GL_TRIANGLE_STRIP",)),
+              ("glColor3f", (0.95, 0.06, 0.2)), ("glVertex3f", (-0.9, -0.65, -0.3)), "COLOR",
+              ("glVertex3f", (-0.6, 0.8, 0.3)), ("glVertex3f", (0.7, -0.86, -0.25)), ("glEnd", ()),
+              ("glEndList", ()), ("glCallList", (2,)), ("glColor3f", (1, 1, 1))]
+_GROWS = ("glColor3ub", (200, 120, 30))
+_SAME = ("glColor3f", (200 / 255, 120 / 255, 30 / 255))
+
+
+@pytest.mark.parametrize("known,template", [("cae_format_upgrade", _POINTS_THEN_LINES),
+                                            ("list_new_attribute_mid_strip", _MID_STRIP)])
+def test_vbo_format_growth_is_what_mesa_mishandles(fuzzer, known, template):
+    grows = [[_GROWS if c == "COLOR" else c for c in template]]
+    same = [[_SAME if c == "COLOR" else c for c in template]]
+    assert known in fuzz.known_deviations(grows)
+    assert known not in fuzz.known_deviations(same)
+    assert fuzzer.divergences(grows, "on", ("egl",)).get("egl"), "Mesa no longer mishandles it"
+    assert not fuzzer.divergences(same, "on", ("egl",)).get("egl")
 
 
 def test_every_known_deviation_has_an_example():

@@ -451,3 +451,31 @@ def test_edge_flags_in_a_list(check):
         gl.glLineWidth(3)
         gl.glCallList(4)
     check(scene)
+
+
+@pytest.mark.parametrize("lit", [False, True], ids=["unlit", "lit"])
+def test_replayed_quads_split_as_list_draws(check, lit):
+    """A list primitive fixedfunc cannot prebuild (here: materials between
+    its vertices) is replayed, but Mesa still draws it as the indexed draw
+    its list compiler made: GL_QUADS split (0, 1, 3), (1, 2, 3), not as the
+    fan immediate mode uses.  Found by the fuzzer (seed 1014).  Lit, a few
+    interpolated colors land 1/255 apart: Mesa's reference is a pbuffer,
+    which llvmpipe rasterizes y-flipped (tests/test_fuzz.py, cause 1); the
+    wrong split is off by up to 255 on a third of the quad."""
+    corners = ((-0.6, -0.6), (0.6, -0.5), (0.5, 0.6), (-0.6, 0.5))
+    colors = ((1, 0, 0, 1), (0, 1, 0, 1), (0, 0, 1, 1), (1, 1, 1, 1))
+
+    def scene(gl, glu):
+        if lit:
+            lights_on(gl)
+        gl.glNewList(5, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_QUADS)
+        for (x, y), c in zip(corners, colors):
+            gl.glMaterialfv(gl.GL_FRONT, gl.GL_EMISSION, c)
+            gl.glColor4fv(c)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+        gl.glEndList()
+        gl.glCallList(5)
+
+    check(scene, 48, 48, off_threshold=1 if lit else 0, max_off_fraction=0)
