@@ -719,6 +719,15 @@ def _frame_image(win):
     return np.ascontiguousarray(img)
 
 
+def _shown_image(win):
+    """What the window shows: without GLUT_ALPHA its visual has no alpha
+    bits, so alpha reads 1, as on a GLX window."""
+    img = _frame_image(win)
+    if not win.mode & GLUT_ALPHA:
+        img[..., 3] = 255
+    return img
+
+
 def _frame_done(win):
     if win.parent is not None:
         win.image = _frame_image(win)
@@ -731,7 +740,7 @@ def _frame_done(win):
     _st.frames += 1
     _st.idle_iterations = 0
     if _config.on_frame is not None:
-        _config.on_frame(index, _frame_image(win))
+        _config.on_frame(index, _shown_image(win))
     if limit is not None and _st.frames >= limit:
         _st.finishing = True
 
@@ -936,7 +945,7 @@ _WINDOW_QUERIES = {
     GLUT_WINDOW_RED_SIZE: lambda win: 8,
     GLUT_WINDOW_GREEN_SIZE: lambda win: 8,
     GLUT_WINDOW_BLUE_SIZE: lambda win: 8,
-    GLUT_WINDOW_ALPHA_SIZE: lambda win: 8,
+    GLUT_WINDOW_ALPHA_SIZE: lambda win: 8 if win.mode & GLUT_ALPHA else 0,
     GLUT_WINDOW_ACCUM_RED_SIZE: lambda win: 0,
     GLUT_WINDOW_ACCUM_GREEN_SIZE: lambda win: 0,
     GLUT_WINDOW_ACCUM_BLUE_SIZE: lambda win: 0,

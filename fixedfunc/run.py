@@ -374,8 +374,10 @@ def run_script(script, args, *, mode="auto", frames=None, out=None, size=None,
         print(f"fixedfunc run: {exc}", file=sys.stderr)
         status = 1
     except SyntaxError as exc:
-        import traceback
-        print("".join(traceback.format_exception_only(exc)), end="", file=sys.stderr)
+        where = f"{os.path.relpath(exc.filename or script)}:{exc.lineno}"
+        code = f": {exc.text.strip()}" if exc.text else ""
+        print(f"fixedfunc run: {where}: SyntaxError: {exc.msg}{code} (the program does not "
+              "compile)", file=sys.stderr)
         status = 1
     except KeyboardInterrupt:
         status = 130
