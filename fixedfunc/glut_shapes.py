@@ -24,8 +24,10 @@ where freeglut gives up (a negative slice count makes it fail to allocate
 memory) its message and exit status, as ``SystemExit(1)``.
 
 ``fixedfunc.glut`` may set the hooks below: ``_program_name`` (glutInit's
-argv[0], which freeglut puts in its messages), and ``_error``/``_warning``
-(glutInitErrorFunc, glutInitWarningFunc).  Unlike freeglut, the objects are
+argv[0], which freeglut puts in its messages), ``_error``/``_warning``
+(glutInitErrorFunc, glutInitWarningFunc) and ``_visualize_normals`` (the
+current window's GLUT_GEOMETRY_VISUALIZE_NORMALS: solids then draw their
+normals as lines, as freeglut does).  Unlike freeglut, the objects are
 drawn without glutInit too, in any current fixedfunc context.
 """
 import ctypes
@@ -51,6 +53,7 @@ __all__ = [
 _LINES, _LINE_LOOP, _LINE_STRIP, _TRIANGLES, _TRIANGLE_STRIP = 0x1, 0x2, 0x3, 0x4, 0x5
 _UNSIGNED_SHORT, _FLOAT = 0x1403, 0x1406
 _VERTEX_ARRAY, _NORMAL_ARRAY, _TEXTURE_COORD_ARRAY = 0x8074, 0x8075, 0x8078
+_CURRENT_COLOR = 0x0B00
 
 _f = np.float32
 _PI_F = _f(math.pi)                 # (GLfloat)M_PI
@@ -74,6 +77,11 @@ def _default_error(text):
 
 _error = _default_error
 _warning = _say
+
+
+def _visualize_normals():
+    """The current window's GLUT_GEOMETRY_VISUALIZE_NORMALS option."""
+    return False
 
 
 def _i32(n):
@@ -124,14 +132,6 @@ def _int(value, n):
     except Exception as exc:
         raise _argument_error(n, exc) from None
     return ctypes.c_int(value).value
-
-
-def _double(value, n):
-    try:
-        ctypes.c_double.from_param(value)
-    except Exception as exc:
-        raise _argument_error(n, exc) from None
-    return float(value)
 
 
 def _flatten(value):
@@ -204,7 +204,7 @@ def _arguments(args, converters):
 class _Draw:
     """The arrays of one object and the draws freeglut makes of them."""
 
-    __slots__ = ("vertices", "normals", "texcoords", "calls", "warning")
+    __slots__ = ("vertices", "normals", "texcoords", "calls", "warning", "solid", "_normal_lines")
 
     def __init__(self, vertices, normals, calls, texcoords=None, warning=None):
         self.vertices = np.ascontiguousarray(vertices, np.float32)
@@ -215,6 +215,8 @@ class _Draw:
         self.calls = tuple(calls)
         #: what freeglut warns each time it builds these arrays (every call)
         self.warning = warning
+        self.solid = bool(self.calls) and self.calls[0][0] in (_TRIANGLES, _TRIANGLE_STRIP)
+        self._normal_lines = None
 
     def run(self, gl):
         """fghDrawGeometrySolid11/fghDrawGeometryWire11 on ``gl``."""
@@ -236,6 +238,29 @@ class _Draw:
         gl.glDisableClientState(_NORMAL_ARRAY)
         if texcoords is not None:
             gl.glDisableClientState(_TEXTURE_COORD_ARRAY)
+        if self.solid and _visualize_normals():
+            self._draw_normals(gl)
+
+    def _draw_normals(self, gl):
+        """fghDrawNormalVisualization11 (glutSetOption(GLUT_GEOMETRY_VISUALIZE_NORMALS)):
+        a line from each vertex along a quarter of its normal, in the
+        current color's complement."""
+        lines = self._normal_lines
+        if lines is None:
+            lines = np.empty((len(self.vertices), 2, 3), np.float32)
+            lines[:, 0] = self.vertices
+            with np.errstate(over="ignore", invalid="ignore"):
+                lines[:, 1] = self.vertices + self.normals / _f(4.0)
+            self._normal_lines = lines
+        red, green, blue, alpha = (_f(c) for c in np.asarray(
+            gl.glGetFloatv(_CURRENT_COLOR), np.float32).reshape(-1)[:4])
+        one = _f(1.0)
+        gl.glColor4f(float(one - red), float(one - green), float(one - blue), float(alpha))
+        gl.glEnableClientState(_VERTEX_ARRAY)
+        gl.glVertexPointer(3, _FLOAT, 0, lines)
+        gl.glDrawArrays(_LINES, 0, len(lines) * 2)
+        gl.glDisableClientState(_VERTEX_ARRAY)
+        gl.glColor4f(float(red), float(green), float(blue), float(alpha))
 
 
 def _parts(mode, indices, parts, per_part):
@@ -246,19 +271,6 @@ def _parts(mode, indices, parts, per_part):
 _NOTHING = None                     # a cached "freeglut draws nothing"
 _cache = {}
 _CACHE_LIMIT = 256
-
-
-def _cached(build, key):
-    """The _Draw for ``key`` (or None: nothing to draw), built on first use."""
-    try:
-        return _cache[key]
-    except KeyError:
-        pass
-    draw = build(*key[1:])
-    if len(_cache) >= _CACHE_LIMIT:
-        del _cache[next(iter(_cache))]
-    _cache[key] = draw
-    return draw
 
 
 def _reset():
@@ -327,6 +339,7 @@ def _sphere(radius, slices, stacks, wire):
     vertices = np.vstack([[[zero, zero, radius]], _xyz(x * radius, y * radius, z * radius),
                           [[zero, zero, -radius]]])
     normals = np.vstack([[[zero, zero, one]], _xyz(x, y, z), [[zero, zero, -one]]])
+    vertices, normals = vertices[:n_vert], normals[:n_vert]   # slices -1: 1 of 2 fits
     if wire:
         _alloc(_i32(slices * (stacks + 1)), 2, "fghSphere")
         _alloc(_i32(slices * (stacks - 1)), 2, "fghSphere")

@@ -67,6 +67,13 @@ CASES += [
     ("several", [("glutWireCone", (0.6, 1.0, 7, 2)), ("glutSolidOctahedron", ()),
                  ("glutWireSierpinskiSponge", (1, (0.0, 0.5, 0.0), 0.8))], False),
 ]
+# glutSetOption(GLUT_GEOMETRY_VISUALIZE_NORMALS, 1): solids draw their normals too
+for i, (name, args) in enumerate([("glutSolidSphere", (1.0, 7, 5)), ("glutSolidTeapot", (0.8,)),
+                                  ("glutSolidCube", (1.3,)), ("glutWireTorus", (0.3, 1.0, 6, 8)),
+                                  ("glutSolidSierpinskiSponge", (1, (0.0, 0.0, 0.0), 1.0))]):
+    CASES.append((f"normals-{i}", [("glColor4f", (0.2, 0.7, 0.4, 0.9)),
+                                   ("visualize_normals", (1,)), (name, args),
+                                   ("visualize_normals", (0,))], i == 1))
 # More vertices than a GLushort counts: freeglut warns and its indices wrap.
 WRAP_CASE = ("SolidTorus-wrap", [("glutSolidTorus", (0.3, 1.0, 260, 253))], False)
 CASES.append(WRAP_CASE)
@@ -118,10 +125,21 @@ def _draw_calls(gl, glut, calls, in_list):
     if in_list:
         gl.glNewList(1, gl.GL_COMPILE)
     for name, args in calls:
-        getattr(glut, name)(*args)
+        if name.startswith("glut"):
+            getattr(glut, name)(*args)
+        elif name.startswith("gl"):
+            getattr(gl, name)(*args)
+        elif hasattr(glut, "visualize_normals"):        # freeglut: the window's option
+            glut.visualize_normals(*args)
+        else:                                           # fixedfunc.glut_shapes' hook
+            glut._visualize_normals = (lambda: True) if args[0] else _no_normals
     if in_list:
         gl.glEndList()
         gl.glCallList(1)
+
+
+def _no_normals():
+    return False
 
 
 def _lights(gl):
@@ -235,6 +253,8 @@ def _reference(out_path):
             function = getattr(library, name)
             function.argtypes, function.restype = [ctypes.c_double], None
         setattr(freeglut, name, function)
+    freeglut.visualize_normals = lambda on: GLUT.glutSetOption(
+        0x0205, on)                     # GLUT_GEOMETRY_VISUALIZE_NORMALS (freeglut_ext.h)
     ours._gl = GL           # fixedfunc's calls, made on Mesa
 
     buffer = np.zeros(1 << 21, np.float32)
@@ -307,6 +327,7 @@ def shapes():
     glut_shapes._program_name = PROGRAM
     yield glut_shapes
     glut_shapes._program_name = None
+    glut_shapes._visualize_normals = _no_normals
 
 
 # -- the tests ------------------------------------------------------------------------
