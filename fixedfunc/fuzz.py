@@ -280,6 +280,11 @@ class _Gen:
         if mode in ("GL_TRIANGLES", "GL_QUADS", "GL_LINES") and not self.chance(0.15):
             unit = {"GL_TRIANGLES": 3, "GL_QUADS": 4, "GL_LINES": 2}[mode]
             n = max(unit, n - n % unit)
+        if mode == "GL_TRIANGLES":
+            # Whole triangles in sixes (6-8 vertices, or 12), so that no draw,
+            # alone or merged with its neighbours, holds three triangles:
+            # KNOWN["llvmpipe_nine_vertex_triangles"].
+            n = 12 if n >= 9 else max(n, 6)
         return n
 
     def mode(self):
@@ -663,6 +668,8 @@ class _Gen:
             count = self.rng.randint(1, n - first)
             if mode in ("GL_QUADS", "GL_POLYGON", "GL_QUAD_STRIP"):
                 first, count = 0, n
+            if mode == "GL_TRIANGLES" and count in (9, 10, 11):
+                count = 8  # KNOWN["llvmpipe_nine_vertex_triangles"]
             return [("glDrawArrays", (mode, first, count))]
         if r < 0.8:
             if mode in ("GL_QUADS", "GL_POLYGON", "GL_QUAD_STRIP"):
@@ -674,6 +681,8 @@ class _Gen:
         out = [("glBegin", (mode,))]
         order = list(range(n)) if mode in ("GL_QUADS", "GL_POLYGON", "GL_QUAD_STRIP") else \
             [self.rng.randrange(n) for _ in range(n)]
+        if mode == "GL_TRIANGLES":
+            order = order[:6] if len(order) < 12 else order[:12]  # (as in count())
         for i in order:
             out.append(("glArrayElement", (i,)))
         out.append(("glEnd", ()))
@@ -1781,6 +1790,72 @@ def _pred_line_loop_vertex_upgrade(program):
     return False
 
 
+def _nine_vertex_triangle_draws(program):
+    """Vertex counts of the non-indexed GL_TRIANGLES draws Mesa makes: each
+    glDrawArrays, and each run of glBegin(GL_TRIANGLES) pairs that its vbo
+    merges into one draw (glEnd then glBegin, nothing between).
+    Compiled lists draw indexed, so only GL_COMPILE_AND_EXECUTE bodies count."""
+    run, mode, vertices = 0, None, 0
+    compiling = False
+    for n, a in _flat(program):
+        if n == "glNewList":
+            compiling = a[1] != "GL_COMPILE_AND_EXECUTE"
+        elif n == "glEndList":
+            compiling = False
+        if compiling:
+            continue
+        if n == "glBegin":
+            mode, vertices = a[0], 0
+            if mode != "GL_TRIANGLES":
+                run = 0
+            continue
+        if n == "glEnd":
+            if mode == "GL_TRIANGLES":
+                run += vertices
+                yield run
+            mode = None
+            continue
+        if mode is not None:
+            if n.startswith("glVertex") or n == "glArrayElement":
+                vertices += 1
+        elif n == "glDrawArrays" and a[0] == "GL_TRIANGLES":
+            run = 0
+            yield a[2]
+        elif n == "glMultiDrawArrays" and a[0] == "GL_TRIANGLES":
+            run = 0
+            yield from (c for c in (a[2] if isinstance(a[2], (list, tuple)) else ()))
+        else:
+            run = 0  # (even a glColor between two pairs keeps them apart)
+
+
+def _pred_llvmpipe_nine_vertex_triangles(program):
+    """A non-indexed draw of three triangles (nine vertices, or ten or eleven
+    before trimming): llvmpipe's lp_setup_analyse_triangles takes such a draw
+    for Aero's 'mixed up rectangle' when its last triangle is flat in window
+    y, and then draws nothing."""
+    return any(c in (9, 10, 11) for c in _nine_vertex_triangle_draws(program))
+
+
+def _pred_draw_without_vertex_array(program):
+    """glDrawArrays/glDrawElements with GL_VERTEX_ARRAY disabled.  By GL 2.1
+    (section 2.8) they are ArrayElement loops, and ArrayElement without the
+    vertex array specifies no vertex: nothing is drawn.  Mesa draws every
+    element at the current position (GL 3's attribute 0 rule)."""
+    enabled, stack = False, []
+    for n, a in _flat(program):
+        if n in ("glEnableClientState", "glDisableClientState") and a[0] == "GL_VERTEX_ARRAY":
+            enabled = n == "glEnableClientState"
+        elif n == "glInterleavedArrays" and a[0] in INTERLEAVED:
+            enabled = True
+        elif n == "glPushClientAttrib":
+            stack.append(enabled)
+        elif n == "glPopClientAttrib" and stack:
+            enabled = stack.pop()
+        elif _valid_draw(n, a) and not enabled:
+            return True
+    return False
+
+
 def _pred_three_vertex_quads_in_list(program):
     """A GL_QUADS or GL_QUAD_STRIP of exactly three vertices in a list."""
     quads = ("GL_QUADS", "GL_QUAD_STRIP")
@@ -1874,6 +1949,15 @@ KNOWN = {k.name: k for k in [
     Known("line_loop_vertex_upgrade", "a GL_LINE_LOOP whose vertex size grows (glVertex2f, "
           "then glVertex3f) at its fourth vertex or later, with a color or normal set just "
           "before: Mesa loses a segment of the loop", _pred_line_loop_vertex_upgrade),
+    Known("draw_without_vertex_array", "glDrawArrays or glDrawElements with GL_VERTEX_ARRAY "
+          "disabled: nothing is drawn (GL 2.1 section 2.8: no ArrayElement specifies a vertex); "
+          "Mesa draws every element at the current position", _pred_draw_without_vertex_array),
+    # llvmpipe's, not GL's: fixedfunc draws what the spec says.
+    Known("llvmpipe_nine_vertex_triangles", "a non-indexed GL_TRIANGLES draw of exactly three "
+          "triangles (glDrawArrays, or glBegin/glEnd pairs Mesa merges) whose last triangle has "
+          "all three vertices on one window row: llvmpipe takes it for a rectangle pattern of "
+          "Windows' Aero (lp_setup_analyse_triangles) and draws nothing",
+          _pred_llvmpipe_nine_vertex_triangles),
     Known("three_vertex_quads_in_list", "a GL_QUADS or GL_QUAD_STRIP of exactly three "
           "vertices in a display list: Mesa draws a list whose only primitive it is as a "
           "triangle (an incomplete quad is dropped, GL 2.1 section 2.6.1)",

@@ -41,6 +41,8 @@ _CLIP_FIRST = ("a polygon drawn with glPolygonMode(GL_LINE) that crosses the cli
 OPEN = {
     ("on", 10): _CLIP_FIRST,
     ("on", 14): _CLIP_FIRST,
+    ("on", 56): _CLIP_FIRST + " (here glPolygonMode(GL_POINT): Mesa draws the clipped "
+                "polygon's vertices, a new one on the clip plane among them)",
 }
 
 
@@ -235,6 +237,13 @@ KNOWN_EXAMPLES = {
         ("glBegin", ("GL_LINE_LOOP",)), ("glVertex2f", (0.64, 0.4)), ("glVertex2f", (0.7, -0.16)),
         ("glVertex2f", (0.72, 0.56)), ("glColor3f", (0.4, 0.9, 0.1)),
         ("glVertex3f", (-0.66, 0.26, -0.35)), ("glEnd", ())]],
+    "llvmpipe_nine_vertex_triangles": [[
+        ("glBegin", ("GL_TRIANGLES",)), ("glVertex2f", (-0.9, 0.6)), ("glVertex2f", (-0.5, 0.9)),
+        ("glVertex2f", (-0.8, 0.95)), ("glEnd", ()),
+        ("glBegin", ("GL_TRIANGLES",)), ("glVertex2f", (0, -1)), ("glVertex2f", (1, 0)),
+        ("glVertex2f", (-1, 0)), ("glVertex2f", (0, 0.5)), ("glVertex2f", (0.5, 0.5)),
+        ("glVertex2f", (-0.3, 0.5)), ("glEnd", ())]],
+    "draw_without_vertex_array": [[("glDrawArrays", ("GL_POINTS", 0, 3))]],
     "three_vertex_quads_in_list": [[
         ("glNewList", (1, "GL_COMPILE")), ("glBegin", ("GL_QUADS",)), ("glVertex2f", (0, 0)),
         ("glVertex2f", (0.5, 0)), ("glVertex2f", (0, 0.5)), ("glEnd", ()), ("glEndList", ())]],
@@ -271,6 +280,18 @@ def test_vbo_format_growth_is_what_mesa_mishandles(fuzzer, known, template):
     assert known not in fuzz.known_deviations(same)
     assert fuzzer.divergences(grows, "on", ("egl",)).get("egl"), "Mesa no longer mishandles it"
     assert not fuzzer.divergences(same, "on", ("egl",)).get("egl")
+
+
+def test_nine_vertex_triangle_draws_are_what_llvmpipe_drops(fuzzer):
+    """Three triangles in one draw, the last flat in window y: llvmpipe draws
+    nothing (lp_setup_analyse_triangles); four are drawn."""
+    nine = KNOWN_EXAMPLES["llvmpipe_nine_vertex_triangles"]
+    twelve = [nine[0][:-1] + nine[0][-4:]]
+    apart = [nine[0][:5] + [("glColor3f", (1, 1, 1))] + nine[0][5:]]  # two draws
+    assert fuzz.known_deviations(twelve) == fuzz.known_deviations(apart) == []
+    assert not fuzzer.divergences(apart, "on", ("egl",)).get("egl")
+    assert fuzzer.divergences(nine, "on", ("egl",)).get("egl"), "llvmpipe draws it now"
+    assert not fuzzer.divergences(twelve, "on", ("egl",)).get("egl")
 
 
 def test_every_known_deviation_has_an_example():
