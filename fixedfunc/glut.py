@@ -236,6 +236,7 @@ class _State:
         self.menu_status = None  # glutMenuStatusFunc / glutMenuStateFunc
         self.menu_state = None
         self.first_size_used = False
+        self.callback_error = None  # raised in a glfw callback, re-raised after the poll
 
 
 _st = _State()
@@ -494,14 +495,14 @@ def glutDestroyWindow(window):
 
 def _destroy(win):
     for w in [*_descendants(win), win]:
-        cb = w.cb.get("Close")
-        w.destroyed = True
-        if cb is not None and _st.initialized:
+        cb = w.cb.pop("Close", None)
+        if cb is not None and _st.initialized and not w.destroyed:
             previous = _st.current
             _set_current(w)
             cb()
-            if previous is not None and not previous.destroyed:
+            if previous is not None and previous is not w and not previous.destroyed:
                 _set_current(previous)
+        w.destroyed = True
         _st.windows.pop(w.id, None)
         if w in _st.top:
             _st.top.remove(w)
@@ -848,7 +849,7 @@ def _call(win, kind, *args):
     if cb is None or win.destroyed:
         return False
     _set_current(win)
-    cb(*args)
+    cb(*[int(a) if isinstance(a, _Enum) else a for a in args])  # plain ints, as ctypes gives
     return True
 
 
@@ -957,7 +958,7 @@ _WINDOW_QUERIES = {
     GLUT_WINDOW_COLORMAP_SIZE: lambda win: 0,
     GLUT_WINDOW_NUM_SAMPLES: lambda win: win.ctx.samples if win.ctx is not None else 0,
     GLUT_WINDOW_STEREO: lambda win: 0,
-    GLUT_WINDOW_CURSOR: lambda win: win.cursor,
+    GLUT_WINDOW_CURSOR: lambda win: int(win.cursor),
     GLUT_WINDOW_FORMAT_ID: lambda win: 0,
     GLUT_WINDOW_BORDER_WIDTH: lambda win: 0,
     GLUT_WINDOW_HEADER_HEIGHT: lambda win: 0,
@@ -1225,8 +1226,13 @@ def _display(win):
     win.swapped = False
     _call(win, "Display")
     if not win.swapped and not win.mode & GLUT_DOUBLE and not win.destroyed:
+        # Single-buffered: what the callback drew is what the window shows.
         win.ctx.renderer.flush()
         _frame_done(win)
+        if win.glfw is not None:
+            if _st.popup is not None and _st.popup["window"] is win:
+                _draw_popup(win)
+            win.ctx.swap()
     if previous is not None and not previous.destroyed:
         _set_current(previous)
 
@@ -1246,8 +1252,9 @@ def _advance_clock():
         _st.ticked = True
         return
     step = _config.frame_ms
-    if _st.in_loop and _st.idle is None and not _pending_work() and _st.timers:
-        _st.t = max(_st.t, float(_st.timers[0][0]))
+    if _st.in_loop and _st.idle is None and not _pending_work() and _st.timers \
+            and _st.timers[0][0] > _st.t:
+        _st.t = float(_st.timers[0][0])  # only timers left: on to the next one
     else:
         _st.t += step
 
@@ -1376,7 +1383,7 @@ def _key_tables(g):
     if _SPECIAL:
         return
     for i in range(12):
-        _SPECIAL[getattr(g, f"KEY_F{i + 1}")] = GLUT_KEY_F1 + i
+        _SPECIAL[getattr(g, f"KEY_F{i + 1}")] = int(GLUT_KEY_F1) + i
     _SPECIAL.update({
         g.KEY_LEFT: GLUT_KEY_LEFT, g.KEY_UP: GLUT_KEY_UP, g.KEY_RIGHT: GLUT_KEY_RIGHT,
         g.KEY_DOWN: GLUT_KEY_DOWN, g.KEY_PAGE_UP: GLUT_KEY_PAGE_UP,
@@ -1430,8 +1437,17 @@ def _install_glfw_callbacks(win):
     win._glfw_callbacks = []  # glfw keeps only a weak hold: keep them alive
 
     def keep(setter, fn):
-        win._glfw_callbacks.append(fn)
-        setter(handle, fn)
+        def guarded(*args):
+            # pyGLFW lets a SystemExit (sys.exit in a keyboard callback) die
+            # in ctypes: keep any exception for after the poll.
+            if _st.callback_error is not None:
+                return
+            try:
+                fn(*args)
+            except BaseException as exc:  # noqa: BLE001 re-raised once glfw returns
+                _st.callback_error = exc
+        win._glfw_callbacks.append(guarded)
+        setter(handle, guarded)
 
     def on_key(_h, key, scancode, action, mods):
         if action == g.REPEAT and (win.ignore_repeat or _st.key_repeat == GLUT_KEY_REPEAT_OFF):
@@ -1562,10 +1578,17 @@ def _any_window():
     return None
 
 
+def _raise_callback_error():
+    exc, _st.callback_error = _st.callback_error, None
+    if exc is not None:
+        raise exc
+
+
 def _poll_window_events():
     win = _any_window()
     if win is not None:
         win.ctx.poll_events()
+    _raise_callback_error()
     _closed_windows()
 
 
@@ -1580,6 +1603,7 @@ def _wait_window_events():
     if _st.timers:
         timeout = max(0.0, min(timeout, (_st.timers[0][0] - _now()) / 1000.0))
     win.ctx.wait_events(timeout)
+    _raise_callback_error()
 
 
 # -- popup menus (drawn by fixedfunc, laid out as freeglut's fg_menu.c) ----------------------

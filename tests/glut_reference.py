@@ -13,9 +13,12 @@ frames:
 * ``glutTimerFunc`` and ``glutIdleFunc`` keep their callbacks here, and the
   loop below (in place of glutMainLoop) fires them on that clock: each pass
   advances it by 1000/60 ms while something animates (an idle callback, a
-  redisplay posted), or jumps to the next timer; fires the due timers; runs
+  redisplay posted, a timer already due), or jumps to the next timer; fires the due timers; runs
   one ``glutMainLoopEvent`` (freeglut's events, reshape, redisplay); then
   the idle callback.  It ends after N frames or when nothing is left to do.
+* the window system's own redisplays while the window maps (a late
+  Expose) are absorbed before the loop starts, since a headless run has no
+  window system to send them;
 * a frame is a ``glutSwapBuffers`` of a top-level window (read back from
   GL_BACK just before the swap), or a single-buffered display callback
   (read back from GL_FRONT after it).
@@ -51,10 +54,11 @@ def main():
     real = {n: getattr(G, n) for n in ("glutGet", "glutTimerFunc", "glutIdleFunc",
                                        "glutPostRedisplay", "glutPostWindowRedisplay",
                                        "glutSwapBuffers", "glutDisplayFunc",
-                                       "glutCreateWindow", "glutInitWindowSize",
+                                       "glutCreateWindow", "glutInitWindowSize", "glutDestroyWindow",
                                        "glutMainLoop")}
     st = {"t": 0.0, "timers": [], "seq": 0, "idle": None, "posted": set(), "frames": 0,
-          "displays": 0, "top": set(), "double": {}, "sized": False, "swapped": False}
+          "displays": 0, "top": set(), "double": {}, "sized": False, "swapped": False,
+          "warming": True}
     size = tuple(int(v) for v in opts.size.split("x")) if opts.size else None
 
     class Done(BaseException):
@@ -103,6 +107,8 @@ def main():
         win = G.glutGetWindow()
 
         def display():
+            if st["warming"] and st["displays"]:
+                return  # the window system's own redisplays while the window maps
             st["posted"].discard(win)
             st["displays"] += 1
             st["swapped"] = False
@@ -126,6 +132,11 @@ def main():
         st["posted"].add(win)
         return win
 
+    def glutDestroyWindow(win):
+        st["posted"].discard(int(win))
+        st["top"].discard(int(win))
+        real["glutDestroyWindow"](win)
+
     def fire_timers():
         due = []
         while st["timers"] and st["timers"][0][0] <= st["t"]:
@@ -142,6 +153,13 @@ def main():
                 if time.monotonic() > deadline:
                     sys.exit("glut_reference: the window was never displayed")
                 time.sleep(0.01)
+            # The rest of the map's events (a late Expose) without redrawing:
+            # a headless run has no window system to send them.
+            settle = time.monotonic() + 0.1
+            while time.monotonic() < settle:
+                real_event()
+                time.sleep(0.01)
+            st["warming"] = False
             while st["frames"] < opts.frames:
                 if st["idle"] is not None:
                     st["idle"]()
@@ -149,8 +167,9 @@ def main():
                         break
                 elif not st["timers"] and not st["posted"]:
                     break
-                if st["idle"] is None and not st["posted"] and st["timers"]:
-                    st["t"] = max(st["t"], float(st["timers"][0][0]))
+                if st["idle"] is None and not st["posted"] and st["timers"] and \
+                        st["timers"][0][0] > st["t"]:
+                    st["t"] = float(st["timers"][0][0])
                 else:
                     st["t"] += FRAME_MS
                 fire_timers()
