@@ -25,10 +25,11 @@ memory) its message and exit status, as ``SystemExit(1)``.
 
 ``fixedfunc.glut`` may set the hooks below: ``_program_name`` (glutInit's
 argv[0], which freeglut puts in its messages), ``_error``/``_warning``
-(glutInitErrorFunc, glutInitWarningFunc) and ``_visualize_normals`` (the
-current window's GLUT_GEOMETRY_VISUALIZE_NORMALS: solids then draw their
-normals as lines, as freeglut does).  Unlike freeglut, the objects are
-drawn without glutInit too, in any current fixedfunc context.
+(fgError and fgWarning, with glutInitErrorFunc and glutInitWarningFunc),
+``_visualize_normals`` (the current window's GLUT_GEOMETRY_VISUALIZE_NORMALS:
+solids then draw their normals as lines, as freeglut does) and
+``_check_init`` (freeglut exits when glutInit was not called).  Without it
+the objects draw in any current fixedfunc context.
 """
 import ctypes
 import math
@@ -82,6 +83,11 @@ _warning = _say
 def _visualize_normals():
     """The current window's GLUT_GEOMETRY_VISUALIZE_NORMALS option."""
     return False
+
+
+#: freeglut's FREEGLUT_EXIT_IF_NOT_INITIALISED, called with the function's
+#: name after its arguments are converted; None: draw without glutInit.
+_check_init = None
 
 
 def _i32(n):
@@ -698,10 +704,12 @@ def _teaset(name, size, wire):
 
 
 # -- the GLUT entry points -------------------------------------------------------------
-def _draw(build, args, converters, wire):
+def _draw(build, args, converters, wire, name):
     """Convert ``args`` as PyOpenGL does, then draw ``build(*arguments, wire)``
     (built on the first call with these arguments, then cached)."""
     key = (build, wire) + _arguments(args, converters)
+    if _check_init is not None:
+        _check_init(name)
     try:
         draw = _cache[key]
         if draw is not None and draw.warning:
@@ -757,142 +765,142 @@ def _rhombic_dodecahedron(wire):
 
 def glutSolidSphere(*args, **_keywords):
     """glutSolidSphere(radius, slices, stacks)"""
-    _draw(_sphere, args, _SPHERE, False)
+    _draw(_sphere, args, _SPHERE, False, "glutSolidSphere")
 
 
 def glutWireSphere(*args, **_keywords):
     """glutWireSphere(radius, slices, stacks)"""
-    _draw(_sphere, args, _SPHERE, True)
+    _draw(_sphere, args, _SPHERE, True, "glutWireSphere")
 
 
 def glutSolidCone(*args, **_keywords):
     """glutSolidCone(base, height, slices, stacks)"""
-    _draw(_cone, args, _CONE, False)
+    _draw(_cone, args, _CONE, False, "glutSolidCone")
 
 
 def glutWireCone(*args, **_keywords):
     """glutWireCone(base, height, slices, stacks)"""
-    _draw(_cone, args, _CONE, True)
+    _draw(_cone, args, _CONE, True, "glutWireCone")
 
 
 def glutSolidCylinder(*args, **_keywords):
     """glutSolidCylinder(radius, height, slices, stacks)"""
-    _draw(_cylinder, args, _CYLINDER, False)
+    _draw(_cylinder, args, _CYLINDER, False, "glutSolidCylinder")
 
 
 def glutWireCylinder(*args, **_keywords):
     """glutWireCylinder(radius, height, slices, stacks)"""
-    _draw(_cylinder, args, _CYLINDER, True)
+    _draw(_cylinder, args, _CYLINDER, True, "glutWireCylinder")
 
 
 def glutSolidTorus(*args, **_keywords):
     """glutSolidTorus(innerRadius, outerRadius, sides, rings)"""
-    _draw(_torus, args, _TORUS, False)
+    _draw(_torus, args, _TORUS, False, "glutSolidTorus")
 
 
 def glutWireTorus(*args, **_keywords):
     """glutWireTorus(innerRadius, outerRadius, sides, rings)"""
-    _draw(_torus, args, _TORUS, True)
+    _draw(_torus, args, _TORUS, True, "glutWireTorus")
 
 
 def glutSolidCube(*args, **_keywords):
     """glutSolidCube(size)"""
-    _draw(_cube, args, _SIZE, False)
+    _draw(_cube, args, _SIZE, False, "glutSolidCube")
 
 
 def glutWireCube(*args, **_keywords):
     """glutWireCube(size)"""
-    _draw(_cube, args, _SIZE, True)
+    _draw(_cube, args, _SIZE, True, "glutWireCube")
 
 
 def glutSolidTeapot(*args, **_keywords):
     """glutSolidTeapot(size)"""
-    _draw(_teapot, args, _SIZE, False)
+    _draw(_teapot, args, _SIZE, False, "glutSolidTeapot")
 
 
 def glutWireTeapot(*args, **_keywords):
     """glutWireTeapot(size)"""
-    _draw(_teapot, args, _SIZE, True)
+    _draw(_teapot, args, _SIZE, True, "glutWireTeapot")
 
 
 def glutSolidTeacup(*args, **_keywords):
     """glutSolidTeacup(size)"""
-    _draw(_teacup, args, _SIZE, False)
+    _draw(_teacup, args, _SIZE, False, "glutSolidTeacup")
 
 
 def glutWireTeacup(*args, **_keywords):
     """glutWireTeacup(size)"""
-    _draw(_teacup, args, _SIZE, True)
+    _draw(_teacup, args, _SIZE, True, "glutWireTeacup")
 
 
 def glutSolidTeaspoon(*args, **_keywords):
     """glutSolidTeaspoon(size)"""
-    _draw(_teaspoon, args, _SIZE, False)
+    _draw(_teaspoon, args, _SIZE, False, "glutSolidTeaspoon")
 
 
 def glutWireTeaspoon(*args, **_keywords):
     """glutWireTeaspoon(size)"""
-    _draw(_teaspoon, args, _SIZE, True)
+    _draw(_teaspoon, args, _SIZE, True, "glutWireTeaspoon")
 
 
 def glutSolidTetrahedron(*args, **_keywords):
     """glutSolidTetrahedron()"""
-    _draw(_tetrahedron, args, _NONE, False)
+    _draw(_tetrahedron, args, _NONE, False, "glutSolidTetrahedron")
 
 
 def glutWireTetrahedron(*args, **_keywords):
     """glutWireTetrahedron()"""
-    _draw(_tetrahedron, args, _NONE, True)
+    _draw(_tetrahedron, args, _NONE, True, "glutWireTetrahedron")
 
 
 def glutSolidOctahedron(*args, **_keywords):
     """glutSolidOctahedron()"""
-    _draw(_octahedron, args, _NONE, False)
+    _draw(_octahedron, args, _NONE, False, "glutSolidOctahedron")
 
 
 def glutWireOctahedron(*args, **_keywords):
     """glutWireOctahedron()"""
-    _draw(_octahedron, args, _NONE, True)
+    _draw(_octahedron, args, _NONE, True, "glutWireOctahedron")
 
 
 def glutSolidDodecahedron(*args, **_keywords):
     """glutSolidDodecahedron()"""
-    _draw(_dodecahedron, args, _NONE, False)
+    _draw(_dodecahedron, args, _NONE, False, "glutSolidDodecahedron")
 
 
 def glutWireDodecahedron(*args, **_keywords):
     """glutWireDodecahedron()"""
-    _draw(_dodecahedron, args, _NONE, True)
+    _draw(_dodecahedron, args, _NONE, True, "glutWireDodecahedron")
 
 
 def glutSolidIcosahedron(*args, **_keywords):
     """glutSolidIcosahedron()"""
-    _draw(_icosahedron, args, _NONE, False)
+    _draw(_icosahedron, args, _NONE, False, "glutSolidIcosahedron")
 
 
 def glutWireIcosahedron(*args, **_keywords):
     """glutWireIcosahedron()"""
-    _draw(_icosahedron, args, _NONE, True)
+    _draw(_icosahedron, args, _NONE, True, "glutWireIcosahedron")
 
 
 def glutSolidRhombicDodecahedron(*args, **_keywords):
     """glutSolidRhombicDodecahedron()"""
-    _draw(_rhombic_dodecahedron, args, _NONE, False)
+    _draw(_rhombic_dodecahedron, args, _NONE, False, "glutSolidRhombicDodecahedron")
 
 
 def glutWireRhombicDodecahedron(*args, **_keywords):
     """glutWireRhombicDodecahedron()"""
-    _draw(_rhombic_dodecahedron, args, _NONE, True)
+    _draw(_rhombic_dodecahedron, args, _NONE, True, "glutWireRhombicDodecahedron")
 
 
 def glutSolidSierpinskiSponge(*args, **_keywords):
     """glutSolidSierpinskiSponge(num_levels, offset, scale)"""
-    _draw(_sponge, args, _SPONGE, False)
+    _draw(_sponge, args, _SPONGE, False, "glutSolidSierpinskiSponge")
 
 
 def glutWireSierpinskiSponge(*args, **_keywords):
     """glutWireSierpinskiSponge(num_levels, offset, scale)"""
-    _draw(_sponge, args, _SPONGE, True)
+    _draw(_sponge, args, _SPONGE, True, "glutWireSierpinskiSponge")
 
 
 # -- freeglut's tables (fg_geometry.c, fg_teapot_data.h), as C float literals -------

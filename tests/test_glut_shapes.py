@@ -455,6 +455,42 @@ def test_fatal_arguments_exit_as_freeglut(xdisplay, shapes, capsys, name, args, 
     assert capsys.readouterr().err.splitlines() == [f"freeglut ({PROGRAM}): {message}"]
 
 
+_NO_INIT_SCRIPT = """
+import os
+os.environ["PYOPENGL_PLATFORM"] = "glx"
+import fixedfunc.testing
+from OpenGL import GLUT
+try:
+    GLUT.glutWireCone(1.0, 1.0, 2.5, 3)
+except Exception as exc:
+    print(type(exc).__name__, exc)
+GLUT.glutWireCone(1.0, 1.0, 3, 3)
+print("returned")
+"""
+
+
+def test_without_glutinit_the_hook_runs_after_the_arguments(xdisplay, shapes, capsys):
+    """freeglut converts the arguments (ctypes), then exits when glutInit was
+    not called; fixedfunc.glut's ``_check_init`` hook runs at that point."""
+    run = _run_reference(xdisplay, ["-c", _NO_INIT_SCRIPT], 60)
+    message = " ERROR:  Function <glutWireCone> called without first calling 'glutInit'."
+    assert run.returncode == 1
+    assert run.stdout == "ArgumentError argument 3: TypeError: wrong type\n"
+    assert run.stderr.splitlines()[-1] == f"freeglut {message}"
+
+    def check_init(name):     # what fixedfunc.glut does before glutInit
+        shapes._error(f" ERROR:  Function <{name}> called without first calling 'glutInit'.")
+    name, shapes._program_name, shapes._check_init = shapes._program_name, None, check_init
+    try:
+        with pytest.raises(ctypes.ArgumentError, match="argument 3: TypeError: wrong type"):
+            shapes.glutWireCone(1.0, 1.0, 2.5, 3)
+        with pytest.raises(SystemExit):
+            shapes.glutWireCone(1.0, 1.0, 3, 3)
+    finally:
+        shapes._program_name, shapes._check_init = name, None
+    assert capsys.readouterr().err.splitlines() == [f"freeglut {message}"]
+
+
 def test_repeated_calls_reuse_the_cached_arrays(shapes):
     from fixedfunc import testing
 
