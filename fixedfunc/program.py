@@ -165,10 +165,12 @@ def compose(key, matrix_slots=1):
     ``matrix_slots`` is a property of the context (how many matrices one
     draw can use), not of the state, so it is not part of the key.
     """
-    # Points compute where they land with exact float arithmetic, which
-    # needs GLSL's `precise` (point_pars_vertex.glsl); where the extension is
+    # Points compute where they land, and the unfilled pass clips polygons
+    # as Mesa does, with exact float arithmetic, which needs GLSL's `precise`
+    # (point_pars_vertex.glsl, unfilled_clip.glsl); where the extension is
     # missing they still compile, without the guarantee.
-    extensions = "#extension GL_ARB_gpu_shader5 : enable\n" if key.points else ""
+    exact = key.points or key.unfilled
+    extensions = "#extension GL_ARB_gpu_shader5 : enable\n" if exact else ""
     head = (f"#version 330 core\n{extensions}#define FF_MATRIX_SLOTS {int(matrix_slots)}\n"
             + defines(key) + "\n")
     vs = head + resolve_includes("ff_vertex")

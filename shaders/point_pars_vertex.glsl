@@ -57,12 +57,8 @@ float ff_iround(float f) {
     return trunc(r);
 }
 
-vec4 ff_snap_point(vec4 clip) {
-    FF_EXACT float inv_w = 1.0 / clip.w;
-    FF_EXACT float nx = clip.x * inv_w;
-    FF_EXACT float ny = clip.y * inv_w;
-    vec2 win = vec2(ff_fma(nx, u_point_xform.x, u_point_xform.y),
-                    ff_fma(ny, u_point_xform.z, u_point_xform.w));
+// The point of clip-space ``clip`` whose window position is ``win``.
+vec4 ff_snap_window(vec4 clip, vec2 win) {
     vec2 fixed_pos = vec2(ff_iround(256.0 * win.x), ff_iround(256.0 * win.y) - 1.0);
     float size = u_point.x;
     // The square's first pixel (lowest x, highest y on screen).
@@ -72,6 +68,15 @@ vec4 ff_snap_point(vec4 clip) {
     vec2 centre = vec2(first.x + size * 0.5, u_point.y - first.y - size * 0.5);
     clip.xy = ((centre - u_viewport.xy) / u_viewport.zw * 2.0 - 1.0) * clip.w;
     return clip;
+}
+
+vec4 ff_snap_point(vec4 clip) {
+    FF_EXACT float inv_w = 1.0 / clip.w;
+    FF_EXACT float nx = clip.x * inv_w;
+    FF_EXACT float ny = clip.y * inv_w;
+    vec2 win = vec2(ff_fma(nx, u_point_xform.x, u_point_xform.y),
+                    ff_fma(ny, u_point_xform.z, u_point_xform.w));
+    return ff_snap_window(clip, win);
 }
 
 // Mesa's clip test of a point (draw_llvm.c generate_clipmask), x and y

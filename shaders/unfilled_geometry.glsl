@@ -10,14 +10,19 @@
 // snapped to the point grid here, after the facing is known).
 // Under flat shading every edge takes the polygon's provoking vertex (the
 // last corner), as Mesa's flatshade stage runs before its unfilled stage.
+// A triangle that crosses the clip volume is clipped first, as Mesa clips
+// it before its unfilled stage (unfilled_clip.glsl); the others are drawn
+// as they are.
 #include <common>
 
 layout(triangles) in;
 #if FF_UNFILLED == FF_MODE_LINE
-layout(line_strip, max_vertices = 6) out;
+#include <unfilled_clip>
+layout(line_strip, max_vertices = 32) out;
 #else
-layout(points, max_vertices = 3) out;
 #include <point_pars_vertex>
+#include <unfilled_clip>
+layout(points, max_vertices = 16) out;
 #endif
 
 in FF_VERTEX_BLOCK ff_in[];
@@ -33,8 +38,6 @@ void ff_emit(int i, int provoking) {
 #if FF_UNFILLED == FF_MODE_LINE
     gl_Position = gl_in[i].gl_Position;
 #else
-    // Points of polygons are not clipped in x and y: Mesa's clip stage lets
-    // the polygon through its guard band whole, and its points after it.
     gl_Position = ff_snap_point(gl_in[i].gl_Position);
 #endif
 #ifdef FF_FLAT
@@ -51,6 +54,94 @@ void ff_emit(int i, int provoking) {
     EmitVertex();
 }
 
+// A vertex of the clipped polygon.  Its color is the corner's (or, flat,
+// the provoking vertex's: the clipper copies it to the polygon's first
+// vertex and the flatshade stage to the rest).
+void ff_emit_clipped(int j) {
+    vec4 p = ff_clip_pos[j];
+    // A vertex the clipper put on the near or far plane may lie a rounding
+    // error outside it; Mesa draws it as it is, but core GL would clip the
+    // point (or cut the line) again.  Depth moves by an ulp at most.
+    FF_EXACT float near = p.z + p.w;
+    if (0.0 > near)
+        p.z = -p.w;
+    if (p.z > p.w)
+        p.z = p.w;
+#if FF_UNFILLED == FF_MODE_LINE
+    // Core GL's viewport transform of the clipped lines is the clipper's
+    // (draw_pt_post_vs.c and interp(): x * (1/w) * scale + translate).
+    gl_Position = p;
+#else
+    if (ff_clip_new[j]) {
+        // Window positions of the clipper's vertices come from C, a
+        // multiply and an add; those of the shaded vertices from a fused
+        // multiply-add (ff_snap_point).
+        FF_EXACT float inv_w = 1.0 / p.w;
+        FF_EXACT float nx = p.x * inv_w;
+        FF_EXACT float ny = p.y * inv_w;
+        FF_EXACT float sx = nx * u_point_xform.x;
+        FF_EXACT float sy = ny * u_point_xform.z;
+        FF_EXACT vec2 win = vec2(sx + u_point_xform.y, sy + u_point_xform.w);
+        gl_Position = ff_snap_window(p, win);
+    } else {
+        gl_Position = ff_snap_point(p);
+    }
+#endif
+#ifdef FF_FLAT
+    ff_out.color = ff_back_facing ? ff_in[2].back_color : ff_in[2].color;
+    ff_out.secondary = ff_back_facing ? ff_in[2].back_secondary : ff_in[2].secondary;
+#else
+    ff_out.color = ff_clip_color[j];
+    ff_out.secondary = ff_clip_secondary[j];
+#endif
+    ff_out.back_color = ff_out.color;
+    ff_out.back_secondary = ff_out.secondary;
+    EmitVertex();
+}
+
+// The triangle crosses the planes of ``mask``: clip it, then draw what the
+// unfilled stage draws of the fan of triangles (v[i-1], v[i], v[0]) the
+// clipper emits.
+void ff_draw_clipped(int mask) {
+    for (int i = 0; i < 3; ++i) {
+        if (ff_not_finite(gl_in[i].gl_Position.x) || ff_not_finite(gl_in[i].gl_Position.y)
+                || ff_not_finite(gl_in[i].gl_Position.z)
+                || ff_not_finite(gl_in[i].gl_Position.w))
+            return;  // every distance to a plane is NaN: Mesa drops it
+        ff_clip_pos[i] = gl_in[i].gl_Position;
+        ff_clip_color[i] = ff_back_facing ? ff_in[i].back_color : ff_in[i].color;
+        ff_clip_secondary[i] = ff_back_facing ? ff_in[i].back_secondary
+                                              : ff_in[i].secondary;
+        ff_clip_edge[i] = v_edge[i] >= 0.5;
+        ff_clip_new[i] = false;
+    }
+    int base;
+    int n = ff_clip_polygon(mask, base);
+    if (n < 3)
+        return;
+#if FF_UNFILLED == FF_MODE_LINE
+    // Lines (v2, v0), (v0, v1), (v1, v2) of each fan triangle where flagged:
+    // the polygon's edges in order, each from its first corner.
+    for (int k = 0; k < n; ++k) {
+        if (!ff_clip_edge[base + k])
+            continue;
+        ff_emit_clipped(base + k);
+        ff_emit_clipped(base + (k + 1 == n ? 0 : k + 1));
+        EndPrimitive();
+    }
+#else
+    // Points v0, v1, v2 of each fan triangle where flagged: corners 1, 2, 0
+    // of a triangle; 1, 0, 2, 3, ... of a larger polygon.
+    for (int j = 0; j < n; ++j) {
+        int k = n == 3 ? (j + 1) % 3 : (j == 0 ? 1 : j == 1 ? 0 : j);
+        if (!ff_clip_edge[base + k])
+            continue;
+        ff_emit_clipped(base + k);
+        EndPrimitive();
+    }
+#endif
+}
+
 void main() {
     float det = determinant(mat3(gl_in[0].gl_Position.xyw,
                                  gl_in[1].gl_Position.xyw,
@@ -64,6 +155,15 @@ void main() {
 #else
     ff_back_facing = false;
 #endif
+    // Mesa's clip test; a triangle wholly outside one plane is dropped.
+    int m0 = ff_clip_mask(gl_in[0].gl_Position);
+    int m1 = ff_clip_mask(gl_in[1].gl_Position);
+    int m2 = ff_clip_mask(gl_in[2].gl_Position);
+    if ((m0 | m1 | m2) != 0) {
+        if ((m0 & m1 & m2) == 0)
+            ff_draw_clipped(m0 | m1 | m2);
+        return;
+    }
 #if FF_UNFILLED == FF_MODE_LINE
     // Mesa's unfilled stage draws edge 2-0 first, then 0-1 and 1-2; the
     // order and direction decide which line wins where lines overlap.

@@ -33,17 +33,7 @@ SHRINK_SECONDS = 60  # per test, for all its failing seeds together
 # In-suite seeds whose divergence is open, with what is known of it.  They
 # are left out of the run above and pinned below: each must still diverge,
 # so the entry goes (and the seed comes back) when it is fixed.
-_CLIP_FIRST = ("a polygon drawn with glPolygonMode(GL_LINE) that crosses the clip volume "
-               "(here the far plane): Mesa's draw module clips the triangle before its unfilled "
-               "stage, so it draws the edges of the clipped polygon in the clipper's order; "
-               "fixedfunc draws the triangle's edges and lets the lines be clipped.  The pixel "
-               "where two edges meet takes the other edge's color (up to 10/255)")
-OPEN = {
-    ("on", 10): _CLIP_FIRST,
-    ("on", 14): _CLIP_FIRST,
-    ("on", 56): _CLIP_FIRST + " (here glPolygonMode(GL_POINT): Mesa draws the clipped "
-                "polygon's vertices, a new one on the clip plane among them)",
-}
+OPEN = {}
 
 
 @pytest.fixture(scope="module")
