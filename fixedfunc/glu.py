@@ -54,20 +54,9 @@ def _cross(a, b):
             _f(_f(a[0] * b[1]) - _f(a[1] * b[0]))]
 
 
-_MATRIX_OF_MODE = {0x1700: 0x0BA6, 0x1701: 0x0BA7, 0x1702: 0x0BA8}  # mode -> its GL_*_MATRIX
-
-
 def gluLookAt(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
-    """libGLU's gluLookAt, to the last bit of what Mesa then holds.
-
-    libGLU computes the rotation in GLfloat and calls glMultMatrixf(m) then
-    glTranslated(-eye); Mesa multiplies and translates in GLfloat (matmul4,
-    _math_matrix_translate).  fixedfunc's matrix stacks compute in double,
-    so the product is formed here the way Mesa forms it and loaded: that
-    makes the translation exactly 0.0 where Mesa's is (eye on the view axis,
-    say), not 1e-9.  While a display list is being compiled the list gets
-    libGLU's two calls, to apply to whatever matrix is current when it runs.
-    """
+    """libGLU's gluLookAt: the rotation in GLfloat, then glMultMatrixf(m) and
+    glTranslated(-eye), which the matrix stacks form as Mesa does."""
     forward = [_f(centerX - eyeX), _f(centerY - eyeY), _f(centerZ - eyeZ)]
     up = [_f(upX), _f(upY), _f(upZ)]
     forward = _normalize(forward)
@@ -77,18 +66,8 @@ def gluLookAt(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
          side[1], up[1], -forward[1], 0.0,
          side[2], up[2], -forward[2], 0.0,
          0.0, 0.0, 0.0, 1.0]
-    if gl.glGetIntegerv(gl.GL_LIST_INDEX):
-        gl.glMultMatrixf(m)
-        gl.glTranslated(-eyeX, -eyeY, -eyeZ)
-        return
-    which = _MATRIX_OF_MODE.get(int(gl.glGetIntegerv(gl.GL_MATRIX_MODE)))
-    if which is None:  # a matrix mode fixedfunc does not know: as libGLU does
-        gl.glMultMatrixf(m)
-        gl.glTranslated(-eyeX, -eyeY, -eyeZ)
-        return
-    top = [float(v) for v in gl.glGetFloatv(which).reshape(-1)]  # column-major, float32
-    result = matrix.translate_f32(matrix.multiply_f32(top, m), -eyeX, -eyeY, -eyeZ)
-    gl.glLoadMatrixf(result)
+    gl.glMultMatrixf(m)
+    gl.glTranslated(-eyeX, -eyeY, -eyeZ)
 
 
 def gluOrtho2D(left, right, bottom, top):

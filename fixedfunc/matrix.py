@@ -1,14 +1,33 @@
-"""4x4 matrices and the GL matrix stacks, in plain Python.
+"""4x4 matrices and the GL matrix stacks, computed as Mesa 22.3 computes them.
 
 Matrices are flat lists of 16 floats in GL's column-major order (element
 (row r, column c) at index ``c*4 + r``), which is what glLoadMatrix takes and
-glGet returns.  Matrix calls are frequent and tiny, so this stays in pure
-Python with the common products written out: a numpy call per glTranslatef
-costs more than the arithmetic.  Formulas: GL 2.1 specification, 2.11.2.
+glGet returns.  Mesa keeps them in GLfloat and forms every matrix call in
+float arithmetic (src/mesa/math/m_matrix.c, src/mesa/main/matrix.c): the
+arguments are converted to GLfloat first and each product and sum is
+rounded to float32 in the order the C code writes it (x86-64 baseline: SSE,
+no fused multiply-add).  So do the stacks here, and so the matrices read
+back with glGet are Mesa's to the last bit and the pixels drawn with them
+are Mesa's.
+
+How: a product of two float32 values is exact in a double, and a double
+sum, difference, quotient or square root of float32 values rounded to
+float32 is the correctly rounded float32 result (53 >= 2 * 24 + 2), so each
+float operation is one double operation and one rounding.  Roundings are
+done many at a time with ``struct`` (one C call for a whole column or
+matrix); matrix calls are frequent and tiny, so this stays in pure Python.
+
+Mesa also tracks what kind of matrix each one is (MAT_FLAG_* flags, the
+type that _math_matrix_analyse derives from them when a draw needs the
+matrix) and inverts it with a routine chosen by that type.  The flags pick
+matmul34 or matmul4 for products and the inverse that lights normals, so
+:class:`MatrixStack` tracks them exactly as Mesa does, and analyses a matrix
+where Mesa does (glPushMatrix, draws, glRasterPos).
 """
+import ctypes
+import ctypes.util
 import math
 import struct
-from array import array
 
 from .errors import GL_INVALID_VALUE, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
 
@@ -17,21 +36,9 @@ IDENTITY = (1.0, 0.0, 0.0, 0.0,
             0.0, 0.0, 1.0, 0.0,
             0.0, 0.0, 0.0, 1.0)
 
-
-def multiply(a, b):
-    """a @ b for column-major flat 4x4 matrices."""
-    a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11, a12, a13, a14, a15 = a
-    out = []
-    for c in (0, 4, 8, 12):
-        b0, b1, b2, b3 = b[c], b[c + 1], b[c + 2], b[c + 3]
-        out += (a0 * b0 + a4 * b1 + a8 * b2 + a12 * b3,
-                a1 * b0 + a5 * b1 + a9 * b2 + a13 * b3,
-                a2 * b0 + a6 * b1 + a10 * b2 + a14 * b3,
-                a3 * b0 + a7 * b1 + a11 * b2 + a15 * b3)
-    return out
-
-
 _F32 = struct.Struct("f")
+_S3, _S4, _S9, _S12 = (struct.Struct(f"{n}f") for n in (3, 4, 9, 12))
+_S6, _S16, _S36, _S64 = (struct.Struct(f"{n}f") for n in (6, 16, 36, 64))
 
 
 def f32(x):
@@ -39,39 +46,109 @@ def f32(x):
     return _F32.unpack(_F32.pack(x))[0]
 
 
-def _round_all(values):
-    """float32 rounding of many doubles at once (array('f') converts in C)."""
-    return array("f", values).tolist()
+def _r(struct_, values):
+    """float32 rounding of many doubles with one C call (``struct_`` is the
+    Struct for their count); a list, as matrices are."""
+    return list(struct_.unpack(struct_.pack(*values)))
 
 
-def multiply_f32(a, b):
-    """a @ b exactly as Mesa's matmul4 (m_matrix.c) forms it in GLfloat:
-    P(i,j) = ((A(i,0) B(0,j) + A(i,1) B(1,j)) + A(i,2) B(2,j)) + A(i,3) B(3,j),
-    every product and sum rounded to float32.  ``a`` and ``b`` hold float32
-    values.  Products of two float32 values are exact in double and a double
-    sum of two float32 values rounds to float32 correctly, so each step is
-    one double operation and one rounding.
+# -- Mesa's matrix flags and types (m_matrix.c, m_matrix.h) ---------------------------
+FLAG_GENERAL = 0x1
+FLAG_ROTATION = 0x2
+FLAG_TRANSLATION = 0x4
+FLAG_UNIFORM_SCALE = 0x8
+FLAG_GENERAL_SCALE = 0x10
+FLAG_GENERAL_3D = 0x20
+FLAG_PERSPECTIVE = 0x40
+FLAG_SINGULAR = 0x80
+DIRTY_TYPE = 0x100
+DIRTY_FLAGS = 0x200
+DIRTY_INVERSE = 0x400
+DIRTY = DIRTY_TYPE | DIRTY_FLAGS | DIRTY_INVERSE
+FLAGS_ANGLE_PRESERVING = FLAG_ROTATION | FLAG_TRANSLATION | FLAG_UNIFORM_SCALE
+FLAGS_GEOMETRY = 0xFF
+FLAGS_LENGTH_PRESERVING = FLAG_ROTATION | FLAG_TRANSLATION
+FLAGS_3D = (FLAG_ROTATION | FLAG_TRANSLATION | FLAG_UNIFORM_SCALE | FLAG_GENERAL_SCALE
+            | FLAG_GENERAL_3D)
+# TEST_MAT_FLAGS(mat, a) is "no geometry flag outside a": flags & _NOT[a] == 0.
+_NOT_3D = FLAGS_GEOMETRY & ~FLAGS_3D
+_NOT_ANGLE_PRESERVING = FLAGS_GEOMETRY & ~FLAGS_ANGLE_PRESERVING
+_NOT_LENGTH_PRESERVING = FLAGS_GEOMETRY & ~FLAGS_LENGTH_PRESERVING
+_NOT_NO_ROT = FLAGS_GEOMETRY & ~(FLAG_TRANSLATION | FLAG_UNIFORM_SCALE | FLAG_GENERAL_SCALE)
+
+(MATRIX_GENERAL, MATRIX_IDENTITY, MATRIX_3D_NO_ROT, MATRIX_PERSPECTIVE, MATRIX_2D,
+ MATRIX_2D_NO_ROT, MATRIX_3D) = range(7)
+
+
+# -- products ----------------------------------------------------------------------
+def _product_source(name, rows):
+    """The source of matmul4 (rows=4) or matmul34 (rows=3), unrolled.
+
+    matmul4:  P(i,j) = ((A(i,0)B(0,j) + A(i,1)B(1,j)) + A(i,2)B(2,j)) + A(i,3)B(3,j)
+    matmul34: rows 0-2 only, without the A(i,3)B(3,j) term but + A(i,3) in
+    column 3; row 3 is (0, 0, 0, 1).  Every product and sum is a float.
     """
-    # terms[k][c*4 + r] = A(r, k) * B(k, c)
-    terms = [_round_all([a[k * 4 + r] * b[c * 4 + k] for c in range(4) for r in range(4)])
-             for k in range(4)]
-    acc = terms[0]
-    for k in (1, 2, 3):
-        acc = _round_all([x + y for x, y in zip(acc, terms[k])])
-    return acc
+    terms = 4 if rows == 4 else 3
+    cells = [(j, i) for j in range(4) for i in range(rows)]  # column-major order
+    prods = [f"a{k * 4 + i}*b{j * 4 + k}" for j, i in cells for k in range(terms)]
+    n = len(cells)
+    lines = [f"def {name}(a, b):",
+             "    " + ",".join(f"a{i}" for i in range(16)) + ", = a",
+             "    " + ",".join(f"b{i}" for i in range(16)) + ", = b",
+             f"    t = _S{len(prods)}.unpack(_S{len(prods)}.pack({', '.join(prods)}))",
+             f"    s = _S{n}.unpack(_S{n}.pack("
+             + ", ".join(f"t[{c * terms}]+t[{c * terms + 1}]" for c in range(n)) + "))",
+             f"    s = _S{n}.unpack(_S{n}.pack("
+             + ", ".join(f"s[{c}]+t[{c * terms + 2}]" for c in range(n)) + "))"]
+    if rows == 4:
+        lines.append(f"    return list(_S{n}.unpack(_S{n}.pack("
+                     + ", ".join(f"s[{c}]+t[{c * terms + 3}]" for c in range(n)) + ")))")
+    else:
+        lines.append("    c = _S3.unpack(_S3.pack(s[9]+a12, s[10]+a13, s[11]+a14))")
+        lines.append("    return [s[0], s[1], s[2], 0.0, s[3], s[4], s[5], 0.0,"
+                     " s[6], s[7], s[8], 0.0, c[0], c[1], c[2], 1.0]")
+    return "\n".join(lines)
+
+
+exec(_product_source("matmul4", 4))  # noqa: S102 (generated from the formula above)
+exec(_product_source("matmul34", 3))  # noqa: S102
+
+
+def multiply(a, b):
+    """a @ b as Mesa's matmul4 forms it in GLfloat (``a`` and ``b`` hold
+    float32 values): see _product_source."""
+    return matmul4(a, b)
+
+
+multiply_f32 = multiply
+
+
+def _mul(flags, a, b):
+    """matmul34 when ``flags`` say both matrices are 3D (rows 0-2 affine),
+    else matmul4: Mesa's matrix_multf and _math_matrix_mul_matrix."""
+    return matmul34(a, b) if not flags & _NOT_3D else matmul4(a, b)
+
+
+NOT_3D = _NOT_3D
+
+
+def mul_matrix(a, b):
+    """_math_matrix_mul_matrix(dest, a, b) for two :class:`Analysed`
+    matrices: a @ b (the MVP is mul_matrix(projection, modelview))."""
+    return _mul(a.flags | b.flags, a, b)
 
 
 def translate_f32(m, x, y, z):
     """m @ T(x, y, z) as Mesa's _math_matrix_translate does it in GLfloat:
     m[12+i] = ((m[i] x + m[4+i] y) + m[8+i] z) + m[12+i], rounded at each step."""
-    x, y, z = _round_all((x, y, z))
-    px = _round_all([m[i] * x for i in range(4)])
-    py = _round_all([m[4 + i] * y for i in range(4)])
-    pz = _round_all([m[8 + i] * z for i in range(4)])
-    col = _round_all([px[i] + py[i] for i in range(4)])
-    col = _round_all([col[i] + pz[i] for i in range(4)])
-    col = _round_all([col[i] + m[12 + i] for i in range(4)])
-    return list(m[:12]) + col
+    x, y, z = _S3.unpack(_S3.pack(x, y, z))
+    p = _S12.unpack(_S12.pack(m[0] * x, m[1] * x, m[2] * x, m[3] * x,
+                              m[4] * y, m[5] * y, m[6] * y, m[7] * y,
+                              m[8] * z, m[9] * z, m[10] * z, m[11] * z))
+    s = _S4.unpack(_S4.pack(p[0] + p[4], p[1] + p[5], p[2] + p[6], p[3] + p[7]))
+    s = _S4.unpack(_S4.pack(s[0] + p[8], s[1] + p[9], s[2] + p[10], s[3] + p[11]))
+    return list(m[:12]) + list(_S4.unpack(_S4.pack(s[0] + m[12], s[1] + m[13],
+                                                    s[2] + m[14], s[3] + m[15])))
 
 
 def transform_point(m, x, y, z, w):
@@ -89,38 +166,426 @@ def transform_direction(m, x, y, z):
             m[2] * x + m[6] * y + m[10] * z)
 
 
-_NO_ROTATION = ()
-_rotations = {}  # recent glRotate arguments -> rotation3(); programs repeat them
+# -- the matrices of glRotate, glFrustum and glOrtho ------------------------------------
+def _libm():
+    lib = ctypes.CDLL(ctypes.util.find_library("m") or "libm.so.6")
+    for name in ("sinf", "cosf"):
+        fn = getattr(lib, name)
+        fn.restype, fn.argtypes = ctypes.c_float, [ctypes.c_float]
+    return lib.sinf, lib.cosf
 
 
-def rotation3(angle, x, y, z):
-    """The upper 3x3 of glRotate's matrix, column-major (GL 2.1 eq. 2.7)."""
-    mag = math.sqrt(x * x + y * y + z * z)
-    if mag <= 1.0e-4:
-        return _NO_ROTATION
-    x, y, z = x / mag, y / mag, z / mag
-    rad = angle * (math.pi / 180.0)
-    s, c = math.sin(rad), math.cos(rad)
-    t = 1.0 - c
-    return (x * x * t + c, y * x * t + z * s, x * z * t - y * s,
-            x * y * t - z * s, y * y * t + c, y * z * t + x * s,
-            x * z * t + y * s, y * z * t - x * s, z * z * t + c)
+_sinf, _cosf = _libm()
+_1E_4 = f32(1.0e-4)
+_rotations = {}  # recent glRotate arguments -> rotation(); programs repeat them
+
+
+def rotation(angle, x, y, z):
+    """The matrix _math_matrix_rotate multiplies by, for float32 arguments;
+    None where it leaves the matrix as it is (an axis shorter than 1e-4).
+
+    s and c are the C library's sinf and cosf of angle * M_PI / 180.0 (a
+    double, converted to float for the call).  An axis along x, y or z puts
+    c and +-s in place exactly; any other is normalized with sqrtf and the
+    matrix built from float products.
+    """
+    rad = angle * math.pi / 180.0
+    s, c = _sinf(rad), _cosf(rad)
+    m = list(IDENTITY)
+    if x == 0.0 and y == 0.0 and z != 0.0:  # about z
+        m[0] = m[5] = c
+        m[4], m[1] = (s, -s) if z < 0.0 else (-s, s)
+    elif x == 0.0 and z == 0.0 and y != 0.0:  # about y
+        m[0] = m[10] = c
+        m[8], m[2] = (-s, s) if y < 0.0 else (s, -s)
+    elif y == 0.0 and z == 0.0 and x != 0.0:  # about x
+        m[5] = m[10] = c
+        m[9], m[6] = (s, -s) if x < 0.0 else (-s, s)
+    else:
+        xx, yy, zz = _S3.unpack(_S3.pack(x * x, y * y, z * z))
+        mag = f32(math.sqrt(f32(f32(xx + yy) + zz)))
+        if mag <= _1E_4:
+            return None
+        x, y, z = _S3.unpack(_S3.pack(x / mag, y / mag, z / mag))
+        xx, yy, zz, xy, yz, zx, xs, ys, zs = _S9.unpack(_S9.pack(
+            x * x, y * y, z * z, x * y, y * z, z * x, x * s, y * s, z * s))
+        one_c = f32(1.0 - c)
+        p = _S9.unpack(_S9.pack(one_c * xx, one_c * xy, one_c * zx, one_c * yy, one_c * yz,
+                                one_c * zz, 0.0, 0.0, 0.0))
+        # M(row, col) = m[col * 4 + row]
+        (m[0], m[4], m[8], m[1], m[5], m[9], m[2], m[6], m[10]) = _S9.unpack(_S9.pack(
+            p[0] + c, p[1] - zs, p[2] + ys,
+            p[1] + zs, p[3] + c, p[4] - xs,
+            p[2] - ys, p[4] + xs, p[5] + c))
+    return m
 
 
 def frustum(l, r, b, t, n, f):
-    """glFrustum (GL 2.1 eq. 2.8)."""
-    return (2.0 * n / (r - l), 0.0, 0.0, 0.0,
-            0.0, 2.0 * n / (t - b), 0.0, 0.0,
-            (r + l) / (r - l), (t + b) / (t - b), -(f + n) / (f - n), -1.0,
-            0.0, 0.0, -2.0 * f * n / (f - n), 0.0)
+    """_math_matrix_frustum's matrix, for float32 arguments."""
+    x, y, a, bb, c, d = _r(_S6, (
+        f32(2.0 * n) / f32(r - l), f32(2.0 * n) / f32(t - b),
+        f32(r + l) / f32(r - l), f32(t + b) / f32(t - b),
+        -f32(f + n) / f32(f - n), -f32(f32(2.0 * f) * n) / f32(f - n)))
+    return [x, 0.0, 0.0, 0.0,
+            0.0, y, 0.0, 0.0,
+            a, bb, c, -1.0,
+            0.0, 0.0, d, 0.0]
 
 
 def ortho(l, r, b, t, n, f):
-    """glOrtho (GL 2.1 eq. 2.9)."""
-    return (2.0 / (r - l), 0.0, 0.0, 0.0,
-            0.0, 2.0 / (t - b), 0.0, 0.0,
-            0.0, 0.0, -2.0 / (f - n), 0.0,
-            -(r + l) / (r - l), -(t + b) / (t - b), -(f + n) / (f - n), 1.0)
+    """_math_float_ortho's matrix, for float32 arguments."""
+    sx, sy, sz, tx, ty, tz = _r(_S6, (
+        2.0 / f32(r - l), 2.0 / f32(t - b), -2.0 / f32(f - n),
+        -f32(r + l) / f32(r - l), -f32(t + b) / f32(t - b), -f32(f + n) / f32(f - n)))
+    return [sx, 0.0, 0.0, 0.0,
+            0.0, sy, 0.0, 0.0,
+            0.0, 0.0, sz, 0.0,
+            tx, ty, tz, 1.0]
+
+
+# -- analysis (_math_matrix_analyse) ----------------------------------------------------
+def _sq(x):
+    return f32(x * x)
+
+
+def _dot3(a, i, b, j):
+    """DOT3(a + i, b + j) in float."""
+    p = _S3.unpack(_S3.pack(a[i] * b[j], a[i + 1] * b[j + 1], a[i + 2] * b[j + 2]))
+    return f32(f32(p[0] + p[1]) + p[2])
+
+
+_EPS2 = _sq(f32(1e-6))
+_MASK_NO_TRX = (1 << 12) | (1 << 13) | (1 << 14)
+_MASK_NO_2D_SCALE = (1 << 16) | (1 << 21)
+
+
+def _bits(*zeros, ones=()):
+    return sum(1 << i for i in zeros) | sum(1 << (i + 16) for i in ones)
+
+
+_MASK_IDENTITY = _bits(4, 8, 12, 1, 9, 13, 2, 6, 14, 3, 7, 11, ones=(0, 5, 10, 15))
+_MASK_2D_NO_ROT = _bits(4, 8, 1, 9, 2, 6, 14, 3, 7, 11, ones=(10, 15))
+_MASK_2D = _bits(8, 9, 2, 6, 14, 3, 7, 11, ones=(10, 15))
+_MASK_3D_NO_ROT = _bits(4, 8, 1, 9, 2, 6, 3, 7, 11, ones=(15,))
+_MASK_3D = _bits(3, 7, 11, ones=(15,))
+_MASK_PERSPECTIVE = _bits(4, 12, 1, 13, 2, 6, 3, 7, 15)
+
+
+def _analyse_from_scratch(m, flags):
+    """(type, flags) from the values alone (analyse_from_scratch)."""
+    mask = 0
+    for i in range(16):
+        if m[i] == 0.0:
+            mask |= 1 << i
+    for i in (0, 5, 10, 15):
+        if m[i] == 1.0:
+            mask |= 1 << (i + 16)
+    flags &= ~FLAGS_GEOMETRY
+    if (mask & _MASK_NO_TRX) != _MASK_NO_TRX:
+        flags |= FLAG_TRANSLATION
+    if mask == _MASK_IDENTITY:
+        return MATRIX_IDENTITY, flags
+    if (mask & _MASK_2D_NO_ROT) == _MASK_2D_NO_ROT:
+        if (mask & _MASK_NO_2D_SCALE) != _MASK_NO_2D_SCALE:
+            flags |= FLAG_GENERAL_SCALE
+        return MATRIX_2D_NO_ROT, flags
+    if (mask & _MASK_2D) == _MASK_2D:
+        p = _S4.unpack(_S4.pack(m[0] * m[0], m[1] * m[1], m[4] * m[4], m[5] * m[5]))
+        mm, m4m4 = f32(p[0] + p[1]), f32(p[2] + p[3])
+        p = _S4.unpack(_S4.pack(m[0] * m[4], m[1] * m[5], 0.0, 0.0))
+        mm4 = f32(p[0] + p[1])
+        if _sq(f32(mm - 1.0)) > _EPS2 or _sq(f32(m4m4 - 1.0)) > _EPS2:
+            flags |= FLAG_GENERAL_SCALE
+        flags |= FLAG_GENERAL_3D if _sq(mm4) > _EPS2 else FLAG_ROTATION
+        return MATRIX_2D, flags
+    if (mask & _MASK_3D_NO_ROT) == _MASK_3D_NO_ROT:
+        if _sq(f32(m[0] - m[5])) < _EPS2 and _sq(f32(m[0] - m[10])) < _EPS2:
+            if _sq(f32(m[0] - 1.0)) > _EPS2:
+                flags |= FLAG_UNIFORM_SCALE
+        else:
+            flags |= FLAG_GENERAL_SCALE
+        return MATRIX_3D_NO_ROT, flags
+    if (mask & _MASK_3D) == _MASK_3D:
+        c1, c2, c3 = _dot3(m, 0, m, 0), _dot3(m, 4, m, 4), _dot3(m, 8, m, 8)
+        d1 = _dot3(m, 0, m, 4)
+        if _sq(f32(c1 - c2)) < _EPS2 and _sq(f32(c1 - c3)) < _EPS2:
+            if _sq(f32(c1 - 1.0)) > _EPS2:
+                flags |= FLAG_UNIFORM_SCALE
+        else:
+            flags |= FLAG_GENERAL_SCALE
+        if _sq(d1) < _EPS2:
+            p = _S9.unpack(_S9.pack(m[1] * m[6], m[2] * m[5], m[2] * m[4], m[0] * m[6],
+                                    m[0] * m[5], m[1] * m[4], 0.0, 0.0, 0.0))
+            cp = _S3.unpack(_S3.pack(p[0] - p[1], p[2] - p[3], p[4] - p[5]))
+            cp = _S3.unpack(_S3.pack(cp[0] - m[8], cp[1] - m[9], cp[2] - m[10]))
+            flags |= FLAG_ROTATION if _dot3(cp, 0, cp, 0) < _EPS2 else FLAG_GENERAL_3D
+        else:
+            flags |= FLAG_GENERAL_3D
+        return MATRIX_3D, flags
+    if (mask & _MASK_PERSPECTIVE) == _MASK_PERSPECTIVE and m[11] == -1.0:
+        return MATRIX_PERSPECTIVE, flags | FLAG_GENERAL
+    return MATRIX_GENERAL, flags | FLAG_GENERAL
+
+
+def _analyse_from_flags(m, flags):
+    """The type from flags that are known to be right (analyse_from_flags)."""
+    if not flags & FLAGS_GEOMETRY:
+        return MATRIX_IDENTITY
+    if not flags & _NOT_NO_ROT:
+        return MATRIX_2D_NO_ROT if m[10] == 1.0 and m[14] == 0.0 else MATRIX_3D_NO_ROT
+    if not flags & _NOT_3D:
+        if (m[8] == 0.0 and m[9] == 0.0 and m[2] == 0.0 and m[6] == 0.0 and m[10] == 1.0
+                and m[14] == 0.0):
+            return MATRIX_2D
+        return MATRIX_3D
+    if (m[4] == 0.0 and m[12] == 0.0 and m[1] == 0.0 and m[13] == 0.0 and m[2] == 0.0
+            and m[6] == 0.0 and m[3] == 0.0 and m[7] == 0.0 and m[11] == -1.0
+            and m[15] == 0.0):
+        return MATRIX_PERSPECTIVE
+    return MATRIX_GENERAL
+
+
+# -- inversion (the inv_mat_tab routines), all in float ---------------------------------
+def _invert_general(m):
+    """invert_matrix_general: Gauss-Jordan with partial pivoting, unrolled as
+    in Mesa (rows of [m | I]); None when singular."""
+    f = f32
+    # Rows of the matrix (MAT(m, r, c) = m[c*4 + r]) beside the identity.
+    rows = [[m[r], m[4 + r], m[8 + r], m[12 + r]] + [1.0 if k == r else 0.0 for k in range(4)]
+            for r in range(4)]
+    r0, r1, r2, r3 = rows
+    if abs(r3[0]) > abs(r2[0]):
+        r3, r2 = r2, r3
+    if abs(r2[0]) > abs(r1[0]):
+        r2, r1 = r1, r2
+    if abs(r1[0]) > abs(r0[0]):
+        r1, r0 = r0, r1
+    if r0[0] == 0.0:
+        return None
+    m1, m2, m3 = f(r1[0] / r0[0]), f(r2[0] / r0[0]), f(r3[0] / r0[0])
+    for k in (1, 2, 3):
+        s = r0[k]
+        r1[k] = f(r1[k] - f(m1 * s))
+        r2[k] = f(r2[k] - f(m2 * s))
+        r3[k] = f(r3[k] - f(m3 * s))
+    for k in (4, 5, 6, 7):
+        s = r0[k]
+        if s != 0.0:
+            r1[k] = f(r1[k] - f(m1 * s))
+            r2[k] = f(r2[k] - f(m2 * s))
+            r3[k] = f(r3[k] - f(m3 * s))
+    if abs(r3[1]) > abs(r2[1]):
+        r3, r2 = r2, r3
+    if abs(r2[1]) > abs(r1[1]):
+        r2, r1 = r1, r2
+    if r1[1] == 0.0:
+        return None
+    m2, m3 = f(r2[1] / r1[1]), f(r3[1] / r1[1])
+    for k in (2, 3):
+        r2[k] = f(r2[k] - f(m2 * r1[k]))
+        r3[k] = f(r3[k] - f(m3 * r1[k]))
+    for k in (4, 5, 6, 7):
+        s = r1[k]
+        if s != 0.0:
+            r2[k] = f(r2[k] - f(m2 * s))
+            r3[k] = f(r3[k] - f(m3 * s))
+    if abs(r3[2]) > abs(r2[2]):
+        r3, r2 = r2, r3
+    if r2[2] == 0.0:
+        return None
+    m3 = f(r3[2] / r2[2])
+    for k in (3, 4, 5, 6, 7):
+        r3[k] = f(r3[k] - f(m3 * r2[k]))
+    if r3[3] == 0.0:
+        return None
+    s = f(1.0 / r3[3])
+    for k in (4, 5, 6, 7):
+        r3[k] = f(r3[k] * s)
+    m2 = r2[3]
+    s = f(1.0 / r2[2])
+    for k in (4, 5, 6, 7):
+        r2[k] = f(s * f(r2[k] - f(r3[k] * m2)))
+    m1 = r1[3]
+    for k in (4, 5, 6, 7):
+        r1[k] = f(r1[k] - f(r3[k] * m1))
+    m0 = r0[3]
+    for k in (4, 5, 6, 7):
+        r0[k] = f(r0[k] - f(r3[k] * m0))
+    m1 = r1[2]
+    s = f(1.0 / r1[1])
+    for k in (4, 5, 6, 7):
+        r1[k] = f(s * f(r1[k] - f(r2[k] * m1)))
+    m0 = r0[2]
+    for k in (4, 5, 6, 7):
+        r0[k] = f(r0[k] - f(r2[k] * m0))
+    m0 = r0[1]
+    s = f(1.0 / r0[0])
+    for k in (4, 5, 6, 7):
+        r0[k] = f(s * f(r0[k] - f(r1[k] * m0)))
+    # MAT(out, r, c) = row r's [4 + c]
+    return [r0[4], r1[4], r2[4], r3[4], r0[5], r1[5], r2[5], r3[5],
+            r0[6], r1[6], r2[6], r3[6], r0[7], r1[7], r2[7], r3[7]]
+
+
+def _translation_part(m, out):
+    """MAT(out, r, 3) = -(MAT(in,0,3) MAT(out,r,0) + MAT(in,1,3) MAT(out,r,1)
+    + MAT(in,2,3) MAT(out,r,2)) for r = 0, 1, 2, in float."""
+    t0, t1, t2 = m[12], m[13], m[14]
+    p = _S9.unpack(_S9.pack(t0 * out[0], t1 * out[4], t2 * out[8],
+                            t0 * out[1], t1 * out[5], t2 * out[9],
+                            t0 * out[2], t1 * out[6], t2 * out[10]))
+    s = _S3.unpack(_S3.pack(p[0] + p[1], p[3] + p[4], p[6] + p[7]))
+    s = _S3.unpack(_S3.pack(s[0] + p[2], s[1] + p[5], s[2] + p[8]))
+    out[12], out[13], out[14] = -s[0], -s[1], -s[2]
+
+
+def _invert_3d_general(m):
+    """invert_matrix_3d_general: the upper 3x3 by its adjugate over the
+    determinant (summed as positive and negative parts), then the
+    translation; None when |det| < 1e-25."""
+    f = f32
+    # MAT(in, r, c) = m[c*4 + r]
+    a00, a10, a20, a01, a11, a21, a02, a12, a22 = (m[0], m[1], m[2], m[4], m[5], m[6],
+                                                   m[8], m[9], m[10])
+    pos = neg = 0.0
+    for t in (f(f(a00 * a11) * a22), f(f(a10 * a21) * a02), f(f(a20 * a01) * a12),
+              f(f(-a20 * a11) * a02), f(f(-a10 * a01) * a22), f(f(-a00 * a21) * a12)):
+        if t >= 0.0:
+            pos = f(pos + t)
+        else:
+            neg = f(neg + t)
+    det = f(pos + neg)
+    if abs(det) < _1E_25:
+        return None
+    det = f(1.0 / det)
+    p = _S36.unpack(_S36.pack(
+        a11 * a22, a21 * a12, a01 * a22, a21 * a02, a01 * a12, a11 * a02,
+        a10 * a22, a20 * a12, a00 * a22, a20 * a02, a00 * a12, a10 * a02,
+        a10 * a21, a20 * a11, a00 * a21, a20 * a01, a00 * a11, a10 * a01,
+        *([0.0] * 18)))
+    d = _S9.unpack(_S9.pack(*(p[2 * k] - p[2 * k + 1] for k in range(9))))
+    # out(0,0) = (d0) det, out(0,1) = -(d1) det, ... alternating signs
+    sign = (1, -1, 1, -1, 1, -1, 1, -1, 1)
+    v = _S9.unpack(_S9.pack(*(sign[k] * d[k] * det for k in range(9))))
+    out = list(IDENTITY)
+    # v in MAT(out, r, c) order: (0,0) (0,1) (0,2) (1,0) (1,1) (1,2) (2,0) (2,1) (2,2)
+    out[0], out[4], out[8], out[1], out[5], out[9], out[2], out[6], out[10] = v
+    _translation_part(m, out)
+    return out
+
+
+_1E_25 = f32(1e-25)
+
+
+def _invert_3d(m, flags):
+    """invert_matrix_3d: a rotation (times a uniform scale) is inverted by
+    its transpose (over the squared scale), else invert_matrix_3d_general."""
+    if flags & _NOT_ANGLE_PRESERVING:
+        return _invert_3d_general(m)
+    out = list(IDENTITY)
+    if flags & FLAG_UNIFORM_SCALE:
+        p = _S3.unpack(_S3.pack(m[0] * m[0], m[4] * m[4], m[8] * m[8]))
+        scale = f32(f32(p[0] + p[1]) + p[2])
+        if scale == 0.0:
+            return None
+        scale = f32(1.0 / scale)
+        (out[0], out[4], out[8], out[1], out[5], out[9], out[2], out[6], out[10]) = \
+            _S9.unpack(_S9.pack(scale * m[0], scale * m[1], scale * m[2],
+                                scale * m[4], scale * m[5], scale * m[6],
+                                scale * m[8], scale * m[9], scale * m[10]))
+    elif flags & FLAG_ROTATION:
+        out[0], out[4], out[8] = m[0], m[1], m[2]
+        out[1], out[5], out[9] = m[4], m[5], m[6]
+        out[2], out[6], out[10] = m[8], m[9], m[10]
+    else:  # a translation alone
+        out[12], out[13], out[14] = -m[12], -m[13], -m[14]
+        return out
+    if flags & FLAG_TRANSLATION:
+        _translation_part(m, out)
+    else:
+        out[12] = out[13] = out[14] = 0.0
+    return out
+
+
+def _invert_no_rot(m, flags, three_d):
+    """invert_matrix_3d_no_rot / invert_matrix_2d_no_rot."""
+    if m[0] == 0.0 or m[5] == 0.0 or (three_d and m[10] == 0.0):
+        return None
+    out = list(IDENTITY)
+    out[0], out[5] = f32(1.0 / m[0]), f32(1.0 / m[5])
+    if three_d:
+        out[10] = f32(1.0 / m[10])
+    if flags & FLAG_TRANSLATION:
+        out[12], out[13] = -f32(m[12] * out[0]), -f32(m[13] * out[5])
+        if three_d:
+            out[14] = -f32(m[14] * out[10])
+    return out
+
+
+def invert(m, flags, mtype):
+    """The inverse Mesa's matrix_invert computes for a matrix of type
+    ``mtype`` with ``flags``; None when that routine finds it singular (Mesa
+    then uses the identity and sets MAT_FLAG_SINGULAR)."""
+    if mtype == MATRIX_IDENTITY:
+        return list(IDENTITY)
+    if mtype == MATRIX_3D or mtype == MATRIX_2D:
+        return _invert_3d(m, flags)
+    if mtype == MATRIX_3D_NO_ROT:
+        return _invert_no_rot(m, flags, True)
+    if mtype == MATRIX_2D_NO_ROT:
+        return _invert_no_rot(m, flags, False)
+    return _invert_general(m)  # general and perspective
+
+
+class Analysed(list):
+    """A copy of a matrix as a draw sees it: its values, with the flags
+    (after analysis) and inverse Mesa holds for it then."""
+
+    __slots__ = ("flags", "inv")
+
+
+def analysed(m, flags=FLAG_GENERAL | DIRTY, mtype=MATRIX_GENERAL, inv=None):
+    """(flags, type, inverse) after _math_matrix_analyse of ``m``; a bare
+    matrix (the default flags) is analysed from its values."""
+    if flags & DIRTY_TYPE:
+        if flags & DIRTY_FLAGS:
+            mtype, flags = _analyse_from_scratch(m, flags)
+        else:
+            mtype = _analyse_from_flags(m, flags)
+    if flags & DIRTY_INVERSE or inv is None:
+        inv = invert(m, flags, mtype)
+        if inv is None:
+            flags |= FLAG_SINGULAR
+            inv = IDENTITY
+        else:
+            flags &= ~FLAG_SINGULAR
+        flags &= ~DIRTY_INVERSE
+    return flags & ~(DIRTY_FLAGS | DIRTY_TYPE), mtype, inv
+
+
+def snapshot(m):
+    """An :class:`Analysed` copy of a bare matrix (no history: from its values)."""
+    if isinstance(m, Analysed):
+        return m
+    out = Analysed(m)
+    out.flags, _, out.inv = analysed(out)
+    return out
+
+
+def normal_scale(flags, inv):
+    """Mesa's _ModelViewInvScaleEyespace (GL_RESCALE_NORMAL's factor): 1 for
+    a length-preserving modelview, else 1 / sqrtf of the inverse's third row
+    squared (1 where that is under 1e-12)."""
+    if not flags & _NOT_LENGTH_PRESERVING:
+        return 1.0
+    p = _S3.unpack(_S3.pack(inv[2] * inv[2], inv[6] * inv[6], inv[10] * inv[10]))
+    f = f32(f32(p[0] + p[1]) + p[2])
+    if f < _1E_12:
+        f = 1.0
+    return f32(1.0 / f32(math.sqrt(f)))
+
+
+_1E_12 = f32(1e-12)
 
 
 def _cofactor_inverse(a):
@@ -161,7 +626,8 @@ def _cofactor_inverse(a):
 
 
 def inverse(m):
-    """General 4x4 inverse by cofactors; None when singular."""
+    """General 4x4 inverse by cofactors in double (libGLU's
+    __gluInvertMatrixd, for gluUnProject); None when singular."""
     inv, det = _cofactor_inverse(m)
     if det == 0.0:
         return None
@@ -169,20 +635,27 @@ def inverse(m):
     return [v * d for v in inv]
 
 
+# -- the stacks -------------------------------------------------------------------
 class MatrixStack:
-    """One matrix stack (GL 2.1 section 2.11.2) and the calls that change it.
+    """One matrix stack (GL 2.1 section 2.11.2) and the calls that change it,
+    as Mesa's matrix.c and m_matrix.c make them.
 
-    ``top`` is the current matrix, ``saved`` the pushed ones below it.
+    ``top`` is the current matrix (float32 values in a list), ``flags`` /
+    ``type`` / ``inv`` Mesa's GLmatrix fields for it (``inv`` stale while
+    ``flags`` has DIRTY_INVERSE), ``saved`` the pushed entries below it.
     ``serial`` increases on every change so the renderer can tell, with one
     comparison, whether a matrix changed.  The methods are GL calls: the
     state exposes the current stack's methods as its own (see
     State.matrix_mode), and ``error`` reports GL errors for them.
     """
 
-    __slots__ = ("top", "saved", "max_depth", "serial", "error")
+    __slots__ = ("top", "flags", "type", "inv", "saved", "max_depth", "serial", "error")
 
     def __init__(self, max_depth, error):
         self.top = list(IDENTITY)
+        self.flags = 0
+        self.type = MATRIX_IDENTITY
+        self.inv = IDENTITY
         self.saved = []
         self.max_depth = max_depth
         self.serial = 0
@@ -192,78 +665,126 @@ class MatrixStack:
     def depth(self):
         return len(self.saved) + 1
 
+    # -- what draws see ------------------------------------------------------------
+    def analyse(self):
+        """_math_matrix_analyse: bring the type and inverse up to date (a draw,
+        glPushMatrix and glRasterPos do)."""
+        if self.flags & DIRTY:
+            self.flags, self.type, self.inv = analysed(self.top, self.flags, self.type, self.inv)
+
+    def snapshot(self, analyse=True):
+        """The matrix as the draw being issued now sees it, copied: analysed
+        (as Mesa's state validation analyses the modelview), or not (the
+        projection: Mesa 22 analyses it only for user clip planes)."""
+        if analyse and self.flags & DIRTY:
+            self.flags, self.type, self.inv = analysed(self.top, self.flags, self.type, self.inv)
+        out = Analysed(self.top)
+        out.flags = self.flags
+        out.inv = self.inv
+        return out
+
+    # -- the calls ---------------------------------------------------------------
     def load_identity(self):
+        """_math_matrix_set_identity: the geometry flags stay as they were."""
         self.top = list(IDENTITY)
+        self.inv = IDENTITY
+        self.type = MATRIX_IDENTITY
+        self.flags &= ~DIRTY
         self.serial += 1
 
     def load(self, m):
-        self.top = list(m)
+        packed = _S16.pack(*m)
+        if packed == _S16.pack(*self.top):
+            return  # Mesa's memcmp: nothing changes, not even the flags
+        self.top = list(_S16.unpack(packed))
+        self.flags = FLAG_GENERAL | DIRTY
         self.serial += 1
 
     def multiply(self, m):
-        self.top = multiply(self.top, m)
+        packed = _S16.pack(*m)
+        if packed == _IDENTITY_BITS:
+            return  # matrix_mult skips the identity (_mesa_matrix_is_identity: bit for bit)
+        m = list(_S16.unpack(packed))
+        self.flags |= FLAG_GENERAL | DIRTY
+        self.top = matmul4(self.top, m)
         self.serial += 1
 
     def translate(self, x, y, z):
         """top @ T(x, y, z): only the last column changes."""
         m = self.top
-        m[12] = m[0] * x + m[4] * y + m[8] * z + m[12]
-        m[13] = m[1] * x + m[5] * y + m[9] * z + m[13]
-        m[14] = m[2] * x + m[6] * y + m[10] * z + m[14]
-        m[15] = m[3] * x + m[7] * y + m[11] * z + m[15]
+        x, y, z = _S3.unpack(_S3.pack(x, y, z))
+        p = _S12.unpack(_S12.pack(m[0] * x, m[1] * x, m[2] * x, m[3] * x,
+                                  m[4] * y, m[5] * y, m[6] * y, m[7] * y,
+                                  m[8] * z, m[9] * z, m[10] * z, m[11] * z))
+        s = _S4.unpack(_S4.pack(p[0] + p[4], p[1] + p[5], p[2] + p[6], p[3] + p[7]))
+        s = _S4.unpack(_S4.pack(s[0] + p[8], s[1] + p[9], s[2] + p[10], s[3] + p[11]))
+        m[12:16] = _S4.unpack(_S4.pack(s[0] + m[12], s[1] + m[13], s[2] + m[14], s[3] + m[15]))
+        self.flags |= FLAG_TRANSLATION | DIRTY_TYPE | DIRTY_INVERSE
         self.serial += 1
 
     def scale(self, x, y, z):
         m = self.top
-        m[0] *= x; m[1] *= x; m[2] *= x; m[3] *= x  # noqa: E702
-        m[4] *= y; m[5] *= y; m[6] *= y; m[7] *= y  # noqa: E702
-        m[8] *= z; m[9] *= z; m[10] *= z; m[11] *= z  # noqa: E702
+        x, y, z = _S3.unpack(_S3.pack(x, y, z))
+        m[:12] = _S12.unpack(_S12.pack(m[0] * x, m[1] * x, m[2] * x, m[3] * x,
+                                       m[4] * y, m[5] * y, m[6] * y, m[7] * y,
+                                       m[8] * z, m[9] * z, m[10] * z, m[11] * z))
+        d = _S3.unpack(_S3.pack(x - y, x - z, 0.0))
+        if abs(d[0]) < _1E_8 and abs(d[1]) < _1E_8:
+            self.flags |= FLAG_UNIFORM_SCALE | DIRTY_TYPE | DIRTY_INVERSE
+        else:
+            self.flags |= FLAG_GENERAL_SCALE | DIRTY_TYPE | DIRTY_INVERSE
         self.serial += 1
 
     def rotate(self, angle, x, y, z):
-        """top @ R: ``angle`` degrees about (x, y, z), normalized (eq. 2.7).
+        """top @ R: ``angle`` degrees about (x, y, z) (see :func:`rotation`).
 
-        A zero axis leaves the matrix unchanged, as Mesa's _math_matrix_rotate
-        does.  R only has an upper 3x3, so the product is 36 multiplies; the
-        3x3 itself is cached, since programs rotate by the same angles.
+        Nothing changes for a zero angle or a zero axis, as in Mesa; R is
+        cached, since programs rotate by the same angles.
         """
         key = (angle, x, y, z)
-        r = _rotations.get(key)
-        if r is None:
-            r = _rotations[key] = rotation3(angle, x, y, z)
+        r = _rotations.get(key, False)
+        if r is False:
+            angle, x, y, z = _S4.unpack(_S4.pack(angle, x, y, z))
+            r = None if angle == 0.0 else rotation(angle, x, y, z)
             if len(_rotations) > 512:
                 _rotations.clear()
-        if r is _NO_ROTATION:
+            _rotations[key] = r
+        if r is None:
             return
-        r0, r1, r2, r4, r5, r6, r8, r9, r10 = r
-        m = self.top
-        a, b, d = m[0], m[4], m[8]
-        m[0], m[4], m[8] = a * r0 + b * r1 + d * r2, a * r4 + b * r5 + d * r6, a * r8 + b * r9 + d * r10
-        a, b, d = m[1], m[5], m[9]
-        m[1], m[5], m[9] = a * r0 + b * r1 + d * r2, a * r4 + b * r5 + d * r6, a * r8 + b * r9 + d * r10
-        a, b, d = m[2], m[6], m[10]
-        m[2], m[6], m[10] = a * r0 + b * r1 + d * r2, a * r4 + b * r5 + d * r6, a * r8 + b * r9 + d * r10
-        a, b, d = m[3], m[7], m[11]
-        m[3], m[7], m[11] = a * r0 + b * r1 + d * r2, a * r4 + b * r5 + d * r6, a * r8 + b * r9 + d * r10
+        flags = self.flags = self.flags | FLAG_ROTATION | DIRTY_TYPE | DIRTY_INVERSE
+        self.top = matmul34(self.top, r) if not flags & _NOT_3D else matmul4(self.top, r)
         self.serial += 1
 
     def frustum(self, l, r, b, t, n, f):
+        l, r, b, t, n, f = _r(_S6, (l, r, b, t, n, f))
         if n <= 0.0 or f <= 0.0 or n == f or l == r or t == b:
             return self.error(GL_INVALID_VALUE)
-        self.multiply(frustum(l, r, b, t, n, f))
+        flags = self.flags = self.flags | FLAG_PERSPECTIVE | DIRTY_TYPE | DIRTY_INVERSE
+        self.top = _mul(flags, self.top, frustum(l, r, b, t, n, f))
+        self.serial += 1
 
     def ortho(self, l, r, b, t, n, f):
+        l, r, b, t, n, f = _r(_S6, (l, r, b, t, n, f))
         if l == r or b == t or n == f:
             return self.error(GL_INVALID_VALUE)
-        self.multiply(ortho(l, r, b, t, n, f))
+        flags = self.flags = (self.flags | FLAG_GENERAL_SCALE | FLAG_TRANSLATION | DIRTY_TYPE
+                              | DIRTY_INVERSE)
+        self.top = _mul(flags, self.top, ortho(l, r, b, t, n, f))
+        self.serial += 1
 
     def push(self):
         if len(self.saved) + 1 >= self.max_depth:
             return self.error(GL_STACK_OVERFLOW)
-        self.saved.append(list(self.top))
+        if self.flags & DIRTY:  # _math_matrix_push_copy
+            self.flags, self.type, self.inv = analysed(self.top, self.flags, self.type, self.inv)
+        self.saved.append((list(self.top), self.flags, self.type, self.inv))
 
     def pop(self):
         if not self.saved:
             return self.error(GL_STACK_UNDERFLOW)
-        self.top = self.saved.pop()
+        self.top, self.flags, self.type, self.inv = self.saved.pop()
         self.serial += 1
+
+
+_1E_8 = f32(1e-8)
+_IDENTITY_BITS = _S16.pack(*IDENTITY)

@@ -28,7 +28,7 @@ from . import queries
 from .constants import CONSTANTS as C
 from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE
 from .immediate import COLOR, NORMAL, TEXCOORD
-from .matrix import f32, inverse
+from .matrix import f32
 
 GL_LIGHTING, GL_NORMALIZE, GL_RESCALE_NORMAL = 0x0B50, 0x0BA1, 0x803A
 GL_SEPARATE_SPECULAR_COLOR = 0x81FA
@@ -135,6 +135,10 @@ class Raster:
         """glRasterPos4f: the point goes through the vertex pipeline
         (rastpos.c, _mesa_RasterPos)."""
         s = self.state
+        # _mesa_update_state analyses the modelview and texture matrices first
+        # (their type and inverse; Mesa 22 leaves the projection alone).
+        s.modelview.analyse()
+        s.texture.analyse()
         obj = _round((x, y, z, w))
         eye = _transform(s.modelview.top, obj)
         clip = _transform(s.projection.top, eye)
@@ -186,10 +190,7 @@ class Raster:
         """The eye-space normal: the inverse transpose of the modelview."""
         s = self.state
         nx, ny, nz = _round(s.asm.current(NORMAL)[:3])
-        inv = inverse(s.modelview.top)
-        if inv is None:
-            inv = s.modelview.top
-        inv = _round(inv)
+        inv = s.modelview.inv  # Mesa's inverse, analysed in raster_pos
         # TRANSFORM_NORMAL: n times the inverse's rows.
         n = [f32(f32(f32(nx * inv[4 * r]) + f32(ny * inv[4 * r + 1])) + f32(nz * inv[4 * r + 2]))
              for r in range(3)]
@@ -286,6 +287,8 @@ class Raster:
             return self.state.error(GL_INVALID_VALUE)
         if not self.valid:
             return  # draws nothing and does not move (drawpix.c)
+        self.state.modelview.analyse()  # _mesa_valid_to_render validates state
+        self.state.texture.analyse()
         x, y = self.position[0], self.position[1]
         if width > 0 and height > 0:
             # Mesa's pixel rounding: floor(raster + 0.0001 - origin), in GLfloat.

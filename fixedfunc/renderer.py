@@ -169,7 +169,8 @@ class Renderer:
         """Draw ``source`` with the current matrices (arrays, display lists)."""
         self.flush()
         s = self.state
-        self.draw(cls, source, ([s.modelview.top], [s.projection.top]),
+        s.texture.analyse()
+        self.draw(cls, source, ([s.modelview.snapshot()], [s.projection.snapshot(False)]),
                   ("now", s.modelview.serial, s.projection.serial))
 
     def matrix_slot(self):
@@ -179,14 +180,16 @@ class Renderer:
         all are taken, the batch is drawn first.
         """
         s = self.state
+        s.texture.analyse()  # as Mesa's draw validation does
         serial = (s.modelview.serial, s.projection.serial)
         if serial != self._slot_serial or not self._slot_count:
             if self._slot_count == self.max_slots:
                 self.flush()
-            # Copies: the stacks' tops change in place.  The products are
-            # formed for all slots at once when the batch is drawn.
-            self._slot_modelview.append(list(s.modelview.top))
-            self._slot_projection.append(list(s.projection.top))
+            # Copies (the stacks' tops change in place), as Mesa's draw
+            # validation sees them (MatrixStack.snapshot).  The products
+            # are formed for all slots at once when the batch is drawn.
+            self._slot_modelview.append(s.modelview.snapshot())
+            self._slot_projection.append(s.projection.snapshot(False))
             self._slot_count += 1
             self._slot_serial = serial
         return self._slot_count - 1

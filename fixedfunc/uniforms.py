@@ -17,76 +17,80 @@ from .lighting import (AMBIENT, DIFFUSE, EMISSION, SHININESS, SPECULAR)
 _MAT4 = struct.Struct("16f")
 
 
+def _normal_uniform(mv):
+    """u_normal for an analysed modelview: column-major, GLSL's mat3(u_normal)
+    must be inv^T, so its columns are the rows of Mesa's inverse (the
+    identity when Mesa found the matrix singular); [3][3] holds
+    GL_RESCALE_NORMAL's factor (Mesa's _ModelViewInvScaleEyespace)."""
+    inv = mv.inv
+    return (inv[0], inv[4], inv[8], 0.0,
+            inv[1], inv[5], inv[9], 0.0,
+            inv[2], inv[6], inv[10], 0.0,
+            0.0, 0.0, 0.0, matrix.normal_scale(mv.flags, inv))
+
+
 def single_slot_matrices(modelview, projection, lighting):
     """The one-slot case in plain Python: numpy costs more than the math.
 
-    Programs drawn with one slot read only element 0 of each array, so one
-    matrix each is all they take.
+    u_mvp is Mesa's _ModelProjectMatrix, projection x modelview formed in
+    GLfloat (_math_matrix_mul_matrix: matmul34 when both are 3D, else
+    matmul4).  Programs drawn with one slot read only element 0 of each
+    array, so one matrix each is all they take.
     """
-    out = {"u_mvp": _MAT4.pack(*matrix.multiply(projection, modelview))}
+    mv, p = matrix.snapshot(modelview), matrix.snapshot(projection)
+    out = {"u_mvp": _MAT4.pack(*matrix.mul_matrix(p, mv))}
     if lighting:
-        out["u_modelview"] = _MAT4.pack(*modelview)
-        inv = matrix.inverse(modelview) or list(matrix.IDENTITY)
-        # Column-major, GLSL's mat3(u_normal) must be inv^T: its columns are
-        # the rows of inv.  [3][3] holds GL_RESCALE_NORMAL's factor.
-        f = inv[2] * inv[2] + inv[6] * inv[6] + inv[10] * inv[10]
-        scale = 1.0 / math.sqrt(f if f >= 1e-12 else 1.0)
-        out["u_normal"] = _MAT4.pack(inv[0], inv[4], inv[8], 0.0,
-                                     inv[1], inv[5], inv[9], 0.0,
-                                     inv[2], inv[6], inv[10], 0.0,
-                                     0.0, 0.0, 0.0, scale)
+        out["u_modelview"] = _MAT4.pack(*mv)
+        out["u_normal"] = _MAT4.pack(*_normal_uniform(mv))
     return out
 
 
 def slot_matrices(modelviews, projections, max_slots, lighting):
     """u_mvp[] (and with lighting u_modelview[] and u_normal[]) for the slots.
 
-    A flat column-major GL matrix read row-major is its transpose, and
-    (P M)^T = M^T P^T, so the products below come out in the column-major
-    layout GLSL wants.
+    The slots' products are formed at once with numpy in float32, term by
+    term in matmul4's order (each numpy float32 operation rounds as C's
+    float arithmetic does), then matmul34's for the slots where both
+    matrices are 3D.
     """
     k = len(modelviews)
     if k == 1:
         return single_slot_matrices(modelviews[0], projections[0], lighting)
-    mv_t = np.array(modelviews, np.float64).reshape(k, 4, 4)
-    p_t = np.array(projections, np.float64).reshape(k, 4, 4)
-    out = {}
-    mvp = np.zeros((max_slots, 4, 4), np.float32)
-    np.matmul(mv_t, p_t, out=mvp[:k], casting="same_kind")
-    out["u_mvp"] = mvp.tobytes()
+    mvs = [matrix.snapshot(m) for m in modelviews]
+    ps = [matrix.snapshot(m) for m in projections]
+    out = {"u_mvp": _products(ps, mvs, max_slots).tobytes()}
     if lighting:
-        mv = np.zeros((max_slots, 4, 4), np.float32)
-        mv[:k] = mv_t
+        mv = np.zeros((max_slots, 16), np.float32)
+        mv[:k] = mvs
         out["u_modelview"] = mv.tobytes()
-        out["u_normal"] = normal_matrices(mv_t, max_slots).tobytes()
+        normal = np.zeros((max_slots, 16), np.float32)
+        normal[:k] = [_normal_uniform(m) for m in mvs]
+        out["u_normal"] = normal.tobytes()
     return out
 
 
-def normal_matrices(mv_t, max_slots):
-    """Per slot: the inverse transpose of the modelview in the upper 3x3 (as
-    GLSL reads it) and GL_RESCALE_NORMAL's factor in [3][3].
-
-    Mesa transforms normals by the upper 3x3 of the inverse of the whole
-    modelview, transposed, and uses the identity when the modelview is
-    singular.  The rescale factor is 1 / |third row of that inverse|
-    (GL 2.1 section 2.11.3; Mesa's _ModelViewInvScale).
-    """
-    k = len(mv_t)
-    m = np.transpose(mv_t, (0, 2, 1))  # the matrices themselves, row-major
-    det = np.linalg.det(m)
-    good = np.abs(det) > 1e-300
-    inv = np.tile(np.eye(4), (k, 1, 1))
-    if good.any():
-        inv[good] = np.linalg.inv(m[good])
+def _products(ps, mvs, max_slots):
+    """(max_slots, 16) float32: P x MV per slot as Mesa forms it, column-major."""
+    k = len(mvs)
+    # a[s, c, r] = A(r, c): a flat column-major matrix as (column, row)
+    a = np.array(ps, np.float32).reshape(k, 4, 4)
+    b = np.array(mvs, np.float32).reshape(k, 4, 4)
+    # term q: t[s, j, i] = A(i, q) B(q, j)
+    terms = [a[:, q, None, :] * b[:, :, q, None] for q in range(4)]
+    three = (terms[0] + terms[1]) + terms[2]
+    full = three + terms[3]
     out = np.zeros((max_slots, 4, 4), np.float32)
-    # GLSL reads out[s] column-major, i.e. as out[s].T: for it to see inv^T
-    # in mat3(), out[s][:3, :3] must hold inv's upper 3x3 row-major.
-    out[:k, :3, :3] = inv[:, :3, :3]
-    row = inv[:, 2, :3]
-    f = np.sum(row * row, axis=1)
-    f[f < 1e-12] = 1.0
-    out[:k, 3, 3] = 1.0 / np.sqrt(f)
-    return out
+    out[:k] = full
+    affine = [not (p.flags | m.flags) & matrix.NOT_3D for p, m in zip(ps, mvs)]
+    if any(affine):
+        # matmul34: rows 0-2 without the A(i,3)B(3,j) term in columns 0-2
+        # (column 3 adds A(i,3), which is A(i,3) B(3,3)), row 3 (0, 0, 0, 1).
+        sel = np.array(affine)
+        out34 = full[sel]
+        out34[:, :3, :3] = three[sel][:, :3, :3]
+        out34[:, :, 3] = (0.0, 0.0, 0.0, 1.0)
+        out[:k][sel] = out34
+    return out.reshape(max_slots, 16)
 
 
 def _normalized(v):

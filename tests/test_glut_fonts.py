@@ -185,12 +185,7 @@ def test_pixels_match_freeglut(reference, ours, name):
     from fixedfunc import testing
     expected, actual = reference[name], ours[name]
     assert not testing.image_is_blank(expected), f"{name}: freeglut drew nothing"
-    # Exact, but for one known cause: fixedfunc's matrix stack composes
-    # glTranslatef/glScalef in double, Mesa in GLfloat, so after the ~95
-    # translates of a long stroke string a line end can land a pixel over
-    # (with GLfloat translates these frames are identical too).
-    allowed = 4 / (W * H) if name.startswith("stroke-string") else 0.0
-    testing.assert_images_match(expected, actual, f"glut-{name}", max_off_fraction=allowed,
+    testing.assert_images_match(expected, actual, f"glut-{name}", max_off_fraction=0.0,
                                 off_threshold=0)
 
 
