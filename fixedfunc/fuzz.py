@@ -977,10 +977,11 @@ LIGHT_QUERY_PNAMES = ["GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_POSITION",
                       "GL_QUADRATIC_ATTENUATION"]
 MATERIAL_QUERY_PNAMES = ["GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_EMISSION", "GL_SHININESS"]
 # Values computed in float math, where Mesa works in float32 and fixedfunc in
-# doubles (matrices, and what they transform: light positions and spot
-# directions): compared to a tiny relative tolerance.  Everything else is
-# stored as given (converted once to float32) and must be exact.
-FLOAT_MATH = ("MATRIX", "GL_POSITION", "GL_SPOT_DIRECTION")
+# doubles (what the modelview transforms: light positions and spot
+# directions): compared to a tiny relative tolerance.  Everything else,
+# matrices included (the stacks compute in float32 as Mesa does), is stored
+# or formed exactly and must be exact.
+FLOAT_MATH = ("GL_POSITION", "GL_SPOT_DIRECTION")
 RTOL, ATOL = 4e-6, 2e-6
 
 
