@@ -100,12 +100,23 @@ class Array:
         raw = picked.reshape(len(indices), self.size)
         if self.normalized and not snorm and self.type in _CPU_CONVERSIONS:
             return _CPU_CONVERSIONS[self.type](raw)
+        if self.normalized and self.type == GL_UNSIGNED_INT:
+            return _unorm32_fetch(raw)
         values = raw.astype(np.float32)
         if self.normalized and self.type in UNSIGNED_MAX:
             values /= np.float32(UNSIGNED_MAX[self.type])
         elif self.normalized and self.type in SIGNED_MAX:
             values = np.maximum(values / np.float32(SIGNED_MAX[self.type]), np.float32(-1.0))
         return values
+
+
+def _unorm32_fetch(raw):
+    """A normalized GL_UNSIGNED_INT as llvmpipe's vertex fetch reads it
+    (lp_build_unsigned_norm_to_float: wider than a float's mantissa, so cut
+    to its top 23 bits, then scaled by 2^23 / (2^23 - 1) in float).  Checked
+    against glDrawArrays on Mesa 22.3; u / (2^32 - 1) is 1/255 off in places."""
+    top = (raw >> np.uint32(9)).astype(np.float32) * np.float32(1.0 / 8388608.0)
+    return top * np.float32(8388608.0 / 8388607.0)
 
 
 # Mesa's CPU conversions of normalized integers (main/macros.h), operation

@@ -188,12 +188,18 @@ class Context:
     def read_pixels(self, x, y, width, height, components=4, dtype="f1", depth=False):
         """Raw bottom-up pixel rows, as glReadPixels returns them."""
         fbo = self._read_fbo()
+        # The frame is stored top row first (see Renderer.__init__).
+        rows = (x, self.height - y - height, width, height)
         if depth:
             if self._resolve_fbo is not None:
                 raise ValueError("reading depth from a multisampled context is not supported")
-            return fbo.read((x, y, width, height), attachment=-1, components=1,
-                            dtype="f4", alignment=1)
-        return fbo.read((x, y, width, height), components=components, dtype=dtype, alignment=1)
+            data, row = fbo.read(rows, attachment=-1, components=1, dtype="f4", alignment=1), 4 * width
+        else:
+            data = fbo.read(rows, components=components, dtype=dtype, alignment=1)
+            row = width * components * (1 if dtype == "f1" else 4)
+        if height <= 1 or not row:
+            return data
+        return np.frombuffer(data, np.uint8).reshape(height, row)[::-1].tobytes()
 
     # glReadPixels formats fixedfunc delivers: format -> (components read,
     # the channels kept).

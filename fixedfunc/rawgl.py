@@ -38,6 +38,7 @@ _SIGNATURES = {
     "glReadPixels": (None, c_int, c_int, c_int, c_int, c_uint, c_uint, c_void_p),
     "glPixelStorei": (None, c_uint, c_int),
     "glVertexAttrib4f": (None, c_uint, c_float, c_float, c_float, c_float),
+    "glClipControl": (None, c_uint, c_uint),
     "glBlitFramebuffer": (None, c_int, c_int, c_int, c_int, c_int, c_int, c_int, c_int, c_uint, c_uint),
 }
 

@@ -46,6 +46,13 @@ class Renderer:
         # The frame's height: Mesa draws into a window with y flipped, and
         # points land where that arithmetic puts them (point_xform).
         self.frame_width, self.frame_height = state.viewport[2:]
+        # Mesa draws into a window-system frame (a window, or the reference's
+        # pbuffer) upside down, first row at the top (st_atom_viewport), and
+        # its rasterizer's rounding depends on that: interpolated colors and
+        # depths come out differently in an FBO.  GL_UPPER_LEFT clip control
+        # makes Mesa's state tracker draw our FBO the same way (it inverts
+        # the viewport, the winding and the edge rule, as for a window).
+        raw.glClipControl(0x8CA2, 0x935E)  # GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE
         self.asm = state.asm
         self.programs = ProgramCache(mgl)
         self.vbo = mgl.buffer(reserve=1 << 16, dynamic=True)
@@ -100,7 +107,7 @@ class Renderer:
     def sync_common(self):
         """Apply the state every draw and clear shares."""
         s, raw = self.state, self.raw
-        self._set("viewport", s.viewport, lambda v: raw.glViewport(*v))
+        self._set("viewport", s.viewport, self._raw_viewport)
         self._set("color_mask", s.color_mask, lambda v: raw.glColorMask(*v))
         self._set("depth_mask", s.depth_mask, raw.glDepthMask)
 
@@ -115,6 +122,12 @@ class Renderer:
         self._set("front_face", s.front_face, raw.glFrontFace)
         self._set("point_size", s.point_size_int, raw.glPointSize)
         self._set("line_width", s.line_width, raw.glLineWidth)
+
+    def _raw_viewport(self, v):
+        """glViewport in the frame's rows: the frame is drawn upside down
+        (see __init__), so GL's y counts from the top."""
+        x, y, w, h = v
+        self.raw.glViewport(x, self.frame_height - y - h, w, h)
 
     def _set_cull(self, face):
         """Native culling for this pass: None (off) or GL_FRONT/BACK/FRONT_AND_BACK."""
@@ -388,7 +401,7 @@ class Renderer:
         # Point passes draw under their own viewport; the other passes of the
         # same draw (glPolygonMode(GL_FRONT, GL_POINT)) under the GL one.
         viewport = self._point_viewport() if key.points else self.state.viewport
-        self._set("viewport", viewport, lambda v: self.raw.glViewport(*v))
+        self._set("viewport", viewport, self._raw_viewport)
         self._upload(program, key, face_mask)
         self._constants(program, present)
         vao.render(cls, vertices=count, first=first)
@@ -443,7 +456,7 @@ class Renderer:
         self._set_cull(None)
         # Window coordinates over the whole frame; the raster z is a depth.
         frame = (0, 0, self.frame_width, self.frame_height)
-        self._set("viewport", frame, lambda v: self.raw.glViewport(*v))
+        self._set("viewport", frame, self._raw_viewport)
         self._set("depth_range", (0.0, 1.0), lambda v: self.raw.glDepthRange(*v))
         program["u_frame"].value = (float(self.frame_width), float(self.frame_height))
         glyphs.texture.use(GlyphAtlas.UNIT)

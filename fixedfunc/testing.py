@@ -210,6 +210,12 @@ def render_mesa(scene, width, height, samples=0):
 
     def run(GL, GLU):
         fbo = _msaa_framebuffer(GL, width, height, samples) if samples else None
+        if fbo is not None:
+            # Drawn as Mesa draws a multisampled window, first row at the top
+            # (its sample pattern is then mirrored as in a window): clip
+            # control makes the state tracker flip an FBO the same way.  (A
+            # scene's own glViewport is taken as given: full-frame ones agree.)
+            GL.glClipControl(GL.GL_UPPER_LEFT, GL.GL_NEGATIVE_ONE_TO_ONE)
         _prepare_mesa(GL, width, height)
         scene(GL, GLU)
         if fbo is not None:
@@ -218,6 +224,7 @@ def render_mesa(scene, width, height, samples=0):
             GL.glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
                                  GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
             GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+            return _read_top_down(GL, width, height)[::-1].copy()  # (stored top row first)
         return _read_top_down(GL, width, height)
 
     backends._switch_to(None)

@@ -90,7 +90,8 @@ class Window(Context):
             raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, src.glo)
             raw.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0)
             same = (dw, dh) == (self.width, self.height)
-            raw.glBlitFramebuffer(0, 0, self.width, self.height, 0, 0, dw, dh,
+            # (the frame is stored top row first: flip it onto the window)
+            raw.glBlitFramebuffer(0, 0, self.width, self.height, 0, dh, dw, 0,
                                   GL_COLOR_BUFFER_BIT, GL_NEAREST if same else GL_LINEAR)
             raw.glBindFramebuffer(GL_FRAMEBUFFER, self.fbo.glo)
             if scissor:

@@ -21,14 +21,11 @@ ROOT = Path(__file__).resolve().parent.parent
 # Fixed seeds: checking on (per-call errors, PyOpenGL's timing) and off
 # (glGetError at each group's end).  Together about 25 s on 2 cores.
 SEEDS = {"on": range(0, 60), "off": range(1000, 1025)}
-# Pixels may differ by 1/255, for two measured causes: (1) Mesa's reference
-# draws into a pbuffer, which llvmpipe rasterizes y-flipped, where fixedfunc
-# draws into an FBO, and interpolated colors round differently between the
-# two; (2) a color constant over a primitive under w != 1 (a non-affine
-# modelview) comes out of Mesa exactly constant, while fixedfunc's
-# perspective-correct interpolation of it lands 1/255 lower where the value
-# sits on a rounding boundary.  Anything more is a divergence.
-PIXEL_THRESHOLD = 1
+# Pixels must be identical.  (They used to differ by 1/255 for two causes
+# that turned out to be one: Mesa's reference draws into a pbuffer, which it
+# stores first row at the top, and llvmpipe's interpolation rounds
+# differently that way up; fixedfunc now stores its frame the same way.)
+PIXEL_THRESHOLD = 0
 SHRINK_SECONDS = 60  # per test, for all its failing seeds together
 # In-suite seeds whose divergence is open, with what is known of it.  They
 # are left out of the run above and pinned below: each must still diverge,

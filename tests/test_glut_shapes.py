@@ -227,17 +227,8 @@ def _reference(out_path):
     GLUT.glutInitDisplayMode(GLUT.GLUT_RGBA | GLUT.GLUT_DEPTH)
     GLUT.glutInitWindowSize(SIZE, SIZE)
     GLUT.glutCreateWindow(b"glut shapes")
-    fbo = GL.glGenFramebuffers(1)
-    color, depth = GL.glGenRenderbuffers(2)
-    GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, color)
-    GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_RGBA8, SIZE, SIZE)
-    GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, depth)
-    GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_DEPTH_COMPONENT24, SIZE, SIZE)
-    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo)
-    GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0,
-                                 GL.GL_RENDERBUFFER, color)
-    GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_ATTACHMENT,
-                                 GL.GL_RENDERBUFFER, depth)
+    # freeglut draws into its window, which Mesa stores first row at the top
+    # (as fixedfunc stores its frame): interpolation rounds the same way.
     # A white texture, so that Mesa's feedback carries texture coordinates.
     GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
     GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 1, 1, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
@@ -399,8 +390,8 @@ def test_pixels_match_freeglut(reference, shapes, backend, case):
     # The geometry is freeglut's to the bit (test_feedback_vertex_for_vertex);
     # what remains is fixedfunc's lighting, GLSL rather than Mesa's own
     # fixed-function code, which rounds to the other side of a 1/255 step at
-    # a few pixels of some lit solids (the same calls on Mesa's EGL pbuffer
-    # differ from its GLX framebuffer by as much).  Nothing may be further off.
+    # a few pixels of some lit solids (1-2 pixels of three cases, with the
+    # frame stored as Mesa stores the window).  Nothing may be further off.
     blank = testing.image_is_blank(expected)
     testing.assert_images_match(expected, actual, f"glut-{name}-{backend}", max_off_fraction=0,
                                 off_threshold=1, max_mean=1.0, allow_blank=blank)

@@ -243,37 +243,19 @@ def test_edge_flag_state(backend):
 # vertex outside the clip volume.  These scenes give every vertex a very
 # different colour, so a quad split the wrong way differs over half its area.
 #
-# They are compared exactly, with the reference drawn into a framebuffer
-# object as fixedfunc draws: into the default (pbuffer) framebuffer Mesa's
-# viewport is not flipped, and llvmpipe's fixed-point triangle setup then
-# rounds a few interpolated colours by 1/255 the other way (about 0.3% of a
-# quad grid's pixels, for either split), which the default tolerance hides.
+# They are compared exactly, against the usual reference (Mesa drawing into
+# its pbuffer).  fixedfunc draws its frame the way Mesa draws a window's or a
+# pbuffer's, first row at the top (GL_UPPER_LEFT clip control, see
+# Renderer.__init__), so llvmpipe's triangle setup rounds every interpolated
+# colour as it does there.
 
 QUAD_COLOURS = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1), (1, 1, 0), (0, 1, 1), (1, 0, 1),
                 (0.2, 0.2, 0.2)]
 
 
-def render_mesa_fbo(scene, width, height):
-    from fixedfunc import backends, testing
-
-    def run(GL, GLU):
-        fbo = testing._msaa_framebuffer(GL, width, height, 0)  # 0 samples: plain RGBA8
-        testing._prepare_mesa(GL, width, height)
-        scene(GL, GLU)
-        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, fbo)
-        GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, 0)
-        GL.glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
-                             GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
-        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
-        return testing._read_top_down(GL, width, height)
-
-    backends._switch_to(None)
-    return testing.mesa().run(run, width, height)
-
-
 def check_exact(scene, backend, name, width=96, height=96):
     from fixedfunc import testing
-    expected = render_mesa_fbo(scene, width, height)
+    expected = testing.render_mesa(scene, width, height)
     actual = testing.render_fixedfunc(scene, width, height, backend)
     testing.assert_images_match(expected, actual, f"{name}-{backend}", max_off_fraction=0.0,
                                 off_threshold=0, max_mean=1.0)

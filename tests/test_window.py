@@ -254,7 +254,10 @@ def test_read_image_save_and_moderngl_draw_into_the_frame(xdisplay, tmp_path):
         ctx.fbo.clear(1.0, 0.0, 1.0, 1.0)  # moderngl writes into the same frame
         mgl.scissor = None
         arr = ctx.read_array()
-        np.testing.assert_array_equal(arr[-8:, :8], np.full((8, 8, 4), [255, 0, 255, 255]))
+        # The frame is stored first row at the top, as Mesa stores a window's
+        # (README, "The frame"): moderngl's row 0 is the picture's top row.
+        np.testing.assert_array_equal(arr[:8, :8], np.full((8, 8, 4), [255, 0, 255, 255]))
+        assert (arr[-8:, :8] != [255, 0, 255, 255]).any()
         from PIL import Image
         with Image.open(ctx.save(tmp_path / "w.png")) as img:
             np.testing.assert_array_equal(np.asarray(img), arr)
