@@ -37,7 +37,7 @@ IDENTITY = (1.0, 0.0, 0.0, 0.0,
             0.0, 0.0, 0.0, 1.0)
 
 _F32 = struct.Struct("f")
-_S3, _S4, _S9, _S12 = (struct.Struct(f"{n}f") for n in (3, 4, 9, 12))
+_S3, _S4, _S8, _S9, _S12 = (struct.Struct(f"{n}f") for n in (3, 4, 8, 9, 12))
 _S6, _S16, _S36, _S64 = (struct.Struct(f"{n}f") for n in (6, 16, 36, 64))
 
 
@@ -81,37 +81,91 @@ _NOT_NO_ROT = FLAGS_GEOMETRY & ~(FLAG_TRANSLATION | FLAG_UNIFORM_SCALE | FLAG_GE
 
 
 # -- products ----------------------------------------------------------------------
-def _product_source(name, rows):
+def _product_source(name, rows, known=None):
     """The source of matmul4 (rows=4) or matmul34 (rows=3), unrolled.
 
     matmul4:  P(i,j) = ((A(i,0)B(0,j) + A(i,1)B(1,j)) + A(i,2)B(2,j)) + A(i,3)B(3,j)
     matmul34: rows 0-2 only, without the A(i,3)B(3,j) term but + A(i,3) in
     column 3; row 3 is (0, 0, 0, 1).  Every product and sum is a float.
+
+    ``known`` maps indices of B that are always exactly 0.0 or 1.0 (a
+    rotation's zeros) to that value: a product with such an entry is exact,
+    and so is a sum with such a zero product, so those steps are left to
+    double arithmetic (which gives the same value, signed zeros and NaNs
+    included) and only the others are rounded, a stage at a time, with one
+    C call per stage.
     """
-    terms = 4 if rows == 4 else 3
-    cells = [(j, i) for j in range(4) for i in range(rows)]  # column-major order
-    prods = [f"a{k * 4 + i}*b{j * 4 + k}" for j, i in cells for k in range(terms)]
-    n = len(cells)
+    known = known or {}
+    products = []  # the products to round, in stage 0
+    stages = []  # stages[d]: the sums rounded in stage d + 1
+    cells = {}
+    for j in range(4):
+        for i in range(rows):
+            terms = []  # (expression, is an exact zero)
+            for k in range(4 if rows == 4 else 3):
+                b = known.get(j * 4 + k)
+                if b == 0.0:
+                    terms.append((f"a{k * 4 + i}*0.0", True))
+                elif b == 1.0:
+                    terms.append((f"a{k * 4 + i}", False))
+                else:
+                    products.append(f"a{k * 4 + i}*b{j * 4 + k}")
+                    terms.append((f"t[{len(products) - 1}]", False))
+            if rows == 3 and j == 3:
+                terms.append((f"a{12 + i}", False))
+            acc, acc_zero, depth = terms[0][0], terms[0][1], 0
+            for term, zero in terms[1:]:
+                if zero or acc_zero:  # adding a +-0 (or NaN) product is exact
+                    acc = f"({acc} + {term})"
+                    acc_zero = acc_zero and zero
+                else:
+                    if len(stages) <= depth:
+                        stages.append([])
+                    stages[depth].append(f"{acc} + {term}")
+                    acc = f"s{depth}[{len(stages[depth]) - 1}]"
+                    depth += 1
+            cells[j * 4 + i] = acc
+    if rows == 3:
+        cells.update({3: "0.0", 7: "0.0", 11: "0.0", 15: "1.0"})
     lines = [f"def {name}(a, b):",
-             "    " + ",".join(f"a{i}" for i in range(16)) + ", = a",
-             "    " + ",".join(f"b{i}" for i in range(16)) + ", = b",
-             f"    t = _S{len(prods)}.unpack(_S{len(prods)}.pack({', '.join(prods)}))",
-             f"    s = _S{n}.unpack(_S{n}.pack("
-             + ", ".join(f"t[{c * terms}]+t[{c * terms + 1}]" for c in range(n)) + "))",
-             f"    s = _S{n}.unpack(_S{n}.pack("
-             + ", ".join(f"s[{c}]+t[{c * terms + 2}]" for c in range(n)) + "))"]
-    if rows == 4:
-        lines.append(f"    return list(_S{n}.unpack(_S{n}.pack("
-                     + ", ".join(f"s[{c}]+t[{c * terms + 3}]" for c in range(n)) + ")))")
-    else:
-        lines.append("    c = _S3.unpack(_S3.pack(s[9]+a12, s[10]+a13, s[11]+a14))")
-        lines.append("    return [s[0], s[1], s[2], 0.0, s[3], s[4], s[5], 0.0,"
-                     " s[6], s[7], s[8], 0.0, c[0], c[1], c[2], 1.0]")
+             "    " + ", ".join(f"a{i}" for i in range(16)) + ", = a",
+             "    " + ", ".join(f"b{i}" for i in range(16)) + ", = b"]
+    if products:
+        lines.append(f"    t = _round({len(products)}, ({', '.join(products)}))")
+    for d, items in enumerate(stages):
+        lines.append(f"    s{d} = _round({len(items)}, ({', '.join(items)}))")
+    lines.append("    return [" + ", ".join(cells[c] for c in range(16)) + "]")
     return "\n".join(lines)
 
 
+_STRUCTS = {}
+
+
+def _round(n, values):
+    """float32 rounding of ``n`` doubles with one C call."""
+    st = _STRUCTS.get(n)
+    if st is None:
+        st = _STRUCTS[n] = struct.Struct(f"{n}f")
+    return st.unpack(st.pack(*values))
+
+
+# The zeros (and the one) of the rotations _math_matrix_rotate multiplies by:
+# any axis, and the axis-aligned ones.
+_ROTATION_ANY = {3: 0.0, 7: 0.0, 11: 0.0, 12: 0.0, 13: 0.0, 14: 0.0, 15: 1.0}
+_ROTATION_SHAPES = {
+    "any": _ROTATION_ANY,
+    "x": {**_ROTATION_ANY, 0: 1.0, 1: 0.0, 2: 0.0, 4: 0.0, 8: 0.0},
+    "y": {**_ROTATION_ANY, 5: 1.0, 1: 0.0, 4: 0.0, 6: 0.0, 9: 0.0},
+    "z": {**_ROTATION_ANY, 10: 1.0, 2: 0.0, 6: 0.0, 8: 0.0, 9: 0.0},
+}
 exec(_product_source("matmul4", 4))  # noqa: S102 (generated from the formula above)
 exec(_product_source("matmul34", 3))  # noqa: S102
+_ROTATE = {}  # shape -> (matmul34, matmul4) for that rotation's known entries
+for _shape, _known in _ROTATION_SHAPES.items():
+    exec(_product_source("_r34", 3, _known))  # noqa: S102
+    exec(_product_source("_r4", 4, _known))  # noqa: S102
+    _ROTATE[_shape] = (_r34, _r4)  # noqa: F821 (defined just above)
+del _shape, _known, _r34, _r4  # noqa: F821
 
 
 def multiply(a, b):
@@ -181,8 +235,9 @@ _rotations = {}  # recent glRotate arguments -> rotation(); programs repeat them
 
 
 def rotation(angle, x, y, z):
-    """The matrix _math_matrix_rotate multiplies by, for float32 arguments;
-    None where it leaves the matrix as it is (an axis shorter than 1e-4).
+    """(shape, matrix): the matrix _math_matrix_rotate multiplies by, for
+    float32 arguments, and which of _ROTATION_SHAPES it has; None where it
+    leaves the matrix as it is (an axis shorter than 1e-4).
 
     s and c are the C library's sinf and cosf of angle * M_PI / 180.0 (a
     double, converted to float for the call).  An axis along x, y or z puts
@@ -195,29 +250,32 @@ def rotation(angle, x, y, z):
     if x == 0.0 and y == 0.0 and z != 0.0:  # about z
         m[0] = m[5] = c
         m[4], m[1] = (s, -s) if z < 0.0 else (-s, s)
-    elif x == 0.0 and z == 0.0 and y != 0.0:  # about y
+        return "z", m
+    if x == 0.0 and z == 0.0 and y != 0.0:  # about y
         m[0] = m[10] = c
         m[8], m[2] = (-s, s) if y < 0.0 else (s, -s)
-    elif y == 0.0 and z == 0.0 and x != 0.0:  # about x
+        return "y", m
+    if y == 0.0 and z == 0.0 and x != 0.0:  # about x
         m[5] = m[10] = c
         m[9], m[6] = (s, -s) if x < 0.0 else (-s, s)
-    else:
-        xx, yy, zz = _S3.unpack(_S3.pack(x * x, y * y, z * z))
-        mag = f32(math.sqrt(f32(f32(xx + yy) + zz)))
-        if mag <= _1E_4:
-            return None
-        x, y, z = _S3.unpack(_S3.pack(x / mag, y / mag, z / mag))
-        xx, yy, zz, xy, yz, zx, xs, ys, zs = _S9.unpack(_S9.pack(
-            x * x, y * y, z * z, x * y, y * z, z * x, x * s, y * s, z * s))
-        one_c = f32(1.0 - c)
-        p = _S9.unpack(_S9.pack(one_c * xx, one_c * xy, one_c * zx, one_c * yy, one_c * yz,
-                                one_c * zz, 0.0, 0.0, 0.0))
-        # M(row, col) = m[col * 4 + row]
-        (m[0], m[4], m[8], m[1], m[5], m[9], m[2], m[6], m[10]) = _S9.unpack(_S9.pack(
-            p[0] + c, p[1] - zs, p[2] + ys,
-            p[1] + zs, p[3] + c, p[4] - xs,
-            p[2] - ys, p[4] + xs, p[5] + c))
-    return m
+        return "x", m
+    # any other axis: normalized, the matrix built from float products
+    xx, yy, zz = _S3.unpack(_S3.pack(x * x, y * y, z * z))
+    mag = f32(math.sqrt(f32(f32(xx + yy) + zz)))
+    if mag <= _1E_4:
+        return None
+    x, y, z = _S3.unpack(_S3.pack(x / mag, y / mag, z / mag))
+    xx, yy, zz, xy, yz, zx, xs, ys, zs = _S9.unpack(_S9.pack(
+        x * x, y * y, z * z, x * y, y * z, z * x, x * s, y * s, z * s))
+    one_c = f32(1.0 - c)
+    p = _S9.unpack(_S9.pack(one_c * xx, one_c * xy, one_c * zx, one_c * yy, one_c * yz,
+                            one_c * zz, 0.0, 0.0, 0.0))
+    # M(row, col) = m[col * 4 + row]
+    (m[0], m[4], m[8], m[1], m[5], m[9], m[2], m[6], m[10]) = _S9.unpack(_S9.pack(
+        p[0] + c, p[1] - zs, p[2] + ys,
+        p[1] + zs, p[3] + c, p[4] - xs,
+        p[2] - ys, p[4] + xs, p[5] + c))
+    return "any", m
 
 
 def frustum(l, r, b, t, n, f):
@@ -439,25 +497,35 @@ def _translation_part(m, out):
     out[12], out[13], out[14] = -s[0], -s[1], -s[2]
 
 
+def _det3(m):
+    """invert_matrix_3d_general's determinant of the upper 3x3: six float
+    triple products, summed as a positive and a negative part."""
+    a00, a10, a20, a01, a11, a21, a02, a12, a22 = (m[0], m[1], m[2], m[4], m[5], m[6],
+                                                   m[8], m[9], m[10])
+    p = _S6.unpack(_S6.pack(a00 * a11, a10 * a21, a20 * a01, -a20 * a11, -a10 * a01,
+                            -a00 * a21))
+    p = _S6.unpack(_S6.pack(p[0] * a22, p[1] * a02, p[2] * a12, p[3] * a02, p[4] * a22,
+                            p[5] * a12))
+    pos = neg = 0.0
+    for t in p:
+        if t >= 0.0:
+            pos = f32(pos + t)
+        else:
+            neg = f32(neg + t)
+    return f32(pos + neg)
+
+
 def _invert_3d_general(m):
     """invert_matrix_3d_general: the upper 3x3 by its adjugate over the
     determinant (summed as positive and negative parts), then the
     translation; None when |det| < 1e-25."""
-    f = f32
+    det = _det3(m)
+    if abs(det) < _1E_25:
+        return None
+    det = f32(1.0 / det)
     # MAT(in, r, c) = m[c*4 + r]
     a00, a10, a20, a01, a11, a21, a02, a12, a22 = (m[0], m[1], m[2], m[4], m[5], m[6],
                                                    m[8], m[9], m[10])
-    pos = neg = 0.0
-    for t in (f(f(a00 * a11) * a22), f(f(a10 * a21) * a02), f(f(a20 * a01) * a12),
-              f(f(-a20 * a11) * a02), f(f(-a10 * a01) * a22), f(f(-a00 * a21) * a12)):
-        if t >= 0.0:
-            pos = f(pos + t)
-        else:
-            neg = f(neg + t)
-    det = f(pos + neg)
-    if abs(det) < _1E_25:
-        return None
-    det = f(1.0 / det)
     p = _S36.unpack(_S36.pack(
         a11 * a22, a21 * a12, a01 * a22, a21 * a02, a01 * a12, a11 * a02,
         a10 * a22, a20 * a12, a00 * a22, a20 * a02, a00 * a12, a10 * a02,
@@ -537,30 +605,81 @@ def invert(m, flags, mtype):
     return _invert_general(m)  # general and perspective
 
 
-class Analysed(list):
-    """A copy of a matrix as a draw sees it: its values, with the flags
-    (after analysis) and inverse Mesa holds for it then."""
-
-    __slots__ = ("flags", "inv")
+_COMPUTE = object()
 
 
-def analysed(m, flags=FLAG_GENERAL | DIRTY, mtype=MATRIX_GENERAL, inv=None):
-    """(flags, type, inverse) after _math_matrix_analyse of ``m``; a bare
-    matrix (the default flags) is analysed from its values."""
+def _singular(m, flags, mtype):
+    """Whether the inverse routine for ``mtype`` will find ``m`` singular,
+    found cheaply (the inverse itself is formed only when lighting needs
+    it).  None where it cannot matter: for a general or perspective matrix
+    MAT_FLAG_GENERAL or MAT_FLAG_PERSPECTIVE already fails every test that
+    reads MAT_FLAG_SINGULAR, until an analysis from scratch resets both.
+    _COMPUTE where only inverting tells (a matrix general by a stale
+    MAT_FLAG_SINGULAR alone)."""
+    if mtype == MATRIX_IDENTITY:
+        return False
+    if mtype == MATRIX_3D or mtype == MATRIX_2D:
+        if flags & _NOT_ANGLE_PRESERVING:
+            return abs(_det3(m)) < _1E_25
+        if flags & FLAG_UNIFORM_SCALE:
+            p = _S3.unpack(_S3.pack(m[0] * m[0], m[4] * m[4], m[8] * m[8]))
+            return f32(f32(p[0] + p[1]) + p[2]) == 0.0
+        return False
+    if mtype == MATRIX_3D_NO_ROT:
+        return m[0] == 0.0 or m[5] == 0.0 or m[10] == 0.0
+    if mtype == MATRIX_2D_NO_ROT:
+        return m[0] == 0.0 or m[5] == 0.0
+    return None if flags & (FLAG_GENERAL | FLAG_PERSPECTIVE) else _COMPUTE
+
+
+def analysed(m, flags=FLAG_GENERAL | DIRTY, mtype=MATRIX_GENERAL, inv=None, inv_flags=None):
+    """_math_matrix_analyse of ``m``: (flags, type, inverse, inverse flags).
+
+    The inverse is None while it is still to be formed (by
+    :func:`inverse_of`), from ``m``, its type and the flags the routine
+    sees (the inverse flags); a bare matrix (the default flags) is analysed
+    from its values.
+    """
     if flags & DIRTY_TYPE:
         if flags & DIRTY_FLAGS:
             mtype, flags = _analyse_from_scratch(m, flags)
         else:
             mtype = _analyse_from_flags(m, flags)
-    if flags & DIRTY_INVERSE or inv is None:
-        inv = invert(m, flags, mtype)
-        if inv is None:
-            flags |= FLAG_SINGULAR
-            inv = IDENTITY
+    if flags & DIRTY_INVERSE or (inv is None and inv_flags is None):
+        singular = _singular(m, flags, mtype)
+        if singular is _COMPUTE:
+            inv = _invert_general(m)
+            singular = inv is None
+            inv, inv_flags = inv or IDENTITY, None
         else:
+            inv, inv_flags = None, flags
+        if singular is True:
+            flags |= FLAG_SINGULAR
+        elif singular is False:
             flags &= ~FLAG_SINGULAR
         flags &= ~DIRTY_INVERSE
-    return flags & ~(DIRTY_FLAGS | DIRTY_TYPE), mtype, inv
+    return flags & ~(DIRTY_FLAGS | DIRTY_TYPE), mtype, inv, inv_flags
+
+
+def inverse_of(m, mtype, inv, inv_flags):
+    """The inverse Mesa holds for an analysed matrix (the identity where it
+    found the matrix singular)."""
+    if inv is None:
+        inv = invert(m, inv_flags, mtype) or IDENTITY
+    return inv
+
+
+class Analysed(list):
+    """A copy of a matrix as a draw sees it: its values, with the flags
+    (after analysis) and the inverse Mesa holds for it then (``inv``)."""
+
+    __slots__ = ("flags", "type", "_inv", "_inv_flags")
+
+    @property
+    def inv(self):
+        if self._inv is None:
+            self._inv = inverse_of(self, self.type, None, self._inv_flags)
+        return self._inv
 
 
 def snapshot(m):
@@ -568,7 +687,7 @@ def snapshot(m):
     if isinstance(m, Analysed):
         return m
     out = Analysed(m)
-    out.flags, _, out.inv = analysed(out)
+    out.flags, out.type, out._inv, out._inv_flags = analysed(out)
     return out
 
 
@@ -649,13 +768,15 @@ class MatrixStack:
     State.matrix_mode), and ``error`` reports GL errors for them.
     """
 
-    __slots__ = ("top", "flags", "type", "inv", "saved", "max_depth", "serial", "error")
+    __slots__ = ("top", "flags", "type", "inv", "inv_flags", "saved", "max_depth", "serial",
+                 "error")
 
     def __init__(self, max_depth, error):
         self.top = list(IDENTITY)
         self.flags = 0
         self.type = MATRIX_IDENTITY
         self.inv = IDENTITY
+        self.inv_flags = None
         self.saved = []
         self.max_depth = max_depth
         self.serial = 0
@@ -670,17 +791,27 @@ class MatrixStack:
         """_math_matrix_analyse: bring the type and inverse up to date (a draw,
         glPushMatrix and glRasterPos do)."""
         if self.flags & DIRTY:
-            self.flags, self.type, self.inv = analysed(self.top, self.flags, self.type, self.inv)
+            self.flags, self.type, self.inv, self.inv_flags = analysed(
+                self.top, self.flags, self.type, self.inv, self.inv_flags)
+
+    def inverse(self):
+        """Mesa's inverse of the (analysed) matrix."""
+        if self.inv is None:
+            self.inv = inverse_of(self.top, self.type, None, self.inv_flags)
+        return self.inv
 
     def snapshot(self, analyse=True):
         """The matrix as the draw being issued now sees it, copied: analysed
         (as Mesa's state validation analyses the modelview), or not (the
         projection: Mesa 22 analyses it only for user clip planes)."""
         if analyse and self.flags & DIRTY:
-            self.flags, self.type, self.inv = analysed(self.top, self.flags, self.type, self.inv)
+            self.flags, self.type, self.inv, self.inv_flags = analysed(
+                self.top, self.flags, self.type, self.inv, self.inv_flags)
         out = Analysed(self.top)
         out.flags = self.flags
-        out.inv = self.inv
+        out.type = self.type
+        out._inv = self.inv
+        out._inv_flags = self.inv_flags
         return out
 
     # -- the calls ---------------------------------------------------------------
@@ -688,6 +819,7 @@ class MatrixStack:
         """_math_matrix_set_identity: the geometry flags stay as they were."""
         self.top = list(IDENTITY)
         self.inv = IDENTITY
+        self.inv_flags = None
         self.type = MATRIX_IDENTITY
         self.flags &= ~DIRTY
         self.serial += 1
@@ -713,12 +845,26 @@ class MatrixStack:
         """top @ T(x, y, z): only the last column changes."""
         m = self.top
         x, y, z = _S3.unpack(_S3.pack(x, y, z))
-        p = _S12.unpack(_S12.pack(m[0] * x, m[1] * x, m[2] * x, m[3] * x,
-                                  m[4] * y, m[5] * y, m[6] * y, m[7] * y,
-                                  m[8] * z, m[9] * z, m[10] * z, m[11] * z))
-        s = _S4.unpack(_S4.pack(p[0] + p[4], p[1] + p[5], p[2] + p[6], p[3] + p[7]))
-        s = _S4.unpack(_S4.pack(s[0] + p[8], s[1] + p[9], s[2] + p[10], s[3] + p[11]))
-        m[12:16] = _S4.unpack(_S4.pack(s[0] + m[12], s[1] + m[13], s[2] + m[14], s[3] + m[15]))
+        if z == 0.0:
+            # Adding a product with a zero argument (+-0, or NaN) is exact:
+            # left to double arithmetic, one rounding stage fewer each.
+            if y == 0.0:
+                p = _S4.unpack(_S4.pack(m[0] * x, m[1] * x, m[2] * x, m[3] * x))
+                s = (p[0] + m[4] * y, p[1] + m[5] * y, p[2] + m[6] * y, p[3] + m[7] * y)
+            else:
+                p = _S8.unpack(_S8.pack(m[0] * x, m[1] * x, m[2] * x, m[3] * x,
+                                        m[4] * y, m[5] * y, m[6] * y, m[7] * y))
+                s = _S4.unpack(_S4.pack(p[0] + p[4], p[1] + p[5], p[2] + p[6], p[3] + p[7]))
+            m[12:16] = _S4.unpack(_S4.pack((s[0] + m[8] * z) + m[12], (s[1] + m[9] * z) + m[13],
+                                           (s[2] + m[10] * z) + m[14], (s[3] + m[11] * z) + m[15]))
+        else:
+            p = _S12.unpack(_S12.pack(m[0] * x, m[1] * x, m[2] * x, m[3] * x,
+                                      m[4] * y, m[5] * y, m[6] * y, m[7] * y,
+                                      m[8] * z, m[9] * z, m[10] * z, m[11] * z))
+            s = _S4.unpack(_S4.pack(p[0] + p[4], p[1] + p[5], p[2] + p[6], p[3] + p[7]))
+            s = _S4.unpack(_S4.pack(s[0] + p[8], s[1] + p[9], s[2] + p[10], s[3] + p[11]))
+            m[12:16] = _S4.unpack(_S4.pack(s[0] + m[12], s[1] + m[13], s[2] + m[14],
+                                           s[3] + m[15]))
         self.flags |= FLAG_TRANSLATION | DIRTY_TYPE | DIRTY_INVERSE
         self.serial += 1
 
@@ -728,8 +874,10 @@ class MatrixStack:
         m[:12] = _S12.unpack(_S12.pack(m[0] * x, m[1] * x, m[2] * x, m[3] * x,
                                        m[4] * y, m[5] * y, m[6] * y, m[7] * y,
                                        m[8] * z, m[9] * z, m[10] * z, m[11] * z))
-        d = _S3.unpack(_S3.pack(x - y, x - z, 0.0))
-        if abs(d[0]) < _1E_8 and abs(d[1]) < _1E_8:
+        # fabsf(x - y) < 1e-8F: a double difference of floats rounds to the
+        # float one, which only matters within a rounding of the bound.
+        dy, dz = abs(x - y), abs(x - z)
+        if dy < 2e-8 and dz < 2e-8 and f32(dy) < _1E_8 and f32(dz) < _1E_8:
             self.flags |= FLAG_UNIFORM_SCALE | DIRTY_TYPE | DIRTY_INVERSE
         else:
             self.flags |= FLAG_GENERAL_SCALE | DIRTY_TYPE | DIRTY_INVERSE
@@ -752,7 +900,8 @@ class MatrixStack:
         if r is None:
             return
         flags = self.flags = self.flags | FLAG_ROTATION | DIRTY_TYPE | DIRTY_INVERSE
-        self.top = matmul34(self.top, r) if not flags & _NOT_3D else matmul4(self.top, r)
+        mul34, mul4 = _ROTATE[r[0]]
+        self.top = mul34(self.top, r[1]) if not flags & _NOT_3D else mul4(self.top, r[1])
         self.serial += 1
 
     def frustum(self, l, r, b, t, n, f):
@@ -776,13 +925,13 @@ class MatrixStack:
         if len(self.saved) + 1 >= self.max_depth:
             return self.error(GL_STACK_OVERFLOW)
         if self.flags & DIRTY:  # _math_matrix_push_copy
-            self.flags, self.type, self.inv = analysed(self.top, self.flags, self.type, self.inv)
-        self.saved.append((list(self.top), self.flags, self.type, self.inv))
+            self.analyse()
+        self.saved.append((list(self.top), self.flags, self.type, self.inv, self.inv_flags))
 
     def pop(self):
         if not self.saved:
             return self.error(GL_STACK_UNDERFLOW)
-        self.top, self.flags, self.type, self.inv = self.saved.pop()
+        self.top, self.flags, self.type, self.inv, self.inv_flags = self.saved.pop()
         self.serial += 1
 
 

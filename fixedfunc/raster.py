@@ -190,7 +190,7 @@ class Raster:
         """The eye-space normal: the inverse transpose of the modelview."""
         s = self.state
         nx, ny, nz = _round(s.asm.current(NORMAL)[:3])
-        inv = s.modelview.inv  # Mesa's inverse, analysed in raster_pos
+        inv = s.modelview.inverse()  # Mesa's inverse, analysed in raster_pos
         # TRANSFORM_NORMAL: n times the inverse's rows.
         n = [f32(f32(f32(nx * inv[4 * r]) + f32(ny * inv[4 * r + 1])) + f32(nz * inv[4 * r + 2]))
              for r in range(3)]

@@ -245,7 +245,11 @@ def _random_program(rng, n=60):
         r = rng.random()
         t = rng.choice("fd")
         if r < 0.14:
-            calls.append((f"glTranslate{t}", (val(), val(), val())))
+            x, y, z = val(), val(), val()
+            if rng.random() < 0.4:  # 2D programs: (x, y, 0) and (x, 0, 0)
+                z = 0.0
+                y = 0.0 if rng.random() < 0.5 else y
+            calls.append((f"glTranslate{t}", (x, y, z)))
         elif r < 0.26:
             s = val()
             calls.append((f"glScale{t}", (s, s, s if rng.random() < 0.7 else val())
@@ -409,8 +413,10 @@ def test_raster_position(backend, name):
 # GLmatrix::inv, from the routine of the matrix's type) and state.matrix.mvp
 # (_ModelProjectMatrix) into a texcoord; a fragment program writes it to a
 # float32 renderbuffer, a point per row.  The rasterizer's interpolation
-# turns -0.0 into +0.0, so zeros are compared without their signs.
-_ROWS = [("modelview.inverse", k) for k in range(4)] + [("mvp", k) for k in range(4)]
+# turns -0.0 into +0.0, so zeros are compared without their signs.  Row 3
+# of the inverse is left out: Mesa's 3D inverters leave it as an earlier
+# inversion of the same GLmatrix left it, and nothing fixed-function reads it.
+_ROWS = [("modelview.inverse", k) for k in range(3)] + [("mvp", k) for k in range(4)]
 
 
 def _mesa_rows(setup):
@@ -440,8 +446,8 @@ def _mesa_rows(setup):
             GL.glVertex2f((i + 0.5) / 8 - 1, -1 + 1 / 16)
             GL.glEnd()
         GL.glFinish()
-        data = GL.glReadPixels(0, 0, 8, 1, GL.GL_RGBA, GL.GL_FLOAT)
-        return np.frombuffer(data, np.float32).reshape(8, 4) + np.float32(0.0)
+        data = GL.glReadPixels(0, 0, len(_ROWS), 1, GL.GL_RGBA, GL.GL_FLOAT)
+        return np.frombuffer(data, np.float32).reshape(len(_ROWS), 4) + np.float32(0.0)
     return testing.run_mesa(fn)
 
 
@@ -456,8 +462,9 @@ def _fixedfunc_rows(setup, backend):
         st = context.current().state
         mv, p = st.modelview.snapshot(), st.projection.snapshot(False)
         inv, mvp = mv.inv, matrix.mul_matrix(p, mv)
-        return np.array([[m[k], m[4 + k], m[8 + k], m[12 + k]] for m in (inv, mvp)
-                         for k in range(4)], np.float32) + np.float32(0.0)
+        return np.array([[m[k], m[4 + k], m[8 + k], m[12 + k]]
+                         for m, rows in ((inv, 3), (mvp, 4)) for k in range(rows)],
+                        np.float32) + np.float32(0.0)
     return testing.run_fixedfunc(fn, backend)
 
 
