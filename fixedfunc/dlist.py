@@ -459,6 +459,7 @@ class DisplayLists:
             arrays = item[1]
             if state.asm.mode is not None:
                 return state.error(GL_INVALID_OPERATION)
+            arrays.source.edge_flag = 1.0 if state.asm.current_edge_flag() else 0.0
             state.renderer.draw_now(arrays.cls, arrays.source)
         elif kind == _ERROR:
             state.error(item[1])

@@ -343,6 +343,9 @@ class StaticSource:
                         if mode == GL_QUAD_STRIP and count >= 4]
         self._corners = None
         self._split_for = None  # (modelview, projection, splits) of the last call
+        # A compiled glDrawArrays/glDrawElements has no edge flags of its own:
+        # every vertex takes the edge flag current when the list runs.
+        self.edge_flag = 1.0
         if self._strips:
             pos = np.asarray(columns["a_position"], np.float64)
             lo = np.array([pos[f:f + c].min(axis=0) for _, f, c in
@@ -413,19 +416,20 @@ class StaticSource:
     def bind(self, renderer, program, provoking_last, unfilled):
         split_key = self._key if self._key in self._indices else provoking_last
         indices, edges, ibo = self._indices[split_key]
-        key = (program.key, split_key, unfilled)
+        key = (program.key, split_key, unfilled and self.edge_flag)
         if not unfilled:
             vao = self._vaos.get(key)
             if vao is None:
                 vao = self._vaos[key] = renderer.make_vao(program, self.vbo, self.layout, ibo)
             return vao, len(indices), self.present
-        entry = self._unfilled.get(provoking_last)
+        unfilled_key = (provoking_last, split_key, self.edge_flag)
+        entry = self._unfilled.get(unfilled_key)
         if entry is None:
             columns = {name: np.asarray(col)[indices] for name, col in self._columns.items()}
-            columns["a_edge"] = edges.astype(np.float32).reshape(-1, 1)
+            columns["a_edge"] = (edges.astype(np.float32) * np.float32(self.edge_flag)).reshape(-1, 1)
             layout = [(n, w) for n, w in COLUMNS if n in columns]
             vbo = self.mgl.buffer(interleave(columns, layout, len(indices)).tobytes())
-            entry = self._unfilled[provoking_last] = (vbo, layout, len(indices))
+            entry = self._unfilled[unfilled_key] = (vbo, layout, len(indices))
         vbo, layout, count = entry
         vao = self._vaos.get(key)
         if vao is None:

@@ -340,8 +340,12 @@ class State:
         if not self.client.enabled[arrays.GL_VERTEX_ARRAY]:
             return  # GL draws nothing without the vertex array
         columns = self.client.columns(indices)
+        # Without an edge flag array every vertex takes the current edge flag
+        # (glArrayElement sets none).
+        edge_flags = None if self.asm.current_edge_flag() else np.zeros(len(indices), np.float32)
         self.renderer.draw_now(PRIMITIVE_CLASS[mode], StreamSource(
-            columns, [(int(mode), 0, len(indices))], quads_split_last=indexed))
+            columns, [(int(mode), 0, len(indices))], quads_split_last=indexed,
+            edge_flags=edge_flags))
 
     def draw_arrays(self, mode, first, count):
         if mode not in PRIMITIVE_CLASS:

@@ -603,3 +603,39 @@ def test_signed_normalized_arrays_per_path(check, type_, attribute, path):
             gl.glEndList()
             gl.glCallList(n)
     check(scene, 16, 16, max_off_fraction=0.0, off_threshold=0)
+
+
+@pytest.mark.parametrize("how", ["arrays", "elements", "list-flag-at-call", "list-flag-at-compile"])
+def test_array_draws_take_the_current_edge_flag(check, how):
+    """With no edge flag array, glArrayElement sets no edge flag, so every
+    vertex of an array draw takes the current one: glEdgeFlag(GL_FALSE)
+    hides the outlines of glPolygonMode(GL_LINE) array draws (fuzz seed
+    30268).  A compiled draw takes the flag current when the list runs."""
+    import numpy as np
+    quad = np.array([[-0.6, -0.6], [-0.1, -0.6], [-0.1, -0.1], [-0.6, -0.1]], np.float32)
+
+    def draw(gl, offset):
+        gl.glVertexPointer(2, gl.GL_FLOAT, 0, quad + np.float32(offset))
+        if how == "elements":
+            gl.glDrawElements(gl.GL_QUADS, 4, gl.GL_UNSIGNED_INT, np.arange(4, dtype=np.uint32))
+        else:
+            gl.glDrawArrays(gl.GL_QUADS, 0, 4)
+
+    def scene(gl, glu):
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        if how.startswith("list"):
+            gl.glNewList(1, gl.GL_COMPILE)
+            if how == "list-flag-at-compile":
+                gl.glEdgeFlag(gl.GL_FALSE)
+            draw(gl, 0.0)
+            gl.glEndList()
+            gl.glEdgeFlag(gl.GL_TRUE if how == "list-flag-at-compile" else gl.GL_FALSE)
+            gl.glCallList(1)
+        else:
+            gl.glEdgeFlag(gl.GL_FALSE)
+            draw(gl, 0.0)
+        gl.glEdgeFlag(gl.GL_TRUE)
+        draw(gl, 0.7)
+
+    check(scene, 48, 48, off_threshold=0, max_off_fraction=0)
