@@ -507,12 +507,12 @@ def _det3(m):
     p = _S6.unpack(_S6.pack(p[0] * a22, p[1] * a02, p[2] * a12, p[3] * a02, p[4] * a22,
                             p[5] * a12))
     pos = neg = 0.0
-    for t in p:
+    for t in p:  # a sum with a zero is exact: rounded only where it is not
         if t >= 0.0:
-            pos = f32(pos + t)
+            pos = f32(pos + t) if pos and t else pos + t
         else:
-            neg = f32(neg + t)
-    return f32(pos + neg)
+            neg = f32(neg + t) if neg else neg + t
+    return f32(pos + neg) if pos and neg else pos + neg
 
 
 def _invert_3d_general(m):
@@ -620,6 +620,13 @@ def _singular(m, flags, mtype):
         return False
     if mtype == MATRIX_3D or mtype == MATRIX_2D:
         if flags & _NOT_ANGLE_PRESERVING:
+            if mtype == MATRIX_2D:
+                # m[2] = m[6] = m[8] = m[9] = 0, m[10] = 1: of the six terms
+                # only a00 a11 and -a10 a01 can be other than zero, so
+                # |det| is |a00 a11 - a10 a01| (infinities and NaNs give
+                # NaN or infinity either way: not singular).
+                p = _S3.unpack(_S3.pack(m[0] * m[5], -m[1] * m[4], 0.0))
+                return abs(f32(p[0] + p[1])) < _1E_25
             return abs(_det3(m)) < _1E_25
         if flags & FLAG_UNIFORM_SCALE:
             p = _S3.unpack(_S3.pack(m[0] * m[0], m[4] * m[4], m[8] * m[8]))
@@ -769,7 +776,7 @@ class MatrixStack:
     """
 
     __slots__ = ("top", "flags", "type", "inv", "inv_flags", "saved", "max_depth", "serial",
-                 "error")
+                 "error", "_snap", "_snap_for")
 
     def __init__(self, max_depth, error):
         self.top = list(IDENTITY)
@@ -777,6 +784,7 @@ class MatrixStack:
         self.type = MATRIX_IDENTITY
         self.inv = IDENTITY
         self.inv_flags = None
+        self._snap = self._snap_for = None
         self.saved = []
         self.max_depth = max_depth
         self.serial = 0
@@ -807,7 +815,11 @@ class MatrixStack:
         if analyse and self.flags & DIRTY:
             self.flags, self.type, self.inv, self.inv_flags = analysed(
                 self.top, self.flags, self.type, self.inv, self.inv_flags)
-        out = Analysed(self.top)
+        out = self._snap
+        if out is not None and self._snap_for == (self.serial, self.flags):
+            return out  # unchanged since the last draw (readers do not change it)
+        out = self._snap = Analysed(self.top)
+        self._snap_for = (self.serial, self.flags)
         out.flags = self.flags
         out.type = self.type
         out._inv = self.inv
@@ -890,18 +902,19 @@ class MatrixStack:
         cached, since programs rotate by the same angles.
         """
         key = (angle, x, y, z)
-        r = _rotations.get(key, False)
-        if r is False:
+        r = _rotations.get(key)
+        if r is None:
             angle, x, y, z = _S4.unpack(_S4.pack(angle, x, y, z))
             r = None if angle == 0.0 else rotation(angle, x, y, z)
+            # (matmul34, matmul4) for its shape, and the matrix; () for none
+            r = _ROTATE[r[0]] + (r[1],) if r is not None else ()
             if len(_rotations) > 512:
                 _rotations.clear()
             _rotations[key] = r
-        if r is None:
+        if not r:
             return
         flags = self.flags = self.flags | FLAG_ROTATION | DIRTY_TYPE | DIRTY_INVERSE
-        mul34, mul4 = _ROTATE[r[0]]
-        self.top = mul34(self.top, r[1]) if not flags & _NOT_3D else mul4(self.top, r[1])
+        self.top = r[0](self.top, r[2]) if not flags & _NOT_3D else r[1](self.top, r[2])
         self.serial += 1
 
     def frustum(self, l, r, b, t, n, f):
