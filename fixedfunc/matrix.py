@@ -46,6 +46,12 @@ def f32(x):
     return _F32.unpack(_F32.pack(x))[0]
 
 
+def _not_numbers(*values):
+    """The TypeError Python's float arithmetic gives for a non-number."""
+    bad = next((v for v in values if not isinstance(v, (int, float))), values[0])
+    return TypeError(f"must be real number, not {type(bad).__name__}")
+
+
 def _r(struct_, values):
     """float32 rounding of many doubles with one C call (``struct_`` is the
     Struct for their count); a list, as matrices are."""
@@ -856,7 +862,10 @@ class MatrixStack:
     def translate(self, x, y, z):
         """top @ T(x, y, z): only the last column changes."""
         m = self.top
-        x, y, z = _S3.unpack(_S3.pack(x, y, z))
+        try:
+            x, y, z = _S3.unpack(_S3.pack(x, y, z))
+        except struct.error:
+            raise _not_numbers(x, y, z) from None
         if z == 0.0:
             # Adding a product with a zero argument (+-0, or NaN) is exact:
             # left to double arithmetic, one rounding stage fewer each.
@@ -882,7 +891,10 @@ class MatrixStack:
 
     def scale(self, x, y, z):
         m = self.top
-        x, y, z = _S3.unpack(_S3.pack(x, y, z))
+        try:
+            x, y, z = _S3.unpack(_S3.pack(x, y, z))
+        except struct.error:
+            raise _not_numbers(x, y, z) from None
         m[:12] = _S12.unpack(_S12.pack(m[0] * x, m[1] * x, m[2] * x, m[3] * x,
                                        m[4] * y, m[5] * y, m[6] * y, m[7] * y,
                                        m[8] * z, m[9] * z, m[10] * z, m[11] * z))
@@ -904,7 +916,10 @@ class MatrixStack:
         key = (angle, x, y, z)
         r = _rotations.get(key)
         if r is None:
-            angle, x, y, z = _S4.unpack(_S4.pack(angle, x, y, z))
+            try:
+                angle, x, y, z = _S4.unpack(_S4.pack(angle, x, y, z))
+            except struct.error:
+                raise _not_numbers(angle, x, y, z) from None
             r = None if angle == 0.0 else rotation(angle, x, y, z)
             # (matmul34, matmul4) for its shape, and the matrix; () for none
             r = _ROTATE[r[0]] + (r[1],) if r is not None else ()
