@@ -66,6 +66,9 @@ MODES = ("GL_POINTS", "GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP", "GL_TRIANGLES
 CAPS = ("GL_DEPTH_TEST", "GL_BLEND", "GL_CULL_FACE", "GL_DITHER", "GL_MULTISAMPLE",
         "GL_LIGHTING", "GL_COLOR_MATERIAL", "GL_NORMALIZE", "GL_RESCALE_NORMAL") + tuple(
             f"GL_LIGHT{i}" for i in range(8))
+# Vertices per primitive of the modes Mesa merges from one glBegin/glEnd to
+# the next (vbo_can_merge_prims).
+_UNITS = {"GL_LINES": 2, "GL_TRIANGLES": 3, "GL_QUADS": 4}
 CLIENT_CAPS = ("GL_VERTEX_ARRAY", "GL_NORMAL_ARRAY", "GL_COLOR_ARRAY", "GL_TEXTURE_COORD_ARRAY")
 BLEND_FACTORS = ("GL_ZERO", "GL_ONE", "GL_SRC_COLOR", "GL_ONE_MINUS_SRC_COLOR", "GL_DST_COLOR",
                  "GL_ONE_MINUS_DST_COLOR", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA",
@@ -157,6 +160,12 @@ class _Gen:
         # the vertex format in the middle of a primitive is
         # KNOWN["list_new_attribute_mid_strip"] (and "cae_format_upgrade").
         self.color_size = None
+        # Colors set inside a compiled primitive never reach a tracked material
+        # in Mesa (KNOWN["list_color_material"]): a program either uses
+        # GL_COLOR_MATERIAL or sets colors inside its lists' primitives.
+        # (Drawn apart from the main stream, so that seeds keep their programs.)
+        self.color_material = random.Random(f"color material {seed}").random() < 0.5
+        self.in_list_material = False  # a glMaterial inside the list being made
 
     def reach(self, name, seen=None):
         seen = set() if seen is None else seen
@@ -308,6 +317,11 @@ class _Gen:
             pat["material"] = "none"
         if mode == "GL_LINE_LOOP" and pat["material"] in ("all", "some"):
             pat["material"] = "first"  # KNOWN["line_loop_material"]
+        if in_list and self.color_material:
+            pat["color"] = "none"  # KNOWN["list_color_material"]
+        if in_list and mode in _UNITS:
+            n = max(_UNITS[mode], n - n % _UNITS[mode])  # KNOWN["list_merges_incomplete"]
+            pts = pts[:n]
         if not self.chance(0.1):
             pat["edge"] = "none"
         calls = [("glBegin", (mode,))]
@@ -325,7 +339,10 @@ class _Gen:
             material = lambda: self.material_call(face=face, pname=pname)  # noqa: E731
         if in_list == "uniform":
             form = self.list_form
-            pat = {"color": "first", "normal": "first", "material": "none", "edge": "none"}
+            pat = {"color": "none" if self.color_material else "first", "normal": "first",
+                   "material": "none", "edge": "none"}
+        if in_list and pat["material"] != "none":
+            self.in_list_material = True
         for k, (x, y, z) in enumerate(pts):
             for attr, make in (("color", self.color_call), ("normal", self.normal_call),
                                ("material", material),
@@ -438,6 +455,8 @@ class _Gen:
         for _ in range(self.rng.randint(1, 3)):
             cap = self.pick(CAPS)
             on = self.chance(0.7)
+            if cap == "GL_COLOR_MATERIAL" and not self.color_material:
+                on = False
             out.append(("glEnable" if on else "glDisable", (cap,)))
         return out
 
@@ -490,7 +509,8 @@ class _Gen:
                 out.append(("glDisable", ("GL_COLOR_MATERIAL",)))
                 out.append(("glColorMaterial", (self.pick(("GL_FRONT", "GL_FRONT_AND_BACK")),
                                                 self.pick(MATERIAL_COLOR_PNAMES))))
-                out.append(("glEnable", ("GL_COLOR_MATERIAL",)))
+                if self.color_material:
+                    out.append(("glEnable", ("GL_COLOR_MATERIAL",)))
                 out.append(self.color_call())
         return out
 
@@ -633,7 +653,7 @@ class _Gen:
                     out.append(("glEnableClientState", (cap,)))
                 else:
                     out.append(("glDisableClientState", (cap,)))
-        out += self.array_draw(mode, n)
+        out += self.array_draw(mode, n, in_list)
         if out[-1][0] in ("glDrawArrays", "glDrawElements"):
             # The current values of enabled arrays are indeterminate after
             # glDrawArrays / glDrawElements (GL 2.1 section 2.8):
@@ -659,7 +679,7 @@ class _Gen:
             return (func, (gltype, stride, arr))
         return (func, (size, gltype, stride, arr))
 
-    def array_draw(self, mode, n):
+    def array_draw(self, mode, n, in_list=False):
         if mode in ("GL_QUADS", "GL_QUAD_STRIP") and n == 3:
             mode = "GL_TRIANGLES"  # KNOWN["three_vertex_quads_in_list"]
         r = self.rng.random()
@@ -670,12 +690,19 @@ class _Gen:
                 first, count = 0, n
             if mode == "GL_TRIANGLES" and count in (9, 10, 11):
                 count = 8  # KNOWN["llvmpipe_nine_vertex_triangles"]
+            if in_list and mode in _UNITS:  # KNOWN["list_merges_incomplete"]
+                count = max(_UNITS[mode], count - count % _UNITS[mode])
+                if first + count > n:
+                    first = 0
             return [("glDrawArrays", (mode, first, count))]
         if r < 0.8:
             if mode in ("GL_QUADS", "GL_POLYGON", "GL_QUAD_STRIP"):
                 idx = list(range(n))
             else:
                 idx = [self.rng.randrange(n) for _ in range(self.rng.randint(1, 2 * n))]
+                if in_list and mode in _UNITS:  # KNOWN["list_merges_incomplete"]
+                    unit = _UNITS[mode]
+                    idx = (idx * unit)[:max(unit, len(idx) - len(idx) % unit)]
             itype = self.pick(("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_INT"))
             return [("glDrawElements", (mode, len(idx), itype, ("np", GL_TYPES[itype], [len(idx)], idx)))]
         out = [("glBegin", (mode,))]
@@ -683,6 +710,8 @@ class _Gen:
             [self.rng.randrange(n) for _ in range(n)]
         if mode == "GL_TRIANGLES":
             order = order[:6] if len(order) < 12 else order[:12]  # (as in count())
+        if in_list and mode in _UNITS:  # KNOWN["list_merges_incomplete"]
+            order = order[:max(_UNITS[mode], len(order) - len(order) % _UNITS[mode])]
         for i in order:
             out.append(("glArrayElement", (i,)))
         out.append(("glEnd", ()))
@@ -702,6 +731,7 @@ class _Gen:
         uniform = mode == "GL_COMPILE_AND_EXECUTE"
         callees = set()
         self.color_size = 4 if self.rgba or self.chance(0.5) else 3
+        self.in_list_material = False
         self.list_form = self.vertex_call(0.0, 0.0, 0.0)[0]
         if uniform:
             g += [self.color_call(), self.normal_call()]
@@ -717,7 +747,9 @@ class _Gen:
                 g += self.raster_calls()
             elif r < 0.72:
                 g += self.light_calls()
-            elif r < 0.8 and "arrays_in_lists" not in self.avoid:
+            elif r < 0.8 and "arrays_in_lists" not in self.avoid and not self.in_list_material:
+                # (not after a glMaterial inside a primitive of this list:
+                # KNOWN["list_material_then_arrays"])
                 g += self.array_group(in_list=True)
             elif r < 0.88 and self.lists:
                 # no cycles: a list calling itself twice through another
@@ -1503,7 +1535,11 @@ def _save_upgrades(inner):
     nodes)."""
     fmt, stored, inside, vertices = {}, 0, False, 0
     for n, a in inner:
-        if _unknown_format(n, a):
+        if inside and n == "glArrayElement":
+            yield None, None  # (a vertex in the enabled arrays' format)
+            vertices += 1
+            stored += 1
+        elif _unknown_format(n, a):
             yield None, None
             fmt, stored = {}, 0
         elif n == "glBegin":
@@ -1857,6 +1893,79 @@ def _pred_draw_without_vertex_array(program):
     return False
 
 
+# What a list compiles without recording it: client state (GL 2.1 section 5.4).
+_NOT_COMPILED = frozenset((
+    "glVertexPointer", "glColorPointer", "glNormalPointer", "glTexCoordPointer",
+    "glEdgeFlagPointer", "glInterleavedArrays", "glEnableClientState", "glDisableClientState",
+    "glPushClientAttrib", "glPopClientAttrib", "glPixelStorei", "glPixelStoref"))
+
+
+def _pred_list_merges_incomplete(program):
+    """In a GL_COMPILE list, a GL_LINES/GL_TRIANGLES/GL_QUADS primitive (or
+    array draw) with an incomplete last line, triangle or quad, right before
+    another of the same mode: vbo_save merges the two and draws the second's
+    vertices in the wrong groups."""
+    for (_, args), inner, _ in _list_blocks(program):
+        if args[1] != "GL_COMPILE":
+            continue
+        prev, mode, vertices = None, None, 0
+        for n, a in inner:
+            if n == "glBegin":
+                mode, vertices = a[0], 0
+                if prev and prev[0] == mode and mode in _UNITS and prev[1] % _UNITS[mode]:
+                    return True
+            elif n == "glEnd":
+                prev, mode = (mode, vertices), None
+            elif mode is not None:
+                if n.startswith("glVertex") or n == "glArrayElement":
+                    vertices += 1
+            elif _valid_draw(n, a):
+                count = a[2] if n == "glDrawArrays" else a[1]
+                if prev and prev[0] == a[0] and a[0] in _UNITS and prev[1] % _UNITS[a[0]]:
+                    return True
+                prev = (a[0], count)
+            elif n not in _NOT_COMPILED:
+                prev = None
+    return False
+
+
+def _pred_list_material_then_arrays(program):
+    """A list whose primitive sets a material between glBegin and glEnd, and
+    that then draws arrays: after the list Mesa's material is the one from
+    before (vbo_save loses it)."""
+    for _, inner, _ in _list_blocks(program):
+        inside, material = False, False
+        for n, a in inner:
+            if n == "glBegin":
+                inside = True
+            elif n == "glEnd":
+                inside = False
+            elif inside and n.startswith("glMaterial"):
+                material = True
+            elif material and _valid_draw(n, a):
+                return True
+    return False
+
+
+def _pred_list_color_material(program):
+    """A list that sets a color inside a compiled primitive, in a program that
+    enables GL_COLOR_MATERIAL: the colors never reach the tracked material in
+    Mesa (the current values set inside compiled primitives are lost, and the
+    material tracks them lazily)."""
+    if not any(n == "glEnable" and a[0] == "GL_COLOR_MATERIAL" for n, a in _flat(program)):
+        return False
+    for _, inner, _ in _list_blocks(program):
+        inside = False
+        for n, a in inner:
+            if n == "glBegin":
+                inside = True
+            elif n == "glEnd":
+                inside = False
+            elif inside and (_is_color(n) or n == "glArrayElement"):
+                return True
+    return False
+
+
 def _pred_three_vertex_quads_in_list(program):
     """A GL_QUADS or GL_QUAD_STRIP of exactly three vertices in a list."""
     quads = ("GL_QUADS", "GL_QUAD_STRIP")
@@ -1953,6 +2062,17 @@ KNOWN = {k.name: k for k in [
     Known("draw_without_vertex_array", "glDrawArrays or glDrawElements with GL_VERTEX_ARRAY "
           "disabled: nothing is drawn (GL 2.1 section 2.8: no ArrayElement specifies a vertex); "
           "Mesa draws every element at the current position", _pred_draw_without_vertex_array),
+    Known("list_merges_incomplete", "a GL_COMPILE list with a GL_LINES, GL_TRIANGLES or "
+          "GL_QUADS primitive whose last line, triangle or quad is incomplete, right before "
+          "another of the same mode (or an array draw): Mesa merges them and draws the second's "
+          "vertices in the wrong groups (each glBegin/glEnd is its own primitive, and an "
+          "incomplete one is dropped: GL 2.1 section 2.6.1)", _pred_list_merges_incomplete),
+    Known("list_material_then_arrays", "a list primitive that sets a material between glBegin "
+          "and glEnd, followed in the list by an array draw: after the list Mesa's material is "
+          "the one from before", _pred_list_material_then_arrays),
+    Known("list_color_material", "colors set inside a compiled primitive with "
+          "GL_COLOR_MATERIAL on: Mesa's tracked material never takes them (the spec: each "
+          "glColor updates it)", _pred_list_color_material),
     # llvmpipe's, not GL's: fixedfunc draws what the spec says.
     Known("llvmpipe_nine_vertex_triangles", "a non-indexed GL_TRIANGLES draw of exactly three "
           "triangles (glDrawArrays, or glBegin/glEnd pairs Mesa merges) whose last triangle has "

@@ -179,6 +179,15 @@ def test_generator_steers_around_known_deviations():
         assert fuzz.problems(program) == set(), seed
 
 
+def _LIST(calls):
+    return [("glNewList", (1, "GL_COMPILE"))] + calls + [("glEndList", ()), ("glCallList", (1,))]
+
+
+_QUAD_A = [("glVertex3f", v) for v in ((-0.18, 0.02, -0.16), (0.47, -0.07, -0.16),
+                                        (0.45, -0.56, -0.16), (-0.15, 0.08, -0.33))]
+_QUAD_B = [("glVertex3f", v) for v in ((0.8, 0.29, -0.09), (0.37, -0.37, -0.09),
+                                        (-0.12, -0.13, -0.09), (-0.14, 0.38, -0.09))]
+
 # One program per KNOWN entry that shows it: the predicates must fire there.
 KNOWN_EXAMPLES = {
     "adjacency_modes": [[("glBegin", (10,)), ("glEnd", ())]],
@@ -231,6 +240,17 @@ KNOWN_EXAMPLES = {
         ("glVertex2f", (-1, 0)), ("glVertex2f", (0, 0.5)), ("glVertex2f", (0.5, 0.5)),
         ("glVertex2f", (-0.3, 0.5)), ("glEnd", ())]],
     "draw_without_vertex_array": [[("glDrawArrays", ("GL_POINTS", 0, 3))]],
+    "list_merges_incomplete": [_LIST(
+        [("glBegin", ("GL_QUADS",))] + _QUAD_A + [("glVertex3f", (-0.13, -0.38, -0.33)), ("glEnd", ()),
+         ("glBegin", ("GL_QUADS",))] + _QUAD_B + [("glEnd", ())])],
+    "list_material_then_arrays": [_LIST(
+        [("glBegin", ("GL_POINTS",)), ("glMaterialfv", ("GL_FRONT", "GL_EMISSION", [0.7, 0.5, 0.6, 1.0])),
+         ("glVertex2f", (0.5, 0.0)), ("glEnd", ()),
+         ("glVertexPointer", (2, "GL_FLOAT", 0, ("np", "f4", [3, 2], [0.1, 0.1, 0.4, 0.1, 0.2, 0.5]))),
+         ("glEnableClientState", ("GL_VERTEX_ARRAY",)), ("glDrawArrays", ("GL_TRIANGLES", 0, 3))])],
+    "list_color_material": [[("glEnable", ("GL_COLOR_MATERIAL",))] + _LIST(
+        [("glColor3f", (0.6, 0.2, 0.6)), ("glBegin", ("GL_POLYGON",)), ("glColor3f", (0.0, 0.0, 1.0)),
+         ("glVertex3f", (-0.5, 0.0, 0.0)), ("glEnd", ())]) + [("glDisable", ("GL_COLOR_MATERIAL",))]],
     "three_vertex_quads_in_list": [[
         ("glNewList", (1, "GL_COMPILE")), ("glBegin", ("GL_QUADS",)), ("glVertex2f", (0, 0)),
         ("glVertex2f", (0.5, 0)), ("glVertex2f", (0, 0.5)), ("glEnd", ()), ("glEndList", ())]],
@@ -279,6 +299,24 @@ def test_nine_vertex_triangle_draws_are_what_llvmpipe_drops(fuzzer):
     assert not fuzzer.divergences(apart, "on", ("egl",)).get("egl")
     assert fuzzer.divergences(nine, "on", ("egl",)).get("egl"), "llvmpipe draws it now"
     assert not fuzzer.divergences(twelve, "on", ("egl",)).get("egl")
+
+
+# Twins of list examples above that Mesa gets right: a command between the
+# two primitives; no array draw after the material; the color outside glBegin.
+_LIST_TWINS = {
+    "list_merges_incomplete": lambda p: [p[0][:8] + [("glShadeModel", ("GL_SMOOTH",))] + p[0][8:]],
+    "list_material_then_arrays": lambda p: [p[0][:-2] + [p[0][-1]]],
+    "list_color_material": lambda p: [[c for c in p[0] if c != ("glColor3f", (0.0, 0.0, 1.0))]],
+}
+
+
+@pytest.mark.parametrize("name", sorted(_LIST_TWINS))
+def test_list_deviations_are_what_mesa_does(fuzzer, name):
+    example = KNOWN_EXAMPLES[name]
+    twin = _LIST_TWINS[name](example)
+    assert name not in fuzz.known_deviations(twin)
+    assert fuzzer.divergences(example, "on", ("egl",)).get("egl"), f"Mesa gets {name} right now"
+    assert not fuzzer.divergences(twin, "on", ("egl",)).get("egl")
 
 
 def test_every_known_deviation_has_an_example():
