@@ -478,6 +478,8 @@ class DisplayLists:
         if chunk.static is not None and asm.mode is None:
             for code in chunk.errors:
                 state.error(code)
+            # (a prebuilt chunk sets no edge flag: its vertices take the current one)
+            chunk.static.edge_flag = 1.0 if asm.current_edge_flag() else 0.0
             state.renderer.draw_now(chunk.cls, chunk.static)
             for record in chunk.finals:
                 asm.stream.extend(record)

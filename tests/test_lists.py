@@ -479,3 +479,25 @@ def test_replayed_quads_split_as_list_draws(check, lit):
         gl.glCallList(5)
 
     check(scene, 48, 48, off_threshold=1 if lit else 0, max_off_fraction=0)
+
+
+def test_compiled_primitives_take_the_edge_flag_current_at_the_call(check):
+    """A list primitive that sets no edge flag gets the current one when the
+    list runs, as its glVertex calls would (fuzz seed 40201): with
+    glEdgeFlag(GL_FALSE) its outline is not drawn."""
+    def scene(gl, glu):
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        gl.glNewList(1, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_TRIANGLE_FAN)
+        gl.glVertex2f(-0.04, -0.61)
+        gl.glVertex2f(0.41, 0.65)
+        gl.glVertex2f(-0.63, 0.3)
+        gl.glEnd()
+        gl.glEndList()
+        gl.glEdgeFlag(gl.GL_FALSE)
+        gl.glCallList(1)
+        gl.glEdgeFlag(gl.GL_TRUE)
+        gl.glTranslatef(0.3, 0.1, 0)
+        gl.glCallList(1)
+
+    check(scene, 48, 48, off_threshold=0, max_off_fraction=0)
