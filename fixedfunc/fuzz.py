@@ -166,6 +166,7 @@ class _Gen:
         # (Drawn apart from the main stream, so that seeds keep their programs.)
         self.color_material = random.Random(f"color material {seed}").random() < 0.5
         self.in_list_material = False  # a glMaterial inside the list being made
+        self.list_calls = []
 
     def reach(self, name, seen=None):
         seen = set() if seen is None else seen
@@ -343,6 +344,12 @@ class _Gen:
                    "material": "none", "edge": "none"}
         if in_list and pat["material"] != "none":
             self.in_list_material = True
+        if in_list:
+            # An attribute set between primitives and then inside one reverts
+            # for the list's later primitives in Mesa: they set it again.
+            for attr in _reverted_attributes(self.list_calls):
+                if pat.get(attr) == "none":
+                    pat[attr] = "first"
         for k, (x, y, z) in enumerate(pts):
             for attr, make in (("color", self.color_call), ("normal", self.normal_call),
                                ("material", material),
@@ -722,6 +729,7 @@ class _Gen:
         mode = "GL_COMPILE" if self.chance(0.65) or "compile_and_execute" in self.avoid \
             else "GL_COMPILE_AND_EXECUTE"
         g = [("glNewList", (name, mode))]
+        self.list_calls = g  # (read by primitive(): KNOWN["list_reverted_attribute"])
         # In GL_COMPILE_AND_EXECUTE, an attribute set after a primitive's
         # first vertex, or one (or a vertex size) the list's earlier
         # primitives did not use, makes Mesa take the next command for one
@@ -772,6 +780,7 @@ class _Gen:
                                     ("glMatrixMode", (BAD,))]))
         g.append(("glEndList", ()))
         self.color_size = None
+        self.list_calls = []
         if _pred_list_new_normal_via_glu([g]):
             # A quadric's normals after geometry without any in the list are
             # KNOWN["list_new_normal_via_glu"]: a normal first.
@@ -1966,6 +1975,49 @@ def _pred_list_color_material(program):
     return False
 
 
+def _reverted_attributes(inner):
+    """Attributes (color, normal, texcoord, edge) that a list's calls set
+    between primitives and then again inside a primitive: Mesa's playback of
+    the later primitives reverts them to the value from between."""
+    outside, reverted, inside = set(), set(), False
+    for n, _a in inner:
+        if n == "glBegin":
+            inside = True
+        elif n == "glEnd":
+            inside = False
+        else:
+            kind = _attr_kind(n)
+            if kind in (None, "material"):
+                continue
+            if not inside:
+                outside.add(kind)
+                reverted.discard(kind)
+            elif kind in outside:
+                reverted.add(kind)
+    return reverted
+
+
+def _pred_list_reverted_attribute(program):
+    """In a list, an attribute set between primitives, then inside one, then
+    left unset by a later primitive of the list, which Mesa draws with the
+    value from between (fuzz seed 40504)."""
+    for _, inner, _ in _list_blocks(program):
+        for i, (n, _a) in enumerate(inner):
+            if n != "glBegin":
+                continue
+            reverted = _reverted_attributes(inner[:i])
+            if not reverted:
+                continue
+            before = set()
+            for m, _b in inner[i + 1:]:
+                if m.startswith("glVertex") or m == "glArrayElement" or m == "glEnd":
+                    break
+                before.add(_attr_kind(m))
+            if reverted - before:
+                return True
+    return False
+
+
 def _pred_three_vertex_quads_in_list(program):
     """A GL_QUADS or GL_QUAD_STRIP of exactly three vertices in a list."""
     quads = ("GL_QUADS", "GL_QUAD_STRIP")
@@ -2073,6 +2125,9 @@ KNOWN = {k.name: k for k in [
     Known("list_color_material", "colors set inside a compiled primitive with "
           "GL_COLOR_MATERIAL on: Mesa's tracked material never takes them (the spec: each "
           "glColor updates it)", _pred_list_color_material),
+    Known("list_reverted_attribute", "in a list, a color or normal set between primitives, "
+          "then inside a primitive, then not set by a later primitive of the list: Mesa draws "
+          "that one with the value from between", _pred_list_reverted_attribute),
     # llvmpipe's, not GL's: fixedfunc draws what the spec says.
     Known("llvmpipe_nine_vertex_triangles", "a non-indexed GL_TRIANGLES draw of exactly three "
           "triangles (glDrawArrays, or glBegin/glEnd pairs Mesa merges) whose last triangle has "

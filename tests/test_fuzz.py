@@ -251,6 +251,11 @@ KNOWN_EXAMPLES = {
     "list_color_material": [[("glEnable", ("GL_COLOR_MATERIAL",))] + _LIST(
         [("glColor3f", (0.6, 0.2, 0.6)), ("glBegin", ("GL_POLYGON",)), ("glColor3f", (0.0, 0.0, 1.0)),
          ("glVertex3f", (-0.5, 0.0, 0.0)), ("glEnd", ())]) + [("glDisable", ("GL_COLOR_MATERIAL",))]],
+    "list_reverted_attribute": [[("glEnable", ("GL_LIGHTING",)), ("glEnable", ("GL_LIGHT0",))] + _LIST(
+        [("glNormal3f", (-0.78, -0.99, 0.41)), ("glBegin", ("GL_LINES",)), ("glNormal3b", (-54, -77, -107)),
+         ("glVertex3d", (-0.4, -0.39, -0.27)), ("glEnd", ()), ("glScaled", (0.631, 0.631, 0.631)),
+         ("glBegin", ("GL_LINES",)), ("glVertex4f", (-0.518, 0.122, 0.09, 0.615)),
+         ("glVertex4f", (0.735, -0.598, 0.62, 1.057)), ("glEnd", ())]) + [("glNormal3f", (0, 0, 1))]],
     "three_vertex_quads_in_list": [[
         ("glNewList", (1, "GL_COMPILE")), ("glBegin", ("GL_QUADS",)), ("glVertex2f", (0, 0)),
         ("glVertex2f", (0.5, 0)), ("glVertex2f", (0, 0.5)), ("glEnd", ()), ("glEndList", ())]],
@@ -302,11 +307,13 @@ def test_nine_vertex_triangle_draws_are_what_llvmpipe_drops(fuzzer):
 
 
 # Twins of list examples above that Mesa gets right: a command between the
-# two primitives; no array draw after the material; the color outside glBegin.
+# two primitives; no array draw after the material; the color outside glBegin;
+# no normal set between the primitives.
 _LIST_TWINS = {
     "list_merges_incomplete": lambda p: [p[0][:8] + [("glShadeModel", ("GL_SMOOTH",))] + p[0][8:]],
     "list_material_then_arrays": lambda p: [p[0][:-2] + [p[0][-1]]],
     "list_color_material": lambda p: [[c for c in p[0] if c != ("glColor3f", (0.0, 0.0, 1.0))]],
+    "list_reverted_attribute": lambda p: [[c for c in p[0] if c[0] != "glNormal3f" or c[1] == (0, 0, 1)]],
 }
 
 
