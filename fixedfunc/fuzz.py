@@ -345,9 +345,9 @@ class _Gen:
         if in_list and pat["material"] != "none":
             self.in_list_material = True
         if in_list:
-            # An attribute set between primitives and then inside one reverts
-            # for the list's later primitives in Mesa: they set it again.
-            for attr in _reverted_attributes(self.list_calls):
+            # An attribute set inside a primitive reverts, after a state
+            # command, for the list's later primitives in Mesa: they set it again.
+            for attr in _reverted_attributes(self.list_calls, flush_after=True):
                 if pat.get(attr) == "none":
                     pat[attr] = "first"
         for k, (x, y, z) in enumerate(pts):
@@ -1975,32 +1975,36 @@ def _pred_list_color_material(program):
     return False
 
 
-def _reverted_attributes(inner):
-    """Attributes (color, normal, texcoord, edge) that a list's calls set
-    between primitives and then again inside a primitive: Mesa's playback of
-    the later primitives reverts them to the value from between."""
-    outside, reverted, inside = set(), set(), False
+def _reverted_attributes(inner, flush_after=False):
+    """Attributes (color, normal, texcoord, edge) a list's calls set inside a
+    primitive, with a command since that flushes Mesa's immediate-mode vertex
+    state: Mesa's later primitives take the value its immediate-mode state
+    held (set by a glColor/glNormal outside a primitive, in the list or
+    before it), not the one from inside (fuzz seeds 40504, 50039)."""
+    set_inside, reverted, inside = set(), set(), False
     for n, _a in inner:
         if n == "glBegin":
             inside = True
-        elif n == "glEnd":
+            continue
+        if n == "glEnd":
             inside = False
-        else:
-            kind = _attr_kind(n)
-            if kind in (None, "material"):
-                continue
-            if not inside:
-                outside.add(kind)
-                reverted.discard(kind)
-            elif kind in outside:
-                reverted.add(kind)
-    return reverted
+            continue
+        kind = _attr_kind(n)
+        if inside:
+            if kind not in (None, "material"):
+                set_inside.add(kind)
+        elif kind not in (None, "material"):
+            set_inside.discard(kind)
+            reverted.discard(kind)
+        elif n not in _NOT_COMPILED:
+            reverted |= set_inside
+    return reverted | set_inside if flush_after else reverted
 
 
 def _pred_list_reverted_attribute(program):
-    """In a list, an attribute set between primitives, then inside one, then
-    left unset by a later primitive of the list, which Mesa draws with the
-    value from between (fuzz seed 40504)."""
+    """In a list, an attribute set inside a primitive, a state command, then a
+    primitive that does not set it: Mesa may draw that one with the value
+    set outside any primitive before (see _reverted_attributes)."""
     for _, inner, _ in _list_blocks(program):
         for i, (n, _a) in enumerate(inner):
             if n != "glBegin":
@@ -2125,9 +2129,10 @@ KNOWN = {k.name: k for k in [
     Known("list_color_material", "colors set inside a compiled primitive with "
           "GL_COLOR_MATERIAL on: Mesa's tracked material never takes them (the spec: each "
           "glColor updates it)", _pred_list_color_material),
-    Known("list_reverted_attribute", "in a list, a color or normal set between primitives, "
-          "then inside a primitive, then not set by a later primitive of the list: Mesa draws "
-          "that one with the value from between", _pred_list_reverted_attribute),
+    Known("list_reverted_attribute", "in a list, a color or normal set inside a primitive, "
+          "then a state command, then a primitive that does not set it: Mesa draws that one "
+          "with the value last set outside a primitive (in the list or before it)",
+          _pred_list_reverted_attribute),
     # llvmpipe's, not GL's: fixedfunc draws what the spec says.
     Known("llvmpipe_nine_vertex_triangles", "a non-indexed GL_TRIANGLES draw of exactly three "
           "triangles (glDrawArrays, or glBegin/glEnd pairs Mesa merges) whose last triangle has "

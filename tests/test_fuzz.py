@@ -308,12 +308,12 @@ def test_nine_vertex_triangle_draws_are_what_llvmpipe_drops(fuzzer):
 
 # Twins of list examples above that Mesa gets right: a command between the
 # two primitives; no array draw after the material; the color outside glBegin;
-# no normal set between the primitives.
+# no state command between the primitives.
 _LIST_TWINS = {
     "list_merges_incomplete": lambda p: [p[0][:8] + [("glShadeModel", ("GL_SMOOTH",))] + p[0][8:]],
     "list_material_then_arrays": lambda p: [p[0][:-2] + [p[0][-1]]],
     "list_color_material": lambda p: [[c for c in p[0] if c != ("glColor3f", (0.0, 0.0, 1.0))]],
-    "list_reverted_attribute": lambda p: [[c for c in p[0] if c[0] != "glNormal3f" or c[1] == (0, 0, 1)]],
+    "list_reverted_attribute": lambda p: [[c for c in p[0] if c[0] != "glScaled"]],
 }
 
 
