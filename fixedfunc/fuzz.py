@@ -1674,8 +1674,10 @@ def _primitives(calls):
     """The calls of each glBegin .. glEnd among ``calls``."""
     prim = None
     for n, a in calls:
-        if n == "glBegin" and a[0] in MODES:
-            prim = []
+        if n == "glBegin" and a[0] in MODES and prim is None:
+            prim = []  # (a nested glBegin is an error that changes nothing)
+        elif n == "glBegin" and prim is not None:
+            continue
         elif n == "glEnd" and prim is not None:
             yield prim
             prim = None
@@ -1956,6 +1958,31 @@ def _pred_list_material_then_arrays(program):
     return False
 
 
+_MIN_VERTICES = {"GL_POINTS": 1, "GL_LINES": 2, "GL_LINE_STRIP": 2, "GL_LINE_LOOP": 2,
+                 "GL_TRIANGLES": 3, "GL_TRIANGLE_STRIP": 3, "GL_TRIANGLE_FAN": 3,
+                 "GL_QUADS": 4, "GL_QUAD_STRIP": 4, "GL_POLYGON": 3}
+
+
+def _pred_list_short_primitive_then_arrays(program):
+    """A list primitive with too few vertices to draw anything, followed in the
+    list by an array draw: after the list Mesa takes the next glBegin for one
+    already open (a glLight between it and its glEnd then changes the light;
+    fuzz seed 50293)."""
+    for _, inner, _ in _list_blocks(program):
+        short, mode, vertices = False, None, 0
+        for n, a in inner:
+            if n == "glBegin" and mode is None:
+                mode, vertices = a[0], 0
+            elif n == "glEnd" and mode is not None:
+                short = short or vertices < _MIN_VERTICES.get(mode, 1)
+                mode = None
+            elif mode is not None and (n.startswith("glVertex") or n == "glArrayElement"):
+                vertices += 1
+            elif short and _valid_draw(n, a):
+                return True
+    return False
+
+
 def _pred_list_color_material(program):
     """A list that sets a color inside a compiled primitive, in a program that
     enables GL_COLOR_MATERIAL: the colors never reach the tracked material in
@@ -2133,6 +2160,10 @@ KNOWN = {k.name: k for k in [
           "then a state command, then a primitive that does not set it: Mesa draws that one "
           "with the value last set outside a primitive (in the list or before it)",
           _pred_list_reverted_attribute),
+    Known("list_short_primitive_then_arrays", "a list primitive with too few vertices to draw "
+          "anything, then an array draw in the same list: after the list Mesa loses track of "
+          "the next glBegin (commands between it and its glEnd are not refused)",
+          _pred_list_short_primitive_then_arrays),
     # llvmpipe's, not GL's: fixedfunc draws what the spec says.
     Known("llvmpipe_nine_vertex_triangles", "a non-indexed GL_TRIANGLES draw of exactly three "
           "triangles (glDrawArrays, or glBegin/glEnd pairs Mesa merges) whose last triangle has "

@@ -188,6 +188,9 @@ _QUAD_A = [("glVertex3f", v) for v in ((-0.18, 0.02, -0.16), (0.47, -0.07, -0.16
 _QUAD_B = [("glVertex3f", v) for v in ((0.8, 0.29, -0.09), (0.37, -0.37, -0.09),
                                         (-0.12, -0.13, -0.09), (-0.14, 0.38, -0.09))]
 
+_INT_VERTICES = [0, 0, 1, 1, 0, 0, 0, 0, 1, 0, -1, 1, -1, 1, 0, 1, 0, 0, 1, 0, 0, 0, 0, 1, 0,
+                 1, 1, 0, 1, 0, -1, 0, 0, 1, 0]
+
 # One program per KNOWN entry that shows it: the predicates must fire there.
 KNOWN_EXAMPLES = {
     "adjacency_modes": [[("glBegin", (10,)), ("glEnd", ())]],
@@ -256,6 +259,14 @@ KNOWN_EXAMPLES = {
          ("glVertex3d", (-0.4, -0.39, -0.27)), ("glEnd", ()), ("glScaled", (0.631, 0.631, 0.631)),
          ("glBegin", ("GL_LINES",)), ("glVertex4f", (-0.518, 0.122, 0.09, 0.615)),
          ("glVertex4f", (0.735, -0.598, 0.62, 1.057)), ("glEnd", ())]) + [("glNormal3f", (0, 0, 1))]],
+    "list_short_primitive_then_arrays": [_LIST(
+        [("glBegin", ("GL_TRIANGLES",)), ("glNormal3b", (-74, -32, -75)), ("glVertex2f", (1.0, 1.0)),
+         ("glEnd", ()), ("glVertexPointer", (4, "GL_INT", 20, ("np", "i4", [7, 5], _INT_VERTICES))),
+         ("glEnableClientState", ("GL_VERTEX_ARRAY",)), ("glBegin", ("GL_TRIANGLE_FAN",)),
+         ("glArrayElement", (0,)), ("glEnd", ()),
+         ("glDrawElements", ("GL_POLYGON", 5, "GL_UNSIGNED_SHORT", ("np", "u2", [5], [0, 1, 2, 3, 4])))])
+        + [("glNormal3f", (0, 0, 1)), ("glBegin", ("GL_QUADS",)),
+           ("glLightfv", ("GL_LIGHT0", "GL_DIFFUSE", [1, 0, 0, 1])), ("glEnd", ())]],
     "three_vertex_quads_in_list": [[
         ("glNewList", (1, "GL_COMPILE")), ("glBegin", ("GL_QUADS",)), ("glVertex2f", (0, 0)),
         ("glVertex2f", (0.5, 0)), ("glVertex2f", (0, 0.5)), ("glEnd", ()), ("glEndList", ())]],
@@ -308,12 +319,13 @@ def test_nine_vertex_triangle_draws_are_what_llvmpipe_drops(fuzzer):
 
 # Twins of list examples above that Mesa gets right: a command between the
 # two primitives; no array draw after the material; the color outside glBegin;
-# no state command between the primitives.
+# no state command between the primitives; no array draw after the short one.
 _LIST_TWINS = {
     "list_merges_incomplete": lambda p: [p[0][:8] + [("glShadeModel", ("GL_SMOOTH",))] + p[0][8:]],
     "list_material_then_arrays": lambda p: [p[0][:-2] + [p[0][-1]]],
     "list_color_material": lambda p: [[c for c in p[0] if c != ("glColor3f", (0.0, 0.0, 1.0))]],
     "list_reverted_attribute": lambda p: [[c for c in p[0] if c[0] != "glScaled"]],
+    "list_short_primitive_then_arrays": lambda p: [[c for c in p[0] if c[0] != "glDrawElements"]],
 }
 
 
