@@ -167,6 +167,7 @@ class _Gen:
         self.color_material = random.Random(f"color material {seed}").random() < 0.5
         self.in_list_material = False  # a glMaterial inside the list being made
         self.list_calls = []
+        self.risky = set()  # lists that set current values inside a compiled primitive
 
     def reach(self, name, seen=None):
         seen = set() if seen is None else seen
@@ -465,6 +466,8 @@ class _Gen:
             if cap == "GL_COLOR_MATERIAL" and not self.color_material:
                 on = False
             out.append(("glEnable" if on else "glDisable", (cap,)))
+            if cap == "GL_COLOR_MATERIAL" and on:
+                out.append(self.color_call())  # KNOWN["color_material_enable"]
         return out
 
     def light_calls(self):
@@ -787,6 +790,10 @@ class _Gen:
             g.insert(1, self.normal_call())
         self.lists.add(name)
         self.graph[name] = callees
+        if _sets_values_inside([g]):
+            self.risky.add(name)
+        else:
+            self.risky.discard(name)
         if mode == "GL_COMPILE_AND_EXECUTE" or self.chance(0.5):
             if mode == "GL_COMPILE":
                 g.append(("glCallList", (name,)))
@@ -812,8 +819,14 @@ class _Gen:
             g = [("glCallList", (self.pick(names),))]
         elif r < 0.75:
             base = self.pick((0, 0, 1, 2))
+            picked = [self.pick(names) for _ in range(self.rng.randint(1, 3))]
+            if len(picked) > 1 and self.risky & set(picked):
+                # a list that sets current values inside a compiled primitive
+                # loses them for the next list of the call in Mesa
+                # (KNOWN["list_current_values"]): it is called alone
+                picked = picked[:1]
             g = [("glListBase", (base,)),
-                 ("glCallLists", ([max(0, self.pick(names) - base) for _ in range(self.rng.randint(1, 3))],))]
+                 ("glCallLists", ([max(0, p - base) for p in picked],))]
             return g + self.after_list() + [("glListBase", (0,))]
         elif r < 0.88:
             n = self.pick(names)
@@ -1574,6 +1587,20 @@ def _pred_list_mid_strip(program):
     return False
 
 
+def _sets_values_inside(program):
+    """Whether a list block of ``program`` sets current values between glBegin and glEnd."""
+    for _, inner, _ in _list_blocks(program):
+        inside = False
+        for n, _a in inner:
+            if n == "glBegin":
+                inside = True
+            elif n == "glEnd":
+                inside = False
+            elif inside and (_attr_kind(n) or n == "glArrayElement"):
+                return True
+    return False
+
+
 def _pred_list_current_values(program):
     calls = _flat(program)
     risky = set()
@@ -1588,11 +1615,16 @@ def _pred_list_current_values(program):
                 risky.add(name)
                 if mode == "GL_COMPILE_AND_EXECUTE" and not _reset_follows(calls, end):
                     return True
-        if name in risky and any(n == "glCallList" and a[0] == name for n, a in inner):
-            pass
     if not risky:
         return False
+    base = 0
     for i, (n, a) in enumerate(calls):
+        if n == "glListBase":
+            base = a[0] if isinstance(a[0], int) else 0
+        elif n == "glCallLists" and a[0]:
+            # the next list of the same call sees the lost values
+            if any(base + m in risky for m in list(a[0])[:-1]):
+                return True
         if ((n == "glCallList" and a[0] in risky) or (n == "glCallLists" and a[0])) \
                 and not _reset_follows(calls, i):
             return True
@@ -1983,6 +2015,28 @@ def _pred_list_short_primitive_then_arrays(program):
     return False
 
 
+def _pred_color_material_enable(program):
+    """glEnable(GL_COLOR_MATERIAL) (or glColorMaterial while it is on) with no
+    glColor after it before a draw or a material query: the spec tracks the
+    current color at once, Mesa waits for the next glColor."""
+    pending, enabled = False, False
+    for n, a in _flat(program):
+        if n == "glEnable" and a[0] == "GL_COLOR_MATERIAL":
+            pending, enabled = True, True
+        elif n == "glDisable" and a[0] == "GL_COLOR_MATERIAL":
+            pending, enabled = False, False
+        elif n == "glColorMaterial" and enabled and a[0] in ("GL_FRONT", "GL_BACK",
+                                                             "GL_FRONT_AND_BACK"):
+            pending = True
+        elif _is_color(n) or n.startswith("glPopAttrib"):
+            pending = False
+        elif pending and (n in ("glBegin", "glCallList", "glCallLists", "glArrayElement")
+                          or _valid_draw(n, a) or n.startswith("glu") or n.startswith("glGetMaterial")
+                          or n.startswith("glMaterial") or n.startswith("glPushAttrib")):
+            return True
+    return pending  # (the final state is compared too)
+
+
 def _pred_list_color_material(program):
     """A list that sets a color inside a compiled primitive, in a program that
     enables GL_COLOR_MATERIAL: the colors never reach the tracked material in
@@ -2153,6 +2207,9 @@ KNOWN = {k.name: k for k in [
     Known("list_material_then_arrays", "a list primitive that sets a material between glBegin "
           "and glEnd, followed in the list by an array draw: after the list Mesa's material is "
           "the one from before", _pred_list_material_then_arrays),
+    Known("color_material_enable", "glEnable(GL_COLOR_MATERIAL) with no glColor after it: "
+          "the tracked properties take the current color at once (GL 2.1 section 2.14.3); Mesa "
+          "keeps the old material until the next glColor", _pred_color_material_enable),
     Known("list_color_material", "colors set inside a compiled primitive with "
           "GL_COLOR_MATERIAL on: Mesa's tracked material never takes them (the spec: each "
           "glColor updates it)", _pred_list_color_material),

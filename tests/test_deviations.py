@@ -395,3 +395,28 @@ def test_quadric_normals_after_geometry_without_in_a_list(backend):
     triangles; the reference sets a normal at the start of the list."""
     _matches_reference(backend, "glu-normals-in-list", _spheres_in_a_list(False),
                        _spheres_in_a_list(True), query=False, size=48)
+
+
+# -- glEnable(GL_COLOR_MATERIAL) and the current color --------------------------
+def _enable_color_material(color_again):
+    def scene(gl, glu):
+        _lit_scene(gl)
+        gl.glColor3f(*((1.0, 1.0, 1.0) if color_again else (0.2, 0.9, 0.3)))
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, [1.0, 0.0, 0.0, 1.0])
+        gl.glEnable(gl.GL_COLOR_MATERIAL)  # GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE
+        if color_again:
+            gl.glColor3f(0.2, 0.9, 0.3)
+        _quad(gl, -0.9, -0.9, 0.9, 0.9)
+        return _material(gl)
+    return scene
+
+
+def test_enabling_color_material_tracks_the_current_color_at_once(backend):
+    """GL 2.1 section 2.14.3: while GL_COLOR_MATERIAL is enabled the tracked
+    properties are the current color, so enabling it takes the color current
+    then (the Red Book's colormat enables it before any glColor).  Mesa 22.3
+    waits for the next glColor that changes the color and draws with the old
+    glMaterial meanwhile; the reference sets the color after the enable."""
+    assert testing.run_mesa(_enable_color_material(False))[:3] == pytest.approx([1.0, 0.0, 0.0])
+    _matches_reference(backend, "enable-color-material", _enable_color_material(False),
+                       _enable_color_material(True))

@@ -267,6 +267,8 @@ KNOWN_EXAMPLES = {
          ("glDrawElements", ("GL_POLYGON", 5, "GL_UNSIGNED_SHORT", ("np", "u2", [5], [0, 1, 2, 3, 4])))])
         + [("glNormal3f", (0, 0, 1)), ("glBegin", ("GL_QUADS",)),
            ("glLightfv", ("GL_LIGHT0", "GL_DIFFUSE", [1, 0, 0, 1])), ("glEnd", ())]],
+    "color_material_enable": [[("glColor3f", (0.2, 0.9, 0.3)), ("glEnable", ("GL_COLOR_MATERIAL",)),
+                               ("glBegin", ("GL_POINTS",)), ("glVertex2f", (0, 0)), ("glEnd", ())]],
     "three_vertex_quads_in_list": [[
         ("glNewList", (1, "GL_COMPILE")), ("glBegin", ("GL_QUADS",)), ("glVertex2f", (0, 0)),
         ("glVertex2f", (0.5, 0)), ("glVertex2f", (0, 0.5)), ("glEnd", ()), ("glEndList", ())]],
