@@ -339,11 +339,15 @@ class ListRecorder:
         self._close_chunk()
         return self.lists.finish_compile(self)
 
-    def _record(self, method, args):
+    def _record(self, method, args, given=None):
+        """Compile ``method(*args)``; in GL_COMPILE_AND_EXECUTE also run it,
+        with the arguments as ``given`` (Mesa's save_* functions call the
+        command with the caller's values, not the GLfloat copies they keep:
+        glClearDepth(0.8) then reads back 0.8, not 0.800000011920929)."""
         self._close_chunk()
         self.items.append((_STATE, method, args))
         if self.execute:
-            getattr(self._target(), method)(*args)
+            getattr(self._target(), method)(*(args if given is None else given))
 
     def __getattr__(self, method):
         if method.startswith("__"):
@@ -352,7 +356,7 @@ class ListRecorder:
             return getattr(self.state, method)
 
         def record(*args):
-            self._record(method, tuple(_stored(a) for a in args))
+            self._record(method, tuple(_stored(a) for a in args), args)
         return record
 
 

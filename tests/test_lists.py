@@ -501,3 +501,26 @@ def test_compiled_primitives_take_the_edge_flag_current_at_the_call(check):
         gl.glCallList(1)
 
     check(scene, 48, 48, off_threshold=0, max_off_fraction=0)
+
+
+def test_compile_and_execute_runs_commands_with_the_callers_values():
+    """Mesa's save_* functions keep GLfloat copies but run the command with the
+    caller's arguments: glClearDepth(0.8) in GL_COMPILE_AND_EXECUTE reads back
+    as 0.8; calling the list later gives the float copy (fuzz seed 60379)."""
+    def fn(gl, glu):
+        gl.glNewList(1, gl.GL_COMPILE_AND_EXECUTE)
+        gl.glClearDepth(0.8)
+        gl.glDepthRange(0.1, 0.7)
+        gl.glEndList()
+        now = (int(gl.glGetIntegerv(gl.GL_DEPTH_CLEAR_VALUE)),
+               [int(v) for v in gl.glGetIntegerv(gl.GL_DEPTH_RANGE)])
+        gl.glClearDepth(1.0)
+        gl.glDepthRange(0.0, 1.0)
+        gl.glCallList(1)
+        later = (int(gl.glGetIntegerv(gl.GL_DEPTH_CLEAR_VALUE)),
+                 [int(v) for v in gl.glGetIntegerv(gl.GL_DEPTH_RANGE)])
+        return now, later
+    expected = testing.run_mesa(fn)
+    assert expected[0] != expected[1]  # the executed values are not the compiled ones
+    for backend in ("egl", "osmesa"):
+        assert testing.run_fixedfunc(fn, backend) == expected
