@@ -28,7 +28,7 @@ import numpy as np
 
 from .capabilities import MAX_LIST_NESTING
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
-from .immediate import ATTRIBUTE_TAGS, EDGE, RECORD, VERTEX, Assembler, emit_element
+from .immediate import ATTRIBUTE_TAGS, EDGE, RECORD, VERTEX, Assembler, emit_element, new_stream
 from .primitives import PRIMITIVE_CLASS
 from .sources import StaticSource
 
@@ -115,7 +115,7 @@ class Chunk:
 
     def _build(self, mgl):
         asm = Assembler()
-        asm.stream[:] = []  # no seeds: unset attributes are left out below
+        del asm.stream[:]  # no seeds: unset attributes are left out below
         tags = self.records[:, 0]
         # Seed each attribute the chunk sets with its first value, so the
         # assembler's forward fill has a value for every vertex.
@@ -130,7 +130,7 @@ class Chunk:
                 seeds.extend((tag,) + _NEUTRAL[tag])
         offset = len(seeds) // RECORD
         asm.stream.extend(seeds)
-        asm.stream.extend(self.records.reshape(-1).tolist())
+        asm.stream.frombytes(self.records.astype(np.float64).tobytes())
         for event in self.events:
             if event[0] == "begin":
                 mode, start = event[1], event[2] + offset
@@ -194,14 +194,14 @@ class ListRecorder:
         self.items = []
         # One stream for the whole recording (the gl vertex calls extend it);
         # chunks are ranges of it.
-        self.stream = []
+        self.stream = new_stream()
         self._open_chunk()
 
     def emitter(self):
         """Where the gl vertex calls put their records while compiling."""
         if not self.execute:
-            return self.stream.extend
-        record, run = self.stream.extend, self.state.asm.stream.extend
+            return self.stream.frombytes
+        record, run = self.stream.frombytes, self.state.asm.stream.frombytes
 
         def both(values):
             record(values)
@@ -498,7 +498,7 @@ class DisplayLists:
         position = 0
         for event in chunk.events:
             at = event[1] if event[0] != "begin" else event[2]
-            asm.stream.extend(records[position:at].reshape(-1).tolist())
+            asm.stream.frombytes(records[position:at].astype(np.float64).tobytes())
             position = at
             if event[0] == "begin":
                 self.target().begin(event[1])
@@ -509,7 +509,7 @@ class DisplayLists:
             else:
                 _, _, face, pname, params = event
                 self.target().material(face, pname, params)
-        asm.stream.extend(records[position:].reshape(-1).tolist())
+        asm.stream.frombytes(records[position:].astype(np.float64).tobytes())
         if replay_alone and asm.mode is None:
             state.renderer.flush(list_draw=True)
 

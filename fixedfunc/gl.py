@@ -72,10 +72,15 @@ def _alias(func, name):
 
 def _matrix16(m, name):
     """16 numbers from a flat or 4x4 sequence, in GL (column-major) order."""
-    try:
-        flat = [float(v) for row in m for v in (row if hasattr(row, "__len__") else (row,))]
-    except TypeError:
-        raise TypeError(f"{name} needs 16 numbers") from None
+    if type(m) in (list, tuple) and not any(hasattr(v, "__len__") and
+                                            not isinstance(v, (str, bytes)) for v in m):
+        flat = _numbers(m, "f")  # PyOpenGL's list handler: a TypeError for a bad element
+    else:
+        import numpy as np
+        try:
+            flat = np.ravel(np.asarray(m, np.float64)).tolist()
+        except (TypeError, ValueError):
+            raise TypeError(f"{name} needs 16 numbers") from None
     if len(flat) != 16:
         raise ValueError(f"{name} needs 16 numbers, got {len(flat)}")
     return flat
@@ -87,14 +92,30 @@ def _matrix16(m, name):
 # scalars all work, and a count other than the function's is a ValueError.
 # The vector calls try a plain unpack first (no cheaper way to read three
 # numbers) and come here only for the other forms.
-def _flat_any(v):
-    """Every number in ``v``, flattened (a ctypes scalar is its value)."""
+def _flat_any(v, code="d"):
+    """Every number in ``v``, flattened (a ctypes scalar is its value); the
+    elements of a list as PyOpenGL's list handler takes them for ``code``."""
     if hasattr(v, "__len__"):
-        if type(v) in (tuple, list) and not any(hasattr(x, "__len__") for x in v):
-            return list(v)
+        if type(v) in (tuple, list) and not any(hasattr(x, "__len__") and
+                                                not isinstance(x, (str, bytes)) for x in v):
+            return _numbers(v, code)
         import numpy as np
         return np.ravel(np.asarray(v)).tolist()
-    return [getattr(v, "value", v)]
+    return [_array_scalar(v, code)]
+
+
+def _array_scalar(v, code):
+    """A scalar given for an array parameter, as PyOpenGL passes it: a number
+    as a one-element array, a ctypes scalar by reference (Mesa reads its
+    bytes as the array's type: GLint 1 given to glMaterialfv is 1e-45)."""
+    import numpy as np
+    if type(v) in (int, float, bool) or isinstance(v, np.number) or \
+            isinstance(v, np.ndarray) and v.ndim == 0 and v.dtype.kind in "iuf":
+        return v
+    if isinstance(v, _ctypes._SimpleCData) and _ctypes.sizeof(v) >= 4 and code in "fi":
+        return _CTYPE[code].from_buffer_copy(bytes(v)[:4]).value
+    raise TypeError(f"No array-type handler for type {type(v).__module__}.{type(v).__name__} "
+                    f"(value: {v!r:.50}) registered")
 
 
 def _flat(v, n):
@@ -111,6 +132,103 @@ def _flat3(v):
         return x, y, z
     except (TypeError, ValueError):
         return _flat(v, 3)
+
+
+# -- scalar arguments, converted as ctypes converts them for PyOpenGL ----------------
+# PyOpenGL passes a number argument to a C parameter through ctypes: an int,
+# a float, a numpy scalar or anything with __float__ (or __index__) for a
+# GLfloat or GLdouble; only __index__ for the integer types, whose values
+# wrap to the type's width; and an instance of the parameter's very ctypes
+# type (a GLfloat for a GLfloat, not a GLdouble).  Anything else is a
+# ctypes.ArgumentError at the call.  An element of a list given for an
+# array parameter goes through the ctypes constructor instead (no instance
+# passes there): a TypeError.
+#
+# The fast check is a ``struct`` pack of the arguments in the C types'
+# formats, one call for all of them: the same conversions, refusing also
+# what ctypes would wrap (out of range integers, GLfloat instances).  Those
+# come to :func:`_scalar_args`, which converts as ctypes does or raises as it
+# does.  Codes: f GLfloat, d GLdouble, i GLint, I GLenum/GLuint/GLbitfield,
+# z GLsizei (a c_uint in PyOpenGL, a signed int in Mesa), h GLshort,
+# H GLushort, b GLbyte, B GLubyte/GLboolean; * an array or other object, as
+# the function takes it.
+import ctypes as _ctypes  # noqa: E402
+import sys as _sys  # noqa: E402
+from struct import Struct as _Struct  # noqa: E402
+from struct import error as _StructError  # noqa: E402
+from struct import pack as _spack  # noqa: E402
+
+from .immediate import pack_record as _rec  # noqa: E402
+
+_CTYPE = {"f": _ctypes.c_float, "d": _ctypes.c_double, "i": _ctypes.c_int,
+          "I": _ctypes.c_uint, "z": _ctypes.c_uint, "h": _ctypes.c_short,
+          "H": _ctypes.c_ushort, "b": _ctypes.c_byte, "B": _ctypes.c_ubyte}
+_FORMAT = {"f": "f", "d": "d", "i": "i", "I": "I", "z": "i", "h": "h", "H": "H", "b": "b",
+           "B": "B"}
+# PyOpenGL's suffix letters -> codes (glColor3ub: B).
+_SUFFIX = {"f": "f", "d": "d", "i": "i", "s": "h", "b": "b", "ub": "B", "us": "H", "ui": "I"}
+# (numpy raises TypeError itself for a float array given as an integer)
+_BAD = (_StructError, OverflowError, TypeError)
+
+
+def _packer(codes):
+    """struct pack that checks scalars of these codes (see above)."""
+    return _Struct("".join(_FORMAT[c] for c in codes)).pack
+
+
+def _scalar(value, code, position):
+    """One scalar as ctypes passes it to a parameter of type ``code``."""
+    ctype = _CTYPE[code]
+    if isinstance(value, ctype):
+        value = value.value
+    else:
+        try:
+            value = ctype(value).value
+        except Exception:  # noqa: BLE001  ctypes' from_param refuses it, whatever the reason
+            raise _ctypes.ArgumentError(f"argument {position}: TypeError: wrong type") from None
+    if code == "z" and value >= 0x80000000:
+        value -= 1 << 32  # GLsizei is signed in Mesa
+    return value
+
+
+def _scalar_args(codes, values, first=1):
+    """The arguments as the C function receives them, or ctypes.ArgumentError."""
+    return [_scalar(v, c, first + i) for i, (c, v) in enumerate(zip(codes, values))]
+
+
+def _numbers(values, code):
+    """A list argument's elements as PyOpenGL's list handler converts them
+    (one struct pack checks them all; a TypeError for a bad one)."""
+    try:
+        _spack(f"{len(values)}{_FORMAT[code]}", *values)
+        return list(values)
+    except _BAD:
+        return [_element(v, code) for v in values]
+
+
+def _element(value, code):
+    """One element of a list argument, as PyOpenGL's list handler converts it."""
+    return _CTYPE[code](value).value  # a TypeError as PyOpenGL's otherwise
+
+
+def _suffix_code(name):
+    """The argument code of a vertex-style function from its name (glColor3ubv: B)."""
+    name = name[:-1] if name.endswith("v") else name
+    return _SUFFIX.get(name[-2:]) or _SUFFIX.get(name[-1:], "d")
+
+
+def _reals(values):
+    """The slow path of the vertex calls: their scalar arguments converted as
+    ctypes converts them for the calling function (glVertex3f, glVertex3d...:
+    its name says the type), or ctypes.ArgumentError."""
+    return _scalar_args(_suffix_code(_sys._getframe(1).f_code.co_name) * len(values), values)
+
+
+def _elements(values):
+    """The slow path of the vertex vector calls: the elements converted as
+    PyOpenGL's list handler converts them, or its TypeError."""
+    code = _suffix_code(_sys._getframe(1).f_code.co_name)
+    return [_element(v, code) for v in values]
 
 
 # -- errors, raised the way PyOpenGL raises them ------------------------------
@@ -177,16 +295,33 @@ def glEnd():
         _check(glEnd, ())
 
 
+# Each call packs its record with one struct call (immediate.pack_record),
+# which is also the argument check: a value ctypes would refuse, or one it
+# would convert differently (a GLfloat instance, an integer out of range),
+# fails there before anything is stored and takes the slow path, _reals for
+# scalars (ctypes.ArgumentError, as PyOpenGL) and _elements for the elements
+# of a vector (TypeError, as PyOpenGL's list handler).  Plain numbers pay
+# nothing for it: packing the record is cheaper than the conversion the
+# batch build made of a list of Python floats.
 def glVertex2f(x, y):
-    _emit((0.0, x, y, 0.0, 1.0))
+    try:
+        _emit(_rec(0.0, x, y, 0.0, 1.0))
+    except _BAD:
+        _emit(_rec(0.0, *_reals((x, y)), 0.0, 1.0))
 
 
 def glVertex3f(x, y, z):
-    _emit((0.0, x, y, z, 1.0))
+    try:
+        _emit(_rec(0.0, x, y, z, 1.0))
+    except _BAD:
+        _emit(_rec(0.0, *_reals((x, y, z)), 1.0))
 
 
 def glVertex4f(x, y, z, w):
-    _emit((0.0, x, y, z, w))
+    try:
+        _emit(_rec(0.0, x, y, z, w))
+    except _BAD:
+        _emit(_rec(0.0, *_reals((x, y, z, w))))
 
 
 def glVertex2fv(v):
@@ -194,7 +329,10 @@ def glVertex2fv(v):
         x, y = v
     except (TypeError, ValueError):
         x, y = _flat(v, 2)
-    _emit((0.0, x, y, 0.0, 1.0))
+    try:
+        _emit(_rec(0.0, x, y, 0.0, 1.0))
+    except _BAD:
+        _emit(_rec(0.0, *_elements((x, y)), 0.0, 1.0))
 
 
 def glVertex3fv(v):
@@ -202,7 +340,10 @@ def glVertex3fv(v):
         x, y, z = v
     except (TypeError, ValueError):
         x, y, z = _flat(v, 3)
-    _emit((0.0, x, y, z, 1.0))
+    try:
+        _emit(_rec(0.0, x, y, z, 1.0))
+    except _BAD:
+        _emit(_rec(0.0, *_elements((x, y, z)), 1.0))
 
 
 def glVertex4fv(v):
@@ -210,11 +351,17 @@ def glVertex4fv(v):
         x, y, z, w = v
     except (TypeError, ValueError):
         x, y, z, w = _flat(v, 4)
-    _emit((0.0, x, y, z, w))
+    try:
+        _emit(_rec(0.0, x, y, z, w))
+    except _BAD:
+        _emit(_rec(0.0, *_elements((x, y, z, w))))
 
 
 def glNormal3f(nx, ny, nz):
-    _emit((2.0, nx, ny, nz, 0.0))
+    try:
+        _emit(_rec(2.0, nx, ny, nz, 0.0))
+    except _BAD:
+        _emit(_rec(2.0, *_reals((nx, ny, nz)), 0.0))
 
 
 def glNormal3fv(v):
@@ -222,7 +369,10 @@ def glNormal3fv(v):
         x, y, z = v
     except (TypeError, ValueError):
         x, y, z = _flat(v, 3)
-    _emit((2.0, x, y, z, 0.0))
+    try:
+        _emit(_rec(2.0, x, y, z, 0.0))
+    except _BAD:
+        _emit(_rec(2.0, *_elements((x, y, z)), 0.0))
 
 
 # Integer normals and colors are normalized with Mesa's conversions
@@ -245,38 +395,54 @@ def _int_to_float(i):
     return float(_f32(2.0 * float(_f32(i)) + 1.0)) * _INT_SCALE
 
 
+def _integers(codes):
+    """(pack, unpack) of ``codes``: unpack(pack(*values)) are the checked values
+    as Python ints, fit for the arithmetic of the conversions below."""
+    packer = _Struct("".join(_FORMAT[c] for c in codes))
+    return packer.pack, packer.unpack
+
+
+(_p_bbb, _u_bbb), (_p_hhh, _u_hhh), (_p_iii, _u_iii) = map(_integers, ("bbb", "hhh", "iii"))
+
+
 def glNormal3b(nx, ny, nz):
-    _emit((2.0, (2 * nx + 1) * _SIGNED_BYTE_SCALE, (2 * ny + 1) * _SIGNED_BYTE_SCALE,
-           (2 * nz + 1) * _SIGNED_BYTE_SCALE, 0.0))
-
-
-def glNormal3bv(v):
-    glNormal3b(*_flat3(v))
+    try:
+        nx, ny, nz = _u_bbb(_p_bbb(nx, ny, nz))
+    except _BAD:
+        nx, ny, nz = _reals((nx, ny, nz))
+    _emit(_rec(2.0, (2 * nx + 1) * _SIGNED_BYTE_SCALE, (2 * ny + 1) * _SIGNED_BYTE_SCALE,
+               (2 * nz + 1) * _SIGNED_BYTE_SCALE, 0.0))
 
 
 def glNormal3s(nx, ny, nz):
-    _emit((2.0, (2 * nx + 1) * _SHORT_SCALE, (2 * ny + 1) * _SHORT_SCALE,
-           (2 * nz + 1) * _SHORT_SCALE, 0.0))
-
-
-def glNormal3sv(v):
-    glNormal3s(*_flat3(v))
+    try:
+        nx, ny, nz = _u_hhh(_p_hhh(nx, ny, nz))
+    except _BAD:
+        nx, ny, nz = _reals((nx, ny, nz))
+    _emit(_rec(2.0, (2 * nx + 1) * _SHORT_SCALE, (2 * ny + 1) * _SHORT_SCALE,
+               (2 * nz + 1) * _SHORT_SCALE, 0.0))
 
 
 def glNormal3i(nx, ny, nz):
-    _emit((2.0, _int_to_float(nx), _int_to_float(ny), _int_to_float(nz), 0.0))
-
-
-def glNormal3iv(v):
-    glNormal3i(*_flat3(v))
+    try:
+        nx, ny, nz = _u_iii(_p_iii(nx, ny, nz))
+    except _BAD:
+        nx, ny, nz = _reals((nx, ny, nz))
+    _emit(_rec(2.0, _int_to_float(nx), _int_to_float(ny), _int_to_float(nz), 0.0))
 
 
 def glColor3f(red, green, blue):
-    _emit((1.0, red, green, blue, 1.0))
+    try:
+        _emit(_rec(1.0, red, green, blue, 1.0))
+    except _BAD:
+        _emit(_rec(1.0, *_reals((red, green, blue)), 1.0))
 
 
 def glColor4f(red, green, blue, alpha):
-    _emit((1.0, red, green, blue, alpha))
+    try:
+        _emit(_rec(1.0, red, green, blue, alpha))
+    except _BAD:
+        _emit(_rec(1.0, *_reals((red, green, blue, alpha))))
 
 
 def glColor3fv(v):
@@ -284,7 +450,10 @@ def glColor3fv(v):
         r, g, b = v
     except (TypeError, ValueError):
         r, g, b = _flat(v, 3)
-    _emit((1.0, r, g, b, 1.0))
+    try:
+        _emit(_rec(1.0, r, g, b, 1.0))
+    except _BAD:
+        _emit(_rec(1.0, *_elements((r, g, b)), 1.0))
 
 
 def glColor4fv(v):
@@ -292,78 +461,112 @@ def glColor4fv(v):
         r, g, b, a = v
     except (TypeError, ValueError):
         r, g, b, a = _flat(v, 4)
-    _emit((1.0, r, g, b, a))
+    try:
+        _emit(_rec(1.0, r, g, b, a))
+    except _BAD:
+        _emit(_rec(1.0, *_elements((r, g, b, a))))
+
+
+(_p_ub3, _u_ub3), (_p_ub4, _u_ub4) = _integers("BBB"), _integers("BBBB")
 
 
 def glColor3ub(red, green, blue):
-    _emit((1.0, red / 255.0, green / 255.0, blue / 255.0, 1.0))
+    try:
+        red, green, blue = _u_ub3(_p_ub3(red, green, blue))
+    except _BAD:
+        red, green, blue = _reals((red, green, blue))
+    _emit(_rec(1.0, red / 255.0, green / 255.0, blue / 255.0, 1.0))
 
 
 def glColor4ub(red, green, blue, alpha):
-    _emit((1.0, red / 255.0, green / 255.0, blue / 255.0, alpha / 255.0))
-
-
-def glColor3ubv(v):
     try:
-        r, g, b = v
-    except (TypeError, ValueError):
-        r, g, b = _flat(v, 3)
-    _emit((1.0, r / 255.0, g / 255.0, b / 255.0, 1.0))
+        red, green, blue, alpha = _u_ub4(_p_ub4(red, green, blue, alpha))
+    except _BAD:
+        red, green, blue, alpha = _reals((red, green, blue, alpha))
+    _emit(_rec(1.0, red / 255.0, green / 255.0, blue / 255.0, alpha / 255.0))
 
 
-def glColor4ubv(v):
-    try:
-        r, g, b, a = v
-    except (TypeError, ValueError):
-        r, g, b, a = _flat(v, 4)
-    _emit((1.0, r / 255.0, g / 255.0, b / 255.0, a / 255.0))
-
-
-def _color_normalized(unsigned, signed):
+def _color_normalized(unsigned, signed, unsigned_code, signed_code):
     """glColor for one integer type, from its two conversions."""
+    (p_u3, u_u3), (p_u4, u_u4) = _integers(unsigned_code * 3), _integers(unsigned_code * 4)
+    (p_s3, u_s3), (p_s4, u_s4) = _integers(signed_code * 3), _integers(signed_code * 4)
+
     def unsigned3(red, green, blue):
-        _emit((1.0, unsigned(red), unsigned(green), unsigned(blue), 1.0))
+        try:
+            red, green, blue = u_u3(p_u3(red, green, blue))
+        except _BAD:
+            red, green, blue = _reals((red, green, blue))
+        _emit(_rec(1.0, unsigned(red), unsigned(green), unsigned(blue), 1.0))
 
     def unsigned4(red, green, blue, alpha):
-        _emit((1.0, unsigned(red), unsigned(green), unsigned(blue), unsigned(alpha)))
+        try:
+            red, green, blue, alpha = u_u4(p_u4(red, green, blue, alpha))
+        except _BAD:
+            red, green, blue, alpha = _reals((red, green, blue, alpha))
+        _emit(_rec(1.0, unsigned(red), unsigned(green), unsigned(blue), unsigned(alpha)))
 
     def signed3(red, green, blue):
-        _emit((1.0, signed(red), signed(green), signed(blue), 1.0))
+        try:
+            red, green, blue = u_s3(p_s3(red, green, blue))
+        except _BAD:
+            red, green, blue = _reals((red, green, blue))
+        _emit(_rec(1.0, signed(red), signed(green), signed(blue), 1.0))
 
     def signed4(red, green, blue, alpha):
-        _emit((1.0, signed(red), signed(green), signed(blue), signed(alpha)))
+        try:
+            red, green, blue, alpha = u_s4(p_s4(red, green, blue, alpha))
+        except _BAD:
+            red, green, blue, alpha = _reals((red, green, blue, alpha))
+        _emit(_rec(1.0, signed(red), signed(green), signed(blue), signed(alpha)))
 
     return unsigned3, unsigned4, signed3, signed4
 
 
 glColor3us, glColor4us, glColor3s, glColor4s = _color_normalized(
-    lambda c: c * _SHORT_SCALE, lambda c: (2 * c + 1) * _SHORT_SCALE)
+    lambda c: c * _SHORT_SCALE, lambda c: (2 * c + 1) * _SHORT_SCALE, "H", "h")
 glColor3ui, glColor4ui, glColor3i, glColor4i = _color_normalized(
-    lambda c: c * _INT_SCALE, _int_to_float)
-glColor3b, glColor4b = _color_normalized(None, lambda c: (2 * c + 1) * _SIGNED_BYTE_SCALE)[2:]
+    lambda c: c * _INT_SCALE, _int_to_float, "I", "i")
+glColor3b, glColor4b = _color_normalized(
+    None, lambda c: (2 * c + 1) * _SIGNED_BYTE_SCALE, "B", "b")[2:]
 
 
 def _vector_form(func, n, name):
-    """glXxxNtv(v) in terms of glXxxNt(*v[:n])."""
+    """glXxxNtv(v) in terms of glXxxNt(*v[:n]), its elements converted as
+    PyOpenGL's list handler converts them (a TypeError for a bad one)."""
+    code = _suffix_code(name)
+
     def vector(v):
-        func(*(v if type(v) in (tuple, list) and len(v) == n else _flat(v, n)))
+        values = v if type(v) in (tuple, list) and len(v) == n else _flat(v, n)
+        func(*[_element(x, code) for x in values])
     return _alias(vector, name)
 
 
 def glTexCoord1f(s):
-    _emit((3.0, s, 0.0, 0.0, 1.0))
+    try:
+        _emit(_rec(3.0, s, 0.0, 0.0, 1.0))
+    except _BAD:
+        _emit(_rec(3.0, *_reals((s,)), 0.0, 0.0, 1.0))
 
 
 def glTexCoord2f(s, t):
-    _emit((3.0, s, t, 0.0, 1.0))
+    try:
+        _emit(_rec(3.0, s, t, 0.0, 1.0))
+    except _BAD:
+        _emit(_rec(3.0, *_reals((s, t)), 0.0, 1.0))
 
 
 def glTexCoord3f(s, t, r):
-    _emit((3.0, s, t, r, 1.0))
+    try:
+        _emit(_rec(3.0, s, t, r, 1.0))
+    except _BAD:
+        _emit(_rec(3.0, *_reals((s, t, r)), 1.0))
 
 
 def glTexCoord4f(s, t, r, q):
-    _emit((3.0, s, t, r, q))
+    try:
+        _emit(_rec(3.0, s, t, r, q))
+    except _BAD:
+        _emit(_rec(3.0, *_reals((s, t, r, q))))
 
 
 def glTexCoord1fv(v):
@@ -371,7 +574,10 @@ def glTexCoord1fv(v):
         s, = v
     except (TypeError, ValueError):
         s, = _flat(v, 1)
-    _emit((3.0, s, 0.0, 0.0, 1.0))
+    try:
+        _emit(_rec(3.0, s, 0.0, 0.0, 1.0))
+    except _BAD:
+        _emit(_rec(3.0, *_elements((s,)), 0.0, 0.0, 1.0))
 
 
 def glTexCoord2fv(v):
@@ -379,7 +585,10 @@ def glTexCoord2fv(v):
         s, t = v
     except (TypeError, ValueError):
         s, t = _flat(v, 2)
-    _emit((3.0, s, t, 0.0, 1.0))
+    try:
+        _emit(_rec(3.0, s, t, 0.0, 1.0))
+    except _BAD:
+        _emit(_rec(3.0, *_elements((s, t)), 0.0, 1.0))
 
 
 def glTexCoord3fv(v):
@@ -387,7 +596,10 @@ def glTexCoord3fv(v):
         s, t, r = v
     except (TypeError, ValueError):
         s, t, r = _flat(v, 3)
-    _emit((3.0, s, t, r, 1.0))
+    try:
+        _emit(_rec(3.0, s, t, r, 1.0))
+    except _BAD:
+        _emit(_rec(3.0, *_elements((s, t, r)), 1.0))
 
 
 def glTexCoord4fv(v):
@@ -395,36 +607,82 @@ def glTexCoord4fv(v):
         s, t, r, q = v
     except (TypeError, ValueError):
         s, t, r, q = _flat(v, 4)
-    _emit((3.0, s, t, r, q))
+    try:
+        _emit(_rec(3.0, s, t, r, q))
+    except _BAD:
+        _emit(_rec(3.0, *_elements((s, t, r, q))))
+
+
+def _integer_forms(base, tag, n, fill, t):
+    """glVertexNi/s and glTexCoordNi/s (and their v forms): the integers
+    checked as integers of their type, then stored like the float form."""
+    names = "xyzw"[:n] if base == "glVertex" else "strq"[:n]
+    args = ", ".join(names)
+    record = ", ".join((repr(tag),) + tuple(names) + tuple(repr(f) for f in fill))
+    source = (
+        f"def _make(_check):\n"
+        f"    def {base}{n}{t}({args}):\n"
+        f"        try:\n"
+        f"            _check({args})\n"
+        f"        except _BAD:\n"
+        f"            {args}, = _reals(({args},))\n"
+        f"        _emit(_rec({record}))\n"
+        f"    def {base}{n}{t}v(v):\n"
+        f"        try:\n"
+        f"            {args}, = v\n"
+        f"        except (TypeError, ValueError):\n"
+        f"            {args}, = _flat(v, {n})\n"
+        f"        try:\n"
+        f"            _check({args})\n"
+        f"        except _BAD:\n"
+        f"            {args}, = _elements(({args},))\n"
+        f"        _emit(_rec({record}))\n"
+        f"    return {base}{n}{t}, {base}{n}{t}v\n")
+    scope = {}
+    exec(compile(source, f"<{base}{n}{t}>", "exec"), globals(), scope)  # noqa: S102
+    return scope["_make"](_packer(_SUFFIX[t] * n))
 
 
 def _register_variants():
     g = globals()
-    # Plain numeric types need no conversion: d, i and s are the f function.
-    for base in ("glVertex2", "glVertex3", "glVertex4", "glTexCoord1", "glTexCoord2",
-                 "glTexCoord3", "glTexCoord4"):
-        for t in ("d", "i", "s"):
-            g[base + t] = _alias(g[base + "f"], base + t)
-            g[base + t + "v"] = _alias(g[base + "fv"], base + t + "v")
+    # The d forms are the f functions (the record is doubles either way;
+    # only the slow path, by the name, tells a GLfloat from a GLdouble).
+    for base, tag in (("glVertex", 0.0), ("glTexCoord", 3.0)):
+        for n in ((2, 3, 4) if base == "glVertex" else (1, 2, 3, 4)):
+            g[f"{base}{n}d"] = _alias(g[f"{base}{n}f"], f"{base}{n}d")
+            g[f"{base}{n}dv"] = _alias(g[f"{base}{n}fv"], f"{base}{n}dv")
+            fill = (0.0, 0.0, 0.0, 1.0)[n:] if base == "glTexCoord" else (0.0, 1.0)[n - 2:]
+            for t in ("i", "s"):
+                g[f"{base}{n}{t}"], g[f"{base}{n}{t}v"] = _integer_forms(base, tag, n, fill, t)
     g["glNormal3d"] = _alias(glNormal3f, "glNormal3d")
     g["glNormal3dv"] = _alias(glNormal3fv, "glNormal3dv")
+    for t in ("b", "s", "i"):
+        g[f"glNormal3{t}"] = _alias(g[f"glNormal3{t}"], f"glNormal3{t}")
+        g[f"glNormal3{t}v"] = _vector_form(g[f"glNormal3{t}"], 3, f"glNormal3{t}v")
     for n in (3, 4):
         g[f"glColor{n}d"] = _alias(g[f"glColor{n}f"], f"glColor{n}d")
         g[f"glColor{n}dv"] = _alias(g[f"glColor{n}fv"], f"glColor{n}dv")
         for t in ("b", "s", "us", "i", "ui"):
             g[f"glColor{n}{t}"] = _alias(g[f"glColor{n}{t}"], f"glColor{n}{t}")
             g[f"glColor{n}{t}v"] = _vector_form(g[f"glColor{n}{t}"], n, f"glColor{n}{t}v")
+        g[f"glColor{n}ubv"] = _vector_form(g[f"glColor{n}ub"], n, f"glColor{n}ubv")
 
 
 _register_variants()
+_check_boolean = _packer("B")
 
 
 def glEdgeFlag(flag):
-    _emit((4.0, 1.0 if flag else 0.0, 0.0, 0.0, 0.0))
+    try:
+        _check_boolean(flag)
+    except _BAD:
+        flag = _scalar(flag, "B", 1)
+    _emit(_rec(4.0, 1.0 if flag else 0.0, 0.0, 0.0, 0.0))
 
 
 def glEdgeFlagv(flag):
-    _emit((4.0, 1.0 if flag[0] else 0.0, 0.0, 0.0, 0.0))
+    flag = _element(_flat(flag, 1)[0], "B")
+    _emit(_rec(4.0, 1.0 if flag else 0.0, 0.0, 0.0, 0.0))
 
 
 def glShadeModel(mode):
@@ -510,15 +768,15 @@ def _ints(params, colors, pname):
     return [float(v) for v in params]
 
 
-def _seq(params):
+def _seq(params, code="f"):
     """A glLight/glLightModel/glMaterial vector as Mesa receives it through
     PyOpenGL: flattened, and at least four values.  PyOpenGL passes a short
     array as it is and Mesa reads four values for a color or a position; the
     memory after a small array reads zero there (GL_DIFFUSE given three
     values stores alpha 0), so fixedfunc pads with zeros."""
     if type(params) in (tuple, list) and len(params) >= 4:
-        return params
-    values = _flat_any(params)
+        return _numbers(params, code)
+    values = _flat_any(params, code)
     return values + [0] * (4 - len(values)) if len(values) < 4 else values
 
 
@@ -535,7 +793,7 @@ def glLightfv(light, pname, params):
 
 
 def glLightiv(light, pname, params):
-    _s.light(light, pname, _ints(_seq(params), _LIGHT_COLOR_PNAMES, pname))
+    _s.light(light, pname, _ints(_seq(params, "i"), _LIGHT_COLOR_PNAMES, pname))
 
 
 def glLightModelf(pname, param):
@@ -551,7 +809,7 @@ def glLightModelfv(pname, params):
 
 
 def glLightModeliv(pname, params):
-    _s.light_model(pname, _ints(_seq(params), (GL_LIGHT_MODEL_AMBIENT,), pname))
+    _s.light_model(pname, _ints(_seq(params, "i"), (GL_LIGHT_MODEL_AMBIENT,), pname))
 
 
 def glMaterialf(face, pname, param):
@@ -567,7 +825,7 @@ def glMaterialfv(face, pname, params):
 
 
 def glMaterialiv(face, pname, params):
-    _s.material(face, pname, _ints(_seq(params), _MATERIAL_COLOR_PNAMES, pname))
+    _s.material(face, pname, _ints(_seq(params, "i"), _MATERIAL_COLOR_PNAMES, pname))
 
 
 def glColorMaterial(face, mode):
@@ -904,10 +1162,10 @@ def glRectf(x1, y1, x2, y2):
     if isinstance(_s, _ListRecorder) and _s.chunk.open is not None:
         return _s._compile_error(GL_INVALID_OPERATION)  # Mesa's list reports it when run
     _begin(GL_QUADS)
-    _emit((0.0, x1, y1, 0.0, 1.0))
-    _emit((0.0, x2, y1, 0.0, 1.0))
-    _emit((0.0, x2, y2, 0.0, 1.0))
-    _emit((0.0, x1, y2, 0.0, 1.0))
+    _emit(_rec(0.0, x1, y1, 0.0, 1.0))
+    _emit(_rec(0.0, x2, y1, 0.0, 1.0))
+    _emit(_rec(0.0, x2, y2, 0.0, 1.0))
+    _emit(_rec(0.0, x1, y2, 0.0, 1.0))
     _end()
 
 
@@ -990,8 +1248,59 @@ _UNCHECKED = _re.compile(r"gl(Vertex[234]|Normal3|Color[34]|TexCoord[1-4])[a-z]*
 _ALWAYS_CHECKED = ("glCallList", "glCallLists", "glEndList")
 
 
-def _checked(func, always):
-    """``func`` with PyOpenGL's check after it, under the same signature.
+# The C parameter types of the checked functions (codes as for _scalar_args),
+# those of PyOpenGL's raw functions (OpenGL.raw.GL.VERSION.*, argtypes; GLsizei,
+# a c_uint there, written z): tests/test_pyopengl_surface.py compares them.
+_SIGNATURES_BY_CODE = {code: names.split() for code, names in {
+    "B": "glDepthMask glIndexub",
+    "I": "glCallList glClear glCullFace glDepthFunc glDisable glDisableClientState glEnable "
+         "glEnableClientState glFrontFace glGetString glIndexMask glIsEnabled glIsList "
+         "glListBase glMatrixMode glPushAttrib glPushClientAttrib glShadeModel",
+    "d": "glClearDepth glIndexd",
+    "f": "glClearIndex glIndexf glLineWidth glPointSize",
+    "h": "glIndexs",
+    "i": "glArrayElement glClearStencil glIndexi",
+    "z": "glGenLists",
+    "I*": "glGetBooleanv glGetDoublev glGetFloatv glGetIntegerv glLightModelfv glLightModeliv",
+    "II": "glBlendFunc glColorMaterial glHint glNewList glPolygonMode",
+    "If": "glLightModelf glPixelStoref",
+    "Ii": "glLightModeli glPixelStorei",
+    "Iz": "glDeleteLists",
+    "dd": "glDepthRange glRasterPos2d glWindowPos2d",
+    "ff": "glRasterPos2f glWindowPos2f",
+    "hh": "glRasterPos2s glWindowPos2s",
+    "ii": "glRasterPos2i glWindowPos2i",
+    "II*": "glGetLightfv glGetLightiv glGetMaterialfv glGetMaterialiv glLightfv glLightiv "
+           "glMaterialfv glMaterialiv",
+    "IIf": "glLightf glMaterialf",
+    "IIi": "glLighti glMateriali",
+    "Iiz": "glDrawArrays",
+    "Iz*": "glInterleavedArrays glNormalPointer",
+    "ddd": "glRasterPos3d glScaled glTranslated glWindowPos3d",
+    "fff": "glRasterPos3f glScalef glTranslatef glWindowPos3f",
+    "hhh": "glRasterPos3s glWindowPos3s",
+    "iii": "glRasterPos3i glWindowPos3i",
+    "BBBB": "glColorMask",
+    "I**z": "glMultiDrawArrays",
+    "IzI*": "glDrawElements",
+    "dddd": "glRasterPos4d glRectd glRotated",
+    "ffff": "glClearColor glRasterPos4f glRectf glRotatef",
+    "hhhh": "glRasterPos4s glRects",
+    "iIz*": "glColorPointer glTexCoordPointer glVertexPointer",
+    "iiii": "glRasterPos4i glRecti",
+    "iizz": "glViewport",
+    "dddddd": "glFrustum glOrtho",
+    "iizzII*": "glReadPixels",
+    "zzffff*": "glBitmap",
+}.items()}
+_SIGNATURES = {name: code for code, names in _SIGNATURES_BY_CODE.items() for name in names}
+del _SIGNATURES_BY_CODE
+
+
+def _checked(func, always, codes="", check=True):
+    """``func`` with PyOpenGL's check after it, under the same signature, its
+    scalar arguments (``codes``, see :data:`_SIGNATURES`) converted first as
+    ctypes converts them: the function gets what Mesa's C function gets.
 
     Generated with the parameters spelled out, because packing ``*args``
     costs about as much as glTranslatef itself.
@@ -1000,26 +1309,43 @@ def _checked(func, always):
     import inspect
 
     params = list(inspect.signature(func).parameters.values())
+    convert = ""
     if all(p.kind == p.POSITIONAL_OR_KEYWORD for p in params):
         signature = ", ".join(p.name if p.default is p.empty else f"{p.name}=_d[{i}]"
                               for i, p in enumerate(params))
         args = "".join(f"{p.name}, " for p in params)
         call, packed = args, f"({args})"
+        scalars = [(i, p.name, c) for i, (p, c) in enumerate(zip(params, codes)) if c != "*"]
+        if scalars:
+            names = "".join(f"{n}, " for _, n, _ in scalars)
+            targets = "".join(f"_{i}, " for i, _, _ in scalars)
+            slow = "".join(f"_scalar({n}, {c!r}, {i + 1}), " for i, n, c in scalars)
+            convert = (f"        try:\n"
+                       f"            {targets}= _unpack(_pack({names}))\n"
+                       f"        except _BAD:\n"
+                       f"            {targets}= {slow}\n")
+            converted = {i for i, _, _ in scalars}
+            call = "".join(f"_{i}, " if i in converted else f"{p.name}, "
+                           for i, p in enumerate(params))
     else:
         signature, call, packed = "*args", "*args", "args"
     name = func.__name__
     test = "" if always else "if _pending:\n            "
-    source = (f"def _make(_func, _d):\n"
+    checking = f"        {test}_check({name}, {packed}, result)\n" if check else ""
+    source = (f"def _make(_func, _d, _pack, _unpack):\n"
               f"    def {name}({signature}):\n"
+              f"{convert}"
               f"        result = _func({call})\n"
-              f"        {test}_check({name}, {packed}, result)\n"
+              f"{checking}"
               f"        return result\n"
               f"    return {name}\n")
     scope = {}
     # The module's globals, so that _pending and _check are read at each call.
     exec(compile(source, f"<checked {name}>", "exec"), globals(), scope)  # noqa: S102
     defaults = [p.default for p in params]
-    return functools.wraps(func)(scope["_make"](func, defaults))
+    scalar_format = _Struct("".join(_FORMAT[c] for c in codes if c != "*"))
+    return functools.wraps(func)(scope["_make"](func, defaults, scalar_format.pack,
+                                                scalar_format.unpack))
 
 
 def _install_checks():
@@ -1030,7 +1356,7 @@ def _install_checks():
             continue
         plain[name] = value
         if not _UNCHECKED.match(name):
-            g[name] = _checked(value, name in _ALWAYS_CHECKED)
+            g[name] = _checked(value, name in _ALWAYS_CHECKED, _SIGNATURES.get(name, ""))
     plain.update(glBegin=_begin, glEnd=_end)
     return _types.SimpleNamespace(**_CONSTANTS, **plain)
 
@@ -1045,21 +1371,27 @@ _unchecked = _install_checks()
 # functions (the vertex ones are never checked), and the plain aliases are
 # the very same function objects, glLight is glLightfv.
 def glVertex(*args):
-    """glVertex(x, y[, z[, w]]) or glVertex(v): glVertex2/3/4 by the count."""
+    """glVertex(x, y[, z[, w]]) or glVertex(v): glVertex2/3/4d by the count
+    (with v's values as the arguments, so a bad one is an ArgumentError, as
+    in PyOpenGL)."""
     if len(args) == 1:
         args = args[0]
     n = len(args)
     if n == 3:
         x, y, z = args
-        _emit((0.0, x, y, z, 1.0))
+        record = (0.0, x, y, z, 1.0)
     elif n == 2:
         x, y = args
-        _emit((0.0, x, y, 0.0, 1.0))
+        record = (0.0, x, y, 0.0, 1.0)
     elif n == 4:
         x, y, z, w = args
-        _emit((0.0, x, y, z, w))
+        record = (0.0, x, y, z, w)
     else:
         raise KeyError(n)  # PyOpenGL's lookup in its table of 2, 3 and 4
+    try:
+        _emit(_rec(*record))
+    except _BAD:
+        _emit(_rec(*(record[:1] + tuple(_reals(args)) + record[1 + n:])))
 
 
 def glColor(*args):
@@ -1070,18 +1402,19 @@ def glColor(*args):
         v = args[0]
         if type(v) not in (tuple, list) or len(v) not in (3, 4):
             v = _flat_any(v)
-        if len(v) == 3:
-            r, g, b = v
-            _emit((1.0, r, g, b, 1.0))
-        elif len(v) == 4:
-            r, g, b, a = v
-            _emit((1.0, r, g, b, a))
-        else:
+        if len(v) not in (3, 4):
             raise KeyError(len(v))
-    elif n == 3:
-        _emit((1.0, args[0], args[1], args[2], 1.0))
-    elif n == 4:
-        _emit((1.0, args[0], args[1], args[2], args[3]))
+        try:
+            _emit(_rec(1.0, *v, 1.0) if len(v) == 3 else _rec(1.0, *v))
+        except _BAD:
+            values = _elements(v)
+            _emit(_rec(1.0, *values, 1.0) if len(v) == 3 else _rec(1.0, *values))
+    elif n == 3 or n == 4:
+        try:
+            _emit(_rec(1.0, *args, 1.0) if n == 3 else _rec(1.0, *args))
+        except _BAD:
+            values = _reals(args)
+            _emit(_rec(1.0, *values, 1.0) if n == 3 else _rec(1.0, *values))
     elif n == 2:
         # PyOpenGL dispatches two numbers to a glColor2d GL does not have.
         raise AttributeError("glColor takes 3 or 4 values: GL has no glColor2d")
@@ -1113,3 +1446,25 @@ __all__ = sorted(set(list(_CONSTANTS) + _PYTYPES + ["GLError", "GLerror", "Error
     _n for _n, _v in list(globals().items())
     if _n.startswith(("gl", "GL")) and callable(_v) and not _n.startswith("GL_")]))
 from .raster import *  # noqa: E402,F401,F403  glRasterPos*, glWindowPos*, glBitmap, glPixelStore* (raster.py adds them to __all__)
+from . import raster as _raster  # noqa: E402
+
+
+def _convert_raster_arguments():
+    """raster.py's functions (checked there) with their scalars converted as here."""
+    g = globals()
+    for name in _raster.__all__:
+        if _SIGNATURES.get(name, "").strip("*"):
+            g[name] = _checked(getattr(_raster, name), False, _SIGNATURES[name], check=False)
+
+
+_convert_raster_arguments()
+
+
+def _register_unnamed_caps():
+    """glGet of GL_CLIP_PLANE6 and 7, which the query table (by name) lacks."""
+    from . import queries
+    from .capabilities import UNNAMED_CAPS
+    queries.register({cap: ("b", lambda s, cap=cap: (s.caps[cap],)) for cap in UNNAMED_CAPS})
+
+
+_register_unnamed_caps()

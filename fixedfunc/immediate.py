@@ -1,23 +1,37 @@
 """The immediate-mode vertex assembler: glBegin/glVertex/glEnd into batches.
 
 The hot path is Python function calls, so each call does the least possible:
-every glVertex*, glColor*, glNormal* and glTexCoord* extends one flat list,
-the *command stream*, with a five-float record ``(tag, a, b, c, d)``.  There
-is no per-call bookkeeping and nothing is converted per vertex.  At draw time
-:meth:`Assembler.build` turns the stream into arrays in a few vectorized
-steps: each vertex record takes, for every attribute, the newest record of
-that attribute before it, which is exactly GL's notion of "current" values.
+every glVertex*, glColor*, glNormal* and glTexCoord* appends one record
+``(tag, a, b, c, d)`` to the *command stream*, a flat ``array('d')``.  The gl
+functions pack the record with one ``struct`` call (:data:`pack_record`),
+which is also what checks their arguments at the call: it converts numbers
+as ctypes does for PyOpenGL (``PyFloat_AsDouble``) and refuses anything
+else before anything is stored.  There is no other per-call bookkeeping.  At
+draw time :meth:`Assembler.build` reads the stream as one numpy buffer and
+turns it into arrays in a few vectorized steps: each vertex record takes,
+for every attribute, the newest record of that attribute before it, which
+is exactly GL's notion of "current" values.
 
 Consecutive glBegin/glEnd pairs that need the same state and the same core
 primitive class accumulate in one batch and are drawn with one call.  Matrix
 changes do not end a batch: each glBegin records the *matrix slot* it was
 issued under (see renderer.py), and the vertex stage picks its matrix by slot.
 """
+from array import array
+from struct import Struct
+
 import numpy as np
 
 from .primitives import PRIMITIVE_CLASS
 
 RECORD = 5  # floats per stream record
+#: One record as the stream stores it: ``stream.frombytes(pack_record(...))``.
+pack_record = Struct("5d").pack
+
+
+def new_stream():
+    """An empty command stream (doubles; extend it with records' bytes)."""
+    return array("d")
 VERTEX, COLOR, NORMAL, TEXCOORD, EDGE = 0.0, 1.0, 2.0, 3.0, 4.0
 ATTRIBUTE_TAGS = (COLOR, NORMAL, TEXCOORD)
 # glEdgeFlag records are rare, so they are not among the seeded attributes:
@@ -67,7 +81,7 @@ class Batch:
 
 class Assembler:
     def __init__(self):
-        self.stream = []
+        self.stream = new_stream()
         for tag in ATTRIBUTE_TAGS:
             self.stream.extend(DEFAULTS[tag])
         self.segments = []  # (mode, first record, end record, slot) per glEnd
@@ -97,8 +111,10 @@ class Assembler:
         for i in range(len(stream) - RECORD, stop - 1, -RECORD):
             if stream[i] == tag:
                 return i
-        tags = np.fromiter(stream[0:stop:RECORD], np.float64, stop // RECORD)
-        return RECORD * int(np.flatnonzero(tags == tag)[-1])
+        tags = np.frombuffer(stream, np.float64, stop)[::RECORD]
+        found = RECORD * int(np.flatnonzero(tags == tag)[-1])
+        del tags  # a view: the stream cannot grow while it lives
+        return found
 
     def current(self, tag):
         """The current value of an attribute: its newest record."""
@@ -148,12 +164,8 @@ class Assembler:
     def build(self):
         """The pending batch as arrays (see :class:`Batch`)."""
         stream = self.stream
-        try:
-            rec = np.fromiter(stream, np.float32, len(stream)).reshape(-1, RECORD)
-        except (TypeError, ValueError) as exc:
-            self.reset()
-            raise TypeError(f"a glVertex/glColor/glNormal/glTexCoord value is not a number "
-                            f"({exc})") from None
+        # (a copy: a view would keep the stream from growing)
+        rec = np.frombuffer(stream, np.float64).astype(np.float32).reshape(-1, RECORD)
         tag = rec[:, 0]
         is_vertex = tag == VERTEX
         n = int(np.count_nonzero(is_vertex))
@@ -205,7 +217,7 @@ class Assembler:
         if self.color_frozen_at is not None:
             # Re-seeded records count as older than the freeze point.
             self.color_frozen_at = None if self.color_set_since_freeze else RECORD * 3
-        self.stream.clear()
+        del self.stream[:]
         for tag in ATTRIBUTE_TAGS:
             self.stream.extend(newest[tag])
         self.segments.clear()

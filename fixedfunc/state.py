@@ -407,7 +407,7 @@ class State:
         if recorder is not None:
             return recorder, recorder.emitter()
         target = self if self.asm.mode is None else self.inside
-        return target, self.asm.stream.extend
+        return target, self.asm.stream.frombytes  # records packed by the gl calls
 
     def new_list(self, name, mode):
         return self.lists.new(name, mode)

@@ -1,4 +1,6 @@
 """Bad input gets the error Mesa gives, and changes nothing."""
+import ctypes
+
 import numpy as np
 import pytest
 
@@ -232,19 +234,21 @@ def test_bad_python_values_raise_clear_errors(backend):
     with fixedfunc.headless(8, 8, backend=backend) as ctx:
         with pytest.raises(ValueError, match="16 numbers"):
             gl.glLoadMatrixf([1, 2, 3])
-        with pytest.raises(TypeError):
+        # Not numbers: ctypes refuses them at the call, as for PyOpenGL.
+        with pytest.raises(ctypes.ArgumentError, match="argument 1"):
             gl.glTranslatef("a", 0, 0)
-        with pytest.raises(ValueError):
+        with pytest.raises(ctypes.ArgumentError, match="argument 2"):
             gl.glScalef(1, "b", 1)
         np.testing.assert_array_equal(gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX), np.eye(4))
         gl.glBegin(gl.GL_TRIANGLES)
-        gl.glVertex3f("x", 0, 0)
+        with pytest.raises(ctypes.ArgumentError):
+            gl.glVertex3f("x", 0, 0)
         gl.glVertex3f(1, 0, 0)
         gl.glVertex3f(0, 1, 0)
         gl.glEnd()
-        with pytest.raises(TypeError, match="glVertex"):
-            gl.glFinish()
-        # The bad batch is gone and drawing goes on.
+        gl.glFinish()
+        # The refused vertex stored nothing (two vertices: no triangle) and
+        # drawing goes on.
         gl.glBegin(gl.GL_POINTS)
         gl.glVertex3f(0, 0, 0)
         gl.glEnd()

@@ -464,3 +464,194 @@ def test_implementation_limits_are_mesas(backend):
         return {(n, g): getattr(gl, g)(getattr(gl, n)) for n in LIMIT_PNAMES for g in GETTERS}
     expected, actual = testing.run_mesa(fn), testing.run_fixedfunc(fn, backend)
     assert_same_values(expected, actual)
+
+
+# -- scalar arguments: what ctypes takes for PyOpenGL -------------------------------------------
+class _Float:
+    def __float__(self):
+        return 0.5
+
+
+class _Index:
+    def __index__(self):
+        return 1
+
+
+def _scalar_kinds():
+    from decimal import Decimal
+    from fractions import Fraction
+    return {
+        "int": 1, "float": 0.5, "bool": True, "c_float": ctypes.c_float(0.5),
+        "c_double": ctypes.c_double(0.5), "c_int": ctypes.c_int(1), "c_uint": ctypes.c_uint(1),
+        "c_ubyte": ctypes.c_ubyte(1), "c_short": ctypes.c_short(1), "np_f32": np.float32(0.5),
+        "np_f64": np.float64(0.5), "np_i32": np.int32(1), "np_bool": np.bool_(True),
+        "str": "1", "bytes": b"1", "None": None, "__float__": _Float(), "__index__": _Index(),
+        "Decimal": Decimal("0.5"), "Fraction": Fraction(1, 2), "np0d": np.array(0.5),
+        "np1": np.array([0.5]), "list1": [0.5], "complex": 1j, "wrap": 2 ** 32 + 3,
+        "negative": -1, "big": 300, "huge": 2 ** 2000, "inf": float("inf"),
+    }
+
+
+# (call, arguments with the probed value as v), each probed with every kind.
+# Mesa's validation of NaN differs from fixedfunc's in places (glPointSize,
+# glLightf...: comparisons that NaN passes), so NaN is left out here.
+SCALAR_CALLS = {
+    "glVertex3f": lambda gl, v: (v, 0.25, 0.0), "glVertex3d": lambda gl, v: (0.0, v, 0.0),
+    "glVertex2i": lambda gl, v: (v, 0), "glVertex4s": lambda gl, v: (0, 0, v, 1),
+    "glColor3f": lambda gl, v: (v, 0.25, 0.5), "glColor4d": lambda gl, v: (0.5, v, 0.5, 1.0),
+    "glColor3ub": lambda gl, v: (v, 0, 128), "glColor4b": lambda gl, v: (v, 0, 0, 127),
+    "glColor3us": lambda gl, v: (v, 0, 0), "glColor4i": lambda gl, v: (v, 0, 0, 1),
+    "glColor3ui": lambda gl, v: (0, v, 0),
+    "glNormal3f": lambda gl, v: (v, 0.0, 1.0), "glNormal3s": lambda gl, v: (v, 0, 1),
+    "glNormal3b": lambda gl, v: (0, v, 1), "glNormal3i": lambda gl, v: (0, 0, v),
+    "glTexCoord2f": lambda gl, v: (v, 0.5), "glTexCoord1i": lambda gl, v: (v,),
+    "glEdgeFlag": lambda gl, v: (v,),
+    "glVertex": lambda gl, v: (v, 0.0, 0.0), "glColor": lambda gl, v: (v, 0.0, 0.0),
+    "glTranslatef": lambda gl, v: (v, 0.0, 0.0), "glTranslated": lambda gl, v: (0.0, v, 0.0),
+    "glRotatef": lambda gl, v: (v, 0.0, 0.0, 1.0), "glScaled": lambda gl, v: (v, 1.0, 1.0),
+    "glRotate": lambda gl, v: (v, 1.0, 0.0, 0.0),
+    "glLightf": lambda gl, v: (gl.GL_LIGHT0, gl.GL_SPOT_EXPONENT, v),
+    "glLighti": lambda gl, v: (gl.GL_LIGHT0, gl.GL_SPOT_EXPONENT, v),
+    "glMaterialf": lambda gl, v: (gl.GL_FRONT, gl.GL_SHININESS, v),
+    "glMaterial": lambda gl, v: (gl.GL_FRONT, gl.GL_SHININESS, v),
+    "glLightfv": lambda gl, v: (gl.GL_LIGHT0, gl.GL_DIFFUSE, [v, 0.0, 0.0, 1.0]),
+    "glLightModeli": lambda gl, v: (gl.GL_LIGHT_MODEL_TWO_SIDE, v),
+    "glClearColor": lambda gl, v: (v, 0.0, 0.0, 0.0), "glPointSize": lambda gl, v: (v,),
+    "glViewport": lambda gl, v: (v, 0, 16, 16), "glEnable": lambda gl, v: (v,),
+    "glHint": lambda gl, v: (gl.GL_FOG_HINT, v), "glClearStencil": lambda gl, v: (v,),
+    "glDepthRange": lambda gl, v: (v, 1.0), "glOrtho": lambda gl, v: (v, 1.0, 0.0, 1.0, -1.0, 1.0),
+    "glRectf": lambda gl, v: (v, 0.0, 1.0, 1.0), "glRecti": lambda gl, v: (v, 0, 1, 1),
+    "glIndexi": lambda gl, v: (v,), "glIndexf": lambda gl, v: (v,),
+    "glDepthMask": lambda gl, v: (v,), "glColorMask": lambda gl, v: (1, v, 1, 1),
+    "glLoadMatrixf": lambda gl, v: ([v] + [0.0] * 4 + [1.0] + [0.0] * 4 + [1.0] + [0.0] * 4 + [1.0],),
+    "glVertex3fv": lambda gl, v: ([v, 0.0, 0.0],), "glColor3ubv": lambda gl, v: ([v, 0, 0],),
+    "glNormal3sv": lambda gl, v: ((v, 0, 0),), "glTexCoord2iv": lambda gl, v: ([v, 0],),
+    "glRasterPos2f": lambda gl, v: (v, 0.0), "glWindowPos2i": lambda gl, v: (v, 0),
+    "glPixelStorei": lambda gl, v: (gl.GL_UNPACK_ALIGNMENT, v),
+}
+SCALAR_STATE = ["GL_CURRENT_COLOR", "GL_CURRENT_NORMAL", "GL_CURRENT_TEXTURE_COORDS",
+                "GL_MODELVIEW_MATRIX", "GL_COLOR_CLEAR_VALUE", "GL_POINT_SIZE", "GL_VIEWPORT",
+                "GL_FOG_HINT", "GL_STENCIL_CLEAR_VALUE", "GL_DEPTH_RANGE", "GL_CURRENT_INDEX",
+                "GL_DEPTH_WRITEMASK", "GL_COLOR_WRITEMASK", "GL_LIGHT_MODEL_TWO_SIDE",
+                "GL_UNPACK_ALIGNMENT", "GL_CURRENT_RASTER_POSITION", "GL_EDGE_FLAG"]
+# Values the conversion passes on as Mesa gets them but whose handling past
+# it differs (state.py, not the argument conversion tested here).
+KNOWN = {("glPointSize", "inf"): "set_point_size rounds the size to an int: OverflowError"}
+
+
+def test_scalar_arguments_as_pyopengl(backend):
+    """Every kind of scalar PyOpenGL programs pass, to calls of every C type:
+    the same values reach GL (read back with glGet), and what ctypes refuses
+    is refused at the call with the same exception type (ArgumentError for a
+    scalar, TypeError for a list element), storing nothing."""
+    def fn(gl, glu):
+        out = {}
+        for name, make in SCALAR_CALLS.items():
+            for label, v in _scalar_kinds().items():
+                if (name, label) in KNOWN:
+                    continue
+                gl.glMatrixMode(gl.GL_MODELVIEW)
+                gl.glLoadIdentity()
+                args = make(gl, v)
+                vertex = name.startswith(("glVertex", "glRect")) or name == "glEdgeFlag"
+                if vertex and name != "glRectf" and name != "glRecti":
+                    gl.glBegin(gl.GL_POINTS)
+                out[name, label] = _outcome(lambda: getattr(gl, name)(*args))
+                if vertex and name != "glRectf" and name != "glRecti":
+                    out[name, label, "end"] = _outcome(gl.glEnd)
+                if name in ("glVertex3f", "glVertex3d", "glVertex2i", "glVertex4s",
+                            "glVertex", "glVertex3fv", "glEdgeFlag"):
+                    continue  # (the vertex is drawn below: see the frames test)
+                for pname in SCALAR_STATE:
+                    out[name, label, pname] = gl.glGetFloatv(getattr(gl, pname))
+                gl.glGetError()
+        return out
+    expected, actual = testing.run_mesa(fn), testing.run_fixedfunc(fn, backend)
+    _same_outcomes(expected, actual)
+
+
+def test_scalar_signatures_are_pyopengls():
+    """The C types fixedfunc converts each checked function's scalars to are
+    PyOpenGL's argtypes (GLsizei, a c_uint there, is fixedfunc's z: the same
+    conversion, read back signed as Mesa's GLsizei)."""
+    from OpenGL.raw.GL import _types
+    codes = {ctypes.c_float: "f", ctypes.c_double: "d", ctypes.c_int: "i", ctypes.c_uint: "I",
+             ctypes.c_short: "h", ctypes.c_ushort: "H", ctypes.c_byte: "b", ctypes.c_ubyte: "B"}
+    assert _types.GLsizei is ctypes.c_uint or _types.GLsizei is ctypes.c_int
+    raws = {}
+    for v in ("1_0", "1_1", "1_2", "1_3", "1_4"):
+        mod = importlib.import_module("OpenGL.raw.GL.VERSION.GL_" + v)
+        raws.update({n: getattr(mod, n) for n in dir(mod) if n.startswith("gl")})
+    wrong = {}
+    for name, sig in gl._SIGNATURES.items():
+        theirs = "".join(codes.get(t, "*") for t in raws[name].argtypes)
+        if sig.replace("z", codes[_types.GLsizei]) != theirs:
+            wrong[name] = (sig, theirs)
+    assert wrong == {}
+    # Every checked function with a scalar parameter has its signature.
+    missing = [n for n, f in raws.items() if hasattr(gl, n) and n in gl.__all__
+               and any(t in codes for t in f.argtypes) and n not in gl._SIGNATURES
+               and not gl._UNCHECKED.match(n) and n != "glCallLists"]
+    assert missing == []
+
+
+def test_ctypes_and_numpy_scalars_draw_like_mesa(check):
+    """A scene written with GLfloat(...), numpy scalars and wrapping GLubytes,
+    as legacy programs write them, and with refused calls caught: the frame
+    is Mesa's."""
+    def scene(gl, glu):
+        f, d = gl.GLfloat, gl.GLdouble
+        gl.glTranslatef(f(0.1), np.float32(-0.05), 0)
+        gl.glRotated(d(15), 0, 0, np.int32(1))
+        gl.glScalef(f(0.9), 0.9, 1)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor3f(f(1), np.float64(0.5), 0)
+        gl.glVertex3f(f(-0.9), f(-0.9), f(0))
+        try:
+            gl.glVertex3f("0.9", -0.9, 0)  # refused at the call: nothing stored
+        except ctypes.ArgumentError:
+            pass
+        gl.glColor3ub(300, 0, np.uint8(255))  # 300 wraps to 44, as ctypes passes it
+        gl.glVertex2d(d(0.9), -0.9)
+        gl.glColor4ub(0, 255, 0, 255)
+        gl.glVertex2i(np.int64(0), True)
+        gl.glEnd()
+        gl.glBegin(gl.GL_QUADS)
+        gl.glColor(0.25, 0.5, d(1))
+        gl.glVertex(np.float32(-0.5), 0.5)
+        gl.glVertex([-0.25, 0.5])
+        try:
+            gl.glVertex([-0.25, "x"])  # glVertex2d(*v) in PyOpenGL: an ArgumentError
+        except ctypes.ArgumentError:
+            pass
+        try:
+            gl.glColor([0.5, "x", 0])  # a list element: TypeError, as PyOpenGL's
+        except TypeError:
+            pass
+        gl.glVertex2fv(np.array([-0.25, 0.75]))
+        gl.glVertex3dv((d(-0.5).value, 0.75, 0))
+        gl.glEnd()
+    check(scene)
+
+
+def test_refused_arguments_in_a_list_are_refused_at_the_call(backend):
+    def fn(gl, glu):
+        out = {}
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_TRIANGLES)
+        out["vertex"] = _outcome(lambda: gl.glVertex3f(None, 0, 0))
+        out["color"] = _outcome(lambda: gl.glColor3fv(["a", 0, 0]))
+        gl.glColor3f(0.25, 0.5, 0.75)
+        gl.glVertex2f(0, 0)
+        gl.glEnd()
+        out["translate"] = _outcome(lambda: gl.glTranslatef(ctypes.c_double(1), 0, 0))
+        gl.glEndList()
+        gl.glCallList(lst)
+        out["color after"] = gl.glGetFloatv(gl.GL_CURRENT_COLOR)
+        out["matrix"] = gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX)
+        return out
+    expected, actual = testing.run_mesa(fn), testing.run_fixedfunc(fn, backend)
+    _same_outcomes(expected, actual)
+    assert expected["vertex"] == ("raised", "ArgumentError", None)
+    assert expected["color"] == ("raised", "TypeError", None)
