@@ -5,15 +5,16 @@ group's state and one putting it back; a pushed entry is the list of
 snapshots for the groups in the mask.  Which state belongs to which group
 follows GL 2.1 tables 6.5 - 6.32.
 """
-from .capabilities import MAX_ATTRIB_STACK_DEPTH
+from .capabilities import CLIP_PLANES, MAX_ATTRIB_STACK_DEPTH
 from .constants import CONSTANTS as C
 from .errors import GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
 from .immediate import ATTRIBUTE_TAGS, EDGE
+from .queries import HINT_TARGETS
 
 GL_CURRENT_BIT, GL_POINT_BIT, GL_LINE_BIT, GL_POLYGON_BIT = 0x1, 0x2, 0x4, 0x8
 GL_LIGHTING_BIT, GL_FOG_BIT, GL_DEPTH_BUFFER_BIT = 0x40, 0x80, 0x100
 GL_STENCIL_BUFFER_BIT, GL_VIEWPORT_BIT, GL_TRANSFORM_BIT = 0x400, 0x800, 0x1000
-GL_ENABLE_BIT, GL_COLOR_BUFFER_BIT, GL_SCISSOR_BIT = 0x2000, 0x4000, 0x80000
+GL_ENABLE_BIT, GL_COLOR_BUFFER_BIT, GL_HINT_BIT, GL_SCISSOR_BIT = 0x2000, 0x4000, 0x8000, 0x80000
 GL_TEXTURE_BIT, GL_MULTISAMPLE_BIT = 0x40000, 0x20000000
 
 
@@ -33,8 +34,7 @@ GROUP_CAPS = {
     GL_FOG_BIT: _caps("GL_FOG"),
     GL_DEPTH_BUFFER_BIT: _caps("GL_DEPTH_TEST"),
     GL_STENCIL_BUFFER_BIT: _caps("GL_STENCIL_TEST"),
-    GL_TRANSFORM_BIT: _caps("GL_NORMALIZE", "GL_RESCALE_NORMAL",
-                            *[f"GL_CLIP_PLANE{i}" for i in range(6)]),
+    GL_TRANSFORM_BIT: _caps("GL_NORMALIZE", "GL_RESCALE_NORMAL") + CLIP_PLANES,
     GL_COLOR_BUFFER_BIT: _caps("GL_ALPHA_TEST", "GL_BLEND", "GL_DITHER", "GL_COLOR_LOGIC_OP",
                                "GL_INDEX_LOGIC_OP"),
     GL_SCISSOR_BIT: _caps("GL_SCISSOR_TEST"),
@@ -45,17 +45,32 @@ GROUP_CAPS = {
                               "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE"),
 }
 
-# group bit -> (state attributes saved as they are)
+# group bit -> (state attributes saved as they are).  The held state of
+# queries.py goes where Mesa's attrib.c keeps it: the color index with the
+# current values, the index clear value and mask with the color buffer.
 GROUP_FIELDS = {
+    GL_CURRENT_BIT: ("current_index",),
     GL_POINT_BIT: ("point_size", "point_size_int"),
     GL_LINE_BIT: ("line_width",),
     GL_POLYGON_BIT: ("cull_face_mode", "front_face", "polygon_mode"),
     GL_LIGHTING_BIT: ("shade_model", "shade_model_flat"),
     GL_DEPTH_BUFFER_BIT: ("depth_func", "clear_depth", "depth_mask"),
+    GL_STENCIL_BUFFER_BIT: ("clear_stencil",),
     GL_VIEWPORT_BIT: ("viewport", "depth_range"),
     GL_TRANSFORM_BIT: ("matrix_mode_value",),
-    GL_COLOR_BUFFER_BIT: ("blend_func", "color_mask", "clear_color"),
+    GL_COLOR_BUFFER_BIT: ("blend_func", "color_mask", "clear_color", "clear_index", "index_mask"),
 }
+
+# Mesa's glPopAttrib(GL_HINT_BIT) sets these hints back and leaves the others
+# (GL_GENERATE_MIPMAP_HINT, GL_FRAGMENT_SHADER_DERIVATIVE_HINT) as they are.
+_RESTORED_HINTS = frozenset(HINT_TARGETS.index(int(C[n])) for n in (
+    "GL_PERSPECTIVE_CORRECTION_HINT", "GL_POINT_SMOOTH_HINT", "GL_LINE_SMOOTH_HINT",
+    "GL_POLYGON_SMOOTH_HINT", "GL_FOG_HINT", "GL_TEXTURE_COMPRESSION_HINT"))
+
+
+def _restore_hints(state, saved):
+    state.hints = tuple(saved[i] if i in _RESTORED_HINTS else value
+                        for i, value in enumerate(state.hints))
 
 
 def _save_current(state):
@@ -93,6 +108,8 @@ def push(state, mask):
         entry.append(("raster", state.raster.snapshot()))
     if mask & GL_LIGHTING_BIT:
         entry.append(("lighting", state.lighting.snapshot()))
+    if mask & GL_HINT_BIT:
+        entry.append(("hints", state.hints))
     state.attrib_stack.append(entry)
 
 
@@ -119,5 +136,7 @@ def pop(state):
             state.raster.restore(saved)
         elif kind == "lighting":
             state.lighting.restore(saved)
+        elif kind == "hints":
+            _restore_hints(state, saved)
     state.lighting.serial += 1
     state.lighting.material_serial += 1

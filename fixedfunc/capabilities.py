@@ -37,11 +37,18 @@ HELD_CAPS = [
     "GL_MAP2_TEXTURE_COORD_3", "GL_MAP2_TEXTURE_COORD_4", "GL_MAP2_VERTEX_3",
     "GL_MAP2_VERTEX_4",
 ] + [f"GL_CLIP_PLANE{i}" for i in range(6)]
+# Mesa has GL_MAX_CLIP_PLANES = 8, but GL 2.1 (and so PyOpenGL) names only
+# the first six: programs reach the others as GL_CLIP_PLANE0 + i.  Held as
+# the named ones are (glEnable, glIsEnabled, glGet, glPushAttrib).
+MAX_CLIP_PLANES = 8
+UNNAMED_CAPS = {int(C["GL_CLIP_PLANE0"]) + i: f"GL_CLIP_PLANE{i}" for i in range(6, MAX_CLIP_PLANES)}
+CLIP_PLANES = tuple(int(C["GL_CLIP_PLANE0"]) + i for i in range(MAX_CLIP_PLANES))
 
 
 def default_caps():
     caps = {int(C[n]): v for n, v in RENDERED_CAPS.items()}
     caps.update({int(C[n]): False for n in HELD_CAPS})
+    caps.update({cap: False for cap in UNNAMED_CAPS})
     return caps
 
 
