@@ -25,7 +25,10 @@ GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
 # lighting: None with GL_LIGHTING off, else a LightingKey.
 # palette: the draw's vertices use several matrix slots (see renderer.py);
 # without it the vertex stage reads slot 0 and needs no per-vertex index.
-ProgramKey = namedtuple("ProgramKey", "flat unfilled points lighting palette")
+# color_current: the draw's primary color is the current color, not a
+# per-vertex attribute in Mesa's sense (see make_key); then it is not
+# interpolated at all.
+ProgramKey = namedtuple("ProgramKey", "flat unfilled points lighting palette color_current")
 
 # lights: (GL light number, directional, spot, attenuated) per enabled light.
 # color_material / vertex_material: bitmasks of (face * 5 + property) taken
@@ -45,9 +48,23 @@ ATTRIBUTES = (("a_position", 4), ("a_color", 4), ("a_normal", 3), ("a_texcoord",
               ("a_slot", 1), ("a_edge", 1)) + tuple((f"a_mat{i}", 4) for i in range(10))
 
 
-def make_key(flat, unfilled=0, points=False, lighting=None, palette=False):
+def make_key(flat, unfilled=0, points=False, lighting=None, palette=False, color_current=False):
+    """The canonical key.
+
+    ``color_current``: Mesa's fixed-function fragment program reads the
+    primary color from the current color (a constant, clamped on the CPU)
+    instead of interpolating it when the color is no *varying* input of the
+    draw (ff_fragment_shader.c filter_fp_input_mask / get_gl_Color):
+    lighting off, no color array enabled, and, in immediate mode, no color
+    in vbo_exec's vertex format (glColor before glBegin, as
+    vbo_exec_Begin's heuristic moves it to the current values).  The
+    interpolated value of an equal color at every vertex can differ from it
+    in the last bit under a perspective projection.  With lighting the
+    color is always computed per vertex, so the field is zeroed.
+    """
     return ProgramKey(int(bool(flat)), int(unfilled), int(bool(points or unfilled == GL_POINT)),
-                      lighting, int(bool(palette)))
+                      lighting, int(bool(palette)),
+                      int(bool(color_current) and lighting is None))
 
 
 def _material_source(face, prop, lighting):
@@ -72,6 +89,8 @@ def defines(key):
         lines.append("#define FF_POINTS 1")
     if key.palette:
         lines.append("#define FF_PALETTE 1")
+    if key.color_current:
+        lines.append("#define FF_COLOR_CURRENT 1")
     lt = key.lighting
     if lt is not None:
         lines.append("#define FF_LIGHTING 1")

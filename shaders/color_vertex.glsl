@@ -11,7 +11,13 @@
 #else
     // Colors are clamped to [0, 1] before interpolation
     // (GL 2.1 section 2.14.6, GL_CLAMP_VERTEX_COLOR defaults to TRUE).
+#ifdef FF_COLOR_CURRENT
+    // The current color as Mesa's state tracker clamps it on the CPU
+    // (STATE_CURRENT_ATTRIB_MAYBE_VP_CLAMPED, SATURATE): a NaN becomes 0.0.
+    ff_out.color = mix(vec4(0.0), clamp(a_color, 0.0, 1.0), greaterThan(a_color, vec4(0.0)));
+#else
     ff_out.color = ff_clamp_color(a_color);
+#endif
     ff_out.secondary = vec4(0.0, 0.0, 0.0, 1.0);
     ff_out.back_color = ff_out.color;
     ff_out.back_secondary = ff_out.secondary;

@@ -9,10 +9,22 @@
 #define FF_INTERP
 #endif
 
+// FF_COLOR_INTERP is the primary color's: `flat` also when the color is the
+// current color (FF_COLOR_CURRENT, see program.make_key).  Mesa's
+// fixed-function fragment program then reads it as a constant, with no
+// interpolation; every vertex carries the same color, so the flat value is
+// that constant, where a perspective-correct interpolation of it could be
+// off by an ulp (0.5 is 127 or 128 then).
+#if defined(FF_FLAT) || defined(FF_COLOR_CURRENT)
+#define FF_COLOR_INTERP flat
+#else
+#define FF_COLOR_INTERP
+#endif
+
 // What one vertex carries from stage to stage (matched by block name): the
 // primary and secondary colors of the front face and of the back face
 // (GL 2.1 section 2.14.1; the back ones only matter with two-sided lighting,
 // the secondary ones only with GL_SEPARATE_SPECULAR_COLOR).
 #define FF_VERTEX_BLOCK FFVertex { \
-    FF_INTERP vec4 color; FF_INTERP vec4 secondary; \
+    FF_COLOR_INTERP vec4 color; FF_INTERP vec4 secondary; \
     FF_INTERP vec4 back_color; FF_INTERP vec4 back_secondary; }
