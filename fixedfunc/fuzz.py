@@ -330,9 +330,14 @@ class _Gen:
         # In a list, a vertex size that grows within a primitive is
         # KNOWN["list_vertex_size_upgrade"]: one vertex form per primitive there.
         form = self.vertex_call(0.0, 0.0, 0.0)[0] if in_list else None
-        if mode == "GL_LINE_LOOP":
-            # nor in a line loop: KNOWN["line_loop_vertex_upgrade"]
+        if mode in ("GL_LINE_LOOP", "GL_POLYGON") and not in_list:
+            # nor in a line loop or an immediate polygon, whose vertex format
+            # must not grow after the first vertex: KNOWN["line_loop_vertex_upgrade"],
+            # KNOWN["unfilled_polygon_upgrade"]
             form = self.vertex_call(0.0, 0.0, 0.0)[0]
+            pat = {a: ("first" if p == "some" else p) for a, p in pat.items()}
+            if pat["material"] != "none":
+                pat["material"] = "first"
         material = self.material_call
         if in_list:
             # Mesa tells each material property of each face apart: a new one
@@ -351,6 +356,9 @@ class _Gen:
             for attr in _reverted_attributes(self.list_calls, flush_after=True):
                 if pat.get(attr) == "none":
                     pat[attr] = "first"
+        saved_color_size = self.color_size
+        if mode in ("GL_LINE_LOOP", "GL_POLYGON") and not in_list and saved_color_size is None:
+            self.color_size = 4 if self.rgba or len(pts) % 2 else 3  # (one color size)
         for k, (x, y, z) in enumerate(pts):
             for attr, make in (("color", self.color_call), ("normal", self.normal_call),
                                ("material", material),
@@ -365,6 +373,7 @@ class _Gen:
             while form is not None and v[0] != form:
                 v = self.vertex_call(x, y, z, self.f(0.6, 1.6))
             calls.append(v)
+        self.color_size = saved_color_size
         calls.append(("glEnd", ()))
         return calls
 
@@ -1849,24 +1858,79 @@ def _pred_line_loop_material(program):
     return False
 
 
-def _pred_line_loop_vertex_upgrade(program):
-    """A GL_LINE_LOOP whose vertex size grows at its fourth vertex or later
-    with an attribute set since the vertex before (vbo_exec wraps the loop
-    there and loses a segment)."""
-    mode = None
+def _growths(prim):
+    """Per vertex of a primitive's calls: how many times the vertex format
+    grew since the vertex before (a new attribute or a larger size, the
+    vertex's own size included), and whether any attribute was set since."""
+    fmt, growths, pending, out = {}, 0, False, []
+    for n, a in prim:
+        if n.startswith("glVertex") or n == "glArrayElement":
+            if _format_grows(fmt, n, a):
+                growths += 1
+            out.append((growths, pending))
+            growths, pending = 0, False
+        elif _attr_kind(n):
+            pending = True
+            if _format_grows(fmt, n, a):
+                growths += 1
+    return out
+
+
+def _mode_primitives(calls, mode):
+    """The calls of each glBegin(mode) .. glEnd among ``calls``."""
+    prim = None
+    for n, a in calls:
+        if n == "glBegin" and prim is None:
+            prim = [] if a[0] == mode else False
+        elif n == "glEnd" and prim is not None:
+            if prim is not False:
+                yield prim
+            prim = None
+        elif prim:
+            prim.append((n, a))
+        elif prim == []:
+            prim.append((n, a))
+
+
+def _immediate_calls(program):
+    """The calls run as they come: all but the bodies of GL_COMPILE lists."""
+    out, compiling = [], False
     for n, a in _flat(program):
-        if n == "glBegin":
-            mode, vertices, size, pending = a[0], 0, 0, False
-        elif n == "glEnd":
-            mode = None
-        elif mode == "GL_LINE_LOOP":
-            s = _vertex_size(n, a)
-            if s:
-                if vertices >= 3 and s > size and pending:
-                    return True
-                vertices, size, pending = vertices + 1, max(size, s), False
-            elif _attr_kind(n) or n == "glArrayElement":
-                pending = True
+        if n == "glNewList":
+            compiling = a[1] != "GL_COMPILE_AND_EXECUTE"
+        elif n == "glEndList":
+            compiling = False
+        elif not compiling:
+            out.append((n, a))
+    return out
+
+
+def _pred_line_loop_vertex_upgrade(program):
+    """A GL_LINE_LOOP whose vertex format grows at its fourth vertex or later
+    twice over (an attribute and the vertex size, or two new attributes):
+    vbo_exec wraps the loop twice there and loses a segment."""
+    for prim in _mode_primitives(_flat(program), "GL_LINE_LOOP"):
+        for k, (growths, pending) in enumerate(_growths(prim)):
+            if k >= 3 and (growths >= 2 or (growths and pending and _size_grew(prim, k))):
+                return True
+    return False
+
+
+def _size_grew(prim, k):
+    sizes = [_vertex_size(n, a) or 0 for n, a in prim if n.startswith("glVertex")]
+    return k < len(sizes) and sizes[k] > max(sizes[:k], default=0)
+
+
+def _pred_unfilled_polygon_upgrade(program):
+    """An immediate-mode GL_POLYGON whose vertex format grows after its second
+    vertex, in a program that draws polygons unfilled: vbo_exec wraps it into
+    two polygons, and the outline shows the edge between them."""
+    if not any(n == "glPolygonMode" and a[1] in ("GL_LINE", "GL_POINT") for n, a in _flat(program)):
+        return False
+    for prim in _mode_primitives(_immediate_calls(program), "GL_POLYGON"):
+        for k, (growths, _pending) in enumerate(_growths(prim)):
+            if k >= 2 and growths:
+                return True
     return False
 
 
@@ -2193,9 +2257,10 @@ KNOWN = {k.name: k for k in [
           _pred_list_new_normal_via_glu),
     Known("line_loop_material", "glMaterial inside a GL_LINE_LOOP after its third vertex: "
           "Mesa loses or changes segments of the loop", _pred_line_loop_material),
-    Known("line_loop_vertex_upgrade", "a GL_LINE_LOOP whose vertex size grows (glVertex2f, "
-          "then glVertex3f) at its fourth vertex or later, with a color or normal set just "
-          "before: Mesa loses a segment of the loop", _pred_line_loop_vertex_upgrade),
+    Known("line_loop_vertex_upgrade", "a GL_LINE_LOOP whose vertex format grows twice at its "
+          "fourth vertex or later (a vertex size growing with a color or normal set just before, "
+          "or two new attributes): Mesa loses a segment of the loop",
+          _pred_line_loop_vertex_upgrade),
     Known("draw_without_vertex_array", "glDrawArrays or glDrawElements with GL_VERTEX_ARRAY "
           "disabled: nothing is drawn (GL 2.1 section 2.8: no ArrayElement specifies a vertex); "
           "Mesa draws every element at the current position", _pred_draw_without_vertex_array),
@@ -2227,6 +2292,10 @@ KNOWN = {k.name: k for k in [
           "all three vertices on one window row: llvmpipe takes it for a rectangle pattern of "
           "Windows' Aero (lp_setup_analyse_triangles) and draws nothing",
           _pred_llvmpipe_nine_vertex_triangles),
+    Known("unfilled_polygon_upgrade", "an immediate-mode GL_POLYGON drawn unfilled whose vertex "
+          "format grows after its second vertex (a new attribute, a larger color or vertex "
+          "size): Mesa splits it in two and outlines the edge between the parts",
+          _pred_unfilled_polygon_upgrade),
     Known("three_vertex_quads_in_list", "a GL_QUADS or GL_QUAD_STRIP of exactly three "
           "vertices in a display list: Mesa draws a list whose only primitive it is as a "
           "triangle (an incomplete quad is dropped, GL 2.1 section 2.6.1)",

@@ -30,7 +30,15 @@ SHRINK_SECONDS = 60  # per test, for all its failing seeds together
 # In-suite seeds whose divergence is open, with what is known of it.  They
 # are left out of the run above and pinned below: each must still diverge,
 # so the entry goes (and the seed comes back) when it is fixed.
-OPEN = {}
+_CURRENT_COLOR = ("a color set before glBegin, under a non-affine or perspective transform: "
+                  "Mesa's fixed-function fragment program reads it as a constant (it is not in "
+                  "vbo_exec's vertex format, ff_fragment_shader.c get_gl_Color), fixedfunc "
+                  "interpolates it perspective-correct and lands 1/255 low where it sits on a "
+                  "rounding boundary.  The shader side is in (FF_COLOR_CURRENT, "
+                  "tests/test_interpolation.py); the renderer does not choose it yet")
+OPEN = {
+    ("off", 1010): _CURRENT_COLOR,
+}
 
 
 @pytest.fixture(scope="module")
@@ -269,6 +277,11 @@ KNOWN_EXAMPLES = {
            ("glLightfv", ("GL_LIGHT0", "GL_DIFFUSE", [1, 0, 0, 1])), ("glEnd", ())]],
     "color_material_enable": [[("glColor3f", (0.2, 0.9, 0.3)), ("glEnable", ("GL_COLOR_MATERIAL",)),
                                ("glBegin", ("GL_POINTS",)), ("glVertex2f", (0, 0)), ("glEnd", ())]],
+    "unfilled_polygon_upgrade": [[
+        ("glPolygonMode", ("GL_FRONT", "GL_LINE")), ("glBegin", ("GL_POLYGON",)),
+        ("glVertex3f", (-0.604, 0.472, 0.266)), ("glVertex2f", (-0.896, -0.127)),
+        ("glVertex3d", (0.316, -0.363, 0.266)), ("glNormal3s", (-324, -32768, 8080)),
+        ("glVertex3f", (0.058, 0.492, 0.266)), ("glEnd", ())]],
     "three_vertex_quads_in_list": [[
         ("glNewList", (1, "GL_COMPILE")), ("glBegin", ("GL_QUADS",)), ("glVertex2f", (0, 0)),
         ("glVertex2f", (0.5, 0)), ("glVertex2f", (0, 0.5)), ("glEnd", ()), ("glEndList", ())]],
@@ -337,6 +350,28 @@ def test_list_deviations_are_what_mesa_does(fuzzer, name):
     twin = _LIST_TWINS[name](example)
     assert name not in fuzz.known_deviations(twin)
     assert fuzzer.divergences(example, "on", ("egl",)).get("egl"), f"Mesa gets {name} right now"
+    assert not fuzzer.divergences(twin, "on", ("egl",)).get("egl")
+
+
+_LOOP_TWO_NEW = [("glBegin", ("GL_LINE_LOOP",)), ("glVertex2f", (-0.649, -0.871)),
+                 ("glVertex2f", (0.09, -0.122)), ("glVertex2f", (0.532, 0.355)),
+                 ("glColor3ub", (151, 5, 130)), ("glNormal3f", (-0.714, 0.639, 0.698)),
+                 ("glVertex2f", (-0.558, 0.307)), ("glEnd", ())]
+
+
+@pytest.mark.parametrize("name,program,twin", [
+    ("unfilled_polygon_upgrade", KNOWN_EXAMPLES["unfilled_polygon_upgrade"],
+     # the normal set before the first vertex
+     [[c for c in KNOWN_EXAMPLES["unfilled_polygon_upgrade"][0] if c[0] != "glNormal3s"][:2]
+      + [("glNormal3s", (-324, -32768, 8080))]
+      + [c for c in KNOWN_EXAMPLES["unfilled_polygon_upgrade"][0] if c[0] != "glNormal3s"][2:]]),
+    ("line_loop_vertex_upgrade", [_LOOP_TWO_NEW],  # two new attributes at the fourth vertex
+     [_LOOP_TWO_NEW[:1] + _LOOP_TWO_NEW[4:6] + _LOOP_TWO_NEW[1:4] + _LOOP_TWO_NEW[6:]]),
+], ids=["polygon", "loop"])
+def test_vbo_exec_wraps_are_what_mesa_mishandles(fuzzer, name, program, twin):
+    assert name in fuzz.known_deviations(program)
+    assert name not in fuzz.known_deviations(twin)
+    assert fuzzer.divergences(program, "on", ("egl",)).get("egl"), f"Mesa gets {name} right now"
     assert not fuzzer.divergences(twin, "on", ("egl",)).get("egl")
 
 
