@@ -193,6 +193,7 @@ class _Window:
         self.buttons = set()
         self.mouse = (0, 0)
         self.keys = {}  # glfw key -> the bytes delivered at its press
+        self.visualize_normals = False  # GLUT_GEOMETRY_VISUALIZE_NORMALS, per window
 
 
 class _Menu:
@@ -237,6 +238,8 @@ class _State:
         self.menu_state = None
         self.first_size_used = False
         self.callback_error = None  # raised in a glfw callback, re-raised after the poll
+        self.error_func = None  # glutInitErrorFunc, kept across fgDeinitialize as freeglut does
+        self.warning_func = None  # glutInitWarningFunc
 
 
 _st = _State()
@@ -260,28 +263,79 @@ class _RunOver(SystemExit):
 
 
 # -- freeglut's messages ------------------------------------------------------------------
-def _warning(message):
-    prog = f"({_st.program}): " if _st.program else ""
-    print(f"freeglut {prog}{message}", file=sys.stderr)
+# fgError and fgWarning (fg_main.c) take a printf format and its arguments;
+# a handler set with glutInitErrorFunc / glutInitWarningFunc gets them as
+# (fmt, ap), ``fmt`` the format as bytes and ``ap`` the arguments as a tuple
+# (str ones as bytes), so that ``fmt % ap`` is the message, as
+# ``vprintf(fmt, ap)`` is in C.  Without a handler the message goes to
+# stderr, "freeglut (argv[0]): " in front while glutInit's program name is
+# set; fgError then deinitializes and exits with status 1.
+def _c_args(args):
+    """The arguments as C's varargs carry them: strings as bytes."""
+    return tuple(a.encode("latin-1", "replace") if isinstance(a, str) else a for a in args)
 
 
-def _error(message):
-    """freeglut's fgError: the message, then exit(1)."""
+def _message(fmt, args):
     prog = f"({_st.program}): " if _st.program else ""
-    _deinitialize()
-    raise SystemExit(f"freeglut {prog}{message}")
+    if args:
+        fmt = fmt % tuple(a.decode("latin-1") if isinstance(a, bytes) else a for a in args)
+    return f"freeglut {prog}{fmt}"
+
+
+def _warning(fmt, *args):
+    """fgWarning."""
+    if _st.warning_func is not None:
+        _st.warning_func(fmt.encode("latin-1", "replace"), _c_args(args))
+        return
+    print(_message(fmt, args), file=sys.stderr)
+
+
+def _error(fmt, *args):
+    """fgError: the message, then exit(1); with glutInitErrorFunc's handler,
+    only the handler, and the caller goes on as freeglut's does (where
+    freeglut would then use a window or menu that is not there, the Python
+    error met there ends the call)."""
+    if _st.error_func is not None:
+        _st.error_func(fmt.encode("latin-1", "replace"), _c_args(args))
+        return
+    message = _message(fmt, args)
+    if _st.initialized:
+        _deinitialize()
+    raise SystemExit(message)
+
+
+def glutInitErrorFunc(callback):
+    """freeglut 3's glutInitErrorFunc (PyOpenGL 4.0 does not wrap it): from
+    now on fgError calls ``callback(fmt, ap)`` (see above) in place of
+    printing and exiting; None restores freeglut's own."""
+    _st.error_func = _handler(callback, "glutInitErrorFunc")
+
+
+def glutInitWarningFunc(callback):
+    """freeglut 3's glutInitWarningFunc: fgWarning calls ``callback(fmt,
+    ap)`` in place of printing; None restores freeglut's own."""
+    _st.warning_func = _handler(callback, "glutInitWarningFunc")
+
+
+def _handler(callback, name):
+    if callback is None or callback == 0:
+        return None
+    if not callable(callback):
+        raise TypeError(f"{name}: the handler must be callable or None, not "
+                        f"{type(callback).__name__}")
+    return callback
 
 
 def _need_init(name):
     if not _st.initialized:
-        _error(f" ERROR:  Function <{name}> called without first calling 'glutInit'.")
+        _error(" ERROR:  Function <%s> called without first calling 'glutInit'.", name)
 
 
 def _need_window(name):
     _need_init(name)
     win = _st.current
     if win is None or win.destroyed:
-        _error(f" ERROR:  Function <{name}> called with no current window defined.")
+        _error(" ERROR:  Function <%s> called with no current window defined.", name)
     return win
 
 
@@ -330,6 +384,8 @@ def _initialize(argv):
     if _st.initialized:
         _error("illegal glutInit() reinitialization attempt")
     _st.program = argv[0].decode("latin-1", "replace")
+    for part in (p for p in _PARTS if hasattr(p, "_program_name")):
+        part._program_name = _st.program
     kept = [argv[0]]
     i = 1
     while i < len(argv):
@@ -453,8 +509,8 @@ def glutCreateSubWindow(win, x, y, width, height):
     _need_init("glutCreateSubWindow")
     parent = _st.windows.get(int(win))
     if parent is None or parent.destroyed:
-        _error(f" ERROR:  Function <glutCreateSubWindow> called with invalid window "
-               f"{int(win)}.")
+        _error(" ERROR:  Function <%s> called with invalid window %d.",
+               "glutCreateSubWindow", int(win))
     x, y, width, height = int(x), int(y), int(width), int(height)
     # freeglut: negative positions and sizes are relative to the parent's size.
     if x < 0:
@@ -521,7 +577,7 @@ def glutSetWindow(win):
     _need_init("glutSetWindow")
     w = _st.windows.get(int(win))
     if w is None or w.destroyed:
-        _warning(f"glutSetWindow(): window ID {int(win)} not found!")
+        _warning("glutSetWindow(): window ID %d not found!", int(win))
         return
     _set_current(w)
 
@@ -672,8 +728,8 @@ def glutPostWindowRedisplay(window):
     _need_init("glutPostWindowRedisplay")
     win = _st.windows.get(int(window))
     if win is None:
-        _error(f" ERROR:  Function <glutPostWindowRedisplay> called with invalid window "
-               f"{int(window)}.")
+        _error(" ERROR:  Function <%s> called with invalid window %d.",
+               "glutPostWindowRedisplay", int(window))
     win.work.add("display")
 
 
@@ -700,7 +756,7 @@ def glutReportErrors():
         if not code:
             break
         from .errors import DESCRIPTIONS
-        _warning(f"GL error: {DESCRIPTIONS.get(int(code), b'unknown').decode()}")
+        _warning("GL error: %s", DESCRIPTIONS.get(int(code), b"unknown"))
 
 
 # -- frames -------------------------------------------------------------------------------
@@ -911,7 +967,9 @@ def glutGet(state):
         return _st.options.get(s, GLUT_CREATE_NEW_CONTEXT)
     if s == _Q_DIRECT_RENDERING:
         return _st.options.get(s, GLUT_TRY_DIRECT_CONTEXT)
-    if s == GLUT_SKIP_STALE_MOTION_EVENTS or s == GLUT_GEOMETRY_VISUALIZE_NORMALS or \
+    if s == GLUT_GEOMETRY_VISUALIZE_NORMALS:        # the current window's (fg_state.c)
+        return int(_visualize_normals())
+    if s == GLUT_SKIP_STALE_MOTION_EVENTS or \
             s == GLUT_STROKE_FONT_DRAW_JOIN_DOTS or s == GLUT_ALLOW_NEGATIVE_WINDOW_POSITION:
         return _st.options.get(s, 1 if s == GLUT_STROKE_FONT_DRAW_JOIN_DOTS else 0)
     if s == _GLUT_MULTISAMPLE_OPTION:
@@ -920,7 +978,7 @@ def glutGet(state):
     if win is None or win.destroyed:
         if s in _WINDOW_QUERIES:
             return 0
-        _warning(f"glutGet(): missing enum handle {s}")
+        _warning("glutGet(): missing enum handle %d", s)
         return -1
     if s in (GLUT_WINDOW_X, GLUT_WINDOW_Y):
         if win.glfw is not None:
@@ -931,7 +989,7 @@ def glutGet(state):
         return win.width if s == GLUT_WINDOW_WIDTH else win.height
     if s in _WINDOW_QUERIES:
         return _WINDOW_QUERIES[s](win)
-    _warning(f"glutGet(): missing enum handle {s}")
+    _warning("glutGet(): missing enum handle %d", s)
     return -1
 
 
@@ -981,7 +1039,7 @@ def glutDeviceGet(query):
         return int(win.ignore_repeat) if win is not None else 0
     if q in values:
         return int(values[q])
-    _warning(f"glutDeviceGet(): missing enum handle {q}")
+    _warning("glutDeviceGet(): missing enum handle %d", q)
     return -1
 
 
@@ -1023,15 +1081,19 @@ def glutSetOption(option_flag, value):
         _st.display_mode = v
     elif o in (GLUT_RENDERING_CONTEXT, _Q_DIRECT_RENDERING, _GLUT_MULTISAMPLE_OPTION,
                GLUT_INIT_MAJOR_VERSION, GLUT_INIT_MINOR_VERSION, GLUT_INIT_FLAGS,
-               _GLUT_INIT_PROFILE, GLUT_SKIP_STALE_MOTION_EVENTS,
-               GLUT_GEOMETRY_VISUALIZE_NORMALS, GLUT_STROKE_FONT_DRAW_JOIN_DOTS,
+               _GLUT_INIT_PROFILE, GLUT_SKIP_STALE_MOTION_EVENTS, GLUT_STROKE_FONT_DRAW_JOIN_DOTS,
                GLUT_ALLOW_NEGATIVE_WINDOW_POSITION):
         _st.options[o] = v
+    elif o == GLUT_GEOMETRY_VISUALIZE_NORMALS:
+        # freeglut keeps it per window: the current one's, none without one
+        win = _st.current
+        if win is not None and not win.destroyed:
+            win.visualize_normals = bool(v)
     elif o == GLUT_WINDOW_CURSOR:
         if _st.current is not None:
             glutSetCursor(v)
     else:
-        _warning(f"glutSetOption(): missing enum handle {o}")
+        _warning("glutSetOption(): missing enum handle %d", o)
 
 
 def glutIgnoreKeyRepeat(ignore):
@@ -1042,7 +1104,7 @@ def glutSetKeyRepeat(repeatMode):
     _need_init("glutSetKeyRepeat")
     mode = int(repeatMode)
     if mode not in (GLUT_KEY_REPEAT_OFF, GLUT_KEY_REPEAT_ON, GLUT_KEY_REPEAT_DEFAULT):
-        _error(f"Invalid glutSetKeyRepeat mode: {mode}")
+        _error("Invalid glutSetKeyRepeat mode: %d", mode)
     _st.key_repeat = mode
 
 
@@ -1062,7 +1124,7 @@ def _menu(name):
     _need_init(name)
     menu = _st.menus.get(_st.current_menu)
     if menu is None:
-        _error(f" ERROR:  Function <{name}> called with no current menu defined.")
+        _error(" ERROR:  Function <%s> called with no current menu defined.", name)
     return menu
 
 
@@ -1097,8 +1159,8 @@ def glutAddMenuEntry(label, value):
 def glutAddSubMenu(label, subMenu):
     menu = _menu("glutAddSubMenu")
     if int(subMenu) not in _st.menus:
-        _error(" ERROR:  Function <glutAddSubMenu> called with invalid submenu "
-               f"{int(subMenu)}.")
+        _error(" ERROR:  Function <%s> called with invalid submenu %d.", "glutAddSubMenu",
+               int(subMenu))
     menu.entries.append([_text(label), int(subMenu), True])
 
 
@@ -1106,7 +1168,7 @@ def _entry(name, item):
     menu = _menu(name)
     item = int(item)
     if not 1 <= item <= len(menu.entries):
-        _error(f" ERROR:  Function <{name}> called with an invalid entry {item}.")
+        _error(" ERROR:  Function <%s> called with an invalid entry %d.", name, item)
     return menu, item - 1
 
 
@@ -1192,7 +1254,7 @@ def _process_events():
         if "init" in win.work:
             win.work.discard("init")
             if "Display" not in win.cb:
-                _error(f"ERROR:  No display callback registered for window {win.id}\n")
+                _error("ERROR:  No display callback registered for window %d\n", win.id)
             _visibility(win, True)
             _reshape(win, win.width, win.height)
         if "reshape" in win.work:
@@ -1279,8 +1341,8 @@ def glutMainLoopEvent():
     if _st.finishing:
         _end_run()
     elif _st.headless and _st.idle_iterations > _config.max_idle_iterations:
-        _warning(f"no frame in {_config.max_idle_iterations} loop iterations: ending the "
-                 "headless run")
+        _warning("no frame in %d loop iterations: ending the headless run",
+                 _config.max_idle_iterations)
         _end_run()
 
 
@@ -1372,6 +1434,9 @@ def _deinitialize():
     st.action = GLUT_ACTION_EXIT
     st.finishing = False
     st.next_window = st.next_menu = 1
+    st.program = ""                 # fgDeinitialize frees fgState.ProgramName
+    for part in (p for p in _PARTS if hasattr(p, "_program_name")):
+        part._program_name = None
 
 
 # -- in a window: glfw events as GLUT callbacks --------------------------------------------
@@ -1807,6 +1872,22 @@ def _optional(name):
 
 
 _PARTS = [m for m in (_optional("glut_shapes"), _optional("glut_fonts")) if m is not None]
+
+
+def _visualize_normals():
+    """The current window's GLUT_GEOMETRY_VISUALIZE_NORMALS (False without one)."""
+    win = _st.current
+    return win is not None and not win.destroyed and win.visualize_normals
+
+
+# The objects' hooks (see glut_shapes.py): freeglut's messages, the program
+# name, the current window's normals option and the glutInit check.
+for _part in _PARTS:
+    for _hook, _value in (("_error", _error), ("_warning", _warning),
+                          ("_visualize_normals", _visualize_normals),
+                          ("_check_init", _need_init)):
+        if hasattr(_part, _hook):
+            setattr(_part, _hook, _value)
 for _part in _PARTS:
     globals().update({_n: getattr(_part, _n) for _n in _part.__all__})
 

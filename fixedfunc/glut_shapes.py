@@ -23,13 +23,16 @@ does with odd values is done too: nothing drawn for zero slices, the
 where freeglut gives up (a negative slice count makes it fail to allocate
 memory) its message and exit status, as ``SystemExit(1)``.
 
-``fixedfunc.glut`` may set the hooks below: ``_program_name`` (glutInit's
-argv[0], which freeglut puts in its messages), ``_error``/``_warning``
-(fgError and fgWarning, with glutInitErrorFunc and glutInitWarningFunc),
-``_visualize_normals`` (the current window's GLUT_GEOMETRY_VISUALIZE_NORMALS:
-solids then draw their normals as lines, as freeglut does) and
-``_check_init`` (freeglut exits when glutInit was not called).  Without it
-the objects draw in any current fixedfunc context.
+``fixedfunc.glut`` sets the hooks below when it is imported: ``_error``/
+``_warning`` (fgError and fgWarning, printf-style ``(fmt, *args)``, which
+honour glutInitErrorFunc and glutInitWarningFunc), ``_program_name``
+(glutInit's argv[0], which freeglut puts in its messages), ``_visualize_normals``
+(the current window's GLUT_GEOMETRY_VISUALIZE_NORMALS: solids then draw their
+normals as lines, as freeglut does) and ``_check_init`` (freeglut exits when
+glutInit was not called).  Without it the objects draw in any current
+fixedfunc context.  Where freeglut's error handler returns from a failed
+allocation, freeglut goes on with NULL arrays and crashes; here nothing is
+drawn.
 """
 import ctypes
 import math
@@ -65,14 +68,15 @@ _MAX_ALLOCATION = 1 << 32           # a malloc this large is taken as failing (s
 _program_name = None
 
 
-def _say(text):
+def _say(fmt, *args):
+    """fgWarning, without fixedfunc.glut."""
     name = f"({_program_name}): " if _program_name else ""
-    sys.stderr.write(f"freeglut {name}{text}\n")
+    sys.stderr.write(f"freeglut {name}{fmt % args if args else fmt}\n")
 
 
-def _default_error(text):
-    """fgError: the message, then exit(1)."""
-    _say(text)
+def _default_error(fmt, *args):
+    """fgError, without fixedfunc.glut: the message, then exit(1)."""
+    _say(fmt, *args)
     raise SystemExit(1)
 
 
@@ -102,6 +106,11 @@ def _alloc(count, item_size, where):
     trying to build arrays that large here."""
     if count < 0 or count * item_size > _MAX_ALLOCATION:
         _error(f"Failed to allocate memory in {where}")
+        raise _GaveUp       # the error handler returned
+
+
+class _GaveUp(Exception):
+    """An allocation failed and glutInitErrorFunc's handler returned."""
 
 
 def _indices(values):
@@ -715,7 +724,10 @@ def _draw(build, args, converters, wire, name):
         if draw is not None and draw.warning:
             _warning(draw.warning)
     except KeyError:
-        draw = build(*key[2:], wire)
+        try:
+            draw = build(*key[2:], wire)
+        except _GaveUp:
+            return          # freeglut would crash on its NULL arrays; not cached
         if len(_cache) >= _CACHE_LIMIT:
             del _cache[next(iter(_cache))]
         _cache[key] = draw

@@ -315,10 +315,16 @@ def shapes():
     for name, size in TEASET_FIRST:
         kind = name.replace("glutSolid", "").replace("glutWire", "").lower()
         glut_shapes._teaset(kind, glut_shapes._FLOAT_BITS.pack(size), "Wire" in name)
+    # the module's own hooks, whether or not fixedfunc.glut (imported by other
+    # tests) has connected its own (tests/test_glut_hooks.py tests those)
+    hooks = ("_error", "_warning", "_program_name", "_visualize_normals", "_check_init")
+    saved = {hook: getattr(glut_shapes, hook) for hook in hooks}
+    glut_shapes._error, glut_shapes._warning = glut_shapes._default_error, glut_shapes._say
+    glut_shapes._visualize_normals, glut_shapes._check_init = _no_normals, None
     glut_shapes._program_name = PROGRAM
     yield glut_shapes
-    glut_shapes._program_name = None
-    glut_shapes._visualize_normals = _no_normals
+    for hook, value in saved.items():
+        setattr(glut_shapes, hook, value)
 
 
 # -- the tests ------------------------------------------------------------------------
@@ -470,7 +476,7 @@ def test_without_glutinit_the_hook_runs_after_the_arguments(xdisplay, shapes, ca
     assert run.stderr.splitlines()[-1] == f"freeglut {message}"
 
     def check_init(name):     # what fixedfunc.glut does before glutInit
-        shapes._error(f" ERROR:  Function <{name}> called without first calling 'glutInit'.")
+        shapes._error(" ERROR:  Function <%s> called without first calling 'glutInit'.", name)
     name, shapes._program_name, shapes._check_init = shapes._program_name, None, check_init
     try:
         with pytest.raises(ctypes.ArgumentError, match="argument 3: TypeError: wrong type"):
