@@ -146,6 +146,19 @@ void main() {
     float det = determinant(mat3(gl_in[0].gl_Position.xyw,
                                  gl_in[1].gl_Position.xyw,
                                  gl_in[2].gl_Position.xyw));
+    if (gl_in[0].gl_Position.w > 0.0 && gl_in[1].gl_Position.w > 0.0
+            && gl_in[2].gl_Position.w > 0.0) {
+        // In front of the eye, the sign of Mesa's own (window-space) area,
+        // which is exactly zero when two projected corners coincide: such a
+        // triangle counts as clockwise there (draw_pipe_unfilled.c).
+        vec2 p0 = gl_in[0].gl_Position.xy / gl_in[0].gl_Position.w;
+        vec2 p1 = gl_in[1].gl_Position.xy / gl_in[1].gl_Position.w;
+        vec2 p2 = gl_in[2].gl_Position.xy / gl_in[2].gl_Position.w;
+        vec2 e = p0 - p2, f = p1 - p2;
+        float area = e.x * f.y - e.y * f.x;
+        if (area == 0.0)
+            det = 0.0;
+    }
     bool ccw = det > 0.0;
     bool front = (ccw == (u_front_ccw != 0));
     if ((u_face_mask & (front ? 1 : 2)) == 0)

@@ -214,3 +214,38 @@ def test_wholly_outside_one_plane_is_dropped(backend):
             gl.glVertex2f(*v)
         gl.glEnd()
     _exact(scene, backend, "uclip-rejected")
+
+
+@pytest.mark.parametrize("order", [(1, 0, 1), (1, 1, 0), (0, 1, 1)])
+@pytest.mark.parametrize("face", ["GL_FRONT", "GL_BACK"])
+def test_degenerate_triangles_face_as_in_mesa(backend, order, face):
+    """A triangle with two corners in one place has zero area in Mesa's
+    window coordinates and counts as clockwise there (draw_pipe_unfilled.c):
+    its outline is drawn in the back faces' mode.  The homogeneous
+    determinant can round to either side of zero under a perspective
+    projection, so the window area decides (fuzz seed 70171)."""
+    import numpy as np
+    from fixedfunc import testing
+    v = np.array([[0.188, 0.214, -0.362, 1.0], [0.629, -0.162, -0.362, 1.0]], np.float32)
+
+    def scene(gl, glu):
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glFrustum(-0.449, 0.449, -0.449, 0.449, 1.0, 6.887)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glTranslatef(0.0, 0.0, -2.5)
+        gl.glPolygonMode(getattr(gl, face), gl.GL_LINE)
+        gl.glVertexPointer(4, gl.GL_FLOAT, 0, v)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glDrawElements(gl.GL_TRIANGLES, 3, gl.GL_UNSIGNED_SHORT, np.array(order, np.uint16))
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
+        gl.glBegin(gl.GL_TRIANGLES)  # something in the frame either way
+        gl.glVertex2f(-0.9, -0.9)
+        gl.glVertex2f(-0.5, -0.9)
+        gl.glVertex2f(-0.7, -0.5)
+        gl.glEnd()
+
+    expected = testing.render_mesa(scene, 48, 48)
+    testing.assert_images_match(expected, testing.render_fixedfunc(scene, 48, 48, backend),
+                                f"degenerate-{face}-{''.join(map(str, order))}-{backend}",
+                                max_off_fraction=0, off_threshold=0, max_mean=1e-9)
