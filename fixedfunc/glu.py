@@ -10,7 +10,9 @@ equal to the last bit.
 import math
 
 from . import matrix
+from .gl import _checked
 from .gl import _unchecked as gl
+from .raster import _vector
 
 from ._quadrics import (GLU_ERROR, GLU_EXTENSIONS, GLU_FALSE, GLU_FILL,  # noqa: F401
                         GLU_FLAT, GLU_INCOMPATIBLE_GL_VERSION, GLU_INSIDE, GLU_INVALID_ENUM,
@@ -76,6 +78,7 @@ def gluOrtho2D(left, right, bottom, top):
 
 def gluPickMatrix(x, y, deltaX, deltaY, viewport):
     """Restrict drawing to a deltaX x deltaY region around (x, y)."""
+    viewport = _vector(viewport, 4, "i")
     if deltaX <= 0 or deltaY <= 0:
         return
     vx, vy, vw, vh = (viewport[0], viewport[1], viewport[2], viewport[3])
@@ -192,5 +195,14 @@ def gluErrorString(errCode):
     """The message for a GL or GLU error code (None for an unknown one)."""
     return _ERRORS.get(int(errCode))
 
+
+# The scalar arguments as PyOpenGL's ctypes functions take them (GLdouble:
+# ints, floats, GLdouble instances, numpy scalars; else a ctypes.ArgumentError
+# at the call), converted by fixedfunc.gl's scheme (gl._checked).
+for _name, _codes in (("gluPerspective", "dddd"), ("gluLookAt", "ddddddddd"),
+                      ("gluOrtho2D", "dddd"), ("gluPickMatrix", "dddd*"),
+                      ("gluProject", "ddd***"), ("gluUnProject", "ddd***")):
+    globals()[_name] = _checked(globals()[_name], False, _codes, check=False)
+del _name, _codes
 
 __all__ = sorted(n for n in list(globals()) if n.startswith(("glu", "GLU")))

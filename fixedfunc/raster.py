@@ -19,6 +19,7 @@ form (rows bottom first, each ceil(width / 8) bytes, most significant bit
 first: what freeglut's font tables hold), which is what display lists keep
 and what the renderer caches its glyph textures by.
 """
+import ctypes as _ctypes
 import math
 from array import array
 
@@ -386,6 +387,41 @@ _register_queries()
 # the state through fixedfunc.gl's current dispatch target (``_gl._s``: the
 # state, what glBegin/glEnd allows, or the list recorder).  Errors are raised
 # after the call, the way the rest of fixedfunc.gl raises them.
+_ITEM = {"f": (4, np.float32), "d": (8, np.float64), "i": (4, np.int32), "h": (2, np.int16)}
+
+
+def _vector(v, n, code):
+    """A GLtype[n] argument as PyOpenGL's array handlers take it: a list or
+    tuple converted element by element as fixedfunc.gl converts list
+    elements (ctypes' conversion: a TypeError for a string, a float for an
+    integer type...), a numpy array of any shape converted to the type, a
+    ctypes array as it is; then PyOpenGL's size check, a ValueError for
+    other than n values."""
+    size, dtype = _ITEM[code]
+    if type(v) is list or type(v) is tuple:
+        if any(type(x) is list or type(x) is tuple for x in v):    # nested: flattened
+            v = [x for row in v for x in (row if type(row) in (list, tuple) else (row,))]
+        values = _gl._numbers(v, code)
+    elif isinstance(v, np.ndarray):
+        values = np.asarray(v, dtype).reshape(-1).tolist()
+    elif isinstance(v, _ctypes.Array):
+        if _ctypes.sizeof(v) != n * size:
+            raise ValueError(f"Expected {n * size} byte array, got {_ctypes.sizeof(v)} byte array")
+        values = np.frombuffer(bytes(v), dtype).tolist()    # its bytes, as PyOpenGL passes them
+    elif v is None:
+        values = []
+    elif isinstance(v, (str, bytes)):     # PyOpenGL's string handler: its bytes
+        got = len(v.encode("utf-8") if isinstance(v, str) else v)
+        if got != n * size:
+            raise ValueError(f"Expected {n * size} byte array, got {got} byte array")
+        values = np.frombuffer(v.encode("utf-8") if isinstance(v, str) else v, dtype).tolist()
+    else:
+        return v
+    if len(values) != n:
+        raise ValueError(f"Expected {n * size} byte array, got {len(values) * size} byte array")
+    return values
+
+
 def glRasterPos4f(x, y, z, w):
     _gl._s.raster_pos(float(x), float(y), float(z), float(w))
 
@@ -399,14 +435,17 @@ def glRasterPos2f(x, y):
 
 
 def glRasterPos4fv(v):
+    v = _vector(v, 4, "f")
     _gl._s.raster_pos(float(v[0]), float(v[1]), float(v[2]), float(v[3]))
 
 
 def glRasterPos3fv(v):
+    v = _vector(v, 3, "f")
     _gl._s.raster_pos(float(v[0]), float(v[1]), float(v[2]), 1.0)
 
 
 def glRasterPos2fv(v):
+    v = _vector(v, 2, "f")
     _gl._s.raster_pos(float(v[0]), float(v[1]), 0.0, 1.0)
 
 
@@ -419,10 +458,12 @@ def glWindowPos2f(x, y):
 
 
 def glWindowPos3fv(v):
+    v = _vector(v, 3, "f")
     _gl._s.window_pos(float(v[0]), float(v[1]), float(v[2]))
 
 
 def glWindowPos2fv(v):
+    v = _vector(v, 2, "f")
     _gl._s.window_pos(float(v[0]), float(v[1]), 0.0)
 
 
@@ -465,6 +506,10 @@ def _variants():
             for v in ("", "v"):
                 func = g[base + "f" + v]
                 code = func.__code__.replace(co_name=base + t + v)
+                if v:   # _vector(v, n, "f") -> the variant's element type
+                    consts = tuple({"d": "d", "i": "i", "s": "h"}[t] if c == "f" else c
+                                   for c in code.co_consts)
+                    code = code.replace(co_consts=consts)
                 clone = type(func)(code, func.__globals__, base + t + v)
                 clone.__qualname__ = clone.__name__
                 clone.__doc__ = func.__doc__

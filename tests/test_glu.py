@@ -345,3 +345,100 @@ def test_point_style_quadrics_exactly(backend, draw):
         glu.gluDeleteQuadric(q)
     testing.check_scene(scene, 48, 48, backend, name=f"glu-points-{draw}", max_off_fraction=0.0,
                         off_threshold=0, max_mean=1.0)
+
+
+# -- argument forms, as PyOpenGL's GLU functions take them ----------------------------------
+def _number_kinds():
+    import ctypes
+    import decimal
+    import fractions
+    return {"int": 2, "float": 0.5, "bool": True, "str": "1", "bytes": b"1", "None": None,
+            "complex": 1j, "np.float32": np.float32(0.5), "np.int64": np.int64(2),
+            "GLdouble": ctypes.c_double(0.5), "GLfloat": ctypes.c_float(0.5),
+            "GLint": ctypes.c_int(1), "Fraction": fractions.Fraction(1, 2),
+            "Decimal": decimal.Decimal("0.5"), "huge": 10 ** 400}
+
+
+# Each call with one argument replaced by the value under test.
+GLU_NUMBER_CALLS = {
+    "gluPerspective": lambda glu, v: glu.gluPerspective(v, 1.0, 1.0, 10.0),
+    "gluPerspective.zFar": lambda glu, v: glu.gluPerspective(40.0, 1.0, 1.0, v),
+    "gluLookAt": lambda glu, v: glu.gluLookAt(v, 0, 5, 0, 0, 0, 0, 1, 0),
+    "gluLookAt.up": lambda glu, v: glu.gluLookAt(0, 0, 5, 0, 0, 0, 0, v, 0),
+    "gluOrtho2D": lambda glu, v: glu.gluOrtho2D(-1, v, -1, 1),
+    "gluPickMatrix": lambda glu, v: glu.gluPickMatrix(v, 1, 2, 2, [0, 0, 16, 16]),
+    "gluPickMatrix.viewport": lambda glu, v: glu.gluPickMatrix(8, 8, 2, 2, [v, 0, 16, 16]),
+    "gluProject": lambda glu, v: glu.gluProject(v, 0.25, 0.0),
+    "gluUnProject": lambda glu, v: glu.gluUnProject(8, v, 0.5),
+}
+
+
+def _outcome(call):
+    try:
+        result = call()
+    except Exception as exc:  # noqa: BLE001  the exception's type is what is compared
+        return ("raised", type(exc).__name__)
+    return ("ok", None if result is None else np.round(np.asarray(result, float), 4).tolist())
+
+
+def test_number_arguments_as_pyopengl(backend):
+    """Every kind of number a program passes to GLU's scalar and array
+    parameters: accepted where PyOpenGL's ctypes functions accept it (with
+    the same matrix resulting), refused at the call with the same exception
+    type (ArgumentError for a GLdouble, TypeError for a list element)."""
+    def fn(gl, glu):
+        out = {}
+        for name, call in GLU_NUMBER_CALLS.items():
+            for label, value in _number_kinds().items():
+                gl.glMatrixMode(gl.GL_MODELVIEW)
+                gl.glLoadIdentity()
+                out[name, label] = _outcome(lambda: call(glu, value))
+                out[name, label, "matrix"] = np.asarray(
+                    gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX)).round(5).tolist()
+                out[name, label, "error"] = int(gl.glGetError())
+        return out
+    expected, actual = testing.run_mesa(fn), testing.run_fixedfunc(fn, backend)
+    wrong = {key: (expected[key], actual.get(key)) for key in expected
+             if expected[key] != actual.get(key)}
+    assert wrong == {}
+    refused = {key for key, value in expected.items() if len(key) == 2 and value[0] == "raised"}
+    taken = {key for key, value in expected.items() if len(key) == 2 and value[0] == "ok"}
+    assert ("gluPerspective", "str") in refused and ("gluPerspective", "GLdouble") in taken
+    assert ("gluPickMatrix.viewport", "float") in refused and len(taken) > 40
+
+
+# raster.py's v-forms take the same kinds of arrays (their test lives here, with
+# the other argument forms this change covers; tests/test_raster.py tests the state).
+def _vector_kinds():
+    import ctypes
+    kinds = {f"[{label}, 0]": [v, 0] for label, v in _number_kinds().items()}
+    kinds.update({"list": [1.0, 2.0], "tuple": (1, 2), "short": [1], "long": [1, 2, 3],
+                  "nested": [[1.0, 2.0]], "np": np.array([1.0, 2.0]), "np2d": np.array([[1.0, 2.0]]),
+                  "np.int": np.array([1, 2]), "np.short": np.array([1.0]), "str": "ab",
+                  "GLfloat_2": (ctypes.c_float * 2)(1, 2), "GLdouble_2": (ctypes.c_double * 2)(1, 2),
+                  "GLint_2": (ctypes.c_int * 2)(1, 2), "None": None})
+    return kinds
+
+
+RASTER_V = ["glRasterPos2fv", "glRasterPos2dv", "glRasterPos2iv", "glRasterPos2sv",
+            "glWindowPos2fv", "glWindowPos2dv", "glWindowPos2iv", "glWindowPos2sv"]
+
+
+def test_raster_v_forms_take_arrays_as_pyopengl(backend):
+    def fn(gl, glu):
+        out = {}
+        for name in RASTER_V:
+            for label, value in _vector_kinds().items():
+                gl.glRasterPos4f(0.5, 0.5, 0.0, 1.0)
+                out[name, label] = _outcome(lambda: getattr(gl, name)(value))
+                out[name, label, "pos"] = np.asarray(
+                    gl.glGetFloatv(gl.GL_CURRENT_RASTER_POSITION)).round(4).tolist()
+                out[name, label, "error"] = int(gl.glGetError())
+        return out
+    expected, actual = testing.run_mesa(fn), testing.run_fixedfunc(fn, backend)
+    wrong = {key: (expected[key], actual.get(key)) for key in expected
+             if expected[key] != actual.get(key)}
+    assert wrong == {}
+    assert expected["glRasterPos2fv", "[str, 0]"] == ("raised", "TypeError")
+    assert expected["glRasterPos2iv", "[float, 0]"] == ("raised", "TypeError")
+    assert expected["glRasterPos2fv", "np2d"][0] == "ok"
