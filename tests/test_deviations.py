@@ -420,3 +420,30 @@ def test_enabling_color_material_tracks_the_current_color_at_once(backend):
     assert testing.run_mesa(_enable_color_material(False))[:3] == pytest.approx([1.0, 0.0, 0.0])
     _matches_reference(backend, "enable-color-material", _enable_color_material(False),
                        _enable_color_material(True))
+
+
+# -- the lit raster position ------------------------------------------------------------
+def _lit_raster(eye_space):
+    def scene(gl, glu):
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [0.5, 0.5, 1.0, 1.0])  # positional, eye space
+        gl.glLightf(gl.GL_LIGHT0, gl.GL_LINEAR_ATTENUATION, 0.75)
+        gl.glNormal3f(0.0, 0.0, 1.0)
+        if eye_space:
+            gl.glRasterPos3f(0.375, -0.25, -0.5)  # where the translation puts it, exactly
+        else:
+            gl.glTranslatef(0.25, -0.5, -0.5)
+            gl.glRasterPos3f(0.125, 0.25, 0.0)
+        gl.glBitmap(12, 12, 0, 0, 0, 0, b"\xff\xf0\x00\x00" * 12)  # rows padded to 4 bytes
+        return np.asarray(gl.glGetFloatv(gl.GL_CURRENT_RASTER_COLOR)).tolist()
+    return scene
+
+
+def test_raster_position_is_lit_at_its_eye_space_position(backend):
+    """GL 2.1 section 2.13: the raster position is lit like a vertex, at its
+    eye coordinates.  Mesa 22.3's shade_rastpos is handed the object-space
+    position, which matters for positional lights (and local viewers) under a
+    modelview that moves it; the reference issues the eye-space position
+    under an identity modelview."""
+    _matches_reference(backend, "lit-raster-position", _lit_raster(False), _lit_raster(True))
