@@ -348,8 +348,8 @@ class _Gen:
             form = self.list_form
             pat = {"color": "none" if self.color_material else "first", "normal": "first",
                    "material": "none", "edge": "none"}
-        if in_list and pat["material"] != "none":
-            self.in_list_material = True
+        if in_list:
+            pat["material"] = "none"  # KNOWN["list_material_values"]
         if in_list:
             # An attribute set inside a primitive reverts, after a state
             # command, for the list's later primitives in Mesa: they set it again.
@@ -725,6 +725,13 @@ class _Gen:
             itype = self.pick(("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_INT"))
             return [("glDrawElements", (mode, len(idx), itype, ("np", GL_TYPES[itype], [len(idx)], idx)))]
         out = [("glBegin", (mode,))]
+        if in_list:
+            # KNOWN["list_reverted_attribute"]: set again what would revert
+            make = {"color": self.color_call, "normal": self.normal_call,
+                    "texcoord": lambda: ("glTexCoord4f", (0.5, 0.5, 0.0, 1.0)),
+                    "edge": lambda: ("glEdgeFlag", (1,))}
+            for attr in sorted(_reverted_attributes(self.list_calls, flush_after=True)):
+                out.append(make[attr]())
         order = list(range(n)) if mode in ("GL_QUADS", "GL_POLYGON", "GL_QUAD_STRIP") else \
             [self.rng.randrange(n) for _ in range(n)]
         if mode == "GL_TRIANGLES":
@@ -2101,6 +2108,26 @@ def _pred_color_material_enable(program):
     return pending  # (the final state is compared too)
 
 
+def _pred_list_material_values(program):
+    """A called (or compiled-and-executed) list whose primitive sets a
+    material between glBegin and glEnd: after the list Mesa's material is the
+    one set outside a primitive before (fuzz seed 80474)."""
+    calls = _flat(program)
+    names = set()
+    for (_, (name, mode)), inner, _ in _list_blocks(program):
+        inside = False
+        for n, _a in inner:
+            if n == "glBegin":
+                inside = True
+            elif n == "glEnd":
+                inside = False
+            elif inside and n.startswith("glMaterial"):
+                if mode == "GL_COMPILE_AND_EXECUTE":
+                    return True
+                names.add(name)
+    return bool(names) and any(n in ("glCallList", "glCallLists") for n, _ in calls)
+
+
 def _pred_list_color_material(program):
     """A list that sets a color inside a compiled primitive, in a program that
     enables GL_COLOR_MATERIAL: the colors never reach the tracked material in
@@ -2275,6 +2302,9 @@ KNOWN = {k.name: k for k in [
     Known("color_material_enable", "glEnable(GL_COLOR_MATERIAL) with no glColor after it: "
           "the tracked properties take the current color at once (GL 2.1 section 2.14.3); Mesa "
           "keeps the old material until the next glColor", _pred_color_material_enable),
+    Known("list_material_values", "a list primitive that sets a material between glBegin and "
+          "glEnd: after the list Mesa's material is the one set before, outside a primitive "
+          "(the spec: the last glMaterial)", _pred_list_material_values),
     Known("list_color_material", "colors set inside a compiled primitive with "
           "GL_COLOR_MATERIAL on: Mesa's tracked material never takes them (the spec: each "
           "glColor updates it)", _pred_list_color_material),

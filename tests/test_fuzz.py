@@ -282,6 +282,11 @@ KNOWN_EXAMPLES = {
         ("glVertex3f", (-0.604, 0.472, 0.266)), ("glVertex2f", (-0.896, -0.127)),
         ("glVertex3d", (0.316, -0.363, 0.266)), ("glNormal3s", (-324, -32768, 8080)),
         ("glVertex3f", (0.058, 0.492, 0.266)), ("glEnd", ())]],
+    "list_material_values": [[("glEnable", ("GL_LIGHTING",))] + _LIST(
+        [("glMaterialfv", ("GL_FRONT", "GL_EMISSION", [0.525, 0.29, 0.913, 0.835])),
+         ("glBegin", ("GL_POINTS",)), ("glMaterialfv", ("GL_FRONT", "GL_EMISSION", [0.729, 0.318, 0.179, 0.955])),
+         ("glVertex3f", (0.03, -0.129, 0.171)), ("glEnd", ())])
+        + [("glBegin", ("GL_LINES",)), ("glVertex2f", (-0.5, -0.5)), ("glVertex2f", (0.5, 0.4)), ("glEnd", ())]],
     "three_vertex_quads_in_list": [[
         ("glNewList", (1, "GL_COMPILE")), ("glBegin", ("GL_QUADS",)), ("glVertex2f", (0, 0)),
         ("glVertex2f", (0.5, 0)), ("glVertex2f", (0, 0.5)), ("glEnd", ()), ("glEndList", ())]],
@@ -334,13 +339,15 @@ def test_nine_vertex_triangle_draws_are_what_llvmpipe_drops(fuzzer):
 
 # Twins of list examples above that Mesa gets right: a command between the
 # two primitives; no array draw after the material; the color outside glBegin;
-# no state command between the primitives; no array draw after the short one.
+# no state command between the primitives; no array draw after the short one;
+# the inner material set before glBegin instead.
 _LIST_TWINS = {
     "list_merges_incomplete": lambda p: [p[0][:8] + [("glShadeModel", ("GL_SMOOTH",))] + p[0][8:]],
     "list_material_then_arrays": lambda p: [p[0][:-2] + [p[0][-1]]],
     "list_color_material": lambda p: [[c for c in p[0] if c != ("glColor3f", (0.0, 0.0, 1.0))]],
     "list_reverted_attribute": lambda p: [[c for c in p[0] if c[0] != "glScaled"]],
     "list_short_primitive_then_arrays": lambda p: [[c for c in p[0] if c[0] != "glDrawElements"]],
+    "list_material_values": lambda p: [p[0][:3] + [p[0][4], p[0][3]] + p[0][5:]],  # material first
 }
 
 
