@@ -28,7 +28,8 @@ import numpy as np
 
 from .capabilities import MAX_LIST_NESTING
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
-from .immediate import ATTRIBUTE_TAGS, EDGE, RECORD, VERTEX, Assembler, emit_element, new_stream
+from .immediate import (ATTRIBUTE_TAGS, COLOR, EDGE, RECORD, VERTEX, Assembler, emit_element,
+                        new_stream)
 from .primitives import PRIMITIVE_CLASS
 from .sources import StaticSource
 
@@ -85,14 +86,40 @@ class Chunk:
                     finals.append(tuple(stream[i:i + RECORD]))
                     break
         self.finals = tuple(finals)
+        self.segment_current = self._segment_current()
         if self._prebuildable():
             self.static = self._build(mgl)
+            self.static.color_current = self.segment_current[0]
+
+    def _segment_current(self):
+        """Per primitive of the chunk, whether its color is the current color
+        when the list runs.  Mesa's list compiler (vbo_save) makes a vertex
+        list node of primitives with nothing between them (an attribute set
+        outside glBegin/glEnd is a state command of its own); a glColor in
+        one of them grows the node's vertex format, which starts a new node
+        (vbo_save wraps its store): the color is varying from that primitive
+        on, current before it (checked against Mesa in test_interpolation)."""
+        tags = self.records[:, 0]
+        color = tags == COLOR
+        out, begin, last_end, varying = [], None, None, False
+        for event in self.events:
+            if event[0] == "begin":
+                begin = event[2]
+                if last_end is None or begin != last_end:
+                    varying = False  # a new node, its format empty
+            elif event[0] == "end" and begin is not None:
+                varying = varying or bool(color[begin:event[1]].any())
+                out.append(not varying)
+                last_end, begin = event[1], None
+        return out
 
     def _prebuildable(self):
         if self.open is not None or any(e[0] == "material" for e in self.events):
             return False
         if not any(e[0] == "begin" for e in self.events) or self.cls is None:
             return False
+        if len(set(self.segment_current)) > 1:
+            return False  # (drawn in runs by the assembler: replayed)
         # Every vertex inside a glBegin/glEnd, and each attribute either set
         # before the first vertex or never.
         tags = self.records[:, 0]
@@ -494,6 +521,8 @@ class DisplayLists:
         replay_alone = asm.mode is None and chunk.draws
         if replay_alone:
             state.renderer.flush()
+            asm.reset_format()  # FLUSH_FOR_DRAW, as the list's vertices are drawn
+        first_segment = len(asm.segments)
         records = chunk.records
         position = 0
         for event in chunk.events:
@@ -510,8 +539,14 @@ class DisplayLists:
                 _, _, face, pname, params = event
                 self.target().material(face, pname, params)
         asm.stream.frombytes(records[position:].astype(np.float64).tobytes())
+        if replay_alone:
+            # The list's own vertex formats decide its colors' kind.
+            notes = asm.segment_notes
+            for i, current in enumerate(chunk.segment_current[:len(notes) - first_segment]):
+                notes[first_segment + i] = asm.LIST_CONSTANT if current else asm.LIST_VARYING
         if replay_alone and asm.mode is None:
             state.renderer.flush(list_draw=True)
+            asm.reset_format()  # (what the replay did to the model is no vbo_exec format)
 
     def release(self):
         for lst in self.lists.values():

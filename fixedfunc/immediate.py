@@ -66,6 +66,41 @@ def emit_element(stream, values):
         extend((VERTEX,) + values["a_position"])
 
 
+def _copied(mode, n):
+    """Vertices vbo_exec copies when it wraps a primitive of ``mode`` after
+    ``n`` of its vertices (vbo_exec_draw.c vbo_copy_vertices)."""
+    if mode == 0:  # GL_POINTS
+        return 0
+    if mode == 1:  # GL_LINES
+        return n % 2
+    if mode == 4:  # GL_TRIANGLES
+        return n % 3
+    if mode == 7:  # GL_QUADS
+        return n % 4
+    if mode == 3:  # GL_LINE_STRIP
+        return min(n, 1)
+    if mode in (5, 8):  # GL_TRIANGLE_STRIP, GL_QUAD_STRIP
+        return n if n <= 1 else 2 + n % 2
+    return min(n, 2)  # GL_LINE_LOOP, GL_TRIANGLE_FAN, GL_POLYGON: the first and the last
+
+
+def _held_after_upgrades(stream, first, end, new, mode):
+    """The vertices vbo_exec holds at the end of a primitive (records
+    [first, end) of ``stream``) in which the attributes ``new`` joined the
+    format (each at its first record): those since the last one joined,
+    and the ones the wrap copied."""
+    tags = np.frombuffer(stream, np.float64)[first * RECORD:end * RECORD:RECORD]
+    vertex = tags == VERTEX
+    held = 0
+    last = 0
+    ups = sorted(int(np.argmax(tags == t)) for t in range(26) if new >> t & 1)
+    del tags
+    for up in ups:
+        held = _copied(mode, held + int(np.count_nonzero(vertex[last:up])))
+        last = up
+    return held + int(np.count_nonzero(vertex[last:]))
+
+
 class Batch:
     """One batch as arrays: what the renderer draws."""
 
@@ -97,6 +132,24 @@ class Assembler:
         # does not track such a color, only ones glColor sets after it.
         self.color_frozen_at = None
         self.edge_flag = 1.0  # the glEdgeFlag value at the start of the stream
+        # Mesa's vbo_exec vertex format, as far as the color's interpolation
+        # depends on it (see sync_format): one bit per record tag in it, the
+        # vertices vbo_exec holds since its last draw or format change, and
+        # whether a non-empty glEnd awaits a FLUSH_VERTICES (NeedFlush).
+        self.fmt = 0
+        self.fmt_count = 0
+        self.fmt_need = False
+        self._fmt_pending = None  # (segment records, new bits, mode): fmt_count to work out
+        self._fmt_record = len(self.stream) // RECORD  # first record not yet seen
+        self._fmt_segment = 0  # first segment not yet seen
+        self.flushed = False  # a FLUSH_VERTICES not yet seen by sync_format
+        self.attribute_call = False  # in a call that is no FLUSH_VERTICES (glMaterial)
+        self.begin_serial = None  # the matrix serials at the last glBegin (state.begin)
+        # Per segment: a Mesa flush came before its glBegin (FLUSH_BEFORE),
+        # or a display list fixes its color's kind (LIST_CONSTANT/LIST_VARYING).
+        self.segment_notes = []
+        # Per segment, after sync_format: its color is the current color.
+        self.segment_current = []
 
     # -- current values -------------------------------------------------
     @property
@@ -134,7 +187,8 @@ class Assembler:
         return self.color_frozen_at is None or self.newest(COLOR) >= self.color_frozen_at
 
     # -- glBegin / glEnd ------------------------------------------------
-    def begin(self, mode, slot):
+    def begin(self, mode, slot, note=0):
+        self.segment_notes.append(note)
         self.mode = mode
         self.slot = slot
         self.start = len(self.stream) // RECORD
@@ -160,9 +214,139 @@ class Assembler:
             mask |= 1 << index
         return mask
 
+    # -- Mesa's vbo_exec vertex format ----------------------------------
+    # Mesa interpolates the primary color only when it is in vbo_exec's
+    # vertex format at the draw (ff_fragment_shader.c filter_fp_input_mask);
+    # otherwise its fixed-function fragment program reads the current color
+    # as a constant.  The format is modelled from the stream at draw time,
+    # vectorized, not per call: the gl calls only append records, glBegin
+    # notes a FLUSH_VERTICES before it (FLUSH_BEFORE), and state changes call
+    # mesa_flush().  The rules (vbo_exec_api.c, Mesa 22.3):
+    # - an attribute or vertex not in the format adds it
+    #   (vbo_exec_wrap_upgrade_vertex, which draws what is held first);
+    #   outside glBegin/glEnd, with more than 8 vertices held and a non-empty
+    #   format, the format is reset first;
+    # - glBegin resets a non-empty format that holds no position;
+    # - a FLUSH_VERTICES after a non-empty glEnd resets it;
+    # - an array draw or a display list's vertices (FLUSH_FOR_DRAW) reset it.
+    FLUSH_BEFORE, LIST_CONSTANT, LIST_VARYING = 1, 2, 3
+
+    def mesa_flush(self):
+        """FLUSH_VERTICES (a state change): the format is reset after a
+        non-empty glEnd.  Cheap: the model catches up at the next draw."""
+        if not self.attribute_call:
+            self.flushed = True
+
+    def reset_format(self):
+        """FLUSH_FOR_DRAW (an array draw, a display list's vertices)."""
+        self.sync_format()
+        self.fmt, self.fmt_count, self.fmt_need, self._fmt_pending = 0, 0, False, None
+
+    def outside_attribute(self, bit):
+        """An attribute set outside glBegin/glEnd by a call that writes no
+        record (glMaterial): vbo_exec takes it into the format."""
+        self.sync_format()
+        if not self.fmt & bit:
+            if self._count() > 8 and self.fmt:
+                self.fmt = 0
+            self.fmt |= bit
+            self.fmt_count, self._fmt_pending = 0, None
+
+    def _count(self):
+        pending = self._fmt_pending
+        if pending is not None:
+            self._fmt_pending = None
+            self.fmt_count = _held_after_upgrades(*pending)
+        return self.fmt_count
+
+    def sync_format(self):
+        """Run the format model over what was issued since it last ran:
+        each new segment's entry in segment_current."""
+        nrec = len(self.stream) // RECORD
+        segments = self.segments
+        k0 = self._fmt_segment
+        if k0 == len(segments) and self._fmt_record == nrec:
+            if self.flushed:
+                self.flushed = False
+                if self.fmt_need:
+                    self.fmt, self.fmt_count, self.fmt_need, self._fmt_pending = 0, 0, False, None
+            return
+        a = self._fmt_record
+        tags = np.frombuffer(self.stream, np.float64)[a * RECORD::RECORD].astype(np.int64)
+        bits = np.left_shift(1, tags)
+        del tags
+        is_vertex = bits == 1
+        # Interval bounds: the gap before each segment, the segment, ..., the last gap.
+        bounds = [a]
+        for seg in segments[k0:]:
+            bounds.append(seg[1])
+            bounds.append(seg[2])
+        starts = np.array(bounds, np.intp) - a
+        ends = np.append(starts[1:], nrec - a)
+        if len(bits):
+            ored = np.bitwise_or.reduceat(bits, np.minimum(starts, len(bits) - 1))
+            ored[starts == ends] = 0
+            before = np.concatenate(([0], np.cumsum(is_vertex)))
+            counts = before[ends] - before[starts]
+        else:
+            ored = counts = np.zeros(len(starts), np.int64)
+        ored, counts = ored.tolist(), counts.tolist()
+        fmt, need, count, pending = self.fmt, self.fmt_need, self.fmt_count, self._fmt_pending
+        notes = self.segment_notes
+        out = self.segment_current
+        stream = self.stream
+        for j, k in enumerate(range(k0, len(segments))):
+            gap, inside, held = ored[2 * j], ored[2 * j + 1], counts[2 * j + 1]
+            note = notes[k] if k < len(notes) else 0  # (a list's own assembler notes none)
+            if gap & ~fmt:
+                if pending is not None:
+                    count, pending = _held_after_upgrades(*pending) + count, None
+                if gap & 1:  # a glVertex outside glBegin/glEnd: held, in the format
+                    count += counts[2 * j]
+                if count > 8 and fmt:
+                    fmt = 0
+                fmt |= gap
+                count = counts[2 * j] if gap & 1 else 0
+            if note == 1 and need:
+                fmt, count, need, pending = 0, 0, False, None
+            if fmt and not fmt & 1:  # glBegin's heuristic
+                fmt, count, need, pending = 0, 0, False, None
+            new = inside & ~fmt
+            fmt |= inside
+            if note >= 2:
+                out.append(note == 2)
+            else:
+                out.append(not fmt & 2)
+            if held:
+                need = True
+            if new:
+                mode, first, end = segments[k][:3]
+                pending = (stream, first, end, new, mode)
+                count = 0
+            else:
+                count += held  # (with a pending upgrade: added to what it leaves)
+        gap = ored[-1]
+        if gap & ~fmt:
+            if pending is not None:
+                count, pending = _held_after_upgrades(*pending) + count, None
+            if count > 8 and fmt:
+                fmt = 0
+            fmt |= gap
+            count = counts[-1] if gap & 1 else 0
+        if self.flushed:
+            self.flushed = False
+            if need:
+                fmt, count, need, pending = 0, 0, False, None
+        if pending is not None:  # the stream is about to be reset
+            count, pending = _held_after_upgrades(*pending) + count, None
+        self.fmt, self.fmt_need, self.fmt_count, self._fmt_pending = fmt, need, count, pending
+        self._fmt_segment = len(segments)
+        self._fmt_record = nrec
+
     # -- draw time ------------------------------------------------------
     def build(self):
         """The pending batch as arrays (see :class:`Batch`)."""
+        self.sync_format()
         stream = self.stream
         # (a copy: a view would keep the stream from growing)
         rec = np.frombuffer(stream, np.float64).astype(np.float32).reshape(-1, RECORD)
@@ -221,6 +405,10 @@ class Assembler:
         for tag in ATTRIBUTE_TAGS:
             self.stream.extend(newest[tag])
         self.segments.clear()
+        self.segment_notes.clear()
+        self.segment_current.clear()
+        self._fmt_segment = 0
+        self._fmt_record = len(self.stream) // RECORD
         self.batch_class = None
         self.material_start.clear()
 
@@ -231,4 +419,5 @@ class Assembler:
         and attribute changes only matter through their newest value.
         """
         if not self.segments and len(self.stream) > RECORD * (len(ATTRIBUTE_TAGS) + 64):
+            self.sync_format()
             self.reset()

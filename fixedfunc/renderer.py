@@ -79,6 +79,7 @@ class Renderer:
         self._matrices = {}
         self._lights_for = self._materials_for = None
         self._point_for, self._point_values = None, {}
+        self._color_current = False  # the draw's (see draw)
         self._lights = self._materials = {}
         self.bitmaps = []  # glBitmap quads waiting to be drawn: 6 vertices of 9 floats each
         self._glyphs = None  # the glyph atlas of glBitmap (see bitmap())
@@ -164,13 +165,22 @@ class Renderer:
                 columns[f"a_mat{index}"] = values
             segments = [seg[:3] for seg in batch.segments]
             columns["a_slot"] = self._slot_column(batch)
-            # glEdgeFlag: the spec keeps edge flags to polygons, triangles and
-            # quads, but Mesa applies them to strips and fans too: so do we.
-            source = StreamSource(columns, segments, asm.vertex_material_mask,
-                                  quads_split_last=list_draw, edge_flags=batch.edge_flags,
-                                  segment_slots=[seg[3] for seg in batch.segments])
-            self.draw(asm.batch_class, source,
-                      (self._slot_modelview, self._slot_projection), ("batch", self._batch_id))
+            slots = [seg[3] for seg in batch.segments]
+            # Each run of segments whose color is (or is not) the current
+            # color is drawn on its own, in order: in Mesa they are different
+            # draws of vbo_exec (its vertex format changes between them).
+            current = asm.segment_current
+            runs = [0] + [i for i in range(1, len(current)) if current[i] != current[i - 1]]
+            runs.append(len(current))
+            for a, b in zip(runs, runs[1:]):
+                # glEdgeFlag: the spec keeps edge flags to polygons, triangles and
+                # quads, but Mesa applies them to strips and fans too: so do we.
+                source = StreamSource(columns, segments[a:b], asm.vertex_material_mask,
+                                      quads_split_last=list_draw, edge_flags=batch.edge_flags,
+                                      segment_slots=slots[a:b])
+                source.color_current = current[a]
+                self.draw(asm.batch_class, source,
+                          (self._slot_modelview, self._slot_projection), ("batch", self._batch_id))
         finally:
             asm.reset()
             self._slot_count = 0
@@ -181,6 +191,7 @@ class Renderer:
     def draw_now(self, cls, source):
         """Draw ``source`` with the current matrices (arrays, display lists)."""
         self.flush()
+        self.asm.reset_format()  # FLUSH_FOR_DRAW
         s = self.state
         s.texture.analyse()
         self.draw(cls, source, ([s.modelview.snapshot()], [s.projection.snapshot(False)]),
@@ -217,12 +228,15 @@ class Renderer:
             vm = vertex_material & ~cm
             lighting = LightingKey(lights, local_viewer, two_side, separate, cm, vm, normals,
                                    int(s.lighting.shininess_is_zero(two_side, vm)))
-        return make_key(s.shade_model_flat, unfilled, cls == POINT_CLASS, lighting, palette)
+        return make_key(s.shade_model_flat, unfilled, cls == POINT_CLASS, lighting, palette,
+                        self._color_current)
 
     def draw(self, cls, source, slots, slot_serial):
         """Draw ``source`` as primitive class ``cls`` with the current state."""
         s = self.state
         palette = len(slots[0]) > 1
+        # The color is the current color, not interpolated (program.make_key).
+        self._color_current = source.color_current
         key = self._key(cls, source.vertex_material_mask, palette=palette)
         filled = s.polygon_mode == (GL_FILL, GL_FILL)
         # llvmpipe splits quads differently when its draw pipeline is engaged
@@ -416,6 +430,7 @@ class Renderer:
         _touch), so a string of glyphs is one draw."""
         if not bits:
             return
+        self.asm.mesa_flush()  # (glBitmap flushes vbo_exec)
         if self.asm.segments:
             self.flush()  # what came first is drawn first
         if self._glyphs is None:

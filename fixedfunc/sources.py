@@ -236,6 +236,10 @@ class StreamSource:
     vertex arrays at all: the renderer gives the program the current value.
     """
 
+    # Whether the draw's primary color is the current color: Mesa reads it as
+    # a constant then, not interpolated (program.make_key's color_current).
+    color_current = False
+
     def __init__(self, columns, segments, vertex_material_mask=0, quads_split_last=False,
                  edge_flags=None, segment_slots=None):
         self.columns = columns
@@ -322,6 +326,10 @@ class StaticSource:
     corners are inside the clip volume, so is the strip (the volume is
     convex), and only strips whose box is not are tested vertex by vertex.
     """
+
+    # Whether the draw's primary color is the current color: Mesa reads it as
+    # a constant then, not interpolated (program.make_key's color_current).
+    color_current = False
 
     MAX_PATTERNS = 8  # index lists kept for clipped quad strip patterns
 

@@ -26,6 +26,9 @@ from .constants import enum_name
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE,
                      GL_NO_ERROR)
 from .immediate import Assembler
+
+MATERIAL_BIT = 1 << 16  # glMaterial's place in immediate.Assembler.fmt (any material tag)
+INDEX_BIT = 1 << 30  # glIndex's (the color index attribute)
 from .lighting import LightingState
 from .matrix import MatrixStack, f32
 from .primitives import PRIMITIVE_CLASS
@@ -102,7 +105,7 @@ class State:
         self.lighting = lt = LightingState(self)
         self.light, self.get_light = lt.light, lt.get_light
         self.light_model, self.color_material = lt.light_model, lt.color_material
-        self.material, self.get_material = lt.material, lt.get_material
+        self.get_material = lt.get_material
         self.client = ClientArrays(self)
         self.lists = DisplayLists(self)
         self._warned = set()
@@ -128,7 +131,7 @@ class State:
         self.attrib_stack = []
         from .raster import Raster  # (here: raster.py imports fixedfunc.gl)
         self.raster = rs = Raster(self)
-        self.raster_pos, self.window_pos, self.bitmap = rs.raster_pos, rs.window_pos, rs.bitmap
+        self.bitmap = rs.bitmap
         self.pixel_store = rs.set_pixel_store
         queries.init_held(self)
 
@@ -153,9 +156,30 @@ class State:
         return code
 
     def _touch(self):
-        """State the pending batch depends on is about to change: draw it."""
+        """State the pending batch depends on is about to change: draw it.
+        (Mesa's FLUSH_VERTICES, which also resets vbo_exec's vertex format.)"""
+        self.asm.mesa_flush()
         if self.asm.segments or self.renderer.bitmaps:
             self.renderer.flush()
+
+    def material(self, face, pname, params):
+        """glMaterial outside glBegin/glEnd: for vbo_exec an attribute (it
+        joins the vertex format), no FLUSH_VERTICES."""
+        asm = self.asm
+        asm.attribute_call = True  # (its _touch draws the batch, but flushes no format)
+        try:
+            self.lighting.material(face, pname, params)
+        finally:
+            asm.attribute_call = False
+        asm.outside_attribute(MATERIAL_BIT)
+
+    def raster_pos(self, *args):
+        self.asm.mesa_flush()  # (a FLUSH_VERTICES in Mesa)
+        return self.raster.raster_pos(*args)
+
+    def window_pos(self, *args):
+        self.asm.mesa_flush()
+        return self.raster.window_pos(*args)
 
     # -- matrices -----------------------------------------------------------
     def _select_stack(self, mode):
@@ -169,7 +193,14 @@ class State:
         self.mult_matrix = stack.multiply
         self.translate = stack.translate
         self.scale = stack.scale
-        self.rotate = stack.rotate
+        rotate, asm = stack.rotate, self.asm
+
+        def rotate_(angle, x, y, z):
+            # Mesa flushes vbo_exec even for a rotation that changes nothing
+            # (which bumps no serial): note it for the next glBegin.
+            asm.flushed = True
+            rotate(angle, x, y, z)
+        self.rotate = rotate_
         self.frustum = stack.frustum
         self.ortho = stack.ortho
         self.push_matrix = stack.push
@@ -187,6 +218,7 @@ class State:
         on = bool(on)
         if self.caps[cap] == on:
             return
+        self.asm.mesa_flush()
         if cap in capabilities.RENDERED:
             self._touch()
         elif on and cap not in self._warned:
@@ -237,7 +269,7 @@ class State:
                                      _f32(min(max(float(f), 0.0), 1.0))))
 
     def set_clear_color(self, r, g, b, a):
-        self.clear_color = (_f32(r), _f32(g), _f32(b), _f32(a))
+        self.clear_color = (_f32(r), _f32(g), _f32(b), _f32(a))  # (no FLUSH_VERTICES in Mesa)
 
     def set_clear_depth(self, d):
         self.clear_depth = min(max(float(d), 0.0), 1.0)
@@ -245,6 +277,7 @@ class State:
     def clear(self, mask):
         if mask & ~CLEAR_BITS:
             return self.error(GL_INVALID_VALUE)
+        self.asm.mesa_flush()
         self.renderer.clear(mask)
 
     def set_depth_func(self, func):
@@ -313,7 +346,15 @@ class State:
         if (asm.segments and asm.batch_class != cls) or self.renderer.bitmaps:
             self.renderer.flush()
         asm.compact()
-        asm.begin(int(mode), self.renderer.matrix_slot())
+        # Every matrix call is a FLUSH_VERTICES in Mesa, even one that
+        # changes nothing (the serials count calls that may change a matrix).
+        serial = (self.modelview.serial, self.projection.serial, self.texture.serial)
+        note = 0
+        if serial != asm.begin_serial or asm.flushed:
+            asm.begin_serial = serial
+            asm.flushed = False
+            note = asm.FLUSH_BEFORE
+        asm.begin(int(mode), self.renderer.matrix_slot(), note)
         return True
 
     def end(self):
@@ -343,9 +384,11 @@ class State:
         # Without an edge flag array every vertex takes the current edge flag
         # (glArrayElement sets none).
         edge_flags = None if self.asm.current_edge_flag() else np.zeros(len(indices), np.float32)
-        self.renderer.draw_now(PRIMITIVE_CLASS[mode], StreamSource(
-            columns, [(int(mode), 0, len(indices))], quads_split_last=indexed,
-            edge_flags=edge_flags))
+        source = StreamSource(columns, [(int(mode), 0, len(indices))], quads_split_last=indexed,
+                              edge_flags=edge_flags)
+        # The color is a varying input of the draw only with the color array.
+        source.color_current = not self.client.enabled[arrays.GL_COLOR_ARRAY]
+        self.renderer.draw_now(PRIMITIVE_CLASS[mode], source)
 
     def draw_arrays(self, mode, first, count):
         if mode not in PRIMITIVE_CLASS:
@@ -443,7 +486,13 @@ class State:
     # -- queries ------------------------------------------------------------
     def set_held(self, name, *args):
         """glHint, glClearStencil, glIndex...: state only glGet reads (queries.py)."""
+        held = (self.hints, self.index_mask)
         queries.set_held(self, name, args)
+        if held != (self.hints, self.index_mask):
+            # A FLUSH_VERTICES in Mesa (its clear values are none).
+            self.asm.mesa_flush()
+        elif name == "index":
+            self.asm.outside_attribute(INDEX_BIT)  # glIndex: a vbo_exec attribute
 
     def get(self, pname, target):
         return queries.get(self, pname, target)
@@ -481,10 +530,12 @@ class State:
 
     # -- synchronisation ----------------------------------------------------
     def finish(self):
+        self.asm.mesa_flush()
         self.renderer.flush()
         self.renderer.raw.glFinish()
 
     def flush(self):
+        self.asm.mesa_flush()
         self.renderer.flush()
         self.renderer.raw.glFlush()
 

@@ -30,15 +30,7 @@ SHRINK_SECONDS = 60  # per test, for all its failing seeds together
 # In-suite seeds whose divergence is open, with what is known of it.  They
 # are left out of the run above and pinned below: each must still diverge,
 # so the entry goes (and the seed comes back) when it is fixed.
-_CURRENT_COLOR = ("a color set before glBegin, under a non-affine or perspective transform: "
-                  "Mesa's fixed-function fragment program reads it as a constant (it is not in "
-                  "vbo_exec's vertex format, ff_fragment_shader.c get_gl_Color), fixedfunc "
-                  "interpolates it perspective-correct and lands 1/255 low where it sits on a "
-                  "rounding boundary.  The shader side is in (FF_COLOR_CURRENT, "
-                  "tests/test_interpolation.py); the renderer does not choose it yet")
-OPEN = {
-    ("off", 1010): _CURRENT_COLOR,
-}
+OPEN = {}
 
 
 @pytest.fixture(scope="module")

@@ -14,18 +14,13 @@ Every scene here has a 0.5 component and a frustum, so the two ways differ
 visibly (test_scenes_sit_on_the_rounding_boundary shows that they do).
 """
 import math
+import warnings
 
 import numpy as np
 import pytest
 
 from fixedfunc import testing
-
-# The cases where Mesa takes the current color need the draw to say so
-# (program.make_key's color_current, from the immediate assembler's model
-# of vbo_exec's vertex format, the color array's enable, the list node's
-# format): until the renderer passes it, fixedfunc interpolates and these
-# differ from Mesa by 1 at some pixels.
-NEEDS_HOOK = pytest.mark.xfail(strict=True, reason="renderer does not pass color_current yet")
+from fixedfunc.state import NotEmulatedWarning
 
 COLOR = (0.981, 0.5, 0.876)
 TRIANGLE = [(-0.539, -0.509), (-0.539, 0.471), (-0.174, -0.642)]
@@ -101,7 +96,6 @@ def test_scenes_sit_on_the_rounding_boundary():
     assert {c[1] for c in _colors(testing.render_mesa(inside, 48, 48))} == {127, 128}
 
 
-@NEEDS_HOOK
 @pytest.mark.parametrize("mode", sorted(SHAPES))
 def test_current_color_is_not_interpolated(exact, mode):
     def scene(gl, glu):
@@ -132,7 +126,6 @@ def test_color_stays_varying_until_a_flush(exact):
     exact(scene)
 
 
-@NEEDS_HOOK
 def test_color_after_a_state_change_is_current(exact):
     """A matrix call flushes vbo_exec and resets its vertex format: the
     color set inside the first primitive is current for the second."""
@@ -178,7 +171,6 @@ def test_lit_colors_are_interpolated(exact, shade):
     exact(scene)
 
 
-@NEEDS_HOOK
 @pytest.mark.parametrize("style", ["GLU_FILL", "GLU_LINE", "GLU_POINT"])
 def test_partial_disk(exact, style):
     """gluPartialDisk sets no color: the current one (fuzz seed 50087)."""
@@ -212,7 +204,6 @@ def test_color_array_is_interpolated(exact):
     exact(scene)
 
 
-@NEEDS_HOOK
 def test_arrays_without_color_array_take_the_current_color(exact):
     def scene(gl, glu):
         _frustum(gl)
@@ -221,7 +212,6 @@ def test_arrays_without_color_array_take_the_current_color(exact):
     exact(scene)
 
 
-@NEEDS_HOOK
 def test_list_color_outside_begin_is_current(exact):
     """In a display list glColor outside glBegin/glEnd is a state command,
     not part of the list's vertices."""
@@ -245,7 +235,6 @@ def test_list_color_inside_begin_is_interpolated(exact):
     exact(scene)
 
 
-@NEEDS_HOOK
 def test_nan_current_color_is_clamped_to_zero(exact):
     """Mesa clamps the current color on the CPU (SATURATE): NaN is 0.0,
     where the vertex stage's clamp of an interpolated NaN gives 1.0."""
@@ -264,4 +253,116 @@ def test_nan_interpolated_color_is_clamped_to_one(exact):
         for v in SHAPES["GL_TRIANGLES"]:
             gl.glVertex2f(*v)
         gl.glEnd()
+    exact(scene)
+
+
+def _points(gl, n):
+    gl.glBegin(gl.GL_POINTS)
+    for i in range(n):
+        gl.glVertex2f(5.0 + i, 5.0)  # (outside the frame)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("held", [8, 9])
+def test_color_after_more_than_8_vertices_is_current(exact, held):
+    """vbo_exec_wrap_upgrade_vertex's heuristic: a glColor outside glBegin
+    that adds the color to a format holding more than 8 vertices resets the
+    format, and the next glBegin takes the color as current."""
+    def scene(gl, glu):
+        _frustum(gl)
+        _points(gl, held)
+        gl.glColor3d(*COLOR)
+        _shape(gl, "GL_TRIANGLES")
+    exact(scene)
+
+
+def test_runs_of_one_batch_take_their_own_kind(exact):
+    """One batch, the first primitive's color varying, the second's current
+    (a matrix call that changes nothing still flushes vbo_exec), the third's
+    varying again: each run is drawn as Mesa draws it."""
+    def scene(gl, glu):
+        _frustum(gl)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor3d(*COLOR)
+        for v in TRIANGLE:
+            gl.glVertex2f(*v)
+        gl.glEnd()
+        gl.glRotatef(0.0, 0.0, 0.0, 1.0)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for v in SHAPES["GL_TRIANGLES"][3:]:
+            gl.glVertex2f(*v)
+        gl.glEnd()
+        gl.glColor3d(*COLOR)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for x, y in TRIANGLE:
+            gl.glVertex2f(x + 0.2, y + 0.9)
+        gl.glEnd()
+    exact(scene)
+
+
+BETWEEN = {  # call -> whether Mesa flushes vbo_exec (checked by the test's reference)
+    "glEnable(GL_LINE_STIPPLE)": lambda gl: gl.glEnable(gl.GL_LINE_STIPPLE),
+    "glClearColor": lambda gl: gl.glClearColor(0.0, 0.0, 0.1, 0.0),
+    "glClearDepth": lambda gl: gl.glClearDepth(0.5),
+    "glClearStencil": lambda gl: gl.glClearStencil(3),
+    "glClearIndex": lambda gl: gl.glClearIndex(3),
+    "glIndexMask": lambda gl: gl.glIndexMask(3),
+    "glHint": lambda gl: gl.glHint(gl.GL_LINE_SMOOTH_HINT, gl.GL_NICEST),
+    "glIndexf": lambda gl: gl.glIndexf(2.0),
+    "glPointSize": lambda gl: gl.glPointSize(2.0),
+    "glShadeModel (unchanged)": lambda gl: gl.glShadeModel(gl.GL_SMOOTH),
+    "glViewport (unchanged)": lambda gl: gl.glViewport(0, 0, 48, 48),
+    "glMaterialfv": lambda gl: gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT, [0.3, 0.3, 0.3, 1.0]),
+    "glLightfv": lambda gl: gl.glLightfv(gl.GL_LIGHT0, gl.GL_AMBIENT, [0.3, 0.3, 0.3, 1.0]),
+    "glPushAttrib": lambda gl: gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS),
+    "glGetFloatv": lambda gl: gl.glGetFloatv(gl.GL_CURRENT_COLOR),
+    "glRasterPos2f": lambda gl: gl.glRasterPos2f(0.0, 0.0),
+    "glFlush": lambda gl: gl.glFlush(),
+    "glMatrixMode": lambda gl: (gl.glMatrixMode(gl.GL_PROJECTION),
+                                gl.glMatrixMode(gl.GL_MODELVIEW)),
+    "glPushMatrix": lambda gl: gl.glPushMatrix(),
+    "glRotatef(0)": lambda gl: gl.glRotatef(0.0, 0.0, 0.0, 1.0),
+}
+
+
+@pytest.mark.parametrize("call", sorted(BETWEEN))
+def test_calls_between_primitives(exact, call):
+    """A glColor after a primitive of 3 vertices stays in vbo_exec's format
+    (interpolated) unless the call between it and the next glBegin is a
+    FLUSH_VERTICES: most state changes, even ones fixedfunc draws no batch
+    for (a capability it does not render, glHint, glIndexMask) and matrix
+    calls that change nothing; not the clear values, glMatrixMode,
+    glPushMatrix, glPushAttrib, queries, or glMaterial and glIndex, which
+    are vbo_exec attributes themselves."""
+    def scene(gl, glu):
+        _frustum(gl)
+        _points(gl, 3)
+        gl.glColor3d(*COLOR)
+        BETWEEN[call](gl)
+        _shape(gl, "GL_TRIANGLES")
+    with warnings.catch_warnings():
+        # (fixedfunc records but does not render line stipple: it warns so)
+        warnings.simplefilter("ignore", NotEmulatedWarning)
+        exact(scene)
+
+
+def test_list_nodes_take_their_own_kind(exact):
+    """In a list, a glColor inside the second of two primitives grows the
+    vertex format, which vbo_save starts a new node for: the first
+    primitive's color is current, the second's varying."""
+    def scene(gl, glu):
+        _frustum(gl)
+        gl.glNewList(1, gl.GL_COMPILE)
+        gl.glColor3d(*COLOR)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for v in TRIANGLE:
+            gl.glVertex2f(*v)
+        gl.glEnd()
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor3d(*COLOR)
+        for v in SHAPES["GL_TRIANGLES"][3:]:
+            gl.glVertex2f(*v)
+        gl.glEnd()
+        gl.glEndList()
+        gl.glCallList(1)
     exact(scene)
