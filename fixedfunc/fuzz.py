@@ -806,7 +806,7 @@ class _Gen:
             g.insert(1, self.normal_call())
         self.lists.add(name)
         self.graph[name] = callees
-        if _sets_values_inside([g]):
+        if _sets_inside(g, _sets_values):
             self.risky.add(name)
         else:
             self.risky.discard(name)
@@ -1603,34 +1603,14 @@ def _pred_list_mid_strip(program):
     return False
 
 
-def _sets_values_inside(program):
-    """Whether a list block of ``program`` sets current values between glBegin and glEnd."""
-    for _, inner, _ in _list_blocks(program):
-        inside = False
-        for n, _a in inner:
-            if n == "glBegin":
-                inside = True
-            elif n == "glEnd":
-                inside = False
-            elif inside and (_attr_kind(n) or n == "glArrayElement"):
-                return True
-    return False
-
-
 def _pred_list_current_values(program):
     calls = _flat(program)
     risky = set()
     for (_, (name, mode)), inner, end in _list_blocks(program):
-        inside = False
-        for n, _a in inner:
-            if n == "glBegin":
-                inside = True
-            elif n == "glEnd":
-                inside = False
-            elif inside and (_attr_kind(n) or n == "glArrayElement"):
-                risky.add(name)
-                if mode == "GL_COMPILE_AND_EXECUTE" and not _reset_follows(calls, end):
-                    return True
+        if _sets_inside(inner, _sets_values):
+            risky.add(name)
+            if mode == "GL_COMPILE_AND_EXECUTE" and not _reset_follows(calls, end):
+                return True
     if not risky:
         return False
     base = 0
@@ -1718,19 +1698,32 @@ def _pred_glu_normals(program):
     return False
 
 
-def _primitives(calls):
-    """The calls of each glBegin .. glEnd among ``calls``."""
+def _primitives(calls, mode=None):
+    """The calls of each glBegin .. glEnd among ``calls`` (of ``mode`` only,
+    when given)."""
     prim = None
     for n, a in calls:
         if n == "glBegin" and a[0] in MODES and prim is None:
-            prim = []  # (a nested glBegin is an error that changes nothing)
+            prim, this = [], a[0]  # (a nested glBegin is an error that changes nothing)
         elif n == "glBegin" and prim is not None:
             continue
         elif n == "glEnd" and prim is not None:
-            yield prim
+            if mode is None or this == mode:
+                yield prim
             prim = None
         elif prim is not None:
             prim.append((n, a))
+
+
+def _sets_inside(inner, test):
+    """Whether a call between glBegin and glEnd among ``inner`` has a name
+    ``test`` accepts."""
+    return any(test(n) for prim in _primitives(inner) for n, _ in prim)
+
+
+def _sets_values(name):
+    """A call that sets current values (what Mesa loses after a list)."""
+    return bool(_attr_kind(name)) or name == "glArrayElement"
 
 
 def _list_primitives(program):
@@ -1883,22 +1876,6 @@ def _growths(prim):
     return out
 
 
-def _mode_primitives(calls, mode):
-    """The calls of each glBegin(mode) .. glEnd among ``calls``."""
-    prim = None
-    for n, a in calls:
-        if n == "glBegin" and prim is None:
-            prim = [] if a[0] == mode else False
-        elif n == "glEnd" and prim is not None:
-            if prim is not False:
-                yield prim
-            prim = None
-        elif prim:
-            prim.append((n, a))
-        elif prim == []:
-            prim.append((n, a))
-
-
 def _immediate_calls(program):
     """The calls run as they come: all but the bodies of GL_COMPILE lists."""
     out, compiling = [], False
@@ -1916,7 +1893,7 @@ def _pred_line_loop_vertex_upgrade(program):
     """A GL_LINE_LOOP whose vertex format grows at its fourth vertex or later
     twice over (an attribute and the vertex size, or two new attributes):
     vbo_exec wraps the loop twice there and loses a segment."""
-    for prim in _mode_primitives(_flat(program), "GL_LINE_LOOP"):
+    for prim in _primitives(_flat(program), "GL_LINE_LOOP"):
         for k, (growths, pending) in enumerate(_growths(prim)):
             if k >= 3 and (growths >= 2 or (growths and pending and _size_grew(prim, k))):
                 return True
@@ -1934,7 +1911,7 @@ def _pred_unfilled_polygon_upgrade(program):
     two polygons, and the outline shows the edge between them."""
     if not any(n == "glPolygonMode" and a[1] in ("GL_LINE", "GL_POINT") for n, a in _flat(program)):
         return False
-    for prim in _mode_primitives(_immediate_calls(program), "GL_POLYGON"):
+    for prim in _primitives(_immediate_calls(program), "GL_POLYGON"):
         for k, (growths, _pending) in enumerate(_growths(prim)):
             if k >= 2 and growths:
                 return True
@@ -2115,16 +2092,10 @@ def _pred_list_material_values(program):
     calls = _flat(program)
     names = set()
     for (_, (name, mode)), inner, _ in _list_blocks(program):
-        inside = False
-        for n, _a in inner:
-            if n == "glBegin":
-                inside = True
-            elif n == "glEnd":
-                inside = False
-            elif inside and n.startswith("glMaterial"):
-                if mode == "GL_COMPILE_AND_EXECUTE":
-                    return True
-                names.add(name)
+        if _sets_inside(inner, lambda n: n.startswith("glMaterial")):
+            if mode == "GL_COMPILE_AND_EXECUTE":
+                return True
+            names.add(name)
     return bool(names) and any(n in ("glCallList", "glCallLists") for n, _ in calls)
 
 
@@ -2135,16 +2106,8 @@ def _pred_list_color_material(program):
     material tracks them lazily)."""
     if not any(n == "glEnable" and a[0] == "GL_COLOR_MATERIAL" for n, a in _flat(program)):
         return False
-    for _, inner, _ in _list_blocks(program):
-        inside = False
-        for n, a in inner:
-            if n == "glBegin":
-                inside = True
-            elif n == "glEnd":
-                inside = False
-            elif inside and (_is_color(n) or n == "glArrayElement"):
-                return True
-    return False
+    return any(_sets_inside(inner, lambda n: _is_color(n) or n == "glArrayElement")
+               for _, inner, _ in _list_blocks(program))
 
 
 def _reverted_attributes(inner, flush_after=False):
