@@ -1449,15 +1449,14 @@ from .raster import *  # noqa: E402,F401,F403  glRasterPos*, glWindowPos*, glBit
 from . import raster as _raster  # noqa: E402
 
 
-def _convert_raster_arguments():
-    """raster.py's functions (checked there) with their scalars converted as here."""
+def _check_raster_functions():
+    """raster.py's functions checked and their scalars converted as the others."""
     g = globals()
     for name in _raster.__all__:
-        if _SIGNATURES.get(name, "").strip("*"):
-            g[name] = _checked(getattr(_raster, name), False, _SIGNATURES[name], check=False)
+        g[name] = _checked(getattr(_raster, name), False, _SIGNATURES.get(name, ""))
 
 
-_convert_raster_arguments()
+_check_raster_functions()
 
 
 def _register_unnamed_caps():

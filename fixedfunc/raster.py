@@ -519,31 +519,7 @@ def _variants():
 _variants()
 
 
-def _checked(func):
-    """``func`` with fixedfunc.gl's PyOpenGL-style check after it (see
-    gl._checked; ``_gl`` is read at call time, so this module can be
-    imported before fixedfunc.gl finishes importing)."""
-    import functools
-    import inspect
-    params = list(inspect.signature(func).parameters)
-    args = ", ".join(params)
-    name = func.__name__
-    source = (f"def _make(_func):\n"
-              f"    def {name}({args}):\n"
-              f"        result = _func({args})\n"
-              f"        if _gl._pending:\n"
-              f"            _gl._check({name}, ({args}{',' if len(params) == 1 else ''}), result)\n"
-              f"        return result\n"
-              f"    return {name}\n")
-    scope = {}
-    exec(compile(source, f"<checked {name}>", "exec"), globals(), scope)  # noqa: S102
-    return functools.wraps(func)(scope["_make"](func))
-
-
 __all__ = sorted(n for n in list(globals()) if n.startswith("gl") and callable(globals()[n]))
-for _n in __all__:
-    globals()[_n] = _checked(globals()[_n])
-del _n
 
 from . import gl as _gl  # noqa: E402  (at the bottom: gl re-exports this module)
 
