@@ -45,3 +45,15 @@ def lights_on(gl, *indices):
     gl.glEnable(gl.GL_LIGHTING)
     for i in indices:
         gl.glEnable(gl.GL_LIGHT0 + i)
+
+
+def draw_by(gl, how, draw):
+    """``draw()`` as it comes, or (``how == "list"``) compiled into a display
+    list and called."""
+    if how != "list":
+        return draw()
+    n = gl.glGenLists(1)
+    gl.glNewList(n, gl.GL_COMPILE)
+    draw()
+    gl.glEndList()
+    gl.glCallList(n)

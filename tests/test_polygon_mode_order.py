@@ -9,6 +9,8 @@ import pytest
 
 from fixedfunc import testing
 
+from geometry import draw_by
+
 
 def _exact(scene, backend, name, size=64):
     expected = testing.render_mesa(scene, size, size)
@@ -108,14 +110,7 @@ def test_lit_sphere(backend, how, modes, front_face):
                     gl.glNormal3f(*map(float, verts[k]))
                     gl.glVertex3f(*map(float, verts[k] * r))
                 gl.glEnd()
-        if how == "list":
-            n = gl.glGenLists(1)
-            gl.glNewList(n, gl.GL_COMPILE)
-            draw()
-            gl.glEndList()
-            gl.glCallList(n)
-        else:
-            draw()
+        draw_by(gl, how, draw)
     _exact(scene, backend, f"order-sphere-{how}-{modes[0]}-{modes[1]}-{front_face}")
 
 

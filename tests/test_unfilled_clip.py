@@ -11,6 +11,8 @@ import pytest
 
 from fixedfunc import testing
 
+from geometry import draw_by
+
 # Per vertex: position (x, y, z, w) and color; the planes are x = +-w,
 # y = +-w (the viewport's: llvmpipe has no guard band for triangles) and
 # z = +-w (near, far).
@@ -187,14 +189,7 @@ def test_many_crossing_triangles(backend, fill, how):
                 gl.glColor3f(*map(float, c))
                 gl.glVertex4f(*map(float, p))
             gl.glEnd()
-        if how == "list":
-            n = gl.glGenLists(1)
-            gl.glNewList(n, gl.GL_COMPILE)
-            draw()
-            gl.glEndList()
-            gl.glCallList(n)
-        else:
-            draw()
+        draw_by(gl, how, draw)
     _exact(scene, backend, f"uclip-many-{fill}-{how}", 64)
 
 
