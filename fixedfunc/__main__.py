@@ -1,4 +1,4 @@
-"""The ``fixedfunc`` command: ``info``, ``render``, ``run`` and ``check``."""
+"""The ``fixedfunc`` command: ``info``, ``render``, ``run``, ``check`` and ``demo``."""
 import argparse
 import sys
 
@@ -72,6 +72,26 @@ def _run(args):
                       size=args.size, backend=args.backend, seed=args.seed)
 
 
+def _demo(args):
+    from fixedfunc import demo
+    if args.list:
+        demo.list_demos()
+        return 0
+    if args.name not in demo.DEMOS:
+        print(f"fixedfunc demo: unknown demo {args.name!r} (choose from "
+              f"{', '.join(demo.DEMOS)}; `fixedfunc demo --list` describes them)",
+              file=sys.stderr)
+        return 2
+    if args.keys is not None and args.name != "lighting":
+        print("fixedfunc demo: --keys is for the lighting demo", file=sys.stderr)
+        return 2
+    from fixedfunc.run import run_script
+    mode = "headless" if args.headless else "window" if args.window else "auto"
+    program_args = [] if args.keys is None else ["--keys", args.keys]
+    return run_script(str(demo.demo_path(args.name)), program_args, mode=mode,
+                      frames=args.frames, out=args.out, size=args.size, backend=args.backend)
+
+
 def _check(args):
     from fixedfunc.check import main as check_main
     return check_main(args.scripts)
@@ -126,6 +146,24 @@ def main(argv=None):
                                      "fixedfunc lacks, without running it")
     p.add_argument("scripts", nargs="+", metavar="SCRIPT")
     p.set_defaults(func=_check)
+    p = sub.add_parser(
+        "demo", help="the interactive lighting demo, or another demo by name (--list)",
+        description="Run a demo: the lighting demo (the default) or one of the GLUT "
+                    "programs of demos/, in a window when there is a display.")
+    p.add_argument("name", nargs="?", default="lighting", metavar="NAME")
+    p.add_argument("--list", action="store_true", help="list the demos and what they show")
+    how = p.add_mutually_exclusive_group()
+    how.add_argument("--headless", action="store_true", help="no window (see `run --help`)")
+    how.add_argument("--window", action="store_true", help="a glfw window (needs a display)")
+    p.add_argument("--frames", type=_positive, default=None, metavar="N",
+                   help="end after N frames (default: 1 headless, no limit in a window)")
+    p.add_argument("--out", metavar="PATH", help="write frames as PNG, as `run --out`")
+    p.add_argument("--size", type=_size, default=None, metavar="WxH", help="the window's size")
+    p.add_argument("--backend", choices=["auto", "egl", "osmesa"], default="auto",
+                   help="headless backend")
+    p.add_argument("--keys", metavar="KEYS", default=None,
+                   help="lighting demo: press these keys one per frame, after the first")
+    p.set_defaults(func=_demo)
     args = parser.parse_args(argv)
     import fixedfunc
     try:
