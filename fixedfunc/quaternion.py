@@ -49,15 +49,19 @@ import numpy as np
 
 __all__ = ["Quaternion", "slerp", "Arcball"]
 
-# slerp switches to a normalized lerp when the two rotations' dot product
-# exceeds this: sin(theta) is then too small to divide by accurately, and
-# the chord is the arc to within ~1e-10 of the angle.
-_SLERP_LERP_DOT = 0.9995
+# slerp switches to a normalized lerp when the angle theta between the two
+# (4D, unit) quaternions is below this: sin(t theta) / sin(theta) is then t
+# to within theta^2 / 6 ~ 2e-13, which is all the lerp gets wrong, while the
+# sines of tiny angles lose digits.  (The often-quoted dot > 0.9995, theta
+# ~ 1.8 degrees, makes the lerp's angle off by 5e-5 degrees.)
+_SLERP_LERP_THETA = 1e-6
 
-# from_vectors: 1 + s.t below this means s and t are antiparallel to within
-# ~1.4e-6 rad; the lecture's formula divides by sqrt(2(1+e)) -> 0 there and
-# s x t no longer fixes an axis, so any axis perpendicular to s is used.
-_ANTIPARALLEL = 1e-12
+# from_vectors: |s + t| = sqrt(2(1+e)) below this means s and t are
+# antiparallel to within 1e-8 rad.  The lecture's formula divides by it, and
+# s x t (length ~|s + t|, rounding error ~1e-16) fixes its axis only to
+# ~1e-16 / |s + t| rad: below 1e-8 that is worse than taking any axis
+# perpendicular to s (off by |s + t| rad), so that is done instead.
+_ANTIPARALLEL = 1e-8
 
 # from_matrix accepts a matrix whose columns are orthonormal to this: float32
 # matrices read back from GL after a few hundred products are well within it.
@@ -177,21 +181,24 @@ class Quaternion:
         ``s`` and ``t`` need not be unit (they are normalized first) but
         must not be zero.  Parallel vectors give the identity.  Antiparallel
         ones (1 + e -> 0, where the formula divides by zero and s x t has no
-        direction) give 180 degrees about an axis perpendicular to s: any
-        such axis is a shortest rotation; the one taken is s crossed with
-        the coordinate axis least aligned with s.
+        direction; here: within 1e-8 rad of antiparallel) give 180 degrees
+        about an axis perpendicular to s: any such axis is a shortest
+        rotation; the one taken is s crossed with the coordinate axis least
+        aligned with s.  sqrt(2(1+e)) is computed as |s + t|, its value for
+        unit vectors, which keeps its precision near e = -1.
         """
         s = _unit3(s, "s")
         t = _unit3(t, "t")
-        e = s[0] * t[0] + s[1] * t[1] + s[2] * t[2]
-        if 1.0 + e < _ANTIPARALLEL:
+        # sqrt(2(1+e)) is |s + t| for unit vectors (|s+t|^2 = 2 + 2 s.t): the
+        # same number without the cancellation in 1 + e near e = -1.
+        d = math.hypot(s[0] + t[0], s[1] + t[1], s[2] + t[2])
+        if d < _ANTIPARALLEL:
             k = min(range(3), key=lambda i: abs(s[i]))
             basis = [0.0, 0.0, 0.0]
             basis[k] = 1.0
             px, py, pz = _cross(s, basis)
             n = math.hypot(px, py, pz)
             return cls._make(px / n, py / n, pz / n, 0.0)
-        d = math.sqrt(2.0 * (1.0 + e))
         cx, cy, cz = _cross(s, t)
         # Normalized again: s and t were rounded to unit length, so the
         # formula's result is unit only to within a few ulps.
@@ -316,16 +323,18 @@ class Quaternion:
         return Quaternion._make(-self._x, -self._y, -self._z, self._w)
 
     def inverse(self):
-        """q^-1 = q* / ||q||^2 (= q* for a unit quaternion); ValueError for zero."""
-        n2 = self.dot(self)
-        if n2 == 0.0:
+        """q^-1 = q* / ||q||^2 (= q* for a unit quaternion); ValueError for zero.
+
+        Divided twice by ||q|| (not once by the dot product, which underflows
+        for tiny q); ValueError too where the inverse would overflow.
+        """
+        n = self.norm()
+        if n == 0.0:
             raise ValueError("the zero quaternion has no inverse")
-        if not math.isfinite(1.0 / n2):
-            n = self.norm()  # tiny or huge: divide twice by the norm instead
-            c = self.conjugate()
-            return Quaternion._make(c._x / n / n, c._y / n / n, c._z / n / n, c._w / n / n)
-        k = 1.0 / n2
-        return Quaternion._make(-self._x * k, -self._y * k, -self._z * k, self._w * k)
+        q = Quaternion._make(-self._x / n / n, -self._y / n / n, -self._z / n / n, self._w / n / n)
+        if not all(map(math.isfinite, q)):
+            raise ValueError(f"{self!r} is too small to invert: its inverse overflows")
+        return q
 
     # -- as a rotation -------------------------------------------------------
     def rotate(self, v):
@@ -403,8 +412,10 @@ def slerp(a, b, t):
     ``cos(theta) = a . b``, on the normalized a and b.  Along the shortest
     path: when a . b < 0 the other cover of b, -b, is used (same rotation,
     the shorter arc), so the result at t=1 may be -b.  When a and b are
-    nearly parallel (a . b > 0.9995) it falls back to the normalized lerp.
-    The angular speed is constant in t; t outside [0, 1] extrapolates.
+    nearly parallel (theta < 1e-6 rad) it falls back to the normalized
+    lerp.  theta is taken as 2 atan2(|a - b|, |a + b|), which unlike
+    acos(a . b) keeps its digits for small angles.  The angular speed is
+    constant in t; t outside [0, 1] extrapolates.
     """
     if not (isinstance(a, Quaternion) and isinstance(b, Quaternion)):
         raise TypeError("slerp takes two Quaternions and t")
@@ -414,10 +425,12 @@ def slerp(a, b, t):
     d = a.dot(b)
     if d < 0.0:
         b, d = -b, -d
-    if d > _SLERP_LERP_DOT:
-        return Quaternion._make(a._x + t * (b._x - a._x), a._y + t * (b._y - a._y),
-                                a._z + t * (b._z - a._z), a._w + t * (b._w - a._w)).normalized()
-    theta = math.acos(d)
+    dx, dy, dz, dw = b._x - a._x, b._y - a._y, b._z - a._z, b._w - a._w
+    theta = 2.0 * math.atan2(math.hypot(dx, dy, dz, dw),
+                             math.hypot(a._x + b._x, a._y + b._y, a._z + b._z, a._w + b._w))
+    if theta < _SLERP_LERP_THETA:
+        return Quaternion._make(a._x + t * dx, a._y + t * dy,
+                                a._z + t * dz, a._w + t * dw).normalized()
     s = math.sin(theta)
     ka = math.sin((1.0 - t) * theta) / s
     kb = math.sin(t * theta) / s
