@@ -316,6 +316,8 @@ class Quaternion:
         n = self.norm()
         if n == 0.0:
             raise ValueError("cannot normalize the zero quaternion")
+        if n == math.inf:
+            raise ValueError(f"{self!r} has overflowed: its norm is infinite")
         return Quaternion._make(self._x / n, self._y / n, self._z / n, self._w / n)
 
     def conjugate(self):
@@ -368,6 +370,9 @@ class Quaternion:
         n2 = x * x + y * y + z * z + w * w
         if n2 == 0.0:
             raise ValueError("the zero quaternion is no rotation")
+        if not math.isfinite(n2):
+            x, y, z, w = self.normalized()
+            n2 = x * x + y * y + z * z + w * w
         s = 2.0 / n2
         xx, yy, zz = s * x * x, s * y * y, s * z * z
         xy, xz, yz = s * x * y, s * x * z, s * y * z
@@ -422,9 +427,8 @@ def slerp(a, b, t):
     t = _finite(t, "t")
     a = a.normalized()
     b = b.normalized()
-    d = a.dot(b)
-    if d < 0.0:
-        b, d = -b, -d
+    if a.dot(b) < 0.0:
+        b = -b
     dx, dy, dz, dw = b._x - a._x, b._y - a._y, b._z - a._z, b._w - a._w
     theta = 2.0 * math.atan2(math.hypot(dx, dy, dz, dw),
                              math.hypot(a._x + b._x, a._y + b._y, a._z + b._z, a._w + b._w))
@@ -471,7 +475,8 @@ class Arcball:
             raise ValueError(f"radius must be positive, got {self.radius!r}")
         self.shoemake = bool(shoemake)
         self.orientation = Quaternion.identity() if orientation is None else orientation.normalized()
-        self._start = None
+        self._start = None  # the press's point on the sphere, while dragging
+        self._base = self.orientation  # the orientation at the press
 
     def resize(self, width, height):
         """The window's new size in pixels (as a reshape callback gets it)."""

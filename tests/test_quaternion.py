@@ -229,6 +229,9 @@ def test_conjugate_inverse_norm_normalized():
     assert Quaternion(1e-200, 0, 0, 0).normalized() == Quaternion(1.0, 0, 0, 0)
     assert Quaternion(1e200, 0, 0, 1e200).normalized().w == pytest.approx(math.sqrt(0.5))
     assert Quaternion(1e-200, 0, 0, 0).inverse().x == pytest.approx(-1e200)
+    big = Quaternion(0, 0, 1e300, 1e300)  # x^2 + ... overflows; the rotation does not
+    np.testing.assert_allclose(big.to_matrix(), Quaternion.from_axis_angle((0, 0, 1), 90).to_matrix(),
+                               atol=1e-15)
 
 
 def test_to_axis_angle_and_angle_to():
@@ -521,6 +524,7 @@ NAN, INF = float("nan"), float("inf")
     (lambda: Quaternion(0, 0, 0, 0).to_axis_angle(), "zero quaternion"),
     (lambda: Quaternion().rotate((1, NAN, 0)), "v is not finite"),
     (lambda: Quaternion() * INF, "scale factor is not finite"),
+    (lambda: (Quaternion(1e200, 0, 0, 0) * Quaternion(1e200, 0, 0, 0)).normalized(), "overflowed"),
     (lambda: Quaternion.from_matrix(np.full((4, 4), NAN)), "not finite"),
     (lambda: Quaternion.from_matrix(np.zeros((4, 4))), "not a rotation matrix"),
     (lambda: Quaternion.from_matrix(np.diag([2.0, 2.0, 2.0, 1.0])), "not a rotation matrix"),
