@@ -140,53 +140,20 @@ COLORS = {"teapot": (0.9, 0.3, 0.2), "torus": (0.2, 0.7, 0.3), "tube": (0.3, 0.4
 # The back faces' material, seen inside the tube with two-sided lighting.
 BACK_AMBIENT, BACK_DIFFUSE = (0.15, 0.05, 0.15, 1.0), (0.7, 0.2, 0.7, 1.0)
 
-# The visual-appearance lecture's shaders (shared/seed/visual-appearance-lecture.txt),
-# typos fixed:
-# * the diffuse term was declared as ``Id`` and then used as ``Idi`` and ``Idiff``:
-#   one name, ``Idiff``;
-# * the half vector was ``normalize(L + N)``; Blinn's half vector is between the
-#   light and the eye, ``normalize(L + E)``;
-# * the interpolated normal is renormalized per fragment (the lecture's
-#   "interpolated (and normalized)"; its simple fragment shader does it);
-# * ``0.3 * shininess`` belongs to the reflection-vector (R . E) form the slide was
-#   adapted from; with the half vector the exponent is the shininess itself, as in
-#   GL's lighting equation;
-# * L was ``position.xyz - v``, right only for a positional light: with w = 0 the
-#   position is a direction, so ``position.xyz - v * position.w``;
-# * the emission and the light-model ambient (gl_FrontLightModelProduct.sceneColor)
-#   are added, as GL adds them, and no specular on the unlit side.
-VERTEX_SHADER = """
-varying vec3 N;
-varying vec3 v;
-void main(void) {
-    v = vec3(gl_ModelViewMatrix * gl_Vertex);
-    N = normalize(gl_NormalMatrix * gl_Normal);
-    gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;
-}
-"""
-FRAGMENT_SHADER = """
-varying vec3 N;
-varying vec3 v;
-void main(void) {
-    vec3 n = normalize(N);
-    vec3 L = normalize(gl_LightSource[0].position.xyz - v * gl_LightSource[0].position.w);
-    vec3 E = normalize(-v); // EyePos is (0,0,0)
-    vec3 H = normalize(L + E);
-    // calculate Ambient Term:
-    vec4 Iamb = gl_FrontLightProduct[0].ambient;
-    // calculate Diffuse Term:
-    float nl = dot(n, L);
-    vec4 Idiff = gl_FrontLightProduct[0].diffuse * max(nl, 0.0);
-    Idiff = clamp(Idiff, 0.0, 1.0);
-    // calculate Specular Term:
-    vec4 Ispec = nl > 0.0 ? gl_FrontLightProduct[0].specular
-        * pow(max(dot(n, H), 0.0), gl_FrontMaterial.shininess) : vec4(0.0);
-    Ispec = clamp(Ispec, 0.0, 1.0);
-    // write Total Color:
-    gl_FragColor = gl_FrontLightModelProduct.sceneColor + Iamb + Idiff + Ispec;
-    gl_FragColor.a = gl_FrontMaterial.diffuse.a;
-}
-"""
+
+def lecture_shaders():
+    """The lecture's GLSL Phong shaders, typos fixed: VERTEX_SHADER and
+    FRAGMENT_SHADER of demos/glsl_phong.py (read, not run; the fixes are
+    listed there)."""
+    import ast
+    tree = ast.parse((demo_dir() / "glsl_phong.py").read_text())
+    found = {}
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and len(node.targets) == 1 and \
+                getattr(node.targets[0], "id", None) in ("VERTEX_SHADER", "FRAGMENT_SHADER"):
+            found[node.targets[0].id] = ast.literal_eval(node.value)
+    return found["VERTEX_SHADER"], found["FRAGMENT_SHADER"]
+
 
 SHADINGS = {"f": "flat", "g": "Gouraud", "p": "Phong", "s": "GLSL"}
 HELP = ["f g p s: flat, Gouraud, Phong, GLSL   1-8: lights   m M: material   r: reset",
@@ -282,8 +249,8 @@ class LightingDemo:
         gl = self.gl
         try:
             shaders = []
-            for kind, source in ((gl.GL_VERTEX_SHADER, VERTEX_SHADER),
-                                 (gl.GL_FRAGMENT_SHADER, FRAGMENT_SHADER)):
+            vertex, fragment = lecture_shaders()
+            for kind, source in ((gl.GL_VERTEX_SHADER, vertex), (gl.GL_FRAGMENT_SHADER, fragment)):
                 shader = gl.glCreateShader(kind)
                 gl.glShaderSource(shader, source)
                 gl.glCompileShader(shader)
