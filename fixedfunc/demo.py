@@ -50,9 +50,9 @@ def demo_dir():
     """The folder holding demos/*.py: the installed fixedfunc.demos, else the checkout's."""
     try:
         from importlib import resources
-        root = resources.files("fixedfunc.demos")
-        if root.joinpath("light.py").is_file():
-            return Path(str(root))
+        light = resources.files("fixedfunc.demos").joinpath("light.py")
+        if light.is_file():
+            return Path(str(light)).parent
     except ModuleNotFoundError:
         pass
     return Path(__file__).resolve().parent.parent / "demos"
