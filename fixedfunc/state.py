@@ -36,6 +36,9 @@ from .sources import StreamSource
 
 GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE = 0x1700, 0x1701, 0x1702
 GL_FLAT, GL_SMOOTH = 0x1D00, 0x1D01
+GL_PHONG_WIN = 0x80EA  # GL_WIN_phong_shading
+# glGetString(GL_EXTENSIONS): what fixedfunc adds to GL 2.1.
+EXTENSIONS = "GL_WIN_phong_shading"
 GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
 GL_CW, GL_CCW = 0x0900, 0x0901
 GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
@@ -328,12 +331,19 @@ class State:
         self._assign("color_mask", tuple(1 if v else 0 for v in (r, g, b, a)))
 
     def set_shade_model(self, mode):
-        if mode not in (GL_FLAT, GL_SMOOTH):
+        # GL_PHONG_WIN (GL_WIN_phong_shading) lights per fragment; Mesa
+        # lacks the extension and answers it with GL_INVALID_ENUM.
+        if mode not in (GL_FLAT, GL_SMOOTH, GL_PHONG_WIN):
             return self.error(GL_INVALID_ENUM)
         if mode != self.shade_model:
             self._touch()
             self.shade_model = int(mode)
             self.shade_model_flat = mode == GL_FLAT
+
+    @property
+    def shade_model_phong(self):
+        """Phong shading: lighting per fragment (program.make_key)."""
+        return self.shade_model == GL_PHONG_WIN
 
     # -- immediate mode -----------------------------------------------------
     def begin(self, mode):
@@ -510,7 +520,7 @@ class State:
             0x1F01: info["GL_RENDERER"],                                 # GL_RENDERER
             0x1F02: f"2.1 fixedfunc {version} (on {info['GL_VERSION']})",  # GL_VERSION
             0x8B8C: "1.20",                                  # GL_SHADING_LANGUAGE_VERSION
-            0x1F03: "",                                                  # GL_EXTENSIONS
+            0x1F03: EXTENSIONS,                                          # GL_EXTENSIONS
         }
         if name not in strings:
             return self.error(GL_INVALID_ENUM)

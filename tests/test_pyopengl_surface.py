@@ -353,7 +353,8 @@ def test_hints_and_held_state(backend):
                  ("glHint", (gl.GL_GENERATE_MIPMAP_HINT, gl.GL_NICEST)),
                  ("glHint", (gl.GL_LINE_SMOOTH_HINT, gl.GL_LINE_SMOOTH)),  # bad mode
                  ("glHint", (gl.GL_LINE_SMOOTH, gl.GL_NICEST)),  # bad target
-                 ("glHint", (0x80EB, gl.GL_NICEST)),  # GL_PHONG_HINT_WIN: Mesa lacks it
+                 ("glHint", (0x80EA, gl.GL_NICEST)),  # GL_PHONG_WIN: no hint target
+                 # (GL_PHONG_HINT_WIN is one on fixedfunc only: test_phong.py)
                  ("glClearStencil", (300,)), ("glClearStencil", (-1,)),
                  ("glIndexf", (2.5,)), ("glIndexi", (-7,)), ("glIndexubv", ([200],)),
                  ("glIndexdv", ((3.25,),)), ("glClearIndex", (4.75,)), ("glIndexMask", (0x0F,))]
