@@ -43,7 +43,7 @@ IMMEDIATE = frozenset({
     "delete_lists", "is_list", "pixel_store",
 })
 
-_STATE, _CALL, _CALL_LISTS, _CHUNK, _ARRAYS, _ERROR = range(6)
+_STATE, _CALL, _CALL_LISTS, _CHUNK, _ARRAYS, _ERROR, _GLSL = range(7)
 _ELEMENT_TYPES = (0x1401, 0x1403, 0x1405)  # GL_UNSIGNED_BYTE, _SHORT, _INT
 
 
@@ -359,6 +359,14 @@ class ListRecorder:
         if self.execute:
             self.lists.call_many(names)
 
+    def compile_glsl(self, method, args):
+        """glUseProgram / glUniform* (glsl.py): compiled, checked when run."""
+        from .glsl import run_listed
+        self._close_chunk()
+        self.items.append((_GLSL, method, args))
+        if self.execute:
+            run_listed(self.state, method, args)
+
     def new_list(self, name, mode):
         return self.state.error(GL_INVALID_OPERATION)  # no nesting of glNewList
 
@@ -494,6 +502,9 @@ class DisplayLists:
             state.renderer.draw_now(arrays.cls, arrays.source)
         elif kind == _ERROR:
             state.error(item[1])
+        elif kind == _GLSL:
+            from .glsl import run_listed
+            run_listed(state, item[1], item[2])
         elif kind == _CALL:
             self.call(item[1])
         else:

@@ -1467,3 +1467,26 @@ def _register_unnamed_caps():
 
 
 _register_unnamed_caps()
+
+
+# -- GLSL shader and program objects (glsl.py), checked like the others ---------------
+from .glsl import *  # noqa: E402,F401,F403  glCreateShader, glUniform*... (glsl.py adds them to __all__)
+from . import glsl as _glsl  # noqa: E402
+
+_GLSL_SIGNATURES = {"glCreateShader": "I", "glCompileShader": "I", "glCreateProgram": "",
+                    "glAttachShader": "II", "glDetachShader": "II", "glLinkProgram": "I",
+                    "glValidateProgram": "I", "glUseProgram": "I", "glDeleteShader": "I",
+                    "glDeleteProgram": "I", "glIsShader": "I", "glIsProgram": "I",
+                    "glBindAttribLocation": "II*"}
+
+
+def _check_glsl_functions():
+    from . import queries
+    g = globals()
+    for name in _glsl.__all__:
+        g[name] = _checked(getattr(_glsl, name), False, _GLSL_SIGNATURES.get(name, ""))
+    queries.register({"GL_CURRENT_PROGRAM": ("i", lambda s: (
+        s.glsl.current.name if "glsl" in vars(s) and s.glsl.current is not None else 0,))})
+
+
+_check_glsl_functions()

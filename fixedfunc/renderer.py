@@ -82,6 +82,7 @@ class Renderer:
         self._color_current = False  # the draw's (see draw)
         self._lights = self._materials = {}
         self.bitmaps = []  # glBitmap quads waiting to be drawn: 6 vertices of 9 floats each
+        self.user_program = None  # the GLSLState while a glUseProgram program is current
         self._glyphs = None  # the glyph atlas of glBitmap (see bitmap())
         self._init_gl()
 
@@ -207,7 +208,9 @@ class Renderer:
         s.texture.analyse()  # as Mesa's draw validation does
         serial = (s.modelview.serial, s.projection.serial)
         if serial != self._slot_serial or not self._slot_count:
-            if self._slot_count == self.max_slots:
+            # (a user program reads one matrix state per draw: glsl.py)
+            if self._slot_count == self.max_slots or (self.user_program is not None
+                                                      and self._slot_count):
                 self.flush()
             # Copies (the stacks' tops change in place), as Mesa's draw
             # validation sees them (MatrixStack.snapshot).  The products
@@ -309,7 +312,7 @@ class Renderer:
                                                   [GL_FRONT if front else GL_BACK])
             entry = bound.get(unfilled)
             if entry is None or entry[0] != front:
-                program = self.programs.get(pass_key)
+                program = self._program(pass_key)
                 vao, _, present = source.bind(self, program, provoking_last, unfilled)
                 entry = bound[unfilled] = (front, program, vao, present)
             self._render(pass_key, cls, entry[1], entry[2], entry[3], mask, first, count)
@@ -407,9 +410,16 @@ class Renderer:
         return (-m, -m, self.frame_width + 2 * m, self.frame_height + 2 * m)
 
     def _draw(self, key, cls, source, provoking_last, unfilled, face_mask=0):
-        program = self.programs.get(key)
+        program = self._program(key)
         vao, count, present = source.bind(self, program, provoking_last, unfilled)
         self._render(key, cls, program, vao, present, face_mask, 0, count)
+
+    def _program(self, key):
+        """The program drawing for ``key``: the generated one, or the user's
+        glUseProgram program (its variant for the key, see glsl.py)."""
+        if self.user_program is not None:
+            return self.user_program.variant(key)
+        return self.programs.get(key)
 
     def _render(self, key, cls, program, vao, present, face_mask, first, count):
         # Point passes draw under their own viewport; the other passes of the
@@ -417,6 +427,8 @@ class Renderer:
         viewport = self._point_viewport() if key.points else self.state.viewport
         self._set("viewport", viewport, self._raw_viewport)
         self._upload(program, key, face_mask)
+        if self.user_program is not None:
+            self.user_program.upload(program, self)
         self._constants(program, present)
         vao.render(cls, vertices=count, first=first)
         self.draws += 1

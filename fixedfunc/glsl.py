@@ -1,0 +1,1476 @@
+"""GLSL programs of the GL 2.0/2.1 era on the core-profile context.
+
+Two halves, as in raster.py: the *state* side (:class:`GLSLState`, one per
+context, hung on the State as ``state.glsl`` when first used) and, at the
+bottom, the thin gl functions with PyOpenGL's names and argument forms,
+re-exported (and error-checked) by ``fixedfunc.gl``.
+
+A shader's source is translated when it is compiled (:func:`translate`):
+``#version 110``/``120`` becomes the context's ``#version 330 core``, and
+each compatibility built-in (``gl_Vertex``, ``gl_ModelViewMatrix``,
+``gl_FrontColor``, ``ftransform()``...) is renamed to a declared ``ff_``
+name of the same length, token by token (never inside comments), so the
+driver's log names the user's lines and columns (a ``#line`` follows the
+prelude).  The built-in attributes are fixedfunc's packed vertex attributes
+(program.ATTRIBUTES), the built-in color varyings the FFVertex block the
+fixed-function stages pass, so a program with only a vertex (or only a
+fragment) shader links with the generated fixed-function stage for the
+other one.  ``ftransform()`` is transform_vertex.glsl's own expression, so
+it is invariant with the fixed-function transform.
+
+A linked program is compiled per *variant* of the draw state that changes
+the code (flat shading, two-sided color selection, legacy points), like the
+fixed-function programs.  Its state uniforms (``gl_LightSource[]``...) are
+formed on the CPU from fixedfunc's state as Mesa's prog_statevars.c forms
+them, and written only where the variant uses them.
+"""
+import ctypes
+import math
+import re
+import struct
+
+import numpy as np
+
+from . import matrix
+from .constants import CONSTANTS as C
+from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
+from .program import ATTRIBUTES, GL_LINE, compose, resolve_includes
+
+GL_VERTEX_SHADER, GL_FRAGMENT_SHADER = 0x8B31, 0x8B30
+GL_DELETE_STATUS, GL_COMPILE_STATUS, GL_LINK_STATUS = 0x8B80, 0x8B81, 0x8B82
+GL_VALIDATE_STATUS, GL_INFO_LOG_LENGTH, GL_ATTACHED_SHADERS = 0x8B83, 0x8B84, 0x8B85
+GL_ACTIVE_UNIFORMS, GL_ACTIVE_UNIFORM_MAX_LENGTH = 0x8B86, 0x8B87
+GL_SHADER_SOURCE_LENGTH, GL_ACTIVE_ATTRIBUTES = 0x8B88, 0x8B89
+GL_ACTIVE_ATTRIBUTE_MAX_LENGTH, GL_SHADER_TYPE = 0x8B8A, 0x8B4F
+GL_CURRENT_PROGRAM = 0x8B8D
+GL_OBJECT_TYPE_ARB, GL_OBJECT_SUBTYPE_ARB = 0x8B4E, 0x8B4F
+GL_PROGRAM_OBJECT_ARB, GL_SHADER_OBJECT_ARB = 0x8B40, 0x8B48
+GL_VERTEX_PROGRAM_TWO_SIDE = 0x8643
+GL_LIGHTING, GL_SEPARATE_SPECULAR_COLOR = 0x0B50, 0x81FA
+GL_LIGHT0 = 0x4000
+MAX_VERTEX_ATTRIBS = 16
+
+GL_FLOAT, GL_INT, GL_BOOL = 0x1406, 0x1404, 0x8B56
+_FLOAT_TYPES = {0x1406: 1, 0x8B50: 2, 0x8B51: 3, 0x8B52: 4}  # float, vec2-4
+_INT_TYPES = {0x1404: 1, 0x8B53: 2, 0x8B54: 3, 0x8B55: 4}
+_BOOL_TYPES = {0x8B56: 1, 0x8B57: 2, 0x8B58: 3, 0x8B59: 4}
+_MATRIX_TYPES = {0x8B5A: 2, 0x8B5B: 3, 0x8B5C: 4}  # mat2-4
+# Samplers: set with glUniform1i.
+_SAMPLER_TYPES = frozenset(range(0x8B5D, 0x8B65))
+
+
+# -- translation ----------------------------------------------------------------
+_TOKEN = re.compile(r"//[^\n]*|/\*.*?\*/|\d[\w.]*|[A-Za-z_]\w*", re.S)
+_DIRECTIVE = re.compile(r"^[ \t]*#[ \t]*(version|extension)\b[^\n]*", re.M)
+
+# Mesa's llvmpipe limits, as its compatibility profile declares them.
+_MAX_CONSTANTS = {"gl_MaxLights": 8, "gl_MaxClipPlanes": 8, "gl_MaxTextureUnits": 8,
+                  "gl_MaxTextureCoords": 8, "gl_MaxVaryingFloats": 128}
+
+# The state uniforms (GLSL 1.20 section 7.5): declaration, by built-in name.
+_STRUCTS = {
+    "gl_DepthRangeParameters": "struct ff_DepthRangeParameters { float near; float far; "
+                               "float diff; };",
+    "gl_PointParameters": "struct ff_PointParameters { float size; float sizeMin; "
+                          "float sizeMax; float fadeThresholdSize; "
+                          "float distanceConstantAttenuation; float distanceLinearAttenuation; "
+                          "float distanceQuadraticAttenuation; };",
+    "gl_MaterialParameters": "struct ff_MaterialParameters { vec4 emission; vec4 ambient; "
+                             "vec4 diffuse; vec4 specular; float shininess; };",
+    "gl_LightSourceParameters": "struct ff_LightSourceParameters { vec4 ambient; vec4 diffuse; "
+                                "vec4 specular; vec4 position; vec4 halfVector; "
+                                "vec3 spotDirection; float spotExponent; float spotCutoff; "
+                                "float spotCosCutoff; float constantAttenuation; "
+                                "float linearAttenuation; float quadraticAttenuation; };",
+    "gl_LightModelParameters": "struct ff_LightModelParameters { vec4 ambient; };",
+    "gl_LightModelProducts": "struct ff_LightModelProducts { vec4 sceneColor; };",
+    "gl_LightProducts": "struct ff_LightProducts { vec4 ambient; vec4 diffuse; "
+                        "vec4 specular; };",
+    "gl_FogParameters": "struct ff_FogParameters { vec4 color; float density; float start; "
+                        "float end; float scale; };",
+}
+_UNIFORMS = {}
+for _m in ("ModelView", "Projection", "ModelViewProjection"):
+    for _form in ("", "Inverse", "Transpose", "InverseTranspose"):
+        _UNIFORMS[f"gl_{_m}Matrix{_form}"] = (f"mat4 ff_{_m}Matrix{_form}", ())
+for _form in ("", "Inverse", "Transpose", "InverseTranspose"):
+    _UNIFORMS[f"gl_TextureMatrix{_form}"] = (f"mat4 ff_TextureMatrix{_form}[8]", ())
+_UNIFORMS.update({
+    "gl_NormalMatrix": ("mat3 ff_NormalMatrix", ()),
+    "gl_NormalScale": ("float ff_NormalScale", ()),
+    "gl_DepthRange": ("ff_DepthRangeParameters ff_DepthRange", ("gl_DepthRangeParameters",)),
+    "gl_ClipPlane": ("vec4 ff_ClipPlane[8]", ()),
+    "gl_Point": ("ff_PointParameters ff_Point", ("gl_PointParameters",)),
+    "gl_FrontMaterial": ("ff_MaterialParameters ff_FrontMaterial", ("gl_MaterialParameters",)),
+    "gl_BackMaterial": ("ff_MaterialParameters ff_BackMaterial", ("gl_MaterialParameters",)),
+    "gl_LightSource": ("ff_LightSourceParameters ff_LightSource[8]",
+                       ("gl_LightSourceParameters",)),
+    "gl_LightModel": ("ff_LightModelParameters ff_LightModel", ("gl_LightModelParameters",)),
+    "gl_FrontLightModelProduct": ("ff_LightModelProducts ff_FrontLightModelProduct",
+                                  ("gl_LightModelProducts",)),
+    "gl_BackLightModelProduct": ("ff_LightModelProducts ff_BackLightModelProduct",
+                                 ("gl_LightModelProducts",)),
+    "gl_FrontLightProduct": ("ff_LightProducts ff_FrontLightProduct[8]", ("gl_LightProducts",)),
+    "gl_BackLightProduct": ("ff_LightProducts ff_BackLightProduct[8]", ("gl_LightProducts",)),
+    "gl_TextureEnvColor": ("vec4 ff_TextureEnvColor[8]", ()),
+    "gl_Fog": ("ff_FogParameters ff_Fog", ("gl_FogParameters",)),
+})
+for _c in "STRQ":
+    _UNIFORMS[f"gl_EyePlane{_c}"] = (f"vec4 ff_EyePlane{_c}[8]", ())
+    _UNIFORMS[f"gl_ObjectPlane{_c}"] = (f"vec4 ff_ObjectPlane{_c}[8]", ())
+del _m, _form, _c
+
+# Per stage: built-in -> what its ff_ name stands for (a #define), or None
+# when the prelude declares the ff_ name itself.
+_VERTEX = {
+    "gl_Vertex": "a_position", "gl_Color": "a_color", "gl_Normal": "a_normal",
+    "gl_MultiTexCoord0": "a_texcoord",
+    "gl_SecondaryColor": "vec4(0.0, 0.0, 0.0, 1.0)", "gl_FogCoord": "0.0",
+    "gl_FrontColor": "ff_out.color", "gl_BackColor": "ff_out.back_color",
+    "gl_FrontSecondaryColor": "ff_out.secondary", "gl_BackSecondaryColor": "ff_out.back_secondary",
+    "gl_TexCoord": None, "gl_FogFragCoord": None, "gl_ClipVertex": None,
+}
+# gl_MultiTexCoord1-7: fixedfunc has no glMultiTexCoord, so their current
+# value, (0, 0, 0, 1), is all they can hold.
+_VERTEX.update({f"gl_MultiTexCoord{i}": "vec4(0.0, 0.0, 0.0, 1.0)" for i in range(1, 8)})
+_FRAGMENT = {
+    "gl_Color": None, "gl_SecondaryColor": None, "gl_TexCoord": None, "gl_FogFragCoord": None,
+    "gl_FragColor": None, "gl_FragData": None, "gl_FragCoord": None,
+}
+# Keywords and functions GLSL 1.30 renamed, padded to the same length.
+_RENAMED = {"texture1D": "texture  ", "texture2D": "texture  ", "texture3D": "texture  ",
+            "textureCube": "texture    ", "texture2DProj": "textureProj  ",
+            "texture1DProj": "textureProj  ", "texture3DProj": "textureProj  ",
+            "texture2DLod": "textureLod  ", "texture1DLod": "textureLod  ",
+            "texture3DLod": "textureLod  ", "textureCubeLod": "textureLod    "}
+
+
+class Translation:
+    """A shader translated for the core context."""
+
+    def __init__(self, stage, text, used, version):
+        self.stage = stage
+        self.text = text  # the whole source, prelude included, before the variant defines
+        self.used = used  # the gl_ built-ins (and ftransform) the source names
+        self.version = version
+
+
+def _ff(name):
+    return "ff_" + name[3:]
+
+
+def translate(source, stage):
+    """``source`` (one string) as core GLSL: a :class:`Translation`."""
+    version = 110
+    extensions = []
+
+    def directive(m):
+        line = m.group(0)
+        if m.group(1) == "version":
+            nonlocal version
+            try:
+                version = int(line.split()[1]) if line.split()[0] == "#version" else \
+                    int(line.split()[2])
+            except (IndexError, ValueError):
+                return line  # let the compiler complain
+            return ""
+        extensions.append(line.strip())
+        return ""
+
+    body = _DIRECTIVE.sub(directive, source)
+    builtins = _VERTEX if stage == GL_VERTEX_SHADER else _FRAGMENT
+    used = set()
+    keyword_in = "in     " if stage == GL_FRAGMENT_SHADER else "out    "
+
+    def token(m):
+        t = m.group(0)
+        c = t[0]
+        if c == "/" or c.isdigit():
+            return t
+        if t.startswith("gl_"):
+            if t in builtins or t in _UNIFORMS or t in _STRUCTS or t in _MAX_CONSTANTS:
+                used.add(t)
+                return _ff(t)
+            return t
+        if t == "ftransform" and stage == GL_VERTEX_SHADER:
+            used.add(t)
+            return "ff_ftransf"
+        if t == "varying":
+            return keyword_in
+        if t == "attribute" and stage == GL_VERTEX_SHADER:
+            return "in       "
+        if t == "main":
+            used.add("main")
+            return t
+        return _RENAMED.get(t, t)
+
+    body = _TOKEN.sub(token, body)
+    prelude = _prelude(stage, used)
+    head = "\n".join(extensions)
+    text = (head + "\n" + prelude + "\n#define main ff_main\n#line 1\n" + body
+            + "\n#undef main\n" + _epilogue(stage, used))
+    return Translation(stage, text, frozenset(used), version)
+
+
+def _prelude(stage, used):
+    lines = ["#include <common>"]
+    structs = set()
+    for name in sorted(used):
+        if name in _UNIFORMS:
+            decl, needs = _UNIFORMS[name]
+            structs.update(needs)
+    for name in sorted(structs | (used & set(_STRUCTS))):
+        lines.append(_STRUCTS[name])
+    for name in sorted(used):
+        if name in _UNIFORMS:
+            lines.append(f"uniform {_UNIFORMS[name][0]};")
+        elif name in _MAX_CONSTANTS:
+            lines.append(f"const int {_ff(name)} = {_MAX_CONSTANTS[name]};")
+    if stage == GL_VERTEX_SHADER:
+        lines.append("#include <transform_pars_vertex>")  # a_position, u_mvp
+        lines.append("#include <color_pars_vertex>")  # a_color, the FFVertex block out
+        lines.append("#if defined(FF_POINTS)\n#include <point_pars_vertex>\n#endif")
+        if "gl_Normal" in used:
+            lines.append("in vec3 a_normal;")
+        if "gl_MultiTexCoord0" in used:
+            lines.append("in vec4 a_texcoord;")
+        for name in sorted(used):
+            target = _VERTEX.get(name)
+            if target is not None:
+                lines.append(f"#define {_ff(name)} {target}")
+        if "gl_TexCoord" in used:
+            lines.append("out vec4 ff_TexCoord[8];")
+        if "gl_FogFragCoord" in used:
+            lines.append("out float ff_FogFragCoord;")
+        if "gl_ClipVertex" in used:
+            lines.append("vec4 ff_ClipVertex;")
+        if "ftransform" in used:
+            # transform_vertex.glsl's own expression (invariance with the
+            # fixed-function passes: the same uniform, the same arithmetic).
+            expr = resolve_includes("transform_vertex").strip()
+            expr = expr.replace("gl_Position =", "return", 1)
+            lines.append("vec4 ff_ftransf() {\n" + expr + "\n}")
+    else:
+        lines.append("in FF_VERTEX_BLOCK ff_in;")
+        lines.append("#ifdef FF_TWO_SIDE\n"
+                     "#define ff_Color (gl_FrontFacing ? ff_in.color : ff_in.back_color)\n"
+                     "#define ff_SecondaryColor (gl_FrontFacing ? ff_in.secondary "
+                     ": ff_in.back_secondary)\n"
+                     "#else\n#define ff_Color ff_in.color\n"
+                     "#define ff_SecondaryColor ff_in.secondary\n#endif")
+        if "gl_TexCoord" in used:
+            lines.append("in vec4 ff_TexCoord[8];")
+        if "gl_FogFragCoord" in used:
+            lines.append("in float ff_FogFragCoord;")
+        if "gl_FragData" in used:
+            lines.append("layout(location = 0) out vec4 ff_FragData[8];")
+        elif "gl_FragColor" in used:
+            lines.append("layout(location = 0) out vec4 ff_FragColor;")
+        if "gl_FragCoord" in used:
+            # The frame is drawn first row at the top (GL_UPPER_LEFT clip
+            # control, see renderer.py): GL's window y counts from the bottom.
+            lines.append("uniform float u_frame_height;\n#define ff_FragCoord "
+                         "vec4(gl_FragCoord.x, u_frame_height - gl_FragCoord.y, "
+                         "gl_FragCoord.zw)")
+    return "\n".join(lines)
+
+
+def _epilogue(stage, used):
+    if stage != GL_VERTEX_SHADER:
+        return "void main() { ff_main(); }\n"
+    out = ["void main() {"]
+    if "gl_BackColor" not in used:
+        out.append("    ff_out.back_color = vec4(0.0);")
+    if "gl_BackSecondaryColor" not in used:
+        out.append("    ff_out.back_secondary = vec4(0.0);")
+    if "gl_FrontSecondaryColor" not in used:
+        out.append("    ff_out.secondary = vec4(0.0);")
+    out.append("    ff_main();")
+    # GL_CLAMP_VERTEX_COLOR (TRUE): the color varyings are clamped.
+    for field in ("color", "secondary", "back_color", "back_secondary"):
+        out.append(f"    ff_out.{field} = ff_clamp_color(ff_out.{field});")
+    if "gl_BackColor" not in used:
+        out.append("    ff_out.back_color = ff_out.color;")
+    if "gl_BackSecondaryColor" not in used:
+        out.append("    ff_out.back_secondary = ff_out.secondary;")
+    # Legacy points land where Mesa puts them (point_pars_vertex.glsl).
+    out.append("#if defined(FF_POINTS)\n#include <point_vertex>\n#endif")
+    out.append("}")
+    return "\n".join(out) + "\n"
+
+
+_INCLUDE = re.compile(r"^[ \t]*#include\s+<([\w.]+)>[ \t]*$", re.M)
+
+
+def _expand(text):
+    return _INCLUDE.sub(lambda m: resolve_includes(m.group(1)), text)
+
+
+def variant_source(translation, defines, exact=False):
+    """The translation's full source for a variant's #define block."""
+    ext = "#extension GL_ARB_gpu_shader5 : enable\n" if exact else ""
+    return ("#version 330 core\n" + ext + "#define FF_MATRIX_SLOTS 1\n" + defines + "\n"
+            + _expand(translation.text))
+
+
+# -- the raw compiler: status and log of one shader ------------------------------
+class _Compiler:
+    """glCreateShader/glCompileShader on the core context, for a shader's
+    status and log (programs are built by moderngl at link time)."""
+
+    def __init__(self, get_proc_address):
+        def fn(name, res, *args):
+            return ctypes.CFUNCTYPE(res, *args)(get_proc_address(name))
+        u, i = ctypes.c_uint, ctypes.c_int
+        self.create = fn("glCreateShader", u, u)
+        self.source = fn("glShaderSource", None, u, i, ctypes.POINTER(ctypes.c_char_p),
+                         ctypes.c_void_p)
+        self.compile_ = fn("glCompileShader", None, u)
+        self.getiv = fn("glGetShaderiv", None, u, u, ctypes.POINTER(i))
+        self.log = fn("glGetShaderInfoLog", None, u, i, ctypes.c_void_p, ctypes.c_char_p)
+        self.delete = fn("glDeleteShader", None, u)
+
+    def compile(self, stage, text):
+        name = self.create(stage)
+        src = (ctypes.c_char_p * 1)(text.encode())
+        self.source(name, 1, src, None)
+        self.compile_(name)
+        status, length = ctypes.c_int(), ctypes.c_int()
+        self.getiv(name, GL_COMPILE_STATUS, ctypes.byref(status))
+        self.getiv(name, GL_INFO_LOG_LENGTH, ctypes.byref(length))
+        log = b""
+        if length.value > 1:
+            buf = ctypes.create_string_buffer(length.value)
+            self.log(name, length.value, None, buf)
+            log = buf.value
+        self.delete(name)
+        return bool(status.value), log.decode("utf-8", "replace")
+
+
+# -- objects ---------------------------------------------------------------------
+class Shader:
+    def __init__(self, name, kind):
+        self.name = name
+        self.kind = kind
+        self.source = None  # str, as glShaderSource gave it
+        self.compiled = False
+        self.log = ""
+        self.translation = None
+        self.delete_pending = False
+        self.attached = 0  # programs it is attached to
+
+
+class Program:
+    def __init__(self, name):
+        self.name = name
+        self.shaders = []
+        self.bindings = {}  # attribute name -> index, for the next link
+        self.linked = False
+        self.log = ""
+        self.validated = False
+        self.delete_pending = False
+        self.link = None  # a Linked, after a successful link
+
+
+def _cut_log(message):
+    """The driver's log in a moderngl error ("GLSL Linker failed ... ===\\n")."""
+    parts = message.split("=\n", 1)
+    text = parts[1] if len(parts) == 2 else message
+    return text.strip() + "\n"
+
+
+# -- linked programs and their variants -------------------------------------------
+_BUILTIN_ATTRIBUTES = {"a_position": "gl_Vertex", "a_color": "gl_Color",
+                       "a_normal": "gl_Normal", "a_texcoord": "gl_MultiTexCoord0"}
+_PACKED = {name for name, _ in ATTRIBUTES}
+
+
+class Uniform:
+    """A user uniform of a linked program: its type and locations."""
+
+    __slots__ = ("name", "gl_type", "size", "location", "kind", "components")
+
+    def __init__(self, name, gl_type, size, location):
+        self.name, self.gl_type, self.size, self.location = name, gl_type, size, location
+        if gl_type in _MATRIX_TYPES:
+            self.kind, self.components = "m", _MATRIX_TYPES[gl_type] ** 2
+        elif gl_type in _FLOAT_TYPES:
+            self.kind, self.components = "f", _FLOAT_TYPES[gl_type]
+        elif gl_type in _INT_TYPES:
+            self.kind, self.components = "i", _INT_TYPES[gl_type]
+        elif gl_type in _BOOL_TYPES:
+            self.kind, self.components = "b", _BOOL_TYPES[gl_type]
+        elif gl_type in _SAMPLER_TYPES:
+            self.kind, self.components = "s", 1
+        else:  # (mat2x3 and friends: GLSL 1.20's non-square matrices)
+            self.kind, self.components = "m", 16
+
+
+class Variant:
+    """One compiled form of a linked program, duck-typed as program.Program
+    for the renderer (attributes, locations, uniforms, set, vaos)."""
+
+    def __init__(self, mgl, linked, key, vs, fs):
+        self.mgl = mgl.program(vertex_shader=vs, fragment_shader=fs)
+        # The VAO caches of the sources are keyed by the program's key.
+        self.key = ("glsl", id(linked), key)
+        self.attributes = [(n, w) for n, w in ATTRIBUTES if n in self.mgl]
+        self.locations = {n: self.mgl[n].location for n, _ in self.attributes}
+        self.uniforms = {}
+        self.builtins = []  # the ff_ state uniforms it uses, by name
+        self.user = {}  # user uniform name -> moderngl uniform
+        self.generic = {}  # user attribute name -> its location here
+        for name in self.mgl:
+            member = self.mgl[name]
+            if not hasattr(member, "value") or type(member).__name__ == "Attribute":
+                if type(member).__name__ == "Attribute" and name not in _PACKED:
+                    self.generic[name] = member.location
+                continue
+            if name.startswith("u_"):
+                self.uniforms[name.split("[")[0]] = (member, 4 * member.dimension
+                                                     * member.array_length)
+            elif name.startswith("ff_"):
+                self.builtins.append(name)
+            else:
+                self.user[name] = member
+        self.uploaded = {}
+        self.vaos = {}
+        self.user_serial = None
+        self.state_for = None
+
+    def set(self, name, serial, data):
+        if self.uploaded.get(name) != serial:
+            entry = self.uniforms.get(name)
+            if entry is not None:
+                size = entry[1]
+                entry[0].write(data[:size] if len(data) >= size
+                               else data + bytes(size - len(data)))
+            self.uploaded[name] = serial
+
+    def release(self):
+        for vao in self.vaos.values():
+            vao.release()
+        self.mgl.release()
+
+
+class Linked:
+    """What a successful glLinkProgram made: the translations and the
+    program's interface (user uniforms, attributes), and its variants."""
+
+    def __init__(self, glsl, program, vs, fs):
+        self.glsl = glsl
+        self.vs, self.fs = vs, fs  # Translations (or None: the fixed-function stage)
+        self.variants = {}
+        base = self._build(None)  # raises on a link error
+        self.variants[base.key[2]] = base
+        self.uniforms = []  # Uniform, in location order
+        self.by_location = {}  # location -> (Uniform, element)
+        self.by_name = {}
+        location = 0
+        for name, member in base.user.items():
+            size = member.array_length
+            base_name = name[:-3] if name.endswith("[0]") else name
+            u = Uniform(base_name, member.gl_type, size, location)
+            self.uniforms.append(u)
+            for e in range(size):
+                self.by_location[location + e] = (u, e)
+            self.by_name[base_name] = location
+            if size > 1 or name.endswith("[0]"):
+                for e in range(size):
+                    self.by_name[f"{base_name}[{e}]"] = location + e
+            location += size
+        self.values = {loc: (0,) * u.components for loc, (u, _) in self.by_location.items()}
+        self.values_serial = 0
+        # Attributes: the user's, with their generic indices (bound, else
+        # the lowest free ones; 0 is gl_Vertex's when the program reads it).
+        self.attributes = []  # (name, gl_type, location)
+        taken = {0} if "a_position" in base.locations else set()
+        taken.update(v for k, v in program.bindings.items() if k in base.generic)
+        generic = {}
+        for name in base.generic:
+            if name in program.bindings:
+                generic[name] = program.bindings[name]
+            else:
+                loc = min(set(range(MAX_VERTEX_ATTRIBS)) - taken)
+                taken.add(loc)
+                generic[name] = loc
+        self.generic = generic
+        self.active_attributes = []
+        for name in base.mgl:
+            member = base.mgl[name]
+            if type(member).__name__ != "Attribute":
+                continue
+            if name in _BUILTIN_ATTRIBUTES:
+                self.active_attributes.append((_BUILTIN_ATTRIBUTES[name], member.gl_type, -1))
+            elif name in generic:
+                self.active_attributes.append((name, member.gl_type, generic[name]))
+        self.active_uniforms = []
+        for name in base.mgl:
+            member = base.mgl[name]
+            if type(member).__name__ == "Attribute":
+                continue
+            if name.startswith("ff_"):
+                self.active_uniforms.append(("gl_" + name[3:], member.gl_type,
+                                             member.array_length))
+            elif not name.startswith("u_"):
+                self.active_uniforms.append((name, member.gl_type, member.array_length))
+
+    def variant_key(self, key):
+        """What of the renderer's program key changes this program's code."""
+        state = self.glsl.state
+        if self.vs is None:
+            return ("ff-vertex", key)
+        two_side = bool(state.caps.get(GL_VERTEX_PROGRAM_TWO_SIDE))
+        points = bool(key.points and not key.unfilled)
+        color_sum = False
+        if self.fs is None:
+            lit = key.lighting
+            color_sum = bool(lit is not None and lit.separate_specular) or bool(
+                self.vs.used & {"gl_FrontSecondaryColor", "gl_BackSecondaryColor"})
+        return (int(key.flat), two_side, points, color_sum)
+
+    def variant(self, key):
+        vkey = self.variant_key(key) if key is not None else None
+        found = self.variants.get(vkey)
+        if found is None:
+            found = self.variants[vkey] = self._build(key)
+        return found
+
+    def _build(self, key):
+        from .program import defines as ff_defines, make_key
+        if key is None:
+            key = make_key(False)
+        vkey = self.variant_key(key)
+        mgl = self.glsl.state.renderer.mgl
+        slots = self.glsl.state.renderer.programs.matrix_slots
+        if self.vs is None:
+            vs_text = compose(key, slots)[0]
+            head = ff_defines(key)
+            fs_text = variant_source(self.fs, head, exact=False)
+            if key.lighting is not None and key.lighting.two_side:
+                pass  # (defines(key) carries FF_TWO_SIDE)
+        else:
+            flat, two_side, points, color_sum = vkey
+            lines = []
+            if flat:
+                lines.append("#define FF_FLAT 1")
+            if two_side:
+                lines.append("#define FF_TWO_SIDE 1")
+            if points:
+                lines.append("#define FF_POINTS 1")
+            head = "\n".join(lines)
+            vs_text = variant_source(self.vs, head, exact=points)
+            if self.fs is None:
+                if color_sum:
+                    head += "\n#define FF_SEPARATE_SPECULAR 1"
+                fs_text = ("#version 330 core\n#define FF_MATRIX_SLOTS 1\n" + head + "\n"
+                           + resolve_includes("ff_fragment"))
+            else:
+                fs_text = variant_source(self.fs, head)
+        return Variant(mgl, self, vkey, vs_text, fs_text)
+
+    def release(self):
+        for v in self.variants.values():
+            v.release()
+        self.variants.clear()
+
+
+# -- the state uniforms, as Mesa forms them ------------------------------------------
+_f32 = np.float32
+
+
+def _normalize3(v):
+    """Mesa's NORMALIZE_3FV in GLfloat."""
+    x, y, z = (_f32(c) for c in v[:3])
+    length = _f32(_f32(x * x + y * y) + z * z)
+    if length:
+        inv = _f32(1.0 / math.sqrt(float(length)))
+        return (x * inv, y * inv, z * inv)
+    return (x, y, z)
+
+
+def _half_vector(position):
+    """_HalfVector, as do_light forms it for GL_POSITION: normalize(
+    normalize(position) + (0, 0, 1)), w 1."""
+    p = _normalize3(position)
+    p = _normalize3((p[0], p[1], _f32(p[2] + _f32(1.0))))
+    return tuple(float(c) for c in p) + (1.0,)
+
+
+def _cos_cutoff(cutoff):
+    c = _f32(math.cos(float(_f32(cutoff * math.pi / 180.0))))
+    return 0.0 if c < 0 else float(c)
+
+
+def _transpose(m):
+    return [m[c * 4 + r] for r in range(4) for c in range(4)]
+
+
+def _pack(values):
+    return np.asarray(values, np.float32).tobytes()
+
+
+def _matrix_forms(prefix, m, inv):
+    return {f"{prefix}": m, f"{prefix}Inverse": inv, f"{prefix}Transpose": _transpose(m),
+            f"{prefix}InverseTranspose": _transpose(inv)}
+
+
+def state_values(state, names):
+    """Bytes for each ff_ state uniform in ``names`` (moderngl's names:
+    ``ff_LightSource[0].position``, ``ff_TextureMatrix``...)."""
+    out = {}
+    wanted = {n.split("[")[0].split(".")[0] for n in names}
+    mats = {}
+    if wanted & {"ff_ModelViewMatrix", "ff_ModelViewMatrixInverse", "ff_ModelViewMatrixTranspose",
+                 "ff_ModelViewMatrixInverseTranspose", "ff_NormalMatrix", "ff_NormalScale",
+                 "ff_ModelViewProjectionMatrix", "ff_ModelViewProjectionMatrixInverse",
+                 "ff_ModelViewProjectionMatrixTranspose",
+                 "ff_ModelViewProjectionMatrixInverseTranspose"}:
+        mv = state.modelview.snapshot()
+        mats.update(_matrix_forms("ff_ModelViewMatrix", list(mv), list(mv.inv)))
+        inv = mv.inv
+        mats["ff_NormalMatrix"] = [inv[0], inv[4], inv[8], inv[1], inv[5], inv[9],
+                                   inv[2], inv[6], inv[10]]
+        mats["ff_NormalScale"] = [_normal_scale(state, mv)]
+        if any(w.startswith("ff_ModelViewProjection") for w in wanted):
+            p = state.projection.snapshot(False)
+            mvp = matrix.snapshot(list(matrix.mul_matrix(p, mv)))
+            mats.update(_matrix_forms("ff_ModelViewProjectionMatrix", list(mvp), list(mvp.inv)))
+    if any(w.startswith("ff_ProjectionMatrix") for w in wanted):
+        p = state.projection.snapshot(True)
+        mats.update(_matrix_forms("ff_ProjectionMatrix", list(p), list(p.inv)))
+    if any(w.startswith("ff_TextureMatrix") for w in wanted):
+        t = state.texture.snapshot(True)
+        identity = list(matrix.IDENTITY)
+        for form, values in _matrix_forms("ff_TextureMatrix", list(t), list(t.inv)).items():
+            mats[form] = values + identity * 7
+    for name, values in mats.items():
+        if name in wanted:
+            out[name] = _pack(values)
+    lt = state.lighting
+    if "ff_LightSource" in wanted:
+        for i, light in enumerate(lt.lights):
+            fields = {
+                "ambient": light.ambient, "diffuse": light.diffuse, "specular": light.specular,
+                "position": light.position, "halfVector": _half_vector(light.position),
+                "spotDirection": light.spot_direction, "spotExponent": (light.spot_exponent,),
+                "spotCutoff": (light.spot_cutoff,),
+                "spotCosCutoff": (_cos_cutoff(light.spot_cutoff),),
+                "constantAttenuation": light.attenuation[:1],
+                "linearAttenuation": light.attenuation[1:2],
+                "quadraticAttenuation": light.attenuation[2:3]}
+            for field, values in fields.items():
+                out[f"ff_LightSource[{i}].{field}"] = _pack(values)
+    mats_ = lt.materials
+    for face, side in ((0, "Front"), (1, "Back")):
+        props = mats_[face].props
+        em, am, di, sp, sh = (tuple(props[k]) for k in range(5))
+        if f"ff_{side}Material" in wanted:
+            for field, values in (("emission", em), ("ambient", am), ("diffuse", di),
+                                  ("specular", sp), ("shininess", sh[:1])):
+                out[f"ff_{side}Material.{field}"] = _pack(values)
+        if f"ff_{side}LightModelProduct" in wanted:
+            a = [_f32(c) for c in lt.model_ambient]
+            scene = [float(_f32(_f32(a[k] * _f32(am[k])) + _f32(em[k]))) for k in range(3)]
+            out[f"ff_{side}LightModelProduct.sceneColor"] = _pack(scene + [di[3]])
+        if f"ff_{side}LightProduct" in wanted:
+            for i, light in enumerate(lt.lights):
+                for field, lc, mc in (("ambient", light.ambient, am),
+                                      ("diffuse", light.diffuse, di),
+                                      ("specular", light.specular, sp)):
+                    values = [float(_f32(_f32(lc[k]) * _f32(mc[k]))) for k in range(3)] + [mc[3]]
+                    out[f"ff_{side}LightProduct[{i}].{field}"] = _pack(values)
+    if "ff_LightModel" in wanted:
+        out["ff_LightModel.ambient"] = _pack(lt.model_ambient)
+    if "ff_DepthRange" in wanted:
+        n, f = (_f32(v) for v in state.depth_range)
+        out.update({"ff_DepthRange.near": _pack([n]), "ff_DepthRange.far": _pack([f]),
+                    "ff_DepthRange.diff": _pack([f - n])})
+    if "ff_Point" in wanted:
+        # fixedfunc has no glPointParameter: its values are GL's defaults.
+        for field, value in (("size", state.point_size), ("sizeMin", 0.0),
+                             ("sizeMax", state.point_size_range[1]), ("fadeThresholdSize", 1.0),
+                             ("distanceConstantAttenuation", 1.0),
+                             ("distanceLinearAttenuation", 0.0),
+                             ("distanceQuadraticAttenuation", 0.0)):
+            out[f"ff_Point.{field}"] = _pack([value])
+    if "ff_Fog" in wanted:
+        # (no glFog yet: GL's defaults, as Mesa forms scale)
+        out.update({"ff_Fog.color": _pack([0.0] * 4), "ff_Fog.density": _pack([1.0]),
+                    "ff_Fog.start": _pack([0.0]), "ff_Fog.end": _pack([1.0]),
+                    "ff_Fog.scale": _pack([1.0])})
+    zeros = bytes(4 * 4 * 8)
+    for name in ("ff_ClipPlane", "ff_TextureEnvColor", "ff_EyePlaneR", "ff_EyePlaneQ",
+                 "ff_ObjectPlaneR", "ff_ObjectPlaneQ"):
+        if name in wanted:
+            out[name] = zeros
+    for name, plane in (("S", (1.0, 0.0, 0.0, 0.0)), ("T", (0.0, 1.0, 0.0, 0.0))):
+        for kind in ("Eye", "Object"):
+            if f"ff_{kind}Plane{name}" in wanted:
+                out[f"ff_{kind}Plane{name}"] = _pack(list(plane) * 8)
+    return out
+
+
+def _normal_scale(state, mv):
+    """Mesa's _ModelViewInvScale: 1 / sqrtf(f) when it needs eye
+    coordinates (lighting with a positional light or a local viewer), else
+    sqrtf(f), f from the inverse's third row (update_modelview_scale)."""
+    if not mv.flags & matrix._NOT_LENGTH_PRESERVING:
+        return 1.0
+    inv = mv.inv
+    f = _f32(_f32(_f32(inv[2]) * _f32(inv[2])) + _f32(_f32(inv[6]) * _f32(inv[6])))
+    f = _f32(f + _f32(_f32(inv[10]) * _f32(inv[10])))
+    if f < _f32(1e-12):
+        f = _f32(1.0)
+    lt = state.lighting
+    eye = state.caps[GL_LIGHTING] and (lt.local_viewer or any(
+        state.caps[GL_LIGHT0 + i] and light.position[3] != 0.0
+        for i, light in enumerate(lt.lights)))
+    root = _f32(math.sqrt(float(f)))
+    return float(_f32(1.0) / root) if eye else float(root)
+
+
+# -- the GLSL state of a context -------------------------------------------------------
+class GLSLState:
+    """Shader and program objects, the current program, the generic
+    vertex attributes; each method one GL call's semantics (Mesa's errors,
+    checked before anything changes)."""
+
+    def __init__(self, state):
+        self.state = state
+        self.objects = {}
+        self.next_name = 1
+        self.current = None  # the Program in use
+        self.executable = None  # its Linked (kept when a relink fails)
+        self.compiler = _Compiler(state.context._backend.get_proc_address)
+        self.generic = [(0.0, 0.0, 0.0, 1.0)] * MAX_VERTEX_ATTRIBS
+
+    # -- lookups ------------------------------------------------------------------
+    def _lookup(self, name, cls):
+        """The object ``name`` of class ``cls``: GL_INVALID_VALUE for no
+        object, GL_INVALID_OPERATION for an object of the other kind."""
+        obj = self.objects.get(int(name))
+        if obj is None:
+            return self.state.error(GL_INVALID_VALUE)
+        if not isinstance(obj, cls):
+            return self.state.error(GL_INVALID_OPERATION)
+        return obj
+
+    def _new_name(self):
+        name = self.next_name
+        self.next_name += 1
+        return name
+
+    # -- shaders ------------------------------------------------------------------
+    def create_shader(self, kind):
+        if kind not in (GL_VERTEX_SHADER, GL_FRAGMENT_SHADER):
+            self.state.error(GL_INVALID_ENUM)
+            return 0
+        name = self._new_name()
+        self.objects[name] = Shader(name, int(kind))
+        return name
+
+    def shader_source(self, name, text):
+        sh = self._lookup(name, Shader)
+        if sh is not None:
+            sh.source = text
+
+    def compile_shader(self, name):
+        sh = self._lookup(name, Shader)
+        if sh is None:
+            return
+        tr = translate(sh.source or "", sh.kind)
+        defines = "#define FF_POINTS 1" if sh.kind == GL_VERTEX_SHADER else ""
+        ok, log = self.compiler.compile(sh.kind, variant_source(tr, defines, exact=True))
+        if ok and "main" not in tr.used and False:
+            pass
+        sh.compiled, sh.log = ok, log
+        sh.translation = tr if ok else None
+
+    def get_shader(self, name, pname):
+        sh = self._lookup(name, Shader)
+        if sh is None:
+            return None
+        if pname == GL_SHADER_TYPE:
+            return sh.kind
+        if pname == GL_DELETE_STATUS:
+            return int(sh.delete_pending)
+        if pname == GL_COMPILE_STATUS:
+            return int(sh.compiled)
+        if pname == GL_INFO_LOG_LENGTH:
+            return len(sh.log.encode()) + 1 if sh.log else 0
+        if pname == GL_SHADER_SOURCE_LENGTH:
+            return len(sh.source.encode()) + 1 if sh.source else 0
+        return self.state.error(GL_INVALID_ENUM)
+
+    def shader_log(self, name):
+        sh = self._lookup(name, Shader)
+        return None if sh is None else sh.log
+
+    def shader_text(self, name):
+        sh = self._lookup(name, Shader)
+        return None if sh is None else (sh.source or "")
+
+    def delete_shader(self, name):
+        if not name:
+            return
+        sh = self._lookup(name, Shader)
+        if sh is None:
+            return
+        sh.delete_pending = True
+        if not sh.attached:
+            del self.objects[sh.name]
+
+    def is_shader(self, name):
+        return int(isinstance(self.objects.get(int(name)), Shader))
+
+    # -- programs -----------------------------------------------------------------
+    def create_program(self):
+        name = self._new_name()
+        self.objects[name] = Program(name)
+        return name
+
+    def attach(self, program, shader):
+        p = self._lookup(program, Program)
+        if p is None:
+            return
+        sh = self._lookup(shader, Shader)
+        if sh is None:
+            return
+        if sh in p.shaders:
+            return self.state.error(GL_INVALID_OPERATION)
+        p.shaders.append(sh)
+        sh.attached += 1
+
+    def detach(self, program, shader):
+        p = self._lookup(program, Program)
+        if p is None:
+            return
+        sh = self._lookup(shader, Shader)
+        if sh is None:
+            return
+        if sh not in p.shaders:
+            return self.state.error(GL_INVALID_OPERATION)
+        self._drop(p, sh)
+
+    def _drop(self, p, sh):
+        p.shaders.remove(sh)
+        sh.attached -= 1
+        if sh.delete_pending and not sh.attached:
+            self.objects.pop(sh.name, None)
+
+    def bind_attrib_location(self, program, index, name):
+        p = self._lookup(program, Program)
+        if p is None:
+            return
+        if not 0 <= index < MAX_VERTEX_ATTRIBS:
+            return self.state.error(GL_INVALID_VALUE)
+        if name.startswith("gl_"):
+            return self.state.error(GL_INVALID_OPERATION)
+        p.bindings[name] = int(index)
+
+    def link(self, program):
+        p = self._lookup(program, Program)
+        if p is None:
+            return
+        if p is self.current:
+            self.state._touch()
+        p.validated = False
+        stages = {GL_VERTEX_SHADER: [], GL_FRAGMENT_SHADER: []}
+        for sh in p.shaders:
+            stages[sh.kind].append(sh)
+        log = ""
+        if any(not sh.compiled for sh in p.shaders):
+            log = "error: linking with uncompiled/unsuccessfully compiled shader\n"
+        elif any(len(v) > 1 for v in stages.values()):
+            log = ("error: fixedfunc links one shader per stage (several vertex or "
+                   "fragment shaders attached)\n")
+        elif not p.shaders:
+            p.linked, p.log, p.link = True, "", None  # (the compatibility profile links it)
+            return self._linked(p)
+        else:
+            for sh in p.shaders:
+                if "main" not in sh.translation.used:
+                    kind = "vertex" if sh.kind == GL_VERTEX_SHADER else "fragment"
+                    log = f"error: {kind} shader lacks `main'\n"
+        if not log:
+            vs = stages[GL_VERTEX_SHADER][0].translation if stages[GL_VERTEX_SHADER] else None
+            fs = stages[GL_FRAGMENT_SHADER][0].translation if stages[GL_FRAGMENT_SHADER] else None
+            try:
+                linked = Linked(self, p, vs, fs)
+            except Exception as exc:  # moderngl's Error: the driver's log
+                log = _cut_log(str(exc))
+            else:
+                if p.link is not None and p.link is not self.executable:
+                    p.link.release()
+                p.linked, p.log, p.link = True, "", linked
+                return self._linked(p)
+        p.linked, p.log = False, log
+        if p.link is not None and p.link is not self.executable:
+            p.link.release()
+        p.link = None
+
+    def _linked(self, p):
+        if p is self.current:
+            self._set_executable(p.link)
+
+    def validate(self, program):
+        p = self._lookup(program, Program)
+        if p is not None:
+            p.validated = p.linked
+            if not p.linked:
+                p.log = p.log or "error: program not linked\n"
+
+    def use(self, program):
+        if not program:
+            if self.current is not None:
+                self.state._touch()
+                old, self.current = self.current, None
+                self._set_executable(None)
+                self._maybe_delete(old)
+            return
+        p = self._lookup(program, Program)
+        if p is None:
+            return
+        if not p.linked:
+            return self.state.error(GL_INVALID_OPERATION)
+        if p is self.current and self.executable is p.link:
+            return
+        self.state._touch()
+        old, self.current = self.current, p
+        self._set_executable(p.link)
+        if old is not None and old is not p:
+            self._maybe_delete(old)
+
+    def _set_executable(self, link):
+        self.executable = link
+        renderer = self.state.renderer
+        renderer.user_program = self if self.current is not None else None
+
+    def _maybe_delete(self, p):
+        if p.delete_pending and p is not self.current:
+            for sh in list(p.shaders):
+                self._drop(p, sh)
+            self.objects.pop(p.name, None)
+            if p.link is not None:
+                p.link.release()
+
+    def delete_program(self, name):
+        if not name:
+            return
+        p = self._lookup(name, Program)
+        if p is None:
+            return
+        p.delete_pending = True
+        self._maybe_delete(p)
+
+    def is_program(self, name):
+        return int(isinstance(self.objects.get(int(name)), Program))
+
+    def attached(self, program):
+        p = self._lookup(program, Program)
+        return None if p is None else [sh.name for sh in p.shaders]
+
+    def get_program(self, name, pname):
+        p = self._lookup(name, Program)
+        if p is None:
+            return None
+        link = p.link
+        if pname == GL_DELETE_STATUS:
+            return int(p.delete_pending)
+        if pname == GL_LINK_STATUS:
+            return int(p.linked)
+        if pname == GL_VALIDATE_STATUS:
+            return int(p.validated)
+        if pname == GL_INFO_LOG_LENGTH:
+            return len(p.log.encode()) + 1 if p.log else 0
+        if pname == GL_ATTACHED_SHADERS:
+            return len(p.shaders)
+        if pname == GL_ACTIVE_UNIFORMS:
+            return len(link.active_uniforms) if link else 0
+        if pname == GL_ACTIVE_ATTRIBUTES:
+            return len(link.active_attributes) if link else 0
+        if pname == GL_ACTIVE_UNIFORM_MAX_LENGTH:
+            names = [_active_name(n, s) for n, _, s in link.active_uniforms] if link else []
+            return max((len(n) + 1 for n in names), default=0)
+        if pname == GL_ACTIVE_ATTRIBUTE_MAX_LENGTH:
+            names = [n for n, _, _ in link.active_attributes] if link else []
+            return max((len(n) + 1 for n in names), default=0)
+        return self.state.error(GL_INVALID_ENUM)
+
+    def program_log(self, name):
+        p = self._lookup(name, Program)
+        return None if p is None else p.log
+
+    def _linked_program(self, name):
+        p = self._lookup(name, Program)
+        if p is None:
+            return None
+        if not p.linked:
+            return self.state.error(GL_INVALID_OPERATION)
+        return p
+
+    def uniform_location(self, program, name):
+        p = self._linked_program(program)
+        if p is None:
+            return -1
+        if p.link is None or name.startswith("gl_"):
+            return -1
+        return p.link.by_name.get(name, -1)
+
+    def attrib_location(self, program, name):
+        p = self._linked_program(program)
+        if p is None:
+            return -1
+        if p.link is None or name.startswith("gl_"):
+            return -1
+        return p.link.generic.get(name, -1)
+
+    def active_uniform(self, program, index):
+        p = self._lookup(program, Program)
+        if p is None:
+            return None
+        entries = p.link.active_uniforms if p.link else []
+        if not 0 <= index < len(entries):
+            return self.state.error(GL_INVALID_VALUE)
+        name, gl_type, size = entries[index]
+        return _active_name(name, size), size, gl_type
+
+    def active_attrib(self, program, index):
+        p = self._lookup(program, Program)
+        if p is None:
+            return None
+        entries = p.link.active_attributes if p.link else []
+        if not 0 <= index < len(entries):
+            return self.state.error(GL_INVALID_VALUE)
+        name, gl_type, _ = entries[index]
+        return name, 1, gl_type
+
+    # -- uniforms -----------------------------------------------------------------
+    def _target(self, location, count):
+        """(linked, Uniform, element) for a glUniform*, or None (an error,
+        or location -1)."""
+        if count < 0:
+            return self.state.error(GL_INVALID_VALUE)
+        if self.current is None:
+            return self.state.error(GL_INVALID_OPERATION)
+        if location == -1:
+            return None
+        link = self.executable
+        entry = link.by_location.get(location) if link is not None else None
+        if entry is None:
+            return self.state.error(GL_INVALID_OPERATION)
+        u, element = entry
+        if count > 1 and u.size == 1:
+            return self.state.error(GL_INVALID_OPERATION)
+        return link, u, element
+
+    def uniform(self, location, kind, components, count, values):
+        """glUniform{1,2,3,4}{f,i}[v]: ``values`` flat, ``count`` elements."""
+        target = self._target(location, count)
+        if target is None:
+            return
+        link, u, element = target
+        if u.kind == "m" or u.components != components:
+            return self.state.error(GL_INVALID_OPERATION)
+        if u.kind == "s":
+            if kind != "i" or components != 1:
+                return self.state.error(GL_INVALID_OPERATION)
+        elif u.kind == "f" and kind != "f" or u.kind == "i" and kind != "i":
+            return self.state.error(GL_INVALID_OPERATION)
+        self._store(link, u, element, count, components, values, kind)
+
+    def uniform_matrix(self, location, n, count, transpose, values):
+        target = self._target(location, count)
+        if target is None:
+            return
+        link, u, element = target
+        if u.kind != "m" or u.components != n * n:
+            return self.state.error(GL_INVALID_OPERATION)
+        if transpose:
+            values = [values[k * n * n + c * n + r] for k in range(len(values) // (n * n))
+                      for r in range(n) for c in range(n)]
+        self._store(link, u, element, count, n * n, values, "f")
+
+    def _store(self, link, u, element, count, components, values, kind):
+        if self.current is not None and link is self.executable:
+            self.state._touch()
+        count = min(count, u.size - element)
+        for k in range(count):
+            chunk = values[k * components:(k + 1) * components]
+            if u.kind == "b":
+                chunk = tuple(1 if v else 0 for v in chunk)
+            elif u.kind in ("i", "s"):
+                chunk = tuple(int(v) for v in chunk)
+            else:
+                chunk = tuple(float(np.float32(v)) for v in chunk)
+            link.values[u.location + element + k] = chunk
+        link.values_serial += 1
+
+    def get_uniform(self, program, location):
+        p = self._linked_program(program)
+        if p is None:
+            return None
+        entry = p.link.by_location.get(location) if p.link else None
+        if entry is None:
+            return self.state.error(GL_INVALID_OPERATION)
+        u, element = entry
+        return u, p.link.values[location]
+
+    # -- generic attributes ---------------------------------------------------------
+    def vertex_attrib(self, index, values):
+        if not 0 <= index < MAX_VERTEX_ATTRIBS:
+            return self.state.error(GL_INVALID_VALUE)
+        v = tuple(float(np.float32(x)) for x in values) + (0.0, 0.0, 0.0, 1.0)[len(values):]
+        if self.generic[index] != v:
+            self.state._touch()
+            self.generic[index] = v
+
+    # -- drawing --------------------------------------------------------------------
+    def variant(self, key):
+        """The program the renderer draws with for its key ``key``."""
+        link = self.executable
+        if link is None:  # a linked program with no shaders: fixed function
+            return self.state.renderer.programs.get(key)
+        return link.variant(key)
+
+    def upload(self, program, renderer):
+        """The user and state uniforms and the generic attribute values the
+        variant ``program`` reads."""
+        link = self.executable
+        if link is None or not isinstance(program, Variant):
+            return
+        state = self.state
+        if program.user_serial != link.values_serial:
+            for u in link.uniforms:
+                member = program.user.get(u.name) or program.user.get(u.name + "[0]")
+                if member is None:
+                    continue
+                values = [v for e in range(u.size) for v in link.values[u.location + e]]
+                n = min(member.array_length, u.size) * u.components
+                code = "f" if u.kind in ("f", "m") else "i"
+                member.write(struct.pack(f"{n}{code}", *values[:n]))
+            program.user_serial = link.values_serial
+        if program.builtins:
+            lt = state.lighting
+            key = (state.modelview.serial, state.projection.serial, state.texture.serial,
+                   lt.serial, lt.material_serial, state.depth_range, state.point_size,
+                   state.caps[GL_LIGHTING])
+            if program.state_for != key:
+                values = state_values(state, program.builtins)
+                for name in program.builtins:
+                    data = values.get(name)
+                    if data is not None:
+                        member = program.mgl[name]
+                        size = 4 * member.dimension * member.array_length
+                        member.write(data[:size])
+                program.state_for = key
+        program.set("u_frame_height", renderer.frame_height,
+                    struct.pack("f", renderer.frame_height))
+        for name, location in program.generic.items():
+            index = link.generic.get(name)
+            if index is not None:
+                renderer.raw.glVertexAttrib4f(location, *self.generic[index])
+
+    def release(self):
+        for obj in self.objects.values():
+            if isinstance(obj, Program) and obj.link is not None:
+                obj.link.release()
+
+
+def _active_name(name, size):
+    return name + "[0]" if size > 1 else name
+
+
+def glsl_state(state):
+    """The context's GLSLState, made on first use."""
+    g = state.__dict__.get("glsl")
+    if g is None:
+        g = state.__dict__["glsl"] = GLSLState(state)
+    return g
+
+
+# -- the gl functions ------------------------------------------------------------------
+# Commands GL executes at once (not compiled into display lists, section
+# 5.4) go to the context's GLSLState; glUseProgram and glUniform* are
+# compiled into a list being made.  Between glBegin and glEnd all of them
+# are GL_INVALID_OPERATION.
+def _now():
+    state = _gl._ctx.state
+    if state.asm.mode is not None:
+        state.error(GL_INVALID_OPERATION)
+        return None
+    return glsl_state(state)
+
+
+def _listed(method, *args):
+    s = _gl._s
+    if isinstance(s, _ListRecorder):
+        return s.compile_glsl(method, args)
+    run_listed(_gl._ctx.state, method, args)
+
+
+def run_listed(state, method, args):
+    """A glUseProgram / glUniform*, called or run from a display list."""
+    if state.asm.mode is not None:
+        return state.error(GL_INVALID_OPERATION)
+    getattr(glsl_state(state), method)(*args)
+
+
+def _text(value):
+    if isinstance(value, bytes):
+        return value.decode("utf-8", "replace")
+    return str(value)
+
+
+def _name_arg(name):
+    if not name:
+        raise ValueError("""Non-null name required""")
+    name = _text(name)
+    return name[:-1] if name.endswith("\0") else name
+
+
+def _int(value):
+    return np.int32(value)
+
+
+def glCreateShader(shaderType):
+    g = _now()
+    return 0 if g is None else g.create_shader(shaderType)
+
+
+def glShaderSource(shaderObj, string):
+    """PyOpenGL's form: a str, bytes, or a sequence of them (joined)."""
+    if isinstance(string, (str, bytes)):
+        string = [string]
+    text = "".join(_text(s) for s in string)
+    g = _now()
+    if g is not None:
+        g.shader_source(shaderObj, text)
+
+
+def glCompileShader(shader):
+    g = _now()
+    if g is not None:
+        g.compile_shader(shader)
+
+
+def glGetShaderiv(shader, pname, status=None):
+    g = _now()
+    value = None if g is None else g.get_shader(shader, pname)
+    if status is not None:
+        if value is not None:
+            _fill(status, value)
+        return status
+    out = np.ones(1, np.int32)  # (PyOpenGL's array starts at 1)
+    if value is not None:
+        out[0] = value
+    return out[0]
+
+
+def _log(value):
+    if not value:
+        return ""
+    return value.encode()
+
+
+def glGetShaderInfoLog(obj):
+    g = _now()
+    return _log(None if g is None else g.shader_log(obj))
+
+
+def glGetShaderSource(obj):
+    g = _now()
+    return _log(None if g is None else g.shader_text(obj))
+
+
+def glCreateProgram():
+    g = _now()
+    return 0 if g is None else g.create_program()
+
+
+def glAttachShader(program, shader):
+    g = _now()
+    if g is not None:
+        g.attach(program, shader)
+
+
+def glDetachShader(program, shader):
+    g = _now()
+    if g is not None:
+        g.detach(program, shader)
+
+
+def glBindAttribLocation(program, index, name):
+    g = _now()
+    if g is not None:
+        g.bind_attrib_location(program, index, _text(name).rstrip("\0"))
+
+
+def glLinkProgram(program):
+    g = _now()
+    if g is not None:
+        g.link(program)
+
+
+def glValidateProgram(program):
+    g = _now()
+    if g is not None:
+        g.validate(program)
+
+
+def glGetProgramiv(program, pname, params=None):
+    g = _now()
+    value = None if g is None else g.get_program(program, pname)
+    if params is not None:
+        if value is not None:
+            _fill(params, value)
+        return params
+    out = np.ones(1, np.int32)
+    if value is not None:
+        out[0] = value
+    return out[0]
+
+
+def glGetProgramInfoLog(obj):
+    g = _now()
+    return _log(None if g is None else g.program_log(obj))
+
+
+def glUseProgram(program):
+    _listed("use", int(program))
+
+
+def glDeleteShader(shader):
+    g = _now()
+    if g is not None:
+        g.delete_shader(shader)
+
+
+def glDeleteProgram(program):
+    g = _now()
+    if g is not None:
+        g.delete_program(program)
+
+
+def glIsShader(shader):
+    g = _now()
+    return 0 if g is None else g.is_shader(shader)
+
+
+def glIsProgram(program):
+    g = _now()
+    return 0 if g is None else g.is_program(program)
+
+
+def glGetAttachedShaders(obj):
+    g = _now()
+    names = None if g is None else g.attached(obj)
+    return np.array(names or [], np.uint32)
+
+
+def glGetUniformLocation(program, name):
+    name = _name_arg(name)
+    g = _now()
+    return -1 if g is None else int(g.uniform_location(program, name))
+
+
+def glGetAttribLocation(program, name):
+    name = _name_arg(name)
+    g = _now()
+    return -1 if g is None else int(g.attrib_location(program, name))
+
+
+def glGetActiveUniform(program, index, bufSize=None):
+    g = _now()
+    if g is None:
+        return None
+    count = g.get_program(program, GL_ACTIVE_UNIFORMS)
+    if count is None:
+        return None
+    if not 0 <= index < count:
+        raise IndexError('Index %s out of range 0 to %i' % (index, count - 1))
+    name, size, gl_type = g.active_uniform(program, index)
+    return name.encode(), np.int32(size), np.uint32(gl_type)
+
+
+def glGetActiveAttrib(program, index, bufSize=None):
+    g = _now()
+    result = None if g is None else g.active_attrib(program, index)
+    if result is None:
+        return None
+    name, size, gl_type = result
+    return name.encode(), np.int32(size), np.uint32(gl_type)
+
+
+def _fill(params, value):
+    np.asarray(params).reshape(-1)[: np.size(value)] = np.ravel(value)
+
+
+def glGetUniformfv(program, location, params):
+    g = _now()
+    found = None if g is None else g.get_uniform(program, location)
+    if found is not None:
+        _fill(params, np.array(found[1], np.float32))
+
+
+def glGetUniformiv(program, location, params):
+    g = _now()
+    found = None if g is None else g.get_uniform(program, location)
+    if found is not None:
+        values = found[1]
+        if found[0].kind in ("f", "m"):
+            values = [int(round(v)) for v in values]
+        _fill(params, np.array(values, np.int32))
+
+
+def _uniform_scalar(kind, n):
+    def uniform(location, *values):
+        if len(values) != n:
+            raise TypeError(f"this function takes {n + 1} arguments ({len(values) + 1} given)")
+        conv = float if kind == "f" else int
+        _listed("uniform", int(location), kind, n, 1, tuple(conv(v) for v in values))
+    return uniform
+
+
+def _uniform_vector(kind, n):
+    def uniform(location, count, value):
+        dtype = np.float32 if kind == "f" else np.int32
+        flat = np.asarray(value, dtype).reshape(-1)
+        count = int(count)
+        need = max(count, 0) * n
+        _listed("uniform", int(location), kind, n, count, tuple(flat[:need].tolist()))
+    return uniform
+
+
+def _uniform_matrix(n):
+    def uniform(location, count, transpose, value):
+        flat = np.asarray(value, np.float32).reshape(-1)
+        count = int(count)
+        _listed("uniform_matrix", int(location), n, count, bool(transpose),
+                tuple(flat[:max(count, 0) * n * n].tolist()))
+    return uniform
+
+
+for _n in (1, 2, 3, 4):
+    for _k in ("f", "i"):
+        _f = _uniform_scalar(_k, _n)
+        _f.__name__ = _f.__qualname__ = f"glUniform{_n}{_k}"
+        globals()[_f.__name__] = _f
+        _f = _uniform_vector(_k, _n)
+        _f.__name__ = _f.__qualname__ = f"glUniform{_n}{_k}v"
+        globals()[_f.__name__] = _f
+for _n in (2, 3, 4):
+    _f = _uniform_matrix(_n)
+    _f.__name__ = _f.__qualname__ = f"glUniformMatrix{_n}fv"
+    globals()[_f.__name__] = _f
+del _n, _k, _f
+
+
+__all__ = sorted(n for n in list(globals()) if n.startswith("gl") and callable(globals()[n])
+                 and n not in ("glsl_state",))
+
+from . import gl as _gl  # noqa: E402  (at the bottom: gl re-exports this module)
+from .dlist import ListRecorder as _ListRecorder  # noqa: E402
+
+_gl.__all__ = sorted(set(_gl.__all__).union(__all__))

@@ -1,0 +1,258 @@
+"""GLSL programs of the GL 2.0/2.1 era (fixedfunc/glsl.py), against Mesa's
+compatibility profile through PyOpenGL: the object API call by call (results,
+their types, errors), and programs rendering the same pixels."""
+import numpy as np
+import pytest
+
+from fixedfunc import testing
+
+VS = """varying vec3 N;
+attribute vec4 extra;
+void main() {
+    N = gl_Normal + extra.xyz;
+    gl_FrontColor = gl_Color;
+    gl_Position = ftransform();
+}
+"""
+FS = """varying vec3 N;
+uniform vec4 tint;
+uniform float scale[3];
+void main() {
+    gl_FragColor = gl_Color * tint * scale[2];
+}
+"""
+BAD_FS = """// a comment
+void main() {
+    gl_FragColor = vec4(1.0)
+}
+"""
+
+
+def _shape(value):
+    """A result as comparable across the two: its type and value."""
+    if isinstance(value, np.ndarray):
+        return ("ndarray", str(value.dtype), value.tolist())
+    if isinstance(value, tuple):
+        return tuple(_shape(v) for v in value)
+    if isinstance(value, np.generic):
+        return (type(value).__name__, value.item())
+    return (type(value).__name__, value)
+
+
+def _recorder(GL):
+    out = []
+
+    def call(func, *args, log=False):
+        name = func.__name__
+        try:
+            result = func(*args)
+        except GL.GLError as exc:
+            out.append((name, "GLError", int(exc.err)))
+            return None
+        except (IndexError, ValueError, TypeError) as exc:
+            out.append((name, type(exc).__name__))
+            return None
+        if log:  # driver text: its type, and whether there is any
+            out.append((name, type(result).__name__, bool(result)))
+        else:
+            out.append((name, _shape(result)))
+        return result
+    return out, call
+
+
+def _object_api(GL, GLU):
+    out, call = _recorder(GL)
+    vs = call(GL.glCreateShader, GL.GL_VERTEX_SHADER)
+    call(GL.glCreateShader, GL.GL_TEXTURE_2D)  # bad type
+    call(GL.glShaderSource, vs, VS)
+    for pname in (GL.GL_COMPILE_STATUS, GL.GL_SHADER_TYPE, GL.GL_DELETE_STATUS,
+                  GL.GL_SHADER_SOURCE_LENGTH, GL.GL_INFO_LOG_LENGTH):
+        call(GL.glGetShaderiv, vs, pname)
+    call(GL.glCompileShader, vs)
+    call(GL.glGetShaderiv, vs, GL.GL_COMPILE_STATUS)
+    call(GL.glGetShaderiv, vs, GL.GL_INFO_LOG_LENGTH)
+    call(GL.glGetShaderInfoLog, vs)
+    call(GL.glGetShaderSource, vs)
+    fs = call(GL.glCreateShader, GL.GL_FRAGMENT_SHADER)
+    call(GL.glShaderSource, fs, [FS[:20].encode(), FS[20:]])  # bytes and str pieces
+    call(GL.glCompileShader, fs)
+    call(GL.glGetShaderiv, fs, GL.GL_COMPILE_STATUS)
+    call(GL.glGetShaderSource, fs)
+    prog = call(GL.glCreateProgram)
+    call(GL.glGetProgramInfoLog, prog)
+    call(GL.glGetShaderiv, prog, GL.GL_COMPILE_STATUS)  # a program as a shader
+    call(GL.glGetShaderiv, 999, GL.GL_COMPILE_STATUS)  # no such object
+    call(GL.glGetShaderiv, vs, GL.GL_LINK_STATUS)  # bad pname
+    call(GL.glGetProgramiv, vs, GL.GL_LINK_STATUS)  # a shader as a program
+    call(GL.glGetProgramiv, prog, GL.GL_LINK_STATUS)
+    call(GL.glUseProgram, prog)  # not linked
+    call(GL.glUseProgram, 999)
+    call(GL.glUseProgram, vs)
+    call(GL.glGetUniformLocation, prog, "tint")  # not linked
+    call(GL.glAttachShader, prog, vs)
+    call(GL.glAttachShader, prog, vs)  # twice
+    call(GL.glAttachShader, vs, prog)
+    call(GL.glAttachShader, prog, 999)
+    call(GL.glAttachShader, prog, fs)
+    call(GL.glGetAttachedShaders, prog)
+    call(GL.glGetProgramiv, prog, GL.GL_ATTACHED_SHADERS)
+    call(GL.glBindAttribLocation, prog, 3, "extra")
+    call(GL.glBindAttribLocation, prog, 99, "extra")
+    call(GL.glBindAttribLocation, prog, 2, "gl_Vertex")
+    call(GL.glLinkProgram, prog)
+    for pname in (GL.GL_LINK_STATUS, GL.GL_ACTIVE_ATTRIBUTES, GL.GL_DELETE_STATUS,
+                  GL.GL_VALIDATE_STATUS, GL.GL_INFO_LOG_LENGTH):
+        call(GL.glGetProgramiv, prog, pname)
+    call(GL.glGetProgramiv, prog, GL.GL_COMPILE_STATUS)
+    call(GL.glValidateProgram, prog)
+    call(GL.glGetProgramiv, prog, GL.GL_VALIDATE_STATUS)
+    call(GL.glGetUniformLocation, prog, "nope")
+    call(GL.glGetUniformLocation, prog, "gl_ModelViewProjectionMatrix")
+    call(GL.glGetUniformLocation, prog, "")
+    call(GL.glGetAttribLocation, prog, "extra")
+    call(GL.glGetAttribLocation, prog, b"extra")
+    call(GL.glGetAttribLocation, prog, "gl_Vertex")
+    call(GL.glGetAttribLocation, prog, "nope")
+    names = set()
+    count = int(GL.glGetProgramiv(prog, GL.GL_ACTIVE_UNIFORMS))
+    for i in range(count):
+        name, size, gl_type = GL.glGetActiveUniform(prog, i)
+        names.add((name, _shape(size), _shape(gl_type)))
+    out.append(("uniforms", sorted(n for n in names if not n[0].startswith(b"gl_"))))
+    call(GL.glGetActiveUniform, prog, count)
+    attribs = set()
+    for i in range(int(GL.glGetProgramiv(prog, GL.GL_ACTIVE_ATTRIBUTES))):
+        name, size, gl_type = GL.glGetActiveAttrib(prog, i)
+        attribs.add((name, _shape(size), _shape(gl_type)))
+    out.append(("attributes", sorted(attribs)))
+    call(GL.glGetActiveAttrib, prog, 99)
+    call(GL.glGetIntegerv, GL.GL_CURRENT_PROGRAM)
+    call(GL.glUseProgram, prog)
+    call(GL.glGetIntegerv, GL.GL_CURRENT_PROGRAM)
+    tint = GL.glGetUniformLocation(prog, "tint")
+    scale = GL.glGetUniformLocation(prog, "scale")
+    call(GL.glUniform4f, tint, 1.0, 0.5, 0.25, 1.0)
+    params = np.zeros(4, np.float32)
+    call(GL.glGetUniformfv, prog, tint, params)
+    out.append(("tint", params.tolist()))
+    call(GL.glUniform1f, tint, 1.0)  # wrong size
+    call(GL.glUniform4i, tint, 1, 1, 1, 1)  # wrong type
+    call(GL.glUniform4f, 9999, 1.0, 1.0, 1.0, 1.0)  # no such location
+    call(GL.glUniform4f, -1, 1.0, 1.0, 1.0, 1.0)  # ignored
+    call(GL.glUniform4fv, tint, 2, [1.0] * 8)  # count > 1 for a non-array
+    call(GL.glUniform1fv, scale, 3, [0.5, 0.75, 1.0])
+    call(GL.glUniform1fv, scale, -1, [0.5])
+    call(GL.glUniform1fv, GL.glGetUniformLocation(prog, "scale[1]"), 5, [0.125] * 5)
+    params = np.zeros(1, np.float32)
+    call(GL.glGetUniformfv, prog, GL.glGetUniformLocation(prog, "scale[2]"), params)
+    out.append(("scale[2]", params.tolist()))
+    call(GL.glUniformMatrix4fv, tint, 1, False, np.eye(4))
+    call(GL.glIsShader, vs)
+    call(GL.glIsShader, prog)
+    call(GL.glIsProgram, prog)
+    call(GL.glIsProgram, 999)
+    call(GL.glDeleteShader, prog)
+    call(GL.glDeleteShader, 999)
+    call(GL.glDeleteShader, 0)
+    call(GL.glDeleteShader, vs)  # attached: deleted at detach
+    call(GL.glIsShader, vs)
+    call(GL.glGetShaderiv, vs, GL.GL_DELETE_STATUS)
+    call(GL.glDetachShader, prog, vs)
+    call(GL.glIsShader, vs)
+    call(GL.glDetachShader, prog, fs)
+    call(GL.glDetachShader, prog, fs)  # not attached
+    call(GL.glDeleteProgram, prog)  # in use: deleted when no longer
+    call(GL.glIsProgram, prog)
+    call(GL.glGetProgramiv, prog, GL.GL_DELETE_STATUS)
+    call(GL.glUseProgram, 0)
+    call(GL.glIsProgram, prog)
+    call(GL.glDeleteProgram, 999)
+    call(GL.glDeleteProgram, fs)
+    GL.glBegin(GL.GL_POINTS)
+    call(GL.glCreateProgram)  # refused there, raised by glEnd
+    call(GL.glEnd)
+    return out
+
+
+def test_object_api_matches_mesa(backend):
+    expected = testing.run_mesa(_object_api)
+    actual = testing.run_fixedfunc(_object_api, backend)
+    for e, a in zip(expected, actual):
+        assert e == a, (e, a)
+    assert len(expected) == len(actual)
+
+
+def _compile_bad(GL, GLU):
+    sh = GL.glCreateShader(GL.GL_FRAGMENT_SHADER)
+    GL.glShaderSource(sh, BAD_FS)
+    GL.glCompileShader(sh)
+    return int(GL.glGetShaderiv(sh, GL.GL_COMPILE_STATUS)), GL.glGetShaderInfoLog(sh)
+
+
+def test_compile_error_names_the_users_line(backend):
+    status, log = testing.run_mesa(_compile_bad)
+    ours, our_log = testing.run_fixedfunc(_compile_bad, backend)
+    assert status == ours == 0
+    assert log and our_log
+    assert b"0:4(1): error" in log  # (Mesa's: the line of the `}` after the missing `;`)
+    assert our_log == log
+
+
+LINK_VS = "varying vec3 q;\nvoid main() { q = vec3(1.0); gl_Position = gl_Vertex; }\n"
+LINK_FS = "varying vec4 q;\nvoid main() { gl_FragColor = q; }\n"
+NO_MAIN = "vec4 f() { return vec4(1.0); }\n"
+
+
+def _link(sources):
+    def run(GL, GLU):
+        prog = GL.glCreateProgram()
+        for kind, text in sources:
+            sh = GL.glCreateShader(kind(GL))
+            GL.glShaderSource(sh, text)
+            GL.glCompileShader(sh)
+            GL.glAttachShader(prog, sh)
+        GL.glLinkProgram(prog)
+        status = int(GL.glGetProgramiv(prog, GL.GL_LINK_STATUS))
+        log = GL.glGetProgramInfoLog(prog)
+        try:
+            GL.glUseProgram(prog)
+            used = 0
+        except GL.GLError as exc:
+            used = int(exc.err)
+        return status, bool(log), used
+    return run
+
+
+def _vertex(GL):
+    return GL.GL_VERTEX_SHADER
+
+
+def _fragment(GL):
+    return GL.GL_FRAGMENT_SHADER
+
+
+@pytest.mark.parametrize("sources", [
+    [(_vertex, LINK_VS), (_fragment, LINK_FS)],  # a varying's types differ
+    [(_vertex, LINK_VS), (_fragment, NO_MAIN)],  # no main
+    [(_vertex, LINK_VS), (_fragment, BAD_FS)],  # a shader that did not compile
+], ids=["varying-type", "no-main", "uncompiled"])
+def test_link_errors(backend, sources):
+    expected = testing.run_mesa(_link(sources))
+    assert expected == (0, True, 0x0502)
+    assert testing.run_fixedfunc(_link(sources), backend) == expected
+
+
+def test_link_without_shaders_is_fixed_function(check):
+    """The compatibility profile links a program with no shaders; using it
+    draws with the fixed-function pipeline."""
+    def scene(GL, GLU):
+        prog = GL.glCreateProgram()
+        GL.glLinkProgram(prog)
+        GL.glUseProgram(prog)
+        GL.glBegin(GL.GL_TRIANGLES)
+        GL.glColor3f(1.0, 0.5, 0.25)
+        GL.glVertex2f(-0.8, -0.8)
+        GL.glVertex2f(0.8, -0.6)
+        GL.glVertex2f(0.0, 0.9)
+        GL.glEnd()
+    check(scene, 32, 32, max_off_fraction=0.0, off_threshold=0)
