@@ -25,9 +25,9 @@ GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT = 0x4000, 0x0100
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2}
 
 
-def point_xform(viewport, frame_height):
-    """Mesa's viewport transform for a window-system frame (y down), as the
-    point shader reads it: scale x, translate x, scale y, translate y.
+def window_xform(viewport, frame_height):
+    """Mesa's viewport transform for a window-system frame (y down), as
+    window_pars.glsl reads it: scale x, translate x, scale y, translate y.
 
     _mesa_get_viewport_xform gives scale (w/2, h/2) and translation
     (x + w/2, y + h/2); st_atom_viewport flips y for a window (Y_0_TOP):
@@ -44,7 +44,7 @@ class Renderer:
         self.raw = raw
         self.state = state
         # The frame's height: Mesa draws into a window with y flipped, and
-        # points land where that arithmetic puts them (point_xform).
+        # points land where that arithmetic puts them (window_xform).
         self.frame_width, self.frame_height = state.viewport[2:]
         # Mesa draws into a window-system frame (a window, or the reference's
         # pbuffer) upside down, first row at the top (st_atom_viewport), and
@@ -79,6 +79,7 @@ class Renderer:
         self._matrices = {}
         self._lights_for = self._materials_for = None
         self._point_for, self._point_values = None, {}
+        self._window_for, self._window_values = None, b""
         self._color_current = False  # the draw's (see draw)
         self._lights = self._materials = {}
         self.bitmaps = []  # glBitmap quads waiting to be drawn: 6 vertices of 9 floats each
@@ -272,7 +273,7 @@ class Renderer:
         for mode in dict.fromkeys((front_mode, back_mode)):
             faces = [f for f, m in ((GL_FRONT, front_mode), (GL_BACK, back_mode))
                      if m == mode and drawn[f]]
-            if not faces:
+            if not faces and not self._zero_area_drawn(mode):
                 continue
             self._draw_pass(key, cls, source, provoking_last, palette, mode, faces)
 
@@ -285,7 +286,21 @@ class Renderer:
             return key, False, 0
         self._set_cull(None)
         mask = sum(_FACE_BITS[f] for f in faces)
+        if self._zero_area_drawn(mode):
+            mask |= 4
         return self._key(cls, source.vertex_material_mask, mode, palette), True, mask
+
+    def _zero_area_drawn(self, mode):
+        """Whether triangles of zero window area are drawn in ``mode``.
+        Mesa's cull stage counts them as back facing, its unfilled stage
+        as clockwise: so they survive unless back faces are culled, and are
+        drawn in the mode of the clockwise side (the front one under
+        glFrontFace(GL_CW), even when front faces are culled)."""
+        s = self.state
+        if s.enabled(GL_CULL_FACE) and s.cull_face_mode in (GL_BACK, GL_FRONT_AND_BACK):
+            return False
+        cw_mode = s.polygon_mode[0] if s.front_face != GL_CCW else s.polygon_mode[1]
+        return mode != GL_FILL and cw_mode == mode
 
     def _draw_pass(self, key, cls, source, provoking_last, palette, mode, faces):
         pass_key, unfilled, mask = self._pass(key, cls, source, palette, mode, faces)
@@ -297,25 +312,30 @@ class Renderer:
         where the faces overlap the later triangle wins.  The triangles are
         drawn in runs of one facing, in order, each by its face's pass."""
         s = self.state
-        runs = facing_runs(indices, source.clip_coordinates(slots), s.front_face == GL_CCW)
+        runs = facing_runs(indices, source.clip_coordinates(slots), s.front_face == GL_CCW,
+                           struct.unpack("4f", window_xform(s.viewport, self.frame_height)))
         modes = {True: s.polygon_mode[0], False: s.polygon_mode[1]}
-        if len(runs) == 1:
+        if len(runs) == 1 and not runs[0][3]:
             face = GL_FRONT if runs[0][2] else GL_BACK
             self._draw_pass(key, cls, source, provoking_last, palette, modes[runs[0][2]], [face])
             return
         # Each pass is bound once and drawn a run at a time; the filled and
         # unfilled passes use different buffers, so they can take turns.  Two
         # unfilled modes (points and lines) share one and rebind in turn.
+        # A run of clipped triangles is drawn by its side's pass, then by the
+        # other side's, which draws what the clipper's pieces of a nearly
+        # degenerate triangle show of that side (see facing_runs).
         bound = {}  # unfilled -> (front, program, vao, present)
-        for first, count, front in runs:
-            pass_key, unfilled, mask = self._pass(key, cls, source, palette, modes[front],
-                                                  [GL_FRONT if front else GL_BACK])
-            entry = bound.get(unfilled)
-            if entry is None or entry[0] != front:
-                program = self._program(pass_key)
-                vao, _, present = source.bind(self, program, provoking_last, unfilled)
-                entry = bound[unfilled] = (front, program, vao, present)
-            self._render(pass_key, cls, entry[1], entry[2], entry[3], mask, first, count)
+        for first, count, front, clipped in runs:
+            for side in (front, not front) if clipped else (front,):
+                pass_key, unfilled, mask = self._pass(key, cls, source, palette, modes[side],
+                                                      [GL_FRONT if side else GL_BACK])
+                entry = bound.get(unfilled)
+                if entry is None or entry[0] != side:
+                    program = self._program(pass_key)
+                    vao, _, present = source.bind(self, program, provoking_last, unfilled)
+                    entry = bound[unfilled] = (side, program, vao, present)
+                self._render(pass_key, cls, entry[1], entry[2], entry[3], mask, first, count)
 
     def _slot_column(self, batch):
         """Per-vertex matrix slot numbers, from the segments' slots."""
@@ -393,11 +413,16 @@ class Renderer:
                 self._point_for = (s.viewport, s.point_size_int)
                 self._point_values = {
                     "u_viewport": struct.pack("4f", *native),
-                    "u_point_xform": point_xform(s.viewport, self.frame_height),
+                    "u_window_xform": window_xform(s.viewport, self.frame_height),
                     "u_point": struct.pack("2f", s.point_size_int, self.frame_height)}
             for name, data in self._point_values.items():
                 program.set(name, self._point_for, data)
         if key.unfilled:
+            if not key.points and self._window_for != s.viewport:
+                self._window_for = s.viewport
+                self._window_values = window_xform(s.viewport, self.frame_height)
+            if not key.points:
+                program.set("u_window_xform", self._window_for, self._window_values)
             program.set("u_face_mask", face_mask, struct.pack("i", face_mask))
             ccw = int(s.front_face == GL_CCW)
             program.set("u_front_ccw", ccw, struct.pack("i", ccw))

@@ -83,36 +83,87 @@ def outside_clip_volume(positions, vertex_slots, modelviews, projections):
 
 
 def clip_coordinates(positions, vertex_slots, modelviews, projections):
-    """(4, n) clip-space positions, float64 from each slot's float32 MVP;
-    arguments as for :func:`outside_clip_volume`."""
-    pos = np.asarray(positions, np.float64)
+    """(4, n) clip-space positions as the vertex stage computes them, from
+    each slot's float32 MVP (the u_mvp uniform); arguments as for
+    :func:`outside_clip_volume`.
+
+    The values are float32's, held in float64, bit for bit those of the
+    shader (tests/test_unfilled_facing.py reads them back by transform
+    feedback): llvmpipe computes ``u_mvp * a_position`` as x times the first
+    column, then adds y, z and w times the others in turn, each product and
+    sum rounded to float32.
+    """
+    pos = np.asarray(positions, np.float32).astype(np.float64)
     if len(modelviews) == 1 or vertex_slots is None:
-        return _mvp_transposed(modelviews[0], projections[0]).T @ pos.T
-    mvp_t = np.array([_mvp_transposed(m, p) for m, p in zip(modelviews, projections)])
-    slots = np.asarray(vertex_slots).reshape(-1).astype(np.intp)
-    return np.einsum("ni,nij->jn", pos, mvp_t[slots])
+        m = _mvp_transposed(modelviews[0], projections[0])  # row c: column c of P M
+        cols = [m[c][:, None] for c in range(4)]            # (4, 1) each
+    else:
+        mvp_t = np.array([_mvp_transposed(mv, pr) for mv, pr in zip(modelviews, projections)])
+        slots = np.asarray(vertex_slots).reshape(-1).astype(np.intp)
+        per_vertex = mvp_t[slots]                           # (n, 4, 4)
+        cols = [per_vertex[:, c, :].T for c in range(4)]    # (4, n) each
+    f32 = np.float32
+    acc = (pos[:, 0] * cols[0]).astype(f32)
+    for c in (1, 2, 3):
+        acc = acc + (pos[:, c] * cols[c]).astype(f32)
+    return acc.astype(np.float64)
 
 
-def facing_runs(indices, clip, front_ccw):
+def window_positions(clip, xform):
+    """(2, n) window positions of clip-space vertices as Mesa's draw module
+    computes them for shaded vertices (window_pars.glsl ff_window): x * (1/w),
+    then a fused multiply-add with the viewport's scale and translation (the
+    y-down ``xform`` of renderer.window_xform, as four floats)."""
+    f32 = np.float32
+    sx, tx, sy, ty = (float(v) for v in xform)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        inv_w = (1.0 / clip[3].astype(f32)).astype(f32)
+        nx = (clip[0].astype(f32) * inv_w).astype(np.float64)
+        ny = (clip[1].astype(f32) * inv_w).astype(np.float64)
+        return np.array([(nx * sx + tx).astype(f32), (ny * sy + ty).astype(f32)])
+
+
+def facing_runs(indices, clip, front_ccw, xform):
     """Maximal runs of consecutive triangles of one facing, in order, as
-    (first index, index count, front) - for drawing front and back faces in
-    different polygon modes in primitive order.
+    (first index, index count, front, clipped) - for drawing front and back
+    faces in different polygon modes in primitive order.
 
-    The facing is decided as unfilled_geometry.glsl and the rasterizer decide
-    it: the sign of the homogeneous determinant of each triangle's clip-space
-    (x, y, w), which is the window-space winding for triangles wholly in
-    front of the eye and stays the winding of the visible, clipped part for
-    triangles that cross w = 0.  Zero counts as clockwise.
+    The facing is decided as Mesa's draw pipeline decides it (and
+    unfilled_geometry.glsl after it): for a triangle inside the clip volume,
+    the sign of the float32 determinant of its corners' window positions
+    (draw_pipe_cull.c, with e = v0 - v2, f = v1 - v2; clockwise when
+    det >= 0, so a zero area counts as clockwise; y down, so a triangle
+    counter-clockwise on screen has det < 0).  A triangle the clipper cuts
+    takes the sign of the homogeneous determinant of its clip-space
+    (x, y, w), which is the winding of the visible, clipped part even across
+    w = 0; but Mesa faces each triangle the clipper makes of it on its own,
+    which for a nearly degenerate one can come out either way, so runs of
+    clipped triangles are runs of their own (``clipped``), which the
+    renderer draws in both passes (the geometry stage faces each clipped
+    triangle as Mesa does).
     """
     tri = np.asarray(indices, np.intp).reshape(-1, 3)
     x, y, w = clip[0][tri], clip[1][tri], clip[3][tri]  # (t, 3) each
-    det = (x[:, 0] * (y[:, 1] * w[:, 2] - w[:, 1] * y[:, 2])
-           - y[:, 0] * (x[:, 1] * w[:, 2] - w[:, 1] * x[:, 2])
-           + w[:, 0] * (x[:, 1] * y[:, 2] - y[:, 1] * x[:, 2]))
-    front = (det > 0) == bool(front_ccw)
-    starts = np.concatenate(([0], np.flatnonzero(front[1:] != front[:-1]) + 1))
+    f32 = np.float32
+    with np.errstate(invalid="ignore", over="ignore"):
+        det = (x[:, 0] * (y[:, 1] * w[:, 2] - w[:, 1] * y[:, 2])
+               - y[:, 0] * (x[:, 1] * w[:, 2] - w[:, 1] * x[:, 2])
+               + w[:, 0] * (x[:, 1] * y[:, 2] - y[:, 1] * x[:, 2]))
+        ccw = det > 0
+        inside = (np.abs(clip[:3]).max(axis=0) <= clip[3])[tri].all(axis=1)
+        if inside.any():
+            win = window_positions(clip, xform)
+            wx, wy = win[0][tri[inside]], win[1][tri[inside]]
+            ex, ey = (wx[:, 0] - wx[:, 2]).astype(f32), (wy[:, 0] - wy[:, 2]).astype(f32)
+            fx, fy = (wx[:, 1] - wx[:, 2]).astype(f32), (wy[:, 1] - wy[:, 2]).astype(f32)
+            wdet = (ex * fy).astype(f32) - (ey * fx).astype(f32)
+            ccw[inside] = ~(wdet >= 0)
+    front = ccw == bool(front_ccw)
+    kind = front + 2 * ~inside
+    starts = np.concatenate(([0], np.flatnonzero(kind[1:] != kind[:-1]) + 1))
     ends = np.append(starts[1:], len(front))
-    return [(3 * int(a), 3 * int(b - a), bool(front[a])) for a, b in zip(starts, ends)]
+    return [(3 * int(a), 3 * int(b - a), bool(front[a]), not bool(inside[a]))
+            for a, b in zip(starts, ends)]
 
 
 def mesa_quad_splits(segments, segment_slots, outside, indexed=False):

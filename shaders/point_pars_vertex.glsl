@@ -22,34 +22,9 @@
 // position never reaches, and GL_POINTS are clipped here, by the original
 // position, as Mesa's draw module clips them (no guard band).
 uniform vec4 u_viewport;     // the native viewport the points are drawn under
-uniform vec4 u_point_xform;  // Mesa's viewport: scale x, translate x, scale y, translate y (y down)
 uniform vec2 u_point;        // the integer size the renderer also set natively, frame height
 
-#ifdef GL_ARB_gpu_shader5
-// Keeps the compiler from reassociating the exact arithmetic below.
-#define FF_EXACT precise
-#else
-#define FF_EXACT
-#endif
-
-// a * b + c rounded once, as llvm.fmuladd gives it on a CPU with FMA, from
-// float operations only (Dekker's product, Knuth's sum).  llvmpipe splits a
-// GLSL fma() into a multiply and an add, so fma() will not do.
-float ff_fma(float a, float b, float c) {
-    FF_EXACT float p = a * b;
-    FF_EXACT float ca = 4097.0 * a;
-    FF_EXACT float ah = ca - (ca - a);
-    FF_EXACT float al = a - ah;
-    FF_EXACT float cb = 4097.0 * b;
-    FF_EXACT float bh = cb - (cb - b);
-    FF_EXACT float bl = b - bh;
-    FF_EXACT float e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;  // a * b = p + e
-    FF_EXACT float s = p + c;
-    FF_EXACT float v = s - p;
-    FF_EXACT float err = (p - (s - v)) + (c - v);  // p + c = s + err
-    FF_EXACT float r = s + (err + e);
-    return r;
-}
+#include <window_pars>
 
 // util_iround: (int)(f + 0.5f), or (int)(f - 0.5f) below zero.
 float ff_iround(float f) {
@@ -71,12 +46,7 @@ vec4 ff_snap_window(vec4 clip, vec2 win) {
 }
 
 vec4 ff_snap_point(vec4 clip) {
-    FF_EXACT float inv_w = 1.0 / clip.w;
-    FF_EXACT float nx = clip.x * inv_w;
-    FF_EXACT float ny = clip.y * inv_w;
-    vec2 win = vec2(ff_fma(nx, u_point_xform.x, u_point_xform.y),
-                    ff_fma(ny, u_point_xform.z, u_point_xform.w));
-    return ff_snap_window(clip, win);
+    return ff_snap_window(clip, ff_window(clip));
 }
 
 // Mesa's clip test of a point (draw_llvm.c generate_clipmask), x and y

@@ -16,6 +16,7 @@
 #include <common>
 
 layout(triangles) in;
+#include <window_pars>
 #if FF_UNFILLED == FF_MODE_LINE
 #include <unfilled_clip>
 layout(line_strip, max_vertices = 32) out;
@@ -29,7 +30,8 @@ in FF_VERTEX_BLOCK ff_in[];
 in float v_edge[];
 out FF_VERTEX_BLOCK ff_out;
 
-uniform int u_face_mask;   // bit 0: draw front faces, bit 1: back faces
+uniform int u_face_mask;   // bit 0: draw front faces, bit 1: back faces,
+                           // bit 2: triangles of zero window area
 uniform int u_front_ccw;   // glFrontFace(GL_CCW)
 
 bool ff_back_facing;
@@ -54,6 +56,24 @@ void ff_emit(int i, int provoking) {
     EmitVertex();
 }
 
+// The window position Mesa computes for vertex j of the clipped polygon.
+vec2 ff_clip_window(int j) {
+    return ff_clip_new[j] ? ff_window_clipped(ff_clip_pos[j]) : ff_window(ff_clip_pos[j]);
+}
+
+// Whether this pass draws a triangle whose window-space determinant is
+// ``det``: Mesa's cull stage, then its unfilled stage's choice of mode by
+// the sign (see ff_window_det).
+bool ff_pass_draws(float det) {
+    // A zero area is back facing to the cull stage but clockwise to the
+    // unfilled stage: the renderer works out which pass that puts it in.
+    if (det == 0.0)
+        return (u_face_mask & 4) != 0;
+    bool ccw = !(det >= 0.0);
+    bool front = (ccw == (u_front_ccw != 0));
+    return (u_face_mask & (front ? 1 : 2)) != 0;
+}
+
 // A vertex of the clipped polygon.  Its color is the corner's (or, flat,
 // the provoking vertex's: the clipper copies it to the polygon's first
 // vertex and the flatshade stage to the rest).
@@ -72,20 +92,7 @@ void ff_emit_clipped(int j) {
     // (draw_pt_post_vs.c and interp(): x * (1/w) * scale + translate).
     gl_Position = p;
 #else
-    if (ff_clip_new[j]) {
-        // Window positions of the clipper's vertices come from C, a
-        // multiply and an add; those of the shaded vertices from a fused
-        // multiply-add (ff_snap_point).
-        FF_EXACT float inv_w = 1.0 / p.w;
-        FF_EXACT float nx = p.x * inv_w;
-        FF_EXACT float ny = p.y * inv_w;
-        FF_EXACT float sx = nx * u_point_xform.x;
-        FF_EXACT float sy = ny * u_point_xform.z;
-        FF_EXACT vec2 win = vec2(sx + u_point_xform.y, sy + u_point_xform.w);
-        gl_Position = ff_snap_window(p, win);
-    } else {
-        gl_Position = ff_snap_point(p);
-    }
+    gl_Position = ff_snap_window(p, ff_clip_window(j));
 #endif
 #ifdef FF_FLAT
     ff_out.color = ff_back_facing ? ff_in[2].back_color : ff_in[2].color;
@@ -97,6 +104,19 @@ void ff_emit_clipped(int j) {
     ff_out.back_color = ff_out.color;
     ff_out.back_secondary = ff_out.secondary;
     EmitVertex();
+}
+
+// Whether this pass draws the fan triangle that outlines the edge from
+// (or the point at) vertex k of the clipped polygon.  The clipper emits
+// triangles (v[i-1], v[i], v[0]) for i = 2 .. n-1 (draw_pipe_clip.c
+// emit_poly), and Mesa's cull and unfilled stages, which come after it,
+// face each one by its own window-space determinant: v[0] and v[1] and the
+// edges from them belong to the first, v[k] to the (k+1)-th, the last
+// vertex to the last.
+bool ff_fan_draws(int base, int n, int k) {
+    int i = clamp(k + 1, 2, n - 1);
+    return ff_pass_draws(ff_window_det(ff_clip_window(base + i - 1), ff_clip_window(base + i),
+                                       ff_clip_window(base)));
 }
 
 // The triangle crosses the planes of ``mask``: clip it, then draw what the
@@ -123,7 +143,7 @@ void ff_draw_clipped(int mask) {
     // Lines (v2, v0), (v0, v1), (v1, v2) of each fan triangle where flagged:
     // the polygon's edges in order, each from its first corner.
     for (int k = 0; k < n; ++k) {
-        if (!ff_clip_edge[base + k])
+        if (!ff_clip_edge[base + k] || !ff_fan_draws(base, n, k))
             continue;
         ff_emit_clipped(base + k);
         ff_emit_clipped(base + (k + 1 == n ? 0 : k + 1));
@@ -134,7 +154,7 @@ void ff_draw_clipped(int mask) {
     // of a triangle; 1, 0, 2, 3, ... of a larger polygon.
     for (int j = 0; j < n; ++j) {
         int k = n == 3 ? (j + 1) % 3 : (j == 0 ? 1 : j == 1 ? 0 : j);
-        if (!ff_clip_edge[base + k])
+        if (!ff_clip_edge[base + k] || !ff_fan_draws(base, n, k))
             continue;
         ff_emit_clipped(base + k);
         EndPrimitive();
@@ -143,40 +163,41 @@ void ff_draw_clipped(int mask) {
 }
 
 void main() {
-    float det = determinant(mat3(gl_in[0].gl_Position.xyw,
-                                 gl_in[1].gl_Position.xyw,
-                                 gl_in[2].gl_Position.xyw));
-    if (gl_in[0].gl_Position.w > 0.0 && gl_in[1].gl_Position.w > 0.0
-            && gl_in[2].gl_Position.w > 0.0) {
-        // In front of the eye, the sign of Mesa's own (window-space) area,
-        // which is exactly zero when two projected corners coincide: such a
-        // triangle counts as clockwise there (draw_pipe_unfilled.c).
-        vec2 p0 = gl_in[0].gl_Position.xy / gl_in[0].gl_Position.w;
-        vec2 p1 = gl_in[1].gl_Position.xy / gl_in[1].gl_Position.w;
-        vec2 p2 = gl_in[2].gl_Position.xy / gl_in[2].gl_Position.w;
-        vec2 e = p0 - p2, f = p1 - p2;
-        float area = e.x * f.y - e.y * f.x;
-        if (area == 0.0)
-            det = 0.0;
-    }
-    bool ccw = det > 0.0;
-    bool front = (ccw == (u_front_ccw != 0));
-    if ((u_face_mask & (front ? 1 : 2)) == 0)
-        return;
-#ifdef FF_TWO_SIDE
-    ff_back_facing = !front;
-#else
-    ff_back_facing = false;
-#endif
     // Mesa's clip test; a triangle wholly outside one plane is dropped.
     int m0 = ff_clip_mask(gl_in[0].gl_Position);
     int m1 = ff_clip_mask(gl_in[1].gl_Position);
     int m2 = ff_clip_mask(gl_in[2].gl_Position);
     if ((m0 | m1 | m2) != 0) {
-        if ((m0 & m1 & m2) == 0)
-            ff_draw_clipped(m0 | m1 | m2);
+        if ((m0 & m1 & m2) != 0)
+            return;
+        // The clipper runs first and each triangle it emits is faced on its
+        // own (ff_fan_draws).  The colors of two-sided lighting are those of
+        // the whole triangle's side: the sign of the homogeneous determinant
+        // of x, y, w, which stays right for triangles crossing w = 0.
+        float det = determinant(mat3(gl_in[0].gl_Position.xyw,
+                                     gl_in[1].gl_Position.xyw,
+                                     gl_in[2].gl_Position.xyw));
+#ifdef FF_TWO_SIDE
+        ff_back_facing = (det > 0.0) != (u_front_ccw != 0);
+#else
+        ff_back_facing = false;
+#endif
+        ff_draw_clipped(m0 | m1 | m2);
         return;
     }
+    // Inside the volume: the facing Mesa's cull and unfilled stages give it,
+    // from the window positions of the corners (ff_window_det).
+    float det = ff_window_det(ff_window(gl_in[0].gl_Position), ff_window(gl_in[1].gl_Position),
+                              ff_window(gl_in[2].gl_Position));
+    if (!ff_pass_draws(det))
+        return;
+#ifdef FF_TWO_SIDE
+    // The twoside stage (draw_pipe_twoside.c): back facing when det > 0 for
+    // GL_CCW, det < 0 for GL_CW; a zero area or a NaN is front facing.
+    ff_back_facing = u_front_ccw != 0 ? det > 0.0 : det < 0.0;
+#else
+    ff_back_facing = false;
+#endif
 #if FF_UNFILLED == FF_MODE_LINE
     // Mesa's unfilled stage draws edge 2-0 first, then 0-1 and 1-2; the
     // order and direction decide which line wins where lines overlap.
