@@ -28,7 +28,11 @@ GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
 # color_current: the draw's primary color is the current color, not a
 # per-vertex attribute in Mesa's sense (see make_key); then it is not
 # interpolated at all.
-ProgramKey = namedtuple("ProgramKey", "flat unfilled points lighting palette color_current")
+# phong: glShadeModel(GL_PHONG_WIN) with lighting: the lighting equation is
+# evaluated per fragment (on the interpolated eye position, normal and
+# per-vertex material) instead of per vertex; same code, other stage.
+ProgramKey = namedtuple("ProgramKey",
+                        "flat unfilled points lighting palette color_current phong")
 
 # lights: (GL light number, directional, spot, attenuated) per enabled light.
 # color_material / vertex_material: bitmasks of (face * 5 + property) taken
@@ -48,7 +52,8 @@ ATTRIBUTES = (("a_position", 4), ("a_color", 4), ("a_normal", 3), ("a_texcoord",
               ("a_slot", 1), ("a_edge", 1)) + tuple((f"a_mat{i}", 4) for i in range(10))
 
 
-def make_key(flat, unfilled=0, points=False, lighting=None, palette=False, color_current=False):
+def make_key(flat, unfilled=0, points=False, lighting=None, palette=False, color_current=False,
+             phong=False):
     """The canonical key.
 
     ``color_current``: Mesa's fixed-function fragment program reads the
@@ -61,18 +66,44 @@ def make_key(flat, unfilled=0, points=False, lighting=None, palette=False, color
     interpolated value of an equal color at every vertex can differ from it
     in the last bit under a perspective projection.  With lighting the
     color is always computed per vertex, so the field is zeroed.
+
+    ``phong``: GL_PHONG_WIN is the shade model.  Only lighting differs
+    between Phong and Gouraud shading (an unlit color is interpolated either
+    way), so without lighting the field is zeroed and Phong draws share the
+    smooth programs.
     """
+    lit = lighting is not None
     return ProgramKey(int(bool(flat)), int(unfilled), int(bool(points or unfilled == GL_POINT)),
-                      lighting, int(bool(palette)),
-                      int(bool(color_current) and lighting is None))
+                      lighting, int(bool(palette)), int(bool(color_current) and not lit),
+                      int(bool(phong) and lit and not flat))
 
 
-def _material_source(face, prop, lighting):
-    bit = 1 << (face * 5 + prop)
+# Phong shading's varyings (the FFVertex block's ``phong`` array, see
+# shaders/phong_vertex.glsl): eye position, normal, color, then the
+# per-vertex material properties in index order.
+PHONG_COLOR, PHONG_MATERIALS = 2, 3
+
+
+def _vertex_materials(lighting):
+    """The indices (face * 5 + property) of the per-vertex material attributes."""
+    return [i for i in range(10) if lighting.vertex_material & (1 << i)]
+
+
+def _material_source(face, prop, lighting, phong):
+    """Where lighting reads a material property: a uniform, the color
+    (GL_COLOR_MATERIAL) or a per-vertex attribute; under Phong shading the
+    last two as the fragment stage receives them, interpolated."""
+    index = face * 5 + prop
+    bit = 1 << index
     if lighting.color_material & bit:
-        return "a_color"
+        return f"ff_in.phong[{PHONG_COLOR}]" if phong else "a_color"
     if lighting.vertex_material & bit:
-        return f"a_mat{face * 5 + prop}" + (".x" if prop == 4 else "")
+        if phong:
+            slot = PHONG_MATERIALS + _vertex_materials(lighting).index(index)
+            name = f"ff_in.phong[{slot}]"
+        else:
+            name = f"a_mat{index}"
+        return name + (".x" if prop == 4 else "")
     return _UNIFORM_MATERIAL[prop].format(f=face)
 
 
@@ -110,10 +141,17 @@ def defines(key):
         if lt.vertex_material:
             lines.append("#define FF_VERTEX_MATERIAL 1")
         lines.append(f"#define FF_NORMALS {lt.normals}")
+        if key.phong:
+            materials = _vertex_materials(lt)
+            lines.append("#define FF_PHONG 1")
+            lines.append(f"#define FF_PHONG_VARYINGS {PHONG_MATERIALS + len(materials)}")
+            lines.append("#define FF_PHONG_MATERIALS " + " ".join(
+                f"ff_out.phong[{PHONG_MATERIALS + k}] = a_mat{i};"
+                for k, i in enumerate(materials)))
         for face, face_name in ((0, "FRONT"), (1, "BACK")):
             for prop, prop_name in enumerate(MATERIAL_PROPERTIES):
                 lines.append(f"#define FF_{face_name}_{prop_name} "
-                             + _material_source(face, prop, lt))
+                             + _material_source(face, prop, lt, key.phong))
     return "\n".join(lines)
 
 

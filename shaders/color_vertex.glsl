@@ -1,4 +1,10 @@
-#ifdef FF_LIGHTING
+#ifdef FF_PHONG
+    // Lit per fragment (lighting_fragment.glsl): no vertex colors.
+    ff_out.color = vec4(0.0);
+    ff_out.secondary = vec4(0.0);
+    ff_out.back_color = vec4(0.0);
+    ff_out.back_secondary = vec4(0.0);
+#elif defined(FF_LIGHTING)
     ff_out.color = ff_clamp_color(ff_front_primary);
     ff_out.secondary = ff_clamp_color(ff_front_secondary);
 #ifdef FF_TWO_SIDE

@@ -21,10 +21,38 @@
 #define FF_COLOR_INTERP
 #endif
 
+// Under Phong shading (FF_PHONG) a vertex carries what the fragment stage
+// lights with instead (phong_vertex.glsl): FF_PHONG_VARYINGS vec4s,
+// interpolated across the primitive.
+#ifdef FF_PHONG
+#define FF_PHONG_BLOCK vec4 phong[FF_PHONG_VARYINGS];
+#else
+#define FF_PHONG_BLOCK
+#endif
+
 // What one vertex carries from stage to stage (matched by block name): the
 // primary and secondary colors of the front face and of the back face
 // (GL 2.1 section 2.14.1; the back ones only matter with two-sided lighting,
 // the secondary ones only with GL_SEPARATE_SPECULAR_COLOR).
 #define FF_VERTEX_BLOCK FFVertex { \
     FF_COLOR_INTERP vec4 color; FF_INTERP vec4 secondary; \
-    FF_INTERP vec4 back_color; FF_INTERP vec4 back_secondary; }
+    FF_INTERP vec4 back_color; FF_INTERP vec4 back_secondary; FF_PHONG_BLOCK }
+
+// The unfilled pass's geometry stage hands the Phong varyings on
+// (phong_pars_geometry.glsl); these hooks are empty otherwise.
+#if defined(FF_PHONG) && defined(FF_UNFILLED)
+#include <phong_pars_geometry>
+#else
+#define FF_PHONG_EMIT(c)
+#define FF_PHONG_CLIP_LOAD(i)
+#define FF_PHONG_EMIT_CLIPPED(j)
+#endif
+
+// GL_CLAMP_VERTEX_COLOR's clamp to [0, 1] as Mesa's llvmpipe does it: a NaN
+// component becomes 1.0 (GLSL's clamp() on llvmpipe makes it 0.0).  A NaN
+// color comes from the lighting equation, e.g. an overflowing specular
+// power (+inf) times a zero specular product, or from glColor itself.
+// Phong shading clamps its per-fragment colors the same way.
+vec4 ff_clamp_color(vec4 c) {
+    return mix(clamp(c, 0.0, 1.0), vec4(1.0), isnan(c));
+}

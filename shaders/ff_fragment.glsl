@@ -1,9 +1,16 @@
 #include <common>
+#ifdef FF_PHONG
+#include <material_pars>
+#include <lighting_pars>
+#endif
 
 in FF_VERTEX_BLOCK ff_in;
 out vec4 frag_color;
 
 void main() {
+#ifdef FF_PHONG
+#include <lighting_fragment>
+#else
     vec4 primary = ff_in.color;
     vec4 secondary = ff_in.secondary;
 #ifdef FF_TWO_SIDE
@@ -13,6 +20,7 @@ void main() {
         primary = ff_in.back_color;
         secondary = ff_in.back_secondary;
     }
+#endif
 #endif
 #ifdef FF_SEPARATE_SPECULAR
     // The color sum (GL 2.1 section 3.9): with no texturing, primary plus

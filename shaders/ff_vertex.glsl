@@ -4,7 +4,9 @@
 #ifdef FF_LIGHTING
 #include <normal_pars_vertex>
 #include <material_pars_vertex>
+#ifndef FF_PHONG
 #include <lighting_pars>
+#endif
 #endif
 #ifdef FF_UNFILLED
 #include <edge_pars_vertex>
@@ -17,7 +19,11 @@ void main() {
 #include <transform_vertex>
 #ifdef FF_LIGHTING
 #include <normal_vertex>
+#ifdef FF_PHONG
+#include <phong_vertex>
+#else
 #include <lighting_vertex>
+#endif
 #endif
 #include <color_vertex>
 #ifdef FF_UNFILLED

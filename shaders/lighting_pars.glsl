@@ -2,7 +2,8 @@
 // way Mesa's fixed-function program generator (ffvertex_prog.c) does, so
 // that results match it to the last bit where the arithmetic is the same.
 // Written for any stage: the vertex stage calls it for flat and Gouraud
-// shading; a fragment stage can call it for per-pixel lighting.
+// shading (lighting_vertex.glsl), the fragment stage for Phong shading
+// (lighting_fragment.glsl).
 //
 // The generated FF_LIGHTS define expands to one ff_light() call per enabled
 // light, with constant flags, so each program holds only the code its

@@ -1,5 +1,3 @@
-    FFMaterial ff_front = FFMaterial(FF_FRONT_EMISSION, FF_FRONT_AMBIENT, FF_FRONT_DIFFUSE,
-                                     FF_FRONT_SPECULAR, FF_FRONT_SHININESS);
-    FFMaterial ff_back = FFMaterial(FF_BACK_EMISSION, FF_BACK_AMBIENT, FF_BACK_DIFFUSE,
-                                    FF_BACK_SPECULAR, FF_BACK_SHININESS);
+    // Flat and Gouraud shading: the lighting equation per vertex.
+#include <lighting_materials>
     ff_lighting(ff_eye.xyz, ff_normal, ff_front, ff_back);

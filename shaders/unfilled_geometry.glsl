@@ -53,6 +53,7 @@ void ff_emit(int i, int provoking) {
     ff_out.secondary = ff_back_facing ? ff_in[c].back_secondary : ff_in[c].secondary;
     ff_out.back_color = ff_out.color;
     ff_out.back_secondary = ff_out.secondary;
+    FF_PHONG_EMIT(c);
     EmitVertex();
 }
 
@@ -103,6 +104,7 @@ void ff_emit_clipped(int j) {
 #endif
     ff_out.back_color = ff_out.color;
     ff_out.back_secondary = ff_out.secondary;
+    FF_PHONG_EMIT_CLIPPED(j);
     EmitVertex();
 }
 
@@ -130,6 +132,7 @@ void ff_draw_clipped(int mask) {
             return;  // every distance to a plane is NaN: Mesa drops it
         ff_clip_pos[i] = gl_in[i].gl_Position;
         ff_clip_color[i] = ff_back_facing ? ff_in[i].back_color : ff_in[i].color;
+        FF_PHONG_CLIP_LOAD(i);
         ff_clip_secondary[i] = ff_back_facing ? ff_in[i].back_secondary
                                               : ff_in[i].secondary;
         ff_clip_edge[i] = v_edge[i] >= 0.5;
