@@ -1470,6 +1470,13 @@ del _n, _k, _f
 __all__ = sorted(n for n in list(globals()) if n.startswith("gl") and callable(globals()[n])
                  and n not in ("glsl_state",))
 
+from . import capabilities as _capabilities  # noqa: E402
+
+# GL_VERTEX_PROGRAM_TWO_SIDE is rendered now (it picks the variant): enabling
+# it draws the pending batch first and warns no more.  (A hook until
+# capabilities.RENDERED_CAPS lists it.)
+_capabilities.RENDERED = _capabilities.RENDERED | {GL_VERTEX_PROGRAM_TWO_SIDE}
+
 from . import gl as _gl  # noqa: E402  (at the bottom: gl re-exports this module)
 from .dlist import ListRecorder as _ListRecorder  # noqa: E402
 

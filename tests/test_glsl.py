@@ -256,3 +256,234 @@ def test_link_without_shaders_is_fixed_function(check):
         GL.glVertex2f(0.0, 0.9)
         GL.glEnd()
     check(scene, 32, 32, max_off_fraction=0.0, off_threshold=0)
+
+
+# -- rendering ----------------------------------------------------------------------
+def _program(GL, vs=None, fs=None):
+    prog = GL.glCreateProgram()
+    for kind, text in ((GL.GL_VERTEX_SHADER, vs), (GL.GL_FRAGMENT_SHADER, fs)):
+        if text is None:
+            continue
+        sh = GL.glCreateShader(kind)
+        GL.glShaderSource(sh, text)
+        GL.glCompileShader(sh)
+        assert GL.glGetShaderiv(sh, GL.GL_COMPILE_STATUS), GL.glGetShaderInfoLog(sh)
+        GL.glAttachShader(prog, sh)
+    GL.glLinkProgram(prog)
+    assert GL.glGetProgramiv(prog, GL.GL_LINK_STATUS), GL.glGetProgramInfoLog(prog)
+    return prog
+
+
+def _perspective(GL, GLU):
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(40.0, 1.0, 1.0, 10.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glTranslatef(0.1, -0.2, -4.0)
+    GL.glRotatef(30.0, 1.0, 0.5, 0.0)
+
+
+def _quad_grid(GL, n=4):
+    """Quads with per-vertex colors and normals."""
+    GL.glBegin(GL.GL_QUADS)
+    for i in range(n):
+        for j in range(n):
+            x0, y0 = -1 + 2 * i / n, -1 + 2 * j / n
+            x1, y1 = x0 + 2 / n, y0 + 2 / n
+            for x, y in ((x0, y0), (x1, y0), (x1, y1), (x0, y1)):
+                GL.glColor3f((x + 1) / 2, (y + 1) / 2, 0.5)
+                GL.glNormal3f(x * 0.5, y * 0.5, 1.0)
+                GL.glVertex3f(x, y, 0.3 * x * y)
+    GL.glEnd()
+
+
+EXACT = dict(max_off_fraction=0.0, off_threshold=0)
+
+# The lecture's Phong shaders (visual-appearance-lecture.txt), typos fixed:
+# `vec4 Id = ...; Idiff = clamp(Idi, ...)` -> `vec4 Idiff = ...; Idiff =
+# clamp(Idiff, ...)`, and the half vector `normalize(L+N)` -> `normalize(L+E)`.
+PHONG_VS = """varying vec3 N;
+varying vec3 v;
+void main(void) {
+v = vec3(gl_ModelViewMatrix * gl_Vertex);
+N = normalize(gl_NormalMatrix * gl_Normal);
+gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;
+}
+"""
+SIMPLE_FS = """varying vec3 N;
+varying vec3 v;
+void main() {
+vec3 n = normalize( N );
+vec3 l = normalize(gl_LightSource[0].position.xyz - v);
+gl_FragColor = max( dot(l,n),0.0 ) * gl_Color;
+}
+"""
+PHONG_FS = """varying vec3 N;
+varying vec3 v;
+void main (void) {
+vec3 L = normalize(gl_LightSource[0].position.xyz - v);
+vec3 E = normalize(-v); // EyePos is (0,0,0)
+vec3 H = normalize(L+E);
+//calculate Ambient Term:
+vec4 Iamb = gl_FrontLightProduct[0].ambient;
+//calculate Diffuse Term:
+vec4 Idiff = gl_FrontLightProduct[0].diffuse * max(dot(N,L), 0.0);
+Idiff = clamp(Idiff, 0.0, 1.0);
+// calculate Specular Term:
+vec4 Ispec = gl_FrontLightProduct[0].specular
+* pow(max(dot(H,E),0.0),0.3*gl_FrontMaterial.shininess);
+Ispec = clamp(Ispec, 0.0, 1.0);
+// write Total Color:
+gl_FragColor = Iamb + Idiff + Ispec;
+}
+"""
+
+
+def _lights(GL):
+    GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, (1.0, 2.0, 2.0, 1.0))
+    GL.glLightfv(GL.GL_LIGHT0, GL.GL_AMBIENT, (0.2, 0.1, 0.1, 1.0))
+    GL.glLightfv(GL.GL_LIGHT0, GL.GL_DIFFUSE, (0.8, 0.7, 0.6, 1.0))
+    GL.glLightfv(GL.GL_LIGHT0, GL.GL_SPECULAR, (0.9, 0.9, 0.8, 1.0))
+    GL.glMaterialfv(GL.GL_FRONT, GL.GL_AMBIENT, (0.5, 0.4, 0.3, 1.0))
+    GL.glMaterialfv(GL.GL_FRONT, GL.GL_DIFFUSE, (0.3, 0.6, 0.9, 1.0))
+    GL.glMaterialfv(GL.GL_FRONT, GL.GL_SPECULAR, (0.7, 0.7, 0.7, 1.0))
+    GL.glMaterialf(GL.GL_FRONT, GL.GL_SHININESS, 40.0)
+
+
+# The simple fragment shader reads gl_Color, which the lecture's vertex
+# shader never writes (undefined in GL; Mesa reads another varying's slot):
+# the test's vertex shader writes it.
+SIMPLE_VS = PHONG_VS.replace("gl_Position =", "gl_FrontColor = gl_Color;\ngl_Position =")
+
+
+@pytest.mark.parametrize("vs, fs", [(SIMPLE_VS, SIMPLE_FS), (PHONG_VS, PHONG_FS)],
+                         ids=["simple", "phong"])
+def test_lecture_shaders(check, vs, fs):
+    def scene(GL, GLU):
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        _lights(GL)  # (under the identity modelview: eye coordinates)
+        _perspective(GL, GLU)
+        GL.glUseProgram(_program(GL, vs, fs))
+        _quad_grid(GL, 6)
+    check(scene, 48, 48, **EXACT)
+
+
+def test_ftransform_is_invariant(check):
+    """A ftransform() pass over a fixed-function pass with GL_EQUAL: no
+    z-fighting, on Mesa and on fixedfunc."""
+    vs = "void main() { gl_FrontColor = vec4(1.0, 0.0, 1.0, 1.0); gl_Position = ftransform(); }"
+    fs = "void main() { gl_FragColor = gl_Color; }"
+
+    def scene(GL, GLU):
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        _perspective(GL, GLU)
+        _quad_grid(GL, 5)
+        GL.glDepthFunc(GL.GL_EQUAL)
+        GL.glUseProgram(_program(GL, vs, fs))
+        _quad_grid(GL, 5)
+        GL.glUseProgram(0)
+        GL.glDepthFunc(GL.GL_LEQUAL)
+        GL.glTranslatef(0.0, 0.0, 0.5)
+        GL.glBegin(GL.GL_TRIANGLES)  # back to fixed function
+        GL.glColor3f(0.0, 1.0, 1.0)
+        GL.glVertex2f(-0.5, -0.5)
+        GL.glVertex2f(0.5, -0.5)
+        GL.glVertex2f(0.0, 0.5)
+        GL.glEnd()
+    expected, actual = check(scene, 48, 48, **EXACT)
+    magenta = (actual[..., 0] == 255) & (actual[..., 1] == 0) & (actual[..., 2] == 255)
+    assert magenta.sum() > 500  # every fragment of the second pass passed GL_EQUAL
+
+
+def test_orientation_and_fragcoord(check):
+    """Right way up: gl_FragCoord counts from the bottom left, and front
+    facing follows glFrontFace."""
+    fs = """void main() {
+        gl_FragColor = vec4(gl_FragCoord.x / 32.0, gl_FragCoord.y / 32.0,
+                            gl_FrontFacing ? 1.0 : 0.25, 1.0);
+    }"""
+
+    def scene(GL, GLU):
+        GL.glUseProgram(_program(GL, None, fs))
+        GL.glBegin(GL.GL_TRIANGLES)
+        GL.glVertex2f(-1.0, -1.0)
+        GL.glVertex2f(0.9, -1.0)
+        GL.glVertex2f(-1.0, 0.9)
+        GL.glVertex2f(1.0, 1.0)  # clockwise
+        GL.glVertex2f(1.0, -0.8)
+        GL.glVertex2f(-0.8, 1.0)
+        GL.glEnd()
+    check(scene, 32, 32, **EXACT)
+
+
+COLOR_VS = """void main() {
+    gl_FrontColor = gl_Color;
+    gl_BackColor = vec4(1.0) - gl_Color;
+    gl_Position = ftransform();
+}"""
+COLOR_FS = "void main() { gl_FragColor = gl_Color; }"
+
+
+@pytest.mark.parametrize("two_side", [False, True])
+@pytest.mark.parametrize("flat", [False, True])
+def test_color_varyings(check, two_side, flat):
+    """gl_Color in the fragment stage: the back color on back faces only
+    with GL_VERTEX_PROGRAM_TWO_SIDE; glShadeModel(GL_FLAT) flat-shades it."""
+    def scene(GL, GLU):
+        _perspective(GL, GLU)
+        if two_side:
+            GL.glEnable(GL.GL_VERTEX_PROGRAM_TWO_SIDE)
+        if flat:
+            GL.glShadeModel(GL.GL_FLAT)
+        GL.glUseProgram(_program(GL, COLOR_VS, COLOR_FS))
+        _quad_grid(GL, 3)
+        GL.glRotatef(180.0, 0.0, 1.0, 0.0)
+        GL.glTranslatef(0.5, 0.0, 0.5)
+        _quad_grid(GL, 2)
+    check(scene, 48, 48, **EXACT)
+
+
+def test_single_stage_programs(check):
+    """A vertex shader alone draws through the fixed-function fragment
+    stage, a fragment shader alone after the fixed-function vertex stage
+    (lit here)."""
+    fs = "void main() { gl_FragColor = vec4(gl_Color.bgr, 1.0); }"
+
+    def scene(GL, GLU):
+        _perspective(GL, GLU)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glUseProgram(_program(GL, COLOR_VS, None))
+        _quad_grid(GL, 3)
+        GL.glEnable(GL.GL_LIGHTING)
+        GL.glEnable(GL.GL_LIGHT0)
+        _lights(GL)
+        GL.glTranslatef(0.3, 0.3, 0.2)
+        GL.glUseProgram(_program(GL, None, fs))
+        _quad_grid(GL, 3)
+    check(scene, 48, 48, **EXACT)
+
+
+def test_programs_in_display_lists(check):
+    """glUseProgram and glUniform compile into lists; glUseProgram(0) there
+    goes back to fixed function."""
+    fs = "uniform vec4 tint;\nvoid main() { gl_FragColor = gl_Color * tint; }"
+
+    def scene(GL, GLU):
+        _perspective(GL, GLU)
+        prog = _program(GL, COLOR_VS, fs)
+        tint = GL.glGetUniformLocation(prog, "tint")
+        GL.glUseProgram(prog)
+        lst = GL.glGenLists(1)
+        GL.glNewList(lst, GL.GL_COMPILE)
+        GL.glUseProgram(prog)
+        GL.glUniform4f(tint, 1.0, 0.5, 0.25, 1.0)
+        _quad_grid(GL, 2)
+        GL.glUseProgram(0)
+        GL.glEndList()
+        GL.glUniform4f(tint, 0.0, 1.0, 0.0, 1.0)  # (compiled, not run: the list sets its own)
+        GL.glUseProgram(0)
+        GL.glCallList(lst)
+        GL.glTranslatef(0.2, 0.2, 0.3)
+        _quad_grid(GL, 2)  # fixed function after the list
+    check(scene, 48, 48, **EXACT)
