@@ -233,7 +233,7 @@ class Renderer:
             lighting = LightingKey(lights, local_viewer, two_side, separate, cm, vm, normals,
                                    int(s.lighting.shininess_is_zero(two_side, vm)))
         return make_key(s.shade_model_flat, unfilled, cls == POINT_CLASS, lighting, palette,
-                        self._color_current)
+                        self._color_current, s.shade_model_phong)
 
     def draw(self, cls, source, slots, slot_serial):
         """Draw ``source`` as primitive class ``cls`` with the current state."""
