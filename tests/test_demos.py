@@ -198,9 +198,10 @@ def test_shading_demo_flat_and_gouraud_are_mesas_and_phong_is_its_own(xdisplay, 
 
 
 # The lighting demo: --keys presses one key per frame.  After '2' only
-# directional lights are on until 'o' makes light 1 a spot.
-LIGHTING_KEYS = "2fgvtcmo2345678"
-EXACT_FRAMES = range(1, 8)
+# directional lights are on until 'o' makes light 1 a spot; 's' is the
+# lecture's GLSL shader, 'p' GL_PHONG_WIN.
+LIGHTING_KEYS = "2fgvtmsgco2345678"
+EXACT_FRAMES = range(1, 10)
 
 
 def test_lighting_demo_frames_are_mesas_but_phong(xdisplay, tmp_path):
@@ -211,9 +212,10 @@ def test_lighting_demo_frames_are_mesas_but_phong(xdisplay, tmp_path):
     for i in range(n - 2):
         _assert_close(expected[i], actual[i], f"lighting frame {i} ({keys[i - 1:i]})",
                       i not in EXACT_FRAMES)
-    # Every key changed the frame; 'g' after 'f' is back to frame 1 exactly.
-    assert np.array_equal(expected[3], expected[1])
-    assert len({e.tobytes() for e in expected[:n - 2]}) == n - 3
+    # Every key changed the frame; 'g' is back to Gouraud exactly (after 'f', after 's').
+    for i in range(1, n):
+        assert not np.array_equal(expected[i], expected[i - 1]), keys[i - 1]
+    assert np.array_equal(expected[3], expected[1]) and np.array_equal(expected[8], expected[6])
     scene = slice(36, -30)  # below the status lines, above the help
     p, g = n - 2, n - 1
     # Mesa: GL_PHONG_WIN is a GLError, caught; the scene is Gouraud's, the status says so.
@@ -222,6 +224,15 @@ def test_lighting_demo_frames_are_mesas_but_phong(xdisplay, tmp_path):
     # fixedfunc: per-pixel lighting; and back to Gouraud exactly.
     assert not np.array_equal(actual[p][scene], actual[g][scene])
     _assert_close(expected[g], actual[g], "lighting after g", True)
+
+
+@pytest.mark.xfail(strict=True, reason="fixedfunc's GLSL built-ins (gl_FrontLightProduct, "
+                   "gl_FrontMaterial) do not follow GL_COLOR_MATERIAL's tracked color; "
+                   "Mesa's do")
+def test_lighting_demo_glsl_under_color_material_is_mesas(xdisplay, tmp_path):
+    expected, actual = _both(xdisplay, tmp_path, LIGHTING, frames=3, size="96x72",
+                             args=["--keys", "cs"])
+    _assert_close(expected[2], actual[2], "GLSL with color material", True)
 
 
 def test_demo_list_names_every_demo():
