@@ -204,6 +204,8 @@ def _color_material(gl):
 
 
 def _separate_specular(gl):
+    # (Without texturing the color sum of the two colors, each clamped, is
+    # the one color clamped: this runs the path, the picture is the same.)
     _color_material(gl)
     gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR)
 
@@ -358,7 +360,8 @@ def _edges(gl, corners, attrs, dense):
         for k in range(steps + 1):
             t = k / steps
             for set_attr, values in attrs:
-                set_attr(*((1 - t) * np.asarray(values[a], float) + t * np.asarray(values[b], float)))
+                va, vb = np.asarray(values[a], float), np.asarray(values[b], float)
+                set_attr(*((1 - t) * va + t * vb))
             gl.glVertex2f(*((1 - t) * pa + t * pb))
         gl.glEnd()
 
@@ -530,7 +533,8 @@ def test_phong_hint(backend):
     (fixedfunc lights every fragment whatever the hint.)"""
     def fn(gl, glu):
         def get():
-            return (int(gl.glGetIntegerv(GL_PHONG_HINT_WIN)), float(gl.glGetFloatv(GL_PHONG_HINT_WIN)),
+            return (int(gl.glGetIntegerv(GL_PHONG_HINT_WIN)),
+                    float(gl.glGetFloatv(GL_PHONG_HINT_WIN)),
                     bool(gl.glGetBooleanv(GL_PHONG_HINT_WIN)))
         out = [get()]
         for mode in (gl.GL_NICEST, gl.GL_FASTEST, gl.GL_PHONG_WIN, gl.GL_DONT_CARE, gl.GL_NICEST):
@@ -560,7 +564,8 @@ def test_phong_programs_are_keyed_and_shared(backend):
     from fixedfunc import gl, program
     lit = program.LightingKey(((0, 0, 0, 0),), 0, 0, 0, 0, 0, 0, 0)
     assert program.make_key(False, phong=True) == program.make_key(False)
-    assert program.make_key(False, lighting=lit, phong=True) != program.make_key(False, lighting=lit)
+    assert (program.make_key(False, lighting=lit, phong=True)
+            != program.make_key(False, lighting=lit))
     assert program.make_key(True, lighting=lit, phong=True) == program.make_key(True, lighting=lit)
     assert "#define FF_PHONG 1" in program.defines(program.make_key(0, lighting=lit, phong=True))
     with fixedfunc.headless(16, 16, backend=backend) as ctx:
