@@ -580,18 +580,25 @@ _f32 = np.float32
 
 
 def _normalize3(v):
-    """Mesa's NORMALIZE_3FV in GLfloat."""
+    """Mesa's NORMALIZE_3FV in GLfloat (INV_SQRTF: 1.0F / sqrtf)."""
     x, y, z = (_f32(c) for c in v[:3])
     length = _f32(_f32(x * x + y * y) + z * z)
     if length:
-        inv = _f32(1.0 / math.sqrt(float(length)))
+        inv = _f32(_f32(1.0) / _f32(math.sqrt(float(length))))
         return (x * inv, y * inv, z * inv)
     return (x, y, z)
 
 
+_DEFAULT_POSITION = (0.0, 0.0, 1.0, 0.0)
+
+
 def _half_vector(position):
     """_HalfVector, as do_light forms it for GL_POSITION: normalize(
-    normalize(position) + (0, 0, 1)), w 1."""
+    normalize(position) + (0, 0, 1)), w 1.  A light whose position was never
+    set holds zeros there (Mesa computes it only in glLight; fixedfunc takes
+    the default position for one never set)."""
+    if tuple(position) == _DEFAULT_POSITION:
+        return (0.0, 0.0, 0.0, 0.0)
     p = _normalize3(position)
     p = _normalize3((p[0], p[1], _f32(p[2] + _f32(1.0))))
     return tuple(float(c) for c in p) + (1.0,)

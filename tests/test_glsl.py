@@ -487,3 +487,113 @@ def test_programs_in_display_lists(check):
         GL.glTranslatef(0.2, 0.2, 0.3)
         _quad_grid(GL, 2)  # fixed function after the list
     check(scene, 48, 48, **EXACT)
+
+
+# -- the state uniforms, bit for bit --------------------------------------------------
+def _matrix_terms(name):
+    return [f"{name}[{c}][{r}]" for c in range(4) for r in range(4)]
+
+
+_FORMS = ("", "Inverse", "Transpose", "InverseTranspose")
+_LIGHT_FIELDS = [f"{f}.{c}" for f in ("ambient", "diffuse", "specular", "position", "halfVector")
+                 for c in "xyzw"] + [f"spotDirection.{c}" for c in "xyz"] + [
+    "spotExponent", "spotCutoff", "spotCosCutoff", "constantAttenuation", "linearAttenuation",
+    "quadraticAttenuation"]
+_MATERIAL_FIELDS = [f"{f}.{c}" for f in ("emission", "ambient", "diffuse", "specular")
+                    for c in "xyzw"] + ["shininess"]
+STATE_GROUPS = {
+    "matrices": [t for m in ("ModelView", "Projection", "ModelViewProjection") for f in _FORMS
+                 for t in _matrix_terms(f"gl_{m}Matrix{f}")]
+,
+    # (A shader of its own: with the other modelview forms in the same
+    # shader, Mesa 22.3 reads gl_NormalMatrix's columns 1 and 2 from shifted
+    # slots of its parameter storage.)
+    "normal": [f"gl_NormalMatrix[{c}][{r}]" for c in range(3) for r in range(3)]
+    + ["gl_NormalScale"],
+    "texture": [t for f in _FORMS for t in _matrix_terms(f"gl_TextureMatrix{f}[0]")]
+    + _matrix_terms("gl_TextureMatrix[1]"),
+    "lights": [f"gl_LightSource[{i}].{f}" for i in range(8) for f in _LIGHT_FIELDS],
+    "products": [f"gl_{s}LightProduct[{i}].{f}.{c}" for s in ("Front", "Back") for i in range(8)
+                 for f in ("ambient", "diffuse", "specular") for c in "xyzw"]
+    + [f"gl_{s}LightModelProduct.sceneColor.{c}" for s in ("Front", "Back") for c in "xyzw"]
+    + [f"gl_LightModel.ambient.{c}" for c in "xyzw"],
+    "misc": [f"gl_{s}Material.{f}" for s in ("Front", "Back") for f in _MATERIAL_FIELDS]
+    + ["gl_DepthRange.near", "gl_DepthRange.far", "gl_DepthRange.diff"]
+    + [f"gl_Point.{f}" for f in ("size", "sizeMin", "sizeMax", "fadeThresholdSize",
+                                 "distanceConstantAttenuation", "distanceLinearAttenuation",
+                                 "distanceQuadraticAttenuation")]
+    + [f"gl_Fog.color.{c}" for c in "xyzw"] + ["gl_Fog.density", "gl_Fog.start", "gl_Fog.end",
+                                               "gl_Fog.scale"]
+    + [f"gl_ClipPlane[{i}].{c}" for i in range(8) for c in "xyzw"]
+    + [f"gl_{k}Plane{p}[0].{c}" for k in ("Eye", "Object") for p in "STRQ" for c in "xyzw"]
+    + [f"gl_TextureEnvColor[0].{c}" for c in "xyzw"],
+}
+
+_BITS_FS = """#version 130
+#extension GL_ARB_shader_bit_encoding : require
+// Each pixel shows the bits of one value, as RGBA bytes.
+void main() {
+    float v[{n}] = float[{n}]({terms});
+    int i = int(gl_FragCoord.x) + 16 * int(gl_FragCoord.y);
+    uint b = i < {n} ? floatBitsToUint(v[i]) : 0u;
+    gl_FragColor = vec4(float(b >> 24u), float((b >> 16u) & 255u),
+                        float((b >> 8u) & 255u), float(b & 255u)) / 255.0;
+}
+"""
+_PLAIN_VS = "void main() { gl_Position = vec4(gl_Vertex.xy, 0.0, 1.0); }"
+
+
+def _state_scene(terms):
+    fs = _BITS_FS.replace("{n}", str(len(terms))).replace("{terms}", ", ".join(terms))
+
+    def scene(GL, GLU):
+        GL.glEnable(GL.GL_LIGHTING)
+        GL.glEnable(GL.GL_LIGHT2)
+        GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, (0.3, 0.2, 0.1, 0.9))
+        # (Positions and directions set under the identity: fixedfunc's
+        # lighting.py transforms them in double, Mesa in GLfloat.)
+        GL.glLightfv(GL.GL_LIGHT1, GL.GL_POSITION, (0.3, 0.4, 1.0, 0.0))
+        GL.glLightfv(GL.GL_LIGHT1, GL.GL_SPOT_DIRECTION, (0.1, -0.2, -1.0))
+        GL.glLightf(GL.GL_LIGHT1, GL.GL_SPOT_CUTOFF, 33.0)
+        GL.glLightf(GL.GL_LIGHT1, GL.GL_SPOT_EXPONENT, 7.0)
+        GL.glLightfv(GL.GL_LIGHT1, GL.GL_DIFFUSE, (0.3, 0.6, 0.9, 0.7))
+        GL.glLightfv(GL.GL_LIGHT2, GL.GL_POSITION, (1.0, 2.0, 3.0, 2.0))
+        GL.glLightf(GL.GL_LIGHT2, GL.GL_LINEAR_ATTENUATION, 0.25)
+        GL.glLightf(GL.GL_LIGHT2, GL.GL_QUADRATIC_ATTENUATION, 0.125)
+        GL.glLightfv(GL.GL_LIGHT2, GL.GL_AMBIENT, (0.1, 0.2, 0.3, 0.4))
+        GL.glLightfv(GL.GL_LIGHT2, GL.GL_SPECULAR, (0.7, 0.1, 0.3, 0.5))
+        GL.glMaterialfv(GL.GL_FRONT, GL.GL_AMBIENT, (0.5, 0.4, 0.3, 0.2))
+        GL.glMaterialfv(GL.GL_BACK, GL.GL_DIFFUSE, (0.3, 0.6, 0.9, 0.1))
+        GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_SPECULAR, (0.7, 0.7, 0.6, 0.3))
+        GL.glMaterialfv(GL.GL_BACK, GL.GL_EMISSION, (0.1, 0.0, 0.2, 0.6))
+        GL.glMaterialf(GL.GL_FRONT, GL.GL_SHININESS, 40.0)
+        GL.glLoadIdentity()
+        GL.glTranslatef(0.3, -0.2, -3.0)
+        GL.glRotatef(30.0, 1.0, 0.5, 0.2)
+        GL.glScalef(1.5, 0.7, 1.1)
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glFrustum(-1.0, 1.2, -0.9, 1.0, 1.5, 20.0)
+        GL.glMatrixMode(GL.GL_TEXTURE)
+        GL.glTranslatef(0.25, 0.5, 0.0)
+        GL.glRotatef(15.0, 0.0, 0.0, 1.0)
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glDepthRange(0.2, 0.9)
+        GL.glPointSize(3.5)
+        GL.glUseProgram(_program(GL, _PLAIN_VS, fs))
+        GL.glBegin(GL.GL_QUADS)
+        for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+            GL.glVertex2f(x, y)
+        GL.glEnd()
+    return scene
+
+
+@pytest.mark.parametrize("group", sorted(STATE_GROUPS))
+def test_state_uniforms(check, group):
+    """Every built-in state uniform, its float bits compared to Mesa's."""
+    terms = STATE_GROUPS[group]
+    assert len(terms) <= 256
+    expected, actual = check(_state_scene(terms), 16, 16, allow_blank=True, **EXACT)
+    bits = lambda img: img[::-1].reshape(-1, 4)[:len(terms)]  # noqa: E731
+    assert (bits(expected) != 0).any()
+    diff = [t for t, e, a in zip(terms, bits(expected), bits(actual)) if (e != a).any()]
+    assert not diff
