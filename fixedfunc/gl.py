@@ -1484,9 +1484,14 @@ def _check_glsl_functions():
     from . import queries
     g = globals()
     for name in _glsl.__all__:
+        if name.startswith("GL_"):
+            continue  # (the ARB_shader_objects enums)
         g[name] = _checked(getattr(_glsl, name), False, _GLSL_SIGNATURES.get(name, ""))
+    _glsl.shaders.__dict__.update(_glsl.shaders_namespace())
+    _glsl.shaders.__all__ = sorted(n for n in vars(_glsl.shaders) if not n.startswith("_"))
     queries.register({"GL_CURRENT_PROGRAM": ("i", lambda s: (
         s.glsl.current.name if "glsl" in vars(s) and s.glsl.current is not None else 0,))})
 
 
 _check_glsl_functions()
+shaders = _glsl.shaders

@@ -1130,7 +1130,8 @@ class GLSLState:
             return self.state.error(GL_INVALID_VALUE)
         v = tuple(float(np.float32(x)) for x in values) + (0.0, 0.0, 0.0, 1.0)[len(values):]
         if self.generic[index] != v:
-            self.state._touch()
+            if self.state.asm.mode is None:  # (inside glBegin/glEnd: see the README)
+                self.state._touch()
             self.generic[index] = v
 
     # -- drawing --------------------------------------------------------------------
@@ -1219,7 +1220,7 @@ def _listed(method, *args):
 
 def run_listed(state, method, args):
     """A glUseProgram / glUniform*, called or run from a display list."""
-    if state.asm.mode is not None:
+    if state.asm.mode is not None and method != "vertex_attrib":
         return state.error(GL_INVALID_OPERATION)
     getattr(glsl_state(state), method)(*args)
 
@@ -1474,8 +1475,260 @@ for _n in (2, 3, 4):
 del _n, _k, _f
 
 
+def _vertex_attrib(index, values):
+    """A generic attribute's current value; attribute 0 is gl_Vertex (it
+    issues a vertex, as glVertex4f: GL 2.1 section 2.7)."""
+    if int(index) == 0:
+        v = tuple(values) + (0.0, 0.0, 0.0, 1.0)[len(values):]
+        return _gl.glVertex4f(*v)
+    g = _gl._ctx.state
+    if isinstance(_gl._s, _ListRecorder):
+        return _gl._s.compile_glsl("vertex_attrib", (int(index), tuple(values)))
+    glsl_state(g).vertex_attrib(int(index), tuple(values))
+
+
+def _attrib_scalar(n, convert):
+    def attrib(index, *values):
+        if len(values) != n:
+            raise TypeError(f"this function takes {n + 1} arguments ({len(values) + 1} given)")
+        _vertex_attrib(index, [convert(v) for v in values])
+    return attrib
+
+
+def _attrib_vector(n, convert, dtype):
+    def attrib(index, v):
+        flat = np.asarray(v, dtype).reshape(-1)
+        if len(flat) != n:
+            raise ValueError(f"expected {n} values, got {len(flat)}")
+        _vertex_attrib(index, [convert(x) for x in flat.tolist()])
+    return attrib
+
+
+def _normalized(bits, signed):
+    top = (1 << (bits - 1)) - 1 if signed else (1 << bits) - 1
+    if signed:  # GL 2.1's (2c + 1) / (2^b - 1)
+        return lambda c: (2.0 * int(c) + 1.0) / (2.0 * top + 1.0)
+    return lambda c: int(c) / top
+
+
+for _n in (1, 2, 3, 4):
+    for _t, _dtype in (("f", np.float32), ("d", np.float64), ("s", np.int16)):
+        _f = _attrib_scalar(_n, float)
+        _f.__name__ = _f.__qualname__ = f"glVertexAttrib{_n}{_t}"
+        globals()[_f.__name__] = _f
+        _f = _attrib_vector(_n, float, _dtype)
+        _f.__name__ = _f.__qualname__ = f"glVertexAttrib{_n}{_t}v"
+        globals()[_f.__name__] = _f
+for _t, _dtype in (("b", np.int8), ("i", np.int32), ("ub", np.uint8), ("us", np.uint16),
+                   ("ui", np.uint32)):
+    _f = _attrib_vector(4, float, _dtype)
+    _f.__name__ = _f.__qualname__ = f"glVertexAttrib4{_t}v"
+    globals()[_f.__name__] = _f
+for _t, _dtype, _bits, _signed in (("b", np.int8, 8, True), ("s", np.int16, 16, True),
+                                   ("i", np.int32, 32, True), ("ub", np.uint8, 8, False),
+                                   ("us", np.uint16, 16, False), ("ui", np.uint32, 32, False)):
+    _f = _attrib_vector(4, _normalized(_bits, _signed), _dtype)
+    _f.__name__ = _f.__qualname__ = f"glVertexAttrib4N{_t}v"
+    globals()[_f.__name__] = _f
+_f = _attrib_scalar(4, _normalized(8, False))
+_f.__name__ = _f.__qualname__ = "glVertexAttrib4Nub"
+globals()["glVertexAttrib4Nub"] = _f
+del _n, _t, _dtype, _f, _bits, _signed
+
+
+def glGetVertexAttribfv(index, pname, params=None):
+    """GL_CURRENT_VERTEX_ATTRIB of a generic attribute (1..15)."""
+    g = glsl_state(_gl._ctx.state)
+    if not 0 < int(index) < MAX_VERTEX_ATTRIBS:
+        return g.state.error(GL_INVALID_VALUE if int(index) else GL_INVALID_OPERATION)
+    if pname != 0x8626:  # GL_CURRENT_VERTEX_ATTRIB
+        return g.state.error(GL_INVALID_ENUM)
+    value = np.array(g.generic[int(index)], np.float32)
+    if params is not None:
+        _fill(params, value)
+        return params
+    return value
+
+
+# -- ARB_shader_objects (GL 2.0's functions under their extension names) ----------------
+def _object_kind(obj):
+    g = glsl_state(_gl._ctx.state)
+    return g, g.objects.get(int(obj))
+
+
+def glGetObjectParameterivARB(obj, pname, params=None):
+    """glGetShaderiv or glGetProgramiv by the object's kind, plus
+    GL_OBJECT_TYPE_ARB."""
+    g, o = _object_kind(obj)
+    if pname == GL_OBJECT_TYPE_ARB and o is not None:
+        value = GL_SHADER_OBJECT_ARB if isinstance(o, Shader) else GL_PROGRAM_OBJECT_ARB
+        out = np.array([value], np.int32)
+        if params is not None:
+            _fill(params, out)
+            return params
+        return out[0]
+    if isinstance(o, Program):
+        return glGetProgramiv(obj, pname, params)
+    return glGetShaderiv(obj, pname, params)
+
+
+def glGetInfoLogARB(obj):
+    g, o = _object_kind(obj)
+    if isinstance(o, Program):
+        return glGetProgramInfoLog(obj)
+    return glGetShaderInfoLog(obj)
+
+
+def glDeleteObjectARB(obj):
+    g, o = _object_kind(obj)
+    if isinstance(o, Program):
+        return glDeleteProgram(obj)
+    return glDeleteShader(obj)
+
+
+def glGetAttachedObjectsARB(obj):
+    return glGetAttachedShaders(obj)
+
+
+_ARB = {"glCreateShaderObjectARB": "glCreateShader", "glShaderSourceARB": "glShaderSource",
+        "glCompileShaderARB": "glCompileShader", "glCreateProgramObjectARB": "glCreateProgram",
+        "glAttachObjectARB": "glAttachShader", "glDetachObjectARB": "glDetachShader",
+        "glLinkProgramARB": "glLinkProgram", "glValidateProgramARB": "glValidateProgram",
+        "glUseProgramObjectARB": "glUseProgram", "glGetUniformLocationARB": "glGetUniformLocation",
+        "glGetActiveUniformARB": "glGetActiveUniform", "glGetShaderSourceARB": "glGetShaderSource",
+        "glGetUniformfvARB": "glGetUniformfv", "glGetUniformivARB": "glGetUniformiv",
+        "glBindAttribLocationARB": "glBindAttribLocation",
+        "glGetAttribLocationARB": "glGetAttribLocation",
+        "glGetActiveAttribARB": "glGetActiveAttrib"}
+_ARB.update({f"glUniform{n}{t}{v}ARB": f"glUniform{n}{t}{v}" for n in (1, 2, 3, 4)
+             for t in "fi" for v in ("", "v")})
+_ARB.update({f"glUniformMatrix{n}fvARB": f"glUniformMatrix{n}fv" for n in (2, 3, 4)})
+for _arb, _core in _ARB.items():
+    _f = globals()[_core]
+    _clone = type(_f)(_f.__code__.replace(co_name=_arb), _f.__globals__, _arb, _f.__defaults__,
+                      _f.__closure__)
+    _clone.__qualname__ = _arb
+    globals()[_arb] = _clone
+del _arb, _core, _f, _clone
+
+
+# ARB_shader_objects' own enums (the GL 2.0 values under their ARB names).
+from .constants import GLenum as _GLenum  # noqa: E402
+
+ARB_CONSTANTS = {name: _GLenum(name, value) for name, value in (
+    ("GL_PROGRAM_OBJECT_ARB", 0x8B40), ("GL_SHADER_OBJECT_ARB", 0x8B48),
+    ("GL_OBJECT_TYPE_ARB", 0x8B4E), ("GL_OBJECT_SUBTYPE_ARB", 0x8B4F),
+    ("GL_OBJECT_DELETE_STATUS_ARB", 0x8B80), ("GL_OBJECT_COMPILE_STATUS_ARB", 0x8B81),
+    ("GL_OBJECT_LINK_STATUS_ARB", 0x8B82), ("GL_OBJECT_VALIDATE_STATUS_ARB", 0x8B83),
+    ("GL_OBJECT_INFO_LOG_LENGTH_ARB", 0x8B84), ("GL_OBJECT_ATTACHED_OBJECTS_ARB", 0x8B85),
+    ("GL_OBJECT_ACTIVE_UNIFORMS_ARB", 0x8B86), ("GL_OBJECT_ACTIVE_UNIFORM_MAX_LENGTH_ARB", 0x8B87),
+    ("GL_OBJECT_SHADER_SOURCE_LENGTH_ARB", 0x8B88), ("GL_VERTEX_SHADER_ARB", 0x8B31),
+    ("GL_FRAGMENT_SHADER_ARB", 0x8B30))}
+globals().update(ARB_CONSTANTS)
+
+
+# -- OpenGL.GL.shaders: PyOpenGL 4.0.0's helpers ---------------------------------------
+class ShaderCompilationError(RuntimeError):
+    """Raised when a shader compilation fails"""
+
+
+class ShaderValidationError(RuntimeError):
+    """Raised when a program fails to validate"""
+
+
+class ShaderLinkError(RuntimeError):
+    """Raised when a shader link fails"""
+
+
+class ShaderProgram(int):
+    """Integer sub-class with context-manager operation (PyOpenGL's)."""
+
+    validated = False
+    validation_deferred = False
+
+    def __enter__(self):
+        _gl.glUseProgram(self)
+        return self
+
+    def __exit__(self, typ, val, tb):
+        _gl.glUseProgram(0)
+
+    def check_validate(self, when_meaningful=False):
+        if when_meaningful and _distinct_sampler_targets(self) > 1:
+            self.validation_deferred = True
+            return self
+        _gl.glValidateProgram(self)
+        validation = int(_gl.glGetProgramiv(self, GL_VALIDATE_STATUS))
+        if validation == 0:
+            raise ShaderValidationError("""Validation failure (%r): %s""" % (
+                validation, _gl.glGetProgramInfoLog(self)))
+        self.validated = True
+        self.validation_deferred = False
+        return self
+
+    def check_linked(self):
+        link_status = int(_gl.glGetProgramiv(self, GL_LINK_STATUS))
+        if link_status == 0:
+            raise ShaderLinkError("""Link failure (%s): %s""" % (
+                link_status, _gl.glGetProgramInfoLog(self)))
+        return self
+
+
+def _distinct_sampler_targets(program):
+    types = set()
+    for i in range(int(_gl.glGetProgramiv(program, GL_ACTIVE_UNIFORMS))):
+        gl_type = int(_gl.glGetActiveUniform(program, i)[2])
+        if gl_type in _SAMPLER_TYPES:
+            types.add(gl_type)
+    return len(types)
+
+
+def compileShader(source, shaderType):
+    """Compile shader source of given type; ShaderCompilationError(message,
+    source as a list of bytes, shaderType) on failure, as PyOpenGL's."""
+    if isinstance(source, (bytes, str)):
+        source = [source]
+    source = [s.encode("latin-1") if isinstance(s, str) else s for s in source]
+    shader = _gl.glCreateShader(shaderType)
+    _gl.glShaderSource(shader, source)
+    _gl.glCompileShader(shader)
+    result = int(_gl.glGetShaderiv(shader, GL_COMPILE_STATUS))
+    if not result:
+        raise ShaderCompilationError("""Shader compile failure (%s): %s""" % (
+            result, _gl.glGetShaderInfoLog(shader)), source, shaderType)
+    return shader
+
+
+def compileProgram(*shaders, **named):
+    """Create a program, attach, link and validate, as PyOpenGL 4.0.0's
+    (the shaders are deleted once it validated)."""
+    program = _gl.glCreateProgram()
+    for shader in shaders:
+        _gl.glAttachShader(program, shader)
+    program = ShaderProgram(program)
+    _gl.glLinkProgram(program)
+    program.check_linked()
+    if named.get("validate", True):
+        program.check_validate(when_meaningful=True)
+    for shader in shaders:
+        _gl.glDeleteShader(shader)
+    return program
+
+
+SHADERS_HELPERS = ("compileShader", "compileProgram", "ShaderProgram", "ShaderCompilationError",
+                   "ShaderValidationError", "ShaderLinkError")
+
+
+def shaders_namespace():
+    """What ``OpenGL.GL.shaders`` holds for a program: the gl functions and
+    constants, and PyOpenGL's helpers."""
+    ns = {n: getattr(_gl, n) for n in _gl.__all__}
+    ns.update({n: globals()[n] for n in SHADERS_HELPERS})
+    return ns
+
+
 __all__ = sorted(n for n in list(globals()) if n.startswith("gl") and callable(globals()[n])
-                 and n not in ("glsl_state",))
+                 and n not in ("glsl_state",)) + sorted(ARB_CONSTANTS)
 
 from . import capabilities as _capabilities  # noqa: E402
 
@@ -1488,3 +1741,16 @@ from . import gl as _gl  # noqa: E402  (at the bottom: gl re-exports this module
 from .dlist import ListRecorder as _ListRecorder  # noqa: E402
 
 _gl.__all__ = sorted(set(_gl.__all__).union(__all__))
+
+
+def _shaders_module():
+    """fixedfunc.gl.shaders (``from fixedfunc.gl import shaders``), filled in
+    once fixedfunc.gl has checked its functions (see gl.py)."""
+    import sys
+    import types
+    mod = types.ModuleType("fixedfunc.gl.shaders", "PyOpenGL's OpenGL.GL.shaders on fixedfunc")
+    sys.modules[mod.__name__] = mod
+    return mod
+
+
+shaders = _shaders_module()

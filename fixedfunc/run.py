@@ -209,6 +209,9 @@ def build_module(name):
         return None
     mod = _Proxy(name)
     mod.__dict__.update(namespace(kind))
+    if parts == ["GL", "shaders"]:  # PyOpenGL's helpers too (compileShader...)
+        from . import glsl
+        mod.__dict__.update({n: getattr(glsl, n) for n in glsl.SHADERS_HELPERS})
     mod.__all__ = sorted(n for n in mod.__dict__ if not n.startswith("_"))
     mod.__path__ = []
     return mod

@@ -597,3 +597,146 @@ def test_state_uniforms(check, group):
     assert (bits(expected) != 0).any()
     diff = [t for t, e, a in zip(terms, bits(expected), bits(actual)) if (e != a).any()]
     assert not diff
+
+
+# -- uniforms, generic attributes -------------------------------------------------------
+ATTRIB_VS = """attribute vec4 tint;
+attribute vec3 offset;
+uniform mat4 warp;
+uniform mat3 turn;
+uniform vec2 shift[2];
+uniform int pick;
+void main() {
+    vec4 p = warp * vec4(turn * gl_Vertex.xyz + offset, 1.0);
+    gl_FrontColor = tint * (pick == 2 ? 1.0 : 0.5);
+    gl_Position = p + vec4(shift[1], 0.0, 0.0);
+}
+"""
+
+
+def test_uniforms_and_generic_attributes(check):
+    """glUniform* in their forms (lists, numpy, ctypes; transposed
+    matrices), generic attributes' current values (glVertexAttrib*, 4Nub),
+    and attribute 0 as gl_Vertex."""
+    import ctypes
+
+    def scene(GL, GLU):
+        prog = GL.glCreateProgram()
+        for kind, text in ((GL.GL_VERTEX_SHADER, ATTRIB_VS), (GL.GL_FRAGMENT_SHADER, COLOR_FS)):
+            sh = GL.glCreateShader(kind)
+            GL.glShaderSource(sh, text)
+            GL.glCompileShader(sh)
+            GL.glAttachShader(prog, sh)
+        GL.glBindAttribLocation(prog, 3, "tint")
+        GL.glBindAttribLocation(prog, 5, "offset")
+        GL.glLinkProgram(prog)
+        GL.glUseProgram(prog)
+        warp = np.array([[0.8, 0.1, 0.0, 0.05], [0.0, 0.9, 0.1, 0.0],
+                         [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]], np.float32)
+        GL.glUniformMatrix4fv(GL.glGetUniformLocation(prog, "warp"), 1, GL.GL_TRUE, warp)
+        turn = (ctypes.c_float * 9)(0.0, 1.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0)
+        GL.glUniformMatrix3fv(GL.glGetUniformLocation(prog, "turn"), 1, GL.GL_FALSE, turn)
+        GL.glUniform2fv(GL.glGetUniformLocation(prog, "shift"), 2, [0.0, 0.0, 0.1, -0.05])
+        GL.glUniform1i(GL.glGetUniformLocation(prog, "pick"), 2)
+        GL.glVertexAttrib4Nub(3, 255, 128, 64, 255)
+        GL.glVertexAttrib3f(5, 0.1, 0.0, 0.0)
+        GL.glBegin(GL.GL_TRIANGLES)
+        GL.glVertexAttrib2f(0, -0.8, -0.8)
+        GL.glVertexAttrib2f(0, 0.8, -0.7)
+        GL.glVertexAttrib2fv(0, (0.0, 0.8))
+        GL.glEnd()
+        GL.glVertexAttrib4fv(3, np.array([0.2, 0.9, 0.4, 1.0]))
+        GL.glVertexAttrib3d(5, -0.3, 0.2, 0.0)
+        GL.glUniform1i(GL.glGetUniformLocation(prog, "pick"), 1)
+        GL.glBegin(GL.GL_TRIANGLES)
+        GL.glVertex2f(-0.5, 0.0)
+        GL.glVertex2f(0.2, 0.1)
+        GL.glVertex2f(-0.1, 0.6)
+        GL.glEnd()
+    check(scene, 48, 48, **EXACT)
+
+
+# -- ARB_shader_objects and OpenGL.GL.shaders ----------------------------------------------
+def _arb_api(GL, GLU):
+    out, call = _recorder(GL)
+    vs = call(GL.glCreateShaderObjectARB, GL.GL_VERTEX_SHADER)
+    call(GL.glShaderSourceARB, vs, VS)
+    call(GL.glCompileShaderARB, vs)
+    call(GL.glGetObjectParameterivARB, vs, GL.GL_OBJECT_COMPILE_STATUS_ARB)
+    call(GL.glGetObjectParameterivARB, vs, GL.GL_OBJECT_TYPE_ARB)
+    fs = call(GL.glCreateShaderObjectARB, GL.GL_FRAGMENT_SHADER)
+    call(GL.glShaderSourceARB, fs, BAD_FS)
+    call(GL.glCompileShaderARB, fs)
+    call(GL.glGetInfoLogARB, fs, log=True)
+    call(GL.glShaderSourceARB, fs, FS)
+    call(GL.glCompileShaderARB, fs)
+    prog = call(GL.glCreateProgramObjectARB)
+    call(GL.glAttachObjectARB, prog, vs)
+    call(GL.glAttachObjectARB, prog, fs)
+    call(GL.glLinkProgramARB, prog)
+    call(GL.glGetObjectParameterivARB, prog, GL.GL_OBJECT_LINK_STATUS_ARB)
+    call(GL.glGetObjectParameterivARB, prog, GL.GL_OBJECT_TYPE_ARB)
+    call(GL.glGetInfoLogARB, prog, log=True)
+    call(GL.glUseProgramObjectARB, prog)
+    tint = call(GL.glGetUniformLocationARB, prog, "tint")
+    call(GL.glUniform4fARB, tint, 1.0, 0.5, 0.25, 1.0)
+    call(GL.glUniform1fARB, tint, 1.0)
+    call(GL.glUseProgramObjectARB, 0)
+    return out
+
+
+def test_arb_shader_objects(backend):
+    from OpenGL.GL.ARB import shader_objects  # noqa: F401  (PyOpenGL's ARB names)
+
+    def mesa(GL, GLU):
+        from OpenGL.GL.ARB import shader_objects as arb
+        import types
+        ns = types.SimpleNamespace(**{n: getattr(GL, n) for n in dir(GL)})
+        ns.__dict__.update({n: getattr(arb, n) for n in dir(arb) if n.startswith(("gl", "GL"))})
+        return _arb_api(ns, GLU)
+    expected = testing.run_mesa(mesa)
+    actual = testing.run_fixedfunc(_arb_api, backend)
+    assert expected == actual
+
+
+def _helpers(shaders, GL):
+    out = []
+    try:
+        shaders.compileShader(BAD_FS, GL.GL_FRAGMENT_SHADER)
+    except shaders.ShaderCompilationError as exc:
+        out.append(("compile", exc.args[0], exc.args[1], int(exc.args[2])))
+    vs = shaders.compileShader(LINK_VS, GL.GL_VERTEX_SHADER)
+    fs = shaders.compileShader([LINK_FS], GL.GL_FRAGMENT_SHADER)
+    try:
+        shaders.compileProgram(vs, fs)
+    except shaders.ShaderLinkError as exc:
+        out.append(("link", type(exc).__name__, exc.args[0].startswith("Link failure (0): b")))
+    fs = shaders.compileShader(COLOR_FS.encode(), GL.GL_FRAGMENT_SHADER)
+    prog = shaders.compileProgram(vs, fs)
+    out.append(("program", type(prog).__name__, int(prog), prog.validated,
+                int(GL.glGetShaderiv(vs, GL.GL_DELETE_STATUS))))
+    with prog:
+        out.append(("current", int(GL.glGetIntegerv(GL.GL_CURRENT_PROGRAM))))
+    out.append(("after", int(GL.glGetIntegerv(GL.GL_CURRENT_PROGRAM))))
+    return out
+
+
+def test_shaders_helpers(backend):
+    """compileShader / compileProgram as PyOpenGL 4.0.0's, from
+    fixedfunc.gl.shaders (what OpenGL.GL.shaders is under fixedfunc run)."""
+    from OpenGL.GL import shaders as theirs
+    from fixedfunc.gl import shaders as ours
+    import fixedfunc.gl.shaders as same
+    assert same is ours
+    expected = testing.run_mesa(lambda GL, GLU: _helpers(theirs, GL))
+    actual = testing.run_fixedfunc(lambda GL, GLU: _helpers(ours, GL), backend)
+    assert expected == actual
+    assert expected[0][0] == "compile" and expected[1][0] == "link"
+
+
+def test_run_maps_opengl_gl_shaders():
+    from fixedfunc import run, glsl
+    mod = run.build_module("OpenGL.GL.shaders")
+    for name in glsl.SHADERS_HELPERS + ("glCreateShader", "glUseProgram", "GL_VERTEX_SHADER"):
+        assert name in mod.__dict__, name
+    assert mod.compileProgram is glsl.compileProgram

@@ -201,7 +201,7 @@ def test_every_import_form_resolves_to_fixedfunc(tmp_path):
     ("from OpenGL.GL import *\nglTexImage2D(0)\n", "OpenGL.GL.glTexImage2D"),
     ("from OpenGL.GL import glBegin, glTexImage2D\n", "OpenGL.GL.glTexImage2D"),
     ("import OpenGL.GL as gl\ngl.glBindTexture(0, 0)\n", "OpenGL.GL.glBindTexture"),
-    ("from OpenGL.GL.shaders import compileShader\n", "OpenGL.GL.shaders.compileShader"),
+    ("from OpenGL.GL.shaders import glGetProgramBinary\n", "OpenGL.GL.shaders.glGetProgramBinary"),
     ("from OpenGL.GLUT import *\nglutGameModeString('x')\n", "OpenGL.GLUT.glutGameModeString"),
     ("import OpenGL.GLE\n", "OpenGL.GLE"),
     ("from OpenGL.arrays import vbo\n", "OpenGL.arrays.vbo"),
