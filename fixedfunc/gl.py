@@ -1484,9 +1484,11 @@ def _check_glsl_functions():
     from . import queries
     g = globals()
     for name in _glsl.__all__:
-        if name.startswith("GL_"):
-            continue  # (the ARB_shader_objects enums)
         g[name] = _checked(getattr(_glsl, name), False, _GLSL_SIGNATURES.get(name, ""))
+    _glsl.ARB.update({name: _checked(getattr(_glsl, name), False,
+                                     _GLSL_SIGNATURES.get(name[:-3], ""))
+                      for name in _glsl.ARB_FUNCTIONS})
+    _glsl.ARB.update(_glsl.ARB_CONSTANTS)
     _glsl.shaders.__dict__.update(_glsl.shaders_namespace())
     _glsl.shaders.__all__ = sorted(n for n in vars(_glsl.shaders) if not n.startswith("_"))
     queries.register({"GL_CURRENT_PROGRAM": ("i", lambda s: (
@@ -1494,4 +1496,13 @@ def _check_glsl_functions():
 
 
 _check_glsl_functions()
-shaders = _glsl.shaders
+
+
+def __getattr__(name):
+    """``from fixedfunc.gl import shaders``: PyOpenGL's OpenGL.GL.shaders
+    (a module attribute, not part of the star import)."""
+    if name == "shaders":
+        return _glsl.shaders
+    if name in _glsl.ARB:  # ARB_shader_objects (OpenGL.GL.ARB.shader_objects' names)
+        return _glsl.ARB[name]
+    raise AttributeError(f"module 'fixedfunc.gl' has no attribute {name!r}")

@@ -1727,8 +1727,14 @@ def shaders_namespace():
     return ns
 
 
+# The ARB names live in OpenGL.GL.ARB.shader_objects, not in OpenGL.GL: they
+# are fixedfunc.gl attributes outside its star import (gl.py's __getattr__),
+# and what fixedfunc run's OpenGL.GL.ARB modules hold (run.py).
+ARB_FUNCTIONS = sorted(n for n in list(globals()) if n.startswith("gl") and n.endswith("ARB"))
+ARB = {}  # name -> the checked function or the enum (filled by gl.py)
+
 __all__ = sorted(n for n in list(globals()) if n.startswith("gl") and callable(globals()[n])
-                 and n not in ("glsl_state",)) + sorted(ARB_CONSTANTS)
+                 and n not in ("glsl_state",) and not n.endswith("ARB"))
 
 from . import capabilities as _capabilities  # noqa: E402
 

@@ -212,6 +212,9 @@ def build_module(name):
     if parts == ["GL", "shaders"]:  # PyOpenGL's helpers too (compileShader...)
         from . import glsl
         mod.__dict__.update({n: getattr(glsl, n) for n in glsl.SHADERS_HELPERS})
+    if parts[-2:-1] == ["ARB"]:  # OpenGL.GL.ARB.shader_objects and friends: the ARB names
+        from . import glsl
+        mod.__dict__.update(glsl.ARB)
     mod.__all__ = sorted(n for n in mod.__dict__ if not n.startswith("_"))
     mod.__path__ = []
     return mod

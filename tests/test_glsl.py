@@ -740,3 +740,11 @@ def test_run_maps_opengl_gl_shaders():
     for name in glsl.SHADERS_HELPERS + ("glCreateShader", "glUseProgram", "GL_VERTEX_SHADER"):
         assert name in mod.__dict__, name
     assert mod.compileProgram is glsl.compileProgram
+
+
+def test_run_maps_arb_shader_objects():
+    from fixedfunc import run
+    from fixedfunc import gl
+    mod = run.build_module("OpenGL.GL.ARB.shader_objects")
+    assert mod.glCreateShaderObjectARB is gl.glCreateShaderObjectARB
+    assert mod.GL_OBJECT_COMPILE_STATUS_ARB == 0x8B81
