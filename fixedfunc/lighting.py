@@ -187,11 +187,9 @@ class LightingState:
             lt.specular = tuple(_f32(c) for c in params)
         elif pname == GL_POSITION:
             # Stored in eye space, with the modelview of the moment (2.14.1).
-            lt.position = tuple(_f32(v) for v in transform_point(self.state.modelview.top,
-                                                                 *params))
+            lt.position = transform_point(self.state.modelview.top, *params)
         elif pname == GL_SPOT_DIRECTION:
-            lt.spot_direction = tuple(_f32(v) for v in transform_direction(
-                self.state.modelview.top, *params))
+            lt.spot_direction = transform_direction(self.state.modelview.top, *params)
         elif pname == GL_SPOT_EXPONENT:
             lt.spot_exponent = _f32(v)
         elif pname == GL_SPOT_CUTOFF:

@@ -212,18 +212,37 @@ def translate_f32(m, x, y, z):
 
 
 def transform_point(m, x, y, z, w):
-    """m @ (x, y, z, w)."""
-    return (m[0] * x + m[4] * y + m[8] * z + m[12] * w,
-            m[1] * x + m[5] * y + m[9] * z + m[13] * w,
-            m[2] * x + m[6] * y + m[10] * z + m[14] * w,
-            m[3] * x + m[7] * y + m[11] * z + m[15] * w)
+    """m @ (x, y, z, w) in GLfloat, as Mesa's TRANSFORM_POINT (m_matrix.h)
+    computes it: each product and each sum, left to right, rounded."""
+    x, y, z, w = f32(x), f32(y), f32(z), f32(w)
+    return tuple(f32(f32(f32(f32(m[i] * x) + f32(m[4 + i] * y)) + f32(m[8 + i] * z))
+                     + f32(m[12 + i] * w)) for i in range(4))
 
 
 def transform_direction(m, x, y, z):
-    """The upper 3x3 of m @ (x, y, z)."""
-    return (m[0] * x + m[4] * y + m[8] * z,
-            m[1] * x + m[5] * y + m[9] * z,
-            m[2] * x + m[6] * y + m[10] * z)
+    """The upper 3x3 of m @ (x, y, z) in GLfloat (Mesa's TRANSFORM_DIRECTION)."""
+    x, y, z = f32(x), f32(y), f32(z)
+    return tuple(f32(f32(f32(x * m[i]) + f32(y * m[4 + i])) + f32(z * m[8 + i]))
+                 for i in range(3))
+
+
+def normalize3fv(v):
+    """Mesa's NORMALIZE_3FV (macros.h) in GLfloat: len = v.v, then each
+    component times 1.0f / sqrtf(len); unchanged when len is 0.  (A float
+    square root or quotient computed in double and rounded once is the
+    float one.)"""
+    x, y, z = f32(v[0]), f32(v[1]), f32(v[2])
+    length = f32(f32(f32(x * x) + f32(y * y)) + f32(z * z))
+    if not length:
+        return (x, y, z)
+    inv = f32(1.0 / f32(math.sqrt(length)))
+    return (f32(x * inv), f32(y * inv), f32(z * inv))
+
+
+def cos_cutoff(cutoff):
+    """Mesa's _CosCutoff: cosf((float)(cutoff * M_PI / 180.0)), 0 below 0."""
+    c = _cosf(f32(float(cutoff) * math.pi / 180.0))
+    return 0.0 if c < 0 else c
 
 
 # -- the matrices of glRotate, glFrustum and glOrtho ------------------------------------

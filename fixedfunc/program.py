@@ -39,8 +39,13 @@ ProgramKey = namedtuple("ProgramKey",
 # from the current color / from per-vertex glMaterial calls.  normals: 0 as
 # given, 1 GL_RESCALE_NORMAL, 2 GL_NORMALIZE.  shininess_zero: no specular
 # exponent anywhere, so no half vector (Mesa's material_shininess_is_zero).
+# object_space: the lights allow Mesa's lighting in object space (only
+# directional lights, no spot, no local viewer, no separate specular: Mesa's
+# _NeedEyeCoords is then false wherever the modelview is length-preserving,
+# which each matrix slot says for itself, see uniforms._normal_uniform).
 LightingKey = namedtuple("LightingKey", "lights local_viewer two_side separate_specular "
-                                        "color_material vertex_material normals shininess_zero")
+                                        "color_material vertex_material normals shininess_zero "
+                                        "object_space", defaults=(0,))
 
 MAX_MATRIX_SLOTS = 128
 MATERIAL_PROPERTIES = ("EMISSION", "AMBIENT", "DIFFUSE", "SPECULAR", "SHININESS")
@@ -138,6 +143,8 @@ def defines(key):
             lines.append("#define FF_SEPARATE_SPECULAR 1")
         if lt.shininess_zero:
             lines.append("#define FF_SHININESS_ZERO 1")
+        if lt.object_space:
+            lines.append("#define FF_OBJECT_SPACE 1")
         if lt.vertex_material:
             lines.append("#define FF_VERTEX_MATERIAL 1")
         lines.append(f"#define FF_NORMALS {lt.normals}")

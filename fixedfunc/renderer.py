@@ -230,8 +230,13 @@ class Renderer:
             lights, local_viewer, two_side, separate, cm, normals = \
                 s.lighting.key_fields(cls == TRIANGLE_CLASS)
             vm = vertex_material & ~cm
+            # Mesa lights in object space where it needs no eye coordinates
+            # (light.c _mesa_update_lighting / _mesa_update_tnl_spaces).
+            object_space = not (local_viewer or separate or s.shade_model_phong
+                                or any(not d or sp for _, d, sp, _ in lights))
             lighting = LightingKey(lights, local_viewer, two_side, separate, cm, vm, normals,
-                                   int(s.lighting.shininess_is_zero(two_side, vm)))
+                                   int(s.lighting.shininess_is_zero(two_side, vm)),
+                                   int(object_space))
         return make_key(s.shade_model_flat, unfilled, cls == POINT_CLASS, lighting, palette,
                         self._color_current, s.shade_model_phong)
 

@@ -5,7 +5,6 @@ the lighting values once per change of the lighting state (its serial).
 Where Mesa precomputes a value on the CPU (normalized light directions, the
 infinite half vector, cos(cutoff)), so does this module, the same way.
 """
-import math
 import struct
 
 import numpy as np
@@ -21,12 +20,15 @@ def _normal_uniform(mv):
     """u_normal for an analysed modelview: column-major, GLSL's mat3(u_normal)
     must be inv^T, so its columns are the rows of Mesa's inverse (the
     identity when Mesa found the matrix singular); [3][3] holds
-    GL_RESCALE_NORMAL's factor (Mesa's _ModelViewInvScaleEyespace)."""
+    GL_RESCALE_NORMAL's factor (Mesa's _ModelViewInvScaleEyespace), and
+    [3][0] 1.0 where the modelview is length-preserving: there Mesa lights in
+    object space when the lights allow it (program.LightingKey)."""
     inv = mv.inv
+    object_space = 0.0 if mv.flags & matrix._NOT_LENGTH_PRESERVING else 1.0
     return (inv[0], inv[4], inv[8], 0.0,
             inv[1], inv[5], inv[9], 0.0,
             inv[2], inv[6], inv[10], 0.0,
-            0.0, 0.0, 0.0, matrix.normal_scale(mv.flags, inv))
+            object_space, 0.0, 0.0, matrix.normal_scale(mv.flags, inv))
 
 
 def single_slot_matrices(modelview, projection, lighting):
@@ -93,39 +95,44 @@ def _products(ps, mvs, max_slots):
     return out.reshape(max_slots, 16)
 
 
-def _normalized(v):
-    n = math.sqrt(sum(c * c for c in v))
-    return tuple(c / n for c in v) if n else tuple(v)
-
-
 def light_values(lt):
-    """The light and light-model uniforms of a LightingState, as bytes by name."""
+    """The light and light-model uniforms of a LightingState, as bytes by name.
+
+    What Mesa's state tracker computes on the CPU (prog_statevars.c,
+    light.c compute_light_positions) is computed the same way, in GLfloat:
+    the normalized direction towards a directional light and its infinite
+    half vector (NORMALIZE_3FV), a point light's position times 1.0f / w,
+    the spot direction normalized twice over and cosf of the cutoff.
+    u_light_eye keeps the eye-space position as glLight stored it, for the
+    lighting Mesa does in object space (lighting_pars.glsl).
+    """
     amb = np.zeros((8, 4), np.float32)
     dif = np.zeros((8, 4), np.float32)
     spe = np.zeros((8, 4), np.float32)
     pos = np.zeros((8, 4), np.float32)
+    eye = np.zeros((8, 4), np.float32)
     half = np.zeros((8, 4), np.float32)
     spot = np.zeros((8, 4), np.float32)
     att = np.zeros((8, 4), np.float32)
+    f32, normalize = matrix.f32, matrix.normalize3fv
     for i, light in enumerate(lt.lights):
         amb[i], dif[i], spe[i] = light.ambient, light.diffuse, light.specular
         p = light.position
+        eye[i] = p
         if p[3] == 0.0:
-            # Directional: the unit vector towards the light, and Mesa's
-            # STATE_LIGHT_HALF_VECTOR for an infinite viewer.
-            d = _normalized(p[:3])
+            d = normalize(p[:3])
             pos[i] = d + (0.0,)
-            half[i] = _normalized((d[0], d[1], d[2] + 1.0)) + (1.0,)
+            half[i] = normalize((d[0], d[1], f32(d[2] + 1.0))) + (1.0,)
         else:
-            # A point light at (x, y, z) / w (Mesa divides when it makes
-            # STATE_LIGHT_POSITION).
-            pos[i] = (p[0] / p[3], p[1] / p[3], p[2] / p[3], 1.0)
-        spot[i, :3] = _normalized(light.spot_direction)
-        spot[i, 3] = math.cos(math.radians(light.spot_cutoff))
+            w_inv = f32(1.0 / p[3])
+            pos[i] = (f32(p[0] * w_inv), f32(p[1] * w_inv), f32(p[2] * w_inv), 1.0)
+        spot[i, :3] = normalize(normalize(light.spot_direction))
+        spot[i, 3] = matrix.cos_cutoff(light.spot_cutoff)
         att[i] = light.attenuation + (light.spot_exponent,)
     return {
         "u_light_ambient": amb.tobytes(), "u_light_diffuse": dif.tobytes(),
         "u_light_specular": spe.tobytes(), "u_light_position": pos.tobytes(),
+        "u_light_eye": eye.tobytes(),
         "u_light_half": half.tobytes(), "u_light_spot": spot.tobytes(),
         "u_light_attenuation": att.tobytes(),
         "u_scene_ambient": np.array(lt.model_ambient, np.float32).tobytes(),

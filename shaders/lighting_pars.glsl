@@ -26,6 +26,44 @@ uniform vec4 u_light_half[8];             // directional lights: normalize(VP + 
 uniform vec4 u_light_spot[8];             // unit eye-space spot direction, cos(cutoff)
 uniform vec4 u_light_attenuation[8];      // constant, linear, quadratic, spot exponent
 
+#ifdef FF_OBJECT_SPACE
+// Mesa's lighting in object space (ffvertex_prog.c without need_eye_coords,
+// light.c compute_light_positions): with directional lights only, no spot,
+// no local viewer and no separate specular, and a length-preserving
+// modelview, Mesa leaves the normal untransformed and brings the lights to
+// object space instead, on the CPU, in GLfloat: the direction is the
+// inverse modelview times the eye-space position (TRANSFORM_POINT),
+// normalized (NORMALIZE_3FV), the half vector normalize(that + the eye's
+// z axis in object space).  The same products and sums, in C's order,
+// here: they round alike (no fused multiply-adds on llvmpipe).
+uniform vec4 u_light_eye[8];              // eye-space positions as glLight stored them
+bool ff_object_space;                     // this vertex's slot lights in object space
+mat3 ff_object_inverse;                   // the upper 3x3 of the inverse modelview
+vec3 ff_object_eye_z;                     // TRANSFORM_NORMAL((0, 0, 1), modelview)
+
+vec3 ff_normalize3fv(vec3 v) {
+    float len = v.x * v.x + v.y * v.y + v.z * v.z;
+    if (len != 0.0)
+        v *= 1.0 / sqrt(len);
+    return v;
+}
+
+vec3 ff_light_direction(int i) {
+    if (!ff_object_space)
+        return u_light_position[i].xyz;
+    return ff_normalize3fv(ff_object_inverse * u_light_eye[i].xyz);
+}
+
+vec3 ff_light_half(int i) {
+    if (!ff_object_space)
+        return u_light_half[i].xyz;
+    return ff_normalize3fv(ff_light_direction(i) + ff_object_eye_z);
+}
+#else
+#define ff_light_direction(i) u_light_position[i].xyz
+#define ff_light_half(i) u_light_half[i].xyz
+#endif
+
 vec4 ff_front_primary;
 vec4 ff_front_secondary;
 vec4 ff_back_primary;
@@ -51,10 +89,16 @@ vec3 ff_face(FFMaterial m, int i, float n_dot_l, float n_dot_h, bool has_att, fl
 #else
     lit = ff_lit(n_dot_l, n_dot_h, m.shininess);
 #endif
-    if (has_att)
+    // Summed in Mesa's order, one rounding per operation (llvmpipe fuses
+    // no multiply-add): the ambient term into the color, then the diffuse
+    // term; the caller adds the specular term the same way.
+    if (has_att) {
         lit *= att;
-    primary.rgb += lit.x * (u_light_ambient[i].rgb * m.ambient.rgb)
-                 + lit.y * (u_light_diffuse[i].rgb * m.diffuse.rgb);
+        primary.rgb = lit.x * (u_light_ambient[i].rgb * m.ambient.rgb) + primary.rgb;
+    } else {
+        primary.rgb = u_light_ambient[i].rgb * m.ambient.rgb + primary.rgb;
+    }
+    primary.rgb = lit.y * (u_light_diffuse[i].rgb * m.diffuse.rgb) + primary.rgb;
     return lit.z * (u_light_specular[i].rgb * m.specular.rgb);
 }
 
@@ -63,7 +107,7 @@ void ff_light(int i, bool directional, bool spot, bool attenuated,
     vec3 VP;
     float dist_rsq = 0.0;
     if (directional) {
-        VP = u_light_position[i].xyz;
+        VP = ff_light_direction(i);
     } else {
         VP = u_light_position[i].xyz - eye;
         dist_rsq = inversesqrt(dot(VP, VP));
@@ -86,7 +130,7 @@ void ff_light(int i, bool directional, bool spot, bool attenuated,
 #ifdef FF_LOCAL_VIEWER
     h = normalize(VP - normalize(eye));
 #else
-    h = directional ? u_light_half[i].xyz : normalize(VP + vec3(0.0, 0.0, 1.0));
+    h = directional ? ff_light_half(i) : normalize(VP + vec3(0.0, 0.0, 1.0));
 #endif
 #endif
     float n_dot_l = dot(n, VP);
