@@ -1046,13 +1046,8 @@ LIGHT_QUERY_PNAMES = ["GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_POSITION",
                       "GL_CONSTANT_ATTENUATION", "GL_LINEAR_ATTENUATION",
                       "GL_QUADRATIC_ATTENUATION"]
 MATERIAL_QUERY_PNAMES = ["GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_EMISSION", "GL_SHININESS"]
-# Values computed in float math, where Mesa works in float32 and fixedfunc in
-# doubles (what the modelview transforms: light positions and spot
-# directions): compared to a tiny relative tolerance.  Everything else,
-# matrices included (the stacks compute in float32 as Mesa does), is stored
-# or formed exactly and must be exact.
-FLOAT_MATH = ("GL_POSITION", "GL_SPOT_DIRECTION")
-RTOL, ATOL = 4e-6, 2e-6
+# Every queried value, light positions and spot directions included (glLight
+# transforms them in GLfloat as Mesa does), must come out exactly.
 
 
 def _snapshot_queries():
@@ -1332,31 +1327,6 @@ _ERROR_NAMES = {0x500: "GL_INVALID_ENUM", 0x501: "GL_INVALID_VALUE", 0x502: "GL_
                 0x503: "GL_STACK_OVERFLOW", 0x504: "GL_STACK_UNDERFLOW", 0x505: "GL_OUT_OF_MEMORY"}
 
 
-def _tolerant(key):
-    return any(s in key for s in FLOAT_MATH)
-
-
-def _same_value(e, a, key):
-    if e == a:
-        return True
-    if not (isinstance(e, tuple) and isinstance(a, tuple) and e[0] == a[0] == "ok"):
-        return False
-    e, a = e[1], a[1]
-    if not (isinstance(e, tuple) and isinstance(a, tuple) and len(e) == len(a) == 4):
-        return False
-    if e[:3] != a[:3]:
-        return False
-    if not _tolerant(key):
-        return False
-    ev, av = np.array(e[3], np.float64), np.array(a[3], np.float64)
-    if ev.dtype.kind != "f" and e[1][1] != "f":
-        if "MATRIX" in key and e[1].endswith("i4"):
-            # Mesa reports matrices as normalized integers from float32.
-            return bool(np.allclose(av, ev, rtol=0, atol=2 ** 31 * 4e-7))
-        return False
-    return bool(np.allclose(av, ev, rtol=RTOL, atol=ATOL))
-
-
 def _signature_args(name, args):
     """The enum arguments of a call, which say what kind of call it is."""
     return tuple(a for a in args if isinstance(a, str))[:2]
@@ -1390,7 +1360,7 @@ def compare(program, mesa, ff, checking="on", pixel_threshold=0):
                 ecode = e[1] if e[0] == "err" else 0
                 acode = a[1] if a[0] == "err" else 0
                 out.append(Divergence(("error", name, ecode, acode), where, e, a))
-            elif e[0] == "ok" and not _same_value(e, a, name + str(args)):
+            elif e[0] == "ok" and e != a:
                 out.append(Divergence(("query", name) + _signature_args(name, args), where, e, a))
         if checking == "off" and gi < len(mesa["group_errors"]):
             ge, ga = mesa["group_errors"][gi], ff["group_errors"][gi]
@@ -1399,7 +1369,7 @@ def compare(program, mesa, ff, checking="on", pixel_threshold=0):
                                       ge, ga))
     for key, e in mesa["state"].items():
         a = ff["state"].get(key)
-        if not _same_value(e, a, key):
+        if e != a:
             out.append(Divergence(("state", key), f"state {key}", e, a))
     pe, pa = mesa["pixels"], ff["pixels"]
     if isinstance(pe, bytes) and isinstance(pa, bytes) and len(pe) == len(pa):

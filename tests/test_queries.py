@@ -32,20 +32,15 @@ def _snapshot(gl, glu=None, pnames=PNAMES):
 
 
 def assert_same_values(expected, actual, exact_ints=True):
-    """Values, dtypes and shapes equal; floats to float32 precision."""
+    """Values, dtypes and shapes equal, to the bit: fixedfunc stores and
+    forms what Mesa does in GLfloat as Mesa does (matrices, light positions
+    and directions), so no query needs a tolerance."""
     assert expected.keys() == actual.keys()
     for key in expected:
         e, a = expected[key], actual[key]
         assert np.shape(e) == np.shape(a), (key, e, a)
         assert np.asarray(e).dtype == np.asarray(a).dtype, (key, np.asarray(e).dtype, np.asarray(a).dtype)
-        if np.asarray(e).dtype.kind == "f":
-            np.testing.assert_allclose(a, e, rtol=2e-6, atol=1e-6, err_msg=str(key))
-        elif "MATRIX" in str(key[0]) and np.asarray(e).dtype == np.int32:
-            # Mesa reports matrices as normalized integers, so its float32
-            # arithmetic shows in the last digits; fixedfunc works in doubles.
-            np.testing.assert_allclose(a, e, rtol=0, atol=2 ** 31 * 4e-7, err_msg=str(key))
-        else:
-            np.testing.assert_array_equal(a, e, err_msg=str(key))
+        np.testing.assert_array_equal(a, e, err_msg=str(key))
 
 
 def _both(fn, backend):
