@@ -774,9 +774,11 @@ class _Gen:
                 g += self.raster_calls()
             elif r < 0.72:
                 g += self.light_calls()
-            elif r < 0.8 and "arrays_in_lists" not in self.avoid and not self.in_list_material:
+            elif r < 0.8 and "arrays_in_lists" not in self.avoid and not self.in_list_material \
+                    and not _format_grew(g):
                 # (not after a glMaterial inside a primitive of this list:
-                # KNOWN["list_material_then_arrays"])
+                # KNOWN["list_material_then_arrays"]; nor once the list's
+                # vertex format grew: KNOWN["list_format_upgrade_then_arrays"])
                 g += self.array_group(in_list=True)
             elif r < 0.88 and self.lists:
                 # no cycles: a list calling itself twice through another
@@ -2013,23 +2015,69 @@ _MIN_VERTICES = {"GL_POINTS": 1, "GL_LINES": 2, "GL_LINE_STRIP": 2, "GL_LINE_LOO
                  "GL_QUADS": 4, "GL_QUAD_STRIP": 4, "GL_POLYGON": 3}
 
 
-def _pred_list_short_primitive_then_arrays(program):
-    """A list primitive with too few vertices to draw anything, followed in the
-    list by an array draw: after the list Mesa takes the next glBegin for one
-    already open (a glLight between it and its glEnd then changes the light;
-    fuzz seed 50293)."""
-    for _, inner, _ in _list_blocks(program):
-        short, mode, vertices = False, None, 0
-        for n, a in inner:
-            if n == "glBegin" and mode is None:
-                mode, vertices = a[0], 0
-            elif n == "glEnd" and mode is not None:
-                short = short or vertices < _MIN_VERTICES.get(mode, 1)
-                mode = None
-            elif mode is not None and (n.startswith("glVertex") or n == "glArrayElement"):
-                vertices += 1
-            elif short and _valid_draw(n, a):
-                return True
+def _format_grew(list_calls):
+    """Whether the list compiled so far (``list_calls``, from its glNewList)
+    may have grown its vertex format after a vertex, taking every
+    glArrayElement for one with every array enabled (the generator's
+    conservative test for KNOWN["list_format_upgrade_then_arrays"])."""
+    enable = [("glEnableClientState", (cap,)) for cap in (
+        "GL_VERTEX_ARRAY", "GL_COLOR_ARRAY", "GL_NORMAL_ARRAY", "GL_TEXTURE_COORD_ARRAY",
+        "GL_EDGE_FLAG_ARRAY")]
+    calls = [c for c in list_calls[1:] if c[0] != "glDisableClientState"]
+    probe = enable + [("glNewList", (1, "GL_COMPILE"))] + calls + [
+        ("glDrawArrays", ("GL_POINTS", 0, 1)), ("glEndList", ())]
+    return _pred_list_format_upgrade_then_arrays([probe])
+
+
+def _pred_list_format_upgrade_then_arrays(program):
+    """A list whose vertex format grows after it holds a vertex (a new
+    attribute, a larger color, texture coordinate or vertex size), followed
+    in the list by an array draw: after the list Mesa is left inside a
+    glBegin/glEnd, so it refuses the next glBegin (fuzz seed 50054) and takes
+    what follows for commands inside one (a glLight there changes the light;
+    fuzz seed 50293).  glArrayElement counts with the arrays enabled when the
+    list is compiled (client state is not compiled)."""
+    calls = _flat(program)
+    blocks = {end - len(inner): end for _, inner, end in _list_blocks(program)}
+    client = {"GL_VERTEX_ARRAY": False, "GL_COLOR_ARRAY": False, "GL_NORMAL_ARRAY": False,
+              "GL_TEXTURE_COORD_ARRAY": False, "GL_EDGE_FLAG_ARRAY": False}
+    sizes = {"GL_VERTEX_ARRAY": 4, "GL_COLOR_ARRAY": 4, "GL_TEXTURE_COORD_ARRAY": 4}
+    pointers = {"glVertexPointer": "GL_VERTEX_ARRAY", "glColorPointer": "GL_COLOR_ARRAY",
+                "glTexCoordPointer": "GL_TEXTURE_COORD_ARRAY"}
+    kinds = {"GL_VERTEX_ARRAY": "vertex", "GL_COLOR_ARRAY": "color", "GL_NORMAL_ARRAY": "normal",
+             "GL_TEXTURE_COORD_ARRAY": "texcoord", "GL_EDGE_FLAG_ARRAY": "edge"}
+    end, fmt, has_vertex, grown = None, {}, False, False
+
+    def use(kind, size):
+        nonlocal grown
+        if has_vertex and size > fmt.get(kind, 0):
+            grown = True
+        fmt[kind] = max(size, fmt.get(kind, 0))
+
+    for i, (n, a) in enumerate(calls):
+        if i in blocks and end is None:
+            end, fmt, has_vertex, grown = blocks[i], {}, False, False
+        if n in ("glEnableClientState", "glDisableClientState") and a[0] in client:
+            client[a[0]] = n == "glEnableClientState"
+        elif n in pointers and isinstance(a[0], int) and 1 <= a[0] <= 4:
+            sizes[pointers[n]] = a[0]
+        if end is None:
+            continue
+        if i >= end:
+            end = None
+            continue
+        vbo = _vbo_sizes(n, a) if not n.endswith("Pointer") else None
+        if vbo:
+            for kind, size in vbo.items():
+                use("vertex" if kind == "position" else kind, size)
+            has_vertex = has_vertex or "position" in vbo
+        elif n == "glArrayElement":
+            for cap, on in client.items():
+                if on:
+                    use(kinds[cap], sizes.get(cap, 1))
+            has_vertex = has_vertex or client["GL_VERTEX_ARRAY"]
+        elif grown and _valid_draw(n, a):
+            return True
     return False
 
 
@@ -2245,10 +2293,11 @@ KNOWN = {k.name: k for k in [
           "then a state command, then a primitive that does not set it: Mesa draws that one "
           "with the value last set outside a primitive (in the list or before it)",
           _pred_list_reverted_attribute),
-    Known("list_short_primitive_then_arrays", "a list primitive with too few vertices to draw "
-          "anything, then an array draw in the same list: after the list Mesa loses track of "
-          "the next glBegin (commands between it and its glEnd are not refused)",
-          _pred_list_short_primitive_then_arrays),
+    Known("list_format_upgrade_then_arrays", "a list whose vertex format grows once it holds a "
+          "vertex (a new attribute, a larger color or vertex size), then an array draw in the "
+          "same list: after the list Mesa is left inside a glBegin/glEnd (it refuses the next "
+          "glBegin, and commands up to the next glEnd are not refused)",
+          _pred_list_format_upgrade_then_arrays),
     # llvmpipe's, not GL's: fixedfunc draws what the spec says.
     Known("llvmpipe_nine_vertex_triangles", "a non-indexed GL_TRIANGLES draw of exactly three "
           "triangles (glDrawArrays, or glBegin/glEnd pairs Mesa merges) whose last triangle has "

@@ -447,3 +447,52 @@ def test_raster_position_is_lit_at_its_eye_space_position(backend):
     modelview that moves it; the reference issues the eye-space position
     under an identity modelview."""
     _matches_reference(backend, "lit-raster-position", _lit_raster(False), _lit_raster(True))
+
+
+@pytest.mark.parametrize("growth", ["new color", "new texture coordinate", "larger vertex",
+                                    "short primitive, new color"])
+def test_list_format_growth_then_array_draw_closes_its_primitives(backend, growth):
+    """A list whose vertex format grows after it holds a vertex, then draws
+    arrays: after glCallList Mesa is still inside a glBegin/glEnd, so it
+    refuses the next glBegin (fuzz seed 50054).  The list's primitives all
+    ended; fixedfunc's next glBegin/glEnd is fine, as Mesa's is for the
+    same list whose format does not grow."""
+    def scene(grows):
+        def run(gl, glu):
+            verts = np.array([[0.1 * i, 0.05 * i, 0.0] for i in range(10)], np.float32)
+            gl.glVertexPointer(3, gl.GL_FLOAT, 0, verts)
+            gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+            gl.glNewList(6, gl.GL_COMPILE)
+            gl.glBegin(gl.GL_POINTS)
+            gl.glNormal3f(0.8, -0.3, -0.6)
+            gl.glVertex2f(0.5, 0.0)
+            gl.glEnd()
+            gl.glBegin(gl.GL_TRIANGLES)
+            if grows and "color" in growth:
+                gl.glColor4f(0.1, 0.2, 0.3, 1.0)
+            if grows and "texture" in growth:
+                gl.glTexCoord2f(0.1, 0.2)
+            if "short" in growth:
+                gl.glVertex2f(0.5, 0.5)
+            elif grows and "larger" in growth:
+                for v in ((0, 0, 0), (-0.5, 0, 0), (0, -0.5, 0)):
+                    gl.glVertex3f(*v)
+            else:
+                for v in ((0, 0), (-0.5, 0), (0, -0.5)):
+                    gl.glVertex2f(*v)
+            gl.glEnd()
+            gl.glDrawArrays(gl.GL_LINE_STRIP, 2, 2)
+            gl.glEndList()
+            gl.glCallList(6)
+            out = [int(gl.glGetError())]
+            try:
+                gl.glBegin(gl.GL_LINE_LOOP)
+                gl.glEnd()
+                out.append(0)
+            except Exception as exc:  # PyOpenGL reports glBegin's error at glEnd
+                out.append(int(exc.err))
+            return out
+        return run
+    assert testing.run_mesa(scene(True)) == [0, 0x0502]  # the bug
+    assert testing.run_mesa(scene(False)) == [0, 0]      # no growth, no bug
+    assert testing.run_fixedfunc(scene(True), backend) == [0, 0]

@@ -259,7 +259,7 @@ KNOWN_EXAMPLES = {
          ("glVertex3d", (-0.4, -0.39, -0.27)), ("glEnd", ()), ("glScaled", (0.631, 0.631, 0.631)),
          ("glBegin", ("GL_LINES",)), ("glVertex4f", (-0.518, 0.122, 0.09, 0.615)),
          ("glVertex4f", (0.735, -0.598, 0.62, 1.057)), ("glEnd", ())]) + [("glNormal3f", (0, 0, 1))]],
-    "list_short_primitive_then_arrays": [_LIST(
+    "list_format_upgrade_then_arrays": [_LIST(
         [("glBegin", ("GL_TRIANGLES",)), ("glNormal3b", (-74, -32, -75)), ("glVertex2f", (1.0, 1.0)),
          ("glEnd", ()), ("glVertexPointer", (4, "GL_INT", 20, ("np", "i4", [7, 5], _INT_VERTICES))),
          ("glEnableClientState", ("GL_VERTEX_ARRAY",)), ("glBegin", ("GL_TRIANGLE_FAN",)),
@@ -338,7 +338,7 @@ _LIST_TWINS = {
     "list_material_then_arrays": lambda p: [p[0][:-2] + [p[0][-1]]],
     "list_color_material": lambda p: [[c for c in p[0] if c != ("glColor3f", (0.0, 0.0, 1.0))]],
     "list_reverted_attribute": lambda p: [[c for c in p[0] if c[0] != "glScaled"]],
-    "list_short_primitive_then_arrays": lambda p: [[c for c in p[0] if c[0] != "glDrawElements"]],
+    "list_format_upgrade_then_arrays": lambda p: [[c for c in p[0] if c[0] != "glDrawElements"]],
     "list_material_values": lambda p: [p[0][:3] + [p[0][4], p[0][3]] + p[0][5:]],  # material first
 }
 
