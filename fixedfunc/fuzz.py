@@ -308,6 +308,8 @@ class _Gen:
         """glBegin .. glEnd with per-vertex attributes and materials."""
         mode = self.mode()
         n = self.count(mode)
+        if in_list and mode in _POLYGON_MODES:
+            n = max(n, _MIN_VERTICES[mode])  # KNOWN["list_short_polygon_unfilled"]
         pts = self.positions(mode, n)
         # Which attribute each vertex sets: none, only before the first
         # vertex, or at every vertex.  Inside a list, a new attribute first
@@ -713,6 +715,10 @@ class _Gen:
                 count = max(_UNITS[mode], count - count % _UNITS[mode])
                 if first + count > n:
                     first = 0
+            if in_list and mode in _POLYGON_MODES and count < _MIN_VERTICES[mode]:
+                first, count = 0, n  # KNOWN["list_short_polygon_unfilled"]
+                if n < _MIN_VERTICES[mode]:
+                    mode = "GL_LINE_STRIP"
             return [("glDrawArrays", (mode, first, count))]
         if r < 0.8:
             if mode in ("GL_QUADS", "GL_POLYGON", "GL_QUAD_STRIP"):
@@ -722,6 +728,8 @@ class _Gen:
                 if in_list and mode in _UNITS:  # KNOWN["list_merges_incomplete"]
                     unit = _UNITS[mode]
                     idx = (idx * unit)[:max(unit, len(idx) - len(idx) % unit)]
+                if in_list and mode in _POLYGON_MODES:  # KNOWN["list_short_polygon_unfilled"]
+                    idx = (idx * 4)[:max(len(idx), _MIN_VERTICES[mode])]
             itype = self.pick(("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_INT"))
             return [("glDrawElements", (mode, len(idx), itype, ("np", GL_TYPES[itype], [len(idx)], idx)))]
         out = [("glBegin", (mode,))]
@@ -738,6 +746,8 @@ class _Gen:
             order = order[:6] if len(order) < 12 else order[:12]  # (as in count())
         if in_list and mode in _UNITS:  # KNOWN["list_merges_incomplete"]
             order = order[:max(_UNITS[mode], len(order) - len(order) % _UNITS[mode])]
+        if in_list and mode in _POLYGON_MODES:  # KNOWN["list_short_polygon_unfilled"]
+            order = (order * 4)[:max(len(order), _MIN_VERTICES[mode])]
         for i in order:
             out.append(("glArrayElement", (i,)))
         out.append(("glEnd", ()))
@@ -2010,9 +2020,38 @@ def _pred_list_material_then_arrays(program):
     return False
 
 
+_POLYGON_MODES = ("GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS",
+                  "GL_QUAD_STRIP", "GL_POLYGON")
 _MIN_VERTICES = {"GL_POINTS": 1, "GL_LINES": 2, "GL_LINE_STRIP": 2, "GL_LINE_LOOP": 2,
                  "GL_TRIANGLES": 3, "GL_TRIANGLE_STRIP": 3, "GL_TRIANGLE_FAN": 3,
                  "GL_QUADS": 4, "GL_QUAD_STRIP": 4, "GL_POLYGON": 3}
+
+
+def _pred_list_short_polygon_unfilled(program):
+    """A list primitive of a polygon mode with too few vertices for one
+    polygon (glBegin/glEnd or an array draw), with glPolygonMode(GL_POINT or
+    GL_LINE) somewhere: Mesa's list draws its vertices as points, or its
+    edges as lines (fuzz seed 70165); nothing is drawn (GL 2.1 section 2.6.1)."""
+    calls = _flat(program)
+    if not any(n == "glPolygonMode" and len(a) > 1 and a[1] in ("GL_POINT", "GL_LINE")
+               for n, a in calls):
+        return False
+    for _, inner, _ in _list_blocks(program):
+        mode, vertices = None, 0
+        for n, a in inner:
+            if n == "glBegin" and mode is None:
+                mode, vertices = a[0], 0
+            elif n == "glEnd" and mode is not None:
+                if mode in _POLYGON_MODES and 0 < vertices < _MIN_VERTICES[mode]:
+                    return True
+                mode = None
+            elif mode is not None and (n.startswith("glVertex") or n == "glArrayElement"):
+                vertices += 1
+            elif mode is None and n in ("glDrawArrays", "glDrawElements") and a[0] in _POLYGON_MODES:
+                count = a[2] if n == "glDrawArrays" else a[1]
+                if isinstance(count, int) and 0 < count < _MIN_VERTICES[a[0]]:
+                    return True
+    return False
 
 
 def _format_grew(list_calls):
@@ -2293,6 +2332,10 @@ KNOWN = {k.name: k for k in [
           "then a state command, then a primitive that does not set it: Mesa draws that one "
           "with the value last set outside a primitive (in the list or before it)",
           _pred_list_reverted_attribute),
+    Known("list_short_polygon_unfilled", "a list primitive of a polygon mode with too few "
+          "vertices for a polygon, drawn with glPolygonMode(GL_POINT) or (GL_LINE): Mesa draws "
+          "its vertices as points or its edges as lines; nothing is drawn (GL 2.1 section 2.6.1)",
+          _pred_list_short_polygon_unfilled),
     Known("list_format_upgrade_then_arrays", "a list whose vertex format grows once it holds a "
           "vertex (a new attribute, a larger color or vertex size), then an array draw in the "
           "same list: after the list Mesa is left inside a glBegin/glEnd (it refuses the next "

@@ -259,6 +259,9 @@ KNOWN_EXAMPLES = {
          ("glVertex3d", (-0.4, -0.39, -0.27)), ("glEnd", ()), ("glScaled", (0.631, 0.631, 0.631)),
          ("glBegin", ("GL_LINES",)), ("glVertex4f", (-0.518, 0.122, 0.09, 0.615)),
          ("glVertex4f", (0.735, -0.598, 0.62, 1.057)), ("glEnd", ())]) + [("glNormal3f", (0, 0, 1))]],
+    "list_short_polygon_unfilled": [[("glPolygonMode", ("GL_FRONT_AND_BACK", "GL_POINT"))] + _LIST(
+        [("glBegin", ("GL_TRIANGLE_FAN",)), ("glVertex2f", (0.5, 0.5)), ("glVertex2f", (-0.5, 0.2)),
+         ("glEnd", ())])],
     "list_format_upgrade_then_arrays": [_LIST(
         [("glBegin", ("GL_TRIANGLES",)), ("glNormal3b", (-74, -32, -75)), ("glVertex2f", (1.0, 1.0)),
          ("glEnd", ()), ("glVertexPointer", (4, "GL_INT", 20, ("np", "i4", [7, 5], _INT_VERTICES))),
@@ -339,6 +342,8 @@ _LIST_TWINS = {
     "list_color_material": lambda p: [[c for c in p[0] if c != ("glColor3f", (0.0, 0.0, 1.0))]],
     "list_reverted_attribute": lambda p: [[c for c in p[0] if c[0] != "glScaled"]],
     "list_format_upgrade_then_arrays": lambda p: [[c for c in p[0] if c[0] != "glDrawElements"]],
+    # the same short fan drawn outside a list
+    "list_short_polygon_unfilled": lambda p: [p[0][:1] + p[0][2:-2]],
     "list_material_values": lambda p: [p[0][:3] + [p[0][4], p[0][3]] + p[0][5:]],  # material first
 }
 
