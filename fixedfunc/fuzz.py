@@ -332,10 +332,11 @@ class _Gen:
         # In a list, a vertex size that grows within a primitive is
         # KNOWN["list_vertex_size_upgrade"]: one vertex form per primitive there.
         form = self.vertex_call(0.0, 0.0, 0.0)[0] if in_list else None
-        if mode in ("GL_LINE_LOOP", "GL_POLYGON") and not in_list:
-            # nor in a line loop or an immediate polygon, whose vertex format
-            # must not grow after the first vertex: KNOWN["line_loop_vertex_upgrade"],
-            # KNOWN["unfilled_polygon_upgrade"]
+        if mode in ("GL_LINE_LOOP", "GL_POLYGON", "GL_QUADS", "GL_QUAD_STRIP") and not in_list:
+            # nor in a line loop, an immediate polygon or quads, whose vertex
+            # format must not grow after the first vertex:
+            # KNOWN["line_loop_vertex_upgrade"], KNOWN["unfilled_polygon_upgrade"],
+            # KNOWN["quads_wrapped_twice"]
             form = self.vertex_call(0.0, 0.0, 0.0)[0]
             pat = {a: ("first" if p == "some" else p) for a, p in pat.items()}
             if pat["material"] != "none":
@@ -1900,6 +1901,25 @@ def _pred_unfilled_polygon_upgrade(program):
     return False
 
 
+def _pred_quads_wrapped_twice(program):
+    """An immediate-mode GL_QUADS or GL_QUAD_STRIP whose vertex format grows
+    twice after its first vertex, or whose vertex size grows (fuzz seed
+    30784): each growth makes vbo_exec draw what it holds, so Mesa's quads
+    come in several draws, and whether a quad takes llvmpipe's clipping
+    path (which splits it along the other diagonal) depends on which draw
+    holds it.  fixedfunc models the draws a new attribute makes, not those
+    of a size that grows (it does not record vertex sizes)."""
+    for mode in ("GL_QUADS", "GL_QUAD_STRIP"):
+        for prim in _primitives(_immediate_calls(program), mode):
+            sizes = [int(n[8]) for n, _ in prim if n.startswith("glVertex") and n[8:9] in "234"
+                     and n[8:9]]
+            if any(b > a for a, b in zip(sizes, sizes[1:])):
+                return True
+            if sum(g for g, _ in _growths(prim)[1:]) >= 2:
+                return True
+    return False
+
+
 def _nine_vertex_triangle_draws(program):
     """Vertex counts of the non-indexed GL_TRIANGLES draws Mesa makes: each
     glDrawArrays, and each run of glBegin(GL_TRIANGLES) pairs that its vbo
@@ -2161,10 +2181,17 @@ def _pred_list_color_material(program):
     enables GL_COLOR_MATERIAL: the colors never reach the tracked material in
     Mesa (the current values set inside compiled primitives are lost, and the
     material tracks them lazily)."""
-    if not any(n == "glEnable" and a[0] == "GL_COLOR_MATERIAL" for n, a in _flat(program)):
+    calls = _flat(program)
+    enabled = [i for i, (n, a) in enumerate(calls) if n == "glEnable" and a[0] == "GL_COLOR_MATERIAL"]
+    if not enabled:
         return False
+    # Only lists that run after color material was first enabled: called
+    # then, or compiled and executed then.
+    calls_after = any(n in ("glCallList", "glCallLists") for n, _ in calls[enabled[0]:])
     return any(_sets_inside(inner, lambda n: _is_color(n) or n == "glArrayElement")
-               for _, inner, _ in _list_blocks(program))
+               and (calls_after or (start[1][1] == "GL_COMPILE_AND_EXECUTE"
+                                    and end > enabled[0]))
+               for start, inner, end in _list_blocks(program))
 
 
 def _reverted_attributes(inner, flush_after=False):
@@ -2347,6 +2374,12 @@ KNOWN = {k.name: k for k in [
           "all three vertices on one window row: llvmpipe takes it for a rectangle pattern of "
           "Windows' Aero (lp_setup_analyse_triangles) and draws nothing",
           _pred_llvmpipe_nine_vertex_triangles),
+    # Not modelled yet (fixedfunc's own gap, not a Mesa bug):
+    Known("quads_wrapped_twice", "an immediate-mode GL_QUADS or GL_QUAD_STRIP whose vertex "
+          "format grows twice after its first vertex, or whose vertex size grows, crossing the "
+          "clip volume: Mesa draws its quads in several draws, and a smooth-shaded quad's "
+          "diagonal depends on which draw holds it; fixedfunc models one draw per growth of a "
+          "new attribute only", _pred_quads_wrapped_twice),
     Known("unfilled_polygon_upgrade", "an immediate-mode GL_POLYGON drawn unfilled whose vertex "
           "format grows after its second vertex (a new attribute, a larger color or vertex "
           "size): Mesa splits it in two and outlines the edge between the parts",

@@ -259,6 +259,10 @@ KNOWN_EXAMPLES = {
          ("glVertex3d", (-0.4, -0.39, -0.27)), ("glEnd", ()), ("glScaled", (0.631, 0.631, 0.631)),
          ("glBegin", ("GL_LINES",)), ("glVertex4f", (-0.518, 0.122, 0.09, 0.615)),
          ("glVertex4f", (0.735, -0.598, 0.62, 1.057)), ("glEnd", ())]) + [("glNormal3f", (0, 0, 1))]],
+    "quads_wrapped_twice": [[("glBegin", ("GL_QUADS",)), ("glVertex2f", (-0.117, 0.259)),
+                             ("glVertex2f", (-0.456, 0.0)), ("glVertex2f", (-0.466, -0.433)),
+                             ("glColor3us", (48496, 328, 21692)), ("glVertex2f", (0.152, -0.695)),
+                             ("glVertex3f", (0.096, -0.87, -0.372)), ("glEnd", ())]],
     "list_short_polygon_unfilled": [[("glPolygonMode", ("GL_FRONT_AND_BACK", "GL_POINT"))] + _LIST(
         [("glBegin", ("GL_TRIANGLE_FAN",)), ("glVertex2f", (0.5, 0.5)), ("glVertex2f", (-0.5, 0.2)),
          ("glEnd", ())])],
