@@ -63,9 +63,12 @@ GROUP_FIELDS = {
 
 # Mesa's glPopAttrib(GL_HINT_BIT) sets these hints back and leaves the others
 # (GL_GENERATE_MIPMAP_HINT, GL_FRAGMENT_SHADER_DERIVATIVE_HINT) as they are.
+# GL_PHONG_HINT_WIN (Mesa lacks GL_WIN_phong_shading) is in the hint group,
+# as the extension's state table says.
 _RESTORED_HINTS = frozenset(HINT_TARGETS.index(int(C[n])) for n in (
     "GL_PERSPECTIVE_CORRECTION_HINT", "GL_POINT_SMOOTH_HINT", "GL_LINE_SMOOTH_HINT",
-    "GL_POLYGON_SMOOTH_HINT", "GL_FOG_HINT", "GL_TEXTURE_COMPRESSION_HINT"))
+    "GL_POLYGON_SMOOTH_HINT", "GL_FOG_HINT", "GL_TEXTURE_COMPRESSION_HINT",
+    "GL_PHONG_HINT_WIN"))
 
 
 def _restore_hints(state, saved):

@@ -592,3 +592,22 @@ def test_phong_programs_are_keyed_and_shared(backend):
         phong = [key for key in ctx.renderer.programs.keys() if key.phong]
         assert len(phong) == 1 and phong[0].lighting is not None
     ctx.release()
+
+
+def test_pop_attrib_hint_bit_restores_the_phong_hint(backend):
+    """GL_PHONG_HINT_WIN is in the hint attribute group (the extension's
+    state table); Mesa has no counterpart, so this pins fixedfunc alone,
+    next to a hint Mesa restores the same way."""
+    def scene(gl, glu):
+        gl.glHint(GL_PHONG_HINT_WIN, gl.GL_NICEST)
+        gl.glHint(gl.GL_FOG_HINT, gl.GL_NICEST)
+        gl.glPushAttrib(gl.GL_HINT_BIT)
+        gl.glHint(GL_PHONG_HINT_WIN, gl.GL_FASTEST)
+        gl.glHint(gl.GL_FOG_HINT, gl.GL_FASTEST)
+        changed = (int(gl.glGetIntegerv(GL_PHONG_HINT_WIN)), int(gl.glGetIntegerv(gl.GL_FOG_HINT)))
+        gl.glPopAttrib()
+        return changed, (int(gl.glGetIntegerv(GL_PHONG_HINT_WIN)),
+                         int(gl.glGetIntegerv(gl.GL_FOG_HINT)))
+    changed, restored = testing.run_fixedfunc(scene, backend)
+    assert changed == (0x1101, 0x1101)  # GL_FASTEST
+    assert restored == (0x1102, 0x1102)  # GL_NICEST
