@@ -2140,6 +2140,46 @@ def _pred_list_format_upgrade_then_arrays(program):
     return False
 
 
+def _pred_material_reverted_by_flush(program):
+    """glMaterial outside glBegin/glEnd, then GL_COLOR_MATERIAL tracking that
+    property and a glColor, with no draw since the glMaterial: Mesa's vbo keeps the
+    glMaterial value as a current attribute, and the next FLUSH_CURRENT (a
+    query of GL_CURRENT_COLOR, as the final snapshot makes) copies it back
+    over the property the color set (fuzz seed 110556)."""
+    faces = {"GL_FRONT": (0,), "GL_BACK": (1,), "GL_FRONT_AND_BACK": (0, 1)}
+    props = {"GL_AMBIENT": ("a",), "GL_DIFFUSE": ("d",), "GL_AMBIENT_AND_DIFFUSE": ("a", "d"),
+             "GL_SPECULAR": ("s",), "GL_EMISSION": ("e",)}
+
+    def expand(face, pname):
+        return {(f, p) for f in faces.get(face, ()) for p in props.get(pname, ())}
+
+    outside, tracked = set(), expand("GL_FRONT_AND_BACK", "GL_AMBIENT_AND_DIFFUSE")
+    enabled, colored, inside = False, False, False
+    for n, a in _immediate_calls(program):
+        if n in ("glBegin", "glCallList", "glCallLists", "glArrayElement") or _valid_draw(n, a):
+            outside = set()  # a draw takes the glMaterial values into the current state
+        if n == "glBegin":
+            inside = True
+        elif n == "glEnd":
+            inside = False
+        elif n.startswith("glMaterial") and not inside and len(a) > 1:
+            outside |= expand(a[0], a[1])
+        elif n == "glColorMaterial" and len(a) > 1 and a[0] in faces and a[1] in props:
+            tracked = expand(a[0], a[1])
+        elif n == "glEnable" and a[0] == "GL_COLOR_MATERIAL":
+            enabled = True
+        elif n == "glDisable" and a[0] == "GL_COLOR_MATERIAL":
+            enabled, colored = False, False
+        elif _is_color(n) and enabled and outside & tracked:
+            colored = True
+        elif colored and (n.startswith("glGet") or n.startswith("glPushAttrib")):
+            return True
+        elif colored and (n in ("glBegin", "glCallList", "glCallLists", "glArrayElement")
+                          or _valid_draw(n, a)):
+            colored = False
+    return colored  # (the final snapshot queries GL_CURRENT_COLOR)
+
+
 def _pred_color_material_enable(program):
     """glEnable(GL_COLOR_MATERIAL) (or glColorMaterial while it is on) with no
     glColor after it before a draw or a material query: the spec tracks the
@@ -2349,6 +2389,9 @@ KNOWN = {k.name: k for k in [
     Known("color_material_enable", "glEnable(GL_COLOR_MATERIAL) with no glColor after it: "
           "the tracked properties take the current color at once (GL 2.1 section 2.14.3); Mesa "
           "keeps the old material until the next glColor", _pred_color_material_enable),
+    Known("material_reverted_by_flush", "glMaterial outside glBegin/glEnd, then "
+          "GL_COLOR_MATERIAL and a glColor: a later query of the current color makes Mesa put "
+          "the glMaterial value back over the tracked property", _pred_material_reverted_by_flush),
     Known("list_material_values", "a list primitive that sets a material between glBegin and "
           "glEnd: after the list Mesa's material is the one set before, outside a primitive "
           "(the spec: the last glMaterial)", _pred_list_material_values),

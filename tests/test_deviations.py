@@ -496,3 +496,25 @@ def test_list_format_growth_then_array_draw_closes_its_primitives(backend, growt
     assert testing.run_mesa(scene(True)) == [0, 0x0502]  # the bug
     assert testing.run_mesa(scene(False)) == [0, 0]      # no growth, no bug
     assert testing.run_fixedfunc(scene(True), backend) == [0, 0]
+
+
+@pytest.mark.parametrize("query_first", [False, True])
+def test_color_material_is_not_reverted_by_a_current_color_query(backend, query_first):
+    """glMaterial, then GL_COLOR_MATERIAL and a glColor: the tracked
+    properties are the color (section 2.14.3), whatever is queried first.
+    Mesa puts the glMaterial value back into the ambient once
+    GL_CURRENT_COLOR is queried (its vbo still holds the glMaterial as a
+    current attribute and copies it over; fuzz seed 110556)."""
+    def scene(query):
+        def run(gl, glu):
+            gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_AMBIENT, [0.28, 0.158, 0.146, 0.503])
+            gl.glEnable(gl.GL_COLOR_MATERIAL)
+            gl.glColor4f(0.0, 1.0, 0.0, 1.0)
+            if query:
+                gl.glGetFloatv(gl.GL_CURRENT_COLOR)
+            return [round(float(c), 6) for c in gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT)]
+        return run
+    green = [0.0, 1.0, 0.0, 1.0]
+    assert testing.run_mesa(scene(False)) == green
+    assert testing.run_mesa(scene(True)) == [0.28, 0.158, 0.146, 0.503]  # the bug
+    assert testing.run_fixedfunc(scene(query_first), backend) == green

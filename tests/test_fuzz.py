@@ -263,6 +263,9 @@ KNOWN_EXAMPLES = {
                              ("glVertex2f", (-0.456, 0.0)), ("glVertex2f", (-0.466, -0.433)),
                              ("glColor3us", (48496, 328, 21692)), ("glVertex2f", (0.152, -0.695)),
                              ("glVertex3f", (0.096, -0.87, -0.372)), ("glEnd", ())]],
+    "material_reverted_by_flush": [[
+        ("glMaterialfv", ("GL_FRONT_AND_BACK", "GL_AMBIENT", [0.28, 0.158, 0.146, 0.503])),
+        ("glEnable", ("GL_COLOR_MATERIAL",)), ("glColor4f", (0.0, 1.0, 0.0, 1.0))]],
     "list_short_polygon_unfilled": [[("glPolygonMode", ("GL_FRONT_AND_BACK", "GL_POINT"))] + _LIST(
         [("glBegin", ("GL_TRIANGLE_FAN",)), ("glVertex2f", (0.5, 0.5)), ("glVertex2f", (-0.5, 0.2)),
          ("glEnd", ())])],
