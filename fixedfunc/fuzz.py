@@ -1564,7 +1564,8 @@ def _save_upgrades(inner):
             yield None, None
             fmt, stored = {}, 0
         elif n == "glBegin":
-            inside, vertices = True, 0
+            if not inside:  # (a nested glBegin is an error that changes nothing)
+                inside, vertices = True, 0
         elif n == "glEnd":
             inside = False
         elif not inside:
@@ -1575,6 +1576,53 @@ def _save_upgrades(inner):
             if n.startswith("glVertex"):
                 vertices += 1
                 stored += 1
+
+
+def _pred_list_last_loop_upgrade(program):
+    """In a list, a GL_LINE_LOOP that ends what Mesa's list compiler holds in
+    one vertex store (the list's end, or a state command, follows) and grows
+    the vertex format of the primitives before it there (a new attribute, a
+    larger vertex size; an array draw's arrays): Mesa loses the loop's
+    closing segment (fuzz seeds 110297, 111146)."""
+    client = ("glVertexPointer", "glNormalPointer", "glColorPointer", "glTexCoordPointer",
+              "glEdgeFlagPointer", "glInterleavedArrays", "glEnableClientState",
+              "glDisableClientState", "glPushClientAttrib", "glPopClientAttrib")
+    for _, inner, _ in _list_blocks(program):
+        node, inside, k = [], False, 0  # node: the draws (index) in the current store
+        for k, (n, a) in enumerate(inner + [("glEndList", ())]):
+            if n == "glBegin" and a[0] in MODES and not inside:
+                inside = True
+                node.append(k)
+            elif n == "glEnd":
+                inside = False
+            elif inside or n in client:
+                continue
+            elif _valid_draw(n, a):
+                node.append(k)
+            else:  # a state command, or the list's end: the store is flushed
+                if len(node) >= 2 and _loop_grows(inner, node):
+                    return True
+                node = []
+    return False
+
+
+def _loop_grows(inner, node):
+    """Whether the last draw of ``node`` (indexes into ``inner``) is a
+    GL_LINE_LOOP that grows the format of the draws before it."""
+    n, a = inner[node[-1]]
+    if a[0] != "GL_LINE_LOOP":
+        return False
+    if n != "glBegin":
+        return True  # (an array draw: its arrays' format is not modelled)
+    fmt = {}
+    for m, b in inner[node[0]:node[-1]]:
+        _format_grows(fmt, m, b)
+    for m, b in inner[node[-1] + 1:]:
+        if m == "glEnd":
+            break
+        if _format_grows(fmt, m, b):
+            return True
+    return False
 
 
 def _pred_list_mid_strip(program):
@@ -2389,6 +2437,10 @@ KNOWN = {k.name: k for k in [
     Known("color_material_enable", "glEnable(GL_COLOR_MATERIAL) with no glColor after it: "
           "the tracked properties take the current color at once (GL 2.1 section 2.14.3); Mesa "
           "keeps the old material until the next glColor", _pred_color_material_enable),
+    Known("list_last_loop_upgrade", "a list whose last primitive is a GL_LINE_LOOP that "
+          "grows the vertex format of the list's earlier primitives (a new attribute, a larger "
+          "vertex size, an array draw's arrays): Mesa loses the loop's closing segment",
+          _pred_list_last_loop_upgrade),
     Known("material_reverted_by_flush", "glMaterial outside glBegin/glEnd, then "
           "GL_COLOR_MATERIAL and a glColor: a later query of the current color makes Mesa put "
           "the glMaterial value back over the tracked property", _pred_material_reverted_by_flush),

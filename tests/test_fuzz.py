@@ -263,6 +263,13 @@ KNOWN_EXAMPLES = {
                              ("glVertex2f", (-0.456, 0.0)), ("glVertex2f", (-0.466, -0.433)),
                              ("glColor3us", (48496, 328, 21692)), ("glVertex2f", (0.152, -0.695)),
                              ("glVertex3f", (0.096, -0.87, -0.372)), ("glEnd", ())]],
+    "list_last_loop_upgrade": [_LIST(
+        [("glBegin", ("GL_TRIANGLE_STRIP",))]
+        + [("glVertex3f", v) for v in ((0.461, 0.844, -0.748), (0.754, -0.452, -0.377),
+                                       (-0.083, -0.787, -0.427), (0.542, -0.249, 0.403))]
+        + [("glEnd", ()), ("glBegin", ("GL_LINE_LOOP",)), ("glColor3f", (1.0, 0.2, 0.2))]
+        + [("glVertex3f", v) for v in ((-0.7, -0.8, 0.1), (-0.6, 0.7, 0.3), (0.2, 0.1, 0.0))]
+        + [("glEnd", ())])],
     "material_reverted_by_flush": [[
         ("glMaterialfv", ("GL_FRONT_AND_BACK", "GL_AMBIENT", [0.28, 0.158, 0.146, 0.503])),
         ("glEnable", ("GL_COLOR_MATERIAL",)), ("glColor4f", (0.0, 1.0, 0.0, 1.0))]],
@@ -349,6 +356,9 @@ _LIST_TWINS = {
     "list_color_material": lambda p: [[c for c in p[0] if c != ("glColor3f", (0.0, 0.0, 1.0))]],
     "list_reverted_attribute": lambda p: [[c for c in p[0] if c[0] != "glScaled"]],
     "list_format_upgrade_then_arrays": lambda p: [[c for c in p[0] if c[0] != "glDrawElements"]],
+    # the loop's color set before the strip: no growth at the loop
+    "list_last_loop_upgrade": lambda p: [p[0][:1] + [("glColor3f", (1.0, 0.2, 0.2))]
+                                         + [c for c in p[0][1:] if c[0] != "glColor3f"]],
     # the same short fan drawn outside a list
     "list_short_polygon_unfilled": lambda p: [p[0][:1] + p[0][2:-2]],
     "list_material_values": lambda p: [p[0][:3] + [p[0][4], p[0][3]] + p[0][5:]],  # material first
