@@ -9,7 +9,7 @@ instead of reading past it.
 import numpy as np
 
 from .capabilities import MAX_CLIENT_ATTRIB_STACK_DEPTH
-from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
+from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
 
 GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT = 0x1400, 0x1401, 0x1402, 0x1403
 GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE = 0x1404, 0x1405, 0x1406, 0x140A
@@ -52,17 +52,28 @@ COLUMN = {GL_VERTEX_ARRAY: "a_position", GL_NORMAL_ARRAY: "a_normal",
           GL_COLOR_ARRAY: "a_color", GL_TEXTURE_COORD_ARRAY: "a_texcoord"}
 
 
+# Generic attribute arrays (glVertexAttribPointer, GL 2.1 section 2.8):
+# the types PyOpenGL has client arrays for (others are its KeyError before
+# the call), and GL_BGRA as a size (ARB_vertex_array_bgra: normalized
+# unsigned bytes in B, G, R, A order).
+MAX_VERTEX_ATTRIBS = 16
+MAX_VERTEX_ATTRIB_STRIDE = 2048  # Mesa's, checked since GL 4.4 (its 4.5 compatibility profile)
+GL_BGRA = 0x80E1
+
+
 class Array:
-    __slots__ = ("size", "type", "stride", "data", "normalized")
+    __slots__ = ("size", "type", "stride", "data", "normalized", "bgra")
 
     def __init__(self, size, type_):
         self.size, self.type, self.stride = size, type_, 0
         self.data = None  # the caller's array, as bytes-compatible numpy
         self.normalized = False
+        self.bgra = False  # a generic array of size GL_BGRA
 
     def copy(self):
         other = Array(self.size, self.type)
         other.stride, other.data, other.normalized = self.stride, self.data, self.normalized
+        other.bgra = self.bgra
         return other
 
     @property
@@ -98,13 +109,18 @@ class Array:
                                                strides=(step, 1), writeable=False)
         picked = np.ascontiguousarray(rows[indices]).view(DTYPES[self.type])
         raw = picked.reshape(len(indices), self.size)
+        if self.bgra:
+            raw = raw[:, [2, 1, 0, 3]]
         if self.normalized and not snorm and self.type in _CPU_CONVERSIONS:
             return _CPU_CONVERSIONS[self.type](raw)
         if self.normalized and self.type == GL_UNSIGNED_INT:
             return _unorm32_fetch(raw)
         values = raw.astype(np.float32)
         if self.normalized and self.type in UNSIGNED_MAX:
-            values /= np.float32(UNSIGNED_MAX[self.type])
+            # llvmpipe multiplies by the float reciprocal (lp_build_unsigned_norm_to_float),
+            # which is an ulp off c / 255 for c = 3, 6, 7, 12...: seen in a
+            # generic array's interpolated color (test_glsl's ubyte_norm).
+            values *= np.float32(1.0 / UNSIGNED_MAX[self.type])
         elif self.normalized and self.type in SIGNED_MAX:
             values = np.maximum(values / np.float32(SIGNED_MAX[self.type]), np.float32(-1.0))
         return values
@@ -165,6 +181,8 @@ class ClientArrays:
         self.arrays[GL_COLOR_ARRAY].normalized = True
         self.arrays[GL_NORMAL_ARRAY].normalized = True
         self.enabled = {cap: False for cap in CLIENT_CAPS}
+        self.generic = [Array(4, GL_FLOAT) for _ in range(MAX_VERTEX_ATTRIBS)]
+        self.generic_on = ()  # the enabled generic arrays' indices, in order
         self.stack = []
 
     def set_pointer(self, array, size, type_, stride, pointer):
@@ -179,6 +197,38 @@ class ClientArrays:
         a = self.arrays[array]
         a.size, a.type, a.stride, a.data = int(size), int(type_), int(stride), data
         return data  # PyOpenGL's pointer functions return the array they keep
+
+    def set_generic_pointer(self, index, size, type_, normalized, stride, pointer):
+        """glVertexAttribPointer, checked as Mesa's _mesa_VertexAttribPointer
+        (index, then stride, then type, size and the BGRA rules)."""
+        if not 0 <= index < MAX_VERTEX_ATTRIBS:
+            return self.state.error(GL_INVALID_VALUE)
+        if stride < 0 or stride > MAX_VERTEX_ATTRIB_STRIDE:
+            return self.state.error(GL_INVALID_VALUE)
+        if type_ not in DTYPES:
+            return self.state.error(GL_INVALID_ENUM)
+        bgra = size == GL_BGRA
+        if bgra and (type_ != GL_UNSIGNED_BYTE or not normalized):
+            return self.state.error(GL_INVALID_OPERATION)
+        if not bgra and not 1 <= size <= 4:
+            return self.state.error(GL_INVALID_VALUE)
+        data = as_client_array(pointer, type_)
+        a = self.generic[index]
+        a.size, a.type, a.stride, a.data = 4 if bgra else int(size), int(type_), int(stride), data
+        a.normalized, a.bgra = bool(normalized), bgra
+        return None
+
+    def enable_generic(self, index, on):
+        if not 0 <= index < MAX_VERTEX_ATTRIBS:
+            return self.state.error(GL_INVALID_VALUE)
+        on_now = set(self.generic_on)
+        (on_now.add if on else on_now.discard)(index)
+        self.generic_on = tuple(sorted(on_now))
+
+    @property
+    def has_vertices(self):
+        """Whether a draw has positions: the vertex array or generic array 0."""
+        return self.enabled[GL_VERTEX_ARRAY] or (self.generic_on[:1] == (0,))
 
     def enable(self, cap, on):
         if cap not in self.enabled:
@@ -206,6 +256,16 @@ class ClientArrays:
                                (len(values), 1))
                 values = np.hstack([values, fill])
             out[name] = values
+        for index in self.generic_on:
+            # Generic array 0 is the vertex (it takes precedence over the vertex
+            # array in a compatibility profile: Mesa's ATTRIBUTE_MAP_MODE_GENERIC0).
+            name = "a_position" if index == 0 else f"a_generic{index}"
+            values = self.generic[index].fetch(indices, f"generic attribute array {index}", snorm)
+            if values.shape[1] < 4:
+                fill = np.tile(np.array((0.0, 0.0, 0.0, 1.0)[values.shape[1]:], np.float32),
+                               (len(values), 1))
+                values = np.hstack([values, fill])
+            out[name] = values
         return out
 
     def element(self, i):
@@ -218,8 +278,9 @@ class ClientArrays:
         if len(self.stack) >= MAX_CLIENT_ATTRIB_STACK_DEPTH:
             return self.state.error(GL_STACK_OVERFLOW)
         saved = None
-        if mask & 0x2:  # GL_CLIENT_VERTEX_ARRAY_BIT
-            saved = ({k: a.copy() for k, a in self.arrays.items()}, dict(self.enabled))
+        if mask & 0x2:  # GL_CLIENT_VERTEX_ARRAY_BIT (the generic arrays too)
+            saved = ({k: a.copy() for k, a in self.arrays.items()}, dict(self.enabled),
+                     [a.copy() for a in self.generic], self.generic_on)
         pixel_store = self.state.raster.snapshot_pixel_store() if mask & 0x1 else None
         self.stack.append((saved, pixel_store))  # 0x1: GL_CLIENT_PIXEL_STORE_BIT
 
@@ -230,7 +291,7 @@ class ClientArrays:
         if pixel_store is not None:
             self.state.raster.restore_pixel_store(pixel_store)
         if saved is not None:
-            arrays, enabled = saved
+            arrays, enabled, self.generic, self.generic_on = saved
             self.arrays = arrays
             self.enabled = enabled
 

@@ -114,7 +114,7 @@ class Chunk:
         return out
 
     def _prebuildable(self):
-        if self.open is not None or any(e[0] == "material" for e in self.events):
+        if self.open is not None or any(e[0] in ("material", "generic") for e in self.events):
             return False
         if not any(e[0] == "begin" for e in self.events) or self.cls is None:
             return False
@@ -302,6 +302,9 @@ class ListRecorder:
     def array_element(self, i):
         """Compiled with the array values as they are now."""
         values = self.state.client.element(i)
+        for name in [n for n in values if n.startswith("a_generic")]:
+            self.chunk.events.append(("generic", len(self.stream) // RECORD, int(name[9:]),
+                                      values.pop(name)))
         emit_element(self.stream, values)
         if self.execute:
             self._target().array_element(i)
@@ -358,6 +361,16 @@ class ListRecorder:
         self.items.append((_CALL_LISTS, tuple(int(n) for n in names)))
         if self.execute:
             self.lists.call_many(names)
+
+    def vertex_attrib(self, index, values):
+        """glVertexAttrib (glsl.py): a vertex's attribute inside a compiled
+        primitive (replayed with it), else a command of its own."""
+        if self.chunk.open is None:
+            return self.compile_glsl("vertex_attrib", (index, values))
+        self.chunk.events.append(("generic", len(self.stream) // RECORD, index, values))
+        if self.execute:
+            from .glsl import run_listed
+            run_listed(self.state, "vertex_attrib", (index, values))
 
     def compile_glsl(self, method, args):
         """glUseProgram / glUniform* (glsl.py): compiled, checked when run."""
@@ -546,6 +559,9 @@ class DisplayLists:
                 self.target().end()
             elif event[0] == "error":
                 state.error(event[2])
+            elif event[0] == "generic":
+                from .glsl import run_listed
+                run_listed(state, "vertex_attrib", event[2:])
             else:
                 _, _, face, pname, params = event
                 self.target().material(face, pname, params)

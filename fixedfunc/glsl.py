@@ -437,6 +437,20 @@ class Variant:
         self.vaos = {}
         self.user_serial = None
         self.state_for = None
+        self.aliases = {}  # source column -> the attribute reading it (renderer.make_vao)
+
+    def bind_generic(self, generic):
+        """Let the generic attribute arrays (sources' ``a_generic<i>``
+        columns, ``a_position`` for index 0) feed the user's attributes,
+        by the generic index each has (``generic``: name -> index)."""
+        for name, index in generic.items():
+            if name not in self.generic:
+                continue
+            column = "a_position" if index == 0 else f"a_generic{index}"
+            if column == "a_position" and "a_position" in self.locations:
+                continue  # (gl_Vertex already reads it)
+            self.aliases[column] = name
+            self.attributes.append((column, 4))
 
     def set(self, name, serial, data):
         if self.uploaded.get(name) != serial:
@@ -495,6 +509,7 @@ class Linked:
                 taken.add(loc)
                 generic[name] = loc
         self.generic = generic
+        base.bind_generic(generic)
         self.active_attributes = []
         for name in base.mgl:
             member = base.mgl[name]
@@ -534,6 +549,7 @@ class Linked:
         found = self.variants.get(vkey)
         if found is None:
             found = self.variants[vkey] = self._build(key)
+            found.bind_generic(self.generic)
         return found
 
     def _build(self, key):
@@ -622,10 +638,16 @@ def _matrix_forms(prefix, m, inv):
             f"{prefix}InverseTranspose": _transpose(inv)}
 
 
-def state_values(state, names):
+def state_values(state, names, matrices=None):
     """Bytes for each ff_ state uniform in ``names`` (moderngl's names:
-    ``ff_LightSource[0].position``, ``ff_TextureMatrix``...)."""
+    ``ff_LightSource[0].position``, ``ff_TextureMatrix``...).  ``matrices``:
+    (modelview, projection, analysed projection, texture) snapshots taken at
+    an immediate-mode batch's glBegin (renderer.matrix_slot), else the
+    stacks' now."""
     out = {}
+    if matrices is None:
+        matrices = (None, None, None, None)
+    mv_at, p_at, pa_at, t_at = matrices
     wanted = {n.split("[")[0].split(".")[0] for n in names}
     mats = {}
     if wanted & {"ff_ModelViewMatrix", "ff_ModelViewMatrixInverse", "ff_ModelViewMatrixTranspose",
@@ -633,21 +655,21 @@ def state_values(state, names):
                  "ff_ModelViewProjectionMatrix", "ff_ModelViewProjectionMatrixInverse",
                  "ff_ModelViewProjectionMatrixTranspose",
                  "ff_ModelViewProjectionMatrixInverseTranspose"}:
-        mv = state.modelview.snapshot()
+        mv = mv_at or state.modelview.snapshot()
         mats.update(_matrix_forms("ff_ModelViewMatrix", list(mv), list(mv.inv)))
         inv = mv.inv
         mats["ff_NormalMatrix"] = [inv[0], inv[4], inv[8], inv[1], inv[5], inv[9],
                                    inv[2], inv[6], inv[10]]
         mats["ff_NormalScale"] = [_normal_scale(state, mv)]
         if any(w.startswith("ff_ModelViewProjection") for w in wanted):
-            p = state.projection.snapshot(False)
+            p = p_at or state.projection.snapshot(False)
             mvp = matrix.snapshot(list(matrix.mul_matrix(p, mv)))
             mats.update(_matrix_forms("ff_ModelViewProjectionMatrix", list(mvp), list(mvp.inv)))
     if any(w.startswith("ff_ProjectionMatrix") for w in wanted):
-        p = state.projection.snapshot(True)
+        p = pa_at or state.projection.snapshot(True)
         mats.update(_matrix_forms("ff_ProjectionMatrix", list(p), list(p.inv)))
     if any(w.startswith("ff_TextureMatrix") for w in wanted):
-        t = state.texture.snapshot(True)
+        t = t_at or state.texture.snapshot(True)
         identity = list(matrix.IDENTITY)
         for form, values in _matrix_forms("ff_TextureMatrix", list(t), list(t.inv)).items():
             mats[form] = values + identity * 7
@@ -1129,9 +1151,12 @@ class GLSLState:
         if not 0 <= index < MAX_VERTEX_ATTRIBS:
             return self.state.error(GL_INVALID_VALUE)
         v = tuple(float(np.float32(x)) for x in values) + (0.0, 0.0, 0.0, 1.0)[len(values):]
-        if self.generic[index] != v:
-            if self.state.asm.mode is None:  # (inside glBegin/glEnd: see the README)
-                self.state._touch()
+        asm = self.state.asm
+        if asm.mode is not None:  # between glBegin and glEnd: per vertex
+            asm.generic(index, v, self.generic[index])
+            self.generic[index] = v
+        elif self.generic[index] != v:
+            self.state._touch()
             self.generic[index] = v
 
     # -- drawing --------------------------------------------------------------------
@@ -1161,11 +1186,17 @@ class GLSLState:
             program.user_serial = link.values_serial
         if program.builtins:
             lt = state.lighting
-            key = (state.modelview.serial, state.projection.serial, state.texture.serial,
+            # An immediate-mode batch is drawn with the matrices of its
+            # glBegin (the stacks may have moved on since: the next glBegin
+            # is what drew it); arrays and lists with the stacks' now.
+            batch = renderer._slots_serial[0] == "batch"
+            key = (renderer._slots_serial if batch else
+                   (state.modelview.serial, state.projection.serial, state.texture.serial),
                    lt.serial, lt.material_serial, state.depth_range, state.point_size,
                    state.caps[GL_LIGHTING])
             if program.state_for != key:
-                values = state_values(state, program.builtins)
+                values = state_values(state, program.builtins,
+                                      renderer.user_matrices if batch else None)
                 for name in program.builtins:
                     data = values.get(name)
                     if data is not None:
@@ -1483,7 +1514,7 @@ def _vertex_attrib(index, values):
         return _gl.glVertex4f(*v)
     g = _gl._ctx.state
     if isinstance(_gl._s, _ListRecorder):
-        return _gl._s.compile_glsl("vertex_attrib", (int(index), tuple(values)))
+        return _gl._s.vertex_attrib(int(index), tuple(values))
     glsl_state(g).vertex_attrib(int(index), tuple(values))
 
 
@@ -1536,18 +1567,108 @@ globals()["glVertexAttrib4Nub"] = _f
 del _n, _t, _dtype, _f, _bits, _signed
 
 
-def glGetVertexAttribfv(index, pname, params=None):
-    """GL_CURRENT_VERTEX_ATTRIB of a generic attribute (1..15)."""
-    g = glsl_state(_gl._ctx.state)
-    if not 0 < int(index) < MAX_VERTEX_ATTRIBS:
-        return g.state.error(GL_INVALID_VALUE if int(index) else GL_INVALID_OPERATION)
-    if pname != 0x8626:  # GL_CURRENT_VERTEX_ATTRIB
-        return g.state.error(GL_INVALID_ENUM)
-    value = np.array(g.generic[int(index)], np.float32)
-    if params is not None:
-        _fill(params, value)
-        return params
-    return value
+# -- generic attribute arrays (arrays.py holds them) -------------------------------------
+# Client state: executed at once, never compiled (GL 2.1 section 5.4);
+# between glBegin and glEnd GL_INVALID_OPERATION.
+GL_VERTEX_ATTRIB_ARRAY_POINTER = 0x8645
+_ARRAY_PNAMES = {0x8622: "enabled", 0x8623: "size", 0x8624: "stride", 0x8625: "type",
+                 0x886A: "normalized", 0x88FD: "integer", 0x889F: "buffer", 0x88FE: "divisor",
+                 0x82D4: "binding", 0x82D5: "offset", 0x874E: "long"}
+
+
+def _client():
+    state = _gl._ctx.state
+    if state.asm.mode is not None:
+        state.error(GL_INVALID_OPERATION)
+        return None
+    return state.client
+
+
+def glVertexAttribPointer(index, size, type, normalized, stride, pointer):
+    """A generic attribute array (PyOpenGL returns None; the array is kept)."""
+    from .arrays import DTYPES
+    if int(type) not in DTYPES and not isinstance(pointer, (bytes, bytearray, memoryview)):
+        raise KeyError(type)  # (PyOpenGL's: no array type for it)
+    client = _client()
+    if client is not None:
+        client.set_generic_pointer(int(index), int(size), int(type), bool(normalized),
+                                   int(stride), pointer)
+
+
+def glEnableVertexAttribArray(index):
+    client = _client()
+    if client is not None:
+        client.enable_generic(int(index), True)
+
+
+def glDisableVertexAttribArray(index):
+    client = _client()
+    if client is not None:
+        client.enable_generic(int(index), False)
+
+
+def _vertex_attrib_values(index, pname):
+    """The four values glGetVertexAttrib*v writes (PyOpenGL returns four), or
+    None after recording Mesa's error (get_vertex_array_attrib)."""
+    state = _gl._ctx.state
+    client = _client()
+    if client is None:
+        return None
+    index, pname = int(index), int(pname)
+    if not 0 <= index < MAX_VERTEX_ATTRIBS:
+        return state.error(GL_INVALID_VALUE)
+    if pname == 0x8626:  # GL_CURRENT_VERTEX_ATTRIB: attribute 0 is gl_Vertex's
+        if index == 0:
+            return state.error(GL_INVALID_OPERATION)
+        return glsl_state(state).generic[index]
+    what = _ARRAY_PNAMES.get(pname)
+    if what is None:
+        return state.error(GL_INVALID_ENUM)
+    a = client.generic[index]
+    value = {"enabled": index in client.generic_on, "size": 0x80E1 if a.bgra else a.size,
+             "stride": a.stride, "type": a.type, "normalized": a.normalized,
+             "binding": index}.get(what, 0)
+    return (int(value), 0, 0, 0)
+
+
+def _get_vertex_attrib(dtype, convert):
+    def get(index, pname, params=None):
+        values = _vertex_attrib_values(index, pname)
+        out = np.zeros(4, dtype)
+        if values is not None:
+            out[:] = [convert(v) for v in values]
+        if params is not None:
+            _fill(params, out)
+            return params
+        return out
+    return get
+
+
+glGetVertexAttribiv = _get_vertex_attrib(np.int32, int)  # (float values truncated, as Mesa)
+glGetVertexAttribfv = _get_vertex_attrib(np.float32, float)
+glGetVertexAttribdv = _get_vertex_attrib(np.float64, float)
+for _f, _n in ((glGetVertexAttribiv, "glGetVertexAttribiv"),
+               (glGetVertexAttribfv, "glGetVertexAttribfv"),
+               (glGetVertexAttribdv, "glGetVertexAttribdv")):
+    _f.__name__ = _f.__qualname__ = _n
+del _f, _n
+
+
+def glGetVertexAttribPointerv(index, pname, pointer=None):
+    """The address of the array kept for ``index`` (0 when none), as
+    PyOpenGL's numpy.uint64."""
+    state = _gl._ctx.state
+    client = _client()
+    if client is None:
+        return np.uint64(0)
+    if not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
+        state.error(GL_INVALID_VALUE)
+        return np.uint64(0)
+    if int(pname) != GL_VERTEX_ATTRIB_ARRAY_POINTER:
+        state.error(GL_INVALID_ENUM)
+        return np.uint64(0)
+    data = client.generic[int(index)].data
+    return np.uint64(0 if data is None else data.ctypes.data)
 
 
 # -- ARB_shader_objects (GL 2.0's functions under their extension names) ----------------
@@ -1603,6 +1724,11 @@ _ARB = {"glCreateShaderObjectARB": "glCreateShader", "glShaderSourceARB": "glSha
 _ARB.update({f"glUniform{n}{t}{v}ARB": f"glUniform{n}{t}{v}" for n in (1, 2, 3, 4)
              for t in "fi" for v in ("", "v")})
 _ARB.update({f"glUniformMatrix{n}fvARB": f"glUniformMatrix{n}fv" for n in (2, 3, 4)})
+# ARB_vertex_program / ARB_vertex_shader's names (OpenGL.GL.ARB.vertex_shader).
+_ARB.update({n + "ARB": n for n in list(globals()) if n.startswith("glVertexAttrib")
+             or n in ("glEnableVertexAttribArray", "glDisableVertexAttribArray",
+                      "glGetVertexAttribiv", "glGetVertexAttribfv", "glGetVertexAttribdv",
+                      "glGetVertexAttribPointerv")})
 for _arb, _core in _ARB.items():
     _f = globals()[_core]
     _clone = type(_f)(_f.__code__.replace(co_name=_arb), _f.__globals__, _arb, _f.__defaults__,

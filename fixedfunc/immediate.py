@@ -45,6 +45,14 @@ MATERIAL_TAG0 = 16
 def material_tag(face, prop):
     return float(MATERIAL_TAG0 + face * 5 + prop)
 
+
+# glVertexAttrib between glBegin and glEnd (a user program's generic
+# attributes 1-15, GL 2.1 section 2.7): one tag per index, after the
+# materials' (attribute 0 is glVertex itself).  Like glMaterial there, they
+# cost nothing when no program uses them: a batch without one builds no column.
+GENERIC_TAG0 = MATERIAL_TAG0 + 10
+TAG_COUNT = GENERIC_TAG0 + 16
+
 DEFAULTS = {
     COLOR: (COLOR, 1.0, 1.0, 1.0, 1.0),
     NORMAL: (NORMAL, 0.0, 0.0, 1.0, 0.0),
@@ -93,7 +101,7 @@ def _held_after_upgrades(stream, first, end, new, mode):
     vertex = tags == VERTEX
     held = 0
     last = 0
-    ups = sorted(int(np.argmax(tags == t)) for t in range(26) if new >> t & 1)
+    ups = sorted(int(np.argmax(tags == t)) for t in range(TAG_COUNT) if new >> t & 1)
     del tags
     for up in ups:
         held = _copied(mode, held + int(np.count_nonzero(vertex[last:up])))
@@ -104,14 +112,16 @@ def _held_after_upgrades(stream, first, end, new, mode):
 class Batch:
     """One batch as arrays: what the renderer draws."""
 
-    __slots__ = ("positions", "attributes", "materials", "segments", "edge_flags")
+    __slots__ = ("positions", "attributes", "materials", "segments", "edge_flags", "generics")
 
-    def __init__(self, positions, attributes, materials, segments, edge_flags=None):
+    def __init__(self, positions, attributes, materials, segments, edge_flags=None,
+                 generics=None):
         self.positions = positions  # (n, 4) float32
         self.attributes = attributes  # tag -> (n, 4) float32
         self.materials = materials  # face * 5 + property -> (n, 4), per-vertex glMaterial
         self.segments = segments  # (mode, first vertex, vertex count, slot)
         self.edge_flags = edge_flags  # (n,) float32 from glEdgeFlag, or None if all set
+        self.generics = generics or {}  # generic index -> (n, 4), per-vertex glVertexAttrib
 
 
 class Assembler:
@@ -128,6 +138,9 @@ class Assembler:
         # face * 5 + property -> value before the batch's first glMaterial
         # for it between glBegin and glEnd.
         self.material_start = {}
+        # generic index -> its current value before the batch's first
+        # glVertexAttrib of it between glBegin and glEnd (see generic()).
+        self.generic_start = {}
         # Stream offset after a color restored by glPopAttrib: color material
         # does not track such a color, only ones glColor sets after it.
         self.color_frozen_at = None
@@ -206,6 +219,11 @@ class Assembler:
         index = face * 5 + prop
         self.material_start.setdefault(index, previous)
         self.stream.extend((float(MATERIAL_TAG0 + index),) + tuple(values) + (0.0,) * (4 - len(values)))
+
+    def generic(self, index, values, previous):
+        """glVertexAttrib(index) between glBegin and glEnd: from this vertex on."""
+        self.generic_start.setdefault(index, previous)
+        self.stream.extend((float(GENERIC_TAG0 + index),) + tuple(values))
 
     @property
     def vertex_material_mask(self):
@@ -377,6 +395,14 @@ class Assembler:
             start = tuple(start) + (0.0,) * (4 - len(start))
             values[picked < 0] = np.array(start, np.float32)
             materials[index] = values
+        generics = {}
+        for index, start in self.generic_start.items():
+            newest = np.where(tag == GENERIC_TAG0 + index, order, -1)
+            np.maximum.accumulate(newest, out=newest)
+            picked = newest[is_vertex]
+            values = rec[np.maximum(picked, 0), 1:]
+            values[picked < 0] = np.array(start, np.float32)
+            generics[index] = values
         edge_flags = None
         if (tag == EDGE).any():
             newest = np.where(tag == EDGE, order, -1)
@@ -391,7 +417,7 @@ class Assembler:
         before = np.concatenate(([0], np.cumsum(is_vertex)))
         segments = [(mode, int(before[a]), int(before[b] - before[a]), slot)
                     for mode, a, b, slot in self.segments]
-        return Batch(positions, attributes, materials, segments, edge_flags)
+        return Batch(positions, attributes, materials, segments, edge_flags, generics)
 
     def reset(self):
         """Forget the drawn batch; the current values carry over."""
@@ -411,6 +437,7 @@ class Assembler:
         self._fmt_record = len(self.stream) // RECORD
         self.batch_class = None
         self.material_start.clear()
+        self.generic_start.clear()
 
     def compact(self):
         """Drop what accumulated outside glBegin/glEnd with nothing to draw.

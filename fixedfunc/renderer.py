@@ -84,6 +84,7 @@ class Renderer:
         self._lights = self._materials = {}
         self.bitmaps = []  # glBitmap quads waiting to be drawn: 6 vertices of 9 floats each
         self.user_program = None  # the GLSLState while a glUseProgram program is current
+        self.user_matrices = None  # its batch's matrices (matrix_slot)
         self._glyphs = None  # the glyph atlas of glBitmap (see bitmap())
         self._init_gl()
 
@@ -165,6 +166,8 @@ class Renderer:
                        "a_texcoord": batch.attributes[TEXCOORD]}
             for index, values in batch.materials.items():
                 columns[f"a_mat{index}"] = values
+            for index, values in batch.generics.items():
+                columns[f"a_generic{index}"] = values
             segments = [seg[:3] for seg in batch.segments]
             columns["a_slot"] = self._slot_column(batch)
             slots = [seg[3] for seg in batch.segments]
@@ -218,6 +221,9 @@ class Renderer:
             # are formed for all slots at once when the batch is drawn.
             self._slot_modelview.append(s.modelview.snapshot())
             self._slot_projection.append(s.projection.snapshot(False))
+            if self.user_program is not None:  # (its state uniforms: glsl.py upload)
+                self.user_matrices = (self._slot_modelview[-1], self._slot_projection[-1],
+                                      s.projection.snapshot(True), s.texture.snapshot(True))
             self._slot_count += 1
             self._slot_serial = serial
         return self._slot_count - 1
@@ -357,11 +363,12 @@ class Renderer:
         """A vertex array reading ``layout`` from ``vbo`` for ``program``;
         columns the program does not read are skipped as padding."""
         used = {name for name, _ in program.attributes}
+        aliases = getattr(program, "aliases", None) or {}  # (a user program's generic arrays)
         fmt, names = [], []
         for name, width in layout:
             if name in used:
                 fmt.append(f"{width}f")
-                names.append(name)
+                names.append(aliases.get(name, name))
             else:
                 fmt.append(f"{4 * width}x")
         content = [(vbo, " ".join(fmt), *names)]

@@ -388,8 +388,8 @@ class State:
 
     def _draw_vertices(self, mode, indices, indexed=False):
         """Draw the enabled arrays' elements ``indices`` as one primitive."""
-        if not self.client.enabled[arrays.GL_VERTEX_ARRAY]:
-            return  # GL draws nothing without the vertex array
+        if not self.client.has_vertices:
+            return  # GL draws nothing without the vertex array (or generic array 0)
         columns = self.client.columns(indices)
         # Without an edge flag array every vertex takes the current edge flag
         # (glArrayElement sets none).
@@ -435,6 +435,8 @@ class State:
         current values (the vertex array, if on, has no effect)."""
         values = self.client.element(i)
         values.pop("a_position", None)
+        if self.client.generic_on:
+            _generic_elements(self, values)
         self.asm.emit_element(values)
 
     def compile_arrays(self, method, args):
@@ -447,7 +449,7 @@ class State:
         else:
             mode, count, type_, indices = args
             indices = arrays.as_client_array(indices, type_).reshape(-1)[:count].astype(np.int64)
-        if not self.client.enabled[arrays.GL_VERTEX_ARRAY] or not len(indices):
+        if not self.client.has_vertices or not len(indices):
             return None
         # Read now, converted as Mesa's display lists convert (vbo_save replays
         # arrays element by element: GL 2.1's signed normalized rule).
@@ -577,7 +579,10 @@ class InsideBeginEnd:
 
     def array_element(self, i):
         """glArrayElement: one vertex from the enabled arrays."""
-        self.outside.asm.emit_element(self.outside.client.element(i))
+        values = self.outside.client.element(i)
+        if self.outside.client.generic_on:
+            _generic_elements(self.outside, values)
+        self.outside.asm.emit_element(values)
 
     def call_list(self, name):
         self.outside.lists.call(name)
@@ -598,3 +603,12 @@ class InsideBeginEnd:
             state.error(GL_INVALID_OPERATION)
             return result
         return refused
+
+
+def _generic_elements(state, values):
+    """glArrayElement's generic attributes (1-15), taken out of ``values``:
+    glVertexAttrib4f of each, before the vertex (glsl.py)."""
+    from .glsl import glsl_state
+    g = glsl_state(state)
+    for name in [n for n in values if n.startswith("a_generic")]:
+        g.vertex_attrib(int(name[9:]), values.pop(name))

@@ -49,7 +49,7 @@ def _recorder(GL):
         except GL.GLError as exc:
             out.append((name, "GLError", int(exc.err)))
             return None
-        except (IndexError, ValueError, TypeError) as exc:
+        except (IndexError, ValueError, TypeError, KeyError) as exc:
             out.append((name, type(exc).__name__))
             return None
         if log:  # driver text: its type, and whether there is any
@@ -748,3 +748,246 @@ def test_run_maps_arb_shader_objects():
     mod = run.build_module("OpenGL.GL.ARB.shader_objects")
     assert mod.glCreateShaderObjectARB is gl.glCreateShaderObjectARB
     assert mod.GL_OBJECT_COMPILE_STATUS_ARB == 0x8B81
+
+
+# -- generic attribute arrays (glVertexAttribPointer) ------------------------------------
+def _arb(GL, name):
+    """An ARB_vertex_shader name: PyOpenGL keeps them in OpenGL.GL.ARB.vertex_shader;
+    fixedfunc.gl has them as attributes outside its star import."""
+    if GL.__name__ == "OpenGL.GL":
+        from OpenGL.GL.ARB import vertex_shader
+        return getattr(vertex_shader, name)
+    return getattr(GL, name)
+
+
+def _generic_array_api(GL, GLU):
+    out, call = _recorder(GL)
+    data = np.arange(12, dtype=np.float32)
+    call(GL.glVertexAttribPointer, 3, 3, GL.GL_FLOAT, GL.GL_FALSE, 0, data)
+    call(GL.glVertexAttribPointer, 2, 2, GL.GL_SHORT, GL.GL_TRUE, 8, [1, 2, 3, 4])
+    call(_arb(GL, "glVertexAttribPointerARB"), 5, GL.GL_BGRA, GL.GL_UNSIGNED_BYTE, GL.GL_TRUE, 0,
+         (GL.GLubyte * 8)(*range(8)))
+    call(GL.glEnableVertexAttribArray, 3)
+    call(_arb(GL, "glEnableVertexAttribArrayARB"), 5)
+    call(GL.glVertexAttrib4f, 2, 2.7, -1.5, 0.5, -0.5)
+    pnames = (GL.GL_VERTEX_ATTRIB_ARRAY_ENABLED, GL.GL_VERTEX_ATTRIB_ARRAY_SIZE,
+              GL.GL_VERTEX_ATTRIB_ARRAY_TYPE, GL.GL_VERTEX_ATTRIB_ARRAY_STRIDE,
+              GL.GL_VERTEX_ATTRIB_ARRAY_NORMALIZED, GL.GL_CURRENT_VERTEX_ATTRIB,
+              0x88FD, 0x889F,  # _INTEGER, _BUFFER_BINDING
+              0x88FE, 0x82D4, 0x82D5)  # _DIVISOR, GL_VERTEX_ATTRIB_BINDING, _RELATIVE_OFFSET
+    for index in (0, 2, 3, 5, 9):
+        for pname in pnames:
+            call(GL.glGetVertexAttribiv, index, pname)
+            call(GL.glGetVertexAttribfv, index, pname)
+            call(_arb(GL, "glGetVertexAttribdvARB"), index, pname)
+    call(GL.glGetVertexAttribiv, 16, GL.GL_VERTEX_ATTRIB_ARRAY_SIZE)
+    call(GL.glGetVertexAttribiv, 2, GL.GL_TEXTURE_2D)
+    # The pointer: the caller's own array when it needs no conversion.
+    out.append(int(GL.glGetVertexAttribPointerv(3, GL.GL_VERTEX_ATTRIB_ARRAY_POINTER))
+               == data.ctypes.data)
+    out.append(int(_arb(GL, "glGetVertexAttribPointervARB")(2, GL.GL_VERTEX_ATTRIB_ARRAY_POINTER)) != 0)
+    call(GL.glGetVertexAttribPointerv, 7, GL.GL_VERTEX_ATTRIB_ARRAY_POINTER)
+    call(GL.glGetVertexAttribPointerv, 2, GL.GL_TEXTURE_2D)
+    call(GL.glGetVertexAttribPointerv, 16, GL.GL_VERTEX_ATTRIB_ARRAY_POINTER)
+    # Mesa's errors, and nothing stored.  (A bad stride: Mesa 22.3 stores the
+    # rest of the call all the same, as for glVertexPointer; fixedfunc does
+    # not, see the README: index 6 is not queried.)
+    for args in ((16, 3, GL.GL_FLOAT, GL.GL_FALSE, 0), (1, 5, GL.GL_FLOAT, GL.GL_FALSE, 0),
+                 (1, 0, GL.GL_FLOAT, GL.GL_FALSE, 0), (6, 3, GL.GL_FLOAT, GL.GL_FALSE, -4),
+                 (6, 3, GL.GL_FLOAT, GL.GL_FALSE, 4096), (1, 5, GL.GL_FLOAT, GL.GL_FALSE, -1),
+                 (1, GL.GL_BGRA, GL.GL_UNSIGNED_BYTE, GL.GL_FALSE, 0),
+                 (1, GL.GL_BGRA, GL.GL_FLOAT, GL.GL_TRUE, 0), (1, 3, GL.GL_TEXTURE_2D, 0, 0)):
+        call(GL.glVertexAttribPointer, *args, data)
+    call(GL.glGetVertexAttribiv, 1, GL.GL_VERTEX_ATTRIB_ARRAY_SIZE)
+    call(GL.glGetVertexAttribiv, 1, GL.GL_VERTEX_ATTRIB_ARRAY_STRIDE)
+    call(GL.glEnableVertexAttribArray, 16)
+    call(GL.glDisableVertexAttribArray, 16)
+    # glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT) keeps them.
+    GL.glPushClientAttrib(GL.GL_CLIENT_VERTEX_ARRAY_BIT)
+    call(GL.glDisableVertexAttribArray, 3)
+    call(GL.glVertexAttribPointer, 3, 2, GL.GL_INT, GL.GL_FALSE, 12, [1, 2, 3])
+    call(GL.glGetVertexAttribiv, 3, GL.GL_VERTEX_ATTRIB_ARRAY_TYPE)
+    GL.glPopClientAttrib()
+    for pname in pnames[:5]:
+        call(GL.glGetVertexAttribiv, 3, pname)
+    call(GL.glEnableVertexAttribArray, 0)
+    call(GL.glIsEnabled, GL.GL_VERTEX_ARRAY)  # (generic 0 is not the vertex array's enable)
+    # Between glBegin and glEnd: GL_INVALID_OPERATION at glEnd, nothing done.
+    GL.glBegin(GL.GL_POINTS)
+    call(GL.glEnableVertexAttribArray, 1)
+    call(GL.glVertexAttribPointer, 1, 3, GL.GL_FLOAT, GL.GL_FALSE, 0, data)
+    call(GL.glEnd)
+    call(GL.glGetVertexAttribiv, 1, GL.GL_VERTEX_ATTRIB_ARRAY_ENABLED)
+    call(GL.glGetVertexAttribiv, 1, GL.GL_VERTEX_ATTRIB_ARRAY_SIZE)
+    return out
+
+
+def test_generic_array_api_matches_mesa(backend):
+    """glVertexAttribPointer[ARB] and its queries: values, dtypes, errors."""
+    expected = testing.run_mesa(_generic_array_api)
+    assert testing.run_fixedfunc(_generic_array_api, backend) == expected
+    assert [v for v in expected if isinstance(v, bool)] == [True, True]  # (the pointers)
+
+
+ARRAY_VS = """attribute vec3 pos;
+attribute vec4 col;
+attribute vec2 shade;
+void main() {
+    gl_FrontColor = vec4(col.rgb * shade.x + vec3(0.0, 0.0, shade.y), col.a);
+    gl_Position = gl_ModelViewProjectionMatrix * vec4(pos, 1.0);
+}
+"""
+# (name, GL type, normalized, values for four vertices' col): each converted
+# as Mesa converts it, on the GPU for a draw and on the CPU in a list.
+_COLOR_FORMS = {
+    "ubyte_norm": ("GL_UNSIGNED_BYTE", True, [[255, 0, 0, 255], [0, 200, 0, 255],
+                                              [10, 20, 250, 255], [128, 128, 0, 255]]),
+    "byte_norm": ("GL_BYTE", True, [[127, -20, 9, 127], [13, 104, 3, 127], [7, 72, 127, 127],
+                                    [64, 77, -128, 127]]),
+    "ushort_norm": ("GL_UNSIGNED_SHORT", True, [[65535, 0, 1000, 65535],
+                                                [0, 40000, 0, 65535],
+                                                [3000, 2000, 65535, 65535],
+                                                [32768, 32768, 0, 65535]]),
+    "short_norm": ("GL_SHORT", True, [[32767, -3, 0, 32767], [0, 20000, 11, 32767],
+                                      [100, 4000, 32767, 32767], [16000, 16001, -32768, 32767]]),
+    "uint_norm": ("GL_UNSIGNED_INT", True, [[4294967295, 0, 7, 4294967295],
+                                            [0, 3000000000, 0, 4294967295],
+                                            [100000000, 2, 4294967295, 4294967295],
+                                            [2147483648, 2147483647, 0, 4294967295]]),
+    "int_norm": ("GL_INT", True, [[2147483647, 0, -5, 2147483647],
+                                  [0, 1500000000, 0, 2147483647],
+                                  [60000000, 9, 2147483647, 2147483647],
+                                  [1073741824, 1073741823, -2147483648, 2147483647]]),
+    "ubyte": ("GL_UNSIGNED_BYTE", False, [[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1],
+                                          [1, 1, 0, 1]]),
+    "short": ("GL_SHORT", False, [[1, 0, 0, 1], [0, 1, -1, 1], [0, 0, 1, 1], [1, 1, 0, 1]]),
+    "double": ("GL_DOUBLE", False, [[0.9, 0.1, 0.2, 1.0], [0.1, 0.7, 0.3, 1.0],
+                                    [0.33, 0.2, 0.8, 1.0], [0.5, 0.5, 0.1, 1.0]]),
+}
+
+
+def _array_program(GL):
+    prog = GL.glCreateProgram()
+    for kind, text in ((GL.GL_VERTEX_SHADER, ARRAY_VS), (GL.GL_FRAGMENT_SHADER, COLOR_FS)):
+        sh = GL.glCreateShader(kind)
+        GL.glShaderSource(sh, text)
+        GL.glCompileShader(sh)
+        GL.glAttachShader(prog, sh)
+    GL.glBindAttribLocation(prog, 0, "pos")
+    GL.glBindAttribLocation(prog, 4, "col")
+    GL.glBindAttribLocation(prog, 7, "shade")
+    GL.glLinkProgram(prog)
+    GL.glUseProgram(prog)
+    return prog
+
+
+_POSITIONS = np.array([[-0.9, -0.9, 0.0], [0.9, -0.8, 0.0], [0.1, 0.9, 0.0], [-0.6, 0.4, 0.0]],
+                      np.float32)
+
+
+@pytest.mark.parametrize("form", sorted(_COLOR_FORMS))
+def test_generic_arrays_draw(check, form):
+    """Generic arrays feeding a program's attributes in glDrawArrays,
+    glDrawElements, glArrayElement and compiled into display lists, each
+    type converted as Mesa converts it; generic array 0 is the vertex."""
+    type_name, normalized, values = _COLOR_FORMS[form]
+
+    def scene(GL, GLU):
+        _array_program(GL)
+        gl_type = getattr(GL, type_name)
+        dtype = {GL.GL_UNSIGNED_BYTE: np.uint8, GL.GL_BYTE: np.int8, GL.GL_SHORT: np.int16,
+                 GL.GL_UNSIGNED_SHORT: np.uint16, GL.GL_INT: np.int32,
+                 GL.GL_UNSIGNED_INT: np.uint32, GL.GL_DOUBLE: np.float64}[gl_type]
+        col = np.array(values, dtype)
+        GL.glVertexAttribPointer(0, 3, GL.GL_FLOAT, GL.GL_FALSE, 0, _POSITIONS)
+        GL.glVertexAttribPointer(4, 4, gl_type, normalized, 0, col)
+        # shade as a list of shorts, two per vertex, in an interleaved stride
+        GL.glVertexAttribPointer(7, 2, GL.GL_SHORT, GL.GL_FALSE, 6,
+                                 [1, 0, 9, 1, 0, 9, 1, 1, 9, 1, 0, 9])
+        for index in (0, 4, 7):
+            GL.glEnableVertexAttribArray(index)
+        # The vertex array, enabled too, loses to generic array 0.
+        GL.glVertexPointer(2, GL.GL_FLOAT, 0, [5.0] * 8)
+        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
+        GL.glTranslatef(0.05, 0.05, 0.0)
+        GL.glDrawElements(GL.GL_TRIANGLES, 3, GL.GL_UNSIGNED_BYTE, [3, 1, 2])
+        lst = GL.glGenLists(2)
+        GL.glNewList(lst, GL.GL_COMPILE)
+        GL.glDrawArrays(GL.GL_TRIANGLE_FAN, 0, 4)
+        GL.glEndList()
+        GL.glNewList(lst + 1, GL.GL_COMPILE_AND_EXECUTE)
+        GL.glBegin(GL.GL_TRIANGLES)
+        for i in (0, 3, 2):
+            GL.glArrayElement(i)
+        GL.glEnd()
+        GL.glEndList()
+        GL.glScalef(0.5, 0.5, 1.0)
+        GL.glCallList(lst)
+        GL.glTranslatef(-0.8, 0.6, 0.0)
+        GL.glCallList(lst + 1)
+        GL.glTranslatef(1.2, 0.0, 0.0)
+        GL.glBegin(GL.GL_TRIANGLES)
+        for i in (1, 2, 3):
+            GL.glArrayElement(i)
+        GL.glEnd()
+    check(scene, 48, 48, **EXACT)
+
+
+def test_generic_array_zero_without_program(check):
+    """Without a program, generic array 0 still feeds the vertex position
+    (Mesa's ATTRIBUTE_MAP_MODE_GENERIC0), over the vertex array; a draw
+    with neither draws nothing."""
+    def scene(GL, GLU):
+        GL.glColorPointer(3, GL.GL_FLOAT, 0, [1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1])
+        GL.glEnableClientState(GL.GL_COLOR_ARRAY)
+        GL.glVertexAttribPointer(0, 3, GL.GL_FLOAT, GL.GL_FALSE, 0, _POSITIONS)
+        GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)  # nothing: no vertex array, no generic 0
+        GL.glEnableVertexAttribArray(0)
+        GL.glDrawArrays(GL.GL_TRIANGLES, 1, 3)
+        GL.glVertexPointer(2, GL.GL_FLOAT, 0, [0.0] * 8)
+        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glScalef(0.5, 0.5, 1.0)
+        GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
+    check(scene, 32, 32, **EXACT)
+
+
+def test_vertex_attrib_per_vertex(check):
+    """glVertexAttrib between glBegin and glEnd: one value per vertex, in
+    immediate mode (several primitives in one batch) and in display lists."""
+    def scene(GL, GLU):
+        _array_program(GL)
+        GL.glVertexAttrib2f(7, 1.0, 0.0)
+        GL.glVertexAttrib4f(4, 0.2, 0.2, 0.2, 1.0)
+        GL.glBegin(GL.GL_TRIANGLES)  # col current for all three
+        GL.glVertex3f(-0.9, 0.9, 0.0)
+        GL.glVertex3f(-0.5, 0.9, 0.0)
+        GL.glVertex3f(-0.7, 0.5, 0.0)
+        GL.glEnd()
+        GL.glBegin(GL.GL_TRIANGLES)  # per vertex (the batch's first primitive keeps 0.2)
+        GL.glVertexAttrib4f(4, 1.0, 0.0, 0.0, 1.0)
+        GL.glVertexAttrib3f(0, -0.8, -0.8, 0.0)
+        GL.glVertexAttrib4Nub(4, 0, 255, 0, 255)
+        GL.glVertexAttrib2f(7, 0.5, 0.5)
+        GL.glVertex3f(0.8, -0.7, 0.0)
+        GL.glVertexAttrib4fv(4, [0.0, 0.0, 1.0, 1.0])
+        GL.glVertexAttrib3fv(0, (0.0, 0.8, 0.0))
+        GL.glEnd()
+        GL.glBegin(GL.GL_POINTS)  # the last values are current after glEnd
+        GL.glVertex3f(0.7, 0.7, 0.0)
+        GL.glEnd()
+        lst = GL.glGenLists(1)
+        GL.glNewList(lst, GL.GL_COMPILE)
+        GL.glBegin(GL.GL_TRIANGLE_STRIP)
+        for i, (x, y) in enumerate(((0.3, 0.3), (0.9, 0.3), (0.3, 0.9), (0.9, 0.9))):
+            GL.glVertexAttrib4f(4, i / 3.0, 1.0 - i / 3.0, 0.5, 1.0)
+            GL.glVertexAttrib2f(0, x, y)
+        GL.glEnd()
+        GL.glEndList()
+        GL.glVertexAttrib4f(4, 0.0, 0.0, 0.0, 1.0)
+        GL.glTranslatef(-1.1, -0.2, 0.0)
+        GL.glCallList(lst)
+        GL.glBegin(GL.GL_POINTS)  # (the list's last value is current now)
+        GL.glVertex3f(0.9, -0.2, 0.0)
+        GL.glEnd()
+    check(scene, 48, 48, **EXACT)
