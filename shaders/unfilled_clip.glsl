@@ -22,13 +22,7 @@
 // an edge leaves the volume starts the edge along the plane, which is
 // never drawn (its vertex edge flag is FALSE); one made where it comes back
 // takes the flag of the edge it cuts.
-#ifndef FF_EXACT
-#ifdef GL_ARB_gpu_shader5
-#define FF_EXACT precise
-#else
-#define FF_EXACT
-#endif
-#endif
+#include <window_pars>
 
 // A triangle gains at most one vertex per plane; the room beyond that is
 // for what rounding can make of nearly degenerate polygons (Mesa allows 29).
