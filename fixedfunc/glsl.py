@@ -595,16 +595,6 @@ class Linked:
 _f32 = np.float32
 
 
-def _normalize3(v):
-    """Mesa's NORMALIZE_3FV in GLfloat (INV_SQRTF: 1.0F / sqrtf)."""
-    x, y, z = (_f32(c) for c in v[:3])
-    length = _f32(_f32(x * x + y * y) + z * z)
-    if length:
-        inv = _f32(_f32(1.0) / _f32(math.sqrt(float(length))))
-        return (x * inv, y * inv, z * inv)
-    return (x, y, z)
-
-
 _DEFAULT_POSITION = (0.0, 0.0, 1.0, 0.0)
 
 
@@ -615,14 +605,9 @@ def _half_vector(position):
     the default position for one never set)."""
     if tuple(position) == _DEFAULT_POSITION:
         return (0.0, 0.0, 0.0, 0.0)
-    p = _normalize3(position)
-    p = _normalize3((p[0], p[1], _f32(p[2] + _f32(1.0))))
+    p = matrix.normalize3fv(position)
+    p = matrix.normalize3fv((p[0], p[1], _f32(p[2] + _f32(1.0))))
     return tuple(float(c) for c in p) + (1.0,)
-
-
-def _cos_cutoff(cutoff):
-    c = _f32(math.cos(float(_f32(cutoff * math.pi / 180.0))))
-    return 0.0 if c < 0 else float(c)
 
 
 def _transpose(m):
@@ -684,7 +669,7 @@ def state_values(state, names, matrices=None):
                 "position": light.position, "halfVector": _half_vector(light.position),
                 "spotDirection": light.spot_direction, "spotExponent": (light.spot_exponent,),
                 "spotCutoff": (light.spot_cutoff,),
-                "spotCosCutoff": (_cos_cutoff(light.spot_cutoff),),
+                "spotCosCutoff": (matrix.cos_cutoff(light.spot_cutoff),),
                 "constantAttenuation": light.attenuation[:1],
                 "linearAttenuation": light.attenuation[1:2],
                 "quadraticAttenuation": light.attenuation[2:3]}
@@ -1861,13 +1846,6 @@ ARB = {}  # name -> the checked function or the enum (filled by gl.py)
 
 __all__ = sorted(n for n in list(globals()) if n.startswith("gl") and callable(globals()[n])
                  and n not in ("glsl_state",) and not n.endswith("ARB"))
-
-from . import capabilities as _capabilities  # noqa: E402
-
-# GL_VERTEX_PROGRAM_TWO_SIDE is rendered now (it picks the variant): enabling
-# it draws the pending batch first and warns no more.  (A hook until
-# capabilities.RENDERED_CAPS lists it.)
-_capabilities.RENDERED = _capabilities.RENDERED | {GL_VERTEX_PROGRAM_TWO_SIDE}
 
 from . import gl as _gl  # noqa: E402  (at the bottom: gl re-exports this module)
 from .dlist import ListRecorder as _ListRecorder  # noqa: E402
