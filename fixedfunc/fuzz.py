@@ -356,9 +356,11 @@ class _Gen:
         if in_list:
             # An attribute set inside a primitive reverts, after a state
             # command, for the list's later primitives in Mesa: they set it again.
-            for attr in _reverted_attributes(self.list_calls, flush_after=True):
+            for attr in _reverted_attributes(_expand_array_elements(self.list_calls), flush_after=True):
                 if pat.get(attr) == "none":
                     pat[attr] = "first"
+                elif attr == "texcoord":  # (primitives set none otherwise)
+                    calls.append(("glTexCoord4f", (0.5, 0.5, 0.0, 1.0)))
         saved_color_size = self.color_size
         if mode in ("GL_LINE_LOOP", "GL_POLYGON") and not in_list and saved_color_size is None:
             self.color_size = 4 if self.rgba or len(pts) % 2 else 3  # (one color size)
@@ -739,7 +741,7 @@ class _Gen:
             make = {"color": self.color_call, "normal": self.normal_call,
                     "texcoord": lambda: ("glTexCoord4f", (0.5, 0.5, 0.0, 1.0)),
                     "edge": lambda: ("glEdgeFlag", (1,))}
-            for attr in sorted(_reverted_attributes(self.list_calls, flush_after=True)):
+            for attr in sorted(_reverted_attributes(_expand_array_elements(self.list_calls), flush_after=True)):
                 out.append(make[attr]())
         order = list(range(n)) if mode in ("GL_QUADS", "GL_POLYGON", "GL_QUAD_STRIP") else \
             [self.rng.randrange(n) for _ in range(n)]
@@ -1812,8 +1814,42 @@ def _pred_pyopengl_compiled_begin(program):
     return False
 
 
+_ARRAY_ATTRIBUTES = (("GL_COLOR_ARRAY", ("glColor4f", (0.0, 0.0, 0.0, 0.0))),
+                     ("GL_NORMAL_ARRAY", ("glNormal3f", (0.0, 0.0, 1.0))),
+                     ("GL_TEXTURE_COORD_ARRAY", ("glTexCoord4f", (0.0, 0.0, 0.0, 1.0))),
+                     ("GL_EDGE_FLAG_ARRAY", ("glEdgeFlag", (1,))))
+
+
+def _expand_array_elements(calls):
+    """``calls`` with each glArrayElement written out as what it issues: the
+    attribute of each enabled array (placeholder values), then, with
+    GL_VERTEX_ARRAY enabled, the vertex; without it, no vertex (GL 2.1
+    section 2.8).  Client state is not compiled into lists, so a list sees
+    the arrays as they are while it is compiled."""
+    out, enabled, stack = [], set(), []
+    for n, a in calls:
+        if n in ("glEnableClientState", "glDisableClientState") and isinstance(a[0], str):
+            (enabled.add if n == "glEnableClientState" else enabled.discard)(a[0])
+        elif n == "glInterleavedArrays" and isinstance(a[0], str):
+            fmt = a[0][3:]
+            enabled = {"GL_VERTEX_ARRAY"} | {cap for cap, letter in (
+                ("GL_COLOR_ARRAY", "C"), ("GL_NORMAL_ARRAY", "N"), ("GL_TEXTURE_COORD_ARRAY", "T"))
+                if letter in fmt.split("_V")[0]}
+        elif n == "glPushClientAttrib":
+            stack.append(set(enabled))
+        elif n == "glPopClientAttrib" and stack:
+            enabled = stack.pop()
+        elif n == "glArrayElement":
+            out.extend(call for cap, call in _ARRAY_ATTRIBUTES if cap in enabled)
+            if "GL_VERTEX_ARRAY" in enabled:
+                out.append((n, a))
+            continue
+        out.append((n, a))
+    return out
+
+
 def _pred_dangling_attribute(program):
-    for prim in _all_primitives(program):
+    for prim in _primitives(_expand_array_elements(_flat(program))):
         last_vertex = max([i for i, (n, _) in enumerate(prim)
                            if n.startswith("glVertex") or n == "glArrayElement"], default=-1)
         if any(_attr_kind(n) for n, _ in prim[last_vertex + 1:]):
@@ -2274,12 +2310,26 @@ def _pred_list_color_material(program):
     if not enabled:
         return False
     # Only lists that run after color material was first enabled: called
-    # then, or compiled and executed then.
-    calls_after = any(n in ("glCallList", "glCallLists") for n, _ in calls[enabled[0]:])
+    # then (directly or from a list called then), or compiled and executed then.
+    blocks = _list_blocks(program)
+    bodies = {start[1][0]: inner for start, inner, _ in blocks}
+    called, todo = set(), []
+    for n, a in calls[enabled[0]:]:
+        if n == "glCallList" and isinstance(a[0], int):
+            todo.append(a[0])
+        elif n == "glCallLists" and a[0]:
+            todo.extend(range(0, 1 << 16)) if not isinstance(a[0], (list, tuple)) else \
+                todo.extend(m for m in a[0] if isinstance(m, int))
+    while todo:
+        m = todo.pop()
+        if m in called or m not in bodies:
+            continue
+        called.add(m)
+        todo.extend(b[0] for n, b in bodies[m] if n == "glCallList" and isinstance(b[0], int))
     return any(_sets_inside(inner, lambda n: _is_color(n) or n == "glArrayElement")
-               and (calls_after or (start[1][1] == "GL_COMPILE_AND_EXECUTE"
-                                    and end > enabled[0]))
-               for start, inner, end in _list_blocks(program))
+               and (start[1][0] in called or (start[1][1] == "GL_COMPILE_AND_EXECUTE"
+                                              and end > enabled[0]))
+               for start, inner, end in blocks)
 
 
 def _reverted_attributes(inner, flush_after=False):
@@ -2311,8 +2361,9 @@ def _reverted_attributes(inner, flush_after=False):
 def _pred_list_reverted_attribute(program):
     """In a list, an attribute set inside a primitive, a state command, then a
     primitive that does not set it: Mesa may draw that one with the value
-    set outside any primitive before (see _reverted_attributes)."""
-    for _, inner, _ in _list_blocks(program):
+    set outside any primitive before (see _reverted_attributes); a
+    glArrayElement sets what its enabled arrays hold (fuzz seed 120954)."""
+    for _, inner, _ in _list_blocks([_expand_array_elements(_flat(program))]):
         for i, (n, _a) in enumerate(inner):
             if n != "glBegin":
                 continue
