@@ -786,7 +786,10 @@ class _Gen:
             elif r < 0.65:
                 g += self.raster_calls()
             elif r < 0.72:
-                g += self.light_calls()
+                # (no glMaterial after a primitive in GL_COMPILE_AND_EXECUTE:
+                # KNOWN["cae_material_after_primitive"])
+                g += [c for c in self.light_calls()
+                      if not (uniform and c[0].startswith("glMaterial"))]
             elif r < 0.8 and "arrays_in_lists" not in self.avoid and not self.in_list_material \
                     and not _format_grew(g):
                 # (not after a glMaterial inside a primitive of this list:
@@ -2224,6 +2227,26 @@ def _pred_list_format_upgrade_then_arrays(program):
     return False
 
 
+def _pred_cae_material_after_primitive(program):
+    """In a GL_COMPILE_AND_EXECUTE list, a glMaterial outside glBegin/glEnd
+    after a primitive of the list: the primitive is drawn with the material
+    it had (commands run in order); Mesa runs the glMaterial first and draws
+    the primitive, still in its vertex store, with the new one (fuzz seed
+    120649)."""
+    for (_, (_name, mode)), inner, _ in _list_blocks(program):
+        if mode != "GL_COMPILE_AND_EXECUTE":
+            continue
+        drawn, inside = False, False
+        for n, a in inner:
+            if n == "glBegin":
+                inside = True
+            elif n == "glEnd":
+                inside, drawn = False, True
+            elif n.startswith("glMaterial") and not inside and drawn:
+                return True
+    return False
+
+
 def _pred_material_reverted_by_flush(program):
     """glMaterial outside glBegin/glEnd, then GL_COLOR_MATERIAL tracking that
     property and a glColor, with no draw since the glMaterial: Mesa's vbo keeps the
@@ -2492,6 +2515,9 @@ KNOWN = {k.name: k for k in [
           "grows the vertex format of the list's earlier primitives (a new attribute, a larger "
           "vertex size, an array draw's arrays): Mesa loses the loop's closing segment",
           _pred_list_last_loop_upgrade),
+    Known("cae_material_after_primitive", "in a GL_COMPILE_AND_EXECUTE list, glMaterial after "
+          "a primitive: Mesa draws the primitive with the new material",
+          _pred_cae_material_after_primitive),
     Known("material_reverted_by_flush", "glMaterial outside glBegin/glEnd, then "
           "GL_COLOR_MATERIAL and a glColor: a later query of the current color makes Mesa put "
           "the glMaterial value back over the tracked property", _pred_material_reverted_by_flush),

@@ -270,6 +270,12 @@ KNOWN_EXAMPLES = {
         + [("glEnd", ()), ("glBegin", ("GL_LINE_LOOP",)), ("glColor3f", (1.0, 0.2, 0.2))]
         + [("glVertex3f", v) for v in ((-0.7, -0.8, 0.1), (-0.6, 0.7, 0.3), (0.2, 0.1, 0.0))]
         + [("glEnd", ())])],
+    "cae_material_after_primitive": [[
+        ("glEnable", ("GL_LIGHTING",)), ("glNewList", (7, "GL_COMPILE_AND_EXECUTE")),
+        ("glBegin", ("GL_LINE_STRIP",)), ("glVertex2f", (0.049, 0.524)), ("glVertex2f", (0.48, 0.219)),
+        ("glVertex2f", (-0.3, -0.5)), ("glEnd", ()),
+        ("glMaterialfv", ("GL_FRONT_AND_BACK", "GL_EMISSION", [0.252, 0.176, 0.381, 0.302])),
+        ("glEndList", ())]],
     "material_reverted_by_flush": [[
         ("glMaterialfv", ("GL_FRONT_AND_BACK", "GL_AMBIENT", [0.28, 0.158, 0.146, 0.503])),
         ("glEnable", ("GL_COLOR_MATERIAL",)), ("glColor4f", (0.0, 1.0, 0.0, 1.0))]],
@@ -359,6 +365,10 @@ _LIST_TWINS = {
     # the loop's color set before the strip: no growth at the loop
     "list_last_loop_upgrade": lambda p: [p[0][:1] + [("glColor3f", (1.0, 0.2, 0.2))]
                                          + [c for c in p[0][1:] if c[0] != "glColor3f"]],
+    # compiled, then called: Mesa draws the strip with the material it had
+    "cae_material_after_primitive": lambda p: [
+        [c if c[0] != "glNewList" else ("glNewList", (7, "GL_COMPILE")) for c in p[0]]
+        + [("glCallList", (7,))]],
     # the same short fan drawn outside a list
     "list_short_polygon_unfilled": lambda p: [p[0][:1] + p[0][2:-2]],
     "list_material_values": lambda p: [p[0][:3] + [p[0][4], p[0][3]] + p[0][5:]],  # material first
