@@ -623,12 +623,15 @@ def _matrix_forms(prefix, m, inv):
             f"{prefix}InverseTranspose": _transpose(inv)}
 
 
-def state_values(state, names, matrices=None):
+def state_values(state, names, matrices=None, color_material=((), None)):
     """Bytes for each ff_ state uniform in ``names`` (moderngl's names:
     ``ff_LightSource[0].position``, ``ff_TextureMatrix``...).  ``matrices``:
     (modelview, projection, analysed projection, texture) snapshots taken at
     an immediate-mode batch's glBegin (renderer.matrix_slot), else the
-    stacks' now."""
+    stacks' now.  ``color_material``: the (face, property) pairs
+    GL_COLOR_MATERIAL tracks and the color Mesa has put there for this draw
+    (prog_statevars.c reads ctx->Light.Material, which
+    _mesa_update_color_material fills; see immediate.py's material_color)."""
     out = {}
     if matrices is None:
         matrices = (None, None, None, None)
@@ -676,8 +679,12 @@ def state_values(state, names, matrices=None):
             for field, values in fields.items():
                 out[f"ff_LightSource[{i}].{field}"] = _pack(values)
     mats_ = lt.materials
+    tracked, color = color_material
     for face, side in ((0, "Front"), (1, "Back")):
-        props = mats_[face].props
+        props = list(mats_[face].props)
+        for f, prop in tracked:
+            if f == face:
+                props[prop] = color
         em, am, di, sp, sh = (tuple(props[k]) for k in range(5))
         if f"ff_{side}Material" in wanted:
             for field, values in (("emission", em), ("ambient", am), ("diffuse", di),
@@ -1175,13 +1182,22 @@ class GLSLState:
             # glBegin (the stacks may have moved on since: the next glBegin
             # is what drew it); arrays and lists with the stacks' now.
             batch = renderer._slots_serial[0] == "batch"
+            # GL_COLOR_MATERIAL: the tracked properties hold the color of
+            # Mesa's last copy of the current values before this draw (a
+            # glColor bumps no serial: the color is in the key).
+            tracked = lt.tracked() if state.asm.color_set_since_freeze else ()
+            color = None
+            if tracked:
+                color = renderer.material_color or state.asm.material_color
+                color = tuple(float(_f32(c)) for c in color)
             key = (renderer._slots_serial if batch else
                    (state.modelview.serial, state.projection.serial, state.texture.serial),
                    lt.serial, lt.material_serial, state.depth_range, state.point_size,
-                   state.caps[GL_LIGHTING])
+                   state.caps[GL_LIGHTING], tracked, color)
             if program.state_for != key:
                 values = state_values(state, program.builtins,
-                                      renderer.user_matrices if batch else None)
+                                      renderer.user_matrices if batch else None,
+                                      (tracked, color))
                 for name in program.builtins:
                     data = values.get(name)
                     if data is not None:

@@ -163,6 +163,19 @@ class Assembler:
         self.segment_notes = []
         # Per segment, after sync_format: its color is the current color.
         self.segment_current = []
+        # GL_COLOR_MATERIAL in Mesa: the tracked material takes the current
+        # color only when vbo_exec copies its attributes to the current
+        # values (vbo_exec_copy_to_current -> _mesa_update_color_material):
+        # at a flush of stored vertices (after their draw), at glBegin's
+        # heuristic flush, before an array or list draw (FLUSH_FOR_DRAW),
+        # and at glEnable(GL_COLOR_MATERIAL)/glColorMaterial.  A glColor
+        # between primitives, or inside one, reaches the material only at the
+        # next such copy.  ``material_color``: the color of the last copy;
+        # per segment, after sync_format, the one its draw sees (a user
+        # program's gl_FrontMaterial and light products; glsl.py).
+        self.material_color = DEFAULTS[COLOR][1:]
+        self.segment_material = []
+        self._color_before = DEFAULTS[COLOR][1:]  # newest color before _fmt_record
 
     # -- current values -------------------------------------------------
     @property
@@ -257,8 +270,14 @@ class Assembler:
 
     def reset_format(self):
         """FLUSH_FOR_DRAW (an array draw, a display list's vertices)."""
-        self.sync_format()
+        self.copy_current()
         self.fmt, self.fmt_count, self.fmt_need, self._fmt_pending = 0, 0, False, None
+
+    def copy_current(self):
+        """vbo_exec_copy_to_current now (FLUSH_CURRENT): color material
+        takes the current color."""
+        self.sync_format()
+        self.material_color = self._color_before
 
     def outside_attribute(self, bit):
         """An attribute set outside glBegin/glEnd by a call that writes no
@@ -288,11 +307,25 @@ class Assembler:
                 self.flushed = False
                 if self.fmt_need:
                     self.fmt, self.fmt_count, self.fmt_need, self._fmt_pending = 0, 0, False, None
+                    self.material_color = self._color_before
             return
         a = self._fmt_record
         tags = np.frombuffer(self.stream, np.float64)[a * RECORD::RECORD].astype(np.int64)
         bits = np.left_shift(1, tags)
+        colors = np.flatnonzero(tags == int(COLOR))
         del tags
+        stream = self.stream
+        carried = self._color_before
+
+        def color_before(record):
+            """The newest color before stream record ``record``."""
+            i = int(np.searchsorted(colors, record - a)) - 1
+            if i < 0:
+                return carried
+            o = (a + int(colors[i])) * RECORD
+            return tuple(stream[o + 1:o + RECORD])
+        mat = self.material_color
+        mats = self.segment_material
         is_vertex = bits == 1
         # Interval bounds: the gap before each segment, the segment, ..., the last gap.
         bounds = [a]
@@ -312,7 +345,6 @@ class Assembler:
         fmt, need, count, pending = self.fmt, self.fmt_need, self.fmt_count, self._fmt_pending
         notes = self.segment_notes
         out = self.segment_current
-        stream = self.stream
         for j, k in enumerate(range(k0, len(segments))):
             gap, inside, held = ored[2 * j], ored[2 * j + 1], counts[2 * j + 1]
             note = notes[k] if k < len(notes) else 0  # (a list's own assembler notes none)
@@ -323,12 +355,16 @@ class Assembler:
                     count += counts[2 * j]
                 if count > 8 and fmt:
                     fmt = 0
+                    mat = color_before(bounds[2 * j])
                 fmt |= gap
                 count = counts[2 * j] if gap & 1 else 0
             if note == 1 and need:
                 fmt, count, need, pending = 0, 0, False, None
+                mat = color_before(segments[k][1])
             if fmt and not fmt & 1:  # glBegin's heuristic
                 fmt, count, need, pending = 0, 0, False, None
+                mat = color_before(segments[k][1])
+            mats.append(mat)
             new = inside & ~fmt
             fmt |= inside
             if note >= 2:
@@ -349,12 +385,16 @@ class Assembler:
                 count, pending = _held_after_upgrades(*pending) + count, None
             if count > 8 and fmt:
                 fmt = 0
+                mat = color_before(bounds[-1])
             fmt |= gap
             count = counts[-1] if gap & 1 else 0
+        self._color_before = color_before(nrec)
         if self.flushed:
             self.flushed = False
             if need:
                 fmt, count, need, pending = 0, 0, False, None
+                mat = self._color_before
+        self.material_color = mat
         if pending is not None:  # the stream is about to be reset
             count, pending = _held_after_upgrades(*pending) + count, None
         self.fmt, self.fmt_need, self.fmt_count, self._fmt_pending = fmt, need, count, pending
@@ -433,6 +473,7 @@ class Assembler:
         self.segments.clear()
         self.segment_notes.clear()
         self.segment_current.clear()
+        self.segment_material.clear()
         self._fmt_segment = 0
         self._fmt_record = len(self.stream) // RECORD
         self.batch_class = None

@@ -283,6 +283,7 @@ class LightingState:
             return self.state.error(GL_INVALID_ENUM)
         self.sync_color_material()  # what stops being tracked keeps the color
         self._changed()
+        self.state.asm.copy_current()  # (FLUSH_CURRENT, as Mesa's glColorMaterial)
         self.color_material_face = int(face)
         self.color_material_mode = int(mode)
         self.sync_color_material()

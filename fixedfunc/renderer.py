@@ -84,6 +84,7 @@ class Renderer:
         self._lights = self._materials = {}
         self.bitmaps = []  # glBitmap quads waiting to be drawn: 6 vertices of 9 floats each
         self.user_program = None  # the GLSLState while a glUseProgram program is current
+        self.material_color = None  # (see draw)
         self.user_matrices = None  # its batch's matrices (matrix_slot)
         self._glyphs = None  # the glyph atlas of glBitmap (see bitmap())
         self._init_gl()
@@ -175,7 +176,11 @@ class Renderer:
             # color is drawn on its own, in order: in Mesa they are different
             # draws of vbo_exec (its vertex format changes between them).
             current = asm.segment_current
-            runs = [0] + [i for i in range(1, len(current)) if current[i] != current[i - 1]]
+            # (and, for a user program, each run of segments whose draw sees
+            # one color-material color: glsl.py's material uniforms)
+            material = asm.segment_material if self.user_program is not None else current
+            runs = [0] + [i for i in range(1, len(current)) if current[i] != current[i - 1]
+                          or material[i] != material[i - 1]]
             runs.append(len(current))
             for a, b in zip(runs, runs[1:]):
                 # glEdgeFlag: the spec keeps edge flags to polygons, triangles and
@@ -184,6 +189,7 @@ class Renderer:
                                       quads_split_last=list_draw, edge_flags=batch.edge_flags,
                                       segment_slots=slots[a:b])
                 source.color_current = current[a]
+                source.material_color = material[a] if material is not current else None
                 self.draw(asm.batch_class, source,
                           (self._slot_modelview, self._slot_projection), ("batch", self._batch_id))
         finally:
@@ -252,6 +258,9 @@ class Renderer:
         palette = len(slots[0]) > 1
         # The color is the current color, not interpolated (program.make_key).
         self._color_current = source.color_current
+        # The color GL_COLOR_MATERIAL has put in the material for this draw
+        # (None: the last copy's, an array or list draw's; immediate.py).
+        self.material_color = getattr(source, "material_color", None)
         key = self._key(cls, source.vertex_material_mask, palette=palette)
         filled = s.polygon_mode == (GL_FILL, GL_FILL)
         # llvmpipe splits quads differently when its draw pipeline is engaged

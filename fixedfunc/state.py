@@ -232,6 +232,7 @@ class State:
             # Enabling copies the current color in at once; disabling keeps
             # what was tracked last (GL 2.1 section 2.14.3).
             self.lighting.sync_color_material()
+            self.asm.copy_current()  # (FLUSH_CURRENT: Mesa's material takes the color)
             self.caps[cap] = on
             if on:
                 # ...even a color glPopAttrib restored, which Mesa's color

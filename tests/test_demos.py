@@ -226,9 +226,6 @@ def test_lighting_demo_frames_are_mesas_but_phong(xdisplay, tmp_path):
     _assert_close(expected[g], actual[g], "lighting after g", True)
 
 
-@pytest.mark.xfail(strict=True, reason="fixedfunc's GLSL built-ins (gl_FrontLightProduct, "
-                   "gl_FrontMaterial) do not follow GL_COLOR_MATERIAL's tracked color; "
-                   "Mesa's do")
 def test_lighting_demo_glsl_under_color_material_is_mesas(xdisplay, tmp_path):
     expected, actual = _both(xdisplay, tmp_path, LIGHTING, frames=3, size="96x72",
                              args=["--keys", "cs"])

@@ -991,3 +991,87 @@ def test_vertex_attrib_per_vertex(check):
         GL.glVertex3f(0.9, -0.2, 0.0)
         GL.glEnd()
     check(scene, 48, 48, **EXACT)
+
+
+# -- GL_COLOR_MATERIAL and the material uniforms ------------------------------------------
+# Mesa's gl_FrontMaterial and light products read ctx->Light.Material, which
+# color material fills from the current color only when vbo_exec copies its
+# attributes to the current values (a flush of stored vertices, glBegin's
+# heuristic flush, an array or list draw, glEnable/glColorMaterial): a glColor
+# between primitives with no flush between reaches the material late.
+_CM_FS = """void main() {
+    gl_FragColor = vec4(gl_FrontMaterial.diffuse.r, gl_FrontLightProduct[0].ambient.g,
+                        gl_FrontLightModelProduct.sceneColor.b, gl_BackMaterial.ambient.r);
+}
+"""
+_CM_COLORS = ((0.9, 0.2, 0.4), (0.3, 0.6, 0.8), (0.1, 0.7, 0.5), (0.2, 0.4, 0.6),
+              (0.8, 0.5, 0.3), (0.6, 0.6, 0.1))
+
+
+def _cm_strip(GL, i, colors=None):
+    """Strip ``i`` of six, bottom up, one quad; ``colors``: one per vertex."""
+    y0 = -1 + i / 3
+    GL.glBegin(GL.GL_QUADS)
+    for k, (x, y) in enumerate(((-1, y0), (1, y0), (1, y0 + 1 / 3), (-1, y0 + 1 / 3))):
+        if colors:
+            GL.glColor3f(*colors[k])
+        GL.glVertex2f(x, y)
+    GL.glEnd()
+
+
+def _cm_immediate(GL):
+    GL.glEnable(GL.GL_COLOR_MATERIAL)
+    GL.glUseProgram(_program(GL, _PLAIN_VS, _CM_FS))
+    GL.glColor3f(*_CM_COLORS[0])
+    _cm_strip(GL, 0)  # glBegin's heuristic flush copies the color in
+    GL.glColor3f(*_CM_COLORS[1])
+    _cm_strip(GL, 1)  # no flush: still the first color
+    GL.glColor3f(*_CM_COLORS[2])
+    GL.glEnable(GL.GL_DEPTH_TEST)  # a flush: the color is copied
+    _cm_strip(GL, 2)
+    _cm_strip(GL, 3, [_CM_COLORS[3]] * 3 + [_CM_COLORS[4]])  # colors inside: late
+    GL.glColorMaterial(GL.GL_FRONT_AND_BACK, GL.GL_AMBIENT)  # copies the last vertex's
+    _cm_strip(GL, 4)
+    GL.glColor3f(*_CM_COLORS[5])
+    _cm_strip(GL, 5)
+
+
+def _cm_lists(GL):
+    first = GL.glGenLists(6)
+    for i in range(6):
+        GL.glNewList(first + i, GL.GL_COMPILE)
+        _cm_strip(GL, i)
+        GL.glEndList()
+    GL.glColorMaterial(GL.GL_FRONT, GL.GL_AMBIENT_AND_DIFFUSE)
+    GL.glEnable(GL.GL_COLOR_MATERIAL)
+    GL.glUseProgram(_program(GL, _PLAIN_VS, _CM_FS))
+    for i, color in enumerate(_CM_COLORS):
+        GL.glColor3f(*color)  # a list's vertices are drawn after a copy (FLUSH_FOR_DRAW)
+        GL.glCallList(first + i)
+
+
+def _cm_arrays(GL):
+    GL.glColorMaterial(GL.GL_BACK, GL.GL_AMBIENT_AND_DIFFUSE)
+    GL.glEnable(GL.GL_COLOR_MATERIAL)
+    GL.glUseProgram(_program(GL, _PLAIN_VS, _CM_FS))
+    GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+    for i, color in enumerate(_CM_COLORS):
+        y0 = -1 + i / 3
+        GL.glVertexPointer(2, GL.GL_FLOAT, 0, np.array(
+            [(-1, y0), (1, y0), (1, y0 + 1 / 3), (-1, y0 + 1 / 3)], np.float32))
+        GL.glColor3f(*color)
+        if i == 3:
+            GL.glColorMaterial(GL.GL_FRONT, GL.GL_DIFFUSE)
+        GL.glDrawArrays(GL.GL_QUADS, 0, 4)
+
+
+@pytest.mark.parametrize("draw", [_cm_immediate, _cm_lists, _cm_arrays],
+                         ids=["immediate", "lists", "arrays"])
+def test_color_material_reaches_the_material_uniforms(check, draw):
+    def scene(GL, GLU):
+        GL.glLightfv(GL.GL_LIGHT0, GL.GL_AMBIENT, (0.5, 0.75, 0.25, 1.0))
+        GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, (0.3, 0.2, 0.4, 1.0))
+        draw(GL)
+    expected, actual = check(scene, 8, 24, **EXACT)
+    strips = {tuple(expected[r, 4]) for r in range(2, 24, 4)}
+    assert len(strips) >= 3  # (the strips' materials differ)
