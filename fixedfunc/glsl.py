@@ -146,13 +146,16 @@ _RENAMED = {"texture1D": "texture  ", "texture2D": "texture  ", "texture3D": "te
 
 
 class Translation:
-    """A shader translated for the core context."""
+    """A shader translated for the core context (or the shaders of one
+    stage of a program, merged: :func:`merge`)."""
 
-    def __init__(self, stage, text, used, version):
+    def __init__(self, stage, text, used, version, body="", extensions=()):
         self.stage = stage
         self.text = text  # the whole source, prelude included, before the variant defines
         self.used = used  # the gl_ built-ins (and ftransform) the source names
         self.version = version
+        self.body = body  # the user's source, translated, without prelude and epilogue
+        self.extensions = extensions  # its #extension lines
 
 
 def _ff(name):
@@ -205,11 +208,71 @@ def translate(source, stage):
         return _RENAMED.get(t, t)
 
     body = _TOKEN.sub(token, body)
-    prelude = _prelude(stage, used)
-    head = "\n".join(extensions)
-    text = (head + "\n" + prelude + "\n#define main ff_main\n#line 1\n" + body
-            + "\n#undef main\n" + _epilogue(stage, used))
-    return Translation(stage, text, frozenset(used), version)
+    used = frozenset(used)
+    return Translation(stage, _assemble(stage, used, extensions, [body]), used, version, body,
+                       tuple(extensions))
+
+
+def _assemble(stage, used, extensions, bodies):
+    """Prelude, the bodies (each from its line 1), and the epilogue that
+    calls the user's main (only where a body has one: a shader without
+    main compiles, as in GL, and fails at link)."""
+    text = "\n".join(dict.fromkeys(extensions)) + "\n" + _prelude(stage, used) + \
+        "\n#define main ff_main\n"
+    for body in bodies:
+        text += "#line 1\n" + body + "\n"
+    text += "#undef main\n"
+    if "main" in used:
+        text += _epilogue(stage, used)
+    return text
+
+
+_DECLARATION = re.compile(r"\s*(uniform|in|out|const|attribute)\b")
+
+
+def _without_repeats(body, seen):
+    """``body`` with its global declarations that an earlier shader of the
+    stage made (``seen``, updated) blanked out, lines kept: in GL each shader
+    object declares the uniforms and varyings it uses, and the linker
+    merges them; concatenated, they would be redeclarations."""
+    out = []
+    depth, start = 0, 0
+    for m in re.finditer(r"//[^\n]*|/\*.*?\*/|[{};]", body, re.S):
+        t = m.group(0)
+        if t == "{":
+            depth += 1
+        elif t == "}":
+            depth -= 1
+            if depth == 0:
+                start = m.end()
+        elif t == ";" and depth == 0:
+            stmt = body[start:m.end()]
+            code = re.sub(r"//[^\n]*|/\*.*?\*/", " ", stmt, flags=re.S)
+            norm = " ".join(code.split())
+            if _DECLARATION.match(code) and norm in seen:
+                out.append((start, m.end()))
+            seen.add(norm)
+            start = m.end()
+        elif t[0] == "/" and depth == 0 and body[start:m.start()].strip() == "":
+            start = m.end()
+    for a, b in reversed(out):
+        body = body[:a] + re.sub(r"[^\n]", " ", body[a:b]) + body[b:]
+    return body
+
+
+def merge(translations):
+    """The shaders of one stage as one translation: one prelude for all the
+    built-ins they use, their bodies in attach order."""
+    if len(translations) == 1:
+        return translations[0]
+    stage = translations[0].stage
+    used = frozenset().union(*(t.used for t in translations))
+    seen = set()
+    bodies = [_without_repeats(t.body, seen) for t in translations]
+    extensions = [e for t in translations for e in t.extensions]
+    return Translation(stage, _assemble(stage, used, extensions, bodies), used,
+                       max(t.version for t in translations), "\n".join(bodies),
+                       tuple(extensions))
 
 
 def _prelude(stage, used):
@@ -903,20 +966,24 @@ class GLSLState:
         log = ""
         if any(not sh.compiled for sh in p.shaders):
             log = "error: linking with uncompiled/unsuccessfully compiled shader\n"
-        elif any(len(v) > 1 for v in stages.values()):
-            log = ("error: fixedfunc links one shader per stage (several vertex or "
-                   "fragment shaders attached)\n")
         elif not p.shaders:
             p.linked, p.log, p.link = True, "", None  # (the compatibility profile links it)
             return self._linked(p)
         else:
-            for sh in p.shaders:
-                if "main" not in sh.translation.used:
-                    kind = "vertex" if sh.kind == GL_VERTEX_SHADER else "fragment"
-                    log = f"error: {kind} shader lacks `main'\n"
+            # Several shader objects of a stage link as one (GL 2.1 section
+            # 2.15.2): exactly one of them has main (Mesa's link_intrastage_shaders).
+            for kind, shaders in stages.items():
+                mains = sum("main" in sh.translation.used for sh in shaders)
+                if mains > 1:
+                    log = "error: function `main' is multiply defined\n"
+                elif shaders and not mains:
+                    name = "vertex" if kind == GL_VERTEX_SHADER else "fragment"
+                    log = f"error: {name} shader lacks `main'\n"
+                if log:
+                    break
         if not log:
-            vs = stages[GL_VERTEX_SHADER][0].translation if stages[GL_VERTEX_SHADER] else None
-            fs = stages[GL_FRAGMENT_SHADER][0].translation if stages[GL_FRAGMENT_SHADER] else None
+            vs, fs = (merge([sh.translation for sh in stages[kind]]) if stages[kind] else None
+                      for kind in (GL_VERTEX_SHADER, GL_FRAGMENT_SHADER))
             try:
                 linked = Linked(self, p, vs, fs)
             except Exception as exc:  # moderngl's Error: the driver's log

@@ -1075,3 +1075,98 @@ def test_color_material_reaches_the_material_uniforms(check, draw):
     expected, actual = check(scene, 8, 24, **EXACT)
     strips = {tuple(expected[r, 4]) for r in range(2, 24, 4)}
     assert len(strips) >= 3  # (the strips' materials differ)
+
+
+# -- several shader objects per stage -----------------------------------------------------
+# GL links the shaders of a stage together; exactly one has main.  Each
+# declares the uniforms and varyings it uses (here both vertex shaders
+# declare `tint` and `shade`, and call each other's functions).
+MULTI_VS_MAIN = """varying vec4 shade;
+uniform vec4 tint;
+vec4 place(vec4 v);
+vec4 lit();
+void main() {
+    shade = lit();
+    gl_FrontColor = gl_Color.bgra;
+    gl_Position = place(gl_Vertex);
+}
+"""
+MULTI_VS_HELP = """uniform vec4 tint;  // the same uniform as the main shader's
+varying vec4 shade;
+vec4 place(vec4 v) { return gl_ModelViewProjectionMatrix * v; }
+vec4 lit() { return gl_Color * tint; }
+"""
+MULTI_FS_MAIN = """varying vec4 shade;
+vec4 mixed(vec4 a);
+void main() { gl_FragColor = mixed(shade); }
+"""
+MULTI_FS_HELP = """uniform float amount;
+vec4 mixed(vec4 a) { return mix(a, gl_Color, amount); }
+"""
+
+
+def _multi_program(GL, sources):
+    prog = GL.glCreateProgram()
+    for kind, text in sources:
+        sh = GL.glCreateShader(kind)
+        GL.glShaderSource(sh, text)
+        GL.glCompileShader(sh)
+        assert GL.glGetShaderiv(sh, GL.GL_COMPILE_STATUS), GL.glGetShaderInfoLog(sh)
+        GL.glAttachShader(prog, sh)
+    GL.glLinkProgram(prog)
+    assert GL.glGetProgramiv(prog, GL.GL_LINK_STATUS), GL.glGetProgramInfoLog(prog)
+    return prog
+
+
+def test_several_shaders_per_stage(check):
+    def scene(GL, GLU):
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        _perspective(GL, GLU)
+        vs, fs = GL.GL_VERTEX_SHADER, GL.GL_FRAGMENT_SHADER
+        prog = _multi_program(GL, [(vs, MULTI_VS_HELP), (fs, MULTI_FS_HELP),
+                                   (vs, MULTI_VS_MAIN), (fs, MULTI_FS_MAIN)])
+        GL.glUseProgram(prog)
+        GL.glUniform4f(GL.glGetUniformLocation(prog, "tint"), 0.9, 0.5, 0.2, 1.0)
+        GL.glUniform1f(GL.glGetUniformLocation(prog, "amount"), 0.375)
+        _quad_grid(GL, 6)
+    expected, _ = check(scene, 48, 48, **EXACT)
+    assert len({tuple(p) for p in expected.reshape(-1, 4)}) > 20
+
+
+def _multi_link(sources):
+    def run(GL, GLU):
+        prog = GL.glCreateProgram()
+        for kind, text in sources:
+            sh = GL.glCreateShader(kind(GL))
+            GL.glShaderSource(sh, text)
+            GL.glCompileShader(sh)
+            GL.glAttachShader(prog, sh)
+        GL.glLinkProgram(prog)
+        status = int(GL.glGetProgramiv(prog, GL.GL_LINK_STATUS))
+        count = int(GL.glGetProgramiv(prog, GL.GL_ATTACHED_SHADERS))
+        return status, bool(GL.glGetProgramInfoLog(prog)), count
+    return run
+
+
+_HELPER_DEF = "vec4 place(vec4 v) { return v; }\nvec4 lit() { return vec4(1.0); }\n"
+
+
+@pytest.mark.parametrize("sources, linked", [
+    ([(_vertex, MULTI_VS_MAIN), (_vertex, MULTI_VS_MAIN), (_fragment, LINK_FS)], False),
+    ([(_vertex, MULTI_VS_HELP), (_vertex, NO_MAIN), (_fragment, MULTI_FS_MAIN),
+      (_fragment, MULTI_FS_HELP)], False),
+    ([(_vertex, MULTI_VS_MAIN), (_vertex, MULTI_VS_HELP), (_fragment, MULTI_FS_HELP),
+      (_fragment, NO_MAIN)], False),
+    ([(_vertex, MULTI_VS_MAIN), (_fragment, MULTI_FS_MAIN), (_fragment, MULTI_FS_HELP)],
+     False),  # place() and lit() are declared, never defined
+    ([(_vertex, MULTI_VS_MAIN), (_vertex, MULTI_VS_HELP), (_vertex, _HELPER_DEF),
+      (_fragment, MULTI_FS_MAIN), (_fragment, MULTI_FS_HELP)], False),  # defined twice
+    ([(_vertex, MULTI_VS_MAIN), (_vertex, MULTI_VS_HELP), (_fragment, MULTI_FS_MAIN),
+      (_fragment, MULTI_FS_HELP)], True),
+    ([(_vertex, NO_MAIN), (_vertex, MULTI_VS_MAIN), (_vertex, _HELPER_DEF)], True),
+], ids=["two-mains", "no-vertex-main", "no-fragment-main", "unresolved", "defined-twice",
+        "linked", "vertex-only"])
+def test_several_shaders_per_stage_link_status(backend, sources, linked):
+    expected = testing.run_mesa(_multi_link(sources))
+    assert expected[0] == linked and expected[1] == (not linked)
+    assert testing.run_fixedfunc(_multi_link(sources), backend) == expected
