@@ -38,6 +38,13 @@ def window_xform(viewport, frame_height):
     return struct.pack("4f", half_w, half_w + x, -half_h, frame_height - (half_h + y))
 
 
+def depth_xform(depth_range):
+    """Mesa's viewport transform of z (_mesa_get_viewport_xform, with
+    GL_NEGATIVE_ONE_TO_ONE): scale (f - n) / 2, translate (n + f) / 2."""
+    n, f = depth_range
+    return struct.pack("2f", (f - n) / 2.0, (n + f) / 2.0)
+
+
 class Renderer:
     def __init__(self, mgl, raw, state):
         self.mgl = mgl
@@ -444,6 +451,7 @@ class Renderer:
                 self._window_values = window_xform(s.viewport, self.frame_height)
             if not key.points:
                 program.set("u_window_xform", self._window_for, self._window_values)
+            program.set("u_depth_xform", s.depth_range, depth_xform(s.depth_range))
             program.set("u_face_mask", face_mask, struct.pack("i", face_mask))
             ccw = int(s.front_face == GL_CCW)
             program.set("u_front_ccw", ccw, struct.pack("i", ccw))

@@ -73,11 +73,8 @@ void ff_clip_interp(int dst, float t, int from, int to) {
     ff_clip_pos[dst] = ff_lerp(t, ff_clip_pos[from], ff_clip_pos[to]);
     ff_clip_color[dst] = ff_lerp(t, ff_clip_color[from], ff_clip_color[to]);
     ff_clip_secondary[dst] = ff_lerp(t, ff_clip_secondary[from], ff_clip_secondary[to]);
+    FF_USER_CLIP_INTERP(dst, t, from, to);  // (a user program's varyings, glsl.py)
     ff_clip_new[dst] = true;
-}
-
-bool ff_not_finite(float v) {
-    return isnan(v) || isinf(v);
 }
 
 // Clips the polygon held in slots [0, 3) against the planes of ``mask``;
@@ -110,6 +107,7 @@ int ff_clip_polygon(int mask, out int base) {
                 ff_clip_pos[o] = ff_clip_pos[prev];
                 ff_clip_color[o] = ff_clip_color[prev];
                 ff_clip_secondary[o] = ff_clip_secondary[prev];
+                FF_USER_CLIP_COPY(o, prev);
                 ff_clip_edge[o] = ff_clip_edge[prev];
                 ff_clip_new[o] = ff_clip_new[prev];
                 different_sign = dp < 0.0;

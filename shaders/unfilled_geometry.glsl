@@ -38,7 +38,7 @@ bool ff_back_facing;
 
 void ff_emit(int i, int provoking) {
 #if FF_UNFILLED == FF_MODE_LINE
-    gl_Position = gl_in[i].gl_Position;
+    gl_Position = ff_emitted(gl_in[i].gl_Position);
 #else
     gl_Position = ff_snap_point(gl_in[i].gl_Position);
 #endif
@@ -54,6 +54,7 @@ void ff_emit(int i, int provoking) {
     ff_out.back_color = ff_out.color;
     ff_out.back_secondary = ff_out.secondary;
     FF_PHONG_EMIT(c);
+    FF_USER_EMIT(i);
     EmitVertex();
 }
 
@@ -105,6 +106,7 @@ void ff_emit_clipped(int j) {
     ff_out.back_color = ff_out.color;
     ff_out.back_secondary = ff_out.secondary;
     FF_PHONG_EMIT_CLIPPED(j);
+    FF_USER_EMIT_CLIPPED(j);
     EmitVertex();
 }
 
@@ -133,6 +135,7 @@ void ff_draw_clipped(int mask) {
         ff_clip_pos[i] = gl_in[i].gl_Position;
         ff_clip_color[i] = ff_back_facing ? ff_in[i].back_color : ff_in[i].color;
         FF_PHONG_CLIP_LOAD(i);
+        FF_USER_CLIP_LOAD(i);
         ff_clip_secondary[i] = ff_back_facing ? ff_in[i].back_secondary
                                               : ff_in[i].secondary;
         ff_clip_edge[i] = v_edge[i] >= 0.5;

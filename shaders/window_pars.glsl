@@ -62,6 +62,50 @@ vec2 ff_window_clipped(vec4 clip) {
     return win;
 }
 
+// The vertices a geometry stage emits are mapped to the window by the draw
+// module's C code (draw_cliptest_tmp.h: c * (1/w) * scale + translate, each
+// operation rounded), the shaded vertices Mesa draws by its JIT code (one
+// fused multiply-add, ff_window).  ff_emitted(clip) is the position, with
+// the same w, that the C transform maps where the JIT one maps ``clip``:
+// each coordinate moved by as few ulps as that takes.  Lines drawn from the
+// geometry stage so cover the pixels and take the depths Mesa's do (depth
+// ties between a polygon's outlines are decided by the last bit).
+uniform vec2 u_depth_xform;   // Mesa's viewport z: scale, translate
+
+bool ff_not_finite(float v) {
+    return isnan(v) || isinf(v);
+}
+
+float ff_step_ulp(float x, bool up) {
+    if (x == 0.0)
+        return up ? uintBitsToFloat(1u) : -uintBitsToFloat(1u);
+    uint bits = floatBitsToUint(x);
+    return uintBitsToFloat((x > 0.0) == up ? bits + 1u : bits - 1u);
+}
+
+float ff_c_preimage(float c, float inv_w, float s, float t) {
+    FF_EXACT float n = c * inv_w;
+    float target = ff_fma(n, s, t);
+    bool increasing = (inv_w > 0.0) == (s > 0.0);
+    FF_EXACT float x = c;
+    for (int k = 0; k < 8; ++k) {
+        FF_EXACT float m = x * inv_w;
+        FF_EXACT float ms = m * s;
+        FF_EXACT float v = ms + t;
+        if (v == target || ff_not_finite(v))
+            return x;
+        x = ff_step_ulp(x, (v < target) == increasing);
+    }
+    return c;
+}
+
+vec4 ff_emitted(vec4 clip) {
+    FF_EXACT float inv_w = 1.0 / clip.w;
+    return vec4(ff_c_preimage(clip.x, inv_w, u_window_xform.x, u_window_xform.y),
+                ff_c_preimage(clip.y, inv_w, u_window_xform.z, u_window_xform.w),
+                ff_c_preimage(clip.z, inv_w, u_depth_xform.x, u_depth_xform.y), clip.w);
+}
+
 // Mesa's facing of a triangle from its corners' window positions
 // (draw_pipe_cull.c: det = ex * fy - ey * fx with e = v0 - v2, f = v1 - v2,
 // in C; draw_pipe_unfilled.c: clockwise when det >= 0, so a zero area is
