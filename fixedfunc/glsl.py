@@ -230,12 +230,9 @@ def _assemble(stage, used, extensions, bodies):
 _DECLARATION = re.compile(r"\s*(uniform|in|out|const|attribute)\b")
 
 
-def _without_repeats(body, seen):
-    """``body`` with its global declarations that an earlier shader of the
-    stage made (``seen``, updated) blanked out, lines kept: in GL each shader
-    object declares the uniforms and varyings it uses, and the linker
-    merges them; concatenated, they would be redeclarations."""
-    out = []
+def _global_statements(body):
+    """(start, end, text without comments) of each statement of ``body``
+    outside functions (declarations, prototypes)."""
     depth, start = 0, 0
     for m in re.finditer(r"//[^\n]*|/\*.*?\*/|[{};]", body, re.S):
         t = m.group(0)
@@ -246,18 +243,121 @@ def _without_repeats(body, seen):
             if depth == 0:
                 start = m.end()
         elif t == ";" and depth == 0:
-            stmt = body[start:m.end()]
-            code = re.sub(r"//[^\n]*|/\*.*?\*/", " ", stmt, flags=re.S)
-            norm = " ".join(code.split())
-            if _DECLARATION.match(code) and norm in seen:
-                out.append((start, m.end()))
-            seen.add(norm)
+            code = re.sub(r"//[^\n]*|/\*.*?\*/", " ", body[start:m.end()], flags=re.S)
+            yield start, m.end(), code
             start = m.end()
         elif t[0] == "/" and depth == 0 and body[start:m.start()].strip() == "":
             start = m.end()
-    for a, b in reversed(out):
+
+
+def _blank(body, spans):
+    """``body`` with the ``spans`` turned to spaces, lines kept."""
+    for a, b in sorted(spans, reverse=True):
         body = body[:a] + re.sub(r"[^\n]", " ", body[a:b]) + body[b:]
     return body
+
+
+def _without_repeats(body, seen):
+    """``body`` with its global declarations that an earlier shader of the
+    stage made (``seen``, updated) blanked out, lines kept: in GL each shader
+    object declares the uniforms and varyings it uses, and the linker
+    merges them; concatenated, they would be redeclarations."""
+    out = []
+    for start, end, code in _global_statements(body):
+        norm = " ".join(code.split())
+        if _DECLARATION.match(code) and norm in seen:
+            out.append((start, end))
+        seen.add(norm)
+    return _blank(body, out)
+
+
+_VARYING = re.compile(r"\s*((?:(?:invariant|centroid|smooth|flat|noperspective)\s+)*)"
+                      r"out\s+(\w+)\s+(.*);\s*$", re.S)
+_BUILTIN_OUT = {"gl_TexCoord": ("out vec4 ff_TexCoord[8];", ("", "vec4", "ff_TexCoord", "[8]")),
+                "gl_FogFragCoord": ("out float ff_FogFragCoord;",
+                                    ("", "float", "ff_FogFragCoord", ""))}
+
+
+def _through_geometry(translation):
+    """A vertex translation for a draw with the unfilled pass's geometry
+    stage between it and the fragment stage: (its text, its varyings as
+    (qualifiers, type, name, array suffix)).  The varyings go out in an
+    FFUser block (``#define name ff_uv.name``, their declarations blanked,
+    lines kept) that the geometry stage reads and hands on under their
+    own names, as the fragment stage declares them; the edge flags go out
+    too (edge_pars_vertex.glsl)."""
+    cached = getattr(translation, "_geometry", None)
+    if cached is not None:
+        return cached
+    varyings, spans = [], []
+    for start, end, code in _global_statements(translation.body):
+        m = _VARYING.match(code)
+        if m is None:
+            continue
+        spans.append((start, end))
+        for item in m.group(3).split(","):
+            item = item.strip()
+            name = re.match(r"\w+", item).group(0)
+            varyings.append((m.group(1), m.group(2), name, item[len(name):].strip()))
+    body = _blank(translation.body, spans)
+    text = _assemble(GL_VERTEX_SHADER, translation.used, translation.extensions, [body])
+    for name, (decl, varying) in _BUILTIN_OUT.items():
+        if name in translation.used:
+            text = text.replace(decl + "\n", "", 1)
+            varyings.append(varying)
+    block = "".join(f" {t} {n}{a};" for _, t, n, a in varyings)
+    names = "".join(f"#define {n} ff_uv.{n}\n" for _, _, n, _ in varyings)
+    head = ("#include <edge_pars_vertex>\n"
+            + (f"out FFUser {{{block} }} ff_uv;\n{names}" if varyings else ""))
+    text = text.replace("\n#define main ff_main\n", "\n" + head + "#define main ff_main\n", 1)
+    text = text.replace("    ff_main();\n", "    ff_main();\n    v_edge = a_edge;\n", 1)
+    translation._geometry = (text, varyings)
+    return translation._geometry
+
+
+def _geometry_source(varyings, defines):
+    """The unfilled pass's geometry stage (unfilled_geometry.glsl) handing
+    a user program's ``varyings`` on: each emitted vertex takes its
+    corner's; the clipper interpolates them as Mesa's interp() does every
+    vertex output (LINTERP per component, the colors' arithmetic)."""
+    lines = ["#version 330 core", "#extension GL_ARB_gpu_shader5 : enable",
+             "#define FF_MATRIX_SLOTS 1", defines]
+    if varyings:
+        lines.append(resolve_includes("window_pars"))  # (FF_EXACT; the chunk is guarded)
+        lines += [f"const int {_ff(n)} = {v};" for n, v in _MAX_CONSTANTS.items()]
+        block = "".join(f" {t} {n}{a};" for _, t, n, a in varyings)
+        lines.append(f"in FFUser {{{block} }} ff_uin[3];")
+        emit, load, interp, copy, clipped = [], [], [], [], []
+        for q, t, n, a in varyings:
+            lines.append(f"{q}out {t} {n}{a};")
+            size = f"{n}.length()" if a else "1"
+            lines.append(f"{t} ff_clip_{n}[32 * {size if not a else a[1:-1]}];")
+            lines.append(f"{t} ff_lerp_{n}(float t, {t} a, {t} b) {{ FF_EXACT {t} d = b - a; "
+                         f"FF_EXACT {t} m = t * d; FF_EXACT {t} r = a + m; return r; }}")
+            emit.append(f"{n} = ff_uin[i].{n};")
+            if a:
+                loop = f"for (int ff_k = 0; ff_k < {n}.length(); ++ff_k) "
+                at = f"[(X) * {n}.length() + ff_k]"
+                load.append(loop + f"ff_clip_{n}{at.replace('X', 'i')} = ff_uin[i].{n}[ff_k];")
+                interp.append(loop + f"ff_clip_{n}{at.replace('X', 'dst')} = ff_lerp_{n}(t, "
+                              f"ff_clip_{n}{at.replace('X', 'from')}, "
+                              f"ff_clip_{n}{at.replace('X', 'to')});")
+                copy.append(loop + f"ff_clip_{n}{at.replace('X', 'dst')} = "
+                            f"ff_clip_{n}{at.replace('X', 'from')};")
+                clipped.append(loop + f"{n}[ff_k] = ff_clip_{n}{at.replace('X', 'j')};")
+            else:
+                load.append(f"ff_clip_{n}[i] = ff_uin[i].{n};")
+                interp.append(f"ff_clip_{n}[dst] = ff_lerp_{n}(t, ff_clip_{n}[from], "
+                              f"ff_clip_{n}[to]);")
+                copy.append(f"ff_clip_{n}[dst] = ff_clip_{n}[from];")
+                clipped.append(f"{n} = ff_clip_{n}[j];")
+        lines.append("#define FF_USER_VARYINGS 1")
+        lines.append("#define FF_USER_EMIT(i) " + " ".join(emit))
+        lines.append("#define FF_USER_CLIP_LOAD(i) " + " ".join(load))
+        lines.append("#define FF_USER_CLIP_INTERP(dst, t, from, to) " + " ".join(interp))
+        lines.append("#define FF_USER_CLIP_COPY(dst, from) " + " ".join(copy))
+        lines.append("#define FF_USER_EMIT_CLIPPED(j) " + " ".join(clipped))
+    return "\n".join(lines) + "\n" + resolve_includes("unfilled_geometry")
 
 
 def merge(translations):
@@ -473,8 +573,8 @@ class Variant:
     """One compiled form of a linked program, duck-typed as program.Program
     for the renderer (attributes, locations, uniforms, set, vaos)."""
 
-    def __init__(self, mgl, linked, key, vs, fs):
-        self.mgl = mgl.program(vertex_shader=vs, fragment_shader=fs)
+    def __init__(self, mgl, linked, key, vs, fs, gs=None):
+        self.mgl = mgl.program(vertex_shader=vs, geometry_shader=gs, fragment_shader=fs)
         # The VAO caches of the sources are keyed by the program's key.
         self.key = ("glsl", id(linked), key)
         self.attributes = [(n, w) for n, w in ATTRIBUTES if n in self.mgl]
@@ -605,7 +705,7 @@ class Linked:
             lit = key.lighting
             color_sum = bool(lit is not None and lit.separate_specular) or bool(
                 self.vs.used & {"gl_FrontSecondaryColor", "gl_BackSecondaryColor"})
-        return (int(key.flat), two_side, points, color_sum)
+        return (int(key.flat), two_side, points, color_sum, int(key.unfilled))
 
     def variant(self, key):
         vkey = self.variant_key(key) if key is not None else None
@@ -622,14 +722,13 @@ class Linked:
         vkey = self.variant_key(key)
         mgl = self.glsl.state.renderer.mgl
         slots = self.glsl.state.renderer.programs.matrix_slots
+        gs_text = None
         if self.vs is None:
-            vs_text = compose(key, slots)[0]
+            vs_text, gs_text, _ = compose(key, slots)  # (defines(key) carries FF_TWO_SIDE)
             head = ff_defines(key)
             fs_text = variant_source(self.fs, head, exact=False)
-            if key.lighting is not None and key.lighting.two_side:
-                pass  # (defines(key) carries FF_TWO_SIDE)
         else:
-            flat, two_side, points, color_sum = vkey
+            flat, two_side, points, color_sum, unfilled = vkey
             lines = []
             if flat:
                 lines.append("#define FF_FLAT 1")
@@ -638,7 +737,19 @@ class Linked:
             if points:
                 lines.append("#define FF_POINTS 1")
             head = "\n".join(lines)
-            vs_text = variant_source(self.vs, head, exact=points)
+            if unfilled:
+                # glPolygonMode(GL_LINE / GL_POINT): the generated pass's
+                # geometry stage outlines the polygons, the user's varyings
+                # handed through it (_through_geometry).
+                text, varyings = _through_geometry(self.vs)
+                unfilled_head = head + ("\n#define FF_MODE_LINE 1\n#define FF_MODE_POINT 2\n"
+                                        "#define FF_UNFILLED " + ("1" if unfilled == GL_LINE else "2"))
+                vs_text = variant_source(Translation(GL_VERTEX_SHADER, text, self.vs.used, 0),
+                                         unfilled_head, exact=True)
+                gs_text = _geometry_source(varyings, unfilled_head + (
+                    "" if unfilled == GL_LINE else "\n#define FF_POINTS 1"))
+            else:
+                vs_text = variant_source(self.vs, head, exact=points)
             if self.fs is None:
                 if color_sum:
                     head += "\n#define FF_SEPARATE_SPECULAR 1"
@@ -646,7 +757,7 @@ class Linked:
                            + resolve_includes("ff_fragment"))
             else:
                 fs_text = variant_source(self.fs, head)
-        return Variant(mgl, self, vkey, vs_text, fs_text)
+        return Variant(mgl, self, vkey, vs_text, fs_text, gs_text)
 
     def release(self):
         for v in self.variants.values():

@@ -47,6 +47,16 @@
 #define FF_PHONG_CLIP_LOAD(i)
 #define FF_PHONG_EMIT_CLIPPED(j)
 #endif
+// A user program's varyings through the same pass (glsl.py defines these
+// hooks with FF_USER_VARYINGS: each emitted vertex takes its corner's, and
+// the clipper interpolates them as it does the colors).
+#ifndef FF_USER_VARYINGS
+#define FF_USER_EMIT(i)
+#define FF_USER_CLIP_LOAD(i)
+#define FF_USER_CLIP_INTERP(dst, t, from, to)
+#define FF_USER_CLIP_COPY(dst, from)
+#define FF_USER_EMIT_CLIPPED(j)
+#endif
 
 // GL_CLAMP_VERTEX_COLOR's clamp to [0, 1] as Mesa's llvmpipe does it: a NaN
 // component becomes 1.0 (GLSL's clamp() on llvmpipe makes it 0.0).  A NaN

@@ -91,8 +91,10 @@ void ff_emit_clipped(int j) {
         p.z = p.w;
 #if FF_UNFILLED == FF_MODE_LINE
     // Core GL's viewport transform of the clipped lines is the clipper's
-    // (draw_pt_post_vs.c and interp(): x * (1/w) * scale + translate).
-    gl_Position = p;
+    // (draw_pt_post_vs.c and interp(): x * (1/w) * scale + translate) for
+    // the vertices the clipper made; the triangle's own corners keep the
+    // window positions Mesa's shading gave them (ff_emitted).
+    gl_Position = ff_clip_new[j] ? p : ff_emitted(p);
 #else
     gl_Position = ff_snap_window(p, ff_clip_window(j));
 #endif

@@ -1170,3 +1170,73 @@ def test_several_shaders_per_stage_link_status(backend, sources, linked):
     expected = testing.run_mesa(_multi_link(sources))
     assert expected[0] == linked and expected[1] == (not linked)
     assert testing.run_fixedfunc(_multi_link(sources), backend) == expected
+
+
+# -- glPolygonMode with a user program ----------------------------------------------------
+# The generated unfilled pass's geometry stage outlines the polygons; the
+# user's varyings (a struct-free mix: vec3, an array, gl_TexCoord[]) go
+# through it, and through its clipper where a polygon crosses the volume.
+UNFILLED_VS = """varying vec3 N;
+varying vec2 uv[2];
+void main() {
+    N = gl_Normal;
+    uv[0] = gl_Vertex.xy;
+    uv[1] = gl_Color.rg;
+    gl_FrontColor = gl_Color;
+    gl_TexCoord[0] = vec4(0.25, 0.5, 0.75, 1.0) * gl_Vertex.x;
+    gl_Position = ftransform();
+}
+"""
+UNFILLED_FS = """varying vec3 N;
+varying vec2 uv[2];
+void main() {
+    gl_FragColor = vec4(abs(N.x) + uv[1].x * 0.5, uv[0].y * 0.5 + 0.5,
+                        gl_TexCoord[0].z + gl_Color.b * 0.25, 1.0);
+}
+"""
+
+
+_UNFILLED_CASES = [(m, v, st) for m in ("line", "point") for v, st in (
+    ("plain", "both"), ("flat", "both"), ("clipped", "both"), ("culled", "both"),
+    ("plain", "vertex"), ("clipped", "vertex"), ("plain", "fragment"), ("clipped", "fragment"),
+    ("two-side", "vertex"))]
+_TWO_SIDE_VS = """void main() {
+    gl_FrontColor = gl_Color;
+    gl_BackColor = vec4(1.0, 0.0, 1.0, 1.0) - gl_Color.gbra;
+    gl_Position = ftransform();
+}
+"""
+
+
+@pytest.mark.parametrize("mode, variant, stages", _UNFILLED_CASES,
+                         ids=["-".join(c) for c in _UNFILLED_CASES])
+def test_polygon_mode_with_a_program(check, mode, variant, stages):
+    def scene(GL, GLU):
+        _perspective(GL, GLU)
+        if variant == "clipped":
+            GL.glScalef(1.7, 1.7, 1.0)  # (the outer quads cross the viewport's sides)
+        if variant == "flat":
+            GL.glShadeModel(GL.GL_FLAT)
+        if variant == "two-side":  # (seen from behind: the back colors)
+            GL.glRotatef(150.0, 0.0, 1.0, 0.0)
+            GL.glEnable(GL.GL_VERTEX_PROGRAM_TWO_SIDE)
+        polygon = GL.GL_LINE if mode == "line" else GL.GL_POINT
+        if variant == "culled":
+            GL.glPolygonMode(GL.GL_FRONT, polygon)
+            GL.glEnable(GL.GL_CULL_FACE)
+            GL.glCullFace(GL.GL_FRONT)
+            GL.glFrontFace(GL.GL_CW)
+            GL.glPolygonMode(GL.GL_BACK, polygon)
+        else:
+            GL.glPolygonMode(GL.GL_FRONT_AND_BACK, polygon)
+        if mode == "point":
+            GL.glPointSize(2.0)
+        vs = None if stages == "fragment" else _TWO_SIDE_VS if variant == "two-side" \
+            else UNFILLED_VS
+        fs = {"both": UNFILLED_FS, "vertex": None,
+              "fragment": "void main() { gl_FragColor = gl_Color.bgra * 0.75 + 0.25; }"}[stages]
+        GL.glUseProgram(_program(GL, vs, fs))
+        _quad_grid(GL, 4)
+    expected, _ = check(scene, 48, 48, **EXACT)
+    lit = (expected[..., :3] > 0).any(axis=2).sum()
+    assert 10 < lit < 48 * 48 // 3  # outlines or points, not filled quads
