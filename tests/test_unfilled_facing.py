@@ -172,3 +172,32 @@ def test_clip_coordinates_are_the_shaders(backend):
         assert differ == 0
     finally:
         ctx.release()
+
+
+@pytest.mark.parametrize("mode", ["GL_TRIANGLE_STRIP", "GL_TRIANGLES"])
+def test_outline_depth_ties_under_flat_shading(backend, mode):
+    """Under flat shading the edge two triangles share is drawn in each
+    one's color, and with GL_LESS the depth test breaks the tie by the last
+    bit of the two lines' depths (fuzz seed 131389): the geometry stage must
+    emit the corners where Mesa's shading put them in the window (its fused
+    viewport transform; the draw module maps emitted vertices in C), and the
+    second triangle here is clipped (one corner lies past the viewport), so
+    its own corners must keep those positions too."""
+    corners = [(-0.191, 0.077, 0.754), (-0.578, -0.114, 0.0), (-0.325, -0.795, 0.199),
+               (0.718, -0.219, -0.428)]
+    colors = [(1.0, 1.0, 1.0), (1.0, 1.0, 1.0), (1.0, 1.0, 1.0), (0.94, 0.86, 0.4)]
+    order = [0, 1, 2, 3] if mode == "GL_TRIANGLE_STRIP" else [0, 1, 2, 2, 1, 3]
+
+    def scene(gl, glu):
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        gl.glShadeModel(gl.GL_FLAT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glScalef(1.162, 1.162, 1.162)
+        gl.glRotated(-113.4, 0.995, -0.404, 0.273)
+        gl.glTranslated(0.175, 0.08, -0.191)
+        gl.glBegin(getattr(gl, mode))
+        for i in order:
+            gl.glColor3f(*colors[i])
+            gl.glVertex3f(*corners[i])
+        gl.glEnd()
+    _exact(scene, backend, f"outline-depth-ties-{mode}")
