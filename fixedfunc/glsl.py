@@ -46,6 +46,7 @@ GL_CURRENT_PROGRAM = 0x8B8D
 GL_OBJECT_TYPE_ARB, GL_OBJECT_SUBTYPE_ARB = 0x8B4E, 0x8B4F
 GL_PROGRAM_OBJECT_ARB, GL_SHADER_OBJECT_ARB = 0x8B40, 0x8B48
 GL_VERTEX_PROGRAM_TWO_SIDE = 0x8643
+GL_VERTEX_PROGRAM_POINT_SIZE = GL_PROGRAM_POINT_SIZE = 0x8642
 GL_LIGHTING, GL_SEPARATE_SPECULAR_COLOR = 0x0B50, 0x81FA
 GL_LIGHT0 = 0x4000
 MAX_VERTEX_ATTRIBS = 16
@@ -194,6 +195,8 @@ def translate(source, stage):
             if t in builtins or t in _UNIFORMS or t in _STRUCTS or t in _MAX_CONSTANTS:
                 used.add(t)
                 return _ff(t)
+            if t == "gl_PointSize":
+                used.add(t)
             return t
         if t == "ftransform" and stage == GL_VERTEX_SHADER:
             used.add(t)
@@ -203,7 +206,7 @@ def translate(source, stage):
         if t == "attribute" and stage == GL_VERTEX_SHADER:
             return "in       "
         if t == "main":
-            used.add("main")
+            used.add(t)
             return t
         return _RENAMED.get(t, t)
 
@@ -392,6 +395,10 @@ def _prelude(stage, used):
     if stage == GL_VERTEX_SHADER:
         lines.append("#include <transform_pars_vertex>")  # a_position, u_mvp
         lines.append("#include <color_pars_vertex>")  # a_color, the FFVertex block out
+        # GL_VERTEX_PROGRAM_POINT_SIZE: the points' size is gl_PointSize's,
+        # rounded as llvmpipe rounds a legacy point's (the epilogue).
+        lines.append("#if defined(FF_PROGRAM_POINT_SIZE)\nfloat ff_psize;\n"
+                     "#define FF_POINT_SIZE ff_psize\n#endif")
         lines.append("#if defined(FF_POINTS)\n#include <point_pars_vertex>\n#endif")
         if "gl_Normal" in used:
             lines.append("in vec3 a_normal;")
@@ -456,7 +463,11 @@ def _epilogue(stage, used):
         out.append("    ff_out.back_color = ff_out.color;")
     if "gl_BackSecondaryColor" not in used:
         out.append("    ff_out.back_secondary = ff_out.secondary;")
-    # Legacy points land where Mesa puts them (point_pars_vertex.glsl).
+    # Legacy points land where Mesa puts them (point_pars_vertex.glsl), at
+    # the integer size state.legacy_point_size gives glPointSize's.
+    out.append("#if defined(FF_PROGRAM_POINT_SIZE)\n"
+               "    ff_psize = min(max(1.0, ceil(gl_PointSize - 0.5)), FF_POINT_MAX);\n"
+               "    gl_PointSize = ff_psize;\n#endif")
     out.append("#if defined(FF_POINTS)\n#include <point_vertex>\n#endif")
     out.append("}")
     return "\n".join(out) + "\n"
@@ -601,6 +612,7 @@ class Variant:
         self.user_serial = None
         self.state_for = None
         self.aliases = {}  # source column -> the attribute reading it (renderer.make_vao)
+        self.program_point_size = False  # (see Linked._build)
 
     def bind_generic(self, generic):
         """Let the generic attribute arrays (sources' ``a_generic<i>``
@@ -705,7 +717,9 @@ class Linked:
             lit = key.lighting
             color_sum = bool(lit is not None and lit.separate_specular) or bool(
                 self.vs.used & {"gl_FrontSecondaryColor", "gl_BackSecondaryColor"})
-        return (int(key.flat), two_side, points, color_sum, int(key.unfilled))
+        psize = points and bool(state.caps.get(GL_VERTEX_PROGRAM_POINT_SIZE)) \
+            and "gl_PointSize" in self.vs.used
+        return (int(key.flat), two_side, points, color_sum, int(key.unfilled), psize)
 
     def variant(self, key):
         vkey = self.variant_key(key) if key is not None else None
@@ -728,7 +742,7 @@ class Linked:
             head = ff_defines(key)
             fs_text = variant_source(self.fs, head, exact=False)
         else:
-            flat, two_side, points, color_sum, unfilled = vkey
+            flat, two_side, points, color_sum, unfilled, psize = vkey
             lines = []
             if flat:
                 lines.append("#define FF_FLAT 1")
@@ -737,6 +751,9 @@ class Linked:
             if points:
                 lines.append("#define FF_POINTS 1")
             head = "\n".join(lines)
+            if psize:
+                largest = self.glsl.state.point_size_range[1]
+                head += f"\n#define FF_PROGRAM_POINT_SIZE 1\n#define FF_POINT_MAX {largest:.1f}"
             if unfilled:
                 # glPolygonMode(GL_LINE / GL_POINT): the generated pass's
                 # geometry stage outlines the polygons, the user's varyings
@@ -757,7 +774,10 @@ class Linked:
                            + resolve_includes("ff_fragment"))
             else:
                 fs_text = variant_source(self.fs, head)
-        return Variant(mgl, self, vkey, vs_text, fs_text, gs_text)
+        variant = Variant(mgl, self, vkey, vs_text, fs_text, gs_text)
+        # (core GL takes the sprite's size from gl_PointSize only when enabled)
+        variant.program_point_size = bool(self.vs is not None and vkey[5])
+        return variant
 
     def release(self):
         for v in self.variants.values():
@@ -1145,6 +1165,13 @@ class GLSLState:
         self.executable = link
         renderer = self.state.renderer
         renderer.user_program = self if self.current is not None else None
+        if self.current is None:
+            self._program_point_size(False)  # (the generated programs: glPointSize)
+
+    def _program_point_size(self, on):
+        raw = self.state.renderer.raw
+        self.state.renderer._set("program_point_size", on, lambda v: (
+            raw.glEnable if v else raw.glDisable)(GL_PROGRAM_POINT_SIZE))
 
     def _maybe_delete(self, p):
         if p.delete_pending and p is not self.current:
@@ -1385,6 +1412,7 @@ class GLSLState:
                 program.state_for = key
         program.set("u_frame_height", renderer.frame_height,
                     struct.pack("f", renderer.frame_height))
+        self._program_point_size(program.program_point_size)
         for name, location in program.generic.items():
             index = link.generic.get(name)
             if index is not None:

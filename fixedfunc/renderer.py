@@ -436,9 +436,9 @@ class Renderer:
             for name, data in self._materials.items():
                 program.set(name, lt.material_serial, data)
         if key.points:
-            if self._point_for != (s.viewport, s.point_size_int):
-                native = self._point_viewport()
-                self._point_for = (s.viewport, s.point_size_int)
+            native = self._point_viewport()
+            if self._point_for != (s.viewport, s.point_size_int, native):
+                self._point_for = (s.viewport, s.point_size_int, native)
                 self._point_values = {
                     "u_viewport": struct.pack("4f", *native),
                     "u_window_xform": window_xform(s.viewport, self.frame_height),
@@ -460,7 +460,10 @@ class Renderer:
         """The native viewport of point draws: the frame and a margin wider
         than a point, so that core GL never clips a snapped point that Mesa
         draws (see point_pars_vertex.glsl)."""
-        m = int(self.state.point_size_int) + 2
+        s = self.state
+        m = int(s.point_size_int) + 2
+        if self.user_program is not None and s.caps.get(GL_PROGRAM_POINT_SIZE):
+            m = int(s.point_size_range[1]) + 2  # (gl_PointSize: any size up to the largest)
         return (-m, -m, self.frame_width + 2 * m, self.frame_height + 2 * m)
 
     def _draw(self, key, cls, source, provoking_last, unfilled, face_mask=0):

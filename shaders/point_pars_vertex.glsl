@@ -23,6 +23,11 @@
 // position, as Mesa's draw module clips them (no guard band).
 uniform vec4 u_viewport;     // the native viewport the points are drawn under
 uniform vec2 u_point;        // the integer size the renderer also set natively, frame height
+// The integer size: glPointSize's, or a user program's gl_PointSize as
+// llvmpipe rounds it (glsl.py, GL_VERTEX_PROGRAM_POINT_SIZE).
+#ifndef FF_POINT_SIZE
+#define FF_POINT_SIZE u_point.x
+#endif
 
 #include <window_pars>
 
@@ -35,7 +40,7 @@ float ff_iround(float f) {
 // The point of clip-space ``clip`` whose window position is ``win``.
 vec4 ff_snap_window(vec4 clip, vec2 win) {
     vec2 fixed_pos = vec2(ff_iround(256.0 * win.x), ff_iround(256.0 * win.y) - 1.0);
-    float size = u_point.x;
+    float size = FF_POINT_SIZE;
     // The square's first pixel (lowest x, highest y on screen).
     vec2 first = (mod(size, 2.0) == 1.0)
         ? floor(fixed_pos / 256.0) - (size - 1.0) * 0.5

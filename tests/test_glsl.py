@@ -1240,3 +1240,46 @@ def test_polygon_mode_with_a_program(check, mode, variant, stages):
     expected, _ = check(scene, 48, 48, **EXACT)
     lit = (expected[..., :3] > 0).any(axis=2).sum()
     assert 10 < lit < 48 * 48 // 3  # outlines or points, not filled quads
+
+
+# -- gl_PointSize -------------------------------------------------------------------------
+POINT_SIZE_VS = """attribute float size;
+void main() {
+    gl_FrontColor = gl_Color;
+    gl_PointSize = size;
+    gl_Position = ftransform();
+}
+"""
+_POINT_SIZES = [0.3, 1.0, 1.5, 2.5, 2.6, 3.4, 4.0, 5.5, 7.0, 9.49, 12.0, -2.0, 6.2, 3.0, 8.0,
+                0.5, 1.49, 2.51, 10.5, 11.5]
+
+
+@pytest.mark.parametrize("sizes", ["various", "largest"])
+@pytest.mark.parametrize("enabled", [False, True])
+def test_program_point_size(check, enabled, sizes):
+    """With GL_VERTEX_PROGRAM_POINT_SIZE, points take gl_PointSize (rounded
+    and clamped as a legacy point's size); without it, glPointSize.  Then
+    the fixed-function points take glPointSize again."""
+    values = _POINT_SIZES if sizes == "various" else [300.0, 3.0, 1.0]
+
+    def scene(GL, GLU):
+        GL.glPointSize(3.0)
+        if enabled:
+            GL.glEnable(GL.GL_VERTEX_PROGRAM_POINT_SIZE)
+        prog = _program(GL, POINT_SIZE_VS, None)
+        GL.glUseProgram(prog)
+        loc = GL.glGetAttribLocation(prog, "size")
+        GL.glBegin(GL.GL_POINTS)
+        for k, size in enumerate(values):
+            GL.glVertexAttrib1f(loc, size)
+            GL.glColor3f(0.2 + 0.04 * k, 1.0 - 0.04 * k, 0.5)
+            GL.glVertex2f(-0.8 + 0.4 * (k % 5) + 0.013 * k, -0.8 + 0.4 * (k // 5) + 0.007 * k)
+        GL.glEnd()
+        GL.glUseProgram(0)
+        GL.glColor3f(1.0, 1.0, 1.0)
+        GL.glBegin(GL.GL_POINTS)
+        GL.glVertex2f(0.9, 0.9)
+        GL.glVertex2f(0.75, 0.9)
+        GL.glEnd()
+    expected, _ = check(scene, 64, 64, **EXACT)
+    assert len({tuple(p) for p in expected.reshape(-1, 4)}) > 3
