@@ -32,6 +32,7 @@ the table of deviations that are documented on purpose (README) with a
 predicate over the program each; the generator steers around them, and the
 shrinker refuses to wander into one.
 """
+import functools
 import math
 import os
 import random
@@ -806,7 +807,7 @@ class _Gen:
                     g.append(("glCallList", (m,)))
                     g += self.after_list()
             elif r < 0.94:
-                g += self.quadric_calls()
+                g += self.quadric_calls(in_list=True)
             elif self.errors and "list_errors" not in self.avoid:
                 g.append(self.pick([("glEnable", (BAD,)), ("glPopMatrix", ()),
                                     ("glNewList", (name + 1, "GL_COMPILE")),
@@ -871,7 +872,7 @@ class _Gen:
             return [("glIsList", (self.rng.randint(0, 9),)), ("glGenLists", (self.rng.randint(1, 3),))]
         return g + self.after_list()
 
-    def quadric_calls(self):
+    def quadric_calls(self, in_list=False):
         q = ("Q", self.rng.randrange(2))
         out = []
         shape = self.pick(("gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk"))
@@ -884,6 +885,10 @@ class _Gen:
             normals = "GLU_SMOOTH"
         if style == "GLU_SILHOUETTE" and shape in ("gluSphere", "gluCylinder"):
             style = "GLU_LINE"
+        if in_list and normals == "GLU_FLAT":
+            # libGLU sets flat normals after a fan's or strip's first
+            # vertices: KNOWN["list_new_attribute_mid_strip"] in a list.
+            normals = "GLU_SMOOTH"
         out += [("gluQuadricDrawStyle", (q, style)), ("gluQuadricNormals", (q, normals))]
         if self.chance(0.3):
             out.append(("gluQuadricOrientation", (q, self.pick(("GLU_OUTSIDE", "GLU_INSIDE")))))
@@ -1573,6 +1578,11 @@ def _save_upgrades(inner):
                 inside, vertices = True, 0
         elif n == "glEnd":
             inside = False
+        elif not inside and _vbo_sizes(n, a) and not n.endswith("Pointer"):
+            # An attribute between primitives joins the format of the
+            # primitives that follow (vbo_save keeps it in its template).
+            if _format_grows(fmt, n, a):
+                yield 0, stored
         elif not inside:
             fmt, stored = {}, 0
         else:
@@ -1631,8 +1641,10 @@ def _loop_grows(inner, node):
 
 
 def _pred_list_mid_strip(program):
-    """In a list, the vertex format grows after a primitive's first vertex."""
-    for _, inner, _ in _list_blocks(program):
+    """In a list, the vertex format grows after a primitive's first vertex
+    (a quadric's calls included: libGLU's flat normals come after a fan's
+    first vertices; fuzz seed 140184)."""
+    for _, inner, _ in _list_blocks([_expand_quadrics(_flat(program))]):
         for vertices, _stored in _save_upgrades(inner):
             if vertices:
                 return True
@@ -1817,6 +1829,69 @@ def _pred_pyopengl_compiled_begin(program):
     return False
 
 
+class _QuadricRecorder:
+    """What the quadric code calls, recorded as program calls (enums as
+    names) instead of run."""
+
+    def __init__(self):
+        self.calls = []
+
+    def __getattr__(self, name):
+        if name.startswith("GL_"):
+            return name
+        if name.startswith("gl"):
+            return lambda *args: self.calls.append((name, args))
+        raise AttributeError(name)
+
+
+@functools.lru_cache(maxsize=4096)
+def _quadric_calls(name, args, state):
+    """The GL calls of quadric draw ``name(quad, *args)`` for a quadric in
+    ``state`` ((normals, texture, orientation, draw style) as enum names)."""
+    from . import _quadrics
+    quad = _quadrics.GLUquadric()
+    normals, texture, orientation, style = state
+    quad.normals, quad.texture = getattr(_quadrics, normals), texture
+    quad.orientation, quad.draw_style = getattr(_quadrics, orientation), getattr(_quadrics, style)
+    recorder, saved = _QuadricRecorder(), _quadrics.gl
+    _quadrics.gl = recorder
+    try:
+        getattr(_quadrics, name)(quad, *args)
+    except Exception:  # noqa: BLE001 - a bad argument: nothing drawn
+        return ()
+    finally:
+        _quadrics.gl = saved
+    return tuple(recorder.calls)
+
+
+def _expand_quadrics(calls):
+    """``calls`` with each quadric draw written out as the GL calls it makes
+    (libGLU's, as fixedfunc's GLU emits them), for the predicates that
+    follow Mesa's vertex format through them."""
+    states, out = {}, []
+    defaults = ("GLU_SMOOTH", False, "GLU_OUTSIDE", "GLU_FILL")
+    setters = {"gluQuadricNormals": 0, "gluQuadricTexture": 1, "gluQuadricOrientation": 2,
+               "gluQuadricDrawStyle": 3}
+    for n, a in calls:
+        if n in setters and a:
+            st = list(states.get(a[0], defaults))
+            value = a[1]
+            if n == "gluQuadricTexture":
+                value = bool(value) if isinstance(value, (bool, int)) else value == "GLU_TRUE"
+            elif not isinstance(value, str):
+                continue
+            st[setters[n]] = value
+            states[a[0]] = tuple(st)
+        elif n in _QUADRIC_DRAWS and a:
+            try:
+                out.extend(_quadric_calls(n, tuple(a[1:]), states.get(a[0], defaults)))
+            except (AttributeError, TypeError):
+                out.append((n, a))
+            continue
+        out.append((n, a))
+    return out
+
+
 _ARRAY_ATTRIBUTES = (("GL_COLOR_ARRAY", ("glColor4f", (0.0, 0.0, 0.0, 0.0))),
                      ("GL_NORMAL_ARRAY", ("glNormal3f", (0.0, 0.0, 1.0))),
                      ("GL_TEXTURE_COORD_ARRAY", ("glTexCoord4f", (0.0, 0.0, 0.0, 1.0))),
@@ -1893,12 +1968,12 @@ def _pred_list_new_normal_via_glu(program):
     for n, a in _flat(program):
         if n == "gluQuadricNormals":
             normals[a[0]] = a[1]
-    for _, inner, _ in _list_blocks(program):
+    for _, inner, _ in _list_blocks([_expand_array_elements(_flat(program))]):
         modes, normal_set, geometry = {}, False, False
         for n, a in inner:
             if n == "gluQuadricNormals":
                 modes[a[0]] = a[1]
-            elif n.startswith("glNormal"):
+            elif n.startswith("glNormal") and n != "glNormalPointer":
                 normal_set = True
             elif n in _QUADRIC_DRAWS:
                 with_normals = modes.get(a[0], normals.get(a[0], "GLU_SMOOTH")) != "GLU_NONE"
