@@ -797,7 +797,10 @@ class _Gen:
                 # KNOWN["list_material_then_arrays"]; nor once the list's
                 # vertex format grew: KNOWN["list_format_upgrade_then_arrays"])
                 g += self.array_group(in_list=True)
-            elif r < 0.88 and self.lists:
+            elif r < 0.88 and self.lists and not _reverted_attributes(
+                    _expand_array_elements(g), True):
+                # (a nested list after an attribute set inside a primitive:
+                # KNOWN["list_reverted_attribute"])
                 # no cycles: a list calling itself twice through another
                 # would run 2^64 times before the nesting limit
                 ok = [m for m in sorted(self.lists) if name not in self.reach(m)]
@@ -1602,7 +1605,7 @@ def _pred_list_last_loop_upgrade(program):
     client = ("glVertexPointer", "glNormalPointer", "glColorPointer", "glTexCoordPointer",
               "glEdgeFlagPointer", "glInterleavedArrays", "glEnableClientState",
               "glDisableClientState", "glPushClientAttrib", "glPopClientAttrib")
-    for _, inner, _ in _list_blocks(program):
+    for _, inner, _ in _list_blocks([_expand_array_elements(_flat(program))]):
         node, inside, k = [], False, 0  # node: the draws (index) in the current store
         for k, (n, a) in enumerate(inner + [("glEndList", ())]):
             if n == "glBegin" and a[0] in MODES and not inside:
@@ -2218,7 +2221,7 @@ def _pred_list_short_polygon_unfilled(program):
     if not any(n == "glPolygonMode" and len(a) > 1 and a[1] in ("GL_POINT", "GL_LINE")
                for n, a in calls):
         return False
-    for _, inner, _ in _list_blocks(program):
+    for _, inner, _ in _list_blocks([_expand_array_elements(calls)]):
         mode, vertices = None, 0
         for n, a in inner:
             if n == "glBegin" and mode is None:
@@ -2461,8 +2464,13 @@ def _pred_list_reverted_attribute(program):
     primitive that does not set it: Mesa may draw that one with the value
     set outside any primitive before (see _reverted_attributes); a
     glArrayElement sets what its enabled arrays hold (fuzz seed 120954)."""
-    for _, inner, _ in _list_blocks([_expand_array_elements(_flat(program))]):
+    blocks = _list_blocks([_expand_array_elements(_flat(program))])
+    draws = {start[1][0] for start, body, _ in blocks
+             if any(n == "glBegin" or n in _QUADRIC_DRAWS or _valid_draw(n, a) for n, a in body)}
+    for _, inner, _ in blocks:
         for i, (n, _a) in enumerate(inner):
+            if n == "glCallList" and _a[0] in draws and _reverted_attributes(inner[:i], True):
+                return True  # (a nested list's primitives: fuzz seed 141216)
             if n != "glBegin":
                 continue
             reverted = _reverted_attributes(inner[:i])
@@ -2481,7 +2489,7 @@ def _pred_list_reverted_attribute(program):
 def _pred_three_vertex_quads_in_list(program):
     """A GL_QUADS or GL_QUAD_STRIP of exactly three vertices in a list."""
     quads = ("GL_QUADS", "GL_QUAD_STRIP")
-    for _, inner, _ in _list_blocks(program):
+    for _, inner, _ in _list_blocks([_expand_array_elements(_flat(program))]):
         mode, vertices = None, 0
         for n, a in inner:
             if n == "glBegin":
