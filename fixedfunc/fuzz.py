@@ -357,7 +357,7 @@ class _Gen:
         if in_list:
             # An attribute set inside a primitive reverts, after a state
             # command, for the list's later primitives in Mesa: they set it again.
-            for attr in _reverted_attributes(_expand_array_elements(self.list_calls), flush_after=True):
+            for attr in _list_reverts(self.list_calls):
                 if pat.get(attr) == "none":
                     pat[attr] = "first"
                 elif attr == "texcoord":  # (primitives set none otherwise)
@@ -742,7 +742,7 @@ class _Gen:
             make = {"color": self.color_call, "normal": self.normal_call,
                     "texcoord": lambda: ("glTexCoord4f", (0.5, 0.5, 0.0, 1.0)),
                     "edge": lambda: ("glEdgeFlag", (1,))}
-            for attr in sorted(_reverted_attributes(_expand_array_elements(self.list_calls), flush_after=True)):
+            for attr in sorted(_list_reverts(self.list_calls)):
                 out.append(make[attr]())
         order = list(range(n)) if mode in ("GL_QUADS", "GL_POLYGON", "GL_QUAD_STRIP") else \
             [self.rng.randrange(n) for _ in range(n)]
@@ -785,7 +785,10 @@ class _Gen:
             elif r < 0.55:
                 g += self.transform_calls(2)
             elif r < 0.65:
-                g += self.raster_calls()
+                # (no glShadeModel after a primitive in GL_COMPILE_AND_EXECUTE:
+                # KNOWN["cae_material_after_primitive"])
+                g += [c for c in self.raster_calls()
+                      if not (uniform and c[0] == "glShadeModel")]
             elif r < 0.72:
                 # (no glMaterial after a primitive in GL_COMPILE_AND_EXECUTE:
                 # KNOWN["cae_material_after_primitive"])
@@ -810,6 +813,14 @@ class _Gen:
                     g.append(("glCallList", (m,)))
                     g += self.after_list()
             elif r < 0.94:
+                # An attribute set inside an earlier primitive of the list
+                # reverts for the quadric in Mesa (KNOWN["list_reverted_attribute"]):
+                # set again outside a primitive first.
+                again = {"color": self.color_call, "normal": self.normal_call,
+                         "texcoord": lambda: ("glTexCoord4f", (0.5, 0.5, 0.0, 1.0)),
+                         "edge": lambda: ("glEdgeFlag", (1,))}
+                for attr in sorted(_list_reverts(g)):
+                    g.append(again[attr]())
                 g += self.quadric_calls(in_list=True)
             elif self.errors and "list_errors" not in self.avoid:
                 g.append(self.pick([("glEnable", (BAD,)), ("glPopMatrix", ()),
@@ -2305,12 +2316,35 @@ def _pred_list_format_upgrade_then_arrays(program):
     return False
 
 
+def _pred_list_edge_flag_recalled(program):
+    """A list that sets glEdgeFlag inside a compiled primitive, run more than
+    once, in a program with glPolygonMode(GL_LINE or GL_POINT): from its
+    second run on, Mesa outlines its polygons with every edge flag FALSE
+    (fuzz seed 150643)."""
+    calls = _flat(program)
+    if not any(n == "glPolygonMode" and len(a) > 1 and a[1] in ("GL_LINE", "GL_POINT")
+               for n, a in calls):
+        return False
+    flagged = {start[1][0]: start[1][1] for start, inner, _ in _list_blocks(program)
+               if _sets_inside(inner, lambda n: n.startswith("glEdgeFlag") and "Pointer" not in n)}
+    if not flagged:
+        return False
+    runs = {m: int(mode == "GL_COMPILE_AND_EXECUTE") for m, mode in flagged.items()}
+    for n, a in calls:
+        if n == "glCallList" and a[0] in runs:
+            runs[a[0]] += 1
+        elif n == "glCallLists" and a[0]:
+            for m in runs:
+                runs[m] += 1  # (any list of glCallLists may be it: list base)
+    return any(count >= 2 for count in runs.values())
+
+
 def _pred_cae_material_after_primitive(program):
-    """In a GL_COMPILE_AND_EXECUTE list, a glMaterial outside glBegin/glEnd
-    after a primitive of the list: the primitive is drawn with the material
-    it had (commands run in order); Mesa runs the glMaterial first and draws
-    the primitive, still in its vertex store, with the new one (fuzz seed
-    120649)."""
+    """In a GL_COMPILE_AND_EXECUTE list, a glMaterial or glShadeModel after a
+    primitive of the list: the primitive is drawn with the state it had
+    (commands run in order); Mesa's save_Materialfv and save_ShadeModel run
+    the command before they flush the vertex store, so the primitive is drawn
+    with the new material or shade model (fuzz seeds 120649, 150271)."""
     for (_, (_name, mode)), inner, _ in _list_blocks(program):
         if mode != "GL_COMPILE_AND_EXECUTE":
             continue
@@ -2320,7 +2354,7 @@ def _pred_cae_material_after_primitive(program):
                 inside = True
             elif n == "glEnd":
                 inside, drawn = False, True
-            elif n.startswith("glMaterial") and not inside and drawn:
+            elif (n.startswith("glMaterial") or n == "glShadeModel") and not inside and drawn:
                 return True
     return False
 
@@ -2369,8 +2403,12 @@ def _pred_color_material_enable(program):
     """glEnable(GL_COLOR_MATERIAL) (or glColorMaterial while it is on) with no
     glColor after it before a draw or a material query: the spec tracks the
     current color at once, Mesa waits for the next glColor."""
-    pending, enabled = False, False
+    pending, enabled, inside = False, False, False
     for n, a in _flat(program):
+        if n in ("glBegin", "glEnd"):
+            inside = n == "glBegin" and a[0] in MODES
+        if inside and n in ("glColorMaterial", "glEnable", "glDisable"):
+            continue  # refused there
         if n == "glEnable" and a[0] == "GL_COLOR_MATERIAL":
             pending, enabled = True, True
         elif n == "glDisable" and a[0] == "GL_COLOR_MATERIAL":
@@ -2459,12 +2497,18 @@ def _reverted_attributes(inner, flush_after=False):
     return reverted | set_inside if flush_after else reverted
 
 
+def _list_reverts(list_calls):
+    """_reverted_attributes of a list compiled so far, its array elements and
+    quadrics written out (for the generator)."""
+    return _reverted_attributes(_expand_quadrics(_expand_array_elements(list_calls)), True)
+
+
 def _pred_list_reverted_attribute(program):
     """In a list, an attribute set inside a primitive, a state command, then a
     primitive that does not set it: Mesa may draw that one with the value
     set outside any primitive before (see _reverted_attributes); a
     glArrayElement sets what its enabled arrays hold (fuzz seed 120954)."""
-    blocks = _list_blocks([_expand_array_elements(_flat(program))])
+    blocks = _list_blocks([_expand_quadrics(_expand_array_elements(_flat(program)))])
     draws = {start[1][0] for start, body, _ in blocks
              if any(n == "glBegin" or n in _QUADRIC_DRAWS or _valid_draw(n, a) for n, a in body)}
     for _, inner, _ in blocks:
@@ -2598,8 +2642,12 @@ KNOWN = {k.name: k for k in [
           "grows the vertex format of the list's earlier primitives (a new attribute, a larger "
           "vertex size, an array draw's arrays): Mesa loses the loop's closing segment",
           _pred_list_last_loop_upgrade),
-    Known("cae_material_after_primitive", "in a GL_COMPILE_AND_EXECUTE list, glMaterial after "
-          "a primitive: Mesa draws the primitive with the new material",
+    Known("list_edge_flag_recalled", "a list that sets glEdgeFlag inside a compiled "
+          "primitive, run more than once, drawn in GL_LINE or GL_POINT polygon mode: from its "
+          "second run on, Mesa takes every edge flag for FALSE", _pred_list_edge_flag_recalled),
+    Known("cae_material_after_primitive", "in a GL_COMPILE_AND_EXECUTE list, glMaterial or "
+          "glShadeModel after a primitive: Mesa draws the primitive with the new material or "
+          "shade model",
           _pred_cae_material_after_primitive),
     Known("material_reverted_by_flush", "glMaterial outside glBegin/glEnd, then "
           "GL_COLOR_MATERIAL and a glColor: a later query of the current color makes Mesa put "

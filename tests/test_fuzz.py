@@ -276,6 +276,12 @@ KNOWN_EXAMPLES = {
         ("glVertex2f", (-0.3, -0.5)), ("glEnd", ()),
         ("glMaterialfv", ("GL_FRONT_AND_BACK", "GL_EMISSION", [0.252, 0.176, 0.381, 0.302])),
         ("glEndList", ())]],
+    "list_edge_flag_recalled": [_LIST(
+        [("glBegin", ("GL_QUAD_STRIP",)), ("glEdgeFlag", (1,))]
+        + [("glVertex3f", v) for v in ((0.192, -0.833, 0.101), (0.192, 0.639, 0.101),
+                                       (0.446, -0.814, 0.101), (0.446, 0.601, 0.101))]
+        + [("glEnd", ())]) + [("glPolygonMode", ("GL_FRONT_AND_BACK", "GL_LINE")),
+                              ("glCallList", (1,))]],
     "material_reverted_by_flush": [[
         ("glMaterialfv", ("GL_FRONT_AND_BACK", "GL_AMBIENT", [0.28, 0.158, 0.146, 0.503])),
         ("glEnable", ("GL_COLOR_MATERIAL",)), ("glColor4f", (0.0, 1.0, 0.0, 1.0))]],
@@ -369,6 +375,10 @@ _LIST_TWINS = {
     "cae_material_after_primitive": lambda p: [
         [c if c[0] != "glNewList" else ("glNewList", (7, "GL_COMPILE")) for c in p[0]]
         + [("glCallList", (7,))]],
+    # the list run once, in GL_LINE mode
+    "list_edge_flag_recalled": lambda p: [
+        [c for c in p[0] if c != ("glCallList", (1,))][:-1]
+        + [("glPolygonMode", ("GL_FRONT_AND_BACK", "GL_LINE")), ("glCallList", (1,))]],
     # the same short fan drawn outside a list
     "list_short_polygon_unfilled": lambda p: [p[0][:1] + p[0][2:-2]],
     "list_material_values": lambda p: [p[0][:3] + [p[0][4], p[0][3]] + p[0][5:]],  # material first
