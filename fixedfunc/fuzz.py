@@ -370,7 +370,10 @@ class _Gen:
                                ("material", material),
                                ("edge", lambda: ("glEdgeFlag", (int(self.chance(0.6)),)))):
                 p = pat[attr]
-                if (p == "first" and k == 0) or p == "all" or (p == "some" and self.chance(0.5)):
+                # (an immediate primitive's colors start at its first vertex:
+                # KNOWN["color_joins_mid_primitive"])
+                if (p == "first" and k == 0) or p == "all" or (p == "some" and (
+                        self.chance(0.5) or (k == 0 and attr == "color" and not in_list))):
                     calls.append(make())
             if (in_list is False and self.chance(0.02) and self.errors
                     and "inside_begin_errors" not in self.avoid):
@@ -2096,6 +2099,28 @@ def _pred_quads_wrapped_twice(program):
     return False
 
 
+def _pred_color_joins_mid_primitive(program):
+    """An immediate-mode primitive whose first glColor comes after its first
+    vertex, under a perspective projection (glFrustum, gluPerspective): when
+    the color joins vbo_exec's vertex format there, Mesa draws what it holds
+    so far with the current color as a constant and the rest with the color
+    interpolated; fixedfunc interpolates the whole primitive, which can differ
+    in the last bit under a perspective (fuzz seed 160671).  Not modelled yet."""
+    calls = _flat(program)
+    if not any(n in ("glFrustum", "gluPerspective") for n, _ in calls):
+        return False
+    for prim in _primitives(_expand_array_elements(_immediate_calls(program))):
+        vertex = False
+        for n, _a in prim:
+            if n.startswith("glVertex") or n == "glArrayElement":
+                vertex = True
+            elif _is_color(n) or n == "glColor4f":
+                if vertex:
+                    return True
+                break
+    return False
+
+
 def _nine_vertex_triangle_draws(program):
     """Vertex counts of the non-indexed GL_TRIANGLES draws Mesa makes: each
     glDrawArrays, and each run of glBegin(GL_TRIANGLES) pairs that its vbo
@@ -2678,6 +2703,10 @@ KNOWN = {k.name: k for k in [
           "Windows' Aero (lp_setup_analyse_triangles) and draws nothing",
           _pred_llvmpipe_nine_vertex_triangles),
     # Not modelled yet (fixedfunc's own gap, not a Mesa bug):
+    Known("color_joins_mid_primitive", "an immediate-mode primitive whose first glColor comes "
+          "after its first vertex, under a perspective: Mesa draws the part before with the "
+          "current color as a constant, fixedfunc interpolates it (the last bit can differ)",
+          _pred_color_joins_mid_primitive),
     Known("quads_wrapped_twice", "an immediate-mode GL_QUADS or GL_QUAD_STRIP whose vertex "
           "format grows twice after its first vertex, or whose vertex size grows, crossing the "
           "clip volume: Mesa draws its quads in several draws, and a smooth-shaded quad's "

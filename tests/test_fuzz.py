@@ -276,6 +276,14 @@ KNOWN_EXAMPLES = {
         ("glVertex2f", (-0.3, -0.5)), ("glEnd", ()),
         ("glMaterialfv", ("GL_FRONT_AND_BACK", "GL_EMISSION", [0.252, 0.176, 0.381, 0.302])),
         ("glEndList", ())]],
+    "color_joins_mid_primitive": [[
+        ("glFrustum", (-0.471, 0.471, -0.471, 0.471, 1.0, 5.711)),
+        ("glTranslatef", (0.0, 0.0, -2.5)), ("glBegin", ("GL_QUAD_STRIP",)),
+        ("glColor3i", (21474836, 1503238553, 1346472247)), ("glVertex3f", (0.271, -0.7, 0.201)),
+        ("glEnd", ()), ("glScalef", (1.211, 1.211, 1.225)),
+        ("glBegin", ("GL_TRIANGLE_FAN",)), ("glVertex2f", (0.553, -0.386)),
+        ("glVertex2f", (0.443, 0.109)), ("glVertex3d", (0.081, -0.741, -0.059)),
+        ("glColor3fv", ([0.542, 0.945, 0.148],)), ("glVertex2f", (0.734, -0.677)), ("glEnd", ())]],
     "list_edge_flag_recalled": [_LIST(
         [("glBegin", ("GL_QUAD_STRIP",)), ("glEdgeFlag", (1,))]
         + [("glVertex3f", v) for v in ((0.192, -0.833, 0.101), (0.192, 0.639, 0.101),
