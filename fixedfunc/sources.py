@@ -104,9 +104,10 @@ def clip_coordinates(positions, vertex_slots, modelviews, projections):
         per_vertex = mvp_t[slots]                           # (n, 4, 4)
         cols = [per_vertex[:, c, :].T for c in range(4)]    # (4, n) each
     f32 = np.float32
-    acc = (pos[:, 0] * cols[0]).astype(f32)
-    for c in (1, 2, 3):
-        acc = acc + (pos[:, c] * cols[c]).astype(f32)
+    with np.errstate(over="ignore", invalid="ignore"):  # (inf and NaN as the shader has them)
+        acc = (pos[:, 0] * cols[0]).astype(f32)
+        for c in (1, 2, 3):
+            acc = acc + (pos[:, c] * cols[c]).astype(f32)
     return acc.astype(np.float64)
 
 
