@@ -915,7 +915,9 @@ class _Gen:
         out += self.transform_calls(self.rng.randint(0, 2))
         sl, st = self.rng.randint(3, 12), self.rng.randint(1, 6)
         if shape == "gluSphere":
-            out.append((shape, (q, self.f(0.2, 0.8), sl, max(2, st))))
+            # (no more stacks than slices: libGLU reads the south apex's
+            # normal past its slice cache, KNOWN["glu_uninitialized_normals"])
+            out.append((shape, (q, self.f(0.2, 0.8), sl, min(max(2, st), sl))))
         elif shape == "gluCylinder":
             out.append((shape, (q, self.f(0.1, 0.6), self.f(0, 0.6), self.f(0.3, 1.2), sl, st)))
         elif shape == "gluDisk":
@@ -1748,16 +1750,22 @@ def _pred_materialf_vector(program):
 
 
 def _pred_glu_normals(program):
-    style, normals = {}, {}
+    style, normals, texture = {}, {}, {}
     for n, a in _flat(program):
         if n == "gluQuadricDrawStyle":
             style[a[0]] = a[1]
         elif n == "gluQuadricNormals":
             normals[a[0]] = a[1]
+        elif n == "gluQuadricTexture":
+            texture[a[0]] = a[1] not in (0, False, "GLU_FALSE")
         elif n.startswith("glu") and n in ("gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk"):
             s, nm = style.get(a[0], "GLU_FILL"), normals.get(a[0], "GLU_SMOOTH")
             if s == "GLU_POINT" and nm == "GLU_FLAT":
                 return True
+            if (n == "gluSphere" and s == "GLU_FILL" and nm == "GLU_SMOOTH"
+                    and not texture.get(a[0]) and isinstance(a[2], int) and isinstance(a[3], int)
+                    and a[3] > a[2]):
+                return True  # the south apex's normal reads sinCache2a[stacks] (seed 170192)
             if s == "GLU_SILHOUETTE" and n in ("gluSphere", "gluCylinder") and nm != "GLU_NONE":
                 return True
     return False
@@ -2614,7 +2622,8 @@ KNOWN = {k.name: k for k in [
     Known("list_new_attribute_mid_strip", "a list that sets a new attribute in the middle of a "
           "strip: Mesa drops a triangle there", _pred_list_mid_strip),
     Known("glu_uninitialized_normals", "libGLU reads normals it never computed (flat normals "
-          "with the point style; silhouettes of spheres and cylinders)", _pred_glu_normals),
+          "with the point style; silhouettes of spheres and cylinders; a smooth sphere's south "
+          "apex with more stacks than slices)", _pred_glu_normals),
     Known("pop_lighting_materials", "glPopAttrib(GL_LIGHTING_BIT) restores the materials; "
           "Mesa 22.3 does not", _pred_pop_lighting_materials),
     Known("color3_after_color4", "glColor3 after glColor4 keeps the earlier alpha in some "
