@@ -2297,6 +2297,25 @@ def _format_grew(list_calls):
     return _pred_list_format_upgrade_then_arrays([probe])
 
 
+def _list_short_primitive_then_arrays(program):
+    """A list primitive with too few vertices to draw anything, followed in the
+    list by an array draw (fuzz seeds 50293, 191180; glArrayElement counts
+    as a vertex only with GL_VERTEX_ARRAY on)."""
+    for _, inner, _ in _list_blocks([_expand_array_elements(_flat(program))]):
+        short, mode, vertices = False, None, 0
+        for n, a in inner:
+            if n == "glBegin" and mode is None:
+                mode, vertices = a[0], 0
+            elif n == "glEnd" and mode is not None:
+                short = short or vertices < _MIN_VERTICES.get(mode, 1)
+                mode = None
+            elif mode is not None and (n.startswith("glVertex") or n == "glArrayElement"):
+                vertices += 1
+            elif short and _valid_draw(n, a):
+                return True
+    return False
+
+
 def _pred_list_format_upgrade_then_arrays(program):
     """A list whose vertex format grows after it holds a vertex (a new
     attribute, a larger color, texture coordinate or vertex size), followed
@@ -2344,8 +2363,18 @@ def _pred_list_format_upgrade_then_arrays(program):
                 if on:
                     use(kinds[cap], sizes.get(cap, 1))
             has_vertex = has_vertex or client["GL_VERTEX_ARRAY"]
-        elif grown and _valid_draw(n, a):
-            return True
+        elif _valid_draw(n, a):
+            if grown:
+                return True
+            # The draw's own arrays may grow the format of what the list
+            # holds (fuzz seed 191180: a color array after primitives with
+            # normals only).
+            for cap, on in client.items():
+                if on:
+                    use(kinds[cap], sizes.get(cap, 1))
+            if grown:
+                return True
+            has_vertex = has_vertex or client["GL_VERTEX_ARRAY"]
     return False
 
 
@@ -2701,10 +2730,12 @@ KNOWN = {k.name: k for k in [
           "its vertices as points or its edges as lines; nothing is drawn (GL 2.1 section 2.6.1)",
           _pred_list_short_polygon_unfilled),
     Known("list_format_upgrade_then_arrays", "a list whose vertex format grows once it holds a "
-          "vertex (a new attribute, a larger color or vertex size), then an array draw in the "
-          "same list: after the list Mesa is left inside a glBegin/glEnd (it refuses the next "
-          "glBegin, and commands up to the next glEnd are not refused)",
-          _pred_list_format_upgrade_then_arrays),
+          "vertex (a new attribute, a larger color or vertex size), or with a primitive too "
+          "short to draw anything, then an array draw in the same list: after the list Mesa "
+          "may be left inside a glBegin/glEnd (it refuses the next glBegin, commands up to the "
+          "next glEnd are not refused, and queries there answer nothing)",
+          lambda program: (_pred_list_format_upgrade_then_arrays(program)
+                           or _list_short_primitive_then_arrays(program))),
     # llvmpipe's, not GL's: fixedfunc draws what the spec says.
     Known("llvmpipe_nine_vertex_triangles", "a non-indexed GL_TRIANGLES draw of exactly three "
           "triangles (glDrawArrays, or glBegin/glEnd pairs Mesa merges) whose last triangle has "
