@@ -34,7 +34,7 @@ import numpy as np
 from . import matrix
 from .constants import CONSTANTS as C
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
-from .program import ATTRIBUTES, GL_LINE, compose, resolve_includes
+from .program import ATTRIBUTES, GL_LINE, ProgramBase, compose, resolve_includes
 
 GL_VERTEX_SHADER, GL_FRAGMENT_SHADER = 0x8B31, 0x8B30
 GL_DELETE_STATUS, GL_COMPILE_STATUS, GL_LINK_STATUS = 0x8B80, 0x8B81, 0x8B82
@@ -580,9 +580,9 @@ class Uniform:
             self.kind, self.components = "m", 16
 
 
-class Variant:
-    """One compiled form of a linked program, duck-typed as program.Program
-    for the renderer (attributes, locations, uniforms, set, vaos)."""
+class Variant(ProgramBase):
+    """One compiled form of a linked program, fed by the renderer as a
+    program.Program is (attributes, locations, uniforms, set, vaos)."""
 
     def __init__(self, mgl, linked, key, vs, fs, gs=None):
         self.mgl = mgl.program(vertex_shader=vs, geometry_shader=gs, fragment_shader=fs)
@@ -627,19 +627,6 @@ class Variant:
             self.aliases[column] = name
             self.attributes.append((column, 4))
 
-    def set(self, name, serial, data):
-        if self.uploaded.get(name) != serial:
-            entry = self.uniforms.get(name)
-            if entry is not None:
-                size = entry[1]
-                entry[0].write(data[:size] if len(data) >= size
-                               else data + bytes(size - len(data)))
-            self.uploaded[name] = serial
-
-    def release(self):
-        for vao in self.vaos.values():
-            vao.release()
-        self.mgl.release()
 
 
 class Linked:
@@ -1501,17 +1488,23 @@ def glCompileShader(shader):
         g.compile_shader(shader)
 
 
-def glGetShaderiv(shader, pname, status=None):
-    g = _now()
-    value = None if g is None else g.get_shader(shader, pname)
-    if status is not None:
+def _iv_result(value, params):
+    """What PyOpenGL's glGetShaderiv/glGetProgramiv return: ``params``
+    filled when given, else a numpy int32 (its array starts at 1, which is
+    what an error leaves)."""
+    if params is not None:
         if value is not None:
-            _fill(status, value)
-        return status
-    out = np.ones(1, np.int32)  # (PyOpenGL's array starts at 1)
+            _fill(params, value)
+        return params
+    out = np.ones(1, np.int32)
     if value is not None:
         out[0] = value
     return out[0]
+
+
+def glGetShaderiv(shader, pname, status=None):
+    g = _now()
+    return _iv_result(None if g is None else g.get_shader(shader, pname), status)
 
 
 def _log(value):
@@ -1567,15 +1560,7 @@ def glValidateProgram(program):
 
 def glGetProgramiv(program, pname, params=None):
     g = _now()
-    value = None if g is None else g.get_program(program, pname)
-    if params is not None:
-        if value is not None:
-            _fill(params, value)
-        return params
-    out = np.ones(1, np.int32)
-    if value is not None:
-        out[0] = value
-    return out[0]
+    return _iv_result(None if g is None else g.get_program(program, pname), params)
 
 
 def glGetProgramInfoLog(obj):
@@ -2055,7 +2040,8 @@ SHADERS_HELPERS = ("compileShader", "compileProgram", "ShaderProgram", "ShaderCo
 def shaders_namespace():
     """What ``OpenGL.GL.shaders`` holds for a program: the gl functions and
     constants, and PyOpenGL's helpers."""
-    ns = {n: getattr(_gl, n) for n in _gl.__all__}
+    from . import gl  # (called while gl.py finishes importing: no module-level name yet)
+    ns = {n: getattr(gl, n) for n in set(gl.__all__).union(__all__)}
     ns.update({n: globals()[n] for n in SHADERS_HELPERS})
     return ns
 
@@ -2069,11 +2055,6 @@ ARB = {}  # name -> the checked function or the enum (filled by gl.py)
 __all__ = sorted(n for n in list(globals()) if n.startswith("gl") and callable(globals()[n])
                  and n not in ("glsl_state",) and not n.endswith("ARB"))
 
-from . import gl as _gl  # noqa: E402  (at the bottom: gl re-exports this module)
-from .dlist import ListRecorder as _ListRecorder  # noqa: E402
-
-_gl.__all__ = sorted(set(_gl.__all__).union(__all__))
-
 
 def _shaders_module():
     """fixedfunc.gl.shaders (``from fixedfunc.gl import shaders``), filled in
@@ -2086,3 +2067,9 @@ def _shaders_module():
 
 
 shaders = _shaders_module()
+
+
+from . import gl as _gl  # noqa: E402  (at the bottom: gl re-exports this module)
+from .dlist import ListRecorder as _ListRecorder  # noqa: E402
+
+_gl.__all__ = sorted(set(_gl.__all__).union(__all__))

@@ -264,7 +264,31 @@ def format_compile_error(message, sources, key):
     return "\n".join(out)
 
 
-class Program:
+class ProgramBase:
+    """What the renderer feeds a compiled program through: ``uniforms``
+    (name -> (uniform, bytes it takes)), ``uploaded`` (name -> serial last
+    written), ``vaos`` and ``mgl``; shared by the generated programs and
+    the variants of a user's GLSL program (glsl.Variant)."""
+
+    def set(self, name, serial, data):
+        """Write uniform ``name`` unless ``serial`` says it already holds it."""
+        if self.uploaded.get(name) != serial:
+            entry = self.uniforms.get(name)
+            if entry is not None:
+                size = entry[1]
+                # Arrays come as long as the draw needs; the program may have
+                # kept more (or fewer) elements than that.
+                entry[0].write(data[:size] if len(data) >= size
+                               else data + bytes(size - len(data)))
+            self.uploaded[name] = serial
+
+    def release(self):
+        for vao in self.vaos.values():
+            vao.release()
+        self.mgl.release()
+
+
+class Program(ProgramBase):
     """A compiled program and what the renderer needs to feed it."""
 
     def __init__(self, mgl, key, matrix_slots):
@@ -288,23 +312,6 @@ class Program:
                 self.uniforms[name.split("[")[0]] = (u, 4 * u.dimension * u.array_length)
         self.uploaded = {}  # uniform name -> serial/value last written
         self.vaos = {}
-
-    def set(self, name, serial, data):
-        """Write uniform ``name`` unless ``serial`` says it already holds it."""
-        if self.uploaded.get(name) != serial:
-            entry = self.uniforms.get(name)
-            if entry is not None:
-                size = entry[1]
-                # Arrays come as long as the draw needs; the program may have
-                # kept more (or fewer) elements than that.
-                entry[0].write(data[:size] if len(data) >= size
-                               else data + bytes(size - len(data)))
-            self.uploaded[name] = serial
-
-    def release(self):
-        for vao in self.vaos.values():
-            vao.release()
-        self.mgl.release()
 
 
 class ProgramCache:
