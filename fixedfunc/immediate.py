@@ -426,23 +426,20 @@ class Assembler:
             newest[hits] = hits
             np.maximum.accumulate(newest, out=newest)
             attributes[t] = rec[newest[is_vertex], 1:]
-        materials = {}
-        for index, start in self.material_start.items():
-            newest = np.where(tag == MATERIAL_TAG0 + index, order, -1)
+        def per_vertex(record_tag, start):
+            # Each vertex's newest record of ``record_tag``; ``start`` for
+            # the vertices before the batch's first one.
+            newest = np.where(tag == record_tag, order, -1)
             np.maximum.accumulate(newest, out=newest)
             picked = newest[is_vertex]
             values = rec[np.maximum(picked, 0), 1:]
-            start = tuple(start) + (0.0,) * (4 - len(start))
-            values[picked < 0] = np.array(start, np.float32)
-            materials[index] = values
-        generics = {}
-        for index, start in self.generic_start.items():
-            newest = np.where(tag == GENERIC_TAG0 + index, order, -1)
-            np.maximum.accumulate(newest, out=newest)
-            picked = newest[is_vertex]
-            values = rec[np.maximum(picked, 0), 1:]
-            values[picked < 0] = np.array(start, np.float32)
-            generics[index] = values
+            values[picked < 0] = np.array(tuple(start) + (0.0,) * (4 - len(start)), np.float32)
+            return values
+
+        materials = {index: per_vertex(MATERIAL_TAG0 + index, start)
+                     for index, start in self.material_start.items()}
+        generics = {index: per_vertex(GENERIC_TAG0 + index, start)
+                    for index, start in self.generic_start.items()}
         edge_flags = None
         if (tag == EDGE).any():
             newest = np.where(tag == EDGE, order, -1)

@@ -86,7 +86,7 @@ class Renderer:
         self._matrices = {}
         self._lights_for = self._materials_for = None
         self._point_for, self._point_values = None, {}
-        self._window_for, self._window_values = None, b""
+        self._window_for, self._window_values = None, (b"", b"")
         self._color_current = False  # the draw's (see draw)
         self._lights = self._materials = {}
         self.bitmaps = []  # glBitmap quads waiting to be drawn: 6 vertices of 9 floats each
@@ -446,12 +446,13 @@ class Renderer:
             for name, data in self._point_values.items():
                 program.set(name, self._point_for, data)
         if key.unfilled:
-            if not key.points and self._window_for != s.viewport:
-                self._window_for = s.viewport
-                self._window_values = window_xform(s.viewport, self.frame_height)
+            if self._window_for != (s.viewport, s.depth_range):
+                self._window_for = (s.viewport, s.depth_range)
+                self._window_values = (window_xform(s.viewport, self.frame_height),
+                                       depth_xform(s.depth_range))
             if not key.points:
-                program.set("u_window_xform", self._window_for, self._window_values)
-            program.set("u_depth_xform", s.depth_range, depth_xform(s.depth_range))
+                program.set("u_window_xform", self._window_for, self._window_values[0])
+            program.set("u_depth_xform", self._window_for, self._window_values[1])
             program.set("u_face_mask", face_mask, struct.pack("i", face_mask))
             ccw = int(s.front_face == GL_CCW)
             program.set("u_front_ccw", ccw, struct.pack("i", ccw))
