@@ -2256,33 +2256,6 @@ _MIN_VERTICES = {"GL_POINTS": 1, "GL_LINES": 2, "GL_LINE_STRIP": 2, "GL_LINE_LOO
                  "GL_QUADS": 4, "GL_QUAD_STRIP": 4, "GL_POLYGON": 3}
 
 
-def _pred_list_short_polygon_unfilled(program):
-    """A list primitive of a polygon mode with too few vertices for one
-    polygon (glBegin/glEnd or an array draw), with glPolygonMode(GL_POINT or
-    GL_LINE) somewhere: Mesa's list draws its vertices as points, or its
-    edges as lines (fuzz seed 70165); nothing is drawn (GL 2.1 section 2.6.1)."""
-    calls = _flat(program)
-    if not any(n == "glPolygonMode" and len(a) > 1 and a[1] in ("GL_POINT", "GL_LINE")
-               for n, a in calls):
-        return False
-    for _, inner, _ in _list_blocks([_expand_array_elements(calls)]):
-        mode, vertices = None, 0
-        for n, a in inner:
-            if n == "glBegin" and mode is None:
-                mode, vertices = a[0], 0
-            elif n == "glEnd" and mode is not None:
-                if mode in _POLYGON_MODES and 0 < vertices < _MIN_VERTICES[mode]:
-                    return True
-                mode = None
-            elif mode is not None and (n.startswith("glVertex") or n == "glArrayElement"):
-                vertices += 1
-            elif mode is None and n in ("glDrawArrays", "glDrawElements") and a[0] in _POLYGON_MODES:
-                count = a[2] if n == "glDrawArrays" else a[1]
-                if isinstance(count, int) and 0 < count < _MIN_VERTICES[a[0]]:
-                    return True
-    return False
-
-
 def _format_grew(list_calls):
     """Whether the list compiled so far (``list_calls``, from its glNewList)
     may have grown its vertex format after a vertex, taking every
@@ -2297,23 +2270,59 @@ def _format_grew(list_calls):
     return _pred_list_format_upgrade_then_arrays([probe])
 
 
-def _list_short_primitive_then_arrays(program):
-    """A list primitive with too few vertices to draw anything, followed in the
-    list by an array draw (fuzz seeds 50293, 191180; glArrayElement counts
-    as a vertex only with GL_VERTEX_ARRAY on)."""
+def _list_draws(program):
+    """Per list block, its draws in order as (mode, vertex count, array draw):
+    each glBegin/glEnd (a nested glBegin is an error that changes nothing;
+    glArrayElement counts as a vertex only with GL_VERTEX_ARRAY on when the
+    list is compiled) and each glDrawArrays/glDrawElements of a valid mode."""
+    out = []
     for _, inner, _ in _list_blocks([_expand_array_elements(_flat(program))]):
-        short, mode, vertices = False, None, 0
+        draws, mode, vertices = [], None, 0
         for n, a in inner:
             if n == "glBegin" and mode is None:
                 mode, vertices = a[0], 0
             elif n == "glEnd" and mode is not None:
-                short = short or vertices < _MIN_VERTICES.get(mode, 1)
+                draws.append((mode, vertices, False))
                 mode = None
             elif mode is not None and (n.startswith("glVertex") or n == "glArrayElement"):
                 vertices += 1
-            elif short and _valid_draw(n, a):
+            elif mode is None and n in ("glDrawArrays", "glDrawElements") and a[0] in MODES:
+                count = a[2] if n == "glDrawArrays" else a[1]
+                if isinstance(count, int) and count >= 0 and (n != "glDrawElements"
+                                                               or _valid_draw(n, a)):
+                    draws.append((a[0], count, True))
+        out.append(draws)
+    return out
+
+
+def _list_short_primitive_then_arrays(program):
+    """A list primitive with too few vertices to draw anything, followed in the
+    list by an array draw (fuzz seeds 50293, 191180)."""
+    for draws in _list_draws(program):
+        short = False
+        for mode, count, arrays in draws:
+            if arrays and short:
                 return True
+            short = short or (not arrays and count < _MIN_VERTICES.get(mode, 1))
     return False
+
+
+def _pred_list_short_polygon_unfilled(program):
+    """A list primitive of a polygon mode with too few vertices for one
+    polygon (glBegin/glEnd or an array draw), with glPolygonMode(GL_POINT or
+    GL_LINE) somewhere: Mesa's list draws its vertices as points, or its
+    edges as lines (fuzz seed 70165); nothing is drawn (GL 2.1 section 2.6.1)."""
+    if not any(n == "glPolygonMode" and len(a) > 1 and a[1] in ("GL_POINT", "GL_LINE")
+               for n, a in _flat(program)):
+        return False
+    return any(mode in _POLYGON_MODES and 0 < count < _MIN_VERTICES[mode]
+               for draws in _list_draws(program) for mode, count, _ in draws)
+
+
+def _pred_three_vertex_quads_in_list(program):
+    """A GL_QUADS or GL_QUAD_STRIP of exactly three vertices in a list."""
+    return any(mode in ("GL_QUADS", "GL_QUAD_STRIP") and count == 3
+               for draws in _list_draws(program) for mode, count, _ in draws)
 
 
 def _pred_list_format_upgrade_then_arrays(program):
@@ -2588,27 +2597,6 @@ def _pred_list_reverted_attribute(program):
                     break
                 before.add(_attr_kind(m))
             if reverted - before:
-                return True
-    return False
-
-
-def _pred_three_vertex_quads_in_list(program):
-    """A GL_QUADS or GL_QUAD_STRIP of exactly three vertices in a list."""
-    quads = ("GL_QUADS", "GL_QUAD_STRIP")
-    for _, inner, _ in _list_blocks([_expand_array_elements(_flat(program))]):
-        mode, vertices = None, 0
-        for n, a in inner:
-            if n == "glBegin":
-                mode, vertices = a[0], 0
-            elif n == "glEnd":
-                if mode in quads and vertices == 3:
-                    return True
-                mode = None
-            elif mode is not None and (n.startswith("glVertex") or n == "glArrayElement"):
-                vertices += 1
-            elif n == "glDrawArrays" and a[0] in quads and a[2] == 3:
-                return True
-            elif n == "glDrawElements" and a[0] in quads and a[1] == 3:
                 return True
     return False
 
