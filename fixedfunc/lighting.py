@@ -314,7 +314,7 @@ class LightingState:
         return front and (back or not two_side)
 
     # -- the program key --------------------------------------------------------
-    def key_fields(self, cls_is_triangles):
+    def key_fields(self, cls_is_triangles, array_colors=False):
         """The lighting part of the program key, canonical.
 
         Per enabled light (in GL_LIGHTi order): its number and whether it is
@@ -333,7 +333,10 @@ class LightingState:
                 lights.append((i, int(directional), int(lt.spot),
                                int(lt.attenuated and not directional)))
         cm_mask = 0
-        if self.state.asm.color_set_since_freeze:
+        # Colors a glPopAttrib restored reach the tracked material only at
+        # the next glColor (see attribs._restore_current); a color array's
+        # colors are each vertex's own and are tracked (fuzz seed 210007).
+        if array_colors or self.state.asm.color_set_since_freeze:
             for face, prop in self.tracked():
                 cm_mask |= 1 << (face * 5 + prop)
         if caps[0x0BA1]:  # GL_NORMALIZE

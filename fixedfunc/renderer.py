@@ -88,6 +88,7 @@ class Renderer:
         self._point_for, self._point_values = None, {}
         self._window_for, self._window_values = None, (b"", b"")
         self._color_current = False  # the draw's (see draw)
+        self._array_colors = False  # the draw's (see draw)
         self._lights = self._materials = {}
         self.bitmaps = []  # glBitmap quads waiting to be drawn: 6 vertices of 9 floats each
         self.user_program = None  # the GLSLState while a glUseProgram program is current
@@ -247,7 +248,7 @@ class Renderer:
         lighting = None
         if s.caps[GL_LIGHTING]:
             lights, local_viewer, two_side, separate, cm, normals = \
-                s.lighting.key_fields(cls == TRIANGLE_CLASS)
+                s.lighting.key_fields(cls == TRIANGLE_CLASS, self._array_colors)
             vm = vertex_material & ~cm
             # Mesa lights in object space where it needs no eye coordinates
             # (light.c _mesa_update_lighting / _mesa_update_tnl_spaces).
@@ -265,6 +266,7 @@ class Renderer:
         palette = len(slots[0]) > 1
         # The color is the current color, not interpolated (program.make_key).
         self._color_current = source.color_current
+        self._array_colors = getattr(source, "array_colors", False)
         # The color GL_COLOR_MATERIAL has put in the material for this draw
         # (None: the last copy's, an array or list draw's; immediate.py).
         self.material_color = getattr(source, "material_color", None)

@@ -292,6 +292,9 @@ class StreamSource:
     # Whether the draw's primary color is the current color: Mesa reads it as
     # a constant then, not interpolated (program.make_key's color_current).
     color_current = False
+    # Whether the colors come from an enabled color array: then color
+    # material tracks them whatever glPopAttrib restored (lighting.key_fields).
+    array_colors = False
 
     def __init__(self, columns, segments, vertex_material_mask=0, quads_split_last=False,
                  edge_flags=None, segment_slots=None):

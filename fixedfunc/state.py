@@ -399,6 +399,7 @@ class State:
                               edge_flags=edge_flags)
         # The color is a varying input of the draw only with the color array.
         source.color_current = not self.client.enabled[arrays.GL_COLOR_ARRAY]
+        source.array_colors = not source.color_current
         self.renderer.draw_now(PRIMITIVE_CLASS[mode], source)
 
     def draw_arrays(self, mode, first, count):

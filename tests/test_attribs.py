@@ -91,3 +91,33 @@ def test_clip_planes_past_the_named_six(backend):
     assert expected[6, "after"] == expected[7, "after"] == 1
     assert expected[6, "GL_TRANSFORM_BIT", "popped"] == 1
     assert expected[6, "GL_LIGHTING_BIT", "popped"] == 0
+
+
+@pytest.mark.parametrize("draw", ["glDrawArrays", "glDrawElements"])
+def test_color_array_is_tracked_after_popping_the_current_color(check, draw):
+    """glPopAttrib(GL_CURRENT_BIT) restores the current color without color
+    material seeing it, until the next glColor; but a color array's colors
+    are each vertex's own, so the material tracks them in the next array
+    draw, as in Mesa (fuzz seed 210007)."""
+    import numpy as np
+    rng = np.random.default_rng(3)
+    vertices = rng.uniform(-0.8, 0.8, (12, 3)).astype(np.float32)
+    colors = rng.uniform(0, 1, (12, 4)).astype(np.float32)
+
+    def scene(gl, glu):
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        gl.glColor4f(0.16, 0.64, 0.64, 0.94)
+        gl.glPushAttrib(gl.GL_CURRENT_BIT)
+        gl.glPopAttrib()
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, vertices)
+        gl.glColorPointer(4, gl.GL_FLOAT, 0, colors)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+        if draw == "glDrawArrays":
+            gl.glDrawArrays(gl.GL_TRIANGLES, 0, 12)
+        else:
+            gl.glDrawElements(gl.GL_TRIANGLES, 12, gl.GL_UNSIGNED_SHORT,
+                              np.arange(12, dtype=np.uint16))
+    check(scene, 48, 48)
