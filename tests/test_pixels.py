@@ -1,0 +1,243 @@
+"""fixedfunc.pixels against Mesa: the same image uploaded by Mesa's
+compatibility profile (glTexImage with the legacy internal format) and by
+core Mesa the way texture.py does it (core_internal_format, unpack), then
+read back: compat glGetTexImage against core glGetTexImage through pack.
+Exact bytes throughout.
+
+All compat work runs in one compat context and all core work in one
+fixedfunc context (module fixtures); tests look their case up.
+"""
+import ctypes
+import itertools
+
+import numpy as np
+import pytest
+
+from fixedfunc import pixels as P
+from fixedfunc import testing
+
+GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D = 0x0DE0, 0x0DE1, 0x806F
+GL_TEXTURE15 = 0x84CF
+TARGETS = {1: GL_TEXTURE_1D, 2: GL_TEXTURE_2D, 3: GL_TEXTURE_3D}
+UNPACK = (0x0CF0, 0x0CF1, 0x0CF2, 0x806E, 0x0CF4, 0x0CF3, 0x806D, 0x0CF5)
+PACK = (0x0D00, 0x0D01, 0x0D02, 0x806C, 0x0D04, 0x0D03, 0x806B, 0x0D05)
+DEFAULT = (0, 0, 0, 0, 0, 0, 0, 4)
+TIGHT = (0, 0, 0, 0, 0, 0, 0, 1)
+SIZES = (0x805C, 0x805D, 0x805E, 0x805F, 0x8060, 0x8061, 0x884A)  # R G B A L I DEPTH _SIZE
+
+BASIC = (P.GL_UNSIGNED_BYTE, P.GL_BYTE, P.GL_UNSIGNED_SHORT, P.GL_SHORT, P.GL_UNSIGNED_INT,
+         P.GL_INT, P.GL_FLOAT, P.GL_HALF_FLOAT)
+COLOR_FORMATS = (P.GL_RED, P.GL_GREEN, P.GL_BLUE, P.GL_ALPHA, P.GL_LUMINANCE,
+                 P.GL_LUMINANCE_ALPHA, P.GL_RG, P.GL_RGB, P.GL_BGR, P.GL_RGBA, P.GL_BGRA,
+                 P.GL_ABGR_EXT)
+PACKED = {P.GL_RGB: P._PACKED_TYPES[:4],
+          P.GL_RGBA: P._PACKED_TYPES[4:], P.GL_BGRA: P._PACKED_TYPES[4:],
+          P.GL_ABGR_EXT: (P.GL_UNSIGNED_SHORT_4_4_4_4, P.GL_UNSIGNED_SHORT_4_4_4_4_REV,
+                          P.GL_UNSIGNED_INT_8_8_8_8, P.GL_UNSIGNED_INT_8_8_8_8_REV)}
+UNSIZED = (P.GL_ALPHA, P.GL_LUMINANCE, P.GL_LUMINANCE_ALPHA, P.GL_INTENSITY, P.GL_RGB,
+           P.GL_RGBA, 1, 2, 3, 4, P.GL_RED, P.GL_RG)
+SIZED = (0x803B, 0x803C, 0x803E, 0x8040, 0x8042, 0x8043, 0x8044, 0x8045, 0x8048, 0x804B,
+         0x804D, P.GL_R3_G3_B2, 0x804F, 0x8050, 0x8052, P.GL_RGB8, P.GL_RGB16, 0x8055,
+         P.GL_RGBA4, P.GL_RGB5_A1, P.GL_RGBA8, P.GL_RGB10_A2, P.GL_RGBA16, P.GL_R16, P.GL_RG8,
+         0x84E9, 0x84EA, 0x84EC,                               # generic compressed A L I
+         0x881C, 0x8816, 0x881E, 0x8819, 0x881D, 0x8814, 0x881A)  # ARB_texture_float
+FLOATY = (P.GL_FLOAT, P.GL_HALF_FLOAT)
+
+
+def _client_data(fmt, typ, size, seed):
+    """Random bytes for integer types; floats in [-0.25, 1.25] for float types."""
+    rng = np.random.default_rng(seed)
+    if typ == P.GL_FLOAT:
+        return rng.uniform(-0.25, 1.25, size // 4).astype(np.float32).tobytes() + bytes(size % 4)
+    if typ == P.GL_HALF_FLOAT:
+        return rng.uniform(-0.25, 1.25, size // 2).astype(np.float16).tobytes() + bytes(size % 2)
+    return rng.integers(0, 256, size, dtype=np.uint8).tobytes()
+
+
+class Case:
+    def __init__(self, internal, fmt, typ, w=5, h=3, d=1, dims=2, store=TIGHT, pack=None,
+                 read=(P.GL_RGBA, P.GL_FLOAT), seed=0):
+        self.internal, self.fmt, self.typ = internal, fmt, typ
+        self.w, self.h, self.d, self.dims, self.store = w, h, d, dims, store
+        self.read, self.pack = read, pack or TIGHT
+        need = P.image_size(w, h, d, fmt, typ, store, dims)
+        self.data = _client_data(fmt, typ, need, seed + internal * 7 + fmt * 3 + typ)
+
+    @property
+    def base(self):
+        return P.base_internal_format(self.internal)
+
+
+def _dims_args(c):
+    return {1: (c.w,), 2: (c.w, c.h), 3: (c.w, c.h, c.d)}[c.dims]
+
+
+def _compat(GL, cases):
+    """Each case through Mesa's compat glTexImage and glGetTexImage (the C entry
+    points, so PyOpenGL's own pixel-store calls stay out)."""
+    from OpenGL.raw.GL.VERSION import GL_1_1, GL_1_2
+    from OpenGL.error import GLError
+    teximage = {1: GL_1_1.glTexImage1D, 2: GL_1_1.glTexImage2D, 3: GL_1_2.glTexImage3D}
+    out = []
+    for c in cases:
+        target = TARGETS[c.dims]
+        tex = GL.glGenTextures(1)
+        GL.glBindTexture(target, tex)
+        for pname, value in zip(UNPACK, c.store):
+            GL.glPixelStorei(pname, value)
+        buf = ctypes.create_string_buffer(c.data, max(len(c.data), 1))
+        try:
+            teximage[c.dims](target, 0, c.internal, *_dims_args(c), 0, c.fmt, c.typ, buf)
+        except GLError as e:
+            out.append(("error", int(e.err)))
+            GL.glDeleteTextures([tex])
+            continue
+        sizes = [int(GL.glGetTexLevelParameteriv(target, 0, p)) for p in SIZES]
+        for pname, value in zip(PACK, c.pack):
+            GL.glPixelStorei(pname, value)
+        n = P.image_size(c.w, c.h, c.d, c.read[0], c.read[1], c.pack, c.dims)
+        got = ctypes.create_string_buffer(b"\xab" * n, max(n, 1))
+        GL_1_1.glGetTexImage(target, 0, c.read[0], c.read[1], got)
+        for pname, value in zip(PACK, DEFAULT):
+            GL.glPixelStorei(pname, value)
+        GL.glDeleteTextures([tex])
+        out.append((got.raw[:n], sizes))
+    return out
+
+
+def _core(cases):
+    """Each case as texture.py does it on the core profile."""
+    from fixedfunc import context
+    raw = context.current().raw
+    raw.glActiveTexture(GL_TEXTURE15)
+    teximage = {1: raw.glTexImage1D, 2: raw.glTexImage2D, 3: raw.glTexImage3D}
+    out = []
+    for c in cases:
+        err = P.check_format_type(c.fmt, c.typ, c.dims)
+        if not err and c.base is None:
+            err = P.GL_INVALID_VALUE
+        err = err or P.check_internal_with_format(c.base, c.fmt, c.typ)
+        if err:
+            out.append(("error", err))
+            continue
+        target = TARGETS[c.dims]
+        name = ctypes.c_uint()
+        raw.glGenTextures(1, ctypes.byref(name))
+        raw.glBindTexture(target, name.value)
+        for pname, value in zip(UNPACK, TIGHT):
+            raw.glPixelStorei(pname, value)
+        up = P.unpack(c.data, c.w, c.h, c.d, c.fmt, c.typ, c.store, c.base, "glTexImage",
+                      internalformat=c.internal, dims=c.dims)
+        core_internal = P.core_internal_format(c.internal, c.fmt, c.typ, c.store[0])
+        teximage[c.dims](target, 0, core_internal, *_dims_args(c), 0, up[1], up[2],
+                         ctypes.create_string_buffer(up[0], max(len(up[0]), 1)))
+        e = raw.glGetError()
+        if e:
+            out.append(("core error", e, hex(core_internal), hex(up[1]), hex(up[2])))
+            continue
+        sizes = []
+        for p in SIZES:
+            v = ctypes.c_int()
+            if p not in (0x8060, 0x8061):  # no LUMINANCE/INTENSITY_SIZE in core
+                raw.glGetTexLevelParameteriv(target, 0, p, ctypes.byref(v))
+            sizes.append(v.value)
+        for pname, value in zip(PACK, TIGHT):
+            raw.glPixelStorei(pname, value)
+        fmt, typ = c.read
+        if c.base == P.GL_DEPTH_COMPONENT:
+            core_fmt, core_type, comps = fmt, typ, 1
+        else:
+            core_fmt, core_type, comps = P.GL_RGBA, P.readback_type(fmt, typ), 4
+        itemsize = np.dtype(P._DTYPES[core_type][0]).itemsize
+        got = ctypes.create_string_buffer(c.w * c.h * c.d * comps * itemsize)
+        raw.glGetTexImage(target, 0, core_fmt, core_type, got)
+        n = P.image_size(c.w, c.h, c.d, fmt, typ, c.pack, c.dims)
+        packed = P.pack(got.raw, c.w, c.h, c.d, fmt, typ, c.pack, c.base, core_type,
+                        dims=c.dims, into=b"\xab" * n)
+        raw.glDeleteTextures(1, ctypes.byref(name))
+        e = raw.glGetError()
+        out.append((packed, sizes) if not e else ("core error", e, "after the upload"))
+    return out
+
+
+def _storage_sizes(base, core_sizes):
+    """Core's R/G/B/A/depth sizes where compat reports L, I, A, LA sizes."""
+    r, g, b, a, _, _, depth = core_sizes
+    return {P.GL_ALPHA: [0, 0, 0, r, 0, 0, 0], P.GL_LUMINANCE: [0, 0, 0, 0, r, 0, 0],
+            P.GL_INTENSITY: [0, 0, 0, 0, 0, r, 0],
+            P.GL_LUMINANCE_ALPHA: [0, 0, 0, g, r, 0, 0]}.get(base, list(core_sizes))
+
+
+def _run(cases):
+    expected = testing.run_mesa(lambda GL, GLU: _compat(GL, cases))
+    actual = testing.run_fixedfunc(lambda gl, glu: _core(cases), "egl")
+    return expected, actual
+
+
+def _mismatches(cases, expected, actual):
+    bad = []
+    for c, e, a in zip(cases, expected, actual):
+        if e[0] == "error" or a[0] in ("error", "core error"):
+            if tuple(e) != tuple(a):
+                bad.append((hex(c.internal), hex(c.fmt), hex(c.typ), e, a))
+            continue
+        if e[0] != a[0]:
+            diff = np.flatnonzero(np.frombuffer(e[0], np.uint8) != np.frombuffer(a[0], np.uint8))
+            bad.append((hex(c.internal), hex(c.fmt), hex(c.typ), c.store, c.pack, c.read,
+                        f"{len(diff)} bytes differ from byte {diff[:1]}"))
+        elif _storage_sizes(c.base, a[1]) != e[1]:
+            bad.append((hex(c.internal), hex(c.fmt), hex(c.typ), "sizes", e[1], a[1]))
+    return bad
+
+
+# -- every base internal format x client format x type -------------------------------------
+def _matrix_cases():
+    cases = []
+    for internal in UNSIZED + SIZED:
+        for fmt in COLOR_FORMATS:
+            types = BASIC + PACKED.get(fmt, ())
+            for typ in types:
+                if P.check_format_type(fmt, typ):
+                    continue
+                cases.append(Case(internal, fmt, typ))
+    for internal in (P.GL_DEPTH_COMPONENT, P.GL_DEPTH_COMPONENT16, P.GL_DEPTH_COMPONENT24,
+                     P.GL_DEPTH_COMPONENT32):
+        for typ in BASIC:
+            cases.append(Case(internal, P.GL_DEPTH_COMPONENT, typ,
+                              read=(P.GL_DEPTH_COMPONENT, P.GL_FLOAT)))
+    return cases
+
+
+@pytest.mark.xfail(strict=True, reason="GL_COMPRESSED_LUMINANCE_ALPHA: compat Mesa stores LATC2, "
+                   "core RGTC2 (the same blocks); util_format encodes and decodes the two "
+                   "differently (values a step of 1/255 or a float ulp apart)")
+def test_compressed_luminance_alpha():
+    cases = [Case(0x84EB, P.GL_LUMINANCE_ALPHA, P.GL_UNSIGNED_BYTE, 8, 8)]
+    expected, actual = _run(cases)
+    assert not _mismatches(cases, expected, actual)
+
+
+@pytest.fixture(scope="module")
+def matrix():
+    cases = _matrix_cases()
+    return cases, *_run(cases)
+
+
+def test_matrix_is_large_and_not_blank(matrix):
+    cases, expected, actual = matrix
+    assert len(cases) > 2000
+    images = [e[0] for e in expected if e[0] != "error"]
+    assert len(images) == len(cases)  # every pair the matrix holds is valid in Mesa
+    assert len(set(images)) > len(images) // 2  # the data differ, images are not blank
+
+
+@pytest.mark.parametrize("internal", UNSIZED + SIZED + (P.GL_DEPTH_COMPONENT,),
+                         ids=lambda i: hex(i))
+def test_upload_matches_mesa(matrix, internal):
+    cases, expected, actual = matrix
+    rows = [i for i, c in enumerate(cases) if c.internal == internal
+            or (internal == P.GL_DEPTH_COMPONENT and c.base == P.GL_DEPTH_COMPONENT)]
+    assert rows
+    bad = _mismatches([cases[i] for i in rows], [expected[i] for i in rows],
+                      [actual[i] for i in rows])
+    assert not bad, bad
