@@ -38,9 +38,7 @@ GROUP_CAPS = {
     GL_COLOR_BUFFER_BIT: _caps("GL_ALPHA_TEST", "GL_BLEND", "GL_DITHER", "GL_COLOR_LOGIC_OP",
                                "GL_INDEX_LOGIC_OP"),
     GL_SCISSOR_BIT: _caps("GL_SCISSOR_TEST"),
-    GL_TEXTURE_BIT: _caps("GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_TEXTURE_3D",
-                          "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_GEN_S", "GL_TEXTURE_GEN_T",
-                          "GL_TEXTURE_GEN_R", "GL_TEXTURE_GEN_Q"),
+    # (GL_TEXTURE_BIT's enables are per unit: texture.snapshot)
     GL_MULTISAMPLE_BIT: _caps("GL_MULTISAMPLE", "GL_SAMPLE_ALPHA_TO_COVERAGE",
                               "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE"),
 }
@@ -113,6 +111,10 @@ def push(state, mask):
         entry.append(("lighting", state.lighting.snapshot()))
     if mask & GL_HINT_BIT:
         entry.append(("hints", state.hints))
+    if mask & (GL_TEXTURE_BIT | GL_ENABLE_BIT):
+        from . import texture
+        entry.append(("textures", texture.snapshot(state.textures, mask & GL_TEXTURE_BIT,
+                                                   mask & (GL_TEXTURE_BIT | GL_ENABLE_BIT))))
     state.attrib_stack.append(entry)
 
 
@@ -141,5 +143,8 @@ def pop(state):
             state.lighting.restore(saved)
         elif kind == "hints":
             _restore_hints(state, saved)
+        elif kind == "textures":
+            from . import texture
+            texture.restore(state.textures, saved)
     state.lighting.serial += 1
     state.lighting.material_serial += 1

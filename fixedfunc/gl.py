@@ -1498,6 +1498,55 @@ def _check_glsl_functions():
 _check_glsl_functions()
 
 
+def _register_arb_multitexture():
+    """ARB_multitexture's names (OpenGL.GL.ARB.multitexture): the same
+    functions, served like ARB_shader_objects' (not in the star import)."""
+    g = globals()
+    names = [f"glMultiTexCoord{n}{t}{v}" for n in (1, 2, 3, 4) for t in "sifd" for v in ("", "v")]
+    _glsl.ARB.update({name + "ARB": _alias(g[name], name + "ARB") for name in names})
+    _glsl.ARB["glClientActiveTextureARB"] = _checked(
+        _alias(_unchecked.glClientActiveTexture, "glClientActiveTextureARB"), False, "I")
+
+
+_register_arb_multitexture()
+
+
+# -- texturing (texgl.py), checked like the others ----------------------------------------
+from .texgl import *  # noqa: E402,F401,F403  glBindTexture, glTexImage2D, glTexEnvf...
+from . import texgl as _texgl  # noqa: E402
+
+# (PyOpenGL's argtypes, as _SIGNATURES; the three whose first argument may be
+# the names array itself, PyOpenGL's Pythonic form, convert nothing.)
+_SIGNATURES.update({
+    "glGenTextures": "z*", "glDeleteTextures": "z*", "glIsTexture": "I",
+    "glAreTexturesResident": "z**", "glPrioritizeTextures": "z**", "glBindTexture": "II",
+    "glActiveTexture": "I", "glTexImage1D": "IiiziII*", "glTexImage2D": "IiizziII*",
+    "glTexImage3D": "IiizzziII*", "glTexSubImage1D": "IiizII*", "glTexSubImage2D": "IiiizzII*",
+    "glTexSubImage3D": "IiiiizzzII*", "glCopyTexImage1D": "IiIiizi",
+    "glCopyTexImage2D": "IiIiizzi", "glCopyTexSubImage1D": "Iiiiiz",
+    "glCopyTexSubImage2D": "Iiiiiizz", "glCopyTexSubImage3D": "Iiiiiiizz",
+    "glGetTexImage": "IiII*", "glGetTexLevelParameteriv": "IiI*",
+    "glGetTexLevelParameterfv": "IiI*", "glTexParameterf": "IIf", "glTexParameteri": "IIi",
+    "glTexParameterfv": "II*", "glTexParameteriv": "II*", "glGetTexParameterfv": "II*",
+    "glGetTexParameteriv": "II*", "glTexEnvf": "IIf", "glTexEnvi": "IIi", "glTexEnvfv": "II*",
+    "glTexEnviv": "II*", "glGetTexEnvfv": "II*", "glGetTexEnviv": "II*", "glTexGenf": "IIf",
+    "glTexGeni": "IIi", "glTexGenfv": "II*", "glTexGeniv": "II*", "glGetTexGenfv": "II*",
+    "glGetTexGeniv": "II*", "glGetTexGendv": "II*", "glTexGend": "IId", "glTexGendv": "II*",
+})
+_NAMES_FIRST = ("glDeleteTextures", "glAreTexturesResident", "glPrioritizeTextures")
+
+
+def _check_texture_functions():
+    g = globals()
+    for name in _texgl.__all__:
+        codes = "" if name in _NAMES_FIRST else _SIGNATURES.get(name, "")
+        g[name] = _checked(getattr(_texgl, name), False, codes)
+    __all__.extend(_texgl.__all__)
+
+
+_check_texture_functions()
+
+
 def __getattr__(name):
     """``from fixedfunc.gl import shaders``: PyOpenGL's OpenGL.GL.shaders
     (a module attribute, not part of the star import)."""

@@ -15,6 +15,7 @@ from collections import namedtuple
 from importlib import resources
 from pathlib import Path
 
+from . import texture_program
 from .errors import ShaderCompileError
 
 GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
@@ -31,8 +32,12 @@ GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
 # phong: glShadeModel(GL_PHONG_WIN) with lighting: the lighting equation is
 # evaluated per fragment (on the interpolated eye position, normal and
 # per-vertex material) instead of per vertex; same code, other stage.
+# texture: None without texturing, else a texture.TexturingKey: per unit up
+# to the last enabled one its UnitKey (None where disabled), and the normal
+# handling texgen needs without lighting (see texture.py, texture_program.py).
 ProgramKey = namedtuple("ProgramKey",
-                        "flat unfilled points lighting palette color_current phong")
+                        "flat unfilled points lighting palette color_current phong texture",
+                        defaults=(None,))
 
 # lights: (GL light number, directional, spot, attenuated) per enabled light.
 # color_material / vertex_material: bitmasks of (face * 5 + property) taken
@@ -54,11 +59,12 @@ _UNIFORM_MATERIAL = ("u_mat_emission[{f}]", "u_mat_ambient[{f}]", "u_mat_diffuse
 
 # Vertex attributes in the order they are packed, with their widths.
 ATTRIBUTES = (("a_position", 4), ("a_color", 4), ("a_normal", 3), ("a_texcoord", 4),
-              ("a_slot", 1), ("a_edge", 1)) + tuple((f"a_mat{i}", 4) for i in range(10))
+              ("a_slot", 1), ("a_edge", 1)) + tuple((f"a_mat{i}", 4) for i in range(10)) \
+    + tuple((f"a_texcoord{i}", 4) for i in range(1, 8))
 
 
 def make_key(flat, unfilled=0, points=False, lighting=None, palette=False, color_current=False,
-             phong=False):
+             phong=False, texture=None):
     """The canonical key.
 
     ``color_current``: Mesa's fixed-function fragment program reads the
@@ -78,9 +84,11 @@ def make_key(flat, unfilled=0, points=False, lighting=None, palette=False, color
     smooth programs.
     """
     lit = lighting is not None
+    if texture is not None and (lit or not texture_program.needs_eye(texture)):
+        texture = texture._replace(normals=0)  # (lighting's FF_NORMALS serves, or none is needed)
     return ProgramKey(int(bool(flat)), int(unfilled), int(bool(points or unfilled == GL_POINT)),
                       lighting, int(bool(palette)), int(bool(color_current) and not lit),
-                      int(bool(phong) and lit and not flat))
+                      int(bool(phong) and lit and not flat), texture)
 
 
 # Phong shading's varyings (the FFVertex block's ``phong`` array, see
@@ -159,6 +167,11 @@ def defines(key):
             for prop, prop_name in enumerate(MATERIAL_PROPERTIES):
                 lines.append(f"#define FF_{face_name}_{prop_name} "
                              + _material_source(face, prop, lt, key.phong))
+    if key.texture is not None:
+        if lt is None and texture_program.needs_eye(key.texture):
+            lines.append(f"#define FF_NORMALS {key.texture.normals}")
+        lines += texture_program.vertex_defines(key.texture)
+        lines += texture_program.fragment_defines(key.texture)[1:]
     return "\n".join(lines)
 
 
@@ -169,6 +182,10 @@ def attributes(key):
         names.add("a_slot")
     if key.unfilled:
         names.add("a_edge")
+    if key.texture is not None:
+        names.update(texture_program.inputs(key.texture))
+        if texture_program.needs_eye(key.texture):
+            names.add("a_normal")
     if key.lighting is not None:
         names.add("a_normal")
         for i in range(10):
@@ -238,9 +255,36 @@ def compose(key, matrix_slots=1):
     head = (f"#version 330 core\n{extensions}#define FF_MATRIX_SLOTS {int(matrix_slots)}\n"
             + defines(key) + "\n")
     vs = head + resolve_includes("ff_vertex")
-    gs = head + resolve_includes("unfilled_geometry") if key.unfilled else None
+    gs = None
+    if key.unfilled:
+        gs = head + _texcoord_hooks(key) + resolve_includes("unfilled_geometry")
     fs = head + resolve_includes("ff_fragment")
     return vs, gs, fs
+
+
+def _texcoord_hooks(key):
+    """The unfilled pass handing texture coordinates on, through the hooks
+    its geometry stage has for a user program's varyings: each emitted
+    vertex takes its corner's, the clipper interpolates them as it does
+    the colors (unfilled_clip.glsl ff_lerp)."""
+    if key.texture is None:
+        return ""
+    n = len(key.texture.units)
+    loop = f"for (int ff_k = 0; ff_k < {n}; ++ff_k) "
+    return "\n".join([
+        f"vec4 ff_clip_tex[2 * 16 * {n}];",
+        "#define FF_USER_VARYINGS 1",
+        "#define FF_USER_EMIT(i) ff_out.texcoord = ff_in[i].texcoord;",
+        "#define FF_USER_CLIP_LOAD(i) " + loop + f"ff_clip_tex[(i) * {n} + ff_k] = "
+        "ff_in[i].texcoord[ff_k];",
+        "#define FF_USER_CLIP_INTERP(dst, t, from, to) " + loop
+        + f"ff_clip_tex[(dst) * {n} + ff_k] = ff_lerp(t, ff_clip_tex[(from) * {n} + ff_k], "
+        f"ff_clip_tex[(to) * {n} + ff_k]);",
+        "#define FF_USER_CLIP_COPY(dst, from) " + loop
+        + f"ff_clip_tex[(dst) * {n} + ff_k] = ff_clip_tex[(from) * {n} + ff_k];",
+        "#define FF_USER_EMIT_CLIPPED(j) " + loop
+        + f"ff_out.texcoord[ff_k] = ff_clip_tex[(j) * {n} + ff_k];",
+    ]) + "\n"
 
 
 def format_compile_error(message, sources, key):
@@ -312,6 +356,9 @@ class Program(ProgramBase):
                 self.uniforms[name.split("[")[0]] = (u, 4 * u.dimension * u.array_length)
         self.uploaded = {}  # uniform name -> serial/value last written
         self.vaos = {}
+        for name in self.mgl:  # each unit's sampler reads the texture unit of its number
+            if name.startswith("u_sampler"):
+                self.mgl[name].value = int(name[9:])
 
 
 class ProgramCache:

@@ -14,6 +14,8 @@ from . import uniforms
 from .immediate import COLOR, NORMAL, TEXCOORD
 from .primitives import POINT_CLASS, TRIANGLE_CLASS
 from .program import GL_FILL, LightingKey, ProgramCache, make_key
+from .texture import TexturingKey
+from .texture_program import needs_eye as _texgen_needs_eye
 from .sources import StreamSource, facing_runs
 
 GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_LIGHTING = 0x0B71, 0x0BE2, 0x0B44, 0x0B50
@@ -87,6 +89,7 @@ class Renderer:
         self._lights_for = self._materials_for = None
         self._point_for, self._point_values = None, {}
         self._window_for, self._window_values = None, (b"", b"")
+        self._texture_for, self._texture_values = None, {}
         self._color_current = False  # the draw's (see draw)
         self._array_colors = False  # the draw's (see draw)
         self._lights = self._materials = {}
@@ -246,19 +249,26 @@ class Renderer:
         """The canonical program key for drawing this primitive class now."""
         s = self.state
         lighting = None
+        units = s.textures.key()
+        texture = None
+        if units:
+            normals = 2 if s.caps[0x0BA1] else 1 if s.caps[0x803A] else 0  # NORMALIZE, RESCALE
+            texture = TexturingKey(units, normals)
         if s.caps[GL_LIGHTING]:
             lights, local_viewer, two_side, separate, cm, normals = \
                 s.lighting.key_fields(cls == TRIANGLE_CLASS, self._array_colors)
             vm = vertex_material & ~cm
             # Mesa lights in object space where it needs no eye coordinates
             # (light.c _mesa_update_lighting / _mesa_update_tnl_spaces).
+            # (texgen needing eye coordinates sets _NeedEyeCoords too)
             object_space = not (local_viewer or separate or s.shade_model_phong
-                                or any(not d or sp for _, d, sp, _ in lights))
+                                or any(not d or sp for _, d, sp, _ in lights)
+                                or _texgen_needs_eye(texture))
             lighting = LightingKey(lights, local_viewer, two_side, separate, cm, vm, normals,
                                    int(s.lighting.shininess_is_zero(two_side, vm)),
                                    int(object_space))
         return make_key(s.shade_model_flat, unfilled, cls == POINT_CLASS, lighting, palette,
-                        self._color_current, s.shade_model_phong)
+                        self._color_current, s.shade_model_phong, texture)
 
     def draw(self, cls, source, slots, slot_serial):
         """Draw ``source`` as primitive class ``cls`` with the current state."""
@@ -418,14 +428,23 @@ class Renderer:
     def _upload(self, program, key, face_mask):
         """Write the uniforms ``program`` needs that changed since it last had them."""
         s = self.state
-        lit = key.lighting is not None
+        lit = key.lighting is not None or _texgen_needs_eye(key.texture)
         if self._matrices_for != (self._slots_serial, lit):
             modelviews, projections = self._slots
             self._matrices = uniforms.slot_matrices(modelviews, projections, self.max_slots, lit)
             self._matrices_for = (self._slots_serial, lit)
         for name, data in self._matrices.items():
             program.set(name, self._slots_serial, data)
-        if lit:
+        if key.texture is not None:
+            textures = s.textures
+            textures.bind_for_draw(key.texture.units)
+            serial = (textures.values_serial(), len(key.texture.units))
+            if self._texture_for != serial:
+                self._texture_values = textures.uniforms(key.texture.units)
+                self._texture_for = serial
+            for name, data in self._texture_values.items():
+                program.set(name, serial, data)
+        if key.lighting is not None:
             lt = s.lighting
             if self._lights_for != lt.serial:
                 self._lights = uniforms.light_values(lt)

@@ -16,7 +16,7 @@ import warnings
 
 import numpy as np
 
-from . import arrays, attribs, capabilities, queries
+from . import arrays, attribs, capabilities, queries, texture
 from .arrays import ClientArrays
 from .dlist import DisplayLists
 from .capabilities import (MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH,
@@ -100,11 +100,16 @@ class State:
         self.context = None  # set by the context
         self.modelview = MatrixStack(MAX_MODELVIEW_STACK_DEPTH, self.error)
         self.projection = MatrixStack(MAX_PROJECTION_STACK_DEPTH, self.error)
-        self.texture = MatrixStack(MAX_TEXTURE_STACK_DEPTH, self.error)
+        # One texture matrix stack per texture unit; ``texture`` is the
+        # active unit's (glActiveTexture, texture.py).
+        self.texture_stacks = [MatrixStack(MAX_TEXTURE_STACK_DEPTH, self.error)
+                               for _ in range(texture.MAX_TEXTURE_UNITS)]
+        self.texture = self.texture_stacks[0]
         self.stacks = {GL_MODELVIEW: self.modelview, GL_PROJECTION: self.projection,
                        GL_TEXTURE: self.texture}
         self._select_stack(GL_MODELVIEW)
         self.caps = capabilities.default_caps()
+        self.textures = texture.Textures(self)
         self.lighting = lt = LightingState(self)
         self.light, self.get_light = lt.light, lt.get_light
         self.light_model, self.color_material = lt.light_model, lt.color_material
@@ -185,10 +190,18 @@ class State:
         return self.raster.window_pos(*args)
 
     # -- matrices -----------------------------------------------------------
+    def select_texture_stack(self, unit):
+        """glActiveTexture: GL_TEXTURE's matrix calls act on the unit's stack."""
+        self.texture = self.stacks[GL_TEXTURE] = self.texture_stacks[unit]
+        if self.matrix_mode_value == GL_TEXTURE:
+            self._select_stack(GL_TEXTURE)
+
     def _select_stack(self, mode):
         """Expose the stack of ``mode``'s calls as this state's own, so that
         glTranslatef is one call deep (matrix calls are frequent)."""
         stack = self.stacks[mode]
+        if mode == GL_TEXTURE:
+            return self._select_texture_stack(stack)
         self.matrix_mode_value = mode
         self.current_stack = stack
         self.load_identity = stack.load_identity
@@ -209,6 +222,25 @@ class State:
         self.push_matrix = stack.push
         self.pop_matrix = stack.pop
 
+    def _select_texture_stack(self, stack):
+        """The texture matrix is a uniform of the draw: a change draws the
+        pending batch first (the other matrices go by matrix slots)."""
+        self.matrix_mode_value = GL_TEXTURE
+        self.current_stack = stack
+        touch = self._touch
+
+        def touching(op):
+            def call(*args):
+                touch()
+                return op(*args)
+            return call
+        for name, op in (("load_identity", stack.load_identity), ("load_matrix", stack.load),
+                         ("mult_matrix", stack.multiply), ("translate", stack.translate),
+                         ("scale", stack.scale), ("rotate", stack.rotate),
+                         ("frustum", stack.frustum), ("ortho", stack.ortho),
+                         ("push_matrix", stack.push), ("pop_matrix", stack.pop)):
+            setattr(self, name, touching(op))
+
     def matrix_mode(self, mode):
         if mode not in self.stacks:
             return self.error(GL_INVALID_ENUM)
@@ -216,6 +248,9 @@ class State:
 
     # -- enables ------------------------------------------------------------
     def set_capability(self, cap, on):
+        if cap in texture.TEXTURE_CAPS:
+            self.asm.mesa_flush()
+            return self.textures.set_enabled(cap, bool(on))
         if cap not in self.caps:
             return self.error(GL_INVALID_ENUM)
         on = bool(on)
@@ -243,6 +278,8 @@ class State:
         self.caps[cap] = on
 
     def is_enabled(self, cap):
+        if cap in texture.TEXTURE_CAPS:
+            return 1 if self.textures.is_enabled(cap) else 0
         if cap in self.client.enabled:
             return 1 if self.client.enabled[cap] else 0
         if cap not in self.caps:
@@ -489,6 +526,37 @@ class State:
 
     def list_base(self, base):
         self.lists.list_base(base)
+
+    # -- texturing (texture.py; these are compiled into display lists) ------------
+    def bind_texture(self, target, name):
+        self.textures.bind(target, name)
+
+    def active_texture(self, texture):
+        self.textures.active_texture(texture)
+
+    def prioritize_textures(self, names, priorities):
+        self.textures.prioritize(names, priorities)
+
+    def tex_image(self, *args):
+        self.textures.tex_image(*args)
+
+    def tex_sub_image(self, *args):
+        self.textures.tex_sub_image(*args)
+
+    def copy_tex_image(self, *args):
+        self.textures.copy_tex_image(*args)
+
+    def copy_tex_sub_image(self, *args):
+        self.textures.copy_tex_sub_image(*args)
+
+    def tex_parameter(self, target, pname, params):
+        self.textures.tex_parameter(target, pname, params)
+
+    def tex_env(self, target, pname, params):
+        self.textures.tex_env(target, pname, params)
+
+    def tex_gen(self, coord, pname, params):
+        self.textures.tex_gen(coord, pname, params)
 
     # -- the attribute stack ------------------------------------------------
     def push_attrib(self, mask):

@@ -34,9 +34,17 @@
 // primary and secondary colors of the front face and of the back face
 // (GL 2.1 section 2.14.1; the back ones only matter with two-sided lighting,
 // the secondary ones only with GL_SEPARATE_SPECULAR_COLOR).
+// Texture coordinates (FF_TEXCOORDS units) are interpolated whatever the
+// shade model.
+#ifdef FF_TEXCOORDS
+#define FF_TEXCOORD_BLOCK vec4 texcoord[FF_TEXCOORDS];
+#else
+#define FF_TEXCOORD_BLOCK
+#endif
 #define FF_VERTEX_BLOCK FFVertex { \
     FF_COLOR_INTERP vec4 color; FF_INTERP vec4 secondary; \
-    FF_INTERP vec4 back_color; FF_INTERP vec4 back_secondary; FF_PHONG_BLOCK }
+    FF_INTERP vec4 back_color; FF_INTERP vec4 back_secondary; FF_PHONG_BLOCK \
+    FF_TEXCOORD_BLOCK }
 
 // The unfilled pass's geometry stage hands the Phong varyings on
 // (phong_pars_geometry.glsl); these hooks are empty otherwise.

@@ -3,6 +3,9 @@
 #include <material_pars>
 #include <lighting_pars>
 #endif
+#ifdef FF_TEXCOORDS
+#include <texture_pars_fragment>
+#endif
 
 in FF_VERTEX_BLOCK ff_in;
 out vec4 frag_color;
@@ -21,6 +24,9 @@ void main() {
         secondary = ff_in.back_secondary;
     }
 #endif
+#endif
+#ifdef FF_TEXCOORDS
+#include <texture_fragment>
 #endif
 #ifdef FF_SEPARATE_SPECULAR
     // The color sum (GL 2.1 section 3.9): with no texturing, primary plus

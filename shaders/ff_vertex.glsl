@@ -1,8 +1,13 @@
 #include <common>
 #include <transform_pars_vertex>
 #include <color_pars_vertex>
-#ifdef FF_LIGHTING
+#if defined(FF_LIGHTING) || defined(FF_TEXGEN_EYE)
 #include <normal_pars_vertex>
+#endif
+#ifdef FF_TEXCOORDS
+#include <texture_pars_vertex>
+#endif
+#ifdef FF_LIGHTING
 #include <material_pars_vertex>
 #ifndef FF_PHONG
 #include <lighting_pars>
@@ -17,8 +22,10 @@
 
 void main() {
 #include <transform_vertex>
-#ifdef FF_LIGHTING
+#if defined(FF_LIGHTING) || defined(FF_TEXGEN_EYE)
 #include <normal_vertex>
+#endif
+#ifdef FF_LIGHTING
 #ifdef FF_PHONG
 #include <phong_vertex>
 #else
@@ -26,6 +33,9 @@ void main() {
 #endif
 #endif
 #include <color_vertex>
+#ifdef FF_TEXCOORDS
+#include <texture_vertex>
+#endif
 #ifdef FF_UNFILLED
 #include <edge_vertex>
 #endif

@@ -1,0 +1,436 @@
+"""The texturing gl functions, with PyOpenGL's names, signatures and results.
+
+Thin, as the rest of the gl surface: arguments converted as PyOpenGL
+converts them, then one call into the context's TextureState
+(``state.textures``, texture.py) through the dispatch target, so display
+lists record what GL 2.1 section 5.4 compiles (glBindTexture, glTexImage
+with its pixels read at compile time, glTexParameter, glTexEnv, glTexGen,
+glActiveTexture) and glGenTextures, glDeleteTextures, glIsTexture,
+glAreTexturesResident and glGetTexImage run at once.  fixedfunc.gl
+re-exports these names, checked like its own.
+"""
+import ctypes
+
+import numpy as np
+
+from . import gl as _gl
+from .errors import GL_INVALID_OPERATION
+
+__all__ = []
+
+
+def _export(func):
+    __all__.append(func.__name__)
+    return func
+
+
+def _now():
+    """The TextureState for a command that is not compiled (None inside
+    glBegin/glEnd, after recording GL_INVALID_OPERATION)."""
+    state = _gl._ctx.state
+    if state.asm.mode is not None:
+        state.error(GL_INVALID_OPERATION)
+        return None
+    return state.textures
+
+
+def _names(values):
+    if isinstance(values, (int, np.integer)):
+        return [int(values)]
+    return [int(v) for v in np.ravel(np.asarray(values))]
+
+
+def _values(params, n=4):
+    if isinstance(params, (int, float, np.number)):
+        return (float(params),)
+    if isinstance(params, ctypes.Array):
+        return tuple(float(v) for v in params)
+    return tuple(float(v) for v in np.ravel(np.asarray(params, np.float64)))
+
+
+def _int_color(v):
+    """INT_TO_FLOAT (macros.h): a GLint color component as Mesa normalizes it."""
+    return float(np.float32((2.0 * v + 1.0) * (1.0 / 4294967294.0)))
+
+
+def _shaped(values, dtype):
+    out = np.array(values, dtype)
+    return out[0] if len(out) == 1 else out
+
+
+# -- objects ------------------------------------------------------------------------
+@_export
+def glGenTextures(n, textures=None):
+    t = _now()
+    if t is None:
+        return None
+    names = t.gen(int(n))
+    if textures is not None:
+        np.asarray(textures).reshape(-1)[:len(names)] = names
+    if n == 1 and names:
+        return np.uint32(names[0])
+    return np.array(names, np.uint32)
+
+
+@_export
+def glDeleteTextures(size, array=None):
+    t = _now()
+    if t is None:
+        return
+    names = _names(size if array is None else array)
+    if array is not None:
+        names = names[:int(size)]
+    t.delete(names)
+
+
+@_export
+def glIsTexture(texture):
+    t = _now()
+    if t is None:
+        return 0
+    return 1 if t.is_texture(int(texture)) else 0
+
+
+@_export
+def glAreTexturesResident(*args):
+    """PyOpenGL's result: the residences array, which Mesa leaves untouched
+    when every texture is resident (all of them are), so zeros."""
+    t = _now()
+    if t is None:
+        return None
+    if len(args) == 1:
+        names = _names(args[0])
+    else:
+        names = _names(args[1])[:int(args[0])]
+    ok, _ = t.are_resident(names)
+    return np.zeros(len(names), np.uint8)
+
+
+@_export
+def glPrioritizeTextures(n, textures, priorities=None):
+    if priorities is None:  # glPrioritizeTextures(textures, priorities)
+        textures, priorities = n, textures
+        names = _names(textures)
+    else:
+        names = _names(textures)[:int(n)]
+    _gl._s.prioritize_textures(tuple(names), _values(priorities)[:len(names)])
+
+
+@_export
+def glBindTexture(target, texture):
+    _gl._s.bind_texture(int(target), int(texture))
+
+
+@_export
+def glActiveTexture(texture):
+    _gl._s.active_texture(int(texture))
+
+
+# -- images ------------------------------------------------------------------------------
+def _pyopengl_transfer_mode(rank):
+    """What PyOpenGL's image converters do to the PACK state before every
+    image call (images.setupDefaultTransferMode, rankPacking)."""
+    store = _gl._ctx.state.raster
+    pack = list(store.pixel_store[0])
+    pack[0] = pack[1] = 0  # SWAP_BYTES, LSB_FIRST
+    if rank >= 3:
+        pack[3] = pack[6] = 0  # IMAGE_HEIGHT, SKIP_IMAGES
+    if rank == 2:
+        pack[2] = pack[5] = 0  # ROW_LENGTH, SKIP_ROWS
+    if rank == 1:
+        pack[4] = 0  # SKIP_PIXELS
+    pack[7] = 1  # ALIGNMENT
+    store.pixel_store[0] = tuple(pack)
+
+
+def _pixels(data, width, height, depth, format, type_, dims, name):
+    """The image read now (as GL reads it at the call: a display list keeps
+    these bytes), with the unpack state in force."""
+    from . import pixels
+    state = _gl._ctx.state
+    _pyopengl_transfer_mode(dims + 1)
+    if data is None:
+        return None
+    store = state.raster.pixel_store[1]
+    try:
+        need = pixels.image_size(width, height, depth, format, type_, store, dims)
+    except (KeyError, ValueError):
+        return None  # an invalid format or type: the state reports it, reading nothing
+    raw = pixels._client_bytes(data, need, type_, name)
+    if raw is None:
+        return None
+    return bytes(raw[:need]), store
+
+
+@_export
+def glTexImage1D(target, level, internalformat, width, border, format, type, pixels):
+    data = _pixels(pixels, width, 1, 1, format, type, 1, "glTexImage1D")
+    _gl._s.tex_image(1, int(target), int(level), int(internalformat), int(width), 1, 1,
+                     int(border), int(format), int(type), data)
+
+
+@_export
+def glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels):
+    data = _pixels(pixels, width, height, 1, format, type, 2, "glTexImage2D")
+    _gl._s.tex_image(2, int(target), int(level), int(internalformat), int(width), int(height),
+                     1, int(border), int(format), int(type), data)
+
+
+@_export
+def glTexImage3D(target, level, internalformat, width, height, depth, border, format, type,
+                 pixels):
+    data = _pixels(pixels, width, height, depth, format, type, 3, "glTexImage3D")
+    _gl._s.tex_image(3, int(target), int(level), int(internalformat), int(width), int(height),
+                     int(depth), int(border), int(format), int(type), data)
+
+
+@_export
+def glTexSubImage1D(target, level, xoffset, width, format, type, pixels):
+    data = _pixels(pixels, width, 1, 1, format, type, 1, "glTexSubImage1D")
+    _gl._s.tex_sub_image(1, int(target), int(level), (int(xoffset),), (int(width),),
+                         int(format), int(type), data)
+
+
+@_export
+def glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type, pixels):
+    data = _pixels(pixels, width, height, 1, format, type, 2, "glTexSubImage2D")
+    _gl._s.tex_sub_image(2, int(target), int(level), (int(xoffset), int(yoffset)),
+                         (int(width), int(height)), int(format), int(type), data)
+
+
+@_export
+def glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format,
+                    type, pixels):
+    data = _pixels(pixels, width, height, depth, format, type, 3, "glTexSubImage3D")
+    _gl._s.tex_sub_image(3, int(target), int(level), (int(xoffset), int(yoffset), int(zoffset)),
+                         (int(width), int(height), int(depth)), int(format), int(type), data)
+
+
+@_export
+def glCopyTexImage1D(target, level, internalformat, x, y, width, border):
+    _gl._s.copy_tex_image(1, int(target), int(level), int(internalformat), int(x), int(y),
+                          int(width), 1, int(border))
+
+
+@_export
+def glCopyTexImage2D(target, level, internalformat, x, y, width, height, border):
+    _gl._s.copy_tex_image(2, int(target), int(level), int(internalformat), int(x), int(y),
+                          int(width), int(height), int(border))
+
+
+@_export
+def glCopyTexSubImage1D(target, level, xoffset, x, y, width):
+    _gl._s.copy_tex_sub_image(1, int(target), int(level), (int(xoffset),), int(x), int(y),
+                              int(width), 1)
+
+
+@_export
+def glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height):
+    _gl._s.copy_tex_sub_image(2, int(target), int(level), (int(xoffset), int(yoffset)), int(x),
+                              int(y), int(width), int(height))
+
+
+@_export
+def glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, height):
+    _gl._s.copy_tex_sub_image(3, int(target), int(level),
+                              (int(xoffset), int(yoffset), int(zoffset)), int(x), int(y),
+                              int(width), int(height))
+
+
+@_export
+def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
+    """PyOpenGL's: bytes for GL_UNSIGNED_BYTE, else an array shaped (depth,
+    height, width, components) less the dimensions the target lacks."""
+    from . import pixels
+    t = _now()
+    if t is None:
+        return None
+    _pyopengl_transfer_mode(4)
+    data = t.get_tex_image(int(target), int(level), int(format), int(type))
+    if data is None:
+        return None
+    if array is not None:
+        buf = np.asarray(array).reshape(-1).view(np.uint8)
+        buf[:len(data)] = np.frombuffer(data, np.uint8)[:buf.size]
+        return array
+    if outputType is bytes and type == 0x1401:
+        return data
+    return pixels.as_array(data, t, int(target), int(level), int(format), int(type))
+
+
+@_export
+def glGetTexLevelParameteriv(target, level, pname, params=None):
+    t = _now()
+    if t is None:
+        return None
+    values = t.level_parameter(int(target), int(level), int(pname))
+    return None if values is None else _gl._fill(params, _shaped(values, np.int32))
+
+
+@_export
+def glGetTexLevelParameterfv(target, level, pname, params=None):
+    t = _now()
+    if t is None:
+        return None
+    values = t.level_parameter(int(target), int(level), int(pname))
+    return None if values is None else _gl._fill(params, _shaped(values, np.float32))
+
+
+# -- parameters ------------------------------------------------------------------------
+_COLOR_PNAMES = (0x1004,)  # GL_TEXTURE_BORDER_COLOR
+
+
+@_export
+def glTexParameterf(target, pname, param):
+    _gl._s.tex_parameter(int(target), int(pname), (float(param),))
+
+
+@_export
+def glTexParameteri(target, pname, param):
+    _gl._s.tex_parameter(int(target), int(pname), (float(int(param)),))
+
+
+@_export
+def glTexParameterfv(target, pname, params):
+    _gl._s.tex_parameter(int(target), int(pname), _values(params))
+
+
+@_export
+def glTexParameteriv(target, pname, params):
+    values = tuple(int(v) for v in _values(params))
+    if pname in _COLOR_PNAMES:
+        _gl._s.tex_parameter(int(target), int(pname), tuple(_int_color(v) for v in values))
+    else:
+        _gl._s.tex_parameter(int(target), int(pname), tuple(float(v) for v in values))
+
+
+def _float_to_int(v):
+    """FLOAT_TO_INT (macros.h): a color component as a normalized GLint."""
+    return int(2147483647.0 * float(v))
+
+
+@_export
+def glGetTexParameterfv(target, pname, params=None):
+    t = _now()
+    if t is None:
+        return None
+    values = t.get_tex_parameter(int(target), int(pname))
+    return None if values is None else _gl._fill(params, _shaped(values, np.float32))
+
+
+@_export
+def glGetTexParameteriv(target, pname, params=None):
+    t = _now()
+    if t is None:
+        return None
+    values = t.get_tex_parameter(int(target), int(pname))
+    if values is None:
+        return None
+    if pname in _COLOR_PNAMES:
+        values = [_float_to_int(v) for v in values]
+    else:
+        values = [int(round(v)) if isinstance(v, float) else int(v) for v in values]
+    return _gl._fill(params, _shaped(values, np.int32))
+
+
+# -- environments --------------------------------------------------------------------
+@_export
+def glTexEnvf(target, pname, param):
+    _gl._s.tex_env(int(target), int(pname), (float(param),))
+
+
+@_export
+def glTexEnvi(target, pname, param):
+    _gl._s.tex_env(int(target), int(pname), (float(int(param)),))
+
+
+@_export
+def glTexEnvfv(target, pname, params):
+    _gl._s.tex_env(int(target), int(pname), _values(params))
+
+
+@_export
+def glTexEnviv(target, pname, params):
+    values = tuple(int(v) for v in _values(params))
+    if pname == 0x2201:  # GL_TEXTURE_ENV_COLOR
+        _gl._s.tex_env(int(target), int(pname), tuple(_int_color(v) for v in values))
+    else:
+        _gl._s.tex_env(int(target), int(pname), tuple(float(v) for v in values))
+
+
+@_export
+def glGetTexEnvfv(target, pname, params=None):
+    t = _now()
+    if t is None:
+        return None
+    values = t.get_tex_env(int(target), int(pname))
+    return None if values is None else _gl._fill(params, _shaped(values, np.float32))
+
+
+@_export
+def glGetTexEnviv(target, pname, params=None):
+    t = _now()
+    if t is None:
+        return None
+    values = t.get_tex_env(int(target), int(pname))
+    if values is None:
+        return None
+    if pname == 0x2201:
+        values = [_float_to_int(v) for v in values]
+    else:
+        values = [int(v) for v in values]
+    return _gl._fill(params, _shaped(values, np.int32))
+
+
+# -- coordinate generation -------------------------------------------------------------
+@_export
+def glTexGenf(coord, pname, param):
+    _gl._s.tex_gen(int(coord), int(pname), (float(param),))
+
+
+@_export
+def glTexGeni(coord, pname, param):
+    _gl._s.tex_gen(int(coord), int(pname), (float(int(param)),))
+
+
+@_export
+def glTexGenfv(coord, pname, params):
+    _gl._s.tex_gen(int(coord), int(pname), _values(params))
+
+
+@_export
+def glTexGeniv(coord, pname, params):
+    _gl._s.tex_gen(int(coord), int(pname), tuple(float(int(v)) for v in _values(params)))
+
+
+@_export
+def glGetTexGenfv(coord, pname, params=None):
+    t = _now()
+    if t is None:
+        return None
+    values = t.get_tex_gen(int(coord), int(pname))
+    return None if values is None else _gl._fill(params, _shaped(values, np.float32))
+
+
+@_export
+def glGetTexGeniv(coord, pname, params=None):
+    t = _now()
+    if t is None:
+        return None
+    values = t.get_tex_gen(int(coord), int(pname))
+    return None if values is None else _gl._fill(params, _shaped([int(v) for v in values],
+                                                                 np.int32))
+
+
+@_export
+def glGetTexGendv(coord, pname, params=None):
+    t = _now()
+    if t is None:
+        return None
+    values = t.get_tex_gen(int(coord), int(pname))
+    return None if values is None else _gl._fill(params, _shaped(values, np.float64))
+
+
+glTexGend = _gl._alias(glTexGenf, "glTexGend")
+glTexGendv = _gl._alias(glTexGenfv, "glTexGendv")
+__all__ += ["glTexGend", "glTexGendv"]

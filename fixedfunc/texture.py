@@ -1,0 +1,1327 @@
+"""Fixed-function texturing (GL 2.1 sections 2.11.4, 3.8, 3.9): the state side.
+
+Texture objects, their images and parameters, and the per-unit state (the
+enables, the environment and combiner, coordinate generation) live here in
+Python, validated as Mesa validates them (src/mesa/main/teximage.c,
+texparam.c, texenv.c, texgen.c, texobj.c).  The images themselves live in
+core-profile textures, one per object, uploaded through fixedfunc/pixels.py
+(which maps the legacy base formats onto core storage plus a swizzle).
+
+At draw time :meth:`TextureState.key` gives what changes the shape of the
+generated code (per enabled unit: the target, the combiner Mesa derives
+from the environment mode and base format, texgen modes, shadow
+comparison, GL_CLAMP's emulation); :meth:`TextureState.bind` puts the
+textures and samplers in front of the program and
+:meth:`TextureState.uniforms` gives the values (environment colors, texgen
+planes, texture matrices).  Contents, parameters, colors and matrices are
+values: changing them compiles nothing.
+"""
+import ctypes
+from collections import namedtuple
+
+import numpy as np
+
+from .constants import CONSTANTS as C
+from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
+from .matrix import f32
+
+
+def _e(name):
+    return int(C[name])
+
+
+MAX_TEXTURE_UNITS = 8  # Mesa's MAX_TEXTURE_COORD_UNITS: fixed-function units
+MAX_TEXTURE_IMAGE_UNITS = 16
+
+GL_TEXTURE0 = 0x84C0
+GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D = 0x0DE0, 0x0DE1, 0x806F
+GL_TEXTURE_CUBE_MAP = 0x8513
+GL_TEXTURE_CUBE_MAP_POSITIVE_X = 0x8515
+CUBE_FACES = tuple(range(0x8515, 0x851B))
+GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_PROXY_TEXTURE_3D = 0x8063, 0x8064, 0x8070
+GL_PROXY_TEXTURE_CUBE_MAP = 0x851B
+# Target indices in Mesa's priority order (TEXTURE_CUBE_INDEX < 3D < 2D < 1D:
+# a unit with several enabled uses the first, section 3.8.15).
+TARGETS = (GL_TEXTURE_CUBE_MAP, GL_TEXTURE_3D, GL_TEXTURE_2D, GL_TEXTURE_1D)
+TARGET_INDEX = {t: i for i, t in enumerate(TARGETS)}
+PROXY_OF = {GL_PROXY_TEXTURE_1D: GL_TEXTURE_1D, GL_PROXY_TEXTURE_2D: GL_TEXTURE_2D,
+            GL_PROXY_TEXTURE_3D: GL_TEXTURE_3D, GL_PROXY_TEXTURE_CUBE_MAP: GL_TEXTURE_CUBE_MAP}
+DIMS = {GL_TEXTURE_1D: 1, GL_TEXTURE_2D: 2, GL_TEXTURE_3D: 3, GL_TEXTURE_CUBE_MAP: 2}
+
+GL_NEAREST, GL_LINEAR = 0x2600, 0x2601
+GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST = 0x2700, 0x2701
+GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR = 0x2702, 0x2703
+MIN_FILTERS = (GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
+               GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR)
+GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE = 0x2901, 0x2900, 0x812F
+GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT = 0x812D, 0x8370
+WRAPS = (GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT)
+
+GL_TEXTURE_MAG_FILTER, GL_TEXTURE_MIN_FILTER = 0x2800, 0x2801
+GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R = 0x2802, 0x2803, 0x8072
+GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_PRIORITY, GL_TEXTURE_RESIDENT = 0x1004, 0x8066, 0x8067
+GL_TEXTURE_MIN_LOD, GL_TEXTURE_MAX_LOD = 0x813A, 0x813B
+GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL = 0x813C, 0x813D
+GL_TEXTURE_LOD_BIAS, GL_GENERATE_MIPMAP = 0x8501, 0x8191
+GL_DEPTH_TEXTURE_MODE, GL_TEXTURE_COMPARE_MODE = 0x884B, 0x884C
+GL_TEXTURE_COMPARE_FUNC, GL_COMPARE_R_TO_TEXTURE = 0x884D, 0x884E
+GL_TEXTURE_SWIZZLE_R, GL_TEXTURE_SWIZZLE_RGBA = 0x8E42, 0x8E46
+
+GL_ALPHA, GL_RGB, GL_RGBA, GL_LUMINANCE = 0x1906, 0x1907, 0x1908, 0x1909
+GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RED = 0x190A, 0x8049, 0x1903
+GL_DEPTH_COMPONENT = 0x1902
+GL_NONE, GL_LEQUAL = 0, 0x0203
+COMPARE_FUNCS = tuple(range(0x0200, 0x0208))
+
+# glTexEnv (GL 2.1 section 3.13, ARB_texture_env_combine / crossbar / dot3)
+GL_TEXTURE_ENV, GL_TEXTURE_FILTER_CONTROL = 0x2300, 0x8500
+GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR = 0x2200, 0x2201
+GL_MODULATE, GL_DECAL, GL_BLEND, GL_REPLACE, GL_ADD = 0x2100, 0x2101, 0x0BE2, 0x1E01, 0x0104
+GL_COMBINE, GL_COMBINE_RGB, GL_COMBINE_ALPHA = 0x8570, 0x8571, 0x8572
+GL_RGB_SCALE, GL_ALPHA_SCALE = 0x8573, 0x0D1C
+GL_ADD_SIGNED, GL_INTERPOLATE, GL_SUBTRACT = 0x8574, 0x8575, 0x84E7
+GL_DOT3_RGB, GL_DOT3_RGBA = 0x86AE, 0x86AF
+GL_CONSTANT, GL_PRIMARY_COLOR, GL_PREVIOUS, GL_TEXTURE = 0x8576, 0x8577, 0x8578, 0x1702
+GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA = \
+    0x0300, 0x0301, 0x0302, 0x0303
+GL_SOURCE0_RGB, GL_SOURCE0_ALPHA = 0x8580, 0x8588
+GL_OPERAND0_RGB, GL_OPERAND0_ALPHA = 0x8590, 0x8598
+ENV_MODES = (GL_MODULATE, GL_DECAL, GL_BLEND, GL_REPLACE, GL_ADD, GL_COMBINE)
+COMBINE_RGB_MODES = (GL_REPLACE, GL_MODULATE, GL_ADD, GL_ADD_SIGNED, GL_INTERPOLATE,
+                     GL_SUBTRACT, GL_DOT3_RGB, GL_DOT3_RGBA)
+COMBINE_ALPHA_MODES = COMBINE_RGB_MODES[:6]
+SOURCES = (GL_TEXTURE, GL_CONSTANT, GL_PRIMARY_COLOR, GL_PREVIOUS) + \
+    tuple(range(GL_TEXTURE0, GL_TEXTURE0 + MAX_TEXTURE_UNITS))
+NUM_ARGS = {GL_REPLACE: 1, GL_MODULATE: 2, GL_ADD: 2, GL_ADD_SIGNED: 2, GL_INTERPOLATE: 3,
+            GL_SUBTRACT: 2, GL_DOT3_RGB: 2, GL_DOT3_RGBA: 2}
+
+# glTexGen
+GL_S, GL_T, GL_R, GL_Q = 0x2000, 0x2001, 0x2002, 0x2003
+GL_TEXTURE_GEN_MODE, GL_OBJECT_PLANE, GL_EYE_PLANE = 0x2500, 0x2501, 0x2502
+GL_EYE_LINEAR, GL_OBJECT_LINEAR, GL_SPHERE_MAP = 0x2400, 0x2401, 0x2402
+GL_NORMAL_MAP, GL_REFLECTION_MAP = 0x8511, 0x8512
+GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q = \
+    0x0C60, 0x0C61, 0x0C62, 0x0C63
+GEN_CAPS = (GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q)
+# Texgen modes as the program key numbers them (0: off).
+TEXGEN_CODES = {GL_OBJECT_LINEAR: 1, GL_EYE_LINEAR: 2, GL_SPHERE_MAP: 3, GL_NORMAL_MAP: 4,
+                GL_REFLECTION_MAP: 5}
+TEXTURE_CAPS = (GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP) + GEN_CAPS
+
+# Parameters of one unit's key (program.py reads them).
+# target: index in TARGETS; combine: (mode_rgb, mode_a, shift_rgb, shift_a,
+# args_rgb, args_a) with args as ((source, operand), ...) as Mesa's
+# _CurrentCombine holds them after calculate_derived_texenv; shadow: 0 or
+# the depth texture mode of a compared depth texture; clamp: bits of the
+# coordinates whose GL_CLAMP needs the shader (linear filtering), plus 8
+# when the clamped texture is mipmapped (explicit gradients); texgen: four
+# TEXGEN_CODES (S, T, R, Q).
+UnitKey = namedtuple("UnitKey", "target combine shadow clamp texgen")
+TexturingKey = namedtuple("TexturingKey", "units normals")
+
+
+class TexImage:
+    __slots__ = ("width", "height", "depth", "border", "internal", "base", "core_internal")
+
+    def __init__(self, width, height, depth, border, internal, base, core_internal):
+        self.width, self.height, self.depth = width, height, depth
+        self.border, self.internal, self.base = border, internal, base
+        self.core_internal = core_internal
+
+
+class TextureObject:
+    """A texture object (or a default texture, name 0)."""
+
+    def __init__(self, name, target=0):
+        self.name = name
+        self.target = target
+        self.images = [[None] * 16 for _ in range(6)]  # [face][level]
+        self.min_filter = GL_NEAREST_MIPMAP_LINEAR
+        self.mag_filter = GL_LINEAR
+        self.wrap = [GL_REPEAT, GL_REPEAT, GL_REPEAT]
+        self.border_color = (0.0, 0.0, 0.0, 0.0)
+        self.min_lod, self.max_lod = -1000.0, 1000.0
+        self.base_level, self.max_level = 0, 1000
+        self.lod_bias = 0.0
+        self.priority = 1.0
+        self.generate_mipmap = False
+        self.depth_mode = GL_LUMINANCE
+        self.compare_mode = GL_NONE
+        self.compare_func = GL_LEQUAL
+        self.core = 0  # the core texture's name (0: not made yet)
+        self.serial = 0  # bumped by every change
+        self._complete = None  # (serial, base complete, mipmap complete)
+        self._applied = None  # texture-object state last set on the core texture
+
+    def faces(self):
+        return 6 if self.target == GL_TEXTURE_CUBE_MAP else 1
+
+    def touch(self):
+        self.serial += 1
+
+    # -- completeness (texobj.c _mesa_test_texobj_completeness) -------------------
+    def completeness(self):
+        if self._complete is not None and self._complete[0] == self.serial:
+            return self._complete[1:]
+        result = self._test_completeness()
+        self._complete = (self.serial,) + result
+        return result
+
+    def _test_completeness(self):
+        base_level = self.base_level
+        if not 0 <= base_level < 16:
+            return False, False
+        if self.max_level < base_level:
+            return True, False
+        base = self.images[0][base_level]
+        if base is None or not (base.width and base.height and base.depth):
+            return False, False
+        inner = [d - 2 * base.border for d in (base.width, base.height, base.depth)]
+        if self.target == GL_TEXTURE_1D:
+            inner[1] = inner[2] = 1
+        elif self.target != GL_TEXTURE_3D:
+            inner[2] = 1
+        levels = max(inner).bit_length()
+        max_levels = 16 if self.target != GL_TEXTURE_3D else 12
+        top = min(self.max_level, base_level + levels - 1, max_levels - 1)
+        if self.target == GL_TEXTURE_CUBE_MAP:
+            for face in range(1, 6):
+                img = self.images[face][base_level]
+                if img is None or img.width != base.width or img.internal != base.internal \
+                        or img.border != base.border:
+                    return False, False
+        w, h, d = inner
+        for level in range(base_level + 1, top + 1):
+            w, h, d = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1)
+            for face in range(self.faces()):
+                img = self.images[face][level]
+                if img is None or img.internal != base.internal or img.border != base.border:
+                    return True, False
+                size = [img.width - 2 * img.border, img.height - 2 * img.border,
+                        img.depth - 2 * img.border]
+                if self.target == GL_TEXTURE_1D:
+                    size[1:] = [1, 1]
+                elif self.target != GL_TEXTURE_3D:
+                    size[2] = 1
+                if size != [w, h, d]:
+                    return True, False
+            if w == h == d == 1:
+                break
+        return True, True
+
+    def complete(self):
+        base, mipmap = self.completeness()
+        if self.min_filter in (GL_NEAREST, GL_LINEAR):
+            return base
+        return base and mipmap
+
+    def base_image(self):
+        if 0 <= self.base_level < 16:
+            return self.images[0][self.base_level]
+        return None
+
+    def top_level(self):
+        """The last level sampled (Mesa's _MaxLevel)."""
+        base = self.base_image()
+        inner = [base.width - 2 * base.border, base.height - 2 * base.border,
+                 base.depth - 2 * base.border]
+        if self.target == GL_TEXTURE_1D:
+            inner[1:] = [1, 1]
+        elif self.target != GL_TEXTURE_3D:
+            inner[2] = 1
+        return min(self.max_level, self.base_level + max(inner).bit_length() - 1, 15)
+
+
+class TexUnit:
+    """The fixed-function state of one texture unit."""
+
+    def __init__(self, defaults):
+        self.enabled = 0  # bits by TARGET_INDEX
+        self.bound = dict(defaults)  # target -> TextureObject
+        self.env_mode = GL_MODULATE
+        self.env_color = (0.0, 0.0, 0.0, 0.0)
+        self.combine_rgb = GL_MODULATE
+        self.combine_alpha = GL_MODULATE
+        self.source_rgb = [GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT]
+        self.source_alpha = [GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT]
+        self.operand_rgb = [GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA]
+        self.operand_alpha = [GL_SRC_ALPHA, GL_SRC_ALPHA, GL_SRC_ALPHA]
+        self.rgb_scale = 1.0
+        self.alpha_scale = 1.0
+        self.lod_bias = 0.0
+        self.gen_enabled = 0  # bits S, T, R, Q
+        self.gen_mode = [GL_EYE_LINEAR] * 4
+        self.object_plane = [(1.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0),
+                             (0.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0)]
+        self.eye_plane = list(self.object_plane)
+
+    ENV_FIELDS = ("env_mode", "env_color", "combine_rgb", "combine_alpha", "source_rgb",
+                  "source_alpha", "operand_rgb", "operand_alpha", "rgb_scale", "alpha_scale",
+                  "lod_bias", "gen_enabled", "gen_mode", "object_plane", "eye_plane", "enabled")
+
+    def snapshot(self):
+        out = {}
+        for name in self.ENV_FIELDS:
+            v = getattr(self, name)
+            out[name] = list(v) if isinstance(v, list) else v
+        out["bound"] = dict(self.bound)
+        return out
+
+    def restore(self, saved):
+        for name, v in saved.items():
+            setattr(self, name, list(v) if isinstance(v, list) else (dict(v) if name == "bound"
+                                                                     else v))
+
+    def current(self):
+        """The texture this unit samples, or None (Mesa's _Current): the first
+        enabled target in priority order whose texture is complete."""
+        mask = self.enabled
+        for index, target in enumerate(TARGETS):
+            if mask & (1 << index):
+                obj = self.bound[target]
+                if obj.complete():
+                    return obj
+        return None
+
+
+def _base_env_format(obj):
+    base = obj.base_image().base
+    if base == GL_DEPTH_COMPONENT:
+        return obj.depth_mode
+    return base
+
+
+def derived_combine(unit, base):
+    """Mesa's combiner for a legacy environment mode (texstate.c
+    calculate_derived_texenv), or the unit's own for GL_COMBINE:
+    (mode_rgb, mode_a, shift_rgb, shift_a, args_rgb, args_a)."""
+    if unit.env_mode == GL_COMBINE:
+        mode_rgb, mode_a = unit.combine_rgb, unit.combine_alpha
+        src_rgb, src_a = list(unit.source_rgb), list(unit.source_alpha)
+        op_rgb, op_a = list(unit.operand_rgb), list(unit.operand_alpha)
+        shift_rgb = {1.0: 0, 2.0: 1, 4.0: 2}[unit.rgb_scale]
+        shift_a = {1.0: 0, 2.0: 1, 4.0: 2}[unit.alpha_scale]
+    else:
+        src_rgb = [GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT]
+        src_a = [GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT]
+        op_rgb = [GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA]
+        op_a = [GL_SRC_ALPHA, GL_SRC_ALPHA, GL_SRC_ALPHA]
+        shift_rgb = shift_a = 0
+        if base == GL_ALPHA:
+            src_rgb[0] = GL_PREVIOUS
+        elif base in (GL_LUMINANCE, GL_RED, GL_RGB):
+            src_a[0] = GL_PREVIOUS
+        mode = unit.env_mode
+        if mode in (GL_REPLACE, GL_MODULATE):
+            mode_rgb = GL_REPLACE if base == GL_ALPHA else mode
+            mode_a = mode
+        elif mode == GL_DECAL:
+            mode_rgb, mode_a = GL_INTERPOLATE, GL_REPLACE
+            src_a[0] = GL_PREVIOUS
+            if base in (GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY):
+                src_rgb[0] = GL_PREVIOUS
+            elif base in (GL_RED, GL_RGB):
+                mode_rgb = GL_REPLACE
+            elif base == GL_RGBA:
+                src_rgb[2] = GL_TEXTURE
+        elif mode == GL_BLEND:
+            mode_rgb, mode_a = GL_INTERPOLATE, GL_MODULATE
+            if base == GL_ALPHA:
+                mode_rgb = GL_REPLACE
+            else:
+                if base == GL_INTENSITY:
+                    mode_a = GL_INTERPOLATE
+                    src_a[0] = GL_CONSTANT
+                    op_a[2] = GL_SRC_ALPHA
+                src_rgb[2] = GL_TEXTURE
+                src_a[2] = GL_TEXTURE
+                src_rgb[0] = GL_CONSTANT
+                op_rgb[2] = GL_SRC_COLOR
+        else:  # GL_ADD
+            mode_rgb = GL_REPLACE if base == GL_ALPHA else GL_ADD
+            mode_a = GL_ADD if base == GL_INTENSITY else GL_MODULATE
+        if src_rgb[0] == GL_PREVIOUS:
+            mode_rgb = GL_REPLACE
+        if src_a[0] == GL_PREVIOUS:
+            mode_a = GL_REPLACE
+    n_rgb, n_a = NUM_ARGS[mode_rgb], NUM_ARGS[mode_a]
+    args_rgb = tuple(zip(src_rgb[:n_rgb], op_rgb[:n_rgb]))
+    args_a = tuple(zip(src_a[:n_a], op_a[:n_a]))
+    return (mode_rgb, mode_a, shift_rgb, shift_a, args_rgb, args_a)
+
+
+def _clamp01(values):
+    return tuple(f32(min(max(float(v), 0.0), 1.0)) for v in values)
+
+
+def transform_plane(plane, inv):
+    """_mesa_transform_vector(u, v, inv): the eye plane times the inverse
+    modelview, row vector times matrix, in GLfloat (texgen.c)."""
+    v0, v1, v2, v3 = plane
+    out = []
+    for col in range(4):
+        m = inv[col * 4:col * 4 + 4]
+        s = f32(f32(v0 * m[0]) + f32(v1 * m[1]))
+        s = f32(s + f32(v2 * m[2]))
+        out.append(f32(s + f32(v3 * m[3])))
+    return tuple(out)
+
+
+class TextureState:
+    """All texturing state of a context (``state.textures``)."""
+
+    def __init__(self, state):
+        self.state = state
+        self.defaults = {t: TextureObject(0, t) for t in TARGETS}
+        self.units = [TexUnit(self.defaults) for _ in range(MAX_TEXTURE_UNITS)]
+        self.active = 0
+        self.objects = {}  # name -> TextureObject (generated or bound)
+        self.serial = 0  # bumped by any change that can change the key
+        self._key_for = None
+        self._key = None
+        self._samplers = None  # core sampler objects, one per unit
+        self._sampler_applied = [None] * MAX_TEXTURE_UNITS
+        self._bound_core = [None] * MAX_TEXTURE_UNITS
+        self.hint_generate_mipmap = 0x1100  # GL_DONT_CARE
+
+    # -- helpers ----------------------------------------------------------------
+    def _changed(self):
+        """A change that may change the draw's key or values: the pending batch first."""
+        self.state._touch()
+        self.serial += 1
+
+    @property
+    def unit(self):
+        return self.units[self.active]
+
+    def _raw(self):
+        return self.state.renderer.raw
+
+    # -- glActiveTexture ------------------------------------------------------------
+    def active_texture(self, texture):
+        unit = texture - GL_TEXTURE0
+        if not 0 <= unit < MAX_TEXTURE_UNITS:
+            return self.state.error(GL_INVALID_ENUM)
+        if unit != self.active:
+            self.state.asm.mesa_flush()
+            self.active = unit
+            self.state.select_texture_stack(unit)
+
+    # -- enables ------------------------------------------------------------------
+    def set_enabled(self, cap, on):
+        unit = self.unit
+        if cap in GEN_CAPS:
+            bit = 1 << GEN_CAPS.index(cap)
+            new = unit.gen_enabled | bit if on else unit.gen_enabled & ~bit
+            if new != unit.gen_enabled:
+                self._changed()
+                unit.gen_enabled = new
+            return
+        bit = 1 << TARGET_INDEX[cap]
+        new = unit.enabled | bit if on else unit.enabled & ~bit
+        if new != unit.enabled:
+            self._changed()
+            unit.enabled = new
+
+    def is_enabled(self, cap):
+        unit = self.unit
+        if cap in GEN_CAPS:
+            return bool(unit.gen_enabled & (1 << GEN_CAPS.index(cap)))
+        return bool(unit.enabled & (1 << TARGET_INDEX[cap]))
+
+    # -- objects ------------------------------------------------------------------
+    def gen(self, n):
+        if n < 0:
+            self.state.error(GL_INVALID_VALUE)
+            return []
+        # Mesa's _mesa_HashFindFreeKeyBlock: after the highest name in use.
+        first = max(self.objects, default=0) + 1
+        names = list(range(first, first + n))
+        for name in names:
+            self.objects[name] = TextureObject(name)
+        return names
+
+    def delete(self, names):
+        if any(n < 0 for n in names):
+            return self.state.error(GL_INVALID_VALUE)
+        for name in names:
+            obj = self.objects.get(name)
+            if obj is None or name == 0:
+                continue
+            self._changed()
+            for unit in self.units:
+                for target, bound in list(unit.bound.items()):
+                    if bound is obj:
+                        unit.bound[target] = self.defaults[target]
+            self._release(obj)
+            del self.objects[name]
+
+    def _release(self, obj):
+        if obj.core:
+            raw = self._raw()
+            ids = (ctypes.c_uint * 1)(obj.core)
+            raw.glDeleteTextures(1, ids)
+            obj.core = 0
+            for i, core in enumerate(self._bound_core):
+                if core is not None and core[1] == ids[0]:
+                    self._bound_core[i] = None
+
+    def is_texture(self, name):
+        obj = self.objects.get(name)
+        return bool(obj is not None and obj.target)
+
+    def bind(self, target, name):
+        if target not in TARGET_INDEX:
+            return self.state.error(GL_INVALID_ENUM)
+        if name == 0:
+            obj = self.defaults[target]
+        else:
+            obj = self.objects.get(name)
+            if obj is None:
+                obj = self.objects[name] = TextureObject(name)
+            if obj.target == 0:
+                obj.target = target
+                obj.depth_mode = GL_LUMINANCE
+            elif obj.target != target:
+                return self.state.error(GL_INVALID_OPERATION)
+        if self.unit.bound[target] is not obj:
+            self._changed()
+            self.unit.bound[target] = obj
+
+    def bound(self, target):
+        return self.unit.bound[target]
+
+    def prioritize(self, names, priorities):
+        if len(names) < 0:
+            return self.state.error(GL_INVALID_VALUE)
+        for name, p in zip(names, priorities):
+            obj = self.objects.get(name)
+            if obj is not None and name:
+                obj.priority = f32(min(max(float(p), 0.0), 1.0))
+
+    def are_resident(self, names):
+        """(all resident, per-name residences): every texture is resident in
+        Mesa; an unknown name is GL_INVALID_VALUE."""
+        if len(names) < 0:
+            self.state.error(GL_INVALID_VALUE)
+            return False, []
+        for name in names:
+            if name == 0 or not self.is_texture(name):
+                self.state.error(GL_INVALID_VALUE)
+                return False, []
+        return True, [True] * len(names)
+
+    # -- the core texture ---------------------------------------------------------
+    def core_texture(self, obj):
+        """The core texture of ``obj``, made on first use, bound to its
+        target on a scratch unit."""
+        raw = self._raw()
+        if not obj.core:
+            ids = (ctypes.c_uint * 1)()
+            raw.glGenTextures(1, ids)
+            obj.core = ids[0]
+            obj._applied = None
+        raw.glActiveTexture(GL_TEXTURE0 + MAX_TEXTURE_IMAGE_UNITS - 2)
+        raw.glBindTexture(obj.target, obj.core)
+        return obj.core
+
+    # -- draw time ------------------------------------------------------------------
+    def key(self):
+        """Per enabled unit (up to the last one) its UnitKey, None where
+        disabled; () when no unit is enabled.  Cached until a change."""
+        serial = (self.serial, self._objects_serial())
+        if self._key_for == serial:
+            return self._key
+        units = []
+        for unit in self.units:
+            obj = unit.current()
+            if obj is None:
+                units.append(None)
+                continue
+            base = _base_env_format(obj)
+            combine = derived_combine(unit, base)
+            shadow = 0
+            if obj.compare_mode == GL_COMPARE_R_TO_TEXTURE and \
+                    obj.base_image().base == GL_DEPTH_COMPONENT:
+                shadow = obj.depth_mode
+            clamp = 0
+            linear = obj.mag_filter == GL_LINEAR or obj.min_filter in (
+                GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR)
+            if linear:
+                for j in range(DIMS[obj.target] if obj.target != GL_TEXTURE_CUBE_MAP else 0):
+                    if obj.wrap[j] == GL_CLAMP:
+                        clamp |= 1 << j
+                if clamp and obj.min_filter not in (GL_NEAREST, GL_LINEAR):
+                    clamp |= 8
+            texgen = tuple(TEXGEN_CODES[unit.gen_mode[j]] if unit.gen_enabled & (1 << j) else 0
+                           for j in range(4))
+            units.append(UnitKey(TARGET_INDEX[obj.target], combine, shadow, clamp, texgen))
+        while units and units[-1] is None:
+            units.pop()
+        self._key = tuple(units)
+        self._key_for = serial
+        return self._key
+
+    def _objects_serial(self):
+        """What of the bound objects the key depends on (their serials)."""
+        return tuple(unit.bound[t].serial for unit in self.units if unit.enabled
+                     for t in TARGETS)
+
+    def needs_eye(self, key):
+        """Whether texgen needs eye coordinates (Mesa's TEXGEN_NEED_EYE_COORD)."""
+        return any(u is not None and any(m >= 2 for m in u.texgen) for u in key)
+
+    def sampler_params(self, obj, unit_index):
+        unit = self.units[unit_index]
+        mip = obj.min_filter not in (GL_NEAREST, GL_LINEAR)
+        wraps = []
+        for w in obj.wrap:
+            if w == GL_CLAMP:
+                # GL_CLAMP: border texels under linear filtering (the shader
+                # clamps the coordinate first, UnitKey.clamp), the edge under
+                # nearest.
+                linear = obj.mag_filter == GL_LINEAR or obj.min_filter in (
+                    GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR)
+                w = GL_CLAMP_TO_BORDER if linear else GL_CLAMP_TO_EDGE
+            wraps.append(w)
+        bias = f32(obj.lod_bias + unit.lod_bias)
+        compare = obj.compare_mode == GL_COMPARE_R_TO_TEXTURE and \
+            obj.base_image().base == GL_DEPTH_COMPONENT
+        return (obj.min_filter, obj.mag_filter, tuple(wraps), obj.border_color, obj.min_lod,
+                obj.max_lod, bias, 0x884E if compare else 0, obj.compare_func, mip)
+
+    def bind_for_draw(self, key):
+        """Bind each enabled unit's core texture and sampler."""
+        raw = self._raw()
+        if self._samplers is None:
+            ids = (ctypes.c_uint * MAX_TEXTURE_UNITS)()
+            raw.glGenSamplers(MAX_TEXTURE_UNITS, ids)
+            self._samplers = list(ids)
+        for i, ukey in enumerate(key):
+            if ukey is None:
+                continue
+            obj = self.units[i].current()
+            self._apply_texture_state(obj)
+            params = self.sampler_params(obj, i)
+            sampler = self._samplers[i]
+            if self._sampler_applied[i] != params:
+                self._sampler_applied[i] = params
+                (min_f, mag_f, wraps, border, min_lod, max_lod, bias, cmp_mode, cmp_func,
+                 _) = params
+                raw.glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, min_f)
+                raw.glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, mag_f)
+                for pname, w in zip((GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R),
+                                    wraps):
+                    raw.glSamplerParameteri(sampler, pname, w)
+                raw.glSamplerParameterfv(sampler, GL_TEXTURE_BORDER_COLOR,
+                                         (ctypes.c_float * 4)(*border))
+                raw.glSamplerParameterf(sampler, GL_TEXTURE_MIN_LOD, min_lod)
+                raw.glSamplerParameterf(sampler, GL_TEXTURE_MAX_LOD, max_lod)
+                raw.glSamplerParameterf(sampler, GL_TEXTURE_LOD_BIAS, bias)
+                raw.glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_MODE, cmp_mode)
+                raw.glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_FUNC, cmp_func)
+            core = (obj.target, obj.core)
+            raw.glActiveTexture(GL_TEXTURE0 + i)
+            if self._bound_core[i] != core:
+                raw.glBindTexture(*core)
+                self._bound_core[i] = core
+            raw.glBindSampler(i, sampler)
+
+    def _apply_texture_state(self, obj):
+        """Base/max level and swizzle on the core texture object."""
+        base = obj.base_image()
+        wanted = (obj.base_level, obj.top_level(), base.base, obj.depth_mode)
+        if obj._applied == wanted:
+            return
+        from . import pixels
+        raw = self._raw()
+        self.core_texture(obj)
+        self._bound_core[MAX_TEXTURE_IMAGE_UNITS - 2:] = []  # (scratch unit: not tracked)
+        raw.glTexParameteri(obj.target, GL_TEXTURE_BASE_LEVEL, obj.base_level)
+        raw.glTexParameteri(obj.target, GL_TEXTURE_MAX_LEVEL, wanted[1])
+        fmt = base.base if base.base != GL_DEPTH_COMPONENT else obj.depth_mode
+        swizzle = pixels.swizzle(fmt) if base.base != GL_DEPTH_COMPONENT else \
+            _DEPTH_SWIZZLE[obj.depth_mode]
+        raw.glTexParameteriv(obj.target, GL_TEXTURE_SWIZZLE_RGBA, (ctypes.c_int * 4)(*swizzle))
+        obj._applied = wanted
+
+    def uniforms(self, key):
+        """u_texmat, u_env_color and u_texgen as bytes."""
+        n = len(key)
+        s = self.state
+        mats = np.zeros((n, 16), np.float32)
+        colors = np.zeros((n, 4), np.float32)
+        planes = np.zeros((n * 8, 4), np.float32)
+        for i, ukey in enumerate(key):
+            unit = self.units[i]
+            mats[i] = s.texture_stacks[i].top
+            colors[i] = unit.env_color
+            planes[i * 8:i * 8 + 4] = unit.object_plane
+            planes[i * 8 + 4:i * 8 + 8] = unit.eye_plane
+        return {"u_texmat": mats.tobytes(), "u_env_color": colors.tobytes(),
+                "u_texgen": planes.tobytes()}
+
+    def values_serial(self):
+        s = self.state
+        return (self.serial, tuple(st.serial for st in s.texture_stacks))
+
+    def release(self):
+        for obj in list(self.objects.values()) + list(self.defaults.values()):
+            self._release(obj)
+        if self._samplers:
+            self._raw().glDeleteSamplers(len(self._samplers),
+                                         (ctypes.c_uint * len(self._samplers))(*self._samplers))
+            self._samplers = None
+
+    # -- glTexEnv -----------------------------------------------------------------
+    def tex_env(self, target, pname, params):
+        """glTexEnv{f,i}[v]: ``params`` a tuple of numbers (4 for the color)."""
+        unit = self.unit
+        if target == GL_TEXTURE_FILTER_CONTROL:
+            if pname != GL_TEXTURE_LOD_BIAS:
+                return self.state.error(GL_INVALID_ENUM)
+            value = f32(params[0])
+            if value != unit.lod_bias:
+                self._changed()
+                unit.lod_bias = value
+            return
+        if target == 0x8862:  # GL_POINT_SPRITE: GL_COORD_REPLACE (held only)
+            return self.state.error(GL_INVALID_ENUM) if pname != 0x8862 else None
+        if target != GL_TEXTURE_ENV:
+            return self.state.error(GL_INVALID_ENUM)
+        p = params[0]
+        if pname == GL_TEXTURE_ENV_MODE:
+            mode = int(p)
+            if mode not in ENV_MODES:
+                return self.state.error(GL_INVALID_ENUM)
+            self._set(unit, "env_mode", mode)
+        elif pname == GL_TEXTURE_ENV_COLOR:
+            self._set(unit, "env_color", _clamp01(params[:4]))
+        elif pname == GL_COMBINE_RGB:
+            if int(p) not in COMBINE_RGB_MODES:
+                return self.state.error(GL_INVALID_ENUM)
+            self._set(unit, "combine_rgb", int(p))
+        elif pname == GL_COMBINE_ALPHA:
+            if int(p) not in COMBINE_ALPHA_MODES:
+                return self.state.error(GL_INVALID_ENUM)
+            self._set(unit, "combine_alpha", int(p))
+        elif GL_SOURCE0_RGB <= pname <= GL_SOURCE0_RGB + 2 or \
+                GL_SOURCE0_ALPHA <= pname <= GL_SOURCE0_ALPHA + 2:
+            if int(p) not in SOURCES:
+                return self.state.error(GL_INVALID_ENUM)
+            alpha = pname >= GL_SOURCE0_ALPHA
+            index = pname - (GL_SOURCE0_ALPHA if alpha else GL_SOURCE0_RGB)
+            self._set_item(unit, "source_alpha" if alpha else "source_rgb", index, int(p))
+        elif GL_OPERAND0_RGB <= pname <= GL_OPERAND0_RGB + 2:
+            if int(p) not in (GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA,
+                              GL_ONE_MINUS_SRC_ALPHA):
+                return self.state.error(GL_INVALID_ENUM)
+            self._set_item(unit, "operand_rgb", pname - GL_OPERAND0_RGB, int(p))
+        elif GL_OPERAND0_ALPHA <= pname <= GL_OPERAND0_ALPHA + 2:
+            if int(p) not in (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA):
+                return self.state.error(GL_INVALID_ENUM)
+            self._set_item(unit, "operand_alpha", pname - GL_OPERAND0_ALPHA, int(p))
+        elif pname in (GL_RGB_SCALE, GL_ALPHA_SCALE):
+            value = float(p)
+            if value not in (1.0, 2.0, 4.0):
+                return self.state.error(GL_INVALID_VALUE)
+            self._set(unit, "rgb_scale" if pname == GL_RGB_SCALE else "alpha_scale", value)
+        else:
+            return self.state.error(GL_INVALID_ENUM)
+
+    def _set(self, unit, name, value):
+        if getattr(unit, name) != value:
+            self._changed()
+            setattr(unit, name, value)
+
+    def _set_item(self, unit, name, index, value):
+        values = getattr(unit, name)
+        if values[index] != value:
+            self._changed()
+            values = list(values)
+            values[index] = value
+            setattr(unit, name, values)
+
+    def get_tex_env(self, target, pname):
+        unit = self.unit
+        if target == GL_TEXTURE_FILTER_CONTROL:
+            if pname != GL_TEXTURE_LOD_BIAS:
+                return self.state.error(GL_INVALID_ENUM)
+            return (unit.lod_bias,)
+        if target != GL_TEXTURE_ENV:
+            return self.state.error(GL_INVALID_ENUM)
+        simple = {GL_TEXTURE_ENV_MODE: unit.env_mode, GL_COMBINE_RGB: unit.combine_rgb,
+                  GL_COMBINE_ALPHA: unit.combine_alpha, GL_RGB_SCALE: unit.rgb_scale,
+                  GL_ALPHA_SCALE: unit.alpha_scale}
+        if pname == GL_TEXTURE_ENV_COLOR:
+            return unit.env_color
+        if pname in simple:
+            return (simple[pname],)
+        for base, name in ((GL_SOURCE0_RGB, "source_rgb"), (GL_SOURCE0_ALPHA, "source_alpha"),
+                           (GL_OPERAND0_RGB, "operand_rgb"),
+                           (GL_OPERAND0_ALPHA, "operand_alpha")):
+            if base <= pname <= base + 2:
+                return (getattr(unit, name)[pname - base],)
+        return self.state.error(GL_INVALID_ENUM)
+
+    # -- glTexGen ---------------------------------------------------------------
+    def tex_gen(self, coord, pname, params):
+        unit = self.unit
+        if coord not in (GL_S, GL_T, GL_R, GL_Q):
+            return self.state.error(GL_INVALID_ENUM)
+        j = coord - GL_S
+        if pname == GL_TEXTURE_GEN_MODE:
+            mode = int(params[0]) if float(params[0]).is_integer() else -1
+            allowed = {GL_OBJECT_LINEAR, GL_EYE_LINEAR}
+            if j < 2:
+                allowed |= {GL_SPHERE_MAP, GL_NORMAL_MAP, GL_REFLECTION_MAP}
+            elif j == 2:
+                allowed |= {GL_NORMAL_MAP, GL_REFLECTION_MAP}
+            if mode not in allowed:
+                return self.state.error(GL_INVALID_ENUM)
+            self._set_item(unit, "gen_mode", j, mode)
+        elif pname == GL_OBJECT_PLANE:
+            self._set_item(unit, "object_plane", j, tuple(f32(v) for v in params[:4]))
+        elif pname == GL_EYE_PLANE:
+            inv = self.state.modelview.analysed().inv
+            self._set_item(unit, "eye_plane", j,
+                           transform_plane(tuple(f32(v) for v in params[:4]), inv))
+        else:
+            return self.state.error(GL_INVALID_ENUM)
+
+    def get_tex_gen(self, coord, pname):
+        unit = self.unit
+        if coord not in (GL_S, GL_T, GL_R, GL_Q):
+            return self.state.error(GL_INVALID_ENUM)
+        j = coord - GL_S
+        if pname == GL_TEXTURE_GEN_MODE:
+            return (unit.gen_mode[j],)
+        if pname == GL_OBJECT_PLANE:
+            return unit.object_plane[j]
+        if pname == GL_EYE_PLANE:
+            return unit.eye_plane[j]
+        return self.state.error(GL_INVALID_ENUM)
+
+
+_DEPTH_SWIZZLE = {GL_LUMINANCE: (GL_RED, GL_RED, GL_RED, 1),
+                  GL_INTENSITY: (GL_RED, GL_RED, GL_RED, GL_RED),
+                  GL_ALPHA: (0, 0, 0, GL_RED),
+                  GL_RED: (GL_RED, 0, 0, 1)}
+
+
+# -- images ----------------------------------------------------------------------
+GL_TEXTURE_WIDTH, GL_TEXTURE_HEIGHT, GL_TEXTURE_DEPTH = 0x1000, 0x1001, 0x8071
+GL_TEXTURE_INTERNAL_FORMAT, GL_TEXTURE_BORDER = 0x1003, 0x1005
+GL_TEXTURE_RED_SIZE, GL_TEXTURE_DEPTH_SIZE = 0x805C, 0x884A
+GL_TEXTURE_COMPRESSED = 0x86A1
+LEVEL_SIZE_PNAMES = (0x805C, 0x805D, 0x805E, 0x805F, 0x8060, 0x8061, 0x884A)  # R G B A L I D
+_MAX_LEVELS = {GL_TEXTURE_1D: 15, GL_TEXTURE_2D: 15, GL_TEXTURE_3D: 12, GL_TEXTURE_CUBE_MAP: 15}
+_MAX_SIZE = {GL_TEXTURE_1D: 16384, GL_TEXTURE_2D: 16384, GL_TEXTURE_3D: 2048,
+             GL_TEXTURE_CUBE_MAP: 16384}
+_TARGETS_BY_DIMS = {
+    1: {GL_TEXTURE_1D: GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D: GL_PROXY_TEXTURE_1D},
+    2: {GL_TEXTURE_2D: GL_TEXTURE_2D, GL_PROXY_TEXTURE_2D: GL_PROXY_TEXTURE_2D,
+        GL_PROXY_TEXTURE_CUBE_MAP: GL_PROXY_TEXTURE_CUBE_MAP,
+        **{f: GL_TEXTURE_CUBE_MAP for f in CUBE_FACES}},
+    3: {GL_TEXTURE_3D: GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D: GL_PROXY_TEXTURE_3D},
+}
+
+
+def _legal_dimensions(target, level, width, height, depth, border):
+    """teximage.c _mesa_legal_texture_dimensions (non-power-of-two allowed)."""
+    base = PROXY_OF.get(target, target)
+    if base in CUBE_FACES:
+        base = GL_TEXTURE_CUBE_MAP
+    max_size = (_MAX_SIZE[base] >> level) + 2 * border
+    dims = DIMS[base]
+    sizes = (width, height, depth)[:dims if base != GL_TEXTURE_CUBE_MAP else 2]
+    for size in sizes:
+        if size < 2 * border or size > max_size:
+            return False
+    if base == GL_TEXTURE_CUBE_MAP and width != height:
+        return False
+    return True
+
+
+class _Images:
+    """The image commands of TextureState (mixed in below)."""
+
+    def _image_target(self, target, dims):
+        """(object, face, is_proxy) for a glTexImage target, or None."""
+        table = _TARGETS_BY_DIMS[dims]
+        if target not in table:
+            return None
+        if target in PROXY_OF:
+            proxies = self.__dict__.setdefault("proxies", {})
+            obj = proxies.get(target)
+            if obj is None:
+                obj = proxies[target] = TextureObject(0, PROXY_OF[target])
+            return obj, 0, True
+        face = target - GL_TEXTURE_CUBE_MAP_POSITIVE_X if target in CUBE_FACES else 0
+        return self.unit.bound[table[target]], face, False
+
+    def tex_image(self, dims, target, level, internal, width, height, depth, border,
+                  format, type_, data):
+        from . import pixels
+        err = self.state.error
+        found = self._image_target(target, dims)
+        if found is None:
+            return err(GL_INVALID_ENUM)
+        obj, face, proxy = found
+        if not 0 <= level < _MAX_LEVELS[obj.target]:
+            return err(GL_INVALID_VALUE)
+        if border not in (0, 1):
+            return err(GL_INVALID_VALUE)
+        if width < 0 or height < 0 or depth < 0:
+            return err(GL_INVALID_VALUE)
+        code = pixels.check_format_type(format, type_, dims)
+        if code:
+            return err(code)
+        base = pixels.base_internal_format(internal)
+        if base is None:
+            return err(GL_INVALID_VALUE)
+        code = pixels.check_internal_with_format(base, format, type_)
+        if code:
+            return err(code)
+        if base == GL_DEPTH_COMPONENT and obj.target == GL_TEXTURE_3D:
+            return err(GL_INVALID_OPERATION)
+        ok = _legal_dimensions(target, level, width, height, depth, border)
+        if proxy:
+            obj.images[face][level] = TexImage(width, height, depth, border, internal, base,
+                                               0) if ok else None
+            return
+        if not ok:
+            return err(GL_INVALID_VALUE)
+        unpacked = None
+        if data is not None:
+            blob, store = data
+            unpacked = pixels.unpack(blob, width, height, depth, format, type_, store, base,
+                                     f"glTexImage{dims}D", internal, dims)
+        self.state._touch()
+        core_internal = pixels.core_internal_format(internal, format, type_,
+                                                    bool(data and data[1][0]))
+        self._store_image(obj, face, level, dims, internal, base, width, height, depth, border,
+                          unpacked, core_internal)
+
+    def _store_image(self, obj, face, level, dims, internal, base, width, height, depth,
+                     border, unpacked, core_internal):
+        """Upload an image (unpacked by pixels.unpack, or None) as level
+        ``level`` of ``face``; a border is stripped, as Mesa's state tracker
+        strips it (ctx->Const.StripTextureBorder)."""
+        if dims < 3:
+            depth = 1
+        if dims < 2:
+            height = 1
+        img = TexImage(width, height, depth, border, internal, base, core_internal)
+        w, h, d = width - 2 * border, height - 2 * border, depth - 2 * border
+        if dims < 3:
+            d = 1
+        if dims < 2:
+            h = 1
+        raw = self._raw()
+        self.core_texture(obj)
+        raw.glPixelStorei(0x0CF5, 1)  # GL_UNPACK_ALIGNMENT (core side: tightly packed)
+        if unpacked is None:
+            data, cfmt, ctype = None, _core_null_format(base), 0x1401
+        else:
+            data, cfmt, ctype = unpacked
+            if border:
+                data = _strip_border(data, width, height, depth, dims, cfmt, ctype)
+        target = obj.target if obj.target != GL_TEXTURE_CUBE_MAP else CUBE_FACES[face]
+        if dims == 1:
+            raw.glTexImage1D(target, level, core_internal, w, 0, cfmt, ctype, data)
+        elif dims == 2:
+            raw.glTexImage2D(target, level, core_internal, w, h, 0, cfmt, ctype, data)
+        else:
+            raw.glTexImage3D(target, level, core_internal, w, h, d, 0, cfmt, ctype, data)
+        obj.images[face][level] = img
+        obj._applied = None
+        obj.touch()
+        self._changed()
+        if obj.generate_mipmap and level == obj.base_level:
+            self._generate_mipmap(obj)
+
+    def _generate_mipmap(self, obj):
+        """GL_GENERATE_MIPMAP: core glGenerateMipmap (Mesa's st_generate_mipmap
+        either way); the levels' images as Mesa allocates them."""
+        base = obj.base_image()
+        if base is None or not base.width:
+            return
+        raw = self._raw()
+        self.core_texture(obj)
+        raw.glTexParameteri(obj.target, GL_TEXTURE_BASE_LEVEL, obj.base_level)
+        raw.glTexParameteri(obj.target, GL_TEXTURE_MAX_LEVEL, 1000)
+        obj._applied = None
+        raw.glGenerateMipmap(obj.target)
+        w, h, d = (base.width - 2 * base.border, base.height - 2 * base.border,
+                   base.depth - 2 * base.border)
+        level = obj.base_level
+        while (w > 1 or h > 1 or d > 1) and level < min(obj.max_level, 15):
+            level += 1
+            w, h = max(w // 2, 1), max(h // 2, 1)
+            d = max(d // 2, 1) if obj.target == GL_TEXTURE_3D else 1
+            for face in range(obj.faces()):
+                obj.images[face][level] = TexImage(w, h, d, 0, base.internal, base.base,
+                                                   base.core_internal)
+        obj.touch()
+
+    def tex_sub_image(self, dims, target, level, offsets, sizes, format, type_, data):
+        from . import pixels
+        err = self.state.error
+        found = self._image_target(target, dims)
+        if found is None or found[2]:
+            return err(GL_INVALID_ENUM)
+        obj, face, _ = found
+        if not 0 <= level < _MAX_LEVELS[obj.target]:
+            return err(GL_INVALID_VALUE)
+        code = pixels.check_format_type(format, type_, dims)
+        if code:
+            return err(code)
+        img = obj.images[face][level]
+        if img is None:
+            return err(GL_INVALID_OPERATION)
+        code = pixels.check_internal_with_format(img.base, format, type_)
+        if code:
+            return err(code)
+        full = (img.width, img.height, img.depth)[:dims]
+        b = img.border
+        for off, size, extent in zip(offsets, sizes, full):
+            if size < 0:
+                return err(GL_INVALID_VALUE)
+            if off < -b or off + size > extent - b:
+                return err(GL_INVALID_VALUE)
+        if any(s == 0 for s in sizes):
+            return
+        if data is None:
+            return
+        blob, store = data
+        w, h, d = (tuple(sizes) + (1, 1))[:3]
+        unpacked = pixels.unpack(blob, w, h, d, format, type_, store, img.base,
+                                 f"glTexSubImage{dims}D", img.internal, dims)
+        if unpacked is None:
+            return
+        self.state._touch()
+        blob, cfmt, ctype = unpacked
+        raw = self._raw()
+        self.core_texture(obj)
+        raw.glPixelStorei(0x0CF5, 1)
+        # (offsets in the stripped image: the border is gone)
+        x, y, z = (tuple(o + b for o in offsets) + (0, 0))[:3]
+        x -= b
+        if dims >= 2:
+            y -= b
+        if dims == 3:
+            z -= b
+        # clip what falls on the stripped border
+        tgt = obj.target if obj.target != GL_TEXTURE_CUBE_MAP else CUBE_FACES[face]
+        if dims == 1:
+            raw.glTexSubImage1D(tgt, level, x, w, cfmt, ctype, blob)
+        elif dims == 2:
+            raw.glTexSubImage2D(tgt, level, x, y, w, h, cfmt, ctype, blob)
+        else:
+            raw.glTexSubImage3D(tgt, level, x, y, z, w, h, d, cfmt, ctype, blob)
+        obj.touch()
+        self._changed()
+        if obj.generate_mipmap and level == obj.base_level:
+            self._generate_mipmap(obj)
+
+    def copy_tex_image(self, dims, target, level, internal, x, y, width, height, border):
+        """glCopyTexImage1D/2D: the frame's pixels read back (rows flipped:
+        the frame is stored top row first) and uploaded as GL_RGBA floats."""
+        from . import pixels
+        err = self.state.error
+        found = self._image_target(target, dims)
+        if found is None or found[2]:
+            return err(GL_INVALID_ENUM)
+        obj, face, _ = found
+        if not 0 <= level < _MAX_LEVELS[obj.target]:
+            return err(GL_INVALID_VALUE)
+        if border not in (0, 1):
+            return err(GL_INVALID_VALUE)
+        base = pixels.base_internal_format(internal)
+        if base is None or internal in (1, 2, 3, 4):
+            return err(GL_INVALID_VALUE)
+        if base == GL_DEPTH_COMPONENT:
+            return err(GL_INVALID_OPERATION)
+        h = height if dims == 2 else 1
+        if width < 0 or h < 0 or not _legal_dimensions(target, level, width, h, 1, border):
+            return err(GL_INVALID_VALUE)
+        self.state.renderer.flush()
+        rgba = self._read_frame(x, y, width, h)
+        self.state._touch()
+        self._store_image(obj, face, level, dims, internal, base, width, h, 1, border,
+                          pixels.unpack(rgba, width, h, 1, GL_RGBA, 0x1401, _TIGHT, base,
+                                        "glCopyTexImage", internal, dims),
+                          pixels.core_internal_format(internal, GL_RGBA, 0x1401))
+
+    def _read_frame(self, x, y, width, height):
+        """uint8 RGBA of the frame's window rectangle, bottom row first;
+        outside the frame reads as zero (undefined in GL)."""
+        ctx = self.state.context
+        frame = ctx.read_array()[::-1]  # bottom row first
+        out = np.zeros((height, width, 4), np.uint8)
+        fh, fw = frame.shape[:2]
+        x0, y0 = max(x, 0), max(y, 0)
+        x1, y1 = min(x + width, fw), min(y + height, fh)
+        if x1 > x0 and y1 > y0:
+            out[y0 - y:y1 - y, x0 - x:x1 - x] = frame[y0:y1, x0:x1]
+        return out.tobytes()
+
+    def copy_tex_sub_image(self, dims, target, level, offsets, x, y, width, height):
+        err = self.state.error
+        found = self._image_target(target, dims)
+        if found is None or found[2]:
+            return err(GL_INVALID_ENUM)
+        obj, face, _ = found
+        if not 0 <= level < _MAX_LEVELS[obj.target]:
+            return err(GL_INVALID_VALUE)
+        img = obj.images[face][level]
+        if img is None:
+            return err(GL_INVALID_OPERATION)
+        h = height if dims >= 2 else 1
+        sizes = (width, h, 1)[:dims]
+        full = (img.width, img.height, img.depth)[:dims]
+        for off, size, extent in zip(offsets, sizes, full):
+            if size < 0 or off < -img.border or off + size > extent - img.border:
+                return err(GL_INVALID_VALUE)
+        if width == 0 or h == 0:
+            return
+        self.state.renderer.flush()
+        rgba = self._read_frame(x, y, width, h)
+        self.tex_sub_image(dims, target, level, offsets, (width, h, 1)[:dims], GL_RGBA, 0x1401,
+                           (rgba, _TIGHT))
+
+    def get_tex_image(self, target, level, format, type_):
+        """glGetTexImage: the image packed with the GL_PACK_* state, or None."""
+        from . import pixels
+        err = self.state.error
+        if target in PROXY_OF or not (target in TARGET_INDEX and target != GL_TEXTURE_CUBE_MAP
+                                      or target in CUBE_FACES):
+            return err(GL_INVALID_ENUM)
+        obj = self.unit.bound[GL_TEXTURE_CUBE_MAP if target in CUBE_FACES else target]
+        face = target - GL_TEXTURE_CUBE_MAP_POSITIVE_X if target in CUBE_FACES else 0
+        if not 0 <= level < _MAX_LEVELS[obj.target]:
+            return err(GL_INVALID_VALUE)
+        code = pixels.check_format_type(format, type_, DIMS[obj.target])
+        if code:
+            return err(code)
+        img = obj.images[face][level]
+        if img is None:
+            return b""
+        code = pixels.check_internal_with_format(img.base, format, type_)
+        if code:
+            return err(code)
+        self.state.renderer.flush()
+        w = img.width - 2 * img.border
+        h = img.height - 2 * img.border if DIMS[obj.target] >= 2 else 1
+        d = img.depth - 2 * img.border if obj.target == GL_TEXTURE_3D else 1
+        core_type = pixels.readback_type(format, type_)
+        raw = self._raw()
+        self.core_texture(obj)
+        size = w * h * d * 4 * (4 if core_type == 0x1406 else
+                                {0x1401: 1, 0x1403: 2, 0x1405: 4}.get(core_type, 4))
+        buf = (ctypes.c_ubyte * size)()
+        raw.glPixelStorei(0x0D05, 1)  # GL_PACK_ALIGNMENT
+        tgt = obj.target if obj.target != GL_TEXTURE_CUBE_MAP else CUBE_FACES[face]
+        fmt = GL_RGBA if img.base != GL_DEPTH_COMPONENT else GL_DEPTH_COMPONENT
+        raw.glGetTexImage(tgt, level, fmt, core_type, buf)
+        return pixels.pack(bytes(buf), w, h, d, format, type_, self.state.raster.pixel_store[0],
+                           img.base, core_type)
+
+    def level_parameter(self, target, level, pname):
+        """glGetTexLevelParameter: a tuple, or None after an error."""
+        err = self.state.error
+        if target in PROXY_OF:
+            proxies = self.__dict__.setdefault("proxies", {})
+            obj = proxies.get(target) or TextureObject(0, PROXY_OF[target])
+            face = 0
+        elif target in CUBE_FACES or (target in TARGET_INDEX and target != GL_TEXTURE_CUBE_MAP):
+            obj = self.unit.bound[GL_TEXTURE_CUBE_MAP if target in CUBE_FACES else target]
+            face = target - GL_TEXTURE_CUBE_MAP_POSITIVE_X if target in CUBE_FACES else 0
+        else:
+            return err(GL_INVALID_ENUM)
+        if not 0 <= level < _MAX_LEVELS[obj.target]:
+            return err(GL_INVALID_VALUE)
+        img = obj.images[face][level]
+        if pname == GL_TEXTURE_WIDTH:
+            return (img.width if img else 0,)
+        if pname == GL_TEXTURE_HEIGHT:
+            return (img.height if img else 0,)
+        if pname == GL_TEXTURE_DEPTH:
+            return (img.depth if img else 0,)
+        if pname == GL_TEXTURE_INTERNAL_FORMAT:
+            return (img.internal if img else 1,)
+        if pname == GL_TEXTURE_BORDER:
+            return (img.border if img else 0,)
+        if pname == GL_TEXTURE_COMPRESSED:
+            return (0,)
+        if pname in LEVEL_SIZE_PNAMES:
+            if img is None:
+                return (0,)
+            from . import pixels
+            return (pixels.component_size(img.internal, img.base, pname),)
+        return err(GL_INVALID_ENUM)
+
+
+_TIGHT = (0, 0, 0, 0, 0, 0, 0, 1)  # a pixel store with nothing to skip or pad
+
+
+def _core_null_format(base):
+    return {GL_DEPTH_COMPONENT: GL_DEPTH_COMPONENT, GL_LUMINANCE: GL_RED, GL_ALPHA: GL_RED,
+            GL_INTENSITY: GL_RED, GL_LUMINANCE_ALPHA: 0x8227}.get(base, GL_RGBA)
+
+
+def _strip_border(data, width, height, depth, dims, cfmt, ctype):
+    """The image without its one-texel border (tightly packed rows)."""
+    comps = {GL_RED: 1, 0x8227: 2, GL_RGB: 3, 0x80E0: 3, GL_RGBA: 4, 0x80E1: 4,
+             GL_DEPTH_COMPONENT: 1, 0x1904: 1, 0x1905: 1}.get(cfmt, 4)
+    size = {0x1400: 1, 0x1401: 1, 0x1402: 2, 0x1403: 2, 0x1404: 4, 0x1405: 4, 0x1406: 4,
+            0x140B: 2}.get(ctype)
+    if size is None:  # a packed type: one value per pixel
+        size, comps = (1 if ctype in (0x8032, 0x8362) else 2 if ctype < 0x8035 or
+                       ctype in (0x8363, 0x8364, 0x8365, 0x8366) else 4), 1
+    pixel = size * comps
+    a = np.frombuffer(data, np.uint8)
+    shape = [depth if dims == 3 else 1, height if dims >= 2 else 1, width * pixel]
+    a = a[:shape[0] * shape[1] * shape[2]].reshape(shape)
+    z = slice(1, -1) if dims == 3 else slice(None)
+    yy = slice(1, -1) if dims >= 2 else slice(None)
+    return np.ascontiguousarray(a[z, yy, pixel:-pixel]).tobytes()
+
+
+# -- parameters -------------------------------------------------------------------
+class _Parameters:
+    def _param_object(self, target):
+        if target not in TARGET_INDEX:
+            self.state.error(GL_INVALID_ENUM)
+            return None
+        return self.unit.bound[target]
+
+    def tex_parameter(self, target, pname, params):
+        """glTexParameter{f,i}[v] (texparam.c set_tex_parameteri/f)."""
+        obj = self._param_object(target)
+        if obj is None:
+            return
+        err = self.state.error
+        p = params[0]
+
+        def enum():
+            return int(p) if float(p).is_integer() else -1
+        if pname == GL_TEXTURE_MIN_FILTER:
+            if enum() not in MIN_FILTERS:
+                return err(GL_INVALID_ENUM)
+            self._param(obj, "min_filter", enum())
+        elif pname == GL_TEXTURE_MAG_FILTER:
+            if enum() not in (GL_NEAREST, GL_LINEAR):
+                return err(GL_INVALID_ENUM)
+            self._param(obj, "mag_filter", enum())
+        elif pname in (GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R):
+            if enum() not in WRAPS:
+                return err(GL_INVALID_ENUM)
+            wrap = list(obj.wrap)
+            wrap[(GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R).index(pname)] = enum()
+            self._param(obj, "wrap", wrap)
+        elif pname == GL_TEXTURE_BORDER_COLOR:
+            self._param(obj, "border_color", tuple(f32(v) for v in params[:4]))
+        elif pname == GL_TEXTURE_PRIORITY:
+            self._param(obj, "priority", f32(min(max(float(p), 0.0), 1.0)))
+        elif pname in (GL_TEXTURE_MIN_LOD, GL_TEXTURE_MAX_LOD):
+            self._param(obj, "min_lod" if pname == GL_TEXTURE_MIN_LOD else "max_lod", f32(p))
+        elif pname in (GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL):
+            value = int(round(float(p)))
+            if value < 0:
+                return err(GL_INVALID_VALUE)
+            self._param(obj, "base_level" if pname == GL_TEXTURE_BASE_LEVEL else "max_level",
+                        value)
+        elif pname == GL_TEXTURE_LOD_BIAS:
+            self._param(obj, "lod_bias", f32(p))
+        elif pname == GL_GENERATE_MIPMAP:
+            self._param(obj, "generate_mipmap", bool(p))
+        elif pname == GL_DEPTH_TEXTURE_MODE:
+            if enum() not in (GL_LUMINANCE, GL_INTENSITY, GL_ALPHA, GL_RED):
+                return err(GL_INVALID_ENUM)
+            self._param(obj, "depth_mode", enum())
+        elif pname == GL_TEXTURE_COMPARE_MODE:
+            if enum() not in (GL_NONE, GL_COMPARE_R_TO_TEXTURE):
+                return err(GL_INVALID_ENUM)
+            self._param(obj, "compare_mode", enum())
+        elif pname == GL_TEXTURE_COMPARE_FUNC:
+            if enum() not in COMPARE_FUNCS:
+                return err(GL_INVALID_ENUM)
+            self._param(obj, "compare_func", enum())
+        else:
+            return err(GL_INVALID_ENUM)
+
+    def _param(self, obj, name, value):
+        if getattr(obj, name) != value:
+            self.state._touch()
+            setattr(obj, name, value)
+            obj.touch()
+            self.serial += 1
+
+    def get_tex_parameter(self, target, pname):
+        obj = self._param_object(target)
+        if obj is None:
+            return None
+        values = {
+            GL_TEXTURE_MIN_FILTER: (obj.min_filter,), GL_TEXTURE_MAG_FILTER: (obj.mag_filter,),
+            GL_TEXTURE_WRAP_S: (obj.wrap[0],), GL_TEXTURE_WRAP_T: (obj.wrap[1],),
+            GL_TEXTURE_WRAP_R: (obj.wrap[2],), GL_TEXTURE_BORDER_COLOR: obj.border_color,
+            GL_TEXTURE_PRIORITY: (obj.priority,), GL_TEXTURE_RESIDENT: (1,),
+            GL_TEXTURE_MIN_LOD: (obj.min_lod,), GL_TEXTURE_MAX_LOD: (obj.max_lod,),
+            GL_TEXTURE_BASE_LEVEL: (obj.base_level,), GL_TEXTURE_MAX_LEVEL: (obj.max_level,),
+            GL_TEXTURE_LOD_BIAS: (obj.lod_bias,), GL_GENERATE_MIPMAP: (int(obj.generate_mipmap),),
+            GL_DEPTH_TEXTURE_MODE: (obj.depth_mode,),
+            GL_TEXTURE_COMPARE_MODE: (obj.compare_mode,),
+            GL_TEXTURE_COMPARE_FUNC: (obj.compare_func,),
+        }
+        if pname not in values:
+            return self.state.error(GL_INVALID_ENUM)
+        return values[pname]
+
+
+class Textures(_Images, _Parameters, TextureState):
+    """``state.textures``."""
+
+
+# -- glPushAttrib ------------------------------------------------------------------
+_OBJECT_FIELDS = ("min_filter", "mag_filter", "wrap", "border_color", "min_lod", "max_lod",
+                  "base_level", "max_level", "lod_bias", "priority", "generate_mipmap",
+                  "depth_mode", "compare_mode", "compare_func")
+
+
+def snapshot(textures, texture_bit, enable_bit):
+    """What glPushAttrib saves of texturing: with GL_TEXTURE_BIT every
+    unit's state, its bindings and the bound objects' parameters (attrib.c
+    save_texture_state); with GL_ENABLE_BIT the units' enables."""
+    out = {"active": textures.active}
+    if texture_bit:
+        out["units"] = [u.snapshot() for u in textures.units]
+        objects = {id(o): o for u in textures.units for o in u.bound.values()}
+        out["objects"] = [(o, {f: (list(getattr(o, f)) if isinstance(getattr(o, f), list)
+                                   else getattr(o, f)) for f in _OBJECT_FIELDS})
+                          for o in objects.values()]
+    if enable_bit:
+        out["enables"] = [(u.enabled, u.gen_enabled) for u in textures.units]
+    return out
+
+
+def restore(textures, saved):
+    textures.state._touch()
+    if "units" in saved:
+        for unit, s in zip(textures.units, saved["units"]):
+            bound = s["bound"]
+            # (a texture deleted since the push is bound as the default)
+            bound = {t: (o if o.name == 0 or textures.objects.get(o.name) is o
+                         else textures.defaults[t]) for t, o in bound.items()}
+            unit.restore(dict(s, bound=bound))
+        for obj, fields in saved["objects"]:
+            for f, v in fields.items():
+                setattr(obj, f, list(v) if isinstance(v, list) else v)
+            obj.touch()
+    if "enables" in saved:
+        for unit, (enabled, gen) in zip(textures.units, saved["enables"]):
+            unit.enabled, unit.gen_enabled = enabled, gen
+    if "units" in saved:
+        textures.active_texture(GL_TEXTURE0 + saved["active"])
+    textures.serial += 1

@@ -1,0 +1,253 @@
+"""GLSL for the texture units of a program key (program.py's defines).
+
+The vertex side follows Mesa's fixed-function vertex program
+(ffvertex_prog.c build_texture_transform, build_sphere_texgen,
+build_reflect_texgen): generated coordinates, then the texture matrix.
+The fragment side follows its fixed-function fragment shader
+(ff_fragment_shader.cpp emit_instructions, emit_texenv, emit_combine,
+load_texture) expression for expression, since llvmpipe compiles both
+through the same GLSL IR and NIR passes: the same expression tree rounds
+the same way.
+
+Everything is emitted as one-line ``#define`` bodies that the chunks in
+shaders/texture_*.glsl expand.
+"""
+from . import texture as T
+
+SAMPLER_TYPES = ("samplerCube", "sampler3D", "sampler2D", "sampler1D")
+SHADOW_TYPES = ("samplerCubeShadow", None, "sampler2DShadow", "sampler1DShadow")
+INPUT_NAMES = ["a_texcoord"] + [f"a_texcoord{i}" for i in range(1, 8)]
+
+# Texgen codes (texture.TEXGEN_CODES) that need eye coordinates / the normal.
+_EYE_CODES = (2, 3, 4, 5)
+
+
+def needs_eye(tex):
+    return tex is not None and any(u is not None and any(m in _EYE_CODES for m in u.texgen)
+                                   for u in tex.units)
+
+
+def inputs(tex):
+    """The texture coordinate attributes the vertex stage reads."""
+    names = []
+    for i, u in enumerate(tex.units):
+        if u is not None and not all(u.texgen):
+            names.append(INPUT_NAMES[i])
+    return names
+
+
+def vertex_defines(tex):
+    lines = [f"#define FF_TEXCOORDS {len(tex.units)}"]
+    decls = " ".join(f"in vec4 {name};" for name in inputs(tex))
+    lines.append("#define FF_TEXCOORD_INPUTS " + decls)
+    if needs_eye(tex):
+        lines.append("#define FF_TEXGEN_EYE 1")
+    sphere = any(u is not None and 3 in u.texgen for u in tex.units)
+    reflect = any(u is not None and 5 in u.texgen for u in tex.units)
+    body = []
+    if sphere or reflect:
+        # get_eye_position_normalized (emit_normalize_vec3: DP3, RSQ, MUL)
+        body.append("vec3 ff_u = ff_eye.xyz * inversesqrt(dot(ff_eye.xyz, ff_eye.xyz));")
+        # n.u, 2n.u, (-2n.u)n + u (build_reflect_texgen / build_sphere_texgen)
+        body.append("float ff_nu = dot(ff_normal, ff_u); ff_nu = ff_nu + ff_nu;")
+        body.append("vec3 ff_r = -ff_nu * ff_normal + ff_u;")
+    if sphere:
+        body.append("vec3 ff_rz = ff_r + vec3(0.0, 0.0, 1.0);")
+        body.append("float ff_m = inversesqrt(dot(ff_rz, ff_rz)) * 0.5;")
+        body.append("vec2 ff_sphere = ff_r.xy * ff_m + 0.5;")
+    for i, u in enumerate(tex.units):
+        if u is None:
+            body.append(f"ff_out.texcoord[{i}] = vec4(0.0, 0.0, 0.0, 1.0);")
+            continue
+        src = INPUT_NAMES[i] if not all(u.texgen) else "vec4(0.0, 0.0, 0.0, 1.0)"
+        body.append(f"{{ vec4 ff_tc = {src};")
+        for j, mode in enumerate(u.texgen):
+            c = "xyzw"[j]
+            if mode == 1:  # GL_OBJECT_LINEAR: DP4 of the object position
+                body.append(f"ff_tc.{c} = dot(a_position, u_texgen[{i * 8 + j}]);")
+            elif mode == 2:  # GL_EYE_LINEAR: DP4 of the eye position
+                body.append(f"ff_tc.{c} = dot(ff_eye, u_texgen[{i * 8 + 4 + j}]);")
+            elif mode == 3:
+                body.append(f"ff_tc.{c} = ff_sphere.{c};")
+            elif mode == 4:
+                body.append(f"ff_tc.{c} = ff_normal.{c};")
+            elif mode == 5:
+                body.append(f"ff_tc.{c} = ff_r.{c};")
+        # The texture matrix (emit_transpose_matrix_transform_vec4, as the
+        # position's): always applied, the identity leaves it as it is.
+        body.append(f"ff_out.texcoord[{i}] = u_texmat[{i}] * ff_tc; }}")
+    lines.append("#define FF_TEXTURE_VERTEX " + " ".join(body))
+    return lines
+
+
+# -- the fragment side --------------------------------------------------------------
+_SATURATED = {T.GL_ADD, T.GL_ADD_SIGNED, T.GL_SUBTRACT, T.GL_DOT3_RGB, T.GL_DOT3_RGBA}
+
+
+def _sample(i, u):
+    """load_texture: the projective lookup of unit i."""
+    tc = f"ff_in.texcoord[{i}]"
+    if u.shadow:
+        if u.target == 0:  # cube: (Mesa compares q / q)
+            r = f"texture(u_sampler{i}, vec4({tc}.xyz * (1.0 / {tc}.w), 1.0))"
+        else:
+            r = f"textureProj(u_sampler{i}, {tc})"
+        return {T.GL_LUMINANCE: f"vec4(vec3({r}), 1.0)", T.GL_INTENSITY: f"vec4({r})",
+                T.GL_ALPHA: f"vec4(0.0, 0.0, 0.0, {r})",
+                T.GL_RED: f"vec4({r}, 0.0, 0.0, 1.0)"}[u.shadow]
+    if u.clamp:
+        n = {1: 3, 2: 2, 3: 1}[u.target]
+        sw = "xyz"[:n]
+        ty = "float" if n == 1 else f"vec{n}"
+        coord = f"({tc}.{sw} / {tc}.w)"
+        parts = []
+        for j in range(n):
+            c = f"ff_c.{'xyz'[j]}" if n > 1 else "ff_c"
+            parts.append(f"clamp({c}, 0.0, 1.0)" if u.clamp & (1 << j) else c)
+        clamped = f"{ty}({', '.join(parts)})" if n > 1 else parts[0]
+        if u.clamp & 8:
+            look = f"textureGrad(u_sampler{i}, {clamped}, dFdx(ff_c), dFdy(ff_c))"
+        else:
+            look = f"texture(u_sampler{i}, {clamped})"
+        return f"ff_clamped{i}({coord})", (ty, look)
+    if u.target == 0:
+        return f"texture(u_sampler{i}, {tc}.xyz * (1.0 / {tc}.w))"
+    return f"textureProj(u_sampler{i}, {tc})"
+
+
+def _source(src, unit, prev):
+    if src == T.GL_TEXTURE:
+        return f"ff_tex{unit}", False
+    if T.GL_TEXTURE0 <= src < T.GL_TEXTURE0 + 8:
+        return f"ff_tex{src - T.GL_TEXTURE0}", False
+    if src == T.GL_CONSTANT:
+        return f"u_env_color[{unit}]", False
+    if src == T.GL_PRIMARY_COLOR:
+        return "ff_primary", False
+    return prev, False  # GL_PREVIOUS
+
+
+def _operand(src, operand, unit, prev):
+    """emit_combine_source: (expression, is scalar)."""
+    s, _ = _source(src, unit, prev)
+    if operand == T.GL_ONE_MINUS_SRC_COLOR:
+        return f"(1.0 - {s})", False
+    if operand == T.GL_SRC_ALPHA:
+        return f"{s}.w", True
+    if operand == T.GL_ONE_MINUS_SRC_ALPHA:
+        return f"(1.0 - {s}.w)", True
+    return s, False
+
+
+def _smear(expr, scalar):
+    return f"vec4({expr})" if scalar else expr
+
+
+def _combine(mode, args, unit, prev):
+    """emit_combine: (expression, is scalar)."""
+    src = [_operand(s, o, unit, prev) for s, o in args]
+    e = [x for x, _ in src]
+    scalar = all(sc for _, sc in src)
+    if mode == T.GL_REPLACE:
+        return e[0], src[0][1]
+    if mode == T.GL_MODULATE:
+        return f"({e[0]} * {e[1]})", scalar
+    if mode == T.GL_ADD:
+        return f"({e[0]} + {e[1]})", scalar
+    if mode == T.GL_ADD_SIGNED:
+        return f"(({e[0]} + {e[1]}) + -0.5)", scalar
+    if mode == T.GL_INTERPOLATE:
+        return f"(({e[0]} * {e[2]}) + ({e[1]} * (1.0 - {e[2]})))", scalar
+    if mode == T.GL_SUBTRACT:
+        return f"({e[0]} - {e[1]})", scalar
+    # DOT3_RGB / DOT3_RGBA
+    t0 = _smear(f"(({e[0]} * 2.0) + -1.0)", src[0][1])
+    t1 = _smear(f"(({e[1]} * 2.0) + -1.0)", src[1][1])
+    return f"dot({t0}.xyz, {t1}.xyz)", True
+
+
+def _args_match(combine):
+    mode_rgb, mode_a, _, _, args_rgb, args_a = combine
+    for (src_rgb, op_rgb), (src_a, op_a) in zip(args_rgb, args_a):
+        if src_rgb != src_a:
+            return False
+        if op_a == T.GL_SRC_ALPHA and op_rgb not in (T.GL_SRC_COLOR, T.GL_SRC_ALPHA):
+            return False
+        if op_a == T.GL_ONE_MINUS_SRC_ALPHA and op_rgb not in (T.GL_ONE_MINUS_SRC_COLOR,
+                                                              T.GL_ONE_MINUS_SRC_ALPHA):
+            return False
+    return True
+
+
+def _sat(expr, on):
+    return f"clamp({expr}, 0.0, 1.0)" if on else expr
+
+
+def _texenv(i, u, prev, out):
+    """emit_texenv for unit i: statements appended to ``out``; the name
+    of its result."""
+    combine = u.combine
+    mode_rgb, mode_a, shift_rgb, shift_a = combine[:4]
+    sat_rgb = not shift_rgb and mode_rgb in _SATURATED
+    sat_a = not shift_a and mode_a in _SATURATED
+    name = f"ff_env{i}"
+    if mode_rgb == mode_a and _args_match(combine):
+        e, sc = _combine(mode_rgb, combine[4], i, prev)
+        out.append(f"vec4 {name} = {_sat(_smear(e, sc), sat_rgb)};")
+    elif mode_rgb == T.GL_DOT3_RGBA:
+        e, sc = _combine(mode_rgb, combine[4], i, prev)
+        out.append(f"vec4 {name} = {_sat(_smear(e, sc), sat_rgb)};")
+    else:
+        e, sc = _combine(mode_rgb, combine[4], i, prev)
+        out.append(f"vec4 {name}; {name}.xyz = {_sat(_smear(e, sc) + '.xyz', sat_rgb)};")
+        e, sc = _combine(mode_a, combine[5], i, prev)
+        out.append(f"{name}.w = {_sat(_smear(e, sc) + '.w', sat_a)};")
+    if shift_rgb or shift_a:
+        if shift_rgb == shift_a:
+            factor = f"{float(1 << shift_rgb)}"
+        else:
+            r, a = float(1 << shift_rgb), float(1 << shift_a)
+            factor = f"vec4({r}, {r}, {r}, {a})"
+        out.append(f"{name} = clamp({name} * {factor}, 0.0, 1.0);")
+    return name
+
+
+def fragment_defines(tex):
+    lines = [f"#define FF_TEXCOORDS {len(tex.units)}"]
+    decls, helpers = [], []
+    for i, u in enumerate(tex.units):
+        if u is None:
+            continue
+        kind = SHADOW_TYPES[u.target] if u.shadow else SAMPLER_TYPES[u.target]
+        decls.append(f"uniform {kind} u_sampler{i};")
+    lines.append("#define FF_TEXTURE_SAMPLERS " + " ".join(decls))
+    body = ["vec4 ff_primary = primary;"]
+    # First pass: every texture a unit's combiner reads (crossbar included).
+    loaded = []
+    for i, u in enumerate(tex.units):
+        if u is None:
+            continue
+        for src, _ in u.combine[4] + u.combine[5]:
+            n = i if src == T.GL_TEXTURE else (src - T.GL_TEXTURE0 if T.GL_TEXTURE0 <= src
+                                               < T.GL_TEXTURE0 + 8 else None)
+            if n is None or n in loaded:
+                continue
+            loaded.append(n)
+            target = tex.units[n] if n < len(tex.units) else None
+            if target is None:
+                body.append(f"vec4 ff_tex{n} = vec4(0.0);")  # (Mesa's dummy_tex)
+                continue
+            sample = _sample(n, target)
+            if isinstance(sample, tuple):
+                call, (ty, look) = sample
+                helpers.append(f"vec4 ff_clamped{n}({ty} ff_c) {{ return {look}; }}")
+                sample = call
+            body.append(f"vec4 ff_tex{n} = {sample};")
+    prev = "ff_primary"
+    for i, u in enumerate(tex.units):
+        if u is not None:
+            prev = _texenv(i, u, prev, body)
+    body.append(f"primary = {prev};")
+    lines.append("#define FF_TEXTURE_HELPERS " + " ".join(helpers))
+    lines.append("#define FF_TEXENV " + " ".join(body))
+    return lines

@@ -1,0 +1,8 @@
+// Texture application (GL 2.1 sections 3.8.13-3.8.15): the samplers of the
+// enabled units (bound to the unit of their number) and their environment
+// colors (GL_TEXTURE_ENV_COLOR, clamped by glTexEnv).  FF_TEXENV, generated
+// per key (texture_program.py), looks the textures up and combines them as
+// Mesa's fixed-function fragment shader does.
+FF_TEXTURE_SAMPLERS
+uniform vec4 u_env_color[FF_TEXCOORDS];
+FF_TEXTURE_HELPERS
