@@ -56,12 +56,15 @@ def _client_data(fmt, typ, size, seed):
 
 class Case:
     def __init__(self, internal, fmt, typ, w=5, h=3, d=1, dims=2, store=TIGHT, pack=None,
-                 read=(P.GL_RGBA, P.GL_FLOAT), seed=0):
+                 read=(P.GL_RGBA, P.GL_FLOAT), seed=0, data=None):
         self.internal, self.fmt, self.typ = internal, fmt, typ
         self.w, self.h, self.d, self.dims, self.store = w, h, d, dims, store
         self.read, self.pack = read, pack or TIGHT
-        need = P.image_size(w, h, d, fmt, typ, store, dims)
-        self.data = _client_data(fmt, typ, need, seed + internal * 7 + fmt * 3 + typ)
+        self.pyopengl = data is not None and not isinstance(data, bytes)  # PyOpenGL's wrapper
+        if data is None:
+            need = P.image_size(w, h, d, fmt, typ, store, dims)
+            data = _client_data(fmt, typ, need, seed + internal * 7 + fmt * 3 + typ)
+        self.data = data
 
     @property
     def base(self):
@@ -85,9 +88,12 @@ def _compat(GL, cases):
         GL.glBindTexture(target, tex)
         for pname, value in zip(UNPACK, c.store):
             GL.glPixelStorei(pname, value)
-        buf = ctypes.create_string_buffer(c.data, max(len(c.data), 1))
         try:
-            teximage[c.dims](target, 0, c.internal, *_dims_args(c), 0, c.fmt, c.typ, buf)
+            if c.pyopengl:
+                GL.glTexImage2D(target, 0, c.internal, c.w, c.h, 0, c.fmt, c.typ, c.data)
+            else:
+                buf = ctypes.create_string_buffer(c.data, max(len(c.data), 1))
+                teximage[c.dims](target, 0, c.internal, *_dims_args(c), 0, c.fmt, c.typ, buf)
         except GLError as e:
             out.append(("error", int(e.err)))
             GL.glDeleteTextures([tex])
@@ -241,3 +247,239 @@ def test_upload_matches_mesa(matrix, internal):
     bad = _mismatches([cases[i] for i in rows], [expected[i] for i in rows],
                       [actual[i] for i in rows])
     assert not bad, bad
+
+
+# -- the UNPACK pixel store -------------------------------------------------------------------
+def _store(swap=0, row_length=0, image_height=0, skip_pixels=0, skip_rows=0, skip_images=0,
+           alignment=4):
+    return (swap, 0, row_length, image_height, skip_pixels, skip_rows, skip_images, alignment)
+
+
+STORE_FORMATS = ((P.GL_RGB, P.GL_UNSIGNED_BYTE), (P.GL_LUMINANCE_ALPHA, P.GL_UNSIGNED_BYTE),
+                 (P.GL_LUMINANCE, P.GL_UNSIGNED_SHORT), (P.GL_RGBA, P.GL_SHORT),
+                 (P.GL_BGR, P.GL_HALF_FLOAT), (P.GL_RGB, P.GL_UNSIGNED_BYTE_3_3_2),
+                 (P.GL_RGB, P.GL_UNSIGNED_SHORT_5_6_5), (P.GL_ALPHA, P.GL_FLOAT),
+                 (P.GL_RGBA, P.GL_UNSIGNED_INT_8_8_8_8))
+STORES = [_store(alignment=a) for a in (1, 2, 4, 8)] + [
+    _store(row_length=7, alignment=8), _store(skip_rows=2, skip_pixels=3),
+    _store(row_length=9, skip_rows=1, skip_pixels=2, alignment=2)]
+# SWAP_BYTES without skips: Mesa's texstore_rgba swaps the rows from the start of
+# the client's buffer, before the skips are applied (it then reads rows it never
+# swapped, and past its copy: uninitialized memory), so skips are left out here.
+SWAPS = [_store(swap=1, alignment=a) for a in (1, 8)] + [_store(swap=1, row_length=7)]
+SWAP_FORMATS = ((P.GL_LUMINANCE, P.GL_UNSIGNED_SHORT), (P.GL_RGBA, P.GL_SHORT),
+                (P.GL_RGB, P.GL_UNSIGNED_INT), (P.GL_LUMINANCE_ALPHA, P.GL_INT),
+                (P.GL_RGBA, P.GL_FLOAT), (P.GL_RG, P.GL_HALF_FLOAT),
+                (P.GL_RGB, P.GL_UNSIGNED_SHORT_5_6_5), (P.GL_BGRA, P.GL_UNSIGNED_SHORT_4_4_4_4),
+                (P.GL_RGBA, P.GL_UNSIGNED_INT_2_10_10_10_REV),
+                (P.GL_ABGR_EXT, P.GL_UNSIGNED_INT_8_8_8_8))
+
+
+def _store_cases():
+    cases = []
+    for internal in (P.GL_ALPHA, P.GL_LUMINANCE_ALPHA, P.GL_RGBA, 0x8042):  # 0x8042: L16
+        for (fmt, typ), store in itertools.product(STORE_FORMATS, STORES):
+            cases.append(Case(internal, fmt, typ, 5, 3, store=store))
+        for (fmt, typ), store in itertools.product(SWAP_FORMATS, SWAPS):
+            cases.append(Case(internal, fmt, typ, 5, 3, store=store))
+        # 3D: image height and skipped images; 1D: skipped rows still count
+        for fmt, typ in STORE_FORMATS[:4]:
+            for store in (_store(image_height=5, skip_images=1, alignment=1),
+                          _store(image_height=4, skip_images=2, skip_rows=1, row_length=6)):
+                cases.append(Case(internal, fmt, typ, 3, 2, 3, dims=3, store=store))
+            cases.append(Case(internal, fmt, typ, 7, 1, dims=1,
+                              store=_store(skip_rows=2, skip_pixels=1, row_length=9)))
+    for typ in (P.GL_UNSIGNED_SHORT, P.GL_UNSIGNED_INT, P.GL_FLOAT):   # depth, swapped
+        cases.append(Case(P.GL_DEPTH_COMPONENT, P.GL_DEPTH_COMPONENT, typ, 5, 3,
+                          store=_store(swap=1), read=(P.GL_DEPTH_COMPONENT, P.GL_FLOAT)))
+    # storage chosen with byte swapping: the matching format does not apply
+    for internal, fmt, typ in ((P.GL_LUMINANCE, P.GL_LUMINANCE, P.GL_UNSIGNED_SHORT),
+                               (P.GL_RGBA, P.GL_RGBA, P.GL_UNSIGNED_SHORT_4_4_4_4),
+                               (P.GL_RGBA, P.GL_RGBA, P.GL_UNSIGNED_SHORT_5_5_5_1),
+                               (P.GL_DEPTH_COMPONENT, P.GL_DEPTH_COMPONENT, P.GL_UNSIGNED_SHORT)):
+        read = (P.GL_DEPTH_COMPONENT, P.GL_FLOAT) if fmt == P.GL_DEPTH_COMPONENT else None
+        cases.append(Case(internal, fmt, typ, 4, 2, store=_store(swap=1), read=read or
+                          (P.GL_RGBA, P.GL_FLOAT)))
+    return cases
+
+
+def test_unpack_store_matches_mesa():
+    cases = _store_cases()
+    expected, actual = _run(cases)
+    assert all(e[0] != "error" for e in expected)
+    assert not _mismatches(cases, expected, actual)
+
+
+def test_image_size_follows_the_store():
+    """The sizes the store cases read (and so the bounds check) against a direct
+    count: skipped rows and images, padded rows, the last row unpadded."""
+    assert P.image_size(5, 3, 1, P.GL_RGB, P.GL_UNSIGNED_BYTE, _store(alignment=4), 2) == 16 * 2 + 15
+    assert P.image_size(5, 3, 1, P.GL_RGB, P.GL_UNSIGNED_BYTE, _store(alignment=8), 2) == 16 * 2 + 15
+    assert P.image_size(5, 3, 1, P.GL_RGB, P.GL_UNSIGNED_BYTE,
+                        _store(row_length=7, skip_rows=2, skip_pixels=3, alignment=1), 2) \
+        == 21 * 4 + 9 + 15
+    st = _store(image_height=5, skip_images=1, alignment=1)
+    assert P.image_size(3, 2, 3, P.GL_LUMINANCE, P.GL_UNSIGNED_SHORT, st, 3) == 30 * 3 + 6 + 6
+    assert P.image_size(3, 2, 1, P.GL_LUMINANCE, P.GL_UNSIGNED_SHORT, st, 2) == 6 + 6
+    assert P.image_size(0, 2, 1, P.GL_RGBA, P.GL_UNSIGNED_BYTE, st, 2) == 0
+
+
+# -- glGetTexImage: every client format and type, PACK store --------------------------------
+def _pack_cases():
+    cases = []
+    internals = (P.GL_ALPHA, P.GL_LUMINANCE, P.GL_LUMINANCE_ALPHA, P.GL_INTENSITY, P.GL_RGB,
+                 P.GL_RGBA, 0x8042, P.GL_RGBA16, 0x881A, 0x8816)  # L16, RGBA16F, ALPHA32F
+    for internal in internals:
+        for fmt in COLOR_FORMATS:
+            for typ in BASIC + PACKED.get(fmt, ()):
+                cases.append(Case(internal, P.GL_RGBA, P.GL_FLOAT, 4, 3, read=(fmt, typ)))
+    for store in STORES + SWAPS:
+        for internal in (P.GL_LUMINANCE_ALPHA, P.GL_RGBA):
+            for fmt, typ in STORE_FORMATS + SWAP_FORMATS:
+                cases.append(Case(internal, P.GL_RGBA, P.GL_UNSIGNED_BYTE, 5, 3,
+                                  pack=store, read=(fmt, typ)))
+    for internal in (P.GL_ALPHA, P.GL_RGB):
+        for fmt, typ in STORE_FORMATS[:4]:
+            cases.append(Case(internal, P.GL_RGBA, P.GL_UNSIGNED_BYTE, 3, 2, 3, dims=3,
+                              pack=_store(image_height=4, skip_images=1, skip_rows=1),
+                              read=(fmt, typ)))
+    for internal in (P.GL_DEPTH_COMPONENT16, P.GL_DEPTH_COMPONENT24, P.GL_DEPTH_COMPONENT32):
+        for typ in BASIC:
+            cases.append(Case(internal, P.GL_DEPTH_COMPONENT, P.GL_FLOAT, 5, 3,
+                              pack=_store(alignment=8, skip_pixels=1),
+                              read=(P.GL_DEPTH_COMPONENT, typ)))
+    return cases
+
+
+def _pack_known_deviation(c):
+    """Reads pack() does not match yet (it converts from core's float readback):
+    8-bit RGBA storage read as 10-bit packed types (Mesa packs the stored bytes
+    straight, _mesa_pack_ubyte_rgba_row), 16-bit storage read as packed types of
+    8 bits or less (Mesa narrows to ubyte first), and float storage read as
+    GL_LUMINANCE(_ALPHA)/GL_UNSIGNED_INT."""
+    fmt, typ = c.read
+    if c.internal == P.GL_RGBA and typ in (P.GL_UNSIGNED_INT_10_10_10_2,
+                                           P.GL_UNSIGNED_INT_2_10_10_10_REV):
+        return True
+    if c.internal == P.GL_RGBA16 and typ in P._FIELDS and (fmt, typ) not in P._BYTE_ORDER:
+        return True
+    return c.internal in (0x881A, 0x8816) and typ == P.GL_UNSIGNED_INT and fmt in (
+        P.GL_LUMINANCE, P.GL_LUMINANCE_ALPHA)
+
+
+@pytest.mark.xfail(strict=True, reason=_pack_known_deviation.__doc__)
+def test_pack_known_deviations():
+    cases = [c for c in _pack_cases() if _pack_known_deviation(c)]
+    expected, actual = _run(cases)
+    assert not _mismatches(cases, expected, actual)
+
+
+def test_pack_matches_mesa():
+    cases = [c for c in _pack_cases() if not _pack_known_deviation(c)]
+    expected, actual = _run(cases)
+    assert all(e[0] != "error" for e in expected)
+    assert len({e[0] for e in expected}) > len(cases) // 2
+    assert not _mismatches(cases, expected, actual)
+
+
+# -- errors: Mesa's codes and order ------------------------------------------------------------
+ERROR_CASES = (
+    (P.GL_RGBA, P.GL_RGBA, P.GL_BITMAP), (P.GL_RGBA, P.GL_RGB, P.GL_UNSIGNED_SHORT_4_4_4_4),
+    (P.GL_RGBA, P.GL_RGBA, P.GL_UNSIGNED_SHORT_5_6_5), (P.GL_RGB, P.GL_BGR, P.GL_UNSIGNED_BYTE_3_3_2),
+    (P.GL_RGBA, P.GL_ABGR_EXT, P.GL_UNSIGNED_SHORT_5_5_5_1),
+    (P.GL_RGBA, P.GL_LUMINANCE, P.GL_UNSIGNED_INT_8_8_8_8),
+    (P.GL_DEPTH_COMPONENT, P.GL_RGBA, P.GL_UNSIGNED_BYTE),
+    (P.GL_RGBA, P.GL_DEPTH_COMPONENT, P.GL_FLOAT), (P.GL_RGBA, P.GL_STENCIL_INDEX, P.GL_UNSIGNED_BYTE),
+    (P.GL_DEPTH_COMPONENT, P.GL_COLOR_INDEX, P.GL_UNSIGNED_BYTE),
+    (0x1234, P.GL_RGBA, P.GL_UNSIGNED_BYTE), (5, P.GL_RGBA, P.GL_UNSIGNED_BYTE),
+    (0, P.GL_RGBA, P.GL_UNSIGNED_BYTE), (P.GL_RGBA, 0x1234, P.GL_UNSIGNED_BYTE),
+    (P.GL_RGBA, P.GL_RGBA, 0x1234), (0x1234, P.GL_RGBA, 0x1234),
+    (0x1234, P.GL_RGBA, P.GL_UNSIGNED_SHORT_5_6_5), (P.GL_DEPTH_COMPONENT, P.GL_RGB, 0x1234),
+    (P.GL_LUMINANCE, P.GL_INTENSITY, P.GL_UNSIGNED_BYTE),
+    (P.GL_RGBA, P.GL_DEPTH_STENCIL, P.GL_UNSIGNED_BYTE),
+    (P.GL_RGBA, P.GL_DEPTH_STENCIL, P.GL_UNSIGNED_INT_24_8),
+    (P.GL_RGBA, P.GL_RG, P.GL_UNSIGNED_INT_10F_11F_11F_REV),
+    (P.GL_RGBA, P.GL_RGBA, P.GL_UNSIGNED_INT_24_8), (P.GL_RGBA, P.GL_BGR, P.GL_UNSIGNED_INT_2_10_10_10_REV),
+    (P.GL_RGBA, P.GL_GREEN, P.GL_HALF_FLOAT_OES), (P.GL_RGBA, P.GL_BGR, P.GL_HALF_FLOAT_OES),
+)
+
+
+def test_errors_match_mesa():
+    cases = [Case(i, f, t, 2, 2, data=b"\0" * 256) for i, f, t in ERROR_CASES]
+    expected, actual = _run(cases)
+    codes = [e[1] for e in expected if e[0] == "error"]
+    assert len(codes) == len(cases)
+    assert {P.GL_INVALID_ENUM, P.GL_INVALID_VALUE, P.GL_INVALID_OPERATION} <= set(codes)
+    assert not _mismatches(cases, expected, actual)
+
+
+def test_other_valid_pairs_match_mesa():
+    """Pairs Mesa accepts that are not plain color data: color indices (through
+    the default pixel maps: zero), bitmaps, depth-stencil data for a depth
+    texture, packed-float RGB."""
+    cases = [Case(P.GL_RGBA, P.GL_COLOR_INDEX, P.GL_UNSIGNED_BYTE, 4, 2),
+             Case(P.GL_LUMINANCE_ALPHA, P.GL_COLOR_INDEX, P.GL_FLOAT, 4, 2),
+             Case(P.GL_ALPHA, P.GL_COLOR_INDEX, P.GL_BITMAP, 9, 3, store=_store(skip_pixels=3)),
+             Case(P.GL_RGB, P.GL_RGB, P.GL_UNSIGNED_INT_10F_11F_11F_REV, 4, 2),
+             Case(P.GL_LUMINANCE, P.GL_RGB, P.GL_UNSIGNED_INT_5_9_9_9_REV, 4, 2),
+             Case(P.GL_DEPTH_COMPONENT24, P.GL_DEPTH_STENCIL, P.GL_UNSIGNED_INT_24_8, 4, 2,
+                  read=(P.GL_DEPTH_COMPONENT, P.GL_UNSIGNED_INT))]
+    expected, actual = _run(cases)
+    assert all(e[0] != "error" for e in expected), expected
+    assert not _mismatches(cases, expected, actual)
+
+
+# -- the client's data forms ---------------------------------------------------------------------
+def test_data_forms_match_pyopengl():
+    """What PyOpenGL's glTexImage2D makes of numpy arrays (cast to the type's
+    dtype, not reinterpreted), lists (ctypes arrays, ints wrapping), bytes,
+    ctypes arrays."""
+    rng = np.random.default_rng(5)
+    f32 = rng.uniform(-300, 300, (3, 5, 4)).astype(np.float32)
+    i32 = rng.integers(-70000, 70000, (3, 5, 4)).astype(np.int32)
+    strided = np.arange(3 * 10 * 4, dtype=np.uint16).reshape(3, 10, 4)[:, ::2]
+    u8 = rng.integers(0, 256, 60).astype(np.uint8)
+    forms = [(P.GL_UNSIGNED_BYTE, f32), (P.GL_UNSIGNED_BYTE, i32), (P.GL_FLOAT, i32),
+             (P.GL_UNSIGNED_SHORT, strided), (P.GL_SHORT, f32), (P.GL_HALF_FLOAT, f32 / 300),
+             (P.GL_UNSIGNED_BYTE, [int(v) for v in i32.reshape(-1)]),
+             (P.GL_UNSIGNED_SHORT, i32.reshape(3, 20).tolist()),
+             (P.GL_FLOAT, [float(v) for v in f32.reshape(-1) / 300]),
+             (P.GL_UNSIGNED_BYTE, bytes(u8)), (P.GL_UNSIGNED_BYTE, bytearray(u8)),
+             (P.GL_UNSIGNED_BYTE, (ctypes.c_ubyte * 60)(*u8)),
+             (P.GL_UNSIGNED_SHORT_4_4_4_4, (ctypes.c_ushort * 15)(*range(0, 60000, 4000)))]
+    cases = [Case(P.GL_RGBA16 if t != P.GL_UNSIGNED_BYTE else P.GL_LUMINANCE_ALPHA,
+                  P.GL_RGBA, t, 5, 3, data=d) for t, d in forms]
+    expected, actual = _run(cases)
+    assert all(e[0] != "error" for e in expected)
+    assert not _mismatches(cases, expected, actual)
+
+
+def test_pointer_none_and_bounds():
+    store = _store()
+    size = P.image_size(5, 3, 1, P.GL_RGB, P.GL_UNSIGNED_BYTE, store, 2)
+    assert size == 47
+    data = bytes(range(size))
+    ref = P.unpack(data, 5, 3, 1, P.GL_RGB, P.GL_UNSIGNED_BYTE, store, P.GL_RGB, "glTexImage2D")
+    buf = ctypes.create_string_buffer(data)
+    for pointer in (ctypes.cast(buf, ctypes.c_void_p), ctypes.cast(buf, ctypes.POINTER(ctypes.c_ubyte))):
+        assert P.unpack(pointer, 5, 3, 1, P.GL_RGB, P.GL_UNSIGNED_BYTE, store, P.GL_RGB,
+                        "glTexImage2D") == ref
+    assert ref[1:] == (P.GL_RGB, P.GL_UNSIGNED_BYTE) and len(ref[0]) == 45
+    assert P.unpack(None, 5, 3, 1, P.GL_RGB, P.GL_UNSIGNED_BYTE, store, P.GL_RGB, "x") is None
+    assert P.unpack(ctypes.c_void_p(), 5, 3, 1, P.GL_RGB, P.GL_UNSIGNED_BYTE, store, P.GL_RGB,
+                    "x") is None
+    for short in (data[:-1], np.zeros(46, np.uint8), list(range(46)), np.zeros(46, np.float32)):
+        with pytest.raises(ValueError, match=r"glTexImage2D: .*46 bytes.* 47 bytes"):
+            P.unpack(short, 5, 3, 1, P.GL_RGB, P.GL_UNSIGNED_BYTE, store, P.GL_RGB,
+                     "glTexImage2D")
+    with pytest.raises(ValueError, match=r"glTexSubImage2D: .*88 bytes.* 90 bytes"):
+        P.unpack(np.zeros(44, np.uint16), 5, 3, 1, P.GL_RGB, P.GL_UNSIGNED_SHORT, _store(alignment=1),
+                 P.GL_RGB, "glTexSubImage2D")
+
+
+def test_swizzle_table():
+    assert P.swizzle(P.GL_ALPHA) == (P.GL_ZERO, P.GL_ZERO, P.GL_ZERO, P.GL_RED)
+    assert P.swizzle(P.GL_LUMINANCE) == (P.GL_RED, P.GL_RED, P.GL_RED, P.GL_ONE)
+    assert P.swizzle(P.GL_LUMINANCE_ALPHA) == (P.GL_RED, P.GL_RED, P.GL_RED, P.GL_GREEN)
+    assert P.swizzle(P.GL_INTENSITY) == (P.GL_RED,) * 4
+    assert P.swizzle(P.GL_RGBA) == (P.GL_RED, P.GL_GREEN, P.GL_BLUE, P.GL_ALPHA)
