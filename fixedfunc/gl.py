@@ -669,6 +669,71 @@ def _register_variants():
 
 
 _register_variants()
+
+
+# glMultiTexCoord (GL 1.3): glTexCoord for texture unit ``target``.  Mesa
+# (vbo_attrib_tmp.h, dlist.c save_MultiTexCoord*) takes the unit as
+# ``target & 0x7`` and never checks the enum: GL_TEXTURE0 + 9 is unit 1, and 0
+# is unit 0.  Units 1-7 have record tags of their own (immediate.TEXCOORD_TAGS).
+# The argument codes are spelled out in each function (not read from its
+# name), so the ARB names can be the same code.
+from .immediate import TEXCOORD_TAGS as _UNIT_TAGS  # noqa: E402
+
+
+def _multi_texcoord_forms(n, t):
+    """glMultiTexCoord<n><t>(target, ...) and glMultiTexCoord<n><t>v(target, v)."""
+    code = _SUFFIX[t]
+    names = "strq"[:n]
+    args = ", ".join(names)
+    record = ", ".join(("_UNIT_TAGS[target & 7]",) + tuple(names)
+                       + tuple(repr(f) for f in (0.0, 0.0, 0.0, 1.0)[n:]))
+    # Integer forms check their integers as ctypes does (a wrapped value takes
+    # the slow path); the float ones need no check but the record's packing.
+    check = "" if t in "fd" else f"            _check(target, {args})\n"
+    source = (
+        f"def _make(_check):\n"
+        f"    def glMultiTexCoord{n}{t}(target, {args}):\n"
+        f"        try:\n"
+        f"{check}"
+        f"            _emit(_rec({record}))\n"
+        f"            return\n"
+        f"        except _BAD:\n"
+        f"            target, {args}, = _scalar_args({'I' + code * n!r}, (target, {args}))\n"
+        f"        _emit(_rec({record}))\n"
+        f"    def glMultiTexCoord{n}{t}v(target, v):\n"
+        f"        try:\n"
+        f"            {args}, = v\n"
+        f"        except (TypeError, ValueError):\n"
+        f"            {args}, = _flat(v, {n})\n"
+        f"        try:\n"
+        f"{check}"
+        f"            _emit(_rec({record}))\n"
+        f"            return\n"
+        f"        except _BAD:\n"
+        f"            target = _scalar(target, 'I', 1)\n"
+        f"            {args}, = [_element(x, {code!r}) for x in ({args},)]\n"
+        f"        _emit(_rec({record}))\n"
+        f"    return glMultiTexCoord{n}{t}, glMultiTexCoord{n}{t}v\n")
+    scope = {}
+    exec(compile(source, f"<glMultiTexCoord{n}{t}>", "exec"), globals(), scope)  # noqa: S102
+    return scope["_make"](_packer("I" + code * n))
+
+
+def _register_multi_texcoord():
+    g = globals()
+    for n in (1, 2, 3, 4):
+        for t in ("s", "i", "f", "d"):
+            g[f"glMultiTexCoord{n}{t}"], g[f"glMultiTexCoord{n}{t}v"] = _multi_texcoord_forms(n, t)
+
+
+_register_multi_texcoord()
+
+
+def glClientActiveTexture(texture):
+    """The texture unit glTexCoordPointer and GL_TEXTURE_COORD_ARRAY act on."""
+    _s.client_active_texture(texture)
+
+
 _check_boolean = _packer("B")
 
 
@@ -1243,7 +1308,8 @@ def glGetString(name):
 import re as _re  # noqa: E402
 import types as _types  # noqa: E402
 
-_UNCHECKED = _re.compile(r"gl(Vertex[234]|Normal3|Color[34]|TexCoord[1-4])[a-z]*$|glEdgeFlagv?$"
+_UNCHECKED = _re.compile(r"gl(Vertex[234]|Normal3|Color[34]|TexCoord[1-4]|MultiTexCoord[1-4])"
+                         r"[a-z]*$|glEdgeFlagv?$"
                          r"|glBegin$|glEnd$|glGetError$")
 _ALWAYS_CHECKED = ("glCallList", "glCallLists", "glEndList")
 
@@ -1253,7 +1319,8 @@ _ALWAYS_CHECKED = ("glCallList", "glCallLists", "glEndList")
 # a c_uint there, written z): tests/test_pyopengl_surface.py compares them.
 _SIGNATURES_BY_CODE = {code: names.split() for code, names in {
     "B": "glDepthMask glIndexub",
-    "I": "glCallList glClear glCullFace glDepthFunc glDisable glDisableClientState glEnable "
+    "I": "glCallList glClear glClientActiveTexture glCullFace glDepthFunc glDisable "
+         "glDisableClientState glEnable "
          "glEnableClientState glFrontFace glGetString glIndexMask glIsEnabled glIsList "
          "glListBase glMatrixMode glPushAttrib glPushClientAttrib glShadeModel",
     "d": "glClearDepth glIndexd",

@@ -131,9 +131,9 @@ _VERTEX = {
     "gl_FrontSecondaryColor": "ff_out.secondary", "gl_BackSecondaryColor": "ff_out.back_secondary",
     "gl_TexCoord": None, "gl_FogFragCoord": None, "gl_ClipVertex": None,
 }
-# gl_MultiTexCoord1-7: fixedfunc has no glMultiTexCoord, so their current
-# value, (0, 0, 0, 1), is all they can hold.
-_VERTEX.update({f"gl_MultiTexCoord{i}": "vec4(0.0, 0.0, 0.0, 1.0)" for i in range(1, 8)})
+# gl_MultiTexCoord1-7: texture units 1-7's coordinates (glMultiTexCoord, the
+# units' arrays), the columns a_texcoord1-7.
+_VERTEX.update({f"gl_MultiTexCoord{i}": f"a_texcoord{i}" for i in range(1, 8)})
 _FRAGMENT = {
     "gl_Color": None, "gl_SecondaryColor": None, "gl_TexCoord": None, "gl_FogFragCoord": None,
     "gl_FragColor": None, "gl_FragData": None, "gl_FragCoord": None,
@@ -402,8 +402,9 @@ def _prelude(stage, used):
         lines.append("#if defined(FF_POINTS)\n#include <point_pars_vertex>\n#endif")
         if "gl_Normal" in used:
             lines.append("in vec3 a_normal;")
-        if "gl_MultiTexCoord0" in used:
-            lines.append("in vec4 a_texcoord;")
+        for i in range(8):
+            if f"gl_MultiTexCoord{i}" in used:
+                lines.append(f"in vec4 a_texcoord{i or ''};")
         for name in sorted(used):
             target = _VERTEX.get(name)
             if target is not None:
@@ -556,6 +557,7 @@ def _cut_log(message):
 # -- linked programs and their variants -------------------------------------------
 _BUILTIN_ATTRIBUTES = {"a_position": "gl_Vertex", "a_color": "gl_Color",
                        "a_normal": "gl_Normal", "a_texcoord": "gl_MultiTexCoord0"}
+_BUILTIN_ATTRIBUTES.update({f"a_texcoord{i}": f"gl_MultiTexCoord{i}" for i in range(1, 8)})
 _PACKED = {name for name, _ in ATTRIBUTES}
 
 

@@ -51,7 +51,19 @@ def material_tag(face, prop):
 # materials' (attribute 0 is glVertex itself).  Like glMaterial there, they
 # cost nothing when no program uses them: a batch without one builds no column.
 GENERIC_TAG0 = MATERIAL_TAG0 + 10
-TAG_COUNT = GENERIC_TAG0 + 16
+
+# glMultiTexCoord of texture units 1-7 (unit 0 is glTexCoord's TEXCOORD): one
+# tag per unit, after the generic attributes'.  Most programs never touch
+# them, so like the generic attributes they are not seeded attributes: a
+# batch without a record of a unit builds no column for it, and a unit's
+# value from before the stream is kept on the assembler (texcoord_start).
+MAX_TEXTURE_COORDS = 8  # Mesa's GL_MAX_TEXTURE_COORDS
+TEXUNIT_TAG0 = GENERIC_TAG0 + 15  # unit u's tag is TEXUNIT_TAG0 + u (u = 1..7)
+TAG_COUNT = TEXUNIT_TAG0 + MAX_TEXTURE_COORDS
+#: Each unit's record tag (unit 0's is TEXCOORD): glMultiTexCoord's record.
+TEXCOORD_TAGS = (TEXCOORD,) + tuple(float(TEXUNIT_TAG0 + u) for u in range(1, MAX_TEXTURE_COORDS))
+#: Each unit's vertex column (sources.COLUMNS): a_texcoord, a_texcoord1 ... a_texcoord7.
+TEXCOORD_COLUMNS = ("a_texcoord",) + tuple(f"a_texcoord{u}" for u in range(1, MAX_TEXTURE_COORDS))
 
 DEFAULTS = {
     COLOR: (COLOR, 1.0, 1.0, 1.0, 1.0),
@@ -60,7 +72,8 @@ DEFAULTS = {
 }
 
 
-_ELEMENT_TAGS = (("a_color", COLOR), ("a_normal", NORMAL), ("a_texcoord", TEXCOORD))
+_ELEMENT_TAGS = (("a_color", COLOR), ("a_normal", NORMAL)) + tuple(zip(TEXCOORD_COLUMNS,
+                                                                       TEXCOORD_TAGS))
 
 
 def emit_element(stream, values):
@@ -112,16 +125,19 @@ def _held_after_upgrades(stream, first, end, new, mode):
 class Batch:
     """One batch as arrays: what the renderer draws."""
 
-    __slots__ = ("positions", "attributes", "materials", "segments", "edge_flags", "generics")
+    __slots__ = ("positions", "attributes", "materials", "segments", "edge_flags", "generics",
+                 "texcoords")
 
     def __init__(self, positions, attributes, materials, segments, edge_flags=None,
-                 generics=None):
+                 generics=None, texcoords=None):
         self.positions = positions  # (n, 4) float32
         self.attributes = attributes  # tag -> (n, 4) float32
         self.materials = materials  # face * 5 + property -> (n, 4), per-vertex glMaterial
         self.segments = segments  # (mode, first vertex, vertex count, slot)
         self.edge_flags = edge_flags  # (n,) float32 from glEdgeFlag, or None if all set
         self.generics = generics or {}  # generic index -> (n, 4), per-vertex glVertexAttrib
+        # texture unit 1-7 -> (n, 4), for the units the batch has records of
+        self.texcoords = texcoords or {}
 
 
 class Assembler:
@@ -141,6 +157,10 @@ class Assembler:
         # generic index -> its current value before the batch's first
         # glVertexAttrib of it between glBegin and glEnd (see generic()).
         self.generic_start = {}
+        # Texture units 1-7 (glMultiTexCoord): each one's current value as of
+        # the start of the stream (index 0 unused: TEXCOORD is seeded).
+        self.texcoord_start = [DEFAULTS[TEXCOORD][1:]] * MAX_TEXTURE_COORDS
+        self._unit_newest = None  # {unit: newest record} found by build()
         # Stream offset after a color restored by glPopAttrib: color material
         # does not track such a color, only ones glColor sets after it.
         self.color_frozen_at = None
@@ -183,7 +203,8 @@ class Assembler:
         return self.mode is not None
 
     def newest(self, tag):
-        """The stream offset of an attribute's newest record."""
+        """The stream offset of an attribute's newest record (None: it has
+        none, which only an unseeded tag can lack)."""
         stream = self.stream
         # Usually it is near the end; otherwise let numpy find it.
         stop = max(len(stream) - 64 * RECORD, 0)
@@ -191,14 +212,46 @@ class Assembler:
             if stream[i] == tag:
                 return i
         tags = np.frombuffer(stream, np.float64, stop)[::RECORD]
-        found = RECORD * int(np.flatnonzero(tags == tag)[-1])
+        hits = np.flatnonzero(tags == tag)
         del tags  # a view: the stream cannot grow while it lives
-        return found
+        return RECORD * int(hits[-1]) if len(hits) else None
 
     def current(self, tag):
         """The current value of an attribute: its newest record."""
         i = self.newest(tag)
         return tuple(self.stream[i + 1:i + RECORD])
+
+    def current_texcoord(self, unit):
+        """The current texture coordinates of texture unit ``unit`` (0-7)."""
+        if unit == 0:
+            return self.current(TEXCOORD)
+        i = self.newest(TEXUNIT_TAG0 + unit)
+        if i is None:
+            return self.texcoord_start[unit]
+        return tuple(self.stream[i + 1:i + RECORD])
+
+    def current_texcoords(self):
+        """All eight units' current texture coordinates, in one pass."""
+        current = list(self.texcoord_start)
+        current[0] = self.current(TEXCOORD)
+        for unit, record in self._unit_records().items():
+            current[unit] = record[1:]
+        return current
+
+    def _unit_records(self, tag=None):
+        """{unit: its newest record} for the units 1-7 the stream has
+        records of (``tag``: the stream's tags as float32, if at hand)."""
+        stream = self.stream
+        tags = np.frombuffer(stream, np.float64)[::RECORD] if tag is None else tag
+        found = {}
+        if len(tags) and tags.max() > TEXUNIT_TAG0:  # (usually not: one comparison)
+            for unit in range(1, MAX_TEXTURE_COORDS):
+                hits = np.flatnonzero(tags == TEXUNIT_TAG0 + unit)
+                if len(hits):
+                    o = RECORD * int(hits[-1])
+                    found[unit] = tuple(stream[o:o + RECORD])
+        del tags
+        return found
 
     def current_edge_flag(self):
         stream = self.stream
@@ -440,6 +493,10 @@ class Assembler:
                      for index, start in self.material_start.items()}
         generics = {index: per_vertex(GENERIC_TAG0 + index, start)
                     for index, start in self.generic_start.items()}
+        # Texture units 1-7: a column only for those the batch has records of.
+        self._unit_newest = self._unit_records(tag)
+        texcoords = {unit: per_vertex(TEXUNIT_TAG0 + unit, self.texcoord_start[unit])
+                     for unit in self._unit_newest}
         edge_flags = None
         if (tag == EDGE).any():
             newest = np.where(tag == EDGE, order, -1)
@@ -454,12 +511,16 @@ class Assembler:
         before = np.concatenate(([0], np.cumsum(is_vertex)))
         segments = [(mode, int(before[a]), int(before[b] - before[a]), slot)
                     for mode, a, b, slot in self.segments]
-        return Batch(positions, attributes, materials, segments, edge_flags, generics)
+        return Batch(positions, attributes, materials, segments, edge_flags, generics, texcoords)
 
     def reset(self):
         """Forget the drawn batch; the current values carry over."""
         newest = self._newest or {tag: (tag,) + self.current(tag) for tag in ATTRIBUTE_TAGS}
         self._newest = None
+        units = self._unit_records() if self._unit_newest is None else self._unit_newest
+        self._unit_newest = None
+        for unit, record in units.items():
+            self.texcoord_start[unit] = record[1:]
         self.edge_flag = self.current_edge_flag()
         if self.color_frozen_at is not None:
             # Re-seeded records count as older than the freeze point.

@@ -24,7 +24,7 @@ from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION
 
 def _float32s(values):
     return tuple(float(v) for v in np.asarray(values, np.float32))
-from .immediate import COLOR, NORMAL, TEXCOORD
+from .immediate import COLOR, NORMAL
 from .lighting import LIGHT_COLORS, MATERIAL_COLORS
 from .capabilities import (HELD_CAPS, MAX_ATTRIB_STACK_DEPTH, MAX_CLIENT_ATTRIB_STACK_DEPTH,
                            MAX_LIGHTS, MAX_LIST_NESTING,
@@ -142,6 +142,18 @@ def _as_signed(u):
     return u - (1 << 32) if u & 0x80000000 else u
 
 
+def _current_texture_coords(state):
+    """The current coordinates of the *server* active texture unit
+    (glActiveTexture); Mesa refuses a unit past GL_MAX_TEXTURE_COORDS with
+    GL_INVALID_OPERATION."""
+    textures = getattr(state, "textures", None)
+    unit = textures.active if textures is not None else 0
+    if unit >= 8:
+        state.error(GL_INVALID_OPERATION)
+        return ()
+    return _float32s(state.asm.current_texcoord(unit))
+
+
 def _table():
     t = {}
 
@@ -162,7 +174,7 @@ def _table():
     # Current values are GLfloat state: the stream may hold them unrounded.
     add("GL_CURRENT_COLOR", "n", lambda s: _float32s(s.asm.current(COLOR)))
     add("GL_CURRENT_NORMAL", "n", lambda s: _float32s(s.asm.current(NORMAL)[:3]))
-    add("GL_CURRENT_TEXTURE_COORDS", "f", lambda s: _float32s(s.asm.current(TEXCOORD)))
+    add("GL_CURRENT_TEXTURE_COORDS", "f", _current_texture_coords)
     add("GL_SHADE_MODEL", "e", lambda s: (s.shade_model,))
     add("GL_EDGE_FLAG", "b", lambda s: (s.asm.current_edge_flag(),))
     add("GL_VIEWPORT", "i", lambda s: s.viewport)

@@ -180,6 +180,8 @@ class Renderer:
                 columns[f"a_mat{index}"] = values
             for index, values in batch.generics.items():
                 columns[f"a_generic{index}"] = values
+            for unit, values in batch.texcoords.items():  # texcoord units 1-7 the batch set
+                columns[f"a_texcoord{unit}"] = values
             segments = [seg[:3] for seg in batch.segments]
             columns["a_slot"] = self._slot_column(batch)
             slots = [seg[3] for seg in batch.segments]
@@ -419,6 +421,8 @@ class Renderer:
                 value = asm.current(NORMAL)[:3] + (1.0,)
             elif name == "a_texcoord":
                 value = asm.current(TEXCOORD)
+            elif name.startswith("a_texcoord"):  # texcoord units 1-7 (glMultiTexCoord)
+                value = asm.current_texcoord(int(name[10:]))
             else:  # a material property, as the state holds it now
                 index = int(name[5:])
                 props = self.state.lighting.materials[index // 5].props[index % 5]
