@@ -679,3 +679,42 @@ def pack(raw_rgba, width, height, depth, format, type, store, base_internal, cor
     starts = (offset + np.arange(depth)[:, None] * image + np.arange(height)[None, :] * row)
     out[starts.reshape(-1, 1) + np.arange(span)] = pixels.reshape(-1, span)
     return out.tobytes()
+
+
+# -- glGetTexLevelParameter(GL_TEXTURE_*_SIZE) ------------------------------------------------
+# core storage -> (red, green, blue, alpha, depth) bits as llvmpipe stores it
+_BITS = {GL_R8: (8, 0, 0, 0, 0), GL_R16: (16, 0, 0, 0, 0), GL_RG8: (8, 8, 0, 0, 0),
+         GL_RG16: (16, 16, 0, 0, 0), GL_R16F: (16, 0, 0, 0, 0), GL_R32F: (32, 0, 0, 0, 0),
+         GL_RG16F: (16, 16, 0, 0, 0), GL_RG32F: (32, 32, 0, 0, 0),
+         GL_COMPRESSED_RED: (8, 0, 0, 0, 0), GL_COMPRESSED_RG: (8, 8, 0, 0, 0),
+         GL_SR8_EXT: (8, 0, 0, 0, 0), GL_SRG8_EXT: (8, 8, 0, 0, 0),
+         GL_R3_G3_B2: (3, 3, 2, 0, 0), 0x804F: (4, 4, 4, 0, 0), GL_RGB5: (5, 5, 5, 0, 0),
+         GL_RGB8: (8, 8, 8, 0, 0), GL_RGB10: (10, 10, 10, 0, 0), 0x8053: (16, 16, 16, 0, 0),
+         GL_RGB16: (16, 16, 16, 0, 0), GL_RGB565: (5, 6, 5, 0, 0), 0x84ED: (4, 4, 4, 0, 0),
+         0x8C40: (8, 8, 8, 0, 0), 0x8C41: (8, 8, 8, 0, 0), 0x8C48: (8, 8, 8, 0, 0),
+         0x881B: (16, 16, 16, 0, 0), 0x8815: (32, 32, 32, 0, 0),
+         0x8055: (4, 4, 4, 4, 0), GL_RGBA4: (4, 4, 4, 4, 0), GL_RGB5_A1: (5, 5, 5, 1, 0),
+         GL_RGBA8: (8, 8, 8, 8, 0), GL_RGB10_A2: (10, 10, 10, 2, 0),
+         0x805A: (16, 16, 16, 16, 0), GL_RGBA16: (16, 16, 16, 16, 0), 0x84EE: (4, 4, 4, 4, 0),
+         0x8C42: (8, 8, 8, 8, 0), 0x8C43: (8, 8, 8, 8, 0), 0x8C49: (8, 8, 8, 8, 0),
+         0x881A: (16, 16, 16, 16, 0), 0x8814: (32, 32, 32, 32, 0),
+         GL_DEPTH_COMPONENT16: (0, 0, 0, 0, 16), GL_DEPTH_COMPONENT24: (0, 0, 0, 0, 24),
+         GL_DEPTH_COMPONENT32: (0, 0, 0, 0, 32)}
+_SIZE_PNAMES = {0x805C: 0, 0x805D: 1, 0x805E: 2, 0x805F: 3, 0x8060: 4, 0x8061: 5, 0x884A: 6}
+
+
+def component_size(internalformat, base_internal, pname, core_internal=None):
+    """What compat Mesa's glGetTexLevelParameteriv(GL_TEXTURE_{RED,GREEN,BLUE,
+    ALPHA,LUMINANCE,INTENSITY,DEPTH}_SIZE) reports for the image: the bits of the
+    storage (``core_internal``, the format core got; by default the one
+    :func:`core_internal_format` picks without data), under the legacy names
+    (a LUMINANCE texture reports LUMINANCE_SIZE, no RED_SIZE)."""
+    if core_internal is None:
+        core_internal = core_internal_format(internalformat)
+    r, g, b, a, depth = _BITS.get(core_internal, (8, 8, 8, 8, 0))
+    sizes = {GL_ALPHA: (0, 0, 0, r, 0, 0, 0), GL_LUMINANCE: (0, 0, 0, 0, r, 0, 0),
+             GL_INTENSITY: (0, 0, 0, 0, 0, r, 0), GL_LUMINANCE_ALPHA: (0, 0, 0, g, r, 0, 0),
+             GL_RED: (r, 0, 0, 0, 0, 0, 0), GL_RG: (r, g, 0, 0, 0, 0, 0),
+             GL_RGB: (r, g, b, 0, 0, 0, 0), GL_RGBA: (r, g, b, a, 0, 0, 0),
+             GL_DEPTH_COMPONENT: (0, 0, 0, 0, 0, 0, depth)}[base_internal]
+    return sizes[_SIZE_PNAMES[pname]]

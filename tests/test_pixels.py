@@ -193,6 +193,10 @@ def _mismatches(cases, expected, actual):
                         f"{len(diff)} bytes differ from byte {diff[:1]}"))
         elif _storage_sizes(c.base, a[1]) != e[1]:
             bad.append((hex(c.internal), hex(c.fmt), hex(c.typ), "sizes", e[1], a[1]))
+        elif c.read[0] in (P.GL_RGBA, P.GL_DEPTH_COMPONENT) and e[1] != [P.component_size(
+                c.internal, c.base, p, P.core_internal_format(c.internal, c.fmt, c.typ,
+                                                              c.store[0])) for p in SIZES]:
+            bad.append((hex(c.internal), hex(c.fmt), hex(c.typ), "component_size", e[1]))
     return bad
 
 
