@@ -57,6 +57,13 @@ COLUMN = {GL_VERTEX_ARRAY: "a_position", GL_NORMAL_ARRAY: "a_normal",
 # the call), and GL_BGRA as a size (ARB_vertex_array_bgra: normalized
 # unsigned bytes in B, G, R, A order).
 MAX_VERTEX_ATTRIBS = 16
+
+# Texture coordinate arrays, one per texture unit (GL 1.3): glTexCoordPointer
+# and GL_TEXTURE_COORD_ARRAY act on the client active unit's
+# (glClientActiveTexture), and a draw reads every enabled one.
+MAX_TEXTURE_COORDS = 8  # Mesa's GL_MAX_TEXTURE_COORDS
+GL_TEXTURE0 = 0x84C0
+TEXCOORD_COLUMNS = ("a_texcoord",) + tuple(f"a_texcoord{u}" for u in range(1, MAX_TEXTURE_COORDS))
 MAX_VERTEX_ATTRIB_STRIDE = 2048  # Mesa's, checked since GL 4.4 (its 4.5 compatibility profile)
 GL_BGRA = 0x80E1
 
@@ -181,6 +188,14 @@ class ClientArrays:
         self.arrays[GL_COLOR_ARRAY].normalized = True
         self.arrays[GL_NORMAL_ARRAY].normalized = True
         self.enabled = {cap: False for cap in CLIENT_CAPS}
+        # Each texture unit's coordinate array and enable.  The entries of
+        # ``arrays`` and ``enabled`` for GL_TEXTURE_COORD_ARRAY are the client
+        # active unit's (the same Array object, and its enable), kept so by
+        # _select_unit and enable.
+        self.texcoords = [Array(4, GL_FLOAT) for _ in range(MAX_TEXTURE_COORDS)]
+        self.texcoords_on = [False] * MAX_TEXTURE_COORDS
+        self.active_texture = 0  # glClientActiveTexture's unit
+        self._select_unit()
         self.generic = [Array(4, GL_FLOAT) for _ in range(MAX_VERTEX_ATTRIBS)]
         self.generic_on = ()  # the enabled generic arrays' indices, in order
         self.stack = []
@@ -234,6 +249,26 @@ class ClientArrays:
         if cap not in self.enabled:
             return self.state.error(GL_INVALID_ENUM)
         self.enabled[cap] = bool(on)
+        if cap == GL_TEXTURE_COORD_ARRAY:
+            self.texcoords_on[self.active_texture] = bool(on)
+
+    def set_active_texture(self, texture):
+        """glClientActiveTexture, as Mesa's: GL_INVALID_ENUM outside
+        GL_TEXTURE0..7 (the unit is compared first: the same unit is no error)."""
+        unit = int(texture) - GL_TEXTURE0
+        if unit == self.active_texture:
+            return None
+        if not 0 <= unit < MAX_TEXTURE_COORDS:
+            return self.state.error(GL_INVALID_ENUM)
+        self.active_texture = unit
+        self._select_unit()
+        return None
+
+    def _select_unit(self):
+        """Point GL_TEXTURE_COORD_ARRAY's entries at the client active unit's."""
+        unit = self.active_texture
+        self.arrays[GL_TEXTURE_COORD_ARRAY] = self.texcoords[unit]
+        self.enabled[GL_TEXTURE_COORD_ARRAY] = self.texcoords_on[unit]
 
     def columns(self, indices, snorm=True):
         """Columns for the vertices ``indices`` of the enabled arrays.
@@ -246,7 +281,7 @@ class ClientArrays:
         indices = np.asarray(indices, np.int64)
         out = {}
         for cap, name in COLUMN.items():
-            if not self.enabled[cap]:
+            if not self.enabled[cap] or cap == GL_TEXTURE_COORD_ARRAY:
                 continue
             a = self.arrays[cap]
             values = a.fetch(indices, _ARRAY_NAMES[cap], snorm)
@@ -256,6 +291,15 @@ class ClientArrays:
                                (len(values), 1))
                 values = np.hstack([values, fill])
             out[name] = values
+        for unit, on in enumerate(self.texcoords_on):
+            if on:
+                values = self.texcoords[unit].fetch(
+                    indices, "texture coordinate array" + (f" {unit}" if unit else ""), snorm)
+                if values.shape[1] < 4:
+                    fill = np.tile(np.array((0.0, 0.0, 0.0, 1.0)[values.shape[1]:], np.float32),
+                                   (len(values), 1))
+                    values = np.hstack([values, fill])
+                out[TEXCOORD_COLUMNS[unit]] = values
         for index in self.generic_on:
             # Generic array 0 is the vertex (it takes precedence over the vertex
             # array in a compatibility profile: Mesa's ATTRIBUTE_MAP_MODE_GENERIC0).
@@ -279,8 +323,12 @@ class ClientArrays:
             return self.state.error(GL_STACK_OVERFLOW)
         saved = None
         if mask & 0x2:  # GL_CLIENT_VERTEX_ARRAY_BIT (the generic arrays too)
+            # Every unit's texture coordinate array and the client active
+            # unit too, as Mesa's copy_array_attrib (attrib.c) saves them.
             saved = ({k: a.copy() for k, a in self.arrays.items()}, dict(self.enabled),
-                     [a.copy() for a in self.generic], self.generic_on)
+                     [a.copy() for a in self.generic], self.generic_on,
+                     [a.copy() for a in self.texcoords], list(self.texcoords_on),
+                     self.active_texture)
         pixel_store = self.state.raster.snapshot_pixel_store() if mask & 0x1 else None
         self.stack.append((saved, pixel_store))  # 0x1: GL_CLIENT_PIXEL_STORE_BIT
 
@@ -291,9 +339,11 @@ class ClientArrays:
         if pixel_store is not None:
             self.state.raster.restore_pixel_store(pixel_store)
         if saved is not None:
-            arrays, enabled, self.generic, self.generic_on = saved
+            arrays, enabled, self.generic, self.generic_on, self.texcoords, self.texcoords_on, \
+                self.active_texture = saved
             self.arrays = arrays
             self.enabled = enabled
+            self._select_unit()
 
 
 _ARRAY_NAMES = {GL_VERTEX_ARRAY: "vertex array", GL_NORMAL_ARRAY: "normal array",
@@ -354,7 +404,7 @@ def set_interleaved(client, fmt, stride, pointer):
         client.enabled[cap] = False
     for cap in SPECS:
         on = cap in layout
-        client.enabled[cap] = on
+        client.enable(cap, on)  # (the texture coordinates: the client active unit's)
         if on:
             n, type_, offset = layout[cap]
             a = client.arrays[cap]

@@ -28,8 +28,8 @@ import numpy as np
 
 from .capabilities import MAX_LIST_NESTING
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
-from .immediate import (ATTRIBUTE_TAGS, COLOR, EDGE, RECORD, VERTEX, Assembler, emit_element,
-                        new_stream)
+from .immediate import (ATTRIBUTE_TAGS, COLOR, EDGE, RECORD, TEXCOORD_COLUMNS, TEXCOORD_TAGS,
+                        VERTEX, Assembler, emit_element, new_stream)
 from .primitives import PRIMITIVE_CLASS
 from .sources import StaticSource
 
@@ -40,7 +40,7 @@ IMMEDIATE = frozenset({
     "get", "get_light_values", "get_material_values", "get_error", "is_enabled",
     "get_string", "read_pixels", "finish", "flush", "array_pointer", "enable_client_state",
     "interleaved_arrays", "push_client_attrib", "pop_client_attrib", "gen_lists",
-    "delete_lists", "is_list", "pixel_store",
+    "delete_lists", "is_list", "pixel_store", "client_active_texture",
 })
 
 _STATE, _CALL, _CALL_LISTS, _CHUNK, _ARRAYS, _ERROR, _GLSL = range(7)
@@ -59,6 +59,7 @@ class Chunk:
         self.cls = None
         self.static = None  # a StaticSource, when it could be prebuilt
         self.finals = ()  # records that set the current values after the chunk
+        self.units = ()  # the record tags of the texcoord units 1-7 the chunk sets
         self.errors = ()  # compiled errors, reported when the chunk runs
         self.begins = False  # whether the chunk starts with a glBegin
         self.draws = False  # whether it has a glBegin at all
@@ -80,7 +81,11 @@ class Chunk:
         self.records = np.array(stream, np.float32).reshape(-1, RECORD) if stream else \
             np.zeros((0, RECORD), np.float32)
         finals = []
-        for tag in ATTRIBUTE_TAGS:
+        tags = self.records[:, 0]
+        # (texcoord units 1-7 only where the chunk sets them)
+        units = tuple(t for t in TEXCOORD_TAGS[1:] if (tags == t).any())
+        self.units = units
+        for tag in ATTRIBUTE_TAGS + units:
             for i in range(len(stream) - RECORD, -1, -RECORD):
                 if stream[i] == tag:
                     finals.append(tuple(stream[i:i + RECORD]))
@@ -134,7 +139,7 @@ class Chunk:
         if not len(vertices) or not inside[vertices].all() or (tags == EDGE).any():
             return False  # (edge flags are replayed: they only matter unfilled)
         first_vertex = vertices[0]
-        for tag in ATTRIBUTE_TAGS:
+        for tag in ATTRIBUTE_TAGS + self.units:
             hits = np.flatnonzero(tags == tag)
             if len(hits) and hits[0] > first_vertex:
                 return False
@@ -169,6 +174,8 @@ class Chunk:
         for tag in present:
             values = batch.attributes[tag]
             columns[names[tag]] = values[:, :3] if tag == 2.0 else values
+        for unit, values in batch.texcoords.items():  # (each set before the first vertex)
+            columns[TEXCOORD_COLUMNS[unit]] = values
         segments = [seg[:3] for seg in batch.segments]
         return StaticSource(mgl, columns, segments)
 

@@ -222,6 +222,7 @@ def _table():
     add("GL_LIST_MODE", "e", lambda s: (s.lists.recorder.mode if s.lists.recorder else 0,))
     add("GL_MAX_LIST_NESTING", "i", lambda s: (MAX_LIST_NESTING,))
     add("GL_CLIENT_ATTRIB_STACK_DEPTH", "i", lambda s: (len(s.client.stack),))
+    add("GL_CLIENT_ACTIVE_TEXTURE", "e", lambda s: (0x84C0 + s.client.active_texture,))
     add("GL_MAX_CLIENT_ATTRIB_STACK_DEPTH", "i", lambda s: (MAX_CLIENT_ATTRIB_STACK_DEPTH,))
     for name, (kind, value) in LIMITS.items():
         add(name, kind, lambda s, v=value: v if isinstance(v, tuple) else (v,))

@@ -415,6 +415,9 @@ class State:
     def enable_client_state(self, cap, on):
         self.client.enable(cap, on)
 
+    def client_active_texture(self, texture):  # (texcoord units: arrays.py)
+        self.client.set_active_texture(texture)
+
     def interleaved_arrays(self, fmt, stride, pointer):
         arrays.set_interleaved(self.client, fmt, stride, pointer)
 
