@@ -8,7 +8,7 @@ follows GL 2.1 tables 6.5 - 6.32.
 from .capabilities import CLIP_PLANES, MAX_ATTRIB_STACK_DEPTH
 from .constants import CONSTANTS as C
 from .errors import GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
-from .immediate import ATTRIBUTE_TAGS, EDGE
+from .immediate import ATTRIBUTE_TAGS, EDGE, TEXCOORD_TAGS
 from .queries import HINT_TARGETS
 
 GL_CURRENT_BIT, GL_POINT_BIT, GL_LINE_BIT, GL_POLYGON_BIT = 0x1, 0x2, 0x4, 0x8
@@ -76,17 +76,26 @@ def _restore_hints(state, saved):
 
 def _save_current(state):
     state.lighting.sync_color_material()
-    return [(tag,) + state.asm.current(tag) for tag in ATTRIBUTE_TAGS] + \
-        [(EDGE, state.asm.current_edge_flag(), 0.0, 0.0, 0.0)]
+    asm = state.asm
+    return ([(tag,) + asm.current(tag) for tag in ATTRIBUTE_TAGS] +
+            [(EDGE, asm.current_edge_flag(), 0.0, 0.0, 0.0)],
+            asm.current_texcoords()[1:])  # texture units 1-7
 
 
-def _restore_current(state, records):
+def _restore_current(state, saved):
     # Mesa restores the current values without color material seeing them:
     # the tracked material keeps its last color until glColor is called.
     state.lighting.sync_color_material()
+    records, texcoords = saved
+    asm = state.asm
     for record in records:
-        state.asm.stream.extend(record)
-    state.asm.color_frozen_at = len(state.asm.stream)
+        asm.stream.extend(record)
+    # Units 1-7 get a record only where the value changed: a program that
+    # never uses them keeps batches without their columns.
+    for unit, (now, value) in enumerate(zip(asm.current_texcoords()[1:], texcoords), 1):
+        if now != value:
+            asm.stream.extend((TEXCOORD_TAGS[unit],) + tuple(value))
+    asm.color_frozen_at = len(asm.stream)
 
 
 def push(state, mask):
