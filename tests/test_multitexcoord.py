@@ -548,3 +548,50 @@ def test_units_join_the_vertex_format(check):
                 GL.glVertex3f(-1 + (k // 2) * 0.35, -1 + i * 0.33 + (k % 2) * 0.3, 0.1 * k)
             GL.glEnd()
     check(scene, 64, 64, **EXACT)
+
+
+# -- through fixed-function texturing ---------------------------------------------------
+def _texture(GL, unit, seed):
+    rng = np.random.default_rng(seed)
+    texels = (rng.random((8, 8, 4)) * 255).astype(np.uint8)
+    GL.glActiveTexture(GL.GL_TEXTURE0 + unit)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 8, 8, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                    texels)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+
+
+@pytest.mark.skipif(not HAS_ACTIVE_TEXTURE, reason="fixedfunc does not texture yet")
+def test_fixed_function_multitexture(check):
+    """Three modulated texture units fed per vertex in immediate mode and a
+    display list, then by unit 1's array with unit 5's current value."""
+    def scene(GL, GLU):
+        for unit, seed in ((0, 1), (1, 2), (5, 3)):
+            _texture(GL, unit, seed)
+
+        def quad(x, y):
+            GL.glBegin(GL.GL_QUADS)
+            for sx, sy in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                GL.glMultiTexCoord2f(GL.GL_TEXTURE0, sx, sy)
+                GL.glMultiTexCoord2f(GL.GL_TEXTURE1, 1 - sy, sx * 0.5)
+                GL.glMultiTexCoord2f(GL.GL_TEXTURE5, sy * 2, sx)
+                GL.glVertex2f(x + 0.9 * sx, y + 0.9 * sy)
+            GL.glEnd()
+        quad(-0.95, -0.95)
+        lst = GL.glGenLists(1)
+        GL.glNewList(lst, GL.GL_COMPILE)
+        quad(-0.95, 0.05)
+        GL.glEndList()
+        GL.glCallList(lst)
+        GL.glMultiTexCoord2f(GL.GL_TEXTURE5, 0.3, 0.6)  # constant for the arrays
+        verts = np.array([(0, 0), (0.9, 0), (0.9, 0.9), (0, 0.9)], np.float32)
+        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glVertexPointer(2, GL.GL_FLOAT, 0, verts)
+        GL.glClientActiveTexture(GL.GL_TEXTURE1)
+        GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, verts * 1.1)
+        GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+        GL.glDrawArrays(GL.GL_QUADS, 0, 4)
+    check(scene, 48, 48, **EXACT)
