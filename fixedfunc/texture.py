@@ -1159,7 +1159,7 @@ class _Images:
             if img is None:
                 return (0,)
             from . import pixels
-            return (pixels.component_size(img.internal, img.base, pname),)
+            return (pixels.component_size(img.internal, img.base, pname, img.core_internal),)
         return err(GL_INVALID_ENUM)
 
 

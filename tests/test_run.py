@@ -63,6 +63,10 @@ CASES = [
     ("menu", 1),         # menus made and attached (nothing chosen headless)
     ("text", 2),         # bitmap and stroke fonts over a lit scene
     ("objects", 1),      # every GLUT object, solid and wire
+    ("nehe06", 3),       # NeHe 6: glGenTextures/glTexImage2D, a DECAL-textured cube
+    ("nehe07", 4),       # NeHe 7: lit MODULATE, nearest/linear/gluBuild2DMipmaps filters
+    ("spheremap", 3),    # GL_SPHERE_MAP texgen on a lit teapot and gluSphere
+    ("lightmap", 3),     # two units: glMultiTexCoord2f and per-unit texcoord arrays
 ]
 
 # Frames where fixedfunc's core and Mesa part ways, outside GLUT: named so
@@ -97,7 +101,8 @@ def test_program_frames_match_pyopengl_and_freeglut(program, frames, xdisplay, t
             mismatches.append(f"frame {i}: {report}")
     assert not mismatches, "\n".join(mismatches)
     # The frames are not all the same picture (the run really animates).
-    if program in ("spincube", "movelight", "colormat"):
+    if program in ("spincube", "movelight", "colormat", "nehe06", "nehe07", "spheremap",
+                   "lightmap"):
         first, last = _load(tmp_path / "ff-1.png"), _load(tmp_path / f"ff-{frames - 1}.png")
         assert (first != last).any()
 
