@@ -1573,6 +1573,11 @@ def _register_arb_multitexture():
     _glsl.ARB.update({name + "ARB": _alias(g[name], name + "ARB") for name in names})
     _glsl.ARB["glClientActiveTextureARB"] = _checked(
         _alias(_unchecked.glClientActiveTexture, "glClientActiveTextureARB"), False, "I")
+    from .constants import GLenum
+    _glsl.ARB.update({f"GL_TEXTURE{i}_ARB": GLenum(f"GL_TEXTURE{i}_ARB", GL_TEXTURE0 + i)
+                      for i in range(32)})
+    _glsl.ARB.update({name + "_ARB": GLenum(name + "_ARB", g[name]) for name in (
+        "GL_ACTIVE_TEXTURE", "GL_CLIENT_ACTIVE_TEXTURE", "GL_MAX_TEXTURE_UNITS")})
 
 
 _register_arb_multitexture()

@@ -470,19 +470,22 @@ def test_queries_and_errors(backend):
 
 
 def test_arb_names(check):
-    """ARB_multitexture's names (OpenGL.GL.ARB.multitexture) are the same calls."""
+    """ARB_multitexture's names (OpenGL.GL.ARB.multitexture, as ``fixedfunc
+    run`` gives that module) are the same calls and enums."""
     def scene(GL, GLU):
         if GL is fixedfunc.gl:
-            arb = GL
+            from fixedfunc import run
+            arb = run.build_module("OpenGL.GL.ARB.multitexture")
         else:
             import OpenGL.GL.ARB.multitexture as arb
         GL.glUseProgram(_pair_program(GL, 1, 4))
-        arb.glClientActiveTextureARB(GL.GL_TEXTURE4)
+        arb.glClientActiveTextureARB(arb.GL_TEXTURE4_ARB)
         GL.glTexCoordPointer(1, GL.GL_FLOAT, 0, _coords(1, "GL_FLOAT"))
         GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
         GL.glVertexPointer(2, GL.GL_FLOAT, 0, VERTS)
-        arb.glMultiTexCoord2fARB(GL.GL_TEXTURE1, 0.25, 0.75)
+        arb.glMultiTexCoord2fARB(arb.GL_TEXTURE1_ARB, 0.25, 0.75)
+        assert GL.glGetIntegerv(arb.GL_CLIENT_ACTIVE_TEXTURE_ARB) == GL.GL_TEXTURE4
         GL.glDrawElements(GL.GL_TRIANGLES, 24, GL.GL_UNSIGNED_INT, INDICES)
         GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
         _quad(GL, 0, 0, 1, 1, lambda k, sx, sy: arb.glMultiTexCoord2ivARB(
