@@ -783,7 +783,9 @@ class TextureState:
         elif pname == GL_OBJECT_PLANE:
             self._set_item(unit, "object_plane", j, tuple(f32(v) for v in params[:4]))
         elif pname == GL_EYE_PLANE:
-            inv = self.state.modelview.analysed().inv
+            mv = self.state.modelview
+            mv.analyse()  # (texgen.c: _math_matrix_analyse when dirty, then its inverse)
+            inv = mv.inverse()
             self._set_item(unit, "eye_plane", j,
                            transform_plane(tuple(f32(v) for v in params[:4]), inv))
         else:
