@@ -477,7 +477,18 @@ def _empty(psm, width, height, depth, format, type_, image, out):
     where = (offsets[..., None] + np.arange(es)).reshape(-1)
     data = data.reshape(-1)
     keep = (where >= 0) & (where < len(out))
-    out[where[keep]] = data[keep]
+    where, data = where[keep], data[keep]
+    if 0 < psm["pack", "ROW_LENGTH"] < width or 0 < psm["pack", "IMAGE_HEIGHT"] < height:
+        where, data = _last_writes(where, where, data)  # rows overlap: C's last write wins
+    out[where] = data
+
+
+def _last_writes(keys, *arrays):
+    """The entries of ``arrays`` at the last occurrence of each key, in key order."""
+    reverse = keys[::-1]
+    _, first = np.unique(reverse, return_index=True)
+    pick = len(keys) - 1 - first
+    return tuple(a[pick] for a in arrays)
 
 
 def _empty_bitmap(psm, width, height, comps, index, image, out):
@@ -492,7 +503,8 @@ def _empty_bitmap(psm, width, height, comps, index, image, out):
     on = ((image & 1) if index else (image > 32767)).reshape(-1).astype(bool)
     keep = (byte >= 0) & (byte < len(out))
     byte, shift, on = byte[keep], shift[keep], on[keep]
-    # Each bit is written once: set the ones, then clear the zeros.
+    byte, shift, on = _last_writes(byte * 8 + shift, byte, shift, on)
+    # Each bit is now written once: set the ones, then clear the zeros.
     np.bitwise_or.at(out, byte[on], (1 << shift[on]).astype(np.uint8))
     np.bitwise_and.at(out, byte[~on], (~(1 << shift[~on]) & 0xFF).astype(np.uint8))
 
@@ -858,7 +870,13 @@ def _halve_3d(type_, comps, width, height, depth, mem, base, es, gs, row, image,
 # -- the GL functions libGLU calls ---------------------------------------------------------
 class _FixedfuncGL:
     """fixedfunc's GL functions without PyOpenGL's checks, looked up when first used
-    (texgl.py and raster.py keep their unchecked originals; gl._unchecked the rest)."""
+    (texgl.py and raster.py keep their unchecked originals; gl._unchecked the rest).
+
+    glTexImage*: fixedfunc's, like PyOpenGL's Python wrappers, reset the GL_PACK_*
+    state before reading the image (images.setupDefaultTransferMode); libGLU's C
+    calls go to GL directly, so the pack state is put back after each."""
+
+    _PACK = tuple(getattr(_c, "GL_PACK_" + n) for n in _STORE_NAMES)
 
     def __getattr__(self, name):
         import importlib
@@ -872,7 +890,17 @@ class _FixedfuncGL:
                 func = None
         if func is None:
             func = getattr(_gl, name)
+        if name.startswith("glTexImage"):
+            func = self._keeping_pack(func)
         return func
+
+    def _keeping_pack(self, tex_image):
+        def call(*args):
+            pack = [_get_int(self, p) for p in self._PACK]
+            tex_image(*args)
+            for p, value in zip(self._PACK, pack):
+                self.glPixelStorei(p, value)
+        return call
 
 
 _GL = _FixedfuncGL()
