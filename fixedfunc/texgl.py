@@ -280,33 +280,89 @@ def glGetTexLevelParameterfv(target, level, pname, params=None):
 _COLOR_PNAMES = (0x1004,)  # GL_TEXTURE_BORDER_COLOR
 
 
+def _int_pnames():
+    from .texture import _INT_PNAMES
+    return _INT_PNAMES
+
+
+def _round_half_away(v):
+    """_mesa_TexParameterf's float to int: (GLint) (param +/- 0.5), clamped."""
+    v = float(v)
+    if v != v:
+        return -2 ** 31
+    if v > 0:
+        return 2 ** 31 - 1 if v > 2147483647.0 else int(v + 0.5)
+    return -2 ** 31 if v < -2147483648.0 else int(v - 0.5)
+
+
+def _padded(values, n=4):
+    return tuple(values[:n]) + (0.0,) * (n - len(values))
+
+
 @_export
 def glTexParameterf(target, pname, param):
-    _gl._s.tex_parameter(int(target), int(pname), (float(param),))
+    if pname in _COLOR_PNAMES:
+        params = ()  # Mesa: GL_INVALID_ENUM (a non-scalar pname)
+    elif pname in _int_pnames():
+        params = (_round_half_away(param),)
+    else:
+        params = (float(param),)
+    _gl._s.tex_parameter(int(target), int(pname), params)
 
 
 @_export
 def glTexParameteri(target, pname, param):
-    _gl._s.tex_parameter(int(target), int(pname), (float(int(param)),))
+    params = () if pname in _COLOR_PNAMES else (int(param),)
+    _gl._s.tex_parameter(int(target), int(pname), params)
 
 
 @_export
 def glTexParameterfv(target, pname, params):
-    _gl._s.tex_parameter(int(target), int(pname), _values(params))
+    values = _values(params)
+    if pname in _COLOR_PNAMES:
+        values = _padded(values)
+    _gl._s.tex_parameter(int(target), int(pname), values)
 
 
 @_export
 def glTexParameteriv(target, pname, params):
     values = tuple(int(v) for v in _values(params))
     if pname in _COLOR_PNAMES:
-        _gl._s.tex_parameter(int(target), int(pname), tuple(_int_color(v) for v in values))
+        _gl._s.tex_parameter(int(target), int(pname),
+                             tuple(_int_color(v) for v in _padded(values)))
     else:
-        _gl._s.tex_parameter(int(target), int(pname), tuple(float(v) for v in values))
+        _gl._s.tex_parameter(int(target), int(pname), values)
+
+
+@_export
+def glTexParameter(target, pname, parameter):
+    """PyOpenGL's (GL/exceptional.py): glTexParameterf for a float,
+    glTexParameteri for an int, glTexParameterfv otherwise."""
+    if isinstance(parameter, float):
+        return glTexParameterf(target, pname, parameter)
+    if isinstance(parameter, int):
+        return glTexParameteri(target, pname, parameter)
+    return glTexParameterfv(target, pname, parameter)
 
 
 def _float_to_int(v):
     """FLOAT_TO_INT (macros.h): a color component as a normalized GLint."""
     return int(2147483647.0 * float(v))
+
+
+def _lclampf(v):
+    """texparam.c's LCLAMPF: lroundf within the GLint range."""
+    v = float(np.float32(v))
+    if not v > -2147483648.0:
+        return -2 ** 31
+    if v >= 2147483647.0:
+        return 2 ** 31 - 1
+    return int(v + 0.5) if v >= 0 else -int(-v + 0.5)
+
+
+# glGetTexParameteriv's conversions of the float state (get_tex_parameteriv)
+_GET_INT = {0x1004: _float_to_int, 0x8066: _float_to_int,  # border color, priority
+            0x813A: _lclampf, 0x813B: _lclampf, 0x8501: _lclampf}  # min/max LOD, LOD bias
 
 
 @_export
@@ -326,11 +382,8 @@ def glGetTexParameteriv(target, pname, params=None):
     values = t.get_tex_parameter(int(target), int(pname))
     if values is None:
         return None
-    if pname in _COLOR_PNAMES:
-        values = [_float_to_int(v) for v in values]
-    else:
-        values = [int(round(v)) if isinstance(v, float) else int(v) for v in values]
-    return _gl._fill(params, _shaped(values, np.int32))
+    convert = _GET_INT.get(int(pname), int)
+    return _gl._fill(params, _shaped([convert(v) for v in values], np.int32))
 
 
 # -- environments --------------------------------------------------------------------
@@ -434,3 +487,28 @@ def glGetTexGendv(coord, pname, params=None):
 glTexGend = _gl._alias(glTexGenf, "glTexGend")
 glTexGendv = _gl._alias(glTexGenfv, "glTexGendv")
 __all__ += ["glTexGend", "glTexGendv"]
+
+
+# -- glGet ------------------------------------------------------------------------------
+def _register_queries():
+    """The texture state glGet reads (Mesa's get_hash_params.py): the
+    active unit's bindings and enables, GL_ACTIVE_TEXTURE."""
+    from . import queries, texture as T
+
+    def binding(target):
+        return lambda s: (s.textures.unit.bound[target].name,)
+
+    def enabled(cap):
+        return lambda s: (s.textures.is_enabled(cap),)
+    entries = {"GL_ACTIVE_TEXTURE": ("e", lambda s: (T.GL_TEXTURE0 + s.textures.active,))}
+    for name, target in (("GL_TEXTURE_BINDING_1D", T.GL_TEXTURE_1D),
+                         ("GL_TEXTURE_BINDING_2D", T.GL_TEXTURE_2D),
+                         ("GL_TEXTURE_BINDING_3D", T.GL_TEXTURE_3D),
+                         ("GL_TEXTURE_BINDING_CUBE_MAP", T.GL_TEXTURE_CUBE_MAP)):
+        entries[name] = ("i", binding(target))
+    for cap in T.TEXTURE_CAPS:
+        entries[cap] = ("b", enabled(cap))
+    queries.register(entries)
+
+
+_register_queries()

@@ -32,6 +32,10 @@ def _e(name):
 
 MAX_TEXTURE_UNITS = 8  # Mesa's MAX_TEXTURE_COORD_UNITS: fixed-function units
 MAX_TEXTURE_IMAGE_UNITS = 16
+# [api] glActiveTexture's range (GL 2.1 section 2.7: the larger of
+# MAX_TEXTURE_COORDS and MAX_COMBINED_TEXTURE_IMAGE_UNITS, Mesa's 192);
+# units past the fixed-function ones hold bindings and a LOD bias only.
+MAX_COMBINED_TEXTURE_IMAGE_UNITS = 192
 
 GL_TEXTURE0 = 0x84C0
 GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D = 0x0DE0, 0x0DE1, 0x806F
@@ -75,6 +79,7 @@ COMPARE_FUNCS = tuple(range(0x0200, 0x0208))
 
 # glTexEnv (GL 2.1 section 3.13, ARB_texture_env_combine / crossbar / dot3)
 GL_TEXTURE_ENV, GL_TEXTURE_FILTER_CONTROL = 0x2300, 0x8500
+GL_POINT_SPRITE, GL_COORD_REPLACE, GL_REPLACE_EXT = 0x8861, 0x8862, 0x8062  # [api]
 GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR = 0x2200, 0x2201
 GL_MODULATE, GL_DECAL, GL_BLEND, GL_REPLACE, GL_ADD = 0x2100, 0x2101, 0x0BE2, 0x1E01, 0x0104
 GL_COMBINE, GL_COMBINE_RGB, GL_COMBINE_ALPHA = 0x8570, 0x8571, 0x8572
@@ -232,8 +237,20 @@ class TextureObject:
         return min(self.max_level, self.base_level + max(inner).bit_length() - 1, 15)
 
 
+class ImageUnit:
+    """[api] A texture image unit past the fixed-function ones (Mesa's
+    gl_texture_unit without a gl_fixedfunc_texture_unit): its bindings and
+    GL_TEXTURE_FILTER_CONTROL's bias."""
+    fixed = False
+
+    def __init__(self, defaults):
+        self.bound = dict(defaults)
+        self.lod_bias = 0.0
+
+
 class TexUnit:
     """The fixed-function state of one texture unit."""
+    fixed = True
 
     def __init__(self, defaults):
         self.enabled = 0  # bits by TARGET_INDEX
@@ -350,6 +367,12 @@ def derived_combine(unit, base):
     return (mode_rgb, mode_a, shift_rgb, shift_a, args_rgb, args_a)
 
 
+def _mesa_int(v):
+    """[api] An enum parameter as Mesa takes it from a float: (GLint) param[0]."""
+    v = float(v)
+    return int(v) if -2.0 ** 31 < v < 2.0 ** 31 else -2 ** 31  # (NaN too)
+
+
 def _clamp01(values):
     return tuple(f32(min(max(float(v), 0.0), 1.0)) for v in values)
 
@@ -383,6 +406,12 @@ class TextureState:
         self._sampler_applied = [None] * MAX_TEXTURE_UNITS
         self._bound_core = [None] * MAX_TEXTURE_UNITS
         self.hint_generate_mipmap = 0x1100  # GL_DONT_CARE
+        # [api] units 8..191 (made when first made active), the highest name
+        # ever used (Mesa's MaxKey: glGenTextures goes on after it), the
+        # point sprite's GL_COORD_REPLACE bits (held)
+        self.image_units = {}
+        self.max_name = 0
+        self.coord_replace = 0
 
     # -- helpers ----------------------------------------------------------------
     def _changed(self):
@@ -392,24 +421,43 @@ class TextureState:
 
     @property
     def unit(self):
-        return self.units[self.active]
+        if self.active < MAX_TEXTURE_UNITS:
+            return self.units[self.active]
+        return self.image_units[self.active]  # [api]
+
+    def all_units(self):
+        """[api] The fixed-function units and the image units made so far."""
+        return self.units + list(self.image_units.values())
 
     def _raw(self):
         return self.state.renderer.raw
 
     # -- glActiveTexture ------------------------------------------------------------
     def active_texture(self, texture):
+        """[api] Any unit below GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, as Mesa
+        (texstate.c active_texture); past the fixed-function units the
+        texture matrix calls act on stacks of their own, as on Mesa, which
+        nothing reads (glGet refuses them)."""
         unit = texture - GL_TEXTURE0
-        if not 0 <= unit < MAX_TEXTURE_UNITS:
+        if not 0 <= unit < MAX_COMBINED_TEXTURE_IMAGE_UNITS:
             return self.state.error(GL_INVALID_ENUM)
         if unit != self.active:
             self.state.asm.mesa_flush()
+            if unit >= MAX_TEXTURE_UNITS and unit not in self.image_units:
+                self.image_units[unit] = ImageUnit(self.defaults)
+            stacks = self.state.texture_stacks
+            while len(stacks) <= unit:
+                stacks.append(type(stacks[0])(stacks[0].max_depth, self.state.error))
             self.active = unit
             self.state.select_texture_stack(unit)
 
     # -- enables ------------------------------------------------------------------
     def set_enabled(self, cap, on):
         unit = self.unit
+        if not unit.fixed:  # [api] Mesa: a target ignored, texgen refused
+            if cap in GEN_CAPS:
+                self.state.error(GL_INVALID_OPERATION)
+            return
         if cap in GEN_CAPS:
             bit = 1 << GEN_CAPS.index(cap)
             new = unit.gen_enabled | bit if on else unit.gen_enabled & ~bit
@@ -423,8 +471,13 @@ class TextureState:
             self._changed()
             unit.enabled = new
 
-    def is_enabled(self, cap):
+    def is_enabled(self, cap, query="glIsEnabled"):
         unit = self.unit
+        if not unit.fixed:  # [api] as set_enabled; glGet says GL_INVALID_VALUE
+            if cap in GEN_CAPS:
+                self.state.error(GL_INVALID_OPERATION if query == "glIsEnabled"
+                                 else GL_INVALID_VALUE)
+            return False
         if cap in GEN_CAPS:
             return bool(unit.gen_enabled & (1 << GEN_CAPS.index(cap)))
         return bool(unit.enabled & (1 << TARGET_INDEX[cap]))
@@ -434,11 +487,13 @@ class TextureState:
         if n < 0:
             self.state.error(GL_INVALID_VALUE)
             return []
-        # Mesa's _mesa_HashFindFreeKeyBlock: after the highest name in use.
-        first = max(self.objects, default=0) + 1
+        # [api] Mesa's _mesa_HashFindFreeKeyBlock: after the highest name
+        # ever used (deleting it does not lower it).
+        first = self.max_name + 1
         names = list(range(first, first + n))
         for name in names:
             self.objects[name] = TextureObject(name)
+        self.max_name = max(self.max_name, first + n - 1)
         return names
 
     def delete(self, names):
@@ -449,7 +504,7 @@ class TextureState:
             if obj is None or name == 0:
                 continue
             self._changed()
-            for unit in self.units:
+            for unit in self.all_units():  # [api] every unit's binding goes to 0
                 for target, bound in list(unit.bound.items()):
                     if bound is obj:
                         unit.bound[target] = self.defaults[target]
@@ -479,6 +534,7 @@ class TextureState:
             obj = self.objects.get(name)
             if obj is None:
                 obj = self.objects[name] = TextureObject(name)
+                self.max_name = max(self.max_name, name)  # [api]
             if obj.target == 0:
                 obj.target = target
                 obj.depth_mode = GL_LUMINANCE
@@ -685,42 +741,56 @@ class TextureState:
                 self._changed()
                 unit.lod_bias = value
             return
-        if target == 0x8862:  # GL_POINT_SPRITE: GL_COORD_REPLACE (held only)
-            return self.state.error(GL_INVALID_ENUM) if pname != 0x8862 else None
+        if target == GL_POINT_SPRITE:  # [api] GL_COORD_REPLACE: held (texenv.c)
+            if pname != GL_COORD_REPLACE:
+                return self.state.error(GL_INVALID_ENUM)
+            if not unit.fixed:
+                return self.state.error(GL_INVALID_OPERATION)
+            value = _mesa_int(params[0])
+            if value not in (0, 1):
+                return self.state.error(GL_INVALID_VALUE)
+            bit = 1 << self.active
+            self.coord_replace = self.coord_replace | bit if value else \
+                self.coord_replace & ~bit
+            return
         if target != GL_TEXTURE_ENV:
             return self.state.error(GL_INVALID_ENUM)
+        if not unit.fixed:
+            return None  # [api] Mesa ignores GL_TEXTURE_ENV past the fixed units
         p = params[0]
         if pname == GL_TEXTURE_ENV_MODE:
-            mode = int(p)
+            mode = _mesa_int(p)
+            if mode == GL_REPLACE_EXT:
+                mode = GL_REPLACE  # [api] (set_env_mode)
             if mode not in ENV_MODES:
                 return self.state.error(GL_INVALID_ENUM)
             self._set(unit, "env_mode", mode)
         elif pname == GL_TEXTURE_ENV_COLOR:
             self._set(unit, "env_color", _clamp01(params[:4]))
         elif pname == GL_COMBINE_RGB:
-            if int(p) not in COMBINE_RGB_MODES:
+            if _mesa_int(p) not in COMBINE_RGB_MODES:
                 return self.state.error(GL_INVALID_ENUM)
-            self._set(unit, "combine_rgb", int(p))
+            self._set(unit, "combine_rgb", _mesa_int(p))
         elif pname == GL_COMBINE_ALPHA:
-            if int(p) not in COMBINE_ALPHA_MODES:
+            if _mesa_int(p) not in COMBINE_ALPHA_MODES:
                 return self.state.error(GL_INVALID_ENUM)
-            self._set(unit, "combine_alpha", int(p))
+            self._set(unit, "combine_alpha", _mesa_int(p))
         elif GL_SOURCE0_RGB <= pname <= GL_SOURCE0_RGB + 2 or \
                 GL_SOURCE0_ALPHA <= pname <= GL_SOURCE0_ALPHA + 2:
-            if int(p) not in SOURCES:
+            if _mesa_int(p) not in SOURCES:
                 return self.state.error(GL_INVALID_ENUM)
             alpha = pname >= GL_SOURCE0_ALPHA
             index = pname - (GL_SOURCE0_ALPHA if alpha else GL_SOURCE0_RGB)
-            self._set_item(unit, "source_alpha" if alpha else "source_rgb", index, int(p))
+            self._set_item(unit, "source_alpha" if alpha else "source_rgb", index, _mesa_int(p))
         elif GL_OPERAND0_RGB <= pname <= GL_OPERAND0_RGB + 2:
-            if int(p) not in (GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA,
+            if _mesa_int(p) not in (GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA,
                               GL_ONE_MINUS_SRC_ALPHA):
                 return self.state.error(GL_INVALID_ENUM)
-            self._set_item(unit, "operand_rgb", pname - GL_OPERAND0_RGB, int(p))
+            self._set_item(unit, "operand_rgb", pname - GL_OPERAND0_RGB, _mesa_int(p))
         elif GL_OPERAND0_ALPHA <= pname <= GL_OPERAND0_ALPHA + 2:
-            if int(p) not in (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA):
+            if _mesa_int(p) not in (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA):
                 return self.state.error(GL_INVALID_ENUM)
-            self._set_item(unit, "operand_alpha", pname - GL_OPERAND0_ALPHA, int(p))
+            self._set_item(unit, "operand_alpha", pname - GL_OPERAND0_ALPHA, _mesa_int(p))
         elif pname in (GL_RGB_SCALE, GL_ALPHA_SCALE):
             value = float(p)
             if value not in (1.0, 2.0, 4.0):
@@ -748,8 +818,16 @@ class TextureState:
             if pname != GL_TEXTURE_LOD_BIAS:
                 return self.state.error(GL_INVALID_ENUM)
             return (unit.lod_bias,)
+        if target == GL_POINT_SPRITE:  # [api]
+            if pname != GL_COORD_REPLACE:
+                return self.state.error(GL_INVALID_ENUM)
+            if not unit.fixed:
+                return self.state.error(GL_INVALID_OPERATION)
+            return (int(bool(self.coord_replace & (1 << self.active))),)
         if target != GL_TEXTURE_ENV:
             return self.state.error(GL_INVALID_ENUM)
+        if not unit.fixed:
+            return ()  # [api] Mesa answers nothing there, and no error
         simple = {GL_TEXTURE_ENV_MODE: unit.env_mode, GL_COMBINE_RGB: unit.combine_rgb,
                   GL_COMBINE_ALPHA: unit.combine_alpha, GL_RGB_SCALE: unit.rgb_scale,
                   GL_ALPHA_SCALE: unit.alpha_scale}
@@ -767,11 +845,13 @@ class TextureState:
     # -- glTexGen ---------------------------------------------------------------
     def tex_gen(self, coord, pname, params):
         unit = self.unit
+        if not unit.fixed:  # [api] texgen.c get_texgen
+            return self.state.error(GL_INVALID_OPERATION)
         if coord not in (GL_S, GL_T, GL_R, GL_Q):
             return self.state.error(GL_INVALID_ENUM)
         j = coord - GL_S
         if pname == GL_TEXTURE_GEN_MODE:
-            mode = int(params[0]) if float(params[0]).is_integer() else -1
+            mode = _mesa_int(params[0])  # [api] (GLenum) (GLint) params[0]
             allowed = {GL_OBJECT_LINEAR, GL_EYE_LINEAR}
             if j < 2:
                 allowed |= {GL_SPHERE_MAP, GL_NORMAL_MAP, GL_REFLECTION_MAP}
@@ -793,6 +873,8 @@ class TextureState:
 
     def get_tex_gen(self, coord, pname):
         unit = self.unit
+        if not unit.fixed:  # [api]
+            return self.state.error(GL_INVALID_OPERATION)
         if coord not in (GL_S, GL_T, GL_R, GL_Q):
             return self.state.error(GL_INVALID_ENUM)
         j = coord - GL_S
@@ -1200,59 +1282,61 @@ class _Parameters:
         return self.unit.bound[target]
 
     def tex_parameter(self, target, pname, params):
-        """glTexParameter{f,i}[v] (texparam.c set_tex_parameteri/f)."""
+        """glTexParameter{f,i}[v] (texparam.c set_tex_parameteri/f).  [api]
+        ``params`` come converted as Mesa's entry point converts them
+        (texgl.py): an int for the integer pnames, floats for the others, an
+        empty tuple for GL_TEXTURE_BORDER_COLOR from a scalar form (an error)."""
         obj = self._param_object(target)
         if obj is None:
             return
         err = self.state.error
+        if pname == GL_TEXTURE_BORDER_COLOR:
+            if len(params) < 4:
+                return err(GL_INVALID_ENUM)  # (glTexParameter{f,i}: non-scalar pname)
+            return self._param(obj, "border_color", tuple(f32(v) for v in params[:4]))
+        if pname not in _PARAM_PNAMES:
+            return err(GL_INVALID_ENUM)
         p = params[0]
-
-        def enum():
-            return int(p) if float(p).is_integer() else -1
+        if pname in _INT_PNAMES:
+            p = _mesa_int(p)
         if pname == GL_TEXTURE_MIN_FILTER:
-            if enum() not in MIN_FILTERS:
+            if p not in MIN_FILTERS:
                 return err(GL_INVALID_ENUM)
-            self._param(obj, "min_filter", enum())
+            self._param(obj, "min_filter", p)
         elif pname == GL_TEXTURE_MAG_FILTER:
-            if enum() not in (GL_NEAREST, GL_LINEAR):
+            if p not in (GL_NEAREST, GL_LINEAR):
                 return err(GL_INVALID_ENUM)
-            self._param(obj, "mag_filter", enum())
+            self._param(obj, "mag_filter", p)
         elif pname in (GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R):
-            if enum() not in WRAPS:
+            if p not in WRAPS:
                 return err(GL_INVALID_ENUM)
             wrap = list(obj.wrap)
-            wrap[(GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R).index(pname)] = enum()
+            wrap[(GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R).index(pname)] = p
             self._param(obj, "wrap", wrap)
-        elif pname == GL_TEXTURE_BORDER_COLOR:
-            self._param(obj, "border_color", tuple(f32(v) for v in params[:4]))
         elif pname == GL_TEXTURE_PRIORITY:
             self._param(obj, "priority", f32(min(max(float(p), 0.0), 1.0)))
         elif pname in (GL_TEXTURE_MIN_LOD, GL_TEXTURE_MAX_LOD):
             self._param(obj, "min_lod" if pname == GL_TEXTURE_MIN_LOD else "max_lod", f32(p))
         elif pname in (GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL):
-            value = int(round(float(p)))
-            if value < 0:
+            if p < 0:
                 return err(GL_INVALID_VALUE)
-            self._param(obj, "base_level" if pname == GL_TEXTURE_BASE_LEVEL else "max_level",
-                        value)
+            self._param(obj, "base_level" if pname == GL_TEXTURE_BASE_LEVEL else "max_level", p)
         elif pname == GL_TEXTURE_LOD_BIAS:
             self._param(obj, "lod_bias", f32(p))
         elif pname == GL_GENERATE_MIPMAP:
             self._param(obj, "generate_mipmap", bool(p))
         elif pname == GL_DEPTH_TEXTURE_MODE:
-            if enum() not in (GL_LUMINANCE, GL_INTENSITY, GL_ALPHA, GL_RED):
+            if p not in (GL_LUMINANCE, GL_INTENSITY, GL_ALPHA, GL_RED):
                 return err(GL_INVALID_ENUM)
-            self._param(obj, "depth_mode", enum())
+            self._param(obj, "depth_mode", p)
         elif pname == GL_TEXTURE_COMPARE_MODE:
-            if enum() not in (GL_NONE, GL_COMPARE_R_TO_TEXTURE):
+            if p not in (GL_NONE, GL_COMPARE_R_TO_TEXTURE):
                 return err(GL_INVALID_ENUM)
-            self._param(obj, "compare_mode", enum())
+            self._param(obj, "compare_mode", p)
         elif pname == GL_TEXTURE_COMPARE_FUNC:
-            if enum() not in COMPARE_FUNCS:
+            if p not in COMPARE_FUNCS:
                 return err(GL_INVALID_ENUM)
-            self._param(obj, "compare_func", enum())
-        else:
-            return err(GL_INVALID_ENUM)
+            self._param(obj, "compare_func", p)
 
     def _param(self, obj, name, value):
         if getattr(obj, name) != value:
@@ -1268,7 +1352,9 @@ class _Parameters:
         values = {
             GL_TEXTURE_MIN_FILTER: (obj.min_filter,), GL_TEXTURE_MAG_FILTER: (obj.mag_filter,),
             GL_TEXTURE_WRAP_S: (obj.wrap[0],), GL_TEXTURE_WRAP_T: (obj.wrap[1],),
-            GL_TEXTURE_WRAP_R: (obj.wrap[2],), GL_TEXTURE_BORDER_COLOR: obj.border_color,
+            GL_TEXTURE_WRAP_R: (obj.wrap[2],),
+            # [api] reported clamped (the framebuffer is fixed-point), as Mesa
+            GL_TEXTURE_BORDER_COLOR: _clamp01(obj.border_color),
             GL_TEXTURE_PRIORITY: (obj.priority,), GL_TEXTURE_RESIDENT: (1,),
             GL_TEXTURE_MIN_LOD: (obj.min_lod,), GL_TEXTURE_MAX_LOD: (obj.max_lod,),
             GL_TEXTURE_BASE_LEVEL: (obj.base_level,), GL_TEXTURE_MAX_LEVEL: (obj.max_level,),
@@ -1280,6 +1366,16 @@ class _Parameters:
         if pname not in values:
             return self.state.error(GL_INVALID_ENUM)
         return values[pname]
+
+
+# [api] glTexParameter's pnames: those taking an integer (Mesa converts a
+# float to one) and the rest, floats (GL_TEXTURE_BORDER_COLOR apart)
+_INT_PNAMES = frozenset((GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S,
+                         GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R, GL_TEXTURE_BASE_LEVEL,
+                         GL_TEXTURE_MAX_LEVEL, GL_GENERATE_MIPMAP, GL_DEPTH_TEXTURE_MODE,
+                         GL_TEXTURE_COMPARE_MODE, GL_TEXTURE_COMPARE_FUNC))
+_PARAM_PNAMES = _INT_PNAMES | {GL_TEXTURE_PRIORITY, GL_TEXTURE_MIN_LOD, GL_TEXTURE_MAX_LOD,
+                               GL_TEXTURE_LOD_BIAS}
 
 
 class Textures(_Images, _Parameters, TextureState):

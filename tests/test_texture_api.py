@@ -1,0 +1,332 @@
+"""Texturing's API surface against Mesa's compatibility profile through
+PyOpenGL: glGet of the texture state, the glGetTex* queries, errors (with
+PyOpenGL's error checking and with fixedfunc.ERROR_CHECKING off), texture
+objects, display lists, the attribute stacks and glGetTexImage's results.
+
+Each test runs one list of steps on Mesa and on fixedfunc and compares what
+every step gave: the value exactly, with its Python type, numpy dtype and
+shape, or the exception's type and GL error code.  ``dump`` steps read back
+every texture state of the units and their bound objects, so "no state
+change" after an error is a comparison too.
+"""
+import ctypes
+import math
+
+import numpy as np
+import pytest
+
+import fixedfunc
+from fixedfunc import testing
+
+UNITS = 8
+TARGETS = ("GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP")
+BINDINGS = ("GL_TEXTURE_BINDING_1D", "GL_TEXTURE_BINDING_2D", "GL_TEXTURE_BINDING_3D",
+            "GL_TEXTURE_BINDING_CUBE_MAP")
+CAPS = TARGETS + ("GL_TEXTURE_GEN_S", "GL_TEXTURE_GEN_T", "GL_TEXTURE_GEN_R",
+                  "GL_TEXTURE_GEN_Q")
+TEX_PNAMES = ("GL_TEXTURE_MIN_FILTER", "GL_TEXTURE_MAG_FILTER", "GL_TEXTURE_WRAP_S",
+              "GL_TEXTURE_WRAP_T", "GL_TEXTURE_WRAP_R", "GL_TEXTURE_BORDER_COLOR",
+              "GL_TEXTURE_PRIORITY", "GL_TEXTURE_RESIDENT", "GL_TEXTURE_MIN_LOD",
+              "GL_TEXTURE_MAX_LOD", "GL_TEXTURE_BASE_LEVEL", "GL_TEXTURE_MAX_LEVEL",
+              "GL_TEXTURE_LOD_BIAS", "GL_GENERATE_MIPMAP", "GL_DEPTH_TEXTURE_MODE",
+              "GL_TEXTURE_COMPARE_MODE", "GL_TEXTURE_COMPARE_FUNC")
+LEVEL_PNAMES = ("GL_TEXTURE_WIDTH", "GL_TEXTURE_HEIGHT", "GL_TEXTURE_DEPTH",
+                "GL_TEXTURE_BORDER", "GL_TEXTURE_INTERNAL_FORMAT", "GL_TEXTURE_RED_SIZE",
+                "GL_TEXTURE_GREEN_SIZE", "GL_TEXTURE_BLUE_SIZE", "GL_TEXTURE_ALPHA_SIZE",
+                "GL_TEXTURE_LUMINANCE_SIZE", "GL_TEXTURE_INTENSITY_SIZE",
+                "GL_TEXTURE_DEPTH_SIZE", "GL_TEXTURE_COMPRESSED")
+ENV_PNAMES = ("GL_TEXTURE_ENV_MODE", "GL_TEXTURE_ENV_COLOR", "GL_COMBINE_RGB",
+              "GL_COMBINE_ALPHA", "GL_SOURCE0_RGB", "GL_SOURCE1_RGB", "GL_SOURCE2_RGB",
+              "GL_SOURCE0_ALPHA", "GL_SOURCE1_ALPHA", "GL_SOURCE2_ALPHA", "GL_OPERAND0_RGB",
+              "GL_OPERAND1_RGB", "GL_OPERAND2_RGB", "GL_OPERAND0_ALPHA", "GL_OPERAND1_ALPHA",
+              "GL_OPERAND2_ALPHA", "GL_RGB_SCALE", "GL_ALPHA_SCALE")
+COORDS = ("GL_S", "GL_T", "GL_R", "GL_Q")
+GEN_PNAMES = ("GL_TEXTURE_GEN_MODE", "GL_OBJECT_PLANE", "GL_EYE_PLANE")
+
+
+# -- the harness ----------------------------------------------------------------------
+def _norm(v):
+    """A result as comparable data: its type, dtype and shape with its values."""
+    if isinstance(v, np.ndarray):
+        return ("ndarray", v.dtype.str, v.shape, _nan_safe(v.tolist()))
+    if isinstance(v, np.generic):
+        return (type(v).__name__, _nan_safe(v.item()))
+    if isinstance(v, (list, tuple)):
+        return (type(v).__name__, [_norm(x) for x in v])
+    if isinstance(v, ctypes.Array):
+        return ("ctypes", type(v)._type_.__name__, [_norm(x) for x in v])
+    if isinstance(v, dict):
+        return ("dict", sorted((k, _norm(x)) for k, x in v.items()))
+    if isinstance(v, float):
+        return ("float", _nan_safe(v))
+    return (type(v).__name__, v)
+
+
+def _nan_safe(v):
+    if isinstance(v, list):
+        return [_nan_safe(x) for x in v]
+    if isinstance(v, float) and math.isnan(v):
+        return "nan"
+    return v
+
+
+def _resolve(GL, arg):
+    if isinstance(arg, str) and arg.startswith("GL_"):
+        return getattr(GL, arg)
+    return arg
+
+
+def _run_step(GL, step):
+    if callable(step):
+        return step(GL)
+    name, *args = step
+    return getattr(GL, name)(*(_resolve(GL, a) for a in args))
+
+
+def _label(step):
+    if callable(step):
+        return getattr(step, "__name__", repr(step))
+    return f"{step[0]}{tuple(step[1:])}"
+
+
+def observe(GL, steps, checking=True):
+    """Each step's result, or ("raise", type name, GL code).  With checking
+    off (fixedfunc only: PyOpenGL's is fixed at import), the error is the
+    one glGetError reports after the step."""
+    ff = GL.__name__.startswith("fixedfunc")
+    if ff:
+        fixedfunc.ERROR_CHECKING = checking
+    out = []
+    try:
+        for step in steps:
+            try:
+                rec = ("ok", _norm(_run_step(GL, step)))
+            except Exception as e:  # noqa: BLE001  the exception is the result
+                rec = ("raise", type(e).__name__, int(getattr(e, "err", 0) or 0))
+            if ff and not checking:
+                code = int(GL.glGetError())
+                if code:
+                    assert rec[0] == "ok", (step, rec)
+                    rec = ("raise", "GLError", code)
+            out.append(rec)
+    finally:
+        fixedfunc.ERROR_CHECKING = True
+    return out
+
+
+def compare(steps, checking=True, setup=None, backend="egl"):
+    """Run ``steps`` on Mesa and on fixedfunc; assert every step matched."""
+    def fn(GL, GLU):
+        if setup is not None:
+            setup(GL)
+        return observe(GL, steps, checking)
+    expected = testing.run_mesa(fn)
+    actual = testing.run_fixedfunc(fn, backend)
+    bad = [f"{i}: {_label(s)}\n  mesa  {e}\n  fixed {a}"
+           for i, (s, e, a) in enumerate(zip(steps, expected, actual)) if e != a]
+    assert not bad, "\n".join(bad[:12]) + f"\n({len(bad)} of {len(steps)} steps differ)"
+    return expected
+
+
+def dump(GL, units=range(UNITS), levels=(0, 1)):
+    """Every texture state of ``units`` and their bound objects."""
+    g = GL.glGetIntegerv
+    out = {"active": g(GL.GL_ACTIVE_TEXTURE)}
+    active = int(out["active"])
+    for u in units:
+        GL.glActiveTexture(GL.GL_TEXTURE0 + u)
+        d = out[u] = {}
+        d["bindings"] = [g(getattr(GL, b)) for b in BINDINGS]
+        d["enables"] = [GL.glIsEnabled(getattr(GL, c)) for c in CAPS]
+        d["getb"] = [GL.glGetBooleanv(getattr(GL, c)) for c in CAPS]
+        d["matrix"] = GL.glGetFloatv(GL.GL_TEXTURE_MATRIX)
+        d["depth"] = g(GL.GL_TEXTURE_STACK_DEPTH)
+        d["env"] = [(GL.glGetTexEnvfv(GL.GL_TEXTURE_ENV, getattr(GL, p)),
+                     GL.glGetTexEnviv(GL.GL_TEXTURE_ENV, getattr(GL, p))) for p in ENV_PNAMES]
+        d["bias"] = GL.glGetTexEnvfv(GL.GL_TEXTURE_FILTER_CONTROL, GL.GL_TEXTURE_LOD_BIAS)
+        d["gen"] = [(GL.glGetTexGenfv(getattr(GL, c), getattr(GL, p)),
+                     GL.glGetTexGeniv(getattr(GL, c), getattr(GL, p)),
+                     GL.glGetTexGendv(getattr(GL, c), getattr(GL, p)))
+                    for c in COORDS for p in GEN_PNAMES]
+        for t in TARGETS:
+            target = getattr(GL, t)
+            d[t] = [(GL.glGetTexParameterfv(target, getattr(GL, p)),
+                     GL.glGetTexParameteriv(target, getattr(GL, p))) for p in TEX_PNAMES]
+            image = GL.GL_TEXTURE_CUBE_MAP_POSITIVE_X if t == "GL_TEXTURE_CUBE_MAP" else target
+            d[t + " levels"] = [GL.glGetTexLevelParameteriv(image, level, getattr(GL, p))
+                                for level in levels for p in LEVEL_PNAMES]
+    GL.glActiveTexture(active)
+    return out
+
+
+def dump_unit(GL):
+    return dump(GL, units=(int(GL.glGetIntegerv(GL.GL_ACTIVE_TEXTURE)) - GL.GL_TEXTURE0,))
+
+
+def rgba(w, h, seed=0, d=None):
+    rng = np.random.default_rng(seed)
+    shape = (h, w, 4) if d is None else (d, h, w, 4)
+    return rng.integers(0, 256, shape, dtype=np.uint8)
+
+
+# -- glGet ------------------------------------------------------------------------------
+LIMITS = ("GL_MAX_TEXTURE_UNITS", "GL_MAX_TEXTURE_COORDS", "GL_MAX_TEXTURE_IMAGE_UNITS",
+          "GL_MAX_TEXTURE_SIZE", "GL_MAX_3D_TEXTURE_SIZE", "GL_MAX_CUBE_MAP_TEXTURE_SIZE",
+          "GL_MAX_TEXTURE_LOD_BIAS", "GL_MAX_TEXTURE_STACK_DEPTH", "GL_ACTIVE_TEXTURE",
+          "GL_GENERATE_MIPMAP_HINT", "GL_TEXTURE_MATRIX", "GL_TEXTURE_STACK_DEPTH",
+          "GL_CLIENT_ACTIVE_TEXTURE") + BINDINGS + CAPS
+GETS = ("glGetBooleanv", "glGetIntegerv", "glGetFloatv", "glGetDoublev")
+
+
+def test_get_defaults_and_limits():
+    steps = [(get, p) for p in LIMITS for get in GETS]
+    steps += [("glIsEnabled", c) for c in CAPS]
+    steps += [("glGetIntegerv", p) for p in ("GL_TEXTURE_ENV_MODE", "GL_TEXTURE_ENV_COLOR",
+                                             "GL_TEXTURE_GEN_MODE")]
+    steps += [dump]
+    compare(steps)
+
+
+def _per_unit_gets(GL):
+    """glGet of the per-unit state on every unit, each set differently."""
+    out = []
+    for u in range(UNITS):
+        GL.glActiveTexture(GL.GL_TEXTURE0 + u)
+        out.append([GL.glGetIntegerv(getattr(GL, p)) for p in ("GL_ACTIVE_TEXTURE",) + BINDINGS]
+                   + [GL.glGetBooleanv(getattr(GL, c)) for c in CAPS]
+                   + [GL.glGetDoublev(GL.GL_TEXTURE_MATRIX), GL.glGetIntegerv(GL.GL_TEXTURE_MATRIX),
+                      GL.glGetIntegerv(GL.GL_TEXTURE_STACK_DEPTH)])
+    return out
+
+
+def _setup_units(GL):
+    names = GL.glGenTextures(12)
+    GL.glMatrixMode(GL.GL_TEXTURE)
+    for u in range(UNITS):
+        GL.glActiveTexture(GL.GL_TEXTURE0 + u)
+        GL.glBindTexture(getattr(GL, TARGETS[u % 4]), int(names[u]))
+        if u % 3 == 0:
+            GL.glBindTexture(GL.GL_TEXTURE_2D, int(names[8 + u % 4]))
+        GL.glEnable(getattr(GL, CAPS[u % 8]))
+        GL.glEnable(getattr(GL, CAPS[(3 * u + 1) % 8]))
+        for _ in range(u % 4):
+            GL.glPushMatrix()
+        GL.glRotatef(10.0 * u, 0.2, 0.3, 1.0)
+        GL.glTranslatef(0.5, -0.25 * u, 2.0)
+    GL.glActiveTexture(GL.GL_TEXTURE3)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+
+
+def test_get_per_unit():
+    compare([_per_unit_gets, dump, ("glGetIntegerv", "GL_ACTIVE_TEXTURE"),
+             ("glActiveTexture", "GL_TEXTURE8"), ("glGetIntegerv", "GL_ACTIVE_TEXTURE"),
+             ("glActiveTexture", 0x84C0 + 31), ("glActiveTexture", 0x84C0 - 1),
+             ("glEnable", "GL_TEXTURE_2D"), ("glIsEnabled", "GL_TEXTURE_2D"),
+             ("glHint", "GL_GENERATE_MIPMAP_HINT", "GL_NICEST"),
+             ("glGetIntegerv", "GL_GENERATE_MIPMAP_HINT")], setup=_setup_units)
+
+
+# -- glTexParameter / glTexEnv / glTexGen set and queried ------------------------------------
+def _params_steps(target):
+    t = target
+    return [
+        ("glTexParameteri", t, "GL_TEXTURE_MIN_FILTER", "GL_LINEAR_MIPMAP_NEAREST"),
+        ("glTexParameterf", t, "GL_TEXTURE_MAG_FILTER", float(0x2600)),
+        ("glTexParameteriv", t, "GL_TEXTURE_WRAP_S", [0x812F]),
+        ("glTexParameterfv", t, "GL_TEXTURE_WRAP_T", np.array([0x8370], np.float32)),
+        ("glTexParameteri", t, "GL_TEXTURE_WRAP_R", "GL_CLAMP_TO_BORDER"),
+        ("glTexParameterfv", t, "GL_TEXTURE_BORDER_COLOR", (0.25, -0.5, 1.5, 0.3)),
+        dump_unit,
+        ("glTexParameteriv", t, "GL_TEXTURE_BORDER_COLOR", [2 ** 30, -2 ** 31, 2 ** 31 - 1, 12345]),
+        ("glTexParameterf", t, "GL_TEXTURE_PRIORITY", 0.3),
+        ("glTexParameterf", t, "GL_TEXTURE_MIN_LOD", -2.5),
+        ("glTexParameterf", t, "GL_TEXTURE_MAX_LOD", 2.5),
+        ("glTexParameterf", t, "GL_TEXTURE_LOD_BIAS", 1.5),
+        ("glTexParameteri", t, "GL_TEXTURE_BASE_LEVEL", 2),
+        ("glTexParameterf", t, "GL_TEXTURE_MAX_LEVEL", 5.6),
+        ("glTexParameteri", t, "GL_GENERATE_MIPMAP", 1),
+        ("glTexParameteri", t, "GL_DEPTH_TEXTURE_MODE", "GL_INTENSITY"),
+        ("glTexParameteri", t, "GL_TEXTURE_COMPARE_MODE", "GL_COMPARE_R_TO_TEXTURE"),
+        ("glTexParameteri", t, "GL_TEXTURE_COMPARE_FUNC", "GL_GEQUAL"),
+        dump_unit,
+        ("glTexParameterf", t, "GL_TEXTURE_PRIORITY", 1.7),
+        ("glTexParameterf", t, "GL_TEXTURE_MIN_LOD", 3.5),
+        ("glTexParameterf", t, "GL_TEXTURE_MAX_LOD", -0.5),
+        ("glTexParameterf", t, "GL_TEXTURE_LOD_BIAS", -40.0),
+        ("glTexParameterf", t, "GL_TEXTURE_MAX_LEVEL", 2.5),
+        ("glTexParameterf", t, "GL_TEXTURE_BASE_LEVEL", 1.5),
+        ("glTexParameteri", t, "GL_GENERATE_MIPMAP", 7),
+        ("glTexParameterf", t, "GL_TEXTURE_MIN_LOD", 1e12),
+        ("glTexParameteri", t, "GL_TEXTURE_PRIORITY", -3),
+        ("glTexParameter", t, "GL_TEXTURE_MIN_FILTER", 0x2601),
+        ("glTexParameter", t, "GL_TEXTURE_MIN_LOD", 0.75),
+        ("glTexParameter", t, "GL_TEXTURE_BORDER_COLOR", [0.1, 0.2, 0.3, 0.4]),
+        dump_unit,
+    ]
+
+
+@pytest.mark.parametrize("target", TARGETS)
+def test_tex_parameters(target):
+    compare([("glBindTexture", target, 5)] + _params_steps(target))
+    
+    
+def test_default_texture_parameters():
+    """Parameters of the default textures (name 0), per target."""
+    compare(_params_steps("GL_TEXTURE_2D") + [("glBindTexture", "GL_TEXTURE_2D", 3), dump_unit,
+                                             ("glBindTexture", "GL_TEXTURE_2D", 0), dump_unit])
+
+
+def _env_steps():
+    e = "GL_TEXTURE_ENV"
+    steps = [("glTexEnvi", e, "GL_TEXTURE_ENV_MODE", "GL_COMBINE"),
+             ("glTexEnvfv", e, "GL_TEXTURE_ENV_COLOR", (0.2, -1.0, 3.0, 0.7)),
+             dump_unit,
+             ("glTexEnviv", e, "GL_TEXTURE_ENV_COLOR", [2 ** 30, -2 ** 31, 2 ** 31 - 1, 77]),
+             ("glTexEnvi", e, "GL_COMBINE_RGB", "GL_DOT3_RGBA"),
+             ("glTexEnvf", e, "GL_COMBINE_ALPHA", float(0x84E7)),
+             ("glTexEnvi", e, "GL_SOURCE1_RGB", "GL_TEXTURE3"),
+             ("glTexEnvi", e, "GL_SOURCE2_ALPHA", "GL_CONSTANT"),
+             ("glTexEnvi", e, "GL_SOURCE0_ALPHA", "GL_PRIMARY_COLOR"),
+             ("glTexEnvi", e, "GL_OPERAND2_RGB", "GL_ONE_MINUS_SRC_ALPHA"),
+             ("glTexEnvi", e, "GL_OPERAND1_ALPHA", "GL_ONE_MINUS_SRC_ALPHA"),
+             ("glTexEnvf", e, "GL_RGB_SCALE", 4.0),
+             ("glTexEnviv", e, "GL_ALPHA_SCALE", [2]),
+             ("glTexEnvf", "GL_TEXTURE_FILTER_CONTROL", "GL_TEXTURE_LOD_BIAS", -2.25),
+             dump_unit,
+             ("glTexEnvf", e, "GL_TEXTURE_ENV_MODE", float(0x2101)),
+             ("glTexEnvfv", e, "GL_TEXTURE_ENV_MODE", [0x0BE2]),
+             ("glGetTexEnvfv", "GL_TEXTURE_FILTER_CONTROL", "GL_TEXTURE_LOD_BIAS"),
+             ("glGetTexEnviv", "GL_TEXTURE_FILTER_CONTROL", "GL_TEXTURE_LOD_BIAS"),
+             dump_unit]
+    return steps
+
+
+def test_tex_env():
+    compare(_env_steps() + [("glActiveTexture", "GL_TEXTURE5")] + _env_steps()
+            + [("glActiveTexture", "GL_TEXTURE2"), dump])
+
+
+def _gen_steps():
+    return [("glTexGeni", "GL_S", "GL_TEXTURE_GEN_MODE", "GL_OBJECT_LINEAR"),
+            ("glTexGenf", "GL_T", "GL_TEXTURE_GEN_MODE", float(0x2402)),
+            ("glTexGend", "GL_R", "GL_TEXTURE_GEN_MODE", float(0x8512)),
+            ("glTexGeniv", "GL_Q", "GL_TEXTURE_GEN_MODE", [0x2400]),
+            ("glTexGenfv", "GL_S", "GL_OBJECT_PLANE", (1.5, -2.25, 0.1, 3.0)),
+            ("glTexGendv", "GL_T", "GL_OBJECT_PLANE", (0.1, 0.2, 0.3, 0.4)),
+            ("glTexGeniv", "GL_R", "GL_OBJECT_PLANE", [1, 2, -3, 4]),
+            ("glTexGenfv", "GL_S", "GL_EYE_PLANE", (1.5, -2.25, 0.1, 3.0)),
+            ("glTexGendv", "GL_Q", "GL_EYE_PLANE", (0.7, 0.2, -0.3, 0.4)),
+            ("glTexGeniv", "GL_T", "GL_EYE_PLANE", [3, 2, -3, 4]),
+            ("glTexGenfv", "GL_R", "GL_EYE_PLANE", [0.3, 0.6, 0.9, 1.2]),
+            dump_unit]
+
+
+def test_tex_gen_planes_transformed():
+    """Eye planes are stored times the inverse modelview of the call."""
+    def setup(GL):
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glRotatef(33.0, 0.3, 0.5, 0.8)
+        GL.glTranslatef(0.5, -1.5, 2.0)
+        GL.glScalef(2.0, 0.5, 1.25)
+    compare(_gen_steps() + [("glActiveTexture", "GL_TEXTURE7"), ("glLoadIdentity",)]
+            + _gen_steps(), setup=setup)
