@@ -892,6 +892,7 @@ class _FixedfuncGL:
             func = getattr(_gl, name)
         if name.startswith("glTexImage"):
             func = self._keeping_pack(func)
+        setattr(self, name, func)  # found once
         return func
 
     def _keeping_pack(self, tex_image):
