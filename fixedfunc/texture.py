@@ -17,6 +17,7 @@ planes, texture matrices).  Contents, parameters, colors and matrices are
 values: changing them compiles nothing.
 """
 import ctypes
+import math
 from collections import namedtuple
 
 import numpy as np
@@ -40,6 +41,7 @@ MAX_COMBINED_TEXTURE_IMAGE_UNITS = 192
 GL_TEXTURE0 = 0x84C0
 GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D = 0x0DE0, 0x0DE1, 0x806F
 GL_TEXTURE_CUBE_MAP = 0x8513
+GL_TEXTURE_CUBE_MAP_SEAMLESS = 0x884F
 GL_TEXTURE_CUBE_MAP_POSITIVE_X = 0x8515
 CUBE_FACES = tuple(range(0x8515, 0x851B))
 GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_PROXY_TEXTURE_3D = 0x8063, 0x8064, 0x8070
@@ -59,6 +61,7 @@ MIN_FILTERS = (GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMA
                GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR)
 GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE = 0x2901, 0x2900, 0x812F
 GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT = 0x812D, 0x8370
+GL_MIRROR_CLAMP_EXT = 0x8742  # (EXT_texture_mirror_clamp: the core side of GL_CLAMP)
 WRAPS = (GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT)
 
 GL_TEXTURE_MAG_FILTER, GL_TEXTURE_MIN_FILTER = 0x2800, 0x2801
@@ -118,8 +121,9 @@ TEXTURE_CAPS = (GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP
 # args_rgb, args_a) with args as ((source, operand), ...) as Mesa's
 # _CurrentCombine holds them after calculate_derived_texenv; shadow: 0 or
 # the depth texture mode of a compared depth texture; clamp: bits of the
-# coordinates whose GL_CLAMP needs the shader (linear filtering), plus 8
-# when the clamped texture is mipmapped (explicit gradients); texgen: four
+# coordinates whose GL_CLAMP needs the shader, plus 8 when the lookup needs
+# a level of detail (explicit gradients), plus 16 when GL_CLAMP samples as
+# GL_MIRROR_CLAMP_EXT (TextureState._clamp_bits); texgen: four
 # TEXGEN_CODES (S, T, R, Q).
 UnitKey = namedtuple("UnitKey", "target combine shadow clamp texgen")
 TexturingKey = namedtuple("TexturingKey", "units normals")
@@ -189,18 +193,21 @@ class TextureObject:
         levels = max(inner).bit_length()
         max_levels = 16 if self.target != GL_TEXTURE_3D else 12
         top = min(self.max_level, base_level + levels - 1, max_levels - 1)
+        # (Sizes without the border: Mesa's state tracker strips borders on
+        # upload (StripTextureBorder), so its images have none and a bordered
+        # level completes a chain of unbordered ones.)
         if self.target == GL_TEXTURE_CUBE_MAP:
             for face in range(1, 6):
                 img = self.images[face][base_level]
-                if img is None or img.width != base.width or img.internal != base.internal \
-                        or img.border != base.border:
+                if img is None or img.width - 2 * img.border != inner[0] or \
+                        img.internal != base.internal:
                     return False, False
         w, h, d = inner
         for level in range(base_level + 1, top + 1):
             w, h, d = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1)
             for face in range(self.faces()):
                 img = self.images[face][level]
-                if img is None or img.internal != base.internal or img.border != base.border:
+                if img is None or img.internal != base.internal:
                     return True, False
                 size = [img.width - 2 * img.border, img.height - 2 * img.border,
                         img.depth - 2 * img.border]
@@ -377,6 +384,40 @@ def _clamp01(values):
     return tuple(f32(min(max(float(v), 0.0), 1.0)) for v in values)
 
 
+def _linear(obj):
+    return obj.mag_filter == GL_LINEAR or obj.min_filter in (
+        GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR)
+
+
+def _core_border(color, base):
+    """The core sampler's border color for a texture of base format
+    ``base`` stored as pixels.py stores it (a core format plus a swizzle).
+
+    Mesa's state tracker gives the border color of the base format
+    (st_translate_color: (0, 0, 0, a) for GL_ALPHA, (l, l, l, 1) for
+    GL_LUMINANCE...), which llvmpipe puts in the stored channels before the
+    view's swizzle; here each stored channel takes the value the swizzle
+    hands on to the channel that reads it."""
+    from . import pixels
+    r, g, b, a = color
+    translated = {GL_ALPHA: (0.0, 0.0, 0.0, a), GL_LUMINANCE: (r, r, r, 1.0),
+                  GL_LUMINANCE_ALPHA: (r, r, r, a), GL_INTENSITY: (r, r, r, r),
+                  GL_RED: (r, 0.0, 0.0, 1.0), 0x8227: (r, g, 0.0, 1.0),
+                  GL_RGB: (r, g, b, 1.0)}.get(base, color)
+    out = [0.0, 0.0, 0.0, 0.0]
+    channels = (GL_RED, 0x1904, 0x1905, GL_ALPHA)  # GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA
+    for k, source in enumerate(pixels.swizzle(base)):
+        if source in channels:
+            out[channels.index(source)] = translated[k]
+    return tuple(out)
+
+
+def _quantize_bias(bias):
+    """util_quantize_lod_bias: clamped to [-16, 16], rounded to 1/256."""
+    b = min(max(float(bias), -16.0), 16.0) * 256.0
+    return (math.floor(b + 0.5) if b >= 0 else -math.floor(-b + 0.5)) / 256.0
+
+
 def transform_plane(plane, inv):
     """_mesa_transform_vector(u, v, inv): the eye plane times the inverse
     modelview, row vector times matrix, in GLfloat (texgen.c)."""
@@ -406,6 +447,7 @@ class TextureState:
         self._sampler_applied = [None] * MAX_TEXTURE_UNITS
         self._bound_core = [None] * MAX_TEXTURE_UNITS
         self.hint_generate_mipmap = 0x1100  # GL_DONT_CARE
+        self._seamless_off = False
         # [api] units 8..191 (made when first made active), the highest name
         # ever used (Mesa's MaxKey: glGenTextures goes on after it), the
         # point sprite's GL_COORD_REPLACE bits (held)
@@ -600,15 +642,7 @@ class TextureState:
             if obj.compare_mode == GL_COMPARE_R_TO_TEXTURE and \
                     obj.base_image().base == GL_DEPTH_COMPONENT:
                 shadow = obj.depth_mode
-            clamp = 0
-            linear = obj.mag_filter == GL_LINEAR or obj.min_filter in (
-                GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR)
-            if linear:
-                for j in range(DIMS[obj.target] if obj.target != GL_TEXTURE_CUBE_MAP else 0):
-                    if obj.wrap[j] == GL_CLAMP:
-                        clamp |= 1 << j
-                if clamp and obj.min_filter not in (GL_NEAREST, GL_LINEAR):
-                    clamp |= 8
+            clamp = self._clamp_bits(obj)
             texgen = tuple(TEXGEN_CODES[unit.gen_mode[j]] if unit.gen_enabled & (1 << j) else 0
                            for j in range(4))
             units.append(UnitKey(TARGET_INDEX[obj.target], combine, shadow, clamp, texgen))
@@ -627,23 +661,68 @@ class TextureState:
         """Whether texgen needs eye coordinates (Mesa's TEXGEN_NEED_EYE_COORD)."""
         return any(u is not None and any(m >= 2 for m in u.texgen) for u in key)
 
+    def _mirror_clamp(self):
+        """Whether the core context takes GL_MIRROR_CLAMP_EXT (Mesa's core
+        profiles do: EXT_texture_mirror_clamp)."""
+        have = self.__dict__.get("_have_mirror_clamp")
+        if have is None:
+            mgl = getattr(self.state.renderer, "mgl", None)
+            have = bool(mgl is not None and "GL_EXT_texture_mirror_clamp" in mgl.extensions)
+            self._have_mirror_clamp = have
+        return have
+
+    def _clamp_bits(self, obj):
+        """UnitKey.clamp: the coordinates (bits S, T, R) whose GL_CLAMP the
+        shader completes, plus 8 when the lookup needs a level of detail.
+
+        Mesa's llvmpipe samples GL_CLAMP natively (PIPE_TEX_WRAP_CLAMP: the
+        coordinate times the size clamped to [0, size], then the border
+        under linear filtering and the edge under nearest), which core
+        profiles lack.  GL_MIRROR_CLAMP_EXT is the same for coordinates
+        >= 0, so the shader only takes negative ones to 0; the level of
+        detail must still come from the unclamped coordinate's derivatives
+        (texture_program._sample).  Without the extension: CLAMP_TO_BORDER
+        on coordinates clamped to [0, 1] under linear filtering, the edge
+        under nearest (the edge texel differs at exactly 1.0 there)."""
+        if obj.target == GL_TEXTURE_CUBE_MAP or GL_CLAMP not in obj.wrap:
+            return 0
+        mirror = self._mirror_clamp()
+        if not mirror and not _linear(obj):
+            return 0
+        clamp = 0
+        for j in range(DIMS[obj.target]):
+            if obj.wrap[j] == GL_CLAMP:
+                clamp |= 1 << j
+        # llvmpipe computes a level of detail for mipmaps and wherever the
+        # minification and magnification filters differ.
+        if obj.min_filter not in (GL_NEAREST, GL_LINEAR) or \
+                (obj.min_filter == GL_LINEAR) != (obj.mag_filter == GL_LINEAR):
+            clamp |= 8
+        return clamp | (16 if mirror else 0)
+
     def sampler_params(self, obj, unit_index):
         unit = self.units[unit_index]
         mip = obj.min_filter not in (GL_NEAREST, GL_LINEAR)
         wraps = []
         for w in obj.wrap:
             if w == GL_CLAMP:
-                # GL_CLAMP: border texels under linear filtering (the shader
-                # clamps the coordinate first, UnitKey.clamp), the edge under
-                # nearest.
-                linear = obj.mag_filter == GL_LINEAR or obj.min_filter in (
-                    GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR)
-                w = GL_CLAMP_TO_BORDER if linear else GL_CLAMP_TO_EDGE
+                # GL_CLAMP (see _clamp_bits): GL_MIRROR_CLAMP_EXT, else the
+                # border texels under linear filtering, the edge under nearest.
+                if self._mirror_clamp():
+                    w = GL_MIRROR_CLAMP_EXT
+                else:
+                    w = GL_CLAMP_TO_BORDER if _linear(obj) else GL_CLAMP_TO_EDGE
             wraps.append(w)
-        bias = f32(obj.lod_bias + unit.lod_bias)
+        # Mesa quantizes the texture's and the unit's bias to 1/256 each
+        # (util_quantize_lod_bias) and adds them (st_convert_sampler); the
+        # core sampler quantizes the sum again, which keeps it.
+        bias = f32(_quantize_bias(obj.lod_bias) + _quantize_bias(unit.lod_bias))
         compare = obj.compare_mode == GL_COMPARE_R_TO_TEXTURE and \
             obj.base_image().base == GL_DEPTH_COMPONENT
-        return (obj.min_filter, obj.mag_filter, tuple(wraps), obj.border_color, obj.min_lod,
+        border = obj.border_color
+        if any(border) and obj.base_image().base != GL_DEPTH_COMPONENT:
+            border = _core_border(border, obj.base_image().base)
+        return (obj.min_filter, obj.mag_filter, tuple(wraps), border, obj.min_lod,
                 obj.max_lod, bias, 0x884E if compare else 0, obj.compare_func, mip)
 
     def bind_for_draw(self, key):
@@ -656,6 +735,11 @@ class TextureState:
         for i, ukey in enumerate(key):
             if ukey is None:
                 continue
+            if ukey.target == 0 and not self._seamless_off:
+                # GL 2.1 cube maps filter each face on its own (Mesa's
+                # CubeMapSeamless is off); moderngl turns seamless filtering on.
+                raw.glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS)
+                self._seamless_off = True
             obj = self.units[i].current()
             self._apply_texture_state(obj)
             params = self.sampler_params(obj, i)
@@ -686,7 +770,8 @@ class TextureState:
     def _apply_texture_state(self, obj):
         """Base/max level and swizzle on the core texture object."""
         base = obj.base_image()
-        wanted = (obj.base_level, obj.top_level(), base.base, obj.depth_mode)
+        compare = obj.compare_mode == GL_COMPARE_R_TO_TEXTURE and base.base == GL_DEPTH_COMPONENT
+        wanted = (obj.base_level, obj.top_level(), base.base, obj.depth_mode, compare)
         if obj._applied == wanted:
             return
         from . import pixels
@@ -698,6 +783,11 @@ class TextureState:
         fmt = base.base if base.base != GL_DEPTH_COMPONENT else obj.depth_mode
         swizzle = pixels.swizzle(fmt) if base.base != GL_DEPTH_COMPONENT else \
             _DEPTH_SWIZZLE[obj.depth_mode]
+        if compare:
+            # A shadow sampler's float result is the swizzled first channel;
+            # the program applies the depth texture mode itself
+            # (texture_program._sample; st/mesa's XXXX for GLSL 1.30 alike).
+            swizzle = (GL_RED, GL_RED, GL_RED, GL_RED)
         raw.glTexParameteriv(obj.target, GL_TEXTURE_SWIZZLE_RGBA, (ctypes.c_int * 4)(*swizzle))
         obj._applied = wanted
 

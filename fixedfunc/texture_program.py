@@ -96,23 +96,53 @@ def _sample(i, u):
                 T.GL_ALPHA: f"vec4(0.0, 0.0, 0.0, {r})",
                 T.GL_RED: f"vec4({r}, 0.0, 0.0, 1.0)"}[u.shadow]
     if u.clamp:
-        n = {1: 3, 2: 2, 3: 1}[u.target]
-        sw = "xyz"[:n]
-        ty = "float" if n == 1 else f"vec{n}"
-        coord = f"({tc}.{sw} / {tc}.w)"
-        parts = []
-        for j in range(n):
-            c = f"ff_c.{'xyz'[j]}" if n > 1 else "ff_c"
-            parts.append(f"clamp({c}, 0.0, 1.0)" if u.clamp & (1 << j) else c)
-        clamped = f"{ty}({', '.join(parts)})" if n > 1 else parts[0]
-        if u.clamp & 8:
-            look = f"textureGrad(u_sampler{i}, {clamped}, dFdx(ff_c), dFdy(ff_c))"
-        else:
-            look = f"texture(u_sampler{i}, {clamped})"
-        return f"ff_clamped{i}({coord})", (ty, look)
+        return _clamped_sample(i, u, tc)
     if u.target == 0:
         return f"texture(u_sampler{i}, {tc}.xyz * (1.0 / {tc}.w))"
     return f"textureProj(u_sampler{i}, {tc})"
+
+
+# The quad's top-left pixel, found from the pixels' own parities (whatever
+# the frame's orientation): the derivatives llvmpipe's implicit level of
+# detail takes (lp_build_rho: one per 2x2 quad, from its top-left pixel).
+_QUAD_CORNER = ("float ff_py = mod(floor(gl_FragCoord.y), 2.0); "
+                "float ff_px = mod(floor(gl_FragCoord.x), 2.0); "
+                "bool ff_top = ff_py == (dFdy(ff_py) > 0.0 ? 0.0 : 1.0); "
+                "bool ff_left = ff_px == (dFdx(ff_px) > 0.0 ? 0.0 : 1.0);")
+
+
+def _clamped_sample(i, u, tc):
+    """GL_CLAMP's lookup (TextureState._clamp_bits): a helper taking the
+    unit's coordinates, returning the texel; (call, (type, body))."""
+    n = {1: 3, 2: 2, 3: 1}[u.target]
+    sw = "xyz"[:n]
+    ty = "float" if n == 1 else f"vec{n}"
+    mirror = u.clamp & 16
+    parts = []
+    for j in range(n):
+        c = f"ff_c.{'xyz'[j]}" if n > 1 else "ff_c"
+        if u.clamp & (1 << j):
+            c = f"max({c}, 0.0)" if mirror else f"clamp({c}, 0.0, 1.0)"
+        parts.append(c)
+    clamped = f"{ty}({', '.join(parts)})" if n > 1 else parts[0]
+    # The projective divide as Mesa's lowering of the projector does it
+    # (the coordinate times the reciprocal of q).
+    body = [f"{ty} ff_c = ff_tc.{sw} * (1.0 / ff_tc.w);"]
+    if u.clamp & 8:
+        # The level of detail of the unclamped coordinate: textureGrad with
+        # the derivatives of the quad's top-left pixel in every pixel of the
+        # quad, which llvmpipe turns into the very level implicit
+        # derivatives give (a pixel of the other row or column reads the
+        # corner's through one more derivative: -(0 - d) is d exactly).
+        zero = "0.0" if n == 1 else f"{ty}(0.0)"
+        body += [_QUAD_CORNER,
+                 f"{ty} ff_dx = dFdx(ff_c); {ty} ff_dy = dFdy(ff_c);",
+                 f"{ty} ff_ux = ff_top ? ff_dx : {zero}; {ty} ff_uy = ff_left ? ff_dy : {zero};",
+                 f"ff_dx = ff_top ? ff_dx : -dFdy(ff_ux); ff_dy = ff_left ? ff_dy : -dFdx(ff_uy);",
+                 f"return textureGrad(u_sampler{i}, {clamped}, ff_dx, ff_dy);"]
+    else:
+        body.append(f"return texture(u_sampler{i}, {clamped});")
+    return f"ff_clamped{i}({tc})", ("vec4", " ".join(body))
 
 
 def _source(src, unit, prev):
@@ -240,7 +270,7 @@ def fragment_defines(tex):
             sample = _sample(n, target)
             if isinstance(sample, tuple):
                 call, (ty, look) = sample
-                helpers.append(f"vec4 ff_clamped{n}({ty} ff_c) {{ return {look}; }}")
+                helpers.append(f"vec4 ff_clamped{n}({ty} ff_tc) {{ {look} }}")
                 sample = call
             body.append(f"vec4 ff_tex{n} = {sample};")
     prev = "ff_primary"
