@@ -203,9 +203,9 @@ def test_every_import_form_resolves_to_fixedfunc(tmp_path):
 
 
 @pytest.mark.parametrize("source,name", [
-    ("from OpenGL.GL import *\nglTexImage2D(0)\n", "OpenGL.GL.glTexImage2D"),
-    ("from OpenGL.GL import glBegin, glTexImage2D\n", "OpenGL.GL.glTexImage2D"),
-    ("import OpenGL.GL as gl\ngl.glBindTexture(0, 0)\n", "OpenGL.GL.glBindTexture"),
+    ("from OpenGL.GL import *\nglConvolutionFilter2D(0)\n", "OpenGL.GL.glConvolutionFilter2D"),
+    ("from OpenGL.GL import glBegin, glColorTable\n", "OpenGL.GL.glColorTable"),
+    ("import OpenGL.GL as gl\ngl.glHistogram(0, 0)\n", "OpenGL.GL.glHistogram"),
     ("from OpenGL.GL.shaders import glGetProgramBinary\n", "OpenGL.GL.shaders.glGetProgramBinary"),
     ("from OpenGL.GLUT import *\nglutGameModeString('x')\n", "OpenGL.GLUT.glutGameModeString"),
     ("import OpenGL.GLE\n", "OpenGL.GLE"),
@@ -338,21 +338,21 @@ def test_console_script_runs_too(tmp_path):
 def test_check_lists_missing_names_grouped_by_module(tmp_path):
     (tmp_path / "helpers.py").write_text(
         "from OpenGL.GL import *\n"
-        "def upload():\n    glTexImage2D(GL_TEXTURE_2D, 0, 3, 1, 1, 0, GL_RGB, GL_UNSIGNED_BYTE, b'abc')\n"
+        "def upload():\n    glColorTable(0, GL_RGB, 1, GL_RGB, GL_UNSIGNED_BYTE, b'abc')\n"
         "def glMyHelper():\n    pass\n")
     (tmp_path / "prog.py").write_text(
         "from OpenGL.GL import *\nfrom OpenGL.GLU import *\nfrom OpenGL.GLUT import *\n"
         "import OpenGL.GL as gl\nfrom OpenGL import GL\nfrom helpers import *\n"
         "from OpenGL.GL.ARB.vertex_buffer_object import glBindBufferARB\n"
-        "gl.glGenTextures(1)\nGL.glBindTexture(GL_TEXTURE_2D, 1)\n"
+        "gl.glHistogram(0, 8, GL_RGB, 0)\nGL.glMinmax(0, GL_RGB, 0)\n"
         "glBegin(GL_QUADS)\nglEnd()\ngluNurbsCurve(1)\nglutGameModeString('x')\n"
         "glMyHelper()\nglutInit()\n")
     r = run("check", "prog.py", cwd=tmp_path)
     assert r.returncode == 1, r.stderr
     assert r.stdout.splitlines() == [
         "prog.py: fixedfunc lacks 6 names it uses",
-        "  OpenGL.GL: glBindTexture (prog.py:9), glGenTextures (prog.py:8), "
-        "glTexImage2D (helpers.py:3)",
+        "  OpenGL.GL: glColorTable (helpers.py:3), glHistogram (prog.py:8), "
+        "glMinmax (prog.py:9)",
         "  OpenGL.GL.ARB.vertex_buffer_object: glBindBufferARB (prog.py:7)",
         "  OpenGL.GLU: gluNurbsCurve (prog.py:12)",
         "  OpenGL.GLUT: glutGameModeString (prog.py:13)",
