@@ -72,7 +72,9 @@ def test_glu_names_exist_in_pyopengl():
                 "gluUnProject", "gluNewQuadric", "gluDeleteQuadric", "gluQuadricNormals",
                 "gluQuadricOrientation", "gluQuadricDrawStyle", "gluQuadricTexture",
                 "gluQuadricCallback", "gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk",
-                "gluErrorString"}
+                "gluErrorString", "gluScaleImage", "gluBuild1DMipmaps", "gluBuild2DMipmaps",
+                "gluBuild3DMipmaps", "gluBuild1DMipmapLevels", "gluBuild2DMipmapLevels",
+                "gluBuild3DMipmapLevels"}
     functions = {n for n in glu.__all__ if n.startswith("glu")}
     assert functions == expected
     for name in glu.__all__:
