@@ -87,6 +87,8 @@ _SATURATED = {T.GL_ADD, T.GL_ADD_SIGNED, T.GL_SUBTRACT, T.GL_DOT3_RGB, T.GL_DOT3
 def _sample(i, u):
     """load_texture: the projective lookup of unit i."""
     tc = f"ff_in.texcoord[{i}]"
+    if u.clamp:
+        return _clamped_sample(i, u, tc)
     if u.shadow:
         if u.target == 0:  # cube: (Mesa compares q / q)
             r = f"texture(u_sampler{i}, vec4({tc}.xyz * (1.0 / {tc}.w), 1.0))"
@@ -95,8 +97,6 @@ def _sample(i, u):
         return {T.GL_LUMINANCE: f"vec4(vec3({r}), 1.0)", T.GL_INTENSITY: f"vec4({r})",
                 T.GL_ALPHA: f"vec4(0.0, 0.0, 0.0, {r})",
                 T.GL_RED: f"vec4({r}, 0.0, 0.0, 1.0)"}[u.shadow]
-    if u.clamp:
-        return _clamped_sample(i, u, tc)
     if u.target == 0:
         return f"texture(u_sampler{i}, {tc}.xyz * (1.0 / {tc}.w))"
     return f"textureProj(u_sampler{i}, {tc})"
@@ -113,7 +113,9 @@ _QUAD_CORNER = ("float ff_py = mod(floor(gl_FragCoord.y), 2.0); "
 
 def _clamped_sample(i, u, tc):
     """GL_CLAMP's lookup (TextureState._clamp_bits): a helper taking the
-    unit's coordinates, returning the texel; (call, (type, body))."""
+    unit's coordinates, returning the texel; (call, (type, body)).  A
+    compared depth texture takes r / q as its reference and gives the
+    depth texture mode's vec4 of the result, as the shadow lookup does."""
     n = {1: 3, 2: 2, 3: 1}[u.target]
     sw = "xyz"[:n]
     ty = "float" if n == 1 else f"vec{n}"
@@ -138,10 +140,21 @@ def _clamped_sample(i, u, tc):
         body += [_QUAD_CORNER,
                  f"{ty} ff_dx = dFdx(ff_c); {ty} ff_dy = dFdy(ff_c);",
                  f"{ty} ff_ux = ff_top ? ff_dx : {zero}; {ty} ff_uy = ff_left ? ff_dy : {zero};",
-                 f"ff_dx = ff_top ? ff_dx : -dFdy(ff_ux); ff_dy = ff_left ? ff_dy : -dFdx(ff_uy);",
-                 f"return textureGrad(u_sampler{i}, {clamped}, ff_dx, ff_dy);"]
+                 "ff_dx = ff_top ? ff_dx : -dFdy(ff_ux); ff_dy = ff_left ? ff_dy : -dFdx(ff_uy);"]
+        grad = ", ff_dx, ff_dy"
     else:
-        body.append(f"return texture(u_sampler{i}, {clamped});")
+        grad = ""
+    if u.shadow:
+        ref = "ff_tc.z * (1.0 / ff_tc.w)"
+        coord = f"vec3({clamped}, {ref})" if n == 2 else f"vec3({clamped}, 0.0, {ref})"
+        r = f"ff_r{i}"
+        body.append(f"float {r} = texture{'Grad' if grad else ''}(u_sampler{i}, {coord}{grad});")
+        body.append("return " + {T.GL_LUMINANCE: f"vec4(vec3({r}), 1.0)",
+                                 T.GL_INTENSITY: f"vec4({r})",
+                                 T.GL_ALPHA: f"vec4(0.0, 0.0, 0.0, {r})",
+                                 T.GL_RED: f"vec4({r}, 0.0, 0.0, 1.0)"}[u.shadow] + ";")
+    else:
+        body.append(f"return texture{'Grad' if grad else ''}(u_sampler{i}, {clamped}{grad});")
     return f"ff_clamped{i}({tc})", ("vec4", " ".join(body))
 
 

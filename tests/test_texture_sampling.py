@@ -484,3 +484,59 @@ def test_shadow_map(check):
             geometry.sphere(gl, radius=0.3, stacks=8, slices=12)
         tiles(gl, 2, 1, draw)
     check_frame(check, scene, 2, 1)
+
+
+def test_compared_depth_textures_under_gl_clamp(check):
+    """GL_CLAMP on compared depth textures, coordinates past both edges and
+    projective (q = 1.5): the reference r / q against the clamped texel or
+    the border color.  Tiles: (min, mag) filters (nearest, linear, linear
+    minification under nearest magnification: a level of detail), GL_CLAMP
+    on S only; rows: LUMINANCE and ALPHA."""
+    filters = [("GL_NEAREST", "GL_NEAREST"), ("GL_LINEAR", "GL_LINEAR"),
+               ("GL_LINEAR", "GL_NEAREST"), ("GL_LINEAR", "GL_LINEAR")]
+
+    def scene(gl, glu):
+        gl.glEnable(gl.GL_TEXTURE_2D)
+
+        def draw(i):
+            minf, magf = filters[i % 4]
+            new_texture(gl)
+            _depth_ramp(gl)
+            params(gl, min_filter=minf, mag_filter=magf, wrap_s="GL_CLAMP",
+                   wrap_t="GL_REPEAT" if i % 4 == 3 else "GL_CLAMP",
+                   border_color=(0.5, 0.5, 0.5, 0.5), compare_mode="GL_COMPARE_R_TO_TEXTURE",
+                   depth_texture_mode=("GL_LUMINANCE", "GL_ALPHA")[i // 4])
+            receding(gl, -0.5, 1.5, tex=lambda s, t: gl.glTexCoord4f(
+                1.5 * s, 1.5 * t, 1.5 * (0.2 + 0.3 * s), 1.5))
+        tiles(gl, 4, 2, draw)
+    check_frame(check, scene, 4, 2)
+
+
+def test_1d_depth_compare_takes_r(backend):
+    """A compared 1D depth texture compares r, as GL 2.1 section 3.8.14
+    says; Mesa's fixed-function fragment shader takes the coordinate after
+    the texture's own (coords = 1: t) as the reference instead
+    (ff_fragment_shader.cpp load_texture), a Mesa bug that fixedfunc does
+    not follow.  Checked both ways: Mesa's frame with t and r swapped is
+    fixedfunc's frame, and differs from Mesa's own frame."""
+    def scene(swap):
+        def draw(gl, glu):
+            new_texture(gl, "GL_TEXTURE_1D")
+            d = (np.arange(16) / 16.0).astype(np.float32)
+            gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_DEPTH_COMPONENT, 16, 0,
+                            gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, d.tobytes())
+            params(gl, "GL_TEXTURE_1D", min_filter="GL_NEAREST", mag_filter="GL_LINEAR",
+                   compare_mode="GL_COMPARE_R_TO_TEXTURE", compare_func="GL_LEQUAL")
+            gl.glEnable(gl.GL_TEXTURE_1D)
+            gl.glColor3f(1.0, 0.5, 0.25)
+
+            def tex(s, t):
+                r = 0.25 + 0.5 * s * t
+                gl.glTexCoord3f(s, r, t) if swap else gl.glTexCoord3f(s, t, r)
+            flat_quad(gl, 0.0, 1.0, tex=tex)
+        return draw
+    ours = testing.render_fixedfunc(scene(False), 32, 32, backend)
+    swapped = testing.render_mesa(scene(True), 32, 32)
+    mesa = testing.render_mesa(scene(False), 32, 32)
+    testing.assert_images_match(swapped, ours, f"1d-compare-r-{backend}", **EXACT)
+    assert not np.array_equal(mesa, ours)
