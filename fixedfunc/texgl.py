@@ -61,6 +61,8 @@ def _shaped(values, dtype):
 # -- objects ------------------------------------------------------------------------
 @_export
 def glGenTextures(n, textures=None):
+    if int(n) < 0:
+        raise ValueError("negative dimensions are not allowed")  # PyOpenGL's output array
     t = _now()
     if t is None:
         return None
@@ -78,9 +80,8 @@ def glDeleteTextures(size, array=None):
     if t is None:
         return
     names = _names(size if array is None else array)
-    if array is not None:
-        names = names[:int(size)]
-    t.delete(names)
+    count = len(names) if array is None else int(size)
+    t.delete(names[:max(count, 0)], count)
 
 
 @_export
@@ -93,17 +94,34 @@ def glIsTexture(texture):
 
 @_export
 def glAreTexturesResident(*args):
-    """PyOpenGL's result: the residences array, which Mesa leaves untouched
-    when every texture is resident (all of them are), so zeros."""
-    t = _now()
-    if t is None:
-        return None
+    """PyOpenGL's forms (GL/exceptional.py): (textures), (n, textures),
+    (textures, residences) or (n, textures, residences); the residences
+    array comes back.  Mesa leaves it untouched and answers GL_TRUE (every
+    texture is resident), and PyOpenGL then sets it to ones -- for two
+    textures or more: for one, PyOpenGL's result comes back zero."""
+    output = None
     if len(args) == 1:
         names = _names(args[0])
+    elif len(args) == 2:
+        if isinstance(args[0], (int, np.integer)):
+            names = _names(args[1])[:int(args[0])]
+        else:
+            names, output = _names(args[0]), args[1]
+    elif len(args) == 3:
+        names, output = _names(args[1])[:int(args[0])], args[2]
     else:
-        names = _names(args[1])[:int(args[0])]
+        raise TypeError("Expected 1 to 3 arguments to glAreTexturesResident")
+    if output is None:
+        output = np.zeros(len(names), np.uint8)
+    else:
+        output = np.ascontiguousarray(output, np.uint8)
+    t = _now()
+    if t is None:
+        return output
     ok, _ = t.are_resident(names)
-    return np.zeros(len(names), np.uint8)
+    if ok and len(names) > 1:
+        output[:] = 1
+    return output
 
 
 @_export
@@ -112,8 +130,9 @@ def glPrioritizeTextures(n, textures, priorities=None):
         textures, priorities = n, textures
         names = _names(textures)
     else:
-        names = _names(textures)[:int(n)]
-    _gl._s.prioritize_textures(tuple(names), _values(priorities)[:len(names)])
+        names = _names(textures)[:int(n)] if int(n) >= 0 else None  # (None: an error)
+    _gl._s.prioritize_textures(None if names is None else tuple(names),
+                               _values(priorities)[:len(names or ())])
 
 
 @_export
@@ -129,18 +148,12 @@ def glActiveTexture(texture):
 # -- images ------------------------------------------------------------------------------
 def _pyopengl_transfer_mode(rank):
     """What PyOpenGL's image converters do to the PACK state before every
-    image call (images.setupDefaultTransferMode, rankPacking)."""
-    store = _gl._ctx.state.raster
-    pack = list(store.pixel_store[0])
-    pack[0] = pack[1] = 0  # SWAP_BYTES, LSB_FIRST
-    if rank >= 3:
-        pack[3] = pack[6] = 0  # IMAGE_HEIGHT, SKIP_IMAGES
-    if rank == 2:
-        pack[2] = pack[5] = 0  # ROW_LENGTH, SKIP_ROWS
-    if rank == 1:
-        pack[4] = 0  # SKIP_PIXELS
-    pack[7] = 1  # ALIGNMENT
-    store.pixel_store[0] = tuple(pack)
+    image call (images.setupDefaultTransferMode, rankPacking): see
+    _setup_pixel_read.  Not inside glBegin/glEnd, where Mesa refuses
+    glPixelStorei."""
+    state = _gl._ctx.state
+    if state.asm.mode is None:
+        _setup_pixel_read(state.raster, rank)
 
 
 def _pixels(data, width, height, depth, format, type_, dims, name):
@@ -156,7 +169,12 @@ def _pixels(data, width, height, depth, format, type_, dims, name):
         need = pixels.image_size(width, height, depth, format, type_, store, dims)
     except (KeyError, ValueError):
         return None  # an invalid format or type: the state reports it, reading nothing
-    raw = pixels._client_bytes(data, need, type_, name)
+    try:
+        raw = pixels._client_bytes(data, need, type_, name)
+    except ValueError as short:
+        # Too few bytes for the image: raised once the call is known valid
+        # (texture.py), as Mesa checks the call before it reads the pixels.
+        return short, store
     if raw is None:
         return None
     return bytes(raw[:need]), store
@@ -237,25 +255,93 @@ def glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, h
                               int(width), int(height))
 
 
+# PyOpenGL's image tables (OpenGL/GL/images.py, as OpenGL.GL loads them): the
+# components of each format, the array dtype of each type, and the packed
+# types whose pixel is one element (with the components they hold).
+_COMPONENTS = {0x1900: 1, 0x1901: 1, 0x1902: 1, 0x1903: 1, 0x1904: 1, 0x1905: 1, 0x1906: 1,
+               0x1907: 3, 0x1908: 4, 0x1909: 1, 0x190A: 2, 0x1A00: 1, 0x80E0: 3, 0x80E1: 4,
+               0x8227: 2, 0x8228: 2, 0x8814: 4, 0x8815: 3, 0x881A: 4, 0x881B: 3, 0x8C3D: 3,
+               0x8D70: 4, 0x8D71: 3, 0x8D76: 4, 0x8D77: 3, 0x8D7C: 4, 0x8D7D: 3, 0x8D82: 4,
+               0x8D83: 3, 0x8D88: 4, 0x8D89: 3, 0x8D8E: 4, 0x8D8F: 3, 0x8D94: 1, 0x8D95: 1,
+               0x8D96: 1, 0x8D97: 1, 0x8D98: 3, 0x8D99: 4, 0x8D9A: 3, 0x8D9B: 4}
+_IMAGE_DTYPES = {0x1400: "i1", 0x1401: "u1", 0x1402: "<i2", 0x1403: "<u2", 0x1404: "<i4",
+                 0x1405: "<u4", 0x1406: "<f4", 0x140A: "<f8", 0x140B: "<f2", 0x1A00: "u1",
+                 0x8032: "u1", 0x8033: "<u2", 0x8034: "<u2", 0x8035: "<u4", 0x8036: "<u4",
+                 0x8362: "u1", 0x8363: "<u2", 0x8364: "<u2", 0x8365: "<u2", 0x8366: "<u2",
+                 0x8367: "<u4", 0x8368: "<u4"}
+_TIGHT_PACK = {0x8032: 3, 0x8362: 3, 0x8033: 4, 0x8365: 4, 0x8034: 4, 0x8366: 4, 0x8363: 3,
+               0x8364: 3, 0x8035: 4, 0x8367: 4, 0x8036: 4, 0x8368: 4, 0x1A00: 8}
+_RANK_PACKING = {4: (7,), 3: (6, 3, 7), 2: (2, 5, 7), 1: (4, 7)}  # pack store slots reset
+
+
+def _setup_pixel_read(store, rank):
+    """images.SetupPixelRead's glPixelStorei calls: SWAP_BYTES and LSB_FIRST
+    off, then rankPacking(rank) (each rank resets its own entries only)."""
+    pack = list(store.pixel_store[0])
+    pack[0] = pack[1] = 0
+    for slot in _RANK_PACKING[rank]:
+        pack[slot] = 1 if slot == 7 else 0
+    store.pixel_store[0] = tuple(pack)
+
+
 @_export
 def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
-    """PyOpenGL's: bytes for GL_UNSIGNED_BYTE, else an array shaped (depth,
-    height, width, components) less the dimensions the target lacks."""
-    from . import pixels
+    """PyOpenGL's (OpenGL/GL/images.py): without ``array``, the level's size
+    read with glGetTexLevelParameteriv (width; height unless the target is
+    GL_TEXTURE_1D; depth unless it is GL_TEXTURE_2D), the PACK store set as
+    SetupPixelRead sets it and a zero array of shape (width[, height[,
+    depth]][, components]) (PyOpenGL's dimension order) filled with the
+    pixels GL writes; with ``array``, that array (a converted copy when its
+    dtype differs) with the store as it is.  GL_UNSIGNED_BYTE gives the
+    bytes unless ``outputType`` is not bytes."""
+    dtype = np.dtype(_IMAGE_DTYPES[type])  # (PyOpenGL's KeyError for other types)
     t = _now()
     if t is None:
         return None
-    _pyopengl_transfer_mode(4)
-    data = t.get_tex_image(int(target), int(level), int(format), int(type))
-    if data is None:
-        return None
-    if array is not None:
-        buf = np.asarray(array).reshape(-1).view(np.uint8)
-        buf[:len(data)] = np.frombuffer(data, np.uint8)[:buf.size]
+    state = _gl._ctx.state
+    target, level, format, type = int(target), int(level), int(format), int(type)
+    if array is None:
+        dims = []
+        for pname, skip in ((0x1000, None), (0x1001, 0x0DE0), (0x8071, 0x0DE1)):
+            if skip is not None and target == skip:
+                break
+            value = t.level_parameter(target, level, pname)
+            if value is None:
+                if fixedfunc_checking():
+                    return None  # PyOpenGL's raw call raised here
+                value = (0,)
+            dims.append(int(value[0]) & 0xFFFFFFFF)
+        _setup_pixel_read(state.raster, len(dims) + 1)
+        count = _COMPONENTS.get(format)
+        if count is None:
+            raise ValueError(f"Unrecognised image format: {format!r}")
+        if count > 1:
+            if type not in _TIGHT_PACK:
+                dims.append(count)
+            elif _TIGHT_PACK[type] < count:
+                raise ValueError(f"Image type: {type} supports {_TIGHT_PACK[type]} "
+                                 f"components, but format {format} requires {count} components")
+        array = np.zeros(dims, dtype)
+    elif isinstance(array, int):
+        data = t.get_tex_image(target, level, format, type)
+        if data:
+            ctypes.memmove(array, data, len(data))
         return array
+    else:
+        array = np.ascontiguousarray(array, dtype)
+    buf = array.reshape(-1).view(np.uint8)
+    data = t.get_tex_image(target, level, format, type, into=buf.tobytes())
+    if data:
+        n = min(len(data), buf.size)
+        buf[:n] = np.frombuffer(data, np.uint8, n)
     if outputType is bytes and type == 0x1401:
-        return data
-    return pixels.as_array(data, t, int(target), int(level), int(format), int(type))
+        return array.tobytes()
+    return array
+
+
+def fixedfunc_checking():
+    import fixedfunc
+    return fixedfunc.ERROR_CHECKING
 
 
 @_export
@@ -499,7 +585,7 @@ def _register_queries():
         return lambda s: (s.textures.unit.bound[target].name,)
 
     def enabled(cap):
-        return lambda s: (s.textures.is_enabled(cap),)
+        return lambda s: (s.textures.is_enabled(cap, "glGet"),)
     entries = {"GL_ACTIVE_TEXTURE": ("e", lambda s: (T.GL_TEXTURE0 + s.textures.active,))}
     for name, target in (("GL_TEXTURE_BINDING_1D", T.GL_TEXTURE_1D),
                          ("GL_TEXTURE_BINDING_2D", T.GL_TEXTURE_2D),
@@ -508,6 +594,18 @@ def _register_queries():
         entries[name] = ("i", binding(target))
     for cap in T.TEXTURE_CAPS:
         entries[cap] = ("b", enabled(cap))
+
+    def fixed_only(getter, zeros):
+        """EXTRA_VALID_TEXTURE_UNIT: GL_INVALID_OPERATION past the
+        fixed-function units (PyOpenGL's output then stays zero)."""
+        def get(s):
+            if s.textures.active >= T.MAX_TEXTURE_UNITS:
+                s.error(GL_INVALID_OPERATION)
+                return zeros
+            return getter(s)
+        return get
+    entries["GL_TEXTURE_MATRIX"] = ("m", fixed_only(lambda s: s.texture.top, (0.0,) * 16))
+    entries["GL_TEXTURE_STACK_DEPTH"] = ("i", fixed_only(lambda s: (s.texture.depth,), (0,)))
     queries.register(entries)
 
 

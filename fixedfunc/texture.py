@@ -538,8 +538,8 @@ class TextureState:
         self.max_name = max(self.max_name, first + n - 1)
         return names
 
-    def delete(self, names):
-        if any(n < 0 for n in names):
+    def delete(self, names, n=0):
+        if n < 0:  # [api] (the count; names are GLuint)
             return self.state.error(GL_INVALID_VALUE)
         for name in names:
             obj = self.objects.get(name)
@@ -590,7 +590,7 @@ class TextureState:
         return self.unit.bound[target]
 
     def prioritize(self, names, priorities):
-        if len(names) < 0:
+        if names is None:  # [api] a negative count (texgl.py)
             return self.state.error(GL_INVALID_VALUE)
         for name, p in zip(names, priorities):
             obj = self.objects.get(name)
@@ -604,7 +604,7 @@ class TextureState:
             self.state.error(GL_INVALID_VALUE)
             return False, []
         for name in names:
-            if name == 0 or not self.is_texture(name):
+            if name == 0 or name not in self.objects:  # [api] (generated ones too)
                 self.state.error(GL_INVALID_VALUE)
                 return False, []
         return True, [True] * len(names)
@@ -916,8 +916,8 @@ class TextureState:
             return (int(bool(self.coord_replace & (1 << self.active))),)
         if target != GL_TEXTURE_ENV:
             return self.state.error(GL_INVALID_ENUM)
-        if not unit.fixed:
-            return ()  # [api] Mesa answers nothing there, and no error
+        if not unit.fixed:  # [api] Mesa answers nothing there, and no error:
+            return (0.0,) * (4 if pname == GL_TEXTURE_ENV_COLOR else 1)  # PyOpenGL's zeros
         simple = {GL_TEXTURE_ENV_MODE: unit.env_mode, GL_COMBINE_RGB: unit.combine_rgb,
                   GL_COMBINE_ALPHA: unit.combine_alpha, GL_RGB_SCALE: unit.rgb_scale,
                   GL_ALPHA_SCALE: unit.alpha_scale}
@@ -1069,6 +1069,8 @@ class _Images:
         unpacked = None
         if data is not None:
             blob, store = data
+            if isinstance(blob, Exception):
+                raise blob  # [api] (pixel data too short: texgl._pixels)
             unpacked = pixels.unpack(blob, width, height, depth, format, type_, store, base,
                                      f"glTexImage{dims}D", internal, dims)
         self.state._touch()
@@ -1169,6 +1171,8 @@ class _Images:
         if data is None:
             return
         blob, store = data
+        if isinstance(blob, Exception):
+            raise blob  # [api] (pixel data too short: texgl._pixels)
         w, h, d = (tuple(sizes) + (1, 1))[:3]
         unpacked = pixels.unpack(blob, w, h, d, format, type_, store, img.base,
                                  f"glTexSubImage{dims}D", img.internal, dims)
@@ -1214,7 +1218,7 @@ class _Images:
             return err(GL_INVALID_VALUE)
         base = pixels.base_internal_format(internal)
         if base is None or internal in (1, 2, 3, 4):
-            return err(GL_INVALID_VALUE)
+            return err(GL_INVALID_ENUM)  # [api] (copytexture_error_check)
         if base == GL_DEPTH_COMPONENT:
             return err(GL_INVALID_OPERATION)
         h = height if dims == 2 else 1
@@ -1265,7 +1269,7 @@ class _Images:
         self.tex_sub_image(dims, target, level, offsets, (width, h, 1)[:dims], GL_RGBA, 0x1401,
                            (rgba, _TIGHT))
 
-    def get_tex_image(self, target, level, format, type_):
+    def get_tex_image(self, target, level, format, type_, into=None):
         """glGetTexImage: the image packed with the GL_PACK_* state, or None."""
         from . import pixels
         err = self.state.error
@@ -1300,7 +1304,7 @@ class _Images:
         fmt = GL_RGBA if img.base != GL_DEPTH_COMPONENT else GL_DEPTH_COMPONENT
         raw.glGetTexImage(tgt, level, fmt, core_type, buf)
         return pixels.pack(bytes(buf), w, h, d, format, type_, self.state.raster.pixel_store[0],
-                           img.base, core_type)
+                           img.base, core_type, into=into)  # [api] (the skipped bytes kept)
 
     def level_parameter(self, target, level, pname):
         """glGetTexLevelParameter: a tuple, or None after an error."""

@@ -330,3 +330,231 @@ def test_tex_gen_planes_transformed():
         GL.glScalef(2.0, 0.5, 1.25)
     compare(_gen_steps() + [("glActiveTexture", "GL_TEXTURE7"), ("glLoadIdentity",)]
             + _gen_steps(), setup=setup)
+
+
+# -- errors: no state change, with error checking on and off -------------------------------
+def _error_setup(GL):
+    GL.glBindTexture(GL.GL_TEXTURE_2D, 1)
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 4, 4, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                    rgba(4, 4))
+    GL.glBindTexture(GL.GL_TEXTURE_CUBE_MAP, 2)
+    GL.glBindTexture(GL.GL_TEXTURE_3D, 3)
+    GL.glTexImage3D(GL.GL_TEXTURE_3D, 0, GL.GL_LUMINANCE, 2, 2, 2, 0, GL.GL_LUMINANCE,
+                    GL.GL_UNSIGNED_BYTE, bytes(16))
+    GL.glActiveTexture(GL.GL_TEXTURE2)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, 1)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+
+
+def _inside_begin_end(GL):
+    GL.glBegin(GL.GL_POINTS)
+    out = [GL.glBindTexture(GL.GL_TEXTURE_2D, 0),
+           GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST),
+           GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_DECAL),
+           GL.glTexGeni(GL.GL_S, GL.GL_TEXTURE_GEN_MODE, GL.GL_OBJECT_LINEAR),
+           GL.glActiveTexture(GL.GL_TEXTURE1),
+           GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 1, 1, 0, GL.GL_RGBA,
+                           GL.GL_UNSIGNED_BYTE, bytes(4)),
+           GL.glDeleteTextures([1]), GL.glIsTexture(1)]
+    GL.glEnd()
+    return out
+
+
+ERROR_STEPS = [
+    ("glBindTexture", 5, 1), ("glBindTexture", "GL_TEXTURE_3D", 1),
+    ("glBindTexture", "GL_TEXTURE_CUBE_MAP", 1), ("glBindTexture", "GL_TEXTURE_2D", 2),
+    ("glActiveTexture", 0x84C0 + 192), ("glActiveTexture", 0x84C0 - 1), ("glActiveTexture", 0),
+    ("glGenTextures", -1), ("glDeleteTextures", -1, [1]), ("glIsTexture", 1),
+    ("glTexImage2D", "GL_TEXTURE_3D", 0, "GL_RGBA", 1, 1, 0, "GL_RGBA", "GL_UNSIGNED_BYTE", None),
+    ("glTexImage2D", "GL_TEXTURE_2D", -1, "GL_RGBA", 1, 1, 0, "GL_RGBA", "GL_UNSIGNED_BYTE", None),
+    ("glTexImage2D", "GL_TEXTURE_2D", 15, "GL_RGBA", 1, 1, 0, "GL_RGBA", "GL_UNSIGNED_BYTE", None),
+    ("glTexImage2D", "GL_TEXTURE_2D", 14, "GL_RGBA", 2, 1, 0, "GL_RGBA", "GL_UNSIGNED_BYTE", None),
+    ("glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", -1, 1, 0, "GL_RGBA", "GL_UNSIGNED_BYTE", None),
+    ("glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 1, 16385, 0, "GL_RGBA", "GL_UNSIGNED_BYTE",
+     None),
+    ("glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 1, 1, 2, "GL_RGBA", "GL_UNSIGNED_BYTE", None),
+    ("glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 1, 1, 1, "GL_RGBA", "GL_UNSIGNED_BYTE", None),
+    ("glTexImage2D", "GL_TEXTURE_2D", 0, 0, 1, 1, 0, "GL_RGBA", "GL_UNSIGNED_BYTE", None),
+    ("glTexImage2D", "GL_TEXTURE_2D", 0, 5, 1, 1, 0, "GL_RGBA", "GL_UNSIGNED_BYTE", None),
+    ("glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 1, 1, 0, "GL_LINE", "GL_UNSIGNED_BYTE", None),
+    ("glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 1, 1, 0, "GL_RGB",
+     "GL_UNSIGNED_SHORT_4_4_4_4", None),
+    ("glTexImage2D", "GL_TEXTURE_2D", 0, "GL_DEPTH_COMPONENT", 1, 1, 0, "GL_RGBA",
+     "GL_UNSIGNED_BYTE", None),
+    ("glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 1, 1, 0, "GL_DEPTH_COMPONENT", "GL_FLOAT",
+     None),
+    ("glTexImage2D", "GL_TEXTURE_CUBE_MAP_POSITIVE_X", 0, "GL_RGBA", 2, 1, 0, "GL_RGBA",
+     "GL_UNSIGNED_BYTE", None),
+    ("glTexImage2D", "GL_TEXTURE_CUBE_MAP", 0, "GL_RGBA", 2, 2, 0, "GL_RGBA", "GL_UNSIGNED_BYTE",
+     None),
+    ("glTexImage1D", "GL_TEXTURE_2D", 0, "GL_RGBA", 2, 0, "GL_RGBA", "GL_UNSIGNED_BYTE", None),
+    ("glTexImage3D", "GL_TEXTURE_3D", 0, "GL_DEPTH_COMPONENT", 2, 2, 2, 0, "GL_DEPTH_COMPONENT",
+     "GL_FLOAT", None),
+    ("glTexImage3D", "GL_TEXTURE_3D", 0, "GL_RGBA", 2, 2, 2049, 0, "GL_RGBA", "GL_UNSIGNED_BYTE",
+     None),
+    ("glTexSubImage2D", "GL_TEXTURE_2D", 0, 3, 0, 2, 1, "GL_RGBA", "GL_UNSIGNED_BYTE", bytes(8)),
+    ("glTexSubImage2D", "GL_TEXTURE_2D", 0, -1, 0, 1, 1, "GL_RGBA", "GL_UNSIGNED_BYTE", bytes(4)),
+    ("glTexSubImage2D", "GL_TEXTURE_2D", 0, 0, 0, -1, 1, "GL_RGBA", "GL_UNSIGNED_BYTE", bytes(4)),
+    ("glTexSubImage2D", "GL_TEXTURE_2D", 1, 0, 0, 1, 1, "GL_RGBA", "GL_UNSIGNED_BYTE", bytes(4)),
+    ("glTexSubImage2D", "GL_TEXTURE_2D", -1, 0, 0, 1, 1, "GL_RGBA", "GL_UNSIGNED_BYTE", bytes(4)),
+    ("glTexSubImage2D", "GL_TEXTURE_2D", 0, 0, 0, 1, 1, "GL_DEPTH_COMPONENT", "GL_FLOAT",
+     bytes(4)),
+    ("glTexSubImage2D", "GL_TEXTURE_2D", 0, 0, 0, 1, 1, "GL_RGBA", "GL_UNSIGNED_BYTE_3_3_2",
+     bytes(4)),
+    ("glTexSubImage2D", "GL_PROXY_TEXTURE_2D", 0, 0, 0, 1, 1, "GL_RGBA", "GL_UNSIGNED_BYTE",
+     bytes(4)),
+    ("glTexSubImage3D", "GL_TEXTURE_3D", 0, 0, 0, 1, 2, 2, 2, "GL_LUMINANCE", "GL_UNSIGNED_BYTE",
+     bytes(8)),
+    ("glCopyTexImage2D", "GL_TEXTURE_2D", 0, 0, 0, 0, 2, 2, 0),
+    ("glCopyTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 0, 0, 2, 2, 2),
+    ("glCopyTexImage2D", "GL_TEXTURE_2D", -1, "GL_RGBA", 0, 0, 2, 2, 0),
+    ("glCopyTexImage2D", "GL_PROXY_TEXTURE_2D", 0, "GL_RGBA", 0, 0, 2, 2, 0),
+    ("glCopyTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 0, 0, -2, 2, 0),
+    ("glCopyTexSubImage2D", "GL_TEXTURE_2D", 1, 0, 0, 0, 0, 1, 1),
+    ("glCopyTexSubImage2D", "GL_TEXTURE_2D", 0, 3, 3, 0, 0, 2, 1),
+    ("glCopyTexSubImage1D", "GL_TEXTURE_1D", 0, 0, 0, 0, 1),
+    ("glTexParameteri", 5, "GL_TEXTURE_MIN_FILTER", "GL_NEAREST"),
+    ("glTexParameteri", "GL_TEXTURE_CUBE_MAP_POSITIVE_X", "GL_TEXTURE_MIN_FILTER", "GL_NEAREST"),
+    ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_WIDTH", 1),
+    ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_FILTER", "GL_REPEAT"),
+    ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MAG_FILTER", "GL_LINEAR_MIPMAP_LINEAR"),
+    ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_WRAP_S", "GL_LINEAR"),
+    ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_WRAP_R", 0),
+    ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_BASE_LEVEL", -1),
+    ("glTexParameterf", "GL_TEXTURE_2D", "GL_TEXTURE_MAX_LEVEL", -5.0),
+    ("glTexParameteri", "GL_TEXTURE_2D", "GL_DEPTH_TEXTURE_MODE", "GL_RGBA"),
+    ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_COMPARE_FUNC", "GL_NONE"),
+    ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_COMPARE_MODE", "GL_LEQUAL"),
+    ("glTexParameterf", "GL_TEXTURE_2D", "GL_TEXTURE_BORDER_COLOR", 1.0),
+    ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_BORDER_COLOR", 1),
+    ("glTexParameterfv", "GL_TEXTURE_2D", "GL_TEXTURE_ENV_MODE", [1.0]),
+    ("glTexEnvi", 5, "GL_TEXTURE_ENV_MODE", "GL_DECAL"),
+    ("glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_WIDTH", "GL_DECAL"),
+    ("glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", 5),
+    ("glTexEnvi", "GL_TEXTURE_ENV", "GL_COMBINE_ALPHA", "GL_DOT3_RGB"),
+    ("glTexEnvi", "GL_TEXTURE_ENV", "GL_COMBINE_RGB", "GL_DECAL"),
+    ("glTexEnvi", "GL_TEXTURE_ENV", "GL_SOURCE0_RGB", "GL_TEXTURE_2D"),
+    ("glTexEnvi", "GL_TEXTURE_ENV", "GL_SOURCE1_ALPHA", 0x84C0 + 8),
+    ("glTexEnvi", "GL_TEXTURE_ENV", "GL_OPERAND0_ALPHA", "GL_SRC_COLOR"),
+    ("glTexEnvi", "GL_TEXTURE_ENV", "GL_OPERAND2_RGB", "GL_ONE"),
+    ("glTexEnvf", "GL_TEXTURE_ENV", "GL_RGB_SCALE", 3.0),
+    ("glTexEnvf", "GL_TEXTURE_ENV", "GL_ALPHA_SCALE", 0.5),
+    ("glTexEnvf", "GL_TEXTURE_FILTER_CONTROL", "GL_TEXTURE_ENV_MODE", 1.0),
+    ("glTexEnvi", "GL_POINT_SPRITE", "GL_COORD_REPLACE", 2),
+    ("glTexEnvi", "GL_POINT_SPRITE", "GL_TEXTURE_ENV_MODE", 1),
+    ("glTexEnvi", "GL_POINT_SPRITE", "GL_COORD_REPLACE", 1),
+    ("glGetTexEnviv", "GL_POINT_SPRITE", "GL_COORD_REPLACE"),
+    ("glTexGeni", 5, "GL_TEXTURE_GEN_MODE", "GL_OBJECT_LINEAR"),
+    ("glTexGeni", "GL_S", "GL_TEXTURE_ENV_MODE", "GL_OBJECT_LINEAR"),
+    ("glTexGeni", "GL_R", "GL_TEXTURE_GEN_MODE", "GL_SPHERE_MAP"),
+    ("glTexGeni", "GL_Q", "GL_TEXTURE_GEN_MODE", "GL_REFLECTION_MAP"),
+    ("glTexGeni", "GL_S", "GL_TEXTURE_GEN_MODE", "GL_LINEAR"),
+    ("glGetTexParameteriv", 5, "GL_TEXTURE_MIN_FILTER"),
+    ("glGetTexParameterfv", "GL_TEXTURE_2D", "GL_TEXTURE_WIDTH"),
+    ("glGetTexLevelParameteriv", "GL_TEXTURE_2D", -1, "GL_TEXTURE_WIDTH"),
+    ("glGetTexLevelParameteriv", "GL_TEXTURE_CUBE_MAP", 0, "GL_TEXTURE_WIDTH"),
+    ("glGetTexLevelParameteriv", "GL_TEXTURE_2D", 0, "GL_TEXTURE_MIN_FILTER"),
+    ("glGetTexEnvfv", 5, "GL_TEXTURE_ENV_MODE"),
+    ("glGetTexGeniv", "GL_S", "GL_TEXTURE_ENV_MODE"),
+    ("glAreTexturesResident", [0]), ("glAreTexturesResident", [99]),
+    ("glAreTexturesResident", [1, 3]),
+    ("glPrioritizeTextures", -1, [1], [0.5]),
+    ("glGetTexImage", "GL_TEXTURE_2D", 0, "GL_DEPTH_COMPONENT", "GL_FLOAT"),
+    ("glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", "GL_BITMAP"),
+    ("glGetTexImage", "GL_PROXY_TEXTURE_2D", 0, "GL_RGBA", "GL_UNSIGNED_BYTE"),
+    ("glGetTexImage", "GL_TEXTURE_2D", 15, "GL_RGBA", "GL_UNSIGNED_BYTE"),
+    _inside_begin_end,
+    ("glEnable", "GL_TEXTURE_2D"),
+    ("glDeleteTextures", [1]),
+    dump,
+]
+
+
+@pytest.mark.parametrize("checking", [True, False], ids=["checked", "unchecked"])
+def test_errors_leave_the_state(checking):
+    compare(ERROR_STEPS, checking=checking, setup=_error_setup)
+
+
+# -- objects -------------------------------------------------------------------------
+OBJECT_STEPS = [
+    ("glGenTextures", 3), ("glGenTextures", 1), ("glGenTextures", 0),
+    ("glIsTexture", 2), ("glBindTexture", "GL_TEXTURE_2D", 2), ("glIsTexture", 2),
+    ("glIsTexture", 0), ("glIsTexture", 12345),
+    ("glDeleteTextures", [2, 3]), ("glGenTextures", 2), ("glDeleteTextures", [5, 6]),
+    ("glGenTextures", 1), ("glIsTexture", 2), ("glGetIntegerv", "GL_TEXTURE_BINDING_2D"),
+    ("glBindTexture", "GL_TEXTURE_CUBE_MAP", 50), ("glIsTexture", 50), ("glGenTextures", 2),
+    ("glBindTexture", "GL_TEXTURE_2D", 51),
+    ("glDeleteTextures", np.array([50], np.uint32)), ("glDeleteTextures", 1, [51, 52]),
+    ("glDeleteTextures", 52), ("glGetIntegerv", "GL_TEXTURE_BINDING_2D"), ("glGenTextures", 1),
+    ("glBindTexture", "GL_TEXTURE_1D", 4), ("glBindTexture", "GL_TEXTURE_3D", 8),
+    ("glAreTexturesResident", [4]), ("glAreTexturesResident", (4, 8)),
+    ("glAreTexturesResident", np.array([4, 8], np.uint32)),
+    ("glAreTexturesResident", 2, [4, 8]), ("glAreTexturesResident", 1, [8, 99]),
+    ("glAreTexturesResident", [4, 7]),
+    ("glPrioritizeTextures", 2, [4, 8], [0.25, 2.0]),
+    ("glGetTexParameterfv", "GL_TEXTURE_1D", "GL_TEXTURE_PRIORITY"),
+    ("glGetTexParameteriv", "GL_TEXTURE_3D", "GL_TEXTURE_PRIORITY"),
+    ("glPrioritizeTextures", 1, np.array([8, 4], np.uint32), np.array([0.5, 0.1], np.float32)),
+    ("glPrioritizeTextures", 2, [0, 99], [0.5, 0.5]),
+    ("glGetTexParameterfv", "GL_TEXTURE_3D", "GL_TEXTURE_PRIORITY"),
+    ("glGetTexParameterfv", "GL_TEXTURE_1D", "GL_TEXTURE_PRIORITY"),
+    # one object on several units; parameters of the default textures
+    ("glActiveTexture", "GL_TEXTURE3"), ("glBindTexture", "GL_TEXTURE_1D", 4),
+    ("glTexParameteri", "GL_TEXTURE_1D", "GL_TEXTURE_WRAP_S", "GL_CLAMP"),
+    ("glActiveTexture", "GL_TEXTURE0"), ("glGetTexParameteriv", "GL_TEXTURE_1D", "GL_TEXTURE_WRAP_S"),
+    ("glBindTexture", "GL_TEXTURE_1D", 0),
+    ("glTexParameteri", "GL_TEXTURE_1D", "GL_TEXTURE_MAG_FILTER", "GL_NEAREST"),
+    ("glDeleteTextures", [0, 4]), ("glActiveTexture", "GL_TEXTURE3"),
+    ("glGetIntegerv", "GL_TEXTURE_BINDING_1D"),
+    ("glGetTexParameteriv", "GL_TEXTURE_1D", "GL_TEXTURE_MAG_FILTER"),
+    ("glActiveTexture", 0x84C0 + 40), ("glBindTexture", "GL_TEXTURE_3D", 8),
+    ("glDeleteTextures", [8]), ("glGetIntegerv", "GL_TEXTURE_BINDING_3D"),
+    dump,
+]
+
+
+def test_objects():
+    compare(OBJECT_STEPS)
+
+
+def _image_unit_steps():
+    steps = [("glActiveTexture", 0x84C0 + 8)]
+    steps += [("glIsEnabled", c) for c in CAPS] + [("glGetBooleanv", c) for c in CAPS]
+    steps += [("glEnable", "GL_TEXTURE_2D"), ("glEnable", "GL_TEXTURE_GEN_S"),
+              ("glDisable", "GL_TEXTURE_GEN_T"), ("glIsEnabled", "GL_TEXTURE_2D"),
+              ("glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", "GL_DECAL"),
+              ("glTexEnvi", "GL_TEXTURE_ENV", 5, 5), ("glTexEnvi", 5, 5, 5),
+              ("glGetTexEnviv", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE"),
+              ("glGetTexEnvfv", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_COLOR"),
+              ("glTexEnvi", "GL_POINT_SPRITE", "GL_COORD_REPLACE", 1),
+              ("glGetTexEnviv", "GL_POINT_SPRITE", "GL_COORD_REPLACE"),
+              ("glTexEnvf", "GL_TEXTURE_FILTER_CONTROL", "GL_TEXTURE_LOD_BIAS", 2.75),
+              ("glGetTexEnviv", "GL_TEXTURE_FILTER_CONTROL", "GL_TEXTURE_LOD_BIAS"),
+              ("glTexGeni", "GL_S", "GL_TEXTURE_GEN_MODE", "GL_OBJECT_LINEAR"),
+              ("glGetTexGenfv", "GL_S", "GL_TEXTURE_GEN_MODE"),
+              ("glGetIntegerv", "GL_TEXTURE_MATRIX"), ("glGetIntegerv", "GL_TEXTURE_STACK_DEPTH"),
+              ("glGetFloatv", "GL_CURRENT_TEXTURE_COORDS"),
+              ("glMatrixMode", "GL_TEXTURE"), ("glTranslatef", 1, 2, 3), ("glPushMatrix",),
+              ("glActiveTexture", "GL_TEXTURE1"), ("glGetFloatv", "GL_TEXTURE_MATRIX"),
+              ("glGetIntegerv", "GL_TEXTURE_STACK_DEPTH"), ("glActiveTexture", 0x84C0 + 8),
+              ("glPopMatrix",), ("glMatrixMode", "GL_MODELVIEW"),
+              ("glBindTexture", "GL_TEXTURE_2D", 4), ("glGetIntegerv", "GL_TEXTURE_BINDING_2D"),
+              ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_FILTER", "GL_NEAREST"),
+              ("glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 2, 2, 0, "GL_RGBA",
+               "GL_UNSIGNED_BYTE", bytes(range(16))),
+              ("glGetTexLevelParameteriv", "GL_TEXTURE_2D", 0, "GL_TEXTURE_WIDTH"),
+              ("glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", "GL_UNSIGNED_BYTE"),
+              ("glActiveTexture", 0x84C0 + 191), ("glBindTexture", "GL_TEXTURE_2D", 4),
+              ("glPushAttrib", 0x00042000), ("glActiveTexture", "GL_TEXTURE2"),
+              ("glBindTexture", "GL_TEXTURE_2D", 9), ("glPopAttrib",),
+              ("glGetIntegerv", "GL_ACTIVE_TEXTURE"), ("glGetIntegerv", "GL_TEXTURE_BINDING_2D"),
+              ("glActiveTexture", "GL_TEXTURE2"), ("glGetIntegerv", "GL_TEXTURE_BINDING_2D"),
+              ("glActiveTexture", 0x84C0 + 8), ("glDeleteTextures", [4]),
+              ("glGetIntegerv", "GL_TEXTURE_BINDING_2D"), dump]
+    return steps
+
+
+def test_units_past_the_fixed_function_ones():
+    """Mesa takes units up to GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS (192): the
+    GL 2.1 spec's range for glActiveTexture."""
+    compare(_image_unit_steps())
