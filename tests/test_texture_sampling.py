@@ -355,7 +355,9 @@ def test_cube_map_reflection(check):
     """A cube map whose faces differ, on a sphere through GL_REFLECTION_MAP
     and GL_NORMAL_MAP texgen (tiles: reflection nearest, reflection linear
     with generated mipmaps, normal map linear, reflection under a rotated
-    texture matrix)."""
+    texture matrix, then GL_CLAMP and CLAMP_TO_BORDER under linear
+    filtering: each face filtered on its own, its edges meeting the border
+    color)."""
     import geometry
 
     def scene(gl, glu):
@@ -368,9 +370,12 @@ def test_cube_map_reflection(check):
             gl.glEnable(getattr(gl, "GL_TEXTURE_GEN_" + c))
 
         def draw(i):
-            f = ("GL_NEAREST", "GL_LINEAR_MIPMAP_LINEAR", "GL_LINEAR", "GL_LINEAR")[i]
+            f = ("GL_NEAREST", "GL_LINEAR_MIPMAP_LINEAR", "GL_LINEAR", "GL_LINEAR", "GL_LINEAR",
+                 "GL_LINEAR")[i]
+            wrap = ("GL_REPEAT",) * 4 + ("GL_CLAMP", "GL_CLAMP_TO_BORDER")
             params(gl, "GL_TEXTURE_CUBE_MAP", min_filter=f,
-                   mag_filter="GL_NEAREST" if i == 0 else "GL_LINEAR")
+                   mag_filter="GL_NEAREST" if i == 0 else "GL_LINEAR", wrap_s=wrap[i],
+                   wrap_t=wrap[i], wrap_r=wrap[i], border_color=BORDER)
             mode = gl.GL_NORMAL_MAP if i == 2 else gl.GL_REFLECTION_MAP
             for c in (gl.GL_S, gl.GL_T, gl.GL_R):
                 gl.glTexGeni(c, gl.GL_TEXTURE_GEN_MODE, mode)
@@ -386,8 +391,8 @@ def test_cube_map_reflection(check):
             gl.glTranslatef(0.0, 0.0, -2.2)
             gl.glRotatef(25.0, 1.0, 0.0, 0.0)
             geometry.sphere(gl, radius=0.9, stacks=10, slices=14)
-        tiles(gl, 2, 2, draw)
-    check_frame(check, scene, 2, 2)
+        tiles(gl, 3, 2, draw)
+    check_frame(check, scene, 3, 2)
 
 
 # -- depth textures -------------------------------------------------------------------
