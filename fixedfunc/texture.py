@@ -1321,16 +1321,22 @@ class _Images:
         if not 0 <= level < _MAX_LEVELS[obj.target]:
             return err(GL_INVALID_VALUE)
         img = obj.images[face][level]
+        # [api] Mesa's images have their border stripped (teximage.c
+        # strip_texture_border, StripTextureBorder): the sizes without it and
+        # no border; proxies keep what was asked.
+        b = img.border if img is not None and target not in PROXY_OF else 0
+        dims = DIMS[obj.target]
         if pname == GL_TEXTURE_WIDTH:
-            return (img.width if img else 0,)
+            return (img.width - 2 * b if img else 0,)
+        # (a height or depth under 3 keeps its border rows there)
         if pname == GL_TEXTURE_HEIGHT:
-            return (img.height if img else 0,)
+            return (img.height - (2 * b if dims >= 2 and img.height >= 3 else 0) if img else 0,)
         if pname == GL_TEXTURE_DEPTH:
-            return (img.depth if img else 0,)
-        if pname == GL_TEXTURE_INTERNAL_FORMAT:
-            return (img.internal if img else 1,)
+            return (img.depth - (2 * b if dims == 3 and img.depth >= 3 else 0) if img else 0,)
+        if pname == GL_TEXTURE_INTERNAL_FORMAT:  # [api] (a missing proxy image: GL_RGBA)
+            return (img.internal if img else GL_RGBA if target in PROXY_OF else 1,)
         if pname == GL_TEXTURE_BORDER:
-            return (img.border if img else 0,)
+            return (img.border - b if img else 0,)
         if pname == GL_TEXTURE_COMPRESSED:
             return (0,)
         if pname in LEVEL_SIZE_PNAMES:

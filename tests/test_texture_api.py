@@ -558,3 +558,109 @@ def test_units_past_the_fixed_function_ones():
     """Mesa takes units up to GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS (192): the
     GL 2.1 spec's range for glActiveTexture."""
     compare(_image_unit_steps())
+
+
+# -- level parameters, proxies ------------------------------------------------------------
+INTERNALS = ("GL_ALPHA", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA", "GL_INTENSITY", "GL_RGB",
+             "GL_RGBA", 3, "GL_RGB5", "GL_RGBA4", "GL_RGB5_A1", "GL_LUMINANCE16", "GL_ALPHA12",
+             "GL_R3_G3_B2", "GL_RGB10_A2", "GL_RGBA16", "GL_DEPTH_COMPONENT",
+             "GL_DEPTH_COMPONENT16", "GL_DEPTH_COMPONENT24", "GL_DEPTH_COMPONENT32")
+
+
+def _level_steps():
+    steps = []
+    for i, internal in enumerate(INTERNALS):
+        depth = str(internal).startswith("GL_DEPTH")
+        fmt = "GL_DEPTH_COMPONENT" if depth else "GL_RGBA"
+        steps += [("glTexImage2D", "GL_TEXTURE_2D", i % 3, internal, 3 + i % 2, 2, i % 2, fmt,
+                   "GL_FLOAT", None)]
+        steps += [(get, "GL_TEXTURE_2D", i % 3, p) for p in LEVEL_PNAMES
+                  for get in ("glGetTexLevelParameteriv", "glGetTexLevelParameterfv")]
+    steps += [("glTexImage1D", "GL_PROXY_TEXTURE_1D", 0, "GL_RGBA", 32768, 0, "GL_RGBA",
+               "GL_UNSIGNED_BYTE", None),
+              ("glTexImage2D", "GL_PROXY_TEXTURE_2D", 0, "GL_RGBA8", 64, 32, 1, "GL_RGBA",
+               "GL_UNSIGNED_BYTE", None),
+              ("glTexImage3D", "GL_PROXY_TEXTURE_3D", 2, "GL_LUMINANCE", 16, 8, 4, 0,
+               "GL_LUMINANCE", "GL_UNSIGNED_BYTE", None),
+              ("glTexImage2D", "GL_PROXY_TEXTURE_CUBE_MAP", 0, "GL_RGB", 16, 16, 0, "GL_RGB",
+               "GL_UNSIGNED_BYTE", None)]
+    for proxy in ("GL_PROXY_TEXTURE_1D", "GL_PROXY_TEXTURE_2D", "GL_PROXY_TEXTURE_3D",
+                  "GL_PROXY_TEXTURE_CUBE_MAP"):
+        steps += [("glGetTexLevelParameteriv", proxy, level, p) for level in (0, 2)
+                  for p in LEVEL_PNAMES]
+    steps += [("glTexImage2D", "GL_PROXY_TEXTURE_2D", 0, "GL_RGBA8", 32768, 4, 0, "GL_RGBA",
+               "GL_UNSIGNED_BYTE", None),
+              ("glGetTexLevelParameteriv", "GL_PROXY_TEXTURE_2D", 0, "GL_TEXTURE_WIDTH"),
+              ("glGetTexLevelParameteriv", "GL_PROXY_TEXTURE_2D", 0, "GL_TEXTURE_INTERNAL_FORMAT"),
+              ("glTexImage2D", "GL_PROXY_TEXTURE_2D", 0, 0, 4, 4, 0, "GL_RGBA",
+               "GL_UNSIGNED_BYTE", None),
+              dump_unit]
+    return steps
+
+
+def test_level_parameters_and_proxies():
+    compare([("glBindTexture", "GL_TEXTURE_2D", 7)] + _level_steps())
+
+
+# -- glGetTexImage's results -------------------------------------------------------------
+READS = (("GL_RGBA", "GL_UNSIGNED_BYTE"), ("GL_RGB", "GL_FLOAT"), ("GL_LUMINANCE", "GL_SHORT"),
+         ("GL_LUMINANCE_ALPHA", "GL_UNSIGNED_INT"), ("GL_RGBA", "GL_INT"), ("GL_ALPHA", "GL_BYTE"),
+         ("GL_RGB", "GL_UNSIGNED_SHORT_5_6_5"), ("GL_RGBA", "GL_UNSIGNED_SHORT_4_4_4_4"),
+         ("GL_BGRA", "GL_UNSIGNED_INT_8_8_8_8_REV"), ("GL_RED", "GL_HALF_FLOAT"),
+         ("GL_BGR", "GL_UNSIGNED_BYTE"))
+PACK_NAMES = ("GL_PACK_SWAP_BYTES", "GL_PACK_LSB_FIRST", "GL_PACK_ROW_LENGTH",
+              "GL_PACK_IMAGE_HEIGHT", "GL_PACK_SKIP_PIXELS", "GL_PACK_SKIP_ROWS",
+              "GL_PACK_SKIP_IMAGES", "GL_PACK_ALIGNMENT")
+
+
+def _pack_state(GL):
+    return [GL.glGetIntegerv(getattr(GL, p)) for p in PACK_NAMES]
+
+
+def _images_setup(GL):
+    GL.glBindTexture(GL.GL_TEXTURE_1D, 1)
+    GL.glTexImage1D(GL.GL_TEXTURE_1D, 0, GL.GL_RGBA, 5, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                    rgba(5, 1, 1))
+    GL.glBindTexture(GL.GL_TEXTURE_2D, 2)
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 5, 3, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                    rgba(5, 3, 2))
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 1, GL.GL_LUMINANCE_ALPHA, 2, 1, 0, GL.GL_RGBA,
+                    GL.GL_UNSIGNED_BYTE, rgba(2, 1, 3))
+    GL.glBindTexture(GL.GL_TEXTURE_3D, 3)
+    GL.glTexImage3D(GL.GL_TEXTURE_3D, 0, GL.GL_RGB, 3, 2, 2, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                    rgba(3, 2, 4, d=2))
+    GL.glBindTexture(GL.GL_TEXTURE_CUBE_MAP, 4)
+    for face in range(6):
+        GL.glTexImage2D(GL.GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, GL.GL_RGBA, 2, 2, 0,
+                        GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, rgba(2, 2, 10 + face))
+
+
+def _image_steps():
+    steps = []
+    for target in ("GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_TEXTURE_3D",
+                   "GL_TEXTURE_CUBE_MAP_NEGATIVE_Y"):
+        for fmt, typ in READS:
+            steps += [("glPixelStorei", "GL_PACK_SWAP_BYTES", 1),
+                      ("glPixelStorei", "GL_PACK_ALIGNMENT", 8),
+                      ("glPixelStorei", "GL_PACK_IMAGE_HEIGHT", 0),
+                      ("glGetTexImage", target, 0, fmt, typ), _pack_state]
+    steps += [("glGetTexImage", "GL_TEXTURE_2D", 1, "GL_RGBA", "GL_UNSIGNED_BYTE", None, None),
+              ("glGetTexImage", "GL_TEXTURE_2D", 1, "GL_LUMINANCE_ALPHA", "GL_FLOAT"),
+              ("glGetTexImage", "GL_TEXTURE_2D", 2, "GL_RGBA", "GL_FLOAT"),
+              ("glPixelStorei", "GL_PACK_ROW_LENGTH", 7), ("glPixelStorei", "GL_PACK_SKIP_PIXELS", 1),
+              ("glPixelStorei", "GL_PACK_SKIP_ROWS", 1), ("glPixelStorei", "GL_PACK_ALIGNMENT", 4),
+              ("glPixelStorei", "GL_PACK_SWAP_BYTES", 1),
+              ("glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGB", "GL_UNSIGNED_SHORT",
+               np.full(200, 7, np.uint16)),
+              ("glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", "GL_UNSIGNED_BYTE",
+               np.full((10, 40), 9, np.uint8)),
+              ("glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", "GL_FLOAT",
+               np.zeros(200, np.float64)),
+              ("glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", "GL_UNSIGNED_BYTE",
+               np.zeros(160, np.uint8), None),
+              _pack_state]
+    return steps
+
+
+def test_get_tex_image_results():
+    compare(_image_steps(), setup=_images_setup)
