@@ -50,6 +50,7 @@ BAD = 0x1234  # no GL enum has this value
 # -- the calls the generator uses ---------------------------------------------
 QUERIES = frozenset({
     "glGetFloatv", "glGetIntegerv", "glGetBooleanv", "glGetDoublev", "glIsEnabled",
+    "glGetTexEnviv", "glGetTexEnvfv", "glGetTexGenfv", "glGetTexParameteriv", "glGenTextures",
     "glGetLightfv", "glGetLightiv", "glGetMaterialfv", "glGetMaterialiv", "glIsList",
     "glGetError", "glGenLists",
 })
@@ -138,7 +139,26 @@ FEATURES = {
     "polygon_mode": "glPolygonMode other than GL_FILL",
     "attrib_stack": "glPushAttrib / glPopAttrib blocks",
     "get_double": "glGetDoublev queries",
+    "texturing": "texture objects, images, parameters, environments, texgen and textured draws",
 }
+
+# Texturing (drawn from a random stream of its own, so that adding it left
+# every other group of a seed's program as it was).
+TEX_INTERNAL = ("GL_RGBA", "GL_RGB", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA", "GL_ALPHA",
+                "GL_INTENSITY", 1, 2, 3, 4, "GL_RGBA8", "GL_RGB8", "GL_LUMINANCE8",
+                "GL_ALPHA8", "GL_RGBA4", "GL_RGB5_A1")
+TEX_FORMATS = {"GL_RGBA": 4, "GL_RGB": 3, "GL_LUMINANCE": 1, "GL_LUMINANCE_ALPHA": 2,
+               "GL_ALPHA": 1, "GL_BGRA": 4, "GL_BGR": 3, "GL_RED": 1}
+MIN_FILTERS = ("GL_NEAREST", "GL_LINEAR", "GL_NEAREST_MIPMAP_NEAREST",
+               "GL_LINEAR_MIPMAP_NEAREST", "GL_NEAREST_MIPMAP_LINEAR", "GL_LINEAR_MIPMAP_LINEAR")
+WRAPS = ("GL_REPEAT", "GL_CLAMP", "GL_CLAMP_TO_EDGE", "GL_CLAMP_TO_BORDER", "GL_MIRRORED_REPEAT")
+ENV_MODES = ("GL_MODULATE", "GL_DECAL", "GL_BLEND", "GL_REPLACE", "GL_ADD", "GL_COMBINE")
+COMBINE_RGB = ("GL_REPLACE", "GL_MODULATE", "GL_ADD", "GL_ADD_SIGNED", "GL_INTERPOLATE",
+               "GL_SUBTRACT", "GL_DOT3_RGB", "GL_DOT3_RGBA")
+COMBINE_SOURCES = ("GL_TEXTURE", "GL_CONSTANT", "GL_PRIMARY_COLOR", "GL_PREVIOUS",
+                   "GL_TEXTURE0", "GL_TEXTURE1")
+TEXGEN_MODES = ("GL_OBJECT_LINEAR", "GL_EYE_LINEAR", "GL_SPHERE_MAP", "GL_NORMAL_MAP",
+                "GL_REFLECTION_MAP")
 
 
 class _Gen:
@@ -169,6 +189,9 @@ class _Gen:
         self.in_list_material = False  # a glMaterial inside the list being made
         self.list_calls = []
         self.risky = set()  # lists that set current values inside a compiled primitive
+        self.trng = random.Random(f"texturing {seed}")
+        self.tex_targets = {}  # texture name -> target, once texture_setup made them
+        self.tex4 = self.trng.random() < 0.5
 
     def reach(self, name, seen=None):
         seen = set() if seen is None else seen
@@ -1052,10 +1075,201 @@ class _Gen:
                 if x <= 0:
                     break
             groups.append(make())
+        if "texturing" not in self.avoid and self.trng.random() < 0.5:
+            for _ in range(self.trng.randint(1, 4)):
+                where = self.trng.randint(1 if groups else 0, len(groups))
+                groups.insert(where, self.texture_group())
         return [g for g in groups if g]
 
     def transform_calls_group(self):
         return self.transform_calls(self.rng.randint(1, 3))
+
+    # -- texturing -------------------------------------------------------------------
+    def texture_setup(self, t):
+        """Two texture units' worth of textures: glGenTextures, images with
+        random texels in the base formats, filters, wraps, mip levels."""
+        r = self.trng
+        g = [("glGenTextures", (3,))]
+        for name in (1, 2, 3):
+            target = "GL_TEXTURE_2D" if name != 3 else r.choice(("GL_TEXTURE_1D",
+                                                                  "GL_TEXTURE_2D"))
+            self.tex_targets[name] = target
+            g.append(("glBindTexture", (target, name)))
+            w = r.choice((1, 2, 4, 8, 3, 5))
+            h = 1 if target == "GL_TEXTURE_1D" else r.choice((1, 2, 4, 8, 3, 6))
+            internal = r.choice(TEX_INTERNAL)
+            fmt = r.choice(tuple(TEX_FORMATS))
+            n = TEX_FORMATS[fmt]
+            mip = r.random() < 0.5
+            align = r.choice((1, 2, 4, 8))
+            g.append(("glPixelStorei", ("GL_UNPACK_ALIGNMENT", align)))
+            g += self.texture_parameters(target)
+            levels = [(w, h)]
+            if mip:
+                while levels[-1] != (1, 1):
+                    lw, lh = levels[-1]
+                    levels.append((max(lw // 2, 1), max(lh // 2, 1)))
+            for level, (lw, lh) in enumerate(levels):
+                # Rows padded to the alignment: the data holds exactly what GL
+                # reads (a shorter buffer is fixedfunc's ValueError, where
+                # Mesa reads past it).
+                ubyte = r.random() < 0.5
+                size = 1 if ubyte else 4
+                row = -(-(lw * n * size) // align) * align
+                count = (row * (lh - 1) + lw * n * size) // size
+                if ubyte:
+                    data = ("np", "uint8", [count], [r.randrange(256) for _ in range(count)])
+                else:
+                    data = ("np", "float32", [count],
+                            [round(r.uniform(-0.2, 1.2), 3) for _ in range(count)])
+                gltype = "GL_UNSIGNED_BYTE" if ubyte else "GL_FLOAT"
+                if target == "GL_TEXTURE_1D":
+                    g.append(("glTexImage1D", (target, level, internal, lw, 0, fmt, gltype,
+                                               data)))
+                else:
+                    g.append(("glTexImage2D", (target, level, internal, lw, lh, 0, fmt, gltype,
+                                               data)))
+        g.append(("glPixelStorei", ("GL_UNPACK_ALIGNMENT", 4)))
+        return g
+
+    def texture_parameters(self, target):
+        r = self.trng
+        out = []
+        for _ in range(r.randint(1, 4)):
+            k = r.random()
+            if k < 0.3:
+                out.append(("glTexParameteri", (target, "GL_TEXTURE_MIN_FILTER",
+                                                r.choice(MIN_FILTERS))))
+            elif k < 0.5:
+                out.append(("glTexParameteri", (target, "GL_TEXTURE_MAG_FILTER",
+                                                r.choice(("GL_NEAREST", "GL_LINEAR")))))
+            elif k < 0.8:
+                out.append((r.choice(("glTexParameteri", "glTexParameterf")),
+                            (target, r.choice(("GL_TEXTURE_WRAP_S", "GL_TEXTURE_WRAP_T")),
+                             r.choice(WRAPS))))
+            elif k < 0.9:
+                out.append(("glTexParameterfv", (target, "GL_TEXTURE_BORDER_COLOR",
+                                                 [round(r.uniform(0, 1), 3) for _ in range(4)])))
+            else:
+                out.append(("glTexParameterf", (target, r.choice(("GL_TEXTURE_MIN_LOD",
+                                                                  "GL_TEXTURE_MAX_LOD",
+                                                                  "GL_TEXTURE_LOD_BIAS")),
+                                                round(r.uniform(-2, 3), 2))))
+        return out
+
+    def texture_group(self):
+        """Texture state on unit 0 or 1, then a textured primitive."""
+        r = self.trng
+        g = []
+        if not self.tex_targets:
+            g += self.texture_setup(0)
+        unit = 0 if r.random() < 0.6 else 1
+        g.append(("glActiveTexture", (f"GL_TEXTURE{unit}",)))
+        for _ in range(r.randint(1, 5)):
+            k = r.random()
+            if k < 0.25:
+                name = r.choice((1, 2, 3))
+                target = self.tex_targets[name]
+                g.append(("glBindTexture", (target, name)))
+                g.append(("glEnable" if r.random() < 0.85 else "glDisable", (target,)))
+            elif k < 0.45:
+                mode = r.choice(ENV_MODES)
+                g.append(("glTexEnvi", ("GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", mode)))
+                if mode == "GL_COMBINE":
+                    g += self.combine_calls()
+            elif k < 0.55:
+                g.append(("glTexEnvfv", ("GL_TEXTURE_ENV", "GL_TEXTURE_ENV_COLOR",
+                                         [round(r.uniform(-0.2, 1.2), 3) for _ in range(4)])))
+            elif k < 0.7:
+                coord = r.choice(("GL_S", "GL_T"))
+                mode = r.choice(TEXGEN_MODES)
+                g.append(("glTexGeni", (coord, "GL_TEXTURE_GEN_MODE", mode)))
+                if mode in ("GL_OBJECT_LINEAR", "GL_EYE_LINEAR"):
+                    plane = "GL_OBJECT_PLANE" if mode == "GL_OBJECT_LINEAR" else "GL_EYE_PLANE"
+                    g.append(("glTexGenfv", (coord, plane,
+                                             [round(r.uniform(-1.5, 1.5), 2) for _ in range(4)])))
+                g.append(("glEnable" if r.random() < 0.7 else "glDisable",
+                          ("GL_TEXTURE_GEN_" + coord[-1],)))
+            elif k < 0.8:
+                name = r.choice((1, 2, 3))
+                g.append(("glBindTexture", (self.tex_targets[name], name)))
+                g += self.texture_parameters(self.tex_targets[name])
+            elif unit == 0:  # (KNOWN["texture_matrix_other_unit"]: unit 0's only)
+                g.append(("glMatrixMode", ("GL_TEXTURE",)))
+                g.append(r.choice((("glRotatef", (round(r.uniform(0, 90), 1), 0, 0, 1)),
+                                   ("glScalef", (round(r.uniform(0.5, 2), 2),
+                                                 round(r.uniform(0.5, 2), 2), 1.0)),
+                                   ("glTranslatef", (round(r.uniform(-0.5, 0.5), 2), 0.25, 0.0)),
+                                   ("glLoadIdentity", ()))))
+                g.append(("glMatrixMode", ("GL_MODELVIEW",)))
+        g.append(("glActiveTexture", ("GL_TEXTURE0",)))
+        g += self.textured_primitive()
+        return g
+
+    def combine_calls(self):
+        r = self.trng
+        out = [("glTexEnvi", ("GL_TEXTURE_ENV", "GL_COMBINE_RGB", r.choice(COMBINE_RGB))),
+               ("glTexEnvi", ("GL_TEXTURE_ENV", "GL_COMBINE_ALPHA", r.choice(COMBINE_RGB[:6])))]
+        for i in range(3):
+            if r.random() < 0.5:
+                out.append(("glTexEnvi", ("GL_TEXTURE_ENV", f"GL_SOURCE{i}_RGB",
+                                          r.choice(COMBINE_SOURCES))))
+            if r.random() < 0.3:
+                out.append(("glTexEnvi", ("GL_TEXTURE_ENV", f"GL_SOURCE{i}_ALPHA",
+                                          r.choice(COMBINE_SOURCES))))
+            if r.random() < 0.3:
+                out.append(("glTexEnvi", ("GL_TEXTURE_ENV", f"GL_OPERAND{i}_RGB",
+                                          r.choice(("GL_SRC_COLOR", "GL_ONE_MINUS_SRC_COLOR",
+                                                    "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA")))))
+            if r.random() < 0.2:
+                out.append(("glTexEnvi", ("GL_TEXTURE_ENV", f"GL_OPERAND{i}_ALPHA",
+                                          r.choice(("GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA")))))
+        if r.random() < 0.3:
+            out.append(("glTexEnvf", ("GL_TEXTURE_ENV", r.choice(("GL_RGB_SCALE",
+                                                                  "GL_ALPHA_SCALE")),
+                                      r.choice((1.0, 2.0, 4.0)))))
+        return out
+
+    def textured_primitive(self):
+        """Triangles, quads or a strip with per-vertex coordinates for both units."""
+        r = self.trng
+        mode = r.choice(("GL_TRIANGLES", "GL_QUADS", "GL_TRIANGLE_STRIP", "GL_POLYGON"))
+        n = {"GL_TRIANGLES": 6, "GL_QUADS": 4, "GL_TRIANGLE_STRIP": 5, "GL_POLYGON": 5}[mode]
+        pts = self.positions_from(r, mode, n)
+        out = [("glBegin", (mode,))]
+        lo, hi = (-0.6, 1.6) if r.random() < 0.5 else (0.0, 1.0)
+        # Colors at every vertex or none (KNOWN["color_joins_mid_primitive"]),
+        # with four components or alpha 1 as the program's policy says.
+        colors = r.random() < 0.5
+        for p in pts:
+            if colors:
+                c = [round(r.uniform(0, 1), 3) for _ in range(3)]
+                out.append(("glColor4f", tuple(c) + ((round(r.uniform(0, 1), 3),) if self.rgba
+                                                     else (1.0,))))
+            s_, t_ = round(r.uniform(lo, hi), 3), round(r.uniform(lo, hi), 3)
+            # A program's texture coordinates all have four components, or
+            # all two: Mesa keeps an earlier q for glTexCoord2 after
+            # glTexCoord4 as it keeps alpha (KNOWN["color3_after_color4"]).
+            if self.tex4:
+                out.append(("glTexCoord4f", (s_, t_, 0.0, round(r.uniform(0.6, 1.6), 3))))
+            else:
+                out.append(("glTexCoord2f", (s_, t_)))
+            out.append(("glMultiTexCoord2f", ("GL_TEXTURE1", round(r.uniform(lo, hi), 3),
+                                              round(r.uniform(lo, hi), 3))))
+            out.append(("glNormal3f", (0.0, 0.0, 1.0)))
+            out.append(("glVertex3f", p))
+        out.append(("glEnd", ()))
+        return out
+
+    def positions_from(self, r, mode, n):
+        if mode in ("GL_QUADS", "GL_POLYGON"):
+            cx, cy, rad = r.uniform(-0.3, 0.3), r.uniform(-0.3, 0.3), r.uniform(0.4, 0.8)
+            a0 = r.uniform(0, 6.28)
+            return [(round(cx + rad * math.cos(a0 + 6.283 * k / n), 3),
+                     round(cy + rad * math.sin(a0 + 6.283 * k / n), 3), 0.1)
+                    for k in range(n)]
+        return [(round(r.uniform(-0.9, 0.9), 3), round(r.uniform(-0.9, 0.9), 3),
+                 round(r.uniform(-0.5, 0.5), 3)) for _ in range(n)]
 
 
 def generate(seed, groups=None, errors=0.08, avoid=()):
@@ -1082,6 +1296,7 @@ SNAP_PNAMES = [
     "GL_COLOR_ARRAY_SIZE", "GL_COLOR_ARRAY_TYPE", "GL_COLOR_ARRAY_STRIDE",
     "GL_NORMAL_ARRAY_TYPE", "GL_NORMAL_ARRAY_STRIDE",
     "GL_TEXTURE_COORD_ARRAY_SIZE", "GL_TEXTURE_COORD_ARRAY_TYPE",
+    "GL_ACTIVE_TEXTURE", "GL_TEXTURE_BINDING_1D", "GL_TEXTURE_BINDING_2D",
 ]
 LIGHT_QUERY_PNAMES = ["GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_POSITION",
                       "GL_SPOT_DIRECTION", "GL_SPOT_EXPONENT", "GL_SPOT_CUTOFF",
@@ -1106,6 +1321,16 @@ def _snapshot_queries():
             getter = "glGetIntegerv"
         out.append((getter, (pname,)))
     out += [("glIsEnabled", (cap,)) for cap in CAPS + CLIENT_CAPS]
+    out += [("glIsEnabled", (cap,)) for cap in ("GL_TEXTURE_1D", "GL_TEXTURE_2D",
+                                                 "GL_TEXTURE_GEN_S", "GL_TEXTURE_GEN_T")]
+    out += [("glGetTexEnviv", ("GL_TEXTURE_ENV", p)) for p in (
+        "GL_TEXTURE_ENV_MODE", "GL_COMBINE_RGB", "GL_COMBINE_ALPHA", "GL_SOURCE0_RGB",
+        "GL_OPERAND0_RGB")]
+    out += [("glGetTexEnvfv", ("GL_TEXTURE_ENV", "GL_TEXTURE_ENV_COLOR"))]
+    out += [("glGetTexGenfv", (c, p)) for c in ("GL_S", "GL_T")
+            for p in ("GL_OBJECT_PLANE", "GL_EYE_PLANE")]
+    out += [("glGetTexParameteriv", ("GL_TEXTURE_2D", p)) for p in (
+        "GL_TEXTURE_MIN_FILTER", "GL_TEXTURE_MAG_FILTER", "GL_TEXTURE_WRAP_S")]
     for i in range(8):
         out += [("glGetLightfv", (f"GL_LIGHT{i}", p)) for p in LIGHT_QUERY_PNAMES]
     for face in ("GL_FRONT", "GL_BACK"):
@@ -2626,6 +2851,30 @@ class Known:
 # differ") and the ones being added now.  The generator steers around each
 # (see the comments naming them in _Gen); a divergent program that matches a
 # predicate is reported as known, not as a bug.
+_TEXTURE_MATRIX_OPS = ("glRotate", "glTranslate", "glScale", "glLoadMatrix", "glMultMatrix",
+                       "glLoadTransposeMatrix", "glMultTransposeMatrix", "glFrustum", "glOrtho",
+                       "glPopMatrix", "glLoadIdentity")
+
+
+def _pred_texture_matrix_other_unit(program):
+    """A texture matrix changed on a unit other than unit 0, and then a
+    texture matrix of another unit (see the Known entry)."""
+    unit, mode, touched = "GL_TEXTURE0", "GL_MODELVIEW", []
+    for name, args in _flat(program):
+        if name == "glActiveTexture" and args:
+            unit = args[0]
+        elif name == "glMatrixMode" and args:
+            mode = args[0]
+        elif mode == "GL_TEXTURE" and name.startswith(_TEXTURE_MATRIX_OPS):
+            if any(u != unit and u != "GL_TEXTURE0" for u in touched):
+                return True
+            if unit not in touched:
+                touched.append(unit)
+            if unit != "GL_TEXTURE0" and len(touched) > 1:
+                return True
+    return False
+
+
 KNOWN = {k.name: k for k in [
     Known("adjacency_modes", "glBegin rejects GL 3.2's adjacency modes (fixedfunc is GL 2.1); "
           "Mesa's compatibility profile accepts them", _pred_adjacency),
@@ -2752,6 +3001,12 @@ KNOWN = {k.name: k for k in [
     Known("pyopengl_compiled_begin", "a list that compiles a glBegin without its glEnd: PyOpenGL "
           "suspends its error checks at any glBegin, compiled or not, until the next glEnd, so "
           "Mesa's errors surface there (or never)", _pred_pyopengl_compiled_begin),
+    Known("texture_matrix_other_unit", "a texture matrix change on one unit after a draw "
+          "with another unit's non-identity texture matrix: Mesa 22.3's "
+          "_mesa_update_texture_matrices recomputes _TexMatEnabled only for the units whose "
+          "matrix is dirty, so the other unit's matrix stops applying until its texture state "
+          "changes; fixedfunc applies every unit's matrix (GL 2.1 section 2.11.2)",
+          _pred_texture_matrix_other_unit),
     # Undefined by the spec, so not compared:
     Known("current_after_array_draw", "the current values of enabled arrays are indeterminate "
           "after glDrawArrays/glDrawElements (GL 2.1 section 2.8); Mesa leaves the last "

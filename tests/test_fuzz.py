@@ -193,6 +193,22 @@ _INT_VERTICES = [0, 0, 1, 1, 0, 0, 0, 0, 1, 0, -1, 1, -1, 1, 0, 1, 0, 0, 1, 0, 0
 
 # One program per KNOWN entry that shows it: the predicates must fire there.
 KNOWN_EXAMPLES = {
+    # (fuzz seed 35: unit 1's rotation stops applying after a draw and a
+    # rotation of unit 0's texture matrix)
+    "texture_matrix_other_unit": [[
+        ("glBindTexture", ("GL_TEXTURE_2D", 1)),
+        ("glTexImage2D", ("GL_TEXTURE_2D", 0, "GL_LUMINANCE8", 1, 2, 0, "GL_LUMINANCE_ALPHA",
+                          "GL_UNSIGNED_BYTE", ("np", "uint8", [6], [60, 19, 218, 18, 240, 199]))),
+        ("glTexImage2D", ("GL_TEXTURE_2D", 1, "GL_LUMINANCE8", 1, 1, 0, "GL_LUMINANCE_ALPHA",
+                          "GL_UNSIGNED_BYTE", ("np", "uint8", [2], [208, 184]))),
+        ("glActiveTexture", ("GL_TEXTURE1",)), ("glBindTexture", ("GL_TEXTURE_2D", 1)),
+        ("glEnable", ("GL_TEXTURE_2D",)), ("glMatrixMode", ("GL_TEXTURE",)),
+        ("glRotatef", (68.4, 0, 0, 1)), ("glActiveTexture", ("GL_TEXTURE0",)),
+        ("glBegin", ("GL_POLYGON",)), ("glMultiTexCoord2f", ("GL_TEXTURE1", 0.512, -0.306)),
+        ("glEnd", ()), ("glRotatef", (10.6, 0, 0, 1)),
+        ("glBegin", ("GL_POINTS",)), ("glVertex3f", (0.45, 0.65, -0.141)),
+        ("glColor3dv", ([0.148, 0.475, 0.556],)), ("glVertex2d", (-0.031, -0.819)),
+        ("glEnd", ())]],
     "adjacency_modes": [[("glBegin", (10,)), ("glEnd", ())]],
     "color_material_back": [[("glColorMaterial", ("GL_BACK", "GL_DIFFUSE")), ("glColor3f", (1, 0, 0))]],
     "pop_enable_lights": [[("glPushAttrib", (0x2000,)), ("glEnable", ("GL_LIGHT1",)), ("glPopAttrib", ())]],
