@@ -664,3 +664,167 @@ def _image_steps():
 
 def test_get_tex_image_results():
     compare(_image_steps(), setup=_images_setup)
+
+
+# -- display lists (GL 2.1 section 5.4) ----------------------------------------------------
+_LIST_PIXELS = {}
+
+
+def _compile_list(GL):
+    data = _LIST_PIXELS[GL.__name__] = rgba(4, 4, 21)
+    GL.glNewList(1, GL.GL_COMPILE)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, 6)
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 4, 4, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                    data)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_DECAL)
+    GL.glTexGeni(GL.GL_S, GL.GL_TEXTURE_GEN_MODE, GL.GL_SPHERE_MAP)
+    GL.glActiveTexture(GL.GL_TEXTURE1)
+    GL.glBindTexture(GL.GL_TEXTURE_3D, 6)  # (an error when run: 6 is 2D by then)
+    GL.glTexEnvfv(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_COLOR, (0.5, 0.25, 1.0, 0.0))
+    names = GL.glGenTextures(2)  # these run now
+    resident = GL.glAreTexturesResident(names)
+    GL.glBindTexture(GL.GL_TEXTURE_1D, 9)
+    GL.glEndList()
+    data[:] = 0  # the list keeps the pixels of the call
+    return [names, resident, GL.glIsTexture(6), GL.glIsList(1)]
+
+
+def _call_list(GL):
+    GL.glCallList(1)
+    return GL.glGetError()
+
+
+LIST_STEPS = [_compile_list, dump, ("glIsTexture", 6), _call_list, dump,
+              ("glActiveTexture", "GL_TEXTURE0"),
+              ("glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", "GL_UNSIGNED_BYTE"),
+              ("glNewList", 2, "GL_COMPILE_AND_EXECUTE"),
+              ("glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MAG_FILTER", "GL_NEAREST"),
+              ("glGetTexParameteriv", "GL_TEXTURE_2D", "GL_TEXTURE_MAG_FILTER"),
+              ("glDeleteTextures", [6]), ("glIsTexture", 6), ("glEndList",),
+              ("glGetIntegerv", "GL_TEXTURE_BINDING_2D"), dump_unit]
+
+
+def test_display_lists():
+    compare(LIST_STEPS)
+
+
+def test_list_draws_its_texture(check):
+    """A list that uploads its texture and draws with it, drawn after the
+    array changed (the list draws the old pixels)."""
+    def scene(GL, GLU):
+        data = rgba(4, 4, 33)
+        GL.glNewList(1, GL.GL_COMPILE)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, 3)
+        GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGB, 4, 4, 0, GL.GL_RGBA,
+                        GL.GL_UNSIGNED_BYTE, data)
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
+        GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
+        GL.glEnable(GL.GL_TEXTURE_2D)
+        GL.glBegin(GL.GL_QUADS)
+        for (s, t), (x, y) in zip(((0, 0), (1, 0), (1, 1), (0, 1)),
+                                  ((-0.9, -0.9), (0.9, -0.9), (0.9, 0.9), (-0.9, 0.9))):
+            GL.glColor3f(1.0, 0.8, 0.6)
+            GL.glTexCoord2f(s, t)
+            GL.glVertex2f(x, y)
+        GL.glEnd()
+        GL.glEndList()
+        data[:] = 255
+        GL.glCallList(1)
+    check(scene, 32, 32)
+
+
+# -- glPushAttrib / glPushClientAttrib --------------------------------------------------------
+def _attrib_changes(GL):
+    GL.glActiveTexture(GL.GL_TEXTURE2)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, 30)
+    GL.glBindTexture(GL.GL_TEXTURE_CUBE_MAP, 31)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_S, GL.GL_CLAMP)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_ADD)
+    GL.glTexGeni(GL.GL_T, GL.GL_TEXTURE_GEN_MODE, GL.GL_OBJECT_LINEAR)
+    GL.glTexGenfv(GL.GL_T, GL.GL_EYE_PLANE, (1.0, 2.0, 3.0, 4.0))
+    GL.glEnable(GL.GL_TEXTURE_3D)
+    GL.glDisable(GL.GL_TEXTURE_2D)
+    GL.glEnable(GL.GL_TEXTURE_GEN_R)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, 1)  # the object bound at the push, changed
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR)
+    GL.glTexParameterf(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_PRIORITY, 0.5)
+    GL.glActiveTexture(GL.GL_TEXTURE5)
+
+
+def _attrib_setup(GL):
+    _setup_units(GL)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+    GL.glActiveTexture(GL.GL_TEXTURE2)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_BLEND)
+    GL.glActiveTexture(GL.GL_TEXTURE1)
+
+
+ATTRIB_STEPS = [dump]
+for _mask in (0x00040000, 0x00002000, 0x00042000, 0x000FFFFF):  # TEXTURE, ENABLE, both, all
+    ATTRIB_STEPS += [("glPushAttrib", _mask), _attrib_changes, ("glDeleteTextures", [10]),
+                     ("glPopAttrib",), dump]
+ATTRIB_STEPS += [("glClientActiveTexture", "GL_TEXTURE3"),
+                 ("glEnableClientState", "GL_TEXTURE_COORD_ARRAY"),
+                 ("glPushClientAttrib", 0xFFFFFFFF), ("glClientActiveTexture", "GL_TEXTURE1"),
+                 ("glDisableClientState", "GL_TEXTURE_COORD_ARRAY"),
+                 ("glActiveTexture", "GL_TEXTURE6"), ("glPopClientAttrib",),
+                 ("glGetIntegerv", "GL_CLIENT_ACTIVE_TEXTURE"),
+                 ("glGetIntegerv", "GL_ACTIVE_TEXTURE"),
+                 ("glIsEnabled", "GL_TEXTURE_COORD_ARRAY"),
+                 ("glPushAttrib", 0x00040000), ("glClientActiveTexture", "GL_TEXTURE0"),
+                 ("glPopAttrib",), ("glGetIntegerv", "GL_CLIENT_ACTIVE_TEXTURE")]
+
+
+def test_attribute_stacks():
+    compare(ATTRIB_STEPS, setup=_attrib_setup)
+
+
+# -- glCopyTexImage from the frame ----------------------------------------------------------
+def _draw_frame(GL):
+    GL.glClearColor(0.1, 0.2, 0.3, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glBegin(GL.GL_TRIANGLES)
+    GL.glColor3f(1, 0, 0); GL.glVertex2f(-1, -1)
+    GL.glColor3f(0, 1, 0); GL.glVertex2f(1, -1)
+    GL.glColor3f(0, 0, 1); GL.glVertex2f(0, 1)
+    GL.glEnd()
+
+
+def _copies(GL):
+    _draw_frame(GL)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, 2)
+    GL.glCopyTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGB, 2, 3, 8, 6, 0)
+    GL.glCopyTexSubImage2D(GL.GL_TEXTURE_2D, 0, 1, 1, 10, 9, 4, 3)
+    GL.glBindTexture(GL.GL_TEXTURE_1D, 3)
+    GL.glCopyTexImage1D(GL.GL_TEXTURE_1D, 0, GL.GL_LUMINANCE, 0, 7, 16, 0)
+    GL.glCopyTexSubImage1D(GL.GL_TEXTURE_1D, 0, 2, 5, 2, 6)
+    return [GL.glGetTexImage(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE),
+            GL.glGetTexImage(GL.GL_TEXTURE_1D, 0, GL.GL_RGBA, GL.GL_FLOAT),
+            GL.glGetTexLevelParameteriv(GL.GL_TEXTURE_2D, 0, GL.GL_TEXTURE_INTERNAL_FORMAT)]
+
+
+def test_copy_tex_image_reads_the_frame():
+    got = compare([_copies])
+    assert len(set(got[0][1][1][0][1])) > 4  # (bytes of many colors: not a blank frame)
+
+
+def test_copy_tex_image_drawn(check):
+    def scene(GL, GLU):
+        _draw_frame(GL)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, 2)
+        GL.glCopyTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 4, 4, 16, 16, 0)
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
+        GL.glEnable(GL.GL_TEXTURE_2D)
+        GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_REPLACE)
+        GL.glBegin(GL.GL_QUADS)
+        for (s, t), (x, y) in zip(((0, 0), (1, 0), (1, 1), (0, 1)),
+                                  ((0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0))):
+            GL.glTexCoord2f(s, t)
+            GL.glVertex2f(x, y)
+        GL.glEnd()
+    check(scene, 32, 32)
