@@ -444,6 +444,45 @@ def test_base_formats_under_combine_and_depth_modes(backend):
                 [f"{k} {f} {m or ''}" for k, f, m in cases])
 
 
+COMPARE_FUNCS = ["GL_LEQUAL", "GL_GREATER", "GL_LESS", "GL_GEQUAL", "GL_NOTEQUAL"]
+
+
+def test_shadow_comparison_under_env_modes(backend):
+    """Depth textures with GL_COMPARE_R_TO_TEXTURE: the comparison's result
+    read as GL_DEPTH_TEXTURE_MODE says (LUMINANCE, INTENSITY, ALPHA, RED),
+    through each legacy env mode, NEAREST and LINEAR (a weighted sum of the
+    four comparisons), r and q varying (the projective divide comes before
+    the comparison); comparison functions in turn.  Cells of one comparison
+    outcome show two colors."""
+    cases = [(m, e, f) for m in ("GL_LUMINANCE", "GL_INTENSITY", "GL_ALPHA", "GL_RED")
+             for e in ENV_MODES for f in ("GL_NEAREST", "GL_LINEAR")]
+    grid = Grid(len(cases), 10, 24)
+    rq = ((0.13, 1.3), (0.65, 1.1), (1.17, 1.4), (0.78, 0.9))
+
+    def scene(gl, glu):
+        setup_view(gl)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, ENV_COLOR)
+        for i, (m, e, f) in enumerate(cases):
+            grid.viewport(gl, i)
+            depth_tex(gl, m, seed=100 + i)
+            _params(gl, gl.GL_TEXTURE_2D, E(gl, f))
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_MODE,
+                               gl.GL_COMPARE_R_TO_TEXTURE)
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_FUNC,
+                               E(gl, COMPARE_FUNCS[i % len(COMPARE_FUNCS)]))
+            gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, E(gl, e))
+            gl.glBegin(gl.GL_QUADS)
+            for k, (x, y) in enumerate(CORNERS):
+                (s, t), (r, q) = TEXCOORDS[k], rq[k]
+                gl.glColor4f(*COLORS[k])
+                gl.glTexCoord4f(s * q, t * q, r * q * 0.8, q)
+                gl.glVertex3f(x, y, 0.0)
+            gl.glEnd()
+    check_cells(backend, "shadow_env", grid, scene,
+                [f"{m} {e} {f} {COMPARE_FUNCS[i % 5]}" for i, (m, e, f) in enumerate(cases)],
+                min_colors=2)
+
 def test_constant_color_and_coordinates(backend):
     """A color and texture coordinates set before glBegin are no varying
     inputs of the draw: Mesa's fragment program reads them from the current
@@ -665,8 +704,10 @@ def test_lighting_shading_and_color_sum(backend):
     check_cells(backend, "lighting_color_sum", grid, scene, [c[0] for c in cases])
 
 
-def test_textured_lines_points_and_unfilled_polygons(backend):
-    """Textured GL_LINES, GL_LINE_STRIP (widths 1 and 3) and GL_POINTS
+def test_textured_primitives(backend):
+    """Textured polygons, fans and quad strips whose coordinates no affine map
+    gives (the triangulation shows), a polygon from coordinate arrays of
+    two units; GL_LINES, GL_LINE_STRIP (widths 1 and 3) and GL_POINTS
     (sizes 1 and 4: a point takes its vertex's coordinates), and polygons
     drawn through the unfilled pass (glPolygonMode GL_LINE and GL_POINT,
     front and back different): each vertex's texture coordinates handed on
@@ -699,7 +740,51 @@ def test_textured_lines_points_and_unfilled_polygons(backend):
             gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
         return draw
 
-    cases = [("lines", prims("GL_LINES")), ("line strip", prims("GL_LINE_STRIP")),
+    def ring(gl, mode, n=7):
+        """An n-gon (as GL_POLYGON / GL_TRIANGLE_FAN) or a ring of quads
+        (GL_QUAD_STRIP) with coordinates no affine map gives, both units'."""
+        gl.glBegin(E(gl, mode))
+        for k in range(n if mode != "GL_QUAD_STRIP" else 2 * n):
+            a = 2 * np.pi * (k // 2 if mode == "GL_QUAD_STRIP" else k) / n
+            rad = 0.85 if mode != "GL_QUAD_STRIP" or k % 2 else 0.4
+            x, y = rad * np.cos(a), rad * np.sin(a)
+            gl.glColor4f(*COLORS[k % 4])
+            gl.glTexCoord2f(0.5 + x * (0.7 + 0.3 * y), 0.5 + y * y)
+            gl.glMultiTexCoord2f(gl.GL_TEXTURE1, x * x - 0.1, 0.6 * y + 0.1 * k)
+            gl.glVertex3f(x, y, 0.0)
+        gl.glEnd()
+
+    def arrays(gl):
+        """glDrawArrays with each unit's coordinate array (glClientActiveTexture)."""
+        k = np.arange(12)
+        a = 2 * np.pi * k / 12
+        rad = np.where(k % 2, 0.85, 0.8)  # (convex: 0.8 > 0.85 cos 30)
+        pos = np.stack([rad * np.cos(a), rad * np.sin(a), 0 * a], -1).astype(np.float32)
+        tc0 = np.stack([0.5 + pos[:, 0] * 0.9, 0.4 + pos[:, 1] ** 2], -1).astype(np.float32)
+        tc1 = np.stack([pos[:, 1] * 1.2, pos[:, 0] * pos[:, 1] + 0.3], -1).astype(np.float32)
+        col = np.array([COLORS[i % 4] for i in k], np.float32)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, pos)
+        gl.glColorPointer(4, gl.GL_FLOAT, 0, col)
+        for u, tc in ((0, tc0), (1, tc1)):
+            gl.glClientActiveTexture(gl.GL_TEXTURE0 + u)
+            gl.glEnableClientState(gl.GL_TEXTURE_COORD_ARRAY)
+            gl.glTexCoordPointer(2, gl.GL_FLOAT, 0, tc)
+        gl.glDrawArrays(gl.GL_POLYGON, 0, 12)
+        for u in (1, 0):
+            gl.glClientActiveTexture(gl.GL_TEXTURE0 + u)
+            gl.glDisableClientState(gl.GL_TEXTURE_COORD_ARRAY)
+        gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+    cases = [("polygon", lambda gl: ring(gl, "GL_POLYGON")),
+             ("fan", lambda gl: ring(gl, "GL_TRIANGLE_FAN", 9)),
+             ("quad strip", lambda gl: ring(gl, "GL_QUAD_STRIP", 8)),
+             ("arrays, two units", arrays),
+             ("polygon, flat", lambda gl: (gl.glShadeModel(gl.GL_FLAT), ring(gl, "GL_POLYGON"),
+                                           gl.glShadeModel(gl.GL_SMOOTH))),
+             ("lines", prims("GL_LINES")), ("line strip", prims("GL_LINE_STRIP")),
              ("wide lines", prims("GL_LINES", width=3.0)),
              ("line loop", prims("GL_LINE_LOOP")),
              ("points", prims("GL_POINTS")), ("big points", prims("GL_POINTS", size=4.0)),
