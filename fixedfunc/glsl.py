@@ -58,6 +58,9 @@ _BOOL_TYPES = {0x8B56: 1, 0x8B57: 2, 0x8B58: 3, 0x8B59: 4}
 _MATRIX_TYPES = {0x8B5A: 2, 0x8B5B: 3, 0x8B5C: 4}  # mat2-4
 # Samplers: set with glUniform1i.
 _SAMPLER_TYPES = frozenset(range(0x8B5D, 0x8B65))
+# sampler1D, 2D, 3D, Cube, 1DShadow, 2DShadow -> the texture target they read
+_SAMPLER_TARGETS = {0x8B5D: 0x0DE0, 0x8B5E: 0x0DE1, 0x8B5F: 0x806F, 0x8B60: 0x8513,
+                    0x8B61: 0x0DE0, 0x8B62: 0x0DE1}
 
 
 # -- translation ----------------------------------------------------------------
@@ -694,6 +697,24 @@ class Linked:
             elif not name.startswith("u_"):
                 self.active_uniforms.append((name, member.gl_type, member.array_length))
 
+    def samplers(self):
+        """unit -> target the program's sampler uniforms read (their
+        glUniform1i values), cached until a uniform changes."""
+        cached = self.__dict__.get("_samplers")
+        if cached is not None and cached[0] == self.values_serial:
+            return cached[1]
+        out = {}
+        for u in self.uniforms:
+            if u.kind != "s":
+                continue
+            target = _SAMPLER_TARGETS.get(u.gl_type)
+            for e in range(u.size):
+                unit = int(self.values[u.location + e][0])
+                if target is not None and 0 <= unit < 8:
+                    out[unit] = target
+        self._samplers = (self.values_serial, out)
+        return out
+
     def variant_key(self, key):
         """What of the renderer's program key changes this program's code."""
         state = self.glsl.state
@@ -840,10 +861,14 @@ def state_values(state, names, matrices=None, color_material=((), None)):
         p = pa_at or state.projection.snapshot(True)
         mats.update(_matrix_forms("ff_ProjectionMatrix", list(p), list(p.inv)))
     if any(w.startswith("ff_TextureMatrix") for w in wanted):
-        t = t_at or state.texture.snapshot(True)
-        identity = list(matrix.IDENTITY)
-        for form, values in _matrix_forms("ff_TextureMatrix", list(t), list(t.inv)).items():
-            mats[form] = values + identity * 7
+        # Every unit's (a texture matrix change draws the pending batch
+        # first, so the stacks hold what its glBegin saw).
+        forms = {}
+        for stack in state.texture_stacks:
+            t = stack.snapshot(True)
+            for form, values in _matrix_forms("ff_TextureMatrix", list(t), list(t.inv)).items():
+                forms.setdefault(form, []).extend(values)
+        mats.update(forms)
     for name, values in mats.items():
         if name in wanted:
             out[name] = _pack(values)
@@ -904,14 +929,16 @@ def state_values(state, names, matrices=None, color_material=((), None)):
                     "ff_Fog.start": _pack([0.0]), "ff_Fog.end": _pack([1.0]),
                     "ff_Fog.scale": _pack([1.0])})
     zeros = bytes(4 * 4 * 8)
-    for name in ("ff_ClipPlane", "ff_TextureEnvColor", "ff_EyePlaneR", "ff_EyePlaneQ",
-                 "ff_ObjectPlaneR", "ff_ObjectPlaneQ"):
-        if name in wanted:
-            out[name] = zeros
-    for name, plane in (("S", (1.0, 0.0, 0.0, 0.0)), ("T", (0.0, 1.0, 0.0, 0.0))):
-        for kind in ("Eye", "Object"):
+    if "ff_ClipPlane" in wanted:
+        out["ff_ClipPlane"] = zeros
+    units = state.textures.units
+    if "ff_TextureEnvColor" in wanted:
+        out["ff_TextureEnvColor"] = _pack([c for u in units for c in u.env_color])
+    for j, name in enumerate("STRQ"):
+        for kind, field in (("Eye", "eye_plane"), ("Object", "object_plane")):
             if f"ff_{kind}Plane{name}" in wanted:
-                out[f"ff_{kind}Plane{name}"] = _pack(list(plane) * 8)
+                out[f"ff_{kind}Plane{name}"] = _pack([c for u in units
+                                                       for c in getattr(u, field)[j]])
     return out
 
 
@@ -1385,7 +1412,8 @@ class GLSLState:
                 color = renderer.material_color or state.asm.material_color
                 color = tuple(float(_f32(c)) for c in color)
             key = (renderer._slots_serial if batch else
-                   (state.modelview.serial, state.projection.serial, state.texture.serial),
+                   (state.modelview.serial, state.projection.serial),
+                   tuple(t.serial for t in state.texture_stacks), state.textures.serial,
                    lt.serial, lt.material_serial, state.depth_range, state.point_size,
                    state.caps[GL_LIGHTING], tracked, color)
             if program.state_for != key:
@@ -1402,6 +1430,11 @@ class GLSLState:
         program.set("u_frame_height", renderer.frame_height,
                     struct.pack("f", renderer.frame_height))
         self._program_point_size(program.program_point_size)
+        samplers = link.samplers()
+        if samplers:
+            # Each sampler reads its unit's bound texture of the sampler's
+            # target (enabled or not, GL 2.1 section 2.15.4).
+            state.textures.bind_for_program(samplers)
         for name, location in program.generic.items():
             index = link.generic.get(name)
             if index is not None:
