@@ -725,8 +725,10 @@ class TextureState:
         return (obj.min_filter, obj.mag_filter, tuple(wraps), border, obj.min_lod,
                 obj.max_lod, bias, 0x884E if compare else 0, obj.compare_func, mip)
 
-    def bind_for_draw(self, key):
-        """Bind each enabled unit's core texture and sampler."""
+    def bind_for_draw(self, key, objects=None):
+        """Bind each enabled unit's core texture and sampler (``objects``:
+        the texture per unit instead of the units' current ones, for a user
+        program's samplers)."""
         raw = self._raw()
         if self._samplers is None:
             ids = (ctypes.c_uint * MAX_TEXTURE_UNITS)()
@@ -740,7 +742,7 @@ class TextureState:
                 # CubeMapSeamless is off); moderngl turns seamless filtering on.
                 raw.glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS)
                 self._seamless_off = True
-            obj = self.units[i].current()
+            obj = self.units[i].current() if objects is None else objects[i]
             self._apply_texture_state(obj)
             params = self.sampler_params(obj, i)
             sampler = self._samplers[i]
@@ -766,6 +768,53 @@ class TextureState:
                 raw.glBindTexture(*core)
                 self._bound_core[i] = core
             raw.glBindSampler(i, sampler)
+
+    def bind_for_program(self, samplers):
+        """A user program's samplers: ``samplers`` maps a unit to the target
+        its sampler uniforms read; each unit gets its bound texture of that
+        target, or, where that is incomplete, Mesa's fallback texture
+        (_mesa_get_fallback_texture: one texel (0, 0, 0, 1))."""
+        if not samplers:
+            return
+        n = max(samplers) + 1
+        if n > MAX_TEXTURE_UNITS:
+            n = MAX_TEXTURE_UNITS
+        key, objects = [None] * n, [None] * n
+        for unit, target in samplers.items():
+            if unit >= n:
+                continue
+            obj = self.units[unit].bound[target]
+            if not (obj.target and obj.complete()):
+                obj = self._fallback(target)
+            objects[unit] = obj
+            key[unit] = UnitKey(TARGET_INDEX[target], None, 0, 0, (0, 0, 0, 0))
+        self.bind_for_draw(key, objects)
+
+    def _fallback(self, target):
+        fallbacks = self.__dict__.setdefault("_fallbacks", {})
+        obj = fallbacks.get(target)
+        if obj is None:
+            from . import pixels
+            obj = fallbacks[target] = TextureObject(0, target)
+            obj.min_filter = GL_NEAREST
+            obj.mag_filter = GL_NEAREST
+            # (uploaded directly: this happens in the middle of a draw, which
+            # a state change would flush)
+            raw = self._raw()
+            self.core_texture(obj)
+            raw.glPixelStorei(0x0CF5, 1)
+            texel = (ctypes.c_ubyte * 4)(0, 0, 0, 255)
+            core = pixels.core_internal_format(GL_RGBA, GL_RGBA, 0x1401)
+            for face in range(6 if target == GL_TEXTURE_CUBE_MAP else 1):
+                if target == GL_TEXTURE_1D:
+                    raw.glTexImage1D(target, 0, core, 1, 0, GL_RGBA, 0x1401, texel)
+                elif target == GL_TEXTURE_3D:
+                    raw.glTexImage3D(target, 0, core, 1, 1, 1, 0, GL_RGBA, 0x1401, texel)
+                else:
+                    t = target if target != GL_TEXTURE_CUBE_MAP else CUBE_FACES[face]
+                    raw.glTexImage2D(t, 0, core, 1, 1, 0, GL_RGBA, 0x1401, texel)
+                obj.images[face][0] = TexImage(1, 1, 1, 0, GL_RGBA, GL_RGBA, core)
+        return obj
 
     def _apply_texture_state(self, obj):
         """Base/max level and swizzle on the core texture object."""
