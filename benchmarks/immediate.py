@@ -90,9 +90,70 @@ def _list_of(scene):
     return call
 
 
+def _textured(scene):
+    """``scene`` with three 64x64 textures made once per context (bound to
+    the names 1-3), GL_TEXTURE_2D on and GL_MODULATE."""
+    import numpy as np
+    made = []
+    images = [np.random.default_rng(k).integers(0, 256, (64, 64, 3), dtype=np.uint8)
+              for k in range(3)]
+
+    def call(gl):
+        if not made:
+            made.append(gl.glGenTextures(3))
+            for name, image in zip(made[0], images):
+                gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+                gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+                gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 64, 64, 0, gl.GL_RGB,
+                                gl.GL_UNSIGNED_BYTE, image)
+            gl.glEnable(gl.GL_TEXTURE_2D)
+        scene(gl)
+    call.__name__ = scene.__name__
+    call.reset = made.clear
+    return call
+
+
+def textured_quads(gl, n=40):
+    """n*n textured quads: glTexCoord2f + glVertex2f per corner, one texture."""
+    step = 2.0 / n
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+    gl.glBegin(gl.GL_QUADS)
+    for i in range(n):
+        x = -1.0 + i * step
+        for j in range(n):
+            y = -1.0 + j * step
+            gl.glTexCoord2f(0.0, 0.0)
+            gl.glVertex2f(x, y)
+            gl.glTexCoord2f(1.0, 0.0)
+            gl.glVertex2f(x + step, y)
+            gl.glTexCoord2f(1.0, 1.0)
+            gl.glVertex2f(x + step, y + step)
+            gl.glTexCoord2f(0.0, 1.0)
+            gl.glVertex2f(x, y + step)
+    gl.glEnd()
+
+
+def textured_objects(gl, n=300):
+    """n small objects, each binding one of three textures (NeHe 6 style)."""
+    for k in range(n):
+        gl.glBindTexture(gl.GL_TEXTURE_2D, 1 + k % 3)
+        gl.glPushMatrix()
+        gl.glTranslatef(-0.9 + 1.8 * (k % 20) / 20, -0.9 + 1.8 * (k // 20) / 15, 0)
+        gl.glRotatef(k * 7.0, 0, 0, 1)
+        gl.glScalef(0.05, 0.05, 1)
+        gl.glBegin(gl.GL_QUADS)
+        for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+            gl.glTexCoord2f(s, t)
+            gl.glVertex2f(2 * s - 1, 2 * t - 1)
+        gl.glEnd()
+        gl.glPopMatrix()
+
+
 SCENES = {"quads_grid": quads_grid, "many_small_objects": many_small_objects,
           "lit_spheres": lit_spheres, "lit_spheres_list": _list_of(lit_spheres),
-          "quads_grid_list": _list_of(quads_grid)}
+          "quads_grid_list": _list_of(quads_grid),
+          "textured_quads": _textured(textured_quads),
+          "textured_objects": _textured(textured_objects)}
 
 
 def _frames(gl, scene, frames):
@@ -125,9 +186,12 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--frames", type=int, default=20)
     parser.add_argument("--rounds", type=int, default=3, help="best of this many rounds")
+    parser.add_argument("--only", help="comma-separated scene names")
     args = parser.parse_args()
+    scenes = {k: v for k, v in SCENES.items()
+              if not args.only or k in args.only.split(",")}
     print(f"{'scene':22s} {'PyOpenGL+Mesa':>14s} {'fixedfunc egl':>14s} {'osmesa':>10s}  speed-up")
-    for name, scene in SCENES.items():
+    for name, scene in scenes.items():
         mesa = min(bench_mesa(scene, args.frames) for _ in range(args.rounds))
         egl = min(bench_fixedfunc(scene, args.frames, "egl") for _ in range(args.rounds))
         osm = min(bench_fixedfunc(scene, args.frames, "osmesa") for _ in range(args.rounds))
