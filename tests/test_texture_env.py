@@ -547,7 +547,8 @@ def test_multitexture_units_targets_and_priority(backend):
     matrix on one unit; on one unit several targets at once (CUBE_MAP > 3D >
     2D > 1D), and an incomplete cube map over a complete 2D texture (Mesa
     takes the first complete one in that order: texstate.c
-    update_ff_texture_state); all eight units at once."""
+    update_ff_texture_state, where GL 2.1 section 3.8.16 would disable the
+    unit); all eight units at once."""
     all_units = {u: UNIT1_COORDS if u % 2 else TEXCOORDS for u in range(1, 8)}
     all_units.update({3: COORDS_3D, 5: CUBE_COORDS})
 
@@ -611,6 +612,58 @@ def test_multitexture_units_targets_and_priority(backend):
             quad(gl, units=all_units)
     check_cells(backend, "multitexture", grid, scene, [label for label, _ in cases])
 
+
+
+def _random_chains(seed, n):
+    """``n`` cells of 1-3 units each, legacy modes and combiners at random
+    (crossbar sources only of enabled units: see the test above)."""
+    rng = np.random.default_rng(seed)
+
+    def pick(seq):
+        return seq[int(rng.integers(len(seq)))]
+    cells = []
+    for _ in range(n):
+        units = []
+        count = int(rng.integers(1, 4))
+        sources = ["GL_TEXTURE", "GL_CONSTANT", "GL_PRIMARY_COLOR", "GL_PREVIOUS"] + \
+            [f"GL_TEXTURE{k}" for k in range(count)]
+        for _ in range(count):
+            extra = (pick(FORMATS), pick(["GL_NEAREST", "GL_LINEAR"]),
+                     tuple(float(v) for v in rng.random(4)))
+            if rng.random() < 0.35:
+                units.append(("legacy", pick(ENV_MODES)) + extra)
+                continue
+            rgb = tuple((pick(sources), pick(RGB_OPERANDS)) for _ in "012")
+            alpha = tuple((pick(sources), pick(ALPHA_OPERANDS)) for _ in "012")
+            units.append(("combine", (pick(RGB_FUNCS), pick(ALPHA_FUNCS), rgb, alpha,
+                                      pick([1.0, 2.0, 4.0]), pick([1.0, 2.0, 4.0]))) + extra)
+        cells.append(units)
+    return cells
+
+
+def test_random_chains(backend):
+    """Seeded random chains of up to three units mixing legacy modes (over
+    any base format) and combiners (any function, sources, operands and
+    scales) with random env colors: how the units meet."""
+    cells = _random_chains(20261215, 30)
+    grid = Grid(len(cells), 10, 24)
+
+    def scene(gl, glu):
+        setup_view(gl)
+        for i, units in enumerate(cells):
+            grid.viewport(gl, i)
+            reset_units(gl, 3)
+            for u, (kind, how, fmt, filt, color) in enumerate(units):
+                gl.glActiveTexture(gl.GL_TEXTURE0 + u)
+                gl.glEnable(gl.GL_TEXTURE_2D)
+                tex2d(gl, fmt, seed=200 + 3 * i + u, filt=filt)
+                gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, color)
+                if kind == "legacy":
+                    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, E(gl, how))
+                else:
+                    combine(gl, *how)
+            quad(gl, units={1: UNIT1_COORDS, 2: UNIT3_COORDS})
+    check_cells(backend, "random_chains", grid, scene, [repr(c) for c in cells], min_colors=2)
 
 # -- after the environments: the color sum; lighting, shading, primitives -----------
 def bumpy_grid(gl, n=5, normals=True, colors=True, mode="GL_QUADS", facing=1.0):
