@@ -62,6 +62,7 @@ TEXUNIT_TAG0 = GENERIC_TAG0 + 15  # unit u's tag is TEXUNIT_TAG0 + u (u = 1..7)
 TAG_COUNT = TEXUNIT_TAG0 + MAX_TEXTURE_COORDS
 #: Each unit's record tag (unit 0's is TEXCOORD): glMultiTexCoord's record.
 TEXCOORD_TAGS = (TEXCOORD,) + tuple(float(TEXUNIT_TAG0 + u) for u in range(1, MAX_TEXTURE_COORDS))
+_TEXCOORD_BITS = tuple(1 << int(t) for t in TEXCOORD_TAGS)  # each unit's bit in a format
 #: Each unit's vertex column (sources.COLUMNS): a_texcoord, a_texcoord1 ... a_texcoord7.
 TEXCOORD_COLUMNS = ("a_texcoord",) + tuple(f"a_texcoord{u}" for u in range(1, MAX_TEXTURE_COORDS))
 
@@ -183,6 +184,7 @@ class Assembler:
         self.segment_notes = []
         # Per segment, after sync_format: its color is the current color.
         self.segment_current = []
+        self.segment_texcoord_current = []  # per segment, after sync_format: a unit bitmask
         # GL_COLOR_MATERIAL in Mesa: the tracked material takes the current
         # color only when vbo_exec copies its attributes to the current
         # values (vbo_exec_copy_to_current -> _mesa_update_color_material):
@@ -424,6 +426,10 @@ class Assembler:
                 out.append(note == 2)
             else:
                 out.append(not fmt & 2)
+            # (the texture units whose coordinates are not in the format:
+            # Mesa's fragment program reads their current value then)
+            self.segment_texcoord_current.append(
+                sum(1 << u for u, bit in enumerate(_TEXCOORD_BITS) if not fmt & bit))
             if held:
                 need = True
             if new:
@@ -531,6 +537,7 @@ class Assembler:
         self.segments.clear()
         self.segment_notes.clear()
         self.segment_current.clear()
+        self.segment_texcoord_current.clear()
         self.segment_material.clear()
         self._fmt_segment = 0
         self._fmt_record = len(self.stream) // RECORD

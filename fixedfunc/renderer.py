@@ -14,6 +14,8 @@ from . import uniforms
 from .immediate import COLOR, NORMAL, TEXCOORD
 from .primitives import POINT_CLASS, TRIANGLE_CLASS
 from .program import GL_FILL, LightingKey, ProgramCache, make_key
+from .immediate import TEXCOORD_COLUMNS as _TEXCOORD_COLUMNS
+from .matrix import MATRIX_IDENTITY
 from .texture import TexturingKey
 from .texture_program import needs_eye as _texgen_needs_eye
 from .sources import StreamSource, facing_runs
@@ -92,6 +94,7 @@ class Renderer:
         self._texture_for, self._texture_values = None, {}
         self._color_current = False  # the draw's (see draw)
         self._array_colors = False  # the draw's (see draw)
+        self._texcoord_current = 0  # the draw's (see draw)
         self._lights = self._materials = {}
         self.bitmaps = []  # glBitmap quads waiting to be drawn: 6 vertices of 9 floats each
         self.user_program = None  # the GLSLState while a glUseProgram program is current
@@ -192,8 +195,12 @@ class Renderer:
             # (and, for a user program, each run of segments whose draw sees
             # one color-material color: glsl.py's material uniforms)
             material = asm.segment_material if self.user_program is not None else current
+            # (and each run whose texture coordinates are, or are not, the
+            # current values: their varyings differ the same way)
+            tex_current = asm.segment_texcoord_current
             runs = [0] + [i for i in range(1, len(current)) if current[i] != current[i - 1]
-                          or material[i] != material[i - 1]]
+                          or material[i] != material[i - 1]
+                          or tex_current[i] != tex_current[i - 1]]
             runs.append(len(current))
             for a, b in zip(runs, runs[1:]):
                 # glEdgeFlag: the spec keeps edge flags to polygons, triangles and
@@ -202,6 +209,7 @@ class Renderer:
                                       quads_split_last=list_draw, edge_flags=batch.edge_flags,
                                       segment_slots=slots[a:b])
                 source.color_current = current[a]
+                source.texcoord_current = tex_current[a]
                 source.material_color = material[a] if material is not current else None
                 self.draw(asm.batch_class, source,
                           (self._slot_modelview, self._slot_projection), ("batch", self._batch_id))
@@ -255,7 +263,7 @@ class Renderer:
         texture = None
         if units:
             normals = 2 if s.caps[0x0BA1] else 1 if s.caps[0x803A] else 0  # NORMALIZE, RESCALE
-            texture = TexturingKey(units, normals)
+            texture = TexturingKey(units, normals, int(self._texcoords_constant(units)))
         if s.caps[GL_LIGHTING]:
             lights, local_viewer, two_side, separate, cm, normals = \
                 s.lighting.key_fields(cls == TRIANGLE_CLASS, self._array_colors)
@@ -272,6 +280,26 @@ class Renderer:
         return make_key(s.shade_model_flat, unfilled, cls == POINT_CLASS, lighting, palette,
                         self._color_current, s.shade_model_phong, texture)
 
+    def _texcoords_constant(self, units):
+        """Whether every enabled unit's coordinates are the current value, not
+        varying: none generated, the texture matrix the identity (Mesa's
+        filter_fp_input_mask: _TexGenEnabled | _TexMatEnabled | the vertex
+        format).  Mesa's fragment program then reads them as a constant
+        (gl_CurrentAttribFrag), which an interpolation of equal values under
+        a perspective can miss by an ulp: a texel boundary then moves."""
+        current = self._texcoord_current
+        stacks = self.state.texture_stacks
+        for u, ukey in enumerate(units):
+            if ukey is None:
+                continue
+            if not current >> u & 1 or any(ukey.texgen):
+                return False
+            stack = stacks[u]
+            stack.analyse()
+            if stack.type != MATRIX_IDENTITY:
+                return False
+        return True
+
     def draw(self, cls, source, slots, slot_serial):
         """Draw ``source`` as primitive class ``cls`` with the current state."""
         s = self.state
@@ -279,6 +307,13 @@ class Renderer:
         # The color is the current color, not interpolated (program.make_key).
         self._color_current = source.color_current
         self._array_colors = getattr(source, "array_colors", False)
+        # The units whose coordinates are the current value (not in the
+        # source's columns, or not in vbo_exec's format for a batch).
+        self._texcoord_current = getattr(source, "texcoord_current", None)
+        if self._texcoord_current is None:
+            present = source.present
+            self._texcoord_current = sum(1 << u for u, name in enumerate(_TEXCOORD_COLUMNS)
+                                         if name not in present)
         # The color GL_COLOR_MATERIAL has put in the material for this draw
         # (None: the last copy's, an array or list draw's; immediate.py).
         self.material_color = getattr(source, "material_color", None)

@@ -126,7 +126,9 @@ TEXTURE_CAPS = (GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP
 # GL_MIRROR_CLAMP_EXT (TextureState._clamp_bits); texgen: four
 # TEXGEN_CODES (S, T, R, Q).
 UnitKey = namedtuple("UnitKey", "target combine shadow clamp texgen")
-TexturingKey = namedtuple("TexturingKey", "units normals")
+# flat: every enabled unit's coordinates are the current value (renderer.
+# _texcoords_constant): not interpolated, as Mesa reads them as a constant.
+TexturingKey = namedtuple("TexturingKey", "units normals flat", defaults=(0,))
 
 
 class TexImage:

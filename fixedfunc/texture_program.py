@@ -38,6 +38,8 @@ def inputs(tex):
 
 def vertex_defines(tex):
     lines = [f"#define FF_TEXCOORDS {len(tex.units)}"]
+    if tex.flat:
+        lines.append("#define FF_TEXCOORD_FLAT 1")
     decls = " ".join(f"in vec4 {name};" for name in inputs(tex))
     lines.append("#define FF_TEXCOORD_INPUTS " + decls)
     if needs_eye(tex):

@@ -35,8 +35,12 @@
 // (GL 2.1 section 2.14.1; the back ones only matter with two-sided lighting,
 // the secondary ones only with GL_SEPARATE_SPECULAR_COLOR).
 // Texture coordinates (FF_TEXCOORDS units) are interpolated whatever the
-// shade model.
-#ifdef FF_TEXCOORDS
+// shade model, unless they are all the current value (FF_TEXCOORD_FLAT, see
+// renderer._texcoords_constant): the same at every vertex then, and Mesa
+// reads them as a constant.
+#if defined(FF_TEXCOORD_FLAT)
+#define FF_TEXCOORD_BLOCK flat vec4 texcoord[FF_TEXCOORDS];
+#elif defined(FF_TEXCOORDS)
 #define FF_TEXCOORD_BLOCK vec4 texcoord[FF_TEXCOORDS];
 #else
 #define FF_TEXCOORD_BLOCK
