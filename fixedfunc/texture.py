@@ -695,6 +695,8 @@ class TextureState:
         for j in range(DIMS[obj.target]):
             if obj.wrap[j] == GL_CLAMP:
                 clamp |= 1 << j
+        if not clamp:
+            return 0  # (GL_CLAMP on a coordinate the target lacks: T of a 1D texture)
         # llvmpipe computes a level of detail for mipmaps and wherever the
         # minification and magnification filters differ.
         if obj.min_filter not in (GL_NEAREST, GL_LINEAR) or \
