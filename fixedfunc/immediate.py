@@ -390,7 +390,10 @@ class Assembler:
         starts = np.array(bounds, np.intp) - a
         ends = np.append(starts[1:], nrec - a)
         if len(bits):
-            ored = np.bitwise_or.reduceat(bits, np.minimum(starts, len(bits) - 1))
+            # (a trailing 0, so that an interval that ends at the end of the
+            # stream reduces all of its records: clipping its start to the
+            # last record dropped the one before it, a glEnd's last vertex)
+            ored = np.bitwise_or.reduceat(np.append(bits, 0), starts)
             ored[starts == ends] = 0
             before = np.concatenate(([0], np.cumsum(is_vertex)))
             counts = before[ends] - before[starts]

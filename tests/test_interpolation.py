@@ -126,6 +126,23 @@ def test_color_stays_varying_until_a_flush(exact):
     exact(scene)
 
 
+def test_color_inside_a_primitive_of_another_class_stays_varying(exact):
+    """glColor inside glBegin(GL_POINTS)/glEnd, then triangles with no
+    state change between: the points are drawn first (another primitive
+    class), but vbo_exec's format still holds the color and the position,
+    so the triangles' color is interpolated (fuzz seed 1232: the model lost
+    the points' last vertex at the end of the stream, took the format for
+    one without a position and reset it at the next glBegin)."""
+    def scene(gl, glu):
+        _frustum(gl)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glColor3d(*COLOR)
+        gl.glVertex2f(5.0, 5.0)
+        gl.glEnd()
+        _shape(gl, "GL_TRIANGLES")
+    exact(scene)
+
+
 def test_color_after_a_state_change_is_current(exact):
     """A matrix call flushes vbo_exec and resets its vertex format: the
     color set inside the first primitive is current for the second."""
