@@ -182,8 +182,11 @@ def test_scale_image_argument_forms():
         ins = [src.tobytes(), src.view(np.uint16), (ctypes.c_ubyte * 48)(*src.tolist()),
                bytearray(src.tobytes())]
         for data in ins:
-            for make in (lambda: np.zeros(27, np.uint8), lambda: bytearray(27),
-                         lambda: (ctypes.c_ubyte * 27)()):
+            # (36 bytes: three rows of 9 padded to the default GL_PACK_ALIGNMENT
+            # of 4, which libGLU writes; a 27-byte buffer made it write past
+            # the end and crash the process later)
+            for make in (lambda: np.zeros(36, np.uint8), lambda: bytearray(36),
+                         lambda: (ctypes.c_ubyte * 36)()):
                 out = make()
                 rc = glu.gluScaleImage(C.GL_RGB, 4, 4, C.GL_UNSIGNED_BYTE, data, 3, 3,
                                        C.GL_UNSIGNED_BYTE, out)
@@ -193,7 +196,7 @@ def test_scale_image_argument_forms():
                               C.GL_UNSIGNED_BYTE, np.zeros(27, np.uint8))
         return outs
     expected = testing.run_mesa(run)
-    assert len({o for _, o in expected}) == 1 and expected[0][1] != bytes(27)
+    assert len({o for _, o in expected}) == 1 and expected[0][1] != bytes(36)
     assert testing.run_fixedfunc(run) == expected
 
 
