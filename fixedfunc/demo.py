@@ -42,6 +42,14 @@ DEMOS = {
     "glsl_phong": "the lecture's GLSL Phong shaders (typos fixed) on a teapot",
     "teapots": "the Red Book's teapots.c: 24 materials (emerald ... yellow rubber)",
     "trackball": "a quaternion arcball: drag to rotate, it keeps spinning when let go",
+    "checker": "the Red Book's checker.c: a checkerboard texture on two quads (GL_DECAL)",
+    "texsub": "the Red Book's texsub.c: glTexSubImage2D replaces part of the texture (s, r)",
+    "mipmap": "the Red Book's mipmap.c: six mip levels of six colors on a receding quad",
+    "texbind": "the Red Book's texbind.c: two texture objects, one bound per quad",
+    "wrap": "the Red Book's wrap.c: GL_REPEAT and GL_CLAMP on s and t (s S t T)",
+    "texgen": "the Red Book's texgen.c: texgen stripes on a teapot, object/eye linear (e o s x)",
+    "cubemap": "the Red Book's cubemap.c: a cube map on a sphere, GL_NORMAL_MAP texgen (f b r n)",
+    "multitex": "the Red Book's multitex.c: two texture units modulated on one triangle",
 }
 DEFAULT = "lighting"
 

@@ -1,0 +1,93 @@
+"""The Red Book's checker.c (example 9-1): a 64 x 64 checkerboard texture
+mapped onto two quads, one facing the viewer and one turned 45 degrees away
+from it, in PyOpenGL + GLUT.
+
+The texture repeats (GL_REPEAT), is sampled with GL_NEAREST both ways, and
+replaces the fragment color (GL_DECAL).  Esc quits.
+"""
+import sys
+
+import numpy as np
+from OpenGL.GL import *
+from OpenGL.GLU import *
+from OpenGL.GLUT import *
+
+checkImageWidth = 64
+checkImageHeight = 64
+checkImage = np.zeros((checkImageHeight, checkImageWidth, 4), np.uint8)
+texName = 0
+
+
+def makeCheckImage():
+    for i in range(checkImageHeight):
+        for j in range(checkImageWidth):
+            c = (((i & 0x8) == 0) ^ ((j & 0x8) == 0)) * 255
+            checkImage[i, j] = (c, c, c, 255)
+
+
+def init():
+    global texName
+    glClearColor(0.0, 0.0, 0.0, 0.0)
+    glShadeModel(GL_FLAT)
+    glEnable(GL_DEPTH_TEST)
+
+    makeCheckImage()
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+
+    texName = glGenTextures(1)
+    glBindTexture(GL_TEXTURE_2D, texName)
+
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST)
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, checkImageWidth, checkImageHeight,
+                 0, GL_RGBA, GL_UNSIGNED_BYTE, checkImage)
+
+
+def display():
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    glEnable(GL_TEXTURE_2D)
+    glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL)
+    glBindTexture(GL_TEXTURE_2D, texName)
+
+    glBegin(GL_QUADS)
+    glTexCoord2f(0.0, 0.0); glVertex3f(-2.0, -1.0, 0.0)
+    glTexCoord2f(0.0, 1.0); glVertex3f(-2.0, 1.0, 0.0)
+    glTexCoord2f(1.0, 1.0); glVertex3f(0.0, 1.0, 0.0)
+    glTexCoord2f(1.0, 0.0); glVertex3f(0.0, -1.0, 0.0)
+
+    glTexCoord2f(0.0, 0.0); glVertex3f(1.0, -1.0, 0.0)
+    glTexCoord2f(0.0, 1.0); glVertex3f(1.0, 1.0, 0.0)
+    glTexCoord2f(1.0, 1.0); glVertex3f(2.41421, 1.0, -1.41421)
+    glTexCoord2f(1.0, 0.0); glVertex3f(2.41421, -1.0, -1.41421)
+    glEnd()
+    glFlush()
+    glDisable(GL_TEXTURE_2D)
+
+
+def reshape(w, h):
+    glViewport(0, 0, w, h)
+    glMatrixMode(GL_PROJECTION)
+    glLoadIdentity()
+    gluPerspective(60.0, w / h, 1.0, 30.0)
+    glMatrixMode(GL_MODELVIEW)
+    glLoadIdentity()
+    glTranslatef(0.0, 0.0, -3.6)
+
+
+def keyboard(key, x, y):
+    if key == b"\x1b":
+        sys.exit(0)
+
+
+glutInit(sys.argv)
+glutInitDisplayMode(GLUT_SINGLE | GLUT_RGB | GLUT_DEPTH)
+glutInitWindowSize(250, 250)
+glutInitWindowPosition(100, 100)
+glutCreateWindow(b"checker")
+init()
+glutDisplayFunc(display)
+glutReshapeFunc(reshape)
+glutKeyboardFunc(keyboard)
+glutMainLoop()
