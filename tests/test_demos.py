@@ -162,6 +162,10 @@ def _both(xdisplay, tmp_path, script, frames=1, size=None, args=()):
 # demo -> whether it has a positional light or GL_NORMALIZE (ROUNDING_PIXELS).
 SAME_AS_MESA = {"light": False, "material": False, "movelight": True, "spot": True,
                 "teapots": True, "trackball": False, "glsl_phong": True}
+# The Red Book's texture-mapping examples (chapter 9): exact, texgen.c's and
+# cubemap.c's GL_NORMALIZE included (measured from 96x72 to their own sizes).
+SAME_AS_MESA.update(dict.fromkeys(
+    ["checker", "texsub", "mipmap", "texbind", "wrap", "texgen", "cubemap", "multitex"], False))
 
 
 @pytest.mark.parametrize("name", sorted(SAME_AS_MESA))
