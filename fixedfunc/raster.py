@@ -102,7 +102,8 @@ def _bytes_of(data, need):
 class Raster:
     """The current raster position and what goes with it (GL 2.1 table 6.5)."""
 
-    FIELDS = ("position", "valid", "color", "secondary", "texcoord", "distance", "index")
+    FIELDS = ("position", "valid", "color", "secondary", "texcoord", "texcoords", "distance",
+              "index")
 
     def __init__(self, state):
         self.state = state
@@ -111,6 +112,7 @@ class Raster:
         self.color = (1.0, 1.0, 1.0, 1.0)
         self.secondary = (0.0, 0.0, 0.0, 1.0)
         self.texcoord = (0.0, 0.0, 0.0, 1.0)
+        self.texcoords = ((0.0, 0.0, 0.0, 1.0),) * 8  # per texture unit
         self.distance = 0.0
         self.index = 1.0
         # glPixelStore: [pack, unpack], each a tuple in _STORE_FIELDS order.
@@ -160,7 +162,12 @@ class Raster:
         else:
             self.color = tuple(_round(asm.current(COLOR)))
             self.secondary = (0.0, 0.0, 0.0, 1.0)  # the current secondary color (not settable yet)
-        self.texcoord = tuple(_transform(s.texture.top, _round(asm.current(TEXCOORD))))
+        # Each unit's coordinates times its texture matrix (rastpos.c); the
+        # query reads unit 0's.
+        stacks = s.texture_stacks
+        self.texcoords = tuple(
+            tuple(_transform(stacks[u].top, _round(asm.current_texcoord(u)))) for u in range(8))
+        self.texcoord = self.texcoords[0]
         self.valid = True
 
     def _window(self, ndc):
@@ -184,7 +191,8 @@ class Raster:
         self.distance = 0.0  # the fog coordinate
         self.color = tuple(min(max(v, 0.0), 1.0) for v in _round(s.asm.current(COLOR)))
         self.secondary = (0.0, 0.0, 0.0, 1.0)
-        self.texcoord = tuple(_round(s.asm.current(TEXCOORD)))
+        self.texcoords = tuple(tuple(_round(s.asm.current_texcoord(u))) for u in range(8))
+        self.texcoord = self.texcoords[0]
 
     # -- lighting the raster position ------------------------------------------------
     def _normal(self):
@@ -296,7 +304,7 @@ class Raster:
             wx = math.floor(f32(f32(x + f32(0.0001)) - xorig))
             wy = math.floor(f32(f32(y + f32(0.0001)) - yorig))
             self.state.renderer.bitmap(wx, wy, int(width), int(height), bits, self.color,
-                                       self.position[2])
+                                       self.position[2], self.texcoords)
         self.position = (f32(x + xmove), f32(y + ymove)) + self.position[2:]
 
     # -- glPixelStore ---------------------------------------------------------------

@@ -27,6 +27,7 @@ GL_CCW = 0x0901
 GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT = 0x4000, 0x0100
 
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2}
+_NO_TEXCOORDS = ((0.0, 0.0, 0.0, 1.0),) * 8
 
 
 def window_xform(viewport, frame_height):
@@ -97,6 +98,7 @@ class Renderer:
         self._texcoord_current = 0  # the draw's (see draw)
         self._lights = self._materials = {}
         self.bitmaps = []  # glBitmap quads waiting to be drawn: 6 vertices of 9 floats each
+        self.bitmap_texcoords = []  # per queued glyph: its 8 units' raster coordinates
         self.user_program = None  # the GLSLState while a glUseProgram program is current
         self.material_color = None  # (see draw)
         self.user_matrices = None  # its batch's matrices (matrix_slot)
@@ -552,7 +554,7 @@ class Renderer:
         self.draws += 1
 
     # -- glBitmap ----------------------------------------------------------
-    def bitmap(self, x, y, width, height, bits, color, z):
+    def bitmap(self, x, y, width, height, bits, color, z, texcoords=None):
         """Queue one glBitmap: its set bits drawn at window (x, y) upwards in
         ``color`` at depth ``z``, through the fragment stage of every draw.
         Each distinct bitmap is uploaded once, into a glyph atlas; the quads
@@ -571,15 +573,18 @@ class Renderer:
             self._glyphs.reset()
             place = self._glyphs.place(width, height, bits)
         if place is None:  # larger than the atlas: in pieces
-            return self._bitmap_in_pieces(x, y, width, height, bits, color, z)
+            return self._bitmap_in_pieces(x, y, width, height, bits, color, z, texcoords)
         u, v = place
         r, g, b, a = color
         x1, y1, u1, v1 = x + width, y + height, u + width, v + height
         for px, py, pu, pv in ((x, y, u, v), (x1, y, u1, v), (x1, y1, u1, v1),
                                (x, y, u, v), (x1, y1, u1, v1), (x, y1, u, v1)):
             self.bitmaps += (px, py, z, pu, pv, r, g, b, a)
+        # (the raster position's texture coordinates, per glyph: its
+        # fragments are textured with them, GL 2.1 section 3.7)
+        self.bitmap_texcoords.append(texcoords or _NO_TEXCOORDS)
 
-    def _bitmap_in_pieces(self, x, y, width, height, bits, color, z):
+    def _bitmap_in_pieces(self, x, y, width, height, bits, color, z, texcoords):
         rows = np.frombuffer(bits, np.uint8).reshape(height, -1)
         full = np.unpackbits(rows, axis=1)[:, :width]
         step = GlyphAtlas.SIZE
@@ -587,16 +592,32 @@ class Renderer:
             for x0 in range(0, width, step):
                 piece = full[y0:y0 + step, x0:x0 + step]
                 self.bitmap(x + x0, y + y0, piece.shape[1], piece.shape[0],
-                            np.packbits(piece, axis=1).tobytes(), color, z)
+                            np.packbits(piece, axis=1).tobytes(), color, z, texcoords)
 
     def _draw_bitmaps(self):
         data = np.array(self.bitmaps, np.float32)
         self.bitmaps = []
+        texcoords, self.bitmap_texcoords = self.bitmap_texcoords, []
         glyphs = self._glyphs
-        program = glyphs.program
+        # Textured (the enabled units' environments), with the raster
+        # position's coordinates as constants.
+        units = self.state.textures.key()
+        tex = TexturingKey(units, 0, 1) if units else None
+        program, vao = glyphs.program_for(tex)
         if glyphs.vbo.size < data.nbytes:
             glyphs.vbo.orphan(max(data.nbytes, 2 * glyphs.vbo.size))
         glyphs.vbo.write(data)
+        if tex is not None:
+            n = len(units)
+            per_glyph = np.array(texcoords, np.float32)[:, :n].reshape(len(texcoords), 1, 4 * n)
+            tdata = np.ascontiguousarray(np.broadcast_to(per_glyph, (len(texcoords), 6, 4 * n)))
+            if glyphs.tex_vbo.size < tdata.nbytes:
+                glyphs.tex_vbo.orphan(max(tdata.nbytes, 2 * glyphs.tex_vbo.size))
+            glyphs.tex_vbo.write(tdata)
+            textures = self.state.textures
+            textures.bind_for_draw(units)
+            program["u_env_color"].write(textures.uniforms(units)["u_env_color"]) \
+                if "u_env_color" in program else None
         self._sync_draw()
         self._set_cull(None)
         # Window coordinates over the whole frame; the raster z is a depth.
@@ -605,7 +626,7 @@ class Renderer:
         self._set("depth_range", (0.0, 1.0), lambda v: self.raw.glDepthRange(*v))
         program["u_frame"].value = (float(self.frame_width), float(self.frame_height))
         glyphs.texture.use(GlyphAtlas.UNIT)
-        glyphs.vao.render(TRIANGLE_CLASS, vertices=len(data) // 9)
+        vao.render(TRIANGLE_CLASS, vertices=len(data) // 9)
         self.draws += 1
 
     def release(self):
@@ -627,16 +648,46 @@ class GlyphAtlas:
 
     def __init__(self, mgl):
         from .program import resolve_includes
+        self.mgl = mgl
         self.texture = mgl.texture((self.SIZE, self.SIZE), 1, dtype="f1")
         self.texture.filter = (0x2600, 0x2600)  # GL_NEAREST (texelFetch anyway)
-        head = "#version 330 core\n"
-        self.program = mgl.program(vertex_shader=head + resolve_includes("bitmap_vertex"),
-                                   fragment_shader=head + resolve_includes("bitmap_fragment"))
-        self.program["u_bitmap"].value = self.UNIT
         self.vbo = mgl.buffer(reserve=1 << 14, dynamic=True)
-        self.vao = mgl.vertex_array(self.program, [(self.vbo, "3f 2f 4f", "a_window",
-                                                    "a_texel", "a_color")])
+        self.tex_vbo = mgl.buffer(reserve=1 << 14, dynamic=True)
+        self.programs = {}  # texturing key (None: untextured) -> (program, vao)
+        self.program, self.vao = self.program_for(None)
         self.reset()
+
+    def program_for(self, tex):
+        """The bitmap program for a texturing key (texture_program's
+        fragment side, the coordinates flat), and its vertex array."""
+        made = self.programs.get(tex)
+        if made is not None:
+            return made
+        from .program import resolve_includes
+        from .texture_program import fragment_defines
+        head = "#version 330 core\n"
+        if tex is not None:
+            n = len(tex.units)
+            head += "\n".join(fragment_defines(tex) + [
+                "#define FF_TEXCOORD_FLAT 1",
+                "#define FF_BITMAP_TEXCOORDS " + " ".join(
+                    f"ff_out.texcoord[{i}] = a_btex{i};" for i in range(n)),
+                "#define FF_BITMAP_TEXCOORD_INPUTS " + " ".join(
+                    f"in vec4 a_btex{i};" for i in range(n))]) + "\n"
+        program = self.mgl.program(vertex_shader=head + resolve_includes("bitmap_vertex"),
+                                   fragment_shader=head + resolve_includes("bitmap_fragment"))
+        program["u_bitmap"].value = self.UNIT
+        content = [(self.vbo, "3f 2f 4f", "a_window", "a_texel", "a_color")]
+        if tex is not None:
+            for name in program:
+                if name.startswith("u_sampler"):
+                    program[name].value = int(name[9:])
+            fmt = " ".join("4f" if f"a_btex{i}" in program else "16x" for i in range(n))
+            names = [f"a_btex{i}" for i in range(n) if f"a_btex{i}" in program]
+            content.append((self.tex_vbo, fmt, *names))
+        vao = self.mgl.vertex_array(program, content, skip_errors=True)  # (GL_REPLACE: no color)
+        made = self.programs[tex] = (program, vao)
+        return made
 
     def reset(self):
         self.places = {}  # (width, height, bits) -> (u, v)
@@ -665,7 +716,9 @@ class GlyphAtlas:
         return where
 
     def release(self):
-        self.vao.release()
+        for program, vao in self.programs.values():
+            vao.release()
+            program.release()
         self.vbo.release()
-        self.program.release()
+        self.tex_vbo.release()
         self.texture.release()

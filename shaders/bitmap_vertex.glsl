@@ -8,6 +8,10 @@ in vec3 a_window;   // window x, y; the raster position's z (a depth in [0, 1])
 in vec2 a_texel;    // the bitmap's place in the glyph atlas, in texels
 in vec4 a_color;    // the raster color (clamped in the fragment stage, as Mesa does)
 uniform vec2 u_frame;
+#ifdef FF_TEXCOORDS
+// The raster position's texture coordinates (textured bitmaps).
+FF_BITMAP_TEXCOORD_INPUTS
+#endif
 out FF_VERTEX_BLOCK ff_out;
 out vec2 v_texel;
 
@@ -18,4 +22,7 @@ void main() {
     ff_out.secondary = vec4(0.0, 0.0, 0.0, 1.0);
     ff_out.back_color = ff_out.color;
     ff_out.back_secondary = ff_out.secondary;
+#ifdef FF_TEXCOORDS
+    FF_BITMAP_TEXCOORDS
+#endif
 }
