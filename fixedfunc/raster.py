@@ -377,7 +377,9 @@ def _register_queries():
         "GL_CURRENT_RASTER_POSITION_VALID": ("b", lambda s: (s.raster.valid,)),
         "GL_CURRENT_RASTER_COLOR": ("n", lambda s: s.raster.color),
         "GL_CURRENT_RASTER_SECONDARY_COLOR": ("n", lambda s: s.raster.secondary),
-        "GL_CURRENT_RASTER_TEXTURE_COORDS": ("f", lambda s: s.raster.texcoord),
+        # (the active unit's, as Mesa's get_hash_params.py reads them)
+        "GL_CURRENT_RASTER_TEXTURE_COORDS": ("f", lambda s: s.raster.texcoords[
+            s.textures.active] if s.textures.active < 8 else s.raster.texcoord),
         "GL_CURRENT_RASTER_DISTANCE": ("f", lambda s: (s.raster.distance,)),
         "GL_CURRENT_RASTER_INDEX": ("f", lambda s: (s.raster.index,)),
     })

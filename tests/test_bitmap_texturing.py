@@ -87,3 +87,22 @@ def test_raster_coordinates_not_the_current_ones():
     testing.assert_images_match(testing.render_mesa(mesa_as_the_spec, 48, 48), actual,
                                 "bitmap-raster-texcoords")
     assert (testing.render_mesa(ours, 48, 48) != actual).any()  # Mesa's bug shows
+
+
+def test_raster_texture_coordinates_per_unit():
+    """glRasterPos transforms each unit's coordinates by its texture matrix;
+    GL_CURRENT_RASTER_TEXTURE_COORDS reads the active unit's."""
+    def run(GL, GLU):
+        GL.glMultiTexCoord4f(GL.GL_TEXTURE1, 0.1, 0.2, 0.3, 0.4)
+        GL.glTexCoord2f(0.5, 0.6)
+        GL.glActiveTexture(GL.GL_TEXTURE1)
+        GL.glMatrixMode(GL.GL_TEXTURE)
+        GL.glScalef(2, 3, 4)
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glRasterPos2f(0.1, 0.2)
+        a = GL.glGetFloatv(GL.GL_CURRENT_RASTER_TEXTURE_COORDS).tolist()
+        GL.glActiveTexture(GL.GL_TEXTURE0)
+        return a, GL.glGetFloatv(GL.GL_CURRENT_RASTER_TEXTURE_COORDS).tolist()
+    expected = testing.run_mesa(run)
+    assert expected[0] != expected[1]
+    assert testing.run_fixedfunc(run) == expected
