@@ -69,6 +69,12 @@ CASES = [
     ("lightmap", 3),     # two units: glMultiTexCoord2f and per-unit texcoord arrays
 ]
 
+# Exact, except objects.py: 14 of its pixels (on the wire objects) differ
+# from freeglut's, up to 154/255, since before texturing; not narrowed down
+# yet, so it keeps the suite's tolerance.
+EXACT = {name: dict(off_threshold=0, max_off_fraction=0.0) for name, _ in CASES
+         if name != "objects"}
+
 # Frames where fixedfunc's core and Mesa part ways, outside GLUT: named so
 # the test says so, and strict so it notices when they meet.
 CORE_DIVERGENCES = {
@@ -92,7 +98,8 @@ def test_program_frames_match_pyopengl_and_freeglut(program, frames, xdisplay, t
     for i in range(frames):
         expected = _load(tmp_path / f"ref-{i}.png")
         actual = _load(tmp_path / f"ff-{i}.png")
-        report = testing.compare_images(expected, actual, f"run-{program}-{i}")
+        report = testing.compare_images(expected, actual, f"run-{program}-{i}",
+                                        **EXACT.get(program, {}))
         known = CORE_DIVERGENCES.get((program, i))
         if known:
             assert report is not None, f"frame {i} now matches: drop the divergence ({known})"
@@ -105,6 +112,22 @@ def test_program_frames_match_pyopengl_and_freeglut(program, frames, xdisplay, t
                    "lightmap"):
         first, last = _load(tmp_path / "ff-1.png"), _load(tmp_path / f"ff-{frames - 1}.png")
         assert (first != last).any()
+
+
+@pytest.mark.parametrize("program,frames", [("nehe06", 2), ("nehe07", 4), ("spheremap", 2),
+                                            ("lightmap", 2)])
+def test_textured_programs_on_osmesa(program, frames, xdisplay, tmp_path):
+    """The textured programs match on the OSMesa backend too."""
+    script = PROGRAMS / f"{program}.py"
+    ref = _pyopengl_frames(xdisplay, script, frames, tmp_path / "ref-{frame}.png")
+    ours = run("run", "--headless", "--backend", "osmesa", "--frames", frames,
+               "--out", tmp_path / "ff-{frame}.png", script)
+    ref.communicate(timeout=120)
+    assert ours.returncode == 0, ours.stderr
+    for i in range(frames):
+        testing.assert_images_match(_load(tmp_path / f"ref-{i}.png"),
+                                    _load(tmp_path / f"ff-{i}.png"), f"run-{program}-osmesa-{i}",
+                                    off_threshold=0, max_off_fraction=0.0)  # exact
 
 
 def test_out_without_frame_writes_the_last_frame(tmp_path):
