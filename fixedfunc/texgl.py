@@ -13,7 +13,6 @@ import ctypes
 
 import numpy as np
 
-from . import gl as _gl
 from .errors import GL_INVALID_OPERATION
 
 __all__ = []
@@ -570,8 +569,18 @@ def glGetTexGendv(coord, pname, params=None):
     return None if values is None else _gl._fill(params, _shaped(values, np.float64))
 
 
-glTexGend = _gl._alias(glTexGenf, "glTexGend")
-glTexGendv = _gl._alias(glTexGenfv, "glTexGendv")
+def _named(func, name):
+    """``func`` under another GL name (gl._alias, which this module cannot
+    reach at import: fixedfunc.gl imports it)."""
+    clone = type(func)(func.__code__.replace(co_name=name), func.__globals__, name,
+                       func.__defaults__, func.__closure__)
+    clone.__qualname__ = name
+    clone.__doc__ = func.__doc__
+    return clone
+
+
+glTexGend = _named(glTexGenf, "glTexGend")
+glTexGendv = _named(glTexGenfv, "glTexGendv")
 __all__ += ["glTexGend", "glTexGendv"]
 
 
@@ -610,3 +619,76 @@ def _register_queries():
 
 
 _register_queries()
+
+
+# -- PyOpenGL's typed image functions (OpenGL/GL/images.py typedImageFunction) -------------
+# glTexImage2Dub(target, level, internalformat, border, format, pixels): the
+# pixels converted to the suffix's array type, the sizes taken from the
+# array's dimensions as PyOpenGL's array handlers give them (width first:
+# an (a, b, c) numpy array is a wide, b high), the type implied.
+_TYPED = (("b", 0x1400, np.int8), ("f", 0x1406, np.float32), ("i", 0x1404, np.int32),
+          ("s", 0x1402, np.int16), ("ub", 0x1401, np.uint8), ("ui", 0x1405, np.uint32),
+          ("us", 0x1403, np.uint16))
+
+
+def _typed_array(pixels, dtype):
+    return np.ascontiguousarray(np.asarray(pixels, dtype))
+
+
+def _typed_functions():
+    made = {}
+    for suffix, gltype, dtype in _TYPED:
+        def tex_image_1d(target, level, internalformat, border, format, pixels,
+                         _t=gltype, _d=dtype):
+            a = _typed_array(pixels, _d)
+            return glTexImage1D(target, level, internalformat, a.shape[0], border, format, _t, a)
+
+        def tex_image_2d(target, level, internalformat, border, format, pixels,
+                         _t=gltype, _d=dtype):
+            a = _typed_array(pixels, _d)
+            return glTexImage2D(target, level, internalformat, a.shape[0], a.shape[1], border,
+                                format, _t, a)
+
+        def tex_image_3d(target, level, internalformat, border, format, pixels,
+                         _t=gltype, _d=dtype):
+            a = _typed_array(pixels, _d)
+            return glTexImage3D(target, level, internalformat, a.shape[0], a.shape[1],
+                                a.shape[2], border, format, _t, a)
+
+        def sub_image_1d(target, level, xoffset, format, pixels, _t=gltype, _d=dtype):
+            a = _typed_array(pixels, _d)
+            return glTexSubImage1D(target, level, xoffset, a.shape[0], format, _t, a)
+
+        def sub_image_2d(target, level, xoffset, yoffset, format, pixels, _t=gltype, _d=dtype):
+            a = _typed_array(pixels, _d)
+            return glTexSubImage2D(target, level, xoffset, yoffset, a.shape[0], a.shape[1],
+                                   format, _t, a)
+
+        def sub_image_3d(target, level, xoffset, yoffset, zoffset, format, pixels, _t=gltype,
+                         _d=dtype):
+            a = _typed_array(pixels, _d)
+            return glTexSubImage3D(target, level, xoffset, yoffset, zoffset, a.shape[0],
+                                   a.shape[1], a.shape[2], format, _t, a)
+
+        def get_image(target, level, format, type=gltype, array=None, outputType=bytes):
+            return glGetTexImage(target, level, format, type, array, outputType)
+
+        for base, func in (("glTexImage1D", tex_image_1d), ("glTexImage2D", tex_image_2d),
+                           ("glTexImage3D", tex_image_3d), ("glTexSubImage1D", sub_image_1d),
+                           ("glTexSubImage2D", sub_image_2d), ("glTexSubImage3D", sub_image_3d),
+                           ("glGetTexImage", get_image)):
+            name = base + suffix
+            made[name] = _named(func, name)
+    for name in ("glGetTexImaged",):  # (PyOpenGL also has a GLdouble read-back)
+        def get_image_d(target, level, format, type=0x140A, array=None, outputType=bytes):
+            return glGetTexImage(target, level, format, type, array, outputType)
+        made[name] = _named(get_image_d, name)
+    return made
+
+
+_TYPED_FUNCTIONS = _typed_functions()
+globals().update(_TYPED_FUNCTIONS)
+__all__ += sorted(_TYPED_FUNCTIONS)
+
+
+from . import gl as _gl  # noqa: E402  (at the bottom: gl re-exports this module)
