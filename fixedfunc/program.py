@@ -274,7 +274,8 @@ def _texcoord_hooks(key):
     return "\n".join([
         f"vec4 ff_clip_tex[2 * 16 * {n}];",
         "#define FF_USER_VARYINGS 1",
-        "#define FF_USER_EMIT(i) ff_out.texcoord = ff_in[i].texcoord;",
+        "#define FF_USER_EMIT(i) ff_out.texcoord = ff_in[i].texcoord;"
+        + (" ff_out.tex_slot = ff_in[i].tex_slot;" if key.texture.slots else ""),
         "#define FF_USER_CLIP_LOAD(i) " + loop + f"ff_clip_tex[(i) * {n} + ff_k] = "
         "ff_in[i].texcoord[ff_k];",
         "#define FF_USER_CLIP_INTERP(dst, t, from, to) " + loop
@@ -283,7 +284,8 @@ def _texcoord_hooks(key):
         "#define FF_USER_CLIP_COPY(dst, from) " + loop
         + f"ff_clip_tex[(dst) * {n} + ff_k] = ff_clip_tex[(from) * {n} + ff_k];",
         "#define FF_USER_EMIT_CLIPPED(j) " + loop
-        + f"ff_out.texcoord[ff_k] = ff_clip_tex[(j) * {n} + ff_k];",
+        + f"ff_out.texcoord[ff_k] = ff_clip_tex[(j) * {n} + ff_k];"
+        + (" ff_out.tex_slot = ff_in[0].tex_slot;" if key.texture.slots else ""),
     ]) + "\n"
 
 
@@ -359,6 +361,9 @@ class Program(ProgramBase):
         for name in self.mgl:  # each unit's sampler reads the texture unit of its number
             if name.startswith("u_sampler"):
                 self.mgl[name].value = int(name[9:])
+            elif name.startswith("u_tslot"):  # (texture slots: core units 16 ..)
+                from .texture import SLOT_UNIT0, TEXTURE_SLOTS
+                self.mgl[name].value = list(range(SLOT_UNIT0, SLOT_UNIT0 + TEXTURE_SLOTS))
 
 
 class ProgramCache:

@@ -16,7 +16,7 @@ from .primitives import POINT_CLASS, TRIANGLE_CLASS
 from .program import GL_FILL, LightingKey, ProgramCache, make_key
 from .immediate import TEXCOORD_COLUMNS as _TEXCOORD_COLUMNS
 from .matrix import MATRIX_IDENTITY
-from .texture import TexturingKey
+from .texture import TEXTURE_SLOTS, TexturingKey
 from .texture_program import needs_eye as _texgen_needs_eye
 from .sources import StreamSource, facing_runs
 
@@ -81,6 +81,11 @@ class Renderer:
         self._slot_projection = []  # per slot: a copy of the projection matrix
         self._slot_count = 0
         self._slot_serial = None
+        # Texture slots (texture.TextureState._rebind_in_batch): per matrix
+        # slot, unit 0's texture when its glBegin came; a glBindTexture that
+        # keeps the program's shape takes a new slot instead of a draw.
+        self._slot_textures = []
+        self._texture_slots = None  # the draw's (distinct textures, slot -> index)
         # What identifies the matrices a draw's slots hold, for the uniform
         # caches: ("batch", n) for the n-th immediate-mode batch, ("now",
         # modelview serial, projection serial) for a draw under the current
@@ -204,6 +209,7 @@ class Renderer:
                           or material[i] != material[i - 1]
                           or tex_current[i] != tex_current[i - 1]]
             runs.append(len(current))
+            self._texture_slots = self._batch_texture_slots()
             for a, b in zip(runs, runs[1:]):
                 # glEdgeFlag: the spec keeps edge flags to polygons, triangles and
                 # quads, but Mesa applies them to strips and fans too: so do we.
@@ -220,16 +226,50 @@ class Renderer:
             self._slot_count = 0
             self._slot_modelview = []
             self._slot_projection = []
+            self._slot_textures = []
+            self._texture_slots = None
             self._batch_id += 1
+
+    def _batch_texture_slots(self):
+        """(distinct textures, each slot's index among them) when the batch's
+        slots sample more than one texture on unit 0, else None."""
+        textures = self._slot_textures
+        if len(textures) < 2 or all(t is textures[0] for t in textures):
+            return None
+        distinct, index = [], []
+        for t in textures:
+            for k, d in enumerate(distinct):
+                if d is t:
+                    break
+            else:
+                k = len(distinct)
+                distinct.append(t)
+            index.append(k)
+        return distinct, index
 
     def draw_now(self, cls, source):
         """Draw ``source`` with the current matrices (arrays, display lists)."""
         self.flush()
+        self._texture_slots = None
         self.asm.reset_format()  # FLUSH_FOR_DRAW
         s = self.state
         s.texture.analyse()
         self.draw(cls, source, ([s.modelview.snapshot()], [s.projection.snapshot(False)]),
                   ("now", s.modelview.serial, s.projection.serial))
+
+    def texture_rebound(self, obj):
+        """glBindTexture of ``obj`` on unit 0 in the middle of a batch: True
+        when the batch can go on with it (a new slot at the next glBegin),
+        False when it must be drawn first (bitmaps waiting, a user program,
+        no room for another texture or slot)."""
+        if self.bitmaps or self.user_program is not None:
+            return False
+        if self.asm.segments:
+            distinct = {id(t) for t in self._slot_textures} | {id(obj)}
+            if len(distinct) > TEXTURE_SLOTS or self._slot_count >= self.max_slots:
+                return False
+        self._slot_serial = None  # (the next glBegin takes a slot of its own)
+        return True
 
     def matrix_slot(self):
         """The slot holding the current matrices, for the glBegin being issued.
@@ -250,6 +290,7 @@ class Renderer:
             # are formed for all slots at once when the batch is drawn.
             self._slot_modelview.append(s.modelview.snapshot())
             self._slot_projection.append(s.projection.snapshot(False))
+            self._slot_textures.append(s.textures.units[0].current())
             if self.user_program is not None:  # (its state uniforms: glsl.py upload)
                 self.user_matrices = (self._slot_modelview[-1], self._slot_projection[-1],
                                       s.projection.snapshot(True), s.texture.snapshot(True))
@@ -265,7 +306,8 @@ class Renderer:
         texture = None
         if units:
             normals = 2 if s.caps[0x0BA1] else 1 if s.caps[0x803A] else 0  # NORMALIZE, RESCALE
-            texture = TexturingKey(units, normals, int(self._texcoords_constant(units)))
+            texture = TexturingKey(units, normals, int(self._texcoords_constant(units)),
+                                   int(self._texture_slots is not None and units[0] is not None))
         if s.caps[GL_LIGHTING]:
             lights, local_viewer, two_side, separate, cm, normals = \
                 s.lighting.key_fields(cls == TRIANGLE_CLASS, self._array_colors)
@@ -479,6 +521,11 @@ class Renderer:
         if key.texture is not None:
             textures = s.textures
             textures.bind_for_draw(key.texture.units)
+            if key.texture.slots:
+                distinct, index = self._texture_slots
+                textures.bind_slots(distinct)
+                program.set("u_slot_texture", ("texslots", self._slots_serial, tuple(index)),
+                            struct.pack(f"{len(index)}i", *index))
             serial = (textures.values_serial(), len(key.texture.units))
             if self._texture_for != serial:
                 self._texture_values = textures.uniforms(key.texture.units)

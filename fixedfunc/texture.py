@@ -128,7 +128,11 @@ TEXTURE_CAPS = (GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP
 UnitKey = namedtuple("UnitKey", "target combine shadow clamp texgen")
 # flat: every enabled unit's coordinates are the current value (renderer.
 # _texcoords_constant): not interpolated, as Mesa reads them as a constant.
-TexturingKey = namedtuple("TexturingKey", "units normals flat", defaults=(0,))
+# slots: unit 0 samples one of TEXTURE_SLOTS textures by the primitive's
+# matrix slot (a batch across glBindTexture calls: renderer.texture_rebound).
+TexturingKey = namedtuple("TexturingKey", "units normals flat slots", defaults=(0, 0))
+TEXTURE_SLOTS = 8
+SLOT_UNIT0 = 16  # the core texture units of the slots' textures: 16 .. 23
 
 
 class TexImage:
@@ -585,7 +589,8 @@ class TextureState:
             elif obj.target != target:
                 return self.state.error(GL_INVALID_OPERATION)
         if self.unit.bound[target] is not obj:
-            self._changed()
+            if not self._rebind_in_batch(target, obj):
+                self._changed()
             self.unit.bound[target] = obj
 
     def bound(self, target):
@@ -635,29 +640,50 @@ class TextureState:
         units = []
         for unit in self.units:
             obj = unit.current()
-            if obj is None:
-                units.append(None)
-                continue
-            base = _base_env_format(obj)
-            combine = derived_combine(unit, base)
-            shadow = 0
-            if obj.compare_mode == GL_COMPARE_R_TO_TEXTURE and \
-                    obj.base_image().base == GL_DEPTH_COMPONENT:
-                shadow = obj.depth_mode
-            clamp = self._clamp_bits(obj)
-            texgen = tuple(TEXGEN_CODES[unit.gen_mode[j]] if unit.gen_enabled & (1 << j) else 0
-                           for j in range(4))
-            units.append(UnitKey(TARGET_INDEX[obj.target], combine, shadow, clamp, texgen))
+            units.append(None if obj is None else self._unit_key(unit, obj))
         while units and units[-1] is None:
             units.pop()
         self._key = tuple(units)
         self._key_for = serial
         return self._key
 
+    def _unit_key(self, unit, obj):
+        """The UnitKey of ``unit`` sampling ``obj``."""
+        base = _base_env_format(obj)
+        combine = derived_combine(unit, base)
+        shadow = 0
+        if obj.compare_mode == GL_COMPARE_R_TO_TEXTURE and \
+                obj.base_image().base == GL_DEPTH_COMPONENT:
+            shadow = obj.depth_mode
+        clamp = self._clamp_bits(obj)
+        texgen = tuple(TEXGEN_CODES[unit.gen_mode[j]] if unit.gen_enabled & (1 << j) else 0
+                       for j in range(4))
+        return UnitKey(TARGET_INDEX[obj.target], combine, shadow, clamp, texgen)
+
     def _objects_serial(self):
-        """What of the bound objects the key depends on (their serials)."""
-        return tuple(unit.bound[t].serial for unit in self.units if unit.enabled
-                     for t in TARGETS)
+        """What of the bound objects the key depends on (which they are, their serials)."""
+        return tuple((id(unit.bound[t]), unit.bound[t].serial) for unit in self.units
+                     if unit.enabled for t in TARGETS)
+
+    def _rebind_in_batch(self, target, obj):
+        """glBindTexture on unit 0 of a texture that gives the program the
+        same shape: the pending batch goes on, the primitives after this
+        call sampling ``obj`` (renderer.texture_rebound: texture slots).
+        Mesa's FLUSH_VERTICES still happens for the vertex format model."""
+        if self.active != 0:
+            return False
+        unit = self.units[0]
+        old = unit.current()
+        if old is None or old.target != target or old.target == GL_TEXTURE_CUBE_MAP \
+                or not obj.target or not obj.complete():
+            return False
+        old_key = self._unit_key(unit, old)
+        if old_key.shadow or old_key.clamp or self._unit_key(unit, obj) != old_key:
+            return False
+        if not self.state.renderer.texture_rebound(obj):
+            return False
+        self.state.asm.mesa_flush()
+        return True
 
     def needs_eye(self, key):
         """Whether texgen needs eye coordinates (Mesa's TEXGEN_NEED_EYE_COORD)."""
@@ -752,26 +778,33 @@ class TextureState:
             sampler = self._samplers[i]
             if self._sampler_applied[i] != params:
                 self._sampler_applied[i] = params
-                (min_f, mag_f, wraps, border, min_lod, max_lod, bias, cmp_mode, cmp_func,
-                 _) = params
-                raw.glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, min_f)
-                raw.glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, mag_f)
-                for pname, w in zip((GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R),
-                                    wraps):
-                    raw.glSamplerParameteri(sampler, pname, w)
-                raw.glSamplerParameterfv(sampler, GL_TEXTURE_BORDER_COLOR,
-                                         (ctypes.c_float * 4)(*border))
-                raw.glSamplerParameterf(sampler, GL_TEXTURE_MIN_LOD, min_lod)
-                raw.glSamplerParameterf(sampler, GL_TEXTURE_MAX_LOD, max_lod)
-                raw.glSamplerParameterf(sampler, GL_TEXTURE_LOD_BIAS, bias)
-                raw.glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_MODE, cmp_mode)
-                raw.glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_FUNC, cmp_func)
+                self._set_sampler(sampler, params)
             core = (obj.target, obj.core)
             raw.glActiveTexture(GL_TEXTURE0 + i)
             if self._bound_core[i] != core:
                 raw.glBindTexture(*core)
                 self._bound_core[i] = core
             raw.glBindSampler(i, sampler)
+
+    def bind_slots(self, objects):
+        """The textures of a batch's texture slots on core units SLOT_UNIT0..,
+        each with its own sampler object (unit 0's parameters and LOD bias)."""
+        raw = self._raw()
+        samplers = self.__dict__.get("_slot_samplers")
+        if samplers is None:
+            ids = (ctypes.c_uint * TEXTURE_SLOTS)()
+            raw.glGenSamplers(TEXTURE_SLOTS, ids)
+            samplers = self._slot_samplers = list(ids)
+            self._slot_applied = [None] * TEXTURE_SLOTS
+        for k, obj in enumerate(objects):
+            self._apply_texture_state(obj)
+            params = self.sampler_params(obj, 0)
+            if self._slot_applied[k] != params:
+                self._slot_applied[k] = params
+                self._set_sampler(samplers[k], params)
+            raw.glActiveTexture(GL_TEXTURE0 + SLOT_UNIT0 + k)
+            raw.glBindTexture(obj.target, obj.core)
+            raw.glBindSampler(SLOT_UNIT0 + k, samplers[k])
 
     def bind_for_program(self, samplers):
         """A user program's samplers: ``samplers`` maps a unit to the target
@@ -819,6 +852,20 @@ class TextureState:
                     raw.glTexImage2D(t, 0, core, 1, 1, 0, GL_RGBA, 0x1401, texel)
                 obj.images[face][0] = TexImage(1, 1, 1, 0, GL_RGBA, GL_RGBA, core)
         return obj
+
+    def _set_sampler(self, sampler, params):
+        raw = self._raw()
+        (min_f, mag_f, wraps, border, min_lod, max_lod, bias, cmp_mode, cmp_func, _) = params
+        raw.glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, min_f)
+        raw.glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, mag_f)
+        for pname, w in zip((GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R), wraps):
+            raw.glSamplerParameteri(sampler, pname, w)
+        raw.glSamplerParameterfv(sampler, GL_TEXTURE_BORDER_COLOR, (ctypes.c_float * 4)(*border))
+        raw.glSamplerParameterf(sampler, GL_TEXTURE_MIN_LOD, min_lod)
+        raw.glSamplerParameterf(sampler, GL_TEXTURE_MAX_LOD, max_lod)
+        raw.glSamplerParameterf(sampler, GL_TEXTURE_LOD_BIAS, bias)
+        raw.glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_MODE, cmp_mode)
+        raw.glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_FUNC, cmp_func)
 
     def _apply_texture_state(self, obj):
         """Base/max level and swizzle on the core texture object."""

@@ -40,6 +40,8 @@ def vertex_defines(tex):
     lines = [f"#define FF_TEXCOORDS {len(tex.units)}"]
     if tex.flat:
         lines.append("#define FF_TEXCOORD_FLAT 1")
+    if tex.slots:
+        lines.append(f"#define FF_TEXSLOTS {T.TEXTURE_SLOTS}")
     decls = " ".join(f"in vec4 {name};" for name in inputs(tex))
     lines.append("#define FF_TEXCOORD_INPUTS " + decls)
     if needs_eye(tex):
@@ -264,6 +266,10 @@ def fragment_defines(tex):
         if u is None:
             continue
         kind = SHADOW_TYPES[u.target] if u.shadow else SAMPLER_TYPES[u.target]
+        if i == 0 and tex.slots:
+            # (the batch's textures of unit 0, chosen by the primitive's slot)
+            decls.append(f"uniform {kind} u_tslot[{T.TEXTURE_SLOTS}];")
+            continue
         decls.append(f"uniform {kind} u_sampler{i};")
     lines.append("#define FF_TEXTURE_SAMPLERS " + " ".join(decls))
     body = ["vec4 ff_primary = primary;"]
@@ -283,6 +289,15 @@ def fragment_defines(tex):
                 body.append(f"vec4 ff_tex{n} = vec4(0.0);")  # (Mesa's dummy_tex)
                 continue
             sample = _sample(n, target)
+            if n == 0 and tex.slots:
+                # Each case the same lookup, on the slot's sampler: a switch on
+                # the flat slot (the coordinates are computed before it).
+                lookup = sample.replace("ff_in.texcoord[0]", "ff_tc0")
+                cases = " ".join(f"case {k}: return {lookup.replace('u_sampler0', f'u_tslot[{k}]')};"
+                                 for k in range(T.TEXTURE_SLOTS))
+                helpers.append("vec4 ff_slot_sample(int ff_k, vec4 ff_tc0) { switch (ff_k) { "
+                               + cases + " } return vec4(0.0); }")
+                sample = "ff_slot_sample(ff_in.tex_slot, ff_in.texcoord[0])"
             if isinstance(sample, tuple):
                 call, (ty, look) = sample
                 helpers.append(f"vec4 ff_clamped{n}({ty} ff_tc) {{ {look} }}")

@@ -45,10 +45,17 @@
 #else
 #define FF_TEXCOORD_BLOCK
 #endif
+// The texture slot of a batch drawn across glBindTexture calls (renderer.
+// texture_rebound): which of unit 0's textures the primitive samples.
+#ifdef FF_TEXSLOTS
+#define FF_TEXSLOT_BLOCK flat int tex_slot;
+#else
+#define FF_TEXSLOT_BLOCK
+#endif
 #define FF_VERTEX_BLOCK FFVertex { \
     FF_COLOR_INTERP vec4 color; FF_INTERP vec4 secondary; \
     FF_INTERP vec4 back_color; FF_INTERP vec4 back_secondary; FF_PHONG_BLOCK \
-    FF_TEXCOORD_BLOCK }
+    FF_TEXCOORD_BLOCK FF_TEXSLOT_BLOCK }
 
 // The unfilled pass's geometry stage hands the Phong varyings on
 // (phong_pars_geometry.glsl); these hooks are empty otherwise.

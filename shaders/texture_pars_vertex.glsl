@@ -7,3 +7,6 @@
 FF_TEXCOORD_INPUTS
 uniform mat4 u_texmat[FF_TEXCOORDS];
 uniform vec4 u_texgen[FF_TEXCOORDS * 8];
+#ifdef FF_TEXSLOTS
+uniform int u_slot_texture[FF_MATRIX_SLOTS];  // each matrix slot's texture slot
+#endif
