@@ -234,7 +234,10 @@ class Renderer:
         """(distinct textures, each slot's index among them) when the batch's
         slots sample more than one texture on unit 0, else None."""
         textures = self._slot_textures
-        if len(textures) < 2 or all(t is textures[0] for t in textures):
+        current = self.state.textures.units[0].current()
+        # (one texture all along is the current one's draw; but a batch whose
+        # texture was rebound after its last glBegin samples the old one)
+        if not textures or all(t is current for t in textures):
             return None
         distinct, index = [], []
         for t in textures:

@@ -109,3 +109,15 @@ def test_unfilled_lit_and_listed(check):
         GL.glCallList(1)
     expected, _ = check(scene, 96, 96)
     assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 100
+
+
+def test_a_bind_after_the_last_primitive(check):
+    """Fuzz seed 3210: a glBindTexture after the batch's last glBegin, then
+    nothing drawn: the batch still samples the texture its primitives were
+    issued with."""
+    def scene(GL, GLU):
+        names = _textures(GL)
+        _objects(GL, names[:1], n=6)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, names[1])
+    expected, _ = check(scene, 64, 64)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 50
