@@ -35,9 +35,38 @@ GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
 # texture: None without texturing, else a texture.TexturingKey: per unit up
 # to the last enabled one its UnitKey (None where disabled), and the normal
 # handling texgen needs without lighting (see texture.py, texture_program.py).
+# The per-fragment and rasterization features of GL 2.1 chapters 3-4 each own
+# one field, 0/None when off, registered in FEATURES below by their modules:
+# fog (fog.py), alpha_test, clip_planes, raster (stipples, point sprites,
+# smooth primitives...).
+FEATURE_FIELDS = ("fog", "alpha_test", "clip_planes", "raster")
 ProgramKey = namedtuple("ProgramKey",
-                        "flat unfilled points lighting palette color_current phong texture",
-                        defaults=(None,))
+                        "flat unfilled points lighting palette color_current phong texture "
+                        + " ".join(FEATURE_FIELDS),
+                        defaults=(None,) + (None,) * len(FEATURE_FIELDS))
+
+
+class Feature:
+    """What a feature module registers for its ProgramKey field (one of
+    FEATURE_FIELDS), so that the key, the code and the uploads grow without
+    a second pipeline: ``key(state, cls, renderer)`` the field's canonical
+    value for a draw (None or 0 when the feature is off: shared programs);
+    ``defines(value, key)`` its #define lines; ``attributes(value, key)``
+    the vertex attributes it reads; ``upload(renderer, program, key)`` its
+    uniforms (values only, never code)."""
+
+    def __init__(self, field, key, defines, attributes=None, upload=None):
+        assert field in FEATURE_FIELDS, field
+        self.field, self.key, self.defines = field, key, defines
+        self.attributes = attributes or (lambda value, key: ())
+        self.upload = upload or (lambda renderer, program, key: None)
+
+
+FEATURES = {}  # field -> Feature
+
+
+def register_feature(feature):
+    FEATURES[feature.field] = feature
 
 # lights: (GL light number, directional, spot, attenuated) per enabled light.
 # color_material / vertex_material: bitmasks of (face * 5 + property) taken
@@ -64,7 +93,7 @@ ATTRIBUTES = (("a_position", 4), ("a_color", 4), ("a_normal", 3), ("a_texcoord",
 
 
 def make_key(flat, unfilled=0, points=False, lighting=None, palette=False, color_current=False,
-             phong=False, texture=None):
+             phong=False, texture=None, **features):
     """The canonical key.
 
     ``color_current``: Mesa's fixed-function fragment program reads the
@@ -88,7 +117,8 @@ def make_key(flat, unfilled=0, points=False, lighting=None, palette=False, color
         texture = texture._replace(normals=0)  # (lighting's FF_NORMALS serves, or none is needed)
     return ProgramKey(int(bool(flat)), int(unfilled), int(bool(points or unfilled == GL_POINT)),
                       lighting, int(bool(palette)), int(bool(color_current) and not lit),
-                      int(bool(phong) and lit and not flat), texture)
+                      int(bool(phong) and lit and not flat), texture,
+                      *(features.get(f) or None for f in FEATURE_FIELDS))
 
 
 # Phong shading's varyings (the FFVertex block's ``phong`` array, see
@@ -172,6 +202,10 @@ def defines(key):
             lines.append(f"#define FF_NORMALS {key.texture.normals}")
         lines += texture_program.vertex_defines(key.texture)
         lines += texture_program.fragment_defines(key.texture)[1:]
+    for field, feature in FEATURES.items():
+        value = getattr(key, field)
+        if value:
+            lines += feature.defines(value, key)
     return "\n".join(lines)
 
 
@@ -191,6 +225,10 @@ def attributes(key):
         for i in range(10):
             if key.lighting.vertex_material & (1 << i):
                 names.add(f"a_mat{i}")
+    for field, feature in FEATURES.items():
+        value = getattr(key, field)
+        if value:
+            names.update(feature.attributes(value, key))
     return [(n, w) for n, w in ATTRIBUTES if n in names]
 
 

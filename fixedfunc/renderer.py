@@ -13,7 +13,7 @@ import numpy as np
 from . import uniforms
 from .immediate import COLOR, NORMAL, TEXCOORD
 from .primitives import POINT_CLASS, TRIANGLE_CLASS
-from .program import GL_FILL, LightingKey, ProgramCache, make_key
+from .program import FEATURES, GL_FILL, LightingKey, ProgramCache, make_key
 from .immediate import TEXCOORD_COLUMNS as _TEXCOORD_COLUMNS
 from .matrix import MATRIX_IDENTITY
 from .texture import TEXTURE_SLOTS, TexturingKey
@@ -324,8 +324,9 @@ class Renderer:
             lighting = LightingKey(lights, local_viewer, two_side, separate, cm, vm, normals,
                                    int(s.lighting.shininess_is_zero(two_side, vm)),
                                    int(object_space))
+        features = {field: f.key(s, cls, self) for field, f in FEATURES.items()}
         return make_key(s.shade_model_flat, unfilled, cls == POINT_CLASS, lighting, palette,
-                        self._color_current, s.shade_model_phong, texture)
+                        self._color_current, s.shade_model_phong, texture, **features)
 
     def _texcoords_constant(self, units):
         """Whether every enabled unit's coordinates are the current value, not
@@ -514,6 +515,9 @@ class Renderer:
     def _upload(self, program, key, face_mask):
         """Write the uniforms ``program`` needs that changed since it last had them."""
         s = self.state
+        for field, feature in FEATURES.items():
+            if getattr(key, field):
+                feature.upload(self, program, key)
         lit = key.lighting is not None or _texgen_needs_eye(key.texture)
         if self._matrices_for != (self._slots_serial, lit):
             modelviews, projections = self._slots
