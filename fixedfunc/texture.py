@@ -33,7 +33,7 @@ def _e(name):
 
 MAX_TEXTURE_UNITS = 8  # Mesa's MAX_TEXTURE_COORD_UNITS: fixed-function units
 MAX_TEXTURE_IMAGE_UNITS = 16
-# [api] glActiveTexture's range (GL 2.1 section 2.7: the larger of
+# glActiveTexture's range (GL 2.1 section 2.7: the larger of
 # MAX_TEXTURE_COORDS and MAX_COMBINED_TEXTURE_IMAGE_UNITS, Mesa's 192);
 # units past the fixed-function ones hold bindings and a LOD bias only.
 MAX_COMBINED_TEXTURE_IMAGE_UNITS = 192
@@ -82,7 +82,7 @@ COMPARE_FUNCS = tuple(range(0x0200, 0x0208))
 
 # glTexEnv (GL 2.1 section 3.13, ARB_texture_env_combine / crossbar / dot3)
 GL_TEXTURE_ENV, GL_TEXTURE_FILTER_CONTROL = 0x2300, 0x8500
-GL_POINT_SPRITE, GL_COORD_REPLACE, GL_REPLACE_EXT = 0x8861, 0x8862, 0x8062  # [api]
+GL_POINT_SPRITE, GL_COORD_REPLACE, GL_REPLACE_EXT = 0x8861, 0x8862, 0x8062
 GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR = 0x2200, 0x2201
 GL_MODULATE, GL_DECAL, GL_BLEND, GL_REPLACE, GL_ADD = 0x2100, 0x2101, 0x0BE2, 0x1E01, 0x0104
 GL_COMBINE, GL_COMBINE_RGB, GL_COMBINE_ALPHA = 0x8570, 0x8571, 0x8572
@@ -251,7 +251,7 @@ class TextureObject:
 
 
 class ImageUnit:
-    """[api] A texture image unit past the fixed-function ones (Mesa's
+    """A texture image unit past the fixed-function ones (Mesa's
     gl_texture_unit without a gl_fixedfunc_texture_unit): its bindings and
     GL_TEXTURE_FILTER_CONTROL's bias."""
     fixed = False
@@ -381,7 +381,7 @@ def derived_combine(unit, base):
 
 
 def _mesa_int(v):
-    """[api] An enum parameter as Mesa takes it from a float: (GLint) param[0]."""
+    """An enum parameter as Mesa takes it from a float: (GLint) param[0]."""
     v = float(v)
     return int(v) if -2.0 ** 31 < v < 2.0 ** 31 else -2 ** 31  # (NaN too)
 
@@ -454,7 +454,7 @@ class TextureState:
         self._bound_core = [None] * MAX_TEXTURE_UNITS
         self.hint_generate_mipmap = 0x1100  # GL_DONT_CARE
         self._seamless_off = False
-        # [api] units 8..191 (made when first made active), the highest name
+        # units 8..191 (made when first made active), the highest name
         # ever used (Mesa's MaxKey: glGenTextures goes on after it), the
         # point sprite's GL_COORD_REPLACE bits (held)
         self.image_units = {}
@@ -471,10 +471,10 @@ class TextureState:
     def unit(self):
         if self.active < MAX_TEXTURE_UNITS:
             return self.units[self.active]
-        return self.image_units[self.active]  # [api]
+        return self.image_units[self.active]
 
     def all_units(self):
-        """[api] The fixed-function units and the image units made so far."""
+        """The fixed-function units and the image units made so far."""
         return self.units + list(self.image_units.values())
 
     def _raw(self):
@@ -482,7 +482,7 @@ class TextureState:
 
     # -- glActiveTexture ------------------------------------------------------------
     def active_texture(self, texture):
-        """[api] Any unit below GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, as Mesa
+        """Any unit below GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, as Mesa
         (texstate.c active_texture); past the fixed-function units the
         texture matrix calls act on stacks of their own, as on Mesa, which
         nothing reads (glGet refuses them)."""
@@ -502,7 +502,7 @@ class TextureState:
     # -- enables ------------------------------------------------------------------
     def set_enabled(self, cap, on):
         unit = self.unit
-        if not unit.fixed:  # [api] Mesa: a target ignored, texgen refused
+        if not unit.fixed:  # Mesa: a target ignored, texgen refused
             if cap in GEN_CAPS:
                 self.state.error(GL_INVALID_OPERATION)
             return
@@ -521,7 +521,7 @@ class TextureState:
 
     def is_enabled(self, cap, query="glIsEnabled"):
         unit = self.unit
-        if not unit.fixed:  # [api] as set_enabled; glGet says GL_INVALID_VALUE
+        if not unit.fixed:  # as set_enabled; glGet says GL_INVALID_VALUE
             if cap in GEN_CAPS:
                 self.state.error(GL_INVALID_OPERATION if query == "glIsEnabled"
                                  else GL_INVALID_VALUE)
@@ -535,7 +535,7 @@ class TextureState:
         if n < 0:
             self.state.error(GL_INVALID_VALUE)
             return []
-        # [api] Mesa's _mesa_HashFindFreeKeyBlock: after the highest name
+        # Mesa's _mesa_HashFindFreeKeyBlock: after the highest name
         # ever used (deleting it does not lower it).
         first = self.max_name + 1
         names = list(range(first, first + n))
@@ -545,14 +545,14 @@ class TextureState:
         return names
 
     def delete(self, names, n=0):
-        if n < 0:  # [api] (the count; names are GLuint)
+        if n < 0:  # (the count; names are GLuint)
             return self.state.error(GL_INVALID_VALUE)
         for name in names:
             obj = self.objects.get(name)
             if obj is None or name == 0:
                 continue
             self._changed()
-            for unit in self.all_units():  # [api] every unit's binding goes to 0
+            for unit in self.all_units():  # every unit's binding goes to 0
                 for target, bound in list(unit.bound.items()):
                     if bound is obj:
                         unit.bound[target] = self.defaults[target]
@@ -582,7 +582,7 @@ class TextureState:
             obj = self.objects.get(name)
             if obj is None:
                 obj = self.objects[name] = TextureObject(name)
-                self.max_name = max(self.max_name, name)  # [api]
+                self.max_name = max(self.max_name, name)
             if obj.target == 0:
                 obj.target = target
                 obj.depth_mode = GL_LUMINANCE
@@ -597,7 +597,7 @@ class TextureState:
         return self.unit.bound[target]
 
     def prioritize(self, names, priorities):
-        if names is None:  # [api] a negative count (texgl.py)
+        if names is None:  # a negative count (texgl.py)
             return self.state.error(GL_INVALID_VALUE)
         for name, p in zip(names, priorities):
             obj = self.objects.get(name)
@@ -611,7 +611,7 @@ class TextureState:
             self.state.error(GL_INVALID_VALUE)
             return False, []
         for name in names:
-            if name == 0 or name not in self.objects:  # [api] (generated ones too)
+            if name == 0 or name not in self.objects:  # (generated ones too)
                 self.state.error(GL_INVALID_VALUE)
                 return False, []
         return True, [True] * len(names)
@@ -931,7 +931,7 @@ class TextureState:
                 self._changed()
                 unit.lod_bias = value
             return
-        if target == GL_POINT_SPRITE:  # [api] GL_COORD_REPLACE: held (texenv.c)
+        if target == GL_POINT_SPRITE:  # GL_COORD_REPLACE: held (texenv.c)
             if pname != GL_COORD_REPLACE:
                 return self.state.error(GL_INVALID_ENUM)
             if not unit.fixed:
@@ -946,12 +946,12 @@ class TextureState:
         if target != GL_TEXTURE_ENV:
             return self.state.error(GL_INVALID_ENUM)
         if not unit.fixed:
-            return None  # [api] Mesa ignores GL_TEXTURE_ENV past the fixed units
+            return None  # Mesa ignores GL_TEXTURE_ENV past the fixed units
         p = params[0]
         if pname == GL_TEXTURE_ENV_MODE:
             mode = _mesa_int(p)
             if mode == GL_REPLACE_EXT:
-                mode = GL_REPLACE  # [api] (set_env_mode)
+                mode = GL_REPLACE  # (set_env_mode)
             if mode not in ENV_MODES:
                 return self.state.error(GL_INVALID_ENUM)
             self._set(unit, "env_mode", mode)
@@ -1008,7 +1008,7 @@ class TextureState:
             if pname != GL_TEXTURE_LOD_BIAS:
                 return self.state.error(GL_INVALID_ENUM)
             return (unit.lod_bias,)
-        if target == GL_POINT_SPRITE:  # [api]
+        if target == GL_POINT_SPRITE:
             if pname != GL_COORD_REPLACE:
                 return self.state.error(GL_INVALID_ENUM)
             if not unit.fixed:
@@ -1016,7 +1016,7 @@ class TextureState:
             return (int(bool(self.coord_replace & (1 << self.active))),)
         if target != GL_TEXTURE_ENV:
             return self.state.error(GL_INVALID_ENUM)
-        if not unit.fixed:  # [api] Mesa answers nothing there, and no error:
+        if not unit.fixed:  # Mesa answers nothing there, and no error:
             return (0.0,) * (4 if pname == GL_TEXTURE_ENV_COLOR else 1)  # PyOpenGL's zeros
         simple = {GL_TEXTURE_ENV_MODE: unit.env_mode, GL_COMBINE_RGB: unit.combine_rgb,
                   GL_COMBINE_ALPHA: unit.combine_alpha, GL_RGB_SCALE: unit.rgb_scale,
@@ -1035,13 +1035,13 @@ class TextureState:
     # -- glTexGen ---------------------------------------------------------------
     def tex_gen(self, coord, pname, params):
         unit = self.unit
-        if not unit.fixed:  # [api] texgen.c get_texgen
+        if not unit.fixed:  # texgen.c get_texgen
             return self.state.error(GL_INVALID_OPERATION)
         if coord not in (GL_S, GL_T, GL_R, GL_Q):
             return self.state.error(GL_INVALID_ENUM)
         j = coord - GL_S
         if pname == GL_TEXTURE_GEN_MODE:
-            mode = _mesa_int(params[0])  # [api] (GLenum) (GLint) params[0]
+            mode = _mesa_int(params[0])  # (GLenum) (GLint) params[0]
             allowed = {GL_OBJECT_LINEAR, GL_EYE_LINEAR}
             if j < 2:
                 allowed |= {GL_SPHERE_MAP, GL_NORMAL_MAP, GL_REFLECTION_MAP}
@@ -1063,7 +1063,7 @@ class TextureState:
 
     def get_tex_gen(self, coord, pname):
         unit = self.unit
-        if not unit.fixed:  # [api]
+        if not unit.fixed:
             return self.state.error(GL_INVALID_OPERATION)
         if coord not in (GL_S, GL_T, GL_R, GL_Q):
             return self.state.error(GL_INVALID_ENUM)
@@ -1170,7 +1170,7 @@ class _Images:
         if data is not None:
             blob, store = data
             if isinstance(blob, Exception):
-                raise blob  # [api] (pixel data too short: texgl._pixels)
+                raise blob  # (pixel data too short: texgl._pixels)
             unpacked = pixels.unpack(blob, width, height, depth, format, type_, store, base,
                                      f"glTexImage{dims}D", internal, dims)
         self.state._touch()
@@ -1272,7 +1272,7 @@ class _Images:
             return
         blob, store = data
         if isinstance(blob, Exception):
-            raise blob  # [api] (pixel data too short: texgl._pixels)
+            raise blob  # (pixel data too short: texgl._pixels)
         w, h, d = (tuple(sizes) + (1, 1))[:3]
         unpacked = pixels.unpack(blob, w, h, d, format, type_, store, img.base,
                                  f"glTexSubImage{dims}D", img.internal, dims)
@@ -1318,7 +1318,7 @@ class _Images:
             return err(GL_INVALID_VALUE)
         base = pixels.base_internal_format(internal)
         if base is None or internal in (1, 2, 3, 4):
-            return err(GL_INVALID_ENUM)  # [api] (copytexture_error_check)
+            return err(GL_INVALID_ENUM)  # (copytexture_error_check)
         if base == GL_DEPTH_COMPONENT:
             return err(GL_INVALID_OPERATION)
         h = height if dims == 2 else 1
@@ -1404,7 +1404,7 @@ class _Images:
         fmt = GL_RGBA if img.base != GL_DEPTH_COMPONENT else GL_DEPTH_COMPONENT
         raw.glGetTexImage(tgt, level, fmt, core_type, buf)
         return pixels.pack(bytes(buf), w, h, d, format, type_, self.state.raster.pixel_store[0],
-                           img.base, core_type, into=into)  # [api] (the skipped bytes kept)
+                           img.base, core_type, into=into)  # (the skipped bytes kept)
 
     def level_parameter(self, target, level, pname):
         """glGetTexLevelParameter: a tuple, or None after an error."""
@@ -1421,7 +1421,7 @@ class _Images:
         if not 0 <= level < _MAX_LEVELS[obj.target]:
             return err(GL_INVALID_VALUE)
         img = obj.images[face][level]
-        # [api] Mesa's images have their border stripped (teximage.c
+        # Mesa's images have their border stripped (teximage.c
         # strip_texture_border, StripTextureBorder): the sizes without it and
         # no border; proxies keep what was asked.
         b = img.border if img is not None and target not in PROXY_OF else 0
@@ -1433,7 +1433,7 @@ class _Images:
             return (img.height - (2 * b if dims >= 2 and img.height >= 3 else 0) if img else 0,)
         if pname == GL_TEXTURE_DEPTH:
             return (img.depth - (2 * b if dims == 3 and img.depth >= 3 else 0) if img else 0,)
-        if pname == GL_TEXTURE_INTERNAL_FORMAT:  # [api] (a missing proxy image: GL_RGBA)
+        if pname == GL_TEXTURE_INTERNAL_FORMAT:  # (a missing proxy image: GL_RGBA)
             return (img.internal if img else GL_RGBA if target in PROXY_OF else 1,)
         if pname == GL_TEXTURE_BORDER:
             return (img.border - b if img else 0,)
@@ -1553,7 +1553,7 @@ class _Parameters:
             GL_TEXTURE_MIN_FILTER: (obj.min_filter,), GL_TEXTURE_MAG_FILTER: (obj.mag_filter,),
             GL_TEXTURE_WRAP_S: (obj.wrap[0],), GL_TEXTURE_WRAP_T: (obj.wrap[1],),
             GL_TEXTURE_WRAP_R: (obj.wrap[2],),
-            # [api] reported clamped (the framebuffer is fixed-point), as Mesa
+            # reported clamped (the framebuffer is fixed-point), as Mesa
             GL_TEXTURE_BORDER_COLOR: _clamp01(obj.border_color),
             GL_TEXTURE_PRIORITY: (obj.priority,), GL_TEXTURE_RESIDENT: (1,),
             GL_TEXTURE_MIN_LOD: (obj.min_lod,), GL_TEXTURE_MAX_LOD: (obj.max_lod,),
@@ -1568,7 +1568,7 @@ class _Parameters:
         return values[pname]
 
 
-# [api] glTexParameter's pnames: those taking an integer (Mesa converts a
+# glTexParameter's pnames: those taking an integer (Mesa converts a
 # float to one) and the rest, floats (GL_TEXTURE_BORDER_COLOR apart)
 _INT_PNAMES = frozenset((GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S,
                          GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R, GL_TEXTURE_BASE_LEVEL,
