@@ -1482,7 +1482,7 @@ class _Parameters:
         return self.unit.bound[target]
 
     def tex_parameter(self, target, pname, params):
-        """glTexParameter{f,i}[v] (texparam.c set_tex_parameteri/f).  [api]
+        """glTexParameter{f,i}[v] (texparam.c set_tex_parameteri/f).
         ``params`` come converted as Mesa's entry point converts them
         (texgl.py): an int for the integer pnames, floats for the others, an
         empty tuple for GL_TEXTURE_BORDER_COLOR from a scalar form (an error)."""
