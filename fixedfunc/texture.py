@@ -1134,6 +1134,18 @@ class _Images:
         face = target - GL_TEXTURE_CUBE_MAP_POSITIVE_X if target in CUBE_FACES else 0
         return self.unit.bound[table[target]], face, False
 
+    def _level_target(self, target, dims, level):
+        """(object, face) for the (non-proxy) target of a sub-image or copy
+        command and a legal level; None after Mesa's error (the target
+        first, then the level)."""
+        found = self._image_target(target, dims)
+        if found is None or found[2]:
+            return self.state.error(GL_INVALID_ENUM)
+        obj, face, _ = found
+        if not 0 <= level < _MAX_LEVELS[obj.target]:
+            return self.state.error(GL_INVALID_VALUE)
+        return obj, face
+
     def tex_image(self, dims, target, level, internal, width, height, depth, border,
                   format, type_, data):
         from . import pixels
@@ -1244,12 +1256,10 @@ class _Images:
     def tex_sub_image(self, dims, target, level, offsets, sizes, format, type_, data):
         from . import pixels
         err = self.state.error
-        found = self._image_target(target, dims)
-        if found is None or found[2]:
-            return err(GL_INVALID_ENUM)
-        obj, face, _ = found
-        if not 0 <= level < _MAX_LEVELS[obj.target]:
-            return err(GL_INVALID_VALUE)
+        found = self._level_target(target, dims, level)
+        if found is None:
+            return None
+        obj, face = found
         code = pixels.check_format_type(format, type_, dims)
         if code:
             return err(code)
@@ -1308,12 +1318,10 @@ class _Images:
         the frame is stored top row first) and uploaded as GL_RGBA floats."""
         from . import pixels
         err = self.state.error
-        found = self._image_target(target, dims)
-        if found is None or found[2]:
-            return err(GL_INVALID_ENUM)
-        obj, face, _ = found
-        if not 0 <= level < _MAX_LEVELS[obj.target]:
-            return err(GL_INVALID_VALUE)
+        found = self._level_target(target, dims, level)
+        if found is None:
+            return None
+        obj, face = found
         if border not in (0, 1):
             return err(GL_INVALID_VALUE)
         base = pixels.base_internal_format(internal)
@@ -1347,12 +1355,10 @@ class _Images:
 
     def copy_tex_sub_image(self, dims, target, level, offsets, x, y, width, height):
         err = self.state.error
-        found = self._image_target(target, dims)
-        if found is None or found[2]:
-            return err(GL_INVALID_ENUM)
-        obj, face, _ = found
-        if not 0 <= level < _MAX_LEVELS[obj.target]:
-            return err(GL_INVALID_VALUE)
+        found = self._level_target(target, dims, level)
+        if found is None:
+            return None
+        obj, face = found
         img = obj.images[face][level]
         if img is None:
             return err(GL_INVALID_OPERATION)
