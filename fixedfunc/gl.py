@@ -1598,6 +1598,7 @@ _SIGNATURES.update({
     "glCopyTexImage2D": "IiIiizzi", "glCopyTexSubImage1D": "Iiiiiz",
     "glCopyTexSubImage2D": "Iiiiiizz", "glCopyTexSubImage3D": "Iiiiiiizz",
     "glGetTexImage": "IiII*", "glGetTexLevelParameteriv": "IiI*",
+    "glGetCompressedTexImage": "Ii*",
     "glGetTexLevelParameterfv": "IiI*", "glTexParameterf": "IIf", "glTexParameteri": "IIi",
     "glTexParameterfv": "II*", "glTexParameteriv": "II*", "glGetTexParameterfv": "II*",
     "glGetTexParameteriv": "II*", "glTexEnvf": "IIf", "glTexEnvi": "IIi", "glTexEnvfv": "II*",

@@ -74,6 +74,11 @@ class RawGL:
 
     def __init__(self, get_proc_address):
         for name, (restype, *argtypes) in _SIGNATURES.items():
+    "glCompressedTexImage2D": (None, c_uint, c_int, c_uint, c_int, c_int, c_int, c_int,
+                               c_void_p),
+    "glCompressedTexSubImage2D": (None, c_uint, c_int, c_int, c_int, c_int, c_int, c_uint,
+                                  c_int, c_void_p),
+    "glGetCompressedTexImage": (None, c_uint, c_int, c_void_p),
             addr = get_proc_address(name)
             if not addr:
                 raise RuntimeError(f"the GL context does not provide {name}")

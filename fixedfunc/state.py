@@ -563,6 +563,12 @@ class State:
 
     # -- the attribute stack ------------------------------------------------
     def push_attrib(self, mask):
+    def compressed_tex_image(self, *args):
+        self.textures.compressed_tex_image(*args)
+
+    def compressed_tex_sub_image(self, *args):
+        self.textures.compressed_tex_sub_image(*args)
+
         attribs.push(self, int(mask))
 
     def pop_attrib(self):

@@ -361,6 +361,62 @@ def glGetTexLevelParameterfv(target, level, pname, params=None):
     return None if values is None else _gl._fill(params, _shaped(values, np.float32))
 
 
+# -- compressed images (GL 1.3) --------------------------------------------------------------
+def _compressed_data(data):
+    """The data's bytes and PyOpenGL's imageSize (ArrayDatatype.arrayByteCount)."""
+    if data is None:
+        return None, 0
+    if isinstance(data, (bytes, bytearray, memoryview)):
+        raw = bytes(data)
+    elif isinstance(data, ctypes.Array):
+        raw = ctypes.string_at(ctypes.addressof(data), ctypes.sizeof(data))
+    else:
+        raw = np.ascontiguousarray(data).tobytes()
+    return raw, len(raw)
+
+
+@_export
+def glCompressedTexImage1D(target, level, internalformat, width, border, data):
+    raw, size = _compressed_data(data)
+    _gl._s.compressed_tex_image(1, int(target), int(level), int(internalformat), int(width), 1,
+                                1, int(border), size, raw)
+
+
+@_export
+def glCompressedTexImage2D(target, level, internalformat, width, height, border, data):
+    raw, size = _compressed_data(data)
+    _gl._s.compressed_tex_image(2, int(target), int(level), int(internalformat), int(width),
+                                int(height), 1, int(border), size, raw)
+
+
+@_export
+def glCompressedTexImage3D(target, level, internalformat, width, height, depth, border, data):
+    raw, size = _compressed_data(data)
+    _gl._s.compressed_tex_image(3, int(target), int(level), int(internalformat), int(width),
+                                int(height), int(depth), int(border), size, raw)
+
+
+@_export
+def glCompressedTexSubImage2D(target, level, xoffset, yoffset, width, height, format, data):
+    raw, size = _compressed_data(data)
+    _gl._s.compressed_tex_sub_image(2, int(target), int(level), (int(xoffset), int(yoffset)),
+                                    (int(width), int(height)), int(format), size, raw)
+
+
+@_export
+def glGetCompressedTexImage(target, level, img=None):
+    """PyOpenGL's: the image goes into ``img`` (when given); the result is
+    the C function's, None."""
+    t = _now()
+    if t is None:
+        return None
+    data = t.get_compressed_tex_image(int(target), int(level))
+    if data is not None and img is not None:
+        buf = np.asarray(img).reshape(-1).view(np.uint8)
+        buf[:len(data)] = np.frombuffer(data, np.uint8)[:buf.size]
+    return None
+
+
 # -- parameters ------------------------------------------------------------------------
 _COLOR_PNAMES = (0x1004,)  # GL_TEXTURE_BORDER_COLOR
 

@@ -76,6 +76,7 @@ GL_TEXTURE_SWIZZLE_R, GL_TEXTURE_SWIZZLE_RGBA = 0x8E42, 0x8E46
 
 GL_ALPHA, GL_RGB, GL_RGBA, GL_LUMINANCE = 0x1906, 0x1907, 0x1908, 0x1909
 GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RED = 0x190A, 0x8049, 0x1903
+GL_RG = 0x8227
 GL_DEPTH_COMPONENT = 0x1902
 GL_NONE, GL_LEQUAL = 0, 0x0203
 COMPARE_FUNCS = tuple(range(0x0200, 0x0208))
@@ -339,7 +340,7 @@ def derived_combine(unit, base):
         shift_rgb = shift_a = 0
         if base == GL_ALPHA:
             src_rgb[0] = GL_PREVIOUS
-        elif base in (GL_LUMINANCE, GL_RED, GL_RGB):
+        elif base in (GL_LUMINANCE, GL_RED, GL_RG, GL_RGB):
             src_a[0] = GL_PREVIOUS
         mode = unit.env_mode
         if mode in (GL_REPLACE, GL_MODULATE):
@@ -350,7 +351,7 @@ def derived_combine(unit, base):
             src_a[0] = GL_PREVIOUS
             if base in (GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY):
                 src_rgb[0] = GL_PREVIOUS
-            elif base in (GL_RED, GL_RGB):
+            elif base in (GL_RED, GL_RG, GL_RGB):
                 mode_rgb = GL_REPLACE
             elif base == GL_RGBA:
                 src_rgb[2] = GL_TEXTURE
@@ -1229,6 +1230,98 @@ class _Images:
         if obj.generate_mipmap and level == obj.base_level:
             self._generate_mipmap(obj)
 
+    def compressed_tex_image(self, dims, target, level, internal, width, height, depth,
+                             border, image_size, data):
+        """glCompressedTexImage{1,2,3}D, checked as teximage.c's
+        compressed_texture_error_check; 2D and cube map images of the
+        formats in COMPRESSED, handed to core as they are."""
+        err = self.state.error
+        found = self._image_target(target, dims)
+        if found is None:
+            return err(GL_INVALID_ENUM)
+        obj, face, proxy = found
+        if dims != 2:  # (_mesa_target_can_be_compressed: no 1D, no 3D for these formats)
+            return err(GL_INVALID_ENUM if dims == 1 else GL_INVALID_OPERATION)
+        if internal not in COMPRESSED:
+            return err(GL_INVALID_ENUM)
+        if not 0 <= level < _MAX_LEVELS[obj.target]:
+            return err(GL_INVALID_VALUE)
+        if border != 0:
+            return err(GL_INVALID_OPERATION)  # (desktop GL)
+        if image_size != compressed_size(internal, width, height):
+            return err(GL_INVALID_VALUE)
+        ok = width >= 0 and height >= 0 and _legal_dimensions(target, level, width, height, 1, 0)
+        base = COMPRESSED[internal][0]
+        if proxy:
+            obj.images[face][level] = TexImage(width, height, 1, 0, internal, base, internal) \
+                if ok else None
+            return
+        if not ok:
+            return err(GL_INVALID_VALUE)
+        if data is not None and len(data) < image_size:
+            raise ValueError(f"glCompressedTexImage2D: the data holds {len(data)} bytes, but "
+                             f"imageSize is {image_size}")
+        self.state._touch()
+        raw = self._raw()
+        self.core_texture(obj)
+        t = obj.target if obj.target != GL_TEXTURE_CUBE_MAP else CUBE_FACES[face]
+        raw.glCompressedTexImage2D(t, level, internal, width, height, 0, image_size,
+                                   None if data is None else bytes(data[:image_size]))
+        obj.images[face][level] = TexImage(width, height, 1, 0, internal, base, internal)
+        obj._applied = None
+        obj.touch()
+        self._changed()
+
+    def compressed_tex_sub_image(self, dims, target, level, offsets, sizes, format,
+                                 image_size, data):
+        err = self.state.error
+        found = self._level_target(target, dims, level)
+        if found is None:
+            return None
+        obj, face = found
+        img = obj.images[face][level]
+        if dims != 2 or img is None or img.internal not in COMPRESSED or format != img.internal:
+            return err(GL_INVALID_OPERATION)
+        (x, y), (w, h) = offsets, sizes
+        _, bw, bh, _ = COMPRESSED[format]
+        if w < 0 or h < 0 or x < 0 or y < 0 or x + w > img.width or y + h > img.height:
+            return err(GL_INVALID_VALUE)
+        if x % bw or y % bh or (w % bw and x + w != img.width) or \
+                (h % bh and y + h != img.height):
+            return err(GL_INVALID_OPERATION)
+        if image_size != compressed_size(format, w, h):
+            return err(GL_INVALID_VALUE)
+        if data is None or not w or not h:
+            return None
+        self.state._touch()
+        raw = self._raw()
+        self.core_texture(obj)
+        t = obj.target if obj.target != GL_TEXTURE_CUBE_MAP else CUBE_FACES[face]
+        raw.glCompressedTexSubImage2D(t, level, x, y, w, h, format, image_size,
+                                      bytes(data[:image_size]))
+        obj.touch()
+        self._changed()
+
+    def get_compressed_tex_image(self, target, level):
+        """glGetCompressedTexImage: the image's bytes, or None after an error."""
+        err = self.state.error
+        if not (target == GL_TEXTURE_2D or target in CUBE_FACES):
+            return err(GL_INVALID_ENUM)
+        obj = self.unit.bound[GL_TEXTURE_CUBE_MAP if target in CUBE_FACES else target]
+        face = target - GL_TEXTURE_CUBE_MAP_POSITIVE_X if target in CUBE_FACES else 0
+        if not 0 <= level < _MAX_LEVELS[obj.target]:
+            return err(GL_INVALID_VALUE)
+        img = obj.images[face][level]
+        if img is None or img.internal not in COMPRESSED:
+            return err(GL_INVALID_OPERATION)
+        self.state.renderer.flush()
+        size = compressed_size(img.internal, img.width, img.height)
+        buf = (ctypes.c_ubyte * size)()
+        raw = self._raw()
+        self.core_texture(obj)
+        raw.glGetCompressedTexImage(target, level, buf)
+        return bytes(buf)
+
     def _generate_mipmap(self, obj):
         """GL_GENERATE_MIPMAP: core glGenerateMipmap (Mesa's st_generate_mipmap
         either way); the levels' images as Mesa allocates them."""
@@ -1443,17 +1536,71 @@ class _Images:
             return (img.internal if img else GL_RGBA if target in PROXY_OF else 1,)
         if pname == GL_TEXTURE_BORDER:
             return (img.border - b if img else 0,)
+        compressed = img is not None and img.internal in COMPRESSED
         if pname == GL_TEXTURE_COMPRESSED:
-            return (0,)
+            return (int(compressed),)
+        if pname == 0x86A0:  # GL_TEXTURE_COMPRESSED_IMAGE_SIZE
+            if not compressed:
+                return err(GL_INVALID_OPERATION)
+            return (compressed_size(img.internal, img.width, img.height),)
         if pname in LEVEL_SIZE_PNAMES:
             if img is None:
                 return (0,)
+            if compressed:  # (core stores it as compat does: its own answer)
+                if target in PROXY_OF:
+                    return (0,)
+                self.core_texture(obj)
+                out = (ctypes.c_int * 1)()
+                t = obj.target if obj.target != GL_TEXTURE_CUBE_MAP else CUBE_FACES[face]
+                self._raw().glGetTexLevelParameteriv(t, level, pname, out)
+                return (out[0],)
             from . import pixels
             return (pixels.component_size(img.internal, img.base, pname, img.core_internal),)
         return err(GL_INVALID_ENUM)
 
 
 _TIGHT = (0, 0, 0, 0, 0, 0, 0, 1)  # a pixel store with nothing to skip or pad
+
+
+# Compressed formats (glCompressedTexImage2D, GL 1.3 / ARB_texture_compression):
+# those Mesa's compatibility profile takes for 2D and cube map images and its
+# core profile stores the same way, with their base format and block
+# (width, height, bytes).  S3TC, RGTC, BPTC and FXT1.
+COMPRESSED = {
+    0x83F0: (GL_RGB, 4, 4, 8), 0x83F1: (GL_RGBA, 4, 4, 8),        # DXT1 RGB, RGBA
+    0x83F2: (GL_RGBA, 4, 4, 16), 0x83F3: (GL_RGBA, 4, 4, 16),     # DXT3, DXT5
+    0x8DBB: (GL_RED, 4, 4, 8), 0x8DBC: (GL_RED, 4, 4, 8),         # RGTC1 (signed)
+    0x8DBD: (0x8227, 4, 4, 16), 0x8DBE: (0x8227, 4, 4, 16),       # RGTC2 (signed): GL_RG
+    0x8E8C: (GL_RGBA, 4, 4, 16), 0x8E8D: (GL_RGBA, 4, 4, 16),     # BPTC unorm, sRGB
+    0x8E8E: (GL_RGB, 4, 4, 16), 0x8E8F: (GL_RGB, 4, 4, 16),       # BPTC float
+    0x86B0: (GL_RGB, 8, 4, 16), 0x86B1: (GL_RGBA, 8, 4, 16),      # FXT1
+    0x9274: (GL_RGB, 4, 4, 8), 0x9275: (GL_RGB, 4, 4, 8),         # ETC2 RGB8, SRGB8
+    0x9276: (GL_RGBA, 4, 4, 8), 0x9277: (GL_RGBA, 4, 4, 8),       # ETC2 punchthrough alpha
+    0x9278: (GL_RGBA, 4, 4, 16), 0x9279: (GL_RGBA, 4, 4, 16),     # ETC2 RGBA8 EAC, SRGB8
+    0x9270: (GL_RED, 4, 4, 8), 0x9271: (GL_RED, 4, 4, 8),         # EAC R11 (signed)
+    0x9272: (GL_RG, 4, 4, 16), 0x9273: (GL_RG, 4, 4, 16),         # EAC RG11 (signed)
+}
+# GL_COMPRESSED_TEXTURE_FORMATS as Mesa's compatibility profile lists them
+# (_mesa_get_compressed_formats on llvmpipe).
+COMPRESSED_FORMATS = (0x86B0, 0x86B1, 0x83F0, 0x83F2, 0x83F3, 0x9274, 0x9278, 0x9270,
+                      0x9272, 0x9271, 0x9273, 0x9276)
+
+
+def _s3tc_names():
+    from .constants import GLenum
+    return {name: GLenum(name, value) for name, value in (
+        ("GL_COMPRESSED_RGB_S3TC_DXT1_EXT", 0x83F0), ("GL_COMPRESSED_RGBA_S3TC_DXT1_EXT", 0x83F1),
+        ("GL_COMPRESSED_RGBA_S3TC_DXT3_EXT", 0x83F2), ("GL_COMPRESSED_RGBA_S3TC_DXT5_EXT", 0x83F3))}
+
+
+#: OpenGL.GL.EXT.texture_compression_s3tc's constants (fixedfunc run serves them).
+S3TC_NAMES = _s3tc_names()
+
+
+def compressed_size(internal, width, height):
+    """The bytes of a compressed image (teximage.c compressed_tex_size)."""
+    _, bw, bh, size = COMPRESSED[internal]
+    return -(-width // bw) * -(-height // bh) * size
 
 
 def _core_null_format(base):

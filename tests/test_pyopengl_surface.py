@@ -571,6 +571,13 @@ def test_scalar_arguments_as_pyopengl(backend):
     _same_outcomes(expected, actual)
 
 
+# PyOpenGL's wrappers of these take no imageSize (it counts the data's
+# bytes), so their Python parameters are not the C function's.
+_SIZE_FROM_DATA = {"glCompressedTexImage1D", "glCompressedTexImage2D",
+                   "glCompressedTexImage3D", "glCompressedTexSubImage1D",
+                   "glCompressedTexSubImage2D", "glCompressedTexSubImage3D"}
+
+
 def test_scalar_signatures_are_pyopengls():
     """The C types fixedfunc converts each checked function's scalars to are
     PyOpenGL's argtypes (GLsizei, a c_uint there, is fixedfunc's z: the same
@@ -592,7 +599,8 @@ def test_scalar_signatures_are_pyopengls():
     # Every checked function with a scalar parameter has its signature.
     missing = [n for n, f in raws.items() if hasattr(gl, n) and n in gl.__all__
                and any(t in codes for t in f.argtypes) and n not in gl._SIGNATURES
-               and not gl._UNCHECKED.match(n) and n != "glCallLists"]
+               and not gl._UNCHECKED.match(n) and n != "glCallLists"
+               and n not in _SIZE_FROM_DATA]
     assert missing == []
 
 
