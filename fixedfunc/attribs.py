@@ -12,6 +12,7 @@ from .immediate import ATTRIBUTE_TAGS, EDGE, TEXCOORD_TAGS
 from .queries import HINT_TARGETS
 
 GL_CURRENT_BIT, GL_POINT_BIT, GL_LINE_BIT, GL_POLYGON_BIT = 0x1, 0x2, 0x4, 0x8
+GL_POLYGON_STIPPLE_BIT = 0x10
 GL_LIGHTING_BIT, GL_FOG_BIT, GL_DEPTH_BUFFER_BIT = 0x40, 0x80, 0x100
 GL_STENCIL_BUFFER_BIT, GL_VIEWPORT_BIT, GL_TRANSFORM_BIT = 0x400, 0x800, 0x1000
 GL_ENABLE_BIT, GL_COLOR_BUFFER_BIT, GL_HINT_BIT, GL_SCISSOR_BIT = 0x2000, 0x4000, 0x8000, 0x80000
@@ -48,9 +49,11 @@ GROUP_CAPS = {
 # current values, the index clear value and mask with the color buffer.
 GROUP_FIELDS = {
     GL_CURRENT_BIT: ("current_index",),
-    GL_POINT_BIT: ("point_size", "point_size_int"),
-    GL_LINE_BIT: ("line_width",),
-    GL_POLYGON_BIT: ("cull_face_mode", "front_face", "polygon_mode"),
+    GL_POINT_BIT: ("point_size", "point_size_int", "point_size_min", "point_size_max",
+                   "point_fade_threshold", "point_attenuation", "point_sprite_origin"),
+    GL_LINE_BIT: ("line_width", "line_stipple"),
+    GL_POLYGON_BIT: ("cull_face_mode", "front_face", "polygon_mode", "polygon_offset"),
+    GL_POLYGON_STIPPLE_BIT: ("polygon_stipple",),
     GL_LIGHTING_BIT: ("shade_model", "shade_model_flat"),
     GL_DEPTH_BUFFER_BIT: ("depth_func", "clear_depth", "depth_mask"),
     GL_STENCIL_BUFFER_BIT: ("clear_stencil",),

@@ -19,14 +19,17 @@ RENDERED_CAPS = {
     "GL_VERTEX_PROGRAM_POINT_SIZE": False,  # (a user program's gl_PointSize: glsl.py)
 }
 RENDERED_CAPS.update({f"GL_LIGHT{i}": False for i in range(MAX_LIGHTS)})
+# Lines and polygons (rasterization.py): mirrored natively or emulated.
+RENDERED_CAPS.update({n: False for n in (
+    "GL_LINE_SMOOTH", "GL_POLYGON_OFFSET_FILL", "GL_POLYGON_STIPPLE")})
 # The others GL 2.1 defines: held for glIsEnabled so that programs run, with
 # one NotEmulatedWarning saying they are not rendered yet.
 HELD_CAPS = [
     "GL_ALPHA_TEST", "GL_AUTO_NORMAL", "GL_COLOR_LOGIC_OP",
-    "GL_COLOR_SUM", "GL_FOG", "GL_INDEX_LOGIC_OP", "GL_LINE_SMOOTH",
+    "GL_COLOR_SUM", "GL_FOG", "GL_INDEX_LOGIC_OP",
     "GL_LINE_STIPPLE", "GL_POINT_SMOOTH", "GL_POINT_SPRITE",
-    "GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT",
-    "GL_POLYGON_SMOOTH", "GL_POLYGON_STIPPLE",
+    "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT",
+    "GL_POLYGON_SMOOTH",
     "GL_SAMPLE_ALPHA_TO_COVERAGE", "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE",
     "GL_SCISSOR_TEST", "GL_STENCIL_TEST",
     "GL_MAP1_COLOR_4", "GL_MAP1_INDEX", "GL_MAP1_NORMAL", "GL_MAP1_TEXTURE_COORD_1",

@@ -1620,6 +1620,27 @@ def _check_texture_functions():
 _check_texture_functions()
 
 
+# -- lines, points and polygons (rastgl.py), checked like the others --------------------
+from .rastgl import *  # noqa: E402,F401,F403  glLineStipple, glPolygonStipple, glPointParameterf...
+from . import rastgl as _rastgl  # noqa: E402
+
+_SIGNATURES.update({
+    "glLineStipple": "iH", "glPolygonOffset": "ff", "glPolygonStipple": "*",
+    "glGetPolygonStipple": "*", "glPointParameterf": "If", "glPointParameteri": "Ii",
+    "glPointParameterfv": "I*", "glPointParameteriv": "I*",
+})
+
+
+def _check_rasterization_functions():
+    g = globals()
+    for name in _rastgl.__all__:
+        g[name] = _checked(getattr(_rastgl, name), False, _SIGNATURES.get(name, ""))
+    __all__.extend(_rastgl.__all__)
+
+
+_check_rasterization_functions()
+
+
 def __getattr__(name):
     """``from fixedfunc.gl import shaders``: PyOpenGL's OpenGL.GL.shaders
     (a module attribute, not part of the star import)."""

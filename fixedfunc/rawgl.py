@@ -26,6 +26,8 @@ _SIGNATURES = {
     "glFrontFace": (None, c_uint),
     "glPointSize": (None, c_float),
     "glLineWidth": (None, c_float),
+    "glPolygonOffset": (None, c_float, c_float),  # (rasterization.py)
+    "glPointParameteri": (None, c_uint, c_int),
     "glPolygonMode": (None, c_uint, c_uint),
     "glColorMask": (None, c_ubyte, c_ubyte, c_ubyte, c_ubyte),
     "glFinish": (None,),

@@ -13,6 +13,7 @@ import numpy as np
 from . import uniforms
 from .immediate import COLOR, NORMAL, TEXCOORD
 from .primitives import POINT_CLASS, TRIANGLE_CLASS
+from . import rasterization
 from .program import FEATURES, GL_FILL, LightingKey, ProgramCache, make_key
 from .immediate import TEXCOORD_COLUMNS as _TEXCOORD_COLUMNS
 from .matrix import MATRIX_IDENTITY
@@ -22,6 +23,7 @@ from .sources import StreamSource, facing_runs
 
 GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_LIGHTING = 0x0B71, 0x0BE2, 0x0B44, 0x0B50
 GL_PROGRAM_POINT_SIZE = 0x8642
+GL_LINE_SMOOTH, GL_POLYGON_OFFSET_FILL = 0x0B20, 0x8037
 GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
 GL_CCW = 0x0901
 GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT = 0x4000, 0x0100
@@ -148,6 +150,10 @@ class Renderer:
         self._set("front_face", s.front_face, raw.glFrontFace)
         self._set("point_size", s.point_size_int, raw.glPointSize)
         self._set("line_width", s.line_width, raw.glLineWidth)
+        # (core keeps these: the same llvmpipe stages as Mesa's compatibility profile)
+        self._enable(GL_LINE_SMOOTH, s.caps[GL_LINE_SMOOTH])
+        self._enable(GL_POLYGON_OFFSET_FILL, s.caps[GL_POLYGON_OFFSET_FILL])
+        self._set("polygon_offset", s.polygon_offset, lambda v: raw.glPolygonOffset(*v))
 
     def _raw_viewport(self, v):
         """glViewport in the frame's rows: the frame is drawn upside down
@@ -370,7 +376,7 @@ class Renderer:
         # llvmpipe splits quads differently when its draw pipeline is engaged
         # (unfilled polygons, or vertices outside the clip volume: the clip
         # test needs the slots' matrices) than when it is not; see sources.py.
-        provoking_last = bool(key.flat or not filled)
+        provoking_last = bool(key.flat or not filled or rasterization.uses_pipeline(s, cls))
         indices, edges = source.indices(provoking_last, slots)
         if indices is None:
             return  # only incomplete primitives: nothing to draw

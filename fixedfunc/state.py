@@ -17,6 +17,7 @@ import warnings
 import numpy as np
 
 from . import arrays, attribs, capabilities, queries, texture
+from . import rasterization  # (glLineStipple, glPolygonStipple, glPolygonOffset, glPointParameter)
 from .arrays import ClientArrays
 from .dlist import DisplayLists
 from .capabilities import (MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH,
@@ -132,6 +133,7 @@ class State:
         self.line_width = 1.0
         self.point_size_range = (1.0, 255.0)
         self.line_width_range = (1.0, 255.0)
+        rasterization.init_state(self)  # (stipples, polygon offset, point parameters)
         self.polygon_mode = (GL_FILL, GL_FILL)
         self.color_mask = (1, 1, 1, 1)
         self.shade_model = GL_SMOOTH
@@ -354,6 +356,11 @@ class State:
         if not width > 0.0:
             return self.error(GL_INVALID_VALUE)
         self._assign("line_width", _f32(width))
+
+    def rasterization(self, command, *args):
+        """glLineStipple, glPolygonStipple, glPolygonOffset, glPointParameter
+        (rasterization.py): one method, so display lists record them."""
+        rasterization.COMMANDS[command](self, *args)
 
     def set_polygon_mode(self, face, mode):
         if face not in FACES or mode not in (GL_POINT, GL_LINE, GL_FILL):

@@ -6,11 +6,17 @@
 #ifdef FF_TEXCOORDS
 #include <texture_pars_fragment>
 #endif
+#ifdef FF_POLYGON_STIPPLE
+#include <stipple_pars_fragment>
+#endif
 
 in FF_VERTEX_BLOCK ff_in;
 out vec4 frag_color;
 
 void main() {
+#ifdef FF_POLYGON_STIPPLE
+#include <stipple_fragment>
+#endif
 #ifdef FF_PHONG
 #include <lighting_fragment>
 #else

@@ -1,0 +1,175 @@
+"""Lines, points and polygons the GL 1.x way (GL 2.1 sections 3.3-3.5).
+
+The state of glLineStipple, glPolygonStipple, glPolygonOffset and
+glPointParameter lives on the State as plain fields (``line_stipple``,
+``polygon_stipple``, ``polygon_offset``, ``point_size_min``...), so that
+glPushAttrib saves them with their groups (attribs.py GROUP_FIELDS); the
+setters validate as Mesa's lines.c, polygon.c and points.c do.
+
+What core GL still has is mirrored natively (renderer._sync_draw):
+GL_LINE_SMOOTH and wide lines go to the same llvmpipe stages in Mesa's core
+profile as in its compatibility profile (the aaline stage, lp_setup_line),
+and glPolygonOffset with GL_POLYGON_OFFSET_FILL is llvmpipe's own triangle
+offset in both.  What core refuses is emulated in the generated program,
+under the ProgramKey field ``raster``: the polygon stipple as Mesa's
+pstipple does it, a discard by a 32x32 window-aligned pattern (a uniform).
+"""
+import struct
+
+import numpy as np
+
+from . import program
+from .constants import CONSTANTS as C
+from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE
+
+GL_POLYGON_STIPPLE = int(C["GL_POLYGON_STIPPLE"])
+GL_LINE_SMOOTH = int(C["GL_LINE_SMOOTH"])
+GL_POLYGON_OFFSET_FILL = int(C["GL_POLYGON_OFFSET_FILL"])
+GL_POINT_SIZE_MIN = int(C["GL_POINT_SIZE_MIN"])
+GL_POINT_SIZE_MAX = int(C["GL_POINT_SIZE_MAX"])
+GL_POINT_FADE_THRESHOLD_SIZE = int(C["GL_POINT_FADE_THRESHOLD_SIZE"])
+GL_POINT_DISTANCE_ATTENUATION = int(C["GL_POINT_DISTANCE_ATTENUATION"])
+GL_POINT_SPRITE_COORD_ORIGIN = int(C["GL_POINT_SPRITE_COORD_ORIGIN"])
+GL_LOWER_LEFT, GL_UPPER_LEFT = int(C["GL_LOWER_LEFT"]), int(C["GL_UPPER_LEFT"])
+TRIANGLE_CLASS = 4  # (primitives.TRIANGLE_CLASS: GL_TRIANGLES)
+
+_f32 = np.float32
+SOLID_STIPPLE = b"\xff" * 128  # 32 rows of 4 bytes, bottom row first, MSB = leftmost
+
+
+def init_state(state):
+    """The defaults (_mesa_init_line, _mesa_init_polygon, _mesa_init_point)."""
+    state.line_stipple = (1, 0xFFFF)  # (factor, pattern)
+    state.polygon_stipple = SOLID_STIPPLE
+    state.polygon_offset = (0.0, 0.0)  # (factor, units)
+    state.point_size_min = 0.0
+    state.point_size_max = 255.0  # MAX2(MaxPointSize, MaxPointSizeAA), set by the context
+    state.point_fade_threshold = 1.0
+    state.point_attenuation = (1.0, 0.0, 0.0)
+    state.point_sprite_origin = GL_UPPER_LEFT
+
+
+def _assign(state, name, value):
+    if getattr(state, name) != value:
+        state._touch()
+        setattr(state, name, value)
+
+
+# -- the commands (State.rasterization dispatches here) ----------------------------
+def line_stipple(state, factor, pattern):
+    """_mesa_LineStipple: the factor clamped to [1, 256], no error."""
+    _assign(state, "line_stipple", (min(max(int(factor), 1), 256), int(pattern) & 0xFFFF))
+
+
+def polygon_stipple(state, bits):
+    """_mesa_PolygonStipple with the pattern already unpacked (canonical bytes)."""
+    _assign(state, "polygon_stipple", bytes(bits))
+
+
+def polygon_offset(state, factor, units):
+    _assign(state, "polygon_offset", (float(_f32(factor)), float(_f32(units))))
+
+
+_POINT_FIELDS = {GL_POINT_SIZE_MIN: "point_size_min", GL_POINT_SIZE_MAX: "point_size_max",
+                 GL_POINT_FADE_THRESHOLD_SIZE: "point_fade_threshold"}
+
+
+def point_parameter(state, pname, params):
+    """_mesa_PointParameterfv: ``params`` the floats (the i forms converted)."""
+    if pname == GL_POINT_DISTANCE_ATTENUATION:
+        if len(params) < 3:
+            params = tuple(params) + (0.0,) * (3 - len(params))
+        return _assign(state, "point_attenuation", tuple(float(_f32(v)) for v in params[:3]))
+    field = _POINT_FIELDS.get(pname)
+    if field is not None:
+        if params[0] < 0.0:
+            return state.error(GL_INVALID_VALUE)
+        return _assign(state, field, float(_f32(params[0])))
+    if pname == GL_POINT_SPRITE_COORD_ORIGIN:
+        value = int(params[0]) if np.isfinite(params[0]) else -1
+        if value not in (GL_LOWER_LEFT, GL_UPPER_LEFT):
+            return state.error(GL_INVALID_VALUE)
+        return _assign(state, "point_sprite_origin", value)
+    return state.error(GL_INVALID_ENUM)
+
+
+COMMANDS = {"line_stipple": line_stipple, "polygon_stipple": polygon_stipple,
+            "polygon_offset": polygon_offset, "point_parameter": point_parameter}
+
+
+def pack_stipple(bits, store):
+    """_mesa_pack_polygon_stipple: the 32x32 pattern into a client buffer's
+    bytes under the GL_PACK_* state (LSB first, row length, skips,
+    alignment), as _mesa_pack_bitmap writes it; the bytes it does not
+    write stay zero.  Returns (bytes, length)."""
+    _, lsb_first, row_length, _, skip_pixels, skip_rows, _, alignment = store
+    pixels_per_row = row_length if row_length > 0 else 32
+    stride = alignment * -(-pixels_per_row // (8 * alignment))
+    rows = np.unpackbits(np.frombuffer(bits, np.uint8).reshape(32, 4), axis=1)
+    size = (skip_rows + 31) * stride + (skip_pixels + 32 + 7) // 8
+    out = np.zeros(size * 8, np.uint8)
+    order = "little" if lsb_first else "big"
+    for r in range(32):
+        first = (skip_rows + r) * stride * 8 + skip_pixels
+        out[first:first + 32] = rows[r]
+    packed = np.packbits(out.reshape(-1, 8), axis=1, bitorder=order).reshape(-1)
+    return packed.tobytes()
+
+
+# -- queries --------------------------------------------------------------------
+def _register_queries():
+    from . import queries
+    queries.register({
+        "GL_LINE_STIPPLE_PATTERN": ("i", lambda s: (s.line_stipple[1],)),
+        "GL_LINE_STIPPLE_REPEAT": ("i", lambda s: (s.line_stipple[0],)),
+        "GL_POLYGON_OFFSET_FACTOR": ("f", lambda s: (s.polygon_offset[0],)),
+        "GL_POLYGON_OFFSET_UNITS": ("f", lambda s: (s.polygon_offset[1],)),
+        "GL_POINT_SIZE_MIN": ("f", lambda s: (s.point_size_min,)),
+        "GL_POINT_SIZE_MAX": ("f", lambda s: (s.point_size_max,)),
+        "GL_POINT_FADE_THRESHOLD_SIZE": ("f", lambda s: (s.point_fade_threshold,)),
+        "GL_POINT_DISTANCE_ATTENUATION": ("f", lambda s: s.point_attenuation),
+        "GL_POINT_SPRITE_COORD_ORIGIN": ("e", lambda s: (s.point_sprite_origin,)),
+    })
+
+
+_register_queries()
+
+
+# -- drawing --------------------------------------------------------------------
+def uses_pipeline(state, cls):
+    """Whether llvmpipe's draw pipeline takes this primitive class's draws
+    for a rasterization state of ours (draw_pipe_validate.c
+    draw_need_pipeline): the polygon stipple for triangles.  It splits quads
+    provoking-last then (see renderer.draw)."""
+    return cls == TRIANGLE_CLASS and state.caps[GL_POLYGON_STIPPLE]
+
+
+def _key(state, cls, renderer):
+    """The shape-changing enables (a tuple of names), or None."""
+    if cls == TRIANGLE_CLASS and state.caps[GL_POLYGON_STIPPLE]:
+        return ("polygon_stipple",)
+    return None
+
+
+def _defines(value, key):
+    lines = []
+    # (only filled polygons are stippled: not the unfilled pass's lines and points)
+    if "polygon_stipple" in value and not key.unfilled:
+        lines.append("#define FF_POLYGON_STIPPLE 1")
+    return lines
+
+
+def _stipple_rows(bits):
+    """The pattern as 32 uints, row y's bit 31 - x set where (x, y) is drawn."""
+    return struct.pack("32I", *struct.unpack(">32I", bits))
+
+
+def _upload(renderer, prog, key):
+    if "polygon_stipple" in key.raster and not key.unfilled:
+        bits = renderer.state.polygon_stipple
+        prog.set("u_polygon_stipple", bits, _stipple_rows(bits))
+        height = renderer.frame_height
+        prog.set("u_raster_frame", ("frame", height), struct.pack("f", float(height)))
+
+
+program.register_feature(program.Feature("raster", key=_key, defines=_defines, upload=_upload))

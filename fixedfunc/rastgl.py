@@ -1,0 +1,96 @@
+"""The rasterization gl functions (GL 2.1 sections 3.3-3.5) with PyOpenGL's
+names and signatures: glLineStipple, glPolygonStipple, glGetPolygonStipple,
+glPolygonOffset, glPointParameter{f,i}[v].
+
+Thin: arguments converted as PyOpenGL converts them, then one call into
+the state through the dispatch target (``State.rasterization``, see
+rasterization.py), so display lists compile them (the stipple unpacked at
+compile time, GL 2.1 section 5.4); glGetPolygonStipple runs at once.
+fixedfunc.gl re-exports these names, checked like its own.
+"""
+import ctypes
+
+import numpy as np
+
+from .errors import GL_INVALID_OPERATION
+
+__all__ = []
+
+
+def _export(func):
+    __all__.append(func.__name__)
+    return func
+
+
+def _floats(params):
+    if isinstance(params, (int, float, np.number)):
+        return (float(params),)
+    if isinstance(params, ctypes.Array):
+        return tuple(float(v) for v in params)
+    return tuple(float(v) for v in np.ravel(np.asarray(params, np.float64)))
+
+
+@_export
+def glLineStipple(factor, pattern):
+    _gl._s.rasterization("line_stipple", int(factor), int(pattern))
+
+
+@_export
+def glPolygonOffset(factor, units):
+    _gl._s.rasterization("polygon_offset", float(factor), float(units))
+
+
+@_export
+def glPolygonStipple(mask):
+    """The 32x32 pattern, unpacked now with the GL_UNPACK_* state (also
+    when compiling a list), as Mesa's _mesa_unpack_polygon_stipple."""
+    from .raster import unpack_bitmap
+    bits = unpack_bitmap(32, 32, mask, _gl._ctx.state.raster.pixel_store[1])
+    _gl._s.rasterization("polygon_stipple", bits)
+
+
+@_export
+def glGetPolygonStipple(mask=None):
+    """The pattern packed with the GL_PACK_* state: into ``mask`` when given
+    (and returned, as PyOpenGL does), else a new array of 128 bytes."""
+    from .rasterization import pack_stipple
+    state = _gl._ctx.state
+    if state.asm.mode is not None:
+        state.error(GL_INVALID_OPERATION)
+        return None
+    data = pack_stipple(state.polygon_stipple, state.raster.pixel_store[0])
+    if mask is None:
+        out = np.zeros(128, np.uint8)
+        out[:min(128, len(data))] = np.frombuffer(data, np.uint8)[:128]
+        return out
+    if isinstance(mask, np.ndarray):
+        flat = mask.reshape(-1).view(np.uint8)
+        flat[:min(flat.size, len(data))] = np.frombuffer(data, np.uint8)[:flat.size]
+    elif isinstance(mask, ctypes.Array):
+        n = min(ctypes.sizeof(mask), len(data))
+        ctypes.memmove(mask, data, n)
+    return mask
+
+
+@_export
+def glPointParameterf(pname, param):
+    _gl._s.rasterization("point_parameter", int(pname), (float(param),))
+
+
+@_export
+def glPointParameteri(pname, param):
+    _gl._s.rasterization("point_parameter", int(pname), (float(int(param)),))
+
+
+@_export
+def glPointParameterfv(pname, params):
+    _gl._s.rasterization("point_parameter", int(pname), _floats(params))
+
+
+@_export
+def glPointParameteriv(pname, params):
+    _gl._s.rasterization("point_parameter", int(pname),
+                         tuple(float(int(v)) for v in _floats(params)))
+
+
+from . import gl as _gl  # noqa: E402  (the current context's dispatch target)

@@ -1,0 +1,2 @@
+    if (ff_polygon_stipple_off())
+        discard;

@@ -1,0 +1,367 @@
+"""Lines, points and polygons the GL 1.x way (GL 2.1 sections 3.3-3.5)
+against Mesa's compatibility profile: wide and smooth lines, the polygon
+stipple, polygon offset; their state, queries, errors, attribute groups and
+display lists."""
+import numpy as np
+import pytest
+
+from fixedfunc import testing
+
+EXACT = dict(off_threshold=0, max_off_fraction=0.0)
+
+
+def _not_uniform(image):
+    assert len(np.unique(image.reshape(-1, 4), axis=0)) >= 2, "the Mesa frame is uniform"
+
+
+def _check(check, scene, w=64, h=64):
+    expected, _ = check(scene, w, h, **EXACT)
+    _not_uniform(expected)
+    return expected
+
+
+def _background(gl):
+    """A blended background: a smooth-shaded quad under the primitives."""
+    gl.glClearColor(0.1, 0.15, 0.2, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glBegin(gl.GL_QUADS)
+    gl.glColor4f(0.2, 0.1, 0.6, 1.0)
+    gl.glVertex2f(-1, -1)
+    gl.glColor4f(0.1, 0.5, 0.3, 0.5)
+    gl.glVertex2f(1, -1)
+    gl.glColor4f(0.6, 0.4, 0.1, 1.0)
+    gl.glVertex2f(1, 1)
+    gl.glColor4f(0.3, 0.3, 0.3, 0.2)
+    gl.glVertex2f(-1, 1)
+    gl.glEnd()
+
+
+def _fan_of_lines(gl, mode="GL_LINES"):
+    gl.glBegin(getattr(gl, mode))
+    for i in range(9):
+        a = i * 0.37
+        gl.glColor4f(1.0, 0.3 + 0.07 * i, 0.2, 1.0)
+        gl.glVertex2f(-0.85 + 0.05 * i, -0.8 + 0.013 * i)
+        gl.glColor4f(0.2, 0.9, 1.0 - 0.1 * i, 0.8)
+        gl.glVertex2f(0.9 * np.cos(a) + 0.003, 0.9 * np.sin(a) - 0.011)
+    gl.glEnd()
+
+
+# -- wide lines ---------------------------------------------------------------------
+@pytest.mark.parametrize("width", [1.0, 1.5, 2.0, 3.0, 4.5, 7.0, 12.0])
+def test_wide_lines(check, width):
+    def scene(gl, glu):
+        gl.glLineWidth(width)
+        _fan_of_lines(gl)
+        gl.glBegin(gl.GL_LINE_LOOP)
+        gl.glColor3f(0.9, 0.9, 0.1)
+        for x, y in ((-0.5, -0.3), (0.4, -0.6), (0.7, 0.5), (-0.2, 0.7)):
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    _check(check, scene)
+
+
+def test_wide_outlined_polygons(check):
+    def scene(gl, glu):
+        gl.glLineWidth(3.0)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        gl.glBegin(gl.GL_QUADS)
+        gl.glColor3f(0.9, 0.5, 0.1)
+        for x, y in ((-0.7, -0.6), (0.6, -0.7), (0.7, 0.6), (-0.6, 0.7)):
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    _check(check, scene)
+
+
+# -- smooth lines -----------------------------------------------------------------
+@pytest.mark.parametrize("width", [1.0, 2.0, 3.5, 6.0])
+@pytest.mark.parametrize("blend", [True, False])
+def test_smooth_lines_over_a_blended_background(check, width, blend):
+    def scene(gl, glu):
+        _background(gl)
+        if blend:
+            gl.glEnable(gl.GL_BLEND)
+            gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glEnable(gl.GL_LINE_SMOOTH)
+        gl.glHint(gl.GL_LINE_SMOOTH_HINT, gl.GL_NICEST)
+        gl.glLineWidth(width)
+        _fan_of_lines(gl, "GL_LINE_STRIP")
+    _check(check, scene)
+
+
+def test_smooth_lines_of_outlined_polygons(check):
+    def scene(gl, glu):
+        _background(gl)
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE)
+        gl.glEnable(gl.GL_LINE_SMOOTH)
+        gl.glLineWidth(2.0)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor4f(0.9, 0.8, 0.2, 1.0)
+        gl.glVertex2f(-0.8, -0.7)
+        gl.glVertex2f(0.75, -0.4)
+        gl.glVertex2f(0.1, 0.85)
+        gl.glEnd()
+    _check(check, scene)
+
+
+# -- the polygon stipple ------------------------------------------------------------
+def _halftone():
+    """A pattern with distinct rows and columns (so a flip or shift shows)."""
+    rows = [(0x80000001 | (1 << (i % 31)) | (0x00F00000 >> (i % 8)) | (0xFF << 8 if i < 5 else 0))
+            & 0xFFFFFFFF for i in range(32)]
+    return np.array([b for r in rows for b in r.to_bytes(4, "big")], np.uint8)
+
+
+@pytest.mark.parametrize("size", [(64, 64), (45, 37)])
+def test_polygon_stipple(check, size):
+    pattern = _halftone()
+
+    def scene(gl, glu):
+        gl.glClearColor(0.1, 0.1, 0.2, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glEnable(gl.GL_POLYGON_STIPPLE)
+        gl.glPolygonStipple(pattern)
+        gl.glBegin(gl.GL_QUADS)
+        gl.glColor3f(0.9, 0.2, 0.1)
+        gl.glVertex2f(-0.9, -0.9)
+        gl.glColor3f(0.1, 0.9, 0.2)
+        gl.glVertex2f(0.9, -0.8)
+        gl.glColor3f(0.2, 0.3, 0.9)
+        gl.glVertex2f(0.8, 0.9)
+        gl.glColor3f(0.9, 0.9, 0.1)
+        gl.glVertex2f(-0.8, 0.8)
+        gl.glEnd()
+        gl.glDisable(gl.GL_POLYGON_STIPPLE)  # (lines and unstippled polygons after)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor3f(1.0, 1.0, 1.0)
+        gl.glVertex2f(-0.3, -0.2)
+        gl.glVertex2f(0.2, -0.3)
+        gl.glVertex2f(0.0, 0.3)
+        gl.glEnd()
+    _check(check, scene, *size)
+
+
+def test_polygon_stipple_unpack_state_and_outlines(check):
+    """The pattern read under GL_UNPACK_LSB_FIRST and a skip; unfilled
+    polygons and lines are not stippled."""
+    pattern = np.concatenate([np.zeros(8, np.uint8), _halftone()[::-1]])
+
+    def scene(gl, glu):
+        gl.glPixelStorei(gl.GL_UNPACK_LSB_FIRST, gl.GL_TRUE)
+        gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, 2)
+        gl.glPolygonStipple(pattern)
+        gl.glPixelStorei(gl.GL_UNPACK_LSB_FIRST, gl.GL_FALSE)
+        gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, 0)
+        gl.glEnable(gl.GL_POLYGON_STIPPLE)
+        gl.glPolygonMode(gl.GL_FRONT, gl.GL_FILL)
+        gl.glPolygonMode(gl.GL_BACK, gl.GL_LINE)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor3f(0.9, 0.6, 0.1)
+        for x, y in ((-0.9, -0.9), (0.9, -0.9), (0.0, 0.9)):      # front: stippled
+            gl.glVertex2f(x, y)
+        gl.glColor3f(0.2, 0.9, 0.9)
+        for x, y in ((-0.6, 0.5), (0.0, -0.6), (0.6, 0.5)):       # back: outlined
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+        gl.glBegin(gl.GL_LINES)
+        gl.glVertex2f(-1.0, 0.1)
+        gl.glVertex2f(1.0, 0.13)
+        gl.glEnd()
+    _check(check, scene)
+
+
+def test_polygon_stipple_in_a_list_and_attrib_stack(check):
+    a, b = _halftone(), np.roll(_halftone(), 5)
+
+    def scene(gl, glu):
+        gl.glEnable(gl.GL_POLYGON_STIPPLE)
+        gl.glPolygonStipple(a)
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glPolygonStipple(b)       # unpacked now, run later
+        gl.glEndList()
+        gl.glPushAttrib(gl.GL_POLYGON_STIPPLE_BIT)
+        gl.glCallList(lst)
+        gl.glRectf(-0.9, -0.9, 0.0, 0.9)
+        gl.glPopAttrib()
+        gl.glColor3f(0.3, 0.8, 0.2)
+        gl.glRectf(0.0, -0.9, 0.9, 0.9)
+    _check(check, scene)
+
+
+# -- polygon offset -----------------------------------------------------------------
+def _coplanar(gl, offset_cap, factor, units, mode="GL_FILL"):
+    gl.glClearColor(0.0, 0.0, 0.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-0.4, 0.4, -0.4, 0.4, 1.0, 9.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0.0, 0.0, -3.0)
+    gl.glRotatef(55.0, 1.0, 0.3, 0.0)
+    for i, (on, color) in enumerate(((False, (0.2, 0.4, 0.9)), (True, (0.9, 0.8, 0.1)))):
+        if on:
+            gl.glEnable(getattr(gl, offset_cap))
+            gl.glPolygonOffset(factor, units)
+            gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, mode))
+        gl.glColor3f(*color)
+        gl.glBegin(gl.GL_QUADS)
+        for x, y in ((-0.8, -0.8), (0.8, -0.8), (0.8, 0.8), (-0.8, 0.8)):
+            gl.glVertex3f(x, y, 0.0)
+        gl.glEnd()
+
+
+@pytest.mark.parametrize("factor,units", [(0.0, 0.0), (1.0, 1.0), (-1.0, -1.0), (2.5, 0.0),
+                                          (0.0, -4.0), (-0.5, 3.0)])
+@pytest.mark.parametrize("func", ["GL_LEQUAL", "GL_LESS", "GL_NOTEQUAL"])
+def test_polygon_offset_fill(check, factor, units, func):
+    def scene(gl, glu):
+        gl.glDepthFunc(getattr(gl, func))
+        _coplanar(gl, "GL_POLYGON_OFFSET_FILL", factor, units)
+    _check(check, scene)
+
+
+# -- state ------------------------------------------------------------------------
+def _compare(fn, backend):
+    expected = testing.run_mesa(fn)
+    actual = testing.run_fixedfunc(fn, backend)
+    assert repr(actual) == repr(expected)
+    return expected
+
+
+def _get_all(gl):
+    out = []
+    for name, getter in (("GL_LINE_STIPPLE_PATTERN", gl.glGetIntegerv),
+                         ("GL_LINE_STIPPLE_REPEAT", gl.glGetIntegerv),
+                         ("GL_POLYGON_OFFSET_FACTOR", gl.glGetFloatv),
+                         ("GL_POLYGON_OFFSET_UNITS", gl.glGetFloatv),
+                         ("GL_POINT_SIZE_MIN", gl.glGetFloatv),
+                         ("GL_POINT_SIZE_MAX", gl.glGetFloatv),
+                         ("GL_POINT_FADE_THRESHOLD_SIZE", gl.glGetFloatv),
+                         ("GL_POINT_DISTANCE_ATTENUATION", gl.glGetFloatv),
+                         ("GL_POINT_SPRITE_COORD_ORIGIN", gl.glGetIntegerv),
+                         ("GL_LINE_STIPPLE", gl.glIsEnabled),
+                         ("GL_POLYGON_STIPPLE", gl.glIsEnabled),
+                         ("GL_POLYGON_OFFSET_FILL", gl.glIsEnabled),
+                         ("GL_LINE_SMOOTH", gl.glIsEnabled)):
+        value = getter(getattr(gl, name))
+        out.append((name, np.asarray(value).tolist(), np.asarray(value).dtype.kind))
+    out.append(("stipple", np.asarray(gl.glGetPolygonStipple()).tolist()))
+    out.append(("error", int(gl.glGetError())))
+    return out
+
+
+def _errors(gl, calls):
+    out = []
+    for call in calls:
+        try:
+            call()
+            out.append(0)
+        except gl.GLError as exc:
+            out.append(int(exc.err))
+    return out
+
+
+def test_defaults(backend):
+    _compare(lambda gl, glu: _get_all(gl), backend)
+
+
+def test_values_and_errors(backend):
+    def fn(gl, glu):
+        errors = _errors(gl, [
+            lambda: gl.glLineStipple(0, 0xF0F0),       # factor clamped to 1
+            lambda: gl.glLineStipple(300, 0x1234),     # ... and to 256
+            lambda: gl.glLineStipple(3, 0x1C47),
+            lambda: gl.glPolygonOffset(1.25, -2.5),
+            lambda: gl.glPointParameterf(gl.GL_POINT_SIZE_MIN, -1.0),
+            lambda: gl.glPointParameterf(gl.GL_POINT_SIZE_MIN, 2.0),
+            lambda: gl.glPointParameterf(gl.GL_POINT_SIZE_MAX, -0.5),
+            lambda: gl.glPointParameteri(gl.GL_POINT_SIZE_MAX, 40),
+            lambda: gl.glPointParameterf(gl.GL_POINT_FADE_THRESHOLD_SIZE, -2.0),
+            lambda: gl.glPointParameterf(gl.GL_POINT_FADE_THRESHOLD_SIZE, 3.5),
+            lambda: gl.glPointParameterfv(gl.GL_POINT_DISTANCE_ATTENUATION, (0.5, 0.25, 0.125)),
+            lambda: gl.glPointParameteriv(gl.GL_POINT_DISTANCE_ATTENUATION, [2, 0, 1]),
+            lambda: gl.glPointParameteri(gl.GL_POINT_SPRITE_COORD_ORIGIN, gl.GL_LOWER_LEFT),
+            lambda: gl.glPointParameteri(gl.GL_POINT_SPRITE_COORD_ORIGIN, gl.GL_FRONT),
+            lambda: gl.glPointParameterf(gl.GL_POINT_SIZE, 2.0),
+            lambda: gl.glPointParameteri(gl.GL_LINE_WIDTH, 2),
+            lambda: gl.glPolygonStipple(np.arange(128, dtype=np.uint8)),
+        ])
+        return errors, _get_all(gl)
+    _compare(fn, backend)
+
+
+def test_inside_begin_end(backend):
+    def fn(gl, glu):
+        gl.glBegin(gl.GL_TRIANGLES)
+        errors = _errors(gl, [lambda: gl.glLineStipple(2, 0x0F0F),
+                              lambda: gl.glPolygonOffset(1.0, 1.0),
+                              lambda: gl.glPointParameterf(gl.GL_POINT_SIZE_MIN, 2.0),
+                              gl.glEnd])
+        return errors, _get_all(gl)
+    _compare(fn, backend)
+
+
+@pytest.mark.parametrize("store", [(), (("GL_PACK_LSB_FIRST", 1),), (("GL_PACK_SKIP_ROWS", 1),
+                                   ("GL_PACK_SKIP_PIXELS", 3), ("GL_PACK_ALIGNMENT", 8))])
+def test_get_polygon_stipple_pack_state(backend, store):
+    def fn(gl, glu):
+        gl.glPolygonStipple(np.arange(128, dtype=np.uint8) * 7)
+        for name, value in store:
+            gl.glPixelStorei(getattr(gl, name), value)
+        out = np.zeros(512, np.uint8)
+        gl.glGetPolygonStipple(out)
+        return out.tolist(), np.asarray(gl.glGetPolygonStipple()).tolist() if not store else 0
+    _compare(fn, backend)
+
+
+def test_attrib_groups_and_lists(backend):
+    def fn(gl, glu):
+        out = []
+        gl.glLineStipple(4, 0xAAAA)
+        gl.glPolygonOffset(2.0, 3.0)
+        gl.glPointParameterf(gl.GL_POINT_SIZE_MIN, 1.5)
+        gl.glPolygonStipple(np.full(128, 0x55, np.uint8))
+        gl.glPushAttrib(gl.GL_LINE_BIT | gl.GL_POLYGON_BIT | gl.GL_POINT_BIT
+                        | gl.GL_POLYGON_STIPPLE_BIT)
+        gl.glLineStipple(7, 0x00FF)
+        gl.glPolygonOffset(-1.0, -1.0)
+        gl.glPointParameterf(gl.GL_POINT_SIZE_MIN, 4.0)
+        gl.glPointParameterfv(gl.GL_POINT_DISTANCE_ATTENUATION, (0.0, 1.0, 0.0))
+        gl.glPolygonStipple(np.full(128, 0x0F, np.uint8))
+        gl.glEnable(gl.GL_POLYGON_STIPPLE)
+        out.append(_get_all(gl))
+        gl.glPopAttrib()
+        out.append(_get_all(gl))
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glLineStipple(9, 0x1111)
+        gl.glPolygonOffset(0.5, 0.25)
+        gl.glPointParameterf(gl.GL_POINT_FADE_THRESHOLD_SIZE, 6.0)
+        gl.glPointParameterf(gl.GL_POINT_SIZE_MIN, -3.0)  # compiled, an error when run
+        gl.glPolygonStipple(np.full(128, 0x33, np.uint8))
+        gl.glEndList()
+        out.append(_get_all(gl))
+        out.append(_errors(gl, [lambda: gl.glCallList(lst)]))
+        out.append(_get_all(gl))
+        return out
+    _compare(fn, backend)
+
+
+def test_enables_warn_no_more():
+    import warnings
+
+    from fixedfunc import gl
+    from fixedfunc.context import Context
+    ctx = Context(8, 8)
+    try:
+        with ctx, warnings.catch_warnings():
+            warnings.simplefilter("error")
+            for cap in ("GL_LINE_SMOOTH", "GL_POLYGON_STIPPLE", "GL_POLYGON_OFFSET_FILL"):
+                gl.glEnable(getattr(gl, cap))
+    finally:
+        ctx.release()
