@@ -57,6 +57,11 @@ _SIGNATURES = {
     "glTexSubImage3D": (None, c_uint, c_int, c_int, c_int, c_int, c_int, c_int, c_int, c_uint,
                         c_uint, c_void_p),
     "glGetTexImage": (None, c_uint, c_int, c_uint, c_uint, c_void_p),
+    "glCompressedTexImage2D": (None, c_uint, c_int, c_uint, c_int, c_int, c_int, c_int,
+                               c_void_p),
+    "glCompressedTexSubImage2D": (None, c_uint, c_int, c_int, c_int, c_int, c_int, c_uint,
+                                  c_int, c_void_p),
+    "glGetCompressedTexImage": (None, c_uint, c_int, c_void_p),
     "glTexParameteri": (None, c_uint, c_uint, c_int),
     "glTexParameterf": (None, c_uint, c_uint, c_float),
     "glTexParameteriv": (None, c_uint, c_uint, c_void_p),
@@ -76,11 +81,6 @@ class RawGL:
 
     def __init__(self, get_proc_address):
         for name, (restype, *argtypes) in _SIGNATURES.items():
-    "glCompressedTexImage2D": (None, c_uint, c_int, c_uint, c_int, c_int, c_int, c_int,
-                               c_void_p),
-    "glCompressedTexSubImage2D": (None, c_uint, c_int, c_int, c_int, c_int, c_int, c_uint,
-                                  c_int, c_void_p),
-    "glGetCompressedTexImage": (None, c_uint, c_int, c_void_p),
             addr = get_proc_address(name)
             if not addr:
                 raise RuntimeError(f"the GL context does not provide {name}")
