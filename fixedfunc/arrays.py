@@ -44,12 +44,15 @@ SPECS = {
     GL_NORMAL_ARRAY: ((3,), (GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE), 3),
     GL_COLOR_ARRAY: ((3, 4), tuple(DTYPES), 4),
     GL_TEXTURE_COORD_ARRAY: ((1, 2, 3, 4), (GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE), 4),
+    GL_FOG_COORD_ARRAY: ((1,), (GL_FLOAT, GL_DOUBLE), 1),  # (glFogCoordPointer: fog.py)
 }
 # What a missing component reads as (GL 2.1 section 2.8).
 FILL = {GL_VERTEX_ARRAY: (0.0, 0.0, 0.0, 1.0), GL_NORMAL_ARRAY: (0.0, 0.0, 0.0, 0.0),
-        GL_COLOR_ARRAY: (0.0, 0.0, 0.0, 1.0), GL_TEXTURE_COORD_ARRAY: (0.0, 0.0, 0.0, 1.0)}
+        GL_COLOR_ARRAY: (0.0, 0.0, 0.0, 1.0), GL_TEXTURE_COORD_ARRAY: (0.0, 0.0, 0.0, 1.0),
+        GL_FOG_COORD_ARRAY: (0.0,)}
 COLUMN = {GL_VERTEX_ARRAY: "a_position", GL_NORMAL_ARRAY: "a_normal",
-          GL_COLOR_ARRAY: "a_color", GL_TEXTURE_COORD_ARRAY: "a_texcoord"}
+          GL_COLOR_ARRAY: "a_color", GL_TEXTURE_COORD_ARRAY: "a_texcoord",
+          GL_FOG_COORD_ARRAY: "a_fogcoord"}
 
 
 # Generic attribute arrays (glVertexAttribPointer, GL 2.1 section 2.8):
@@ -285,7 +288,7 @@ class ClientArrays:
                 continue
             a = self.arrays[cap]
             values = a.fetch(indices, _ARRAY_NAMES[cap], snorm)
-            width = 3 if cap == GL_NORMAL_ARRAY else 4
+            width = 3 if cap == GL_NORMAL_ARRAY else 1 if cap == GL_FOG_COORD_ARRAY else 4
             if values.shape[1] < width:
                 fill = np.tile(np.array(FILL[cap][values.shape[1]:width], np.float32),
                                (len(values), 1))
@@ -347,7 +350,8 @@ class ClientArrays:
 
 
 _ARRAY_NAMES = {GL_VERTEX_ARRAY: "vertex array", GL_NORMAL_ARRAY: "normal array",
-                GL_COLOR_ARRAY: "color array", GL_TEXTURE_COORD_ARRAY: "texture coordinate array"}
+                GL_COLOR_ARRAY: "color array", GL_TEXTURE_COORD_ARRAY: "texture coordinate array",
+                GL_FOG_COORD_ARRAY: "fog coordinate array"}
 
 # glInterleavedArrays formats (GL 2.1 table 2.5): texcoord size, color size
 # and type, normal?, vertex size.

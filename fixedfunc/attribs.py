@@ -123,6 +123,8 @@ def push(state, mask):
         entry.append(("lighting", state.lighting.snapshot()))
     if mask & GL_HINT_BIT:
         entry.append(("hints", state.hints))
+    if mask & GL_FOG_BIT:
+        entry.append(("fog", state.fog.snapshot()))
     if mask & (GL_TEXTURE_BIT | GL_ENABLE_BIT):
         from . import texture
         entry.append(("textures", texture.snapshot(state.textures, mask & GL_TEXTURE_BIT,
@@ -155,6 +157,8 @@ def pop(state):
             state.lighting.restore(saved)
         elif kind == "hints":
             _restore_hints(state, saved)
+        elif kind == "fog":
+            state.fog.restore(saved)
         elif kind == "textures":
             from . import texture
             texture.restore(state.textures, saved)

@@ -17,6 +17,7 @@ RENDERED_CAPS = {
     "GL_COLOR_MATERIAL": False, "GL_NORMALIZE": False, "GL_RESCALE_NORMAL": False,
     "GL_VERTEX_PROGRAM_TWO_SIDE": False,  # (a user program's color selection: glsl.py)
     "GL_VERTEX_PROGRAM_POINT_SIZE": False,  # (a user program's gl_PointSize: glsl.py)
+    "GL_FOG": False,  # (fog.py)
 }
 RENDERED_CAPS.update({f"GL_LIGHT{i}": False for i in range(MAX_LIGHTS)})
 # Lines and polygons (rasterization.py): mirrored natively or emulated.
@@ -26,7 +27,7 @@ RENDERED_CAPS.update({n: False for n in (
 # one NotEmulatedWarning saying they are not rendered yet.
 HELD_CAPS = [
     "GL_ALPHA_TEST", "GL_AUTO_NORMAL", "GL_COLOR_LOGIC_OP",
-    "GL_COLOR_SUM", "GL_FOG", "GL_INDEX_LOGIC_OP",
+    "GL_COLOR_SUM", "GL_INDEX_LOGIC_OP",
     "GL_LINE_STIPPLE", "GL_POINT_SMOOTH", "GL_POINT_SPRITE",
     "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT",
     "GL_POLYGON_SMOOTH",

@@ -1620,6 +1620,26 @@ def _check_texture_functions():
 _check_texture_functions()
 
 
+# -- fog (foggl.py): glFog checked like the others; glFogCoord is a vertex call ------------
+from .foggl import *  # noqa: E402,F401,F403  glFogf, glFogCoordf, glFogCoordPointer...
+from . import foggl as _foggl  # noqa: E402
+
+_SIGNATURES.update({"glFogf": "If", "glFogi": "Ii", "glFogfv": "I*", "glFogiv": "I*",
+                    "glFogCoordPointer": "Iz*"})
+
+
+def _check_fog_functions():
+    g = globals()
+    for name in _foggl.__all__:
+        if not name.startswith("glFogCoord") or "Pointer" in name:
+            g[name] = _checked(getattr(_foggl, name), False,
+                               _SIGNATURES.get(name.replace("EXT", ""), ""))
+    __all__.extend(_foggl.__all__)
+
+
+_check_fog_functions()
+
+
 # -- lines, points and polygons (rastgl.py), checked like the others --------------------
 from .rastgl import *  # noqa: E402,F401,F403  glLineStipple, glPolygonStipple, glPointParameterf...
 from . import rastgl as _rastgl  # noqa: E402

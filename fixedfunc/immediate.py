@@ -59,7 +59,11 @@ GENERIC_TAG0 = MATERIAL_TAG0 + 10
 # value from before the stream is kept on the assembler (texcoord_start).
 MAX_TEXTURE_COORDS = 8  # Mesa's GL_MAX_TEXTURE_COORDS
 TEXUNIT_TAG0 = GENERIC_TAG0 + 15  # unit u's tag is TEXUNIT_TAG0 + u (u = 1..7)
-TAG_COUNT = TEXUNIT_TAG0 + MAX_TEXTURE_COORDS
+# glFogCoord (fog.py): a sparse tag like units 1-7's, after theirs; a batch
+# without a record of it builds no column, and its value from before the
+# stream is kept on the assembler (fog_start).
+FOGCOORD = float(TEXUNIT_TAG0 + MAX_TEXTURE_COORDS)
+TAG_COUNT = TEXUNIT_TAG0 + MAX_TEXTURE_COORDS + 1
 #: Each unit's record tag (unit 0's is TEXCOORD): glMultiTexCoord's record.
 TEXCOORD_TAGS = (TEXCOORD,) + tuple(float(TEXUNIT_TAG0 + u) for u in range(1, MAX_TEXTURE_COORDS))
 _TEXCOORD_BITS = tuple(1 << int(t) for t in TEXCOORD_TAGS)  # each unit's bit in a format
@@ -74,7 +78,8 @@ DEFAULTS = {
 
 
 _ELEMENT_TAGS = (("a_color", COLOR), ("a_normal", NORMAL)) + tuple(zip(TEXCOORD_COLUMNS,
-                                                                       TEXCOORD_TAGS))
+                                                                       TEXCOORD_TAGS)) \
+    + (("a_fogcoord", FOGCOORD),)
 
 
 def emit_element(stream, values):
@@ -127,7 +132,7 @@ class Batch:
     """One batch as arrays: what the renderer draws."""
 
     __slots__ = ("positions", "attributes", "materials", "segments", "edge_flags", "generics",
-                 "texcoords")
+                 "texcoords", "fogcoord")
 
     def __init__(self, positions, attributes, materials, segments, edge_flags=None,
                  generics=None, texcoords=None):
@@ -139,6 +144,7 @@ class Batch:
         self.generics = generics or {}  # generic index -> (n, 4), per-vertex glVertexAttrib
         # texture unit 1-7 -> (n, 4), for the units the batch has records of
         self.texcoords = texcoords or {}
+        self.fogcoord = None  # (n, 1) from glFogCoord, for a batch that has records of it
 
 
 class Assembler:
@@ -162,6 +168,8 @@ class Assembler:
         # the start of the stream (index 0 unused: TEXCOORD is seeded).
         self.texcoord_start = [DEFAULTS[TEXCOORD][1:]] * MAX_TEXTURE_COORDS
         self._unit_newest = None  # {unit: newest record} found by build()
+        self.fog_start = 0.0  # glFogCoord's current value as of the start of the stream
+        self._fog_newest = None  # its newest value, found by build()
         # Stream offset after a color restored by glPopAttrib: color material
         # does not track such a color, only ones glColor sets after it.
         self.color_frozen_at = None
@@ -231,6 +239,11 @@ class Assembler:
         if i is None:
             return self.texcoord_start[unit]
         return tuple(self.stream[i + 1:i + RECORD])
+
+    def current_fog(self):
+        """The current fog coordinate (glFogCoord)."""
+        i = self.newest(FOGCOORD)
+        return self.fog_start if i is None else self.stream[i + 1]
 
     def current_texcoords(self):
         """All eight units' current texture coordinates, in one pass."""
@@ -520,7 +533,14 @@ class Assembler:
         before = np.concatenate(([0], np.cumsum(is_vertex)))
         segments = [(mode, int(before[a]), int(before[b] - before[a]), slot)
                     for mode, a, b, slot in self.segments]
-        return Batch(positions, attributes, materials, segments, edge_flags, generics, texcoords)
+        batch = Batch(positions, attributes, materials, segments, edge_flags, generics, texcoords)
+        self._fog_newest = self.fog_start
+        if len(tag) and tag.max() >= FOGCOORD:  # (usually not: one comparison)
+            hits = np.flatnonzero(tag == FOGCOORD)
+            if len(hits):
+                batch.fogcoord = per_vertex(FOGCOORD, (self.fog_start,))[:, :1]
+                self._fog_newest = stream[RECORD * int(hits[-1]) + 1]
+        return batch
 
     def reset(self):
         """Forget the drawn batch; the current values carry over."""
@@ -531,6 +551,8 @@ class Assembler:
         for unit, record in units.items():
             self.texcoord_start[unit] = record[1:]
         self.edge_flag = self.current_edge_flag()
+        self.fog_start = self.current_fog() if self._fog_newest is None else self._fog_newest
+        self._fog_newest = None
         if self.color_frozen_at is not None:
             # Re-seeded records count as older than the freeze point.
             self.color_frozen_at = None if self.color_set_since_freeze else RECORD * 3

@@ -89,7 +89,7 @@ _UNIFORM_MATERIAL = ("u_mat_emission[{f}]", "u_mat_ambient[{f}]", "u_mat_diffuse
 # Vertex attributes in the order they are packed, with their widths.
 ATTRIBUTES = (("a_position", 4), ("a_color", 4), ("a_normal", 3), ("a_texcoord", 4),
               ("a_slot", 1), ("a_edge", 1)) + tuple((f"a_mat{i}", 4) for i in range(10)) \
-    + tuple((f"a_texcoord{i}", 4) for i in range(1, 8))
+    + tuple((f"a_texcoord{i}", 4) for i in range(1, 8)) + (("a_fogcoord", 1),)
 
 
 def make_key(flat, unfilled=0, points=False, lighting=None, palette=False, color_current=False,

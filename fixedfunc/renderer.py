@@ -198,6 +198,8 @@ class Renderer:
                 columns[f"a_generic{index}"] = values
             for unit, values in batch.texcoords.items():  # texcoord units 1-7 the batch set
                 columns[f"a_texcoord{unit}"] = values
+            if batch.fogcoord is not None:  # (glFogCoord in the batch: fog.py)
+                columns["a_fogcoord"] = batch.fogcoord
             segments = [seg[:3] for seg in batch.segments]
             columns["a_slot"] = self._slot_column(batch)
             slots = [seg[3] for seg in batch.segments]
@@ -512,6 +514,8 @@ class Renderer:
                 value = asm.current(TEXCOORD)
             elif name.startswith("a_texcoord"):  # texcoord units 1-7 (glMultiTexCoord)
                 value = asm.current_texcoord(int(name[10:]))
+            elif name == "a_fogcoord":  # (glFogCoord's current value: fog.py)
+                value = (asm.current_fog(), 0.0, 0.0, 1.0)
             else:  # a material property, as the state holds it now
                 index = int(name[5:])
                 props = self.state.lighting.materials[index // 5].props[index % 5]

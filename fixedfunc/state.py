@@ -553,6 +553,12 @@ class State:
     def tex_sub_image(self, *args):
         self.textures.tex_sub_image(*args)
 
+    def compressed_tex_image(self, *args):
+        self.textures.compressed_tex_image(*args)
+
+    def compressed_tex_sub_image(self, *args):
+        self.textures.compressed_tex_sub_image(*args)
+
     def copy_tex_image(self, *args):
         self.textures.copy_tex_image(*args)
 
@@ -570,12 +576,6 @@ class State:
 
     # -- the attribute stack ------------------------------------------------
     def push_attrib(self, mask):
-    def compressed_tex_image(self, *args):
-        self.textures.compressed_tex_image(*args)
-
-    def compressed_tex_sub_image(self, *args):
-        self.textures.compressed_tex_sub_image(*args)
-
         attribs.push(self, int(mask))
 
     def pop_attrib(self):

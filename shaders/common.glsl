@@ -52,10 +52,16 @@
 #else
 #define FF_TEXSLOT_BLOCK
 #endif
+// The fog coordinate (fog_vertex.glsl): interpolated whatever the shade model.
+#ifdef FF_FOG
+#define FF_FOG_BLOCK float fogcoord;
+#else
+#define FF_FOG_BLOCK
+#endif
 #define FF_VERTEX_BLOCK FFVertex { \
     FF_COLOR_INTERP vec4 color; FF_INTERP vec4 secondary; \
     FF_INTERP vec4 back_color; FF_INTERP vec4 back_secondary; FF_PHONG_BLOCK \
-    FF_TEXCOORD_BLOCK FF_TEXSLOT_BLOCK }
+    FF_TEXCOORD_BLOCK FF_TEXSLOT_BLOCK FF_FOG_BLOCK }
 
 // The unfilled pass's geometry stage hands the Phong varyings on
 // (phong_pars_geometry.glsl); these hooks are empty otherwise.

@@ -6,6 +6,9 @@
 #ifdef FF_TEXCOORDS
 #include <texture_pars_fragment>
 #endif
+#ifdef FF_FOG
+#include <fog_pars_fragment>
+#endif
 #ifdef FF_POLYGON_STIPPLE
 #include <stipple_pars_fragment>
 #endif
@@ -38,6 +41,9 @@ void main() {
     // The color sum (GL 2.1 section 3.9): with no texturing, primary plus
     // the secondary color's RGB, then clamped.
     primary.rgb += secondary.rgb;
+#endif
+#ifdef FF_FOG
+#include <fog_fragment>
 #endif
     frag_color = clamp(primary, 0.0, 1.0);
 }

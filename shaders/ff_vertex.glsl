@@ -19,6 +19,9 @@
 #if defined(FF_POINTS) && !defined(FF_UNFILLED)
 #include <point_pars_vertex>
 #endif
+#ifdef FF_FOG
+#include <fog_pars_vertex>
+#endif
 
 void main() {
 #include <transform_vertex>
@@ -33,6 +36,9 @@ void main() {
 #endif
 #endif
 #include <color_vertex>
+#ifdef FF_FOG
+#include <fog_vertex>
+#endif
 #ifdef FF_TEXCOORDS
 #include <texture_vertex>
 #endif

@@ -1,0 +1,116 @@
+"""The fog gl functions (GL 2.1 sections 2.7, 2.8, 3.10), with PyOpenGL's names.
+
+glFog* convert their parameters to GLfloat as Mesa's entry points do (fog.c:
+glFogiv's color through INT_TO_FLOAT) and call the state through the dispatch
+target, so that display lists compile them.  glFogCoord* are vertex
+attribute calls: a record in the command stream, as glTexCoord's
+(immediate.FOGCOORD).  fixedfunc.gl re-exports these names.
+"""
+import ctypes
+
+import numpy as np
+
+from .immediate import FOGCOORD, pack_record as _rec
+
+__all__ = []
+
+
+def _export(func):
+    __all__.append(func.__name__)
+    return func
+
+
+def _values(params):
+    if isinstance(params, (int, float, np.number)):
+        return (float(params),)
+    if isinstance(params, ctypes.Array):
+        return tuple(float(v) for v in params)
+    return tuple(float(v) for v in np.ravel(np.asarray(params, np.float64)))
+
+
+def _int_color(v):
+    """INT_TO_FLOAT (macros.h)."""
+    return float(np.float32((2.0 * v + 1.0) * (1.0 / 4294967294.0)))
+
+
+_GL_FOG_COLOR = 0x0B66
+_GL_FOG_COORD_ARRAY = 0x8457
+_SCALAR_PNAMES = frozenset((0x0B65, 0x0B62, 0x0B63, 0x0B64, 0x0B61, 0x8450, 0x855A))
+
+
+@_export
+def glFogf(pname, param):
+    _gl._s.fog_param(int(pname), (float(np.float32(param)),))
+
+
+@_export
+def glFogi(pname, param):
+    _gl._s.fog_param(int(pname), (float(np.float32(int(param))),))
+
+
+@_export
+def glFogfv(pname, params):
+    values = _values(params)
+    if int(pname) != _GL_FOG_COLOR:
+        values = values[:1]
+    _gl._s.fog_param(int(pname), tuple(float(np.float32(v)) for v in values))
+
+
+@_export
+def glFogiv(pname, params):
+    """Mesa's _mesa_Fogiv: the scalar pnames as (GLfloat) of the integer, the
+    color through INT_TO_FLOAT, anything else as zeros (then refused)."""
+    pname = int(pname)
+    values = tuple(int(v) for v in _values(params))
+    if pname == _GL_FOG_COLOR:
+        values = tuple(_int_color(v) for v in values[:4])
+    elif pname in _SCALAR_PNAMES:
+        values = (float(np.float32(values[0])),)
+    else:
+        values = ()
+    _gl._s.fog_param(pname, values)
+
+
+# -- glFogCoord: a vertex attribute -------------------------------------------------
+@_export
+def glFogCoordf(coord):
+    try:
+        _gl._emit(_rec(FOGCOORD, coord, 0.0, 0.0, 1.0))
+    except _gl._BAD:
+        _gl._emit(_rec(FOGCOORD, *_gl._reals((coord,)), 0.0, 0.0, 1.0))
+
+
+@_export
+def glFogCoordfv(coord):
+    try:
+        c, = coord
+    except (TypeError, ValueError):
+        c, = _gl._flat(coord, 1)
+    try:
+        _gl._emit(_rec(FOGCOORD, c, 0.0, 0.0, 1.0))
+    except _gl._BAD:
+        _gl._emit(_rec(FOGCOORD, *_gl._elements((c,)), 0.0, 0.0, 1.0))
+
+
+@_export
+def glFogCoordPointer(type, stride, pointer):
+    return _gl._s.array_pointer(_GL_FOG_COORD_ARRAY, 1, int(type), int(stride), pointer)
+
+
+def _aliases():
+    g = globals()
+    for name, base in (("glFogCoordd", "glFogCoordf"), ("glFogCoorddv", "glFogCoordfv"),
+                       ("glFogCoordfEXT", "glFogCoordf"), ("glFogCoordfvEXT", "glFogCoordfv"),
+                       ("glFogCoorddEXT", "glFogCoordf"), ("glFogCoorddvEXT", "glFogCoordfv"),
+                       ("glFogCoordPointerEXT", "glFogCoordPointer")):
+        func = g[base]
+        code = func.__code__.replace(co_name=name)
+        clone = type(func)(code, func.__globals__, name, func.__defaults__, func.__closure__)
+        clone.__qualname__ = name
+        g[name] = clone
+        __all__.append(name)
+
+
+_aliases()
+
+from . import gl as _gl  # noqa: E402  (at the bottom: gl re-exports this module)
