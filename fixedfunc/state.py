@@ -16,7 +16,7 @@ import warnings
 
 import numpy as np
 
-from . import arrays, attribs, capabilities, queries, texture
+from . import arrays, attribs, capabilities, fog, queries, texture
 from . import rasterization  # (glLineStipple, glPolygonStipple, glPolygonOffset, glPointParameter)
 from .arrays import ClientArrays
 from .dlist import DisplayLists
@@ -111,6 +111,7 @@ class State:
         self._select_stack(GL_MODELVIEW)
         self.caps = capabilities.default_caps()
         self.textures = texture.Textures(self)
+        self.fog = fog.FogState(self)  # glFog (fog.py)
         self.lighting = lt = LightingState(self)
         self.light, self.get_light = lt.light, lt.get_light
         self.light_model, self.color_material = lt.light_model, lt.color_material
@@ -573,6 +574,10 @@ class State:
 
     def tex_gen(self, coord, pname, params):
         self.textures.tex_gen(coord, pname, params)
+
+    # -- fog (fog.py; compiled into display lists) ---------------------------
+    def fog_param(self, pname, params):
+        self.fog.set(pname, params)
 
     # -- the attribute stack ------------------------------------------------
     def push_attrib(self, mask):
