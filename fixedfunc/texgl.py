@@ -669,6 +669,8 @@ def _register_queries():
                 return zeros
             return getter(s)
         return get
+    entries["GL_NUM_COMPRESSED_TEXTURE_FORMATS"] = ("i", lambda s: (len(T.COMPRESSED_FORMATS),))
+    entries["GL_COMPRESSED_TEXTURE_FORMATS"] = ("i", lambda s: T.COMPRESSED_FORMATS)
     entries["GL_TEXTURE_MATRIX"] = ("m", fixed_only(lambda s: s.texture.top, (0.0,) * 16))
     entries["GL_TEXTURE_STACK_DEPTH"] = ("i", fixed_only(lambda s: (s.texture.depth,), (0,)))
     queries.register(entries)
