@@ -97,20 +97,22 @@ def glFogCoordPointer(type, stride, pointer):
     return _gl._s.array_pointer(_GL_FOG_COORD_ARRAY, 1, int(type), int(stride), pointer)
 
 
-def _aliases():
-    g = globals()
-    for name, base in (("glFogCoordd", "glFogCoordf"), ("glFogCoorddv", "glFogCoordfv"),
-                       ("glFogCoordfEXT", "glFogCoordf"), ("glFogCoordfvEXT", "glFogCoordfv"),
-                       ("glFogCoorddEXT", "glFogCoordf"), ("glFogCoorddvEXT", "glFogCoordfv"),
-                       ("glFogCoordPointerEXT", "glFogCoordPointer")):
-        func = g[base]
-        code = func.__code__.replace(co_name=name)
-        clone = type(func)(code, func.__globals__, name, func.__defaults__, func.__closure__)
-        clone.__qualname__ = name
-        g[name] = clone
-        __all__.append(name)
+def _alias(func, name):
+    code = func.__code__.replace(co_name=name)
+    clone = type(func)(code, func.__globals__, name, func.__defaults__, func.__closure__)
+    clone.__qualname__ = name
+    return clone
 
 
-_aliases()
+glFogCoordd = _alias(glFogCoordf, "glFogCoordd")
+glFogCoorddv = _alias(glFogCoordfv, "glFogCoorddv")
+__all__ += ["glFogCoordd", "glFogCoorddv"]
+#: OpenGL.GL.EXT.fog_coord's names (not OpenGL.GL's: ``fixedfunc run`` puts
+#: them in that module); fixedfunc.gl puts its check on the pointer's.
+EXT_NAMES = {"glFogCoordfEXT": _alias(glFogCoordf, "glFogCoordfEXT"),
+             "glFogCoordfvEXT": _alias(glFogCoordfv, "glFogCoordfvEXT"),
+             "glFogCoorddEXT": _alias(glFogCoordf, "glFogCoorddEXT"),
+             "glFogCoorddvEXT": _alias(glFogCoordfv, "glFogCoorddvEXT"),
+             "glFogCoordPointerEXT": _alias(glFogCoordPointer, "glFogCoordPointerEXT")}
 
 from . import gl as _gl  # noqa: E402  (at the bottom: gl re-exports this module)

@@ -1632,9 +1632,10 @@ def _check_fog_functions():
     g = globals()
     for name in _foggl.__all__:
         if not name.startswith("glFogCoord") or "Pointer" in name:
-            g[name] = _checked(getattr(_foggl, name), False,
-                               _SIGNATURES.get(name.replace("EXT", ""), ""))
+            g[name] = _checked(getattr(_foggl, name), False, _SIGNATURES[name])
     __all__.extend(_foggl.__all__)
+    pointer = _foggl.EXT_NAMES["glFogCoordPointerEXT"]
+    _foggl.EXT_NAMES[pointer.__name__] = _checked(pointer, False, _SIGNATURES["glFogCoordPointer"])
 
 
 _check_fog_functions()

@@ -215,6 +215,9 @@ def build_module(name):
     if parts[-2:-1] == ["ARB"]:  # OpenGL.GL.ARB.shader_objects and friends: the ARB names
         from . import glsl
         mod.__dict__.update(glsl.ARB)
+    if parts[-2:] == ["EXT", "fog_coord"]:  # (glFogCoordfEXT...: foggl.py)
+        from .foggl import EXT_NAMES
+        mod.__dict__.update(EXT_NAMES)
     if parts[-2:] == ["EXT", "texture_compression_s3tc"]:  # (DDS loaders' formats)
         from .texture import S3TC_NAMES
         mod.__dict__.update(S3TC_NAMES)
