@@ -8,7 +8,7 @@ follows GL 2.1 tables 6.5 - 6.32.
 from .capabilities import CLIP_PLANES, MAX_ATTRIB_STACK_DEPTH
 from .constants import CONSTANTS as C
 from .errors import GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
-from .immediate import ATTRIBUTE_TAGS, EDGE, TEXCOORD_TAGS
+from .immediate import ATTRIBUTE_TAGS, EDGE, FOGCOORD, TEXCOORD_TAGS
 from .queries import HINT_TARGETS
 
 GL_CURRENT_BIT, GL_POINT_BIT, GL_LINE_BIT, GL_POLYGON_BIT = 0x1, 0x2, 0x4, 0x8
@@ -82,14 +82,14 @@ def _save_current(state):
     asm = state.asm
     return ([(tag,) + asm.current(tag) for tag in ATTRIBUTE_TAGS] +
             [(EDGE, asm.current_edge_flag(), 0.0, 0.0, 0.0)],
-            asm.current_texcoords()[1:])  # texture units 1-7
+            asm.current_texcoords()[1:], asm.current_fog())  # texture units 1-7, glFogCoord
 
 
 def _restore_current(state, saved):
     # Mesa restores the current values without color material seeing them:
     # the tracked material keeps its last color until glColor is called.
     state.lighting.sync_color_material()
-    records, texcoords = saved
+    records, texcoords, fogcoord = saved
     asm = state.asm
     for record in records:
         asm.stream.extend(record)
@@ -98,6 +98,8 @@ def _restore_current(state, saved):
     for unit, (now, value) in enumerate(zip(asm.current_texcoords()[1:], texcoords), 1):
         if now != value:
             asm.stream.extend((TEXCOORD_TAGS[unit],) + tuple(value))
+    if asm.current_fog() != fogcoord:  # (the same for the fog coordinate)
+        asm.stream.extend((FOGCOORD, fogcoord, 0.0, 0.0, 1.0))
     asm.color_frozen_at = len(asm.stream)
 
 

@@ -28,7 +28,8 @@ import numpy as np
 
 from .capabilities import MAX_LIST_NESTING
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
-from .immediate import (ATTRIBUTE_TAGS, COLOR, EDGE, RECORD, TEXCOORD_COLUMNS, TEXCOORD_TAGS,
+from .immediate import (ATTRIBUTE_TAGS, COLOR, EDGE, FOGCOORD, RECORD, TEXCOORD_COLUMNS,
+                        TEXCOORD_TAGS,
                         VERTEX, Assembler, emit_element, new_stream)
 from .primitives import PRIMITIVE_CLASS
 from .sources import StaticSource
@@ -82,8 +83,8 @@ class Chunk:
             np.zeros((0, RECORD), np.float32)
         finals = []
         tags = self.records[:, 0]
-        # (texcoord units 1-7 only where the chunk sets them)
-        units = tuple(t for t in TEXCOORD_TAGS[1:] if (tags == t).any())
+        # (texcoord units 1-7 and the fog coordinate only where the chunk sets them)
+        units = tuple(t for t in TEXCOORD_TAGS[1:] + (FOGCOORD,) if (tags == t).any())
         self.units = units
         for tag in ATTRIBUTE_TAGS + units:
             for i in range(len(stream) - RECORD, -1, -RECORD):
@@ -176,6 +177,8 @@ class Chunk:
             columns[names[tag]] = values[:, :3] if tag == 2.0 else values
         for unit, values in batch.texcoords.items():  # (each set before the first vertex)
             columns[TEXCOORD_COLUMNS[unit]] = values
+        if batch.fogcoord is not None:
+            columns["a_fogcoord"] = batch.fogcoord
         segments = [seg[:3] for seg in batch.segments]
         return StaticSource(mgl, columns, segments)
 

@@ -198,6 +198,26 @@ def _upload(renderer, prog, key):
 program.register_feature(program.Feature("fog", _key, _defines, _attributes, _upload))
 
 
+# -- glBitmap ---------------------------------------------------------------------------
+def bitmap_defines(state):
+    """The bitmap program's fog lines (renderer.GlyphAtlas.program_for).
+    Mesa draws a bitmap as a quad through a pass-through vertex shader that
+    writes no fog coordinate, with the fixed-function fragment program: the
+    fragments are fogged with coordinate 0 (measured: LINEAR gives
+    end / (end - start), EXP and EXP2 leave the color), not with the raster
+    distance."""
+    if not state.caps[GL_FOG]:
+        return ()
+    return (f"#define FF_FOG {MODES[state.fog.mode]}",)
+
+
+def bitmap_upload(state, prog):
+    fog = state.fog
+    for name, values in (("u_fog_params", fog.params()), ("u_fog_color", fog.color)):
+        if name in prog:
+            prog[name].write(struct.pack("4f", *values))
+
+
 # -- glGet ----------------------------------------------------------------------------
 queries.register({
     "GL_FOG_MODE": ("e", lambda s: (s.fog.mode,)),

@@ -301,30 +301,41 @@ def compose(key, matrix_slots=1):
 
 
 def _texcoord_hooks(key):
-    """The unfilled pass handing texture coordinates on, through the hooks
-    its geometry stage has for a user program's varyings: each emitted
-    vertex takes its corner's, the clipper interpolates them as it does
-    the colors (unfilled_clip.glsl ff_lerp)."""
-    if key.texture is None:
+    """The unfilled pass handing texture coordinates (and the fog
+    coordinate) on, through the hooks its geometry stage has for a user
+    program's varyings: each emitted vertex takes its corner's, the clipper
+    interpolates them as it does the colors (unfilled_clip.glsl ff_lerp)."""
+    hooks = {"EMIT(i)": [], "CLIP_LOAD(i)": [], "CLIP_INTERP(dst, t, from, to)": [],
+             "CLIP_COPY(dst, from)": [], "EMIT_CLIPPED(j)": []}
+    lines = []
+    if key.texture is not None:
+        n = len(key.texture.units)
+        loop = f"for (int ff_k = 0; ff_k < {n}; ++ff_k) "
+        slot = " ff_out.tex_slot = ff_in[{}].tex_slot;" if key.texture.slots else ""
+        lines.append(f"vec4 ff_clip_tex[2 * 16 * {n}];")
+        hooks["EMIT(i)"].append("ff_out.texcoord = ff_in[i].texcoord;" + slot.format("i"))
+        hooks["CLIP_LOAD(i)"].append(loop + f"ff_clip_tex[(i) * {n} + ff_k] = "
+                                     "ff_in[i].texcoord[ff_k];")
+        hooks["CLIP_INTERP(dst, t, from, to)"].append(
+            loop + f"ff_clip_tex[(dst) * {n} + ff_k] = ff_lerp(t, ff_clip_tex[(from) * {n} + "
+            f"ff_k], ff_clip_tex[(to) * {n} + ff_k]);")
+        hooks["CLIP_COPY(dst, from)"].append(
+            loop + f"ff_clip_tex[(dst) * {n} + ff_k] = ff_clip_tex[(from) * {n} + ff_k];")
+        hooks["EMIT_CLIPPED(j)"].append(
+            loop + f"ff_out.texcoord[ff_k] = ff_clip_tex[(j) * {n} + ff_k];" + slot.format("0"))
+    if key.fog:  # (fog.py: the fog coordinate is interpolated as texture coordinates are)
+        lines.append("vec4 ff_clip_fog[2 * 16];")
+        hooks["EMIT(i)"].append("ff_out.fogcoord = ff_in[i].fogcoord;")
+        hooks["CLIP_LOAD(i)"].append("ff_clip_fog[i] = vec4(ff_in[i].fogcoord);")
+        hooks["CLIP_INTERP(dst, t, from, to)"].append(
+            "ff_clip_fog[dst] = ff_lerp(t, ff_clip_fog[from], ff_clip_fog[to]);")
+        hooks["CLIP_COPY(dst, from)"].append("ff_clip_fog[dst] = ff_clip_fog[from];")
+        hooks["EMIT_CLIPPED(j)"].append("ff_out.fogcoord = ff_clip_fog[j].x;")
+    if not lines:
         return ""
-    n = len(key.texture.units)
-    loop = f"for (int ff_k = 0; ff_k < {n}; ++ff_k) "
-    return "\n".join([
-        f"vec4 ff_clip_tex[2 * 16 * {n}];",
-        "#define FF_USER_VARYINGS 1",
-        "#define FF_USER_EMIT(i) ff_out.texcoord = ff_in[i].texcoord;"
-        + (" ff_out.tex_slot = ff_in[i].tex_slot;" if key.texture.slots else ""),
-        "#define FF_USER_CLIP_LOAD(i) " + loop + f"ff_clip_tex[(i) * {n} + ff_k] = "
-        "ff_in[i].texcoord[ff_k];",
-        "#define FF_USER_CLIP_INTERP(dst, t, from, to) " + loop
-        + f"ff_clip_tex[(dst) * {n} + ff_k] = ff_lerp(t, ff_clip_tex[(from) * {n} + ff_k], "
-        f"ff_clip_tex[(to) * {n} + ff_k]);",
-        "#define FF_USER_CLIP_COPY(dst, from) " + loop
-        + f"ff_clip_tex[(dst) * {n} + ff_k] = ff_clip_tex[(from) * {n} + ff_k];",
-        "#define FF_USER_EMIT_CLIPPED(j) " + loop
-        + f"ff_out.texcoord[ff_k] = ff_clip_tex[(j) * {n} + ff_k];"
-        + (" ff_out.tex_slot = ff_in[0].tex_slot;" if key.texture.slots else ""),
-    ]) + "\n"
+    lines.append("#define FF_USER_VARYINGS 1")
+    lines += [f"#define FF_USER_{hook} " + " ".join(body) for hook, body in hooks.items()]
+    return "\n".join(lines) + "\n"
 
 
 def format_compile_error(message, sources, key):

@@ -32,6 +32,7 @@ from .immediate import COLOR, NORMAL, TEXCOORD
 from .matrix import f32
 
 GL_LIGHTING, GL_NORMALIZE, GL_RESCALE_NORMAL = 0x0B50, 0x0BA1, 0x803A
+GL_FOG_COORD = 0x8451  # (GL_FOG_COORD_SRC's value: fog.py)
 GL_SEPARATE_SPECULAR_COLOR = 0x81FA
 GL_LIGHT0 = 0x4000
 
@@ -156,6 +157,8 @@ class Raster:
         self.position = self._window(ndc) + (cw,)
         self.distance = f32(math.sqrt(f32(f32(f32(eye[0] * eye[0]) + f32(eye[1] * eye[1]))
                                           + f32(eye[2] * eye[2]))))
+        if s.fog.source == GL_FOG_COORD:  # (rastpos.c: the current fog coordinate then)
+            self.distance = s.asm.current_fog()
         asm = s.asm
         if s.caps[GL_LIGHTING]:
             self.color, self.secondary = self._shade(eye)
@@ -188,7 +191,8 @@ class Raster:
         z2 = f32(f32(z * f32(far - near)) + near)
         self.position = (f32(x), f32(y), z2, 1.0)
         self.valid = True
-        self.distance = 0.0  # the fog coordinate
+        # (the current fog coordinate under GL_FOG_COORD_SRC GL_FOG_COORD, as rastpos.c)
+        self.distance = s.asm.current_fog() if s.fog.source == GL_FOG_COORD else 0.0
         self.color = tuple(min(max(v, 0.0), 1.0) for v in _round(s.asm.current(COLOR)))
         self.secondary = (0.0, 0.0, 0.0, 1.0)
         self.texcoords = tuple(tuple(_round(s.asm.current_texcoord(u))) for u in range(8))

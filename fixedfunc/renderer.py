@@ -14,6 +14,7 @@ from . import uniforms
 from .immediate import COLOR, NORMAL, TEXCOORD
 from .primitives import POINT_CLASS, TRIANGLE_CLASS
 from . import rasterization
+from . import fog  # (bitmaps: fog.py)
 from .program import FEATURES, GL_FILL, LightingKey, ProgramCache, make_key
 from .immediate import TEXCOORD_COLUMNS as _TEXCOORD_COLUMNS
 from .matrix import MATRIX_IDENTITY
@@ -667,7 +668,10 @@ class Renderer:
         # position's coordinates as constants.
         units = self.state.textures.key()
         tex = TexturingKey(units, 0, 1) if units else None
-        program, vao = glyphs.program_for(tex)
+        fog_lines = fog.bitmap_defines(self.state)  # (fogged at coordinate 0, as Mesa: fog.py)
+        program, vao = glyphs.program_for(tex, fog_lines)
+        if fog_lines:
+            fog.bitmap_upload(self.state, program)
         if glyphs.vbo.size < data.nbytes:
             glyphs.vbo.orphan(max(data.nbytes, 2 * glyphs.vbo.size))
         glyphs.vbo.write(data)
@@ -721,15 +725,16 @@ class GlyphAtlas:
         self.program, self.vao = self.program_for(None)
         self.reset()
 
-    def program_for(self, tex):
+    def program_for(self, tex, defines=()):
         """The bitmap program for a texturing key (texture_program's
-        fragment side, the coordinates flat), and its vertex array."""
-        made = self.programs.get(tex)
+        fragment side, the coordinates flat) and other features' #define
+        lines (``defines``: fog), and its vertex array."""
+        made = self.programs.get((tex, defines))
         if made is not None:
             return made
         from .program import resolve_includes
         from .texture_program import fragment_defines
-        head = "#version 330 core\n"
+        head = "#version 330 core\n" + "".join(line + "\n" for line in defines)
         if tex is not None:
             n = len(tex.units)
             head += "\n".join(fragment_defines(tex) + [
@@ -750,7 +755,7 @@ class GlyphAtlas:
             names = [f"a_btex{i}" for i in range(n) if f"a_btex{i}" in program]
             content.append((self.tex_vbo, fmt, *names))
         vao = self.mgl.vertex_array(program, content, skip_errors=True)  # (GL_REPLACE: no color)
-        made = self.programs[tex] = (program, vao)
+        made = self.programs[(tex, defines)] = (program, vao)
         return made
 
     def reset(self):

@@ -25,4 +25,9 @@ void main() {
 #ifdef FF_TEXCOORDS
     FF_BITMAP_TEXCOORDS
 #endif
+#ifdef FF_FOG
+    // Mesa's bitmap quad (st_cb_bitmap.c's passthrough vertex shader) has no
+    // fog coordinate: its fragments are fogged as at distance 0.
+    ff_out.fogcoord = 0.0;
+#endif
 }

@@ -159,3 +159,218 @@ def test_every_mode_source_lighting_texturing_and_separate_specular(check):
         tiles(gl, 9, len(COMBINATIONS), draw)
     expected, _ = check(scene, 9 * TILE, 8 * TILE, **EXACT)
     not_blank(expected)
+
+
+def test_lines_points_and_unfilled_polygons(check):
+    """Fogged lines and points, and polygons drawn as lines and points, some
+    crossing the near plane (Mesa's clipper interpolates the fog coordinate
+    with the colors), flat and smooth, from the depth and from glFogCoord."""
+    cases = list(itertools.product(("lines", "points", "GL_LINE", "GL_POINT"), SOURCES,
+                                   ("GL_SMOOTH", "GL_FLAT"), ("GL_LINEAR", "GL_EXP2")))
+
+    def scene(gl, glu):
+        gl.glClearColor(0.05, 0.05, 0.05, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        perspective(gl, glu)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        glu.gluPerspective(45.0, 1.0, 2.4, 20.0)  # (the sheet's near edge is clipped)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glPointSize(2.0)
+
+        def draw(i):
+            kind, source, shade, mode = cases[i]
+            gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
+            fog(gl, mode, source, density=0.3)
+            gl.glShadeModel(getattr(gl, shade))
+            if kind.startswith("GL_"):
+                gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, kind))
+                sheet(gl, n=5, fogcoords=source == "GL_FOG_COORD")
+            else:
+                prim = gl.GL_LINE_STRIP if kind == "lines" else gl.GL_POINTS
+                gl.glPushMatrix()
+                gl.glTranslatef(0.0, 0.0, -3.5)
+                gl.glRotatef(-62.0, 1.0, 0.0, 0.0)
+                for j in range(0, 7, 2):
+                    gl.glBegin(prim)
+                    for k in range(7):
+                        p, _, c, _, f = grid_vertex(k, j, 6)
+                        gl.glColor4f(*c)
+                        gl.glFogCoordf(f)
+                        gl.glVertex3f(*p)
+                    gl.glEnd()
+                gl.glPopMatrix()
+            gl.glPopAttrib()
+        tiles(gl, 8, len(cases), draw)
+    expected, _ = check(scene, 8 * TILE, 4 * TILE, **EXACT)
+    not_blank(expected)
+
+
+def test_orthographic_and_the_nv_distance_modes(check):
+    """An orthographic projection (the eye z is then no depth), and
+    GL_FOG_DISTANCE_MODE_NV's three modes (llvmpipe exposes NV_fog_distance),
+    lit by a positional light and unlit."""
+    cases = list(itertools.product(("GL_EYE_PLANE_ABSOLUTE_NV", "GL_EYE_PLANE",
+                                    "GL_EYE_RADIAL_NV"), MODES, (None, "positional"),
+                                   ("ortho", "perspective")))
+
+    def scene(gl, glu):
+        from OpenGL.GL.NV import fog_distance as nv  # (the enums only)
+        gl.glClearColor(0.1, 0.1, 0.15, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+
+        def draw(i):
+            distance, mode, light, projection = cases[i]
+            if projection == "ortho":
+                ortho(gl)
+            else:
+                perspective(gl, glu)
+            gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
+            fog(gl, mode, start=0.5, end=6.0, density=0.3)
+            gl.glFogi(nv.GL_FOG_DISTANCE_MODE_NV, getattr(nv, distance))
+            if distance == "GL_EYE_PLANE":
+                gl.glFogf(gl.GL_FOG_START, -6.0)  # (the signed eye z is negative)
+                gl.glFogf(gl.GL_FOG_END, -0.5)
+            lighting(gl, light, False)
+            sheet(gl)
+            gl.glPopAttrib()
+        tiles(gl, 9, len(cases), draw)
+    expected, _ = check(scene, 9 * TILE, 4 * TILE, **EXACT)
+    not_blank(expected)
+
+
+FOG_COORDS = np.array([grid_vertex(i, j, 6)[4] for j in range(7) for i in range(7)], np.float32)
+
+
+def _grid_arrays(gl, fog_type="GL_FLOAT"):
+    verts = np.array([grid_vertex(i, j, 6)[0] for j in range(7) for i in range(7)], np.float32)
+    colors = np.array([grid_vertex(i, j, 6)[2] for j in range(7) for i in range(7)], np.float32)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, verts)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glColorPointer(4, gl.GL_FLOAT, 0, colors)
+    gl.glEnableClientState(gl.GL_FOG_COORD_ARRAY)
+    coords = FOG_COORDS.astype(np.float64 if fog_type == "GL_DOUBLE" else np.float32)
+    gl.glFogCoordPointer(getattr(gl, fog_type), 0, coords)
+    indices = np.array([[j * 7 + i, j * 7 + i + 1, (j + 1) * 7 + i + 1, (j + 1) * 7 + i]
+                        for j in range(6) for i in range(6)], np.uint32).reshape(-1)
+    return verts, colors, coords, indices
+
+
+def test_fog_coordinate_arrays_and_lists(check):
+    """GL_FOG_COORD_ARRAY (GLfloat and GLdouble) through glDrawElements,
+    glDrawArrays, glArrayElement and arrays compiled into a list; glFogCoord
+    per vertex in a list (replayed) and once before the vertices (a
+    prebuilt chunk); glFog itself compiled; the current fog coordinate kept
+    after a list and across glPushAttrib(GL_CURRENT_BIT)."""
+    def scene(gl, glu):
+        gl.glClearColor(0.1, 0.1, 0.15, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        perspective(gl, glu)
+        fog(gl, "GL_LINEAR", "GL_FOG_COORD", start=0.0, end=5.0)
+        gl.glTranslatef(0.0, 0.0, -3.5)
+        gl.glRotatef(-62.0, 1.0, 0.0, 0.0)
+        keep = []
+
+        def draw(i):
+            if i in (0, 1):
+                keep.append(_grid_arrays(gl, ("GL_FLOAT", "GL_DOUBLE")[i]))
+                gl.glDrawElements(gl.GL_QUADS, len(keep[-1][3]), gl.GL_UNSIGNED_INT, keep[-1][3])
+            elif i == 2:
+                keep.append(_grid_arrays(gl))
+                gl.glDrawArrays(gl.GL_POINTS, 0, 49)
+                gl.glBegin(gl.GL_TRIANGLE_STRIP)
+                for k in range(7):
+                    gl.glArrayElement(k)
+                    gl.glArrayElement(k + 7)
+                gl.glEnd()
+            elif i == 3:
+                keep.append(_grid_arrays(gl))
+                lst = gl.glGenLists(1)
+                gl.glNewList(lst, gl.GL_COMPILE)
+                gl.glDrawElements(gl.GL_QUADS, len(keep[-1][3]), gl.GL_UNSIGNED_INT, keep[-1][3])
+                gl.glEndList()
+                gl.glDisableClientState(gl.GL_FOG_COORD_ARRAY)
+                gl.glCallList(lst)
+            elif i == 4:
+                lst = gl.glGenLists(1)
+                gl.glNewList(lst, gl.GL_COMPILE)
+                gl.glFogi(gl.GL_FOG_MODE, gl.GL_EXP)
+                gl.glFogf(gl.GL_FOG_DENSITY, 0.4)
+                gl.glFogfv(gl.GL_FOG_COLOR, (0.9, 0.5, 0.3, 1.0))
+                gl.glBegin(gl.GL_QUAD_STRIP)
+                for k in range(7):
+                    for j in (2, 3):
+                        p, _, c, _, f = grid_vertex(k, j, 6)
+                        gl.glColor4f(*c)
+                        gl.glFogCoordf(f)
+                        gl.glVertex3f(*p)
+                gl.glEnd()
+                gl.glEndList()
+                gl.glPushAttrib(gl.GL_FOG_BIT)
+                gl.glCallList(lst)
+                gl.glPopAttrib()
+            elif i == 5:
+                lst = gl.glGenLists(1)
+                gl.glNewList(lst, gl.GL_COMPILE_AND_EXECUTE)
+                gl.glFogCoordfv([2.5])
+                gl.glBegin(gl.GL_QUADS)
+                for k in range(6):
+                    for a, b in ((k, 1), (k + 1, 1), (k + 1, 4), (k, 4)):
+                        p, _, c, _, _ = grid_vertex(a, b, 6)
+                        gl.glColor4f(*c)
+                        gl.glVertex3f(*p)
+                gl.glEnd()
+                gl.glEndList()
+                gl.glTranslatef(0.0, 0.0, 0.3)
+                gl.glCallList(lst)
+            elif i == 6:
+                gl.glFogCoordd(4.0)
+                gl.glPushAttrib(gl.GL_CURRENT_BIT)
+                gl.glFogCoordf(0.5)
+                gl.glPopAttrib()  # (4.0 again)
+                gl.glBegin(gl.GL_TRIANGLES)
+                for k in (0, 6, 48, 0, 48, 42):
+                    p, _, c, _, _ = grid_vertex(k % 7, k // 7, 6)
+                    gl.glColor4f(*c)
+                    gl.glVertex3f(*p)
+                gl.glEnd()
+            gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+            gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+            gl.glDisableClientState(gl.GL_FOG_COORD_ARRAY)
+        tiles(gl, 4, 7, draw)
+    expected, _ = check(scene, 4 * TILE, 2 * TILE, **EXACT)
+    not_blank(expected)
+
+
+def test_bitmaps_are_fogged_at_distance_zero(check):
+    """Mesa draws glBitmap through a pass-through vertex shader with no fog
+    coordinate: its fragments take fog coordinate 0 (not the raster
+    distance), whatever the raster position's depth; LINEAR with a start
+    below 0 shows it, EXP leaves the color.  (glFlush before each glFog:
+    Mesa's bitmap cache draws a cached bitmap with the fog state of its
+    flush, which glFog does not cause; fixedfunc fogs each bitmap with the
+    state of its glBitmap, as GL says.)"""
+    def scene(gl, glu):
+        gl.glClearColor(0.0, 0.0, 0.0, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        perspective(gl, glu)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        bits = bytes([0xF0, 0x3C, 0xFF, 0x81] * 2)
+        for k, (mode, start, end) in enumerate((("GL_LINEAR", -1.0, 0.5), ("GL_LINEAR", 0.0, 2.0),
+                                                ("GL_LINEAR", 5.0, 1.0), ("GL_EXP", 0.0, 1.0))):
+            gl.glFlush()
+            fog(gl, mode, start=start, end=end, color=(0.0, 0.3, 1.0, 1.0))
+            gl.glColor3f(1.0, 0.8, 0.0)
+            for z in (-1.0, -4.0):
+                gl.glRasterPos3f(-0.3 + 0.3 * k * -z / 4, 0.2 * z / 4, z)
+                gl.glBitmap(8, 8, 0, 0, 0, 0, bits)
+        gl.glFlush()
+        gl.glFogi(gl.GL_FOG_COORD_SRC, gl.GL_FOG_COORD)
+        gl.glFogCoordf(3.0)
+        gl.glRasterPos3f(0.0, -0.3, -2.0)
+        gl.glBitmap(8, 8, 0, 0, 0, 0, bits)
+    expected, _ = check(scene, 48, 48, **EXACT)
+    colors = np.unique(expected.reshape(-1, 4), axis=0)
+    assert len(colors) >= 4, colors
