@@ -60,6 +60,8 @@ GROUP_FIELDS = {
     GL_VIEWPORT_BIT: ("viewport", "depth_range"),
     GL_TRANSFORM_BIT: ("matrix_mode_value",),
     GL_COLOR_BUFFER_BIT: ("blend_func", "color_mask", "clear_color", "clear_index", "index_mask"),
+    0x0020: ("pixel_zoom", "pixel_transfer"),  # GL_PIXEL_MODE_BIT (pixelrect.py)
+    0x0200: ("clear_accum",),  # GL_ACCUM_BUFFER_BIT (pixelrect.py)
 }
 
 # Mesa's glPopAttrib(GL_HINT_BIT) sets these hints back and leaves the others

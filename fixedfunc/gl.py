@@ -1620,6 +1620,29 @@ def _check_texture_functions():
 _check_texture_functions()
 
 
+# -- pixel rectangles and the accumulation buffer (pixelrect.py) ---------------------------
+from .pixelrect import *  # noqa: E402,F401,F403  glDrawPixels, glReadPixels, glAccum...
+from . import pixelrect as _pixelrect  # noqa: E402
+
+_SIGNATURES.update({
+    "glPixelZoom": "ff", "glPixelTransferf": "If", "glPixelTransferi": "Ii",
+    "glPixelMapfv": "Iz*", "glPixelMapuiv": "Iz*", "glPixelMapusv": "Iz*",
+    "glGetPixelMapfv": "I*", "glGetPixelMapuiv": "I*", "glGetPixelMapusv": "I*",
+    "glAccum": "If", "glClearAccum": "ffff", "glDrawPixels": "zzII*",
+    "glCopyPixels": "iizzI",
+})
+
+
+def _check_pixelrect_functions():
+    g = globals()
+    for name in _pixelrect.__all__:
+        g[name] = _checked(getattr(_pixelrect, name), False, _SIGNATURES.get(name, ""))
+    __all__.extend(n for n in _pixelrect.__all__ if n not in __all__)
+
+
+_check_pixelrect_functions()
+
+
 # -- fog (foggl.py): glFog checked like the others; glFogCoord is a vertex call ------------
 from .foggl import *  # noqa: E402,F401,F403  glFogf, glFogCoordf, glFogCoordPointer...
 from . import foggl as _foggl  # noqa: E402

@@ -144,6 +144,8 @@ class State:
         self.raster = rs = Raster(self)
         self.bitmap = rs.bitmap
         self.pixel_store = rs.set_pixel_store
+        from . import pixelrect  # pixel rectangles and the accumulation buffer
+        pixelrect.install(self)
         queries.init_held(self)
 
     # -- errors -------------------------------------------------------------
@@ -323,6 +325,8 @@ class State:
             return self.error(GL_INVALID_VALUE)
         self.asm.mesa_flush()
         self.renderer.clear(mask)
+        if mask & 0x0200:  # GL_ACCUM_BUFFER_BIT (pixelrect.py)
+            self.pixel.clear_accum_buffer()
 
     def set_depth_func(self, func):
         if func not in DEPTH_FUNCS:

@@ -127,6 +127,12 @@ def _call(gl, func, args):
                 fn(args[0], (ctypes.c_double * 16)())
             code = gl.glGetError()
             return code or None
+        if raw and func == "glReadPixels":
+            # The C call: PyOpenGL's wrapper (fixedfunc's glReadPixels) refuses
+            # an unknown format or type in Python before GL sees it.
+            from fixedfunc import context
+            context.current().state.pixel.read_pixels(*[int(a) for a in args])
+            return gl.glGetError() or None
         getattr(gl, func)(*args)
     except _errors() as exc:
         return int(exc.err)

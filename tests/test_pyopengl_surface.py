@@ -451,7 +451,9 @@ def test_rect_in_a_list_draws_like_mesa(check):
 
 
 # -- implementation limits --------------------------------------------------------------------
-LIMIT_PNAMES = sorted(LIMITS) + [
+# (the accumulation buffer's bits: the EGL pbuffer has none, fixedfunc's is
+# OSMesa's, compared in test_accum.py)
+LIMIT_PNAMES = sorted(n for n in LIMITS if not n.startswith("GL_ACCUM_")) + [
     "GL_MAX_LIGHTS", "GL_MAX_MODELVIEW_STACK_DEPTH", "GL_MAX_PROJECTION_STACK_DEPTH",
     "GL_MAX_TEXTURE_STACK_DEPTH", "GL_MAX_LIST_NESTING", "GL_MAX_VIEWPORT_DIMS",
     "GL_MAX_ATTRIB_STACK_DEPTH", "GL_MAX_CLIENT_ATTRIB_STACK_DEPTH", "GL_SAMPLE_BUFFERS",

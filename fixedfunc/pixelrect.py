@@ -1,0 +1,773 @@
+"""Pixel rectangles (GL 2.1 sections 3.6, 4.3) and the accumulation buffer (4.2.4).
+
+The state side is :class:`PixelState` (``state.pixel``): glPixelZoom,
+glPixelTransfer, glPixelMap, glAccum / glClearAccum, glReadPixels,
+glDrawPixels and glCopyPixels, validated as Mesa 22.3 validates them
+(main/pixel.c, accum.c, readpix.c, drawpix.c).  The values glPushAttrib
+saves live on the State as immutable tuples (``pixel_zoom``,
+``pixel_transfer``, ``clear_accum``), so GL_PIXEL_MODE_BIT and
+GL_ACCUM_BUFFER_BIT are plain attribute groups.
+
+The accumulation buffer is what Mesa's is (accum.c, used by the gallium
+state tracker as by swrast): RGBA of signed 16-bit integers, every
+operation done on the CPU with C's truncating casts, so its precision and
+its rounding are Mesa's to the bit.  fixedfunc keeps it in a numpy int16
+array of the frame's size; GL_RETURN writes the frame through a blit.
+
+glReadPixels reads the frame (stored upside down: rows flipped) in the
+client's format and type where the core profile reads that pair itself,
+which on Mesa is the same conversion code; GL_ALPHA, GL_LUMINANCE and
+GL_LUMINANCE_ALPHA and reads under pixel transfer go through RGBA float as
+Mesa's _mesa_readpixels does (L = R + G + B, clamped), and the PACK store
+lays the rows out (pixels.py's layout).
+
+At the bottom, the gl functions with PyOpenGL's names, signatures and
+results, re-exported by fixedfunc.gl.
+"""
+import ctypes
+import math
+
+import numpy as np
+
+from . import pixels as P
+from . import queries
+from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
+
+# -- enums ---------------------------------------------------------------------------
+GL_ACCUM, GL_LOAD, GL_RETURN, GL_MULT, GL_ADD = 0x0100, 0x0101, 0x0102, 0x0103, 0x0104
+GL_PIXEL_MAP_I_TO_I, GL_PIXEL_MAP_S_TO_S = 0x0C70, 0x0C71
+GL_PIXEL_MAP_I_TO_A, GL_PIXEL_MAP_A_TO_A = 0x0C75, 0x0C79
+PIXEL_MAPS = tuple(range(0x0C70, 0x0C7A))  # I_TO_I, S_TO_S, I_TO_R/G/B/A, R/G/B/A_TO_R/G/B/A
+MAX_PIXEL_MAP_TABLE = 256
+GL_MAP_COLOR, GL_MAP_STENCIL, GL_INDEX_SHIFT, GL_INDEX_OFFSET = 0x0D10, 0x0D11, 0x0D12, 0x0D13
+GL_RED_SCALE, GL_RED_BIAS, GL_ZOOM_X, GL_ZOOM_Y = 0x0D14, 0x0D15, 0x0D16, 0x0D17
+GL_GREEN_SCALE, GL_GREEN_BIAS, GL_BLUE_SCALE, GL_BLUE_BIAS = 0x0D18, 0x0D19, 0x0D1A, 0x0D1B
+GL_ALPHA_SCALE, GL_ALPHA_BIAS, GL_DEPTH_SCALE, GL_DEPTH_BIAS = 0x0D1C, 0x0D1D, 0x0D1E, 0x0D1F
+GL_STENCIL_BITS = 0x0D57
+GL_COLOR, GL_DEPTH, GL_STENCIL = 0x1800, 0x1801, 0x1802
+
+# glPixelTransfer: pname -> index into State.pixel_transfer, and its default.
+# (MAP_COLOR, MAP_STENCIL are flags, INDEX_SHIFT / OFFSET ints, the rest floats.)
+TRANSFER = (GL_MAP_COLOR, GL_MAP_STENCIL, GL_INDEX_SHIFT, GL_INDEX_OFFSET,
+            GL_RED_SCALE, GL_RED_BIAS, GL_GREEN_SCALE, GL_GREEN_BIAS,
+            GL_BLUE_SCALE, GL_BLUE_BIAS, GL_ALPHA_SCALE, GL_ALPHA_BIAS,
+            GL_DEPTH_SCALE, GL_DEPTH_BIAS)
+TRANSFER_DEFAULTS = (False, False, 0, 0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0)
+_T = {pname: i for i, pname in enumerate(TRANSFER)}
+
+F32 = np.float32
+
+
+def _f32(x):
+    return float(F32(x))
+
+
+class PixelState:
+    """glPixelZoom/Transfer/Map, the accumulation buffer and the pixel
+    rectangle commands of one context (``state.pixel``)."""
+
+    def __init__(self, state):
+        self.state = state
+        state.pixel_zoom = (1.0, 1.0)
+        state.pixel_transfer = TRANSFER_DEFAULTS
+        state.clear_accum = (0.0, 0.0, 0.0, 0.0)
+        # the maps: I_TO_I and S_TO_S hold indices (S_TO_S integers), the
+        # others [0, 1] floats; each starts as one entry, 0.
+        self.maps = {m: (0.0,) for m in PIXEL_MAPS}
+        self.accum = None  # int16 (height, width, 4), rows bottom first; made on first use
+
+    # -- glPixelZoom / glPixelTransfer ------------------------------------------
+    def pixel_zoom(self, xfactor, yfactor):
+        zoom = (_f32(xfactor), _f32(yfactor))
+        if zoom != self.state.pixel_zoom:
+            self.state._touch()
+            self.state.pixel_zoom = zoom
+
+    def pixel_transfer(self, pname, param):
+        """glPixelTransferf (glPixelTransferi converts to GLfloat first)."""
+        index = _T.get(pname)
+        if index is None:
+            return self.state.error(GL_INVALID_ENUM)
+        param = _f32(param)
+        if index < 2:
+            value = param != 0.0
+        elif index < 4:
+            value = int(param) if math.isfinite(param) else -2147483648  # (GLint) param
+        else:
+            value = param
+        values = self.state.pixel_transfer
+        if values[index] == value:
+            return
+        self.state._touch()
+        self.state.pixel_transfer = values[:index] + (value,) + values[index + 1:]
+
+    def transfer(self, pname):
+        return self.state.pixel_transfer[_T[pname]]
+
+    # -- glPixelMap -------------------------------------------------------------------
+    def pixel_map(self, map, values):
+        """glPixelMapfv with the values already GLfloat (the uiv and usv forms
+        convert as Mesa's: UINT_TO_FLOAT / USHORT_TO_FLOAT, or plain casts for
+        the index maps)."""
+        size = len(values)
+        if size < 1 or size > MAX_PIXEL_MAP_TABLE:
+            return self.state.error(GL_INVALID_VALUE)
+        # (Mesa tests S_TO_S .. I_TO_A for a power of two, not I_TO_I)
+        if GL_PIXEL_MAP_S_TO_S <= map <= GL_PIXEL_MAP_I_TO_A and size & (size - 1):
+            return self.state.error(GL_INVALID_VALUE)
+        self.state._touch()
+        if map not in self.maps:
+            return self.state.error(GL_INVALID_ENUM)
+        values = np.asarray(values, np.float32)
+        if map == GL_PIXEL_MAP_S_TO_S:
+            stored = np.round(values)  # roundf: halves away from zero
+            stored = np.where(np.abs(values - np.trunc(values)) == 0.5,
+                              np.trunc(values) + np.sign(values), stored)
+            stored = tuple(float(v) for v in stored.astype(np.float32))
+        elif map == GL_PIXEL_MAP_I_TO_I:
+            stored = tuple(float(v) for v in values)
+        else:
+            stored = tuple(float(v) for v in np.clip(values, F32(0.0), F32(1.0)))
+        self.maps[map] = stored
+
+    def get_pixel_map(self, map, kind):
+        """glGetPixelMap{fv,uiv,usv}: the map's values as Mesa converts them."""
+        values = self.maps.get(map)
+        if values is None:
+            return self.state.error(GL_INVALID_ENUM)
+        index = map in (GL_PIXEL_MAP_I_TO_I, GL_PIXEL_MAP_S_TO_S)
+        if kind == "f":
+            return np.array(values, np.float32)
+        if kind == "ui":
+            if map == GL_PIXEL_MAP_S_TO_S:
+                # Mesa memcpys its GLfloat table into the GLuint output
+                return np.array(values, np.float32).view(np.uint32)
+            out = [_float_to_uint(v) for v in values]
+            return np.array(out, np.uint32)
+        if index:
+            return np.array([int(min(max(v, 0.0), 65535.0)) for v in values], np.uint16)
+        return np.array([int(np.rint(F32(v) * F32(65535.0))) for v in values], np.uint16)
+
+    # -- the accumulation buffer --------------------------------------------------------
+    def set_clear_accum(self, r, g, b, a):
+        self.state.clear_accum = tuple(_f32(min(max(_f32(v), -1.0), 1.0)) for v in (r, g, b, a))
+
+    def _accum_buffer(self):
+        ctx = self.state.context
+        shape = (ctx.height, ctx.width, 4)
+        if self.accum is None or self.accum.shape != shape:
+            # (a new or resized frame: undefined in GL; zero here, as Mesa's
+            # renderbuffer starts)
+            self.accum = np.zeros(shape, np.int16)
+        return self.accum
+
+    def _bounds(self):
+        """The draw buffer's bounds with the scissor (_mesa_update_draw_buffer_bounds)."""
+        ctx = self.state.context
+        x0, y0, x1, y1 = 0, 0, ctx.width, ctx.height
+        s = self.state
+        if s.caps.get(0x0C11) and hasattr(s, "scissor_box"):  # GL_SCISSOR_TEST (fragment.py)
+            sx, sy, sw, sh = s.scissor_box
+            x0, y0 = max(x0, sx), max(y0, sy)
+            x1, y1 = min(x1, sx + sw), min(y1, sy + sh)
+        return x0, y0, max(x0, x1), max(y0, y1)
+
+    def clear_accum_buffer(self):
+        """glClear(GL_ACCUM_BUFFER_BIT): FLOAT_TO_SHORT of the clear color."""
+        acc = self._accum_buffer()
+        x0, y0, x1, y1 = self._bounds()
+        value = [_float_to_short(v) for v in self.state.clear_accum]
+        acc[y0:y1, x0:x1] = np.array(value, np.int16)
+
+    def accum_op(self, op, value):
+        s = self.state
+        if op not in (GL_ACCUM, GL_LOAD, GL_RETURN, GL_MULT, GL_ADD):
+            return s.error(GL_INVALID_ENUM)
+        s.asm.mesa_flush()
+        value = F32(value)
+        acc = self._accum_buffer()
+        x0, y0, x1, y1 = self._bounds()
+        if x1 <= x0 or y1 <= y0:
+            return
+        region = acc[y0:y1, x0:x1]
+        with np.errstate(over="ignore", invalid="ignore"):
+            if op == GL_ADD:
+                if value != 0.0:
+                    incr = _to_short(value * F32(32767.0))
+                    region[...] = (region.astype(np.int32) + int(incr)).astype(np.int16)
+            elif op == GL_MULT:
+                if value != 1.0:
+                    region[...] = _to_short(region.astype(np.float32) * value)
+            elif op in (GL_ACCUM, GL_LOAD):
+                if op == GL_ACCUM and value == 0.0:
+                    return
+                scale = F32(value * F32(32767.0))
+                rgba = self._read_frame_float(x0, y0, x1 - x0, y1 - y0)
+                add = _to_short(rgba * scale)
+                if op == GL_LOAD:
+                    region[...] = add
+                else:
+                    region[...] = (region.astype(np.int32) + add.astype(np.int32)).astype(np.int16)
+            else:
+                self._accum_return(region, value, x0, y0)
+
+    def _accum_return(self, region, value, x0, y0):
+        scale = F32(value / F32(32767.0))
+        rgba = region.astype(np.float32) * scale
+        mask = self.state.color_mask
+        if not all(mask):
+            dest = self._read_frame_float(x0, y0, region.shape[1], region.shape[0])
+            for c in range(4):
+                if not mask[c]:
+                    rgba[..., c] = dest[..., c]
+        # _mesa_pack_float_rgba_row into RGBA8: clamp, round half to even
+        out = np.rint(np.clip(rgba, 0.0, 1.0) * F32(255.0)).astype(np.uint8)
+        self._write_frame(x0, y0, out)
+
+    # -- the frame ----------------------------------------------------------------------
+    def _read_frame_float(self, x, y, width, height):
+        """The frame's RGBA as Mesa's _mesa_unpack_rgba_row gives it: x / 255
+        in float32, (height, width, 4), rows bottom first."""
+        raw = self.state.context.read_pixels(x, y, width, height)
+        ub = np.frombuffer(raw, np.uint8).reshape(height, width, 4)
+        return ub.astype(np.float32) * F32(1.0 / 255.0)
+
+    def _write_frame(self, x, y, rgba8):
+        """Put (height, width, 4) uint8 rows (bottom first) into the frame at
+        window (x, y), bypassing every fragment operation (a blit)."""
+        ctx = self.state.context
+        renderer = self.state.renderer
+        renderer.flush()
+        height, width = rgba8.shape[:2]
+        mgl = ctx._mgl
+        tex = mgl.texture((width, height), 4, np.ascontiguousarray(rgba8[::-1]).tobytes(),
+                          alignment=1)
+        fbo = mgl.framebuffer([tex])
+        raw = ctx.raw
+        top = ctx.height - y - height
+        raw.glBindFramebuffer(0x8CA8, fbo.glo)      # GL_READ_FRAMEBUFFER
+        raw.glBindFramebuffer(0x8CA9, ctx.fbo.glo)  # GL_DRAW_FRAMEBUFFER
+        scissor = raw.glIsEnabled(0x0C11)
+        if scissor:
+            raw.glDisable(0x0C11)
+        raw.glColorMask(1, 1, 1, 1)
+        raw.glBlitFramebuffer(0, 0, width, height, x, top, x + width, top + height,
+                              0x4000, 0x2600)
+        if scissor:
+            raw.glEnable(0x0C11)
+        raw.glBindFramebuffer(0x8D40, ctx.fbo.glo)  # GL_FRAMEBUFFER
+        renderer.invalidate()
+        fbo.release()
+        tex.release()
+
+    # -- glDrawPixels / glCopyPixels --------------------------------------------------
+    def draw_pixels(self, width, height, format, type, data):
+        raise NotImplementedError
+
+    def copy_pixels(self, x, y, width, height, type):
+        raise NotImplementedError
+
+    # -- glReadPixels -------------------------------------------------------------------
+    def has_stencil(self):
+        return int(queries.get(self.state, GL_STENCIL_BITS, "i")) > 0
+
+    def read_pixels(self, x, y, width, height, format, type, into=None):
+        """glReadPixels' bytes laid out with the PACK store (None after an
+        error); ``into``: the client buffer's bytes, kept where nothing is
+        read (outside the frame, skipped by the layout)."""
+        s = self.state
+        s.asm.mesa_flush()
+        if width < 0 or height < 0:
+            return s.error(GL_INVALID_VALUE)
+        color = format in _COLOR_FORMATS
+        if not color and format != P.GL_DEPTH_COMPONENT and (
+                format == P.GL_DEPTH_STENCIL or not self.has_stencil()):
+            return s.error(GL_INVALID_OPERATION)  # no buffer to read for the format
+        err = P.check_format_type(format, type)
+        if err:
+            return s.error(err)
+        if format == P.GL_COLOR_INDEX:
+            return s.error(GL_INVALID_OPERATION)  # (no color index buffer)
+        store = s.raster.pixel_store[0]
+        size = P.image_size(width, height, 1, format, type, store, 2)
+        out = np.zeros(size, np.uint8)
+        if into is not None:
+            prior = np.frombuffer(bytes(into), np.uint8)[:size]
+            out[:len(prior)] = prior
+        ctx = s.context
+        # _mesa_clip_readpixels: only the part inside the frame is written
+        cx0, cy0 = max(x, 0), max(y, 0)
+        cx1, cy1 = min(x + width, ctx.width), min(y + height, ctx.height)
+        if size == 0 or cx1 <= cx0 or cy1 <= cy0:
+            return out.tobytes()
+        w, h = cx1 - cx0, cy1 - cy0
+        pixels = self._read_converted(cx0, cy0, w, h, format, type)
+        if store[0] and P._swap_size(type) > 1:
+            pixels = pixels.view(P._DTYPES[type][0]).byteswap().view(np.uint8)
+        offset, row, _, span = P._layout(width, height, 1, format, type, store, 2)
+        bpp = P._bytes_per_pixel(format, type)
+        offset += (cy0 - y) * row + (cx0 - x) * bpp
+        starts = offset + np.arange(h) * row
+        out[starts[:, None] + np.arange(w * bpp)] = pixels.reshape(h, w * bpp)
+        return out.tobytes()
+
+    def _transfer_active(self):
+        t = self.state.pixel_transfer
+        return bool(t[0]) or t[4:12] != TRANSFER_DEFAULTS[4:12]
+
+    def _read_converted(self, x, y, width, height, format, type):
+        """The rows (bottom first, tight) of the frame's pixels in the client's
+        format and type, as flat uint8."""
+        ctx = self.state.context
+        if format == P.GL_DEPTH_COMPONENT:
+            t = self.state.pixel_transfer
+            if t[12] == 1.0 and t[13] == 0.0:
+                return _core_read(ctx, x, y, width, height, format, type, np.uint8)
+            depth = _core_read(ctx, x, y, width, height, format, P.GL_FLOAT, np.float32)
+            depth = np.clip(depth * F32(t[12]) + F32(t[13]), F32(0.0), F32(1.0))
+            return _pack_depth(depth, type).view(np.uint8)
+        if format == P.GL_STENCIL_INDEX:
+            return _core_read(ctx, x, y, width, height, format, type, np.uint8)
+        if format in _CORE_READ and not self._transfer_active() and type not in _VIA_FLOAT:
+            return _core_read(ctx, x, y, width, height, format, type, np.uint8)
+        if format == P.GL_ALPHA and not self._transfer_active():
+            dtype = P._DTYPES[type][0]
+            rgba = _core_read(ctx, x, y, width, height, P.GL_RGBA, type, dtype)
+            return np.ascontiguousarray(rgba.reshape(-1, 4)[:, 3]).view(np.uint8)
+        # through RGBA float (read_rgba_pixels): transfer ops, luminance, clamping
+        ub = _core_read(ctx, x, y, width, height, P.GL_RGBA, P.GL_UNSIGNED_BYTE, np.uint8)
+        rgba = ub.reshape(-1, 4).astype(np.float32) * F32(1.0 / 255.0)
+        if self._transfer_active():
+            rgba = self.apply_transfer(rgba)
+        if format in (P.GL_LUMINANCE, P.GL_LUMINANCE_ALPHA):
+            # IMAGE_CLAMP (the RGB to luminance conversion of an unorm buffer)
+            rgba = np.clip(rgba, F32(0.0), F32(1.0))
+            lum = np.clip(rgba[:, 0] + rgba[:, 1] + rgba[:, 2], F32(0.0), F32(1.0))
+            rgba = np.stack([lum, lum, lum, rgba[:, 3]], axis=1).astype(np.float32)
+        return _pack_rgba_float(rgba, format, type)
+
+    def apply_transfer(self, rgba):
+        """_mesa_apply_rgba_transfer_ops on (n, 4) float32: scale and bias,
+        then the color maps (IMAGE_MAP_COLOR_BIT)."""
+        t = self.state.pixel_transfer
+        rgba = np.array(rgba, np.float32)
+        if t[4:12] != TRANSFER_DEFAULTS[4:12]:
+            for c in range(4):
+                rgba[:, c] = rgba[:, c] * F32(t[4 + 2 * c]) + F32(t[5 + 2 * c])
+        if t[0]:
+            for c in range(4):
+                table = np.array(self.maps[0x0C76 + c], np.float32)
+                scale = F32(len(table) - 1)
+                v = np.clip(rgba[:, c], F32(0.0), F32(1.0))
+                index = (v * scale + F32(0.5)).astype(np.int64)  # IROUND of a non-negative
+                rgba[:, c] = table[index]
+        return rgba
+
+
+_COLOR_FORMATS = frozenset((P.GL_RED, P.GL_GREEN, P.GL_BLUE, P.GL_ALPHA, P.GL_RGB, P.GL_RGBA,
+                            P.GL_BGR, P.GL_BGRA, P.GL_LUMINANCE, P.GL_LUMINANCE_ALPHA,
+                            P.GL_ABGR_EXT, P.GL_RG, P.GL_COLOR_INDEX))
+# formats the core profile reads itself, with every type Mesa takes for them
+_CORE_READ = frozenset((P.GL_RED, P.GL_GREEN, P.GL_BLUE, P.GL_RGB, P.GL_RGBA, P.GL_BGR,
+                        P.GL_BGRA, P.GL_RG))
+
+
+# types whose conversion from the RGBA8 frame compat Mesa does on the CPU through
+# float (the core profile's reading of them rounds differently)
+_VIA_FLOAT = frozenset((P.GL_UNSIGNED_INT_10_10_10_2, P.GL_UNSIGNED_INT_2_10_10_10_REV))
+
+
+def _core_read(ctx, x, y, width, height, format, type, dtype):
+    """Core glReadPixels of window rectangle (x, y, w, h) with a tight PACK
+    store, rows flipped to GL's bottom-first order; a flat array of dtype."""
+    ctx.make_current()
+    fbo = ctx._read_fbo()
+    raw = ctx.raw
+    bpp = P._bytes_per_pixel(format, type)
+    buf = (ctypes.c_ubyte * (width * height * bpp))()
+    raw.glBindFramebuffer(0x8CA8, fbo.glo)  # GL_READ_FRAMEBUFFER
+    raw.glPixelStorei(0x0D05, 1)  # GL_PACK_ALIGNMENT
+    raw.glReadPixels(x, ctx.height - y - height, width, height, format, type, buf)
+    raw.glBindFramebuffer(0x8CA8, ctx.fbo.glo)
+    data = np.frombuffer(buf, np.uint8).reshape(height, width * bpp)[::-1]
+    return np.ascontiguousarray(data).reshape(-1).view(dtype)
+
+
+def _to_short(x):
+    """C's (GLshort) of a float: truncation toward zero, wrapping past 16 bits
+    as gcc's conversion through int does."""
+    t = np.trunc(np.asarray(x, np.float32)).astype(np.float64)
+    t = np.nan_to_num(t, nan=0.0, posinf=2147483647.0, neginf=-2147483648.0)
+    return np.clip(t, -2147483648.0, 2147483647.0).astype(np.int64).astype(np.int16)
+
+
+def _float_to_short(x):
+    """FLOAT_TO_SHORT (macros.h): ((GLint) (x * 65535.0f) - 1) / 2."""
+    i = int(F32(F32(x) * F32(65535.0)))
+    return int(np.int16((i - 1) // 2 if i - 1 >= 0 else -((1 - i) // 2)))
+
+
+def _float_to_uint(x):
+    """FLOAT_TO_UINT: (GLuint) (x * 4294967295.0), in double."""
+    v = float(F32(x)) * 4294967295.0
+    return int(v) & 0xFFFFFFFF  # (x86-64: through a 64-bit integer, wrapped)
+
+
+def _float_to_unorm(x, bits):
+    """_mesa_float_to_unorm: 0 below 0, the maximum above 1, else round half
+    even of the float32 x * max (1.0 itself wraps at 32 bits, as in C)."""
+    x = np.asarray(x, np.float32)
+    m = (1 << bits) - 1
+    prod = np.rint(x * F32(m)).astype(np.float64)
+    out = np.where(x < 0, 0.0, np.where(x > 1, float(m), prod)).astype(np.uint64)
+    return out & np.uint64((1 << bits) - 1)
+
+
+def _float_to_snorm(x, bits):
+    """_mesa_float_to_snorm: -max below -1, max above 1, else round half even
+    of x * max (1.0 wrapping at 32 bits)."""
+    m = (1 << (bits - 1)) - 1
+    x = np.asarray(x, np.float32)
+    prod = np.rint(x * F32(m)).astype(np.float64)
+    out = np.where(x < -1, -float(m), np.where(x > 1, float(m), prod)).astype(np.int64)
+    return ((out + (1 << (bits - 1))) & ((1 << bits) - 1)) - (1 << (bits - 1))
+
+
+def _float_to_type(values, type):
+    """(n, k) float32 as the type's (n, k) array (_mesa_format_convert from
+    float, basic types)."""
+    if type == P.GL_FLOAT:
+        return np.ascontiguousarray(values, np.float32)
+    if type == P.GL_HALF_FLOAT:
+        return np.ascontiguousarray(values, np.float16).view(np.uint16)
+    dtype = P._DTYPES[type][0]
+    bits = np.dtype(dtype).itemsize * 8
+    if np.issubdtype(dtype, np.signedinteger):
+        return _float_to_snorm(values, bits).astype(dtype)
+    return _float_to_unorm(values, bits).astype(dtype)
+
+
+def _pack_depth(depth, type):
+    """_mesa_pack_depth_span: the depth values (float32) in ``type``, with
+    Mesa's macros (FLOAT_TO_UBYTE truncates, FLOAT_TO_BYTE ...)."""
+    d = np.asarray(depth, np.float32)
+    if type == P.GL_UNSIGNED_BYTE:
+        return np.trunc(d * F32(255.0)).astype(np.int64).astype(np.uint8)
+    if type == P.GL_BYTE:
+        i = np.trunc(F32(255.0) * d).astype(np.int64) - 1
+        return (np.sign(i) * (np.abs(i) // 2)).astype(np.int8)
+    if type == P.GL_UNSIGNED_SHORT:
+        return np.rint(d * F32(65535.0)).astype(np.int64).astype(np.uint16)
+    if type == P.GL_SHORT:
+        i = np.trunc(F32(65535.0) * d).astype(np.int64) - 1
+        return (np.sign(i) * (np.abs(i) // 2)).astype(np.int16)
+    if type == P.GL_INT:
+        return np.trunc(2147483647.0 * d.astype(np.float64)).astype(np.int64).astype(np.int32)
+    if type == P.GL_UNSIGNED_INT:
+        return np.trunc(d.astype(np.float64) * 4294967295.0).astype(np.uint64).astype(np.uint32)
+    if type == P.GL_HALF_FLOAT:
+        return d.astype(np.float16).view(np.uint16)
+    return d
+
+
+def _pack_fields(rgba, format, type):
+    """Packed-type pixels from RGBA float as util_format packs them: each
+    field clamped and rounded half away from zero (util_iround)."""
+    if format == P.GL_BGRA:
+        rgba = rgba[:, [2, 1, 0, 3]]
+    elif format == P.GL_ABGR_EXT:
+        rgba = rgba[:, [3, 2, 1, 0]]
+    dtype = P._DTYPES[type][0]
+    shift = np.dtype(dtype).itemsize * 8
+    word = np.zeros(len(rgba), np.uint64)
+    for slot, bits in P._FIELDS[type]:
+        shift -= bits
+        m = (1 << bits) - 1
+        v = np.clip(rgba[:, slot], F32(0.0), F32(1.0)) * F32(m)
+        word |= np.floor(v + F32(0.5)).astype(np.uint64) << np.uint64(shift)
+    return word.astype(dtype)
+
+
+def _pack_rgba_float(rgba, format, type):
+    """(n, 4) float32 RGBA as the client's format and type, tight, flat uint8."""
+    if (format, type) in P._BYTE_ORDER:  # arrays of bytes to Mesa
+        format, type = P._BYTE_ORDER[format, type], P.GL_UNSIGNED_BYTE
+    if type in P._FIELDS:
+        return _pack_fields(rgba, format, type).view(np.uint8)
+    if format == P.GL_ABGR_EXT:
+        picked = rgba[:, [3, 2, 1, 0]]
+    else:
+        picked = rgba[:, list(P._FROM_RGBA[format])]
+    return np.ascontiguousarray(_float_to_type(picked, type)).view(np.uint8).reshape(-1)
+
+
+def install(state):
+    """Hang the pixel state on a new State (state.py's hook), and its commands
+    as State methods, so display lists record them and glBegin/glEnd
+    refuses them like any other state call."""
+    state.pixel = ps = PixelState(state)
+    state.set_pixel_zoom = ps.pixel_zoom
+    state.set_pixel_transfer = ps.pixel_transfer
+    state.set_pixel_map = ps.pixel_map
+    state.set_clear_accum = ps.set_clear_accum
+    state.accum = ps.accum_op
+    state.draw_pixels = ps.draw_pixels
+    state.copy_pixels = ps.copy_pixels
+
+
+# -- glGet ----------------------------------------------------------------------------------
+def _register_queries():
+    entries = {
+        "GL_ZOOM_X": ("f", lambda s: (s.pixel_zoom[0],)),
+        "GL_ZOOM_Y": ("f", lambda s: (s.pixel_zoom[1],)),
+        "GL_MAP_COLOR": ("b", lambda s: (s.pixel_transfer[0],)),
+        "GL_MAP_STENCIL": ("b", lambda s: (s.pixel_transfer[1],)),
+        "GL_INDEX_SHIFT": ("i", lambda s: (s.pixel_transfer[2],)),
+        "GL_INDEX_OFFSET": ("i", lambda s: (s.pixel_transfer[3],)),
+        "GL_ACCUM_CLEAR_VALUE": ("n", lambda s: s.clear_accum),
+        "GL_MAX_PIXEL_MAP_TABLE": ("i", lambda s: (MAX_PIXEL_MAP_TABLE,)),
+    }
+    for i, name in enumerate(("RED_SCALE", "RED_BIAS", "GREEN_SCALE", "GREEN_BIAS",
+                              "BLUE_SCALE", "BLUE_BIAS", "ALPHA_SCALE", "ALPHA_BIAS",
+                              "DEPTH_SCALE", "DEPTH_BIAS")):
+        entries["GL_" + name] = ("f", lambda s, i=i: (s.pixel_transfer[4 + i],))
+    for i, m in enumerate(PIXEL_MAPS):
+        entries[0x0CB0 + i] = ("i", lambda s, m=m: (len(s.pixel.maps[m]),))
+    # Mesa's visual with an accumulation buffer (RGBA16_SNORM): 16 bits a channel
+    for c in ("RED", "GREEN", "BLUE", "ALPHA"):
+        entries[f"GL_ACCUM_{c}_BITS"] = ("i", lambda s: (16,))
+    queries.register(entries)
+
+
+_register_queries()
+
+
+# -- the gl functions ---------------------------------------------------------------------
+# Compiled into display lists (GL 2.1 section 5.4): glPixelZoom, glPixelTransfer,
+# glPixelMap, glAccum, glClearAccum, glDrawPixels (its pixels read at the call),
+# glCopyPixels.  Executed at once: glReadPixels, glGetPixelMap.
+__all__ = []
+
+
+def _export(func):
+    __all__.append(func.__name__)
+    return func
+
+
+def _now():
+    """The PixelState for a command that is not compiled (None inside
+    glBegin/glEnd, after recording GL_INVALID_OPERATION)."""
+    state = _gl._ctx.state
+    if state.asm.mode is not None:
+        state.error(GL_INVALID_OPERATION)
+        return None
+    return state.pixel
+
+
+@_export
+def glPixelZoom(xfactor, yfactor):
+    _gl._s.set_pixel_zoom(float(xfactor), float(yfactor))
+
+
+@_export
+def glPixelTransferf(pname, param):
+    _gl._s.set_pixel_transfer(int(pname), float(param))
+
+
+@_export
+def glPixelTransferi(pname, param):
+    _gl._s.set_pixel_transfer(int(pname), float(F32(int(param))))
+
+
+def _map_values(mapsize, values, dtype):
+    mapsize = int(mapsize)
+    if values is None:
+        return None
+    if isinstance(values, ctypes.Array):
+        arr = np.frombuffer(bytes(values), dtype)
+    else:
+        arr = np.ravel(np.asarray(values, dtype))
+    if mapsize > 0 and arr.size < mapsize:
+        raise ValueError(f"glPixelMap: {arr.size} values given for a map of {mapsize}")
+    return arr[:max(mapsize, 0)]
+
+
+def _pixel_map(map, mapsize, values):
+    map, mapsize = int(map), int(mapsize)
+    if mapsize < 1 or mapsize > MAX_PIXEL_MAP_TABLE:
+        values = [0.0] * (0 if mapsize < 1 else MAX_PIXEL_MAP_TABLE + 1)  # (the size error)
+    _gl._s.set_pixel_map(map, tuple(float(v) for v in values))
+
+
+@_export
+def glPixelMapfv(map, mapsize, values=None):
+    vals = _map_values(mapsize, values, np.float32)
+    _pixel_map(map, mapsize, [] if vals is None else vals)
+
+
+@_export
+def glPixelMapuiv(map, mapsize, values=None):
+    vals = _map_values(mapsize, values, np.uint32)
+    vals = [] if vals is None else vals
+    if int(map) in (GL_PIXEL_MAP_I_TO_I, GL_PIXEL_MAP_S_TO_S):
+        floats = [float(F32(int(v))) for v in vals]
+    else:   # UINT_TO_FLOAT: (GLfloat) (u * (1.0F / 4294967295.0)), in double
+        floats = [float(F32(int(v) * (float(F32(1.0)) / 4294967295.0))) for v in vals]
+    _pixel_map(map, mapsize, floats)
+
+
+@_export
+def glPixelMapusv(map, mapsize, values=None):
+    vals = _map_values(mapsize, values, np.uint16)
+    vals = [] if vals is None else vals
+    if int(map) in (GL_PIXEL_MAP_I_TO_I, GL_PIXEL_MAP_S_TO_S):
+        floats = [float(F32(int(v))) for v in vals]
+    else:   # USHORT_TO_FLOAT: (GLfloat) u * (1.0F / 65535.0F)
+        floats = [float(F32(F32(int(v)) * F32(F32(1.0) / F32(65535.0)))) for v in vals]
+    _pixel_map(map, mapsize, floats)
+
+
+def _get_pixel_map(map, values, kind, dtype):
+    if values is None and int(map) not in PIXEL_MAPS:
+        # PyOpenGL sizes its output from GL_PIXEL_MAP_*_SIZE: no such pname
+        raise KeyError(f"Unknown specifier {int(map)}")
+    p = _now()
+    if p is None:
+        return None
+    out = p.get_pixel_map(int(map), kind)
+    if out is None:
+        return None
+    if values is not None:
+        np.asarray(values).reshape(-1)[:out.size] = out
+        return values
+    return out[0] if out.size == 1 else out
+
+
+@_export
+def glGetPixelMapfv(map, values=None):
+    return _get_pixel_map(map, values, "f", np.float32)
+
+
+@_export
+def glGetPixelMapuiv(map, values=None):
+    return _get_pixel_map(map, values, "ui", np.uint32)
+
+
+@_export
+def glGetPixelMapusv(map, values=None):
+    return _get_pixel_map(map, values, "us", np.uint16)
+
+
+@_export
+def glAccum(op, value):
+    _gl._s.accum(int(op), float(value))
+
+
+@_export
+def glClearAccum(red, green, blue, alpha):
+    _gl._s.set_clear_accum(float(red), float(green), float(blue), float(alpha))
+
+
+# -- glReadPixels ---------------------------------------------------------------------------
+@_export
+def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes):
+    """PyOpenGL's (OpenGL/GL/images.py): without ``array``, the PACK store set
+    as SetupPixelRead sets it and a zero array of shape (width, height[,
+    components]) filled with what GL writes, GL_UNSIGNED_BYTE as bytes unless
+    ``outputType`` is not bytes; with ``array``, that array (converted to the
+    type's dtype) with the store as it is; an integer is an address."""
+    from .texgl import _COMPONENTS, _IMAGE_DTYPES, _TIGHT_PACK, _setup_pixel_read
+    x, y, width, height = int(x), int(y), int(width), int(height)
+    format, type = int(format), int(type)
+    dtype = np.dtype(_IMAGE_DTYPES[type])  # (PyOpenGL's KeyError for other types)
+    p = _now()
+    if p is None:
+        return None
+    state = _gl._ctx.state
+    owned = array is None
+    if owned:
+        _setup_pixel_read(state.raster, 3)
+        count = _COMPONENTS.get(format)
+        if count is None:
+            raise ValueError(f"Unrecognised image format: {format!r}")
+        dims = [width, height]
+        if count > 1:
+            if type not in _TIGHT_PACK:
+                dims.append(count)
+            elif _TIGHT_PACK[type] < count:
+                raise ValueError(f"Image type: {type} supports {_TIGHT_PACK[type]} "
+                                 f"components, but format {format} requires {count} components")
+        array = np.zeros(dims, dtype)
+    elif isinstance(array, int):
+        data = p.read_pixels(x, y, width, height, format, type)
+        if data:
+            ctypes.memmove(array, data, len(data))
+        return array
+    else:
+        array = np.ascontiguousarray(array, dtype)
+    buf = array.reshape(-1).view(np.uint8)
+    if width >= 0 and height >= 0 and format in P._COMPONENTS:
+        try:
+            need = P.image_size(width, height, 1, format, type, state.raster.pixel_store[0], 2)
+        except KeyError:
+            need = 0
+        if need > buf.size:
+            raise ValueError(f"glReadPixels: the array holds {buf.size} bytes, but the image "
+                             f"needs {need} bytes with this size, format, type and pack store")
+    data = p.read_pixels(x, y, width, height, format, type, into=buf.tobytes())
+    if data:
+        n = min(len(data), buf.size)
+        buf[:n] = np.frombuffer(data, np.uint8, n)
+    if owned and outputType is bytes and type == P.GL_UNSIGNED_BYTE:
+        return array.tobytes()
+    return array
+
+
+# -- glDrawPixels / glCopyPixels ----------------------------------------------------------
+@_export
+def glDrawPixels(width, height, format, type, pixels):
+    """The pixels are read now, with the UNPACK store in force (a display list
+    keeps them: GL 2.1 section 5.4)."""
+    from .texgl import _pixels
+    width, height, format, type = int(width), int(height), int(format), int(type)
+    data = _pixels(pixels, width, height, 1, format, type, 2, "glDrawPixels")
+    _gl._s.draw_pixels(width, height, format, type, data)
+
+
+@_export
+def glCopyPixels(x, y, width, height, type):
+    _gl._s.copy_pixels(int(x), int(y), int(width), int(height), int(type))
+
+
+_TYPED = (("b", 0x1400, np.int8), ("d", 0x140A, np.float64), ("f", 0x1406, np.float32),
+          ("i", 0x1404, np.int32), ("s", 0x1402, np.int16), ("ub", 0x1401, np.uint8),
+          ("ui", 0x1405, np.uint32), ("us", 0x1403, np.uint16))
+
+
+def _typed_functions():
+    out = {}
+    for suffix, gltype, dtype in _TYPED:
+        def read(x, y, width, height, format, type=gltype, array=None, outputType=bytes):
+            return glReadPixels(x, y, width, height, format, type, array, outputType)
+        read.__name__ = read.__qualname__ = "glReadPixels" + suffix
+        out[read.__name__] = read
+        if suffix == "d":
+            continue
+
+        def draw(format, pixels, _t=gltype, _d=dtype):
+            # PyOpenGL's typed image input: the array's dimensions give the
+            # size, width first (an (a, b, c) array is a wide and b high)
+            a = np.ascontiguousarray(np.asarray(pixels, _d))
+            width = a.shape[0] if a.ndim > 0 else 1
+            height = a.shape[1] if a.ndim > 1 else 1
+            return glDrawPixels(width, height, format, _t, a)
+        draw.__name__ = draw.__qualname__ = "glDrawPixels" + suffix
+        out[draw.__name__] = draw
+    return out
+
+
+_TYPED_FUNCTIONS = _typed_functions()
+globals().update(_TYPED_FUNCTIONS)
+__all__ += sorted(_TYPED_FUNCTIONS)
+
+from . import gl as _gl  # noqa: E402  (at the bottom: gl re-exports this module)

@@ -1,0 +1,230 @@
+"""Pixel rectangles (GL 2.1 sections 3.6, 4.3): glReadPixels, glPixelTransfer,
+glPixelMap, glPixelZoom, glDrawPixels, glCopyPixels, against Mesa's
+compatibility profile through PyOpenGL, exactly."""
+import numpy as np
+import pytest
+
+from fixedfunc import testing
+
+W = H = 16
+FORMATS = ("GL_RED", "GL_GREEN", "GL_BLUE", "GL_ALPHA", "GL_RGB", "GL_RGBA", "GL_BGR", "GL_BGRA",
+           "GL_LUMINANCE", "GL_LUMINANCE_ALPHA", "GL_DEPTH_COMPONENT")
+TYPES = ("GL_UNSIGNED_BYTE", "GL_BYTE", "GL_UNSIGNED_SHORT", "GL_SHORT", "GL_UNSIGNED_INT",
+         "GL_INT", "GL_FLOAT", "GL_HALF_FLOAT", "GL_UNSIGNED_BYTE_3_3_2",
+         "GL_UNSIGNED_BYTE_2_3_3_REV", "GL_UNSIGNED_SHORT_5_6_5", "GL_UNSIGNED_SHORT_5_6_5_REV",
+         "GL_UNSIGNED_SHORT_4_4_4_4", "GL_UNSIGNED_SHORT_4_4_4_4_REV",
+         "GL_UNSIGNED_SHORT_5_5_5_1", "GL_UNSIGNED_SHORT_1_5_5_5_REV",
+         "GL_UNSIGNED_INT_8_8_8_8", "GL_UNSIGNED_INT_8_8_8_8_REV",
+         "GL_UNSIGNED_INT_10_10_10_2", "GL_UNSIGNED_INT_2_10_10_10_REV")
+
+
+def _gradient(GL):
+    """A smooth-shaded, depth-tested quad: every pixel a different color,
+    alpha and depth."""
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glBegin(GL.GL_QUADS)
+    GL.glColor4f(1, 0, 0, 0.1)
+    GL.glVertex3f(-1, -1, -0.5)
+    GL.glColor4f(0, 1, 0.3, 1)
+    GL.glVertex3f(1, -1, 0.2)
+    GL.glColor4f(0.2, 0.5, 1, 0.6)
+    GL.glVertex3f(1, 1, 0.9)
+    GL.glColor4f(1, 1, 1, 0.0)
+    GL.glVertex3f(-1, 1, 0.1)
+    GL.glEnd()
+    GL.glDisable(GL.GL_DEPTH_TEST)
+
+
+def _transfer(GL):
+    GL.glPixelTransferf(GL.GL_RED_SCALE, 1.7)
+    GL.glPixelTransferf(GL.GL_GREEN_BIAS, -0.3)
+    GL.glPixelTransferf(GL.GL_ALPHA_SCALE, -0.5)
+    GL.glPixelTransferf(GL.GL_BLUE_BIAS, 0.25)
+    GL.glPixelTransferf(GL.GL_DEPTH_SCALE, 0.7)
+    GL.glPixelTransferf(GL.GL_DEPTH_BIAS, 0.1)
+
+
+def _map_color(GL):
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_R_TO_R, 4, [0.9, 0.1, 0.6, 0.3])
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_G_TO_G, 2, [1.0, 0.0])
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_B_TO_B, 8, [0.0, 0.5, 0.25, 1.0, 0.75, 0.125, 0.875, 0.3])
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_A_TO_A, 1, [0.4])
+    GL.glPixelTransferi(GL.GL_MAP_COLOR, GL.GL_TRUE)
+    GL.glPixelTransferf(GL.GL_RED_SCALE, 0.8)
+
+
+def _read_all(GL, setup):
+    """Every format and type pair, read into a buffer with a PACK store that
+    pads rows, skips rows and pixels, and a rectangle that leaves the frame."""
+    GL.glViewport(0, 0, W, H)
+    _gradient(GL)
+    setup(GL)
+    out = {}
+    for f in FORMATS:
+        for t in TYPES:
+            GL.glPixelStorei(GL.GL_PACK_ROW_LENGTH, W + 3)
+            GL.glPixelStorei(GL.GL_PACK_SKIP_ROWS, 1)
+            GL.glPixelStorei(GL.GL_PACK_SKIP_PIXELS, 2)
+            GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 4)
+            try:
+                buf = np.full(W * H * 16 + 64, 0xA5, np.uint8)
+                r = GL.glReadPixels(-1, 1, W - 3, H - 2, getattr(GL, f), getattr(GL, t), buf)
+                out[f, t] = np.asarray(r).view(np.uint8).tobytes()
+            except testing_errors() as exc:
+                out[f, t] = ("error", int(exc.err))
+    return out
+
+
+def testing_errors():
+    import fixedfunc
+    from OpenGL.error import GLError
+    return (GLError, fixedfunc.GLError)
+
+
+def _none(GL):
+    pass
+
+
+@pytest.mark.parametrize("setup", [_none, _transfer, _map_color], ids=["plain", "scale_bias",
+                                                                       "map_color"])
+def test_read_pixels_every_format_and_type_is_mesas(backend, setup):
+    expected = testing.run_mesa(lambda GL, GLU: _read_all(GL, setup), W, H)
+    actual = testing.run_fixedfunc(lambda gl, glu: _read_all(gl, setup), backend, W, H)
+    assert len(expected) == len(FORMATS) * len(TYPES)
+    errors = [k for k, v in expected.items() if isinstance(v, tuple)]
+    assert len(errors) == 112  # (packed types with a format they do not fit)
+    distinct = {v for v in expected.values() if not isinstance(v, tuple)}
+    assert len(distinct) > 100  # the reads differ: the test sees what they hold
+    wrong = [k for k in expected if expected[k] != actual[k]]
+    assert wrong == []
+
+
+def _results(GL, GLU=None):
+    GL.glViewport(0, 0, W, H)
+    _gradient(GL)
+    out = []
+    for f, t in (("GL_RGBA", "GL_UNSIGNED_BYTE"), ("GL_RGB", "GL_FLOAT"),
+                 ("GL_LUMINANCE", "GL_UNSIGNED_SHORT"), ("GL_DEPTH_COMPONENT", "GL_FLOAT"),
+                 ("GL_BGRA", "GL_UNSIGNED_INT_8_8_8_8_REV"), ("GL_RGB", "GL_UNSIGNED_SHORT_5_6_5"),
+                 ("GL_ALPHA", "GL_BYTE"), ("GL_LUMINANCE_ALPHA", "GL_HALF_FLOAT")):
+        r = GL.glReadPixels(1, 2, 5, 3, getattr(GL, f), getattr(GL, t))
+        out.append((type(r).__name__, getattr(r, "dtype", None), np.shape(r),
+                    np.asarray(r).tobytes() if not isinstance(r, bytes) else r))
+    r = GL.glReadPixels(0, 0, 3, 2, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, outputType=None)
+    out.append((type(r).__name__, r.dtype, r.shape, r.tobytes()))
+    for name in ("glReadPixelsub", "glReadPixelsf", "glReadPixelsus", "glReadPixelsb",
+                 "glReadPixelss", "glReadPixelsi", "glReadPixelsui"):
+        r = getattr(GL, name)(2, 1, 4, 3, GL.GL_RGB)
+        out.append((name, type(r).__name__, getattr(r, "dtype", None), np.shape(r),
+                    np.asarray(r).tobytes() if not isinstance(r, bytes) else r))
+    # the PACK store PyOpenGL leaves after its own read
+    out.append([int(GL.glGetIntegerv(getattr(GL, "GL_PACK_" + n))) for n in (
+        "ALIGNMENT", "ROW_LENGTH", "SKIP_ROWS", "SKIP_PIXELS", "SWAP_BYTES")])
+    GL.glPixelStorei(GL.GL_PACK_SWAP_BYTES, 1)
+    buf = np.zeros(64, np.uint16)
+    GL.glReadPixels(0, 0, 3, 2, GL.GL_RGB, GL.GL_UNSIGNED_SHORT, buf)
+    out.append(buf.tobytes())
+    return out
+
+
+def test_read_pixels_results_are_pyopengls(backend):
+    expected = testing.run_mesa(_results, W, H)
+    actual = testing.run_fixedfunc(_results, backend, W, H)
+    assert repr(expected) == repr(actual)
+
+
+def _transfer_state(GL):
+    out = []
+
+    def err(fn, *args):
+        try:
+            fn(*args)
+        except testing_errors() as exc:
+            return int(exc.err)
+        return 0
+    names = ("GL_MAP_COLOR", "GL_MAP_STENCIL", "GL_INDEX_SHIFT", "GL_INDEX_OFFSET",
+             "GL_RED_SCALE", "GL_RED_BIAS", "GL_GREEN_SCALE", "GL_GREEN_BIAS", "GL_BLUE_SCALE",
+             "GL_BLUE_BIAS", "GL_ALPHA_SCALE", "GL_ALPHA_BIAS", "GL_DEPTH_SCALE",
+             "GL_DEPTH_BIAS", "GL_ZOOM_X", "GL_ZOOM_Y", "GL_MAX_PIXEL_MAP_TABLE")
+
+    def snapshot():
+        return [(n, g, repr(getattr(GL, g)(getattr(GL, n)))) for n in names
+                for g in ("glGetIntegerv", "glGetFloatv", "glGetBooleanv", "glGetDoublev")]
+    out.append(snapshot())
+    for i, n in enumerate(names[:14]):
+        out.append(err(GL.glPixelTransferf, getattr(GL, n), 0.75 + i - 3.3))
+    out.append(err(GL.glPixelTransferi, GL.GL_INDEX_SHIFT, -3))
+    out.append(err(GL.glPixelTransferf, GL.GL_ZOOM_X, 2.0))
+    out.append(err(GL.glPixelTransferf, 0x1234, 2.0))
+    out.append(err(GL.glPixelZoom, 2.5, -1.5))
+    out.append(snapshot())
+    GL.glPushAttrib(GL.GL_PIXEL_MODE_BIT)
+    GL.glPixelZoom(1.0, 1.0)
+    GL.glPixelTransferf(GL.GL_RED_SCALE, 1.0)
+    GL.glPixelTransferi(GL.GL_MAP_COLOR, 0)
+    out.append(snapshot())
+    GL.glPopAttrib()
+    out.append(snapshot())
+    return out
+
+
+def test_pixel_transfer_and_zoom_state_is_mesas(backend):
+    expected = testing.run_mesa(lambda GL, GLU: _transfer_state(GL))
+    actual = testing.run_fixedfunc(lambda gl, glu: _transfer_state(gl), backend)
+    assert expected == actual
+
+
+def _maps(GL):
+    out = []
+
+    def err(fn, *args):
+        try:
+            fn(*args)
+        except testing_errors() as exc:
+            return int(exc.err)
+        return 0
+    maps = [getattr(GL, "GL_PIXEL_MAP_" + n) for n in (
+        "I_TO_I", "S_TO_S", "I_TO_R", "I_TO_G", "I_TO_B", "I_TO_A", "R_TO_R", "G_TO_G",
+        "B_TO_B", "A_TO_A")]
+
+    def snapshot():
+        got = []
+        for m in maps:
+            for g in ("glGetPixelMapfv", "glGetPixelMapuiv", "glGetPixelMapusv"):
+                r = getattr(GL, g)(m)
+                got.append((g, type(r).__name__, np.asarray(r).dtype.str, np.shape(r),
+                            np.asarray(r).tobytes()))
+            got.append(int(GL.glGetIntegerv(m + 0x40)))  # GL_PIXEL_MAP_*_SIZE
+        return got
+    out.append(snapshot())
+    values = [0.3, -0.2, 1.7, 0.5, 2.5, -3.5, 65536.7, 0.999]
+    for i, m in enumerate(maps):
+        out.append(err(GL.glPixelMapfv, m, 8 - (i % 3), values))
+    out.append(snapshot())
+    for i, m in enumerate(maps):
+        out.append(err(GL.glPixelMapuiv, m, 4, [0, 7, 4294967295, 2147483648]))
+    out.append(snapshot())
+    for i, m in enumerate(maps):
+        out.append(err(GL.glPixelMapusv, m, 2, [65535, 12345]))
+    out.append(snapshot())
+    out.append(err(GL.glPixelMapfv, 0x1234, 2, [0.0, 1.0]))
+    out.append(err(GL.glPixelMapfv, 0x1234, 0, [0.0]))
+    out.append(err(GL.glPixelMapfv, maps[6], 0, [0.0]))
+    out.append(err(GL.glPixelMapfv, maps[6], 257, [0.0] * 257))
+    out.append(err(GL.glPixelMapfv, maps[0], 3, [0.0] * 3))  # (I_TO_I: no power of two check)
+    try:
+        GL.glGetPixelMapfv(0x1234)
+    except KeyError:  # PyOpenGL sizes the output by the map's size pname
+        out.append("KeyError")
+    GL.glPixelMapfv(maps[7], 256, np.linspace(0, 1, 256, dtype=np.float32))
+    out.append(snapshot())
+    return out
+
+
+def test_pixel_maps_are_mesas(backend):
+    expected = testing.run_mesa(lambda GL, GLU: _maps(GL))
+    actual = testing.run_fixedfunc(lambda gl, glu: _maps(gl), backend)
+    assert len(expected) == len(actual)
+    for i, (e, a) in enumerate(zip(expected, actual)):
+        assert e == a, i
