@@ -23,16 +23,20 @@ RENDERED_CAPS.update({f"GL_LIGHT{i}": False for i in range(MAX_LIGHTS)})
 # Lines and polygons (rasterization.py): mirrored natively or emulated.
 RENDERED_CAPS.update({n: False for n in (
     "GL_LINE_SMOOTH", "GL_POLYGON_OFFSET_FILL", "GL_POLYGON_STIPPLE")})
+# The per-fragment tests and operations (fragment.py).  GL_INDEX_LOGIC_OP
+# changes nothing in an RGBA frame (Mesa's neither): rendered as that.
+RENDERED_CAPS.update({n: False for n in (
+    "GL_ALPHA_TEST", "GL_SCISSOR_TEST", "GL_STENCIL_TEST", "GL_COLOR_LOGIC_OP",
+    "GL_INDEX_LOGIC_OP", "GL_SAMPLE_ALPHA_TO_COVERAGE", "GL_SAMPLE_ALPHA_TO_ONE",
+    "GL_SAMPLE_COVERAGE")})
 # The others GL 2.1 defines: held for glIsEnabled so that programs run, with
 # one NotEmulatedWarning saying they are not rendered yet.
 HELD_CAPS = [
-    "GL_ALPHA_TEST", "GL_AUTO_NORMAL", "GL_COLOR_LOGIC_OP",
-    "GL_COLOR_SUM", "GL_INDEX_LOGIC_OP",
+    "GL_AUTO_NORMAL",
+    "GL_COLOR_SUM",
     "GL_LINE_STIPPLE", "GL_POINT_SMOOTH", "GL_POINT_SPRITE",
     "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT",
     "GL_POLYGON_SMOOTH",
-    "GL_SAMPLE_ALPHA_TO_COVERAGE", "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE",
-    "GL_SCISSOR_TEST", "GL_STENCIL_TEST",
     "GL_MAP1_COLOR_4", "GL_MAP1_INDEX", "GL_MAP1_NORMAL", "GL_MAP1_TEXTURE_COORD_1",
     "GL_MAP1_TEXTURE_COORD_2", "GL_MAP1_TEXTURE_COORD_3", "GL_MAP1_TEXTURE_COORD_4",
     "GL_MAP1_VERTEX_3", "GL_MAP1_VERTEX_4", "GL_MAP2_COLOR_4", "GL_MAP2_INDEX",

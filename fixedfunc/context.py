@@ -7,6 +7,8 @@ with ``with ctx:`` makes it current for the ``fixedfunc.gl`` functions and,
 on leaving, restores whichever fixedfunc context was current before, so
 several contexts can be used side by side.
 """
+import ctypes
+
 import numpy as np
 
 from . import backends
@@ -25,7 +27,7 @@ class Context:
     """Fixed-function GL on a core-profile context.
 
     Draws into an offscreen framebuffer of ``width`` x ``height`` RGBA8 with
-    a 24-bit depth buffer (multisampled when ``samples`` > 0).
+    a 24-bit depth and 8-bit stencil buffer (multisampled when ``samples`` > 0).
     """
 
     def __init__(self, width, height, *, backend="auto", samples=0):
@@ -54,7 +56,7 @@ class Context:
         self.renderer.invalidate()
         self.make_current()
         # Start with the GL defaults on screen: glClear's default values.
-        self.renderer.clear(0x4000 | 0x0100)
+        self.renderer.clear(0x4000 | 0x0100 | 0x0400)
 
     def _open_backend(self, backend, width, height):
         if backend == "glfw":
@@ -66,12 +68,13 @@ class Context:
         return backends.create(backend)
 
     def _make_framebuffers(self, width, height):
-        """The frame: RGBA8 + depth24 renderbuffers (and a resolve target when
-        multisampled), bound for drawing."""
+        """The frame: RGBA8 + depth24_stencil8 renderbuffers (and a resolve
+        target when multisampled), bound for drawing."""
         mgl, samples, size = self._mgl, self.samples, (width, height)
         self._color_rb = mgl.renderbuffer(size, 4, samples=samples)
         self._depth_rb = mgl.depth_renderbuffer(size, samples=samples)
         self.fbo = mgl.framebuffer([self._color_rb], self._depth_rb)
+        self._attach_depth_stencil(width, height)
         if samples:
             self._resolve_rb = mgl.renderbuffer(size, 4)
             self._resolve_fbo = mgl.framebuffer([self._resolve_rb])
@@ -79,9 +82,25 @@ class Context:
             self._resolve_fbo = None
         self.fbo.use()
 
+    def _attach_depth_stencil(self, width, height):
+        """A GL_DEPTH24_STENCIL8 renderbuffer in place of moderngl's depth one
+        (moderngl makes none with stencil): the frame's depth and stencil.
+        moderngl's stays allocated, so that its framebuffer object still
+        knows it has a depth buffer (reads, clears)."""
+        raw = self.raw
+        name = (ctypes.c_uint * 1)()
+        raw.glGenRenderbuffers(1, name)
+        self._depth_stencil_rb = name[0]
+        raw.glBindRenderbuffer(0x8D41, name[0])  # GL_RENDERBUFFER
+        raw.glRenderbufferStorageMultisample(0x8D41, self.samples, 0x88F0, width, height)
+        raw.glBindRenderbuffer(0x8D41, 0)
+        raw.glBindFramebuffer(0x8D40, self.fbo.glo)  # GL_FRAMEBUFFER
+        raw.glFramebufferRenderbuffer(0x8D40, 0x821A, 0x8D41, name[0])  # DEPTH_STENCIL_ATTACHMENT
+
     def _release_framebuffers(self):
         for obj in (self.fbo, self._color_rb, self._depth_rb):
             obj.release()
+        self.raw.glDeleteRenderbuffers(1, (ctypes.c_uint * 1)(self._depth_stencil_rb))
         if self._resolve_fbo is not None:
             self._resolve_fbo.release()
             self._resolve_rb.release()
@@ -99,6 +118,16 @@ class Context:
         self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
         # moderngl set its own viewport, masks and clear values: re-apply ours.
         self.renderer.invalidate()
+        self._clear_stencil()
+
+    def _clear_stencil(self):
+        """The new frame's stencil to 0 (as its color and depth), through the
+        state mirror: unscissored, all bits written."""
+        raw, r = self.raw, self.renderer
+        r._enable(0x0C11, False)  # GL_SCISSOR_TEST
+        r._set(("stencil_mask", 0), 0xFF, lambda v: raw.glStencilMaskSeparate(0x0404, v))
+        r._set("clear_stencil", 0, raw.glClearStencil)
+        raw.glClear(0x0400)
 
     def _query_limits(self):
         raw, s = self.raw, self.state
@@ -182,6 +211,8 @@ class Context:
         self.renderer.flush()
         if self._resolve_fbo is None:
             return self.fbo
+        from .fragment import no_scissor
+        no_scissor(self.renderer)  # (the resolving blit would honour it)
         self._mgl.copy_framebuffer(self._resolve_fbo, self.fbo)
         return self._resolve_fbo
 

@@ -1685,6 +1685,22 @@ def _check_rasterization_functions():
 _check_rasterization_functions()
 
 
+# -- per-fragment operations (fragmentgl.py, fragment.py), checked like the others ---------
+from .fragmentgl import *  # noqa: E402,F401,F403  glAlphaFunc, glScissor, glStencil*, glBlend*...
+from . import fragmentgl as _fragmentgl  # noqa: E402
+
+
+def _check_fragment_functions():
+    g = globals()
+    _SIGNATURES.update(_fragmentgl.SIGNATURES)
+    for name in _fragmentgl.__all__:
+        g[name] = _checked(getattr(_fragmentgl, name), False, _SIGNATURES[name])
+    __all__.extend(_fragmentgl.__all__)
+
+
+_check_fragment_functions()
+
+
 def __getattr__(name):
     """``from fixedfunc.gl import shaders``: PyOpenGL's OpenGL.GL.shaders
     (a module attribute, not part of the star import)."""

@@ -257,6 +257,8 @@ def _convert(kind, values, target):
         return np.array([_float_to_int_normalized(v) for v in values], np.int32)
     if kind == "f":
         return np.array([_iround(v) for v in values], np.int32)
+    if kind == "u":  # GLuint state (Mesa's TYPE_UINT: clamped to INT_MAX as an integer)
+        return np.array([min(int(v), 0x7FFFFFFF) for v in values], np.int32)
     return np.array([int(v) for v in values], np.int32)
 
 

@@ -10,7 +10,7 @@ import struct
 
 import numpy as np
 
-from . import uniforms
+from . import fragment, uniforms
 from .immediate import COLOR, NORMAL, TEXCOORD
 from .primitives import POINT_CLASS, TRIANGLE_CLASS
 from . import rasterization
@@ -28,6 +28,7 @@ GL_LINE_SMOOTH, GL_POLYGON_OFFSET_FILL = 0x0B20, 0x8037
 GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
 GL_CCW = 0x0901
 GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT = 0x4000, 0x0100
+GL_STENCIL_BUFFER_BIT = 0x0400
 
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2}
 _NO_TEXCOORDS = ((0.0, 0.0, 0.0, 1.0),) * 8
@@ -139,6 +140,7 @@ class Renderer:
         self._set("viewport", s.viewport, self._raw_viewport)
         self._set("color_mask", s.color_mask, lambda v: raw.glColorMask(*v))
         self._set("depth_mask", s.depth_mask, raw.glDepthMask)
+        fragment.sync(self)  # (scissor, stencil, blend equations, logic op, ...)
 
     def _sync_draw(self):
         s, raw = self.state, self.raw
@@ -147,7 +149,7 @@ class Renderer:
         self._enable(GL_DEPTH_TEST, s.enabled(GL_DEPTH_TEST))
         self._set("depth_func", s.depth_func, raw.glDepthFunc)
         self._enable(GL_BLEND, s.enabled(GL_BLEND))
-        self._set("blend_func", s.blend_func, lambda v: raw.glBlendFunc(*v))
+        self._set("blend_func", s.blend_func, lambda v: raw.glBlendFuncSeparate(*v))
         self._set("front_face", s.front_face, raw.glFrontFace)
         self._set("point_size", s.point_size_int, raw.glPointSize)
         self._set("line_width", s.line_width, raw.glLineWidth)
@@ -175,7 +177,8 @@ class Renderer:
         self.sync_common()
         self._set("clear_color", s.clear_color, lambda v: raw.glClearColor(*v))
         self._set("clear_depth", s.clear_depth, raw.glClearDepth)
-        raw.glClear(mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT))
+        self._set("clear_stencil", s.clear_stencil, raw.glClearStencil)
+        raw.glClear(mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT))
 
     # -- drawing ----------------------------------------------------------
     def flush(self, list_draw=False):

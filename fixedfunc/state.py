@@ -18,6 +18,7 @@ import numpy as np
 
 from . import arrays, attribs, capabilities, fog, queries, texture
 from . import rasterization  # (glLineStipple, glPolygonStipple, glPolygonOffset, glPointParameter)
+from . import fragment  # (glAlphaFunc, glScissor, glStencil*, glBlend*, glLogicOp, glDrawBuffer...)
 from .arrays import ClientArrays
 from .dlist import DisplayLists
 from .capabilities import (MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH,
@@ -126,7 +127,7 @@ class State:
         self.clear_depth = 1.0
         self.depth_func = 0x0201  # GL_LESS
         self.depth_mask = 1
-        self.blend_func = (1, 0)  # GL_ONE, GL_ZERO
+        self.blend_func = (1, 0, 1, 0)  # GL_ONE, GL_ZERO for RGB, then alpha
         self.cull_face_mode = GL_BACK
         self.front_face = GL_CCW
         self.point_size = 1.0
@@ -147,6 +148,7 @@ class State:
         from . import pixelrect  # pixel rectangles and the accumulation buffer
         pixelrect.install(self)
         queries.init_held(self)
+        fragment.init(self)  # (alpha test, scissor, stencil, blending, buffers)
 
     # -- errors -------------------------------------------------------------
     def error(self, code):
@@ -339,7 +341,7 @@ class State:
     def set_blend_func(self, src, dst):
         if src not in BLEND_FACTORS or dst not in BLEND_FACTORS:
             return self.error(GL_INVALID_ENUM)
-        self._assign("blend_func", (int(src), int(dst)))
+        self._assign("blend_func", (int(src), int(dst), int(src), int(dst)))
 
     def set_cull_face(self, face):
         if face not in FACES:
@@ -645,6 +647,9 @@ class State:
         self.asm.mesa_flush()
         self.renderer.flush()
         self.renderer.raw.glFlush()
+
+
+fragment.install(State)  # glAlphaFunc, glScissor, glStencil*, glBlend*, glLogicOp... (fragment.py)
 
 
 # What refused calls return (GL returns 0 / GL_FALSE from refused queries).

@@ -134,7 +134,7 @@ class _MesaEGL:
         attrs = [EGL.EGL_SURFACE_TYPE, EGL.EGL_PBUFFER_BIT,
                  EGL.EGL_RED_SIZE, 8, EGL.EGL_GREEN_SIZE, 8, EGL.EGL_BLUE_SIZE, 8,
                  EGL.EGL_ALPHA_SIZE, 8, EGL.EGL_DEPTH_SIZE, 24,
-                 EGL.EGL_RENDERABLE_TYPE, EGL.EGL_OPENGL_BIT]
+                 EGL.EGL_STENCIL_SIZE, 8, EGL.EGL_RENDERABLE_TYPE, EGL.EGL_OPENGL_BIT]
         if samples:
             attrs += [EGL.EGL_SAMPLE_BUFFERS, 1, EGL.EGL_SAMPLES, samples]
         attrs.append(EGL.EGL_NONE)
@@ -185,22 +185,23 @@ def _prepare_mesa(GL, width, height):
     # What a fresh fixedfunc context starts with: the viewport covers the
     # frame and the frame is cleared to the default clear values.
     GL.glViewport(0, 0, width, height)
-    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
 
 
 def _msaa_framebuffer(GL, width, height, samples):
-    """A multisampled colour+depth FBO; Mesa's MSAA pbuffers do not resolve
+    """A multisampled colour+depth/stencil FBO; Mesa's MSAA pbuffers do not resolve
     on glReadPixels, so the reference renders where fixedfunc does."""
     fbo = GL.glGenFramebuffers(1)
     color, depth = GL.glGenRenderbuffers(2)
     GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, color)
     GL.glRenderbufferStorageMultisample(GL.GL_RENDERBUFFER, samples, GL.GL_RGBA8, width, height)
     GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, depth)
-    GL.glRenderbufferStorageMultisample(GL.GL_RENDERBUFFER, samples, GL.GL_DEPTH_COMPONENT24,
+    GL.glRenderbufferStorageMultisample(GL.GL_RENDERBUFFER, samples, GL.GL_DEPTH24_STENCIL8,
                                         width, height)
     GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo)
     GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0, GL.GL_RENDERBUFFER, color)
-    GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_ATTACHMENT, GL.GL_RENDERBUFFER, depth)
+    GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_STENCIL_ATTACHMENT,
+                                 GL.GL_RENDERBUFFER, depth)
     return fbo
 
 

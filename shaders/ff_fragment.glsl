@@ -13,6 +13,10 @@
 #include <stipple_pars_fragment>
 #endif
 
+#ifdef FF_ALPHA_TEST
+uniform float u_alpha_ref;  // (in 8 bits, as llvmpipe compares: fragment.py)
+#endif
+
 in FF_VERTEX_BLOCK ff_in;
 out vec4 frag_color;
 
@@ -46,4 +50,7 @@ void main() {
 #include <fog_fragment>
 #endif
     frag_color = clamp(primary, 0.0, 1.0);
+#ifdef FF_ALPHA_TEST
+#include <alpha_test_fragment>
+#endif
 }

@@ -592,6 +592,9 @@ def test_scalar_signatures_are_pyopengls():
     for v in ("1_0", "1_1", "1_2", "1_3", "1_4"):
         mod = importlib.import_module("OpenGL.raw.GL.VERSION.GL_" + v)
         raws.update({n: getattr(mod, n) for n in dir(mod) if n.startswith("gl")})
+    mod = importlib.import_module("OpenGL.raw.GL.VERSION.GL_2_0")  # (the separate stencil calls)
+    raws.update({n: getattr(mod, n) for n in ("glStencilFuncSeparate", "glStencilOpSeparate",
+                                              "glStencilMaskSeparate", "glBlendEquationSeparate")})
     wrong = {}
     for name, sig in gl._SIGNATURES.items():
         theirs = "".join(codes.get(t, "*") for t in raws[name].argtypes)

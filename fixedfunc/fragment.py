@@ -1,0 +1,385 @@
+"""Per-fragment operations (GL 2.1 section 4.1) and the buffers they write.
+
+The alpha test, scissor, stencil, blending (separate factors, equations,
+constant color), logic op, dithering, the multisample coverage state and
+glDrawBuffer / glReadBuffer, kept as immutable values on the State (so
+glPushAttrib saves them as they are), validated as Mesa 22.3 validates
+(main/stencil.c, blend.c, scissor.c, multisample.c, buffers.c), and applied
+at draw time:
+
+- The alpha test is code: llvmpipe tests alpha itself (PIPE_CAP_ALPHA_TEST,
+  so Mesa's state tracker lowers nothing), in the color buffer's precision
+  (lp_bld_alpha.c): the output alpha and the reference, each clamped to
+  [0, 1], are converted to 8 bits (lp_build_clamped_float_to_unsigned_norm:
+  x * 255/256 + 2^15 in float, so round-half-even of float(x * 255)) and
+  compared as integers.  The function is the program key's ``alpha_test``
+  field, the converted reference a uniform.
+- Everything else is raster state that core GL still has: mirrored in the
+  renderer (:func:`sync`), through rawgl.  The frame is drawn upside down,
+  so the scissor box's y is flipped.  llvmpipe has no dithering
+  (PIPE_CAP_DITHERING is 0: Mesa never dithers there), so GL_DITHER is kept
+  and mirrored but changes no pixel on either side.
+
+The framebuffer has 8 stencil bits on every backend (context.py); Mesa's
+stencil reference is clamped to them when used and queried.
+"""
+import struct
+
+import numpy as np
+
+from .constants import CONSTANTS as C
+from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
+
+
+def _e(name):
+    return int(C[name])
+
+
+GL_NEVER, GL_ALWAYS = 0x0200, 0x0207
+COMPARE_FUNCS = frozenset(range(0x0200, 0x0208))
+GL_KEEP, GL_ZERO = 0x1E00, 0
+STENCIL_OPS = frozenset((GL_KEEP, GL_ZERO, _e("GL_REPLACE"), _e("GL_INCR"), _e("GL_DECR"),
+                         _e("GL_INVERT"), _e("GL_INCR_WRAP"), _e("GL_DECR_WRAP")))
+GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
+FACES = (GL_FRONT, GL_BACK, GL_FRONT_AND_BACK)
+GL_FUNC_ADD = 0x8006
+BLEND_EQUATIONS = frozenset((GL_FUNC_ADD, _e("GL_FUNC_SUBTRACT"), _e("GL_FUNC_REVERSE_SUBTRACT"),
+                             _e("GL_MIN"), _e("GL_MAX")))
+GL_COPY = 0x1503
+LOGIC_OPS = frozenset(range(0x1500, 0x1510))  # GL_CLEAR .. GL_SET
+GL_NONE = 0
+GL_FRONT_LEFT, GL_FRONT_RIGHT, GL_BACK_LEFT, GL_BACK_RIGHT = 0x0400, 0x0401, 0x0402, 0x0403
+GL_LEFT, GL_RIGHT = 0x0406, 0x0407
+GL_AUX0 = 0x0409
+GL_COLOR_ATTACHMENT0 = 0x8CE0
+
+GL_ALPHA_TEST, GL_SCISSOR_TEST, GL_STENCIL_TEST = 0x0BC0, 0x0C11, 0x0B90
+GL_COLOR_LOGIC_OP, GL_DITHER, GL_MULTISAMPLE = 0x0BF2, 0x0BD0, 0x809D
+GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE = 0x809E, 0x809F, 0x80A0
+STENCIL_BITS = 8
+_INT_MAX = 0x7FFFFFFF
+
+
+def _f32(x):
+    return float(np.float32(x))
+
+
+def init(state):
+    """The GL defaults (Mesa's _mesa_init_color, _mesa_init_stencil,
+    _mesa_init_scissor, _mesa_init_multisample; the buffers a pbuffer
+    reports: drawing GL_BACK, reading GL_FRONT)."""
+    _, _, w, h = state.viewport
+    state.alpha_func = (GL_ALWAYS, 0.0)  # (function, reference as given: GLclampf)
+    state.scissor_box = (0, 0, w, h)
+    # Per face (front, back): (function, reference, value mask), (sfail,
+    # zfail, zpass), write mask.  The masks as given (GLuint).
+    state.stencil_funcs = ((GL_ALWAYS, 0, 0xFF), (GL_ALWAYS, 0, 0xFF))
+    state.stencil_ops = ((GL_KEEP,) * 3, (GL_KEEP,) * 3)
+    state.stencil_writemasks = (0xFF, 0xFF)
+    state.blend_equation = (GL_FUNC_ADD, GL_FUNC_ADD)  # (RGB, alpha)
+    state.blend_color = (0.0, 0.0, 0.0, 0.0)  # unclamped, as given
+    state.logic_op = GL_COPY
+    state.sample_coverage = (1.0, 0)  # (value, invert)
+    state.draw_buffer = GL_BACK
+    state.read_buffer = GL_FRONT
+
+
+def double_buffered(state):
+    ctx = state.context
+    return bool(getattr(ctx, "double_buffered", False))
+
+
+def clear_value_mask(state):
+    """The stencil clear as glClear writes it: (value, write mask) of the
+    front face, 8 bits.  For the pixel-rectangle code too."""
+    return state.clear_stencil & 0xFF, state.stencil_writemasks[0] & 0xFF
+
+
+def stencil_ref(state, face):
+    """_mesa_get_stencil_ref: the reference clamped to the stencil bits."""
+    return min(max(state.stencil_funcs[face][1], 0), (1 << STENCIL_BITS) - 1)
+
+
+# -- the calls (State methods, see install) -----------------------------------------------
+class FragmentOps:
+    """The State methods of this module's gl calls (display lists record
+    them by name, as every State method)."""
+
+    def _fragment_assign(self, name, value):
+        if getattr(self, name) != value:
+            self._touch()
+            setattr(self, name, value)
+
+    def set_alpha_func(self, func, ref):
+        ref = _f32(ref)
+        if (func, ref) == self.alpha_func:
+            return
+        if func not in COMPARE_FUNCS:
+            return self.error(GL_INVALID_ENUM)
+        self._touch()
+        self.alpha_func = (int(func), ref)
+
+    def set_scissor(self, x, y, width, height):
+        if width < 0 or height < 0:
+            return self.error(GL_INVALID_VALUE)
+        self._fragment_assign("scissor_box", (int(x), int(y), int(width), int(height)))
+
+    def set_stencil_func(self, func, ref, mask):
+        if func not in COMPARE_FUNCS:
+            return self.error(GL_INVALID_ENUM)
+        entry = (int(func), int(ref), int(mask) & 0xFFFFFFFF)
+        self._fragment_assign("stencil_funcs", (entry, entry))
+
+    def set_stencil_func_separate(self, face, func, ref, mask):
+        if face not in FACES or func not in COMPARE_FUNCS:
+            return self.error(GL_INVALID_ENUM)
+        entry = (int(func), int(ref), int(mask) & 0xFFFFFFFF)
+        front, back = self.stencil_funcs
+        self._touch()  # (Mesa flushes even when nothing changes)
+        self.stencil_funcs = (entry if face != GL_BACK else front,
+                              entry if face != GL_FRONT else back)
+
+    def set_stencil_op(self, sfail, zfail, zpass):
+        if sfail not in STENCIL_OPS or zfail not in STENCIL_OPS or zpass not in STENCIL_OPS:
+            return self.error(GL_INVALID_ENUM)
+        entry = (int(sfail), int(zfail), int(zpass))
+        self._fragment_assign("stencil_ops", (entry, entry))
+
+    def set_stencil_op_separate(self, face, sfail, zfail, zpass):
+        if sfail not in STENCIL_OPS or zfail not in STENCIL_OPS or zpass not in STENCIL_OPS \
+                or face not in FACES:
+            return self.error(GL_INVALID_ENUM)
+        entry = (int(sfail), int(zfail), int(zpass))
+        front, back = self.stencil_ops
+        self._fragment_assign("stencil_ops", (entry if face != GL_BACK else front,
+                                              entry if face != GL_FRONT else back))
+
+    def set_stencil_mask(self, mask):
+        mask = int(mask) & 0xFFFFFFFF
+        self._fragment_assign("stencil_writemasks", (mask, mask))
+
+    def set_stencil_mask_separate(self, face, mask):
+        if face not in FACES:
+            return self.error(GL_INVALID_ENUM)
+        mask = int(mask) & 0xFFFFFFFF
+        front, back = self.stencil_writemasks
+        self._touch()
+        self.stencil_writemasks = (mask if face != GL_BACK else front,
+                                   mask if face != GL_FRONT else back)
+
+    def set_blend_func_separate(self, src_rgb, dst_rgb, src_alpha, dst_alpha):
+        from .state import BLEND_FACTORS
+        # (Mesa's validate_blend_factors: in that order, all GL_INVALID_ENUM)
+        if any(f not in BLEND_FACTORS for f in (src_rgb, dst_rgb, src_alpha, dst_alpha)):
+            return self.error(GL_INVALID_ENUM)
+        self._fragment_assign("blend_func", (int(src_rgb), int(dst_rgb), int(src_alpha),
+                                             int(dst_alpha)))
+
+    def set_blend_equation(self, mode):
+        self.set_blend_equation_separate(mode, mode)
+
+    def set_blend_equation_separate(self, mode_rgb, mode_alpha):
+        if (mode_rgb, mode_alpha) == self.blend_equation:
+            return  # (Mesa: before any check)
+        if mode_rgb not in BLEND_EQUATIONS or mode_alpha not in BLEND_EQUATIONS:
+            return self.error(GL_INVALID_ENUM)
+        self._touch()
+        self.blend_equation = (int(mode_rgb), int(mode_alpha))
+
+    def set_blend_color(self, red, green, blue, alpha):
+        self._fragment_assign("blend_color", tuple(_f32(v) for v in (red, green, blue, alpha)))
+
+    def set_logic_op(self, opcode):
+        if opcode == self.logic_op:
+            return
+        if opcode not in LOGIC_OPS:
+            return self.error(GL_INVALID_ENUM)
+        self._touch()
+        self.logic_op = int(opcode)
+
+    def set_sample_coverage(self, value, invert):
+        self._fragment_assign("sample_coverage",
+                              (min(max(_f32(value), 0.0), 1.0), 1 if invert else 0))
+
+    def set_draw_buffer(self, buffer):
+        self.asm.mesa_flush()
+        if buffer != GL_NONE:
+            bits = _buffer_bits(self, buffer, drawing=True)
+            if bits is None:
+                return self.error(GL_INVALID_ENUM)
+            if not bits:
+                return self.error(GL_INVALID_OPERATION)
+        self._fragment_assign("draw_buffer", int(buffer))
+
+    def set_read_buffer(self, buffer):
+        self.asm.mesa_flush()
+        if buffer != GL_NONE:
+            bits = _buffer_bits(self, buffer, drawing=False)
+            if bits is None:
+                return self.error(GL_INVALID_ENUM)
+            if not bits:
+                return self.error(GL_INVALID_OPERATION)
+        self._fragment_assign("read_buffer", int(buffer))
+
+
+# The color buffers a name selects (buffers.c draw_buffer_enum_to_bitmask,
+# read_buffer_enum_to_index): front left 1, back left 2, the right ones 4 and
+# 8, something that never exists here (aux buffers, FBO attachments) 16.
+_DRAW_BITS = {GL_FRONT: 1 | 4, GL_BACK: 2 | 8, GL_RIGHT: 4 | 8, GL_FRONT_RIGHT: 4,
+              GL_BACK_RIGHT: 8, GL_BACK_LEFT: 2, GL_FRONT_AND_BACK: 15, GL_LEFT: 1 | 2,
+              GL_FRONT_LEFT: 1}
+_READ_BITS = {GL_FRONT: 1, GL_BACK: 2, GL_RIGHT: 4, GL_FRONT_RIGHT: 4, GL_BACK_RIGHT: 8,
+              GL_BACK_LEFT: 2, GL_LEFT: 1, GL_FRONT_LEFT: 1, GL_FRONT_AND_BACK: 1}
+_BACK_TO_FRONT = {GL_BACK: GL_FRONT, GL_BACK_RIGHT: GL_FRONT_RIGHT, GL_BACK_LEFT: GL_FRONT_LEFT}
+
+
+def _buffer_bits(state, buffer, drawing):
+    """The existing buffers ``buffer`` names (0: none exists), or None for
+    a name that is no buffer at all (GL_INVALID_ENUM)."""
+    double = double_buffered(state)
+    if not double:  # (_mesa_back_to_front_if_single_buffered)
+        buffer = _BACK_TO_FRONT.get(buffer, buffer)
+    if GL_AUX0 <= buffer <= GL_AUX0 + 3 or GL_COLOR_ATTACHMENT0 <= buffer <= GL_COLOR_ATTACHMENT0 + 31:
+        return 0
+    bits = (_DRAW_BITS if drawing else _READ_BITS).get(buffer)
+    if bits is None:
+        return None
+    return bits & (3 if double else 1)
+
+
+def install(cls):
+    """Give the State class this module's methods (state.py calls it)."""
+    for name, value in vars(FragmentOps).items():
+        if callable(value) and not name.startswith("__"):
+            setattr(cls, name, value)
+
+
+# -- draw time ----------------------------------------------------------------------------
+def sync(renderer):
+    """Mirror the per-fragment state into core GL (renderer.sync_common:
+    draws and clears)."""
+    s, raw, _set, _enable = renderer.state, renderer.raw, renderer._set, renderer._enable
+    caps = s.caps
+    _enable(GL_SCISSOR_TEST, caps[GL_SCISSOR_TEST])
+    if caps[GL_SCISSOR_TEST]:
+        _set("scissor", (s.scissor_box, renderer.frame_height), lambda v: _raw_scissor(raw, v))
+    _enable(GL_STENCIL_TEST, caps[GL_STENCIL_TEST])
+    if caps[GL_STENCIL_TEST]:
+        for i, face in ((0, GL_FRONT), (1, GL_BACK)):
+            func, _, mask = s.stencil_funcs[i]
+            _set(("stencil_func", i), (func, stencil_ref(s, i), mask & 0xFF),
+                 lambda v, face=face: raw.glStencilFuncSeparate(face, *v))
+            _set(("stencil_op", i), s.stencil_ops[i],
+                 lambda v, face=face: raw.glStencilOpSeparate(face, *v))
+    for i, face in ((0, GL_FRONT), (1, GL_BACK)):
+        _set(("stencil_mask", i), s.stencil_writemasks[i] & 0xFF,
+             lambda v, face=face: raw.glStencilMaskSeparate(face, v))
+    _set("blend_equation", s.blend_equation, lambda v: raw.glBlendEquationSeparate(*v))
+    _set("blend_color", tuple(min(max(c, 0.0), 1.0) for c in s.blend_color),
+         lambda v: raw.glBlendColor(*v))
+    _enable(GL_COLOR_LOGIC_OP, caps[GL_COLOR_LOGIC_OP])
+    _set("logic_op", s.logic_op, raw.glLogicOp)
+    _enable(GL_DITHER, caps[GL_DITHER])
+    _enable(GL_MULTISAMPLE, caps[GL_MULTISAMPLE])
+    _enable(GL_SAMPLE_ALPHA_TO_COVERAGE, caps[GL_SAMPLE_ALPHA_TO_COVERAGE])
+    _enable(GL_SAMPLE_ALPHA_TO_ONE, caps[GL_SAMPLE_ALPHA_TO_ONE])
+    _enable(GL_SAMPLE_COVERAGE, caps[GL_SAMPLE_COVERAGE])
+    _set("sample_coverage", s.sample_coverage, lambda v: raw.glSampleCoverage(*v))
+    # One color buffer: GL_NONE writes none, any other name writes it.
+    _set("draw_buffer", s.draw_buffer == GL_NONE,
+         lambda none: raw.glDrawBuffer(GL_NONE if none else GL_COLOR_ATTACHMENT0))
+
+
+def _raw_scissor(raw, value):
+    (x, y, w, h), frame_height = value
+    raw.glScissor(x, frame_height - y - h, w, h)  # (the frame is upside down)
+
+
+def no_scissor(renderer):
+    """Scissoring off for a copy of the whole frame (a blit honours it)."""
+    renderer._enable(GL_SCISSOR_TEST, False)
+
+
+# -- the alpha test in the program key ----------------------------------------------------
+_COMPARE = {0x0200: "false", 0x0201: "<", 0x0202: "==", 0x0203: "<=", 0x0204: ">",
+            0x0205: "!=", 0x0206: ">=", 0x0207: "true"}
+
+
+def _alpha_key(state, cls, renderer):
+    if not state.caps[GL_ALPHA_TEST] or state.alpha_func[0] == GL_ALWAYS:
+        return None  # (Mesa lowers nothing for GL_ALWAYS)
+    return state.alpha_func[0]
+
+
+def _alpha_defines(func, key):
+    op = _COMPARE[func]
+    test = op if op in ("true", "false") else \
+        f"roundEven(clamp(frag_color.a, 0.0, 1.0) * 255.0) {op} u_alpha_ref"
+    return ["#define FF_ALPHA_TEST 1", f"#define FF_ALPHA_PASSES ({test})"]
+
+
+def alpha_ref_8bit(ref):
+    """The reference as llvmpipe compares it: clamped, then to 8 bits."""
+    x = np.float32(min(max(ref, 0.0), 1.0)) * np.float32(255.0)
+    return float(np.round(x))  # (numpy rounds halves to even)
+
+
+def _alpha_upload(renderer, program, key):
+    ref = renderer.state.alpha_func[1]
+    program.set("u_alpha_ref", ref, struct.pack("f", alpha_ref_8bit(ref)))
+
+
+def _register():
+    from . import attribs, program, queries
+    program.register_feature(program.Feature("alpha_test", _alpha_key, _alpha_defines,
+                                             upload=_alpha_upload))
+
+    def clamp01(values):
+        return [min(max(v, 0.0), 1.0) for v in values]
+    entries = {
+        "GL_ALPHA_TEST_FUNC": ("e", lambda s: (s.alpha_func[0],)),
+        "GL_ALPHA_TEST_REF": ("n", lambda s: clamp01(s.alpha_func[1:])),
+        "GL_SCISSOR_BOX": ("i", lambda s: s.scissor_box),
+        "GL_STENCIL_BITS": ("i", lambda s: (STENCIL_BITS,)),
+        "GL_BLEND_SRC": ("e", lambda s: (s.blend_func[0],)),
+        "GL_BLEND_DST": ("e", lambda s: (s.blend_func[1],)),
+        "GL_BLEND_SRC_RGB": ("e", lambda s: (s.blend_func[0],)),
+        "GL_BLEND_DST_RGB": ("e", lambda s: (s.blend_func[1],)),
+        "GL_BLEND_SRC_ALPHA": ("e", lambda s: (s.blend_func[2],)),
+        "GL_BLEND_DST_ALPHA": ("e", lambda s: (s.blend_func[3],)),
+        "GL_BLEND_EQUATION_RGB": ("e", lambda s: (s.blend_equation[0],)),
+        "GL_BLEND_EQUATION_ALPHA": ("e", lambda s: (s.blend_equation[1],)),
+        "GL_BLEND_COLOR": ("n", lambda s: clamp01(s.blend_color)),
+        "GL_LOGIC_OP_MODE": ("e", lambda s: (s.logic_op,)),
+        "GL_SAMPLE_COVERAGE_VALUE": ("f", lambda s: (s.sample_coverage[0],)),
+        "GL_SAMPLE_COVERAGE_INVERT": ("b", lambda s: (s.sample_coverage[1],)),
+        "GL_DRAW_BUFFER": ("e", lambda s: (s.draw_buffer,)),
+        "GL_READ_BUFFER": ("e", lambda s: (s.read_buffer,)),
+        "GL_DOUBLEBUFFER": ("b", lambda s: (double_buffered(s),)),
+    }
+    for prefix, face in (("GL_STENCIL_", 0), ("GL_STENCIL_BACK_", 1)):
+        entries.update({
+            prefix + "FUNC": ("e", lambda s, f=face: (s.stencil_funcs[f][0],)),
+            prefix + "REF": ("i", lambda s, f=face: (stencil_ref(s, f),)),
+            prefix + "VALUE_MASK": ("u", lambda s, f=face: (s.stencil_funcs[f][2],)),
+            prefix + "WRITEMASK": ("u", lambda s, f=face: (s.stencil_writemasks[f],)),
+            prefix + "FAIL": ("e", lambda s, f=face: (s.stencil_ops[f][0],)),
+            prefix + "PASS_DEPTH_FAIL": ("e", lambda s, f=face: (s.stencil_ops[f][1],)),
+            prefix + "PASS_DEPTH_PASS": ("e", lambda s, f=face: (s.stencil_ops[f][2],)),
+        })
+    queries.register(entries)
+    # glPushAttrib: where Mesa's attrib.c keeps each (GL 2.1 tables 6.20-6.24).
+    extra = {
+        attribs.GL_COLOR_BUFFER_BIT: ("alpha_func", "blend_equation", "blend_color",
+                                      "logic_op", "draw_buffer"),
+        attribs.GL_STENCIL_BUFFER_BIT: ("stencil_funcs", "stencil_ops", "stencil_writemasks"),
+        attribs.GL_SCISSOR_BIT: ("scissor_box",),
+        attribs.GL_MULTISAMPLE_BIT: ("sample_coverage",),
+        0x20: ("read_buffer",),  # GL_PIXEL_MODE_BIT
+    }
+    for bit, fields in extra.items():
+        have = attribs.GROUP_FIELDS.get(bit, ())
+        attribs.GROUP_FIELDS[bit] = have + tuple(f for f in fields if f not in have)
+
+
+_register()

@@ -1,0 +1,655 @@
+"""Per-fragment tests and operations (GL 2.1 section 4.1) against Mesa, exact:
+the alpha test, scissor, stencil (every function and operation, separate
+front and back), blending (separate factors, every equation, the constant
+color), logic ops, dithering, multisample coverage, glDrawBuffer and
+glReadBuffer; their queries, errors, attribute groups and display lists."""
+import numpy as np
+import pytest
+
+from fixedfunc import testing
+
+EXACT = dict(off_threshold=0, max_off_fraction=0.0)
+FUNCS = ["GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER", "GL_NOTEQUAL",
+         "GL_GEQUAL", "GL_ALWAYS"]
+OPS = ["GL_KEEP", "GL_ZERO", "GL_REPLACE", "GL_INCR", "GL_DECR", "GL_INVERT", "GL_INCR_WRAP",
+       "GL_DECR_WRAP"]
+
+
+def _exact(check, scene, w=64, h=64, **kw):
+    expected, _ = check(scene, w, h, **EXACT, **kw)
+    # (a test that cannot fail is a defect: Mesa's frame shows something)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 1
+    return expected
+
+
+def _show_stencil(gl):
+    """The stencil values as the red channel: one additive pass per bit,
+    each drawn where that bit is set (GL_EQUAL under a one-bit mask)."""
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    gl.glDisable(gl.GL_ALPHA_TEST)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+    gl.glClearColor(0, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_ONE, gl.GL_ONE)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    for bit in range(8):
+        gl.glStencilFunc(gl.GL_EQUAL, 1 << bit, 1 << bit)
+        gl.glColor4ub(1 << bit, 0, 0, 0)
+        gl.glRectf(-1, -1, 1, 1)
+    gl.glDisable(gl.GL_BLEND)
+    gl.glDisable(gl.GL_STENCIL_TEST)
+
+
+def _three_triangles(gl):
+    """Overlapping triangles at three depths (front one drawn last)."""
+    gl.glBegin(gl.GL_TRIANGLES)
+    for z, (x0, y0) in ((0.2, (-0.9, -0.9)), (0.6, (-0.5, -0.6)), (-0.3, (-0.7, -0.2))):
+        gl.glVertex3f(x0, y0, z)
+        gl.glVertex3f(x0 + 1.6, y0 + 0.1, z)
+        gl.glVertex3f(x0 + 0.5, y0 + 1.5, z)
+    gl.glEnd()
+
+
+# -- stencil ------------------------------------------------------------------------
+@pytest.mark.parametrize("which", ["sfail", "zfail", "zpass"])
+@pytest.mark.parametrize("op", OPS)
+def test_stencil_op(check, op, which):
+    def scene(gl, glu):
+        gl.glClearStencil(254)  # INCR saturates and INCR_WRAP wraps after two
+        gl.glClear(gl.GL_STENCIL_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glRectf(-0.2, -1, 1, 0.3)  # depth 0.5 where later triangles fail or pass
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        gl.glStencilFunc(gl.GL_ALWAYS, 1, 0xFF)  # a region of 1 (DECR and DECR_WRAP to 0, -1)
+        gl.glStencilOp(gl.GL_REPLACE, gl.GL_REPLACE, gl.GL_REPLACE)
+        gl.glDepthMask(gl.GL_FALSE)
+        gl.glRectf(-1, 0.2, 0.1, 1)
+        gl.glDepthMask(gl.GL_TRUE)
+        gl.glStencilFunc(gl.GL_LEQUAL, 1, 0xFF)  # fails nowhere; sfail: GL_GREATER below
+        ops = ["GL_KEEP"] * 3
+        ops[["sfail", "zfail", "zpass"].index(which)] = op
+        gl.glStencilOp(*(getattr(gl, o) for o in ops))
+        if which == "sfail":
+            gl.glStencilFunc(gl.GL_GREATER, 1, 0xFF)  # fails everywhere but at 0
+        _three_triangles(gl)
+        gl.glTranslatef(0.3, 0.3, 0)
+        _three_triangles(gl)
+        _show_stencil(gl)
+    _exact(check, scene)
+
+
+@pytest.mark.parametrize("func", FUNCS)
+def test_stencil_func_with_ref_and_mask(check, func):
+    def scene(gl, glu):
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        gl.glStencilOp(gl.GL_REPLACE, gl.GL_REPLACE, gl.GL_REPLACE)
+        for i in range(8):  # bands of stencil values 0..7 (and 0x85 over a corner)
+            gl.glColor3f(0.1 * i, 0.1, 0.1)
+            gl.glStencilFunc(gl.GL_ALWAYS, i, 0xFF)
+            gl.glRectf(-1 + i * 0.25, -1, -0.75 + i * 0.25, 1)
+        gl.glStencilFunc(gl.GL_ALWAYS, 0x85, 0xFF)
+        gl.glRectf(0.5, 0.5, 1, 1)
+        gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+        gl.glStencilFunc(getattr(gl, func), 0x105, 0x07)  # ref above 255: clamped, then masked
+        gl.glColor3f(0.2, 0.9, 0.4)
+        gl.glRectf(-1, -0.5, 1, 0.8)
+        gl.glDisable(gl.GL_STENCIL_TEST)
+    _exact(check, scene)
+
+
+def test_stencil_write_mask_and_masked_clear(check):
+    def scene(gl, glu):
+        gl.glClearStencil(0xFF)
+        gl.glStencilMask(0x0F)
+        gl.glClear(gl.GL_STENCIL_BUFFER_BIT)  # only the low bits
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        gl.glStencilMask(0x3C)
+        gl.glStencilFunc(gl.GL_ALWAYS, 0xA5, 0xFF)
+        gl.glStencilOp(gl.GL_REPLACE, gl.GL_REPLACE, gl.GL_REPLACE)
+        gl.glRectf(-0.8, -0.8, 0.3, 0.5)
+        gl.glStencilMask(0xFFFFFFFF)
+        gl.glStencilOp(gl.GL_INVERT, gl.GL_INVERT, gl.GL_INVERT)
+        gl.glRectf(-0.2, -0.4, 0.9, 0.9)
+        _show_stencil(gl)
+    _exact(check, scene)
+
+
+def _two_facings(gl):
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glVertex2f(-0.9, -0.8)  # counterclockwise: front
+    gl.glVertex2f(0.3, -0.8)
+    gl.glVertex2f(-0.3, 0.7)
+    gl.glVertex2f(-0.1, -0.6)  # clockwise: back
+    gl.glVertex2f(0.3, 0.9)
+    gl.glVertex2f(0.9, -0.7)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("front_face", ["GL_CCW", "GL_CW"])
+@pytest.mark.parametrize("mode", ["GL_FILL", "GL_LINE", "GL_POINT"])
+def test_stencil_separate_front_and_back(check, front_face, mode):
+    def scene(gl, glu):
+        gl.glFrontFace(getattr(gl, front_face))
+        gl.glPolygonMode(gl.GL_BACK, getattr(gl, mode))
+        gl.glPointSize(3)
+        gl.glClearStencil(0x10)
+        gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        gl.glStencilFuncSeparate(gl.GL_FRONT, gl.GL_ALWAYS, 0x21, 0xFF)
+        gl.glStencilFuncSeparate(gl.GL_BACK, gl.GL_EQUAL, 0x10, 0xFF)
+        gl.glStencilOpSeparate(gl.GL_FRONT, gl.GL_KEEP, gl.GL_KEEP, gl.GL_REPLACE)
+        gl.glStencilOpSeparate(gl.GL_BACK, gl.GL_KEEP, gl.GL_KEEP, gl.GL_INCR)
+        gl.glStencilMaskSeparate(gl.GL_BACK, 0x03)
+        _two_facings(gl)
+        gl.glBegin(gl.GL_LINES)  # lines and points are front facing
+        gl.glVertex2f(-1, 0.95)
+        gl.glVertex2f(1, 0.85)
+        gl.glEnd()
+        _show_stencil(gl)
+    _exact(check, scene)
+
+
+def test_stencil_masked_scene_with_lighting_and_texture(check):
+    """The Red Book's stencil.c idea: a diamond written into the stencil, a
+    lit sphere inside it, a textured square outside."""
+    def scene(gl, glu):
+        tex = gl.glGenTextures(1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+        texels = np.array([[(255, 40, 40, 255) if (i + j) % 2 else (40, 40, 255, 255)
+                            for i in range(4)] for j in range(4)], np.uint8)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, texels)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        gl.glClearStencil(0)
+        gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        gl.glStencilFunc(gl.GL_ALWAYS, 0x1, 0x1)
+        gl.glStencilOp(gl.GL_REPLACE, gl.GL_REPLACE, gl.GL_REPLACE)
+        gl.glColorMask(0, 0, 0, 0)
+        gl.glBegin(gl.GL_QUADS)
+        for x, y in ((-0.6, 0), (0, -0.6), (0.6, 0), (0, 0.6)):
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+        gl.glColorMask(1, 1, 1, 1)
+        gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+        gl.glStencilFunc(gl.GL_NOTEQUAL, 0x1, 0x1)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glBegin(gl.GL_QUADS)
+        for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+            gl.glTexCoord2f(s, t)
+            gl.glVertex2f(1.8 * s - 0.9, 1.8 * t - 0.9)
+        gl.glEnd()
+        gl.glDisable(gl.GL_TEXTURE_2D)
+        gl.glStencilFunc(gl.GL_EQUAL, 0x1, 0x1)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1, 1, 1, 0))
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.2, 0.8, 0.3, 1))
+        glu.gluSphere(glu.gluNewQuadric(), 0.55, 16, 12)
+    _exact(check, scene)
+
+
+# -- scissor --------------------------------------------------------------------------
+def test_scissored_draws_and_clears(check):
+    def scene(gl, glu):
+        gl.glEnable(gl.GL_SCISSOR_TEST)
+        gl.glScissor(4, 9, 30, 20)
+        gl.glClearColor(0.9, 0.3, 0.1, 1)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glScissor(20, 3, 40, 50)
+        gl.glColor3f(0.1, 0.7, 0.9)
+        gl.glRectf(-1, -1, 1, 1)
+        gl.glScissor(-10, 40, 30, 100)  # partly outside the frame
+        gl.glClearColor(0.4, 0.4, 0.0, 1)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glScissor(0, 0, 64, 64)
+        gl.glDisable(gl.GL_SCISSOR_TEST)
+        gl.glViewport(8, 8, 40, 20)  # the scissor box is not the viewport
+        gl.glEnable(gl.GL_SCISSOR_TEST)
+        gl.glScissor(0, 0, 24, 64)
+        gl.glColor3f(0.9, 0.9, 0.9)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glVertex2f(-1, -1)
+        gl.glVertex2f(1, -1)
+        gl.glVertex2f(0, 1)
+        gl.glEnd()
+    _exact(check, scene)
+
+
+def test_scissored_glbitmap_and_stencil_clear(check):
+    def scene(gl, glu):
+        gl.glEnable(gl.GL_SCISSOR_TEST)
+        gl.glScissor(10, 12, 30, 30)
+        gl.glClearStencil(0x40)
+        gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+        gl.glColor3f(1, 1, 0)
+        gl.glRasterPos2f(-0.9, -0.2)
+        gl.glBitmap(32, 8, 0, 0, 0, 0, bytes([0xAA, 0x55, 0xF0, 0x0F] * 8))
+        gl.glRasterPos2f(-0.2, -0.2)
+        gl.glBitmap(32, 8, 0, 0, 0, 0, bytes([0xFF, 0x0F, 0x3C, 0x81] * 8))
+        gl.glDisable(gl.GL_SCISSOR_TEST)
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        gl.glStencilFunc(gl.GL_EQUAL, 0x40, 0xFF)
+        gl.glColor3f(0.2, 0.3, 0.9)
+        gl.glRectf(-1, -1, 1, -0.5)
+    _exact(check, scene)
+
+
+# -- alpha test -----------------------------------------------------------------------
+@pytest.mark.parametrize("ref", [128 / 255, 0.5, 0.0, 1.0, 1.5, -0.25])
+@pytest.mark.parametrize("func", FUNCS)
+def test_alpha_func_at_the_boundaries(check, func, ref):
+    """Columns of alpha 120..135 (as glColor4ub gives them) against
+    references on and between those values: equality is exact."""
+    def scene(gl, glu):
+        gl.glClearColor(0.3, 0.3, 0.3, 0.3)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glColor4f(0.1, 0.2, 0.9, 0.0)
+        gl.glRectf(-1, -1, -0.8, -0.8)  # (before the test: a frame that is never blank)
+        gl.glEnable(gl.GL_ALPHA_TEST)
+        gl.glAlphaFunc(getattr(gl, func), ref)
+        gl.glBegin(gl.GL_QUADS)
+        for i in range(16):
+            a = 120 + i if ref not in (0.0, 1.0) else (0, 1, 254, 255)[i % 4]
+            gl.glColor4ub(40 + 12 * i, 200, 255 - 10 * i, a)
+            x0 = -1 + i / 8
+            for x, y in ((x0, -1), (x0 + 1 / 8, -1), (x0 + 1 / 8, 1), (x0, 1)):
+                gl.glVertex2f(x, y)
+        gl.glEnd()
+        gl.glBegin(gl.GL_TRIANGLES)  # a smooth alpha ramp over the top
+        gl.glColor4f(1, 1, 1, 0.0)
+        gl.glVertex2f(-1, 0.4)
+        gl.glColor4f(1, 0, 1, 1.0)
+        gl.glVertex2f(1, 0.4)
+        gl.glColor4f(0, 1, 1, 0.6)
+        gl.glVertex2f(0, 1)
+        gl.glEnd()
+    _exact(check, scene)
+
+
+def test_alpha_test_with_texture_lighting_and_blending(check):
+    def scene(gl, glu):
+        tex = gl.glGenTextures(1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+        texels = np.array([[(255, 255, 255, (i * 16 + j * 4) % 256) for i in range(16)]
+                           for j in range(16)], np.uint8)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 16, 16, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, texels)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.9, 0.6, 0.3, 0.8))
+        gl.glEnable(gl.GL_ALPHA_TEST)
+        gl.glAlphaFunc(gl.GL_GEQUAL, 0.3)
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glBegin(gl.GL_QUADS)
+        gl.glNormal3f(0.3, 0.2, 1)
+        for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+            gl.glTexCoord2f(s, t)
+            gl.glVertex2f(1.8 * s - 0.9, 1.8 * t - 0.9)
+        gl.glEnd()
+        gl.glDisable(gl.GL_TEXTURE_2D)
+        gl.glAlphaFunc(gl.GL_LESS, 0.5)  # a value change: no new program, the uniform
+        glu.gluSphere(glu.gluNewQuadric(), 0.4, 12, 8)
+    _exact(check, scene)
+
+
+# -- blending -------------------------------------------------------------------------
+EQUATIONS = ["GL_FUNC_ADD", "GL_FUNC_SUBTRACT", "GL_FUNC_REVERSE_SUBTRACT", "GL_MIN", "GL_MAX"]
+
+
+def _blend_background(gl):
+    gl.glBegin(gl.GL_QUADS)
+    gl.glColor4f(0.9, 0.2, 0.4, 0.3)
+    gl.glVertex2f(-1, -1)
+    gl.glColor4f(0.1, 0.8, 0.2, 0.9)
+    gl.glVertex2f(1, -1)
+    gl.glColor4f(0.5, 0.5, 0.9, 0.6)
+    gl.glVertex2f(1, 1)
+    gl.glColor4f(0.3, 0.1, 0.7, 0.1)
+    gl.glVertex2f(-1, 1)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("alpha_eq", EQUATIONS)
+@pytest.mark.parametrize("rgb_eq", EQUATIONS)
+def test_blend_equation_separate(check, rgb_eq, alpha_eq):
+    def scene(gl, glu):
+        _blend_background(gl)
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendEquationSeparate(getattr(gl, rgb_eq), getattr(gl, alpha_eq))
+        gl.glBlendFuncSeparate(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA, gl.GL_ONE,
+                               gl.GL_DST_ALPHA)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor4f(0.8, 0.7, 0.1, 0.7)
+        gl.glVertex2f(-0.9, -0.9)
+        gl.glColor4f(0.2, 0.3, 0.9, 0.4)
+        gl.glVertex2f(0.9, -0.7)
+        gl.glColor4f(0.6, 0.9, 0.5, 1.0)
+        gl.glVertex2f(0.0, 0.9)
+        gl.glEnd()
+    expected = _exact(check, scene, 32, 32)
+    assert expected[..., 3].std() > 0  # (alpha shows the alpha equation)
+
+
+FACTORS = ["GL_ZERO", "GL_ONE", "GL_SRC_COLOR", "GL_ONE_MINUS_SRC_COLOR", "GL_DST_COLOR",
+           "GL_ONE_MINUS_DST_COLOR", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA", "GL_DST_ALPHA",
+           "GL_ONE_MINUS_DST_ALPHA", "GL_CONSTANT_COLOR", "GL_ONE_MINUS_CONSTANT_COLOR",
+           "GL_CONSTANT_ALPHA", "GL_ONE_MINUS_CONSTANT_ALPHA", "GL_SRC_ALPHA_SATURATE"]
+
+
+@pytest.mark.parametrize("factor", FACTORS)
+def test_blend_func_separate_and_color(check, factor):
+    def scene(gl, glu):
+        _blend_background(gl)
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendColor(0.25, 0.6, 1.5, 0.4)  # (1.5: clamped for a fixed-point frame)
+        f = getattr(gl, factor)
+        gl.glBlendFuncSeparate(f, gl.GL_ONE_MINUS_SRC_ALPHA, gl.GL_ONE_MINUS_DST_ALPHA, f)
+        gl.glColor4f(0.7, 0.4, 0.2, 0.6)
+        gl.glRectf(-0.8, -0.8, 0.6, 0.7)
+        gl.glBlendEquation(gl.GL_FUNC_REVERSE_SUBTRACT)
+        gl.glBlendFunc(gl.GL_ONE, f)
+        gl.glColor4f(0.1, 0.2, 0.1, 0.5)
+        gl.glRectf(-0.2, -0.5, 0.9, 0.9)
+    _exact(check, scene, 32, 32)
+
+
+# -- logic op and dithering -----------------------------------------------------------------
+LOGIC_OPS = ["GL_CLEAR", "GL_AND", "GL_AND_REVERSE", "GL_COPY", "GL_AND_INVERTED", "GL_NOOP",
+             "GL_XOR", "GL_OR", "GL_NOR", "GL_EQUIV", "GL_INVERT", "GL_OR_REVERSE",
+             "GL_COPY_INVERTED", "GL_OR_INVERTED", "GL_NAND", "GL_SET"]
+
+
+def test_logic_ops(check):
+    def scene(gl, glu):
+        _blend_background(gl)
+        gl.glEnable(gl.GL_COLOR_LOGIC_OP)
+        gl.glEnable(gl.GL_BLEND)  # (ignored while the logic op is on)
+        for i, op in enumerate(LOGIC_OPS):
+            gl.glLogicOp(getattr(gl, op))
+            gl.glColor4ub(0x5A, 0xC3, 0x0F, 0x99)
+            x, y = -1 + (i % 4) / 2, -1 + (i // 4) / 2
+            gl.glRectf(x + 0.05, y + 0.05, x + 0.45, y + 0.45)
+    _exact(check, scene)
+
+
+def test_dither_changes_nothing_on_either(check):
+    def scene(gl, glu):
+        gl.glDisable(gl.GL_DITHER)
+        _blend_background(gl)
+        gl.glEnable(gl.GL_DITHER)
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glColor4f(0.33, 0.51, 0.77, 0.37)
+        gl.glRectf(-0.7, -0.7, 0.7, 0.7)
+    _exact(check, scene)
+
+
+# -- multisampling --------------------------------------------------------------------------
+@pytest.mark.parametrize("setup", ["alpha_to_coverage", "alpha_to_one", "coverage",
+                                   "coverage_invert", "multisample_off"])
+def test_multisample_coverage(check, setup):
+    def scene(gl, glu):
+        if setup == "multisample_off":
+            gl.glDisable(gl.GL_MULTISAMPLE)
+        elif setup == "alpha_to_coverage":
+            gl.glEnable(gl.GL_SAMPLE_ALPHA_TO_COVERAGE)
+        elif setup == "alpha_to_one":
+            gl.glEnable(gl.GL_SAMPLE_ALPHA_TO_ONE)
+            gl.glEnable(gl.GL_BLEND)
+            gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        else:
+            gl.glEnable(gl.GL_SAMPLE_COVERAGE)
+            gl.glSampleCoverage(0.5, setup == "coverage_invert")
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor4f(0.9, 0.5, 0.1, 0.0)
+        gl.glVertex2f(-0.9, -0.8)
+        gl.glColor4f(0.2, 0.9, 0.3, 1.0)
+        gl.glVertex2f(0.8, -0.6)
+        gl.glColor4f(0.3, 0.4, 0.9, 0.5)
+        gl.glVertex2f(-0.2, 0.9)
+        gl.glEnd()
+    _exact(check, scene, 32, 32, samples=4)
+
+
+# -- buffers --------------------------------------------------------------------------------
+def test_draw_buffer_none_and_back(check):
+    def scene(gl, glu):
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glDrawBuffer(gl.GL_NONE)  # depth and stencil only
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        gl.glStencilOp(gl.GL_REPLACE, gl.GL_REPLACE, gl.GL_REPLACE)
+        gl.glStencilFunc(gl.GL_ALWAYS, 7, 0xFF)
+        gl.glRectf(-0.5, -0.5, 0.5, 0.5)
+        gl.glClearColor(1, 0, 0, 1)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)  # clears nothing
+        gl.glDrawBuffer(gl.GL_FRONT_AND_BACK)
+        gl.glDisable(gl.GL_STENCIL_TEST)
+        gl.glColor3f(0.3, 0.8, 0.2)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glVertex3f(-1, -1, 0.5)
+        gl.glVertex3f(1, -1, -0.5)
+        gl.glVertex3f(0, 1, 0.5)
+        gl.glEnd()
+        gl.glDrawBuffer(gl.GL_BACK)
+        gl.glReadBuffer(gl.GL_BACK)
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        gl.glStencilFunc(gl.GL_EQUAL, 7, 0xFF)
+        gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+        gl.glDisable(gl.GL_DEPTH_TEST)
+        gl.glColor3f(0.9, 0.9, 0.1)
+        gl.glRectf(-0.3, -1, 0.3, 1)
+    _exact(check, scene)
+
+
+# -- queries, errors, attributes, lists ---------------------------------------------------------
+PNAMES = [
+    "GL_ALPHA_TEST", "GL_ALPHA_TEST_FUNC", "GL_ALPHA_TEST_REF", "GL_SCISSOR_TEST",
+    "GL_SCISSOR_BOX", "GL_STENCIL_TEST", "GL_STENCIL_BITS", "GL_STENCIL_CLEAR_VALUE",
+    "GL_STENCIL_FUNC", "GL_STENCIL_REF", "GL_STENCIL_VALUE_MASK", "GL_STENCIL_WRITEMASK",
+    "GL_STENCIL_FAIL", "GL_STENCIL_PASS_DEPTH_FAIL", "GL_STENCIL_PASS_DEPTH_PASS",
+    "GL_STENCIL_BACK_FUNC", "GL_STENCIL_BACK_REF", "GL_STENCIL_BACK_VALUE_MASK",
+    "GL_STENCIL_BACK_WRITEMASK", "GL_STENCIL_BACK_FAIL", "GL_STENCIL_BACK_PASS_DEPTH_FAIL",
+    "GL_STENCIL_BACK_PASS_DEPTH_PASS", "GL_BLEND", "GL_BLEND_SRC", "GL_BLEND_DST",
+    "GL_BLEND_SRC_RGB", "GL_BLEND_DST_RGB", "GL_BLEND_SRC_ALPHA", "GL_BLEND_DST_ALPHA",
+    "GL_BLEND_EQUATION_RGB", "GL_BLEND_EQUATION_ALPHA", "GL_BLEND_COLOR", "GL_COLOR_LOGIC_OP",
+    "GL_INDEX_LOGIC_OP", "GL_LOGIC_OP_MODE", "GL_DITHER", "GL_MULTISAMPLE",
+    "GL_SAMPLE_ALPHA_TO_COVERAGE", "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE",
+    "GL_SAMPLE_COVERAGE_VALUE", "GL_SAMPLE_COVERAGE_INVERT", "GL_DRAW_BUFFER",
+    "GL_READ_BUFFER", "GL_DOUBLEBUFFER", "GL_COLOR_WRITEMASK",
+]
+GETTERS = ["glGetBooleanv", "glGetIntegerv", "glGetFloatv", "glGetDoublev"]
+
+
+def _snapshot(gl):
+    return {(n, g): getattr(gl, g)(getattr(gl, n)) for n in PNAMES for g in GETTERS}
+
+
+def _assert_same(expected, actual):
+    assert expected.keys() == actual.keys()
+    for key in expected:
+        e, a = expected[key], actual[key]
+        assert np.shape(e) == np.shape(a), (key, e, a)
+        assert np.asarray(e).dtype == np.asarray(a).dtype, (key, e, a)
+        np.testing.assert_array_equal(a, e, err_msg=str(key))
+
+
+def _set_everything(gl):
+    gl.glEnable(gl.GL_ALPHA_TEST)
+    gl.glAlphaFunc(gl.GL_GEQUAL, 1.25)
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(-3, 5, 7, 9)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glClearStencil(0x1FF)
+    gl.glStencilFunc(gl.GL_GREATER, 300, 0xFFFFFFFF)
+    gl.glStencilFuncSeparate(gl.GL_BACK, gl.GL_LEQUAL, -4, 0x1234)
+    gl.glStencilOp(gl.GL_INCR_WRAP, gl.GL_DECR, gl.GL_INVERT)
+    gl.glStencilOpSeparate(gl.GL_FRONT, gl.GL_ZERO, gl.GL_DECR_WRAP, gl.GL_REPLACE)
+    gl.glStencilMask(0x7F)
+    gl.glStencilMaskSeparate(gl.GL_BACK, 0xFFFFFFF0)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFuncSeparate(gl.GL_DST_COLOR, gl.GL_SRC_ALPHA_SATURATE, gl.GL_CONSTANT_ALPHA,
+                           gl.GL_ONE_MINUS_SRC_COLOR)
+    gl.glBlendEquationSeparate(gl.GL_MIN, gl.GL_FUNC_REVERSE_SUBTRACT)
+    gl.glBlendColor(-0.5, 0.3, 1.7, 0.9)
+    gl.glEnable(gl.GL_COLOR_LOGIC_OP)
+    gl.glEnable(gl.GL_INDEX_LOGIC_OP)
+    gl.glLogicOp(gl.GL_NAND)
+    gl.glDisable(gl.GL_DITHER)
+    gl.glDisable(gl.GL_MULTISAMPLE)
+    gl.glEnable(gl.GL_SAMPLE_ALPHA_TO_COVERAGE)
+    gl.glEnable(gl.GL_SAMPLE_ALPHA_TO_ONE)
+    gl.glEnable(gl.GL_SAMPLE_COVERAGE)
+    gl.glSampleCoverage(1.3, gl.GL_TRUE)
+    gl.glDrawBuffer(gl.GL_FRONT)
+    gl.glReadBuffer(gl.GL_BACK)
+
+
+def test_defaults_and_set_values_read_back_as_on_mesa(backend):
+    def fn(gl, glu):
+        before = _snapshot(gl)
+        _set_everything(gl)
+        after = _snapshot(gl)
+        gl.glSampleCoverage(-2, gl.GL_FALSE)
+        gl.glAlphaFunc(gl.GL_LESS, 0.375)
+        gl.glBlendEquation(gl.GL_MAX)
+        gl.glDrawBuffer(gl.GL_NONE)
+        gl.glReadBuffer(gl.GL_NONE)
+        return before, after, _snapshot(gl)
+    expected, actual = testing.run_mesa(fn), testing.run_fixedfunc(fn, backend)
+    for e, a in zip(expected, actual):
+        _assert_same(e, a)
+
+
+BAD_CALLS = [
+    ("glAlphaFunc", ("GL_ZERO", 0.5)), ("glAlphaFunc", ("GL_KEEP", 0.5)),
+    ("glScissor", (0, 0, -1, 4)), ("glScissor", (0, 0, 4, -1)),
+    ("glStencilFunc", ("GL_KEEP", 0, 1)), ("glStencilFuncSeparate", ("GL_LEFT", "GL_LESS", 0, 1)),
+    ("glStencilFuncSeparate", ("GL_FRONT", "GL_INVERT", 0, 1)),
+    ("glStencilOp", ("GL_LESS", "GL_KEEP", "GL_KEEP")),
+    ("glStencilOp", ("GL_KEEP", "GL_KEEP", "GL_ONE")),
+    ("glStencilOpSeparate", ("GL_LEFT", "GL_KEEP", "GL_KEEP", "GL_KEEP")),
+    ("glStencilOpSeparate", ("GL_FRONT", "GL_KEEP", "GL_NEVER", "GL_KEEP")),
+    ("glStencilMaskSeparate", ("GL_FRONT_LEFT", 3)),
+    ("glBlendFuncSeparate", ("GL_ONE", "GL_ONE", "GL_ONE", "GL_LESS")),
+    ("glBlendFuncSeparate", ("GL_KEEP", "GL_ONE", "GL_ONE", "GL_ONE")),
+    ("glBlendEquation", ("GL_ONE",)), ("glBlendEquation", ("GL_LOGIC_OP",)),
+    ("glBlendEquationSeparate", ("GL_FUNC_ADD", "GL_ONE")),
+    ("glLogicOp", ("GL_ONE",)), ("glLogicOp", ("GL_FUNC_ADD",)),
+    ("glDrawBuffer", ("GL_FRONT_RIGHT",)), ("glDrawBuffer", ("GL_RIGHT",)),
+    ("glDrawBuffer", ("GL_AUX0",)), ("glDrawBuffer", (0x8CE0,)),
+    ("glDrawBuffer", ("GL_DEPTH",)), ("glDrawBuffer", ("GL_BACK_RIGHT",)),
+    ("glReadBuffer", ("GL_RIGHT",)), ("glReadBuffer", ("GL_AUX1",)),
+    ("glReadBuffer", ("GL_STENCIL",)), ("glReadBuffer", (0x8CE1,)),
+]
+
+
+def test_errors_are_mesas_and_change_nothing(backend):
+    def fn(gl, glu):
+        _set_everything(gl)
+        out = []
+        for name, args in BAD_CALLS:
+            args = [getattr(gl, a) if isinstance(a, str) else a for a in args]
+            try:
+                getattr(gl, name)(*args)
+                out.append((name, 0))
+            except gl.GLError as e:
+                out.append((name, int(e.err)))
+        # inside glBegin/glEnd: GL_INVALID_OPERATION
+        for name, args in (("glAlphaFunc", (gl.GL_LESS, 0.5)), ("glScissor", (0, 0, 2, 2)),
+                           ("glStencilFunc", (gl.GL_LESS, 1, 1)), ("glLogicOp", (gl.GL_OR,)),
+                           ("glBlendColor", (0, 0, 0, 0)), ("glDrawBuffer", (gl.GL_BACK,))):
+            try:  # (PyOpenGL raises it at glEnd)
+                gl.glBegin(gl.GL_POINTS)
+                getattr(gl, name)(*args)
+                gl.glEnd()
+                code = 0
+            except gl.GLError as e:
+                code = int(e.err)
+            out.append((name, code))
+        return out, _snapshot(gl)
+    expected, actual = testing.run_mesa(fn), testing.run_fixedfunc(fn, backend)
+    assert expected[0] == actual[0]
+    assert all(code for _, code in expected[0])
+    _assert_same(expected[1], actual[1])
+
+
+@pytest.mark.parametrize("mask", ["GL_COLOR_BUFFER_BIT", "GL_STENCIL_BUFFER_BIT",
+                                  "GL_SCISSOR_BIT", "GL_ENABLE_BIT", "GL_MULTISAMPLE_BIT",
+                                  "GL_PIXEL_MODE_BIT", "GL_ALL_ATTRIB_BITS"])
+def test_push_and_pop_attrib(backend, mask):
+    def fn(gl, glu):
+        gl.glPushAttrib(getattr(gl, mask))
+        _set_everything(gl)
+        gl.glPopAttrib()
+        restored = _snapshot(gl)
+        _set_everything(gl)
+        gl.glPushAttrib(getattr(gl, mask))
+        gl.glDisable(gl.GL_ALPHA_TEST)
+        gl.glAlphaFunc(gl.GL_NEVER, 0.1)
+        gl.glStencilFunc(gl.GL_ALWAYS, 1, 2)
+        gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+        gl.glStencilMask(1)
+        gl.glBlendFunc(gl.GL_ONE, gl.GL_ZERO)
+        gl.glBlendEquation(gl.GL_FUNC_ADD)
+        gl.glBlendColor(0, 0, 0, 0)
+        gl.glScissor(1, 1, 1, 1)
+        gl.glLogicOp(gl.GL_COPY)
+        gl.glSampleCoverage(1, 0)
+        gl.glDrawBuffer(gl.GL_BACK)
+        gl.glReadBuffer(gl.GL_FRONT)
+        gl.glPopAttrib()
+        return restored, _snapshot(gl)
+    expected, actual = testing.run_mesa(fn), testing.run_fixedfunc(fn, backend)
+    for e, a in zip(expected, actual):
+        _assert_same(e, a)
+
+
+def test_display_lists_compile_every_call(backend):
+    def fn(gl, glu):
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        _set_everything(gl)
+        gl.glEndList()
+        before = _snapshot(gl)
+        gl.glCallList(lst)
+        return before, _snapshot(gl)
+    expected, actual = testing.run_mesa(fn), testing.run_fixedfunc(fn, backend)
+    for e, a in zip(expected, actual):
+        _assert_same(e, a)
+
+
+def test_listed_fragment_state_draws_like_mesa(check):
+    def scene(gl, glu):
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glEnable(gl.GL_SCISSOR_TEST)
+        gl.glScissor(5, 5, 40, 50)
+        gl.glEnable(gl.GL_ALPHA_TEST)
+        gl.glAlphaFunc(gl.GL_GREATER, 0.4)
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFuncSeparate(gl.GL_SRC_ALPHA, gl.GL_ONE, gl.GL_ZERO, gl.GL_ONE)
+        gl.glBlendEquation(gl.GL_FUNC_SUBTRACT)
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        gl.glStencilFunc(gl.GL_NOTEQUAL, 1, 1)
+        gl.glStencilOp(gl.GL_KEEP, gl.GL_INCR, gl.GL_INCR)
+        _blend_background(gl)
+        gl.glEndList()
+        gl.glClearColor(0.8, 0.8, 0.8, 1)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glCallList(lst)
+        gl.glTranslatef(0.2, 0.3, 0)
+        gl.glCallList(lst)  # (the second pass fails the stencil where the first drew)
+    _exact(check, scene)
