@@ -43,8 +43,14 @@ def _float_to_int_normalized(x):
 
 
 def _iround(x):
+    """Mesa's lroundf (half away from zero) into a GLint: a long, its low 32
+    bits kept; out of a long's range (or NaN) x86 gives LONG_MIN, whose low
+    bits are 0 (glFogf(GL_FOG_END, 1e30) reads back 0)."""
     x = float(x)
-    return int(x + 0.5) if x >= 0.0 else int(x - 0.5)
+    if not abs(x) < 9.223372036854775808e18:
+        return 0
+    r = int(x + 0.5) if x >= 0.0 else int(x - 0.5)
+    return (r + 0x80000000) % 0x100000000 - 0x80000000
 
 
 # Mesa 22.3's implementation-dependent values (GL 2.1 tables 6.46-6.50, as

@@ -374,3 +374,180 @@ def test_bitmaps_are_fogged_at_distance_zero(check):
     expected, _ = check(scene, 48, 48, **EXACT)
     colors = np.unique(expected.reshape(-1, 4), axis=0)
     assert len(colors) >= 4, colors
+
+
+# -- state: queries, errors, attribute stack, lists -----------------------------------
+FOG_PNAMES = ("GL_FOG", "GL_FOG_MODE", "GL_FOG_DENSITY", "GL_FOG_START", "GL_FOG_END",
+              "GL_FOG_INDEX", "GL_FOG_COLOR", "GL_FOG_COORD_SRC", "GL_FOG_HINT",
+              "GL_CURRENT_FOG_COORD", "GL_FOG_COORD_ARRAY", "GL_FOG_COORD_ARRAY_TYPE",
+              "GL_FOG_COORD_ARRAY_STRIDE")
+GL_FOG_DISTANCE_MODE_NV = 0x855A
+
+
+def fog_values(gl):
+    """Every fog value through the four glGet forms, and glIsEnabled."""
+    out = []
+    for name in FOG_PNAMES + (GL_FOG_DISTANCE_MODE_NV,):
+        pname = getattr(gl, name) if isinstance(name, str) else name
+        for get in (gl.glGetBooleanv, gl.glGetIntegerv, gl.glGetFloatv, gl.glGetDoublev):
+            v = np.asarray(get(pname))
+            out.append((name, get.__name__, str(v.dtype), v.shape, v.tolist()))
+    out.append(("enabled", int(gl.glIsEnabled(gl.GL_FOG))))
+    return out
+
+
+def _calls(gl, steps):
+    """Each step's outcome (None, or the GLError's code), then the values."""
+    out = []
+    for step in steps:
+        try:
+            step(gl)
+            out.append(None)
+        except gl.GLError as e:
+            out.append(int(e.err))
+    return out, fog_values(gl)
+
+
+def _compare(steps, backend):
+    expected = testing.run_mesa(lambda gl, glu: _calls(gl, steps))
+    actual = testing.run_fixedfunc(lambda gl, glu: _calls(gl, steps), backend)
+    assert expected[0] == actual[0]
+    for e, a in zip(expected[1], actual[1]):
+        assert e == a, (e, a)
+    return expected
+
+
+def test_defaults_and_every_value_read_back(backend):
+    _compare([], backend)
+    steps = [
+        lambda gl: gl.glEnable(gl.GL_FOG),
+        lambda gl: gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR),
+        lambda gl: gl.glFogf(gl.GL_FOG_DENSITY, 0.3),
+        lambda gl: gl.glFogf(gl.GL_FOG_START, -2.5),
+        lambda gl: gl.glFogf(gl.GL_FOG_END, 1e30),
+        lambda gl: gl.glFogf(gl.GL_FOG_INDEX, 3.7),
+        lambda gl: gl.glFogfv(gl.GL_FOG_COLOR, (2.0, -1.0, 0.3, 0.7)),  # (read back clamped)
+        lambda gl: gl.glFogi(gl.GL_FOG_COORD_SRC, gl.GL_FOG_COORD),
+        lambda gl: gl.glFogi(GL_FOG_DISTANCE_MODE_NV, gl.GL_EYE_PLANE),
+        lambda gl: gl.glHint(gl.GL_FOG_HINT, gl.GL_NICEST),
+        lambda gl: gl.glFogCoordf(2.5),
+        lambda gl: gl.glFogCoordPointer(gl.GL_DOUBLE, 24, np.zeros(9)),
+        lambda gl: gl.glEnableClientState(gl.GL_FOG_COORD_ARRAY),
+    ]
+    _compare(steps, backend)
+
+
+@pytest.mark.parametrize("form", ["f", "i", "fv", "iv"])
+def test_each_call_form(backend, form):
+    """glFogf/i/fv/iv for every pname (glFogiv's color through INT_TO_FLOAT,
+    glFogf(GL_FOG_COLOR) setting red only, as Mesa pads with zeros)."""
+    def call(pname, value):
+        def step(gl):
+            p = getattr(gl, pname) if isinstance(pname, str) else pname
+            v = getattr(gl, value) if isinstance(value, str) else value
+            if form == "f":
+                gl.glFogf(p, float(v[0] if isinstance(v, tuple) else v))
+            elif form == "i":
+                gl.glFogi(p, int(v[0] if isinstance(v, tuple) else v))
+            elif form == "fv":
+                gl.glFogfv(p, v if isinstance(v, tuple) else (float(v),))
+            else:
+                gl.glFogiv(p, [int(x) for x in v] if isinstance(v, tuple) else [int(v)])
+        return step
+    steps = [call("GL_FOG_MODE", "GL_EXP2"), call("GL_FOG_DENSITY", 2), call("GL_FOG_START", 3),
+             call("GL_FOG_END", 7), call("GL_FOG_INDEX", 5),
+             call("GL_FOG_COLOR", (0.25, 0.5, 1, 0) if form in ("f", "fv")
+                  else (2 ** 30, -2 ** 31, 2 ** 31 - 1, 12345)),
+             call("GL_FOG_COORD_SRC", "GL_FOG_COORD"), call(GL_FOG_DISTANCE_MODE_NV, 0x855B)]
+    _compare(steps, backend)
+
+
+def test_errors_change_nothing(backend):
+    """Mesa's fog.c: a bad mode, source or distance mode and an unknown pname
+    are GL_INVALID_ENUM, a negative density GL_INVALID_VALUE; inside
+    glBegin/glEnd GL_INVALID_OPERATION; glFogCoordPointer's type and stride."""
+    def inside(gl):
+        gl.glBegin(gl.GL_POINTS)
+        try:
+            gl.glFogf(gl.GL_FOG_START, 4.0)
+        finally:
+            gl.glEnd()
+    steps = [
+        lambda gl: gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINE),
+        lambda gl: gl.glFogf(gl.GL_FOG_MODE, 2048.5),  # (truncated to GL_EXP: accepted)
+        lambda gl: gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR),
+        lambda gl: gl.glFogf(gl.GL_FOG_DENSITY, -0.5),
+        lambda gl: gl.glFogf(gl.GL_FOG_DENSITY, 0.0),
+        lambda gl: gl.glFogi(gl.GL_FOG_COORD_SRC, gl.GL_LINEAR),
+        lambda gl: gl.glFogi(GL_FOG_DISTANCE_MODE_NV, gl.GL_FOG_COORD),
+        lambda gl: gl.glFogi(gl.GL_FOG_COORD_ARRAY, 1),
+        lambda gl: gl.glFogiv(0x1234, [1]),
+        inside,
+        lambda gl: gl.glFogCoordPointer(gl.GL_INT, 0, np.zeros(4, np.int32)),
+        lambda gl: gl.glFogCoordPointer(gl.GL_FLOAT, -4, np.zeros(4, np.float32)),
+        lambda gl: gl.glFogCoordPointer(gl.GL_FLOAT, 8, np.zeros(4, np.float32)),
+    ]
+    _compare(steps, backend)
+
+
+def test_push_pop_attrib(backend):
+    """glPopAttrib(GL_FOG_BIT) sets back the enable, color, density, start,
+    end, index and mode, and, as Mesa's attrib.c, not the coordinate source or
+    the distance mode; GL_ENABLE_BIT keeps GL_FOG; GL_CURRENT_BIT the fog
+    coordinate; GL_HINT_BIT the fog hint.  (The fog coordinate is set only
+    with GL_CURRENT_BIT alone: where another group's pop changes state after
+    the current values are restored, Mesa's vbo_exec copies its own current
+    values back over them, for every attribute; fixedfunc does not model that
+    for any, see the report.)"""
+    def change(gl, current):
+        gl.glEnable(gl.GL_FOG)
+        gl.glFogi(gl.GL_FOG_MODE, gl.GL_EXP2)
+        gl.glFogf(gl.GL_FOG_DENSITY, 0.125)
+        gl.glFogf(gl.GL_FOG_START, 2.0)
+        gl.glFogf(gl.GL_FOG_END, 9.0)
+        gl.glFogf(gl.GL_FOG_INDEX, 4.0)
+        gl.glFogfv(gl.GL_FOG_COLOR, (0.1, 0.2, 0.3, 0.4))
+        gl.glFogi(gl.GL_FOG_COORD_SRC, gl.GL_FOG_COORD)
+        gl.glFogi(GL_FOG_DISTANCE_MODE_NV, 0x855B)
+        if current:
+            gl.glFogCoordf(7.0)
+        gl.glHint(gl.GL_FOG_HINT, gl.GL_FASTEST)
+
+    def bits(mask):
+        def step(gl):
+            gl.glPushAttrib(mask(gl))
+            change(gl, mask(gl) != gl.GL_ALL_ATTRIB_BITS)
+            gl.glPopAttrib()
+        return step
+    for mask in (lambda gl: gl.GL_FOG_BIT, lambda gl: gl.GL_ENABLE_BIT,
+                 lambda gl: gl.GL_CURRENT_BIT, lambda gl: gl.GL_HINT_BIT,
+                 lambda gl: gl.GL_ALL_ATTRIB_BITS):
+        _compare([lambda gl: gl.glFogfv(gl.GL_FOG_COLOR, (1.0, 0.5, 0.0, 1.0)), bits(mask)],
+                 backend)
+
+
+def test_display_lists_compile_fog(backend):
+    """glFog is compiled (GL_COMPILE changes nothing until glCallList;
+    GL_COMPILE_AND_EXECUTE at once), its errors raised when the list runs;
+    glFogCoord in a list sets the current fog coordinate when it runs."""
+    def compile_only(gl):
+        gl.glNewList(1, gl.GL_COMPILE)
+        gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+        gl.glFogf(gl.GL_FOG_START, 0.1)  # (a double rounded to GLfloat, as save_Fogfv)
+        gl.glFogfv(gl.GL_FOG_COLOR, (0.3, 0.6, 0.9, 1.0))
+        gl.glFogCoordd(0.7)
+        gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINE)  # (its error is the list's, when called)
+        gl.glEndList()
+        values = fog_values(gl)
+        gl.glFogi(gl.GL_FOG_MODE, gl.GL_EXP2)
+        return values
+
+    def execute(gl):
+        gl.glNewList(2, gl.GL_COMPILE_AND_EXECUTE)
+        gl.glFogf(gl.GL_FOG_END, 12.0)
+        gl.glFogiv(gl.GL_FOG_COLOR, [2 ** 30, 0, 2 ** 31 - 1, 2 ** 31 - 1])
+        gl.glEndList()
+        gl.glFogf(gl.GL_FOG_END, 3.0)
+    steps = [lambda gl: compile_only(gl), lambda gl: gl.glCallList(1), execute,
+             lambda gl: gl.glCallList(2)]
+    _compare(steps, backend)
