@@ -68,6 +68,7 @@ CASES = [
     ("spheremap", 3),    # GL_SPHERE_MAP texgen on a lit teapot and gluSphere
     ("lightmap", 3),     # two units: glMultiTexCoord2f and per-unit texcoord arrays
     ("stencil", 1),      # the Red Book's stencil.c: a diamond stencil mask, lit sphere and tori
+    ("fog", 4),          # the Red Book's fog.c: EXP, then 'f' (a timer): EXP2, LINEAR, EXP
 ]
 
 # Exact, except objects.py: 14 of its pixels (on the wire objects) differ
