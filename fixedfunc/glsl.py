@@ -924,10 +924,14 @@ def state_values(state, names, matrices=None, color_material=((), None)):
                              ("distanceQuadraticAttenuation", 0.0)):
             out[f"ff_Point.{field}"] = _pack([value])
     if "ff_Fog" in wanted:
-        # (no glFog yet: GL's defaults, as Mesa forms scale)
-        out.update({"ff_Fog.color": _pack([0.0] * 4), "ff_Fog.density": _pack([1.0]),
-                    "ff_Fog.start": _pack([0.0]), "ff_Fog.end": _pack([1.0]),
-                    "ff_Fog.scale": _pack([1.0])})
+        # glFog's values (fog.py), as prog_statevars.c's STATE_FOG_COLOR (clamped)
+        # and STATE_FOG_PARAMS (scale 1.0f / (end - start), in GLfloat).
+        fog = state.fog
+        diff = float(np.float32(fog.end - fog.start))
+        scale = float(np.float32(1.0 / diff)) if diff else math.copysign(math.inf, diff)
+        out.update({"ff_Fog.color": _pack(fog.color), "ff_Fog.density": _pack([fog.density]),
+                    "ff_Fog.start": _pack([fog.start]), "ff_Fog.end": _pack([fog.end]),
+                    "ff_Fog.scale": _pack([scale])})
     zeros = bytes(4 * 4 * 8)
     if "ff_ClipPlane" in wanted:
         out["ff_ClipPlane"] = zeros

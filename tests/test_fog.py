@@ -551,3 +551,45 @@ def test_display_lists_compile_fog(backend):
     steps = [lambda gl: compile_only(gl), lambda gl: gl.glCallList(1), execute,
              lambda gl: gl.glCallList(2)]
     _compare(steps, backend)
+
+
+FOG_VS = """#version 120
+void main() {
+    vec4 eye = gl_ModelViewMatrix * gl_Vertex;
+    gl_FogFragCoord = abs(eye.z);
+    gl_FrontColor = gl_Color;
+    gl_Position = ftransform();
+}
+"""
+FOG_FS = """#version 120
+void main() {
+    float f = clamp((gl_Fog.end - gl_FogFragCoord) * gl_Fog.scale, 0.0, 1.0);
+    float e = exp(-gl_Fog.density * gl_FogFragCoord);
+    gl_FragColor = vec4(mix(gl_Fog.color.rgb, gl_Color.rgb, f), e);
+}
+"""
+
+
+def test_a_glsl_program_reads_gl_fog(check):
+    """A user program's gl_Fog is glFog's state (prog_statevars.c: the color
+    clamped, scale 1/(end - start)), and gl_FogFragCoord carries its value."""
+    def scene(gl, glu):
+        gl.glClearColor(0.1, 0.1, 0.15, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        perspective(gl, glu)
+        fog(gl, "GL_LINEAR", color=(1.5, 0.6, -0.2, 1.0), density=0.3, start=2.0, end=5.0)
+        prog = gl.glCreateProgram()
+        for kind, text in ((gl.GL_VERTEX_SHADER, FOG_VS), (gl.GL_FRAGMENT_SHADER, FOG_FS)):
+            sh = gl.glCreateShader(kind)
+            gl.glShaderSource(sh, text)
+            gl.glCompileShader(sh)
+            gl.glAttachShader(prog, sh)
+        gl.glLinkProgram(prog)
+        gl.glUseProgram(prog)
+        sheet(gl)
+        gl.glFogf(gl.GL_FOG_END, 4.0)
+        gl.glTranslatef(0.6, 0.4, -1.0)
+        sheet(gl)
+        gl.glUseProgram(0)
+    expected, _ = check(scene, 48, 48, **EXACT)
+    not_blank(expected)
