@@ -89,6 +89,23 @@ def double_buffered(state):
     return bool(getattr(ctx, "double_buffered", False))
 
 
+def stencil_bits(state):
+    """8, or 0 for a GLUT window that asked for no stencil (its visual has
+    none on Mesa's GLX: the stencil test is then off, the reference 0)."""
+    return getattr(state.context, "stencil_bits", STENCIL_BITS)
+
+
+def configure_window(ctx, double, stencil):
+    """A GLUT window's buffers as Mesa's GLX visual for its display mode
+    gives them (measured with freeglut): double-buffered ones draw and read
+    GL_BACK, single-buffered ones GL_FRONT; GLUT_STENCIL or no stencil bits.
+    fixedfunc keeps one color buffer (GL_FRONT and GL_BACK are the same)."""
+    ctx.double_buffered = bool(double)
+    ctx.stencil_bits = STENCIL_BITS if stencil else 0
+    s = ctx.state
+    s.draw_buffer = s.read_buffer = GL_BACK if double else GL_FRONT
+
+
 def clear_value_mask(state):
     """The stencil clear as glClear writes it: (value, write mask) of the
     front face, 8 bits.  For the pixel-rectangle code too."""
@@ -97,7 +114,7 @@ def clear_value_mask(state):
 
 def stencil_ref(state, face):
     """_mesa_get_stencil_ref: the reference clamped to the stencil bits."""
-    return min(max(state.stencil_funcs[face][1], 0), (1 << STENCIL_BITS) - 1)
+    return min(max(state.stencil_funcs[face][1], 0), (1 << stencil_bits(state)) - 1)
 
 
 # -- the calls (State methods, see install) -----------------------------------------------
@@ -263,8 +280,9 @@ def sync(renderer):
     _enable(GL_SCISSOR_TEST, caps[GL_SCISSOR_TEST])
     if caps[GL_SCISSOR_TEST]:
         _set("scissor", (s.scissor_box, renderer.frame_height), lambda v: _raw_scissor(raw, v))
-    _enable(GL_STENCIL_TEST, caps[GL_STENCIL_TEST])
-    if caps[GL_STENCIL_TEST]:
+    stencil = caps[GL_STENCIL_TEST] and stencil_bits(s) > 0  # (as st_atom_depth.c)
+    _enable(GL_STENCIL_TEST, stencil)
+    if stencil:
         for i, face in ((0, GL_FRONT), (1, GL_BACK)):
             func, _, mask = s.stencil_funcs[i]
             _set(("stencil_func", i), (func, stencil_ref(s, i), mask & 0xFF),
@@ -324,6 +342,13 @@ def alpha_ref_8bit(ref):
     return float(np.round(x))  # (numpy rounds halves to even)
 
 
+def bitmap_defines(state):
+    """The alpha test's #define lines for glBitmap's program (a tuple): Mesa
+    tests bitmap fragments too (llvmpipe's test is depth-stencil-alpha state)."""
+    func = _alpha_key(state, None, None)
+    return () if func is None else tuple(_alpha_defines(func, None))
+
+
 def _alpha_upload(renderer, program, key):
     ref = renderer.state.alpha_func[1]
     program.set("u_alpha_ref", ref, struct.pack("f", alpha_ref_8bit(ref)))
@@ -340,7 +365,7 @@ def _register():
         "GL_ALPHA_TEST_FUNC": ("e", lambda s: (s.alpha_func[0],)),
         "GL_ALPHA_TEST_REF": ("n", lambda s: clamp01(s.alpha_func[1:])),
         "GL_SCISSOR_BOX": ("i", lambda s: s.scissor_box),
-        "GL_STENCIL_BITS": ("i", lambda s: (STENCIL_BITS,)),
+        "GL_STENCIL_BITS": ("i", lambda s: (stencil_bits(s),)),
         "GL_BLEND_SRC": ("e", lambda s: (s.blend_func[0],)),
         "GL_BLEND_DST": ("e", lambda s: (s.blend_func[1],)),
         "GL_BLEND_SRC_RGB": ("e", lambda s: (s.blend_func[0],)),

@@ -465,14 +465,17 @@ def _samples(mode):
 
 def _make_context(win, title, parent):
     import fixedfunc
+    from .fragment import configure_window
     samples = _samples(win.mode)
     if _st.headless or parent is not None:
         win.ctx = fixedfunc.headless(win.width, win.height, backend=_config.backend,
                                      samples=samples)
+        configure_window(win.ctx, win.mode & GLUT_DOUBLE, win.mode & GLUT_STENCIL)
         return
     from .window import window
     win.ctx = window(win.width, win.height, title=title.decode("utf-8", "replace"),
                      samples=samples)
+    configure_window(win.ctx, win.mode & GLUT_DOUBLE, win.mode & GLUT_STENCIL)
     win.glfw = win.ctx.glfw_window
     _install_glfw_callbacks(win)
     if win.x >= 0 and win.y >= 0:

@@ -672,7 +672,10 @@ class Renderer:
         units = self.state.textures.key()
         tex = TexturingKey(units, 0, 1) if units else None
         fog_lines = fog.bitmap_defines(self.state)  # (fogged at coordinate 0, as Mesa: fog.py)
-        program, vao = glyphs.program_for(tex, fog_lines)
+        alpha_lines = fragment.bitmap_defines(self.state)  # (alpha tested too, as on Mesa)
+        program, vao = glyphs.program_for(tex, fog_lines + alpha_lines)
+        if alpha_lines:
+            program["u_alpha_ref"].value = fragment.alpha_ref_8bit(self.state.alpha_func[1])
         if fog_lines:
             fog.bitmap_upload(self.state, program)
         if glyphs.vbo.size < data.nbytes:

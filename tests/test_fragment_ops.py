@@ -653,3 +653,63 @@ def test_listed_fragment_state_draws_like_mesa(check):
         gl.glTranslatef(0.2, 0.3, 0)
         gl.glCallList(lst)  # (the second pass fails the stencil where the first drew)
     _exact(check, scene)
+
+
+def test_glbitmap_is_alpha_tested(check):
+    """Mesa's glBitmap fragments are alpha tested with the raster color's
+    alpha (llvmpipe's test is depth-stencil-alpha state, for every draw).
+    (Mesa's bitmap cache draws with the state at its flush; the alpha state
+    here stays the same while bitmaps wait.)"""
+    def scene(gl, glu):
+        gl.glEnable(gl.GL_ALPHA_TEST)
+        gl.glAlphaFunc(gl.GL_GREATER, 0.5)
+        gl.glColor4f(1, 1, 0, 0.2)
+        gl.glRasterPos2f(-0.9, -0.2)
+        gl.glBitmap(32, 8, 0, 0, 0, 0, bytes([0xAA, 0x55, 0xF0, 0x0F] * 8))  # fails
+        gl.glColor4f(0, 1, 1, 128 / 255)
+        gl.glRasterPos2f(-0.9, 0.3)
+        gl.glBitmap(32, 8, 0, 0, 0, 0, bytes([0xFF, 0x55, 0xF0, 0x0F] * 8))  # passes
+        gl.glColor4f(0.2, 0.5, 1.0, 0.2)
+        gl.glRectf(-1, -1, 1, -0.5)  # fails
+        gl.glColor4f(0.9, 0.5, 0.2, 0.9)
+        gl.glRectf(-1, 0.8, 1, 1)  # passes
+    _exact(check, scene)
+
+
+GLUT_QUERY = '''
+import sys
+from OpenGL.GL import *
+from OpenGL.GLUT import *
+glutInit(sys.argv)
+for mode in (GLUT_SINGLE | GLUT_RGB | GLUT_DEPTH, GLUT_DOUBLE | GLUT_RGB | GLUT_STENCIL):
+    glutInitDisplayMode(mode)
+    glutInitWindowSize(32, 32)
+    win = glutCreateWindow(b"q")
+    print([int(glGetIntegerv(p)) for p in (GL_DRAW_BUFFER, GL_READ_BUFFER, GL_DOUBLEBUFFER,
+                                           GL_STENCIL_BITS)])
+    glStencilFunc(GL_LESS, 7, 1)
+    print(int(glGetIntegerv(GL_STENCIL_REF)))
+    glDrawBuffer(GL_BACK_LEFT)
+    print(glGetError())
+    glutDestroyWindow(win)
+'''
+
+
+def test_glut_windows_buffers_as_freeglut_on_mesa(xdisplay, tmp_path):
+    """GLUT_SINGLE draws and reads GL_FRONT, GLUT_DOUBLE GL_BACK; stencil
+    bits only with GLUT_STENCIL: the same script through fixedfunc run and
+    through PyOpenGL + freeglut on Mesa's GLX."""
+    import os
+    import subprocess
+    import sys
+    script = tmp_path / "q.py"
+    script.write_text(GLUT_QUERY)
+    env = {k: v for k, v in os.environ.items() if k != "PYOPENGL_PLATFORM"}
+    ref = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                         env=dict(env, PYOPENGL_PLATFORM="glx", DISPLAY=xdisplay), timeout=60)
+    ours = subprocess.run([sys.executable, "-m", "fixedfunc", "run", "--headless", str(script)],
+                          capture_output=True, text=True, env=dict(env, DISPLAY=""), timeout=60)
+    assert ref.returncode == 0, ref.stderr
+    assert ours.returncode == 0, ours.stderr
+    assert "1029" in ref.stdout and "1028" in ref.stdout
+    assert ours.stdout == ref.stdout
