@@ -127,6 +127,8 @@ def push(state, mask):
         entry.append(("lighting", state.lighting.snapshot()))
     if mask & GL_HINT_BIT:
         entry.append(("hints", state.hints))
+    if mask & GL_TRANSFORM_BIT:
+        entry.append(("clip", state.clip.snapshot()))  # (the eye planes: clip.py)
     if mask & GL_FOG_BIT:
         entry.append(("fog", state.fog.snapshot()))
     if mask & (GL_TEXTURE_BIT | GL_ENABLE_BIT):
@@ -161,6 +163,8 @@ def pop(state):
             state.lighting.restore(saved)
         elif kind == "hints":
             _restore_hints(state, saved)
+        elif kind == "clip":
+            state.clip.restore(saved)
         elif kind == "fog":
             state.fog.restore(saved)
         elif kind == "textures":

@@ -20,6 +20,7 @@ RENDERED_CAPS = {
     "GL_FOG": False,  # (fog.py)
 }
 RENDERED_CAPS.update({f"GL_LIGHT{i}": False for i in range(MAX_LIGHTS)})
+RENDERED_CAPS.update({f"GL_CLIP_PLANE{i}": False for i in range(6)})  # (clip.py)
 # Lines and polygons (rasterization.py): mirrored natively or emulated.
 RENDERED_CAPS.update({n: False for n in (
     "GL_LINE_SMOOTH", "GL_POLYGON_OFFSET_FILL", "GL_POLYGON_STIPPLE")})
@@ -43,10 +44,10 @@ HELD_CAPS = [
     "GL_MAP2_NORMAL", "GL_MAP2_TEXTURE_COORD_1", "GL_MAP2_TEXTURE_COORD_2",
     "GL_MAP2_TEXTURE_COORD_3", "GL_MAP2_TEXTURE_COORD_4", "GL_MAP2_VERTEX_3",
     "GL_MAP2_VERTEX_4",
-] + [f"GL_CLIP_PLANE{i}" for i in range(6)]
+]
 # Mesa has GL_MAX_CLIP_PLANES = 8, but GL 2.1 (and so PyOpenGL) names only
-# the first six: programs reach the others as GL_CLIP_PLANE0 + i.  Held as
-# the named ones are (glEnable, glIsEnabled, glGet, glPushAttrib).
+# the first six: programs reach the others as GL_CLIP_PLANE0 + i.  Rendered
+# as the named ones are (glEnable, glIsEnabled, glGet, glPushAttrib).
 MAX_CLIP_PLANES = 8
 UNNAMED_CAPS = {int(C["GL_CLIP_PLANE0"]) + i: f"GL_CLIP_PLANE{i}" for i in range(6, MAX_CLIP_PLANES)}
 CLIP_PLANES = tuple(int(C["GL_CLIP_PLANE0"]) + i for i in range(MAX_CLIP_PLANES))
@@ -64,4 +65,4 @@ def default_caps():
     return caps
 
 
-RENDERED = frozenset(int(C[n]) for n in RENDERED_CAPS)
+RENDERED = frozenset(int(C[n]) for n in RENDERED_CAPS) | frozenset(UNNAMED_CAPS)

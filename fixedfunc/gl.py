@@ -1620,6 +1620,23 @@ def _check_texture_functions():
 _check_texture_functions()
 
 
+# -- user clip planes (clip.py), checked like the others ------------------------------------
+from .clip import *  # noqa: E402,F401,F403  glClipPlane, glGetClipPlane
+from . import clip as _clip  # noqa: E402
+
+_SIGNATURES.update({"glClipPlane": "I*", "glGetClipPlane": "I*"})
+
+
+def _check_clip_functions():
+    g = globals()
+    for name in _clip.__all__:
+        g[name] = _checked(getattr(_clip, name), False, _SIGNATURES[name])
+    __all__.extend(_clip.__all__)
+
+
+_check_clip_functions()
+
+
 # -- pixel rectangles and the accumulation buffer (pixelrect.py) ---------------------------
 from .pixelrect import *  # noqa: E402,F401,F403  glDrawPixels, glReadPixels, glAccum...
 from . import pixelrect as _pixelrect  # noqa: E402

@@ -472,9 +472,20 @@ def _epilogue(stage, used):
     out.append("#if defined(FF_PROGRAM_POINT_SIZE)\n"
                "    ff_psize = min(max(1.0, ceil(gl_PointSize - 0.5)), FF_POINT_MAX);\n"
                "    gl_PointSize = ff_psize;\n#endif")
+    # The enabled user clip planes (clip.py): Mesa's draw module tests the
+    # eye planes against gl_ClipVertex, or gl_Position where the shader
+    # writes none; points are culled whole, lines and polygons cut by the
+    # core clipper, the unfilled pass clips in its geometry stage.
+    cv = "ff_ClipVertex" if "gl_ClipVertex" in used else "gl_Position"
+    out.append("#if defined(FF_CLIP_PLANES) && defined(FF_POINTS)\n"
+               f"    if (ff_user_clip_mask({cv}) != 0) gl_Position = vec4(0.0, 0.0, 0.0, -1.0);\n"
+               "#elif defined(FF_CLIP_PLANES) && !defined(FF_UNFILLED)\n"
+               + "".join(f"    if ((FF_CLIP_PLANES & {1 << i}) != 0) gl_ClipDistance[{i}] = "
+                         f"ff_clip_distance({cv}, u_clip_plane[{i}]);\n" for i in range(8))
+               + "#endif")
     out.append("#if defined(FF_POINTS)\n#include <point_vertex>\n#endif")
     out.append("}")
-    return "\n".join(out) + "\n"
+    return "#ifdef FF_CLIP_PLANES\n#include <clip_pars>\n#endif\n" + "\n".join(out) + "\n"
 
 
 _INCLUDE = re.compile(r"^[ \t]*#include\s+<([\w.]+)>[ \t]*$", re.M)
@@ -729,7 +740,9 @@ class Linked:
                 self.vs.used & {"gl_FrontSecondaryColor", "gl_BackSecondaryColor"})
         psize = points and bool(state.caps.get(GL_VERTEX_PROGRAM_POINT_SIZE)) \
             and "gl_PointSize" in self.vs.used
-        return (int(key.flat), two_side, points, color_sum, int(key.unfilled), psize)
+        # (the enabled user clip planes: the epilogue clips, clip.py)
+        return (int(key.flat), two_side, points, color_sum, int(key.unfilled), psize,
+                key.clip_planes or 0)
 
     def variant(self, key):
         vkey = self.variant_key(key) if key is not None else None
@@ -752,8 +765,8 @@ class Linked:
             head = ff_defines(key)
             fs_text = variant_source(self.fs, head, exact=False)
         else:
-            flat, two_side, points, color_sum, unfilled, psize = vkey
-            lines = []
+            flat, two_side, points, color_sum, unfilled, psize, clip_planes = vkey
+            lines = [f"#define FF_CLIP_PLANES {clip_planes}"] if clip_planes else []
             if flat:
                 lines.append("#define FF_FLAT 1")
             if two_side:
@@ -776,7 +789,7 @@ class Linked:
                 gs_text = _geometry_source(varyings, unfilled_head + (
                     "" if unfilled == GL_LINE else "\n#define FF_POINTS 1"))
             else:
-                vs_text = variant_source(self.vs, head, exact=points)
+                vs_text = variant_source(self.vs, head, exact=points or clip_planes)
             if self.fs is None:
                 if color_sum:
                     head += "\n#define FF_SEPARATE_SPECULAR 1"
@@ -933,8 +946,8 @@ def state_values(state, names, matrices=None, color_material=((), None)):
                     "ff_Fog.start": _pack([fog.start]), "ff_Fog.end": _pack([fog.end]),
                     "ff_Fog.scale": _pack([scale])})
     zeros = bytes(4 * 4 * 8)
-    if "ff_ClipPlane" in wanted:
-        out["ff_ClipPlane"] = zeros
+    if "ff_ClipPlane" in wanted:  # (EyeUserPlane: prog_statevars.c STATE_CLIPPLANE)
+        out["ff_ClipPlane"] = _pack([c for plane in state.clip.eye for c in plane])
     units = state.textures.units
     if "ff_TextureEnvColor" in wanted:
         out["ff_TextureEnvColor"] = _pack([c for u in units for c in u.env_color])
@@ -1419,7 +1432,7 @@ class GLSLState:
                    (state.modelview.serial, state.projection.serial),
                    tuple(t.serial for t in state.texture_stacks), state.textures.serial,
                    lt.serial, lt.material_serial, state.depth_range, state.point_size,
-                   state.caps[GL_LIGHTING], tracked, color)
+                   state.caps[GL_LIGHTING], tracked, color, state.clip.eye_serial)
             if program.state_for != key:
                 values = state_values(state, program.builtins,
                                       renderer.user_matrices if batch else None,

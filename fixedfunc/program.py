@@ -288,7 +288,7 @@ def compose(key, matrix_slots=1):
     # as Mesa does, with exact float arithmetic, which needs GLSL's `precise`
     # (point_pars_vertex.glsl, unfilled_clip.glsl); where the extension is
     # missing they still compile, without the guarantee.
-    exact = key.points or key.unfilled
+    exact = key.points or key.unfilled or key.clip_planes  # (clip.py: distances as in C)
     extensions = "#extension GL_ARB_gpu_shader5 : enable\n" if exact else ""
     head = (f"#version 330 core\n{extensions}#define FF_MATRIX_SLOTS {int(matrix_slots)}\n"
             + defines(key) + "\n")

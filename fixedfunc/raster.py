@@ -26,6 +26,7 @@ from array import array
 import numpy as np
 
 from . import queries
+from .clip import raster_clipped
 from .constants import CONSTANTS as C
 from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE
 from .immediate import COLOR, NORMAL, TEXCOORD
@@ -150,6 +151,9 @@ class Raster:
         # Outside the clip volume (x, y and both z planes): invalid, and
         # nothing else changes.  (Mesa has no depth clamp here by default.)
         if cz < -cw or cz > cw or cx > cw or cx < -cw or cy > cw or cy < -cw:
+            self.valid = False
+            return
+        if raster_clipped(s, clip):  # (the user clip planes: clip.py)
             self.valid = False
             return
         d = 1.0 if cw == 0.0 else f32(1.0 / cw)

@@ -15,6 +15,7 @@ from .immediate import COLOR, NORMAL, TEXCOORD
 from .primitives import POINT_CLASS, TRIANGLE_CLASS
 from . import rasterization
 from . import fog  # (bitmaps: fog.py)
+from . import clip
 from .program import FEATURES, GL_FILL, LightingKey, ProgramCache, make_key
 from .immediate import TEXCOORD_COLUMNS as _TEXCOORD_COLUMNS
 from .matrix import MATRIX_IDENTITY
@@ -153,6 +154,7 @@ class Renderer:
         self._set("front_face", s.front_face, raw.glFrontFace)
         self._set("point_size", s.point_size_int, raw.glPointSize)
         self._set("line_width", s.line_width, raw.glLineWidth)
+        clip.native(self, 0)  # (a clipping pass enables its planes: clip.py)
         # (core keeps these: the same llvmpipe stages as Mesa's compatibility profile)
         self._enable(GL_LINE_SMOOTH, s.caps[GL_LINE_SMOOTH])
         self._enable(GL_POLYGON_OFFSET_FILL, s.caps[GL_POLYGON_OFFSET_FILL])
@@ -300,6 +302,9 @@ class Renderer:
             if self._slot_count == self.max_slots or (self.user_program is not None
                                                       and self._slot_count):
                 self.flush()
+            elif self._slot_count and s.clip.mask() \
+                    and s.projection.snapshot(False) is not self._slot_projection[-1]:
+                self.flush()  # (one clip-space plane per draw: clip.py)
             # Copies (the stacks' tops change in place), as Mesa's draw
             # validation sees them (MatrixStack.snapshot).  The products
             # are formed for all slots at once when the batch is drawn.
@@ -383,6 +388,7 @@ class Renderer:
         # (unfilled polygons, or vertices outside the clip volume: the clip
         # test needs the slots' matrices) than when it is not; see sources.py.
         provoking_last = bool(key.flat or not filled or rasterization.uses_pipeline(s, cls))
+        clip.prepare(self, key, slots)  # (the user planes' clip test too: clip.py)
         indices, edges = source.indices(provoking_last, slots)
         if indices is None:
             return  # only incomplete primitives: nothing to draw

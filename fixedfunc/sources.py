@@ -72,17 +72,40 @@ def _mvp_transposed(modelview, projection):
     return mvp.astype(np.float64).reshape(4, 4)
 
 
+# The clip-space user clip planes of the draw being made (clip.prepare sets
+# them): a vertex outside one also sends its chunk through the pipeline.
+USER_PLANES = ()
+
+
+def outside_user_planes(clip, planes):
+    """Per vertex: outside one of ``planes`` by generate_clipmask's sum (a
+    product, then fused multiply-adds; each step rounded to float32 here
+    from its exact float64 value)."""
+    f32 = np.float32
+    out = np.zeros(clip.shape[1], bool)
+    with np.errstate(over="ignore", invalid="ignore"):
+        for a, b, c, d in planes:
+            s = (a * clip[0]).astype(f32).astype(np.float64)
+            for k, coef in ((1, b), (2, c), (3, d)):
+                s = (coef * clip[k] + s).astype(f32).astype(np.float64)
+            out |= ~(s >= 0.0)
+    return out
+
+
 def outside_clip_volume(positions, vertex_slots, modelviews, projections):
     """Per vertex: True where the clip-space position lies outside the clip
     volume, by the draw module's clip test (draw_llvm.c generate_clipmask:
     x > w or 0 > x + w, the same for y and z; no guard band), which is
-    max(|x|, |y|, |z|) > w.
+    max(|x|, |y|, |z|) > w; or outside a user clip plane (USER_PLANES).
 
     ``modelviews``/``projections`` are the matrices of each slot (flat
     column-major lists) and ``vertex_slots`` each vertex's slot (None: all 0).
     """
     clip = clip_coordinates(positions, vertex_slots, modelviews, projections)
-    return np.abs(clip[:3]).max(axis=0) > clip[3]
+    outside = np.abs(clip[:3]).max(axis=0) > clip[3]
+    if USER_PLANES:
+        outside |= outside_user_planes(clip, USER_PLANES)
+    return outside
 
 
 def clip_coordinates(positions, vertex_slots, modelviews, projections):
@@ -427,10 +450,10 @@ class StaticSource:
         matrices frame after frame: the last answer is kept."""
         modelviews, projections = slots
         if self._split_for is not None and self._split_for[0] == modelviews[0] \
-                and self._split_for[1] == projections[0]:
+                and self._split_for[1] == projections[0] and self._split_for[3] == USER_PLANES:
             return self._split_for[2]
         splits = self._find_strip_splits(modelviews, projections)
-        self._split_for = (list(modelviews[0]), list(projections[0]), splits)
+        self._split_for = (list(modelviews[0]), list(projections[0]), splits, USER_PLANES)
         return splits
 
     def _find_strip_splits(self, modelviews, projections):

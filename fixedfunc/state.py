@@ -112,6 +112,9 @@ class State:
         self._select_stack(GL_MODELVIEW)
         self.caps = capabilities.default_caps()
         self.textures = texture.Textures(self)
+        from .clip import ClipPlanes  # (here: clip.py imports fixedfunc.gl)
+        self.clip = ClipPlanes(self)  # glClipPlane (clip.py)
+        self.clip_plane = self.clip.clip_plane
         self.fog = fog.FogState(self)  # glFog (fog.py)
         self.lighting = lt = LightingState(self)
         self.light, self.get_light = lt.light, lt.get_light

@@ -19,12 +19,18 @@
 #if defined(FF_POINTS) && !defined(FF_UNFILLED)
 #include <point_pars_vertex>
 #endif
+#ifdef FF_CLIP_PLANES
+#include <clip_pars>
+#endif
 #ifdef FF_FOG
 #include <fog_pars_vertex>
 #endif
 
 void main() {
 #include <transform_vertex>
+#ifdef FF_CLIP_PLANES
+#include <clip_vertex>
+#endif
 #if defined(FF_LIGHTING) || defined(FF_TEXGEN_EYE)
 #include <normal_vertex>
 #endif

@@ -23,6 +23,15 @@
 // never drawn (its vertex edge flag is FALSE); one made where it comes back
 // takes the flag of the edge it cuts.
 #include <window_pars>
+// The user clip planes come after the six of the volume, as bits 6 + i of
+// the mask (clip_pars.glsl); the edge a user plane cuts along is drawn
+// (draw_pipe_clip.c: "we want to see an edge along the clip plane").
+#ifdef FF_CLIP_PLANES
+#include <clip_pars>
+#define FF_CLIP_PLANE_COUNT 14
+#else
+#define FF_CLIP_PLANE_COUNT 6
+#endif
 
 // A triangle gains at most one vertex per plane; the room beyond that is
 // for what rounding can make of nearly degenerate polygons (Mesa allows 29).
@@ -46,6 +55,9 @@ int ff_clip_mask(vec4 p) {
     if (0.0 > bottom) m |= 8;
     if (0.0 > near) m |= 16;
     if (p.z > p.w) m |= 32;
+#ifdef FF_CLIP_PLANES
+    m |= ff_user_clip_mask(p);
+#endif
     return m;
 }
 
@@ -57,7 +69,10 @@ float ff_plane_dist(vec4 p, int plane) {
     else if (plane == 2) d = p.w - p.y;
     else if (plane == 3) d = p.y + p.w;
     else if (plane == 4) d = p.z + p.w;
-    else d = p.w - p.z;
+    else if (plane == 5) d = p.w - p.z;
+#ifdef FF_CLIP_PLANES
+    else d = ff_clip_distance(p, u_clip_plane[plane - 6]);
+#endif
     return d;
 }
 
@@ -83,7 +98,7 @@ void ff_clip_interp(int dst, float t, int from, int to) {
 int ff_clip_polygon(int mask, out int base) {
     int n = 3;
     int src = 0;
-    for (int plane = 0; plane < 6; ++plane) {
+    for (int plane = 0; plane < FF_CLIP_PLANE_COUNT; ++plane) {
         if ((mask & (1 << plane)) == 0)
             continue;
         if (n < 3)
@@ -128,7 +143,7 @@ int ff_clip_polygon(int mask, out int base) {
                         FF_EXACT float t = -dp_prev / denom;
                         ff_clip_interp(o, t, prev, cur);
                     }
-                    ff_clip_edge[o] = false;
+                    ff_clip_edge[o] = plane >= 6;
                 } else {
                     // Coming back in.
                     if (-dp_prev < dp) {

@@ -65,8 +65,8 @@ def test_held_state_is_saved_by_its_group(backend, case):
 
 def test_clip_planes_past_the_named_six(backend):
     """GL_MAX_CLIP_PLANES is 8: GL_CLIP_PLANE0 + 6 and + 7 enable, query,
-    push and pop as the named ones do (recorded, not yet clipped); + 8 is
-    GL_INVALID_ENUM."""
+    push and pop as the named ones do (and clip: test_clip_planes.py); + 8
+    is GL_INVALID_ENUM."""
     def fn(gl, glu):
         out = {"max": gl.glGetIntegerv(gl.GL_MAX_CLIP_PLANES)}
         for i in (5, 6, 7, 8):
@@ -84,8 +84,7 @@ def test_clip_planes_past_the_named_six(backend):
                 out[i, bit, "popped"] = _outcome(lambda: gl.glIsEnabled(cap))
                 gl.glEnable(cap) if i < 8 else None
         return out
-    with pytest.warns(Warning, match="not render"):
-        actual = testing.run_fixedfunc(fn, backend)
+    actual = testing.run_fixedfunc(fn, backend)
     expected = testing.run_mesa(fn)
     _same_outcomes(expected, actual)
     assert expected[6, "after"] == expected[7, "after"] == 1
