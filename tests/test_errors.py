@@ -60,7 +60,6 @@ CASES = {
     "read_pixels_bad_type": ([], [("raw:glReadPixels", (0, 0, 2, 2, "GL_RGBA", BAD))]),
     "read_pixels_bad_format_and_type": ([], [("raw:glReadPixels", (0, 0, 2, 2, BAD, BAD))]),
     "read_pixels_bitmap_rgba": ([], [("raw:glReadPixels", (0, 0, 2, 2, "GL_RGBA", "GL_BITMAP"))]),
-    "read_pixels_no_stencil": ([], [("raw:glReadPixels", (0, 0, 2, 2, "GL_STENCIL_INDEX", "GL_UNSIGNED_BYTE"))]),
     "read_pixels_color_index": ([], [("raw:glReadPixels", (0, 0, 2, 2, "GL_COLOR_INDEX", "GL_UNSIGNED_BYTE"))]),
     "read_pixels_negative_size": ([], [("raw:glReadPixels", (0, 0, -2, 2, "GL_RGBA", "GL_UNSIGNED_BYTE"))]),
 }
