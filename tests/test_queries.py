@@ -178,12 +178,13 @@ def test_held_capability_warns_once(backend):
     import fixedfunc
     from fixedfunc import gl
     with fixedfunc.headless(8, 8, backend=backend) as ctx:
-        with pytest.warns(fixedfunc.NotEmulatedWarning, match="GL_FOG"):
-            gl.glEnable(gl.GL_FOG)
+        with pytest.warns(fixedfunc.NotEmulatedWarning, match="GL_AUTO_NORMAL"):
+            gl.glEnable(gl.GL_AUTO_NORMAL)
         with warnings.catch_warnings():
             warnings.simplefilter("error")
-            gl.glEnable(gl.GL_FOG)  # no second warning
-        assert gl.glIsEnabled(gl.GL_FOG) == 1
+            gl.glEnable(gl.GL_AUTO_NORMAL)  # no second warning
+            gl.glEnable(gl.GL_FOG)  # (rendered: fog.py)
+        assert gl.glIsEnabled(gl.GL_AUTO_NORMAL) == 1
     ctx.release()
 
 
