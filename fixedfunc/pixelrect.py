@@ -262,10 +262,84 @@ class PixelState:
 
     # -- glDrawPixels / glCopyPixels --------------------------------------------------
     def draw_pixels(self, width, height, format, type, data):
-        raise NotImplementedError
+        """glDrawPixels with ``data`` as texgl._pixels read it at the call
+        (bytes and the UNPACK store, None, or a too-short buffer's error)."""
+        s = self.state
+        s.asm.mesa_flush()
+        if width < 0 or height < 0:
+            return s.error(GL_INVALID_VALUE)
+        if format in _INTEGER_FORMATS:
+            return s.error(GL_INVALID_OPERATION)
+        err = P.check_format_type(format, type)
+        if err:
+            return s.error(err)
+        if (format == P.GL_STENCIL_INDEX and not self.has_stencil()) or \
+                format == P.GL_DEPTH_STENCIL and not self.has_stencil():
+            return s.error(GL_INVALID_OPERATION)  # (missing dest buffer)
+        if isinstance(data, tuple) and isinstance(data[0], Exception):
+            raise data[0]
+        if not s.raster.valid or width == 0 or height == 0 or data is None:
+            return
+        raw, store = data
+        x, y = _lroundf(s.raster.position[0]), _lroundf(s.raster.position[1])
+        if format in (P.GL_DEPTH_COMPONENT, P.GL_STENCIL_INDEX, P.GL_DEPTH_STENCIL):
+            raise NotImplementedError("fixedfunc's glDrawPixels draws color formats only "
+                                      "(GL_DEPTH_COMPONENT and GL_STENCIL_INDEX: not yet)")
+        intformat = _drawpix_internal_format(type)
+        core = P.unpack(raw, width, height, 1, format, type, store, P.GL_RGBA, "glDrawPixels",
+                        internalformat=intformat, dims=2)
+        self._draw_image(x, y, width, height, intformat, core)
 
     def copy_pixels(self, x, y, width, height, type):
-        raise NotImplementedError
+        s = self.state
+        s.asm.mesa_flush()
+        if width < 0 or height < 0:
+            return s.error(GL_INVALID_VALUE)
+        if type not in (GL_COLOR, GL_DEPTH, GL_STENCIL, P.GL_DEPTH_STENCIL):
+            return s.error(GL_INVALID_ENUM)
+        if type in (GL_STENCIL, P.GL_DEPTH_STENCIL) and not self.has_stencil():
+            return s.error(GL_INVALID_OPERATION)  # (missing source or dest buffer)
+        if not s.raster.valid or width == 0 or height == 0:
+            return
+        if type != GL_COLOR:
+            raise NotImplementedError("fixedfunc's glCopyPixels copies GL_COLOR only "
+                                      "(GL_DEPTH and GL_STENCIL: not yet)")
+        dx, dy = _lroundf(s.raster.position[0]), _lroundf(s.raster.position[1])
+        # st_CopyPixels: the source region blitted into a texture of its size
+        # as the frame stores it (first row at the top; what lies outside the
+        # frame is undefined in GL, zero here), drawn as glDrawPixels draws with
+        # the texture's t running the other way (invertTex)
+        ctx = s.context
+        top = ctx.height - y - height  # (the region in the frame's rows)
+        x0, t0 = max(x, 0), max(top, 0)
+        x1, t1 = min(x + width, ctx.width), min(top + height, ctx.height)
+        image = np.zeros((height, width, 4), np.uint8)
+        if x1 > x0 and t1 > t0:
+            rows = _core_read(ctx, x0, ctx.height - t1, x1 - x0, t1 - t0, P.GL_RGBA,
+                              P.GL_UNSIGNED_BYTE, np.uint8).reshape(t1 - t0, x1 - x0, 4)
+            image[t0 - top:t1 - top, x0 - x:x1 - x] = rows[::-1]
+        self._draw_image(dx, dy, width, height, 0x8058,
+                         (image.tobytes(), P.GL_RGBA, P.GL_UNSIGNED_BYTE), invert=True)
+
+    def _draw_image(self, x, y, width, height, intformat, core, invert=False):
+        """Draw a (width, height) image at window (x, y) zoomed, as Mesa's
+        draw_textured_quad: ``core`` = (bytes, format, type) for a core
+        texture of ``intformat``."""
+        s = self.state
+        renderer = s.renderer
+        renderer.flush()
+        drawer = getattr(renderer, "_pixel_drawer", None)
+        if drawer is None:
+            drawer = renderer._pixel_drawer = PixelDrawer(renderer)
+        zx, zy = s.pixel_zoom
+        x1, y1 = float(F32(x + F32(width * F32(zx)))), float(F32(y + F32(height * F32(zy))))
+        t = s.pixel_transfer
+        scale = (t[4], t[6], t[8], t[10])
+        bias = (t[5], t[7], t[9], t[11])
+        if t[0]:
+            raise NotImplementedError("fixedfunc's glDrawPixels: GL_MAP_COLOR not yet")
+        drawer.draw(float(x), float(y), x1, y1, s.raster.position[2], width, height,
+                    intformat, core, scale, bias, invert)
 
     # -- glReadPixels -------------------------------------------------------------------
     def has_stencil(self):
@@ -362,6 +436,148 @@ class PixelState:
                 index = (v * scale + F32(0.5)).astype(np.int64)  # IROUND of a non-negative
                 rgba[:, c] = table[index]
         return rgba
+
+
+_INTEGER_FORMATS = frozenset(range(0x8D94, 0x8D9E)) | {0x8228}  # RED_INTEGER.., RG_INTEGER
+
+
+def _lroundf(v):
+    """C's lroundf: halves away from zero."""
+    v = float(v)
+    return int(math.floor(v + 0.5)) if v >= 0 else -int(math.floor(-v + 0.5))
+
+
+def _drawpix_internal_format(type):
+    """st_cb_drawpixels.c internal_format(): the texture Mesa stores the image in."""
+    return {P.GL_UNSIGNED_BYTE_3_3_2: P.GL_R3_G3_B2, P.GL_UNSIGNED_BYTE_2_3_3_REV: P.GL_R3_G3_B2,
+            P.GL_UNSIGNED_SHORT_4_4_4_4: P.GL_RGBA4, P.GL_UNSIGNED_SHORT_4_4_4_4_REV: P.GL_RGBA4,
+            P.GL_UNSIGNED_SHORT_5_6_5: P.GL_RGB565, P.GL_UNSIGNED_SHORT_5_6_5_REV: P.GL_RGB565,
+            P.GL_UNSIGNED_SHORT_5_5_5_1: P.GL_RGB5_A1, P.GL_UNSIGNED_SHORT_1_5_5_5_REV: P.GL_RGB5_A1,
+            P.GL_UNSIGNED_INT_10_10_10_2: P.GL_RGB10_A2,
+            P.GL_UNSIGNED_INT_2_10_10_10_REV: P.GL_RGB10_A2,
+            P.GL_UNSIGNED_SHORT: P.GL_RGBA16, P.GL_UNSIGNED_INT: P.GL_RGBA16,
+            P.GL_BYTE: 0x8F97, P.GL_SHORT: 0x8F9B, P.GL_INT: 0x8F9B,  # RGBA8/16_SNORM
+            P.GL_HALF_FLOAT: 0x881A, P.GL_FLOAT: 0x8814,  # RGBA16F, RGBA32F
+            }.get(type, P.GL_RGBA8)
+
+
+class PixelDrawer:
+    """The program and buffers glDrawPixels draws with (one per renderer):
+    shaders/drawpixels_vertex.glsl and drawpixels_fragment.glsl, the latter
+    ff_fragment with the pixel's colour; a program per texturing key and
+    scale-and-bias flag, as the glyph atlas keeps them for glBitmap."""
+
+    UNIT = 14  # a texture unit of its own
+
+    def __init__(self, renderer):
+        self.renderer = renderer
+        self.mgl = renderer.mgl
+        self.vbo = self.mgl.buffer(reserve=6 * 5 * 4, dynamic=True)
+        self.tex_vbo = self.mgl.buffer(reserve=6 * 32 * 4, dynamic=True)
+        self.programs = {}
+        self.texture = None
+
+    def program_for(self, tex, scale_bias, unnormalized=False):
+        made = self.programs.get((tex, scale_bias, unnormalized))
+        if made is not None:
+            return made
+        from .program import resolve_includes
+        from .texture_program import fragment_defines
+        head = "#version 330 core\n"
+        if scale_bias:
+            head += "#define FF_PIXEL_SCALE_BIAS 1\n"
+        if unnormalized:
+            head += "#define FF_PIXELS_UNNORMALIZED 1\n"
+        if tex is not None:
+            n = len(tex.units)
+            head += "\n".join(fragment_defines(tex) + [
+                "#define FF_TEXCOORD_FLAT 1",
+                "#define FF_BITMAP_TEXCOORDS " + " ".join(
+                    f"ff_out.texcoord[{i}] = a_btex{i};" for i in range(n)),
+                "#define FF_BITMAP_TEXCOORD_INPUTS " + " ".join(
+                    f"in vec4 a_btex{i};" for i in range(n))]) + "\n"
+        program = self.mgl.program(vertex_shader=head + resolve_includes("drawpixels_vertex"),
+                                   fragment_shader=head + resolve_includes("drawpixels_fragment"))
+        program["u_pixels"].value = self.UNIT
+        content = [(self.vbo, "3f 2f", "a_clip", "a_uv")]
+        if tex is not None:
+            for name in program:
+                if name.startswith("u_sampler"):
+                    program[name].value = int(name[9:])
+            fmt = " ".join("4f" if f"a_btex{i}" in program else "16x" for i in range(n))
+            names = [f"a_btex{i}" for i in range(n) if f"a_btex{i}" in program]
+            content.append((self.tex_vbo, fmt, *names))
+        vao = self.mgl.vertex_array(program, content, skip_errors=True)
+        made = self.programs[(tex, scale_bias, unnormalized)] = (program, vao)
+        return made
+
+    def _upload(self, width, height, intformat, core):
+        data, cformat, ctype = core
+        raw = self.renderer.raw
+        if self.texture is None:
+            ids = (ctypes.c_uint * 1)()
+            raw.glGenTextures(1, ids)
+            self.texture = ids[0]
+        raw.glActiveTexture(0x84C0 + self.UNIT)
+        raw.glBindTexture(0x0DE1, self.texture)
+        raw.glPixelStorei(0x0CF5, 1)  # GL_UNPACK_ALIGNMENT
+        buf = (ctypes.c_ubyte * max(len(data), 1)).from_buffer_copy(data or b"\0")
+        raw.glTexImage2D(0x0DE1, 0, intformat, width, height, 0, cformat, ctype, buf)
+        for pname in (0x2801, 0x2800):  # MIN, MAG filter: nearest
+            raw.glTexParameteri(0x0DE1, pname, 0x2600)
+        for pname in (0x2802, 0x2803):  # wrap: clamp to edge
+            raw.glTexParameteri(0x0DE1, pname, 0x812F)
+        raw.glBindSampler(self.UNIT, 0)
+
+    def draw(self, x0, y0, x1, y1, z, width, height, intformat, core, scale, bias,
+             invert=False):
+        renderer = self.renderer
+        state = renderer.state
+        from .texture import TexturingKey
+        units = state.textures.key()
+        tex = TexturingKey(units, 0, 1) if units else None
+        scale_bias = scale != (1.0, 1.0, 1.0, 1.0) or bias != (0.0, 0.0, 0.0, 0.0)
+        program, vao = self.program_for(tex, scale_bias)
+        # draw_textured_quad: t from tBot at y1 to tTop at y0, inverted for
+        # glCopyPixels (its texture holds the frame's rows, top first)
+        t_bot, t_top = (0.0, 1.0) if invert else (1.0, 0.0)
+        # clip coordinates as it forms them, in GLfloat
+        fw, fh = F32(renderer.frame_width), F32(renderer.frame_height)
+        two, one = F32(2.0), F32(1.0)
+        cx0, cx1 = (F32(F32(F32(x0) / fw) * two) - one), (F32(F32(F32(x1) / fw) * two) - one)
+        cy0, cy1 = (F32(F32(F32(y0) / fh) * two) - one), (F32(F32(F32(y1) / fh) * two) - one)
+        cz = F32(F32(z) * two) - one
+        # st_draw_quad's triangle fan: lower-left, lower-right, upper-right,
+        # upper-left (its y0/y1 named for gallium's top-down window)
+        v = [(cx0, cy1, cz, 0.0, t_bot), (cx1, cy1, cz, 1.0, t_bot),
+             (cx1, cy0, cz, 1.0, t_top), (cx0, cy0, cz, 0.0, t_top)]
+        quad = np.array([v[0], v[1], v[2], v[0], v[2], v[3]], np.float32)
+        self.vbo.write(quad.tobytes())
+        if tex is not None:
+            # unit 0 reads the current texture coordinates (Mesa's drawpixels
+            # lowering replaces TEX0 by gl_MultiTexCoord0), the others the raster's
+            n = len(units)
+            coords = [tuple(state.asm.current_texcoord(0))] + [
+                tuple(state.raster.texcoords[i]) for i in range(1, n)]
+            tdata = np.tile(np.array(coords, np.float32).reshape(1, 4 * n), (6, 1))
+            if self.tex_vbo.size < tdata.nbytes:
+                self.tex_vbo.orphan(tdata.nbytes)
+            self.tex_vbo.write(tdata.tobytes())
+            textures = state.textures
+            textures.bind_for_draw(units)
+            if "u_env_color" in program:
+                program["u_env_color"].write(textures.uniforms(units)["u_env_color"])
+        if scale_bias:
+            program["u_pt_scale"].value = tuple(scale)
+            program["u_pt_bias"].value = tuple(bias)
+        self._upload(width, height, intformat, core)
+        renderer._sync_draw()
+        renderer._set_cull(None)
+        frame = (0, 0, renderer.frame_width, renderer.frame_height)
+        renderer._set("viewport", frame, renderer._raw_viewport)
+        renderer._set("depth_range", (0.0, 1.0), lambda v: renderer.raw.glDepthRange(*v))
+        vao.render(4, vertices=6)  # GL_TRIANGLES
+        renderer.draws += 1
 
 
 _COLOR_FORMATS = frozenset((P.GL_RED, P.GL_GREEN, P.GL_BLUE, P.GL_ALPHA, P.GL_RGB, P.GL_RGBA,

@@ -38,6 +38,9 @@ void main() {
     }
 #endif
 #endif
+#ifdef FF_DRAW_PIXELS
+    primary = ff_draw_pixels_color();  // glDrawPixels: the pixel's colour (drawpixels_fragment.glsl)
+#endif
 #ifdef FF_TEXCOORDS
 #include <texture_fragment>
 #endif

@@ -71,12 +71,12 @@ def _read_all(GL, setup):
                 buf = np.full(W * H * 16 + 64, 0xA5, np.uint8)
                 r = GL.glReadPixels(-1, 1, W - 3, H - 2, getattr(GL, f), getattr(GL, t), buf)
                 out[f, t] = np.asarray(r).view(np.uint8).tobytes()
-            except testing_errors() as exc:
+            except _gl_errors() as exc:
                 out[f, t] = ("error", int(exc.err))
     return out
 
 
-def testing_errors():
+def _gl_errors():
     import fixedfunc
     from OpenGL.error import GLError
     return (GLError, fixedfunc.GLError)
@@ -140,7 +140,7 @@ def _transfer_state(GL):
     def err(fn, *args):
         try:
             fn(*args)
-        except testing_errors() as exc:
+        except _gl_errors() as exc:
             return int(exc.err)
         return 0
     names = ("GL_MAP_COLOR", "GL_MAP_STENCIL", "GL_INDEX_SHIFT", "GL_INDEX_OFFSET",
@@ -181,7 +181,7 @@ def _maps(GL):
     def err(fn, *args):
         try:
             fn(*args)
-        except testing_errors() as exc:
+        except _gl_errors() as exc:
             return int(exc.err)
         return 0
     maps = [getattr(GL, "GL_PIXEL_MAP_" + n) for n in (
@@ -228,3 +228,254 @@ def test_pixel_maps_are_mesas(backend):
     assert len(expected) == len(actual)
     for i, (e, a) in enumerate(zip(expected, actual)):
         assert e == a, i
+
+
+# -- glDrawPixels ------------------------------------------------------------------------
+DRAW_FORMATS = ("GL_RED", "GL_GREEN", "GL_BLUE", "GL_ALPHA", "GL_RGB", "GL_RGBA", "GL_BGR",
+                "GL_BGRA", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA", "GL_ABGR_EXT")
+_COUNTS = {"GL_RED": 1, "GL_GREEN": 1, "GL_BLUE": 1, "GL_ALPHA": 1, "GL_RGB": 3, "GL_RGBA": 4,
+           "GL_BGR": 3, "GL_BGRA": 4, "GL_LUMINANCE": 1, "GL_LUMINANCE_ALPHA": 2,
+           "GL_ABGR_EXT": 4}
+_SIZES = {"GL_UNSIGNED_BYTE": 1, "GL_BYTE": 1, "GL_UNSIGNED_SHORT": 2, "GL_SHORT": 2,
+          "GL_UNSIGNED_INT": 4, "GL_INT": 4, "GL_FLOAT": 4, "GL_HALF_FLOAT": 2,
+          "GL_UNSIGNED_BYTE_3_3_2": 1, "GL_UNSIGNED_BYTE_2_3_3_REV": 1}
+
+
+def _image_bytes(fmt, typ, w, h, seed):
+    rng = np.random.default_rng(seed)
+    if typ == "GL_FLOAT":
+        return rng.uniform(-0.3, 1.3, w * h * _COUNTS[fmt]).astype(np.float32).tobytes()
+    if typ == "GL_HALF_FLOAT":
+        return rng.uniform(-0.3, 1.3, w * h * _COUNTS[fmt]).astype(np.float16).tobytes()
+    size = _SIZES.get(typ)
+    n = w * h * _COUNTS[fmt] * size if size else w * h * (2 if "SHORT" in typ else 4)
+    return rng.integers(0, 256, n, dtype=np.uint8).tobytes()
+
+
+def _draw_all(GL, pairs):
+    GL.glClearColor(0.1, 0.2, 0.3, 0.4)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glOrtho(0, 64, 0, 64, -1, 1)
+    for i, (fmt, typ) in enumerate(pairs):
+        data = _image_bytes(fmt, typ, 5, 4, i)
+        GL.glRasterPos2f(1 + (i % 10) * 6.3, 1 + (i // 10) * 5.2)
+        GL.glDrawPixels(5, 4, _enum(GL, fmt), getattr(GL, typ), data)
+
+
+def _enum(GL, name):
+    return 0x8000 if name == "GL_ABGR_EXT" else getattr(GL, name)  # (OpenGL.GL lacks it)
+
+
+def _pairs(types):
+    out = []
+    for f in DRAW_FORMATS:
+        for t in types:
+            if t.startswith("GL_UNSIGNED_BYTE_3") or t.startswith("GL_UNSIGNED_BYTE_2"):
+                if f != "GL_RGB":
+                    continue
+            out.append((f, t))
+    return out
+
+
+_BASIC_TYPES = ("GL_UNSIGNED_BYTE", "GL_BYTE", "GL_UNSIGNED_SHORT", "GL_SHORT",
+                "GL_UNSIGNED_INT", "GL_INT", "GL_FLOAT", "GL_HALF_FLOAT")
+
+
+def test_draw_pixels_every_format_and_basic_type(check):
+    pairs = _pairs(_BASIC_TYPES)
+    assert len(pairs) == 88
+    expected, _ = check(lambda gl, glu: _draw_all(gl, pairs[:60]), 64, 64, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 500
+    check(lambda gl, glu: _draw_all(gl, pairs[60:]), 64, 64, off_threshold=0,
+          max_off_fraction=0.0)
+
+
+def test_draw_pixels_packed_types(check):
+    pairs = [("GL_RGB", t) for t in ("GL_UNSIGNED_BYTE_3_3_2", "GL_UNSIGNED_BYTE_2_3_3_REV",
+                                     "GL_UNSIGNED_SHORT_5_6_5", "GL_UNSIGNED_SHORT_5_6_5_REV")]
+    for f in ("GL_RGBA", "GL_BGRA"):
+        pairs += [(f, t) for t in ("GL_UNSIGNED_SHORT_4_4_4_4", "GL_UNSIGNED_SHORT_4_4_4_4_REV",
+                                   "GL_UNSIGNED_SHORT_5_5_5_1", "GL_UNSIGNED_SHORT_1_5_5_5_REV",
+                                   "GL_UNSIGNED_INT_8_8_8_8", "GL_UNSIGNED_INT_8_8_8_8_REV",
+                                   "GL_UNSIGNED_INT_10_10_10_2",
+                                   "GL_UNSIGNED_INT_2_10_10_10_REV")]
+    pairs += [("GL_ABGR_EXT", t) for t in ("GL_UNSIGNED_SHORT_4_4_4_4", "GL_UNSIGNED_INT_8_8_8_8")]
+    expected, _ = check(lambda gl, glu: _draw_all(gl, pairs), 64, 64, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 300
+
+
+def _zoomed(GL):
+    GL.glClearColor(0.1, 0.2, 0.3, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    rng = np.random.default_rng(7)
+    img = rng.integers(0, 256, (5, 7, 4), dtype=np.uint8)
+    for i, (zx, zy, rx, ry) in enumerate(((2.5, -1.7, 0.2, 0.6), (1.0, 1.0, -0.5, -0.41),
+                                         (-1.5, 2.25, 0.05, -0.9), (0.6, 0.45, -0.95, 0.7),
+                                         (3.0, 3.0, -0.9, -0.2), (-2.0, -1.0, 0.9, -0.1))):
+        GL.glPixelZoom(zx, zy)
+        GL.glRasterPos2f(rx, ry)
+        GL.glDrawPixels(7, 5, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glPixelZoom(1.0, 1.0)
+    # a raster position clipped away: nothing drawn
+    GL.glRasterPos3f(0.0, 0.0, 2.0)
+    GL.glDrawPixels(7, 5, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    # glWindowPos: exactly at a window position, partly outside the frame
+    GL.glWindowPos2f(60.5, 2.49)
+    GL.glDrawPixels(7, 5, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+
+
+def test_draw_pixels_zoom_and_raster_position(check):
+    expected, _ = check(lambda gl, glu: _zoomed(gl), 64, 64, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 30
+
+
+def _transferred(GL):
+    GL.glClearColor(0.1, 0.2, 0.3, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    rng = np.random.default_rng(3)
+    img = rng.integers(0, 256, (6, 9, 4), dtype=np.uint8)
+    GL.glRasterPos2f(-0.9, -0.9)
+    GL.glPixelTransferf(GL.GL_RED_SCALE, 0.5)
+    GL.glPixelTransferf(GL.GL_BLUE_BIAS, 0.25)
+    GL.glPixelTransferf(GL.GL_ALPHA_SCALE, 1.7)
+    GL.glPixelTransferf(GL.GL_GREEN_BIAS, -0.3)
+    GL.glDrawPixels(9, 6, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glRasterPos2f(0.1, -0.9)
+    GL.glDrawPixels(9, 6, GL.GL_LUMINANCE, GL.GL_FLOAT, rng.uniform(0, 1, (6, 9)).astype(np.float32))
+    # blended, over what is there
+    GL.glEnable(GL.GL_BLEND)
+    GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+    GL.glRasterPos2f(-0.5, -0.7)
+    GL.glDrawPixels(9, 6, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img[::-1].copy())
+    GL.glDisable(GL.GL_BLEND)
+    # (the readback of the frame must not go through the transfer)
+    for p in ("RED_SCALE", "ALPHA_SCALE"):
+        GL.glPixelTransferf(getattr(GL, "GL_" + p), 1.0)
+    for p in ("BLUE_BIAS", "GREEN_BIAS"):
+        GL.glPixelTransferf(getattr(GL, "GL_" + p), 0.0)
+
+
+def test_draw_pixels_scale_bias_and_blending(check):
+    expected, _ = check(lambda gl, glu: _transferred(gl), 32, 32, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 50
+
+
+def _copied(GL):
+    GL.glClearColor(0.1, 0.2, 0.3, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glBegin(GL.GL_TRIANGLES)
+    GL.glColor4f(1, 0, 0, 1)
+    GL.glVertex2f(-1, -1)
+    GL.glColor4f(0, 1, 0, 0.5)
+    GL.glVertex2f(0.2, -1)
+    GL.glColor4f(0, 0.4, 1, 0.2)
+    GL.glVertex2f(-1, 0.3)
+    GL.glEnd()
+    GL.glWindowPos2i(20, 3)
+    GL.glCopyPixels(0, 0, 12, 10, GL.GL_COLOR)
+    GL.glPixelZoom(1.5, -2.0)
+    GL.glWindowPos2i(10, 30)
+    GL.glCopyPixels(2, 1, 8, 6, GL.GL_COLOR)
+    GL.glPixelZoom(1.0, 1.0)
+    GL.glPixelTransferf(GL.GL_GREEN_SCALE, 0.5)
+    GL.glWindowPos2i(3, 20)
+    GL.glCopyPixels(20, 3, 10, 9, GL.GL_COLOR)  # (a copy of a copy, transferred)
+    GL.glPixelTransferf(GL.GL_GREEN_SCALE, 1.0)
+
+
+def test_copy_pixels_color(check):
+    expected, _ = check(lambda gl, glu: _copied(gl), 32, 32, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 50
+
+
+def _textured(GL):
+    GL.glClearColor(0.1, 0.2, 0.3, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    tex = np.array([[[255, 0, 0, 255], [0, 255, 0, 128]], [[0, 0, 255, 255], [255, 255, 0, 60]]],
+                   np.uint8)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, 1)
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 2, 2, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, tex)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    img = np.random.default_rng(5).integers(0, 256, (6, 9, 4), dtype=np.uint8)
+    GL.glTexCoord2f(0.75, 0.25)
+    GL.glRasterPos2f(-0.9, -0.9)
+    GL.glTexCoord2f(0.25, 0.75)  # (after the raster position: Mesa samples this one)
+    GL.glDrawPixels(9, 6, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_ADD)
+    GL.glRasterPos2f(0.1, 0.1)
+    GL.glDrawPixels(9, 6, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glDisable(GL.GL_TEXTURE_2D)
+
+
+def test_draw_pixels_textured_as_mesa(check):
+    expected, _ = check(lambda gl, glu: _textured(gl), 32, 32, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 50
+
+
+def _listed(GL):
+    GL.glClearColor(0.1, 0.2, 0.3, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    img = np.random.default_rng(9).integers(0, 256, (6, 9, 4), dtype=np.uint8)
+    name = GL.glGenLists(1)
+    GL.glNewList(name, GL.GL_COMPILE)
+    GL.glPixelZoom(2.0, 1.5)
+    GL.glPixelTransferf(GL.GL_RED_SCALE, 0.25)
+    GL.glRasterPos2f(-0.9, -0.9)
+    GL.glDrawPixels(9, 6, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)  # (read now)
+    GL.glPixelTransferf(GL.GL_RED_SCALE, 1.0)
+    GL.glWindowPos2i(20, 20)
+    GL.glCopyPixels(0, 0, 9, 6, GL.GL_COLOR)
+    GL.glPixelZoom(1.0, 1.0)
+    GL.glEndList()
+    zoom = [float(v) for v in (GL.glGetFloatv(GL.GL_ZOOM_X), GL.glGetFloatv(GL.GL_ZOOM_Y))]
+    img[:] = 0
+    GL.glCallList(name)
+    return zoom
+
+
+def test_draw_and_copy_pixels_in_a_display_list(check):
+    expected, _ = check(lambda gl, glu: _listed(gl), 32, 32, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 50
+
+
+def _draw_errors(GL, GLU=None):
+    out = []
+
+    def err(fn, *args):
+        try:
+            fn(*args)
+        except _gl_errors() as exc:
+            return int(exc.err)
+        return 0
+    data = bytes(256)
+    out.append(err(GL.glDrawPixels, -1, 2, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, data))
+    out.append(err(GL.glDrawPixels, 2, 2, 0x1234, GL.GL_UNSIGNED_BYTE, data))
+    out.append(err(GL.glDrawPixels, 2, 2, GL.GL_RGBA, GL.GL_BITMAP, data))
+    out.append(err(GL.glDrawPixels, 2, 2, GL.GL_RED, GL.GL_UNSIGNED_SHORT_5_6_5, data))
+    out.append(err(GL.glDrawPixels, 2, 2, 0x8D99, GL.GL_UNSIGNED_BYTE, data))
+    out.append(err(GL.glCopyPixels, 0, 0, -1, 2, GL.GL_COLOR))
+    out.append(err(GL.glCopyPixels, 0, 0, 2, 2, 0x1234))
+    GL.glBegin(GL.GL_POINTS)
+    GL.glDrawPixels(2, 2, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, data)
+    out.append(err(GL.glEnd))
+    return out
+
+
+def test_draw_and_copy_pixels_errors_are_mesas(backend):
+    assert testing.run_mesa(_draw_errors) == testing.run_fixedfunc(_draw_errors, backend)
