@@ -53,13 +53,15 @@ class Feature:
     value for a draw (None or 0 when the feature is off: shared programs);
     ``defines(value, key)`` its #define lines; ``attributes(value, key)``
     the vertex attributes it reads; ``upload(renderer, program, key)`` its
-    uniforms (values only, never code)."""
+    uniforms (values only, never code); ``geometry(value, key)`` the chunk
+    of a geometry stage it needs, or None (rasterization.py's line stipple)."""
 
-    def __init__(self, field, key, defines, attributes=None, upload=None):
+    def __init__(self, field, key, defines, attributes=None, upload=None, geometry=None):
         assert field in FEATURE_FIELDS, field
         self.field, self.key, self.defines = field, key, defines
         self.attributes = attributes or (lambda value, key: ())
         self.upload = upload or (lambda renderer, program, key: None)
+        self.geometry = geometry or (lambda value, key: None)
 
 
 FEATURES = {}  # field -> Feature
@@ -288,7 +290,11 @@ def compose(key, matrix_slots=1):
     # as Mesa does, with exact float arithmetic, which needs GLSL's `precise`
     # (point_pars_vertex.glsl, unfilled_clip.glsl); where the extension is
     # missing they still compile, without the guarantee.
+    feature_gs = None if key.unfilled else next(
+        (chunk for field, f in FEATURES.items() if getattr(key, field)
+         for chunk in (f.geometry(getattr(key, field), key),) if chunk), None)
     exact = key.points or key.unfilled or key.clip_planes  # (clip.py: distances as in C)
+    exact = exact or feature_gs  # (the line stipple's pieces, as in C)
     extensions = "#extension GL_ARB_gpu_shader5 : enable\n" if exact else ""
     head = (f"#version 330 core\n{extensions}#define FF_MATRIX_SLOTS {int(matrix_slots)}\n"
             + defines(key) + "\n")
@@ -296,6 +302,8 @@ def compose(key, matrix_slots=1):
     gs = None
     if key.unfilled:
         gs = head + _texcoord_hooks(key) + resolve_includes("unfilled_geometry")
+    elif feature_gs:
+        gs = head + resolve_includes(feature_gs)
     fs = head + resolve_includes("ff_fragment")
     return vs, gs, fs
 

@@ -12,7 +12,11 @@ profile as in its compatibility profile (the aaline stage, lp_setup_line),
 and glPolygonOffset with GL_POLYGON_OFFSET_FILL is llvmpipe's own triangle
 offset in both.  What core refuses is emulated in the generated program,
 under the ProgramKey field ``raster``: the polygon stipple as Mesa's
-pstipple does it, a discard by a 32x32 window-aligned pattern (a uniform).
+pstipple does it, a discard by a 32x32 window-aligned pattern (a uniform);
+the line stipple as Mesa's draw module does it, a geometry stage cutting
+each line into its stippled pieces (shaders/stipple_geometry.glsl), the
+counter at each line's start computed here from the draw's window
+positions (draw_pipe_stipple.c's arithmetic).
 """
 import struct
 
@@ -23,6 +27,10 @@ from .constants import CONSTANTS as C
 from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE
 
 GL_POLYGON_STIPPLE = int(C["GL_POLYGON_STIPPLE"])
+GL_LINE_STIPPLE = int(C["GL_LINE_STIPPLE"])
+GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP = 0x0001, 0x0002, 0x0003
+LINE_CLASS = 1  # (primitives.LINE_CLASS)
+COUNTER_UNIT = 24  # the texture unit of the line stipple's counters (16-23: texture slots)
 GL_LINE_SMOOTH = int(C["GL_LINE_SMOOTH"])
 GL_POLYGON_OFFSET_FILL = int(C["GL_POLYGON_OFFSET_FILL"])
 GL_POINT_SIZE_MIN = int(C["GL_POINT_SIZE_MIN"])
@@ -144,10 +152,19 @@ def uses_pipeline(state, cls):
     return cls == TRIANGLE_CLASS and state.caps[GL_POLYGON_STIPPLE]
 
 
+def line_stipple_on(state):
+    """st_atom_rasterizer.c: the stipple is off for an all-ones pattern."""
+    return state.caps[GL_LINE_STIPPLE] and state.line_stipple[1] != 0xFFFF
+
+
 def _key(state, cls, renderer):
     """The shape-changing enables (a tuple of names), or None."""
     if cls == TRIANGLE_CLASS and state.caps[GL_POLYGON_STIPPLE]:
         return ("polygon_stipple",)
+    if cls == LINE_CLASS and line_stipple_on(state):
+        # (the length of a line is euclidean for smooth lines: line_rectangular)
+        return ("line_stipple", "rectangular") if state.caps[GL_LINE_SMOOTH] \
+            else ("line_stipple",)
     return None
 
 
@@ -156,7 +173,29 @@ def _defines(value, key):
     # (only filled polygons are stippled: not the unfilled pass's lines and points)
     if "polygon_stipple" in value and not key.unfilled:
         lines.append("#define FF_POLYGON_STIPPLE 1")
+    if "line_stipple" in value:
+        lines.append(f"#define FF_STIPPLE_MAX_VERTICES {_max_vertices(key)}")
+        if "rectangular" in value:
+            lines.append("#define FF_LINE_RECTANGULAR 1")
     return lines
+
+
+def _max_vertices(key):
+    """As many vertices as one geometry invocation may emit: llvmpipe's
+    1024 output components over what a vertex carries (its position, the
+    four colors, texture coordinates, Phong varyings, a fog coordinate,
+    with a margin), an even number."""
+    per = 4 + 16 + 8
+    if key.texture is not None:
+        per += 4 * len(key.texture.units) + 1
+    if key.phong and key.lighting is not None:
+        per += 4 * (3 + bin(key.lighting.vertex_material).count("1"))
+    n = min(1024 // per, 256)
+    return max(2, n - n % 2)
+
+
+def _geometry(value, key):
+    return "stipple_geometry" if "line_stipple" in value else None
 
 
 def _stipple_rows(bits):
@@ -164,12 +203,92 @@ def _stipple_rows(bits):
     return struct.pack("32I", *struct.unpack(">32I", bits))
 
 
+def stipple_viewport(renderer):
+    """The native viewport of a stippled line draw: twice the frame, its
+    centre at the window origin.  The geometry stage places each piece's
+    ends at Mesa's window positions, and core GL's viewport transform
+    (c * (1/w) * scale + translate) can reach any window position only
+    with a zero translation: near a window edge, a translation of half the
+    frame leaves steps of several ulps.  (llvmpipe clips lines by the frame,
+    not the viewport: draw_set_driver_clipping's guard band.)"""
+    w, h = renderer.frame_width, renderer.frame_height
+    return (-w, 0, 2 * w, 2 * h)
+
+
 def _upload(renderer, prog, key):
+    s = renderer.state
     if "polygon_stipple" in key.raster and not key.unfilled:
-        bits = renderer.state.polygon_stipple
+        bits = s.polygon_stipple
         prog.set("u_polygon_stipple", bits, _stipple_rows(bits))
         height = renderer.frame_height
         prog.set("u_raster_frame", ("frame", height), struct.pack("f", float(height)))
+    if "line_stipple" in key.raster:
+        from .renderer import depth_xform, window_xform
+        serial = ("stipple", s.viewport, s.depth_range, renderer.frame_height)
+        prog.set("u_window_xform", serial, window_xform(s.viewport, renderer.frame_height))
+        prog.set("u_depth_xform", serial, depth_xform(s.depth_range))
+        prog.set("u_stipple_xform", serial,
+                 window_xform(stipple_viewport(renderer), renderer.frame_height))
+        prog.set("u_line_stipple", s.line_stipple, struct.pack("2i", *s.line_stipple))
+        prog.set("u_stipple_counters", COUNTER_UNIT, struct.pack("i", COUNTER_UNIT))
 
 
-program.register_feature(program.Feature("raster", key=_key, defines=_defines, upload=_upload))
+def prepare(renderer, cls, source, slots, indices):
+    """Before a draw: for a stippled line draw, the counter at each line's
+    start, by the line's number in the draw, into the counters texture
+    (read by the geometry stage through gl_PrimitiveIDIn).
+
+    As draw_pipe_stipple.c counts: the counter restarts at every line of
+    GL_LINES and at the first line of a strip or loop (DRAW_PIPE_RESET_
+    STIPPLE), and grows by ceil(length) per line, the length max(|dx|,
+    |dy|) of its window positions (euclidean for smooth lines), in float."""
+    s = renderer.state
+    if cls != LINE_CLASS or not line_stipple_on(s):
+        return
+    from .renderer import window_xform
+    from .sources import window_positions
+    clip = source.clip_coordinates(slots)
+    xform = struct.unpack("4f", window_xform(s.viewport, renderer.frame_height))
+    win = window_positions(clip, xform)
+    i0, i1 = indices[0::2], indices[1::2]
+    f32 = np.float32
+    with np.errstate(invalid="ignore", over="ignore"):
+        dx = (win[0][i1].astype(f32) - win[0][i0].astype(f32)).astype(f32)
+        dy = (win[1][i1].astype(f32) - win[1][i0].astype(f32)).astype(f32)
+        if s.caps[GL_LINE_SMOOTH]:
+            length = np.sqrt((dx * dx + dy * dy).astype(f32)).astype(f32)
+        else:
+            length = np.maximum(np.abs(dx), np.abs(dy))
+        steps = np.where(np.isfinite(length), np.ceil(length), 0).astype(np.int64)
+    resets = []
+    for mode, _, count in source.segments:
+        if mode == GL_LINES:
+            resets += [True] * (count // 2)
+        elif mode in (GL_LINE_STRIP, GL_LINE_LOOP) and count >= 2:
+            lines = count - 1 + (mode == GL_LINE_LOOP)
+            resets += [True] + [False] * (lines - 1)
+    resets = np.array(resets[:len(steps)], bool)
+    total = np.cumsum(steps) - steps  # exclusive prefix sums...
+    starts = np.maximum.accumulate(np.where(resets, total, 0))
+    counters = (total - starts).astype(np.float32)  # ...restarted at each reset
+    _upload_counters(renderer, counters)
+
+
+def _upload_counters(renderer, counters):
+    width = 1024
+    rows = max(1, -(-len(counters) // width))
+    data = np.zeros(width * rows, np.float32)
+    data[:len(counters)] = counters
+    tex = getattr(renderer, "_stipple_counters", None)
+    if tex is None or tex.size[1] < rows:
+        if tex is not None:
+            tex.release()
+        tex = renderer.mgl.texture((width, max(rows, 4)), 1, dtype="f4")
+        tex.filter = (0x2600, 0x2600)  # GL_NEAREST (texelFetch anyway)
+        renderer._stipple_counters = tex
+    tex.write(data.tobytes(), viewport=(0, 0, width, rows))
+    tex.use(COUNTER_UNIT)
+
+
+program.register_feature(program.Feature("raster", key=_key, defines=_defines, upload=_upload,
+                                         geometry=_geometry))

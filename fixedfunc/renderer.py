@@ -394,6 +394,7 @@ class Renderer:
             return  # only incomplete primitives: nothing to draw
         self.batches += 1
         self._slots, self._slots_serial = slots, slot_serial
+        rasterization.prepare(self, cls, source, slots, indices)  # (the line stipple's counters)
         self._sync_draw()
         if cls != TRIANGLE_CLASS:
             self._set_cull(None)
@@ -619,6 +620,8 @@ class Renderer:
         # Point passes draw under their own viewport; the other passes of the
         # same draw (glPolygonMode(GL_FRONT, GL_POINT)) under the GL one.
         viewport = self._point_viewport() if key.points else self.state.viewport
+        if key.raster and "line_stipple" in key.raster:
+            viewport = rasterization.stipple_viewport(self)  # (its pieces land exactly)
         self._set("viewport", viewport, self._raw_viewport)
         self._upload(program, key, face_mask)
         if self.user_program is not None:

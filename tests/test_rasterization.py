@@ -106,6 +106,132 @@ def test_smooth_lines_of_outlined_polygons(check):
     _check(check, scene)
 
 
+# -- the line stipple ----------------------------------------------------------------
+STIPPLES = [(1, 0x0101), (1, 0x00FF), (1, 0x1C47), (2, 0xAAAA), (3, 0x3F07), (5, 0x1C47),
+            (256, 0x8001), (1, 0xFFFF), (1, 0x0000)]
+
+
+@pytest.mark.parametrize("mode", ["GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP"])
+@pytest.mark.parametrize("factor,pattern", STIPPLES)
+def test_line_stipple(check, mode, factor, pattern):
+    """Each pattern and factor; the counter restarts at every line of
+    GL_LINES and runs on along a strip or loop."""
+    def scene(gl, glu):
+        _background(gl)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(factor, pattern)
+        _fan_of_lines(gl, mode)
+        gl.glBegin(getattr(gl, mode))   # a second primitive: the counter restarts
+        gl.glColor3f(0.9, 0.9, 0.1)
+        for x, y in ((-0.95, 0.9), (0.95, 0.85), (0.9, -0.95), (-0.9, -0.6)):
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    _check(check, scene)
+
+
+@pytest.mark.parametrize("width", [2.0, 3.0, 5.0])
+@pytest.mark.parametrize("smooth", [False, True])
+def test_wide_and_smooth_stippled_lines(check, width, smooth):
+    def scene(gl, glu):
+        _background(gl)
+        if smooth:
+            gl.glEnable(gl.GL_LINE_SMOOTH)
+            gl.glEnable(gl.GL_BLEND)
+            gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(2, 0x1C47)
+        gl.glLineWidth(width)
+        _fan_of_lines(gl, "GL_LINE_STRIP")
+    _check(check, scene)
+
+
+def test_line_stipple_flat_perspective_depth(check):
+    def scene(gl, glu):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 10.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glTranslatef(0.0, 0.0, -3.0)
+        gl.glRotatef(60.0, 1.0, 0.2, 0.0)
+        gl.glBegin(gl.GL_QUADS)                  # depth for the lines to test against
+        gl.glColor3f(0.2, 0.2, 0.5)
+        for x, y, z in ((-1, -1, 0.1), (1, -1, -0.1), (1, 1, 0.1), (-1, 1, -0.1)):
+            gl.glVertex3f(x, y, z)
+        gl.glEnd()
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(1, 0x0F0F)
+        for flat in (False, True):
+            gl.glShadeModel(gl.GL_FLAT if flat else gl.GL_SMOOTH)
+            gl.glBegin(gl.GL_LINE_LOOP)
+            for i in range(7):
+                a = i * 0.9 + flat
+                gl.glColor3f(0.5 + 0.5 * np.cos(a), 0.5, 0.5 + 0.5 * np.sin(a))
+                gl.glVertex3f(0.9 * np.cos(a), 0.9 * np.sin(a), 0.3 * np.sin(3 * a))
+            gl.glEnd()
+    # Coverage and the flat loop are exact; in the smooth loop under the
+    # perspective, a few pixels of a channel constant along the line (0.5)
+    # round to 127 where Mesa gets 128 or back: the pieces' interpolation
+    # of 1/w (screen-linear in draw_pipe_stipple.c, reproduced) is not yet
+    # matched to the last bit.
+    expected, _ = check(scene, 64, 64, off_threshold=1, max_off_fraction=0.0)
+    _not_uniform(expected)
+    check(scene, 64, 64, off_threshold=0, max_off_fraction=0.002)
+
+
+def test_line_stipple_arrays_lists_and_attribs(check):
+    verts = np.array([[-0.9, -0.8], [0.7, -0.5], [0.8, 0.6], [-0.6, 0.9], [0.1, 0.0]], np.float32)
+
+    def scene(gl, glu):
+        gl.glClearColor(0.0, 0.1, 0.1, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(2, 0x33F3)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glVertexPointer(2, gl.GL_FLOAT, 0, verts)
+        gl.glColor3f(1.0, 0.6, 0.2)
+        gl.glDrawArrays(gl.GL_LINE_STRIP, 0, 5)
+        gl.glDrawElements(gl.GL_LINES, 4, gl.GL_UNSIGNED_INT, np.array([4, 0, 2, 3], np.uint32))
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glLineStipple(1, 0x00FF)
+        gl.glBegin(gl.GL_LINE_LOOP)
+        for x, y in ((-0.3, -0.3), (0.5, -0.2), (0.2, 0.4)):
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+        gl.glEndList()
+        gl.glPushAttrib(gl.GL_LINE_BIT)
+        gl.glColor3f(0.3, 1.0, 0.5)
+        gl.glCallList(lst)
+        gl.glPopAttrib()
+        gl.glTranslatef(0.05, 0.07, 0.0)
+        gl.glColor3f(0.5, 0.5, 1.0)
+        gl.glDrawArrays(gl.GL_LINE_LOOP, 0, 5)      # the restored stipple
+    _check(check, scene)
+
+
+def test_line_stipple_textured(check):
+    texels = np.array([[255, 0, 0, 255], [0, 255, 0, 255], [0, 0, 255, 255], [255, 255, 0, 255]],
+                      np.uint8)
+
+    def scene(gl, glu):
+        gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, texels)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(1, 0x3333)
+        gl.glLineWidth(3.0)
+        gl.glBegin(gl.GL_LINE_STRIP)
+        for i in range(6):
+            gl.glTexCoord2f(i / 5.0, (i % 2) * 0.9)
+            gl.glVertex2f(-0.9 + 0.35 * i, -0.7 + 0.25 * (i % 3))
+        gl.glEnd()
+    _check(check, scene)
+
+
 # -- the polygon stipple ------------------------------------------------------------
 def _halftone():
     """A pattern with distinct rows and columns (so a flip or shift shows)."""
@@ -361,7 +487,8 @@ def test_enables_warn_no_more():
     try:
         with ctx, warnings.catch_warnings():
             warnings.simplefilter("error")
-            for cap in ("GL_LINE_SMOOTH", "GL_POLYGON_STIPPLE", "GL_POLYGON_OFFSET_FILL"):
+            for cap in ("GL_LINE_SMOOTH", "GL_LINE_STIPPLE", "GL_POLYGON_STIPPLE",
+                        "GL_POLYGON_OFFSET_FILL"):
                 gl.glEnable(getattr(gl, cap))
     finally:
         ctx.release()

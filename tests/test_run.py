@@ -67,6 +67,7 @@ CASES = [
     ("nehe07", 4),       # NeHe 7: lit MODULATE, nearest/linear/gluBuild2DMipmaps filters
     ("spheremap", 3),    # GL_SPHERE_MAP texgen on a lit teapot and gluSphere
     ("lightmap", 3),     # two units: glMultiTexCoord2f and per-unit texcoord arrays
+    ("lines", 1),        # the Red Book's lines.c: stipples, wide lines, a stippled strip
     ("clip", 1),         # two user clip planes on glutWireSphere
     ("stencil", 1),      # the Red Book's stencil.c: a diamond stencil mask, lit sphere and tori
     ("fog", 4),          # the Red Book's fog.c: EXP, then 'f' (a timer): EXP2, LINEAR, EXP

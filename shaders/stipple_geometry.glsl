@@ -1,0 +1,160 @@
+// The line stipple (GL 2.1 section 3.4.2) as Mesa's draw module makes it
+// (draw_pipe_stipple.c, Mesa 22.3): each line is cut, in window space, into
+// the pieces whose stipple bits are set, and the pieces are rasterized as
+// lines of their own.  The line's length is max(|dx|, |dy|) of its window
+// positions (sqrt(dx^2 + dy^2) for GL_LINE_SMOOTH: line_rectangular), and
+// the counter steps once per pixel of ceil(length); bit
+// (counter / factor) & 15 of the pattern decides.  The counter at the start
+// of each line (0 after a reset: every line of GL_LINES, the first of a
+// strip or loop) comes from the CPU (rasterization.py), by primitive number.
+// A piece's ends are at t = start / length and i / length, every output
+// interpolated linearly there (screen_interp: v0 + t * (v1 - v0)), window
+// position included; the vertex is emitted where the draw module's
+// viewport code maps it onto that window position (under a native
+// viewport of its own: rasterization.stipple_viewport).
+#include <common>
+
+layout(lines, invocations = 32) in;
+layout(line_strip, max_vertices = FF_STIPPLE_MAX_VERTICES) out;
+#include <window_pars>
+
+in FF_VERTEX_BLOCK ff_in[];
+out FF_VERTEX_BLOCK ff_out;
+
+uniform sampler2D u_stipple_counters;  // per line of the draw: the counter at its start
+uniform ivec2 u_line_stipple;          // factor, pattern
+uniform vec4 u_stipple_xform;          // the native viewport's (rasterization.stipple_viewport)
+
+// (a piece's end at t = 0 or 1 is the line's own vertex, not interpolated:
+// emit_segment interpolates only for t0 > 0 and t1 < 1)
+float ff_lerp_s(float t, float a, float b) {
+    FF_EXACT float r = a + t * (b - a);
+    return t <= 0.0 ? a : t >= 1.0 ? b : r;
+}
+vec4 ff_lerp_v(float t, vec4 a, vec4 b) {
+    FF_EXACT vec4 r = a + t * (b - a);
+    return t <= 0.0 ? a : t >= 1.0 ? b : r;
+}
+
+// A clip coordinate, for clip w ``w``, that the draw module's C viewport
+// transform (c * (1 / w) * s + t, each step rounded) maps onto ``win``.
+float ff_c_for_window(float win, float w, float s, float t) {
+    FF_EXACT float inv_w = 1.0 / w;
+    FF_EXACT float x = (win - t) / s * w;
+    bool increasing = (inv_w > 0.0) == (s > 0.0);
+    for (int k = 0; k < 16; ++k) {
+        FF_EXACT float m = x * inv_w;
+        FF_EXACT float ms = m * s;
+        FF_EXACT float v = ms + t;
+        if (v == win || ff_not_finite(v))
+            return x;
+        x = ff_step_ulp(x, (v < win) == increasing);
+    }
+    return x;
+}
+
+// A clip w whose reciprocal (as the draw module takes it) is ``rhw``: Mesa
+// interpolates 1/w along the line (the post-viewport position holds 1/w).
+float ff_w_for_rhw(float rhw) {
+    FF_EXACT float w = 1.0 / rhw;
+    for (int k = 0; k < 8; ++k) {
+        FF_EXACT float r = 1.0 / w;
+        if (r == rhw || ff_not_finite(r))
+            return w;
+        w = ff_step_ulp(w, (r > rhw) == (w > 0.0));
+    }
+    return w;
+}
+
+vec3 ff_win0, ff_win1;  // window x, y, z of the line's ends
+float ff_rhw0, ff_rhw1; // their 1/w
+
+void ff_stipple_vertex(float t) {
+    int c = 1;  // (the provoking vertex under flat shading: the line's last)
+    vec3 win = vec3(ff_lerp_s(t, ff_win0.x, ff_win1.x), ff_lerp_s(t, ff_win0.y, ff_win1.y),
+                    ff_lerp_s(t, ff_win0.z, ff_win1.z));
+    float w = ff_w_for_rhw(ff_lerp_s(t, ff_rhw0, ff_rhw1));
+    gl_Position = vec4(ff_c_for_window(win.x, w, u_stipple_xform.x, u_stipple_xform.y),
+                       ff_c_for_window(win.y, w, u_stipple_xform.z, u_stipple_xform.w),
+                       ff_c_for_window(win.z, w, u_depth_xform.x, u_depth_xform.y), w);
+#ifdef FF_FLAT
+    ff_out.color = ff_in[c].color;
+    ff_out.secondary = ff_in[c].secondary;
+    ff_out.back_color = ff_in[c].back_color;
+    ff_out.back_secondary = ff_in[c].back_secondary;
+#else
+    ff_out.color = ff_lerp_v(t, ff_in[0].color, ff_in[1].color);
+    ff_out.secondary = ff_lerp_v(t, ff_in[0].secondary, ff_in[1].secondary);
+    ff_out.back_color = ff_lerp_v(t, ff_in[0].back_color, ff_in[1].back_color);
+    ff_out.back_secondary = ff_lerp_v(t, ff_in[0].back_secondary, ff_in[1].back_secondary);
+#endif
+#ifdef FF_PHONG
+    for (int k = 0; k < FF_PHONG_VARYINGS; ++k)
+        ff_out.phong[k] = ff_lerp_v(t, ff_in[0].phong[k], ff_in[1].phong[k]);
+#endif
+#ifdef FF_TEXCOORDS
+    for (int k = 0; k < FF_TEXCOORDS; ++k)
+        ff_out.texcoord[k] = ff_lerp_v(t, ff_in[0].texcoord[k], ff_in[1].texcoord[k]);
+#endif
+#ifdef FF_TEXSLOTS
+    ff_out.tex_slot = ff_in[0].tex_slot;
+#endif
+#ifdef FF_FOG
+    ff_out.fogcoord = ff_lerp_s(t, ff_in[0].fogcoord, ff_in[1].fogcoord);
+#endif
+    EmitVertex();
+}
+
+void main() {
+    vec4 p0 = gl_in[0].gl_Position, p1 = gl_in[1].gl_Position;
+    ff_win0 = vec3(ff_window(p0), 0.0);
+    ff_win1 = vec3(ff_window(p1), 0.0);
+    FF_EXACT float rhw0 = 1.0 / p0.w;
+    FF_EXACT float rhw1 = 1.0 / p1.w;
+    FF_EXACT float nz0 = p0.z * rhw0;
+    FF_EXACT float nz1 = p1.z * rhw1;
+    ff_win0.z = ff_fma(nz0, u_depth_xform.x, u_depth_xform.y);
+    ff_win1.z = ff_fma(nz1, u_depth_xform.x, u_depth_xform.y);
+    ff_rhw0 = rhw0;
+    ff_rhw1 = rhw1;
+    FF_EXACT float dx = ff_win1.x - ff_win0.x;
+    FF_EXACT float dy = ff_win1.y - ff_win0.y;
+#ifdef FF_LINE_RECTANGULAR
+    FF_EXACT float length = sqrt(dx * dx + dy * dy);
+#else
+    FF_EXACT float length = max(abs(dx), abs(dy));
+#endif
+    int intlength = (isinf(length) || isnan(length)) ? 0 : int(ceil(length));
+    int per_row = textureSize(u_stipple_counters, 0).x;
+    int counter = int(texelFetch(u_stipple_counters,
+                                 ivec2(gl_PrimitiveIDIn % per_row, gl_PrimitiveIDIn / per_row),
+                                 0).r);
+    int factor = u_line_stipple.x, pattern = u_line_stipple.y;
+    // This invocation emits the pieces numbered [first, first + per) of the line.
+    int per = FF_STIPPLE_MAX_VERTICES / 2;
+    int first = gl_InvocationID * per;
+    int piece = 0;
+    bool on = false;
+    float start = 0.0;
+    for (int i = 0; i < intlength; ++i) {
+        bool bit = ((pattern >> (((counter + i) / factor) & 15)) & 1) != 0;
+        if (bit != on) {
+            if (on) {
+                if (piece >= first && piece < first + per) {
+                    ff_stipple_vertex(start / length);
+                    ff_stipple_vertex(float(i) / length);
+                    EndPrimitive();
+                }
+                ++piece;
+            } else {
+                start = float(i);
+            }
+            on = bit;
+        }
+    }
+    if (on && start < length && piece >= first && piece < first + per) {
+        ff_stipple_vertex(start / length);
+        ff_stipple_vertex(1.0);
+        EndPrimitive();
+    }
+}
