@@ -329,11 +329,16 @@ def _alpha_key(state, cls, renderer):
     return state.alpha_func[0]
 
 
-def _alpha_defines(func, key):
+def alpha_defines(func, key=None):
+    """The alpha test's #define lines; FF_ALPHA_VALUE is the tested alpha
+    (alpha_test_fragment.glsl: the generated program's frag_color.a)."""
     op = _COMPARE[func]
     test = op if op in ("true", "false") else \
-        f"roundEven(clamp(frag_color.a, 0.0, 1.0) * 255.0) {op} u_alpha_ref"
+        f"roundEven(clamp(FF_ALPHA_VALUE, 0.0, 1.0) * 255.0) {op} u_alpha_ref"
     return ["#define FF_ALPHA_TEST 1", f"#define FF_ALPHA_PASSES ({test})"]
+
+
+_alpha_defines = alpha_defines
 
 
 def alpha_ref_8bit(ref):

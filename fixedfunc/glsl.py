@@ -451,7 +451,14 @@ def _prelude(stage, used):
 
 def _epilogue(stage, used):
     if stage != GL_VERTEX_SHADER:
-        return "void main() { ff_main(); }\n"
+        # The alpha test (fragment.py) on the color output, as llvmpipe's.
+        if not used & {"gl_FragColor", "gl_FragData"}:
+            return "void main() { ff_main(); }\n"  # (no color: nothing to test)
+        value = "ff_FragData[0].a" if "gl_FragData" in used else "ff_FragColor.a"
+        return ("#ifdef FF_ALPHA_TEST\nuniform float u_alpha_ref;\n"
+                f"#define FF_ALPHA_VALUE {value}\n#endif\n"
+                "void main() {\n    ff_main();\n"
+                "#ifdef FF_ALPHA_TEST\n#include <alpha_test_fragment>\n#endif\n}\n")
     out = ["void main() {"]
     if "gl_BackColor" not in used:
         out.append("    ff_out.back_color = vec4(0.0);")
@@ -741,8 +748,11 @@ class Linked:
         psize = points and bool(state.caps.get(GL_VERTEX_PROGRAM_POINT_SIZE)) \
             and "gl_PointSize" in self.vs.used
         # (the enabled user clip planes: the epilogue clips, clip.py)
+        # (the alpha test: llvmpipe tests a program's color output too, fragment.py)
+        alpha = key.alpha_test or 0 if self.fs is None or self.fs.used & {
+            "gl_FragColor", "gl_FragData"} else 0
         return (int(key.flat), two_side, points, color_sum, int(key.unfilled), psize,
-                key.clip_planes or 0)
+                key.clip_planes or 0, alpha)
 
     def variant(self, key):
         vkey = self.variant_key(key) if key is not None else None
@@ -765,8 +775,11 @@ class Linked:
             head = ff_defines(key)
             fs_text = variant_source(self.fs, head, exact=False)
         else:
-            flat, two_side, points, color_sum, unfilled, psize, clip_planes = vkey
+            flat, two_side, points, color_sum, unfilled, psize, clip_planes, alpha = vkey
             lines = [f"#define FF_CLIP_PLANES {clip_planes}"] if clip_planes else []
+            if alpha:
+                from .fragment import alpha_defines
+                lines += alpha_defines(alpha)
             if flat:
                 lines.append("#define FF_FLAT 1")
             if two_side:

@@ -197,6 +197,42 @@ def test_stencil_masked_scene_with_lighting_and_texture(check):
     _exact(check, scene)
 
 
+def test_stencil_masked_scene_outlined_with_polygon_offset(check):
+    """The issue's combination: a stencil mask, a lit filled object pushed
+    back with polygon offset, its outline drawn over it as lines."""
+    def scene(gl, glu):
+        gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        gl.glStencilFunc(gl.GL_ALWAYS, 2, 0xFF)
+        gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_REPLACE)
+        gl.glColorMask(0, 0, 0, 0)
+        gl.glRectf(-0.7, -0.9, 0.5, 0.6)
+        gl.glColorMask(1, 1, 1, 1)
+        gl.glStencilFunc(gl.GL_EQUAL, 2, 0xFF)
+        gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        glu.gluPerspective(40, 1, 1, 10)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        gl.glTranslatef(0, 0, -4)
+        gl.glRotatef(30, 1, 1, 0)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+        gl.glPolygonOffset(1.0, 1.0)
+        quad = glu.gluNewQuadric()
+        glu.gluCylinder(quad, 0.8, 0.4, 1.0, 12, 3)
+        gl.glDisable(gl.GL_POLYGON_OFFSET_FILL)
+        gl.glDisable(gl.GL_LIGHTING)
+        gl.glColor3f(1, 1, 1)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        glu.gluCylinder(quad, 0.8, 0.4, 1.0, 12, 3)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
+    _exact(check, scene)
+
+
 # -- scissor --------------------------------------------------------------------------
 def test_scissored_draws_and_clears(check):
     def scene(gl, glu):
@@ -713,3 +749,36 @@ def test_glut_windows_buffers_as_freeglut_on_mesa(xdisplay, tmp_path):
     assert ours.returncode == 0, ours.stderr
     assert "1029" in ref.stdout and "1028" in ref.stdout
     assert ours.stdout == ref.stdout
+
+
+@pytest.mark.parametrize("func", ["GL_LESS", "GL_EQUAL", "GL_GEQUAL"])
+def test_alpha_test_on_a_glsl_program(check, func):
+    """llvmpipe tests the color output of a glUseProgram program too."""
+    def scene(gl, glu):
+        vs = gl.glCreateShader(gl.GL_VERTEX_SHADER)
+        gl.glShaderSource(vs, "void main() { gl_FrontColor = gl_Color; "
+                              "gl_Position = ftransform(); }")
+        gl.glCompileShader(vs)
+        fs = gl.glCreateShader(gl.GL_FRAGMENT_SHADER)
+        gl.glShaderSource(fs, "void main() { gl_FragColor = vec4(gl_Color.rgb, "
+                              "gl_Color.a * 0.5 + 0.25); }")
+        gl.glCompileShader(fs)
+        prog = gl.glCreateProgram()
+        gl.glAttachShader(prog, vs)
+        gl.glAttachShader(prog, fs)
+        gl.glLinkProgram(prog)
+        gl.glUseProgram(prog)
+        gl.glEnable(gl.GL_ALPHA_TEST)
+        gl.glAlphaFunc(getattr(gl, func), 0.5)
+        gl.glBegin(gl.GL_QUADS)
+        for i in range(16):
+            gl.glColor4ub(40 + 12 * i, 200, 255 - 10 * i, 120 + i)
+            x0 = -1 + i / 8
+            for x, y in ((x0, -1), (x0 + 1 / 8, -1), (x0 + 1 / 8, 1), (x0, 1)):
+                gl.glVertex2f(x, y)
+        gl.glEnd()
+        gl.glUseProgram(0)
+        gl.glDisable(gl.GL_ALPHA_TEST)
+        gl.glColor3f(1, 0, 0)
+        gl.glRectf(-1, -1, -0.9, -0.9)
+    _exact(check, scene)
