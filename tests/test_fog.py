@@ -593,3 +593,42 @@ def test_a_glsl_program_reads_gl_fog(check):
         gl.glUseProgram(0)
     expected, _ = check(scene, 48, 48, **EXACT)
     not_blank(expected)
+
+
+COORD_VS = """#version 120
+void main() {
+    gl_FogFragCoord = gl_FogCoord;
+    gl_FrontColor = gl_Color;
+    gl_Position = ftransform();
+}
+"""
+
+
+def test_a_glsl_program_reads_gl_fog_coord(check):
+    """gl_FogCoord is the fog coordinate attribute: glFogCoord per vertex,
+    its current value, and the fog coordinate array."""
+    def scene(gl, glu):
+        gl.glClearColor(0.1, 0.1, 0.15, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        perspective(gl, glu)
+        fog(gl, "GL_LINEAR", start=0.0, end=5.0)
+        prog = gl.glCreateProgram()
+        for kind, text in ((gl.GL_VERTEX_SHADER, COORD_VS), (gl.GL_FRAGMENT_SHADER, FOG_FS)):
+            sh = gl.glCreateShader(kind)
+            gl.glShaderSource(sh, text)
+            gl.glCompileShader(sh)
+            gl.glAttachShader(prog, sh)
+        gl.glLinkProgram(prog)
+        gl.glUseProgram(prog)
+        sheet(gl, fogcoords=True)
+        gl.glFogCoordf(3.0)
+        gl.glTranslatef(0.5, 0.5, -1.0)
+        sheet(gl)
+        gl.glLoadIdentity()
+        gl.glTranslatef(-0.4, 0.0, -5.0)
+        gl.glRotatef(-40.0, 1.0, 0.0, 0.0)
+        keep = _grid_arrays(gl)
+        gl.glDrawElements(gl.GL_QUADS, len(keep[3]), gl.GL_UNSIGNED_INT, keep[3])
+        gl.glUseProgram(0)
+    expected, _ = check(scene, 48, 48, **EXACT)
+    not_blank(expected)
