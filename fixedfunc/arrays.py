@@ -404,9 +404,11 @@ def set_interleaved(client, fmt, stride, pointer):
     else:
         raw = as_client_array(pointer, GL_FLOAT).reshape(-1).view(np.uint8)
     stride = stride or size
-    for cap in (GL_EDGE_FLAG_ARRAY, GL_INDEX_ARRAY, GL_FOG_COORD_ARRAY, GL_SECONDARY_COLOR_ARRAY):
+    # (Mesa's _mesa_InterleavedArrays disables these two and leaves the fog
+    # coordinate and secondary color arrays as they are)
+    for cap in (GL_EDGE_FLAG_ARRAY, GL_INDEX_ARRAY):
         client.enabled[cap] = False
-    for cap in SPECS:
+    for cap in (GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY):
         on = cap in layout
         client.enable(cap, on)  # (the texture coordinates: the client active unit's)
         if on:

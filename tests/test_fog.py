@@ -436,6 +436,14 @@ def test_defaults_and_every_value_read_back(backend):
     ]
     _compare(steps, backend)
 
+    def client_stack(gl):  # (glPushClientAttrib keeps the fog coordinate array)
+        gl.glPushClientAttrib(gl.GL_CLIENT_VERTEX_ARRAY_BIT)
+        gl.glDisableClientState(gl.GL_FOG_COORD_ARRAY)
+        gl.glFogCoordPointer(gl.GL_FLOAT, 4, np.zeros(3, np.float32))
+        gl.glPopClientAttrib()
+    _compare(steps + [client_stack, lambda gl: gl.glInterleavedArrays(
+        gl.GL_C3F_V3F, 0, np.zeros(12, np.float32))], backend)
+
 
 @pytest.mark.parametrize("form", ["f", "i", "fv", "iv"])
 def test_each_call_form(backend, form):
