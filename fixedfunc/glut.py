@@ -463,6 +463,11 @@ def _samples(mode):
     return _st.options.get(_GLUT_MULTISAMPLE_OPTION, 4) if mode & GLUT_MULTISAMPLE else 0
 
 
+def _configure_accum(ctx, accum):
+    from .pixelrect import configure_window  # (the accumulation buffer, sRGB as on GLX)
+    configure_window(ctx, accum)
+
+
 def _make_context(win, title, parent):
     import fixedfunc
     from .fragment import configure_window
@@ -471,11 +476,13 @@ def _make_context(win, title, parent):
         win.ctx = fixedfunc.headless(win.width, win.height, backend=_config.backend,
                                      samples=samples)
         configure_window(win.ctx, win.mode & GLUT_DOUBLE, win.mode & GLUT_STENCIL)
+        _configure_accum(win.ctx, win.mode & GLUT_ACCUM)
         return
     from .window import window
     win.ctx = window(win.width, win.height, title=title.decode("utf-8", "replace"),
                      samples=samples)
     configure_window(win.ctx, win.mode & GLUT_DOUBLE, win.mode & GLUT_STENCIL)
+    _configure_accum(win.ctx, win.mode & GLUT_ACCUM)
     win.glfw = win.ctx.glfw_window
     _install_glfw_callbacks(win)
     if win.x >= 0 and win.y >= 0:

@@ -75,6 +75,11 @@ class PixelState:
         # others [0, 1] floats; each starts as one entry, 0.
         self.maps = {m: (0.0,) for m in PIXEL_MAPS}
         self.accum = None  # int16 (height, width, 4), rows bottom first; made on first use
+        # The visual: 16 accumulation bits a channel (Mesa's RGBA16_SNORM), and
+        # whether glAccum sees the color buffer as sRGB-encoded, as Mesa's GLX
+        # windows' sRGB-capable visuals make it (configure_window).
+        self.accum_bits = 16
+        self.srgb = False
 
     # -- glPixelZoom / glPixelTransfer ------------------------------------------
     def pixel_zoom(self, xfactor, yfactor):
@@ -174,6 +179,8 @@ class PixelState:
 
     def clear_accum_buffer(self):
         """glClear(GL_ACCUM_BUFFER_BIT): FLOAT_TO_SHORT of the clear color."""
+        if not self.accum_bits:
+            return  # (a missing accum buffer is not an error)
         acc = self._accum_buffer()
         x0, y0, x1, y1 = self._bounds()
         value = [_float_to_short(v) for v in self.state.clear_accum]
@@ -183,6 +190,8 @@ class PixelState:
         s = self.state
         if op not in (GL_ACCUM, GL_LOAD, GL_RETURN, GL_MULT, GL_ADD):
             return s.error(GL_INVALID_ENUM)
+        if not self.accum_bits:
+            return s.error(GL_INVALID_OPERATION)  # (no accum buffer)
         s.asm.mesa_flush()
         value = F32(value)
         acc = self._accum_buffer()
@@ -222,6 +231,8 @@ class PixelState:
                     rgba[..., c] = dest[..., c]
         # _mesa_pack_float_rgba_row into RGBA8: clamp, round half to even
         out = np.rint(np.clip(rgba, 0.0, 1.0) * F32(255.0)).astype(np.uint8)
+        if self.srgb:  # (B8G8R8A8_SRGB: util_format_linear_float_to_srgb_8unorm)
+            out[..., :3] = _linear_to_srgb8(rgba[..., :3])
         self._write_frame(x0, y0, out)
 
     # -- the frame ----------------------------------------------------------------------
@@ -230,7 +241,10 @@ class PixelState:
         in float32, (height, width, 4), rows bottom first."""
         raw = self.state.context.read_pixels(x, y, width, height)
         ub = np.frombuffer(raw, np.uint8).reshape(height, width, 4)
-        return ub.astype(np.float32) * F32(1.0 / 255.0)
+        rgba = ub.astype(np.float32) * F32(1.0 / 255.0)
+        if self.srgb:  # (util_format_srgb_8unorm_to_linear_float_table)
+            rgba[..., :3] = _SRGB_TO_LINEAR[ub[..., :3]]
+        return rgba
 
     def _write_frame(self, x, y, rgba8):
         """Put (height, width, 4) uint8 rows (bottom first) into the frame at
@@ -609,6 +623,62 @@ def _core_read(ctx, x, y, width, height, format, type, dtype):
     return np.ascontiguousarray(data).reshape(-1).view(dtype)
 
 
+def _srgb_tables():
+    """Mesa's sRGB tables, as src/util/format_srgb.py generates them."""
+    def to_linear(x):
+        return x / 12.92 if x <= 0.04045 else math.pow((x + 0.055) / 1.055, 2.4)
+
+    def to_srgb(x):
+        return 1.055 * math.pow(x, 0.41666666) - 0.055 if x >= 0.0031308 else 12.92 * x
+    linear = np.array([float("%.7e" % to_linear(i / 255.0)) for i in range(256)], np.float32)
+    numexp, mantissa_msb, stepshift, mantshift = 13, 3, 5, 12
+    nbuckets = numexp << mantissa_msb
+    bucketsize = (1 << (23 - mantissa_msb)) >> stepshift
+    js = [(i << stepshift) >> mantshift for i in range(bucketsize)]
+    sum_aa, sum_ab, sum_bb = float(bucketsize), float(sum(js)), float(sum(j * j for j in js))
+    inv_det = 1.0 / (sum_aa * sum_bb - sum_ab * sum_ab)
+    table = []
+    for bucket in range(nbuckets):
+        start = ((127 - numexp) << 23) + bucket * (bucketsize << stepshift)
+        ints = start + (np.arange(bucketsize, dtype=np.int64) << stepshift)
+        floats = ints.astype(np.uint32).view(np.float32).astype(np.float64)
+        vals = [to_srgb(f) * 255.0 + 0.5 for f in floats.tolist()]
+        sum_a = sum(vals)
+        sum_b = sum(j * v for j, v in zip(js, vals))
+        a = inv_det * (sum_bb * sum_a - sum_ab * sum_b)
+        b = inv_det * (sum_aa * sum_b - sum_ab * sum_a)
+        table.append((int(a * 65536.0 / 512.0 + 0.5) << 16) + int(b * 65536.0 + 0.5))
+    return linear, np.array(table, np.uint64)
+
+
+_SRGB_TO_LINEAR, _SRGB_HELPER = _srgb_tables()
+
+
+def _linear_to_srgb8(x):
+    """util_format_linear_float_to_srgb_8unorm, elementwise."""
+    x = np.asarray(x, np.float32)
+    almostone = np.uint32(0x3F7FFFFF).view(np.float32)
+    minval = np.uint32((127 - 13) << 23).view(np.float32)
+    x = np.where(x > minval, x, minval)
+    x = np.where(x > almostone, almostone, x).astype(np.float32)
+    bits = x.view(np.uint32).astype(np.uint64)
+    tab = _SRGB_HELPER[(bits - np.uint64((127 - 13) << 23)) >> np.uint64(20)]
+    bias = (tab >> np.uint64(16)) << np.uint64(9)
+    scale = tab & np.uint64(0xFFFF)
+    t = (bits >> np.uint64(12)) & np.uint64(0xFF)
+    return ((bias + scale * t) >> np.uint64(16)).astype(np.uint8)
+
+
+def configure_window(ctx, accum):
+    """A GLUT window's visual as freeglut gets it from Mesa's GLX: an
+    accumulation buffer only with GLUT_ACCUM, and a color buffer glAccum
+    reads and writes as sRGB (the visual is sRGB-capable: Mesa's accum.c
+    converts through the renderbuffer's B8G8R8A8_SRGB format)."""
+    pixel = ctx.state.pixel
+    pixel.accum_bits = 16 if accum else 0
+    pixel.srgb = True
+
+
 def _to_short(x):
     """C's (GLshort) of a float: truncation toward zero, wrapping past 16 bits
     as gcc's conversion through int does."""
@@ -751,7 +821,7 @@ def _register_queries():
         entries[0x0CB0 + i] = ("i", lambda s, m=m: (len(s.pixel.maps[m]),))
     # Mesa's visual with an accumulation buffer (RGBA16_SNORM): 16 bits a channel
     for c in ("RED", "GREEN", "BLUE", "ALPHA"):
-        entries[f"GL_ACCUM_{c}_BITS"] = ("i", lambda s: (16,))
+        entries[f"GL_ACCUM_{c}_BITS"] = ("i", lambda s: (s.pixel.accum_bits,))
     queries.register(entries)
 
 

@@ -71,6 +71,7 @@ CASES = [
     ("clip", 1),         # two user clip planes on glutWireSphere
     ("stencil", 1),      # the Red Book's stencil.c: a diamond stencil mask, lit sphere and tori
     ("fog", 4),          # the Red Book's fog.c: EXP, then 'f' (a timer): EXP2, LINEAR, EXP
+    ("accanti", 1),      # the Red Book's accanti.c: 8 jittered passes averaged by glAccum
 ]
 
 # Exact, except objects.py: 14 of its pixels (on the wire objects) differ
