@@ -45,6 +45,7 @@ from .texture import transform_plane
 GL_CLIP_PLANE0 = 0x3000
 GL_CLIP_DISTANCE0 = 0x3000  # (core GL's name for the same enables)
 _ZERO = (0.0, 0.0, 0.0, 0.0)
+assert CLIP_PLANES == tuple(range(GL_CLIP_PLANE0, GL_CLIP_PLANE0 + 8))  # (ClipPlanes.mask)
 
 __all__ = []
 
@@ -63,12 +64,10 @@ class ClipPlanes:
         self.eye_serial = 0     # bumped when ``eye`` changes (a user program's uniforms)
 
     def mask(self):
-        caps = self.state.caps
-        m = 0
-        for i, cap in enumerate(CLIP_PLANES):
-            if caps[cap]:
-                m |= 1 << i
-        return m
+        """The enabled planes (bit i: GL_CLIP_PLANE0 + i)."""
+        c = self.state.caps  # (per draw: spelled out)
+        return (c[0x3000] | c[0x3001] << 1 | c[0x3002] << 2 | c[0x3003] << 3 | c[0x3004] << 4
+                | c[0x3005] << 5 | c[0x3006] << 6 | c[0x3007] << 7)
 
     # -- the calls -------------------------------------------------------------
     def clip_plane(self, plane, equation):

@@ -281,7 +281,9 @@ _VARYING = re.compile(r"\s*((?:(?:invariant|centroid|smooth|flat|noperspective)\
                       r"out\s+(\w+)\s+(.*);\s*$", re.S)
 _BUILTIN_OUT = {"gl_TexCoord": ("out vec4 ff_TexCoord[8];", ("", "vec4", "ff_TexCoord", "[8]")),
                 "gl_FogFragCoord": ("out float ff_FogFragCoord;",
-                                    ("", "float", "ff_FogFragCoord", ""))}
+                                    ("", "float", "ff_FogFragCoord", "")),
+                # (the clipper of the unfilled pass tests the user planes with it: clip.py)
+                "gl_ClipVertex": ("vec4 ff_ClipVertex;", ("", "vec4", "ff_ClipVertex", ""))}
 
 
 def _through_geometry(translation):
@@ -363,6 +365,9 @@ def _geometry_source(varyings, defines):
         lines.append("#define FF_USER_CLIP_INTERP(dst, t, from, to) " + " ".join(interp))
         lines.append("#define FF_USER_CLIP_COPY(dst, from) " + " ".join(copy))
         lines.append("#define FF_USER_EMIT_CLIPPED(j) " + " ".join(clipped))
+        if any(n == "ff_ClipVertex" for _, _, n, _ in varyings):
+            lines.append("#define FF_CLIP_VERTEX_IN(i) ff_uin[i].ff_ClipVertex")
+            lines.append("#define FF_CLIP_VERTEX(j) ff_clip_ff_ClipVertex[j]")
     return "\n".join(lines) + "\n" + resolve_includes("unfilled_geometry")
 
 

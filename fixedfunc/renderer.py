@@ -302,8 +302,8 @@ class Renderer:
             if self._slot_count == self.max_slots or (self.user_program is not None
                                                       and self._slot_count):
                 self.flush()
-            elif self._slot_count and s.clip.mask() \
-                    and s.projection.snapshot(False) is not self._slot_projection[-1]:
+            elif self._slot_count and s.projection.snapshot(False) \
+                    is not self._slot_projection[-1] and s.clip.mask():
                 self.flush()  # (one clip-space plane per draw: clip.py)
             # Copies (the stacks' tops change in place), as Mesa's draw
             # validation sees them (MatrixStack.snapshot).  The products

@@ -32,6 +32,14 @@
 #else
 #define FF_CLIP_PLANE_COUNT 6
 #endif
+// The vertex the user planes test: the clip-space position, or a user
+// program's gl_ClipVertex (glsl.py: FF_CLIP_VERTEX, interpolated by the
+// clipper as every output is).  FF_CLIP_VERTEX_IN(i) of the corner i,
+// FF_CLIP_VERTEX(j) of the clipper's slot j.
+#ifndef FF_CLIP_VERTEX
+#define FF_CLIP_VERTEX_IN(i) gl_in[i].gl_Position
+#define FF_CLIP_VERTEX(j) ff_clip_pos[j]
+#endif
 
 // A triangle gains at most one vertex per plane; the room beyond that is
 // for what rounding can make of nearly degenerate polygons (Mesa allows 29).
@@ -44,7 +52,7 @@ bool ff_clip_edge[2 * FF_CLIP_MAX];
 bool ff_clip_new[2 * FF_CLIP_MAX];   // made by the clipper (see ff_emit_clipped)
 
 // generate_clipmask: bit i set when the vertex is outside plane i.
-int ff_clip_mask(vec4 p) {
+int ff_clip_mask(vec4 p, vec4 cv) {
     FF_EXACT float left = p.x + p.w;
     FF_EXACT float bottom = p.y + p.w;
     FF_EXACT float near = p.z + p.w;
@@ -56,13 +64,13 @@ int ff_clip_mask(vec4 p) {
     if (0.0 > near) m |= 16;
     if (p.z > p.w) m |= 32;
 #ifdef FF_CLIP_PLANES
-    m |= ff_user_clip_mask(p);
+    m |= ff_user_clip_mask(cv);
 #endif
     return m;
 }
 
 // getclipdist: dot4(clip_pos, plane), which for these planes is one add.
-float ff_plane_dist(vec4 p, int plane) {
+float ff_plane_dist(vec4 p, vec4 cv, int plane) {
     FF_EXACT float d;
     if (plane == 0) d = p.w - p.x;
     else if (plane == 1) d = p.x + p.w;
@@ -71,7 +79,7 @@ float ff_plane_dist(vec4 p, int plane) {
     else if (plane == 4) d = p.z + p.w;
     else if (plane == 5) d = p.w - p.z;
 #ifdef FF_CLIP_PLANES
-    else d = ff_clip_distance(p, u_clip_plane[plane - 6]);
+    else d = ff_clip_distance(cv, u_clip_plane[plane - 6]);
 #endif
     return d;
 }
@@ -105,13 +113,13 @@ int ff_clip_polygon(int mask, out int base) {
             break;
         int dst = FF_CLIP_MAX - src;
         int prev = src;
-        float dp_prev = ff_plane_dist(ff_clip_pos[prev], plane);
+        float dp_prev = ff_plane_dist(ff_clip_pos[prev], FF_CLIP_VERTEX(prev), plane);
         if (ff_not_finite(dp_prev))
             return 0;
         int count = 0;
         for (int i = 1; i <= n; ++i) {
             int cur = src + (i == n ? 0 : i);
-            float dp = ff_plane_dist(ff_clip_pos[cur], plane);
+            float dp = ff_plane_dist(ff_clip_pos[cur], FF_CLIP_VERTEX(cur), plane);
             if (ff_not_finite(dp))
                 return 0;
             bool different_sign;

@@ -172,9 +172,9 @@ void ff_draw_clipped(int mask) {
 
 void main() {
     // Mesa's clip test; a triangle wholly outside one plane is dropped.
-    int m0 = ff_clip_mask(gl_in[0].gl_Position);
-    int m1 = ff_clip_mask(gl_in[1].gl_Position);
-    int m2 = ff_clip_mask(gl_in[2].gl_Position);
+    int m0 = ff_clip_mask(gl_in[0].gl_Position, FF_CLIP_VERTEX_IN(0));
+    int m1 = ff_clip_mask(gl_in[1].gl_Position, FF_CLIP_VERTEX_IN(1));
+    int m2 = ff_clip_mask(gl_in[2].gl_Position, FF_CLIP_VERTEX_IN(2));
     if ((m0 | m1 | m2) != 0) {
         if ((m0 & m1 & m2) != 0)
             return;

@@ -554,13 +554,12 @@ void main() { gl_FragColor = v_color; }
     "    gl_ClipVertex = gl_ModelViewMatrix * gl_Vertex;",
     "    gl_ClipVertex = gl_ModelViewMatrix * gl_Vertex + vec4(0.3, 0.0, 0.0, 0.0);",
     ""], ids=["eye", "moved", "none"])
-@pytest.mark.parametrize("mode", ["GL_FILL", "GL_LINE"])
+@pytest.mark.parametrize("mode", ["GL_FILL", "GL_LINE", "GL_POINT"])
 def test_glsl_clip_vertex(backend, clip_vertex, mode):
     """A GLSL 1.10 program: Mesa tests the eye-space planes against its
     gl_ClipVertex, or against gl_Position where it writes none (the planes
-    are then in eye space, the position in clip space)."""
-    if mode == "GL_LINE" and clip_vertex:
-        pytest.skip("the unfilled pass clips by gl_Position (README: not gl_ClipVertex)")
+    are then in eye space, the position in clip space); outlined polygons
+    too (the unfilled pass's clipper interpolates gl_ClipVertex)."""
 
     def scene(gl, glu):
         _view(gl, glu)
