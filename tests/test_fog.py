@@ -640,3 +640,36 @@ def test_a_glsl_program_reads_gl_fog_coord(check):
         gl.glUseProgram(0)
     expected, _ = check(scene, 48, 48, **EXACT)
     not_blank(expected)
+
+
+def test_one_batch_of_many_matrices_and_textures(check):
+    """Sixty small quads at increasing depths, each under its own modelview
+    and binding one of three textures: one batch of matrix and texture slots
+    (renderer.py), the eye z taken from each slot's modelview row."""
+    def scene(gl, glu):
+        gl.glClearColor(0.1, 0.1, 0.15, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        perspective(gl, glu)
+        names = gl.glGenTextures(3)
+        for k, name in enumerate(names):
+            gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+            gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 8, 8, 0, gl.GL_RGBA,
+                            gl.GL_UNSIGNED_BYTE, texels(seed=k))
+            for p in (gl.GL_TEXTURE_MIN_FILTER, gl.GL_TEXTURE_MAG_FILTER):
+                gl.glTexParameteri(gl.GL_TEXTURE_2D, p, gl.GL_NEAREST)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        fog(gl, "GL_EXP", density=0.3)
+        for k in range(60):
+            gl.glBindTexture(gl.GL_TEXTURE_2D, names[k % 3])
+            gl.glPushMatrix()
+            gl.glTranslatef(-1.5 + 0.3 * (k % 10), -1.0 + (k // 10) / 3.0, -2.0 - 0.2 * k)
+            gl.glRotatef(k * 7.0, 0.0, 0.0, 1.0)
+            gl.glScalef(0.3, 0.3, 1.0)
+            gl.glBegin(gl.GL_QUADS)
+            for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                gl.glTexCoord2f(s, t)
+                gl.glVertex2f(2 * s - 1, 2 * t - 1)
+            gl.glEnd()
+            gl.glPopMatrix()
+    expected, _ = check(scene, 96, 96, **EXACT)
+    not_blank(expected)
