@@ -40,6 +40,7 @@ from . import program, sources
 from .capabilities import CLIP_PLANES, MAX_CLIP_PLANES
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION
 from .matrix import analysed, f32, inverse_of
+from .primitives import POINT_CLASS
 from .texture import transform_plane
 
 GL_CLIP_PLANE0 = 0x3000
@@ -159,8 +160,16 @@ def raster_clipped(state, clip):
 
 
 # -- the program key ------------------------------------------------------------------
+POINTS_BIT = 0x100  # (in the key's value: a draw of points, see _defines)
+
+
 def _key(state, cls, renderer):
-    return state.clip.mask() or None
+    """The enabled planes' mask; POINTS_BIT added for points, which the
+    draw module culls by the clip mask alone."""
+    mask = state.clip.mask()
+    if not mask:
+        return None
+    return mask | POINTS_BIT if cls == POINT_CLASS else mask
 
 
 def _user_vertex_shader(renderer):
@@ -173,12 +182,18 @@ def _user_vertex_shader(renderer):
     return link is not None and link.vs is not None
 
 
-def _defines(mask, key):
-    lines = [f"#define FF_CLIP_PLANES {mask}"]
+def _defines(value, key):
+    """FF_CLIP_PLANES (the mask, and POINTS_BIT for points) and, where the
+    core clipper clips, FF_CLIP_DISTANCES: gl_ClipDistance[i] for each
+    enabled plane i: the distance as draw_pipe_clip.c takes it, or for
+    points drawn as core's (sprites: key.points is 0) the clip mask's sum,
+    whose sign alone culls them."""
+    lines = [f"#define FF_CLIP_PLANES {value}"]
     if not key.points and not key.unfilled:
+        distance = "ff_clip_mask_sum" if value & POINTS_BIT else "ff_clip_distance"
         lines.append("#define FF_CLIP_DISTANCES " + " ".join(
-            f"gl_ClipDistance[{i}] = ff_clip_distance(gl_Position, u_clip_plane[{i}]);"
-            for i in range(MAX_CLIP_PLANES) if mask & (1 << i)))
+            f"gl_ClipDistance[{i}] = {distance}(gl_Position, u_clip_plane[{i}]);"
+            for i in range(MAX_CLIP_PLANES) if value & (1 << i)))
     return lines
 
 

@@ -495,7 +495,8 @@ def _epilogue(stage, used):
                f"    if (ff_user_clip_mask({cv}) != 0) gl_Position = vec4(0.0, 0.0, 0.0, -1.0);\n"
                "#elif defined(FF_CLIP_PLANES) && !defined(FF_UNFILLED)\n"
                + "".join(f"    if ((FF_CLIP_PLANES & {1 << i}) != 0) gl_ClipDistance[{i}] = "
-                         f"ff_clip_distance({cv}, u_clip_plane[{i}]);\n" for i in range(8))
+                         f"((FF_CLIP_PLANES & 256) != 0 ? ff_clip_mask_sum({cv}, u_clip_plane[{i}])"
+                         f" : ff_clip_distance({cv}, u_clip_plane[{i}]));\n" for i in range(8))
                + "#endif")
     out.append("#if defined(FF_POINTS)\n#include <point_vertex>\n#endif")
     out.append("}")

@@ -21,20 +21,22 @@ float ff_clip_distance(vec4 p, vec4 plane) {
     return d;
 }
 
-// The clip mask's bits 6 + i (draw_llvm.c generate_clipmask): plane.x * x,
-// then a fused multiply-add for each of y, z and w; outside where 0 > sum
-// (an unordered compare: a NaN is outside).
+// The clip mask's sum (draw_llvm.c generate_clipmask): plane.x * x, then a
+// fused multiply-add for each of y, z and w.
+float ff_clip_mask_sum(vec4 p, vec4 plane) {
+    FF_EXACT float s = plane.x * p.x;
+    s = ff_fma(plane.y, p.y, s);
+    s = ff_fma(plane.z, p.z, s);
+    s = ff_fma(plane.w, p.w, s);
+    return s;
+}
+
+// The clip mask's bits 6 + i: outside where 0 > sum (an unordered compare:
+// a NaN is outside).
 int ff_user_clip_mask(vec4 p) {
     int m = 0;
     for (int i = 0; i < 8; ++i) {
-        if ((FF_CLIP_PLANES & (1 << i)) == 0)
-            continue;
-        vec4 plane = u_clip_plane[i];
-        FF_EXACT float s = plane.x * p.x;
-        s = ff_fma(plane.y, p.y, s);
-        s = ff_fma(plane.z, p.z, s);
-        s = ff_fma(plane.w, p.w, s);
-        if (!(s >= 0.0))
+        if ((FF_CLIP_PLANES & (1 << i)) != 0 && !(ff_clip_mask_sum(p, u_clip_plane[i]) >= 0.0))
             m |= 1 << (6 + i);
     }
     return m;

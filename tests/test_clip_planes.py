@@ -326,6 +326,49 @@ def test_quads_crossing_only_a_user_plane(backend, prim, how):
     _exact(scene, backend, f"quads-{prim}-{how}", unclipped=lambda gl, glu: scene(gl, glu, False))
 
 
+def test_point_sprites(backend):
+    """Points core GL rasterizes itself (GL_POINT_SPRITE) are culled whole
+    by the clip mask's sign, as the legacy points are: the vertex stage
+    hands the core clipper the mask's sum (a fused multiply-add chain),
+    not the clipper's distance; a point on the boundary shows which."""
+    def scene(gl, glu, on=True):
+        _view(gl, glu)
+        gl.glClipPlane(gl.GL_CLIP_PLANE0, (1.0, 0.3, 0.0, 0.15))
+        gl.glClipPlane(gl.GL_CLIP_PLANE1, (-0.4, 1.0, 0.2, 0.2))
+        if on:
+            gl.glEnable(gl.GL_CLIP_PLANE0)
+            gl.glEnable(gl.GL_CLIP_PLANE1)
+        gl.glPointSize(6.0)
+        gl.glEnable(gl.GL_POINT_SPRITE)
+        gl.glBegin(gl.GL_POINTS)
+        for i in range(12):
+            for j in range(12):
+                gl.glColor3f(i / 12, j / 12, 1)
+                gl.glVertex3f(-1.1 + i * 0.2, -1.1 + j * 0.2, 0.4)
+        gl.glEnd()
+    _exact(scene, backend, "sprites", unclipped=lambda gl, glu: scene(gl, glu, False))
+
+
+@pytest.mark.xfail(strict=True, reason="the line stipple's geometry stage (stipple_geometry."
+                   "glsl) cuts the whole line into pieces and does not clip them: Mesa clips "
+                   "the line first (draw_pipe_clip.c do_clip_line), then stipples the piece "
+                   "that is left from its new start")
+def test_stippled_lines_crossing_a_plane(backend):
+    def scene(gl, glu):
+        _view(gl, glu)
+        _planes(gl, [0, 1])
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(2, 0x3F07)
+        gl.glBegin(gl.GL_LINES)
+        for i in range(10):
+            gl.glColor3f(1, i / 10, 0.5)
+            gl.glVertex3f(-1.2, -1.0 + i * 0.2, 0.3)
+            gl.glColor3f(0, 1, i / 10)
+            gl.glVertex3f(1.2, -0.9 + i * 0.18, -0.2)
+        gl.glEnd()
+    _exact(scene, backend, "stippled")
+
+
 def test_display_lists(backend):
     """glClipPlane and the enables compiled into lists (the plane is
     transformed by the modelview in force when the list runs)."""
