@@ -296,9 +296,18 @@ class PixelState:
             return
         raw, store = data
         x, y = _lroundf(s.raster.position[0]), _lroundf(s.raster.position[1])
-        if format in (P.GL_DEPTH_COMPONENT, P.GL_STENCIL_INDEX, P.GL_DEPTH_STENCIL):
-            raise NotImplementedError("fixedfunc's glDrawPixels draws color formats only "
-                                      "(GL_DEPTH_COMPONENT and GL_STENCIL_INDEX: not yet)")
+        if format == P.GL_DEPTH_COMPONENT:
+            t = s.pixel_transfer
+            if t[12] != 1.0 or t[13] != 0.0:
+                raise NotImplementedError("fixedfunc's glDrawPixels(GL_DEPTH_COMPONENT): "
+                                          "GL_DEPTH_SCALE / GL_DEPTH_BIAS not yet")
+            intformat = _DEPTH_INTERNAL.get(type, 0x81A6)
+            core = P.unpack(raw, width, height, 1, format, type, store, P.GL_DEPTH_COMPONENT,
+                            "glDrawPixels", dims=2)
+            return self._draw_image(x, y, width, height, intformat, core, depth=True)
+        if format in (P.GL_STENCIL_INDEX, P.GL_DEPTH_STENCIL):
+            raise NotImplementedError("fixedfunc's glDrawPixels: GL_STENCIL_INDEX and "
+                                      "GL_DEPTH_STENCIL not yet")
         intformat = _drawpix_internal_format(type)
         core = P.unpack(raw, width, height, 1, format, type, store, P.GL_RGBA, "glDrawPixels",
                         internalformat=intformat, dims=2)
@@ -315,9 +324,9 @@ class PixelState:
             return s.error(GL_INVALID_OPERATION)  # (missing source or dest buffer)
         if not s.raster.valid or width == 0 or height == 0:
             return
-        if type != GL_COLOR:
-            raise NotImplementedError("fixedfunc's glCopyPixels copies GL_COLOR only "
-                                      "(GL_DEPTH and GL_STENCIL: not yet)")
+        if type not in (GL_COLOR, GL_DEPTH):
+            raise NotImplementedError("fixedfunc's glCopyPixels: GL_STENCIL and "
+                                      "GL_DEPTH_STENCIL not yet")
         dx, dy = _lroundf(s.raster.position[0]), _lroundf(s.raster.position[1])
         # st_CopyPixels: the source region blitted into a texture of its size
         # as the frame stores it (first row at the top; what lies outside the
@@ -327,15 +336,19 @@ class PixelState:
         top = ctx.height - y - height  # (the region in the frame's rows)
         x0, t0 = max(x, 0), max(top, 0)
         x1, t1 = min(x + width, ctx.width), min(top + height, ctx.height)
-        image = np.zeros((height, width, 4), np.uint8)
+        depth = type == GL_DEPTH
+        shape, fmt, typ, dtype = (((height, width), P.GL_DEPTH_COMPONENT, P.GL_UNSIGNED_INT,
+                                   np.uint32) if depth else
+                                  ((height, width, 4), P.GL_RGBA, P.GL_UNSIGNED_BYTE, np.uint8))
+        image = np.zeros(shape, dtype)
         if x1 > x0 and t1 > t0:
-            rows = _core_read(ctx, x0, ctx.height - t1, x1 - x0, t1 - t0, P.GL_RGBA,
-                              P.GL_UNSIGNED_BYTE, np.uint8).reshape(t1 - t0, x1 - x0, 4)
+            rows = _core_read(ctx, x0, ctx.height - t1, x1 - x0, t1 - t0, fmt, typ, dtype)
+            rows = rows.reshape((t1 - t0, x1 - x0) + shape[2:])
             image[t0 - top:t1 - top, x0 - x:x1 - x] = rows[::-1]
-        self._draw_image(dx, dy, width, height, 0x8058,
-                         (image.tobytes(), P.GL_RGBA, P.GL_UNSIGNED_BYTE), invert=True)
+        self._draw_image(dx, dy, width, height, 0x81A6 if depth else 0x8058,
+                         (image.tobytes(), fmt, typ), invert=True, depth=depth)
 
-    def _draw_image(self, x, y, width, height, intformat, core, invert=False):
+    def _draw_image(self, x, y, width, height, intformat, core, invert=False, depth=False):
         """Draw a (width, height) image at window (x, y) zoomed, as Mesa's
         draw_textured_quad: ``core`` = (bytes, format, type) for a core
         texture of ``intformat``."""
@@ -352,8 +365,10 @@ class PixelState:
         bias = (t[5], t[7], t[9], t[11])
         if t[0]:
             raise NotImplementedError("fixedfunc's glDrawPixels: GL_MAP_COLOR not yet")
+        if depth:
+            scale, bias = (1.0,) * 4, (0.0,) * 4
         drawer.draw(float(x), float(y), x1, y1, s.raster.position[2], width, height,
-                    intformat, core, scale, bias, invert)
+                    intformat, core, scale, bias, invert, depth)
 
     # -- glReadPixels -------------------------------------------------------------------
     def has_stencil(self):
@@ -452,6 +467,9 @@ class PixelState:
         return rgba
 
 
+# st_cb_drawpixels.c internal_format() for GL_DEPTH_COMPONENT
+_DEPTH_INTERNAL = {P.GL_UNSIGNED_SHORT: P.GL_DEPTH_COMPONENT16,
+                   P.GL_UNSIGNED_INT: P.GL_DEPTH_COMPONENT32, P.GL_FLOAT: 0x8CAC}  # 32F
 _INTEGER_FORMATS = frozenset(range(0x8D94, 0x8D9E)) | {0x8228}  # RED_INTEGER.., RG_INTEGER
 
 
@@ -525,6 +543,20 @@ class PixelDrawer:
         made = self.programs[(tex, scale_bias, unnormalized)] = (program, vao)
         return made
 
+    def depth_program(self):
+        made = self.programs.get("depth")
+        if made is None:
+            from .program import resolve_includes
+            head = "#version 330 core\n"
+            program = self.mgl.program(
+                vertex_shader=head + resolve_includes("drawpixels_vertex"),
+                fragment_shader=head + resolve_includes("drawpixels_depth_fragment"))
+            program["u_pixels"].value = self.UNIT
+            vao = self.mgl.vertex_array(program, [(self.vbo, "3f 2f", "a_clip", "a_uv")],
+                                        skip_errors=True)
+            made = self.programs["depth"] = (program, vao)
+        return made
+
     def _upload(self, width, height, intformat, core):
         data, cformat, ctype = core
         raw = self.renderer.raw
@@ -544,14 +576,16 @@ class PixelDrawer:
         raw.glBindSampler(self.UNIT, 0)
 
     def draw(self, x0, y0, x1, y1, z, width, height, intformat, core, scale, bias,
-             invert=False):
+             invert=False, depth=False):
         renderer = self.renderer
         state = renderer.state
         from .texture import TexturingKey
-        units = state.textures.key()
+        units = () if depth else state.textures.key()
         tex = TexturingKey(units, 0, 1) if units else None
         scale_bias = scale != (1.0, 1.0, 1.0, 1.0) or bias != (0.0, 0.0, 0.0, 0.0)
-        program, vao = self.program_for(tex, scale_bias)
+        program, vao = self.depth_program() if depth else self.program_for(tex, scale_bias)
+        if depth:
+            program["u_raster_color"].value = tuple(state.raster.color)
         # draw_textured_quad: t from tBot at y1 to tTop at y0, inverted for
         # glCopyPixels (its texture holds the frame's rows, top first)
         t_bot, t_top = (0.0, 1.0) if invert else (1.0, 0.0)

@@ -479,3 +479,54 @@ def _draw_errors(GL, GLU=None):
 
 def test_draw_and_copy_pixels_errors_are_mesas(backend):
     assert testing.run_mesa(_draw_errors) == testing.run_fixedfunc(_draw_errors, backend)
+
+
+def _depth_pixels(GL):
+    rng = np.random.default_rng(2)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glClearColor(0.1, 0.2, 0.3, 1)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glBegin(GL.GL_TRIANGLES)
+    GL.glColor3f(1, 0, 0)
+    GL.glVertex3f(-1, -1, -0.8)
+    GL.glVertex3f(1, -1, 0.9)
+    GL.glVertex3f(0, 1, 0.0)
+    GL.glEnd()
+    GL.glColor3f(0.2, 0.9, 0.4)  # (the raster color: what the depth pixels' fragments show)
+    for i, (t, dt) in enumerate((("GL_UNSIGNED_BYTE", np.uint8), ("GL_UNSIGNED_SHORT", np.uint16),
+                                 ("GL_UNSIGNED_INT", np.uint32), ("GL_FLOAT", np.float32),
+                                 ("GL_BYTE", np.int8), ("GL_SHORT", np.int16),
+                                 ("GL_INT", np.int32), ("GL_HALF_FLOAT", np.float16))):
+        if dt in (np.float32, np.float16):
+            data = rng.uniform(-0.1, 1.1, (6, 7)).astype(dt)
+        else:
+            data = rng.integers(np.iinfo(dt).min, np.iinfo(dt).max, (6, 7), dtype=dt,
+                                endpoint=True)
+        GL.glRasterPos2f(-0.95 + (i % 4) * 0.45, -0.9 + (i // 4) * 0.5)
+        GL.glDrawPixels(7, 6, GL.GL_DEPTH_COMPONENT, getattr(GL, t), data)
+    GL.glPixelZoom(1.5, -1.25)
+    GL.glRasterPos2f(0.1, 0.9)
+    GL.glCopyPixels(2, 3, 20, 10, GL.GL_DEPTH)
+    GL.glPixelZoom(1, 1)
+    GL.glWindowPos2i(30, 40)
+    GL.glCopyPixels(0, 0, 30, 30, GL.GL_DEPTH)
+    GL.glDepthFunc(GL.GL_ALWAYS)
+    GL.glColor3f(0.9, 0.9, 0.1)
+    GL.glWindowPos2i(3, 45)
+    GL.glCopyPixels(30, 5, 12, 8, GL.GL_DEPTH)
+    GL.glDepthFunc(GL.GL_LESS)
+    # the depth buffer shown as colors (read, then drawn as luminance)
+    GL.glDisable(GL.GL_DEPTH_TEST)
+    d = np.asarray(GL.glReadPixels(0, 0, 64, 64, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT), np.float32)
+    GL.glWindowPos2i(0, 0)
+    GL.glDrawPixels(64, 64, GL.GL_LUMINANCE, GL.GL_FLOAT, np.ascontiguousarray(d.T))
+
+
+def test_draw_and_copy_depth_pixels(check):
+    """GL_DEPTH_COMPONENT in every type at the raster position's color,
+    depth tested; glCopyPixels(GL_DEPTH) zoomed, overlapping and with
+    GL_ALWAYS; the depth buffer then read and drawn, all exactly Mesa's."""
+    expected, _ = check(lambda gl, glu: _depth_pixels(gl), 64, 64, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 100
