@@ -28,6 +28,8 @@ from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE
 
 GL_POLYGON_STIPPLE = int(C["GL_POLYGON_STIPPLE"])
 GL_LINE_STIPPLE = int(C["GL_LINE_STIPPLE"])
+GL_POINT_SPRITE = int(C["GL_POINT_SPRITE"])
+POINT_CLASS = 0  # (primitives.POINT_CLASS)
 GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP = 0x0001, 0x0002, 0x0003
 LINE_CLASS = 1  # (primitives.LINE_CLASS)
 COUNTER_UNIT = 24  # the texture unit of the line stipple's counters (16-23: texture slots)
@@ -84,6 +86,17 @@ _POINT_FIELDS = {GL_POINT_SIZE_MIN: "point_size_min", GL_POINT_SIZE_MAX: "point_
 
 def point_parameter(state, pname, params):
     """_mesa_PointParameterfv: ``params`` the floats (the i forms converted)."""
+    point_parameter_value(state, pname, params)
+    update_point_size(state)
+
+
+def update_point_size(state):
+    """The legacy integer width, from the size clamped to [min, max]."""
+    from .state import legacy_point_size
+    state.point_size_int = legacy_point_size(clamped_point_size(state), state.point_size_range[1])
+
+
+def point_parameter_value(state, pname, params):
     if pname == GL_POINT_DISTANCE_ATTENUATION:
         if len(params) < 3:
             params = tuple(params) + (0.0,) * (3 - len(params))
@@ -157,8 +170,34 @@ def line_stipple_on(state):
     return state.caps[GL_LINE_STIPPLE] and state.line_stipple[1] != 0xFFFF
 
 
+def sprites_on(state):
+    """GL_POINT_SPRITE: points rasterize as core GL's do (no legacy snapping)."""
+    return state.caps[GL_POINT_SPRITE]
+
+
+def clamped_point_size(state):
+    """glPointSize clamped to GL_POINT_SIZE_MIN/MAX, as st_atom_rasterizer.c
+    does when the size is not per vertex."""
+    size, lo, hi = state.point_size, state.point_size_min, state.point_size_max
+    return lo if size < lo else hi if size > hi else size  # (Mesa's CLAMP: min wins below)
+
+
+def native_point_size(state):
+    """The size core GL draws points at: a sprite's float size (llvmpipe
+    clamps to its range), or the legacy integer width (state.point_size_int)."""
+    if sprites_on(state):
+        lo, hi = state.point_size_range
+        size = clamped_point_size(state)
+        return float(_f32(lo if size < lo else hi if size > hi else size))
+    return state.point_size_int
+
+
 def _key(state, cls, renderer):
     """The shape-changing enables (a tuple of names), or None."""
+    if cls == POINT_CLASS and sprites_on(state):
+        units = state.textures.key()
+        mask = state.textures.coord_replace & ((1 << len(units)) - 1)
+        return ("point_sprite", f"replace{mask}")
     if cls == TRIANGLE_CLASS and state.caps[GL_POLYGON_STIPPLE]:
         return ("polygon_stipple",)
     if cls == LINE_CLASS and line_stipple_on(state):
@@ -173,6 +212,11 @@ def _defines(value, key):
     # (only filled polygons are stippled: not the unfilled pass's lines and points)
     if "polygon_stipple" in value and not key.unfilled:
         lines.append("#define FF_POLYGON_STIPPLE 1")
+    if "point_sprite" in value:
+        mask = int(value[1][7:])
+        if mask and key.texture is not None:
+            lines.append(f"#define FF_COORD_REPLACE {mask}")
+            lines.append("#define FF_TEXCOORD(i) ff_sprite_texcoord(i)")
     if "line_stipple" in value:
         lines.append(f"#define FF_STIPPLE_MAX_VERTICES {_max_vertices(key)}")
         if "rectangular" in value:
@@ -222,6 +266,11 @@ def _upload(renderer, prog, key):
         prog.set("u_polygon_stipple", bits, _stipple_rows(bits))
         height = renderer.frame_height
         prog.set("u_raster_frame", ("frame", height), struct.pack("f", float(height)))
+    if "point_sprite" in key.raster:
+        # Mesa's sprite origin in its y-down window (st_atom_rasterizer.c:
+        # UPPER_LEFT ^ Y_0_BOTTOM); the frame here is drawn the same way up.
+        flip = 1 if s.point_sprite_origin == GL_LOWER_LEFT else 0
+        prog.set("u_sprite_lower_left", flip, struct.pack("i", flip))
     if "line_stipple" in key.raster:
         from .renderer import depth_xform, window_xform
         serial = ("stipple", s.viewport, s.depth_range, renderer.frame_height)

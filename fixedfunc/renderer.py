@@ -152,7 +152,7 @@ class Renderer:
         self._enable(GL_BLEND, s.enabled(GL_BLEND))
         self._set("blend_func", s.blend_func, lambda v: raw.glBlendFuncSeparate(*v))
         self._set("front_face", s.front_face, raw.glFrontFace)
-        self._set("point_size", s.point_size_int, raw.glPointSize)
+        self._set("point_size", rasterization.native_point_size(s), raw.glPointSize)
         self._set("line_width", s.line_width, raw.glLineWidth)
         clip.native(self, 0)  # (a clipping pass enables its planes: clip.py)
         # (core keeps these: the same llvmpipe stages as Mesa's compatibility profile)
@@ -342,7 +342,8 @@ class Renderer:
                                    int(s.lighting.shininess_is_zero(two_side, vm)),
                                    int(object_space))
         features = {field: f.key(s, cls, self) for field, f in FEATURES.items()}
-        return make_key(s.shade_model_flat, unfilled, cls == POINT_CLASS, lighting, palette,
+        points = cls == POINT_CLASS and not rasterization.sprites_on(s)  # (sprites: core's own)
+        return make_key(s.shade_model_flat, unfilled, points, lighting, palette,
                         self._color_current, s.shade_model_phong, texture, **features)
 
     def _texcoords_constant(self, units):

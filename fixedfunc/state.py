@@ -360,7 +360,7 @@ class State:
         if not size > 0.0:
             return self.error(GL_INVALID_VALUE)
         self._assign("point_size", _f32(size))
-        self.point_size_int = legacy_point_size(self.point_size, self.point_size_range[1])
+        rasterization.update_point_size(self)  # (clamped to GL_POINT_SIZE_MIN/MAX first)
 
     def set_line_width(self, width):
         if not width > 0.0:

@@ -941,6 +941,8 @@ class TextureState:
             if value not in (0, 1):
                 return self.state.error(GL_INVALID_VALUE)
             bit = 1 << self.active
+            if bool(self.coord_replace & bit) != bool(value):
+                self.state._touch()  # (a point sprite's program changes: rasterization.py)
             self.coord_replace = self.coord_replace | bit if value else \
                 self.coord_replace & ~bit
             return

@@ -90,7 +90,7 @@ _SATURATED = {T.GL_ADD, T.GL_ADD_SIGNED, T.GL_SUBTRACT, T.GL_DOT3_RGB, T.GL_DOT3
 
 def _sample(i, u):
     """load_texture: the projective lookup of unit i."""
-    tc = f"ff_in.texcoord[{i}]"
+    tc = f"FF_TEXCOORD({i})"  # (ff_in.texcoord[i], or a point sprite's: rasterization.py)
     if u.clamp:
         return _clamped_sample(i, u, tc)
     if u.shadow:
@@ -292,12 +292,12 @@ def fragment_defines(tex):
             if n == 0 and tex.slots:
                 # Each case the same lookup, on the slot's sampler: a switch on
                 # the flat slot (the coordinates are computed before it).
-                lookup = sample.replace("ff_in.texcoord[0]", "ff_tc0")
+                lookup = sample.replace("FF_TEXCOORD(0)", "ff_tc0")
                 cases = " ".join(f"case {k}: return {lookup.replace('u_sampler0', f'u_tslot[{k}]')};"
                                  for k in range(T.TEXTURE_SLOTS))
                 helpers.append("vec4 ff_slot_sample(int ff_k, vec4 ff_tc0) { switch (ff_k) { "
                                + cases + " } return vec4(0.0); }")
-                sample = "ff_slot_sample(ff_in.tex_slot, ff_in.texcoord[0])"
+                sample = "ff_slot_sample(ff_in.tex_slot, FF_TEXCOORD(0))"
             if isinstance(sample, tuple):
                 call, (ty, look) = sample
                 helpers.append(f"vec4 ff_clamped{n}({ty} ff_tc) {{ {look} }}")

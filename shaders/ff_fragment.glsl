@@ -19,6 +19,9 @@ uniform float u_alpha_ref;  // (in 8 bits, as llvmpipe compares: fragment.py)
 
 in FF_VERTEX_BLOCK ff_in;
 out vec4 frag_color;
+#ifdef FF_COORD_REPLACE
+#include <sprite_pars_fragment>
+#endif
 
 void main() {
 #ifdef FF_POLYGON_STIPPLE

@@ -232,6 +232,87 @@ def test_line_stipple_textured(check):
     _check(check, scene)
 
 
+# -- points: sizes, parameters, sprites -------------------------------------------------
+_TEXELS = np.array([[[255, 0, 0, 255], [0, 255, 0, 255], [0, 0, 0, 255], [9, 9, 9, 255]],
+                    [[0, 0, 255, 255], [255, 255, 0, 255], [90, 90, 90, 255], [200, 100, 0, 255]]]
+                   * 2, np.uint8)
+
+
+def _points(gl, n=6):
+    gl.glBegin(gl.GL_POINTS)
+    for i in range(n):
+        gl.glTexCoord2f(0.3 * i, 0.6)
+        gl.glColor3f(1.0, 0.5 + 0.08 * i, 0.2)
+        gl.glVertex2f(-0.8 + 0.31 * i, -0.7 + 0.27 * i + 0.013)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("size", [1.0, 2.5, 3.0, 6.6, 11.0])
+@pytest.mark.parametrize("limits", [(0.0, 255.0), (4.0, 255.0), (0.0, 2.0), (5.0, 3.0)])
+def test_point_size_min_max(check, size, limits):
+    """GL_POINT_SIZE_MIN/MAX clamp glPointSize's (legacy points round after)."""
+    def scene(gl, glu):
+        _background(gl)
+        gl.glPointParameterf(gl.GL_POINT_SIZE_MIN, limits[0])
+        gl.glPointParameterf(gl.GL_POINT_SIZE_MAX, limits[1])
+        gl.glPointSize(size)
+        _points(gl)
+    _check(check, scene)
+
+
+@pytest.mark.parametrize("origin", ["GL_UPPER_LEFT", "GL_LOWER_LEFT"])
+@pytest.mark.parametrize("replace", [False, True])
+@pytest.mark.parametrize("size", [1.5, 4.0, 7.3, 12.0])
+def test_point_sprites(check, origin, replace, size):
+    """GL_POINT_SPRITE: points of the float size, and with GL_COORD_REPLACE
+    texture coordinates across them from the origin's corner."""
+    def scene(gl, glu):
+        gl.glClearColor(0.1, 0.1, 0.2, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, _TEXELS)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glEnable(gl.GL_POINT_SPRITE)
+        gl.glTexEnvi(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE, int(replace))
+        gl.glPointParameteri(gl.GL_POINT_SPRITE_COORD_ORIGIN, getattr(gl, origin))
+        gl.glPointSize(size)
+        _points(gl)
+        gl.glDisable(gl.GL_POINT_SPRITE)   # legacy points again, in the same frame
+        gl.glPointSize(3.0)
+        gl.glTranslatef(0.1, -0.2, 0.0)
+        _points(gl)
+    _check(check, scene)
+
+
+def test_point_sprites_second_unit_and_list(check):
+    """COORD_REPLACE per unit: unit 1 replaced, unit 0 interpolated; the
+    enable and the parameters compiled into a list."""
+    def scene(gl, glu):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        for unit in (0, 1):
+            gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
+            gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+            gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA,
+                            gl.GL_UNSIGNED_BYTE, np.roll(_TEXELS, unit, axis=1))
+            gl.glEnable(gl.GL_TEXTURE_2D)
+            gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+        gl.glTexEnvi(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE, gl.GL_TRUE)  # (unit 1)
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glEnable(gl.GL_POINT_SPRITE)
+        gl.glPointSize(9.0)
+        gl.glPointParameterf(gl.GL_POINT_SIZE_MAX, 8.0)
+        gl.glEndList()
+        gl.glCallList(lst)
+        _points(gl)
+    _check(check, scene)
+
+
 # -- the polygon stipple ------------------------------------------------------------
 def _halftone():
     """A pattern with distinct rows and columns (so a flip or shift shows)."""
@@ -488,7 +569,7 @@ def test_enables_warn_no_more():
         with ctx, warnings.catch_warnings():
             warnings.simplefilter("error")
             for cap in ("GL_LINE_SMOOTH", "GL_LINE_STIPPLE", "GL_POLYGON_STIPPLE",
-                        "GL_POLYGON_OFFSET_FILL"):
+                        "GL_POLYGON_OFFSET_FILL", "GL_POINT_SPRITE"):
                 gl.glEnable(getattr(gl, cap))
     finally:
         ctx.release()
