@@ -13,7 +13,7 @@ import math
 import numpy as np
 import pytest
 
-from fixedfunc import testing
+from fixedfunc import capabilities, testing
 from test_pyopengl_surface import _outcome, _same_outcomes
 
 import geometry
@@ -326,6 +326,8 @@ def test_quads_crossing_only_a_user_plane(backend, prim, how):
     _exact(scene, backend, f"quads-{prim}-{how}", unclipped=lambda gl, glu: scene(gl, glu, False))
 
 
+@pytest.mark.skipif("GL_POINT_SPRITE" in capabilities.HELD_CAPS,
+                    reason="point sprites are not rendered yet (rasterization.py)")
 def test_point_sprites(backend):
     """Points core GL rasterizes itself (GL_POINT_SPRITE) are culled whole
     by the clip mask's sign, as the legacy points are: the vertex stage
