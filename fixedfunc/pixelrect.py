@@ -509,8 +509,8 @@ class PixelDrawer:
         self.programs = {}
         self.texture = None
 
-    def program_for(self, tex, scale_bias, unnormalized=False):
-        made = self.programs.get((tex, scale_bias, unnormalized))
+    def program_for(self, tex, scale_bias, lines=()):
+        made = self.programs.get((tex, scale_bias, lines))
         if made is not None:
             return made
         from .program import resolve_includes
@@ -518,8 +518,7 @@ class PixelDrawer:
         head = "#version 330 core\n"
         if scale_bias:
             head += "#define FF_PIXEL_SCALE_BIAS 1\n"
-        if unnormalized:
-            head += "#define FF_PIXELS_UNNORMALIZED 1\n"
+        head += "".join(line + "\n" for line in lines)
         if tex is not None:
             n = len(tex.units)
             head += "\n".join(fragment_defines(tex) + [
@@ -540,7 +539,7 @@ class PixelDrawer:
             names = [f"a_btex{i}" for i in range(n) if f"a_btex{i}" in program]
             content.append((self.tex_vbo, fmt, *names))
         vao = self.mgl.vertex_array(program, content, skip_errors=True)
-        made = self.programs[(tex, scale_bias, unnormalized)] = (program, vao)
+        made = self.programs[(tex, scale_bias, lines)] = (program, vao)
         return made
 
     def depth_program(self):
@@ -583,9 +582,18 @@ class PixelDrawer:
         units = () if depth else state.textures.key()
         tex = TexturingKey(units, 0, 1) if units else None
         scale_bias = scale != (1.0, 1.0, 1.0, 1.0) or bias != (0.0, 0.0, 0.0, 0.0)
-        program, vao = self.depth_program() if depth else self.program_for(tex, scale_bias)
+        from . import fog, fragment
+        fog_lines = () if depth else fog.bitmap_defines(state)  # (as glBitmap's: fog.py)
+        alpha_lines = () if depth else fragment.bitmap_defines(state)  # (the alpha test)
         if depth:
+            program, vao = self.depth_program()
             program["u_raster_color"].value = tuple(state.raster.color)
+        else:
+            program, vao = self.program_for(tex, scale_bias, fog_lines + alpha_lines)
+        if alpha_lines:
+            program["u_alpha_ref"].value = fragment.alpha_ref_8bit(state.alpha_func[1])
+        if fog_lines:
+            fog.bitmap_upload(state, program)
         # draw_textured_quad: t from tBot at y1 to tTop at y0, inverted for
         # glCopyPixels (its texture holds the frame's rows, top first)
         t_bot, t_top = (0.0, 1.0) if invert else (1.0, 0.0)

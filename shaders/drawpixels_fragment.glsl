@@ -8,11 +8,7 @@ uniform vec4 u_pt_bias;
 in vec2 v_uv;
 
 vec4 ff_draw_pixels_color() {
-#ifdef FF_PIXELS_UNNORMALIZED
-    vec4 texel = texelFetch(u_pixels, ivec2(floor(v_uv)), 0);
-#else
     vec4 texel = texture(u_pixels, v_uv);
-#endif
 #ifdef FF_PIXEL_SCALE_BIAS
     texel = texel * u_pt_scale + u_pt_bias;
 #endif

@@ -22,4 +22,9 @@ void main() {
 #ifdef FF_TEXCOORDS
     FF_BITMAP_TEXCOORDS
 #endif
+#ifdef FF_FOG
+    // Mesa's pass-through vertex shader writes no fog coordinate: fogged as
+    // at distance 0, as bitmaps are.
+    ff_out.fogcoord = 0.0;
+#endif
 }

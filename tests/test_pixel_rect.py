@@ -530,3 +530,31 @@ def test_draw_and_copy_depth_pixels(check):
     expected, _ = check(lambda gl, glu: _depth_pixels(gl), 64, 64, off_threshold=0,
                         max_off_fraction=0.0)
     assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 100
+
+
+def _fogged_alpha_tested(GL):
+    GL.glClearColor(0.1, 0.2, 0.3, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    img = np.random.default_rng(11).integers(0, 256, (8, 12, 4), dtype=np.uint8)
+    GL.glEnable(GL.GL_ALPHA_TEST)
+    GL.glAlphaFunc(GL.GL_GREATER, 0.4)
+    GL.glRasterPos2f(-0.9, -0.9)
+    GL.glDrawPixels(12, 8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glDisable(GL.GL_ALPHA_TEST)
+    GL.glEnable(GL.GL_FOG)
+    GL.glFogi(GL.GL_FOG_MODE, GL.GL_LINEAR)
+    GL.glFogf(GL.GL_FOG_START, -1.0)
+    GL.glFogf(GL.GL_FOG_END, 2.0)
+    GL.glFogfv(GL.GL_FOG_COLOR, [0.9, 0.5, 0.1, 1.0])
+    GL.glRasterPos2f(0.1, 0.1)
+    GL.glDrawPixels(12, 8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glDisable(GL.GL_FOG)
+
+
+def test_draw_pixels_alpha_test_and_fog(check):
+    """The fragment stage of glDrawPixels: alpha tested, and fogged at
+    coordinate 0 as Mesa's pass-through vertex shader leaves it."""
+    expected, _ = check(lambda gl, glu: _fogged_alpha_tested(gl), 32, 32, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 50
