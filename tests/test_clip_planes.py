@@ -187,18 +187,20 @@ def test_two_sided_lighting(backend):
     _exact(scene, backend, "two-sided", unclipped=lambda gl, glu: scene(gl, glu, False))
 
 
-@pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
+@pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT", "GL_LINE/GL_FILL"])
 def test_two_sided_lighting_unfilled(backend, mode):
     """The same cut sphere outlined: the unfilled pass clips each polygon
     against the user planes after the volume's, and draws the edges along
-    them."""
+    them (also with the back faces filled: the passes in Mesa's order)."""
     def scene(gl, glu):
         _view(gl, glu)
         gl.glEnable(gl.GL_LIGHTING)
         gl.glEnable(gl.GL_LIGHT0)
         gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, gl.GL_TRUE)
         gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, (0.2, 0.5, 0.9, 1.0))
-        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, mode))
+        front, _, back = mode.partition("/")
+        gl.glPolygonMode(gl.GL_FRONT, getattr(gl, front))
+        gl.glPolygonMode(gl.GL_BACK, getattr(gl, back or front))
         gl.glRotatef(30.0, 1.0, 0.4, 0.0)
         _planes(gl, [0, 6])
         geometry.sphere(gl, radius=1.0, stacks=8, slices=10)
@@ -501,6 +503,21 @@ def test_get_clip_plane_and_queries(backend):
         else:
             assert str(e) == str(a), key
     assert not (expected[2][0] == 0).all()
+
+
+def test_argument_forms(backend):
+    """glClipPlane takes what PyOpenGL's GLdouble array takes."""
+    def fn(gl, glu):
+        import ctypes
+        forms = [[1, 2, 3, 4], (0.1, 0.2, 0.3, 0.4), np.array([0.5, -1.5, 2.25, 1e-7], np.float32),
+                 np.array([[1.0, 2.0], [3.0, 4.0]]), (ctypes.c_double * 4)(0.3, 0.6, 0.9, 1.2),
+                 np.array([3, 2, 1, 0], np.int32)]
+        out = {}
+        for k, form in enumerate(forms):
+            gl.glClipPlane(gl.GL_CLIP_PLANE2, form)
+            out[k] = tuple(float(v) for v in gl.glGetClipPlane(gl.GL_CLIP_PLANE2))
+        return out
+    _same_outcomes(testing.run_mesa(fn), testing.run_fixedfunc(fn, backend))
 
 
 def test_errors(backend):
