@@ -35,6 +35,12 @@ LINE_CLASS = 1  # (primitives.LINE_CLASS)
 COUNTER_UNIT = 24  # the texture unit of the line stipple's counters (16-23: texture slots)
 GL_LINE_SMOOTH = int(C["GL_LINE_SMOOTH"])
 GL_POLYGON_OFFSET_FILL = int(C["GL_POLYGON_OFFSET_FILL"])
+GL_POLYGON_OFFSET_LINE = int(C["GL_POLYGON_OFFSET_LINE"])
+GL_POLYGON_OFFSET_POINT = int(C["GL_POLYGON_OFFSET_POINT"])
+GL_POINT_MODE, GL_LINE_MODE = 0x1B00, 0x1B01
+# The minimum resolvable difference of the frame's 24-bit depth
+# (util_get_depth_format_mrd), a double as the draw module keeps it.
+DEPTH_MRD = 1.0 / ((1 << 24) - 1)
 GL_POINT_SIZE_MIN = int(C["GL_POINT_SIZE_MIN"])
 GL_POINT_SIZE_MAX = int(C["GL_POINT_SIZE_MAX"])
 GL_POINT_FADE_THRESHOLD_SIZE = int(C["GL_POINT_FADE_THRESHOLD_SIZE"])
@@ -198,8 +204,14 @@ def _key(state, cls, renderer):
         units = state.textures.key()
         mask = state.textures.coord_replace & ((1 << len(units)) - 1)
         return ("point_sprite", f"replace{mask}")
-    if cls == TRIANGLE_CLASS and state.caps[GL_POLYGON_STIPPLE]:
-        return ("polygon_stipple",)
+    if cls == TRIANGLE_CLASS:
+        # (the offsets of the unfilled passes: their geometry stage offsets
+        # the lines and points of a polygon as Mesa's offset stage does)
+        flags = tuple(name for name, cap in (("polygon_stipple", GL_POLYGON_STIPPLE),
+                                             ("offset_line", GL_POLYGON_OFFSET_LINE),
+                                             ("offset_point", GL_POLYGON_OFFSET_POINT))
+                      if state.caps[cap])
+        return flags or None
     if cls == LINE_CLASS and line_stipple_on(state):
         # (the length of a line is euclidean for smooth lines: line_rectangular)
         return ("line_stipple", "rectangular") if state.caps[GL_LINE_SMOOTH] \
@@ -212,6 +224,9 @@ def _defines(value, key):
     # (only filled polygons are stippled: not the unfilled pass's lines and points)
     if "polygon_stipple" in value and not key.unfilled:
         lines.append("#define FF_POLYGON_STIPPLE 1")
+    if ("offset_line" in value and key.unfilled == GL_LINE_MODE) or \
+            ("offset_point" in value and key.unfilled == GL_POINT_MODE):
+        lines.append("#define FF_POLYGON_OFFSET 1")
     if "point_sprite" in value:
         mask = int(value[1][7:])
         if mask and key.texture is not None:
@@ -266,6 +281,12 @@ def _upload(renderer, prog, key):
         prog.set("u_polygon_stipple", bits, _stipple_rows(bits))
         height = renderer.frame_height
         prog.set("u_raster_frame", ("frame", height), struct.pack("f", float(height)))
+    if key.unfilled and ("offset_line" in key.raster or "offset_point" in key.raster):
+        # do_offset_tri's scale and units (draw_pipe_offset.c: units * mrd * 2,
+        # in double, to float)
+        factor, units = s.polygon_offset
+        value = struct.pack("2f", factor, float(_f32(units * DEPTH_MRD * 2)))
+        prog.set("u_polygon_offset", value, value)
     if "point_sprite" in key.raster:
         # Mesa's sprite origin in its y-down window (st_atom_rasterizer.c:
         # UPPER_LEFT ^ Y_0_BOTTOM); the frame here is drawn the same way up.

@@ -26,6 +26,10 @@ layout(line_strip, max_vertices = 32) out;
 layout(points, max_vertices = 16) out;
 #endif
 
+#ifdef FF_POLYGON_OFFSET
+#include <offset_pars_geometry>
+#endif
+
 in FF_VERTEX_BLOCK ff_in[];
 in float v_edge[];
 out FF_VERTEX_BLOCK ff_out;
@@ -41,6 +45,9 @@ void ff_emit(int i, int provoking) {
     gl_Position = ff_emitted(gl_in[i].gl_Position);
 #else
     gl_Position = ff_snap_point(gl_in[i].gl_Position);
+#endif
+#ifdef FF_POLYGON_OFFSET
+    gl_Position = ff_offset_emitted(gl_in[i].gl_Position, gl_Position);
 #endif
 #ifdef FF_FLAT
     int c = provoking;
@@ -199,6 +206,9 @@ void main() {
                               ff_window(gl_in[2].gl_Position));
     if (!ff_pass_draws(det))
         return;
+#ifdef FF_POLYGON_OFFSET
+    ff_zoffset = ff_polygon_offset(det);
+#endif
 #ifdef FF_TWO_SIDE
     // The twoside stage (draw_pipe_twoside.c): back facing when det > 0 for
     // GL_CCW, det < 0 for GL_CW; a zero area or a NaN is front facing.

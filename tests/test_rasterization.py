@@ -432,6 +432,54 @@ def test_polygon_offset_fill(check, factor, units, func):
     _check(check, scene)
 
 
+@pytest.mark.parametrize("mode,cap", [("GL_LINE", "GL_POLYGON_OFFSET_LINE"),
+                                      ("GL_POINT", "GL_POLYGON_OFFSET_POINT"),
+                                      ("GL_LINE", "GL_POLYGON_OFFSET_FILL")])
+@pytest.mark.parametrize("factor,units", [(0.0, 0.0), (-1.0, -1.0), (1.0, 1.0), (-2.0, 0.0),
+                                          (0.0, -3.0)])
+@pytest.mark.parametrize("func", ["GL_LESS", "GL_LEQUAL"])
+def test_polygon_offset_of_outlines(check, mode, cap, factor, units, func):
+    """Outlines and points of a polygon over the same polygon filled: the
+    offset is the polygon's (its depth slope), applied where that mode's
+    enable is on (GL_POLYGON_OFFSET_FILL does not move outlines)."""
+    def scene(gl, glu):
+        gl.glDepthFunc(getattr(gl, func))
+        gl.glPointSize(3.0)
+        _coplanar(gl, cap, factor, units, mode)
+    _check(check, scene)
+
+
+def test_hidden_line_outlines(check):
+    """The Red Book's hidden-line removal: filled polygons pushed back with
+    GL_POLYGON_OFFSET_FILL, their outlines drawn on top."""
+    def scene(gl, glu):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 10.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glTranslatef(0.0, 0.0, -3.5)
+        gl.glRotatef(35.0, 1.0, 1.0, 0.0)
+        faces = [((-1, -1, 1), (1, -1, 1), (1, 1, 1), (-1, 1, 1)),
+                 ((1, -1, 1), (1, -1, -1), (1, 1, -1), (1, 1, 1)),
+                 ((-1, 1, 1), (1, 1, 1), (1, 1, -1), (-1, 1, -1))]
+        for pass_ in ("fill", "line"):
+            if pass_ == "fill":
+                gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+                gl.glPolygonOffset(1.0, 1.0)
+                gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
+            else:
+                gl.glDisable(gl.GL_POLYGON_OFFSET_FILL)
+                gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+            gl.glBegin(gl.GL_QUADS)
+            for k, face in enumerate(faces):
+                gl.glColor3f(*((0.2 + 0.2 * k, 0.3, 0.5) if pass_ == "fill" else (1, 1, 1)))
+                for v in face:
+                    gl.glVertex3f(*v)
+            gl.glEnd()
+    _check(check, scene)
+
+
 # -- state ------------------------------------------------------------------------
 def _compare(fn, backend):
     expected = testing.run_mesa(fn)
