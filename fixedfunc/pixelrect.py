@@ -305,9 +305,13 @@ class PixelState:
             core = P.unpack(raw, width, height, 1, format, type, store, P.GL_DEPTH_COMPONENT,
                             "glDrawPixels", dims=2)
             return self._draw_image(x, y, width, height, intformat, core, depth=True)
-        if format in (P.GL_STENCIL_INDEX, P.GL_DEPTH_STENCIL):
-            raise NotImplementedError("fixedfunc's glDrawPixels: GL_STENCIL_INDEX and "
-                                      "GL_DEPTH_STENCIL not yet")
+        if format == P.GL_STENCIL_INDEX:
+            index = self._stencil_indices(raw, width, height, type, store)
+            return self._draw_image(x, y, width, height, 0x8229,
+                                    (index.tobytes(), P.GL_RED, P.GL_UNSIGNED_BYTE),
+                                    stencil=True)
+        if format == P.GL_DEPTH_STENCIL:
+            raise NotImplementedError("fixedfunc's glDrawPixels: GL_DEPTH_STENCIL not yet")
         intformat = _drawpix_internal_format(type)
         core = P.unpack(raw, width, height, 1, format, type, store, P.GL_RGBA, "glDrawPixels",
                         internalformat=intformat, dims=2)
@@ -324,9 +328,8 @@ class PixelState:
             return s.error(GL_INVALID_OPERATION)  # (missing source or dest buffer)
         if not s.raster.valid or width == 0 or height == 0:
             return
-        if type not in (GL_COLOR, GL_DEPTH):
-            raise NotImplementedError("fixedfunc's glCopyPixels: GL_STENCIL and "
-                                      "GL_DEPTH_STENCIL not yet")
+        if type == P.GL_DEPTH_STENCIL:
+            raise NotImplementedError("fixedfunc's glCopyPixels: GL_DEPTH_STENCIL not yet")
         dx, dy = _lroundf(s.raster.position[0]), _lroundf(s.raster.position[1])
         # st_CopyPixels: the source region blitted into a texture of its size
         # as the frame stores it (first row at the top; what lies outside the
@@ -336,19 +339,52 @@ class PixelState:
         top = ctx.height - y - height  # (the region in the frame's rows)
         x0, t0 = max(x, 0), max(top, 0)
         x1, t1 = min(x + width, ctx.width), min(top + height, ctx.height)
-        depth = type == GL_DEPTH
+        depth, stencil = type == GL_DEPTH, type == GL_STENCIL
         shape, fmt, typ, dtype = (((height, width), P.GL_DEPTH_COMPONENT, P.GL_UNSIGNED_INT,
                                    np.uint32) if depth else
+                                  ((height, width), P.GL_STENCIL_INDEX, P.GL_UNSIGNED_BYTE,
+                                   np.uint8) if stencil else
                                   ((height, width, 4), P.GL_RGBA, P.GL_UNSIGNED_BYTE, np.uint8))
         image = np.zeros(shape, dtype)
         if x1 > x0 and t1 > t0:
             rows = _core_read(ctx, x0, ctx.height - t1, x1 - x0, t1 - t0, fmt, typ, dtype)
             rows = rows.reshape((t1 - t0, x1 - x0) + shape[2:])
             image[t0 - top:t1 - top, x0 - x:x1 - x] = rows[::-1]
-        self._draw_image(dx, dy, width, height, 0x81A6 if depth else 0x8058,
-                         (image.tobytes(), fmt, typ), invert=True, depth=depth)
+        if stencil:
+            fmt = P.GL_RED
+        self._draw_image(dx, dy, width, height,
+                         0x81A6 if depth else 0x8229 if stencil else 0x8058,
+                         (image.tobytes(), fmt, typ), invert=True, depth=depth, stencil=stencil)
 
-    def _draw_image(self, x, y, width, height, intformat, core, invert=False, depth=False):
+    def _stencil_indices(self, raw, width, height, type, store):
+        """The image's stencil indices as Mesa's state tracker stores them:
+        through GL_PIXEL_MAP_S_TO_S under GL_MAP_STENCIL, then 8 bits
+        (GL_INDEX_SHIFT and GL_INDEX_OFFSET, which GL 2.1 applies first, Mesa
+        leaves out: measured); (height, width) uint8, rows bottom first."""
+        n = width * height
+        if type == P.GL_BITMAP:
+            _, _, row_length, _, skip_pixels, skip_rows, _, alignment = store
+            from .raster import unpack_bitmap
+            bits = unpack_bitmap(width, height, raw, store)
+            rows = np.frombuffer(bits, np.uint8).reshape(height, -1)
+            values = np.unpackbits(rows, axis=1)[:, :width].astype(np.int64).reshape(-1)
+        else:
+            tight = np.frombuffer(P.unpack(raw, width, height, 1, P.GL_STENCIL_INDEX, type,
+                                           store, P.GL_DEPTH_COMPONENT, "glDrawPixels",
+                                           dims=2)[0], np.uint8)
+            dtype = P._DTYPES[type][0] if type != P.GL_HALF_FLOAT else np.float16
+            vals = tight.view(dtype)[:n]
+            if np.issubdtype(vals.dtype, np.floating):
+                vals = np.nan_to_num(vals.astype(np.float64)).clip(-2**31, 2**32 - 1)
+            values = vals.astype(np.int64)
+        t = self.state.pixel_transfer
+        if t[1]:
+            table = np.array(self.maps[GL_PIXEL_MAP_S_TO_S], np.float64)
+            values = table[values & (len(table) - 1)].astype(np.int64)
+        return (values & 0xFF).astype(np.uint8).reshape(height, width)
+
+    def _draw_image(self, x, y, width, height, intformat, core, invert=False, depth=False,
+                    stencil=False):
         """Draw a (width, height) image at window (x, y) zoomed, as Mesa's
         draw_textured_quad: ``core`` = (bytes, format, type) for a core
         texture of ``intformat``."""
@@ -365,8 +401,10 @@ class PixelState:
         bias = (t[5], t[7], t[9], t[11])
         if t[0]:
             raise NotImplementedError("fixedfunc's glDrawPixels: GL_MAP_COLOR not yet")
-        if depth:
+        if depth or stencil:
             scale, bias = (1.0,) * 4, (0.0,) * 4
+        if stencil:
+            return drawer.draw_stencil(float(x), float(y), x1, y1, width, height, core, invert)
         drawer.draw(float(x), float(y), x1, y1, s.raster.position[2], width, height,
                     intformat, core, scale, bias, invert, depth)
 
@@ -430,7 +468,26 @@ class PixelState:
             depth = np.clip(depth * F32(t[12]) + F32(t[13]), F32(0.0), F32(1.0))
             return _pack_depth(depth, type).view(np.uint8)
         if format == P.GL_STENCIL_INDEX:
-            return _core_read(ctx, x, y, width, height, format, type, np.uint8)
+            t = self.state.pixel_transfer
+            if not (t[1] or t[2] or t[3]):
+                return _core_read(ctx, x, y, width, height, format, type, np.uint8)
+            # _mesa_pack_stencil_span: shift, offset, GL_PIXEL_MAP_S_TO_S, then
+            # the type's C cast
+            v = _core_read(ctx, x, y, width, height, format, P.GL_UNSIGNED_BYTE,
+                           np.uint8).astype(np.int64)
+            shift, offset = t[2], t[3]
+            # (Mesa transfers the indices in a GLubyte array)
+            v = (((v << shift) if shift > 0 else (v >> -shift)) + offset) & 0xFF
+            if t[1]:
+                table = np.array(self.maps[GL_PIXEL_MAP_S_TO_S], np.float64)
+                v = table[v & (len(table) - 1)].astype(np.int64) & 0xFF
+            if type == P.GL_BYTE:
+                v = v & 0x7F  # ((GLbyte) (s & 0x7f))
+            if type in (P.GL_FLOAT, P.GL_HALF_FLOAT):
+                out = v.astype(np.float32 if type == P.GL_FLOAT else np.float16)
+            else:
+                out = v.astype(P._DTYPES[type][0])
+            return np.ascontiguousarray(out).view(np.uint8)
         if format in _CORE_READ and not self._transfer_active() and type not in _VIA_FLOAT:
             return _core_read(ctx, x, y, width, height, format, type, np.uint8)
         if format == P.GL_ALPHA and not self._transfer_active():
@@ -540,6 +597,62 @@ class PixelDrawer:
             content.append((self.tex_vbo, fmt, *names))
         vao = self.mgl.vertex_array(program, content, skip_errors=True)
         made = self.programs[(tex, scale_bias, lines)] = (program, vao)
+        return made
+
+    def _quad(self, x0, y0, x1, y1, z, invert):
+        """draw_textured_quad's vertices (see draw)."""
+        renderer = self.renderer
+        t_bot, t_top = (0.0, 1.0) if invert else (1.0, 0.0)
+        fw, fh = F32(renderer.frame_width), F32(renderer.frame_height)
+        two, one = F32(2.0), F32(1.0)
+        cx0, cx1 = (F32(F32(F32(x0) / fw) * two) - one), (F32(F32(F32(x1) / fw) * two) - one)
+        cy0, cy1 = (F32(F32(F32(y0) / fh) * two) - one), (F32(F32(F32(y1) / fh) * two) - one)
+        cz = F32(F32(z) * two) - one
+        v = [(cx0, cy1, cz, 0.0, t_bot), (cx1, cy1, cz, 1.0, t_bot),
+             (cx1, cy0, cz, 1.0, t_top), (cx0, cy0, cz, 0.0, t_top)]
+        return np.array([v[0], v[1], v[2], v[0], v[2], v[3]], np.float32)
+
+    def draw_stencil(self, x0, y0, x1, y1, width, height, core, invert):
+        """The stencil indices written where the quad covers, as Mesa's
+        draw_textured_quad with write_stencil: stencil ALWAYS / REPLACE under
+        the front write mask, no depth test, no color; the scissor applies."""
+        renderer, raw = self.renderer, self.renderer.raw
+        state = renderer.state
+        program, vao = self.stencil_program()
+        self.vbo.write(self._quad(x0, y0, x1, y1, 0.0, invert).tobytes())
+        self._upload(width, height, 0x8229, core)  # GL_R8
+        renderer._sync_draw()
+        renderer._set_cull(None)
+        frame = (0, 0, renderer.frame_width, renderer.frame_height)
+        renderer._set("viewport", frame, renderer._raw_viewport)
+        mask = state.stencil_writemasks[0] & 0xFF
+        raw.glColorMask(0, 0, 0, 0)
+        raw.glDisable(0x0B71)  # GL_DEPTH_TEST
+        raw.glEnable(0x0B90)  # GL_STENCIL_TEST
+        raw.glStencilOpSeparate(0x0408, 0x1E00, 0x1E00, 0x1E01)  # KEEP, KEEP, REPLACE
+        for bit in (0, 1, 2, 4, 8, 16, 32, 64, 128):
+            write = mask if bit == 0 else mask & bit
+            if bit and not write:
+                continue
+            raw.glStencilFuncSeparate(0x0408, 0x0207, 0 if bit == 0 else 0xFF, 0xFF)  # ALWAYS
+            raw.glStencilMaskSeparate(0x0408, write)
+            program["u_bit"].value = bit
+            vao.render(4, vertices=6)
+        renderer.draws += 1
+        renderer.invalidate()  # (the raster state is set again at the next draw)
+
+    def stencil_program(self):
+        made = self.programs.get("stencil")
+        if made is None:
+            from .program import resolve_includes
+            head = "#version 330 core\n"
+            program = self.mgl.program(
+                vertex_shader=head + resolve_includes("drawpixels_vertex"),
+                fragment_shader=head + resolve_includes("drawpixels_stencil_fragment"))
+            program["u_pixels"].value = self.UNIT
+            vao = self.mgl.vertex_array(program, [(self.vbo, "3f 2f", "a_clip", "a_uv")],
+                                        skip_errors=True)
+            made = self.programs["stencil"] = (program, vao)
         return made
 
     def depth_program(self):

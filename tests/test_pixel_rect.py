@@ -558,3 +558,77 @@ def test_draw_pixels_alpha_test_and_fog(check):
     expected, _ = check(lambda gl, glu: _fogged_alpha_tested(gl), 32, 32, off_threshold=0,
                         max_off_fraction=0.0)
     assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 50
+
+
+def _stencil_pixels(GL):
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glClearColor(0.1, 0.2, 0.3, 1)
+    GL.glClearStencil(0x0F)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
+    rng = np.random.default_rng(4)
+    for i, (t, dt) in enumerate((("GL_UNSIGNED_BYTE", np.uint8), ("GL_UNSIGNED_SHORT", np.uint16),
+                                 ("GL_INT", np.int32), ("GL_FLOAT", np.float32))):
+        data = rng.integers(0, 300, (6, 7)).astype(dt)
+        GL.glRasterPos2f(-0.95 + i * 0.45, -0.9)
+        GL.glDrawPixels(7, 6, GL.GL_STENCIL_INDEX, getattr(GL, t), data)
+    GL.glPixelTransferi(GL.GL_INDEX_SHIFT, 2)
+    GL.glPixelTransferi(GL.GL_INDEX_OFFSET, 3)
+    GL.glStencilMask(0x3C)
+    GL.glPixelZoom(2.0, -1.5)
+    GL.glRasterPos2f(-0.9, 0.9)
+    GL.glDrawPixels(7, 6, GL.GL_STENCIL_INDEX, GL.GL_UNSIGNED_BYTE,
+                    rng.integers(0, 256, (6, 7), dtype=np.uint8))
+    GL.glPixelZoom(1.0, 1.0)
+    GL.glStencilMask(0xFF)
+    GL.glPixelTransferi(GL.GL_INDEX_SHIFT, 0)
+    GL.glPixelTransferi(GL.GL_INDEX_OFFSET, 0)
+    GL.glPixelMapuiv(GL.GL_PIXEL_MAP_S_TO_S, 4, [200, 17, 99, 5])
+    GL.glPixelTransferi(GL.GL_MAP_STENCIL, 1)
+    GL.glRasterPos2f(0.3, 0.3)
+    GL.glDrawPixels(7, 6, GL.GL_STENCIL_INDEX, GL.GL_UNSIGNED_BYTE,
+                    rng.integers(0, 256, (6, 7), dtype=np.uint8))
+    GL.glPixelTransferi(GL.GL_MAP_STENCIL, 0)
+    GL.glWindowPos2i(40, 40)
+    GL.glCopyPixels(2, 2, 20, 10, GL.GL_STENCIL)
+    GL.glPixelZoom(1.5, 1.5)
+    GL.glWindowPos2i(10, 20)
+    GL.glCopyPixels(0, 0, 16, 12, GL.GL_STENCIL)
+    GL.glPixelZoom(1.0, 1.0)
+    # the stencil buffer shown as colors
+    s = np.asarray(GL.glReadPixels(0, 0, 64, 64, GL.GL_STENCIL_INDEX, GL.GL_UNSIGNED_BYTE))
+    GL.glWindowPos2i(0, 0)
+    GL.glDrawPixels(64, 64, GL.GL_LUMINANCE, GL.GL_UNSIGNED_BYTE,
+                    np.ascontiguousarray(np.frombuffer(bytes(s), np.uint8)))
+
+
+def test_draw_and_copy_stencil_pixels(check):
+    """GL_STENCIL_INDEX in several types, with the write mask, zoom, index
+    shift and offset and GL_MAP_STENCIL; glCopyPixels(GL_STENCIL); the
+    stencil buffer then read back and drawn, exactly as on Mesa."""
+    expected, _ = check(lambda gl, glu: _stencil_pixels(gl), 64, 64, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 100
+
+
+def _stencil_reads(GL, GLU=None):
+    out = []
+    GL.glClearStencil(0x35)
+    GL.glClear(GL.GL_STENCIL_BUFFER_BIT)
+    GL.glPixelMapuiv(GL.GL_PIXEL_MAP_S_TO_S, 4, [200, 17, 99, 5])
+    for shift, offset, m in ((0, 0, 0), (2, 3, 0), (0, 0, 1), (-1, 5, 1), (3, -7, 0), (-9, -2, 0)):
+        GL.glPixelTransferi(GL.GL_INDEX_SHIFT, shift)
+        GL.glPixelTransferi(GL.GL_INDEX_OFFSET, offset)
+        GL.glPixelTransferi(GL.GL_MAP_STENCIL, m)
+        for t in ("GL_UNSIGNED_BYTE", "GL_FLOAT", "GL_UNSIGNED_SHORT", "GL_BYTE", "GL_SHORT",
+                  "GL_INT", "GL_UNSIGNED_INT", "GL_HALF_FLOAT"):
+            r = GL.glReadPixels(0, 0, 2, 1, GL.GL_STENCIL_INDEX, getattr(GL, t))
+            out.append((t, type(r).__name__, np.shape(r), np.asarray(r).tobytes()))
+    return out
+
+
+def test_read_stencil_pixels_with_index_transfer(backend):
+    """glReadPixels(GL_STENCIL_INDEX) in every type, shifted, offset and
+    mapped in 8 bits as Mesa's _mesa_pack_stencil_span does."""
+    expected = testing.run_mesa(_stencil_reads, 8, 8)
+    assert len({e[3] for e in expected}) > 10
+    assert expected == testing.run_fixedfunc(_stencil_reads, backend, 8, 8)
