@@ -399,14 +399,16 @@ class PixelState:
         t = s.pixel_transfer
         scale = (t[4], t[6], t[8], t[10])
         bias = (t[5], t[7], t[9], t[11])
-        if t[0]:
-            raise NotImplementedError("fixedfunc's glDrawPixels: GL_MAP_COLOR not yet")
         if depth or stencil:
             scale, bias = (1.0,) * 4, (0.0,) * 4
         if stencil:
             return drawer.draw_stencil(float(x), float(y), x1, y1, width, height, core, invert)
+        maps = self.color_map_texels() if t[0] and not depth else None
+        if maps is not None and s.textures.key():
+            raise NotImplementedError("fixedfunc's glDrawPixels: GL_MAP_COLOR with texturing "
+                                      "(Mesa's second map lookup then reads unit 0's texture)")
         drawer.draw(float(x), float(y), x1, y1, s.raster.position[2], width, height,
-                    intformat, core, scale, bias, invert, depth)
+                    intformat, core, scale, bias, invert, depth, maps)
 
     # -- glReadPixels -------------------------------------------------------------------
     def has_stencil(self):
@@ -451,6 +453,19 @@ class PixelState:
         starts = offset + np.arange(h) * row
         out[starts[:, None] + np.arange(w * bpp)] = pixels.reshape(h, w * bpp)
         return out.tobytes()
+
+    def color_map_texels(self):
+        """st_atom_pixeltransfer.c's 256 x 256 RGBA8 color map texture: R and
+        B maps along S, G and A along T (util_pack_color rounding)."""
+        size = 256
+        idx = np.arange(size)
+        r, g, b, a = (np.array(self.maps[0x0C76 + c], np.float32) for c in range(4))
+        out = np.empty((size, size, 4), np.float32)
+        out[..., 0] = r[idx * len(r) // size][None, :]
+        out[..., 1] = g[idx * len(g) // size][:, None]
+        out[..., 2] = b[idx * len(b) // size][None, :]
+        out[..., 3] = a[idx * len(a) // size][:, None]
+        return np.rint(out * F32(255.0)).astype(np.uint8)
 
     def _transfer_active(self):
         t = self.state.pixel_transfer
@@ -550,6 +565,9 @@ def _drawpix_internal_format(type):
             }.get(type, P.GL_RGBA8)
 
 
+MAP_LINES = ("#define FF_PIXEL_MAPS 1",)
+
+
 class PixelDrawer:
     """The program and buffers glDrawPixels draws with (one per renderer):
     shaders/drawpixels_vertex.glsl and drawpixels_fragment.glsl, the latter
@@ -557,6 +575,7 @@ class PixelDrawer:
     scale-and-bias flag, as the glyph atlas keeps them for glBitmap."""
 
     UNIT = 14  # a texture unit of its own
+    MAP_UNIT = 13  # GL_MAP_COLOR's table
 
     def __init__(self, renderer):
         self.renderer = renderer
@@ -565,6 +584,7 @@ class PixelDrawer:
         self.tex_vbo = self.mgl.buffer(reserve=6 * 32 * 4, dynamic=True)
         self.programs = {}
         self.texture = None
+        self.map_texture = None
 
     def program_for(self, tex, scale_bias, lines=()):
         made = self.programs.get((tex, scale_bias, lines))
@@ -669,6 +689,23 @@ class PixelDrawer:
             made = self.programs["depth"] = (program, vao)
         return made
 
+    def _upload_maps(self, texels):
+        raw = self.renderer.raw
+        if self.map_texture is None:
+            ids = (ctypes.c_uint * 1)()
+            raw.glGenTextures(1, ids)
+            self.map_texture = ids[0]
+        raw.glActiveTexture(0x84C0 + self.MAP_UNIT)
+        raw.glBindTexture(0x0DE1, self.map_texture)
+        raw.glPixelStorei(0x0CF5, 1)
+        buf = (ctypes.c_ubyte * texels.size).from_buffer_copy(texels.tobytes())
+        raw.glTexImage2D(0x0DE1, 0, 0x8058, 256, 256, 0, 0x1908, 0x1401, buf)
+        for pname in (0x2801, 0x2800):
+            raw.glTexParameteri(0x0DE1, pname, 0x2600)
+        for pname in (0x2802, 0x2803):
+            raw.glTexParameteri(0x0DE1, pname, 0x812F)
+        raw.glBindSampler(self.MAP_UNIT, 0)
+
     def _upload(self, width, height, intformat, core):
         data, cformat, ctype = core
         raw = self.renderer.raw
@@ -688,7 +725,7 @@ class PixelDrawer:
         raw.glBindSampler(self.UNIT, 0)
 
     def draw(self, x0, y0, x1, y1, z, width, height, intformat, core, scale, bias,
-             invert=False, depth=False):
+             invert=False, depth=False, maps=None):
         renderer = self.renderer
         state = renderer.state
         from .texture import TexturingKey
@@ -702,7 +739,11 @@ class PixelDrawer:
             program, vao = self.depth_program()
             program["u_raster_color"].value = tuple(state.raster.color)
         else:
-            program, vao = self.program_for(tex, scale_bias, fog_lines + alpha_lines)
+            map_lines = () if maps is None else MAP_LINES
+            program, vao = self.program_for(tex, scale_bias, fog_lines + alpha_lines + map_lines)
+            if maps is not None:
+                self._upload_maps(maps)
+                program["u_pixelmap"].value = self.MAP_UNIT
         if alpha_lines:
             program["u_alpha_ref"].value = fragment.alpha_ref_8bit(state.alpha_func[1])
         if fog_lines:

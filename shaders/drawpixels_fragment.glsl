@@ -5,12 +5,24 @@
 uniform sampler2D u_pixels;
 uniform vec4 u_pt_scale;
 uniform vec4 u_pt_bias;
+#ifdef FF_PIXEL_MAPS
+uniform sampler2D u_pixelmap;  // GL_MAP_COLOR's maps, as st_atom_pixeltransfer.c packs them
+#endif
 in vec2 v_uv;
 
 vec4 ff_draw_pixels_color() {
     vec4 texel = texture(u_pixels, v_uv);
 #ifdef FF_PIXEL_SCALE_BIAS
     texel = texel * u_pt_scale + u_pt_bias;
+#endif
+#ifdef FF_PIXEL_MAPS
+    // nir_lower_drawpixels: two lookups, (R, G) then (B, A), keeping the
+    // first two channels of each.  Its second lookup names no texture, so
+    // it reads texture slot 0: the image itself when no unit is enabled
+    // (Mesa 22.3's B and A come from the image's R and G at (B, A)).
+    vec4 xy = texture(u_pixelmap, texel.rg);
+    vec4 zw = texture(u_pixels, texel.ba);
+    texel = vec4(xy.xy, zw.xy);
 #endif
     return texel;
 }

@@ -632,3 +632,38 @@ def test_read_stencil_pixels_with_index_transfer(backend):
     expected = testing.run_mesa(_stencil_reads, 8, 8)
     assert len({e[3] for e in expected}) > 10
     assert expected == testing.run_fixedfunc(_stencil_reads, backend, 8, 8)
+
+
+def _map_color_draw(GL):
+    GL.glClearColor(0.1, 0.2, 0.3, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    img = np.random.default_rng(12).integers(0, 256, (8, 12, 4), dtype=np.uint8)
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_R_TO_R, 4, [0.9, 0.1, 0.6, 0.3])
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_G_TO_G, 2, [1.0, 0.0])
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_B_TO_B, 8, [0.0, 0.5, 0.25, 1.0, 0.75, 0.125, 0.875, 0.3])
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_A_TO_A, 3, [0.4, 0.7, 1.0])
+    GL.glPixelTransferi(GL.GL_MAP_COLOR, GL.GL_TRUE)
+    GL.glRasterPos2f(-0.9, -0.9)
+    GL.glDrawPixels(12, 8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glPixelTransferf(GL.GL_RED_SCALE, 0.7)
+    GL.glPixelTransferf(GL.GL_GREEN_BIAS, 0.2)
+    GL.glRasterPos2f(0.1, -0.9)
+    GL.glDrawPixels(12, 8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glEnable(GL.GL_BLEND)
+    GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+    GL.glWindowPos2i(2, 20)
+    GL.glCopyPixels(0, 0, 30, 10, GL.GL_COLOR)
+    GL.glDisable(GL.GL_BLEND)
+    GL.glPixelTransferi(GL.GL_MAP_COLOR, GL.GL_FALSE)
+    GL.glPixelTransferf(GL.GL_RED_SCALE, 1.0)
+    GL.glPixelTransferf(GL.GL_GREEN_BIAS, 0.0)
+
+
+def test_draw_and_copy_pixels_map_color(check):
+    """GL_MAP_COLOR as Mesa 22.3 draws it: the maps in its 256 x 256 RGBA8
+    table, R and G looked up there, B and A (its NIR lowering's second lookup
+    names no texture) from the image itself at (B, A)."""
+    expected, _ = check(lambda gl, glu: _map_color_draw(gl), 32, 32, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 100
