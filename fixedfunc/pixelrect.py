@@ -521,6 +521,32 @@ class PixelState:
             rgba = np.stack([lum, lum, lum, rgba[:, 3]], axis=1).astype(np.float32)
         return _pack_rgba_float(rgba, format, type)
 
+    def texture_unpack(self, blob, width, height, depth, format, type, store, base, name,
+                       internal, dims):
+        """pixels.unpack for glTexImage / glTexSubImage, with the pixel
+        transfer Mesa's texstore applies: where scale and bias or the color
+        maps are on, the image goes to RGBA float (_mesa_format_convert),
+        through _mesa_apply_rgba_transfer_ops, and is stored from that
+        float RGBA image as any other (texture.py's hook)."""
+        if (not self._transfer_active() or format in (P.GL_COLOR_INDEX, P.GL_STENCIL_INDEX,
+                                                       P.GL_DEPTH_COMPONENT, P.GL_DEPTH_STENCIL)
+                or base in (P.GL_DEPTH_COMPONENT,) or blob is None):
+            return P.unpack(blob, width, height, depth, format, type, store, base, name,
+                            internal, dims)
+        need = P.image_size(width, height, depth, format, type, store, dims)
+        raw = P._client_bytes(blob, need, type, name)
+        if raw is None:
+            return None
+        if need == 0:
+            return P.unpack(blob, width, height, depth, format, type, store, base, name,
+                            internal, dims)
+        raw = P._gather(raw, width, height, depth, format, type, store, dims)
+        rgba = _client_rgba_float(raw, width * height * depth, format, type, store[0])
+        rgba = self.apply_transfer(rgba)
+        tight = (0, 0, 0, 0, 0, 0, 0, 1)
+        return P.unpack(np.ascontiguousarray(rgba, np.float32).tobytes(), width, height, depth,
+                        P.GL_RGBA, P.GL_FLOAT, tight, base, name, internal, dims)
+
     def apply_transfer(self, rgba):
         """_mesa_apply_rgba_transfer_ops on (n, 4) float32: scale and bias,
         then the color maps (IMAGE_MAP_COLOR_BIT)."""
@@ -893,6 +919,49 @@ def _float_to_uint(x):
     """FLOAT_TO_UINT: (GLuint) (x * 4294967295.0), in double."""
     v = float(F32(x)) * 4294967295.0
     return int(v) & 0xFFFFFFFF  # (x86-64: through a 64-bit integer, wrapped)
+
+
+def _client_rgba_float(raw, count, format, type, swap):
+    """Client pixels (tight rows, flat uint8) as (count, 4) float32 RGBA, as
+    _mesa_format_convert makes RGBA32_FLOAT of them (unorm x * (1 / max),
+    snorm clamped at -1, half and float as they are; missing R, G, B are 0,
+    a missing A 1; luminance fills R, G and B)."""
+    if swap and P._swap_size(type) > 1:
+        raw = raw.view(P._DTYPES[type][0]).byteswap().view(np.uint8)
+    if (format, type) in P._BYTE_ORDER:
+        format, type = P._BYTE_ORDER[format, type], P.GL_UNSIGNED_BYTE
+    if type in P._FIELDS:
+        words = raw.view(P._DTYPES[type][0])
+        fields, bits = P._unpack_fields(words, type)
+        rgba = np.ones((count, 4), np.float32)
+        for slot in range(4):
+            if bits[slot]:
+                rgba[:, slot] = fields[:, slot].astype(np.float32) * F32(1.0 / ((1 << bits[slot]) - 1))
+        if format == P.GL_BGRA:
+            rgba = rgba[:, [2, 1, 0, 3]]
+        elif format == P.GL_ABGR_EXT:
+            rgba = rgba[:, [3, 2, 1, 0]]
+        return rgba
+    if type == P.GL_FLOAT:
+        values = raw.view(np.float32).astype(np.float32)
+    elif type == P.GL_HALF_FLOAT:
+        values = raw.view(np.float16).astype(np.float32)
+    else:
+        dtype = P._DTYPES[type][0]
+        v = raw.view(dtype)
+        m = float(np.iinfo(dtype).max)
+        values = v.astype(np.float32) * F32(1.0 / m)
+        if np.issubdtype(dtype, np.signedinteger):
+            values = np.maximum(values, F32(-1.0))
+    values = values.reshape(count, P._COMPONENTS[format])
+    rgba = np.zeros((count, 4), np.float32)
+    rgba[:, 3] = 1.0
+    for slot, src in enumerate(P._TO_RGBA[format]):
+        if src == "1":
+            rgba[:, slot] = 1.0
+        elif src != "0":
+            rgba[:, slot] = values[:, src]
+    return rgba
 
 
 def _float_to_unorm(x, bits):

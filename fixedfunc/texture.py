@@ -1186,8 +1186,9 @@ class _Images:
             blob, store = data
             if isinstance(blob, Exception):
                 raise blob  # (pixel data too short: texgl._pixels)
-            unpacked = pixels.unpack(blob, width, height, depth, format, type_, store, base,
-                                     f"glTexImage{dims}D", internal, dims)
+            unpacked = self.state.pixel.texture_unpack(  # (pixel transfer: pixelrect.py)
+                blob, width, height, depth, format, type_, store, base, f"glTexImage{dims}D",
+                internal, dims)
         self.state._touch()
         core_internal = pixels.core_internal_format(internal, format, type_,
                                                     bool(data and data[1][0]))
@@ -1379,8 +1380,9 @@ class _Images:
         if isinstance(blob, Exception):
             raise blob  # (pixel data too short: texgl._pixels)
         w, h, d = (tuple(sizes) + (1, 1))[:3]
-        unpacked = pixels.unpack(blob, w, h, d, format, type_, store, img.base,
-                                 f"glTexSubImage{dims}D", img.internal, dims)
+        unpacked = self.state.pixel.texture_unpack(  # (pixel transfer: pixelrect.py)
+            blob, w, h, d, format, type_, store, img.base, f"glTexSubImage{dims}D",
+            img.internal, dims)
         if unpacked is None:
             return
         self.state._touch()

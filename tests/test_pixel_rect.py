@@ -667,3 +667,55 @@ def test_draw_and_copy_pixels_map_color(check):
     expected, _ = check(lambda gl, glu: _map_color_draw(gl), 32, 32, off_threshold=0,
                         max_off_fraction=0.0)
     assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 100
+
+
+def _tex_images(GL, GLU=None, transfer=True):
+    out = []
+    rng = np.random.default_rng(5)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+
+    def on():
+        if transfer:
+            for p, v in (("RED_SCALE", 0.6), ("GREEN_BIAS", 0.3), ("ALPHA_SCALE", 1.8),
+                         ("BLUE_SCALE", -0.5), ("BLUE_BIAS", 0.75)):
+                GL.glPixelTransferf(getattr(GL, "GL_" + p), v)
+
+    def off():
+        for p, v in (("RED_SCALE", 1.0), ("GREEN_BIAS", 0.0), ("ALPHA_SCALE", 1.0),
+                     ("BLUE_SCALE", 1.0), ("BLUE_BIAS", 0.0)):
+            GL.glPixelTransferf(getattr(GL, "GL_" + p), v)
+    tex = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+    for internal in ("GL_RGBA", "GL_RGB", "GL_LUMINANCE", "GL_ALPHA", "GL_LUMINANCE_ALPHA",
+                     "GL_INTENSITY", "GL_RGBA16", "GL_RGB5_A1"):
+        for fmt, typ, data in (
+                ("GL_RGBA", "GL_UNSIGNED_BYTE", rng.integers(0, 256, (3, 5, 4), dtype=np.uint8)),
+                ("GL_LUMINANCE", "GL_UNSIGNED_SHORT",
+                 rng.integers(0, 65536, (3, 5), dtype=np.uint16)),
+                ("GL_RGB", "GL_FLOAT", rng.uniform(-0.2, 1.2, (3, 5, 3)).astype(np.float32)),
+                ("GL_BGRA", "GL_UNSIGNED_SHORT_4_4_4_4_REV",
+                 rng.integers(0, 65536, (3, 5), dtype=np.uint16)),
+                ("GL_RGBA", "GL_BYTE", rng.integers(-128, 128, (3, 5, 4), dtype=np.int8))):
+            on()
+            GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, getattr(GL, internal), 5, 3, 0,
+                            getattr(GL, fmt), getattr(GL, typ), data)
+            off()  # (glGetTexImage applies the transfer too)
+            got = GL.glGetTexImage(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, GL.GL_FLOAT)
+            out.append((internal, fmt, typ, np.asarray(got).tobytes()))
+    on()
+    GL.glTexSubImage2D(GL.GL_TEXTURE_2D, 0, 1, 1, 2, 1, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                       np.full((1, 2, 4), 200, np.uint8))
+    off()
+    out.append(("sub", np.asarray(GL.glGetTexImage(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA,
+                                                   GL.GL_FLOAT)).tobytes()))
+    return out
+
+
+def test_tex_image_applies_pixel_transfer(backend):
+    """glTexImage2D / glTexSubImage2D under scale and bias, for several base
+    and sized internal formats and client types, stored as Mesa's texstore
+    stores them (through RGBA float)."""
+    expected = testing.run_mesa(_tex_images)
+    plain = testing.run_mesa(lambda GL, GLU: _tex_images(GL, transfer=False))
+    assert sum(e != p for e, p in zip(expected, plain)) > 35  # (it applies)
+    assert expected == testing.run_fixedfunc(_tex_images, backend)
