@@ -75,6 +75,9 @@ class Context:
         self._depth_rb = mgl.depth_renderbuffer(size, samples=samples)
         self.fbo = mgl.framebuffer([self._color_rb], self._depth_rb)
         self._attach_depth_stencil(width, height)
+        self._front_rb = None
+        if getattr(self, "double_buffered", False) and not samples:
+            self.attach_front_buffer()
         if samples:
             self._resolve_rb = mgl.renderbuffer(size, 4)
             self._resolve_fbo = mgl.framebuffer([self._resolve_rb])
@@ -97,7 +100,28 @@ class Context:
         raw.glBindFramebuffer(0x8D40, self.fbo.glo)  # GL_FRAMEBUFFER
         raw.glFramebufferRenderbuffer(0x8D40, 0x821A, 0x8D41, name[0])  # DEPTH_STENCIL_ATTACHMENT
 
+    def attach_front_buffer(self):
+        """A double-buffered surface's front color buffer (GLUT_DOUBLE): an
+        RGBA8 renderbuffer on color attachment 1, beside the back buffer on
+        0 that every frame is read from.  glDrawBuffer(GL_FRONT) draws into
+        it; glutSwapBuffers copies the back buffer into it (fragment.py)."""
+        if self._front_rb is not None:
+            return
+        raw = self.raw
+        name = (ctypes.c_uint * 1)()
+        raw.glGenRenderbuffers(1, name)
+        self._front_rb = name[0]
+        raw.glBindRenderbuffer(0x8D41, name[0])
+        raw.glRenderbufferStorageMultisample(0x8D41, self.samples, 0x8058, self.width,
+                                             self.height)  # GL_RGBA8
+        raw.glBindRenderbuffer(0x8D41, 0)
+        raw.glBindFramebuffer(0x8D40, self.fbo.glo)
+        raw.glFramebufferRenderbuffer(0x8D40, 0x8CE1, 0x8D41, name[0])  # COLOR_ATTACHMENT1
+
     def _release_framebuffers(self):
+        if getattr(self, "_front_rb", None) is not None:
+            self.raw.glDeleteRenderbuffers(1, (ctypes.c_uint * 1)(self._front_rb))
+            self._front_rb = None
         for obj in (self.fbo, self._color_rb, self._depth_rb):
             obj.release()
         self.raw.glDeleteRenderbuffers(1, (ctypes.c_uint * 1)(self._depth_stencil_rb))

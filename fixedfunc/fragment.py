@@ -104,6 +104,26 @@ def configure_window(ctx, double, stencil):
     ctx.stencil_bits = STENCIL_BITS if stencil else 0
     s = ctx.state
     s.draw_buffer = s.read_buffer = GL_BACK if double else GL_FRONT
+    if double and not ctx.samples:
+        ctx.attach_front_buffer()
+
+
+def swap_buffers(ctx):
+    """glutSwapBuffers of a double-buffered window: the back buffer (color
+    attachment 0, the frame) is copied into the front one (attachment 1),
+    as Mesa's swap shows it; the back buffer keeps its pixels."""
+    if getattr(ctx, "_front_rb", None) is None:
+        return
+    ctx.make_current()  # (reading a subwindow's frame made its context current)
+    r, raw = ctx.renderer, ctx.raw
+    r.flush()
+    no_scissor(r)
+    w, h = ctx.width, ctx.height
+    raw.glBindFramebuffer(0x8D40, ctx.fbo.glo)
+    raw.glReadBuffer(GL_COLOR_ATTACHMENT0)
+    raw.glDrawBuffer(GL_COLOR_ATTACHMENT0 + 1)
+    raw.glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, 0x4000, 0x2600)  # COLOR, NEAREST
+    r._applied.pop("draw_buffer", None)  # (the next draw sets its own again)
 
 
 def clear_value_mask(state):
@@ -303,9 +323,21 @@ def sync(renderer):
     _enable(GL_SAMPLE_ALPHA_TO_ONE, caps[GL_SAMPLE_ALPHA_TO_ONE])
     _enable(GL_SAMPLE_COVERAGE, caps[GL_SAMPLE_COVERAGE])
     _set("sample_coverage", s.sample_coverage, lambda v: raw.glSampleCoverage(*v))
-    # One color buffer: GL_NONE writes none, any other name writes it.
-    _set("draw_buffer", s.draw_buffer == GL_NONE,
-         lambda none: raw.glDrawBuffer(GL_NONE if none else GL_COLOR_ATTACHMENT0))
+    _set("draw_buffer", _attachment(s), raw.glDrawBuffer)
+
+
+def _attachment(state):
+    """The core draw buffer for glDrawBuffer's: GL_NONE, the back (or only)
+    buffer on color attachment 0, or a double-buffered window's front one
+    on attachment 1 (context.attach_front_buffer).  GL_FRONT_AND_BACK and
+    GL_LEFT draw into the back buffer only (see the README)."""
+    buffer = state.draw_buffer
+    if buffer == GL_NONE:
+        return GL_NONE
+    if buffer in (GL_FRONT, GL_FRONT_LEFT) and \
+            getattr(state.context, "_front_rb", None) is not None:
+        return GL_COLOR_ATTACHMENT0 + 1
+    return GL_COLOR_ATTACHMENT0
 
 
 def _raw_scissor(raw, value):

@@ -42,6 +42,7 @@ _SIGNATURES = {
     "glLogicOp": (None, c_uint),
     "glSampleCoverage": (None, c_float, c_ubyte),
     "glDrawBuffer": (None, c_uint),
+    "glReadBuffer": (None, c_uint),
     "glGenRenderbuffers": (None, c_int, c_void_p),
     "glDeleteRenderbuffers": (None, c_int, c_void_p),
     "glBindRenderbuffer": (None, c_uint, c_uint),

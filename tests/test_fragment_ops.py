@@ -782,3 +782,60 @@ def test_alpha_test_on_a_glsl_program(check, func):
         gl.glColor3f(1, 0, 0)
         gl.glRectf(-1, -1, -0.9, -0.9)
     _exact(check, scene)
+
+
+FRONT_PROGRAM = '''
+import os
+import sys
+from OpenGL.GL import *
+from OpenGL.GLUT import *
+frames = []
+
+
+def display():
+    glClearColor(0.2, 0.2, 0.2, 1)
+    glClear(GL_COLOR_BUFFER_BIT)
+    glColor3f(1, 0, 0)
+    glRectf(-1, -1, 0, 0)             # the back buffer
+    glDrawBuffer(GL_FRONT)
+    glColor3f(0, 1, 0)
+    glRectf(-0.5, -0.5, 1, 1)         # the front buffer only
+    glDrawBuffer(GL_BACK)
+    glReadBuffer(GL_BACK)
+    pixels = glReadPixels(0, 0, 32, 32, GL_RGB, GL_UNSIGNED_BYTE)
+    print(sum(bytearray(pixels)), bytes(pixels)[3 * (24 * 32 + 24):][:3].hex())
+    glutSwapBuffers()
+    frames.append(1)
+    if len(frames) == 2:
+        sys.stdout.flush()
+        os._exit(0)  # (PyOpenGL's callbacks swallow SystemExit)
+    glutPostRedisplay()
+
+
+glutInit(sys.argv)
+glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB)
+glutInitWindowSize(32, 32)
+glutCreateWindow(b"front")
+glutDisplayFunc(display)
+glutMainLoop()
+'''
+
+
+def test_drawing_to_the_front_buffer_of_a_double_buffered_window(xdisplay, tmp_path):
+    """glDrawBuffer(GL_FRONT) in a GLUT_DOUBLE window draws into the front
+    buffer: the back buffer (what GL_BACK reads, what is swapped) lacks it,
+    as on freeglut + Mesa's GLX (the same script both ways)."""
+    import os
+    import subprocess
+    import sys
+    script = tmp_path / "front.py"
+    script.write_text(FRONT_PROGRAM)
+    env = {k: v for k, v in os.environ.items() if k != "PYOPENGL_PLATFORM"}
+    ref = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                         env=dict(env, PYOPENGL_PLATFORM="glx", DISPLAY=xdisplay), timeout=60)
+    ours = subprocess.run([sys.executable, "-m", "fixedfunc", "run", "--headless", "--frames",
+                           "2", str(script)],
+                          capture_output=True, text=True, env=dict(env, DISPLAY=""), timeout=60)
+    assert ref.stdout.count("\n") == 2, ref.stderr
+    assert ours.stdout == ref.stdout, ours.stderr
+    assert "333333" in ref.stdout  # (the back buffer's clear color where only the front drew)
