@@ -23,7 +23,8 @@ RENDERED_CAPS.update({f"GL_LIGHT{i}": False for i in range(MAX_LIGHTS)})
 RENDERED_CAPS.update({f"GL_CLIP_PLANE{i}": False for i in range(6)})  # (clip.py)
 # Lines and polygons (rasterization.py): mirrored natively or emulated.
 RENDERED_CAPS.update({n: False for n in (
-    "GL_LINE_SMOOTH", "GL_LINE_STIPPLE", "GL_POINT_SPRITE", "GL_POLYGON_OFFSET_FILL",
+    "GL_LINE_SMOOTH", "GL_LINE_STIPPLE", "GL_POINT_SMOOTH", "GL_POINT_SPRITE",
+    "GL_POLYGON_OFFSET_FILL",
     "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT", "GL_POLYGON_STIPPLE")})
 # The per-fragment tests and operations (fragment.py).  GL_INDEX_LOGIC_OP
 # changes nothing in an RGBA frame (Mesa's neither): rendered as that.
@@ -36,7 +37,6 @@ RENDERED_CAPS.update({n: False for n in (
 HELD_CAPS = [
     "GL_AUTO_NORMAL",
     "GL_COLOR_SUM",
-    "GL_POINT_SMOOTH",
     "GL_POLYGON_SMOOTH",
     "GL_MAP1_COLOR_4", "GL_MAP1_INDEX", "GL_MAP1_NORMAL", "GL_MAP1_TEXTURE_COORD_1",
     "GL_MAP1_TEXTURE_COORD_2", "GL_MAP1_TEXTURE_COORD_3", "GL_MAP1_TEXTURE_COORD_4",

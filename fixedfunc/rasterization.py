@@ -29,6 +29,7 @@ from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE
 GL_POLYGON_STIPPLE = int(C["GL_POLYGON_STIPPLE"])
 GL_LINE_STIPPLE = int(C["GL_LINE_STIPPLE"])
 GL_POINT_SPRITE = int(C["GL_POINT_SPRITE"])
+GL_POINT_SMOOTH = int(C["GL_POINT_SMOOTH"])
 POINT_CLASS = 0  # (primitives.POINT_CLASS)
 GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP = 0x0001, 0x0002, 0x0003
 LINE_CLASS = 1  # (primitives.LINE_CLASS)
@@ -181,6 +182,18 @@ def sprites_on(state):
     return state.caps[GL_POINT_SPRITE]
 
 
+def smooth_points_on(state):
+    """st_atom_rasterizer.c: point_smooth = !PointSprite && SmoothFlag (no
+    multisampling here)."""
+    return state.caps[GL_POINT_SMOOTH] and not state.caps[GL_POINT_SPRITE]
+
+
+def native_points(state):
+    """Whether points are drawn without the legacy snapping of the vertex
+    stage: sprites (core's own points) and smooth points (aapoint_geometry)."""
+    return state.caps[GL_POINT_SPRITE] or state.caps[GL_POINT_SMOOTH]
+
+
 def clamped_point_size(state):
     """glPointSize clamped to GL_POINT_SIZE_MIN/MAX, as st_atom_rasterizer.c
     does when the size is not per vertex."""
@@ -200,6 +213,8 @@ def native_point_size(state):
 
 def _key(state, cls, renderer):
     """The shape-changing enables (a tuple of names), or None."""
+    if cls == POINT_CLASS and smooth_points_on(state):
+        return ("point_smooth",)
     if cls == POINT_CLASS and sprites_on(state):
         units = state.textures.key()
         mask = state.textures.coord_replace & ((1 << len(units)) - 1)
@@ -224,6 +239,8 @@ def _defines(value, key):
     # (only filled polygons are stippled: not the unfilled pass's lines and points)
     if "polygon_stipple" in value and not key.unfilled:
         lines.append("#define FF_POLYGON_STIPPLE 1")
+    if "point_smooth" in value:
+        lines.append("#define FF_POINT_SMOOTH 1")
     if ("offset_line" in value and key.unfilled == GL_LINE_MODE) or \
             ("offset_point" in value and key.unfilled == GL_POINT_MODE):
         lines.append("#define FF_POLYGON_OFFSET 1")
@@ -254,6 +271,8 @@ def _max_vertices(key):
 
 
 def _geometry(value, key):
+    if "point_smooth" in value:
+        return "aapoint_geometry"
     return "stipple_geometry" if "line_stipple" in value else None
 
 
@@ -292,6 +311,16 @@ def _upload(renderer, prog, key):
         # UPPER_LEFT ^ Y_0_BOTTOM); the frame here is drawn the same way up.
         flip = 1 if s.point_sprite_origin == GL_LOWER_LEFT else 0
         prog.set("u_sprite_lower_left", flip, struct.pack("i", flip))
+    if "point_smooth" in key.raster:
+        from .renderer import depth_xform, window_xform
+        serial = ("aapoint", s.viewport, s.depth_range, renderer.frame_height)
+        prog.set("u_window_xform", serial, window_xform(s.viewport, renderer.frame_height))
+        prog.set("u_depth_xform", serial, depth_xform(s.depth_range))
+        prog.set("u_stipple_xform", serial,
+                 window_xform(stipple_viewport(renderer), renderer.frame_height))
+        size = _f32(clamped_point_size(s))  # (aapoint_first_point: a radius of 1 up to size 2)
+        radius = 1.0 if size <= 2.0 else float(_f32(_f32(0.5) * size))
+        prog.set("u_aa_radius", radius, struct.pack("f", radius))
     if "line_stipple" in key.raster:
         from .renderer import depth_xform, window_xform
         serial = ("stipple", s.viewport, s.depth_range, renderer.frame_height)

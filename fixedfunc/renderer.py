@@ -342,7 +342,7 @@ class Renderer:
                                    int(s.lighting.shininess_is_zero(two_side, vm)),
                                    int(object_space))
         features = {field: f.key(s, cls, self) for field, f in FEATURES.items()}
-        points = cls == POINT_CLASS and not rasterization.sprites_on(s)  # (sprites: core's own)
+        points = cls == POINT_CLASS and not rasterization.native_points(s)  # (rasterization.py)
         return make_key(s.shade_model_flat, unfilled, points, lighting, palette,
                         self._color_current, s.shade_model_phong, texture, **features)
 
@@ -621,7 +621,7 @@ class Renderer:
         # Point passes draw under their own viewport; the other passes of the
         # same draw (glPolygonMode(GL_FRONT, GL_POINT)) under the GL one.
         viewport = self._point_viewport() if key.points else self.state.viewport
-        if key.raster and "line_stipple" in key.raster:
+        if key.raster and ("line_stipple" in key.raster or "point_smooth" in key.raster):
             viewport = rasterization.stipple_viewport(self)  # (its pieces land exactly)
         self._set("viewport", viewport, self._raw_viewport)
         self._upload(program, key, face_mask)

@@ -22,6 +22,9 @@ out vec4 frag_color;
 #ifdef FF_COORD_REPLACE
 #include <sprite_pars_fragment>
 #endif
+#ifdef FF_POINT_SMOOTH
+#include <aapoint_pars_fragment>
+#endif
 
 void main() {
 #ifdef FF_POLYGON_STIPPLE
@@ -56,6 +59,9 @@ void main() {
 #include <fog_fragment>
 #endif
     frag_color = clamp(primary, 0.0, 1.0);
+#ifdef FF_POINT_SMOOTH
+    frag_color.a *= ff_aapoint_coverage();  // (before the alpha test, as Mesa's shader output)
+#endif
 #ifdef FF_ALPHA_TEST
 #include <alpha_test_fragment>
 #endif

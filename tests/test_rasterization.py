@@ -313,6 +313,60 @@ def test_point_sprites_second_unit_and_list(check):
     _check(check, scene)
 
 
+@pytest.mark.parametrize("size", [1.0, 2.0, 2.5, 4.0, 7.3, 12.0])
+@pytest.mark.parametrize("alpha", [1.0, 0.45])
+def test_smooth_points_over_a_blended_background(check, size, alpha):
+    """GL_POINT_SMOOTH as Mesa 22.3 draws it (draw_pipe_aapoint.c with
+    nir_lower_aapoint_fs): discs, alpha scaled by its select of the
+    coverage; smooth lines beside them."""
+    def scene(gl, glu):
+        _background(gl)
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glEnable(gl.GL_POINT_SMOOTH)
+        gl.glHint(gl.GL_POINT_SMOOTH_HINT, gl.GL_NICEST)
+        gl.glPointSize(size)
+        gl.glBegin(gl.GL_POINTS)
+        for i in range(6):
+            gl.glColor4f(1.0, 0.5 + 0.08 * i, 0.2, alpha)
+            gl.glVertex2f(-0.8 + 0.31 * i, -0.7 + 0.27 * i + 0.013)
+        gl.glEnd()
+        gl.glEnable(gl.GL_LINE_SMOOTH)
+        gl.glLineWidth(size)
+        gl.glBegin(gl.GL_LINES)
+        gl.glColor4f(0.3, 1.0, 0.6, alpha)
+        gl.glVertex2f(-0.9, 0.3)
+        gl.glVertex2f(0.2, 0.9)
+        gl.glEnd()
+    _check(check, scene)
+
+
+def test_smooth_points_textured_perspective_list(check):
+    def scene(gl, glu):
+        _background(gl)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, _TEXELS)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 10.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glTranslatef(0.0, 0.0, -2.5)
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glEnable(gl.GL_POINT_SMOOTH)
+        gl.glPointSize(6.0)
+        _points(gl)
+        gl.glEndList()
+        gl.glCallList(lst)
+        gl.glEnable(gl.GL_POINT_SPRITE)      # sprites win over smooth points
+        gl.glTranslatef(0.2, 0.1, 0.0)
+        _points(gl)
+    _check(check, scene)
+
+
 # -- the polygon stipple ------------------------------------------------------------
 def _halftone():
     """A pattern with distinct rows and columns (so a flip or shift shows)."""
@@ -617,7 +671,8 @@ def test_enables_warn_no_more():
         with ctx, warnings.catch_warnings():
             warnings.simplefilter("error")
             for cap in ("GL_LINE_SMOOTH", "GL_LINE_STIPPLE", "GL_POLYGON_STIPPLE",
-                        "GL_POLYGON_OFFSET_FILL", "GL_POINT_SPRITE"):
+                        "GL_POLYGON_OFFSET_FILL", "GL_POINT_SPRITE", "GL_POINT_SMOOTH",
+                        "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT"):
                 gl.glEnable(getattr(gl, cap))
     finally:
         ctx.release()
