@@ -298,12 +298,16 @@ class PixelState:
         x, y = _lroundf(s.raster.position[0]), _lroundf(s.raster.position[1])
         if format == P.GL_DEPTH_COMPONENT:
             t = s.pixel_transfer
-            if t[12] != 1.0 or t[13] != 0.0:
-                raise NotImplementedError("fixedfunc's glDrawPixels(GL_DEPTH_COMPONENT): "
-                                          "GL_DEPTH_SCALE / GL_DEPTH_BIAS not yet")
             intformat = _DEPTH_INTERNAL.get(type, 0x81A6)
             core = P.unpack(raw, width, height, 1, format, type, store, P.GL_DEPTH_COMPONENT,
                             "glDrawPixels", dims=2)
+            if t[12] != 1.0 or t[13] != 0.0:
+                # _mesa_unpack_depth_span: to GLfloat with Mesa's macros, then
+                # scaled, biased and clamped; core stores the floats as Mesa's
+                # texstore stores them (the same function, from GL_FLOAT)
+                d = _depth_to_float(np.frombuffer(core[0], np.uint8), type)
+                d = np.clip(d * F32(t[12]) + F32(t[13]), F32(0.0), F32(1.0)).astype(np.float32)
+                core = (d.tobytes(), P.GL_DEPTH_COMPONENT, P.GL_FLOAT)
             return self._draw_image(x, y, width, height, intformat, core, depth=True)
         if format == P.GL_STENCIL_INDEX:
             index = self._stencil_indices(raw, width, height, type, store)
@@ -962,6 +966,30 @@ def _client_rgba_float(raw, count, format, type, swap):
         elif src != "0":
             rgba[:, slot] = values[:, src]
     return rgba
+
+
+def _depth_to_float(raw, type):
+    """_mesa_unpack_depth_span's conversion of depth values to GLfloat
+    (UBYTE_TO_FLOAT, BYTE_TO_FLOATZ, USHORT_TO_FLOAT, SHORT_TO_FLOATZ,
+    INT_TO_FLOAT, UINT_TO_FLOAT), flat float32."""
+    if type == P.GL_FLOAT:
+        return raw.view(np.float32).astype(np.float32)
+    if type == P.GL_HALF_FLOAT:
+        return raw.view(np.float16).astype(np.float32)
+    v = raw.view(P._DTYPES[type][0])
+    if type == P.GL_UNSIGNED_BYTE:
+        return (v.astype(np.float32) / F32(255.0)).astype(np.float32)
+    if type == P.GL_UNSIGNED_SHORT:
+        return v.astype(np.float32) * F32(F32(1.0) / F32(65535.0))
+    if type in (P.GL_BYTE, P.GL_SHORT):
+        m = F32(F32(1.0) / F32(255.0 if type == P.GL_BYTE else 65535.0))
+        f = (F32(2.0) * v.astype(np.float32) + F32(1.0)) * m
+        return np.where(v == 0, F32(0.0), f).astype(np.float32)
+    if type == P.GL_UNSIGNED_INT:
+        return (v.astype(np.float64) * (1.0 / 4294967295.0)).astype(np.float32)
+    # GL_INT: ((2.0F * I + 1.0F) * (1.0F / 4294967294.0)), the product in double
+    f = (F32(2.0) * v.astype(np.float32) + F32(1.0)).astype(np.float64)
+    return (f * (float(F32(1.0)) / 4294967294.0)).astype(np.float32)
 
 
 def _float_to_unorm(x, bits):

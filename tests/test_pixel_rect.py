@@ -719,3 +719,39 @@ def test_tex_image_applies_pixel_transfer(backend):
     plain = testing.run_mesa(lambda GL, GLU: _tex_images(GL, transfer=False))
     assert sum(e != p for e, p in zip(expected, plain)) > 35  # (it applies)
     assert expected == testing.run_fixedfunc(_tex_images, backend)
+
+
+def _depth_scaled(GL):
+    rng = np.random.default_rng(6)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glDepthFunc(GL.GL_ALWAYS)
+    GL.glColor3f(0.5, 0.7, 0.9)
+    GL.glPixelTransferf(GL.GL_DEPTH_SCALE, 0.63)
+    GL.glPixelTransferf(GL.GL_DEPTH_BIAS, 0.21)
+    for i, (t, dt) in enumerate((("GL_UNSIGNED_BYTE", np.uint8), ("GL_UNSIGNED_SHORT", np.uint16),
+                                 ("GL_UNSIGNED_INT", np.uint32), ("GL_FLOAT", np.float32),
+                                 ("GL_BYTE", np.int8), ("GL_SHORT", np.int16),
+                                 ("GL_INT", np.int32), ("GL_HALF_FLOAT", np.float16))):
+        if dt in (np.float32, np.float16):
+            data = rng.uniform(-0.3, 1.3, (6, 7)).astype(dt)
+        else:
+            data = rng.integers(np.iinfo(dt).min, np.iinfo(dt).max, (6, 7), dtype=dt,
+                                endpoint=True)
+        GL.glWindowPos2i(1 + (i % 4) * 8, 1 + (i // 4) * 8)
+        GL.glDrawPixels(7, 6, GL.GL_DEPTH_COMPONENT, getattr(GL, t), data)
+    GL.glPixelTransferf(GL.GL_DEPTH_SCALE, 1.0)
+    GL.glPixelTransferf(GL.GL_DEPTH_BIAS, 0.0)
+    GL.glDisable(GL.GL_DEPTH_TEST)
+    GL.glDepthFunc(GL.GL_LESS)
+    return np.asarray(GL.glReadPixels(0, 0, 32, 16, GL.GL_DEPTH_COMPONENT,
+                                      GL.GL_UNSIGNED_INT)).tobytes()
+
+
+def test_draw_depth_pixels_scale_and_bias(backend):
+    """GL_DEPTH_SCALE and GL_DEPTH_BIAS on glDrawPixels' depth values, every
+    type: the depth buffer's bits equal Mesa's."""
+    expected = testing.run_mesa(lambda GL, GLU: _depth_scaled(GL), 32, 32)
+    assert len(set(np.frombuffer(expected, np.uint32).tolist())) > 200
+    assert expected == testing.run_fixedfunc(lambda gl, glu: _depth_scaled(gl), backend, 32, 32)
