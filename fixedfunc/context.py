@@ -104,7 +104,9 @@ class Context:
         """A double-buffered surface's front color buffer (GLUT_DOUBLE): an
         RGBA8 renderbuffer on color attachment 1, beside the back buffer on
         0 that every frame is read from.  glDrawBuffer(GL_FRONT) draws into
-        it; glutSwapBuffers copies the back buffer into it (fragment.py)."""
+        it, glReadBuffer(GL_FRONT) reads it (fragment.py).  As on Mesa's GLX
+        under Xvfb (drisw), a swap does not change what the front buffer
+        reads: it holds what was drawn into it."""
         if self._front_rb is not None:
             return
         raw = self.raw
@@ -117,6 +119,7 @@ class Context:
         raw.glBindRenderbuffer(0x8D41, 0)
         raw.glBindFramebuffer(0x8D40, self.fbo.glo)
         raw.glFramebufferRenderbuffer(0x8D40, 0x8CE1, 0x8D41, name[0])  # COLOR_ATTACHMENT1
+        raw.glClearBufferfv(0x1800, 1, (ctypes.c_float * 4)())  # (it starts as the back: 0)
 
     def _release_framebuffers(self):
         if getattr(self, "_front_rb", None) is not None:
@@ -234,6 +237,9 @@ class Context:
         self.make_current()
         self.renderer.flush()
         if self._resolve_fbo is None:
+            if self._front_rb is not None:  # (raw reads take glReadBuffer's buffer)
+                from .fragment import read_attachment
+                self.raw.glReadBuffer(read_attachment(self.state))
             return self.fbo
         from .fragment import no_scissor
         no_scissor(self.renderer)  # (the resolving blit would honour it)

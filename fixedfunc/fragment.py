@@ -99,31 +99,14 @@ def configure_window(ctx, double, stencil):
     """A GLUT window's buffers as Mesa's GLX visual for its display mode
     gives them (measured with freeglut): double-buffered ones draw and read
     GL_BACK, single-buffered ones GL_FRONT; GLUT_STENCIL or no stencil bits.
-    fixedfunc keeps one color buffer (GL_FRONT and GL_BACK are the same)."""
+    A double-buffered one (not multisampled) gets a front buffer of its own
+    (context.attach_front_buffer)."""
     ctx.double_buffered = bool(double)
     ctx.stencil_bits = STENCIL_BITS if stencil else 0
     s = ctx.state
     s.draw_buffer = s.read_buffer = GL_BACK if double else GL_FRONT
     if double and not ctx.samples:
         ctx.attach_front_buffer()
-
-
-def swap_buffers(ctx):
-    """glutSwapBuffers of a double-buffered window: the back buffer (color
-    attachment 0, the frame) is copied into the front one (attachment 1),
-    as Mesa's swap shows it; the back buffer keeps its pixels."""
-    if getattr(ctx, "_front_rb", None) is None:
-        return
-    ctx.make_current()  # (reading a subwindow's frame made its context current)
-    r, raw = ctx.renderer, ctx.raw
-    r.flush()
-    no_scissor(r)
-    w, h = ctx.width, ctx.height
-    raw.glBindFramebuffer(0x8D40, ctx.fbo.glo)
-    raw.glReadBuffer(GL_COLOR_ATTACHMENT0)
-    raw.glDrawBuffer(GL_COLOR_ATTACHMENT0 + 1)
-    raw.glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, 0x4000, 0x2600)  # COLOR, NEAREST
-    r._applied.pop("draw_buffer", None)  # (the next draw sets its own again)
 
 
 def clear_value_mask(state):
@@ -324,6 +307,17 @@ def sync(renderer):
     _enable(GL_SAMPLE_COVERAGE, caps[GL_SAMPLE_COVERAGE])
     _set("sample_coverage", s.sample_coverage, lambda v: raw.glSampleCoverage(*v))
     _set("draw_buffer", _attachment(s), raw.glDrawBuffer)
+
+
+def read_attachment(state):
+    """The core read buffer for glReadBuffer's: a double-buffered window's
+    front buffer (attachment 1) for GL_FRONT, GL_FRONT_LEFT, GL_LEFT and
+    GL_FRONT_AND_BACK (buffers.c reads the front left one for those), else
+    the back (or only) buffer."""
+    if state.read_buffer in (GL_FRONT, GL_FRONT_LEFT, GL_LEFT, GL_FRONT_AND_BACK) and \
+            getattr(state.context, "_front_rb", None) is not None:
+        return GL_COLOR_ATTACHMENT0 + 1
+    return GL_COLOR_ATTACHMENT0
 
 
 def _attachment(state):

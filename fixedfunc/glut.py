@@ -750,8 +750,6 @@ def glutSwapBuffers():
     win.ctx.renderer.flush()
     win.swapped = True
     _frame_done(win)
-    from .fragment import swap_buffers
-    swap_buffers(win.ctx)  # (the back buffer into the front one: fragment.py)
     if win.glfw is not None:
         if _st.popup is not None and _st.popup["window"] is win:
             _draw_popup(win)

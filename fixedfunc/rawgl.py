@@ -43,6 +43,7 @@ _SIGNATURES = {
     "glSampleCoverage": (None, c_float, c_ubyte),
     "glDrawBuffer": (None, c_uint),
     "glReadBuffer": (None, c_uint),
+    "glClearBufferfv": (None, c_uint, c_int, c_void_p),
     "glGenRenderbuffers": (None, c_int, c_void_p),
     "glDeleteRenderbuffers": (None, c_int, c_void_p),
     "glBindRenderbuffer": (None, c_uint, c_uint),

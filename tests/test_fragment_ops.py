@@ -804,6 +804,9 @@ def display():
     glReadBuffer(GL_BACK)
     pixels = glReadPixels(0, 0, 32, 32, GL_RGB, GL_UNSIGNED_BYTE)
     print(sum(bytearray(pixels)), bytes(pixels)[3 * (24 * 32 + 24):][:3].hex())
+    glReadBuffer(GL_FRONT)  # (the previous frame, then the green rectangle)
+    pixels = glReadPixels(0, 0, 32, 32, GL_RGB, GL_UNSIGNED_BYTE)
+    print(sum(bytearray(pixels)), bytes(pixels)[3 * (4 * 32 + 4):][:3].hex())
     glutSwapBuffers()
     frames.append(1)
     if len(frames) == 2:
@@ -824,7 +827,8 @@ glutMainLoop()
 def test_drawing_to_the_front_buffer_of_a_double_buffered_window(xdisplay, tmp_path):
     """glDrawBuffer(GL_FRONT) in a GLUT_DOUBLE window draws into the front
     buffer: the back buffer (what GL_BACK reads, what is swapped) lacks it,
-    as on freeglut + Mesa's GLX (the same script both ways)."""
+    and glReadBuffer(GL_FRONT) reads it, a swap leaving it as it was (Mesa's
+    GLX under Xvfb), as on freeglut + Mesa (the same script both ways)."""
     import os
     import subprocess
     import sys
@@ -836,6 +840,6 @@ def test_drawing_to_the_front_buffer_of_a_double_buffered_window(xdisplay, tmp_p
     ours = subprocess.run([sys.executable, "-m", "fixedfunc", "run", "--headless", "--frames",
                            "2", str(script)],
                           capture_output=True, text=True, env=dict(env, DISPLAY=""), timeout=60)
-    assert ref.stdout.count("\n") == 2, ref.stderr
+    assert ref.stdout.count("\n") == 4, ref.stderr
     assert ours.stdout == ref.stdout, ours.stderr
     assert "333333" in ref.stdout  # (the back buffer's clear color where only the front drew)
