@@ -315,7 +315,17 @@ class PixelState:
                                     (index.tobytes(), P.GL_RED, P.GL_UNSIGNED_BYTE),
                                     stencil=True)
         if format == P.GL_DEPTH_STENCIL:
-            raise NotImplementedError("fixedfunc's glDrawPixels: GL_DEPTH_STENCIL not yet")
+            t = s.pixel_transfer
+            if t[12] != 1.0 or t[13] != 0.0:
+                raise NotImplementedError("fixedfunc's glDrawPixels(GL_DEPTH_STENCIL): "
+                                          "GL_DEPTH_SCALE / GL_DEPTH_BIAS not yet")
+            data = P.unpack(raw, width, height, 1, format, type, store, P.GL_DEPTH_COMPONENT,
+                            "glDrawPixels", dims=2)[0]
+            words = np.frombuffer(data, np.uint32)
+            stencil = (words if type == P.GL_UNSIGNED_INT_24_8 else words[1::2]) & 0xFF
+            return self._draw_depth_stencil(x, y, width, height, data, type,
+                                            self._map_stencil(stencil.astype(np.int64)),
+                                            invert=False)
         intformat = _drawpix_internal_format(type)
         core = P.unpack(raw, width, height, 1, format, type, store, P.GL_RGBA, "glDrawPixels",
                         internalformat=intformat, dims=2)
@@ -332,9 +342,9 @@ class PixelState:
             return s.error(GL_INVALID_OPERATION)  # (missing source or dest buffer)
         if not s.raster.valid or width == 0 or height == 0:
             return
-        if type == P.GL_DEPTH_STENCIL:
-            raise NotImplementedError("fixedfunc's glCopyPixels: GL_DEPTH_STENCIL not yet")
         dx, dy = _lroundf(s.raster.position[0]), _lroundf(s.raster.position[1])
+        if type == P.GL_DEPTH_STENCIL:
+            return self._copy_depth_stencil(x, y, width, height, dx, dy)
         # st_CopyPixels: the source region blitted into a texture of its size
         # as the frame stores it (first row at the top; what lies outside the
         # frame is undefined in GL, zero here), drawn as glDrawPixels draws with
@@ -360,6 +370,20 @@ class PixelState:
                          0x81A6 if depth else 0x8229 if stencil else 0x8058,
                          (image.tobytes(), fmt, typ), invert=True, depth=depth, stencil=stencil)
 
+    def _copy_depth_stencil(self, x, y, width, height, dx, dy):
+        ctx = self.state.context
+        top = ctx.height - y - height
+        x0, t0 = max(x, 0), max(top, 0)
+        x1, t1 = min(x + width, ctx.width), min(top + height, ctx.height)
+        words = np.zeros((height, width), np.uint32)
+        if x1 > x0 and t1 > t0:
+            rows = _core_read(ctx, x0, ctx.height - t1, x1 - x0, t1 - t0, P.GL_DEPTH_STENCIL,
+                              P.GL_UNSIGNED_INT_24_8, np.uint32).reshape(t1 - t0, x1 - x0)
+            words[t0 - top:t1 - top, x0 - x:x1 - x] = rows[::-1]
+        stencil = (words & 0xFF).astype(np.uint8)
+        self._draw_depth_stencil(dx, dy, width, height, words.tobytes(), P.GL_UNSIGNED_INT_24_8,
+                                 stencil, invert=True)
+
     def _stencil_indices(self, raw, width, height, type, store):
         """The image's stencil indices as Mesa's state tracker stores them:
         through GL_PIXEL_MAP_S_TO_S under GL_MAP_STENCIL, then 8 bits
@@ -381,11 +405,30 @@ class PixelState:
             if np.issubdtype(vals.dtype, np.floating):
                 vals = np.nan_to_num(vals.astype(np.float64)).clip(-2**31, 2**32 - 1)
             values = vals.astype(np.int64)
-        t = self.state.pixel_transfer
-        if t[1]:
+        return self._map_stencil(values).reshape(height, width)
+
+    def _map_stencil(self, values):
+        """GL_MAP_STENCIL's table on int64 indices, then 8 bits (uint8)."""
+        if self.state.pixel_transfer[1]:
             table = np.array(self.maps[GL_PIXEL_MAP_S_TO_S], np.float64)
             values = table[values & (len(table) - 1)].astype(np.int64)
-        return (values & 0xFF).astype(np.uint8).reshape(height, width)
+        return (values & 0xFF).astype(np.uint8)
+
+    def _draw_depth_stencil(self, x, y, width, height, data, type, stencil, invert):
+        """Depth and stencil written together, as Mesa's drawpix ZS program:
+        depth ALWAYS under the depth write mask, stencil REPLACE, no color."""
+        s = self.state
+        renderer = s.renderer
+        renderer.flush()
+        drawer = getattr(renderer, "_pixel_drawer", None)
+        if drawer is None:
+            drawer = renderer._pixel_drawer = PixelDrawer(renderer)
+        zx, zy = s.pixel_zoom
+        x1, y1 = float(F32(x + F32(width * F32(zx)))), float(F32(y + F32(height * F32(zy))))
+        intformat = 0x88F0 if type == P.GL_UNSIGNED_INT_24_8 else 0x8CAD  # D24S8, D32FS8
+        drawer.draw_depth_stencil(float(x), float(y), x1, y1, s.raster.position[2], width,
+                                  height, (data, P.GL_DEPTH_STENCIL, type), intformat,
+                                  (stencil.tobytes(), P.GL_RED, P.GL_UNSIGNED_BYTE), invert)
 
     def _draw_image(self, x, y, width, height, intformat, core, invert=False, depth=False,
                     stencil=False):
@@ -427,8 +470,7 @@ class PixelState:
         if width < 0 or height < 0:
             return s.error(GL_INVALID_VALUE)
         color = format in _COLOR_FORMATS
-        if not color and format != P.GL_DEPTH_COMPONENT and (
-                format == P.GL_DEPTH_STENCIL or not self.has_stencil()):
+        if not color and format != P.GL_DEPTH_COMPONENT and not self.has_stencil():
             return s.error(GL_INVALID_OPERATION)  # no buffer to read for the format
         err = P.check_format_type(format, type)
         if err:
@@ -486,6 +528,8 @@ class PixelState:
             depth = _core_read(ctx, x, y, width, height, format, P.GL_FLOAT, np.float32)
             depth = np.clip(depth * F32(t[12]) + F32(t[13]), F32(0.0), F32(1.0))
             return _pack_depth(depth, type).view(np.uint8)
+        if format == P.GL_DEPTH_STENCIL:
+            return _core_read(ctx, x, y, width, height, format, type, np.uint8)
         if format == P.GL_STENCIL_INDEX:
             t = self.state.pixel_transfer
             if not (t[1] or t[2] or t[3]):
@@ -690,6 +734,44 @@ class PixelDrawer:
             vao.render(4, vertices=6)
         renderer.draws += 1
         renderer.invalidate()  # (the raster state is set again at the next draw)
+
+    def draw_depth_stencil(self, x0, y0, x1, y1, z, width, height, depth_core, intformat,
+                           stencil_core, invert):
+        renderer, raw = self.renderer, self.renderer.raw
+        state = renderer.state
+        quad = self._quad(x0, y0, x1, y1, z, invert).tobytes()
+        renderer._sync_draw()
+        renderer._set_cull(None)
+        frame = (0, 0, renderer.frame_width, renderer.frame_height)
+        renderer._set("viewport", frame, renderer._raw_viewport)
+        renderer._set("depth_range", (0.0, 1.0), lambda v: raw.glDepthRange(*v))
+        mask = state.stencil_writemasks[0] & 0xFF
+        raw.glColorMask(0, 0, 0, 0)
+        raw.glEnable(0x0B71)  # GL_DEPTH_TEST, GL_ALWAYS, the depth write mask as it is
+        raw.glDepthFunc(0x0207)
+        raw.glEnable(0x0B90)  # GL_STENCIL_TEST
+        raw.glStencilOpSeparate(0x0408, 0x1E00, 0x1E00, 0x1E01)
+        # the depth, and the stencil cleared where the quad covers
+        program, vao = self.depth_program()
+        program["u_raster_color"].value = (0.0, 0.0, 0.0, 0.0)
+        self.vbo.write(quad)
+        self._upload(width, height, intformat, depth_core)
+        raw.glStencilFuncSeparate(0x0408, 0x0207, 0, 0xFF)
+        raw.glStencilMaskSeparate(0x0408, mask)
+        vao.render(4, vertices=6)
+        # then each bit of the stencil
+        raw.glDepthMask(0)
+        program, vao = self.stencil_program()
+        self._upload(width, height, 0x8229, stencil_core)
+        for bit in (1, 2, 4, 8, 16, 32, 64, 128):
+            if not mask & bit:
+                continue
+            raw.glStencilFuncSeparate(0x0408, 0x0207, 0xFF, 0xFF)
+            raw.glStencilMaskSeparate(0x0408, mask & bit)
+            program["u_bit"].value = bit
+            vao.render(4, vertices=6)
+        renderer.draws += 1
+        renderer.invalidate()
 
     def stencil_program(self):
         made = self.programs.get("stencil")

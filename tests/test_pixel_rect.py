@@ -755,3 +755,54 @@ def test_draw_depth_pixels_scale_and_bias(backend):
     expected = testing.run_mesa(lambda GL, GLU: _depth_scaled(GL), 32, 32)
     assert len(set(np.frombuffer(expected, np.uint32).tolist())) > 200
     assert expected == testing.run_fixedfunc(lambda gl, glu: _depth_scaled(gl), backend, 32, 32)
+
+
+def _draw_raw(GL, w, h, fmt, typ, data):
+    """glDrawPixels with bytes; on PyOpenGL its raw entry point (its image
+    converter has no array type for the packed depth-stencil types)."""
+    data = np.ascontiguousarray(data).tobytes()
+    if GL.__name__.startswith("OpenGL"):
+        from OpenGL.raw.GL.VERSION.GL_1_0 import glDrawPixels
+        return glDrawPixels(w, h, fmt, typ, data)
+    return GL.glDrawPixels(w, h, fmt, typ, data)
+
+
+def _depth_stencil_pixels(GL):
+    rng = np.random.default_rng(8)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glClearStencil(0x21)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
+    words = rng.integers(0, 2**32, (6, 7), dtype=np.uint64).astype(np.uint32)
+    GL.glWindowPos2i(2, 3)
+    _draw_raw(GL, 7, 6, 0x84F9, 0x84FA, words)
+    pairs = np.zeros((6, 7, 2), np.uint32)
+    pairs[..., 0] = rng.uniform(0, 1, (6, 7)).astype(np.float32).view(np.uint32)
+    pairs[..., 1] = rng.integers(0, 256, (6, 7))
+    GL.glStencilMask(0x7E)
+    GL.glPixelZoom(1.5, 2.0)
+    GL.glWindowPos2i(12, 3)
+    _draw_raw(GL, 7, 6, 0x84F9, 0x8DAD, pairs)
+    GL.glStencilMask(0xFF)
+    GL.glPixelZoom(1.0, 1.0)
+    GL.glWindowPos2i(4, 20)
+    GL.glCopyPixels(0, 0, 25, 10, 0x84F9)
+    if GL.__name__.startswith("OpenGL"):  # (the raw call: as _draw_raw)
+        import ctypes
+        from OpenGL.raw.GL.VERSION.GL_1_0 import glReadPixels
+        buf = (ctypes.c_ubyte * (32 * 32 * 4))()
+        glReadPixels(0, 0, 32, 32, 0x84F9, 0x84FA, buf)
+        zs = bytes(buf)
+    else:
+        from fixedfunc import context
+        zs = context.current().state.pixel.read_pixels(0, 0, 32, 32, 0x84F9, 0x84FA)
+    return [zs, np.asarray(GL.glReadPixels(0, 0, 32, 32, GL.GL_RGBA,
+                                           GL.GL_UNSIGNED_BYTE)).tobytes()]
+
+
+def test_draw_and_copy_depth_stencil_pixels(backend):
+    """GL_DEPTH_STENCIL in both of its types and glCopyPixels(GL_DEPTH_STENCIL):
+    depth and stencil as Mesa writes them (no color), bit for bit."""
+    expected = testing.run_mesa(lambda GL, GLU: _depth_stencil_pixels(GL), 32, 32)
+    assert len(set(np.frombuffer(expected[0], np.uint32).tolist())) > 90
+    actual = testing.run_fixedfunc(lambda gl, glu: _depth_stencil_pixels(gl), backend, 32, 32)
+    assert expected == actual
