@@ -25,12 +25,21 @@ the planes themselves are the uniform ``u_clip_plane``):
 * points: the draw module culls a point whose clip mask has a user plane's
   bit (clip_point_guard_xy), the mask being draw_llvm.c generate_clipmask's
   sum: a product, then three fused multiply-adds; the vertex stage does
-  that test (clip_vertex.glsl) and writes no distance;
+  that test for legacy points (clip_vertex.glsl) and writes no distance,
+  and hands core GL that sum as the distance of points it rasterizes
+  itself (point sprites; POINTS_BIT in the key's value);
 * polygons in glPolygonMode(GL_LINE / GL_POINT): the unfilled pass's
   clipper (unfilled_clip.glsl) takes the user planes after the six of the
   volume, bits 6 + i, with the same mask and distances, and the edge along
   a user plane is drawn (draw_pipe_clip.c: NVIDIA's behaviour);
-* glRasterPos: rastpos.c userclip_point (:func:`raster_clipped`).
+* smooth quads: a vertex outside a user plane sends its chunk through the
+  draw pipeline, which splits quads provoking-last (:func:`prepare`,
+  sources.USER_PLANES);
+* glRasterPos: rastpos.c userclip_point (:func:`raster_clipped`);
+* a GLSL program with a vertex shader: Mesa hands the draw module the eye
+  planes instead, which it tests against gl_ClipVertex, or gl_Position
+  where the shader writes none (glsl.py's epilogue, and the unfilled
+  pass's clipper with the interpolated gl_ClipVertex).
 """
 import struct
 
