@@ -806,3 +806,45 @@ def test_draw_and_copy_depth_stencil_pixels(backend):
     assert len(set(np.frombuffer(expected[0], np.uint32).tolist())) > 90
     actual = testing.run_fixedfunc(lambda gl, glu: _depth_stencil_pixels(gl), backend, 32, 32)
     assert expected == actual
+
+
+def _typed_draws(GL):
+    GL.glClearColor(0.1, 0.2, 0.3, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    rng = np.random.default_rng(13)
+    for i, (suffix, dt) in enumerate((("ub", np.uint8), ("b", np.int8), ("us", np.uint16),
+                                      ("s", np.int16), ("ui", np.uint32), ("i", np.int32),
+                                      ("f", np.float32))):
+        if dt == np.float32:
+            data = rng.uniform(0, 1, (5, 4, 3)).astype(dt)
+        else:
+            data = rng.integers(np.iinfo(dt).min, np.iinfo(dt).max, (5, 4, 3), dtype=dt,
+                                endpoint=True)
+        GL.glWindowPos2i(1 + (i % 4) * 7, 1 + (i // 4) * 7)
+        getattr(GL, "glDrawPixels" + suffix)(GL.GL_RGB, data)  # (5 wide, 4 high)
+
+
+def test_typed_draw_pixels_are_pyopengls(check):
+    expected, _ = check(lambda gl, glu: _typed_draws(gl), 32, 32, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 100
+
+
+def test_undersized_buffers_raise_before_anything_is_read_or_written():
+    def fn(gl, glu):
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        out = []
+        for call in (lambda: gl.glDrawPixels(4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(63)),
+                     lambda: gl.glReadPixels(0, 0, 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                                             np.zeros(63, np.uint8))):
+            try:
+                call()
+                out.append(None)
+            except ValueError as exc:
+                out.append(str(exc))
+        return out, gl.glGetError()
+    (draw, read), err = testing.run_fixedfunc(fn, "egl")
+    assert "64 bytes" in draw and "glDrawPixels" in draw
+    assert "64 bytes" in read and "glReadPixels" in read
+    assert err == 0
