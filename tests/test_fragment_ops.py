@@ -280,34 +280,38 @@ def test_scissored_glbitmap_and_stencil_clear(check):
 
 
 # -- alpha test -----------------------------------------------------------------------
-@pytest.mark.parametrize("ref", [128 / 255, 0.5, 0.0, 1.0, 1.5, -0.25])
 @pytest.mark.parametrize("func", FUNCS)
-def test_alpha_func_at_the_boundaries(check, func, ref):
-    """Columns of alpha 120..135 (as glColor4ub gives them) against
-    references on and between those values: equality is exact."""
+def test_alpha_func_at_the_boundaries(check, func):
+    """Columns of alpha 120..135 (as glColor4ub gives them), and 0, 1, 254,
+    255, against references on and between those values, one band each:
+    equality is exact; references outside [0, 1] are clamped."""
+    refs = [128 / 255, 0.5, 0.0, 1.0, 1.5, -0.25]
+
     def scene(gl, glu):
         gl.glClearColor(0.3, 0.3, 0.3, 0.3)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT)
         gl.glColor4f(0.1, 0.2, 0.9, 0.0)
         gl.glRectf(-1, -1, -0.8, -0.8)  # (before the test: a frame that is never blank)
         gl.glEnable(gl.GL_ALPHA_TEST)
-        gl.glAlphaFunc(getattr(gl, func), ref)
-        gl.glBegin(gl.GL_QUADS)
-        for i in range(16):
-            a = 120 + i if ref not in (0.0, 1.0) else (0, 1, 254, 255)[i % 4]
-            gl.glColor4ub(40 + 12 * i, 200, 255 - 10 * i, a)
-            x0 = -1 + i / 8
-            for x, y in ((x0, -1), (x0 + 1 / 8, -1), (x0 + 1 / 8, 1), (x0, 1)):
-                gl.glVertex2f(x, y)
-        gl.glEnd()
-        gl.glBegin(gl.GL_TRIANGLES)  # a smooth alpha ramp over the top
-        gl.glColor4f(1, 1, 1, 0.0)
-        gl.glVertex2f(-1, 0.4)
-        gl.glColor4f(1, 0, 1, 1.0)
-        gl.glVertex2f(1, 0.4)
-        gl.glColor4f(0, 1, 1, 0.6)
-        gl.glVertex2f(0, 1)
-        gl.glEnd()
+        for band, ref in enumerate(refs):
+            gl.glAlphaFunc(getattr(gl, func), ref)
+            y0 = -1 + band / 3
+            gl.glBegin(gl.GL_QUADS)
+            for i in range(16):
+                a = 120 + i if ref not in (0.0, 1.0) else (0, 1, 254, 255)[i % 4]
+                gl.glColor4ub(40 + 12 * i, 200 - 20 * band, 255 - 10 * i, a)
+                x0 = -1 + i / 8
+                for x, y in ((x0, y0), (x0 + 1 / 8, y0), (x0 + 1 / 8, y0 + 0.25), (x0, y0 + 0.25)):
+                    gl.glVertex2f(x, y)
+            gl.glEnd()
+            gl.glBegin(gl.GL_TRIANGLES)  # a smooth alpha ramp
+            gl.glColor4f(1, 1, 1, 0.0)
+            gl.glVertex2f(-1, y0 + 0.25)
+            gl.glColor4f(1, 0, 1, 1.0)
+            gl.glVertex2f(1, y0 + 0.25)
+            gl.glColor4f(0, 1, 1, 0.6)
+            gl.glVertex2f(0, y0 + 1 / 3)
+            gl.glEnd()
     _exact(check, scene)
 
 
@@ -358,23 +362,25 @@ def _blend_background(gl):
     gl.glEnd()
 
 
-@pytest.mark.parametrize("alpha_eq", EQUATIONS)
 @pytest.mark.parametrize("rgb_eq", EQUATIONS)
-def test_blend_equation_separate(check, rgb_eq, alpha_eq):
+def test_blend_equation_separate(check, rgb_eq):
+    """Each RGB equation with each alpha equation, a band each."""
     def scene(gl, glu):
         _blend_background(gl)
         gl.glEnable(gl.GL_BLEND)
-        gl.glBlendEquationSeparate(getattr(gl, rgb_eq), getattr(gl, alpha_eq))
         gl.glBlendFuncSeparate(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA, gl.GL_ONE,
                                gl.GL_DST_ALPHA)
-        gl.glBegin(gl.GL_TRIANGLES)
-        gl.glColor4f(0.8, 0.7, 0.1, 0.7)
-        gl.glVertex2f(-0.9, -0.9)
-        gl.glColor4f(0.2, 0.3, 0.9, 0.4)
-        gl.glVertex2f(0.9, -0.7)
-        gl.glColor4f(0.6, 0.9, 0.5, 1.0)
-        gl.glVertex2f(0.0, 0.9)
-        gl.glEnd()
+        for band, alpha_eq in enumerate(EQUATIONS):
+            gl.glBlendEquationSeparate(getattr(gl, rgb_eq), getattr(gl, alpha_eq))
+            y0 = -1 + band * 0.4
+            gl.glBegin(gl.GL_TRIANGLES)
+            gl.glColor4f(0.8, 0.7, 0.1, 0.7)
+            gl.glVertex2f(-0.9, y0)
+            gl.glColor4f(0.2, 0.3, 0.9, 0.4)
+            gl.glVertex2f(0.9, y0 + 0.05)
+            gl.glColor4f(0.6, 0.9, 0.5, 1.0)
+            gl.glVertex2f(0.0, y0 + 0.4)
+            gl.glEnd()
     expected = _exact(check, scene, 32, 32)
     assert expected[..., 3].std() > 0  # (alpha shows the alpha equation)
 
