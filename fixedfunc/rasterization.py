@@ -213,12 +213,16 @@ def native_point_size(state):
 
 def _key(state, cls, renderer):
     """The shape-changing enables (a tuple of names), or None."""
-    if cls == POINT_CLASS and smooth_points_on(state):
-        return ("point_smooth",)
-    if cls == POINT_CLASS and sprites_on(state):
-        units = state.textures.key()
-        mask = state.textures.coord_replace & ((1 << len(units)) - 1)
-        return ("point_sprite", f"replace{mask}")
+    if cls == POINT_CLASS:
+        # (ffvertex_prog.c: the size per vertex when the attenuation is not 1, 0, 0)
+        atten = ("point_atten",) if state.point_attenuation != (1.0, 0.0, 0.0) else ()
+        if smooth_points_on(state):
+            return ("point_smooth",) + atten
+        if sprites_on(state):
+            units = state.textures.key()
+            mask = state.textures.coord_replace & ((1 << len(units)) - 1)
+            return ("point_sprite", f"replace{mask}") + atten
+        return atten or None
     if cls == TRIANGLE_CLASS:
         # (the offsets of the unfilled passes: their geometry stage offsets
         # the lines and points of a polygon as Mesa's offset stage does)
@@ -241,6 +245,11 @@ def _defines(value, key):
         lines.append("#define FF_POLYGON_STIPPLE 1")
     if "point_smooth" in value:
         lines.append("#define FF_POINT_SMOOTH 1")
+    if "point_atten" in value and not key.unfilled:
+        # (its fused multiply-adds are exact arithmetic: `precise`, as the
+        # point and unfilled stages have it from program.compose)
+        lines.append("#extension GL_ARB_gpu_shader5 : enable")
+        lines.append("#define FF_POINT_ATTENUATION 1")
     if ("offset_line" in value and key.unfilled == GL_LINE_MODE) or \
             ("offset_point" in value and key.unfilled == GL_POINT_MODE):
         lines.append("#define FF_POLYGON_OFFSET 1")
@@ -268,6 +277,12 @@ def _max_vertices(key):
         per += 4 * (3 + bin(key.lighting.vertex_material).count("1"))
     n = min(1024 // per, 256)
     return max(2, n - n % 2)
+
+
+def per_vertex_size(key):
+    """Whether the draw's points take their size from gl_PointSize (the
+    attenuation): core GL's GL_PROGRAM_POINT_SIZE then (renderer._render)."""
+    return bool(key.raster) and "point_atten" in key.raster and not key.unfilled
 
 
 def _geometry(value, key):
@@ -311,6 +326,18 @@ def _upload(renderer, prog, key):
         # UPPER_LEFT ^ Y_0_BOTTOM); the frame here is drawn the same way up.
         flip = 1 if s.point_sprite_origin == GL_LOWER_LEFT else 0
         prog.set("u_sprite_lower_left", flip, struct.pack("i", flip))
+    if "point_atten" in key.raster:
+        serial = ("ptmv", renderer._slots_serial)
+        if prog.uploaded.get("u_point_eye_z") != serial:
+            data = b"".join(struct.pack("4f", m[2], m[6], m[10], m[14])
+                            for m in renderer._slots[0])
+            prog.set("u_point_eye_z", serial, data)
+        atten = struct.pack("4f", *s.point_attenuation, 1.0)
+        prog.set("u_point_atten", atten, atten)
+        lo, hi = s.point_size_range
+        clamped = struct.pack("3f", s.point_size, max(s.point_size_min, lo),
+                              min(s.point_size_max, hi))
+        prog.set("u_point_clamped", clamped, clamped)
     if "point_smooth" in key.raster:
         from .renderer import depth_xform, window_xform
         serial = ("aapoint", s.viewport, s.depth_range, renderer.frame_height)

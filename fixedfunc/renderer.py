@@ -623,6 +623,10 @@ class Renderer:
         viewport = self._point_viewport() if key.points else self.state.viewport
         if key.raster and ("line_stipple" in key.raster or "point_smooth" in key.raster):
             viewport = rasterization.stipple_viewport(self)  # (its pieces land exactly)
+        if self.user_program is None:  # (a user program's: glsl.py)
+            on = rasterization.per_vertex_size(key)
+            self._set("program_point_size", on, lambda v: (
+                self.raw.glEnable if v else self.raw.glDisable)(GL_PROGRAM_POINT_SIZE))
         self._set("viewport", viewport, self._raw_viewport)
         self._upload(program, key, face_mask)
         if self.user_program is not None:

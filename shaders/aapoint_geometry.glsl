@@ -39,11 +39,12 @@ float ff_c_for_window(float win, float w, float s, float t) {
 
 vec3 ff_centre;
 float ff_k;
+float ff_radius;
 
 void ff_corner(float sx, float sy) {
     vec4 p = gl_in[0].gl_Position;
-    FF_EXACT float x = ff_centre.x + sx * u_aa_radius;
-    FF_EXACT float y = ff_centre.y + sy * u_aa_radius;
+    FF_EXACT float x = ff_centre.x + sx * ff_radius;
+    FF_EXACT float y = ff_centre.y + sy * ff_radius;
     gl_Position = vec4(ff_c_for_window(x, p.w, u_stipple_xform.x, u_stipple_xform.y),
                        ff_c_for_window(y, p.w, u_stipple_xform.z, u_stipple_xform.w),
                        ff_c_for_window(ff_centre.z, p.w, u_depth_xform.x, u_depth_xform.y),
@@ -82,7 +83,12 @@ void main() {
     FF_EXACT float inv_w = 1.0 / p.w;
     FF_EXACT float nz = p.z * inv_w;
     ff_centre = vec3(ff_window(p), ff_fma(nz, u_depth_xform.x, u_depth_xform.y));
-    FF_EXACT float k = 1.0 / u_aa_radius;
+#ifdef FF_POINT_ATTENUATION
+    ff_radius = 0.5 * gl_in[0].gl_PointSize;  // (a per-vertex size: no minimum radius)
+#else
+    ff_radius = u_aa_radius;
+#endif
+    FF_EXACT float k = 1.0 / ff_radius;
     FF_EXACT float k2 = 1.0 - 2.0 * k + k * k;
     ff_k = k2;
     // (window y grows downwards here, as in Mesa's frame: v0 is -r, -r)

@@ -16,6 +16,9 @@
 #ifdef FF_UNFILLED
 #include <edge_pars_vertex>
 #endif
+#ifdef FF_POINT_ATTENUATION
+#include <point_atten_pars_vertex>
+#endif
 #if defined(FF_POINTS) && !defined(FF_UNFILLED)
 #include <point_pars_vertex>
 #endif
@@ -50,6 +53,9 @@ void main() {
 #endif
 #ifdef FF_UNFILLED
 #include <edge_vertex>
+#endif
+#ifdef FF_POINT_ATTENUATION
+#include <point_atten_vertex>
 #endif
 #if defined(FF_POINTS) && !defined(FF_UNFILLED)
 #include <point_vertex>

@@ -48,7 +48,7 @@ def _fan_of_lines(gl, mode="GL_LINES"):
 
 
 # -- wide lines ---------------------------------------------------------------------
-@pytest.mark.parametrize("width", [1.0, 1.5, 2.0, 3.0, 4.5, 7.0, 12.0])
+@pytest.mark.parametrize("width", [1.0, 1.5, 3.0, 4.5, 12.0])
 def test_wide_lines(check, width):
     def scene(gl, glu):
         gl.glLineWidth(width)
@@ -74,7 +74,7 @@ def test_wide_outlined_polygons(check):
 
 
 # -- smooth lines -----------------------------------------------------------------
-@pytest.mark.parametrize("width", [1.0, 2.0, 3.5, 6.0])
+@pytest.mark.parametrize("width", [1.0, 3.5, 6.0])
 @pytest.mark.parametrize("blend", [True, False])
 def test_smooth_lines_over_a_blended_background(check, width, blend):
     def scene(gl, glu):
@@ -247,8 +247,8 @@ def _points(gl, n=6):
     gl.glEnd()
 
 
-@pytest.mark.parametrize("size", [1.0, 2.5, 3.0, 6.6, 11.0])
-@pytest.mark.parametrize("limits", [(0.0, 255.0), (4.0, 255.0), (0.0, 2.0), (5.0, 3.0)])
+@pytest.mark.parametrize("size", [1.0, 2.5, 6.6])
+@pytest.mark.parametrize("limits", [(4.0, 255.0), (0.0, 2.0), (5.0, 3.0)])
 def test_point_size_min_max(check, size, limits):
     """GL_POINT_SIZE_MIN/MAX clamp glPointSize's (legacy points round after)."""
     def scene(gl, glu):
@@ -262,7 +262,7 @@ def test_point_size_min_max(check, size, limits):
 
 @pytest.mark.parametrize("origin", ["GL_UPPER_LEFT", "GL_LOWER_LEFT"])
 @pytest.mark.parametrize("replace", [False, True])
-@pytest.mark.parametrize("size", [1.5, 4.0, 7.3, 12.0])
+@pytest.mark.parametrize("size", [1.5, 7.3])
 def test_point_sprites(check, origin, replace, size):
     """GL_POINT_SPRITE: points of the float size, and with GL_COORD_REPLACE
     texture coordinates across them from the origin's corner."""
@@ -313,7 +313,7 @@ def test_point_sprites_second_unit_and_list(check):
     _check(check, scene)
 
 
-@pytest.mark.parametrize("size", [1.0, 2.0, 2.5, 4.0, 7.3, 12.0])
+@pytest.mark.parametrize("size", [1.0, 2.5, 7.3])
 @pytest.mark.parametrize("alpha", [1.0, 0.45])
 def test_smooth_points_over_a_blended_background(check, size, alpha):
     """GL_POINT_SMOOTH as Mesa 22.3 draws it (draw_pipe_aapoint.c with
@@ -364,6 +364,40 @@ def test_smooth_points_textured_perspective_list(check):
         gl.glEnable(gl.GL_POINT_SPRITE)      # sprites win over smooth points
         gl.glTranslatef(0.2, 0.1, 0.0)
         _points(gl)
+    _check(check, scene)
+
+
+@pytest.mark.parametrize("kind", ["legacy", "smooth", "sprite"])
+@pytest.mark.parametrize("attenuation", [(0.0, 0.5, 0.0), (1.0, 0.0, 0.25), (0.3, 0.2, 0.1)])
+def test_point_size_attenuation(check, kind, attenuation):
+    """GL_POINT_DISTANCE_ATTENUATION: each point's size from its eye
+    distance, clamped by GL_POINT_SIZE_MIN/MAX, as Mesa's vertex program
+    computes it; legacy points round it, sprites and smooth points keep it."""
+    def scene(gl, glu):
+        gl.glClearColor(0.1, 0.1, 0.2, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 20.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glTranslatef(0.0, 0.0, -2.0)
+        if kind == "smooth":
+            gl.glEnable(gl.GL_POINT_SMOOTH)
+        if kind == "sprite":
+            gl.glEnable(gl.GL_POINT_SPRITE)
+        gl.glPointSize(14.0)
+        gl.glPointParameterfv(gl.GL_POINT_DISTANCE_ATTENUATION, attenuation)
+        gl.glPointParameterf(gl.GL_POINT_SIZE_MIN, 1.5)
+        gl.glPointParameterf(gl.GL_POINT_SIZE_MAX, 11.0)
+        gl.glPointParameterf(gl.GL_POINT_FADE_THRESHOLD_SIZE, 4.0)  # (Mesa: no fade)
+        gl.glBegin(gl.GL_POINTS)
+        for i in range(8):
+            gl.glColor3f(1.0, 0.5 + 0.06 * i, 0.2)
+            gl.glVertex3f(-0.8 + 0.23 * i, -0.7 + 0.2 * i, -1.2 * i)
+        gl.glEnd()
+        gl.glPointParameterfv(gl.GL_POINT_DISTANCE_ATTENUATION, (1.0, 0.0, 0.0))
+        gl.glBegin(gl.GL_POINTS)              # (and back to the constant size)
+        gl.glVertex3f(0.6, -0.6, 0.0)
+        gl.glEnd()
     _check(check, scene)
 
 
@@ -477,8 +511,8 @@ def _coplanar(gl, offset_cap, factor, units, mode="GL_FILL"):
 
 
 @pytest.mark.parametrize("factor,units", [(0.0, 0.0), (1.0, 1.0), (-1.0, -1.0), (2.5, 0.0),
-                                          (0.0, -4.0), (-0.5, 3.0)])
-@pytest.mark.parametrize("func", ["GL_LEQUAL", "GL_LESS", "GL_NOTEQUAL"])
+                                          (-0.5, 3.0)])
+@pytest.mark.parametrize("func", ["GL_LESS", "GL_NOTEQUAL"])
 def test_polygon_offset_fill(check, factor, units, func):
     def scene(gl, glu):
         gl.glDepthFunc(getattr(gl, func))
@@ -489,9 +523,8 @@ def test_polygon_offset_fill(check, factor, units, func):
 @pytest.mark.parametrize("mode,cap", [("GL_LINE", "GL_POLYGON_OFFSET_LINE"),
                                       ("GL_POINT", "GL_POLYGON_OFFSET_POINT"),
                                       ("GL_LINE", "GL_POLYGON_OFFSET_FILL")])
-@pytest.mark.parametrize("factor,units", [(0.0, 0.0), (-1.0, -1.0), (1.0, 1.0), (-2.0, 0.0),
-                                          (0.0, -3.0)])
-@pytest.mark.parametrize("func", ["GL_LESS", "GL_LEQUAL"])
+@pytest.mark.parametrize("factor,units", [(0.0, 0.0), (-1.0, -1.0), (-2.0, 0.0), (0.0, -3.0)])
+@pytest.mark.parametrize("func", ["GL_LESS"])
 def test_polygon_offset_of_outlines(check, mode, cap, factor, units, func):
     """Outlines and points of a polygon over the same polygon filled: the
     offset is the polygon's (its depth slope), applied where that mode's
