@@ -21,11 +21,12 @@ RENDERED_CAPS = {
 }
 RENDERED_CAPS.update({f"GL_LIGHT{i}": False for i in range(MAX_LIGHTS)})
 RENDERED_CAPS.update({f"GL_CLIP_PLANE{i}": False for i in range(6)})  # (clip.py)
-# Lines and polygons (rasterization.py): mirrored natively or emulated.
+# Lines and polygons (rasterization.py): mirrored natively or emulated; smooth
+# polygons as llvmpipe draws them, plain.
 RENDERED_CAPS.update({n: False for n in (
     "GL_LINE_SMOOTH", "GL_LINE_STIPPLE", "GL_POINT_SMOOTH", "GL_POINT_SPRITE",
-    "GL_POLYGON_OFFSET_FILL",
-    "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT", "GL_POLYGON_STIPPLE")})
+    "GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT",
+    "GL_POLYGON_STIPPLE", "GL_POLYGON_SMOOTH")})
 # The per-fragment tests and operations (fragment.py).  GL_INDEX_LOGIC_OP
 # changes nothing in an RGBA frame (Mesa's neither): rendered as that.
 RENDERED_CAPS.update({n: False for n in (
@@ -37,7 +38,6 @@ RENDERED_CAPS.update({n: False for n in (
 HELD_CAPS = [
     "GL_AUTO_NORMAL",
     "GL_COLOR_SUM",
-    "GL_POLYGON_SMOOTH",
     "GL_MAP1_COLOR_4", "GL_MAP1_INDEX", "GL_MAP1_NORMAL", "GL_MAP1_TEXTURE_COORD_1",
     "GL_MAP1_TEXTURE_COORD_2", "GL_MAP1_TEXTURE_COORD_3", "GL_MAP1_TEXTURE_COORD_4",
     "GL_MAP1_VERTEX_3", "GL_MAP1_VERTEX_4", "GL_MAP2_COLOR_4", "GL_MAP2_INDEX",

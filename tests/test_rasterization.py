@@ -401,6 +401,25 @@ def test_point_size_attenuation(check, kind, attenuation):
     _check(check, scene)
 
 
+def test_polygon_smooth_is_mesas(check):
+    """GL_POLYGON_SMOOTH: llvmpipe does not antialias polygons (the state
+    tracker passes poly_smooth, its rasterizer ignores it), so the
+    polygons Mesa draws are the plain ones; so are fixedfunc's."""
+    def scene(gl, glu):
+        gl.glClearColor(0.1, 0.1, 0.2, 0.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glEnable(gl.GL_POLYGON_SMOOTH)
+        gl.glHint(gl.GL_POLYGON_SMOOTH_HINT, gl.GL_NICEST)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor4f(1.0, 0.5, 0.2, 0.8)
+        for x, y in ((-0.9, -0.8), (0.7, -0.5), (0.1, 0.83)):
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    _check(check, scene)
+
+
 # -- the polygon stipple ------------------------------------------------------------
 def _halftone():
     """A pattern with distinct rows and columns (so a flip or shift shows)."""
@@ -705,7 +724,8 @@ def test_enables_warn_no_more():
             warnings.simplefilter("error")
             for cap in ("GL_LINE_SMOOTH", "GL_LINE_STIPPLE", "GL_POLYGON_STIPPLE",
                         "GL_POLYGON_OFFSET_FILL", "GL_POINT_SPRITE", "GL_POINT_SMOOTH",
-                        "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT"):
+                        "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT",
+                        "GL_POLYGON_SMOOTH"):
                 gl.glEnable(getattr(gl, cap))
     finally:
         ctx.release()
