@@ -1308,7 +1308,7 @@ def glGetString(name):
 import re as _re  # noqa: E402
 import types as _types  # noqa: E402
 
-_UNCHECKED = _re.compile(r"gl(Vertex[234]|Normal3|Color[34]|TexCoord[1-4]|MultiTexCoord[1-4])"
+_UNCHECKED = _re.compile(r"gl(Vertex[234]|Normal3|Color[34]|TexCoord[1-4]|MultiTexCoord[1-4]|FogCoord)"
                          r"[a-z]*$|glEdgeFlagv?$"
                          r"|glBegin$|glEnd$|glGetError$")
 _ALWAYS_CHECKED = ("glCallList", "glCallLists", "glEndList")
