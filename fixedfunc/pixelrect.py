@@ -21,6 +21,15 @@ GL_LUMINANCE_ALPHA and reads under pixel transfer go through RGBA float as
 Mesa's _mesa_readpixels does (L = R + G + B, clamped), and the PACK store
 lays the rows out (pixels.py's layout).
 
+glDrawPixels and glCopyPixels draw as Mesa's state tracker draws them
+(st_cb_drawpixels.c): the image in a texture of the internal format Mesa
+picks, one quad over the zoomed rectangle with Mesa's clip coordinates and
+triangle fan, the texel (scaled, biased, mapped) as the fragment's color
+through ff_fragment (shaders/drawpixels_*.glsl); depth from the texel under
+depth formats; stencil one pass per bit (core GL exports no stencil from a
+shader).  glTexImage's pixel transfer goes through :meth:`PixelState.
+texture_unpack` (texture.py's hook).
+
 At the bottom, the gl functions with PyOpenGL's names, signatures and
 results, re-exported by fixedfunc.gl.
 """
@@ -391,7 +400,6 @@ class PixelState:
         leaves out: measured); (height, width) uint8, rows bottom first."""
         n = width * height
         if type == P.GL_BITMAP:
-            _, _, row_length, _, skip_pixels, skip_rows, _, alignment = store
             from .raster import unpack_bitmap
             bits = unpack_bitmap(width, height, raw, store)
             rows = np.frombuffer(bits, np.uint8).reshape(height, -1)
