@@ -782,31 +782,24 @@ class PixelDrawer:
         renderer.invalidate()
 
     def stencil_program(self):
-        made = self.programs.get("stencil")
-        if made is None:
-            from .program import resolve_includes
-            head = "#version 330 core\n"
-            program = self.mgl.program(
-                vertex_shader=head + resolve_includes("drawpixels_vertex"),
-                fragment_shader=head + resolve_includes("drawpixels_stencil_fragment"))
-            program["u_pixels"].value = self.UNIT
-            vao = self.mgl.vertex_array(program, [(self.vbo, "3f 2f", "a_clip", "a_uv")],
-                                        skip_errors=True)
-            made = self.programs["stencil"] = (program, vao)
-        return made
+        return self._plain_program("drawpixels_stencil_fragment")
 
     def depth_program(self):
-        made = self.programs.get("depth")
+        return self._plain_program("drawpixels_depth_fragment")
+
+    def _plain_program(self, fragment_chunk):
+        """The fixed program (no colour path) that writes stencil or depth."""
+        made = self.programs.get(fragment_chunk)
         if made is None:
             from .program import resolve_includes
             head = "#version 330 core\n"
             program = self.mgl.program(
                 vertex_shader=head + resolve_includes("drawpixels_vertex"),
-                fragment_shader=head + resolve_includes("drawpixels_depth_fragment"))
+                fragment_shader=head + resolve_includes(fragment_chunk))
             program["u_pixels"].value = self.UNIT
             vao = self.mgl.vertex_array(program, [(self.vbo, "3f 2f", "a_clip", "a_uv")],
                                         skip_errors=True)
-            made = self.programs["depth"] = (program, vao)
+            made = self.programs[fragment_chunk] = (program, vao)
         return made
 
     def _upload_maps(self, texels):
