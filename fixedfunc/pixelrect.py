@@ -324,16 +324,10 @@ class PixelState:
                                     (index.tobytes(), P.GL_RED, P.GL_UNSIGNED_BYTE),
                                     stencil=True)
         if format == P.GL_DEPTH_STENCIL:
-            t = s.pixel_transfer
-            if t[12] != 1.0 or t[13] != 0.0:
-                raise NotImplementedError("fixedfunc's glDrawPixels(GL_DEPTH_STENCIL): "
-                                          "GL_DEPTH_SCALE / GL_DEPTH_BIAS not yet")
             data = P.unpack(raw, width, height, 1, format, type, store, P.GL_DEPTH_COMPONENT,
                             "glDrawPixels", dims=2)[0]
-            words = np.frombuffer(data, np.uint32)
-            stencil = (words if type == P.GL_UNSIGNED_INT_24_8 else words[1::2]) & 0xFF
-            return self._draw_depth_stencil(x, y, width, height, data, type,
-                                            self._map_stencil(stencil.astype(np.int64)),
+            data, stencil = self._depth_stencil_texels(np.frombuffer(data, np.uint32), type)
+            return self._draw_depth_stencil(x, y, width, height, data, type, stencil,
                                             invert=False)
         intformat = _drawpix_internal_format(type)
         core = P.unpack(raw, width, height, 1, format, type, store, P.GL_RGBA, "glDrawPixels",
@@ -414,6 +408,44 @@ class PixelState:
                 vals = np.nan_to_num(vals.astype(np.float64)).clip(-2**31, 2**32 - 1)
             values = vals.astype(np.int64)
         return self._map_stencil(values).reshape(height, width)
+
+    def _depth_stencil_texels(self, words, type):
+        """The DEPTH_STENCIL image (uint32 words, tight) as make_texture
+        stores it (pixel transfer off there, so no INDEX_SHIFT/OFFSET): for
+        GL_UNSIGNED_INT_24_8 without depth scale or bias a memcpy (so no
+        GL_MAP_STENCIL either); else _mesa_texstore_z24_s8 / z32f_x24s8, the
+        depth through _mesa_unpack_depth_span (scaled, biased, clamped) and
+        the stencil through GL_PIXEL_MAP_S_TO_S.  (bytes, uint8 stencil)."""
+        t = self.state.pixel_transfer
+        scaled = t[12] != 1.0 or t[13] != 0.0
+        if type == P.GL_UNSIGNED_INT_24_8:
+            stencil = (words & 0xFF).astype(np.int64)
+            if not scaled:
+                return words.tobytes(), stencil.astype(np.uint8)
+            stencil = self._map_stencil(stencil)
+            d = (words >> 8).astype(np.float32) * (F32(1.0) / F32(0xFFFFFF))
+            d = np.clip(d * F32(t[12]) + F32(t[13]), F32(0.0), F32(1.0)).astype(np.float32)
+            z = (d * F32(0xFFFFFF)).astype(np.uint32)  # (GLuint) (d * (GLfloat) 0xffffff)
+            return ((z << np.uint32(8)) | stencil.astype(np.uint32)).tobytes(), stencil
+        pairs = words.reshape(-1, 2).copy()
+        stencil = self._map_stencil((pairs[:, 1] & 0xFF).astype(np.int64))
+        d = pairs[:, 0].view(np.float32)
+        if scaled:
+            d = d * F32(t[12]) + F32(t[13])
+        pairs[:, 0] = np.clip(d, F32(0.0), F32(1.0)).astype(np.float32).view(np.uint32)
+        pairs[:, 1] = stencil
+        return pairs.tobytes(), stencil
+
+    def _stencil_ops(self, v):
+        """_mesa_apply_stencil_transfer_ops on int64 indices in [0, 255]:
+        shift, offset and GL_PIXEL_MAP_S_TO_S in a GLubyte array."""
+        t = self.state.pixel_transfer
+        shift, offset = t[2], t[3]
+        v = (((v << shift) if shift > 0 else (v >> -shift)) + offset) & 0xFF
+        if t[1]:
+            table = np.array(self.maps[GL_PIXEL_MAP_S_TO_S], np.float64)
+            v = table[v & (len(table) - 1)].astype(np.int64) & 0xFF
+        return v
 
     def _map_stencil(self, values):
         """GL_MAP_STENCIL's table on int64 indices, then 8 bits (uint8)."""
@@ -537,21 +569,34 @@ class PixelState:
             depth = np.clip(depth * F32(t[12]) + F32(t[13]), F32(0.0), F32(1.0))
             return _pack_depth(depth, type).view(np.uint8)
         if format == P.GL_DEPTH_STENCIL:
-            return _core_read(ctx, x, y, width, height, format, type, np.uint8)
+            t = self.state.pixel_transfer
+            scaled = t[12] != 1.0 or t[13] != 0.0
+            if not (scaled or t[1] or t[2] or t[3]):
+                return _core_read(ctx, x, y, width, height, format, type, np.uint8)
+            # slow_read_depth_stencil_pixels_separate: the depth as float
+            # (z24_unorm_to_z32_float, in double), the stencil as GLubyte, then
+            # _mesa_pack_depth_stencil_span's scale and bias and stencil ops
+            words = _core_read(ctx, x, y, width, height, format, P.GL_UNSIGNED_INT_24_8,
+                               np.uint32)
+            d = ((words >> 8).astype(np.float64) * (1.0 / 0xFFFFFF)).astype(np.float32)
+            if scaled:
+                d = np.clip(d * F32(t[12]) + F32(t[13]), F32(0.0), F32(1.0))
+            stencil = self._stencil_ops((words & 0xFF).astype(np.int64)).astype(np.uint32)
+            if type == P.GL_UNSIGNED_INT_24_8:
+                z = (d.astype(np.float32) * F32(0xFFFFFF)).astype(np.uint32)
+                return ((z << np.uint32(8)) | stencil).view(np.uint8)
+            pairs = np.empty((len(words), 2), np.uint32)
+            pairs[:, 0] = d.astype(np.float32).view(np.uint32)
+            pairs[:, 1] = stencil
+            return pairs.reshape(-1).view(np.uint8)
         if format == P.GL_STENCIL_INDEX:
             t = self.state.pixel_transfer
             if not (t[1] or t[2] or t[3]):
                 return _core_read(ctx, x, y, width, height, format, type, np.uint8)
             # _mesa_pack_stencil_span: shift, offset, GL_PIXEL_MAP_S_TO_S, then
             # the type's C cast
-            v = _core_read(ctx, x, y, width, height, format, P.GL_UNSIGNED_BYTE,
-                           np.uint8).astype(np.int64)
-            shift, offset = t[2], t[3]
-            # (Mesa transfers the indices in a GLubyte array)
-            v = (((v << shift) if shift > 0 else (v >> -shift)) + offset) & 0xFF
-            if t[1]:
-                table = np.array(self.maps[GL_PIXEL_MAP_S_TO_S], np.float64)
-                v = table[v & (len(table) - 1)].astype(np.int64) & 0xFF
+            v = self._stencil_ops(_core_read(ctx, x, y, width, height, format,
+                                             P.GL_UNSIGNED_BYTE, np.uint8).astype(np.int64))
             if type == P.GL_BYTE:
                 v = v & 0x7F  # ((GLbyte) (s & 0x7f))
             if type in (P.GL_FLOAT, P.GL_HALF_FLOAT):

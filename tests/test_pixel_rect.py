@@ -808,6 +808,72 @@ def test_draw_and_copy_depth_stencil_pixels(backend):
     assert expected == actual
 
 
+
+def _read_zs(GL, type):
+    """glReadPixels(GL_DEPTH_STENCIL) of the frame (PyOpenGL's raw call: as
+    _draw_raw)."""
+    size = 32 * 32 * (8 if type == 0x8DAD else 4)
+    if GL.__name__.startswith("OpenGL"):
+        import ctypes
+        from OpenGL.raw.GL.VERSION.GL_1_0 import glReadPixels
+        buf = (ctypes.c_ubyte * size)()
+        glReadPixels(0, 0, 32, 32, 0x84F9, type, buf)
+        return bytes(buf)
+    from fixedfunc import context
+    return context.current().state.pixel.read_pixels(0, 0, 32, 32, 0x84F9, type)
+
+
+def _depth_stencil_transfer(GL, apply=True):
+    """GL_DEPTH_STENCIL draws, copies and reads under depth scale and bias,
+    GL_MAP_STENCIL and index shift and offset, one setting at a time (or
+    none, without ``apply``)."""
+    rng = np.random.default_rng(9)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glPixelMapuiv(GL.GL_PIXEL_MAP_S_TO_S, 4, [200, 17, 99, 5])
+    settings = ((), (("GL_DEPTH_SCALE", 0.63), ("GL_DEPTH_BIAS", 0.21)),
+                (("GL_MAP_STENCIL", 1),), (("GL_INDEX_SHIFT", 2), ("GL_INDEX_OFFSET", 3)),
+                (("GL_DEPTH_SCALE", 1.4), ("GL_MAP_STENCIL", 1), ("GL_INDEX_SHIFT", -1)))
+    out = []
+    for setting in settings:
+        # (new images each time: Mesa's drawpixels cache would otherwise
+        # redraw the texture made under the previous setting, see README)
+        words = rng.integers(0, 2**32, (6, 7), dtype=np.uint64).astype(np.uint32)
+        pairs = np.zeros((6, 7, 2), np.uint32)
+        pairs[..., 0] = rng.uniform(-0.2, 1.2, (6, 7)).astype(np.float32).view(np.uint32)
+        pairs[..., 1] = rng.integers(0, 256, (6, 7))
+        GL.glClearStencil(0x21)
+        GL.glClear(GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
+        for name, value in setting * apply:
+            GL.glPixelTransferf(getattr(GL, name), value)
+        GL.glWindowPos2i(2, 3)
+        _draw_raw(GL, 7, 6, 0x84F9, 0x84FA, words)
+        GL.glWindowPos2i(12, 3)
+        _draw_raw(GL, 7, 6, 0x84F9, 0x8DAD, pairs)
+        GL.glWindowPos2i(4, 20)
+        GL.glCopyPixels(0, 0, 25, 10, 0x84F9)
+        GL.glWindowPos2i(22, 12)
+        GL.glCopyPixels(0, 0, 8, 8, GL.GL_DEPTH)
+        GL.glWindowPos2i(22, 22)
+        GL.glCopyPixels(0, 0, 8, 8, GL.GL_STENCIL)
+        out += [_read_zs(GL, 0x84FA), _read_zs(GL, 0x8DAD)]
+        for name, _ in setting:
+            GL.glPixelTransferf(getattr(GL, name), 1.0 if name == "GL_DEPTH_SCALE" else 0.0)
+        out.append(_read_zs(GL, 0x84FA))
+    return out
+
+
+def test_depth_stencil_pixels_under_pixel_transfer(backend):
+    """As Mesa 22.3: glDrawPixels(GL_DEPTH_STENCIL) scales and biases the
+    depth and maps the stencil (its texstore), but a GL_UNSIGNED_INT_24_8
+    image without depth scale or bias is copied as it is (no map), and the
+    index shift and offset never apply; glCopyPixels applies none of them;
+    glReadPixels(GL_DEPTH_STENCIL) applies all of them."""
+    expected = testing.run_mesa(lambda GL, GLU: _depth_stencil_transfer(GL), 32, 32)
+    plain = testing.run_mesa(lambda GL, GLU: _depth_stencil_transfer(GL, False), 32, 32)
+    assert all(expected[k] != plain[k] for k in range(3, 15) if k % 3 != 2)  # (they apply)
+    actual = testing.run_fixedfunc(lambda gl, glu: _depth_stencil_transfer(gl), backend, 32, 32)
+    assert [i for i, (e, a) in enumerate(zip(expected, actual)) if e != a] == []
+
 def _typed_draws(GL):
     GL.glClearColor(0.1, 0.2, 0.3, 1.0)
     GL.glClear(GL.GL_COLOR_BUFFER_BIT)
