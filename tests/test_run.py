@@ -72,6 +72,11 @@ CASES = [
     ("stencil", 1),      # the Red Book's stencil.c: a diamond stencil mask, lit sphere and tori
     ("fog", 4),          # the Red Book's fog.c: EXP, then 'f' (a timer): EXP2, LINEAR, EXP
     ("accanti", 1),      # the Red Book's accanti.c: 8 jittered passes averaged by glAccum
+    ("aargb", 2),        # aargb.c: smooth 1.5-pixel lines, blended; 'r' rotates them
+    ("aapoly", 2),       # aapoly.c: GL_POLYGON_SMOOTH + GL_SRC_ALPHA_SATURATE; 't' toggles
+    ("alpha", 2),        # alpha.c: two 0.75-alpha triangles; 't' swaps their order
+    ("alpha3D", 24),     # alpha3D.c: a translucent cube through a sphere ('a', idle)
+    ("blendeqn", 5),     # blendeqn.c: glBlendEquation ADD, SUBTRACT, MIN, MAX by its keys
 ]
 
 # Exact, except objects.py: 14 of its pixels (on the wire objects) differ
