@@ -55,6 +55,7 @@ class _Uses(ast.NodeVisitor):
         self.uses = []           # (module, name, line)
         self.aliases = {}        # local name -> OpenGL module it stands for
         self.star_gl = False     # a star import of OpenGL (maybe through a local module)
+        self.star_modules = set()  # the OpenGL modules star-imported (OpenGL.GL.EXT.fog_coord...)
         self.defined = set()
         self.local_imports = []  # (module name, star?)
         self.loaded = []         # (name, line) of bare names read
@@ -78,6 +79,7 @@ class _Uses(ast.NodeVisitor):
             for a in node.names:
                 if a.name == "*":
                     self.star_gl = True
+                    self.star_modules.add(mod)
                     continue
                 sub = f"{mod}.{a.name}"
                 if mod == "OpenGL" or (_kind(sub) and not _GL_NAME.match(a.name)):
@@ -156,23 +158,25 @@ def analyse(script):
     def visit(path):
         path = os.path.abspath(path)
         if path in seen:
-            return exports.get(path, (False, set()))
+            return exports.get(path, (False, set(), set()))
         seen.add(path)
-        exports[path] = (False, set())
+        exports[path] = (False, set(), set())
         tree = _parse(path)
         uses = _Uses()
         uses.visit(tree)
         star = uses.star_gl
+        star_modules = set(uses.star_modules)
         defined = set(uses.defined)
         folder = os.path.dirname(path)
         for name, is_star in uses.local_imports:
             local = _local_module(name, folder)
             if local is None:
                 continue
-            sub_star, sub_defined = visit(local)
+            sub_star, sub_defined, sub_modules = visit(local)
             if is_star:
                 star = star or sub_star
                 defined |= sub_defined
+                star_modules |= sub_modules
         where = os.path.relpath(path)
         for module, name, line in uses.uses:
             names = available(module)
@@ -185,9 +189,10 @@ def analyse(script):
                 if name in defined or not _GL_NAME.match(name):
                     continue
                 module = _module_of(name)
-                if name not in available(module):
+                if name not in available(module) and not any(
+                        name in (available(m) or ()) for m in star_modules):
                     missing.setdefault(module, {}).setdefault(name, f"{where}:{line}")
-        exports[path] = (star, defined)
+        exports[path] = (star, defined, star_modules)
         return exports[path]
 
     visit(script)

@@ -1718,6 +1718,49 @@ def _check_fragment_functions():
 _check_fragment_functions()
 
 
+def _extension_names():
+    """The names PyOpenGL's extension modules add to OpenGL.GL's, for the
+    extensions a GL 2.1 program of the era imports (``fixedfunc run`` serves
+    them in OpenGL.GL.<VENDOR>.<name>): the core functions and enums under
+    their suffixed names."""
+    from .constants import GLenum
+    g = globals()
+    tables = {
+        ("EXT", "fog_coord"): ({}, {
+            "GL_FOG_COORDINATE_SOURCE_EXT": "GL_FOG_COORDINATE_SOURCE",
+            "GL_FOG_COORDINATE_EXT": "GL_FOG_COORDINATE",
+            "GL_FRAGMENT_DEPTH_EXT": "GL_FRAGMENT_DEPTH",
+            "GL_CURRENT_FOG_COORDINATE_EXT": "GL_CURRENT_FOG_COORDINATE",
+            "GL_FOG_COORDINATE_ARRAY_EXT": "GL_FOG_COORDINATE_ARRAY",
+            "GL_FOG_COORDINATE_ARRAY_TYPE_EXT": "GL_FOG_COORDINATE_ARRAY_TYPE",
+            "GL_FOG_COORDINATE_ARRAY_STRIDE_EXT": "GL_FOG_COORDINATE_ARRAY_STRIDE",
+            "GL_FOG_COORDINATE_ARRAY_POINTER_EXT": "GL_FOG_COORDINATE_ARRAY_POINTER"}),
+        ("EXT", "point_parameters"): ({
+            "glPointParameterfEXT": (_rastgl.glPointParameterf, "glPointParameterf"),
+            "glPointParameterfvEXT": (_rastgl.glPointParameterfv, "glPointParameterfv")}, {
+            "GL_POINT_SIZE_MIN_EXT": "GL_POINT_SIZE_MIN",
+            "GL_POINT_SIZE_MAX_EXT": "GL_POINT_SIZE_MAX",
+            "GL_POINT_FADE_THRESHOLD_SIZE_EXT": "GL_POINT_FADE_THRESHOLD_SIZE",
+            "GL_DISTANCE_ATTENUATION_EXT": "GL_POINT_DISTANCE_ATTENUATION"}),
+        ("ARB", "multisample"): ({
+            "glSampleCoverageARB": (_fragmentgl.glSampleCoverage, "glSampleCoverage")}, {
+            name + "_ARB": name for name in (
+                "GL_MULTISAMPLE", "GL_SAMPLE_ALPHA_TO_COVERAGE", "GL_SAMPLE_ALPHA_TO_ONE",
+                "GL_SAMPLE_COVERAGE", "GL_MULTISAMPLE_BIT", "GL_SAMPLE_BUFFERS", "GL_SAMPLES",
+                "GL_SAMPLE_COVERAGE_VALUE", "GL_SAMPLE_COVERAGE_INVERT")}),
+    }
+    names = {}
+    for key, (functions, enums) in tables.items():
+        names[key] = {name: _checked(_alias(func, name), False, _SIGNATURES[core])
+                      for name, (func, core) in functions.items()}
+        names[key].update({name: GLenum(name, g[core]) for name, core in enums.items()})
+    return names
+
+
+#: (vendor, extension) -> the names its PyOpenGL module adds (see run.py).
+EXTENSION_NAMES = _extension_names()
+
+
 def __getattr__(name):
     """``from fixedfunc.gl import shaders``: PyOpenGL's OpenGL.GL.shaders
     (a module attribute, not part of the star import)."""

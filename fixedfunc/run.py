@@ -218,6 +218,9 @@ def build_module(name):
     if parts[-2:] == ["EXT", "fog_coord"]:  # (glFogCoordfEXT...: foggl.py)
         from .foggl import EXT_NAMES
         mod.__dict__.update(EXT_NAMES)
+    if len(parts) == 3:  # the enums and functions an extension adds under its suffix
+        from .gl import EXTENSION_NAMES
+        mod.__dict__.update(EXTENSION_NAMES.get(tuple(parts[1:]), {}))
     if parts[-2:] == ["EXT", "texture_compression_s3tc"]:  # (DDS loaders' formats)
         from .texture import S3TC_NAMES
         mod.__dict__.update(S3TC_NAMES)

@@ -77,6 +77,9 @@ CASES = [
     ("alpha", 2),        # alpha.c: two 0.75-alpha triangles; 't' swaps their order
     ("alpha3D", 24),     # alpha3D.c: a translucent cube through a sphere ('a', idle)
     ("blendeqn", 5),     # blendeqn.c: glBlendEquation ADD, SUBTRACT, MIN, MAX by its keys
+    ("accpersp", 1),     # accpersp.c: antialiasing by a jittered frustum and glAccum
+    ("dof", 1),          # dof.c: depth of field, 8 eye-jittered passes of 5 teapots
+    ("fogcoord", 7),     # fogcoord.c: glFogCoordfEXT per vertex; its keys change source, coords
 ]
 
 # Exact, except objects.py: 14 of its pixels (on the wire objects) differ
