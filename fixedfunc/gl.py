@@ -1757,8 +1757,8 @@ def _extension_names():
     return names
 
 
-#: (vendor, extension) -> the names its PyOpenGL module adds (see run.py).
-EXTENSION_NAMES = _extension_names()
+#: (vendor, extension) -> the names its PyOpenGL module adds (run.py serves them).
+_EXTENSION_NAMES = _extension_names()
 
 
 def __getattr__(name):

@@ -219,8 +219,8 @@ def build_module(name):
         from .foggl import EXT_NAMES
         mod.__dict__.update(EXT_NAMES)
     if len(parts) == 3:  # the enums and functions an extension adds under its suffix
-        from .gl import EXTENSION_NAMES
-        mod.__dict__.update(EXTENSION_NAMES.get(tuple(parts[1:]), {}))
+        from . import gl
+        mod.__dict__.update(gl._EXTENSION_NAMES.get(tuple(parts[1:]), {}))
     if parts[-2:] == ["EXT", "texture_compression_s3tc"]:  # (DDS loaders' formats)
         from .texture import S3TC_NAMES
         mod.__dict__.update(S3TC_NAMES)
