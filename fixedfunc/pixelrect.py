@@ -491,9 +491,6 @@ class PixelState:
         if stencil:
             return drawer.draw_stencil(float(x), float(y), x1, y1, width, height, core, invert)
         maps = self.color_map_texels() if t[0] and not depth else None
-        if maps is not None and s.textures.key():
-            raise NotImplementedError("fixedfunc's glDrawPixels: GL_MAP_COLOR with texturing "
-                                      "(Mesa's second map lookup then reads unit 0's texture)")
         drawer.draw(float(x), float(y), x1, y1, s.raster.position[2], width, height,
                     intformat, core, scale, bias, invert, depth, maps)
 
@@ -695,6 +692,15 @@ def _drawpix_internal_format(type):
 MAP_LINES = ("#define FF_PIXEL_MAPS 1",)
 
 
+def _sampler0_unit(units):
+    """The unit whose texture is sampler 0 of Mesa's fixed-function fragment
+    program: the highest enabled (ff_fragment_shader.cpp declares each
+    unit's sampler at the head of its IR, and the linker numbers them in
+    that order; measured with one, two and three units)."""
+    return max(i for i, u in enumerate(units) if u is not None)
+_TEX0_LINES = {0x0DE1: "#define FF_PIXEL_MAP_TEX0_2D 1", 0x0DE0: "#define FF_PIXEL_MAP_TEX0_1D 1"}
+
+
 class PixelDrawer:
     """The program and buffers glDrawPixels draws with (one per renderer):
     shaders/drawpixels_vertex.glsl and drawpixels_fragment.glsl, the latter
@@ -703,6 +709,7 @@ class PixelDrawer:
 
     UNIT = 14  # a texture unit of its own
     MAP_UNIT = 13  # GL_MAP_COLOR's table
+    TEX0_UNIT = 12  # sampler 0's texture again, for GL_MAP_COLOR's second lookup
 
     def __init__(self, renderer):
         self.renderer = renderer
@@ -712,6 +719,7 @@ class PixelDrawer:
         self.programs = {}
         self.texture = None
         self.map_texture = None
+        self.tex0_sampler = None
 
     def program_for(self, tex, scale_bias, lines=()):
         made = self.programs.get((tex, scale_bias, lines))
@@ -733,7 +741,8 @@ class PixelDrawer:
                     f"in vec4 a_btex{i};" for i in range(n))]) + "\n"
         program = self.mgl.program(vertex_shader=head + resolve_includes("drawpixels_vertex"),
                                    fragment_shader=head + resolve_includes("drawpixels_fragment"))
-        program["u_pixels"].value = self.UNIT
+        if "u_pixels" in program:  # (not where GL_REPLACE makes the texel the colour)
+            program["u_pixels"].value = self.UNIT
         content = [(self.vbo, "3f 2f", "a_clip", "a_uv")]
         if tex is not None:
             for name in program:
@@ -864,6 +873,23 @@ class PixelDrawer:
             raw.glTexParameteri(0x0DE1, pname, 0x812F)
         raw.glBindSampler(self.MAP_UNIT, 0)
 
+    def _bind_tex0(self, obj):
+        """Sampler 0's core texture (its levels and swizzle as bind_for_draw
+        set them) on TEX0_UNIT with draw_textured_quad's sampler: nearest,
+        no mipmap, clamped, no comparison."""
+        raw = self.renderer.raw
+        if self.tex0_sampler is None:
+            ids = (ctypes.c_uint * 1)()
+            raw.glGenSamplers(1, ids)
+            self.tex0_sampler = ids[0]
+            for pname in (0x2801, 0x2800):  # MIN, MAG filter: nearest
+                raw.glSamplerParameteri(self.tex0_sampler, pname, 0x2600)
+            for pname in (0x2802, 0x2803, 0x8072):  # wrap S, T, R: clamp to edge
+                raw.glSamplerParameteri(self.tex0_sampler, pname, 0x812F)
+        raw.glActiveTexture(0x84C0 + self.TEX0_UNIT)
+        raw.glBindTexture(obj.target, obj.core)
+        raw.glBindSampler(self.TEX0_UNIT, self.tex0_sampler)
+
     def _upload(self, width, height, intformat, core):
         data, cformat, ctype = core
         raw = self.renderer.raw
@@ -898,10 +924,21 @@ class PixelDrawer:
             program["u_raster_color"].value = tuple(state.raster.color)
         else:
             map_lines = () if maps is None else MAP_LINES
+            tex0 = None
+            if maps is not None and units:
+                tex0 = state.textures.units[_sampler0_unit(units)].current()
+                if tex0.target not in _TEX0_LINES:
+                    raise NotImplementedError(
+                        "fixedfunc's glDrawPixels: GL_MAP_COLOR with a 3D or cube map texture "
+                        "on the highest enabled unit (Mesa's second map lookup reads it with "
+                        "an undefined r)")
+                map_lines += (_TEX0_LINES[tex0.target],)
             program, vao = self.program_for(tex, scale_bias, fog_lines + alpha_lines + map_lines)
-            if maps is not None:
+            if maps is not None and "u_pixelmap" in program:
                 self._upload_maps(maps)
                 program["u_pixelmap"].value = self.MAP_UNIT
+            if tex0 is not None and "u_pixelmap_tex0" in program:
+                program["u_pixelmap_tex0"].value = self.TEX0_UNIT
         if alpha_lines:
             program["u_alpha_ref"].value = fragment.alpha_ref_8bit(state.alpha_func[1])
         if fog_lines:
@@ -935,7 +972,9 @@ class PixelDrawer:
             textures.bind_for_draw(units)
             if "u_env_color" in program:
                 program["u_env_color"].write(textures.uniforms(units)["u_env_color"])
-        if scale_bias:
+            if maps is not None:
+                self._bind_tex0(textures.units[_sampler0_unit(units)].current())
+        if scale_bias and "u_pt_scale" in program:
             program["u_pt_scale"].value = tuple(scale)
             program["u_pt_bias"].value = tuple(bias)
         self._upload(width, height, intformat, core)

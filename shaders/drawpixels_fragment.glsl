@@ -8,6 +8,11 @@ uniform vec4 u_pt_bias;
 #ifdef FF_PIXEL_MAPS
 uniform sampler2D u_pixelmap;  // GL_MAP_COLOR's maps, as st_atom_pixeltransfer.c packs them
 #endif
+#if defined(FF_PIXEL_MAP_TEX0_2D)
+uniform sampler2D u_pixelmap_tex0;  // sampler 0's texture, sampled nearest and clamped
+#elif defined(FF_PIXEL_MAP_TEX0_1D)
+uniform sampler1D u_pixelmap_tex0;
+#endif
 in vec2 v_uv;
 
 vec4 ff_draw_pixels_color() {
@@ -18,10 +23,18 @@ vec4 ff_draw_pixels_color() {
 #ifdef FF_PIXEL_MAPS
     // nir_lower_drawpixels: two lookups, (R, G) then (B, A), keeping the
     // first two channels of each.  Its second lookup names no texture, so
-    // it reads texture slot 0: the image itself when no unit is enabled
-    // (Mesa 22.3's B and A come from the image's R and G at (B, A)).
+    // it reads texture slot 0 with the map's sampler: the image itself
+    // without texturing (Mesa 22.3's B and A come from the image's R and G
+    // at (B, A)), else the texture of the fixed-function program's sampler
+    // 0, the highest enabled unit's (pixelrect._sampler0_unit).
     vec4 xy = texture(u_pixelmap, texel.rg);
+#if defined(FF_PIXEL_MAP_TEX0_2D)
+    vec4 zw = texture(u_pixelmap_tex0, texel.ba);
+#elif defined(FF_PIXEL_MAP_TEX0_1D)
+    vec4 zw = texture(u_pixelmap_tex0, texel.b);  // (a 1D view reads s only)
+#else
     vec4 zw = texture(u_pixels, texel.ba);
+#endif
     texel = vec4(xy.xy, zw.xy);
 #endif
     return texel;

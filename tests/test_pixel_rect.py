@@ -669,6 +669,91 @@ def test_draw_and_copy_pixels_map_color(check):
     assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 100
 
 
+
+def _map_color_textured(GL):
+    """GL_MAP_COLOR with texturing: a 2D RGBA texture on unit 0 (linear,
+    repeating: the second map lookup samples it nearest and clamped), a
+    luminance one, a 1D one, unit 1 alone, units 0 and 1, units 0 to 2."""
+    GL.glClearColor(0.1, 0.2, 0.3, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    rng = np.random.default_rng(14)
+    img = rng.integers(0, 256, (8, 12, 4), dtype=np.uint8)
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_R_TO_R, 4, [0.9, 0.1, 0.6, 0.3])
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_G_TO_G, 2, [1.0, 0.0])
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_B_TO_B, 8, [0.0, 0.5, 0.25, 1.0, 0.75, 0.125, 0.875, 0.3])
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_A_TO_A, 3, [0.4, 0.7, 1.0])
+    GL.glPixelTransferi(GL.GL_MAP_COLOR, GL.GL_TRUE)
+    names = GL.glGenTextures(3)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, names[0])
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 5, 3, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                    rng.integers(0, 256, (3, 5, 4), dtype=np.uint8))
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_LINEAR)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glTexCoord2f(0.3, 0.6)
+    GL.glRasterPos2f(-0.9, -0.9)
+    GL.glDrawPixels(12, 8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glPixelTransferf(GL.GL_RED_SCALE, 0.7)
+    GL.glPixelTransferf(GL.GL_BLUE_BIAS, 0.2)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_ADD)
+    GL.glRasterPos2f(0.1, -0.9)
+    GL.glDrawPixels(12, 8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glWindowPos2i(2, 40)
+    GL.glCopyPixels(0, 0, 30, 10, GL.GL_COLOR)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, names[1])
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_LUMINANCE, 4, 4, 0, GL.GL_LUMINANCE,
+                    GL.GL_UNSIGNED_BYTE, rng.integers(0, 256, (4, 4), dtype=np.uint8))
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_REPLACE)
+    GL.glWindowPos2i(34, 2)
+    GL.glDrawPixels(12, 8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img[::-1].copy())
+    GL.glDisable(GL.GL_TEXTURE_2D)
+    GL.glBindTexture(GL.GL_TEXTURE_1D, names[2])
+    GL.glTexImage1D(GL.GL_TEXTURE_1D, 0, GL.GL_RGB, 8, 0, GL.GL_RGB, GL.GL_UNSIGNED_BYTE,
+                    rng.integers(0, 256, (8, 3), dtype=np.uint8))
+    GL.glTexParameteri(GL.GL_TEXTURE_1D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
+    GL.glEnable(GL.GL_TEXTURE_1D)
+    GL.glWindowPos2i(34, 14)
+    GL.glDrawPixels(12, 8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img[:, ::-1].copy())
+    GL.glDisable(GL.GL_TEXTURE_1D)
+    GL.glActiveTexture(GL.GL_TEXTURE1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, names[0])
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glWindowPos2i(34, 26)
+    GL.glDrawPixels(12, 8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img[::-1, ::-1].copy())
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, names[1])
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glWindowPos2i(34, 38)
+    GL.glDrawPixels(12, 8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glActiveTexture(GL.GL_TEXTURE2)
+    GL.glBindTexture(GL.GL_TEXTURE_1D, names[2])
+    GL.glEnable(GL.GL_TEXTURE_1D)
+    GL.glWindowPos2i(2, 20)
+    GL.glDrawPixels(12, 8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img[::-1].copy())
+    GL.glDisable(GL.GL_TEXTURE_1D)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+    GL.glDisable(GL.GL_TEXTURE_2D)
+    GL.glActiveTexture(GL.GL_TEXTURE1)
+    GL.glDisable(GL.GL_TEXTURE_2D)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+    GL.glPixelTransferi(GL.GL_MAP_COLOR, GL.GL_FALSE)
+    GL.glPixelTransferf(GL.GL_RED_SCALE, 1.0)
+    GL.glPixelTransferf(GL.GL_BLUE_BIAS, 0.0)
+
+
+def test_draw_and_copy_pixels_map_color_textured(check):
+    """GL_MAP_COLOR with texturing, as Mesa 22.3 draws it: the image then
+    takes sampler slot 1 and the nameless second map lookup reads slot 0,
+    the highest enabled unit's texture (nearest, clamped), at (B, A) for B
+    and A."""
+    expected, _ = check(lambda gl, glu: _map_color_textured(gl), 48, 48, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 100
+
 def _tex_images(GL, GLU=None, transfer=True):
     out = []
     rng = np.random.default_rng(5)
