@@ -127,6 +127,8 @@ def push(state, mask):
         entry.append(("lighting", state.lighting.snapshot()))
     if mask & GL_HINT_BIT:
         entry.append(("hints", state.hints))
+    if mask & GL_POINT_BIT:  # (Mesa's gl_point_attrib holds every unit's COORD_REPLACE)
+        entry.append(("coord_replace", state.textures.coord_replace))
     if mask & GL_TRANSFORM_BIT:
         entry.append(("clip", state.clip.snapshot()))  # (the eye planes: clip.py)
     if mask & GL_FOG_BIT:
@@ -163,6 +165,8 @@ def pop(state):
             state.lighting.restore(saved)
         elif kind == "hints":
             _restore_hints(state, saved)
+        elif kind == "coord_replace":
+            state.textures.coord_replace = saved
         elif kind == "clip":
             state.clip.restore(saved)
         elif kind == "fog":

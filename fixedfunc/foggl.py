@@ -94,7 +94,9 @@ def glFogCoordfv(coord):
 
 @_export
 def glFogCoordPointer(type, stride, pointer):
-    return _gl._s.array_pointer(_GL_FOG_COORD_ARRAY, 1, int(type), int(stride), pointer)
+    """None, as PyOpenGL's (its glFogCoordPointer is the bare C entry point,
+    not one of the glVertexPointer wrappers that hand the array back)."""
+    _gl._s.array_pointer(_GL_FOG_COORD_ARRAY, 1, int(type), int(stride), pointer)
 
 
 def _alias(func, name):

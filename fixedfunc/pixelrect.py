@@ -658,7 +658,7 @@ class PixelState:
                 table = np.array(self.maps[0x0C76 + c], np.float32)
                 scale = F32(len(table) - 1)
                 v = np.clip(rgba[:, c], F32(0.0), F32(1.0))
-                index = (v * scale + F32(0.5)).astype(np.int64)  # IROUND of a non-negative
+                index = np.rint(v * scale).astype(np.int64)  # _mesa_lroundevenf
                 rgba[:, c] = table[index]
         return rgba
 

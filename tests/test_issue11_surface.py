@@ -1,0 +1,484 @@
+"""Issue 11's API surface against Mesa, table-driven: every gl call of fog,
+the per-fragment tests and operations, clip planes, lines/points/polygons,
+pixel rectangles, the accumulation buffer, multisampling and the draw/read
+buffers (foggl.py, fragmentgl.py, rastgl.py, clip.py, pixelrect.py and the
+gl.py calls of that state).
+
+Each test runs one call sequence on Mesa (through PyOpenGL) and on
+fixedfunc and compares *every* query fixedfunc answers (queries.TABLE, all
+four glGet types, plus glIsEnabled, glGetClipPlane, glGetPolygonStipple,
+glGetPixelMap and COORD_REPLACE), so what a call must leave alone is
+checked as much as what it sets:
+- defaults, and after ``SET_A`` (every piece of that state non-default);
+- glPushAttrib of each group, ``SET_B`` over ``SET_A``, glPopAttrib: what
+  Mesa's attrib.c restores and what it leaves;
+- each call compiled (GL_COMPILE: nothing changes unless dlist.c executes it
+  at once), then called, and under GL_COMPILE_AND_EXECUTE;
+- a grid of invalid arguments per call, with ERROR_CHECKING on and off,
+  inside glBegin/glEnd, and inside a display list.
+The feature files (test_fog.py, test_fragment_ops.py, ...) render; this one
+only queries.  Mesa's results are computed once for both backends.
+"""
+import warnings
+
+import numpy as np
+import pytest
+
+import fixedfunc
+from fixedfunc import clip, foggl, fragmentgl, pixelrect, queries, rastgl, testing
+
+BAD = 0x1234  # no GL enum has this value
+GETTERS = ("glGetBooleanv", "glGetIntegerv", "glGetFloatv", "glGetDoublev")
+
+# Answered by fixedfunc but not comparable through PyOpenGL, each with its cause.
+NOT_COMPARED = {
+    # PyOpenGL has no output size for these pnames: its glGet raises KeyError.
+    "GL_PHONG_HINT_WIN", "GL_CURRENT_RASTER_SECONDARY_COLOR",
+}
+CAPS = ("GL_FOG", "GL_ALPHA_TEST", "GL_BLEND", "GL_COLOR_LOGIC_OP", "GL_INDEX_LOGIC_OP",
+        "GL_DITHER", "GL_SCISSOR_TEST", "GL_STENCIL_TEST", "GL_DEPTH_TEST", "GL_LINE_SMOOTH",
+        "GL_LINE_STIPPLE", "GL_POINT_SMOOTH", "GL_POINT_SPRITE", "GL_POLYGON_SMOOTH",
+        "GL_POLYGON_STIPPLE", "GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE",
+        "GL_POLYGON_OFFSET_POINT", "GL_MULTISAMPLE", "GL_SAMPLE_ALPHA_TO_COVERAGE",
+        "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE", "GL_NORMALIZE", "GL_RESCALE_NORMAL",
+        "GL_FOG_COORD_ARRAY", "GL_VERTEX_PROGRAM_POINT_SIZE")
+PIXEL_MAPS = ("GL_PIXEL_MAP_I_TO_I", "GL_PIXEL_MAP_S_TO_S", "GL_PIXEL_MAP_I_TO_R",
+              "GL_PIXEL_MAP_I_TO_G", "GL_PIXEL_MAP_I_TO_B", "GL_PIXEL_MAP_I_TO_A",
+              "GL_PIXEL_MAP_R_TO_R", "GL_PIXEL_MAP_G_TO_G", "GL_PIXEL_MAP_B_TO_B",
+              "GL_PIXEL_MAP_A_TO_A")
+
+
+def _pnames():
+    """Every pname fixedfunc answers, by PyOpenGL's name."""
+    import OpenGL.GL as pygl
+    from fixedfunc import gl
+    names = {}
+    for name in sorted(dir(pygl)):
+        value = getattr(pygl, name)
+        if (name.startswith("GL_") and isinstance(value, int) and int(value) in queries.TABLE
+                and hasattr(gl, name)):
+            names.setdefault(int(value), name)
+    for name, value in NV.items():
+        if value in queries.TABLE:
+            names.setdefault(value, name)
+    names.setdefault(0x80EB, "GL_PHONG_HINT_WIN")
+    assert names.keys() == queries.TABLE.keys()
+    return sorted(n for n in names.values() if n not in NOT_COMPARED)
+
+
+# Enums fixedfunc.gl or OpenGL.GL do not name: GL_NV_fog_distance's (Mesa
+# has it) and the clip planes past GL_CLIP_PLANE5 (GL_MAX_CLIP_PLANES is 8).
+NV = {"GL_FOG_DISTANCE_MODE_NV": 0x855A, "GL_EYE_RADIAL_NV": 0x855B,
+      "GL_EYE_PLANE_ABSOLUTE_NV": 0x855C, "GL_CLIP_PLANE6": 0x3006, "GL_CLIP_PLANE7": 0x3007}
+GL_FOG_DISTANCE_MODE_NV = NV["GL_FOG_DISTANCE_MODE_NV"]
+PNAMES = _pnames()
+
+
+def _arg(gl, a):
+    if isinstance(a, str) and a.startswith("GL_"):
+        return NV[a] if a in NV else getattr(gl, a)
+    if isinstance(a, tuple) and any(isinstance(v, str) for v in a):
+        return tuple(_arg(gl, v) for v in a)
+    return a
+
+
+def _do(gl, step):
+    func, args = step
+    return getattr(gl, func)(*[_arg(gl, a) for a in args])
+
+
+def snapshot(gl, getters=GETTERS):
+    """Every query of the state, as values (dtype and shape kept)."""
+    out = {}
+    for name in PNAMES:
+        pname = _arg(gl, name)
+        for g in getters:
+            out[name, g] = getattr(gl, g)(pname)
+    for name in CAPS:
+        out[name, "glIsEnabled"] = int(gl.glIsEnabled(getattr(gl, name)))
+    for i in range(8):
+        out["clip", i] = gl.glGetClipPlane(gl.GL_CLIP_PLANE0 + i)
+    out["stipple"] = gl.glGetPolygonStipple()
+    for name in PIXEL_MAPS:
+        for g in ("glGetPixelMapfv", "glGetPixelMapuiv", "glGetPixelMapusv"):
+            out[name, g] = getattr(gl, g)(getattr(gl, name))
+    for unit in (0, 1):
+        gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
+        out["coord_replace", unit] = (
+            gl.glGetTexEnviv(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE),
+            gl.glGetTexEnvfv(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE))
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    return out
+
+
+def assert_same(expected, actual, what=""):
+    assert expected.keys() == actual.keys()
+    bad = []
+    for key in expected:
+        e, a = expected[key], actual[key]
+        if isinstance(e, tuple):
+            pairs = list(zip(e, a)) if isinstance(a, tuple) and len(a) == len(e) else [(e, a)]
+        else:
+            pairs = [(e, a)]
+        for x, y in pairs:
+            x, y = np.asarray(x), np.asarray(y)
+            if x.shape != y.shape or x.dtype != y.dtype or not np.array_equal(x, y):
+                bad.append(f"{key}: Mesa {x!r}, fixedfunc {y!r}")
+                break
+    assert not bad, f"{what}: {len(bad)} differ:\n" + "\n".join(bad[:40])
+
+
+# -- the two sides ---------------------------------------------------------------------------
+_MESA = {}
+
+
+def _mirror_pbuffer():
+    """The Mesa reference is an EGL pbuffer, which has no accumulation buffer:
+    fixedfunc's context is given none either (glAccum is then
+    GL_INVALID_OPERATION on both; test_accum.py compares it with one)."""
+    from fixedfunc import context
+    context.current().state.pixel.accum_bits = 0
+
+
+def both(fn, backend):
+    """``fn(gl)`` on Mesa (once per test file) and on fixedfunc."""
+    key = fn.__qualname__
+    if key not in _MESA:
+        _MESA[key] = testing.run_mesa(lambda gl, glu: fn(gl))
+    def ff(gl, glu):
+        _mirror_pbuffer()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", fixedfunc.NotEmulatedWarning)
+            return fn(gl)
+    return _MESA[key], testing.run_fixedfunc(ff, backend)
+
+
+# -- the state of issue 11, by attribute group -------------------------------------------------
+STIPPLE_A = bytes((i * 37 + 11) & 0xFF for i in range(128))
+STIPPLE_B = bytes((i * 91 + 200) & 0xFF for i in range(128))
+# group -> (steps to non-default values A, steps to other values B).
+GROUPS = {
+    "GL_FOG_BIT": (
+        [("glEnable", ("GL_FOG",)), ("glFogi", ("GL_FOG_MODE", "GL_EXP2")),
+         ("glFogf", ("GL_FOG_DENSITY", 0.37)), ("glFogf", ("GL_FOG_START", -1.5)),
+         ("glFogf", ("GL_FOG_END", 7.25)), ("glFogf", ("GL_FOG_INDEX", 3.5)),
+         ("glFogfv", ("GL_FOG_COLOR", (0.2, 0.4, 1.6, -0.8))),
+         ("glFogi", ("GL_FOG_COORD_SRC", "GL_FOG_COORD")),
+         ("glFogi", ("GL_FOG_DISTANCE_MODE_NV", "GL_EYE_RADIAL_NV"))],
+        [("glDisable", ("GL_FOG",)), ("glFogf", ("GL_FOG_MODE", "GL_LINEAR")),
+         ("glFogi", ("GL_FOG_DENSITY", 2)), ("glFogiv", ("GL_FOG_START", (3,))),
+         ("glFogfv", ("GL_FOG_END", (0.5,))), ("glFogi", ("GL_FOG_INDEX", 9)),
+         ("glFogiv", ("GL_FOG_COLOR", (2 ** 30, -2 ** 29, 2 ** 31 - 1, 0))),
+         ("glFogf", ("GL_FOG_COORD_SRC", "GL_FRAGMENT_DEPTH")),
+         ("glFogiv", ("GL_FOG_DISTANCE_MODE_NV", ("GL_EYE_PLANE",)))]),
+    "GL_COLOR_BUFFER_BIT": (
+        [("glEnable", ("GL_ALPHA_TEST",)), ("glAlphaFunc", ("GL_GEQUAL", 0.3)),
+         ("glEnable", ("GL_BLEND",)),
+         ("glBlendFuncSeparate", ("GL_DST_COLOR", "GL_SRC_ALPHA_SATURATE", "GL_CONSTANT_ALPHA",
+                                  "GL_ONE_MINUS_SRC_COLOR")),
+         ("glBlendEquationSeparate", ("GL_MIN", "GL_FUNC_REVERSE_SUBTRACT")),
+         ("glBlendColor", (-0.5, 0.3, 1.7, 0.9)), ("glDisable", ("GL_DITHER",)),
+         ("glEnable", ("GL_COLOR_LOGIC_OP",)), ("glEnable", ("GL_INDEX_LOGIC_OP",)),
+         ("glLogicOp", ("GL_NAND",)), ("glDrawBuffer", ("GL_FRONT",)),
+         ("glColorMask", (1, 0, 1, 0)), ("glClearColor", (0.25, 0.5, 0.75, 1.5)),
+         ("glClearIndex", (5.0,)), ("glIndexMask", (0x3C,))],
+        [("glDisable", ("GL_ALPHA_TEST",)), ("glAlphaFunc", ("GL_NEVER", -0.5)),
+         ("glDisable", ("GL_BLEND",)), ("glBlendFunc", ("GL_ONE_MINUS_DST_ALPHA", "GL_SRC_COLOR")),
+         ("glBlendEquation", ("GL_MAX",)), ("glBlendColor", (0.125, 0.0, 1.0, 0.5)),
+         ("glEnable", ("GL_DITHER",)), ("glDisable", ("GL_COLOR_LOGIC_OP",)),
+         ("glDisable", ("GL_INDEX_LOGIC_OP",)), ("glLogicOp", ("GL_OR_REVERSE",)),
+         ("glDrawBuffer", ("GL_NONE",)), ("glColorMask", (0, 1, 0, 1)),
+         ("glClearColor", (-1.0, 0.125, 0.0, 0.5)), ("glClearIndex", (2.5,)),
+         ("glIndexMask", (0xF0F,))]),
+    "GL_STENCIL_BUFFER_BIT": (
+        [("glEnable", ("GL_STENCIL_TEST",)), ("glStencilFunc", ("GL_GREATER", 300, 0xFFFFFFFF)),
+         ("glStencilFuncSeparate", ("GL_BACK", "GL_LEQUAL", -4, 0x1234)),
+         ("glStencilOp", ("GL_INCR_WRAP", "GL_DECR", "GL_INVERT")),
+         ("glStencilOpSeparate", ("GL_FRONT", "GL_ZERO", "GL_DECR_WRAP", "GL_REPLACE")),
+         ("glStencilMask", (0x7F,)), ("glStencilMaskSeparate", ("GL_BACK", 0xFFFFFFF0)),
+         ("glClearStencil", (0x1FF,))],
+        [("glDisable", ("GL_STENCIL_TEST",)),
+         ("glStencilFuncSeparate", ("GL_FRONT_AND_BACK", "GL_NOTEQUAL", 7, 0x0F)),
+         ("glStencilOpSeparate", ("GL_BACK", "GL_INCR", "GL_KEEP", "GL_ZERO")),
+         ("glStencilMaskSeparate", ("GL_FRONT", 3)), ("glClearStencil", (-2,))]),
+    "GL_SCISSOR_BIT": (
+        [("glEnable", ("GL_SCISSOR_TEST",)), ("glScissor", (-3, 5, 7, 9))],
+        [("glDisable", ("GL_SCISSOR_TEST",)), ("glScissor", (1, 2, 0, 300))]),
+    "GL_TRANSFORM_BIT": (
+        [("glMatrixMode", ("GL_TEXTURE",)),
+         ("glClipPlane", ("GL_CLIP_PLANE1", (1.0, -2.0, 0.5, 3.0))),
+         ("glClipPlane", ("GL_CLIP_PLANE6", (0.0, 0.0, 1.0, -0.25))),
+         ("glEnable", ("GL_CLIP_PLANE1",)), ("glEnable", ("GL_CLIP_PLANE6",)),
+         ("glEnable", ("GL_NORMALIZE",)), ("glEnable", ("GL_RESCALE_NORMAL",))],
+        [("glMatrixMode", ("GL_PROJECTION",)),
+         ("glClipPlane", ("GL_CLIP_PLANE1", (0.0, 1.0, 0.0, 0.0))),
+         ("glClipPlane", ("GL_CLIP_PLANE5", (2.0, 2.0, 2.0, 2.0))),
+         ("glDisable", ("GL_CLIP_PLANE1",)), ("glEnable", ("GL_CLIP_PLANE5",)),
+         ("glDisable", ("GL_NORMALIZE",)), ("glDisable", ("GL_RESCALE_NORMAL",))]),
+    "GL_POLYGON_STIPPLE_BIT": (
+        [("glPolygonStipple", (STIPPLE_A,))], [("glPolygonStipple", (STIPPLE_B,))]),
+    "GL_POLYGON_BIT": (
+        [("glEnable", ("GL_POLYGON_STIPPLE",)), ("glEnable", ("GL_POLYGON_SMOOTH",)),
+         ("glEnable", ("GL_POLYGON_OFFSET_LINE",)), ("glPolygonOffset", (1.5, -2.0)),
+         ("glPolygonMode", ("GL_FRONT", "GL_LINE"))],
+        [("glDisable", ("GL_POLYGON_STIPPLE",)), ("glEnable", ("GL_POLYGON_OFFSET_POINT",)),
+         ("glPolygonOffset", (-0.25, 4.0)), ("glPolygonMode", ("GL_BACK", "GL_POINT"))]),
+    "GL_LINE_BIT": (
+        [("glEnable", ("GL_LINE_SMOOTH",)), ("glEnable", ("GL_LINE_STIPPLE",)),
+         ("glLineStipple", (3, 0xA5C3)), ("glLineWidth", (2.5,))],
+        [("glDisable", ("GL_LINE_SMOOTH",)), ("glDisable", ("GL_LINE_STIPPLE",)),
+         ("glLineStipple", (300, 0x1FFFF)), ("glLineWidth", (0.25,))]),
+    "GL_POINT_BIT": (
+        [("glEnable", ("GL_POINT_SMOOTH",)), ("glEnable", ("GL_POINT_SPRITE",)),
+         ("glPointSize", (4.5,)), ("glPointParameterf", ("GL_POINT_SIZE_MIN", 1.5)),
+         ("glPointParameterf", ("GL_POINT_SIZE_MAX", 20.0)),
+         ("glPointParameterf", ("GL_POINT_FADE_THRESHOLD_SIZE", 2.5)),
+         ("glPointParameterfv", ("GL_POINT_DISTANCE_ATTENUATION", (1.0, 0.5, 0.25))),
+         ("glPointParameteri", ("GL_POINT_SPRITE_COORD_ORIGIN", "GL_LOWER_LEFT")),
+         ("glTexEnvi", ("GL_POINT_SPRITE", "GL_COORD_REPLACE", 1))],
+        [("glDisable", ("GL_POINT_SMOOTH",)), ("glDisable", ("GL_POINT_SPRITE",)),
+         ("glPointSize", (0.5,)), ("glPointParameteri", ("GL_POINT_SIZE_MIN", 3)),
+         ("glPointParameteriv", ("GL_POINT_SIZE_MAX", (7,))),
+         ("glPointParameterfv", ("GL_POINT_FADE_THRESHOLD_SIZE", (0.0,))),
+         ("glPointParameteriv", ("GL_POINT_DISTANCE_ATTENUATION", (2, 0, 1))),
+         ("glPointParameteriv", ("GL_POINT_SPRITE_COORD_ORIGIN", ("GL_UPPER_LEFT",))),
+         ("glTexEnvf", ("GL_POINT_SPRITE", "GL_COORD_REPLACE", 0.0))]),
+    "GL_PIXEL_MODE_BIT": (
+        [("glReadBuffer", ("GL_FRONT",)), ("glPixelZoom", (2.0, -1.5)),
+         ("glPixelTransferi", ("GL_MAP_COLOR", 1)), ("glPixelTransferf", ("GL_MAP_STENCIL", 1.0)),
+         ("glPixelTransferi", ("GL_INDEX_SHIFT", 2)), ("glPixelTransferi", ("GL_INDEX_OFFSET", -3)),
+         ("glPixelTransferf", ("GL_RED_SCALE", 0.5)), ("glPixelTransferf", ("GL_RED_BIAS", 0.125)),
+         ("glPixelTransferf", ("GL_GREEN_SCALE", 2.0)), ("glPixelTransferf", ("GL_GREEN_BIAS", -0.25)),
+         ("glPixelTransferf", ("GL_BLUE_SCALE", -1.0)), ("glPixelTransferf", ("GL_BLUE_BIAS", 1.0)),
+         ("glPixelTransferf", ("GL_ALPHA_SCALE", 0.75)), ("glPixelTransferf", ("GL_ALPHA_BIAS", 0.5)),
+         ("glPixelTransferf", ("GL_DEPTH_SCALE", 1.25)), ("glPixelTransferf", ("GL_DEPTH_BIAS", -0.1))],
+        [("glReadBuffer", ("GL_BACK",)), ("glPixelZoom", (-0.5, 3.0)),
+         ("glPixelTransferi", ("GL_MAP_COLOR", 0)), ("glPixelTransferi", ("GL_MAP_STENCIL", 0)),
+         ("glPixelTransferf", ("GL_INDEX_SHIFT", -1.6)), ("glPixelTransferf", ("GL_INDEX_OFFSET", 2.5)),
+         ("glPixelTransferi", ("GL_RED_SCALE", 3)), ("glPixelTransferi", ("GL_GREEN_BIAS", 1)),
+         ("glPixelTransferf", ("GL_DEPTH_BIAS", 0.3))]),
+    "GL_ACCUM_BUFFER_BIT": (
+        [("glClearAccum", (-0.5, 0.25, 1.5, 0.75))], [("glClearAccum", (0.125, -2.0, 0.0, 1.0))]),
+    "GL_MULTISAMPLE_BIT": (
+        [("glDisable", ("GL_MULTISAMPLE",)), ("glEnable", ("GL_SAMPLE_ALPHA_TO_COVERAGE",)),
+         ("glEnable", ("GL_SAMPLE_ALPHA_TO_ONE",)), ("glEnable", ("GL_SAMPLE_COVERAGE",)),
+         ("glSampleCoverage", (1.3, 1))],
+        [("glEnable", ("GL_MULTISAMPLE",)), ("glDisable", ("GL_SAMPLE_COVERAGE",)),
+         ("glSampleCoverage", (0.25, 0))]),
+    "GL_DEPTH_BUFFER_BIT": (
+        [("glEnable", ("GL_DEPTH_TEST",)), ("glDepthFunc", ("GL_GEQUAL",)),
+         ("glDepthMask", (0,)), ("glClearDepth", (0.3,))],
+        [("glDisable", ("GL_DEPTH_TEST",)), ("glDepthFunc", ("GL_NEVER",)),
+         ("glDepthMask", (1,)), ("glClearDepth", (-2.0,))]),
+    "GL_HINT_BIT": (
+        [("glHint", ("GL_FOG_HINT", "GL_NICEST")), ("glHint", ("GL_POINT_SMOOTH_HINT", "GL_FASTEST")),
+         ("glHint", ("GL_LINE_SMOOTH_HINT", "GL_NICEST")),
+         ("glHint", ("GL_POLYGON_SMOOTH_HINT", "GL_FASTEST"))],
+        [("glHint", ("GL_FOG_HINT", "GL_FASTEST")), ("glHint", ("GL_LINE_SMOOTH_HINT", "GL_DONT_CARE"))]),
+    "GL_VIEWPORT_BIT": (
+        [("glDepthRange", (0.25, 0.75))], [("glDepthRange", (1.0, -0.5))]),
+    # State in no attribute group (client state, the pixel maps, the current fog coordinate).
+    "none": (
+        [("glPixelMapfv", ("GL_PIXEL_MAP_I_TO_R", 4, (0.0, 0.25, 1.5, -1.0))),
+         ("glPixelMapuiv", ("GL_PIXEL_MAP_I_TO_I", 3, (7, 2 ** 32 - 1, 0))),
+         ("glPixelMapusv", ("GL_PIXEL_MAP_A_TO_A", 2, (65535, 1000))),
+         ("glPixelMapuiv", ("GL_PIXEL_MAP_G_TO_G", 2, (2 ** 31, 12345678))),
+         ("glPixelMapusv", ("GL_PIXEL_MAP_S_TO_S", 1, (5,))),
+         ("glFogCoordf", (2.5,)),
+         ("glPixelStorei", ("GL_UNPACK_LSB_FIRST", 1)),
+         ("glPixelStorei", ("GL_PACK_ALIGNMENT", 2))],
+        [("glPixelMapfv", ("GL_PIXEL_MAP_I_TO_R", 2, (0.5, 0.75))),
+         ("glPixelMapusv", ("GL_PIXEL_MAP_I_TO_I", 1, (3,))),
+         ("glFogCoordd", (-1.25,)), ("glPixelStoref", ("GL_UNPACK_LSB_FIRST", 0.0))]),
+}
+# The enables Mesa's attrib.c saves outside GL_ENABLE_BIT are pushed with their group.
+PUSHED = ["GL_FOG_BIT", "GL_COLOR_BUFFER_BIT", "GL_STENCIL_BUFFER_BIT", "GL_SCISSOR_BIT",
+          "GL_TRANSFORM_BIT", "GL_POLYGON_STIPPLE_BIT", "GL_LINE_BIT", "GL_POINT_BIT",
+          "GL_PIXEL_MODE_BIT", "GL_ACCUM_BUFFER_BIT", "GL_POLYGON_BIT", "GL_MULTISAMPLE_BIT",
+          "GL_DEPTH_BUFFER_BIT", "GL_HINT_BIT", "GL_VIEWPORT_BIT", "GL_ENABLE_BIT",
+          "GL_ALL_ATTRIB_BITS"]
+
+
+def _prologue(gl):
+    """The frame cleared (a pbuffer starts undefined); a modelview that is
+    not the identity, so that clip planes are transformed."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+    gl.glTranslatef(0.5, -1.0, 2.0)
+    gl.glRotatef(30, 1, 2, 3)
+    gl.glScalef(1.0, 2.0, 0.5)
+
+
+def _apply(gl, which):
+    for steps in GROUPS.values():
+        for step in steps[which]:
+            _do(gl, step)
+
+
+# -- queries -------------------------------------------------------------------------------
+def test_every_query_at_defaults_and_after_setting_everything(backend):
+    def queries_set(gl):
+        out = {"default": snapshot(gl)}
+        _prologue(gl)
+        _apply(gl, 0)
+        out["A"] = snapshot(gl)
+        _apply(gl, 1)
+        out["B"] = snapshot(gl)
+        return out
+    expected, actual = both(queries_set, backend)
+    for key in expected:
+        assert_same(expected[key], actual[key], key)
+    assert not all(np.array_equal(expected["default"][k], expected["A"][k])
+                   for k in expected["A"] if not isinstance(expected["A"][k], tuple))
+
+
+# -- glPushAttrib / glPopAttrib --------------------------------------------------------------
+def test_push_attrib_restores_what_mesa_restores(backend):
+    def push_pop(gl):
+        _prologue(gl)
+        out = {}
+        for bit in PUSHED:
+            _apply(gl, 0)
+            gl.glPushAttrib(getattr(gl, bit))
+            _apply(gl, 1)
+            gl.glPopAttrib()
+            out[bit] = snapshot(gl, ("glGetFloatv", "glGetIntegerv"))
+        return out
+    expected, actual = both(push_pop, backend)
+    for bit in PUSHED:
+        assert_same(expected[bit], actual[bit], bit)
+
+
+# -- display lists -----------------------------------------------------------------------------
+FOG_COORDS = np.linspace(0.0, 1.0, 16)  # (a pointer the array calls keep)
+# Calls without state of their own, each with what it hands back or leaves:
+# dlist.c executes the client-state calls and the reads at once.
+IMMEDIATE = [
+    ("glFogCoordPointer", ("GL_DOUBLE", 16, FOG_COORDS)), ("glEnableClientState", ("GL_FOG_COORD_ARRAY",)),
+    ("glFogCoordPointer", ("GL_FLOAT", 0, FOG_COORDS.astype(np.float32))),
+    ("glDisableClientState", ("GL_FOG_COORD_ARRAY",)),
+    ("glPixelStoref", ("GL_PACK_IMAGE_HEIGHT", 3.0)), ("glPixelStorei", ("GL_UNPACK_SKIP_IMAGES", 2)),
+    ("glGetClipPlane", ("GL_CLIP_PLANE1",)), ("glGetPolygonStipple", ()),
+    ("glGetPixelMapfv", ("GL_PIXEL_MAP_I_TO_R",)), ("glGetPixelMapuiv", ("GL_PIXEL_MAP_I_TO_I",)),
+    ("glGetPixelMapusv", ("GL_PIXEL_MAP_A_TO_A",)),
+    ("glReadPixels", (1, 2, 3, 2, "GL_RGBA", "GL_FLOAT")),
+    ("glReadPixelsub", (0, 0, 2, 2, "GL_RGB")), ("glReadPixelsf", (0, 0, 2, 1, "GL_DEPTH_COMPONENT")),
+    ("glIsEnabled", ("GL_FOG",)), ("glGetFloatv", ("GL_FOG_COLOR",)),
+    ("glFogCoordfv", ((0.75,),)), ("glFogCoorddv", ((-3.0,),)),
+]
+
+
+# Mesa 22.3 bugs in dlist.c; fixedfunc compiles what was given (README's
+# deviations; the tests at the end of this file):
+# - save_Fogiv knows no GL_FOG_DISTANCE_MODE_NV: it compiles the integer
+#   forms with a parameter of 0, GL_INVALID_ENUM when the list runs;
+# - OPCODE_CLEAR_INDEX replays the GLfloat it saved as a GLuint's bits
+#   (a compiled glClearIndex(5.0) clears to index 1084227584);
+# - save_PointParameteriv keeps the first value only: a compiled
+#   GL_POINT_DISTANCE_ATTENUATION (a, b, c) is (a, 0, 0).
+MESA_LIST_BUGS = {("glFogi", "GL_FOG_DISTANCE_MODE_NV"), ("glFogiv", "GL_FOG_DISTANCE_MODE_NV"),
+                  ("glClearIndex",), ("glPointParameteriv", "GL_POINT_DISTANCE_ATTENUATION")}
+
+
+def _listed(steps):
+    return [step for step in steps
+            if (step[0],) not in MESA_LIST_BUGS and step[:1] + step[1][:1] not in MESA_LIST_BUGS]
+
+
+def _result(value):
+    """What a call hands back, comparable (bytes as an array)."""
+    if isinstance(value, bytes):
+        return np.frombuffer(value, np.uint8)
+    return value if value is None else np.asarray(value)
+
+
+def test_each_call_compiled_called_and_compiled_and_executed(backend):
+    """GL_COMPILE changes nothing but what dlist.c executes at once (the
+    immediate calls hand back their values at the compile); glCallList then
+    sets the state; GL_COMPILE_AND_EXECUTE does both.  One list a group."""
+    def lists(gl):
+        _prologue(gl)
+        light = ("glGetFloatv", "glGetIntegerv")
+        out = {}
+        first = gl.glGenLists(len(GROUPS) + 1)
+        for n, group in enumerate(GROUPS, first):
+            gl.glNewList(n, gl.GL_COMPILE)
+            for step in _listed(GROUPS[group][0]):
+                _do(gl, step)
+            gl.glEndList()
+            out[group, "compiled"] = snapshot(gl, light)
+            gl.glCallList(n)
+            out[group, "called"] = snapshot(gl, light)
+        gl.glNewList(first + len(GROUPS), gl.GL_COMPILE)
+        for i, step in enumerate(IMMEDIATE):
+            out["immediate", i] = _result(_do(gl, step))
+        gl.glEndList()
+        out["immediate", "compiled"] = snapshot(gl, light)
+        gl.glCallList(first + len(GROUPS))
+        out["immediate", "called"] = snapshot(gl, light)
+        for group, (_, steps) in GROUPS.items():
+            gl.glNewList(first, gl.GL_COMPILE_AND_EXECUTE)
+            for step in _listed(steps):
+                _do(gl, step)
+            gl.glEndList()
+            out[group, "compiled and executed"] = snapshot(gl, light)
+        gl.glCallLists(list(range(first + 1, first + len(GROUPS))))
+        out["all again"] = snapshot(gl)
+        return out
+    expected, actual = both(lists, backend)
+    assert expected.keys() == actual.keys()
+    for key in expected:
+        if isinstance(expected[key], dict):
+            assert_same(expected[key], actual[key], key)
+        else:
+            assert_same({key: expected[key]}, {key: actual[key]}, key)
+    # (the test can fail: compiling changes nothing, calling does)
+    assert_same(expected["GL_FOG_BIT", "compiled"], snapshot_of(expected, "GL_FOG_BIT"))
+    assert expected["GL_FOG_BIT", "called"]["GL_FOG_MODE", "glGetIntegerv"] == 0x0801
+
+
+def snapshot_of(results, group):
+    """The snapshot before ``group``'s list was compiled (the call of the group before it)."""
+    keys = list(GROUPS)
+    i = keys.index(group)
+    return results[keys[i - 1], "called"] if i else results[group, "compiled"]
+
+
+# name -> (the compiled call Mesa gets wrong, a compiled form of it Mesa gets
+# right, the pname that shows it)
+LIST_DEVIATIONS = {
+    "fog_distance_mode": (("glFogi", ("GL_FOG_DISTANCE_MODE_NV", "GL_EYE_RADIAL_NV")),
+                          ("glFogf", ("GL_FOG_DISTANCE_MODE_NV", "GL_EYE_RADIAL_NV")),
+                          "GL_FOG_DISTANCE_MODE_NV"),
+    "fog_distance_mode_iv": (("glFogiv", ("GL_FOG_DISTANCE_MODE_NV", ("GL_EYE_RADIAL_NV",))),
+                             ("glFogfv", ("GL_FOG_DISTANCE_MODE_NV", ("GL_EYE_RADIAL_NV",))),
+                             "GL_FOG_DISTANCE_MODE_NV"),
+    "clear_index": (("glClearIndex", (5.0,)), ("glClearIndex", (5,)), "GL_INDEX_CLEAR_VALUE"),
+    "point_attenuation": (("glPointParameteriv", ("GL_POINT_DISTANCE_ATTENUATION", (2, 0, 1))),
+                          ("glPointParameterfv", ("GL_POINT_DISTANCE_ATTENUATION", (2, 0, 1))),
+                          "GL_POINT_DISTANCE_ATTENUATION"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(LIST_DEVIATIONS))
+def test_calls_mesa_compiles_wrong(backend, name):
+    """Deviations (MESA_LIST_BUGS): Mesa's list replays these calls wrong;
+    fixedfunc's replays them as Mesa's compiled reference form does."""
+    wrong, right, pname = LIST_DEVIATIONS[name]
+
+    def compiled(gl, step, immediate=False):
+        if immediate:
+            _do(gl, step)
+        else:
+            gl.glNewList(1, gl.GL_COMPILE)
+            _do(gl, step)
+            gl.glEndList()
+        try:
+            gl.glCallList(1)
+            error = 0
+        except gl.GLError as exc:
+            error = int(exc.err)
+        return error, np.asarray(gl.glGetFloatv(_arg(gl, pname))).tolist()
+    reference = testing.run_mesa(lambda gl, glu: compiled(gl, right, name == "clear_index"))
+    assert testing.run_mesa(lambda gl, glu: compiled(gl, wrong)) != reference
+    assert reference[0] == 0
+    assert testing.run_fixedfunc(lambda gl, glu: compiled(gl, wrong), backend) == reference
