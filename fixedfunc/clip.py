@@ -191,6 +191,12 @@ def _user_vertex_shader(renderer):
     return link is not None and link.vs is not None
 
 
+def _clips_itself(key):
+    """Whether the draw's geometry stage clips its lines as the draw module
+    does (the line stipple's, stipple_geometry.glsl): no core clipping then."""
+    return bool(key.raster) and "line_stipple" in key.raster
+
+
 def _defines(value, key):
     """FF_CLIP_PLANES (the mask, and POINTS_BIT for points) and, where the
     core clipper clips, FF_CLIP_DISTANCES: gl_ClipDistance[i] for each
@@ -198,7 +204,7 @@ def _defines(value, key):
     points drawn as core's (sprites: key.points is 0) the clip mask's sum,
     whose sign alone culls them."""
     lines = [f"#define FF_CLIP_PLANES {value}"]
-    if not key.points and not key.unfilled:
+    if not key.points and not key.unfilled and not _clips_itself(key):
         distance = "ff_clip_mask_sum" if value & POINTS_BIT else "ff_clip_distance"
         lines.append("#define FF_CLIP_DISTANCES " + " ".join(
             f"gl_ClipDistance[{i}] = {distance}(gl_Position, u_clip_plane[{i}]);"
@@ -238,7 +244,7 @@ def native(renderer, mask):
 def _upload(renderer, program_, key):
     c = renderer.state.clip
     mask = c.refresh(renderer._slots[1][0])
-    native(renderer, 0 if key.points or key.unfilled else mask)
+    native(renderer, 0 if key.points or key.unfilled or _clips_itself(key) else mask)
     if _user_vertex_shader(renderer):
         program_.set("u_clip_plane", ("eye", c.eye_serial),
                      struct.pack("32f", *(v for plane in c.eye for v in plane)))

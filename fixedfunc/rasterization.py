@@ -371,21 +371,20 @@ def prepare(renderer, cls, source, slots, indices):
     s = renderer.state
     if cls != LINE_CLASS or not line_stipple_on(s):
         return
+    from . import sources
     from .renderer import window_xform
-    from .sources import window_positions
     clip = source.clip_coordinates(slots)
     xform = struct.unpack("4f", window_xform(s.viewport, renderer.frame_height))
-    win = window_positions(clip, xform)
-    i0, i1 = indices[0::2], indices[1::2]
+    i0, i1 = np.asarray(indices[0::2]), np.asarray(indices[1::2])
+    drawn, (x0, y0), (x1, y1) = clipped_lines(clip, i0, i1, sources.USER_PLANES, xform)
     f32 = np.float32
     with np.errstate(invalid="ignore", over="ignore"):
-        dx = (win[0][i1].astype(f32) - win[0][i0].astype(f32)).astype(f32)
-        dy = (win[1][i1].astype(f32) - win[1][i0].astype(f32)).astype(f32)
+        dx, dy = x1 - x0, y1 - y0
         if s.caps[GL_LINE_SMOOTH]:
-            length = np.sqrt((dx * dx + dy * dy).astype(f32)).astype(f32)
+            length = np.sqrt(dx * dx + dy * dy)
         else:
             length = np.maximum(np.abs(dx), np.abs(dy))
-        steps = np.where(np.isfinite(length), np.ceil(length), 0).astype(np.int64)
+        steps = np.where(np.isfinite(length) & drawn, np.ceil(length), 0).astype(np.int64)
     resets = []
     for mode, _, count in source.segments:
         if mode == GL_LINES:
@@ -393,11 +392,78 @@ def prepare(renderer, cls, source, slots, indices):
         elif mode in (GL_LINE_STRIP, GL_LINE_LOOP) and count >= 2:
             lines = count - 1 + (mode == GL_LINE_LOOP)
             resets += [True] + [False] * (lines - 1)
-    resets = np.array(resets[:len(steps)], bool)
+    # (a line the clipper drops takes its DRAW_PIPE_RESET_STIPPLE flag with it)
+    resets = np.array(resets[:len(steps)], bool) & drawn
     total = np.cumsum(steps) - steps  # exclusive prefix sums...
     starts = np.maximum.accumulate(np.where(resets, total, 0))
     counters = (total - starts).astype(np.float32)  # ...restarted at each reset
     _upload_counters(renderer, counters)
+
+
+def clipped_lines(clip, i0, i1, planes, xform):
+    """The lines (i0[k], i1[k]) of clip-space vertices ``clip`` ((4, n)
+    float32 values) as the draw module's clip stage hands them to its
+    stipple stage (draw_pipe_clip.c clip_line, do_clip_line; mirrored by
+    stipple_geometry.glsl ff_clip_line): (drawn, (x0, y0), (x1, y1)), the
+    ends' window positions as float32 arrays.
+
+    The clip mask of generate_clipmask (the volume's six planes, then the
+    user ``planes``, clip-space); a line with an end outside is cut to
+    factors t0 and t1 from the distances to each plane its ends' masks
+    name (dot4, each step rounded), dropped where both ends are outside one
+    plane, a distance is not finite, or t0 + t1 >= 1.  A moved end is
+    LINTERP'd in clip space and mapped to the window by interp's C
+    arithmetic (x * (1/w) * scale + translate, each step rounded); the
+    others by the post-vertex-shader stage's (sources.window_positions)."""
+    from .sources import outside_user_planes, window_positions
+    f32 = np.float32
+    c = np.asarray(clip).astype(f32)
+    win = window_positions(clip, xform)
+    with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+        x, y, z, w = c
+        volume = [(x > w), (f32(0) > x + w), (y > w), (f32(0) > y + w), (f32(0) > z + w),
+                  (z > w)]
+        outside = volume + [outside_user_planes(clip, (plane,)) for plane in planes]
+
+        def dist(v, k):
+            px, py, pz, pw = (c[j][v] for j in range(4))
+            if k < 6:
+                return (pw - px, px + pw, pw - py, py + pw, pz + pw, pw - pz)[k]
+            a, b, cc, d = (f32(v_) for v_ in planes[k - 6])
+            return ((px * a + py * b) + pz * cc) + pw * d
+
+        m0 = np.zeros(len(i0), bool)
+        m1 = np.zeros(len(i0), bool)
+        drawn = np.ones(len(i0), bool)
+        t0 = np.zeros(len(i0), f32)
+        t1 = np.zeros(len(i0), f32)
+        for k, out in enumerate(outside):
+            o0, o1 = out[i0], out[i1]
+            m0 |= o0
+            m1 |= o1
+            drawn &= ~(o0 & o1)
+            act = o0 | o1
+            if not act.any():
+                continue
+            dp0, dp1 = dist(i0, k), dist(i1, k)
+            drawn &= ~(act & ~(np.isfinite(dp0) & np.isfinite(dp1)))
+            ta = np.where(act & (dp1 < 0), dp1 / (dp1 - dp0), f32(0)).astype(f32)
+            tb = np.where(act & (dp0 < 0), dp0 / (dp0 - dp1), f32(0)).astype(f32)
+            t1 = np.maximum(t1, ta)
+            t0 = np.maximum(t0, tb)
+            drawn &= ~(act & (t0 + t1 >= f32(1)))
+        ends = []
+        sx, tx, sy, ty = (f32(v) for v in xform)
+        for moved, t, a, b in ((m0, t0, i0, i1), (m1, t1, i1, i0)):
+            ex, ey = win[0][a].astype(f32), win[1][a].astype(f32)
+            if moved.any():
+                ca, cb = c[:, a], c[:, b]
+                p = ca + t * (cb - ca)
+                oow = f32(1) / p[3]
+                ex = np.where(moved, (p[0] * oow) * sx + tx, ex).astype(f32)
+                ey = np.where(moved, (p[1] * oow) * sy + ty, ey).astype(f32)
+            ends.append((ex, ey))
+    return drawn, ends[0], ends[1]
 
 
 def _upload_counters(renderer, counters):

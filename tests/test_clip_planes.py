@@ -353,11 +353,9 @@ def test_point_sprites(backend):
     _exact(scene, backend, "sprites", unclipped=lambda gl, glu: scene(gl, glu, False))
 
 
-@pytest.mark.xfail(strict=True, reason="the line stipple's geometry stage (stipple_geometry."
-                   "glsl) cuts the whole line into pieces and does not clip them: Mesa clips "
-                   "the line first (draw_pipe_clip.c do_clip_line), then stipples the piece "
-                   "that is left from its new start")
 def test_stippled_lines_crossing_a_plane(backend):
+    """Mesa clips the line first (draw_pipe_clip.c do_clip_line), then
+    stipples what is left from its new start (stipple_geometry.glsl)."""
     def scene(gl, glu):
         _view(gl, glu)
         _planes(gl, [0, 1])

@@ -179,6 +179,49 @@ def test_line_stipple_flat_perspective_depth(check):
     check(scene, 64, 64, off_threshold=0, max_off_fraction=0.002)
 
 
+@pytest.mark.parametrize("smooth", [False, True])
+def test_line_stipple_crossing_the_view_volume(check, smooth):
+    """Stippled lines that leave the view volume (its sides, under a
+    viewport smaller than the frame, and the near plane in perspective):
+    Mesa's clip stage cuts each line first and the stipple runs from the
+    cut end (draw_pipe_clip.c do_clip_line before draw_pipe_stipple.c); a
+    strip's counter goes on over the lengths left, and a line wholly
+    outside takes the counter's reset with it.  (No channel held constant
+    at a half 8-bit level: see test_line_stipple_flat_perspective_depth.)"""
+    def scene(gl, glu):
+        gl.glClearColor(0.1, 0.15, 0.2, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glViewport(5, 3, 52, 57)
+        if smooth:
+            gl.glEnable(gl.GL_LINE_SMOOTH)
+            gl.glEnable(gl.GL_BLEND)
+            gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(2, 0x1C47)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 6.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glTranslatef(0.0, 0.0, -2.0)
+        gl.glBegin(gl.GL_LINE_STRIP)                 # through the sides
+        for i in range(7):
+            gl.glColor3f(1.0, 0.2 + 0.1 * i, 0.35)
+            gl.glVertex3f(-1.6 + 0.55 * i, 1.3 * np.sin(2.1 * i) + 0.03, 0.2 * np.cos(i))
+        gl.glEnd()
+        gl.glBegin(gl.GL_LINES)                      # through the near plane
+        for i in range(5):
+            gl.glColor3f(0.2, 1.0 - 0.15 * i, 0.85)
+            gl.glVertex3f(-0.6 + 0.3 * i, -0.7, 1.7)
+            gl.glColor3f(0.85, 0.35, 0.15 * i)
+            gl.glVertex3f(-0.5 + 0.25 * i, 0.4 + 0.05 * i, -0.8)
+        gl.glEnd()
+        gl.glBegin(gl.GL_LINE_LOOP)                  # its first line wholly outside
+        gl.glColor3f(0.85, 0.85, 0.2)
+        for x, y in ((-3.0, 2.5), (-2.5, 2.9), (0.6, 0.5), (-0.7, -0.6)):
+            gl.glVertex3f(x, y, 0.1)
+        gl.glEnd()
+    _check(check, scene)
+
+
 def test_line_stipple_arrays_lists_and_attribs(check):
     verts = np.array([[-0.9, -0.8], [0.7, -0.5], [0.8, 0.6], [-0.6, 0.9], [0.1, 0.0]], np.float32)
 
