@@ -70,6 +70,16 @@ vec2 ff_clip_window(int j) {
     return ff_clip_new[j] ? ff_window_clipped(ff_clip_pos[j]) : ff_window(ff_clip_pos[j]);
 }
 
+#ifdef FF_POLYGON_OFFSET
+// The window z Mesa computes for vertex j of the clipped polygon.
+float ff_clip_window_z(int j) {
+    return ff_clip_new[j] ? ff_window_z_clipped(ff_clip_pos[j]) : ff_window_z(ff_clip_pos[j]);
+}
+vec3 ff_clip_window3(int j) {
+    return vec3(ff_clip_window(j), ff_clip_window_z(j));
+}
+#endif
+
 // Whether this pass draws a triangle whose window-space determinant is
 // ``det``: Mesa's cull stage, then its unfilled stage's choice of mode by
 // the sign (see ff_window_det).
@@ -105,6 +115,9 @@ void ff_emit_clipped(int j) {
 #else
     gl_Position = ff_snap_window(p, ff_clip_window(j));
 #endif
+#ifdef FF_POLYGON_OFFSET
+    gl_Position = ff_offset_to(ff_clip_window_z(j), gl_Position);
+#endif
 #ifdef FF_FLAT
     ff_out.color = ff_back_facing ? ff_in[2].back_color : ff_in[2].color;
     ff_out.secondary = ff_back_facing ? ff_in[2].back_secondary : ff_in[2].secondary;
@@ -128,8 +141,15 @@ void ff_emit_clipped(int j) {
 // vertex to the last.
 bool ff_fan_draws(int base, int n, int k) {
     int i = clamp(k + 1, 2, n - 1);
-    return ff_pass_draws(ff_window_det(ff_clip_window(base + i - 1), ff_clip_window(base + i),
-                                       ff_clip_window(base)));
+    float det = ff_window_det(ff_clip_window(base + i - 1), ff_clip_window(base + i),
+                              ff_clip_window(base));
+#ifdef FF_POLYGON_OFFSET
+    // (that triangle's offset, as the offset stage after the cull stage
+    // computes it, for the vertices drawn next)
+    ff_zoffset = ff_offset_of(ff_clip_window3(base + i - 1), ff_clip_window3(base + i),
+                              ff_clip_window3(base), det);
+#endif
+    return ff_pass_draws(det);
 }
 
 // The triangle crosses the planes of ``mask``: clip it, then draw what the

@@ -244,3 +244,37 @@ def test_degenerate_triangles_face_as_in_mesa(backend, order, face):
     testing.assert_images_match(expected, testing.render_fixedfunc(scene, 48, 48, backend),
                                 f"degenerate-{face}-{''.join(map(str, order))}-{backend}",
                                 max_off_fraction=0, off_threshold=0, max_mean=1e-9)
+
+
+@pytest.mark.parametrize("fill,cap", [("GL_LINE", "GL_POLYGON_OFFSET_LINE"),
+                                      ("GL_POINT", "GL_POLYGON_OFFSET_POINT")])
+@pytest.mark.parametrize("factor,units", [(-1.0, -1.0), (-2.0, 0.0)])
+def test_offset_outlines_clipped(backend, fill, cap, factor, units):
+    """Offset outlines of a polygon crossing the near plane, the sides and a
+    user plane, over the same polygon filled (GL_LESS): Mesa's offset stage
+    follows its clip and cull stages, so each triangle of the fan the
+    clipper emits is offset by its own depth slope (draw_pipe_offset.c)."""
+    def scene(gl, glu):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glFrustum(-0.4, 0.4, -0.4, 0.4, 1.0, 9.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glTranslatef(0.0, 0.0, -2.2)
+        gl.glRotatef(62.0, 1.0, 0.3, 0.0)
+        gl.glClipPlane(gl.GL_CLIP_PLANE0, (0.8, -0.5, 0.1, 0.9))
+        gl.glEnable(gl.GL_CLIP_PLANE0)
+        gl.glPointSize(3.0)
+        hexagon = [(1.7 * np.cos(a), 1.5 * np.sin(a), 0.1 * np.cos(2 * a))
+                   for a in np.linspace(0.3, 0.3 + 2 * np.pi, 6, endpoint=False)]
+        for on, color in ((False, (0.2, 0.4, 0.85)), (True, (0.85, 0.8, 0.1))):
+            if on:
+                gl.glEnable(getattr(gl, cap))
+                gl.glPolygonOffset(factor, units)
+                gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, fill))
+            gl.glColor3f(*color)
+            gl.glBegin(gl.GL_POLYGON)
+            for v in hexagon:
+                gl.glVertex3f(*v)
+            gl.glEnd()
+    _exact(scene, backend, f"uclip-offset-{fill}-{factor}-{units}", size=64)
