@@ -161,6 +161,9 @@ def _pixels(data, width, height, depth, format, type_, dims, name):
     from . import pixels
     state = _gl._ctx.state
     _pyopengl_transfer_mode(dims + 1)
+    # PyOpenGL's ImageInputConverter sizes the pixels from the type before
+    # GL sees the call: a type it does not know is its KeyError.
+    _IMAGE_DTYPES[int(type_)]
     if data is None:
         return None
     store = state.raster.pixel_store[1]

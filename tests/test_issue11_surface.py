@@ -482,3 +482,200 @@ def test_calls_mesa_compiles_wrong(backend, name):
     assert testing.run_mesa(lambda gl, glu: compiled(gl, wrong)) != reference
     assert reference[0] == 0
     assert testing.run_fixedfunc(lambda gl, glu: compiled(gl, wrong), backend) == reference
+
+
+# -- bad input ---------------------------------------------------------------------------------
+IMAGE = bytes(range(64))  # 4 x 4 RGBA bytes
+# func -> the invalid argument tuples of that call (each one GL error on Mesa).
+BAD_ARGS = {
+    "glFogf": [(BAD, 1.0), ("GL_FOG_MODE", float(BAD)), ("GL_FOG_MODE", "GL_FOG_COORD"),
+               ("GL_FOG_DENSITY", -0.5), ("GL_FOG_COORD_SRC", "GL_LINEAR"),
+               ("GL_FOG_DISTANCE_MODE_NV", "GL_FOG_COORD")],
+    "glFogi": [(BAD, 1), ("GL_FOG_MODE", "GL_LINE"), ("GL_FOG_DENSITY", -1),
+               ("GL_FOG_COORD_SRC", "GL_EXP")],
+    "glFogfv": [(BAD, (1.0,)), ("GL_FOG_MODE", (0.0,)), ("GL_FOG_DENSITY", (-2.0,))],
+    "glFogiv": [(BAD, (1,)), ("GL_FOG_COORD_SRC", (0,)), ("GL_FOG_DISTANCE_MODE_NV", ("GL_EXP",))],
+    "glHint": [("GL_FOG_HINT", BAD), (BAD, "GL_NICEST"), ("GL_LINE_SMOOTH_HINT", "GL_FOG"),
+               ("GL_POINT_SMOOTH_HINT", 0)],
+    "glAlphaFunc": [(BAD, 0.5), ("GL_ZERO", 0.5), ("GL_KEEP", 1.0)],
+    "glScissor": [(0, 0, -1, 4), (0, 0, 4, -1)],
+    "glStencilFunc": [(BAD, 0, 1), ("GL_KEEP", 0, 1)],
+    "glStencilFuncSeparate": [(BAD, "GL_LESS", 0, 1), ("GL_FRONT_LEFT", "GL_LESS", 0, 1),
+                              ("GL_BACK", BAD, 0, 1)],
+    "glStencilOp": [(BAD, "GL_KEEP", "GL_KEEP"), ("GL_KEEP", BAD, "GL_KEEP"),
+                    ("GL_KEEP", "GL_KEEP", "GL_ONE")],
+    "glStencilOpSeparate": [(BAD, "GL_KEEP", "GL_KEEP", "GL_KEEP"),
+                            ("GL_FRONT", "GL_KEEP", "GL_NEVER", "GL_KEEP"),
+                            ("GL_BACK", "GL_INCR", "GL_KEEP", BAD)],
+    "glStencilMaskSeparate": [(BAD, 1), ("GL_LEFT", 1)],
+    "glBlendFunc": [(BAD, "GL_ONE"), ("GL_ONE", BAD)],
+    "glBlendFuncSeparate": [(BAD, "GL_ONE", "GL_ONE", "GL_ONE"), ("GL_ONE", BAD, "GL_ONE", "GL_ONE"),
+                            ("GL_ONE", "GL_ONE", BAD, "GL_ONE"), ("GL_ONE", "GL_ONE", "GL_ONE", BAD)],
+    "glBlendEquation": [(BAD,), ("GL_ONE",), ("GL_LOGIC_OP",)],
+    "glBlendEquationSeparate": [(BAD, "GL_FUNC_ADD"), ("GL_FUNC_ADD", "GL_LOGIC_OP")],
+    "glLogicOp": [(BAD,), ("GL_FUNC_ADD",), ("GL_ONE",)],
+    "glDrawBuffer": [(BAD,), ("GL_FRONT_RIGHT",), ("GL_AUX0",), (0x8CE0,),
+                     ("GL_DEPTH",)],
+    "glReadBuffer": [(BAD,), ("GL_RIGHT",), ("GL_AUX1",), (0x8CE1,)],
+    "glDepthFunc": [(BAD,), ("GL_KEEP",)],
+    "glClipPlane": [(BAD, (1, 0, 0, 0)), (0x3008, (1, 0, 0, 0)),
+                    ("GL_LIGHT0", (1, 0, 0, 0))],
+    "glGetClipPlane": [(0x3008,), (BAD,)],
+    "glLineWidth": [(0.0,), (-1.0,)],
+    "glPointSize": [(0.0,), (-3.0,)],
+    "glPolygonMode": [(BAD, "GL_LINE"), ("GL_FRONT", BAD)],
+    "glPointParameterf": [(BAD, 1.0), ("GL_POINT_SIZE_MIN", -1.0), ("GL_POINT_SIZE_MAX", -0.5),
+                          ("GL_POINT_FADE_THRESHOLD_SIZE", -2.0),
+                          ("GL_POINT_SPRITE_COORD_ORIGIN", float(BAD))],
+    "glPointParameteri": [(BAD, 1), ("GL_POINT_SPRITE_COORD_ORIGIN", 0)],
+    "glPointParameterfv": [(BAD, (1.0, 0.0, 0.0)), ("GL_POINT_SIZE_MIN", (-1.0,))],
+    "glPointParameteriv": [(BAD, (1, 0, 0)), ("GL_POINT_SIZE_MAX", (-4,))],
+    "glTexEnvi": [("GL_POINT_SPRITE", "GL_COORD_REPLACE", 2), ("GL_POINT_SPRITE", BAD, 1),
+                  ("GL_POINT_SPRITE", "GL_TEXTURE_ENV_MODE", "GL_MODULATE")],
+    "glPixelTransferf": [(BAD, 1.0), ("GL_PIXEL_MAP_I_TO_I", 1.0)],
+    "glPixelTransferi": [(BAD, 1), ("GL_ZOOM_X", 1)],
+    "glPixelMapfv": [(BAD, 1, (0.0,)), ("GL_PIXEL_MAP_I_TO_I", 0, ()),
+                     ("GL_PIXEL_MAP_I_TO_R", 3, (0.0, 0.5, 1.0)),
+                     ("GL_PIXEL_MAP_S_TO_S", 257, (0.0,) * 257)],
+    "glPixelMapuiv": [(BAD, 1, (0,)), ("GL_PIXEL_MAP_I_TO_G", 6, (0,) * 6)],
+    "glPixelMapusv": [(BAD, 1, (0,)), ("GL_PIXEL_MAP_R_TO_R", 0, ())],
+    "glPixelStorei": [(BAD, 1), ("GL_PACK_ALIGNMENT", 3), ("GL_UNPACK_ROW_LENGTH", -1),
+                      ("GL_UNPACK_SKIP_ROWS", -2)],
+    "glPixelStoref": [("GL_UNPACK_ALIGNMENT", 0.0), (BAD, 0.0)],
+    "glAccum": [(BAD, 1.0), ("GL_LOAD", 1.0)],  # (the pbuffer has no accumulation buffer)
+    "glDrawPixels": [(-1, 4, "GL_RGBA", "GL_UNSIGNED_BYTE", IMAGE),
+                     (4, 4, BAD, "GL_UNSIGNED_BYTE", IMAGE), (4, 4, "GL_RGBA", BAD, IMAGE),
+                     (2, 2, "GL_RGB", "GL_UNSIGNED_SHORT_4_4_4_4", IMAGE),
+                     (4, 4, "GL_RGBA", "GL_BITMAP", IMAGE)],
+    "glCopyPixels": [(0, 0, -1, 2, "GL_COLOR"), (0, 0, 2, 2, BAD), (0, 0, 2, 2, "GL_RGBA")],
+    "glReadPixels": [(0, 0, -1, 2, "GL_RGBA", "GL_FLOAT"), (0, 0, 2, 2, "GL_COLOR_INDEX", "GL_FLOAT"),
+                     (0, 0, 2, 2, "GL_RGB", "GL_UNSIGNED_INT_8_8_8_8")],
+    # (a negative stride: README's deviations, Mesa stores it with the error)
+    "glFogCoordPointer": [(BAD, 0, FOG_COORDS), ("GL_INT", 0, FOG_COORDS)],
+    "glClear": [(0x0001,), (0x4000 | 0x8000,)],
+}
+# Calls that are fine between glBegin and glEnd (GL 2.1 section 2.6.3: the vertex
+# attributes, glCallList) or that PyOpenGL or Mesa leave alone there.
+INSIDE_BEGIN_OK = {"glFogCoordf", "glFogCoordfv", "glFogCoordd", "glFogCoorddv"}
+
+
+def _try(gl, step):
+    """The GL error a call raises (or a Python exception's name), else 0."""
+    from OpenGL.error import GLError
+    try:
+        _do(gl, step)
+    except (GLError, fixedfunc.GLError) as exc:
+        return int(exc.err)
+    except (KeyError, ValueError, TypeError) as exc:
+        return type(exc).__name__
+    return 0
+
+
+def _bad_steps():
+    return [(func, args) for func, grid in BAD_ARGS.items() for args in grid]
+
+
+def _good_steps():
+    """One good call of each function of the tables, for glBegin/glEnd."""
+    seen = {}
+    for steps in GROUPS.values():
+        for step in steps[0] + steps[1]:
+            seen.setdefault(step[0], step)
+    for step in IMMEDIATE:
+        seen.setdefault(step[0], step)
+    for func, grid in BAD_ARGS.items():
+        seen.setdefault(func, (func, grid[0]))
+    return [seen[f] for f in sorted(seen)]
+
+
+def test_invalid_arguments_give_mesas_errors_and_change_nothing(backend):
+    """Each bad call: Mesa's error (raised, ERROR_CHECKING on), and then every
+    query still Mesa's (set to SET_A first, so that a change shows)."""
+    def errors(gl):
+        _prologue(gl)
+        _apply(gl, 0)
+        before = snapshot(gl, ("glGetIntegerv", "glGetFloatv"))
+        codes = [_try(gl, step) for step in _bad_steps()]
+        return codes, before, snapshot(gl, ("glGetIntegerv", "glGetFloatv"))
+    (codes, before, after), actual = both(errors, backend)
+    missed = [(step, code) for step, code in zip(_bad_steps(), codes) if not code]
+    assert not missed, f"not errors on Mesa: {missed}"
+    diff = [(step, e, a) for step, e, a in zip(_bad_steps(), codes, actual[0]) if e != a]
+    assert not diff, "errors differ (call, Mesa, fixedfunc):\n" + "\n".join(map(str, diff))
+    # (PyOpenGL's image calls set the pixel store before GL sees them)
+    assert_same({k: v for k, v in before.items() if "PACK_" not in k[0]},
+                {k: v for k, v in after.items() if "PACK_" not in k[0]}, "Mesa changed")
+    assert_same(after, actual[2], "after the bad calls")
+
+
+def test_invalid_arguments_with_error_checking_off(backend):
+    """The same grid with fixedfunc.ERROR_CHECKING off: nothing raised, each
+    error recorded for glGetError (Mesa's codes from the checked run)."""
+    def errors(gl):
+        _prologue(gl)
+        _apply(gl, 0)
+        return [_try(gl, step) for step in _bad_steps()], snapshot(gl, ("glGetIntegerv",))
+    expected, _ = both(errors, backend)
+
+    def unchecked(gl, glu):
+        _mirror_pbuffer()
+        _prologue(gl)
+        _apply(gl, 0)
+        out = []
+        fixedfunc.ERROR_CHECKING = False
+        try:
+            for step in _bad_steps():
+                raised = _try(gl, step)
+                out.append(raised or gl.glGetError())
+            assert gl.glGetError() == 0
+        finally:
+            fixedfunc.ERROR_CHECKING = True
+        return out, snapshot(gl, ("glGetIntegerv",))
+    codes, state = testing.run_fixedfunc(unchecked, backend)
+    diff = [(step, e, a) for step, e, a in zip(_bad_steps(), expected[0], codes) if e != a]
+    assert not diff, "errors differ (call, Mesa, fixedfunc):\n" + "\n".join(map(str, diff))
+    assert_same(expected[1], state, "after the unchecked bad calls")
+
+
+def test_each_call_inside_begin_end(backend):
+    """Between glBegin and glEnd every call of the tables but the vertex
+    attributes is GL_INVALID_OPERATION, raised at glEnd as PyOpenGL does,
+    and changes nothing."""
+    def inside(gl):
+        _prologue(gl)
+        out = {}
+        for step in _good_steps():
+            gl.glBegin(gl.GL_POINTS)
+            at_call = _try(gl, step)
+            at_end = _try(gl, ("glEnd", ()))
+            out[step[0]] = (at_call, at_end)
+        out["state"] = snapshot(gl, ("glGetIntegerv", "glGetFloatv"))
+        return out
+    expected, actual = both(inside, backend)
+    expected = dict(expected)
+    state = expected.pop("state")
+    assert_same(state, actual.pop("state"), "after the calls inside glBegin/glEnd")
+    assert expected == actual
+    assert {f for f, codes in expected.items() if codes == (0, 0x0502)} == \
+        set(expected) - INSIDE_BEGIN_OK
+
+
+def test_invalid_arguments_compiled_report_when_called(backend):
+    """A bad call compiled into a list (each its own): the error where Mesa
+    gives it, at the compile (dlist.c checks a few there, and executes the
+    immediate calls) or at glCallList; the state after all of them is Mesa's."""
+    def listed(gl):
+        _prologue(gl)
+        _apply(gl, 0)
+        out = []
+        for step in _bad_steps():
+            gl.glNewList(1, gl.GL_COMPILE)
+            at_compile = _try(gl, step)
+            at_end = _try(gl, ("glEndList", ()))
+            out.append((at_compile, at_end, _try(gl, ("glCallList", (1,)))))
+        return out, snapshot(gl, ("glGetIntegerv", "glGetFloatv"))
+    expected, actual = both(listed, backend)
+    diff = [(step, e, a) for step, e, a in zip(_bad_steps(), expected[0], actual[0]) if e != a]
+    assert not diff, "errors differ (call, Mesa, fixedfunc):\n" + "\n".join(map(str, diff))
+    assert all(any(codes) for codes in expected[0])
+    assert_same(expected[1], actual[1], "after the compiled bad calls")
