@@ -362,6 +362,10 @@ IMMEDIATE = [
     ("glGetPixelMapusv", ("GL_PIXEL_MAP_A_TO_A",)),
     ("glReadPixels", (1, 2, 3, 2, "GL_RGBA", "GL_FLOAT")),
     ("glReadPixelsub", (0, 0, 2, 2, "GL_RGB")), ("glReadPixelsf", (0, 0, 2, 1, "GL_DEPTH_COMPONENT")),
+    ("glReadPixelsb", (0, 0, 2, 2, "GL_RED")),
+    ("glReadPixelsi", (0, 0, 1, 2, "GL_LUMINANCE")), ("glReadPixelss", (0, 0, 2, 2, "GL_ALPHA")),
+    ("glReadPixelsui", (2, 0, 2, 2, "GL_STENCIL_INDEX")),
+    ("glReadPixelsus", (0, 0, 2, 2, "GL_LUMINANCE_ALPHA")),
     ("glIsEnabled", ("GL_FOG",)), ("glGetFloatv", ("GL_FOG_COLOR",)),
     ("glFogCoordfv", ((0.75,),)), ("glFogCoorddv", ((-3.0,),)),
 ]
@@ -551,6 +555,7 @@ BAD_ARGS = {
     "glReadPixels": [(0, 0, -1, 2, "GL_RGBA", "GL_FLOAT"), (0, 0, 2, 2, "GL_COLOR_INDEX", "GL_FLOAT"),
                      (0, 0, 2, 2, "GL_RGB", "GL_UNSIGNED_INT_8_8_8_8")],
     # (a negative stride: README's deviations, Mesa stores it with the error)
+    "glReadPixelsd": [(1, 1, 2, 1, "GL_GREEN")],  # (GL_DOUBLE is no glReadPixels type)
     "glFogCoordPointer": [(BAD, 0, FOG_COORDS), ("GL_INT", 0, FOG_COORDS)],
     "glClear": [(0x0001,), (0x4000 | 0x8000,)],
 }
@@ -679,3 +684,81 @@ def test_invalid_arguments_compiled_report_when_called(backend):
     assert not diff, "errors differ (call, Mesa, fixedfunc):\n" + "\n".join(map(str, diff))
     assert all(any(codes) for codes in expected[0])
     assert_same(expected[1], actual[1], "after the compiled bad calls")
+
+
+# -- the drawing calls in lists ------------------------------------------------------------------
+_RGBA = np.arange(64, dtype=np.uint8).reshape(4, 4, 4) * 3
+# Each draws into a 16 x 16 frame, one after the other: the frame must not
+# change at GL_COMPILE and must be Mesa's after glCallList.
+DRAWS = [
+    ("glClearColor", (0.25, 0.5, 0.75, 1.0)),
+    ("glClear", (0x4000 | 0x0100 | 0x0400 | 0x0200,)),  # (COLOR, DEPTH, STENCIL and ACCUM)
+    ("glDrawPixels", (4, 4, "GL_RGBA", "GL_UNSIGNED_BYTE", _RGBA.tobytes())),
+    ("glDrawPixelsub", ("GL_RGBA", _RGBA)),
+    ("glDrawPixelsus", ("GL_RGB", (_RGBA[..., :3].astype(np.uint16) * 257))),
+    ("glDrawPixelsui", ("GL_LUMINANCE", _RGBA[..., 0].astype(np.uint32) * 16843009)),
+    ("glDrawPixelsb", ("GL_RED", (_RGBA[..., 1] // 2).astype(np.int8))),
+    ("glDrawPixelss", ("GL_GREEN", _RGBA[..., 2].astype(np.int16) * 128)),
+    ("glDrawPixelsi", ("GL_BLUE", _RGBA[..., 3].astype(np.int32) * 2 ** 23)),
+    ("glDrawPixelsf", ("GL_LUMINANCE_ALPHA", _RGBA[..., :2].astype(np.float32) / 255)),
+    ("glCopyPixels", (0, 0, 6, 6, "GL_COLOR")),
+    ("glAccum", ("GL_LOAD", 1.0)),  # (GL_INVALID_OPERATION when called: no accumulation buffer)
+]
+
+
+def test_drawing_calls_compiled_and_called(backend):
+    def draws(gl):
+        _prologue(gl)
+        out = {}
+        for i, step in enumerate(DRAWS):
+            gl.glWindowPos2i(1 + i, 2 + i // 2)
+            frame = gl.glReadPixels(0, 0, 16, 16, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+            gl.glNewList(1, gl.GL_COMPILE)
+            _do(gl, step)
+            gl.glEndList()
+            compiled = gl.glReadPixels(0, 0, 16, 16, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+            out[i, "compile"] = (compiled == frame, gl.glGetFloatv(gl.GL_CURRENT_RASTER_POSITION),
+                                 gl.glGetFloatv(gl.GL_COLOR_CLEAR_VALUE))
+            out[i, "error"] = _try(gl, ("glCallList", (1,)))
+            out[i, "called"] = np.frombuffer(
+                gl.glReadPixels(0, 0, 16, 16, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8)
+            out[i, "changed"] = out[i, "called"].tobytes() != frame
+            gl.glNewList(1, gl.GL_COMPILE_AND_EXECUTE)
+            out[i, "executed error"] = _try(gl, step)
+            gl.glEndList()
+            out[i, "compiled and executed"] = np.frombuffer(
+                gl.glReadPixels(0, 0, 16, 16, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8)
+        return out
+    expected, actual = both(draws, backend)
+    for key in expected:
+        assert_same({key: expected[key]}, {key: actual[key]}, key)
+    assert all(expected[i, "compile"][0] for i in range(len(DRAWS)))
+    assert [i for i in range(len(DRAWS)) if not expected[i, "changed"]] == [0, len(DRAWS) - 1]
+
+
+# -- the tables cover the surface ---------------------------------------------------------------
+# The calls of gl.py that set or read issue 11's state.
+GL_PY_CALLS = {
+    "glEnable", "glDisable", "glIsEnabled", "glHint", "glDepthFunc", "glDepthMask", "glDepthRange",
+    "glClearDepth", "glBlendFunc", "glColorMask", "glIndexMask", "glClearIndex", "glClearStencil",
+    "glClearColor", "glClear", "glPointSize", "glLineWidth", "glPolygonMode", "glPixelStorei",
+    "glPixelStoref", "glTexEnvi", "glTexEnvf", "glGetTexEnviv", "glGetTexEnvfv",
+    "glEnableClientState", "glDisableClientState", "glWindowPos2i", "glGetBooleanv",
+    "glGetIntegerv", "glGetFloatv", "glGetDoublev", "glMatrixMode",
+}
+# What snapshot() reads with (besides the four glGets and glIsEnabled).
+SNAPSHOT_CALLS = {"glGetClipPlane", "glGetPolygonStipple", "glGetPixelMapfv", "glGetPixelMapuiv",
+                  "glGetPixelMapusv", "glGetTexEnviv", "glGetTexEnvfv", "glActiveTexture",
+                  "glWindowPos2i"} | set(GETTERS) | {"glIsEnabled"}
+
+
+def test_the_tables_cover_every_call_of_issue_11():
+    """Every public gl function of the issue's modules, and the gl.py calls
+    of its state, is in a table above: no more, no less."""
+    wanted = set(GL_PY_CALLS)
+    for module in (foggl, fragmentgl, rastgl, clip, pixelrect):
+        wanted |= {n for n in module.__all__ if n.startswith("gl")}
+    covered = {step[0] for steps in GROUPS.values() for step in steps[0] + steps[1]}
+    covered |= {step[0] for step in IMMEDIATE + DRAWS} | set(BAD_ARGS) | SNAPSHOT_CALLS
+    assert wanted - covered == set()
+    assert covered - wanted <= {"glActiveTexture"}
