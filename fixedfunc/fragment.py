@@ -410,6 +410,8 @@ def _register():
         "GL_SAMPLE_COVERAGE_VALUE": ("f", lambda s: (s.sample_coverage[0],)),
         "GL_SAMPLE_COVERAGE_INVERT": ("b", lambda s: (s.sample_coverage[1],)),
         "GL_DRAW_BUFFER": ("e", lambda s: (s.draw_buffer,)),
+        # (GL 2.0's draw buffer list: glDrawBuffer sets the first, the rest are NONE)
+        "GL_DRAW_BUFFER0": ("e", lambda s: (s.draw_buffer,)),
         "GL_READ_BUFFER": ("e", lambda s: (s.read_buffer,)),
         "GL_DOUBLEBUFFER": ("b", lambda s: (double_buffered(s),)),
     }
@@ -423,6 +425,7 @@ def _register():
             prefix + "PASS_DEPTH_FAIL": ("e", lambda s, f=face: (s.stencil_ops[f][1],)),
             prefix + "PASS_DEPTH_PASS": ("e", lambda s, f=face: (s.stencil_ops[f][2],)),
         })
+    entries.update({f"GL_DRAW_BUFFER{i}": ("e", lambda s: (0,)) for i in range(1, 8)})
     queries.register(entries)
     # glPushAttrib: where Mesa's attrib.c keeps each (GL 2.1 tables 6.20-6.24).
     extra = {
