@@ -315,8 +315,7 @@ class PixelState:
                 # scaled, biased and clamped; core stores the floats as Mesa's
                 # texstore stores them (the same function, from GL_FLOAT)
                 d = _depth_to_float(np.frombuffer(core[0], np.uint8), type)
-                d = np.clip(d * F32(t[12]) + F32(t[13]), F32(0.0), F32(1.0)).astype(np.float32)
-                core = (d.tobytes(), P.GL_DEPTH_COMPONENT, P.GL_FLOAT)
+                core = (self._scale_bias_depth(d).tobytes(), P.GL_DEPTH_COMPONENT, P.GL_FLOAT)
             return self._draw_image(x, y, width, height, intformat, core, depth=True)
         if format == P.GL_STENCIL_INDEX:
             index = self._stencil_indices(raw, width, height, type, store)
@@ -619,13 +618,33 @@ class PixelState:
             rgba = np.stack([lum, lum, lum, rgba[:, 3]], axis=1).astype(np.float32)
         return _pack_rgba_float(rgba, format, type)
 
+    def depth_transfer_active(self):
+        t = self.state.pixel_transfer
+        return t[12] != 1.0 or t[13] != 0.0
+
+    def _scale_bias_depth(self, d):
+        """_mesa_scale_and_bias_depth on float32 depth values."""
+        t = self.state.pixel_transfer
+        return np.clip(d * F32(t[12]) + F32(t[13]), F32(0.0), F32(1.0)).astype(np.float32)
+
     def texture_unpack(self, blob, width, height, depth, format, type, store, base, name,
                        internal, dims):
         """pixels.unpack for glTexImage / glTexSubImage, with the pixel
         transfer Mesa's texstore applies: where scale and bias or the color
         maps are on, the image goes to RGBA float (_mesa_format_convert),
         through _mesa_apply_rgba_transfer_ops, and is stored from that
-        float RGBA image as any other (texture.py's hook)."""
+        float RGBA image as any other; a depth image under depth scale or
+        bias goes to float through _mesa_unpack_depth_span, which core's
+        texstore then stores as Mesa's does (the same function, from
+        GL_FLOAT); texture.py's hook."""
+        if base == P.GL_DEPTH_COMPONENT and format == P.GL_DEPTH_COMPONENT and \
+                self.depth_transfer_active():
+            core = P.unpack(blob, width, height, depth, format, type, store, base, name,
+                            internal, dims)
+            if core is None or not core[0]:
+                return core
+            d = self._scale_bias_depth(_depth_to_float(np.frombuffer(core[0], np.uint8), type))
+            return d.tobytes(), P.GL_DEPTH_COMPONENT, P.GL_FLOAT
         if (not self._transfer_active() or format in (P.GL_COLOR_INDEX, P.GL_STENCIL_INDEX,
                                                        P.GL_DEPTH_COMPONENT, P.GL_DEPTH_STENCIL)
                 or base in (P.GL_DEPTH_COMPONENT,) or blob is None):

@@ -1432,9 +1432,12 @@ class _Images:
         self.state.renderer.flush()
         rgba = self._read_frame(x, y, width, h)
         self.state._touch()
+        # (Mesa's fallback_copy_texsubimage: the frame as RGBA float through
+        # _mesa_texstore, with the pixel transfer; pixelrect.py's hook)
         self._store_image(obj, face, level, dims, internal, base, width, h, 1, border,
-                          pixels.unpack(rgba, width, h, 1, GL_RGBA, 0x1401, _TIGHT, base,
-                                        "glCopyTexImage", internal, dims),
+                          self.state.pixel.texture_unpack(rgba, width, h, 1, GL_RGBA, 0x1401,
+                                                          _TIGHT, base, "glCopyTexImage",
+                                                          internal, dims),
                           pixels.core_internal_format(internal, GL_RGBA, 0x1401))
 
     def _read_frame(self, x, y, width, height):

@@ -518,3 +518,138 @@ def test_color_material_is_not_reverted_by_a_current_color_query(backend, query_
     assert testing.run_mesa(scene(False)) == green
     assert testing.run_mesa(scene(True)) == [0.28, 0.158, 0.146, 0.503]  # the bug
     assert testing.run_fixedfunc(scene(query_first), backend) == green
+
+
+# -- pixel rectangles -------------------------------------------------------------
+def _smooth_frame(gl):
+    """A 16x16 frame of many colors (a smooth-shaded quad)."""
+    gl.glViewport(0, 0, 16, 16)
+    gl.glBegin(gl.GL_QUADS)
+    for color, vertex in (((1, 0, 0, 0.1), (-1, -1)), ((0, 1, 0.3, 1), (1, -1)),
+                          ((0.2, 0.5, 1, 0.6), (1, 1)), ((1, 1, 1, 0), (-1, 1))):
+        gl.glColor4f(*color)
+        gl.glVertex2f(*vertex)
+    gl.glEnd()
+
+
+def _transfer_on(gl):
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 0.5)
+    gl.glPixelTransferf(gl.GL_BLUE_BIAS, 0.25)
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_G_TO_G, 4, [0.9, 0.1, 0.6, 0.3])
+    gl.glPixelTransferi(gl.GL_MAP_COLOR, 1)
+
+
+def _transfer_off(gl):
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 1.0)
+    gl.glPixelTransferf(gl.GL_BLUE_BIAS, 0.0)
+    gl.glPixelTransferi(gl.GL_MAP_COLOR, 0)
+
+
+def _copy_tex_under_transfer(copy):
+    """glCopyTexImage2D, then glCopyTexSubImage2D, under scale, bias and
+    GL_MAP_COLOR; with ``copy`` False the same through glReadPixels (which
+    applies the transfer) and glTexImage2D / glTexSubImage2D without it."""
+    def run(gl, glu):
+        _smooth_frame(gl)
+        gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        out = []
+        for internal in (gl.GL_RGBA, gl.GL_RGB5_A1, gl.GL_LUMINANCE):
+            gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+            _transfer_on(gl)
+            if copy:
+                gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, internal, 1, 2, 8, 6, 0)
+                gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 1, 1, 9, 5, 3, 2)
+                _transfer_off(gl)
+            else:
+                image = gl.glReadPixels(1, 2, 8, 6, gl.GL_RGBA, gl.GL_FLOAT)
+                sub = gl.glReadPixels(9, 5, 3, 2, gl.GL_RGBA, gl.GL_FLOAT)
+                _transfer_off(gl)
+                gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, internal, 8, 6, 0, gl.GL_RGBA, gl.GL_FLOAT,
+                                image)
+                gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 1, 1, 3, 2, gl.GL_RGBA, gl.GL_FLOAT, sub)
+            out.append(np.asarray(gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA,
+                                                   gl.GL_UNSIGNED_BYTE)).tobytes())
+        return out
+    return run
+
+
+def test_copy_tex_image_applies_the_pixel_transfer_to_every_row(backend):
+    """glCopyTexImage / glCopyTexSubImage under pixel transfer store the
+    transferred pixels (section 3.8.2); Mesa's fallback_copy_texsubimage
+    (which the transfer forces) stores only the region's top row, into the
+    texture's first row of the region, and zeros in the others."""
+    _matches_reference(backend, "copy_tex_transfer", _copy_tex_under_transfer(True),
+                       _copy_tex_under_transfer(False))
+
+
+def _redrawn_depth(same_buffer):
+    """The same depth image drawn twice with glDrawPixels, the second time
+    under depth scale and bias; from one buffer, or from a copy."""
+    def run(gl, glu):
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glDepthFunc(gl.GL_ALWAYS)
+        image = np.random.default_rng(2).uniform(0, 1, (6, 7)).astype(np.float32)
+        gl.glWindowPos2i(1, 1)
+        gl.glDrawPixels(7, 6, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, image)
+        gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 0.5)
+        gl.glPixelTransferf(gl.GL_DEPTH_BIAS, 0.25)
+        gl.glWindowPos2i(9, 1)
+        gl.glDrawPixels(7, 6, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT,
+                        image if same_buffer else image.copy())
+        gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 1.0)
+        gl.glPixelTransferf(gl.GL_DEPTH_BIAS, 0.0)
+        gl.glDisable(gl.GL_DEPTH_TEST)
+        depth = np.asarray(gl.glReadPixels(0, 0, 16, 8, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT))
+        gl.glWindowPos2i(0, 0)  # (and the depth shown as colors)
+        gl.glDrawPixels(16, 8, gl.GL_LUMINANCE, gl.GL_FLOAT, np.ascontiguousarray(depth))
+        return np.asarray(gl.glReadPixels(0, 0, 16, 8, gl.GL_DEPTH_COMPONENT,
+                                          gl.GL_UNSIGNED_INT)).tobytes()
+    return run
+
+
+def test_draw_pixels_takes_the_transfer_of_each_call(backend):
+    """glDrawPixels(GL_DEPTH_COMPONENT) again from the same buffer after a
+    change of depth scale and bias draws the new depth; Mesa's drawpixels
+    cache (same pointer, same contents) draws the texture made the first
+    time, unscaled."""
+    _matches_reference(backend, "drawpixels_cache", _redrawn_depth(True), _redrawn_depth(False))
+
+
+def _depth_texture_read(scaled):
+    """glGetTexImage(GL_DEPTH_COMPONENT) of depth textures in several
+    types, under depth scale and bias or not."""
+    def run(gl, glu):
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+        depth = np.random.default_rng(3).uniform(0, 1, (3, 5)).astype(np.float32)
+        out = []
+        for internal in (gl.GL_DEPTH_COMPONENT, gl.GL_DEPTH_COMPONENT16):
+            gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, internal, 5, 3, 0, gl.GL_DEPTH_COMPONENT,
+                            gl.GL_FLOAT, depth)
+            if scaled:
+                gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 0.5)
+                gl.glPixelTransferf(gl.GL_DEPTH_BIAS, 0.25)
+            for read in (gl.GL_FLOAT, gl.GL_UNSIGNED_SHORT, gl.GL_UNSIGNED_BYTE):
+                out.append(np.asarray(gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT,
+                                                       read)).tobytes())
+            gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 1.0)
+            gl.glPixelTransferf(gl.GL_DEPTH_BIAS, 0.0)
+        _smooth_frame(gl)  # (something to compare the frames by)
+        return out
+    return run
+
+
+def test_get_tex_image_of_depth_applies_no_pixel_transfer(backend):
+    """glGetTexImage performs no pixel transfer (section 6.1.4); Mesa's
+    get_tex_depth scales and biases depth reads (_mesa_pack_depth_span),
+    except where get_tex_memcpy takes them (a GL_DEPTH_COMPONENT16 texture
+    read as GL_UNSIGNED_SHORT)."""
+    scaled = testing.run_mesa(_depth_texture_read(True))
+    plain = testing.run_mesa(_depth_texture_read(False))
+    assert [s == p for s, p in zip(scaled, plain)] == [False] * 4 + [True] + [False]
+    _matches_reference(backend, "depth_get_tex_image", _depth_texture_read(True),
+                       _depth_texture_read(False))

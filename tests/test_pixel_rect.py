@@ -784,8 +784,8 @@ def _tex_images(GL, GLU=None, transfer=True):
             on()
             GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, getattr(GL, internal), 5, 3, 0,
                             getattr(GL, fmt), getattr(GL, typ), data)
-            off()  # (glGetTexImage applies the transfer too)
-            got = GL.glGetTexImage(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, GL.GL_FLOAT)
+            got = GL.glGetTexImage(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, GL.GL_FLOAT)  # (no transfer)
+            off()
             out.append((internal, fmt, typ, np.asarray(got).tobytes()))
     on()
     GL.glTexSubImage2D(GL.GL_TEXTURE_2D, 0, 1, 1, 2, 1, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
@@ -799,11 +799,56 @@ def _tex_images(GL, GLU=None, transfer=True):
 def test_tex_image_applies_pixel_transfer(backend):
     """glTexImage2D / glTexSubImage2D under scale and bias, for several base
     and sized internal formats and client types, stored as Mesa's texstore
-    stores them (through RGBA float)."""
+    stores them (through RGBA float); glGetTexImage of a color texture
+    applies none (Mesa's get_tex_rgba passes only IMAGE_CLAMP_BIT)."""
     expected = testing.run_mesa(_tex_images)
     plain = testing.run_mesa(lambda GL, GLU: _tex_images(GL, transfer=False))
     assert sum(e != p for e, p in zip(expected, plain)) > 35  # (it applies)
     assert expected == testing.run_fixedfunc(_tex_images, backend)
+
+
+def _depth_tex_images(GL, GLU=None, transfer=True):
+    """Depth textures of each internal format from each client type under
+    depth scale and bias (glTexImage2D, glTexSubImage2D), read back."""
+    rng = np.random.default_rng(15)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+
+    def scale(on):
+        GL.glPixelTransferf(GL.GL_DEPTH_SCALE, 0.63 if on and transfer else 1.0)
+        GL.glPixelTransferf(GL.GL_DEPTH_BIAS, 0.21 if on and transfer else 0.0)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
+    out = []
+    for internal in ("GL_DEPTH_COMPONENT", "GL_DEPTH_COMPONENT16", "GL_DEPTH_COMPONENT24",
+                     "GL_DEPTH_COMPONENT32"):
+        for typ, dt in (("GL_UNSIGNED_BYTE", np.uint8), ("GL_SHORT", np.int16),
+                        ("GL_UNSIGNED_INT", np.uint32), ("GL_FLOAT", np.float32),
+                        ("GL_INT", np.int32)):
+            if dt == np.float32:
+                data = rng.uniform(-0.3, 1.3, (3, 5)).astype(dt)
+            else:
+                data = rng.integers(np.iinfo(dt).min, np.iinfo(dt).max, (3, 5), dtype=dt,
+                                    endpoint=True)
+            scale(True)
+            GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, getattr(GL, internal), 5, 3, 0,
+                            GL.GL_DEPTH_COMPONENT, getattr(GL, typ), data)
+            GL.glTexSubImage2D(GL.GL_TEXTURE_2D, 0, 1, 1, 2, 1, GL.GL_DEPTH_COMPONENT,
+                               getattr(GL, typ), np.ascontiguousarray(data[:1, :2]))
+            scale(False)  # (glGetTexImage under depth scale: test_deviations.py)
+            for read in ("GL_FLOAT", "GL_UNSIGNED_INT"):
+                out.append(np.asarray(GL.glGetTexImage(GL.GL_TEXTURE_2D, 0, GL.GL_DEPTH_COMPONENT,
+                                                       getattr(GL, read))).tobytes())
+    return out
+
+
+def test_depth_tex_image_applies_depth_scale_and_bias(backend):
+    """GL_DEPTH_SCALE / GL_DEPTH_BIAS on depth glTexImage2D and
+    glTexSubImage2D (_mesa_unpack_depth_span in Mesa's texstore), every
+    internal format and several types, bit for bit."""
+    expected = testing.run_mesa(_depth_tex_images)
+    plain = testing.run_mesa(lambda GL, GLU: _depth_tex_images(GL, transfer=False))
+    assert all(e != p for e, p in zip(expected, plain))  # (it applies, stored and read)
+    assert expected == testing.run_fixedfunc(_depth_tex_images, backend)
 
 
 def _depth_scaled(GL):
