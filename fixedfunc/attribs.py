@@ -17,6 +17,7 @@ GL_LIGHTING_BIT, GL_FOG_BIT, GL_DEPTH_BUFFER_BIT = 0x40, 0x80, 0x100
 GL_STENCIL_BUFFER_BIT, GL_VIEWPORT_BIT, GL_TRANSFORM_BIT = 0x400, 0x800, 0x1000
 GL_ENABLE_BIT, GL_COLOR_BUFFER_BIT, GL_HINT_BIT, GL_SCISSOR_BIT = 0x2000, 0x4000, 0x8000, 0x80000
 GL_TEXTURE_BIT, GL_MULTISAMPLE_BIT = 0x40000, 0x20000000
+GL_EVAL_BIT = 0x10000
 
 
 def _caps(*names):
@@ -39,6 +40,9 @@ GROUP_CAPS = {
     GL_COLOR_BUFFER_BIT: _caps("GL_ALPHA_TEST", "GL_BLEND", "GL_DITHER", "GL_COLOR_LOGIC_OP",
                                "GL_INDEX_LOGIC_OP"),
     GL_SCISSOR_BIT: _caps("GL_SCISSOR_TEST"),
+    GL_EVAL_BIT: _caps("GL_AUTO_NORMAL", *[f"GL_MAP{d}_{kind}" for d in (1, 2) for kind in (
+        "COLOR_4", "INDEX", "NORMAL", "TEXTURE_COORD_1", "TEXTURE_COORD_2", "TEXTURE_COORD_3",
+        "TEXTURE_COORD_4", "VERTEX_3", "VERTEX_4")]),
     # (GL_TEXTURE_BIT's enables are per unit: texture.snapshot)
     GL_MULTISAMPLE_BIT: _caps("GL_MULTISAMPLE", "GL_SAMPLE_ALPHA_TO_COVERAGE",
                               "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE"),
@@ -59,6 +63,7 @@ GROUP_FIELDS = {
     GL_STENCIL_BUFFER_BIT: ("clear_stencil",),
     GL_VIEWPORT_BIT: ("viewport", "depth_range"),
     GL_TRANSFORM_BIT: ("matrix_mode_value",),
+    GL_EVAL_BIT: ("eval_grid1", "eval_grid2"),  # (the maps are no attribute state: evaluators.py)
     GL_COLOR_BUFFER_BIT: ("blend_func", "color_mask", "clear_color", "clear_index", "index_mask"),
     0x0020: ("pixel_zoom", "pixel_transfer"),  # GL_PIXEL_MODE_BIT (pixelrect.py)
     0x0200: ("clear_accum",),  # GL_ACCUM_BUFFER_BIT (pixelrect.py)

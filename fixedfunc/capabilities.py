@@ -18,9 +18,13 @@ RENDERED_CAPS = {
     "GL_VERTEX_PROGRAM_TWO_SIDE": False,  # (a user program's color selection: glsl.py)
     "GL_VERTEX_PROGRAM_POINT_SIZE": False,  # (a user program's gl_PointSize: glsl.py)
     "GL_FOG": False,  # (fog.py)
+    "GL_AUTO_NORMAL": False,  # (evaluators.py, and the map enables below)
 }
 RENDERED_CAPS.update({f"GL_LIGHT{i}": False for i in range(MAX_LIGHTS)})
 RENDERED_CAPS.update({f"GL_CLIP_PLANE{i}": False for i in range(6)})  # (clip.py)
+RENDERED_CAPS.update({f"GL_MAP{d}_{kind}": False for d in (1, 2) for kind in (
+    "COLOR_4", "INDEX", "NORMAL", "TEXTURE_COORD_1", "TEXTURE_COORD_2", "TEXTURE_COORD_3",
+    "TEXTURE_COORD_4", "VERTEX_3", "VERTEX_4")})  # (evaluators.py)
 # Lines and polygons (rasterization.py): mirrored natively or emulated; smooth
 # polygons as llvmpipe draws them, plain.
 RENDERED_CAPS.update({n: False for n in (
@@ -36,14 +40,7 @@ RENDERED_CAPS.update({n: False for n in (
 # The others GL 2.1 defines: held for glIsEnabled so that programs run, with
 # one NotEmulatedWarning saying they are not rendered yet.
 HELD_CAPS = [
-    "GL_AUTO_NORMAL",
     "GL_COLOR_SUM",
-    "GL_MAP1_COLOR_4", "GL_MAP1_INDEX", "GL_MAP1_NORMAL", "GL_MAP1_TEXTURE_COORD_1",
-    "GL_MAP1_TEXTURE_COORD_2", "GL_MAP1_TEXTURE_COORD_3", "GL_MAP1_TEXTURE_COORD_4",
-    "GL_MAP1_VERTEX_3", "GL_MAP1_VERTEX_4", "GL_MAP2_COLOR_4", "GL_MAP2_INDEX",
-    "GL_MAP2_NORMAL", "GL_MAP2_TEXTURE_COORD_1", "GL_MAP2_TEXTURE_COORD_2",
-    "GL_MAP2_TEXTURE_COORD_3", "GL_MAP2_TEXTURE_COORD_4", "GL_MAP2_VERTEX_3",
-    "GL_MAP2_VERTEX_4",
 ]
 # Mesa has GL_MAX_CLIP_PLANES = 8, but GL 2.1 (and so PyOpenGL) names only
 # the first six: programs reach the others as GL_CLIP_PLANE0 + i.  Rendered

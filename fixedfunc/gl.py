@@ -1681,6 +1681,22 @@ def _check_fog_functions():
 _check_fog_functions()
 
 
+# -- evaluators (evalgl.py, evaluators.py), checked like the others ---------------------------
+from .evalgl import *  # noqa: E402,F401,F403  glMap1f, glMapGrid2f, glEvalMesh2, glGetMapfv...
+from . import evalgl as _evalgl  # noqa: E402
+
+
+def _check_eval_functions():
+    g = globals()
+    _SIGNATURES.update(_evalgl.SIGNATURES)
+    for name in _evalgl.__all__:
+        g[name] = _checked(getattr(_evalgl, name), False, _SIGNATURES[name])
+    __all__.extend(_evalgl.__all__)
+
+
+_check_eval_functions()
+
+
 # -- lines, points and polygons (rastgl.py), checked like the others --------------------
 from .rastgl import *  # noqa: E402,F401,F403  glLineStipple, glPolygonStipple, glPointParameterf...
 from . import rastgl as _rastgl  # noqa: E402

@@ -19,8 +19,9 @@ import numpy as np
 from . import arrays, attribs, capabilities, fog, queries, texture
 from . import rasterization  # (glLineStipple, glPolygonStipple, glPolygonOffset, glPointParameter)
 from . import fragment  # (glAlphaFunc, glScissor, glStencil*, glBlend*, glLogicOp, glDrawBuffer...)
+from . import evaluators  # (glMap*, glMapGrid*, glEvalCoord*, glEvalPoint*, glEvalMesh*, glGetMap*)
 from .arrays import ClientArrays
-from .dlist import DisplayLists
+from .dlist import DisplayLists, ListRecorder
 from .capabilities import (MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH,
                            MAX_TEXTURE_STACK_DEPTH)
 from .constants import CONSTANTS as C
@@ -152,6 +153,7 @@ class State:
         pixelrect.install(self)
         queries.init_held(self)
         fragment.init(self)  # (alpha test, scissor, stencil, blending, buffers)
+        evaluators.init(self)  # (the maps and the grids)
 
     # -- errors -------------------------------------------------------------
     def error(self, code):
@@ -666,7 +668,7 @@ class InsideBeginEnd:
     does nothing else (GL 2.1 section 2.6.3).  The vertex attribute calls
     never reach the state, so only the other allowed calls are defined here:
     glEnd, glMaterial, glArrayElement and glCallList(s) (and, as they
-    arrive, glEdgeFlag and glEvalCoord).
+    arrive, glEdgeFlag; glEvalCoord and glEvalPoint: evaluators.py).
     """
 
     def __init__(self, state):
@@ -706,6 +708,9 @@ class InsideBeginEnd:
             state.error(GL_INVALID_OPERATION)
             return result
         return refused
+
+
+evaluators.install(State, InsideBeginEnd, ListRecorder)  # (evaluators.py)
 
 
 def _generic_elements(state, values):

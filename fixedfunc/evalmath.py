@@ -1,0 +1,174 @@
+"""Mesa's evaluator arithmetic (src/mesa/math/m_eval.c), vectorized over points.
+
+Each function is m_eval.c's, operation for operation in GLfloat, run on
+numpy float32 arrays that hold one parameter value per evaluated point, so
+that a whole mesh is evaluated at once and every point gets the float Mesa
+computes for it (x86-64 SSE: no fused multiply-add).  Control points are
+float32 arrays: ``(order, dim)`` for a curve, ``(uorder, vorder, dim)`` for a
+surface, the layout Mesa's _mesa_copy_map_points* store.
+"""
+import numpy as np
+
+f32 = np.float32
+ONE = f32(1.0)
+MAX_EVAL_ORDER = 30
+# m_eval.c's inv_tab: 1.0F / i.
+INV_TAB = [f32(0.0)] + [ONE / f32(i) for i in range(1, MAX_EVAL_ORDER)]
+
+
+def horner_curve(cp, t, order):
+    """_math_horner_bezier_curve: ``cp`` a sequence of ``order`` points, each
+    (dim,) or (n, dim); ``t`` (n, 1).  Returns (n, dim) float32."""
+    if order < 2:
+        return np.broadcast_to(np.asarray(cp[0], np.float32), (len(t), np.shape(cp[0])[-1]))
+    bincoeff = f32(order - 1)
+    s = ONE - t
+    out = s * cp[0] + (bincoeff * t) * cp[1]
+    powert = t * t
+    for i in range(2, order):
+        bincoeff = bincoeff * f32(order - i)
+        bincoeff = bincoeff * INV_TAB[i]
+        out = s * out + (bincoeff * powert) * cp[i]
+        powert = powert * t
+    return out
+
+
+def horner_surface(points, u, v):
+    """_math_horner_bezier_surf: ``points`` (uorder, vorder, dim); ``u`` and
+    ``v`` (n, 1).  Returns (n, dim) float32."""
+    uorder, vorder = points.shape[:2]
+    if vorder > uorder:
+        if uorder >= 2:
+            # The control polygon of the curve in v: each point the curve in u
+            # of a column (the same operations as horner_curve, on u).
+            cp = [horner_curve(points[:, j], u, uorder) for j in range(vorder)]
+            return horner_curve(cp, v, vorder)
+        return horner_curve(points[0], v, vorder)
+    if vorder > 1:
+        cp = [horner_curve(points[i], v, vorder) for i in range(uorder)]
+        return horner_curve(cp, u, uorder)
+    return horner_curve(points[:, 0], u, uorder)
+
+
+def de_casteljau_surface(points, u, v):
+    """_math_de_casteljau_surf: the point and the partial derivatives in u and
+    v (each (n, dim) float32), for GL_AUTO_NORMAL.  ``u`` and ``v`` are (n,).
+
+    A literal transcription, one component at a time as Mesa does it; DCN is
+    Mesa's scratch buffer (kept across components, as in C).  Orders of 1,
+    for which Mesa reads past its control points, read zeros here.
+    """
+    uorder, vorder, dim = points.shape
+    P = np.zeros((max(uorder, 2), max(vorder, 2), dim), np.float32)
+    P[:uorder, :vorder] = points
+    n = len(u)
+    us, vs = ONE - u, ONE - v
+    minorder = min(uorder, vorder)
+    out = np.empty((n, dim), np.float32)
+    du = np.empty((n, dim), np.float32)
+    dv = np.empty((n, dim), np.float32)
+    D = {}
+    for k in range(dim):
+        def CN(i, j):
+            return P[i, j, k]
+        if minorder < 3:
+            if uorder == vorder:
+                du[:, k] = vs * (CN(1, 0) - CN(0, 0)) + v * (CN(1, 1) - CN(0, 1))
+                dv[:, k] = us * (CN(0, 1) - CN(0, 0)) + u * (CN(1, 1) - CN(1, 0))
+                out[:, k] = us * (vs * CN(0, 0) + v * CN(0, 1)) + u * (vs * CN(1, 0) + v * CN(1, 1))
+            elif minorder == uorder:
+                D[1, 0] = np.broadcast_to(CN(1, 0) - CN(0, 0), (n,))
+                D[0, 0] = us * CN(0, 0) + u * CN(1, 0)
+                for j in range(vorder - 1):
+                    D[1, j + 1] = np.broadcast_to(CN(1, j + 1) - CN(0, j + 1), (n,))
+                    D[1, j] = vs * D[1, j] + v * D[1, j + 1]
+                    D[0, j + 1] = us * CN(0, j + 1) + u * CN(1, j + 1)
+                    D[0, j] = vs * D[0, j] + v * D[0, j + 1]
+                for h in range(minorder, vorder - 1):
+                    for j in range(vorder - h):
+                        D[1, j] = vs * D[1, j] + v * D[1, j + 1]
+                        D[0, j] = vs * D[0, j] + v * D[0, j + 1]
+                dv[:, k] = D[0, 1] - D[0, 0]
+                du[:, k] = vs * D[1, 0] + v * D[1, 1]
+                out[:, k] = vs * D[0, 0] + v * D[0, 1]
+            else:  # minorder == vorder
+                D[0, 1] = np.broadcast_to(CN(0, 1) - CN(0, 0), (n,))
+                D[0, 0] = vs * CN(0, 0) + v * CN(0, 1)
+                for i in range(uorder - 1):
+                    D[i + 1, 1] = np.broadcast_to(CN(i + 1, 1) - CN(i + 1, 0), (n,))
+                    D[i, 1] = us * D[i, 1] + u * D[i + 1, 1]
+                    D[i + 1, 0] = vs * CN(i + 1, 0) + v * CN(i + 1, 1)
+                    D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
+                for h in range(minorder, uorder - 1):
+                    for i in range(uorder - h):
+                        D[i, 1] = us * D[i, 1] + u * D[i + 1, 1]
+                        D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
+                du[:, k] = D[1, 0] - D[0, 0]
+                dv[:, k] = us * D[0, 1] + u * D[1, 1]
+                out[:, k] = us * D[0, 0] + u * D[1, 0]
+            continue
+        # First bilinear de Casteljau step, then the remaining ones until the
+        # second last (the same in the three cases below).
+        for i in range(uorder - 1):
+            D[i, 0] = us * CN(i, 0) + u * CN(i + 1, 0)
+            for j in range(vorder - 1):
+                D[i, j + 1] = us * CN(i, j + 1) + u * CN(i + 1, j + 1)
+                D[i, j] = vs * D[i, j] + v * D[i, j + 1]
+        for h in range(2, minorder - 1):
+            for i in range(uorder - h):
+                D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
+                for j in range(vorder - h):
+                    D[i, j + 1] = us * D[i, j + 1] + u * D[i + 1, j + 1]
+                    D[i, j] = vs * D[i, j] + v * D[i, j + 1]
+        if uorder == vorder:
+            du[:, k] = vs * (D[1, 0] - D[0, 0]) + v * (D[1, 1] - D[0, 1])
+            dv[:, k] = us * (D[0, 1] - D[0, 0]) + u * (D[1, 1] - D[1, 0])
+            out[:, k] = us * (vs * D[0, 0] + v * D[0, 1]) + u * (vs * D[1, 0] + v * D[1, 1])
+        elif minorder == uorder:
+            D[2, 0] = D[1, 0] - D[0, 0]
+            D[0, 0] = us * D[0, 0] + u * D[1, 0]
+            for j in range(vorder - 1):
+                D[2, j + 1] = D[1, j + 1] - D[0, j + 1]
+                D[2, j] = vs * D[2, j] + v * D[2, j + 1]
+                D[0, j + 1] = us * D[0, j + 1] + u * D[1, j + 1]
+                D[0, j] = vs * D[0, j] + v * D[0, j + 1]
+            for h in range(minorder, vorder - 1):
+                for j in range(vorder - h):
+                    D[2, j] = vs * D[2, j] + v * D[2, j + 1]
+                    D[0, j] = vs * D[0, j] + v * D[0, j + 1]
+            dv[:, k] = D[0, 1] - D[0, 0]
+            du[:, k] = vs * D[2, 0] + v * D[2, 1]
+            out[:, k] = vs * D[0, 0] + v * D[0, 1]
+        else:  # minorder == vorder
+            D[0, 2] = D[0, 1] - D[0, 0]
+            D[0, 0] = vs * D[0, 0] + v * D[0, 1]
+            for i in range(uorder - 1):
+                D[i + 1, 2] = D[i + 1, 1] - D[i + 1, 0]
+                D[i, 2] = us * D[i, 2] + u * D[i + 1, 2]
+                D[i + 1, 0] = vs * D[i + 1, 0] + v * D[i + 1, 1]
+                D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
+            for h in range(minorder, uorder - 1):
+                for i in range(uorder - h):
+                    D[i, 2] = us * D[i, 2] + u * D[i + 1, 2]
+                    D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
+            du[:, k] = D[1, 0] - D[0, 0]
+            dv[:, k] = us * D[0, 2] + u * D[1, 2]
+            out[:, k] = us * D[0, 0] + u * D[1, 0]
+    return out, du, dv
+
+
+def auto_normal(vertex, du, dv):
+    """vbo_exec_do_EvalCoord2f's GL_AUTO_NORMAL: the partials made affine for
+    a 4-component map, CROSS3, NORMALIZE_3FV (1.0f / sqrtf of the squared
+    length; a zero normal stays zero)."""
+    if vertex.shape[1] == 4:
+        w = vertex[:, 3:4]
+        du = du[:, :3] * w - du[:, 3:4] * vertex[:, :3]
+        dv = dv[:, :3] * w - dv[:, 3:4] * vertex[:, :3]
+    n0 = du[:, 1] * dv[:, 2] - du[:, 2] * dv[:, 1]
+    n1 = du[:, 2] * dv[:, 0] - du[:, 0] * dv[:, 2]
+    n2 = du[:, 0] * dv[:, 1] - du[:, 1] * dv[:, 0]
+    length = n0 * n0 + n1 * n1 + n2 * n2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        scale = np.where(length != 0, ONE / np.sqrt(length), ONE).astype(np.float32)
+    return np.stack([n0 * scale, n1 * scale, n2 * scale], axis=1)
