@@ -578,6 +578,9 @@ def test_scalar_arguments_as_pyopengl(backend):
 _SIZE_FROM_DATA = {"glCompressedTexImage1D", "glCompressedTexImage2D",
                    "glCompressedTexImage3D", "glCompressedTexSubImage1D",
                    "glCompressedTexSubImage2D", "glCompressedTexSubImage3D"}
+# PyOpenGL's glMap wrappers (GL/exceptional.py) take the orders and strides
+# from the points' shape: (target, u1, u2, points) and (target, u1, u2, v1, v2, points).
+_PYOPENGL_FORMS = {"glMap1f": "Iff*", "glMap1d": "Idd*", "glMap2f": "Iffff*", "glMap2d": "Idddd*"}
 
 
 def test_scalar_signatures_are_pyopengls():
@@ -597,7 +600,7 @@ def test_scalar_signatures_are_pyopengls():
                                               "glStencilMaskSeparate", "glBlendEquationSeparate")})
     wrong = {}
     for name, sig in gl._SIGNATURES.items():
-        theirs = "".join(codes.get(t, "*") for t in raws[name].argtypes)
+        theirs = _PYOPENGL_FORMS.get(name) or "".join(codes.get(t, "*") for t in raws[name].argtypes)
         if sig.replace("z", codes[_types.GLsizei]) != theirs:
             wrong[name] = (sig, theirs)
     assert wrong == {}

@@ -174,17 +174,21 @@ def test_every_capability_enable_disable(backend):
     assert {k: int(v) for k, v in expected.items()} == {k: int(v) for k, v in actual.items()}
 
 
+@pytest.mark.skipif(not HELD_CAPS, reason="every capability is rendered")
 def test_held_capability_warns_once(backend):
     import fixedfunc
     from fixedfunc import gl
+    name = HELD_CAPS[0]
+    cap = getattr(gl, name)
     with fixedfunc.headless(8, 8, backend=backend) as ctx:
-        with pytest.warns(fixedfunc.NotEmulatedWarning, match="GL_AUTO_NORMAL"):
-            gl.glEnable(gl.GL_AUTO_NORMAL)
+        with pytest.warns(fixedfunc.NotEmulatedWarning, match=name):
+            gl.glEnable(cap)
         with warnings.catch_warnings():
             warnings.simplefilter("error")
-            gl.glEnable(gl.GL_AUTO_NORMAL)  # no second warning
+            gl.glEnable(cap)  # no second warning
             gl.glEnable(gl.GL_FOG)  # (rendered: fog.py)
-        assert gl.glIsEnabled(gl.GL_AUTO_NORMAL) == 1
+            gl.glEnable(gl.GL_AUTO_NORMAL)  # (rendered: evaluators.py)
+        assert gl.glIsEnabled(cap) == 1
     ctx.release()
 
 
