@@ -7,6 +7,8 @@ computes for it (x86-64 SSE: no fused multiply-add).  Control points are
 float32 arrays: ``(order, dim)`` for a curve, ``(uorder, vorder, dim)`` for a
 surface, the layout Mesa's _mesa_copy_map_points* store.
 """
+import collections
+
 import numpy as np
 
 f32 = np.float32
@@ -54,8 +56,8 @@ def de_casteljau_surface(points, u, v):
     """_math_de_casteljau_surf: the point and the partial derivatives in u and
     v (each (n, dim) float32), for GL_AUTO_NORMAL.  ``u`` and ``v`` are (n,).
 
-    A literal transcription, one component at a time as Mesa does it; DCN is
-    Mesa's scratch buffer (kept across components, as in C).  Orders of 1,
+    A literal transcription, one component at a time as Mesa does it; D is
+    Mesa's scratch buffer DCN (kept across components, as in C).  Orders of 1,
     for which Mesa reads past its control points, read zeros here.
     """
     uorder, vorder, dim = points.shape
@@ -67,7 +69,9 @@ def de_casteljau_surface(points, u, v):
     out = np.empty((n, dim), np.float32)
     du = np.empty((n, dim), np.float32)
     dv = np.empty((n, dim), np.float32)
-    D = {}
+    # (Mesa's last-step loops run over rows past the ones still in use, whose
+    # results it never reads: those read zeros here.)
+    D = collections.defaultdict(lambda: np.zeros(n, np.float32))
     for k in range(dim):
         def CN(i, j):
             return P[i, j, k]

@@ -144,3 +144,204 @@ def texturesurf(gl, glu):
                          ids=lambda s: s.__name__)
 def test_red_book(scene, backend):
     _exact(scene, backend, scene.__name__, colors=8 if scene in (bezmesh, texturesurf) else 2)
+
+
+# -- every target, order and mode: tiles of one frame ---------------------------------------
+TILE = 32
+RNG = np.random.RandomState(12)
+
+
+def _surface(uorder, vorder, dim=3, lift=1.0):
+    """A wavy patch over [-1, 1]^2 (x from u, y from v), z bumps; a 4th
+    component (rational weights) when ``dim`` is 4."""
+    u = np.linspace(-1.0, 1.0, uorder)[:, None]
+    v = np.linspace(-1.0, 1.0, vorder)[None, :]
+    z = RNG.uniform(-lift, lift, (uorder, vorder))
+    pts = np.stack(np.broadcast_arrays(u * 1.0, v * 1.0, z), axis=-1)
+    if dim == 4:
+        w = RNG.uniform(0.6, 1.6, (uorder, vorder, 1))
+        pts = np.concatenate([pts * w, w], axis=-1)
+    return np.round(pts, 3).astype(np.float32)
+
+
+SURFACES = {
+    "3x5": _surface(3, 5), "5x3w": _surface(5, 3, 4), "2x4": _surface(2, 4), "4x2": _surface(4, 2),
+    "4x4": _surface(4, 4), "6x6w": _surface(6, 6, 4), "1x4": _surface(1, 4), "3x6": _surface(3, 6),
+    "6x3": _surface(6, 3), "2x2": _surface(2, 2),
+}
+COLORS = RNG.uniform(0.0, 1.0, (2, 3, 4)).round(3).astype(np.float32)
+NORMALS = RNG.uniform(-1.0, 1.0, (3, 3, 3)).round(3).astype(np.float32) + [0, 0, 1.5]
+TEX3 = RNG.uniform(-0.5, 1.5, (2, 3, 3)).round(3).astype(np.float32)
+CURVE5 = RNG.uniform(-1.0, 1.0, (5, 3)).round(3).astype(np.float32)
+CURVE4W = np.concatenate([CURVE5[:4] * 1.3, [[1.3], [0.8], [1.1], [1.3]]], 1).astype(np.float32)
+TEX4 = np.concatenate([TEX3, RNG.uniform(0.7, 1.4, (2, 3, 1)).round(3)], axis=-1)
+
+
+def _tile(gl, k, columns=3):
+    gl.glViewport((k % columns) * TILE, (k // columns) * TILE, TILE, TILE)
+
+
+def _lit(gl):
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.5, 1.0, 2.0, 0.0))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (0.8, 0.8, 0.8, 1.0))
+    gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 20.0)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+
+
+def _checker(gl):
+    image = (np.indices((8, 8)).sum(axis=0) % 2 * 200 + 30).astype(np.uint8)
+    image = np.stack([image, 255 - image, image // 2], axis=-1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 8, 8, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE,
+                    image.tobytes())
+    for p in (gl.GL_TEXTURE_MAG_FILTER, gl.GL_TEXTURE_MIN_FILTER):
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, p, gl.GL_NEAREST)
+
+
+def surfaces(gl, glu):
+    """Map2 in every configuration, one tile each."""
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glClearColor(0.1, 0.1, 0.2, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    _ortho(gl, 1.6)
+    gl.glRotatef(-50.0, 1.0, 0.3, 0.0)
+    gl.glMapGrid2f(9, 0.0, 1.0, 7, 0.0, 1.0)
+
+    def mesh(k, name, mode=None, target=None, grid=(0, 9, 0, 7), domain=(0.0, 1.0, 0.0, 1.0)):
+        _tile(gl, k, 4)
+        pts = SURFACES[name]
+        target = target or (gl.GL_MAP2_VERTEX_4 if pts.shape[2] == 4 else gl.GL_MAP2_VERTEX_3)
+        gl.glMap2f(target, domain[0], domain[1], domain[2], domain[3], pts)
+        gl.glEnable(target)
+        gl.glEvalMesh2(mode or gl.GL_FILL, *grid)
+        gl.glDisable(target)
+
+    # colors (order 2x3) on a 3x5 patch
+    gl.glMap2f(gl.GL_MAP2_COLOR_4, 0, 1, 0, 1, COLORS)
+    gl.glEnable(gl.GL_MAP2_COLOR_4)
+    mesh(0, "3x5")
+    gl.glShadeModel(gl.GL_FLAT)
+    mesh(1, "3x6", gl.GL_LINE, grid=(1, 8, 2, 6))
+    gl.glShadeModel(gl.GL_SMOOTH)
+    gl.glDisable(gl.GL_MAP2_COLOR_4)
+    # lit, GL_AUTO_NORMAL: every de Casteljau case, rational and not
+    _lit(gl)
+    gl.glEnable(gl.GL_AUTO_NORMAL)
+    for k, name in enumerate(("5x3w", "2x4", "4x2", "6x6w", "6x3", "2x2"), 2):
+        mesh(k, name)
+    # the same with a scaled modelview, GL_NORMALIZE on
+    gl.glPushMatrix()
+    gl.glScalef(0.7, 0.7, 0.7)
+    gl.glEnable(gl.GL_NORMALIZE)
+    mesh(8, "3x5")
+    gl.glDisable(gl.GL_NORMALIZE)
+    gl.glDisable(gl.GL_AUTO_NORMAL)
+    # a normal map (scaled, unnormalized normals)
+    gl.glMap2f(gl.GL_MAP2_NORMAL, 0, 1, 0, 1, NORMALS)
+    gl.glEnable(gl.GL_MAP2_NORMAL)
+    mesh(9, "4x4")
+    gl.glEnable(gl.GL_NORMALIZE)
+    mesh(10, "4x4", domain=(-0.5, 1.5, 0.25, 1.25))
+    gl.glPopMatrix()
+    gl.glDisable(gl.GL_MAP2_NORMAL)
+    gl.glDisable(gl.GL_NORMALIZE)
+    gl.glDisable(gl.GL_LIGHTING)
+    # texture coordinates of 3 and 4 components (the 4-component map wins);
+    # the color set again: Mesa's evaluation leaves the color it brought into
+    # its vertex format at a stale value (README: deviations)
+    gl.glColor3f(1.0, 1.0, 1.0)
+    _checker(gl)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glMap2f(gl.GL_MAP2_TEXTURE_COORD_3, 0, 1, 0, 1, TEX3)
+    gl.glEnable(gl.GL_MAP2_TEXTURE_COORD_3)
+    mesh(11, "4x4")
+    gl.glMap2f(gl.GL_MAP2_TEXTURE_COORD_4, 0, 1, 0, 1, TEX4)
+    gl.glEnable(gl.GL_MAP2_TEXTURE_COORD_4)
+    mesh(12, "4x4")
+    gl.glDisable(gl.GL_TEXTURE_2D)
+    gl.glDisable(gl.GL_MAP2_TEXTURE_COORD_3)
+    gl.glDisable(gl.GL_MAP2_TEXTURE_COORD_4)
+    # points and lines; an order-1 direction
+    gl.glPointSize(2.0)
+    gl.glColor3f(1.0, 0.8, 0.2)
+    mesh(13, "6x3", gl.GL_POINT, grid=(2, 8, 1, 7))
+    mesh(14, "1x4", gl.GL_LINE)
+    gl.glMapGrid2d(5, 0.9, 0.1, 6, 0.0, 0.8)  # (a reversed grid, doubles)
+    mesh(15, "3x5", gl.GL_LINE, grid=(0, 5, 0, 6))
+
+
+def curves(gl, glu):
+    """Map1 with every target; glEvalMesh1, glEvalPoint1 and glEvalCoord1 mixed
+    with plain vertices."""
+    gl.glClearColor(0.1, 0.1, 0.2, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    _ortho(gl, 1.2)
+    curve, curve4 = CURVE5, CURVE4W
+    gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, curve)
+    gl.glMap1d(gl.GL_MAP1_VERTEX_4, -1.0, 2.0, curve4.astype(np.float64))
+    gl.glMap1f(gl.GL_MAP1_COLOR_4, 0.0, 1.0, COLORS[0])
+    gl.glMapGrid1f(12, 0.1, 0.9)
+    gl.glEnable(gl.GL_MAP1_VERTEX_3)
+    gl.glEnable(gl.GL_MAP1_COLOR_4)
+    _tile(gl, 0)
+    gl.glEvalMesh1(gl.GL_LINE, 2, 10)
+    _tile(gl, 1)
+    gl.glPointSize(3.0)
+    gl.glEvalMesh1(gl.GL_POINT, 0, 12)
+    gl.glDisable(gl.GL_MAP1_COLOR_4)
+    _tile(gl, 2)
+    gl.glEnable(gl.GL_MAP1_VERTEX_4)
+    gl.glColor3f(0.3, 1.0, 0.5)
+    gl.glEvalMesh1(gl.GL_LINE, 0, 12)
+    gl.glDisable(gl.GL_MAP1_VERTEX_4)
+    # lit by a normal map; textured by a 2-component map
+    _tile(gl, 3)
+    _lit(gl)
+    gl.glMap1f(gl.GL_MAP1_NORMAL, 0.0, 1.0, NORMALS[0])
+    gl.glEnable(gl.GL_MAP1_NORMAL)
+    gl.glEvalMesh1(gl.GL_LINE, 0, 12)
+    gl.glDisable(gl.GL_LIGHTING)
+    _tile(gl, 4)
+    _checker(gl)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glMap1f(gl.GL_MAP1_TEXTURE_COORD_2, 0.0, 1.0, TEX3[0, :, :2])
+    gl.glMap1f(gl.GL_MAP1_TEXTURE_COORD_1, 0.0, 1.0, TEX3[1, :, :1])
+    gl.glEnable(gl.GL_MAP1_TEXTURE_COORD_1)
+    gl.glEvalMesh1(gl.GL_LINE, 0, 12)
+    gl.glEnable(gl.GL_MAP1_TEXTURE_COORD_2)
+    _tile(gl, 5)
+    gl.glEvalMesh1(gl.GL_LINE, 0, 12)
+    gl.glDisable(gl.GL_TEXTURE_2D)
+    gl.glDisable(gl.GL_MAP1_TEXTURE_COORD_1)
+    gl.glDisable(gl.GL_MAP1_TEXTURE_COORD_2)
+    # glEvalPoint and glEvalCoord among glVertex and glColor: the evaluated
+    # color is not current afterwards
+    gl.glEnable(gl.GL_MAP1_COLOR_4)
+    _tile(gl, 6)
+    gl.glBegin(gl.GL_LINE_STRIP)
+    gl.glColor3f(1.0, 0.0, 0.0)
+    for i in range(0, 13, 2):
+        gl.glEvalPoint1(i)
+        gl.glVertex2f(i / 12.0 - 0.5, -0.8)
+    gl.glEnd()
+    _tile(gl, 7)
+    gl.glBegin(gl.GL_TRIANGLE_STRIP)
+    gl.glColor3f(0.2, 0.9, 0.9)  # (in the vertex format first: see surfaces)
+    for i in range(7):
+        gl.glEvalCoord1d(i / 6.0)
+        gl.glVertex2f(i / 6.0 - 0.5, 0.9)
+    gl.glEnd()
+    _tile(gl, 8)
+    gl.glBegin(gl.GL_POINTS)
+    for i in range(7):
+        gl.glEvalCoord1fv([i / 6.0])
+    gl.glEnd()
+    gl.glVertex2f(0.0, 0.0)  # (outside glBegin/glEnd: nothing)
+
+
+@pytest.mark.parametrize("scene,size", [(surfaces, 4 * TILE), (curves, 3 * TILE)],
+                         ids=["surfaces", "curves"])
+def test_targets_orders_modes(scene, size, backend):
+    _exact(scene, backend, scene.__name__, size=size, colors=40)
