@@ -345,3 +345,234 @@ def curves(gl, glu):
                          ids=["surfaces", "curves"])
 def test_targets_orders_modes(scene, size, backend):
     _exact(scene, backend, scene.__name__, size=size, colors=40)
+
+
+# -- display lists and the attribute stack ---------------------------------------------------
+def lists(gl, glu):
+    """glMap copies its points when compiled; glEvalMesh, glMapGrid, the
+    enables and glEvalCoord/glEvalPoint (inside a compiled primitive too)
+    run with the state of when the list is called."""
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    _ortho(gl, 1.6)
+    gl.glRotatef(-50.0, 1.0, 0.3, 0.0)
+    points = SURFACES["4x4"].copy()
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, points)
+    gl.glMap2d(gl.GL_MAP2_COLOR_4, 0, 1, 0, 1, COLORS.astype(np.float64))
+    gl.glMapGrid2f(6, 0.0, 1.0, 5, 0.0, 1.0)
+    gl.glEnable(gl.GL_MAP2_VERTEX_3)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 6, 0, 5)
+    gl.glEndList()
+    points[:] = 0.0  # (the list holds its own copy)
+    gl.glNewList(2, gl.GL_COMPILE)
+    gl.glBegin(gl.GL_LINE_STRIP)
+    for i in range(9):
+        gl.glEvalCoord2f(i / 8.0, 0.5)
+    gl.glEnd()
+    gl.glBegin(gl.GL_POINTS)
+    for i in range(6):
+        gl.glEvalPoint2(i, 4)
+    gl.glEnd()
+    gl.glEndList()
+    gl.glViewport(0, 0, TILE, TILE)
+    gl.glEnable(gl.GL_MAP2_COLOR_4)
+    gl.glCallList(1)
+    gl.glViewport(TILE, 0, TILE, TILE)
+    gl.glMapGrid2f(3, 0.0, 1.0, 3, 0.0, 1.0)  # (called lists evaluate on the current grid)
+    gl.glEvalMesh2(gl.GL_LINE, 0, 3, 0, 3)
+    gl.glCallList(2)
+    gl.glViewport(0, TILE, TILE, TILE)
+    gl.glColor3f(1.0, 1.0, 0.6)  # (Mesa left the evaluated color stale: see surfaces)
+    gl.glNewList(3, gl.GL_COMPILE_AND_EXECUTE)
+    gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, CURVE5)
+    gl.glEnable(gl.GL_MAP1_VERTEX_3)
+    gl.glMapGrid1d(10, 0.0, 1.0)
+    gl.glEvalMesh1(gl.GL_LINE, 0, 10)
+    gl.glEndList()
+    gl.glViewport(TILE, TILE, TILE, TILE)
+    gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, CURVE5[::-1].copy())
+    gl.glEvalMesh1(gl.GL_POINT, 0, 10)
+    gl.glCallList(3)
+
+
+def attributes(gl, glu):
+    """GL_EVAL_BIT saves the map enables, GL_AUTO_NORMAL and the grids (not
+    the maps); GL_ENABLE_BIT the enables."""
+    _bezmesh_state(gl)
+    gl.glRotatef(85.0, 1.0, 1.0, 1.0)
+    gl.glViewport(0, 0, TILE, TILE)
+    gl.glPushAttrib(gl.GL_EVAL_BIT)
+    gl.glMapGrid2f(4, 0.0, 1.0, 3, 0.0, 1.0)
+    gl.glDisable(gl.GL_AUTO_NORMAL)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 4, 0, 3)
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, SURFACES["3x5"])
+    gl.glPopAttrib()
+    gl.glViewport(TILE, 0, TILE, TILE)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 20, 0, 20)
+    gl.glViewport(0, TILE, TILE, TILE)
+    gl.glPushAttrib(gl.GL_ENABLE_BIT)
+    gl.glDisable(gl.GL_MAP2_VERTEX_3)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 20, 0, 20)  # (no vertex map: nothing)
+    gl.glPopAttrib()
+    gl.glPushAttrib(gl.GL_LIGHTING_BIT)  # (not the evaluator group)
+    gl.glDisable(gl.GL_AUTO_NORMAL)
+    gl.glPopAttrib()
+    gl.glViewport(TILE, TILE, TILE, TILE)
+    gl.glNormal3f(0.3, 0.5, 0.8)  # (Mesa left the evaluated normal stale: see surfaces)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 20, 0, 20)
+
+
+@pytest.mark.parametrize("scene", [lists, attributes], ids=lambda s: s.__name__)
+def test_lists_and_attributes(scene, backend):
+    _exact(scene, backend, scene.__name__, size=2 * TILE, colors=8)
+
+
+# -- queries ---------------------------------------------------------------------------------
+QUERY_TARGETS = ("GL_MAP1_VERTEX_3", "GL_MAP1_COLOR_4", "GL_MAP1_INDEX", "GL_MAP1_TEXTURE_COORD_2",
+                 "GL_MAP2_VERTEX_4", "GL_MAP2_NORMAL", "GL_MAP2_TEXTURE_COORD_1", "GL_MAP2_INDEX")
+QUERY_PNAMES = ("GL_MAP1_GRID_DOMAIN", "GL_MAP1_GRID_SEGMENTS", "GL_MAP2_GRID_DOMAIN",
+                "GL_MAP2_GRID_SEGMENTS", "GL_MAX_EVAL_ORDER", "GL_AUTO_NORMAL", "GL_MAP2_VERTEX_3")
+
+
+def _queries(gl):
+    out = {}
+    for name in QUERY_TARGETS:
+        target = getattr(gl, name)
+        for query, size in ((gl.GL_COEFF, 6 * 5 * 4), (gl.GL_ORDER, 2), (gl.GL_DOMAIN, 4)):
+            for kind, dtype in (("f", np.float32), ("d", np.float64), ("i", np.int32)):
+                v = np.full(size, -7, dtype)
+                ret = getattr(gl, "glGetMap" + kind + "v")(target, query, v)
+                out[name, int(query), kind] = v
+                out[name, int(query), kind, "ret"] = ret
+    for name in QUERY_PNAMES:
+        pname = getattr(gl, name)
+        for get in ("glGetFloatv", "glGetIntegerv", "glGetDoublev", "glGetBooleanv"):
+            out[name, get] = getattr(gl, get)(pname)
+    return out
+
+
+def test_queries(backend):
+    from test_queries import assert_same_values
+
+    def fn(gl, glu):
+        out = {"default": _queries(gl)}
+        gl.glMap1f(gl.GL_MAP1_VERTEX_3, -0.3, 2.7, CURVE5)
+        gl.glMap1d(gl.GL_MAP1_COLOR_4, 1.0 / 3.0, -1.1, COLORS[0].astype(np.float64) * 3.7)
+        gl.glMap1f(gl.GL_MAP1_INDEX, 0.5, 1.5, [[2.5], [-3.5], [1.49]])
+        gl.glMap1f(gl.GL_MAP1_TEXTURE_COORD_2, 0.0, 1.0, TEX3[0, :, :2])
+        gl.glMap2f(gl.GL_MAP2_VERTEX_4, 0.25, 0.5, -2.5, 7.5, SURFACES["5x3w"])
+        gl.glMap2d(gl.GL_MAP2_NORMAL, 0.0, 1.0, 0.0, 2.0, NORMALS.astype(np.float64))
+        gl.glMap2f(gl.GL_MAP2_TEXTURE_COORD_1, 0.0, 1.0, 0.0, 1.0, TEX3[:, :, :1])
+        gl.glMap2f(gl.GL_MAP2_INDEX, 0.0, 1.0, 0.0, 1.0, [[[0.5], [1.5]], [[-0.5], [-1.5]]])
+        gl.glMapGrid1d(7, 0.1, 1.0 / 3.0)
+        gl.glMapGrid2f(9, 0.6, -1.4, 4, 2.5, 3.5)
+        gl.glEnable(gl.GL_AUTO_NORMAL)
+        gl.glEnable(gl.GL_MAP2_VERTEX_3)
+        out["set"] = _queries(gl)
+        return out
+    expected, actual = testing.run_mesa(fn), testing.run_fixedfunc(fn, backend)
+    for key in expected:
+        assert_same_values(expected[key], actual[key])
+
+
+# -- bad input: Mesa's errors, and nothing changes -------------------------------------------
+def _error_calls(gl):
+    pts3 = CURVE5[:4]
+    return [
+        ("u1 == u2", lambda: gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.5, 0.5, pts3)),
+        ("u1 == u2 as GLfloat", lambda: gl.glMap1d(gl.GL_MAP1_VERTEX_3, 1.0, 1.0 + 1e-12, pts3)),
+        ("order 0", lambda: gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, np.zeros((0, 3)))),
+        ("order 31", lambda: gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, np.ones((31, 3)))),
+        ("order 30", lambda: gl.glMap1f(gl.GL_MAP1_COLOR_4, 0.0, 1.0, np.full((30, 4), 0.5))),
+        ("stride", lambda: gl.glMap1f(gl.GL_MAP1_VERTEX_4, 0.0, 1.0, np.ones((4, 3)))),
+        ("stride 5", lambda: gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, np.arange(20.0).reshape(4, 5))),
+        ("target", lambda: gl.glMap1f(0x1234, 0.0, 1.0, pts3)),
+        ("2d target", lambda: gl.glMap1f(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, pts3)),
+        ("target and order", lambda: gl.glMap1f(0x1234, 0.0, 1.0, np.ones((40, 3)))),
+        ("flat points", lambda: gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, [1.0, 2.0, 3.0])),
+        ("map2 u", lambda: gl.glMap2f(gl.GL_MAP2_VERTEX_3, 1, 1, 0, 1, SURFACE)),
+        ("map2 v", lambda: gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 2, 2, SURFACE)),
+        ("map2 uorder", lambda: gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, np.ones((31, 2, 3)))),
+        ("map2 vorder", lambda: gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, np.ones((2, 31, 3)))),
+        ("map2 stride", lambda: gl.glMap2f(gl.GL_MAP2_NORMAL, 0, 1, 0, 1, np.ones((2, 2, 2)))),
+        ("map2 target", lambda: gl.glMap2f(gl.GL_MAP1_NORMAL, 0, 1, 0, 1, SURFACE)),
+        ("map2 rank", lambda: gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, pts3)),
+        ("grid1", lambda: gl.glMapGrid1f(0, 0.0, 1.0)),
+        ("grid2 u", lambda: gl.glMapGrid2f(-1, 0.0, 1.0, 3, 0.0, 1.0)),
+        ("grid2 v", lambda: gl.glMapGrid2d(3, 0.0, 1.0, 0, 0.0, 1.0)),
+        ("mesh1 fill", lambda: gl.glEvalMesh1(gl.GL_FILL, 0, 3)),
+        ("mesh2 mode", lambda: gl.glEvalMesh2(gl.GL_POINTS, 0, 3, 0, 3)),
+        ("getmap target", lambda: gl.glGetMapfv(0x1234, gl.GL_ORDER, np.zeros(2, np.float32))),
+        ("getmap query", lambda: gl.glGetMapiv(gl.GL_MAP1_VERTEX_3, 0x1234, np.zeros(2, np.int32))),
+    ]
+
+
+def _eval_state(gl):
+    out = {}
+    for name in ("GL_MAP1_VERTEX_3", "GL_MAP1_VERTEX_4", "GL_MAP1_COLOR_4", "GL_MAP2_VERTEX_3",
+                 "GL_MAP2_NORMAL"):
+        for query in (gl.GL_ORDER, gl.GL_DOMAIN, gl.GL_COEFF):
+            v = np.zeros(4 * 31 * 2, np.float32)
+            gl.glGetMapfv(getattr(gl, name), query, v)
+            out[name, int(query)] = v
+    for name in ("GL_MAP1_GRID_DOMAIN", "GL_MAP1_GRID_SEGMENTS", "GL_MAP2_GRID_DOMAIN",
+                 "GL_MAP2_GRID_SEGMENTS"):
+        out[name] = gl.glGetFloatv(getattr(gl, name))
+    return out
+
+
+def test_errors(backend):
+    from test_pyopengl_surface import _outcome, _same_outcomes
+
+    class Out(dict):
+        def __setitem__(self, key, value):  # (the state snapshots, flattened)
+            if isinstance(value, dict):
+                for k, v in value.items():
+                    dict.__setitem__(self, key + (k if isinstance(k, tuple) else (k,)), v)
+            else:
+                dict.__setitem__(self, key, value)
+
+    def fn(gl, glu):
+        out = Out()
+        gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, CURVE)
+        for name, call in _error_calls(gl):
+            out[name] = _outcome(call)
+            out[name, "state"] = _eval_state(gl)
+            out[name, "error"] = gl.glGetError()
+        # inside glBegin/glEnd: the error at glEnd, nothing changed
+        for name, call in (("map inside", lambda: gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0, 1, CURVE5)),
+                           ("grid inside", lambda: gl.glMapGrid1f(5, 0.0, 1.0)),
+                           ("mesh inside", lambda: gl.glEvalMesh1(gl.GL_LINE, 0, 2)),
+                           ("getmap inside", lambda: gl.glGetMapfv(
+                               gl.GL_MAP1_VERTEX_3, gl.GL_ORDER, np.zeros(1, np.float32)))):
+            gl.glBegin(gl.GL_POINTS)
+            out[name] = _outcome(call)
+            out[name, "end"] = _outcome(gl.glEnd)
+            out[name, "state"] = _eval_state(gl)
+        gl.glActiveTexture(gl.GL_TEXTURE1)
+        out["unit 1"] = _outcome(lambda: gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, CURVE5))
+        out["unit 1 map2"] = _outcome(lambda: gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, SURFACE))
+        gl.glActiveTexture(gl.GL_TEXTURE0)
+        out["unit 1", "state"] = _eval_state(gl)
+        # compiled: Mesa copies no points for a bad target (glMap1 then finds
+        # none: GL_INVALID_VALUE; glMap2 reports the target), and compiles the
+        # points packed, so a bad stride is no error when the list runs.
+        gl.glNewList(1, gl.GL_COMPILE)
+        gl.glMap1f(0x1234, 0.0, 1.0, CURVE)
+        gl.glEndList()
+        gl.glNewList(2, gl.GL_COMPILE)
+        gl.glMap2f(0x1234, 0, 1, 0, 1, SURFACE)
+        gl.glEndList()
+        gl.glNewList(3, gl.GL_COMPILE)
+        gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, np.arange(16.0).reshape(4, 4))
+        gl.glMap2f(gl.GL_MAP2_NORMAL, 0, 1, 0, 1, np.arange(8.0).reshape(2, 1, 4))
+        gl.glMap1f(gl.GL_MAP1_VERTEX_4, 0.0, 1.0, np.ones((31, 4)))
+        gl.glMapGrid2f(0, 0.0, 1.0, 1, 0.0, 1.0)
+        gl.glEvalMesh2(gl.GL_POINTS, 0, 1, 0, 1)
+        gl.glEndList()
+        for n in (1, 2, 3):
+            out["list", n] = _outcome(lambda n=n: gl.glCallList(n))
+            out["list", n, "error"] = gl.glGetError()
+        out["list", "state"] = _eval_state(gl)
+        return dict(out)
+    _same_outcomes(testing.run_mesa(fn), testing.run_fixedfunc(fn, backend))
