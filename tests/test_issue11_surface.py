@@ -154,6 +154,8 @@ def both(fn, backend):
 
 
 # -- the state of issue 11, by attribute group -------------------------------------------------
+FOG_COORDS = np.linspace(0.0, 1.0, 16)  # (pointers the array calls keep)
+FOG_COORDS_32 = FOG_COORDS.astype(np.float32)
 STIPPLE_A = bytes((i * 37 + 11) & 0xFF for i in range(128))
 STIPPLE_B = bytes((i * 91 + 200) & 0xFF for i in range(128))
 # group -> (steps to non-default values A, steps to other values B).
@@ -227,7 +229,8 @@ GROUPS = {
         [("glEnable", ("GL_LINE_SMOOTH",)), ("glEnable", ("GL_LINE_STIPPLE",)),
          ("glLineStipple", (3, 0xA5C3)), ("glLineWidth", (2.5,))],
         [("glDisable", ("GL_LINE_SMOOTH",)), ("glDisable", ("GL_LINE_STIPPLE",)),
-         ("glLineStipple", (300, 0x1FFFF)), ("glLineWidth", (0.25,))]),
+         ("glLineStipple", (300, 0x1FFFF)), ("glLineWidth", (0.25,)),
+         ("glLineStipple", (0, 0x8001))]),
     "GL_POINT_BIT": (
         [("glEnable", ("GL_POINT_SMOOTH",)), ("glEnable", ("GL_POINT_SPRITE",)),
          ("glPointSize", (4.5,)), ("glPointParameterf", ("GL_POINT_SIZE_MIN", 1.5)),
@@ -235,7 +238,10 @@ GROUPS = {
          ("glPointParameterf", ("GL_POINT_FADE_THRESHOLD_SIZE", 2.5)),
          ("glPointParameterfv", ("GL_POINT_DISTANCE_ATTENUATION", (1.0, 0.5, 0.25))),
          ("glPointParameteri", ("GL_POINT_SPRITE_COORD_ORIGIN", "GL_LOWER_LEFT")),
-         ("glTexEnvi", ("GL_POINT_SPRITE", "GL_COORD_REPLACE", 1))],
+         ("glTexEnvi", ("GL_POINT_SPRITE", "GL_COORD_REPLACE", 1)),
+         ("glActiveTexture", ("GL_TEXTURE1",)),
+         ("glTexEnviv", ("GL_POINT_SPRITE", "GL_COORD_REPLACE", (1,))),
+         ("glActiveTexture", ("GL_TEXTURE0",))],
         [("glDisable", ("GL_POINT_SMOOTH",)), ("glDisable", ("GL_POINT_SPRITE",)),
          ("glPointSize", (0.5,)), ("glPointParameteri", ("GL_POINT_SIZE_MIN", 3)),
          ("glPointParameteriv", ("GL_POINT_SIZE_MAX", (7,))),
@@ -286,17 +292,22 @@ GROUPS = {
          ("glPixelMapusv", ("GL_PIXEL_MAP_S_TO_S", 1, (5,))),
          ("glFogCoordf", (2.5,)),
          ("glPixelStorei", ("GL_UNPACK_LSB_FIRST", 1)),
-         ("glPixelStorei", ("GL_PACK_ALIGNMENT", 2))],
+         ("glPixelStorei", ("GL_PACK_ALIGNMENT", 2)),
+         ("glFogCoordPointer", ("GL_DOUBLE", 16, FOG_COORDS)),
+         ("glEnableClientState", ("GL_FOG_COORD_ARRAY",))],
         [("glPixelMapfv", ("GL_PIXEL_MAP_I_TO_R", 2, (0.5, 0.75))),
          ("glPixelMapusv", ("GL_PIXEL_MAP_I_TO_I", 1, (3,))),
-         ("glFogCoordd", (-1.25,)), ("glPixelStoref", ("GL_UNPACK_LSB_FIRST", 0.0))]),
+         ("glFogCoordd", (-1.25,)), ("glPixelStoref", ("GL_UNPACK_LSB_FIRST", 0.0)),
+         ("glFogCoordPointer", ("GL_FLOAT", 4, FOG_COORDS_32)),
+         ("glDisableClientState", ("GL_FOG_COORD_ARRAY",))]),
 }
 # The enables Mesa's attrib.c saves outside GL_ENABLE_BIT are pushed with their group.
 PUSHED = ["GL_FOG_BIT", "GL_COLOR_BUFFER_BIT", "GL_STENCIL_BUFFER_BIT", "GL_SCISSOR_BIT",
           "GL_TRANSFORM_BIT", "GL_POLYGON_STIPPLE_BIT", "GL_LINE_BIT", "GL_POINT_BIT",
           "GL_PIXEL_MODE_BIT", "GL_ACCUM_BUFFER_BIT", "GL_POLYGON_BIT", "GL_MULTISAMPLE_BIT",
           "GL_DEPTH_BUFFER_BIT", "GL_HINT_BIT", "GL_VIEWPORT_BIT", "GL_ENABLE_BIT",
-          "GL_ALL_ATTRIB_BITS"]
+          "GL_ALL_ATTRIB_BITS", "GL_CLIENT_PIXEL_STORE_BIT", "GL_CLIENT_VERTEX_ARRAY_BIT",
+          "GL_CLIENT_ALL_ATTRIB_BITS"]
 
 
 def _prologue(gl):
@@ -338,9 +349,10 @@ def test_push_attrib_restores_what_mesa_restores(backend):
         out = {}
         for bit in PUSHED:
             _apply(gl, 0)
-            gl.glPushAttrib(getattr(gl, bit))
+            client = bit.startswith("GL_CLIENT")
+            (gl.glPushClientAttrib if client else gl.glPushAttrib)(getattr(gl, bit))
             _apply(gl, 1)
-            gl.glPopAttrib()
+            (gl.glPopClientAttrib if client else gl.glPopAttrib)()
             out[bit] = snapshot(gl, ("glGetFloatv", "glGetIntegerv"))
         return out
     expected, actual = both(push_pop, backend)
@@ -349,12 +361,11 @@ def test_push_attrib_restores_what_mesa_restores(backend):
 
 
 # -- display lists -----------------------------------------------------------------------------
-FOG_COORDS = np.linspace(0.0, 1.0, 16)  # (a pointer the array calls keep)
 # Calls without state of their own, each with what it hands back or leaves:
 # dlist.c executes the client-state calls and the reads at once.
 IMMEDIATE = [
     ("glFogCoordPointer", ("GL_DOUBLE", 16, FOG_COORDS)), ("glEnableClientState", ("GL_FOG_COORD_ARRAY",)),
-    ("glFogCoordPointer", ("GL_FLOAT", 0, FOG_COORDS.astype(np.float32))),
+    ("glFogCoordPointer", ("GL_FLOAT", 0, FOG_COORDS_32)),
     ("glDisableClientState", ("GL_FOG_COORD_ARRAY",)),
     ("glPixelStoref", ("GL_PACK_IMAGE_HEIGHT", 3.0)), ("glPixelStorei", ("GL_UNPACK_SKIP_IMAGES", 2)),
     ("glGetClipPlane", ("GL_CLIP_PLANE1",)), ("glGetPolygonStipple", ()),
@@ -654,6 +665,13 @@ def test_each_call_inside_begin_end(backend):
             at_call = _try(gl, step)
             at_end = _try(gl, ("glEnd", ()))
             out[step[0]] = (at_call, at_end)
+            # compiled, then called between glBegin and glEnd
+            gl.glNewList(1, gl.GL_COMPILE)
+            _try(gl, step)
+            gl.glEndList()
+            gl.glBegin(gl.GL_POINTS)
+            gl.glCallList(1)
+            out[step[0], "listed"] = _try(gl, ("glEnd", ()))
         out["state"] = snapshot(gl, ("glGetIntegerv", "glGetFloatv"))
         return out
     expected, actual = both(inside, backend)
@@ -662,7 +680,7 @@ def test_each_call_inside_begin_end(backend):
     assert_same(state, actual.pop("state"), "after the calls inside glBegin/glEnd")
     assert expected == actual
     assert {f for f, codes in expected.items() if codes == (0, 0x0502)} == \
-        set(expected) - INSIDE_BEGIN_OK
+        {f for f in expected if isinstance(f, str)} - INSIDE_BEGIN_OK
 
 
 def test_invalid_arguments_compiled_report_when_called(backend):
@@ -742,7 +760,7 @@ GL_PY_CALLS = {
     "glEnable", "glDisable", "glIsEnabled", "glHint", "glDepthFunc", "glDepthMask", "glDepthRange",
     "glClearDepth", "glBlendFunc", "glColorMask", "glIndexMask", "glClearIndex", "glClearStencil",
     "glClearColor", "glClear", "glPointSize", "glLineWidth", "glPolygonMode", "glPixelStorei",
-    "glPixelStoref", "glTexEnvi", "glTexEnvf", "glGetTexEnviv", "glGetTexEnvfv",
+    "glPixelStoref", "glTexEnvi", "glTexEnviv", "glTexEnvf", "glGetTexEnviv", "glGetTexEnvfv",
     "glEnableClientState", "glDisableClientState", "glWindowPos2i", "glGetBooleanv",
     "glGetIntegerv", "glGetFloatv", "glGetDoublev", "glMatrixMode",
 }
