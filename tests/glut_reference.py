@@ -21,7 +21,9 @@ frames:
   window system to send them;
 * a frame is a ``glutSwapBuffers`` of a top-level window (read back from
   GL_BACK just before the swap), or a single-buffered display callback
-  (read back from GL_FRONT after it).
+  (read back from GL_FRONT after it); a ``GLUT_MULTISAMPLE`` window's is
+  resolved by a blit first (Mesa's glReadPixels of a multisampled window
+  returns one sample per pixel).
 
 It prints ``frames=K displays=D`` on success.  Nothing in GL is replaced.
 """
@@ -64,11 +66,32 @@ def main():
     class Done(BaseException):
         pass
 
+    def resolved(w, h):
+        """A single-sampled copy of the read buffer of a multisampled window
+        (bound for reading): Mesa's glReadPixels of a multisampled window
+        reads one sample per pixel, not the resolved color the window shows."""
+        fbo, rb = GL.glGenFramebuffers(1), GL.glGenRenderbuffers(1)
+        GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, rb)
+        GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_RGBA8, w, h)
+        GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, fbo)
+        GL.glFramebufferRenderbuffer(GL.GL_DRAW_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0,
+                                     GL.GL_RENDERBUFFER, rb)
+        GL.glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
+        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, fbo)
+        return fbo, rb
+
     def capture(buffer):
         w, h = real["glutGet"](G.GLUT_WINDOW_WIDTH), real["glutGet"](G.GLUT_WINDOW_HEIGHT)
+        read_buffer = GL.glGetIntegerv(GL.GL_READ_BUFFER)
         GL.glReadBuffer(buffer)
+        copy = resolved(w, h) if GL.glGetIntegerv(GL.GL_SAMPLE_BUFFERS) else None
         GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
         data = GL.glReadPixels(0, 0, w, h, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+        if copy is not None:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+            GL.glDeleteFramebuffers(1, [copy[0]])
+            GL.glDeleteRenderbuffers(1, [copy[1]])
+        GL.glReadBuffer(read_buffer)
         img = np.frombuffer(data, np.uint8).reshape(h, w, 4)[::-1].copy()
         Image.fromarray(img, "RGBA").save(opts.out.format(frame=st["frames"]))
         st["frames"] += 1

@@ -80,6 +80,8 @@ CASES = [
     ("accpersp", 1),     # accpersp.c: antialiasing by a jittered frustum and glAccum
     ("dof", 1),          # dof.c: depth of field, 8 eye-jittered passes of 5 teapots
     ("fogcoord", 7),     # fogcoord.c: glFogCoordfEXT per vertex; its keys change source, coords
+    ("pointp", 3),       # pointp.c: smooth points under glPointParameter, GLUT_MULTISAMPLE
+    ("multisamp", 2),    # multisamp.c: lines and triangles with GL_MULTISAMPLE on and off
 ]
 
 # Exact, except objects.py: 14 of its pixels (on the wire objects) differ
@@ -95,6 +97,12 @@ CORE_DIVERGENCES = {
                      "glMaterial diffuse (0.5) for the first draw, fixedfunc tracks the "
                      "current color (1.0) at once, as GL 2.1 section 2.14.3 says",
 }
+# (rasterization.py: smooth_points_on/native_points/native_point_size ignore multisampling)
+_MSAA_POINTS = ("GL_POINT_SMOOTH with multisampling on: Mesa ignores the smoothing "
+                "(st_atom_rasterizer.c point_smooth = !multisample && ...) and llvmpipe draws "
+                "float-sized squares (lp_setup.c legacy_points = ... && !multisample); "
+                "fixedfunc still draws its aapoint discs")
+CORE_DIVERGENCES.update({("pointp", i): _MSAA_POINTS for i in range(3)})
 
 
 @pytest.mark.parametrize("program,frames", CASES, ids=[c[0] for c in CASES])
