@@ -888,13 +888,17 @@ def test_draw_depth_pixels_scale_and_bias(backend):
 
 
 def _draw_raw(GL, w, h, fmt, typ, data):
-    """glDrawPixels with bytes; on PyOpenGL its raw entry point (its image
-    converter has no array type for the packed depth-stencil types)."""
+    """glDrawPixels with bytes through its raw entry point: PyOpenGL's image
+    converter has no array type for the packed depth-stencil types (a
+    KeyError, in fixedfunc's gl too), so on fixedfunc the state's command
+    under it, with the UNPACK store as it is."""
     data = np.ascontiguousarray(data).tobytes()
     if GL.__name__.startswith("OpenGL"):
         from OpenGL.raw.GL.VERSION.GL_1_0 import glDrawPixels
         return glDrawPixels(w, h, fmt, typ, data)
-    return GL.glDrawPixels(w, h, fmt, typ, data)
+    from fixedfunc import context
+    state = context.current().state
+    return state.draw_pixels(w, h, fmt, typ, (data, state.raster.pixel_store[1]))
 
 
 def _depth_stencil_pixels(GL):
