@@ -82,6 +82,7 @@ CASES = [
     ("fogcoord", 7),     # fogcoord.c: glFogCoordfEXT per vertex; its keys change source, coords
     ("pointp", 3),       # pointp.c: smooth points under glPointParameter, GLUT_MULTISAMPLE
     ("multisamp", 2),    # multisamp.c: lines and triangles with GL_MULTISAMPLE on and off
+    ("bezmesh", 1),      # bezmesh.c: glMap2f, GL_AUTO_NORMAL, glEvalMesh2(GL_FILL), lit
 ]
 
 # Exact, except objects.py: 14 of its pixels (on the wire objects) differ
