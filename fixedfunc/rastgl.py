@@ -40,12 +40,38 @@ def glPolygonOffset(factor, units):
     _gl._s.rasterization("polygon_offset", float(factor), float(units))
 
 
+def _stipple_bytes(store):
+    """The bytes Mesa's _mesa_unpack_polygon_stipple reads under the unpack
+    ``store`` (unpack_bitmap's rows, skips and alignment)."""
+    _, _, row_length, _, skip_pixels, skip_rows, _, alignment = store
+    stride = alignment * -(-(row_length or 32) // (8 * alignment))
+    return (skip_rows + 31) * stride + skip_pixels // 8 + (skip_pixels % 8 + 39) // 8
+
+
+def _sized(data):
+    """How many bytes ``data`` holds (unpack_bitmap's reading), None for a pointer."""
+    if isinstance(data, (bytes, bytearray, memoryview)):
+        return len(data)
+    if isinstance(data, ctypes.Array):
+        return ctypes.sizeof(data)
+    if hasattr(data, "contents") or isinstance(data, (int, ctypes.c_void_p)):
+        return None
+    return int(np.asarray(data).size)
+
+
 @_export
 def glPolygonStipple(mask):
     """The 32x32 pattern, unpacked now with the GL_UNPACK_* state (also
-    when compiling a list), as Mesa's _mesa_unpack_polygon_stipple."""
+    when compiling a list), as Mesa's _mesa_unpack_polygon_stipple.  A
+    pattern shorter than the store makes Mesa read is a ValueError, before
+    anything is read or stored."""
     from .raster import unpack_bitmap
-    bits = unpack_bitmap(32, 32, mask, _gl._ctx.state.raster.pixel_store[1])
+    store = _gl._ctx.state.raster.pixel_store[1]
+    need, size = _stipple_bytes(store), _sized(mask)
+    if size is not None and size < need:
+        raise ValueError(f"glPolygonStipple: the pattern holds {size} bytes, but 32 x 32 bits "
+                         f"need {need} bytes with this unpack store")
+    bits = unpack_bitmap(32, 32, mask, store)
     _gl._s.rasterization("polygon_stipple", bits)
 
 

@@ -780,3 +780,38 @@ def test_the_tables_cover_every_call_of_issue_11():
     covered |= {step[0] for step in IMMEDIATE + DRAWS} | set(BAD_ARGS) | SNAPSHOT_CALLS
     assert wanted - covered == set()
     assert covered - wanted <= {"glActiveTexture"}
+
+
+# (unpack store, the bytes it makes GL read: rows of 4 bytes or of the row
+# length, padded to the alignment, after the skipped rows and pixels)
+STIPPLE_STORES = [((), 128), ((("GL_UNPACK_ROW_LENGTH", 40),), 31 * 8 + 4),
+                  ((("GL_UNPACK_SKIP_ROWS", 1),), 32 * 4 + 4),
+                  ((("GL_UNPACK_SKIP_PIXELS", 3), ("GL_UNPACK_ALIGNMENT", 1)), 31 * 4 + 5)]
+
+
+@pytest.mark.parametrize("store, need", STIPPLE_STORES)
+def test_an_undersized_stipple_raises_and_changes_nothing(backend, store, need):
+    """Mesa (through PyOpenGL, which does not size it) reads past a short
+    pattern; fixedfunc raises ValueError first, also when compiling, and
+    takes one of the exact size the store asks for."""
+    def fn(gl, glu):
+        for pname, value in store:
+            gl.glPixelStorei(getattr(gl, pname), value)
+        gl.glPolygonStipple(STIPPLE_A * 3)
+        before = snapshot(gl, ("glGetIntegerv",))
+        raised = []
+        for mode in (None, gl.GL_COMPILE):
+            if mode:
+                gl.glNewList(1, mode)
+            for data in (bytes(need - 1), np.zeros(need - 1, np.uint8), [0] * (need - 1)):
+                with pytest.raises(ValueError, match=f"glPolygonStipple.*{need} bytes"):
+                    gl.glPolygonStipple(data)
+                raised.append(True)
+            if mode:
+                gl.glEndList()
+                gl.glCallList(1)
+        assert gl.glGetError() == 0
+        assert_same(before, snapshot(gl, ("glGetIntegerv",)), "after the refused patterns")
+        gl.glPolygonStipple(bytes(need))
+        return np.asarray(gl.glGetPolygonStipple()).any(), len(raised)
+    assert testing.run_fixedfunc(fn, backend) == (False, 6)
