@@ -815,3 +815,125 @@ def test_an_undersized_stipple_raises_and_changes_nothing(backend, store, need):
         gl.glPolygonStipple(bytes(need))
         return np.asarray(gl.glGetPolygonStipple()).any(), len(raised)
     assert testing.run_fixedfunc(fn, backend) == (False, 6)
+
+
+# -- every valid enum of each call -------------------------------------------------------------
+FUNCS = ["GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER", "GL_NOTEQUAL", "GL_GEQUAL",
+         "GL_ALWAYS"]
+STENCIL_OPS = ["GL_KEEP", "GL_ZERO", "GL_REPLACE", "GL_INCR", "GL_DECR", "GL_INVERT",
+               "GL_INCR_WRAP", "GL_DECR_WRAP"]
+FACTORS = ["GL_ZERO", "GL_ONE", "GL_SRC_COLOR", "GL_ONE_MINUS_SRC_COLOR", "GL_DST_COLOR",
+           "GL_ONE_MINUS_DST_COLOR", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA", "GL_DST_ALPHA",
+           "GL_ONE_MINUS_DST_ALPHA", "GL_CONSTANT_COLOR", "GL_ONE_MINUS_CONSTANT_COLOR",
+           "GL_CONSTANT_ALPHA", "GL_ONE_MINUS_CONSTANT_ALPHA", "GL_SRC_ALPHA_SATURATE"]
+EQUATIONS = ["GL_FUNC_ADD", "GL_FUNC_SUBTRACT", "GL_FUNC_REVERSE_SUBTRACT", "GL_MIN", "GL_MAX"]
+LOGIC_OPS = ["GL_CLEAR", "GL_AND", "GL_AND_REVERSE", "GL_COPY", "GL_AND_INVERTED", "GL_NOOP",
+             "GL_XOR", "GL_OR", "GL_NOR", "GL_EQUIV", "GL_INVERT", "GL_OR_REVERSE",
+             "GL_COPY_INVERTED", "GL_OR_INVERTED", "GL_NAND", "GL_SET"]
+HINTS = ["GL_FOG_HINT", "GL_POINT_SMOOTH_HINT", "GL_LINE_SMOOTH_HINT", "GL_POLYGON_SMOOTH_HINT"]
+TRANSFER = ["GL_MAP_COLOR", "GL_MAP_STENCIL", "GL_INDEX_SHIFT", "GL_INDEX_OFFSET", "GL_RED_SCALE",
+            "GL_RED_BIAS", "GL_GREEN_SCALE", "GL_GREEN_BIAS", "GL_BLUE_SCALE", "GL_BLUE_BIAS",
+            "GL_ALPHA_SCALE", "GL_ALPHA_BIAS", "GL_DEPTH_SCALE", "GL_DEPTH_BIAS"]
+STORE = [f"GL_{side}_{name}" for side in ("PACK", "UNPACK") for name in (
+    "SWAP_BYTES", "LSB_FIRST", "ROW_LENGTH", "IMAGE_HEIGHT", "SKIP_PIXELS", "SKIP_ROWS",
+    "SKIP_IMAGES", "ALIGNMENT")]
+VALID = (
+    [("glAlphaFunc", (f, 0.25 * i - 0.5)) for i, f in enumerate(FUNCS)]
+    + [("glDepthFunc", (f,)) for f in FUNCS]
+    + [("glStencilFunc", (f, i * 40 - 20, 0xFF >> i)) for i, f in enumerate(FUNCS)]
+    + [("glStencilFuncSeparate", (face, f, 3, 7)) for face in ("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK")
+       for f in FUNCS[::3]]
+    + [("glStencilOp", (op, STENCIL_OPS[i - 1], STENCIL_OPS[i - 2])) for i, op in enumerate(STENCIL_OPS)]
+    + [("glStencilOpSeparate", (face, op, op, op)) for face in ("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK")
+       for op in STENCIL_OPS[::3]]
+    + [("glStencilMaskSeparate", (face, m)) for face, m in (("GL_FRONT", 5), ("GL_BACK", 6),
+                                                           ("GL_FRONT_AND_BACK", 0x100))]
+    + [("glBlendFunc", (f, FACTORS[i - 3])) for i, f in enumerate(FACTORS)]
+    + [("glBlendFuncSeparate", (FACTORS[i - 1], f, FACTORS[i - 5], FACTORS[i - 7]))
+       for i, f in enumerate(FACTORS)]
+    + [("glBlendEquation", (e,)) for e in EQUATIONS]
+    + [("glBlendEquationSeparate", (e, EQUATIONS[i - 2])) for i, e in enumerate(EQUATIONS)]
+    + [("glLogicOp", (op,)) for op in LOGIC_OPS]
+    + [("glHint", (h, m)) for h in HINTS for m in ("GL_FASTEST", "GL_NICEST", "GL_DONT_CARE")]
+    + [("glFogi", ("GL_FOG_MODE", m)) for m in ("GL_LINEAR", "GL_EXP", "GL_EXP2")]
+    + [("glFogi", ("GL_FOG_COORD_SRC", m)) for m in ("GL_FOG_COORD", "GL_FRAGMENT_DEPTH")]
+    + [("glFogf", ("GL_FOG_DISTANCE_MODE_NV", m)) for m in ("GL_EYE_RADIAL_NV", "GL_EYE_PLANE",
+                                                             "GL_EYE_PLANE_ABSOLUTE_NV")]
+    + [("glPolygonMode", (face, m)) for face in ("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK")
+       for m in ("GL_POINT", "GL_LINE", "GL_FILL")]
+    + [("glPointParameteri", ("GL_POINT_SPRITE_COORD_ORIGIN", o)) for o in ("GL_LOWER_LEFT",
+                                                                           "GL_UPPER_LEFT")]
+    + [("glDrawBuffer", (b,)) for b in ("GL_FRONT", "GL_FRONT_LEFT", "GL_LEFT", "GL_BACK",
+                                        "GL_BACK_LEFT", "GL_FRONT_AND_BACK", "GL_NONE")]
+    + [("glReadBuffer", (b,)) for b in ("GL_FRONT", "GL_FRONT_LEFT", "GL_LEFT", "GL_BACK",
+                                        "GL_BACK_LEFT")]
+    + [("glPixelTransferf", (p, 1.75 - i)) for i, p in enumerate(TRANSFER)]
+    + [("glPixelTransferi", (p, 3 - i)) for i, p in enumerate(TRANSFER)]
+    + [("glPixelStorei", (p, 2)) for p in STORE] + [("glPixelStoref", (p, 8.4)) for p in STORE]
+    + [("glPixelStorei", (p, 1)) for p in STORE]
+    + [("glPixelZoom", (z, -z)) for z in (0.0, 1e-3, 3.7, -250.0)]
+    + [("glLineStipple", (f, p)) for f, p in ((-3, 1), (1, -1), (256, 0xFFFF), (257, 0x10000))]
+    + [("glLineWidth", (w,)) for w in (0.01, 1.0, 10.5, 1e6)]
+    + [("glPointSize", (w,)) for w in (0.01, 63.5, 1e6)]
+    + [("glSampleCoverage", (v, i % 2)) for i, v in enumerate((-1.0, 0.5, 2.0))]
+    + [("glPolygonOffset", (f, u)) for f, u in ((0.5, 0.25), (-1e9, 1e9))]
+    + [("glClearAccum", (-2.0, 0.3, 0.6, 2.0)), ("glClearDepth", (2.0,)), ("glClearStencil", (2 ** 31 - 1,)),
+       ("glDepthRange", (-1.0, 0.5)), ("glBlendColor", (2.0, -1.0, 0.5, 0.25))]
+)
+
+
+def test_every_valid_value_is_taken_and_read_back_as_mesa(backend):
+    """Each call with each of its valid enums (and values at the edges):
+    no error, and the queries of the issue's state read back as Mesa's."""
+    def sweep(gl):
+        _prologue(gl)
+        out = []
+        for step in VALID:
+            out.append((_try(gl, step), snapshot_small(gl)))
+        return out
+    expected, actual = both(sweep, backend)
+    assert [code for code, _ in expected] == [0] * len(VALID)
+    for step, (e_code, e), (a_code, a) in zip(VALID, expected, actual):
+        assert a_code == e_code, step
+        assert_same(e, a, step)
+
+
+def snapshot_small(gl):
+    """glGetFloatv of the pnames fixedfunc's issue-11 modules answer (exact for
+    their enums and integers; the conversions are test_every_query's)."""
+    return {name: gl.glGetFloatv(_arg(gl, name)) for name in ISSUE_PNAMES}
+
+
+def _issue_pnames():
+    from fixedfunc import fog, fragment, pixelrect as pr, rasterization, raster
+    names = []
+    for name in PNAMES:
+        kind, getter = queries.TABLE[int(_arg(fixedfunc.gl, name))]
+        module = getattr(getter, "__module__", "")
+        if module in (fog.__name__, fragment.__name__, pr.__name__, rasterization.__name__,
+                      raster.__name__) or name in (
+                "GL_DEPTH_FUNC", "GL_POLYGON_MODE", "GL_POINT_SIZE", "GL_LINE_WIDTH",
+                "GL_DEPTH_RANGE", "GL_DEPTH_CLEAR_VALUE", "GL_STENCIL_CLEAR_VALUE",
+                "GL_FOG_HINT", "GL_POINT_SMOOTH_HINT", "GL_LINE_SMOOTH_HINT",
+                "GL_POLYGON_SMOOTH_HINT"):
+            names.append(name)
+    return names
+
+
+ISSUE_PNAMES = _issue_pnames()
+
+
+def test_booleans_other_than_0_and_1(backend):
+    """A deviation: Mesa stores glDepthMask's and glSampleCoverage's
+    GLboolean as given and reports 2 as 2, even through glGetBooleanv;
+    fixedfunc stores GL_TRUE (section 6.1.2: true reads back as 1), as
+    Mesa does for glColorMask."""
+    def fn(gl, glu):
+        gl.glDepthMask(2)
+        gl.glSampleCoverage(0.5, 3)
+        gl.glColorMask(2, 0, 255, 1)
+        return [np.asarray(g(p)).tolist() for p in (gl.GL_DEPTH_WRITEMASK, gl.GL_SAMPLE_COVERAGE_INVERT,
+                                                     gl.GL_COLOR_WRITEMASK)
+                for g in (gl.glGetBooleanv, gl.glGetIntegerv)]
+    assert testing.run_mesa(fn)[:4] == [2, 2, 3, 3]
+    assert testing.run_fixedfunc(fn, backend) == [1, 1, 1, 1] + testing.run_mesa(fn)[4:]
