@@ -84,6 +84,7 @@ CASES = [
     ("multisamp", 2),    # multisamp.c: lines and triangles with GL_MULTISAMPLE on and off
     ("bezmesh", 1),      # bezmesh.c: glMap2f, GL_AUTO_NORMAL, glEvalMesh2(GL_FILL), lit
     ("hud", 3),          # a bitmap-font HUD by glWindowPos2i, a lit glRasterPos3f label
+    ("polyoff", 5),      # polyoff.c: an offset lit sphere outlined; its keys move it, offset
 ]
 
 # Exact, except objects.py: 14 of its pixels (on the wire objects) differ
