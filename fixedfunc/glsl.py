@@ -782,6 +782,12 @@ class Linked:
         if self.vs is None:
             vs_text, gs_text, _ = compose(key, slots)  # (defines(key) carries FF_TWO_SIDE)
             head = ff_defines(key)
+            # (the user's fragment shader reads its inputs as they come: no
+            # divide by the line stipple's 1/w, rasterization.py)
+            from .rasterization import MANUAL_PERSPECTIVE
+            vs_text, head = vs_text.replace(MANUAL_PERSPECTIVE, ""), head.replace(
+                MANUAL_PERSPECTIVE, "")
+            gs_text = gs_text and gs_text.replace(MANUAL_PERSPECTIVE, "")
             fs_text = variant_source(self.fs, head, exact=False)
         else:
             flat, two_side, points, color_sum, unfilled, psize, clip_planes, alpha = vkey

@@ -260,9 +260,15 @@ def _defines(value, key):
             lines.append("#define FF_TEXCOORD(i) ff_sprite_texcoord(i)")
     if "line_stipple" in value:
         lines.append(f"#define FF_STIPPLE_MAX_VERTICES {_max_vertices(key)}")
+        lines.append(MANUAL_PERSPECTIVE)
         if "rectangular" in value:
             lines.append("#define FF_LINE_RECTANGULAR 1")
     return lines
+
+
+# (the pieces' values premultiplied by their 1/w and divided in the
+# fragment stage: common.glsl; glsl.py drops it for a user fragment shader)
+MANUAL_PERSPECTIVE = "#define FF_MANUAL_PERSPECTIVE 1"
 
 
 def _max_vertices(key):

@@ -5,8 +5,23 @@
 // decomposed primitive so the GL 2.1 provoking vertex is emitted last.
 #ifdef FF_FLAT
 #define FF_INTERP flat
+#elif defined(FF_MANUAL_PERSPECTIVE)
+#define FF_INTERP noperspective
 #else
 #define FF_INTERP
+#endif
+// FF_MANUAL_PERSPECTIVE (the line stipple's pieces, stipple_geometry.glsl):
+// the geometry stage emits each interpolated value times the 1/w Mesa's
+// piece has (FF_SMOOTH_VALUES), and that 1/w (rhw), under a w of 1; the
+// fragment stage divides (ff_perspective_divide), as llvmpipe's
+// perspective_coef and lp_bld_interp do: a core w whose reciprocal is
+// that 1/w does not always exist.
+#ifdef FF_MANUAL_PERSPECTIVE
+#define FF_SMOOTH noperspective
+#define FF_RHW_BLOCK noperspective float rhw;
+#else
+#define FF_SMOOTH
+#define FF_RHW_BLOCK
 #endif
 
 // FF_COLOR_INTERP is the primary color's: `flat` also when the color is the
@@ -18,14 +33,14 @@
 #if defined(FF_FLAT) || defined(FF_COLOR_CURRENT)
 #define FF_COLOR_INTERP flat
 #else
-#define FF_COLOR_INTERP
+#define FF_COLOR_INTERP FF_SMOOTH
 #endif
 
 // Under Phong shading (FF_PHONG) a vertex carries what the fragment stage
 // lights with instead (phong_vertex.glsl): FF_PHONG_VARYINGS vec4s,
 // interpolated across the primitive.
 #ifdef FF_PHONG
-#define FF_PHONG_BLOCK vec4 phong[FF_PHONG_VARYINGS];
+#define FF_PHONG_BLOCK FF_SMOOTH vec4 phong[FF_PHONG_VARYINGS];
 #else
 #define FF_PHONG_BLOCK
 #endif
@@ -41,7 +56,7 @@
 #if defined(FF_TEXCOORD_FLAT)
 #define FF_TEXCOORD_BLOCK flat vec4 texcoord[FF_TEXCOORDS];
 #elif defined(FF_TEXCOORDS)
-#define FF_TEXCOORD_BLOCK vec4 texcoord[FF_TEXCOORDS];
+#define FF_TEXCOORD_BLOCK FF_SMOOTH vec4 texcoord[FF_TEXCOORDS];
 #else
 #define FF_TEXCOORD_BLOCK
 #endif
@@ -54,14 +69,33 @@
 #endif
 // The fog coordinate (fog_vertex.glsl): interpolated whatever the shade model.
 #ifdef FF_FOG
-#define FF_FOG_BLOCK float fogcoord;
+#define FF_FOG_BLOCK FF_SMOOTH float fogcoord;
 #else
 #define FF_FOG_BLOCK
 #endif
 #define FF_VERTEX_BLOCK FFVertex { \
     FF_COLOR_INTERP vec4 color; FF_INTERP vec4 secondary; \
     FF_INTERP vec4 back_color; FF_INTERP vec4 back_secondary; FF_PHONG_BLOCK \
-    FF_TEXCOORD_BLOCK FF_TEXSLOT_BLOCK FF_FOG_BLOCK }
+    FF_TEXCOORD_BLOCK FF_TEXSLOT_BLOCK FF_FOG_BLOCK FF_RHW_BLOCK }
+
+#ifdef FF_MANUAL_PERSPECTIVE
+// What the fragment stage reads as ff_in: the block's values divided.
+struct FFVertexValues {
+    vec4 color; vec4 secondary; vec4 back_color; vec4 back_secondary;
+#ifdef FF_PHONG
+    vec4 phong[FF_PHONG_VARYINGS];
+#endif
+#ifdef FF_TEXCOORDS
+    vec4 texcoord[FF_TEXCOORDS];
+#endif
+#ifdef FF_TEXSLOTS
+    int tex_slot;
+#endif
+#ifdef FF_FOG
+    float fogcoord;
+#endif
+};
+#endif
 
 // The unfilled pass's geometry stage hands the Phong varyings on
 // (phong_pars_geometry.glsl); these hooks are empty otherwise.

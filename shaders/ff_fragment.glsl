@@ -17,7 +17,56 @@
 uniform float u_alpha_ref;  // (in 8 bits, as llvmpipe compares: fragment.py)
 #endif
 
+#ifdef FF_MANUAL_PERSPECTIVE
+#ifndef FF_EXACT
+#ifdef GL_ARB_gpu_shader5
+#define FF_EXACT precise
+#else
+#define FF_EXACT
+#endif
+#endif
+in FF_VERTEX_BLOCK ff_in_raw;
+FFVertexValues ff_in;
+// lp_bld_interp's perspective divide: a * (1 / the interpolated 1/w).
+void ff_perspective_divide() {
+    FF_EXACT float oow = 1.0 / ff_in_raw.rhw;
+#if defined(FF_FLAT) || defined(FF_COLOR_CURRENT)
+    ff_in.color = ff_in_raw.color;
+#else
+    FF_EXACT vec4 color = ff_in_raw.color * oow;
+    ff_in.color = color;
+#endif
+#ifdef FF_FLAT
+    ff_in.secondary = ff_in_raw.secondary;
+    ff_in.back_color = ff_in_raw.back_color;
+    ff_in.back_secondary = ff_in_raw.back_secondary;
+#else
+    ff_in.secondary = ff_in_raw.secondary * oow;
+    ff_in.back_color = ff_in_raw.back_color * oow;
+    ff_in.back_secondary = ff_in_raw.back_secondary * oow;
+#endif
+#ifdef FF_PHONG
+    for (int k = 0; k < FF_PHONG_VARYINGS; ++k)
+        ff_in.phong[k] = ff_in_raw.phong[k] * oow;
+#endif
+#ifdef FF_TEXCOORDS
+    for (int k = 0; k < FF_TEXCOORDS; ++k)
+#ifdef FF_TEXCOORD_FLAT
+        ff_in.texcoord[k] = ff_in_raw.texcoord[k];
+#else
+        ff_in.texcoord[k] = ff_in_raw.texcoord[k] * oow;
+#endif
+#endif
+#ifdef FF_TEXSLOTS
+    ff_in.tex_slot = ff_in_raw.tex_slot;
+#endif
+#ifdef FF_FOG
+    ff_in.fogcoord = ff_in_raw.fogcoord * oow;
+#endif
+}
+#else
 in FF_VERTEX_BLOCK ff_in;
+#endif
 out vec4 frag_color;
 #ifdef FF_COORD_REPLACE
 #include <sprite_pars_fragment>
@@ -27,6 +76,9 @@ out vec4 frag_color;
 #endif
 
 void main() {
+#ifdef FF_MANUAL_PERSPECTIVE
+    ff_perspective_divide();
+#endif
 #ifdef FF_POLYGON_STIPPLE
 #include <stipple_fragment>
 #endif

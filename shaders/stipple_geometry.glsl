@@ -177,11 +177,35 @@ float ff_piece_s(float t, float a0, float a1) {
 vec3 ff_win0, ff_win1;  // window x, y, z of the line's ends
 float ff_rhw0, ff_rhw1; // their 1/w
 
+// An interpolated value as the fragment stage is handed it: times the
+// piece's 1/w (llvmpipe's perspective_coef), divided there (common.glsl).
+#ifdef FF_MANUAL_PERSPECTIVE
+float ff_piece_rhw;
+vec4 ff_pre(vec4 v) {
+    FF_EXACT vec4 r = v * ff_piece_rhw;
+    return r;
+}
+float ff_pre(float v) {
+    FF_EXACT float r = v * ff_piece_rhw;
+    return r;
+}
+#else
+#define ff_pre(v) (v)
+#endif
+
 void ff_stipple_vertex(float t) {
     int c = 1;  // (the provoking vertex under flat shading: the line's last)
     vec3 win = vec3(ff_lerp_s(t, ff_win0.x, ff_win1.x), ff_lerp_s(t, ff_win0.y, ff_win1.y),
                     ff_lerp_s(t, ff_win0.z, ff_win1.z));
-    float w = ff_w_for_rhw(ff_lerp_s(t, ff_rhw0, ff_rhw1));
+    float rhw = ff_lerp_s(t, ff_rhw0, ff_rhw1);
+    // (the w core GL divides by: one whose 1/w is the piece's where there
+    // is one, which the smooth lines' coverage interpolates with; the
+    // values themselves are divided by the piece's own 1/w, ff_pre)
+    float w = ff_w_for_rhw(rhw);
+#ifdef FF_MANUAL_PERSPECTIVE
+    ff_piece_rhw = rhw;
+    ff_out.rhw = rhw;
+#endif
     // (an end the clipper put on the near or far plane can lie a rounding
     // error beyond it, which core GL would clip again: its depth is clamped
     // to the depth range, as llvmpipe clamps each fragment's)
@@ -196,24 +220,33 @@ void ff_stipple_vertex(float t) {
     ff_out.back_color = ff_in[c].back_color;
     ff_out.back_secondary = ff_in[c].back_secondary;
 #else
-    ff_out.color = ff_piece_v(t, ff_in[0].color, ff_in[1].color);
-    ff_out.secondary = ff_piece_v(t, ff_in[0].secondary, ff_in[1].secondary);
-    ff_out.back_color = ff_piece_v(t, ff_in[0].back_color, ff_in[1].back_color);
-    ff_out.back_secondary = ff_piece_v(t, ff_in[0].back_secondary, ff_in[1].back_secondary);
+#ifdef FF_COLOR_CURRENT
+    ff_out.color = ff_in[c].color;
+#else
+    ff_out.color = ff_pre(ff_piece_v(t, ff_in[0].color, ff_in[1].color));
+#endif
+    ff_out.secondary = ff_pre(ff_piece_v(t, ff_in[0].secondary, ff_in[1].secondary));
+    ff_out.back_color = ff_pre(ff_piece_v(t, ff_in[0].back_color, ff_in[1].back_color));
+    ff_out.back_secondary = ff_pre(ff_piece_v(t, ff_in[0].back_secondary,
+                                              ff_in[1].back_secondary));
 #endif
 #ifdef FF_PHONG
     for (int k = 0; k < FF_PHONG_VARYINGS; ++k)
-        ff_out.phong[k] = ff_piece_v(t, ff_in[0].phong[k], ff_in[1].phong[k]);
+        ff_out.phong[k] = ff_pre(ff_piece_v(t, ff_in[0].phong[k], ff_in[1].phong[k]));
 #endif
 #ifdef FF_TEXCOORDS
     for (int k = 0; k < FF_TEXCOORDS; ++k)
-        ff_out.texcoord[k] = ff_piece_v(t, ff_in[0].texcoord[k], ff_in[1].texcoord[k]);
+#ifdef FF_TEXCOORD_FLAT
+        ff_out.texcoord[k] = ff_in[0].texcoord[k];
+#else
+        ff_out.texcoord[k] = ff_pre(ff_piece_v(t, ff_in[0].texcoord[k], ff_in[1].texcoord[k]));
+#endif
 #endif
 #ifdef FF_TEXSLOTS
     ff_out.tex_slot = ff_in[0].tex_slot;
 #endif
 #ifdef FF_FOG
-    ff_out.fogcoord = ff_piece_s(t, ff_in[0].fogcoord, ff_in[1].fogcoord);
+    ff_out.fogcoord = ff_pre(ff_piece_s(t, ff_in[0].fogcoord, ff_in[1].fogcoord));
 #endif
     EmitVertex();
 }

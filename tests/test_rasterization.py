@@ -169,14 +169,14 @@ def test_line_stipple_flat_perspective_depth(check):
                 gl.glColor3f(0.5 + 0.5 * np.cos(a), 0.5, 0.5 + 0.5 * np.sin(a))
                 gl.glVertex3f(0.9 * np.cos(a), 0.9 * np.sin(a), 0.3 * np.sin(3 * a))
             gl.glEnd()
-    # Coverage and the flat loop are exact; in the smooth loop under the
-    # perspective, a few pixels of a channel constant along the line (0.5)
-    # round to 127 where Mesa gets 128 or back: the pieces' interpolation
-    # of 1/w (screen-linear in draw_pipe_stipple.c, reproduced) is not yet
-    # matched to the last bit.
+    # A channel constant along the line at a half 8-bit level (0.5) takes
+    # its last bit from the pieces' 1/w, which no core w always has: the
+    # fragment stage divides by it itself (FF_MANUAL_PERSPECTIVE), which
+    # matches Mesa on all but one pixel of the smooth loop (127 where Mesa
+    # has 128; not traced yet).  Coverage, depth and the flat loop are exact.
     expected, _ = check(scene, 64, 64, off_threshold=1, max_off_fraction=0.0)
     _not_uniform(expected)
-    check(scene, 64, 64, off_threshold=0, max_off_fraction=0.002)
+    check(scene, 64, 64, off_threshold=0, max_off_fraction=1.5 / (64 * 64))
 
 
 @pytest.mark.parametrize("smooth", [False, True])
@@ -186,8 +186,8 @@ def test_line_stipple_crossing_the_view_volume(check, smooth):
     Mesa's clip stage cuts each line first and the stipple runs from the
     cut end (draw_pipe_clip.c do_clip_line before draw_pipe_stipple.c); a
     strip's counter goes on over the lengths left, and a line wholly
-    outside takes the counter's reset with it.  (No channel held constant
-    at a half 8-bit level: see test_line_stipple_flat_perspective_depth.)"""
+    outside takes the counter's reset with it.  Channels held at half 8-bit
+    levels (0.3, 0.9) take their last bit from the pieces' 1/w."""
     def scene(gl, glu):
         gl.glClearColor(0.1, 0.15, 0.2, 1.0)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT)
@@ -204,12 +204,12 @@ def test_line_stipple_crossing_the_view_volume(check, smooth):
         gl.glTranslatef(0.0, 0.0, -2.0)
         gl.glBegin(gl.GL_LINE_STRIP)                 # through the sides
         for i in range(7):
-            gl.glColor3f(1.0, 0.2 + 0.1 * i, 0.35)
+            gl.glColor3f(1.0, 0.2 + 0.1 * i, 0.3)
             gl.glVertex3f(-1.6 + 0.55 * i, 1.3 * np.sin(2.1 * i) + 0.03, 0.2 * np.cos(i))
         gl.glEnd()
         gl.glBegin(gl.GL_LINES)                      # through the near plane
         for i in range(5):
-            gl.glColor3f(0.2, 1.0 - 0.15 * i, 0.85)
+            gl.glColor3f(0.2, 1.0 - 0.15 * i, 0.9)
             gl.glVertex3f(-0.6 + 0.3 * i, -0.7, 1.7)
             gl.glColor3f(0.85, 0.35, 0.15 * i)
             gl.glVertex3f(-0.5 + 0.25 * i, 0.4 + 0.05 * i, -0.8)
