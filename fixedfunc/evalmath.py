@@ -56,35 +56,44 @@ def de_casteljau_surface(points, u, v):
     """_math_de_casteljau_surf: the point and the partial derivatives in u and
     v (each (n, dim) float32), for GL_AUTO_NORMAL.  ``u`` and ``v`` are (n,).
 
-    A literal transcription, one component at a time as Mesa does it; D is
-    Mesa's scratch buffer DCN (kept across components, as in C).  Orders of 1,
-    for which Mesa reads past its control points, read zeros here.
+    A literal transcription; Mesa runs it one component at a time, with the
+    same operations for each, so here every step acts on all components at
+    once (D is Mesa's scratch buffer DCN, a (n, dim) array per cell).  Orders
+    of 1, for which Mesa reads past its control points, read zeros here.
     """
     uorder, vorder, dim = points.shape
     P = np.zeros((max(uorder, 2), max(vorder, 2), dim), np.float32)
     P[:uorder, :vorder] = points
     n = len(u)
+    if n == 1:
+        # One point (glEvalCoord2): numpy scalars, one component at a time.
+        u0, v0 = f32(u[0]), f32(v[0])
+        parts = [_casteljau(lambda i, j, k=k: P[i, j, k], u0, v0, uorder, vorder)
+                 for k in range(dim)]
+        return tuple(np.array([[p[m] for p in parts]], np.float32) for m in range(3))
+    out, du, dv = _casteljau(lambda i, j: P[i, j], u.reshape(n, 1), v.reshape(n, 1),
+                             uorder, vorder)
+    return _full(out, n, dim), _full(du, n, dim), _full(dv, n, dim)
+
+
+def _casteljau(CN, u, v, uorder, vorder):
+    """m_eval.c's steps on CN(i, j) (a component, or all of them) at (u, v)."""
     us, vs = ONE - u, ONE - v
     minorder = min(uorder, vorder)
-    out = np.empty((n, dim), np.float32)
-    du = np.empty((n, dim), np.float32)
-    dv = np.empty((n, dim), np.float32)
     # (Mesa's last-step loops run over rows past the ones still in use, whose
     # results it never reads: those read zeros here.)
-    D = collections.defaultdict(lambda: np.zeros(n, np.float32))
-    for k in range(dim):
-        def CN(i, j):
-            return P[i, j, k]
+    D = collections.defaultdict(lambda: f32(0.0))
+    if True:  # (the body of Mesa's loop over the components)
         if minorder < 3:
             if uorder == vorder:
-                du[:, k] = vs * (CN(1, 0) - CN(0, 0)) + v * (CN(1, 1) - CN(0, 1))
-                dv[:, k] = us * (CN(0, 1) - CN(0, 0)) + u * (CN(1, 1) - CN(1, 0))
-                out[:, k] = us * (vs * CN(0, 0) + v * CN(0, 1)) + u * (vs * CN(1, 0) + v * CN(1, 1))
+                du = vs * (CN(1, 0) - CN(0, 0)) + v * (CN(1, 1) - CN(0, 1))
+                dv = us * (CN(0, 1) - CN(0, 0)) + u * (CN(1, 1) - CN(1, 0))
+                out = us * (vs * CN(0, 0) + v * CN(0, 1)) + u * (vs * CN(1, 0) + v * CN(1, 1))
             elif minorder == uorder:
-                D[1, 0] = np.broadcast_to(CN(1, 0) - CN(0, 0), (n,))
+                D[1, 0] = (CN(1, 0) - CN(0, 0))
                 D[0, 0] = us * CN(0, 0) + u * CN(1, 0)
                 for j in range(vorder - 1):
-                    D[1, j + 1] = np.broadcast_to(CN(1, j + 1) - CN(0, j + 1), (n,))
+                    D[1, j + 1] = (CN(1, j + 1) - CN(0, j + 1))
                     D[1, j] = vs * D[1, j] + v * D[1, j + 1]
                     D[0, j + 1] = us * CN(0, j + 1) + u * CN(1, j + 1)
                     D[0, j] = vs * D[0, j] + v * D[0, j + 1]
@@ -92,14 +101,14 @@ def de_casteljau_surface(points, u, v):
                     for j in range(vorder - h):
                         D[1, j] = vs * D[1, j] + v * D[1, j + 1]
                         D[0, j] = vs * D[0, j] + v * D[0, j + 1]
-                dv[:, k] = D[0, 1] - D[0, 0]
-                du[:, k] = vs * D[1, 0] + v * D[1, 1]
-                out[:, k] = vs * D[0, 0] + v * D[0, 1]
+                dv = D[0, 1] - D[0, 0]
+                du = vs * D[1, 0] + v * D[1, 1]
+                out = vs * D[0, 0] + v * D[0, 1]
             else:  # minorder == vorder
-                D[0, 1] = np.broadcast_to(CN(0, 1) - CN(0, 0), (n,))
+                D[0, 1] = (CN(0, 1) - CN(0, 0))
                 D[0, 0] = vs * CN(0, 0) + v * CN(0, 1)
                 for i in range(uorder - 1):
-                    D[i + 1, 1] = np.broadcast_to(CN(i + 1, 1) - CN(i + 1, 0), (n,))
+                    D[i + 1, 1] = (CN(i + 1, 1) - CN(i + 1, 0))
                     D[i, 1] = us * D[i, 1] + u * D[i + 1, 1]
                     D[i + 1, 0] = vs * CN(i + 1, 0) + v * CN(i + 1, 1)
                     D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
@@ -107,10 +116,10 @@ def de_casteljau_surface(points, u, v):
                     for i in range(uorder - h):
                         D[i, 1] = us * D[i, 1] + u * D[i + 1, 1]
                         D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
-                du[:, k] = D[1, 0] - D[0, 0]
-                dv[:, k] = us * D[0, 1] + u * D[1, 1]
-                out[:, k] = us * D[0, 0] + u * D[1, 0]
-            continue
+                du = D[1, 0] - D[0, 0]
+                dv = us * D[0, 1] + u * D[1, 1]
+                out = us * D[0, 0] + u * D[1, 0]
+            return out, du, dv
         # First bilinear de Casteljau step, then the remaining ones until the
         # second last (the same in the three cases below).
         for i in range(uorder - 1):
@@ -125,9 +134,9 @@ def de_casteljau_surface(points, u, v):
                     D[i, j + 1] = us * D[i, j + 1] + u * D[i + 1, j + 1]
                     D[i, j] = vs * D[i, j] + v * D[i, j + 1]
         if uorder == vorder:
-            du[:, k] = vs * (D[1, 0] - D[0, 0]) + v * (D[1, 1] - D[0, 1])
-            dv[:, k] = us * (D[0, 1] - D[0, 0]) + u * (D[1, 1] - D[1, 0])
-            out[:, k] = us * (vs * D[0, 0] + v * D[0, 1]) + u * (vs * D[1, 0] + v * D[1, 1])
+            du = vs * (D[1, 0] - D[0, 0]) + v * (D[1, 1] - D[0, 1])
+            dv = us * (D[0, 1] - D[0, 0]) + u * (D[1, 1] - D[1, 0])
+            out = us * (vs * D[0, 0] + v * D[0, 1]) + u * (vs * D[1, 0] + v * D[1, 1])
         elif minorder == uorder:
             D[2, 0] = D[1, 0] - D[0, 0]
             D[0, 0] = us * D[0, 0] + u * D[1, 0]
@@ -140,9 +149,9 @@ def de_casteljau_surface(points, u, v):
                 for j in range(vorder - h):
                     D[2, j] = vs * D[2, j] + v * D[2, j + 1]
                     D[0, j] = vs * D[0, j] + v * D[0, j + 1]
-            dv[:, k] = D[0, 1] - D[0, 0]
-            du[:, k] = vs * D[2, 0] + v * D[2, 1]
-            out[:, k] = vs * D[0, 0] + v * D[0, 1]
+            dv = D[0, 1] - D[0, 0]
+            du = vs * D[2, 0] + v * D[2, 1]
+            out = vs * D[0, 0] + v * D[0, 1]
         else:  # minorder == vorder
             D[0, 2] = D[0, 1] - D[0, 0]
             D[0, 0] = vs * D[0, 0] + v * D[0, 1]
@@ -155,10 +164,14 @@ def de_casteljau_surface(points, u, v):
                 for i in range(uorder - h):
                     D[i, 2] = us * D[i, 2] + u * D[i + 1, 2]
                     D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
-            du[:, k] = D[1, 0] - D[0, 0]
-            dv[:, k] = us * D[0, 2] + u * D[1, 2]
-            out[:, k] = us * D[0, 0] + u * D[1, 0]
+            du = D[1, 0] - D[0, 0]
+            dv = us * D[0, 2] + u * D[1, 2]
+            out = us * D[0, 0] + u * D[1, 0]
     return out, du, dv
+
+
+def _full(values, n, dim):
+    return np.ascontiguousarray((values), np.float32)
 
 
 def auto_normal(vertex, du, dv):

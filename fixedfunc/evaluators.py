@@ -48,8 +48,11 @@ _DEFAULT = {"COLOR_4": (1.0, 1.0, 1.0, 1.0), "INDEX": (1.0,), "NORMAL": (0.0, 0.
             "VERTEX_3": (0.0, 0.0, 0.0), "VERTEX_4": (0.0, 0.0, 0.0, 1.0)}
 
 
+_TARGETS = {(kind, d): int(C[f"GL_MAP{d}_{kind}"]) for kind in _KINDS for d in (1, 2)}
+
+
 def _c(kind, d):
-    return int(C[f"GL_MAP{d}_{kind}"])
+    return _TARGETS[kind, d]
 
 
 class Map:
