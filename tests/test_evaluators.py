@@ -576,3 +576,82 @@ def test_errors(backend):
         out["list", "state"] = _eval_state(gl)
         return dict(out)
     _same_outcomes(testing.run_mesa(fn), testing.run_fixedfunc(fn, backend))
+
+
+# -- the evaluated values themselves, against Mesa's feedback ---------------------------------
+FLAT = np.array([[[-0.5, -0.5, 0.0], [-0.5, 0.5, 0.0]], [[0.5, -0.5, 0.0], [0.5, 0.5, 0.0]]],
+                np.float32)
+VALUE_CASES = [  # (texcoord map orders, color map orders, domain), mesh or curve
+    ((5, 3), (2, 4), (0.0, 1.0, 0.0, 1.0)), ((3, 6), (4, 4), (-0.5, 2.0, 0.25, 0.75)),
+    ((1, 4), (3, 1), (0.0, 1.0, 1.0, -1.0)), ((7, 7), (2, 2), (0.3, 0.9, 0.0, 1.0)),
+    ((6,), (3,), (0.0, 1.0)), ((2,), (8,), (-1.0, 3.0)),
+]
+VALUE_POINTS = [RNG.uniform(-2.0, 2.0, t + (4,)).round(4).astype(np.float32)
+                for t, _, _ in VALUE_CASES]
+VALUE_COLORS = [RNG.uniform(0.0, 1.0, c + (4,)).round(4).astype(np.float32)
+                for _, c, _ in VALUE_CASES]
+
+
+def _value_meshes(gl, k):
+    """Case ``k``'s glEvalMesh(GL_POINT) under a texture-coordinate and a
+    color map (values kept in [0, 1]: feedback reports clamped colors)."""
+    (tex, _, domain), points, colors = VALUE_CASES[k], VALUE_POINTS[k], VALUE_COLORS[k]
+    if len(tex) == 2:
+        gl.glMap2f(gl.GL_MAP2_VERTEX_3, *domain, FLAT)  # (every point on screen)
+        gl.glMap2f(gl.GL_MAP2_TEXTURE_COORD_4, *domain, points)
+        gl.glMap2d(gl.GL_MAP2_COLOR_4, *domain, colors.astype(np.float64))
+        for cap in (gl.GL_MAP2_VERTEX_3, gl.GL_MAP2_TEXTURE_COORD_4, gl.GL_MAP2_COLOR_4):
+            gl.glEnable(cap)
+        gl.glMapGrid2f(7, domain[0], domain[1], 5, domain[2], domain[3])
+        gl.glEvalMesh2(gl.GL_POINT, 0, 7, 0, 5)
+    else:
+        gl.glMap1f(gl.GL_MAP1_VERTEX_3, *domain, FLAT[0])
+        gl.glMap1f(gl.GL_MAP1_TEXTURE_COORD_4, *domain, points)
+        gl.glMap1f(gl.GL_MAP1_COLOR_4, *domain, colors)
+        for cap in (gl.GL_MAP1_VERTEX_3, gl.GL_MAP1_TEXTURE_COORD_4, gl.GL_MAP1_COLOR_4):
+            gl.glEnable(cap)
+        gl.glMapGrid1f(13, domain[1], domain[0])
+        gl.glEvalMesh1(gl.GL_POINT, 0, 13)
+
+
+def test_evaluated_values_are_mesas(backend):
+    """Every evaluated texture coordinate and color is the float Mesa's
+    feedback reports (GL_4D_COLOR_TEXTURE: point tokens in mesh order)."""
+    def mesa(GL, GLU):
+        out = []
+        for k in range(len(VALUE_CASES)):
+            buf = GL.glFeedbackBuffer(8192, GL.GL_4D_COLOR_TEXTURE)
+            GL.glRenderMode(GL.GL_FEEDBACK)
+            _value_meshes(GL, k)
+            GL.glRenderMode(GL.GL_RENDER)
+            raw = np.ctypeslib.as_array(buf) if not isinstance(buf, np.ndarray) else buf
+            n = int(np.count_nonzero(raw[::13] == GL.GL_POINT_TOKEN))
+            tokens = raw[:13 * n].reshape(n, 13)
+            assert (tokens[:, 0] == GL.GL_POINT_TOKEN).all()
+            out.append((tokens[:, 5:9].copy(), tokens[:, 9:13].copy()))
+        return out
+
+    def ours(gl, glu):
+        from fixedfunc import context
+        from fixedfunc.immediate import COLOR, RECORD, TEXCOORD, VERTEX
+        asm = context.current().state.asm
+        out = []
+        for k in range(len(VALUE_CASES)):
+            gl.glFinish()
+            start = len(asm.stream)
+            _value_meshes(gl, k)
+            view = np.frombuffer(asm.stream, np.float64)
+            rec = view[start:].reshape(-1, RECORD).copy()
+            del view  # (the stream cannot grow while a view of it lives)
+            vertex = np.flatnonzero(rec[:, 0] == VERTEX)
+            values = []
+            for tag in (COLOR, TEXCOORD):
+                hits = np.where(rec[:, 0] == tag, np.arange(len(rec)), -1)
+                values.append(rec[np.maximum.accumulate(hits)[vertex], 1:].astype(np.float32))
+            out.append(tuple(values))
+        return out
+    expected, actual = testing.run_mesa(mesa), testing.run_fixedfunc(ours, backend)
+    assert [len(e[0]) for e in expected] == [8 * 6] * 4 + [14] * 2
+    for k, (e, a) in enumerate(zip(expected, actual)):
+        np.testing.assert_array_equal(a[0], e[0], err_msg=f"colors, case {k}")
+        np.testing.assert_array_equal(a[1], e[1], err_msg=f"texture coordinates, case {k}")
