@@ -263,7 +263,9 @@ def surfaces(gl, glu):
     gl.glDisable(gl.GL_TEXTURE_2D)
     gl.glDisable(gl.GL_MAP2_TEXTURE_COORD_3)
     gl.glDisable(gl.GL_MAP2_TEXTURE_COORD_4)
-    # points and lines; an order-1 direction
+    # points and lines; an order-1 direction; index maps evaluate nothing in RGBA
+    gl.glMap2f(gl.GL_MAP2_INDEX, 0, 1, 0, 1, [[[3.0], [9.0]], [[1.0], [2.0]]])
+    gl.glEnable(gl.GL_MAP2_INDEX)
     gl.glPointSize(2.0)
     gl.glColor3f(1.0, 0.8, 0.2)
     mesh(13, "6x3", gl.GL_POINT, grid=(2, 8, 1, 7))
@@ -334,11 +336,19 @@ def curves(gl, glu):
         gl.glVertex2f(i / 6.0 - 0.5, 0.9)
     gl.glEnd()
     _tile(gl, 8)
+    gl.glColor3f(0.9, 0.9, 0.2)
+    gl.glEvalCoord1f(0.5)  # (outside glBegin/glEnd: nothing drawn, nothing current changes)
+    gl.glEvalPoint1(3)
     gl.glBegin(gl.GL_POINTS)
     for i in range(7):
         gl.glEvalCoord1fv([i / 6.0])
     gl.glEnd()
     gl.glVertex2f(0.0, 0.0)  # (outside glBegin/glEnd: nothing)
+    gl.glDisable(gl.GL_MAP1_COLOR_4)
+    gl.glBegin(gl.GL_LINES)
+    gl.glVertex2f(-0.9, -0.9)
+    gl.glVertex2f(0.9, -0.7)
+    gl.glEnd()
 
 
 @pytest.mark.parametrize("scene,size", [(surfaces, 4 * TILE), (curves, 3 * TILE)],
@@ -372,7 +382,21 @@ def lists(gl, glu):
     gl.glBegin(gl.GL_POINTS)
     for i in range(6):
         gl.glEvalPoint2(i, 4)
+    gl.glEvalCoord2dv((0.1, 0.9))
+    gl.glEvalCoord2d(0.9, 0.1)
+    gl.glEvalCoord2fv(np.array([0.5, 0.25], np.float32))
     gl.glEnd()
+    gl.glMap1d(gl.GL_MAP1_VERTEX_4, 0.0, 1.0, CURVE4W.astype(np.float64))
+    gl.glEnable(gl.GL_MAP1_VERTEX_4)
+    gl.glMapGrid1f(5, 0.0, 1.0)
+    gl.glColor3f(0.5, 1.0, 0.5)  # (Mesa left the evaluated color stale: see surfaces)
+    gl.glBegin(gl.GL_LINE_STRIP)
+    gl.glEvalCoord1f(0.0)
+    gl.glEvalCoord1d(0.3)
+    gl.glEvalCoord1dv([0.5])
+    gl.glEvalPoint1(4)
+    gl.glEnd()
+    gl.glDisable(gl.GL_MAP1_VERTEX_4)
     gl.glEndList()
     gl.glViewport(0, 0, TILE, TILE)
     gl.glEnable(gl.GL_MAP2_COLOR_4)
