@@ -139,9 +139,10 @@ def test_program_frames_match_pyopengl_and_freeglut(program, frames, xdisplay, t
 
 
 @pytest.mark.parametrize("program,frames", [("nehe06", 2), ("nehe07", 4), ("spheremap", 2),
-                                            ("lightmap", 2)])
+                                            ("lightmap", 2), ("accanti", 1), ("multisamp", 2)])
 def test_textured_programs_on_osmesa(program, frames, xdisplay, tmp_path):
-    """The textured programs match on the OSMesa backend too."""
+    """The textured programs, the accumulation buffer and a multisampled
+    window match on the OSMesa backend too."""
     script = PROGRAMS / f"{program}.py"
     ref = _pyopengl_frames(xdisplay, script, frames, tmp_path / "ref-{frame}.png")
     ours = run("run", "--headless", "--backend", "osmesa", "--frames", frames,
