@@ -937,3 +937,24 @@ def test_booleans_other_than_0_and_1(backend):
                 for g in (gl.glGetBooleanv, gl.glGetIntegerv)]
     assert testing.run_mesa(fn)[:4] == [2, 2, 3, 3]
     assert testing.run_fixedfunc(fn, backend) == [1, 1, 1, 1] + testing.run_mesa(fn)[4:]
+
+
+def test_every_query_on_a_multisampled_context(backend):
+    """GL_SAMPLE_BUFFERS, GL_SAMPLES and the rest on a 4-sample context."""
+    from fixedfunc import backends, gl
+    from fixedfunc.context import Context
+
+    def fn(gl, glu=None):
+        _apply(gl, 0)
+        return snapshot(gl)
+    backends._switch_to(None)
+    expected = testing.mesa().run(fn, 16, 16, samples=4)
+    ctx = Context(16, 16, backend=backend, samples=4)
+    try:
+        with ctx:
+            _mirror_pbuffer()
+            actual = fn(gl)
+    finally:
+        ctx.release()
+    assert expected["GL_SAMPLES", "glGetIntegerv"] == 4
+    assert_same(expected, actual, "4 samples")
