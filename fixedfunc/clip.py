@@ -265,9 +265,9 @@ def _export(func):
 
 def _equation(equation):
     values = np.ravel(np.asarray(equation, np.float64))
-    if values.size < 4:
+    if values.size != 4:  # (PyOpenGL: "Expected 32 byte array", for more values too)
         raise ValueError(f"glClipPlane needs 4 plane coefficients, got {values.size}")
-    return tuple(float(v) for v in values[:4])
+    return tuple(float(v) for v in values)
 
 
 @_export

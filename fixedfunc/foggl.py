@@ -28,6 +28,15 @@ def _values(params):
     return tuple(float(v) for v in np.ravel(np.asarray(params, np.float64)))
 
 
+def _ints(params):
+    """An integer vector as PyOpenGL's GLint array holds it: a list's
+    elements converted as its list handler does (a float is a TypeError, a
+    large int wraps as in C)."""
+    if type(params) in (tuple, list):
+        return tuple(int(v) for v in _gl._flat_any(params, "i"))
+    return tuple(int(v) for v in _values(params))
+
+
 def _int_color(v):
     """INT_TO_FLOAT (macros.h)."""
     return float(np.float32((2.0 * v + 1.0) * (1.0 / 4294967294.0)))
@@ -61,7 +70,7 @@ def glFogiv(pname, params):
     """Mesa's _mesa_Fogiv: the scalar pnames as (GLfloat) of the integer, the
     color through INT_TO_FLOAT, anything else as zeros (then refused)."""
     pname = int(pname)
-    values = tuple(int(v) for v in _values(params))
+    values = _ints(params)
     if pname == _GL_FOG_COLOR:
         values = tuple(_int_color(v) for v in values[:4])
     elif pname in _SCALAR_PNAMES:

@@ -1350,6 +1350,10 @@ def _map_values(mapsize, values, dtype):
         return None
     if isinstance(values, ctypes.Array):
         arr = np.frombuffer(bytes(values), dtype)
+    elif type(values) in (tuple, list) and np.dtype(dtype).kind == "u":
+        # PyOpenGL's list handler: a float is a TypeError, ints wrap as in C
+        arr = np.array(_gl._flat_any(values, "I" if np.dtype(dtype).itemsize == 4 else "H"),
+                       np.int64).astype(dtype)
     else:
         arr = np.ravel(np.asarray(values, dtype))
     if mapsize > 0 and arr.size < mapsize:

@@ -115,8 +115,9 @@ def glPointParameterfv(pname, params):
 
 @_export
 def glPointParameteriv(pname, params):
-    _gl._s.rasterization("point_parameter", int(pname),
-                         tuple(float(int(v)) for v in _floats(params)))
+    # (a list as PyOpenGL's GLint list handler takes it: a float is a TypeError)
+    values = _gl._flat_any(params, "i") if type(params) in (tuple, list) else _floats(params)
+    _gl._s.rasterization("point_parameter", int(pname), tuple(float(int(v)) for v in values))
 
 
 from . import gl as _gl  # noqa: E402  (the current context's dispatch target)

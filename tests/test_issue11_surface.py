@@ -958,3 +958,68 @@ def test_every_query_on_a_multisampled_context(backend):
         ctx.release()
     assert expected["GL_SAMPLES", "glGetIntegerv"] == 4
     assert_same(expected, actual, "4 samples")
+
+
+# -- argument forms ---------------------------------------------------------------------------
+def _forms(gl):
+    """PyOpenGL's forms of a 4-vector (the short ones only where GL reads no more)."""
+    return {"list": [0.25, -0.5, 0.75, 2.0], "tuple_int": (1, 0, -1, 3),
+            "np64": np.array([0.25, -0.5, 0.75, 2.0]), "np32": np.array([0.5, 0.25, 1.5, -1], np.float32),
+            "npint": np.array([3, 1, 0, 2]), "np2x2": np.array([[0.25, 0.5], [0.75, 1.0]]),
+            "np1x4": np.array([[0.125, 0.5, 0.75, 0.25]]), "f4": gl.GLfloat_4(0.5, 0.25, 0.125, 1),
+            "d4": gl.GLdouble_4(0.5, -0.25, 0.125, 1), "i4": (gl.GLint * 4)(1, 2, 3, 2 ** 30),
+            "list5": [0.1, 0.2, 0.3, 0.4, 0.5]}
+
+
+FORM_CALLS = [
+    ("glFogfv", ("GL_FOG_COLOR",), "GL_FOG_COLOR"), ("glFogiv", ("GL_FOG_COLOR",), "GL_FOG_COLOR"),
+    ("glFogfv", ("GL_FOG_DENSITY",), "GL_FOG_DENSITY"),
+    ("glFogiv", ("GL_FOG_START",), "GL_FOG_START"),
+    ("glClipPlane", ("GL_CLIP_PLANE2",), ("clip", 2)),
+    ("glPointParameterfv", ("GL_POINT_DISTANCE_ATTENUATION",), "GL_POINT_DISTANCE_ATTENUATION"),
+    ("glPointParameteriv", ("GL_POINT_DISTANCE_ATTENUATION",), "GL_POINT_DISTANCE_ATTENUATION"),
+    ("glPointParameterfv", ("GL_POINT_SIZE_MAX",), "GL_POINT_SIZE_MAX"),
+    ("glPixelMapfv", ("GL_PIXEL_MAP_I_TO_R", 4), ("GL_PIXEL_MAP_I_TO_R", "glGetPixelMapfv")),
+    ("glPixelMapuiv", ("GL_PIXEL_MAP_I_TO_I", 4), ("GL_PIXEL_MAP_I_TO_I", "glGetPixelMapuiv")),
+    ("glPixelMapusv", ("GL_PIXEL_MAP_S_TO_S", 2), ("GL_PIXEL_MAP_S_TO_S", "glGetPixelMapusv")),
+]
+
+
+def _read(gl, read):
+    """A FORM_CALLS state: a pname through the four glGets, a clip plane, a pixel map."""
+    if isinstance(read, str):
+        return tuple(getattr(gl, g)(_arg(gl, read)) for g in GETTERS)
+    if read[0] == "clip":
+        return gl.glGetClipPlane(gl.GL_CLIP_PLANE0 + read[1])
+    return getattr(gl, read[1])(_arg(gl, read[0]))
+
+
+# the ctypes form whose element type is the call's (by the name's end)
+CTYPES_FORM = {"ane": "d4", "gfv": "f4", "rfv": "f4", "pfv": "f4", "giv": "i4", "riv": "i4",
+               "uiv": "i4"}
+
+
+def test_vector_calls_take_pyopengls_forms(backend):
+    """Each vector call of the issue with every form PyOpenGL takes: what
+    it raises, or the state it leaves (read back with every getter)."""
+    from test_pyopengl_surface import _outcome, _same_outcomes
+
+    def forms(gl):
+        out = {}
+        for func, head, read in FORM_CALLS:
+            for label, arg in _forms(gl).items():
+                if label in ("f4", "d4", "i4") and label != CTYPES_FORM.get(func[-3:]):
+                    # A ctypes array of another element type: PyOpenGL refuses
+                    # it where it wants doubles and hands GL its bytes
+                    # otherwise; fixedfunc reads its values (as for glColor3dv:
+                    # test_pyopengl_surface.py).
+                    continue
+                out[func, head, label] = _outcome(
+                    lambda: getattr(gl, func)(*[_arg(gl, a) for a in head], arg))
+                out[func, head, label, "state"] = _read(gl, read)
+        return out
+    expected, actual = both(forms, backend)
+    _same_outcomes({k: v for k, v in expected.items() if k[-1] != "state"},
+                   {k: v for k, v in actual.items() if k[-1] != "state"})
+    assert_same({k: v for k, v in expected.items() if k[-1] == "state"},
+                {k: v for k, v in actual.items() if k[-1] == "state"}, "forms")
