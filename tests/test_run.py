@@ -250,6 +250,33 @@ def test_every_import_form_resolves_to_fixedfunc(tmp_path):
     assert "all forms ok" in r.stdout
 
 
+def test_extension_modules_serve_pyopengls_suffixed_names():
+    """OpenGL.GL.EXT.fog_coord, EXT.point_parameters and ARB.multisample give
+    the suffixed names PyOpenGL's modules give, with its values; the
+    functions are checked as their core forms are."""
+    import importlib
+    from fixedfunc import gl, run as ffrun
+    for (vendor, ext), names in gl._EXTENSION_NAMES.items():
+        theirs = importlib.import_module(f"OpenGL.GL.{vendor}.{ext}")
+        ours = ffrun.build_module(f"OpenGL.GL.{vendor}.{ext}")
+        for name, value in names.items():
+            assert getattr(ours, name) is value
+            assert hasattr(theirs, name), name
+            if name.startswith("GL_"):
+                assert int(value) == int(getattr(theirs, name)), name
+    import fixedfunc
+    ctx = fixedfunc.headless(8, 8)
+    try:
+        point_parameter = gl._EXTENSION_NAMES[("EXT", "point_parameters")]["glPointParameterfvEXT"]
+        with pytest.raises(gl.GLError) as exc:
+            point_parameter(gl.GL_LIGHT0, [1.0, 0.0, 0.0])
+        assert exc.value.err == gl.GL_INVALID_ENUM
+        point_parameter(gl.GL_POINT_DISTANCE_ATTENUATION, [0.0, 0.12, 0.0])
+        assert list(gl.glGetFloatv(gl.GL_POINT_DISTANCE_ATTENUATION)) == pytest.approx([0, 0.12, 0])
+    finally:
+        ctx.release()
+
+
 @pytest.mark.parametrize("source,name", [
     ("from OpenGL.GL import *\nglConvolutionFilter2D(0)\n", "OpenGL.GL.glConvolutionFilter2D"),
     ("from OpenGL.GL import glBegin, glColorTable\n", "OpenGL.GL.glColorTable"),
