@@ -1354,6 +1354,9 @@ def _map_values(mapsize, values, dtype):
         # PyOpenGL's list handler: a float is a TypeError, ints wrap as in C
         arr = np.array(_gl._flat_any(values, "I" if np.dtype(dtype).itemsize == 4 else "H"),
                        np.int64).astype(dtype)
+    elif isinstance(values, (bytes, bytearray, memoryview)):  # (raw data, as PyOpenGL passes it)
+        raw = bytes(values)
+        arr = np.frombuffer(raw[:len(raw) - len(raw) % np.dtype(dtype).itemsize], dtype)
     else:
         arr = np.ravel(np.asarray(values, dtype))
     if mapsize > 0 and arr.size < mapsize:
@@ -1407,7 +1410,17 @@ def _get_pixel_map(map, values, kind, dtype):
     if out is None:
         return None
     if values is not None:
-        np.asarray(values).reshape(-1)[:out.size] = out
+        if isinstance(values, (bytes, str)):
+            raise TypeError(f"glGetPixelMap: cannot write the map into an immutable "
+                            f"{type(values).__name__}")
+        if isinstance(values, (list, tuple)):
+            values = np.array(values, out.dtype)  # (PyOpenGL's converted array comes back)
+        flat = np.frombuffer(values, np.uint8) if isinstance(values, bytearray) else \
+            np.asarray(values).reshape(-1)
+        if flat.nbytes < out.nbytes:
+            raise ValueError(f"glGetPixelMap: the array holds {flat.nbytes} bytes, but the map "
+                             f"needs {out.nbytes} bytes ({out.size} values)")
+        flat.view(np.uint8)[:out.nbytes] = out.view(np.uint8)
         return values
     return out[0] if out.size == 1 else out
 
@@ -1473,7 +1486,7 @@ def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes
             ctypes.memmove(array, data, len(data))
         return array
     else:
-        array = np.ascontiguousarray(array, dtype)
+        array = _output_array(array, dtype, "glReadPixels")
     buf = array.reshape(-1).view(np.uint8)
     if width >= 0 and height >= 0 and format in P._COMPONENTS:
         try:
@@ -1490,6 +1503,20 @@ def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes
     if owned and outputType is bytes and type == P.GL_UNSIGNED_BYTE:
         return array.tobytes()
     return array
+
+
+def _output_array(array, dtype, name):
+    """A client's output buffer as PyOpenGL's array handlers give it to GL:
+    a numpy array of the type's dtype (a converted copy otherwise), a ctypes
+    array or bytearray in place; immutable bytes are refused (PyOpenGL would
+    let GL write into them)."""
+    if isinstance(array, (bytes, str)):
+        raise TypeError(f"{name}: cannot write pixels into an immutable {type(array).__name__}")
+    if isinstance(array, (ctypes.Array, bytearray)):
+        return np.frombuffer(memoryview(array).cast("B"), np.uint8).view(dtype) \
+            if memoryview(array).nbytes % dtype.itemsize == 0 else \
+            np.frombuffer(memoryview(array).cast("B"), np.uint8)
+    return np.ascontiguousarray(array, dtype)
 
 
 # -- glDrawPixels / glCopyPixels ----------------------------------------------------------

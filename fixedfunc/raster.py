@@ -60,14 +60,15 @@ del _side, _prefix, _i, _field, _kind
 PIXEL_STORE_DEFAULTS = (0, 0, 0, 0, 0, 0, 0, 4)
 
 
-def unpack_bitmap(width, height, data, store):
+def unpack_bitmap(width, height, data, store, name="glBitmap"):
     """glBitmap's bits in canonical form (see the module doc) as bytes.
 
     ``store`` is the GL_UNPACK_* tuple (swap bytes, LSB first, row length,
     image height, skip pixels, skip rows, skip images, alignment), applied
     as Mesa's _mesa_unpack_bitmap does: rows of ceil(row length / 8) bytes
     padded to the alignment, skipped rows and pixels counted in bits.  Data
-    shorter than that reads as zero bits (C would read past the buffer).
+    shorter than that is ``name``'s ValueError (C would read past the
+    buffer); a ctypes pointer is read as far as GL would read it.
     """
     _, lsb_first, row_length, _, skip_pixels, skip_rows, _, alignment = store
     if width <= 0 or height <= 0:
@@ -80,7 +81,8 @@ def unpack_bitmap(width, height, data, store):
     need = int(starts[-1]) + span
     raw = _bytes_of(data, need)
     if len(raw) < need:
-        raw = np.concatenate([raw, np.zeros(need - len(raw), np.uint8)])
+        raise ValueError(f"{name}: the bitmap holds {len(raw)} bytes, but it needs {need} "
+                         f"bytes with this size and unpack store")
     rows = raw[starts[:, None] + np.arange(span)]
     bits = np.unpackbits(rows, axis=1, bitorder="little" if lsb_first else "big")
     bits = bits[:, first_bit % 8:first_bit % 8 + width]
@@ -492,8 +494,14 @@ def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
     list: GL 2.1 section 5.4)."""
     bits = b""
     if bitmap is not None and width > 0 and height > 0:
-        bits = unpack_bitmap(int(width), int(height), bitmap,
-                             _gl._ctx.state.raster.pixel_store[1])
+        state = _gl._ctx.state
+        try:
+            bits = unpack_bitmap(int(width), int(height), bitmap, state.raster.pixel_store[1])
+        except ValueError:
+            if state.asm.mode is None:
+                raise
+            # (between glBegin and glEnd the call is GL_INVALID_OPERATION and
+            # Mesa reads nothing)
     _gl._s.bitmap(int(width), int(height), f32(xorig), f32(yorig), f32(xmove), f32(ymove), bits)
 
 

@@ -71,7 +71,7 @@ def glPolygonStipple(mask):
     if size is not None and size < need:
         raise ValueError(f"glPolygonStipple: the pattern holds {size} bytes, but 32 x 32 bits "
                          f"need {need} bytes with this unpack store")
-    bits = unpack_bitmap(32, 32, mask, store)
+    bits = unpack_bitmap(32, 32, mask, store, "glPolygonStipple")
     _gl._s.rasterization("polygon_stipple", bits)
 
 
@@ -86,16 +86,31 @@ def glGetPolygonStipple(mask=None):
         return None
     data = pack_stipple(state.polygon_stipple, state.raster.pixel_store[0])
     if mask is None:
-        out = np.zeros(128, np.uint8)
-        out[:min(128, len(data))] = np.frombuffer(data, np.uint8)[:128]
+        out = np.zeros(128, np.uint8)  # (PyOpenGL's output array, whatever the pack store)
+        _check_room("glGetPolygonStipple: PyOpenGL's array", 128, len(data))
+        out[:] = np.frombuffer(data, np.uint8)[:128]
         return out
-    if isinstance(mask, np.ndarray):
-        flat = mask.reshape(-1).view(np.uint8)
-        flat[:min(flat.size, len(data))] = np.frombuffer(data, np.uint8)[:flat.size]
-    elif isinstance(mask, ctypes.Array):
-        n = min(ctypes.sizeof(mask), len(data))
-        ctypes.memmove(mask, data, n)
-    return mask
+    if isinstance(mask, int):  # an address: as GL, the room is the caller's
+        ctypes.memmove(mask, data, len(data))
+        return mask
+    if isinstance(mask, ctypes.Array):
+        _check_room("glGetPolygonStipple: the array", ctypes.sizeof(mask), len(data))
+        ctypes.memmove(mask, data, len(data))
+        return mask
+    if isinstance(mask, (bytes, str)):
+        raise TypeError("glGetPolygonStipple: cannot write the pattern into an immutable "
+                        f"{type(mask).__name__}")
+    out = mask if isinstance(mask, np.ndarray) else np.ascontiguousarray(mask, np.uint8)
+    flat = out.reshape(-1).view(np.uint8)  # (a bytearray: its own memory)
+    _check_room("glGetPolygonStipple: the array", flat.size, len(data))
+    flat[:len(data)] = np.frombuffer(data, np.uint8)
+    return mask if isinstance(mask, bytearray) else out
+
+
+def _check_room(what, room, need):
+    if room < need:
+        raise ValueError(f"{what} holds {room} bytes, but the pattern needs {need} bytes "
+                         f"with this pack store")
 
 
 @_export

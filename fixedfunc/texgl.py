@@ -330,12 +330,16 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
             ctypes.memmove(array, data, len(data))
         return array
     else:
-        array = np.ascontiguousarray(array, dtype)
+        from .pixelrect import _output_array
+        array = _output_array(array, dtype, "glGetTexImage")
     buf = array.reshape(-1).view(np.uint8)
     data = t.get_tex_image(target, level, format, type, into=buf.tobytes())
     if data:
-        n = min(len(data), buf.size)
-        buf[:n] = np.frombuffer(data, np.uint8, n)
+        if len(data) > buf.size:  # (nothing written: GL would write past the array)
+            raise ValueError(f"glGetTexImage: the array holds {buf.size} bytes, but the image "
+                             f"needs {len(data)} bytes with this level, format, type and pack "
+                             f"store")
+        buf[:len(data)] = np.frombuffer(data, np.uint8)
     if outputType is bytes and type == 0x1401:
         return array.tobytes()
     return array

@@ -1,6 +1,8 @@
 """Pixel rectangles (GL 2.1 sections 3.6, 4.3): glReadPixels, glPixelTransfer,
 glPixelMap, glPixelZoom, glDrawPixels, glCopyPixels, against Mesa's
 compatibility profile through PyOpenGL, exactly."""
+import ctypes
+
 import numpy as np
 import pytest
 
@@ -1031,20 +1033,161 @@ def test_typed_draw_pixels_are_pyopengls(check):
     assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 100
 
 
-def test_undersized_buffers_raise_before_anything_is_read_or_written():
-    def fn(gl, glu):
-        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
-        out = []
-        for call in (lambda: gl.glDrawPixels(4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(63)),
-                     lambda: gl.glReadPixels(0, 0, 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
-                                             np.zeros(63, np.uint8))):
+_STORE = (("ROW_LENGTH", 6), ("SKIP_ROWS", 1), ("SKIP_PIXELS", 1), ("ALIGNMENT", 8),
+          ("IMAGE_HEIGHT", 5), ("SKIP_IMAGES", 1))
+
+
+def _client_calls(gl):
+    """Every call that reads or writes client pixel memory: (name, takes
+    data in, call(buffer), a query of what it changes)."""
+    t2, t1, t3 = gl.GL_TEXTURE_2D, gl.GL_TEXTURE_1D, gl.GL_TEXTURE_3D
+    rgba, ub = gl.GL_RGBA, gl.GL_UNSIGNED_BYTE
+
+    def width(target):
+        return lambda: int(gl.glGetTexLevelParameteriv(target, 0, gl.GL_TEXTURE_WIDTH))
+    frame = lambda: np.asarray(gl.glReadPixels(0, 0, 8, 8, rgba, ub, outputType=None)).tobytes()
+    return (
+        ("glDrawPixels", True, lambda d: gl.glDrawPixels(4, 4, rgba, ub, d), frame),
+        ("glTexImage1D", True, lambda d: gl.glTexImage1D(t1, 0, rgba, 4, 0, rgba, ub, d),
+         width(t1)),
+        ("glTexImage2D", True, lambda d: gl.glTexImage2D(t2, 0, rgba, 4, 4, 0, rgba, ub, d),
+         width(t2)),
+        ("glTexImage3D", True, lambda d: gl.glTexImage3D(t3, 0, rgba, 4, 4, 2, 0, rgba, ub, d),
+         width(t3)),
+        ("glTexSubImage2D", True,
+         lambda d: gl.glTexSubImage2D(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X, 0, 0, 0, 4, 4, rgba, ub,
+                                      d),
+         lambda: np.asarray(gl.glGetTexImage(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X, 0, rgba,
+                                             ub)).tobytes()),
+        ("glBitmap", True, lambda d: gl.glBitmap(20, 4, 0, 0, 1, 0, d),
+         lambda: tuple(gl.glGetFloatv(gl.GL_CURRENT_RASTER_POSITION))),
+        ("glPolygonStipple", True, lambda d: gl.glPolygonStipple(d),
+         lambda: gl.glGetPolygonStipple().tobytes()),
+        ("glPixelMap", True, lambda d: gl.glPixelMapfv(gl.GL_PIXEL_MAP_R_TO_R, 32, d),
+         lambda: int(gl.glGetIntegerv(gl.GL_PIXEL_MAP_R_TO_R_SIZE))),
+        ("glReadPixels", False, lambda d: gl.glReadPixels(0, 0, 4, 4, rgba, ub, d), None),
+        ("glGetTexImage", False, lambda d: gl.glGetTexImage(t2, 0, rgba, ub, d), None),
+        ("glGetPolygonStipple", False, lambda d: gl.glGetPolygonStipple(d), None),
+        ("glGetPixelMap", False, lambda d: gl.glGetPixelMapfv(gl.GL_PIXEL_MAP_G_TO_G, d), None))
+
+
+def _forms(n, data_in):
+    """A buffer of n bytes in each of PyOpenGL's forms (lists and bytes only
+    as input)."""
+    forms = {"numpy": np.full(n, 0xA5, np.uint8), "bytearray": bytearray(b"\xa5" * n),
+             "ctypes": (ctypes.c_ubyte * n)(*([0xA5] * n))}
+    if data_in:
+        forms.update(bytes=b"\xa5" * n, list=[0xA5] * n)
+    return forms
+
+
+def _value_forms(n):
+    """n GLfloat values in each of PyOpenGL's forms (bytes and ctypes as
+    raw data)."""
+    values = np.linspace(0, 1, n, dtype=np.float32)
+    return {"numpy": values, "list": values.tolist(), "bytes": values.tobytes(),
+            "bytearray": bytearray(values.tobytes()), "ctypes": (ctypes.c_float * n)(*values)}
+
+
+def _undersized(gl, glu):
+    """Each call with a buffer one byte short of what the pixel store asks
+    for (or, for the pixel maps, one value short), in each form: its error;
+    then the buffer of exactly that size (or one value more, where a map
+    counts values): no error."""
+    gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    np.arange(64, dtype=np.uint8))
+    gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, gl.glGenTextures(1))
+    gl.glTexImage2D(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA,
+                    gl.GL_UNSIGNED_BYTE, np.arange(64, dtype=np.uint8))
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_G_TO_G, 64, np.linspace(0, 1, 64, dtype=np.float32))
+    gl.glWindowPos2i(1, 1)
+    out = {}
+
+    def store(on):
+        for pname, value in _STORE:
+            value = value if on else (4 if pname == "ALIGNMENT" else 0)
+            gl.glPixelStorei(getattr(gl, "GL_UNPACK_" + pname), value)
+            gl.glPixelStorei(getattr(gl, "GL_PACK_" + pname), value)
+    for name, data_in, call, plain_query in _client_calls(gl):
+        def query(plain_query=plain_query):
+            store(False)
             try:
-                call()
-                out.append(None)
+                return plain_query()
+            finally:
+                store(True)
+        store(True)
+        need = {"glPixelMap": 32 * 4, "glGetPixelMap": 64 * 4}.get(name)
+        if need is None:  # the size the error names, checked below both ways
+            try:
+                call(np.zeros(1, np.uint8))
             except ValueError as exc:
-                out.append(str(exc))
-        return out, gl.glGetError()
-    (draw, read), err = testing.run_fixedfunc(fn, "egl")
-    assert "64 bytes" in draw and "glDrawPixels" in draw
-    assert "64 bytes" in read and "glReadPixels" in read
-    assert err == 0
+                need = int(str(exc).split("needs ")[1].split()[0])
+        forms = _forms(need - 1, data_in) if name != "glPixelMap" else _value_forms(31)
+        for form, buf in forms.items():
+            before = query() if plain_query else None
+            try:
+                call(buf)
+                out[name, form] = "no error"
+            except ValueError as exc:
+                message = str(exc)
+                out[name, form] = (name in message and str(need if name != "glPixelMap" else 32)
+                                   in message,
+                                   query() == before if plain_query else
+                                   bytes(buf) == b"\xa5" * (need - 1))
+            assert gl.glGetError() == 0
+        call(np.full(need, 0xA5, np.uint8) if name != "glPixelMap" else _value_forms(32)["bytes"])
+        assert gl.glGetError() == 0
+        out[name] = need
+    # PyOpenGL's own arrays (128 bytes; the level's size) under a pack store
+    # that needs more: SetupPixelRead resets neither row length nor skips
+    for key, call in (("owned stipple", gl.glGetPolygonStipple),
+                      ("owned tex image", lambda: gl.glGetTexImage(gl.GL_TEXTURE_2D, 0,
+                                                                   gl.GL_RGBA,
+                                                                   gl.GL_UNSIGNED_BYTE))):
+        try:
+            call()
+        except ValueError as exc:
+            out[key] = str(exc)
+    return out
+
+
+def test_undersized_pixel_buffers_raise_and_touch_nothing():
+    """Every call reading or writing client pixel memory, under a pixel
+    store with row length, skips, alignment and image height: a buffer one
+    byte short (numpy, bytes, bytearray, ctypes, list) is the call's
+    ValueError naming both sizes, and neither the state nor the buffer
+    changes (PyOpenGL hands Mesa the pointer, which reads or writes past it);
+    the buffer of the size it names is enough."""
+    out = testing.run_fixedfunc(_undersized, "egl", 8, 8)
+    sizes = {k: v for k, v in out.items() if isinstance(k, str)}
+    # (rows of 6 pixels aligned to 8 bytes, a row and a pixel skipped; 3D images of 5 rows)
+    assert sizes["glDrawPixels"] == 24 + 4 + 3 * 24 + 16
+    assert sizes["glTexImage3D"] == 5 * 24 + 24 + 4 + 5 * 24 + 3 * 24 + 16
+    assert sizes["glPolygonStipple"] == 8 + 31 * 8 + 5  # (32 bits of a 6-bit row length)
+    wrong = {k: v for k, v in out.items() if not isinstance(k, str) and v != (True, True)}
+    assert wrong == {}
+    assert len(out) - len(sizes) == 8 * 5 + 4 * 3
+    assert "PyOpenGL's array holds 128 bytes" in sizes["owned stipple"]
+    assert "holds 64 bytes, but the image needs 116" in sizes["owned tex image"]
+
+
+def _compressed_short(GL, GLU=None):
+    GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
+    out = []
+    for data in (bytes(31), np.zeros(31, np.uint8), (ctypes.c_ubyte * 31)()):
+        try:
+            GL.glCompressedTexImage2D(GL.GL_TEXTURE_2D, 0, 0x83F0, 8, 8, 0, data)  # DXT1: 32
+            out.append(None)
+        except Exception as exc:
+            out.append(int(exc.err))
+        out.append(int(GL.glGetTexLevelParameteriv(GL.GL_TEXTURE_2D, 0, GL.GL_TEXTURE_WIDTH)))
+    return out
+
+
+def test_undersized_compressed_image_is_mesas_error(backend):
+    """glCompressedTexImage's size is the data's (PyOpenGL's imageSize):
+    too little data for the format is Mesa's GL_INVALID_VALUE, nothing read."""
+    expected = testing.run_mesa(_compressed_short)
+    assert expected == [0x0501, 0] * 3
+    assert testing.run_fixedfunc(_compressed_short, backend) == expected
