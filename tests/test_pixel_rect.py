@@ -2,6 +2,7 @@
 glPixelMap, glPixelZoom, glDrawPixels, glCopyPixels, against Mesa's
 compatibility profile through PyOpenGL, exactly."""
 import ctypes
+import re
 
 import numpy as np
 import pytest
@@ -1122,7 +1123,7 @@ def _undersized(gl, glu):
             try:
                 call(np.zeros(1, np.uint8))
             except ValueError as exc:
-                need = int(str(exc).split("needs ")[1].split()[0])
+                need = int(re.search(r"needs? (\d+) bytes", str(exc)).group(1))
         forms = _forms(need - 1, data_in) if name != "glPixelMap" else _value_forms(31)
         for form, buf in forms.items():
             before = query() if plain_query else None
