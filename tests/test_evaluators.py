@@ -679,3 +679,35 @@ def test_evaluated_values_are_mesas(backend):
     for k, (e, a) in enumerate(zip(expected, actual)):
         np.testing.assert_array_equal(a[0], e[0], err_msg=f"colors, case {k}")
         np.testing.assert_array_equal(a[1], e[1], err_msg=f"texture coordinates, case {k}")
+
+
+# -- Mesa's bug: an evaluated attribute new to vbo_exec's format is left stale ---------------
+def _stale(reference):
+    def scene(gl, glu):
+        _ortho(gl, 1.6)
+        gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, SURFACES["4x4"])
+        gl.glMap2f(gl.GL_MAP2_COLOR_4, 0, 1, 0, 1, COLORS)
+        gl.glEnable(gl.GL_MAP2_VERTEX_3)
+        gl.glEnable(gl.GL_MAP2_COLOR_4)
+        gl.glMapGrid2f(6, 0.0, 1.0, 6, 0.0, 1.0)
+        gl.glEvalMesh2(gl.GL_FILL, 0, 6, 0, 6)  # (no glColor yet: the color joins the format)
+        gl.glDisable(gl.GL_MAP2_COLOR_4)
+        if reference:
+            gl.glColor4f(1.0, 1.0, 1.0, 1.0)  # (the current color the evaluation kept)
+        gl.glTranslatef(0.0, 0.0, -0.5)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for x, y in ((-1.5, -1.5), (-0.5, -1.5), (-1.0, -0.6)):
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+        return np.asarray(gl.glGetFloatv(gl.GL_CURRENT_COLOR)).tolist()
+    return scene
+
+
+def test_evaluation_keeps_the_current_values(backend):
+    """Mesa 22.3's glEvalCoord restores vbo_exec's vertex after evaluating,
+    but an attribute the evaluation brought into the format had no value
+    there (vbo_exec_wrap_upgrade_vertex does not fill it): the current color
+    becomes (0, 0, 0, 0).  fixedfunc keeps it (GL 2.1 section 5.1)."""
+    from test_deviations import _matches_reference
+    assert testing.run_mesa(_stale(False)) == [0.0, 0.0, 0.0, 0.0]
+    _matches_reference(backend, "stale", _stale(False), _stale(True), size=48)
