@@ -189,3 +189,71 @@ def auto_normal(vertex, du, dv):
     with np.errstate(divide="ignore", invalid="ignore"):
         scale = np.where(length != 0, ONE / np.sqrt(length), ONE).astype(np.float32)
     return np.stack([n0 * scale, n1 * scale, n2 * scale], axis=1)
+
+
+# -- one point (glEvalCoord, glEvalPoint): the same steps on numpy float32 scalars -------------
+# (A scalar operation costs a few dozen nanoseconds, one on a small array
+# about a microsecond; the floats are the same.)
+def scalar_rows(points):
+    """The control points as nested lists of numpy float32 scalars [i][j][k]."""
+    return [[[f32(x) for x in row] for row in column] for column in points]
+
+
+def horner_curve1(cp, t, order, dim):
+    """_math_horner_bezier_curve for one ``t``: ``cp[i][k]`` scalars."""
+    if order < 2:
+        return list(cp[0][:dim])
+    bincoeff = f32(order - 1)
+    s = ONE - t
+    bt = bincoeff * t
+    c0, c1 = cp[0], cp[1]
+    out = [s * c0[k] + bt * c1[k] for k in range(dim)]
+    powert = t * t
+    for i in range(2, order):
+        bincoeff = bincoeff * f32(order - i)
+        bincoeff = bincoeff * INV_TAB[i]
+        bp = bincoeff * powert
+        ci = cp[i]
+        out = [s * out[k] + bp * ci[k] for k in range(dim)]
+        powert = powert * t
+    return out
+
+
+def horner_surface1(rows, u, v, uorder, vorder, dim):
+    """_math_horner_bezier_surf for one (u, v); ``rows`` from scalar_rows."""
+    if vorder > uorder:
+        if uorder >= 2:
+            cp = [horner_curve1([rows[i][j] for i in range(uorder)], u, uorder, dim)
+                  for j in range(vorder)]
+            return horner_curve1(cp, v, vorder, dim)
+        return horner_curve1(rows[0], v, vorder, dim)
+    if vorder > 1:
+        cp = [horner_curve1(rows[i], v, vorder, dim) for i in range(uorder)]
+        return horner_curve1(cp, u, uorder, dim)
+    return horner_curve1([rows[i][0] for i in range(uorder)], u, uorder, dim)
+
+
+def de_casteljau_surface1(rows, u, v, uorder, vorder, dim):
+    """_math_de_casteljau_surf for one (u, v): (point, du, dv) lists."""
+    zero = [f32(0.0)] * dim
+    padded = [[(rows[i][j] if i < uorder and j < vorder else zero)
+               for j in range(max(vorder, 2))] for i in range(max(uorder, 2))]
+    parts = [_casteljau(lambda i, j, k=k: padded[i][j][k], u, v, uorder, vorder)
+             for k in range(dim)]
+    return tuple([p[m] for p in parts] for m in range(3))
+
+
+def auto_normal1(vertex, du, dv):
+    """auto_normal for one point (lists of scalars)."""
+    if len(vertex) == 4:
+        w = vertex[3]
+        du = [du[k] * w - du[3] * vertex[k] for k in range(3)]
+        dv = [dv[k] * w - dv[3] * vertex[k] for k in range(3)]
+    n = [du[1] * dv[2] - du[2] * dv[1], du[2] * dv[0] - du[0] * dv[2],
+         du[0] * dv[1] - du[1] * dv[0]]
+    length = n[0] * n[0] + n[1] * n[1] + n[2] * n[2]
+    if length:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            scale = ONE / np.sqrt(length)
+        n = [x * scale for x in n]
+    return n

@@ -25,8 +25,9 @@ import numpy as np
 from . import queries
 from .constants import CONSTANTS as C
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
-from .evalmath import (MAX_EVAL_ORDER, auto_normal, de_casteljau_surface, horner_curve,
-                       horner_surface)
+from .evalmath import (MAX_EVAL_ORDER, auto_normal, auto_normal1, de_casteljau_surface,
+                       de_casteljau_surface1, horner_curve, horner_curve1, horner_surface,
+                       horner_surface1, scalar_rows)
 from .immediate import COLOR, NORMAL, RECORD, TEXCOORD, VERTEX
 
 f32 = np.float32
@@ -59,10 +60,18 @@ class Map:
     """One map (gl_1d_map / gl_2d_map): orders, domain, 1/(u2-u1) and the
     packed control points, float32 (uorder, vorder, k) (vorder 1 for a curve)."""
 
-    __slots__ = ("orders", "domain", "inverse", "points")
+    __slots__ = ("orders", "domain", "inverse", "points", "_rows")
 
     def __init__(self, orders, domain, inverse, points):
         self.orders, self.domain, self.inverse, self.points = orders, domain, inverse, points
+        self._rows = None
+
+    @property
+    def rows(self):
+        """The points as numpy scalars, for one-point evaluation (made once)."""
+        if self._rows is None:
+            self._rows = scalar_rows(self.points)
+        return self._rows
 
 
 def _default_map(target, dims):
@@ -361,15 +370,53 @@ class EvalCommands:
 
 
 def _coord1(state, u):
-    values = _evaluate1(state, u)
-    restore = _restore(state, values)
-    _emit(state, values, np.arange(len(u)), restore)
+    """glEvalCoord1 of one u (a float32 array of one)."""
+    attrs, vertex = _active(state, 1)
+    u = u[0]
+    values = []
+    for tag, m, size in attrs + ([(VERTEX,) + vertex] if vertex else []):
+        uu = (u - f32(m.domain[0])) * m.inverse[0]
+        rows = m.rows
+        values.append((tag, horner_curve1([r[0] for r in rows], uu, m.orders[0], size)))
+    _emit1(state, values)
 
 
 def _coord2(state, u, v):
-    values = _evaluate2(state, u, v)
-    restore = _restore(state, values)
-    _emit(state, values, np.arange(len(u)), restore)
+    """glEvalCoord2 of one (u, v): vbo_exec_do_EvalCoord2f."""
+    attrs, vertex = _active(state, 2)
+    u, v = u[0], v[0]
+    values = []
+    for tag, m, size in attrs:
+        uu, vv = (u - f32(m.domain[0])) * m.inverse[0], (v - f32(m.domain[2])) * m.inverse[1]
+        values.append((tag, horner_surface1(m.rows, uu, vv, *m.orders, size)))
+    if vertex is not None:
+        m, size = vertex
+        uu, vv = (u - f32(m.domain[0])) * m.inverse[0], (v - f32(m.domain[2])) * m.inverse[1]
+        if state.caps[GL_AUTO_NORMAL]:
+            position, du, dv = de_casteljau_surface1(m.rows, uu, vv, *m.orders, size)
+            values = [x for x in values if x[0] != NORMAL]
+            values.append((NORMAL, auto_normal1(position, du, dv)))
+        else:
+            position = horner_surface1(m.rows, uu, vv, *m.orders, size)
+        values.append((VERTEX, position))
+    _emit1(state, values)
+
+
+_PADDING = {NORMAL: (0.0, 0.0, 0.0, 0.0)}
+_ONE_W = (0.0, 0.0, 0.0, 1.0)
+_ORDER = {NORMAL: 0, COLOR: 1, TEXCOORD: 2, VERTEX: 3}
+
+
+def _emit1(state, values):
+    """One evaluated vertex's records, then its attributes put back."""
+    asm = state.asm
+    restore = [(tag,) + asm.current(tag) for tag, _ in values if tag != VERTEX]
+    extend = asm.stream.extend
+    for tag, comps in sorted(values, key=lambda x: _ORDER[x[0]]):
+        pad = _PADDING.get(tag, _ONE_W)
+        extend((tag,) + tuple(float(x) for x in comps) + pad[len(comps):])
+    for record in restore:
+        extend(record)
 
 
 def _point1(state, i):

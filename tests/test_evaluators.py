@@ -612,13 +612,15 @@ VALUE_CASES = [  # (texcoord map orders, color map orders, domain), mesh or curv
 ]
 VALUE_POINTS = [RNG.uniform(-2.0, 2.0, t + (4,)).round(4).astype(np.float32)
                 for t, _, _ in VALUE_CASES]
+VALUE_UV = RNG.uniform(0.0, 1.0, (14, 6, 2)).astype(np.float32)  # (glEvalCoord's parameters)
 VALUE_COLORS = [RNG.uniform(0.0, 1.0, c + (4,)).round(4).astype(np.float32)
                 for _, c, _ in VALUE_CASES]
 
 
-def _value_meshes(gl, k):
+def _value_meshes(gl, k, single=False):
     """Case ``k``'s glEvalMesh(GL_POINT) under a texture-coordinate and a
-    color map (values kept in [0, 1]: feedback reports clamped colors)."""
+    color map (values kept in [0, 1]: feedback reports clamped colors); with
+    ``single``, glEvalPoint and glEvalCoord one point at a time instead."""
     (tex, _, domain), points, colors = VALUE_CASES[k], VALUE_POINTS[k], VALUE_COLORS[k]
     if len(tex) == 2:
         gl.glMap2f(gl.GL_MAP2_VERTEX_3, *domain, FLAT)  # (every point on screen)
@@ -627,7 +629,18 @@ def _value_meshes(gl, k):
         for cap in (gl.GL_MAP2_VERTEX_3, gl.GL_MAP2_TEXTURE_COORD_4, gl.GL_MAP2_COLOR_4):
             gl.glEnable(cap)
         gl.glMapGrid2f(7, domain[0], domain[1], 5, domain[2], domain[3])
-        gl.glEvalMesh2(gl.GL_POINT, 0, 7, 0, 5)
+        if not single:
+            return gl.glEvalMesh2(gl.GL_POINT, 0, 7, 0, 5)
+        gl.glBegin(gl.GL_POINTS)
+        for j in range(6):
+            for i in range(8):
+                if (i + j) % 2:
+                    gl.glEvalPoint2(i, j)
+                else:
+                    a, b = VALUE_UV[i, j]
+                    gl.glEvalCoord2f(domain[0] + (domain[1] - domain[0]) * a,
+                                     domain[2] + (domain[3] - domain[2]) * b)
+        gl.glEnd()
     else:
         gl.glMap1f(gl.GL_MAP1_VERTEX_3, *domain, FLAT[0])
         gl.glMap1f(gl.GL_MAP1_TEXTURE_COORD_4, *domain, points)
@@ -635,10 +648,19 @@ def _value_meshes(gl, k):
         for cap in (gl.GL_MAP1_VERTEX_3, gl.GL_MAP1_TEXTURE_COORD_4, gl.GL_MAP1_COLOR_4):
             gl.glEnable(cap)
         gl.glMapGrid1f(13, domain[1], domain[0])
-        gl.glEvalMesh1(gl.GL_POINT, 0, 13)
+        if not single:
+            return gl.glEvalMesh1(gl.GL_POINT, 0, 13)
+        gl.glBegin(gl.GL_POINTS)
+        for i in range(14):
+            if i % 2:
+                gl.glEvalPoint1(i)
+            else:
+                gl.glEvalCoord1f(domain[0] + (domain[1] - domain[0]) * VALUE_UV[i, 0, 0])
+        gl.glEnd()
 
 
-def test_evaluated_values_are_mesas(backend):
+@pytest.mark.parametrize("single", [False, True], ids=["mesh", "points"])
+def test_evaluated_values_are_mesas(backend, single):
     """Every evaluated texture coordinate and color is the float Mesa's
     feedback reports (GL_4D_COLOR_TEXTURE: point tokens in mesh order)."""
     def mesa(GL, GLU):
@@ -646,7 +668,7 @@ def test_evaluated_values_are_mesas(backend):
         for k in range(len(VALUE_CASES)):
             buf = GL.glFeedbackBuffer(8192, GL.GL_4D_COLOR_TEXTURE)
             GL.glRenderMode(GL.GL_FEEDBACK)
-            _value_meshes(GL, k)
+            _value_meshes(GL, k, single)
             GL.glRenderMode(GL.GL_RENDER)
             raw = np.ctypeslib.as_array(buf) if not isinstance(buf, np.ndarray) else buf
             n = int(np.count_nonzero(raw[::13] == GL.GL_POINT_TOKEN))
@@ -663,7 +685,7 @@ def test_evaluated_values_are_mesas(backend):
         for k in range(len(VALUE_CASES)):
             gl.glFinish()
             start = len(asm.stream)
-            _value_meshes(gl, k)
+            _value_meshes(gl, k, single)
             view = np.frombuffer(asm.stream, np.float64)
             rec = view[start:].reshape(-1, RECORD).copy()
             del view  # (the stream cannot grow while a view of it lives)
