@@ -448,13 +448,46 @@ def _listed(GL):
     zoom = [float(v) for v in (GL.glGetFloatv(GL.GL_ZOOM_X), GL.glGetFloatv(GL.GL_ZOOM_Y))]
     img[:] = 0
     GL.glCallList(name)
-    return zoom
+    # the unpack store at compile time, a glPixelStorei inside the list (run
+    # at once, not compiled: it changes how the next compiled image is read),
+    # the pixel maps and GL_MAP_COLOR compiled, a bitmap with that store
+    rng = np.random.default_rng(10)
+    wide = rng.integers(0, 256, (8, 7, 4), dtype=np.uint8)
+    bits = rng.integers(0, 256, 64, dtype=np.uint8)
+    GL.glPixelStorei(GL.GL_UNPACK_ROW_LENGTH, 7)
+    GL.glPixelStorei(GL.GL_UNPACK_SKIP_PIXELS, 1)
+    GL.glNewList(name + 1, GL.GL_COMPILE)
+    GL.glPixelStorei(GL.GL_UNPACK_SKIP_ROWS, 2)
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_G_TO_G, 2, [1.0, 0.0])
+    GL.glPixelTransferi(GL.GL_MAP_COLOR, GL.GL_TRUE)
+    GL.glWindowPos2i(40, 2)
+    GL.glDrawPixels(5, 4, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, wide)
+    GL.glPixelTransferi(GL.GL_MAP_COLOR, GL.GL_FALSE)
+    GL.glColor3f(1.0, 0.9, 0.2)
+    GL.glWindowPos2i(40, 30)
+    GL.glBitmap(20, 6, 0, 0, 0, 0, bits)
+    GL.glEndList()
+    skip_rows = int(GL.glGetIntegerv(GL.GL_UNPACK_SKIP_ROWS))
+    for pname in ("ROW_LENGTH", "SKIP_PIXELS", "SKIP_ROWS"):
+        GL.glPixelStorei(getattr(GL, "GL_UNPACK_" + pname), 0)
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_G_TO_G, 1, [0.5])
+    wide[:] = 255
+    bits[:] = 0
+    GL.glCallList(name + 1)
+    return zoom, skip_rows, float(GL.glGetPixelMapfv(GL.GL_PIXEL_MAP_G_TO_G)[1])
 
 
-def test_draw_and_copy_pixels_in_a_display_list(check):
-    expected, _ = check(lambda gl, glu: _listed(gl), 32, 32, off_threshold=0,
+def test_draw_and_copy_pixels_in_a_display_list(check, backend):
+    """Compiled: glPixelZoom, glPixelTransfer, glPixelMap, glDrawPixels and
+    glBitmap (their data read at the compile, with the unpack store then),
+    glCopyPixels; run at once: glPixelStorei (the list's next image is read
+    with it), the queries."""
+    expected, _ = check(lambda gl, glu: _listed(gl), 64, 64, off_threshold=0,
                         max_off_fraction=0.0)
     assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 50
+    state = testing.run_mesa(lambda GL, GLU: _listed(GL), 64, 64)
+    assert state == ([1.0, 1.0], 2, 0.0)
+    assert testing.run_fixedfunc(lambda gl, glu: _listed(gl), backend, 64, 64) == state
 
 
 def _draw_errors(GL, GLU=None):
