@@ -83,90 +83,89 @@ def _casteljau(CN, u, v, uorder, vorder):
     # (Mesa's last-step loops run over rows past the ones still in use, whose
     # results it never reads: those read zeros here.)
     D = collections.defaultdict(lambda: f32(0.0))
-    if True:  # (the body of Mesa's loop over the components)
-        if minorder < 3:
-            if uorder == vorder:
-                du = vs * (CN(1, 0) - CN(0, 0)) + v * (CN(1, 1) - CN(0, 1))
-                dv = us * (CN(0, 1) - CN(0, 0)) + u * (CN(1, 1) - CN(1, 0))
-                out = us * (vs * CN(0, 0) + v * CN(0, 1)) + u * (vs * CN(1, 0) + v * CN(1, 1))
-            elif minorder == uorder:
-                D[1, 0] = (CN(1, 0) - CN(0, 0))
-                D[0, 0] = us * CN(0, 0) + u * CN(1, 0)
-                for j in range(vorder - 1):
-                    D[1, j + 1] = (CN(1, j + 1) - CN(0, j + 1))
-                    D[1, j] = vs * D[1, j] + v * D[1, j + 1]
-                    D[0, j + 1] = us * CN(0, j + 1) + u * CN(1, j + 1)
-                    D[0, j] = vs * D[0, j] + v * D[0, j + 1]
-                for h in range(minorder, vorder - 1):
-                    for j in range(vorder - h):
-                        D[1, j] = vs * D[1, j] + v * D[1, j + 1]
-                        D[0, j] = vs * D[0, j] + v * D[0, j + 1]
-                dv = D[0, 1] - D[0, 0]
-                du = vs * D[1, 0] + v * D[1, 1]
-                out = vs * D[0, 0] + v * D[0, 1]
-            else:  # minorder == vorder
-                D[0, 1] = (CN(0, 1) - CN(0, 0))
-                D[0, 0] = vs * CN(0, 0) + v * CN(0, 1)
-                for i in range(uorder - 1):
-                    D[i + 1, 1] = (CN(i + 1, 1) - CN(i + 1, 0))
-                    D[i, 1] = us * D[i, 1] + u * D[i + 1, 1]
-                    D[i + 1, 0] = vs * CN(i + 1, 0) + v * CN(i + 1, 1)
-                    D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
-                for h in range(minorder, uorder - 1):
-                    for i in range(uorder - h):
-                        D[i, 1] = us * D[i, 1] + u * D[i + 1, 1]
-                        D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
-                du = D[1, 0] - D[0, 0]
-                dv = us * D[0, 1] + u * D[1, 1]
-                out = us * D[0, 0] + u * D[1, 0]
-            return out, du, dv
-        # First bilinear de Casteljau step, then the remaining ones until the
-        # second last (the same in the three cases below).
-        for i in range(uorder - 1):
-            D[i, 0] = us * CN(i, 0) + u * CN(i + 1, 0)
-            for j in range(vorder - 1):
-                D[i, j + 1] = us * CN(i, j + 1) + u * CN(i + 1, j + 1)
-                D[i, j] = vs * D[i, j] + v * D[i, j + 1]
-        for h in range(2, minorder - 1):
-            for i in range(uorder - h):
-                D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
-                for j in range(vorder - h):
-                    D[i, j + 1] = us * D[i, j + 1] + u * D[i + 1, j + 1]
-                    D[i, j] = vs * D[i, j] + v * D[i, j + 1]
+    if minorder < 3:
         if uorder == vorder:
-            du = vs * (D[1, 0] - D[0, 0]) + v * (D[1, 1] - D[0, 1])
-            dv = us * (D[0, 1] - D[0, 0]) + u * (D[1, 1] - D[1, 0])
-            out = us * (vs * D[0, 0] + v * D[0, 1]) + u * (vs * D[1, 0] + v * D[1, 1])
+            du = vs * (CN(1, 0) - CN(0, 0)) + v * (CN(1, 1) - CN(0, 1))
+            dv = us * (CN(0, 1) - CN(0, 0)) + u * (CN(1, 1) - CN(1, 0))
+            out = us * (vs * CN(0, 0) + v * CN(0, 1)) + u * (vs * CN(1, 0) + v * CN(1, 1))
         elif minorder == uorder:
-            D[2, 0] = D[1, 0] - D[0, 0]
-            D[0, 0] = us * D[0, 0] + u * D[1, 0]
+            D[1, 0] = CN(1, 0) - CN(0, 0)
+            D[0, 0] = us * CN(0, 0) + u * CN(1, 0)
             for j in range(vorder - 1):
-                D[2, j + 1] = D[1, j + 1] - D[0, j + 1]
-                D[2, j] = vs * D[2, j] + v * D[2, j + 1]
-                D[0, j + 1] = us * D[0, j + 1] + u * D[1, j + 1]
+                D[1, j + 1] = CN(1, j + 1) - CN(0, j + 1)
+                D[1, j] = vs * D[1, j] + v * D[1, j + 1]
+                D[0, j + 1] = us * CN(0, j + 1) + u * CN(1, j + 1)
                 D[0, j] = vs * D[0, j] + v * D[0, j + 1]
             for h in range(minorder, vorder - 1):
                 for j in range(vorder - h):
-                    D[2, j] = vs * D[2, j] + v * D[2, j + 1]
+                    D[1, j] = vs * D[1, j] + v * D[1, j + 1]
                     D[0, j] = vs * D[0, j] + v * D[0, j + 1]
             dv = D[0, 1] - D[0, 0]
-            du = vs * D[2, 0] + v * D[2, 1]
+            du = vs * D[1, 0] + v * D[1, 1]
             out = vs * D[0, 0] + v * D[0, 1]
         else:  # minorder == vorder
-            D[0, 2] = D[0, 1] - D[0, 0]
-            D[0, 0] = vs * D[0, 0] + v * D[0, 1]
+            D[0, 1] = CN(0, 1) - CN(0, 0)
+            D[0, 0] = vs * CN(0, 0) + v * CN(0, 1)
             for i in range(uorder - 1):
-                D[i + 1, 2] = D[i + 1, 1] - D[i + 1, 0]
-                D[i, 2] = us * D[i, 2] + u * D[i + 1, 2]
-                D[i + 1, 0] = vs * D[i + 1, 0] + v * D[i + 1, 1]
+                D[i + 1, 1] = CN(i + 1, 1) - CN(i + 1, 0)
+                D[i, 1] = us * D[i, 1] + u * D[i + 1, 1]
+                D[i + 1, 0] = vs * CN(i + 1, 0) + v * CN(i + 1, 1)
                 D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
             for h in range(minorder, uorder - 1):
                 for i in range(uorder - h):
-                    D[i, 2] = us * D[i, 2] + u * D[i + 1, 2]
+                    D[i, 1] = us * D[i, 1] + u * D[i + 1, 1]
                     D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
             du = D[1, 0] - D[0, 0]
-            dv = us * D[0, 2] + u * D[1, 2]
+            dv = us * D[0, 1] + u * D[1, 1]
             out = us * D[0, 0] + u * D[1, 0]
+        return out, du, dv
+    # First bilinear de Casteljau step, then the remaining ones until the
+    # second last (the same in the three cases below).
+    for i in range(uorder - 1):
+        D[i, 0] = us * CN(i, 0) + u * CN(i + 1, 0)
+        for j in range(vorder - 1):
+            D[i, j + 1] = us * CN(i, j + 1) + u * CN(i + 1, j + 1)
+            D[i, j] = vs * D[i, j] + v * D[i, j + 1]
+    for h in range(2, minorder - 1):
+        for i in range(uorder - h):
+            D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
+            for j in range(vorder - h):
+                D[i, j + 1] = us * D[i, j + 1] + u * D[i + 1, j + 1]
+                D[i, j] = vs * D[i, j] + v * D[i, j + 1]
+    if uorder == vorder:
+        du = vs * (D[1, 0] - D[0, 0]) + v * (D[1, 1] - D[0, 1])
+        dv = us * (D[0, 1] - D[0, 0]) + u * (D[1, 1] - D[1, 0])
+        out = us * (vs * D[0, 0] + v * D[0, 1]) + u * (vs * D[1, 0] + v * D[1, 1])
+    elif minorder == uorder:
+        D[2, 0] = D[1, 0] - D[0, 0]
+        D[0, 0] = us * D[0, 0] + u * D[1, 0]
+        for j in range(vorder - 1):
+            D[2, j + 1] = D[1, j + 1] - D[0, j + 1]
+            D[2, j] = vs * D[2, j] + v * D[2, j + 1]
+            D[0, j + 1] = us * D[0, j + 1] + u * D[1, j + 1]
+            D[0, j] = vs * D[0, j] + v * D[0, j + 1]
+        for h in range(minorder, vorder - 1):
+            for j in range(vorder - h):
+                D[2, j] = vs * D[2, j] + v * D[2, j + 1]
+                D[0, j] = vs * D[0, j] + v * D[0, j + 1]
+        dv = D[0, 1] - D[0, 0]
+        du = vs * D[2, 0] + v * D[2, 1]
+        out = vs * D[0, 0] + v * D[0, 1]
+    else:  # minorder == vorder
+        D[0, 2] = D[0, 1] - D[0, 0]
+        D[0, 0] = vs * D[0, 0] + v * D[0, 1]
+        for i in range(uorder - 1):
+            D[i + 1, 2] = D[i + 1, 1] - D[i + 1, 0]
+            D[i, 2] = us * D[i, 2] + u * D[i + 1, 2]
+            D[i + 1, 0] = vs * D[i + 1, 0] + v * D[i + 1, 1]
+            D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
+        for h in range(minorder, uorder - 1):
+            for i in range(uorder - h):
+                D[i, 2] = us * D[i, 2] + u * D[i + 1, 2]
+                D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
+        du = D[1, 0] - D[0, 0]
+        dv = us * D[0, 2] + u * D[1, 2]
+        out = us * D[0, 0] + u * D[1, 0]
     return out, du, dv
 
 

@@ -5,9 +5,6 @@ texturesurf as scenes, every map target, glEvalMesh in each mode, glEvalPoint,
 display lists, glPushAttrib, glGetMap and glGet, and the errors.  fixedfunc
 evaluates in GLfloat as Mesa's m_eval.c does, so frames are compared exactly.
 """
-import ctypes
-import math
-
 import numpy as np
 import pytest
 
