@@ -1263,16 +1263,41 @@ def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes
 
 
 # -- queries -----------------------------------------------------------------
-def _fill(params, value):
-    """PyOpenGL's optional output array: filled as well as returned."""
-    if params is not None and value is not None:
-        import numpy as np
-        np.asarray(params).reshape(-1)[: np.size(value)] = np.ravel(value)
-    return value
+_CTYPE_OF = {"f4": _ctypes.c_float, "f8": _ctypes.c_double, "i4": _ctypes.c_int,
+             "u4": _ctypes.c_uint, "u1": _ctypes.c_ubyte, "i2": _ctypes.c_short,
+             "u2": _ctypes.c_ushort}
+
+
+def _fill(params, value, name="params"):
+    """PyOpenGL's optional output array (converters.Output.orInput): a ctypes
+    array, or a numpy array of the value's dtype, is filled and handed back
+    itself; another numpy array is converted first (the copy is filled and
+    returned, the given one left alone) unless the copy would be smaller,
+    PyOpenGL's TypeError; a list becomes a ctypes array.  A one-value result
+    comes back as its element, as PyOpenGL's returns it."""
+    if params is None or value is None:
+        return value
+    import numpy as np
+    dtype = np.asarray(value).dtype
+    if isinstance(params, _ctypes.Array) or (isinstance(params, np.ndarray)
+                                             and params.dtype == dtype):
+        out = params
+    elif isinstance(params, np.ndarray):
+        out = np.array(params, dtype)
+        if out.nbytes < params.nbytes:
+            raise TypeError(f"{name}: pass-in output array was coerced to a smaller buffer "
+                            f"({out.nbytes} < {params.nbytes} bytes), so the GL result cannot "
+                            f"be written back into your array. Pass a correctly-typed array, "
+                            f"or None to have one allocated.")
+    else:
+        flat = np.ravel(np.asarray(params, dtype))
+        out = (_CTYPE_OF[dtype.str[1:]] * len(flat))(*flat.tolist())
+    np.asarray(out).reshape(-1)[: np.size(value)] = np.ravel(value)[: np.asarray(out).size]
+    return out[0] if np.size(value) == 1 else out
 
 
 def _get(pname, params, target):
-    return _fill(params, _s.get(pname, target))
+    return _fill(params, _s.get(pname, target), "data")
 
 
 def glGetBooleanv(pname, params=None):

@@ -1023,3 +1023,53 @@ def test_vector_calls_take_pyopengls_forms(backend):
                    {k: v for k, v in actual.items() if k[-1] != "state"})
     assert_same({k: v for k, v in expected.items() if k[-1] == "state"},
                 {k: v for k, v in actual.items() if k[-1] == "state"}, "forms")
+
+
+def test_output_arrays_are_pyopengls(backend):
+    """The getters' optional output array: handed back itself (filled) when
+    it has the type, a converted copy otherwise, PyOpenGL's TypeError where
+    the copy would be smaller, the element of a one-value result."""
+    import ctypes
+
+    def outputs(gl):
+        _apply(gl, 0)
+        arrays = {"f4": lambda n: np.zeros(n, np.float32), "f8": lambda n: np.zeros(n),
+                  "i4": lambda n: np.zeros(n, np.int32), "u1": lambda n: np.zeros(n, np.uint8),
+                  "cf": lambda n: (ctypes.c_float * n)(), "cd": lambda n: (ctypes.c_double * n)(),
+                  "ci": lambda n: (ctypes.c_int * n)(), "list": lambda n: [0] * n,
+                  "2d": lambda n: np.zeros((1, n), np.float32)}
+        calls = [("glGetFloatv", ("GL_FOG_COLOR",), 4), ("glGetFloatv", ("GL_FOG_DENSITY",), 1),
+                 ("glGetIntegerv", ("GL_SCISSOR_BOX",), 4), ("glGetIntegerv", ("GL_FOG_MODE",), 1),
+                 ("glGetBooleanv", ("GL_COLOR_WRITEMASK",), 4), ("glGetDoublev", ("GL_ZOOM_X",), 1),
+                 ("glGetClipPlane", ("GL_CLIP_PLANE1",), 4), ("glGetPolygonStipple", (), 128),
+                 ("glGetPixelMapfv", ("GL_PIXEL_MAP_I_TO_R",), 4),
+                 ("glGetPixelMapuiv", ("GL_PIXEL_MAP_I_TO_I",), 3),
+                 ("glGetPixelMapusv", ("GL_PIXEL_MAP_A_TO_A",), 2),
+                 ("glGetTexEnviv", ("GL_POINT_SPRITE", "GL_COORD_REPLACE"), 1)]
+        # PyOpenGL hands a ctypes array's address to GL whatever it holds (and
+        # the pixel-map and stipple getters any array's): only their own
+        # types there, lest Mesa write past a smaller one.
+        own = {"glGetPolygonStipple": ("u1",), "glGetPixelMapfv": ("f4", "cf", "2d"),
+               "glGetPixelMapuiv": ("ci",), "glGetPixelMapusv": ()}
+        ctype = {"glGetFloatv": "cf", "glGetIntegerv": "ci", "glGetDoublev": "cd",
+                 "glGetClipPlane": "cd", "glGetTexEnviv": "ci"}
+        out = {}
+        for func, head, n in calls:
+            for label, make in arrays.items():
+                if func in own and label not in own[func]:
+                    continue
+                if label in ("cf", "cd", "ci") and func not in own and ctype.get(func) != label:
+                    continue
+                given = make(n)
+                try:
+                    got = getattr(gl, func)(*[_arg(gl, a) for a in head], given)
+                except (TypeError, ValueError) as exc:
+                    out[func, head, label] = type(exc).__name__
+                    continue
+                out[func, head, label] = (got is given, type(got).__name__, np.shape(got),
+                                          np.asarray(got).dtype.str, np.asarray(got).tolist(),
+                                          np.asarray(given).tolist())
+        return out
+    expected, actual = both(outputs, backend)
+    wrong = [(k, expected[k], actual[k]) for k in expected if expected[k] != actual[k]]
+    assert not wrong, "\n".join(map(str, wrong))
