@@ -310,6 +310,11 @@ PUSHED = ["GL_FOG_BIT", "GL_COLOR_BUFFER_BIT", "GL_STENCIL_BUFFER_BIT", "GL_SCIS
           "GL_CLIENT_ALL_ATTRIB_BITS"]
 
 
+# Calls a list does not hold (dlist.c executes them at once): client state.
+DLIST_IMMEDIATE = {"glPixelStorei", "glPixelStoref", "glFogCoordPointer", "glEnableClientState",
+                   "glDisableClientState"}
+
+
 def _prologue(gl):
     """The frame cleared (a pbuffer starts undefined); a modelview that is
     not the identity, so that clip planes are transformed."""
@@ -354,10 +359,23 @@ def test_push_attrib_restores_what_mesa_restores(backend):
             _apply(gl, 1)
             (gl.glPopClientAttrib if client else gl.glPopAttrib)()
             out[bit] = snapshot(gl, ("glGetFloatv", "glGetIntegerv"))
+            if not client:  # the same compiled: glPush/PopAttrib are list commands
+                _apply(gl, 0)
+                gl.glNewList(1, gl.GL_COMPILE)
+                gl.glPushAttrib(getattr(gl, bit))
+                for steps in GROUPS.values():
+                    for step in _listed(steps[1]):
+                        if step[0] not in DLIST_IMMEDIATE:
+                            _do(gl, step)
+                gl.glPopAttrib()
+                gl.glEndList()
+                gl.glCallList(1)
+                out[bit, "listed"] = snapshot(gl, ("glGetFloatv",))
         return out
     expected, actual = both(push_pop, backend)
-    for bit in PUSHED:
-        assert_same(expected[bit], actual[bit], bit)
+    assert expected.keys() == actual.keys()
+    for key in expected:
+        assert_same(expected[key], actual[key], key)
 
 
 # -- display lists -----------------------------------------------------------------------------
