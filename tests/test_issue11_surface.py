@@ -41,7 +41,9 @@ CAPS = ("GL_FOG", "GL_ALPHA_TEST", "GL_BLEND", "GL_COLOR_LOGIC_OP", "GL_INDEX_LO
         "GL_POLYGON_STIPPLE", "GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE",
         "GL_POLYGON_OFFSET_POINT", "GL_MULTISAMPLE", "GL_SAMPLE_ALPHA_TO_COVERAGE",
         "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE", "GL_NORMALIZE", "GL_RESCALE_NORMAL",
-        "GL_FOG_COORD_ARRAY", "GL_VERTEX_PROGRAM_POINT_SIZE")
+        "GL_FOG_COORD_ARRAY", "GL_VERTEX_PROGRAM_POINT_SIZE", "GL_CLIP_PLANE0", "GL_CLIP_PLANE1",
+        "GL_CLIP_PLANE2", "GL_CLIP_PLANE3", "GL_CLIP_PLANE4", "GL_CLIP_PLANE5", "GL_CLIP_PLANE6",
+        "GL_CLIP_PLANE7")
 PIXEL_MAPS = ("GL_PIXEL_MAP_I_TO_I", "GL_PIXEL_MAP_S_TO_S", "GL_PIXEL_MAP_I_TO_R",
               "GL_PIXEL_MAP_I_TO_G", "GL_PIXEL_MAP_I_TO_B", "GL_PIXEL_MAP_I_TO_A",
               "GL_PIXEL_MAP_R_TO_R", "GL_PIXEL_MAP_G_TO_G", "GL_PIXEL_MAP_B_TO_B",
@@ -95,7 +97,7 @@ def snapshot(gl, getters=GETTERS):
         for g in getters:
             out[name, g] = getattr(gl, g)(pname)
     for name in CAPS:
-        out[name, "glIsEnabled"] = int(gl.glIsEnabled(getattr(gl, name)))
+        out[name, "glIsEnabled"] = int(gl.glIsEnabled(_arg(gl, name)))
     for i in range(8):
         out["clip", i] = gl.glGetClipPlane(gl.GL_CLIP_PLANE0 + i)
     out["stipple"] = gl.glGetPolygonStipple()
@@ -662,9 +664,18 @@ def test_invalid_arguments_with_error_checking_off(backend):
                 raised = _try(gl, step)
                 out.append(raised or gl.glGetError())
             assert gl.glGetError() == 0
+            state = snapshot(gl, ("glGetIntegerv",))
+            inside = {}
+            for step in _good_steps():  # (test_each_call_inside_begin_end: Mesa's)
+                gl.glBegin(gl.GL_POINTS)
+                _do(gl, step)
+                gl.glEnd()
+                inside[step[0]] = gl.glGetError()
+            assert inside == {step[0]: 0 if step[0] in INSIDE_BEGIN_OK else 0x0502
+                              for step in _good_steps()}
         finally:
             fixedfunc.ERROR_CHECKING = True
-        return out, snapshot(gl, ("glGetIntegerv",))
+        return out, state
     codes, state = testing.run_fixedfunc(unchecked, backend)
     diff = [(step, e, a) for step, e, a in zip(_bad_steps(), expected[0], codes) if e != a]
     assert not diff, "errors differ (call, Mesa, fixedfunc):\n" + "\n".join(map(str, diff))
