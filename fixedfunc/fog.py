@@ -87,7 +87,7 @@ class FogState:
         elif pname == GL_FOG_INDEX:
             self._set("index", _f32(p[0]))
         elif pname == GL_FOG_COLOR:
-            self._set("color", tuple(_f32(min(max(v, 0.0), 1.0)) for v in p[:4]))
+            self._set("color", tuple(_f32(min(max(0.0, v), 1.0)) for v in p[:4]))
         elif pname == GL_FOG_COORD_SRC:
             m = _enum(p[0])
             if m not in (GL_FOG_COORD, GL_FRAGMENT_DEPTH):

@@ -219,7 +219,7 @@ class FragmentOps:
 
     def set_sample_coverage(self, value, invert):
         self._fragment_assign("sample_coverage",
-                              (min(max(_f32(value), 0.0), 1.0), 1 if invert else 0))
+                              (min(max(0.0, _f32(value)), 1.0), 1 if invert else 0))
 
     def set_draw_buffer(self, buffer):
         self.asm.mesa_flush()
@@ -391,7 +391,7 @@ def _register():
                                              upload=_alpha_upload))
 
     def clamp01(values):
-        return [min(max(v, 0.0), 1.0) for v in values]
+        return [min(max(0.0, v), 1.0) for v in values]  # (NaN: 0, as Mesa's CLAMP)
     entries = {
         "GL_ALPHA_TEST_FUNC": ("e", lambda s: (s.alpha_func[0],)),
         "GL_ALPHA_TEST_REF": ("n", lambda s: clamp01(s.alpha_func[1:])),

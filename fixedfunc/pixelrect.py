@@ -164,7 +164,7 @@ class PixelState:
 
     # -- the accumulation buffer --------------------------------------------------------
     def set_clear_accum(self, r, g, b, a):
-        self.state.clear_accum = tuple(_f32(min(max(_f32(v), -1.0), 1.0)) for v in (r, g, b, a))
+        self.state.clear_accum = tuple(_f32(min(max(-1.0, _f32(v)), 1.0)) for v in (r, g, b, a))
 
     def _accum_buffer(self):
         ctx = self.state.context

@@ -188,7 +188,7 @@ def _table():
     add("GL_DEPTH_RANGE", "n", lambda s: s.depth_range)
     # Stored unclamped, reported clamped: the framebuffer is fixed-point
     # (Mesa clamps on query whenever fragment color clamping applies).
-    add("GL_COLOR_CLEAR_VALUE", "n", lambda s: [min(max(v, 0.0), 1.0) for v in s.clear_color])
+    add("GL_COLOR_CLEAR_VALUE", "n", lambda s: [min(max(0.0, v), 1.0) for v in s.clear_color])
     add("GL_DEPTH_CLEAR_VALUE", "N", lambda s: (s.clear_depth,))
     add("GL_DEPTH_FUNC", "e", lambda s: (s.depth_func,))
     add("GL_DEPTH_WRITEMASK", "b", lambda s: (s.depth_mask,))

@@ -84,6 +84,8 @@ def legacy_point_size(size, largest):
     Measured on Mesa's llvmpipe: sizes round to nearest with halves going
     down (2.5 draws 2 pixels wide, 2.6 draws 3), and never below one pixel.
     """
+    if not size < largest:  # (an infinite size draws at the largest; NaN at one pixel)
+        return float(int(largest)) if size == size else 1.0
     return float(min(max(1, math.ceil(size - 0.5)), int(largest)))
 
 
@@ -318,14 +320,14 @@ class State:
         self._assign("viewport", (int(x), int(y), w, h))
 
     def set_depth_range(self, n, f):
-        self._assign("depth_range", (_f32(min(max(float(n), 0.0), 1.0)),
-                                     _f32(min(max(float(f), 0.0), 1.0))))
+        self._assign("depth_range", (_f32(min(max(0.0, float(n)), 1.0)),
+                                     _f32(min(max(0.0, float(f)), 1.0))))
 
     def set_clear_color(self, r, g, b, a):
         self.clear_color = (_f32(r), _f32(g), _f32(b), _f32(a))  # (no FLUSH_VERTICES in Mesa)
 
     def set_clear_depth(self, d):
-        self.clear_depth = min(max(float(d), 0.0), 1.0)
+        self.clear_depth = min(max(0.0, float(d)), 1.0)  # (NaN: 0, as Mesa's CLAMP)
 
     def clear(self, mask):
         if mask & ~CLEAR_BITS:

@@ -124,7 +124,8 @@ def assert_same(expected, actual, what=""):
             pairs = [(e, a)]
         for x, y in pairs:
             x, y = np.asarray(x), np.asarray(y)
-            if x.shape != y.shape or x.dtype != y.dtype or not np.array_equal(x, y):
+            if x.shape != y.shape or x.dtype != y.dtype or not np.array_equal(
+                    x, y, equal_nan=x.dtype.kind in "fc"):
                 bad.append(f"{key}: Mesa {x!r}, fixedfunc {y!r}")
                 break
     assert not bad, f"{what}: {len(bad)} differ:\n" + "\n".join(bad[:40])
@@ -909,6 +910,23 @@ VALID = (
     + [("glClearAccum", (-2.0, 0.3, 0.6, 2.0)), ("glClearDepth", (2.0,)), ("glClearStencil", (2 ** 31 - 1,)),
        ("glDepthRange", (-1.0, 0.5)), ("glBlendColor", (2.0, -1.0, 0.5, 0.25))]
 )
+# NaN and infinities: what each check (an error where Mesa gives one) and clamp makes of them.
+NOT_FINITE = (
+    [(func, args) for x in (float("nan"), float("inf"), -float("inf")) for func, args in (
+        ("glFogf", ("GL_FOG_DENSITY", x)), ("glFogf", ("GL_FOG_START", x)),
+        ("glFogfv", ("GL_FOG_COLOR", (x, 0.5, x, 1.0))), ("glAlphaFunc", ("GL_LESS", x)),
+        ("glLineWidth", (x,)), ("glPointSize", (x,)), ("glPolygonOffset", (x, x)),
+        ("glPointParameterf", ("GL_POINT_SIZE_MIN", x)),
+        ("glPointParameterf", ("GL_POINT_SIZE_MAX", x)),
+        ("glPointParameterf", ("GL_POINT_FADE_THRESHOLD_SIZE", x)),
+        ("glPointParameterfv", ("GL_POINT_DISTANCE_ATTENUATION", (x, 1.0, x))),
+        ("glSampleCoverage", (x, 0)), ("glPixelZoom", (x, x)), ("glClearAccum", (x, x, 0.5, x)),
+        ("glBlendColor", (x, 0.5, x, 1.0)), ("glClearDepth", (x,)), ("glDepthRange", (x, 0.5)),
+        ("glPixelTransferf", ("GL_RED_SCALE", x)), ("glPixelTransferf", ("GL_INDEX_SHIFT", x)),
+        ("glPixelTransferf", ("GL_INDEX_OFFSET", x)), ("glFogf", ("GL_FOG_INDEX", x)),
+        ("glClipPlane", ("GL_CLIP_PLANE3", (x, 1.0, 0.0, x))), ("glClearColor", (x, 0.5, x, 1.0)))
+     if not (func in ("glLineWidth", "glPointSize") and x != x)]  # (NaN: test_nan_width_and_size)
+)
 
 
 def test_every_valid_value_is_taken_and_read_back_as_mesa(backend):
@@ -917,12 +935,12 @@ def test_every_valid_value_is_taken_and_read_back_as_mesa(backend):
     def sweep(gl):
         _prologue(gl)
         out = []
-        for step in VALID:
+        for step in VALID + NOT_FINITE:
             out.append((_try(gl, step), snapshot_small(gl)))
         return out
     expected, actual = both(sweep, backend)
-    assert [code for code, _ in expected] == [0] * len(VALID)
-    for step, (e_code, e), (a_code, a) in zip(VALID, expected, actual):
+    assert [code for code, _ in expected[:len(VALID)]] == [0] * len(VALID)
+    for step, (e_code, e), (a_code, a) in zip(VALID + NOT_FINITE, expected, actual):
         assert a_code == e_code, step
         assert_same(e, a, step)
 
@@ -941,7 +959,7 @@ def _issue_pnames():
         module = getattr(getter, "__module__", "")
         if module in (fog.__name__, fragment.__name__, pr.__name__, rasterization.__name__,
                       raster.__name__) or name in (
-                "GL_DEPTH_FUNC", "GL_POLYGON_MODE", "GL_POINT_SIZE", "GL_LINE_WIDTH",
+                "GL_DEPTH_FUNC", "GL_POLYGON_MODE", "GL_COLOR_CLEAR_VALUE", "GL_POINT_SIZE", "GL_LINE_WIDTH",
                 "GL_DEPTH_RANGE", "GL_DEPTH_CLEAR_VALUE", "GL_STENCIL_CLEAR_VALUE",
                 "GL_FOG_HINT", "GL_POINT_SMOOTH_HINT", "GL_LINE_SMOOTH_HINT",
                 "GL_POLYGON_SMOOTH_HINT"):
@@ -1102,3 +1120,16 @@ def test_output_arrays_are_pyopengls(backend):
     expected, actual = both(outputs, backend)
     wrong = [(k, expected[k], actual[k]) for k in expected if expected[k] != actual[k]]
     assert not wrong, "\n".join(map(str, wrong))
+
+
+def test_nan_width_and_size(backend):
+    """A deviation: Mesa's glLineWidth and glPointSize check "<= 0", which a
+    NaN passes, and store it; fixedfunc gives GL_INVALID_VALUE (section
+    3.4: not positive) and keeps the width and size."""
+    def fn(gl, glu):
+        out = []
+        for func, pname in (("glLineWidth", gl.GL_LINE_WIDTH), ("glPointSize", gl.GL_POINT_SIZE)):
+            out.append((_try(gl, (func, (float("nan"),))), float(gl.glGetFloatv(pname))))
+        return out
+    assert [code for code, _ in testing.run_mesa(fn)] == [0, 0]
+    assert testing.run_fixedfunc(fn, backend) == [(0x0501, 1.0), (0x0501, 1.0)]
