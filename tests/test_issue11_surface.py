@@ -590,6 +590,7 @@ BAD_ARGS = {
     "glReadPixelsd": [(1, 1, 2, 1, "GL_GREEN")],  # (GL_DOUBLE is no glReadPixels type)
     "glFogCoordPointer": [(BAD, 0, FOG_COORDS), ("GL_INT", 0, FOG_COORDS)],
     "glClear": [(0x0001,), (0x4000 | 0x8000,)],
+    "glPopAttrib": [()], "glPopClientAttrib": [()],  # (underflow: nothing pushed)
 }
 # Calls that are fine between glBegin and glEnd (GL 2.1 section 2.6.3: the vertex
 # attributes, glCallList) or that PyOpenGL or Mesa leave alone there.
@@ -792,7 +793,8 @@ GL_PY_CALLS = {
     "glClearColor", "glClear", "glPointSize", "glLineWidth", "glPolygonMode", "glPixelStorei",
     "glPixelStoref", "glTexEnvi", "glTexEnviv", "glTexEnvf", "glGetTexEnviv", "glGetTexEnvfv",
     "glEnableClientState", "glDisableClientState", "glWindowPos2i", "glGetBooleanv",
-    "glGetIntegerv", "glGetFloatv", "glGetDoublev", "glMatrixMode",
+    "glGetIntegerv", "glGetFloatv", "glGetDoublev", "glMatrixMode", "glPopAttrib",
+    "glPopClientAttrib",
 }
 # What snapshot() reads with (besides the four glGets and glIsEnabled).
 SNAPSHOT_CALLS = {"glGetClipPlane", "glGetPolygonStipple", "glGetPixelMapfv", "glGetPixelMapuiv",
@@ -1133,3 +1135,25 @@ def test_nan_width_and_size(backend):
         return out
     assert [code for code, _ in testing.run_mesa(fn)] == [0, 0]
     assert testing.run_fixedfunc(fn, backend) == [(0x0501, 1.0), (0x0501, 1.0)]
+
+
+def test_compiled_clip_planes_take_the_modelview_of_the_call(backend):
+    """A compiled glClipPlane is transformed by the inverse of the modelview
+    current when the list runs, not when it was compiled."""
+    def planes(gl):
+        gl.glNewList(1, gl.GL_COMPILE)
+        gl.glClipPlane(gl.GL_CLIP_PLANE0, (1.0, 2.0, -0.5, 0.25))
+        gl.glClipPlane(NV["GL_CLIP_PLANE7"], (0.0, -1.0, 3.0, 1.0))
+        gl.glEndList()
+        out = []
+        for move in ((0, 0, 0), (1, -2, 0.5), (-3, 0.25, 2)):
+            gl.glPushMatrix()
+            gl.glTranslatef(*move)
+            gl.glRotatef(sum(move) * 10, 0.2, 1, 0.3)
+            gl.glCallList(1)
+            gl.glPopMatrix()
+            out.append((gl.glGetClipPlane(gl.GL_CLIP_PLANE0), gl.glGetClipPlane(NV["GL_CLIP_PLANE7"])))
+        return out
+    expected, actual = both(planes, backend)
+    assert_same(dict(enumerate(expected)), dict(enumerate(actual)), "planes")
+    assert not np.array_equal(expected[1][0], expected[2][0])
