@@ -898,7 +898,7 @@ VALID = (
     + [("glDrawBuffer", (b,)) for b in ("GL_FRONT", "GL_FRONT_LEFT", "GL_LEFT", "GL_BACK",
                                         "GL_BACK_LEFT", "GL_FRONT_AND_BACK", "GL_NONE")]
     + [("glReadBuffer", (b,)) for b in ("GL_FRONT", "GL_FRONT_LEFT", "GL_LEFT", "GL_BACK",
-                                        "GL_BACK_LEFT")]
+                                        "GL_BACK_LEFT", "GL_NONE", "GL_FRONT_AND_BACK")]
     + [("glPixelTransferf", (p, 1.75 - i)) for i, p in enumerate(TRANSFER)]
     + [("glPixelTransferi", (p, 3 - i)) for i, p in enumerate(TRANSFER)]
     + [("glPixelStorei", (p, 2)) for p in STORE] + [("glPixelStoref", (p, 8.4)) for p in STORE]
