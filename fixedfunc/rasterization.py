@@ -177,6 +177,21 @@ def line_stipple_on(state):
     return state.caps[GL_LINE_STIPPLE] and state.line_stipple[1] != 0xFFFF
 
 
+def outline_stipple_on(state, renderer=None):
+    """The line stipple on glPolygonMode(GL_LINE) outlines: the generated
+    program's unfilled pass stipples them (a user program's does not)."""
+    if not line_stipple_on(state) or GL_LINE_MODE not in state.polygon_mode:
+        return False
+    return renderer is None or renderer.user_program is None
+
+
+def outline_stipple_pass(key):
+    """Whether the pass of ``key`` stipples its lines (the unfilled pass of
+    GL_LINE under outline_stipple_on)."""
+    return bool(key.raster) and "outline_stipple" in key.raster and \
+        key.unfilled == GL_LINE_MODE
+
+
 def sprites_on(state):
     """GL_POINT_SPRITE: points rasterize as core GL's do (no legacy snapping)."""
     return state.caps[GL_POINT_SPRITE]
@@ -230,6 +245,11 @@ def _key(state, cls, renderer):
                                              ("offset_line", GL_POLYGON_OFFSET_LINE),
                                              ("offset_point", GL_POLYGON_OFFSET_POINT))
                       if state.caps[cap])
+        if outline_stipple_on(state, renderer):
+            # (the outlines' stipple: unfilled_geometry.glsl with
+            # outline_stipple_geometry.glsl)
+            flags += ("outline_stipple",) + (
+                ("rectangular",) if state.caps[GL_LINE_SMOOTH] else ())
         return flags or None
     if cls == LINE_CLASS and line_stipple_on(state):
         # (the length of a line is euclidean for smooth lines: line_rectangular)
@@ -258,6 +278,12 @@ def _defines(value, key):
         if mask and key.texture is not None:
             lines.append(f"#define FF_COORD_REPLACE {mask}")
             lines.append("#define FF_TEXCOORD(i) ff_sprite_texcoord(i)")
+    if "outline_stipple" in value and key.unfilled == GL_LINE_MODE:
+        lines.append("#define FF_OUTLINE_STIPPLE 1")
+        lines.append(f"#define FF_STIPPLE_MAX_VERTICES {_max_vertices(key)}")
+        lines.append(MANUAL_PERSPECTIVE)
+        if "rectangular" in value:
+            lines.append("#define FF_LINE_RECTANGULAR 1")
     if "line_stipple" in value:
         lines.append(f"#define FF_STIPPLE_MAX_VERTICES {_max_vertices(key)}")
         lines.append(MANUAL_PERSPECTIVE)
@@ -354,7 +380,7 @@ def _upload(renderer, prog, key):
         size = _f32(clamped_point_size(s))  # (aapoint_first_point: a radius of 1 up to size 2)
         radius = 1.0 if size <= 2.0 else float(_f32(_f32(0.5) * size))
         prog.set("u_aa_radius", radius, struct.pack("f", radius))
-    if "line_stipple" in key.raster:
+    if "line_stipple" in key.raster or outline_stipple_pass(key):
         from .renderer import depth_xform, window_xform
         serial = ("stipple", s.viewport, s.depth_range, renderer.frame_height)
         prog.set("u_window_xform", serial, window_xform(s.viewport, renderer.frame_height))
@@ -365,7 +391,217 @@ def _upload(renderer, prog, key):
         prog.set("u_stipple_counters", COUNTER_UNIT, struct.pack("i", COUNTER_UNIT))
 
 
-def prepare(renderer, cls, source, slots, indices):
+def prepare_outlines(renderer, source, slots, indices, edges):
+    """Before a draw of polygons outlined under the line stipple: the
+    counter at each triangle's start, by its number in the draw, into the
+    counters texture (read by outline_stipple_geometry.glsl).
+
+    As Mesa's unfilled and stipple stages count: the lines of a triangle
+    drawn in GL_LINE (its flagged edges 2-0, 0-1, 1-2) add ceil(length)
+    each; the counter restarts at a triangle that carries
+    DRAW_PIPE_RESET_STIPPLE (draw_decompose_tmp.h: each one of GL_TRIANGLES,
+    strips and fans, the first of a quad, of a polygon) and reaches the
+    unfilled stage (not culled), and at one drawn in another mode
+    (stipple_reset_tri/point).  A triangle crossing the clip volume starts
+    at 0 (emit_poly's reset) and adds its clipped outline's lengths
+    (_clipped_outline_steps)."""
+    from . import sources
+    from .renderer import window_xform
+    s = renderer.state
+    n = len(indices) // 3
+    resets = []
+    for mode, _, count in source.segments:
+        if mode in (4, 5, 6):  # GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN
+            k = count // 3 if mode == 4 else max(count - 2, 0)
+            resets += [True] * k
+        elif mode in (7, 8):  # GL_QUADS, GL_QUAD_STRIP
+            k = count // 4 if mode == 7 else max((count - 2) // 2, 0)
+            resets += [True, False] * k
+        elif mode == 9 and count >= 3:  # GL_POLYGON
+            resets += [True] + [False] * (count - 3)
+    if len(resets) != n:
+        resets = [True] * n
+    resets = np.array(resets, bool)
+    idx = np.asarray(indices).reshape(-1, 3)
+    clip = source.clip_coordinates(slots)
+    xform = struct.unpack("4f", window_xform(s.viewport, renderer.frame_height))
+    win = sources.window_positions(clip, xform).astype(np.float32)
+    outside = np.abs(clip[:3]).max(axis=0) > clip[3]
+    if sources.USER_PLANES:
+        outside |= sources.outside_user_planes(clip, sources.USER_PLANES)
+    clipped = outside[idx].any(axis=1)
+    flags = np.asarray(edges, np.float32).reshape(-1)
+    if getattr(source, "edge_flags", None) is not None:
+        flags = flags * np.asarray(source.edge_flags, np.float32).reshape(-1)[indices]
+    flags = (flags * np.float32(getattr(source, "edge_flag", 1.0))).reshape(-1, 3) > 0.5
+    x, y = win[0][idx], win[1][idx]  # (n, 3) each
+    with np.errstate(invalid="ignore", over="ignore"):
+        ex, ey = x[:, 0] - x[:, 2], y[:, 0] - y[:, 2]
+        fx, fy = x[:, 1] - x[:, 2], y[:, 1] - y[:, 2]
+        det = ex * fy - ey * fx
+        ccw = ~(det >= 0)
+        front = ccw == (s.front_face == GL_CCW_)
+        zero = det == 0
+        cw_mode = s.polygon_mode[0] if s.front_face != GL_CCW_ else s.polygon_mode[1]
+        mode = np.where(front, s.polygon_mode[0], s.polygon_mode[1])
+        mode = np.where(zero, cw_mode, mode)
+        culled = np.zeros(n, bool)
+        if s.enabled(GL_CULL_FACE_):
+            cull = s.cull_face_mode
+            back = ~front | zero
+            culled = ((cull in (GL_FRONT_, GL_FRONT_AND_BACK_)) & ~back) | \
+                ((cull in (GL_BACK_, GL_FRONT_AND_BACK_)) & back)
+        total = np.zeros(n, np.int64)
+        for a, b, corner in ((2, 0, 2), (0, 1, 0), (1, 2, 1)):
+            dx, dy = x[:, b] - x[:, a], y[:, b] - y[:, a]
+            if s.caps[GL_LINE_SMOOTH]:
+                length = np.sqrt(dx * dx + dy * dy)
+            else:
+                length = np.maximum(np.abs(dx), np.abs(dy))
+            steps = np.where(np.isfinite(length), np.ceil(length), 0).astype(np.int64)
+            total += np.where(flags[:, corner], steps, 0)
+    line = (mode == GL_LINE_MODE) & ~culled & ~clipped
+    total = np.where(line, total, 0)
+    if clipped.any():
+        planes = sources.USER_PLANES
+        faces = (s.polygon_mode, s.front_face == GL_CCW_,
+                 s.cull_face_mode if s.enabled(GL_CULL_FACE_) else None)
+        for t in np.flatnonzero(clipped):
+            total[t] = _clipped_outline_steps(clip[:, idx[t]], flags[t], planes, xform, faces,
+                                              bool(s.caps[GL_LINE_SMOOTH]))
+    restart = (resets & ~culled & ~clipped) | (~culled & ~clipped & (mode != GL_LINE_MODE)) \
+        | clipped
+    before = np.cumsum(total) - total
+    starts = np.maximum.accumulate(np.where(restart, before, 0))
+    _upload_counters(renderer, (before - starts).astype(np.float32))
+
+
+def _fan_mode(a, b, c, faces):
+    """The polygon mode Mesa's cull and unfilled stages draw a triangle of
+    window positions a, b, c in (None: culled); as ff_pass_draws."""
+    (front_mode, back_mode), front_ccw, cull = faces
+    f32 = np.float32
+    ex, ey = f32(a[0] - c[0]), f32(a[1] - c[1])
+    fx, fy = f32(b[0] - c[0]), f32(b[1] - c[1])
+    det = f32(f32(ex * fy) - f32(ey * fx))
+    if det == 0:
+        back = True
+        mode = front_mode if not front_ccw else back_mode
+    else:
+        front = (not det >= 0) == front_ccw
+        back = not front
+        mode = front_mode if front else back_mode
+    if cull is not None and (cull == GL_FRONT_AND_BACK_ or (cull == GL_BACK_) == back):
+        return None
+    return mode
+
+
+def _clipped_outline_steps(corners, edge_flags, planes, xform, faces, smooth):
+    """What the outline of one triangle crossing the clip volume adds to
+    the stipple counter: the clipper's polygon (unfilled_clip.glsl
+    ff_clip_polygon, its arithmetic in float32), each flagged edge whose
+    fan triangle is drawn in GL_LINE adding ceil(length)."""
+    f32 = np.float32
+    with np.errstate(all="ignore"):
+        pos = [np.asarray(corners[:, i], np.float64).astype(f32) for i in range(3)]
+        edge = [bool(e) for e in edge_flags]
+        new = [False] * 3
+
+        def dist(p, plane):
+            x, y, z, w = p
+            if plane < 6:
+                return (w - x, x + w, w - y, y + w, z + w, w - z)[plane]
+            a, b, c, d = (f32(v) for v in planes[plane - 6])
+            return f32(f32(f32(f32(x * a) + f32(y * b)) + f32(z * c)) + f32(w * d))
+
+        def outside(p):
+            x, y, z, w = p
+            m = [x > w, f32(0) > x + w, y > w, f32(0) > y + w, f32(0) > z + w, z > w]
+            if planes:
+                col = np.asarray(p, np.float64).reshape(4, 1)
+                from .sources import outside_user_planes
+                m += [bool(outside_user_planes(col, (pl,))[0]) for pl in planes]
+            return m
+
+        masks = [outside(p) for p in pos]
+        mask = [any(m[k] for m in masks) for k in range(len(masks[0]))]
+        for plane, on in enumerate(mask):
+            if not on:
+                continue
+            if len(pos) < 3:
+                break
+            out_pos, out_edge, out_new = [], [], []
+            n = len(pos)
+            dp_prev = dist(pos[0], plane)
+            if not np.isfinite(dp_prev):
+                return 0
+            prev = 0
+            for i in range(1, n + 1):
+                cur = 0 if i == n else i
+                dp = dist(pos[cur], plane)
+                if not np.isfinite(dp):
+                    return 0
+                if dp_prev >= 0:
+                    out_pos.append(pos[prev])
+                    out_edge.append(edge[prev])
+                    out_new.append(new[prev])
+                    different = dp < 0
+                else:
+                    different = not dp < 0
+                if different:
+                    denom = f32(dp - dp_prev)
+                    if dp < 0:
+                        if -dp < dp_prev:
+                            t, a, b = f32(dp / denom), cur, prev
+                        else:
+                            t, a, b = f32(-dp_prev / denom), prev, cur
+                        flag = plane >= 6
+                    else:
+                        if -dp_prev < dp:
+                            t, a, b = f32(-dp_prev / denom), prev, cur
+                        else:
+                            t, a, b = f32(dp / denom), cur, prev
+                        flag = edge[prev]
+                    out_pos.append((pos[a] + t * (pos[b] - pos[a])).astype(f32))
+                    out_edge.append(flag)
+                    out_new.append(True)
+                prev, dp_prev = cur, dp
+            pos, edge, new = out_pos, out_edge, out_new
+        n = len(pos)
+        if n < 3:
+            return 0
+        sx, tx, sy, ty = (f32(v) for v in xform)
+        win = []
+        for p, made in zip(pos, new):
+            if made:
+                oow = f32(f32(1) / p[3])
+                win.append((f32(f32(f32(p[0] * oow) * sx) + tx),
+                            f32(f32(f32(p[1] * oow) * sy) + ty)))
+            else:
+                from .sources import window_positions
+                wp = window_positions(np.asarray(p, np.float64).reshape(4, 1), xform)
+                win.append((f32(wp[0][0]), f32(wp[1][0])))
+        steps = 0
+        for k in range(n):
+            if not edge[k]:
+                continue
+            i = min(max(k + 1, 2), n - 1)
+            if _fan_mode(win[i - 1], win[i], win[0], faces) != GL_LINE_MODE:
+                continue
+            a, b = win[k], win[(k + 1) % n]
+            dx, dy = f32(b[0] - a[0]), f32(b[1] - a[1])
+            length = f32(np.sqrt(f32(f32(dx * dx) + f32(dy * dy)))) if smooth \
+                else max(abs(dx), abs(dy))
+            if np.isfinite(length):
+                steps += int(np.ceil(length))
+        return steps
+
+
+GL_CCW_, GL_CULL_FACE_ = 0x0901, 0x0B44
+GL_FRONT_, GL_BACK_, GL_FRONT_AND_BACK_ = 0x0404, 0x0405, 0x0408
+
+
+def prepare(renderer, cls, source, slots, indices, edges=None):
     """Before a draw: for a stippled line draw, the counter at each line's
     start, by the line's number in the draw, into the counters texture
     (read by the geometry stage through gl_PrimitiveIDIn).
@@ -375,6 +611,8 @@ def prepare(renderer, cls, source, slots, indices):
     STIPPLE), and grows by ceil(length) per line, the length max(|dx|,
     |dy|) of its window positions (euclidean for smooth lines), in float."""
     s = renderer.state
+    if cls == TRIANGLE_CLASS and edges is not None and outline_stipple_on(s, renderer):
+        return prepare_outlines(renderer, source, slots, indices, edges)
     if cls != LINE_CLASS or not line_stipple_on(s):
         return
     from . import sources

@@ -395,7 +395,7 @@ class Renderer:
             return  # only incomplete primitives: nothing to draw
         self.batches += 1
         self._slots, self._slots_serial = slots, slot_serial
-        rasterization.prepare(self, cls, source, slots, indices)  # (the line stipple's counters)
+        rasterization.prepare(self, cls, source, slots, indices, edges)  # (the stipple's counters)
         self._sync_draw()
         if cls != TRIANGLE_CLASS:
             self._set_cull(None)
@@ -621,7 +621,8 @@ class Renderer:
         # Point passes draw under their own viewport; the other passes of the
         # same draw (glPolygonMode(GL_FRONT, GL_POINT)) under the GL one.
         viewport = self._point_viewport() if key.points else self.state.viewport
-        if key.raster and ("line_stipple" in key.raster or "point_smooth" in key.raster):
+        if key.raster and ("line_stipple" in key.raster or "point_smooth" in key.raster
+                           or rasterization.outline_stipple_pass(key)):
             viewport = rasterization.stipple_viewport(self)  # (its pieces land exactly)
         if self.user_program is None:  # (a user program's: glsl.py)
             on = rasterization.per_vertex_size(key)
@@ -632,6 +633,8 @@ class Renderer:
         if self.user_program is not None:
             self.user_program.upload(program, self)
         self._constants(program, present)
+        if rasterization.outline_stipple_pass(key):  # (the counters' triangle numbers)
+            program.set("u_prim_base", first // 3, struct.pack("i", first // 3))
         vao.render(cls, vertices=count, first=first)
         self.draws += 1
 

@@ -19,7 +19,11 @@ layout(triangles) in;
 #include <window_pars>
 #if FF_UNFILLED == FF_MODE_LINE
 #include <unfilled_clip>
+#ifdef FF_OUTLINE_STIPPLE
+layout(line_strip, max_vertices = FF_STIPPLE_MAX_VERTICES) out;
+#else
 layout(line_strip, max_vertices = 32) out;
+#endif
 #else
 #include <point_pars_vertex>
 #include <unfilled_clip>
@@ -33,6 +37,17 @@ layout(points, max_vertices = 16) out;
 in FF_VERTEX_BLOCK ff_in[];
 in float v_edge[];
 out FF_VERTEX_BLOCK ff_out;
+
+// An outline's line vertex: emitted, or under the line stipple captured as
+// an end of the edge, which FF_LINE_END then stipples.
+#ifdef FF_OUTLINE_STIPPLE
+#include <outline_stipple_geometry>
+#define FF_LINE_VERTEX() ff_capture_end()
+#define FF_LINE_END() ff_stipple_edge()
+#else
+#define FF_LINE_VERTEX() EmitVertex()
+#define FF_LINE_END() EndPrimitive()
+#endif
 
 uniform int u_face_mask;   // bit 0: draw front faces, bit 1: back faces,
                            // bit 2: triangles of zero window area
@@ -49,6 +64,19 @@ void ff_emit(int i, int provoking) {
 #ifdef FF_POLYGON_OFFSET
     gl_Position = ff_offset_emitted(gl_in[i].gl_Position, gl_Position);
 #endif
+#ifdef FF_OUTLINE_STIPPLE
+    {
+        vec4 p = gl_in[i].gl_Position;
+        FF_EXACT float rhw = 1.0 / p.w;
+        FF_EXACT float nz = p.z * rhw;
+        float z = ff_fma(nz, u_depth_xform.x, u_depth_xform.y);
+#ifdef FF_POLYGON_OFFSET
+        FF_EXACT float moved = z + ff_zoffset;
+        z = clamp(moved, 0.0, 1.0);
+#endif
+        ff_end_window = vec4(ff_window(p), z, rhw);
+    }
+#endif
 #ifdef FF_FLAT
     int c = provoking;
 #else
@@ -62,7 +90,11 @@ void ff_emit(int i, int provoking) {
     ff_out.back_secondary = ff_out.secondary;
     FF_PHONG_EMIT(c);
     FF_USER_EMIT(i);
+#if FF_UNFILLED == FF_MODE_LINE
+    FF_LINE_VERTEX();
+#else
     EmitVertex();
+#endif
 }
 
 // The window position Mesa computes for vertex j of the clipped polygon.
@@ -118,6 +150,21 @@ void ff_emit_clipped(int j) {
 #ifdef FF_POLYGON_OFFSET
     gl_Position = ff_offset_to(ff_clip_window_z(j), gl_Position);
 #endif
+#ifdef FF_OUTLINE_STIPPLE
+    {
+        vec4 q = ff_clip_pos[j];
+        FF_EXACT float rhw = 1.0 / q.w;
+        FF_EXACT float nz = q.z * rhw;
+        FF_EXACT float sz = nz * u_depth_xform.x;
+        FF_EXACT float cz = sz + u_depth_xform.y;
+        float z = ff_clip_new[j] ? cz : ff_fma(nz, u_depth_xform.x, u_depth_xform.y);
+#ifdef FF_POLYGON_OFFSET
+        FF_EXACT float moved = z + ff_zoffset;
+        z = clamp(moved, 0.0, 1.0);
+#endif
+        ff_end_window = vec4(ff_clip_window(j), z, rhw);
+    }
+#endif
 #ifdef FF_FLAT
     ff_out.color = ff_back_facing ? ff_in[2].back_color : ff_in[2].color;
     ff_out.secondary = ff_back_facing ? ff_in[2].back_secondary : ff_in[2].secondary;
@@ -129,7 +176,11 @@ void ff_emit_clipped(int j) {
     ff_out.back_secondary = ff_out.secondary;
     FF_PHONG_EMIT_CLIPPED(j);
     FF_USER_EMIT_CLIPPED(j);
+#if FF_UNFILLED == FF_MODE_LINE
+    FF_LINE_VERTEX();
+#else
     EmitVertex();
+#endif
 }
 
 // Whether this pass draws the fan triangle that outlines the edge from
@@ -182,7 +233,7 @@ void ff_draw_clipped(int mask) {
             continue;
         ff_emit_clipped(base + k);
         ff_emit_clipped(base + (k + 1 == n ? 0 : k + 1));
-        EndPrimitive();
+        FF_LINE_END();
     }
 #else
     // Points v0, v1, v2 of each fan triangle where flagged: corners 1, 2, 0
@@ -217,9 +268,15 @@ void main() {
 #else
         ff_back_facing = false;
 #endif
+#ifdef FF_OUTLINE_STIPPLE
+        ff_counter = 0;  // (emit_poly's first triangle: DRAW_PIPE_RESET_STIPPLE)
+#endif
         ff_draw_clipped(m0 | m1 | m2);
         return;
     }
+#ifdef FF_OUTLINE_STIPPLE
+    ff_counter = ff_triangle_counter();
+#endif
     // Inside the volume: the facing Mesa's cull and unfilled stages give it,
     // from the window positions of the corners (ff_window_det).
     float det = ff_window_det(ff_window(gl_in[0].gl_Position), ff_window(gl_in[1].gl_Position),
@@ -245,7 +302,7 @@ void main() {
             continue;
         ff_emit(i, 2);
         ff_emit((i + 1) % 3, 2);
-        EndPrimitive();
+        FF_LINE_END();
     }
 #else
     for (int i = 0; i < 3; ++i) {

@@ -222,6 +222,64 @@ def test_line_stipple_crossing_the_view_volume(check, smooth):
     _check(check, scene)
 
 
+@pytest.mark.parametrize("mode,extra", [
+    ("GL_TRIANGLES", ()), ("GL_QUADS", ()), ("GL_QUAD_STRIP", ("flat",)),
+    ("GL_POLYGON", ("smooth", "wide")), ("GL_TRIANGLE_FAN", ("perspective", "offset")),
+    ("GL_TRIANGLE_STRIP", ("perspective", "back-fill", "cull"))])
+def test_line_stipple_on_outlines(check, mode, extra):
+    """glPolygonMode(GL_LINE) outlines stippled: Mesa's unfilled stage hands
+    each edge to its stipple stage (draw_pipe_validate.c), the counter
+    running on from edge to edge (2-0, 0-1, 1-2) and restarting at each
+    triangle that carries DRAW_PIPE_RESET_STIPPLE (each of GL_TRIANGLES,
+    strips and fans; the first of a quad, of a polygon) and at one drawn
+    filled; smooth, wide, flat, offset over the polygon filled, culled."""
+    def scene(gl, glu):
+        _background(gl)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(2, 0x1C47)
+        gl.glPolygonMode(gl.GL_FRONT, gl.GL_LINE)
+        gl.glPolygonMode(gl.GL_BACK, gl.GL_FILL if "back-fill" in extra else gl.GL_LINE)
+        if "smooth" in extra:
+            gl.glEnable(gl.GL_LINE_SMOOTH)
+            gl.glEnable(gl.GL_BLEND)
+            gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        if "wide" in extra:
+            gl.glLineWidth(2.5)
+        if "flat" in extra:
+            gl.glShadeModel(gl.GL_FLAT)
+        if "cull" in extra:
+            gl.glEnable(gl.GL_CULL_FACE)
+            gl.glCullFace(gl.GL_FRONT)
+        if "perspective" in extra:
+            gl.glMatrixMode(gl.GL_PROJECTION)
+            gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 6.0)
+            gl.glMatrixMode(gl.GL_MODELVIEW)
+            gl.glTranslatef(0.0, 0.0, -2.2)
+            gl.glRotatef(55.0, 1.0, 0.3, 0.0)
+        passes = ((gl.GL_FILL, False), (gl.GL_LINE, True)) if "offset" in extra \
+            else ((None, True),)
+        for fill, on in passes:
+            if "offset" in extra:
+                gl.glEnable(gl.GL_DEPTH_TEST)
+                gl.glPolygonMode(gl.GL_FRONT_AND_BACK, fill)
+                if on:
+                    gl.glEnable(gl.GL_POLYGON_OFFSET_LINE)
+                    gl.glPolygonOffset(-1.0, -2.0)
+            gl.glBegin(getattr(gl, mode))
+            for i in range(8 if mode != "GL_TRIANGLES" else 6):
+                a = 0.3 + 0.85 * i
+                gl.glColor3f(1.0, 0.25 + 0.09 * i, 0.35 + 0.3 * on)
+                gl.glVertex3f(0.85 * np.cos(a), 0.8 * np.sin(a) * (1.0 - 0.1 * (i % 3)),
+                              0.3 * np.sin(2 * a))
+            gl.glEnd()
+        gl.glBegin(gl.GL_QUADS)             # another primitive: the counter restarts
+        gl.glColor3f(0.85, 0.85, 0.2)
+        for x, y in ((-0.95, -0.95), (-0.2, -0.9), (-0.25, -0.35), (-0.9, -0.4)):
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    _check(check, scene)
+
+
 def test_line_stipple_arrays_lists_and_attribs(check):
     verts = np.array([[-0.9, -0.8], [0.7, -0.5], [0.8, 0.6], [-0.6, 0.9], [0.1, 0.0]], np.float32)
 

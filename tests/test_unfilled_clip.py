@@ -278,3 +278,20 @@ def test_offset_outlines_clipped(backend, fill, cap, factor, units):
                 gl.glVertex3f(*v)
             gl.glEnd()
     _exact(scene, backend, f"uclip-offset-{fill}-{factor}-{units}", size=64)
+
+
+@pytest.mark.parametrize("shape", ["corner", "near-far"])
+@pytest.mark.parametrize("mode", ["GL_QUADS", "GL_POLYGON", "GL_TRIANGLE_STRIP"])
+def test_stippled_clipped_outline(backend, mode, shape):
+    """The line stipple on outlines of polygons crossing the clip volume:
+    each clipped triangle's outline starts the counter afresh (emit_poly's
+    DRAW_PIPE_RESET_STIPPLE) and what it draws counts on into the next
+    triangle of its quad or polygon."""
+    verts = _order(mode, SHAPES[shape])
+
+    def scene(gl, glu):
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(1, 0x0F3F)
+        _draw(gl, mode, verts)
+    _exact(scene, backend, f"uclip-stipple-{mode}-{shape}")
