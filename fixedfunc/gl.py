@@ -1759,6 +1759,22 @@ def _check_fragment_functions():
 _check_fragment_functions()
 
 
+# -- selection (selection.py), checked like the others ---------------------------------
+from .selection import *  # noqa: E402,F401,F403  glRenderMode, glSelectBuffer, glPushName...
+from . import selection as _selection  # noqa: E402
+
+
+def _check_selection_functions():
+    g = globals()
+    _SIGNATURES.update(_selection.SIGNATURES)
+    for name in _selection.__all__:
+        g[name] = _checked(getattr(_selection, name), False, _SIGNATURES[name])
+    __all__.extend(_selection.__all__)
+
+
+_check_selection_functions()
+
+
 def _extension_names():
     """The names PyOpenGL's extension modules add to OpenGL.GL's, for the
     extensions a GL 2.1 program of the era imports (``fixedfunc run`` serves

@@ -110,6 +110,8 @@ class Renderer:
         self.bitmaps = []  # glBitmap quads waiting to be drawn: 6 vertices of 9 floats each
         self.bitmap_texcoords = []  # per queued glyph: its 8 units' raster coordinates
         self.user_program = None  # the GLSLState while a glUseProgram program is current
+        # glRenderMode(GL_SELECT): what takes each draw instead (selection.py)
+        self.capture = None
         self.material_color = None  # (see draw)
         self.user_matrices = None  # its batch's matrices (matrix_slot)
         self._glyphs = None  # the glyph atlas of glBitmap (see bitmap())
@@ -175,6 +177,8 @@ class Renderer:
     # -- clearing -----------------------------------------------------------
     def clear(self, mask):
         self.flush()
+        if self.capture is not None:  # (_mesa_Clear clears in GL_RENDER only)
+            return
         s, raw = self.state, self.raw
         self.sync_common()
         self._set("clear_color", s.clear_color, lambda v: raw.glClearColor(*v))
@@ -368,6 +372,8 @@ class Renderer:
 
     def draw(self, cls, source, slots, slot_serial):
         """Draw ``source`` as primitive class ``cls`` with the current state."""
+        if self.capture is not None:  # (GL_SELECT: nothing is drawn)
+            return self.capture(self, cls, source, slots)
         s = self.state
         palette = len(slots[0]) > 1
         # The color is the current color, not interpolated (program.make_key).

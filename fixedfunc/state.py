@@ -20,6 +20,7 @@ from . import arrays, attribs, capabilities, fog, queries, texture
 from . import rasterization  # (glLineStipple, glPolygonStipple, glPolygonOffset, glPointParameter)
 from . import fragment  # (glAlphaFunc, glScissor, glStencil*, glBlend*, glLogicOp, glDrawBuffer...)
 from . import evaluators  # (glMap*, glMapGrid*, glEvalCoord*, glEvalPoint*, glEvalMesh*, glGetMap*)
+from . import selection  # (glRenderMode, glSelectBuffer, the name stack)
 from .arrays import ClientArrays
 from .dlist import DisplayLists, ListRecorder
 from .capabilities import (MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH,
@@ -156,6 +157,7 @@ class State:
         queries.init_held(self)
         fragment.init(self)  # (alpha test, scissor, stencil, blending, buffers)
         evaluators.init(self)  # (the maps and the grids)
+        self.select = selection.Selection()  # (glRenderMode, the name stack)
 
     # -- errors -------------------------------------------------------------
     def error(self, code):
@@ -660,7 +662,7 @@ fragment.install(State)  # glAlphaFunc, glScissor, glStencil*, glBlend*, glLogic
 
 
 # What refused calls return (GL returns 0 / GL_FALSE from refused queries).
-_REFUSED_RESULTS = {"get_error": 0, "is_enabled": 0}
+_REFUSED_RESULTS = {"get_error": 0, "is_enabled": 0, "render_mode": 0}
 
 
 class InsideBeginEnd:
@@ -713,6 +715,7 @@ class InsideBeginEnd:
 
 
 evaluators.install(State, InsideBeginEnd, ListRecorder)  # (evaluators.py)
+selection.install(State)  # (selection.py)
 
 
 def _generic_elements(state, values):
