@@ -532,7 +532,8 @@ def glSelectBuffer(size, buffer=None):
     from . import gl as _gl
     if buffer is None:
         buffer = np.zeros((size,), np.uint32)
-    _gl._s.select_buffer(int(size), buffer)
+    size = (int(size) + 0x80000000) % 0x100000000 - 0x80000000  # (GLsizei, as Mesa reads it)
+    _gl._s.select_buffer(size, buffer)
     return buffer
 
 
@@ -560,7 +561,7 @@ def glPopName():
     _gl._s.pop_name()
 
 
-SIGNATURES = {"glRenderMode": "I", "glSelectBuffer": "i*", "glInitNames": "",
+SIGNATURES = {"glRenderMode": "I", "glSelectBuffer": "I*", "glInitNames": "",
               "glLoadName": "I", "glPushName": "I", "glPopName": ""}
 
 
