@@ -325,7 +325,8 @@ class PixelState:
         if format == P.GL_DEPTH_STENCIL:
             data = P.unpack(raw, width, height, 1, format, type, store, P.GL_DEPTH_COMPONENT,
                             "glDrawPixels", dims=2)[0]
-            data, stencil = self._depth_stencil_texels(np.frombuffer(data, np.uint32), type)
+            data, stencil = self._depth_stencil_texels(np.frombuffer(data, np.uint32), type,
+                                                       bool(store[0]))
             return self._draw_depth_stencil(x, y, width, height, data, type, stencil,
                                             invert=False)
         intformat = _drawpix_internal_format(type)
@@ -390,7 +391,10 @@ class PixelState:
         """The image's stencil indices as Mesa's state tracker stores them:
         through GL_PIXEL_MAP_S_TO_S under GL_MAP_STENCIL, then 8 bits
         (GL_INDEX_SHIFT and GL_INDEX_OFFSET, which GL 2.1 applies first, Mesa
-        leaves out: measured); (height, width) uint8, rows bottom first."""
+        leaves out: make_texture clears the transfer state); a
+        GL_UNSIGNED_BYTE image is memcpy'd into its S8 texture, unmapped
+        (_mesa_texstore_can_use_memcpy); (height, width) uint8, rows bottom
+        first."""
         n = width * height
         if type == P.GL_BITMAP:
             from .raster import unpack_bitmap
@@ -406,25 +410,31 @@ class PixelState:
             if np.issubdtype(vals.dtype, np.floating):
                 vals = np.nan_to_num(vals.astype(np.float64)).clip(-2**31, 2**32 - 1)
             values = vals.astype(np.int64)
+            if type == P.GL_UNSIGNED_BYTE:
+                return vals.astype(np.uint8).reshape(height, width)
         return self._map_stencil(values).reshape(height, width)
 
-    def _depth_stencil_texels(self, words, type):
-        """The DEPTH_STENCIL image (uint32 words, tight) as make_texture
-        stores it (pixel transfer off there, so no INDEX_SHIFT/OFFSET): for
-        GL_UNSIGNED_INT_24_8 without depth scale or bias a memcpy (so no
-        GL_MAP_STENCIL either); else _mesa_texstore_z24_s8 / z32f_x24s8, the
+    def _depth_stencil_texels(self, words, type, swapped=False):
+        """The DEPTH_STENCIL image (uint32 words, tight, bytes in order) as
+        make_texture stores it (pixel transfer off there, so no
+        INDEX_SHIFT/OFFSET): for GL_UNSIGNED_INT_24_8 without depth scale or
+        bias or GL_UNPACK_SWAP_BYTES a memcpy (so no GL_MAP_STENCIL either); else _mesa_texstore_z24_s8 / z32f_x24s8, the
         depth through _mesa_unpack_depth_span (scaled, biased, clamped) and
         the stencil through GL_PIXEL_MAP_S_TO_S.  (bytes, uint8 stencil)."""
         t = self.state.pixel_transfer
         scaled = t[12] != 1.0 or t[13] != 0.0
         if type == P.GL_UNSIGNED_INT_24_8:
             stencil = (words & 0xFF).astype(np.int64)
-            if not scaled:
+            if not scaled and not swapped:
                 return words.tobytes(), stencil.astype(np.uint8)
             stencil = self._map_stencil(stencil)
-            d = (words >> 8).astype(np.float32) * (F32(1.0) / F32(0xFFFFFF))
-            d = np.clip(d * F32(t[12]) + F32(t[13]), F32(0.0), F32(1.0)).astype(np.float32)
-            z = (d * F32(0xFFFFFF)).astype(np.uint32)  # (GLuint) (d * (GLfloat) 0xffffff)
+            z = words >> np.uint32(8)
+            if scaled:
+                d = z.astype(np.float32) * (F32(1.0) / F32(0xFFFFFF))
+                d = np.clip(d * F32(t[12]) + F32(t[13]), F32(0.0), F32(1.0)).astype(np.float32)
+                z = (d * F32(0xFFFFFF)).astype(np.uint32)  # (GLuint) (d * (GLfloat) 0xffffff)
+            # (swapped, unscaled: Mesa's _mesa_unpack_depth_span takes its
+            # shortcut src >> 8 without the swap; the spec's swap is kept here)
             return ((z << np.uint32(8)) | stencil.astype(np.uint32)).tobytes(), stencil
         pairs = words.reshape(-1, 2).copy()
         stencil = self._map_stencil((pairs[:, 1] & 0xFF).astype(np.int64))

@@ -653,3 +653,40 @@ def test_get_tex_image_of_depth_applies_no_pixel_transfer(backend):
     assert [s == p for s, p in zip(scaled, plain)] == [False] * 4 + [True] + [False]
     _matches_reference(backend, "depth_get_tex_image", _depth_texture_read(True),
                        _depth_texture_read(False))
+
+
+def _swapped_depth_stencil(swap, preswapped=False):
+    """glDrawPixels(GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8) under
+    GL_UNPACK_SWAP_BYTES and GL_MAP_STENCIL (or its words swapped by hand,
+    without either); the depth-stencil words read back."""
+    def run(gl, glu):
+        from test_pixel_rect import _draw_raw, _read_zs
+        gl.glClearStencil(0x21)
+        gl.glClear(gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glPixelStorei(gl.GL_UNPACK_SWAP_BYTES, swap)
+        gl.glPixelMapuiv(gl.GL_PIXEL_MAP_S_TO_S, 4, [200, 17, 99, 5])
+        gl.glPixelTransferi(gl.GL_MAP_STENCIL, swap)
+        words = np.random.default_rng(1).integers(0, 2**32, (6, 7), dtype=np.uint64)
+        words = words.astype(np.uint32)
+        gl.glWindowPos2i(2, 3)
+        _draw_raw(gl, 7, 6, 0x84F9, 0x84FA, words.byteswap() if preswapped else words)
+        gl.glPixelTransferi(gl.GL_MAP_STENCIL, 0)
+        gl.glPixelStorei(gl.GL_UNPACK_SWAP_BYTES, 0)
+        return np.frombuffer(_read_zs(gl, 0x84FA), np.uint32).tolist()
+    return run
+
+
+def test_swapped_depth_stencil_pixels_swap_the_depth(backend):
+    """GL_UNPACK_SWAP_BYTES swaps a GL_UNSIGNED_INT_24_8 image's words
+    (section 3.6.4); Mesa's texstore swaps them for the stencil (and maps
+    it: no memcpy then) but takes _mesa_unpack_depth_span's shortcut
+    (src >> 8) for the depth, unswapped.  The reference: the depth of the
+    words swapped by hand, the stencil of Mesa's swapped draw."""
+    swapped = np.array(testing.run_mesa(_swapped_depth_stencil(1), 32, 32), np.uint32)
+    by_hand = np.array(testing.run_mesa(_swapped_depth_stencil(0, True), 32, 32), np.uint32)
+    assert ((swapped >> 8) != (by_hand >> 8)).any()  # the bug
+    assert ((swapped & 0xFF) != (by_hand & 0xFF)).any()  # (the stencil map applies)
+    expected = ((by_hand >> 8) << 8) | (swapped & 0xFF)
+    actual = testing.run_fixedfunc(_swapped_depth_stencil(1), backend, 32, 32)
+    assert actual == expected.tolist()

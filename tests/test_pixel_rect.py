@@ -790,6 +790,53 @@ def test_draw_and_copy_pixels_map_color_textured(check):
                         max_off_fraction=0.0)
     assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 100
 
+
+def _pushed_pixel_mode(GL):
+    """glPushAttrib(GL_PIXEL_MODE_BIT) around a zoom, scale, bias, the
+    color and stencil maps and the read buffer: drawn with them inside,
+    with the popped state after."""
+    GL.glClearColor(0.1, 0.2, 0.3, 1.0)
+    GL.glClearStencil(0x0F)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    rng = np.random.default_rng(16)
+    img = rng.integers(0, 256, (5, 6, 4), dtype=np.uint8)
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_R_TO_R, 2, [0.0, 1.0])
+    GL.glPixelMapuiv(GL.GL_PIXEL_MAP_S_TO_S, 2, [7, 200])
+    GL.glPixelZoom(1.5, 1.0)
+    GL.glPushAttrib(GL.GL_PIXEL_MODE_BIT)
+    GL.glPixelZoom(2.0, -2.0)
+    GL.glPixelTransferf(GL.GL_GREEN_SCALE, 0.3)
+    GL.glPixelTransferf(GL.GL_ALPHA_BIAS, 0.4)
+    GL.glPixelTransferi(GL.GL_MAP_COLOR, 1)
+    GL.glPixelTransferi(GL.GL_MAP_STENCIL, 1)
+    GL.glPixelTransferf(GL.GL_DEPTH_SCALE, 0.5)
+    GL.glReadBuffer(GL.GL_FRONT)
+    for popped in (False, True):
+        if popped:
+            GL.glPopAttrib()
+        GL.glWindowPos2i(2 + 16 * popped, 14)
+        GL.glDrawPixels(6, 5, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+        GL.glWindowPos2i(2 + 16 * popped, 18)
+        GL.glDrawPixels(6, 5, GL.GL_STENCIL_INDEX, GL.GL_UNSIGNED_BYTE, img[..., 0].copy())
+        GL.glWindowPos2i(2 + 16 * popped, 28)
+        GL.glDrawPixels(6, 5, GL.GL_STENCIL_INDEX, GL.GL_UNSIGNED_SHORT,
+                        img[..., 1].astype(np.uint16) * 3)
+    s = np.asarray(GL.glReadPixels(0, 0, 32, 32, GL.GL_STENCIL_INDEX, GL.GL_UNSIGNED_BYTE))
+    GL.glWindowPos2i(0, 32)  # (the stencil buffer shown as colors)
+    GL.glDrawPixels(32, 32, GL.GL_LUMINANCE, GL.GL_UNSIGNED_BYTE,
+                    np.ascontiguousarray(np.frombuffer(bytes(s), np.uint8)))
+
+
+def test_push_attrib_pixel_mode_bit_draws(check):
+    """What GL_PIXEL_MODE_BIT restores is what glDrawPixels draws with
+    after the pop (the state queries: test_issue11_surface.py).  As in Mesa,
+    GL_MAP_STENCIL maps the GL_UNSIGNED_SHORT stencil image, not the
+    GL_UNSIGNED_BYTE one (memcpy'd into its S8 texture)."""
+    expected, _ = check(lambda gl, glu: _pushed_pixel_mode(gl), 32, 64, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 40
+
 def _tex_images(GL, GLU=None, transfer=True):
     out = []
     rng = np.random.default_rng(5)
