@@ -303,6 +303,8 @@ class PixelState:
             raise data[0]
         if not s.raster.valid or width == 0 or height == 0 or data is None:
             return
+        if s.select.mode != 0x1C00:  # (drawpix.c: drawn in GL_RENDER only)
+            return
         raw, store = data
         x, y = _lroundf(s.raster.position[0]), _lroundf(s.raster.position[1])
         if format == P.GL_DEPTH_COMPONENT:
@@ -344,6 +346,8 @@ class PixelState:
         if type in (GL_STENCIL, P.GL_DEPTH_STENCIL) and not self.has_stencil():
             return s.error(GL_INVALID_OPERATION)  # (missing source or dest buffer)
         if not s.raster.valid or width == 0 or height == 0:
+            return
+        if s.select.mode != 0x1C00:  # (drawpix.c: copied in GL_RENDER only)
             return
         dx, dy = _lroundf(s.raster.position[0]), _lroundf(s.raster.position[1])
         if type == P.GL_DEPTH_STENCIL:

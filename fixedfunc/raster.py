@@ -178,6 +178,8 @@ class Raster:
             tuple(_transform(stacks[u].top, _round(asm.current_texcoord(u)))) for u in range(8))
         self.texcoord = self.texcoords[0]
         self.valid = True
+        if s.select.mode == 0x1C02:  # GL_SELECT: rastpos.c's _mesa_update_hitflag
+            s.select.update_hit(self.position[2], self.position[2])
 
     def _window(self, ndc):
         """Mesa's viewport transform (_mesa_get_viewport_xform), in GLfloat."""
@@ -203,6 +205,8 @@ class Raster:
         self.secondary = (0.0, 0.0, 0.0, 1.0)
         self.texcoords = tuple(tuple(_round(s.asm.current_texcoord(u))) for u in range(8))
         self.texcoord = self.texcoords[0]
+        if s.select.mode == 0x1C02:  # GL_SELECT: rastpos.c's _mesa_update_hitflag
+            s.select.update_hit(z2, z2)
 
     # -- lighting the raster position ------------------------------------------------
     def _normal(self):
@@ -309,7 +313,7 @@ class Raster:
         self.state.modelview.analyse()  # _mesa_valid_to_render validates state
         self.state.texture.analyse()
         x, y = self.position[0], self.position[1]
-        if width > 0 and height > 0:
+        if width > 0 and height > 0 and self.state.select.mode == 0x1C00:  # (GL_RENDER only)
             # Mesa's pixel rounding: floor(raster + 0.0001 - origin), in GLfloat.
             wx = math.floor(f32(f32(x + f32(0.0001)) - xorig))
             wy = math.floor(f32(f32(y + f32(0.0001)) - yorig))

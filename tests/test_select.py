@@ -355,3 +355,41 @@ def _unflagged(mode):
         gl.glPolygonMode(gl.GL_FRONT_AND_BACK, mode)
         _prim(gl, gl.GL_POLYGON, PENTAGON)
     return scene
+
+
+def raster(gl, glu):
+    """glRasterPos makes a hit at its window z when valid; glWindowPos,
+    glBitmap, glDrawPixels and glCopyPixels make none and draw nothing."""
+    _frustum(gl)
+    gl.glInitNames()
+    gl.glPushName(1)
+    gl.glRasterPos3f(0.1, 0.2, 0.3)
+    gl.glLoadName(2)
+    gl.glRasterPos3f(9, 0.2, 0.3)  # invalid: no hit
+    gl.glLoadName(3)
+    gl.glWindowPos3f(3, 4, 0.25)
+    gl.glBitmap(8, 1, 0, 0, 2, 0, b"\xff")
+    gl.glDrawPixels(1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, b"\xff\xff\xff\xff")
+    gl.glCopyPixels(0, 0, 2, 2, gl.GL_COLOR)
+    gl.glLoadName(4)
+    gl.glRasterPos3f(-0.4, 0.2, -0.9)
+    gl.glBitmap(8, 1, 0, 0, 2, 0, b"\xff")
+    gl.glRasterPos3f(0.4, 0.2, 0.5)
+
+
+SCENES.append(raster)
+
+
+def test_raster_draws_nothing_in_select(backend):
+    def run(gl, glu):
+        gl.glClearColor(0, 0, 1, 1)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glSelectBuffer(64)
+        gl.glRenderMode(gl.GL_SELECT)
+        raster(gl, glu)
+        gl.glRenderMode(gl.GL_RENDER)
+        return np.asarray(gl.glReadPixels(0, 0, SIZE, SIZE, gl.GL_RGBA,
+                                          gl.GL_UNSIGNED_BYTE)).tobytes()
+    expected = testing.run_mesa(run, SIZE, SIZE)
+    assert expected == b"\x00\x00\xff\xff" * SIZE * SIZE
+    assert testing.run_fixedfunc(run, backend, SIZE, SIZE) == expected
