@@ -117,7 +117,10 @@ def make_key(flat, unfilled=0, points=False, lighting=None, palette=False, color
     lit = lighting is not None
     if texture is not None and (lit or not texture_program.needs_eye(texture)):
         texture = texture._replace(normals=0)  # (lighting's FF_NORMALS serves, or none is needed)
-    return ProgramKey(int(bool(flat)), int(unfilled), int(bool(points or unfilled == GL_POINT)),
+    raster = features.get("raster")
+    sprites = bool(raster) and "point_sprite_unfilled" in raster  # (not snapped: rasterization)
+    return ProgramKey(int(bool(flat)), int(unfilled),
+                      int(bool(points or (unfilled == GL_POINT and not sprites))),
                       lighting, int(bool(palette)), int(bool(color_current) and not lit),
                       int(bool(phong) and lit and not flat), texture,
                       *(features.get(f) or None for f in FEATURE_FIELDS))

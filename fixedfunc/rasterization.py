@@ -245,6 +245,12 @@ def _key(state, cls, renderer):
                                              ("offset_line", GL_POLYGON_OFFSET_LINE),
                                              ("offset_point", GL_POLYGON_OFFSET_POINT))
                       if state.caps[cap])
+        if sprites_on(state) and GL_POINT_MODE in state.polygon_mode and (
+                renderer is None or renderer.user_program is None):
+            # (glPolygonMode(GL_POINT) polygons' points as sprites: unfilled_geometry.glsl)
+            units = state.textures.key()
+            mask = state.textures.coord_replace & ((1 << len(units)) - 1)
+            flags += ("point_sprite_unfilled", f"replace{mask}")
         if outline_stipple_on(state, renderer):
             # (the outlines' stipple: unfilled_geometry.glsl with
             # outline_stipple_geometry.glsl)
@@ -273,6 +279,12 @@ def _defines(value, key):
     if ("offset_line" in value and key.unfilled == GL_LINE_MODE) or \
             ("offset_point" in value and key.unfilled == GL_POINT_MODE):
         lines.append("#define FF_POLYGON_OFFSET 1")
+    if "point_sprite_unfilled" in value and key.unfilled == GL_POINT_MODE:
+        lines.append("#define FF_UNFILLED_SPRITE 1")
+        mask = next(int(v[7:]) for v in value if v.startswith("replace"))
+        if mask and key.texture is not None:
+            lines.append(f"#define FF_COORD_REPLACE {mask}")
+            lines.append("#define FF_TEXCOORD(i) ff_sprite_texcoord(i)")
     if "point_sprite" in value:
         mask = int(value[1][7:])
         if mask and key.texture is not None:
@@ -353,7 +365,8 @@ def _upload(renderer, prog, key):
         factor, units = s.polygon_offset
         value = struct.pack("2f", factor, float(_f32(units * DEPTH_MRD * 2)))
         prog.set("u_polygon_offset", value, value)
-    if "point_sprite" in key.raster:
+    if "point_sprite" in key.raster or (
+            "point_sprite_unfilled" in key.raster and key.unfilled == GL_POINT_MODE):
         # Mesa's sprite origin in its y-down window (st_atom_rasterizer.c:
         # UPPER_LEFT ^ Y_0_BOTTOM); the frame here is drawn the same way up.
         flip = 1 if s.point_sprite_origin == GL_LOWER_LEFT else 0

@@ -58,6 +58,9 @@ bool ff_back_facing;
 void ff_emit(int i, int provoking) {
 #if FF_UNFILLED == FF_MODE_LINE
     gl_Position = ff_emitted(gl_in[i].gl_Position);
+#elif defined(FF_UNFILLED_SPRITE)
+    // (point sprites: core GL's points, at Mesa's window position)
+    gl_Position = ff_emitted(gl_in[i].gl_Position);
 #else
     gl_Position = ff_snap_point(gl_in[i].gl_Position);
 #endif
@@ -143,6 +146,8 @@ void ff_emit_clipped(int j) {
     // (draw_pt_post_vs.c and interp(): x * (1/w) * scale + translate) for
     // the vertices the clipper made; the triangle's own corners keep the
     // window positions Mesa's shading gave them (ff_emitted).
+    gl_Position = ff_clip_new[j] ? p : ff_emitted(p);
+#elif defined(FF_UNFILLED_SPRITE)
     gl_Position = ff_clip_new[j] ? p : ff_emitted(p);
 #else
     gl_Position = ff_snap_window(p, ff_clip_window(j));

@@ -388,6 +388,43 @@ def test_point_sprites(check, origin, replace, size):
     _check(check, scene)
 
 
+@pytest.mark.parametrize("variant", ["plain", "lower-left", "perspective-clipped"])
+def test_point_sprites_of_point_polygons(check, variant):
+    """glPolygonMode(GL_POINT) under GL_POINT_SPRITE: Mesa's unfilled stage
+    hands its points to llvmpipe's sprite setup, so they are float-sized
+    sprites at the vertices' window positions (the clipper's where it cut
+    the polygon), with GL_COORD_REPLACE across them."""
+    def scene(gl, glu):
+        gl.glClearColor(0.1, 0.1, 0.2, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, _TEXELS)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glEnable(gl.GL_POINT_SPRITE)
+        gl.glTexEnvi(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE, gl.GL_TRUE)
+        if variant == "lower-left":
+            gl.glPointParameteri(gl.GL_POINT_SPRITE_COORD_ORIGIN, gl.GL_LOWER_LEFT)
+        if variant == "perspective-clipped":
+            gl.glMatrixMode(gl.GL_PROJECTION)
+            gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 6.0)
+            gl.glMatrixMode(gl.GL_MODELVIEW)
+            gl.glTranslatef(0.0, 0.0, -2.0)
+            gl.glRotatef(50.0, 1.0, 0.3, 0.0)
+        gl.glPointSize(5.5)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_POINT)
+        gl.glBegin(gl.GL_QUAD_STRIP)
+        for i in range(8):
+            a = i * 0.8
+            gl.glTexCoord2f(0.1 * i, 0.2)
+            gl.glColor3f(1.0, 0.2 + 0.09 * i, 0.35)
+            gl.glVertex3f(1.3 * np.cos(a), 1.1 * np.sin(a), 0.6 * (i % 2) - 0.3)
+        gl.glEnd()
+    _check(check, scene)
+
+
 def test_point_sprites_second_unit_and_list(check):
     """COORD_REPLACE per unit: unit 1 replaced, unit 0 interpolated; the
     enable and the parameters compiled into a list."""
