@@ -690,3 +690,49 @@ def test_swapped_depth_stencil_pixels_swap_the_depth(backend):
     expected = ((by_hand >> 8) << 8) | (swapped & 0xFF)
     actual = testing.run_fixedfunc(_swapped_depth_stencil(1), backend, 32, 32)
     assert actual == expected.tolist()
+
+
+def _stencil_bitmap(as_bytes):
+    """A GL_STENCIL_INDEX image of GL_BITMAP (LSB first, a skipped pixel),
+    or the same indices (0 and 1) as GL_UNSIGNED_BYTE; the stencil buffer
+    read back, and shown."""
+    def run(gl, glu):
+        gl.glClearStencil(0x21)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+        bits = np.random.default_rng(4).integers(0, 256, (6, 2), dtype=np.uint8)
+        indices = np.unpackbits(bits, axis=1, bitorder="little")[:, 1:12]
+        gl.glPixelZoom(2.0, 2.0)
+        gl.glWindowPos2i(3, 2)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        if as_bytes:
+            gl.glDrawPixels(11, 6, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE,
+                            np.ascontiguousarray(indices))
+        else:
+            gl.glPixelStorei(gl.GL_UNPACK_LSB_FIRST, 1)
+            gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 1)
+            gl.glDrawPixels(11, 6, gl.GL_STENCIL_INDEX, gl.GL_BITMAP, bits)
+            gl.glPixelStorei(gl.GL_UNPACK_LSB_FIRST, 0)
+            gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 0)
+        gl.glPixelZoom(1.0, 1.0)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        stencil = np.frombuffer(bytes(gl.glReadPixels(0, 0, 32, 32, gl.GL_STENCIL_INDEX,
+                                                      gl.GL_UNSIGNED_BYTE)), np.uint8)
+        gl.glWindowPos2i(0, 0)
+        gl.glDrawPixels(32, 32, gl.GL_LUMINANCE, gl.GL_UNSIGNED_BYTE, stencil * 100)
+        return stencil.tolist()
+    return run
+
+
+def test_stencil_pixels_of_gl_bitmap(backend):
+    """glDrawPixels(GL_STENCIL_INDEX, GL_BITMAP) writes the bits as indices
+    0 and 1 (section 3.6.4); Mesa 22.3 never returns from it (its stencil
+    unpacking prints "Unsupported format/type" without end), so the
+    reference is Mesa drawing the same indices as GL_UNSIGNED_BYTE."""
+    reference = _stencil_bitmap(True)
+    expected = testing.run_mesa(reference, 32, 32)
+    assert len(set(expected)) == 3  # (0x21, 0 and 1)
+    assert testing.run_fixedfunc(_stencil_bitmap(False), backend, 32, 32) == expected
+    testing.assert_images_match(testing.render_mesa(reference, 32, 32),
+                                testing.render_fixedfunc(_stencil_bitmap(False), 32, 32, backend),
+                                f"stencil_bitmap-{backend}", max_off_fraction=0, off_threshold=0,
+                                max_mean=1e-9)
