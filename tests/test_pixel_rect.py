@@ -1263,12 +1263,22 @@ def _compressed_short(GL, GLU=None):
         except Exception as exc:
             out.append(int(exc.err))
         out.append(int(GL.glGetTexLevelParameteriv(GL.GL_TEXTURE_2D, 0, GL.GL_TEXTURE_WIDTH)))
+    GL.glCompressedTexImage2D(GL.GL_TEXTURE_2D, 0, 0x83F0, 8, 8, 0, bytes(range(32)))
+    for data in (bytes(15), np.zeros(15, np.uint8)):  # (a 4 x 8 region: 16 bytes)
+        try:
+            GL.glCompressedTexSubImage2D(GL.GL_TEXTURE_2D, 0, 4, 0, 4, 8, 0x83F0, data)
+            out.append(None)
+        except Exception as exc:
+            out.append(int(exc.err))
+    out.append(np.asarray(GL.glGetTexImage(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA,
+                                           GL.GL_UNSIGNED_BYTE)).tobytes())
     return out
 
 
 def test_undersized_compressed_image_is_mesas_error(backend):
-    """glCompressedTexImage's size is the data's (PyOpenGL's imageSize):
-    too little data for the format is Mesa's GL_INVALID_VALUE, nothing read."""
+    """glCompressedTex(Sub)Image's size is the data's (PyOpenGL's
+    imageSize): too little data for the format is Mesa's GL_INVALID_VALUE,
+    nothing read or changed."""
     expected = testing.run_mesa(_compressed_short)
-    assert expected == [0x0501, 0] * 3
+    assert expected[:8] == [0x0501, 0] * 3 + [0x0501] * 2
     assert testing.run_fixedfunc(_compressed_short, backend) == expected
