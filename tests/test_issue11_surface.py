@@ -2,22 +2,27 @@
 the per-fragment tests and operations, clip planes, lines/points/polygons,
 pixel rectangles, the accumulation buffer, multisampling and the draw/read
 buffers (foggl.py, fragmentgl.py, rastgl.py, clip.py, pixelrect.py and the
-gl.py calls of that state).
+gl.py calls of that state; test_the_tables_cover_every_call_of_issue_11).
 
 Each test runs one call sequence on Mesa (through PyOpenGL) and on
 fixedfunc and compares *every* query fixedfunc answers (queries.TABLE, all
 four glGet types, plus glIsEnabled, glGetClipPlane, glGetPolygonStipple,
 glGetPixelMap and COORD_REPLACE), so what a call must leave alone is
 checked as much as what it sets:
-- defaults, and after ``SET_A`` (every piece of that state non-default);
-- glPushAttrib of each group, ``SET_B`` over ``SET_A``, glPopAttrib: what
-  Mesa's attrib.c restores and what it leaves;
+- defaults, and after GROUPS' A then B values (every piece of that state
+  non-default), also on a multisampled context;
+- glPushAttrib of each group, B over A, glPopAttrib (immediate and
+  compiled): what Mesa's attrib.c restores and what it leaves;
 - each call compiled (GL_COMPILE: nothing changes unless dlist.c executes it
-  at once), then called, and under GL_COMPILE_AND_EXECUTE;
+  at once), then called, and under GL_COMPILE_AND_EXECUTE; the drawing
+  calls the same, reading the frame;
+- every valid enum of each call, edge values, NaN and infinities;
 - a grid of invalid arguments per call, with ERROR_CHECKING on and off,
-  inside glBegin/glEnd, and inside a display list.
-The feature files (test_fog.py, test_fragment_ops.py, ...) render; this one
-only queries.  Mesa's results are computed once for both backends.
+  inside glBegin/glEnd, and inside a display list;
+- PyOpenGL's argument forms, and the getters' output arrays.
+Where Mesa is wrong, a test pins both sides (README's deviations).  The
+feature files (test_fog.py, test_fragment_ops.py, ...) render; this one
+queries.  Mesa's results are computed once for both backends.
 """
 import warnings
 
