@@ -45,14 +45,15 @@ SPECS = {
     GL_COLOR_ARRAY: ((3, 4), tuple(DTYPES), 4),
     GL_TEXTURE_COORD_ARRAY: ((1, 2, 3, 4), (GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE), 4),
     GL_FOG_COORD_ARRAY: ((1,), (GL_FLOAT, GL_DOUBLE), 1),  # (glFogCoordPointer: fog.py)
+    GL_SECONDARY_COLOR_ARRAY: ((3, 4), tuple(DTYPES), 3),  # (glSecondaryColorPointer: colorsum.py)
 }
 # What a missing component reads as (GL 2.1 section 2.8).
 FILL = {GL_VERTEX_ARRAY: (0.0, 0.0, 0.0, 1.0), GL_NORMAL_ARRAY: (0.0, 0.0, 0.0, 0.0),
         GL_COLOR_ARRAY: (0.0, 0.0, 0.0, 1.0), GL_TEXTURE_COORD_ARRAY: (0.0, 0.0, 0.0, 1.0),
-        GL_FOG_COORD_ARRAY: (0.0,)}
+        GL_FOG_COORD_ARRAY: (0.0,), GL_SECONDARY_COLOR_ARRAY: (0.0, 0.0, 0.0, 1.0)}
 COLUMN = {GL_VERTEX_ARRAY: "a_position", GL_NORMAL_ARRAY: "a_normal",
           GL_COLOR_ARRAY: "a_color", GL_TEXTURE_COORD_ARRAY: "a_texcoord",
-          GL_FOG_COORD_ARRAY: "a_fogcoord"}
+          GL_FOG_COORD_ARRAY: "a_fogcoord", GL_SECONDARY_COLOR_ARRAY: "a_secondary"}
 
 
 # Generic attribute arrays (glVertexAttribPointer, GL 2.1 section 2.8):
@@ -190,6 +191,7 @@ class ClientArrays:
         self.arrays = {a: Array(spec[2], GL_FLOAT) for a, spec in SPECS.items()}
         self.arrays[GL_COLOR_ARRAY].normalized = True
         self.arrays[GL_NORMAL_ARRAY].normalized = True
+        self.arrays[GL_SECONDARY_COLOR_ARRAY].normalized = True
         self.enabled = {cap: False for cap in CLIENT_CAPS}
         # Each texture unit's coordinate array and enable.  The entries of
         # ``arrays`` and ``enabled`` for GL_TEXTURE_COORD_ARRAY are the client
@@ -351,7 +353,8 @@ class ClientArrays:
 
 _ARRAY_NAMES = {GL_VERTEX_ARRAY: "vertex array", GL_NORMAL_ARRAY: "normal array",
                 GL_COLOR_ARRAY: "color array", GL_TEXTURE_COORD_ARRAY: "texture coordinate array",
-                GL_FOG_COORD_ARRAY: "fog coordinate array"}
+                GL_FOG_COORD_ARRAY: "fog coordinate array",
+                GL_SECONDARY_COLOR_ARRAY: "secondary color array"}
 
 # glInterleavedArrays formats (GL 2.1 table 2.5): texcoord size, color size
 # and type, normal?, vertex size.

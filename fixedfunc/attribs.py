@@ -8,7 +8,7 @@ follows GL 2.1 tables 6.5 - 6.32.
 from .capabilities import CLIP_PLANES, MAX_ATTRIB_STACK_DEPTH
 from .constants import CONSTANTS as C
 from .errors import GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
-from .immediate import ATTRIBUTE_TAGS, EDGE, FOGCOORD, TEXCOORD_TAGS
+from .immediate import ATTRIBUTE_TAGS, EDGE, FOGCOORD, SECONDARY, TEXCOORD_TAGS
 from .queries import HINT_TARGETS
 
 GL_CURRENT_BIT, GL_POINT_BIT, GL_LINE_BIT, GL_POLYGON_BIT = 0x1, 0x2, 0x4, 0x8
@@ -33,7 +33,9 @@ GROUP_CAPS = {
                           "GL_POLYGON_OFFSET_POINT"),
     GL_LIGHTING_BIT: _caps("GL_LIGHTING", "GL_COLOR_MATERIAL",
                            *[f"GL_LIGHT{i}" for i in range(8)]),
-    GL_FOG_BIT: _caps("GL_FOG"),
+    # (GL_COLOR_SUM is in the fog group, GL 2.1 table 6.20; Mesa's attrib.c
+    # saves it in neither group: see README's deviations)
+    GL_FOG_BIT: _caps("GL_FOG", "GL_COLOR_SUM"),
     GL_DEPTH_BUFFER_BIT: _caps("GL_DEPTH_TEST"),
     GL_STENCIL_BUFFER_BIT: _caps("GL_STENCIL_TEST"),
     GL_TRANSFORM_BIT: _caps("GL_NORMALIZE", "GL_RESCALE_NORMAL") + CLIP_PLANES,
@@ -89,14 +91,15 @@ def _save_current(state):
     asm = state.asm
     return ([(tag,) + asm.current(tag) for tag in ATTRIBUTE_TAGS] +
             [(EDGE, asm.current_edge_flag(), 0.0, 0.0, 0.0)],
-            asm.current_texcoords()[1:], asm.current_fog())  # texture units 1-7, glFogCoord
+            asm.current_texcoords()[1:], asm.current_fog(),  # texture units 1-7, glFogCoord
+            asm.current_secondary())  # glSecondaryColor
 
 
 def _restore_current(state, saved):
     # Mesa restores the current values without color material seeing them:
     # the tracked material keeps its last color until glColor is called.
     state.lighting.sync_color_material()
-    records, texcoords, fogcoord = saved
+    records, texcoords, fogcoord, secondary = saved
     asm = state.asm
     for record in records:
         asm.stream.extend(record)
@@ -107,6 +110,8 @@ def _restore_current(state, saved):
             asm.stream.extend((TEXCOORD_TAGS[unit],) + tuple(value))
     if asm.current_fog() != fogcoord:  # (the same for the fog coordinate)
         asm.stream.extend((FOGCOORD, fogcoord, 0.0, 0.0, 1.0))
+    if asm.current_secondary() != secondary:  # (and the secondary color)
+        asm.stream.extend((SECONDARY,) + tuple(secondary))
     asm.color_frozen_at = len(asm.stream)
 
 

@@ -19,6 +19,7 @@ RENDERED_CAPS = {
     "GL_VERTEX_PROGRAM_POINT_SIZE": False,  # (a user program's gl_PointSize: glsl.py)
     "GL_FOG": False,  # (fog.py)
     "GL_AUTO_NORMAL": False,  # (evaluators.py, and the map enables below)
+    "GL_COLOR_SUM": False,  # (colorsum.py)
 }
 RENDERED_CAPS.update({f"GL_LIGHT{i}": False for i in range(MAX_LIGHTS)})
 RENDERED_CAPS.update({f"GL_CLIP_PLANE{i}": False for i in range(6)})  # (clip.py)
@@ -38,10 +39,9 @@ RENDERED_CAPS.update({n: False for n in (
     "GL_INDEX_LOGIC_OP", "GL_SAMPLE_ALPHA_TO_COVERAGE", "GL_SAMPLE_ALPHA_TO_ONE",
     "GL_SAMPLE_COVERAGE")})
 # The others GL 2.1 defines: held for glIsEnabled so that programs run, with
-# one NotEmulatedWarning saying they are not rendered yet.
-HELD_CAPS = [
-    "GL_COLOR_SUM",
-]
+# one NotEmulatedWarning saying they are not rendered yet.  None is left: every
+# capability GL 2.1 defines is rendered (the color sum was the last: colorsum.py).
+HELD_CAPS = []
 # Mesa has GL_MAX_CLIP_PLANES = 8, but GL 2.1 (and so PyOpenGL) names only
 # the first six: programs reach the others as GL_CLIP_PLANE0 + i.  Rendered
 # as the named ones are (glEnable, glIsEnabled, glGet, glPushAttrib).

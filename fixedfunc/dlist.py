@@ -28,7 +28,8 @@ import numpy as np
 
 from .capabilities import MAX_LIST_NESTING
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
-from .immediate import (ATTRIBUTE_TAGS, COLOR, EDGE, FOGCOORD, RECORD, TEXCOORD_COLUMNS,
+from .immediate import (ATTRIBUTE_TAGS, COLOR, EDGE, FOGCOORD, RECORD, SECONDARY,
+                        TEXCOORD_COLUMNS,
                         TEXCOORD_TAGS,
                         VERTEX, Assembler, emit_element, new_stream)
 from .primitives import PRIMITIVE_CLASS
@@ -84,8 +85,9 @@ class Chunk:
             np.zeros((0, RECORD), np.float32)
         finals = []
         tags = self.records[:, 0]
-        # (texcoord units 1-7 and the fog coordinate only where the chunk sets them)
-        units = tuple(t for t in TEXCOORD_TAGS[1:] + (FOGCOORD,) if (tags == t).any())
+        # (texcoord units 1-7, the fog coordinate and the secondary color only
+        # where the chunk sets them)
+        units = tuple(t for t in TEXCOORD_TAGS[1:] + (FOGCOORD, SECONDARY) if (tags == t).any())
         self.units = units
         for tag in ATTRIBUTE_TAGS + units:
             for i in range(len(stream) - RECORD, -1, -RECORD):
@@ -94,12 +96,15 @@ class Chunk:
                     break
         self.finals = tuple(finals)
         self.segment_current = self._segment_current()
+        self.segment_secondary_current = self._segment_current(SECONDARY)
         if self._prebuildable():
             self.static = self._build(mgl)
             self.static.color_current = self.segment_current[0]
+            self.static.secondary_current = self.segment_secondary_current[0]
 
-    def _segment_current(self):
-        """Per primitive of the chunk, whether its color is the current color
+    def _segment_current(self, tag=COLOR):
+        """Per primitive of the chunk, whether its color (or the attribute of
+        record ``tag``: the secondary color's alike) is the current color
         when the list runs.  Mesa's list compiler (vbo_save) makes a vertex
         list node of primitives with nothing between them (an attribute set
         outside glBegin/glEnd is a state command of its own); a glColor in
@@ -107,7 +112,7 @@ class Chunk:
         (vbo_save wraps its store): the color is varying from that primitive
         on, current before it (checked against Mesa in test_interpolation)."""
         tags = self.records[:, 0]
-        color = tags == COLOR
+        color = tags == tag
         out, begin, last_end, varying = [], None, None, False
         for event in self.events:
             if event[0] == "begin":
@@ -125,7 +130,7 @@ class Chunk:
             return False
         if not any(e[0] == "begin" for e in self.events) or self.cls is None:
             return False
-        if len(set(self.segment_current)) > 1:
+        if len(set(self.segment_current)) > 1 or len(set(self.segment_secondary_current)) > 1:
             return False  # (drawn in runs by the assembler: replayed)
         # Every vertex inside a glBegin/glEnd, and each attribute either set
         # before the first vertex or never.
@@ -180,6 +185,8 @@ class Chunk:
             columns[TEXCOORD_COLUMNS[unit]] = values
         if batch.fogcoord is not None:
             columns["a_fogcoord"] = batch.fogcoord
+        if batch.secondary is not None:
+            columns["a_secondary"] = batch.secondary
         segments = [seg[:3] for seg in batch.segments]
         return StaticSource(mgl, columns, segments)
 
@@ -582,6 +589,9 @@ class DisplayLists:
             notes = asm.segment_notes
             for i, current in enumerate(chunk.segment_current[:len(notes) - first_segment]):
                 notes[first_segment + i] = asm.LIST_CONSTANT if current else asm.LIST_VARYING
+            for i, current in enumerate(chunk.segment_secondary_current[
+                    :len(notes) - first_segment]):
+                asm.secondary_notes[first_segment + i] = current
         if replay_alone and asm.mode is None:
             state.renderer.flush(list_draw=True)
             asm.reset_format()  # (what the replay did to the model is no vbo_exec format)

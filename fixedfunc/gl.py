@@ -1333,7 +1333,8 @@ def glGetString(name):
 import re as _re  # noqa: E402
 import types as _types  # noqa: E402
 
-_UNCHECKED = _re.compile(r"gl(Vertex[234]|Normal3|Color[34]|TexCoord[1-4]|MultiTexCoord[1-4]|FogCoord)"
+_UNCHECKED = _re.compile(r"gl(Vertex[234]|Normal3|Color[34]|TexCoord[1-4]|MultiTexCoord[1-4]|FogCoord"
+                         r"|SecondaryColor3)"
                          r"[a-z]*$|glEdgeFlagv?$"
                          r"|glBegin$|glEnd$|glGetError$")
 _ALWAYS_CHECKED = ("glCallList", "glCallLists", "glEndList")
@@ -1722,6 +1723,16 @@ def _check_eval_functions():
 _check_eval_functions()
 
 
+# -- the secondary color (secondarygl.py): vertex calls like glColor3's; the pointer checked ----
+from . import secondarygl as _secondarygl  # noqa: E402
+
+_SECONDARY_FUNCTIONS = _secondarygl.make(globals())
+globals().update(_SECONDARY_FUNCTIONS)
+_SIGNATURES["glSecondaryColorPointer"] = "iIz*"
+glSecondaryColorPointer = _checked(_secondarygl.glSecondaryColorPointer, False, "iIz*")
+__all__.extend(_secondarygl.__all__)
+
+
 # -- lines, points and polygons (rastgl.py), checked like the others --------------------
 from .rastgl import *  # noqa: E402,F401,F403  glLineStipple, glPolygonStipple, glPointParameterf...
 from . import rastgl as _rastgl  # noqa: E402
@@ -1816,6 +1827,24 @@ def _extension_names():
 
 #: (vendor, extension) -> the names its PyOpenGL module adds (run.py serves them).
 _EXTENSION_NAMES = _extension_names()
+
+
+def _secondary_color_names():
+    """OpenGL.GL.EXT.secondary_color's: the vertex calls unchecked (as the
+    core ones), the pointer checked, the enums under their EXT names."""
+    from .constants import GLenum
+    names = _secondarygl.ext_names(_SECONDARY_FUNCTIONS)
+    names["glSecondaryColorPointerEXT"] = _checked(
+        _alias(_secondarygl.glSecondaryColorPointer, "glSecondaryColorPointerEXT"), False,
+        _SIGNATURES["glSecondaryColorPointer"])
+    for core in ("GL_COLOR_SUM", "GL_CURRENT_SECONDARY_COLOR", "GL_SECONDARY_COLOR_ARRAY",
+                 "GL_SECONDARY_COLOR_ARRAY_POINTER", "GL_SECONDARY_COLOR_ARRAY_SIZE",
+                 "GL_SECONDARY_COLOR_ARRAY_STRIDE", "GL_SECONDARY_COLOR_ARRAY_TYPE"):
+        names[core + "_EXT"] = GLenum(core + "_EXT", globals()[core])
+    return names
+
+
+_EXTENSION_NAMES[("EXT", "secondary_color")] = _secondary_color_names()
 
 
 def __getattr__(name):

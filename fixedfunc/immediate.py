@@ -63,7 +63,12 @@ TEXUNIT_TAG0 = GENERIC_TAG0 + 15  # unit u's tag is TEXUNIT_TAG0 + u (u = 1..7)
 # without a record of it builds no column, and its value from before the
 # stream is kept on the assembler (fog_start).
 FOGCOORD = float(TEXUNIT_TAG0 + MAX_TEXTURE_COORDS)
-TAG_COUNT = TEXUNIT_TAG0 + MAX_TEXTURE_COORDS + 1
+# glSecondaryColor (colorsum.py): sparse like glFogCoord, after it; its value
+# from before the stream is kept on the assembler (secondary_start).
+SECONDARY = FOGCOORD + 1.0
+SECONDARY_DEFAULT = (0.0, 0.0, 0.0, 1.0)
+_SECONDARY_BIT = 1 << int(SECONDARY)  # (its bit in a vertex format)
+TAG_COUNT = int(SECONDARY) + 1
 #: Each unit's record tag (unit 0's is TEXCOORD): glMultiTexCoord's record.
 TEXCOORD_TAGS = (TEXCOORD,) + tuple(float(TEXUNIT_TAG0 + u) for u in range(1, MAX_TEXTURE_COORDS))
 _TEXCOORD_BITS = tuple(1 << int(t) for t in TEXCOORD_TAGS)  # each unit's bit in a format
@@ -79,7 +84,7 @@ DEFAULTS = {
 
 _ELEMENT_TAGS = (("a_color", COLOR), ("a_normal", NORMAL)) + tuple(zip(TEXCOORD_COLUMNS,
                                                                        TEXCOORD_TAGS)) \
-    + (("a_fogcoord", FOGCOORD),)
+    + (("a_fogcoord", FOGCOORD), ("a_secondary", SECONDARY))
 
 
 def emit_element(stream, values):
@@ -132,7 +137,7 @@ class Batch:
     """One batch as arrays: what the renderer draws."""
 
     __slots__ = ("positions", "attributes", "materials", "segments", "edge_flags", "generics",
-                 "texcoords", "fogcoord")
+                 "texcoords", "fogcoord", "secondary")
 
     def __init__(self, positions, attributes, materials, segments, edge_flags=None,
                  generics=None, texcoords=None):
@@ -145,6 +150,7 @@ class Batch:
         # texture unit 1-7 -> (n, 4), for the units the batch has records of
         self.texcoords = texcoords or {}
         self.fogcoord = None  # (n, 1) from glFogCoord, for a batch that has records of it
+        self.secondary = None  # (n, 4) from glSecondaryColor, likewise
 
 
 class Assembler:
@@ -170,6 +176,8 @@ class Assembler:
         self._unit_newest = None  # {unit: newest record} found by build()
         self.fog_start = 0.0  # glFogCoord's current value as of the start of the stream
         self._fog_newest = None  # its newest value, found by build()
+        self.secondary_start = SECONDARY_DEFAULT  # glSecondaryColor's, the same way
+        self._secondary_newest = None
         # Stream offset after a color restored by glPopAttrib: color material
         # does not track such a color, only ones glColor sets after it.
         self.color_frozen_at = None
@@ -193,6 +201,12 @@ class Assembler:
         # Per segment, after sync_format: its color is the current color.
         self.segment_current = []
         self.segment_texcoord_current = []  # per segment, after sync_format: a unit bitmask
+        # Per segment, after sync_format: its secondary color is the current
+        # one (not in vbo_exec's format: Mesa's fragment program reads it as a
+        # constant then, as for the primary color); a display list's replay
+        # may set it (secondary_notes: segment index -> current).
+        self.segment_secondary_current = []
+        self.secondary_notes = {}
         # GL_COLOR_MATERIAL in Mesa: the tracked material takes the current
         # color only when vbo_exec copies its attributes to the current
         # values (vbo_exec_copy_to_current -> _mesa_update_color_material):
@@ -244,6 +258,11 @@ class Assembler:
         """The current fog coordinate (glFogCoord)."""
         i = self.newest(FOGCOORD)
         return self.fog_start if i is None else self.stream[i + 1]
+
+    def current_secondary(self):
+        """The current secondary color (glSecondaryColor)."""
+        i = self.newest(SECONDARY)
+        return self.secondary_start if i is None else tuple(self.stream[i + 1:i + RECORD])
 
     def current_texcoords(self):
         """All eight units' current texture coordinates, in one pass."""
@@ -446,6 +465,8 @@ class Assembler:
             # Mesa's fragment program reads their current value then)
             self.segment_texcoord_current.append(
                 sum(1 << u for u, bit in enumerate(_TEXCOORD_BITS) if not fmt & bit))
+            self.segment_secondary_current.append(
+                self.secondary_notes.get(k, not fmt & _SECONDARY_BIT))
             if held:
                 need = True
             if new:
@@ -535,11 +556,17 @@ class Assembler:
                     for mode, a, b, slot in self.segments]
         batch = Batch(positions, attributes, materials, segments, edge_flags, generics, texcoords)
         self._fog_newest = self.fog_start
+        self._secondary_newest = self.secondary_start
         if len(tag) and tag.max() >= FOGCOORD:  # (usually not: one comparison)
             hits = np.flatnonzero(tag == FOGCOORD)
             if len(hits):
                 batch.fogcoord = per_vertex(FOGCOORD, (self.fog_start,))[:, :1]
                 self._fog_newest = stream[RECORD * int(hits[-1]) + 1]
+            hits = np.flatnonzero(tag == SECONDARY)
+            if len(hits):
+                batch.secondary = per_vertex(SECONDARY, self.secondary_start)
+                o = RECORD * int(hits[-1])
+                self._secondary_newest = tuple(stream[o + 1:o + RECORD])
         return batch
 
     def reset(self):
@@ -553,6 +580,9 @@ class Assembler:
         self.edge_flag = self.current_edge_flag()
         self.fog_start = self.current_fog() if self._fog_newest is None else self._fog_newest
         self._fog_newest = None
+        self.secondary_start = (self.current_secondary() if self._secondary_newest is None
+                                else self._secondary_newest)
+        self._secondary_newest = None
         if self.color_frozen_at is not None:
             # Re-seeded records count as older than the freeze point.
             self.color_frozen_at = None if self.color_set_since_freeze else RECORD * 3
@@ -563,6 +593,8 @@ class Assembler:
         self.segment_notes.clear()
         self.segment_current.clear()
         self.segment_texcoord_current.clear()
+        self.segment_secondary_current.clear()
+        self.secondary_notes.clear()
         self.segment_material.clear()
         self._fmt_segment = 0
         self._fmt_record = len(self.stream) // RECORD

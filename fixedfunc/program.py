@@ -38,8 +38,8 @@ GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
 # The per-fragment and rasterization features of GL 2.1 chapters 3-4 each own
 # one field, 0/None when off, registered in FEATURES below by their modules:
 # fog (fog.py), alpha_test, clip_planes, raster (stipples, point sprites,
-# smooth primitives...).
-FEATURE_FIELDS = ("fog", "alpha_test", "clip_planes", "raster")
+# smooth primitives...), color_sum (colorsum.py: GL_COLOR_SUM without lighting).
+FEATURE_FIELDS = ("fog", "alpha_test", "clip_planes", "raster", "color_sum")
 ProgramKey = namedtuple("ProgramKey",
                         "flat unfilled points lighting palette color_current phong texture "
                         + " ".join(FEATURE_FIELDS),
@@ -91,7 +91,7 @@ _UNIFORM_MATERIAL = ("u_mat_emission[{f}]", "u_mat_ambient[{f}]", "u_mat_diffuse
 # Vertex attributes in the order they are packed, with their widths.
 ATTRIBUTES = (("a_position", 4), ("a_color", 4), ("a_normal", 3), ("a_texcoord", 4),
               ("a_slot", 1), ("a_edge", 1)) + tuple((f"a_mat{i}", 4) for i in range(10)) \
-    + tuple((f"a_texcoord{i}", 4) for i in range(1, 8)) + (("a_fogcoord", 1),)
+    + tuple((f"a_texcoord{i}", 4) for i in range(1, 8)) + (("a_fogcoord", 1), ("a_secondary", 4))
 
 
 def make_key(flat, unfilled=0, points=False, lighting=None, palette=False, color_current=False,

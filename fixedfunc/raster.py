@@ -170,7 +170,7 @@ class Raster:
             self.color, self.secondary = self._shade(eye)
         else:
             self.color = tuple(_round(asm.current(COLOR)))
-            self.secondary = (0.0, 0.0, 0.0, 1.0)  # the current secondary color (not settable yet)
+            self.secondary = tuple(_round(asm.current_secondary()))  # (as is, as rastpos.c copies it)
         # Each unit's coordinates times its texture matrix (rastpos.c); the
         # query reads unit 0's.
         stacks = s.texture_stacks
@@ -202,7 +202,7 @@ class Raster:
         # (the current fog coordinate under GL_FOG_COORD_SRC GL_FOG_COORD, as rastpos.c)
         self.distance = s.asm.current_fog() if s.fog.source == GL_FOG_COORD else 0.0
         self.color = tuple(min(max(v, 0.0), 1.0) for v in _round(s.asm.current(COLOR)))
-        self.secondary = (0.0, 0.0, 0.0, 1.0)
+        self.secondary = tuple(min(max(v, 0.0), 1.0) for v in _round(s.asm.current_secondary()))
         self.texcoords = tuple(tuple(_round(s.asm.current_texcoord(u))) for u in range(8))
         self.texcoord = self.texcoords[0]
         if s.select.mode == 0x1C02:  # GL_SELECT: rastpos.c's _mesa_update_hitflag

@@ -210,6 +210,8 @@ class Renderer:
                 columns[f"a_texcoord{unit}"] = values
             if batch.fogcoord is not None:  # (glFogCoord in the batch: fog.py)
                 columns["a_fogcoord"] = batch.fogcoord
+            if batch.secondary is not None:  # (glSecondaryColor in the batch: colorsum.py)
+                columns["a_secondary"] = batch.secondary
             segments = [seg[:3] for seg in batch.segments]
             columns["a_slot"] = self._slot_column(batch)
             slots = [seg[3] for seg in batch.segments]
@@ -223,9 +225,11 @@ class Renderer:
             # (and each run whose texture coordinates are, or are not, the
             # current values: their varyings differ the same way)
             tex_current = asm.segment_texcoord_current
+            sec_current = asm.segment_secondary_current  # (and the secondary color's)
             runs = [0] + [i for i in range(1, len(current)) if current[i] != current[i - 1]
                           or material[i] != material[i - 1]
-                          or tex_current[i] != tex_current[i - 1]]
+                          or tex_current[i] != tex_current[i - 1]
+                          or sec_current[i] != sec_current[i - 1]]
             runs.append(len(current))
             self._texture_slots = self._batch_texture_slots()
             for a, b in zip(runs, runs[1:]):
@@ -236,6 +240,7 @@ class Renderer:
                                       segment_slots=slots[a:b])
                 source.color_current = current[a]
                 source.texcoord_current = tex_current[a]
+                source.secondary_current = sec_current[a]
                 source.material_color = material[a] if material is not current else None
                 self.draw(asm.batch_class, source,
                           (self._slot_modelview, self._slot_projection), ("batch", self._batch_id))
@@ -379,6 +384,11 @@ class Renderer:
         # The color is the current color, not interpolated (program.make_key).
         self._color_current = source.color_current
         self._array_colors = getattr(source, "array_colors", False)
+        # The secondary color is the current one, not varying (colorsum.py):
+        # a batch's runs and a list's chunks say; other sources lack the column.
+        self.secondary_current = getattr(source, "secondary_current", None)
+        if self.secondary_current is None:
+            self.secondary_current = "a_secondary" not in source.present
         # The units whose coordinates are the current value (not in the
         # source's columns, or not in vbo_exec's format for a batch).
         self._texcoord_current = getattr(source, "texcoord_current", None)
@@ -534,6 +544,8 @@ class Renderer:
                 value = asm.current_texcoord(int(name[10:]))
             elif name == "a_fogcoord":  # (glFogCoord's current value: fog.py)
                 value = (asm.current_fog(), 0.0, 0.0, 1.0)
+            elif name == "a_secondary":  # (glSecondaryColor's: colorsum.py)
+                value = asm.current_secondary()
             else:  # a material property, as the state holds it now
                 index = int(name[5:])
                 props = self.state.lighting.materials[index // 5].props[index % 5]

@@ -40,7 +40,8 @@ COLUMNS = (("a_position", 4), ("a_color", 4), ("a_normal", 3), ("a_texcoord", 4)
            ("a_slot", 1), ("a_edge", 1)) + tuple((f"a_mat{i}", 4) for i in range(10)) \
     + tuple((f"a_generic{i}", 4) for i in range(1, 16)) \
     + tuple((f"a_texcoord{i}", 4) for i in range(1, 8)) \
-    + (("a_fogcoord", 1),)  # (generic arrays, texture units 1-7, the fog coordinate)
+    + (("a_fogcoord", 1), ("a_secondary", 4))  # (generic arrays, texture units 1-7,
+#                                                the fog coordinate, the secondary color)
 WIDTH = dict(COLUMNS)
 
 

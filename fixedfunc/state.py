@@ -16,7 +16,7 @@ import warnings
 
 import numpy as np
 
-from . import arrays, attribs, capabilities, fog, queries, texture
+from . import arrays, attribs, capabilities, colorsum, fog, queries, texture  # noqa: F401
 from . import rasterization  # (glLineStipple, glPolygonStipple, glPolygonOffset, glPointParameter)
 from . import fragment  # (glAlphaFunc, glScissor, glStencil*, glBlend*, glLogicOp, glDrawBuffer...)
 from . import evaluators  # (glMap*, glMapGrid*, glEvalCoord*, glEvalPoint*, glEvalMesh*, glGetMap*)

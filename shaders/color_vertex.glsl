@@ -24,7 +24,17 @@
 #else
     ff_out.color = ff_clamp_color(a_color);
 #endif
+#if defined(FF_COLOR_SUM) && defined(FF_SECONDARY_CURRENT)
+    // GL_COLOR_SUM with the current secondary color: clamped as the primary
+    // color above (Mesa's fragment program reads it as that constant).
+    ff_out.secondary = mix(vec4(0.0), clamp(a_secondary, 0.0, 1.0),
+                           greaterThan(a_secondary, vec4(0.0)));
+#elif defined(FF_COLOR_SUM)
+    // GL_COLOR_SUM: ffvertex_prog.c passes the attribute through, clamped.
+    ff_out.secondary = ff_clamp_color(a_secondary);
+#else
     ff_out.secondary = vec4(0.0, 0.0, 0.0, 1.0);
+#endif
     ff_out.back_color = ff_out.color;
     ff_out.back_secondary = ff_out.secondary;
 #endif

@@ -48,7 +48,7 @@
 // What one vertex carries from stage to stage (matched by block name): the
 // primary and secondary colors of the front face and of the back face
 // (GL 2.1 section 2.14.1; the back ones only matter with two-sided lighting,
-// the secondary ones only with GL_SEPARATE_SPECULAR_COLOR).
+// the secondary ones only with GL_SEPARATE_SPECULAR_COLOR or GL_COLOR_SUM).
 // Texture coordinates (FF_TEXCOORDS units) are interpolated whatever the
 // shade model, unless they are all the current value (FF_TEXCOORD_FLAT, see
 // renderer._texcoords_constant): the same at every vertex then, and Mesa
@@ -73,9 +73,16 @@
 #else
 #define FF_FOG_BLOCK
 #endif
+// The secondary color's (colorsum.py): `flat` also when GL_COLOR_SUM reads
+// the current secondary color, a constant in Mesa, as the primary color's.
+#if defined(FF_FLAT) || defined(FF_SECONDARY_CURRENT)
+#define FF_SECONDARY_INTERP flat
+#else
+#define FF_SECONDARY_INTERP FF_INTERP
+#endif
 #define FF_VERTEX_BLOCK FFVertex { \
-    FF_COLOR_INTERP vec4 color; FF_INTERP vec4 secondary; \
-    FF_INTERP vec4 back_color; FF_INTERP vec4 back_secondary; FF_PHONG_BLOCK \
+    FF_COLOR_INTERP vec4 color; FF_SECONDARY_INTERP vec4 secondary; \
+    FF_INTERP vec4 back_color; FF_SECONDARY_INTERP vec4 back_secondary; FF_PHONG_BLOCK \
     FF_TEXCOORD_BLOCK FF_TEXSLOT_BLOCK FF_FOG_BLOCK FF_RHW_BLOCK }
 
 #ifdef FF_MANUAL_PERSPECTIVE

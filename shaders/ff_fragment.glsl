@@ -41,9 +41,14 @@ void ff_perspective_divide() {
     ff_in.back_color = ff_in_raw.back_color;
     ff_in.back_secondary = ff_in_raw.back_secondary;
 #else
+#ifdef FF_SECONDARY_CURRENT
+    ff_in.secondary = ff_in_raw.secondary;  // (flat: colorsum.py)
+    ff_in.back_secondary = ff_in_raw.back_secondary;
+#else
     ff_in.secondary = ff_in_raw.secondary * oow;
-    ff_in.back_color = ff_in_raw.back_color * oow;
     ff_in.back_secondary = ff_in_raw.back_secondary * oow;
+#endif
+    ff_in.back_color = ff_in_raw.back_color * oow;
 #endif
 #ifdef FF_PHONG
     for (int k = 0; k < FF_PHONG_VARYINGS; ++k)
@@ -102,9 +107,10 @@ void main() {
 #ifdef FF_TEXCOORDS
 #include <texture_fragment>
 #endif
-#ifdef FF_SEPARATE_SPECULAR
-    // The color sum (GL 2.1 section 3.9): with no texturing, primary plus
-    // the secondary color's RGB, then clamped.
+#if defined(FF_SEPARATE_SPECULAR) || defined(FF_COLOR_SUM)
+    // The color sum (GL 2.1 section 3.9), after texturing and before fog:
+    // the secondary color's RGB is added, its alpha ignored (Mesa's
+    // fragment program adds (rgb, 0)); clamped at the end.
     primary.rgb += secondary.rgb;
 #endif
 #ifdef FF_FOG

@@ -225,10 +225,15 @@ void ff_stipple_vertex(float t) {
 #else
     ff_out.color = ff_pre(ff_piece_v(t, ff_in[0].color, ff_in[1].color));
 #endif
+#ifdef FF_SECONDARY_CURRENT
+    ff_out.secondary = ff_in[c].secondary;  // (flat: the current secondary color, colorsum.py)
+    ff_out.back_secondary = ff_in[c].back_secondary;
+#else
     ff_out.secondary = ff_pre(ff_piece_v(t, ff_in[0].secondary, ff_in[1].secondary));
-    ff_out.back_color = ff_pre(ff_piece_v(t, ff_in[0].back_color, ff_in[1].back_color));
     ff_out.back_secondary = ff_pre(ff_piece_v(t, ff_in[0].back_secondary,
                                               ff_in[1].back_secondary));
+#endif
+    ff_out.back_color = ff_pre(ff_piece_v(t, ff_in[0].back_color, ff_in[1].back_color));
 #endif
 #ifdef FF_PHONG
     for (int k = 0; k < FF_PHONG_VARYINGS; ++k)
