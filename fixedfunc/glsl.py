@@ -129,7 +129,7 @@ del _m, _form, _c
 _VERTEX = {
     "gl_Vertex": "a_position", "gl_Color": "a_color", "gl_Normal": "a_normal",
     "gl_MultiTexCoord0": "a_texcoord",
-    "gl_SecondaryColor": "vec4(0.0, 0.0, 0.0, 1.0)", "gl_FogCoord": "a_fogcoord",
+    "gl_SecondaryColor": "a_secondary", "gl_FogCoord": "a_fogcoord",
     "gl_FrontColor": "ff_out.color", "gl_BackColor": "ff_out.back_color",
     "gl_FrontSecondaryColor": "ff_out.secondary", "gl_BackSecondaryColor": "ff_out.back_secondary",
     "gl_TexCoord": None, "gl_FogFragCoord": None, "gl_ClipVertex": None,
@@ -415,6 +415,8 @@ def _prelude(stage, used):
                 lines.append(f"in vec4 a_texcoord{i or ''};")
         if "gl_FogCoord" in used:  # (glFogCoord, the fog coordinate array: fog.py)
             lines.append("in float a_fogcoord;")
+        if "gl_SecondaryColor" in used:  # (glSecondaryColor, its array: colorsum.py)
+            lines.append("in vec4 a_secondary;")
         for name in sorted(used):
             target = _VERTEX.get(name)
             if target is not None:
@@ -588,6 +590,7 @@ _BUILTIN_ATTRIBUTES = {"a_position": "gl_Vertex", "a_color": "gl_Color",
                        "a_normal": "gl_Normal", "a_texcoord": "gl_MultiTexCoord0"}
 _BUILTIN_ATTRIBUTES.update({f"a_texcoord{i}": f"gl_MultiTexCoord{i}" for i in range(1, 8)})
 _BUILTIN_ATTRIBUTES["a_fogcoord"] = "gl_FogCoord"
+_BUILTIN_ATTRIBUTES["a_secondary"] = "gl_SecondaryColor"
 _PACKED = {name for name, _ in ATTRIBUTES}
 
 
