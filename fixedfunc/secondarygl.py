@@ -73,9 +73,11 @@ def make(namespace):
 
 def glSecondaryColorPointer(size, type, stride, pointer):
     """The secondary color array: sizes 3 and 4, every type, normalized (Mesa's
-    _mesa_SecondaryColorPointer checks it as glColorPointer)."""
+    _mesa_SecondaryColorPointer checks it as glColorPointer).  None, as
+    PyOpenGL's (the bare C entry point, not a glColorPointer-style wrapper
+    that hands the array back)."""
     from . import gl
-    return gl._s.array_pointer(_GL_SECONDARY_COLOR_ARRAY, int(size), int(type), int(stride),
+    gl._s.array_pointer(_GL_SECONDARY_COLOR_ARRAY, int(size), int(type), int(stride),
                                pointer)
 
 
