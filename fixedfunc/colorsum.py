@@ -52,6 +52,23 @@ def _attributes(value, key):
 program.register_feature(program.Feature("color_sum", _key, _defines, _attributes))
 
 
+# -- glBitmap ------------------------------------------------------------------------
+GL_SEPARATE_SPECULAR_COLOR = 0x81FA
+
+
+def bitmap_defines(state):
+    """The bitmap program's color sum (renderer.GlyphAtlas.program_for): a
+    bitmap's fragments carry the raster secondary color (GL 2.1 section
+    3.7), summed under GL_COLOR_SUM or lit with the separate specular color
+    (section 3.9).  Mesa's bitmap quad adds the current secondary color at
+    its flush when unlit, and nothing when lit (README's deviations)."""
+    caps = state.caps
+    if caps[GL_COLOR_SUM] or (caps[GL_LIGHTING]
+                              and state.lighting.color_control == GL_SEPARATE_SPECULAR_COLOR):
+        return ("#define FF_COLOR_SUM 1",)
+    return ()
+
+
 # -- glGet ----------------------------------------------------------------------------
 _float32s = queries._float32s  # (current values are GLfloat state)
 

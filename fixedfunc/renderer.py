@@ -15,6 +15,7 @@ from .immediate import COLOR, NORMAL, TEXCOORD
 from .primitives import POINT_CLASS, TRIANGLE_CLASS
 from . import rasterization
 from . import fog  # (bitmaps: fog.py)
+from . import colorsum  # (bitmaps: colorsum.py)
 from . import clip
 from .program import FEATURES, GL_FILL, LightingKey, ProgramCache, make_key
 from .immediate import TEXCOORD_COLUMNS as _TEXCOORD_COLUMNS
@@ -107,7 +108,7 @@ class Renderer:
         self._array_colors = False  # the draw's (see draw)
         self._texcoord_current = 0  # the draw's (see draw)
         self._lights = self._materials = {}
-        self.bitmaps = []  # glBitmap quads waiting to be drawn: 6 vertices of 9 floats each
+        self.bitmaps = []  # glBitmap quads waiting to be drawn: 6 vertices of 13 floats each
         self.bitmap_texcoords = []  # per queued glyph: its 8 units' raster coordinates
         self.user_program = None  # the GLSLState while a glUseProgram program is current
         # glRenderMode(GL_SELECT): what takes each draw instead (selection.py)
@@ -657,7 +658,8 @@ class Renderer:
         self.draws += 1
 
     # -- glBitmap ----------------------------------------------------------
-    def bitmap(self, x, y, width, height, bits, color, z, texcoords=None):
+    def bitmap(self, x, y, width, height, bits, color, z, texcoords=None,
+               secondary=(0.0, 0.0, 0.0, 1.0)):
         """Queue one glBitmap: its set bits drawn at window (x, y) upwards in
         ``color`` at depth ``z``, through the fragment stage of every draw.
         Each distinct bitmap is uploaded once, into a glyph atlas; the quads
@@ -676,18 +678,20 @@ class Renderer:
             self._glyphs.reset()
             place = self._glyphs.place(width, height, bits)
         if place is None:  # larger than the atlas: in pieces
-            return self._bitmap_in_pieces(x, y, width, height, bits, color, z, texcoords)
+            return self._bitmap_in_pieces(x, y, width, height, bits, color, z, texcoords,
+                                          secondary)
         u, v = place
         r, g, b, a = color
+        sr, sg, sb, sa = secondary  # (the raster secondary color: colorsum.py)
         x1, y1, u1, v1 = x + width, y + height, u + width, v + height
         for px, py, pu, pv in ((x, y, u, v), (x1, y, u1, v), (x1, y1, u1, v1),
                                (x, y, u, v), (x1, y1, u1, v1), (x, y1, u, v1)):
-            self.bitmaps += (px, py, z, pu, pv, r, g, b, a)
+            self.bitmaps += (px, py, z, pu, pv, r, g, b, a, sr, sg, sb, sa)
         # (the raster position's texture coordinates, per glyph: its
         # fragments are textured with them, GL 2.1 section 3.7)
         self.bitmap_texcoords.append(texcoords or _NO_TEXCOORDS)
 
-    def _bitmap_in_pieces(self, x, y, width, height, bits, color, z, texcoords):
+    def _bitmap_in_pieces(self, x, y, width, height, bits, color, z, texcoords, secondary):
         rows = np.frombuffer(bits, np.uint8).reshape(height, -1)
         full = np.unpackbits(rows, axis=1)[:, :width]
         step = GlyphAtlas.SIZE
@@ -695,7 +699,8 @@ class Renderer:
             for x0 in range(0, width, step):
                 piece = full[y0:y0 + step, x0:x0 + step]
                 self.bitmap(x + x0, y + y0, piece.shape[1], piece.shape[0],
-                            np.packbits(piece, axis=1).tobytes(), color, z, texcoords)
+                            np.packbits(piece, axis=1).tobytes(), color, z, texcoords,
+                            secondary)
 
     def _draw_bitmaps(self):
         data = np.array(self.bitmaps, np.float32)
@@ -708,7 +713,8 @@ class Renderer:
         tex = TexturingKey(units, 0, 1) if units else None
         fog_lines = fog.bitmap_defines(self.state)  # (fogged at coordinate 0, as Mesa: fog.py)
         alpha_lines = fragment.bitmap_defines(self.state)  # (alpha tested too, as on Mesa)
-        program, vao = glyphs.program_for(tex, fog_lines + alpha_lines)
+        sum_lines = colorsum.bitmap_defines(self.state)  # (the raster secondary color)
+        program, vao = glyphs.program_for(tex, fog_lines + alpha_lines + sum_lines)
         if alpha_lines:
             program["u_alpha_ref"].value = fragment.alpha_ref_8bit(self.state.alpha_func[1])
         if fog_lines:
@@ -735,7 +741,7 @@ class Renderer:
         self._set("depth_range", (0.0, 1.0), lambda v: self.raw.glDepthRange(*v))
         program["u_frame"].value = (float(self.frame_width), float(self.frame_height))
         glyphs.texture.use(GlyphAtlas.UNIT)
-        vao.render(TRIANGLE_CLASS, vertices=len(data) // 9)
+        vao.render(TRIANGLE_CLASS, vertices=len(data) // 13)
         self.draws += 1
 
     def release(self):
@@ -787,7 +793,7 @@ class GlyphAtlas:
         program = self.mgl.program(vertex_shader=head + resolve_includes("bitmap_vertex"),
                                    fragment_shader=head + resolve_includes("bitmap_fragment"))
         program["u_bitmap"].value = self.UNIT
-        content = [(self.vbo, "3f 2f 4f", "a_window", "a_texel", "a_color")]
+        content = [(self.vbo, "3f 2f 4f 4f", "a_window", "a_texel", "a_color", "a_secondary")]
         if tex is not None:
             for name in program:
                 if name.startswith("u_sampler"):

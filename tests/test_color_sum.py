@@ -613,3 +613,114 @@ def _reference(gl, on):
     gl.glSecondaryColor3f(0.5, 0.25, 0.6)
     gl.glRectf(-0.8, -0.8, 0.8, 0.8)
     return int(gl.glIsEnabled(gl.GL_COLOR_SUM))
+
+
+# -- glBitmap ------------------------------------------------------------------------
+BITS = bytes([0xF0, 0x3C, 0xFF, 0x81, 0x7E, 0x18, 0xFF, 0xC3])
+
+
+def _bitmap_tile(gl, k, textured=False, fogged=False):
+    gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
+    gl.glEnable(gl.GL_COLOR_SUM)
+    if textured:
+        texture_on(gl, "GL_MODULATE")
+        gl.glTexCoord2f(0.3 + 0.1 * k, 0.6)
+    if fogged:
+        fog_on(gl)
+        gl.glFogf(gl.GL_FOG_START, -1.0)  # (a bitmap is fogged at coordinate 0: fog.py)
+    gl.glColor4f(0.3, 0.1 * k, 0.2, 0.8)
+    gl.glSecondaryColor3f(0.6 - 0.1 * k, 0.2, 0.15 * k)
+    gl.glRasterPos2f(-0.6 + 0.25 * k, -0.5 + 0.2 * k)
+    gl.glBitmap(8, 8, 0, 0, 0, 0, BITS)
+    gl.glFlush()  # (Mesa draws its bitmap cache with the state of then: before the pop)
+    gl.glPopAttrib()
+
+
+def test_bitmaps_sum_the_raster_secondary_color(check):
+    """Unlit bitmaps under GL_COLOR_SUM: the raster secondary color (the
+    current one at glRasterPos, which Mesa's bitmap quad reads as the
+    current value at its flush: the same here) is added after texturing and
+    before fog."""
+    def scene(gl, glu):
+        gl.glClearColor(0.0, 0.0, 0.1, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        for k in range(5):
+            _bitmap_tile(gl, k, textured=k in (1, 3), fogged=k >= 3)
+    expected, _ = check(scene, 40, 40, **EXACT)
+    not_blank(expected, 4)
+
+
+def _bitmap_after_a_new_secondary(gl, glu):
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glEnable(gl.GL_COLOR_SUM)
+    gl.glColor3f(0.2, 0.2, 0.2)
+    gl.glSecondaryColor3f(0.5, 0.0, 0.25)
+    gl.glRasterPos2f(-0.5, -0.5)
+    gl.glSecondaryColor3f(0.0, 0.5, 0.0)  # (after the raster position)
+    gl.glBitmap(8, 8, 0, 0, 0, 0, BITS)
+    gl.glFlush()
+
+
+def _bitmap_raster_secondary(gl, glu):
+    """The same bitmap with no glSecondaryColor before its draw."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glEnable(gl.GL_COLOR_SUM)
+    gl.glColor3f(0.2, 0.2, 0.2)
+    gl.glSecondaryColor3f(0.5, 0.0, 0.25)
+    gl.glRasterPos2f(-0.5, -0.5)
+    gl.glBitmap(8, 8, 0, 0, 0, 0, BITS)
+    gl.glFlush()
+
+
+def _lit_bitmap(gl, glu):
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.2, 0.5, 1.0, 0.0))
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.3, 0.2, 0.1, 1.0))
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (0.4, 0.6, 0.5, 1.0))
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 5.0)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR)
+    gl.glRasterPos2f(-0.5, -0.5)
+    gl.glBitmap(8, 8, 0, 0, 0, 0, BITS)
+    gl.glFlush()
+
+
+def _lit_bitmap_reference(gl, glu):
+    """The lit raster position's colors (Mesa's), drawn unlit with the sum on."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
+    _lit_bitmap(gl, glu)  # (draws the bitmap without the specular part)
+    color, secondary = (ctypes.c_float * 4)(), (ctypes.c_float * 4)()
+    gl.glGetFloatv(gl.GL_CURRENT_RASTER_COLOR, color)
+    gl.glGetFloatv(gl.GL_CURRENT_RASTER_SECONDARY_COLOR, secondary)
+    gl.glPopAttrib()
+    assert max(secondary[:3]) > 0.05
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glEnable(gl.GL_COLOR_SUM)
+    gl.glColor4fv(list(color))
+    gl.glSecondaryColor3fv(list(secondary)[:3])
+    gl.glRasterPos2f(-0.5, -0.5)
+    gl.glBitmap(8, 8, 0, 0, 0, 0, BITS)
+    gl.glFlush()
+    gl.glDisable(gl.GL_COLOR_SUM)
+
+
+@pytest.mark.parametrize("case", ["secondary after glRasterPos", "lit, separate specular"])
+def test_bitmaps_follow_the_raster_position(backend, case):
+    """GL 2.1 section 3.7: a bitmap's fragments take the raster position's
+    secondary color, and section 3.9 sums it under GL_COLOR_SUM or lit with
+    GL_SEPARATE_SPECULAR_COLOR.  Mesa's bitmap quad adds the current
+    secondary color at its flush when unlit, and nothing when lit
+    (README's deviations); fixedfunc draws what Mesa draws where these agree."""
+    if case == "secondary after glRasterPos":
+        scene, reference = _bitmap_after_a_new_secondary, _bitmap_raster_secondary
+    else:
+        scene, reference = _lit_bitmap, _lit_bitmap_reference
+    _matches_reference(backend, "bitmap-" + case.split(",")[0].replace(" ", "-"), scene,
+                       reference, query=False, size=16)
