@@ -46,6 +46,7 @@ GL_CURRENT_PROGRAM = 0x8B8D
 GL_OBJECT_TYPE_ARB, GL_OBJECT_SUBTYPE_ARB = 0x8B4E, 0x8B4F
 GL_PROGRAM_OBJECT_ARB, GL_SHADER_OBJECT_ARB = 0x8B40, 0x8B48
 GL_VERTEX_PROGRAM_TWO_SIDE = 0x8643
+GL_COLOR_SUM = 0x8458
 GL_VERTEX_PROGRAM_POINT_SIZE = GL_PROGRAM_POINT_SIZE = 0x8642
 GL_LIGHTING, GL_SEPARATE_SPECULAR_COLOR = 0x0B50, 0x81FA
 GL_LIGHT0 = 0x4000
@@ -754,9 +755,13 @@ class Linked:
         points = bool(key.points and not key.unfilled)
         color_sum = False
         if self.fs is None:
+            # The fixed-function fragment stage sums the secondary color as
+            # Mesa's texenv_doing_secondary_color() says: lit with the
+            # separate specular color, or GL_COLOR_SUM (not because the
+            # shader writes gl_FrontSecondaryColor: measured).
             lit = key.lighting
             color_sum = bool(lit is not None and lit.separate_specular) or bool(
-                self.vs.used & {"gl_FrontSecondaryColor", "gl_BackSecondaryColor"})
+                state.caps.get(GL_COLOR_SUM))
         psize = points and bool(state.caps.get(GL_VERTEX_PROGRAM_POINT_SIZE)) \
             and "gl_PointSize" in self.vs.used
         # (the enabled user clip planes: the epilogue clips, clip.py)

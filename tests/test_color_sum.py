@@ -376,7 +376,11 @@ def test_glsl_reads_the_secondary_color(check):
     """A user vertex shader's gl_SecondaryColor is the attribute (per vertex,
     its current value, the array), with the fixed-function fragment stage or
     a user one; a fixed-function vertex stage hands the user fragment
-    shader the secondary color GL_COLOR_SUM passes through."""
+    shader the secondary color GL_COLOR_SUM passes through.  The
+    fixed-function fragment stage adds a user shader's
+    gl_FrontSecondaryColor only under GL_COLOR_SUM or lit with the separate
+    specular color, as Mesa's texenv_doing_secondary_color() (the last two
+    tiles)."""
     def scene(gl, glu):
         clear(gl)
         perspective(gl, glu)
@@ -398,9 +402,14 @@ def test_glsl_reads_the_secondary_color(check):
         keep = []
 
         def draw(i):
-            prog, kind = divmod(i, 3)
+            prog, kind = divmod(i, 3) if i < 9 else (0, 0)
+            gl.glDisable(gl.GL_COLOR_SUM)  # (Mesa's glPopAttrib leaves it)
             gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
-            gl.glEnable(gl.GL_COLOR_SUM)
+            if i < 9:
+                gl.glEnable(gl.GL_COLOR_SUM)
+            elif i == 10:  # (lit with the separate specular color: summed)
+                gl.glEnable(gl.GL_LIGHTING)
+                gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR)
             gl.glUseProgram(progs[prog])
             if kind == 0:
                 sheet(gl)
@@ -417,8 +426,8 @@ def test_glsl_reads_the_secondary_color(check):
                 gl.glPopClientAttrib()
             gl.glUseProgram(0)
             gl.glPopAttrib()
-        tiles(gl, 3, 9, draw)
-    expected, _ = check(scene, 3 * TILE, 3 * TILE, **EXACT)
+        tiles(gl, 3, 11, draw)
+    expected, _ = check(scene, 3 * TILE, 4 * TILE, **EXACT)
     not_blank(expected)
 
 
