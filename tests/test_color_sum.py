@@ -230,6 +230,25 @@ def test_lines_points_unfilled_and_back_faces(check):
     not_blank(expected)
 
 
+@pytest.mark.parametrize("shade", ["GL_SMOOTH", "GL_FLAT"])
+@pytest.mark.parametrize("secondary", ["vertex", "before"])
+def test_stippled_lines(check, shade, secondary):
+    """Stippled lines' pieces carry the secondary color, per vertex or the
+    current value.  (One draw a frame: a second stippled draw starts its
+    counter where fixedfunc and Mesa differ today, with or without a
+    secondary color.)"""
+    def scene(gl, glu):
+        clear(gl)
+        perspective(gl, glu)
+        gl.glEnable(gl.GL_COLOR_SUM)
+        gl.glShadeModel(getattr(gl, shade))
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(2, 0x33F7)
+        sheet(gl, rows=(0, 2, 4), mode=gl.GL_LINE_STRIP, secondary=secondary)
+    expected, _ = check(scene, TILE, TILE, **EXACT)
+    not_blank(expected, 4)
+
+
 def _grid(n=5):
     verts = np.array([vertex(i, j, n)[0] for j in range(n + 1) for i in range(n + 1)], np.float32)
     colors = np.array([vertex(i, j, n)[2] for j in range(n + 1) for i in range(n + 1)], np.float32)
