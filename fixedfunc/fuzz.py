@@ -140,6 +140,7 @@ FEATURES = {
     "attrib_stack": "glPushAttrib / glPopAttrib blocks",
     "get_double": "glGetDoublev queries",
     "texturing": "texture objects, images, parameters, environments, texgen and textured draws",
+    "color_sum": "GL_COLOR_SUM and glSecondaryColor",
 }
 
 # Texturing (drawn from a random stream of its own, so that adding it left
@@ -192,6 +193,8 @@ class _Gen:
         self.trng = random.Random(f"texturing {seed}")
         self.tex_targets = {}  # texture name -> target, once texture_setup made them
         self.tex4 = self.trng.random() < 0.5
+        # The color sum (its own stream too, for the same reason).
+        self.csrng = random.Random(f"color sum {seed}")
 
     def reach(self, name, seen=None):
         seen = set() if seen is None else seen
@@ -1079,7 +1082,50 @@ class _Gen:
             for _ in range(self.trng.randint(1, 4)):
                 where = self.trng.randint(1 if groups else 0, len(groups))
                 groups.insert(where, self.texture_group())
+        if "color_sum" not in self.avoid and self.csrng.random() < 0.35:
+            for _ in range(self.csrng.randint(1, 3)):
+                where = self.csrng.randint(1 if groups else 0, len(groups))
+                groups.insert(where, self.color_sum_group())
         return [g for g in groups if g]
+
+    # -- the color sum ---------------------------------------------------------------
+    def secondary_call(self, r):
+        form = r.choice(("glSecondaryColor3f", "glSecondaryColor3d", "glSecondaryColor3fv",
+                         "glSecondaryColor3ub", "glSecondaryColor3us", "glSecondaryColor3b"))
+        values = [round(r.uniform(-0.2, 1.0), 3) for _ in range(3)]
+        if form.endswith(("ub", "us")):
+            hi = 255 if form.endswith("ub") else 65535
+            values = [int(max(v, 0.0) * hi) for v in values]
+        elif form.endswith("b"):
+            values = [int(v * 127) for v in values]
+        return (form, (values,)) if form.endswith("v") else (form, tuple(values))
+
+    def color_sum_group(self):
+        """GL_COLOR_SUM on (mostly) or off, maybe a secondary color before the
+        primitive, then a primitive with a secondary color at every vertex or
+        none (as colors: KNOWN["color_joins_mid_primitive"]).  What follows
+        draws with it; lit draws are unaffected (colorsum.py)."""
+        r = self.csrng
+        g = [("glEnable" if r.random() < 0.75 else "glDisable", ("GL_COLOR_SUM",))]
+        if r.random() < 0.5:
+            g.append(self.secondary_call(r))
+        # (two triangles, never three in a draw: KNOWN["llvmpipe_nine_vertex_triangles"])
+        mode = r.choice(("GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_POLYGON", "GL_LINE_STRIP",
+                         "GL_POINTS"))
+        n = {"GL_TRIANGLES": 6, "GL_TRIANGLE_STRIP": 5, "GL_POLYGON": 5, "GL_LINE_STRIP": 4,
+             "GL_POINTS": 5}[mode]
+        per_vertex, colors = r.random() < 0.6, r.random() < 0.5
+        g.append(("glBegin", (mode,)))
+        for p in self.positions_from(r, mode, n):
+            if colors:
+                c = [round(r.uniform(0, 1), 3) for _ in range(3)]
+                g.append(("glColor4f", tuple(c) + ((round(r.uniform(0.2, 1), 3),) if self.rgba
+                                                   else (1.0,))))
+            if per_vertex:
+                g.append(self.secondary_call(r))
+            g.append(("glVertex3f", p))
+        g.append(("glEnd", ()))
+        return g
 
     def transform_calls_group(self):
         return self.transform_calls(self.rng.randint(1, 3))
@@ -1297,6 +1343,7 @@ SNAP_PNAMES = [
     "GL_NORMAL_ARRAY_TYPE", "GL_NORMAL_ARRAY_STRIDE",
     "GL_TEXTURE_COORD_ARRAY_SIZE", "GL_TEXTURE_COORD_ARRAY_TYPE",
     "GL_ACTIVE_TEXTURE", "GL_TEXTURE_BINDING_1D", "GL_TEXTURE_BINDING_2D",
+    "GL_CURRENT_SECONDARY_COLOR", "GL_COLOR_SUM",
 ]
 LIGHT_QUERY_PNAMES = ["GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_POSITION",
                       "GL_SPOT_DIRECTION", "GL_SPOT_EXPONENT", "GL_SPOT_CUTOFF",

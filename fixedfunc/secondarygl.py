@@ -7,9 +7,9 @@ macros as glColor3's: UBYTE_TO_FLOAT, BYTE_TO_FLOAT, ...), alpha 1.  They
 are made from the same source as glColor3's fast and slow paths, compiled in
 fixedfunc.gl's namespace so that they emit where its glColor3f emits
 (the stream, or a list being compiled).  glSecondaryColorPointer is the
-color array's twin (arrays.py).  fixedfunc.gl re-exports these names; the
-EXT ones are OpenGL.GL.EXT.secondary_color's (``fixedfunc run`` puts them
-there), as foggl.py does for glFogCoord*EXT.
+color array's twin (arrays.py).  fixedfunc.gl re-exports these names and
+puts the EXT ones (:func:`ext_names`) in its _EXTENSION_NAMES, which
+``fixedfunc run`` serves as OpenGL.GL.EXT.secondary_color.
 """
 from .immediate import SECONDARY
 
