@@ -1092,7 +1092,7 @@ class _Gen:
     def secondary_call(self, r):
         form = r.choice(("glSecondaryColor3f", "glSecondaryColor3d", "glSecondaryColor3fv",
                          "glSecondaryColor3ub", "glSecondaryColor3us", "glSecondaryColor3b"))
-        values = [round(r.uniform(-0.2, 1.0), 3) for _ in range(3)]
+        values = [round(r.uniform(-0.2, 0.7), 3) for _ in range(3)]
         if form.endswith(("ub", "us")):
             hi = 255 if form.endswith("ub") else 65535
             values = [int(max(v, 0.0) * hi) for v in values]
@@ -1115,12 +1115,16 @@ class _Gen:
         n = {"GL_TRIANGLES": 6, "GL_TRIANGLE_STRIP": 5, "GL_POLYGON": 5, "GL_LINE_STRIP": 4,
              "GL_POINTS": 5}[mode]
         per_vertex, colors = r.random() < 0.6, r.random() < 0.5
+
+        def color():  # (dark enough for the sum to show)
+            c = tuple(round(r.uniform(0, 0.6), 3) for _ in range(3))
+            return ("glColor4f", c + ((round(r.uniform(0.2, 1), 3),) if self.rgba else (1.0,)))
+        if not colors:
+            g.append(color())
         g.append(("glBegin", (mode,)))
         for p in self.positions_from(r, mode, n):
             if colors:
-                c = [round(r.uniform(0, 1), 3) for _ in range(3)]
-                g.append(("glColor4f", tuple(c) + ((round(r.uniform(0.2, 1), 3),) if self.rgba
-                                                   else (1.0,))))
+                g.append(color())
             if per_vertex:
                 g.append(self.secondary_call(r))
             g.append(("glVertex3f", p))
