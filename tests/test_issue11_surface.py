@@ -597,6 +597,20 @@ BAD_ARGS = {
     "glClear": [(0x0001,), (0x4000 | 0x8000,)],
     "glPopAttrib": [()], "glPopClientAttrib": [()],  # (underflow: nothing pushed)
 }
+# Two faults in one call: which error Mesa checks first.
+for _func, _grid in {
+        "glDrawPixels": [(-1, 4, BAD, "GL_UNSIGNED_BYTE", IMAGE), (-1, 4, "GL_RGB", "GL_BITMAP", IMAGE),
+                         (2, -2, "GL_STENCIL_INDEX", "GL_UNSIGNED_SHORT_5_6_5", IMAGE)],
+        "glCopyPixels": [(0, 0, -1, 2, BAD), (0, 0, 2, -1, "GL_RGBA")],
+        "glPixelMapfv": [(BAD, 0, ()), (BAD, 3, (0.0, 0.5, 1.0)),
+                         ("GL_PIXEL_MAP_I_TO_R", 600, (0.0,) * 600)],
+        "glStencilFuncSeparate": [(BAD, BAD, 0, 1)],
+        "glStencilOpSeparate": [(BAD, BAD, "GL_KEEP", "GL_KEEP")],
+        "glFogf": [("GL_FOG_MODE", -1.0)],
+        "glAccum": [(BAD, -1.0)], "glBlendFuncSeparate": [(BAD, BAD, BAD, BAD)],
+        "glReadPixels": [(0, 0, -1, 2, "GL_COLOR_INDEX", "GL_FLOAT")]}.items():
+    BAD_ARGS[_func] = BAD_ARGS[_func] + _grid
+del _func, _grid
 # Calls that are fine between glBegin and glEnd (GL 2.1 section 2.6.3: the vertex
 # attributes, glCallList) or that PyOpenGL or Mesa leave alone there.
 INSIDE_BEGIN_OK = {"glFogCoordf", "glFogCoordfv", "glFogCoordd", "glFogCoorddv"}
