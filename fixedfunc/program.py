@@ -342,6 +342,14 @@ def _texcoord_hooks(key):
             "ff_clip_fog[dst] = ff_lerp(t, ff_clip_fog[from], ff_clip_fog[to]);")
         hooks["CLIP_COPY(dst, from)"].append("ff_clip_fog[dst] = ff_clip_fog[from];")
         hooks["EMIT_CLIPPED(j)"].append("ff_out.fogcoord = ff_clip_fog[j].x;")
+    if key.raster and "point_atten" in key.raster and key.unfilled == GL_POINT:
+        # (the per-vertex point size: the clipper interpolates it as it does
+        # the colors; unfilled_geometry.glsl sizes each point from it)
+        lines.append("vec4 ff_clip_psize[2 * 16];")
+        hooks["CLIP_LOAD(i)"].append("ff_clip_psize[i] = vec4(gl_in[i].gl_PointSize);")
+        hooks["CLIP_INTERP(dst, t, from, to)"].append(
+            "ff_clip_psize[dst] = ff_lerp(t, ff_clip_psize[from], ff_clip_psize[to]);")
+        hooks["CLIP_COPY(dst, from)"].append("ff_clip_psize[dst] = ff_clip_psize[from];")
     if not lines:
         return ""
     lines.append("#define FF_USER_VARYINGS 1")

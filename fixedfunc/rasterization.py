@@ -251,6 +251,8 @@ def _key(state, cls, renderer):
             units = state.textures.key()
             mask = state.textures.coord_replace & ((1 << len(units)) - 1)
             flags += ("point_sprite_unfilled", f"replace{mask}")
+        if state.point_attenuation != (1.0, 0.0, 0.0) and GL_POINT_MODE in state.polygon_mode:
+            flags += ("point_atten",)  # (the points of GL_POINT polygons: per-vertex sizes)
         if outline_stipple_on(state, renderer):
             # (the outlines' stipple: unfilled_geometry.glsl with
             # outline_stipple_geometry.glsl)
@@ -271,7 +273,9 @@ def _defines(value, key):
         lines.append("#define FF_POLYGON_STIPPLE 1")
     if "point_smooth" in value:
         lines.append("#define FF_POINT_SMOOTH 1")
-    if "point_atten" in value and not key.unfilled:
+    if "point_atten" in value and key.unfilled == GL_POINT_MODE:
+        lines.append("#define FF_UNFILLED_ATTEN 1")
+    if "point_atten" in value and key.unfilled in (0, GL_POINT_MODE):
         # (its fused multiply-adds are exact arithmetic: `precise`, as the
         # point and unfilled stages have it from program.compose)
         lines.append("#extension GL_ARB_gpu_shader5 : enable")
@@ -326,7 +330,8 @@ def _max_vertices(key):
 def per_vertex_size(key):
     """Whether the draw's points take their size from gl_PointSize (the
     attenuation): core GL's GL_PROGRAM_POINT_SIZE then (renderer._render)."""
-    return bool(key.raster) and "point_atten" in key.raster and not key.unfilled
+    return bool(key.raster) and "point_atten" in key.raster and \
+        key.unfilled in (0, GL_POINT_MODE)
 
 
 def _geometry(value, key):

@@ -25,6 +25,25 @@ layout(line_strip, max_vertices = FF_STIPPLE_MAX_VERTICES) out;
 layout(line_strip, max_vertices = 32) out;
 #endif
 #else
+#ifdef FF_UNFILLED_ATTEN
+// The point's size per vertex (GL_POINT_DISTANCE_ATTENUATION: the vertex
+// stage's, the clipper's interpolation of it for its vertices), rounded as
+// llvmpipe rounds a legacy point's (point_atten_vertex.glsl).
+float ff_gs_psize;
+#define FF_POINT_SIZE ff_gs_psize
+void ff_point_size(float s) {
+#ifdef FF_UNFILLED_SPRITE
+    ff_gs_psize = s;
+#else
+    ff_gs_psize = min(max(1.0, ceil(s - 0.5)), 255.0);
+#endif
+}
+#define FF_SIZE_POINT(s) ff_point_size(s)
+#define FF_EMIT_SIZE() gl_PointSize = ff_gs_psize
+#else
+#define FF_SIZE_POINT(s)
+#define FF_EMIT_SIZE()
+#endif
 #include <point_pars_vertex>
 #include <unfilled_clip>
 layout(points, max_vertices = 16) out;
@@ -60,9 +79,13 @@ void ff_emit(int i, int provoking) {
     gl_Position = ff_emitted(gl_in[i].gl_Position);
 #elif defined(FF_UNFILLED_SPRITE)
     // (point sprites: core GL's points, at Mesa's window position)
+    FF_SIZE_POINT(gl_in[i].gl_PointSize);
     gl_Position = ff_emitted(gl_in[i].gl_Position);
+    FF_EMIT_SIZE();
 #else
+    FF_SIZE_POINT(gl_in[i].gl_PointSize);
     gl_Position = ff_snap_point(gl_in[i].gl_Position);
+    FF_EMIT_SIZE();
 #endif
 #ifdef FF_POLYGON_OFFSET
     gl_Position = ff_offset_emitted(gl_in[i].gl_Position, gl_Position);
@@ -148,9 +171,13 @@ void ff_emit_clipped(int j) {
     // window positions Mesa's shading gave them (ff_emitted).
     gl_Position = ff_clip_new[j] ? p : ff_emitted(p);
 #elif defined(FF_UNFILLED_SPRITE)
+    FF_SIZE_POINT(ff_clip_psize[j].x);
     gl_Position = ff_clip_new[j] ? p : ff_emitted(p);
+    FF_EMIT_SIZE();
 #else
+    FF_SIZE_POINT(ff_clip_psize[j].x);
     gl_Position = ff_snap_window(p, ff_clip_window(j));
+    FF_EMIT_SIZE();
 #endif
 #ifdef FF_POLYGON_OFFSET
     gl_Position = ff_offset_to(ff_clip_window_z(j), gl_Position);

@@ -388,12 +388,16 @@ def test_point_sprites(check, origin, replace, size):
     _check(check, scene)
 
 
-@pytest.mark.parametrize("variant", ["plain", "lower-left", "perspective-clipped"])
+@pytest.mark.parametrize("variant", ["plain", "lower-left", "perspective-clipped",
+                                     "attenuated", "attenuated-legacy"])
 def test_point_sprites_of_point_polygons(check, variant):
     """glPolygonMode(GL_POINT) under GL_POINT_SPRITE: Mesa's unfilled stage
     hands its points to llvmpipe's sprite setup, so they are float-sized
     sprites at the vertices' window positions (the clipper's where it cut
-    the polygon), with GL_COORD_REPLACE across them."""
+    the polygon), with GL_COORD_REPLACE across them.  Under distance
+    attenuation each point takes its vertex's size (the clipper's
+    interpolation of it at the vertices it makes), rounded for legacy
+    points."""
     def scene(gl, glu):
         gl.glClearColor(0.1, 0.1, 0.2, 1.0)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT)
@@ -407,7 +411,12 @@ def test_point_sprites_of_point_polygons(check, variant):
         gl.glTexEnvi(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE, gl.GL_TRUE)
         if variant == "lower-left":
             gl.glPointParameteri(gl.GL_POINT_SPRITE_COORD_ORIGIN, gl.GL_LOWER_LEFT)
-        if variant == "perspective-clipped":
+        if variant.startswith("attenuated"):
+            gl.glPointParameterfv(gl.GL_POINT_DISTANCE_ATTENUATION, (0.2, 0.5, 0.3))
+            gl.glPointParameterf(gl.GL_POINT_SIZE_MAX, 9.0)
+        if variant == "attenuated-legacy":
+            gl.glDisable(gl.GL_POINT_SPRITE)
+        if variant != "plain" and variant != "lower-left":
             gl.glMatrixMode(gl.GL_PROJECTION)
             gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 6.0)
             gl.glMatrixMode(gl.GL_MODELVIEW)
