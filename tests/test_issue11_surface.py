@@ -291,6 +291,13 @@ GROUPS = {
         [("glHint", ("GL_FOG_HINT", "GL_FASTEST")), ("glHint", ("GL_LINE_SMOOTH_HINT", "GL_DONT_CARE"))]),
     "GL_VIEWPORT_BIT": (
         [("glDepthRange", (0.25, 0.75))], [("glDepthRange", (1.0, -0.5))]),
+    # The raster position (clipped by the enabled planes or not), with the
+    # fog coordinate and color current then.
+    "GL_CURRENT_BIT": (
+        [("glColor4f", (0.25, 0.5, 0.75, 0.125)), ("glFogCoordf", (0.75,)),
+         ("glRasterPos3f", (0.25, -0.5, 0.125)), ("glRasterPos4f", (0.0, 0.0, -9.0, 1.0))],
+        [("glColor4f", (1.0, 0.0, 0.5, 1.0)), ("glFogCoordd", (-2.0,)),
+         ("glRasterPos2f", (0.5, 0.5)), ("glWindowPos3f", (3.5, 4.25, 0.75))]),
     # State in no attribute group (client state, the pixel maps, the current fog coordinate).
     "none": (
         [("glPixelMapfv", ("GL_PIXEL_MAP_I_TO_R", 4, (0.0, 0.25, 1.5, -1.0))),
@@ -310,7 +317,7 @@ GROUPS = {
          ("glDisableClientState", ("GL_FOG_COORD_ARRAY",))]),
 }
 # The enables Mesa's attrib.c saves outside GL_ENABLE_BIT are pushed with their group.
-PUSHED = ["GL_FOG_BIT", "GL_COLOR_BUFFER_BIT", "GL_STENCIL_BUFFER_BIT", "GL_SCISSOR_BIT",
+PUSHED = ["GL_CURRENT_BIT", "GL_FOG_BIT", "GL_COLOR_BUFFER_BIT", "GL_STENCIL_BUFFER_BIT", "GL_SCISSOR_BIT",
           "GL_TRANSFORM_BIT", "GL_POLYGON_STIPPLE_BIT", "GL_LINE_BIT", "GL_POINT_BIT",
           "GL_PIXEL_MODE_BIT", "GL_ACCUM_BUFFER_BIT", "GL_POLYGON_BIT", "GL_MULTISAMPLE_BIT",
           "GL_DEPTH_BUFFER_BIT", "GL_HINT_BIT", "GL_VIEWPORT_BIT", "GL_ENABLE_BIT",
@@ -613,7 +620,7 @@ for _func, _grid in {
 del _func, _grid
 # Calls that are fine between glBegin and glEnd (GL 2.1 section 2.6.3: the vertex
 # attributes, glCallList) or that PyOpenGL or Mesa leave alone there.
-INSIDE_BEGIN_OK = {"glFogCoordf", "glFogCoordfv", "glFogCoordd", "glFogCoorddv"}
+INSIDE_BEGIN_OK = {"glFogCoordf", "glFogCoordfv", "glFogCoordd", "glFogCoorddv", "glColor4f"}
 
 
 def _try(gl, step):
@@ -813,7 +820,8 @@ GL_PY_CALLS = {
     "glPixelStoref", "glTexEnvi", "glTexEnviv", "glTexEnvf", "glGetTexEnviv", "glGetTexEnvfv",
     "glEnableClientState", "glDisableClientState", "glWindowPos2i", "glGetBooleanv",
     "glGetIntegerv", "glGetFloatv", "glGetDoublev", "glMatrixMode", "glPopAttrib",
-    "glPopClientAttrib",
+    "glPopClientAttrib", "glColor4f", "glRasterPos2f", "glRasterPos3f", "glRasterPos4f",
+    "glWindowPos3f",
 }
 # What snapshot() reads with (besides the four glGets and glIsEnabled).
 SNAPSHOT_CALLS = {"glGetClipPlane", "glGetPolygonStipple", "glGetPixelMapfv", "glGetPixelMapuiv",
