@@ -379,7 +379,7 @@ class Renderer:
     def draw(self, cls, source, slots, slot_serial):
         """Draw ``source`` as primitive class ``cls`` with the current state."""
         if self.capture is not None:  # (GL_SELECT: nothing is drawn)
-            return self.capture(self, cls, source, slots)
+            return self.capture(self, cls, source, slots, slot_serial)
         s = self.state
         palette = len(slots[0]) > 1
         # The color is the current color, not interpolated (program.make_key).
