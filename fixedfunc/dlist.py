@@ -43,7 +43,7 @@ IMMEDIATE = frozenset({
     "get_string", "read_pixels", "finish", "flush", "array_pointer", "enable_client_state",
     "interleaved_arrays", "push_client_attrib", "pop_client_attrib", "gen_lists",
     "delete_lists", "is_list", "pixel_store", "client_active_texture",
-    "render_mode", "select_buffer",  # (not compiled: dlist.c)
+    "render_mode", "select_buffer", "feedback_buffer",  # (not compiled: dlist.c)
 })
 
 _STATE, _CALL, _CALL_LISTS, _CHUNK, _ARRAYS, _ERROR, _GLSL = range(7)

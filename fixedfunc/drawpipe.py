@@ -108,9 +108,13 @@ def _clip_polygon(verts, edges, clipmask, planes, xform):
         out_v, out_e = [], []
         prev, prev_e = verts[0], edges[0]
         dp_prev = _dist(prev.clip, k, planes)
+        if not np.isfinite(dp_prev):
+            return None
         for i in range(1, n + 1):
             v = verts[i]
             dp = _dist(v.clip, k, planes)
+            if not np.isfinite(dp):
+                return None
             if dp_prev >= 0:
                 out_e.append(prev_e)
                 out_v.append(prev)
@@ -118,14 +122,22 @@ def _clip_polygon(verts, edges, clipmask, planes, xform):
             else:
                 different = not dp < 0
             if different:
+                # (interpolated from the end nearer the plane)
+                denom = _F(dp - dp_prev)
                 if dp < 0:  # going out
-                    new = _interp(_F(dp / _F(dp - dp_prev)), v, prev, xform)
+                    if -dp < dp_prev:
+                        new = _interp(_F(dp / denom), v, prev, xform)
+                    else:
+                        new = _interp(_F(-dp_prev / denom), prev, v, xform)
                     if user:  # (an edge along a user plane is drawn: NVIDIA's way)
                         new.edge, new_e = True, True
                     else:
                         new.edge, new_e = False, prev_e
                 else:  # coming back in
-                    new = _interp(_F(dp_prev / _F(dp_prev - dp)), prev, v, xform)
+                    if -dp_prev < dp:
+                        new = _interp(_F(-dp_prev / denom), prev, v, xform)
+                    else:
+                        new = _interp(_F(dp / denom), v, prev, xform)
                     new.edge, new_e = prev.edge, prev_e
                 out_v.append(new)
                 out_e.append(new_e)

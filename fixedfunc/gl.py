@@ -1785,6 +1785,20 @@ def _check_selection_functions():
 
 _check_selection_functions()
 
+from .feedback import *  # noqa: E402,F401,F403  glFeedbackBuffer, glPassThrough
+from . import feedback as _feedback  # noqa: E402
+
+
+def _check_feedback_functions():
+    g = globals()
+    _SIGNATURES.update(_feedback.SIGNATURES)
+    for name in _feedback.__all__:
+        g[name] = _checked(getattr(_feedback, name), False, _SIGNATURES[name])
+    __all__.extend(_feedback.__all__)
+
+
+_check_feedback_functions()
+
 
 def _extension_names():
     """The names PyOpenGL's extension modules add to OpenGL.GL's, for the

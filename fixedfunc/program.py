@@ -405,10 +405,15 @@ class ProgramBase:
 class Program(ProgramBase):
     """A compiled program and what the renderer needs to feed it."""
 
-    def __init__(self, mgl, key, matrix_slots):
+    def __init__(self, mgl, key, matrix_slots, varyings=None):
+        """``varyings``: the vertex stage alone, its outputs of those names
+        captured by transform feedback (feedback.py)."""
         vs, gs, fs = compose(key, matrix_slots)
         try:
-            self.mgl = mgl.program(vertex_shader=vs, geometry_shader=gs, fragment_shader=fs)
+            if varyings:
+                self.mgl = mgl.program(vertex_shader=vs, varyings=varyings)
+            else:
+                self.mgl = mgl.program(vertex_shader=vs, geometry_shader=gs, fragment_shader=fs)
         except Exception as exc:  # moderngl raises a plain Error
             sources = {"vertex": vs, "geometry": gs, "fragment": fs}
             raise ShaderCompileError(format_compile_error(str(exc), sources, key)) from None

@@ -117,19 +117,24 @@ class SelectCommands:
             sel.count = sel.hits = 0
             sel.names = []
         elif old == GL_FEEDBACK:
-            result = 0
+            fb = self.feedback
+            result = -1 if fb.count > fb.size else fb.count
+            fb.count = 0
         else:
             result = 0
         if mode == GL_SELECT:
             if sel.size == 0:
                 self.error(GL_INVALID_OPERATION)  # (no glSelectBuffer yet: the mode is set anyway)
         elif mode == GL_FEEDBACK:
-            raise NotImplementedError("glRenderMode(GL_FEEDBACK): feedback is not emulated yet")
+            if self.feedback.size == 0:
+                self.error(GL_INVALID_OPERATION)  # (likewise)
         elif mode != GL_RENDER:
             self.error(GL_INVALID_ENUM)
             return 0
         sel.mode = int(mode)
-        self.renderer.capture = None if mode == GL_RENDER else select_draw
+        from .feedback import feedback_draw
+        self.renderer.capture = {GL_RENDER: None, GL_SELECT: select_draw,
+                                 GL_FEEDBACK: feedback_draw}[int(mode)]
         return result
 
     def select_buffer(self, size, buffer):
@@ -269,8 +274,9 @@ class GLSelectRecord:
 def glRenderMode(mode):
     """PyOpenGL's glRenderMode: the count leaving GL_RENDER; leaving
     GL_SELECT, the list of :class:`GLSelectRecord` read from the buffer
-    glSelectBuffer was given, or its GLError(GL_STACK_OVERFLOW) when the
-    buffer overflowed (glRenderMode returned -1)."""
+    glSelectBuffer was given; leaving GL_FEEDBACK, feedback.parse_feedback's
+    list; or GLError(GL_STACK_OVERFLOW) when the buffer overflowed
+    (glRenderMode returned -1)."""
     from . import gl as _gl
     state = _gl._ctx.state
     current = state.select.mode
@@ -280,10 +286,14 @@ def glRenderMode(mode):
     if _gl._pending:
         _gl._check(glRenderMode, (mode,), result)
     result = int(result)
+    what = "glSelectBuffer" if current == GL_SELECT else "glFeedbackBuffer"
     if result < 0:
         from .errors import GLError
         raise GLError(GL_STACK_OVERFLOW, description=b"stack overflow",
-                      result="glSelectBuffer too small to hold selection results")
+                      result=f"{what} too small to hold selection results")
+    if current == GL_FEEDBACK:
+        from .feedback import parse_feedback
+        return parse_feedback(state.feedback.buffer, result, state.feedback.type)
     return GLSelectRecord.fromArray(state.select.buffer, result)
 
 

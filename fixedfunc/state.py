@@ -21,6 +21,7 @@ from . import rasterization  # (glLineStipple, glPolygonStipple, glPolygonOffset
 from . import fragment  # (glAlphaFunc, glScissor, glStencil*, glBlend*, glLogicOp, glDrawBuffer...)
 from . import evaluators  # (glMap*, glMapGrid*, glEvalCoord*, glEvalPoint*, glEvalMesh*, glGetMap*)
 from . import selection  # (glRenderMode, glSelectBuffer, the name stack)
+from . import feedback  # (glFeedbackBuffer, glPassThrough)
 from .arrays import ClientArrays
 from .dlist import DisplayLists, ListRecorder
 from .capabilities import (MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH,
@@ -158,6 +159,7 @@ class State:
         fragment.init(self)  # (alpha test, scissor, stencil, blending, buffers)
         evaluators.init(self)  # (the maps and the grids)
         self.select = selection.Selection()  # (glRenderMode, the name stack)
+        self.feedback = feedback.Feedback()  # (glFeedbackBuffer)
 
     # -- errors -------------------------------------------------------------
     def error(self, code):
@@ -716,6 +718,7 @@ class InsideBeginEnd:
 
 evaluators.install(State, InsideBeginEnd, ListRecorder)  # (evaluators.py)
 selection.install(State)  # (selection.py)
+feedback.install(State)  # (feedback.py)
 
 
 def _generic_elements(state, values):
