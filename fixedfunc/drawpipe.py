@@ -196,14 +196,16 @@ def _triangle(tri, faces):
         yield "tri", v, False
         return
     flags = tri[3]
-    reset = bool(flags & 8)
-    for j in (2, 0, 1):
+    if mode == GL_LINE:
+        if flags & 8:  # (the stipple reset: the feedback stage's next line token)
+            yield "reset", (), True
+        for j in (2, 0, 1):
+            if flags >> j & 1 and v[j].edge:
+                yield "line", (v[j], v[(j + 1) % 3]), False
+        return
+    for j in (0, 1, 2):
         if flags >> j & 1 and v[j].edge:
-            if mode == GL_LINE:
-                yield "line", (v[j], v[(j + 1) % 3]), reset
-                reset = False
-            else:
-                yield "point", (v[j],), False
+            yield "point", (v[j],), False
 
 
 # Which decomposed primitives carry DRAW_PIPE_RESET_STIPPLE
@@ -232,7 +234,8 @@ GL_POINTS_MODE = 0
 
 def run_pipeline(renderer, cls, source, slots, attributes=()):
     """Yield (kind, vertices, reset) for what reaches the last stage of the
-    draw module in a draw of ``source``: kind "point", "line" or "tri";
+    draw module in a draw of ``source``: kind "point", "line" or "tri", or
+    "reset" (no vertices) where the unfilled stage resets the stipple;
     ``attributes``: per-vertex (n, 4) float32 arrays the vertices carry."""
     s = renderer.state
     indices, edges = source.indices(True, slots)
@@ -277,7 +280,7 @@ def run_pipeline(renderer, cls, source, slots, attributes=()):
                 line = _clip_line(vertex(int(a)), vertex(int(b)), int(cm[a]), int(cm[b]),
                                   planes, xform)
                 if line is not None:
-                    yield "line", line, resets[n]
+                    yield "line", line, False  # (its own reset stays in the stipple stage)
             return
         faces = _Faces(s)
         tri = idx.reshape(-1, 3)

@@ -184,13 +184,14 @@ def feedback_draw(renderer, cls, source, slots, slot_serial):
     # The stage's stipple-reset flag (feedback_reset_stipple_counter): set
     # by the unfilled stage only, kept across draws.
     reset = getattr(renderer, "_feedback_reset", False)
-    for kind, verts, prim_reset in run_pipeline(renderer, cls, source, slots, attributes):
+    for kind, verts, _ in run_pipeline(renderer, cls, source, slots, attributes):
+        if kind == "reset":
+            reset = True
+            continue
         if kind == "tri":
             fb.token(_F(GL_POLYGON_TOKEN))
             fb.token(_F(3))
         elif kind == "line":
-            if prim_reset and cls != 1:  # (LINE_CLASS: a line's own reset stays in the pipeline)
-                reset = True
             fb.token(_F(GL_LINE_RESET_TOKEN if reset else GL_LINE_TOKEN))
             reset = False
         else:

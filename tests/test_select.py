@@ -96,7 +96,7 @@ def culling(gl, glu):
                 _prim(gl, gl.GL_TRIANGLES if len(verts) == 3 else gl.GL_QUADS, verts)
 
 
-def polygon_modes(gl, glu):
+def polygon_modes(gl, glu, edge_flags=True):
     """GL_POINT and GL_LINE outlines: only the corners and edges kept (edge
     flags), the clipper's new edges dropped; front and back modes differ."""
     _frustum(gl)
@@ -111,7 +111,7 @@ def polygon_modes(gl, glu):
             name += 1
             gl.glLoadName(name)
             _prim(gl, gl.GL_TRIANGLES if len(verts) == 3 else gl.GL_POLYGON, verts)
-        if gl.GL_FILL not in (front, back):
+        if gl.GL_FILL not in (front, back) or not edge_flags:
             continue  # (Mesa drops these whole: test_edge_flags_unfilled_deviation)
         name += 1
         gl.glLoadName(name)
