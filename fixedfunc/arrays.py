@@ -206,17 +206,31 @@ class ClientArrays:
         self.stack = []
 
     def set_pointer(self, array, size, type_, stride, pointer):
+        """Checked as Mesa's validate_array / validate_array_format: the
+        stride (negative, or over GL_MAX_VERTEX_ATTRIB_STRIDE: Mesa's 4.5
+        compatibility profile checks it for these pointers too), the type,
+        then GL_BGRA (colors only, ARB_vertex_array_bgra: normalized unsigned
+        bytes, else GL_INVALID_OPERATION) or the size."""
         sizes, types, _ = SPECS[array]
-        if stride < 0:
+        if stride < 0 or stride > MAX_VERTEX_ATTRIB_STRIDE:
             return self.state.error(GL_INVALID_VALUE)
         if type_ not in types:
             return self.state.error(GL_INVALID_ENUM)
-        if size not in sizes:
+        bgra = size == GL_BGRA and array in (GL_COLOR_ARRAY, GL_SECONDARY_COLOR_ARRAY)
+        if bgra and type_ != GL_UNSIGNED_BYTE:
+            return self.state.error(GL_INVALID_OPERATION)
+        if not bgra and size not in sizes:
             return self.state.error(GL_INVALID_VALUE)
         data = as_client_array(pointer, type_)
         a = self.arrays[array]
-        a.size, a.type, a.stride, a.data = int(size), int(type_), int(stride), data
+        a.size, a.type, a.stride, a.data = 4 if bgra else int(size), int(type_), int(stride), data
+        a.bgra = bgra
         return data  # PyOpenGL's pointer functions return the array they keep
+
+    def size_of(self, array):
+        """The GL_*_ARRAY_SIZE query: GL_BGRA for a BGRA array."""
+        a = self.arrays[array]
+        return GL_BGRA if a.bgra else a.size
 
     def set_generic_pointer(self, index, size, type_, normalized, stride, pointer):
         """glVertexAttribPointer, checked as Mesa's _mesa_VertexAttribPointer
@@ -418,4 +432,4 @@ def set_interleaved(client, fmt, stride, pointer):
             n, type_, offset = layout[cap]
             a = client.arrays[cap]
             a.size, a.type, a.stride = n, type_, stride
-            a.data = raw[offset:]
+            a.data, a.bgra = raw[offset:], False

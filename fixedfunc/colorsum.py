@@ -76,7 +76,7 @@ queries.register({
     "GL_CURRENT_SECONDARY_COLOR": ("n", lambda s: _float32s(s.asm.current_secondary())),
     "GL_SECONDARY_COLOR_ARRAY": ("b", lambda s: (s.client.enabled[GL_SECONDARY_COLOR_ARRAY],)),
     "GL_SECONDARY_COLOR_ARRAY_SIZE": ("i", lambda s: (
-        s.client.arrays[GL_SECONDARY_COLOR_ARRAY].size,)),
+        s.client.size_of(GL_SECONDARY_COLOR_ARRAY),)),
     "GL_SECONDARY_COLOR_ARRAY_TYPE": ("e", lambda s: (
         s.client.arrays[GL_SECONDARY_COLOR_ARRAY].type,)),
     "GL_SECONDARY_COLOR_ARRAY_STRIDE": ("i", lambda s: (

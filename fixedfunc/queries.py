@@ -220,7 +220,7 @@ def _table():
                         (0x8076, "GL_COLOR_ARRAY"), (0x8078, "GL_TEXTURE_COORD_ARRAY")):
         add(prefix, "b", lambda s, cap=cap: (s.client.enabled[cap],))
         if cap != 0x8075:
-            add(prefix + "_SIZE", "i", lambda s, cap=cap: (s.client.arrays[cap].size,))
+            add(prefix + "_SIZE", "i", lambda s, cap=cap: (s.client.size_of(cap),))
         add(prefix + "_TYPE", "e", lambda s, cap=cap: (s.client.arrays[cap].type,))
         add(prefix + "_STRIDE", "i", lambda s, cap=cap: (s.client.arrays[cap].stride,))
     add("GL_LIST_BASE", "i", lambda s: (s.lists.base,))

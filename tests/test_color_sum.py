@@ -271,6 +271,12 @@ def _arrays(gl, kind="float3"):
     elif kind == "ubyte4":  # (the alpha read and ignored)
         data = (np.clip(second, 0, 1) * 255).astype(np.uint8)
         gl.glSecondaryColorPointer(4, gl.GL_UNSIGNED_BYTE, 0, data)
+    elif kind == "bgra":  # (ARB_vertex_array_bgra: both colors' bytes in B, G, R, A order)
+        data = (np.clip(second, 0, 1) * 255).astype(np.uint8)[:, [2, 1, 0, 3]].copy()
+        gl.glSecondaryColorPointer(gl.GL_BGRA, gl.GL_UNSIGNED_BYTE, 0, data)
+        bgra = (colors * 255).astype(np.uint8)[:, [2, 1, 0, 3]].copy()
+        gl.glColorPointer(gl.GL_BGRA, gl.GL_UNSIGNED_BYTE, 0, bgra)
+        data = (data, bgra)
     else:  # doubles, interleaved with a stride
         data = np.hstack([second[:, :3], np.ones((len(second), 1), np.float32)]).astype(np.float64)
         gl.glSecondaryColorPointer(3, gl.GL_DOUBLE, 32, data)
@@ -279,7 +285,7 @@ def _arrays(gl, kind="float3"):
 
 def test_arrays_and_display_lists(check):
     """GL_SECONDARY_COLOR_ARRAY (GLfloat, GLubyte with 4 components, GLdouble
-    with a stride) through glDrawElements, glDrawArrays, glArrayElement and
+    with a stride, GL_BGRA with a GL_BGRA color array) through glDrawElements, glDrawArrays, glArrayElement and
     arrays compiled into a list; the array disabled (the current value);
     glSecondaryColor per vertex in a GL_COMPILE list (prebuilt), once before
     glBegin in a list, and in a GL_COMPILE_AND_EXECUTE list; flat shading of
@@ -295,8 +301,8 @@ def test_arrays_and_display_lists(check):
         def draw(i):
             gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
             gl.glPushClientAttrib(gl.GL_CLIENT_VERTEX_ARRAY_BIT)
-            if i in (0, 1, 2):
-                keep.append(_arrays(gl, ("float3", "ubyte4", "double")[i]))
+            if i in (0, 1, 2, 11):
+                keep.append(_arrays(gl, ("float3", "ubyte4", "double", "bgra")[min(i, 3)]))
                 gl.glDrawElements(gl.GL_QUADS, len(keep[-1][3]), gl.GL_UNSIGNED_INT, keep[-1][3])
             elif i == 3:
                 keep.append(_arrays(gl))
@@ -372,7 +378,7 @@ def test_arrays_and_display_lists(check):
                 gl.glEnd()
             gl.glPopClientAttrib()
             gl.glPopAttrib()
-        tiles(gl, 6, 11, draw)
+        tiles(gl, 6, 12, draw)
     expected, _ = check(scene, 6 * TILE, 2 * TILE, **EXACT)
     not_blank(expected)
 
@@ -527,6 +533,9 @@ def test_defaults_queries_and_arrays(backend):
              lambda gl: gl.glRasterPos2f(0.1, 0.1),  # (lit: no specular, (0, 0, 0, 1))
              lambda gl: gl.glSecondaryColorPointer(4, gl.GL_SHORT, 16, data),
              lambda gl: gl.glEnableClientState(gl.GL_SECONDARY_COLOR_ARRAY)]
+    _compare(steps + [  # (the size GL_BGRA reads back as GL_BGRA)
+        lambda gl: gl.glSecondaryColorPointer(gl.GL_BGRA, gl.GL_UNSIGNED_BYTE, 8, bytes(32))],
+        backend)
     _compare(steps, backend)
 
     def client_stack(gl):
@@ -540,19 +549,23 @@ def test_defaults_queries_and_arrays(backend):
 
 def test_errors_change_nothing(backend):
     """glSecondaryColorPointer as Mesa's validate_array_and_format: sizes 3
-    and 4 only (GL_INVALID_VALUE), a bad type GL_INVALID_ENUM, a negative
-    stride GL_INVALID_VALUE; glEnable(GL_COLOR_SUM) inside glBegin/glEnd
+    and 4 only (GL_INVALID_VALUE), a bad type GL_INVALID_ENUM, GL_BGRA of
+    another type than GL_UNSIGNED_BYTE GL_INVALID_OPERATION (glColorPointer's
+    too), a negative stride or one over 2048 GL_INVALID_VALUE; glEnable(GL_COLOR_SUM) inside glBegin/glEnd
     GL_INVALID_OPERATION; a bad scalar is ctypes' ArgumentError, a short
     vector PyOpenGL's error, before anything is stored."""
     data = np.zeros(16, np.float32)
 
-    def negative_stride(gl):
-        """(Mesa stores a negative stride despite its error, as for the other
-        pointers, see README: set back before the values are compared)"""
-        try:
-            gl.glSecondaryColorPointer(3, gl.GL_FLOAT, -4, data)
-        finally:
-            gl.glSecondaryColorPointer(3, gl.GL_FLOAT, 0, data)
+    def bad_stride(stride):
+        def step(gl):
+            """(Mesa stores a negative stride or one over 2048 despite its
+            error, as for the other pointers, see README: set back before
+            the values are compared)"""
+            try:
+                gl.glSecondaryColorPointer(3, gl.GL_FLOAT, stride, data)
+            finally:
+                gl.glSecondaryColorPointer(3, gl.GL_FLOAT, 0, data)
+        return step
 
     def inside(gl):
         gl.glBegin(gl.GL_POINTS)
@@ -567,7 +580,12 @@ def test_errors_change_nothing(backend):
         lambda gl: gl.glSecondaryColorPointer(1, gl.GL_SHORT, 0, data),
         lambda gl: gl.glSecondaryColorPointer(5, gl.GL_FLOAT, 4, data),
         lambda gl: gl.glSecondaryColorPointer(4, 0x1234, 0, data),
-        negative_stride,
+        lambda gl: gl.glSecondaryColorPointer(gl.GL_BGRA, gl.GL_FLOAT, 0, data),
+        lambda gl: gl.glSecondaryColorPointer(gl.GL_BGRA, 0x1234, 0, data),
+        lambda gl: gl.glColorPointer(gl.GL_BGRA, gl.GL_SHORT, 0, data),
+        lambda gl: gl.glSecondaryColorPointer(3, gl.GL_FLOAT, 2048, data),
+        lambda gl: gl.glSecondaryColorPointer(3, gl.GL_FLOAT, 0, data),
+        bad_stride(-4), bad_stride(2049),
         inside,
         lambda gl: gl.glSecondaryColor3f("x", 0.0, 0.0),
         lambda gl: gl.glSecondaryColor3ub(1.5, 0, 0),
