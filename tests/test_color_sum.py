@@ -192,8 +192,8 @@ def test_lighting_separate_specular_and_two_sides(check):
     not_blank(expected)
 
 
-PRIMITIVES = list(itertools.product(("lines", "points", "GL_LINE", "GL_POINT", "back"),
-                                    ("GL_SMOOTH", "GL_FLAT")))
+PRIMITIVES = list(itertools.product(("lines", "points", "GL_LINE", "GL_POINT", "back",
+                                     "GL_LINE before"), ("GL_SMOOTH", "GL_FLAT")))
 
 
 def test_lines_points_unfilled_and_back_faces(check):
@@ -214,9 +214,9 @@ def test_lines_points_unfilled_and_back_faces(check):
             gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
             gl.glEnable(gl.GL_COLOR_SUM)
             gl.glShadeModel(getattr(gl, shade))
-            if kind.startswith("GL_"):
-                gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, kind))
-                sheet(gl)
+            if kind.startswith("GL_"):  # (the current secondary color too: flat, clipped)
+                gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, kind.split()[0]))
+                sheet(gl, secondary="before" if kind.endswith("before") else "vertex")
             elif kind == "back":
                 gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
                 gl.glFrontFace(gl.GL_CW)
@@ -225,8 +225,8 @@ def test_lines_points_unfilled_and_back_faces(check):
                 mode = gl.GL_LINE_STRIP if kind == "lines" else gl.GL_POINTS
                 sheet(gl, rows=(0, 2, 4), mode=mode)
             gl.glPopAttrib()
-        tiles(gl, 5, len(PRIMITIVES), draw)
-    expected, _ = check(scene, 5 * TILE, 2 * TILE, **EXACT)
+        tiles(gl, 6, len(PRIMITIVES), draw)
+    expected, _ = check(scene, 6 * TILE, 2 * TILE, **EXACT)
     not_blank(expected)
 
 
