@@ -104,6 +104,20 @@ class FeedbackCommands:
             self.feedback.token(_F(token))
 
 
+def raster_token(state, token):
+    """glBitmap, glDrawPixels, glCopyPixels outside GL_RENDER (drawpix.c):
+    in GL_FEEDBACK, the token and the raster position's vertex when it is
+    valid; in GL_SELECT nothing."""
+    if state.select.mode != GL_FEEDBACK or not state.raster.valid:
+        return
+    state.renderer.flush()
+    r = state.raster
+    fb = state.feedback
+    fb.token(_F(token))
+    fb.vertex(tuple(_F(v) for v in r.position), tuple(_F(v) for v in r.color),
+              tuple(_F(v) for v in r.texcoords[0]))
+
+
 def install(state_cls):
     for name, value in vars(FeedbackCommands).items():
         if callable(value) and not name.startswith("__"):

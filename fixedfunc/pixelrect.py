@@ -301,9 +301,10 @@ class PixelState:
             return s.error(GL_INVALID_OPERATION)  # (missing dest buffer)
         if isinstance(data, tuple) and isinstance(data[0], Exception):
             raise data[0]
-        if not s.raster.valid or width == 0 or height == 0 or data is None:
-            return
         if s.select.mode != 0x1C00:  # (drawpix.c: drawn in GL_RENDER only)
+            from .feedback import GL_DRAW_PIXEL_TOKEN, raster_token
+            return raster_token(s, GL_DRAW_PIXEL_TOKEN)
+        if not s.raster.valid or width == 0 or height == 0 or data is None:
             return
         raw, store = data
         x, y = _lroundf(s.raster.position[0]), _lroundf(s.raster.position[1])
@@ -345,9 +346,10 @@ class PixelState:
             return s.error(GL_INVALID_ENUM)
         if type in (GL_STENCIL, P.GL_DEPTH_STENCIL) and not self.has_stencil():
             return s.error(GL_INVALID_OPERATION)  # (missing source or dest buffer)
-        if not s.raster.valid or width == 0 or height == 0:
-            return
         if s.select.mode != 0x1C00:  # (drawpix.c: copied in GL_RENDER only)
+            from .feedback import GL_COPY_PIXEL_TOKEN, raster_token
+            return raster_token(s, GL_COPY_PIXEL_TOKEN)
+        if not s.raster.valid or width == 0 or height == 0:
             return
         dx, dy = _lroundf(s.raster.position[0]), _lroundf(s.raster.position[1])
         if type == P.GL_DEPTH_STENCIL:

@@ -313,7 +313,10 @@ class Raster:
         self.state.modelview.analyse()  # _mesa_valid_to_render validates state
         self.state.texture.analyse()
         x, y = self.position[0], self.position[1]
-        if width > 0 and height > 0 and self.state.select.mode == 0x1C00:  # (GL_RENDER only)
+        if self.state.select.mode != 0x1C00:  # (drawpix.c: feedback's token, or nothing)
+            from .feedback import GL_BITMAP_TOKEN, raster_token
+            raster_token(self.state, GL_BITMAP_TOKEN)
+        elif width > 0 and height > 0:
             # Mesa's pixel rounding: floor(raster + 0.0001 - origin), in GLfloat.
             wx = math.floor(f32(f32(x + f32(0.0001)) - xorig))
             wy = math.floor(f32(f32(y + f32(0.0001)) - yorig))

@@ -262,3 +262,32 @@ def test_edge_flags_deviation(backend):
     actual = testing.run_fixedfunc(_feedback(_flagged_outline(True), "GL_3D"), backend,
                                    SIZE, SIZE)
     assert actual == spec
+
+
+def raster(gl, glu):
+    """glBitmap, glDrawPixels and glCopyPixels: their tokens at the raster
+    position (lit, textured coordinates), none when it is invalid."""
+    _frustum(gl)
+    gl.glColor4f(0.3, 0.6, 0.9, 0.5)
+    gl.glTexCoord4f(0.5, 0.25, 2.0, 1.0)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glScalef(2.0, 3.0, 1.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glRasterPos3f(0.1, 0.2, 0.3)
+    gl.glBitmap(8, 1, 0, 0, 2.5, 1, b"\xff")
+    gl.glBitmap(0, 0, 0, 0, 2.5, 1, None)
+    gl.glDrawPixels(1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, b"\xff\xff\xff\xff")
+    gl.glCopyPixels(0, 0, 2, 2, gl.GL_COLOR)
+    gl.glPassThrough(1)
+    gl.glRasterPos3f(9, 0.2, 0.3)  # invalid
+    gl.glBitmap(8, 1, 0, 0, 2, 0, b"\xff")
+    gl.glDrawPixels(1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, b"\xff\xff\xff\xff")
+    gl.glWindowPos3f(3, 4, 0.25)
+    gl.glCopyPixels(0, 0, 2, 2, gl.GL_COLOR)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glRasterPos3f(-0.4, 0.2, -0.9)
+    gl.glDrawPixels(0, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, b"")
+
+
+SCENES.append(raster)
