@@ -146,6 +146,22 @@ def _clip_polygon(verts, edges, clipmask, planes, xform):
     return (verts, edges) if n >= 3 else None
 
 
+def _flat_clipped(clipped, original):
+    """do_clip_tri under flat shading: the polygon's first vertex takes the
+    provoking vertex's colors (copy_flat); so do the clipper's new
+    vertices, which Mesa 22.3 leaves unset (README's deviations)."""
+    verts, edges = clipped
+    prov = original[2]
+    out = []
+    for k, v in enumerate(verts):
+        if v is prov or (k and any(v is o for o in original)):
+            out.append(v)
+        else:
+            out.append(Vertex(v.clip, v.win, (prov.attrs[0],) + v.attrs[1:2] + (prov.attrs[2],)
+                              + v.attrs[3:], v.edge))
+    return out, edges
+
+
 def _fan(verts, edges):
     """emit_poly (provoking last): (v0, v1, v2, header flags) per triangle;
     flag bit j is DRAW_PIPE_EDGE_FLAG_j (the edge from v_j), bit 3 the
@@ -166,10 +182,16 @@ def _fan(verts, edges):
 class _Faces:
     """The cull and unfilled stages' decisions from a triangle's det."""
 
-    def __init__(self, state):
+    def __init__(self, state, colored):
         self.cull = state.cull_face_mode if state.caps[GL_CULL_FACE] else None
         self.front_ccw = state.front_face == GL_CCW
         self.modes = state.polygon_mode
+        # The color stages, when the vertices carry (color, texcoord, back
+        # color): the twoside stage (two-sided lighting) and the flatshade
+        # stage (flat shading with a face unfilled: precalc_flat).
+        self.twoside = colored and state.caps[0x0B50] and state.lighting.two_side  # LIGHTING
+        self.flat = colored and state.shade_model_flat
+        self.flatshade = self.flat and self.modes != (GL_FILL, GL_FILL)
 
     def culled(self, det):
         if self.cull is None:
@@ -184,6 +206,10 @@ class _Faces:
         return self.modes[0] if front else self.modes[1]
 
 
+def _with_color(v, color):
+    return Vertex(v.clip, v.win, (color,) + v.attrs[1:], v.edge)
+
+
 def _triangle(tri, faces):
     """What the cull and unfilled stages make of one triangle
     (v0, v1, v2, header flags)."""
@@ -191,6 +217,10 @@ def _triangle(tri, faces):
     det = _det(*v)
     if faces.culled(det):
         return
+    if faces.twoside and det * (-1 if faces.front_ccw else 1) < 0:  # (back facing)
+        v = tuple(_with_color(u, u.attrs[2]) for u in v)
+    if faces.flatshade:  # (draw_pipe_flatshade.c: the provoking (last) vertex's color)
+        v = (_with_color(v[0], v[2].attrs[0]), _with_color(v[1], v[2].attrs[0]), v[2])
     mode = faces.mode(det)
     if mode == GL_FILL:
         yield "tri", v, False
@@ -275,14 +305,20 @@ def run_pipeline(renderer, cls, source, slots, attributes=()):
                 if cm[i] == 0:
                     yield "point", (vertex(int(i)),), False
             return
+        faces = _Faces(s, bool(attributes))
         if cls == LINE_CLASS:
             for n, (a, b) in enumerate(idx.reshape(-1, 2)):
-                line = _clip_line(vertex(int(a)), vertex(int(b)), int(cm[a]), int(cm[b]),
-                                  planes, xform)
-                if line is not None:
-                    yield "line", line, False  # (its own reset stays in the stipple stage)
+                va, vb = vertex(int(a)), vertex(int(b))
+                line = _clip_line(va, vb, int(cm[a]), int(cm[b]), planes, xform)
+                if line is None:
+                    continue
+                if faces.flat:  # (copy_flat to a moved end; the flatshade stage to v0)
+                    line = tuple(u if u is va or u is vb else _with_color(u, vb.attrs[0])
+                                 for u in line)
+                    if faces.flatshade:
+                        line = (_with_color(line[0], line[1].attrs[0]), line[1])
+                yield "line", line, False  # (its own reset stays in the stipple stage)
             return
-        faces = _Faces(s)
         tri = idx.reshape(-1, 3)
         tri_edges = (np.asarray(edges).reshape(-1, 3) if edges is not None
                      else np.ones(tri.shape, np.uint8))
@@ -299,6 +335,8 @@ def run_pipeline(renderer, cls, source, slots, attributes=()):
                 continue
             clipped = _clip_polygon(verts, e, int(ma | mb | md), planes, xform)
             if clipped is not None:
+                if faces.flat:
+                    clipped = _flat_clipped(clipped, verts)
                 for piece in _fan(*clipped):
                     yield from _triangle(piece, faces)
 

@@ -148,7 +148,8 @@ def _vertex_outputs(r, cls, source, slots, slot_serial):
     r.material_color = getattr(source, "material_color", None)
     key = r._key(cls, source.vertex_material_mask, palette=len(slots[0]) > 1)
     tex0 = key.texture is not None and key.texture.units[0] is not None
-    varyings = ["FFVertex.color"] + (["FFVertex.texcoord[0]"] if tex0 else [])
+    varyings = ["FFVertex.color", "FFVertex.back_color"] + (["FFVertex.texcoord[0]"]
+                                                            if tex0 else [])
     programs = r.__dict__.setdefault(_PROGRAMS, {})
     prog = programs.get(key)
     if prog is None:
@@ -170,7 +171,7 @@ def _vertex_outputs(r, cls, source, slots, slot_serial):
         vbo.release()
         out.release()
     values = values.reshape(n, len(varyings), 4)
-    return values[:, 0].copy(), (values[:, 1].copy() if tex0 else None)
+    return values[:, 0].copy(), values[:, 1].copy(), (values[:, 2].copy() if tex0 else None)
 
 
 def feedback_draw(renderer, cls, source, slots, slot_serial):
@@ -181,19 +182,19 @@ def feedback_draw(renderer, cls, source, slots, slot_serial):
         raise NotImplementedError("glRenderMode(GL_FEEDBACK) with a GLSL program bound is not "
                                   "emulated: its vertex outputs are not known to fixedfunc")
     fb = s.feedback
-    colors, texcoords = _vertex_outputs(renderer, cls, source, slots, slot_serial)
-    attributes = (colors,) if texcoords is None else (colors, texcoords)
-    current_tex = None
+    colors, back, texcoords = _vertex_outputs(renderer, cls, source, slots, slot_serial)
     if texcoords is None:
         # ffvertex_prog.c: in GL_FEEDBACK the program writes TEX0 anyway,
         # unit 0's coordinates as given (no texture matrix or texgen without
         # a texture): the vertices' own, or the current ones.
         columns = getattr(source, "columns", None) or source._columns
         if "a_texcoord" in columns:
-            attributes = (colors, np.asarray(columns["a_texcoord"], np.float32))
+            texcoords = np.asarray(columns["a_texcoord"], np.float32)
         else:
             from .immediate import TEXCOORD
-            current_tex = tuple(_F(v) for v in s.asm.current(TEXCOORD))
+            texcoords = np.broadcast_to(np.asarray(s.asm.current(TEXCOORD), np.float32),
+                                        colors.shape)
+    attributes = (colors, texcoords, back)
     height = _F(renderer.frame_height)
     # The stage's stipple-reset flag (feedback_reset_stipple_counter): set
     # by the unfilled stage only, kept across draws.
@@ -212,7 +213,7 @@ def feedback_draw(renderer, cls, source, slots, slot_serial):
             fb.token(_F(GL_POINT_TOKEN))
         for v in verts:
             win = (v.win[0], _F(height - v.win[1]), v.win[2], _F(_F(1) / v.win[3]))
-            fb.vertex(win, v.attrs[0], v.attrs[1] if current_tex is None else current_tex)
+            fb.vertex(win, v.attrs[0], v.attrs[1])
     renderer._feedback_reset = reset
 
 

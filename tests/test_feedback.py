@@ -291,3 +291,60 @@ def raster(gl, glu):
 
 
 SCENES.append(raster)
+
+
+def two_sided(gl, glu):
+    """Two-sided lighting: back faces (the clipper's pieces each faced on
+    their own) give their back colors (the twoside stage)."""
+    _frustum(gl)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+    gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, (0.1, 0.9, 0.1, 1.0))
+    gl.glNormal3f(0, 0, 1)
+    _prim(gl, gl.GL_TRIANGLES, TRI + TRI[::-1])
+    gl.glFrontFace(gl.GL_CW)
+    _prim(gl, gl.GL_QUADS, QUAD)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    _prim(gl, gl.GL_TRIANGLES, TRI + TRI[::-1])
+    _prim(gl, gl.GL_POLYGON, PENTAGON)
+
+
+def flat(gl, glu):
+    """Flat shading: filled primitives keep their vertices' colors, lines
+    the clipper moves take the provoking vertex's, unfilled faces the
+    provoking vertex's throughout (the flatshade stage)."""
+    _frustum(gl)
+    gl.glShadeModel(gl.GL_FLAT)
+    _colored(gl, gl.GL_TRIANGLES, TRI)
+    _colored(gl, gl.GL_LINE_STRIP, [(-3, 0, 1.5), (0.3, 0.2, -4), (0, 0, 0)])
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    _colored(gl, gl.GL_POLYGON, PENTAGON)
+    _colored(gl, gl.GL_QUADS, QUAD)
+    _colored(gl, gl.GL_LINES, [(-3, 0, 1.5), (0.3, 0.2, -4)])
+    gl.glPolygonMode(gl.GL_FRONT, gl.GL_POINT)
+    _colored(gl, gl.GL_TRIANGLES, TRI + TRI[::-1])
+
+
+SCENES += [two_sided, flat]
+
+
+def _flat_clipped(gl, glu):
+    _frustum(gl)
+    gl.glShadeModel(gl.GL_FLAT)
+    _colored(gl, gl.GL_QUADS, QUAD)
+
+
+def test_flat_clipped_deviation(backend):
+    """A Mesa 22.3 bug (README's deviations): under flat shading the
+    clipper leaves the colors of the vertices it makes unset (garbage in
+    GL_FEEDBACK); fixedfunc gives them the provoking vertex's color."""
+    def colors(result):
+        return [v[1] for item in result[3] for v in item[1:]]
+    expected = testing.run_mesa(_feedback(_flat_clipped, "GL_3D_COLOR"), SIZE, SIZE)
+    actual = testing.run_fixedfunc(_feedback(_flat_clipped, "GL_3D_COLOR"), backend, SIZE, SIZE)
+    provoking = [0.75, 0.4000000059604645, 0.5, 0.625]  # (the quad's fourth vertex)
+    assert len(colors(expected)) >= 9 and any(c != provoking for c in colors(expected))
+    assert colors(actual) == [provoking] * len(colors(expected))
+    assert [[v[0] for v in item[1:]] for item in actual[3]] == \
+        [[v[0] for v in item[1:]] for item in expected[3]]  # (the positions are Mesa's)
