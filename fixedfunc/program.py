@@ -118,7 +118,8 @@ def make_key(flat, unfilled=0, points=False, lighting=None, palette=False, color
     if texture is not None and (lit or not texture_program.needs_eye(texture)):
         texture = texture._replace(normals=0)  # (lighting's FF_NORMALS serves, or none is needed)
     raster = features.get("raster")
-    sprites = bool(raster) and "point_sprite_unfilled" in raster  # (not snapped: rasterization)
+    sprites = bool(raster) and ("point_sprite_unfilled" in raster
+                                or "point_smooth_unfilled" in raster)  # (not snapped)
     return ProgramKey(int(bool(flat)), int(unfilled),
                       int(bool(points or (unfilled == GL_POINT and not sprites))),
                       lighting, int(bool(palette)), int(bool(color_current) and not lit),

@@ -192,6 +192,13 @@ def outline_stipple_pass(key):
         key.unfilled == GL_LINE_MODE
 
 
+def smooth_point_pass(key):
+    """Whether the pass of ``key`` draws GL_POINT polygons' points smooth
+    (unfilled_aapoint.glsl), under the stipple's native viewport."""
+    return bool(key.raster) and "point_smooth_unfilled" in key.raster and \
+        key.unfilled == GL_POINT_MODE
+
+
 def sprites_on(state):
     """GL_POINT_SPRITE: points rasterize as core GL's do (no legacy snapping)."""
     return state.caps[GL_POINT_SPRITE]
@@ -251,6 +258,9 @@ def _key(state, cls, renderer):
             units = state.textures.key()
             mask = state.textures.coord_replace & ((1 << len(units)) - 1)
             flags += ("point_sprite_unfilled", f"replace{mask}")
+        if smooth_points_on(state) and GL_POINT_MODE in state.polygon_mode and (
+                renderer is None or renderer.user_program is None):
+            flags += ("point_smooth_unfilled",)  # (unfilled_aapoint.glsl)
         if state.point_attenuation != (1.0, 0.0, 0.0) and GL_POINT_MODE in state.polygon_mode:
             flags += ("point_atten",)  # (the points of GL_POINT polygons: per-vertex sizes)
         if outline_stipple_on(state, renderer):
@@ -272,6 +282,9 @@ def _defines(value, key):
     if "polygon_stipple" in value and not key.unfilled:
         lines.append("#define FF_POLYGON_STIPPLE 1")
     if "point_smooth" in value:
+        lines.append("#define FF_POINT_SMOOTH 1")
+    if "point_smooth_unfilled" in value and key.unfilled == GL_POINT_MODE:
+        lines.append("#define FF_UNFILLED_SMOOTH 1")
         lines.append("#define FF_POINT_SMOOTH 1")
     if "point_atten" in value and key.unfilled == GL_POINT_MODE:
         lines.append("#define FF_UNFILLED_ATTEN 1")
@@ -388,7 +401,7 @@ def _upload(renderer, prog, key):
         clamped = struct.pack("3f", s.point_size, max(s.point_size_min, lo),
                               min(s.point_size_max, hi))
         prog.set("u_point_clamped", clamped, clamped)
-    if "point_smooth" in key.raster:
+    if "point_smooth" in key.raster or smooth_point_pass(key):
         from .renderer import depth_xform, window_xform
         serial = ("aapoint", s.viewport, s.depth_range, renderer.frame_height)
         prog.set("u_window_xform", serial, window_xform(s.viewport, renderer.frame_height))

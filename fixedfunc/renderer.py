@@ -641,7 +641,8 @@ class Renderer:
         # same draw (glPolygonMode(GL_FRONT, GL_POINT)) under the GL one.
         viewport = self._point_viewport() if key.points else self.state.viewport
         if key.raster and ("line_stipple" in key.raster or "point_smooth" in key.raster
-                           or rasterization.outline_stipple_pass(key)):
+                           or rasterization.outline_stipple_pass(key)
+                           or rasterization.smooth_point_pass(key)):
             viewport = rasterization.stipple_viewport(self)  # (its pieces land exactly)
         if self.user_program is None:  # (a user program's: glsl.py)
             on = rasterization.per_vertex_size(key)

@@ -32,7 +32,7 @@ layout(line_strip, max_vertices = 32) out;
 float ff_gs_psize;
 #define FF_POINT_SIZE ff_gs_psize
 void ff_point_size(float s) {
-#ifdef FF_UNFILLED_SPRITE
+#if defined(FF_UNFILLED_SPRITE) || defined(FF_UNFILLED_SMOOTH)
     ff_gs_psize = s;
 #else
     ff_gs_psize = min(max(1.0, ceil(s - 0.5)), 255.0);
@@ -46,7 +46,11 @@ void ff_point_size(float s) {
 #endif
 #include <point_pars_vertex>
 #include <unfilled_clip>
+#ifdef FF_UNFILLED_SMOOTH
+layout(triangle_strip, max_vertices = 12) out;
+#else
 layout(points, max_vertices = 16) out;
+#endif
 #endif
 
 #ifdef FF_POLYGON_OFFSET
@@ -56,6 +60,9 @@ layout(points, max_vertices = 16) out;
 in FF_VERTEX_BLOCK ff_in[];
 in float v_edge[];
 out FF_VERTEX_BLOCK ff_out;
+#if defined(FF_UNFILLED_SMOOTH) && FF_UNFILLED == FF_MODE_POINT
+#include <unfilled_aapoint>
+#endif
 
 // An outline's line vertex: emitted, or under the line stipple captured as
 // an end of the edge, which FF_LINE_END then stipples.
@@ -77,7 +84,7 @@ bool ff_back_facing;
 void ff_emit(int i, int provoking) {
 #if FF_UNFILLED == FF_MODE_LINE
     gl_Position = ff_emitted(gl_in[i].gl_Position);
-#elif defined(FF_UNFILLED_SPRITE)
+#elif defined(FF_UNFILLED_SPRITE) || defined(FF_UNFILLED_SMOOTH)
     // (point sprites: core GL's points, at Mesa's window position)
     FF_SIZE_POINT(gl_in[i].gl_PointSize);
     gl_Position = ff_emitted(gl_in[i].gl_Position);
@@ -118,6 +125,18 @@ void ff_emit(int i, int provoking) {
     FF_USER_EMIT(i);
 #if FF_UNFILLED == FF_MODE_LINE
     FF_LINE_VERTEX();
+#elif defined(FF_UNFILLED_SMOOTH)
+    {
+        vec4 p = gl_in[i].gl_Position;
+        FF_EXACT float rhw = 1.0 / p.w;
+        FF_EXACT float nz = p.z * rhw;
+        float z = ff_fma(nz, u_depth_xform.x, u_depth_xform.y);
+#ifdef FF_POLYGON_OFFSET
+        FF_EXACT float moved = z + ff_zoffset;
+        z = clamp(moved, 0.0, 1.0);
+#endif
+        ff_aapoint(vec3(ff_window(p), z), p.w, FF_POINT_SIZE);
+    }
 #else
     EmitVertex();
 #endif
@@ -170,7 +189,7 @@ void ff_emit_clipped(int j) {
     // the vertices the clipper made; the triangle's own corners keep the
     // window positions Mesa's shading gave them (ff_emitted).
     gl_Position = ff_clip_new[j] ? p : ff_emitted(p);
-#elif defined(FF_UNFILLED_SPRITE)
+#elif defined(FF_UNFILLED_SPRITE) || defined(FF_UNFILLED_SMOOTH)
     FF_SIZE_POINT(ff_clip_psize[j].x);
     gl_Position = ff_clip_new[j] ? p : ff_emitted(p);
     FF_EMIT_SIZE();
@@ -210,6 +229,20 @@ void ff_emit_clipped(int j) {
     FF_USER_EMIT_CLIPPED(j);
 #if FF_UNFILLED == FF_MODE_LINE
     FF_LINE_VERTEX();
+#elif defined(FF_UNFILLED_SMOOTH)
+    {
+        vec4 q = ff_clip_pos[j];
+        FF_EXACT float rhw = 1.0 / q.w;
+        FF_EXACT float nz = q.z * rhw;
+        FF_EXACT float sz = nz * u_depth_xform.x;
+        FF_EXACT float cz = sz + u_depth_xform.y;
+        float z = ff_clip_new[j] ? cz : ff_fma(nz, u_depth_xform.x, u_depth_xform.y);
+#ifdef FF_POLYGON_OFFSET
+        FF_EXACT float moved = z + ff_zoffset;
+        z = clamp(moved, 0.0, 1.0);
+#endif
+        ff_aapoint(vec3(ff_clip_window(j), z), q.w, FF_POINT_SIZE);
+    }
 #else
     EmitVertex();
 #endif

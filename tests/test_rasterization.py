@@ -389,15 +389,17 @@ def test_point_sprites(check, origin, replace, size):
 
 
 @pytest.mark.parametrize("variant", ["plain", "lower-left", "perspective-clipped",
-                                     "attenuated", "attenuated-legacy"])
-def test_point_sprites_of_point_polygons(check, variant):
+                                     "attenuated", "attenuated-legacy", "smooth",
+                                     "attenuated-smooth"])
+def test_points_of_point_polygons(check, variant):
     """glPolygonMode(GL_POINT) under GL_POINT_SPRITE: Mesa's unfilled stage
     hands its points to llvmpipe's sprite setup, so they are float-sized
     sprites at the vertices' window positions (the clipper's where it cut
     the polygon), with GL_COORD_REPLACE across them.  Under distance
     attenuation each point takes its vertex's size (the clipper's
     interpolation of it at the vertices it makes), rounded for legacy
-    points."""
+    points.  GL_POINT_SMOOTH sends them through the aapoint stage: discs
+    of the float size, coverage into alpha (aapoint_geometry.glsl)."""
     def scene(gl, glu):
         gl.glClearColor(0.1, 0.1, 0.2, 1.0)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT)
@@ -414,8 +416,12 @@ def test_point_sprites_of_point_polygons(check, variant):
         if variant.startswith("attenuated"):
             gl.glPointParameterfv(gl.GL_POINT_DISTANCE_ATTENUATION, (0.2, 0.5, 0.3))
             gl.glPointParameterf(gl.GL_POINT_SIZE_MAX, 9.0)
-        if variant == "attenuated-legacy":
+        if variant in ("attenuated-legacy", "smooth", "attenuated-smooth"):
             gl.glDisable(gl.GL_POINT_SPRITE)
+        if variant.endswith("smooth"):
+            gl.glEnable(gl.GL_POINT_SMOOTH)
+            gl.glEnable(gl.GL_BLEND)
+            gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
         if variant != "plain" and variant != "lower-left":
             gl.glMatrixMode(gl.GL_PROJECTION)
             gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 6.0)
