@@ -85,6 +85,7 @@ CASES = [
     ("bezmesh", 1),      # bezmesh.c: glMap2f, GL_AUTO_NORMAL, glEvalMesh2(GL_FILL), lit
     ("hud", 3),          # a bitmap-font HUD by glWindowPos2i, a lit glRasterPos3f label
     ("polyoff", 5),      # polyoff.c: an offset lit sphere outlined; its keys move it, offset
+    ("picksquare", 5),   # picksquare.c: selection under gluPickMatrix, timers for the clicks
 ]
 
 # Exact, except objects.py: 14 of its pixels (on the wire objects) differ
@@ -131,9 +132,14 @@ def test_program_frames_match_pyopengl_and_freeglut(program, frames, xdisplay, t
         if report:
             mismatches.append(f"frame {i}: {report}")
     assert not mismatches, "\n".join(mismatches)
+    if program == "picksquare":  # (its hit records, printed, as PyOpenGL + Mesa gives them)
+        def hits(text):
+            return [line for line in text.splitlines()
+                    if line.strip().startswith(("hits", "number", "z1", "names"))]
+        assert hits(ours.stderr) == hits(err) and len(hits(err)) >= 8
     # The frames are not all the same picture (the run really animates).
     if program in ("spincube", "movelight", "colormat", "nehe06", "nehe07", "spheremap",
-                   "lightmap"):
+                   "lightmap", "picksquare"):
         first, last = _load(tmp_path / "ff-1.png"), _load(tmp_path / f"ff-{frames - 1}.png")
         assert (first != last).any()
 
