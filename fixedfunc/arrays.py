@@ -2,12 +2,20 @@
 
 The arrays live in client memory, as in GL: a pointer call keeps a reference
 to the caller's numpy array (converted to the declared type only when it is
-not that type already, as PyOpenGL does), and a draw reads it then.  Every
+not that type already, as PyOpenGL does), and a draw reads it then.  With a
+buffer bound to GL_ARRAY_BUFFER the pointer is a byte offset into it
+(None, an int or a ctypes.c_void_p, as PyOpenGL passes one) and the array
+keeps the buffer: a draw reads the buffer's data store as it is then
+(buffers.py).  Every
 read is bounds-checked: an index past the end of an array raises IndexError
 instead of reading past it.
 """
+import ctypes
+
 import numpy as np
 
+from .buffers import (GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER, GL_PIXEL_PACK_BUFFER,
+                      GL_PIXEL_UNPACK_BUFFER, is_offset, offset_of)
 from .capabilities import MAX_CLIENT_ATTRIB_STACK_DEPTH
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
 
@@ -73,19 +81,28 @@ GL_BGRA = 0x80E1
 
 
 class Array:
-    __slots__ = ("size", "type", "stride", "data", "normalized", "bgra")
+    __slots__ = ("size", "type", "stride", "data", "normalized", "bgra", "buffer", "offset")
 
     def __init__(self, size, type_):
         self.size, self.type, self.stride = size, type_, 0
         self.data = None  # the caller's array, as bytes-compatible numpy
         self.normalized = False
         self.bgra = False  # a generic array of size GL_BGRA
+        self.buffer = None  # the buffers.Buffer it reads, from byte ``offset``
+        self.offset = 0
 
     def copy(self):
         other = Array(self.size, self.type)
         other.stride, other.data, other.normalized = self.stride, self.data, self.normalized
-        other.bgra = self.bgra
+        other.bgra, other.buffer, other.offset = self.bgra, self.buffer, self.offset
         return other
+
+    def store(self):
+        """The bytes the array reads: the caller's array, or its buffer's data
+        store from the offset on (as it is now); None without data."""
+        if self.buffer is not None:
+            return self.buffer.data[self.offset:]
+        return self.data
 
     @property
     def element_bytes(self):
@@ -93,9 +110,10 @@ class Array:
 
     def count(self):
         """How many elements the array holds."""
-        if self.data is None:
+        data = self.store()
+        if data is None:
             return 0
-        nbytes = self.data.nbytes
+        nbytes = data.nbytes
         step = self.stride or self.element_bytes
         return 0 if nbytes < self.element_bytes else (nbytes - self.element_bytes) // step + 1
 
@@ -104,7 +122,8 @@ class Array:
 
         ``snorm``: normalized values as the GPU fetches them (draws); False:
         as Mesa converts them on the CPU (glArrayElement, display lists)."""
-        if self.data is None:
+        data = self.store()
+        if data is None:
             raise ValueError(f"{what} is enabled but has no data: call its pointer function")
         n = self.count()
         if len(indices) and (int(indices.max()) >= n or int(indices.min()) < 0):
@@ -113,8 +132,8 @@ class Array:
                                  f"{what}; nothing was drawn")
             raise IndexError(f"vertex {int(indices.max())} is past the end of the {what} "
                              f"({n} elements); nothing was drawn")
-        raw = np.frombuffer(self.data, np.uint8) if not isinstance(self.data, np.ndarray) \
-            else self.data.reshape(-1).view(np.uint8)
+        raw = np.frombuffer(data, np.uint8) if not isinstance(data, np.ndarray) \
+            else data.reshape(-1).view(np.uint8)
         step = self.stride or self.element_bytes
         rows = np.lib.stride_tricks.as_strided(raw, shape=(n, self.element_bytes),
                                                strides=(step, 1), writeable=False)
@@ -178,8 +197,8 @@ def as_client_array(pointer, type_):
     if isinstance(pointer, (bytes, bytearray, memoryview)):
         return np.frombuffer(pointer, np.uint8)
     if pointer is None or isinstance(pointer, int):
-        raise TypeError("fixedfunc has no buffer objects: pass the vertex data itself "
-                        "(a numpy array or a sequence), not an offset")
+        raise TypeError("an offset needs a buffer bound to GL_ARRAY_BUFFER (glBindBuffer); "
+                        "without one pass the vertex data itself (a numpy array or a sequence)")
     return np.ascontiguousarray(pointer, dtype=DTYPES[type_])
 
 
@@ -221,16 +240,36 @@ class ClientArrays:
             return self.state.error(GL_INVALID_OPERATION)
         if not bgra and size not in sizes:
             return self.state.error(GL_INVALID_VALUE)
-        data = as_client_array(pointer, type_)
+        data, buf, offset = self.source(pointer, type_)
         a = self.arrays[array]
         a.size, a.type, a.stride, a.data = 4 if bgra else int(size), int(type_), int(stride), data
         a.bgra = bgra
+        a.buffer, a.offset = buf, offset
+        if buf is not None:  # PyOpenGL's return for an offset
+            return None if pointer is None else ctypes.c_void_p(offset or None)
         return data  # PyOpenGL's pointer functions return the array they keep
 
     def size_of(self, array):
         """The GL_*_ARRAY_SIZE query: GL_BGRA for a BGRA array."""
         a = self.arrays[array]
         return GL_BGRA if a.bgra else a.size
+
+    def source(self, pointer, type_):
+        """(client data, buffer, offset) of a pointer argument: an offset into
+        the GL_ARRAY_BUFFER binding when one is bound and the pointer is one."""
+        buf = self.state.buffers.bound[GL_ARRAY_BUFFER]
+        if buf is not None and is_offset(pointer):
+            return None, buf, offset_of(pointer)
+        return as_client_array(pointer, type_), None, 0
+
+    def all_arrays(self):
+        return list(self.arrays.values()) + self.texcoords + self.generic
+
+    def unbind_buffer(self, buf):
+        """A deleted buffer leaves the arrays that read it (Mesa's unbind)."""
+        for a in self.all_arrays():
+            if a.buffer is buf:
+                a.buffer, a.data = None, None
 
     def set_generic_pointer(self, index, size, type_, normalized, stride, pointer):
         """glVertexAttribPointer, checked as Mesa's _mesa_VertexAttribPointer
@@ -246,9 +285,10 @@ class ClientArrays:
             return self.state.error(GL_INVALID_OPERATION)
         if not bgra and not 1 <= size <= 4:
             return self.state.error(GL_INVALID_VALUE)
-        data = as_client_array(pointer, type_)
+        data, buf, offset = self.source(pointer, type_)
         a = self.generic[index]
         a.size, a.type, a.stride, a.data = 4 if bgra else int(size), int(type_), int(stride), data
+        a.buffer, a.offset = buf, offset
         a.normalized, a.bgra = bool(normalized), bgra
         return None
 
@@ -347,8 +387,12 @@ class ClientArrays:
             saved = ({k: a.copy() for k, a in self.arrays.items()}, dict(self.enabled),
                      [a.copy() for a in self.generic], self.generic_on,
                      [a.copy() for a in self.texcoords], list(self.texcoords_on),
-                     self.active_texture)
+                     self.active_texture,
+                     self.state.buffers.snapshot((GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER)))
         pixel_store = self.state.raster.snapshot_pixel_store() if mask & 0x1 else None
+        if pixel_store is not None:  # (Mesa's copy_pixelstore: the pack/unpack buffers too)
+            pixel_store = (pixel_store, self.state.buffers.snapshot(
+                (GL_PIXEL_PACK_BUFFER, GL_PIXEL_UNPACK_BUFFER)))
         self.stack.append((saved, pixel_store))  # 0x1: GL_CLIENT_PIXEL_STORE_BIT
 
     def pop(self):
@@ -356,10 +400,12 @@ class ClientArrays:
             return self.state.error(GL_STACK_UNDERFLOW)
         saved, pixel_store = self.stack.pop()
         if pixel_store is not None:
-            self.state.raster.restore_pixel_store(pixel_store)
+            self.state.raster.restore_pixel_store(pixel_store[0])
+            self.state.buffers.restore(pixel_store[1])
         if saved is not None:
             arrays, enabled, self.generic, self.generic_on, self.texcoords, self.texcoords_on, \
-                self.active_texture = saved
+                self.active_texture, bindings = saved
+            self.state.buffers.restore(bindings)
             self.arrays = arrays
             self.enabled = enabled
             self._select_unit()
@@ -416,7 +462,10 @@ def set_interleaved(client, fmt, stride, pointer):
     if fmt not in INTERLEAVED:
         return client.state.error(GL_INVALID_ENUM)
     layout, size = interleaved_layout(fmt)
-    if isinstance(pointer, np.ndarray):
+    buf = client.state.buffers.bound[GL_ARRAY_BUFFER]
+    if buf is not None and is_offset(pointer):
+        raw, base = None, offset_of(pointer)
+    elif isinstance(pointer, np.ndarray):
         raw = np.ascontiguousarray(pointer).reshape(-1).view(np.uint8)
     else:
         raw = as_client_array(pointer, GL_FLOAT).reshape(-1).view(np.uint8)
@@ -432,4 +481,8 @@ def set_interleaved(client, fmt, stride, pointer):
             n, type_, offset = layout[cap]
             a = client.arrays[cap]
             a.size, a.type, a.stride = n, type_, stride
-            a.data, a.bgra = raw[offset:], False
+            a.bgra = False
+            if raw is None:  # (offsets into the GL_ARRAY_BUFFER binding)
+                a.data, a.buffer, a.offset = None, buf, base + offset
+            else:
+                a.data, a.buffer, a.offset = raw[offset:], None, 0

@@ -44,6 +44,7 @@ IMMEDIATE = frozenset({
     "interleaved_arrays", "push_client_attrib", "pop_client_attrib", "gen_lists",
     "delete_lists", "is_list", "pixel_store", "client_active_texture",
     "render_mode", "select_buffer", "feedback_buffer",  # (not compiled: dlist.c)
+    "buffer_op", "buffer_query",
 })
 
 _STATE, _CALL, _CALL_LISTS, _CHUNK, _ARRAYS, _ERROR, _GLSL = range(7)
@@ -336,6 +337,15 @@ class ListRecorder:
     def multi_draw_arrays(self, mode, firsts, counts):
         for first, count in zip(firsts, counts):
             self._arrays("draw_arrays", (mode, first, count))
+
+    def draw_range_elements(self, mode, start, end, count, type_, indices):
+        if end < start:  # (Mesa's save_DrawRangeElements)
+            return self._compile_error(GL_INVALID_VALUE)
+        self._arrays("draw_elements", (mode, count, type_, indices))
+
+    def multi_draw_elements(self, mode, counts, type_, indices):
+        for count, pointer in zip(counts, indices):
+            self._arrays("draw_elements", (mode, count, type_, pointer))
 
     def _arrays(self, method, args):
         """Arrays are read now (GL 2.1 section 5.4), drawn when called.

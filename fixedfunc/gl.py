@@ -989,6 +989,18 @@ def glMultiDrawArrays(mode, first, count, drawcount):
 
 def glDrawElements(mode, count, type, indices):
     _s.draw_elements(mode, count, type, indices)
+    return _element_return(type, indices)
+
+
+def _element_return(type, indices):
+    """What PyOpenGL's glDrawElements hands back: the index array, or for an
+    offset into the element array buffer a ctypes.c_void_p (None for None)."""
+    import ctypes
+    if indices is None:
+        return None
+    if isinstance(indices, (int, ctypes.c_void_p)):
+        return ctypes.c_void_p(int(indices.value or 0) if isinstance(indices, ctypes.c_void_p)
+                               else int(indices) or None)
     if type in _DTYPES and not isinstance(indices, (bytes, bytearray, memoryview)):
         import numpy as np
         return np.ascontiguousarray(indices, _DTYPES[type])  # as PyOpenGL returns it
@@ -1800,6 +1812,41 @@ def _check_feedback_functions():
 _check_feedback_functions()
 
 
+# -- buffer objects, glDrawRangeElements, glMultiDrawElements (buffergl.py) ----------------
+from .buffergl import *  # noqa: E402,F401,F403  glGenBuffers, glBindBuffer, glMapBuffer...
+from . import buffergl as _buffergl  # noqa: E402
+
+_SIGNATURES.update({
+    "glGenBuffers": "z*", "glDeleteBuffers": "z*", "glIsBuffer": "I", "glBindBuffer": "II",
+    "glBufferData": "", "glBufferSubData": "", "glGetBufferSubData": "I***",
+    "glMapBuffer": "II", "glUnmapBuffer": "I", "glGetBufferParameteriv": "II*",
+    "glGetBufferPointerv": "II*", "glDrawRangeElements": "IIIzI*", "glMultiDrawElements": "I*I*z",
+})
+
+
+def _check_buffer_functions():
+    from . import buffers, queries
+    g = globals()
+    for name in _buffergl.__all__:
+        g[name] = _checked(getattr(_buffergl, name), False, _SIGNATURES[name])
+    __all__.extend(_buffergl.__all__)
+    # The bindings (glGetIntegerv): the targets', and each array's buffer.
+    entries = {pname: ("i", lambda s, t=target: (s.buffers.binding(t),))
+               for pname, target in buffers.BINDINGS.items()}
+    from .arrays import GL_COLOR_ARRAY, GL_FOG_COORD_ARRAY, GL_NORMAL_ARRAY, GL_VERTEX_ARRAY
+
+    def array_binding(s, cap):
+        buf = s.client.arrays[cap].buffer
+        return (0 if buf is None else buf.name,)
+    for pname, cap in ((0x8896, GL_VERTEX_ARRAY), (0x8897, GL_NORMAL_ARRAY),
+                       (0x8898, GL_COLOR_ARRAY), (0x889A, 0x8078), (0x889D, GL_FOG_COORD_ARRAY)):
+        entries[pname] = ("i", lambda s, c=cap: array_binding(s, c))
+    queries.register(entries)
+
+
+_check_buffer_functions()
+
+
 def _extension_names():
     """The names PyOpenGL's extension modules add to OpenGL.GL's, for the
     extensions a GL 2.1 program of the era imports (``fixedfunc run`` serves
@@ -1824,6 +1871,23 @@ def _extension_names():
             "GL_POINT_SIZE_MAX_EXT": "GL_POINT_SIZE_MAX",
             "GL_POINT_FADE_THRESHOLD_SIZE_EXT": "GL_POINT_FADE_THRESHOLD_SIZE",
             "GL_DISTANCE_ATTENUATION_EXT": "GL_POINT_DISTANCE_ATTENUATION"}),
+        ("ARB", "vertex_buffer_object"): ({
+            name + "ARB": (getattr(_buffergl, name), name) for name in (
+                "glBindBuffer", "glBufferData", "glBufferSubData", "glDeleteBuffers",
+                "glGenBuffers", "glGetBufferParameteriv", "glGetBufferPointerv",
+                "glGetBufferSubData", "glIsBuffer", "glMapBuffer", "glUnmapBuffer")}, {
+            name + "_ARB": name for name in (
+                "GL_ARRAY_BUFFER", "GL_ARRAY_BUFFER_BINDING", "GL_BUFFER_ACCESS",
+                "GL_BUFFER_MAPPED", "GL_BUFFER_MAP_POINTER", "GL_BUFFER_SIZE", "GL_BUFFER_USAGE",
+                "GL_COLOR_ARRAY_BUFFER_BINDING", "GL_DYNAMIC_COPY", "GL_DYNAMIC_DRAW",
+                "GL_DYNAMIC_READ", "GL_EDGE_FLAG_ARRAY_BUFFER_BINDING", "GL_ELEMENT_ARRAY_BUFFER",
+                "GL_ELEMENT_ARRAY_BUFFER_BINDING", "GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING",
+                "GL_INDEX_ARRAY_BUFFER_BINDING", "GL_NORMAL_ARRAY_BUFFER_BINDING",
+                "GL_READ_ONLY", "GL_READ_WRITE", "GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING",
+                "GL_STATIC_COPY", "GL_STATIC_DRAW", "GL_STATIC_READ", "GL_STREAM_COPY",
+                "GL_STREAM_DRAW", "GL_STREAM_READ", "GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING",
+                "GL_VERTEX_ARRAY_BUFFER_BINDING", "GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING",
+                "GL_WEIGHT_ARRAY_BUFFER_BINDING", "GL_WRITE_ONLY")}),
         ("ARB", "multisample"): ({
             "glSampleCoverageARB": (_fragmentgl.glSampleCoverage, "glSampleCoverage")}, {
             name + "_ARB": name for name in (

@@ -23,6 +23,7 @@ from . import evaluators  # (glMap*, glMapGrid*, glEvalCoord*, glEvalPoint*, glE
 from . import selection  # (glRenderMode, glSelectBuffer, the name stack)
 from . import feedback  # (glFeedbackBuffer, glPassThrough)
 from .arrays import ClientArrays
+from .buffers import GL_ELEMENT_ARRAY_BUFFER, BufferObjects, is_offset, offset_of
 from .dlist import DisplayLists, ListRecorder
 from .capabilities import (MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH,
                            MAX_TEXTURE_STACK_DEPTH)
@@ -125,6 +126,8 @@ class State:
         self.light, self.get_light = lt.light, lt.get_light
         self.light_model, self.color_material = lt.light_model, lt.color_material
         self.get_material = lt.get_material
+        self.buffers = BufferObjects(self)  # glBindBuffer... (buffers.py, buffergl.py)
+        self.buffer_op = self.buffer_query = self.buffers.op
         self.client = ClientArrays(self)
         self.lists = DisplayLists(self)
         self._warned = set()
@@ -489,13 +492,45 @@ class State:
             return self.error(GL_INVALID_ENUM)
         if count < 0:
             return self.error(GL_INVALID_VALUE)
+        self._draw_vertices(mode, self.element_indices(count, type_, indices), indexed=True)
+
+    def element_indices(self, count, type_, indices):
+        """The ``count`` indices of a glDrawElements: the caller's, or read
+        from the GL_ELEMENT_ARRAY_BUFFER binding at the offset ``indices``."""
+        buf = self.buffers.bound[GL_ELEMENT_ARRAY_BUFFER]
+        if buf is not None and is_offset(indices):
+            offset, dtype = offset_of(indices), np.dtype(arrays.DTYPES[type_])
+            have = max(len(buf.data) - offset, 0) // dtype.itemsize
+            if have < count:
+                raise IndexError(f"glDrawElements: count is {count} but the element array "
+                                 f"buffer holds {have} indices from offset {offset}; "
+                                 "nothing was drawn")
+            return np.frombuffer(buf.data, dtype, count, offset).astype(np.int64)
         picked = arrays.as_client_array(indices, type_).reshape(-1)
         if isinstance(indices, (bytes, bytearray, memoryview)):
             picked = picked.view(arrays.DTYPES[type_])
         if len(picked) < count:
             raise IndexError(f"glDrawElements: count is {count} but only {len(picked)} "
                              "indices were given; nothing was drawn")
-        self._draw_vertices(mode, picked[:count].astype(np.int64), indexed=True)
+        return picked[:count].astype(np.int64)
+
+    def draw_range_elements(self, mode, start, end, count, type_, indices):
+        """glDrawRangeElements: glDrawElements once Mesa's
+        _mesa_validate_DrawRangeElements has checked end >= start (indices
+        outside the range are drawn, as llvmpipe draws them)."""
+        if end < start:
+            return self.error(GL_INVALID_VALUE)
+        return self.draw_elements(mode, count, type_, indices)
+
+    def multi_draw_elements(self, mode, counts, type_, indices):
+        """glMultiDrawElements: Mesa checks every count, the mode and the type
+        first (_mesa_validate_MultiDrawElements), then draws each."""
+        if any(c < 0 for c in counts):
+            return self.error(GL_INVALID_VALUE)
+        if mode not in PRIMITIVE_CLASS or type_ not in ELEMENT_TYPES:
+            return self.error(GL_INVALID_ENUM)
+        for count, pointer in zip(counts, indices):
+            self.draw_elements(mode, count, type_, pointer)
 
     def array_element(self, i):
         """glArrayElement outside glBegin/glEnd: the attribute arrays set the
@@ -515,7 +550,7 @@ class State:
             indices = np.arange(first, first + count)
         else:
             mode, count, type_, indices = args
-            indices = arrays.as_client_array(indices, type_).reshape(-1)[:count].astype(np.int64)
+            indices = self.element_indices(count, type_, indices)
         if not self.client.has_vertices or not len(indices):
             return None
         # Read now, converted as Mesa's display lists convert (vbo_save replays
@@ -664,7 +699,7 @@ fragment.install(State)  # glAlphaFunc, glScissor, glStencil*, glBlend*, glLogic
 
 
 # What refused calls return (GL returns 0 / GL_FALSE from refused queries).
-_REFUSED_RESULTS = {"get_error": 0, "is_enabled": 0, "render_mode": 0}
+_REFUSED_RESULTS = {"get_error": 0, "is_enabled": 0, "render_mode": 0, "buffer_query": 0}
 
 
 class InsideBeginEnd:

@@ -407,7 +407,7 @@ def test_reading_past_an_array_raises_and_draws_nothing(backend):
         gl.glColorPointer(4, gl.GL_FLOAT, 32, np.zeros(10, np.float32))  # 1 element
         with pytest.raises(IndexError, match="color array"):
             gl.glDrawArrays(gl.GL_POINTS, 0, 2)
-        with pytest.raises(TypeError, match="buffer objects"):
+        with pytest.raises(TypeError, match="needs a buffer bound to GL_ARRAY_BUFFER"):
             gl.glVertexPointer(3, gl.GL_FLOAT, 0, 0)
         gl.glFinish()
         assert testing.image_is_blank(ctx.read_array())

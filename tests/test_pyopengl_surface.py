@@ -580,7 +580,10 @@ _SIZE_FROM_DATA = {"glCompressedTexImage1D", "glCompressedTexImage2D",
                    "glCompressedTexSubImage2D", "glCompressedTexSubImage3D"}
 # PyOpenGL's glMap wrappers (GL/exceptional.py) take the orders and strides
 # from the points' shape: (target, u1, u2, points) and (target, u1, u2, v1, v2, points).
-_PYOPENGL_FORMS = {"glMap1f": "Iff*", "glMap1d": "Idd*", "glMap2f": "Iffff*", "glMap2d": "Idddd*"}
+# glBufferData and glBufferSubData (GL/VERSION/GL_1_5.py) take the size from
+# the data when it is left out: (target, data, usage), (target, offset, data).
+_PYOPENGL_FORMS = {"glMap1f": "Iff*", "glMap1d": "Idd*", "glMap2f": "Iffff*", "glMap2d": "Idddd*",
+                   "glBufferData": "", "glBufferSubData": ""}
 
 
 def test_scalar_signatures_are_pyopengls():
@@ -592,7 +595,7 @@ def test_scalar_signatures_are_pyopengls():
              ctypes.c_short: "h", ctypes.c_ushort: "H", ctypes.c_byte: "b", ctypes.c_ubyte: "B"}
     assert _types.GLsizei is ctypes.c_uint or _types.GLsizei is ctypes.c_int
     raws = {}
-    for v in ("1_0", "1_1", "1_2", "1_3", "1_4"):
+    for v in ("1_0", "1_1", "1_2", "1_3", "1_4", "1_5"):
         mod = importlib.import_module("OpenGL.raw.GL.VERSION.GL_" + v)
         raws.update({n: getattr(mod, n) for n in dir(mod) if n.startswith("gl")})
     mod = importlib.import_module("OpenGL.raw.GL.VERSION.GL_2_0")  # (the separate stencil calls)
@@ -600,7 +603,8 @@ def test_scalar_signatures_are_pyopengls():
                                               "glStencilMaskSeparate", "glBlendEquationSeparate")})
     wrong = {}
     for name, sig in gl._SIGNATURES.items():
-        theirs = _PYOPENGL_FORMS.get(name) or "".join(codes.get(t, "*") for t in raws[name].argtypes)
+        theirs = _PYOPENGL_FORMS[name] if name in _PYOPENGL_FORMS else \
+            "".join(codes.get(t, "*") for t in raws[name].argtypes)
         if sig.replace("z", codes[_types.GLsizei]) != theirs:
             wrong[name] = (sig, theirs)
     assert wrong == {}

@@ -1,0 +1,270 @@
+"""Buffer objects (GL 1.5) against Mesa: draws from ARRAY_BUFFER and
+ELEMENT_ARRAY_BUFFER, glDrawRangeElements, glMultiDrawElements, the values
+and the errors of the buffer calls."""
+import ctypes
+
+import numpy as np
+import pytest
+
+import fixedfunc
+from fixedfunc import testing
+
+# Interleaved position (3 floats) + color (4 ubytes) + texcoord-free padding:
+# 20 bytes a vertex, the color at offset 12.
+_VERTS = np.array([(-0.9, -0.9, 0.0), (0.9, -0.8, 0.0), (0.8, 0.9, 0.0), (-0.85, 0.8, 0.0),
+                   (0.0, 0.0, 0.5), (0.3, -0.6, -0.2)], np.float32)
+_COLORS = np.array([(255, 0, 0, 255), (0, 255, 0, 255), (0, 0, 255, 255), (255, 255, 0, 255),
+                    (0, 255, 255, 255), (255, 0, 255, 255)], np.uint8)
+
+
+def _interleaved():
+    rec = np.zeros(len(_VERTS), [("p", np.float32, 3), ("c", np.uint8, 4), ("pad", np.uint8, 4)])
+    rec["p"], rec["c"] = _VERTS, _COLORS
+    return rec
+
+
+_INDICES = np.array([0, 1, 2, 0, 2, 3, 4, 5, 1], np.uint16)
+
+
+def _setup_vbo(gl, offset_form):
+    """The interleaved vertices in a buffer, at byte 40 of it (after junk)."""
+    data = np.concatenate([np.full(40, 7, np.uint8), _interleaved().view(np.uint8)])
+    vbo, ibo = gl.glGenBuffers(2)
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, vbo)
+    gl.glBufferData(gl.GL_ARRAY_BUFFER, data.nbytes, None, gl.GL_STATIC_DRAW)
+    gl.glBufferSubData(gl.GL_ARRAY_BUFFER, 0, data)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 20, offset_form(40))
+    gl.glColorPointer(4, gl.GL_UNSIGNED_BYTE, 20, offset_form(52))
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, ibo)
+    gl.glBufferData(gl.GL_ELEMENT_ARRAY_BUFFER, _INDICES, gl.GL_STATIC_DRAW)
+    return vbo, ibo
+
+
+_FORMS = {"int": int, "c_void_p": ctypes.c_void_p}
+
+
+@pytest.mark.parametrize("form", list(_FORMS))
+def test_draws_from_buffers(check, form):
+    """glDrawArrays, glDrawElements, glDrawRangeElements, glMultiDrawElements
+    and glArrayElement read the bound buffers at byte offsets."""
+    def scene(gl, glu):
+        _setup_vbo(gl, _FORMS[form])
+        gl.glShadeModel(gl.GL_SMOOTH)
+        gl.glDrawElements(gl.GL_TRIANGLES, 6, gl.GL_UNSIGNED_SHORT, None)
+        gl.glTranslatef(0.1, 0.05, 0.0)
+        gl.glDrawRangeElements(gl.GL_TRIANGLES, 1, 5, 3, gl.GL_UNSIGNED_SHORT, _FORMS[form](12))
+        gl.glScalef(0.5, 0.5, 1.0)
+        gl.glMultiDrawElements(gl.GL_LINE_LOOP, np.array([3, 3], np.int32), gl.GL_UNSIGNED_SHORT,
+                               np.array([0, 6], np.intp), 2)
+        gl.glMultiDrawElements(gl.GL_POINTS, [2], gl.GL_UNSIGNED_SHORT,
+                               (ctypes.c_void_p * 1)(2), 1)
+        gl.glDrawArrays(gl.GL_LINE_STRIP, 2, 4)
+        gl.glBegin(gl.GL_LINES)
+        gl.glArrayElement(5)
+        gl.glArrayElement(3)
+        gl.glEnd()
+    check(scene, 32, 32)
+
+
+def test_lists_and_maps(check):
+    """A list compiled from buffer arrays keeps the data of then; glMapBuffer's
+    address is written with ctypes.memmove; glInterleavedArrays takes an
+    offset; pointers set before a glBufferData read the new store."""
+    def scene(gl, glu):
+        vbo, ibo = _setup_vbo(gl, int)
+        gl.glNewList(1, gl.GL_COMPILE)
+        gl.glDrawElements(gl.GL_TRIANGLES, 6, gl.GL_UNSIGNED_SHORT, 0)
+        gl.glDrawRangeElements(gl.GL_LINE_LOOP, 0, 5, 3, gl.GL_UNSIGNED_SHORT, 12)
+        gl.glMultiDrawElements(gl.GL_POINTS, [1, 2], gl.GL_UNSIGNED_SHORT,
+                               np.array([8, 14], np.intp), 2)
+        gl.glEndList()
+        address = gl.glMapBuffer(gl.GL_ARRAY_BUFFER, gl.GL_READ_WRITE)
+        for i in range(len(_VERTS)):  # every color white, then
+            ctypes.memmove(address + 52 + 20 * i, b"\xff\xff\xff\xff", 4)
+        assert gl.glUnmapBuffer(gl.GL_ARRAY_BUFFER)
+        gl.glTranslatef(0.3, 0.0, 0.0)
+        gl.glCallList(1)  # (the colors of the compile)
+        gl.glTranslatef(-0.5, -0.2, 0.0)
+        gl.glDrawElements(gl.GL_LINE_LOOP, 3, gl.GL_UNSIGNED_SHORT, 6)  # white
+        c3 = np.array([(0.2, 0.5, 0.9, -0.5, 0.5, 0.0), (0.6, 0.1, 0.3, 0.5, -0.5, 0.0),
+                       (0.9, 0.9, 0.1, 0.5, 0.5, 0.0)], np.float32)
+        gl.glBufferData(gl.GL_ARRAY_BUFFER, 8 + c3.nbytes, None, gl.GL_DYNAMIC_DRAW)
+        gl.glBufferSubData(gl.GL_ARRAY_BUFFER, 8, c3.nbytes, c3)
+        gl.glInterleavedArrays(gl.GL_C3F_V3F, 0, ctypes.c_void_p(8))
+        gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, 0)
+        gl.glLoadIdentity()
+        gl.glDrawElements(gl.GL_TRIANGLES, 3, gl.GL_UNSIGNED_INT, [2, 0, 1])
+    check(scene, 32, 32)
+
+
+def _values(gl, glu=None):
+    """Values of the buffer queries along a sequence of calls."""
+    out = []
+    names = gl.glGenBuffers(3)
+    out.append(("gen", [int(n) for n in names], int(gl.glGenBuffers(1))))
+    out.append(("is", [gl.glIsBuffer(int(n)) for n in names]))
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, int(names[0]))
+    gl.glBindBuffer(gl.GL_PIXEL_UNPACK_BUFFER, 9)
+    out.append(("is bound", gl.glIsBuffer(int(names[0])), gl.glIsBuffer(9)))
+    q = gl.glGetBufferParameteriv
+    out.append(("fresh", [int(q(gl.GL_ARRAY_BUFFER, p)) for p in (
+        gl.GL_BUFFER_SIZE, gl.GL_BUFFER_USAGE, gl.GL_BUFFER_ACCESS, gl.GL_BUFFER_MAPPED)]))
+    gl.glBufferData(gl.GL_ARRAY_BUFFER, np.arange(10, dtype=np.float32), gl.GL_STREAM_READ)
+    gl.glBufferSubData(gl.GL_ARRAY_BUFFER, 4, b"\x01\x02\x03")
+    got = gl.glGetBufferSubData(gl.GL_ARRAY_BUFFER, 2, 9)
+    out.append(("subdata", type(got).__name__, got.dtype.name, got.tolist()))
+    address = gl.glMapBuffer(gl.GL_ARRAY_BUFFER, gl.GL_WRITE_ONLY)
+    out.append(("map", type(address).__name__, [int(q(gl.GL_ARRAY_BUFFER, p)) for p in (
+        gl.GL_BUFFER_SIZE, gl.GL_BUFFER_USAGE, gl.GL_BUFFER_ACCESS, gl.GL_BUFFER_MAPPED)]))
+    view = np.frombuffer((ctypes.c_ubyte * 40).from_address(address), np.uint8)
+    out.append(("mapped bytes", view[:12].tolist()))
+    ctypes.memmove(address + 36, b"\xaa\xbb\xcc\xdd", 4)
+    out.append(("unmap", gl.glUnmapBuffer(gl.GL_ARRAY_BUFFER)))
+    out.append(("after", gl.glGetBufferSubData(gl.GL_ARRAY_BUFFER, 32, 8).tolist(),
+                int(q(gl.GL_ARRAY_BUFFER, gl.GL_BUFFER_MAPPED))))
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, 8)
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, int(names[1]))
+    gl.glColorPointer(4, gl.GL_FLOAT, 0, None)
+    gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, int(names[2]))
+    gi = gl.glGetIntegerv
+    bindings = (gl.GL_ARRAY_BUFFER_BINDING, gl.GL_ELEMENT_ARRAY_BUFFER_BINDING,
+                gl.GL_PIXEL_PACK_BUFFER_BINDING, gl.GL_PIXEL_UNPACK_BUFFER_BINDING,
+                gl.GL_VERTEX_ARRAY_BUFFER_BINDING, gl.GL_COLOR_ARRAY_BUFFER_BINDING,
+                gl.GL_NORMAL_ARRAY_BUFFER_BINDING, gl.GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING)
+    out.append(("bindings", [int(gi(b)) for b in bindings]))
+    gl.glPushClientAttrib(gl.GL_CLIENT_ALL_ATTRIB_BITS)
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0)
+    gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, 0)
+    gl.glBindBuffer(gl.GL_PIXEL_UNPACK_BUFFER, 0)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, [0.0, 1.0])
+    out.append(("pushed", [int(gi(b)) for b in bindings]))
+    gl.glDeleteBuffers(1, [int(names[1])])
+    gl.glPopClientAttrib()
+    out.append(("popped", [int(gi(b)) for b in bindings], gl.glIsBuffer(int(names[1]))))
+    gl.glDeleteBuffers(2, np.array([names[0], 12345], np.uint32))
+    out.append(("deleted", [int(gi(b)) for b in bindings], gl.glIsBuffer(int(names[0]))))
+    out.append(("gen after", int(gl.glGenBuffers(1))))
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 3)  # (never compiled)
+    gl.glEndList()
+    out.append(("list", int(gi(gl.GL_ARRAY_BUFFER_BINDING))))
+    return out
+
+
+def test_values_match_mesa(backend):
+    expected = testing.run_mesa(_values)
+    actual = testing.run_fixedfunc(_values, backend)
+    assert actual == expected
+
+
+def _errors(gl, glu=None):
+    """(call, GL error) along a sequence of bad calls, then the state they left."""
+    out = []
+
+    def t(name, *args):
+        try:
+            getattr(gl, name)(*args)
+        except gl.GLError as e:
+            out.append((name, int(e.err)))
+            return
+        err = gl.glGetError()
+        out.append((name, int(err)))
+
+    A = gl.GL_ARRAY_BUFFER
+    t("glBufferData", A, 4, None, gl.GL_STATIC_DRAW)             # nothing bound
+    t("glBindBuffer", gl.GL_TEXTURE_2D, 1)                       # bad target
+    t("glBufferData", gl.GL_TEXTURE_2D, 4, None, gl.GL_STATIC_DRAW)
+    t("glBindBuffer", A, 1)
+    t("glBufferData", A, -1, None, gl.GL_STATIC_DRAW)
+    t("glBufferData", A, 4, None, gl.GL_RGBA)                    # bad usage
+    t("glMapBuffer", A, gl.GL_READ_ONLY)                         # size 0
+    t("glUnmapBuffer", A)                                        # not mapped
+    t("glBufferData", A, 16, np.arange(16, dtype=np.uint8), gl.GL_DYNAMIC_DRAW)
+    t("glMapBuffer", A, gl.GL_RGBA)                              # bad access
+    t("glMapBuffer", gl.GL_TEXTURE_2D, gl.GL_RGBA)
+    t("glMapBuffer", A, gl.GL_READ_ONLY)
+    t("glMapBuffer", A, gl.GL_READ_ONLY)                         # mapped twice
+    t("glBufferSubData", A, 0, 4, b"abcd")                       # mapped
+    t("glBufferSubData", A, 14, 4, b"abcd")                      # range first
+    t("glGetBufferSubData", A, 0, 4)
+    t("glUnmapBuffer", A)
+    t("glBufferSubData", A, 14, 4, b"abcd")
+    t("glBufferSubData", A, -1, 4, b"abcd")
+    t("glBufferSubData", A, 16, 0, b"")
+    t("glGetBufferSubData", A, 14, 4)
+    t("glGetBufferParameteriv", A, gl.GL_TEXTURE_2D)
+    t("glMapBuffer", A, gl.GL_READ_WRITE)
+    t("glBufferData", A, 8, None, gl.GL_STREAM_DRAW)             # unmaps it
+    t("glDeleteBuffers", -1, [1])
+    t("glDrawRangeElements", gl.GL_TRIANGLES, 3, 0, 3, gl.GL_UNSIGNED_SHORT, [0, 1, 2])
+    t("glDrawRangeElements", gl.GL_TRIANGLES, 0, 3, -1, gl.GL_UNSIGNED_SHORT, [0, 1, 2])
+    t("glDrawRangeElements", gl.GL_TRIANGLES, 0, 3, 3, gl.GL_FLOAT, [0, 1, 2])
+    t("glMultiDrawElements", gl.GL_TRIANGLES, np.array([3, -3], np.int32),
+      gl.GL_UNSIGNED_SHORT, np.array([0, 0], np.intp), 2)
+    t("glMultiDrawElements", 99, np.array([3], np.int32), gl.GL_UNSIGNED_SHORT,
+      np.array([0], np.intp), 1)
+    gl.glBindBuffer(A, 0)
+    t("glGetBufferParameteriv", A, gl.GL_BUFFER_SIZE)            # nothing bound
+    t("glUnmapBuffer", A)
+    t("glGetBufferSubData", A, 0, 4)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glBindBuffer(A, 5)
+    t("glEnd")
+    gl.glBindBuffer(A, 1)
+    out.append(("left", int(gl.glGetIntegerv(gl.GL_ARRAY_BUFFER_BINDING)),
+                int(gl.glGetBufferParameteriv(A, gl.GL_BUFFER_SIZE)),
+                int(gl.glGetBufferParameteriv(A, gl.GL_BUFFER_USAGE)),
+                int(gl.glGetBufferParameteriv(A, gl.GL_BUFFER_MAPPED)),
+                gl.glGetBufferSubData(A, 0, 8).tolist()))
+    return out
+
+
+def test_errors_match_mesa(backend):
+    expected = testing.run_mesa(_errors)
+    assert testing.run_fixedfunc(_errors, backend) == expected
+
+
+def test_errors_recorded_unchecked(backend):
+    """With ERROR_CHECKING off each error waits for glGetError."""
+    expected = testing.run_mesa(_errors)
+    fixedfunc.ERROR_CHECKING = False
+    try:
+        actual = testing.run_fixedfunc(_errors, backend)
+    finally:
+        fixedfunc.ERROR_CHECKING = True
+    # (the glEnd of the begin/end pair raises at once when checked)
+    assert actual == expected
+
+
+def test_surface_forms():
+    """PyOpenGL's return forms: names as uint32, glMapBuffer an int,
+    glGetBufferPointerv's TypeError without an output, the ARB names."""
+    from fixedfunc import gl
+    ctx = fixedfunc.headless(8, 8)
+    try:
+        one, many = gl.glGenBuffers(1), gl.glGenBuffers(2)
+        assert type(one) is np.uint32 and many.dtype == np.uint32 and many.shape == (2,)
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, int(one))
+        gl.glBufferData(gl.GL_ARRAY_BUFFER, 8, b"12345678", gl.GL_STATIC_DRAW)
+        assert type(gl.glGetBufferParameteriv(gl.GL_ARRAY_BUFFER, gl.GL_BUFFER_SIZE)) is np.int32
+        address = gl.glMapBuffer(gl.GL_ARRAY_BUFFER, gl.GL_READ_ONLY)
+        assert type(address) is int and ctypes.string_at(address, 8) == b"12345678"
+        with pytest.raises(TypeError):
+            gl.glGetBufferPointerv(gl.GL_ARRAY_BUFFER, gl.GL_BUFFER_MAP_POINTER)
+        pointer = ctypes.c_void_p()
+        gl.glGetBufferPointerv(gl.GL_ARRAY_BUFFER, gl.GL_BUFFER_MAP_POINTER, pointer)
+        assert pointer.value == address
+        assert gl.glUnmapBuffer(gl.GL_ARRAY_BUFFER) == 1
+        assert gl.glVertexPointer(2, gl.GL_FLOAT, 0, None) is None
+        assert gl.glVertexPointer(2, gl.GL_FLOAT, 0, 4).value == 4
+        with pytest.raises(ValueError):
+            gl.glBufferData(gl.GL_ARRAY_BUFFER, 16, b"short", gl.GL_STATIC_DRAW)
+        arb = gl._EXTENSION_NAMES[("ARB", "vertex_buffer_object")]
+        with pytest.raises(gl.GLError) as exc:
+            arb["glBufferDataARB"](gl.GL_ARRAY_BUFFER, -1, None, gl.GL_STATIC_DRAW)
+        assert exc.value.err == gl.GL_INVALID_VALUE
+        assert int(arb["GL_ARRAY_BUFFER_ARB"]) == int(gl.GL_ARRAY_BUFFER)
+    finally:
+        ctx.release()
