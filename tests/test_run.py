@@ -305,10 +305,10 @@ def test_a_name_fixedfunc_lacks_is_one_clear_line(tmp_path, source, name):
 
 def test_a_program_catching_importerror_gets_one(tmp_path):
     script = tmp_path / "fallback.py"
-    script.write_text("try:\n    from OpenGL.GL.ARB.vertex_buffer_object import glGenBuffersARB\n"
-                      "except ImportError:\n    print('no vbo')\n")
+    script.write_text("try:\n    from OpenGL.GL.NV.fence import glGenFencesNV\n"
+                      "except ImportError:\n    print('no fences')\n")
     r = run("run", "--headless", script)
-    assert r.returncode == 0 and "no vbo" in r.stdout, r.stderr
+    assert r.returncode == 0 and "no fences" in r.stdout, r.stderr
 
 
 def test_the_programs_own_exception_shows_its_traceback_only(tmp_path):
