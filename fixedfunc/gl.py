@@ -1847,6 +1847,29 @@ def _check_buffer_functions():
 _check_buffer_functions()
 
 
+# -- occlusion queries (queryobj.py), checked like the others ---------------------------
+from .queryobj import *  # noqa: E402,F401,F403  glGenQueries, glBeginQuery, glGetQueryObjectiv...
+from . import queryobj as _queryobj  # noqa: E402
+
+_SIGNATURES.update({
+    "glGenQueries": "z*", "glDeleteQueries": "z*", "glIsQuery": "I", "glBeginQuery": "II",
+    "glEndQuery": "I", "glGetQueryiv": "II*", "glGetQueryObjectiv": "II*",
+    "glGetQueryObjectuiv": "II*",
+})
+
+
+def _check_query_functions():
+    g = globals()
+    for name in _queryobj.__all__:
+        # (glDeleteQueries(ids), PyOpenGL's one-argument form, converts nothing)
+        codes = "" if name == "glDeleteQueries" else _SIGNATURES[name]
+        g[name] = _checked(getattr(_queryobj, name), False, codes)
+    __all__.extend(_queryobj.__all__)
+
+
+_check_query_functions()
+
+
 def _extension_names():
     """The names PyOpenGL's extension modules add to OpenGL.GL's, for the
     extensions a GL 2.1 program of the era imports (``fixedfunc run`` serves
@@ -1888,6 +1911,13 @@ def _extension_names():
                 "GL_STREAM_DRAW", "GL_STREAM_READ", "GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING",
                 "GL_VERTEX_ARRAY_BUFFER_BINDING", "GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING",
                 "GL_WEIGHT_ARRAY_BUFFER_BINDING", "GL_WRITE_ONLY")}),
+        ("ARB", "occlusion_query"): ({
+            name + "ARB": (getattr(_queryobj, name), name) for name in (
+                "glBeginQuery", "glDeleteQueries", "glEndQuery", "glGenQueries", "glGetQueryiv",
+                "glGetQueryObjectiv", "glGetQueryObjectuiv", "glIsQuery")}, {
+            name + "_ARB": name for name in (
+                "GL_CURRENT_QUERY", "GL_QUERY_COUNTER_BITS", "GL_QUERY_RESULT",
+                "GL_QUERY_RESULT_AVAILABLE", "GL_SAMPLES_PASSED")}),
         ("ARB", "multisample"): ({
             "glSampleCoverageARB": (_fragmentgl.glSampleCoverage, "glSampleCoverage")}, {
             name + "_ARB": name for name in (

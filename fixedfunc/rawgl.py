@@ -50,6 +50,12 @@ _SIGNATURES = {
     "glRenderbufferStorageMultisample": (None, c_uint, c_int, c_uint, c_int, c_int),
     "glFramebufferRenderbuffer": (None, c_uint, c_uint, c_uint, c_uint),
     "glFinish": (None,),
+    # Occlusion queries (queryobj.py).
+    "glGenQueries": (None, c_int, c_void_p),
+    "glDeleteQueries": (None, c_int, c_void_p),
+    "glBeginQuery": (None, c_uint, c_uint),
+    "glEndQuery": (None, c_uint),
+    "glGetQueryObjectuiv": (None, c_uint, c_uint, c_void_p),
     "glFlush": (None,),
     "glGetError": (c_uint,),
     "glGetIntegerv": (None, c_uint, c_void_p),

@@ -128,6 +128,9 @@ class State:
         self.get_material = lt.get_material
         self.buffers = BufferObjects(self)  # glBindBuffer... (buffers.py, buffergl.py)
         self.buffer_op = self.buffer_query = self.buffers.op
+        from .queryobj import QueryObjects  # (here: queryobj.py imports fixedfunc.gl)
+        self.query_objects = QueryObjects(self)  # glBeginQuery... (queryobj.py)
+        self.query_op, self.query_command = self.query_objects.op, self.query_objects.command
         self.client = ClientArrays(self)
         self.lists = DisplayLists(self)
         self._warned = set()

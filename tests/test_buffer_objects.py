@@ -268,3 +268,121 @@ def test_surface_forms():
         assert int(arb["GL_ARRAY_BUFFER_ARB"]) == int(gl.GL_ARRAY_BUFFER)
     finally:
         ctx.release()
+
+
+def _occlusion(gl, glu=None):
+    """Sample counts of occlusion queries around triangles (depth-tested,
+    partly hidden), lines, points, a list and arrays from a buffer."""
+    out = []
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    q = gl.glGenQueries(4)
+    out.append(("gen", type(q).__name__, q.tolist(), gl.glGenQueries(1).tolist()))
+    out.append(("is before", [gl.glIsQuery(int(n)) for n in q]))
+
+    def tri(z, dx=0.0):
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glVertex3f(-0.9 + dx, -0.8, z)
+        gl.glVertex3f(0.7 + dx, -0.6, z)
+        gl.glVertex3f(0.1 + dx, 0.85, z)
+        gl.glEnd()
+    gl.glBeginQuery(gl.GL_SAMPLES_PASSED, int(q[0]))
+    out.append(("current", int(gl.glGetQueryiv(gl.GL_SAMPLES_PASSED, gl.GL_CURRENT_QUERY))))
+    tri(0.2)
+    gl.glEndQuery(gl.GL_SAMPLES_PASSED)
+    gl.glBeginQuery(gl.GL_SAMPLES_PASSED, int(q[1]))
+    tri(0.5, 0.3)  # behind the first where they overlap
+    gl.glBegin(gl.GL_LINES)
+    gl.glVertex3f(-1.0, 0.9, -0.5)
+    gl.glVertex3f(0.9, -0.95, -0.5)
+    gl.glEnd()
+    gl.glPointSize(3.0)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glVertex3f(-0.5, 0.5, -0.9)
+    gl.glVertex3f(0.6, 0.6, 0.9)
+    gl.glEnd()
+    gl.glEndQuery(gl.GL_SAMPLES_PASSED)
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glBeginQuery(gl.GL_SAMPLES_PASSED, int(q[2]))  # (compiled)
+    tri(-0.5, -0.2)
+    gl.glEndQuery(gl.GL_SAMPLES_PASSED)
+    gl.glEndList()
+    out.append(("after compile", int(gl.glGetQueryiv(gl.GL_SAMPLES_PASSED, gl.GL_CURRENT_QUERY)),
+                gl.glIsQuery(int(q[2]))))
+    gl.glCallList(1)
+    vbo = gl.glGenBuffers(1)
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, vbo)
+    gl.glBufferData(gl.GL_ARRAY_BUFFER, np.array([-1, -1, 0.9, 1, -1, 0.9, 1, 1, 0.9],
+                                                 np.float32), gl.GL_STATIC_DRAW)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, None)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glBeginQuery(gl.GL_SAMPLES_PASSED, int(q[3]))
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)  # mostly hidden
+    gl.glEndQuery(gl.GL_SAMPLES_PASSED)
+    for n in q:
+        r = gl.glGetQueryObjectiv(int(n), gl.GL_QUERY_RESULT)
+        a = gl.glGetQueryObjectuiv(int(n), gl.GL_QUERY_RESULT_AVAILABLE)
+        out.append(("result", type(r).__name__, int(r), type(a).__name__, int(a)))
+    out.append(("is", [gl.glIsQuery(int(n)) for n in q],
+                int(gl.glGetQueryiv(gl.GL_SAMPLES_PASSED, gl.GL_QUERY_COUNTER_BITS))))
+    gl.glDeleteQueries(q[:2])
+    gl.glDeleteQueries(1, [int(q[2])])
+    out.append(("deleted", [gl.glIsQuery(int(n)) for n in q], gl.glGenQueries(1).tolist()))
+    return out
+
+
+def test_occlusion_sample_counts_match_mesa(backend):
+    expected = testing.run_mesa(_occlusion, 32, 32)
+    assert 0 < expected[4][2] < 32 * 32 and expected[5][2] > 0  # (counted, partly)
+    assert testing.run_fixedfunc(_occlusion, backend, 32, 32) == expected
+
+
+def _query_errors(gl, glu=None):
+    out = []
+
+    def t(name, *args):
+        try:
+            r = getattr(gl, name)(*args)
+        except gl.GLError as e:
+            out.append((name, int(e.err), None))
+            return
+        out.append((name, int(gl.glGetError()), None if r is None else int(r)))
+
+    S = gl.GL_SAMPLES_PASSED
+    gl.glGenQueries(2)
+    t("glGetQueryObjectiv", 1, gl.GL_QUERY_RESULT)        # never begun
+    t("glBeginQuery", S, 0)
+    t("glBeginQuery", gl.GL_TEXTURE_2D, 1)
+    t("glBeginQuery", S, 1)
+    t("glBeginQuery", S, 2)                              # one is active
+    t("glGetQueryObjectiv", 1, gl.GL_QUERY_RESULT)        # active
+    t("glEndQuery", gl.GL_TEXTURE_2D)
+    t("glEndQuery", S)
+    t("glEndQuery", S)                                   # none active
+    t("glGetQueryObjectuiv", 1, gl.GL_TEXTURE_2D)
+    t("glGetQueryObjectuiv", 77, gl.GL_QUERY_RESULT)
+    t("glGetQueryiv", gl.GL_TEXTURE_2D, gl.GL_CURRENT_QUERY)
+    t("glGetQueryiv", S, gl.GL_TEXTURE_2D)
+    t("glBeginQuery", S, 50)                             # never generated: made
+    t("glIsQuery", 50)
+    t("glEndQuery", S)
+    t("glBeginQuery", S, 2)
+    t("glDeleteQueries", 1, [2])                         # ends it
+    t("glGetQueryiv", S, gl.GL_CURRENT_QUERY)
+    t("glEndQuery", S)
+    t("glDeleteQueries", -1, [1])
+    gl.glBegin(gl.GL_POINTS)
+    gl.glBeginQuery(S, 3)
+    t("glEnd")
+    t("glGetQueryiv", S, gl.GL_CURRENT_QUERY)
+    return out
+
+
+def test_query_errors_match_mesa(backend):
+    expected = testing.run_mesa(_query_errors)
+    assert testing.run_fixedfunc(_query_errors, backend) == expected
+    fixedfunc.ERROR_CHECKING = False
+    try:
+        assert testing.run_fixedfunc(_query_errors, backend) == expected
+    finally:
+        fixedfunc.ERROR_CHECKING = True
