@@ -1839,7 +1839,8 @@ def _check_buffer_functions():
         buf = s.client.arrays[cap].buffer
         return (0 if buf is None else buf.name,)
     for pname, cap in ((0x8896, GL_VERTEX_ARRAY), (0x8897, GL_NORMAL_ARRAY),
-                       (0x8898, GL_COLOR_ARRAY), (0x889A, 0x8078), (0x889D, GL_FOG_COORD_ARRAY)):
+                       (0x8898, GL_COLOR_ARRAY), (0x889A, 0x8078), (0x889C, 0x845E),
+                       (0x889D, GL_FOG_COORD_ARRAY)):
         entries[pname] = ("i", lambda s, c=cap: array_binding(s, c))
     queries.register(entries)
 

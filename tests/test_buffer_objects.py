@@ -127,12 +127,14 @@ def _values(gl, glu=None):
     gl.glVertexPointer(2, gl.GL_FLOAT, 0, 8)
     gl.glBindBuffer(gl.GL_ARRAY_BUFFER, int(names[1]))
     gl.glColorPointer(4, gl.GL_FLOAT, 0, None)
+    gl.glSecondaryColorPointer(3, gl.GL_FLOAT, 0, 4)
     gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, int(names[2]))
     gi = gl.glGetIntegerv
     bindings = (gl.GL_ARRAY_BUFFER_BINDING, gl.GL_ELEMENT_ARRAY_BUFFER_BINDING,
                 gl.GL_PIXEL_PACK_BUFFER_BINDING, gl.GL_PIXEL_UNPACK_BUFFER_BINDING,
                 gl.GL_VERTEX_ARRAY_BUFFER_BINDING, gl.GL_COLOR_ARRAY_BUFFER_BINDING,
-                gl.GL_NORMAL_ARRAY_BUFFER_BINDING, gl.GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING)
+                gl.GL_NORMAL_ARRAY_BUFFER_BINDING, gl.GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING,
+                gl.GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING, gl.GL_FOG_COORD_ARRAY_BUFFER_BINDING)
     out.append(("bindings", [int(gi(b)) for b in bindings]))
     gl.glPushClientAttrib(gl.GL_CLIENT_ALL_ATTRIB_BITS)
     gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0)
