@@ -262,11 +262,15 @@ def _resets(segments):
 GL_POINTS_MODE = 0
 
 
-def run_pipeline(renderer, cls, source, slots, attributes=()):
+def run_pipeline(renderer, cls, source, slots, attributes=(), fast_z=None):
     """Yield (kind, vertices, reset) for what reaches the last stage of the
     draw module in a draw of ``source``: kind "point", "line" or "tri", or
     "reset" (no vertices) where the unfilled stage resets the stipple;
-    ``attributes``: per-vertex (n, 4) float32 arrays the vertices carry."""
+    ``attributes``: per-vertex (n, 4) float32 arrays the vertices carry.
+
+    ``fast_z`` (a list, selection): the window z of the primitives the
+    clipper leaves alone, filled, are appended to it as arrays, at once,
+    and only the others are yielded."""
     s = renderer.state
     indices, edges = source.indices(True, slots)
     if indices is None:
@@ -300,6 +304,9 @@ def run_pipeline(renderer, cls, source, slots, attributes=()):
             return v
         idx = np.asarray(indices, np.intp)
         resets = _resets(source.segments)
+        if fast_z is not None and cls == POINT_CLASS:
+            fast_z.append(wz[idx[cm[idx] == 0]])
+            return
         if cls == POINT_CLASS:
             for i in idx:
                 if cm[i] == 0:
@@ -307,7 +314,14 @@ def run_pipeline(renderer, cls, source, slots, attributes=()):
             return
         faces = _Faces(s, bool(attributes))
         if cls == LINE_CLASS:
-            for n, (a, b) in enumerate(idx.reshape(-1, 2)):
+            pairs = idx.reshape(-1, 2)
+            todo = range(len(pairs))
+            if fast_z is not None:
+                alone = (cm[pairs[:, 0]] | cm[pairs[:, 1]]) == 0
+                fast_z.append(wz[pairs[alone].ravel()])
+                todo = np.flatnonzero(~alone)
+            for n in todo:
+                a, b = pairs[n]
                 va, vb = vertex(int(a)), vertex(int(b))
                 line = _clip_line(va, vb, int(cm[a]), int(cm[b]), planes, xform)
                 if line is None:
@@ -322,7 +336,14 @@ def run_pipeline(renderer, cls, source, slots, attributes=()):
         tri = idx.reshape(-1, 3)
         tri_edges = (np.asarray(edges).reshape(-1, 3) if edges is not None
                      else np.ones(tri.shape, np.uint8))
-        for t in range(len(tri)):
+        todo = range(len(tri))
+        if fast_z is not None and faces.modes == (GL_FILL, GL_FILL):
+            alone = (cm[tri[:, 0]] | cm[tri[:, 1]] | cm[tri[:, 2]]) == 0
+            t3 = tri[alone]
+            kept = ~_culled(faces, _dets(wx, wy, t3))
+            fast_z.append(wz[t3[kept].ravel()])
+            todo = np.flatnonzero(~alone)
+        for t in todo:
             a, b, d = (int(i) for i in tri[t])
             ma, mb, md = cm[a], cm[b], cm[d]
             if ma & mb & md:
@@ -339,6 +360,26 @@ def run_pipeline(renderer, cls, source, slots, attributes=()):
                     clipped = _flat_clipped(clipped, verts)
                 for piece in _fan(*clipped):
                     yield from _triangle(piece, faces)
+
+
+def _dets(wx, wy, tri):
+    """_det for many triangles at once (float32 operations)."""
+    x0, x1, x2 = wx[tri[:, 0]], wx[tri[:, 1]], wx[tri[:, 2]]
+    y0, y1, y2 = wy[tri[:, 0]], wy[tri[:, 1]], wy[tri[:, 2]]
+    return (x0 - x2) * (y1 - y2) - (y0 - y2) * (x1 - x2)
+
+
+def _culled(faces, det):
+    """_Faces.culled for many dets at once."""
+    if faces.cull is None:
+        return np.zeros(det.shape, bool)
+    front = (det < 0) == faces.front_ccw
+    if faces.cull == GL_FRONT_AND_BACK:
+        nonzero = np.ones(det.shape, bool)
+    else:
+        nonzero = front if faces.cull == GL_FRONT else ~front
+    zero = faces.cull in (GL_BACK, GL_FRONT_AND_BACK)
+    return np.where(det != 0, nonzero, zero)
 
 
 def _clip_line(va, vb, ma, mb, planes, xform):

@@ -204,13 +204,19 @@ def select_draw(renderer, cls, source, slots, slot_serial):
     every vertex of what reaches the stage), nothing drawn."""
     from .drawpipe import run_pipeline
     zmin, zmax = None, None
-    for _, verts, _ in run_pipeline(renderer, cls, source, slots):
+    fast = []
+    for _, verts, _ in run_pipeline(renderer, cls, source, slots, fast_z=fast):
         for v in verts:
             z = v.win[2]
             if zmin is None:
                 zmin = zmax = z
             else:
                 zmin, zmax = min(zmin, z), max(zmax, z)
+    fast = [z for z in fast if len(z)]
+    if fast:
+        z = np.concatenate(fast)
+        lo, hi = z.min(), z.max()
+        zmin, zmax = (lo, hi) if zmin is None else (min(zmin, lo), max(zmax, hi))
     if zmin is not None:
         renderer.state.select.update_hit(float(zmin), float(zmax))
 
