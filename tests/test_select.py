@@ -393,3 +393,54 @@ def test_raster_draws_nothing_in_select(backend):
     expected = testing.run_mesa(run, SIZE, SIZE)
     assert expected == b"\x00\x00\xff\xff" * SIZE * SIZE
     assert testing.run_fixedfunc(run, backend, SIZE, SIZE) == expected
+
+
+@pytest.mark.parametrize("kind", ["ctypes", "numpy"])
+def test_callers_buffer(kind, backend):
+    """glSelectBuffer(size, buffer) writes into the caller's array (a
+    ctypes GLuint array, a numpy uint32 array) and returns it, as PyOpenGL
+    hands it to Mesa; records still come from it."""
+    import ctypes
+
+    def run(gl, glu):
+        buf = (ctypes.c_uint * 40)() if kind == "ctypes" else np.zeros(40, np.uint32)
+        given = gl.glSelectBuffer(40, buf)
+        gl.glRenderMode(gl.GL_SELECT)
+        nested(gl, glu)
+        hits = gl.glRenderMode(gl.GL_RENDER)
+        return (given is buf, [(h.near, h.far, [int(n) for n in h.names]) for h in hits],
+                list(buf))
+    expected = testing.run_mesa(run, SIZE, SIZE)
+    assert expected[0] and len(expected[1]) >= 3
+    assert testing.run_fixedfunc(run, backend, SIZE, SIZE) == expected
+
+
+def test_errors_recorded_without_checking(backend):
+    """With error checking off, the name-stack errors wait for glGetError
+    (the codes PyOpenGL raises from Mesa for the same calls)."""
+    import fixedfunc
+
+    def calls(gl, after):
+        gl.glSelectBuffer(16)
+        gl.glRenderMode(gl.GL_SELECT)
+        codes = []
+        for f, args in ((gl.glPopName, ()), (gl.glLoadName, (2,)), (gl.glPushName, (1,))):
+            try:
+                f(*args)
+            except Exception as exc:  # (PyOpenGL, on Mesa)
+                codes.append(int(exc.err))
+            codes += after(gl)
+        gl.glRenderMode(gl.GL_RENDER)
+        return codes
+
+    def read(gl):
+        code = int(gl.glGetError())
+        return [code] if code else []
+    expected = testing.run_mesa(lambda gl, glu: calls(gl, lambda gl: []), SIZE, SIZE)
+    assert len(expected) == 2
+    fixedfunc.ERROR_CHECKING = False
+    try:
+        assert testing.run_fixedfunc(lambda gl, glu: calls(gl, read), backend,
+                                     SIZE, SIZE) == expected
+    finally:
+        fixedfunc.ERROR_CHECKING = True
