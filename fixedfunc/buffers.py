@@ -37,6 +37,11 @@ GL_BUFFER_ACCESS, GL_BUFFER_MAPPED, GL_BUFFER_MAP_POINTER = 0x88BB, 0x88BC, 0x88
 _EMPTY = np.zeros(0, np.uint8)
 
 
+class PixelBufferError(Exception):
+    """A pixel call's access past the end of its pack/unpack buffer, or into
+    a mapped one: GL_INVALID_OPERATION once the call is otherwise valid."""
+
+
 class Buffer:
     """One buffer object (Mesa's gl_buffer_object, the parts GL 2.1 has)."""
     __slots__ = ("name", "data", "usage", "access", "mapped", "deleted")

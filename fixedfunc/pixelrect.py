@@ -40,6 +40,7 @@ import numpy as np
 
 from . import pixels as P
 from . import queries
+from .buffers import GL_PIXEL_PACK_BUFFER, PixelBufferError
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 
 # -- enums ---------------------------------------------------------------------------
@@ -299,6 +300,8 @@ class PixelState:
         if (format == P.GL_STENCIL_INDEX and not self.has_stencil()) or \
                 format == P.GL_DEPTH_STENCIL and not self.has_stencil():
             return s.error(GL_INVALID_OPERATION)  # (missing dest buffer)
+        if isinstance(data, tuple) and isinstance(data[0], PixelBufferError):
+            return s.error(GL_INVALID_OPERATION)  # (the unpack buffer's bounds)
         if isinstance(data, tuple) and isinstance(data[0], Exception):
             raise data[0]
         if s.select.mode != 0x1C00:  # (drawpix.c: drawn in GL_RENDER only)
@@ -513,10 +516,14 @@ class PixelState:
     def has_stencil(self):
         return int(queries.get(self.state, GL_STENCIL_BITS, "i")) > 0
 
-    def read_pixels(self, x, y, width, height, format, type, into=None):
+    def read_pixels(self, x, y, width, height, format, type, into=None, limit=False):
         """glReadPixels' bytes laid out with the PACK store (None after an
         error); ``into``: the client buffer's bytes, kept where nothing is
-        read (outside the frame, skipped by the layout)."""
+        read (outside the frame, skipped by the layout).  ``limit``: the
+        bytes a pack buffer holds from the offset (None: it is mapped; False:
+        no pack buffer); an image
+        whose part inside the frame ends past it is GL_INVALID_OPERATION
+        (Mesa checks the clipped region: _mesa_validate_pbo_access)."""
         s = self.state
         s.asm.mesa_flush()
         if width < 0 or height < 0:
@@ -549,6 +556,8 @@ class PixelState:
         bpp = P._bytes_per_pixel(format, type)
         offset += (cy0 - y) * row + (cx0 - x) * bpp
         starts = offset + np.arange(h) * row
+        if limit is not False and (limit is None or int(starts[-1]) + w * bpp > limit):
+            return s.error(GL_INVALID_OPERATION)
         out[starts[:, None] + np.arange(w * bpp)] = pixels.reshape(h, w * bpp)
         return out.tobytes()
 
@@ -1482,6 +1491,18 @@ def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes
     if p is None:
         return None
     state = _gl._ctx.state
+    buffer = state.buffers.bound[GL_PIXEL_PACK_BUFFER]
+    if buffer is not None and isinstance(array, (int, ctypes.c_void_p)):
+        # An offset into the pixel pack buffer (PyOpenGL passes an int or a
+        # c_void_p as the pointer, and returns it).
+        offset = array.value or 0 if isinstance(array, ctypes.c_void_p) else int(array)
+        store = buffer.data[offset:]
+        data = p.read_pixels(x, y, width, height, format, type, into=store.tobytes(),
+                             limit=None if buffer.mapped else len(store))
+        if data:
+            n = min(len(data), len(store))
+            store[:n] = np.frombuffer(data, np.uint8, n)
+        return array
     owned = array is None
     if owned:
         _setup_pixel_read(state.raster, 3)

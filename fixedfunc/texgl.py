@@ -164,13 +164,24 @@ def _pixels(data, width, height, depth, format, type_, dims, name):
     # PyOpenGL's ImageInputConverter sizes the pixels from the type before
     # GL sees the call: a type it does not know is its KeyError.
     _IMAGE_DTYPES[int(type_)]
-    if data is None:
+    from .buffers import GL_PIXEL_UNPACK_BUFFER, PixelBufferError
+    buf = state.buffers.bound[GL_PIXEL_UNPACK_BUFFER]
+    if data is None and buf is None:
         return None
     store = state.raster.pixel_store[1]
     try:
         need = pixels.image_size(width, height, depth, format, type_, store, dims)
     except (KeyError, ValueError):
         return None  # an invalid format or type: the state reports it, reading nothing
+    if buf is not None and (data is None or isinstance(data, ctypes.c_void_p)):
+        # An offset into the pixel unpack buffer (None or a ctypes.c_void_p:
+        # PyOpenGL's image converter takes an int as pixel data).  Past its
+        # end, or mapped: GL_INVALID_OPERATION once the call is known valid
+        # (Mesa's _mesa_validate_pbo_access).
+        offset = (data.value or 0) if data is not None else 0
+        if buf.mapped or offset + need > len(buf.data):
+            return PixelBufferError(name), store
+        return bytes(buf.data[offset:offset + need]), store
     try:
         raw = pixels._client_bytes(data, need, type_, name)
     except ValueError as short:
@@ -302,6 +313,18 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
         return None
     state = _gl._ctx.state
     target, level, format, type = int(target), int(level), int(format), int(type)
+    from .buffers import GL_PIXEL_PACK_BUFFER
+    buffer = state.buffers.bound[GL_PIXEL_PACK_BUFFER]
+    if buffer is not None and isinstance(array, (int, ctypes.c_void_p)):
+        # An offset into the pixel pack buffer (returned, as PyOpenGL does).
+        offset = array.value or 0 if isinstance(array, ctypes.c_void_p) else int(array)
+        store = buffer.data[offset:]
+        data = t.get_tex_image(target, level, format, type, into=store.tobytes(),
+                               limit=None if buffer.mapped else len(store))
+        if data:
+            n = min(len(data), len(store))
+            store[:n] = np.frombuffer(data, np.uint8, n)
+        return array
     if array is None:
         dims = []
         for pname, skip in ((0x1000, None), (0x1001, 0x0DE0), (0x8071, 0x0DE1)):

@@ -22,6 +22,7 @@ from collections import namedtuple
 
 import numpy as np
 
+from .buffers import PixelBufferError
 from .constants import CONSTANTS as C
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 from .matrix import f32
@@ -1184,6 +1185,8 @@ class _Images:
         unpacked = None
         if data is not None:
             blob, store = data
+            if isinstance(blob, PixelBufferError):
+                return err(GL_INVALID_OPERATION)  # (the unpack buffer's bounds)
             if isinstance(blob, Exception):
                 raise blob  # (pixel data too short: texgl._pixels)
             unpacked = self.state.pixel.texture_unpack(  # (pixel transfer: pixelrect.py)
@@ -1377,6 +1380,8 @@ class _Images:
         if data is None:
             return
         blob, store = data
+        if isinstance(blob, PixelBufferError):
+            return err(GL_INVALID_OPERATION)  # (the unpack buffer's bounds)
         if isinstance(blob, Exception):
             raise blob  # (pixel data too short: texgl._pixels)
         w, h, d = (tuple(sizes) + (1, 1))[:3]
@@ -1475,8 +1480,10 @@ class _Images:
         self.tex_sub_image(dims, target, level, offsets, (width, h, 1)[:dims], GL_RGBA, 0x1401,
                            (rgba, _TIGHT))
 
-    def get_tex_image(self, target, level, format, type_, into=None):
-        """glGetTexImage: the image packed with the GL_PACK_* state, or None."""
+    def get_tex_image(self, target, level, format, type_, into=None, limit=False):
+        """glGetTexImage: the image packed with the GL_PACK_* state, or None.
+        ``limit``: the bytes a pack buffer holds from the offset (None: it is
+        mapped; False: no pack buffer), GL_INVALID_OPERATION past it."""
         from . import pixels
         err = self.state.error
         if target in PROXY_OF or not (target in TARGET_INDEX and target != GL_TEXTURE_CUBE_MAP
@@ -1495,10 +1502,13 @@ class _Images:
         code = pixels.check_internal_with_format(img.base, format, type_)
         if code:
             return err(code)
-        self.state.renderer.flush()
         w = img.width - 2 * img.border
         h = img.height - 2 * img.border if DIMS[obj.target] >= 2 else 1
         d = img.depth - 2 * img.border if obj.target == GL_TEXTURE_3D else 1
+        if limit is not False and (limit is None or pixels.image_size(
+                w, h, d, format, type_, self.state.raster.pixel_store[0], DIMS[obj.target]) > limit):
+            return err(GL_INVALID_OPERATION)  # (Mesa's pbo_error_check)
+        self.state.renderer.flush()
         core_type = pixels.readback_type(format, type_)
         raw = self._raw()
         self.core_texture(obj)

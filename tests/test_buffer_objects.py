@@ -388,3 +388,121 @@ def test_query_errors_match_mesa(backend):
         assert testing.run_fixedfunc(_query_errors, backend) == expected
     finally:
         fixedfunc.ERROR_CHECKING = True
+
+
+# -- pixel buffer objects --------------------------------------------------------------
+_PIXELS = (np.arange(256, dtype=np.uint32) * 2654435761 >> 7).astype(np.uint8)
+
+
+def _pixel_buffers(gl, glu=None):
+    """glDrawPixels and glTexImage2D/glTexSubImage2D from a pixel unpack
+    buffer, glReadPixels and glGetTexImage into a pixel pack buffer: the
+    errors, the returns and the bytes that land in the pack buffer."""
+    out = []
+
+    def t(name, *args):
+        try:
+            r = getattr(gl, name)(*args)
+        except gl.GLError as e:
+            out.append((name, int(e.err)))
+            return
+        out.append((name, int(gl.glGetError()), r if isinstance(r, int) else type(r).__name__))
+    gl.glClearColor(0.2, 0.4, 0.6, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    unpack, pack = gl.glGenBuffers(2)
+    gl.glBindBuffer(gl.GL_PIXEL_UNPACK_BUFFER, unpack)
+    gl.glBufferData(gl.GL_PIXEL_UNPACK_BUFFER, 64, _PIXELS[:64], gl.GL_STREAM_DRAW)
+    gl.glRasterPos2f(-1, -1)
+    t("glDrawPixels", 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
+    gl.glRasterPos2f(0, 0)
+    t("glDrawPixels", 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, ctypes.c_void_p(16))
+    t("glDrawPixels", 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, ctypes.c_void_p(4))  # past the end
+    t("glDrawPixels", 4, 4, gl.GL_RGBA, gl.GL_FLOAT, None)
+    gl.glMapBuffer(gl.GL_PIXEL_UNPACK_BUFFER, gl.GL_READ_ONLY)
+    t("glDrawPixels", 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)  # mapped
+    gl.glUnmapBuffer(gl.GL_PIXEL_UNPACK_BUFFER)
+    tex = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+    t("glTexImage2D", gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+      ctypes.c_void_p(4))
+    t("glTexSubImage2D", gl.GL_TEXTURE_2D, 0, 1, 0, 1, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+      ctypes.c_void_p(40))
+    t("glTexSubImage2D", gl.GL_TEXTURE_2D, 0, 0, 0, 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+      ctypes.c_void_p(56))
+    t("glTexImage2D", gl.GL_TEXTURE_2D, 1, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+      ctypes.c_void_p(8))
+    out.append(("level 1", int(gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, 1,
+                                                           gl.GL_TEXTURE_WIDTH))))
+    gl.glBindBuffer(gl.GL_PIXEL_UNPACK_BUFFER, 0)
+    out.append(("texels", gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)))
+    gl.glBindBuffer(gl.GL_PIXEL_PACK_BUFFER, pack)
+    gl.glBufferData(gl.GL_PIXEL_PACK_BUFFER, 96, _PIXELS[100:196], gl.GL_STREAM_READ)
+    t("glReadPixels", 0, 0, 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, 0)
+    r = gl.glReadPixels(7, 7, 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, ctypes.c_void_p(20))
+    out.append(("c_void_p", type(r).__name__, r.value))
+    gl.glPixelStorei(gl.GL_PACK_SKIP_PIXELS, 1)
+    gl.glPixelStorei(gl.GL_PACK_ROW_LENGTH, 3)
+    t("glReadPixels", 14, 14, 2, 2, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, 60)
+    t("glReadPixels", 0, 0, 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, 60)  # past the end
+    gl.glPixelStorei(gl.GL_PACK_SKIP_PIXELS, 0)
+    gl.glPixelStorei(gl.GL_PACK_ROW_LENGTH, 0)
+    t("glReadPixels", -30, -30, 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, 90)  # all clipped
+    gl.glMapBuffer(gl.GL_PIXEL_PACK_BUFFER, gl.GL_READ_ONLY)
+    t("glReadPixels", 0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, 0)  # mapped
+    gl.glUnmapBuffer(gl.GL_PIXEL_PACK_BUFFER)
+    t("glGetTexImage", gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, 80)
+    t("glGetTexImage", gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, 81)  # past the end
+    t("glGetTexImage", gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_FLOAT, 0)
+    out.append(("pack", gl.glGetBufferSubData(gl.GL_PIXEL_PACK_BUFFER, 0, 96).tolist()))
+    return out
+
+
+def test_pixel_buffers_match_mesa(backend):
+    expected = testing.run_mesa(_pixel_buffers)
+    assert testing.run_fixedfunc(_pixel_buffers, backend) == expected
+
+
+def test_pixel_buffer_frame(check):
+    """A texture and a glDrawPixels from an unpack buffer, drawn."""
+    def scene(gl, glu):
+        pbo = gl.glGenBuffers(1)
+        gl.glBindBuffer(gl.GL_PIXEL_UNPACK_BUFFER, pbo)
+        gl.glBufferData(gl.GL_PIXEL_UNPACK_BUFFER, _PIXELS, gl.GL_STATIC_DRAW)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glRasterPos2f(-0.9, 0.3)
+        gl.glPixelZoom(2.0, 2.0)
+        gl.glDrawPixels(5, 3, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, ctypes.c_void_p(7))
+        tex = gl.glGenTextures(1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 8, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                        None)
+        gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 2, 1, 3, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                           ctypes.c_void_p(200))
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glBegin(gl.GL_QUADS)
+        for s, t_, x, y in ((0, 0, -0.8, -0.9), (1, 0, 0.9, -0.9), (1, 1, 0.9, 0.1),
+                            (0, 1, -0.8, 0.1)):
+            gl.glTexCoord2f(s, t_)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    check(scene, 32, 32)
+
+
+def test_mesa_checks_a_clipped_readpixels_from_the_image_start(backend):
+    """Mesa's bug (README): a glReadPixels clipped at the frame's left/bottom
+    is checked against the pack buffer with the clipped size but the
+    unclipped start, so a write past the buffer's end passes unreported;
+    fixedfunc checks where it writes (the spec): GL_INVALID_OPERATION."""
+    def fn(gl, glu=None):
+        pbo = gl.glGenBuffers(1)
+        gl.glBindBuffer(gl.GL_PIXEL_PACK_BUFFER, pbo)
+        gl.glBufferData(gl.GL_PIXEL_PACK_BUFFER, 64, None, gl.GL_STREAM_READ)
+        try:
+            gl.glReadPixels(-3, -3, 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, 4)
+        except gl.GLError as e:
+            return int(e.err)
+        return 0
+    assert testing.run_mesa(fn) == 0
+    assert testing.run_fixedfunc(fn, backend) == 0x0502
