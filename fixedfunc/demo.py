@@ -55,15 +55,9 @@ DEFAULT = "lighting"
 
 
 def demo_dir():
-    """The folder holding demos/*.py: the installed fixedfunc.demos, else the checkout's."""
-    try:
-        from importlib import resources
-        light = resources.files("fixedfunc.demos").joinpath("light.py")
-        if light.is_file():
-            return Path(str(light)).parent
-    except ModuleNotFoundError:
-        pass
-    return Path(__file__).resolve().parent.parent / "demos"
+    """The folder holding demos/*.py: the checkout's, else the installed fixedfunc.demos."""
+    from fixedfunc.program import package_data_dir
+    return Path(str(package_data_dir("fixedfunc.demos", "demos", "light.py")))
 
 
 def demo_path(name):

@@ -244,15 +244,26 @@ _INCLUDE = re.compile(r"^[ \t]*#include\s+<([\w.]+)>[ \t]*$", re.M)
 _chunk_cache = {}
 
 
-def _shader_dir():
+def package_data_dir(package, folder, probe):
+    """The folder of one of fixedfunc's data packages (``fixedfunc.shaders``,
+    ``fixedfunc.demos``): the source checkout's top-level ``folder`` when this
+    fixedfunc runs from a checkout (pyproject.toml beside it), else the
+    installed package's.  The checkout comes first: an editable install of
+    another checkout would otherwise hand this one that checkout's files."""
+    root = Path(__file__).resolve().parent.parent
+    if (root / "pyproject.toml").is_file() and (root / folder / probe).is_file():
+        return root / folder
     try:
-        root = resources.files("fixedfunc.shaders")
-        if root.joinpath("common.glsl").is_file():
-            return root
+        found = resources.files(package)
+        if found.joinpath(probe).is_file():
+            return found
     except ModuleNotFoundError:
         pass
-    # Running from a source checkout without installing.
-    return Path(__file__).resolve().parent.parent / "shaders"
+    return root / folder
+
+
+def _shader_dir():
+    return package_data_dir("fixedfunc.shaders", "shaders", "common.glsl")
 
 
 def load_chunk(name):
