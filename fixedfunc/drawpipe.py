@@ -190,6 +190,16 @@ class _Faces:
         # color): the twoside stage (two-sided lighting) and the flatshade
         # stage (flat shading with a face unfilled: precalc_flat).
         self.twoside = colored and state.caps[0x0B50] and state.lighting.two_side  # LIGHTING
+        # The offset stage (draw_pipe_offset.c): on for the modes whose
+        # GL_POLYGON_OFFSET_* is enabled; its units times the draw
+        # context's minimum resolvable depth, which the state tracker never
+        # sets for its feedback draw module (0: the units do nothing).
+        caps = state.caps
+        self.offset_modes = {GL_FILL: caps.get(0x8037, False), GL_LINE: caps.get(0x2A02, False),
+                             GL_POINT: caps.get(0x2A01, False)}
+        self.offset_on = any(self.offset_modes.values())
+        self.offset_scale = _F(state.polygon_offset[0])
+        self.offset_latched = None  # (offset_first_tri: decided by a draw's first triangle)
         self.flat = colored and state.shade_model_flat
         self.flatshade = self.flat and self.modes != (GL_FILL, GL_FILL)
 
@@ -206,6 +216,34 @@ class _Faces:
         return self.modes[0] if front else self.modes[1]
 
 
+def _offset(faces, v, det):
+    """The offset stage: whether it offsets is decided by the draw's first
+    triangle's mode (offset_first_tri), then every triangle's corners
+    (copies) move by max(|dz/dx|, |dz/dy|) * factor, saturated."""
+    if faces.offset_latched is None:
+        modes = faces.modes
+        mode = modes[0]
+        if modes[1] != modes[0] and bool(det < 0) != faces.front_ccw:
+            mode = modes[1]
+        faces.offset_latched = bool(faces.offset_modes[mode])
+    if not faces.offset_latched:
+        return v
+    v0, v1, v2 = (u.win for u in v)
+    inv_det = _F(_F(1.0) / det)
+    ex, ey, ez = _F(v0[0] - v2[0]), _F(v0[1] - v2[1]), _F(v0[2] - v2[2])
+    fx, fy, fz = _F(v1[0] - v2[0]), _F(v1[1] - v2[1]), _F(v1[2] - v2[2])
+    a = _F(_F(ey * fz) - _F(ez * fy))
+    b = _F(_F(ez * fx) - _F(ex * fz))
+    dzdx, dzdy = abs(_F(a * inv_det)), abs(_F(b * inv_det))
+    zoffset = _F(_F(0.0) + _F(max(dzdx, dzdy) * faces.offset_scale))
+    out = []
+    for u in v:
+        z = _F(u.win[2] + zoffset)
+        z = _F(min(max(z, _F(0.0)), _F(1.0))) if z == z else z
+        out.append(Vertex(u.clip, (u.win[0], u.win[1], z, u.win[3]), u.attrs, u.edge))
+    return tuple(out)
+
+
 def _with_color(v, color):
     return Vertex(v.clip, v.win, (color,) + v.attrs[1:], v.edge)
 
@@ -219,6 +257,8 @@ def _triangle(tri, faces):
         return
     if faces.twoside and det * (-1 if faces.front_ccw else 1) < 0:  # (back facing)
         v = tuple(_with_color(u, u.attrs[2]) for u in v)
+    if faces.offset_on:
+        v = _offset(faces, v, det)
     if faces.flatshade:  # (draw_pipe_flatshade.c: the provoking (last) vertex's color)
         v = (_with_color(v[0], v[2].attrs[0]), _with_color(v[1], v[2].attrs[0]), v[2])
     mode = faces.mode(det)
@@ -337,7 +377,7 @@ def run_pipeline(renderer, cls, source, slots, attributes=(), fast_z=None):
         tri_edges = (np.asarray(edges).reshape(-1, 3) if edges is not None
                      else np.ones(tri.shape, np.uint8))
         todo = range(len(tri))
-        if fast_z is not None and faces.modes == (GL_FILL, GL_FILL):
+        if fast_z is not None and faces.modes == (GL_FILL, GL_FILL) and not faces.offset_on:
             alone = (cm[tri[:, 0]] | cm[tri[:, 1]] | cm[tri[:, 2]]) == 0
             t3 = tri[alone]
             kept = ~_culled(faces, _dets(wx, wy, t3))

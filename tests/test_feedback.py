@@ -348,3 +348,26 @@ def test_flat_clipped_deviation(backend):
     assert colors(actual) == [provoking] * len(colors(expected))
     assert [[v[0] for v in item[1:]] for item in actual[3]] == \
         [[v[0] for v in item[1:]] for item in expected[3]]  # (the positions are Mesa's)
+
+
+def offset(gl, glu):
+    """glPolygonOffset: the offset stage moves the corners' z by the slope
+    times the factor (the units do nothing on this path), per mode; clipped
+    pieces each by their own slope."""
+    _frustum(gl)
+    gl.glPolygonOffset(2.5, 4.0)
+    gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+    _colored(gl, gl.GL_TRIANGLES, TRI)
+    _colored(gl, gl.GL_QUADS, QUAD)
+    gl.glPolygonOffset(-1.5, 1.0)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    _colored(gl, gl.GL_POLYGON, PENTAGON)  # (no GL_POLYGON_OFFSET_LINE: not offset)
+    gl.glEnable(gl.GL_POLYGON_OFFSET_LINE)
+    _colored(gl, gl.GL_POLYGON, PENTAGON)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_POINT)
+    gl.glEnable(gl.GL_POLYGON_OFFSET_POINT)
+    _colored(gl, gl.GL_TRIANGLE_STRIP, [(-1, -1, 0), (1, -1, 0.3), (-1, 1, -0.3), (1, 1, 0.7)])
+    _colored(gl, gl.GL_LINES, [(-0.5, 0, 0.5), (0.5, 0.2, -0.3)])  # (lines: never offset)
+
+
+SCENES.append(offset)

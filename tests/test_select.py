@@ -380,6 +380,23 @@ def raster(gl, glu):
 SCENES.append(raster)
 
 
+def offset(gl, glu):
+    """glPolygonOffset moves the hits' depths (the offset stage)."""
+    from test_feedback import offset as scene
+    gl.glInitNames()
+    gl.glPushName(1)
+    scene(gl, glu)
+    gl.glLoadName(2)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
+    _prim(gl, gl.GL_TRIANGLES, TRI)  # (offset)
+    gl.glLoadName(3)
+    gl.glDisable(gl.GL_POLYGON_OFFSET_FILL)
+    _prim(gl, gl.GL_TRIANGLES, TRI)  # (not)
+
+
+SCENES.append(offset)
+
+
 def test_raster_draws_nothing_in_select(backend):
     def run(gl, glu):
         gl.glClearColor(0, 0, 1, 1)
