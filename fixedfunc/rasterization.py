@@ -30,6 +30,7 @@ GL_POLYGON_STIPPLE = int(C["GL_POLYGON_STIPPLE"])
 GL_LINE_STIPPLE = int(C["GL_LINE_STIPPLE"])
 GL_POINT_SPRITE = int(C["GL_POINT_SPRITE"])
 GL_POINT_SMOOTH = int(C["GL_POINT_SMOOTH"])
+GL_MULTISAMPLE = int(C["GL_MULTISAMPLE"])
 POINT_CLASS = 0  # (primitives.POINT_CLASS)
 GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP = 0x0001, 0x0002, 0x0003
 LINE_CLASS = 1  # (primitives.LINE_CLASS)
@@ -204,16 +205,24 @@ def sprites_on(state):
     return state.caps[GL_POINT_SPRITE]
 
 
+def multisampling(state):
+    """_mesa_is_multisample_enabled: GL_MULTISAMPLE on a multisampled frame."""
+    return state.caps[GL_MULTISAMPLE] and getattr(state.context, "samples", 0) > 0
+
+
 def smooth_points_on(state):
-    """st_atom_rasterizer.c: point_smooth = !PointSprite && SmoothFlag (no
-    multisampling here)."""
-    return state.caps[GL_POINT_SMOOTH] and not state.caps[GL_POINT_SPRITE]
+    """st_atom_rasterizer.c: point_smooth = !PointSprite && SmoothFlag &&
+    !multisample (multisampled points ignore GL_POINT_SMOOTH)."""
+    return (state.caps[GL_POINT_SMOOTH] and not state.caps[GL_POINT_SPRITE]
+            and not multisampling(state))
 
 
 def native_points(state):
     """Whether points are drawn without the legacy snapping of the vertex
-    stage: sprites (core's own points) and smooth points (aapoint_geometry)."""
-    return state.caps[GL_POINT_SPRITE] or state.caps[GL_POINT_SMOOTH]
+    stage: sprites (core's own points), smooth points (aapoint_geometry) and
+    multisampled points (lp_setup.c: legacy_points = !point_quad_rasterization
+    && !multisample, so llvmpipe draws float-sized squares)."""
+    return state.caps[GL_POINT_SPRITE] or state.caps[GL_POINT_SMOOTH] or multisampling(state)
 
 
 def clamped_point_size(state):
@@ -226,7 +235,7 @@ def clamped_point_size(state):
 def native_point_size(state):
     """The size core GL draws points at: a sprite's float size (llvmpipe
     clamps to its range), or the legacy integer width (state.point_size_int)."""
-    if sprites_on(state):
+    if sprites_on(state) or multisampling(state):
         lo, hi = state.point_size_range
         size = clamped_point_size(state)
         return float(_f32(lo if size < lo else hi if size > hi else size))

@@ -494,6 +494,32 @@ def test_smooth_points_over_a_blended_background(check, size, alpha):
     _check(check, scene)
 
 
+@pytest.mark.parametrize("sprite", [False, True])
+def test_points_with_multisampling_on(check, sprite):
+    """A 4-sample frame with GL_MULTISAMPLE on: Mesa ignores GL_POINT_SMOOTH
+    (st_atom_rasterizer.c) and llvmpipe draws float-sized squares without the
+    legacy rounding (lp_setup.c legacy_points); with GL_MULTISAMPLE off the
+    legacy points come back.  (The Red Book's pointp.c in test_run.)"""
+    def scene(gl, glu):
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glOrtho(0, 32, 0, 32, -1, 1)
+        if sprite:
+            gl.glEnable(gl.GL_POINT_SPRITE)
+        gl.glPointSize(3.6)
+        for x, y, smooth, multisample in ((6.3, 6.3, False, True), (20.3, 6.3, True, True),
+                                          (6.3, 20.3, False, False), (20.3, 20.3, True, False)):
+            (gl.glEnable if smooth else gl.glDisable)(gl.GL_POINT_SMOOTH)
+            (gl.glEnable if multisample else gl.glDisable)(gl.GL_MULTISAMPLE)
+            gl.glColor3f(1.0, 0.6 + 0.1 * smooth, 0.3 + 0.2 * multisample)
+            gl.glBegin(gl.GL_POINTS)
+            for dx in (0.0, 4.55):
+                gl.glVertex2f(x + dx, y)
+                gl.glVertex2f(x + dx, y + 5.2)
+            gl.glEnd()
+    check(scene, 32, 32, samples=4, off_threshold=0, max_off_fraction=0.0)
+
+
 def test_smooth_points_textured_perspective_list(check):
     def scene(gl, glu):
         _background(gl)

@@ -101,12 +101,6 @@ CORE_DIVERGENCES = {
                      "glMaterial diffuse (0.5) for the first draw, fixedfunc tracks the "
                      "current color (1.0) at once, as GL 2.1 section 2.14.3 says",
 }
-# (rasterization.py: smooth_points_on/native_points/native_point_size ignore multisampling)
-_MSAA_POINTS = ("GL_POINT_SMOOTH with multisampling on: Mesa ignores the smoothing "
-                "(st_atom_rasterizer.c point_smooth = !multisample && ...) and llvmpipe draws "
-                "float-sized squares (lp_setup.c legacy_points = ... && !multisample); "
-                "fixedfunc still draws its aapoint discs")
-CORE_DIVERGENCES.update({("pointp", i): _MSAA_POINTS for i in range(3)})
 
 
 @pytest.mark.parametrize("program,frames", CASES, ids=[c[0] for c in CASES])
