@@ -28,7 +28,7 @@ import numpy as np
 from . import queries
 from .clip import raster_clipped
 from .constants import CONSTANTS as C
-from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE
+from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 from .immediate import COLOR, NORMAL, TEXCOORD
 from .matrix import f32
 
@@ -317,6 +317,8 @@ class Raster:
             from .feedback import GL_BITMAP_TOKEN, raster_token
             raster_token(self.state, GL_BITMAP_TOKEN)
         elif width > 0 and height > 0:
+            if not isinstance(bits, (bytes, bytearray)):  # (buffers.PixelBufferError)
+                return self.state.error(GL_INVALID_OPERATION)  # (and the position stays)
             # Mesa's pixel rounding: floor(raster + 0.0001 - origin), in GLfloat.
             wx = math.floor(f32(f32(x + f32(0.0001)) - xorig))
             wy = math.floor(f32(f32(y + f32(0.0001)) - yorig))
@@ -500,8 +502,23 @@ def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
     unpacked now, with the current GL_UNPACK_* state (also when compiling a
     list: GL 2.1 section 5.4)."""
     bits = b""
-    if bitmap is not None and width > 0 and height > 0:
-        state = _gl._ctx.state
+    state = _gl._ctx.state
+    from .buffers import GL_PIXEL_UNPACK_BUFFER, PixelBufferError
+    buf = state.buffers.bound[GL_PIXEL_UNPACK_BUFFER]
+    if buf is not None and (bitmap is None or isinstance(bitmap, _ctypes.c_void_p)):
+        # An offset into the pixel unpack buffer; past its end or mapped, the
+        # draw's GL_INVALID_OPERATION (Mesa's _mesa_Bitmap, in GL_RENDER).
+        offset = (bitmap.value or 0) if bitmap is not None else 0
+        bits = PixelBufferError("glBitmap")
+        if width > 0 and height > 0 and not buf.mapped:
+            try:
+                bits = unpack_bitmap(int(width), int(height), bytes(buf.data[offset:]),
+                                     state.raster.pixel_store[1])
+            except ValueError:
+                pass
+        elif width <= 0 or height <= 0:
+            bits = b""
+    elif bitmap is not None and width > 0 and height > 0:
         try:
             bits = unpack_bitmap(int(width), int(height), bitmap, state.raster.pixel_store[1])
         except ValueError:

@@ -66,7 +66,20 @@ def glPolygonStipple(mask):
     pattern shorter than the store makes Mesa read is a ValueError, before
     anything is read or stored."""
     from .raster import unpack_bitmap
-    store = _gl._ctx.state.raster.pixel_store[1]
+    from .buffers import GL_PIXEL_UNPACK_BUFFER
+    state = _gl._ctx.state
+    store = state.raster.pixel_store[1]
+    buf = state.buffers.bound[GL_PIXEL_UNPACK_BUFFER]
+    if buf is not None and (mask is None or isinstance(mask, ctypes.c_void_p)):
+        # An offset into the pixel unpack buffer: past its end or mapped,
+        # GL_INVALID_OPERATION and nothing stored or compiled (Mesa's
+        # _mesa_map_validate_pbo_source, at a list's compile too).
+        offset = (mask.value or 0) if mask is not None else 0
+        if buf.mapped or offset + _stipple_bytes(store) > len(buf.data):
+            if state.asm.mode is not None:  # (refused there anyway)
+                return _gl._s.rasterization("polygon_stipple", None)
+            return state.error(GL_INVALID_OPERATION)
+        mask = bytes(buf.data[offset:])
     need, size = _stipple_bytes(store), _sized(mask)
     if size is not None and size < need:
         raise ValueError(f"glPolygonStipple: the pattern holds {size} bytes, but 32 x 32 bits "

@@ -506,3 +506,49 @@ def test_mesa_checks_a_clipped_readpixels_from_the_image_start(backend):
         return 0
     assert testing.run_mesa(fn) == 0
     assert testing.run_fixedfunc(fn, backend) == 0x0502
+
+
+_STIPPLE = np.tile(np.array([0xF0, 0x0F, 0xCC, 0x33, 0xAA, 0x55, 0xFF, 0x00], np.uint8), 20)
+
+
+def _bitmap_stipple(gl, glu=None):
+    """glBitmap and glPolygonStipple from a pixel unpack buffer: the frame
+    and, past the end or mapped, the error and the raster position."""
+    out = []
+
+    def t(name, *args):
+        try:
+            getattr(gl, name)(*args)
+        except gl.GLError as e:
+            out.append((name, int(e.err)))
+            return
+        out.append((name, int(gl.glGetError())))
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    pbo = gl.glGenBuffers(1)
+    gl.glBindBuffer(gl.GL_PIXEL_UNPACK_BUFFER, pbo)
+    gl.glBufferData(gl.GL_PIXEL_UNPACK_BUFFER, _STIPPLE, gl.GL_STATIC_DRAW)
+    gl.glColor3f(0.9, 0.7, 0.1)
+    gl.glRasterPos2f(-0.9, -0.9)
+    t("glBitmap", 16, 8, 0.0, 0.0, 18.0, 2.0, None)
+    t("glBitmap", 12, 6, 1.0, 0.0, 14.0, 0.0, ctypes.c_void_p(5))
+    t("glBitmap", 64, 64, 0.0, 0.0, 3.0, 3.0, ctypes.c_void_p(8))  # past the end
+    out.append(("raster", [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_RASTER_POSITION)]))
+    gl.glMapBuffer(gl.GL_PIXEL_UNPACK_BUFFER, gl.GL_READ_ONLY)
+    t("glBitmap", 8, 8, 0.0, 0.0, 3.0, 3.0, None)  # mapped
+    t("glPolygonStipple", None)
+    gl.glUnmapBuffer(gl.GL_PIXEL_UNPACK_BUFFER)
+    out.append(("raster", [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_RASTER_POSITION)]))
+    t("glPolygonStipple", ctypes.c_void_p(40))  # past the end
+    t("glPolygonStipple", ctypes.c_void_p(3))
+    gl.glEnable(gl.GL_POLYGON_STIPPLE)
+    gl.glColor3f(0.2, 0.8, 0.6)
+    gl.glRectf(-0.5, -0.2, 0.8, 0.9)
+    gl.glBindBuffer(gl.GL_PIXEL_UNPACK_BUFFER, 0)
+    out.append(("stipple", gl.glGetPolygonStipple().tolist()))
+    return out
+
+
+def test_bitmap_and_stipple_from_a_buffer(check, backend):
+    expected = testing.run_mesa(_bitmap_stipple)
+    assert testing.run_fixedfunc(_bitmap_stipple, backend) == expected
+    check(lambda gl, glu: _bitmap_stipple(gl), 32, 32)
