@@ -1931,7 +1931,15 @@ def _extension_names():
         names[key] = {name: _checked(_alias(func, name), False, _SIGNATURES[core])
                       for name, (func, core) in functions.items()}
         names[key].update({name: GLenum(name, g[core]) for name, core in enums.items()})
+    # (PyOpenGL's availability checks: Mesa has both extensions)
+    names[("ARB", "vertex_buffer_object")]["glInitVertexBufferObjectARB"] = _available
+    names[("ARB", "occlusion_query")]["glInitOcclusionQueryARB"] = _available
     return names
+
+
+def _available():
+    """glInit<Extension>ARB(): whether the extension is there (it is)."""
+    return True
 
 
 #: (vendor, extension) -> the names its PyOpenGL module adds (run.py serves them).

@@ -268,6 +268,14 @@ def test_surface_forms():
             arb["glBufferDataARB"](gl.GL_ARRAY_BUFFER, -1, None, gl.GL_STATIC_DRAW)
         assert exc.value.err == gl.GL_INVALID_VALUE
         assert int(arb["GL_ARRAY_BUFFER_ARB"]) == int(gl.GL_ARRAY_BUFFER)
+        assert arb["glInitVertexBufferObjectARB"]() is True
+        query = gl._EXTENSION_NAMES[("ARB", "occlusion_query")]
+        assert query["glInitOcclusionQueryARB"]() is True
+        q = query["glGenQueriesARB"](1)
+        query["glBeginQueryARB"](query["GL_SAMPLES_PASSED_ARB"], int(q[0]))
+        gl.glRectf(-1, -1, 0, 0)
+        query["glEndQueryARB"](gl.GL_SAMPLES_PASSED)
+        assert query["glGetQueryObjectuivARB"](int(q[0]), gl.GL_QUERY_RESULT) == 16
     finally:
         ctx.release()
 
