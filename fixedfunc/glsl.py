@@ -1907,7 +1907,7 @@ def _vertex_attrib_values(index, pname):
     a = client.generic[index]
     value = {"enabled": index in client.generic_on, "size": 0x80E1 if a.bgra else a.size,
              "stride": a.stride, "type": a.type, "normalized": a.normalized,
-             "binding": index}.get(what, 0)
+             "binding": index, "buffer": 0 if a.buffer is None else a.buffer.name}.get(what, 0)
     return (int(value), 0, 0, 0)
 
 
@@ -1947,8 +1947,10 @@ def glGetVertexAttribPointerv(index, pname, pointer=None):
     if int(pname) != GL_VERTEX_ATTRIB_ARRAY_POINTER:
         state.error(GL_INVALID_ENUM)
         return np.uint64(0)
-    data = client.generic[int(index)].data
-    return np.uint64(0 if data is None else data.ctypes.data)
+    a = client.generic[int(index)]
+    if a.buffer is not None:  # (an offset into its buffer)
+        return np.uint64(a.offset)
+    return np.uint64(0 if a.data is None else a.data.ctypes.data)
 
 
 # -- ARB_shader_objects (GL 2.0's functions under their extension names) ----------------

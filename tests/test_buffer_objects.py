@@ -96,6 +96,11 @@ def test_lists_and_maps(check):
         gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, 0)
         gl.glLoadIdentity()
         gl.glDrawElements(gl.GL_TRIANGLES, 3, gl.GL_UNSIGNED_INT, [2, 0, 1])
+        # glMultiDrawElements without an element buffer: the index arrays' addresses
+        idx = np.array([0, 1, 1, 2], np.uint32)
+        gl.glScalef(1.2, 0.6, 1.0)
+        gl.glMultiDrawElements(gl.GL_LINES, np.array([2, 2], np.int32), gl.GL_UNSIGNED_INT,
+                               np.array([idx.ctypes.data, idx[2:].ctypes.data], np.intp), 2)
     check(scene, 32, 32)
 
 
@@ -128,6 +133,10 @@ def _values(gl, glu=None):
     gl.glBindBuffer(gl.GL_ARRAY_BUFFER, int(names[1]))
     gl.glColorPointer(4, gl.GL_FLOAT, 0, None)
     gl.glSecondaryColorPointer(3, gl.GL_FLOAT, 0, 4)
+    gl.glVertexAttribPointer(3, 2, gl.GL_FLOAT, gl.GL_FALSE, 8, ctypes.c_void_p(24))
+    out.append(("generic", [int(gl.glGetVertexAttribiv(i, gl.GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING)[0])
+                            for i in (2, 3)], int(gl.glGetVertexAttribPointerv(
+                                3, gl.GL_VERTEX_ATTRIB_ARRAY_POINTER))))
     gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, int(names[2]))
     gi = gl.glGetIntegerv
     bindings = (gl.GL_ARRAY_BUFFER_BINDING, gl.GL_ELEMENT_ARRAY_BUFFER_BINDING,
