@@ -22,20 +22,6 @@ flat out float ff_aa_k;
 uniform vec4 u_stipple_xform;  // the native viewport's (rasterization.stipple_viewport)
 uniform float u_aa_radius;     // half the point's size
 
-float ff_c_for_window(float win, float w, float s, float t) {
-    FF_EXACT float inv_w = 1.0 / w;
-    FF_EXACT float x = (win - t) / s * w;
-    bool increasing = (inv_w > 0.0) == (s > 0.0);
-    for (int k = 0; k < 16; ++k) {
-        FF_EXACT float m = x * inv_w;
-        FF_EXACT float ms = m * s;
-        FF_EXACT float v = ms + t;
-        if (v == win || ff_not_finite(v))
-            return x;
-        x = ff_step_ulp(x, (v < win) == increasing);
-    }
-    return x;
-}
 
 vec3 ff_centre;
 float ff_k;

@@ -59,40 +59,8 @@ void ff_capture_end() {
 #endif
 }
 
-float ff_os_lerp(float t, float a, float b) {
-    FF_EXACT float r = a + t * (b - a);
-    return t <= 0.0 ? a : t >= 1.0 ? b : r;
-}
-vec4 ff_os_lerp4(float t, vec4 a, vec4 b) {
-    FF_EXACT vec4 r = a + t * (b - a);
-    return t <= 0.0 ? a : t >= 1.0 ? b : r;
-}
 
-float ff_os_c_for_window(float win, float w, float s, float t) {
-    FF_EXACT float inv_w = 1.0 / w;
-    FF_EXACT float x = (win - t) / s * w;
-    bool increasing = (inv_w > 0.0) == (s > 0.0);
-    for (int k = 0; k < 16; ++k) {
-        FF_EXACT float m = x * inv_w;
-        FF_EXACT float ms = m * s;
-        FF_EXACT float v = ms + t;
-        if (v == win || ff_not_finite(v))
-            return x;
-        x = ff_step_ulp(x, (v < win) == increasing);
-    }
-    return x;
-}
 
-float ff_os_w_for_rhw(float rhw) {
-    FF_EXACT float w = 1.0 / rhw;
-    for (int k = 0; k < 8; ++k) {
-        FF_EXACT float r = 1.0 / w;
-        if (r == rhw || ff_not_finite(r))
-            return w;
-        w = ff_step_ulp(w, (r > rhw) == (w > 0.0));
-    }
-    return w;
-}
 
 #ifdef FF_MANUAL_PERSPECTIVE
 float ff_os_rhw;
@@ -106,12 +74,12 @@ vec4 ff_os_pre(vec4 v) {
 
 // One end of a piece, at ``t`` along the captured edge (screen_interp).
 void ff_os_vertex(float t) {
-    vec4 win = ff_os_lerp4(t, ff_e_win[0], ff_e_win[1]);
+    vec4 win = ff_lerp_v(t, ff_e_win[0], ff_e_win[1]);
     float zn = u_depth_xform.y - u_depth_xform.x, zf = u_depth_xform.y + u_depth_xform.x;
-    float w = ff_os_w_for_rhw(win.w);
-    gl_Position = vec4(ff_os_c_for_window(win.x, w, u_stipple_xform.x, u_stipple_xform.y),
-                       ff_os_c_for_window(win.y, w, u_stipple_xform.z, u_stipple_xform.w),
-                       ff_os_c_for_window(clamp(win.z, min(zn, zf), max(zn, zf)), w,
+    float w = ff_w_for_rhw(win.w);
+    gl_Position = vec4(ff_c_for_window(win.x, w, u_stipple_xform.x, u_stipple_xform.y),
+                       ff_c_for_window(win.y, w, u_stipple_xform.z, u_stipple_xform.w),
+                       ff_c_for_window(clamp(win.z, min(zn, zf), max(zn, zf)), w,
                                           u_depth_xform.x, u_depth_xform.y), w);
 #ifdef FF_MANUAL_PERSPECTIVE
     ff_os_rhw = win.w;
@@ -124,15 +92,15 @@ void ff_os_vertex(float t) {
 #ifdef FF_COLOR_CURRENT
     ff_out.color = ff_e_color[1];
 #else
-    ff_out.color = ff_os_pre(ff_os_lerp4(t, ff_e_color[0], ff_e_color[1]));
+    ff_out.color = ff_os_pre(ff_lerp_v(t, ff_e_color[0], ff_e_color[1]));
 #endif
-    ff_out.secondary = ff_os_pre(ff_os_lerp4(t, ff_e_secondary[0], ff_e_secondary[1]));
+    ff_out.secondary = ff_os_pre(ff_lerp_v(t, ff_e_secondary[0], ff_e_secondary[1]));
 #endif
     ff_out.back_color = ff_out.color;
     ff_out.back_secondary = ff_out.secondary;
 #ifdef FF_PHONG
     for (int k = 0; k < FF_PHONG_VARYINGS; ++k)
-        ff_out.phong[k] = ff_os_pre(ff_os_lerp4(t, ff_e_phong[k],
+        ff_out.phong[k] = ff_os_pre(ff_lerp_v(t, ff_e_phong[k],
                                                 ff_e_phong[FF_PHONG_VARYINGS + k]));
 #endif
 #ifdef FF_TEXCOORDS
@@ -140,14 +108,14 @@ void ff_os_vertex(float t) {
 #ifdef FF_TEXCOORD_FLAT
         ff_out.texcoord[k] = ff_e_tex[k];
 #else
-        ff_out.texcoord[k] = ff_os_pre(ff_os_lerp4(t, ff_e_tex[k], ff_e_tex[FF_TEXCOORDS + k]));
+        ff_out.texcoord[k] = ff_os_pre(ff_lerp_v(t, ff_e_tex[k], ff_e_tex[FF_TEXCOORDS + k]));
 #endif
 #endif
 #ifdef FF_TEXSLOTS
     ff_out.tex_slot = ff_e_slot;
 #endif
 #ifdef FF_FOG
-    ff_out.fogcoord = ff_os_pre(vec4(ff_os_lerp(t, ff_e_fog[0], ff_e_fog[1]))).x;
+    ff_out.fogcoord = ff_os_pre(vec4(ff_lerp_s(t, ff_e_fog[0], ff_e_fog[1]))).x;
 #endif
     EmitVertex();
 }

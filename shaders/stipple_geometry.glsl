@@ -32,46 +32,7 @@ uniform sampler2D u_stipple_counters;  // per line of the draw: the counter at i
 uniform ivec2 u_line_stipple;          // factor, pattern
 uniform vec4 u_stipple_xform;          // the native viewport's (rasterization.stipple_viewport)
 
-// (a piece's end at t = 0 or 1 is the line's own vertex, not interpolated:
-// emit_segment interpolates only for t0 > 0 and t1 < 1)
-float ff_lerp_s(float t, float a, float b) {
-    FF_EXACT float r = a + t * (b - a);
-    return t <= 0.0 ? a : t >= 1.0 ? b : r;
-}
-vec4 ff_lerp_v(float t, vec4 a, vec4 b) {
-    FF_EXACT vec4 r = a + t * (b - a);
-    return t <= 0.0 ? a : t >= 1.0 ? b : r;
-}
-
-// A clip coordinate, for clip w ``w``, that the draw module's C viewport
-// transform (c * (1 / w) * s + t, each step rounded) maps onto ``win``.
-float ff_c_for_window(float win, float w, float s, float t) {
-    FF_EXACT float inv_w = 1.0 / w;
-    FF_EXACT float x = (win - t) / s * w;
-    bool increasing = (inv_w > 0.0) == (s > 0.0);
-    for (int k = 0; k < 16; ++k) {
-        FF_EXACT float m = x * inv_w;
-        FF_EXACT float ms = m * s;
-        FF_EXACT float v = ms + t;
-        if (v == win || ff_not_finite(v))
-            return x;
-        x = ff_step_ulp(x, (v < win) == increasing);
-    }
-    return x;
-}
-
-// A clip w whose reciprocal (as the draw module takes it) is ``rhw``: Mesa
-// interpolates 1/w along the line (the post-viewport position holds 1/w).
-float ff_w_for_rhw(float rhw) {
-    FF_EXACT float w = 1.0 / rhw;
-    for (int k = 0; k < 8; ++k) {
-        FF_EXACT float r = 1.0 / w;
-        if (r == rhw || ff_not_finite(r))
-            return w;
-        w = ff_step_ulp(w, (r > rhw) == (w > 0.0));
-    }
-    return w;
-}
+// (ff_lerp_s/ff_lerp_v, ff_c_for_window, ff_w_for_rhw: window_pars.glsl)
 
 // do_clip_line's result: the factors t0 (from v0) and t1 (from v1) where
 // the clipper moved an end (ff_moved0/1: the end's clip mask was set).

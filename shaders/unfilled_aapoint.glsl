@@ -26,27 +26,13 @@ float ff_ap_fog;
 #endif
 int ff_ap_count = 0;
 
-float ff_ap_c_for_window(float win, float w, float s, float t) {
-    FF_EXACT float inv_w = 1.0 / w;
-    FF_EXACT float x = (win - t) / s * w;
-    bool increasing = (inv_w > 0.0) == (s > 0.0);
-    for (int k = 0; k < 16; ++k) {
-        FF_EXACT float m = x * inv_w;
-        FF_EXACT float ms = m * s;
-        FF_EXACT float v = ms + t;
-        if (v == win || ff_not_finite(v))
-            return x;
-        x = ff_step_ulp(x, (v < win) == increasing);
-    }
-    return x;
-}
 
 void ff_ap_corner(vec3 centre, float w, float radius, float k2, float sx, float sy) {
     FF_EXACT float x = centre.x + sx * radius;
     FF_EXACT float y = centre.y + sy * radius;
-    gl_Position = vec4(ff_ap_c_for_window(x, w, u_stipple_xform.x, u_stipple_xform.y),
-                       ff_ap_c_for_window(y, w, u_stipple_xform.z, u_stipple_xform.w),
-                       ff_ap_c_for_window(centre.z, w, u_depth_xform.x, u_depth_xform.y), w);
+    gl_Position = vec4(ff_c_for_window(x, w, u_stipple_xform.x, u_stipple_xform.y),
+                       ff_c_for_window(y, w, u_stipple_xform.z, u_stipple_xform.w),
+                       ff_c_for_window(centre.z, w, u_depth_xform.x, u_depth_xform.y), w);
     ff_out.color = ff_ap_color;
     ff_out.secondary = ff_ap_secondary;
     ff_out.back_color = ff_ap_color;
