@@ -48,8 +48,11 @@ def _values(params, n=4):
 
 
 def _int_color(v):
-    """INT_TO_FLOAT (macros.h): a GLint color component as Mesa normalizes it."""
-    return float(np.float32((2.0 * v + 1.0) * (1.0 / 4294967294.0)))
+    """INT_TO_FLOAT (macros.h): a GLint color component as Mesa normalizes it.
+    ((2.0F * I + 1.0F) * (1.0F / 4294967294.0)): the sum in GLfloat, which
+    rounds it once |I| passes 2^23 (fuzz seed 6023), the product in double."""
+    f = np.float32(np.float32(2.0) * np.float32(v) + np.float32(1.0))
+    return float(np.float32(float(f) * (1.0 / 4294967294.0)))
 
 
 def _shaped(values, dtype):

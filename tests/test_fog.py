@@ -470,6 +470,26 @@ def test_each_call_form(backend, form):
     _compare(steps, backend)
 
 
+def test_integer_colors_round_as_mesas(backend):
+    """INT_TO_FLOAT forms 2.0F * I + 1.0F in GLfloat: past 2^23 the sum
+    rounds before the double product (fuzz seed 6023: 10737418 is
+    0.004999999888 in Mesa, not 0.005000000354).  The same macro converts
+    glTexEnviv's and glTexParameteriv's colors."""
+    big = [10737418, 1254130449, 16777217, 2 ** 31 - 1]
+
+    def run(gl, glu):
+        gl.glFogiv(gl.GL_FOG_COLOR, big)
+        gl.glTexEnviv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, big)
+        gl.glTexParameteriv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, big)
+        return [np.asarray(v).tolist() for v in (
+            gl.glGetFloatv(gl.GL_FOG_COLOR),
+            gl.glGetTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR),
+            gl.glGetTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR))]
+    expected = testing.run_mesa(run)
+    assert expected[0][0] == float(np.float32(0.0049999999))  # (the rounded sum shows)
+    assert testing.run_fixedfunc(run, backend) == expected
+
+
 def test_errors_change_nothing(backend):
     """Mesa's fog.c: a bad mode, source or distance mode and an unknown pname
     are GL_INVALID_ENUM, a negative density GL_INVALID_VALUE; inside
