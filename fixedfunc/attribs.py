@@ -143,6 +143,8 @@ def push(state, mask):
         entry.append(("clip", state.clip.snapshot()))  # (the eye planes: clip.py)
     if mask & GL_FOG_BIT:
         entry.append(("fog", state.fog.snapshot()))
+    if mask & GL_POINT_BIT:  # (every unit's GL_COORD_REPLACE: Mesa's Point.CoordReplace)
+        entry.append(("coord_replace", state.textures.coord_replace))
     if mask & (GL_TEXTURE_BIT | GL_ENABLE_BIT):
         from . import texture
         entry.append(("textures", texture.snapshot(state.textures, mask & GL_TEXTURE_BIT,
@@ -181,6 +183,8 @@ def pop(state):
             state.clip.restore(saved)
         elif kind == "fog":
             state.fog.restore(saved)
+        elif kind == "coord_replace":
+            state.textures.coord_replace = saved
         elif kind == "textures":
             from . import texture
             texture.restore(state.textures, saved)

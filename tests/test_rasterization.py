@@ -892,6 +892,26 @@ def test_attrib_groups_and_lists(backend):
     _compare(fn, backend)
 
 
+def test_point_bit_restores_coord_replace(backend):
+    """GL_POINT_BIT holds every unit's GL_COORD_REPLACE (Mesa's
+    Point.CoordReplace; fuzz seed 6040): popped back, on both units."""
+    def fn(gl, glu):
+        out = []
+        gl.glActiveTexture(gl.GL_TEXTURE1)
+        gl.glTexEnvi(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE, 1)
+        gl.glPushAttrib(gl.GL_POINT_BIT)
+        gl.glTexEnvi(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE, 0)
+        gl.glActiveTexture(gl.GL_TEXTURE0)
+        gl.glTexEnvi(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE, 1)
+        gl.glPopAttrib()
+        for unit in (gl.GL_TEXTURE0, gl.GL_TEXTURE1):
+            gl.glActiveTexture(unit)
+            out.append(int(gl.glGetTexEnviv(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE)))
+        assert out == [0, 1]
+        return out
+    _compare(fn, backend)
+
+
 def test_enables_warn_no_more():
     import warnings
 
