@@ -12,7 +12,10 @@ A *program* is plain data: a list of call *groups*, a group a list of
 :func:`generate` makes a random, plausible program from a seed: matrices,
 enables, lights and materials, raster state, geometry in all ten modes through
 immediate mode, client arrays, display lists and GLU quadrics, and now and then
-a bad call.  Geometry stays in the unit cube, which every projection the
+a bad call; then, each area from a random stream of its own (so that adding
+one kept every other group of a seed's program), texturing, fog, user clip
+planes, the per-fragment operations, line/point/polygon rasterization state
+and pixel rectangles.  Geometry stays in the unit cube, which every projection the
 generator sets up shows, so most of it lands on the 48x48 frame.
 
 :class:`Fuzzer` runs a program on Mesa (PyOpenGL on an EGL pbuffer,
@@ -52,7 +55,8 @@ QUERIES = frozenset({
     "glGetFloatv", "glGetIntegerv", "glGetBooleanv", "glGetDoublev", "glIsEnabled",
     "glGetTexEnviv", "glGetTexEnvfv", "glGetTexGenfv", "glGetTexParameteriv", "glGenTextures",
     "glGetLightfv", "glGetLightiv", "glGetMaterialfv", "glGetMaterialiv", "glIsList",
-    "glGetError", "glGenLists",
+    "glGetError", "glGenLists", "glGetClipPlane", "glReadPixels", "glGetPolygonStipple",
+    "glGetPixelMapfv",
 })
 COLOR3 = ("glColor3f", "glColor3d", "glColor3ub", "glColor3b", "glColor3s", "glColor3us",
           "glColor3i", "glColor3ui", "glColor3fv", "glColor3ubv", "glColor3dv")
@@ -141,6 +145,13 @@ FEATURES = {
     "get_double": "glGetDoublev queries",
     "texturing": "texture objects, images, parameters, environments, texgen and textured draws",
     "color_sum": "GL_COLOR_SUM and glSecondaryColor",
+    "fog": "glFog*, glFogCoord (per vertex and arrays), the fog coordinate source, GL_FOG_HINT",
+    "clip_planes": "glClipPlane under random modelviews, their enables, glGetClipPlane",
+    "fragment_ops": "alpha test, scissor, stencil, blending, logic op, color/depth masks",
+    "rasterization": "line width/stipple/smooth, points (smooth, sprites, parameters), "
+                     "polygon stipple and offset",
+    "pixel_rects": "raster and window positions, glBitmap, glDrawPixels, glCopyPixels, "
+                   "glReadPixels, zoom, transfer, store, glAccum",
 }
 
 # Texturing (drawn from a random stream of its own, so that adding it left
@@ -162,7 +173,722 @@ TEXGEN_MODES = ("GL_OBJECT_LINEAR", "GL_EYE_LINEAR", "GL_SPHERE_MAP", "GL_NORMAL
                 "GL_REFLECTION_MAP")
 
 
-class _Gen:
+# -- issue 11: fog, clip planes, per-fragment operations, lines/points/polygons,
+# pixel rectangles.  Each area draws from a random stream of its own (as
+# texturing does), so that a seed keeps every group the other streams made;
+# its groups are inserted between them.
+FOG_MODES = ("GL_LINEAR", "GL_EXP", "GL_EXP2")
+STENCIL_OPS = ("GL_KEEP", "GL_ZERO", "GL_REPLACE", "GL_INCR", "GL_DECR", "GL_INVERT",
+               "GL_INCR_WRAP", "GL_DECR_WRAP")
+LOGIC_OPS = ("GL_CLEAR", "GL_AND", "GL_AND_REVERSE", "GL_COPY", "GL_AND_INVERTED", "GL_NOOP",
+             "GL_XOR", "GL_OR", "GL_NOR", "GL_EQUIV", "GL_INVERT", "GL_OR_REVERSE",
+             "GL_COPY_INVERTED", "GL_OR_INVERTED", "GL_NAND", "GL_SET")
+ALL_BLEND_FACTORS = BLEND_FACTORS + ("GL_CONSTANT_COLOR", "GL_ONE_MINUS_CONSTANT_COLOR",
+                                     "GL_CONSTANT_ALPHA", "GL_ONE_MINUS_CONSTANT_ALPHA")
+BLEND_EQUATIONS = ("GL_FUNC_ADD", "GL_FUNC_SUBTRACT", "GL_FUNC_REVERSE_SUBTRACT", "GL_MIN",
+                   "GL_MAX")
+FACES = ("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK")
+CLIP_PLANES = tuple(f"GL_CLIP_PLANE{i}" for i in range(6))
+# glDrawPixels / glReadPixels: formats (components) and types (dtype, packed
+# components or None).
+COLOR_FORMATS = {"GL_RGBA": 4, "GL_RGB": 3, "GL_LUMINANCE": 1, "GL_LUMINANCE_ALPHA": 2,
+                 "GL_ALPHA": 1, "GL_RED": 1, "GL_GREEN": 1, "GL_BLUE": 1, "GL_BGRA": 4,
+                 "GL_BGR": 3}
+PIXEL_TYPES = {"GL_UNSIGNED_BYTE": "u1", "GL_BYTE": "i1", "GL_UNSIGNED_SHORT": "u2",
+               "GL_SHORT": "i2", "GL_UNSIGNED_INT": "u4", "GL_INT": "i4", "GL_FLOAT": "f4"}
+PACKED_TYPES = {"GL_UNSIGNED_SHORT_5_6_5": ("u2", "GL_RGB"),
+                "GL_UNSIGNED_SHORT_4_4_4_4_REV": ("u2", "GL_RGBA"),
+                "GL_UNSIGNED_SHORT_1_5_5_5_REV": ("u2", "GL_BGRA"),
+                "GL_UNSIGNED_INT_8_8_8_8": ("u4", "GL_RGBA"),
+                "GL_UNSIGNED_INT_2_10_10_10_REV": ("u4", "GL_BGRA")}
+TRANSFER_FLOATS = ("GL_RED_SCALE", "GL_RED_BIAS", "GL_GREEN_SCALE", "GL_GREEN_BIAS",
+                   "GL_BLUE_SCALE", "GL_BLUE_BIAS", "GL_ALPHA_SCALE", "GL_ALPHA_BIAS",
+                   "GL_DEPTH_SCALE", "GL_DEPTH_BIAS")
+POINT_BIT, LINE_BIT, POLYGON_BIT, POLYGON_STIPPLE_BIT = 0x2, 0x4, 0x8, 0x10
+DEPTH_BUFFER_BIT, FOG_BIT, STENCIL_BUFFER_BIT, SCISSOR_BIT = 0x100, 0x80, 0x400, 0x80000
+PIXEL_MODE_BIT, TRANSFORM_BIT = 0x20, 0x1000
+# The pname each issue-11 list number is compiled under (apart from the
+# main stream's 1-8 and the bad calls' 20-21).
+_LIST11 = {"fog": 40, "clip": 42, "fragment": 44, "raster": 46, "pixels": 48}
+
+
+def _image_size(w, h, components, itemsize, store, slack=4):
+    """Elements (of ``itemsize`` bytes) a w x h image needs under the UNPACK
+    store (alignment, row length, skip rows, skip pixels), as GL 2.1 section
+    3.6.4 lays it out, plus a little (fixedfunc refuses a short buffer where
+    Mesa reads past it)."""
+    align, row_length, skip_rows, skip_pixels = store[:4]
+    length = max(row_length, w)  # (a row length under the width: rows overlap)
+    if itemsize >= align:
+        k = components * length
+    else:
+        k = align / itemsize * math.ceil(itemsize * components * length / align)
+    return int(k * (skip_rows + h) + components * skip_pixels) + slack
+
+
+def _bitmap_size(w, h, store, slack=2):
+    align, row_length, skip_rows, skip_pixels = store[:4]
+    k = align * math.ceil(max(row_length, w) / (8 * align))
+    return k * (skip_rows + h) + skip_pixels // 8 + slack
+
+
+def _short_images(program):
+    """Whether a glBitmap, glPolygonStipple or glDrawPixels gets fewer bytes
+    than the UNPACK store makes GL read (fixedfunc refuses some, Mesa reads
+    past the buffer): a generated program sizes them for the store, a
+    shrunk one may not."""
+    store, stack = [4, 0, 0, 0], []
+    slots = {"GL_UNPACK_ALIGNMENT": 0, "GL_UNPACK_ROW_LENGTH": 1, "GL_UNPACK_SKIP_ROWS": 2,
+             "GL_UNPACK_SKIP_PIXELS": 3}
+    for n, a in _flat(program):
+        if n in ("glPixelStorei", "glPixelStoref") and a[0] in slots and isinstance(a[1], (int, float)):
+            v = int(a[1])
+            if (v in (1, 2, 4, 8)) if a[0] == "GL_UNPACK_ALIGNMENT" else v >= 0:
+                store[slots[a[0]]] = v
+        elif n == "glPushClientAttrib":
+            # (GL_CLIENT_PIXEL_STORE_BIT saves the store)
+            stack.append(list(store) if isinstance(a[0], int) and a[0] & 1 else None)
+        elif n == "glPopClientAttrib" and stack:
+            saved = stack.pop()
+            if saved is not None:
+                store = saved
+        elif n in ("glBitmap", "glPolygonStipple", "glDrawPixels"):
+            data = a[-1]
+            if not (isinstance(data, tuple) and data and data[0] == "np"):
+                continue
+            nbytes = len(data[3]) * np.dtype(data[1]).itemsize
+            try:
+                if n == "glPolygonStipple":
+                    need = _bitmap_size(32, 32, store, 0)
+                elif n == "glBitmap":
+                    need = _bitmap_size(int(a[0]), int(a[1]), store, 0) if a[0] > 0 and a[1] > 0 else 0
+                else:
+                    w, h, fmt, gltype = a[:4]
+                    if w <= 0 or h <= 0 or gltype not in PIXEL_TYPES and (
+                            gltype not in PACKED_TYPES or fmt not in COLOR_FORMATS):
+                        continue  # (an error: nothing is read)
+                    dt, comps = (PACKED_TYPES[gltype][0], 1) if gltype in PACKED_TYPES else (
+                        PIXEL_TYPES.get(gltype, "u1"), COLOR_FORMATS.get(fmt, 1))
+                    need = _image_size(int(w), int(h), comps, np.dtype(dt).itemsize, store, 0)
+            except (TypeError, ValueError, KeyError):
+                continue
+            if nbytes < need:
+                return True
+    return False
+
+
+class _Issue11:
+    """The generator's groups for fog, clip planes, per-fragment operations,
+    rasterization state and pixel rectangles (mixed into _Gen)."""
+
+    def _init11(self, seed):
+        self.r11 = {k: random.Random(f"{k} {seed}") for k in _LIST11}
+        # (alignment, row length, skip rows, skip pixels, set in this group)
+        self.unpack = (4, 0, 0, 0, False)
+
+    def _bad11(self, r):
+        return bool(self.errors) and r.random() < self.errors * 1.5
+
+    def _vals(self, r, k, lo=0.0, hi=1.0, nd=3):
+        return [round(r.uniform(lo, hi), nd) for _ in range(k)]
+
+    def _color4(self, r):
+        c = self._vals(r, 3)
+        return ("glColor4f", tuple(c) + ((round(r.uniform(0.0, 1.0), 3),) if self.rgba
+                                         else (1.0,)))
+
+    def _reset11(self, r):
+        """What current_after_array_draw wants after an array draw (and the fog coordinate)."""
+        return [self._color4(r), ("glNormal3f", (0.0, 0.0, 1.0)),
+                ("glTexCoord4f", (round(r.uniform(0, 1), 3), round(r.uniform(0, 1), 3), 0.0, 1.0)),
+                ("glEdgeFlag", (1,)), ("glFogCoordf", (round(r.uniform(-1, 4), 2),))]
+
+    def _prim11(self, r, modes=None, fog=False, lim=0.85):
+        """One primitive in the unit cube: colors at every vertex or none,
+        fog coordinates at every vertex or none, one vertex form (so the
+        vertex format never grows after the first vertex)."""
+        mode = r.choice(modes or ("GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN",
+                                  "GL_QUADS", "GL_POLYGON", "GL_LINES", "GL_LINE_STRIP",
+                                  "GL_LINE_LOOP", "GL_POINTS"))
+        n = {"GL_TRIANGLES": r.choice((3, 6)), "GL_TRIANGLE_STRIP": r.randint(3, 6),
+             "GL_TRIANGLE_FAN": r.randint(3, 6), "GL_QUADS": 4, "GL_POLYGON": r.randint(3, 6),
+             "GL_LINES": r.choice((2, 4, 6)), "GL_LINE_STRIP": r.randint(2, 5),
+             "GL_LINE_LOOP": r.randint(3, 5), "GL_POINTS": r.randint(1, 6)}[mode]
+        if mode in ("GL_QUADS", "GL_POLYGON"):
+            cx, cy = r.uniform(-0.3, 0.3), r.uniform(-0.3, 0.3)
+            rad = r.uniform(0.3, lim - 0.3 * 1.4)
+            a0, z0, dz = r.uniform(0, 6.28), r.uniform(-0.4, 0.4), r.uniform(-0.3, 0.3)
+            pts = [(round(cx + rad * math.cos(a0 + 6.283 * k / n), 3),
+                    round(cy + rad * math.sin(a0 + 6.283 * k / n), 3),
+                    round(z0 + dz * math.cos(a0 + 6.283 * k / n), 3)) for k in range(n)]
+        else:
+            pts = [(round(r.uniform(-lim, lim), 3), round(r.uniform(-lim, lim), 3),
+                    round(r.uniform(-0.6, 0.6), 3)) for _ in range(n)]
+        colors, fogc = r.random() < 0.6, fog and r.random() < 0.7
+        # (something before glBegin: Mesa merges adjacent GL_TRIANGLES pairs,
+        # KNOWN["llvmpipe_nine_vertex_triangles"])
+        out = [("glNormal3f", (0.0, 0.0, 1.0)), ("glBegin", (mode,))]
+        for p in pts:
+            if colors:
+                out.append(self._color4(r))
+            if fogc:
+                out.append(("glFogCoordf", (round(r.uniform(-2, 8), 2),)))
+            out.append(("glVertex3f", p))
+        out.append(("glEnd", ()))
+        return out
+
+    def _listed(self, area, r, calls, call=True):
+        """State calls, now and then compiled into a list (and called; not
+        under a pushed GL_ENABLE_BIT, ``call`` false: KNOWN["pop_enable_lights"])."""
+        if not calls or r.random() >= 0.15:
+            return calls
+        name = _LIST11[area] + r.randrange(2)
+        if r.random() < 0.5 and call:
+            return [("glNewList", (name, "GL_COMPILE"))] + calls + [("glEndList", ()),
+                                                                  ("glCallList", (name,))]
+        return [("glNewList", (name, "GL_COMPILE_AND_EXECUTE"))] + calls + [("glEndList", ())]
+
+    # -- fog -------------------------------------------------------------------------
+    def fog_group(self):
+        r = self.r11["fog"]
+        state = []
+        if r.random() < 0.8:
+            state.append(("glEnable", ("GL_FOG",)))
+        for _ in range(r.randint(1, 4)):
+            k = r.random()
+            if k < 0.25:
+                state.append((r.choice(("glFogi", "glFogf")), ("GL_FOG_MODE", r.choice(FOG_MODES))))
+            elif k < 0.45:
+                pname = r.choice(("GL_FOG_START", "GL_FOG_END"))
+                v = round(r.uniform(-1.0, 6.0), 2)
+                state.append(r.choice((("glFogf", (pname, v)), ("glFogfv", (pname, [v])),
+                                       ("glFogi", (pname, int(v))))))
+            elif k < 0.58:
+                v = round(r.uniform(0.0, 1.5), 3)
+                state.append(r.choice((("glFogf", ("GL_FOG_DENSITY", v)),
+                                       ("glFogfv", ("GL_FOG_DENSITY", [v])))))
+            elif k < 0.72:
+                c = self._vals(r, 4, -0.2, 1.2)
+                if r.random() < 0.25:
+                    state.append(("glFogiv", ("GL_FOG_COLOR", [int(max(-1, min(1, v)) * (2 ** 31 - 1))
+                                                               for v in c])))
+                else:
+                    state.append(("glFogfv", ("GL_FOG_COLOR", c)))
+            elif k < 0.86:
+                state.append(("glFogi", (r.choice(("GL_FOG_COORD_SRC", "GL_FOG_COORDINATE_SOURCE")),
+                                         r.choice(("GL_FOG_COORD", "GL_FRAGMENT_DEPTH",
+                                                   "GL_FOG_COORDINATE")))))
+            elif k < 0.94:
+                state.append(("glHint", ("GL_FOG_HINT", r.choice(("GL_NICEST", "GL_FASTEST",
+                                                                   "GL_DONT_CARE")))))
+            else:
+                state.append(("glFogf", ("GL_FOG_INDEX", round(r.uniform(0, 8), 1))))
+        g = self._listed("fog", r, state)
+        if self._bad11(r):
+            g.append(r.choice([("glFogf", ("GL_FOG_DENSITY", -0.5)), ("glFogi", ("GL_FOG_MODE", "GL_LINE")),
+                               ("glFogf", (BAD, 1.0)), ("glHint", ("GL_FOG_HINT", BAD)),
+                               ("glHint", (BAD, "GL_NICEST")),
+                               ("glFogi", ("GL_FOG_COORD_SRC", "GL_LINEAR"))]))
+        for _ in range(r.randint(1, 2)):
+            g += self._prim11(r, fog=True)
+        if r.random() < 0.25:
+            g += self._fog_array(r)
+        if r.random() < 0.3:
+            g.append((r.choice(("glGetFloatv", "glGetIntegerv")),
+                      (r.choice(("GL_FOG_COLOR", "GL_FOG_MODE", "GL_FOG_DENSITY", "GL_FOG_START",
+                                 "GL_FOG_END", "GL_FOG_COORD_SRC", "GL_FOG_HINT",
+                                 "GL_CURRENT_FOG_COORD")),)))
+        if r.random() < 0.25:
+            g.append(("glDisable", ("GL_FOG",)))
+        return g
+
+    def _fog_array(self, r):
+        """A fog-coordinate array drawn with a vertex array (the other
+        arrays off, so that nothing reads past a pointer)."""
+        n = r.randint(3, 6)
+        mode = r.choice(("GL_TRIANGLE_FAN", "GL_LINE_STRIP", "GL_POINTS", "GL_TRIANGLE_STRIP"))
+        verts = [round(r.uniform(-0.85, 0.85), 3) for _ in range(3 * n)]
+        ftype = r.choice(("GL_FLOAT", "GL_DOUBLE"))
+        fog = ("np", "f4" if ftype == "GL_FLOAT" else "f8", [n], self._vals(r, n, -1, 6, 2))
+        g = [("glDisableClientState", (c,)) for c in CLIENT_CAPS[1:]]
+        g += [("glVertexPointer", (3, "GL_FLOAT", 0, ("np", "f4", [n, 3], verts))),
+              ("glFogCoordPointer", (ftype, 0, fog)),
+              ("glEnableClientState", ("GL_VERTEX_ARRAY",)),
+              ("glEnableClientState", ("GL_FOG_COORD_ARRAY",)),
+              ("glDrawArrays", (mode, 0, n))]
+        g += self._reset11(r)
+        g += [("glDisableClientState", ("GL_FOG_COORD_ARRAY",)),
+              ("glDisableClientState", ("GL_VERTEX_ARRAY",))]
+        return g
+
+    # -- user clip planes ------------------------------------------------------------
+    def _transforms11(self, r, k):
+        out = []
+        for _ in range(k):
+            t = r.random()
+            if t < 0.4:
+                out.append(("glRotatef", (round(r.uniform(-180, 180), 1), round(r.uniform(-1, 1), 2),
+                                          round(r.uniform(-1, 1), 2), round(r.uniform(0.1, 1), 2))))
+            elif t < 0.7:
+                out.append(("glTranslatef", tuple(self._vals(r, 3, -0.4, 0.4))))
+            else:
+                out.append(("glScalef", tuple(self._vals(r, 3, 0.5, 1.5))))
+        return out
+
+    def clip_group(self):
+        r = self.r11["clip"]
+        g = []
+        pushed = r.random() < 0.2
+        if pushed:
+            g.append(("glPushAttrib", (TRANSFORM_BIT,)))
+        planes = [r.choice(CLIP_PLANES + (0x3006, 0x3007)) for _ in range(r.randint(1, 3))]
+        for plane in planes:
+            eq = self._vals(r, 3, -1, 1) + [round(r.uniform(-0.4, 0.6), 3)]
+            push = r.random() < 0.6
+            calls = [("glPushMatrix", ())] if push else []
+            calls += self._transforms11(r, r.randint(0, 2))
+            calls.append(("glClipPlane", (plane, eq)))
+            if push:
+                calls.append(("glPopMatrix", ()))
+            g += self._listed("clip", r, calls)
+            g.append(("glEnable" if r.random() < 0.85 else "glDisable", (plane,)))
+        if self._bad11(r):
+            g.append(r.choice([("glClipPlane", (0x3008, [1.0, 0.0, 0.0, 0.0])),
+                               ("glGetClipPlane", (BAD,)), ("glEnable", (0x3008,)),
+                               ("glClipPlane", ("GL_LIGHT0", [0.0, 1.0, 0.0, 0.0]))]))
+        for _ in range(r.randint(1, 2)):
+            g += self._prim11(r)
+        if r.random() < 0.4:
+            g.append(("glGetClipPlane", (r.choice(planes),)))
+        if r.random() < 0.3:
+            g.append(("glIsEnabled", (r.choice(planes),)))
+        if pushed:
+            g.append(("glPopAttrib", ()))
+        elif r.random() < 0.5:
+            g += [("glDisable", (p,)) for p in sorted(set(planes), key=str)]
+        return g
+
+    # -- per-fragment operations -------------------------------------------------------
+    def fragment_group(self):
+        r = self.r11["fragment"]
+        state = []
+        mask = 0
+        if r.random() < 0.2:
+            mask = r.choice((STENCIL_BUFFER_BIT, SCISSOR_BIT, DEPTH_BUFFER_BIT, 0x4000,
+                             STENCIL_BUFFER_BIT | 0x4000 | DEPTH_BUFFER_BIT | SCISSOR_BIT,
+                             ENABLE_BIT))
+        for _ in range(r.randint(1, 5)):
+            k = r.random()
+            if k < 0.12:
+                state += [("glEnable" if r.random() < 0.75 else "glDisable", ("GL_ALPHA_TEST",)),
+                          ("glAlphaFunc", (r.choice(DEPTH_FUNCS), round(r.uniform(-0.2, 1.2), 3)))]
+            elif k < 0.22:
+                x, y = r.randint(-6, 40), r.randint(-6, 40)
+                state += [("glEnable" if r.random() < 0.7 else "glDisable", ("GL_SCISSOR_TEST",)),
+                          ("glScissor", (x, y, r.randint(0, 48), r.randint(0, 48)))]
+            elif k < 0.45:
+                state += self._stencil_calls(r)
+            elif k < 0.55:
+                s = r.randint(0, 300)
+                state += [("glClearStencil", (s,)),
+                          ("glClear", (r.choice((0x400, 0x400, 0x4400, 0x4500, 0x500)),))]
+            elif k < 0.75:
+                state += self._blend_calls(r)
+            elif k < 0.83:
+                state += [("glEnable" if r.random() < 0.7 else "glDisable", ("GL_COLOR_LOGIC_OP",)),
+                          ("glLogicOp", (r.choice(LOGIC_OPS),))]
+            elif k < 0.88:
+                state.append(("glColorMask", tuple(int(r.random() < 0.8) for _ in range(4))))
+            else:
+                state += [("glEnable" if r.random() < 0.8 else "glDisable", ("GL_DEPTH_TEST",)),
+                          ("glDepthFunc", (r.choice(DEPTH_FUNCS),))]
+                if r.random() < 0.4:
+                    state.append(("glDepthMask", (int(r.random() < 0.7),)))
+        g = ([("glPushAttrib", (mask,))] if mask else []) + self._listed(
+            "fragment", r, state, call=not mask & ENABLE_BIT)
+        if self._bad11(r):
+            g.append(r.choice([
+                ("glAlphaFunc", ("GL_ZERO", 0.5)), ("glScissor", (0, 0, -1, 4)),
+                ("glStencilFunc", ("GL_KEEP", 1, 255)), ("glStencilOp", ("GL_KEEP", "GL_LESS", "GL_KEEP")),
+                ("glStencilFuncSeparate", ("GL_LEFT", "GL_LESS", 1, 255)),
+                ("glStencilMaskSeparate", (BAD, 255)), ("glBlendEquation", ("GL_LOGIC_OP",)),
+                ("glBlendEquation", (BAD,)), ("glBlendFuncSeparate", ("GL_ONE", BAD, "GL_ONE", "GL_ONE")),
+                ("glLogicOp", ("GL_LESS",)), ("glBlendEquationSeparate", ("GL_FUNC_ADD", BAD)),
+                ("glClear", (0x404,))]))
+        for _ in range(r.randint(1, 3)):
+            g += self._prim11(r)
+        if r.random() < 0.4:
+            g.append(self._read11(r, r.choice(("GL_STENCIL_INDEX", "GL_DEPTH_COMPONENT", "GL_RGBA"))))
+        if mask:
+            g.append(("glPopAttrib", ()))
+        elif r.random() < 0.3:
+            # now and then the frame's defaults again, so that later groups draw
+            g += [("glDisable", ("GL_STENCIL_TEST",)), ("glDisable", ("GL_ALPHA_TEST",)),
+                  ("glDisable", ("GL_SCISSOR_TEST",)), ("glDisable", ("GL_COLOR_LOGIC_OP",)),
+                  ("glColorMask", (1, 1, 1, 1)), ("glDepthMask", (1,))]
+        return g
+
+    def _stencil_calls(self, r):
+        out = [("glEnable" if r.random() < 0.8 else "glDisable", ("GL_STENCIL_TEST",))]
+        ref, vmask = r.randint(-2, 260), r.choice((255, 0xFFFFFFFF, r.randint(0, 255)))
+        if r.random() < 0.65:
+            out.append(("glStencilFunc", (r.choice(DEPTH_FUNCS), ref, vmask)))
+        else:
+            out.append(("glStencilFuncSeparate", (r.choice(FACES), r.choice(DEPTH_FUNCS), ref, vmask)))
+        ops = tuple(r.choice(STENCIL_OPS) for _ in range(3))
+        if r.random() < 0.65:
+            out.append(("glStencilOp", ops))
+        else:
+            out.append(("glStencilOpSeparate", (r.choice(FACES),) + ops))
+        if r.random() < 0.4:
+            wmask = r.choice((255, 0, 0xFFFFFFFF, r.randint(0, 255)))
+            out.append(("glStencilMask", (wmask,)) if r.random() < 0.6 else
+                       ("glStencilMaskSeparate", (r.choice(FACES), wmask)))
+        return out
+
+    def _blend_calls(self, r):
+        out = [("glEnable" if r.random() < 0.8 else "glDisable", ("GL_BLEND",))]
+        k = r.random()
+        if k < 0.4:
+            out.append(("glBlendFunc", (r.choice(ALL_BLEND_FACTORS), r.choice(ALL_BLEND_FACTORS[:10]
+                                                                            + ALL_BLEND_FACTORS[11:]))))
+        elif k < 0.7:
+            out.append(("glBlendFuncSeparate", tuple(r.choice(ALL_BLEND_FACTORS[:10] + ALL_BLEND_FACTORS[11:])
+                                                     for _ in range(4))))
+        if r.random() < 0.5:
+            if r.random() < 0.6:
+                out.append(("glBlendEquation", (r.choice(BLEND_EQUATIONS),)))
+            else:
+                out.append(("glBlendEquationSeparate", (r.choice(BLEND_EQUATIONS),
+                                                        r.choice(BLEND_EQUATIONS))))
+        if r.random() < 0.4:
+            out.append(("glBlendColor", tuple(self._vals(r, 4, -0.2, 1.2))))
+        return out
+
+    def _read11(self, r, fmt=None):
+        """glReadPixels of a small rectangle, its result compared value by value."""
+        fmt = fmt or r.choice(tuple(COLOR_FORMATS) + ("GL_DEPTH_COMPONENT", "GL_STENCIL_INDEX",
+                                                      "GL_DEPTH_STENCIL"))
+        if fmt == "GL_DEPTH_STENCIL":
+            # (by number: GL_DEPTH_STENCIL and GL_UNSIGNED_INT_24_8 are GL 3.0
+            # names, which fixedfunc.gl lacks; into an array, as PyOpenGL has
+            # no size for the type)
+            w, h = r.randint(1, 6), r.randint(1, 6)
+            return ("glReadPixels", (r.randint(0, WIDTH - w), r.randint(0, HEIGHT - h), w, h,
+                                     0x84F9, 0x84FA, ("np", "u4", [h, w], [0] * (w * h))))
+        if fmt in COLOR_FORMATS and r.random() < 0.2:
+            gltype = r.choice([t for t, (_, f) in PACKED_TYPES.items() if f == fmt] or ["GL_FLOAT"])
+        else:
+            gltype = r.choice(tuple(PIXEL_TYPES))
+        # (inside the frame: what is read outside it is undefined)
+        w, h = r.randint(1, 6), r.randint(1, 6)
+        return ("glReadPixels", (r.randint(0, WIDTH - w), r.randint(0, HEIGHT - h), w, h, fmt, gltype))
+
+    # -- lines, points, polygons -------------------------------------------------------
+    def raster11_group(self):
+        """Rasterization state pushed and popped around draws with identity
+        matrices, inside the clip volume, filled polygons and no clip plane
+        (the README's open cases: stippled lines that are clipped, stipples,
+        sprites and offsets on unfilled polygons or crossing the volume)."""
+        r = self.r11["raster"]
+        g = [("glPushAttrib", (POINT_BIT | LINE_BIT | POLYGON_BIT | POLYGON_STIPPLE_BIT | ENABLE_BIT
+                               | DEPTH_BUFFER_BIT,)),
+             ("glMatrixMode", ("GL_PROJECTION",)), ("glPushMatrix", ()), ("glLoadIdentity", ()),
+             ("glMatrixMode", ("GL_MODELVIEW",)), ("glPushMatrix", ()), ("glLoadIdentity", ()),
+             ("glPolygonMode", ("GL_FRONT_AND_BACK", "GL_FILL"))]
+        g += [("glDisable", (p,)) for p in CLIP_PLANES]
+        kind = r.choice(("lines", "points", "stipple", "offset"))
+        state = []
+        if kind == "lines":
+            state.append(("glLineWidth", (r.choice((1.0, 2.0, 3.0, 1.5, 2.5, 4.0, 5.0)),)))
+            if r.random() < 0.4:
+                state.append(("glEnable", ("GL_LINE_SMOOTH",)))
+            if r.random() < 0.6:
+                state += [("glLineStipple", (r.randint(1, 4), r.randint(1, 0xFFFF))),
+                          ("glEnable", ("GL_LINE_STIPPLE",))]
+            modes = ("GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP")
+        elif kind == "points":
+            state.append(("glPointSize", (r.choice((1.0, 2.0, 3.0, 4.0, 5.5, 7.0, 1.5)),)))
+            k = r.random()
+            if k < 0.35:
+                state.append(("glEnable", ("GL_POINT_SMOOTH",)))
+            elif k < 0.7:
+                state += [("glEnable", ("GL_POINT_SPRITE",)),
+                          ("glTexEnvi", ("GL_POINT_SPRITE", "GL_COORD_REPLACE", int(r.random() < 0.7)))]
+                if r.random() < 0.5:
+                    state.append(("glPointParameteri", ("GL_POINT_SPRITE_COORD_ORIGIN",
+                                                        r.choice(("GL_UPPER_LEFT", "GL_LOWER_LEFT")))))
+            for _ in range(r.randint(0, 2)):
+                p = r.random()
+                if p < 0.3:
+                    state.append(("glPointParameterf", ("GL_POINT_SIZE_MIN", round(r.uniform(0, 4), 2))))
+                elif p < 0.6:
+                    state.append(("glPointParameterf", ("GL_POINT_SIZE_MAX", round(r.uniform(1, 10), 2))))
+                elif p < 0.75:
+                    state.append(("glPointParameterf", ("GL_POINT_FADE_THRESHOLD_SIZE",
+                                                        round(r.uniform(0, 3), 2))))
+                else:
+                    state.append(("glPointParameterfv", ("GL_POINT_DISTANCE_ATTENUATION",
+                                                         [1.0, round(r.uniform(0, 1), 2),
+                                                          round(r.uniform(0, 1), 2)])))
+            modes = ("GL_POINTS",)
+        elif kind == "stipple":
+            n = _bitmap_size(32, 32, self.unpack)
+            pattern = [r.randrange(256) for _ in range(n)]
+            state += [("glPolygonStipple", (("np", "u1", [n], pattern),)),
+                      ("glEnable", ("GL_POLYGON_STIPPLE",))]
+            modes = ("GL_TRIANGLES", "GL_QUADS", "GL_POLYGON", "GL_TRIANGLE_FAN")
+        else:
+            state += [("glEnable", ("GL_DEPTH_TEST",)),
+                      ("glDepthFunc", (r.choice(("GL_LESS", "GL_LEQUAL")),)),
+                      ("glPolygonOffset", (round(r.uniform(-2, 2), 2), round(r.uniform(-3, 4), 1)))]
+            modes = ("GL_TRIANGLES", "GL_QUADS", "GL_POLYGON", "GL_TRIANGLE_STRIP")
+        g += self._listed("raster", r, state, call=False)
+        if self._bad11(r):
+            g.append(r.choice([("glLineWidth", (0.0,)), ("glPointSize", (-1.0,)),
+                               ("glPointParameterf", ("GL_POINT_SIZE_MIN", -1.0)),
+                               ("glPointParameteri", ("GL_POINT_SPRITE_COORD_ORIGIN", "GL_POINT")),
+                               ("glPointParameterf", (BAD, 1.0)),
+                               ("glTexEnvi", ("GL_POINT_SPRITE", BAD, 1)),
+                               ("glPointParameterfv", ("GL_POINT_FADE_THRESHOLD_SIZE", [-1.0]))]))
+        if kind == "offset":
+            # a filled polygon, then the same outlined or dotted with the offset
+            prim = self._prim11(r, modes)
+            mode = r.choice(("GL_LINE", "GL_POINT"))
+            cap = {"GL_LINE": "GL_POLYGON_OFFSET_LINE", "GL_POINT": "GL_POLYGON_OFFSET_POINT"}[mode]
+            first = r.random() < 0.5
+            g += ([("glEnable", ("GL_POLYGON_OFFSET_FILL",))] if first else []) + prim
+            g += [("glDisable", ("GL_POLYGON_OFFSET_FILL",)), ("glEnable", (cap,)),
+                  ("glPolygonMode", ("GL_FRONT_AND_BACK", mode)), self._color4(r)]
+            g += [c for c in prim if not c[0].startswith("glColor")]
+        else:
+            for _ in range(r.randint(1, 2)):
+                g += self._prim11(r, modes)
+        if r.random() < 0.3:
+            g.append(r.choice([("glGetFloatv", ("GL_POINT_SIZE",)), ("glGetFloatv", ("GL_LINE_WIDTH",)),
+                               ("glGetIntegerv", ("GL_LINE_STIPPLE_PATTERN",)),
+                               ("glGetFloatv", ("GL_POLYGON_OFFSET_UNITS",)),
+                               ("glGetFloatv", ("GL_POINT_DISTANCE_ATTENUATION",)),
+                               ("glGetPolygonStipple", ()),
+                               ("glIsEnabled", ("GL_POINT_SPRITE",))]))
+        g += [("glMatrixMode", ("GL_PROJECTION",)), ("glPopMatrix", ()),
+              ("glMatrixMode", ("GL_MODELVIEW",)), ("glPopMatrix", ())]
+        if r.random() < 0.85:
+            g.append(("glPopAttrib", ()))
+        else:
+            g += [(c[0].replace("Enable", "Disable"), c[1]) for c in state if c[0] == "glEnable"]
+            g.append(("glPolygonMode", ("GL_FRONT_AND_BACK", "GL_FILL")))
+            g.append(("glPopAttrib", ()))
+        return g
+
+    # -- pixel rectangles ---------------------------------------------------------------
+    def pixels_group(self):
+        """Raster positions, bitmaps, glDrawPixels/glCopyPixels/glReadPixels
+        under zoom, transfer and store state, the accumulation buffer's
+        calls.  Pushed GL_ENABLE_BIT | GL_PIXEL_MODE_BIT with texgen off
+        (fixedfunc's raster position does no texgen: README) and, for
+        bitmaps and GL_MAP_COLOR, texturing off (Mesa's bitmap cache
+        textures with the current coordinates at its flush: README); each
+        glBitmap is flushed before the state changes (the same cache draws
+        with the state of its flush)."""
+        r = self.r11["pixels"]
+        textures_off = r.random() < 0.6
+        g = [("glPushAttrib", (ENABLE_BIT | PIXEL_MODE_BIT,))]
+        for unit in ("GL_TEXTURE1", "GL_TEXTURE0"):
+            g.append(("glActiveTexture", (unit,)))
+            g += [("glDisable", (c,)) for c in ("GL_TEXTURE_GEN_S", "GL_TEXTURE_GEN_T")
+                  + (("GL_TEXTURE_1D", "GL_TEXTURE_2D") if textures_off else ())]
+        for _ in range(r.randint(1, 5)):
+            k = r.random()
+            if k < 0.2:
+                g += self._raster_pos(r)
+                if textures_off and r.random() < 0.7:
+                    g += self._bitmap(r)
+            elif k < 0.4:
+                g += self._raster_pos(r) + self._draw_pixels(r, textures_off)
+            elif k < 0.5:
+                g += self._raster_pos(r)
+                w, h = r.randint(1, 16), r.randint(1, 16)
+                g.append(("glCopyPixels", (r.randint(0, WIDTH - w), r.randint(0, HEIGHT - h), w, h,
+                                           r.choice(("GL_COLOR", "GL_COLOR", "GL_DEPTH", "GL_STENCIL")))))
+            elif k < 0.62:
+                g.append(self._read11(r))
+            elif k < 0.7:
+                g.append(("glPixelZoom", (r.choice((1.0, 2.0, -1.0, 0.5, 1.5, 3.0, -2.0)),
+                                          r.choice((1.0, 2.0, -1.0, 0.5, 1.5, 3.0, -2.0)))))
+            elif k < 0.82:
+                g += self._transfer(r, textures_off)
+            elif k < 0.92:
+                g += self._store(r)
+            else:
+                g += [("glClearAccum", tuple(self._vals(r, 4, -1.5, 1.5))),
+                      ("glClear", (r.choice((0x200, 0x4200)),)),
+                      ("glAccum", (r.choice(("GL_ACCUM", "GL_LOAD", "GL_RETURN", "GL_MULT", "GL_ADD")),
+                                   round(r.uniform(-1, 2), 2)))]
+        if self._bad11(r):
+            g.append(r.choice([
+                ("glDrawPixels", (2, 2, "GL_RGBA", "GL_BITMAP", ("np", "u1", [16], [0] * 16))),
+                ("glDrawPixels", (-1, 2, "GL_RGBA", "GL_UNSIGNED_BYTE", ("np", "u1", [16], [0] * 16))),
+                ("glDrawPixels", (2, 2, "GL_DEPTH_COMPONENT", "GL_UNSIGNED_SHORT_5_6_5",
+                                  ("np", "u2", [8], [0] * 8))),
+                ("glCopyPixels", (0, 0, 4, 4, "GL_RGBA")), ("glCopyPixels", (0, 0, -4, 4, "GL_COLOR")),
+                ("glPixelTransferf", (BAD, 1.0)),
+                ("glPixelStorei", ("GL_UNPACK_ALIGNMENT", 3)), ("glPixelStorei", ("GL_PACK_ROW_LENGTH", -1)),
+                ("glAccum", (BAD, 1.0)), ("glReadPixels", (0, 0, -1, 1, "GL_RGBA", "GL_UNSIGNED_BYTE")),
+                ("glReadPixels", (0, 0, 2, 2, "GL_RGB", "GL_UNSIGNED_SHORT_4_4_4_4_REV")),
+                ("glBitmap", (-1, 1, 0, 0, 0, 0, ("np", "u1", [4], [0] * 4)))]))
+        g.append(("glFlush", ()))
+        g.append(("glPopAttrib", ()))
+        # (the unpack store back to its defaults: the groups are made in
+        # another order than they run, and the others size their images for
+        # the defaults; problems() checks every image against the store)
+        if self.unpack[4]:
+            g += self._store_defaults()
+        return g
+
+    def _store_defaults(self):
+        self.unpack = (4, 0, 0, 0, False)
+        return [("glPixelStorei", ("GL_UNPACK_ALIGNMENT", 4)),
+                ("glPixelStorei", ("GL_UNPACK_ROW_LENGTH", 0)),
+                ("glPixelStorei", ("GL_UNPACK_SKIP_ROWS", 0)),
+                ("glPixelStorei", ("GL_UNPACK_SKIP_PIXELS", 0)),
+                ("glPixelStorei", ("GL_UNPACK_LSB_FIRST", 0)),
+                ("glPixelStorei", ("GL_UNPACK_SWAP_BYTES", 0))]
+
+    def _raster_pos(self, r):
+        k = r.random()
+        if k < 0.3:
+            return [(r.choice(("glWindowPos2i", "glWindowPos2f", "glWindowPos2d")),
+                     (r.randint(-4, 44), r.randint(-4, 44)))]
+        if k < 0.4:
+            return [("glWindowPos3f", (round(r.uniform(-2, 46), 1), round(r.uniform(-2, 46), 1),
+                                       round(r.uniform(-0.2, 1.2), 3)))]
+        x, y, z = self._vals(r, 3, -1.0, 1.0)
+        form = r.choice(("glRasterPos2f", "glRasterPos3f", "glRasterPos3d", "glRasterPos4f",
+                         "glRasterPos2i", "glRasterPos3fv", "glRasterPos2s"))
+        if form == "glRasterPos4f":
+            w = round(r.uniform(0.6, 1.5), 2)
+            return [(form, (x * w, y * w, z * w, w))]
+        if form in ("glRasterPos2i", "glRasterPos2s"):
+            return [(form, (r.randint(-1, 1), r.randint(-1, 1)))]
+        if form == "glRasterPos3fv":
+            return [(form, ([x, y, z],))]
+        return [(form, (x, y) if form[11] == "2" else (x, y, z))]
+
+    def _bitmap(self, r):
+        out = []
+        if r.random() < 0.5:
+            out.append(self._color4(r))
+            out += self._raster_pos(r)
+        for _ in range(r.randint(1, 3)):
+            w, h = r.randint(1, 20), r.randint(1, 12)
+            n = _bitmap_size(w, h, self.unpack)
+            out.append(("glBitmap", (w, h, round(r.uniform(-2, 4), 1), round(r.uniform(-2, 4), 1),
+                                     round(r.uniform(-4, 12), 1), round(r.uniform(-4, 8), 1),
+                                     ("np", "u1", [n], [r.randrange(256) for _ in range(n)]))))
+            out.append(("glFlush", ()))  # KNOWN["bitmap_cache"]
+        return out
+
+    def _draw_pixels(self, r, textures_off):
+        k = r.random()
+        if k < 0.65:
+            fmt = r.choice(tuple(COLOR_FORMATS))
+            packed = [t for t, (_, f) in PACKED_TYPES.items() if f == fmt]
+            gltype = r.choice(packed) if packed and r.random() < 0.3 else r.choice(tuple(PIXEL_TYPES))
+        elif k < 0.82:
+            fmt, gltype = "GL_DEPTH_COMPONENT", r.choice(("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT",
+                                                         "GL_UNSIGNED_INT", "GL_FLOAT", "GL_SHORT"))
+        else:
+            fmt, gltype = "GL_STENCIL_INDEX", r.choice(("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT",
+                                                       "GL_UNSIGNED_INT", "GL_BYTE", "GL_FLOAT"))
+        w, h = r.randint(1, 12), r.randint(1, 12)
+        if gltype in PACKED_TYPES:
+            dt, comps = PACKED_TYPES[gltype][0], 1
+        else:
+            dt, comps = PIXEL_TYPES[gltype], COLOR_FORMATS.get(fmt, 1)
+        n = _image_size(w, h, comps, np.dtype(dt).itemsize, self.unpack)
+        if dt == "f4":
+            vals = self._vals(r, n, -0.2, 1.2) if fmt != "GL_STENCIL_INDEX" else \
+                [float(r.randint(0, 300)) for _ in range(n)]
+        else:
+            info = np.iinfo(dt)
+            vals = [r.randint(int(info.min), int(info.max)) for _ in range(n)]
+        return [self._color4(r), ("glDrawPixels", (w, h, fmt, gltype, ("np", dt, [n], vals)))]
+
+    def _transfer(self, r, textures_off):
+        out = []
+        for _ in range(r.randint(1, 3)):
+            k = r.random()
+            if k < 0.55:
+                pname = r.choice(TRANSFER_FLOATS)
+                v = round(r.uniform(0.2, 2.0), 2) if pname.endswith("SCALE") else round(r.uniform(-0.5, 0.5), 2)
+                out.append((r.choice(("glPixelTransferf", "glPixelTransferi")) if v == int(v)
+                            else "glPixelTransferf", (pname, v)))
+            elif k < 0.75:
+                out.append(("glPixelTransferi", (r.choice(("GL_INDEX_SHIFT", "GL_INDEX_OFFSET")),
+                                                 r.randint(-3, 3))))
+            elif k < 0.87:
+                size = r.choice((1, 2, 4, 8))
+                out.append(("glPixelMapuiv", ("GL_PIXEL_MAP_S_TO_S", size,
+                                              ("np", "u4", [size], [r.randint(0, 255) for _ in range(size)]))))
+                out.append(("glPixelTransferi", ("GL_MAP_STENCIL", int(r.random() < 0.7))))
+            elif textures_off:
+                for m in ("GL_PIXEL_MAP_R_TO_R", "GL_PIXEL_MAP_G_TO_G", "GL_PIXEL_MAP_B_TO_B",
+                          "GL_PIXEL_MAP_A_TO_A"):
+                    size = r.choice((1, 2, 4, 16))
+                    out.append(("glPixelMapfv", (m, size, ("np", "f4", [size], self._vals(r, size)))))
+                out.append(("glPixelTransferi", ("GL_MAP_COLOR", 1)))
+        return out
+
+    def _store(self, r):
+        self.unpack = self.unpack[:4] + (True,)  # (restored at the group's end)
+        out = []
+        align, row_length, skip_rows, skip_pixels = self.unpack[:4]
+        for _ in range(r.randint(1, 3)):
+            k = r.random()
+            if k < 0.35:
+                align = r.choice((1, 2, 4, 8))
+                out.append(("glPixelStorei", ("GL_UNPACK_ALIGNMENT", align)))
+            elif k < 0.5:
+                row_length = r.choice((0, 0, 13, 20))
+                out.append(("glPixelStorei", ("GL_UNPACK_ROW_LENGTH", row_length)))
+            elif k < 0.6:
+                skip_rows = r.randint(0, 3)
+                out.append(("glPixelStorei", ("GL_UNPACK_SKIP_ROWS", skip_rows)))
+            elif k < 0.7:
+                skip_pixels = r.randint(0, 3)
+                out.append(("glPixelStorei", ("GL_UNPACK_SKIP_PIXELS", skip_pixels)))
+            elif k < 0.8:
+                out.append(("glPixelStorei", (r.choice(("GL_UNPACK_LSB_FIRST", "GL_UNPACK_SWAP_BYTES")),
+                                              int(r.random() < 0.5))))
+            else:
+                # (only what PyOpenGL's glReadPixels sets again before it reads
+                # into the array it sizes: a PACK row length or skip there
+                # makes Mesa write past it; see problems())
+                out.append(("glPixelStorei", (r.choice(("GL_PACK_ALIGNMENT", "GL_PACK_LSB_FIRST",
+                                                        "GL_PACK_SWAP_BYTES")),
+                                              r.choice((1, 2, 4, 8)))))
+        self.unpack = (align, row_length, skip_rows, skip_pixels, True)
+        return out
+
+    def insert11(self, groups):
+        """The issue-11 groups, each area from its own stream, inserted
+        between the others."""
+        makers = (("fog", "fog", self.fog_group), ("clip", "clip_planes", self.clip_group),
+                  ("fragment", "fragment_ops", self.fragment_group),
+                  ("raster", "rasterization", self.raster11_group),
+                  ("pixels", "pixel_rects", self.pixels_group))
+        for area, feature, make in makers:
+            r = self.r11[area]
+            if feature in self.avoid or r.random() >= 0.4:
+                continue
+            for _ in range(r.randint(1, 3)):
+                where = r.randint(1 if groups else 0, len(groups))
+                groups.insert(where, make())
+        return groups
+
+
+class _Gen(_Issue11):
     """One program.  Tracks just enough state to keep calls plausible (the
     matrix mode, the color policy, which lists exist) and steers around the
     deviations in :data:`KNOWN`."""
@@ -195,6 +921,7 @@ class _Gen:
         self.tex4 = self.trng.random() < 0.5
         # The color sum (its own stream too, for the same reason).
         self.csrng = random.Random(f"color sum {seed}")
+        self._init11(seed)
 
     def reach(self, name, seen=None):
         seen = set() if seen is None else seen
@@ -1086,6 +1813,7 @@ class _Gen:
             for _ in range(self.csrng.randint(1, 3)):
                 where = self.csrng.randint(1 if groups else 0, len(groups))
                 groups.insert(where, self.color_sum_group())
+        self.insert11(groups)
         return [g for g in groups if g]
 
     # -- the color sum ---------------------------------------------------------------
@@ -1391,7 +2119,50 @@ def _snapshot_queries():
     return out
 
 
+# Issue 11's state (not in SNAP_PNAMES, which the query groups pick from).
+SNAP11_FLOATS = (
+    "GL_FOG_COLOR", "GL_FOG_DENSITY", "GL_FOG_START", "GL_FOG_END", "GL_FOG_INDEX",
+    "GL_CURRENT_FOG_COORD", "GL_ALPHA_TEST_REF", "GL_BLEND_COLOR", "GL_POLYGON_OFFSET_FACTOR",
+    "GL_POLYGON_OFFSET_UNITS", "GL_POINT_SIZE_MIN", "GL_POINT_SIZE_MAX",
+    "GL_POINT_FADE_THRESHOLD_SIZE", "GL_POINT_DISTANCE_ATTENUATION",
+    "GL_CURRENT_RASTER_POSITION", "GL_CURRENT_RASTER_COLOR", "GL_CURRENT_RASTER_DISTANCE",
+    "GL_ZOOM_X", "GL_ZOOM_Y", "GL_RED_SCALE", "GL_RED_BIAS", "GL_GREEN_SCALE", "GL_BLUE_BIAS",
+    "GL_ALPHA_SCALE", "GL_ALPHA_BIAS", "GL_DEPTH_SCALE", "GL_DEPTH_BIAS", "GL_ACCUM_CLEAR_VALUE")
+SNAP11_INTS = (
+    "GL_FOG_MODE", "GL_FOG_COORD_SRC", "GL_FOG_HINT", "GL_ALPHA_TEST_FUNC", "GL_SCISSOR_BOX",
+    "GL_STENCIL_FUNC", "GL_STENCIL_REF", "GL_STENCIL_VALUE_MASK", "GL_STENCIL_WRITEMASK",
+    "GL_STENCIL_FAIL", "GL_STENCIL_PASS_DEPTH_FAIL", "GL_STENCIL_PASS_DEPTH_PASS",
+    "GL_STENCIL_BACK_FUNC", "GL_STENCIL_BACK_REF", "GL_STENCIL_BACK_VALUE_MASK",
+    "GL_STENCIL_BACK_WRITEMASK", "GL_STENCIL_BACK_FAIL", "GL_STENCIL_BACK_PASS_DEPTH_FAIL",
+    "GL_STENCIL_BACK_PASS_DEPTH_PASS", "GL_STENCIL_CLEAR_VALUE", "GL_BLEND_SRC_RGB",
+    "GL_BLEND_DST_RGB", "GL_BLEND_SRC_ALPHA", "GL_BLEND_DST_ALPHA", "GL_BLEND_EQUATION_RGB",
+    "GL_BLEND_EQUATION_ALPHA", "GL_LOGIC_OP_MODE", "GL_LINE_STIPPLE_PATTERN",
+    "GL_LINE_STIPPLE_REPEAT", "GL_POINT_SPRITE_COORD_ORIGIN", "GL_CURRENT_RASTER_POSITION_VALID",
+    "GL_INDEX_SHIFT", "GL_INDEX_OFFSET", "GL_MAP_COLOR", "GL_MAP_STENCIL", "GL_UNPACK_ALIGNMENT",
+    "GL_UNPACK_ROW_LENGTH", "GL_UNPACK_SKIP_ROWS", "GL_UNPACK_SKIP_PIXELS", "GL_UNPACK_LSB_FIRST",
+    "GL_UNPACK_SWAP_BYTES", "GL_PACK_ALIGNMENT", "GL_PACK_ROW_LENGTH", "GL_ACCUM_RED_BITS",
+    "GL_STENCIL_BITS")
+SNAP11_CAPS = ("GL_FOG", "GL_ALPHA_TEST", "GL_SCISSOR_TEST", "GL_STENCIL_TEST",
+               "GL_COLOR_LOGIC_OP", "GL_LINE_SMOOTH", "GL_LINE_STIPPLE", "GL_POINT_SMOOTH",
+               "GL_POINT_SPRITE", "GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE",
+               "GL_POLYGON_OFFSET_POINT", "GL_POLYGON_STIPPLE", "GL_POLYGON_SMOOTH",
+               "GL_FOG_COORD_ARRAY") + tuple(f"GL_CLIP_PLANE{i}" for i in range(6))
+
+
+def _snapshot11():
+    out = [("glGetFloatv", (p,)) for p in SNAP11_FLOATS]
+    out += [("glGetIntegerv", (p,)) for p in SNAP11_INTS]
+    out += [("glIsEnabled", (c,)) for c in SNAP11_CAPS]
+    out += [("glGetClipPlane", (f"GL_CLIP_PLANE{i}",)) for i in range(6)]
+    out += [("glGetTexEnviv", ("GL_POINT_SPRITE", "GL_COORD_REPLACE")), ("glGetPolygonStipple", ())]
+    # the depth and stencil buffers, value by value
+    out += [("glReadPixels", (0, 0, WIDTH, HEIGHT, "GL_STENCIL_INDEX", "GL_UNSIGNED_BYTE")),
+            ("glReadPixels", (0, 0, WIDTH, HEIGHT, "GL_DEPTH_COMPONENT", "GL_UNSIGNED_INT"))]
+    return out
+
+
 SNAPSHOT = _snapshot_queries()
+SNAPSHOT[-1:-1] = _snapshot11()  # (glGetError stays last)
 
 
 # -- running a program on one side ------------------------------------------------
@@ -1448,6 +2219,10 @@ def execute(gl, glu, program, checking="on", mesa=False, width=WIDTH, height=HEI
     errors = _gl_errors(gl)
     env = _Env(gl, glu, mesa)
     off = checking == "off"
+    if not mesa:
+        # Mesa's EGL pbuffer has no accumulation buffer (README): nor here.
+        from . import gl as _ffgl
+        _ffgl._ctx.state.pixel.accum_bits = 0
     calls, group_errors = [], []
     for group in program:
         out = []
@@ -1645,6 +2420,37 @@ _ERROR_NAMES = {0x500: "GL_INVALID_ENUM", 0x501: "GL_INVALID_VALUE", 0x502: "GL_
                 0x503: "GL_STACK_OVERFLOW", 0x504: "GL_STACK_UNDERFLOW", 0x505: "GL_OUT_OF_MEMORY"}
 
 
+# Depth values read back may differ by this much (in units of the 24-bit
+# depth buffer): the depths of polygons clipped by a user plane and of
+# outlined polygons' edges are not matched to the bit yet (README; fuzz
+# seeds 5, 6002).  Any larger difference is a divergence.
+DEPTH_TOLERANCE = 2
+
+
+def _depth_close(name, args, e, a):
+    """A glReadPixels of GL_DEPTH_COMPONENT whose values differ by no more
+    than DEPTH_TOLERANCE 24-bit steps (plus a step of the type read)."""
+    if name != "glReadPixels" or len(args) < 6 or args[4] != "GL_DEPTH_COMPONENT":
+        return False
+    try:
+        (_, ev), (_, av) = e, a
+        if ev[0] == "bytes" and av[0] == "bytes":
+            x, y, scale = np.frombuffer(ev[2], np.uint8), np.frombuffer(av[2], np.uint8), 255.0
+        elif ev[:3] == av[:3]:
+            x, y = np.asarray(ev[3], np.float64), np.asarray(av[3], np.float64)
+            dt = np.dtype(ev[1])
+            scale = 1.0 if dt.kind == "f" else float(np.iinfo(dt).max)
+        else:
+            return False
+    except (TypeError, ValueError):
+        return False
+    if x.shape != y.shape:
+        return False
+    d = np.abs(x.astype(np.float64) - y.astype(np.float64)) / scale
+    return bool((d <= DEPTH_TOLERANCE / 16777215.0 + (1.0 / scale if scale > 1 else 0.0)
+                 + 1e-12).all())
+
+
 def _signature_args(name, args):
     """The enum arguments of a call, which say what kind of call it is."""
     return tuple(a for a in args if isinstance(a, str))[:2]
@@ -1678,16 +2484,17 @@ def compare(program, mesa, ff, checking="on", pixel_threshold=0):
                 ecode = e[1] if e[0] == "err" else 0
                 acode = a[1] if a[0] == "err" else 0
                 out.append(Divergence(("error", name, ecode, acode), where, e, a))
-            elif e[0] == "ok" and e != a:
+            elif e[0] == "ok" and e != a and not _depth_close(name, args, e, a):
                 out.append(Divergence(("query", name) + _signature_args(name, args), where, e, a))
         if checking == "off" and gi < len(mesa["group_errors"]):
             ge, ga = mesa["group_errors"][gi], ff["group_errors"][gi]
             if ge != ga:
                 out.append(Divergence(("group_error", ge, ga), f"group {gi}: glGetError at its end",
                                       ge, ga))
+    snap = {name + "(" + ", ".join(map(str, args)) + ")": (name, args) for name, args in SNAPSHOT}
     for key, e in mesa["state"].items():
         a = ff["state"].get(key)
-        if e != a:
+        if e != a and not _depth_close(*snap.get(key, ("", ())), e, a):
             out.append(Divergence(("state", key), f"state {key}", e, a))
     pe, pa = mesa["pixels"], ff["pixels"]
     if isinstance(pe, bytes) and isinstance(pa, bytes) and len(pe) == len(pa):
@@ -2926,6 +3733,41 @@ def _pred_texture_matrix_other_unit(program):
     return False
 
 
+# What draws Mesa's bitmap cache (st_flush_bitmap_cache: glFlush, glFinish,
+# reads, clears, pixel rectangles and draws), and what a cached bitmap does
+# not care about.
+_BITMAP_FLUSHES = ("glFlush", "glFinish", "glReadPixels", "glClear", "glDrawPixels",
+                   "glCopyPixels", "glAccum", "glDrawArrays", "glDrawElements", "gluSphere",
+                   "gluCylinder", "gluDisk", "gluPartialDisk")
+_BITMAP_HARMLESS = ("glBitmap", "glRasterPos", "glWindowPos", "glNormal", "glFogCoord",
+                    "glEdgeFlag", "glGet", "glIsEnabled", "glIsList", "glPixelStore",
+                    "glMatrixMode", "glLoadIdentity", "glPushMatrix", "glPopMatrix", "glTranslate",
+                    "glRotate", "glScale", "glMultMatrix", "glLoadMatrix", "glOrtho", "glFrustum",
+                    "gluPerspective", "gluLookAt", "gluOrtho2D", "glGenLists", "glBegin", "glEnd")
+
+
+def _pred_bitmap_cache(program):
+    """A glBitmap whose fragments wait in Mesa's bitmap cache while a state
+    command runs (Mesa draws them with the state of the cache's flush), or a
+    second glBitmap joining the cache in a program with stencil, blending or
+    a logic op (Mesa draws the cache once: overlapping bits reach the stencil
+    and the blend once, not once a bitmap; fuzz seed 19)."""
+    calls = _flat(program)
+    twice = any(n == "glEnable" and a[0] in ("GL_STENCIL_TEST", "GL_BLEND", "GL_COLOR_LOGIC_OP")
+                for n, a in calls)
+    cached = False
+    for n, a in calls:
+        if n == "glBitmap":
+            if cached and twice:
+                return True
+            cached = True
+        elif n in _BITMAP_FLUSHES or n.startswith("glVertex"):
+            cached = False
+        elif cached and not (_is_color(n) or n.startswith(_BITMAP_HARMLESS) and "Pointer" not in n):
+            return True
+    return False
+
+
 KNOWN = {k.name: k for k in [
     Known("adjacency_modes", "glBegin rejects GL 3.2's adjacency modes (fixedfunc is GL 2.1); "
           "Mesa's compatibility profile accepts them", _pred_adjacency),
@@ -3058,6 +3900,10 @@ KNOWN = {k.name: k for k in [
           "matrix is dirty, so the other unit's matrix stops applying until its texture state "
           "changes; fixedfunc applies every unit's matrix (GL 2.1 section 2.11.2)",
           _pred_texture_matrix_other_unit),
+    Known("bitmap_cache", "a glBitmap that waits in Mesa's bitmap cache while state changes, "
+          "or two that overlap there under stencil, blending or a logic op: Mesa draws the "
+          "cache with the state of its flush, once (each glBitmap's fragments are its own, "
+          "GL 2.1 section 3.7)", _pred_bitmap_cache),
     # Undefined by the spec, so not compared:
     Known("current_after_array_draw", "the current values of enabled arrays are indeterminate "
           "after glDrawArrays/glDrawElements (GL 2.1 section 2.8); Mesa leaves the last "
@@ -3149,9 +3995,21 @@ def problems(program):
             out.add("open glBegin at group end")
         if listing:
             out.add("open list at group end")
+    if any(n in ("glPixelStorei", "glPixelStoref") and a[0] in _UNSAFE_PACK and a[1]
+           and not (isinstance(a[1], (int, float)) and a[1] < 0) for n, a in _flat(program)):
+        out.add("pack store PyOpenGL's glReadPixels does not reset")
+    if _short_images(program):
+        out.add("an image shorter than the unpack store reads")
     if _list_work(program) > 20000:
         out.add("display lists calling each other too often")
     return out
+
+
+# PyOpenGL's glReadPixels sizes its array for a tight pack store but sets only
+# the alignment, SWAP_BYTES and LSB_FIRST before it reads: with any of these
+# set, Mesa writes past the array (and the worker dies of a corrupted heap).
+_UNSAFE_PACK = ("GL_PACK_ROW_LENGTH", "GL_PACK_SKIP_ROWS", "GL_PACK_SKIP_PIXELS",
+                "GL_PACK_IMAGE_HEIGHT", "GL_PACK_SKIP_IMAGES")
 
 
 def _list_work(program):

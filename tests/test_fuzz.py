@@ -192,7 +192,12 @@ _INT_VERTICES = [0, 0, 1, 1, 0, 0, 0, 0, 1, 0, -1, 1, -1, 1, 0, 1, 0, 0, 1, 0, 0
                  1, 1, 0, 1, 0, -1, 0, 0, 1, 0]
 
 # One program per KNOWN entry that shows it: the predicates must fire there.
+_BITMAPS = [("glEnable", ("GL_STENCIL_TEST",)), ("glStencilOp", ("GL_KEEP", "GL_KEEP", "GL_INVERT")),
+            ("glPixelStorei", ("GL_UNPACK_ALIGNMENT", 1)), ("glRasterPos2f", (-0.2, -0.2)),
+            ("glBitmap", (8, 4, 0, 0, 3.0, 1.0, ("np", "u1", [4], [0xFF] * 4))),
+            ("glBitmap", (8, 4, 0, 0, 0, 0, ("np", "u1", [4], [0xFF] * 4)))]
 KNOWN_EXAMPLES = {
+    "bitmap_cache": [_BITMAPS],
     # (fuzz seed 35: unit 1's rotation stops applying after a draw and a
     # rotation of unit 0's texture matrix)
     "texture_matrix_other_unit": [[
@@ -437,6 +442,17 @@ def test_vbo_exec_wraps_are_what_mesa_mishandles(fuzzer, name, program, twin):
     assert name in fuzz.known_deviations(program)
     assert name not in fuzz.known_deviations(twin)
     assert fuzzer.divergences(program, "on", ("egl",)).get("egl"), f"Mesa gets {name} right now"
+    assert not fuzzer.divergences(twin, "on", ("egl",)).get("egl")
+
+
+def test_bitmap_cache_is_what_mesa_draws_once(fuzzer):
+    """Two overlapping glBitmaps under GL_STENCIL_INVERT: each inverts the
+    stencil where its bits are (0 where both overlap); Mesa's bitmap cache
+    draws them as one (255 there).  A glFlush between, which draws the
+    cache, makes Mesa agree; the stencil buffer is in the final snapshot."""
+    twin = [_BITMAPS[:5] + [("glFlush", ())] + _BITMAPS[5:]]
+    assert "bitmap_cache" not in fuzz.known_deviations(twin)
+    assert fuzzer.divergences([_BITMAPS], "on", ("egl",)).get("egl"), "Mesa draws each bitmap now"
     assert not fuzzer.divergences(twin, "on", ("egl",)).get("egl")
 
 
