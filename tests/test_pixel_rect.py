@@ -429,6 +429,31 @@ def test_draw_pixels_textured_as_mesa(check):
     assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 50
 
 
+def test_draw_pixels_replaced_by_the_texture(check):
+    """GL_REPLACE with an RGBA texture leaves the image unread: its sampler
+    is optimized out of the program (fixedfunc raised KeyError setting it),
+    and the rectangle takes the texel at the current coordinate; a second
+    draw under scale and bias, whose uniforms go too."""
+    def scene(gl, glu):
+        gl.glClearColor(0.1, 0.2, 0.3, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+        img = np.full((6, 9, 4), 200, np.uint8)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        _textured(gl)  # (MODULATE, then ADD)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+        gl.glRasterPos2f(-0.9, 0.1)
+        gl.glDrawPixels(9, 6, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+        gl.glPixelTransferf(gl.GL_RED_SCALE, 0.5)
+        gl.glTexCoord2f(0.75, 0.75)
+        gl.glRasterPos2f(0.1, -0.9)
+        gl.glDrawPixels(9, 6, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+        gl.glPixelTransferf(gl.GL_RED_SCALE, 1.0)  # (the frame is read with glReadPixels)
+    expected, _ = check(scene, 32, 32, off_threshold=0, max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 50
+
+
 def _listed(GL):
     GL.glClearColor(0.1, 0.2, 0.3, 1.0)
     GL.glClear(GL.GL_COLOR_BUFFER_BIT)
