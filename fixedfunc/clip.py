@@ -192,9 +192,11 @@ def _user_vertex_shader(renderer):
 
 
 def _clips_itself(key):
-    """Whether the draw's geometry stage clips its lines as the draw module
-    does (the line stipple's, stipple_geometry.glsl): no core clipping then."""
-    return bool(key.raster) and "line_stipple" in key.raster
+    """Whether the draw's geometry stage clips as the draw module does: the
+    line stipple's lines (stipple_geometry.glsl), smooth points culled whole
+    by the clip mask (aapoint_geometry.glsl; fuzz seed 1014): no core
+    clipping then."""
+    return bool(key.raster) and ("line_stipple" in key.raster or "point_smooth" in key.raster)
 
 
 def _defines(value, key):

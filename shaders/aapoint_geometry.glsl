@@ -9,6 +9,9 @@
 // at Mesa's window positions under a zero-translation native viewport
 // (rasterization.stipple_viewport), as the stipple's pieces are.
 #include <common>
+#ifdef FF_CLIP_PLANES
+#include <clip_pars>
+#endif
 
 layout(points) in;
 layout(triangle_strip, max_vertices = 6) out;
@@ -66,6 +69,11 @@ void main() {
     FF_EXACT float near = p.z + p.w;
     if (p.x > p.w || 0.0 > left || p.y > p.w || 0.0 > bottom || 0.0 > near || p.z > p.w)
         return;
+#ifdef FF_CLIP_PLANES
+    // (and by the user planes' bits of the same mask: culled whole)
+    if (ff_user_clip_mask(p) != 0)
+        return;
+#endif
     FF_EXACT float inv_w = 1.0 / p.w;
     FF_EXACT float nz = p.z * inv_w;
     ff_centre = vec3(ff_window(p), ff_fma(nz, u_depth_xform.x, u_depth_xform.y));

@@ -353,6 +353,28 @@ def test_point_sprites(backend):
     _exact(scene, backend, "sprites", unclipped=lambda gl, glu: scene(gl, glu, False))
 
 
+def test_smooth_points(backend):
+    """Smooth points (the aapoint geometry stage) are culled whole by the
+    user planes' bits of the clip mask too (fixedfunc drew them all: fuzz
+    seed 1014), with an unnamed plane (GL_CLIP_PLANE0 + 6) among them."""
+    def scene(gl, glu, on=True):
+        _view(gl, glu)
+        gl.glClipPlane(gl.GL_CLIP_PLANE0, (1.0, 0.3, 0.0, 0.15))
+        gl.glClipPlane(gl.GL_CLIP_PLANE0 + 6, (-0.4, 1.0, 0.2, 0.2))
+        if on:
+            gl.glEnable(gl.GL_CLIP_PLANE0)
+            gl.glEnable(gl.GL_CLIP_PLANE0 + 6)
+        gl.glPointSize(3.0)
+        gl.glEnable(gl.GL_POINT_SMOOTH)
+        gl.glBegin(gl.GL_POINTS)
+        for i in range(12):
+            for j in range(12):
+                gl.glColor3f(i / 12, j / 12, 1)
+                gl.glVertex3f(-1.1 + i * 0.2, -1.1 + j * 0.2, 0.4)
+        gl.glEnd()
+    _exact(scene, backend, "smooth-points", unclipped=lambda gl, glu: scene(gl, glu, False))
+
+
 def test_stippled_lines_crossing_a_plane(backend):
     """Mesa clips the line first (draw_pipe_clip.c do_clip_line), then
     stipples what is left from its new start (stipple_geometry.glsl)."""
