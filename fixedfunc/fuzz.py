@@ -695,7 +695,7 @@ class _Issue11:
         with the state of its flush)."""
         r = self.r11["pixels"]
         textures_off = r.random() < 0.6
-        g = [("glPushAttrib", (ENABLE_BIT | PIXEL_MODE_BIT,))]
+        g = [("glPushAttrib", (ENABLE_BIT | PIXEL_MODE_BIT | 0x4000,))]  # (| GL_COLOR_BUFFER_BIT)
         for unit in ("GL_TEXTURE1", "GL_TEXTURE0"):
             # (unit 1 always off: Mesa's glDrawPixels samples it at another
             # coordinate than the raster's, not matched yet: README)
@@ -714,8 +714,12 @@ class _Issue11:
             elif k < 0.5:
                 g += self._raster_pos(r)
                 w, h = r.randint(1, 16), r.randint(1, 16)
-                g.append(("glCopyPixels", (r.randint(0, WIDTH - w), r.randint(0, HEIGHT - h), w, h,
-                                           r.choice(("GL_COLOR", "GL_COLOR", "GL_DEPTH", "GL_STENCIL")))))
+                kind = r.choice(("GL_COLOR", "GL_COLOR", "GL_DEPTH", "GL_STENCIL"))
+                copy = ("glCopyPixels", (r.randint(0, WIDTH - w), r.randint(0, HEIGHT - h), w, h, kind))
+                if kind == "GL_DEPTH":  # (no color written: KNOWN["copy_depth_color"])
+                    g += [("glColorMask", (0, 0, 0, 0)), copy, ("glColorMask", (1, 1, 1, 1))]
+                else:
+                    g.append(copy)
             elif k < 0.62:
                 g.append(self._read11(r))
             elif k < 0.7:
@@ -3787,6 +3791,20 @@ def _pred_bitmap_cache(program):
     return False
 
 
+def _pred_copy_depth_color(program):
+    """glCopyPixels(GL_DEPTH) with color writes on (the color mask as last
+    set; a glPopAttrib may turn them back on)."""
+    on = True
+    for n, a in _flat(program):
+        if n == "glColorMask" and len(a) == 4:
+            on = any(bool(v) for v in a)
+        elif n == "glPopAttrib":
+            on = True
+        elif n == "glCopyPixels" and len(a) == 5 and a[4] == "GL_DEPTH" and on:
+            return True
+    return False
+
+
 KNOWN = {k.name: k for k in [
     Known("adjacency_modes", "glBegin rejects GL 3.2's adjacency modes (fixedfunc is GL 2.1); "
           "Mesa's compatibility profile accepts them", _pred_adjacency),
@@ -3923,6 +3941,9 @@ KNOWN = {k.name: k for k in [
           "or two that overlap there under stencil, blending or a logic op: Mesa draws the "
           "cache with the state of its flush, once (each glBitmap's fragments are its own, "
           "GL 2.1 section 3.7)", _pred_bitmap_cache),
+    Known("copy_depth_color", "glCopyPixels(GL_DEPTH): its fragments take the current raster "
+          "color (GL 2.1 section 4.3.3, as glDrawPixels(GL_DEPTH_COMPONENT)'s); Mesa colors "
+          "them with the current color (fuzz seed 1001)", _pred_copy_depth_color),
     # Undefined by the spec, so not compared:
     Known("current_after_array_draw", "the current values of enabled arrays are indeterminate "
           "after glDrawArrays/glDrawElements (GL 2.1 section 2.8); Mesa leaves the last "

@@ -196,8 +196,11 @@ _BITMAPS = [("glEnable", ("GL_STENCIL_TEST",)), ("glStencilOp", ("GL_KEEP", "GL_
             ("glPixelStorei", ("GL_UNPACK_ALIGNMENT", 1)), ("glRasterPos2f", (-0.2, -0.2)),
             ("glBitmap", (8, 4, 0, 0, 3.0, 1.0, ("np", "u1", [4], [0xFF] * 4))),
             ("glBitmap", (8, 4, 0, 0, 0, 0, ("np", "u1", [4], [0xFF] * 4)))]
+_COPY_DEPTH = [("glColor3f", (0.8, 0.6, 0.4)), ("glRasterPos2f", (-0.5, -0.5)),
+               ("glColor3f", (0.2, 0.4, 0.6)), ("glCopyPixels", (0, 0, 4, 4, "GL_DEPTH"))]
 KNOWN_EXAMPLES = {
     "bitmap_cache": [_BITMAPS],
+    "copy_depth_color": [_COPY_DEPTH],
     # (fuzz seed 35: unit 1's rotation stops applying after a draw and a
     # rotation of unit 0's texture matrix)
     "texture_matrix_other_unit": [[
@@ -453,6 +456,16 @@ def test_bitmap_cache_is_what_mesa_draws_once(fuzzer):
     twin = [_BITMAPS[:5] + [("glFlush", ())] + _BITMAPS[5:]]
     assert "bitmap_cache" not in fuzz.known_deviations(twin)
     assert fuzzer.divergences([_BITMAPS], "on", ("egl",)).get("egl"), "Mesa draws each bitmap now"
+    assert not fuzzer.divergences(twin, "on", ("egl",)).get("egl")
+
+
+def test_copy_depth_color_is_mesas_current_color(fuzzer):
+    """glCopyPixels(GL_DEPTH) after the current color changed since
+    glRasterPos: Mesa's fragments take the current color, fixedfunc's the
+    raster color (the spec); with the color set back first they agree."""
+    twin = [_COPY_DEPTH[:2] + _COPY_DEPTH[3:]]
+    assert "copy_depth_color" in fuzz.known_deviations(twin)  # (the predicate is conservative)
+    assert fuzzer.divergences([_COPY_DEPTH], "on", ("egl",)).get("egl"), "Mesa uses the raster color now"
     assert not fuzzer.divergences(twin, "on", ("egl",)).get("egl")
 
 
