@@ -19,8 +19,12 @@ from fixedfunc import fuzz
 
 ROOT = Path(__file__).resolve().parent.parent
 # Fixed seeds: checking on (per-call errors, PyOpenGL's timing) and off
-# (glGetError at each group's end).  Together about 25 s on 2 cores.
-SEEDS = {"on": range(0, 60), "off": range(1000, 1025)}
+# (glGetError at each group's end).  Together about 35 s on 2 cores.  Most
+# draw some of issue 11's state too (fog, clip planes, per-fragment
+# operations, rasterization, pixel rectangles); the 6000s were picked for
+# drawing many of its parts at once.
+SEEDS = {"on": list(range(0, 60)) + [6006, 6032, 6078, 6090],
+         "off": list(range(1000, 1025)) + [6106, 6117, 6135]}
 # Pixels must be identical.  (They used to differ by 1/255 for two causes
 # that turned out to be one: Mesa's reference draws into a pbuffer, which it
 # stores first row at the top, and llvmpipe's interpolation rounds
