@@ -98,6 +98,30 @@ def glGetPolygonStipple(mask=None):
         state.error(GL_INVALID_OPERATION)
         return None
     data = pack_stipple(state.polygon_stipple, state.raster.pixel_store[0])
+    from .buffers import GL_PIXEL_PACK_BUFFER
+    buf = state.buffers.bound[GL_PIXEL_PACK_BUFFER]
+    if buf is not None and mask is None:
+        # PyOpenGL passes its new array's address: an offset far past the end
+        state.error(GL_INVALID_OPERATION)
+        return np.zeros(128, np.uint8)
+    if buf is not None and isinstance(mask, (int, ctypes.c_void_p)):
+        # An offset into the pixel pack buffer: past its end or mapped,
+        # GL_INVALID_OPERATION (Mesa's _mesa_map_validate_pbo_dest); the bytes
+        # the rows skip keep the buffer's (_mesa_pack_bitmap writes each row's
+        # bytes whole, from the one its first bit is in).
+        offset = (mask.value or 0) if isinstance(mask, ctypes.c_void_p) else int(mask)
+        if buf.mapped or offset + len(data) > len(buf.data):
+            state.error(GL_INVALID_OPERATION)
+            return mask
+        _, _, row_length, _, skip_pixels, skip_rows, _, alignment = state.raster.pixel_store[0]
+        stride = alignment * -(-(row_length or 32) // (8 * alignment))
+        written = np.zeros(len(data), bool)
+        for r in range(32):
+            first = (skip_rows + r) * stride * 8 + skip_pixels
+            written[first // 8:(first + 31) // 8 + 1] = True
+        store = buf.data[offset:offset + len(data)]
+        store[written] = np.frombuffer(data, np.uint8)[written]
+        return mask
     if mask is None:
         out = np.zeros(128, np.uint8)  # (PyOpenGL's output array, whatever the pack store)
         _check_room("glGetPolygonStipple: PyOpenGL's array", 128, len(data))

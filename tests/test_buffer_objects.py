@@ -562,6 +562,19 @@ def _bitmap_stipple(gl, glu=None):
     gl.glRectf(-0.5, -0.2, 0.8, 0.9)
     gl.glBindBuffer(gl.GL_PIXEL_UNPACK_BUFFER, 0)
     out.append(("stipple", gl.glGetPolygonStipple().tolist()))
+    gl.glBindBuffer(gl.GL_PIXEL_PACK_BUFFER, pbo)  # (the same buffer, 160 bytes)
+    t("glGetPolygonStipple", ctypes.c_void_p(8))  # (an int is PyOpenGL's ArgumentError)
+    gl.glPixelStorei(gl.GL_PACK_SKIP_ROWS, 1)
+    gl.glPixelStorei(gl.GL_PACK_SKIP_PIXELS, 8)  # (whole bytes: see the report on 3)
+    t("glGetPolygonStipple", ctypes.c_void_p(0))
+    t("glGetPolygonStipple", ctypes.c_void_p(30))  # past the end
+    gl.glMapBuffer(gl.GL_PIXEL_PACK_BUFFER, gl.GL_READ_ONLY)
+    t("glGetPolygonStipple", None)  # mapped
+    gl.glUnmapBuffer(gl.GL_PIXEL_PACK_BUFFER)
+    out.append(("packed", gl.glGetBufferSubData(gl.GL_PIXEL_PACK_BUFFER, 0, 160).tolist()))
+    gl.glBindBuffer(gl.GL_PIXEL_PACK_BUFFER, 0)  # (the frame is read back after)
+    gl.glPixelStorei(gl.GL_PACK_SKIP_ROWS, 0)
+    gl.glPixelStorei(gl.GL_PACK_SKIP_PIXELS, 0)
     return out
 
 
