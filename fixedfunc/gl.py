@@ -1554,14 +1554,24 @@ from .raster import *  # noqa: E402,F401,F403  glRasterPos*, glWindowPos*, glBit
 from . import raster as _raster  # noqa: E402
 
 
-def _check_raster_functions():
-    """raster.py's functions checked and their scalars converted as the others."""
+def _export_checked(module, signatures=None, *, strict=True, plain=(), skip=()):
+    """``module``'s gl functions into this namespace and ``__all__``, checked
+    like the others: PyOpenGL's argtypes from _SIGNATURES (``strict``: every
+    function has them), none for the ``plain`` ones (PyOpenGL's Pythonic
+    forms that convert nothing), the ``skip`` ones left as they are."""
+    if signatures:
+        _SIGNATURES.update(signatures)
     g = globals()
-    for name in _raster.__all__:
-        g[name] = _checked(getattr(_raster, name), False, _SIGNATURES.get(name, ""))
+    for name in module.__all__:
+        if name in skip:
+            continue
+        codes = "" if name in plain else _SIGNATURES[name] if strict else _SIGNATURES.get(name, "")
+        g[name] = _checked(getattr(module, name), False, codes)
+    known = set(__all__)
+    __all__.extend(n for n in module.__all__ if n not in known)
 
 
-_check_raster_functions()
+_export_checked(_raster, strict=False)
 
 
 def _register_unnamed_caps():
@@ -1647,15 +1657,7 @@ _SIGNATURES.update({
 _NAMES_FIRST = ("glDeleteTextures", "glAreTexturesResident", "glPrioritizeTextures")
 
 
-def _check_texture_functions():
-    g = globals()
-    for name in _texgl.__all__:
-        codes = "" if name in _NAMES_FIRST else _SIGNATURES.get(name, "")
-        g[name] = _checked(getattr(_texgl, name), False, codes)
-    __all__.extend(_texgl.__all__)
-
-
-_check_texture_functions()
+_export_checked(_texgl, strict=False, plain=_NAMES_FIRST)
 
 
 # -- user clip planes (clip.py), checked like the others ------------------------------------
@@ -1664,15 +1666,7 @@ from . import clip as _clip  # noqa: E402
 
 _SIGNATURES.update({"glClipPlane": "I*", "glGetClipPlane": "I*"})
 
-
-def _check_clip_functions():
-    g = globals()
-    for name in _clip.__all__:
-        g[name] = _checked(getattr(_clip, name), False, _SIGNATURES[name])
-    __all__.extend(_clip.__all__)
-
-
-_check_clip_functions()
+_export_checked(_clip)
 
 
 # -- pixel rectangles and the accumulation buffer (pixelrect.py) ---------------------------
@@ -1687,15 +1681,7 @@ _SIGNATURES.update({
     "glCopyPixels": "iizzI",
 })
 
-
-def _check_pixelrect_functions():
-    g = globals()
-    for name in _pixelrect.__all__:
-        g[name] = _checked(getattr(_pixelrect, name), False, _SIGNATURES.get(name, ""))
-    __all__.extend(n for n in _pixelrect.__all__ if n not in __all__)
-
-
-_check_pixelrect_functions()
+_export_checked(_pixelrect, strict=False)
 
 
 # -- fog (foggl.py): glFog checked like the others; glFogCoord is a vertex call ------------
@@ -1707,11 +1693,8 @@ _SIGNATURES.update({"glFogf": "If", "glFogi": "Ii", "glFogfv": "I*", "glFogiv": 
 
 
 def _check_fog_functions():
-    g = globals()
-    for name in _foggl.__all__:
-        if not name.startswith("glFogCoord") or "Pointer" in name:
-            g[name] = _checked(getattr(_foggl, name), False, _SIGNATURES[name])
-    __all__.extend(_foggl.__all__)
+    _export_checked(_foggl, skip=[n for n in _foggl.__all__  # (vertex calls: unchecked)
+                                  if n.startswith("glFogCoord") and "Pointer" not in n])
     pointer = _foggl.EXT_NAMES["glFogCoordPointerEXT"]
     _foggl.EXT_NAMES[pointer.__name__] = _checked(pointer, False, _SIGNATURES["glFogCoordPointer"])
 
@@ -1723,16 +1706,7 @@ _check_fog_functions()
 from .evalgl import *  # noqa: E402,F401,F403  glMap1f, glMapGrid2f, glEvalMesh2, glGetMapfv...
 from . import evalgl as _evalgl  # noqa: E402
 
-
-def _check_eval_functions():
-    g = globals()
-    _SIGNATURES.update(_evalgl.SIGNATURES)
-    for name in _evalgl.__all__:
-        g[name] = _checked(getattr(_evalgl, name), False, _SIGNATURES[name])
-    __all__.extend(_evalgl.__all__)
-
-
-_check_eval_functions()
+_export_checked(_evalgl, _evalgl.SIGNATURES)
 
 
 # -- the secondary color (secondarygl.py): vertex calls like glColor3's; the pointer checked ----
@@ -1755,61 +1729,26 @@ _SIGNATURES.update({
     "glPointParameterfv": "I*", "glPointParameteriv": "I*",
 })
 
-
-def _check_rasterization_functions():
-    g = globals()
-    for name in _rastgl.__all__:
-        g[name] = _checked(getattr(_rastgl, name), False, _SIGNATURES.get(name, ""))
-    __all__.extend(_rastgl.__all__)
-
-
-_check_rasterization_functions()
+_export_checked(_rastgl, strict=False)
 
 
 # -- per-fragment operations (fragmentgl.py, fragment.py), checked like the others ---------
 from .fragmentgl import *  # noqa: E402,F401,F403  glAlphaFunc, glScissor, glStencil*, glBlend*...
 from . import fragmentgl as _fragmentgl  # noqa: E402
 
-
-def _check_fragment_functions():
-    g = globals()
-    _SIGNATURES.update(_fragmentgl.SIGNATURES)
-    for name in _fragmentgl.__all__:
-        g[name] = _checked(getattr(_fragmentgl, name), False, _SIGNATURES[name])
-    __all__.extend(_fragmentgl.__all__)
-
-
-_check_fragment_functions()
+_export_checked(_fragmentgl, _fragmentgl.SIGNATURES)
 
 
 # -- selection (selection.py), checked like the others ---------------------------------
 from .selection import *  # noqa: E402,F401,F403  glRenderMode, glSelectBuffer, glPushName...
 from . import selection as _selection  # noqa: E402
 
-
-def _check_selection_functions():
-    g = globals()
-    _SIGNATURES.update(_selection.SIGNATURES)
-    for name in _selection.__all__:
-        g[name] = _checked(getattr(_selection, name), False, _SIGNATURES[name])
-    __all__.extend(_selection.__all__)
-
-
-_check_selection_functions()
+_export_checked(_selection, _selection.SIGNATURES)
 
 from .feedback import *  # noqa: E402,F401,F403  glFeedbackBuffer, glPassThrough
 from . import feedback as _feedback  # noqa: E402
 
-
-def _check_feedback_functions():
-    g = globals()
-    _SIGNATURES.update(_feedback.SIGNATURES)
-    for name in _feedback.__all__:
-        g[name] = _checked(getattr(_feedback, name), False, _SIGNATURES[name])
-    __all__.extend(_feedback.__all__)
-
-
-_check_feedback_functions()
+_export_checked(_feedback, _feedback.SIGNATURES)
 
 
 # -- buffer objects, glDrawRangeElements, glMultiDrawElements (buffergl.py) ----------------
@@ -1826,10 +1765,7 @@ _SIGNATURES.update({
 
 def _check_buffer_functions():
     from . import buffers, queries
-    g = globals()
-    for name in _buffergl.__all__:
-        g[name] = _checked(getattr(_buffergl, name), False, _SIGNATURES[name])
-    __all__.extend(_buffergl.__all__)
+    _export_checked(_buffergl)
     # The bindings (glGetIntegerv): the targets', and each array's buffer.
     entries = {pname: ("i", lambda s, t=target: (s.buffers.binding(t),))
                for pname, target in buffers.BINDINGS.items()}
@@ -1858,17 +1794,8 @@ _SIGNATURES.update({
     "glGetQueryObjectuiv": "II*",
 })
 
-
-def _check_query_functions():
-    g = globals()
-    for name in _queryobj.__all__:
-        # (glDeleteQueries(ids), PyOpenGL's one-argument form, converts nothing)
-        codes = "" if name == "glDeleteQueries" else _SIGNATURES[name]
-        g[name] = _checked(getattr(_queryobj, name), False, codes)
-    __all__.extend(_queryobj.__all__)
-
-
-_check_query_functions()
+# (glDeleteQueries(ids), PyOpenGL's one-argument form, converts nothing)
+_export_checked(_queryobj, plain=("glDeleteQueries",))
 
 
 def _extension_names():
