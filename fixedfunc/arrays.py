@@ -42,6 +42,11 @@ SIGNED_MAX = {GL_BYTE: 127.0, GL_SHORT: 32767.0, GL_INT: 2147483647.0}
 GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY = 0x8074, 0x8075, 0x8076
 GL_INDEX_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_EDGE_FLAG_ARRAY = 0x8077, 0x8078, 0x8079
 GL_FOG_COORD_ARRAY, GL_SECONDARY_COLOR_ARRAY = 0x8457, 0x845E
+# glGetPointerv's array pnames (GL_*_ARRAY_POINTER) -> the array.
+POINTER_PNAMES = {0x808E: GL_VERTEX_ARRAY, 0x808F: GL_NORMAL_ARRAY, 0x8090: GL_COLOR_ARRAY,
+                  0x8091: GL_INDEX_ARRAY, 0x8092: GL_TEXTURE_COORD_ARRAY,
+                  0x8093: GL_EDGE_FLAG_ARRAY, 0x8456: GL_FOG_COORD_ARRAY,
+                  0x845D: GL_SECONDARY_COLOR_ARRAY}
 CLIENT_CAPS = (GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_INDEX_ARRAY,
                GL_TEXTURE_COORD_ARRAY, GL_EDGE_FLAG_ARRAY, GL_FOG_COORD_ARRAY,
                GL_SECONDARY_COLOR_ARRAY)
@@ -54,6 +59,11 @@ SPECS = {
     GL_TEXTURE_COORD_ARRAY: ((1, 2, 3, 4), (GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE), 4),
     GL_FOG_COORD_ARRAY: ((1,), (GL_FLOAT, GL_DOUBLE), 1),  # (glFogCoordPointer: fog.py)
     GL_SECONDARY_COLOR_ARRAY: ((3, 4), tuple(DTYPES), 3),  # (glSecondaryColorPointer: colorsum.py)
+    # glIndexPointer's types (Mesa's _mesa_IndexPointer); glEdgeFlagPointer's
+    # GLboolean.  Neither is a shader input: the index array sets the current
+    # index (glArrayElement), the edge flag array the flags of unfilled outlines.
+    GL_INDEX_ARRAY: ((1,), (GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE), 1),
+    GL_EDGE_FLAG_ARRAY: ((1,), (GL_UNSIGNED_BYTE,), 1),
 }
 # What a missing component reads as (GL 2.1 section 2.8).
 FILL = {GL_VERTEX_ARRAY: (0.0, 0.0, 0.0, 1.0), GL_NORMAL_ARRAY: (0.0, 0.0, 0.0, 0.0),
@@ -211,6 +221,7 @@ class ClientArrays:
         self.arrays[GL_COLOR_ARRAY].normalized = True
         self.arrays[GL_NORMAL_ARRAY].normalized = True
         self.arrays[GL_SECONDARY_COLOR_ARRAY].normalized = True
+        self.arrays[GL_EDGE_FLAG_ARRAY].type = GL_UNSIGNED_BYTE
         self.enabled = {cap: False for cap in CLIENT_CAPS}
         # Each texture unit's coordinate array and enable.  The entries of
         # ``arrays`` and ``enabled`` for GL_TEXTURE_COORD_ARRAY are the client
@@ -371,10 +382,34 @@ class ClientArrays:
             out[name] = values
         return out
 
+    def edge_flags(self, indices):
+        """The edge flag array's flags (float32 0/1) for ``indices``; None when off."""
+        if not self.enabled[GL_EDGE_FLAG_ARRAY]:
+            return None
+        flags = self.arrays[GL_EDGE_FLAG_ARRAY].fetch(np.asarray(indices, np.int64),
+                                                      "edge flag array")
+        return (flags[:, 0] != 0).astype(np.float32)
+
     def element(self, i):
-        """glArrayElement's values: {column: tuple} for the enabled arrays."""
-        return {name: tuple(float(v) for v in values[0])
-                for name, values in self.columns(np.array([i]), snorm=False).items()}
+        """glArrayElement's values: {column: tuple} for the enabled arrays;
+        "a_edgeflag" and "index" for the edge flag and color index arrays."""
+        values = {name: tuple(float(v) for v in values[0])
+                  for name, values in self.columns(np.array([i]), snorm=False).items()}
+        flags = self.edge_flags(np.array([i]))
+        if flags is not None:
+            values["a_edgeflag"] = (float(flags[0]),)
+        if self.enabled[GL_INDEX_ARRAY]:
+            values["index"] = float(self.arrays[GL_INDEX_ARRAY].fetch(
+                np.array([i]), "color index array")[0, 0])
+        return values
+
+    def pointer_address(self, array):
+        """GL_*_ARRAY_POINTER: the byte offset into the array's buffer, or the
+        address of the client data it keeps (0 for none)."""
+        a = self.arrays[array]
+        if a.buffer is not None:
+            return a.offset
+        return 0 if a.data is None else int(a.data.ctypes.data)
 
     # -- glPushClientAttrib / glPopClientAttrib ---------------------------------
     def push(self, mask):
@@ -412,6 +447,7 @@ class ClientArrays:
 
 
 _ARRAY_NAMES = {GL_VERTEX_ARRAY: "vertex array", GL_NORMAL_ARRAY: "normal array",
+                GL_INDEX_ARRAY: "color index array", GL_EDGE_FLAG_ARRAY: "edge flag array",
                 GL_COLOR_ARRAY: "color array", GL_TEXTURE_COORD_ARRAY: "texture coordinate array",
                 GL_FOG_COORD_ARRAY: "fog coordinate array",
                 GL_SECONDARY_COLOR_ARRAY: "secondary color array"}

@@ -45,6 +45,7 @@ IMMEDIATE = frozenset({
     "delete_lists", "is_list", "pixel_store", "client_active_texture",
     "render_mode", "select_buffer", "feedback_buffer",  # (not compiled: dlist.c)
     "buffer_op", "buffer_query", "query_op",  # (glBeginQuery/glEndQuery are compiled)
+    "get_pointer",
 })
 
 _STATE, _CALL, _CALL_LISTS, _CHUNK, _ARRAYS, _ERROR, _GLSL = range(7)

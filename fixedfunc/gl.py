@@ -938,6 +938,27 @@ def glTexCoordPointer(size, type, stride, pointer):
     return _s.array_pointer(GL_TEXTURE_COORD_ARRAY, size, type, stride, pointer)
 
 
+def glIndexPointer(type, stride, pointer):
+    return _s.array_pointer(GL_INDEX_ARRAY, 1, type, stride, pointer)
+
+
+def glEdgeFlagPointer(stride, pointer):
+    """GLboolean flags (PyOpenGL converts the caller's to unsigned bytes)."""
+    return _s.array_pointer(GL_EDGE_FLAG_ARRAY, 1, GL_UNSIGNED_BYTE, stride, pointer)
+
+
+def glEdgeFlagPointerb(pointer):
+    """PyOpenGL's: signed bytes, read as GLboolean."""
+    import numpy as np
+    data = np.ascontiguousarray(pointer, np.int8)
+    _s.array_pointer(GL_EDGE_FLAG_ARRAY, 1, GL_UNSIGNED_BYTE, 0, data.view(np.uint8))
+    return data
+
+
+def glGetPointerv(pname):
+    return _s.get_pointer(pname)
+
+
 def _pointer_helper(array, gl_type, name):
     """PyOpenGL's glXxxPointer<t>(array): the type is fixed, the size is the
     array's last dimension, the stride 0."""
@@ -946,7 +967,8 @@ def _pointer_helper(array, gl_type, name):
     def helper(pointer):
         data = np.asarray(pointer, dtype=_DTYPES[gl_type])
         size = data.shape[-1] if data.ndim else 1
-        return _s.array_pointer(array, 3 if array == GL_NORMAL_ARRAY else size, gl_type, 0, data)
+        size = {GL_NORMAL_ARRAY: 3, GL_INDEX_ARRAY: 1}.get(array, size)
+        return _s.array_pointer(array, size, gl_type, 0, data)
     return _alias(helper, name)
 
 
@@ -962,6 +984,8 @@ def _register_pointer_helpers():
         "glColorPointer": (GL_COLOR_ARRAY, {"d": GL_DOUBLE, "f": GL_FLOAT, "i": GL_INT,
                                             "s": GL_SHORT, "ub": GL_UNSIGNED_BYTE, "b": GL_BYTE,
                                             "ui": GL_UNSIGNED_INT, "us": GL_UNSIGNED_SHORT}),
+        "glIndexPointer": (GL_INDEX_ARRAY, {"b": GL_INT, "d": GL_DOUBLE, "f": GL_FLOAT,
+                                            "i": GL_INT, "s": GL_SHORT, "ub": GL_UNSIGNED_BYTE}),
         "glTexCoordPointer": (GL_TEXTURE_COORD_ARRAY, {"d": GL_DOUBLE, "f": GL_FLOAT,
                                                        "i": GL_INT, "b": GL_BYTE,
                                                        "s": GL_SHORT}),
@@ -1366,7 +1390,9 @@ _SIGNATURES_BY_CODE = {code: names.split() for code, names in {
     "h": "glIndexs",
     "i": "glArrayElement glClearStencil glIndexi",
     "z": "glGenLists",
-    "I*": "glGetBooleanv glGetDoublev glGetFloatv glGetIntegerv glLightModelfv glLightModeliv",
+    "I*": "glGetBooleanv glGetDoublev glGetFloatv glGetIntegerv glGetPointerv glLightModelfv "
+          "glLightModeliv",
+    "z*": "glEdgeFlagPointer",
     "II": "glBlendFunc glColorMaterial glHint glNewList glPolygonMode",
     "If": "glLightModelf glPixelStoref",
     "Ii": "glLightModeli glPixelStorei",
@@ -1380,7 +1406,7 @@ _SIGNATURES_BY_CODE = {code: names.split() for code, names in {
     "IIf": "glLightf glMaterialf",
     "IIi": "glLighti glMateriali",
     "Iiz": "glDrawArrays",
-    "Iz*": "glInterleavedArrays glNormalPointer",
+    "Iz*": "glIndexPointer glInterleavedArrays glNormalPointer",
     "ddd": "glRasterPos3d glScaled glTranslated glWindowPos3d",
     "fff": "glRasterPos3f glScalef glTranslatef glWindowPos3f",
     "hhh": "glRasterPos3s glWindowPos3s",

@@ -84,7 +84,7 @@ DEFAULTS = {
 
 _ELEMENT_TAGS = (("a_color", COLOR), ("a_normal", NORMAL)) + tuple(zip(TEXCOORD_COLUMNS,
                                                                        TEXCOORD_TAGS)) \
-    + (("a_fogcoord", FOGCOORD), ("a_secondary", SECONDARY))
+    + (("a_fogcoord", FOGCOORD), ("a_secondary", SECONDARY), ("a_edgeflag", EDGE))
 
 
 def emit_element(stream, values):

@@ -452,6 +452,19 @@ class State:
     def interleaved_arrays(self, fmt, stride, pointer):
         arrays.set_interleaved(self.client, fmt, stride, pointer)
 
+    def get_pointer(self, pname):
+        """glGetPointerv: an array's pointer (a byte offset into its buffer
+        or its data's address), the selection or feedback buffer's address;
+        as PyOpenGL gives Mesa's, a numpy.uint64 (0 when none)."""
+        array = arrays.POINTER_PNAMES.get(pname)
+        if array is not None:
+            return np.uint64(self.client.pointer_address(array))
+        if pname in (0x0DF3, 0x0DF0):  # GL_SELECTION_BUFFER_POINTER, GL_FEEDBACK_BUFFER_POINTER
+            view = (self.select if pname == 0x0DF3 else self.feedback).view
+            return np.uint64(0 if view is None else view.ctypes.data)
+        self.error(GL_INVALID_ENUM)
+        return np.uint64(0)
+
     def push_client_attrib(self, mask):
         self.client.push(int(mask))
 
@@ -465,7 +478,9 @@ class State:
         columns = self.client.columns(indices)
         # Without an edge flag array every vertex takes the current edge flag
         # (glArrayElement sets none).
-        edge_flags = None if self.asm.current_edge_flag() else np.zeros(len(indices), np.float32)
+        edge_flags = self.client.edge_flags(indices)
+        if edge_flags is None and not self.asm.current_edge_flag():
+            edge_flags = np.zeros(len(indices), np.float32)
         source = StreamSource(columns, [(int(mode), 0, len(indices))], quads_split_last=indexed,
                               edge_flags=edge_flags)
         # The color is a varying input of the draw only with the color array.
@@ -540,6 +555,8 @@ class State:
         current values (the vertex array, if on, has no effect)."""
         values = self.client.element(i)
         values.pop("a_position", None)
+        if "index" in values:  # (the color index array sets the current index)
+            queries.set_held(self, "index", (values.pop("index"),))
         if self.client.generic_on:
             _generic_elements(self, values)
         self.asm.emit_element(values)
@@ -702,7 +719,8 @@ fragment.install(State)  # glAlphaFunc, glScissor, glStencil*, glBlend*, glLogic
 
 
 # What refused calls return (GL returns 0 / GL_FALSE from refused queries).
-_REFUSED_RESULTS = {"get_error": 0, "is_enabled": 0, "render_mode": 0, "buffer_query": 0}
+_REFUSED_RESULTS = {"get_error": 0, "is_enabled": 0, "render_mode": 0, "buffer_query": 0,
+                    "get_pointer": np.uint64(0)}
 
 
 class InsideBeginEnd:
@@ -729,6 +747,8 @@ class InsideBeginEnd:
     def array_element(self, i):
         """glArrayElement: one vertex from the enabled arrays."""
         values = self.outside.client.element(i)
+        if "index" in values:
+            queries.set_held_inside(self.outside, "index", (values.pop("index"),))
         if self.outside.client.generic_on:
             _generic_elements(self.outside, values)
         self.outside.asm.emit_element(values)

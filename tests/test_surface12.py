@@ -1,0 +1,269 @@
+"""Issue 12's rest of the GL 1.x surface, each compared with Mesa through
+PyOpenGL: glGetPointerv, the edge flag array drawn, the color index array
+and calls on an RGBA visual."""
+import ctypes
+
+import numpy as np
+import pytest
+
+from fixedfunc.testing import run_fixedfunc, run_mesa
+
+
+def _both(probe):
+    """The probe's result on Mesa and on fixedfunc, which must be equal."""
+    expected = run_mesa(probe)
+    actual = run_fixedfunc(probe)
+    assert actual == expected
+    return expected
+
+
+def _address(obj):
+    """The address of what a pointer call returned (PyOpenGL may give a
+    ctypes array for a list; fixedfunc a numpy array)."""
+    if isinstance(obj, np.ndarray):
+        return obj.ctypes.data
+    return ctypes.addressof(obj)
+
+
+def _err(gl, fn, *args):
+    try:
+        fn(*args)
+    except gl.GLError as e:
+        return int(e.err)
+    return 0
+
+
+# -- 1. glGetPointerv ----------------------------------------------------------------
+def test_get_pointer_client_memory():
+    """A numpy array of the declared type is kept (its address), a converted
+    one or a list is PyOpenGL's copy (the address of what the call returned);
+    a pointer never set reads 0.  The return is a numpy.uint64."""
+    def probe(gl, glu):
+        out = [type(gl.glGetPointerv(gl.GL_COLOR_ARRAY_POINTER)).__name__,
+               int(gl.glGetPointerv(gl.GL_COLOR_ARRAY_POINTER))]
+        v = np.zeros((4, 3), np.float32)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, v)
+        out.append(gl.glGetPointerv(gl.GL_VERTEX_ARRAY_POINTER) == v.ctypes.data)
+        r = gl.glVertexPointer(3, gl.GL_FLOAT, 0, np.zeros((4, 3), np.float64))
+        out.append(gl.glGetPointerv(gl.GL_VERTEX_ARRAY_POINTER) == _address(r))
+        r = gl.glNormalPointer(gl.GL_FLOAT, 0, [[0, 0, 1]] * 3)
+        out.append(gl.glGetPointerv(gl.GL_NORMAL_ARRAY_POINTER) == _address(r))
+        ip = np.arange(3, dtype=np.float32)
+        r = gl.glIndexPointer(gl.GL_FLOAT, 0, ip)
+        out += [r is ip, gl.glGetPointerv(gl.GL_INDEX_ARRAY_POINTER) == ip.ctypes.data]
+        e = np.array([1, 0, 1], np.uint8)
+        out.append(gl.glEdgeFlagPointer(0, e) is e)
+        out.append(gl.glGetPointerv(gl.GL_EDGE_FLAG_ARRAY_POINTER) == e.ctypes.data)
+        t = np.zeros((3, 2), np.float32)
+        gl.glClientActiveTexture(gl.GL_TEXTURE1)
+        gl.glTexCoordPointer(2, gl.GL_FLOAT, 0, t)
+        out.append(gl.glGetPointerv(gl.GL_TEXTURE_COORD_ARRAY_POINTER) == t.ctypes.data)
+        gl.glClientActiveTexture(gl.GL_TEXTURE0)
+        out.append(int(gl.glGetPointerv(gl.GL_TEXTURE_COORD_ARRAY_POINTER)))  # unit 0's: none
+        fb = gl.glFeedbackBuffer(16, gl.GL_3D)
+        out.append(gl.glGetPointerv(gl.GL_FEEDBACK_BUFFER_POINTER) == fb.ctypes.data)
+        sb = gl.glSelectBuffer(16)
+        out.append(gl.glGetPointerv(gl.GL_SELECTION_BUFFER_POINTER) == sb.ctypes.data)
+        return [bool(x) if isinstance(x, np.bool_) else x for x in out]
+    result = _both(probe)
+    assert result[0] == "uint64" and all(x is True for x in result[2:9])
+
+
+def test_get_pointer_buffer_offsets_and_errors():
+    """With a buffer bound each pointer is its offset (None: 0, an int, a
+    c_void_p); a bad pname is GL_INVALID_ENUM; inside glBegin/glEnd
+    GL_INVALID_OPERATION (PyOpenGL raises it at glEnd)."""
+    def probe(gl, glu):
+        b = gl.glGenBuffers(1)
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, b)
+        gl.glBufferData(gl.GL_ARRAY_BUFFER, 64, None, gl.GL_STATIC_DRAW)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, ctypes.c_void_p(4))
+        gl.glNormalPointer(gl.GL_FLOAT, 0, 8)
+        gl.glColorPointer(4, gl.GL_FLOAT, 0, ctypes.c_void_p(16))
+        gl.glColorPointer(4, gl.GL_FLOAT, 0, None)
+        gl.glIndexPointer(gl.GL_FLOAT, 0, 12)
+        gl.glTexCoordPointer(2, gl.GL_FLOAT, 0, 20)
+        gl.glEdgeFlagPointer(0, ctypes.c_void_p(24))
+        gl.glFogCoordPointer(gl.GL_FLOAT, 0, 28)
+        gl.glSecondaryColorPointer(3, gl.GL_FLOAT, 0, 32)
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0)
+        out = [int(gl.glGetPointerv(getattr(gl, "GL_%s_POINTER" % n))) for n in (
+            "VERTEX_ARRAY", "NORMAL_ARRAY", "COLOR_ARRAY", "INDEX_ARRAY", "TEXTURE_COORD_ARRAY",
+            "EDGE_FLAG_ARRAY", "FOG_COORD_ARRAY", "SECONDARY_COLOR_ARRAY")]
+        out += [int(gl.glGetPointerv(gl.GL_FEEDBACK_BUFFER_POINTER)),
+                int(gl.glGetPointerv(gl.GL_SELECTION_BUFFER_POINTER))]
+        for bad in (gl.GL_VERTEX_ARRAY, 0, gl.GL_VERTEX_ARRAY_STRIDE):
+            out.append(_err(gl, gl.glGetPointerv, bad))
+        gl.glBegin(gl.GL_POINTS)
+        gl.glGetPointerv(gl.GL_VERTEX_ARRAY_POINTER)
+        out.append(_err(gl, gl.glEnd))
+        out.append(int(gl.glGetError()))
+        return out
+    assert _both(probe) == [4, 8, 0, 12, 20, 24, 28, 32, 0, 0, 0x500, 0x500, 0x500, 0x502, 0]
+
+
+# -- 2. the edge flag array, drawn ----------------------------------------------------------
+# A fan of polygons: each vertex's flag says whether the edge from it is drawn.
+_QUADS = np.array([[-0.8, -0.8], [-0.1, -0.8], [-0.1, -0.1], [-0.8, -0.1],
+                   [0.1, 0.1], [0.8, 0.1], [0.8, 0.8], [0.1, 0.8]], np.float32)
+_FLAGS = np.array([1, 0, 1, 0, 0, 1, 1, 0], np.uint8)
+
+
+def _edge_setup(gl, poly_mode):
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, poly_mode))
+    gl.glPointSize(3.0)
+    gl.glColor3f(1.0, 0.8, 0.2)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, _QUADS)
+    gl.glEnableClientState(gl.GL_EDGE_FLAG_ARRAY)
+    gl.glEdgeFlagPointer(0, _FLAGS)
+
+
+_EDGE_DRAWS = {
+    "arrays_quads": lambda gl: gl.glDrawArrays(gl.GL_QUADS, 0, 8),
+    "arrays_polygon": lambda gl: gl.glDrawArrays(gl.GL_POLYGON, 0, 4),
+    "arrays_triangles": lambda gl: gl.glDrawArrays(gl.GL_TRIANGLES, 0, 6),
+    "elements": lambda gl: gl.glDrawElements(gl.GL_QUADS, 8, gl.GL_UNSIGNED_INT,
+                                             np.array([4, 5, 6, 7, 3, 0, 1, 2], np.uint32)),
+    "array_element": lambda gl: (gl.glBegin(gl.GL_QUADS),
+                                 [gl.glArrayElement(i) for i in (0, 1, 2, 3, 5, 6, 7, 4)],
+                                 gl.glEnd()),
+}
+
+
+@pytest.mark.parametrize("poly_mode", ["GL_LINE", "GL_POINT"])
+@pytest.mark.parametrize("draw", list(_EDGE_DRAWS))
+def test_edge_flag_array_drawn(check, poly_mode, draw):
+    def scene(gl, glu):
+        _edge_setup(gl, poly_mode)
+        _EDGE_DRAWS[draw](gl)
+    check(scene, 32, 32)
+
+
+def test_edge_flag_array_stride_and_bool_list(check):
+    """A strided edge flag array (every other byte), then a list of Python
+    booleans (PyOpenGL's GLboolean conversion); filled polygons ignore them."""
+    def scene(gl, glu):
+        _edge_setup(gl, "GL_LINE")
+        gl.glEdgeFlagPointer(2, np.repeat(_FLAGS[::-1], 2))
+        gl.glDrawArrays(gl.GL_QUADS, 0, 4)
+        gl.glEdgeFlagPointer(0, [True, False, True, True, False, True, False, True])
+        gl.glDrawArrays(gl.GL_QUADS, 4, 4)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
+        gl.glTranslatef(0.1, 0.0, 0.0)
+        gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+    check(scene, 32, 32)
+
+
+def test_edge_flag_array_state():
+    """glArrayElement outside glBegin/glEnd sets GL_EDGE_FLAG from the array;
+    the enable and stride queries; Mesa's errors (a negative stride)."""
+    def probe(gl, glu):
+        gl.glEdgeFlagPointer(1, np.array([0, 1], np.uint8))
+        gl.glEnableClientState(gl.GL_EDGE_FLAG_ARRAY)
+        out = [bool(gl.glIsEnabled(gl.GL_EDGE_FLAG_ARRAY)),
+               int(gl.glGetIntegerv(gl.GL_EDGE_FLAG_ARRAY_STRIDE))]
+        gl.glArrayElement(0)
+        out.append(bool(gl.glGetBooleanv(gl.GL_EDGE_FLAG)))
+        gl.glArrayElement(1)
+        out.append(bool(gl.glGetBooleanv(gl.GL_EDGE_FLAG)))
+        # (the stride after the refused call is not compared: Mesa reads -1
+        # there for every pointer call, fixedfunc keeps the old one)
+        out.append(_err(gl, gl.glEdgeFlagPointer, -1, np.zeros(2, np.uint8)))
+        return out
+    assert _both(probe) == [True, 1, False, True, 0x501]
+
+
+# -- 4. color index on an RGBA visual -----------------------------------------------------------
+def test_index_array_state():
+    """glIndexPointer: its checks, type and stride queries, the typed helper
+    forms; glArrayElement sets GL_CURRENT_INDEX from it (inside glBegin/glEnd
+    too), as Mesa's vbo does."""
+    def probe(gl, glu):
+        out = [int(gl.glGetIntegerv(gl.GL_INDEX_ARRAY_TYPE)),
+               bool(gl.glIsEnabled(gl.GL_INDEX_ARRAY))]
+        gl.glIndexPointer(gl.GL_SHORT, 4, np.array([3, 0, 7, 0, 11, 0], np.int16))
+        gl.glEnableClientState(gl.GL_INDEX_ARRAY)
+        out += [int(gl.glGetIntegerv(gl.GL_INDEX_ARRAY_TYPE)),
+                int(gl.glGetIntegerv(gl.GL_INDEX_ARRAY_STRIDE)),
+                bool(gl.glGetBooleanv(gl.GL_INDEX_ARRAY))]
+        gl.glArrayElement(1)
+        out.append(float(gl.glGetFloatv(gl.GL_CURRENT_INDEX)))
+        gl.glBegin(gl.GL_POINTS)
+        gl.glArrayElement(2)
+        gl.glEnd()
+        out.append(float(gl.glGetFloatv(gl.GL_CURRENT_INDEX)))
+        out.append(_err(gl, gl.glIndexPointer, gl.GL_BYTE, 0, np.zeros(2, np.int8)))
+        out.append(int(gl.glGetIntegerv(gl.GL_INDEX_ARRAY_TYPE)))
+        for form, t in (("ub", np.uint8), ("s", np.int16), ("i", np.int32), ("f", np.float32),
+                        ("d", np.float64), ("b", np.int8)):
+            getattr(gl, "glIndexPointer" + form)(np.array([5, 9], t))
+            gl.glArrayElement(1)
+            out += [int(gl.glGetIntegerv(gl.GL_INDEX_ARRAY_TYPE)),
+                    float(gl.glGetFloatv(gl.GL_CURRENT_INDEX))]
+        return out
+    result = _both(probe)
+    assert result[:7] == [0x1406, False, 0x1402, 4, True, 7.0, 11.0]
+
+
+def test_index_calls_rgba():
+    """The color index calls on an RGBA visual: accepted, kept for glGet and
+    display lists, nothing drawn differently; the visual's index queries."""
+    def probe(gl, glu):
+        out = [bool(gl.glGetBooleanv(gl.GL_INDEX_MODE)), bool(gl.glGetBooleanv(gl.GL_RGBA_MODE)),
+               int(gl.glGetIntegerv(gl.GL_INDEX_BITS)),
+               float(gl.glGetFloatv(gl.GL_CURRENT_RASTER_INDEX)),
+               float(gl.glGetFloatv(gl.GL_CURRENT_INDEX)),
+               int(gl.glGetIntegerv(gl.GL_INDEX_WRITEMASK)),
+               int(gl.glGetIntegerv(gl.GL_INDEX_CLEAR_VALUE))]
+        for name, v in (("glIndexs", 3), ("glIndexi", 4), ("glIndexf", 5.5), ("glIndexd", 6.25),
+                        ("glIndexub", 7), ("glIndexsv", [8]), ("glIndexiv", [9]),
+                        ("glIndexfv", [10.5]), ("glIndexdv", [11.75]), ("glIndexubv", [12])):
+            getattr(gl, name)(v)
+            out.append(float(gl.glGetFloatv(gl.GL_CURRENT_INDEX)))
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glIndexf(21.0)
+        gl.glIndexMask(0x5A)
+        gl.glClearIndex(3.0)
+        gl.glEndList()
+        out += [float(gl.glGetFloatv(gl.GL_CURRENT_INDEX)),
+                int(gl.glGetIntegerv(gl.GL_INDEX_WRITEMASK))]
+        gl.glCallList(lst)
+        out += [float(gl.glGetFloatv(gl.GL_CURRENT_INDEX)),
+                int(gl.glGetIntegerv(gl.GL_INDEX_WRITEMASK)),
+                int(gl.glGetIntegerv(gl.GL_INDEX_CLEAR_VALUE))]
+        gl.glRasterPos2f(0.0, 0.0)
+        out.append(float(gl.glGetFloatv(gl.GL_CURRENT_RASTER_INDEX)))
+        return out
+    expected, actual = run_mesa(probe), run_fixedfunc(probe)
+    # Mesa's list replays glClearIndex with the bits of its float argument
+    # (dlist.c OPCODE_CLEAR_INDEX: (GLfloat) n[1].ui of the n[1].f saved): a
+    # Mesa bug (README's deviations); fixedfunc keeps the index, as GL says.
+    assert expected[-2] == int(np.float32(3.0).view(np.uint32)) and actual[-2] == 3
+    del expected[-2], actual[-2]
+    assert actual == expected
+    assert actual[:2] == [False, True] and actual[-3:-1] == [21.0, 0x5A]
+
+
+def test_index_array_and_calls_draw_nothing_different(check):
+    """An enabled index array and the index calls leave an RGBA frame as it is."""
+    def scene(gl, glu):
+        gl.glIndexMask(0)
+        gl.glClearIndex(9.0)
+        gl.glClearColor(0.1, 0.2, 0.3, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_INDEX_ARRAY)
+        gl.glIndexPointer(gl.GL_FLOAT, 0, np.arange(8, dtype=np.float32))
+        gl.glVertexPointer(2, gl.GL_FLOAT, 0, _QUADS)
+        gl.glColor3f(0.9, 0.4, 0.1)
+        gl.glIndexf(4.0)
+        gl.glDrawArrays(gl.GL_QUADS, 0, 8)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glIndexi(2)
+        gl.glArrayElement(0)
+        gl.glArrayElement(1)
+        gl.glArrayElement(6)
+        gl.glEnd()
+    check(scene, 32, 32)
