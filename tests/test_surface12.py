@@ -6,7 +6,10 @@ import ctypes
 import numpy as np
 import pytest
 
+from fixedfunc import constants as GL_NAMES
 from fixedfunc.testing import run_fixedfunc, run_mesa
+from geometry import lights_on
+from test_arrays import FORMATS, _interleaved_bytes, grid, ortho
 
 
 def _both(probe):
@@ -266,4 +269,35 @@ def test_index_array_and_calls_draw_nothing_different(check):
         gl.glArrayElement(1)
         gl.glArrayElement(6)
         gl.glEnd()
+    check(scene, 32, 32)
+
+
+# -- 3. glInterleavedArrays: the 14 formats with a stride, from a buffer ----------------------
+@pytest.mark.parametrize("fmt", FORMATS)
+def test_interleaved_stride_and_buffer(check, fmt):
+    """Each format (tests/test_arrays.py draws them tightly packed from client
+    memory) with 8 bytes of padding per record, from client memory and from
+    a GL_ARRAY_BUFFER at an offset; the frame against Mesa's."""
+    from fixedfunc.arrays import interleaved_layout
+    verts = grid()
+    raw = _interleaved_bytes(fmt, verts)
+    record = len(raw) // len(verts)
+    assert record == interleaved_layout(int(GL_NAMES.CONSTANTS[fmt]))[1]
+    padded = b"".join(raw[i * record:(i + 1) * record] + b"\x55" * 8 for i in range(len(verts)))
+    half = len(verts) // 2
+
+    def scene(gl, glu):
+        ortho(gl)
+        lights_on(gl, 0)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        gl.glColor3f(0.8, 0.8, 0.8)
+        gl.glInterleavedArrays(getattr(gl, fmt), record + 8, padded)
+        gl.glDrawArrays(gl.GL_QUADS, 0, half)
+        buf = gl.glGenBuffers(1)
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, buf)
+        gl.glBufferData(gl.GL_ARRAY_BUFFER, len(padded) + 12, b"\0" * 12 + padded,
+                        gl.GL_STATIC_DRAW)
+        gl.glInterleavedArrays(getattr(gl, fmt), record + 8, ctypes.c_void_p(12))
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0)
+        gl.glDrawArrays(gl.GL_QUADS, half, len(verts) - half)
     check(scene, 32, 32)
