@@ -129,20 +129,25 @@ COMMANDS = {"line_stipple": line_stipple, "polygon_stipple": polygon_stipple,
 def pack_stipple(bits, store):
     """_mesa_pack_polygon_stipple: the 32x32 pattern into a client buffer's
     bytes under the GL_PACK_* state (LSB first, row length, skips,
-    alignment), as _mesa_pack_bitmap writes it; the bytes it does not
-    write stay zero.  Returns (bytes, length)."""
+    alignment), as _mesa_pack_bitmap writes it: each row's bytes whole, the
+    bits before GL_PACK_SKIP_PIXELS in its first byte zero, so that a row
+    sharing a byte with the row before overwrites it; the bytes it does not
+    write stay zero."""
     _, lsb_first, row_length, _, skip_pixels, skip_rows, _, alignment = store
     pixels_per_row = row_length if row_length > 0 else 32
     stride = alignment * -(-pixels_per_row // (8 * alignment))
     rows = np.unpackbits(np.frombuffer(bits, np.uint8).reshape(32, 4), axis=1)
     size = (skip_rows + 31) * stride + (skip_pixels + 32 + 7) // 8
-    out = np.zeros(size * 8, np.uint8)
+    out = np.zeros(size, np.uint8)
     order = "little" if lsb_first else "big"
-    for r in range(32):
-        first = (skip_rows + r) * stride * 8 + skip_pixels
-        out[first:first + 32] = rows[r]
-    packed = np.packbits(out.reshape(-1, 8), axis=1, bitorder=order).reshape(-1)
-    return packed.tobytes()
+    shift = skip_pixels % 8
+    span = np.zeros((32, (shift + 32 + 7) // 8 * 8), np.uint8)
+    span[:, shift:shift + 32] = rows
+    spans = np.packbits(span, axis=1, bitorder=order)
+    for r in range(32):  # (in order: a later row's first byte wins)
+        start = (skip_rows + r) * stride + skip_pixels // 8
+        out[start:start + spans.shape[1]] = spans[r]
+    return out.tobytes()
 
 
 # -- queries --------------------------------------------------------------------

@@ -578,6 +578,33 @@ def _bitmap_stipple(gl, glu=None):
     return out
 
 
+def _stipple_packs(gl, glu=None):
+    """glGetPolygonStipple into a pack buffer under skips that are not whole
+    bytes, MSB and LSB first, tight rows: _mesa_pack_bitmap writes each row's
+    bytes whole (its first byte's skipped bits zero), so that a row sharing
+    a byte with the one before overwrites it."""
+    gl.glPolygonStipple(bytes((i * 37 + 11) & 0xFF for i in range(128)))
+    pbo = gl.glGenBuffers(1)
+    gl.glBindBuffer(gl.GL_PIXEL_PACK_BUFFER, pbo)
+    out = []
+    for skip, lsb, row_length in ((3, 0, 0), (5, 1, 0), (11, 0, 0), (6, 0, 36), (1, 1, 30)):
+        gl.glBufferData(gl.GL_PIXEL_PACK_BUFFER, bytes([0xA5]) * 200, gl.GL_STREAM_READ)
+        gl.glPixelStorei(gl.GL_PACK_SKIP_PIXELS, skip)
+        gl.glPixelStorei(gl.GL_PACK_LSB_FIRST, lsb)
+        gl.glPixelStorei(gl.GL_PACK_ROW_LENGTH, row_length)
+        gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
+        gl.glGetPolygonStipple(ctypes.c_void_p(0))
+        out.append((skip, lsb, row_length, int(gl.glGetError()),
+                    gl.glGetBufferSubData(gl.GL_PIXEL_PACK_BUFFER, 0, 200).tolist()))
+    return out
+
+
+def test_stipple_packed_at_skips_within_a_byte(backend):
+    expected = testing.run_mesa(_stipple_packs)
+    assert any(v != 0xA5 for *_, data in expected for v in data[:128])
+    assert testing.run_fixedfunc(_stipple_packs, backend) == expected
+
+
 def test_bitmap_and_stipple_from_a_buffer(check, backend):
     expected = testing.run_mesa(_bitmap_stipple)
     assert testing.run_fixedfunc(_bitmap_stipple, backend) == expected
