@@ -1024,6 +1024,10 @@ class PixelDrawer:
         self._upload(width, height, intformat, core)
         renderer._sync_draw()
         renderer._set_cull(None)
+        # Their fragments face front whatever glFrontFace says, as in Mesa
+        # (two-sided stencil; draw_textured_quad's rasterizer state is its
+        # own): st_draw_quad's fan winds clockwise here (fuzz seed 88).
+        renderer._set("front_face", 0x0900, renderer.raw.glFrontFace)  # GL_CW
         frame = (0, 0, renderer.frame_width, renderer.frame_height)
         renderer._set("viewport", frame, renderer._raw_viewport)
         renderer._set("depth_range", (0.0, 1.0), lambda v: renderer.raw.glDepthRange(*v))

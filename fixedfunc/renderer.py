@@ -736,6 +736,10 @@ class Renderer:
                 if "u_env_color" in program else None
         self._sync_draw()
         self._set_cull(None)
+        # Raster fragments face front whatever glFrontFace says (two-sided
+        # stencil; Mesa's bitmap rasterizer state is its own): these quads
+        # wind counter-clockwise.
+        self._set("front_face", GL_CCW, self.raw.glFrontFace)
         # Window coordinates over the whole frame; the raster z is a depth.
         frame = (0, 0, self.frame_width, self.frame_height)
         self._set("viewport", frame, self._raw_viewport)

@@ -849,3 +849,32 @@ def test_drawing_to_the_front_buffer_of_a_double_buffered_window(xdisplay, tmp_p
     assert ref.stdout.count("\n") == 4, ref.stderr
     assert ours.stdout == ref.stdout, ours.stderr
     assert "333333" in ref.stdout  # (the back buffer's clear color where only the front drew)
+
+
+@pytest.mark.parametrize("front", ["GL_CCW", "GL_CW"])
+def test_pixel_rectangles_and_bitmaps_face_front(backend, front):
+    """glDrawPixels (color and depth) and glBitmap fragments take the front
+    stencil state whatever glFrontFace says, as in Mesa (fixedfunc's
+    rectangles were back-facing under GL_CCW, its bitmaps under GL_CW:
+    fuzz seed 88).  Each writes its own reference through GL_REPLACE."""
+    def run(gl, glu):
+        gl.glFrontFace(getattr(gl, front))
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        gl.glStencilOp(gl.GL_REPLACE, gl.GL_REPLACE, gl.GL_REPLACE)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        draws = [lambda: gl.glDrawPixels(4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                                         np.zeros(64, np.uint8)),
+                 lambda: gl.glDrawPixels(4, 4, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT,
+                                         np.zeros(16, np.float32)),
+                 lambda: gl.glBitmap(8, 4, 0, 0, 0, 0, np.full(4, 255, np.uint8))]
+        for k, draw in enumerate(draws):
+            gl.glStencilFuncSeparate(gl.GL_FRONT, gl.GL_ALWAYS, 10 + k, 255)
+            gl.glStencilFuncSeparate(gl.GL_BACK, gl.GL_ALWAYS, 20 + k, 255)
+            gl.glWindowPos2i(2 + 10 * k, 2)
+            draw()
+            gl.glFlush()  # (Mesa's bitmap cache: drawn before the state changes)
+        data = gl.glReadPixels(0, 0, 32, 8, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE)
+        return np.frombuffer(data, np.uint8).reshape(8, 32)[3, [3, 13, 23]].tolist()
+    expected = testing.run_mesa(run, 32, 8)
+    assert expected == [10, 11, 12]
+    assert testing.run_fixedfunc(run, backend, 32, 8) == expected
