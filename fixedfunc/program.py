@@ -443,6 +443,22 @@ class Program(ProgramBase):
                 self.uniforms[name.split("[")[0]] = (u, 4 * u.dimension * u.array_length)
         self.uploaded = {}  # uniform name -> serial/value last written
         self.vaos = {}
+        self.smooth_drawn = False  # (see relink)
+        self._bind_samplers()
+
+    def relink(self, raw):
+        """Link the program object again, for a smooth line drawn out of its
+        geometry stage after an earlier one: llvmpipe (Mesa 22.3) keeps the
+        geometry stage's compiled variant from the first draw, laid out
+        without the aaline stage's coverage attribute that every later
+        smooth draw adds (README's deviations).  A new link gives new
+        shader objects to the driver; it keeps the locations and clears
+        the uniforms, so everything is uploaded again."""
+        raw.glLinkProgram(self.mgl.glo)
+        self.uploaded.clear()
+        self._bind_samplers()
+
+    def _bind_samplers(self):
         for name in self.mgl:  # each unit's sampler reads the texture unit of its number
             if name.startswith("u_sampler"):
                 self.mgl[name].value = int(name[9:])

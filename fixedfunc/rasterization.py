@@ -198,6 +198,15 @@ def outline_stipple_pass(key):
         key.unfilled == GL_LINE_MODE
 
 
+def smooth_line_geometry(key, state):
+    """Whether the pass of ``key`` draws smooth lines out of a geometry
+    stage (stipple_geometry.glsl; unfilled_geometry.glsl's GL_LINE
+    outlines): llvmpipe draws those right only on a program object's first
+    smooth draw (the renderer relinks it before each later one; README)."""
+    return state.caps[GL_LINE_SMOOTH] and (
+        key.unfilled == GL_LINE_MODE or bool(key.raster) and "line_stipple" in key.raster)
+
+
 def smooth_point_pass(key):
     """Whether the pass of ``key`` draws GL_POINT polygons' points smooth
     (unfilled_aapoint.glsl), under the stipple's native viewport."""

@@ -50,6 +50,7 @@ _SIGNATURES = {
     "glRenderbufferStorageMultisample": (None, c_uint, c_int, c_uint, c_int, c_int),
     "glFramebufferRenderbuffer": (None, c_uint, c_uint, c_uint, c_uint),
     "glFinish": (None,),
+    "glLinkProgram": (None, c_uint),  # (program.Program.relink)
     # Occlusion queries (queryobj.py).
     "glGenQueries": (None, c_int, c_void_p),
     "glDeleteQueries": (None, c_int, c_void_p),

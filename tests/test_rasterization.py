@@ -145,6 +145,38 @@ def test_wide_and_smooth_stippled_lines(check, width, smooth):
     _check(check, scene)
 
 
+def test_smooth_lines_from_geometry_stages_in_every_draw(check):
+    """Smooth lines out of the geometry stages (stippled lines, GL_LINE
+    outlines) in several draws of one program each: llvmpipe draws them
+    right only in a program object's first smooth draw, so the renderer
+    links it again before each later one (program.Program.relink)."""
+    def scene(gl, glu):
+        _background(gl)
+        gl.glEnable(gl.GL_LINE_SMOOTH)
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(2, 0x0F0F)
+        for i in range(3):  # (each width its own draw)
+            gl.glLineWidth(1.0 + i)
+            gl.glBegin(gl.GL_LINES)
+            gl.glColor3f(1.0, 0.3 * i, 0.5)
+            gl.glVertex2f(-0.9, -0.8 + 0.3 * i)
+            gl.glVertex2f(0.9, -0.6 + 0.3 * i)
+            gl.glEnd()
+        gl.glDisable(gl.GL_LINE_STIPPLE)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        for i, width in enumerate((2.0, 1.0)):
+            gl.glLineWidth(width)
+            gl.glBegin(gl.GL_TRIANGLES)
+            gl.glColor3f(0.2, 0.9, 0.3 + 0.5 * i)
+            gl.glVertex2f(-0.8 + 0.2 * i, 0.1)
+            gl.glVertex2f(0.7, 0.2 + 0.1 * i)
+            gl.glVertex2f(-0.1, 0.9 - 0.1 * i)
+            gl.glEnd()
+    _check(check, scene)
+
+
 def test_line_stipple_flat_perspective_depth(check):
     def scene(gl, glu):
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
