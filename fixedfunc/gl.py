@@ -1744,6 +1744,10 @@ _SIGNATURES["glSecondaryColorPointer"] = "iIz*"
 glSecondaryColorPointer = _checked(_secondarygl.glSecondaryColorPointer, False, "iIz*")
 __all__.extend(_secondarygl.__all__)
 
+from .absentgl import *  # noqa: E402,F401,F403  glInitGl<NN>VERSION, glInitImagingARB
+from . import absentgl as _absentgl  # noqa: E402
+__all__.extend(_absentgl.__all__)
+
 
 # -- lines, points and polygons (rastgl.py), checked like the others --------------------
 from .rastgl import *  # noqa: E402,F401,F403  glLineStipple, glPolygonStipple, glPointParameterf...

@@ -301,3 +301,78 @@ def test_interleaved_stride_and_buffer(check, fmt):
         gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0)
         gl.glDrawArrays(gl.GL_QUADS, half, len(verts) - half)
     check(scene, 32, 32)
+
+
+# -- 5. what fixedfunc still lacks of PyOpenGL's GL 1.0-2.1 and GLU --------------------------
+# README "What is still absent" lists these, grouped, with the reasons.  A
+# name that goes missing fails this test; so does one that is added (drop
+# it from here and from the README).
+IMAGING = frozenset((
+    "glColorSubTable glColorTable glColorTableParameterfv glColorTableParameteriv "
+    "glConvolutionFilter1D glConvolutionFilter2D glConvolutionParameterf "
+    "glConvolutionParameterfv glConvolutionParameteri glConvolutionParameteriv "
+    "glCopyColorSubTable glCopyColorTable glCopyConvolutionFilter1D glCopyConvolutionFilter2D "
+    "glGetColorTable glGetColorTableParameterfv glGetColorTableParameteriv "
+    "glGetConvolutionFilter glGetConvolutionParameterfv glGetConvolutionParameteriv "
+    "glGetHistogram glGetHistogramParameterfv glGetHistogramParameteriv glGetMinmax "
+    "glGetMinmaxParameterfv glGetMinmaxParameteriv glGetSeparableFilter glHistogram "
+    "glMinmax glResetHistogram glResetMinmax glSeparableFilter2D").split())
+ABSENT_GL = IMAGING | {
+    "glCompressedTexSubImage1D", "glCompressedTexSubImage3D",  # (compressed images: 2D only)
+    "glDrawBuffers",  # (one color buffer)
+    "glUniformMatrix2x3fv", "glUniformMatrix2x4fv", "glUniformMatrix3x2fv",  # (GLSL 1.20's
+    "glUniformMatrix3x4fv", "glUniformMatrix4x2fv", "glUniformMatrix4x3fv",  # non-square)
+}
+TESSELLATOR = {"gluBeginPolygon", "gluDeleteTess", "gluEndPolygon", "gluGetTessProperty",
+               "gluNewTess", "gluNextContour", "gluTessBeginContour", "gluTessBeginPolygon",
+               "gluTessCallback", "gluTessEndContour", "gluTessEndPolygon", "gluTessNormal",
+               "gluTessProperty", "gluTessVertex"}
+NURBS = {"gluBeginCurve", "gluBeginSurface", "gluBeginTrim", "gluDeleteNurbsRenderer",
+         "gluEndCurve", "gluEndSurface", "gluEndTrim", "gluGetNurbsProperty",
+         "gluLoadSamplingMatrices", "gluNewNurbsRenderer", "gluNurbsCallback",
+         "gluNurbsCallbackData", "gluNurbsCallbackDataEXT", "gluNurbsCurve", "gluNurbsProperty",
+         "gluNurbsSurface", "gluPwlCurve"}
+ABSENT_GLU = TESSELLATOR | NURBS | {"gluCheckExtension", "gluGetString", "gluUnProject4"}
+
+
+def _pyopengl_names():
+    """PyOpenGL's own lists: the functions of OpenGL.GL.VERSION.GL_1_0 ...
+    GL_2_1, and OpenGL.GLU's (its submodules left out)."""
+    import importlib
+    import types
+    gl_names = set()
+    for v in ("1_0", "1_1", "1_2", "1_3", "1_4", "1_5", "2_0", "2_1"):
+        mod = importlib.import_module("OpenGL.GL.VERSION.GL_" + v)
+        gl_names |= {n for n in dir(mod) if n.startswith("gl") and callable(getattr(mod, n))}
+    import OpenGL.GLU as GLU
+    glu_names = {n for n in dir(GLU) if n.startswith("glu")
+                 and not isinstance(getattr(GLU, n), types.ModuleType)}
+    return gl_names, glu_names
+
+
+def test_what_is_still_absent(tmp_path):
+    """``fixedfunc check`` over a program importing every one of those names
+    reports exactly the pinned absences."""
+    from fixedfunc import check
+    gl_names, glu_names = _pyopengl_names()
+    assert len(gl_names) > 550 and len(glu_names) > 50  # (PyOpenGL's lists, not empty ones)
+    script = tmp_path / "everything.py"
+    script.write_text("from OpenGL.GL import (%s)\nfrom OpenGL.GLU import (%s)\n" % (
+        ", ".join(sorted(gl_names)), ", ".join(sorted(glu_names))))
+    missing = check.analyse(str(script))
+    assert set(missing) <= {"OpenGL.GL", "OpenGL.GLU"}
+    assert set(missing.get("OpenGL.GL", ())) == ABSENT_GL
+    assert set(missing.get("OpenGL.GLU", ())) == ABSENT_GLU
+
+
+def test_version_checks_as_mesa():
+    """PyOpenGL's glInitGl<NN>VERSION / glInitImagingARB, as on Mesa."""
+    def probe(gl, glu):
+        import OpenGL.GL as G
+        return [bool(getattr(G, "glInitGl%sVERSION" % v)()) for v in
+                ("10", "11", "12", "13", "14", "15", "20", "21")] + [bool(G.glInitImagingARB())]
+    expected = run_mesa(probe)
+    from fixedfunc import gl
+    assert [bool(getattr(gl, "glInitGl%sVERSION" % v)()) for v in
+            ("10", "11", "12", "13", "14", "15", "20", "21")] + [bool(gl.glInitImagingARB())] \
+        == expected == [True] * 8 + [False]
