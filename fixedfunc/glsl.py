@@ -649,6 +649,11 @@ class Variant(ProgramBase):
         self.state_for = None
         self.aliases = {}  # source column -> the attribute reading it (renderer.make_vao)
         self.program_point_size = False  # (see Linked._build)
+        self.has_geometry = gs is not None  # (the unfilled pass: ProgramBase.relink)
+        self.smooth_drawn = False
+
+    def _relinked(self):
+        self.user_serial = self.state_for = None
 
     def bind_generic(self, generic):
         """Let the generic attribute arrays (sources' ``a_generic<i>``

@@ -408,6 +408,21 @@ class ProgramBase:
                                else data + bytes(size - len(data)))
             self.uploaded[name] = serial
 
+    def relink(self, raw):
+        """Link the program object again, for a smooth line drawn out of its
+        geometry stage after an earlier one (the renderer's ``smooth_drawn``
+        flag): llvmpipe (Mesa 22.3) keeps the geometry stage's compiled
+        variant from the first draw, laid out without the aaline stage's
+        coverage attribute that every later smooth draw adds (README, Lines).
+        A new link gives the driver new shader objects; it keeps the
+        locations and clears the uniforms, so everything is uploaded again."""
+        raw.glLinkProgram(self.mgl.glo)
+        self.uploaded.clear()
+        self._relinked()
+
+    def _relinked(self):
+        """Reset what a link clears and the upload serials do not cover."""
+
     def release(self):
         for vao in self.vaos.values():
             vao.release()
@@ -443,22 +458,11 @@ class Program(ProgramBase):
                 self.uniforms[name.split("[")[0]] = (u, 4 * u.dimension * u.array_length)
         self.uploaded = {}  # uniform name -> serial/value last written
         self.vaos = {}
-        self.smooth_drawn = False  # (see relink)
-        self._bind_samplers()
+        self.has_geometry = gs is not None and not varyings
+        self.smooth_drawn = False  # (see ProgramBase.relink)
+        self._relinked()
 
-    def relink(self, raw):
-        """Link the program object again, for a smooth line drawn out of its
-        geometry stage after an earlier one: llvmpipe (Mesa 22.3) keeps the
-        geometry stage's compiled variant from the first draw, laid out
-        without the aaline stage's coverage attribute that every later
-        smooth draw adds (README's deviations).  A new link gives new
-        shader objects to the driver; it keeps the locations and clears
-        the uniforms, so everything is uploaded again."""
-        raw.glLinkProgram(self.mgl.glo)
-        self.uploaded.clear()
-        self._bind_samplers()
-
-    def _bind_samplers(self):
+    def _relinked(self):
         for name in self.mgl:  # each unit's sampler reads the texture unit of its number
             if name.startswith("u_sampler"):
                 self.mgl[name].value = int(name[9:])

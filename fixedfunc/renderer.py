@@ -649,8 +649,8 @@ class Renderer:
             self._set("program_point_size", on, lambda v: (
                 self.raw.glEnable if v else self.raw.glDisable)(GL_PROGRAM_POINT_SIZE))
         self._set("viewport", viewport, self._raw_viewport)
-        if self.user_program is None and rasterization.smooth_line_geometry(key, self.state):
-            if program.smooth_drawn:  # (llvmpipe's aaline stage: Program.relink)
+        if program.has_geometry and rasterization.smooth_line_geometry(key, self.state):
+            if program.smooth_drawn:  # (llvmpipe's aaline stage: ProgramBase.relink)
                 program.relink(self.raw)
             program.smooth_drawn = True
         self._upload(program, key, face_mask)

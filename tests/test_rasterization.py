@@ -177,6 +177,35 @@ def test_smooth_lines_from_geometry_stages_in_every_draw(check):
     _check(check, scene)
 
 
+def test_smooth_outlines_of_a_glsl_program_in_every_draw(check):
+    """The same for a GLSL program's GL_LINE outlines (its variant's
+    unfilled geometry stage, glsl.py), in two draws."""
+    def scene(gl, glu):
+        _background(gl)
+        vs = gl.glCreateShader(gl.GL_VERTEX_SHADER)
+        gl.glShaderSource(vs, "#version 120\nvoid main() { gl_FrontColor = gl_Color;"
+                              " gl_Position = ftransform(); }")
+        gl.glCompileShader(vs)
+        prog = gl.glCreateProgram()
+        gl.glAttachShader(prog, vs)
+        gl.glLinkProgram(prog)
+        gl.glUseProgram(prog)
+        gl.glEnable(gl.GL_LINE_SMOOTH)
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        for i, width in enumerate((2.0, 1.0)):
+            gl.glLineWidth(width)
+            gl.glBegin(gl.GL_TRIANGLES)
+            gl.glColor3f(0.2, 0.9, 0.3 + 0.5 * i)
+            gl.glVertex2f(-0.8 + 0.2 * i, -0.6)
+            gl.glVertex2f(0.7, -0.5 + 0.1 * i)
+            gl.glVertex2f(-0.1, 0.9 - 0.1 * i)
+            gl.glEnd()
+        gl.glUseProgram(0)
+    _check(check, scene)
+
+
 def test_line_stipple_flat_perspective_depth(check):
     def scene(gl, glu):
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
