@@ -217,8 +217,10 @@ class ArraysItem:
     def __init__(self, mgl, mode, columns):
         self.mode = mode
         self.cls = PRIMITIVE_CLASS[mode]
+        flags = columns.pop("a_edgeflag", None)  # (the edge flag array's, read now)
         n = len(columns["a_position"])
         self.source = StaticSource(mgl, columns, [(mode, 0, n)])
+        self.source.vertex_edge_flags = flags
 
     def release(self):
         self.source.release()
@@ -322,6 +324,8 @@ class ListRecorder:
     def array_element(self, i):
         """Compiled with the array values as they are now."""
         values = self.state.client.element(i)
+        if "index" in values:  # (the color index array's: compiled as a glIndex)
+            self.set_held("index", values.pop("index"))
         for name in [n for n in values if n.startswith("a_generic")]:
             self.chunk.events.append(("generic", len(self.stream) // RECORD, int(name[9:]),
                                       values.pop(name)))

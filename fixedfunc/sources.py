@@ -436,6 +436,9 @@ class StaticSource:
         # A compiled glDrawArrays/glDrawElements has no edge flags of its own:
         # every vertex takes the edge flag current when the list runs.
         self.edge_flag = 1.0
+        # ... unless it was compiled with the edge flag array on: then each
+        # vertex has the flag the array gave it, (n,) float32.
+        self.vertex_edge_flags = None
         if self._strips:
             pos = np.asarray(columns["a_position"], np.float64)
             lo = np.array([pos[f:f + c].min(axis=0) for _, f, c in
@@ -516,7 +519,9 @@ class StaticSource:
         entry = self._unfilled.get(unfilled_key)
         if entry is None:
             columns = {name: np.asarray(col)[indices] for name, col in self._columns.items()}
-            columns["a_edge"] = (edges.astype(np.float32) * np.float32(self.edge_flag)).reshape(-1, 1)
+            flags = np.float32(self.edge_flag) if self.vertex_edge_flags is None \
+                else self.vertex_edge_flags[indices]
+            columns["a_edge"] = (edges.astype(np.float32) * flags).reshape(-1, 1)
             layout = [(n, w) for n, w in COLUMNS if n in columns]
             vbo = self.mgl.buffer(interleave(columns, layout, len(indices)).tobytes())
             entry = self._unfilled[unfilled_key] = (vbo, layout, len(indices))

@@ -575,7 +575,11 @@ class State:
             return None
         # Read now, converted as Mesa's display lists convert (vbo_save replays
         # arrays element by element: GL 2.1's signed normalized rule).
-        return int(mode), self.client.columns(indices, snorm=False)
+        columns = self.client.columns(indices, snorm=False)
+        flags = self.client.edge_flags(indices)  # (kept per vertex, as vbo_save keeps them)
+        if flags is not None:
+            columns["a_edgeflag"] = flags
+        return int(mode), columns
 
     # -- display lists ------------------------------------------------------
     def dispatch(self):

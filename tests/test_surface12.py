@@ -131,7 +131,32 @@ _EDGE_DRAWS = {
     "array_element": lambda gl: (gl.glBegin(gl.GL_QUADS),
                                  [gl.glArrayElement(i) for i in (0, 1, 2, 3, 5, 6, 7, 4)],
                                  gl.glEnd()),
+    "range_elements": lambda gl: gl.glDrawRangeElements(
+        gl.GL_QUADS, 0, 7, 8, gl.GL_UNSIGNED_BYTE, np.array([4, 5, 6, 7, 0, 1, 2, 3], np.uint8)),
+    "multi_arrays": lambda gl: gl.glMultiDrawArrays(gl.GL_QUADS, [0, 4], [4, 4], 2),
+    "clipped": lambda gl: (gl.glScalef(1.6, 1.6, 1.0), gl.glDrawArrays(gl.GL_QUADS, 0, 8)),
+    "buffer": lambda gl: (
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, gl.glGenBuffers(1)),
+        gl.glBufferData(gl.GL_ARRAY_BUFFER, 12, np.concatenate([np.zeros(4, np.uint8), _FLAGS[::-1]]),
+                        gl.GL_STATIC_DRAW),
+        gl.glEdgeFlagPointer(0, ctypes.c_void_p(4)),
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0),
+        gl.glDrawArrays(gl.GL_QUADS, 0, 8)),
+    # compiled: the flags read at compile time, drawn with the array off
+    "list_arrays": lambda gl: _in_list(gl, lambda: gl.glDrawArrays(gl.GL_QUADS, 0, 8)),
+    "list_array_element": lambda gl: _in_list(gl, lambda: (
+        gl.glBegin(gl.GL_QUADS), [gl.glArrayElement(i) for i in (0, 1, 2, 3, 5, 6, 7, 4)],
+        gl.glEnd())),
 }
+
+
+def _in_list(gl, body):
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    body()
+    gl.glEndList()
+    gl.glDisableClientState(gl.GL_EDGE_FLAG_ARRAY)
+    gl.glCallList(lst)
 
 
 @pytest.mark.parametrize("poly_mode", ["GL_LINE", "GL_POINT"])
@@ -207,6 +232,35 @@ def test_index_array_state():
         return out
     result = _both(probe)
     assert result[:7] == [0x1406, False, 0x1402, 4, True, 7.0, 11.0]
+
+
+def test_index_and_edge_arrays_in_lists():
+    """glArrayElement compiled into a list: the color index and edge flag
+    arrays' values become current when it runs, as Mesa's vbo_save; compiled
+    glDrawArrays leaves both as they were."""
+    def probe(gl, glu):
+        _edge_setup(gl, "GL_LINE")
+        gl.glIndexPointer(gl.GL_FLOAT, 0, np.arange(8, dtype=np.float32) + 2)
+        gl.glEnableClientState(gl.GL_INDEX_ARRAY)
+        gl.glEdgeFlag(gl.GL_FALSE)
+        gl.glIndexf(0.5)
+        arrays = gl.glGenLists(2)
+        gl.glNewList(arrays, gl.GL_COMPILE)
+        gl.glDrawArrays(gl.GL_QUADS, 0, 8)
+        gl.glEndList()
+        gl.glCallList(arrays)
+        out = [bool(gl.glGetBooleanv(gl.GL_EDGE_FLAG)), float(gl.glGetFloatv(gl.GL_CURRENT_INDEX))]
+        gl.glNewList(arrays + 1, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glArrayElement(5)
+        gl.glArrayElement(6)
+        gl.glEnd()
+        gl.glEndList()
+        out += [bool(gl.glGetBooleanv(gl.GL_EDGE_FLAG)), float(gl.glGetFloatv(gl.GL_CURRENT_INDEX))]
+        gl.glCallList(arrays + 1)
+        out += [bool(gl.glGetBooleanv(gl.GL_EDGE_FLAG)), float(gl.glGetFloatv(gl.GL_CURRENT_INDEX))]
+        return out
+    assert _both(probe) == [False, 0.5, False, 0.5, True, 8.0]
 
 
 def test_index_calls_rgba():
