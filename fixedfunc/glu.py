@@ -152,6 +152,43 @@ def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
     return out[0] / out[3], out[1] / out[3], out[2] / out[3]
 
 
+def gluUnProject4(winX, winY, winZ, clipW, model=None, proj=None, view=None, near=0.0, far=1.0):
+    """libGLU's: window coordinates and clip w, the depth range ``near``..``far``,
+    to (objX, objY, objZ, objW), not divided by w."""
+    model, proj, view = _matrices(model, proj, view)
+    final = _invert(_mult_mat(model, proj))
+    if final is None:
+        raise ValueError("Projection failed!")
+    v = [(winX - view[0]) / view[2], (winY - view[1]) / view[3],
+         (winZ - near) / (far - near)]
+    out = _mult_vec(final, [c * 2 - 1 for c in v] + [float(clipW)])
+    if out[3] == 0.0:
+        raise ValueError("Projection failed!")
+    return out[0], out[1], out[2], out[3]
+
+
+# -- the strings ------------------------------------------------------------------
+_GLU_STRINGS = {GLU_VERSION: b"1.3",
+                GLU_EXTENSIONS: b"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess "}
+
+
+def gluGetString(name):
+    """libGLU 9.0's strings (None for any other name, its NULL)."""
+    return _GLU_STRINGS.get(int(name))
+
+
+def gluCheckExtension(extName, extString):
+    """libGLU's: whether ``extName`` is one of the words (split at spaces) of
+    ``extString``; 1 or 0, a GLboolean (PyOpenGL encodes str arguments)."""
+    if extString is None:
+        return 0
+    if isinstance(extName, str):
+        extName = extName.encode()
+    if isinstance(extString, str):
+        extString = extString.encode()
+    return 1 if bytes(extName) in bytes(extString).split(b" ") else 0
+
+
 # -- error strings ----------------------------------------------------------------
 _ERRORS = {
     0: b"no error", 0x0500: b"invalid enumerant", 0x0501: b"invalid value",
@@ -202,7 +239,8 @@ def gluErrorString(errCode):
 # at the call), converted by fixedfunc.gl's scheme (gl._checked).
 for _name, _codes in (("gluPerspective", "dddd"), ("gluLookAt", "ddddddddd"),
                       ("gluOrtho2D", "dddd"), ("gluPickMatrix", "dddd*"),
-                      ("gluProject", "ddd***"), ("gluUnProject", "ddd***")):
+                      ("gluProject", "ddd***"), ("gluUnProject", "ddd***"),
+                      ("gluUnProject4", "dddd***dd")):
     globals()[_name] = _checked(globals()[_name], False, _codes, check=False)
 del _name, _codes
 

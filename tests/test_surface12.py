@@ -386,7 +386,7 @@ NURBS = {"gluBeginCurve", "gluBeginSurface", "gluBeginTrim", "gluDeleteNurbsRend
          "gluLoadSamplingMatrices", "gluNewNurbsRenderer", "gluNurbsCallback",
          "gluNurbsCallbackData", "gluNurbsCallbackDataEXT", "gluNurbsCurve", "gluNurbsProperty",
          "gluNurbsSurface", "gluPwlCurve"}
-ABSENT_GLU = TESSELLATOR | NURBS | {"gluCheckExtension", "gluGetString", "gluUnProject4"}
+ABSENT_GLU = TESSELLATOR | NURBS
 
 
 def _pyopengl_names():
@@ -430,3 +430,35 @@ def test_version_checks_as_mesa():
     assert [bool(getattr(gl, "glInitGl%sVERSION" % v)()) for v in
             ("10", "11", "12", "13", "14", "15", "20", "21")] + [bool(gl.glInitImagingARB())] \
         == expected == [True] * 8 + [False]
+
+
+def test_glu_strings_and_unproject4():
+    """gluGetString, gluCheckExtension and gluUnProject4 as libGLU answers them
+    through PyOpenGL (the results, the failures)."""
+    def probe(gl, glu):
+        G = glu  # (OpenGL.GLU on Mesa, fixedfunc.glu here)
+        out = [G.gluGetString(G.GLU_VERSION), G.gluGetString(G.GLU_EXTENSIONS),
+               G.gluGetString(0), G.gluGetString(G.GLU_VERSION + 2)]
+        ext = G.gluGetString(G.GLU_EXTENSIONS)
+        out += [int(G.gluCheckExtension(n, s)) for n, s in (
+            (b"GLU_EXT_nurbs_tessellator", ext), (b"GLU_EXT_object_space_tess", ext),
+            (b"GLU_EXT", ext), (b"GLU_EXT", b"GLU_EXT_foo  GLU_EXT"), ("GLU_EXT", "GLU_EXT"),
+            (b"", b"a b"), (b"a b", b"a b"))]
+        m = [2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.5, 0, 0, 1]
+        p = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, -1, 0, 0, -0.2, 0]  # a perspective-like matrix
+        out.append([round(v, 12) for v in G.gluUnProject4(10, 20, 0.25, 0.5, m, p,
+                                                           [2, 4, 64, 32], 0.1, 0.9)])
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadMatrixf(p)
+        gl.glViewport(1, 2, 30, 40)
+        out.append([round(v, 6) for v in G.gluUnProject4(7, 9, 0.5, 2.0)])
+        for args in ((10, 20, 0.5, 1.0, [0] * 16, m, [0, 0, 64, 64], 0.0, 1.0),):
+            try:
+                G.gluUnProject4(*args)
+                out.append("none")
+            except ValueError as e:
+                out.append(str(e))
+        return out
+    result = _both(probe)
+    assert result[:3] == [b"1.3", b"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess ", None]
+    assert result[-1] == "Projection failed!"
