@@ -405,11 +405,12 @@ class ClientArrays:
 
     def pointer_address(self, array):
         """GL_*_ARRAY_POINTER: the byte offset into the array's buffer, or the
-        address of the client data it keeps (0 for none)."""
+        address of the client data it keeps (0 for none).  A deleted
+        buffer's arrays keep their offset, as Mesa's do."""
         a = self.arrays[array]
-        if a.buffer is not None:
+        if a.data is None:
             return a.offset
-        return 0 if a.data is None else int(a.data.ctypes.data)
+        return int(a.data.ctypes.data)
 
     # -- glPushClientAttrib / glPopClientAttrib ---------------------------------
     def push(self, mask):

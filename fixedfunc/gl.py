@@ -943,7 +943,15 @@ def glIndexPointer(type, stride, pointer):
 
 
 def glEdgeFlagPointer(stride, pointer):
-    """GLboolean flags (PyOpenGL converts the caller's to unsigned bytes)."""
+    """GLboolean flags (PyOpenGL converts the caller's to unsigned bytes).
+    An int offset is PyOpenGL's ctypes.ArgumentError (it makes a GLboolean
+    of it); a buffer offset is a c_void_p or None."""
+    import ctypes
+    import numpy as np
+    if isinstance(pointer, (int, np.integer)):
+        raise ctypes.ArgumentError(
+            f"argument 2: TypeError: No array-type handler for type ctypes.c_ubyte "
+            f"(value: c_ubyte({int(pointer) & 0xFF})) registered")
     return _s.array_pointer(GL_EDGE_FLAG_ARRAY, 1, GL_UNSIGNED_BYTE, stride, pointer)
 
 
@@ -1806,7 +1814,7 @@ def _check_buffer_functions():
         return (0 if buf is None else buf.name,)
     for pname, cap in ((0x8896, GL_VERTEX_ARRAY), (0x8897, GL_NORMAL_ARRAY),
                        (0x8898, GL_COLOR_ARRAY), (0x889A, 0x8078), (0x889C, 0x845E),
-                       (0x889D, GL_FOG_COORD_ARRAY)):
+                       (0x889D, GL_FOG_COORD_ARRAY), (0x8899, 0x8077), (0x889B, 0x8079)):
         entries[pname] = ("i", lambda s, c=cap: array_binding(s, c))
     queries.register(entries)
 

@@ -462,3 +462,49 @@ def test_glu_strings_and_unproject4():
     result = _both(probe)
     assert result[:3] == [b"1.3", b"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess ", None]
     assert result[-1] == "Projection failed!"
+
+
+def test_index_and_edge_arrays_buffers_and_client_stack():
+    """The index and edge flag arrays' GL_*_ARRAY_BUFFER_BINDING, an int
+    offset to glEdgeFlagPointer (PyOpenGL's ctypes.ArgumentError; None is
+    offset 0), glPush/PopClientAttrib of both, and a deleted buffer's
+    arrays (binding 0, the offset kept), as Mesa."""
+    def probe(gl, glu):
+        out = []
+        b = gl.glGenBuffers(1)
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, b)
+        gl.glBufferData(gl.GL_ARRAY_BUFFER, 64, None, gl.GL_STATIC_DRAW)
+        gl.glIndexPointer(gl.GL_FLOAT, 0, 12)
+        gl.glEdgeFlagPointer(0, ctypes.c_void_p(4))
+        out += [int(gl.glGetIntegerv(gl.GL_INDEX_ARRAY_BUFFER_BINDING)),
+                int(gl.glGetIntegerv(gl.GL_EDGE_FLAG_ARRAY_BUFFER_BINDING))]
+        for arg in (None, 8):
+            try:
+                gl.glEdgeFlagPointer(0, arg)
+                out.append(int(gl.glGetPointerv(gl.GL_EDGE_FLAG_ARRAY_POINTER)))
+            except ctypes.ArgumentError:
+                out.append("ArgumentError")
+        gl.glEdgeFlagPointer(0, ctypes.c_void_p(4))
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0)
+        gl.glPushClientAttrib(gl.GL_CLIENT_VERTEX_ARRAY_BIT)
+        gl.glEnableClientState(gl.GL_INDEX_ARRAY)
+        gl.glEnableClientState(gl.GL_EDGE_FLAG_ARRAY)
+        gl.glIndexPointer(gl.GL_SHORT, 6, np.zeros(8, np.int16))
+        gl.glEdgeFlagPointer(3, np.zeros(8, np.uint8))
+        out += [int(gl.glGetIntegerv(gl.GL_INDEX_ARRAY_BUFFER_BINDING)),
+                int(gl.glGetIntegerv(gl.GL_INDEX_ARRAY_STRIDE))]
+        gl.glPopClientAttrib()
+        out += [bool(gl.glIsEnabled(gl.GL_INDEX_ARRAY)), bool(gl.glIsEnabled(gl.GL_EDGE_FLAG_ARRAY)),
+                int(gl.glGetIntegerv(gl.GL_INDEX_ARRAY_TYPE)),
+                int(gl.glGetIntegerv(gl.GL_INDEX_ARRAY_STRIDE)),
+                int(gl.glGetIntegerv(gl.GL_EDGE_FLAG_ARRAY_STRIDE)),
+                int(gl.glGetPointerv(gl.GL_INDEX_ARRAY_POINTER)),
+                int(gl.glGetIntegerv(gl.GL_INDEX_ARRAY_BUFFER_BINDING)),
+                int(gl.glGetIntegerv(gl.GL_EDGE_FLAG_ARRAY_BUFFER_BINDING))]
+        gl.glDeleteBuffers(1, [b])
+        out += [int(gl.glGetIntegerv(gl.GL_INDEX_ARRAY_BUFFER_BINDING)),
+                int(gl.glGetPointerv(gl.GL_INDEX_ARRAY_POINTER)),
+                int(gl.glGetPointerv(gl.GL_EDGE_FLAG_ARRAY_POINTER))]
+        return out
+    assert _both(probe) == [1, 1, 0, "ArgumentError", 0, 6, False, False, 0x1406, 0, 0, 12,
+                            1, 1, 0, 12, 4]
