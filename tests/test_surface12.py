@@ -508,3 +508,22 @@ def test_index_and_edge_arrays_buffers_and_client_stack():
         return out
     assert _both(probe) == [1, 1, 0, "ArgumentError", 0, 6, False, False, 0x1406, 0, 0, 12,
                             1, 1, 0, 12, 4]
+
+
+def test_edge_flag_array_feedback_is_mesas_bug():
+    """GL_FEEDBACK of GL_LINE quads with the edge flag array: Mesa 22.3 reads
+    the flags as 0 there (README's deviations, as for glEdgeFlag) and gives
+    nothing; fixedfunc the edges whose flag is set, as GL says."""
+    def probe(gl, glu):
+        _edge_setup(gl, "GL_LINE")
+        fb = gl.glFeedbackBuffer(200, gl.GL_2D)
+        gl.glRenderMode(gl.GL_FEEDBACK)
+        gl.glDrawArrays(gl.GL_QUADS, 0, 4)
+        records = gl.glRenderMode(gl.GL_RENDER)  # (PyOpenGL's parsed records)
+        return [(int(r[0]), [tuple(round(float(c), 4) for c in v.vertex) for v in r[1:]])
+                for r in records]
+    assert run_mesa(probe) == []
+    # _FLAGS[:4] = 1, 0, 1, 0: the edges from vertices 0 and 2 (a 16 x 16
+    # viewport), the first after a GL_LINE_RESET_TOKEN.
+    assert run_fixedfunc(probe) == [(0x0707, [(1.6, 1.6), (7.2, 1.6)]),
+                                    (0x0702, [(7.2, 7.2), (1.6, 7.2)])]
