@@ -137,8 +137,8 @@ _EDGE_DRAWS = {
     "clipped": lambda gl: (gl.glScalef(1.6, 1.6, 1.0), gl.glDrawArrays(gl.GL_QUADS, 0, 8)),
     "buffer": lambda gl: (
         gl.glBindBuffer(gl.GL_ARRAY_BUFFER, gl.glGenBuffers(1)),
-        gl.glBufferData(gl.GL_ARRAY_BUFFER, 12, np.concatenate([np.zeros(4, np.uint8), _FLAGS[::-1]]),
-                        gl.GL_STATIC_DRAW),
+        gl.glBufferData(gl.GL_ARRAY_BUFFER, 12,
+                        np.concatenate([np.zeros(4, np.uint8), _FLAGS[::-1]]), gl.GL_STATIC_DRAW),
         gl.glEdgeFlagPointer(0, ctypes.c_void_p(4)),
         gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0),
         gl.glDrawArrays(gl.GL_QUADS, 0, 8)),
@@ -494,7 +494,8 @@ def test_index_and_edge_arrays_buffers_and_client_stack():
         out += [int(gl.glGetIntegerv(gl.GL_INDEX_ARRAY_BUFFER_BINDING)),
                 int(gl.glGetIntegerv(gl.GL_INDEX_ARRAY_STRIDE))]
         gl.glPopClientAttrib()
-        out += [bool(gl.glIsEnabled(gl.GL_INDEX_ARRAY)), bool(gl.glIsEnabled(gl.GL_EDGE_FLAG_ARRAY)),
+        out += [bool(gl.glIsEnabled(gl.GL_INDEX_ARRAY)),
+                bool(gl.glIsEnabled(gl.GL_EDGE_FLAG_ARRAY)),
                 int(gl.glGetIntegerv(gl.GL_INDEX_ARRAY_TYPE)),
                 int(gl.glGetIntegerv(gl.GL_INDEX_ARRAY_STRIDE)),
                 int(gl.glGetIntegerv(gl.GL_EDGE_FLAG_ARRAY_STRIDE)),
