@@ -57,6 +57,9 @@ _FLOAT_TYPES = {0x1406: 1, 0x8B50: 2, 0x8B51: 3, 0x8B52: 4}  # float, vec2-4
 _INT_TYPES = {0x1404: 1, 0x8B53: 2, 0x8B54: 3, 0x8B55: 4}
 _BOOL_TYPES = {0x8B56: 1, 0x8B57: 2, 0x8B58: 3, 0x8B59: 4}
 _MATRIX_TYPES = {0x8B5A: 2, 0x8B5B: 3, 0x8B5C: 4}  # mat2-4
+# GLSL 1.20's non-square matrices (GL_FLOAT_MAT2x3...): (columns, rows).
+_NONSQUARE_TYPES = {0x8B65: (2, 3), 0x8B66: (2, 4), 0x8B67: (3, 2), 0x8B68: (3, 4),
+                    0x8B69: (4, 2), 0x8B6A: (4, 3)}
 # Samplers: set with glUniform1i.
 _SAMPLER_TYPES = frozenset(range(0x8B5D, 0x8B65))
 # sampler1D, 2D, 3D, Cube, 1DShadow, 2DShadow -> the texture target they read
@@ -598,12 +601,17 @@ _PACKED = {name for name, _ in ATTRIBUTES}
 class Uniform:
     """A user uniform of a linked program: its type and locations."""
 
-    __slots__ = ("name", "gl_type", "size", "location", "kind", "components")
+    __slots__ = ("name", "gl_type", "size", "location", "kind", "components", "shape")
 
     def __init__(self, name, gl_type, size, location):
         self.name, self.gl_type, self.size, self.location = name, gl_type, size, location
+        self.shape = None  # a matrix's (columns, rows)
         if gl_type in _MATRIX_TYPES:
             self.kind, self.components = "m", _MATRIX_TYPES[gl_type] ** 2
+            self.shape = (_MATRIX_TYPES[gl_type],) * 2
+        elif gl_type in _NONSQUARE_TYPES:
+            self.shape = _NONSQUARE_TYPES[gl_type]
+            self.kind, self.components = "m", self.shape[0] * self.shape[1]
         elif gl_type in _FLOAT_TYPES:
             self.kind, self.components = "f", _FLOAT_TYPES[gl_type]
         elif gl_type in _INT_TYPES:
@@ -612,7 +620,7 @@ class Uniform:
             self.kind, self.components = "b", _BOOL_TYPES[gl_type]
         elif gl_type in _SAMPLER_TYPES:
             self.kind, self.components = "s", 1
-        else:  # (mat2x3 and friends: GLSL 1.20's non-square matrices)
+        else:  # (a type GL 2.1 does not have)
             self.kind, self.components = "m", 16
 
 
@@ -1381,16 +1389,19 @@ class GLSLState:
         self._store(link, u, element, count, components, values, kind)
 
     def uniform_matrix(self, location, n, count, transpose, values):
+        """glUniformMatrix{2,3,4}fv (``n``) and {2x3,...}fv (``n`` = (columns, rows))."""
         target = self._target(location, count)
         if target is None:
             return
         link, u, element = target
-        if u.kind != "m" or u.components != n * n:
+        cols, rows = (n, n) if isinstance(n, int) else n
+        size = cols * rows
+        if u.kind != "m" or u.shape != (cols, rows):
             return self.state.error(GL_INVALID_OPERATION)
-        if transpose:
-            values = [values[k * n * n + c * n + r] for k in range(len(values) // (n * n))
-                      for r in range(n) for c in range(n)]
-        self._store(link, u, element, count, n * n, values, "f")
+        if transpose:  # (each matrix given row by row)
+            values = [values[k * size + r * cols + c] for k in range(len(values) // size)
+                      for c in range(cols) for r in range(rows)]
+        self._store(link, u, element, count, size, values, "f")
 
     def _store(self, link, u, element, count, components, values, kind):
         if self.current is not None and link is self.executable:
@@ -1768,11 +1779,13 @@ def _uniform_vector(kind, n):
 
 
 def _uniform_matrix(n):
+    size = n * n if isinstance(n, int) else n[0] * n[1]
+
     def uniform(location, count, transpose, value):
         flat = np.asarray(value, np.float32).reshape(-1)
         count = int(count)
         _listed("uniform_matrix", int(location), n, count, bool(transpose),
-                tuple(flat[:max(count, 0) * n * n].tolist()))
+                tuple(flat[:max(count, 0) * size].tolist()))
     return uniform
 
 
@@ -1787,6 +1800,10 @@ for _n in (1, 2, 3, 4):
 for _n in (2, 3, 4):
     _f = _uniform_matrix(_n)
     _f.__name__ = _f.__qualname__ = f"glUniformMatrix{_n}fv"
+    globals()[_f.__name__] = _f
+for _n in _NONSQUARE_TYPES.values():  # (GL 2.1's glUniformMatrix2x3fv...)
+    _f = _uniform_matrix(_n)
+    _f.__name__ = _f.__qualname__ = f"glUniformMatrix{_n[0]}x{_n[1]}fv"
     globals()[_f.__name__] = _f
 del _n, _k, _f
 

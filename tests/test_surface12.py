@@ -374,8 +374,6 @@ IMAGING = frozenset((
 ABSENT_GL = IMAGING | {
     "glCompressedTexSubImage1D", "glCompressedTexSubImage3D",  # (compressed images: 2D only)
     "glDrawBuffers",  # (one color buffer)
-    "glUniformMatrix2x3fv", "glUniformMatrix2x4fv", "glUniformMatrix3x2fv",  # (GLSL 1.20's
-    "glUniformMatrix3x4fv", "glUniformMatrix4x2fv", "glUniformMatrix4x3fv",  # non-square)
 }
 TESSELLATOR = {"gluBeginPolygon", "gluDeleteTess", "gluEndPolygon", "gluGetTessProperty",
                "gluNewTess", "gluNextContour", "gluTessBeginContour", "gluTessBeginPolygon",
@@ -528,3 +526,60 @@ def test_edge_flag_array_feedback_is_mesas_bug():
     # viewport), the first after a GL_LINE_RESET_TOKEN.
     assert run_fixedfunc(probe) == [(0x0707, [(1.6, 1.6), (7.2, 1.6)]),
                                     (0x0702, [(7.2, 7.2), (1.6, 7.2)])]
+
+
+# -- GLSL 1.20's non-square matrix uniforms ---------------------------------------------------
+_NONSQUARE = [(2, 3), (2, 4), (3, 2), (3, 4), (4, 2), (4, 3)]
+
+
+def _nonsquare_program(gl, cols, rows):
+    from test_glsl import _program
+    vec = {2: "vec2", 3: "vec3", 4: "vec4"}
+    pad = {2: "m * v, 0.0, 1.0", 3: "m * v, 1.0", 4: "m * v"}[rows]
+    fs = ("#version 120\nuniform mat%dx%d m;\nuniform %s v;\n"
+          "void main() { gl_FragColor = clamp(vec4(%s), 0.0, 1.0); }\n"
+          % (cols, rows, vec[cols], pad))
+    return _program(gl, fs=fs)
+
+
+@pytest.mark.parametrize("shape", _NONSQUARE, ids=["%dx%d" % s for s in _NONSQUARE])
+def test_nonsquare_matrix_uniforms(check, shape):
+    """glUniformMatrix{C}x{R}fv, as given and transposed, read by a GLSL 1.20
+    fragment shader: the frame against Mesa's."""
+    cols, rows = shape
+    values = (np.arange(cols * rows, dtype=np.float32) + 1) / (cols * rows * 1.5)
+
+    def scene(gl, glu):
+        prog = _nonsquare_program(gl, cols, rows)
+        gl.glUseProgram(prog)
+        setter = getattr(gl, "glUniformMatrix%dx%dfv" % shape)
+        getattr(gl, "glUniform%dfv" % cols)(gl.glGetUniformLocation(prog, "v"), 1,
+                                            np.linspace(0.3, 0.9, cols).astype(np.float32))
+        setter(gl.glGetUniformLocation(prog, "m"), 1, gl.GL_FALSE, values)
+        gl.glRectf(-1, -1, 0, 1)
+        setter(gl.glGetUniformLocation(prog, "m"), 1, gl.GL_TRUE, values[::-1].copy())
+        gl.glRectf(0, -1, 1, 1)
+    check(scene, 16, 16)
+
+
+def test_nonsquare_matrix_uniform_state():
+    """glGetUniformfv of a mat2x3 and mat4x3 (column by column), transposed
+    input, and GL_INVALID_OPERATION for a size that is not the uniform's."""
+    def probe(gl, glu):
+        out = []
+        for cols, rows in ((2, 3), (4, 3)):
+            prog = _nonsquare_program(gl, cols, rows)
+            gl.glUseProgram(prog)
+            loc = gl.glGetUniformLocation(prog, "m")
+            vals = np.arange(cols * rows, dtype=np.float32)
+            getattr(gl, "glUniformMatrix%dx%dfv" % (cols, rows))(loc, 1, gl.GL_TRUE, vals)
+            params = np.zeros(16, np.float32)
+            gl.glGetUniformfv(prog, loc, params)
+            out.append([float(x) for x in params[:cols * rows]])
+            out.append(_err(gl, getattr(gl, "glUniformMatrix%dx%dfv" % (rows, cols)), loc, 1,
+                            gl.GL_FALSE, vals))
+            out.append(_err(gl, gl.glUniformMatrix3fv, loc, 1, gl.GL_FALSE, np.zeros(9)))
+        gl.glUseProgram(0)
+        return out
+    result = _both(probe)
+    assert result[0] == [0.0, 2.0, 4.0, 1.0, 3.0, 5.0] and result[1] == 0x502
