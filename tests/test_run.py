@@ -418,7 +418,7 @@ def test_check_lists_missing_names_grouped_by_module(tmp_path):
     (tmp_path / "prog.py").write_text(
         "from OpenGL.GL import *\nfrom OpenGL.GLU import *\nfrom OpenGL.GLUT import *\n"
         "import OpenGL.GL as gl\nfrom OpenGL import GL\nfrom helpers import *\n"
-        "from OpenGL.GL.ARB.vertex_buffer_object import glBindBufferARB\n"
+        "from OpenGL.GL.NV.fence import glGenFencesNV\n"
         "gl.glHistogram(0, 8, GL_RGB, 0)\nGL.glMinmax(0, GL_RGB, 0)\n"
         "glBegin(GL_QUADS)\nglEnd()\ngluNurbsCurve(1)\nglutGameModeString('x')\n"
         "glMyHelper()\nglutInit()\n")
@@ -428,7 +428,7 @@ def test_check_lists_missing_names_grouped_by_module(tmp_path):
         "prog.py: fixedfunc lacks 6 names it uses",
         "  OpenGL.GL: glColorTable (helpers.py:3), glHistogram (prog.py:8), "
         "glMinmax (prog.py:9)",
-        "  OpenGL.GL.ARB.vertex_buffer_object: glBindBufferARB (prog.py:7)",
+        "  OpenGL.GL.NV.fence: glGenFencesNV (prog.py:7)",
         "  OpenGL.GLU: gluNurbsCurve (prog.py:12)",
         "  OpenGL.GLUT: glutGameModeString (prog.py:13)",
     ]
