@@ -74,7 +74,8 @@ def test_glu_names_exist_in_pyopengl():
                 "gluQuadricCallback", "gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk",
                 "gluErrorString", "gluScaleImage", "gluBuild1DMipmaps", "gluBuild2DMipmaps",
                 "gluBuild3DMipmaps", "gluBuild1DMipmapLevels", "gluBuild2DMipmapLevels",
-                "gluBuild3DMipmapLevels"}
+                "gluBuild3DMipmapLevels", "gluGetString", "gluCheckExtension",
+                "gluUnProject4"}
     functions = {n for n in glu.__all__ if n.startswith("glu")}
     assert functions == expected
     for name in glu.__all__:
