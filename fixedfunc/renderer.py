@@ -80,6 +80,10 @@ class Renderer:
         self.draws = 0
         self.batches = 0
         self._applied = {}
+        # llvmpipe's stale rasterizer after smooth lines (_aaline_rebind)
+        self._aaline_chain = False
+        self._offset_drawn = None
+        self._rebind_draw = None
         # Matrix slots: the MVP matrices the pending batch's segments were
         # issued under, one per distinct state of the matrix stacks.
         self.max_slots = self.programs.matrix_slots
@@ -659,8 +663,37 @@ class Renderer:
         self._constants(program, present)
         if rasterization.outline_stipple_pass(key):  # (the counters' triangle numbers)
             program.set("u_prim_base", first // 3, struct.pack("i", first // 3))
+        self._aaline_rebind()
         vao.render(cls, vertices=count, first=first)
         self.draws += 1
+
+    def _aaline_rebind(self):
+        """Once core has drawn smooth lines, llvmpipe's draw module keeps
+        its aaline stage in the pipeline it validated last, and that stage's
+        flush, run inside every later rasterizer bind before the new state is
+        recorded, binds the previous rasterizer back to llvmpipe
+        (draw_set_rasterizer_state, aaline_flush): the first draw after a
+        change sets up triangles with the previous state's polygon offset
+        (lp_make_setup_variant_key reads llvmpipe->rasterizer; with
+        GL_LINE_SMOOTH on it holds none).  Each draw ends with a flush that
+        binds the current state, so a draw that makes no fragment, before the
+        first one under a new offset, lets that one's triangles have their
+        offset, as the spec says (README: Mesa 22.3 drops it)."""
+        a = self._applied
+        smooth = bool(a.get(GL_LINE_SMOOTH))
+        offset = None if smooth or not a.get(GL_POLYGON_OFFSET_FILL) else \
+            a.get("polygon_offset")
+        if self._aaline_chain and offset != self._offset_drawn:
+            if self._rebind_draw is None:
+                prog = self.mgl.program(
+                    vertex_shader="#version 330\nvoid main() "
+                                  "{ gl_Position = vec4(2.0, 2.0, 2.0, 1.0); }\n",
+                    fragment_shader="#version 330\nout vec4 c;\n"
+                                    "void main() { c = vec4(0.0); }\n")
+                self._rebind_draw = (prog, self.mgl.vertex_array(prog, []))
+            self._rebind_draw[1].render(0, vertices=1)  # (GL_POINTS, outside the volume)
+        self._offset_drawn = offset
+        self._aaline_chain = self._aaline_chain or smooth
 
     # -- glBitmap ----------------------------------------------------------
     def bitmap(self, x, y, width, height, bits, color, z, texcoords=None,

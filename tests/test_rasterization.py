@@ -795,6 +795,40 @@ def test_polygon_offset_of_outlines(check, mode, cap, factor, units, func):
     _check(check, scene)
 
 
+@pytest.mark.parametrize("when", ["at_once", "later"])
+def test_polygon_offset_after_smooth_lines(check, when):
+    """GL_POLYGON_OFFSET_FILL on the first polygons after smooth lines, with
+    GL_LINE_SMOOTH turned off (fuzz seed 71): llvmpipe's aaline stage binds
+    the previous rasterizer back on the next change (renderer._aaline_rebind),
+    which core's first draw would take.  (Mesa drops the offset too unless a
+    draw comes between: here the color inside glBegin/glEnd splits its draw;
+    README.)"""
+    def scene(gl, glu):
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LINE_SMOOTH)
+        gl.glBegin(gl.GL_LINES)
+        gl.glVertex2f(0.9, -0.9)
+        gl.glVertex2f(0.8, 0.9)
+        gl.glEnd()
+        gl.glDisable(gl.GL_LINE_SMOOTH)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glPolygonOffset(0.0, 2.0)
+        if when == "later":
+            gl.glRectf(-0.9, -0.9, -0.6, -0.6)
+        for emission, offset in (((1.0, 0.2, 0.1, 1.0), True), ((0.1, 1.0, 0.3, 1.0), False)):
+            (gl.glEnable if offset else gl.glDisable)(gl.GL_POLYGON_OFFSET_FILL)
+            gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_EMISSION, emission)
+            gl.glBegin(gl.GL_QUADS)  # (the second, unmoved, wins GL_LESS)
+            gl.glVertex2f(-0.5, -0.5)
+            gl.glVertex2f(0.5, -0.5)
+            gl.glColor4f(0.0, 1.0, 1.0, 0.0)
+            gl.glVertex2f(0.5, 0.5)
+            gl.glVertex2f(-0.5, 0.5)
+            gl.glEnd()
+    expected = _check(check, scene, 32, 32)
+    assert expected[16, 16, 1] == 255  # (the unmoved quad's green)
+
+
 def test_hidden_line_outlines(check):
     """The Red Book's hidden-line removal: filled polygons pushed back with
     GL_POLYGON_OFFSET_FILL, their outlines drawn on top."""
