@@ -697,12 +697,9 @@ class _Issue11:
         textures_off = r.random() < 0.6
         g = [("glPushAttrib", (ENABLE_BIT | PIXEL_MODE_BIT | 0x4000,))]  # (| GL_COLOR_BUFFER_BIT)
         for unit in ("GL_TEXTURE1", "GL_TEXTURE0"):
-            # (unit 1 always off: Mesa's glDrawPixels samples it at another
-            # coordinate than the raster's, not matched yet: README)
             g.append(("glActiveTexture", (unit,)))
             g += [("glDisable", (c,)) for c in ("GL_TEXTURE_GEN_S", "GL_TEXTURE_GEN_T")
-                  + (("GL_TEXTURE_1D", "GL_TEXTURE_2D") if textures_off or unit != "GL_TEXTURE0"
-                     else ())]
+                  + (("GL_TEXTURE_1D", "GL_TEXTURE_2D") if textures_off else ())]
         for _ in range(r.randint(1, 5)):
             k = r.random()
             if k < 0.2:

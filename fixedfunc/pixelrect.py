@@ -1004,10 +1004,13 @@ class PixelDrawer:
         self.vbo.write(quad.tobytes())
         if tex is not None:
             # unit 0 reads the current texture coordinates (Mesa's drawpixels
-            # lowering replaces TEX0 by gl_MultiTexCoord0), the others the raster's
+            # lowering replaces TEX0 by gl_MultiTexCoord0); the others read
+            # (0, 0, 0, 0), q = 0 included: their TEX1..7 inputs are varyings
+            # that st_make_passthrough_vertex_shader's POS, COL0, TEX0 leave
+            # unwritten, which llvmpipe's draw module fills with zeros
+            # (draw_emit_vertex_attr's DRAW_ATTR_NONEXIST; fuzz seed 6116)
             n = len(units)
-            coords = [tuple(state.asm.current_texcoord(0))] + [
-                tuple(state.raster.texcoords[i]) for i in range(1, n)]
+            coords = [tuple(state.asm.current_texcoord(0))] + [(0.0, 0.0, 0.0, 0.0)] * (n - 1)
             tdata = np.tile(np.array(coords, np.float32).reshape(1, 4 * n), (6, 1))
             if self.tex_vbo.size < tdata.nbytes:
                 self.tex_vbo.orphan(tdata.nbytes)

@@ -454,6 +454,81 @@ def test_draw_pixels_replaced_by_the_texture(check):
     assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 50
 
 
+def _textured_other_units(GL):
+    """glDrawPixels and glCopyPixels with texture units 1 and 2 enabled: a
+    linear and a nearest 2D texture, alone and with unit 0's, a cube map,
+    a mipmapped 1D one; each unit's current and raster coordinates set."""
+    GL.glClearColor(0.1, 0.2, 0.3, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    rng = np.random.default_rng(23)
+    img = rng.integers(0, 256, (6, 9, 4), dtype=np.uint8)
+    names = GL.glGenTextures(4)
+    GL.glActiveTexture(GL.GL_TEXTURE1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, names[0])
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 4, 2, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                    rng.integers(0, 256, (2, 4, 4), dtype=np.uint8))
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_LINEAR)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_S, GL.GL_CLAMP_TO_EDGE)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    for unit in range(3):
+        GL.glMultiTexCoord4f(GL.GL_TEXTURE0 + unit, 0.6, 0.7, 0.2, 1.0)
+    GL.glRasterPos2f(-0.9, -0.9)
+    for unit in range(3):
+        GL.glMultiTexCoord4f(GL.GL_TEXTURE0 + unit, 0.3, 0.2, 0.5, 1.0)
+    GL.glDrawPixels(9, 6, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_ADD)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, names[1])
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 2, 2, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                    rng.integers(0, 256, (2, 2, 4), dtype=np.uint8))
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glRasterPos2f(0.1, -0.9)
+    GL.glDrawPixels(9, 6, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glWindowPos2i(2, 6)  # (overlapping: not blitted, drawn textured)
+    GL.glCopyPixels(0, 2, 26, 8, GL.GL_COLOR)
+    GL.glDisable(GL.GL_TEXTURE_2D)
+    GL.glActiveTexture(GL.GL_TEXTURE2)
+    GL.glBindTexture(GL.GL_TEXTURE_CUBE_MAP, names[2])
+    for face in range(6):
+        GL.glTexImage2D(GL.GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, GL.GL_RGBA, 1, 1, 0,
+                        GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                        np.array([40 * face, 255 - 40 * face, 128, 255], np.uint8))
+    GL.glTexParameteri(GL.GL_TEXTURE_CUBE_MAP, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+    GL.glEnable(GL.GL_TEXTURE_CUBE_MAP)
+    GL.glRasterPos2f(-0.9, 0.5)
+    GL.glDrawPixels(9, 6, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glDisable(GL.GL_TEXTURE_CUBE_MAP)
+    GL.glBindTexture(GL.GL_TEXTURE_1D, names[3])
+    GL.glTexImage1D(GL.GL_TEXTURE_1D, 0, GL.GL_RGB, 4, 0, GL.GL_RGB, GL.GL_UNSIGNED_BYTE,
+                    rng.integers(0, 256, (4, 3), dtype=np.uint8))
+    GL.glTexImage1D(GL.GL_TEXTURE_1D, 1, GL.GL_RGB, 2, 0, GL.GL_RGB, GL.GL_UNSIGNED_BYTE,
+                    rng.integers(0, 256, (2, 3), dtype=np.uint8))
+    GL.glTexImage1D(GL.GL_TEXTURE_1D, 2, GL.GL_RGB, 1, 0, GL.GL_RGB, GL.GL_UNSIGNED_BYTE,
+                    rng.integers(0, 256, (1, 3), dtype=np.uint8))
+    GL.glEnable(GL.GL_TEXTURE_1D)
+    GL.glRasterPos2f(0.1, 0.5)
+    GL.glDrawPixels(9, 6, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glDisable(GL.GL_TEXTURE_1D)
+    GL.glActiveTexture(GL.GL_TEXTURE1)
+    GL.glDisable(GL.GL_TEXTURE_2D)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+
+
+def test_draw_and_copy_pixels_textured_on_other_units(check):
+    """Units 1 and above sample at (0, 0, 0, 0), q = 0 (Mesa's drawpixels
+    vertex shader writes only unit 0's coordinates; llvmpipe fills the
+    others with zeros), neither the raster nor the current coordinates:
+    fuzz seed 6116."""
+    expected, _ = check(lambda gl, glu: _textured_other_units(gl), 32, 32, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 100
+
+
 def _listed(GL):
     GL.glClearColor(0.1, 0.2, 0.3, 1.0)
     GL.glClear(GL.GL_COLOR_BUFFER_BIT)
