@@ -355,6 +355,8 @@ class PixelState:
         if not s.raster.valid or width == 0 or height == 0:
             return
         dx, dy = _lroundf(s.raster.position[0]), _lroundf(s.raster.position[1])
+        if type == GL_COLOR and self._blit_copy(x, y, width, height, dx, dy):
+            return
         if type == P.GL_DEPTH_STENCIL:
             return self._copy_depth_stencil(x, y, width, height, dx, dy)
         # st_CopyPixels: the source region blitted into a texture of its size
@@ -381,6 +383,54 @@ class PixelState:
         self._draw_image(dx, dy, width, height,
                          0x81A6 if depth else 0x8229 if stencil else 0x8058,
                          (image.tobytes(), fmt, typ), invert=True, depth=depth, stencil=stencil)
+
+    def _blit_copy(self, x, y, width, height, dx, dy):
+        """st_CopyPixels' blit_copy_pixels for GL_COLOR: with no zoom, no
+        image transfer, no fragment operation its conditions name and the
+        source and destination apart, the pixels are copied as they are,
+        untextured, under no color mask, and the stencil test, when its
+        front ops are all GL_KEEP, not applied (GL 2.1 section 4.3.3 sends
+        them through the fragment stage).  Whether it did the copy (a
+        region clipped away counts, drawing nothing)."""
+        s = self.state
+        on = s.enabled
+        t = s.pixel_transfer
+        glsl = s.__dict__.get("glsl")
+        if (s.pixel_zoom != (1.0, 1.0) or self._transfer_active() or t[2] or t[3]
+                or on(0x0BE2) or on(0x0BC0)  # GL_BLEND, GL_ALPHA_TEST
+                or (on(0x0BF2) and s.logic_op != 0x1503)  # GL_COLOR_LOGIC_OP, GL_COPY
+                or (on(0x0B71) and (s.depth_func != 0x0207 or s.depth_mask))  # ALWAYS
+                or on(0x0B60)  # GL_FOG
+                or (on(0x0B90) and s.stencil_ops[0] != (0x1E00,) * 3)  # GL_KEEP
+                or (glsl is not None and glsl.current is not None)
+                or s.query_objects.current is not None
+                or s.draw_buffer == 0  # (GL_NONE: no color draw buffer)
+                or (s.draw_buffer in (0x0406, 0x0408)  # GL_LEFT, GL_FRONT_AND_BACK
+                    and getattr(s.context, "double_buffered", False))):
+            return False
+        ctx = s.context
+        # _mesa_clip_readpixels against the frame, then _mesa_clip_drawpixels
+        # against the draw bounds (the scissor box's where it is on)
+        rx0, ry0 = max(x, 0), max(y, 0)
+        rx1, ry1 = min(x + width, ctx.width), min(y + height, ctx.height)
+        if rx1 <= rx0 or ry1 <= ry0:
+            return True
+        bx0, by0, bx1, by1 = 0, 0, ctx.width, ctx.height
+        if on(0x0C11):  # GL_SCISSOR_TEST
+            sx, sy, sw, sh = s.scissor_box
+            bx0, by0, bx1, by1 = max(bx0, sx), max(by0, sy), min(bx1, sx + sw), min(by1, sy + sh)
+        ox, oy = dx + rx0 - x, dy + ry0 - y
+        x0, y0 = max(ox, bx0), max(oy, by0)
+        w, h = min(ox + rx1 - rx0, bx1) - x0, min(oy + ry1 - ry0, by1) - y0
+        if w <= 0 or h <= 0:
+            return True
+        sx, sy = rx0 + x0 - ox, ry0 + y0 - oy
+        if sx < x0 + w and x0 < sx + w and sy < y0 + h and y0 < sy + h:
+            return False  # (_mesa_regions_overlap: drawn as a textured quad)
+        s.renderer.flush()
+        rows = np.frombuffer(ctx.read_pixels(sx, sy, w, h), np.uint8).reshape(h, w, 4)
+        self._write_frame(x0, y0, rows)
+        return True
 
     def _copy_depth_stencil(self, x, y, width, height, dx, dy):
         ctx = self.state.context

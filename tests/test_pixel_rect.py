@@ -529,6 +529,93 @@ def test_draw_and_copy_pixels_textured_on_other_units(check):
     assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 100
 
 
+def _blit_copies(GL):
+    """glCopyPixels(GL_COLOR) where st_CopyPixels blits (no zoom, transfer,
+    blend, alpha test, fog, depth test that could fail or write, stencil op
+    that writes on the front; the regions apart): textured, color-masked,
+    stencil GL_NEVER with GL_KEEP, scissored, partly outside the frame;
+    then a stencil fail op that writes, and an overlapping copy, drawn; the
+    stencil shown at the end."""
+    GL.glClearColor(0.1, 0.2, 0.3, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    rng = np.random.default_rng(29)
+    GL.glWindowPos2i(0, 0)
+    GL.glDrawPixels(8, 6, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                    rng.integers(0, 256, (6, 8, 4), dtype=np.uint8))
+    GL.glBindTexture(GL.GL_TEXTURE_2D, 1)
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 2, 2, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                    rng.integers(0, 256, (2, 2, 4), dtype=np.uint8))
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glWindowPos2i(10, 0)
+    GL.glCopyPixels(0, 0, 8, 6, GL.GL_COLOR)
+    GL.glDisable(GL.GL_TEXTURE_2D)
+    GL.glColorMask(1, 0, 1, 0)
+    GL.glWindowPos2i(20, 0)
+    GL.glCopyPixels(0, 0, 8, 6, GL.GL_COLOR)
+    GL.glColorMask(1, 1, 1, 1)
+    GL.glEnable(GL.GL_STENCIL_TEST)
+    GL.glStencilFunc(GL.GL_NEVER, 3, 0xFF)
+    GL.glStencilOpSeparate(GL.GL_BACK, GL.GL_REPLACE, GL.GL_KEEP, GL.GL_KEEP)
+    GL.glWindowPos2i(0, 8)
+    GL.glCopyPixels(0, 0, 8, 6, GL.GL_COLOR)
+    GL.glStencilOpSeparate(GL.GL_FRONT, GL.GL_REPLACE, GL.GL_KEEP, GL.GL_KEEP)
+    GL.glWindowPos2i(10, 8)
+    GL.glCopyPixels(0, 0, 8, 6, GL.GL_COLOR)
+    GL.glDisable(GL.GL_STENCIL_TEST)
+    GL.glEnable(GL.GL_SCISSOR_TEST)
+    GL.glScissor(22, 9, 4, 3)
+    GL.glWindowPos2i(20, 8)
+    GL.glCopyPixels(-3, -2, 8, 6, GL.GL_COLOR)
+    GL.glDisable(GL.GL_SCISSOR_TEST)
+    GL.glWindowPos2i(0, 16)
+    GL.glCopyPixels(-3, -2, 8, 6, GL.GL_COLOR)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glWindowPos2i(4, 2)  # (overlapping its source: drawn textured)
+    GL.glCopyPixels(0, 0, 8, 6, GL.GL_COLOR)
+    GL.glDisable(GL.GL_TEXTURE_2D)
+    GL.glEnable(GL.GL_STENCIL_TEST)
+    GL.glStencilFunc(GL.GL_EQUAL, 3, 0xFF)
+    GL.glStencilOp(GL.GL_KEEP, GL.GL_KEEP, GL.GL_KEEP)
+    GL.glColor4f(0.9, 0.8, 0.1, 1.0)
+    GL.glRectf(-1, -1, 1, 1)
+    GL.glDisable(GL.GL_STENCIL_TEST)
+
+
+def test_copy_pixels_blitted_as_mesa(check):
+    """st_CopyPixels' blit_copy_pixels: the copy bypasses texturing, the
+    color mask and a stencil test whose front ops keep; a front fail op
+    that writes, or overlapping regions, take the drawn path."""
+    expected, _ = check(lambda gl, glu: _blit_copies(gl), 32, 32, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 40
+
+
+def _map_color_then_read(GL, GLU=None):
+    """A GL_MAP_COLOR draw with the default maps read back with the flag
+    still on, then with it off: the frame holds what the draw made (B and A
+    from Mesa's (B, A) lookup), and a read under the flag maps every
+    channel by its one-entry map to 0 (GL 2.1 section 4.3.2), which is
+    what made B and A look as if they depended on state after the draw."""
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    img = np.random.default_rng(3).integers(0, 256, (8, 12, 4), dtype=np.uint8)
+    GL.glPixelTransferi(GL.GL_MAP_COLOR, GL.GL_TRUE)
+    GL.glWindowPos2i(0, 0)
+    GL.glDrawPixels(12, 8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    mapped = GL.glReadPixels(0, 0, 12, 8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+    GL.glPixelTransferi(GL.GL_MAP_COLOR, GL.GL_FALSE)
+    frame = GL.glReadPixels(0, 0, 12, 8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+    return bytes(mapped), bytes(frame)
+
+
+def test_map_color_draw_read_back_under_the_flag(backend):
+    expected = testing.run_mesa(_map_color_then_read)
+    mapped, frame = expected
+    assert not any(mapped) and any(frame[2::4]) and any(frame[3::4])
+    assert testing.run_fixedfunc(_map_color_then_read, backend) == expected
+
+
 def _listed(GL):
     GL.glClearColor(0.1, 0.2, 0.3, 1.0)
     GL.glClear(GL.GL_COLOR_BUFFER_BIT)
