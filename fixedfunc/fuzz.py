@@ -2428,9 +2428,11 @@ _ERROR_NAMES = {0x500: "GL_INVALID_ENUM", 0x501: "GL_INVALID_VALUE", 0x502: "GL_
 
 # Depth values read back may differ by this much (in steps of the 24-bit
 # depth buffer) in a program that enables a user clip plane or draws
-# polygons outlined or as points: the depths of polygons clipped by a user
-# plane and of outlined polygons' edges are not matched to the bit yet
-# (README; fuzz seeds 5, 6002, 6092).  Elsewhere depths compare exactly.
+# polygons outlined or as points: the depths of polygons that a volume
+# plane and a user plane both cut, and of outlined polygons' edges under a
+# depth range other than [0, 1], are not matched to the bit yet (README;
+# fuzz seeds 5, 6002, 6092; the largest seen is 2).  Elsewhere depths
+# compare exactly.
 DEPTH_TOLERANCE = 8
 
 

@@ -681,3 +681,48 @@ def test_glsl_clip_plane_uniform(backend):
         _mixed(gl)
         gl.glUseProgram(0)
     _exact(scene, backend, "glsl-uniform", colors=2)
+
+
+def _depths(scene, size=48):
+    """``scene`` run on a fresh context; its depth buffer, read as GLuint."""
+    def run(gl, glu):
+        if gl.__name__.startswith("OpenGL"):
+            testing._prepare_mesa(gl, size, size)
+        scene(gl, glu)
+        return np.asarray(gl.glReadPixels(0, 0, size, size, gl.GL_DEPTH_COMPONENT,
+                                          gl.GL_UNSIGNED_INT)).reshape(size, size)
+    return run
+
+
+@pytest.mark.parametrize("projective", [False, True], ids=["affine", "projective"])
+def test_depth_of_a_polygon_cut_only_by_a_user_plane(backend, projective):
+    """A triangle inside the clip volume that a user plane cuts: the
+    vertices the draw module's clipper makes (draw_pipe_clip.c interp: the
+    clip position at t, its window z in C) take Mesa's depths to the bit,
+    with w varying over the triangle or not (fuzz seed 5, reduced).  Where
+    a clip-volume plane cuts the same triangle first they do not yet
+    (README)."""
+    def scene(gl, glu, on=True):
+        gl.glClipPlane(gl.GL_CLIP_PLANE5, [-0.161, 0.768, -0.55, 0.421])
+        if on:
+            gl.glEnable(gl.GL_CLIP_PLANE5)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glScalef(0.967, 0.8, 1.4)
+        gl.glScalef(1.119, 1.1, 0.712)
+        gl.glRotatef(-8.3, -0.6, -0.734, 0.182)
+        if projective:
+            gl.glMultMatrixf([0.953, -0.07, 0.167, 0.016, -0.07, 1.151, 0.026, -0.028,
+                              0.191, -0.003, 0.992, 0.083, 0.096, -0.08, -0.1, 1.0])
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor3f(1.0, 0.5, 0.25)
+        gl.glVertex3f(-0.046, -0.834, -0.018)
+        gl.glVertex3f(-0.26, 0.212, -0.074)
+        gl.glVertex3f(-0.1, -0.3, -0.1)
+        gl.glEnd()
+    expected = testing.run_mesa(_depths(scene), 48, 48)
+    unclipped = testing.run_mesa(_depths(lambda gl, glu: scene(gl, glu, False)), 48, 48)
+    assert (expected != 0xFFFFFFFF).sum() >= 8, "Mesa drew nothing"
+    assert (expected != unclipped).any(), "the plane cuts nothing"
+    assert (expected[expected != 0xFFFFFFFF] >> 8 != 0xFFFFFF).all()
+    actual = testing.run_fixedfunc(_depths(scene), backend, 48, 48)
+    np.testing.assert_array_equal(actual, expected)
