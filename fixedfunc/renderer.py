@@ -675,10 +675,11 @@ class Renderer:
         (draw_set_rasterizer_state, aaline_flush): the first draw after a
         change sets up triangles with the previous state's polygon offset
         (lp_make_setup_variant_key reads llvmpipe->rasterizer; with
-        GL_LINE_SMOOTH on it holds none).  Each draw ends with a flush that
-        binds the current state, so a draw that makes no fragment, before the
-        first one under a new offset, lets that one's triangles have their
-        offset, as the spec says (README: Mesa 22.3 drops it)."""
+        GL_LINE_SMOOTH on it holds none).  A draw in between brings the
+        current state back (in Mesa too, where its vbo splits a draw), so a
+        draw of one point outside the volume, before the first draw under a
+        new offset, lets that one's triangles have their offset, as the spec
+        says (README: Mesa 22.3 drops it)."""
         a = self._applied
         smooth = bool(a.get(GL_LINE_SMOOTH))
         offset = None if smooth or not a.get(GL_POLYGON_OFFSET_FILL) else \
