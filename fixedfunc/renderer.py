@@ -283,6 +283,10 @@ class Renderer:
         self.flush()
         self._texture_slots = None
         self.asm.reset_format()  # FLUSH_FOR_DRAW
+        # (what glCallList of a prebuilt chunk or glColor between array draws
+        # appended is only current values: without it the stream would grow
+        # by every list call of a frame that has no glBegin)
+        self.asm.compact()
         s = self.state
         s.texture.analyse()
         self.draw(cls, source, ([s.modelview.snapshot()], [s.projection.snapshot(False)]),
