@@ -137,7 +137,7 @@ class Batch:
     """One batch as arrays: what the renderer draws."""
 
     __slots__ = ("positions", "attributes", "materials", "segments", "edge_flags", "generics",
-                 "texcoords", "fogcoord", "secondary")
+                 "texcoords", "fogcoord", "secondary", "edge_flag_culls")
 
     def __init__(self, positions, attributes, materials, segments, edge_flags=None,
                  generics=None, texcoords=None):
@@ -146,6 +146,9 @@ class Batch:
         self.materials = materials  # face * 5 + property -> (n, 4), per-vertex glMaterial
         self.segments = segments  # (mode, first vertex, vertex count, slot)
         self.edge_flags = edge_flags  # (n,) float32 from glEdgeFlag, or None if all set
+        # A false edge flag that no vertex of the batch changes (Mesa's
+        # st edgeflag_culls_prims: see Renderer.draw)
+        self.edge_flag_culls = False
         self.generics = generics or {}  # generic index -> (n, 4), per-vertex glVertexAttrib
         # texture unit 1-7 -> (n, 4), for the units the batch has records of
         self.texcoords = texcoords or {}
@@ -541,20 +544,28 @@ class Assembler:
         texcoords = {unit: per_vertex(TEXUNIT_TAG0 + unit, self.texcoord_start[unit])
                      for unit in self._unit_newest}
         edge_flags = None
+        edge_culls = False
         if (tag == EDGE).any():
             newest = np.where(tag == EDGE, order, -1)
             np.maximum.accumulate(newest, out=newest)
             picked = newest[is_vertex]
             edge_flags = np.where(picked < 0, np.float32(self.edge_flag),
                                   rec[np.maximum(picked, 0), 1])
+            if not edge_flags.any():
+                # (false throughout, set outside glBegin/glEnd only: vbo_exec
+                # keeps it a current value, not a vertex attribute)
+                at = np.flatnonzero(tag == EDGE)
+                edge_culls = not any(((at >= a) & (at < b)).any() for _, a, b, _ in self.segments)
         elif self.edge_flag != 1.0:
             edge_flags = np.zeros(n, np.float32)
+            edge_culls = True
         positions = rec[is_vertex, 1:]
         # Vertices before each record, to turn record ranges into vertex ranges.
         before = np.concatenate(([0], np.cumsum(is_vertex)))
         segments = [(mode, int(before[a]), int(before[b] - before[a]), slot)
                     for mode, a, b, slot in self.segments]
         batch = Batch(positions, attributes, materials, segments, edge_flags, generics, texcoords)
+        batch.edge_flag_culls = edge_culls
         self._fog_newest = self.fog_start
         self._secondary_newest = self.secondary_start
         if len(tag) and tag.max() >= FOGCOORD:  # (usually not: one comparison)

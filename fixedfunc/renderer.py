@@ -244,6 +244,7 @@ class Renderer:
                                       quads_split_last=list_draw, edge_flags=batch.edge_flags,
                                       segment_slots=slots[a:b])
                 source.color_current = current[a]
+                source.edge_flag_culls = batch.edge_flag_culls
                 source.texcoord_current = tex_current[a]
                 source.secondary_current = sec_current[a]
                 source.material_color = material[a] if material is not current else None
@@ -428,6 +429,16 @@ class Renderer:
             return
         front_mode, back_mode = s.polygon_mode
         culled = s.cull_face_mode if s.enabled(GL_CULL_FACE) else None
+        if getattr(source, "edge_flag_culls", False):
+            # A constant false edge flag culls the faces drawn unfilled
+            # (st_atom_rasterizer.c, edgeflag_culls_prims), the points and
+            # edges the clipper makes along a user plane too (fuzz seed 6139).
+            gone = {f for f, m in ((GL_FRONT, front_mode), (GL_BACK, back_mode)) if m != GL_FILL}
+            if culled is not None:
+                gone |= {GL_FRONT, GL_BACK} if culled == GL_FRONT_AND_BACK else {culled}
+            if len(gone) == 2:
+                return
+            culled = gone.pop() if gone else None
         if filled:
             self._set_cull(culled)
             self._draw(key, cls, source, provoking_last, False)
