@@ -42,16 +42,7 @@ bool ff_moved0, ff_moved1;
 // generate_clipmask (as unfilled_clip.glsl ff_clip_mask): bit i set when
 // the vertex is outside plane i, the user planes from bit 6.
 int ff_line_clip_mask(vec4 p) {
-    FF_EXACT float left = p.x + p.w;
-    FF_EXACT float bottom = p.y + p.w;
-    FF_EXACT float near = p.z + p.w;
-    int m = 0;
-    if (p.x > p.w) m |= 1;
-    if (0.0 > left) m |= 2;
-    if (p.y > p.w) m |= 4;
-    if (0.0 > bottom) m |= 8;
-    if (0.0 > near) m |= 16;
-    if (p.z > p.w) m |= 32;
+    int m = ff_volume_clip_mask(p);
 #ifdef FF_CLIP_PLANES
     m |= ff_user_clip_mask(p);
 #endif

@@ -164,4 +164,21 @@ float ff_w_for_rhw(float rhw) {
     return w;
 }
 
+// generate_clipmask's six volume planes (draw_cliptest_tmp.h): bit i set
+// when the clip position is outside plane i (the user planes follow from
+// bit 6: clip_pars.glsl), for the geometry stages that clip as Mesa does.
+int ff_volume_clip_mask(vec4 p) {
+    FF_EXACT float left = p.x + p.w;
+    FF_EXACT float bottom = p.y + p.w;
+    FF_EXACT float near = p.z + p.w;
+    int m = 0;
+    if (p.x > p.w) m |= 1;
+    if (0.0 > left) m |= 2;
+    if (p.y > p.w) m |= 4;
+    if (0.0 > bottom) m |= 8;
+    if (0.0 > near) m |= 16;
+    if (p.z > p.w) m |= 32;
+    return m;
+}
+
 #endif
