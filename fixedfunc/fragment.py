@@ -58,6 +58,8 @@ GL_COLOR_LOGIC_OP, GL_DITHER, GL_MULTISAMPLE = 0x0BF2, 0x0BD0, 0x809D
 GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE = 0x809E, 0x809F, 0x80A0
 STENCIL_BITS = 8
 _INT_MAX = 0x7FFFFFFF
+MAX_DRAW_BUFFERS = 8
+NO_MORE_BUFFERS = (GL_NONE,) * (MAX_DRAW_BUFFERS - 1)
 
 
 def _f32(x):
@@ -81,6 +83,7 @@ def init(state):
     state.logic_op = GL_COPY
     state.sample_coverage = (1.0, 0)  # (value, invert)
     state.draw_buffer = GL_BACK
+    state.draw_buffers_rest = NO_MORE_BUFFERS  # (GL_DRAW_BUFFER1..7: glDrawBuffers)
     state.read_buffer = GL_FRONT
 
 
@@ -105,6 +108,7 @@ def configure_window(ctx, double, stencil):
     ctx.stencil_bits = STENCIL_BITS if stencil else 0
     s = ctx.state
     s.draw_buffer = s.read_buffer = GL_BACK if double else GL_FRONT
+    s.draw_buffers_rest = NO_MORE_BUFFERS
     if double and not ctx.samples:
         ctx.attach_front_buffer()
 
@@ -230,6 +234,38 @@ class FragmentOps:
             if not bits:
                 return self.error(GL_INVALID_OPERATION)
         self._fragment_assign("draw_buffer", int(buffer))
+        self._fragment_assign("draw_buffers_rest", NO_MORE_BUFFERS)  # (_mesa_drawbuffers)
+
+    def set_draw_buffers(self, n, buffers):
+        """glDrawBuffers(n, buffers) as Mesa 22.3's draw_buffers on the
+        window-system framebuffer of a GL 4.5 compatibility context: n out
+        of [0, MAX_DRAW_BUFFERS] GL_INVALID_VALUE; then each entry in turn:
+        GL_BACK alone (n == 1, else GL_INVALID_OPERATION), GL_FRONT, GL_LEFT,
+        GL_RIGHT, GL_FRONT_AND_BACK and non-buffers GL_INVALID_ENUM, a buffer
+        that does not exist (single-buffered: the back ones are the front
+        ones) or is named twice GL_INVALID_OPERATION.  ``buffers`` is a
+        tuple of n ints."""
+        self.asm.mesa_flush()
+        if n < 0 or n > MAX_DRAW_BUFFERS:
+            return self.error(GL_INVALID_VALUE)
+        used = 0
+        for buffer in buffers:
+            if buffer == GL_BACK:
+                if n != 1:
+                    return self.error(GL_INVALID_OPERATION)
+            elif buffer in (GL_FRONT, GL_LEFT, GL_RIGHT, GL_FRONT_AND_BACK):
+                return self.error(GL_INVALID_ENUM)
+            if buffer == GL_NONE:
+                continue
+            bits = _buffer_bits(self, buffer, drawing=True)
+            if bits is None:
+                return self.error(GL_INVALID_ENUM)
+            if not bits or bits & used:
+                return self.error(GL_INVALID_OPERATION)
+            used |= bits
+        full = tuple(int(b) for b in buffers) + (GL_NONE,) * (MAX_DRAW_BUFFERS - n)
+        self._fragment_assign("draw_buffer", full[0])
+        self._fragment_assign("draw_buffers_rest", full[1:])
 
     def set_read_buffer(self, buffer):
         self.asm.mesa_flush()
@@ -251,6 +287,23 @@ _DRAW_BITS = {GL_FRONT: 1 | 4, GL_BACK: 2 | 8, GL_RIGHT: 4 | 8, GL_FRONT_RIGHT: 
 _READ_BITS = {GL_FRONT: 1, GL_BACK: 2, GL_RIGHT: 4, GL_FRONT_RIGHT: 4, GL_BACK_RIGHT: 8,
               GL_BACK_LEFT: 2, GL_LEFT: 1, GL_FRONT_LEFT: 1, GL_FRONT_AND_BACK: 1}
 _BACK_TO_FRONT = {GL_BACK: GL_FRONT, GL_BACK_RIGHT: GL_FRONT_RIGHT, GL_BACK_LEFT: GL_FRONT_LEFT}
+
+
+def draw_buffer_list(state):
+    """GL_DRAW_BUFFER0..7."""
+    return (state.draw_buffer,) + state.draw_buffers_rest
+
+
+def num_color_draw_buffers(state):
+    """Mesa's fb->_NumColorDrawBuffers (_mesa_drawbuffers): the buffers
+    draw buffer 0 names when it names more than one (GL_FRONT_AND_BACK in
+    a double-buffered window: 2), else one past the last one that is not
+    GL_NONE."""
+    count = bin(_buffer_bits(state, state.draw_buffer, drawing=True) or 0).count("1")
+    if count > 1:
+        return count
+    listed = draw_buffer_list(state)
+    return max((i + 1 for i, b in enumerate(listed) if b != GL_NONE), default=0)
 
 
 def _buffer_bits(state, buffer, drawing):
@@ -324,8 +377,11 @@ def _attachment(state):
     """The core draw buffer for glDrawBuffer's: GL_NONE, the back (or only)
     buffer on color attachment 0, or a double-buffered window's front one
     on attachment 1 (context.attach_front_buffer).  GL_FRONT_AND_BACK and
-    GL_LEFT draw into the back buffer only (see the README)."""
-    buffer = state.draw_buffer
+    GL_LEFT draw into the back buffer only (see the README).  Of
+    glDrawBuffers' list, the first one that is not GL_NONE: the
+    fixed-function pipeline's color (and gl_FragColor) goes to all of them,
+    and they are one buffer (the README: two in a window)."""
+    buffer = next((b for b in draw_buffer_list(state) if b != GL_NONE), GL_NONE)
     if buffer == GL_NONE:
         return GL_NONE
     if buffer in (GL_FRONT, GL_FRONT_LEFT) and \
@@ -425,12 +481,13 @@ def _register():
             prefix + "PASS_DEPTH_FAIL": ("e", lambda s, f=face: (s.stencil_ops[f][1],)),
             prefix + "PASS_DEPTH_PASS": ("e", lambda s, f=face: (s.stencil_ops[f][2],)),
         })
-    entries.update({f"GL_DRAW_BUFFER{i}": ("e", lambda s: (0,)) for i in range(1, 8)})
+    entries.update({f"GL_DRAW_BUFFER{i}": ("e", lambda s, i=i: (s.draw_buffers_rest[i - 1],))
+                    for i in range(1, MAX_DRAW_BUFFERS)})
     queries.register(entries)
     # glPushAttrib: where Mesa's attrib.c keeps each (GL 2.1 tables 6.20-6.24).
     extra = {
         attribs.GL_COLOR_BUFFER_BIT: ("alpha_func", "blend_equation", "blend_color",
-                                      "logic_op", "draw_buffer"),
+                                      "logic_op", "draw_buffer", "draw_buffers_rest"),
         attribs.GL_STENCIL_BUFFER_BIT: ("stencil_funcs", "stencil_ops", "stencil_writemasks"),
         attribs.GL_SCISSOR_BIT: ("scissor_box",),
         attribs.GL_MULTISAMPLE_BIT: ("sample_coverage",),

@@ -3,10 +3,13 @@ signatures: each one call into the dispatch target, so display lists
 compile them (GL 2.1 section 5.4 compiles all of these) and glBegin/glEnd
 refuses them.  fixedfunc.gl re-exports these names, checked like its own.
 """
+import numpy as np
+
 __all__ = ["glAlphaFunc", "glScissor", "glStencilFunc", "glStencilFuncSeparate",
            "glStencilOp", "glStencilOpSeparate", "glStencilMask", "glStencilMaskSeparate",
            "glBlendFuncSeparate", "glBlendEquation", "glBlendEquationSeparate",
-           "glBlendColor", "glLogicOp", "glSampleCoverage", "glDrawBuffer", "glReadBuffer"]
+           "glBlendColor", "glLogicOp", "glSampleCoverage", "glDrawBuffer", "glReadBuffer",
+           "glDrawBuffers"]
 
 # PyOpenGL's raw argtypes (fixedfunc.gl's codes).
 SIGNATURES = {
@@ -15,6 +18,7 @@ SIGNATURES = {
     "glStencilMask": "I", "glStencilMaskSeparate": "II", "glBlendFuncSeparate": "IIII",
     "glBlendEquation": "I", "glBlendEquationSeparate": "II", "glBlendColor": "ffff",
     "glLogicOp": "I", "glSampleCoverage": "fB", "glDrawBuffer": "I", "glReadBuffer": "I",
+    "glDrawBuffers": "",  # (PyOpenGL's glDrawBuffers(bufs) form: converts nothing)
 }
 
 
@@ -76,6 +80,21 @@ def glSampleCoverage(value, invert):
 
 def glDrawBuffer(buf):
     _gl._s.set_draw_buffer(buf)
+
+
+def glDrawBuffers(n, bufs=None):
+    """glDrawBuffers(n, bufs), or glDrawBuffers(bufs) with n its length, as
+    PyOpenGL's wrapper (any GLenum array form).  A bufs shorter than n is a
+    ValueError (PyOpenGL would read past it)."""
+    if bufs is None:
+        bufs, n = n, None
+    values = np.asarray(bufs).ravel()
+    if n is None:
+        n = values.size
+    n = int(np.int32(n))  # (GLsizei)
+    if 0 <= n <= 8 and values.size < n:  # (Mesa reads them only then)
+        raise ValueError(f"glDrawBuffers: n is {n} but bufs holds {values.size} values")
+    _gl._s.set_draw_buffers(n, tuple(int(v) & 0xFFFFFFFF for v in values[:max(n, 0)]))
 
 
 def glReadBuffer(src):

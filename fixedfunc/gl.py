@@ -1884,6 +1884,14 @@ def _extension_names():
             name + "_ARB": name for name in (
                 "GL_CURRENT_QUERY", "GL_QUERY_COUNTER_BITS", "GL_QUERY_RESULT",
                 "GL_QUERY_RESULT_AVAILABLE", "GL_SAMPLES_PASSED")}),
+        ("ARB", "draw_buffers"): ({
+            "glDrawBuffersARB": (_fragmentgl.glDrawBuffers, "glDrawBuffers")}, {
+            **{f"GL_DRAW_BUFFER{i}_ARB": f"GL_DRAW_BUFFER{i}" for i in range(16)},
+            "GL_MAX_DRAW_BUFFERS_ARB": "GL_MAX_DRAW_BUFFERS"}),
+        ("ATI", "draw_buffers"): ({
+            "glDrawBuffersATI": (_fragmentgl.glDrawBuffers, "glDrawBuffers")}, {
+            **{f"GL_DRAW_BUFFER{i}_ATI": f"GL_DRAW_BUFFER{i}" for i in range(16)},
+            "GL_MAX_DRAW_BUFFERS_ATI": "GL_MAX_DRAW_BUFFERS"}),
         ("ARB", "multisample"): ({
             "glSampleCoverageARB": (_fragmentgl.glSampleCoverage, "glSampleCoverage")}, {
             name + "_ARB": name for name in (
@@ -1899,6 +1907,8 @@ def _extension_names():
     # (PyOpenGL's availability checks: Mesa has both extensions)
     names[("ARB", "vertex_buffer_object")]["glInitVertexBufferObjectARB"] = _available
     names[("ARB", "occlusion_query")]["glInitOcclusionQueryARB"] = _available
+    names[("ARB", "draw_buffers")]["glInitDrawBuffersARB"] = _available
+    names[("ATI", "draw_buffers")]["glInitDrawBuffersATI"] = _available
     return names
 
 

@@ -38,6 +38,7 @@ import math
 
 import numpy as np
 
+from . import fragment
 from . import pixels as P
 from . import queries
 from .buffers import GL_PIXEL_PACK_BUFFER, PixelBufferError
@@ -404,9 +405,7 @@ class PixelState:
                 or (on(0x0B90) and s.stencil_ops[0] != (0x1E00,) * 3)  # GL_KEEP
                 or (glsl is not None and glsl.current is not None)
                 or s.query_objects.current is not None
-                or s.draw_buffer == 0  # (GL_NONE: no color draw buffer)
-                or (s.draw_buffer in (0x0406, 0x0408)  # GL_LEFT, GL_FRONT_AND_BACK
-                    and getattr(s.context, "double_buffered", False))):
+                or fragment.num_color_draw_buffers(s) != 1):
             return False
         ctx = s.context
         # _mesa_clip_readpixels against the frame, then _mesa_clip_drawpixels

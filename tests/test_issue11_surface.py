@@ -190,6 +190,7 @@ GROUPS = {
          ("glBlendColor", (-0.5, 0.3, 1.7, 0.9)), ("glDisable", ("GL_DITHER",)),
          ("glEnable", ("GL_COLOR_LOGIC_OP",)), ("glEnable", ("GL_INDEX_LOGIC_OP",)),
          ("glLogicOp", ("GL_NAND",)), ("glDrawBuffer", ("GL_FRONT",)),
+         ("glDrawBuffers", (3, ("GL_NONE", "GL_FRONT_LEFT", "GL_NONE"))),
          ("glColorMask", (1, 0, 1, 0)), ("glClearColor", (0.25, 0.5, 0.75, 1.5)),
          ("glClearIndex", (5.0,)), ("glIndexMask", (0x3C,))],
         [("glDisable", ("GL_ALPHA_TEST",)), ("glAlphaFunc", ("GL_NEVER", -0.5)),

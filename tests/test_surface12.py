@@ -373,7 +373,6 @@ IMAGING = frozenset((
     "glMinmax glResetHistogram glResetMinmax glSeparableFilter2D").split())
 ABSENT_GL = IMAGING | {
     "glCompressedTexSubImage1D", "glCompressedTexSubImage3D",  # (compressed images: 2D only)
-    "glDrawBuffers",  # (one color buffer)
 }
 TESSELLATOR = {"gluBeginPolygon", "gluDeleteTess", "gluEndPolygon", "gluGetTessProperty",
                "gluNewTess", "gluNextContour", "gluTessBeginContour", "gluTessBeginPolygon",
