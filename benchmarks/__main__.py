@@ -1,0 +1,253 @@
+"""fixedfunc against Mesa's own fixed-function pipeline, side by side.
+
+    python -m benchmarks [--cases a,b] [--rounds N] [--frames N] [--json PATH]
+                         [--backend egl|osmesa] [--reference egl|osmesa] [--quick]
+
+Every case runs its scene (benchmarks/scenes/, one source for both sides,
+bound by star imports) through fixedfunc on a core profile and through
+PyOpenGL on Mesa's compatibility profile, each side in its own process,
+the sides alternating, for several rounds.  A round's figure is its median
+frame time; the table shows the median over the rounds and the ratio
+fixedfunc / Mesa: below 1 fixedfunc is faster.  Each process checks that
+its final frame is not blank, and the two sides' final frames are compared
+(exactly; a difference is reported, not hidden).
+"""
+import argparse
+import json
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+@dataclass
+class Case:
+    name: str
+    scene: str
+    title: str
+    size: int = 256
+    frames: int = 20
+    warmup: int = 2
+    defs: dict = field(default_factory=dict)       # fixedfunc's scene globals
+    mesa_defs: dict = None                           # Mesa's (default: defs)
+    compare: bool = True                             # final frames must match
+    rss: bool = False                                # report RSS growth
+
+    def job(self, side, frames, outdir):
+        return {"case": self.name, "scene": self.scene, "size": self.size,
+                "frames": frames, "warmup": self.warmup, "defs": self.defs,
+                "mesa_defs": self.defs if self.mesa_defs is None else self.mesa_defs,
+                "outdir": outdir}
+
+
+CASES = {c.name: c for c in (
+    Case("immediate", "immediate", "immediate mode, 20k verts/frame (glNormal3f + glVertex3f, "
+         "GL_QUAD_STRIP, 1 light)"),
+    Case("dlist_lights", "dlist_lights", "200k-triangle display list, 8 lights + specular",
+         frames=10, warmup=1),
+    Case("objects", "objects", "400 objects/frame (glPushMatrix, glTranslatef, glMaterialfv, "
+         "glCallList of a cube, glPopMatrix)"),
+    Case("rss", "objects", "RSS of the 400-object scene, growth after 100 warm-up frames",
+         frames=2000, warmup=100, rss=True),
+    Case("gouraud", "shading", "512x512 lit sphere list, GL_SMOOTH (Gouraud)", size=512,
+         defs={"PHONG": False}),
+    Case("phong", "shading", "512x512 lit sphere list, fixedfunc GL_PHONG_WIN vs Mesa's "
+         "GL_SMOOTH", size=512, defs={"PHONG": True}, mesa_defs={"PHONG": False},
+         compare=False),
+    Case("texfog", "texfog", "textured, fogged scene (1600 quads, GL_LINEAR fog, GL_MODULATE)"),
+)}
+SIDES = ("fixedfunc", "mesa")
+
+
+class Progress:
+    """A bar redrawn in place on a terminal, plain lines otherwise."""
+
+    def __init__(self, total, stream=sys.stderr):
+        self.total, self.done, self.stream = total, 0, stream
+        self.tty = stream.isatty()
+        self.t0 = time.time()
+
+    def step(self, label):
+        self.done += 1
+        if self.tty:
+            width = 30
+            fill = width * self.done // self.total
+            self.stream.write(f"\r[{'#' * fill}{'.' * (width - fill)}] {self.done}/{self.total}"
+                              f" {time.time() - self.t0:5.0f}s {label:40.40s}")
+            if self.done == self.total:
+                self.stream.write("\n")
+        else:
+            self.stream.write(f"[{self.done}/{self.total}] {label}\n")
+        self.stream.flush()
+
+
+def _spawn(side, jobs, backend, workdir, env=None, tag=""):
+    """Run one worker process; its parsed result."""
+    spec_path = os.path.join(workdir, f"spec-{side}{tag}.json")
+    result_path = os.path.join(workdir, f"result-{side}{tag}.json")
+    spec = {"side": side, "backend": backend, "jobs": jobs, "result": result_path}
+    spec["spawn_time"] = time.time()
+    with open(spec_path, "w", encoding="utf-8") as f:
+        json.dump(spec, f)
+    proc = subprocess.run([sys.executable, "-m", "benchmarks.worker", spec_path], cwd=ROOT,
+                          env=env, capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise RuntimeError(f"the {side} worker failed ({proc.returncode}):\n{proc.stderr}")
+    with open(result_path, encoding="utf-8") as f:
+        return json.load(f)
+
+
+def _compare(path_a, path_b):
+    import numpy as np
+    a, b = np.load(path_a), np.load(path_b)
+    if a.shape != b.shape:
+        return f"shapes differ {a.shape} {b.shape}"
+    diff = np.abs(a.astype(np.int16) - b.astype(np.int16)).max(axis=-1)
+    n = int((diff > 0).sum())
+    if not n:
+        return "identical"
+    return f"MISMATCH: {n} px differ (max {int(diff.max())}/255)"
+
+
+def _machine():
+    try:
+        out = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
+        for line in out.splitlines():
+            if line.startswith("Model name:"):
+                model = line.split(":", 1)[1].strip()
+                break
+        else:
+            model = platform.processor()
+    except OSError:
+        model = platform.processor()
+    return f"{model}, {os.cpu_count()} CPUs"
+
+
+def run(args):
+    cases = [CASES[n] for n in args.cases]
+    rounds = 1 if args.quick and args.rounds is None else (args.rounds or 3)
+    frames = {c.name: args.frames or (2 if args.quick else c.frames) for c in cases}
+    if args.quick and args.frames is None:
+        frames["rss"] = 20
+    warmups = {c.name: (min(c.warmup, 2) if args.quick else c.warmup) for c in cases}
+    backends = {"fixedfunc": args.backend, "mesa": args.reference}
+    workdir = tempfile.mkdtemp(prefix="fixedfunc-bench-")
+    # --quick: one process per side for all cases (the smoke pass); else one
+    # process per case and side, so that no case inherits another's state.
+    groups = [cases] if args.quick else [[c] for c in cases]
+    progress = Progress(rounds * len(groups) * 2)
+    raw = {c.name: {s: [] for s in SIDES} for c in cases}
+    info = {}
+    for r in range(rounds):
+        for g, group in enumerate(groups):
+            order = SIDES if (r + g) % 2 == 0 else SIDES[::-1]
+            for side in order:
+                outdir = os.path.join(workdir, f"r{r}-{side}")
+                os.makedirs(outdir, exist_ok=True)
+                jobs = []
+                for c in group:
+                    job = c.job(side, frames[c.name], outdir)
+                    job["warmup"] = warmups[c.name]
+                    jobs.append(job)
+                out = _spawn(side, jobs, backends[side], workdir, tag=f"-r{r}-g{g}")
+                info[side] = out["info"]
+                for res in out["results"]:
+                    raw[res["case"]][side].append(res)
+                progress.step(f"round {r + 1} {side} {','.join(c.name for c in group)}")
+    report = {"machine": _machine(), "python": platform.python_version(), "info": info,
+              "rounds": rounds, "cases": {}}
+    for c in cases:
+        entry = {"title": c.title, "size": c.size, "frames": frames[c.name]}
+        for side in SIDES:
+            runs = raw[c.name][side]
+            per_round = [statistics.median(res["frame_s"]) * 1e3 for res in runs]
+            entry[side] = {
+                "ms_per_frame": statistics.median(per_round), "rounds_ms": per_round,
+                "setup_s": [res["setup_s"] for res in runs],
+                "first_frame_s": [res["first_frame_s"] for res in runs],
+                "blank": any(res["blank"] for res in runs),
+                "rss_growth_pct": [100.0 * (res["rss_after"] - res["rss_before"])
+                                   / res["rss_before"] for res in runs],
+            }
+            if side == "fixedfunc":
+                entry[side]["stats"] = runs[-1].get("stats")
+        entry["ratio"] = entry["fixedfunc"]["ms_per_frame"] / entry["mesa"]["ms_per_frame"]
+        if c.compare:
+            entry["frame_check"] = _compare(raw[c.name]["fixedfunc"][0]["frame"],
+                                            raw[c.name]["mesa"][0]["frame"])
+        else:
+            entry["frame_check"] = "not compared (Mesa has no Phong shading)"
+        report["cases"][c.name] = entry
+    if "phong" in report["cases"] and "gouraud" in report["cases"]:
+        ph, go = report["cases"]["phong"], report["cases"]["gouraud"]
+        report["phong_over_gouraud"] = (ph["fixedfunc"]["ms_per_frame"]
+                                        / go["fixedfunc"]["ms_per_frame"])
+    return report
+
+
+def table(report):
+    info = report["info"]
+    lines = [f"machine: {report['machine']}; Python {report['python']}",
+             f"fixedfunc: {info['fixedfunc'].get('GL_RENDERER')} "
+             f"({info['fixedfunc'].get('GL_VERSION')}, {info['fixedfunc'].get('backend')})",
+             f"Mesa:      {info['mesa'].get('GL_RENDERER')} "
+             f"({info['mesa'].get('GL_VERSION')}, {info['mesa'].get('backend')})",
+             f"median ms/frame over {report['rounds']} round(s); ratio = fixedfunc / Mesa "
+             "(below 1: fixedfunc faster)", "",
+             "| case | fixedfunc ms | Mesa ms | ratio | final frames |",
+             "|---|---:|---:|---:|---|"]
+    for name, e in report["cases"].items():
+        ff, me = e["fixedfunc"], e["mesa"]
+        check = e["frame_check"]
+        if ff["blank"] or me["blank"]:
+            check = "BLANK FRAME " + check
+        lines.append(f"| {name} | {ff['ms_per_frame']:.2f} | {me['ms_per_frame']:.2f} | "
+                     f"{e['ratio']:.2f} | {check} |")
+    for name, e in report["cases"].items():
+        if name == "rss":
+            ff = statistics.median(e["fixedfunc"]["rss_growth_pct"])
+            me = statistics.median(e["mesa"]["rss_growth_pct"])
+            lines.append(f"\nRSS growth over {e['frames']} frames after the warm-up: "
+                         f"fixedfunc {ff:+.1f}%, Mesa {me:+.1f}%")
+    if "phong_over_gouraud" in report:
+        lines.append(f"fixedfunc Phong / fixedfunc Gouraud: {report['phong_over_gouraud']:.2f}")
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--cases", default=",".join(CASES),
+                        help=f"comma-separated, of: {', '.join(CASES)} (default: all)")
+    parser.add_argument("--rounds", type=int, help="rounds of every case (default 3; --quick 1)")
+    parser.add_argument("--frames", type=int, help="timed frames a case (default: the case's)")
+    parser.add_argument("--backend", default="egl", choices=("egl", "osmesa"),
+                        help="fixedfunc's backend")
+    parser.add_argument("--reference", default="egl", choices=("egl", "osmesa"),
+                        help="Mesa's: EGL pbuffer (surfaceless) or OSMesa")
+    parser.add_argument("--quick", action="store_true",
+                        help="the smoke pass: one short round, one process a side")
+    parser.add_argument("--json", metavar="PATH", help="write the results as JSON")
+    args = parser.parse_args(argv)
+    args.cases = [n.strip() for n in args.cases.split(",") if n.strip()]
+    unknown = [n for n in args.cases if n not in CASES]
+    if unknown:
+        parser.error(f"unknown cases {unknown}; choose from {', '.join(CASES)}")
+    report = run(args)
+    print(table(report))
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as f:
+            json.dump(report, f, indent=1)
+    bad = [n for n, e in report["cases"].items()
+           if e["fixedfunc"]["blank"] or e["mesa"]["blank"]]
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
