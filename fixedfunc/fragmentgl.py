@@ -18,7 +18,6 @@ SIGNATURES = {
     "glStencilMask": "I", "glStencilMaskSeparate": "II", "glBlendFuncSeparate": "IIII",
     "glBlendEquation": "I", "glBlendEquationSeparate": "II", "glBlendColor": "ffff",
     "glLogicOp": "I", "glSampleCoverage": "fB", "glDrawBuffer": "I", "glReadBuffer": "I",
-    "glDrawBuffers": "",  # (PyOpenGL's glDrawBuffers(bufs) form: converts nothing)
 }
 
 

@@ -1774,7 +1774,8 @@ _export_checked(_rastgl, strict=False)
 from .fragmentgl import *  # noqa: E402,F401,F403  glAlphaFunc, glScissor, glStencil*, glBlend*...
 from . import fragmentgl as _fragmentgl  # noqa: E402
 
-_export_checked(_fragmentgl, _fragmentgl.SIGNATURES)
+# (glDrawBuffers: PyOpenGL's glDrawBuffers(bufs) form converts nothing)
+_export_checked(_fragmentgl, _fragmentgl.SIGNATURES, plain=("glDrawBuffers",))
 
 
 # -- selection (selection.py), checked like the others ---------------------------------
@@ -1892,6 +1893,17 @@ def _extension_names():
             "glDrawBuffersATI": (_fragmentgl.glDrawBuffers, "glDrawBuffers")}, {
             **{f"GL_DRAW_BUFFER{i}_ATI": f"GL_DRAW_BUFFER{i}" for i in range(16)},
             "GL_MAX_DRAW_BUFFERS_ATI": "GL_MAX_DRAW_BUFFERS"}),
+        ("ARB", "texture_compression"): ({
+            name + "ARB": (getattr(_texgl, name), name) for name in (
+                "glCompressedTexImage1D", "glCompressedTexImage2D", "glCompressedTexImage3D",
+                "glCompressedTexSubImage1D", "glCompressedTexSubImage2D",
+                "glCompressedTexSubImage3D", "glGetCompressedTexImage")}, {
+            name + "_ARB": name for name in (
+                "GL_COMPRESSED_ALPHA", "GL_COMPRESSED_INTENSITY", "GL_COMPRESSED_LUMINANCE",
+                "GL_COMPRESSED_LUMINANCE_ALPHA", "GL_COMPRESSED_RGB", "GL_COMPRESSED_RGBA",
+                "GL_COMPRESSED_TEXTURE_FORMATS", "GL_NUM_COMPRESSED_TEXTURE_FORMATS",
+                "GL_TEXTURE_COMPRESSED", "GL_TEXTURE_COMPRESSED_IMAGE_SIZE",
+                "GL_TEXTURE_COMPRESSION_HINT")}),
         ("ARB", "multisample"): ({
             "glSampleCoverageARB": (_fragmentgl.glSampleCoverage, "glSampleCoverage")}, {
             name + "_ARB": name for name in (
@@ -1901,13 +1913,14 @@ def _extension_names():
     }
     names = {}
     for key, (functions, enums) in tables.items():
-        names[key] = {name: _checked(_alias(func, name), False, _SIGNATURES[core])
+        names[key] = {name: _checked(_alias(func, name), False, _SIGNATURES.get(core, ""))
                       for name, (func, core) in functions.items()}
         names[key].update({name: GLenum(name, g[core]) for name, core in enums.items()})
     # (PyOpenGL's availability checks: Mesa has both extensions)
     names[("ARB", "vertex_buffer_object")]["glInitVertexBufferObjectARB"] = _available
     names[("ARB", "occlusion_query")]["glInitOcclusionQueryARB"] = _available
     names[("ARB", "draw_buffers")]["glInitDrawBuffersARB"] = _available
+    names[("ARB", "texture_compression")]["glInitTextureCompressionARB"] = _available
     names[("ATI", "draw_buffers")]["glInitDrawBuffersATI"] = _available
     return names
 

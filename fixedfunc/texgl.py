@@ -396,8 +396,14 @@ def glGetTexLevelParameterfv(target, level, pname, params=None):
 
 # -- compressed images (GL 1.3) --------------------------------------------------------------
 def _compressed_data(data):
-    """The data's bytes and PyOpenGL's imageSize (ArrayDatatype.arrayByteCount)."""
+    """The data's bytes and PyOpenGL's imageSize (ArrayDatatype.arrayByteCount).
+    With a pixel unpack buffer bound, None is its offset 0 (PyOpenGL's
+    imageSize 0): b"", or a PixelBufferError when the buffer is mapped."""
     if data is None:
+        from .buffers import GL_PIXEL_UNPACK_BUFFER, PixelBufferError
+        buf = _gl._ctx.state.buffers.bound[GL_PIXEL_UNPACK_BUFFER]
+        if buf is not None:
+            return (PixelBufferError("glCompressedTexImage") if buf.mapped else b""), 0
         return None, 0
     if isinstance(data, (bytes, bytearray, memoryview)):
         raw = bytes(data)
@@ -430,10 +436,26 @@ def glCompressedTexImage3D(target, level, internalformat, width, height, depth, 
 
 
 @_export
+def glCompressedTexSubImage1D(target, level, xoffset, width, format, data):
+    raw, size = _compressed_data(data)
+    _gl._s.compressed_tex_sub_image(1, int(target), int(level), (int(xoffset), 0, 0),
+                                    (int(width), 1, 1), int(format), size, raw)
+
+
+@_export
 def glCompressedTexSubImage2D(target, level, xoffset, yoffset, width, height, format, data):
     raw, size = _compressed_data(data)
-    _gl._s.compressed_tex_sub_image(2, int(target), int(level), (int(xoffset), int(yoffset)),
-                                    (int(width), int(height)), int(format), size, raw)
+    _gl._s.compressed_tex_sub_image(2, int(target), int(level), (int(xoffset), int(yoffset), 0),
+                                    (int(width), int(height), 1), int(format), size, raw)
+
+
+@_export
+def glCompressedTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth,
+                              format, data):
+    raw, size = _compressed_data(data)
+    _gl._s.compressed_tex_sub_image(3, int(target), int(level),
+                                    (int(xoffset), int(yoffset), int(zoffset)),
+                                    (int(width), int(height), int(depth)), int(format), size, raw)
 
 
 @_export

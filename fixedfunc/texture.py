@@ -1240,78 +1240,113 @@ class _Images:
                              border, image_size, data):
         """glCompressedTexImage{1,2,3}D, checked as teximage.c's
         compressed_texture_error_check; 2D and cube map images of the
-        formats in COMPRESSED, handed to core as they are."""
+        formats in COMPRESSED, and 3D ones of BPTC's and ASTC's (Mesa 22.3's
+        _mesa_target_can_be_compressed: no 1D, no other 3D), handed to core
+        as they are.  ``data`` is bytes, or a PixelBufferError."""
         err = self.state.error
         found = self._image_target(target, dims)
         if found is None:
             return err(GL_INVALID_ENUM)
         obj, face, proxy = found
-        if dims != 2:  # (_mesa_target_can_be_compressed: no 1D, no 3D for these formats)
-            return err(GL_INVALID_ENUM if dims == 1 else GL_INVALID_OPERATION)
+        if dims == 1 or (dims == 3 and (target != GL_TEXTURE_3D or
+                                        internal not in COMPRESSED_3D)):
+            return err(GL_INVALID_ENUM)
         if internal not in COMPRESSED:
             return err(GL_INVALID_ENUM)
+        if isinstance(data, PixelBufferError):
+            return err(GL_INVALID_OPERATION)  # (_mesa_validate_pbo_source_compressed)
         if not 0 <= level < _MAX_LEVELS[obj.target]:
             return err(GL_INVALID_VALUE)
         if border != 0:
             return err(GL_INVALID_OPERATION)  # (desktop GL)
-        if image_size != compressed_size(internal, width, height):
+        if image_size != compressed_size(internal, width, height, depth):
             return err(GL_INVALID_VALUE)
-        ok = width >= 0 and height >= 0 and _legal_dimensions(target, level, width, height, 1, 0)
+        ok = width >= 0 and height >= 0 and depth >= 0 and \
+            _legal_dimensions(target, level, width, height, depth, 0)
         base = COMPRESSED[internal][0]
+        if dims == 2:
+            depth = 1
         if proxy:
-            obj.images[face][level] = TexImage(width, height, 1, 0, internal, base, internal) \
-                if ok else None
+            obj.images[face][level] = TexImage(width, height, depth, 0, internal, base,
+                                               internal) if ok else None
             return
         if not ok:
             return err(GL_INVALID_VALUE)
         if data is not None and len(data) < image_size:
-            raise ValueError(f"glCompressedTexImage2D: the data holds {len(data)} bytes, but "
-                             f"imageSize is {image_size}")
+            raise ValueError(f"glCompressedTexImage{dims}D: the data holds {len(data)} bytes, "
+                             f"but imageSize is {image_size}")
         self.state._touch()
         raw = self._raw()
         self.core_texture(obj)
         t = obj.target if obj.target != GL_TEXTURE_CUBE_MAP else CUBE_FACES[face]
-        raw.glCompressedTexImage2D(t, level, internal, width, height, 0, image_size,
-                                   None if data is None else bytes(data[:image_size]))
-        obj.images[face][level] = TexImage(width, height, 1, 0, internal, base, internal)
+        blob = None if data is None else bytes(data[:image_size])
+        if dims == 3:
+            raw.glCompressedTexImage3D(t, level, internal, width, height, depth, 0,
+                                       image_size, blob)
+        else:
+            raw.glCompressedTexImage2D(t, level, internal, width, height, 0, image_size, blob)
+        obj.images[face][level] = TexImage(width, height, depth, 0, internal, base, internal)
         obj._applied = None
         obj.touch()
         self._changed()
 
     def compressed_tex_sub_image(self, dims, target, level, offsets, sizes, format,
                                  image_size, data):
+        """glCompressedTexSubImage{1,2,3}D in the order of Mesa 22.3's
+        compressed_subtexture_target_check and compressed_subtexture_error_check.
+        ``offsets`` and ``sizes`` are (x, y, z) and (w, h, d)."""
         err = self.state.error
-        found = self._level_target(target, dims, level)
-        if found is None:
-            return None
-        obj, face = found
+        if dims == 1:
+            return err(GL_INVALID_ENUM)  # (no 1D compressed textures)
+        if dims == 2 and target not in (GL_TEXTURE_2D,) + CUBE_FACES:
+            return err(GL_INVALID_ENUM)
+        if dims == 3:
+            if target != GL_TEXTURE_3D:
+                return err(GL_INVALID_ENUM)
+            if format not in COMPRESSED_3D:
+                return err(GL_INVALID_OPERATION)  # (no other 3D compressed format)
+        if format not in COMPRESSED:
+            return err(GL_INVALID_ENUM if format in GENERIC_COMPRESSED else GL_INVALID_OPERATION)
+        obj = self.unit.bound[GL_TEXTURE_CUBE_MAP if target in CUBE_FACES else target]
+        face = target - GL_TEXTURE_CUBE_MAP_POSITIVE_X if target in CUBE_FACES else 0
+        if not 0 <= level < _MAX_LEVELS[obj.target]:
+            return err(GL_INVALID_VALUE)
+        if isinstance(data, PixelBufferError):
+            return err(GL_INVALID_OPERATION)  # (_mesa_validate_pbo_source_compressed)
+        (x, y, z), (w, h, d) = offsets, sizes
+        if image_size != _c_compressed_size(format, w, h, d):
+            return err(GL_INVALID_VALUE)
         img = obj.images[face][level]
-        if dims != 2 or img is None or img.internal not in COMPRESSED or format != img.internal:
+        if img is None or format != img.internal:
             return err(GL_INVALID_OPERATION)
-        (x, y), (w, h) = offsets, sizes
+        if w < 0 or h < 0 or d < 0:
+            return err(GL_INVALID_VALUE)
         _, bw, bh, _ = COMPRESSED[format]
-        if w < 0 or h < 0 or x < 0 or y < 0 or x + w > img.width or y + h > img.height:
+        if x < 0 or x + w > img.width or y < 0 or y + h > img.height or \
+                z < 0 or z + d > img.depth:
             return err(GL_INVALID_VALUE)
         if x % bw or y % bh or (w % bw and x + w != img.width) or \
                 (h % bh and y + h != img.height):
             return err(GL_INVALID_OPERATION)
-        if image_size != compressed_size(format, w, h):
-            return err(GL_INVALID_VALUE)
-        if data is None or not w or not h:
+        if data is None or not w or not h or not d:
             return None
         self.state._touch()
         raw = self._raw()
         self.core_texture(obj)
         t = obj.target if obj.target != GL_TEXTURE_CUBE_MAP else CUBE_FACES[face]
-        raw.glCompressedTexSubImage2D(t, level, x, y, w, h, format, image_size,
-                                      bytes(data[:image_size]))
+        if dims == 3:
+            raw.glCompressedTexSubImage3D(t, level, x, y, z, w, h, d, format, image_size,
+                                          bytes(data[:image_size]))
+        else:
+            raw.glCompressedTexSubImage2D(t, level, x, y, w, h, format, image_size,
+                                          bytes(data[:image_size]))
         obj.touch()
         self._changed()
 
     def get_compressed_tex_image(self, target, level):
         """glGetCompressedTexImage: the image's bytes, or None after an error."""
         err = self.state.error
-        if not (target == GL_TEXTURE_2D or target in CUBE_FACES):
+        if not (target in (GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D) or target in CUBE_FACES):
             return err(GL_INVALID_ENUM)
         obj = self.unit.bound[GL_TEXTURE_CUBE_MAP if target in CUBE_FACES else target]
         face = target - GL_TEXTURE_CUBE_MAP_POSITIVE_X if target in CUBE_FACES else 0
@@ -1321,7 +1356,7 @@ class _Images:
         if img is None or img.internal not in COMPRESSED:
             return err(GL_INVALID_OPERATION)
         self.state.renderer.flush()
-        size = compressed_size(img.internal, img.width, img.height)
+        size = compressed_size(img.internal, img.width, img.height, img.depth)
         buf = (ctypes.c_ubyte * size)()
         raw = self._raw()
         self.core_texture(obj)
@@ -1559,7 +1594,7 @@ class _Images:
         if pname == 0x86A0:  # GL_TEXTURE_COMPRESSED_IMAGE_SIZE
             if not compressed:
                 return err(GL_INVALID_OPERATION)
-            return (compressed_size(img.internal, img.width, img.height),)
+            return (compressed_size(img.internal, img.width, img.height, img.depth),)
         if pname in LEVEL_SIZE_PNAMES:
             if img is None:
                 return (0,)
@@ -1597,6 +1632,12 @@ COMPRESSED = {
     0x9270: (GL_RED, 4, 4, 8), 0x9271: (GL_RED, 4, 4, 8),         # EAC R11 (signed)
     0x9272: (GL_RG, 4, 4, 16), 0x9273: (GL_RG, 4, 4, 16),         # EAC RG11 (signed)
 }
+# ASTC (llvmpipe has KHR_texture_compression_astc_ldr and _sliced_3d): RGBA and
+# SRGB8_ALPHA8, 16 bytes a block of 4x4 ... 12x12
+_ASTC_BLOCKS = ((4, 4), (5, 4), (5, 5), (6, 5), (6, 6), (8, 5), (8, 6), (8, 8), (10, 5),
+                (10, 6), (10, 8), (10, 10), (12, 10), (12, 12))
+COMPRESSED.update({first + i: (GL_RGBA, bw, bh, 16) for first in (0x93B0, 0x93D0)
+                   for i, (bw, bh) in enumerate(_ASTC_BLOCKS)})
 # GL_COMPRESSED_TEXTURE_FORMATS as Mesa's compatibility profile lists them
 # (_mesa_get_compressed_formats on llvmpipe).
 COMPRESSED_FORMATS = (0x86B0, 0x86B1, 0x83F0, 0x83F2, 0x83F3, 0x9274, 0x9278, 0x9270,
@@ -1614,10 +1655,29 @@ def _s3tc_names():
 S3TC_NAMES = _s3tc_names()
 
 
-def compressed_size(internal, width, height):
+# The formats Mesa 22.3 takes for 3D images (_mesa_target_can_be_compressed):
+# BPTC and ASTC.
+COMPRESSED_3D = frozenset((0x8E8C, 0x8E8D, 0x8E8E, 0x8E8F)) | frozenset(
+    f for f in COMPRESSED if 0x93B0 <= f <= 0x93DD)
+# glCompressedTexSubImage's GL_INVALID_ENUM formats (_mesa_generic_compressed_format_to_
+# uncompressed_format): COMPRESSED_ALPHA .. RGBA, RED, RG, SRGB(_ALPHA), SLUMINANCE(_ALPHA)
+GENERIC_COMPRESSED = frozenset((0x84E9, 0x84EA, 0x84EB, 0x84EC, 0x84ED, 0x84EE, 0x8225,
+                                0x8226, 0x8C48, 0x8C49, 0x8C4A, 0x8C4B))
+
+
+def compressed_size(internal, width, height, depth=1):
     """The bytes of a compressed image (teximage.c compressed_tex_size)."""
     _, bw, bh, size = COMPRESSED[internal]
-    return -(-width // bw) * -(-height // bh) * size
+    return -(-width // bw) * -(-height // bh) * max(depth, 0) * size
+
+
+def _c_compressed_size(internal, width, height, depth):
+    """compressed_tex_size as C computes it, for any sizes: _mesa_format_image_size's
+    uint32 block counts and product, as a GLint."""
+    _, bw, bh, size = COMPRESSED[internal]
+    m = 1 << 32
+    n = ((width + bw - 1) % m) // bw * (((height + bh - 1) % m) // bh) * (depth % m) * size % m
+    return n - m if n >= 1 << 31 else n
 
 
 def _core_null_format(base):

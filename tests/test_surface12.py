@@ -371,9 +371,7 @@ IMAGING = frozenset((
     "glGetHistogram glGetHistogramParameterfv glGetHistogramParameteriv glGetMinmax "
     "glGetMinmaxParameterfv glGetMinmaxParameteriv glGetSeparableFilter glHistogram "
     "glMinmax glResetHistogram glResetMinmax glSeparableFilter2D").split())
-ABSENT_GL = IMAGING | {
-    "glCompressedTexSubImage1D", "glCompressedTexSubImage3D",  # (compressed images: 2D only)
-}
+ABSENT_GL = IMAGING
 TESSELLATOR = {"gluBeginPolygon", "gluDeleteTess", "gluEndPolygon", "gluGetTessProperty",
                "gluNewTess", "gluNextContour", "gluTessBeginContour", "gluTessBeginPolygon",
                "gluTessCallback", "gluTessEndContour", "gluTessEndPolygon", "gluTessNormal",
