@@ -212,13 +212,18 @@ class Context:
 
     @property
     def stats(self):
-        """Program cache and draw counters."""
+        """Counters: ``programs`` cached, ``compiles`` (cache misses) and
+        ``hits`` of the program cache, ``uploads`` (uniform writes) and
+        ``redundant_uploads`` (writes skipped: the uniform held those bytes
+        already) of the generated programs, ``batches`` and ``draws``."""
         r = self.renderer
+        programs = r.programs.values()
         return {
             "programs": len(r.programs),
             "hits": r.programs.hits,
-            "misses": r.programs.misses,
             "compiles": r.programs.compiles,
+            "uploads": sum(p.uploads for p in programs),
+            "redundant_uploads": sum(p.redundant for p in programs),
             "batches": r.batches,
             "draws": r.draws,
         }

@@ -652,6 +652,7 @@ class Variant(ProgramBase):
             else:
                 self.user[name] = member
         self.uploaded = {}
+        self.written = {}
         self.vaos = {}
         self.user_serial = None
         self.state_for = None

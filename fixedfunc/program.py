@@ -393,20 +393,31 @@ def format_compile_error(message, sources, key):
 class ProgramBase:
     """What the renderer feeds a compiled program through: ``uniforms``
     (name -> (uniform, bytes it takes)), ``uploaded`` (name -> serial last
-    written), ``vaos`` and ``mgl``; shared by the generated programs and
-    the variants of a user's GLSL program (glsl.Variant)."""
+    written), ``written`` (name -> those bytes), ``vaos`` and ``mgl``;
+    shared by the generated programs and the variants of a user's GLSL
+    program (glsl.Variant)."""
+
+    uploads = 0  # uniform writes made (ctx.stats)
+    redundant = 0  # writes skipped: a new serial, but the bytes it last wrote
 
     def set(self, name, serial, data):
-        """Write uniform ``name`` unless ``serial`` says it already holds it."""
+        """Write uniform ``name`` unless ``serial`` says it already holds it,
+        or it holds ``data`` already (a value set again, another material's
+        unchanged properties: no write, counted in ``redundant``)."""
         if self.uploaded.get(name) != serial:
+            self.uploaded[name] = serial
             entry = self.uniforms.get(name)
             if entry is not None:
+                if self.written.get(name) == data:
+                    self.redundant += 1
+                    return
+                self.written[name] = data
                 size = entry[1]
                 # Arrays come as long as the draw needs; the program may have
                 # kept more (or fewer) elements than that.
                 entry[0].write(data[:size] if len(data) >= size
                                else data + bytes(size - len(data)))
-            self.uploaded[name] = serial
+                self.uploads += 1
 
     def relink(self, raw):
         """Link the program object again, for a smooth line drawn out of its
@@ -418,6 +429,7 @@ class ProgramBase:
         locations and clears the uniforms, so everything is uploaded again."""
         raw.glLinkProgram(self.mgl.glo)
         self.uploaded.clear()
+        self.written.clear()
         self._relinked()
 
     def _relinked(self):
@@ -457,6 +469,7 @@ class Program(ProgramBase):
                 u = self.mgl[name]
                 self.uniforms[name.split("[")[0]] = (u, 4 * u.dimension * u.array_length)
         self.uploaded = {}  # uniform name -> serial/value last written
+        self.written = {}  # uniform name -> the bytes last written
         self.vaos = {}
         self.has_geometry = gs is not None and not varyings
         self.smooth_drawn = False  # (see ProgramBase.relink)
@@ -485,7 +498,6 @@ class ProgramCache:
         self._last_key = None
         self._last = None
         self.hits = 0
-        self.misses = 0
         self.compiles = 0
 
     def get(self, key):
@@ -494,7 +506,6 @@ class ProgramCache:
             return self._last
         program = self._programs.get(key)
         if program is None:
-            self.misses += 1
             program = Program(self._mgl, key, self.matrix_slots)
             self.compiles += 1
             self._programs[key] = program
@@ -508,6 +519,9 @@ class ProgramCache:
 
     def keys(self):
         return list(self._programs)
+
+    def values(self):
+        return list(self._programs.values())
 
     def release(self):
         for program in self._programs.values():
