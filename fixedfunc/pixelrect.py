@@ -34,6 +34,7 @@ At the bottom, the gl functions with PyOpenGL's names, signatures and
 results, re-exported by fixedfunc.gl.
 """
 import ctypes
+import functools
 import math
 
 import numpy as np
@@ -254,7 +255,7 @@ class PixelState:
         ub = np.frombuffer(raw, np.uint8).reshape(height, width, 4)
         rgba = ub.astype(np.float32) * F32(1.0 / 255.0)
         if self.srgb:  # (util_format_srgb_8unorm_to_linear_float_table)
-            rgba[..., :3] = _SRGB_TO_LINEAR[ub[..., :3]]
+            rgba[..., :3] = _srgb_tables()[0][ub[..., :3]]
         return rgba
 
     def _write_frame(self, x, y, rgba8):
@@ -1116,8 +1117,10 @@ def _core_read(ctx, x, y, width, height, format, type, dtype):
     return np.ascontiguousarray(data).reshape(-1).view(dtype)
 
 
+@functools.lru_cache(maxsize=None)
 def _srgb_tables():
-    """Mesa's sRGB tables, as src/util/format_srgb.py generates them."""
+    """Mesa's sRGB tables, as src/util/format_srgb.py generates them: made
+    at first use (3.4 million pow calls: seconds, not at import)."""
     def to_linear(x):
         return x / 12.92 if x <= 0.04045 else math.pow((x + 0.055) / 1.055, 2.4)
 
@@ -1144,9 +1147,6 @@ def _srgb_tables():
     return linear, np.array(table, np.uint64)
 
 
-_SRGB_TO_LINEAR, _SRGB_HELPER = _srgb_tables()
-
-
 def _linear_to_srgb8(x):
     """util_format_linear_float_to_srgb_8unorm, elementwise."""
     x = np.asarray(x, np.float32)
@@ -1155,7 +1155,7 @@ def _linear_to_srgb8(x):
     x = np.where(x > minval, x, minval)
     x = np.where(x > almostone, almostone, x).astype(np.float32)
     bits = x.view(np.uint32).astype(np.uint64)
-    tab = _SRGB_HELPER[(bits - np.uint64((127 - 13) << 23)) >> np.uint64(20)]
+    tab = _srgb_tables()[1][(bits - np.uint64((127 - 13) << 23)) >> np.uint64(20)]
     bias = (tab >> np.uint64(16)) << np.uint64(9)
     scale = tab & np.uint64(0xFFFF)
     t = (bits >> np.uint64(12)) & np.uint64(0xFF)
