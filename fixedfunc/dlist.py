@@ -482,6 +482,7 @@ class DisplayLists:
     def delete(self, first, count):
         if count < 0:
             return self.state.error(GL_INVALID_VALUE)
+        self.state.renderer.flush()  # (pending instances may draw what goes: draw_list)
         for name in range(first, first + count):
             lst = self.lists.pop(name, None)
             if lst is not None:
@@ -504,6 +505,8 @@ class DisplayLists:
 
     def finish_compile(self, recorder):
         old = self.lists.get(recorder.name)
+        if old is not None and self.state.renderer.instances is not None:
+            self.state.renderer.flush()  # (what it replaces may be pending: draw_list)
         self.lists[recorder.name] = CompiledList(recorder.items)
         self.highest = max(self.highest, recorder.name)
         if old is not None and old is not self.lists[recorder.name]:
@@ -568,7 +571,7 @@ class DisplayLists:
                 state.error(code)
             # (a prebuilt chunk sets no edge flag: its vertices take the current one)
             chunk.static.edge_flag = 1.0 if asm.current_edge_flag() else 0.0
-            state.renderer.draw_now(chunk.cls, chunk.static)
+            state.renderer.draw_list(chunk.cls, chunk.static)
             for record in chunk.finals:
                 asm.stream.extend(record)
             return

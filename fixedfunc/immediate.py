@@ -157,6 +157,8 @@ class Batch:
 
 
 class Assembler:
+    resets = 0  # how many times the stream started afresh (reset)
+
     def __init__(self):
         self.stream = new_stream()
         for tag in ATTRIBUTE_TAGS:
@@ -399,6 +401,8 @@ class Assembler:
                     self.fmt, self.fmt_count, self.fmt_need, self._fmt_pending = 0, 0, False, None
                     self.material_color = self._color_before
             return
+        if k0 == len(segments) and nrec - self._fmt_record <= 16:
+            return self._sync_gap(nrec)  # (between list calls: a few records, no numpy)
         a = self._fmt_record
         tags = np.frombuffer(self.stream, np.float64)[a * RECORD::RECORD].astype(np.int64)
         bits = np.left_shift(1, tags)
@@ -500,6 +504,43 @@ class Assembler:
         self._fmt_segment = len(segments)
         self._fmt_record = nrec
 
+    def _sync_gap(self, nrec):
+        """sync_format when only records outside glBegin/glEnd came since it
+        last ran (the trailing gap of its general case), in plain Python."""
+        stream = self.stream
+        gap = held = 0
+        color = None
+        for i in range(self._fmt_record * RECORD, nrec * RECORD, RECORD):
+            tag = stream[i]
+            gap |= 1 << int(tag)
+            if tag == VERTEX:
+                held += 1
+            elif tag == COLOR:
+                color = i
+        fmt, need, count, pending = self.fmt, self.fmt_need, self.fmt_count, self._fmt_pending
+        mat = self.material_color
+        if gap & ~fmt:
+            if pending is not None:
+                count, pending = _held_after_upgrades(*pending) + count, None
+            if count > 8 and fmt:
+                fmt = 0
+                mat = self._color_before
+            fmt |= gap
+            count = held if gap & 1 else 0
+        if color is not None:
+            self._color_before = tuple(stream[color + 1:color + RECORD])
+        if self.flushed:
+            self.flushed = False
+            if need:
+                fmt, count, need, pending = 0, 0, False, None
+                mat = self._color_before
+        self.material_color = mat
+        if pending is not None:
+            count, pending = _held_after_upgrades(*pending) + count, None
+        self.fmt, self.fmt_need, self.fmt_count, self._fmt_pending = fmt, need, count, pending
+        self._fmt_segment = len(self.segments)
+        self._fmt_record = nrec
+
     # -- draw time ------------------------------------------------------
     def build(self):
         """The pending batch as arrays (see :class:`Batch`)."""
@@ -582,6 +623,7 @@ class Assembler:
 
     def reset(self):
         """Forget the drawn batch; the current values carry over."""
+        self.resets += 1  # (renderer._current_columns: the stream starts afresh)
         newest = self._newest or {tag: (tag,) + self.current(tag) for tag in ATTRIBUTE_TAGS}
         self._newest = None
         units = self._unit_records() if self._unit_newest is None else self._unit_newest

@@ -131,7 +131,8 @@ class LightingState:
 
     # -- helpers --------------------------------------------------------------
     def _changed(self, materials=False):
-        self.state._touch()
+        # (pending list instances carry their own material: renderer.draw_list)
+        self.state._touch(values=materials)
         if materials:
             self.material_serial += 1
         else:

@@ -11,7 +11,8 @@ import struct
 import numpy as np
 
 from . import fragment, uniforms
-from .immediate import COLOR, NORMAL, TEXCOORD
+from .immediate import (COLOR, FOGCOORD, NORMAL, RECORD, SECONDARY, TEXCOORD,
+                        TEXCOORD_TAGS)
 from .primitives import POINT_CLASS, TRIANGLE_CLASS
 from . import rasterization
 from . import fog  # (bitmaps: fog.py)
@@ -33,6 +34,13 @@ GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT = 0x4000, 0x0100
 GL_STENCIL_BUFFER_BIT = 0x0400
 
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2}
+_FILLED = (GL_FILL, GL_FILL)
+GL_COLOR_MATERIAL = 0x0B57
+# The current values a draw reads where its source has no column (_constants),
+# by stream tag: the column's name, and how the record's four values become it.
+_CURRENT = {COLOR: ("a_color", None), NORMAL: ("a_normal", "normal"),
+            FOGCOORD: ("a_fogcoord", "fog"), SECONDARY: ("a_secondary", None)}
+_CURRENT.update({tag: (_TEXCOORD_COLUMNS[u], None) for u, tag in enumerate(TEXCOORD_TAGS)})
 _NO_TEXCOORDS = ((0.0, 0.0, 0.0, 1.0),) * 8
 
 
@@ -120,6 +128,15 @@ class Renderer:
         self.material_color = None  # (see draw)
         self.user_matrices = None  # its batch's matrices (matrix_slot)
         self._glyphs = None  # the glyph atlas of glBitmap (see bitmap())
+        # Display-list geometry called again and again with only values
+        # changed in between (matrices, materials): one instanced draw
+        # (see draw_list).  ``instances`` is the pending one, or None.
+        self.instances = None
+        self._instances = 1  # the instance count of the draw being made
+        self._constant_override = None  # its current values (see _constants)
+        self.instance_vbo = mgl.buffer(reserve=4 * self.max_slots * 41, dynamic=True)
+        self._mat_snap_for, self._mat_snap = None, None
+        self._current_for, self._current_values = None, None
         self._init_gl()
 
     def _init_gl(self):
@@ -197,6 +214,8 @@ class Renderer:
 
         ``list_draw``: the batch is a display list's replayed geometry, which
         Mesa draws as indexed draws (GL_QUADS split provoking-last)."""
+        if self.instances is not None:
+            self._draw_instances()
         if self.bitmaps:
             self._draw_bitmaps()  # (glBitmap drew what was pending before them)
         asm = self.asm
@@ -293,12 +312,142 @@ class Renderer:
         self.draw(cls, source, ([s.modelview.snapshot()], [s.projection.snapshot(False)]),
                   ("now", s.modelview.serial, s.projection.serial))
 
+    # -- display-list geometry as instances ---------------------------------
+    def draw_list(self, cls, source):
+        """A display list's prebuilt geometry (a StaticSource), drawn with the
+        current state: as one instance of a pending instanced draw.
+
+        Consecutive calls of the same geometry whose state differs only in
+        values that go per instance (the modelview and projection, by matrix
+        slot; the material, by per-instance material columns) are one draw:
+        each call costs a few snapshots, not a draw.  Every other change of
+        what a draw depends on draws the pending instances first (State._touch,
+        glBegin, a different source, new current values), so each instance
+        is drawn with the state of its call.  Instances of one draw are
+        rasterized in order, each a pass of its own through llvmpipe's draw
+        module (draw_pt.c draws instance by instance), as separate draws are.
+        What cannot be drawn so (unfilled or non-triangle geometry, quad
+        strips, whose split depends on each call's clip test, a user program,
+        GL_SELECT/GL_FEEDBACK) is drawn now."""
+        s = self.state
+        if (cls != TRIANGLE_CLASS or source._strips or source.vertex_edge_flags is not None
+                or self.user_program is not None or self.capture is not None
+                or s.polygon_mode != _FILLED):
+            return self.draw_now(cls, source)
+        asm = self.asm
+        if asm.segments or self.bitmaps:
+            self.flush()
+        asm.reset_format()  # FLUSH_FOR_DRAW
+        asm.compact()
+        current = self._current_columns(source)
+        material = shininess = None
+        caps = s.caps
+        if caps[GL_LIGHTING]:
+            lt = s.lighting
+            if self._mat_snap_for != lt.material_serial:
+                front, back = lt.materials
+                self._mat_snap = tuple(front.props) + tuple(back.props)
+                self._mat_snap_for = lt.material_serial
+            material = self._mat_snap
+            # (the shininess shapes the program: materials.shininess_is_zero;
+            # with color material, whether glColor came since a glPopAttrib)
+            shininess = (material[4], material[9],
+                         caps[GL_COLOR_MATERIAL] and asm.color_set_since_freeze)
+        projection = s.projection.snapshot(False)
+        # (a user clip plane's clip-space equation is one per draw: clip.py)
+        clipping = projection if s.clip.mask() else None
+        signature = (current, shininess, clipping)
+        pending = self.instances
+        if pending is not None and (pending[1] is not source or pending[2] != signature
+                                    or len(pending[3]) >= self.max_slots):
+            self._draw_instances()
+            pending = None
+        if pending is None:
+            pending = self.instances = (cls, source, signature, [], [], [],
+                                        ("now", s.modelview.serial, s.projection.serial))
+        pending[3].append(s.modelview.snapshot())
+        pending[4].append(projection)
+        pending[5].append(material)
+
+    def _current_columns(self, source):
+        """The current values the draw of ``source`` reads as constants (the
+        columns it lacks), as _constants would find them: kept up to date by
+        reading only the records appended since the last call."""
+        asm = self.asm
+        stream = asm.stream
+        n = len(stream)
+        cached = self._current_for
+        if cached is not None and cached[0] == asm.resets and cached[1] <= n:
+            values = self._current_values
+            if cached[1] < n:
+                values = dict(values)
+                for i in range(cached[1], n, RECORD):
+                    entry = _CURRENT.get(stream[i])
+                    if entry is not None:
+                        values[entry[0]] = _current_value(entry[1], stream, i)
+        else:
+            values = {"a_color": asm.current(COLOR),
+                      "a_normal": asm.current(NORMAL)[:3] + (1.0,),
+                      "a_fogcoord": (asm.current_fog(), 0.0, 0.0, 1.0),
+                      "a_secondary": asm.current_secondary()}
+            for unit, name in enumerate(_TEXCOORD_COLUMNS):
+                values[name] = asm.current_texcoord(unit)
+        self._current_for, self._current_values = (asm.resets, n), values
+        present = source.present
+        return tuple((name, value) for name, value in values.items() if name not in present)
+
+    def _draw_instances(self):
+        """Draw the pending instances (see draw_list): up to max_slots calls
+        of one source, their matrices in the slots, a_slot per instance, the
+        material properties that differ between them per instance."""
+        cls, source, signature, modelviews, projections, materials, serial = self.instances
+        self.instances = None
+        s = self.state
+        n = len(modelviews)
+        names, varying, lt, saved = [("a_slot", 1)], 0, None, None
+        rows = [[float(k)] for k in range(n)]
+        first = materials[0]
+        if first is not None:
+            lt = s.lighting
+            for i in range(10):
+                value = first[i]
+                if any(m[i] != value for m in materials):
+                    varying |= 1 << i
+                    names.append((f"a_mat{i}", 4))
+                    for row, m in zip(rows, materials):
+                        row.extend(m[i] + (0.0, 0.0, 0.0, 1.0)[len(m[i]):])
+            if tuple(lt.materials[0].props) + tuple(lt.materials[1].props) != first:
+                # The material of the instances, not the one current now: the
+                # uniforms (and the key: shininess) take the first instance's.
+                from .lighting import Material
+                saved = lt.materials
+                front, back = Material(), Material()
+                front.props, back.props = list(first[:5]), list(first[5:])
+                lt.materials = [front, back]
+                lt.material_serial += 1
+        self.instance_vbo.write(np.array(rows, np.float32).tobytes())
+        self._texture_slots = None
+        s.texture.analyse()
+        self._instances = n
+        self._constant_override = dict(signature[0])
+        try:
+            # (one instance: the matrices draw_now would name so, uploaded once)
+            self.draw(cls, InstancedSource(source, tuple(names), varying),
+                      (modelviews, projections), serial if n == 1 else ("instances", self._batch_id))
+        finally:
+            self._instances = 1
+            self._constant_override = None
+            self._batch_id += 1
+            if saved is not None:
+                lt.materials = saved
+                lt.material_serial += 1
+
     def texture_rebound(self, obj):
         """glBindTexture of ``obj`` on unit 0 in the middle of a batch: True
         when the batch can go on with it (a new slot at the next glBegin),
         False when it must be drawn first (bitmaps waiting, a user program,
         no room for another texture or slot)."""
-        if self.bitmaps or self.user_program is not None:
+        if self.bitmaps or self.user_program is not None or self.instances is not None:
             return False
         if self.asm.segments:
             distinct = {id(t) for t in self._slot_textures} | {id(obj)}
@@ -528,19 +677,26 @@ class Renderer:
         owner = np.maximum(np.searchsorted(firsts, np.arange(n), side="right") - 1, 0)
         return slots[owner].reshape(n, 1)
 
-    def make_vao(self, program, vbo, layout, ibo):
+    def make_vao(self, program, vbo, layout, ibo, instanced=None):
         """A vertex array reading ``layout`` from ``vbo`` for ``program``;
-        columns the program does not read are skipped as padding."""
+        columns the program does not read are skipped as padding.
+        ``instanced``: (buffer, layout) of per-instance columns as well."""
         used = {name for name, _ in program.attributes}
         aliases = getattr(program, "aliases", None) or {}  # (a user program's generic arrays)
-        fmt, names = [], []
-        for name, width in layout:
-            if name in used:
-                fmt.append(f"{width}f")
-                names.append(aliases.get(name, name))
-            else:
-                fmt.append(f"{4 * width}x")
-        content = [(vbo, " ".join(fmt), *names)]
+        content = []
+        buffers = [(vbo, layout, "")]
+        if instanced is not None:
+            buffers.append((instanced[0], instanced[1], "/i"))
+        for buffer, columns, suffix in buffers:
+            fmt, names = [], []
+            for name, width in columns:
+                if name in used:
+                    fmt.append(f"{width}f")
+                    names.append(aliases.get(name, name))
+                else:
+                    fmt.append(f"{4 * width}x")
+            if names or not content:
+                content.append((buffer, " ".join(fmt) + suffix, *names))
         if ibo is None:
             return self.mgl.vertex_array(program.mgl, content, skip_errors=True)
         return self.mgl.vertex_array(program.mgl, content, ibo, index_element_size=4,
@@ -549,10 +705,13 @@ class Renderer:
     def _constants(self, program, present):
         """Current values for what the program reads but the source lacks."""
         asm = self.asm
+        override = self._constant_override
         for name, _ in program.attributes:
             if name in present or name not in program.locations:
                 continue
-            if name == "a_slot":
+            if override is not None and name in override:
+                value = override[name]  # (an instanced draw's: as its calls found them)
+            elif name == "a_slot":
                 value = (0.0, 0.0, 0.0, 1.0)
             elif name == "a_color":
                 value = asm.current(COLOR)
@@ -679,7 +838,7 @@ class Renderer:
         if rasterization.outline_stipple_pass(key):  # (the counters' triangle numbers)
             program.set("u_prim_base", first // 3, struct.pack("i", first // 3))
         self._aaline_rebind()
-        vao.render(cls, vertices=count, first=first)
+        vao.render(cls, vertices=count, first=first, instances=self._instances)
         self.draws += 1
 
     def _aaline_rebind(self):
@@ -722,7 +881,7 @@ class Renderer:
         if not bits:
             return
         self.asm.mesa_flush()  # (glBitmap flushes vbo_exec)
-        if self.asm.segments:
+        if self.asm.segments or self.instances is not None:
             self.flush()  # what came first is drawn first
         if self._glyphs is None:
             self._glyphs = GlyphAtlas(self.mgl)
@@ -809,6 +968,37 @@ class Renderer:
         self.vbo.release()
         self.unfilled_vbo.release()
         self.ibo.release()
+        self.instance_vbo.release()
+
+
+def _current_value(kind, stream, i):
+    """A current-value record as _constants gives it (see _CURRENT)."""
+    if kind is None:
+        return tuple(stream[i + 1:i + RECORD])
+    if kind == "normal":
+        return tuple(stream[i + 1:i + 4]) + (1.0,)
+    return (stream[i + 1], 0.0, 0.0, 1.0)
+
+
+class InstancedSource:
+    """A StaticSource drawn as instances (Renderer.draw_list): its geometry,
+    plus per-instance columns (the matrix slot, varying material
+    properties) from the renderer's instance buffer."""
+
+    def __init__(self, static, instance_layout, vertex_material_mask):
+        self.static = static
+        self.segments = static.segments
+        self.layout = instance_layout
+        self.vertex_material_mask = vertex_material_mask
+        self.color_current = static.color_current
+        self.secondary_current = getattr(static, "secondary_current", None)
+        self.present = static.present | {name for name, _ in instance_layout}
+
+    def indices(self, provoking_last, slots=None):
+        return self.static.indices(provoking_last, None)  # (no quad strips: draw_list)
+
+    def bind(self, renderer, program, provoking_last, unfilled):
+        return self.static.bind_instanced(renderer, program, provoking_last, self.layout)
 
 
 class GlyphAtlas:

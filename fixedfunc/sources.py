@@ -531,6 +531,18 @@ class StaticSource:
             vao = self._vaos[key] = renderer.make_vao(program, vbo, layout, None)
         return vao, count, self.present | {"a_edge"}
 
+    def bind_instanced(self, renderer, program, provoking_last, instance_layout):
+        """bind() for an instanced draw (renderer.draw_list): the instance
+        columns ``instance_layout`` come from the renderer's instance buffer."""
+        split_key = self._key if self._key in self._indices else provoking_last
+        indices, _, ibo = self._indices[split_key]
+        key = (program.key, split_key, instance_layout)
+        vao = self._vaos.get(key)
+        if vao is None:
+            vao = self._vaos[key] = renderer.make_vao(
+                program, self.vbo, self.layout, ibo, (renderer.instance_vbo, instance_layout))
+        return vao, len(indices), self.present
+
     def release(self):
         for vao in self._vaos.values():
             vao.release()

@@ -187,12 +187,16 @@ class State:
         code, self.error_flag = self.error_flag, GL_NO_ERROR
         return code
 
-    def _touch(self):
+    def _touch(self, values=False):
         """State the pending batch depends on is about to change: draw it.
-        (Mesa's FLUSH_VERTICES, which also resets vbo_exec's vertex format.)"""
+        (Mesa's FLUSH_VERTICES, which also resets vbo_exec's vertex format.)
+        ``values``: a change that pending list instances carry per instance
+        (glMaterial: renderer.draw_list), which they need not be drawn for."""
         self.asm.mesa_flush()
-        if self.asm.segments or self.renderer.bitmaps:
-            self.renderer.flush()
+        renderer = self.renderer
+        if self.asm.segments or renderer.bitmaps or (renderer.instances is not None
+                                                     and not values):
+            renderer.flush()
 
     def material(self, face, pname, params):
         """glMaterial outside glBegin/glEnd: for vbo_exec an attribute (it
@@ -422,7 +426,8 @@ class State:
         if cls is None:
             return self.error(GL_INVALID_ENUM)
         asm = self.asm
-        if (asm.segments and asm.batch_class != cls) or self.renderer.bitmaps:
+        if (asm.segments and asm.batch_class != cls) or self.renderer.bitmaps \
+                or self.renderer.instances is not None:
             self.renderer.flush()
         asm.compact()
         # Every matrix call is a FLUSH_VERTICES in Mesa, even one that

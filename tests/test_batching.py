@@ -1,0 +1,288 @@
+"""Display-list calls batched into instanced draws (renderer.draw_list),
+against Mesa pixel for pixel, and the counters that show the batching.
+
+Each scene calls one prebuilt list many times with only values changed in
+between (matrices, materials, current color), the way the issue-13
+benchmark's 400-object scene does, then breaks the batch in the ways a
+program does: immediate mode in between, a projection or light change, a
+glPushAttrib/glPopAttrib, a non-affine matrix, a clip plane...  The
+frames must equal Mesa's exactly (off_threshold=0)."""
+import pytest
+
+import fixedfunc
+from fixedfunc import gl as G
+
+EXACT = dict(off_threshold=0, max_off_fraction=0.0)
+
+_FACES = (((0, 0, 1), ((-1, -1, 1), (1, -1, 1), (1, 1, 1), (-1, 1, 1))),
+          ((0, 0, -1), ((-1, -1, -1), (-1, 1, -1), (1, 1, -1), (1, -1, -1))),
+          ((0, 1, 0), ((-1, 1, -1), (-1, 1, 1), (1, 1, 1), (1, 1, -1))),
+          ((0, -1, 0), ((-1, -1, -1), (1, -1, -1), (1, -1, 1), (-1, -1, 1))),
+          ((1, 0, 0), ((1, -1, -1), (1, 1, -1), (1, 1, 1), (1, -1, 1))),
+          ((-1, 0, 0), ((-1, -1, -1), (-1, -1, 1), (-1, 1, 1), (-1, 1, -1))))
+
+
+def _cube_list(gl, texcoords=False):
+    cube = gl.glGenLists(1)
+    gl.glNewList(cube, gl.GL_COMPILE)
+    gl.glBegin(gl.GL_QUADS)
+    for n, corners in _FACES:
+        gl.glNormal3f(*n)
+        for k, v in enumerate(corners):
+            if texcoords:
+                gl.glTexCoord2f(float(k in (1, 2)), float(k in (2, 3)))
+            gl.glVertex3f(*v)
+    gl.glEnd()
+    gl.glEndList()
+    return cube
+
+
+def _view(gl, glu):
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    glu.gluPerspective(40.0, 1.0, 1.0, 40.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0.0, 0.0, -14.0)
+    gl.glRotatef(25.0, 1.0, 1.0, 0.0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+
+
+def _lit(gl):
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [1.0, 1.0, 2.0, 0.0])
+
+
+def _color(k):
+    return [(k % 7) / 7.0, (k % 5) / 5.0, (k % 3) / 3.0, 1.0]
+
+
+def _objects(gl, cube, n=16, between=None, scale=0.35):
+    for k in range(n):
+        gl.glPushMatrix()
+        gl.glTranslatef(-3.0 + 2.0 * (k % 4), -3.0 + 2.0 * (k // 4), 0.0)
+        gl.glScalef(scale, scale, scale)
+        gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, _color(k))
+        if between is not None:
+            between(gl, k)
+        gl.glCallList(cube)
+        gl.glPopMatrix()
+
+
+def _scene(between=None, setup=None, texcoords=False, scale=0.35):
+    def scene(gl, glu):
+        _view(gl, glu)
+        _lit(gl)
+        if setup is not None:
+            setup(gl, glu)
+        cube = _cube_list(gl, texcoords)
+        _objects(gl, cube, between=between, scale=scale)
+    return scene
+
+
+def _immediate(gl, k):
+    if k % 3 == 1:
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glNormal3f(0.0, 0.0, 1.0)
+        gl.glVertex3f(-2.0, -2.0, 1.5)
+        gl.glVertex3f(2.0, -2.0, 1.5)
+        gl.glVertex3f(0.0, 2.0, 1.5)
+        gl.glEnd()
+
+
+def _projection_change(gl, k):
+    if k == 7:
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glFrustum(-0.4, 0.4, -0.4, 0.4, 1.0, 40.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+
+
+def _light_move(gl, k):
+    if k % 5 == 2:
+        # (transformed by the modelview of the moment: each object's own)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [0.5, -1.0, 2.0, 1.0])
+
+
+def _push_pop(gl, k):
+    if k % 4 == 0:
+        gl.glPushAttrib(gl.GL_LIGHTING_BIT)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_EMISSION, [0.3, 0.0, 0.2, 1.0])
+        gl.glPopAttrib()
+    elif k % 4 == 1:
+        gl.glPushAttrib(gl.GL_ENABLE_BIT)
+        gl.glEnable(gl.GL_LIGHT1)
+        gl.glDisable(gl.GL_DEPTH_TEST)
+        gl.glPopAttrib()
+
+
+def _non_affine(gl, k):
+    if k % 3 == 0:
+        gl.glMultMatrixf([1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.05 * k,
+                          0.0, 0.0, 1.0, 0.02, 0.0, 0.0, 0.0, 1.0])
+
+
+def _scaled(gl, k):
+    gl.glScalef(1.0 + 0.1 * k, 1.0 + 0.1 * k, 1.0 + 0.1 * k)
+
+
+def _shininess(gl, k):
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, (0.0, 0.0, 10.0, 40.0)[k % 4 // 1])
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, [0.1 * (k % 8), 0.8, 0.6, 1.0])
+
+
+def _color_material(gl, k):
+    gl.glColor3f(*_color(k + 3)[:3])
+
+
+def _setup_two_side(gl, glu):
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+    gl.glMaterialfv(gl.GL_BACK, gl.GL_AMBIENT, [0.1, 0.6, 0.1, 1.0])
+    gl.glDisable(gl.GL_DEPTH_TEST)  # (the far faces show through: back faces)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+
+
+def _setup_normalize(gl, glu):
+    gl.glEnable(gl.GL_NORMALIZE)
+
+
+def _setup_rescale(gl, glu):
+    gl.glEnable(gl.GL_RESCALE_NORMAL)
+
+
+def _setup_color_material(gl, glu):
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glColorMaterial(gl.GL_FRONT_AND_BACK, gl.GL_AMBIENT_AND_DIFFUSE)
+
+
+def _setup_fog(gl, glu):
+    gl.glEnable(gl.GL_FOG)
+    gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+    gl.glFogf(gl.GL_FOG_START, 10.0)
+    gl.glFogf(gl.GL_FOG_END, 18.0)
+    gl.glFogfv(gl.GL_FOG_COLOR, [0.3, 0.3, 0.5, 1.0])
+
+
+def _setup_texture(gl, glu):
+    import numpy as np
+    image = np.random.default_rng(5).integers(0, 256, (8, 8, 3), dtype=np.uint8)
+    tex = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 8, 8, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE,
+                    image)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+
+
+def _setup_clip(gl, glu):
+    gl.glClipPlane(gl.GL_CLIP_PLANE0, [1.0, 0.3, 0.0, 0.5])
+    gl.glEnable(gl.GL_CLIP_PLANE0)
+
+
+SCENES = {
+    "plain": _scene(),
+    "immediate_between": _scene(_immediate),
+    "two_side": _scene(setup=_setup_two_side),
+    "projection_change": _scene(_projection_change),
+    "light_move": _scene(_light_move),
+    "push_pop_attrib": _scene(_push_pop),
+    "non_affine": _scene(_non_affine),
+    "normalize": _scene(_scaled, _setup_normalize),
+    "rescale_normal": _scene(_scaled, _setup_rescale),
+    "unnormalized_scale": _scene(_scaled),
+    "shininess": _scene(_shininess),
+    "color_material": _scene(_color_material, _setup_color_material),
+    "fog": _scene(setup=_setup_fog),
+    "texture": _scene(setup=_setup_texture, texcoords=True),
+    "clip_plane": _scene(setup=_setup_clip, scale=0.9),
+}
+
+
+@pytest.mark.parametrize("name", list(SCENES))
+def test_batched_list_calls_match_mesa(check, name):
+    check(SCENES[name], 48, 48, name=f"batching-{name}", **EXACT)
+
+
+def test_unlit_current_color_between_calls(check):
+    """Unlit, a glColor before each call: the color is a constant of each
+    instance's draw (the list sets none), a new color ends the batch."""
+    def scene(gl, glu):
+        _view(gl, glu)
+        cube = _cube_list(gl)
+        for k in range(12):
+            gl.glPushMatrix()
+            gl.glTranslatef(-3.0 + 2.0 * (k % 4), -2.0 + 2.0 * (k // 4), 0.0)
+            gl.glScalef(0.4, 0.4, 0.4)
+            if k % 2:
+                gl.glColor3f(*_color(k)[:3])
+            gl.glCallList(cube)
+            gl.glPopMatrix()
+        gl.glColor3f(1.0, 0.0, 0.0)  # (after the last call: not the calls' color)
+        gl.glFlush()
+    check(scene, 48, 48, **EXACT)
+
+
+def _frame(cube):
+    G.glClear(G.GL_COLOR_BUFFER_BIT | G.GL_DEPTH_BUFFER_BIT)
+    _objects(G, cube, n=40)
+
+
+def test_counters_list_calls_become_few_draws():
+    """40 calls of one list, each with its own matrix and material: one
+    draw per slot-array's worth of instances; a second frame compiles
+    nothing and uploads only the matrices and the changed material."""
+    from fixedfunc import glu
+    with fixedfunc.headless(32, 32, backend="egl") as ctx:
+        _view(G, glu)
+        _lit(G)
+        cube = _cube_list(G)
+        _frame(cube)
+        G.glFinish()
+        before = dict(ctx.stats)
+        _frame(cube)
+        G.glFinish()
+        after = ctx.stats
+        draws = after["draws"] - before["draws"]
+        slots = ctx.renderer.max_slots
+        assert draws == -(-40 // slots)
+        assert after["compiles"] == before["compiles"]  # values changed, not the key
+        # Per draw: u_mvp, u_modelview, u_normal (the instances' matrices) and
+        # the material uniforms where the first instance's differ from the
+        # last draw's; nothing else (the lights did not change).
+        assert after["uploads"] - before["uploads"] <= draws * 9
+        # A frame that repeats the last draw's state uploads nothing.
+        G.glCallList(cube)
+        G.glFinish()
+        G.glCallList(cube)
+        G.glFinish()
+        again = ctx.stats["uploads"]
+        G.glCallList(cube)
+        G.glFinish()
+        assert ctx.stats["uploads"] == again
+    ctx.release()
+
+
+def test_counters_batch_breaks_only_on_state():
+    """A light change between calls ends the batch; glMaterial does not."""
+    from fixedfunc import glu
+    with fixedfunc.headless(32, 32, backend="egl") as ctx:
+        _view(G, glu)
+        _lit(G)
+        cube = _cube_list(G)
+        G.glFinish()
+        d0 = ctx.stats["draws"]
+        for k in range(6):
+            G.glMaterialfv(G.GL_FRONT, G.GL_DIFFUSE, _color(k))
+            G.glCallList(cube)
+        G.glFinish()
+        d1 = ctx.stats["draws"]
+        assert d1 - d0 == 1
+        for k in range(6):
+            G.glLightfv(G.GL_LIGHT0, G.GL_DIFFUSE, _color(k))
+            G.glCallList(cube)
+        G.glFinish()
+        assert ctx.stats["draws"] - d1 == 6
+    ctx.release()
