@@ -159,6 +159,73 @@ def glGetMapiv(target, query, v):
     return _get_map(target, query, v, np.int32)
 
 
+def _get_n_map(target, query, buf_size, v, dtype, allocate):
+    """ARB_robustness's glGetnMap*v as Mesa's _mesa_GetnMap*vARB: glGetMap's
+    errors first, then GL_INVALID_OPERATION (nothing written) where the
+    answer needs more than ``buf_size`` bytes.  ``allocate``: PyOpenGL's
+    OpenGL.GL.ARB.robustness form, whose ``v`` may be None (an array of
+    bufSize // 8 doubles, or of bufSize floats or ints, zeroed), is
+    converted to the type (a copy) and checked to hold that many, and whose
+    result is that array, or its only element."""
+    state = _gl._ctx.state
+    buf_size = int(np.int32(int(buf_size) & 0xFFFFFFFF)) if not isinstance(buf_size, float) \
+        else int(buf_size)  # (GLsizei)
+    count = buf_size // 8 if dtype is np.float64 else buf_size
+    out = v
+    if allocate:
+        if v is None:
+            out = np.zeros(count, dtype)
+        else:
+            out = v if isinstance(v, np.ndarray) and v.dtype == dtype else np.array(v, dtype)
+            if out.nbytes < count * out.itemsize:
+                raise ValueError(f"v: output array holds {out.nbytes} byte(s), but the call "
+                                 f"will write {count * out.itemsize}. Pass a larger array, or "
+                                 f"None to have one allocated.")
+    if state.asm.mode is not None:
+        state.error(0x0502)  # GL_INVALID_OPERATION (inside glBegin/glEnd)
+    else:
+        values = state.get_map(int(target), int(query))
+        if values is not None:
+            if len(values) * np.dtype(dtype).itemsize > buf_size:
+                state.error(0x0502)  # (out of bounds: bufSize)
+            else:
+                _get_map(target, query, out, dtype)
+    if not allocate:
+        return None
+    return out[0] if count == 1 else out
+
+
+@_export
+def glGetnMapdv(target, query, bufSize, v):
+    return _get_n_map(target, query, bufSize, v, np.float64, False)
+
+
+@_export
+def glGetnMapfv(target, query, bufSize, v):
+    return _get_n_map(target, query, bufSize, v, np.float32, False)
+
+
+@_export
+def glGetnMapiv(target, query, bufSize, v):
+    return _get_n_map(target, query, bufSize, v, np.int32, False)
+
+
+def glGetnMapdvARB(target, query, bufSize, v=None):
+    return _get_n_map(target, query, bufSize, v, np.float64, True)
+
+
+def glGetnMapfvARB(target, query, bufSize, v=None):
+    return _get_n_map(target, query, bufSize, v, np.float32, True)
+
+
+def glGetnMapivARB(target, query, bufSize, v=None):
+    return _get_n_map(target, query, bufSize, v, np.int32, True)
+
+
+#: The names without SIGNATURES (not PyOpenGL's GL 1.x): converted here.
+PLAIN = ("glGetnMapdv", "glGetnMapfv", "glGetnMapiv")
+
+
 def _alias(func, name):
     code = func.__code__.replace(co_name=name)
     clone = type(func)(code, func.__globals__, name, func.__defaults__, func.__closure__)

@@ -1740,7 +1740,7 @@ _check_fog_functions()
 from .evalgl import *  # noqa: E402,F401,F403  glMap1f, glMapGrid2f, glEvalMesh2, glGetMapfv...
 from . import evalgl as _evalgl  # noqa: E402
 
-_export_checked(_evalgl, _evalgl.SIGNATURES)
+_export_checked(_evalgl, _evalgl.SIGNATURES, plain=_evalgl.PLAIN)
 
 
 # -- the secondary color (secondarygl.py): vertex calls like glColor3's; the pointer checked ----
@@ -1904,6 +1904,9 @@ def _extension_names():
                 "GL_COMPRESSED_TEXTURE_FORMATS", "GL_NUM_COMPRESSED_TEXTURE_FORMATS",
                 "GL_TEXTURE_COMPRESSED", "GL_TEXTURE_COMPRESSED_IMAGE_SIZE",
                 "GL_TEXTURE_COMPRESSION_HINT")}),
+        ("ARB", "robustness"): ({
+            name + "ARB": (getattr(_evalgl, name + "ARB"), name) for name in (
+                "glGetnMapdv", "glGetnMapfv", "glGetnMapiv")}, {}),
         ("ARB", "multisample"): ({
             "glSampleCoverageARB": (_fragmentgl.glSampleCoverage, "glSampleCoverage")}, {
             name + "_ARB": name for name in (

@@ -730,3 +730,84 @@ def test_evaluation_keeps_the_current_values(backend):
     from test_deviations import _matches_reference
     assert testing.run_mesa(_stale(False)) == [0.0, 0.0, 0.0, 0.0]
     _matches_reference(backend, "stale", _stale(False), _stale(True), size=48)
+
+
+# -- glGetnMap*v (ARB_robustness, GL 4.5) ----------------------------------------------
+def _getn_probe(names):
+    """Every query of a 1D and a 2D map (and an unset one) under bufSizes
+    around what each needs, with PyOpenGL's OpenGL.GL.ARB.robustness forms
+    (v None: allocated; an array given) or the GL 4.5 ones (v given)."""
+    def probe(gl, glu):
+        import numpy as np
+        if names == "ARB":
+            if gl.__name__.startswith("OpenGL"):
+                import OpenGL.GL.ARB.robustness as R
+                get = {c: getattr(R, f"glGetnMap{c}vARB") for c in "dfi"}
+            else:
+                get = {c: gl._EXTENSION_NAMES[("ARB", "robustness")][f"glGetnMap{c}vARB"]
+                       for c in "dfi"}
+        else:
+            get = {c: getattr(gl, f"glGetnMap{c}v") for c in "dfi"}
+        gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.5, 2.0,
+                   np.arange(12, dtype=np.float32).reshape(4, 3) * 0.75 - 2.6)
+        gl.glMap2d(gl.GL_MAP2_COLOR_4, -1.0, 1.0, 0.25, 3.5,
+                   np.arange(24, dtype=np.float64).reshape(2, 3, 4) * 1.5)
+        out = []
+        for c, dt in (("d", np.float64), ("f", np.float32), ("i", np.int32)):
+            item = np.dtype(dt).itemsize
+            for target in ("GL_MAP1_VERTEX_3", "GL_MAP2_COLOR_4", "GL_MAP1_NORMAL"):
+                for query, n in (("GL_COEFF", 24), ("GL_ORDER", 2), ("GL_DOMAIN", 4)):
+                    for size in sorted({0, item, 2 * item, 3 * item, 4 * item, 12 * item,
+                                        24 * item, 25 * item, 24 * item - 1}):
+                        v = None if names == "ARB" and size % 3 else np.full(256, -7, dt)
+                        try:
+                            r = get[c](getattr(gl, target), getattr(gl, query), size, v)
+                            e = 0
+                        except gl.GLError as exc:
+                            r, e = None, int(exc.err)
+                        r = None if r is None else (type(r).__name__, np.asarray(r).tolist())
+                        out.append((c, target, query, size, e, r,
+                                    None if v is None else v[:40].tolist()))
+            for args in ((0x1234, gl.GL_COEFF, 100), (gl.GL_MAP1_VERTEX_3, 0x1234, 100),
+                         (gl.GL_MAP1_VERTEX_3, 0x1234, 0), (0x1234, gl.GL_ORDER, 0)):
+                v = np.full(256, -7, dt)
+                try:
+                    get[c](*args, v)
+                    out.append((c, args, 0, v[:40].tolist()))
+                except gl.GLError as exc:
+                    out.append((c, args, int(exc.err), v[:40].tolist()))
+            if names == "ARB":  # (PyOpenGL refuses an array shorter than bufSize says)
+                try:
+                    get[c](gl.GL_MAP1_VERTEX_3, gl.GL_COEFF, 1000, np.zeros(64, dt))
+                except ValueError as exc:
+                    out.append(str(exc.args[0]))
+        return out
+    return probe
+
+
+def test_getn_map_arb_as_mesa(backend):
+    """OpenGL.GL.ARB.robustness' glGetnMap{d,f,i}vARB: Mesa's bufSize
+    check (GL_INVALID_OPERATION, nothing written), PyOpenGL's allocation
+    (bufSize // 8 doubles, bufSize floats or ints) and results."""
+    run_mesa, run_fixedfunc = testing.run_mesa, testing.run_fixedfunc
+    probe = _getn_probe("ARB")
+    expected = run_mesa(probe)
+    assert any(row[4] == 0x0502 for row in expected[:-4])
+    assert run_fixedfunc(probe, backend) == expected
+
+
+def test_getn_map_gl45_names_write_as_the_arb_ones():
+    """Mesa 22.3's glGetnMap{d,f,i}v (GL 4.5 names, through PyOpenGL) write
+    nothing and raise nothing: a no-op entry point (README's deviations).
+    fixedfunc's answer as the ARB ones, which Mesa has."""
+    run_mesa, run_fixedfunc = testing.run_mesa, testing.run_fixedfunc
+    mesa = run_mesa(_getn_probe("GL45"))
+    assert all(row[4] == 0 and row[-1] == [-7] * 40 for row in mesa if len(row) == 7)
+    arb = run_mesa(_getn_probe("ARB"))
+    ours = run_fixedfunc(_getn_probe("GL45"))
+    arb = [row for row in arb if not isinstance(row, str)]
+    assert len(arb) == len(ours)
+    for a, b in zip(arb, ours):  # (same errors; the values where the ARB wrote into v)
+        assert a[:5] == b[:5]
+        if len(a) == 7 and a[6] is not None:
+            assert a[6] == b[6]
