@@ -1092,6 +1092,7 @@ GL_TEXTURE_WIDTH, GL_TEXTURE_HEIGHT, GL_TEXTURE_DEPTH = 0x1000, 0x1001, 0x8071
 GL_TEXTURE_INTERNAL_FORMAT, GL_TEXTURE_BORDER = 0x1003, 0x1005
 GL_TEXTURE_RED_SIZE, GL_TEXTURE_DEPTH_SIZE = 0x805C, 0x884A
 GL_TEXTURE_COMPRESSED = 0x86A1
+GL_TEXTURE_STENCIL_SIZE = 0x88F1
 LEVEL_SIZE_PNAMES = (0x805C, 0x805D, 0x805E, 0x805F, 0x8060, 0x8061, 0x884A)  # R G B A L I D
 _MAX_LEVELS = {GL_TEXTURE_1D: 15, GL_TEXTURE_2D: 15, GL_TEXTURE_3D: 12, GL_TEXTURE_CUBE_MAP: 15}
 _MAX_SIZE = {GL_TEXTURE_1D: 16384, GL_TEXTURE_2D: 16384, GL_TEXTURE_3D: 2048,
@@ -1584,8 +1585,8 @@ class _Images:
             return (img.height - (2 * b if dims >= 2 and img.height >= 3 else 0) if img else 0,)
         if pname == GL_TEXTURE_DEPTH:
             return (img.depth - (2 * b if dims == 3 and img.depth >= 3 else 0) if img else 0,)
-        if pname == GL_TEXTURE_INTERNAL_FORMAT:  # (a missing proxy image: GL_RGBA)
-            return (img.internal if img else GL_RGBA if target in PROXY_OF else 1,)
+        if pname == GL_TEXTURE_INTERNAL_FORMAT:  # (a missing image: GL_RGBA, GL 4.0's default)
+            return (img.internal if img else GL_RGBA,)
         if pname == GL_TEXTURE_BORDER:
             return (img.border - b if img else 0,)
         compressed = img is not None and img.internal in COMPRESSED
@@ -1595,6 +1596,8 @@ class _Images:
             if not compressed:
                 return err(GL_INVALID_OPERATION)
             return (compressed_size(img.internal, img.width, img.height, img.depth),)
+        if pname == GL_TEXTURE_STENCIL_SIZE:  # (the depth-stencil formats' 8 bits)
+            return (8 if img is not None and img.internal in (0x84F9, 0x88F0, 0x8CAD) else 0,)
         if pname in LEVEL_SIZE_PNAMES:
             if img is None:
                 return (0,)
