@@ -38,6 +38,7 @@ class Case:
     mesa_defs: dict = None                           # Mesa's (default: defs)
     compare: bool = True                             # final frames must match
     rss: bool = False                                # report RSS growth
+    latency: bool = False                            # process start to first frame
 
     def job(self, side, frames, outdir):
         return {"case": self.name, "scene": self.scene, "size": self.size,
@@ -61,7 +62,13 @@ CASES = {c.name: c for c in (
          "GL_SMOOTH", size=512, defs={"PHONG": True}, mesa_defs={"PHONG": False},
          compare=False),
     Case("texfog", "texfog", "textured, fogged scene (1600 quads, GL_LINEAR fog, GL_MODULATE)"),
+    Case("first_frame", "objects", "process start to the first frame of the 400-object scene, "
+         "shader caches cold and warm", frames=0, warmup=0, latency=True),
 )}
+# first_frame's configurations: Mesa's shader disk cache in a fresh folder
+# (the first run cold, the second warm), or off.  Both sides' drivers use it.
+LATENCY_CONFIGS = {"Mesa shader cache on": {},
+                   "MESA_SHADER_CACHE_DISABLE=true": {"MESA_SHADER_CACHE_DISABLE": "true"}}
 SIDES = ("fixedfunc", "mesa")
 
 
@@ -87,6 +94,17 @@ class Progress:
         self.stream.flush()
 
 
+def _child_env(workdir, extra=None):
+    """The workers' environment: Python's bytecode cached (in the work
+    folder, so that the checkout stays clean) as an installed package's is,
+    even where PYTHONDONTWRITEBYTECODE is set."""
+    env = dict(os.environ)
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    env["PYTHONPYCACHEPREFIX"] = os.path.join(workdir, "pycache")
+    env.update(extra or {})
+    return env
+
+
 def _spawn(side, jobs, backend, workdir, env=None, tag=""):
     """Run one worker process; its parsed result."""
     spec_path = os.path.join(workdir, f"spec-{side}{tag}.json")
@@ -96,7 +114,7 @@ def _spawn(side, jobs, backend, workdir, env=None, tag=""):
     with open(spec_path, "w", encoding="utf-8") as f:
         json.dump(spec, f)
     proc = subprocess.run([sys.executable, "-m", "benchmarks.worker", spec_path], cwd=ROOT,
-                          env=env, capture_output=True, text=True)
+                          env=env or _child_env(workdir), capture_output=True, text=True)
     if proc.returncode != 0:
         raise RuntimeError(f"the {side} worker failed ({proc.returncode}):\n{proc.stderr}")
     with open(result_path, encoding="utf-8") as f:
@@ -129,8 +147,40 @@ def _machine():
     return f"{model}, {os.cpu_count()} CPUs"
 
 
+def _latency(case, rounds, backends, workdir, progress, configs):
+    """first_frame: per configuration and side, a cold run (fresh cache
+    folders) and a warm one (the same folders again), each round."""
+    out = {}
+    for r in range(rounds):
+        for name, extra in configs.items():
+            for side in (SIDES if r % 2 == 0 else SIDES[::-1]):
+                cache = tempfile.mkdtemp(prefix="cache-", dir=workdir)
+                env = _child_env(workdir, dict(extra, MESA_SHADER_CACHE_DIR=cache))
+                for temp in ("cold", "warm"):
+                    outdir = os.path.join(workdir, f"latency-{r}-{side}-{temp}")
+                    os.makedirs(outdir, exist_ok=True)
+                    res = _spawn(side, [case.job(side, 0, outdir)], backends[side], workdir,
+                                 env=env, tag=f"-lat{r}")["results"][0]
+                    entry = out.setdefault(name, {}).setdefault(side, {}).setdefault(
+                        temp, {"first_frame_s": [], "cpu_s": [], "context_s": [],
+                               "blank": False})
+                    entry["first_frame_s"].append(res["spawn_to_first_frame_s"])
+                    entry["cpu_s"].append(res["cpu_to_first_frame_s"])
+                    entry["context_s"].append(res["spawn_to_context_s"])
+                    entry["blank"] |= res["blank"]
+                    progress.step(f"round {r + 1} first frame {side} {temp}")
+    for config in out.values():
+        for side in config.values():
+            for entry in side.values():
+                entry["median_s"] = statistics.median(entry["first_frame_s"])
+                entry["median_cpu_s"] = statistics.median(entry["cpu_s"])
+    return out
+
+
 def run(args):
     cases = [CASES[n] for n in args.cases]
+    latency = [c for c in cases if c.latency]
+    cases = [c for c in cases if not c.latency]
     rounds = 1 if args.quick and args.rounds is None else (args.rounds or 3)
     frames = {c.name: args.frames or (2 if args.quick else c.frames) for c in cases}
     if args.quick and args.frames is None:
@@ -140,8 +190,13 @@ def run(args):
     workdir = tempfile.mkdtemp(prefix="fixedfunc-bench-")
     # --quick: one process per side for all cases (the smoke pass); else one
     # process per case and side, so that no case inherits another's state.
-    groups = [cases] if args.quick else [[c] for c in cases]
-    progress = Progress(rounds * len(groups) * 2)
+    groups = ([cases] if cases else []) if args.quick else [[c] for c in cases]
+    configs = ({k: v for k, v in LATENCY_CONFIGS.items() if not v} if args.quick
+               else LATENCY_CONFIGS)
+    progress = Progress(rounds * (len(groups) * 2 + len(latency) * len(configs) * 4))
+    # (one process first, so that the bytecode cache is warm for every run)
+    subprocess.run([sys.executable, "-c", "import benchmarks.worker, fixedfunc.gl, OpenGL.GL"],
+                   cwd=ROOT, env=_child_env(workdir), capture_output=True)
     raw = {c.name: {s: [] for s in SIDES} for c in cases}
     info = {}
     for r in range(rounds):
@@ -167,8 +222,10 @@ def run(args):
         for side in SIDES:
             runs = raw[c.name][side]
             per_round = [statistics.median(res["frame_s"]) * 1e3 for res in runs]
+            cpu_round = [statistics.median(res["frame_cpu_s"]) * 1e3 for res in runs]
             entry[side] = {
                 "ms_per_frame": statistics.median(per_round), "rounds_ms": per_round,
+                "cpu_ms_per_frame": statistics.median(cpu_round), "rounds_cpu_ms": cpu_round,
                 "setup_s": [res["setup_s"] for res in runs],
                 "first_frame_s": [res["first_frame_s"] for res in runs],
                 "blank": any(res["blank"] for res in runs),
@@ -178,12 +235,16 @@ def run(args):
             if side == "fixedfunc":
                 entry[side]["stats"] = runs[-1].get("stats")
         entry["ratio"] = entry["fixedfunc"]["ms_per_frame"] / entry["mesa"]["ms_per_frame"]
+        entry["cpu_ratio"] = (entry["fixedfunc"]["cpu_ms_per_frame"]
+                              / entry["mesa"]["cpu_ms_per_frame"])
         if c.compare:
             entry["frame_check"] = _compare(raw[c.name]["fixedfunc"][0]["frame"],
                                             raw[c.name]["mesa"][0]["frame"])
         else:
             entry["frame_check"] = "not compared (Mesa has no Phong shading)"
         report["cases"][c.name] = entry
+    if latency:
+        report["first_frame"] = _latency(latency[0], rounds, backends, workdir, progress, configs)
     if "phong" in report["cases"] and "gouraud" in report["cases"]:
         ph, go = report["cases"]["phong"], report["cases"]["gouraud"]
         report["phong_over_gouraud"] = (ph["fixedfunc"]["ms_per_frame"]
@@ -192,23 +253,24 @@ def run(args):
 
 
 def table(report):
-    info = report["info"]
+    ff_info, mesa_info = report["info"].get("fixedfunc", {}), report["info"].get("mesa", {})
     lines = [f"machine: {report['machine']}; Python {report['python']}",
-             f"fixedfunc: {info['fixedfunc'].get('GL_RENDERER')} "
-             f"({info['fixedfunc'].get('GL_VERSION')}, {info['fixedfunc'].get('backend')})",
-             f"Mesa:      {info['mesa'].get('GL_RENDERER')} "
-             f"({info['mesa'].get('GL_VERSION')}, {info['mesa'].get('backend')})",
-             f"median ms/frame over {report['rounds']} round(s); ratio = fixedfunc / Mesa "
-             "(below 1: fixedfunc faster)", "",
-             "| case | fixedfunc ms | Mesa ms | ratio | final frames |",
-             "|---|---:|---:|---:|---|"]
+             f"fixedfunc: {ff_info.get('GL_RENDERER')} "
+             f"({ff_info.get('GL_VERSION')}, {ff_info.get('backend')})",
+             f"Mesa:      {mesa_info.get('GL_RENDERER')} "
+             f"({mesa_info.get('GL_VERSION')}, {mesa_info.get('backend')})",
+             f"median ms/frame (wall clock) over {report['rounds']} round(s); ratio = "
+             "fixedfunc / Mesa (below 1: fixedfunc faster); CPU ratio: the same of the "
+             "process's CPU time a frame (all threads: steadier on a shared machine)", "",
+             "| case | fixedfunc ms | Mesa ms | ratio | CPU ratio | final frames |",
+             "|---|---:|---:|---:|---:|---|"]
     for name, e in report["cases"].items():
         ff, me = e["fixedfunc"], e["mesa"]
         check = e["frame_check"]
         if ff["blank"] or me["blank"]:
             check = "BLANK FRAME " + check
         lines.append(f"| {name} | {ff['ms_per_frame']:.2f} | {me['ms_per_frame']:.2f} | "
-                     f"{e['ratio']:.2f} | {check} |")
+                     f"{e['ratio']:.2f} | {e['cpu_ratio']:.2f} | {check} |")
     for name, e in report["cases"].items():
         if name == "rss":
             ff = statistics.median(e["fixedfunc"]["rss_growth_pct"])
@@ -217,6 +279,19 @@ def table(report):
                          f"fixedfunc {ff:+.1f}%, Mesa {me:+.1f}%")
     if "phong_over_gouraud" in report:
         lines.append(f"fixedfunc Phong / fixedfunc Gouraud: {report['phong_over_gouraud']:.2f}")
+    if "first_frame" in report:
+        lines += ["", "first frame: ms from process start to the first frame drawn, wall "
+                  "clock and the process's CPU time (all threads); 400-object scene; cold: "
+                  "empty cache folders, warm: the second run", "",
+                  "| shader caches | | fixedfunc cold | fixedfunc warm | Mesa cold | Mesa warm | "
+                  "ratio cold | ratio warm |", "|---|---|---:|---:|---:|---:|---:|---:|"]
+        for name, config in report["first_frame"].items():
+            ff, me = config["fixedfunc"], config["mesa"]
+            for label, k in (("wall", "median_s"), ("CPU", "median_cpu_s")):
+                lines.append(
+                    f"| {name} | {label} | {ff['cold'][k] * 1e3:.0f} | {ff['warm'][k] * 1e3:.0f}"
+                    f" | {me['cold'][k] * 1e3:.0f} | {me['warm'][k] * 1e3:.0f} | "
+                    f"{ff['cold'][k] / me['cold'][k]:.2f} | {ff['warm'][k] / me['warm'][k]:.2f} |")
     return "\n".join(lines)
 
 
@@ -246,6 +321,8 @@ def main(argv=None):
             json.dump(report, f, indent=1)
     bad = [n for n, e in report["cases"].items()
            if e["fixedfunc"]["blank"] or e["mesa"]["blank"]]
+    bad += [n for n, config in report.get("first_frame", {}).items()
+            if any(e["blank"] for side in config.values() for e in side.values())]
     return 1 if bad else 0
 
 

@@ -37,6 +37,7 @@ def _scene(name, gl_module, glu_module, defs):
 def _run_job(job, ns, finish, read_frame, spawn_time, first):
     """Set-up, one first frame, warm-up frames, then the timed frames."""
     import numpy as np
+    context_at = time.time() - spawn_time if first else None
     t = time.perf_counter()
     ns["setup"]()
     finish()
@@ -46,19 +47,21 @@ def _run_job(job, ns, finish, read_frame, spawn_time, first):
     finish()
     first_frame_s = time.perf_counter() - t
     since_spawn = time.time() - spawn_time if first else None
+    cpu = time.process_time() if first else None  # (all threads, since the process began)
     n = 1
     for _ in range(job["warmup"]):
         ns["frame"](n)
         n += 1
     finish()
     rss0 = _rss()
-    times = []
-    frame, clock = ns["frame"], time.perf_counter
+    times, cpu_times = [], []
+    frame, clock, cpu_clock = ns["frame"], time.perf_counter, time.process_time
     for _ in range(job["frames"]):
-        t = clock()
+        t, c = clock(), cpu_clock()
         frame(n)
         finish()
         times.append(clock() - t)
+        cpu_times.append(cpu_clock() - c)
         n += 1
     rss1 = _rss()
     image = read_frame()
@@ -66,7 +69,9 @@ def _run_job(job, ns, finish, read_frame, spawn_time, first):
     path = os.path.join(job["outdir"], f"{job['case']}.npy")
     np.save(path, image)
     return {"case": job["case"], "setup_s": setup_s, "first_frame_s": first_frame_s,
-            "spawn_to_first_frame_s": since_spawn, "frame_s": times, "frames_drawn": n,
+            "spawn_to_context_s": context_at, "spawn_to_first_frame_s": since_spawn,
+            "cpu_to_first_frame_s": cpu,
+            "frame_s": times, "frame_cpu_s": cpu_times, "frames_drawn": n,
             "rss_before": rss0, "rss_after": rss1, "blank": blank, "frame": path}
 
 
