@@ -1425,8 +1425,36 @@ def glPixelTransferi(pname, param):
     _gl._s.set_pixel_transfer(int(pname), float(F32(int(param))))
 
 
-def _map_values(mapsize, values, dtype):
+def _ushort_pointer_check(values, dtype, argument):
+    """PyOpenGL's GLushort array handler takes no plain int (ctypes' error)."""
+    if dtype is np.uint16 and type(values) is int:
+        raise ctypes.ArgumentError(
+            f"argument {argument}: TypeError: No array-type handler for type ctypes.c_ushort "
+            f"(value: c_ushort({values})) registered")
+
+
+def _map_values(mapsize, values, dtype, map=None):
     mapsize = int(mapsize)
+    _ushort_pointer_check(values, dtype, 3)
+    from .buffers import GL_PIXEL_UNPACK_BUFFER
+    state = _gl._ctx.state
+    buf = state.buffers.bound[GL_PIXEL_UNPACK_BUFFER]
+    if buf is not None:
+        # The values are at an offset into the pixel unpack buffer (None: 0,
+        # a ctypes.c_void_p; anything else is PyOpenGL's array, whose address
+        # is past the buffer's end): Mesa's size checks, then
+        # validate_pbo_access's GL_INVALID_OPERATION, then the map's enum.
+        size_ok = 1 <= mapsize <= MAX_PIXEL_MAP_TABLE and not (
+            GL_PIXEL_MAP_S_TO_S <= int(map) <= GL_PIXEL_MAP_I_TO_A and mapsize & (mapsize - 1))
+        if not size_ok:
+            return np.zeros(max(mapsize, 0) if mapsize <= MAX_PIXEL_MAP_TABLE else 0, dtype)
+        offset = 0 if values is None else (values.value or 0) \
+            if isinstance(values, ctypes.c_void_p) else None
+        n = mapsize * np.dtype(dtype).itemsize
+        if offset is None or offset + n > len(buf.data):
+            state.error(GL_INVALID_OPERATION)
+            return _PBO_ERROR
+        return np.frombuffer(buf.data[offset:offset + n].tobytes(), dtype)
     if values is None:
         return None
     if isinstance(values, ctypes.Array):
@@ -1445,7 +1473,12 @@ def _map_values(mapsize, values, dtype):
     return arr[:max(mapsize, 0)]
 
 
+_PBO_ERROR = np.zeros(0, np.float32)  # (_map_values: the pixel unpack buffer's error)
+
+
 def _pixel_map(map, mapsize, values):
+    if values is _PBO_ERROR:
+        return
     map, mapsize = int(map), int(mapsize)
     if mapsize < 1 or mapsize > MAX_PIXEL_MAP_TABLE:
         values = [0.0] * (0 if mapsize < 1 else MAX_PIXEL_MAP_TABLE + 1)  # (the size error)
@@ -1454,13 +1487,15 @@ def _pixel_map(map, mapsize, values):
 
 @_export
 def glPixelMapfv(map, mapsize, values=None):
-    vals = _map_values(mapsize, values, np.float32)
+    vals = _map_values(mapsize, values, np.float32, map)
     _pixel_map(map, mapsize, [] if vals is None else vals)
 
 
 @_export
 def glPixelMapuiv(map, mapsize, values=None):
-    vals = _map_values(mapsize, values, np.uint32)
+    vals = _map_values(mapsize, values, np.uint32, map)
+    if vals is _PBO_ERROR:
+        return
     vals = [] if vals is None else vals
     if int(map) in (GL_PIXEL_MAP_I_TO_I, GL_PIXEL_MAP_S_TO_S):
         floats = [float(F32(int(v))) for v in vals]
@@ -1471,7 +1506,9 @@ def glPixelMapuiv(map, mapsize, values=None):
 
 @_export
 def glPixelMapusv(map, mapsize, values=None):
-    vals = _map_values(mapsize, values, np.uint16)
+    vals = _map_values(mapsize, values, np.uint16, map)
+    if vals is _PBO_ERROR:
+        return
     vals = [] if vals is None else vals
     if int(map) in (GL_PIXEL_MAP_I_TO_I, GL_PIXEL_MAP_S_TO_S):
         floats = [float(F32(int(v))) for v in vals]
@@ -1481,6 +1518,27 @@ def glPixelMapusv(map, mapsize, values=None):
 
 
 def _get_pixel_map(map, values, kind, dtype):
+    _ushort_pointer_check(values, dtype, 2)
+    from .buffers import GL_PIXEL_PACK_BUFFER
+    buf = _gl._ctx.state.buffers.bound[GL_PIXEL_PACK_BUFFER]
+    if buf is not None:
+        # Into the pixel pack buffer at an offset (a ctypes.c_void_p, returned
+        # as PyOpenGL returns it); anything else is PyOpenGL's array, at an
+        # address past its end: validate_pbo_access's GL_INVALID_OPERATION.
+        if values is None and int(map) not in PIXEL_MAPS:
+            raise KeyError(f"Unknown specifier {int(map)}")
+        p = _now()
+        if p is None:
+            return None
+        out = p.get_pixel_map(int(map), kind)
+        if out is None:
+            return None
+        offset = values.value or 0 if isinstance(values, ctypes.c_void_p) else None
+        if offset is None or offset + out.nbytes > len(buf.data):
+            _gl._ctx.state.error(GL_INVALID_OPERATION)
+            return None
+        buf.data[offset:offset + out.nbytes] = out.view(np.uint8)
+        return values
     if values is None and int(map) not in PIXEL_MAPS:
         # PyOpenGL sizes its output from GL_PIXEL_MAP_*_SIZE: no such pname
         raise KeyError(f"Unknown specifier {int(map)}")

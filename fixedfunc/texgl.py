@@ -465,6 +465,21 @@ def glGetCompressedTexImage(target, level, img=None):
     t = _now()
     if t is None:
         return None
+    from .buffers import GL_PIXEL_PACK_BUFFER
+    buf = _gl._ctx.state.buffers.bound[GL_PIXEL_PACK_BUFFER]
+    if buf is not None:
+        # Into the pixel pack buffer at a ctypes.c_void_p offset; anything
+        # else is an array whose address is past its end (Mesa's
+        # getcompressedteximage_error_check: GL_INVALID_OPERATION, as mapped).
+        data = t.get_compressed_tex_image(int(target), int(level))
+        if data is None:
+            return None
+        offset = (img.value or 0) if isinstance(img, ctypes.c_void_p) else None
+        if offset is None or buf.mapped or offset + len(data) > len(buf.data):
+            _gl._ctx.state.error(GL_INVALID_OPERATION)
+            return None
+        buf.data[offset:offset + len(data)] = np.frombuffer(data, np.uint8)
+        return None
     data = t.get_compressed_tex_image(int(target), int(level))
     if data is not None and img is not None:
         buf = np.asarray(img).reshape(-1).view(np.uint8)

@@ -1354,7 +1354,9 @@ class _Images:
         if not 0 <= level < _MAX_LEVELS[obj.target]:
             return err(GL_INVALID_VALUE)
         img = obj.images[face][level]
-        if img is None or img.internal not in COMPRESSED:
+        if img is None:  # (Mesa's dimensions_error_check of a 0x0x0 image)
+            return err(GL_INVALID_VALUE) if obj.target in (GL_TEXTURE_1D, GL_TEXTURE_2D) else b""
+        if img.internal not in COMPRESSED:
             return err(GL_INVALID_OPERATION)
         self.state.renderer.flush()
         size = compressed_size(img.internal, img.width, img.height, img.depth)
