@@ -14,6 +14,7 @@ from .gl import _checked
 from .gl import _unchecked as gl
 from .raster import _vector
 from .glu_mipmap import *  # noqa: F401,F403  gluScaleImage, gluBuild*Mipmap*
+from .glu_nurbs import *  # noqa: F401,F403  gluNewNurbsRenderer, gluNurbsCurve, ...
 
 from ._quadrics import (GLU_ERROR, GLU_EXTENSIONS, GLU_FALSE, GLU_FILL,  # noqa: F401
                         GLU_FLAT, GLU_INCOMPATIBLE_GL_VERSION, GLU_INSIDE, GLU_INVALID_ENUM,

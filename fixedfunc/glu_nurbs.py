@@ -1,0 +1,1797 @@
+"""GLU NURBS curves and surfaces, as libGLU (SGI's libnurbs, the one Mesa ships) draws them.
+
+libGLU turns a NURBS into Bezier segments and patches by knot insertion
+(internals/tobezier.cc, in single precision), chooses the sampling from the
+control points projected by the sampling matrix (curve.cc, patch.cc,
+mapdescv.cc: GLU_PATH_LENGTH, GLU_PARAMETRIC_ERROR, GLU_DOMAIN_DISTANCE and
+the object-space methods), and in GLU_NURBS_RENDERER mode draws every
+segment through GL's own evaluators (interface/glcurveval.cc,
+glsurfeval.cc): glMap1f/glMapGrid1f/glEvalMesh1 for a curve segment; for an
+untrimmed patch its boundary as triangle fans and quad strips of
+glEvalCoord2f (arctess.cc's boundary points, slicer.cc's rectangle
+triangulation, glsurfeval.cc's evalUStrip/evalVStrip) and its inside as one
+glMapGrid2d/glEvalMesh2.  This module makes the same GL calls with the same
+GLfloat values (every float operation of the C code rounded where it
+rounds), so the evaluators draw what Mesa + libGLU draw.
+
+Not reproduced (README lists them): trimmed surfaces (gluBeginTrim's curves
+are accepted and checked, the surface is drawn untrimmed), the
+GLU_NURBS_TESSELLATOR mode's callbacks, and a patch or segment that libGLU
+subdivides because its step would be finer than 1/GLU_U_STEP of it.
+"""
+import math
+import struct
+
+import numpy as np
+
+from . import evalgl as _evalgl
+from . import gl as _gl
+from .errors import Error
+from .gl import _unchecked as _plain
+
+__all__ = []
+
+_F32 = struct.Struct("f")
+
+
+def _f(x):
+    """x rounded to a GLfloat (libnurbs' REAL); overflow gives infinity, as in C."""
+    try:
+        return _F32.unpack(_F32.pack(x))[0]
+    except OverflowError:
+        return math.copysign(math.inf, x)
+
+
+class _GL:
+    """The gl functions libGLU calls, unchecked (the evaluator ones from evalgl)."""
+
+    def __getattr__(self, name):
+        return getattr(_evalgl if name in _evalgl.__all__ else _plain, name)
+
+
+gl = _GL()
+
+
+class GLUError(Error):
+    """PyOpenGL's OpenGL.error.GLUError: raised by its gluNurbsCurve and
+    gluNurbsSurface wrappers for an order or knot vector they refuse."""
+
+
+# -- glu.h ----------------------------------------------------------------------------
+GLU_AUTO_LOAD_MATRIX = 100200
+GLU_CULLING = 100201
+GLU_SAMPLING_TOLERANCE = 100203
+GLU_DISPLAY_MODE = 100204
+GLU_PARAMETRIC_TOLERANCE = 100202
+GLU_SAMPLING_METHOD = 100205
+GLU_U_STEP = 100206
+GLU_V_STEP = 100207
+GLU_NURBS_MODE = GLU_NURBS_MODE_EXT = 100160
+GLU_NURBS_TESSELLATOR = GLU_NURBS_TESSELLATOR_EXT = 100161
+GLU_NURBS_RENDERER = GLU_NURBS_RENDERER_EXT = 100162
+GLU_OBJECT_PARAMETRIC_ERROR = GLU_OBJECT_PARAMETRIC_ERROR_EXT = 100208
+GLU_OBJECT_PATH_LENGTH = GLU_OBJECT_PATH_LENGTH_EXT = 100209
+GLU_PATH_LENGTH = 100215
+GLU_PARAMETRIC_ERROR = 100216
+GLU_DOMAIN_DISTANCE = 100217
+GLU_MAP1_TRIM_2 = 100210
+GLU_MAP1_TRIM_3 = 100211
+GLU_OUTLINE_POLYGON = 100240
+GLU_OUTLINE_PATCH = 100241
+GLU_NURBS_ERROR = 100103
+GLU_NURBS_BEGIN = GLU_NURBS_BEGIN_EXT = 100164
+GLU_NURBS_VERTEX = GLU_NURBS_VERTEX_EXT = 100165
+GLU_NURBS_NORMAL = GLU_NURBS_NORMAL_EXT = 100166
+GLU_NURBS_COLOR = GLU_NURBS_COLOR_EXT = 100167
+GLU_NURBS_TEXTURE_COORD = GLU_NURBS_TEX_COORD_EXT = 100168
+GLU_NURBS_END = GLU_NURBS_END_EXT = 100169
+GLU_NURBS_BEGIN_DATA = GLU_NURBS_BEGIN_DATA_EXT = 100170
+GLU_NURBS_VERTEX_DATA = GLU_NURBS_VERTEX_DATA_EXT = 100171
+GLU_NURBS_NORMAL_DATA = GLU_NURBS_NORMAL_DATA_EXT = 100172
+GLU_NURBS_COLOR_DATA = GLU_NURBS_COLOR_DATA_EXT = 100173
+GLU_NURBS_TEXTURE_COORD_DATA = GLU_NURBS_TEX_COORD_DATA_EXT = 100174
+GLU_NURBS_END_DATA = GLU_NURBS_END_DATA_EXT = 100175
+for _i in range(1, 38):
+    globals()[f"GLU_NURBS_ERROR{_i}"] = 100250 + _i
+del _i
+_GLU_INVALID_ENUM, _GLU_INVALID_VALUE, _GLU_FILL = 100900, 100901, 100012
+
+# GL enums libGLU uses.
+_GL_LINE, _GL_FILL = 0x1B01, 0x1B02
+_GL_FRONT, _GL_BACK, _GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
+_GL_POLYGON_MODE, _GL_VIEWPORT = 0x0B40, 0x0BA2
+_GL_MODELVIEW_MATRIX, _GL_PROJECTION_MATRIX = 0x0BA6, 0x0BA7
+_GL_EVAL_BIT = 0x00010000
+_GL_TRIANGLE_FAN, _GL_QUAD_STRIP, _GL_LINE_STRIP = 0x0006, 0x0008, 0x0003
+# (target, rational, ncoords): GLUnurbs' defineMap calls (glrenderer.cc), and
+# Maplist::initialize's two trimming-curve types (N_P2D, N_P2DR).
+_N_P2D, _N_P2DR = 0x8, 0xD
+_MAPS = ((0x0DB2, 0, 3), (0x0D92, 0, 3),            # MAP2_NORMAL, MAP1_NORMAL
+         (0x0DB3, 0, 1), (0x0D93, 0, 1),            # TEXTURE_COORD_1
+         (0x0DB4, 0, 2), (0x0D94, 0, 2),            # TEXTURE_COORD_2
+         (0x0DB5, 0, 3), (0x0D95, 0, 3),            # TEXTURE_COORD_3
+         (0x0DB6, 1, 4), (0x0D96, 1, 4),            # TEXTURE_COORD_4
+         (0x0DB8, 1, 4), (0x0D98, 1, 4),            # VERTEX_4
+         (0x0DB7, 0, 3), (0x0D97, 0, 3),            # VERTEX_3
+         (0x0DB0, 0, 4), (0x0D90, 0, 4),            # COLOR_4
+         (0x0DB1, 0, 1), (0x0D91, 0, 1),            # INDEX
+         (_N_P2D, 0, 2), (_N_P2DR, 1, 3))
+_VERTEX_MAPS = (0x0DB7, 0x0DB8, 0x0D97, 0x0D98)      # the four every property goes to
+
+# nurbsconsts.h
+_N_NOSAMPLING, _N_FIXEDRATE, _N_DOMAINDISTANCE = 0.0, 3.0, 2.0
+_N_PARAMETRICDISTANCE, _N_PATHLENGTH, _N_SURFACEAREA = 5.0, 6.0, 7.0
+_N_OBJECTSPACE_PARA, _N_OBJECTSPACE_PATH = 8.0, 9.0
+_N_FILL, _N_OUTLINE_POLY, _N_OUTLINE_PATCH = 1.0, 2.0, 5.0
+_MAXORDER = 24
+_CULL_TRIVIAL_REJECT, _CULL_TRIVIAL_ACCEPT, _CULL_ACCEPT = 0, 1, 2
+_TOLERANCE = 1.0e-5  # knotvector.h
+
+
+def _identical(x, y):
+    return _f(x - y) < _TOLERANCE
+
+
+class _Jump(Exception):
+    """libnurbs' mylongjmp: an error number that ends the current object."""
+
+    def __init__(self, code):
+        super().__init__(code)
+        self.code = code
+
+
+# -- Mapdesc: one range space (mapdesc.cc, mapdescv.cc) -------------------------------
+class _Mapdesc:
+    def __init__(self, target, rational, ncoords):
+        self.type = target
+        self.rational = rational
+        self.ncoords = ncoords
+        self.hcoords = ncoords + (0 if rational else 1)
+        self.inhcoords = ncoords - (1 if rational else 0)
+        self.mask = (1 << (self.inhcoords * 2)) - 1
+        self.pixel_tolerance = 1.0
+        self.error_tolerance = 1.0
+        self.culling = 0.0
+        self.sampling = _N_NOSAMPLING
+        self.clampfactor = 0.0
+        self.minsavings = 0.0
+        self.bbox_subdividing = 0.0
+        self.s_steps = self.t_steps = 0.0
+        self.maxrate = self.maxsrate = self.maxtrate = 0.0
+        eye = [[1.0 if i == j else 0.0 for j in range(self.hcoords)] for i in range(self.hcoords)]
+        self.cmat = [row[:] for row in eye]
+        self.smat = [row[:] for row in eye]
+
+    def set_property(self, tag, value):
+        value = _f(value)
+        if tag == "pixel":
+            self.pixel_tolerance = value
+        elif tag == "error":
+            self.error_tolerance = value
+        elif tag == "culling":
+            self.culling = value
+        elif tag == "sampling":
+            self.sampling = value
+        elif tag == "s_steps":
+            value = max(value, 0.0)
+            self.s_steps = self.maxrate = self.maxsrate = value
+        elif tag == "t_steps":
+            value = max(value, 0.0)
+            self.t_steps = self.maxtrate = value
+
+    def set_matrix(self, which, mat):
+        """setCmat/setSmat: the hcoords x hcoords corner of a 4x4 INREAL matrix."""
+        n = self.hcoords
+        setattr(self, which, [[_f(mat[i][j]) for j in range(n)] for i in range(n)])
+
+    # the sampling predicates (mapdesc.h)
+    def is_range_sampling(self):
+        return self.sampling in (_N_PARAMETRICDISTANCE, _N_PATHLENGTH, _N_SURFACEAREA,
+                                 _N_OBJECTSPACE_PARA, _N_OBJECTSPACE_PATH)
+
+    def is_culling(self):
+        return self.culling != 0.0
+
+    def xform(self, mat, p):
+        """xformRational / xformNonrational: a point into sampling or culling space."""
+        n = self.hcoords
+        if self.rational:
+            out = []
+            for j in range(n):
+                acc = _f(p[0] * mat[0][j])
+                for i in range(1, n):
+                    acc = _f(acc + _f(p[i] * mat[i][j]))
+                out.append(acc)
+            return out
+        m = self.inhcoords
+        out = []
+        for j in range(n):
+            acc = _f(p[0] * mat[0][j])
+            for i in range(1, m):
+                acc = _f(acc + _f(p[i] * mat[i][j]))
+            out.append(_f(acc + mat[m][j]))
+        return out
+
+    def clipbits(self, p):
+        nc = self.inhcoords
+        pw = p[nc]
+        nw = -pw
+        if pw == 0.0:
+            return self.mask
+        bits = 0
+        for i in range(nc - 1, -1, -1):
+            hi, lo = (1 << (2 * i + 1)), (1 << (2 * i))
+            if pw > 0.0:
+                if p[i] <= pw:
+                    bits |= hi
+                if p[i] >= nw:
+                    bits |= lo
+            else:
+                if p[i] <= nw:
+                    bits |= hi
+                if p[i] >= pw:
+                    bits |= lo
+        return bits
+
+    def cull_check(self, points):
+        inbits, outbits = self.mask, 0
+        for q in points:
+            bits = self.clipbits(q)
+            outbits |= bits
+            inbits &= bits
+            if outbits == self.mask and inbits != self.mask:
+                return _CULL_ACCEPT
+        if outbits != self.mask:
+            return _CULL_TRIVIAL_REJECT
+        if inbits == self.mask:
+            return _CULL_TRIVIAL_ACCEPT
+        return _CULL_ACCEPT
+
+    def sum_pt(self, a, b, alpha, beta):
+        return [_f(_f(a[i] * alpha) + _f(b[i] * beta)) for i in range(self.hcoords)]
+
+    def subdivide(self, pts, v):
+        """Mapdesc::subdivide of one row of control points at v: (lower, upper)."""
+        mv = _f(1.0 - v)
+        src = [list(p) for p in pts]
+        lower = []
+        for send in range(len(src), 0, -1):
+            lower.append(list(src[0]))
+            for q in range(send - 1):
+                src[q] = self.sum_pt(src[q], src[q + 1], mv, v)
+        return lower, src
+
+    def project(self, pts):
+        """Mapdesc::project: homogeneous to inhomogeneous; None when the
+        weights change sign (the control points cross infinity)."""
+        m = self.inhcoords
+        sign = _sign(pts[0][m])
+        out = []
+        for p in pts:
+            w = p[m]
+            if _sign(w) != sign:
+                return None
+            out.append([_f(p[k] / w) if w != 0.0 else _div0(p[k]) for k in range(m)])
+        return out
+
+
+def _sign(x):
+    return 1 if x > 0 else (-1 if x < 0.0 else 0)
+
+
+def _div0(x):
+    return math.nan if x == 0.0 else math.copysign(math.inf, x)
+
+
+def _sqrtf(x):
+    return _f(math.sqrt(x)) if x >= 0.0 else math.nan
+
+
+def _partial_velocity1(md, p, partial, rng):
+    """calcPartialVelocity of a curve's projected points."""
+    ncols = len(p)
+    m = md.inhcoords
+    tmp = [list(q[:m]) for q in p]
+    for t in range(partial):
+        for j in range(ncols - t - 1):
+            tmp[j] = [_f(tmp[j + 1][k] - tmp[j][k]) for k in range(m)]
+    mags = []
+    for j in range(ncols - partial):
+        acc = 0.0
+        for k in range(m):
+            acc = _f(acc + _f(tmp[j][k] * tmp[j][k]))
+        mags.append(acc)
+    fac = 1.0
+    invt = _f(1.0 / rng) if rng != 0.0 else _div0(1.0)
+    for t in range(ncols - 1, ncols - 1 - partial, -1):
+        fac = _f(fac * _f(t * invt))
+    biggest = 0.0
+    for v in mags:
+        if v > biggest:
+            biggest = v
+    return _f(fac * _sqrtf(biggest))
+
+
+def _partial_velocity2(md, p, spartial, tpartial, srange, trange, side):
+    """calcPartialVelocity of a patch's projected points p[s][t]: (max, dist)."""
+    nrows, ncols = len(p), len(p[0])
+    m = md.inhcoords
+    tmp = [[list(q[:m]) for q in row] for row in p]
+    for r in range(spartial):
+        for i in range(nrows - 1 - r):
+            for j in range(ncols):
+                tmp[i][j] = [_f(tmp[i + 1][j][k] - tmp[i][j][k]) for k in range(m)]
+    for r in range(tpartial):
+        for j in range(ncols - 1 - r):
+            for i in range(nrows - spartial):
+                tmp[i][j] = [_f(tmp[i][j + 1][k] - tmp[i][j][k]) for k in range(m)]
+    mag = [[0.0] * ncols for _ in range(nrows)]
+    biggest = 0.0
+    for i in range(nrows - spartial):
+        for j in range(ncols - tpartial):
+            acc = 0.0
+            for k in range(m):
+                acc = _f(acc + _f(tmp[i][j][k] * tmp[i][j][k]))
+            mag[i][j] = acc
+            if acc > biggest:
+                biggest = acc
+    fac = 1.0
+    invs = _f(1.0 / srange) if srange != 0.0 else _div0(1.0)
+    invt = _f(1.0 / trange) if trange != 0.0 else _div0(1.0)
+    for s in range(nrows - 1, nrows - 1 - spartial, -1):
+        fac = _f(fac * _f(s * invs))
+    for t in range(ncols - 1, ncols - 1 - tpartial, -1):
+        fac = _f(fac * _f(t * invt))
+    dist = None
+    if side in (0, 1):
+        d0 = d1 = 0.0
+        if side == 0:
+            for i in range(nrows - spartial):
+                d0 = max(d0, mag[i][0]) if mag[i][0] > d0 else d0
+                d1 = mag[i][ncols - tpartial - 1] if mag[i][ncols - tpartial - 1] > d1 else d1
+        else:
+            for j in range(ncols - tpartial):
+                d0 = mag[0][j] if mag[0][j] > d0 else d0
+                d1 = mag[nrows - spartial - 1][j] if mag[nrows - spartial - 1][j] > d1 else d1
+        dist = (_f(fac * _sqrtf(d0)), _f(fac * _sqrtf(d1)))
+    return _f(fac * _sqrtf(biggest)), dist
+
+
+# -- knot insertion: tobezier.cc -------------------------------------------------------
+class _Breakpt:
+    __slots__ = ("value", "multi", "deficit")
+
+    def __init__(self):
+        self.value, self.multi, self.deficit = 0.0, 0, 0
+
+
+class _Knotspec:
+    def __init__(self, knots, order, prestride):
+        self.K = knots
+        self.order = order
+        self.prestride = prestride
+        self.next = None
+
+    def preselect(self):
+        K, order, inkend = self.K, self.order, len(self.K)
+        klast = inkend - order
+        kval = K[klast]
+        while klast != inkend:
+            if not _identical(K[klast], kval):
+                break
+            klast += 1
+        self.klast = klast
+        kfirst = order - 1
+        kval = K[kfirst]
+        while kfirst != inkend:
+            if not _identical(K[kfirst], kval):
+                break
+            kfirst += 1
+        self.kfirst = kfirst
+        k = kfirst - 1
+        while k >= 0:
+            if not _identical(kval, K[k]):
+                break
+            k -= 1
+        k += 1
+        self.B = [_Breakpt() for _ in range(max(klast - kfirst + 1, 1))]
+        self.B[0].multi = kfirst - k
+        self.B[0].value = kval
+        self.bend = 0
+        self.kleft = self.kright = kfirst
+
+    def select(self):
+        self._breakpoints()
+        self._knots()
+        self._factors()
+        self.preoffset = self.kleft - self.order
+        self.postwidth = self.bend * self.order
+        self.prewidth = len(self.OK) - self.order
+        d = self.B[0].deficit
+        self.postoffset = d - 1 if d > 1 else 0
+
+    def _breakpoints(self):
+        B, K, order = self.B, self.K, self.order
+        ub = 0
+        B[0].value = B[self.bend].value
+        B[0].multi = B[self.bend].multi
+        self.kleft = self.kright
+        nfactors = 0
+        while self.kright != self.klast:
+            if _identical(K[self.kright], B[ub].value):
+                B[ub].multi += 1
+            else:
+                B[ub].deficit = order - B[ub].multi
+                nfactors += (B[ub].deficit * (B[ub].deficit - 1)) // 2
+                ub += 1
+                if ub == len(B):
+                    B.append(_Breakpt())
+                B[ub].value = K[self.kright]
+                B[ub].multi = 1
+            self.kright += 1
+        B[ub].deficit = order - B[ub].multi
+        nfactors += (B[ub].deficit * (B[ub].deficit - 1)) // 2
+        self.bend = ub
+        self.S = [0.0] * nfactors
+
+    def _knots(self):
+        start = self.kleft - self.order
+        end = self.kright + self.B[self.bend].deficit
+        self.OK = [self.K[i] if 0 <= i < len(self.K) else 0.0 for i in range(start, end)]
+
+    def _factors(self):
+        OK, B, order, S = self.OK, self.B, self.order, self.S
+        mid = (len(OK) - 1) - order + B[self.bend].multi
+        fptr = 0
+        for b in range(self.bend, -1, -1):
+            mid -= B[b].multi
+            deficit = B[b].deficit - 1
+            if deficit <= 0:
+                continue
+            kv = B[b].value
+            kf = (mid - deficit) + (order - 1)
+            kl = kf + deficit
+            while kl != kf:
+                kt, kh = kl, mid
+                while kt != kf:
+                    S[fptr] = _f(_f(kv - OK[kh]) / _f(OK[kt] - OK[kh]))
+                    fptr += 1
+                    kh -= 1
+                    kt -= 1
+                OK[kl] = kv
+                kl -= 1
+
+    def copy(self, src, inpt, out, outpt):
+        inpt += self.preoffset
+        for o in range(outpt, outpt + self.prewidth, self.poststride):
+            if self.next is not None:
+                self.next.copy(src, inpt, out, o)
+            else:
+                out[o:o + self.ncoords] = [_f(v) for v in src[inpt:inpt + self.ncoords]]
+            inpt += self.prestride
+
+    def transform(self, out, p):
+        if self.next is not None:
+            if self is self.trans:
+                self.next.transform(out, p)
+            elif self.istransformed:
+                p += self.postoffset
+                for q in range(p, p + self.postwidth, self.poststride):
+                    self.next.transform(out, q)
+            else:
+                for q in range(p, p + self.prewidth, self.poststride):
+                    self.next.transform(out, q)
+        else:
+            if self is self.trans:
+                self.insert(out, p)
+            elif self.istransformed:
+                p += self.postoffset
+                for q in range(p, p + self.postwidth, self.poststride):
+                    self.trans.insert(out, q)
+            else:
+                for q in range(p, p + self.prewidth, self.poststride):
+                    self.trans.insert(out, q)
+
+    def _sum(self, out, x, y, z, a, b):
+        for i in range(self.ncoords):
+            out[x + i] = _f(_f(a * out[y + i]) + _f(b * out[z + i]))
+
+    def insert(self, out, p):
+        st, B, S, n = self.poststride, self.B, self.S, self.ncoords
+        fptr = 0
+        srcpt = p + self.prewidth - st
+        dstpt = p + self.postwidth + self.postoffset - st
+        pend = srcpt - st * B[self.bend].deficit
+        while srcpt != pend:
+            p1, p2 = srcpt, srcpt - st
+            while p2 != pend:
+                self._sum(out, p1, p1, p2, S[fptr], _f(1.0 - S[fptr]))
+                fptr += 1
+                p1, p2 = p2, p2 - st
+            pend += st
+        for b in range(self.bend - 1, -1, -1):
+            for _ in range(B[b].multi):
+                out[dstpt:dstpt + n] = out[srcpt:srcpt + n]
+                dstpt -= st
+                srcpt -= st
+            pend = srcpt - st * B[b].deficit
+            while srcpt != pend:
+                out[dstpt:dstpt + n] = out[srcpt:srcpt + n]
+                p1, p2 = srcpt, srcpt - st
+                while p2 != pend:
+                    self._sum(out, p1, p1, p2, S[fptr], _f(1.0 - S[fptr]))
+                    fptr += 1
+                    p1, p2 = p2, p2 - st
+                pend += st
+                dstpt -= st
+
+
+class _Quilt:
+    """Bezier segments or patches of one NURBS (quilt.cc), with its range space."""
+
+    def __init__(self, mapdesc, kspecs, data, ncoords):
+        self.mapdesc = mapdesc
+        for ks in kspecs:
+            ks.preselect()
+            ks.select()
+        stride = ncoords
+        for ks in kspecs:
+            ks.poststride = stride
+            stride *= ks.bend * ks.order + ks.postoffset
+            ks.preoffset *= ks.prestride
+            ks.prewidth *= ks.poststride
+            ks.postwidth *= ks.poststride
+            ks.postoffset *= ks.poststride
+            ks.ncoords = ncoords
+        self.cpts = [0.0] * stride
+        self.qspec = []
+        for ks in kspecs:
+            self.qspec.append({"stride": ks.poststride, "width": ks.bend, "order": ks.order,
+                               "offset": ks.postoffset, "index": 0,
+                               "breakpoints": [ks.B[i].value for i in range(ks.bend + 1)]})
+        kspecs[0].copy(data, 0, self.cpts, 0)
+        for ks in kspecs:
+            ks.istransformed = 0
+        for ks in kspecs:
+            for k2 in kspecs:
+                k2.trans = ks
+            kspecs[0].transform(self.cpts, 0)
+            ks.istransformed = 1
+
+    def select(self, pta, ptb):
+        for i, q in enumerate(self.qspec):
+            bp = q["breakpoints"]
+            for j in range(q["width"] - 1, -1, -1):
+                if bp[j] <= pta[i] and ptb[i] <= bp[j + 1]:
+                    break
+            q["index"] = j
+
+    def base(self):
+        ps = sum(q["offset"] for q in self.qspec)
+        return ps + sum(q["index"] * q["order"] * q["stride"] for q in self.qspec)
+
+    def points(self):
+        """The selected segment's (patch's) control points: [i] or [i][j]."""
+        ps, n, q = self.base(), self.mapdesc.hcoords, self.qspec
+        nc = self.mapdesc.ncoords
+        c = self.cpts
+        if len(q) == 1:
+            return [c[ps + i * q[0]["stride"]:ps + i * q[0]["stride"] + nc][:n]
+                    for i in range(q[0]["order"])]
+        return [[c[ps + i * q[0]["stride"] + j * q[1]["stride"]:
+                   ps + i * q[0]["stride"] + j * q[1]["stride"] + nc]
+                 for j in range(q[1]["order"])] for i in range(q[0]["order"])]
+
+    def download(self):
+        """Quilt::download: glMap1f/glMap2f of the selected piece, and glEnable."""
+        ps, q, t = self.base(), self.qspec, self.mapdesc.type
+        data = np.array(self.cpts[ps:], np.float32)
+        if len(q) == 1:
+            bp = q[0]["breakpoints"]
+            i = q[0]["index"]
+            _gl._s.map1(t, bp[i], bp[i + 1], q[0]["stride"], q[0]["order"], data)
+        else:
+            bs, bt = q[0]["breakpoints"], q[1]["breakpoints"]
+            i, j = q[0]["index"], q[1]["index"]
+            _gl._s.map2(t, bs[i], bs[i + 1], q[0]["stride"], q[0]["order"],
+                        bt[j], bt[j + 1], q[1]["stride"], q[1]["order"], data)
+        gl.glEnable(t)
+
+
+def _validate_knots(knots, order):
+    """Knotvector::validate: 0 or libGLU's error number."""
+    count = len(knots)
+    kindex = count - 1
+    if order < 1 or order > _MAXORDER:
+        return 1
+    if count < 2 * order:
+        return 2
+    if _identical(knots[kindex - (order - 1)], knots[order - 1]):
+        return 3
+    for i in range(kindex):
+        if knots[i] > knots[i + 1]:
+            return 4
+    multi = 1
+    while kindex >= 1:
+        if _f(knots[kindex] - knots[kindex - 1]) < _TOLERANCE:
+            multi += 1
+        else:
+            if multi > order:
+                return 5
+            multi = 1
+        kindex -= 1
+    if multi > order:
+        return 5
+    return 0
+
+
+def _breakpoint_list(quilts, dim):
+    """Quilt::getRange: the common range and the breakpoints in it."""
+    lo = quilts[0].qspec[dim]["breakpoints"][0]
+    hi = quilts[0].qspec[dim]["breakpoints"][-1]
+    pts = []
+    for q in quilts:
+        bp = q.qspec[dim]["breakpoints"]
+        lo = max(lo, bp[0]) if bp[0] > lo else lo
+        hi = bp[-1] if bp[-1] < hi else hi
+        pts.extend(bp)
+    pts = sorted(set(pts))
+    return [p for p in pts if lo <= p <= hi]
+
+
+# -- curves: curve.cc, curvelist.cc, curvesub.cc ---------------------------------------
+class _Curve:
+    def __init__(self, quilt=None, pta=0.0, ptb=0.0):
+        if quilt is None:
+            return
+        md = self.mapdesc = quilt.mapdesc
+        self.needs_sampling = md.is_range_sampling()
+        self.cullval = _CULL_ACCEPT if md.is_culling() else _CULL_TRIVIAL_ACCEPT
+        self.order = quilt.qspec[0]["order"]
+        pts = quilt.points()
+        self.spts = [md.xform(md.smat, p) for p in pts] if self.needs_sampling else None
+        self.cpts = [md.xform(md.cmat, p) for p in pts] if self.cullval == _CULL_ACCEPT else None
+        bp, i = quilt.qspec[0]["breakpoints"], quilt.qspec[0]["index"]
+        self.range = [bp[i], bp[i + 1], _f(bp[i + 1] - bp[i])]
+        # As curve.cc does: "Curve lower(*this, pta); *this = lower" keeps the
+        # piece below pta, and for ptb the piece above it (the sampling of a
+        # curve whose maps have different breakpoints comes from those).
+        if self.range[0] != pta:
+            lower = self.split(pta)
+            self.__dict__.update(lower.__dict__)
+        if self.range[1] != ptb:
+            self.split(ptb)
+
+    def split(self, value):
+        """Curve(upper, value): returns the lower part, this becomes the upper."""
+        lower = _Curve()
+        lower.mapdesc, lower.needs_sampling = self.mapdesc, self.needs_sampling
+        lower.order, lower.cullval = self.order, self.cullval
+        d = _f(_f(value - self.range[0]) / self.range[2])
+        lower.spts = lower.cpts = None
+        if self.needs_sampling:
+            lower.spts, self.spts = self.mapdesc.subdivide(self.spts, d)
+        if self.cullval == _CULL_ACCEPT:
+            lower.cpts, self.cpts = self.mapdesc.subdivide(self.cpts, d)
+        lower.range = [self.range[0], value, _f(value - self.range[0])]
+        self.range = [value, self.range[1], _f(self.range[1] - value)]
+        return lower
+
+    def getstepsize(self):
+        md = self.mapdesc
+        self.minstepsize = 0.0
+        rng = self.range[2]
+        if md.sampling == _N_FIXEDRATE:
+            self._set(md.maxrate)
+        elif md.sampling == _N_DOMAINDISTANCE:
+            self._set(_f(md.maxrate * rng))
+        else:
+            tmp = md.project(self.spts) if self.spts is not None else None
+            if tmp is None:
+                self._set(md.maxrate)
+                return
+            t = md.pixel_tolerance
+            if md.sampling == _N_PARAMETRICDISTANCE:
+                d = _partial_velocity1(md, tmp, 2, rng)
+                self.stepsize = _sqrtf(_f(8.0 * t / d)) if d > 0.0 else rng
+                self.minstepsize = _f(rng / md.maxrate) if md.maxrate > 0.0 else 0.0
+            elif md.sampling == _N_PATHLENGTH:
+                d = _partial_velocity1(md, tmp, 1, rng)
+                self.stepsize = _f(t / d) if d > 0.0 else rng
+                self.minstepsize = _f(rng / md.maxrate) if md.maxrate > 0.0 else 0.0
+            else:
+                self._set(md.maxrate)
+
+    def _set(self, most):
+        self.stepsize = _f(self.range[2] / most) if most >= 1.0 else self.range[2]
+        self.minstepsize = self.stepsize
+
+    def clamp(self):
+        if self.stepsize < self.minstepsize:
+            self.stepsize = _f(self.mapdesc.clampfactor * self.minstepsize)
+
+    def needs_subdivision(self):
+        return self.stepsize < self.minstepsize
+
+    def cull_check(self):
+        if self.cullval == _CULL_ACCEPT:
+            self.cullval = self.mapdesc.cull_check(self.cpts)
+        return self.cullval
+
+
+class _Curvelist:
+    def __init__(self, curves, rng):
+        self.curves = curves
+        self.range = rng
+
+    @classmethod
+    def of(cls, quilts, pta, ptb):
+        curves = [_Curve(q, pta, ptb) for q in quilts]
+        curves.reverse()  # (each new Curve goes in front)
+        return cls(curves, [pta, ptb, _f(ptb - pta)])
+
+    def split(self, value):
+        lower = _Curvelist([c.split(value) for c in self.curves][::-1],
+                           [self.range[0], value, _f(value - self.range[0])])
+        self.range = [value, self.range[1], _f(self.range[1] - value)]
+        return lower
+
+    def cull_check(self):
+        for c in self.curves:
+            if c.cull_check() == _CULL_TRIVIAL_REJECT:
+                return _CULL_TRIVIAL_REJECT
+        return _CULL_ACCEPT
+
+    def getstepsize(self):
+        self.stepsize = self.range[2]
+        self.needs = False
+        for c in self.curves:
+            c.getstepsize()
+            c.clamp()
+            if c.stepsize < self.stepsize:
+                self.stepsize = c.stepsize
+            if c.needs_subdivision():
+                self.needs = True
+                break
+
+
+def _sampling_split_curve(cl, subdivisions):
+    if cl.cull_check() == _CULL_TRIVIAL_REJECT:
+        return
+    cl.getstepsize()
+    if cl.needs and subdivisions > 0:
+        mid = _f(_f(cl.range[0] + cl.range[1]) * 0.5)
+        lower = cl.split(mid)
+        _sampling_split_curve(lower, subdivisions - 1)
+        _sampling_split_curve(cl, subdivisions - 1)
+        return
+    q = cl.range[2] / cl.stepsize if cl.stepsize != 0.0 else math.inf
+    q = _f(q)
+    nu = 1 + (int(q) if math.isfinite(q) else -(1 << 63))
+    gl.glMapGrid1f(nu, cl.range[0], cl.range[1])
+    gl.glEvalMesh1(_GL_LINE, 0, nu)
+
+
+# -- patches: patch.cc, patchlist.cc ----------------------------------------------------
+class _Patchspec:
+    __slots__ = ("order", "range", "stepsize", "minstepsize", "sidestep", "needs")
+
+    def single_step(self):
+        self.stepsize = abs(self.range[2])
+        self.sidestep = [self.stepsize, self.stepsize]
+
+    def getstepsize(self, most):
+        s = _f(self.range[2] / most) if most >= 1.0 else self.range[2]
+        s = abs(s)
+        self.stepsize = self.minstepsize = s
+        self.sidestep = [s, s]
+
+
+class _Patch:
+    def __init__(self, quilt, pta, ptb):
+        md = self.mapdesc = quilt.mapdesc
+        self.cullval = _CULL_ACCEPT if md.is_culling() else _CULL_TRIVIAL_ACCEPT
+        self.needs_sampling = md.is_range_sampling()
+        quilt.select(pta, ptb)
+        pts = quilt.points()
+        self.spts = ([[md.xform(md.smat, p) for p in row] for row in pts]
+                     if self.needs_sampling else None)
+        self.cpts = ([[md.xform(md.cmat, p) for p in row] for row in pts]
+                     if self.cullval == _CULL_ACCEPT else None)
+        self.pspec = [_Patchspec(), _Patchspec()]
+        for d in (0, 1):
+            q = quilt.qspec[d]
+            bp, i = q["breakpoints"], q["index"]
+            self.pspec[d].order = q["order"]
+            self.pspec[d].range = [bp[i], bp[i + 1], _f(bp[i + 1] - bp[i])]
+        # patch.cc keeps the piece below pta and the one above ptb (as curve.cc).
+        for d in (0, 1):
+            if self.pspec[d].range[0] != pta[d]:
+                self._cut(d, pta[d], keep_upper=False)
+            if self.pspec[d].range[1] != ptb[d]:
+                self._cut(d, ptb[d], keep_upper=True)
+
+    def _cut(self, param, value, keep_upper):
+        ps = self.pspec[param]
+        d = _f(_f(value - ps.range[0]) / ps.range[2])
+        for name in ("spts", "cpts"):
+            grid = getattr(self, name)
+            if grid is None:
+                continue
+            if param == 0:
+                cols = [[grid[i][j] for i in range(len(grid))] for j in range(len(grid[0]))]
+                parts = [self.mapdesc.subdivide(col, d) for col in cols]
+                pick = [p[1] if keep_upper else p[0] for p in parts]
+                grid = [[pick[j][i] for j in range(len(pick))] for i in range(len(pick[0]))]
+            else:
+                grid = [(lambda p: p[1] if keep_upper else p[0])(self.mapdesc.subdivide(row, d))
+                        for row in grid]
+            setattr(self, name, grid)
+        if keep_upper:
+            ps.range = [value, ps.range[1], _f(ps.range[1] - value)]
+        else:
+            ps.range = [ps.range[0], value, _f(value - ps.range[0])]
+
+    def cull_check(self):
+        if self.cullval == _CULL_ACCEPT:
+            self.cullval = self.mapdesc.cull_check([p for row in self.cpts for p in row])
+        return self.cullval
+
+    def getstepsize(self):
+        md, s, t = self.mapdesc, self.pspec[0], self.pspec[1]
+        s.minstepsize = t.minstepsize = 0.0
+        s.needs = t.needs = False
+        if md.sampling == _N_FIXEDRATE:
+            s.getstepsize(md.maxsrate)
+            t.getstepsize(md.maxtrate)
+        elif md.sampling == _N_DOMAINDISTANCE:
+            s.getstepsize(_f(md.maxsrate * s.range[2]))
+            t.getstepsize(_f(md.maxtrate * t.range[2]))
+        elif not self.needs_sampling:
+            s.single_step()
+            t.single_step()
+        else:
+            tmp = [md.project(row) for row in self.spts]
+            if any(r is None for r in tmp) or not _same_sign(md, self.spts):
+                s.getstepsize(md.maxsrate)
+                t.getstepsize(md.maxtrate)
+            else:
+                self._sampled_steps(md, tmp, s, t)
+        if md.minsavings != 0.0:
+            savings = 1.0 / (s.stepsize * t.stepsize)
+            savings -= (2.0 / (s.sidestep[0] + s.sidestep[1])) * (2.0 / (t.sidestep[0] + t.sidestep[1]))
+            savings = _f(_f(savings) * s.range[2] * t.range[2])
+            if savings > md.minsavings:
+                s.needs = t.needs = True
+        if s.stepsize < s.minstepsize:
+            s.needs = True
+        if t.stepsize < t.minstepsize:
+            t.needs = True
+
+    def _sampled_steps(self, md, tmp, s, t):
+        t1 = md.pixel_tolerance
+        s.minstepsize = _f(s.range[2] / md.maxsrate) if md.maxsrate > 0.0 else 0.0
+        t.minstepsize = _f(t.range[2] / md.maxtrate) if md.maxtrate > 0.0 else 0.0
+        sr, tr = s.range[2], t.range[2]
+        if md.sampling in (_N_PARAMETRICDISTANCE, _N_OBJECTSPACE_PARA):
+            t2 = md.error_tolerance
+            ss, ssv = _partial_velocity2(md, tmp, 2, 0, sr, tr, 0)
+            st, _ = _partial_velocity2(md, tmp, 1, 1, sr, tr, -1)
+            tt, ttv = _partial_velocity2(md, tmp, 0, 2, sr, tr, 1)
+            ss, st, tt = abs(ss), abs(st), abs(tt)
+            scut = _f(2.0 * t2 / _f(sr * sr))
+            tcut = _f(2.0 * t2 / _f(tr * tr))
+            if ss != 0.0 and tt != 0.0:
+                ttq, ssq = _sqrtf(ss), _sqrtf(tt)
+                ds = _sqrtf(_f(_f(_f(4 * t2) * ttq) / _f(_f(ss * ttq) + _f(st * ssq))))
+                dt = _sqrtf(_f(_f(_f(4 * t2) * ssq) / _f(_f(tt * ssq) + _f(st * ttq))))
+                s.stepsize = ds if ds < sr else sr
+                s.sidestep = [_sqrtf(_f(2.0 * t2 / v)) if v > scut else sr for v in ssv]
+                t.stepsize = dt if dt < tr else tr
+                t.sidestep = [_sqrtf(_f(2.0 * t2 / v)) if v > tcut else tr for v in ttv]
+            elif ss != 0.0:
+                x = _f(tr * st)
+                ds = _f((_sqrtf(_f(x * x + 8.0 * t2 * ss)) - x) / ss)
+                s.stepsize = ds if ds < sr else sr
+                s.sidestep = [_sqrtf(_f(2.0 * t2 / v)) if v > scut else sr for v in ssv]
+                t.single_step()
+            elif tt != 0.0:
+                x = _f(sr * st)
+                dt = _f((_sqrtf(_f(x * x + 8.0 * t2 * tt)) - x) / tt)
+                s.single_step()
+                t.stepsize = dt if dt < tr else tr
+                t.sidestep = [_sqrtf(_f(2.0 * t2 / v)) if v > tcut else tr for v in ttv]
+            else:
+                if 4.0 * t2 > st * sr * tr:
+                    s.single_step()
+                    t.single_step()
+                else:
+                    area = _f(4.0 * t2 / st)
+                    ds = _sqrtf(_f(area * sr / tr))
+                    dt = _sqrtf(_f(area * tr / sr))
+                    s.stepsize = ds if ds < sr else sr
+                    s.sidestep = [sr, sr]
+                    t.stepsize = dt if dt < tr else tr
+                    t.sidestep = [tr, tr]
+        elif md.sampling in (_N_PATHLENGTH, _N_OBJECTSPACE_PATH):
+            ms, msv = _partial_velocity2(md, tmp, 1, 0, sr, tr, 0)
+            mt, mtv = _partial_velocity2(md, tmp, 0, 1, sr, tr, 1)
+            if ms != 0.0:
+                if mt != 0.0:
+                    ds = _f(t1 / (2.0 * ms))
+                    dt = _f(t1 / (2.0 * mt))
+                    s.stepsize = ds if ds < sr else sr
+                    s.sidestep = [_f(_f(1.0 * t1) / v) if _f(v * sr) > t1 else sr for v in msv]
+                    t.stepsize = dt if dt < tr else tr
+                    t.sidestep = [_f(_f(1.0 * t1) / v) if _f(v * tr) > t1 else tr for v in mtv]
+                else:
+                    s.stepsize = _f(t1 / ms) if t1 < _f(ms * sr) else sr
+                    s.sidestep = [_f(t1 / v) if _f(v * sr) > t1 else sr for v in msv]
+                    t.single_step()
+            elif mt != 0.0:
+                s.single_step()
+                t.stepsize = _f(t1 / mt) if t1 < _f(mt * tr) else tr
+                t.sidestep = [_f(t1 / v) if _f(v * tr) > t1 else tr for v in mtv]
+            else:
+                s.single_step()
+                t.single_step()
+        else:
+            s.single_step()
+            t.single_step()
+
+
+def _same_sign(md, spts):
+    """Mapdesc::project's test over the whole patch: one sign of w."""
+    m = md.inhcoords
+    sign = _sign(spts[0][0][m])
+    return all(_sign(p[m]) == sign for row in spts for p in row)
+
+
+class _Patchlist:
+    def __init__(self, quilts, pta, ptb):
+        self.patches = [_Patch(q, pta, ptb) for q in quilts][::-1]
+        self.pspec = [_Patchspec(), _Patchspec()]
+        for d in (0, 1):
+            self.pspec[d].range = [pta[d], ptb[d], _f(ptb[d] - pta[d])]
+
+    def cull_check(self):
+        for p in self.patches:
+            if p.cull_check() == _CULL_TRIVIAL_REJECT:
+                return _CULL_TRIVIAL_REJECT
+        return _CULL_ACCEPT
+
+    def getstepsize(self):
+        for d in (0, 1):
+            ps = self.pspec[d]
+            ps.stepsize = ps.range[2]
+            ps.sidestep = [ps.range[2], ps.range[2]]
+        for p in self.patches:
+            p.getstepsize()
+            if p.mapdesc.clampfactor != 0.0:
+                for ps in p.pspec:
+                    cf = p.mapdesc.clampfactor
+                    ps.sidestep = [_f(cf * ps.minstepsize) if v < ps.minstepsize else v
+                                   for v in ps.sidestep]
+                    if ps.stepsize < ps.minstepsize:
+                        ps.stepsize = _f(cf * ps.minstepsize)
+            for d in (0, 1):
+                mine, theirs = self.pspec[d], p.pspec[d]
+                mine.stepsize = min(mine.stepsize, theirs.stepsize)
+                mine.sidestep = [min(a, b) for a, b in zip(mine.sidestep, theirs.sidestep)]
+
+    def orders(self):
+        return self.patches[0].pspec[0].order, self.patches[0].pspec[1].order
+
+
+# -- the boundary and the rectangle's triangulation: arctess.cc, slicer.cc, glsurfeval.cc
+def _steps(large, small, rate):
+    q = _f(_f(large - small) / rate) if rate != 0.0 else math.inf
+    return max(1, 1 + (int(q) if math.isfinite(q) else 0))
+
+
+def _pwl_up(a, b, rate):
+    """pwl_bottom/pwl_right: from a up to b, the stepsize added in GLfloat."""
+    n = _steps(b, a, rate)
+    step = _f(_f(b - a) / n)
+    out, x = [], a
+    for _ in range(n):
+        out.append(x)
+        x = _f(x + step)
+    out.append(b)
+    return out
+
+
+def _pwl_down(a, b, rate):
+    """pwl_top/pwl_left: from a down to b (a > b), b + k*step in reverse."""
+    n = _steps(a, b, rate)
+    step = _f(_f(a - b) / n)
+    vals = [0.0] * (n + 1)
+    x = b
+    for i in range(n, 0, -1):
+        vals[i] = x
+        x = _f(x + step)
+    vals[0] = a
+    return vals
+
+
+class _Emitter:
+    """OpenGLSurfaceEvaluator's GL side: fans, strips and glEvalCoord2f."""
+
+    @staticmethod
+    def fan(points):
+        gl.glBegin(_GL_TRIANGLE_FAN)
+        for u, v in points:
+            gl.glEvalCoord2f(u, v)
+        gl.glEnd()
+
+    @staticmethod
+    def strip(points):
+        gl.glBegin(_GL_QUAD_STRIP)
+        for u, v in points:
+            gl.glEvalCoord2f(u, v)
+        gl.glEnd()
+
+
+def _eval_ustrip(upper, v_upper, lower, v_lower):
+    """glsurfeval.cc evalUStrip: fans between two rows of increasing u."""
+    n_upper, n_lower = len(upper), len(lower)
+    if upper[0] <= lower[0]:
+        i, j = 1, 0
+        left = (upper[0], v_upper)
+    else:
+        i, j = 0, 1
+        left = (lower[0], v_lower)
+    while True:
+        if i >= n_upper:
+            if j < n_lower - 1:
+                _Emitter.fan([left] + [(lower[k], v_lower) for k in range(j, n_lower)])
+            break
+        if j >= n_lower:
+            if i < n_upper - 1:
+                _Emitter.fan([left] + [(upper[k], v_upper) for k in range(n_upper - 1, i - 1, -1)])
+            break
+        if upper[i] <= lower[j]:
+            k = i
+            while k < n_upper and not upper[k] > lower[j]:
+                k += 1
+            k -= 1
+            _Emitter.fan([(lower[j], v_lower)] + [(upper[l], v_upper) for l in range(k, i - 1, -1)]
+                         + [left])
+            i = k + 1
+            left = (upper[k], v_upper)
+        else:
+            pts = [(upper[i], v_upper), left]
+            k = j
+            while k < n_lower:
+                if lower[k] >= upper[i]:
+                    break
+                pts.append((lower[k], v_lower))
+                k += 1
+            _Emitter.fan(pts)
+            j = k
+            left = (lower[j - 1], v_lower)
+
+
+def _eval_vstrip(left_vals, u_left, right_vals, u_right):
+    """glsurfeval.cc evalVStrip: fans between two columns of increasing v."""
+    n_left, n_right = len(left_vals), len(right_vals)
+    if left_vals[0] <= right_vals[0]:
+        i, j = 1, 0
+        bot = (u_left, left_vals[0])
+    else:
+        i, j = 0, 1
+        bot = (u_right, right_vals[0])
+    while True:
+        if i >= n_left:
+            if j < n_right - 1:
+                _Emitter.fan([bot] + [(u_right, right_vals[k]) for k in range(j, n_right)])
+            break
+        if j >= n_right:
+            if i < n_left - 1:
+                _Emitter.fan([bot] + [(u_left, left_vals[k]) for k in range(n_left - 1, i - 1, -1)])
+            break
+        if left_vals[i] <= right_vals[j]:
+            k = i
+            while k < n_left and not left_vals[k] > right_vals[j]:
+                k += 1
+            k -= 1
+            _Emitter.fan([(u_right, right_vals[j])]
+                         + [(u_left, left_vals[l]) for l in range(k, i - 1, -1)] + [bot])
+            i = k + 1
+            bot = (u_left, left_vals[k])
+        else:
+            pts = [(u_left, left_vals[i]), bot]
+            k = j
+            while k < n_right:
+                if right_vals[k] >= left_vals[i]:
+                    break
+                pts.append((u_right, right_vals[k]))
+                k += 1
+            _Emitter.fan(pts)
+            j = k
+            bot = (u_right, right_vals[j - 1])
+
+
+def _triangulate_rect_aux(top, bot, left, right):
+    """slicer.cc triangulateRectAux: the sides' points as (u, v) lists, each
+    in its arc's direction (counterclockwise around the rectangle)."""
+    fan = _Emitter.fan
+    if len(top) == 2:
+        fan([top[0]] + left + bot[1:len(bot) - 1])
+        fan([bot[-2]] + right)
+        return
+    if len(bot) == 2:
+        fan([bot[0]] + right + top[1:len(top) - 1])
+        fan([top[-2]] + left)
+        return
+    d = len(left) // 2
+    fan([top[-2]] + left[:d + 1])
+    fan([bot[1], top[-2]] + left[d:])
+    d = len(right) // 2
+    if d < len(right) - 1:
+        fan([top[1]] + right[d:])
+    fan([bot[-2]] + right[:d + 1] + [top[1]])
+    topd_left, topd_right = len(top) - 2, 1
+    botd_left, botd_right = 1, len(bot) - 2
+    if len(top) < len(bot):
+        delta = len(bot) - len(top)
+        u = delta // 2
+        botd_left = 1 + u
+        botd_right = len(bot) - 2 - (delta - u)
+        if botd_left > 1:
+            fan([top[-2]] + bot[1:botd_left + 1])
+        if botd_right < len(bot) - 2:
+            fan([top[1]] + bot[botd_right:len(bot) - 1])
+    elif len(top) > len(bot):
+        delta = len(top) - len(bot)
+        u = delta // 2
+        topd_left = len(top) - 2 - u
+        topd_right = 1 + delta - u
+        if topd_left < len(top) - 2:
+            fan([bot[1]] + top[topd_left:len(top) - 1])
+        if topd_right > 1:
+            fan([bot[-2]] + top[1:topd_right + 1])
+    if topd_left <= topd_right:
+        return
+    pts = []
+    j = botd_left
+    for i in range(topd_left, topd_right - 1, -1):
+        pts += [top[i], bot[j]]
+        j += 1
+    _Emitter.strip(pts)
+
+
+def _render_rect(s0, s1, t0, t1, pl, wire):
+    """One untrimmed patch: Subdivider::tessellation, then Slicer::slice_new
+    on its rectangle (bottom, right, top, left arcs)."""
+    s, t = pl.pspec
+    bottom = [(u, t0) for u in _pwl_up(s0, s1, s.sidestep[0])]
+    right = [(s1, v) for v in _pwl_up(t0, t1, t.sidestep[1])]
+    top = [(u, t1) for u in _pwl_down(s1, s0, s.sidestep[1])]
+    left = [(s0, v) for v in _pwl_down(t1, t0, t.sidestep[0])]
+    du, dv = abs(s.stepsize), abs(t.stepsize)
+    uorder, vorder = pl.orders()
+    ulinear, vlinear = uorder == 2, vorder == 2
+    umin, umax = min(s0, s1), max(s0, s1)
+    vmin, vmax = min(t0, t1), max(t0, t1)
+    if umax == umin:
+        return
+    num_u = 2 if du > _f(umax - umin) else 3 + int(_f(_f(umax - umin) / du))
+    num_v = 2 if dv >= _f(vmax - vmin) else 2 + int(_f(_f(vmax - vmin) / dv))
+    if num_u <= 2 or num_v <= 2:
+        if vlinear:
+            _triangulate_rect_aux(top, bottom, left, right)
+        elif ulinear:
+            _triangulate_rect_aux(left, right, bottom, top)
+        elif len(top) + len(bottom) < len(left) + len(right):
+            _triangulate_rect_aux(left, right, bottom, top)
+        else:
+            _triangulate_rect_aux(top, bottom, left, right)
+        return
+    n_u, n_v = num_u - 2, num_v - 2
+    ustep = _f(_f(s1 - s0) / _f(n_u + 1))
+    vstep = _f(_f(t1 - t0) / _f(n_v + 1))
+    u_val, x = [], _f(s0 + ustep)
+    for _ in range(n_u):
+        u_val.append(x)
+        x = _f(x + ustep)
+    v_val, x = [], _f(t0 + vstep)
+    for _ in range(n_v):
+        v_val.append(x)
+        x = _f(x + vstep)
+    _eval_ustrip([p[0] for p in reversed(top)], t1, u_val, v_val[-1])
+    _eval_ustrip(u_val, v_val[0], [p[0] for p in bottom], t0)
+    _eval_vstrip([p[1] for p in reversed(left)], s0, v_val, u_val[0])
+    _eval_vstrip(v_val, u_val[-1], [p[1] for p in right], s1)
+    if n_u > 1 and n_v > 1:
+        gl.glMapGrid2d(n_u - 1, u_val[0], u_val[-1], n_v - 1, v_val[-1], v_val[0])
+        gl.glEvalMesh2(_GL_LINE if wire else _GL_FILL, 0, n_u - 1, 0, n_v - 1)
+
+
+def _outline_rect(s0, s1, t0, t1, pl, upper):
+    """GLU_OUTLINE_PATCH: Subdivider::outline, each boundary arc a line strip
+    of its points backwards, going round the loop backwards from the bin's
+    first arc: the left arc in a patch that was the upper side of its last
+    split in t, the right arc in one that was the lower side (a bin is a
+    stack; the order observed on libGLU, for every grid of patches tried)."""
+    s, t = pl.pspec
+    arcs = [[(u, t0) for u in _pwl_up(s0, s1, s.sidestep[0])],
+            [(s1, v) for v in _pwl_up(t0, t1, t.sidestep[1])],
+            [(u, t1) for u in _pwl_down(s1, s0, s.sidestep[1])],
+            [(s0, v) for v in _pwl_down(t1, t0, t.sidestep[0])]]
+    for k in ((3, 2, 1, 0) if upper else (1, 0, 3, 2)):
+        pts = arcs[k]
+        if len(pts) >= 2:
+            gl.glBegin(_GL_LINE_STRIP)
+            for u, v in reversed(pts):
+                gl.glEvalCoord2f(u, v)
+            gl.glEnd()
+
+
+def _upper_leaves(n):
+    """Which t intervals Subdivider::splitInT reaches as the upper side of
+    its last split, for n breakpoints: {interval index: True/False}."""
+    sides = {}
+
+    def walk(start, end, upper):
+        if start == end:
+            sides[start] = upper
+            return
+        i = start + (end - start) // 2
+        walk(start, i, False)
+        walk(i + 1, end, True)
+    walk(0, n, True)
+    return sides
+
+
+# -- the renderer object: glrenderer.cc, nurbstess.cc, nurbsinterfac.cc ----------------
+class GLUnurbs:
+    """gluNewNurbsRenderer's object."""
+
+    def __init__(self):
+        self._maps = {t: _Mapdesc(t, r, n) for t, r, n in _MAPS}
+        for t in _VERTEX_MAPS:
+            md = self._maps[t]
+            md.set_property("sampling", _N_PATHLENGTH)
+            md.set_property("pixel", 50.0)
+            md.set_property("error", 0.5)
+            md.set_property("s_steps", 100.0)
+            md.set_property("t_steps", 100.0)
+        self._dd_rate = [100.0, 100.0]
+        self._dd_sampling = False
+        self._autoload = True
+        self._callback_mode = False
+        self._display = _N_FILL
+        self._callbacks = {}
+        self._user_data = None
+        self._error_callback = None
+        self._in_curve = self._in_surface = self._in_trim = 0
+        self._curve = None
+        self._surface = None
+        self._valid = True
+
+    # errors
+    def _post(self, code):
+        if self._error_callback is not None:
+            self._error_callback(code)
+
+    def _nurbs_error(self, n):
+        self._post(GLU_NURBS_ERROR1 + n - 1)
+
+    # sampling matrices
+    def _load_gl_matrices(self):
+        m1 = _mat4(gl.glGetFloatv(_GL_MODELVIEW_MATRIX))
+        m2 = _mat4(gl.glGetFloatv(_GL_PROJECTION_MATRIX))
+        view = [int(v) for v in np.asarray(gl.glGetIntegerv(_GL_VIEWPORT)).reshape(-1)[:4]]
+        self._load_matrices(_multmatrix(m1, m2), view)
+
+    def _load_matrices(self, vmat, view):
+        xsize = _f(0.5 * _f(view[2]))
+        ysize = _f(0.5 * _f(view[3]))
+        smat = [[_f(vmat[i][0] * xsize), _f(vmat[i][1] * ysize), 0.0, vmat[i][3]]
+                for i in range(4)]
+        for t in _VERTEX_MAPS:
+            self._maps[t].set_matrix("smat", smat)
+            self._maps[t].set_matrix("cmat", vmat)
+
+    def _identity_sampling(self):
+        eye = [[1.0 if i == j else 0.0 for j in range(4)] for i in range(4)]
+        for t in _VERTEX_MAPS:
+            self._maps[t].set_matrix("smat", eye)
+
+    def _bgnrender(self):
+        if self._autoload:
+            self._load_gl_matrices()
+
+    # curves
+    def bgncurve(self):
+        if self._in_curve:
+            self._nurbs_error(6)
+            self.endcurve()
+        self._in_curve = 1
+        self._curve = {"type": None, "quilts": []}
+        if self._in_trim:
+            self._surface["trims"][-1].append(self._curve)
+        else:
+            self._bgnrender()
+            self._valid = True
+
+    def endcurve(self):
+        if not self._in_curve:
+            self._nurbs_error(7)
+            return
+        self._in_curve = 0
+        if self._in_trim:
+            return
+        curve, self._curve = self._curve, None
+        if not self._valid:
+            return
+        if curve["type"] == "nurbs":
+            try:
+                self._draw_curves(curve["quilts"][::-1])
+            except _Jump as jump:
+                self._nurbs_error(jump.code)
+        else:
+            self._nurbs_error(9)
+
+    def nurbscurve(self, knots, stride, ctl, order, target):
+        md = self._maps.get(_trim_type(target))
+        if md is None:
+            self._nurbs_error(35)
+            self._valid = False
+            return
+        if stride < 0:
+            self._nurbs_error(34)
+            self._valid = False
+            return
+        knots = [_f(k) for k in knots]
+        status = _validate_knots(knots, order)
+        if status:
+            self._nurbs_error(status)
+            return
+        quilt = _Quilt(md, [_Knotspec(knots, order, stride)], ctl, md.ncoords)
+        if not self._in_curve:
+            self.bgncurve()
+            self._in_curve = 2
+        if self._curve["type"] is None:
+            self._curve["type"] = "nurbs"
+        elif self._curve["type"] != "nurbs":
+            self._nurbs_error(24)
+            self._valid = False
+            return
+        self._curve["quilts"].append(quilt)
+        if self._in_curve == 2:
+            self.endcurve()
+
+    def pwlcurve(self, count, data, stride, target):
+        target = _trim_type(target)
+        md = self._maps.get(target)
+        if md is None:
+            self._nurbs_error(35)
+            self._valid = False
+            return
+        if target not in (_N_P2D, _N_P2DR):
+            self._nurbs_error(22)
+            self._valid = False
+            return
+        if count < 0:
+            self._nurbs_error(33)
+            self._valid = False
+            return
+        if stride < 0:
+            self._nurbs_error(34)
+            self._valid = False
+            return
+        if not self._in_trim:
+            self._nurbs_error(19)
+            return
+        if not self._in_curve:
+            self.bgncurve()
+            self._in_curve = 2
+        if self._curve["type"] is None:
+            self._curve["type"] = "pwl"
+        elif self._curve["type"] != "pwl":
+            self._nurbs_error(21)
+            self._valid = False
+            return
+        if self._in_curve == 2:
+            self.endcurve()
+
+    def _draw_curves(self, quilts):
+        bpts = _breakpoint_list(quilts, 0)
+        gl.glPushAttrib(_GL_EVAL_BIT)
+        for a, b in zip(bpts, bpts[1:]):
+            for q in quilts:
+                q.select([a], [b])
+                q.download()
+            _sampling_split_curve(_Curvelist.of(quilts, a, b), 6)
+        gl.glPopAttrib()
+
+    # surfaces
+    def bgnsurface(self):
+        if self._in_surface:
+            self._nurbs_error(27)
+            self.endsurface()
+        self._in_surface = 1
+        self._bgnrender()
+        self._valid = True
+        self._surface = {"quilts": [], "trims": []}
+
+    def endsurface(self):
+        if self._in_trim:
+            self._nurbs_error(12)
+            self.endtrim()
+        if not self._in_surface:
+            self._nurbs_error(13)
+            return
+        self._in_surface = 0
+        surface, self._surface = self._surface, None
+        if not self._valid:
+            return
+        try:
+            self._draw_surfaces(surface["quilts"][::-1])
+        except _Jump as jump:
+            self._nurbs_error(jump.code)
+
+    def nurbssurface(self, sknots, tknots, sstride, tstride, ctl, sorder, torder, target):
+        md = self._maps.get(target)
+        if md is None:
+            self._nurbs_error(35)
+            self._valid = False
+            return
+        if sstride < 0 or tstride < 0:
+            self._nurbs_error(34)
+            self._valid = False
+            return
+        sknots = [_f(k) for k in sknots]
+        tknots = [_f(k) for k in tknots]
+        for knots, order in ((sknots, sorder), (tknots, torder)):
+            status = _validate_knots(knots, order)
+            if status:
+                self._nurbs_error(status)
+                return
+        quilt = _Quilt(md, _chain(_Knotspec(sknots, sorder, sstride),
+                                  _Knotspec(tknots, torder, tstride)), ctl, md.ncoords)
+        if not self._in_surface:
+            self.bgnsurface()
+            self._in_surface = 2
+        self._surface["quilts"].append(quilt)
+        if self._in_surface == 2:
+            self.endsurface()
+
+    def bgntrim(self):
+        if not self._in_surface:
+            self._nurbs_error(15)
+            self.bgnsurface()
+            self._in_surface = 2
+        if self._in_trim:
+            self._nurbs_error(16)
+            self.endtrim()
+        self._in_trim = 1
+        self._surface["trims"].append([])
+
+    def endtrim(self):
+        if not self._in_trim:
+            self._nurbs_error(17)
+            return
+        self._in_trim = 0
+        if not self._surface["trims"][-1]:
+            self._nurbs_error(18)
+            self._valid = False
+
+    def _draw_surfaces(self, quilts):
+        if not quilts:
+            return
+        sp = _breakpoint_list(quilts, 0)
+        tp = _breakpoint_list(quilts, 1)
+        wire = self._display != _N_FILL
+        gl.glPushAttrib(_GL_EVAL_BIT)
+        mode = [int(v) for v in np.asarray(gl.glGetIntegerv(_GL_POLYGON_MODE)).reshape(-1)[:2]]
+        gl.glPolygonMode(_GL_FRONT_AND_BACK, _GL_LINE if wire else _GL_FILL)
+        optimize = self._dd_sampling and self._display != _N_OUTLINE_PATCH
+        upper = _upper_leaves(len(tp))
+        for i in range(len(sp) - 1):
+            for j in range(len(tp) - 1):
+                pta, ptb = [sp[i], tp[j]], [sp[i + 1], tp[j + 1]]
+                for q in quilts:
+                    q.select(pta, ptb)
+                    q.download()
+                if optimize:
+                    nu = max(int(_f(_f(self._dd_rate[0]) * _f(ptb[0] - pta[0]))), 0) or 1
+                    nv = max(int(_f(_f(self._dd_rate[1]) * _f(ptb[1] - pta[1]))), 0) or 1
+                    gl.glMapGrid2d(nu, pta[0], ptb[0], nv, ptb[1], pta[1])
+                    gl.glEvalMesh2(_GL_LINE if wire else _GL_FILL, 0, nu, 0, nv)
+                    continue
+                pl = _Patchlist(quilts, pta, ptb)
+                if pl.cull_check() == _CULL_TRIVIAL_REJECT:
+                    continue
+                pl.getstepsize()
+                if self._display == _N_OUTLINE_PATCH:
+                    _outline_rect(pta[0], ptb[0], pta[1], ptb[1], pl, upper[j + 1])
+                else:
+                    _render_rect(pta[0], ptb[0], pta[1], ptb[1], pl, wire)
+        gl.glPopAttrib()
+        gl.glPolygonMode(_GL_FRONT, mode[0])
+        gl.glPolygonMode(_GL_BACK, mode[1])
+
+    # properties
+    def set_property(self, prop, value):
+        value = _f(value)
+        if prop == GLU_AUTO_LOAD_MATRIX:
+            self._autoload = value != 0.0
+        elif prop == GLU_CULLING:
+            for t in _VERTEX_MAPS:
+                self._maps[t].set_property("culling", 1.0 if value != 0.0 else 0.0)
+        elif prop == GLU_SAMPLING_METHOD:
+            method = {GLU_PATH_LENGTH: _N_PATHLENGTH, GLU_PARAMETRIC_ERROR: _N_PARAMETRICDISTANCE,
+                      GLU_DOMAIN_DISTANCE: _N_DOMAINDISTANCE,
+                      GLU_OBJECT_PARAMETRIC_ERROR: _N_OBJECTSPACE_PARA,
+                      GLU_OBJECT_PATH_LENGTH: _N_OBJECTSPACE_PATH}.get(value)
+            if method is None:
+                return self._post(_GLU_INVALID_VALUE)
+            if method == _N_DOMAINDISTANCE:
+                self._dd_sampling = True
+            elif method in (_N_OBJECTSPACE_PARA, _N_OBJECTSPACE_PATH):
+                self._autoload = False
+                self._identity_sampling()
+            for t in _VERTEX_MAPS:
+                self._maps[t].set_property("sampling", method)
+        elif prop == GLU_SAMPLING_TOLERANCE:
+            for t in _VERTEX_MAPS:
+                self._maps[t].set_property("pixel", value)
+        elif prop == GLU_PARAMETRIC_TOLERANCE:
+            for t in _VERTEX_MAPS:
+                self._maps[t].set_property("error", value)
+        elif prop == GLU_DISPLAY_MODE:
+            mode = {_GLU_FILL: _N_FILL, GLU_OUTLINE_POLYGON: _N_OUTLINE_POLY,
+                    GLU_OUTLINE_PATCH: _N_OUTLINE_PATCH}.get(value)
+            if mode is None:
+                return self._post(_GLU_INVALID_VALUE)
+            self._display = mode
+        elif prop in (GLU_U_STEP, GLU_V_STEP):
+            tag = "s_steps" if prop == GLU_U_STEP else "t_steps"
+            for t in _VERTEX_MAPS:
+                self._maps[t].set_property(tag, value)
+            self._dd_rate[prop == GLU_V_STEP] = value
+        elif prop == GLU_NURBS_MODE:
+            if value == GLU_NURBS_RENDERER:
+                self._callback_mode = False
+            elif value == GLU_NURBS_TESSELLATOR:
+                self._callback_mode = True
+            else:
+                self._post(_GLU_INVALID_ENUM)
+        else:
+            self._post(_GLU_INVALID_ENUM)
+
+    def get_property(self, prop):
+        md = self._maps[0x0DB7]
+        if prop == GLU_AUTO_LOAD_MATRIX:
+            return 1.0 if self._autoload else 0.0
+        if prop == GLU_CULLING:
+            return 1.0 if md.culling == 1.0 else 0.0
+        if prop == GLU_SAMPLING_METHOD:
+            return float({_N_PATHLENGTH: GLU_PATH_LENGTH, _N_PARAMETRICDISTANCE: GLU_PARAMETRIC_ERROR,
+                          _N_DOMAINDISTANCE: GLU_DOMAIN_DISTANCE,
+                          _N_OBJECTSPACE_PATH: GLU_OBJECT_PATH_LENGTH,
+                          _N_OBJECTSPACE_PARA: GLU_OBJECT_PARAMETRIC_ERROR}.get(md.sampling,
+                                                                               md.sampling))
+        if prop == GLU_SAMPLING_TOLERANCE:
+            return md.pixel_tolerance
+        if prop == GLU_PARAMETRIC_TOLERANCE:
+            return md.error_tolerance
+        if prop == GLU_U_STEP:
+            return md.s_steps
+        if prop == GLU_V_STEP:
+            return md.t_steps
+        if prop == GLU_DISPLAY_MODE:
+            return float({_N_FILL: _GLU_FILL, _N_OUTLINE_POLY: GLU_OUTLINE_POLYGON}.get(
+                self._display, GLU_OUTLINE_PATCH))
+        if prop == GLU_NURBS_MODE:
+            return float(GLU_NURBS_TESSELLATOR if self._callback_mode else GLU_NURBS_RENDERER)
+        self._post(_GLU_INVALID_ENUM)
+        return None
+
+
+GLUnurbsObj = GLUnurbs
+
+
+def _chain(*kspecs):
+    for a, b in zip(kspecs, kspecs[1:]):
+        a.next = b
+    return list(kspecs)
+
+
+def _trim_type(target):
+    return {GLU_MAP1_TRIM_2: _N_P2D, GLU_MAP1_TRIM_3: _N_P2DR}.get(target, target)
+
+
+def _mat4(values):
+    """A GLfloat[4][4] as libGLU reads glGetFloatv's 16 values (m[i][j] = v[4i + j])."""
+    flat = [_f(float(v)) for v in np.asarray(values, np.float64).reshape(-1)[:16]]
+    return [flat[4 * i:4 * i + 4] for i in range(4)]
+
+
+def _multmatrix(left, right):
+    """GLUnurbs::multmatrix4d: n[i] = left[i] * right, in GLfloat."""
+    out = []
+    for row in left:
+        out.append([_f(_f(_f(_f(row[0] * right[0][j]) + _f(row[1] * right[1][j]))
+                          + _f(row[2] * right[2][j])) + _f(row[3] * right[3][j]))
+                    for j in range(4)])
+    return out
+
+
+# -- the GLU functions with PyOpenGL's Python forms (OpenGL/GLU/glunurbs.py) ------------
+def _export(func):
+    __all__.append(func.__name__)
+    return func
+
+
+def _floats(data):
+    return np.ascontiguousarray(np.asarray(data, dtype=np.float32))
+
+
+def _check_order(order, count, name):
+    if order < 1:
+        raise GLUError(f"{name} should be 1 or more, is {order}")
+    if order > 8:
+        raise GLUError(f"{name} should be 8 or less, is {order}")
+    if count < 2 * order:
+        raise GLUError(f"Knotcount must be at least 2x {name} is {count} should be at least "
+                       f"{2 * order}")
+
+
+def _check_knots(knots, name):
+    if len(knots):
+        knot = knots[0]
+        for nxt in knots[1:]:
+            if nxt < knot:
+                raise GLUError(f"{name} has decreasing knot {nxt} after {knot}")
+
+
+def _checking():
+    import fixedfunc
+    return fixedfunc.ERROR_CHECKING
+
+
+@_export
+def gluNewNurbsRenderer():
+    return GLUnurbs()
+
+
+@_export
+def gluDeleteNurbsRenderer(nurb):
+    if nurb._in_trim:
+        nurb._nurbs_error(12)
+        nurb.endtrim()
+
+
+@_export
+def gluBeginCurve(nurb):
+    nurb.bgncurve()
+
+
+@_export
+def gluEndCurve(nurb):
+    nurb.endcurve()
+
+
+@_export
+def gluBeginSurface(nurb):
+    nurb.bgnsurface()
+
+
+@_export
+def gluEndSurface(nurb):
+    nurb.endsurface()
+
+
+@_export
+def gluBeginTrim(nurb):
+    nurb.bgntrim()
+
+
+@_export
+def gluEndTrim(nurb):
+    nurb.endtrim()
+
+
+@_export
+def gluNurbsCurve(nurb, knots, control, type):
+    """PyOpenGL's form: the knot count, stride and order from the arrays'
+    shapes (order = knot count - control points)."""
+    knots = _floats(knots).reshape(-1)
+    control = _floats(control)
+    if control.ndim != 2:
+        raise GLUError("Need a 2-dimensional control array")
+    length, step = control.shape
+    order = len(knots) - length
+    if _checking():
+        _check_order(order, len(knots), "order of NURBS curve")
+        _check_knots(knots, "knots of NURBS curve")
+    nurb.nurbscurve([float(k) for k in knots], int(step),
+                    [float(v) for v in control.reshape(-1)], int(order), int(type))
+
+
+@_export
+def gluNurbsSurface(nurb, sKnots, tKnots, control, type):
+    """PyOpenGL's form: control is (s count, t count, coordinates)."""
+    sKnots = _floats(sKnots).reshape(-1)
+    tKnots = _floats(tKnots).reshape(-1)
+    control = _floats(control)
+    if control.ndim != 3:
+        raise GLUError("Need a 3-dimensional control array")
+    length, width, step = control.shape
+    sorder, torder = len(sKnots) - length, len(tKnots) - width
+    if _checking():
+        _check_order(sorder, len(sKnots), "sOrder of NURBS surface")
+        _check_order(torder, len(tKnots), "tOrder of NURBS surface")
+        _check_knots(sKnots, "sKnots of NURBS surface")
+        _check_knots(tKnots, "tKnots of NURBS surface")
+    if not (len(sKnots) - sorder) * (len(tKnots) - torder) == length * width:
+        raise GLUError("Invalid NURB structure")
+    nurb.nurbssurface([float(k) for k in sKnots], [float(k) for k in tKnots], int(width * step),
+                      int(step), [float(v) for v in control.reshape(-1)], int(sorder),
+                      int(torder), int(type))
+
+
+@_export
+def gluPwlCurve(nurb, data, type):
+    """PyOpenGL's form: the point count from the array and the type.  As
+    PyOpenGL's does, GLU_MAP1_TRIM_3 fails (it looks up GLU_MAP_TRIM_3)."""
+    data = _floats(data).reshape(-1)
+    if type == GLU_MAP1_TRIM_2:
+        divisor = 2
+    elif type == GLU_MAP1_TRIM_3:
+        raise AttributeError("module 'OpenGL.raw.GLU' has no attribute 'GLU_MAP_TRIM_3'")
+    else:
+        raise ValueError("""Unrecognised type constant: %s""" % (type,))
+    nurb.pwlcurve(len(data) // divisor, [float(v) for v in data], divisor, int(type))
+
+
+@_export
+def gluNurbsProperty(nurb, property, value):
+    nurb.set_property(int(property), float(value))
+
+
+@_export
+def gluGetNurbsProperty(nurb, property, value=None):
+    """PyOpenGL's: the float returned (or written into ``value``)."""
+    result = nurb.get_property(int(property))
+    if value is None:
+        return 0.0 if result is None else result
+    if result is not None:
+        np.asarray(value).reshape(-1)[0] = result
+    return None
+
+
+@_export
+def gluLoadSamplingMatrices(nurb, model, perspective, view):
+    m1 = _mat4(np.asarray(model, np.float32))
+    m2 = _mat4(np.asarray(perspective, np.float32))
+    v = [int(x) for x in np.asarray(view).reshape(-1)[:4]]
+    nurb._load_matrices(_multmatrix(m1, m2), v)
+
+
+@_export
+def gluNurbsCallback(nurb, which, CallBackFunc):
+    which = int(which)
+    if which == GLU_NURBS_ERROR:
+        nurb._error_callback = CallBackFunc
+    elif GLU_NURBS_BEGIN <= which <= GLU_NURBS_END_DATA:
+        nurb._callbacks[which] = CallBackFunc
+    else:
+        nurb._post(_GLU_INVALID_ENUM)
+
+
+@_export
+def gluNurbsCallbackData(nurb, userData):
+    nurb._user_data = userData
+
+
+@_export
+def gluNurbsCallbackDataEXT(nurb, userData):
+    nurb._user_data = userData
+
+
+__all__ += sorted(n for n in list(globals()) if n.startswith("GLU_")) + ["GLUnurbs", "GLUnurbsObj"]
