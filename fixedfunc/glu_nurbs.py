@@ -1398,6 +1398,8 @@ class GLUnurbs:
             self.endcurve()
 
     def _draw_curves(self, quilts):
+        if self._callback_mode:
+            return  # (GLU_NURBS_TESSELLATOR: not reproduced, see the module's docstring)
         bpts = _breakpoint_list(quilts, 0)
         gl.glPushAttrib(_GL_EVAL_BIT)
         for a, b in zip(bpts, bpts[1:]):
@@ -1480,7 +1482,7 @@ class GLUnurbs:
             self._valid = False
 
     def _draw_surfaces(self, quilts):
-        if not quilts:
+        if not quilts or self._callback_mode:
             return
         sp = _breakpoint_list(quilts, 0)
         tp = _breakpoint_list(quilts, 1)
@@ -1776,6 +1778,8 @@ def gluLoadSamplingMatrices(nurb, model, perspective, view):
 @_export
 def gluNurbsCallback(nurb, which, CallBackFunc):
     which = int(which)
+    if which != GLU_NURBS_ERROR and not GLU_NURBS_BEGIN <= which <= GLU_NURBS_END_DATA:
+        raise ValueError("""Don't have a registered callback type for %r""" % (which,))
     if which == GLU_NURBS_ERROR:
         nurb._error_callback = CallBackFunc
     elif GLU_NURBS_BEGIN <= which <= GLU_NURBS_END_DATA:

@@ -76,6 +76,11 @@ def test_glu_names_exist_in_pyopengl():
                 "gluBuild3DMipmaps", "gluBuild1DMipmapLevels", "gluBuild2DMipmapLevels",
                 "gluBuild3DMipmapLevels", "gluGetString", "gluCheckExtension",
                 "gluUnProject4"}
+    expected |= {"gluNewNurbsRenderer", "gluDeleteNurbsRenderer", "gluNurbsProperty",
+                 "gluGetNurbsProperty", "gluLoadSamplingMatrices", "gluBeginCurve",
+                 "gluNurbsCurve", "gluEndCurve", "gluBeginSurface", "gluNurbsSurface",
+                 "gluEndSurface", "gluBeginTrim", "gluPwlCurve", "gluEndTrim",
+                 "gluNurbsCallback", "gluNurbsCallbackData", "gluNurbsCallbackDataEXT"}
     functions = {n for n in glu.__all__ if n.startswith("glu")}
     assert functions == expected
     for name in glu.__all__:

@@ -376,12 +376,7 @@ TESSELLATOR = {"gluBeginPolygon", "gluDeleteTess", "gluEndPolygon", "gluGetTessP
                "gluNewTess", "gluNextContour", "gluTessBeginContour", "gluTessBeginPolygon",
                "gluTessCallback", "gluTessEndContour", "gluTessEndPolygon", "gluTessNormal",
                "gluTessProperty", "gluTessVertex"}
-NURBS = {"gluBeginCurve", "gluBeginSurface", "gluBeginTrim", "gluDeleteNurbsRenderer",
-         "gluEndCurve", "gluEndSurface", "gluEndTrim", "gluGetNurbsProperty",
-         "gluLoadSamplingMatrices", "gluNewNurbsRenderer", "gluNurbsCallback",
-         "gluNurbsCallbackData", "gluNurbsCallbackDataEXT", "gluNurbsCurve", "gluNurbsProperty",
-         "gluNurbsSurface", "gluPwlCurve"}
-ABSENT_GLU = TESSELLATOR | NURBS
+ABSENT_GLU = TESSELLATOR
 
 
 def _pyopengl_names():

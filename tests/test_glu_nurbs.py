@@ -1,0 +1,314 @@
+"""GLU NURBS (issue 12) against Mesa + libGLU through PyOpenGL.
+
+fixedfunc's NURBS make the GL calls libGLU makes (the same Bezier control
+points to glMap1f/glMap2f, the same grids, fans, strips and glEvalCoord2f
+parameters), so what Mesa's evaluators draw is compared exactly: the
+feedback buffers value for value, and the pixels.
+"""
+import numpy as np
+import pytest
+
+import fixedfunc
+from fixedfunc import testing
+
+U4 = [0, 0, 0, 0, 1, 1, 1, 1]
+P5 = [[-3, -2, 0], [-2, 2, 0], [0, -3, 1], [1, 3, 0], [3, -1, 0]]
+P7 = P5 + [[3.5, 2, 0], [2, 3, 0]]
+MULTI_S, MULTI_T = [0, 0, 0, 0, 1, 2, 3, 3, 3, 3], [0, 0, 0, 0, 0.5, 1, 1, 1, 1]
+
+
+def _grid(nu, nv, rational=False):
+    c = np.zeros((nu, nv, 4 if rational else 3), np.float32)
+    for u in range(nu):
+        for v in range(nv):
+            x, y = -3 + 6 * u / (nu - 1), -3 + 6 * v / (nv - 1)
+            z = 2.0 * np.sin(u * 1.3) * np.cos(v * 0.9)
+            w = 1.0 + 0.3 * ((u + v) % 2) if rational else 1.0
+            c[u, v] = (x * w, y * w, z * w, w) if rational else (x, y, z)
+    return c
+
+
+def _view(gl, persp):
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    if persp:
+        gl.glFrustum(-1, 1, -1, 1, 1.5, 20)
+    else:
+        gl.glOrtho(-4, 4, -4, 4, -10, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    if persp:
+        gl.glTranslatef(0, 0, -6)
+        gl.glRotatef(30, 1, 0.5, 0.2)
+
+
+def _props(glu, n, props):
+    for p, v in props:
+        glu.gluNurbsProperty(n, getattr(glu, p), getattr(glu, v) if isinstance(v, str) else v)
+
+
+def curve(knots, points, target="GL_MAP1_VERTEX_3", props=(), persp=False, extra=None):
+    def scene(gl, glu):
+        _view(gl, persp)
+        n = glu.gluNewNurbsRenderer()
+        _props(glu, n, props)
+        glu.gluBeginCurve(n)
+        if extra:
+            extra(gl, glu, n)
+        glu.gluNurbsCurve(n, np.array(knots, np.float32), np.array(points, np.float32),
+                          getattr(gl, target))
+        glu.gluEndCurve(n)
+    return scene
+
+
+def surface(sk, tk, ctl, target="GL_MAP2_VERTEX_3", props=(), extra=None, pre=None):
+    def scene(gl, glu):
+        _view(gl, True)
+        n = glu.gluNewNurbsRenderer()
+        _props(glu, n, props)
+        if pre:
+            pre(gl, glu, n)
+        glu.gluBeginSurface(n)
+        if extra:
+            extra(gl, glu, n)
+        glu.gluNurbsSurface(n, np.array(sk, np.float32), np.array(tk, np.float32), ctl,
+                            getattr(gl, target))
+        glu.gluEndSurface(n)
+    return scene
+
+
+def _color_map(gl, glu, n):
+    c = np.array([[[u / 3.0, v / 3.0, 0.5, 1.0] for v in range(4)] for u in range(4)], np.float32)
+    glu.gluNurbsSurface(n, np.array(U4, np.float32), np.array(U4, np.float32), c,
+                        gl.GL_MAP2_COLOR_4)
+
+
+def _texture_map(gl, glu, n):  # (a smaller domain: only the patches inside it are drawn)
+    c = np.array([[[0, 0], [0, 1]], [[1, 0], [1, 1]]], np.float32)
+    glu.gluNurbsSurface(n, np.array([0, 0, 1, 1], np.float32), np.array([0, 0, 1, 1], np.float32),
+                        c, gl.GL_MAP2_TEXTURE_COORD_2)
+
+
+def _curve_color(gl, glu, n):
+    glu.gluNurbsCurve(n, np.array([0, 0, 1, 1], np.float32),
+                      np.array([[1, 0, 0, 1], [0, 0, 1, 1]], np.float32), gl.GL_MAP1_COLOR_4)
+
+
+def _sampling_matrices(gl, glu, n):
+    glu.gluNurbsProperty(n, glu.GLU_AUTO_LOAD_MATRIX, gl.GL_FALSE)
+    model = np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, -8, 1]], np.float32)
+    proj = np.array([[2, 0, 0, 0], [0, 2, 0, 0], [0, 0, -1, -1], [0, 0, -2, 0]], np.float32)
+    glu.gluLoadSamplingMatrices(n, model, proj, (0, 0, 200, 100))
+
+
+def _lit(gl, glu, n):
+    for cap in (gl.GL_AUTO_NORMAL, gl.GL_LIGHTING, gl.GL_LIGHT0):
+        gl.glEnable(cap)
+
+
+TOL10 = ("GLU_SAMPLING_TOLERANCE", 10.0)
+RATIONAL_ARC = [[-3, 0, 0, 1], [-1, 2, 0, 0.5], [0, 0, 0, 1], [1, -2, 0, 0.5], [3, 0, 0, 1]]
+SCENES = {
+    # curves: orders 2 to 5, uniform and not, an interior double knot, rational
+    "curve_order4": curve([0, 0, 0, 0, 1, 2, 2, 2, 2], P5),
+    "curve_order2": curve([0, 0, 1, 2, 3, 4, 4], P5),
+    "curve_order3_nonuniform": curve([0, 0, 0, 0.3, 1.7, 2.5, 2.5, 2.5], P5),
+    "curve_order5": curve([0, 0, 0, 0, 0, 1, 1, 1, 1, 1], P5),
+    "curve_double_knot": curve([0, 0, 0, 0, 1, 1, 2, 3, 3, 3, 3], P7),
+    "curve_perspective": curve([0, 0, 0, 0, 1, 2, 2, 2, 2], P5, persp=True),
+    "curve_rational": curve([0, 0, 0, 1, 1, 2, 2, 2], RATIONAL_ARC, "GL_MAP1_VERTEX_4"),
+    "curve_tolerance": curve([0, 0, 0, 0, 1, 2, 2, 2, 2], P5, props=[("GLU_SAMPLING_TOLERANCE", 5.0)]),
+    "curve_parametric": curve([0, 0, 0, 0, 1, 2, 2, 2, 2], P5, props=[
+        ("GLU_SAMPLING_METHOD", "GLU_PARAMETRIC_ERROR"), ("GLU_SAMPLING_TOLERANCE", 2.0)]),
+    "curve_domain": curve([0, 0, 0, 0, 1, 2, 2, 2, 2], P5, props=[
+        ("GLU_SAMPLING_METHOD", "GLU_DOMAIN_DISTANCE"), ("GLU_U_STEP", 7.0)]),
+    "curve_object_path": curve([0, 0, 0, 0, 1, 2, 2, 2, 2], P5, props=[
+        ("GLU_SAMPLING_METHOD", "GLU_OBJECT_PATH_LENGTH")]),
+    "curve_culled": curve([0, 0, 0, 0, 1, 2, 3, 3, 3, 3],
+                          [[-9, 0, 0], [-7, 1, 0], [-6, 0, 0], [0, 1, 0], [2, 2, 0], [3, 0, 0]],
+                          props=[("GLU_CULLING", 1.0)]),
+    # surfaces: the Red Book's bicubic, interior knots, orders 2 x 3, rational
+    "surface_bicubic": surface(U4, U4, _grid(4, 4)),
+    "surface_multi": surface(MULTI_S, MULTI_T, _grid(6, 5)),
+    "surface_order2x3": surface([0, 0, 1, 2, 3, 3], [0, 0, 0, 1, 2, 2, 2], _grid(4, 4)),
+    "surface_rational": surface(U4, [0, 0, 0, 1, 1, 1], _grid(4, 3, True), "GL_MAP2_VERTEX_4"),
+    "surface_tolerance": surface(MULTI_S, MULTI_T, _grid(6, 5), props=[TOL10]),
+    "surface_parametric": surface(U4, U4, _grid(4, 4), props=[
+        ("GLU_SAMPLING_METHOD", "GLU_PARAMETRIC_ERROR"), ("GLU_PARAMETRIC_TOLERANCE", 0.2)]),
+    "surface_domain": surface(U4, U4, _grid(4, 4), props=[
+        ("GLU_SAMPLING_METHOD", "GLU_DOMAIN_DISTANCE"), ("GLU_U_STEP", 5.0), ("GLU_V_STEP", 3.0)]),
+    "surface_object_path": surface(U4, U4, _grid(4, 4), props=[
+        ("GLU_SAMPLING_METHOD", "GLU_OBJECT_PATH_LENGTH"), ("GLU_SAMPLING_TOLERANCE", 0.5)]),
+    "surface_object_parametric": surface(U4, U4, _grid(4, 4), props=[
+        ("GLU_SAMPLING_METHOD", "GLU_OBJECT_PARAMETRIC_ERROR"),
+        ("GLU_PARAMETRIC_TOLERANCE", 0.05)]),
+    "surface_outline_polygon": surface(U4, U4, _grid(4, 4), props=[
+        ("GLU_DISPLAY_MODE", "GLU_OUTLINE_POLYGON"), TOL10]),
+    "surface_outline_patch": surface(MULTI_S, MULTI_T, _grid(6, 5), props=[
+        ("GLU_DISPLAY_MODE", "GLU_OUTLINE_PATCH"), TOL10]),
+    "surface_texture_domain": surface(MULTI_S, MULTI_T, _grid(6, 5), extra=_texture_map),
+    "surface_sampling_matrices": surface(U4, U4, _grid(4, 4), pre=_sampling_matrices),
+    "surface_culled": surface(MULTI_S, MULTI_T, _grid(6, 5) * np.float32([3, 1, 1]),
+                              props=[("GLU_CULLING", 1.0)]),
+    # (last: after an evaluated color Mesa's current color is left at vbo_exec's
+    # zeros, which fixedfunc does not copy - README's deviations; what follows
+    # these is lit or colored by its own map)
+    "curve_color": curve([0, 0, 0, 0, 1, 2, 2, 2, 2], P5, extra=_curve_color),
+    "surface_color": surface(U4, U4, _grid(4, 4), extra=_color_map),
+    "surface_lit": surface(U4, U4, _grid(4, 4), pre=_lit),
+}
+
+
+def _feedback(names):
+    def probe(gl, glu):
+        gl.glViewport(0, 0, 64, 64)
+        out = []
+        for name in names:
+            gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
+            buf = gl.glFeedbackBuffer(150000, gl.GL_3D_COLOR)
+            gl.glRenderMode(gl.GL_FEEDBACK)
+            SCENES[name](gl, glu)
+            items = gl.glRenderMode(gl.GL_RENDER)
+            gl.glPopAttrib()
+            out.append((len(items), np.array(buf, np.float32)))
+        return out
+    return probe
+
+
+@pytest.fixture(scope="module")
+def expected_feedback():
+    return dict(zip(SCENES, testing.run_mesa(_feedback(list(SCENES)), 64, 64)))
+
+
+def test_feedback_is_mesa_and_libglu_value_for_value(expected_feedback, backend):
+    """Every scene's GL_3D_COLOR feedback, each vertex's window position and
+    color, equals Mesa's under libGLU (a different step count, parameter or
+    control point would change it)."""
+    actual = dict(zip(SCENES, testing.run_fixedfunc(_feedback(list(SCENES)), backend, 64, 64)))
+    for name in SCENES:
+        (n_exp, exp), (n_act, act) = expected_feedback[name], actual[name]
+        assert n_exp >= 2, name
+        assert n_act == n_exp, name
+        np.testing.assert_array_equal(act, exp, err_msg=name)
+
+
+@pytest.mark.parametrize("name", ["surface_lit", "surface_outline_patch", "curve_rational",
+                                  "surface_multi"])
+def test_pixels_match(check, name):
+    check(SCENES[name], 64, 64, off_threshold=0, max_off_fraction=0.0)
+
+
+def test_display_list_compiles_the_evaluator_calls(check):
+    """Inside glNewList libGLU's glMap/glEvalMesh/glEvalCoord calls are
+    compiled (the matrices are read when the surface begins)."""
+    def scene(gl, glu):
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        SCENES["surface_lit"](gl, glu)
+        gl.glEndList()
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glCallList(lst)
+    check(scene, 64, 64, off_threshold=0, max_off_fraction=0.0)
+
+
+# -- the API: errors through the callback, properties, PyOpenGL's forms -------------------------
+K4 = np.array(U4, np.float32)
+C4 = np.array([[0, 0, 0], [1, 1, 0], [2, -1, 0], [3, 0, 0]], np.float32)
+S4 = np.zeros((4, 4, 3), np.float32)
+LINE = np.array([[0, 0], [1, 0]], np.float32)
+PROPS = ("GLU_AUTO_LOAD_MATRIX", "GLU_CULLING", "GLU_SAMPLING_METHOD", "GLU_SAMPLING_TOLERANCE",
+         "GLU_PARAMETRIC_TOLERANCE", "GLU_U_STEP", "GLU_V_STEP", "GLU_DISPLAY_MODE",
+         "GLU_NURBS_MODE")
+
+
+def _errors(gl, glu):
+    out = []
+    n = glu.gluNewNurbsRenderer()
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_ERROR, lambda e: out.append(int(e)))
+    v3, trim2 = gl.GL_MAP1_VERTEX_3, glu.GLU_MAP1_TRIM_2
+
+    def knots(*k):
+        return np.array(k, np.float32)
+    steps = {
+        "end curve alone": lambda: glu.gluEndCurve(n),
+        "end surface alone": lambda: glu.gluEndSurface(n),
+        "end trim alone": lambda: glu.gluEndTrim(n),
+        "begin curve twice": lambda: (glu.gluBeginCurve(n), glu.gluBeginCurve(n),
+                                      glu.gluNurbsCurve(n, K4, C4, v3), glu.gluEndCurve(n)),
+        "begin surface twice": lambda: (glu.gluBeginSurface(n), glu.gluBeginSurface(n),
+                                        glu.gluEndSurface(n)),
+        "empty curve": lambda: (glu.gluBeginCurve(n), glu.gluEndCurve(n)),
+        "decreasing knots": lambda: (glu.gluBeginCurve(n), glu.gluNurbsCurve(
+            n, knots(0, 0, 0, 0, 2, 1, 1, 1), C4, v3), glu.gluEndCurve(n)),
+        "empty knot range": lambda: (glu.gluBeginCurve(n), glu.gluNurbsCurve(
+            n, knots(1, 1, 1, 1, 1, 1, 1, 1), C4, v3), glu.gluEndCurve(n)),
+        "surface knots": lambda: (glu.gluBeginSurface(n), glu.gluNurbsSurface(
+            n, knots(0, 0, 0, 0, 1, 0.5, 1, 1), K4, S4, gl.GL_MAP2_VERTEX_3),
+            glu.gluEndSurface(n)),
+        "trim outside a surface": lambda: (glu.gluBeginTrim(n), glu.gluEndTrim(n),
+                                           glu.gluEndSurface(n)),
+        "empty trim": lambda: (glu.gluBeginSurface(n), glu.gluBeginTrim(n), glu.gluEndTrim(n),
+                               glu.gluNurbsSurface(n, K4, K4, S4, gl.GL_MAP2_VERTEX_3),
+                               glu.gluEndSurface(n)),
+        "unended trim": lambda: (glu.gluBeginSurface(n), glu.gluBeginTrim(n),
+                                 glu.gluEndSurface(n)),
+        "pwl outside a trim": lambda: (glu.gluBeginSurface(n), glu.gluPwlCurve(n, LINE, trim2),
+                                       glu.gluEndSurface(n)),
+        "pwl in a curve": lambda: (glu.gluBeginCurve(n), glu.gluPwlCurve(n, LINE, trim2),
+                                   glu.gluEndCurve(n)),
+        "mixed trim curve": lambda: (
+            glu.gluBeginSurface(n), glu.gluNurbsSurface(n, K4, K4, S4, gl.GL_MAP2_VERTEX_3),
+            glu.gluBeginTrim(n), glu.gluBeginCurve(n), glu.gluPwlCurve(n, LINE, trim2),
+            glu.gluNurbsCurve(n, knots(0, 0, 1, 1), LINE[::-1].copy(), trim2),
+            glu.gluEndCurve(n), glu.gluEndTrim(n), glu.gluEndSurface(n)),
+        "bad property": lambda: glu.gluNurbsProperty(n, 12345, 1.0),
+        "bad sampling method": lambda: glu.gluNurbsProperty(n, glu.GLU_SAMPLING_METHOD, 7.0),
+        "bad display mode": lambda: glu.gluNurbsProperty(n, glu.GLU_DISPLAY_MODE, 7.0),
+        "bad nurbs mode": lambda: glu.gluNurbsProperty(n, glu.GLU_NURBS_MODE, 7.0),
+        "get bad property": lambda: out.append(glu.gluGetNurbsProperty(n, 12345)),
+    }
+    for name, step in steps.items():
+        out.append(name)
+        step()
+    try:
+        glu.gluNurbsCallback(n, 12345, lambda *a: None)
+    except ValueError as e:
+        out.append(str(e))
+    props = [glu.gluGetNurbsProperty(n, getattr(glu, p)) for p in PROPS]
+    for p, v in (("GLU_SAMPLING_METHOD", glu.GLU_OBJECT_PATH_LENGTH), ("GLU_U_STEP", -3.0),
+                 ("GLU_DISPLAY_MODE", glu.GLU_OUTLINE_PATCH), ("GLU_CULLING", 2.5),
+                 ("GLU_NURBS_MODE", glu.GLU_NURBS_TESSELLATOR), ("GLU_SAMPLING_TOLERANCE", 0.3)):
+        glu.gluNurbsProperty(n, getattr(glu, p), v)
+    props += [glu.gluGetNurbsProperty(n, getattr(glu, p)) for p in PROPS]
+    value = np.zeros(1, np.float32)
+    glu.gluGetNurbsProperty(n, glu.GLU_U_STEP, value)
+    out += [props, float(value[0])]
+    for order in (0, 9):  # PyOpenGL's own checks, before libGLU sees the curve
+        try:
+            glu.gluNurbsCurve(n, np.zeros(order + 4, np.float32), C4, v3)
+        except Exception as e:  # noqa: BLE001  (OpenGL.error.GLUError / fixedfunc's)
+            out.append((type(e).__name__, str(e)))
+    glu.gluDeleteNurbsRenderer(n)
+    return out
+
+
+def test_errors_properties_and_pyopengl_checks():
+    """libGLU's GLU_NURBS_ERRORn codes through the error callback, in its
+    order (misplaced begin/end, knot errors, trims), GLU_INVALID_ENUM/VALUE
+    for properties, gluGetNurbsProperty's values before and after setting
+    them, and PyOpenGL's GLUError for an order it refuses."""
+    expected = testing.run_mesa(_errors)
+    assert testing.run_fixedfunc(_errors) == expected
+    assert sum(isinstance(x, int) and x > 100250 for x in expected) >= 15
+
+
+def test_error_strings_and_surface():
+    from fixedfunc import glu
+    from OpenGL import GLU
+    for code in range(100251, 100288):
+        assert glu.gluErrorString(code) == GLU.gluErrorString(code)
+    for name in dir(GLU):
+        if name.startswith("GLU_") and ("NURBS" in name or name.startswith(("GLU_MAP1_TRIM",
+                                                                            "GLU_OUTLINE"))):
+            assert getattr(glu, name) == int(getattr(GLU, name)), name
+    assert fixedfunc.glu.GLUnurbs is glu.GLUnurbsObj
