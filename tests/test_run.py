@@ -86,6 +86,7 @@ CASES = [
     ("hud", 3),          # a bitmap-font HUD by glWindowPos2i, a lit glRasterPos3f label
     ("polyoff", 5),      # polyoff.c: an offset lit sphere outlined; its keys move it, offset
     ("picksquare", 5),   # picksquare.c: selection under gluPickMatrix, timers for the clicks
+    ("surface", 2),      # surface.c: a lit GLU NURBS surface; 'c' (a timer) adds its points
 ]
 
 # Exact, except objects.py: 14 of its pixels (on the wire objects) differ
