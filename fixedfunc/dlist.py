@@ -24,6 +24,8 @@ reported each time the list runs, and the erroneous command is dropped.
 With GL_COMPILE_AND_EXECUTE every command also runs as it is compiled, so
 its errors come at once and a glGet in the middle sees the state of then.
 """
+from array import array
+
 import numpy as np
 
 from .capabilities import MAX_LIST_NESTING
@@ -204,6 +206,14 @@ _NEUTRAL = {1.0: (1.0, 1.0, 1.0, 1.0), 2.0: (0.0, 0.0, 1.0, 0.0), 3.0: (0.0, 0.0
 class CompiledList:
     def __init__(self, items=()):
         self.items = list(items)
+        # A list of one prebuilt chunk (a glBegin/glEnd object), called the
+        # most: run without the item loop (DisplayLists.call).
+        self.chunk = None
+        if len(self.items) == 1 and self.items[0][0] == _CHUNK:
+            chunk = self.items[0][1]
+            if chunk.static is not None and not chunk.errors:
+                self.chunk = chunk
+                self.finals = array("d", [v for record in chunk.finals for v in record]).tobytes()
 
     def release(self):
         for item in self.items:
@@ -516,9 +526,17 @@ class DisplayLists:
 
     # -- running ------------------------------------------------------------------
     def call(self, name):
+        """Run list ``name``; True when it was one prebuilt chunk, drawn
+        (nothing then changes who the gl calls talk to)."""
         lst = self.lists.get(int(name))
         if lst is None or self.depth >= MAX_LIST_NESTING:
             return  # an undefined list does nothing; too deep nesting stops
+        chunk = lst.chunk
+        if chunk is not None and self.state.asm.mode is None:  # (_run_chunk, straight)
+            state = self.state
+            state.renderer.draw_list(chunk.cls, chunk.static)
+            state.asm.stream.frombytes(lst.finals)
+            return True
         self.depth += 1
         try:
             for item in lst.items:
@@ -569,8 +587,8 @@ class DisplayLists:
         if chunk.static is not None and asm.mode is None:
             for code in chunk.errors:
                 state.error(code)
-            # (a prebuilt chunk sets no edge flag: its vertices take the current one)
-            chunk.static.edge_flag = 1.0 if asm.current_edge_flag() else 0.0
+            # (a prebuilt chunk sets no edge flag: its vertices take the
+            # current one, which draw_list reads where it matters)
             state.renderer.draw_list(chunk.cls, chunk.static)
             for record in chunk.finals:
                 asm.stream.extend(record)

@@ -1088,8 +1088,8 @@ def glEndList():
 
 
 def glCallList(list):
-    _s.call_list(list)
-    _rebind()  # a list may open or close a glBegin
+    if not _s.call_list(list):  # (True: one prebuilt object drawn, see DisplayLists.call)
+        _rebind()  # a list may open or close a glBegin
 
 
 def glCallLists(*args):

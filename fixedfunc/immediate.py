@@ -362,7 +362,20 @@ class Assembler:
 
     def reset_format(self):
         """FLUSH_FOR_DRAW (an array draw, a display list's vertices)."""
-        self.copy_current()
+        nrec = len(self.stream) // RECORD
+        if self._fmt_segment == len(self.segments) and nrec - self._fmt_record <= 16:
+            # Only records outside glBegin/glEnd since the model last ran (list
+            # calls in a row): of them the reset keeps only the newest color.
+            stream = self.stream
+            for i in range((nrec - 1) * RECORD, self._fmt_record * RECORD - 1, -RECORD):
+                if stream[i] == COLOR:
+                    self._color_before = tuple(stream[i + 1:i + RECORD])
+                    break
+            self._fmt_record = nrec
+            self.flushed = False
+            self.material_color = self._color_before
+        else:
+            self.copy_current()
         self.fmt, self.fmt_count, self.fmt_need, self._fmt_pending = 0, 0, False, None
 
     def copy_current(self):

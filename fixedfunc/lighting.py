@@ -9,6 +9,8 @@ Changes bump ``serial`` (lights and light model) or ``material_serial``
 (materials), so the renderer recomputes and uploads only what changed:
 programs that switch materials between objects keep their light uniforms.
 """
+import struct
+
 from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE
 from .immediate import COLOR
 from .matrix import f32, transform_direction, transform_point
@@ -24,6 +26,7 @@ GL_SINGLE_COLOR, GL_SEPARATE_SPECULAR_COLOR = 0x81F9, 0x81FA
 GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
 
 MAX_LIGHTS = 8
+_S4 = struct.Struct("4f")
 LIGHT_PNAMES = {  # pname -> number of values
     GL_AMBIENT: 4, GL_DIFFUSE: 4, GL_SPECULAR: 4, GL_POSITION: 4, GL_SPOT_DIRECTION: 3,
     GL_SPOT_EXPONENT: 1, GL_SPOT_CUTOFF: 1, GL_CONSTANT_ATTENUATION: 1,
@@ -241,6 +244,11 @@ class LightingState:
         if face not in FACES or pname not in MATERIAL_PNAMES:
             return self.state.error(GL_INVALID_ENUM)
         n = MATERIAL_PNAMES[pname]
+        if n == 4 and len(params) >= 4:
+            try:  # (a color: the four values rounded to GLfloat at once)
+                return FACE_INDEXES[face], PROPERTY[pname], _S4.unpack(_S4.pack(*params[:4]))
+            except (struct.error, OverflowError, TypeError):
+                pass  # (one by one below, with Python's own errors)
         values = tuple(float(v) for v in params[:n])
         if len(values) < n:
             raise ValueError(f"glMaterial with a {n}-value pname got {len(values)} values")

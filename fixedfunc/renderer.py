@@ -35,6 +35,7 @@ GL_STENCIL_BUFFER_BIT = 0x0400
 
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2}
 _FILLED = (GL_FILL, GL_FILL)
+_D4 = struct.Struct("4d")
 GL_COLOR_MATERIAL = 0x0B57
 # The current values a draw reads where its source has no column (_constants),
 # by stream tag: the column's name, and how the record's four values become it.
@@ -137,6 +138,7 @@ class Renderer:
         self.instance_vbo = mgl.buffer(reserve=4 * self.max_slots * 41, dynamic=True)
         self._mat_snap_for, self._mat_snap = None, None
         self._current_for, self._current_values = None, None
+        self._current_made = (None, None, ())
         self._init_gl()
 
     def _init_gl(self):
@@ -330,13 +332,19 @@ class Renderer:
         strips, whose split depends on each call's clip test, a user program,
         GL_SELECT/GL_FEEDBACK) is drawn now."""
         s = self.state
-        if (cls != TRIANGLE_CLASS or source._strips or source.vertex_edge_flags is not None
-                or self.user_program is not None or self.capture is not None
-                or s.polygon_mode != _FILLED):
-            return self.draw_now(cls, source)
         asm = self.asm
+        pending = self.instances
+        # (while instances of ``source`` are pending, what lets it be drawn
+        # so holds: each change of it draws them first)
+        if pending is None or pending.source is not source:
+            if (cls != TRIANGLE_CLASS or source._strips or source.vertex_edge_flags is not None
+                    or self.user_program is not None or self.capture is not None
+                    or s.polygon_mode != _FILLED):
+                source.edge_flag = 1.0 if asm.current_edge_flag() else 0.0
+                return self.draw_now(cls, source)
         if asm.segments or self.bitmaps:
             self.flush()
+            pending = None
         asm.reset_format()  # FLUSH_FOR_DRAW
         asm.compact()
         current = self._current_columns(source)
@@ -354,20 +362,21 @@ class Renderer:
             shininess = (material[4], material[9],
                          caps[GL_COLOR_MATERIAL] and asm.color_set_since_freeze)
         projection = s.projection.snapshot(False)
-        # (a user clip plane's clip-space equation is one per draw: clip.py)
-        clipping = projection if s.clip.mask() else None
-        signature = (current, shininess, clipping)
-        pending = self.instances
-        if pending is not None and (pending[1] is not source or pending[2] != signature
-                                    or len(pending[3]) >= self.max_slots):
+        if pending is not None and (
+                pending.source is not source or len(pending.modelviews) >= self.max_slots
+                or (current is not pending.current and not pending.same_current(current))
+                or shininess != pending.shininess
+                # (a user clip plane's clip-space equation is one per draw: clip.py)
+                or (pending.clipping and projection is not pending.projections[-1]
+                    and projection != pending.projections[-1])):
             self._draw_instances()
             pending = None
         if pending is None:
-            pending = self.instances = (cls, source, signature, [], [], [],
-                                        ("now", s.modelview.serial, s.projection.serial))
-        pending[3].append(s.modelview.snapshot())
-        pending[4].append(projection)
-        pending[5].append(material)
+            pending = self.instances = _Instances(cls, source, current, shininess,
+                                                  bool(s.clip.mask()), s)
+        pending.modelviews.append(s.modelview.snapshot())
+        pending.projections.append(projection)
+        pending.materials.append(material)
 
     def _current_columns(self, source):
         """The current values the draw of ``source`` reads as constants (the
@@ -377,45 +386,71 @@ class Renderer:
         stream = asm.stream
         n = len(stream)
         cached = self._current_for
-        if cached is not None and cached[0] == asm.resets and cached[1] <= n:
-            values = self._current_values
-            if cached[1] < n:
-                values = dict(values)
-                for i in range(cached[1], n, RECORD):
-                    entry = _CURRENT.get(stream[i])
-                    if entry is not None:
-                        values[entry[0]] = _current_value(entry[1], stream, i)
-        else:
+        values = self._current_values
+        if cached is None or (cached[0] == asm.resets and cached[1] > n):
             values = {"a_color": asm.current(COLOR),
                       "a_normal": asm.current(NORMAL)[:3] + (1.0,),
                       "a_fogcoord": (asm.current_fog(), 0.0, 0.0, 1.0),
                       "a_secondary": asm.current_secondary()}
             for unit, name in enumerate(_TEXCOORD_COLUMNS):
                 values[name] = asm.current_texcoord(unit)
+            start = n
+        elif cached[0] != asm.resets:
+            # A reset keeps the current values (Assembler.reset): the stream
+            # starts with them again, and the values it holds no record of
+            # are its *_start ones.
+            start = 0
+            for name, value in zip(_TEXCOORD_COLUMNS[1:], asm.texcoord_start[1:]):
+                values = _changed_value(values, self._current_values, name, tuple(value))
+            values = _changed_value(values, self._current_values, "a_fogcoord",
+                                    (asm.fog_start, 0.0, 0.0, 1.0))
+            values = _changed_value(values, self._current_values, "a_secondary",
+                                    tuple(asm.secondary_start))
+        else:
+            start = cached[1]
+        for i in range(start, n, RECORD):
+            entry = _CURRENT.get(stream[i])
+            if entry is not None:
+                values = _changed_value(values, self._current_values, entry[0],
+                                        _current_value(entry[1], stream, i))
         self._current_for, self._current_values = (asm.resets, n), values
         present = source.present
-        return tuple((name, value) for name, value in values.items() if name not in present)
+        made = self._current_made
+        if made[0] is values and made[1] is present:
+            return made[2]  # (the same values for the same columns: the same tuple)
+        out = tuple((name, value) for name, value in values.items() if name not in present)
+        self._current_made = (values, present, out)
+        return out
 
     def _draw_instances(self):
         """Draw the pending instances (see draw_list): up to max_slots calls
         of one source, their matrices in the slots, a_slot per instance, the
         material properties that differ between them per instance."""
-        cls, source, signature, modelviews, projections, materials, serial = self.instances
-        self.instances = None
+        pending, self.instances = self.instances, None
+        cls, source, serial = pending.cls, pending.source, pending.serial
+        modelviews, projections, materials = (pending.modelviews, pending.projections,
+                                              pending.materials)
         s = self.state
         n = len(modelviews)
         names, varying, lt, saved = [("a_slot", 1)], 0, None, None
-        rows = [[float(k)] for k in range(n)]
+        columns = [np.arange(n, dtype=np.float32).reshape(n, 1)]
         first = materials[0]
         if first is not None:
             lt = s.lighting
-            for i in range(10):
-                value = first[i]
-                if any(m[i] != value for m in materials):
+            # (consecutive instances of one material share its snapshot; a
+            # property varies when its values differ, -0.0 and 0.0 counting as
+            # one: lit colors are sums of products clamped, which no sign of
+            # zero changes)
+            distinct = list({id(m): m for m in materials}.values())
+            for i, values in enumerate(zip(*distinct)) if len(distinct) > 1 else ():
+                if len(set(values)) > 1:
                     varying |= 1 << i
                     names.append((f"a_mat{i}", 4))
-                    for row, m in zip(rows, materials):
-                        row.extend(m[i] + (0.0, 0.0, 0.0, 1.0)[len(m[i]):])
+                    column = np.zeros((n, 4), np.float32)
+                    column[:, 3] = 1.0
+                    width = len(first[i])
+                    column[:, :width] = [m[i] for m in materials]
+                    columns.append(column)
             if tuple(lt.materials[0].props) + tuple(lt.materials[1].props) != first:
                 # The material of the instances, not the one current now: the
                 # uniforms (and the key: shininess) take the first instance's.
@@ -425,11 +460,11 @@ class Renderer:
                 front.props, back.props = list(first[:5]), list(first[5:])
                 lt.materials = [front, back]
                 lt.material_serial += 1
-        self.instance_vbo.write(np.array(rows, np.float32).tobytes())
+        self.instance_vbo.write(np.hstack(columns).tobytes())
         self._texture_slots = None
         s.texture.analyse()
         self._instances = n
-        self._constant_override = dict(signature[0])
+        self._constant_override = dict(pending.current)
         try:
             # (one instance: the matrices draw_now would name so, uploaded once)
             self.draw(cls, InstancedSource(source, tuple(names), varying),
@@ -971,6 +1006,18 @@ class Renderer:
         self.instance_vbo.release()
 
 
+def _changed_value(values, kept, name, value):
+    """``values`` with ``name`` set to ``value``: a copy when that changes
+    it (bit for bit: -0.0 is not 0.0) and ``values`` is still ``kept``."""
+    old = values[name]
+    if old == value and not (0.0 in value and _D4.pack(*old) != _D4.pack(*value)):
+        return values
+    if values is kept:
+        values = dict(values)
+    values[name] = value
+    return values
+
+
 def _current_value(kind, stream, i):
     """A current-value record as _constants gives it (see _CURRENT)."""
     if kind is None:
@@ -978,6 +1025,30 @@ def _current_value(kind, stream, i):
     if kind == "normal":
         return tuple(stream[i + 1:i + 4]) + (1.0,)
     return (stream[i + 1], 0.0, 0.0, 1.0)
+
+
+class _Instances:
+    """The pending instanced draw of Renderer.draw_list: its source, what
+    its calls must share (the current values it reads, the shininess, whether
+    user clip planes are on), and per call the matrices and the material."""
+
+    __slots__ = ("cls", "source", "current", "shininess", "clipping", "serial",
+                 "modelviews", "projections", "materials")
+
+    def __init__(self, cls, source, current, shininess, clipping, state):
+        self.cls, self.source, self.current = cls, source, current
+        self.shininess, self.clipping = shininess, clipping
+        # (one instance: the matrices draw_now would name so, uploaded once)
+        self.serial = ("now", state.modelview.serial, state.projection.serial)
+        self.modelviews, self.projections, self.materials = [], [], []
+
+    def same_current(self, current):
+        """Whether ``current`` (a new tuple) holds the same bits as the
+        batch's current values; if so it stands for them from now on."""
+        if repr(current) != repr(self.current):  # (repr tells -0.0 from 0.0)
+            return False
+        self.current = current
+        return True
 
 
 class InstancedSource:

@@ -602,7 +602,7 @@ class State:
         return self.error(GL_INVALID_OPERATION)  # not compiling a list
 
     def call_list(self, name):
-        self.lists.call(name)
+        return self.lists.call(name)
 
     def call_lists(self, names):
         self.lists.call_many(names)

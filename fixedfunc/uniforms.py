@@ -16,6 +16,31 @@ from .lighting import (AMBIENT, DIFFUSE, EMISSION, SHININESS, SPECULAR)
 _MAT4 = struct.Struct("16f")
 
 
+_S9 = struct.Struct("9f")
+# The inverse routines of these types form the inverse's upper 3x3 from the
+# matrix's upper 3x3 alone (invert_matrix_3d, _3d_no_rot, _2d_no_rot); the
+# translation enters only the inverse's last column, which u_normal omits.
+_AFFINE = frozenset((matrix.MATRIX_IDENTITY, matrix.MATRIX_3D, matrix.MATRIX_2D,
+                     matrix.MATRIX_3D_NO_ROT, matrix.MATRIX_2D_NO_ROT))
+_normals = {}  # (upper 3x3 bits, type, flags) -> u_normal, for affine modelviews
+
+
+def normal_uniform(mv):
+    """u_normal for an analysed modelview (see _normal_uniform), shared by
+    the modelviews that differ only in their translation: objects placed by
+    glTranslate under one parent matrix invert one 3x3 a frame."""
+    if mv.type not in _AFFINE or mv._inv is not None:
+        return _normal_uniform(mv)
+    key = (_S9.pack(mv[0], mv[1], mv[2], mv[4], mv[5], mv[6], mv[8], mv[9], mv[10]),
+           mv.type, mv.flags, mv._inv_flags)
+    out = _normals.get(key)
+    if out is None:
+        if len(_normals) > 256:
+            _normals.clear()
+        out = _normals[key] = _normal_uniform(mv)
+    return out
+
+
 def _normal_uniform(mv):
     """u_normal for an analysed modelview: column-major, GLSL's mat3(u_normal)
     must be inv^T, so its columns are the rows of Mesa's inverse (the
@@ -43,7 +68,7 @@ def single_slot_matrices(modelview, projection, lighting):
     out = {"u_mvp": _MAT4.pack(*matrix.mul_matrix(p, mv))}
     if lighting:
         out["u_modelview"] = _MAT4.pack(*mv)
-        out["u_normal"] = _MAT4.pack(*_normal_uniform(mv))
+        out["u_normal"] = _MAT4.pack(*normal_uniform(mv))
     return out
 
 
@@ -59,31 +84,55 @@ def slot_matrices(modelviews, projections, max_slots, lighting):
     if k == 1:
         return single_slot_matrices(modelviews[0], projections[0], lighting)
     mvs = [matrix.snapshot(m) for m in modelviews]
-    ps = [matrix.snapshot(m) for m in projections]
-    out = {"u_mvp": _products(ps, mvs, max_slots).tobytes()}
+    first = projections[0]
+    if all(p is first for p in projections):  # (usually: one projection for all)
+        ps = [matrix.snapshot(first)]
+    else:
+        ps = [matrix.snapshot(m) for m in projections]
+    pack = _MAT4.pack
+    mv_bytes = b"".join([pack(*m) for m in mvs])
+    out = {"u_mvp": _products(ps, mvs, mv_bytes).tobytes()}
     if lighting:
-        mv = np.zeros((max_slots, 16), np.float32)
-        mv[:k] = mvs
-        out["u_modelview"] = mv.tobytes()
-        normal = np.zeros((max_slots, 16), np.float32)
-        normal[:k] = [_normal_uniform(m) for m in mvs]
-        out["u_normal"] = normal.tobytes()
+        # (the program pads the arrays' other slots with zeros: ProgramBase.set)
+        out["u_modelview"] = mv_bytes
+        out["u_normal"] = b"".join([normal_bytes(m, mv_bytes, 64 * i) for i, m in enumerate(mvs)])
     return out
 
 
-def _products(ps, mvs, max_slots):
-    """(max_slots, 16) float32: P x MV per slot as Mesa forms it, column-major."""
+def normal_bytes(mv, packed, at):
+    """u_normal of ``mv`` packed, ``packed[at:at + 64]`` being ``mv`` packed:
+    shared by the modelviews whose upper 3x3 (and analysis) are the same
+    bits (see normal_uniform)."""
+    if mv.type not in _AFFINE or mv._inv is not None:
+        return _MAT4.pack(*_normal_uniform(mv))
+    key = (packed[at:at + 44], mv.type, mv.flags, mv._inv_flags)
+    out = _normal_bytes.get(key)
+    if out is None:
+        if len(_normal_bytes) > 256:
+            _normal_bytes.clear()
+        out = _normal_bytes[key] = _MAT4.pack(*_normal_uniform(mv))
+    return out
+
+
+_normal_bytes = {}
+
+
+def _products(ps, mvs, mv_bytes):
+    """(k, 16) float32: P x MV per slot as Mesa forms it, column-major (one
+    P for all slots when ``ps`` holds one)."""
     k = len(mvs)
     # a[s, c, r] = A(r, c): a flat column-major matrix as (column, row)
-    a = np.array(ps, np.float32).reshape(k, 4, 4)
-    b = np.array(mvs, np.float32).reshape(k, 4, 4)
+    a = np.array(ps, np.float32).reshape(len(ps), 4, 4)
+    b = np.frombuffer(mv_bytes, np.float32).reshape(k, 4, 4)
     # term q: t[s, j, i] = A(i, q) B(q, j)
     terms = [a[:, q, None, :] * b[:, :, q, None] for q in range(4)]
     three = (terms[0] + terms[1]) + terms[2]
     full = three + terms[3]
-    out = np.zeros((max_slots, 4, 4), np.float32)
-    out[:k] = full
-    affine = [not (p.flags | m.flags) & matrix.NOT_3D for p, m in zip(ps, mvs)]
+    if len(ps) == 1:
+        p_flags = ps[0].flags
+        affine = [not (p_flags | m.flags) & matrix.NOT_3D for m in mvs]
+    else:
+        affine = [not (p.flags | m.flags) & matrix.NOT_3D for p, m in zip(ps, mvs)]
     if any(affine):
         # matmul34: rows 0-2 without the A(i,3)B(3,j) term in columns 0-2
         # (column 3 adds A(i,3), which is A(i,3) B(3,3)), row 3 (0, 0, 0, 1).
@@ -91,8 +140,8 @@ def _products(ps, mvs, max_slots):
         out34 = full[sel]
         out34[:, :3, :3] = three[sel][:, :3, :3]
         out34[:, :, 3] = (0.0, 0.0, 0.0, 1.0)
-        out[:k][sel] = out34
-    return out.reshape(max_slots, 16)
+        full[sel] = out34
+    return full.reshape(k, 16)
 
 
 def light_values(lt):
