@@ -14,10 +14,15 @@ glMapGrid2d/glEvalMesh2.  This module makes the same GL calls with the same
 GLfloat values (every float operation of the C code rounded where it
 rounds), so the evaluators draw what Mesa + libGLU draw.
 
-Not reproduced (README lists them): trimmed surfaces (gluBeginTrim's curves
-are accepted and checked, the surface is drawn untrimmed), the
-GLU_NURBS_TESSELLATOR mode's callbacks, and a patch or segment that libGLU
-subdivides because its step would be finer than 1/GLU_U_STEP of it.
+In GLU_NURBS_TESSELLATOR mode the same tessellation goes to the GLU_NURBS_*
+callbacks instead, evaluated by libGLU's own evaluator (incurveeval.cc,
+insurfeval.cc: Bernstein coefficients and sums in GLfloat, normals from the
+partials when a normal callback is set), patch by patch in its order.
+
+Not reproduced (README says so): the trimming itself (gluBeginTrim's loops
+are taken and checked, the surface is drawn whole), and the subdivision
+libGLU makes of a segment or patch whose step would be under 1/GLU_U_STEP
+of it.
 """
 import math
 import struct
@@ -583,7 +588,15 @@ class _Quilt:
                  for j in range(q[1]["order"])] for i in range(q[0]["order"])]
 
     def download(self):
-        """Quilt::download: glMap1f/glMap2f of the selected piece, and glEnable."""
+        """Quilt::download: the selected piece to the evaluator, and glEnable
+        (in GLU_NURBS_TESSELLATOR mode too for a curve, outside its
+        glPushAttrib: libGLU leaves that map enabled; not for a surface)."""
+        _out.map(self)
+        if not getattr(_out, "surface", False):
+            gl.glEnable(self.mapdesc.type)
+
+    def gl_map(self):
+        """glMap1f/glMap2f of the selected piece."""
         ps, q, t = self.base(), self.qspec, self.mapdesc.type
         data = np.array(self.cpts[ps:], np.float32)
         if len(q) == 1:
@@ -595,7 +608,6 @@ class _Quilt:
             i, j = q[0]["index"], q[1]["index"]
             _gl._s.map2(t, bs[i], bs[i + 1], q[0]["stride"], q[0]["order"],
                         bt[j], bt[j + 1], q[1]["stride"], q[1]["order"], data)
-        gl.glEnable(t)
 
 
 def _validate_knots(knots, order):
@@ -768,8 +780,7 @@ def _sampling_split_curve(cl, subdivisions):
     q = cl.range[2] / cl.stepsize if cl.stepsize != 0.0 else math.inf
     q = _f(q)
     nu = 1 + (int(q) if math.isfinite(q) else -(1 << 63))
-    gl.glMapGrid1f(nu, cl.range[0], cl.range[1])
-    gl.glEvalMesh1(_GL_LINE, 0, nu)
+    _out.grid_mesh1(nu, cl.range[0], cl.range[1])
 
 
 # -- patches: patch.cc, patchlist.cc ----------------------------------------------------
@@ -1014,8 +1025,13 @@ def _pwl_down(a, b, rate):
     return vals
 
 
-class _Emitter:
-    """OpenGLSurfaceEvaluator's GL side: fans, strips and glEvalCoord2f."""
+class _GLSink:
+    """OpenGLSurfaceEvaluator/OpenGLCurveEvaluator in GLU_NURBS_RENDERER mode:
+    what they draw goes to GL."""
+
+    @staticmethod
+    def map(quilt):
+        quilt.gl_map()
 
     @staticmethod
     def fan(points):
@@ -1031,6 +1047,26 @@ class _Emitter:
             gl.glEvalCoord2f(u, v)
         gl.glEnd()
 
+    @staticmethod
+    def line(points):
+        gl.glBegin(_GL_LINE_STRIP)
+        for u, v in points:
+            gl.glEvalCoord2f(u, v)
+        gl.glEnd()
+
+    @staticmethod
+    def grid_mesh2(nu, u0, u1, nv, v0, v1, wire):
+        gl.glMapGrid2d(nu, u0, u1, nv, v0, v1)
+        gl.glEvalMesh2(_GL_LINE if wire else _GL_FILL, 0, nu, 0, nv)
+
+    @staticmethod
+    def grid_mesh1(nu, u0, u1):
+        gl.glMapGrid1f(nu, u0, u1)
+        gl.glEvalMesh1(_GL_LINE, 0, nu)
+
+
+_out = _GLSink
+
 
 def _eval_ustrip(upper, v_upper, lower, v_lower):
     """glsurfeval.cc evalUStrip: fans between two rows of increasing u."""
@@ -1044,18 +1080,18 @@ def _eval_ustrip(upper, v_upper, lower, v_lower):
     while True:
         if i >= n_upper:
             if j < n_lower - 1:
-                _Emitter.fan([left] + [(lower[k], v_lower) for k in range(j, n_lower)])
+                _out.fan([left] + [(lower[k], v_lower) for k in range(j, n_lower)])
             break
         if j >= n_lower:
             if i < n_upper - 1:
-                _Emitter.fan([left] + [(upper[k], v_upper) for k in range(n_upper - 1, i - 1, -1)])
+                _out.fan([left] + [(upper[k], v_upper) for k in range(n_upper - 1, i - 1, -1)])
             break
         if upper[i] <= lower[j]:
             k = i
             while k < n_upper and not upper[k] > lower[j]:
                 k += 1
             k -= 1
-            _Emitter.fan([(lower[j], v_lower)] + [(upper[l], v_upper) for l in range(k, i - 1, -1)]
+            _out.fan([(lower[j], v_lower)] + [(upper[l], v_upper) for l in range(k, i - 1, -1)]
                          + [left])
             i = k + 1
             left = (upper[k], v_upper)
@@ -1067,7 +1103,7 @@ def _eval_ustrip(upper, v_upper, lower, v_lower):
                     break
                 pts.append((lower[k], v_lower))
                 k += 1
-            _Emitter.fan(pts)
+            _out.fan(pts)
             j = k
             left = (lower[j - 1], v_lower)
 
@@ -1084,18 +1120,18 @@ def _eval_vstrip(left_vals, u_left, right_vals, u_right):
     while True:
         if i >= n_left:
             if j < n_right - 1:
-                _Emitter.fan([bot] + [(u_right, right_vals[k]) for k in range(j, n_right)])
+                _out.fan([bot] + [(u_right, right_vals[k]) for k in range(j, n_right)])
             break
         if j >= n_right:
             if i < n_left - 1:
-                _Emitter.fan([bot] + [(u_left, left_vals[k]) for k in range(n_left - 1, i - 1, -1)])
+                _out.fan([bot] + [(u_left, left_vals[k]) for k in range(n_left - 1, i - 1, -1)])
             break
         if left_vals[i] <= right_vals[j]:
             k = i
             while k < n_left and not left_vals[k] > right_vals[j]:
                 k += 1
             k -= 1
-            _Emitter.fan([(u_right, right_vals[j])]
+            _out.fan([(u_right, right_vals[j])]
                          + [(u_left, left_vals[l]) for l in range(k, i - 1, -1)] + [bot])
             i = k + 1
             bot = (u_left, left_vals[k])
@@ -1107,7 +1143,7 @@ def _eval_vstrip(left_vals, u_left, right_vals, u_right):
                     break
                 pts.append((u_right, right_vals[k]))
                 k += 1
-            _Emitter.fan(pts)
+            _out.fan(pts)
             j = k
             bot = (u_right, right_vals[j - 1])
 
@@ -1115,7 +1151,7 @@ def _eval_vstrip(left_vals, u_left, right_vals, u_right):
 def _triangulate_rect_aux(top, bot, left, right):
     """slicer.cc triangulateRectAux: the sides' points as (u, v) lists, each
     in its arc's direction (counterclockwise around the rectangle)."""
-    fan = _Emitter.fan
+    fan = _out.fan
     if len(top) == 2:
         fan([top[0]] + left + bot[1:len(bot) - 1])
         fan([bot[-2]] + right)
@@ -1158,7 +1194,7 @@ def _triangulate_rect_aux(top, bot, left, right):
     for i in range(topd_left, topd_right - 1, -1):
         pts += [top[i], bot[j]]
         j += 1
-    _Emitter.strip(pts)
+    _out.strip(pts)
 
 
 def _render_rect(s0, s1, t0, t1, pl, wire):
@@ -1204,8 +1240,7 @@ def _render_rect(s0, s1, t0, t1, pl, wire):
     _eval_vstrip([p[1] for p in reversed(left)], s0, v_val, u_val[0])
     _eval_vstrip(v_val, u_val[-1], [p[1] for p in right], s1)
     if n_u > 1 and n_v > 1:
-        gl.glMapGrid2d(n_u - 1, u_val[0], u_val[-1], n_v - 1, v_val[-1], v_val[0])
-        gl.glEvalMesh2(_GL_LINE if wire else _GL_FILL, 0, n_u - 1, 0, n_v - 1)
+        _out.grid_mesh2(n_u - 1, u_val[0], u_val[-1], n_v - 1, v_val[-1], v_val[0], wire)
 
 
 def _outline_rect(s0, s1, t0, t1, pl, upper):
@@ -1220,12 +1255,8 @@ def _outline_rect(s0, s1, t0, t1, pl, upper):
             [(u, t1) for u in _pwl_down(s1, s0, s.sidestep[1])],
             [(s0, v) for v in _pwl_down(t1, t0, t.sidestep[0])]]
     for k in ((3, 2, 1, 0) if upper else (1, 0, 3, 2)):
-        pts = arcs[k]
-        if len(pts) >= 2:
-            gl.glBegin(_GL_LINE_STRIP)
-            for u, v in reversed(pts):
-                gl.glEvalCoord2f(u, v)
-            gl.glEnd()
+        if len(arcs[k]) >= 2:
+            _out.line(arcs[k][::-1])
 
 
 def _upper_leaves(n):
@@ -1242,6 +1273,304 @@ def _upper_leaves(n):
         walk(i + 1, end, True)
     walk(0, n, True)
     return sides
+
+
+# -- GLU_NURBS_TESSELLATOR mode: glcurveval.cc/glsurfeval.cc with output_triangles,
+# incurveeval.cc and insurfeval.cc's own evaluator, bezierPatchMesh.cc ------------------
+_SLOT = {0x0DB7: (0, 3), 0x0DB8: (0, 4), 0x0DB2: (1, 3), 0x0DB1: (2, 1), 0x0DB0: (2, 4),
+         0x0DB3: (3, 1), 0x0DB4: (3, 2), 0x0DB5: (3, 3), 0x0DB6: (3, 4),
+         0x0D97: (0, 3), 0x0D98: (0, 4), 0x0D92: (1, 3), 0x0D91: (2, 1), 0x0D90: (2, 4),
+         0x0D93: (3, 1), 0x0D94: (3, 2), 0x0D95: (3, 3), 0x0D96: (3, 4)}
+
+
+def _pre_evaluate(order, t):
+    """inPreEvaluate: the Bernstein coefficients at t, in GLfloat."""
+    if order == 1:
+        return [1.0]
+    omt = _f(1.0 - t)
+    c = [omt, t] + [0.0] * (order - 2)
+    for i in range(2, order):
+        old = _f(c[0] * t)
+        c[0] = _f(omt * c[0])
+        for j in range(1, i):
+            tmp, old = old, _f(c[j] * t)
+            c[j] = _f(tmp + _f(omt * c[j]))
+        c[i] = old
+    return c
+
+
+def _pre_evaluate_deriv(order, t):
+    """inPreEvaluateWithDeriv: (coefficients, their derivatives)."""
+    omt = _f(1.0 - t)
+    if order == 1:
+        return [1.0], [0.0]
+    if order == 2:
+        return [omt, t], [-1.0, 1.0]
+    c = [omt, t] + [0.0] * (order - 2)
+    i = 2
+    for i in range(2, order - 1):
+        old = _f(c[0] * t)
+        c[0] = _f(omt * c[0])
+        for j in range(1, i):
+            tmp, old = old, _f(c[j] * t)
+            c[j] = _f(tmp + _f(omt * c[j]))
+        c[i] = old
+    i = order - 1
+    d = [0.0] * order
+    d[0] = -c[0]
+    j = 1
+    while True:
+        d[j] = _f(c[j - 1] - c[j])
+        j += 1
+        if not j < order - 1:
+            break
+    d[j] = c[j - 1]
+    old = _f(c[0] * t)
+    c[0] = _f(omt * c[0])
+    for j in range(1, i):
+        tmp, old = old, _f(c[j] * t)
+        c[j] = _f(tmp + _f(omt * c[j]))
+    c[i] = old
+    return c, d
+
+
+class _Machine:
+    """A curveEvalMachine/surfEvalMachine: one map's packed control points."""
+
+    def __init__(self, k, u1, u2, points, v1=None, v2=None):
+        self.k, self.u1, self.u2, self.v1, self.v2 = k, u1, u2, v1, v2
+        self.points = points  # [i][x] or [i][j][x]
+
+    def curve(self, u):
+        if self.u2 == self.u1:
+            return [0.0] * self.k
+        c = _pre_evaluate(len(self.points), _f(_f(u - self.u1) / _f(self.u2 - self.u1)))
+        out = []
+        for x in range(self.k):
+            acc = 0.0
+            for row, p in enumerate(self.points):
+                acc = _f(acc + _f(c[row] * p[x]))
+            out.append(acc)
+        return out
+
+    def _params(self, u, v):
+        return (_f(_f(u - self.u1) / _f(self.u2 - self.u1)),
+                _f(_f(v - self.v1) / _f(self.v2 - self.v1)))
+
+    def surface(self, u, v):
+        if self.u2 == self.u1 or self.v2 == self.v1:
+            return [0.0] * self.k
+        up, vp = self._params(u, v)
+        cu, cv = _pre_evaluate(len(self.points), up), _pre_evaluate(len(self.points[0]), vp)
+        out = []
+        for x in range(self.k):
+            acc = 0.0
+            for row, line in enumerate(self.points):
+                p = _f(cv[0] * line[0][x])
+                for col in range(1, len(line)):
+                    p = _f(p + _f(cv[col] * line[col][x]))
+                acc = _f(acc + _f(cu[row] * p))
+            out.append(acc)
+        return out
+
+    def surface_derivs(self, u, v):
+        up, vp = self._params(u, v)
+        cu, du = _pre_evaluate_deriv(len(self.points), up)
+        cv, dv = _pre_evaluate_deriv(len(self.points[0]), vp)
+        pt, pu, pv = [], [], []
+        for x in range(self.k):
+            r = ru = rv = 0.0
+            for row, line in enumerate(self.points):
+                p = _f(cv[0] * line[0][x])
+                pdv = _f(dv[0] * line[0][x])
+                for col in range(1, len(line)):
+                    p = _f(p + _f(cv[col] * line[col][x]))
+                    pdv = _f(pdv + _f(dv[col] * line[col][x]))
+                r = _f(r + _f(cu[row] * p))
+                ru = _f(ru + _f(du[row] * p))
+                rv = _f(rv + _f(cu[row] * pdv))
+            pt.append(r)
+            pu.append(ru)
+            pv.append(rv)
+        return pt, pu, pv
+
+
+def _machine(quilt):
+    """inMap1f / inMap2fEM (via bezierPatchMeshPutPatch) of the selected piece."""
+    slot, k = _SLOT[quilt.mapdesc.type]
+    pts = quilt.points()
+    q = quilt.qspec
+    bp = [qs["breakpoints"] for qs in q]
+    i = [qs["index"] for qs in q]
+    if len(q) == 1:
+        return slot, _Machine(k, bp[0][i[0]], bp[0][i[0] + 1], [p[:k] for p in pts])
+    return slot, _Machine(k, bp[0][i[0]], bp[0][i[0] + 1], [[p[:k] for p in row] for row in pts],
+                          bp[1][i[1]], bp[1][i[1] + 1])
+
+
+class _TessSink:
+    """The callbacks libGLU makes in GLU_NURBS_TESSELLATOR mode."""
+
+    def __init__(self, nurb, surface):
+        self.nurb = nurb
+        cb = nurb._callbacks
+        self.auto_normal = bool(cb.get(GLU_NURBS_NORMAL) or cb.get(GLU_NURBS_NORMAL_DATA))
+        self.surface = surface
+        self.machines = {}
+        self.meshes = []  # bezierPatchMesh list, the newest first
+        self.grid = None
+
+    # the callbacks, as PyOpenGL's wrappers hand them over
+    def _call(self, plain, data, args, convert=None):
+        cb = self.nurb._callbacks
+        if convert is not None:
+            args = (convert(args[0]),)
+        if cb.get(data):
+            cb[data](*args, self.nurb._user_data)
+        elif cb.get(plain):
+            cb[plain](*args)
+
+    def begin(self, mode):
+        self._call(GLU_NURBS_BEGIN, GLU_NURBS_BEGIN_DATA, (mode,))
+
+    def end(self):
+        self._call(GLU_NURBS_END, GLU_NURBS_END_DATA, ())
+
+    def vertex(self, values):
+        self._call(GLU_NURBS_VERTEX, GLU_NURBS_VERTEX_DATA, (values,),
+                   lambda v: np.array(v[:3], np.float32))
+
+    def normal(self, values):
+        self._call(GLU_NURBS_NORMAL, GLU_NURBS_NORMAL_DATA, (values,),
+                   lambda v: np.array(v[:3], np.float32))
+
+    def color(self, values):
+        self._call(GLU_NURBS_COLOR, GLU_NURBS_COLOR_DATA, (values,),
+                   lambda v: np.array((list(v) + [0.0] * 4)[:4], np.float32))
+
+    def texcoord(self, values):
+        import ctypes
+        def raw(v):  # (PyOpenGL hands this one over as the C pointer)
+            arr = (ctypes.c_float * 4)(*((list(v) + [0.0] * 4)[:4]))
+            self._keep = arr
+            return ctypes.cast(arr, ctypes.POINTER(ctypes.c_float))
+        self._call(GLU_NURBS_TEXTURE_COORD, GLU_NURBS_TEXTURE_COORD_DATA, (values,), raw)
+
+    # the evaluator side
+    def map(self, quilt):
+        slot, m = _machine(quilt)
+        if not self.surface:
+            self.machines[slot] = m
+            return
+        if not self.meshes or slot in self.meshes[0]["patches"]:
+            self.meshes.insert(0, {"patches": {}, "strips": []})
+        self.meshes[0]["patches"][slot] = m
+
+    def _strip(self, mode, points):
+        if not self.meshes:
+            self.meshes.insert(0, {"patches": {}, "strips": []})
+        self.meshes[0]["strips"].append((mode, [(_f(u), _f(v)) for u, v in points]))
+
+    def fan(self, points):
+        self._strip(_GL_TRIANGLE_FAN, points)
+
+    def strip(self, points):
+        self._strip(_GL_QUAD_STRIP, points)
+
+    def line(self, points):
+        self._strip(_GL_LINE_STRIP, points)
+
+    def grid_mesh2(self, nu, u0, u1, nv, v0, v1, wire):
+        """mapmesh2f with output_triangles: quad strips of parameters."""
+        u0, u1, v0, v1 = _f(u0), _f(u1), _f(v0), _f(v1)
+        if nu == 0 or nv == 0:
+            return
+        du, dv = _f(_f(u1 - u0) / _f(nu)), _f(_f(v1 - v0) / _f(nv))
+
+        def at(i, n, a, b, d):
+            return b if i == n else _f(a + _f(i * d))
+        if nu >= nv:
+            for i in range(0, nu):
+                ua, ub = at(i, nu, u0, u1, du), at(i + 1, nu, u0, u1, du)
+                pts = []
+                for j in range(nv, -1, -1):
+                    vv = at(j, nv, v0, v1, dv)
+                    pts += [(ua, vv), (ub, vv)]
+                self.strip(pts)
+        else:
+            for i in range(0, nv):
+                va, vb = at(i, nv, v0, v1, dv), at(i + 1, nv, v0, v1, dv)
+                pts = []
+                for j in range(nu, -1, -1):
+                    uu = at(j, nu, u0, u1, du)
+                    pts += [(uu, vb), (uu, va)]
+                self.strip(pts)
+
+    def grid_mesh1(self, nu, u0, u1):
+        """inMapMesh1f: a line strip of inDoEvalCoord1 points."""
+        if nu == 0:
+            return
+        du = _f(_f(u1 - u0) / _f(nu))
+        self.begin(_GL_LINE_STRIP)
+        for i in range(0, nu + 1):
+            u = u1 if i == nu else _f(u0 + _f(i * du))
+            m = self.machines
+            if 3 in m:
+                self.texcoord(m[3].curve(u))
+            if 2 in m:
+                self.color(m[2].curve(u))
+            if 1 in m:
+                self.normal(m[1].curve(u))
+            if 0 in m:
+                self.vertex(m[0].curve(u))
+        self.end()
+
+    def finish(self):
+        """inBPMListEvalEM: each mesh's strips, the newest mesh first; a map
+        a mesh lacks keeps the one before it (the flags are not reset)."""
+        for mesh in self.meshes:
+            self.machines.update(mesh["patches"])
+            for mode, points in mesh["strips"]:
+                self.begin(mode)
+                for u, v in points:
+                    self._coord2(u, v)
+                self.end()
+
+    def _coord2(self, u, v):
+        m = self.machines
+        if 3 in m:
+            self.texcoord(m[3].surface(u, v))
+        if 2 in m:
+            self.color(m[2].surface(u, v))
+        if 1 in m:
+            self.normal(m[1].surface(u, v))
+            if 0 in m:
+                self.vertex(_homogeneous(m[0].surface(u, v)))
+        elif self.auto_normal and 0 in m:
+            pt, du, dv = m[0].surface_derivs(u, v)
+            if m[0].k == 4:
+                for a in (du, dv):
+                    a[0:3] = [_f(_f(a[i] * pt[3]) - _f(a[3] * pt[i])) for i in range(3)]
+            self.normal(_normal(du, dv))
+            self.vertex(_homogeneous(pt))
+        elif 0 in m:
+            self.vertex(_homogeneous(m[0].surface(u, v)))
+
+
+def _homogeneous(p):
+    if len(p) == 4:
+        return [_f(p[0] / p[3]), _f(p[1] / p[3]), _f(p[2] / p[3])]
+    return p
+
+
+def _normal(pu, pv):
+    """inComputeNormal2: pu x pv, normalized (the length in double, stored as a GLfloat)."""
+    n = [_f(_f(pu[1] * pv[2]) - _f(pu[2] * pv[1])), _f(_f(pu[2] * pv[0]) - _f(pu[0] * pv[2])),
+         _f(_f(pu[0] * pv[1]) - _f(pu[1] * pv[0]))]
+    mag = _f(math.sqrt(_f(_f(_f(n[0] * n[0]) + _f(n[1] * n[1])) + _f(n[2] * n[2]))))
+    if mag > 0.0:
+        n = [_f(x / mag) for x in n]
+    return n
 
 
 # -- the renderer object: glrenderer.cc, nurbstess.cc, nurbsinterfac.cc ----------------
@@ -1398,16 +1727,22 @@ class GLUnurbs:
             self.endcurve()
 
     def _draw_curves(self, quilts):
-        if self._callback_mode:
-            return  # (GLU_NURBS_TESSELLATOR: not reproduced, see the module's docstring)
+        global _out
         bpts = _breakpoint_list(quilts, 0)
-        gl.glPushAttrib(_GL_EVAL_BIT)
-        for a, b in zip(bpts, bpts[1:]):
-            for q in quilts:
-                q.select([a], [b])
-                q.download()
-            _sampling_split_curve(_Curvelist.of(quilts, a, b), 6)
-        gl.glPopAttrib()
+        if self._callback_mode:
+            _out = _TessSink(self, False)
+        else:
+            gl.glPushAttrib(_GL_EVAL_BIT)
+        try:
+            for a, b in zip(bpts, bpts[1:]):
+                for q in quilts:
+                    q.select([a], [b])
+                    q.download()
+                _sampling_split_curve(_Curvelist.of(quilts, a, b), 6)
+        finally:
+            _out = _GLSink
+        if not self._callback_mode:
+            gl.glPopAttrib()
 
     # surfaces
     def bgnsurface(self):
@@ -1482,14 +1817,29 @@ class GLUnurbs:
             self._valid = False
 
     def _draw_surfaces(self, quilts):
-        if not quilts or self._callback_mode:
+        global _out
+        if not quilts:
             return
-        sp = _breakpoint_list(quilts, 0)
-        tp = _breakpoint_list(quilts, 1)
         wire = self._display != _N_FILL
+        if self._callback_mode:
+            _out = sink = _TessSink(self, True)
+            try:
+                self._patches(quilts, wire)
+            finally:
+                _out = _GLSink
+            sink.finish()
+            return
         gl.glPushAttrib(_GL_EVAL_BIT)
         mode = [int(v) for v in np.asarray(gl.glGetIntegerv(_GL_POLYGON_MODE)).reshape(-1)[:2]]
         gl.glPolygonMode(_GL_FRONT_AND_BACK, _GL_LINE if wire else _GL_FILL)
+        self._patches(quilts, wire)
+        gl.glPopAttrib()
+        gl.glPolygonMode(_GL_FRONT, mode[0])
+        gl.glPolygonMode(_GL_BACK, mode[1])
+
+    def _patches(self, quilts, wire):
+        sp = _breakpoint_list(quilts, 0)
+        tp = _breakpoint_list(quilts, 1)
         optimize = self._dd_sampling and self._display != _N_OUTLINE_PATCH
         upper = _upper_leaves(len(tp))
         for i in range(len(sp) - 1):
@@ -1501,8 +1851,7 @@ class GLUnurbs:
                 if optimize:
                     nu = max(int(_f(_f(self._dd_rate[0]) * _f(ptb[0] - pta[0]))), 0) or 1
                     nv = max(int(_f(_f(self._dd_rate[1]) * _f(ptb[1] - pta[1]))), 0) or 1
-                    gl.glMapGrid2d(nu, pta[0], ptb[0], nv, ptb[1], pta[1])
-                    gl.glEvalMesh2(_GL_LINE if wire else _GL_FILL, 0, nu, 0, nv)
+                    _out.grid_mesh2(nu, pta[0], ptb[0], nv, ptb[1], pta[1], wire)
                     continue
                 pl = _Patchlist(quilts, pta, ptb)
                 if pl.cull_check() == _CULL_TRIVIAL_REJECT:
@@ -1512,9 +1861,6 @@ class GLUnurbs:
                     _outline_rect(pta[0], ptb[0], pta[1], ptb[1], pl, upper[j + 1])
                 else:
                     _render_rect(pta[0], ptb[0], pta[1], ptb[1], pl, wire)
-        gl.glPopAttrib()
-        gl.glPolygonMode(_GL_FRONT, mode[0])
-        gl.glPolygonMode(_GL_BACK, mode[1])
 
     # properties
     def set_property(self, prop, value):

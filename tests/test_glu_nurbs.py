@@ -312,3 +312,69 @@ def test_error_strings_and_surface():
                                                                             "GLU_OUTLINE"))):
             assert getattr(glu, name) == int(getattr(GLU, name)), name
     assert fixedfunc.glu.GLUnurbs is glu.GLUnurbsObj
+
+
+# -- GLU_NURBS_TESSELLATOR mode: the callbacks, with libGLU's own evaluator -----------------------
+TESSELLATED = ["curve_order4", "curve_rational", "curve_color", "surface_bicubic", "surface_multi",
+               "surface_rational", "surface_color", "surface_texture_domain",
+               "surface_outline_patch", "surface_domain", "surface_parametric"]
+
+
+def _callbacks(names, data):
+    """Each scene in GLU_NURBS_TESSELLATOR mode: the callbacks in order, with
+    their values (and user data), and which maps it left enabled."""
+    def probe(gl, glu):
+        results = []
+        for name in names:
+            out = []
+            new = glu.gluNewNurbsRenderer
+
+            def tessellator():
+                n = new()
+                glu.gluNurbsProperty(n, glu.GLU_NURBS_MODE, glu.GLU_NURBS_TESSELLATOR)
+                if data:
+                    glu.gluNurbsCallbackData(n, {"user": name})
+                    for which, tag in (("BEGIN", "B"), ("VERTEX", "V"), ("COLOR", "C")):
+                        glu.gluNurbsCallback(
+                            n, getattr(glu, f"GLU_NURBS_{which}_DATA"),
+                            lambda v, d, tag=tag: out.append((tag, np.array(v).tolist(), d)))
+                    glu.gluNurbsCallback(n, glu.GLU_NURBS_END_DATA, lambda d: out.append(("E", d)))
+                    return n
+                for which, tag in (("BEGIN", "B"), ("VERTEX", "V"), ("NORMAL", "N"),
+                                   ("COLOR", "C")):
+                    glu.gluNurbsCallback(n, getattr(glu, f"GLU_NURBS_{which}"),
+                                         lambda v, tag=tag: out.append((tag, np.array(v).tolist())))
+                glu.gluNurbsCallback(n, glu.GLU_NURBS_TEXTURE_COORD,  # (a C pointer, in PyOpenGL)
+                                     lambda p: out.append(("T", [p[0], p[1]])))
+                glu.gluNurbsCallback(n, glu.GLU_NURBS_END, lambda: out.append(("E",)))
+                return n
+            glu.gluNewNurbsRenderer = tessellator
+            gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
+            gl.glFeedbackBuffer(1000, gl.GL_3D)
+            gl.glRenderMode(gl.GL_FEEDBACK)
+            try:
+                SCENES[name](gl, glu)
+            finally:
+                glu.gluNewNurbsRenderer = new
+            out.append(len(gl.glRenderMode(gl.GL_RENDER)))  # (nothing drawn)
+            out.append([bool(gl.glIsEnabled(c)) for c in (gl.GL_MAP1_VERTEX_3, gl.GL_MAP1_VERTEX_4,
+                                                          gl.GL_MAP2_VERTEX_3)])
+            gl.glPopAttrib()
+            results.append(out)
+        return results
+    return probe
+
+
+@pytest.mark.parametrize("data", [False, True], ids=["plain", "data"])
+def test_tessellator_mode_callbacks_are_libglus(data):
+    """GLU_NURBS_BEGIN/VERTEX/NORMAL/COLOR/TEXTURE_COORD/END (and the _DATA
+    forms with gluNurbsCallbackData's object): the same primitives, the same
+    vertices, normals (from the partials, a normal callback being set),
+    colors and texture coordinates, equal to the last bit (libGLU's
+    insurfeval.cc/incurveeval.cc evaluator, in GLfloat as it computes);
+    nothing drawn, and a curve's maps left enabled as libGLU leaves them."""
+    expected = testing.run_mesa(_callbacks(TESSELLATED, data), 64, 64)
+    actual = testing.run_fixedfunc(_callbacks(TESSELLATED, data), width=64, height=64)
+    for name, e, a in zip(TESSELLATED, expected, actual):
+        assert sum(1 for x in e[:-2] if x[0] == "V") >= 3 and e[-2] == 0, name
+        assert a == e, name
