@@ -87,6 +87,7 @@ CASES = [
     ("polyoff", 5),      # polyoff.c: an offset lit sphere outlined; its keys move it, offset
     ("picksquare", 5),   # picksquare.c: selection under gluPickMatrix, timers for the clicks
     ("surface", 2),      # surface.c: a lit GLU NURBS surface; 'c' (a timer) adds its points
+    ("surfpoints", 2),   # surfpoints.c: the same in GLU_NURBS_TESSELLATOR mode, by callbacks
 ]
 
 # Exact, except objects.py: 14 of its pixels (on the wire objects) differ
