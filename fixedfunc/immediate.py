@@ -18,6 +18,7 @@ changes do not end a batch: each glBegin records the *matrix slot* it was
 issued under (see renderer.py), and the vertex stage picks its matrix by slot.
 """
 from array import array
+from functools import lru_cache
 from struct import Struct
 
 import numpy as np
@@ -98,6 +99,12 @@ def emit_element(stream, values):
         extend((VERTEX,) + values["a_position"])
 
 
+@lru_cache(maxsize=256)
+def _texcoord_current(fmt):
+    """The units whose coordinates are not in vbo_exec's format ``fmt``."""
+    return sum(1 << u for u, bit in enumerate(_TEXCOORD_BITS) if not fmt & bit)
+
+
 def _copied(mode, n):
     """Vertices vbo_exec copies when it wraps a primitive of ``mode`` after
     ``n`` of its vertices (vbo_exec_draw.c vbo_copy_vertices)."""
@@ -131,6 +138,39 @@ def _held_after_upgrades(stream, first, end, new, mode):
         held = _copied(mode, held + int(np.count_nonzero(vertex[last:up])))
         last = up
     return held + int(np.count_nonzero(vertex[last:]))
+
+
+def _newest_before(tag, vertex_at, hits, t):
+    """Each vertex's newest record of attribute ``t`` (records ``hits``).
+
+    The common streams repeat a pattern, glNormal + glVertex or glColor +
+    glNormal + glVertex: when every vertex has the attribute's record k
+    places before it and none nearer, that is its newest one, a gather
+    with no scan of the stream.  Otherwise a forward fill finds it."""
+    first = int(vertex_at[0]) if len(vertex_at) else 0
+    for k in (1, 2, 3):
+        if first < k:
+            break
+        at = vertex_at - k
+        if (tag[at] == t).all():
+            return at
+        if k < 3 and (tag[at] == t).any():
+            break  # (some vertex has it nearer: no fixed distance)
+    newest = np.zeros(len(tag), np.intp)
+    newest[hits] = hits
+    np.maximum.accumulate(newest, out=newest)
+    return newest[vertex_at]
+
+
+def _rows(rec, at):
+    """``rec[at, 1:]``: a strided view when ``at`` steps evenly (a stream
+    of one repeating record pattern), which the upload copies once."""
+    if len(at) > 2:
+        step = int(at[1] - at[0])
+        if step > 0 and int(at[-1] - at[0]) == step * (len(at) - 1) \
+                and (np.diff(at) == step).all():
+            return rec[int(at[0]):int(at[-1]) + 1:step, 1:]
+    return rec[at, 1:]
 
 
 class Batch:
@@ -293,11 +333,8 @@ class Assembler:
         return found
 
     def current_edge_flag(self):
-        stream = self.stream
-        for i in range(len(stream) - RECORD, -1, -RECORD):
-            if stream[i] == EDGE:
-                return stream[i + 1]
-        return self.edge_flag
+        i = self.newest(EDGE)  # (glEdgeFlag records are rare: usually numpy finds none)
+        return self.edge_flag if i is None else self.stream[i + 1]
 
     @property
     def color_set_since_freeze(self):
@@ -483,8 +520,7 @@ class Assembler:
                 out.append(not fmt & 2)
             # (the texture units whose coordinates are not in the format:
             # Mesa's fragment program reads their current value then)
-            self.segment_texcoord_current.append(
-                sum(1 << u for u, bit in enumerate(_TEXCOORD_BITS) if not fmt & bit))
+            self.segment_texcoord_current.append(_texcoord_current(fmt))
             self.segment_secondary_current.append(
                 self.secondary_notes.get(k, not fmt & _SECONDARY_BIT))
             if held:
@@ -565,6 +601,7 @@ class Assembler:
         is_vertex = tag == VERTEX
         n = int(np.count_nonzero(is_vertex))
         order = np.arange(len(rec))
+        vertex_at = np.flatnonzero(is_vertex)
         attributes = {}
         self._newest = {}
         for t in ATTRIBUTE_TAGS:
@@ -574,11 +611,7 @@ class Assembler:
             if len(hits) == 1:  # constant over the batch (often: normals, texcoords)
                 attributes[t] = np.broadcast_to(rec[last, 1:], (n, RECORD - 1))
                 continue
-            # Forward fill: the index of the newest record of this attribute.
-            newest = np.zeros(len(rec), np.intp)
-            newest[hits] = hits
-            np.maximum.accumulate(newest, out=newest)
-            attributes[t] = rec[newest[is_vertex], 1:]
+            attributes[t] = _rows(rec, _newest_before(tag, vertex_at, hits, t))
         def per_vertex(record_tag, start):
             # Each vertex's newest record of ``record_tag``; ``start`` for
             # the vertices before the batch's first one.
@@ -613,11 +646,12 @@ class Assembler:
         elif self.edge_flag != 1.0:
             edge_flags = np.zeros(n, np.float32)
             edge_culls = True
-        positions = rec[is_vertex, 1:]
+        positions = _rows(rec, vertex_at)
         # Vertices before each record, to turn record ranges into vertex ranges.
-        before = np.concatenate(([0], np.cumsum(is_vertex)))
-        segments = [(mode, int(before[a]), int(before[b] - before[a]), slot)
-                    for mode, a, b, slot in self.segments]
+        bounds = np.array([seg[1:3] for seg in self.segments], np.intp).reshape(-1)
+        before = np.searchsorted(vertex_at, bounds).tolist()
+        segments = [(mode, before[2 * k], before[2 * k + 1] - before[2 * k], slot)
+                    for k, (mode, _, _, slot) in enumerate(self.segments)]
         batch = Batch(positions, attributes, materials, segments, edge_flags, generics, texcoords)
         batch.edge_flag_culls = edge_culls
         self._fog_newest = self.fog_start

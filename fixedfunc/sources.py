@@ -109,6 +109,30 @@ def outside_clip_volume(positions, vertex_slots, modelviews, projections):
     return outside
 
 
+_CORNERS = ((np.arange(16)[:, None] >> np.arange(4)) & 1).astype(bool)  # (16, 4)
+
+
+def surely_inside(positions, modelviews, projections):
+    """True when every vertex is inside the clip volume by
+    :func:`outside_clip_volume`'s test, shown without transforming them:
+    the exact clip coordinates of the corners of the positions' bounding box
+    bound the vertices' (the transform is linear), and they are inside with
+    a margin larger than the float32 rounding of any vertex's four products
+    and three sums (at most ~5 ulps of the sum of the terms' magnitudes).
+    False when that does not show it (say a draw near the volume's sides):
+    the vertices must be tested one by one then."""
+    if USER_PLANES or len(modelviews) != 1 or not len(positions):
+        return False
+    pos = np.ascontiguousarray(np.asarray(positions).T)  # (a reduction along rows of 4 is slow)
+    lo, hi = pos.min(axis=1).astype(np.float64), pos.max(axis=1).astype(np.float64)
+    m = _mvp_transposed(modelviews[0], projections[0])
+    with np.errstate(over="ignore", invalid="ignore"):
+        clip = np.where(_CORNERS, hi, lo) @ m  # (16, 4)
+        err = 1e-6 * (np.maximum(np.abs(lo), np.abs(hi)) @ np.abs(m))
+        inside = (np.abs(clip[:, :3]) + err[:3]).max(axis=1) < clip[:, 3] - err[3]
+    return bool(inside.all())
+
+
 def clip_coordinates(positions, vertex_slots, modelviews, projections):
     """(4, n) clip-space positions as the vertex stage computes them, from
     each slot's float32 MVP (the u_mvp uniform); arguments as for
@@ -343,7 +367,8 @@ class StreamSource:
             indexed = self.quads_split_last
             splits = None
             if not provoking_last and slots is not None \
-                    and needs_clip_test(self.segments, indexed):
+                    and needs_clip_test(self.segments, indexed) \
+                    and not surely_inside(self.columns["a_position"], *slots):
                 outside = outside_clip_volume(self.columns["a_position"],
                                               self.columns.get("a_slot"), *slots)
                 if outside.any():

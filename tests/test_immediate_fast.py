@@ -1,0 +1,131 @@
+"""The immediate-mode flush's fast paths, exact against Mesa.
+
+The batch build reads each vertex's attributes by a gather when the stream
+repeats one record pattern (glNormal + glVertex, glColor + glVertex,
+glColor + glNormal + glVertex) and by a forward fill otherwise; the quad
+split's clip test is skipped when the batch's bounding box shows every
+vertex inside.  Each scene below sits where a wrong answer shows: a lit
+grid under a perspective, bow-tie quad strips against the volume's side.
+"""
+import numpy as np
+import pytest
+
+from fixedfunc import sources
+
+from test_primitives import QUAD_COLOURS, check_exact
+
+
+def _perspective(gl):
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 6.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glTranslatef(0.0, 0.0, -2.2)
+    gl.glRotatef(-35.0, 1.0, 0.3, 0.0)
+
+
+def _lit(gl):
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [0.4, 0.8, 1.0, 0.0])
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+
+
+def _grid_point(i, j, n=6):
+    x, y = -1.0 + 2.0 * i / n, -1.0 + 2.0 * j / n
+    return x, y, 0.2 * x * y, (-0.2 * y, -0.2 * x, 1.0)
+
+
+# Per vertex, the calls before its glVertex: a record pattern, or an irregular
+# mix (a vertex with two normals, one with none, a color every third vertex).
+PATTERNS = {
+    "normal": lambda k: "n",
+    "color": lambda k: "c",
+    "color_normal": lambda k: "cn",
+    "normal_color": lambda k: "nc",
+    "irregular": lambda k: ("nn", "", "cn", "n", "c")[k % 5],
+}
+
+
+@pytest.mark.parametrize("pattern", sorted(PATTERNS))
+@pytest.mark.parametrize("mode", ["GL_QUAD_STRIP", "GL_TRIANGLE_STRIP"])
+def test_record_patterns(check, pattern, mode):
+    calls = PATTERNS[pattern]
+
+    def scene(gl, glu):
+        _perspective(gl)
+        _lit(gl)
+        k = 0
+        for i in range(6):
+            gl.glBegin(getattr(gl, mode))
+            for j in range(7):
+                for di in (0, 1):
+                    x, y, z, n = _grid_point(i + di, j)
+                    for call in calls(k):
+                        if call == "n":
+                            gl.glNormal3f(*n)
+                        else:
+                            gl.glColor3f(*QUAD_COLOURS[k % 8])
+                    gl.glVertex3f(x, y, z)
+                    k += 1
+            gl.glEnd()
+    check(scene, 48, 48)
+
+
+# x of the corner vertex that decides whether the batch reaches past the
+# clip volume's right side (identity matrices: clip x is x): on the side,
+# one float32 ulp past it, and a hair inside.
+EDGES = {"on": 1.0, "ulp_out": float(np.nextafter(np.float32(1.0), np.float32(2.0))),
+         "inside": 0.9999}
+
+
+@pytest.mark.parametrize("edge", sorted(EDGES))
+def test_quad_strip_split_at_the_volume_side(backend, edge):
+    """Bow-tie quad strips (their split shows) in one batch, one vertex on,
+    just past or just inside the right side: only the one past it sends the
+    chunk through llvmpipe's pipeline, which splits the other way."""
+    def scene(gl, glu):
+        gl.glBegin(gl.GL_QUAD_STRIP)
+        k = 0
+        for c in range(5):
+            x0 = -0.9 + 0.4 * c
+            for v in ((x0, -0.8), (x0 + 0.3, 0.7), (x0 + 0.3, -0.7), (x0, 0.8)):
+                gl.glColor3f(*QUAD_COLOURS[k % 8])
+                gl.glVertex2f(*v)
+                k += 1
+        gl.glColor3f(1, 1, 1)
+        gl.glVertex2f(EDGES[edge], 0.0)
+        gl.glVertex2f(0.95, 0.5)
+        gl.glEnd()
+    check_exact(scene, backend, f"strip-edge-{edge}", 64, 64)
+
+
+def test_surely_inside_never_contradicts_the_vertex_test():
+    """Where the bounding box says inside, no vertex is outside by the
+    per-vertex test (float32 products and sums), for vertices walked ulp by
+    ulp across the volume's side under random matrices."""
+    rng = np.random.default_rng(5)
+    ident = [1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0]
+    shown = 0
+    for trial in range(60):
+        m = np.eye(4) + rng.normal(0, 0.4, (4, 4))
+        mv = [float(v) for v in m.T.ravel()]
+        d = rng.normal(0, 1, 3)
+        clip_of = lambda s: (np.append(s * d, 1.0) @ m.T)  # exact enough to bisect
+        lo, hi = 0.0, 100.0
+        if np.abs(clip_of(hi)[:3]).max() <= clip_of(hi)[3] or clip_of(0.0)[3] <= 0 \
+                or np.abs(clip_of(0.0)[:3]).max() >= clip_of(0.0)[3]:
+            continue
+        for _ in range(80):
+            mid = 0.5 * (lo + hi)
+            c = clip_of(mid)
+            lo, hi = (mid, hi) if np.abs(c[:3]).max() <= c[3] else (lo, mid)
+        base = np.append(lo * d, 1.0).astype(np.float32)
+        for k in range(-24, 24):
+            pos = base.copy()
+            pos[:3] = base[:3] * np.float32(1 + k * 2.0 ** -23)
+            pos = np.stack([pos, pos * np.float32([0.5, 0.5, 0.5, 1])])
+            inside = sources.surely_inside(pos, [mv], [ident])
+            outside = sources.outside_clip_volume(pos, None, [mv], [ident]).any()
+            assert not (inside and outside)
+            shown += inside
+    assert shown > 20  # (the shortcut does answer near the side)
