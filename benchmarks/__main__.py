@@ -39,6 +39,7 @@ class Case:
     compare: bool = True                             # final frames must match
     rss: bool = False                                # report RSS growth
     latency: bool = False                            # process start to first frame
+    max_rounds: int = None                           # (rss: one long round is enough)
 
     def job(self, side, frames, outdir):
         return {"case": self.name, "scene": self.scene, "size": self.size,
@@ -55,7 +56,7 @@ CASES = {c.name: c for c in (
     Case("objects", "objects", "400 objects/frame (glPushMatrix, glTranslatef, glMaterialfv, "
          "glCallList of a cube, glPopMatrix)"),
     Case("rss", "objects", "RSS of the 400-object scene, growth after 100 warm-up frames",
-         frames=2000, warmup=100, rss=True),
+         frames=2000, warmup=100, rss=True, max_rounds=1),
     Case("gouraud", "shading", "512x512 lit sphere list, GL_SMOOTH (Gouraud)", size=512,
          defs={"PHONG": False}),
     Case("phong", "shading", "512x512 lit sphere list, fixedfunc GL_PHONG_WIN vs Mesa's "
@@ -191,9 +192,10 @@ def run(args):
     # --quick: one process per side for all cases (the smoke pass); else one
     # process per case and side, so that no case inherits another's state.
     groups = ([cases] if cases else []) if args.quick else [[c] for c in cases]
+    rounds_of = [min(rounds, g[0].max_rounds or rounds) for g in groups]
     configs = ({k: v for k, v in LATENCY_CONFIGS.items() if not v} if args.quick
                else LATENCY_CONFIGS)
-    progress = Progress(rounds * (len(groups) * 2 + len(latency) * len(configs) * 4))
+    progress = Progress(2 * sum(rounds_of) + rounds * len(latency) * len(configs) * 4)
     # (one process first, so that the bytecode cache is warm for every run)
     subprocess.run([sys.executable, "-c", "import benchmarks.worker, fixedfunc.gl, OpenGL.GL"],
                    cwd=ROOT, env=_child_env(workdir), capture_output=True)
@@ -201,6 +203,8 @@ def run(args):
     info = {}
     for r in range(rounds):
         for g, group in enumerate(groups):
+            if r >= rounds_of[g]:
+                continue
             order = SIDES if (r + g) % 2 == 0 else SIDES[::-1]
             for side in order:
                 outdir = os.path.join(workdir, f"r{r}-{side}")
