@@ -253,6 +253,8 @@ def run(args):
         ph, go = report["cases"]["phong"], report["cases"]["gouraud"]
         report["phong_over_gouraud"] = (ph["fixedfunc"]["ms_per_frame"]
                                         / go["fixedfunc"]["ms_per_frame"])
+        report["phong_over_gouraud_cpu"] = (ph["fixedfunc"]["cpu_ms_per_frame"]
+                                            / go["fixedfunc"]["cpu_ms_per_frame"])
     return report
 
 
@@ -264,17 +266,18 @@ def table(report):
              f"Mesa:      {mesa_info.get('GL_RENDERER')} "
              f"({mesa_info.get('GL_VERSION')}, {mesa_info.get('backend')})",
              f"median ms/frame (wall clock) over {report['rounds']} round(s); ratio = "
-             "fixedfunc / Mesa (below 1: fixedfunc faster); CPU ratio: the same of the "
-             "process's CPU time a frame (all threads: steadier on a shared machine)", "",
-             "| case | fixedfunc ms | Mesa ms | ratio | CPU ratio | final frames |",
-             "|---|---:|---:|---:|---:|---|"]
+             "fixedfunc / Mesa (below 1: fixedfunc faster); CPU: the process's CPU time a "
+             "frame (all threads: steadier on a shared machine)", "",
+             "| case | fixedfunc ms | Mesa ms | ratio | fixedfunc CPU ms | Mesa CPU ms | "
+             "CPU ratio | final frames |", "|---|---:|---:|---:|---:|---:|---:|---|"]
     for name, e in report["cases"].items():
         ff, me = e["fixedfunc"], e["mesa"]
         check = e["frame_check"]
         if ff["blank"] or me["blank"]:
             check = "BLANK FRAME " + check
         lines.append(f"| {name} | {ff['ms_per_frame']:.2f} | {me['ms_per_frame']:.2f} | "
-                     f"{e['ratio']:.2f} | {e['cpu_ratio']:.2f} | {check} |")
+                     f"{e['ratio']:.2f} | {ff['cpu_ms_per_frame']:.2f} | "
+                     f"{me['cpu_ms_per_frame']:.2f} | {e['cpu_ratio']:.2f} | {check} |")
     for name, e in report["cases"].items():
         if name == "rss":
             ff = statistics.median(e["fixedfunc"]["rss_growth_pct"])
@@ -282,7 +285,8 @@ def table(report):
             lines.append(f"\nRSS growth over {e['frames']} frames after the warm-up: "
                          f"fixedfunc {ff:+.1f}%, Mesa {me:+.1f}%")
     if "phong_over_gouraud" in report:
-        lines.append(f"fixedfunc Phong / fixedfunc Gouraud: {report['phong_over_gouraud']:.2f}")
+        lines.append(f"fixedfunc Phong / fixedfunc Gouraud: {report['phong_over_gouraud']:.2f}"
+                     f" (CPU: {report.get('phong_over_gouraud_cpu', float('nan')):.2f})")
     if "first_frame" in report:
         lines += ["", "first frame: ms from process start to the first frame drawn, wall "
                   "clock and the process's CPU time (all threads); 400-object scene; cold: "
