@@ -535,7 +535,7 @@ class DisplayLists:
         if chunk is not None and self.state.asm.mode is None:  # (_run_chunk, straight)
             state = self.state
             state.renderer.draw_list(chunk.cls, chunk.static)
-            state.asm.stream.frombytes(lst.finals)
+            state.asm.append_current(lst.finals)
             return True
         self.depth += 1
         try:

@@ -702,6 +702,22 @@ class Assembler:
         self.material_start.clear()
         self.generic_start.clear()
 
+    def append_current(self, records):
+        """Append ``records`` (bytes) that only set current values (a display
+        list's last values, after it drew).  When the stream already ends with
+        the same records, which the format model has taken in since (the same
+        list called again, nothing in between), they are issued again where
+        they are instead: the model takes them in anew, the newest values are
+        the same, and the stream does not grow by a record per list call."""
+        stream = self.stream
+        n = len(records) // 8
+        if (n and self._fmt_record * RECORD == len(stream) and not self.segments
+                and self.color_frozen_at is None and len(stream) > n
+                and stream[-n:].tobytes() == records):
+            self._fmt_record -= n // RECORD
+        else:
+            stream.frombytes(records)
+
     def compact(self):
         """Drop what accumulated outside glBegin/glEnd with nothing to draw.
 
