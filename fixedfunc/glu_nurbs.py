@@ -19,10 +19,11 @@ callbacks instead, evaluated by libGLU's own evaluator (incurveeval.cc,
 insurfeval.cc: Bernstein coefficients and sums in GLfloat, normals from the
 partials when a normal callback is set), patch by patch in its order.
 
-Not reproduced (README says so): the trimming itself (gluBeginTrim's loops
-are taken and checked, the surface is drawn whole), and the subdivision
-libGLU makes of a segment or patch whose step would be under 1/GLU_U_STEP
-of it.
+Trimming: a loop round the domain's edge gives the patches libGLU's edges
+(exact); holes are cut approximately (ear clipping in the cells a trimming
+curve crosses, where libGLU runs its sampleMonoPoly).  Not reproduced: the
+subdivision libGLU makes of a segment or patch whose step would be under
+1/GLU_U_STEP of it, and the trimming-geometry errors (28-31).
 """
 import math
 import struct
@@ -1060,6 +1061,12 @@ class _GLSink:
         gl.glEvalMesh2(_GL_LINE if wire else _GL_FILL, 0, nu, 0, nv)
 
     @staticmethod
+    def grid_mesh2_runs(nu, u0, u1, nv, v0, v1, runs, wire):
+        gl.glMapGrid2d(nu, u0, u1, nv, v0, v1)
+        for a, b, j in runs:
+            gl.glEvalMesh2(_GL_LINE if wire else _GL_FILL, a, b, j, j + 1)
+
+    @staticmethod
     def grid_mesh1(nu, u0, u1):
         gl.glMapGrid1f(nu, u0, u1)
         gl.glEvalMesh1(_GL_LINE, 0, nu)
@@ -1197,14 +1204,25 @@ def _triangulate_rect_aux(top, bot, left, right):
     _out.strip(pts)
 
 
-def _render_rect(s0, s1, t0, t1, pl, wire):
+def _render_rect(s0, s1, t0, t1, pl, wire, border=None, holes=None):
     """One untrimmed patch: Subdivider::tessellation, then Slicer::slice_new
-    on its rectangle (bottom, right, top, left arcs)."""
+    on its rectangle (bottom, right, top, left arcs).  With ``border`` (the
+    trim is one loop round the domain's edge) a side on that edge keeps the
+    trim's own points, as libGLU's pwl arcs do (they are not tessellated);
+    other loops inside (``holes``) are cut from the inner grid approximately
+    (_grid_with_holes)."""
     s, t = pl.pspec
-    bottom = [(u, t0) for u in _pwl_up(s0, s1, s.sidestep[0])]
-    right = [(s1, v) for v in _pwl_up(t0, t1, t.sidestep[1])]
-    top = [(u, t1) for u in _pwl_down(s1, s0, s.sidestep[1])]
-    left = [(s0, v) for v in _pwl_down(t1, t0, t.sidestep[0])]
+    b = border or {}
+
+    def side(key, lo, hi, up, rate):
+        if key in b:
+            inner = sorted(x for x in b[key] if lo < x < hi)
+            return [lo] + inner + [hi] if up else [hi] + inner[::-1] + [lo]
+        return _pwl_up(lo, hi, rate) if up else _pwl_down(hi, lo, rate)
+    bottom = [(u, t0) for u in side(("t", t0), s0, s1, True, s.sidestep[0])]
+    right = [(s1, v) for v in side(("s", s1), t0, t1, True, t.sidestep[1])]
+    top = [(u, t1) for u in side(("t", t1), s0, s1, False, s.sidestep[1])]
+    left = [(s0, v) for v in side(("s", s0), t0, t1, False, t.sidestep[0])]
     du, dv = abs(s.stepsize), abs(t.stepsize)
     uorder, vorder = pl.orders()
     ulinear, vlinear = uorder == 2, vorder == 2
@@ -1240,7 +1258,10 @@ def _render_rect(s0, s1, t0, t1, pl, wire):
     _eval_vstrip([p[1] for p in reversed(left)], s0, v_val, u_val[0])
     _eval_vstrip(v_val, u_val[-1], [p[1] for p in right], s1)
     if n_u > 1 and n_v > 1:
-        _out.grid_mesh2(n_u - 1, u_val[0], u_val[-1], n_v - 1, v_val[-1], v_val[0], wire)
+        if holes:
+            _grid_with_holes(u_val, v_val, holes, wire)
+        else:
+            _out.grid_mesh2(n_u - 1, u_val[0], u_val[-1], n_v - 1, v_val[-1], v_val[0], wire)
 
 
 def _outline_rect(s0, s1, t0, t1, pl, upper):
@@ -1273,6 +1294,313 @@ def _upper_leaves(n):
         walk(i + 1, end, True)
     walk(0, n, True)
     return sides
+
+
+# -- trimmed surfaces: an approximation (libGLU's slicer/sampleMonoPoly are not ported) --------
+def _sample_trim(quilt, rate):
+    """A NURBS trimming curve's Bezier segments, each at nsteps + 1 points."""
+    md, q = quilt.mapdesc, quilt.qspec[0]
+    out = []
+    for seg in range(q["width"]):
+        ps = q["offset"] + seg * q["order"] * q["stride"]
+        cp = [quilt.cpts[ps + i * q["stride"]:ps + i * q["stride"] + md.ncoords]
+              for i in range(q["order"])]
+        us, vs = [p[0] for p in cp], [p[1] for p in cp]
+        size = max(max(us) - min(us), max(vs) - min(vs))
+        n = max(1, int(size / rate)) if rate > 0 else 1
+        for k in range(n + 1):
+            x = k / n
+            pts = [list(p) for p in cp]
+            for r in range(1, len(pts)):
+                for i in range(len(pts) - r):
+                    pts[i] = [a * (1 - x) + b * x for a, b in zip(pts[i], pts[i + 1])]
+            p = pts[0]
+            out.append((_f(p[0] / p[2]), _f(p[1] / p[2])) if md.rational else (_f(p[0]), _f(p[1])))
+    return out
+
+
+def _trim_loops(trims, quilts, sp, tp):
+    """The trimming loops as closed polylines in the domain."""
+    rate = min(_f(0.4 * (sp[-1] - sp[0])), _f(0.4 * (tp[-1] - tp[0])))
+    try:
+        pl = _Patchlist(quilts, [sp[0], tp[0]], [sp[1], tp[1]])
+        pl.getstepsize()
+        rate = min(rate, abs(pl.pspec[0].stepsize), abs(pl.pspec[1].stepsize))
+    except (ZeroDivisionError, IndexError):
+        pass
+    loops = []
+    for trim in trims:
+        pts = []
+        for curve in trim:
+            seqs = curve.get("points", []) if curve["type"] == "pwl" else [
+                _sample_trim(q, rate) for q in curve["quilts"]]
+            for seq in seqs:
+                for p in seq:
+                    if not pts or pts[-1] != p:
+                        pts.append(p)
+        if len(pts) > 1 and pts[0] == pts[-1]:
+            pts.pop()
+        if len(pts) >= 3:
+            loops.append(pts)
+    return loops
+
+
+def _border_only(loops, s0, s1, t0, t1):
+    """When the one loop runs counterclockwise round the domain's edge: its
+    points on each edge, keyed ("t", t) / ("s", s); else None."""
+    if len(loops) != 1:
+        return None
+    loop = loops[0]
+    if any(not (u in (s0, s1) or v in (t0, t1)) for u, v in loop):
+        return None
+    if not all(c in loop for c in ((s0, t0), (s1, t0), (s1, t1), (s0, t1))):
+        return None
+    area = sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(loop, loop[1:] + loop[:1]))
+    if area <= 0:
+        return None
+    for a, b in zip(loop, loop[1:] + loop[:1]):  # (every edge along the domain's edge)
+        if not ((a[0] == b[0] and a[0] in (s0, s1)) or (a[1] == b[1] and a[1] in (t0, t1))):
+            return None
+    return {("t", t0): [u for u, v in loop if v == t0], ("t", t1): [u for u, v in loop if v == t1],
+            ("s", s0): [v for u, v in loop if u == s0], ("s", s1): [v for u, v in loop if u == s1]}
+
+
+def _inside(loops, u, v):
+    """Even-odd: whether (u, v) is in the trimmed region."""
+    inside = False
+    for loop in loops:
+        for (ax, ay), (bx, by) in zip(loop, loop[1:] + loop[:1]):
+            if (ay > v) != (by > v):
+                x = ax + (v - ay) * (bx - ax) / (by - ay)
+                if x > u:
+                    inside = not inside
+    return inside
+
+
+def _clip_segment(a, b, u0, u1, v0, v1):
+    """Liang-Barsky: the part of a-b in the closed rectangle, or None."""
+    t0, t1 = 0.0, 1.0
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    for p, q in ((-dx, a[0] - u0), (dx, u1 - a[0]), (-dy, a[1] - v0), (dy, v1 - a[1])):
+        if p == 0:
+            if q < 0:
+                return None
+        else:
+            r = q / p
+            if p < 0:
+                t0 = max(t0, r)
+            else:
+                t1 = min(t1, r)
+    if t0 > t1:
+        return None
+    return (a[0] + t0 * dx, a[1] + t0 * dy), (a[0] + t1 * dx, a[1] + t1 * dy)
+
+
+def _render_trimmed(s0, s1, t0, t1, pl, wire, loops):
+    """A trimmed patch, approximately: slice_new's grid over the patch, its
+    cells inside the trim drawn by glEvalMesh2 as libGLU draws its inner
+    blocks, the cells a trimming curve crosses cut into trapezoids along
+    the curve (libGLU's sampleMonoPoly triangulates those differently)."""
+    s, t = pl.pspec
+    du, dv = abs(s.stepsize), abs(t.stepsize)
+    num_u = 2 if du > _f(s1 - s0) else 3 + int(_f(_f(s1 - s0) / du))
+    num_v = 2 if dv >= _f(t1 - t0) else 2 + int(_f(_f(t1 - t0) / dv))
+    us = [s0 + (s1 - s0) * i / (num_u - 1) for i in range(num_u)]
+    vs = [t0 + (t1 - t0) * j / (num_v - 1) for j in range(num_v)]
+    segs = [(a, b) for loop in loops for a, b in zip(loop, loop[1:] + loop[:1])]
+    clean_runs = []
+    for j in range(num_v - 1):
+        run = None
+        for i in range(num_u - 1):
+            cell = (us[i], us[i + 1], vs[j], vs[j + 1])
+            clipped = [c for c in (_clip_segment(a, b, *cell) for a, b in segs) if c]
+            if not clipped:
+                if _inside(loops, (cell[0] + cell[1]) / 2, (cell[2] + cell[3]) / 2):
+                    run = [i, i + 1, j] if run is None else [run[0], i + 1, j]
+                    continue
+            elif True:
+                _trapezoids(cell, clipped, loops)
+            if run is not None:
+                clean_runs.append(run)
+                run = None
+        if run is not None:
+            clean_runs.append(run)
+    if clean_runs:
+        _out.grid_mesh2_runs(num_u - 1, s0, s1, num_v - 1, t1, t0,
+                             [(a, b, num_v - 2 - j) for a, b, j in clean_runs], wire)
+
+
+def _grid_with_holes(u_val, v_val, holes, wire):
+    """triangulateRectCenter's grid with the holes cut out, approximately as
+    libGLU's sampleMonoPoly does it: whole cells by glEvalMesh2 (the grid as
+    Mesa steps it); the block of cells a hole crosses triangulated between
+    its grid outline and the hole's own points (no vertex added on the
+    trimming curve, so its silhouette is libGLU's chords)."""
+    nu, nv = len(u_val) - 1, len(v_val) - 1
+    u0, u1, v0, v1 = u_val[0], u_val[-1], v_val[-1], v_val[0]
+    du, dv = _f(_f(u1 - u0) / _f(nu)), _f(_f(v1 - v0) / _f(nv))
+    us = [_f(u0 + _f(i * du)) for i in range(nu + 1)]
+    vs = [_f(v0 + _f(j * dv)) for j in range(nv + 1)]  # (downwards)
+    blocked = set()
+    for hole in holes:
+        cells = _hole_cells(hole, us, vs)
+        outline = _cells_outline(cells, us, vs)
+        if outline is None or not _ear_fill(outline, hole):
+            for i, j in cells:  # (the fallback: trapezoids cell by cell)
+                cell = (us[i], us[i + 1], vs[j + 1], vs[j])
+                segs = [(a, b) for a, b in zip(hole, hole[1:] + hole[:1])]
+                clipped = [c for c in (_clip_segment(a, b, *cell) for a, b in segs) if c]
+                if clipped:
+                    _trapezoids(cell, clipped, [hole], outside=True)
+        blocked |= cells
+    runs = []
+    for j in range(nv):
+        run = None
+        for i in range(nu):
+            if (i, j) not in blocked:
+                run = [i, i + 1, j] if run is None else [run[0], i + 1, j]
+                continue
+            if run is not None:
+                runs.append(tuple(run))
+                run = None
+        if run is not None:
+            runs.append(tuple(run))
+    if runs:
+        _out.grid_mesh2_runs(nu, u0, u1, nv, v0, v1, runs, wire)
+
+
+def _hole_cells(hole, us, vs):
+    """The cells a hole touches or covers: its edges' cells and those
+    between them."""
+    nu, nv = len(us) - 1, len(vs) - 1
+    cells = set()
+    segs = list(zip(hole, hole[1:] + hole[:1]))
+    for j in range(nv):
+        for i in range(nu):
+            cell = (us[i], us[i + 1], vs[j + 1], vs[j])
+            if any(_clip_segment(a, b, *cell) for a, b in segs) or _inside(
+                    [hole], (cell[0] + cell[1]) / 2, (cell[2] + cell[3]) / 2):
+                cells.add((i, j))
+    return cells
+
+
+def _cells_outline(cells, us, vs):
+    """The counterclockwise outline (grid points) of a set of cells, or None
+    when it is not one simply connected block."""
+    if not cells:
+        return None
+    edges = {}
+    for i, j in cells:  # (v decreases with j: the cell's corners counterclockwise)
+        corners = [(i, j + 1), (i + 1, j + 1), (i + 1, j), (i, j)]
+        for a, b in zip(corners, corners[1:] + corners[:1]):
+            if (b, a) in edges:
+                del edges[(b, a)]
+            else:
+                edges[(a, b)] = True
+    nxt = {}
+    for a, b in edges:
+        if a in nxt:
+            return None
+        nxt[a] = b
+    start = min(nxt)
+    loop, p = [start], nxt[start]
+    while p != start:
+        loop.append(p)
+        p = nxt.get(p)
+        if p is None or len(loop) > len(nxt):
+            return None
+    if len(loop) != len(nxt):
+        return None
+    return [(us[i], vs[j]) for i, j in loop]
+
+
+def _area2(a, b, c):
+    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+
+
+def _ear_fill(outer, hole):
+    """Triangulate ``outer`` (counterclockwise) minus ``hole`` by a bridge and
+    ear clipping; the triangles as fans of three.  False when it fails."""
+    hole = list(hole)
+    if sum(_area2((0, 0), a, b) for a, b in zip(hole, hole[1:] + hole[:1])) > 0:
+        hole.reverse()  # (a hole goes clockwise)
+    k = max(range(len(hole)), key=lambda n: (hole[n][0], -hole[n][1]))
+    h = hole[k]
+    best = None
+    for n, o in enumerate(outer):  # (the nearest outline point that sees h)
+        if o[0] < h[0]:
+            continue
+        seg_ok = True
+        for a, b in list(zip(outer, outer[1:] + outer[:1])) + list(zip(hole, hole[1:] + hole[:1])):
+            if h in (a, b) or o in (a, b):
+                continue
+            if _segments_cross(h, o, a, b):
+                seg_ok = False
+                break
+        if seg_ok:
+            d = (o[0] - h[0]) ** 2 + (o[1] - h[1]) ** 2
+            if best is None or d < best[0]:
+                best = (d, n)
+    if best is None:
+        return False
+    n = best[1]
+    poly = outer[:n + 1] + hole[k:] + hole[:k + 1] + outer[n:]
+    tris = []
+    guard = 0
+    while len(poly) > 3 and guard < 10000:
+        guard += 1
+        m = len(poly)
+        for i in range(m):
+            a, b, c = poly[i - 1], poly[i], poly[(i + 1) % m]
+            if _area2(a, b, c) <= 0:
+                continue
+            if any(p not in (a, b, c) and _area2(a, b, p) >= 0 and _area2(b, c, p) >= 0
+                   and _area2(c, a, p) >= 0 for p in poly):
+                continue
+            tris.append((a, b, c))
+            del poly[i]
+            break
+        else:
+            return False
+    if len(poly) == 3 and _area2(*poly) > 0:
+        tris.append(tuple(poly))
+    for tri in tris:
+        _out.fan([(_f(u), _f(v)) for u, v in tri])
+    return True
+
+
+def _segments_cross(p, q, a, b):
+    d1, d2 = _area2(p, q, a), _area2(p, q, b)
+    d3, d4 = _area2(a, b, p), _area2(a, b, q)
+    return ((d1 > 0) != (d2 > 0)) and ((d3 > 0) != (d4 > 0)) and 0 not in (d1, d2, d3, d4)
+
+
+def _trapezoids(cell, clipped, loops, outside=False):
+    ua, ub, va, vb = cell
+    ys = sorted({va, vb} | {p[1] for c in clipped for p in c if va < p[1] < vb})
+    for y0, y1 in zip(ys, ys[1:]):
+        ym = (y0 + y1) / 2
+        cross = []
+        for (ax, ay), (bx, by) in clipped:
+            if ay == by or min(ay, by) > y0 or max(ay, by) < y1:
+                continue
+            def x_at(y, ax=ax, ay=ay, bx=bx, by=by):
+                return ax + (y - ay) * (bx - ax) / (by - ay)
+            cross.append((x_at(ym), x_at(y0), x_at(y1)))
+        cross.sort()
+        inside = _inside(loops, ua, ym) != outside
+        edges = [(ua, ua, ua)] + cross + [(ub, ub, ub)]
+        state = inside
+        for k in range(len(edges) - 1):
+            if k > 0:
+                state = not state
+            if not state:
+                continue
+            left, right = edges[k], edges[k + 1]
+            if right[1] - left[1] <= 0 and right[2] - left[2] <= 0:
+                continue
+            _out.fan([(_f(left[1]), _f(y0)), (_f(right[1]), _f(y0)),
+                      (_f(right[2]), _f(y1)), (_f(left[2]), _f(y1))])
 
 
 # -- GLU_NURBS_TESSELLATOR mode: glcurveval.cc/glsurfeval.cc with output_triangles,
@@ -1506,6 +1834,17 @@ class _TessSink:
                     pts += [(uu, vb), (uu, va)]
                 self.strip(pts)
 
+    def grid_mesh2_runs(self, nu, u0, u1, nv, v0, v1, runs, wire):
+        u0, u1, v0, v1 = _f(u0), _f(u1), _f(v0), _f(v1)
+        du, dv = _f(_f(u1 - u0) / _f(nu)), _f(_f(v1 - v0) / _f(nv))
+        for a, b, j in runs:
+            va, vb = _f(v0 + _f(j * dv)), _f(v0 + _f((j + 1) * dv))
+            pts = []
+            for i in range(b, a - 1, -1):
+                uu = u1 if i == nu else _f(u0 + _f(i * du))
+                pts += [(uu, vb), (uu, va)]
+            self.strip(pts)
+
     def grid_mesh1(self, nu, u0, u1):
         """inMapMesh1f: a line strip of inDoEvalCoord1 points."""
         if nu == 0:
@@ -1723,6 +2062,11 @@ class GLUnurbs:
             self._nurbs_error(21)
             self._valid = False
             return
+        pts = []
+        for i in range(count):
+            p = [_f(v) for v in data[i * stride:i * stride + md.ncoords]]
+            pts.append((p[0], p[1]) if target == _N_P2D else (_f(p[0] / p[2]), _f(p[1] / p[2])))
+        self._curve.setdefault("points", []).append(pts)
         if self._in_curve == 2:
             self.endcurve()
 
@@ -1766,7 +2110,7 @@ class GLUnurbs:
         if not self._valid:
             return
         try:
-            self._draw_surfaces(surface["quilts"][::-1])
+            self._draw_surfaces(surface["quilts"][::-1], surface["trims"])
         except _Jump as jump:
             self._nurbs_error(jump.code)
 
@@ -1816,10 +2160,11 @@ class GLUnurbs:
             self._nurbs_error(18)
             self._valid = False
 
-    def _draw_surfaces(self, quilts):
+    def _draw_surfaces(self, quilts, trims=()):
         global _out
         if not quilts:
             return
+        self._trims = trims
         wire = self._display != _N_FILL
         if self._callback_mode:
             _out = sink = _TessSink(self, True)
@@ -1840,7 +2185,17 @@ class GLUnurbs:
     def _patches(self, quilts, wire):
         sp = _breakpoint_list(quilts, 0)
         tp = _breakpoint_list(quilts, 1)
-        optimize = self._dd_sampling and self._display != _N_OUTLINE_PATCH
+        loops, border, holes = None, None, None
+        if self._trims:
+            loops = _trim_loops(self._trims, quilts, sp, tp)
+            for k, loop in enumerate(loops):
+                border = _border_only([loop], sp[0], sp[-1], tp[0], tp[-1])
+                if border is not None:
+                    holes = loops[:k] + loops[k + 1:]
+                    loops = None
+                    break
+        optimize = (self._dd_sampling and self._display != _N_OUTLINE_PATCH
+                    and not self._trims)
         upper = _upper_leaves(len(tp))
         for i in range(len(sp) - 1):
             for j in range(len(tp) - 1):
@@ -1857,10 +2212,12 @@ class GLUnurbs:
                 if pl.cull_check() == _CULL_TRIVIAL_REJECT:
                     continue
                 pl.getstepsize()
-                if self._display == _N_OUTLINE_PATCH:
+                if loops is not None:
+                    _render_trimmed(pta[0], ptb[0], pta[1], ptb[1], pl, wire, loops)
+                elif self._display == _N_OUTLINE_PATCH:
                     _outline_rect(pta[0], ptb[0], pta[1], ptb[1], pl, upper[j + 1])
                 else:
-                    _render_rect(pta[0], ptb[0], pta[1], ptb[1], pl, wire)
+                    _render_rect(pta[0], ptb[0], pta[1], ptb[1], pl, wire, border, holes)
 
     # properties
     def set_property(self, prop, value):

@@ -101,12 +101,25 @@ def _sampling_matrices(gl, glu, n):
     glu.gluLoadSamplingMatrices(n, model, proj, (0, 0, 200, 100))
 
 
+def _border_trim(points):
+    def pre(gl, glu, n):
+        glu.gluNurbsProperty(n, glu.GLU_SAMPLING_TOLERANCE, 10.0)
+
+    def extra(gl, glu, n):
+        glu.gluBeginTrim(n)
+        glu.gluPwlCurve(n, np.array(points, np.float32), glu.GLU_MAP1_TRIM_2)
+        glu.gluEndTrim(n)
+    return pre, extra
+
+
 def _lit(gl, glu, n):
     for cap in (gl.GL_AUTO_NORMAL, gl.GL_LIGHTING, gl.GL_LIGHT0):
         gl.glEnable(cap)
 
 
 TOL10 = ("GLU_SAMPLING_TOLERANCE", 10.0)
+EDGE_TRIM = _border_trim([[0, 0], [0.4, 0], [1.5, 0], [3, 0], [3, 0.3], [3, 1], [2.2, 1], [0, 1],
+                          [0, 0.6], [0, 0]])
 RATIONAL_ARC = [[-3, 0, 0, 1], [-1, 2, 0, 0.5], [0, 0, 0, 1], [1, -2, 0, 0.5], [3, 0, 0, 1]]
 SCENES = {
     # curves: orders 2 to 5, uniform and not, an interior double knot, rational
@@ -148,6 +161,10 @@ SCENES = {
         ("GLU_DISPLAY_MODE", "GLU_OUTLINE_PATCH"), TOL10]),
     "surface_texture_domain": surface(MULTI_S, MULTI_T, _grid(6, 5), extra=_texture_map),
     "surface_sampling_matrices": surface(U4, U4, _grid(4, 4), pre=_sampling_matrices),
+    # trimmed by one counterclockwise loop round the domain's edge: libGLU
+    # keeps the loop's points as the patches' edges (exact)
+    "surface_trimmed_edge": surface(MULTI_S, MULTI_T, _grid(6, 5), pre=EDGE_TRIM[0],
+                                    extra=EDGE_TRIM[1]),
     "surface_culled": surface(MULTI_S, MULTI_T, _grid(6, 5) * np.float32([3, 1, 1]),
                               props=[("GLU_CULLING", 1.0)]),
     # (last: after an evaluated color Mesa's current color is left at vbo_exec's
@@ -196,6 +213,48 @@ def test_feedback_is_mesa_and_libglu_value_for_value(expected_feedback, backend)
                                   "surface_multi"])
 def test_pixels_match(check, name):
     check(SCENES[name], 64, 64, off_threshold=0, max_off_fraction=0.0)
+
+
+def _trim_c(gl, glu):
+    """The Red Book's trim.c at 128 x 128: a hole of a NURBS and a pwl curve."""
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    glu.gluPerspective(45.0, 1.0, 3.0, 8.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glTranslatef(0, 0, -5)
+    gl.glRotatef(330, 1, 0, 0)
+    gl.glScalef(0.5, 0.5, 0.5)
+    for cap in (gl.GL_LIGHTING, gl.GL_LIGHT0, gl.GL_DEPTH_TEST, gl.GL_AUTO_NORMAL, gl.GL_NORMALIZE):
+        gl.glEnable(cap)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, [0.7, 0.7, 0.7, 1])
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, [1, 1, 1, 1])
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SHININESS, [100.0])
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    ctl = np.array([[[2 * (u - 1.5), 2 * (v - 1.5), 3.0 if u in (1, 2) and v in (1, 2) else -3.0]
+                     for v in range(4)] for u in range(4)], np.float32)
+    n = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(n, glu.GLU_SAMPLING_TOLERANCE, 25.0)
+    glu.gluBeginSurface(n)
+    glu.gluNurbsSurface(n, K4, K4, ctl, gl.GL_MAP2_VERTEX_3)
+    glu.gluBeginTrim(n)
+    glu.gluPwlCurve(n, np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]], np.float32),
+                    glu.GLU_MAP1_TRIM_2)
+    glu.gluEndTrim(n)
+    glu.gluBeginTrim(n)
+    glu.gluNurbsCurve(n, K4, np.array([[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]],
+                                      np.float32), glu.GLU_MAP1_TRIM_2)
+    glu.gluPwlCurve(n, np.array([[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]], np.float32),
+                    glu.GLU_MAP1_TRIM_2)
+    glu.gluEndTrim(n)
+    glu.gluEndSurface(n)
+
+
+def test_trimmed_hole_at_an_allowance(check):
+    """A hole: libGLU triangulates the cells its curve crosses by
+    sampleMonoPoly (not ported); fixedfunc by ear clipping between those
+    cells' outline and the curve's points, the rest as libGLU draws it.  The
+    hole's edge and the shading next to it differ: up to 4% of the pixels
+    (3.1% here), the mean difference under the suite's 1/255."""
+    check(_trim_c, 128, 128, max_off_fraction=0.04)
 
 
 def test_display_list_compiles_the_evaluator_calls(check):

@@ -88,13 +88,19 @@ CASES = [
     ("picksquare", 5),   # picksquare.c: selection under gluPickMatrix, timers for the clicks
     ("surface", 2),      # surface.c: a lit GLU NURBS surface; 'c' (a timer) adds its points
     ("surfpoints", 2),   # surfpoints.c: the same in GLU_NURBS_TESSELLATOR mode, by callbacks
+    ("trim", 1),         # trim.c: the NURBS surface with a hole (TRIMMED below)
 ]
 
 # Exact, except objects.py: 14 of its pixels (on the wire objects) differ
 # from freeglut's, up to 154/255, since before texturing; not narrowed down
 # yet, so it keeps the suite's tolerance.
 EXACT = {name: dict(off_threshold=0, max_off_fraction=0.0) for name, _ in CASES
-         if name != "objects"}
+         if name not in ("objects", "trim")}
+# trim.c: libGLU triangulates the cells a trimming curve crosses by its
+# sampleMonoPoly (not ported); fixedfunc by ear clipping between the cells'
+# outline and the curve's points, the rest of the patch as libGLU draws it,
+# so the edge of the hole and the shading near it differ (README).
+EXACT["trim"] = dict(max_off_fraction=0.04, max_mean=1.5)
 
 # Frames where fixedfunc's core and Mesa part ways, outside GLUT: named so
 # the test says so, and strict so it notices when they meet.
