@@ -1436,6 +1436,26 @@ _SIGNATURES = {name: code for code, names in _SIGNATURES_BY_CODE.items() for nam
 del _SIGNATURES_BY_CODE
 
 
+_NAME = "_checked_function_"  # the generated function's name in its source
+_TEMPLATES = {}  # source with _NAME for the name -> its code object
+
+
+def _renamed(code, name):
+    """``code`` (of a source naming the function _NAME) with ``name`` in
+    _NAME's place wherever a name is kept (the function's, its closure
+    cell's), from the file ``<checked name>``."""
+    swap = lambda names: tuple(name if n == _NAME else n for n in names)  # noqa: E731
+    consts = tuple(_renamed(c, name) if isinstance(c, _types.CodeType) else c
+                   for c in code.co_consts)
+    return code.replace(co_consts=consts, co_names=swap(code.co_names),
+                        co_varnames=swap(code.co_varnames),
+                        co_cellvars=swap(code.co_cellvars),
+                        co_freevars=swap(code.co_freevars),
+                        co_name=name if code.co_name == _NAME else code.co_name,
+                        co_qualname=code.co_qualname.replace(_NAME, name),
+                        co_filename=f"<checked {name}>")
+
+
 def _checked(func, always, codes="", check=True):
     """``func`` with PyOpenGL's check after it, under the same signature, its
     scalar arguments (``codes``, see :data:`_SIGNATURES`) converted first as
@@ -1470,17 +1490,22 @@ def _checked(func, always, codes="", check=True):
         signature, call, packed = "*args", "*args", "args"
     name = func.__name__
     test = "" if always else "if _pending:\n            "
-    checking = f"        {test}_check({name}, {packed}, result)\n" if check else ""
+    checking = f"        {test}_check({_NAME}, {packed}, result)\n" if check else ""
     source = (f"def _make(_func, _d, _pack, _unpack):\n"
-              f"    def {name}({signature}):\n"
+              f"    def {_NAME}({signature}):\n"
               f"{convert}"
               f"        result = _func({call})\n"
               f"{checking}"
               f"        return result\n"
-              f"    return {name}\n")
+              f"    return {_NAME}\n")
+    # Functions of one shape share the compiled source, renamed: 210
+    # compiles instead of 621, ~20 ms less CPU before a process's first frame.
+    code = _TEMPLATES.get(source)
+    if code is None:
+        code = _TEMPLATES[source] = compile(source, "<checked>", "exec")
     scope = {}
     # The module's globals, so that _pending and _check are read at each call.
-    exec(compile(source, f"<checked {name}>", "exec"), globals(), scope)  # noqa: S102
+    exec(_renamed(code, name), globals(), scope)  # noqa: S102
     defaults = [p.default for p in params]
     scalar_format = _Struct("".join(_FORMAT[c] for c in codes if c != "*"))
     return functools.wraps(func)(scope["_make"](func, defaults, scalar_format.pack,

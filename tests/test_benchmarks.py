@@ -37,3 +37,30 @@ def test_quick_pass(tmp_path):
         for run in side.values():
             assert not run["blank"] and run["median_cpu_s"] > 0 and run["median_s"] > 0
     assert "| Mesa shader cache on | wall |" in proc.stdout
+
+
+def test_checked_wrappers_share_compiled_templates():
+    """fixedfunc.gl compiles one template per shape of checked wrapper (a
+    first-frame cost: see README, Performance) and renames it per function:
+    no wrapper keeps the template's name anywhere, and the wrapper the
+    check names is the function itself."""
+    import types
+    from fixedfunc import gl
+
+    def names(code):
+        out = {code.co_name, code.co_qualname, code.co_filename, *code.co_names,
+               *code.co_varnames, *code.co_cellvars, *code.co_freevars}
+        for const in code.co_consts:
+            if isinstance(const, types.CodeType):
+                out |= names(const)
+        return out
+    wrappers = {n: f for n, f in vars(gl).items()
+                if n.startswith("gl") and hasattr(f, "__wrapped__") and hasattr(f, "__code__")}
+    assert len(wrappers) > 2 * len(gl._TEMPLATES) > 300
+    for name, func in wrappers.items():
+        code = func.__code__
+        assert not any(gl._NAME in n for n in names(code)), name
+        assert code.co_name == func.__wrapped__.__name__, name
+        cells = dict(zip(code.co_freevars, func.__closure__ or ()))
+        if code.co_name in cells:
+            assert cells[code.co_name].cell_contents is func, name
