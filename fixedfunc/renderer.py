@@ -839,6 +839,13 @@ class Renderer:
 
     def _draw(self, key, cls, source, provoking_last, unfilled, face_mask=0):
         program = self._program(key)
+        if cls == TRIANGLE_CLASS and not unfilled and not program.has_geometry \
+                and self.user_program is None and hasattr(source, "bind_native"):
+            native = source.bind_native(self, program)  # (a list's strips: sources.py)
+            if native is not None:
+                vao, count, present, mode = native
+                self._render(key, mode, program, vao, present, face_mask, 0, count)
+                return
         vao, count, present = source.bind(self, program, provoking_last, unfilled)
         self._render(key, cls, program, vao, present, face_mask, 0, count)
 
@@ -1070,6 +1077,9 @@ class InstancedSource:
 
     def bind(self, renderer, program, provoking_last, unfilled):
         return self.static.bind_instanced(renderer, program, provoking_last, self.layout)
+
+    def bind_native(self, renderer, program):
+        return self.static.bind_native(renderer, program, self.layout)
 
 
 class GlyphAtlas:

@@ -32,7 +32,8 @@ PT_PIPELINE``), which decomposes as draw_decompose_tmp.h does:
 import numpy as np
 
 from . import matrix
-from .primitives import GL_QUAD_STRIP, GL_QUADS, decompose
+from .primitives import (GL_QUAD_STRIP, GL_QUADS, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP,
+                         decompose)
 
 # Every column a program may read, with its width, in packing order.  The
 # static layout always holds the first four; materials only when present.
@@ -419,6 +420,33 @@ class StreamSource:
         return vao, len(indices), columns.keys()
 
 
+def _native_indices(segments):
+    """(core mode, indices) drawing ``segments`` natively: triangle strips
+    joined as Mesa joins a list's strips, or one triangle fan; None for
+    anything else."""
+    drawn = [(mode, first, count) for mode, first, count in segments if count >= 3]
+    if not drawn:
+        return None
+    modes = {mode for mode, _, _ in drawn}
+    if modes == {GL_TRIANGLE_FAN} and len(drawn) == 1:
+        _, first, count = drawn[0]
+        return GL_TRIANGLE_FAN, np.arange(first, first + count, dtype=np.uint32)
+    if modes != {GL_TRIANGLE_STRIP}:
+        return None
+    parts = []
+    length = 0
+    for _, first, count in drawn:
+        if parts:
+            # vbo_save: the last index again, the next strip's first (twice
+            # after an odd count of triangles, to keep the winding)
+            join = [parts[-1][-1], first] + ([first] if (length - 2) % 2 else [])
+            parts.append(np.array(join, np.uint32))
+            length += len(join)
+        parts.append(np.arange(first, first + count, dtype=np.uint32))
+        length += count
+    return GL_TRIANGLE_STRIP, np.concatenate(parts)
+
+
 class StaticSource:
     """Geometry kept on the GPU: vertex data and index lists made once.
 
@@ -464,6 +492,8 @@ class StaticSource:
         # ... unless it was compiled with the edge flag array on: then each
         # vertex has the flag the array gave it, (n,) float32.
         self.vertex_edge_flags = None
+        self._native = None  # (mode, indices) for bind_native, False: not drawable so
+        self._native_ibo = None
         if self._strips:
             pos = np.asarray(columns["a_position"], np.float64)
             lo = np.array([pos[f:f + c].min(axis=0) for _, f, c in
@@ -568,9 +598,43 @@ class StaticSource:
                 program, self.vbo, self.layout, ibo, (renderer.instance_vbo, instance_layout))
         return vao, len(indices), self.present
 
+    def bind_native(self, renderer, program, instance_layout=None):
+        """(vertex array, index count, columns, mode) drawing the geometry as
+        native triangle strips or a fan, or None when it has other modes.
+
+        Mesa keeps a display list's strips and fans (llvmpipe draws every
+        mode) and draws its consecutive strips as one, joined by degenerate
+        triangles, each strip starting at an even triangle so its triangles
+        keep their order and winding (vbo_save_api.c compile_vertex_list);
+        llvmpipe sets up a strip's or fan's triangles as
+        primitives.decompose orders them, so drawing them natively gives the
+        pixels of the decomposed index list with a third of its indices.
+        For filled passes without a geometry stage only (the renderer's
+        _draw): the unfilled pass needs per-triangle edge flags.
+        ``instance_layout``: as for bind_instanced."""
+        native = self._native
+        if native is None:
+            native = self._native = _native_indices(self.segments) or False
+        if native is False:
+            return None
+        mode, indices = native
+        key = (program.key, "native", instance_layout)
+        vao = self._vaos.get(key)
+        if vao is None:
+            if self._native_ibo is None:
+                self._native_ibo = self.mgl.buffer(indices.tobytes())
+            instances = None if instance_layout is None else (renderer.instance_vbo,
+                                                              instance_layout)
+            vao = self._vaos[key] = renderer.make_vao(program, self.vbo, self.layout,
+                                                      self._native_ibo, instances)
+        return vao, len(indices), self.present, mode
+
     def release(self):
         for vao in self._vaos.values():
             vao.release()
+        if self._native_ibo is not None:
+            self._native_ibo.release()
+            self._native_ibo = None
         for _, _, ibo in self._indices.values():
             if ibo is not None:
                 ibo.release()

@@ -736,3 +736,35 @@ def test_stencil_pixels_of_gl_bitmap(backend):
                                 testing.render_fixedfunc(_stencil_bitmap(False), 32, 32, backend),
                                 f"stencil_bitmap-{backend}", max_off_fraction=0, off_threshold=0,
                                 max_mean=1e-9)
+
+
+# -- a display list's triangle strips joined -----------------------------------
+def _two_strips(lists):
+    def strip(gl, k):
+        gl.glBegin(gl.GL_TRIANGLE_STRIP)
+        for j in range(4):
+            gl.glVertex2f(-0.8 + 0.5 * j, -0.8 + 0.9 * k)
+            gl.glVertex2f(-0.8 + 0.5 * j, -0.3 + 0.9 * k)
+        gl.glEnd()
+
+    def scene(gl, glu):
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        groups = [(0, 1)] if lists == 1 else [(0,), (1,)]
+        for group in groups:
+            n = gl.glGenLists(1)
+            gl.glNewList(n, gl.GL_COMPILE)
+            for k in group:
+                strip(gl, k)
+            gl.glEndList()
+            gl.glCallList(n)
+    return scene
+
+
+def test_list_strips_outlined_apart(backend):
+    """Consecutive GL_TRIANGLE_STRIPs of one list are separate primitives
+    (section 2.6.1).  Mesa's list compiler joins them into one strip by
+    degenerate triangles (vbo_save_api.c compile_vertex_list), whose edges
+    glPolygonMode(GL_LINE) outlines: a line from one strip's last vertex to
+    the next's first.  The reference compiles each strip in a list of its own."""
+    _matches_reference(backend, "list-strips-joined", _two_strips(1), _two_strips(2),
+                       query=False)
