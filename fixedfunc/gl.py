@@ -1090,6 +1090,9 @@ def glEndList():
 def glCallList(list):
     if not _s.call_list(list):  # (True: one prebuilt object drawn, see DisplayLists.call)
         _rebind()  # a list may open or close a glBegin
+        # (then checked even with no error recorded: a glBegin the list left
+        # open makes PyOpenGL's own glGetError an error, see _check)
+        _mark_pending()
 
 
 def glCallLists(*args):
@@ -1381,7 +1384,7 @@ _UNCHECKED = _re.compile(r"gl(Vertex[234]|Normal3|Color[34]|TexCoord[1-4]|MultiT
                          r"|SecondaryColor3)"
                          r"[a-z]*$|glEdgeFlagv?$"
                          r"|glBegin$|glEnd$|glGetError$")
-_ALWAYS_CHECKED = ("glCallList", "glCallLists", "glEndList")
+_ALWAYS_CHECKED = ("glCallLists", "glEndList")  # (glCallList: see there)
 
 
 # The C parameter types of the checked functions (codes as for _scalar_args),

@@ -95,8 +95,21 @@ def slot_matrices(modelviews, projections, max_slots, lighting):
     if lighting:
         # (the program pads the arrays' other slots with zeros: ProgramBase.set)
         out["u_modelview"] = mv_bytes
-        out["u_normal"] = b"".join([normal_bytes(m, mv_bytes, 64 * i) for i, m in enumerate(mvs)])
+        out["u_normal"] = _normals_bytes(mvs, mv_bytes)
     return out
+
+
+def _normals_bytes(mvs, mv_bytes):
+    """u_normal[] packed: at once where every slot's modelview has the same
+    upper 3x3 bits and analysis (objects placed by glTranslate alone)."""
+    first = mvs[0]
+    kind = first.type, first.flags, first._inv_flags
+    if kind[0] in _AFFINE and first._inv is None and all(
+            m._inv is None and (m.type, m.flags, m._inv_flags) == kind for m in mvs):
+        rows = np.frombuffer(mv_bytes, np.uint32).reshape(len(mvs), 16)[:, :11]
+        if (rows == rows[0]).all():
+            return normal_bytes(first, mv_bytes, 0) * len(mvs)
+    return b"".join([normal_bytes(m, mv_bytes, 64 * i) for i, m in enumerate(mvs)])
 
 
 def normal_bytes(mv, packed, at):
