@@ -16,6 +16,7 @@ import argparse
 import json
 import os
 import platform
+import shutil
 import statistics
 import subprocess
 import sys
@@ -188,7 +189,7 @@ def run(args):
         frames["rss"] = 20
     warmups = {c.name: (min(c.warmup, 2) if args.quick else c.warmup) for c in cases}
     backends = {"fixedfunc": args.backend, "mesa": args.reference}
-    workdir = tempfile.mkdtemp(prefix="fixedfunc-bench-")
+    workdir = report_dir = tempfile.mkdtemp(prefix="fixedfunc-bench-")
     # --quick: one process per side for all cases (the smoke pass); else one
     # process per case and side, so that no case inherits another's state.
     groups = ([cases] if cases else []) if args.quick else [[c] for c in cases]
@@ -255,6 +256,13 @@ def run(args):
                                         / go["fixedfunc"]["ms_per_frame"])
         report["phong_over_gouraud_cpu"] = (ph["fixedfunc"]["cpu_ms_per_frame"]
                                             / go["fixedfunc"]["cpu_ms_per_frame"])
+    mismatched = any(e["frame_check"].startswith(("MISMATCH", "shapes")) or
+                     e["fixedfunc"]["blank"] or e["mesa"]["blank"]
+                     for e in report["cases"].values())
+    if mismatched or args.keep:
+        report["frames_dir"] = report_dir  # (kept: the frames compared, as .npy)
+    else:
+        shutil.rmtree(report_dir, ignore_errors=True)
     return report
 
 
@@ -317,6 +325,9 @@ def main(argv=None):
     parser.add_argument("--quick", action="store_true",
                         help="the smoke pass: one short round, one process a side")
     parser.add_argument("--json", metavar="PATH", help="write the results as JSON")
+    parser.add_argument("--keep", action="store_true",
+                        help="keep the work folder (final frames as .npy; kept anyway "
+                             "when frames differ)")
     args = parser.parse_args(argv)
     args.cases = [n.strip() for n in args.cases.split(",") if n.strip()]
     unknown = [n for n in args.cases if n not in CASES]
@@ -324,6 +335,8 @@ def main(argv=None):
         parser.error(f"unknown cases {unknown}; choose from {', '.join(CASES)}")
     report = run(args)
     print(table(report))
+    if "frames_dir" in report:
+        print(f"\nfinal frames (.npy) kept in {report['frames_dir']}")
     if args.json:
         with open(args.json, "w", encoding="utf-8") as f:
             json.dump(report, f, indent=1)
