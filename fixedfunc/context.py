@@ -34,8 +34,8 @@ class Context:
         width, height, samples = int(width), int(height), int(samples)
         if width <= 0 or height <= 0:
             raise ValueError(f"width and height must be positive, not {width}x{height}")
-        if samples < 0:
-            raise ValueError("samples must be 0 or more")
+        if samples < 0 or samples & (samples - 1):
+            raise ValueError(f"samples must be 0 or a power of two (1, 2, 4, 8...), not {samples}")
         self._backend = self._open_backend(backend, width, height)
         self._released = False
         self.width, self.height, self.samples = width, height, samples
@@ -299,9 +299,13 @@ class Context:
         from PIL import Image
         return Image.fromarray(self.read_array(), "RGBA")
 
-    def save(self, path):
-        """Write the frame as a PNG."""
-        self.read_image().save(path, format="PNG")
+    def save(self, path, *, alpha=False):
+        """Write the frame as a PNG, as a window would show it: opaque RGB,
+        the framebuffer's alpha dropped (a program that clears with alpha 0
+        would otherwise look transparent, white in most viewers).
+        ``alpha=True`` keeps the alpha channel (RGBA)."""
+        img = self.read_image()
+        (img if alpha else img.convert("RGB")).save(path, format="PNG")
         return path
 
     # -- teardown -------------------------------------------------------------

@@ -337,11 +337,12 @@ def _missing_line(exc, script):
 
 
 def run_script(script, args, *, mode="auto", frames=None, out=None, size=None,
-               backend="auto", seed=None):
+               backend="auto", seed=None, alpha=False):
     """Run ``script`` as ``__main__`` under the hook; returns the exit status.
 
     ``out``: a PNG path; with ``{frame}`` in it every frame is written
-    (``out.format(frame=i)``), otherwise the last frame.
+    (``out.format(frame=i)``), otherwise the last frame.  The PNGs are opaque
+    RGB, as a window shows the frame, unless ``alpha`` (RGBA).
     """
     import runpy
 
@@ -365,17 +366,39 @@ def run_script(script, args, *, mode="auto", frames=None, out=None, size=None,
             pass
     last = {}
     keep_every = out is not None and "{frame" in out
+    if out is not None:
+        try:
+            check_writable(out.format(frame=0) if keep_every else out)
+        except OutputError as exc:
+            print(f"fixedfunc run: {exc}", file=sys.stderr)
+            return 1
+        except (ValueError, IndexError, KeyError) as exc:
+            print(f"fixedfunc run: --out {out!r} is not a frame pattern ({exc}); write "
+                  "{frame} or {frame:03d}", file=sys.stderr)
+            return 2
+
+    from fixedfunc.progress import Progress
+    progress = Progress(frames, lines=False) if frames and frames > 1 else None
+    if progress is not None and not progress.tty:
+        progress = None
 
     def on_frame(index, rgba):
+        if progress is not None:
+            progress.step(f"frame {index}")
         if out is None:
             return
         if keep_every:
-            _save(rgba, out.format(frame=index))
+            try:
+                _save(rgba, out.format(frame=index), alpha)
+            except OutputError as exc:
+                print(f"fixedfunc run: {exc}", file=sys.stderr)
+                raise SystemExit(1) from None
         else:
             last["image"] = rgba
 
     glut._reset()
-    glut.configure(mode=mode, frames=frames, size=size, backend=backend, on_frame=on_frame)
+    glut.configure(mode=mode, frames=frames, size=size, backend=backend,
+                   on_frame=on_frame if out is not None or progress is not None else None)
     install()
     saved_argv, saved_path = sys.argv[:], sys.path[:]
     sys.argv = [script, *args]
@@ -415,9 +438,15 @@ def run_script(script, args, *, mode="auto", frames=None, out=None, size=None,
             pass
         glut.configure(on_frame=None, frames=None, size=None, mode="auto")
         uninstall()
+        if progress is not None:
+            progress.close()
     if out is not None and not keep_every:
         if "image" in last:
-            _save(last["image"], out)
+            try:
+                _save(last["image"], out, alpha)
+            except OutputError as exc:
+                print(f"fixedfunc run: {exc}", file=sys.stderr)
+                return 1
         elif status == 0:
             print(f"fixedfunc run: the program showed no frame, so {out} was not written "
                   "(a frame is a glutSwapBuffers, or a single-buffered display callback)",
@@ -436,9 +465,46 @@ def _exit_status(exc):
     return 1
 
 
-def _save(rgba, path):
+class OutputError(OSError):
+    """A PNG that cannot be written, said in one line."""
+
+
+def _why_unwritable(exc, path):
+    folder = os.path.dirname(os.path.abspath(path))
+    while folder and not os.path.exists(folder):
+        folder = os.path.dirname(folder)
+    if folder and not os.path.isdir(folder):
+        return f"{folder} is a file, not a folder"
+    return exc.strerror or str(exc)
+
+
+def save_png(rgba, path, alpha=False):
+    """Write an RGBA frame as a PNG, making its folder: opaque RGB unless
+    ``alpha``.  Raises OutputError with one line saying why it cannot."""
     from PIL import Image
-    folder = os.path.dirname(path)
-    if folder:
+    path = os.fspath(path)
+    img = Image.fromarray(rgba, "RGBA")
+    try:
+        folder = os.path.dirname(path)
+        if folder:
+            os.makedirs(folder, exist_ok=True)
+        (img if alpha else img.convert("RGB")).save(path, format="PNG")
+    except OSError as exc:
+        raise OutputError(f"cannot write {path}: {_why_unwritable(exc, path)}") from None
+
+
+def check_writable(path):
+    """Fail early, before a program runs, for an --out that cannot be written:
+    its folder is a file, or cannot be made or written."""
+    path = os.fspath(path)
+    folder = os.path.dirname(os.path.abspath(path))
+    try:
         os.makedirs(folder, exist_ok=True)
-    Image.fromarray(rgba, "RGBA").save(path, format="PNG")
+    except OSError as exc:
+        raise OutputError(f"cannot write {path}: {_why_unwritable(exc, path)}") from None
+    if not os.access(folder, os.W_OK) or os.path.isdir(path):
+        why = "it is a folder" if os.path.isdir(path) else f"{folder} is not writable"
+        raise OutputError(f"cannot write {path}: {why}")
+
+
+_save = save_png

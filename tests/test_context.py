@@ -35,8 +35,11 @@ def test_headless_context_is_current_and_reads_back(backend, tmp_path):
         assert img.size == (48, 32) and img.mode == "RGBA"
         path = ctx.save(tmp_path / "frame.png")
         from PIL import Image
-        with Image.open(path) as reread:
-            assert reread.format == "PNG"
+        with Image.open(path) as reread:  # opaque RGB by default, as a window shows it
+            assert reread.format == "PNG" and reread.mode == "RGB"
+            np.testing.assert_array_equal(np.asarray(reread), arr[..., :3])
+        with Image.open(ctx.save(tmp_path / "frame-rgba.png", alpha=True)) as reread:
+            assert reread.mode == "RGBA"
             np.testing.assert_array_equal(np.asarray(reread), arr)
         expected = testing.render_mesa(_triangle, 48, 32)
         testing.assert_images_match(expected, arr, f"readback-{backend}")

@@ -62,7 +62,7 @@ def _equals(expected):
 
 
 def test_lighting_demo_keys_mouse_and_wheel_in_a_window(xdisplay, tmp_path):
-    r = _ff("demo", "--headless", "--size", f"{W}x{H}", "--out", tmp_path / "headless.png")
+    r = _ff("demo", "--headless", "--size", f"{W}x{H}", "--alpha", "--out", tmp_path / "headless.png")
     assert r.returncode == 0, r.stderr
     headless = _png(tmp_path / "headless.png")
     demo = _Demo(xdisplay)

@@ -132,7 +132,7 @@ def _assert_close(expected, actual, name, rounding):
 @pytest.mark.parametrize("name", GLUT_DEMOS)
 def test_glut_demo_runs_headless_and_writes_a_png(tmp_path, name):
     out = tmp_path / f"{name}.png"
-    r = _ff("run", "--headless", "--size", "96x72", "--out", out, DEMOS / f"{name}.py")
+    r = _ff("run", "--headless", "--size", "96x72", "--alpha", "--out", out, DEMOS / f"{name}.py")
     _glsl_missing(r)
     assert r.returncode == 0, r.stderr
     assert r.stderr == ""  # no warnings (a capability fixedfunc does not render)
@@ -148,7 +148,7 @@ def _both(xdisplay, tmp_path, script, frames=1, size=None, args=()):
                             str(tmp_path / "ref-{frame}.png"), *sized, str(script), *args],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                            env=_env(PYOPENGL_PLATFORM="glx", DISPLAY=xdisplay))
-    ours = _ff("run", "--headless", "--frames", frames, "--out", tmp_path / "ff-{frame}.png",
+    ours = _ff("run", "--headless", "--frames", frames, "--alpha", "--out", tmp_path / "ff-{frame}.png",
                *sized, script, *args)
     out, err = ref.communicate(timeout=120)
     _glsl_missing(ours)
@@ -257,13 +257,13 @@ def test_unknown_demo_lists_the_known_ones():
 
 
 def test_demo_headless_out_renders_the_lighting_demo_and_named_ones(tmp_path):
-    r = _ff("demo", "--headless", "--out", tmp_path / "lighting.png")
+    r = _ff("demo", "--headless", "--alpha", "--out", tmp_path / "lighting.png")
     assert r.returncode == 0, r.stderr
     img = _png(tmp_path / "lighting.png")
     assert img.shape == (480, 640, 4) and not testing.image_is_blank(img)
     # `fixedfunc demo NAME` is `fixedfunc run demos/NAME.py`.
-    r = _ff("demo", "movelight", "--headless", "--size", "64x48", "--out", tmp_path / "m.png")
-    s = _ff("run", "--headless", "--size", "64x48", "--out", tmp_path / "r.png",
+    r = _ff("demo", "movelight", "--headless", "--size", "64x48", "--alpha", "--out", tmp_path / "m.png")
+    s = _ff("run", "--headless", "--size", "64x48", "--alpha", "--out", tmp_path / "r.png",
             DEMOS / "movelight.py")
     assert r.returncode == 0 and s.returncode == 0, r.stderr + s.stderr
     assert np.array_equal(_png(tmp_path / "m.png"), _png(tmp_path / "r.png"))

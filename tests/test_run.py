@@ -115,7 +115,7 @@ CORE_DIVERGENCES = {
 def test_program_frames_match_pyopengl_and_freeglut(program, frames, xdisplay, tmp_path):
     script = PROGRAMS / f"{program}.py"
     ref = _pyopengl_frames(xdisplay, script, frames, tmp_path / "ref-{frame}.png")
-    ours = run("run", "--headless", "--frames", frames, "--out", tmp_path / "ff-{frame}.png",
+    ours = run("run", "--headless", "--frames", frames, "--alpha", "--out", tmp_path / "ff-{frame}.png",
                script)
     out, err = ref.communicate(timeout=120)
     assert ours.returncode == 0, ours.stderr
@@ -154,7 +154,7 @@ def test_textured_programs_on_osmesa(program, frames, xdisplay, tmp_path):
     script = PROGRAMS / f"{program}.py"
     ref = _pyopengl_frames(xdisplay, script, frames, tmp_path / "ref-{frame}.png")
     ours = run("run", "--headless", "--backend", "osmesa", "--frames", frames,
-               "--out", tmp_path / "ff-{frame}.png", script)
+               "--alpha", "--out", tmp_path / "ff-{frame}.png", script)
     ref.communicate(timeout=120)
     assert ours.returncode == 0, ours.stderr
     for i in range(frames):
@@ -165,8 +165,8 @@ def test_textured_programs_on_osmesa(program, frames, xdisplay, tmp_path):
 
 def test_out_without_frame_writes_the_last_frame(tmp_path):
     script = PROGRAMS / "spincube.py"
-    every = run("run", "--headless", "--frames", 4, "--out", tmp_path / "f{frame}.png", script)
-    last = run("run", "--headless", "--frames", 4, "--out", tmp_path / "last.png", script)
+    every = run("run", "--headless", "--frames", 4, "--alpha", "--out", tmp_path / "f{frame}.png", script)
+    last = run("run", "--headless", "--frames", 4, "--alpha", "--out", tmp_path / "last.png", script)
     assert every.returncode == 0 and last.returncode == 0, every.stderr + last.stderr
     assert sorted(p.name for p in tmp_path.glob("f*.png")) == [f"f{i}.png" for i in range(4)]
     assert np.array_equal(_load(tmp_path / "last.png"), _load(tmp_path / "f3.png"))
@@ -174,7 +174,7 @@ def test_out_without_frame_writes_the_last_frame(tmp_path):
 
 
 def test_size_overrides_the_program_window_size(tmp_path):
-    r = run("run", "--headless", "--size", "96x40", "--out", tmp_path / "s.png",
+    r = run("run", "--headless", "--size", "96x40", "--alpha", "--out", tmp_path / "s.png",
             PROGRAMS / "light.py")
     assert r.returncode == 0, r.stderr
     assert _load(tmp_path / "s.png").shape == (40, 96, 4)
@@ -183,7 +183,7 @@ def test_size_overrides_the_program_window_size(tmp_path):
 def test_backend_osmesa_renders_the_same(tmp_path, xdisplay):
     script = PROGRAMS / "material.py"
     ref = _pyopengl_frames(xdisplay, script, 1, tmp_path / "ref-{frame}.png")
-    r = run("run", "--headless", "--backend", "osmesa", "--out", tmp_path / "m.png", script)
+    r = run("run", "--headless", "--backend", "osmesa", "--alpha", "--out", tmp_path / "m.png", script)
     ref.communicate(timeout=120)
     assert r.returncode == 0, r.stderr
     testing.assert_images_match(_load(tmp_path / "ref-0.png"), _load(tmp_path / "m.png"),
@@ -357,7 +357,7 @@ def test_bad_input_gets_one_line_and_a_status(tmp_path, args, source, code, word
 
 
 def test_headless_is_the_default_without_a_display(tmp_path):
-    r = run("run", "--out", tmp_path / "x.png", PROGRAMS / "light.py",
+    r = run("run", "--alpha", "--out", tmp_path / "x.png", PROGRAMS / "light.py",
             env=_env(DISPLAY="", WAYLAND_DISPLAY=""))
     assert r.returncode == 0, r.stderr
     assert _load(tmp_path / "x.png").shape == (120, 160, 4)
@@ -385,7 +385,7 @@ def test_a_run_always_ends(tmp_path):
                                  ("own_loop", own_loop, 4)):
         script = tmp_path / f"{name}.py"
         script.write_text(source)
-        r = run("run", "--headless", "--frames", frames, "--out", tmp_path / (name + "{frame}.png"),
+        r = run("run", "--headless", "--frames", frames, "--alpha", "--out", tmp_path / (name + "{frame}.png"),
                 script, timeout=60)
         assert r.returncode == 0, (name, r.stderr)
         assert "unreachable" not in r.stdout
@@ -410,7 +410,7 @@ def test_console_script_runs_too(tmp_path):
     import shutil
     exe = shutil.which("fixedfunc")
     assert exe is not None, "pip install the project to get the fixedfunc command"
-    r = subprocess.run([exe, "run", "--headless", "--out", str(tmp_path / "c.png"),
+    r = subprocess.run([exe, "run", "--headless", "--alpha", "--out", str(tmp_path / "c.png"),
                         str(PROGRAMS / "light.py")], capture_output=True, text=True,
                        env=_env(DISPLAY=""), timeout=120)
     assert r.returncode == 0, r.stderr

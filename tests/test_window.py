@@ -259,7 +259,7 @@ def test_read_image_save_and_moderngl_draw_into_the_frame(xdisplay, tmp_path):
         np.testing.assert_array_equal(arr[:8, :8], np.full((8, 8, 4), [255, 0, 255, 255]))
         assert (arr[-8:, :8] != [255, 0, 255, 255]).any()
         from PIL import Image
-        with Image.open(ctx.save(tmp_path / "w.png")) as img:
+        with Image.open(ctx.save(tmp_path / "w.png", alpha=True)) as img:
             np.testing.assert_array_equal(np.asarray(img), arr)
         assert ctx.read_image().size == (32, 24)
         ctx.show()
