@@ -410,7 +410,7 @@ def test_console_script_runs_too(tmp_path):
     import shutil
     exe = shutil.which("fixedfunc")
     assert exe is not None, "pip install the project to get the fixedfunc command"
-    r = subprocess.run([exe, "run", "--headless", "--alpha", "--out", str(tmp_path / "c.png"),
+    r = subprocess.run([exe, "run", "--headless", "--out", str(tmp_path / "c.png"),
                         str(PROGRAMS / "light.py")], capture_output=True, text=True,
                        env=_env(DISPLAY=""), timeout=120)
     assert r.returncode == 0, r.stderr
