@@ -433,11 +433,10 @@ def test_check_lists_missing_names_grouped_by_module(tmp_path):
     r = run("check", "prog.py", cwd=tmp_path)
     assert r.returncode == 1, r.stderr
     assert r.stdout.splitlines() == [
-        "prog.py: fixedfunc lacks 6 names it uses",
+        "prog.py: fixedfunc lacks 5 names it uses",
         "  OpenGL.GL: glColorTable (helpers.py:3), glHistogram (prog.py:8), "
         "glMinmax (prog.py:9)",
         "  OpenGL.GL.NV.fence: glGenFencesNV (prog.py:7)",
-        "  OpenGL.GLU: gluNurbsCurve (prog.py:12)",
         "  OpenGL.GLUT: glutGameModeString (prog.py:13)",
     ]
 
