@@ -270,3 +270,208 @@ def check_scene(scene, width=64, height=64, backend="auto", name=None, samples=0
     actual = render_fixedfunc(scene, width, height, backend, samples)
     assert_images_match(expected, actual, f"{name}-{backend}", **tolerances)
     return expected, actual
+
+
+# -- users' own tests: golden PNGs and Mesa as the reference (matplotlib's habits)
+class BaselineMissing(ImageMismatch):
+    """There is no baseline PNG to compare with: a missing baseline never passes."""
+
+
+# Set by the pytest plugin's --fixedfunc-update-baselines; None: read
+# FIXEDFUNC_UPDATE_BASELINES from the environment.
+UPDATE_BASELINES = None
+
+# Every image comparison that failed in this process, for the plugin's summary:
+# (name, report, {"expected": path, "actual": path, "diff": path, "side_by_side": path}).
+FAILURES = []
+
+
+def update_baselines():
+    """Whether baselines are being written (the plugin's option, or the
+    FIXEDFUNC_UPDATE_BASELINES environment variable set to anything but 0)."""
+    if UPDATE_BASELINES is not None:
+        return bool(UPDATE_BASELINES)
+    return os.environ.get("FIXEDFUNC_UPDATE_BASELINES", "0") not in ("", "0")
+
+
+def _as_frame(frame):
+    """A frame as uint8 (H, W, 4): an array (RGB or RGBA), a PIL image, a PNG
+    path, or a fixedfunc Context (its current frame)."""
+    from PIL import Image
+    if hasattr(frame, "read_array"):
+        frame = frame.read_array()
+    elif isinstance(frame, (str, os.PathLike)):
+        with Image.open(frame) as img:
+            frame = np.asarray(img.convert("RGBA"))
+    elif isinstance(frame, Image.Image):
+        frame = np.asarray(frame.convert("RGBA"))
+    frame = np.asarray(frame)
+    if frame.dtype != np.uint8 or frame.ndim != 3 or frame.shape[-1] not in (3, 4):
+        raise TypeError(f"a frame is uint8 (height, width, 3 or 4), not {frame.dtype} "
+                        f"{frame.shape}")
+    if frame.shape[-1] == 3:
+        frame = np.concatenate([frame, np.full(frame.shape[:2] + (1,), 255, np.uint8)], -1)
+    return frame
+
+
+def _skip(message):
+    try:
+        import pytest
+    except ImportError:
+        import warnings
+        warnings.warn(message, stacklevel=3)
+        return
+    pytest.skip(message)
+
+
+def _caller_dir(depth):
+    import sys
+    return Path(sys._getframe(depth + 1).f_code.co_filename).resolve().parent
+
+
+def _write_png(img, path):
+    from PIL import Image
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    Image.fromarray(np.ascontiguousarray(img, dtype=np.uint8), "RGBA").save(path, format="PNG")
+
+
+def _failure_images(expected, actual, name, out):
+    """name.png, name-expected.png, name-failed-diff.png and
+    name-side-by-side.png (expected | actual | diff, amplified) in ``out``."""
+    paths = {"expected": out / f"{name}-expected.png", "actual": out / f"{name}.png"}
+    _write_png(expected, paths["expected"])
+    _write_png(actual, paths["actual"])
+    if expected.shape == actual.shape:
+        diff = np.abs(expected.astype(np.int16) - actual.astype(np.int16))
+        amp = np.clip(diff * 10, 0, 255).astype(np.uint8)
+        amp[diff.max(axis=-1) > 0] = np.maximum(amp[diff.max(axis=-1) > 0], 64)
+        amp[..., 3] = 255
+        paths["diff"] = out / f"{name}-failed-diff.png"
+        _write_png(amp, paths["diff"])
+        gap = np.full((expected.shape[0], 2, 4), 255, np.uint8)
+        paths["side_by_side"] = out / f"{name}-side-by-side.png"
+        _write_png(np.concatenate([expected, gap, actual, gap, amp], axis=1),
+                   paths["side_by_side"])
+    return paths
+
+
+def _difference_report(expected, actual, tol):
+    """None when every channel of every pixel is within ``tol``; else what differs."""
+    if expected.shape != actual.shape:
+        return (f"sizes differ: the baseline is {expected.shape[1]}x{expected.shape[0]}, the "
+                f"frame {actual.shape[1]}x{actual.shape[0]}")
+    diff = np.abs(expected.astype(np.int16) - actual.astype(np.int16))
+    off = diff.max(axis=-1) > tol
+    if not off.any():
+        return None
+    y, x = (int(v) for v in np.argwhere(off)[0])
+    return (f"{int(off.sum())} of {off.size} pixels differ by more than {tol}/255 (max "
+            f"{int(diff.max())}); first at x={x}, y={y} (top row 0): expected "
+            f"{tuple(int(v) for v in expected[y, x])}, got {tuple(int(v) for v in actual[y, x])}")
+
+
+def _fail(name, report, expected, actual, results_dir):
+    out = Path(results_dir) if results_dir is not None else RESULTS_DIR
+    paths = _failure_images(expected, actual, name, out)
+    FAILURES.append((name, report, {k: str(v) for k, v in paths.items()}))
+    shown = paths.get("side_by_side", paths["actual"])
+    raise ImageMismatch(f"{name}: {report}\n  images: {shown} (expected | actual | diff)")
+
+
+def assert_render_matches(frame, baseline, tol=0, *, name=None, allow_blank=False,
+                          results_dir=None):
+    """Compare ``frame`` with the golden PNG ``baseline``, bit for bit unless ``tol``.
+
+    ``frame``: a uint8 (H, W, 3|4) array, a PIL image, a PNG path or a fixedfunc
+    Context (its frame).  ``baseline``: a PNG path; a relative one is taken from
+    the calling file's folder (``"baselines/name.png"`` next to the test).
+    ``tol``: the largest difference allowed in any channel, in 1/255 steps (0:
+    exact).  A blank frame (one color) proves nothing and is refused unless
+    ``allow_blank``.  A missing baseline fails; with ``--fixedfunc-update-baselines``
+    (or ``FIXEDFUNC_UPDATE_BASELINES=1``) missing and differing baselines are
+    written and the test is skipped, saying so: an update run never passes.  On a
+    failure ``name.png``, ``name-expected.png``, ``name-failed-diff.png`` and
+    ``name-side-by-side.png`` go to ``results_dir`` (default ``test-results/``,
+    or ``FIXEDFUNC_RESULTS``).
+    """
+    actual = _as_frame(frame)
+    path = Path(baseline)
+    if not path.is_absolute():
+        path = _caller_dir(1) / path
+    name = name or path.stem
+    if not allow_blank and image_is_blank(actual):
+        raise ImageMismatch(f"{name}: the frame is blank (one color): it proves nothing "
+                            "(pass allow_blank=True if that is what is meant)")
+    if not path.exists():
+        if update_baselines():
+            _write_png(actual, path)
+            _skip(f"baseline written: {path}")
+            return
+        out = Path(results_dir) if results_dir is not None else RESULTS_DIR
+        _write_png(actual, out / f"{name}.png")
+        raise BaselineMissing(f"{name}: no baseline {path}; the frame is in {out / (name + '.png')}."
+                              " Run pytest --fixedfunc-update-baselines (or set "
+                              "FIXEDFUNC_UPDATE_BASELINES=1) to write it")
+    expected = _as_frame(path)
+    report = _difference_report(expected, actual, tol)
+    if report is None:
+        return
+    if update_baselines():
+        _write_png(actual, path)
+        _skip(f"baseline updated: {path} ({report})")
+        return
+    _fail(name, report, expected, actual, results_dir)
+
+
+def check_gl_equal(reference="mesa", *, width=64, height=64, tol=0, backend="auto",
+                   samples=0, allow_blank=False):
+    """Decorate ``test(gl, glu, ...)``: its scene is drawn through fixedfunc and
+    through Mesa's compatibility profile (PyOpenGL, an EGL pbuffer), and the two
+    frames must match (bit for bit unless ``tol``, the largest channel difference
+    allowed).  The scene may use only names both ``OpenGL.GL`` and ``fixedfunc.gl``
+    have.  Without PyOpenGL or Mesa's EGL the test is skipped, saying which.
+    Further parameters of the test (fixtures, parametrize) pass through."""
+    import functools
+    import inspect
+    if reference != "mesa":
+        raise ValueError(f"check_gl_equal: the reference is 'mesa', not {reference!r}")
+
+    def decorate(test):
+        sig = inspect.signature(test)
+        params = list(sig.parameters.values())
+        if len(params) < 2:
+            raise TypeError(f"{test.__name__} takes (gl, glu, ...) to draw its scene")
+
+        @functools.wraps(test)
+        def wrapper(*args, **kwargs):
+            try:
+                import OpenGL  # noqa: F401
+            except ImportError:
+                _skip("check_gl_equal needs PyOpenGL for the Mesa reference "
+                      "(pip install PyOpenGL)")
+                return
+            name = test.__name__ + "".join(f"-{v}" for v in kwargs.values()
+                                           if isinstance(v, (str, int, float)))
+            try:
+                mesa()
+            except (RuntimeError, OSError, ImportError, AttributeError) as exc:
+                _skip(f"check_gl_equal: no Mesa reference here: {exc}")
+                return
+            expected = render_mesa(lambda GL, GLU: test(GL, GLU, *args, **kwargs),
+                                   width, height, samples)
+            actual = render_fixedfunc(lambda gl, glu: test(gl, glu, *args, **kwargs),
+                                      width, height, backend, samples)
+            if not allow_blank:
+                for side, img in (("Mesa", expected), ("fixedfunc", actual)):
+                    if image_is_blank(img):
+                        raise ImageMismatch(f"{name}: the {side} frame is blank (one color):"
+                                            " the scene tests nothing")
+            report = _difference_report(expected, actual, tol)
+            if report is not None:
+                _fail(name, report + " (expected: Mesa)", expected, actual, None)
+
+        wrapper.__signature__ = sig.replace(parameters=params[2:])
+        del wrapper.__wrapped__  # pytest reads __wrapped__'s signature otherwise
+        return wrapper
+    return decorate

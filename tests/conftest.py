@@ -11,6 +11,13 @@ os.environ.setdefault("EGL_PLATFORM", "surfaceless")
 
 import pytest  # noqa: E402
 
+pytest_plugins = ["pytester"]
+# fixedfunc's own plugin (gl_context, the baseline options) comes through its
+# pytest11 entry point once the checkout is pip-installed; before that, here.
+if not any(ep.name == "fixedfunc" for ep in
+           __import__("importlib.metadata").metadata.entry_points(group="pytest11")):
+    pytest_plugins.append("fixedfunc.pytest_plugin")
+
 import fixedfunc  # noqa: E402
 from fixedfunc import context as _context  # noqa: E402
 from fixedfunc import testing  # noqa: E402
