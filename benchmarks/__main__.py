@@ -82,13 +82,22 @@ class Progress:
         self.tty = stream.isatty()
         self.t0 = time.time()
 
+    def _bar(self, label):
+        width = 30
+        fill = width * self.done // self.total
+        self.stream.write(f"\r[{'#' * fill}{'.' * (width - fill)}] {self.done}/{self.total}"
+                          f" {time.time() - self.t0:5.0f}s {label:44.44s}")
+        self.stream.flush()
+
+    def running(self, label):
+        """What runs now (on a terminal only)."""
+        if self.tty:
+            self._bar("now: " + label)
+
     def step(self, label):
         self.done += 1
         if self.tty:
-            width = 30
-            fill = width * self.done // self.total
-            self.stream.write(f"\r[{'#' * fill}{'.' * (width - fill)}] {self.done}/{self.total}"
-                              f" {time.time() - self.t0:5.0f}s {label:40.40s}")
+            self._bar(label)
             if self.done == self.total:
                 self.stream.write("\n")
         else:
@@ -159,6 +168,7 @@ def _latency(case, rounds, backends, workdir, progress, configs):
                 cache = tempfile.mkdtemp(prefix="cache-", dir=workdir)
                 env = _child_env(workdir, dict(extra, MESA_SHADER_CACHE_DIR=cache))
                 for temp in ("cold", "warm"):
+                    progress.running(f"round {r + 1} first frame {side} {temp}")
                     outdir = os.path.join(workdir, f"latency-{r}-{side}-{temp}")
                     os.makedirs(outdir, exist_ok=True)
                     res = _spawn(side, [case.job(side, 0, outdir)], backends[side], workdir,
@@ -215,6 +225,7 @@ def run(args):
                     job = c.job(side, frames[c.name], outdir)
                     job["warmup"] = warmups[c.name]
                     jobs.append(job)
+                progress.running(f"round {r + 1} {side} {','.join(c.name for c in group)}")
                 out = _spawn(side, jobs, backends[side], workdir, tag=f"-r{r}-g{g}")
                 info[side] = out["info"]
                 for res in out["results"]:
