@@ -15,6 +15,7 @@ from .gl import _unchecked as gl
 from .raster import _vector
 from .glu_mipmap import *  # noqa: F401,F403  gluScaleImage, gluBuild*Mipmap*
 from .glu_nurbs import *  # noqa: F401,F403  gluNewNurbsRenderer, gluNurbsCurve, ...
+from .glu_tess import *  # noqa: F401,F403  the tessellator (gluNewTess, gluTess*)
 
 from ._quadrics import (GLU_ERROR, GLU_EXTENSIONS, GLU_FALSE, GLU_FILL,  # noqa: F401
                         GLU_FLAT, GLU_INCOMPATIBLE_GL_VERSION, GLU_INSIDE, GLU_INVALID_ENUM,
@@ -241,7 +242,8 @@ def gluErrorString(errCode):
 for _name, _codes in (("gluPerspective", "dddd"), ("gluLookAt", "ddddddddd"),
                       ("gluOrtho2D", "dddd"), ("gluPickMatrix", "dddd*"),
                       ("gluProject", "ddd***"), ("gluUnProject", "ddd***"),
-                      ("gluUnProject4", "dddd***dd")):
+                      ("gluUnProject4", "dddd***dd"), ("gluTessProperty", "*Id"),
+                      ("gluTessNormal", "*ddd"), ("gluGetTessProperty", "*I*")):
     globals()[_name] = _checked(globals()[_name], False, _codes, check=False)
 del _name, _codes
 

@@ -76,6 +76,10 @@ def test_glu_names_exist_in_pyopengl():
                 "gluBuild3DMipmaps", "gluBuild1DMipmapLevels", "gluBuild2DMipmapLevels",
                 "gluBuild3DMipmapLevels", "gluGetString", "gluCheckExtension",
                 "gluUnProject4"}
+    expected |= {"gluNewTess", "gluDeleteTess", "gluTessBeginPolygon", "gluTessEndPolygon",
+                 "gluTessBeginContour", "gluTessEndContour", "gluTessVertex", "gluTessCallback",
+                 "gluTessProperty", "gluGetTessProperty", "gluTessNormal", "gluBeginPolygon",
+                 "gluNextContour", "gluEndPolygon"}
     expected |= {"gluNewNurbsRenderer", "gluDeleteNurbsRenderer", "gluNurbsProperty",
                  "gluGetNurbsProperty", "gluLoadSamplingMatrices", "gluBeginCurve",
                  "gluNurbsCurve", "gluEndCurve", "gluBeginSurface", "gluNurbsSurface",

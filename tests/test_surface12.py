@@ -372,11 +372,7 @@ IMAGING = frozenset((
     "glGetMinmaxParameterfv glGetMinmaxParameteriv glGetSeparableFilter glHistogram "
     "glMinmax glResetHistogram glResetMinmax glSeparableFilter2D").split())
 ABSENT_GL = IMAGING
-TESSELLATOR = {"gluBeginPolygon", "gluDeleteTess", "gluEndPolygon", "gluGetTessProperty",
-               "gluNewTess", "gluNextContour", "gluTessBeginContour", "gluTessBeginPolygon",
-               "gluTessCallback", "gluTessEndContour", "gluTessEndPolygon", "gluTessNormal",
-               "gluTessProperty", "gluTessVertex"}
-ABSENT_GLU = TESSELLATOR
+ABSENT_GLU = set()
 
 
 def _pyopengl_names():
