@@ -89,6 +89,8 @@ CASES = [
     ("surface", 2),      # surface.c: a lit GLU NURBS surface; 'c' (a timer) adds its points
     ("surfpoints", 2),   # surfpoints.c: the same in GLU_NURBS_TESSELLATOR mode, by callbacks
     ("trim", 1),         # trim.c: the NURBS surface with a hole (TRIMMED below)
+    ("tess", 1),         # tess.c: gluTess* inside glNewList: a holed rectangle, a combined star
+    ("tesswind", 5),     # tesswind.c: each winding rule ('w', a timer) rebuilds four lists
 ]
 
 # Exact, except objects.py: 14 of its pixels (on the wire objects) differ
@@ -141,7 +143,7 @@ def test_program_frames_match_pyopengl_and_freeglut(program, frames, xdisplay, t
         assert hits(ours.stderr) == hits(err) and len(hits(err)) >= 8
     # The frames are not all the same picture (the run really animates).
     if program in ("spincube", "movelight", "colormat", "nehe06", "nehe07", "spheremap",
-                   "lightmap", "picksquare"):
+                   "lightmap", "picksquare", "tesswind"):
         first, last = _load(tmp_path / "ff-1.png"), _load(tmp_path / f"ff-{frames - 1}.png")
         assert (first != last).any()
 
