@@ -58,12 +58,19 @@ def de_casteljau_surface(points, u, v):
 
     A literal transcription; Mesa runs it one component at a time, with the
     same operations for each, so here every step acts on all components at
-    once (D is Mesa's scratch buffer DCN, a (n, dim) array per cell).  Orders
-    of 1, for which Mesa reads past its control points, read zeros here.
+    once (D is Mesa's scratch buffer DCN, a (n, dim) array per cell).  An
+    order of 1, for which Mesa reads past its control points (the next row,
+    then its scratch buffer: README's deviations), reads its one row twice
+    here: the surface is constant that way, as GL 2.1 section 5.1 has it,
+    and its derivative there 0.
     """
     uorder, vorder, dim = points.shape
     P = np.zeros((max(uorder, 2), max(vorder, 2), dim), np.float32)
     P[:uorder, :vorder] = points
+    if vorder == 1:
+        P[:uorder, 1] = points[:, 0]
+    if uorder == 1:
+        P[1, :] = P[0, :]
     n = len(u)
     if n == 1:
         # One point (glEvalCoord2): numpy scalars, one component at a time.

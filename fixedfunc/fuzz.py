@@ -152,7 +152,19 @@ FEATURES = {
                      "polygon stipple and offset",
     "pixel_rects": "raster and window positions, glBitmap, glDrawPixels, glCopyPixels, "
                    "glReadPixels, zoom, transfer, store, glAccum",
+    "evaluators": "glMap1/glMap2 (vertex, color, normal, texture maps), GL_AUTO_NORMAL, "
+                  "glMapGrid, glEvalMesh, glEvalCoord, glEvalPoint",
 }
+
+# Evaluators (issue 12; a random stream of their own): the targets and the
+# components of their control points.  (The index maps are left out: the
+# frame is RGBA.)
+EVAL_ATTRIBUTES = {"VERTEX_3": 3, "VERTEX_4": 4, "COLOR_4": 4, "NORMAL": 3,
+                   "TEXTURE_COORD_1": 1, "TEXTURE_COORD_2": 2, "TEXTURE_COORD_3": 3,
+                   "TEXTURE_COORD_4": 4}
+EVAL_CALLS = ("glEvalMesh1", "glEvalMesh2", "glEvalCoord1f", "glEvalCoord1d", "glEvalCoord2f",
+              "glEvalCoord2d", "glEvalCoord1fv", "glEvalCoord2fv", "glEvalCoord1dv",
+              "glEvalCoord2dv", "glEvalPoint1", "glEvalPoint2")
 
 # Texturing (drawn from a random stream of its own, so that adding it left
 # every other group of a seed's program as it was).
@@ -695,7 +707,8 @@ class _Issue11:
         with the state of its flush)."""
         r = self.r11["pixels"]
         textures_off = r.random() < 0.6
-        g = [("glPushAttrib", (ENABLE_BIT | PIXEL_MODE_BIT | 0x4000,))]  # (| GL_COLOR_BUFFER_BIT)
+        g = [("glPushAttrib", (ENABLE_BIT | PIXEL_MODE_BIT | 0x4000,)),  # (| GL_COLOR_BUFFER_BIT)
+             ("glSecondaryColor3f", (0.0, 0.0, 0.0))]  # KNOWN["bitmap_secondary_color"]
         for unit in ("GL_TEXTURE1", "GL_TEXTURE0"):
             g.append(("glActiveTexture", (unit,)))
             g += [("glDisable", (c,)) for c in ("GL_TEXTURE_GEN_S", "GL_TEXTURE_GEN_T")
@@ -927,6 +940,7 @@ class _Gen(_Issue11):
         self.tex4 = self.trng.random() < 0.5
         # The color sum (its own stream too, for the same reason).
         self.csrng = random.Random(f"color sum {seed}")
+        self.erng = random.Random(f"evaluators {seed}")
         self._init11(seed)
 
     def reach(self, name, seen=None):
@@ -1820,7 +1834,108 @@ class _Gen(_Issue11):
                 where = self.csrng.randint(1 if groups else 0, len(groups))
                 groups.insert(where, self.color_sum_group())
         self.insert11(groups)
+        if "evaluators" not in self.avoid and self.erng.random() < 0.35:
+            for _ in range(self.erng.randint(1, 3)):
+                where = self.erng.randint(1 if groups else 0, len(groups))
+                groups.insert(where, self.eval_group())
         return [g for g in groups if g]
+
+    # -- evaluators ------------------------------------------------------------------
+    def eval_group(self):
+        """One or two dimensions: a vertex map and maybe color, normal and
+        texture maps (random orders and domains, points in the unit cube),
+        maybe GL_AUTO_NORMAL, then glEvalMesh over a glMapGrid, or
+        glEvalCoord / glEvalPoint between glBegin and glEnd.  Every
+        attribute a map evaluates is set after glBegin and again after the
+        evaluation (KNOWN["eval_stale_current"])."""
+        r = self.erng
+        dims = r.choice((1, 2))
+        auto = dims == 2 and r.random() < 0.4
+        pre = f"GL_MAP{dims}_"
+        g, enabled = [], []
+        names = ["VERTEX_3" if r.random() < 0.7 else "VERTEX_4"]
+        names += r.sample(["COLOR_4", "NORMAL", r.choice(("TEXTURE_COORD_1", "TEXTURE_COORD_2",
+                                                            "TEXTURE_COORD_3", "TEXTURE_COORD_4"))],
+                          r.randint(0, 2))
+        for name in names:
+            k = EVAL_ATTRIBUTES[name]
+            u1, u2 = round(r.uniform(-1.0, 0.5), 2), round(r.uniform(0.6, 2.0), 2)
+            if r.random() < 0.15:
+                u1, u2 = u2, u1  # (a reversed domain)
+            # (no order 1 under GL_AUTO_NORMAL: KNOWN["eval_auto_normal_order_one"])
+            orders = [r.randint(2 if auto else 1, 5) for _ in range(dims)]
+            count = math.prod(orders)
+            if name.startswith("VERTEX"):
+                pts = [[round(r.uniform(-0.85, 0.85), 3), round(r.uniform(-0.85, 0.85), 3),
+                        round(r.uniform(-0.5, 0.5), 3)] for _ in range(count)]
+                if k == 4:
+                    for p in pts:
+                        w = round(r.uniform(0.6, 1.5), 2)
+                        p[:] = [round(c * w, 3) for c in p] + [w]
+            elif name == "NORMAL":
+                pts = [[round(r.uniform(-1, 1), 3) for _ in range(3)] for _ in range(count)]
+            else:
+                pts = [[round(r.uniform(0, 1), 3) for _ in range(k)] for _ in range(count)]
+            values = [c for p in pts for c in p]
+            func = r.choice(("glMap1f", "glMap1d")) if dims == 1 else r.choice(("glMap2f",
+                                                                                 "glMap2d"))
+            dtype = "f4" if func.endswith("f") else "f8"
+            shape = orders + [k]
+            if dims == 1:
+                g.append((func, (pre + name, u1, u2, ("np", dtype, shape, values))))
+            else:
+                v1, v2 = round(r.uniform(-1.0, 0.5), 2), round(r.uniform(0.6, 2.0), 2)
+                g.append((func, (pre + name, u1, u2, v1, v2, ("np", dtype, shape, values))))
+            g.append(("glEnable", (pre + name,)))
+            enabled.append(pre + name)
+        g.append(("glEnable" if auto else "glDisable", ("GL_AUTO_NORMAL",)))
+        if r.random() < 0.3:
+            g.append(("glEnable", ("GL_NORMALIZE",)))
+        how = r.choice(("mesh", "mesh", "coord", "point"))
+        n1, n2 = r.randint(1, 6), r.randint(1, 5)
+        if how != "coord":
+            if dims == 1:
+                g.append((r.choice(("glMapGrid1f", "glMapGrid1d")),
+                          (n1, round(r.uniform(-1, 0.3), 2), round(r.uniform(0.5, 2), 2))))
+            else:
+                g.append((r.choice(("glMapGrid2f", "glMapGrid2d")),
+                          (n1, round(r.uniform(-1, 0.3), 2), round(r.uniform(0.5, 2), 2),
+                           n2, round(r.uniform(-1, 0.3), 2), round(r.uniform(0.5, 2), 2))))
+        # (the current values of what the maps evaluate: Mesa's glBegin flushes
+        # those set before it, so inside glBegin, and set again after)
+        current = [self._color4(r), ("glNormal3f", (0.0, 0.0, 1.0)),
+                   ("glTexCoord4f", (round(r.uniform(0, 1), 3), round(r.uniform(0, 1), 3), 0.0,
+                                     1.0))]
+        if how == "mesh":
+            if dims == 1:
+                mode = r.choice(("GL_POINT", "GL_LINE"))
+                i1 = r.randint(0, n1)
+                g.append(("glEvalMesh1", (mode, i1, r.randint(i1, n1))))
+            else:
+                mode = r.choice(("GL_POINT", "GL_LINE", "GL_FILL", "GL_FILL"))
+                i1, j1 = r.randint(0, n1), r.randint(0, n2)
+                g.append(("glEvalMesh2", (mode, i1, r.randint(i1, n1), j1, r.randint(j1, n2))))
+        else:
+            mode = r.choice(("GL_POINTS", "GL_LINE_STRIP", "GL_TRIANGLE_STRIP", "GL_POLYGON"))
+            g.append(("glBegin", (mode,)))
+            g += current
+            for _ in range(r.randint(3, 8)):
+                if how == "point":
+                    g.append(("glEvalPoint1", (r.randint(0, n1),)) if dims == 1 else
+                             ("glEvalPoint2", (r.randint(0, n1), r.randint(0, n2))))
+                elif dims == 1:
+                    u = round(r.uniform(-0.5, 1.5), 3)
+                    g.append(r.choice((("glEvalCoord1f", (u,)), ("glEvalCoord1d", (u,)),
+                                       ("glEvalCoord1fv", ([u],)))))
+                else:
+                    u, v = round(r.uniform(-0.5, 1.5), 3), round(r.uniform(-0.5, 1.5), 3)
+                    g.append(r.choice((("glEvalCoord2f", (u, v)), ("glEvalCoord2d", (u, v)),
+                                       ("glEvalCoord2fv", ([u, v],)))))
+            g.append(("glEnd", ()))
+        g += current
+        if r.random() < 0.6:
+            g += [("glDisable", (t,)) for t in enabled]
+        return g
 
     # -- the color sum ---------------------------------------------------------------
     def secondary_call(self, r):
@@ -3059,7 +3174,8 @@ def _expand_array_elements(calls):
 def _pred_dangling_attribute(program):
     for prim in _primitives(_expand_array_elements(_flat(program))):
         last_vertex = max([i for i, (n, _) in enumerate(prim)
-                           if n.startswith("glVertex") or n == "glArrayElement"], default=-1)
+                           if n.startswith("glVertex") or n == "glArrayElement"
+                           or n in EVAL_CALLS], default=-1)  # (glEvalCoord/Point: vertices)
         if any(_attr_kind(n) for n, _ in prim[last_vertex + 1:]):
             return True
     return False
@@ -3736,6 +3852,93 @@ _TEXTURE_MATRIX_OPS = ("glRotate", "glTranslate", "glScale", "glLoadMatrix", "gl
                        "glPopMatrix", "glLoadIdentity")
 
 
+def _eval_dims(name):
+    return 1 if name in ("glEvalMesh1", "glEvalPoint1") or name.startswith("glEvalCoord1") else 2
+
+
+def _eval_attribute(name):
+    """The current attribute a call sets: color, normal, texcoord, or None."""
+    if _is_color(name):
+        return "color"
+    if name.startswith("glNormal3"):
+        return "normal"
+    if name.startswith("glTexCoord"):
+        return "texcoord"
+    return None
+
+
+def _pred_eval_stale_current(program):
+    """An evaluation of a color, normal or texture map (or GL_AUTO_NORMAL's
+    normal) whose attribute is not in Mesa's vbo_exec vertex format then:
+    glBegin (and glEvalMesh's own) flushes the attributes set outside it, so
+    between glBegin and glEnd it must have been set after glBegin; after a
+    glEvalMesh (or such a glEnd) the attribute must be set again before
+    anything else, or its current value is Mesa's stale slot (README's
+    evaluator deviation)."""
+    enabled, auto = set(), False
+    for group in program:
+        inside, fresh, owed = False, set(), set()
+        for name, args in group:
+            attribute = _eval_attribute(name)
+            if owed and attribute is None and not (name == "glEnd" and inside):
+                return True  # (a stale current value outlived the evaluation)
+            if attribute is not None:
+                fresh.add(attribute)
+                owed.discard(attribute)
+            elif name in ("glEnable", "glDisable") and args and isinstance(args[0], str) and (
+                    args[0].startswith("GL_MAP") or args[0] == "GL_AUTO_NORMAL"):
+                on = name == "glEnable"
+                if args[0] == "GL_AUTO_NORMAL":
+                    auto = on
+                elif on:
+                    enabled.add(args[0])
+                else:
+                    enabled.discard(args[0])
+            elif name == "glBegin":
+                inside, fresh = True, set()
+            elif name == "glEnd":
+                inside = False
+            elif name in EVAL_CALLS:
+                pre = f"GL_MAP{_eval_dims(name)}_"
+                need = {"color" if t.endswith("COLOR_4") else "normal" if t.endswith("NORMAL")
+                        else "texcoord" for t in enabled
+                        if t.startswith(pre) and "VERTEX" not in t and "INDEX" not in t}
+                if auto and pre == "GL_MAP2_" and enabled & {"GL_MAP2_VERTEX_3",
+                                                             "GL_MAP2_VERTEX_4"}:
+                    need.add("normal")
+                if inside and need - fresh:
+                    return True
+                if not inside:
+                    owed |= need
+            elif inside and name.startswith("glVertex"):
+                pass
+        if owed:
+            return True
+    return False
+
+
+def _pred_eval_auto_normal_order_one(program):
+    """A 2D evaluation under GL_AUTO_NORMAL with an enabled 2D vertex map of
+    order 1 in u or v (see the Known entry)."""
+    auto, enabled, flat = False, set(), set()
+    for n, a in _flat(program):
+        if n in ("glEnable", "glDisable") and a and isinstance(a[0], str):
+            on = n == "glEnable"
+            if a[0] == "GL_AUTO_NORMAL":
+                auto = on
+            elif on:
+                enabled.add(a[0])
+            else:
+                enabled.discard(a[0])
+        elif n in ("glMap2f", "glMap2d") and len(a) == 6 and isinstance(a[5], tuple) \
+                and a[5][:1] == ("np",):
+            (flat.add if 1 in list(a[5][2])[:2] else flat.discard)(a[0])
+        elif n in EVAL_CALLS and _eval_dims(n) == 2 and auto and enabled & flat & {
+                "GL_MAP2_VERTEX_3", "GL_MAP2_VERTEX_4"}:
+            return True
+    return False
+
+
 def _pred_texture_matrix_other_unit(program):
     """A texture matrix changed on a unit other than unit 0, and then a
     texture matrix of another unit (see the Known entry)."""
@@ -3786,6 +3989,50 @@ def _pred_bitmap_cache(program):
         elif n in _BITMAP_FLUSHES or n.startswith("glVertex"):
             cached = False
         elif cached and not (_is_color(n) or n.startswith(_BITMAP_HARMLESS) and "Pointer" not in n):
+            return True
+    return False
+
+
+def _pred_bitmap_secondary_color(program):
+    """A glBitmap with the color sum on (GL_COLOR_SUM, or lit with
+    GL_SEPARATE_SPECULAR_COLOR) while the raster or the current secondary
+    color may not be black (see the Known entry; conservative: a
+    glPopAttrib or a list that sets a secondary color counts as setting
+    one, an array of them too)."""
+    sum_on = lit = separate = sec = raster = False
+    lists_with_sec = set()
+    listing = None
+    for n, a in _flat(program):
+        if n == "glNewList" and a:
+            listing = a[0]
+        elif n == "glEndList":
+            listing = None
+        if n.startswith("glSecondaryColor3") or n.startswith("glSecondaryColorPointer"):
+            values = a[0] if n.endswith("v") and a else a
+            nonzero = not (isinstance(values, (list, tuple)) and values
+                           and all(isinstance(v, (int, float)) and v == 0 for v in values[:3]))
+            if listing is not None:
+                lists_with_sec.add(listing)
+                sec = sec or nonzero
+            else:
+                sec = nonzero
+        elif n in ("glCallList", "glCallLists") and (lists_with_sec or listing is not None):
+            sec = sec or bool(lists_with_sec)
+        elif n in ("glEnable", "glDisable") and a and a[0] in ("GL_COLOR_SUM", "GL_LIGHTING"):
+            on = n == "glEnable"
+            if a[0] == "GL_COLOR_SUM":
+                sum_on = on
+            else:
+                lit = on
+        elif n == "glPopAttrib":
+            sum_on, lit, sec = True, True, True  # (what it restores: conservative)
+        elif n.startswith("glLightModel") and a and a[0] == "GL_LIGHT_MODEL_COLOR_CONTROL":
+            separate = a[1] != "GL_SINGLE_COLOR" if len(a) > 1 else True
+        elif n.startswith("glRasterPos"):
+            raster = (lit and separate) or (not lit and sec)
+        elif n.startswith("glWindowPos"):
+            raster = sec
+        elif n == "glBitmap" and (sum_on or (lit and separate)) and (raster or sec):
             return True
     return False
 
@@ -3936,10 +4183,26 @@ KNOWN = {k.name: k for k in [
           "matrix is dirty, so the other unit's matrix stops applying until its texture state "
           "changes; fixedfunc applies every unit's matrix (GL 2.1 section 2.11.2)",
           _pred_texture_matrix_other_unit),
+    Known("eval_stale_current", "an evaluation that brings an attribute into Mesa's vbo_exec "
+          "vertex format (a color, normal or texture map, or GL_AUTO_NORMAL) with that attribute "
+          "not set since the last flush leaves its current value at whatever the new slot held "
+          "(vbo_exec_wrap_upgrade_vertex); fixedfunc keeps the current values (GL 2.1 "
+          "section 5.1)", _pred_eval_stale_current),
+    Known("eval_auto_normal_order_one", "GL_AUTO_NORMAL with a 2D vertex map of order 1 in u "
+          "or v: Mesa's _math_de_casteljau_surf reads a second row of control points that is "
+          "not there (the next row, then its scratch buffer); fixedfunc evaluates the surface "
+          "as constant in that direction (GL 2.1 section 5.1)", _pred_eval_auto_normal_order_one),
     Known("bitmap_cache", "a glBitmap that waits in Mesa's bitmap cache while state changes, "
           "or two that overlap there under stencil, blending or a logic op: Mesa draws the "
           "cache with the state of its flush, once (each glBitmap's fragments are its own, "
           "GL 2.1 section 3.7)", _pred_bitmap_cache),
+    Known("bitmap_secondary_color", "glBitmap's fragments under the color sum: GL 2.1 sums them "
+          "with the raster secondary color (sections 2.13, 3.7, 3.10; glWindowPos takes the "
+          "current one, lit or not); Mesa's bitmap quad adds the current secondary color at "
+          "its flush where its fragment program reads it as a constant, else nothing (a "
+          "varying its pass-through vertex shader does not write: a secondary color set per "
+          "vertex in the last draw, or lighting on; fuzz seeds 192, 7000, 8002, 8032)",
+          _pred_bitmap_secondary_color),
     Known("copy_depth_color", "glCopyPixels(GL_DEPTH): its fragments take the current raster "
           "color (GL 2.1 section 4.3.3, as glDrawPixels(GL_DEPTH_COMPONENT)'s); Mesa colors "
           "them with the current color (fuzz seed 1001)", _pred_copy_depth_color),

@@ -202,6 +202,31 @@ _BITMAPS = [("glEnable", ("GL_STENCIL_TEST",)), ("glStencilOp", ("GL_KEEP", "GL_
             ("glBitmap", (8, 4, 0, 0, 0, 0, ("np", "u1", [4], [0xFF] * 4)))]
 _COPY_DEPTH = [("glColor3f", (0.8, 0.6, 0.4)), ("glRasterPos2f", (-0.5, -0.5)),
                ("glColor3f", (0.2, 0.4, 0.6)), ("glCopyPixels", (0, 0, 4, 4, "GL_DEPTH"))]
+# (fuzz seed 3's evaluator groups, shrunk: a normal map evaluated between
+# glBegin and glEnd with the normal set before glBegin; a 5x1 rational map
+# under GL_AUTO_NORMAL)
+_EVAL_STALE = [("glEnable", ("GL_MAP1_VERTEX_3",)), ("glEnable", ("GL_MAP1_NORMAL",)),
+               ("glColor4f", (0.0, 1.0, 0.0, 1.0)), ("glNormal3f", (0.0, 0.0, 1.0)),
+               ("glBegin", ("GL_POLYGON",)), ("glEvalPoint1", (0,)), ("glEnd", ()),
+               ("glDisable", ("GL_MAP1_NORMAL",))]
+_FLAT_POINTS = [0.022, 0.951, 0.387, 1.18, 0.393, -0.169, -0.27, 0.73, -0.034, 0.044, -0.063,
+                1.02, 0.584, 1.001, 0.15, 1.49, 0.252, -0.587, -0.407, 0.9]
+_EVAL_FLAT = [("glMap2f", ("GL_MAP2_VERTEX_4", 0.11, 0.75, -0.23, 1.81,
+                           ("np", "f4", [5, 1, 4], _FLAT_POINTS))),
+              ("glEnable", ("GL_MAP2_VERTEX_4",)), ("glEnable", ("GL_AUTO_NORMAL",)),
+              ("glMapGrid2f", (3, -0.05, 0.93, 5, -0.27, 1.01)),
+              ("glEvalMesh2", ("GL_POINT", 2, 2, 1, 5)), ("glNormal3f", (0.0, 0.0, 1.0))]
+# (fuzz seeds 192, 7000, 8002: a secondary color set per vertex, then a
+# glWindowPos and a glBitmap under GL_COLOR_SUM; seed 8032: the same lit)
+_BITMAP_BITS = ("np", "u1", [16], [0xFF] * 16)
+_SUM_BITMAP = [("glEnable", ("GL_COLOR_SUM",)), ("glColor3f", (0.2, 0.1, 0.4)),
+               ("glBegin", ("GL_LINE_STRIP",)), ("glSecondaryColor3f", (0.0, 0.3, 0.2)),
+               ("glVertex3f", (-0.5, -0.5, 0.0)), ("glVertex3f", (0.5, 0.2, 0.0)), ("glEnd", ()),
+               ("glWindowPos2f", (5.0, 5.0)), ("glBitmap", (8, 4, 0, 0, 0, 0, _BITMAP_BITS))]
+_LIT_SUM_BITMAP = [("glEnable", ("GL_LIGHTING",)), ("glEnable", ("GL_COLOR_SUM",)),
+                   ("glSecondaryColor3b", (68, 64, 44)), ("glColor4f", (0.201, 0.13, 0.756, 0.459)),
+                   ("glWindowPos3f", (6.3, 33.6, 0.969)),
+                   ("glBitmap", (8, 4, 0, 0, 0, 0, _BITMAP_BITS))]
 KNOWN_EXAMPLES = {
     "bitmap_cache": [_BITMAPS],
     "copy_depth_color": [_COPY_DEPTH],
@@ -352,6 +377,9 @@ KNOWN_EXAMPLES = {
     "current_after_array_draw": [[
         ("glVertexPointer", (2, "GL_FLOAT", 0, ("np", "f4", [3, 2], [0] * 6))),
         ("glEnableClientState", ("GL_VERTEX_ARRAY",)), ("glDrawArrays", ("GL_POINTS", 0, 3))]],
+    "eval_stale_current": [_EVAL_STALE],
+    "bitmap_secondary_color": [_SUM_BITMAP],
+    "eval_auto_normal_order_one": [_EVAL_FLAT],
 }
 
 
@@ -450,6 +478,38 @@ def test_vbo_exec_wraps_are_what_mesa_mishandles(fuzzer, name, program, twin):
     assert name not in fuzz.known_deviations(twin)
     assert fuzzer.divergences(program, "on", ("egl",)).get("egl"), f"Mesa gets {name} right now"
     assert not fuzzer.divergences(twin, "on", ("egl",)).get("egl")
+
+
+def test_evaluator_deviations_are_what_mesa_does(fuzzer):
+    """The normal set after glBegin (so in Mesa's vertex format when the map
+    is evaluated) and again after glEnd: Mesa agrees.  The 5x1 map given as
+    5x2 (its row twice, the same surface): Mesa agrees."""
+    stale_twin = (_EVAL_STALE[:5] + [("glNormal3f", (0.0, 0.0, 1.0))] + _EVAL_STALE[5:7]
+                  + [("glNormal3f", (0.0, 0.0, 1.0))] + _EVAL_STALE[7:])
+    doubled = [v for i in range(5) for v in _FLAT_POINTS[4 * i:4 * i + 4] * 2]
+    flat_twin = [("glMap2f", _EVAL_FLAT[0][1][:5] + (("np", "f4", [5, 2, 4], doubled),))] \
+        + _EVAL_FLAT[1:]
+    for name, example, twin in (("eval_stale_current", _EVAL_STALE, stale_twin),
+                                ("eval_auto_normal_order_one", _EVAL_FLAT, flat_twin)):
+        assert name not in fuzz.known_deviations([twin]), name
+        assert fuzzer.divergences([example], "on", ("egl",)).get("egl"), f"Mesa gets {name} right"
+        assert not fuzzer.divergences([twin], "on", ("egl",)).get("egl"), name
+
+
+def test_bitmap_secondary_color_is_what_mesa_drops(fuzzer):
+    """glBitmap under GL_COLOR_SUM after glWindowPos: fixedfunc sums the
+    raster secondary color (the current one at glWindowPos, GL 2.1 section
+    2.13); Mesa adds nothing when the last draw had a secondary color per
+    vertex, or when lit.  With the secondary color set outside glBegin (Mesa's
+    fragment program then reads it as a constant) and unlit, they agree."""
+    twin = [_SUM_BITMAP[:2] + [_SUM_BITMAP[3]] + [_SUM_BITMAP[2]] + _SUM_BITMAP[4:]]
+    assert "bitmap_secondary_color" in fuzz.known_deviations(twin)  # (conservative)
+    for example in (_SUM_BITMAP, _LIT_SUM_BITMAP):
+        assert "bitmap_secondary_color" in fuzz.known_deviations([example])
+        assert fuzzer.divergences([example], "on", ("egl",)).get("egl"), "Mesa sums it now"
+    assert not fuzzer.divergences(twin, "on", ("egl",)).get("egl")
+    unlit = [[c for c in _LIT_SUM_BITMAP if c[1] != ("GL_LIGHTING",)]]
+    assert not fuzzer.divergences(unlit, "on", ("egl",)).get("egl")
 
 
 def test_bitmap_cache_is_what_mesa_draws_once(fuzzer):
