@@ -368,7 +368,7 @@ def test_error_strings_and_types():
 
 
 # -- pictures: drawn by glBegin/glVertex callbacks, on Mesa + libGLU and here ------------
-def _tess_scene(shapes, winding, edge=False, in_list=False, mode=None):
+def _tess_scene(shapes, winding, edge=False, in_list=False, mode=None, direct=None):
     def scene(gl, glu):
         gl.glMatrixMode(gl.GL_PROJECTION)
         gl.glLoadIdentity()
@@ -379,11 +379,15 @@ def _tess_scene(shapes, winding, edge=False, in_list=False, mode=None):
         t = glu.gluNewTess()
         glu.gluTessCallback(t, glu.GLU_TESS_BEGIN, gl.glBegin)
         glu.gluTessCallback(t, glu.GLU_TESS_END, gl.glEnd)
-        glu.gluTessCallback(t, glu.GLU_TESS_VERTEX, lambda v: (gl.glColor3dv(v[3:]),
-                                                                gl.glVertex3dv(v[:3])))
+        if direct:  # fixedfunc.gl's own function as the callback, as PyOpenGL passes the data
+            glu.gluTessCallback(t, glu.GLU_TESS_VERTEX, getattr(gl, direct))
+            gl.glColor3f(0.9, 0.6, 0.2)
+        else:
+            glu.gluTessCallback(t, glu.GLU_TESS_VERTEX, lambda v: (gl.glColor3dv(v[3:]),
+                                                                    gl.glVertex3dv(v[:3])))
         if edge:
             glu.gluTessCallback(t, glu.GLU_TESS_EDGE_FLAG, gl.glEdgeFlag)
-        glu.gluTessCallback(t, glu.GLU_TESS_COMBINE, lambda c, d, w: list(c) + [
+        glu.gluTessCallback(t, glu.GLU_TESS_COMBINE, lambda c, d, w: c if direct else list(c) + [
             sum(w[i] * d[i][j] for i in range(4) if d[i] is not None) for j in (3, 4, 5)])
         glu.gluTessProperty(t, glu.GLU_TESS_WINDING_RULE, getattr(glu, winding))
         if in_list:
@@ -394,6 +398,10 @@ def _tess_scene(shapes, winding, edge=False, in_list=False, mode=None):
                 glu.gluTessBeginContour(t)
                 for x, y in contour:
                     v = [x, y, 0.0, x / 10.0, y / 10.0, 1.0 - x / 10.0]
+                    if direct == "glVertex3fv":
+                        v = np.array(v[:3], np.float32)
+                    elif direct:
+                        v = tuple(v[:3])
                     glu.gluTessVertex(t, v[:3], v)
                 glu.gluTessEndContour(t)
             glu.gluTessEndPolygon(t)
@@ -411,6 +419,15 @@ _HOLED = [[(0, 0), (10, 0), (10, 10), (0, 10)], [(2, 2), (2, 8), (8, 5)], [(5, 1
 @pytest.mark.parametrize("winding", ["GLU_TESS_WINDING_ODD", "GLU_TESS_WINDING_NONZERO"])
 def test_tessellated_pictures(check, winding):
     check(_tess_scene([_STAR, _HOLED], winding))
+
+
+@pytest.mark.parametrize("direct", ["glVertex3dv", "glVertex3fv"])
+def test_gl_functions_as_the_callbacks(check, direct):
+    """glBegin, glEnd, glEdgeFlag and glVertex3dv/3fv themselves registered,
+    getting what PyOpenGL hands them (the mode, the flag, the vertex data:
+    tuples, float32 arrays, the combine callback's float64 array)."""
+    check(_tess_scene([_STAR, _HOLED], "GLU_TESS_WINDING_NONZERO", edge=True, mode="GL_LINE",
+                      direct=direct))
 
 
 def test_tessellated_outline_by_edge_flags_in_a_list(check):
