@@ -2023,30 +2023,39 @@ def gluTessEndPolygon(tess):
         _goto_state(tess, _T_IN_POLYGON)
     tess.state = _T_DORMANT
     try:
-        if tess.mesh is None:
-            if not tess.flagBoundary:
-                if _render_cache(tess):
-                    return
-            _empty_cache(tess)
-        _project_polygon(tess)
-        _compute_interior(tess)
-        mesh = tess.mesh
-        if not tess.fatalError:
-            if tess.boundaryOnly:
-                _set_winding_number(mesh, 1, True)
-            else:
-                _tessellate_interior(mesh)
-            cb = tess.callbacks
-            if any(k in cb for k in _RENDERING):
-                if tess.boundaryOnly:
-                    _render_boundary(tess, mesh)
-                else:
-                    _render_mesh(tess, mesh)
+        _end_polygon(tess)
+    except (AttributeError, TypeError, IndexError, RecursionError):
+        # NaN coordinates break the sweep's invariants: libGLU follows a NULL
+        # region there and crashes; here the polygon ends, nothing more drawn.
+        pass
     finally:
         tess.polygonData = _NULL
         tess.mesh = None
         tess.cache = []
         tess.cacheCount = 0
+
+
+def _end_polygon(tess):
+    """gluTessEndPolygon past its state change (tess.c)."""
+    if tess.mesh is None:
+        if not tess.flagBoundary:
+            if _render_cache(tess):
+                return
+        _empty_cache(tess)
+    _project_polygon(tess)
+    _compute_interior(tess)
+    mesh = tess.mesh
+    if not tess.fatalError:
+        if tess.boundaryOnly:
+            _set_winding_number(mesh, 1, True)
+        else:
+            _tessellate_interior(mesh)
+        cb = tess.callbacks
+        if any(k in cb for k in _RENDERING):
+            if tess.boundaryOnly:
+                _render_boundary(tess, mesh)
+            else:
+                _render_mesh(tess, mesh)
 
 
 # -- the obsolete calls -----------------------------------------------------------------

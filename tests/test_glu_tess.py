@@ -435,3 +435,24 @@ def test_tessellated_outline_by_edge_flags_in_a_list(check):
     GL_LINE outline; tessellated into a display list."""
     check(_tess_scene([_HOLED, _STAR], "GLU_TESS_WINDING_POSITIVE", edge=True, in_list=True,
                       mode="GL_LINE"))
+
+
+def test_nan_coordinates_end_the_polygon_without_a_crash():
+    """libGLU follows a NULL region and crashes on many of these (so no
+    comparison); here the polygon ends, and the tessellator goes on working."""
+    rng = random.Random(3)
+    nan = float("nan")
+    for _ in range(60):
+        contours = [[(rng.choice([nan, 1.0, 2.0, 0.0, 3.0]), float(rng.randint(0, 3)),
+                      rng.choice([0.0, nan])) for _ in range(rng.randint(3, 8))]
+                    for _ in range(rng.randint(1, 3))]
+        _tessellate(ffglu, contours, winding=rng.choice(WINDINGS), edge=rng.random() < 0.5)
+    t = ffglu.gluNewTess()
+    ffglu.gluTessBeginPolygon(t, None)
+    ffglu.gluTessBeginContour(t)
+    for p in [(nan, 1, 0), (0, 0, 0), (3, 3, nan), (2, 1, nan), (1e300, 1, nan), (-1e300, 0, nan)]:
+        ffglu.gluTessVertex(t, p)
+    ffglu.gluTessEndContour(t)
+    ffglu.gluTessEndPolygon(t)
+    assert ffglu.gluGetTessProperty(t, ffglu.GLU_TESS_WINDING_RULE) == 100130.0
+    _same(SHAPES["star"], edge=True)
