@@ -6,6 +6,7 @@ the one last applied, and the whole mirror is forgotten (``invalidate``)
 when user code may have touched GL behind fixedfunc's back through
 ``ctx.mgl``.
 """
+import math
 import struct
 
 import numpy as np
@@ -39,7 +40,7 @@ _D4 = struct.Struct("4d")
 GL_COLOR_MATERIAL = 0x0B57
 # The current values a draw reads where its source has no column (_constants),
 # by stream tag: the column's name, and how the record's four values become it.
-_CURRENT = {COLOR: ("a_color", None), NORMAL: ("a_normal", "normal"),
+_CURRENT = {NORMAL: ("a_normal", "normal"),
             FOGCOORD: ("a_fogcoord", "fog"), SECONDARY: ("a_secondary", None)}
 _CURRENT.update({tag: (_TEXCOORD_COLUMNS[u], None) for u, tag in enumerate(TEXCOORD_TAGS)})
 _NO_TEXCOORDS = ((0.0, 0.0, 0.0, 1.0),) * 8
@@ -135,10 +136,11 @@ class Renderer:
         self.instances = None
         self._instances = 1  # the instance count of the draw being made
         self._constant_override = None  # its current values (see _constants)
-        self.instance_vbo = mgl.buffer(reserve=4 * self.max_slots * 41, dynamic=True)
+        self.instance_vbo = mgl.buffer(reserve=4 * self.max_slots * 45, dynamic=True)
         self._mat_snap_for, self._mat_snap = None, None
         self._current_for, self._current_values = None, None
         self._current_made = (None, None, ())
+        self._current_color = None
         self._init_gl()
 
     def _init_gl(self):
@@ -377,19 +379,21 @@ class Renderer:
         pending.modelviews.append(s.modelview.snapshot())
         pending.projections.append(projection)
         pending.materials.append(material)
+        pending.colors.append(None if "a_color" in source.present else self._current_color)
 
     def _current_columns(self, source):
         """The current values the draw of ``source`` reads as constants (the
-        columns it lacks), as _constants would find them: kept up to date by
-        reading only the records appended since the last call."""
+        columns it lacks), as _constants would find them, but the color (in
+        ``_current_color``): kept up to date by reading only the records
+        appended since the last call."""
         asm = self.asm
         stream = asm.stream
         n = len(stream)
         cached = self._current_for
         values = self._current_values
         if cached is None or (cached[0] == asm.resets and cached[1] > n):
-            values = {"a_color": asm.current(COLOR),
-                      "a_normal": asm.current(NORMAL)[:3] + (1.0,),
+            self._current_color = asm.current(COLOR)
+            values = {"a_normal": asm.current(NORMAL)[:3] + (1.0,),
                       "a_fogcoord": (asm.current_fog(), 0.0, 0.0, 1.0),
                       "a_secondary": asm.current_secondary()}
             for unit, name in enumerate(_TEXCOORD_COLUMNS):
@@ -409,7 +413,11 @@ class Renderer:
         else:
             start = cached[1]
         for i in range(start, n, RECORD):
-            entry = _CURRENT.get(stream[i])
+            tag = stream[i]
+            if tag == COLOR:  # (per instance: draw_list)
+                self._current_color = tuple(stream[i + 1:i + RECORD])
+                continue
+            entry = _CURRENT.get(tag)
             if entry is not None:
                 values = _changed_value(values, self._current_values, entry[0],
                                         _current_value(entry[1], stream, i))
@@ -460,16 +468,32 @@ class Renderer:
                 front.props, back.props = list(first[:5]), list(first[5:])
                 lt.materials = [front, back]
                 lt.material_serial += 1
+        override = dict(pending.current)
+        colors = pending.colors
+        color = colors[0]
+        if color is not None:
+            if all(c is color for c in colors) or len({repr(c) for c in colors}) == 1:
+                override["a_color"] = color  # (one current color for all: a constant)
+            else:
+                names.append(("a_color", 4))
+                columns.append(np.array(colors, np.float32))
         self.instance_vbo.write(np.hstack(columns).tobytes())
         self._texture_slots = None
         s.texture.analyse()
         self._instances = n
-        self._constant_override = dict(pending.current)
+        self._constant_override = override
+        asm = self.asm
+        frozen = asm.color_frozen_at
+        if pending.shininess is not None and s.caps[GL_COLOR_MATERIAL]:
+            # The key sees color material as the calls did: whether a glColor
+            # came after a glPopAttrib's restored color (attribs.py) then.
+            asm.color_frozen_at = None if pending.shininess[2] else math.inf
         try:
             # (one instance: the matrices draw_now would name so, uploaded once)
             self.draw(cls, InstancedSource(source, tuple(names), varying),
                       (modelviews, projections), serial if n == 1 else ("instances", self._batch_id))
         finally:
+            asm.color_frozen_at = frozen
             self._instances = 1
             self._constant_override = None
             self._batch_id += 1
@@ -1040,11 +1064,12 @@ class _Instances:
     user clip planes are on), and per call the matrices and the material."""
 
     __slots__ = ("cls", "source", "current", "shininess", "clipping", "serial",
-                 "modelviews", "projections", "materials")
+                 "modelviews", "projections", "materials", "colors")
 
     def __init__(self, cls, source, current, shininess, clipping, state):
         self.cls, self.source, self.current = cls, source, current
         self.shininess, self.clipping = shininess, clipping
+        self.colors = []  # the current color of each call (None: the source has colors)
         # (one instance: the matrices draw_now would name so, uploaded once)
         self.serial = ("now", state.modelview.serial, state.projection.serial)
         self.modelviews, self.projections, self.materials = [], [], []

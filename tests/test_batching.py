@@ -70,10 +70,11 @@ def _objects(gl, cube, n=16, between=None, scale=0.35):
         gl.glPopMatrix()
 
 
-def _scene(between=None, setup=None, texcoords=False, scale=0.35):
+def _scene(between=None, setup=None, texcoords=False, scale=0.35, lit=True):
     def scene(gl, glu):
         _view(gl, glu)
-        _lit(gl)
+        if lit:
+            _lit(gl)
         if setup is not None:
             setup(gl, glu)
         cube = _cube_list(gl, texcoords)
@@ -157,6 +158,25 @@ def _setup_color_material(gl, glu):
     gl.glColorMaterial(gl.GL_FRONT_AND_BACK, gl.GL_AMBIENT_AND_DIFFUSE)
 
 
+def _setup_color_material_diffuse(gl, glu):
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glColorMaterial(gl.GL_FRONT, gl.GL_DIFFUSE)
+
+
+def _setup_flat(gl, glu):
+    gl.glShadeModel(gl.GL_FLAT)
+
+
+def _pop_current(gl, k):
+    if k % 3 == 0:
+        gl.glPushAttrib(gl.GL_CURRENT_BIT)
+        gl.glColor3f(0.9, 0.1, 0.1)
+        gl.glPopAttrib()
+    elif k % 3 == 1:
+        gl.glColor3f(*_color(k)[:3])
+
+
 def _setup_fog(gl, glu):
     gl.glEnable(gl.GL_FOG)
     gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
@@ -195,6 +215,10 @@ SCENES = {
     "unnormalized_scale": _scene(_scaled),
     "shininess": _scene(_shininess),
     "color_material": _scene(_color_material, _setup_color_material),
+    "color_material_pop_current": _scene(_pop_current, _setup_color_material),
+    "color_material_front_diffuse": _scene(_color_material, _setup_color_material_diffuse),
+    "unlit_flat_colors": _scene(_color_material, _setup_flat, lit=False),
+    "unlit_textured_colors": _scene(_color_material, _setup_texture, texcoords=True, lit=False),
     "fog": _scene(setup=_setup_fog),
     "texture": _scene(setup=_setup_texture, texcoords=True),
     "clip_plane": _scene(setup=_setup_clip, scale=0.9),
@@ -207,8 +231,8 @@ def test_batched_list_calls_match_mesa(check, name):
 
 
 def test_unlit_current_color_between_calls(check):
-    """Unlit, a glColor before each call: the color is a constant of each
-    instance's draw (the list sets none), a new color ends the batch."""
+    """Unlit, a glColor before some calls: the list sets no color, so each
+    call draws with the current color, which goes per instance."""
     def scene(gl, glu):
         _view(gl, glu)
         cube = _cube_list(gl)
@@ -266,7 +290,8 @@ def test_counters_list_calls_become_few_draws():
 
 
 def test_counters_batch_breaks_only_on_state():
-    """A light change between calls ends the batch; glMaterial does not."""
+    """A light change between calls ends the batch; glMaterial and glColor
+    (with color material too) do not."""
     from fixedfunc import glu
     with fixedfunc.headless(32, 32, backend="egl") as ctx:
         _view(G, glu)
@@ -280,6 +305,14 @@ def test_counters_batch_breaks_only_on_state():
         G.glFinish()
         d1 = ctx.stats["draws"]
         assert d1 - d0 == 1
+        G.glEnable(G.GL_COLOR_MATERIAL)
+        for k in range(6):
+            G.glColor4fv(_color(k))
+            G.glCallList(cube)
+        G.glFinish()
+        assert ctx.stats["draws"] - d1 == 1
+        G.glDisable(G.GL_COLOR_MATERIAL)
+        d1 = ctx.stats["draws"]
         for k in range(6):
             G.glLightfv(G.GL_LIGHT0, G.GL_DIFFUSE, _color(k))
             G.glCallList(cube)
