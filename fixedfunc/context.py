@@ -52,7 +52,10 @@ class Context:
         self.state.context = self
         self._query_limits()
         self.renderer = Renderer(mgl, self.raw, self.state)
+        self.renderer.on_stale = self._resync
         self.state.renderer = self.renderer
+        from .interop import Guarded
+        self._guard = Guarded(mgl, self)
         self.renderer.invalidate()
         self.make_current()
         # Start with the GL defaults on screen: glClear's default values.
@@ -200,15 +203,52 @@ class Context:
     # -- moderngl interop ---------------------------------------------------
     @property
     def mgl(self):
-        """The moderngl context, for modern code drawing into the same frame.
-
-        Pending fixedfunc drawing is flushed first, and fixedfunc forgets
-        the GL state it set, since moderngl code may change it.
-        """
+        """The moderngl context, guarded (fixedfunc.interop): modern code may
+        draw into the same frame and change any GL state through it, or
+        through any object made with it, at any time; fixedfunc's pending
+        drawing is drawn before each such call, and fixedfunc sets its GL
+        state again before it next draws.  ``with ctx.modern() as mgl`` is
+        the same with a scope."""
         self._check_alive()
+        return self._guard
+
+    def modern(self):
+        """``with ctx.modern() as mgl:`` a scope for moderngl code: it draws
+        into fixedfunc's frame (bound, stored top row first, so NDC +y is up
+        and viewport and scissor rows count from the top); on exit fixedfunc
+        re-applies its own GL state.  ``mgl`` is guarded as ``ctx.mgl`` is."""
+        from .interop import modern_scope
+        return modern_scope(self)
+
+    def _before_modern(self):
+        """moderngl is about to be used: fixedfunc's pending drawing first."""
+        self.make_current()
         self.renderer.flush()
-        self.renderer.invalidate()
-        return self._mgl
+
+    def _after_modern(self):
+        """moderngl may have changed any GL state: set it all before the next draw."""
+        self.renderer.stale = True
+
+    def _resync(self):
+        """Re-apply every piece of GL state fixedfunc relies on, forgetting
+        what it had recorded (moderngl code may have changed any of it)."""
+        r = self.renderer
+        r.stale = False
+        r.invalidate()
+        textures = self.state.textures
+        textures._bound_core = [None] * len(textures._bound_core)
+        textures._seamless_off = False
+        raw = self.raw
+        raw.glClipControl(0x8CA2, 0x935E)  # GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE
+        self.fbo.use()  # (through moderngl, which records what is bound and rebinds it)
+        raw.glBindBuffer(0x88EB, 0)  # GL_PIXEL_PACK_BUFFER (fixedfunc's PBOs are its own)
+        raw.glBindBuffer(0x88EC, 0)  # GL_PIXEL_UNPACK_BUFFER
+
+    @classmethod
+    def from_moderngl(cls, mgl_ctx, framebuffer=None, *, samples=0):
+        """fixedfunc inside an existing moderngl context (a user's glfw,
+        pyglet or Qt window, or a standalone one): see EmbeddedContext."""
+        return EmbeddedContext(mgl_ctx, framebuffer, samples=samples)
 
     @property
     def stats(self):
@@ -241,6 +281,8 @@ class Context:
         """The framebuffer to read from, resolved when multisampled."""
         self.make_current()
         self.renderer.flush()
+        if self.renderer.stale:  # (moderngl code ran since: fixedfunc's bindings again)
+            self._resync()
         if self._resolve_fbo is None:
             if self._front_rb is not None:  # (raw reads take glReadBuffer's buffer)
                 from .fragment import read_attachment
@@ -326,6 +368,155 @@ class Context:
     def __repr__(self):
         state = "released" if self._released else self._backend.name
         return f"<fixedfunc.Context {self.width}x{self.height} {state}>"
+
+
+def _proc_loader():
+    """GL function addresses for the context current on this thread, whoever
+    made it: EGL's, else GLX's, else WGL's loader."""
+    import ctypes.util
+    for lib_name, current, getproc in (("EGL", "eglGetCurrentContext", "eglGetProcAddress"),
+                                       ("GL", "glXGetCurrentContext", "glXGetProcAddressARB"),
+                                       ("opengl32", "wglGetCurrentContext", "wglGetProcAddress")):
+        path = ctypes.util.find_library(lib_name)
+        if path is None:
+            continue
+        try:
+            lib = ctypes.CDLL(path)
+            get_current, load = getattr(lib, current), getattr(lib, getproc)
+        except (OSError, AttributeError):
+            continue
+        get_current.restype = ctypes.c_void_p
+        if not get_current():
+            continue
+        load.restype = ctypes.c_void_p
+        load.argtypes = [ctypes.c_char_p]
+        return lambda name, load=load: load(name.encode()) or 0
+    raise backends.BackendUnavailable(
+        "fixedfunc.Context.from_moderngl: no current EGL, GLX or WGL context on this thread; "
+        "make the moderngl context's window current first")
+
+
+class _ExternalBackend(backends.Backend):
+    """A moderngl context fixedfunc does not own: it is current when the
+    user's code makes it so; fixedfunc never makes it current or destroys it."""
+
+    name = "moderngl"
+
+    def __init__(self, mgl):
+        self.mgl = mgl
+        self.get_proc_address = _proc_loader()
+
+    def make_current(self):
+        backends._switch_to(self)
+
+    def release_current(self):
+        pass
+
+    def destroy(self):
+        self.mgl = None
+        super().destroy()
+
+
+class EmbeddedContext(Context):
+    """fixedfunc inside a moderngl context it does not own (``Context.from_moderngl``).
+
+    fixedfunc draws into its own frame, as every fixedfunc context does (RGBA8
+    + depth24/stencil8, stored top row first, so that it renders as Mesa
+    does), the size of ``framebuffer`` (default: the context's screen).
+    Draw inside ``with ctx:`` blocks: on entry fixedfunc takes the GL state
+    over (its frame bound, its clip control, every piece of state it sets);
+    on exit it draws what is pending and hands the state back: clip control
+    ``GL_LOWER_LEFT`` again and the framebuffer that was bound on entry.
+    ``ctx.blit()`` copies the frame onto ``framebuffer`` (or a framebuffer
+    given), bottom row first as GL shows it, the way a fixedfunc window
+    shows its frame.  ``ctx.mgl`` is the user's context, guarded.
+    """
+
+    def __init__(self, mgl_ctx, framebuffer=None, *, samples=0):
+        target = framebuffer if framebuffer is not None else mgl_ctx.screen
+        if target is None:
+            raise ValueError("from_moderngl: this moderngl context has no screen (a "
+                             "standalone context): pass framebuffer=, the framebuffer that "
+                             "blit() shows the frame on")
+        self._ext_mgl, self._target = mgl_ctx, target
+        self._handed = []
+        width, height = target.size
+        previous, previous_current = mgl_ctx.fbo, _current
+        super().__init__(width, height, backend=mgl_ctx, samples=samples)
+        self._hand_back(previous)
+        self._unbind(previous_current)  # (fixedfunc.gl draws here inside `with ctx:` only)
+
+    def _open_backend(self, backend, width, height):
+        return _ExternalBackend(backend)
+
+    def _unbind(self, previous):
+        global _current
+        if previous is not None and not previous._released:
+            previous.make_current()
+        elif _current is self:
+            _current = None
+            from . import gl
+            gl._bind(None)
+
+    def _taken(self):
+        """A scope that takes the GL state unless a `with ctx:` block has it."""
+        import contextlib
+        return contextlib.nullcontext() if self._handed else self
+
+    def read_pixels(self, *args, **kwargs):
+        with self._taken():
+            return super().read_pixels(*args, **kwargs)
+
+    def read_array(self):
+        with self._taken():
+            return super().read_array()
+
+    def __enter__(self):
+        previous = self._ext_mgl.fbo
+        super().__enter__()
+        self._handed.append(previous)
+        self._resync()
+        return self
+
+    def __exit__(self, *exc):
+        if not self._released:
+            self.make_current()
+            self.renderer.flush()
+            self._hand_back(self._handed.pop() if self._handed else None)
+        return super().__exit__(*exc)
+
+    def _hand_back(self, fbo):
+        """The GL state to its owner: lower-left clip control, its framebuffer."""
+        self.raw.glClipControl(0x8CA1, 0x935E)  # GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE
+        if fbo is not None:
+            fbo.use()
+        self.renderer.stale = True
+
+    def blit(self, framebuffer=None):
+        """Copy the frame onto ``framebuffer`` (default: the one given at
+        creation), bottom row first, scaled to its size (nearest when equal,
+        linear otherwise); the previous framebuffer binding is kept."""
+        from .interop import unwrap
+        target = unwrap(framebuffer if framebuffer is not None else self._target)
+        previous = self._ext_mgl.fbo
+        src = self._read_fbo()
+        raw = self.raw
+        dw, dh = target.size
+        scissor = raw.glIsEnabled(0x0C11)
+        if scissor:
+            raw.glDisable(0x0C11)
+        raw.glBindFramebuffer(0x8CA8, src.glo)     # GL_READ_FRAMEBUFFER
+        raw.glBindFramebuffer(0x8CA9, target.glo)  # GL_DRAW_FRAMEBUFFER
+        same = (dw, dh) == (self.width, self.height)
+        raw.glBlitFramebuffer(0, 0, self.width, self.height, 0, dh, dw, 0, 0x4000,
+                              0x2600 if same else 0x2601)  # COLOR_BUFFER_BIT, NEAREST/LINEAR
+        if scissor:
+            raw.glEnable(0x0C11)
+        if self._handed:  # inside `with ctx:`: fixedfunc's bindings again at its next draw
+            self.renderer.stale = True
+            self.fbo.use()
+        else:  # the state back to its owner, as it was
+            self._hand_back(previous)
 
 
 def headless(width, height, *, backend="auto", samples=0):

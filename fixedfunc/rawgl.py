@@ -67,6 +67,7 @@ _SIGNATURES = {
     "glPixelStorei": (None, c_uint, c_int),
     "glVertexAttrib4f": (None, c_uint, c_float, c_float, c_float, c_float),
     "glClipControl": (None, c_uint, c_uint),
+    "glBindBuffer": (None, c_uint, c_uint),
     "glBlitFramebuffer": (None, c_int, c_int, c_int, c_int, c_int, c_int, c_int, c_int, c_uint, c_uint),
     # Textures (texture.py): objects, images, sampler objects.
     "glGenTextures": (None, c_int, c_void_p),

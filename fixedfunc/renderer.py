@@ -90,6 +90,10 @@ class Renderer:
         self.draws = 0
         self.batches = 0
         self._applied = {}
+        # moderngl code ran (fixedfunc.interop): set every piece of GL state
+        # again before the next draw, clear or read (on_stale does it).
+        self.stale = False
+        self.on_stale = None
         # llvmpipe's stale rasterizer after smooth lines (_aaline_rebind)
         self._aaline_chain = False
         self._offset_drawn = None
@@ -165,6 +169,8 @@ class Renderer:
 
     def sync_common(self):
         """Apply the state every draw and clear shares."""
+        if self.stale:
+            self.on_stale()
         s, raw = self.state, self.raw
         self._set("viewport", s.viewport, self._raw_viewport)
         self._set("color_mask", s.color_mask, lambda v: raw.glColorMask(*v))

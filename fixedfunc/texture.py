@@ -480,7 +480,10 @@ class TextureState:
         return self.units + list(self.image_units.values())
 
     def _raw(self):
-        return self.state.renderer.raw
+        renderer = self.state.renderer
+        if renderer.stale:  # (moderngl code ran: its bindings first, fixedfunc.interop)
+            renderer.on_stale()
+        return renderer.raw
 
     # -- glActiveTexture ------------------------------------------------------------
     def active_texture(self, texture):

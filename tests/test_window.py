@@ -94,16 +94,16 @@ def _headless(scene, width, height, samples=0):
 
 def _read_default_back_buffer(ctx):
     """glReadPixels of the window's default framebuffer, back buffer, top row first."""
-    ctx.mgl  # flushes fixedfunc and makes it re-apply its GL state afterwards
-    read_buffer = ctypes.CFUNCTYPE(None, ctypes.c_uint)(glfw.get_proc_address("glReadBuffer"))
-    w, h = ctx.framebuffer_size
-    out = (ctypes.c_ubyte * (w * h * 4))()
-    ctx.raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, 0)
-    read_buffer(GL_BACK)
-    ctx.raw.glPixelStorei(GL_PACK_ALIGNMENT, 1)
-    ctx.raw.glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, out)
-    ctx.raw.glBindFramebuffer(GL_FRAMEBUFFER, ctx.fbo.glo)
-    return np.frombuffer(out, np.uint8).reshape(h, w, 4)[::-1].copy()
+    with ctx.modern():  # fixedfunc's drawing first, its GL state set again after
+        read_buffer = ctypes.CFUNCTYPE(None, ctypes.c_uint)(glfw.get_proc_address("glReadBuffer"))
+        w, h = ctx.framebuffer_size
+        out = (ctypes.c_ubyte * (w * h * 4))()
+        ctx.raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, 0)
+        read_buffer(GL_BACK)
+        ctx.raw.glPixelStorei(GL_PACK_ALIGNMENT, 1)
+        ctx.raw.glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, out)
+        ctx.raw.glBindFramebuffer(GL_FRAMEBUFFER, ctx.fbo.glo)
+        return np.frombuffer(out, np.uint8).reshape(h, w, 4)[::-1].copy()
 
 
 # -- the X server's side: what the window shows, and synthetic input ------------
