@@ -12,6 +12,9 @@ import ctypes
 import numpy as np
 
 from . import backends
+from .constants import (GL_COLOR_BUFFER_BIT, GL_LINEAR, GL_LOWER_LEFT, GL_NEAREST,
+                        GL_PIXEL_PACK_BUFFER, GL_PIXEL_UNPACK_BUFFER, GL_SCISSOR_TEST,
+                        GL_UPPER_LEFT)
 from .rawgl import RawGL
 from .renderer import Renderer
 from .state import State
@@ -239,10 +242,10 @@ class Context:
         textures._bound_core = [None] * len(textures._bound_core)
         textures._seamless_off = False
         raw = self.raw
-        raw.glClipControl(0x8CA2, 0x935E)  # GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE
+        raw.glClipControl(GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE)
         self.fbo.use()  # (through moderngl, which records what is bound and rebinds it)
-        raw.glBindBuffer(0x88EB, 0)  # GL_PIXEL_PACK_BUFFER (fixedfunc's PBOs are its own)
-        raw.glBindBuffer(0x88EC, 0)  # GL_PIXEL_UNPACK_BUFFER
+        raw.glBindBuffer(GL_PIXEL_PACK_BUFFER, 0)  # (fixedfunc's PBOs are its own)
+        raw.glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0)
 
     @classmethod
     def from_moderngl(cls, mgl_ctx, framebuffer=None, *, samples=0):
@@ -396,6 +399,10 @@ def _proc_loader():
         "make the moderngl context's window current first")
 
 
+GL_NEGATIVE_ONE_TO_ONE = 0x935E  # (GL 4.5 names constants.py does not hold)
+GL_READ_FRAMEBUFFER, GL_DRAW_FRAMEBUFFER = 0x8CA8, 0x8CA9
+
+
 class _ExternalBackend(backends.Backend):
     """A moderngl context fixedfunc does not own: it is current when the
     user's code makes it so; fixedfunc never makes it current or destroys it."""
@@ -487,7 +494,7 @@ class EmbeddedContext(Context):
 
     def _hand_back(self, fbo):
         """The GL state to its owner: lower-left clip control, its framebuffer."""
-        self.raw.glClipControl(0x8CA1, 0x935E)  # GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE
+        self.raw.glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE)
         if fbo is not None:
             fbo.use()
         self.renderer.stale = True
@@ -502,16 +509,16 @@ class EmbeddedContext(Context):
         src = self._read_fbo()
         raw = self.raw
         dw, dh = target.size
-        scissor = raw.glIsEnabled(0x0C11)
+        scissor = raw.glIsEnabled(GL_SCISSOR_TEST)
         if scissor:
-            raw.glDisable(0x0C11)
-        raw.glBindFramebuffer(0x8CA8, src.glo)     # GL_READ_FRAMEBUFFER
-        raw.glBindFramebuffer(0x8CA9, target.glo)  # GL_DRAW_FRAMEBUFFER
+            raw.glDisable(GL_SCISSOR_TEST)
+        raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, src.glo)
+        raw.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.glo)
         same = (dw, dh) == (self.width, self.height)
-        raw.glBlitFramebuffer(0, 0, self.width, self.height, 0, dh, dw, 0, 0x4000,
-                              0x2600 if same else 0x2601)  # COLOR_BUFFER_BIT, NEAREST/LINEAR
+        raw.glBlitFramebuffer(0, 0, self.width, self.height, 0, dh, dw, 0, GL_COLOR_BUFFER_BIT,
+                              GL_NEAREST if same else GL_LINEAR)
         if scissor:
-            raw.glEnable(0x0C11)
+            raw.glEnable(GL_SCISSOR_TEST)
         if self._handed:  # inside `with ctx:`: fixedfunc's bindings again at its next draw
             self.renderer.stale = True
             self.fbo.use()
