@@ -22,8 +22,7 @@ partials when a normal callback is set), patch by patch in its order.
 Trimming: a loop round the domain's edge gives the patches libGLU's edges
 (exact); holes are cut approximately (ear clipping in the cells a trimming
 curve crosses, where libGLU runs its sampleMonoPoly).  Not reproduced: the
-subdivision libGLU makes of a segment or patch whose step would be under
-1/GLU_U_STEP of it, and the trimming-geometry errors (28-31).
+trimming-geometry errors (28-31).
 """
 import math
 import struct
@@ -823,6 +822,20 @@ class _Patch:
             if self.pspec[d].range[1] != ptb[d]:
                 self._cut(d, ptb[d], keep_upper=True)
 
+    def split(self, param, value):
+        """Patch(upper, param, value): the piece below value; this one becomes
+        the piece above."""
+        lower = object.__new__(_Patch)
+        lower.mapdesc, lower.cullval = self.mapdesc, self.cullval
+        lower.needs_sampling = self.needs_sampling
+        lower.spts, lower.cpts = self.spts, self.cpts
+        lower.pspec = [_Patchspec(), _Patchspec()]
+        for a, b in zip(lower.pspec, self.pspec):
+            a.order, a.range = b.order, list(b.range)
+        lower._cut(param, value, keep_upper=False)
+        self._cut(param, value, keep_upper=True)
+        return lower
+
     def _cut(self, param, value, keep_upper):
         ps = self.pspec[param]
         d = _f(_f(value - ps.range[0]) / ps.range[2])
@@ -993,6 +1006,24 @@ class _Patchlist:
 
     def orders(self):
         return self.patches[0].pspec[0].order, self.patches[0].pspec[1].order
+
+    def split(self, param, value):
+        """Patchlist(upper, param, value): the lower list (its patches in the
+        reverse order, as libGLU links them); this one becomes the upper."""
+        lower = object.__new__(_Patchlist)
+        lower.patches = [p.split(param, value) for p in self.patches][::-1]
+        lower.pspec = [_Patchspec(), _Patchspec()]
+        for d in (0, 1):
+            lower.pspec[d].range = list(self.pspec[d].range)
+        ps = self.pspec[param]
+        lower.pspec[param].range = [ps.range[0], value, _f(value - ps.range[0])]
+        ps.range = [value, ps.range[1], _f(ps.range[1] - value)]
+        return lower
+
+    def needs_sampling_subdivision(self):
+        """Patchlist::needsSamplingSubdivision (both directions take the s
+        direction's need, as libGLU's copy does)."""
+        return any(p.pspec[0].needs for p in self.patches)
 
 
 # -- the boundary and the rectangle's triangulation: arctess.cc, slicer.cc, glsurfeval.cc
@@ -1204,25 +1235,112 @@ def _triangulate_rect_aux(top, bot, left, right):
     _out.strip(pts)
 
 
-def _render_rect(s0, s1, t0, t1, pl, wire, border=None, holes=None):
-    """One untrimmed patch: Subdivider::tessellation, then Slicer::slice_new
-    on its rectangle (bottom, right, top, left arcs).  With ``border`` (the
-    trim is one loop round the domain's edge) a side on that edge keeps the
-    trim's own points, as libGLU's pwl arcs do (they are not tessellated);
-    other loops inside (``holes``) are cut from the inner grid approximately
-    (_grid_with_holes)."""
-    s, t = pl.pspec
+def _initial_sides(s0, s1, t0, t1, border):
+    """A patch's four boundary arcs before tessellation: None for libGLU's
+    linear "bezier" arcs (tessellated at the patch's rates), else the
+    parameters along the side (a trim loop round the domain's edge keeps its
+    own points, as libGLU's pwl arcs do)."""
     b = border or {}
 
-    def side(key, lo, hi, up, rate):
-        if key in b:
-            inner = sorted(x for x in b[key] if lo < x < hi)
-            return [lo] + inner + [hi] if up else [hi] + inner[::-1] + [lo]
-        return _pwl_up(lo, hi, rate) if up else _pwl_down(hi, lo, rate)
-    bottom = [(u, t0) for u in side(("t", t0), s0, s1, True, s.sidestep[0])]
-    right = [(s1, v) for v in side(("s", s1), t0, t1, True, t.sidestep[1])]
-    top = [(u, t1) for u in side(("t", t1), s0, s1, False, s.sidestep[1])]
-    left = [(s0, v) for v in side(("s", s0), t0, t1, False, t.sidestep[0])]
+    def side(key, lo, hi, up):
+        if key not in b:
+            return None
+        inner = sorted(x for x in b[key] if lo < x < hi)
+        return [lo] + inner + [hi] if up else [hi] + inner[::-1] + [lo]
+    return {"bottom": side(("t", t0), s0, s1, True), "right": side(("s", s1), t0, t1, True),
+            "top": side(("t", t1), s0, s1, False), "left": side(("s", s0), t0, t1, False)}
+
+
+def _split_sides(rect, sides, order, param, mid):
+    """Subdivider::split of a rectangle's bin at s or t = mid: the lower and
+    upper sides (the cut arcs new "bezier" ones) and bin orders.  Where mid
+    falls inside a segment of a crossing arc, arc_split emits the sliver
+    between the segment and its new vertex as a triangle (the later point,
+    the new one, the earlier), in the bin's order: as observed on libGLU,
+    the latest cut arc first, and a patch's own arcs from the one its
+    outline starts with (_outline_rect)."""
+    s0, s1, t0, t1 = rect
+    where = {"bottom": (True, lambda x: (x, t0)), "top": (False, lambda x: (x, t1)),
+             "left": (False, lambda x: (s0, x)), "right": (True, lambda x: (s1, x))}
+    crossing = ("bottom", "top") if param == 0 else ("left", "right")
+    for name in order:
+        if name not in crossing:
+            continue
+        vals = sides[name]
+        if mid in vals:
+            continue
+        for a, b in zip(vals, vals[1:]):
+            if min(a, b) < mid < max(a, b):
+                pt = where[name][1]
+                _out.fan([pt(b), pt(mid), pt(a)])
+                break
+
+    def below(vals, up):
+        keep = [x for x in vals if x < mid]
+        return keep + [mid] if up else [mid] + keep
+
+    def above(vals, up):
+        keep = [x for x in vals if x > mid]
+        return [mid] + keep if up else keep + [mid]
+    if param == 0:
+        lower = {"bottom": below(sides["bottom"], True), "top": below(sides["top"], False),
+                 "left": sides["left"], "right": None}
+        upper = {"bottom": above(sides["bottom"], True), "top": above(sides["top"], False),
+                 "left": None, "right": sides["right"]}
+        cut_low, cut_up = "right", "left"
+    else:
+        lower = {"left": below(sides["left"], False), "right": below(sides["right"], True),
+                 "bottom": sides["bottom"], "top": None}
+        upper = {"left": above(sides["left"], False), "right": above(sides["right"], True),
+                 "bottom": None, "top": sides["top"]}
+        cut_low, cut_up = "top", "bottom"
+    low_order = [cut_low] + [n for n in order if n != cut_low]
+    up_order = [cut_up] + [n for n in order if n != cut_up]
+    return lower, upper, low_order, up_order
+
+
+def _sampling_split(rect, sides, pl, subdivisions, param, wire, holes,
+                    order=("right", "top", "left", "bottom")):
+    """Subdivider::samplingSplit of an untrimmed (or edge-trimmed) patch."""
+    if pl.cull_check() == _CULL_TRIVIAL_REJECT:
+        return
+    pl.getstepsize()
+    s0, s1, t0, t1 = rect
+    s, t = pl.pspec
+    sides = dict(sides)
+    if sides["bottom"] is None:
+        sides["bottom"] = _pwl_up(s0, s1, s.sidestep[0])
+    if sides["right"] is None:
+        sides["right"] = _pwl_up(t0, t1, t.sidestep[1])
+    if sides["top"] is None:
+        sides["top"] = _pwl_down(s1, s0, s.sidestep[1])
+    if sides["left"] is None:
+        sides["left"] = _pwl_down(t1, t0, t.sidestep[0])
+    if pl.needs_sampling_subdivision() and subdivisions > 0:
+        param = 1 - param
+        ps = pl.pspec[param]
+        mid = _f(_f(ps.range[0] + ps.range[1]) * 0.5)
+        low_sides, up_sides, low_order, up_order = _split_sides(rect, sides, order, param, mid)
+        sub = pl.split(param, mid)
+        low_rect = (s0, mid, t0, t1) if param == 0 else (s0, s1, t0, mid)
+        up_rect = (mid, s1, t0, t1) if param == 0 else (s0, s1, mid, t1)
+        _sampling_split(low_rect, low_sides, sub, subdivisions - 1, param, wire, holes,
+                        low_order)
+        _sampling_split(up_rect, up_sides, pl, subdivisions - 1, param, wire, holes, up_order)
+        return
+    _slice_rect(rect, sides, pl, wire, holes)
+
+
+def _slice_rect(rect, sides, pl, wire, holes=None):
+    """Slicer::slice_new on a rectangle whose arcs are tessellated; ``holes``
+    (trim loops inside) are cut from the inner grid approximately
+    (_grid_with_holes)."""
+    s0, s1, t0, t1 = rect
+    s, t = pl.pspec
+    bottom = [(u, t0) for u in sides["bottom"]]
+    right = [(s1, v) for v in sides["right"]]
+    top = [(u, t1) for u in sides["top"]]
+    left = [(s0, v) for v in sides["left"]]
     du, dv = abs(s.stepsize), abs(t.stepsize)
     uorder, vorder = pl.orders()
     ulinear, vlinear = uorder == 2, vorder == 2
@@ -2209,15 +2327,20 @@ class GLUnurbs:
                     _out.grid_mesh2(nu, pta[0], ptb[0], nv, ptb[1], pta[1], wire)
                     continue
                 pl = _Patchlist(quilts, pta, ptb)
-                if pl.cull_check() == _CULL_TRIVIAL_REJECT:
-                    continue
-                pl.getstepsize()
+                if self._display == _N_OUTLINE_PATCH or loops is not None:
+                    if pl.cull_check() == _CULL_TRIVIAL_REJECT:
+                        continue
+                    pl.getstepsize()
                 if loops is not None:
                     _render_trimmed(pta[0], ptb[0], pta[1], ptb[1], pl, wire, loops)
                 elif self._display == _N_OUTLINE_PATCH:
                     _outline_rect(pta[0], ptb[0], pta[1], ptb[1], pl, upper[j + 1])
                 else:
-                    _render_rect(pta[0], ptb[0], pta[1], ptb[1], pl, wire, border, holes)
+                    rect = (pta[0], ptb[0], pta[1], ptb[1])
+                    order = (("left", "top", "right", "bottom") if upper[j + 1]
+                             else ("right", "bottom", "left", "top"))
+                    _sampling_split(rect, _initial_sides(*rect, border), pl, 6, 0, wire, holes,
+                                    order)
 
     # properties
     def set_property(self, prop, value):

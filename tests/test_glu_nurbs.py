@@ -146,6 +146,10 @@ SCENES = {
     "surface_order2x3": surface([0, 0, 1, 2, 3, 3], [0, 0, 0, 1, 2, 2, 2], _grid(4, 4)),
     "surface_rational": surface(U4, [0, 0, 0, 1, 1, 1], _grid(4, 3, True), "GL_MAP2_VERTEX_4"),
     "surface_tolerance": surface(MULTI_S, MULTI_T, _grid(6, 5), props=[TOL10]),
+    # a step under 1/U_STEP of the patch: libGLU's sampling subdivision, its
+    # cut arcs and the slivers it emits where a cut splits a boundary segment
+    "surface_subdivided": surface(MULTI_S, MULTI_T, _grid(6, 5), props=[
+        TOL10, ("GLU_U_STEP", 3.0), ("GLU_V_STEP", 3.0)]),
     "surface_parametric": surface(U4, U4, _grid(4, 4), props=[
         ("GLU_SAMPLING_METHOD", "GLU_PARAMETRIC_ERROR"), ("GLU_PARAMETRIC_TOLERANCE", 0.2)]),
     "surface_domain": surface(U4, U4, _grid(4, 4), props=[
