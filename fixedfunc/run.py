@@ -150,13 +150,12 @@ def _error_module(name):
     class NoContext(errors.Error):
         """A GL call without a current context."""
 
-    class GLUError(errors.Error):
-        """A GLU error."""
+    from .glu_nurbs import GLUError  # (what gluNurbsCurve/gluNurbsSurface raise)
 
     class GLUTError(errors.Error):
         """A GLUT error."""
 
-    for cls in (NullFunctionError, CopyError, NoContext, GLUError, GLUTError):
+    for cls in (NullFunctionError, CopyError, NoContext, GLUTError):
         cls.__module__ = name
     mod.__dict__.update(
         Error=fixedfunc.Error, GLError=fixedfunc.GLError, GLerror=fixedfunc.GLError,
