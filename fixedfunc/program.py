@@ -189,6 +189,8 @@ def defines(key):
             lines.append("#define FF_SHININESS_ZERO 1")
         if lt.object_space:
             lines.append("#define FF_OBJECT_SPACE 1")
+            if not key.palette and not key.phong:  # (renderer._upload: u_light_object)
+                lines.append("#define FF_OBJECT_LIGHTS 1")
         if lt.vertex_material:
             lines.append("#define FF_VERTEX_MATERIAL 1")
         lines.append(f"#define FF_NORMALS {lt.normals}")

@@ -119,6 +119,7 @@ class Renderer:
         self._matrices_for = None
         self._matrices = {}
         self._lights_for = self._materials_for = None
+        self._object_lights_for = None
         self._point_for, self._point_values = None, {}
         self._window_for, self._window_values = None, (b"", b"")
         self._texture_for, self._texture_values = None, {}
@@ -830,6 +831,12 @@ class Renderer:
                 self._lights_for = lt.serial
             for name, data in self._lights.items():
                 program.set(name, lt.serial, data)
+            if key.lighting.object_space and not key.palette and not key.phong:
+                serial = ("object", self._slots_serial, lt.serial)
+                if self._object_lights_for != serial:
+                    self._object_lights = uniforms.object_lights(self._lights, self._matrices)
+                    self._object_lights_for = serial
+                program.set("u_light_object", serial, self._object_lights)
             if self._materials_for != lt.material_serial:
                 self._materials = uniforms.material_values(lt)
                 self._materials_for = lt.material_serial

@@ -201,6 +201,35 @@ def light_values(lt):
     }
 
 
+def object_lights(lights, matrices):
+    """u_light_object for a draw of one matrix slot: the directions towards
+    the directional lights (0-7) and their half vectors (8-15) that
+    lighting_pars.glsl's object-space lighting reads, as it would compute
+    them per vertex from the slot's u_normal and u_modelview: the inverse
+    modelview's upper 3x3 times the eye-space position, then NORMALIZE_3FV,
+    and NORMALIZE_3FV of that plus the eye's z axis in object space, each
+    product and sum in GLfloat in the shader's (and Mesa's CPU) order.  The
+    eye-space ones where the slot does not light in object space.
+    ``lights``/``matrices``: light_values' and slot_matrices' bytes."""
+    normal = struct.unpack("16f", matrices["u_normal"][:64])
+    eye = struct.unpack("32f", lights["u_light_eye"])
+    out = np.zeros((16, 4), np.float32)
+    if normal[12] == 0.0:  # (not length-preserving: Mesa lights in eye space)
+        out[:8] = np.frombuffer(lights["u_light_position"], np.float32).reshape(8, 4)
+        out[8:] = np.frombuffer(lights["u_light_half"], np.float32).reshape(8, 4)
+        return out.tobytes()
+    f32, normalize = matrix.f32, matrix.normalize3fv
+    mv = struct.unpack("16f", matrices["u_modelview"][:64])
+    z = (mv[2], mv[6], mv[10])
+    for i in range(8):
+        e = eye[4 * i:4 * i + 3]
+        d = normalize(tuple(f32(f32(f32(normal[4 * r] * e[0]) + f32(normal[4 * r + 1] * e[1]))
+                                + f32(normal[4 * r + 2] * e[2])) for r in range(3)))
+        out[i, :3] = d
+        out[8 + i, :3] = normalize(tuple(f32(d[r] + z[r]) for r in range(3)))
+    return out.tobytes()
+
+
 def material_values(lt):
     """The front and back material uniforms, as bytes by name."""
     mats = lt.materials

@@ -26,7 +26,16 @@ uniform vec4 u_light_half[8];             // directional lights: normalize(VP + 
 uniform vec4 u_light_spot[8];             // unit eye-space spot direction, cos(cutoff)
 uniform vec4 u_light_attenuation[8];      // constant, linear, quadratic, spot exponent
 
-#ifdef FF_OBJECT_SPACE
+#if defined(FF_OBJECT_SPACE) && defined(FF_OBJECT_LIGHTS)
+// One matrix slot: the renderer computes what the per-vertex functions
+// below would, once a draw (uniforms.object_lights): the same values.
+uniform vec4 u_light_object[16];          // directions 0-7, half vectors 8-15
+bool ff_object_space;
+mat3 ff_object_inverse;
+vec3 ff_object_eye_z;
+#define ff_light_direction(i) u_light_object[i].xyz
+#define ff_light_half(i) u_light_object[8 + (i)].xyz
+#elif defined(FF_OBJECT_SPACE)
 // Mesa's lighting in object space (ffvertex_prog.c without need_eye_coords,
 // light.c compute_light_positions): with directional lights only, no spot,
 // no local viewer and no separate specular, and a length-preserving

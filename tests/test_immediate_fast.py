@@ -129,3 +129,34 @@ def test_surely_inside_never_contradicts_the_vertex_test():
             assert not (inside and outside)
             shown += inside
     assert shown > 20  # (the shortcut does answer near the side)
+
+
+@pytest.mark.parametrize("slots", [1, 2])
+def test_object_space_lights_per_draw(backend, slots):
+    """Eight directional lights under a rotated (length-preserving)
+    modelview: Mesa lights in object space, its light vectors formed on the
+    CPU.  With one matrix slot fixedfunc forms them once a draw
+    (uniforms.object_lights), with several per vertex (test_lighting_exact
+    compares the colors' bits through feedback)."""
+    def scene(gl, glu):
+        _perspective(gl)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, [1.0, 1.0, 1.0, 1.0])
+        gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 30.0)
+        for i in range(8):
+            gl.glEnable(gl.GL_LIGHT0 + i)
+            gl.glLightfv(gl.GL_LIGHT0 + i, gl.GL_POSITION,
+                         [0.3 * i - 1.0, 0.7 - 0.2 * i, 1.0, 0.0])
+            gl.glLightfv(gl.GL_LIGHT0 + i, gl.GL_DIFFUSE, [0.15, 0.1 + 0.02 * i, 0.12, 1.0])
+            gl.glLightfv(gl.GL_LIGHT0 + i, gl.GL_SPECULAR, [0.2, 0.2, 0.2, 1.0])
+        for part in range(2):
+            if slots == 2 and part:
+                gl.glRotatef(11.0, 0.0, 0.0, 1.0)
+            gl.glBegin(gl.GL_QUAD_STRIP)
+            for j in range(7):
+                for di in (0, 1):
+                    x, y, z, n = _grid_point(j, 3 * part + di)
+                    gl.glNormal3f(*n)
+                    gl.glVertex3f(x, y, z)
+            gl.glEnd()
+    check_exact(scene, backend, f"object-lights-{slots}", 48, 48)
