@@ -202,6 +202,34 @@ def _setup_clip(gl, glu):
     gl.glEnable(gl.GL_CLIP_PLANE0)
 
 
+def _setup_two_textures(gl, glu):
+    import numpy as np
+    for name, seed in ((1, 5), (2, 6)):
+        image = np.random.default_rng(seed).integers(0, 256, (8, 8, 3), dtype=np.uint8)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 8, 8, 0, gl.GL_RGB,
+                        gl.GL_UNSIGNED_BYTE, image)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+
+
+def _rebind(gl, k):
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 1 + k % 3 // 2)
+
+
+def _setup_outlined(gl, glu):
+    gl.glPolygonMode(gl.GL_FRONT, gl.GL_LINE)
+
+
+def _edge_flags(gl, k):
+    gl.glEdgeFlag(k % 3 != 0)  # (a list's vertices take the current flag)
+
+
+def _unfilled_some(gl, k):
+    gl.glPolygonMode(gl.GL_FRONT, gl.GL_LINE if k % 5 == 3 else gl.GL_FILL)
+
+
 SCENES = {
     "plain": _scene(),
     "immediate_between": _scene(_immediate),
@@ -222,12 +250,54 @@ SCENES = {
     "fog": _scene(setup=_setup_fog),
     "texture": _scene(setup=_setup_texture, texcoords=True),
     "clip_plane": _scene(setup=_setup_clip, scale=0.9),
+    "texture_rebind": _scene(_rebind, _setup_two_textures, texcoords=True),
+    "unfilled_between": _scene(_unfilled_some),  # (those draw now: draw_list)
+    "edge_flag_outlined": _scene(_edge_flags, _setup_outlined, lit=False),
 }
 
 
 @pytest.mark.parametrize("name", list(SCENES))
 def test_batched_list_calls_match_mesa(check, name):
     check(SCENES[name], 48, 48, name=f"batching-{name}", **EXACT)
+
+
+def test_nested_and_plural_calls_match_mesa(check):
+    """A list calling the object's list, glCallLists with a base, and a
+    list redefined and deleted while calls of it are pending."""
+    def scene(gl, glu):
+        _view(gl, glu)
+        _lit(gl)
+        cube = _cube_list(gl)
+        outer = gl.glGenLists(1)
+        gl.glNewList(outer, gl.GL_COMPILE)
+        gl.glCallList(cube)
+        gl.glTranslatef(0.0, 0.0, 1.5)
+        gl.glCallList(cube)
+        gl.glEndList()
+        _objects(gl, outer, n=4)
+        gl.glListBase(cube - 1)
+        gl.glPushMatrix()
+        gl.glTranslatef(-2.0, 2.5, 0.0)
+        gl.glScalef(0.3, 0.3, 0.3)
+        gl.glCallLists([1, 1])
+        gl.glPopMatrix()
+        gl.glTranslatef(2.0, 2.5, 0.0)
+        gl.glScalef(0.3, 0.3, 0.3)
+        gl.glCallList(cube)
+        gl.glNewList(cube, gl.GL_COMPILE)  # (the pending calls drew the old cube)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glNormal3f(0.0, 0.0, 1.0)
+        for v in ((-1, -1, 0), (1, -1, 0), (0, 1, 0)):
+            gl.glVertex3f(*v)
+        gl.glEnd()
+        gl.glEndList()
+        gl.glTranslatef(0.0, -3.0, 0.0)
+        gl.glCallList(cube)
+        gl.glCallList(outer)
+        gl.glDeleteLists(cube, 1)
+        gl.glTranslatef(-3.0, 0.0, 0.0)
+        gl.glCallList(outer)  # (nothing: its inner list is gone)
+    check(scene, 48, 48, **EXACT)
 
 
 def test_unlit_current_color_between_calls(check):
