@@ -685,6 +685,8 @@ class _Issue11:
                                ("glGetFloatv", ("GL_POINT_DISTANCE_ATTENUATION",)),
                                ("glGetPolygonStipple", ()),
                                ("glIsEnabled", ("GL_POINT_SPRITE",))]))
+            if g[-1][0] == "glGetPolygonStipple":  # (see _stipple_past_array)
+                g.insert(len(g) - 1, ("glPixelStorei", ("GL_PACK_ALIGNMENT", 4)))
         g += [("glMatrixMode", ("GL_PROJECTION",)), ("glPopMatrix", ()),
               ("glMatrixMode", ("GL_MODELVIEW",)), ("glPopMatrix", ())]
         if r.random() < 0.85:
@@ -785,14 +787,16 @@ class _Issue11:
         x, y, z = self._vals(r, 3, -1.0, 1.0)
         form = r.choice(("glRasterPos2f", "glRasterPos3f", "glRasterPos3d", "glRasterPos4f",
                          "glRasterPos2i", "glRasterPos3fv", "glRasterPos2s"))
+        # (unlit, in this GL_ENABLE_BIT push: KNOWN["rastpos_object_space"])
+        unlit = ("glDisable", ("GL_LIGHTING",))
         if form == "glRasterPos4f":
             w = round(r.uniform(0.6, 1.5), 2)
-            return [(form, (x * w, y * w, z * w, w))]
+            return [unlit, (form, (x * w, y * w, z * w, w))]
         if form in ("glRasterPos2i", "glRasterPos2s"):
-            return [(form, (r.randint(-1, 1), r.randint(-1, 1)))]
+            return [unlit, (form, (r.randint(-1, 1), r.randint(-1, 1)))]
         if form == "glRasterPos3fv":
-            return [(form, ([x, y, z],))]
-        return [(form, (x, y) if form[11] == "2" else (x, y, z))]
+            return [unlit, (form, ([x, y, z],))]
+        return [unlit, (form, (x, y) if form[11] == "2" else (x, y, z))]
 
     def _bitmap(self, r):
         out = []
@@ -2275,7 +2279,10 @@ def _snapshot11():
     out += [("glGetIntegerv", (p,)) for p in SNAP11_INTS]
     out += [("glIsEnabled", (c,)) for c in SNAP11_CAPS]
     out += [("glGetClipPlane", (f"GL_CLIP_PLANE{i}",)) for i in range(6)]
-    out += [("glGetTexEnviv", ("GL_POINT_SPRITE", "GL_COORD_REPLACE")), ("glGetPolygonStipple", ())]
+    # (PyOpenGL's 128-byte stipple array holds the pattern under alignments
+    # 1, 2 and 4 only: _stipple_past_array)
+    out += [("glGetTexEnviv", ("GL_POINT_SPRITE", "GL_COORD_REPLACE")),
+            ("glPixelStorei", ("GL_PACK_ALIGNMENT", 4)), ("glGetPolygonStipple", ())]
     # the depth and stencil buffers, value by value
     out += [("glReadPixels", (0, 0, WIDTH, HEIGHT, "GL_STENCIL_INDEX", "GL_UNSIGNED_BYTE")),
             ("glReadPixels", (0, 0, WIDTH, HEIGHT, "GL_DEPTH_COMPONENT", "GL_UNSIGNED_INT"))]
@@ -2543,10 +2550,11 @@ _ERROR_NAMES = {0x500: "GL_INVALID_ENUM", 0x501: "GL_INVALID_VALUE", 0x502: "GL_
 
 # Depth values read back may differ by this much (in steps of the 24-bit
 # depth buffer) in a program that enables a user clip plane or draws
-# polygons outlined or as points: the depths of polygons that a volume
-# plane and a user plane both cut, and of outlined polygons' edges under a
-# depth range other than [0, 1], are not matched to the bit yet (README;
-# fuzz seeds 5, 6002, 6092; the largest seen is 2).  Elsewhere depths
+# polygons outlined or as points, or stipple lines: the depths of polygons
+# that a volume plane and a user plane both cut, of outlined polygons' edges
+# under a depth range other than [0, 1], and of stippled lines' pieces, are
+# not matched to the bit yet (README; fuzz seeds 5, 6002, 6092, 282; the
+# largest seen is 2).  Elsewhere depths
 # compare exactly.
 DEPTH_TOLERANCE = 8
 
@@ -2559,6 +2567,8 @@ def _depth_slack(program):
         if n == "glPolygonMode" and len(a) > 1 and a[1] in ("GL_LINE", "GL_POINT"):
             return DEPTH_TOLERANCE
         if n.startswith("gluQuadricDrawStyle") and len(a) > 1 and a[1] != "GLU_FILL":
+            return DEPTH_TOLERANCE
+        if n == "glEnable" and a[0] == "GL_LINE_STIPPLE":  # (fuzz seed 282: a step)
             return DEPTH_TOLERANCE
     return 0
 
@@ -4037,6 +4047,52 @@ def _pred_bitmap_secondary_color(program):
     return False
 
 
+_MODELVIEW_OPS = ("glTranslate", "glRotate", "glScale", "glMultMatrix", "glLoadMatrix",
+                  "glMultTransposeMatrix", "glLoadTransposeMatrix", "glFrustum", "glOrtho",
+                  "glPopMatrix", "gluLookAt", "gluPerspective", "gluOrtho2D", "gluPickMatrix",
+                  "glCallList")
+
+
+def _pred_rastpos_object_space(program):
+    """glRasterPos lit with an enabled positional light (or a local viewer)
+    under a modelview that may move it (see the Known entry; conservative
+    across glPopAttrib and lists)."""
+    lit, local, moved = False, False, False
+    positional, enabled = set(), set()
+    mode = "GL_MODELVIEW"
+    calls = _flat(program)
+    for n, a in calls:
+        if n in ("glEnable", "glDisable") and a and isinstance(a[0], str):
+            on = n == "glEnable"
+            if a[0] == "GL_LIGHTING":
+                lit = on
+            elif a[0].startswith("GL_LIGHT") and a[0][8:].isdigit():
+                (enabled.add if on else enabled.discard)(a[0])
+        elif n in ("glPopAttrib", "glCallList", "glCallLists"):
+            lit = lit or ("glEnable", ("GL_LIGHTING",)) in calls
+            enabled |= {c[1][0] for c in calls if c[0] == "glEnable" and c[1]
+                        and str(c[1][0]).startswith("GL_LIGHT") and str(c[1][0])[8:].isdigit()}
+            moved = True
+        elif n.startswith("glLight") and not n.startswith("glLightModel") and len(a) == 3 \
+                and a[1] == "GL_POSITION":
+            v = a[2]
+            if isinstance(v, (list, tuple)) and len(v) == 4 and v[3] == 0:
+                positional.discard(a[0])
+            else:
+                positional.add(a[0])
+        elif n.startswith("glLightModel") and a and a[0] == "GL_LIGHT_MODEL_LOCAL_VIEWER":
+            local = local or not (len(a) > 1 and a[1] in (0, 0.0, [0], [0.0], False))
+        elif n == "glMatrixMode" and a:
+            mode = a[0]
+        elif n == "glLoadIdentity" and mode == "GL_MODELVIEW":
+            moved = False
+        elif n.startswith(_MODELVIEW_OPS) and mode == "GL_MODELVIEW":
+            moved = True
+        elif n.startswith("glRasterPos") and lit and moved and (local or positional & enabled):
+            return True
+    return False
+
+
 def _pred_copy_depth_color(program):
     """glCopyPixels(GL_DEPTH) with color writes on (the color mask as last
     set; a glPopAttrib may turn them back on)."""
@@ -4203,6 +4259,10 @@ KNOWN = {k.name: k for k in [
           "varying its pass-through vertex shader does not write: a secondary color set per "
           "vertex in the last draw, or lighting on; fuzz seeds 192, 7000, 8002, 8032)",
           _pred_bitmap_secondary_color),
+    Known("rastpos_object_space", "glRasterPos lit with a positional light or a local viewer "
+          "under a modelview that moves the point: the spec lights it at its eye coordinates "
+          "(section 2.13), Mesa's shade_rastpos at its object coordinates (README; fuzz "
+          "seed 282)", _pred_rastpos_object_space),
     Known("copy_depth_color", "glCopyPixels(GL_DEPTH): its fragments take the current raster "
           "color (GL 2.1 section 4.3.3, as glDrawPixels(GL_DEPTH_COMPONENT)'s); Mesa colors "
           "them with the current color (fuzz seed 1001)", _pred_copy_depth_color),
@@ -4302,6 +4362,8 @@ def problems(program):
         out.add("pack store PyOpenGL's glReadPixels does not reset")
     if _short_images(program):
         out.add("an image shorter than the unpack store reads")
+    if _stipple_past_array(program):
+        out.add("glGetPolygonStipple under GL_PACK_ALIGNMENT 8")
     if _list_work(program) > 20000:
         out.add("display lists calling each other too often")
     return out
@@ -4312,6 +4374,23 @@ def problems(program):
 # set, Mesa writes past the array (and the worker dies of a corrupted heap).
 _UNSAFE_PACK = ("GL_PACK_ROW_LENGTH", "GL_PACK_SKIP_ROWS", "GL_PACK_SKIP_PIXELS",
                 "GL_PACK_IMAGE_HEIGHT", "GL_PACK_SKIP_IMAGES")
+
+
+def _stipple_past_array(program):
+    """glGetPolygonStipple under GL_PACK_ALIGNMENT 8: PyOpenGL hands it a
+    128-byte array, the rows padded to 8 bytes need 252, and Mesa writes past
+    the array (fixedfunc raises ValueError; fuzz seed 109's worker died of a
+    corrupted heap)."""
+    align = 4
+    for n, a in _flat(program):
+        if n in ("glPixelStorei", "glPixelStoref") and a and a[0] == "GL_PACK_ALIGNMENT" \
+                and a[1:] and a[1] in (1, 2, 4, 8):
+            align = a[1]
+        elif n == "glPopClientAttrib":
+            align = 8 if align == 8 else 4  # (conservative)
+        elif n == "glGetPolygonStipple" and align == 8:
+            return True
+    return False
 
 
 def _list_work(program):

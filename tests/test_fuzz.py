@@ -227,6 +227,13 @@ _LIT_SUM_BITMAP = [("glEnable", ("GL_LIGHTING",)), ("glEnable", ("GL_COLOR_SUM",
                    ("glSecondaryColor3b", (68, 64, 44)), ("glColor4f", (0.201, 0.13, 0.756, 0.459)),
                    ("glWindowPos3f", (6.3, 33.6, 0.969)),
                    ("glBitmap", (8, 4, 0, 0, 0, 0, _BITMAP_BITS))]
+# (fuzz seed 282, shrunk: a raster position lit by a positional light under a
+# modelview that moves it, here gluPerspective and gluLookAt)
+_LIT_RASTER = [("gluPerspective", (45.0, 1.0, 0.0, 10.0)),
+               ("gluLookAt", (0.0, 1.0, 3.0, 0, 0, 0, 0, 1, 0)), ("glEnable", ("GL_LIGHTING",)),
+               ("glEnable", ("GL_LIGHT0",)),
+               ("glLightfv", ("GL_LIGHT0", "GL_POSITION", [1.6, 0.3, 1.2, 1.0])),
+               ("glRasterPos4f", (0.0, -1.0, 0.0, 1.0))]
 KNOWN_EXAMPLES = {
     "bitmap_cache": [_BITMAPS],
     "copy_depth_color": [_COPY_DEPTH],
@@ -379,6 +386,7 @@ KNOWN_EXAMPLES = {
         ("glEnableClientState", ("GL_VERTEX_ARRAY",)), ("glDrawArrays", ("GL_POINTS", 0, 3))]],
     "eval_stale_current": [_EVAL_STALE],
     "bitmap_secondary_color": [_SUM_BITMAP],
+    "rastpos_object_space": [_LIT_RASTER],
     "eval_auto_normal_order_one": [_EVAL_FLAT],
 }
 
@@ -510,6 +518,16 @@ def test_bitmap_secondary_color_is_what_mesa_drops(fuzzer):
     assert not fuzzer.divergences(twin, "on", ("egl",)).get("egl")
     unlit = [[c for c in _LIT_SUM_BITMAP if c[1] != ("GL_LIGHTING",)]]
     assert not fuzzer.divergences(unlit, "on", ("egl",)).get("egl")
+
+
+def test_rastpos_object_space_is_what_mesa_lights(fuzzer):
+    """The raster position lit under a modelview that moves it: fixedfunc
+    lights its eye coordinates (the spec), Mesa its object ones; under the
+    identity they agree."""
+    twin = [_LIT_RASTER[2:]]
+    assert "rastpos_object_space" not in fuzz.known_deviations(twin)
+    assert fuzzer.divergences([_LIT_RASTER], "on", ("egl",)).get("egl"), "Mesa lights eye space"
+    assert not fuzzer.divergences(twin, "on", ("egl",)).get("egl")
 
 
 def test_bitmap_cache_is_what_mesa_draws_once(fuzzer):
