@@ -182,6 +182,9 @@ def feedback_draw(renderer, cls, source, slots, slot_serial):
         raise NotImplementedError("glRenderMode(GL_FEEDBACK) with a GLSL program bound is not "
                                   "emulated: its vertex outputs are not known to fixedfunc")
     fb = s.feedback
+    columns = getattr(source, "columns", None) or source._columns
+    if not len(columns["a_position"]):
+        return  # (a glBegin/glEnd of no vertex, e.g. glEvalMesh1 with i2 < i1: nothing to report)
     colors, back, texcoords = _vertex_outputs(renderer, cls, source, slots, slot_serial)
     if texcoords is None:
         # ffvertex_prog.c: in GL_FEEDBACK the program writes TEX0 anyway,

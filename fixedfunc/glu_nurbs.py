@@ -777,9 +777,12 @@ def _sampling_split_curve(cl, subdivisions):
         _sampling_split_curve(lower, subdivisions - 1)
         _sampling_split_curve(cl, subdivisions - 1)
         return
-    q = cl.range[2] / cl.stepsize if cl.stepsize != 0.0 else math.inf
-    q = _f(q)
-    nu = 1 + (int(q) if math.isfinite(q) else -(1 << 63))
+    q = _f(cl.range[2] / cl.stepsize) if cl.stepsize != 0.0 else -math.inf
+    # (long) of a quotient out of range is x86's LONG_MIN, and the GLint
+    # glMapGrid1f/glEvalMesh1 get is its low 32 bits: a curve piece whose
+    # clamped step came out -0.0 is drawn as one segment, as under libGLU.
+    nu = 1 + (int(q) if math.isfinite(q) and abs(q) < 2.0 ** 63 else -(1 << 63))
+    nu = ((nu + (1 << 31)) & 0xFFFFFFFF) - (1 << 31)
     _out.grid_mesh1(nu, cl.range[0], cl.range[1])
 
 

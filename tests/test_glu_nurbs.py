@@ -94,6 +94,18 @@ def _curve_color(gl, glu, n):
                       np.array([[1, 0, 0, 1], [0, 0, 1, 1]], np.float32), gl.GL_MAP1_COLOR_4)
 
 
+def _curve_color_cut(gl, glu, n):
+    glu.gluNurbsCurve(n, np.array([0, 0, 0, 0.3, 0.7, 1, 1, 1], np.float32),
+                      np.linspace(0, 1, 20).reshape(5, 4).astype(np.float32), gl.GL_MAP1_COLOR_4)
+
+
+def _surface_color_cut(gl, glu, n):
+    glu.gluNurbsSurface(n, np.array([0, 0, 0, 1.2, 3, 3, 3], np.float32),
+                        np.array([0, 0, 0.6, 1, 1], np.float32),
+                        np.linspace(0, 1, 48).reshape(4, 3, 4).astype(np.float32),
+                        gl.GL_MAP2_COLOR_4)
+
+
 def _sampling_matrices(gl, glu, n):
     glu.gluNurbsProperty(n, glu.GLU_AUTO_LOAD_MATRIX, gl.GL_FALSE)
     model = np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, -8, 1]], np.float32)
@@ -171,6 +183,15 @@ SCENES = {
                                     extra=EDGE_TRIM[1]),
     "surface_culled": surface(MULTI_S, MULTI_T, _grid(6, 5) * np.float32([3, 1, 1]),
                               props=[("GLU_CULLING", 1.0)]),
+    # maps with other breakpoints than the vertices': libGLU cuts each map's
+    # piece to the common one (curve.cc/patch.cc keep the piece below the
+    # first cut and above the second, and a step of -0.0 gives a (long) of
+    # LONG_MIN whose low 32 bits, 1, glMapGrid1f gets) - then the colors
+    "curve_color_cut": curve([0] * 6 + [1] * 6, np.random.default_rng(0).uniform(-3, 3, (6, 3)),
+                             persp=True, props=[("GLU_SAMPLING_TOLERANCE", 20.0)],
+                             extra=_curve_color_cut),
+    "surface_color_cut": surface(MULTI_S, MULTI_T, _grid(6, 5), props=[TOL10],
+                                 extra=_surface_color_cut),
     # (last: after an evaluated color Mesa's current color is left at vbo_exec's
     # zeros, which fixedfunc does not copy - README's deviations; what follows
     # these is lit or colored by its own map)
