@@ -1486,16 +1486,22 @@ def _border_only(loops, s0, s1, t0, t1):
             ("s", s0): [v for u, v in loop if u == s0], ("s", s1): [v for u, v in loop if u == s1]}
 
 
-def _inside(loops, u, v):
-    """Even-odd: whether (u, v) is in the trimmed region."""
-    inside = False
+def _winding(loops, u, v):
+    """The loops' winding number at (u, v): counterclockwise loops count +1,
+    clockwise ones (holes) -1; libGLU keeps what is inside a counterclockwise
+    loop and outside the clockwise ones (a lone clockwise loop trims all)."""
+    w = 0
     for loop in loops:
         for (ax, ay), (bx, by) in zip(loop, loop[1:] + loop[:1]):
             if (ay > v) != (by > v):
                 x = ax + (v - ay) * (bx - ax) / (by - ay)
                 if x > u:
-                    inside = not inside
-    return inside
+                    w += 1 if by > ay else -1
+    return w
+
+
+def _inside(loops, u, v):
+    return _winding(loops, u, v) > 0
 
 
 def _clip_segment(a, b, u0, u1, v0, v1):
@@ -1563,7 +1569,9 @@ def _grid_with_holes(u_val, v_val, holes, wire):
     us = [_f(u0 + _f(i * du)) for i in range(nu + 1)]
     vs = [_f(v0 + _f(j * dv)) for j in range(nv + 1)]  # (downwards)
     blocked = set()
-    for hole in holes:
+    holes = [h for h in holes
+             if sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(h, h[1:] + h[:1])) < 0]
+    for hole in holes:  # (a counterclockwise loop inside the edge's cuts nothing)
         cells = _hole_cells(hole, us, vs)
         outline = _cells_outline(cells, us, vs)
         if outline is None or not _ear_fill(outline, hole):
@@ -1599,7 +1607,7 @@ def _hole_cells(hole, us, vs):
     for j in range(nv):
         for i in range(nu):
             cell = (us[i], us[i + 1], vs[j + 1], vs[j])
-            if any(_clip_segment(a, b, *cell) for a, b in segs) or _inside(
+            if any(_clip_segment(a, b, *cell) for a, b in segs) or _winding(
                     [hole], (cell[0] + cell[1]) / 2, (cell[2] + cell[3]) / 2):
                 cells.add((i, j))
     return cells
@@ -1707,15 +1715,14 @@ def _trapezoids(cell, clipped, loops, outside=False):
                 continue
             def x_at(y, ax=ax, ay=ay, bx=bx, by=by):
                 return ax + (y - ay) * (bx - ax) / (by - ay)
-            cross.append((x_at(ym), x_at(y0), x_at(y1)))
+            cross.append((x_at(ym), x_at(y0), x_at(y1), 1 if by > ay else -1))
         cross.sort()
-        inside = _inside(loops, ua, ym) != outside
-        edges = [(ua, ua, ua)] + cross + [(ub, ub, ub)]
-        state = inside
+        w = _winding(loops, ua, ym) + (1 if outside else 0)
+        edges = [(ua, ua, ua, 0)] + cross + [(ub, ub, ub, 0)]
         for k in range(len(edges) - 1):
             if k > 0:
-                state = not state
-            if not state:
+                w -= edges[k][3]
+            if w <= 0:
                 continue
             left, right = edges[k], edges[k + 1]
             if right[1] - left[1] <= 0 and right[2] - left[2] <= 0:

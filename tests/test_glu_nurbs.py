@@ -462,3 +462,36 @@ def test_tessellator_mode_callbacks_are_libglus(data):
     for name, e, a in zip(TESSELLATED, expected, actual):
         assert sum(1 for x in e[:-2] if x[0] == "V") >= 3 and e[-2] == 0, name
         assert a == e, name
+
+
+def test_a_lone_clockwise_trim_leaves_nothing():
+    """libGLU keeps what is inside counterclockwise loops and outside
+    clockwise ones: a surface trimmed by one clockwise loop draws nothing
+    (a counterclockwise one keeps its inside: drawn, compared above at an
+    allowance through trim.c's edge loop)."""
+    def probe(gl, glu):
+        gl.glViewport(0, 0, 64, 64)
+        out = []
+        for loop in ([[0.2, 0.2], [0.2, 0.8], [0.8, 0.8], [0.8, 0.2], [0.2, 0.2]],
+                     [[0, 0], [0, 1], [1, 1], [1, 0], [0, 0]]):
+            n = glu.gluNewNurbsRenderer()
+            gl.glFeedbackBuffer(10000, gl.GL_2D)
+            gl.glRenderMode(gl.GL_FEEDBACK)
+            glu.gluBeginSurface(n)
+            glu.gluNurbsSurface(n, K4, K4, _grid(4, 4), gl.GL_MAP2_VERTEX_3)
+            glu.gluBeginTrim(n)
+            glu.gluPwlCurve(n, np.array(loop, np.float32), glu.GLU_MAP1_TRIM_2)
+            glu.gluEndTrim(n)
+            glu.gluEndSurface(n)
+            out.append(len(gl.glRenderMode(gl.GL_RENDER)))
+        n = glu.gluNewNurbsRenderer()  # (and untrimmed, the same surface is there)
+        gl.glFeedbackBuffer(10000, gl.GL_2D)
+        gl.glRenderMode(gl.GL_FEEDBACK)
+        glu.gluBeginSurface(n)
+        glu.gluNurbsSurface(n, K4, K4, _grid(4, 4), gl.GL_MAP2_VERTEX_3)
+        glu.gluEndSurface(n)
+        out.append(len(gl.glRenderMode(gl.GL_RENDER)))
+        return out
+    expected = testing.run_mesa(probe, 64, 64)
+    assert testing.run_fixedfunc(probe, width=64, height=64) == expected
+    assert expected[:2] == [0, 0] and expected[2] > 4
