@@ -2576,14 +2576,13 @@ def gluNurbsSurface(nurb, sKnots, tKnots, control, type):
 @_export
 def gluPwlCurve(nurb, data, type):
     """PyOpenGL's form: the point count from the array and the type.  As
-    PyOpenGL's does, GLU_MAP1_TRIM_3 fails (it looks up GLU_MAP_TRIM_3)."""
+    PyOpenGL's does, any type but GLU_MAP1_TRIM_2 fails with an
+    AttributeError (its test of GLU_MAP1_TRIM_3 looks up GLU_MAP_TRIM_3)."""
     data = _floats(data).reshape(-1)
     if type == GLU_MAP1_TRIM_2:
         divisor = 2
-    elif type == GLU_MAP1_TRIM_3:
-        raise AttributeError("module 'OpenGL.raw.GLU' has no attribute 'GLU_MAP_TRIM_3'")
     else:
-        raise ValueError("""Unrecognised type constant: %s""" % (type,))
+        raise AttributeError("module 'OpenGL.raw.GLU' has no attribute 'GLU_MAP_TRIM_3'")
     nurb.pwlcurve(len(data) // divisor, [float(v) for v in data], divisor, int(type))
 
 

@@ -367,9 +367,16 @@ def _errors(gl, glu):
     value = np.zeros(1, np.float32)
     glu.gluGetNurbsProperty(n, glu.GLU_U_STEP, value)
     out += [props, float(value[0])]
-    for order in (0, 9):  # PyOpenGL's own checks, before libGLU sees the curve
+    checks = [lambda order=order: glu.gluNurbsCurve(n, np.zeros(order + 4, np.float32), C4, v3)
+              for order in (0, 9)]  # PyOpenGL's own checks, before libGLU sees the curve
+    checks += [lambda: glu.gluNurbsCurve(n, K4, C4.reshape(-1), v3),
+               lambda: glu.gluNurbsSurface(n, K4, K4, C4, gl.GL_MAP2_VERTEX_3),
+               lambda: glu.gluNurbsCurve(n, K4[::-1].copy(), C4, v3),
+               lambda: glu.gluPwlCurve(n, LINE, 12345),
+               lambda: glu.gluPwlCurve(n, np.zeros((2, 3), np.float32), glu.GLU_MAP1_TRIM_3)]
+    for check in checks:
         try:
-            glu.gluNurbsCurve(n, np.zeros(order + 4, np.float32), C4, v3)
+            check()
         except Exception as e:  # noqa: BLE001  (OpenGL.error.GLUError / fixedfunc's)
             out.append((type(e).__name__, str(e)))
     glu.gluDeleteNurbsRenderer(n)
