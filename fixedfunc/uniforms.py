@@ -146,7 +146,10 @@ def _products(ps, mvs, mv_bytes):
         affine = [not (p_flags | m.flags) & matrix.NOT_3D for m in mvs]
     else:
         affine = [not (p.flags | m.flags) & matrix.NOT_3D for p, m in zip(ps, mvs)]
-    if any(affine):
+    if all(affine):  # (the usual case: in place, no selection)
+        full[:, :3, :3] = three[:, :3, :3]
+        full[:, :, 3] = (0.0, 0.0, 0.0, 1.0)
+    elif any(affine):
         # matmul34: rows 0-2 without the A(i,3)B(3,j) term in columns 0-2
         # (column 3 adds A(i,3), which is A(i,3) B(3,3)), row 3 (0, 0, 0, 1).
         sel = np.array(affine)
