@@ -458,13 +458,15 @@ class Renderer:
             # zero changes)
             distinct = list({id(m): m for m in materials}.values())
             for i, values in enumerate(zip(*distinct)) if len(distinct) > 1 else ():
-                if len(set(values)) > 1:
+                if values.count(values[0]) != len(values):  # (unchanged ones: identical)
                     varying |= 1 << i
                     names.append((f"a_mat{i}", 4))
-                    column = np.zeros((n, 4), np.float32)
-                    column[:, 3] = 1.0
-                    width = len(first[i])
-                    column[:, :width] = [m[i] for m in materials]
+                    if len(first[i]) == 4:
+                        column = np.array([m[i] for m in materials], np.float32)
+                    else:  # (the shininess: (s, 0, 0, 1), as _constants gives it)
+                        column = np.zeros((n, 4), np.float32)
+                        column[:, 3] = 1.0
+                        column[:, :1] = [m[i] for m in materials]
                     columns.append(column)
             if tuple(lt.materials[0].props) + tuple(lt.materials[1].props) != first:
                 # The material of the instances, not the one current now: the
