@@ -205,6 +205,11 @@ def defines(key):
             for prop, prop_name in enumerate(MATERIAL_PROPERTIES):
                 lines.append(f"#define FF_{face_name}_{prop_name} "
                              + _material_source(face, prop, lt, key.phong))
+        # (the ambient, diffuse and specular products formed on the CPU: the
+        # properties read from uniforms, lighting_pars.glsl ff_product)
+        lines.append("#define FF_PRODUCTS " + ", ".join(
+            "true" if _material_source(face, prop, lt, key.phong).startswith("u_mat")
+            else "false" for face in (0, 1) for prop in (1, 2, 3)))
     if key.texture is not None:
         if lt is None and texture_program.needs_eye(key.texture):
             lines.append(f"#define FF_NORMALS {key.texture.normals}")

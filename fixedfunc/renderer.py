@@ -119,7 +119,7 @@ class Renderer:
         self._matrices_for = None
         self._matrices = {}
         self._lights_for = self._materials_for = None
-        self._object_lights_for = None
+        self._object_lights_for = self._products_for = None
         self._point_for, self._point_values = None, {}
         self._window_for, self._window_values = None, (b"", b"")
         self._texture_for, self._texture_values = None, {}
@@ -844,6 +844,11 @@ class Renderer:
                 self._materials_for = lt.material_serial
             for name, data in self._materials.items():
                 program.set(name, lt.material_serial, data)
+            serial = ("products", lt.serial, lt.material_serial)
+            if self._products_for != serial:
+                self._products = uniforms.light_products(lt)
+                self._products_for = serial
+            program.set("u_light_product", serial, self._products)
         if key.points:
             native = self._point_viewport()
             if self._point_for != (s.viewport, s.point_size_int, native):

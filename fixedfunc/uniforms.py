@@ -233,6 +233,18 @@ def object_lights(lights, matrices):
     return out.tobytes()
 
 
+def light_products(lt):
+    """u_light_product: each light's ambient, diffuse and specular color
+    times the material's of each face, as Mesa's state tracker forms them
+    on the CPU (prog_statevars.c STATE_LIGHTPROD, a GLfloat product), in
+    (face * 3 + term) * 8 + light order (lighting_pars.glsl ff_product)."""
+    lights = np.array([(light.ambient, light.diffuse, light.specular) for light in lt.lights],
+                      np.float32)  # (8, 3, 4)
+    mats = np.array([[m.props[AMBIENT], m.props[DIFFUSE], m.props[SPECULAR]]
+                     for m in lt.materials], np.float32)  # (2, 3, 4)
+    return (mats[:, :, None, :] * lights.transpose(1, 0, 2)[None]).tobytes()  # (2, 3, 8, 4)
+
+
 def material_values(lt):
     """The front and back material uniforms, as bytes by name."""
     mats = lt.materials

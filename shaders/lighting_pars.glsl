@@ -85,8 +85,20 @@ vec3 ff_lit(float n_dot_l, float n_dot_h, float shininess) {
     return vec3(1.0, max(n_dot_l, 0.0), specular);
 }
 
-vec3 ff_face(FFMaterial m, int i, float n_dot_l, float n_dot_h, bool has_att, float att,
-             inout vec4 primary) {
+// The light's color times the material's, per face and term (ambient,
+// diffuse, specular), as Mesa's STATE_LIGHTPROD: formed once on the CPU
+// (uniforms.light_products, the same GLfloat product) where the material
+// property is a uniform (FF_PRODUCTS, program.defines), else here.
+uniform vec4 u_light_product[48];         // (face * 3 + term) * 8 + light
+const bool ff_products[6] = bool[6](FF_PRODUCTS);
+
+vec3 ff_product(int face, int term, int i, vec3 light, vec3 material) {
+    return ff_products[face * 3 + term] ? u_light_product[(face * 3 + term) * 8 + i].rgb
+                                        : light * material;
+}
+
+vec3 ff_face(int face, FFMaterial m, int i, float n_dot_l, float n_dot_h, bool has_att,
+             float att, inout vec4 primary) {
     vec3 lit;
 #ifdef FF_SHININESS_ZERO
     // No specular exponent: Mesa skips the half vector.  Attenuated lights
@@ -101,14 +113,16 @@ vec3 ff_face(FFMaterial m, int i, float n_dot_l, float n_dot_h, bool has_att, fl
     // Summed in Mesa's order, one rounding per operation (llvmpipe fuses
     // no multiply-add): the ambient term into the color, then the diffuse
     // term; the caller adds the specular term the same way.
+    vec3 ambient = ff_product(face, 0, i, u_light_ambient[i].rgb, m.ambient.rgb);
     if (has_att) {
         lit *= att;
-        primary.rgb = lit.x * (u_light_ambient[i].rgb * m.ambient.rgb) + primary.rgb;
+        primary.rgb = lit.x * ambient + primary.rgb;
     } else {
-        primary.rgb = u_light_ambient[i].rgb * m.ambient.rgb + primary.rgb;
+        primary.rgb = ambient + primary.rgb;
     }
-    primary.rgb = lit.y * (u_light_diffuse[i].rgb * m.diffuse.rgb) + primary.rgb;
-    return lit.z * (u_light_specular[i].rgb * m.specular.rgb);
+    primary.rgb = lit.y * ff_product(face, 1, i, u_light_diffuse[i].rgb, m.diffuse.rgb)
+                  + primary.rgb;
+    return lit.z * ff_product(face, 2, i, u_light_specular[i].rgb, m.specular.rgb);
 }
 
 void ff_light(int i, bool directional, bool spot, bool attenuated,
@@ -144,7 +158,7 @@ void ff_light(int i, bool directional, bool spot, bool attenuated,
 #endif
     float n_dot_l = dot(n, VP);
     float n_dot_h = dot(n, h);
-    vec3 spec = ff_face(front, i, n_dot_l, n_dot_h, has_att, att, ff_front_primary);
+    vec3 spec = ff_face(0, front, i, n_dot_l, n_dot_h, has_att, att, ff_front_primary);
 #ifdef FF_SEPARATE_SPECULAR
     ff_front_secondary.rgb += spec;
 #else
@@ -152,7 +166,7 @@ void ff_light(int i, bool directional, bool spot, bool attenuated,
 #endif
 #ifdef FF_TWO_SIDE
     // The back face: the back material and the negated normal.
-    spec = ff_face(back, i, -n_dot_l, -n_dot_h, has_att, att, ff_back_primary);
+    spec = ff_face(1, back, i, -n_dot_l, -n_dot_h, has_att, att, ff_back_primary);
 #ifdef FF_SEPARATE_SPECULAR
     ff_back_secondary.rgb += spec;
 #else

@@ -116,8 +116,9 @@ def _fixedfunc_colors(name, backend):
         mgl = gl._ctx._mgl
         tf = mgl.program(vertex_shader=vs, varyings=["FFVertex.color"])
         for uname, (u, _) in prog.uniforms.items():
-            if uname in tf:
-                tf[uname].write(u.read())
+            if uname in tf:  # (an array as long as each program keeps it)
+                data, size = u.read(), len(tf[uname].read())
+                tf[uname].write(data[:size] + bytes(max(size - len(data), 0)))
         pos = np.array([p + (1.0,) for p in POINTS], np.float32)
         nor = np.array(NORMALS, np.float32)
         content = [(mgl.buffer(pos.tobytes()), "4f", "a_position"),
