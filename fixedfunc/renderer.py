@@ -834,9 +834,10 @@ class Renderer:
             for name, data in self._lights.items():
                 program.set(name, lt.serial, data)
             if key.lighting.object_space and not key.palette and not key.phong:
-                serial = ("object", self._slots_serial, lt.serial)
+                serial = ("object", self._slots_serial, lt.serial, key.lighting.lights)
                 if self._object_lights_for != serial:
-                    self._object_lights = uniforms.object_lights(self._lights, self._matrices)
+                    self._object_lights = uniforms.object_lights(
+                        self._lights, self._matrices, [light[0] for light in key.lighting.lights])
                     self._object_lights_for = serial
                 program.set("u_light_object", serial, self._object_lights)
             if self._materials_for != lt.material_serial:

@@ -113,7 +113,7 @@ def outside_clip_volume(positions, vertex_slots, modelviews, projections):
 _CORNERS = ((np.arange(16)[:, None] >> np.arange(4)) & 1).astype(bool)  # (16, 4)
 
 
-def surely_inside(positions, modelviews, projections):
+def surely_inside(positions, modelviews, projections, ranges=None):
     """True when every vertex is inside the clip volume by
     :func:`outside_clip_volume`'s test, shown without transforming them:
     the exact clip coordinates of the corners of the positions' bounding box
@@ -121,17 +121,31 @@ def surely_inside(positions, modelviews, projections):
     a margin larger than the float32 rounding of any vertex's four products
     and three sums (at most ~5 ulps of the sum of the terms' magnitudes).
     False when that does not show it (say a draw near the volume's sides):
-    the vertices must be tested one by one then."""
+    the vertices must be tested one by one then.  With ``ranges``, (first,
+    count) pairs in order, not overlapping: the answer for each range's
+    vertices, a bool array (or False for all when no bound applies)."""
     if USER_PLANES or len(modelviews) != 1 or not len(positions):
         return False
     pos = np.ascontiguousarray(np.asarray(positions).T)  # (a reduction along rows of 4 is slow)
-    lo, hi = pos.min(axis=1).astype(np.float64), pos.max(axis=1).astype(np.float64)
+    if ranges is None:
+        lo, hi = pos.min(axis=1)[None], pos.max(axis=1)[None]
+    else:
+        bounds = []
+        for first, count in ranges:
+            bounds += (first, first + max(count, 1))
+        if bounds[-1] >= pos.shape[1]:
+            bounds.pop()  # (the last range reduces to the end)
+        at = np.minimum(np.array(bounds, np.intp), pos.shape[1] - 1)
+        lo = np.minimum.reduceat(pos, at, axis=1)[:, ::2].T  # (ranges, 4)
+        hi = np.maximum.reduceat(pos, at, axis=1)[:, ::2].T
+    lo, hi = lo.astype(np.float64), hi.astype(np.float64)
     m = _mvp_transposed(modelviews[0], projections[0])
     with np.errstate(over="ignore", invalid="ignore"):
-        clip = np.where(_CORNERS, hi, lo) @ m  # (16, 4)
-        err = 1e-6 * (np.maximum(np.abs(lo), np.abs(hi)) @ np.abs(m))
-        inside = (np.abs(clip[:, :3]) + err[:3]).max(axis=1) < clip[:, 3] - err[3]
-    return bool(inside.all())
+        clip = np.where(_CORNERS[None], hi[:, None], lo[:, None]) @ m  # (ranges, 16, 4)
+        err = 1e-6 * (np.maximum(np.abs(lo), np.abs(hi)) @ np.abs(m))  # (ranges, 4)
+        inside = ((np.abs(clip[..., :3]) + err[:, None, :3]).max(axis=2)
+                  < clip[..., 3] - err[:, None, 3:4].reshape(-1, 1)).all(axis=1)
+    return bool(inside[0]) if ranges is None else inside
 
 
 def clip_coordinates(positions, vertex_slots, modelviews, projections):
@@ -368,16 +382,31 @@ class StreamSource:
             indexed = self.quads_split_last
             splits = None
             if not provoking_last and slots is not None \
-                    and needs_clip_test(self.segments, indexed) \
-                    and not surely_inside(self.columns["a_position"], *slots):
-                outside = outside_clip_volume(self.columns["a_position"],
-                                              self.columns.get("a_slot"), *slots)
-                if outside.any():
+                    and needs_clip_test(self.segments, indexed):
+                outside = self._outside(slots)
+                if outside is not None and outside.any():
                     splits = mesa_quad_splits(self.segments, self.segment_slots, outside,
                                               indexed)
             self._decomposed[provoking_last] = decompose_segments(
                 self.segments, provoking_last, splits, indexed)
         return self._decomposed[provoking_last]
+
+    def _outside(self, slots):
+        """outside_clip_volume for the segments' vertices (others False), or
+        None when all are inside: only the segments whose bounding box does
+        not show it inside (surely_inside) are tested vertex by vertex."""
+        positions = self.columns["a_position"]
+        sure = surely_inside(positions, *slots, [seg[1:3] for seg in self.segments])
+        if sure is False:
+            return outside_clip_volume(positions, self.columns.get("a_slot"), *slots)
+        if sure.all():
+            return None
+        outside = np.zeros(len(positions), bool)
+        for (_, first, count), inside in zip(self.segments, sure.tolist()):
+            if not inside and count:
+                outside[first:first + count] = outside_clip_volume(
+                    positions[first:first + count], None, *slots)
+        return outside
 
     def clip_coordinates(self, slots):
         """(4, n) clip-space positions of the vertices under ``slots``."""

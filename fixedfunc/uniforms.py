@@ -204,7 +204,7 @@ def light_values(lt):
     }
 
 
-def object_lights(lights, matrices):
+def object_lights(lights, matrices, enabled=range(8)):
     """u_light_object for a draw of one matrix slot: the directions towards
     the directional lights (0-7) and their half vectors (8-15) that
     lighting_pars.glsl's object-space lighting reads, as it would compute
@@ -213,7 +213,8 @@ def object_lights(lights, matrices):
     and NORMALIZE_3FV of that plus the eye's z axis in object space, each
     product and sum in GLfloat in the shader's (and Mesa's CPU) order.  The
     eye-space ones where the slot does not light in object space.
-    ``lights``/``matrices``: light_values' and slot_matrices' bytes."""
+    ``lights``/``matrices``: light_values' and slot_matrices' bytes;
+    ``enabled``: the lights to form (the others are never read)."""
     normal = struct.unpack("16f", matrices["u_normal"][:64])
     eye = struct.unpack("32f", lights["u_light_eye"])
     out = np.zeros((16, 4), np.float32)
@@ -224,7 +225,7 @@ def object_lights(lights, matrices):
     f32, normalize = matrix.f32, matrix.normalize3fv
     mv = struct.unpack("16f", matrices["u_modelview"][:64])
     z = (mv[2], mv[6], mv[10])
-    for i in range(8):
+    for i in enabled:
         e = eye[4 * i:4 * i + 3]
         d = normalize(tuple(f32(f32(f32(normal[4 * r] * e[0]) + f32(normal[4 * r + 1] * e[1]))
                                 + f32(normal[4 * r + 2] * e[2])) for r in range(3)))
