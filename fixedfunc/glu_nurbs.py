@@ -21,8 +21,8 @@ partials when a normal callback is set), patch by patch in its order.
 
 Trimming: a loop round the domain's edge gives the patches libGLU's edges
 (exact); holes are cut approximately (ear clipping in the cells a trimming
-curve crosses, where libGLU runs its sampleMonoPoly).  Not reproduced: the
-trimming-geometry errors (28-31).
+curve crosses, where libGLU runs its sampleMonoPoly); open, unconnected
+or self-intersecting loops are drawn otherwise than libGLU's odd ways.
 """
 import math
 import struct
@@ -1385,17 +1385,19 @@ def _slice_rect(rect, sides, pl, wire, holes=None):
             _out.grid_mesh2(n_u - 1, u_val[0], u_val[-1], n_v - 1, v_val[-1], v_val[0], wire)
 
 
-def _outline_rect(s0, s1, t0, t1, pl, upper):
+def _outline_rect(s0, s1, t0, t1, pl, upper, border=None):
     """GLU_OUTLINE_PATCH: Subdivider::outline, each boundary arc a line strip
     of its points backwards, going round the loop backwards from the bin's
     first arc: the left arc in a patch that was the upper side of its last
     split in t, the right arc in one that was the lower side (a bin is a
-    stack; the order observed on libGLU, for every grid of patches tried)."""
+    stack; the order observed on libGLU, for every grid of patches tried).
+    A side on a trim loop round the domain's edge keeps the loop's points."""
     s, t = pl.pspec
-    arcs = [[(u, t0) for u in _pwl_up(s0, s1, s.sidestep[0])],
-            [(s1, v) for v in _pwl_up(t0, t1, t.sidestep[1])],
-            [(u, t1) for u in _pwl_down(s1, s0, s.sidestep[1])],
-            [(s0, v) for v in _pwl_down(t1, t0, t.sidestep[0])]]
+    sides = _initial_sides(s0, s1, t0, t1, border)
+    arcs = [[(u, t0) for u in (sides["bottom"] or _pwl_up(s0, s1, s.sidestep[0]))],
+            [(s1, v) for v in (sides["right"] or _pwl_up(t0, t1, t.sidestep[1]))],
+            [(u, t1) for u in (sides["top"] or _pwl_down(s1, s0, s.sidestep[1]))],
+            [(s0, v) for v in (sides["left"] or _pwl_down(t1, t0, t.sidestep[0]))]]
     for k in ((3, 2, 1, 0) if upper else (1, 0, 3, 2)):
         if len(arcs[k]) >= 2:
             _out.line(arcs[k][::-1])
@@ -1545,7 +1547,7 @@ def _render_trimmed(s0, s1, t0, t1, pl, wire, loops):
                 if _inside(loops, (cell[0] + cell[1]) / 2, (cell[2] + cell[3]) / 2):
                     run = [i, i + 1, j] if run is None else [run[0], i + 1, j]
                     continue
-            elif True:
+            else:
                 _trapezoids(cell, clipped, loops)
             if run is not None:
                 clean_runs.append(run)
@@ -2344,7 +2346,7 @@ class GLUnurbs:
                 if loops is not None:
                     _render_trimmed(pta[0], ptb[0], pta[1], ptb[1], pl, wire, loops)
                 elif self._display == _N_OUTLINE_PATCH:
-                    _outline_rect(pta[0], ptb[0], pta[1], ptb[1], pl, upper[j + 1])
+                    _outline_rect(pta[0], ptb[0], pta[1], ptb[1], pl, upper[j + 1], border)
                 else:
                     rect = (pta[0], ptb[0], pta[1], ptb[1])
                     order = (("left", "top", "right", "bottom") if upper[j + 1]
