@@ -70,6 +70,11 @@ CONSTANTS_BY_CODE = {
 }
 
 
+class NullFunctionError(Error):
+    """Calling a GL function the context does not provide (PyOpenGL's
+    OpenGL.error.NullFunctionError; ``fixedfunc run`` gives it that name)."""
+
+
 class NoCurrentContextError(Error):
     """A gl function was called while no fixedfunc context is current."""
 

@@ -141,8 +141,7 @@ def _error_module(name):
     from fixedfunc import errors
     mod = _Proxy(name)
 
-    class NullFunctionError(errors.Error):
-        """Calling a GL function the context does not provide."""
+    NullFunctionError = errors.NullFunctionError  # (absentgl's null functions raise it)
 
     class CopyError(errors.Error):
         """An array had to be copied (PyOpenGL's ERROR_ON_COPY)."""

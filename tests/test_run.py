@@ -288,9 +288,9 @@ def test_extension_modules_serve_pyopengls_suffixed_names():
 
 
 @pytest.mark.parametrize("source,name", [
-    ("from OpenGL.GL import *\nglConvolutionFilter2D(0)\n", "OpenGL.GL.glConvolutionFilter2D"),
-    ("from OpenGL.GL import glBegin, glColorTable\n", "OpenGL.GL.glColorTable"),
-    ("import OpenGL.GL as gl\ngl.glHistogram(0, 0)\n", "OpenGL.GL.glHistogram"),
+    ("from OpenGL.GL import *\nglTexStorage2D(0)\n", "OpenGL.GL.glTexStorage2D"),
+    ("from OpenGL.GL import glBegin, glGenVertexArrays\n", "OpenGL.GL.glGenVertexArrays"),
+    ("import OpenGL.GL as gl\ngl.glDrawArraysInstanced(0, 0)\n", "OpenGL.GL.glDrawArraysInstanced"),
     ("from OpenGL.GL.shaders import glGetProgramBinary\n", "OpenGL.GL.shaders.glGetProgramBinary"),
     ("from OpenGL.GLUT import *\nglutGameModeString('x')\n", "OpenGL.GLUT.glutGameModeString"),
     ("import OpenGL.GLE\n", "OpenGL.GLE"),
@@ -423,21 +423,21 @@ def test_console_script_runs_too(tmp_path):
 def test_check_lists_missing_names_grouped_by_module(tmp_path):
     (tmp_path / "helpers.py").write_text(
         "from OpenGL.GL import *\n"
-        "def upload():\n    glColorTable(0, GL_RGB, 1, GL_RGB, GL_UNSIGNED_BYTE, b'abc')\n"
+        "def upload():\n    glTexStorage3D(0, 1, GL_RGB8, 1, 1, 1)\n"
         "def glMyHelper():\n    pass\n")
     (tmp_path / "prog.py").write_text(
         "from OpenGL.GL import *\nfrom OpenGL.GLU import *\nfrom OpenGL.GLUT import *\n"
         "import OpenGL.GL as gl\nfrom OpenGL import GL\nfrom helpers import *\n"
         "from OpenGL.GL.NV.fence import glGenFencesNV\n"
-        "gl.glHistogram(0, 8, GL_RGB, 0)\nGL.glMinmax(0, GL_RGB, 0)\n"
+        "gl.glTexStorage2D(0, 8, GL_RGB, 0)\nGL.glBindVertexArray(0)\n"
         "glBegin(GL_QUADS)\nglEnd()\ngluNurbsCurve(1)\nglutGameModeString('x')\n"
         "glMyHelper()\nglutInit()\n")
     r = run("check", "prog.py", cwd=tmp_path)
     assert r.returncode == 1, r.stderr
     assert r.stdout.splitlines() == [
         "prog.py: fixedfunc lacks 5 names it uses",
-        "  OpenGL.GL: glColorTable (helpers.py:3), glHistogram (prog.py:8), "
-        "glMinmax (prog.py:9)",
+        "  OpenGL.GL: glBindVertexArray (prog.py:9), glTexStorage2D (prog.py:8), "
+        "glTexStorage3D (helpers.py:3)",
         "  OpenGL.GL.NV.fence: glGenFencesNV (prog.py:7)",
         "  OpenGL.GLUT: glutGameModeString (prog.py:13)",
     ]

@@ -360,7 +360,8 @@ def test_interleaved_stride_and_buffer(check, fmt):
 # -- 5. what fixedfunc still lacks of PyOpenGL's GL 1.0-2.1 and GLU --------------------------
 # README "What is still absent" lists these, grouped, with the reasons.  A
 # name that goes missing fails this test; so does one that is added (drop
-# it from here and from the README).
+# it from here and from the README).  ARB_imaging's functions are null
+# functions, as PyOpenGL gives them on Mesa 22.3 (test_imaging_as_on_mesa).
 IMAGING = frozenset((
     "glColorSubTable glColorTable glColorTableParameterfv glColorTableParameteriv "
     "glConvolutionFilter1D glConvolutionFilter2D glConvolutionParameterf "
@@ -371,7 +372,7 @@ IMAGING = frozenset((
     "glGetHistogram glGetHistogramParameterfv glGetHistogramParameteriv glGetMinmax "
     "glGetMinmaxParameterfv glGetMinmaxParameteriv glGetSeparableFilter glHistogram "
     "glMinmax glResetHistogram glResetMinmax glSeparableFilter2D").split())
-ABSENT_GL = IMAGING
+ABSENT_GL = set()
 ABSENT_GLU = set()
 
 
@@ -403,6 +404,60 @@ def test_what_is_still_absent(tmp_path):
     assert set(missing) <= {"OpenGL.GL", "OpenGL.GLU"}
     assert set(missing.get("OpenGL.GL", ())) == ABSENT_GL
     assert set(missing.get("OpenGL.GLU", ())) == ABSENT_GLU
+
+
+def test_imaging_as_on_mesa():
+    """ARB_imaging on Mesa 22.3 (no GL_ARB_imaging): every function false under
+    bool() and a NullFunctionError with PyOpenGL's words when called (also
+    through OpenGL.GL.ARB.imaging), and each of its enums, in the calls that
+    take a cap, a target or a query, gives Mesa's error."""
+    import OpenGL.GL.ARB.imaging as ARB_IMAGING
+    from fixedfunc import gl
+
+    enums = sorted(n for n in dir(ARB_IMAGING) if n.startswith("GL_")
+                   and isinstance(getattr(ARB_IMAGING, n), int)
+                   and n in {"GL_COLOR_TABLE", "GL_CONVOLUTION_1D", "GL_CONVOLUTION_2D",
+                             "GL_SEPARABLE_2D", "GL_HISTOGRAM", "GL_MINMAX",
+                             "GL_POST_CONVOLUTION_COLOR_TABLE",
+                             "GL_POST_COLOR_MATRIX_COLOR_TABLE", "GL_COLOR_MATRIX",
+                             "GL_MAX_CONVOLUTION_WIDTH", "GL_COLOR_MATRIX_STACK_DEPTH",
+                             "GL_POST_CONVOLUTION_RED_SCALE", "GL_HISTOGRAM_WIDTH"})
+
+    def probe(g, glu):
+        out = []
+        for name in IMAGING:
+            fn = getattr(g, name)
+            try:
+                fn(*([0] * 12))
+                out.append((name, bool(fn), "no error"))
+            except Exception as exc:  # noqa: BLE001 (PyOpenGL's NullFunctionError, or ours)
+                out.append((name, bool(fn), type(exc).__name__, str(exc)))
+        for name in enums:
+            value = getattr(g, name)
+            assert int(value) == int(getattr(ARB_IMAGING, name))
+            row = [name]
+            g.glGetError()
+            for call in (lambda: g.glEnable(value), lambda: g.glIsEnabled(value),
+                         lambda: g.glGetIntegerv(value), lambda: g.glTexParameteri(value, 0x2801, 0x2600)):
+                try:
+                    call()
+                    row.append(g.glGetError())
+                except Exception as exc:  # noqa: BLE001 checking on: the GLError's code
+                    row.append(getattr(exc, "err", type(exc).__name__))
+            out.append(tuple(row))
+        return out
+
+    expected, actual = run_mesa(probe), run_fixedfunc(probe)
+    n = len(IMAGING)
+    assert actual[n:] == expected[n:] and len(enums) == 13
+    # PyOpenGL converts some arguments before it finds the function null (an
+    # image argument of 0 is a KeyError there): those rows compare bool() only
+    null = [i for i, r in enumerate(expected[:n]) if r[2] == "NullFunctionError"]
+    assert len(null) >= 20
+    assert [actual[i] for i in null] == [expected[i] for i in null]
+    assert [r[:2] for r in actual[:n]] == [r[:2] for r in expected[:n]] == \
+        [(name, False) for name in IMAGING]
+    assert not gl.glHistogram and gl.glHistogram.__name__ == "glHistogram"
 
 
 def test_version_checks_as_mesa():
