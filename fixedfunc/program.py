@@ -122,7 +122,7 @@ def make_key(flat, unfilled=0, points=False, lighting=None, palette=False, color
                                 or "point_smooth_unfilled" in raster)  # (not snapped)
     return ProgramKey(int(bool(flat)), int(unfilled),
                       int(bool(points or (unfilled == GL_POINT and not sprites))),
-                      lighting, int(bool(palette)), int(bool(color_current) and not lit),
+                      lighting, 2 if palette == 2 else int(bool(palette)), int(bool(color_current) and not lit),
                       int(bool(phong) and lit and not flat), texture,
                       *(features.get(f) or None for f in FEATURE_FIELDS))
 
@@ -169,6 +169,8 @@ def defines(key):
         lines.append("#define FF_POINTS 1")
     if key.palette:
         lines.append("#define FF_PALETTE 1")
+    if key.palette == 2:  # (instances, one slot each: renderer.draw_list)
+        lines.append("#define FF_INSTANCED 1")
     if key.color_current:
         lines.append("#define FF_COLOR_CURRENT 1")
     lt = key.lighting
@@ -225,7 +227,7 @@ def defines(key):
 def attributes(key):
     """The attributes a program for ``key`` reads, in packing order."""
     names = {"a_position", "a_color"}
-    if key.palette:
+    if key.palette == 1:
         names.add("a_slot")
     if key.unfilled:
         names.add("a_edge")

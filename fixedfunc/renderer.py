@@ -607,7 +607,8 @@ class Renderer:
         if self.capture is not None:  # (GL_SELECT: nothing is drawn)
             return self.capture(self, cls, source, slots, slot_serial)
         s = self.state
-        palette = len(slots[0]) > 1
+        # (instances of a list call: each its slot, by gl_InstanceID)
+        palette = (2 if self._instances > 1 else 1) if len(slots[0]) > 1 else 0
         # The color is the current color, not interpolated (program.make_key).
         self._color_current = source.color_current
         self._array_colors = getattr(source, "array_colors", False)

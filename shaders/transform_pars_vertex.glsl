@@ -4,7 +4,11 @@
 // modelview for each, formed on the CPU, and a_slot says which applies.
 // A draw with one matrix state reads slot 0 and needs no a_slot.
 in vec4 a_position;
-#ifdef FF_PALETTE
+#if defined(FF_INSTANCED)
+// An instanced draw of display-list calls: instance i is slot i (one index
+// for the whole instance, which llvmpipe keeps scalar, not per vertex).
+#define FF_SLOT gl_InstanceID
+#elif defined(FF_PALETTE)
 in float a_slot;
 #define FF_SLOT int(a_slot)
 #else
