@@ -16,12 +16,16 @@ from pathlib import Path
 
 import numpy as np
 
-# Tolerances of the reference tests (issue [1]): at most 1% of the pixels may
-# differ by more than 3/255 in any channel, and the mean absolute difference
-# over all channels must stay under 1/255.
-MAX_OFF_FRACTION = 0.01
-OFF_THRESHOLD = 3
-MAX_MEAN = 1.0
+# The reference tests are exact (issue [14]): every channel of every pixel
+# equals Mesa's.  A test that allows a difference names it and its cause:
+# ``tol`` (the largest channel difference allowed, in 1/255 steps),
+# ``max_off_fraction`` (the share of pixels that may differ by more than
+# ``tol``) and ``why`` (the reason, required with either).
+
+
+class AllowanceWithoutReason(TypeError):
+    """A comparison was given a tolerance but not its cause (``why=``)."""
+
 
 # PyOpenGL 4 reads errors through a GL_KHR_debug callback per context, keyed
 # by the context's handle.  The reference makes a fresh context per scene,
@@ -51,14 +55,45 @@ def _save(img, path):
     Image.fromarray(np.ascontiguousarray(img, dtype=np.uint8), "RGBA").save(path)
 
 
-def compare_images(expected, actual, name="image", *, max_off_fraction=MAX_OFF_FRACTION,
-                   off_threshold=OFF_THRESHOLD, max_mean=MAX_MEAN, allow_blank=False,
-                   results_dir=None):
+def _allowance(tol, off_threshold, max_off_fraction, why):
+    """The threshold of a comparison; refuses a looser one without its reason."""
+    if tol is not None and off_threshold is not None and tol != off_threshold:
+        raise TypeError("give tol or off_threshold (the same thing), not both")
+    threshold = tol if tol is not None else (off_threshold or 0)
+    if (threshold or max_off_fraction) and not (isinstance(why, str) and why.strip()):
+        raise AllowanceWithoutReason(
+            f"an image comparison allows a difference (tol={threshold}, max_off_fraction="
+            f"{max_off_fraction}) without its cause: pass why='...' naming it")
+    return threshold
+
+
+def _log_comparison(name, diff, expected, threshold):
+    """With FIXEDFUNC_COMPARE_LOG=path, one line per comparison is appended
+    there: the test, the name, the largest difference, the pixels that differ
+    at all, the size and the threshold (how the suite is measured)."""
+    log = os.environ.get("FIXEDFUNC_COMPARE_LOG")
+    if log:
+        with open(log, "a") as f:
+            f.write(f"{os.environ.get('PYTEST_CURRENT_TEST', '?')}\t{name}\t{int(diff.max())}\t"
+                    f"{int(diff.any(axis=-1).sum())}\t{expected.shape[1]}x{expected.shape[0]}\t"
+                    f"{threshold}\n")
+
+
+def compare_images(expected, actual, name="image", *, tol=None, why=None, max_off_fraction=0.0,
+                   off_threshold=None, max_mean=None, allow_blank=False, results_dir=None):
     """None when ``actual`` matches ``expected``, else a report string.
 
-    Both are uint8 (H, W, 4) arrays.  On a mismatch the three PNGs are written
-    to ``results_dir`` (default ``test-results/``) and named in the report.
+    Both are uint8 (H, W, 4) arrays.  They match when every channel of every
+    pixel is equal, unless the caller allows more: ``tol``, the largest
+    difference in any channel (``off_threshold`` is its older name), and
+    ``max_off_fraction``, the share of pixels that may differ by more than
+    ``tol``; either needs ``why``, the cause, or AllowanceWithoutReason is
+    raised.  ``max_mean`` optionally caps the mean difference.  Blank frames
+    never match unless ``allow_blank``.  On a mismatch the three PNGs are
+    written to ``results_dir`` (default ``test-results/``) and named in the
+    report.
     """
+    threshold = _allowance(tol, off_threshold, max_off_fraction, why)
     expected = np.asarray(expected)
     actual = np.asarray(actual)
     problems = []
@@ -71,13 +106,20 @@ def compare_images(expected, actual, name="image", *, max_off_fraction=MAX_OFF_F
             if image_is_blank(actual):
                 problems.append("the fixedfunc frame is blank")
         diff = np.abs(expected.astype(np.int16) - actual.astype(np.int16))
-        off = (diff > off_threshold).any(axis=-1)
-        frac = float(off.mean())
+        _log_comparison(name, diff, expected, threshold)
+        off = diff.max(axis=-1) > threshold
+        count = int(off.sum())
+        if count > max_off_fraction * off.size:
+            y, x = (int(v) for v in np.argwhere(off)[0])
+            allowed = (f"allowed {max_off_fraction:.2%}: {why}" if max_off_fraction
+                       else f"allowed none: {why}" if threshold else "exact")
+            problems.append(
+                f"{count} of {off.size} pixels differ by more than {threshold}/255 "
+                f"({allowed}); max difference {int(diff.max())}; first at x={x}, y={y} "
+                f"(top row 0): expected {tuple(int(v) for v in expected[y, x])}, got "
+                f"{tuple(int(v) for v in actual[y, x])}")
         mean = float(diff.mean())
-        if frac > max_off_fraction:
-            problems.append(f"{frac:.2%} of pixels differ by more than {off_threshold}/255 "
-                            f"(allowed {max_off_fraction:.2%}); max difference {int(diff.max())}")
-        if mean >= max_mean:
+        if max_mean is not None and mean >= max_mean:
             problems.append(f"mean difference {mean:.3f}/255 (allowed < {max_mean})")
     if not problems:
         return None
@@ -264,7 +306,9 @@ def run_fixedfunc(fn, backend="auto", width=16, height=16):
 
 
 def check_scene(scene, width=64, height=64, backend="auto", name=None, samples=0, **tolerances):
-    """Render ``scene`` on Mesa and on fixedfunc and assert they match."""
+    """Render ``scene`` on Mesa and on fixedfunc and assert they match: bit for
+    bit unless ``tolerances`` (compare_images's ``tol``, ``max_off_fraction``,
+    ``max_mean``) allow more, with ``why``, their cause."""
     name = name or getattr(scene, "__name__", "scene")
     expected = render_mesa(scene, width, height, samples)
     actual = render_fixedfunc(scene, width, height, backend, samples)
@@ -356,12 +400,13 @@ def _failure_images(expected, actual, name, out):
     return paths
 
 
-def _difference_report(expected, actual, tol):
+def _difference_report(expected, actual, tol, name="image"):
     """None when every channel of every pixel is within ``tol``; else what differs."""
     if expected.shape != actual.shape:
         return (f"sizes differ: the baseline is {expected.shape[1]}x{expected.shape[0]}, the "
                 f"frame {actual.shape[1]}x{actual.shape[0]}")
     diff = np.abs(expected.astype(np.int16) - actual.astype(np.int16))
+    _log_comparison(name, diff, expected, tol)
     off = diff.max(axis=-1) > tol
     if not off.any():
         return None
@@ -414,7 +459,7 @@ def assert_render_matches(frame, baseline, tol=0, *, name=None, allow_blank=Fals
                               " Run pytest --fixedfunc-update-baselines (or set "
                               "FIXEDFUNC_UPDATE_BASELINES=1) to write it")
     expected = _as_frame(path)
-    report = _difference_report(expected, actual, tol)
+    report = _difference_report(expected, actual, tol, name)
     if report is None:
         return
     if update_baselines():
@@ -467,7 +512,7 @@ def check_gl_equal(reference="mesa", *, width=64, height=64, tol=0, backend="aut
                     if image_is_blank(img):
                         raise ImageMismatch(f"{name}: the {side} frame is blank (one color):"
                                             " the scene tests nothing")
-            report = _difference_report(expected, actual, tol)
+            report = _difference_report(expected, actual, tol, name)
             if report is not None:
                 _fail(name, report + " (expected: Mesa)", expected, actual, None)
 

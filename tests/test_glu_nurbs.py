@@ -279,7 +279,8 @@ def test_trimmed_hole_at_an_allowance(check):
     cells' outline and the curve's points, the rest as libGLU draws it.  The
     hole's edge and the shading next to it differ: up to 4% of the pixels
     (3.1% here), the mean difference under the suite's 1/255."""
-    check(_trim_c, 128, 128, max_off_fraction=0.04)
+    check(_trim_c, 128, 128, tol=3, max_off_fraction=0.04, max_mean=1.0,
+          why="libGLU's sampleMonoPoly (not ported) against ear clipping at the hole")
 
 
 def test_display_list_compiles_the_evaluator_calls(check):

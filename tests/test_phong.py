@@ -13,8 +13,9 @@ light the same inputs.
 They cannot agree to the bit: fixedfunc's inputs are interpolated by the
 rasterizer in float, Mesa's computed in Python in double, and a color near
 a rounding boundary of the 8-bit frame then lands on either side of it.
-The bound below (measured: at most 1/255 in any channel, a mean far below
-1/255) is that rounding and nothing else.
+The tests that meet it allow 1/255 in any channel (measured: at most 15
+pixels, a mean far below 1/255), that rounding and nothing else; the rest
+are exact.
 """
 import numpy as np
 import pytest
@@ -29,6 +30,8 @@ CORNERS = np.array([(0.5, 0.5), (W - 0.5, 0.5), (W - 0.5, H - 0.5), (0.5, H - 0.
 TRIANGLES = ((0, 1, 2), (0, 2, 3))
 MAX_DIFF = 1       # /255, in any channel of any pixel (the rounding above)
 MAX_MEAN = 0.05    # /255, over all pixels and channels
+ROUNDING = ("inputs interpolated in float by the rasterizer against Mesa's computed in "
+            "double: a color at an 8-bit rounding boundary lands either side (module doc)")
 
 
 # -- the surfaces --------------------------------------------------------------------
@@ -153,11 +156,12 @@ def _render(setup, patch, backend, shade):
     return testing.render_mesa(mesa, W, H), testing.render_fixedfunc(ours, W, H, backend)
 
 
-def assert_close(expected, actual, name, max_diff=MAX_DIFF, max_mean=MAX_MEAN):
-    """At most ``max_diff``/255 off anywhere, a mean under ``max_mean``; not blank
-    (compare_images writes the three PNGs when it fails)."""
-    report = testing.compare_images(expected, actual, name, max_off_fraction=0.0,
-                                    off_threshold=max_diff, max_mean=max_mean)
+def assert_close(expected, actual, name, max_diff=0, max_mean=MAX_MEAN, why=None):
+    """Exact, or at most ``max_diff``/255 off anywhere for the cause ``why``, a
+    mean under ``max_mean``; not blank (compare_images writes the three PNGs
+    when it fails)."""
+    report = testing.compare_images(expected, actual, name, tol=max_diff, why=why,
+                                    max_mean=max_mean)
     assert report is None, report
 
 
@@ -258,7 +262,9 @@ SCENES = {
 def test_phong_is_mesa_lighting_every_pixel(backend, name):
     setup, patch = SCENES[name]
     expected, actual = _render(setup, patch, backend, GL_PHONG_WIN)
-    assert_close(expected, actual, f"phong-{name}-{backend}")
+    rounded = name in ("color_material", "separate_specular")  # (2 pixels each)
+    assert_close(expected, actual, f"phong-{name}-{backend}", max_diff=MAX_DIFF if rounded else 0,
+                 why=ROUNDING if rounded else None)
 
 
 def test_spot_cone_edge_inside_the_patch(backend):
@@ -273,7 +279,7 @@ def test_spot_cone_edge_inside_the_patch(backend):
     assert edge.sum() <= 4, edge.sum()
     lit = (expected[..., :3] > 40).any(-1)
     assert 200 < lit.sum() < W * H - 200  # the cone's edge is in the picture
-    assert_close(expected, actual, f"phong-spot-edge-{backend}", max_diff=255, max_mean=0.5)
+    assert_close(expected, actual, f"phong-spot-edge-{backend}")
 
 
 def test_differs_from_gouraud_on_the_same_triangles(backend):
@@ -384,7 +390,7 @@ def test_lines_are_lit_per_fragment(backend):
         gl.glShadeModel(GL_PHONG_WIN)
         scene(False)(gl, glu)
     actual = testing.render_fixedfunc(ours, W, H, backend)
-    assert_close(expected, actual, f"phong-lines-{backend}")
+    assert_close(expected, actual, f"phong-lines-{backend}", max_diff=MAX_DIFF, why=ROUNDING)
 
 
 @pytest.mark.parametrize("case", ["front", "back_two_sided", "clipped"])
@@ -436,7 +442,8 @@ def test_unfilled_polygons_are_lit_per_fragment(backend, case):
             gl.glEnd()
     expected = testing.render_mesa(mesa, W, H)
     actual = testing.render_fixedfunc(ours, W, H, backend)
-    assert_close(expected, actual, f"phong-unfilled-{case}-{backend}")
+    assert_close(expected, actual, f"phong-unfilled-{case}-{backend}", max_diff=MAX_DIFF,
+                 why=ROUNDING)
 
 
 # -- state, queries, attributes, lists, errors ----------------------------------------

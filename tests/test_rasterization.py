@@ -235,9 +235,10 @@ def test_line_stipple_flat_perspective_depth(check):
     # fragment stage divides by it itself (FF_MANUAL_PERSPECTIVE), which
     # matches Mesa on all but one pixel of the smooth loop (127 where Mesa
     # has 128; not traced yet).  Coverage, depth and the flat loop are exact.
-    expected, _ = check(scene, 64, 64, off_threshold=1, max_off_fraction=0.0)
+    why = "one pixel of the smooth loop rounds to 127 where Mesa has 128 (1/w, not traced)"
+    expected, _ = check(scene, 64, 64, tol=1, why=why)
     _not_uniform(expected)
-    check(scene, 64, 64, off_threshold=0, max_off_fraction=1.5 / (64 * 64))
+    check(scene, 64, 64, max_off_fraction=1.5 / (64 * 64), why=why)
 
 
 @pytest.mark.parametrize("smooth", [False, True])

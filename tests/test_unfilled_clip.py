@@ -95,8 +95,7 @@ def test_front_and_back(backend, modes, shade):
                   (0.1, 1, 1), (0.9, 0.6, 0.3)]
         _draw(gl, "GL_TRIANGLE_STRIP", list(zip(pts, colors)))
     smooth = shade == "GL_SMOOTH"
-    _exact(scene, backend, f"uclip-faces-{modes[0]}-{modes[1]}-{shade}",
-           off_threshold=1 if smooth else 0, max_off_fraction=0.01 if smooth else 0.0)
+    _exact(scene, backend, f"uclip-faces-{modes[0]}-{modes[1]}-{shade}")
 
 
 @pytest.mark.parametrize("fill", ["GL_LINE", "GL_POINT"])
