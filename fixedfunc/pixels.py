@@ -169,6 +169,14 @@ _add(GL_DEPTH_COMPONENT, "same", GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24,
 # is GL_DEPTH_COMPONENT); the stencil is stored, never read
 _add(GL_DEPTH_COMPONENT, GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_DEPTH24_STENCIL8)
 _add(GL_DEPTH_COMPONENT, GL_DEPTH32F_STENCIL8, GL_DEPTH32F_STENCIL8)
+# The specific compressed formats glTexImage takes with uncompressed data
+# (Mesa's compat profile compresses them with the same encoders core Mesa
+# uses): S3TC, RGTC, BPTC, FXT1.  (ETC2, EAC and ASTC are glCompressedTexImage
+# only: texture.py.)
+_add(GL_RGB, "same", 0x83F0, 0x8E8E, 0x8E8F, 0x86B0)       # DXT1, BPTC float, FXT1 RGB
+_add(GL_RGBA, "same", 0x83F1, 0x83F2, 0x83F3, 0x8E8C, 0x8E8D, 0x86B1)  # DXT1A/3/5, BPTC, FXT1
+_add(GL_RED, "same", 0x8DBB, 0x8DBC)                       # RGTC1 (signed)
+_add(GL_RG, "same", 0x8DBD, 0x8DBE)                        # RGTC2 (signed)
 _add(GL_RED, None, GL_RED)
 _add(GL_RED, "same", GL_R8, GL_R16, GL_R16F, GL_R32F, GL_COMPRESSED_RED)
 _add(GL_RG, None, GL_RG)

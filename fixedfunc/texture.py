@@ -1172,6 +1172,8 @@ class _Images:
         if code:
             return err(code)
         base = pixels.base_internal_format(internal)
+        if base is None and internal in COMPRESSED_ONLY:
+            base = COMPRESSED[internal][0]
         if base is None:
             return err(GL_INVALID_VALUE)
         code = pixels.check_internal_with_format(base, format, type_)
@@ -1179,6 +1181,11 @@ class _Images:
             return err(code)
         if base == GL_DEPTH_COMPONENT and obj.target == GL_TEXTURE_3D:
             return err(GL_INVALID_OPERATION)
+        if internal in COMPRESSED or internal in COMPRESSED_ONLY:  # (texture_error_check)
+            if dims == 1 or (dims == 3 and internal not in COMPRESSED_3D):
+                return err(GL_INVALID_ENUM)  # (_mesa_target_can_be_compressed)
+            if internal in COMPRESSED_ONLY:
+                return err(GL_INVALID_OPERATION)  # (compressedteximage_only_format)
         ok = _legal_dimensions(target, level, width, height, depth, border)
         if proxy:
             obj.images[face][level] = TexImage(width, height, depth, border, internal, base,
@@ -1359,10 +1366,16 @@ class _Images:
         img = obj.images[face][level]
         if img is None:  # (Mesa's dimensions_error_check of a 0x0x0 image)
             return err(GL_INVALID_VALUE) if obj.target in (GL_TEXTURE_1D, GL_TEXTURE_2D) else b""
-        if img.internal not in COMPRESSED:
+        size = None
+        if img.internal in COMPRESSED:
+            size = compressed_size(img.internal, img.width, img.height, img.depth)
+        elif img.internal in CORE_COMPRESSED_GENERIC:  # (what core chose, as compat)
+            size = self.level_parameter(target, level, 0x86A0) if self.level_parameter(
+                target, level, GL_TEXTURE_COMPRESSED) == (1,) else None
+            size = None if size is None else size[0]
+        if size is None:
             return err(GL_INVALID_OPERATION)
         self.state.renderer.flush()
-        size = compressed_size(img.internal, img.width, img.height, img.depth)
         buf = (ctypes.c_ubyte * size)()
         raw = self._raw()
         self.core_texture(obj)
@@ -1590,7 +1603,29 @@ class _Images:
             return (img.height - (2 * b if dims >= 2 and img.height >= 3 else 0) if img else 0,)
         if pname == GL_TEXTURE_DEPTH:
             return (img.depth - (2 * b if dims == 3 and img.depth >= 3 else 0) if img else 0,)
+        if img is not None and target not in PROXY_OF and pname in (
+                GL_TEXTURE_INTERNAL_FORMAT, GL_TEXTURE_COMPRESSED, 0x86A0) and (
+                    img.internal in COMPRESSED or img.internal in CORE_COMPRESSED_GENERIC):
+            # (stored compressed, or maybe: core chose as compat chooses, and
+            # reports the compressed format it picked, or the base one)
+            self.core_texture(obj)
+            out = (ctypes.c_int * 1)()
+            t = obj.target if obj.target != GL_TEXTURE_CUBE_MAP else CUBE_FACES[face]
+            raw = self._raw()
+            raw.glGetTexLevelParameteriv(t, level, GL_TEXTURE_COMPRESSED, out)
+            if pname == GL_TEXTURE_COMPRESSED:
+                return (out[0],)
+            if pname == 0x86A0 and not out[0]:
+                return err(GL_INVALID_OPERATION)
+            raw.glGetTexLevelParameteriv(t, level, pname, out)
+            if pname == GL_TEXTURE_INTERNAL_FORMAT:
+                if img.internal in COMPRESSED:
+                    return (img.internal,)
+                return (CORE_TO_COMPAT_COMPRESSED.get(img.internal, {}).get(out[0], out[0]),)
+            return (out[0],)
         if pname == GL_TEXTURE_INTERNAL_FORMAT:  # (a missing image: GL_RGBA, GL 4.0's default)
+            if img is not None and img.internal in (0x84E9, 0x84EC) and target not in PROXY_OF:
+                return (img.base,)  # (COMPRESSED_ALPHA/INTENSITY: stored uncompressed)
             return (img.internal if img else GL_RGBA,)
         if pname == GL_TEXTURE_BORDER:
             return (img.border - b if img else 0,)
@@ -1663,6 +1698,16 @@ def _s3tc_names():
 S3TC_NAMES = _s3tc_names()
 
 
+# glCompressedTexImage only (compressedteximage_only_format, and llvmpipe has
+# no encoder for ASTC): glTexImage with them is GL_INVALID_OPERATION.
+COMPRESSED_ONLY = frozenset(f for f in COMPRESSED if 0x9270 <= f <= 0x9279 or 0x93B0 <= f <= 0x93DD)
+# The generic compressed formats core stores as given (pixels._INTERNAL
+# "same"): core picks the block format compat picks; GL_COMPRESSED_LUMINANCE
+# and _ALPHA are stored as RGTC (compat: LATC, the README), reported as LATC.
+CORE_COMPRESSED_GENERIC = frozenset((0x84ED, 0x84EE, 0x8C48, 0x8C49, 0x8225, 0x8226, 0x84EA,
+                                     0x84EB))
+CORE_TO_COMPAT_COMPRESSED = {0x84EA: {0x8DBB: 0x8C70, 0x1903: 0x1909},   # RGTC1 -> LATC1, RED -> L
+                             0x84EB: {0x8DBD: 0x8C72, 0x8227: 0x190A}}   # RGTC2 -> LATC2, RG -> LA
 # The formats Mesa 22.3 takes for 3D images (_mesa_target_can_be_compressed):
 # BPTC and ASTC.
 COMPRESSED_3D = frozenset((0x8E8C, 0x8E8D, 0x8E8E, 0x8E8F)) | frozenset(

@@ -215,3 +215,71 @@ def test_compressed_3d_texture_renders(check, fmt):
         at = (z * 4 + 3) * 16
         want[at:at + 16] = patch.tobytes()[(z - 1) * 16:z * 16]
     assert set(got.values()) == {bytes(want)}
+
+
+# -- glTexImage with compressed internal formats (compat compresses) --------------------
+@pytest.mark.parametrize("internal", [0x83F0, 0x83F3, 0x8DBB, 0x8E8C, "GL_COMPRESSED_RGB",
+                                      "GL_COMPRESSED_RGBA", "GL_COMPRESSED_LUMINANCE"],
+                         ids=["DXT1", "DXT5", "RGTC1", "BPTC", "RGB", "RGBA", "LUMINANCE"])
+def test_teximage_compresses_as_mesa(check, internal):
+    """glTexImage2D of RGBA bytes into a specific or generic compressed
+    format: Mesa's compat profile compresses with the encoders core Mesa
+    uses; the same blocks come back from glGetCompressedTexImage, the same
+    queries, and the same texels drawn."""
+    texels = (RNG.integers(0, 256, (8, 8, 4)) // 64 * 85).astype(np.uint8)
+    got = {}
+
+    def scene(GL, GLU):
+        fmt = getattr(GL, internal) if isinstance(internal, str) else internal
+        GL.glBindTexture(GL.GL_TEXTURE_2D, 1)
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+        GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, fmt, 8, 8, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, texels)
+        q = [int(GL.glGetTexLevelParameteriv(GL.GL_TEXTURE_2D, 0, p)) for p in (
+            GL.GL_TEXTURE_INTERNAL_FORMAT, GL.GL_TEXTURE_COMPRESSED,
+            GL.GL_TEXTURE_COMPRESSED_IMAGE_SIZE)]
+        blocks = np.zeros(q[2], np.uint8)
+        GL.glGetCompressedTexImage(GL.GL_TEXTURE_2D, 0, blocks)
+        got[GL.__name__] = (tuple(q), blocks.tobytes())
+        GL.glEnable(GL.GL_TEXTURE_2D)
+        GL.glBegin(GL.GL_QUADS)
+        for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+            GL.glTexCoord2f(s, t)
+            GL.glVertex2f(2 * s - 1, 2 * t - 1)
+        GL.glEnd()
+    check(scene, 16, 16, off_threshold=0, max_off_fraction=0.0)
+    assert len(set(got.values())) == 1, got.keys()
+
+
+def test_teximage_compressed_internal_formats_as_mesa():
+    """Every compressed internal format through glTexImage1D/2D/3D: Mesa's
+    errors (no 1D compressed format, BPTC/ASTC the 3D ones, ETC2/EAC/ASTC
+    for glCompressedTexImage only) and the level queries, the generic ones
+    reporting what Mesa chose (GL_COMPRESSED_LUMINANCE: LATC)."""
+    formats = (0x83F0, 0x83F1, 0x83F2, 0x83F3, 0x8DBB, 0x8DBD, 0x8E8C, 0x8E8E, 0x86B0, 0x9274,
+               0x9270, 0x93B0, 0x84ED, 0x84EE, 0x8225, 0x8226, 0x84EA, 0x84EB, 0x84E9, 0x84EC,
+               0x8C48, 0x8C49)
+
+    def fn(GL, GLU):
+        out = []
+        data = (np.arange(8 * 8 * 4) * 37 % 256).astype(np.uint8)
+        for fmt in formats:
+            GL.glBindTexture(GL.GL_TEXTURE_2D, 1)
+            row = [_err(GL, GL.glTexImage2D, GL.GL_TEXTURE_2D, 0, fmt, 8, 8, 0, GL.GL_RGBA,
+                        GL.GL_UNSIGNED_BYTE, data)]
+            row += [int(GL.glGetTexLevelParameteriv(GL.GL_TEXTURE_2D, 0, p)) for p in (
+                GL.GL_TEXTURE_INTERNAL_FORMAT, GL.GL_TEXTURE_COMPRESSED)]
+            GL.glBindTexture(GL.GL_TEXTURE_1D, 2)
+            row.append(_err(GL, GL.glTexImage1D, GL.GL_TEXTURE_1D, 0, fmt, 8, 0, GL.GL_RGBA,
+                            GL.GL_UNSIGNED_BYTE, data[:32]))
+            row.append(int(GL.glGetTexLevelParameteriv(GL.GL_TEXTURE_1D, 0,
+                                                        GL.GL_TEXTURE_INTERNAL_FORMAT)))
+            GL.glBindTexture(GL.GL_TEXTURE_3D, 3)
+            row.append(_err(GL, GL.glTexImage3D, GL.GL_TEXTURE_3D, 0, fmt, 4, 4, 2, 0, GL.GL_RGBA,
+                            GL.GL_UNSIGNED_BYTE, data[:128]))
+            row.append(int(GL.glGetTexLevelParameteriv(GL.GL_TEXTURE_3D, 0,
+                                                        GL.GL_TEXTURE_INTERNAL_FORMAT)))
+            out.append(row)
+        return out
+    expected = testing.run_mesa(fn)
+    assert expected[0][:3] == [0, 0x83F0, 1]
+    assert testing.run_fixedfunc(fn) == expected
