@@ -3103,7 +3103,7 @@ class _QuadricRecorder:
 def _quadric_calls(name, args, state):
     """The GL calls of quadric draw ``name(quad, *args)`` for a quadric in
     ``state`` ((normals, texture, orientation, draw style) as enum names)."""
-    from . import _quadrics
+    from . import glu_quadrics as _quadrics
     quad = _quadrics.GLUquadric()
     normals, texture, orientation, style = state
     quad.normals, quad.texture = getattr(_quadrics, normals), texture

@@ -17,7 +17,7 @@ from .glu_mipmap import *  # noqa: F401,F403  gluScaleImage, gluBuild*Mipmap*
 from .glu_nurbs import *  # noqa: F401,F403  gluNewNurbsRenderer, gluNurbsCurve, ...
 from .glu_tess import *  # noqa: F401,F403  the tessellator (gluNewTess, gluTess*)
 
-from ._quadrics import (GLU_ERROR, GLU_EXTENSIONS, GLU_FALSE, GLU_FILL,  # noqa: F401
+from .glu_quadrics import (GLU_ERROR, GLU_EXTENSIONS, GLU_FALSE, GLU_FILL,  # noqa: F401
                         GLU_FLAT, GLU_INCOMPATIBLE_GL_VERSION, GLU_INSIDE, GLU_INVALID_ENUM,
                         GLU_INVALID_OPERATION, GLU_INVALID_VALUE, GLU_LINE, GLU_NONE,
                         GLU_OUT_OF_MEMORY, GLU_OUTSIDE, GLU_POINT, GLU_SILHOUETTE, GLU_SMOOTH,

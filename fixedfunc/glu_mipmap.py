@@ -42,7 +42,7 @@ import re
 import numpy as np
 
 from . import gl as _gl
-from ._quadrics import (GLU_INVALID_ENUM, GLU_INVALID_OPERATION, GLU_INVALID_VALUE,
+from .glu_quadrics import (GLU_INVALID_ENUM, GLU_INVALID_OPERATION, GLU_INVALID_VALUE,
                         GLU_OUT_OF_MEMORY)
 from .matrix import f32 as _f
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import fixedfunc
-from fixedfunc import _quadrics, glu as ffglu, testing
+from fixedfunc import glu as ffglu, glu_quadrics as _quadrics, testing
 
 
 STYLES = ["GLU_FILL", "GLU_LINE", "GLU_SILHOUETTE", "GLU_POINT"]
@@ -141,7 +141,7 @@ def _lit_quadric(name, style, normals, orientation, flat=False):
 @pytest.mark.parametrize("name", ["sphere", "cylinder", "partial_disk"])
 def test_quadric_pictures(check, name, style, normals, orientation):
     # libGLU reads caches it never filled for flat normals in some styles
-    # (see fixedfunc/_quadrics.py): those draw garbage normals there.
+    # (see fixedfunc/glu_quadrics.py): those draw garbage normals there.
     if normals == "GLU_FLAT" and style in ("GLU_POINT", "GLU_SILHOUETTE") and name != "partial_disk":
         pytest.skip("libGLU's normals are uninitialized memory here")
     check(_lit_quadric(name, style, normals, orientation))
