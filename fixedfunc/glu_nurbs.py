@@ -20,9 +20,10 @@ insurfeval.cc: Bernstein coefficients and sums in GLfloat, normals from the
 partials when a normal callback is set), patch by patch in its order.
 
 Trimming: a loop round the domain's edge gives the patches libGLU's edges
-(exact); holes are cut approximately (ear clipping in the cells a trimming
-curve crosses, where libGLU runs its sampleMonoPoly); open, unconnected
-or self-intersecting loops are drawn otherwise than libGLU's odd ways.
+(exact); holes inside it get libGLU's monotone pieces, grids and inner
+glEvalMesh2 rows, the ring around them ear-clipped (where libGLU runs its
+sampleMonoPoly); other trims are cut cell by cell; open, unconnected or
+self-intersecting loops are drawn otherwise than libGLU's odd ways.
 """
 import math
 import struct
@@ -1109,6 +1110,20 @@ class _GLSink:
 _out = _GLSink
 
 
+class _Recorder:
+    """Holds a sink's calls until it is known they are wanted."""
+
+    def __init__(self):
+        self.calls = []
+
+    def __getattr__(self, name):
+        return lambda *args: self.calls.append((name, args))
+
+    def replay(self, sink):
+        for name, args in self.calls:
+            getattr(sink, name)(*args)
+
+
 def _eval_ustrip(upper, v_upper, lower, v_lower):
     """glsurfeval.cc evalUStrip: fans between two rows of increasing u."""
     n_upper, n_lower = len(upper), len(lower)
@@ -1420,37 +1435,106 @@ def _upper_leaves(n):
 
 
 # -- trimmed surfaces: an approximation (libGLU's slicer/sampleMonoPoly are not ported) --------
+def _power_matrix(order):
+    """ArcTessellator::gl_Bernstein[order - 1]: Bezier to power basis, the
+    highest power first."""
+    from math import comb
+    d = order - 1
+    return [[float(comb(d, j) * comb(d - j, (d - i) - j) * (-1) ** ((d - i) - j))
+             if d - i >= j else 0.0 for j in range(order)] for i in range(order)]
+
+
 def _sample_trim(quilt, rate):
-    """A NURBS trimming curve's Bezier segments, each at nsteps + 1 points."""
+    """Subdivider::tessellate of a NURBS trimming curve's Bezier arcs
+    (monotonizer.cc, arctess.cc): a linear arc as the pwl sides are made, a
+    curved one at size / (rate * 1/velocity) steps by Horner on its power
+    coefficients, in GLfloat, its ends exact."""
     md, q = quilt.mapdesc, quilt.qspec[0]
     out = []
     for seg in range(q["width"]):
         ps = q["offset"] + seg * q["order"] * q["stride"]
         cp = [quilt.cpts[ps + i * q["stride"]:ps + i * q["stride"] + md.ncoords]
               for i in range(q["order"])]
+        order = len(cp)
+        pts = md.project(cp) if md.rational else [p[:2] for p in cp]
+        velocity = _partial_velocity1(md, pts if pts else [p[:2] for p in cp], 1, 1.0)
+        arc_step = _f(1.0 / velocity) if velocity > 1.0 else 1.0
+        first = (_f(cp[0][0] / cp[0][2]), _f(cp[0][1] / cp[0][2])) if md.rational else \
+            (cp[0][0], cp[0][1])
+        last = (_f(cp[-1][0] / cp[-1][2]), _f(cp[-1][1] / cp[-1][2])) if md.rational else \
+            (cp[-1][0], cp[-1][1])
+        if order == 2:
+            (a, b), (c, d) = first, last
+            if a == c:
+                vals = _pwl_up(b, d, rate) if b < d else _pwl_down(b, d, rate)
+                out += [(a, v) for v in vals]
+            elif b == d:
+                vals = _pwl_up(a, c, rate) if a < c else _pwl_down(a, c, rate)
+                out += [(u, b) for u in vals]
+            else:
+                n = max(1, max(1 + int(_f(abs(_f(c - a)) / rate)), 1 + int(_f(abs(_f(d - b)) / rate))))
+                su, sv = _f(_f(c - a) / n), _f(_f(d - b) / n)
+                x, y = a, b
+                for _ in range(n):
+                    out.append((x, y))
+                    x, y = _f(x + su), _f(y + sv)
+                out.append(last)
+            continue
+        step = _f(rate * arc_step)
         us, vs = [p[0] for p in cp], [p[1] for p in cp]
-        size = max(max(us) - min(us), max(vs) - min(vs))
-        n = max(1, int(size / rate)) if rate > 0 else 1
-        for k in range(n + 1):
-            x = k / n
-            pts = [list(p) for p in cp]
-            for r in range(1, len(pts)):
-                for i in range(len(pts) - r):
-                    pts[i] = [a * (1 - x) + b * x for a, b in zip(pts[i], pts[i + 1])]
-            p = pts[0]
-            out.append((_f(p[0] / p[2]), _f(p[1] / p[2])) if md.rational else (_f(p[0]), _f(p[1])))
+        size = max(_f(max(us) - min(us)), _f(max(vs) - min(vs)))
+        n = int(_f(size / step)) if step > 0 else 1
+        n = max(n, 1)
+        dp = _f(1.0 / n)
+        mat = _power_matrix(order)
+        coords = range(3 if md.rational else 2)
+        power = []
+        for c in coords:
+            row = []
+            for i in range(order):
+                acc = 0.0
+                for j in range(order):
+                    acc = _f(acc + _f(mat[i][j] * cp[j][c]))
+                row.append(acc)
+            power.append(row)
+        out.append(first)
+        for k in range(1, n):
+            p = _f(dp * k)
+            vals = []
+            for row in power:
+                acc = row[0]
+                for i in range(1, order):
+                    acc = _f(_f(acc * p) + row[i])
+                vals.append(acc)
+            out.append((_f(vals[0] / vals[2]), _f(vals[1] / vals[2])) if md.rational
+                       else (vals[0], vals[1]))
+        out.append(last)
     return out
+
+
+def _trim_rate(quilts, sp, tp):
+    """Quilt::findRates: the trimming curves' step, the smallest patch step
+    per unit of domain (0.4 of the range to begin with)."""
+    rate = [_f(0.4 * _f(sp[-1] - sp[0])), _f(0.4 * _f(tp[-1] - tp[0]))]
+    for i in range(len(sp) - 1):
+        for j in range(len(tp) - 1):
+            pta, ptb = [sp[i], tp[j]], [sp[i + 1], tp[j + 1]]
+            pl = _Patchlist(quilts, pta, ptb)
+            pl.getstepsize()
+            for d in (0, 1):
+                edge = _f(min(abs(_f(ptb[d] - pta[d])), 1.0))
+                r = _f(pl.pspec[d].stepsize / edge)
+                if r < rate[d]:
+                    rate[d] = r
+    return min(rate)
 
 
 def _trim_loops(trims, quilts, sp, tp):
     """The trimming loops as closed polylines in the domain."""
-    rate = min(_f(0.4 * (sp[-1] - sp[0])), _f(0.4 * (tp[-1] - tp[0])))
     try:
-        pl = _Patchlist(quilts, [sp[0], tp[0]], [sp[1], tp[1]])
-        pl.getstepsize()
-        rate = min(rate, abs(pl.pspec[0].stepsize), abs(pl.pspec[1].stepsize))
+        rate = _trim_rate(quilts, sp, tp)
     except (ZeroDivisionError, IndexError):
-        pass
+        rate = min(_f(0.4 * (sp[-1] - sp[0])), _f(0.4 * (tp[-1] - tp[0])))
     loops = []
     for trim in trims:
         pts = []
@@ -1731,6 +1815,261 @@ def _trapezoids(cell, clipped, loops, outside=False):
                 continue
             _out.fan([(_f(left[1]), _f(y0)), (_f(right[1]), _f(y0)),
                       (_f(right[2]), _f(y1)), (_f(left[2]), _f(y1))])
+
+
+# -- holes the libGLU way, approximately: monotone slabs, gridWrap, blocks, the ring ---------
+def _ear_triangulate(outer, holes):
+    """Ear clipping of ``outer`` (counterclockwise) minus clockwise ``holes``
+    (each bridged to the outline in turn, rightmost first): triangles, or
+    None when it fails."""
+    poly = list(outer)
+    for hole in sorted(holes, key=lambda h: -max(p[0] for p in h)):
+        hole = list(hole)
+        if sum(_area2((0, 0), a, b) for a, b in zip(hole, hole[1:] + hole[:1])) > 0:
+            hole.reverse()
+        k = max(range(len(hole)), key=lambda n: (hole[n][0], -hole[n][1]))
+        h = hole[k]
+        edges = list(zip(poly, poly[1:] + poly[:1]))
+        for other in holes:
+            edges += list(zip(other, other[1:] + other[:1]))
+        best = None
+        for n, o in enumerate(poly):
+            if o[0] < h[0] or o == h:
+                continue
+            if any(_segments_cross(h, o, a, b) for a, b in edges
+                   if h not in (a, b) and o not in (a, b)):
+                continue
+            d = (o[0] - h[0]) ** 2 + (o[1] - h[1]) ** 2
+            if best is None or d < best[0]:
+                best = (d, n)
+        if best is None:
+            return None
+        n = best[1]
+        poly = poly[:n + 1] + hole[k:] + hole[:k + 1] + poly[n:]
+    tris = []
+    guard = 0
+    while len(poly) > 3 and guard < 20000:
+        guard += 1
+        m = len(poly)
+        for i in range(m):
+            a, b, c = poly[i - 1], poly[i], poly[(i + 1) % m]
+            if _area2(a, b, c) <= 0:
+                continue
+            if any(p not in (a, b, c) and _area2(a, b, p) >= 0 and _area2(b, c, p) >= 0
+                   and _area2(c, a, p) >= 0 for p in poly):
+                continue
+            tris.append((a, b, c))
+            del poly[i]
+            break
+        else:
+            return None
+    if len(poly) == 3 and _area2(*poly) > 0:
+        tris.append(tuple(poly))
+    return tris
+
+
+def _irregular_s(holes, s0, s1):
+    """Subdivider::findIrregularS on the holes: the s of each vertex where a
+    hole turns back in t against the region (libGLU splits the region there
+    into monotone pieces)."""
+    out = set()
+    for loop in holes:
+        m = len(loop)
+        for i in range(m):
+            a, b, c = loop[i - 1], loop[i], loop[(i + 1) % m]
+            if b[1] == a[1] and b[1] == c[1]:
+                continue
+            if (b[1] <= a[1] and b[1] <= c[1]) or (b[1] >= a[1] and b[1] >= c[1]):
+                if _area2(a, b, c) < 0 and s0 < b[0] < s1:
+                    out.add(b[0])
+    return sorted(out)
+
+
+def _clip_to_slab(poly, sa, sb):
+    """Sutherland-Hodgman: the polygon's part with sa <= s <= sb."""
+    def clip(pts, inside, cut):
+        out = []
+        for i in range(len(pts)):
+            cur, prev = pts[i], pts[i - 1]
+            if inside(cur):
+                if not inside(prev):
+                    out.append(cut(prev, cur))
+                out.append(cur)
+            elif inside(prev):
+                out.append(cut(prev, cur))
+        return out
+
+    def at(x):
+        def cut(p, q):
+            t = (x - p[0]) / (q[0] - p[0])
+            return (x, _f(p[1] + t * (q[1] - p[1])))
+        return cut
+    pts = clip(list(poly), lambda p: p[0] >= sa, at(sa))
+    if pts:
+        pts = clip(pts, lambda p: p[0] <= sb, at(sb))
+    out = []
+    for p in pts:
+        if not out or out[-1] != p:
+            out.append(p)
+    while len(out) > 1 and out[0] == out[-1]:
+        out.pop()
+    return out
+
+
+def _slab_region(sa, sb, t0, t1, sides, holes):
+    """The region's outline in a slab (counterclockwise, the domain's edge
+    points kept, the holes the slab lines cut merged into it) and the holes
+    wholly inside it; None when a hole does not fit that pattern."""
+    bottom = [(u, t0) for u in sides["bottom"] if sa < u < sb]
+    top = [(u, t1) for u in sides["top"] if sa < u < sb]
+    left_pts = [(sa, v) for v in sides["left"] if t0 < v < t1] if sides["left"] else []
+    right_pts = [(sb, v) for v in sides["right"] if t0 < v < t1] if sides["right"] else []
+    inner, on_right, on_left = [], [], []
+    for hole in holes:
+        piece = _clip_to_slab(hole, sa, sb)
+        if len(piece) < 3:
+            continue
+        touch_r = [k for k, p in enumerate(piece) if p[0] == sb]
+        touch_l = [k for k, p in enumerate(piece) if p[0] == sa]
+        if not touch_r and not touch_l:
+            inner.append(piece)
+            continue
+        if touch_r and touch_l:
+            return None
+        m = len(piece)
+        keys = touch_r or touch_l
+        # the piece's run along the slab line: two consecutive vertices on it
+        run = [k for k in keys if (k + 1) % m in keys]
+        if len(run) != 1:
+            return None
+        k = run[0]
+        hi, lo = piece[k], piece[(k + 1) % m]  # (clockwise: down the right line)
+        chain = [piece[(k + 1 + n) % m] for n in range(m)]  # lo ... hi
+        (on_right if touch_r else on_left).append((lo, hi, chain))
+    outline = [(sa, t0)] + sorted(bottom) + [(sb, t0)]
+    cuts = sorted(on_right, key=lambda c: c[0][1])
+    line = sorted(right_pts, key=lambda p: p[1])
+    for lo, hi, chain in cuts:
+        outline += [p for p in line if p[1] < lo[1] and p[1] > outline[-1][1]]
+        outline += chain
+    outline += [p for p in line if p[1] > outline[-1][1]] + [(sb, t1)]
+    outline += sorted(top, reverse=True) + [(sa, t1)]
+    cuts = sorted(on_left, key=lambda c: -c[0][1])
+    line = sorted(left_pts, key=lambda p: -p[1])
+    for lo, hi, chain in cuts:  # (on the left line the clockwise run goes up)
+        lo, hi = hi, lo
+        outline += [p for p in line if p[1] > lo[1] and p[1] < outline[-1][1]]
+        outline += chain
+    outline += [p for p in line if p[1] < outline[-1][1]]
+    clean = []
+    for p in outline:
+        if not clean or clean[-1] != p:
+            clean.append(p)
+    if clean[0] == clean[-1]:
+        clean.pop()
+    return clean, inner
+
+
+def _point_in(poly, u, v):
+    w = False
+    for (ax, ay), (bx, by) in zip(poly, poly[1:] + poly[:1]):
+        if (ay > v) != (by > v):
+            if ax + (v - ay) * (bx - ax) / (by - ay) > u:
+                w = not w
+    return w
+
+
+def _render_slabs(rect, sides, pl, wire, holes):
+    """A patch with holes as libGLU draws it, approximately: split where the
+    holes turn back (monotone pieces), in each a gridWrap grid over it, the
+    cells strictly inside drawn by glEvalMesh2 rows (evalRBArray), the ring
+    between them and the trimming curves by ear clipping (where libGLU's
+    sampleMonoPoly makes its fans), the ring first as libGLU streams it.
+    False when the holes do not fit (the caller falls back)."""
+    s0, s1, t0, t1 = rect
+    s, t = pl.pspec
+    du, dv = abs(s.stepsize), abs(t.stepsize)
+    cuts = [s0] + _irregular_s(holes, s0, s1) + [s1]
+    jobs = []
+    for sa, sb in zip(cuts, cuts[1:]):
+        got = _slab_region(sa, sb, t0, t1, sides, holes)
+        if got is None:
+            return False
+        outline, inner = got
+        us_, vs_ = [p[0] for p in outline], [p[1] for p in outline]
+        umin, umax, vmin, vmax = min(us_), max(us_), min(vs_), max(vs_)
+        num_u = 2 if du > _f(umax - umin) else 3 + int(_f(_f(umax - umin) / du))
+        num_v = 2 if dv >= _f(vmax - vmin) else 2 + int(_f(_f(vmax - vmin) / dv))
+        gu, gv = _f(_f(umax - umin) / _f(num_u - 1)), _f(_f(vmax - vmin) / _f(num_v - 1))
+        us, x = [umin], umin
+        for _ in range(1, num_u):
+            x = _f(x + gu)
+            us.append(x)
+        us[-1] = umax
+        vs, x = [vmin], vmin
+        for _ in range(1, num_v):
+            x = _f(x + gv)
+            vs.append(x)
+        vs[-1] = vmax
+        segs = [(a, b) for loop in [outline] + inner for a, b in zip(loop, loop[1:] + loop[:1])]
+
+        def strictly_in(u, v):
+            if not _point_in(outline, u, v) or any(_point_in(h, u, v) for h in inner):
+                return False
+            return not any(_clip_segment(a, b, u, u, v, v) for a, b in segs)
+        inside = [[strictly_in(u, v) for u in us] for v in vs]
+        cells = set()
+        for j in range(num_v - 1):
+            for i in range(num_u - 1):
+                if (inside[j][i] and inside[j][i + 1] and inside[j + 1][i]
+                        and inside[j + 1][i + 1]):
+                    cell = (us[i], us[i + 1], vs[j], vs[j + 1])
+                    if not any(_clip_segment(a, b, *cell) for a, b in segs
+                               if not (min(a[0], b[0]) >= cell[1] or max(a[0], b[0]) <= cell[0])
+                               or True) or True:
+                        if not any(_crosses_open(a, b, cell) for a, b in segs):
+                            cells.add((i, j))
+        block_holes = []
+        if cells:
+            flipped = {(i, num_v - 2 - j) for i, j in cells}
+            outline_cells = _cells_outline(flipped, us, vs[::-1])
+            if outline_cells is None:
+                return False
+            block_holes = [outline_cells[::-1]]
+        tris = _ear_triangulate(outline, inner + block_holes)
+        if tris is None:
+            return False
+        rows = {}
+        for i, j in cells:
+            rows.setdefault(num_v - 2 - j, []).append(i)
+        runs = []
+        for row in sorted(rows):
+            idx = sorted(rows[row])
+            start = prev = idx[0]
+            for i in idx[1:] + [None]:
+                if i is not None and i == prev + 1:
+                    prev = i
+                    continue
+                runs.append((start, prev + 1, row))
+                if i is not None:
+                    start = prev = i
+        jobs.append((tris, runs, (num_u - 1, umin, umax, num_v - 1, vmax, vmin)))
+    for tris, runs, grid in jobs:
+        for tri in tris:
+            _out.fan([(_f(u), _f(v)) for u, v in tri])
+        if runs:
+            _out.grid_mesh2_runs(*grid, runs, wire)
+    return True
+
+
+def _crosses_open(a, b, cell):
+    """Whether segment a-b passes through the open inside of the cell."""
+    c = _clip_segment(a, b, *cell)
+    if c is None:
+        return False
+    (x0, y0), (x1, y1) = c
+    mx, my = (x0 + x1) / 2, (y0 + y1) / 2
+    return cell[0] < mx < cell[1] and cell[2] < my < cell[3]
 
 
 # -- GLU_NURBS_TESSELLATOR mode: glcurveval.cc/glsurfeval.cc with output_triangles,
@@ -2349,10 +2688,46 @@ class GLUnurbs:
                     _outline_rect(pta[0], ptb[0], pta[1], ptb[1], pl, upper[j + 1], border)
                 else:
                     rect = (pta[0], ptb[0], pta[1], ptb[1])
+                    if holes and self._slabs(rect, border, pl, wire, holes):
+                        continue
                     order = (("left", "top", "right", "bottom") if upper[j + 1]
                              else ("right", "bottom", "left", "top"))
                     _sampling_split(rect, _initial_sides(*rect, border), pl, 6, 0, wire, holes,
                                     order)
+
+    @staticmethod
+    def _slabs(rect, border, pl, wire, holes):
+        """Holes inside an edge-trimmed patch (_render_slabs), if they fit."""
+        ccw = [h for h in holes
+               if sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(h, h[1:] + h[:1])) < 0]
+        if not ccw or len(ccw) != len(holes):
+            return False
+        s0, s1, t0, t1 = rect
+        if any(not (s0 < p[0] < s1 and t0 < p[1] < t1) for h in holes for p in h):
+            return False
+        if pl.cull_check() == _CULL_TRIVIAL_REJECT:
+            return True
+        pl.getstepsize()
+        s, t = pl.pspec
+        sides = _initial_sides(s0, s1, t0, t1, border)
+        sides = {k: (v if v is not None else
+                     {"bottom": lambda: _pwl_up(s0, s1, s.sidestep[0]),
+                      "right": lambda: _pwl_up(t0, t1, t.sidestep[1]),
+                      "top": lambda: _pwl_down(s1, s0, s.sidestep[1]),
+                      "left": lambda: _pwl_down(t1, t0, t.sidestep[0])}[k]())
+                 for k, v in sides.items()}
+        saved = _out
+        record = _Recorder()
+        globals()["_out"] = record
+        try:
+            ok = _render_slabs(rect, sides, pl, wire, holes)
+        except (ZeroDivisionError, ValueError, IndexError):
+            ok = False
+        finally:
+            globals()["_out"] = saved
+        if ok:
+            record.replay(saved)
+        return ok
 
     # properties
     def set_property(self, prop, value):

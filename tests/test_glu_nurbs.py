@@ -274,13 +274,14 @@ def _trim_c(gl, glu):
 
 
 def test_trimmed_hole_at_an_allowance(check):
-    """A hole: libGLU triangulates the cells its curve crosses by
-    sampleMonoPoly (not ported); fixedfunc by ear clipping between those
-    cells' outline and the curve's points, the rest as libGLU draws it.  The
-    hole's edge and the shading next to it differ: up to 4% of the pixels
-    (3.1% here), the mean difference under the suite's 1/255."""
+    """A hole: the same monotone pieces, grids and glEvalMesh2 rows as
+    libGLU's, but the ring between the rows and the trimming curves
+    ear-clipped where libGLU's sampleMonoPoly (not ported) makes its fans:
+    the shading there differs, up to 4% of the pixels (2.3% here), the mean
+    difference under the suite's 1/255."""
     check(_trim_c, 128, 128, tol=3, max_off_fraction=0.04, max_mean=1.0,
-          why="libGLU's sampleMonoPoly (not ported) against ear clipping at the hole")
+          why="libGLU's sampleMonoPoly (not ported) against ear clipping in the ring "
+              "round the hole")
 
 
 def test_display_list_compiles_the_evaluator_calls(check):

@@ -100,12 +100,12 @@ EXACT = {name: dict(off_threshold=0, max_off_fraction=0.0) for name, _ in CASES
          if name not in ("objects", "trim")}
 EXACT["objects"] = dict(tol=154, max_off_fraction=14 / (240 * 160),
                         why="14 pixels of the wire objects off by up to 154/255: not traced yet")
-# trim.c: libGLU triangulates the cells a trimming curve crosses by its
-# sampleMonoPoly (not ported); fixedfunc by ear clipping between the cells'
-# outline and the curve's points, the rest of the patch as libGLU draws it,
-# so the edge of the hole and the shading near it differ (README).
+# trim.c: libGLU triangulates the ring between its grid's inner cells and
+# the trimming curves by its sampleMonoPoly (not ported); fixedfunc by ear
+# clipping, the rest as libGLU draws it, so the shading there differs (README).
 EXACT["trim"] = dict(tol=3, max_off_fraction=0.04, max_mean=1.5,
-                     why="libGLU's sampleMonoPoly (not ported) against ear clipping at the hole")
+                     why="libGLU's sampleMonoPoly (not ported) against ear clipping in the "
+                         "ring round the hole")
 
 # Frames where fixedfunc's core and Mesa part ways, outside GLUT: named so
 # the test says so, and strict so it notices when they meet.
