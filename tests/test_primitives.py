@@ -33,8 +33,23 @@ def _vertices(mode):
     return [(-0.8 + 0.2 * i, -0.7 if i % 3 == 0 else (0.7 if i % 3 == 1 else 0.0)) for i in range(9)]
 
 
-def _draw(gl, mode, flat, extra=0):
+def _on_pixel_edges(vs, size, step=(1 / 32, 1 / 32)):
+    """``vs`` moved to where a point of ``size`` sits on pixel edges: a whole
+    window coordinate for odd sizes, a half one for even (``step``: NDC per
+    window pixel under the scene's transform; 1/32 in a 64-pixel frame).
+    There Mesa's legacy points, snapped to the pixel grid, and core GL's
+    sprites at the same place cover different pixels; elsewhere they agree,
+    and a test could not tell them apart (tests/test_exact.py)."""
+    half = 0.0 if size % 2 else 0.5
+    sx, sy = step
+    return [((round(x / sx - half) + half) * sx, (round(y / sy - half) + half) * sy)
+            for x, y in vs]
+
+
+def _draw(gl, mode, flat, extra=0, points_on_edges=False):
     vs = _vertices(mode)
+    if points_on_edges:  # (test_polygon_mode's halves: a window pixel is 1/16)
+        vs = _on_pixel_edges(vs, 5, (1 / 16, 1 / 32))
     gl.glShadeModel(gl.GL_FLAT if flat else gl.GL_SMOOTH)
     gl.glPointSize(5.0)
     gl.glLineWidth(3.0)
@@ -124,7 +139,7 @@ def test_polygon_mode(check, mode, front, back):
             gl.glPushMatrix()
             gl.glTranslatef(-0.5 * sx, 0.0, 0.0)
             gl.glScalef(0.5 * sx, 1.0, 1.0)
-            _draw(gl, mode, False)
+            _draw(gl, mode, False, points_on_edges="GL_POINT" in (front, back))
             gl.glPopMatrix()
     check(scene)
 
@@ -168,7 +183,7 @@ def test_wide_lines_and_large_points(check):
             gl.glLineWidth(size)
             gl.glBegin(gl.GL_POINTS)
             gl.glColor3f(1, size / 13.0, 0)
-            gl.glVertex2f(-0.6, y)
+            gl.glVertex2f(*_on_pixel_edges([(-0.6, y)], round(size))[0])
             gl.glEnd()
             gl.glBegin(gl.GL_LINES)
             gl.glColor3f(0, size / 13.0, 1)
@@ -208,6 +223,8 @@ def test_edge_flags(check, mode, polygon_mode):
         gl.glPointSize(4)
         gl.glLineWidth(2)
         vs = _vertices(mode)
+        if polygon_mode == "GL_POINT":
+            vs = _on_pixel_edges(vs, 4)
         gl.glBegin(getattr(gl, mode))
         for i, (x, y) in enumerate(vs):
             gl.glEdgeFlag(gl.GL_FALSE if i % 3 == 1 else gl.GL_TRUE)
@@ -569,13 +586,14 @@ FMA_SENSITIVE_X = (-0.8750814, -0.83341473, -0.20841476, -0.083414756, 0.2082519
                    0.37491852, 0.6249185, 0.8749185)
 
 
-def _edge_points(w):
-    """(x, y, z, w) clip positions around pixel edges of a 48x48 window."""
+def _edge_points(w, shift=0.0):
+    """(x, y, z, w) clip positions around pixel edges of a 48x48 window (around
+    pixel centres with ``shift`` 0.5: the edges of even-sized points' grid)."""
     pts = []
     offsets = (-1 / 512 - 1e-5, -1 / 512 + 1e-5, -1e-4, 0.0, 1e-4, 1 / 512)
     for i, dx in enumerate(offsets):
         for j, dy in enumerate(offsets):
-            xw, yw = 4 + 7 * i + dx, 4 + 7 * j + dy
+            xw, yw = 4 + shift + 7 * i + dx, 4 + shift + 7 * j + dy
             pts.append(((xw / 24 - 1) * w, (yw / 24 - 1) * w, 0.0, w))
     for k, x in enumerate(FMA_SENSITIVE_X):
         y = (44 + 0.5 - 24) / 24 if k % 2 else (2 + 0.5 - 24) / 24
@@ -626,7 +644,7 @@ def test_points_at_the_viewports_edges(backend, size):
 def test_polygon_points_land_on_llvmpipes_pixels(backend, size):
     """glPolygonMode(GL_POINT) puts its points where GL_POINTS would; with
     the back faces filled, the fill pass keeps the GL viewport."""
-    pts = _edge_points(1.0)[:36]
+    pts = _edge_points(1.0, 0.5 if size % 2 == 0 else 0.0)[:36]
 
     def scene(gl, glu):
         gl.glPolygonMode(gl.GL_FRONT, gl.GL_POINT)
