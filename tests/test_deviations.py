@@ -374,6 +374,33 @@ def test_back_material_between_begin_and_end(backend):
                        _back_material_inside(False), query=False)
 
 
+def _back_material_before(flush):
+    def scene(gl, glu):
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+        gl.glBegin(gl.GL_TRIANGLES)  # one vertex: draws nothing, sets the material
+        gl.glMaterialfv(gl.GL_BACK, gl.GL_AMBIENT_AND_DIFFUSE, [0.0, 0.6, 0.5, 1.0])
+        gl.glVertex2f(0.0, 0.0)
+        gl.glEnd()
+        if flush:
+            gl.glFlush()
+        gl.glBegin(gl.GL_TRIANGLES)  # clockwise: its back faces the viewer
+        gl.glVertex2f(-0.9, 0.9)
+        gl.glVertex2f(0.9, 0.0)
+        gl.glVertex2f(-0.9, -0.9)
+        gl.glEnd()
+    return scene
+
+
+def test_back_material_between_begin_and_end_reaches_the_next_draws(backend):
+    """The saturated back faces reach the following glBegin/glEnd, which sets
+    no material, until Mesa flushes (test_lighting's scenes flush); the
+    reference flushes in between."""
+    _matches_reference(backend, "back-material-next", _back_material_before(False),
+                       _back_material_before(True), query=False)
+
+
 def _spheres_in_a_list(normal_first):
     def scene(gl, glu):
         bare, flat = glu.gluNewQuadric(), glu.gluNewQuadric()

@@ -329,9 +329,12 @@ def test_material_changes_inside_begin_end(check):
             gl.glNormal3f(math.cos(a), math.sin(a), 0.5)
             gl.glVertex3f(0.7 * math.cos(a), -0.5 + 0.4 * math.sin(a), 0.0)
         gl.glEnd()
+        # (A flush: Mesa 22.3 lights the next primitives' back faces with
+        # the fan's per-vertex GL_BACK material saturated until it flushes,
+        # README; test_deviations.test_back_material_between_begin_and_end.)
+        gl.glFlush()
         sphere(gl, radius=0.3)  # after glEnd the last material stays
-    check(scene, tol=107, max_off_fraction=12 / 64 ** 2,
-          why="12 back-facing pixels of the sphere off by up to 107/255: not traced yet")
+    check(scene)
 
 
 @pytest.mark.parametrize("normals", ["none", "GL_NORMALIZE", "GL_RESCALE_NORMAL", "both"])
@@ -463,13 +466,14 @@ def test_everything_at_once(check):
         for k in range(17):
             a = math.pi * k / 16
             gl.glColor3f(0.3 + 0.7 * k / 16, 0.4, 0.9 - 0.6 * k / 16)
-            gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, [0.9, 0.2 + 0.05 * k, 0.2, 1.0])
+            # (emission: a GL_BACK ambient, diffuse or specular set here
+            # comes out saturated in Mesa 22.3, README)
+            gl.glMaterialfv(gl.GL_BACK, gl.GL_EMISSION, [0.3, 0.1 + 0.03 * k, 0.1, 1.0])
             gl.glNormal3f(math.cos(a), 0.0, math.sin(a))
             gl.glVertex3f(0.8 * math.cos(a), -0.7, 0.8 * math.sin(a))
             gl.glVertex3f(0.8 * math.cos(a), 0.7, 0.8 * math.sin(a))
         gl.glEnd()
-    check(scene, tol=134, max_off_fraction=11 / 64 ** 2,
-          why="11 back-facing pixels off by up to 134/255: not traced yet")
+    check(scene)
 
 
 def test_lighting_off_ignores_normals_and_materials(check):

@@ -71,7 +71,9 @@ def test_the_objects_are_one_draw():
 def test_a_texture_of_another_format_draws_first(check):
     """Binding a texture whose base format changes the environment (RGB to
     LUMINANCE under GL_MODULATE: alpha from the texture or not) ends the
-    batch; so does unit 1 and pending bitmaps."""
+    batch; so does unit 1 and pending bitmaps.  (The bitmap is drawn
+    untextured: after a draw with per-vertex coordinates Mesa textures a
+    bitmap with its own texel coordinates, a Mesa bug, README.)"""
     def scene(GL, GLU):
         names = _textures(GL)
         lum = int(GL.glGenTextures(1))
@@ -85,10 +87,11 @@ def test_a_texture_of_another_format_draws_first(check):
         GL.glColor4f(1.0, 1.0, 1.0, 0.6)
         _objects(GL, names + [lum], n=24)
         GL.glRasterPos2f(-0.9, 0.9)
+        GL.glDisable(GL.GL_TEXTURE_2D)
         GL.glBitmap(8, 8, 0, 0, 9, 0, bytes([0xf0, 0, 0, 0] * 8))
+        GL.glEnable(GL.GL_TEXTURE_2D)
         _objects(GL, names, n=8)
-    check(scene, 96, 96, tol=96, max_off_fraction=8 / 96 ** 2,
-          why="8 pixels off by up to 96/255: not traced yet (issue 14)")
+    check(scene, 96, 96)
 
 
 def test_unfilled_lit_and_listed(check):
