@@ -261,6 +261,26 @@ def test_batched_list_calls_match_mesa(check, name):
     check(SCENES[name], 48, 48, name=f"batching-{name}", **EXACT)
 
 
+def test_overlapping_translucent_instances_in_order(check):
+    """Instances that overlap, blended with no depth test: each is drawn
+    after the one before it, as separate draws are."""
+    def scene(gl, glu):
+        _view(gl, glu)
+        _lit(gl)
+        gl.glDisable(gl.GL_DEPTH_TEST)
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        cube = _cube_list(gl)
+        for k in range(12):
+            gl.glPushMatrix()
+            gl.glTranslatef(-1.5 + 0.25 * k, -1.0 + 0.15 * k, 0.1 * k)
+            gl.glRotatef(15.0 * k, 0.0, 1.0, 0.0)
+            gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, _color(k)[:3] + [0.3 + 0.05 * k])
+            gl.glCallList(cube)
+            gl.glPopMatrix()
+    check(scene, 48, 48, **EXACT)
+
+
 def test_nested_and_plural_calls_match_mesa(check):
     """A list calling the object's list, glCallLists with a base, and a
     list redefined and deleted while calls of it are pending."""
