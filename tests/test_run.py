@@ -93,13 +93,15 @@ CASES = [
     ("tesswind", 5),     # tesswind.c: each winding rule ('w', a timer) rebuilds four lists
 ]
 
-# Exact, except objects.py: 14 of its pixels (on the wire objects) differ
-# from freeglut's, up to 154/255, since before texturing; not narrowed down
-# yet, so it has that allowance and no more.
+# Exact, except objects.py: 14 of its pixels (on the wire cube, rhombic
+# dodecahedron and sponge) differ from freeglut's, up to 154/255, since
+# before texturing.  Not traced: fixedfunc.glut_shapes' own calls drawn by
+# Mesa give fixedfunc's frame to the bit, so it is in how freeglut's calls
+# differ from them (test_glut_shapes' feedback sees the same vertices).
 EXACT = {name: dict(off_threshold=0, max_off_fraction=0.0) for name, _ in CASES
          if name not in ("objects", "trim")}
 EXACT["objects"] = dict(tol=154, max_off_fraction=14 / (240 * 160),
-                        why="14 pixels of the wire objects off by up to 154/255: not traced yet")
+                        why="14 pixels of three wire objects off by up to 154/255: not traced")
 # trim.c: libGLU triangulates the ring between its grid's inner cells and
 # the trimming curves by its sampleMonoPoly (not ported); fixedfunc by ear
 # clipping, the rest as libGLU draws it, so the shading there differs (README).
