@@ -1885,6 +1885,16 @@ def _irregular_s(holes, s0, s1):
     return sorted(out)
 
 
+def _vert_interp(p, q, x):
+    """intersect.cc vert_interp: the point at s = x between p and q, in
+    GLfloat from the end with the smaller s."""
+    lo, hi = (p, q) if p[0] < q[0] else (q, p)
+    if lo[1] == hi[1]:
+        return (x, lo[1])
+    ratio = _f(_f(x - lo[0]) / _f(hi[0] - lo[0]))
+    return (x, _f(lo[1] + _f(ratio * _f(hi[1] - lo[1]))))
+
+
 def _clip_to_slab(poly, sa, sb):
     """Sutherland-Hodgman: the polygon's part with sa <= s <= sb."""
     def clip(pts, inside, cut):
@@ -1901,8 +1911,7 @@ def _clip_to_slab(poly, sa, sb):
 
     def at(x):
         def cut(p, q):
-            t = (x - p[0]) / (q[0] - p[0])
-            return (x, _f(p[1] + t * (q[1] - p[1])))
+            return _vert_interp(p, q, x)
         return cut
     pts = clip(list(poly), lambda p: p[0] >= sa, at(sa))
     if pts:
@@ -1916,14 +1925,21 @@ def _clip_to_slab(poly, sa, sb):
     return out
 
 
-def _slab_region(sa, sb, t0, t1, sides, holes):
+def _slab_region(sa, sb, t0, t1, sides, holes, split=(False, False), rate=None):
     """The region's outline in a slab (counterclockwise, the domain's edge
     points kept, the holes the slab lines cut merged into it) and the holes
-    wholly inside it; None when a hole does not fit that pattern."""
+    wholly inside it; None when a hole does not fit that pattern.  ``split``:
+    whether sa / sb is a split line inside the domain (not its edge); its
+    runs between the holes are then stepped as splitarcs.cc steps them
+    (pwl_right / pwl_left at the t stepsize ``rate``)."""
     bottom = [(u, t0) for u in sides["bottom"] if sa < u < sb]
     top = [(u, t1) for u in sides["top"] if sa < u < sb]
     left_pts = [(sa, v) for v in sides["left"] if t0 < v < t1] if sides["left"] else []
     right_pts = [(sb, v) for v in sides["right"] if t0 < v < t1] if sides["right"] else []
+    if split[0]:
+        left_pts = []
+    if split[1]:
+        right_pts = []
     inner, on_right, on_left = [], [], []
     for hole in holes:
         piece = _clip_to_slab(hole, sa, sb)
@@ -1967,6 +1983,15 @@ def _slab_region(sa, sb, t0, t1, sides, holes):
             clean.append(p)
     if clean[0] == clean[-1]:
         clean.pop()
+    if rate is not None and (split[0] or split[1]):
+        stepped = []
+        for a, b in zip(clean, clean[1:] + clean[:1]):
+            stepped.append(a)
+            if a[0] == b[0] and a[1] != b[1] and ((split[0] and a[0] == sa) or
+                                                  (split[1] and a[0] == sb)):
+                vals = _pwl_up(min(a[1], b[1]), max(a[1], b[1]), rate)[1:-1]
+                stepped += [(a[0], v) for v in (vals if b[1] > a[1] else vals[::-1])]
+        clean = stepped
     return clean, inner
 
 
@@ -1992,7 +2017,7 @@ def _render_slabs(rect, sides, pl, wire, holes):
     cuts = [s0] + _irregular_s(holes, s0, s1) + [s1]
     jobs = []
     for sa, sb in zip(cuts, cuts[1:]):
-        got = _slab_region(sa, sb, t0, t1, sides, holes)
+        got = _slab_region(sa, sb, t0, t1, sides, holes, (sa != s0, sb != s1), t.stepsize)
         if got is None:
             return False
         outline, inner = got
@@ -2011,6 +2036,12 @@ def _render_slabs(rect, sides, pl, wire, holes):
             x = _f(x + gv)
             vs.append(x)
         vs[-1] = vmax
+        grid = (num_u - 1, umin, umax, num_v - 1, vmax, vmin)
+        ported = None if inner else _mono_slab(outline, (sa != s0, sb != s1), rect,
+                                               (num_u, num_v, umin, umax, vmin, vmax))
+        if ported is not None:
+            jobs.append((ported[0], ported[1], grid, True))
+            continue
         segs = [(a, b) for loop in [outline] + inner for a, b in zip(loop, loop[1:] + loop[:1])]
 
         def strictly_in(u, v):
@@ -2053,13 +2084,105 @@ def _render_slabs(rect, sides, pl, wire, holes):
                 runs.append((start, prev + 1, row))
                 if i is not None:
                     start = prev = i
-        jobs.append((tris, runs, (num_u - 1, umin, umax, num_v - 1, vmax, vmin)))
-    for tris, runs, grid in jobs:
+        jobs.append((tris, runs, grid, False))
+    for item in _split_order(cuts[1:-1], sides, holes, t0, t1):
+        if item[0] == "fan":
+            _out.fan(item[1])
+            continue
+        tris, runs, grid, ported = jobs[item[1]]
         for tri in tris:
             _out.fan([(_f(u), _f(v)) for u, v in tri])
-        if runs:
+        if runs or ported:
             _out.grid_mesh2_runs(*grid, runs, wire)
     return True
+
+
+def _split_order(cuts, sides, holes, t0, t1):
+    """Subdivider::monosplitInS's order: the middle cut first, then the left
+    half, then the right; each piece rendered where the recursion reaches
+    it.  A cut crossing a trimming edge between two of its vertices makes
+    intersect.cc arc_split draw the degenerate triangle (the vertex after,
+    the new point, the vertex before) as a fan: ("fan", points) items, the
+    pieces as ("slab", index) items.  (The domain's bottom and top edges are
+    split in that order, as libGLU's bin holds them for trim.c; where the
+    holes' crossings fall among them is not verified.)"""
+    lines = [[(u, t0) for u in sides["bottom"]], [(u, t1) for u in sides["top"]]]
+    lines += [list(h) + [h[0]] for h in holes]
+    out = []
+
+    def cut_at(c):
+        for pts in lines:
+            k = 0
+            while k < len(pts) - 1:
+                a, b = pts[k], pts[k + 1]
+                if min(a[0], b[0]) < c < max(a[0], b[0]):
+                    p = _vert_interp(a, b, c)
+                    out.append(("fan", [b, p, a]))
+                    pts.insert(k + 1, p)
+                    k += 1
+                k += 1
+
+    def rec(start, end):
+        if start != end:
+            i = start + (end - start) // 2
+            cut_at(cuts[i])
+            rec(start, i)
+            rec(i + 1, end)
+        else:
+            out.append(("slab", start))
+    rec(0, len(cuts))
+    return out
+
+
+def _mono_slab(outline, split, rect, grid):
+    """slice_new's sampleMonoPoly for one monotone piece (glu_nurbs_mono,
+    libGLU's code path ported in GLfloat): the fans and the glEvalMesh2 runs
+    (evalRBArray's), or None where that port does not reach (a grid of two
+    lines, a piece not monotone in v, a branch not ported)."""
+    from . import glu_nurbs_mono as mono
+    num_u, num_v, umin, umax, vmin, vmax = grid
+    if num_u <= 2 or num_v <= 2:
+        return None
+    s0, s1, t0, t1 = rect
+    n = len(outline)
+    tops = sum(1 for k in range(n) if mono.comp_y(outline[k], outline[k - 1]) > 0
+               and mono.comp_y(outline[k], outline[(k + 1) % n]) > 0)
+    if tops != 1:
+        return None
+    sa = min(p[0] for p in outline)
+    sb = max(p[0] for p in outline)
+
+    def key(a, b):  # (arcs that stay one directedLine: the split lines, the domain's edges)
+        if a[0] == b[0] and ((split[0] and a[0] == sa) or (split[1] and a[0] == sb)
+                             or a[0] in (s0, s1)):
+            return ("s", a[0])
+        if a[1] == b[1] and a[1] in (t0, t1):
+            return ("t", a[1])
+        return None
+    keys = [key(outline[k], outline[(k + 1) % n]) for k in range(n)]
+    start = 0
+    if keys[0] is not None:  # (start where a run begins)
+        start = next((k for k in range(n) if keys[k] != keys[k - 1]), 0)
+    poly = []
+    for m in range(n):
+        k = (start + m) % n
+        a, b = outline[k], outline[(k + 1) % n]
+        if poly and keys[k] is not None and keys[k] == keys[k - 1] and m > 0:
+            poly[-1].append(b)
+        else:
+            poly.append([a, b])
+    ps = mono.PrimStream()
+    blocks = []
+    try:
+        mono.sample_mono_poly(poly, mono.GridWrap(num_u, num_v, umin, umax, vmin, vmax),
+                              ps, blocks)
+    except (NotImplementedError, IndexError, ZeroDivisionError, ValueError):
+        return None
+    runs = []
+    for up, low, left, right in blocks:
+        for k, i in enumerate(range(up, low, -1)):
+            runs.append((left[k + 1], right[k + 1], num_v - 1 - i))
+    return ps.fans, runs
 
 
 def _crosses_open(a, b, cell):

@@ -273,15 +273,13 @@ def _trim_c(gl, glu):
     glu.gluEndSurface(n)
 
 
-def test_trimmed_hole_at_an_allowance(check):
-    """A hole: the same monotone pieces, grids and glEvalMesh2 rows as
-    libGLU's, but the ring between the rows and the trimming curves
-    ear-clipped where libGLU's sampleMonoPoly (not ported) makes its fans:
-    the shading there differs, up to 4% of the pixels (2.3% here), the mean
-    difference under the suite's 1/255."""
-    check(_trim_c, 128, 128, tol=3, max_off_fraction=0.04, max_mean=1.0,
-          why="libGLU's sampleMonoPoly (not ported) against ear clipping in the ring "
-              "round the hole")
+def test_trimmed_hole_is_exact(check):
+    """A hole: libGLU's monotone pieces (split where the hole turns back,
+    the split lines stepped as splitarcs.cc steps them, arc_split's
+    degenerate triangles), each piece's gridWrap grid, sampleMonoPoly's fans
+    and evalRBArray's glEvalMesh2 rows: the same GL calls as libGLU's, so
+    every pixel equal."""
+    check(_trim_c, 128, 128, off_threshold=0, max_off_fraction=0.0)
 
 
 def test_display_list_compiles_the_evaluator_calls(check):

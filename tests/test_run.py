@@ -88,7 +88,7 @@ CASES = [
     ("picksquare", 5),   # picksquare.c: selection under gluPickMatrix, timers for the clicks
     ("surface", 2),      # surface.c: a lit GLU NURBS surface; 'c' (a timer) adds its points
     ("surfpoints", 2),   # surfpoints.c: the same in GLU_NURBS_TESSELLATOR mode, by callbacks
-    ("trim", 1),         # trim.c: the NURBS surface with a hole (TRIMMED below)
+    ("trim", 1),         # trim.c: the NURBS surface with a hole
     ("tess", 1),         # tess.c: gluTess* inside glNewList: a holed rectangle, a combined star
     ("tesswind", 5),     # tesswind.c: each winding rule ('w', a timer) rebuilds four lists
 ]
@@ -99,15 +99,9 @@ CASES = [
 # Mesa give fixedfunc's frame to the bit, so it is in how freeglut's calls
 # differ from them (test_glut_shapes' feedback sees the same vertices).
 EXACT = {name: dict(off_threshold=0, max_off_fraction=0.0) for name, _ in CASES
-         if name not in ("objects", "trim")}
+         if name != "objects"}
 EXACT["objects"] = dict(tol=154, max_off_fraction=14 / (240 * 160),
                         why="14 pixels of three wire objects off by up to 154/255: not traced")
-# trim.c: libGLU triangulates the ring between its grid's inner cells and
-# the trimming curves by its sampleMonoPoly (not ported); fixedfunc by ear
-# clipping, the rest as libGLU draws it, so the shading there differs (README).
-EXACT["trim"] = dict(tol=3, max_off_fraction=0.04, max_mean=1.5,
-                     why="libGLU's sampleMonoPoly (not ported) against ear clipping in the "
-                         "ring round the hole")
 
 # Frames where fixedfunc's core and Mesa part ways, outside GLUT: named so
 # the test says so, and strict so it notices when they meet.
