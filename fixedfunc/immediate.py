@@ -64,6 +64,7 @@ TEXUNIT_TAG0 = GENERIC_TAG0 + 15  # unit u's tag is TEXUNIT_TAG0 + u (u = 1..7)
 # without a record of it builds no column, and its value from before the
 # stream is kept on the assembler (fog_start).
 FOGCOORD = float(TEXUNIT_TAG0 + MAX_TEXTURE_COORDS)
+FOGCOORD_TAG = int(FOGCOORD)
 # glSecondaryColor (colorsum.py): sparse like glFogCoord, after it; its value
 # from before the stream is kept on the assembler (secondary_start).
 SECONDARY = FOGCOORD + 1.0
@@ -140,8 +141,8 @@ def _held_after_upgrades(stream, first, end, new, mode):
     return held + int(np.count_nonzero(vertex[last:]))
 
 
-def _newest_before(tag, vertex_at, hits, t):
-    """Each vertex's newest record of attribute ``t`` (records ``hits``).
+def _newest_before(tag, vertex_at, t):
+    """Each vertex's newest record of attribute ``t``.
 
     The common streams repeat a pattern, glNormal + glVertex or glColor +
     glNormal + glVertex: when every vertex has the attribute's record k
@@ -157,6 +158,7 @@ def _newest_before(tag, vertex_at, hits, t):
         if k < 3 and (tag[at] == t).any():
             break  # (some vertex has it nearer: no fixed distance)
     newest = np.zeros(len(tag), np.intp)
+    hits = np.flatnonzero(tag == t)
     newest[hits] = hits
     np.maximum.accumulate(newest, out=newest)
     return newest[vertex_at]
@@ -221,6 +223,7 @@ class Assembler:
         self._unit_newest = None  # {unit: newest record} found by build()
         self.fog_start = 0.0  # glFogCoord's current value as of the start of the stream
         self._fog_newest = None  # its newest value, found by build()
+        self._edge_newest = None  # the newest glEdgeFlag value, found by build()
         self.secondary_start = SECONDARY_DEFAULT  # glSecondaryColor's, the same way
         self._secondary_newest = None
         # Stream offset after a color restored by glPopAttrib: color material
@@ -484,15 +487,40 @@ class Assembler:
             # last record dropped the one before it, a glEnd's last vertex)
             ored = np.bitwise_or.reduceat(np.append(bits, 0), starts)
             ored[starts == ends] = 0
-            before = np.concatenate(([0], np.cumsum(is_vertex)))
-            counts = before[ends] - before[starts]
+            vertex_at = np.flatnonzero(is_vertex)  # (cheaper than a cumulative sum)
+            counts = np.searchsorted(vertex_at, ends) - np.searchsorted(vertex_at, starts)
         else:
             ored = counts = np.zeros(len(starts), np.int64)
+        m = len(segments) - k0
+        # From each segment on: the bits of its gaps and insides, and whether
+        # a note comes (for the steady run below).
+        combined = np.asarray(ored[:2 * m]).reshape(m, 2)
+        rest_bits = np.bitwise_or.accumulate((combined[:, 0] | combined[:, 1])[::-1])[::-1]
+        notes = self.segment_notes
+        noted = np.zeros(m + 1, bool)
+        if any(notes[k0:]):
+            at = np.flatnonzero(np.asarray(notes[k0:], np.int64)) + 1
+            noted[:at[-1]] = True  # (a note at or after each of these segments)
+        rest_bits, noted = rest_bits.tolist(), noted.tolist()
+        steady = not self.secondary_notes
         ored, counts = ored.tolist(), counts.tolist()
         fmt, need, count, pending = self.fmt, self.fmt_need, self.fmt_count, self._fmt_pending
-        notes = self.segment_notes
         out = self.segment_current
         for j, k in enumerate(range(k0, len(segments))):
+            if steady and fmt & 1 and not rest_bits[j] & ~fmt and not noted[j]:
+                # The rest adds nothing to the format and has no notes: each
+                # of its segments sees what this one sees (a glBegin/glEnd
+                # loop of one vertex format); only the held count grows.
+                rest = m - j
+                mats.extend([mat] * rest)
+                out.extend([not fmt & 2] * rest)
+                self.segment_texcoord_current.extend([_texcoord_current(fmt)] * rest)
+                self.segment_secondary_current.extend([not fmt & _SECONDARY_BIT] * rest)
+                held = sum(counts[2 * j + 1:2 * m:2])
+                if held:
+                    need = True
+                count += held
+                break
             gap, inside, held = ored[2 * j], ored[2 * j + 1], counts[2 * j + 1]
             note = notes[k] if k < len(notes) else 0  # (a list's own assembler notes none)
             if gap & ~fmt:
@@ -598,24 +626,28 @@ class Assembler:
         # (a copy: a view would keep the stream from growing)
         rec = np.frombuffer(stream, np.float64).astype(np.float32).reshape(-1, RECORD)
         tag = rec[:, 0]
+        # How many records of each tag, in one pass: most tags have none, and
+        # an attribute with one record (its seed) is constant over the batch.
+        tally = np.bincount(tag.astype(np.intp), minlength=TAG_COUNT).tolist()
         is_vertex = tag == VERTEX
-        n = int(np.count_nonzero(is_vertex))
-        order = np.arange(len(rec))
+        n = tally[0]
         vertex_at = np.flatnonzero(is_vertex)
         attributes = {}
         self._newest = {}
-        for t in ATTRIBUTE_TAGS:
-            hits = np.flatnonzero(tag == t)
-            last = int(hits[-1])
-            self._newest[t] = stream[RECORD * last:RECORD * last + RECORD]
-            if len(hits) == 1:  # constant over the batch (often: normals, texcoords)
-                attributes[t] = np.broadcast_to(rec[last, 1:], (n, RECORD - 1))
+        for seed, t in enumerate(ATTRIBUTE_TAGS):
+            if tally[int(t)] == 1 and tag[seed] == t:
+                # constant over the batch (often: colors, texcoords)
+                self._newest[t] = stream[RECORD * seed:RECORD * seed + RECORD]
+                attributes[t] = np.broadcast_to(rec[seed, 1:], (n, RECORD - 1))
                 continue
-            attributes[t] = _rows(rec, _newest_before(tag, vertex_at, hits, t))
+            last = self.newest(t)
+            self._newest[t] = stream[last:last + RECORD]
+            attributes[t] = _rows(rec, _newest_before(tag, vertex_at, t))
+
         def per_vertex(record_tag, start):
             # Each vertex's newest record of ``record_tag``; ``start`` for
             # the vertices before the batch's first one.
-            newest = np.where(tag == record_tag, order, -1)
+            newest = np.where(tag == record_tag, np.arange(len(rec)), -1)
             np.maximum.accumulate(newest, out=newest)
             picked = newest[is_vertex]
             values = rec[np.maximum(picked, 0), 1:]
@@ -627,13 +659,16 @@ class Assembler:
         generics = {index: per_vertex(GENERIC_TAG0 + index, start)
                     for index, start in self.generic_start.items()}
         # Texture units 1-7: a column only for those the batch has records of.
-        self._unit_newest = self._unit_records(tag)
+        self._unit_newest = self._unit_records(tag) if any(tally[TEXUNIT_TAG0 + 1:FOGCOORD_TAG]) \
+            else {}
         texcoords = {unit: per_vertex(TEXUNIT_TAG0 + unit, self.texcoord_start[unit])
                      for unit in self._unit_newest}
         edge_flags = None
         edge_culls = False
-        if (tag == EDGE).any():
-            newest = np.where(tag == EDGE, order, -1)
+        self._edge_newest = self.edge_flag
+        if tally[int(EDGE)]:
+            self._edge_newest = stream[RECORD * int(np.flatnonzero(tag == EDGE)[-1]) + 1]
+            newest = np.where(tag == EDGE, np.arange(len(rec)), -1)
             np.maximum.accumulate(newest, out=newest)
             picked = newest[is_vertex]
             edge_flags = np.where(picked < 0, np.float32(self.edge_flag),
@@ -656,7 +691,7 @@ class Assembler:
         batch.edge_flag_culls = edge_culls
         self._fog_newest = self.fog_start
         self._secondary_newest = self.secondary_start
-        if len(tag) and tag.max() >= FOGCOORD:  # (usually not: one comparison)
+        if any(tally[FOGCOORD_TAG:]):  # (usually not)
             hits = np.flatnonzero(tag == FOGCOORD)
             if len(hits):
                 batch.fogcoord = per_vertex(FOGCOORD, (self.fog_start,))[:, :1]
@@ -677,7 +712,9 @@ class Assembler:
         self._unit_newest = None
         for unit, record in units.items():
             self.texcoord_start[unit] = record[1:]
-        self.edge_flag = self.current_edge_flag()
+        self.edge_flag = (self.current_edge_flag() if self._edge_newest is None
+                          else self._edge_newest)
+        self._edge_newest = None
         self.fog_start = self.current_fog() if self._fog_newest is None else self._fog_newest
         self._fog_newest = None
         self.secondary_start = (self.current_secondary() if self._secondary_newest is None

@@ -311,7 +311,37 @@ def decompose_segments(segments, provoking_last, quad_splits=None, indexed=False
     provoking-last whatever ``provoking_last`` says.  ``quad_splits`` (from
     :func:`mesa_quad_splits`), when given, overrides both for the segments it
     decides.
+
+    The result is cached by the segments and splits (read-only arrays): an
+    application draws the same strips frame after frame, and the index list
+    of a batch is then a fixed pattern.
     """
+    if quad_splits is None or not any(isinstance(s, np.ndarray) for s in quad_splits):
+        key = (tuple(segments), bool(provoking_last), bool(indexed),
+               None if quad_splits is None else tuple(quad_splits))
+        try:
+            found = _DECOMPOSED.get(key)
+        except TypeError:  # (segments given as lists)
+            return _decompose_segments(segments, provoking_last, quad_splits, indexed)
+        if found is None:
+            found = _decompose_segments(segments, provoking_last, quad_splits, indexed)
+            if found[0] is not None and len(found[0]) <= _DECOMPOSED_LARGEST:
+                if len(_DECOMPOSED) >= _DECOMPOSED_MAX:
+                    _DECOMPOSED.clear()
+                for array in found:
+                    if array is not None:
+                        array.flags.writeable = False
+                _DECOMPOSED[key] = found
+        return found
+    return _decompose_segments(segments, provoking_last, quad_splits, indexed)
+
+
+_DECOMPOSED = {}  # decompose_segments' cache
+_DECOMPOSED_MAX = 16
+_DECOMPOSED_LARGEST = 1 << 18  # indices (larger lists are a static source's, kept there)
+
+
+def _decompose_segments(segments, provoking_last, quad_splits, indexed):
     parts, edge_parts = [], []
     for i, (mode, first, count) in enumerate(segments):
         split = quad_splits[i] if quad_splits is not None else None
@@ -336,15 +366,29 @@ def decompose_segments(segments, provoking_last, quad_splits=None, indexed=False
     return indices, edges
 
 
-def interleave(columns, layout, n):
-    """One float32 array holding ``columns`` side by side, in ``layout``."""
+def interleave(columns, layout, n, scratch=False):
+    """One float32 array holding ``columns`` side by side, in ``layout``.
+
+    ``scratch``: the array may be a module-owned buffer reused by the next
+    such call (for data uploaded at once): a batch's upload then writes
+    memory already mapped instead of pages fresh from the system."""
     stride = sum(w for _, w in layout)
-    data = np.empty((n, stride), np.float32)
+    size = n * stride
+    if scratch and size <= _SCRATCH_LARGEST:
+        if _SCRATCH[0].size < size:
+            _SCRATCH[0] = np.empty(max(size, 2 * _SCRATCH[0].size), np.float32)
+        data = _SCRATCH[0][:size].reshape(n, stride)
+    else:
+        data = np.empty((n, stride), np.float32)
     col = 0
     for name, width in layout:
         data[:, col:col + width] = columns[name]
         col += width
     return data
+
+
+_SCRATCH = [np.empty(0, np.float32)]  # interleave's reused buffer
+_SCRATCH_LARGEST = 1 << 22  # floats (a larger batch gets an array of its own)
 
 
 class StreamSource:
@@ -433,7 +477,7 @@ class StreamSource:
             columns["a_edge"] = flags.reshape(-1, 1)
         layout = [(n, w) for n, w in program.attributes if n in columns]
         n = len(columns["a_position"])
-        data = interleave(columns, layout, n)
+        data = interleave(columns, layout, n, scratch=True)
         vbo = renderer.unfilled_vbo if unfilled else renderer.vbo
         vbo.orphan(data.nbytes)
         vbo.write(data)
