@@ -94,14 +94,17 @@ CASES = [
 ]
 
 # Exact, except objects.py: 14 of its pixels (on the wire cube, rhombic
-# dodecahedron and sponge) differ from freeglut's, up to 154/255, since
-# before texturing.  Not traced: fixedfunc.glut_shapes' own calls drawn by
-# Mesa give fixedfunc's frame to the bit, so it is in how freeglut's calls
-# differ from them (test_glut_shapes' feedback sees the same vertices).
+# dodecahedron and sponge) differ from freeglut's, up to 154/255: freeglut's
+# window under Xvfb gets a 32-bit depth buffer for GLUT_DEPTH, fixedfunc's
+# frame is 24-bit, and depth ties between the wire objects' lines (edges
+# drawn once per face) break the other way.  (Measured: the same calls on a
+# Mesa pbuffer give freeglut's frame to the bit with 32 depth bits,
+# fixedfunc's with 24.)
 EXACT = {name: dict(off_threshold=0, max_off_fraction=0.0) for name, _ in CASES
          if name != "objects"}
 EXACT["objects"] = dict(tol=154, max_off_fraction=14 / (240 * 160),
-                        why="14 pixels of three wire objects off by up to 154/255: not traced")
+                        why="the reference window's 32-bit depth buffer against fixedfunc's "
+                            "24 bits: depth ties between lines break the other way (comment above)")
 
 # Frames where fixedfunc's core and Mesa part ways, outside GLUT: named so
 # the test says so, and strict so it notices when they meet.
