@@ -393,16 +393,10 @@ def test_pixels_match_freeglut(reference, shapes, backend, case):
         ctx.release()
     assert enables == list(reference[f"{name}/enables"])
     expected = reference[f"{name}/pixels"]
-    # The geometry is freeglut's to the bit (test_feedback_vertex_for_vertex);
-    # what remains is fixedfunc's lighting, GLSL rather than Mesa's own
-    # fixed-function code, which rounds to the other side of a 1/255 step at
-    # a few pixels of some lit solids (1-2 pixels of three cases, with the
-    # frame stored as Mesa stores the window).  Nothing may be further off.
+    # The geometry is freeglut's to the bit (test_feedback_vertex_for_vertex),
+    # and the lighting Mesa's: every case is exact (issue 14's measurement).
     blank = testing.image_is_blank(expected)
-    testing.assert_images_match(expected, actual, f"glut-{name}-{backend}", max_off_fraction=0,
-                                off_threshold=1, max_mean=1.0, allow_blank=blank)
-    off_by_one = int((expected != actual).any(axis=-1).sum())
-    assert off_by_one <= 4, f"{off_by_one} pixels 1/255 off"
+    testing.assert_images_match(expected, actual, f"glut-{name}-{backend}", allow_blank=blank)
 
 
 def test_index_wrap_warns_as_freeglut(reference, shapes, capsys):

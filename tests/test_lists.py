@@ -478,7 +478,7 @@ def test_replayed_quads_split_as_list_draws(check, lit):
         gl.glEndList()
         gl.glCallList(5)
 
-    check(scene, 48, 48, off_threshold=1 if lit else 0, max_off_fraction=0)
+    check(scene, 48, 48)
 
 
 def test_compiled_primitives_take_the_edge_flag_current_at_the_call(check):
