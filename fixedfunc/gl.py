@@ -156,7 +156,6 @@ import ctypes as _ctypes  # noqa: E402
 import sys as _sys  # noqa: E402
 from struct import Struct as _Struct  # noqa: E402
 from struct import error as _StructError  # noqa: E402
-from struct import pack as _spack  # noqa: E402
 
 from .immediate import pack_record as _rec  # noqa: E402
 
@@ -200,10 +199,19 @@ def _numbers(values, code):
     """A list argument's elements as PyOpenGL's list handler converts them
     (one struct pack checks them all; a TypeError for a bad one)."""
     try:
-        _spack(f"{len(values)}{_FORMAT[code]}", *values)
+        try:
+            pack = _LIST_PACKS[len(values), code]
+        except KeyError:
+            if len(_LIST_PACKS) > 64:
+                _LIST_PACKS.clear()
+            pack = _LIST_PACKS[len(values), code] = _Struct(f"{len(values)}{_FORMAT[code]}").pack
+        pack(*values)
         return list(values)
     except _BAD:
         return [_element(v, code) for v in values]
+
+
+_LIST_PACKS = {}  # (length, code): its Struct's pack (glMaterialfv's 4 floats, per object)
 
 
 def _element(value, code):

@@ -124,6 +124,34 @@ def _copied(mode, n):
     return min(n, 2)  # GL_LINE_LOOP, GL_TRIANGLE_FAN, GL_POLYGON: the first and the last
 
 
+def _gap_summary(stream, start, end):
+    """What the format model reads of records [start, end) of ``stream``
+    outside glBegin/glEnd (Assembler._sync_gap, reset_format): the bits of
+    their tags, how many are vertices, the offset of the last color (or
+    None).  Cached by the records' bytes: between list calls they are the
+    same few again and again (a list's final values, which append_current
+    issues anew)."""
+    records = stream[start:end].tobytes()
+    summary = _GAP_SUMMARIES.get(records)
+    if summary is None:
+        gap = held = 0
+        color = None
+        for i in range(start, end, RECORD):
+            tag = stream[i]
+            gap |= 1 << int(tag)
+            if tag == VERTEX:
+                held += 1
+            elif tag == COLOR:
+                color = i - start
+        if len(_GAP_SUMMARIES) > 64:
+            _GAP_SUMMARIES.clear()
+        summary = _GAP_SUMMARIES[records] = gap, held, color
+    return summary
+
+
+_GAP_SUMMARIES = {}
+
+
 def _held_after_upgrades(stream, first, end, new, mode):
     """The vertices vbo_exec holds at the end of a primitive (records
     [first, end) of ``stream``) in which the attributes ``new`` joined the
@@ -407,10 +435,10 @@ class Assembler:
             # Only records outside glBegin/glEnd since the model last ran (list
             # calls in a row): of them the reset keeps only the newest color.
             stream = self.stream
-            for i in range((nrec - 1) * RECORD, self._fmt_record * RECORD - 1, -RECORD):
-                if stream[i] == COLOR:
-                    self._color_before = tuple(stream[i + 1:i + RECORD])
-                    break
+            start = self._fmt_record * RECORD
+            color = _gap_summary(stream, start, nrec * RECORD)[2]
+            if color is not None:
+                self._color_before = tuple(stream[start + color + 1:start + color + RECORD])
             self._fmt_record = nrec
             self.flushed = False
             self.material_color = self._color_before
@@ -585,15 +613,10 @@ class Assembler:
         """sync_format when only records outside glBegin/glEnd came since it
         last ran (the trailing gap of its general case), in plain Python."""
         stream = self.stream
-        gap = held = 0
-        color = None
-        for i in range(self._fmt_record * RECORD, nrec * RECORD, RECORD):
-            tag = stream[i]
-            gap |= 1 << int(tag)
-            if tag == VERTEX:
-                held += 1
-            elif tag == COLOR:
-                color = i
+        start = self._fmt_record * RECORD
+        gap, held, color = _gap_summary(stream, start, nrec * RECORD)
+        if color is not None:
+            color += start
         fmt, need, count, pending = self.fmt, self.fmt_need, self.fmt_count, self._fmt_pending
         mat = self.material_color
         if gap & ~fmt:

@@ -52,6 +52,9 @@ PROPERTY = {GL_EMISSION: (EMISSION,), GL_AMBIENT: (AMBIENT,), GL_DIFFUSE: (DIFFU
             GL_AMBIENT_AND_DIFFUSE: (AMBIENT, DIFFUSE)}
 PROPERTY_NAMES = ("EMISSION", "AMBIENT", "DIFFUSE", "SPECULAR", "SHININESS")
 FACE_INDEXES = {GL_FRONT: (0,), GL_BACK: (1,), GL_FRONT_AND_BACK: (0, 1)}
+# (face, color pname): the (face index, property) pairs glMaterial sets.
+_COLOR_TARGETS = {(face, pname): tuple((f, p) for f in FACE_INDEXES[face] for p in PROPERTY[pname])
+                  for face in FACES for pname in MATERIAL_COLORS}
 
 
 def _f32(x):
@@ -264,6 +267,29 @@ class LightingState:
         faces, props, values = checked
         self._changed(materials=True)
         self.store_material(faces, props, values, pname)
+
+    def store_color(self, face, pname, params):
+        """material() of a color when GL_COLOR_MATERIAL is off and nothing
+        waits to be drawn (State.material): its effect in fewer steps, a
+        glMaterialfv per object being frequent.  False where material()
+        must run (any other call, bad values: it reports them)."""
+        if type(params) not in (list, tuple) or len(params) < 4:
+            return False
+        try:
+            targets = _COLOR_TARGETS.get((face, pname))
+        except TypeError:
+            return False
+        if targets is None or self.state.caps[0x0B57]:  # GL_COLOR_MATERIAL
+            return False
+        try:
+            values = _S4.unpack(_S4.pack(*params[:4]))
+        except (struct.error, OverflowError, TypeError):
+            return False
+        materials = self.materials
+        for f, p in targets:
+            materials[f].props[p] = values
+        self.material_serial += 2  # (as material(): _changed and store_material)
+        return True
 
     def store_material(self, faces, props, values, pname=None):
         tracked = self.tracked()

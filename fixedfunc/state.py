@@ -202,6 +202,10 @@ class State:
         """glMaterial outside glBegin/glEnd: for vbo_exec an attribute (it
         joins the vertex format), no FLUSH_VERTICES."""
         asm = self.asm
+        if not asm.segments and not self.renderer.bitmaps and \
+                self.lighting.store_color(face, pname, params):
+            asm.outside_attribute(MATERIAL_BIT)  # (what follows does, in short)
+            return
         asm.attribute_call = True  # (its _touch draws the batch, but flushes no format)
         try:
             self.lighting.material(face, pname, params)

@@ -133,6 +133,27 @@ def _shininess(gl, k):
     gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, [0.1 * (k % 8), 0.8, 0.6, 1.0])
 
 
+def _material_forms(gl, k):
+    """glMaterialfv of each face and color pname between the calls, in the
+    argument forms a program passes (State.material's short path takes the
+    lists and tuples of four; a numpy array, three values (alpha 0) or the
+    shininess take the long one)."""
+    import numpy as np
+    face = (gl.GL_FRONT, gl.GL_BACK, gl.GL_FRONT_AND_BACK)[k % 3]
+    pname = (gl.GL_AMBIENT_AND_DIFFUSE, gl.GL_EMISSION, gl.GL_SPECULAR, gl.GL_AMBIENT)[k % 4]
+    value = [0.1 * (k % 5), 0.5, 0.3 + 0.04 * k, 0.75]
+    form = k % 5
+    if form == 0:
+        value = tuple(value)
+    elif form == 1:
+        value = np.array(value, np.float32)
+    elif form == 2:
+        value = value[:3]
+    gl.glMaterialfv(face, pname, value)
+    if form == 3:
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_SHININESS, [4.0 * k])
+
+
 def _color_material(gl, k):
     gl.glColor3f(*_color(k + 3)[:3])
 
@@ -242,6 +263,7 @@ SCENES = {
     "rescale_normal": _scene(_scaled, _setup_rescale),
     "unnormalized_scale": _scene(_scaled),
     "shininess": _scene(_shininess),
+    "material_faces_and_forms": _scene(_material_forms, _setup_two_side),
     "color_material": _scene(_color_material, _setup_color_material),
     "color_material_pop_current": _scene(_pop_current, _setup_color_material),
     "color_material_front_diffuse": _scene(_color_material, _setup_color_material_diffuse),
