@@ -2017,7 +2017,24 @@ def _render_slabs(rect, sides, pl, wire, holes):
     cuts = [s0] + _irregular_s(holes, s0, s1) + [s1]
     jobs = []
     for sa, sb in zip(cuts, cuts[1:]):
-        got = _slab_region(sa, sb, t0, t1, sides, holes, (sa != s0, sb != s1), t.stepsize)
+        split = (sa != s0, sb != s1)
+        traced = _slab_loops(sa, sb, t0, t1, sides, holes, split, t.stepsize)
+        if traced is not None:
+            pieces = []
+            for loop, breaks in traced:
+                us_, vs_ = [p[0] for p in loop], [p[1] for p in loop]
+                umin, umax, vmin, vmax = min(us_), max(us_), min(vs_), max(vs_)
+                num_u = 2 if du > _f(umax - umin) else 3 + int(_f(_f(umax - umin) / du))
+                num_v = 2 if dv >= _f(vmax - vmin) else 2 + int(_f(_f(vmax - vmin) / dv))
+                got = _mono_slab(loop, split, rect, (num_u, num_v, umin, umax, vmin, vmax),
+                                 wire, breaks)
+                if got is None:
+                    break
+                pieces += got
+            else:
+                jobs.append(pieces)
+                continue
+        got = _slab_region(sa, sb, t0, t1, sides, holes, split, t.stepsize)
         if got is None:
             return False
         outline, inner = got
@@ -2038,9 +2055,9 @@ def _render_slabs(rect, sides, pl, wire, holes):
         vs[-1] = vmax
         grid = (num_u - 1, umin, umax, num_v - 1, vmax, vmin)
         ported = None if inner else _mono_slab(outline, (sa != s0, sb != s1), rect,
-                                               (num_u, num_v, umin, umax, vmin, vmax))
+                                               (num_u, num_v, umin, umax, vmin, vmax), wire)
         if ported is not None:
-            jobs.append((ported[0], ported[1], grid, True))
+            jobs.append(ported)
             continue
         segs = [(a, b) for loop in [outline] + inner for a, b in zip(loop, loop[1:] + loop[:1])]
 
@@ -2084,17 +2101,118 @@ def _render_slabs(rect, sides, pl, wire, holes):
                 runs.append((start, prev + 1, row))
                 if i is not None:
                     start = prev = i
-        jobs.append((tris, runs, grid, False))
+        calls = [("fan", ([(_f(u), _f(v)) for u, v in tri],)) for tri in tris]
+        if runs:
+            calls.append(("grid_mesh2_runs", (*grid, runs, wire)))
+        jobs.append(calls)
     for item in _split_order(cuts[1:-1], sides, holes, t0, t1):
         if item[0] == "fan":
             _out.fan(item[1])
             continue
-        tris, runs, grid, ported = jobs[item[1]]
-        for tri in tris:
-            _out.fan([(_f(u), _f(v)) for u, v in tri])
-        if runs or ported:
-            _out.grid_mesh2_runs(*grid, runs, wire)
+        for name, args in jobs[item[1]]:
+            getattr(_out, name)(*args)
     return True
+
+
+def _slab_loops(sa, sb, t0, t1, sides, holes, split, rate):
+    """The region between two split lines as libGLU's bin holds it: each
+    loop counterclockwise (the holes' edges clipped to the slab, an edge
+    along a slab line kept on the side it bounds, the free stretches of the
+    lines between the points the holes touch, each stepped as splitarcs.cc
+    steps a split arc, the domain's edges with their own points), traced
+    face by face; with the points where one arc ends on a line (where
+    libGLU's arcs, not a line's points, meet).  In libGLU's order as far as
+    seen (the highest loop first); None when it does not come out."""
+    if not (sa < sb and t0 < t1):
+        return None
+    edges = []
+    bottom = [(sa, t0)] + [(u, t0) for u in sorted(sides["bottom"]) if sa < u < sb] + [(sb, t0)]
+    top = [(sb, t1)] + [(u, t1) for u in sorted(sides["top"], reverse=True) if sa < u < sb] + \
+        [(sa, t1)]
+    edges += list(zip(bottom, bottom[1:])) + list(zip(top, top[1:]))
+    on_line = {sa: {t0, t1}, sb: {t0, t1}}
+    covered = []
+    for hole in holes:
+        for p in hole:
+            if p[0] in on_line:
+                on_line[p[0]].add(p[1])
+        for a, b in zip(hole, hole[1:] + hole[:1]):
+            lo, hi = min(a[0], b[0]), max(a[0], b[0])
+            if hi < sa or lo > sb:
+                continue
+            if a[0] != b[0]:
+                if a[0] < sa or a[0] > sb:
+                    a = _vert_interp(a, b, sa if a[0] < sa else sb)
+                if b[0] < sa or b[0] > sb:
+                    b = _vert_interp(a, b, sa if b[0] < sa else sb)
+                if a == b:
+                    continue
+            elif a[1] == b[1]:
+                continue
+            for p in (a, b):
+                if p[0] in on_line:
+                    on_line[p[0]].add(p[1])
+            if a[0] == b[0] and a[0] in on_line:
+                covered.append((a[0], min(a[1], b[1]), max(a[1], b[1])))
+                if (b[1] > a[1]) != (a[0] == sb):
+                    continue  # (it bounds the piece on the line's other side)
+            edges.append((a, b))
+    delta = _f((sb - sa) * 1e-3)
+    for x, inward in ((sb, -delta), (sa, delta)):
+        ts = sorted(v for v in on_line[x] if t0 <= v <= t1)
+        for lo, hi in zip(ts, ts[1:]):
+            mid = (lo + hi) / 2
+            if any(cx == x and clo <= lo and hi <= chi for cx, clo, chi in covered):
+                continue
+            if any(_winding([h], x + inward, mid) for h in holes):
+                continue
+            if split[x == sb]:
+                vals = _pwl_up(lo, hi, rate)
+            else:
+                key = "right" if x == sb else "left"
+                vals = [lo] + sorted(v for v in sides[key] if lo < v < hi) + [hi]
+            pts = [(x, v) for v in vals]
+            if x == sa:
+                pts.reverse()
+            edges += list(zip(pts, pts[1:]))
+    out = {}
+    for a, b in edges:
+        out.setdefault(a, []).append(b)
+    used = set()
+    loops = []
+    for a0, b0 in edges:
+        if (a0, b0) in used:
+            continue
+        loop, a, b = [a0], a0, b0
+        while True:
+            used.add((a, b))
+            if b == a0:
+                break
+            loop.append(b)
+            if len(loop) > len(edges) + 1:
+                return None
+            din = math.atan2(b[1] - a[1], b[0] - a[0])
+            best = None
+            for c in out.get(b, ()):
+                if (b, c) in used and c != a0:
+                    continue
+                turn = math.atan2(c[1] - b[1], c[0] - b[0]) - din
+                while turn <= -math.pi:
+                    turn += 2 * math.pi
+                while turn > math.pi:
+                    turn -= 2 * math.pi
+                if best is None or turn > best[0]:
+                    best = (turn, c)
+            if best is None:
+                return None
+            a, b = b, best[1]
+        if len(loop) >= 3:
+            loops.append(loop)
+    if len(used) != len(set(edges)):
+        return None
+    breaks = {(x, v) for x, vs in on_line.items() for v in vs}
+    loops.sort(key=lambda lp: -max(p[1] for p in lp))
+    return [(lp, breaks) for lp in loops]
 
 
 def _split_order(cuts, sides, holes, t0, t1):
@@ -2134,7 +2252,7 @@ def _split_order(cuts, sides, holes, t0, t1):
     return out
 
 
-def _mono_slab(outline, split, rect, grid):
+def _mono_slab(outline, split, rect, grid, wire, breaks=frozenset()):
     """slice_new's sampleMonoPoly for one monotone piece (glu_nurbs_mono,
     libGLU's code path ported in GLfloat): the fans and the glEvalMesh2 runs
     (evalRBArray's), or None where that port does not reach (a grid of two
@@ -2167,10 +2285,13 @@ def _mono_slab(outline, split, rect, grid):
     for m in range(n):
         k = (start + m) % n
         a, b = outline[k], outline[(k + 1) % n]
-        if poly and keys[k] is not None and keys[k] == keys[k - 1] and m > 0:
+        if (poly and keys[k] is not None and keys[k] == keys[k - 1] and m > 0
+                and a not in breaks):
             poly[-1].append(b)
         else:
             poly.append([a, b])
+    if _is_rect(poly):
+        return _rect_gen(poly, num_u - 2, num_v - 2, wire)
     ps = mono.PrimStream()
     blocks = []
     try:
@@ -2182,7 +2303,58 @@ def _mono_slab(outline, split, rect, grid):
     for up, low, left, right in blocks:
         for k, i in enumerate(range(up, low, -1)):
             runs.append((left[k + 1], right[k + 1], num_v - 1 - i))
-    return ps.fans, runs
+    calls = [("fan", (fan,)) for fan in ps.fans]
+    calls.append(("grid_mesh2_runs", (num_u - 1, umin, umax, num_v - 1, vmax, vmin, runs, wire)))
+    return calls
+
+
+def _is_rect(poly):
+    """slicer.cc is_rect on the piece's arcs (its lines here: the two agree
+    but for a curved arc whose ends line up)."""
+    if len(poly) != 4:
+        return False
+
+    def flat(line, k):
+        return abs(_f(line[0][k] - line[-1][k])) <= 0.00001
+    return ((flat(poly[0], 0) and flat(poly[1], 1) and flat(poly[3], 1) and flat(poly[2], 0))
+            or (flat(poly[0], 1) and flat(poly[1], 0) and flat(poly[3], 0)
+                and flat(poly[2], 1)))
+
+
+def _rect_gen(poly, n_u, n_v, wire):
+    """slicer.cc triangulateRectGen: strips between each side and the inner
+    grid lines, then triangulateRectCenter's glEvalMesh2."""
+    loop = poly[0]
+    if abs(_f(loop[0][1] - loop[-1][1])) <= 0.00001:
+        top = 0 if loop[0][1] > poly[2][0][1] else 2
+    else:
+        top = 1 if loop[0][0] > poly[2][0][0] else 3
+    top, left, bot, right = (poly[(top + k) % 4] for k in range(4))
+    ustep = _f(_f(right[0][0] - left[0][0]) / _f(n_u + 1))
+    vstep = _f(_f(top[0][1] - bot[0][1]) / _f(n_v + 1))
+    u_val, x = [], _f(left[0][0] + ustep)
+    for _ in range(n_u):
+        u_val.append(x)
+        x = _f(x + ustep)
+    v_val, x = [], _f(bot[0][1] + vstep)
+    for _ in range(n_v):
+        v_val.append(x)
+        x = _f(x + vstep)
+    rec = _Recorder()
+    saved = globals()["_out"]
+    globals()["_out"] = rec
+    try:
+        _eval_ustrip([p[0] for p in top[::-1]], top[0][1], u_val, v_val[-1])
+        _eval_ustrip(u_val, v_val[0], [p[0] for p in bot], bot[0][1])
+        _eval_vstrip([p[1] for p in left[::-1]], left[0][0], v_val, u_val[0])
+        _eval_vstrip(v_val, u_val[-1], [p[1] for p in right], right[0][0])
+    finally:
+        globals()["_out"] = saved
+    calls = list(rec.calls)
+    if n_u > 1 and n_v > 1:
+        calls.append(("grid_mesh2", (n_u - 1, u_val[0], u_val[-1], n_v - 1, v_val[-1], v_val[0],
+                                     wire)))
+    return calls
 
 
 def _crosses_open(a, b, cell):

@@ -9,11 +9,10 @@ findNeckF, findUp/DownCorners, sampleConnectedComp, sampleCompLeft/Right,
 sampleLeft/RightSingleTrimEdgeRegion(Gen), sampleLeft/RightStripRecF,
 sampleLeft/RightOneGridStep(NoMiddle), sampleCompTop (sampleCompTopSimple,
 sampleCompTopSimpleOpt, sampleTopRightWithGridLine), sampleCompBot
-(sampleCompBotSimple, sampleBotRightWithGridLine), triangulateXYMono,
+(sampleCompBotSimple, sampleBotLeft/RightWithGridLine), triangulateXYMono,
 stripOfFanLeft/Right, monoTriangulation2/RecGen/RecGenOpt/RecFun/Fun/Opt,
 reflexChain, vertexArray's searches, gridWrap, gridBoundaryChain.
-Where libGLU would go where this port does not (sampleBotLeftWithGridLine,
-monoTriangulationRec, a piece with interior u-cusps needing polygonConvert
+Where libGLU would go where this port does not (monoTriangulationRec, a piece with interior u-cusps needing polygonConvert
 / monoPolyPart, reads outside an array) it raises NotImplementedError and
 glu_nurbs draws the piece its older, approximate way."""
 import struct
@@ -1169,7 +1168,13 @@ def sample_comp_bot(botv, left, le, right, re, lgc, rgc, g, down, ps):
                                   lgc.uline[g], rgc.uline[g], ps)
         return
     if drw != 2:
-        raise NotImplementedError("sampleBotLeftWithGridLine")
+        if drw == 1:
+            tle, tbot = le, botv
+        else:
+            tle, tbot = dri - 1, left[dri]
+        _bot_left_with_grid_line(tbot, left, tle, dli, grid, lgc.vline_index(g),
+                                 lgc.uline[g], rgc.uline[g], ps)
+        return
     _comp_bot_simple(botv, left, le, right, re, lgc, rgc, g, down, ps)
 
 
@@ -1208,6 +1213,31 @@ def _bot_right_with_grid_line(botv, right, rend, rcorner, grid, gv, lu, ru, ps):
         else:
             _strip_of_fan(right, mono, pas, grid, gv, lu, ru, ps, True, True)
             mono_triangulation2((grid.u[lu], grid.v[gv]), botv, right, mono, rend, False, ps)
+    else:
+        grid.output_fan_with_point(gv, lu, ru, botv, ps)
+
+
+def _bot_left_with_grid_line(botv, left, lend, lcorner, grid, gv, lu, ru, ps):
+    """sampleBotLeftWithGridLine / findBotLeftSegment / ...Post."""
+    if lend < lcorner:
+        grid.output_fan_with_point(gv, lu, ru, botv, ps)
+        return
+    u = grid.u[lu]
+    i = lcorner
+    while i <= lend and not left[i][0] >= u:
+        i += 1
+    pas, mono = i, 0
+    if pas <= lend:
+        i = pas
+        while i < lend and not left[i + 1][0] <= left[i][0]:
+            i += 1
+        mono = i
+    if pas > lcorner:
+        tbot = left[pas] if pas <= lend else botv
+        mono_triangulation2((grid.u[lu], grid.v[gv]), tbot, left, lcorner, pas - 1, True, ps)
+    if pas <= lend:
+        _strip_of_fan(left, mono, pas, grid, gv, lu, ru, ps, True, False)
+        mono_triangulation2((grid.u[ru], grid.v[gv]), botv, left, mono, lend, True, ps)
     else:
         grid.output_fan_with_point(gv, lu, ru, botv, ps)
 

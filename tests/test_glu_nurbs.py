@@ -240,8 +240,9 @@ def test_pixels_match(check, name):
     check(SCENES[name], 64, 64, off_threshold=0, max_off_fraction=0.0)
 
 
-def _trim_c(gl, glu):
-    """The Red Book's trim.c at 128 x 128: a hole of a NURBS and a pwl curve."""
+def _trim_c(gl, glu, hole=None):
+    """The Red Book's trim.c at 128 x 128: a hole of a NURBS and a pwl curve
+    (or the pwl ``hole``)."""
     gl.glMatrixMode(gl.GL_PROJECTION)
     glu.gluPerspective(45.0, 1.0, 3.0, 8.0)
     gl.glMatrixMode(gl.GL_MODELVIEW)
@@ -265,10 +266,13 @@ def _trim_c(gl, glu):
                     glu.GLU_MAP1_TRIM_2)
     glu.gluEndTrim(n)
     glu.gluBeginTrim(n)
-    glu.gluNurbsCurve(n, K4, np.array([[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]],
-                                      np.float32), glu.GLU_MAP1_TRIM_2)
-    glu.gluPwlCurve(n, np.array([[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]], np.float32),
-                    glu.GLU_MAP1_TRIM_2)
+    if hole is not None:
+        glu.gluPwlCurve(n, np.array(hole, np.float32), glu.GLU_MAP1_TRIM_2)
+    else:
+        glu.gluNurbsCurve(n, K4, np.array([[0.25, 0.5], [0.25, 0.75], [0.75, 0.75],
+                                           [0.75, 0.5]], np.float32), glu.GLU_MAP1_TRIM_2)
+        glu.gluPwlCurve(n, np.array([[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]], np.float32),
+                        glu.GLU_MAP1_TRIM_2)
     glu.gluEndTrim(n)
     glu.gluEndSurface(n)
 
@@ -280,6 +284,17 @@ def test_trimmed_hole_is_exact(check):
     and evalRBArray's glEvalMesh2 rows: the same GL calls as libGLU's, so
     every pixel equal."""
     check(_trim_c, 128, 128, off_threshold=0, max_off_fraction=0.0)
+
+
+@pytest.mark.parametrize("hole", [
+    [[0.3, 0.3], [0.5, 0.7], [0.7, 0.3], [0.3, 0.3]],
+    [[0.3, 0.3], [0.3, 0.6], [0.6, 0.6], [0.6, 0.3], [0.3, 0.3]]], ids=["triangle", "square"])
+def test_pwl_holes_are_exact(check, hole):
+    """pwl holes whose corners lie on the split lines (libGLU splits there:
+    a piece above and one below the hole, the square's pieces rectangles
+    drawn by triangulateRectGen): every pixel equal."""
+    check(lambda gl, glu: _trim_c(gl, glu, hole), 128, 128, off_threshold=0,
+          max_off_fraction=0.0)
 
 
 def test_display_list_compiles_the_evaluator_calls(check):
