@@ -120,6 +120,7 @@ class Renderer:
         self._matrices = {}
         self._lights_for = self._materials_for = None
         self._object_lights_for = self._products_for = None
+        self._object_lights_inputs = None
         self._point_for, self._point_values = None, {}
         self._window_for, self._window_values = None, (b"", b"")
         self._texture_for, self._texture_values = None, {}
@@ -837,8 +838,16 @@ class Renderer:
             if key.lighting.object_space and not key.palette and not key.phong:
                 serial = ("object", self._slots_serial, lt.serial, key.lighting.lights)
                 if self._object_lights_for != serial:
-                    self._object_lights = uniforms.object_lights(
-                        self._lights, self._matrices, [light[0] for light in key.lighting.lights])
+                    # (what it is formed from: a new batch under the same
+                    # matrix and lights needs no new one)
+                    lights, matrices = self._lights, self._matrices
+                    inputs = (lights["u_light_eye"], lights["u_light_position"],
+                              lights["u_light_half"], matrices["u_normal"][:64],
+                              matrices["u_modelview"][:64], key.lighting.lights)
+                    if inputs != self._object_lights_inputs:
+                        self._object_lights = uniforms.object_lights(
+                            lights, matrices, [light[0] for light in key.lighting.lights])
+                        self._object_lights_inputs = inputs
                     self._object_lights_for = serial
                 program.set("u_light_object", serial, self._object_lights)
             if self._materials_for != lt.material_serial:

@@ -254,6 +254,18 @@ def mesa_quad_splits(segments, segment_slots, outside, indexed=False):
       drawn directly.
     """
     cumulative = np.concatenate(([0], np.cumsum(outside, dtype=np.int64)))
+    chunk = INDEXED_CHUNK if indexed else LINEAR_CHUNK
+    if segments and (indexed or all(seg[0] != GL_QUADS for seg in segments)):
+        # No GL_QUADS to merge: each quad strip is a draw of its own; when
+        # each fits one chunk, its split is whether it has a vertex outside.
+        table = np.array(segments, np.int64).reshape(-1, 3)
+        strip = table[:, 0] == GL_QUAD_STRIP
+        count = table[:, 2]
+        n = np.where(count >= 4, count - count % 2, 0)
+        if not (n[strip] > chunk).any():
+            first = table[:, 1]
+            flags = (cumulative[first + n] > cumulative[first]).tolist()
+            return [flag if s else None for flag, s in zip(flags, strip.tolist())]
     splits = [None] * len(segments)
     runs = []
     run = None
@@ -271,7 +283,6 @@ def mesa_quad_splits(segments, segment_slots, outside, indexed=False):
             run = [mode, first, count, [i], slot]
             runs.append(run)
         last_count = count
-    chunk = INDEXED_CHUNK if indexed else LINEAR_CHUNK
     for mode, start, total, members, _ in runs:
         if mode == GL_QUADS:
             n = total - total % 4
@@ -382,9 +393,20 @@ def interleave(columns, layout, n, scratch=False):
         data = np.empty((n, stride), np.float32)
     col = 0
     for name, width in layout:
-        data[:, col:col + width] = columns[name]
+        values = columns[name]
+        item = _ROW_ITEMS.get(width)
+        if item is not None and isinstance(values, np.ndarray) and values.dtype == np.float32 \
+                and values.ndim == 2 and values.shape[1] == width and values.strides[1] == 4:
+            # A row of the column as one item: a copy loop over rows, not
+            # one of ``width`` floats per row (the bytes are the same).
+            data[:, col:col + width].view(item)[:, 0] = values.view(item)[:, 0]
+        else:
+            data[:, col:col + width] = values
         col += width
     return data
+
+
+_ROW_ITEMS = {w: np.dtype((np.void, 4 * w)) for w in range(2, 5)}
 
 
 _SCRATCH = [np.empty(0, np.float32)]  # interleave's reused buffer
