@@ -65,6 +65,7 @@ TEXUNIT_TAG0 = GENERIC_TAG0 + 15  # unit u's tag is TEXUNIT_TAG0 + u (u = 1..7)
 # stream is kept on the assembler (fog_start).
 FOGCOORD = float(TEXUNIT_TAG0 + MAX_TEXTURE_COORDS)
 FOGCOORD_TAG = int(FOGCOORD)
+_UNIT_BITS = sum(1 << (TEXUNIT_TAG0 + u) for u in range(1, MAX_TEXTURE_COORDS))  # units 1-7
 # glSecondaryColor (colorsum.py): sparse like glFogCoord, after it; its value
 # from before the stream is kept on the assembler (secondary_start).
 SECONDARY = FOGCOORD + 1.0
@@ -649,16 +650,21 @@ class Assembler:
         # (a copy: a view would keep the stream from growing)
         rec = np.frombuffer(stream, np.float64).astype(np.float32).reshape(-1, RECORD)
         tag = rec[:, 0]
-        # How many records of each tag, in one pass: most tags have none, and
-        # an attribute with one record (its seed) is constant over the batch.
-        tally = np.bincount(tag.astype(np.intp), minlength=TAG_COUNT).tolist()
+        # Which tags the records after the seeds have, in one pass (a bit
+        # each): most have none, and an attribute with no record but its
+        # seed is constant over the batch.
+        bits = np.left_shift(1, tag.astype(np.int64))
+        seeds = len(ATTRIBUTE_TAGS)
+        after_seeds = int(np.bitwise_or.reduce(bits[seeds:]))
+        present = after_seeds | int(np.bitwise_or.reduce(bits[:seeds]))
+        del bits
         is_vertex = tag == VERTEX
-        n = tally[0]
         vertex_at = np.flatnonzero(is_vertex)
+        n = len(vertex_at)
         attributes = {}
         self._newest = {}
         for seed, t in enumerate(ATTRIBUTE_TAGS):
-            if tally[int(t)] == 1 and tag[seed] == t:
+            if not after_seeds >> int(t) & 1 and tag[seed] == t:
                 # constant over the batch (often: colors, texcoords)
                 self._newest[t] = stream[RECORD * seed:RECORD * seed + RECORD]
                 attributes[t] = np.broadcast_to(rec[seed, 1:], (n, RECORD - 1))
@@ -682,14 +688,13 @@ class Assembler:
         generics = {index: per_vertex(GENERIC_TAG0 + index, start)
                     for index, start in self.generic_start.items()}
         # Texture units 1-7: a column only for those the batch has records of.
-        self._unit_newest = self._unit_records(tag) if any(tally[TEXUNIT_TAG0 + 1:FOGCOORD_TAG]) \
-            else {}
+        self._unit_newest = self._unit_records(tag) if present & _UNIT_BITS else {}
         texcoords = {unit: per_vertex(TEXUNIT_TAG0 + unit, self.texcoord_start[unit])
                      for unit in self._unit_newest}
         edge_flags = None
         edge_culls = False
         self._edge_newest = self.edge_flag
-        if tally[int(EDGE)]:
+        if present & (1 << int(EDGE)):
             self._edge_newest = stream[RECORD * int(np.flatnonzero(tag == EDGE)[-1]) + 1]
             newest = np.where(tag == EDGE, np.arange(len(rec)), -1)
             np.maximum.accumulate(newest, out=newest)
@@ -714,7 +719,7 @@ class Assembler:
         batch.edge_flag_culls = edge_culls
         self._fog_newest = self.fog_start
         self._secondary_newest = self.secondary_start
-        if any(tally[FOGCOORD_TAG:]):  # (usually not)
+        if present >> FOGCOORD_TAG:  # (usually not)
             hits = np.flatnonzero(tag == FOGCOORD)
             if len(hits):
                 batch.fogcoord = per_vertex(FOGCOORD, (self.fog_start,))[:, :1]
