@@ -399,6 +399,10 @@ class Renderer:
         n = len(stream)
         cached = self._current_for
         values = self._current_values
+        if cached is not None and cached[1] == n and cached[0] == asm.resets:
+            made = self._current_made
+            if made[0] is values and made[1] is source.present:
+                return made[2]  # (nothing appended since: what the last call found)
         if cached is None or (cached[0] == asm.resets and cached[1] > n):
             self._current_color = asm.current(COLOR)
             values = {"a_normal": asm.current(NORMAL)[:3] + (1.0,),

@@ -133,6 +133,7 @@ class State:
         self.query_op, self.query_command = self.query_objects.op, self.query_objects.command
         self.client = ClientArrays(self)
         self.lists = DisplayLists(self)
+        self.call_list = self.lists.call  # (glCallList one call shallower: list calls are frequent)
         self._warned = set()
         self.viewport = (0, 0, width, height)
         self.max_viewport = (16384, 16384)
