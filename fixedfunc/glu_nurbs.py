@@ -2015,6 +2015,7 @@ def _render_slabs(rect, sides, pl, wire, holes):
     s, t = pl.pspec
     du, dv = abs(s.stepsize), abs(t.stepsize)
     cuts = [s0] + _irregular_s(holes, s0, s1) + [s1]
+    linear = 2 in pl.orders()
     jobs = []
     for sa, sb in zip(cuts, cuts[1:]):
         split = (sa != s0, sb != s1)
@@ -2027,7 +2028,7 @@ def _render_slabs(rect, sides, pl, wire, holes):
                 num_u = 2 if du > _f(umax - umin) else 3 + int(_f(_f(umax - umin) / du))
                 num_v = 2 if dv >= _f(vmax - vmin) else 2 + int(_f(_f(vmax - vmin) / dv))
                 got = _mono_slab(loop, split, rect, (num_u, num_v, umin, umax, vmin, vmax),
-                                 wire, breaks)
+                                 wire, breaks, linear)
                 if got is None:
                     break
                 pieces += got
@@ -2055,7 +2056,8 @@ def _render_slabs(rect, sides, pl, wire, holes):
         vs[-1] = vmax
         grid = (num_u - 1, umin, umax, num_v - 1, vmax, vmin)
         ported = None if inner else _mono_slab(outline, (sa != s0, sb != s1), rect,
-                                               (num_u, num_v, umin, umax, vmin, vmax), wire)
+                                               (num_u, num_v, umin, umax, vmin, vmax), wire,
+                                               linear=linear)
         if ported is not None:
             jobs.append(ported)
             continue
@@ -2252,15 +2254,16 @@ def _split_order(cuts, sides, holes, t0, t1):
     return out
 
 
-def _mono_slab(outline, split, rect, grid, wire, breaks=frozenset()):
-    """slice_new's sampleMonoPoly for one monotone piece (glu_nurbs_mono,
-    libGLU's code path ported in GLfloat): the fans and the glEvalMesh2 runs
-    (evalRBArray's), or None where that port does not reach (a grid of two
-    lines, a piece not monotone in v, a branch not ported)."""
+def _mono_slab(outline, split, rect, grid, wire, breaks=frozenset(), linear=False):
+    """slice_new for one monotone piece: triangulateRect(Gen) for a
+    rectangle, monoTriangulationFunBackend for a piece two grid lines wide,
+    else sampleMonoPoly (glu_nurbs_mono, libGLU's code path ported in
+    GLfloat) with evalRBArray's glEvalMesh2 rows: the sink calls, or None
+    where the port does not reach (a linear patch, sampleMonoPoly's branch
+    for a grid of two lines, a piece not monotone in v, a branch not
+    ported)."""
     from . import glu_nurbs_mono as mono
     num_u, num_v, umin, umax, vmin, vmax = grid
-    if num_u <= 2 or num_v <= 2:
-        return None
     s0, s1, t0, t1 = rect
     n = len(outline)
     tops = sum(1 for k in range(n) if mono.comp_y(outline[k], outline[k - 1]) > 0
@@ -2290,9 +2293,29 @@ def _mono_slab(outline, split, rect, grid, wire, breaks=frozenset()):
             poly[-1].append(b)
         else:
             poly.append([a, b])
+    if linear:
+        return None
     if _is_rect(poly):
+        if num_u <= 2 or num_v <= 2:
+            top, left, bot, right = _rect_sides(poly, exact=True)
+            rec = _Recorder()
+            saved = globals()["_out"]
+            globals()["_out"] = rec
+            try:
+                if len(top) + len(bot) < len(left) + len(right):
+                    _triangulate_rect_aux(left, right, bot, top)
+                else:
+                    _triangulate_rect_aux(top, bot, left, right)
+            finally:
+                globals()["_out"] = saved
+            return rec.calls
         return _rect_gen(poly, num_u - 2, num_v - 2, wire)
     ps = mono.PrimStream()
+    if num_u == 2 and num_v > 2:  # (monoTriangulationFunBackend)
+        mono.mono_triangulation_fun(poly, mono.comp_y, ps)
+        return [("fan", (fan,)) for fan in ps.fans]
+    if num_u <= 2 or num_v <= 2:
+        return None  # (sampleMonoPoly's branch for a grid of two lines)
     blocks = []
     try:
         mono.sample_mono_poly(poly, mono.GridWrap(num_u, num_v, umin, umax, vmin, vmax),
@@ -2321,15 +2344,20 @@ def _is_rect(poly):
                 and flat(poly[2], 1)))
 
 
-def _rect_gen(poly, n_u, n_v, wire):
-    """slicer.cc triangulateRectGen: strips between each side and the inner
-    grid lines, then triangulateRectCenter's glEvalMesh2."""
+def _rect_sides(poly, exact=False):
+    """triangulateRect(Gen)'s top, left, bottom and right arcs."""
     loop = poly[0]
-    if abs(_f(loop[0][1] - loop[-1][1])) <= 0.00001:
+    if (loop[0][1] == loop[-1][1]) if exact else abs(_f(loop[0][1] - loop[-1][1])) <= 0.00001:
         top = 0 if loop[0][1] > poly[2][0][1] else 2
     else:
         top = 1 if loop[0][0] > poly[2][0][0] else 3
-    top, left, bot, right = (poly[(top + k) % 4] for k in range(4))
+    return tuple(poly[(top + k) % 4] for k in range(4))
+
+
+def _rect_gen(poly, n_u, n_v, wire):
+    """slicer.cc triangulateRectGen: strips between each side and the inner
+    grid lines, then triangulateRectCenter's glEvalMesh2."""
+    top, left, bot, right = _rect_sides(poly)
     ustep = _f(_f(right[0][0] - left[0][0]) / _f(n_u + 1))
     vstep = _f(_f(top[0][1] - bot[0][1]) / _f(n_v + 1))
     u_val, x = [], _f(left[0][0] + ustep)

@@ -10,11 +10,13 @@ sampleLeft/RightSingleTrimEdgeRegion(Gen), sampleLeft/RightStripRecF,
 sampleLeft/RightOneGridStep(NoMiddle), sampleCompTop (sampleCompTopSimple,
 sampleCompTopSimpleOpt, sampleTopRightWithGridLine), sampleCompBot
 (sampleCompBotSimple, sampleBotLeft/RightWithGridLine), triangulateXYMono,
-stripOfFanLeft/Right, monoTriangulation2/RecGen/RecGenOpt/RecFun/Fun/Opt,
-reflexChain, vertexArray's searches, gridWrap, gridBoundaryChain.
-Where libGLU would go where this port does not (monoTriangulationRec, a piece with interior u-cusps needing polygonConvert
-/ monoPolyPart, reads outside an array) it raises NotImplementedError and
-glu_nurbs draws the piece its older, approximate way."""
+stripOfFanLeft/Right, monoTriangulation2/RecGen/RecGenOpt/RecFun/Fun/Opt
+(a single interior u-cusp by polygonConvert / findDiagonal_singleCuspX /
+connectDiagonal_2slines), reflexChain, vertexArray's searches, gridWrap, gridBoundaryChain.
+Where libGLU would go where this port does not (monoTriangulationRec,
+monoPolyPart for several interior u-cusps, reads outside an array) it
+raises NotImplementedError and glu_nurbs draws the piece its older,
+approximate way."""
 import struct
 
 _F32 = struct.Struct("f")
@@ -266,14 +268,35 @@ def mono_triangulation_fun(poly, comp, ps):
         mono_rec_fun(poly[top][0], poly[bot][0], inc, 0, dec, 0, comp, ps)
 
 
+def _single_cusp(poly, k, ps):
+    """polygonConvert (two-point lines from the cusp on),
+    findDiagonal_singleCuspX and connectDiagonal_2slines: the polygon cut
+    along the diagonal from the cusp, each part by monoTriangulationFun in
+    u; False when no diagonal is found."""
+    conv = []
+    for m in range(len(poly)):
+        line = poly[(k + m) % len(poly)]
+        conv += [[line[i], line[i + 1]] for i in range(len(line) - 1)]
+    h = conv[0][0]
+    minimal = comp_x(h, conv[0][-1]) == -1
+    other = next((o for o in range(1, len(conv))
+                  if comp_x(h, conv[o][0]) == (1 if minimal else -1)), None)
+    if other is None:
+        return False
+    o = conv[other][0]
+    mono_triangulation_fun([[o, h]] + conv[:other], comp_x, ps)
+    mono_triangulation_fun([[h, o]] + conv[other:], comp_x, ps)
+    return True
+
+
 def mono_triangulation_opt(poly, ps):
-    """monoTriangulationOpt, its u-monotone case (one or more interior cusps:
-    polygonConvert / findDiagonal_singleCuspX / monoPolyPart, not ported)."""
+    """monoTriangulationOpt (two or more interior cusps: by v, as libGLU)."""
     cusps = interior_cusps_x(poly)
     if not cusps:
         mono_triangulation_fun(poly, comp_x, ps)
     elif len(cusps) == 1:
-        raise NotImplementedError("monoTriangulationOpt with one interior cusp")
+        if not _single_cusp(poly, cusps[0], ps):
+            mono_triangulation_fun(poly, comp_x, ps)
     else:
         mono_triangulation_fun(poly, comp_y, ps)
 
@@ -291,8 +314,11 @@ def mono_rec_gen_opt(top, bot, inc, ic, ie, dec, dc, de, ps):
     cusps = interior_cusps_x(poly)
     if not cusps:
         mono_triangulation_fun(poly, comp_x, ps)
+    elif len(cusps) == 1:
+        if not _single_cusp(poly, cusps[0], ps):
+            mono_triangulation_fun(poly, comp_x, ps)
     else:
-        raise NotImplementedError("monoTriangulationRecGenOpt with interior cusps")
+        raise NotImplementedError("monoTriangulationRecGenOpt: monoPolyPart")
 
 
 # -- gridWrap.cc ---------------------------------------------------------------------------

@@ -267,7 +267,11 @@ def _trim_c(gl, glu, hole=None):
     glu.gluEndTrim(n)
     glu.gluBeginTrim(n)
     if hole is not None:
-        glu.gluPwlCurve(n, np.array(hole, np.float32), glu.GLU_MAP1_TRIM_2)
+        for k, loop in enumerate(hole):
+            if k:
+                glu.gluEndTrim(n)
+                glu.gluBeginTrim(n)
+            glu.gluPwlCurve(n, np.array(loop, np.float32), glu.GLU_MAP1_TRIM_2)
     else:
         glu.gluNurbsCurve(n, K4, np.array([[0.25, 0.5], [0.25, 0.75], [0.75, 0.75],
                                            [0.75, 0.5]], np.float32), glu.GLU_MAP1_TRIM_2)
@@ -287,12 +291,18 @@ def test_trimmed_hole_is_exact(check):
 
 
 @pytest.mark.parametrize("hole", [
-    [[0.3, 0.3], [0.5, 0.7], [0.7, 0.3], [0.3, 0.3]],
-    [[0.3, 0.3], [0.3, 0.6], [0.6, 0.6], [0.6, 0.3], [0.3, 0.3]]], ids=["triangle", "square"])
+    [[[0.3, 0.3], [0.5, 0.7], [0.7, 0.3], [0.3, 0.3]]],
+    [[[0.3, 0.3], [0.3, 0.6], [0.6, 0.6], [0.6, 0.3], [0.3, 0.3]]],
+    [[[0.2, 0.5], [0.45, 0.8], [0.7, 0.45], [0.42, 0.15], [0.2, 0.5]]],
+    [[[0.1, 0.1], [0.15, 0.3], [0.3, 0.12], [0.1, 0.1]],
+     [[0.6, 0.6], [0.65, 0.85], [0.85, 0.7], [0.6, 0.6]]]],
+    ids=["triangle", "square", "diamond", "two"])
 def test_pwl_holes_are_exact(check, hole):
-    """pwl holes whose corners lie on the split lines (libGLU splits there:
-    a piece above and one below the hole, the square's pieces rectangles
-    drawn by triangulateRectGen): every pixel equal."""
+    """pwl holes (clockwise loops) whose corners lie on the split lines
+    (libGLU splits there: a piece above and one below a hole, a square's
+    pieces rectangles for triangulateRectGen), pieces two grid lines wide
+    (monoTriangulationFunBackend), a ring fan with one interior u-cusp
+    (connectDiagonal_2slines): every pixel equal."""
     check(lambda gl, glu: _trim_c(gl, glu, hole), 128, 128, off_threshold=0,
           max_off_fraction=0.0)
 
