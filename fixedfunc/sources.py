@@ -29,6 +29,8 @@ PT_PIPELINE``), which decomposes as draw_decompose_tmp.h does:
 
 :func:`mesa_quad_splits` reproduces the decision; see it for the rule.
 """
+import struct
+
 import numpy as np
 
 from . import matrix
@@ -69,9 +71,21 @@ def _mvp_transposed(modelview, projection):
     """(P M)^T as float64, from P M rounded to float32 (the u_mvp uniform).
 
     A flat column-major matrix read row-major is its transpose, and
-    clip^T = v^T (P M)^T."""
-    mvp = np.array(matrix.multiply(projection, modelview), np.float32)
-    return mvp.astype(np.float64).reshape(4, 4)
+    clip^T = v^T (P M)^T.  Cached by the matrices (read-only): a batch's
+    clip tests ask for the same one several times, frame after frame."""
+    key = _MVP_KEY(*modelview, *projection)  # (bytes: -0.0 and 0.0 differ)
+    found = _MVP_CACHE.get(key)
+    if found is None:
+        if len(_MVP_CACHE) >= 64:
+            _MVP_CACHE.clear()
+        mvp = np.array(matrix.multiply(projection, modelview), np.float32)
+        found = _MVP_CACHE[key] = mvp.astype(np.float64).reshape(4, 4)
+        found.flags.writeable = False
+    return found
+
+
+_MVP_CACHE = {}
+_MVP_KEY = struct.Struct("32d").pack
 
 
 # The clip-space user clip planes of the draw being made (clip.prepare sets
