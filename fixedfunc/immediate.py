@@ -107,6 +107,11 @@ def _texcoord_current(fmt):
     return sum(1 << u for u, bit in enumerate(_TEXCOORD_BITS) if not fmt & bit)
 
 
+# sync_format fast-forwards a run of segments that cannot change the format
+# (tests turn it off to compare with the segment-by-segment model).
+STEADY_RUNS = True
+
+
 def _copied(mode, n):
     """Vertices vbo_exec copies when it wraps a primitive of ``mode`` after
     ``n`` of its vertices (vbo_exec_draw.c vbo_copy_vertices)."""
@@ -531,7 +536,7 @@ class Assembler:
             at = np.flatnonzero(np.asarray(notes[k0:], np.int64)) + 1
             noted[:at[-1]] = True  # (a note at or after each of these segments)
         rest_bits, noted = rest_bits.tolist(), noted.tolist()
-        steady = not self.secondary_notes
+        steady = STEADY_RUNS and not self.secondary_notes
         ored, counts = ored.tolist(), counts.tolist()
         fmt, need, count, pending = self.fmt, self.fmt_need, self.fmt_count, self._fmt_pending
         out = self.segment_current

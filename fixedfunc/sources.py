@@ -280,6 +280,12 @@ def mesa_quad_splits(segments, segment_slots, outside, indexed=False):
             first = table[:, 1]
             flags = (cumulative[first + n] > cumulative[first]).tolist()
             return [flag if s else None for flag, s in zip(flags, strip.tolist())]
+    return _merged_quad_splits(segments, segment_slots, cumulative, chunk, indexed)
+
+
+def _merged_quad_splits(segments, segment_slots, cumulative, chunk, indexed):
+    """mesa_quad_splits' general case: GL_QUADS draws merged, long draws cut
+    into chunks (``cumulative``: the count of outside vertices before each)."""
     splits = [None] * len(segments)
     runs = []
     run = None

@@ -1,0 +1,147 @@
+"""The immediate-mode flush's shortcuts give what the general code gives
+(issue 13): the quad-strip splits found in one vectorized step, the index
+lists cached per segment pattern, the vertex-format model's steady runs,
+and the row-at-once interleave.  Each is compared with the general path on
+random inputs; the frames themselves are compared with Mesa's by the image
+tests (test_immediate_fast, test_primitives, ...), and the last test draws
+quad strips whose vertex format settles after the first (a steady run)
+across the clip volume's edge, against Mesa."""
+import random
+
+import numpy as np
+import pytest
+
+from fixedfunc import immediate, sources
+from fixedfunc.primitives import GL_QUAD_STRIP, GL_QUADS, GL_TRIANGLE_STRIP, GL_TRIANGLES
+
+from test_primitives import QUAD_COLOURS
+
+_MODES = (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_QUAD_STRIP, GL_QUAD_STRIP, GL_QUADS, 9, 1)
+_COUNTS = (0, 1, 2, 3, 4, 5, 6, 7, 100, 1023, 1024, 1026, 4095, 4096, 4097, 4099)
+
+
+def _segments(rng):
+    segments, first = [], 0
+    for _ in range(rng.randint(1, 8)):
+        count = rng.choice(_COUNTS)
+        segments.append((rng.choice(_MODES), first, count))
+        first += count + rng.choice((0, 0, 1))
+    return segments, first
+
+
+def _same(a, b):
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return np.array_equal(a, b)
+    return a is b or (a == b and type(a) is type(b))
+
+
+def test_quad_splits_and_cached_indices_equal_the_general_path():
+    rng = random.Random(13)
+    for _ in range(400):
+        segments, n = _segments(rng)
+        outside = np.array([rng.random() < 0.002 for _ in range(n + 2)])
+        slots = [rng.choice((0, 1)) for _ in segments] if rng.random() < 0.3 else None
+        cumulative = np.concatenate(([0], np.cumsum(outside, dtype=np.int64)))
+        for indexed in (False, True):
+            chunk = sources.INDEXED_CHUNK if indexed else sources.LINEAR_CHUNK
+            fast = sources.mesa_quad_splits(segments, slots, outside, indexed)
+            general = sources._merged_quad_splits(segments, slots, cumulative, chunk, indexed)
+            assert all(_same(a, b) for a, b in zip(fast, general)), (segments, indexed)
+            for provoking_last in (False, True):
+                want = sources._decompose_segments(segments, provoking_last, fast, indexed)
+                for _ in range(2):  # (the second from the cache)
+                    got = sources.decompose_segments(segments, provoking_last, fast, indexed)
+                    assert all(_same(a, b) for a, b in zip(got, want))
+
+
+def _stream(rng, asm):
+    """Random glBegin/glEnd pairs of color, normal, vertex and texcoord
+    records, with records and flushes between them."""
+    pack = immediate.pack_record
+    tags = (immediate.COLOR, immediate.NORMAL, immediate.TEXCOORD, immediate.SECONDARY)
+    for _ in range(rng.randint(1, 40)):
+        if rng.random() < 0.2:
+            asm.stream.frombytes(pack(rng.choice(tags), 0.5, 0.25, 0.0, 1.0))
+        if rng.random() < 0.1:
+            asm.mesa_flush()
+        asm.begin(rng.choice((GL_QUAD_STRIP, GL_TRIANGLES, GL_QUADS)), 0,
+                  rng.choice((0, 0, 0, 0, 1, 2, 3)))
+        pattern = rng.sample(tags, rng.randint(0, 2)) if rng.random() < 0.3 else []
+        for _ in range(rng.randint(0, 12)):
+            for tag in pattern:
+                asm.stream.frombytes(pack(tag, rng.random(), 0.0, 0.0, 1.0))
+            asm.stream.frombytes(pack(immediate.VERTEX, rng.random(), 0.0, 0.0, 1.0))
+        asm.end()
+
+
+def _model(asm):
+    asm.sync_format()
+    return (list(asm.segment_current), list(asm.segment_material),
+            list(asm.segment_texcoord_current), list(asm.segment_secondary_current),
+            asm.fmt, asm.fmt_need, asm._count(), asm.material_color)
+
+
+def test_format_model_steady_runs_equal_the_segment_by_segment_model(monkeypatch):
+    for seed in range(150):
+        models = []
+        for steady in (True, False):
+            monkeypatch.setattr(immediate, "STEADY_RUNS", steady)
+            rng = random.Random(seed)
+            asm = immediate.Assembler()
+            out = []
+            for _ in range(3):  # (each stream starts from the last one's format)
+                _stream(rng, asm)
+                out.append(_model(asm))
+                asm.reset()
+            models.append(out)
+        assert models[0] == models[1], seed
+
+
+def test_interleave_rows_at_once_equal_column_copies():
+    rng = np.random.default_rng(5)
+    rec = rng.random((41, 5)).astype(np.float32)
+    rec[3, 2] = np.nan
+    columns = {"a_position": rec[1::2, 1:], "a_color": np.broadcast_to(rec[0, 1:], (20, 4)),
+               "a_normal": rec[2::2, 1:][:, :3], "a_slot": np.zeros((20, 1), np.float32),
+               "a_texcoord": rec[1::2, 1:].astype(np.float64)}
+    layout = [("a_position", 4), ("a_color", 4), ("a_normal", 3), ("a_slot", 1),
+              ("a_texcoord", 4)]
+    want = np.empty((20, 16), np.float32)
+    col = 0
+    for name, width in layout:
+        want[:, col:col + width] = columns[name]
+        col += width
+    for scratch in (False, True, True):
+        got = sources.interleave(columns, layout, 20, scratch)
+        assert got.tobytes() == want.tobytes()
+
+
+def _strips(gl, shift):
+    """Quad strips of one vertex format after the first (glColor joins it),
+    colors that show each quad's diagonal; ``shift`` moves them across the
+    clip volume's edge."""
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 6.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glTranslatef(shift, 0.0, -2.0)
+    gl.glRotatef(-40.0, 1.0, 0.2, 0.0)
+    for i in range(6):
+        gl.glBegin(gl.GL_QUAD_STRIP)
+        for j in range(8):
+            for k in (0, 1):
+                x, y = -0.9 + 0.25 * j, -0.9 + 0.3 * (i + k)
+                if i:  # (the color joins the format at the second strip)
+                    gl.glColor3f(*QUAD_COLOURS[(3 * j + k + i) % 8])
+                gl.glNormal3f(0.3 * x, -0.2 * y, 1.0)
+                gl.glVertex3f(x, y, 0.2 * x * y)
+        gl.glEnd()
+
+
+@pytest.mark.parametrize("shift", [0.0, 0.6])
+def test_steady_strips_against_mesa(check, shift):
+    def scene(gl, glu):
+        _strips(gl, -0.3)
+        _strips(gl, shift)
+    check(scene, 48, 48)
