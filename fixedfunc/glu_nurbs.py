@@ -2314,8 +2314,6 @@ def _mono_slab(outline, split, rect, grid, wire, breaks=frozenset(), linear=Fals
     if num_u == 2 and num_v > 2:  # (monoTriangulationFunBackend)
         mono.mono_triangulation_fun(poly, mono.comp_y, ps)
         return [("fan", (fan,)) for fan in ps.fans]
-    if num_u <= 2 or num_v <= 2:
-        return None  # (sampleMonoPoly's branch for a grid of two lines)
     blocks = []
     try:
         mono.sample_mono_poly(poly, mono.GridWrap(num_u, num_v, umin, umax, vmin, vmax),

@@ -3,8 +3,9 @@
 in GLfloat for glu_nurbs: the fans of its primStream in libGLU's order and
 its rectBlocks (the glEvalMesh2 rows evalRBArray draws).
 
-Ported: sampleMonoPoly for grids of more than two lines each way,
-sampleMonoPolyRec, findLeft/RightGridIndices (SHORTEN_GRID_LINE off),
+Ported: sampleMonoPoly (its branch for a grid two lines wide or high:
+triangulateConvexPoly, triangulateXYMonoTB, DBG_isConvex /
+DBG_is_U_direction), sampleMonoPolyRec, findLeft/RightGridIndices (SHORTEN_GRID_LINE off),
 findNeckF, findUp/DownCorners, sampleConnectedComp, sampleCompLeft/Right,
 sampleLeft/RightSingleTrimEdgeRegion(Gen), sampleLeft/RightStripRecF,
 sampleLeft/RightOneGridStep(NoMiddle), sampleCompTop (sampleCompTopSimple,
@@ -672,10 +673,134 @@ def find_neck_f(left, bli, right, bri, lgc, rgc, gstart):
     return neck_left, ti
 
 
+def _is_convex(poly):
+    """polyDBG.cc DBG_isConvex."""
+    n = len(poly)
+    return not any(area(poly[k][0], poly[k][-1], poly[(k + 1) % n][-1]) < 0.0
+                   for k in range(n))
+
+
+def _is_u_direction(poly):
+    """polyDBG.cc DBG_is_U_direction: more points on lines nearer u."""
+    vc = uc = 0
+    for line in poly:
+        h, t = line[0], line[-1]
+        if abs(_f(h[0] - t[0])) <= abs(_f(h[1] - t[1])):
+            vc += len(line)
+        else:
+            uc += len(line)
+    return uc > vc
+
+
+def triangulate_xy_mono_tb(left, right, ps):
+    """monoTriangulation.cc triangulateXYMonoTB (its first case inserts
+    rightVerts[j] over and over, as libGLU does)."""
+    nl, nr = len(left), len(right)
+    if left[0][1] >= right[0][1]:
+        i, j, top = 1, 0, left[0]
+    else:
+        i, j, top = 0, 1, right[0]
+    while True:
+        if i >= nl:
+            if j < nr - 1:
+                ps.begin()
+                ps.insert(top)
+                for _ in range(nr - 1, j - 1, -1):
+                    ps.insert(right[j])
+                ps.end()
+            return
+        if j >= nr:
+            if i < nl - 1:
+                ps.begin()
+                ps.insert(top)
+                for k in range(i, nl):
+                    ps.insert(left[k])
+                ps.end()
+            return
+        if left[i][1] >= right[j][1]:
+            ps.begin()
+            ps.insert(right[j])
+            ps.insert(top)
+            k = i
+            while k < nl and not left[k][1] < right[j][1]:
+                k += 1
+            k -= 1
+            for m in range(i, k + 1):
+                ps.insert(left[m])
+            ps.end()
+            i, top = k + 1, left[k]
+        else:
+            ps.begin()
+            ps.insert(left[i])
+            k = j
+            while k < nr and not right[k][1] <= left[i][1]:
+                k += 1
+            k -= 1
+            for m in range(k, j - 1, -1):
+                ps.insert(right[m])
+            ps.insert(top)
+            ps.end()
+            j, top = k + 1, right[k]
+
+
+def _triangulate_convex_poly(poly, ps):
+    """sampleMonoPoly.cc triangulateConvexPoly (neither u nor v linear)."""
+    n = len(poly)
+    top = bot = 0
+    for k in range(1, n):
+        if comp_y(poly[top][0], poly[k][0]) < 0:
+            top = k
+        if comp_y(poly[bot][0], poly[k][0]) > 0:
+            bot = k
+    k = top
+    while k != bot and not poly[k][-1][0] >= poly[k][0][0]:
+        k = (k + 1) % n
+    lv = k
+    k = bot
+    while k != top and not poly[k][-1][0] <= poly[k][0][0]:
+        k = (k + 1) % n
+    rv = k
+    if _is_u_direction(poly):  # (triangulateConvexPolyHoriz)
+        lower, upper = [], []
+        k = lv
+        while k != rv:
+            lower += poly[k]
+            k = (k + 1) % n
+        k, stop = (lv - 1) % n, (rv - 1) % n
+        while k != stop:
+            upper += poly[k][::-1]
+            k = (k - 1) % n
+        triangulate_xy_mono(upper, lower, ps)
+    else:  # (triangulateConvexPolyVertical)
+        left, right = [], []
+        k = top
+        while k != bot:
+            left += poly[k][1:]
+            k = (k + 1) % n
+        k, stop = (top - 1) % n, (bot - 1) % n
+        while k != stop:
+            right += poly[k][:0:-1]
+            k = (k - 1) % n
+        triangulate_xy_mono_tb(left, right, ps)
+
+
 def sample_mono_poly(poly, grid, ps, blocks):
-    """sampleMonoPoly for a grid of more than two lines each way: the fans
-    into ``ps``, the inner blocks (rectBlock: up line, low line, left and
-    right inner indices) appended to ``blocks``."""
+    """sampleMonoPoly (neither u nor v linear): the fans into ``ps``, the
+    inner blocks (rectBlock: up line, low line, left and right inner
+    indices) appended to ``blocks``."""
+    if grid.nu == 2 or grid.nv == 2:
+        if _is_convex(poly) and len(poly) >= 4:
+            _triangulate_convex_poly(poly, ps)
+            return
+        if _is_u_direction(poly):
+            cusps = interior_cusps_x(poly)
+            if not cusps:
+                mono_triangulation_fun(poly, comp_x, ps)
+                return
+            if len(cusps) == 1:
+                if not _single_cusp(poly, cusps[0], ps):
+                    mono_triangulation_fun(poly, comp_x, ps)
+                return
     top = bot = 0
     for k in range(1, len(poly)):
         if comp_y(poly[top][0], poly[k][0]) < 0:

@@ -290,20 +290,24 @@ def test_trimmed_hole_is_exact(check):
     check(_trim_c, 128, 128, off_threshold=0, max_off_fraction=0.0)
 
 
-@pytest.mark.parametrize("hole", [
-    [[[0.3, 0.3], [0.5, 0.7], [0.7, 0.3], [0.3, 0.3]]],
-    [[[0.3, 0.3], [0.3, 0.6], [0.6, 0.6], [0.6, 0.3], [0.3, 0.3]]],
-    [[[0.2, 0.5], [0.45, 0.8], [0.7, 0.45], [0.42, 0.15], [0.2, 0.5]]],
-    [[[0.1, 0.1], [0.15, 0.3], [0.3, 0.12], [0.1, 0.1]],
-     [[0.6, 0.6], [0.65, 0.85], [0.85, 0.7], [0.6, 0.6]]]],
-    ids=["triangle", "square", "diamond", "two"])
-def test_pwl_holes_are_exact(check, hole):
+_TWO_HOLES = [[[0.1, 0.1], [0.15, 0.3], [0.3, 0.12], [0.1, 0.1]],
+              [[0.6, 0.6], [0.65, 0.85], [0.85, 0.7], [0.6, 0.6]]]
+
+
+@pytest.mark.parametrize("hole,size", [
+    ([[[0.3, 0.3], [0.5, 0.7], [0.7, 0.3], [0.3, 0.3]]], 128),
+    ([[[0.3, 0.3], [0.3, 0.6], [0.6, 0.6], [0.6, 0.3], [0.3, 0.3]]], 128),
+    ([[[0.2, 0.5], [0.45, 0.8], [0.7, 0.45], [0.42, 0.15], [0.2, 0.5]]], 128),
+    (_TWO_HOLES, 128), (_TWO_HOLES, 48)],
+    ids=["triangle", "square", "diamond", "two", "two-48px"])
+def test_pwl_holes_are_exact(check, hole, size):
     """pwl holes (clockwise loops) whose corners lie on the split lines
     (libGLU splits there: a piece above and one below a hole, a square's
     pieces rectangles for triangulateRectGen), pieces two grid lines wide
     (monoTriangulationFunBackend), a ring fan with one interior u-cusp
-    (connectDiagonal_2slines): every pixel equal."""
-    check(lambda gl, glu: _trim_c(gl, glu, hole), 128, 128, off_threshold=0,
+    (connectDiagonal_2slines), at 48 px a piece whose grid is two lines
+    each way (sampleMonoPoly's triangulateConvexPoly): every pixel equal."""
+    check(lambda gl, glu: _trim_c(gl, glu, hole), size, size, off_threshold=0,
           max_off_fraction=0.0)
 
 
