@@ -2217,6 +2217,42 @@ def _slab_loops(sa, sb, t0, t1, sides, holes, split, rate):
     return [(lp, breaks) for lp in loops]
 
 
+def _island(rect, pl, wire, loops):
+    """One counterclockwise loop strictly inside a one-patch domain, with no
+    vertex where it turns back in t (libGLU's bin holds just that loop,
+    one monotone piece): drawn by slice_new's path (_mono_slab); False
+    when it is not that case or the port does not reach it."""
+    s0, s1, t0, t1 = rect
+    if len(loops) != 1:
+        return False
+    loop = loops[0]
+    if sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(loop, loop[1:] + loop[:1])) <= 0:
+        return False
+    if any(not (s0 < p[0] < s1 and t0 < p[1] < t1) for p in loop):
+        return False
+    n = len(loop)
+    for k in range(n):  # (findIrregularS on the loop: none)
+        a, b, c = loop[k - 1], loop[k], loop[(k + 1) % n]
+        if b[1] == a[1] and b[1] == c[1]:
+            continue
+        if ((b[1] <= a[1] and b[1] <= c[1]) or (b[1] >= a[1] and b[1] >= c[1])) and \
+                _area2(a, b, c) < 0:
+            return False
+    s, t = pl.pspec
+    du, dv = abs(s.stepsize), abs(t.stepsize)
+    us_, vs_ = [p[0] for p in loop], [p[1] for p in loop]
+    umin, umax, vmin, vmax = min(us_), max(us_), min(vs_), max(vs_)
+    num_u = 2 if du > _f(umax - umin) else 3 + int(_f(_f(umax - umin) / du))
+    num_v = 2 if dv >= _f(vmax - vmin) else 2 + int(_f(_f(vmax - vmin) / dv))
+    calls = _mono_slab(list(loop), (False, False), rect, (num_u, num_v, umin, umax, vmin, vmax),
+                       wire, linear=2 in pl.orders())
+    if calls is None:
+        return False
+    for name, args in calls:
+        getattr(_out, name)(*args)
+    return True
+
+
 def _split_order(cuts, sides, holes, t0, t1):
     """Subdivider::monosplitInS's order: the middle cut first, then the left
     half, then the right; each piece rendered where the recursion reaches
@@ -3004,6 +3040,9 @@ class GLUnurbs:
                         continue
                     pl.getstepsize()
                 if loops is not None:
+                    if len(sp) == 2 and len(tp) == 2 and _island(
+                            (pta[0], ptb[0], pta[1], ptb[1]), pl, wire, loops):
+                        continue
                     _render_trimmed(pta[0], ptb[0], pta[1], ptb[1], pl, wire, loops)
                 elif self._display == _N_OUTLINE_PATCH:
                     _outline_rect(pta[0], ptb[0], pta[1], ptb[1], pl, upper[j + 1], border)

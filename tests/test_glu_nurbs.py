@@ -240,9 +240,9 @@ def test_pixels_match(check, name):
     check(SCENES[name], 64, 64, off_threshold=0, max_off_fraction=0.0)
 
 
-def _trim_c(gl, glu, hole=None):
+def _trim_c(gl, glu, hole=None, edge=True):
     """The Red Book's trim.c at 128 x 128: a hole of a NURBS and a pwl curve
-    (or the pwl ``hole``)."""
+    (or the pwl loops ``hole``; without the edge loop if not ``edge``)."""
     gl.glMatrixMode(gl.GL_PROJECTION)
     glu.gluPerspective(45.0, 1.0, 3.0, 8.0)
     gl.glMatrixMode(gl.GL_MODELVIEW)
@@ -261,10 +261,11 @@ def _trim_c(gl, glu, hole=None):
     glu.gluNurbsProperty(n, glu.GLU_SAMPLING_TOLERANCE, 25.0)
     glu.gluBeginSurface(n)
     glu.gluNurbsSurface(n, K4, K4, ctl, gl.GL_MAP2_VERTEX_3)
-    glu.gluBeginTrim(n)
-    glu.gluPwlCurve(n, np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]], np.float32),
-                    glu.GLU_MAP1_TRIM_2)
-    glu.gluEndTrim(n)
+    if edge:
+        glu.gluBeginTrim(n)
+        glu.gluPwlCurve(n, np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]], np.float32),
+                        glu.GLU_MAP1_TRIM_2)
+        glu.gluEndTrim(n)
     glu.gluBeginTrim(n)
     if hole is not None:
         for k, loop in enumerate(hole):
@@ -308,6 +309,17 @@ def test_pwl_holes_are_exact(check, hole, size):
     (connectDiagonal_2slines), at 48 px a piece whose grid is two lines
     each way (sampleMonoPoly's triangulateConvexPoly): every pixel equal."""
     check(lambda gl, glu: _trim_c(gl, glu, hole), size, size, off_threshold=0,
+          max_off_fraction=0.0)
+
+
+@pytest.mark.parametrize("island", [
+    [[0.3, 0.3], [0.7, 0.3], [0.5, 0.7], [0.3, 0.3]],
+    [[0.3, 0.3], [0.6, 0.3], [0.6, 0.6], [0.3, 0.6], [0.3, 0.3]]], ids=["triangle", "square"])
+def test_an_island_is_exact(check, island):
+    """One counterclockwise loop inside the domain and no edge loop: libGLU
+    slices just that loop (sampleMonoPoly, or triangulateRectGen for the
+    square): every pixel equal."""
+    check(lambda gl, glu: _trim_c(gl, glu, [island], edge=False), 128, 128, off_threshold=0,
           max_off_fraction=0.0)
 
 
