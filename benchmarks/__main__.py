@@ -24,6 +24,8 @@ import tempfile
 import time
 from dataclasses import dataclass, field
 
+from fixedfunc.progress import Progress
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
@@ -72,37 +74,6 @@ CASES = {c.name: c for c in (
 LATENCY_CONFIGS = {"Mesa shader cache on": {},
                    "MESA_SHADER_CACHE_DISABLE=true": {"MESA_SHADER_CACHE_DISABLE": "true"}}
 SIDES = ("fixedfunc", "mesa")
-
-
-class Progress:
-    """A bar redrawn in place on a terminal, plain lines otherwise."""
-
-    def __init__(self, total, stream=sys.stderr):
-        self.total, self.done, self.stream = total, 0, stream
-        self.tty = stream.isatty()
-        self.t0 = time.time()
-
-    def _bar(self, label):
-        width = 30
-        fill = width * self.done // self.total
-        self.stream.write(f"\r[{'#' * fill}{'.' * (width - fill)}] {self.done}/{self.total}"
-                          f" {time.time() - self.t0:5.0f}s {label:44.44s}")
-        self.stream.flush()
-
-    def running(self, label):
-        """What runs now (on a terminal only)."""
-        if self.tty:
-            self._bar("now: " + label)
-
-    def step(self, label):
-        self.done += 1
-        if self.tty:
-            self._bar(label)
-            if self.done == self.total:
-                self.stream.write("\n")
-        else:
-            self.stream.write(f"[{self.done}/{self.total}] {label}\n")
-        self.stream.flush()
 
 
 def _child_env(workdir, extra=None):

@@ -23,13 +23,22 @@ class Progress:
         """Whether anything is written at all."""
         return self.tty or self.lines
 
+    def _bar(self, label):
+        fill = self.width * self.done // self.total
+        self.stream.write(f"\r[{'#' * fill}{'.' * (self.width - fill)}] "
+                          f"{self.done}/{self.total} {time.monotonic() - self.t0:5.0f}s "
+                          f"{label:44.44s}")
+        self.stream.flush()
+
+    def running(self, label):
+        """Say what runs now, without a step (on a terminal only)."""
+        if self.tty:
+            self._bar("now: " + label)
+
     def step(self, label=""):
         self.done = min(self.done + 1, self.total)
         if self.tty:
-            fill = self.width * self.done // self.total
-            self.stream.write(f"\r[{'#' * fill}{'.' * (self.width - fill)}] "
-                              f"{self.done}/{self.total} {time.monotonic() - self.t0:5.0f}s "
-                              f"{label:40.40s}")
+            self._bar(label)
             if self.done == self.total:
                 self.stream.write("\n")
         elif self.lines:
