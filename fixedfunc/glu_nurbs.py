@@ -2128,11 +2128,17 @@ def _slab_loops(sa, sb, t0, t1, sides, holes, split, rate):
     if not (sa < sb and t0 < t1):
         return None
     edges = []
-    bottom = [(sa, t0)] + [(u, t0) for u in sorted(sides["bottom"]) if sa < u < sb] + [(sb, t0)]
-    top = [(sb, t1)] + [(u, t1) for u in sorted(sides["top"], reverse=True) if sa < u < sb] + \
-        [(sa, t1)]
-    edges += list(zip(bottom, bottom[1:])) + list(zip(top, top[1:]))
-    on_line = {sa: {t0, t1}, sb: {t0, t1}}
+    if sides is not None:
+        bottom = [(sa, t0)] + [(u, t0) for u in sorted(sides["bottom"]) if sa < u < sb] + \
+            [(sb, t0)]
+        top = [(sb, t1)] + [(u, t1) for u in sorted(sides["top"], reverse=True) if sa < u < sb] + \
+            [(sa, t1)]
+        edges += list(zip(bottom, bottom[1:])) + list(zip(top, top[1:]))
+        on_line = {sa: {t0, t1}, sb: {t0, t1}}
+        region = [[(sa, t0), (sb, t0), (sb, t1), (sa, t1)]] + list(holes)
+    else:  # (an island: its own loops, no domain edge)
+        on_line = {sa: set(), sb: set()}
+        region = list(holes)
     covered = []
     for hole in holes:
         for p in hole:
@@ -2166,7 +2172,7 @@ def _slab_loops(sa, sb, t0, t1, sides, holes, split, rate):
             mid = (lo + hi) / 2
             if any(cx == x and clo <= lo and hi <= chi for cx, clo, chi in covered):
                 continue
-            if any(_winding([h], x + inward, mid) for h in holes):
+            if _winding(region, x + inward, mid) <= 0:
                 continue
             if split[x == sb]:
                 vals = _pwl_up(lo, hi, rate)
@@ -2218,10 +2224,10 @@ def _slab_loops(sa, sb, t0, t1, sides, holes, split, rate):
 
 
 def _island(rect, pl, wire, loops):
-    """One counterclockwise loop strictly inside a one-patch domain, with no
-    vertex where it turns back in t (libGLU's bin holds just that loop,
-    one monotone piece): drawn by slice_new's path (_mono_slab); False
-    when it is not that case or the port does not reach it."""
+    """One counterclockwise loop strictly inside a one-patch domain (no edge
+    loop): split where it turns back in t (findIrregularS), each piece
+    drawn by slice_new's path (_mono_slab); False when it is not that case
+    or the port does not reach it."""
     s0, s1, t0, t1 = rect
     if len(loops) != 1:
         return False
@@ -2230,26 +2236,37 @@ def _island(rect, pl, wire, loops):
         return False
     if any(not (s0 < p[0] < s1 and t0 < p[1] < t1) for p in loop):
         return False
-    n = len(loop)
-    for k in range(n):  # (findIrregularS on the loop: none)
-        a, b, c = loop[k - 1], loop[k], loop[(k + 1) % n]
-        if b[1] == a[1] and b[1] == c[1]:
-            continue
-        if ((b[1] <= a[1] and b[1] <= c[1]) or (b[1] >= a[1] and b[1] >= c[1])) and \
-                _area2(a, b, c) < 0:
-            return False
     s, t = pl.pspec
     du, dv = abs(s.stepsize), abs(t.stepsize)
-    us_, vs_ = [p[0] for p in loop], [p[1] for p in loop]
-    umin, umax, vmin, vmax = min(us_), max(us_), min(vs_), max(vs_)
-    num_u = 2 if du > _f(umax - umin) else 3 + int(_f(_f(umax - umin) / du))
-    num_v = 2 if dv >= _f(vmax - vmin) else 2 + int(_f(_f(vmax - vmin) / dv))
-    calls = _mono_slab(list(loop), (False, False), rect, (num_u, num_v, umin, umax, vmin, vmax),
-                       wire, linear=2 in pl.orders())
-    if calls is None:
-        return False
-    for name, args in calls:
-        getattr(_out, name)(*args)
+    linear = 2 in pl.orders()
+    cuts = [s0] + _irregular_s([loop], s0, s1) + [s1]
+    jobs = []
+    for sa, sb in zip(cuts, cuts[1:]):
+        split = (sa != s0, sb != s1)
+        if len(cuts) == 2:
+            traced = [(list(loop), frozenset())]
+        else:
+            traced = _slab_loops(sa, sb, t0, t1, None, [loop], split, t.stepsize)
+        if traced is None:
+            return False
+        calls = []
+        for piece, breaks in traced:
+            us_, vs_ = [p[0] for p in piece], [p[1] for p in piece]
+            umin, umax, vmin, vmax = min(us_), max(us_), min(vs_), max(vs_)
+            num_u = 2 if du > _f(umax - umin) else 3 + int(_f(_f(umax - umin) / du))
+            num_v = 2 if dv >= _f(vmax - vmin) else 2 + int(_f(_f(vmax - vmin) / dv))
+            got = _mono_slab(piece, split, rect, (num_u, num_v, umin, umax, vmin, vmax), wire,
+                             breaks, linear)
+            if got is None:
+                return False
+            calls += got
+        jobs.append(calls)
+    for item in _split_order(cuts[1:-1], None, [loop], t0, t1):
+        if item[0] == "fan":
+            _out.fan(item[1])
+            continue
+        for name, args in jobs[item[1]]:
+            getattr(_out, name)(*args)
     return True
 
 
@@ -2262,7 +2279,8 @@ def _split_order(cuts, sides, holes, t0, t1):
     pieces as ("slab", index) items.  (The domain's bottom and top edges are
     split in that order, as libGLU's bin holds them for trim.c; where the
     holes' crossings fall among them is not verified.)"""
-    lines = [[(u, t0) for u in sides["bottom"]], [(u, t1) for u in sides["top"]]]
+    lines = [] if sides is None else [[(u, t0) for u in sides["bottom"]],
+                                      [(u, t1) for u in sides["top"]]]
     lines += [list(h) + [h[0]] for h in holes]
     out = []
 

@@ -314,11 +314,16 @@ def test_pwl_holes_are_exact(check, hole, size):
 
 @pytest.mark.parametrize("island", [
     [[0.3, 0.3], [0.7, 0.3], [0.5, 0.7], [0.3, 0.3]],
-    [[0.3, 0.3], [0.6, 0.3], [0.6, 0.6], [0.3, 0.6], [0.3, 0.3]]], ids=["triangle", "square"])
+    [[0.3, 0.3], [0.6, 0.3], [0.6, 0.6], [0.3, 0.6], [0.3, 0.3]],
+    [[0.2, 0.2], [0.5, 0.35], [0.8, 0.2], [0.65, 0.5], [0.8, 0.8], [0.5, 0.65], [0.2, 0.8],
+     [0.35, 0.5], [0.2, 0.2]],
+    [[0.2, 0.2], [0.8, 0.2], [0.8, 0.8], [0.6, 0.8], [0.6, 0.4], [0.4, 0.4], [0.4, 0.8],
+     [0.2, 0.8], [0.2, 0.2]]], ids=["triangle", "square", "star", "U"])
 def test_an_island_is_exact(check, island):
     """One counterclockwise loop inside the domain and no edge loop: libGLU
     slices just that loop (sampleMonoPoly, or triangulateRectGen for the
-    square): every pixel equal."""
+    square), split first where a concave one turns back in t (the star's
+    and the U's pieces): every pixel equal."""
     check(lambda gl, glu: _trim_c(gl, glu, [island], edge=False), 128, 128, off_threshold=0,
           max_off_fraction=0.0)
 
