@@ -258,6 +258,7 @@ class Assembler:
         self.fog_start = 0.0  # glFogCoord's current value as of the start of the stream
         self._fog_newest = None  # its newest value, found by build()
         self._edge_newest = None  # the newest glEdgeFlag value, found by build()
+        self._synced = None  # what sync_format's last full run read, for build()
         self.secondary_start = SECONDARY_DEFAULT  # glSecondaryColor's, the same way
         self._secondary_newest = None
         # Stream offset after a color restored by glPopAttrib: color material
@@ -481,6 +482,7 @@ class Assembler:
         nrec = len(self.stream) // RECORD
         segments = self.segments
         k0 = self._fmt_segment
+        self._synced = None
         if k0 == len(segments) and self._fmt_record == nrec:
             if self.flushed:
                 self.flushed = False
@@ -523,6 +525,9 @@ class Assembler:
             ored[starts == ends] = 0
             vertex_at = np.flatnonzero(is_vertex)  # (cheaper than a cumulative sum)
             counts = np.searchsorted(vertex_at, ends) - np.searchsorted(vertex_at, starts)
+            # (for build, which draws these records next: their tags' bits
+            # and vertices, from record a on)
+            self._synced = (a, nrec, bits, vertex_at)
         else:
             ored = counts = np.zeros(len(starts), np.int64)
         m = len(segments) - k0
@@ -658,13 +663,21 @@ class Assembler:
         # Which tags the records after the seeds have, in one pass (a bit
         # each): most have none, and an attribute with no record but its
         # seed is constant over the batch.
-        bits = np.left_shift(1, tag.astype(np.int64))
         seeds = len(ATTRIBUTE_TAGS)
-        after_seeds = int(np.bitwise_or.reduce(bits[seeds:]))
-        present = after_seeds | int(np.bitwise_or.reduce(bits[:seeds]))
-        del bits
-        is_vertex = tag == VERTEX
-        vertex_at = np.flatnonzero(is_vertex)
+        synced, self._synced = self._synced, None
+        head = [int(t) for t in tag[:seeds]]
+        if synced is not None and synced[:2] == (seeds, len(rec)) and VERTEX not in head:
+            # The format model has just read the records after the seeds.
+            after_seeds = int(np.bitwise_or.reduce(synced[2]))
+            vertex_at = synced[3] + seeds
+        else:
+            bits = np.left_shift(1, tag.astype(np.int64))
+            after_seeds = int(np.bitwise_or.reduce(bits[seeds:]))
+            del bits
+            vertex_at = np.flatnonzero(tag == VERTEX)
+        present = after_seeds
+        for t in head:
+            present |= 1 << t
         n = len(vertex_at)
         attributes = {}
         self._newest = {}
@@ -683,7 +696,7 @@ class Assembler:
             # the vertices before the batch's first one.
             newest = np.where(tag == record_tag, np.arange(len(rec)), -1)
             np.maximum.accumulate(newest, out=newest)
-            picked = newest[is_vertex]
+            picked = newest[vertex_at]
             values = rec[np.maximum(picked, 0), 1:]
             values[picked < 0] = np.array(tuple(start) + (0.0,) * (4 - len(start)), np.float32)
             return values
@@ -703,7 +716,7 @@ class Assembler:
             self._edge_newest = stream[RECORD * int(np.flatnonzero(tag == EDGE)[-1]) + 1]
             newest = np.where(tag == EDGE, np.arange(len(rec)), -1)
             np.maximum.accumulate(newest, out=newest)
-            picked = newest[is_vertex]
+            picked = newest[vertex_at]
             edge_flags = np.where(picked < 0, np.float32(self.edge_flag),
                                   rec[np.maximum(picked, 0), 1])
             if not edge_flags.any():

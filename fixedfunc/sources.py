@@ -267,7 +267,6 @@ def mesa_quad_splits(segments, segment_slots, outside, indexed=False):
       vertex of the batch) goes through the pipeline; one wholly inside is
       drawn directly.
     """
-    cumulative = np.concatenate(([0], np.cumsum(outside, dtype=np.int64)))
     chunk = INDEXED_CHUNK if indexed else LINEAR_CHUNK
     if segments and (indexed or all(seg[0] != GL_QUADS for seg in segments)):
         # No GL_QUADS to merge: each quad strip is a draw of its own; when
@@ -278,8 +277,10 @@ def mesa_quad_splits(segments, segment_slots, outside, indexed=False):
         n = np.where(count >= 4, count - count % 2, 0)
         if not (n[strip] > chunk).any():
             first = table[:, 1]
-            flags = (cumulative[first + n] > cumulative[first]).tolist()
+            hits = np.flatnonzero(outside)  # (an outside vertex in [first, first + n))
+            flags = (np.searchsorted(hits, first + n) > np.searchsorted(hits, first)).tolist()
             return [flag if s else None for flag, s in zip(flags, strip.tolist())]
+    cumulative = np.concatenate(([0], np.cumsum(outside, dtype=np.int64)))
     return _merged_quad_splits(segments, segment_slots, cumulative, chunk, indexed)
 
 
