@@ -2229,24 +2229,30 @@ def _island(rect, pl, wire, loops):
     drawn by slice_new's path (_mono_slab); False when it is not that case
     or the port does not reach it."""
     s0, s1, t0, t1 = rect
-    if len(loops) != 1:
+
+    def ccw(lp):
+        return sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(lp, lp[1:] + lp[:1])) > 0
+    outer = [lp for lp in loops if ccw(lp)]
+    if len(outer) != 1:
         return False
-    loop = loops[0]
-    if sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(loop, loop[1:] + loop[:1])) <= 0:
+    loop = outer[0]
+    holes = [lp for lp in loops if lp is not loop]
+    if any(not (s0 < p[0] < s1 and t0 < p[1] < t1) for lp in loops for p in lp):
         return False
-    if any(not (s0 < p[0] < s1 and t0 < p[1] < t1) for p in loop):
-        return False
+    if any(not _point_in(loop, *p) or any(_point_in(h, *p) for h in holes if h is not hole)
+           for hole in holes for p in hole):
+        return False  # (a hole outside the island, or holes crossing: not this case)
     s, t = pl.pspec
     du, dv = abs(s.stepsize), abs(t.stepsize)
     linear = 2 in pl.orders()
-    cuts = [s0] + _irregular_s([loop], s0, s1) + [s1]
+    cuts = [s0] + _irregular_s(loops, s0, s1) + [s1]
     jobs = []
     for sa, sb in zip(cuts, cuts[1:]):
         split = (sa != s0, sb != s1)
-        if len(cuts) == 2:
+        if len(cuts) == 2 and not holes:
             traced = [(list(loop), frozenset())]
         else:
-            traced = _slab_loops(sa, sb, t0, t1, None, [loop], split, t.stepsize)
+            traced = _slab_loops(sa, sb, t0, t1, None, [loop] + holes, split, t.stepsize)
         if traced is None:
             return False
         calls = []
@@ -2261,7 +2267,7 @@ def _island(rect, pl, wire, loops):
                 return False
             calls += got
         jobs.append(calls)
-    for item in _split_order(cuts[1:-1], None, [loop], t0, t1):
+    for item in _split_order(cuts[1:-1], None, [loop] + holes, t0, t1):
         if item[0] == "fan":
             _out.fan(item[1])
             continue

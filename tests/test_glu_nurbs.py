@@ -318,13 +318,20 @@ def test_pwl_holes_are_exact(check, hole, size):
     [[0.2, 0.2], [0.5, 0.35], [0.8, 0.2], [0.65, 0.5], [0.8, 0.8], [0.5, 0.65], [0.2, 0.8],
      [0.35, 0.5], [0.2, 0.2]],
     [[0.2, 0.2], [0.8, 0.2], [0.8, 0.8], [0.6, 0.8], [0.6, 0.4], [0.4, 0.4], [0.4, 0.8],
-     [0.2, 0.8], [0.2, 0.2]]], ids=["triangle", "square", "star", "U"])
+     [0.2, 0.8], [0.2, 0.2]],
+    ([[0.2, 0.2], [0.8, 0.2], [0.8, 0.8], [0.2, 0.8], [0.2, 0.2]],
+     [[0.4, 0.4], [0.4, 0.6], [0.6, 0.6], [0.6, 0.4], [0.4, 0.4]]),
+    ([[0.2, 0.2], [0.8, 0.2], [0.8, 0.8], [0.2, 0.8], [0.2, 0.2]],
+     [[0.4, 0.4], [0.5, 0.6], [0.6, 0.4], [0.4, 0.4]])],
+    ids=["triangle", "square", "star", "U", "square-holed", "triangle-holed"])
 def test_an_island_is_exact(check, island):
     """One counterclockwise loop inside the domain and no edge loop: libGLU
     slices just that loop (sampleMonoPoly, or triangulateRectGen for the
     square), split first where a concave one turns back in t (the star's
-    and the U's pieces): every pixel equal."""
-    check(lambda gl, glu: _trim_c(gl, glu, [island], edge=False), 128, 128, off_threshold=0,
+    and the U's pieces) or where a hole inside it does: every pixel
+    equal."""
+    loops = list(island) if isinstance(island, tuple) else [island]
+    check(lambda gl, glu: _trim_c(gl, glu, loops, edge=False), 128, 128, off_threshold=0,
           max_off_fraction=0.0)
 
 
