@@ -2224,24 +2224,25 @@ def _slab_loops(sa, sb, t0, t1, sides, holes, split, rate):
 
 
 def _island(rect, pl, wire, loops):
-    """One counterclockwise loop strictly inside a one-patch domain (no edge
-    loop): split where it turns back in t (findIrregularS), each piece
-    drawn by slice_new's path (_mono_slab); False when it is not that case
-    or the port does not reach it."""
+    """Counterclockwise loops strictly inside a one-patch domain (no edge
+    loop), with their holes: split where a loop turns back in t
+    (findIrregularS), each piece drawn by slice_new's path (_mono_slab; the
+    pieces of one slab highest first, which for disjoint pieces draws the
+    same pixels in any order); False when it is not that case or the port
+    does not reach it."""
     s0, s1, t0, t1 = rect
 
     def ccw(lp):
         return sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(lp, lp[1:] + lp[:1])) > 0
     outer = [lp for lp in loops if ccw(lp)]
-    if len(outer) != 1:
+    if not outer:
         return False
     loop = outer[0]
     holes = [lp for lp in loops if lp is not loop]
     if any(not (s0 < p[0] < s1 and t0 < p[1] < t1) for lp in loops for p in lp):
         return False
-    if any(not _point_in(loop, *p) or any(_point_in(h, *p) for h in holes if h is not hole)
-           for hole in holes for p in hole):
-        return False  # (a hole outside the island, or holes crossing: not this case)
+    if any(not _inside(outer, *p) for hole in holes if not ccw(hole) for p in hole):
+        return False  # (a hole outside the islands: not this case)
     s, t = pl.pspec
     du, dv = abs(s.stepsize), abs(t.stepsize)
     linear = 2 in pl.orders()
