@@ -154,11 +154,18 @@ def surely_inside(positions, modelviews, projections, ranges=None):
         hi = np.maximum.reduceat(pos, at, axis=1)[:, ::2].T
     lo, hi = lo.astype(np.float64), hi.astype(np.float64)
     m = _mvp_transposed(modelviews[0], projections[0])
+    count = len(lo)
     with np.errstate(over="ignore", invalid="ignore"):
-        clip = np.where(_CORNERS[None], hi[:, None], lo[:, None]) @ m  # (ranges, 16, 4)
+        # (ranges, 16, 4), as one product; the largest of |x|, |y|, |z| by
+        # two maximums (a reduction along an axis of 3 is slow)
+        clip = (np.where(_CORNERS[None], hi[:, None], lo[:, None]).reshape(-1, 4)
+                @ m).reshape(count, 16, 4)
         err = 1e-6 * (np.maximum(np.abs(lo), np.abs(hi)) @ np.abs(m))  # (ranges, 4)
-        inside = ((np.abs(clip[..., :3]) + err[:, None, :3]).max(axis=2)
-                  < clip[..., 3] - err[:, None, 3:4].reshape(-1, 1)).all(axis=1)
+        size = np.abs(clip)
+        largest = np.maximum(np.maximum(size[..., 0] + err[:, None, 0],
+                                        size[..., 1] + err[:, None, 1]),
+                             size[..., 2] + err[:, None, 2])
+        inside = (largest < clip[..., 3] - err[:, None, 3]).all(axis=1)
     return bool(inside[0]) if ranges is None else inside
 
 

@@ -145,3 +145,27 @@ def test_steady_strips_against_mesa(check, shift):
         _strips(gl, -0.3)
         _strips(gl, shift)
     check(scene, 48, 48)
+
+
+def test_surely_inside_ranges_hold_no_outside_vertex():
+    """The bounding-box shortcut of the clip test is sound (NaN and
+    infinite coordinates too) and not vacuous."""
+    rng = np.random.default_rng(1)
+    shown = 0
+    for trial in range(300):
+        n = int(rng.integers(1, 300))
+        pos = (rng.standard_normal((n, 4)) * rng.choice([0.3, 1.0, 3.0])).astype(np.float32)
+        pos[:, 3] = 1.0
+        if trial % 7 == 0:
+            pos[rng.integers(0, n), rng.integers(0, 3)] = rng.choice([np.nan, np.inf, -np.inf])
+        modelview = [1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, -float(rng.uniform(1.5, 4)), 1]
+        a = float(rng.uniform(0.5, 3.0))
+        projection = [a, 0, 0, 0, 0, a, 0, 0, 0, 0, -1.35, -1.0, 0, 0, -3.5, 0]
+        cuts = sorted(set(rng.integers(0, n, size=int(rng.integers(0, 6))).tolist()) | {0})
+        ranges = [(c, d - c) for c, d in zip(cuts, cuts[1:] + [n])]
+        sure = sources.surely_inside(pos, [modelview], [projection], ranges)
+        outside = sources.outside_clip_volume(pos, None, [modelview], [projection])
+        for (first, count), inside in zip(ranges, sure):
+            assert not (inside and outside[first:first + count].any())
+            shown += bool(inside)
+    assert shown > 100
