@@ -2224,8 +2224,8 @@ def _slab_loops(sa, sb, t0, t1, sides, holes, split, rate):
 
 
 def _island(rect, pl, wire, loops):
-    """Counterclockwise loops strictly inside a one-patch domain (no edge
-    loop), with their holes: split where a loop turns back in t
+    """Counterclockwise loops in a one-patch domain (not one round its whole
+    edge; they may run along part of it), with their holes: split where a loop turns back in t
     (findIrregularS), each piece drawn by slice_new's path (_mono_slab; the
     pieces of one slab highest first, which for disjoint pieces draws the
     same pixels in any order); False when it is not that case or the port
@@ -2239,7 +2239,7 @@ def _island(rect, pl, wire, loops):
         return False
     loop = outer[0]
     holes = [lp for lp in loops if lp is not loop]
-    if any(not (s0 < p[0] < s1 and t0 < p[1] < t1) for lp in loops for p in lp):
+    if any(not (s0 <= p[0] <= s1 and t0 <= p[1] <= t1) for lp in loops for p in lp):
         return False
     if any(not _inside(outer, *p) for hole in holes if not ccw(hole) for p in hole):
         return False  # (a hole outside the islands: not this case)

@@ -324,15 +324,20 @@ def test_pwl_holes_are_exact(check, hole, size):
     ([[0.2, 0.2], [0.8, 0.2], [0.8, 0.8], [0.2, 0.8], [0.2, 0.2]],
      [[0.4, 0.4], [0.5, 0.6], [0.6, 0.4], [0.4, 0.4]]),
     ([[0.1, 0.1], [0.4, 0.1], [0.25, 0.4], [0.1, 0.1]],
-     [[0.5, 0.5], [0.9, 0.55], [0.7, 0.9], [0.5, 0.5]])],
-    ids=["triangle", "square", "star", "U", "square-holed", "triangle-holed", "two"])
+     [[0.5, 0.5], [0.9, 0.55], [0.7, 0.9], [0.5, 0.5]]),
+    ([[0, 0], [1, 0], [1, 1], [0.6, 1], [0.5, 0.7], [0.4, 1], [0, 1], [0, 0]],
+     [[0.4, 0.4], [0.5, 0.6], [0.6, 0.4], [0.4, 0.4]]),
+    [[0, 0], [1, 0], [1, 0.5], [0, 0.5], [0, 0]]],
+    ids=["triangle", "square", "star", "U", "square-holed", "triangle-holed", "two",
+         "notched-edge-holed", "lower-half"])
 def test_an_island_is_exact(check, island):
     """One counterclockwise loop inside the domain and no edge loop: libGLU
     slices just that loop (sampleMonoPoly, or triangulateRectGen for the
     square), split first where a concave one turns back in t (the star's
     and the U's pieces) or where a hole inside it does; two islands (the
-    same triangles; their order, libGLU's bin order, not followed): every
-    pixel equal."""
+    same triangles; their order, libGLU's bin order, not followed); loops
+    along part of the domain's edge (a notched edge loop with a hole, the
+    lower half): every pixel equal."""
     loops = list(island) if isinstance(island, tuple) else [island]
     check(lambda gl, glu: _trim_c(gl, glu, loops, edge=False), 128, 128, off_threshold=0,
           max_off_fraction=0.0)
