@@ -84,6 +84,8 @@ LightingKey = namedtuple("LightingKey", "lights local_viewer two_side separate_s
                                         "object_space", defaults=(0,))
 
 MAX_MATRIX_SLOTS = 128
+MAX_INSTANCE_SLOTS = 192  # (a list call's instances: renderer.draw_list)
+_GL_FLOAT_MAT4 = 0x8B5C
 MATERIAL_PROPERTIES = ("EMISSION", "AMBIENT", "DIFFUSE", "SPECULAR", "SHININESS")
 _UNIFORM_MATERIAL = ("u_mat_emission[{f}]", "u_mat_ambient[{f}]", "u_mat_diffuse[{f}]",
                      "u_mat_specular[{f}]", "u_mat_shininess[{f}]")
@@ -407,6 +409,7 @@ class ProgramBase:
     program (glsl.Variant)."""
 
     uploads = 0  # uniform writes made (ctx.stats)
+    raw = None  # rawgl.RawGL: mat4 arrays written only as far as a draw needs (set)
     redundant = 0  # writes skipped: a new serial, but the bytes it last wrote
 
     def set(self, name, serial, data):
@@ -424,8 +427,14 @@ class ProgramBase:
                 size = entry[1]
                 # Arrays come as long as the draw needs; the program may have
                 # kept more (or fewer) elements than that.
-                entry[0].write(data[:size] if len(data) >= size
-                               else data + bytes(size - len(data)))
+                if len(data) >= size:
+                    entry[0].write(data[:size])
+                elif self.raw is not None and entry[0].gl_type == _GL_FLOAT_MAT4:
+                    # (the slots a draw reads: the rest keep what they held)
+                    self.raw.glProgramUniformMatrix4fv(self.mgl.glo, entry[0].location,
+                                                       len(data) // 64, 0, data)
+                else:
+                    entry[0].write(data + bytes(size - len(data)))
                 self.uploads += 1
 
     def relink(self, raw):
@@ -496,13 +505,22 @@ class Program(ProgramBase):
 class ProgramCache:
     """Programs by key, with a last-hit fast path and visible counters."""
 
-    def __init__(self, mgl):
+    def __init__(self, mgl, raw=None):
         self._mgl = mgl
+        self.raw = raw
         # Matrices one draw can carry (see renderer.matrix_slot): as many as
         # the vertex stage's uniform space allows, keeping room for the rest.
         # Three mat4 per slot when lighting (MVP, modelview, normal matrix).
         components = mgl.info.get("GL_MAX_VERTEX_UNIFORM_COMPONENTS", 1024)
         self.matrix_slots = max(1, min(MAX_MATRIX_SLOTS, (components - 1024) // 48))
+        # The instances of one instanced list draw (palette 2): more, their
+        # programs' own (immediate-mode batches draw a little slower with
+        # longer arrays).  At most 76 components a slot: four mat4 (MVP,
+        # modelview, normal matrix, fog's modelview), u_fog_eye_z,
+        # u_point_eye_z and u_slot_texture (a vec4's room each); 80 leaves
+        # a margin.
+        self.instance_slots = max(self.matrix_slots,
+                                  min(MAX_INSTANCE_SLOTS, (components - 1024) // 80))
         self._programs = {}
         self._last_key = None
         self._last = None
@@ -515,7 +533,9 @@ class ProgramCache:
             return self._last
         program = self._programs.get(key)
         if program is None:
-            program = Program(self._mgl, key, self.matrix_slots)
+            program = Program(self._mgl, key,
+                              self.instance_slots if key.palette == 2 else self.matrix_slots)
+            program.raw = self.raw
             self.compiles += 1
             self._programs[key] = program
         else:

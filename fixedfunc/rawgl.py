@@ -51,6 +51,8 @@ _SIGNATURES = {
     "glFramebufferRenderbuffer": (None, c_uint, c_uint, c_uint, c_uint),
     "glFinish": (None,),
     "glLinkProgram": (None, c_uint),  # (program.Program.relink)
+    # The first elements of a mat4 array uniform (program.ProgramBase.set).
+    "glProgramUniformMatrix4fv": (None, c_uint, c_int, c_int, c_ubyte, c_void_p),
     # Occlusion queries (queryobj.py).
     "glGenQueries": (None, c_int, c_void_p),
     "glDeleteQueries": (None, c_int, c_void_p),

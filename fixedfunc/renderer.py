@@ -82,7 +82,7 @@ class Renderer:
         # the viewport, the winding and the edge rule, as for a window).
         raw.glClipControl(0x8CA2, 0x935E)  # GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE
         self.asm = state.asm
-        self.programs = ProgramCache(mgl)
+        self.programs = ProgramCache(mgl, raw)
         self.vbo = mgl.buffer(reserve=1 << 16, dynamic=True)
         # The unfilled pass's de-indexed vertices (see StreamSource.bind).
         self.unfilled_vbo = mgl.buffer(reserve=1 << 16, dynamic=True)
@@ -101,6 +101,7 @@ class Renderer:
         # Matrix slots: the MVP matrices the pending batch's segments were
         # issued under, one per distinct state of the matrix stacks.
         self.max_slots = self.programs.matrix_slots
+        self.max_instances = self.programs.instance_slots  # (draw_list)
         self._slot_modelview = []  # per slot: a copy of the modelview matrix
         self._slot_projection = []  # per slot: a copy of the projection matrix
         self._slot_count = 0
@@ -142,7 +143,7 @@ class Renderer:
         self.instances = None
         self._instances = 1  # the instance count of the draw being made
         self._constant_override = None  # its current values (see _constants)
-        self.instance_vbo = mgl.buffer(reserve=4 * self.max_slots * 45, dynamic=True)
+        self.instance_vbo = mgl.buffer(reserve=4 * self.max_instances * 45, dynamic=True)
         self._mat_snap_for, self._mat_snap = None, None
         self._current_for, self._current_values = None, None
         self._current_made = (None, None, ())
@@ -373,7 +374,7 @@ class Renderer:
                          caps[GL_COLOR_MATERIAL] and asm.color_set_since_freeze)
         projection = s.projection.snapshot(False)
         if pending is not None and (
-                pending.source is not source or len(pending.modelviews) >= self.max_slots
+                pending.source is not source or len(pending.modelviews) >= self.max_instances
                 or (current is not pending.current and not pending.same_current(current))
                 or shininess != pending.shininess
                 # (a user clip plane's clip-space equation is one per draw: clip.py)
@@ -443,7 +444,7 @@ class Renderer:
         return out
 
     def _draw_instances(self):
-        """Draw the pending instances (see draw_list): up to max_slots calls
+        """Draw the pending instances (see draw_list): up to max_instances calls
         of one source, their matrices in the slots, a_slot per instance, the
         material properties that differ between them per instance."""
         pending, self.instances = self.instances, None

@@ -382,7 +382,7 @@ def test_counters_list_calls_become_few_draws():
         G.glFinish()
         after = ctx.stats
         draws = after["draws"] - before["draws"]
-        slots = ctx.renderer.max_slots
+        slots = ctx.renderer.max_instances
         assert draws == -(-40 // slots)
         assert after["compiles"] == before["compiles"]  # values changed, not the key
         # Per draw: u_mvp, u_modelview, u_normal (the instances' matrices) and
@@ -431,3 +431,42 @@ def test_counters_batch_breaks_only_on_state():
         G.glFinish()
         assert ctx.stats["draws"] - d1 == 6
     ctx.release()
+
+
+def test_slot_arrays_fit_the_uniform_space():
+    """The instances a context gives an instanced list draw
+    (ProgramCache.instance_slots, 192 on llvmpipe) leave room for every per-slot array at once: a slot
+    program (palette) with eight lights, fog, point attenuation, a clip
+    plane and texture slots links, its arrays as long as the slots; and a
+    draw of fewer slots writes only those (ProgramBase.set), the frame
+    still Mesa's (the batching scenes above)."""
+    from fixedfunc import glu
+    ctx = fixedfunc.headless(16, 16, backend="egl")
+    try:
+        G.glEnable(G.GL_LIGHTING)
+        for i in range(8):
+            G.glEnable(G.GL_LIGHT0 + i)
+        G.glEnable(G.GL_FOG)
+        G.glBindTexture(G.GL_TEXTURE_2D, 1)
+        G.glTexImage2D(G.GL_TEXTURE_2D, 0, G.GL_RGB, 1, 1, 0, G.GL_RGB, G.GL_UNSIGNED_BYTE,
+                       b"\xff\x80\x00")
+        G.glEnable(G.GL_TEXTURE_2D)
+        G.glPointParameterfv(G.GL_POINT_DISTANCE_ATTENUATION, [1.0, 0.5, 0.0])
+        G.glClipPlane(G.GL_CLIP_PLANE0, [1.0, 0.3, 0.0, 0.9])
+        G.glEnable(G.GL_CLIP_PLANE0)
+        G.glBegin(G.GL_POINTS)
+        G.glVertex3f(0.0, 0.0, 0.0)
+        G.glEnd()
+        G.glFinish()
+        key = ctx.renderer.programs.keys()[-1]
+        assert key.points and key.fog and key.raster == ("point_atten",)
+        heavy = key._replace(palette=2, texture=key.texture._replace(slots=1),
+                             lighting=key.lighting._replace(object_space=0))
+        slots = ctx.renderer.max_instances
+        assert slots == 192 and ctx.renderer.max_slots == 128
+        program = ctx.renderer.programs.get(heavy)  # (a link failure raises)
+        for name in ("u_mvp", "u_normal", "u_point_eye_z", "u_fog_eye_z"):
+            assert program.uniforms[name][1] == 4 * program.uniforms[name][0].dimension * slots
+        assert program.raw is ctx.renderer.raw
+    finally:
+        ctx.release()
