@@ -665,7 +665,7 @@ class Assembler:
         # seed is constant over the batch.
         seeds = len(ATTRIBUTE_TAGS)
         synced, self._synced = self._synced, None
-        head = [int(t) for t in tag[:seeds]]
+        head = tag[:seeds].astype(np.int64).tolist()
         if synced is not None and synced[:2] == (seeds, len(rec)) and VERTEX not in head:
             # The format model has just read the records after the seeds.
             after_seeds = int(np.bitwise_or.reduce(synced[2]))

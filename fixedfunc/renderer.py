@@ -46,6 +46,12 @@ _CURRENT.update({tag: (_TEXCOORD_COLUMNS[u], None) for u, tag in enumerate(TEXCO
 _NO_TEXCOORDS = ((0.0, 0.0, 0.0, 1.0),) * 8
 
 
+# An immediate batch's seeded columns (immediate.ATTRIBUTE_TAGS): one with no
+# record in the batch is a broadcast of the current value, which the draw
+# reads as a constant instead of uploading it per vertex (StreamSource).
+_SEEDED_COLUMNS = frozenset(("a_color", "a_normal", "a_texcoord"))
+
+
 def window_xform(viewport, frame_height):
     """Mesa's viewport transform for a window-system frame (y down), as
     window_pars.glsl reads it: scale x, translate x, scale y, translate y.
@@ -276,6 +282,7 @@ class Renderer:
                                       quads_split_last=list_draw, edge_flags=batch.edge_flags,
                                       segment_slots=slots[a:b])
                 source.color_current = current[a]
+                source.constant_columns = _SEEDED_COLUMNS
                 source.edge_flag_culls = batch.edge_flag_culls
                 source.texcoord_current = tex_current[a]
                 source.secondary_current = sec_current[a]

@@ -454,6 +454,10 @@ class StreamSource:
     # Whether the colors come from an enabled color array: then color
     # material tracks them whatever glPopAttrib restored (lighting.key_fields).
     array_colors = False
+    # Columns that, when one value throughout (a broadcast array), bind()
+    # leaves to the renderer's current values (Renderer._constants reads the
+    # same value from the stream): an immediate batch's seeded attributes.
+    constant_columns = ()
 
     def __init__(self, columns, segments, vertex_material_mask=0, quads_split_last=False,
                  edge_flags=None, segment_slots=None):
@@ -517,6 +521,9 @@ class StreamSource:
         """
         indices, edges = self.indices(provoking_last)
         columns = self.columns
+        if self.constant_columns:
+            columns = {name: col for name, col in columns.items()
+                       if name not in self.constant_columns or col.strides[0] != 0}
         if unfilled:
             columns = {name: np.asarray(col)[indices] for name, col in columns.items()}
             flags = edges.astype(np.float32)

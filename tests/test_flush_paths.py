@@ -169,3 +169,33 @@ def test_surely_inside_ranges_hold_no_outside_vertex():
             assert not (inside and outside[first:first + count].any())
             shown += bool(inside)
     assert shown > 100
+
+
+def test_constant_seeded_columns_against_mesa(check):
+    """A batch with no glColor or glNormal record of its own (they were set
+    before the last flush) reads them as constants, not uploaded per
+    vertex: lit, with color material; then a batch whose color varies."""
+    def scene(gl, glu):
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        gl.glColor3f(0.9, 0.4, 0.2)
+        gl.glNormal3f(0.3, 0.4, 0.8)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glVertex3f(0.5, 0.5, 0.0)
+        gl.glVertex3f(0.9, 0.5, 0.0)
+        gl.glVertex3f(0.9, 0.9, 0.0)
+        gl.glEnd()
+        gl.glFinish()  # (the stream starts afresh: its seeds are these values)
+        gl.glBegin(gl.GL_QUAD_STRIP)
+        for j in range(6):
+            gl.glVertex3f(-0.9 + 0.3 * j, -0.9, 0.0)
+            gl.glVertex3f(-0.9 + 0.3 * j, -0.1, 0.1)
+        gl.glEnd()
+        gl.glBegin(gl.GL_TRIANGLE_STRIP)
+        for j in range(6):
+            gl.glColor3f(*QUAD_COLOURS[j % 8])
+            gl.glVertex3f(-0.9 + 0.3 * j, 0.1, 0.0)
+            gl.glVertex3f(-0.9 + 0.3 * j, 0.9, -0.1)
+        gl.glEnd()
+    check(scene, 32, 32)
