@@ -16,7 +16,10 @@ def test_exported_functions_are_exactly_the_intended_list():
     intended = DATA.joinpath("gl_functions.txt").read_text().split()
     exported = sorted(n for n in gl.__all__ if not n.startswith("GL_"))
     assert exported == sorted(intended)
-    assert sorted(n for n in dir(gl) if not n.startswith("_")) == sorted(gl.__all__)
+    # (pytest's assertion rewriting, which marks the modules of a distribution
+    # with a pytest11 entry point, adds @py_builtins and @pytest_ar: not names)
+    assert sorted(n for n in dir(gl) if not n.startswith("_") and n.isidentifier()) == \
+        sorted(gl.__all__)
 
 
 def test_every_function_exists_in_pyopengl_with_the_same_name():
