@@ -1521,24 +1521,6 @@ def _get_pixel_map(map, values, kind, dtype):
     _ushort_pointer_check(values, dtype, 2)
     from .buffers import GL_PIXEL_PACK_BUFFER
     buf = _gl._ctx.state.buffers.bound[GL_PIXEL_PACK_BUFFER]
-    if buf is not None:
-        # Into the pixel pack buffer at an offset (a ctypes.c_void_p, returned
-        # as PyOpenGL returns it); anything else is PyOpenGL's array, at an
-        # address past its end: validate_pbo_access's GL_INVALID_OPERATION.
-        if values is None and int(map) not in PIXEL_MAPS:
-            raise KeyError(f"Unknown specifier {int(map)}")
-        p = _now()
-        if p is None:
-            return None
-        out = p.get_pixel_map(int(map), kind)
-        if out is None:
-            return None
-        offset = values.value or 0 if isinstance(values, ctypes.c_void_p) else None
-        if offset is None or offset + out.nbytes > len(buf.data):
-            _gl._ctx.state.error(GL_INVALID_OPERATION)
-            return None
-        buf.data[offset:offset + out.nbytes] = out.view(np.uint8)
-        return values
     if values is None and int(map) not in PIXEL_MAPS:
         # PyOpenGL sizes its output from GL_PIXEL_MAP_*_SIZE: no such pname
         raise KeyError(f"Unknown specifier {int(map)}")
@@ -1548,6 +1530,16 @@ def _get_pixel_map(map, values, kind, dtype):
     out = p.get_pixel_map(int(map), kind)
     if out is None:
         return None
+    if buf is not None:
+        # Into the pixel pack buffer at an offset (a ctypes.c_void_p, returned
+        # as PyOpenGL returns it); anything else is PyOpenGL's array, at an
+        # address past its end: validate_pbo_access's GL_INVALID_OPERATION.
+        offset = values.value or 0 if isinstance(values, ctypes.c_void_p) else None
+        if offset is None or offset + out.nbytes > len(buf.data):
+            _gl._ctx.state.error(GL_INVALID_OPERATION)
+            return None
+        buf.data[offset:offset + out.nbytes] = out.view(np.uint8)
+        return values
     if values is not None:
         if isinstance(values, (bytes, str)):
             raise TypeError(f"glGetPixelMap: cannot write the map into an immutable "

@@ -362,16 +362,15 @@ def test_interleaved_stride_and_buffer(check, fmt):
 # name that goes missing fails this test; so does one that is added (drop
 # it from here and from the README).  ARB_imaging's functions are null
 # functions, as PyOpenGL gives them on Mesa 22.3 (test_imaging_as_on_mesa).
-IMAGING = frozenset((
-    "glColorSubTable glColorTable glColorTableParameterfv glColorTableParameteriv "
-    "glConvolutionFilter1D glConvolutionFilter2D glConvolutionParameterf "
-    "glConvolutionParameterfv glConvolutionParameteri glConvolutionParameteriv "
-    "glCopyColorSubTable glCopyColorTable glCopyConvolutionFilter1D glCopyConvolutionFilter2D "
-    "glGetColorTable glGetColorTableParameterfv glGetColorTableParameteriv "
-    "glGetConvolutionFilter glGetConvolutionParameterfv glGetConvolutionParameteriv "
-    "glGetHistogram glGetHistogramParameterfv glGetHistogramParameteriv glGetMinmax "
-    "glGetMinmaxParameterfv glGetMinmaxParameteriv glGetSeparableFilter glHistogram "
-    "glMinmax glResetHistogram glResetMinmax glSeparableFilter2D").split())
+def _imaging_functions():
+    """ARB_imaging's functions, from PyOpenGL's OpenGL.GL.ARB.imaging (less the
+    two that GL 1.4 made core: glBlendColor, glBlendEquation)."""
+    import OpenGL.GL.ARB.imaging as imaging
+    return frozenset(n for n in dir(imaging) if n.startswith("gl") and not n.startswith("glInit")
+                     and callable(getattr(imaging, n))) - {"glBlendColor", "glBlendEquation"}
+
+
+IMAGING = _imaging_functions()
 ABSENT_GL = set()
 ABSENT_GLU = set()
 
