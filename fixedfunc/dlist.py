@@ -50,18 +50,92 @@ IMMEDIATE = frozenset({
     "get_pointer",
 })
 
-_STATE, _CALL, _CALL_LISTS, _CHUNK, _ARRAYS, _ERROR, _GLSL = range(7)
 _ELEMENT_TYPES = (0x1401, 0x1403, 0x1405)  # GL_UNSIGNED_BYTE, _SHORT, _INT
 
 
-class Chunk:
+# -- the items of a compiled list ---------------------------------------------
+# A compiled list is a sequence of typed items, each running itself:
+# ``item.run(lists)`` with the context's DisplayLists (CompiledList keeps the
+# bound ``run`` of each, so calling a list is one loop of bound calls).
+
+class Item:
+    __slots__ = ()
+
+    def release(self):
+        """Free what the item holds on the GPU (nothing, for most)."""
+
+
+class StateItem(Item):
+    """A state command: ``method(*args)`` on the state, or inside
+    glBegin/glEnd on what the state allows there (the name is looked up
+    when run: the matrix commands are rebound by glMatrixMode)."""
+    __slots__ = ("method", "args")
+
+    def __init__(self, method, args):
+        self.method = method
+        self.args = args
+
+    def run(self, lists):
+        state = lists.state
+        target = state if state.asm.mode is None else state.inside
+        getattr(target, self.method)(*self.args)
+
+
+class ErrorItem(Item):
+    """An error Mesa compiled into the list: reported each time it runs."""
+    __slots__ = ("code",)
+
+    def __init__(self, code):
+        self.code = code
+
+    def run(self, lists):
+        lists.state.error(self.code)
+
+
+class GlslItem(Item):
+    """glUseProgram / glUniform* / glVertexAttrib (glsl.py), checked when run."""
+    __slots__ = ("method", "args")
+
+    def __init__(self, method, args):
+        self.method = method
+        self.args = args
+
+    def run(self, lists):
+        from .glsl import run_listed
+        run_listed(lists.state, self.method, self.args)
+
+
+class CallItem(Item):
+    """glCallList inside the list."""
+    __slots__ = ("name",)
+
+    def __init__(self, name):
+        self.name = name
+
+    def run(self, lists):
+        lists.call(self.name)
+
+
+class CallListsItem(Item):
+    """glCallLists inside the list (the names offset by glListBase when run)."""
+    __slots__ = ("names",)
+
+    def __init__(self, names):
+        self.names = names
+
+    def run(self, lists):
+        lists.call_many(self.names)
+
+
+class Chunk(Item):
     """Recorded immediate-mode geometry between two state commands."""
 
     def __init__(self, start):
         self.start = start  # first record of the chunk in the recorder's stream
-        self.events = []  # ("begin", mode, record index) / ("end", record index) /
-        #                   ("material", record index, face, pname, params) /
-        #                   ("error", record index, code): a compiled error
+        # Events, each (kind, record index, payload...): ("begin", at, mode) /
+        # ("end", at) / ("material", at, face, pname, params) /
+        # ("generic", at, index, values) / ("error", at, code): a compiled error
+        self.events = []
         self.open = None  # mode of a glBegin not yet matched by glEnd
         self.cls = None
         self.static = None  # a StaticSource, when it could be prebuilt
@@ -80,8 +154,7 @@ class Chunk:
         """Take the chunk's records out of ``stream`` (flat) and prebuild."""
         # Event positions become relative to the chunk.
         s0 = self.start
-        self.events = [(e[0], e[1], e[2] - s0) if e[0] == "begin" else
-                       (e[0], e[1] - s0) + tuple(e[2:]) for e in self.events]
+        self.events = [(e[0], e[1] - s0) + tuple(e[2:]) for e in self.events]
         self.errors = tuple(e[2] for e in self.events if e[0] == "error")
         self.begins = bool(self.events) and self.events[0][0] == "begin"
         self.draws = any(e[0] == "begin" for e in self.events)
@@ -120,7 +193,7 @@ class Chunk:
         out, begin, last_end, varying = [], None, None, False
         for event in self.events:
             if event[0] == "begin":
-                begin = event[2]
+                begin = event[1]
                 if last_end is None or begin != last_end:
                     varying = False  # a new node, its format empty
             elif event[0] == "end" and begin is not None:
@@ -143,7 +216,7 @@ class Chunk:
         begin = None
         for event in self.events:
             if event[0] == "begin":
-                begin = event[2]
+                begin = event[1]
             elif event[0] == "end":
                 inside[begin:event[1]] = True
         vertices = np.flatnonzero(tags == VERTEX)
@@ -176,7 +249,7 @@ class Chunk:
         asm.stream.frombytes(self.records.astype(np.float64).tobytes())
         for event in self.events:
             if event[0] == "begin":
-                mode, start = event[1], event[2] + offset
+                mode, start = event[2], event[1] + offset
             elif event[0] == "end":
                 asm.segments.append((mode, start, event[1] + offset, 0))
         batch = asm.build()
@@ -194,6 +267,63 @@ class Chunk:
         segments = [seg[:3] for seg in batch.segments]
         return StaticSource(mgl, columns, segments)
 
+    def run(self, lists):
+        """Draw the chunk: prebuilt, or replayed through the assembler."""
+        chunk = self
+        state = lists.state
+        asm = state.asm
+        if chunk.begins and asm.mode is not None:
+            # Compiled primitives cannot run inside glBegin/glEnd: Mesa skips
+            # the whole vertex list ("recursive" draw).
+            return state.error(GL_INVALID_OPERATION)
+        if chunk.static is not None and asm.mode is None:
+            for code in chunk.errors:
+                state.error(code)
+            # (a prebuilt chunk sets no edge flag: its vertices take the
+            # current one, which draw_list reads where it matters)
+            state.renderer.draw_list(chunk.cls, chunk.static)
+            for record in chunk.finals:
+                asm.stream.extend(record)
+            return
+        # Replay: the chunk's commands through the assembler, in order, as a
+        # draw of its own.  Mesa compiles the list's primitives into indexed
+        # draws whatever they hold (vbo_save), so they split as those do.
+        replay_alone = asm.mode is None and chunk.draws
+        if replay_alone:
+            state.renderer.flush()
+            asm.reset_format()  # FLUSH_FOR_DRAW, as the list's vertices are drawn
+        first_segment = len(asm.segments)
+        records = chunk.records
+        position = 0
+        for event in chunk.events:
+            at = event[1]
+            asm.stream.frombytes(records[position:at].astype(np.float64).tobytes())
+            position = at
+            if event[0] == "begin":
+                lists.target().begin(event[2])
+            elif event[0] == "end":
+                lists.target().end()
+            elif event[0] == "error":
+                state.error(event[2])
+            elif event[0] == "generic":
+                from .glsl import run_listed
+                run_listed(state, "vertex_attrib", event[2:])
+            else:
+                _, _, face, pname, params = event
+                lists.target().material(face, pname, params)
+        asm.stream.frombytes(records[position:].astype(np.float64).tobytes())
+        if replay_alone:
+            # The list's own vertex formats decide its colors' kind.
+            notes = asm.segment_notes
+            for i, current in enumerate(chunk.segment_current[:len(notes) - first_segment]):
+                notes[first_segment + i] = asm.LIST_CONSTANT if current else asm.LIST_VARYING
+            for i, current in enumerate(chunk.segment_secondary_current[
+                    :len(notes) - first_segment]):
+                asm.secondary_notes[first_segment + i] = current
+        if replay_alone and asm.mode is None:
+            state.renderer.flush(list_draw=True)
+            asm.reset_format()  # (what the replay did to the model is no vbo_exec format)
+
     def release(self):
         if self.static is not None:
             self.static.release()
@@ -205,24 +335,25 @@ _NEUTRAL = {1.0: (1.0, 1.0, 1.0, 1.0), 2.0: (0.0, 0.0, 1.0, 0.0), 3.0: (0.0, 0.0
 
 class CompiledList:
     def __init__(self, items=()):
-        self.items = list(items)
+        self.items = tuple(items)
+        self.runs = tuple(item.run for item in self.items)  # (DisplayLists.call)
         # A list of one prebuilt chunk (a glBegin/glEnd object), called the
         # most: run without the item loop (DisplayLists.call).
         self.chunk = None
-        if len(self.items) == 1 and self.items[0][0] == _CHUNK:
-            chunk = self.items[0][1]
+        if len(self.items) == 1 and isinstance(self.items[0], Chunk):
+            chunk = self.items[0]
             if chunk.static is not None and not chunk.errors:
                 self.chunk = chunk
                 self.finals = array("d", [v for record in chunk.finals for v in record]).tobytes()
 
     def release(self):
         for item in self.items:
-            if item[0] in (_CHUNK, _ARRAYS):
-                item[1].release()
+            item.release()
 
 
-class ArraysItem:
+class ArraysItem(Item):
     """glDrawArrays / glDrawElements compiled: the data as read at compile time."""
+    __slots__ = ("mode", "cls", "source")
 
     def __init__(self, mgl, mode, columns):
         self.mode = mode
@@ -231,6 +362,13 @@ class ArraysItem:
         n = len(columns["a_position"])
         self.source = StaticSource(mgl, columns, [(mode, 0, n)])
         self.source.vertex_edge_flags = flags
+
+    def run(self, lists):
+        state = lists.state
+        if state.asm.mode is not None:
+            return state.error(GL_INVALID_OPERATION)
+        self.source.edge_flag = 1.0 if state.asm.current_edge_flag() else 0.0
+        state.renderer.draw_now(self.cls, self.source)
 
     def release(self):
         self.source.release()
@@ -278,7 +416,7 @@ class ListRecorder:
         chunk = self.chunk
         if chunk.events or len(self.stream) // RECORD > chunk.start:
             chunk.compile(self.state.renderer.mgl, self.stream[chunk.start * RECORD:])
-            self.items.append((_CHUNK, chunk))
+            self.items.append(chunk)
         self._open_chunk()
 
     def _compile_error(self, code):
@@ -287,7 +425,7 @@ class ListRecorder:
             self.chunk.events.append(("error", len(self.stream) // RECORD, code))
         else:
             self._close_chunk()
-            self.items.append((_ERROR, code))
+            self.items.append(ErrorItem(code))
         if self.execute:
             self.state.error(code)
 
@@ -305,7 +443,7 @@ class ListRecorder:
             chunk = self.chunk
         if chunk.cls is None:
             chunk.cls = PRIMITIVE_CLASS[mode]
-        chunk.events.append(("begin", mode, len(self.stream) // RECORD))
+        chunk.events.append(("begin", len(self.stream) // RECORD, mode))
         chunk.open = mode
         if self.execute:
             self._target().begin(mode)
@@ -389,19 +527,19 @@ class ListRecorder:
         if compiled is not None:
             self._close_chunk()
             mode, columns = compiled
-            self.items.append((_ARRAYS, ArraysItem(self.state.renderer.mgl, mode, columns)))
+            self.items.append(ArraysItem(self.state.renderer.mgl, mode, columns))
         if self.execute:
             getattr(self._target(), method)(*args)
 
     def call_list(self, name):
         self._close_chunk()
-        self.items.append((_CALL, int(name)))
+        self.items.append(CallItem(int(name)))
         if self.execute:
             self.lists.call(name)
 
     def call_lists(self, names):
         self._close_chunk()
-        self.items.append((_CALL_LISTS, tuple(int(n) for n in names)))
+        self.items.append(CallListsItem(tuple(int(n) for n in names)))
         if self.execute:
             self.lists.call_many(names)
 
@@ -419,7 +557,7 @@ class ListRecorder:
         """glUseProgram / glUniform* (glsl.py): compiled, checked when run."""
         from .glsl import run_listed
         self._close_chunk()
-        self.items.append((_GLSL, method, args))
+        self.items.append(GlslItem(method, args))
         if self.execute:
             run_listed(self.state, method, args)
 
@@ -436,7 +574,7 @@ class ListRecorder:
         command with the caller's values, not the GLfloat copies they keep:
         glClearDepth(0.8) then reads back 0.8, not 0.800000011920929)."""
         self._close_chunk()
-        self.items.append((_STATE, method, args))
+        self.items.append(StateItem(method, args))
         if self.execute:
             getattr(self._target(), method)(*(args if given is None else given))
 
@@ -539,8 +677,8 @@ class DisplayLists:
             return True
         self.depth += 1
         try:
-            for item in lst.items:
-                self._run(item)
+            for run in lst.runs:
+                run(self)
         finally:
             self.depth -= 1
 
@@ -553,84 +691,6 @@ class DisplayLists:
         the state allows there."""
         state = self.state
         return state.inside if state.asm.mode is not None else state
-
-    def _run(self, item):
-        kind = item[0]
-        state = self.state
-        if kind == _STATE:
-            getattr(self.target(), item[1])(*item[2])
-        elif kind == _CHUNK:
-            self._run_chunk(item[1])
-        elif kind == _ARRAYS:
-            arrays = item[1]
-            if state.asm.mode is not None:
-                return state.error(GL_INVALID_OPERATION)
-            arrays.source.edge_flag = 1.0 if state.asm.current_edge_flag() else 0.0
-            state.renderer.draw_now(arrays.cls, arrays.source)
-        elif kind == _ERROR:
-            state.error(item[1])
-        elif kind == _GLSL:
-            from .glsl import run_listed
-            run_listed(state, item[1], item[2])
-        elif kind == _CALL:
-            self.call(item[1])
-        else:
-            self.call_many(item[1])
-
-    def _run_chunk(self, chunk):
-        state = self.state
-        asm = state.asm
-        if chunk.begins and asm.mode is not None:
-            # Compiled primitives cannot run inside glBegin/glEnd: Mesa skips
-            # the whole vertex list ("recursive" draw).
-            return state.error(GL_INVALID_OPERATION)
-        if chunk.static is not None and asm.mode is None:
-            for code in chunk.errors:
-                state.error(code)
-            # (a prebuilt chunk sets no edge flag: its vertices take the
-            # current one, which draw_list reads where it matters)
-            state.renderer.draw_list(chunk.cls, chunk.static)
-            for record in chunk.finals:
-                asm.stream.extend(record)
-            return
-        # Replay: the chunk's commands through the assembler, in order, as a
-        # draw of its own.  Mesa compiles the list's primitives into indexed
-        # draws whatever they hold (vbo_save), so they split as those do.
-        replay_alone = asm.mode is None and chunk.draws
-        if replay_alone:
-            state.renderer.flush()
-            asm.reset_format()  # FLUSH_FOR_DRAW, as the list's vertices are drawn
-        first_segment = len(asm.segments)
-        records = chunk.records
-        position = 0
-        for event in chunk.events:
-            at = event[1] if event[0] != "begin" else event[2]
-            asm.stream.frombytes(records[position:at].astype(np.float64).tobytes())
-            position = at
-            if event[0] == "begin":
-                self.target().begin(event[1])
-            elif event[0] == "end":
-                self.target().end()
-            elif event[0] == "error":
-                state.error(event[2])
-            elif event[0] == "generic":
-                from .glsl import run_listed
-                run_listed(state, "vertex_attrib", event[2:])
-            else:
-                _, _, face, pname, params = event
-                self.target().material(face, pname, params)
-        asm.stream.frombytes(records[position:].astype(np.float64).tobytes())
-        if replay_alone:
-            # The list's own vertex formats decide its colors' kind.
-            notes = asm.segment_notes
-            for i, current in enumerate(chunk.segment_current[:len(notes) - first_segment]):
-                notes[first_segment + i] = asm.LIST_CONSTANT if current else asm.LIST_VARYING
-            for i, current in enumerate(chunk.segment_secondary_current[
-                    :len(notes) - first_segment]):
-                asm.secondary_notes[first_segment + i] = current
-        if replay_alone and asm.mode is None:
-            state.renderer.flush(list_draw=True)
-            asm.reset_format()  # (what the replay did to the model is no vbo_exec format)
 
     def release(self):
         for lst in self.lists.values():
