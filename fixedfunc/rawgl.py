@@ -1,9 +1,9 @@
 """The handful of core GL entry points fixedfunc calls directly.
 
 moderngl owns buffers, programs, vertex arrays and framebuffers.  Fixed-
-function *raster* state (viewport, depth, blending, culling, polygon mode...)
+function *raster* state (viewport, depth, blending, culling, stencil...)
 is set here through ctypes, because moderngl either lacks the call
-(glPolygonMode with GL_POINT, glDepthRange) or re-applies its own copy of the
+(glDepthRange, glClipControl) or re-applies its own copy of the
 state when it binds a framebuffer.  Function pointers come from the backend's
 GetProcAddress, so this works the same on EGL, OSMesa and glfw.
 """
@@ -21,14 +21,11 @@ _SIGNATURES = {
     "glIsEnabled": (c_ubyte, c_uint),
     "glDepthFunc": (None, c_uint),
     "glDepthMask": (None, c_ubyte),
-    "glBlendFunc": (None, c_uint, c_uint),
     "glCullFace": (None, c_uint),
     "glFrontFace": (None, c_uint),
     "glPointSize": (None, c_float),
     "glLineWidth": (None, c_float),
     "glPolygonOffset": (None, c_float, c_float),  # (rasterization.py)
-    "glPointParameteri": (None, c_uint, c_int),
-    "glPolygonMode": (None, c_uint, c_uint),
     "glColorMask": (None, c_ubyte, c_ubyte, c_ubyte, c_ubyte),
     # Per-fragment operations and the stencil buffer (fragment.py, context.py).
     "glScissor": (None, c_int, c_int, c_int, c_int),
@@ -96,7 +93,6 @@ _SIGNATURES = {
                                   c_uint, c_int, c_void_p),
     "glGetCompressedTexImage": (None, c_uint, c_int, c_void_p),
     "glTexParameteri": (None, c_uint, c_uint, c_int),
-    "glTexParameterf": (None, c_uint, c_uint, c_float),
     "glTexParameteriv": (None, c_uint, c_uint, c_void_p),
     "glGetTexLevelParameteriv": (None, c_uint, c_int, c_uint, c_void_p),
     "glGenerateMipmap": (None, c_uint),
