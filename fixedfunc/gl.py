@@ -16,6 +16,7 @@ from numpy import float32 as _f32
 from .pytypes import *  # noqa: F401,F403  PyOpenGL's GLfloat, GLfloat_3, sizeof, as_8_bit...
 from .pytypes import __all__ as _PYTYPES
 from .errors import Error, GLError  # noqa: F401  (OpenGL.GL exports both, and GLerror)
+from . import matrix as _matrix
 
 globals().update(_CONSTANTS)
 GLerror = GLError
@@ -779,16 +780,12 @@ def glMultMatrixf(m):
     _s.mult_matrix(_matrix16(m, "glMultMatrix"))
 
 
-def _transpose(m):
-    return [m[r * 4 + c] for c in range(4) for r in range(4)]
-
-
 def glLoadTransposeMatrixf(m):
-    _s.load_matrix(_transpose(_matrix16(m, "glLoadTransposeMatrix")))
+    _s.load_matrix(_matrix.transpose(_matrix16(m, "glLoadTransposeMatrix")))
 
 
 def glMultTransposeMatrixf(m):
-    _s.mult_matrix(_transpose(_matrix16(m, "glMultTransposeMatrix")))
+    _s.mult_matrix(_matrix.transpose(_matrix16(m, "glMultTransposeMatrix")))
 
 
 def glTranslatef(x, y, z):

@@ -877,17 +877,13 @@ def _half_vector(position):
     return tuple(float(c) for c in p) + (1.0,)
 
 
-def _transpose(m):
-    return [m[c * 4 + r] for r in range(4) for c in range(4)]
-
-
 def _pack(values):
     return np.asarray(values, np.float32).tobytes()
 
 
 def _matrix_forms(prefix, m, inv):
-    return {f"{prefix}": m, f"{prefix}Inverse": inv, f"{prefix}Transpose": _transpose(m),
-            f"{prefix}InverseTranspose": _transpose(inv)}
+    return {f"{prefix}": m, f"{prefix}Inverse": inv, f"{prefix}Transpose": matrix.transpose(m),
+            f"{prefix}InverseTranspose": matrix.transpose(inv)}
 
 
 def state_values(state, names, matrices=None, color_material=((), None)):

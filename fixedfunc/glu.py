@@ -112,12 +112,6 @@ def _mult_mat(a, b):
             for i in range(4) for j in range(4)]
 
 
-def _invert(m):
-    """libGLU's __gluInvertMatrixd: by cofactors, None when singular (the
-    same formula as matrix.inverse)."""
-    return matrix.inverse(m)
-
-
 def _matrices(model, proj, view):
     if model is None:
         model = gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX)
@@ -143,7 +137,7 @@ def gluProject(objX, objY, objZ, model=None, proj=None, view=None):
 def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
     """Window to object coordinates: (objX, objY, objZ)."""
     model, proj, view = _matrices(model, proj, view)
-    final = _invert(_mult_mat(model, proj))
+    final = matrix.inverse(_mult_mat(model, proj))  # __gluInvertMatrixd
     if final is None:
         raise ValueError("Projection failed!")
     v = [(winX - view[0]) / view[2], (winY - view[1]) / view[3], winZ, 1.0]
@@ -158,7 +152,7 @@ def gluUnProject4(winX, winY, winZ, clipW, model=None, proj=None, view=None, nea
     """libGLU's: window coordinates and clip w, the depth range ``near``..``far``,
     to (objX, objY, objZ, objW), not divided by w."""
     model, proj, view = _matrices(model, proj, view)
-    final = _invert(_mult_mat(model, proj))
+    final = matrix.inverse(_mult_mat(model, proj))  # __gluInvertMatrixd
     if final is None:
         raise ValueError("Projection failed!")
     v = [(winX - view[0]) / view[2], (winY - view[1]) / view[3],

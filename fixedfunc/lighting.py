@@ -50,7 +50,6 @@ EMISSION, AMBIENT, DIFFUSE, SPECULAR, SHININESS = range(5)
 PROPERTY = {GL_EMISSION: (EMISSION,), GL_AMBIENT: (AMBIENT,), GL_DIFFUSE: (DIFFUSE,),
             GL_SPECULAR: (SPECULAR,), GL_SHININESS: (SHININESS,),
             GL_AMBIENT_AND_DIFFUSE: (AMBIENT, DIFFUSE)}
-PROPERTY_NAMES = ("EMISSION", "AMBIENT", "DIFFUSE", "SPECULAR", "SHININESS")
 FACE_INDEXES = {GL_FRONT: (0,), GL_BACK: (1,), GL_FRONT_AND_BACK: (0, 1)}
 # (face, color pname): the (face index, property) pairs glMaterial sets.
 _COLOR_TARGETS = {(face, pname): tuple((f, p) for f in FACE_INDEXES[face] for p in PROPERTY[pname])

@@ -776,6 +776,11 @@ def _cofactor_inverse(a):
     return inv, a[0] * inv[0] + a[1] * inv[4] + a[2] * inv[8] + a[3] * inv[12]
 
 
+def transpose(m):
+    """A flat 4x4 matrix transposed (glLoadTransposeMatrix, gl_*Transpose)."""
+    return [m[c * 4 + r] for r in range(4) for c in range(4)]
+
+
 def inverse(m):
     """General 4x4 inverse by cofactors in double (libGLU's
     __gluInvertMatrixd, for gluUnProject); None when singular."""
