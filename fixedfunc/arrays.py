@@ -18,6 +18,7 @@ from .buffers import (GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER, GL_PIXEL_PACK_BU
                       GL_PIXEL_UNPACK_BUFFER, is_offset, offset_of)
 from .capabilities import MAX_CLIENT_ATTRIB_STACK_DEPTH
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
+from .vertexdata import TEXCOORD_COLUMNS
 
 GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT = 0x1400, 0x1401, 0x1402, 0x1403
 GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE = 0x1404, 0x1405, 0x1406, 0x140A
@@ -85,7 +86,6 @@ MAX_VERTEX_ATTRIBS = 16
 # (glClientActiveTexture), and a draw reads every enabled one.
 MAX_TEXTURE_COORDS = 8  # Mesa's GL_MAX_TEXTURE_COORDS
 GL_TEXTURE0 = 0x84C0
-TEXCOORD_COLUMNS = ("a_texcoord",) + tuple(f"a_texcoord{u}" for u in range(1, MAX_TEXTURE_COORDS))
 MAX_VERTEX_ATTRIB_STRIDE = 2048  # Mesa's, checked since GL 4.4 (its 4.5 compatibility profile)
 GL_BGRA = 0x80E1
 

@@ -34,7 +34,7 @@ the planes themselves are the uniform ``u_clip_plane``):
   a user plane is drawn (draw_pipe_clip.c: NVIDIA's behaviour);
 * smooth quads: a vertex outside a user plane sends its chunk through the
   draw pipeline, which splits quads provoking-last (:func:`prepare`,
-  sources.USER_PLANES);
+  vertexdata.USER_PLANES);
 * glRasterPos: rastpos.c userclip_point (:func:`raster_clipped`);
 * a GLSL program with a vertex shader: Mesa hands the draw module the eye
   planes instead, which it tests against gl_ClipVertex, or gl_Position
@@ -45,7 +45,7 @@ import struct
 
 import numpy as np
 
-from . import program, sources
+from . import program, vertexdata
 from .capabilities import CLIP_PLANES, MAX_CLIP_PLANES
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION
 from .matrix import analysed, f32, inverse_of
@@ -216,15 +216,15 @@ def _defines(value, key):
 
 def prepare(renderer, key, slots):
     """Before a draw: its clip-space planes, which the draw module's clip
-    test also uses to decide how llvmpipe splits quads (sources.py)."""
+    test also uses to decide how llvmpipe splits quads (vertexdata.py)."""
     if not key.clip_planes or _user_vertex_shader(renderer):
         # (a user program's clip vertex is not known here: its quads split
         # by the clip volume alone)
-        sources.USER_PLANES = ()
+        vertexdata.USER_PLANES = ()
         return
     c = renderer.state.clip
     mask = c.refresh(slots[1][0])
-    sources.USER_PLANES = tuple(c.clip[p] for p in range(MAX_CLIP_PLANES) if mask & (1 << p))
+    vertexdata.USER_PLANES = tuple(c.clip[p] for p in range(MAX_CLIP_PLANES) if mask & (1 << p))
 
 
 def native(renderer, mask):

@@ -8,7 +8,7 @@ recorder's own command stream, in the assembler's record format.
 
 At glEndList the recording is compiled: runs of glBegin/glEnd pairs with no
 state change between them become one *geometry chunk*, built once into a
-:class:`~fixedfunc.sources.StaticSource` on the GPU, so calling the list
+:class:`~fixedfunc.vertexdata.StaticSource` on the GPU, so calling the list
 costs no Python work per vertex.  Attributes the chunk never sets take the
 value current when the list is called (a vertex attribute constant), and
 after the chunk the state's current values are those it left, as if its
@@ -35,7 +35,7 @@ from .immediate import (ATTRIBUTE_TAGS, COLOR, EDGE, FOGCOORD, RECORD, SECONDARY
                         TEXCOORD_TAGS,
                         VERTEX, Assembler, emit_element, new_stream)
 from .primitives import PRIMITIVE_CLASS
-from .sources import StaticSource
+from .vertexdata import StaticSource
 
 GL_COMPILE, GL_COMPILE_AND_EXECUTE = 0x1300, 0x1301
 

@@ -17,7 +17,7 @@ in the same order: the primitives as draw_decompose_tmp.h makes them
   flags and its vertices' edge flags keep; the header's reset flag resets
   the line stipple (the feedback stage's GL_LINE_RESET_TOKEN).
 
-Positions are sources.clip_coordinates's (the vertex stage's u_mvp
+Positions are vertexdata.clip_coordinates's (the vertex stage's u_mvp
 product, bit for bit); window coordinates are the post-vertex-shader
 stage's ``fma(c * (1/w), scale, translate)`` (y down, as Mesa draws a
 window) for shaded vertices and the clipper's ``c * (1/w) * scale +
@@ -48,14 +48,14 @@ class Vertex:
 
 def _fma32(a, b, c):
     """float32 a * b + c rounded once (nearly always): the exact float64
-    product plus c, then to float32 (as sources.window_positions)."""
+    product plus c, then to float32 (as vertexdata.window_positions)."""
     return (a.astype(np.float64) * float(b) + float(c)).astype(_F)
 
 
 def _clipmasks(c, planes):
     """generate_clipmask's bits per vertex: the volume's six planes (bits
     0-5), then the user planes (6 + i)."""
-    from .sources import outside_user_planes
+    from .vertexdata import outside_user_planes
     x, y, z, w = c
     with np.errstate(invalid="ignore", over="ignore"):
         bits = [(x > w), (_F(0) > x + w), (y > w), (_F(0) > y + w), (_F(0) > z + w), (z > w)]

@@ -136,7 +136,7 @@ def _vertex_outputs(r, cls, source, slots, slot_serial):
 
     from .program import Program
     from .renderer import _TEXCOORD_COLUMNS
-    from .sources import interleave
+    from .vertexdata import interleave
     # (as Renderer.draw sets them up for the key)
     r._color_current = source.color_current
     r._array_colors = getattr(source, "array_colors", False)

@@ -665,7 +665,7 @@ class Variant(ProgramBase):
         self.user_serial = self.state_for = None
 
     def bind_generic(self, generic):
-        """Let the generic attribute arrays (sources' ``a_generic<i>``
+        """Let the generic attribute arrays (vertexdata's ``a_generic<i>``
         columns, ``a_position`` for index 0) feed the user's attributes,
         by the generic index each has (``generic``: name -> index)."""
         for name, index in generic.items():

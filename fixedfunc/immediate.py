@@ -24,6 +24,7 @@ from struct import Struct
 import numpy as np
 
 from .primitives import PRIMITIVE_CLASS
+from .vertexdata import TEXCOORD_COLUMNS  # each unit's vertex column
 
 RECORD = 5  # floats per stream record
 #: One record as the stream stores it: ``stream.frombytes(pack_record(...))``.
@@ -75,8 +76,6 @@ TAG_COUNT = int(SECONDARY) + 1
 #: Each unit's record tag (unit 0's is TEXCOORD): glMultiTexCoord's record.
 TEXCOORD_TAGS = (TEXCOORD,) + tuple(float(TEXUNIT_TAG0 + u) for u in range(1, MAX_TEXTURE_COORDS))
 _TEXCOORD_BITS = tuple(1 << int(t) for t in TEXCOORD_TAGS)  # each unit's bit in a format
-#: Each unit's vertex column (sources.COLUMNS): a_texcoord, a_texcoord1 ... a_texcoord7.
-TEXCOORD_COLUMNS = ("a_texcoord",) + tuple(f"a_texcoord{u}" for u in range(1, MAX_TEXTURE_COORDS))
 
 DEFAULTS = {
     COLOR: (COLOR, 1.0, 1.0, 1.0, 1.0),

@@ -23,7 +23,7 @@ so interpolation across a quad's diagonal matches the reference exactly, and
 winding is preserved.  Which diagonal a quad is split along shows under
 smooth shading, and there llvmpipe has two paths: its draw pipeline (engaged
 for unfilled polygons, indexed draws and vertex chunks that cross the clip
-volume, see sources.py) uses the order above, while its direct setup path
+volume, see vertexdata.py) uses the order above, while its direct setup path
 (lp_setup_draw_arrays) splits quads as a fan from their first vertex,
 (1, 2, 3), (1, 3, 4), and quad strips' quads as (1, 2, 4), (3, 1, 4): the
 same triangles as above in another order and vertex rotation, which shows

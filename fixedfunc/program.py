@@ -17,6 +17,7 @@ from pathlib import Path
 
 from . import texture_program
 from .errors import ShaderCompileError
+from .vertexdata import ATTRIBUTES  # vertex attributes in packing order, with widths
 
 GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
 
@@ -90,10 +91,6 @@ MATERIAL_PROPERTIES = ("EMISSION", "AMBIENT", "DIFFUSE", "SPECULAR", "SHININESS"
 _UNIFORM_MATERIAL = ("u_mat_emission[{f}]", "u_mat_ambient[{f}]", "u_mat_diffuse[{f}]",
                      "u_mat_specular[{f}]", "u_mat_shininess[{f}]")
 
-# Vertex attributes in the order they are packed, with their widths.
-ATTRIBUTES = (("a_position", 4), ("a_color", 4), ("a_normal", 3), ("a_texcoord", 4),
-              ("a_slot", 1), ("a_edge", 1)) + tuple((f"a_mat{i}", 4) for i in range(10)) \
-    + tuple((f"a_texcoord{i}", 4) for i in range(1, 8)) + (("a_fogcoord", 1), ("a_secondary", 4))
 
 
 def make_key(flat, unfilled=0, points=False, lighting=None, palette=False, color_current=False,

@@ -459,7 +459,7 @@ def prepare_outlines(renderer, source, slots, indices, edges):
     (stipple_reset_tri/point).  A triangle crossing the clip volume starts
     at 0 (emit_poly's reset) and adds its clipped outline's lengths
     (_clipped_outline_steps)."""
-    from . import sources
+    from . import vertexdata
     from .renderer import window_xform
     s = renderer.state
     n = len(indices) // 3
@@ -479,10 +479,10 @@ def prepare_outlines(renderer, source, slots, indices, edges):
     idx = np.asarray(indices).reshape(-1, 3)
     clip = source.clip_coordinates(slots)
     xform = struct.unpack("4f", window_xform(s.viewport, renderer.frame_height))
-    win = sources.window_positions(clip, xform).astype(np.float32)
+    win = vertexdata.window_positions(clip, xform).astype(np.float32)
     outside = np.abs(clip[:3]).max(axis=0) > clip[3]
-    if sources.USER_PLANES:
-        outside |= sources.outside_user_planes(clip, sources.USER_PLANES)
+    if vertexdata.USER_PLANES:
+        outside |= vertexdata.outside_user_planes(clip, vertexdata.USER_PLANES)
     clipped = outside[idx].any(axis=1)
     flags = np.asarray(edges, np.float32).reshape(-1)
     if getattr(source, "edge_flags", None) is not None:
@@ -517,7 +517,7 @@ def prepare_outlines(renderer, source, slots, indices, edges):
     line = (mode == GL_LINE_MODE) & ~culled & ~clipped
     total = np.where(line, total, 0)
     if clipped.any():
-        planes = sources.USER_PLANES
+        planes = vertexdata.USER_PLANES
         faces = (s.polygon_mode, s.front_face == GL_CCW_,
                  s.cull_face_mode if s.enabled(GL_CULL_FACE_) else None)
         for t in np.flatnonzero(clipped):
@@ -573,7 +573,7 @@ def _clipped_outline_steps(corners, edge_flags, planes, xform, faces, smooth):
             m = [x > w, f32(0) > x + w, y > w, f32(0) > y + w, f32(0) > z + w, z > w]
             if planes:
                 col = np.asarray(p, np.float64).reshape(4, 1)
-                from .sources import outside_user_planes
+                from .vertexdata import outside_user_planes
                 m += [bool(outside_user_planes(col, (pl,))[0]) for pl in planes]
             return m
 
@@ -632,7 +632,7 @@ def _clipped_outline_steps(corners, edge_flags, planes, xform, faces, smooth):
                 win.append((f32(f32(f32(p[0] * oow) * sx) + tx),
                             f32(f32(f32(p[1] * oow) * sy) + ty)))
             else:
-                from .sources import window_positions
+                from .vertexdata import window_positions
                 wp = window_positions(np.asarray(p, np.float64).reshape(4, 1), xform)
                 win.append((f32(wp[0][0]), f32(wp[1][0])))
         steps = 0
@@ -669,12 +669,12 @@ def prepare(renderer, cls, source, slots, indices, edges=None):
         return prepare_outlines(renderer, source, slots, indices, edges)
     if cls != LINE_CLASS or not line_stipple_on(s):
         return
-    from . import sources
+    from . import vertexdata
     from .renderer import window_xform
     clip = source.clip_coordinates(slots)
     xform = struct.unpack("4f", window_xform(s.viewport, renderer.frame_height))
     i0, i1 = np.asarray(indices[0::2]), np.asarray(indices[1::2])
-    drawn, (x0, y0), (x1, y1) = clipped_lines(clip, i0, i1, sources.USER_PLANES, xform)
+    drawn, (x0, y0), (x1, y1) = clipped_lines(clip, i0, i1, vertexdata.USER_PLANES, xform)
     f32 = np.float32
     with np.errstate(invalid="ignore", over="ignore"):
         dx, dy = x1 - x0, y1 - y0
@@ -712,8 +712,8 @@ def clipped_lines(clip, i0, i1, planes, xform):
     plane, a distance is not finite, or t0 + t1 >= 1.  A moved end is
     LINTERP'd in clip space and mapped to the window by interp's C
     arithmetic (x * (1/w) * scale + translate, each step rounded); the
-    others by the post-vertex-shader stage's (sources.window_positions)."""
-    from .sources import outside_user_planes, window_positions
+    others by the post-vertex-shader stage's (vertexdata.window_positions)."""
+    from .vertexdata import outside_user_planes, window_positions
     f32 = np.float32
     c = np.asarray(clip).astype(f32)
     win = window_positions(clip, xform)

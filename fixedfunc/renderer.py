@@ -24,7 +24,7 @@ from .immediate import TEXCOORD_COLUMNS as _TEXCOORD_COLUMNS
 from .matrix import MATRIX_IDENTITY
 from .texture import TEXTURE_SLOTS, TexturingKey
 from .texture_program import needs_eye as _texgen_needs_eye
-from .sources import StreamSource, facing_runs
+from .vertexdata import StreamSource, facing_runs
 
 GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_LIGHTING = 0x0B71, 0x0BE2, 0x0B44, 0x0B50
 GL_PROGRAM_POINT_SIZE = 0x8642
@@ -644,7 +644,7 @@ class Renderer:
         filled = s.polygon_mode == (GL_FILL, GL_FILL)
         # llvmpipe splits quads differently when its draw pipeline is engaged
         # (unfilled polygons, or vertices outside the clip volume: the clip
-        # test needs the slots' matrices) than when it is not; see sources.py.
+        # test needs the slots' matrices) than when it is not; see vertexdata.py.
         provoking_last = bool(key.flat or not filled or rasterization.uses_pipeline(s, cls))
         clip.prepare(self, key, slots)  # (the user planes' clip test too: clip.py)
         indices, edges = source.indices(provoking_last, slots)
@@ -908,7 +908,7 @@ class Renderer:
         program = self._program(key)
         if cls == TRIANGLE_CLASS and not unfilled and not program.has_geometry \
                 and self.user_program is None and hasattr(source, "bind_native"):
-            native = source.bind_native(self, program)  # (a list's strips: sources.py)
+            native = source.bind_native(self, program)  # (a list's strips: vertexdata.py)
             if native is not None:
                 vao, count, present, mode = native
                 self._render(key, mode, program, vao, present, face_mask, 0, count)

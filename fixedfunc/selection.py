@@ -19,7 +19,7 @@ planes and the user planes), the cull stage (draw_pipe_cull.c), the
 unfilled stage (draw_pipe_unfilled.c: the edges or corners it keeps), then
 every vertex of every point, line and triangle that reaches the end
 updates the hit (_mesa_update_hitflag) with its window z.  The clip-space
-positions are sources.clip_coordinates's (the vertex stage's u_mvp product,
+positions are vertexdata.clip_coordinates's (the vertex stage's u_mvp product,
 bit for bit); window z is the post-vertex-shader stage's
 ``fma(z * (1/w), scale, translate)`` for shaded vertices and the clipper's
 ``z * (1/w) * scale + translate`` for the vertices it makes.

@@ -38,7 +38,7 @@ INDEX_BIT = 1 << 30  # glIndex's (the color index attribute)
 from .lighting import LightingState
 from .matrix import MatrixStack, f32
 from .primitives import PRIMITIVE_CLASS
-from .sources import StreamSource
+from .vertexdata import StreamSource
 
 GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE = 0x1700, 0x1701, 0x1702
 GL_FLAT, GL_SMOOTH = 0x1D00, 0x1D01

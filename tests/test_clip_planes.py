@@ -295,7 +295,7 @@ def test_every_primitive(backend, mode):
 def test_quads_crossing_only_a_user_plane(backend, prim, how):
     """A vertex outside a user plane sends its chunk through llvmpipe's
     draw pipeline, which splits smooth quads provoking-last, as one outside
-    the clip volume does (sources.py): the diagonal shows in the colors."""
+    the clip volume does (vertexdata.py): the diagonal shows in the colors."""
     quad = [(-1.0, -1.0), (1.0, -0.9), (0.9, 1.0), (-1.1, 0.8)]
     strip = [(-1.0, -1.0), (-1.1, 0.9), (0.2, -0.9), (0.1, 1.0), (1.1, -1.0), (1.0, 1.1)]
     points = np.array(quad if prim == "GL_QUADS" else strip, np.float32)

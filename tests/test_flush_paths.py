@@ -11,7 +11,7 @@ import random
 import numpy as np
 import pytest
 
-from fixedfunc import immediate, sources
+from fixedfunc import immediate, vertexdata
 from fixedfunc.primitives import GL_QUAD_STRIP, GL_QUADS, GL_TRIANGLE_STRIP, GL_TRIANGLES
 
 from test_primitives import QUAD_COLOURS
@@ -43,14 +43,14 @@ def test_quad_splits_and_cached_indices_equal_the_general_path():
         slots = [rng.choice((0, 1)) for _ in segments] if rng.random() < 0.3 else None
         cumulative = np.concatenate(([0], np.cumsum(outside, dtype=np.int64)))
         for indexed in (False, True):
-            chunk = sources.INDEXED_CHUNK if indexed else sources.LINEAR_CHUNK
-            fast = sources.mesa_quad_splits(segments, slots, outside, indexed)
-            general = sources._merged_quad_splits(segments, slots, cumulative, chunk, indexed)
+            chunk = vertexdata.INDEXED_CHUNK if indexed else vertexdata.LINEAR_CHUNK
+            fast = vertexdata.mesa_quad_splits(segments, slots, outside, indexed)
+            general = vertexdata._merged_quad_splits(segments, slots, cumulative, chunk, indexed)
             assert all(_same(a, b) for a, b in zip(fast, general)), (segments, indexed)
             for provoking_last in (False, True):
-                want = sources._decompose_segments(segments, provoking_last, fast, indexed)
+                want = vertexdata._decompose_segments(segments, provoking_last, fast, indexed)
                 for _ in range(2):  # (the second from the cache)
-                    got = sources.decompose_segments(segments, provoking_last, fast, indexed)
+                    got = vertexdata.decompose_segments(segments, provoking_last, fast, indexed)
                     assert all(_same(a, b) for a, b in zip(got, want))
 
 
@@ -112,7 +112,7 @@ def test_interleave_rows_at_once_equal_column_copies():
         want[:, col:col + width] = columns[name]
         col += width
     for scratch in (False, True, True):
-        got = sources.interleave(columns, layout, 20, scratch)
+        got = vertexdata.interleave(columns, layout, 20, scratch)
         assert got.tobytes() == want.tobytes()
 
 
@@ -163,8 +163,8 @@ def test_surely_inside_ranges_hold_no_outside_vertex():
         projection = [a, 0, 0, 0, 0, a, 0, 0, 0, 0, -1.35, -1.0, 0, 0, -3.5, 0]
         cuts = sorted(set(rng.integers(0, n, size=int(rng.integers(0, 6))).tolist()) | {0})
         ranges = [(c, d - c) for c, d in zip(cuts, cuts[1:] + [n])]
-        sure = sources.surely_inside(pos, [modelview], [projection], ranges)
-        outside = sources.outside_clip_volume(pos, None, [modelview], [projection])
+        sure = vertexdata.surely_inside(pos, [modelview], [projection], ranges)
+        outside = vertexdata.outside_clip_volume(pos, None, [modelview], [projection])
         for (first, count), inside in zip(ranges, sure):
             assert not (inside and outside[first:first + count].any())
             shown += bool(inside)

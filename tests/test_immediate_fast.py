@@ -10,7 +10,7 @@ grid under a perspective, bow-tie quad strips against the volume's side.
 import numpy as np
 import pytest
 
-from fixedfunc import sources
+from fixedfunc import vertexdata
 
 from test_primitives import QUAD_COLOURS, check_exact
 
@@ -124,11 +124,11 @@ def test_surely_inside_never_contradicts_the_vertex_test():
             pos = base.copy()
             pos[:3] = base[:3] * np.float32(1 + k * 2.0 ** -23)
             pos = np.stack([pos, pos * np.float32([0.5, 0.5, 0.5, 1])])
-            inside = sources.surely_inside(pos, [mv], [ident])
-            each = sources.outside_clip_volume(pos, None, [mv], [ident])
+            inside = vertexdata.surely_inside(pos, [mv], [ident])
+            each = vertexdata.outside_clip_volume(pos, None, [mv], [ident])
             assert not (inside and each.any())
             # (per range of vertices, as a batch's segments ask)
-            per_range = sources.surely_inside(pos, [mv], [ident], [(0, 1), (1, 1)])
+            per_range = vertexdata.surely_inside(pos, [mv], [ident], [(0, 1), (1, 1)])
             assert not (per_range & each).any()
             shown += inside
     assert shown > 20  # (the shortcut does answer near the side)

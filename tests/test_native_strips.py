@@ -11,7 +11,7 @@ import math
 
 import pytest
 
-from fixedfunc import sources
+from fixedfunc import vertexdata
 
 from test_primitives import QUAD_COLOURS, check_exact
 
@@ -142,13 +142,13 @@ def _geometry(gl, name):
 @pytest.mark.parametrize("state,geometry,native", CASES)
 def test_list_strips(backend, monkeypatch, state, geometry, native):
     answers = []
-    bind_native = sources.StaticSource.bind_native
+    bind_native = vertexdata.StaticSource.bind_native
 
     def spy(self, *args):
         out = bind_native(self, *args)
         answers.append(out is not None)
         return out
-    monkeypatch.setattr(sources.StaticSource, "bind_native", spy)
+    monkeypatch.setattr(vertexdata.StaticSource, "bind_native", spy)
 
     def scene(gl, glu):
         _view(gl)

@@ -8,13 +8,13 @@ two-side stage a zero area as front facing.  For a triangle whose corners
 are (nearly) collinear the sign is decided by rounding, so fixedfunc
 computes the same floats: in the geometry stage (unfilled_geometry.glsl,
 window_pars.glsl) and, where front and back faces are drawn in different
-modes in primitive order, in Python (sources.facing_runs), from
+modes in primitive order, in Python (vertexdata.facing_runs), from
 clip-space positions that must equal the shader's to the bit.
 """
 import numpy as np
 import pytest
 
-from fixedfunc import sources, testing
+from fixedfunc import testing, vertexdata
 
 SIZE = 48
 
@@ -141,7 +141,7 @@ def test_many_nearly_collinear_triangles(backend, path):
 
 
 def test_clip_coordinates_are_the_shaders(backend):
-    """sources.clip_coordinates reproduces ``u_mvp * a_position`` of the
+    """vertexdata.clip_coordinates reproduces ``u_mvp * a_position`` of the
     vertex stage bit for bit (read back by transform feedback), so the
     facing computed from it is the one the geometry stage computes."""
     import moderngl
@@ -166,7 +166,7 @@ def test_clip_coordinates_are_the_shaders(backend):
             mgl.vertex_array(prog, [(vbo, "4f", "a_position")]).transform(
                 out, moderngl.POINTS, vertices=500)
             shader = np.frombuffer(out.read(), np.float32).reshape(500, 4).T
-            python = sources.clip_coordinates(pos, None, [mv], [pr]).astype(np.float32)
+            python = vertexdata.clip_coordinates(pos, None, [mv], [pr]).astype(np.float32)
             # A fused multiply-add, or another order, differs in ~1% of these.
             differ += int((shader != python).sum())
         assert differ == 0

@@ -1,4 +1,5 @@
-"""Vertex sources: where a draw's vertices come from.
+"""Vertex data: where a draw's vertices come from (vertex *sources*; the GLSL
+source text is program.py's), and the table of vertex columns.
 
 A source holds per-vertex columns (``a_position``, ``a_color``, ...) and the
 primitive segments to draw from them, and knows how to put them in front of
@@ -46,6 +47,11 @@ COLUMNS = (("a_position", 4), ("a_color", 4), ("a_normal", 3), ("a_texcoord", 4)
     + (("a_fogcoord", 1), ("a_secondary", 4))  # (generic arrays, texture units 1-7,
 #                                                the fog coordinate, the secondary color)
 WIDTH = dict(COLUMNS)
+#: The columns the generated programs read (program.ATTRIBUTES): all but the
+#: generic arrays, which only GLSL programs declare (glsl.py).
+ATTRIBUTES = tuple(c for c in COLUMNS if not c[0].startswith("a_generic"))
+#: Each texture unit's column: a_texcoord, a_texcoord1 ... a_texcoord7.
+TEXCOORD_COLUMNS = ("a_texcoord",) + tuple(f"a_texcoord{u}" for u in range(1, 8))
 
 
 # llvmpipe's draw module shades and clip-tests a draw a chunk at a time
