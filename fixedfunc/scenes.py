@@ -1,8 +1,14 @@
-"""Built-in demo scenes, written against the PyOpenGL names only.
+"""fixedfunc.scenes: the demo content that ``fixedfunc render`` draws.
 
-Each scene is ``scene(gl, glu, width, height)`` so the same code can run on
-fixedfunc or, for comparison, on PyOpenGL.
+Public, and no part of the GL core (nothing in fixedfunc imports it but the
+command line): a small set of scenes, written against the PyOpenGL names
+only.  Each scene is ``scene(gl, glu, width, height)`` (``gl``, ``glu``:
+fixedfunc.gl/glu or OpenGL.GL/GLU), so the same code runs on fixedfunc or,
+for comparison, on PyOpenGL.  :data:`SCENES` maps each name to its scene,
+:data:`DEFAULT` is the one ``fixedfunc render`` draws unless told
+(``--scene``).
 """
+__all__ = ["DEFAULT", "MATERIALS", "SCENES", "cubes", "spheres"]
 
 
 def _cube(gl):
@@ -51,6 +57,9 @@ def cubes(gl, glu, width, height):
 
 
 def _sphere(gl, stacks=24, slices=32):
+    """A unit sphere of quad strips, in double precision: the scene's own, not
+    gluSphere's or glutSolidSphere's (those reproduce libGLU's and freeglut's
+    float arithmetic and vertex order; this picture keeps its own)."""
     import math
     for i in range(stacks):
         t0 = math.pi * i / stacks - math.pi / 2
