@@ -25,6 +25,7 @@ With GL_COMPILE_AND_EXECUTE every command also runs as it is compiled, so
 its errors come at once and a glGet in the middle sees the state of then.
 """
 from array import array
+from types import FunctionType
 
 import numpy as np
 
@@ -65,20 +66,46 @@ class Item:
         """Free what the item holds on the GPU (nothing, for most)."""
 
 
+def _function(cls, name):
+    """The plain function ``cls`` defines (or inherits) as ``name``, or None."""
+    key = (cls, name)
+    if key not in _FUNCTIONS:
+        raw = next((k.__dict__[name] for k in cls.__mro__ if name in k.__dict__), None)
+        _FUNCTIONS[key] = raw if isinstance(raw, FunctionType) else None
+    return _FUNCTIONS[key]
+
+
+_FUNCTIONS = {}
+
+
+def _refused(inside, *args):
+    """A command GL does not allow inside glBegin/glEnd, run there from a
+    list (InsideBeginEnd.__getattr__'s)."""
+    inside.outside.error(GL_INVALID_OPERATION)
+
+
 class StateItem(Item):
     """A state command: ``method(*args)`` on the state, or inside
-    glBegin/glEnd on what the state allows there (the name is looked up
-    when run: the matrix commands are rebound by glMatrixMode)."""
-    __slots__ = ("method", "args")
+    glBegin/glEnd on what the state allows there.  Both functions are
+    resolved when the list is compiled; only a command the state holds as
+    an instance attribute (the matrix commands, which glMatrixMode rebinds
+    to the current stack) is looked up by name when run."""
+    __slots__ = ("method", "args", "outside", "inside")
 
-    def __init__(self, method, args):
+    def __init__(self, state, method, args):
         self.method = method
         self.args = args
+        self.outside = None if method in vars(state) else _function(type(state), method)
+        self.inside = _function(type(state.inside), method) or _refused
 
     def run(self, lists):
         state = lists.state
-        target = state if state.asm.mode is None else state.inside
-        getattr(target, self.method)(*self.args)
+        if state.asm.mode is not None:
+            self.inside(state.inside, *self.args)
+        elif self.outside is not None:
+            self.outside(state, *self.args)
+        else:
+            getattr(state, self.method)(*self.args)
 
 
 class ErrorItem(Item):
@@ -127,6 +154,32 @@ class CallListsItem(Item):
         lists.call_many(self.names)
 
 
+def _begin_step(lists, mode):
+    lists.target().begin(mode)
+
+
+def _end_step(lists):
+    lists.target().end()
+
+
+def _material_step(lists, face, pname, params):
+    lists.target().material(face, pname, params)
+
+
+def _error_step(lists, code):
+    lists.state.error(code)
+
+
+def _generic_step(lists, index, values):
+    from .glsl import run_listed
+    run_listed(lists.state, "vertex_attrib", (index, values))
+
+
+# What each kind of chunk event does when the chunk is replayed.
+_STEPS = {"begin": _begin_step, "end": _end_step, "material": _material_step,
+          "error": _error_step, "generic": _generic_step}
+
+
 class Chunk(Item):
     """Recorded immediate-mode geometry between two state commands."""
 
@@ -156,6 +209,8 @@ class Chunk(Item):
         s0 = self.start
         self.events = [(e[0], e[1] - s0) + tuple(e[2:]) for e in self.events]
         self.errors = tuple(e[2] for e in self.events if e[0] == "error")
+        # The events as replay runs them: (record index, step, its arguments).
+        self.steps = tuple((e[1], _STEPS[e[0]], e[2:]) for e in self.events)
         self.begins = bool(self.events) and self.events[0][0] == "begin"
         self.draws = any(e[0] == "begin" for e in self.events)
         self.records = np.array(stream, np.float32).reshape(-1, RECORD) if stream else \
@@ -295,31 +350,14 @@ class Chunk(Item):
         first_segment = len(asm.segments)
         records = chunk.records
         position = 0
-        for event in chunk.events:
-            at = event[1]
-            asm.stream.frombytes(records[position:at].astype(np.float64).tobytes())
+        for at, step, args in chunk.steps:
+            asm.replay_records(records[position:at])
             position = at
-            if event[0] == "begin":
-                lists.target().begin(event[2])
-            elif event[0] == "end":
-                lists.target().end()
-            elif event[0] == "error":
-                state.error(event[2])
-            elif event[0] == "generic":
-                from .glsl import run_listed
-                run_listed(state, "vertex_attrib", event[2:])
-            else:
-                _, _, face, pname, params = event
-                lists.target().material(face, pname, params)
-        asm.stream.frombytes(records[position:].astype(np.float64).tobytes())
+            step(lists, *args)
+        asm.replay_records(records[position:])
         if replay_alone:
-            # The list's own vertex formats decide its colors' kind.
-            notes = asm.segment_notes
-            for i, current in enumerate(chunk.segment_current[:len(notes) - first_segment]):
-                notes[first_segment + i] = asm.LIST_CONSTANT if current else asm.LIST_VARYING
-            for i, current in enumerate(chunk.segment_secondary_current[
-                    :len(notes) - first_segment]):
-                asm.secondary_notes[first_segment + i] = current
+            asm.note_list_segments(first_segment, chunk.segment_current,
+                                   chunk.segment_secondary_current)
         if replay_alone and asm.mode is None:
             state.renderer.flush(list_draw=True)
             asm.reset_format()  # (what the replay did to the model is no vbo_exec format)
@@ -574,7 +612,7 @@ class ListRecorder:
         command with the caller's values, not the GLfloat copies they keep:
         glClearDepth(0.8) then reads back 0.8, not 0.800000011920929)."""
         self._close_chunk()
-        self.items.append(StateItem(method, args))
+        self.items.append(StateItem(self.state, method, args))
         if self.execute:
             getattr(self._target(), method)(*(args if given is None else given))
 

@@ -784,6 +784,23 @@ class Assembler:
         self.material_start.clear()
         self.generic_start.clear()
 
+    def replay_records(self, records):
+        """Append records a display list recorded (float32, (n, RECORD)):
+        its vertices and attributes, replayed as if their calls ran."""
+        self.stream.frombytes(records.astype(np.float64).tobytes())
+
+    def note_list_segments(self, first, current, secondary_current):
+        """A display list's replay drew the segments from ``first`` on: the
+        list's own vertex formats decide, per segment, whether its color
+        and its secondary color are the current ones (``current``,
+        ``secondary_current``: dlist.Chunk's, one flag a primitive)."""
+        notes = self.segment_notes
+        n = len(notes) - first
+        for i, constant in enumerate(current[:n]):
+            notes[first + i] = self.LIST_CONSTANT if constant else self.LIST_VARYING
+        for i, constant in enumerate(secondary_current[:n]):
+            self.secondary_notes[first + i] = constant
+
     def append_current(self, records):
         """Append ``records`` (bytes) that only set current values (a display
         list's last values, after it drew).  When the stream already ends with
