@@ -3,7 +3,7 @@
 State only: validation the way Mesa validates (src/mesa/main/light.c), the
 values GL stores, and the glGetLight / glGetMaterial answers.  The equation
 itself is GLSL (shaders/lighting_pars.glsl); what shapes that code goes into
-the program key (see :meth:`LightingState.key_fields`).
+the program key (see statekey.lighting_key).
 
 Changes bump ``serial`` (lights and light model) or ``material_serial``
 (materials), so the renderer recomputes and uploads only what changed:
@@ -346,42 +346,6 @@ class LightingState:
         front = self.materials[0].props[SHININESS][0] == 0.0 and not vertex_material & (1 << 4)
         back = self.materials[1].props[SHININESS][0] == 0.0 and not vertex_material & (1 << 9)
         return front and (back or not two_side)
-
-    # -- the program key --------------------------------------------------------
-    def key_fields(self, cls_is_triangles, array_colors=False):
-        """The lighting part of the program key, canonical.
-
-        Per enabled light (in GL_LIGHTi order): its number and whether it is
-        directional, a spot, and attenuated; then local viewer, two-sided
-        (only for polygons: points and lines always show the front color),
-        separate specular, the color-material bitmask and the normal mode.
-        Directional lights are never distance-attenuated (though they can
-        be spots, in Mesa's pipeline as in the spec), so that bit is zeroed
-        for them.
-        """
-        caps = self.state.caps
-        lights = []
-        for i, lt in enumerate(self.lights):
-            if caps[GL_LIGHT0 + i]:
-                directional = lt.directional
-                lights.append((i, int(directional), int(lt.spot),
-                               int(lt.attenuated and not directional)))
-        cm_mask = 0
-        # Colors a glPopAttrib restored reach the tracked material only at
-        # the next glColor (see attribs._restore_current); a color array's
-        # colors are each vertex's own and are tracked (fuzz seed 210007).
-        if array_colors or self.state.asm.color_set_since_freeze:
-            for face, prop in self.tracked():
-                cm_mask |= 1 << (face * 5 + prop)
-        if caps[0x0BA1]:  # GL_NORMALIZE
-            normals = 2
-        elif caps[0x803A]:  # GL_RESCALE_NORMAL
-            normals = 1
-        else:
-            normals = 0
-        two_side = int(self.two_side and cls_is_triangles)
-        return (tuple(lights), int(self.local_viewer), two_side,
-                int(self.color_control == GL_SEPARATE_SPECULAR_COLOR), cm_mask, normals)
 
     # -- glPushAttrib(GL_LIGHTING_BIT) ------------------------------------------
     def snapshot(self):

@@ -2,9 +2,10 @@
 
 The *key* says what changes the shape of the generated code and nothing
 else: values (colors, matrices, sizes) travel as uniforms, so changing them
-never compiles anything.  Keys are canonical: fields that cannot matter in a
-state are zeroed by :func:`make_key`, so equivalent states share a program
-(the approach of Mesa's ffvertex_prog.c).
+never compiles anything.  A draw's key is built in one place,
+statekey.build_key (Mesa's make_state_key); keys are canonical: fields that
+cannot matter in a state are zeroed by :func:`make_key`, so equivalent states
+share a program (the approach of Mesa's ffvertex_prog.c).
 
 GLSL comes from the chunks in ``shaders/`` (shipped as ``fixedfunc.shaders``):
 a template per stage that is mostly ``#include <chunk>`` lines, preceded by a

@@ -14,12 +14,13 @@ import numpy as np
 from . import fragment, uniforms
 from .immediate import (COLOR, FOGCOORD, NORMAL, RECORD, SECONDARY, TEXCOORD,
                         TEXCOORD_TAGS)
-from .primitives import POINT_CLASS, TRIANGLE_CLASS
+from .primitives import TRIANGLE_CLASS
 from . import rasterization
 from . import fog  # (bitmaps: fog.py)
 from . import colorsum  # (bitmaps: colorsum.py)
 from . import clip
-from .program import FEATURES, GL_FILL, LightingKey, ProgramCache, make_key
+from .program import FEATURES, GL_FILL, ProgramCache
+from .statekey import build_key
 from .immediate import TEXCOORD_COLUMNS as _TEXCOORD_COLUMNS
 from .matrix import MATRIX_IDENTITY
 from .texture import TEXTURE_SLOTS, TexturingKey
@@ -569,31 +570,7 @@ class Renderer:
 
     def _key(self, cls, vertex_material=0, unfilled=0, palette=False):
         """The canonical program key for drawing this primitive class now."""
-        s = self.state
-        lighting = None
-        units = s.textures.key()
-        texture = None
-        if units:
-            normals = 2 if s.caps[0x0BA1] else 1 if s.caps[0x803A] else 0  # NORMALIZE, RESCALE
-            texture = TexturingKey(units, normals, int(self._texcoords_constant(units)),
-                                   int(self._texture_slots is not None and units[0] is not None))
-        if s.caps[GL_LIGHTING]:
-            lights, local_viewer, two_side, separate, cm, normals = \
-                s.lighting.key_fields(cls == TRIANGLE_CLASS, self._array_colors)
-            vm = vertex_material & ~cm
-            # Mesa lights in object space where it needs no eye coordinates
-            # (light.c _mesa_update_lighting / _mesa_update_tnl_spaces).
-            # (texgen needing eye coordinates sets _NeedEyeCoords too)
-            object_space = not (local_viewer or separate or s.shade_model_phong
-                                or any(not d or sp for _, d, sp, _ in lights)
-                                or _texgen_needs_eye(texture))
-            lighting = LightingKey(lights, local_viewer, two_side, separate, cm, vm, normals,
-                                   int(s.lighting.shininess_is_zero(two_side, vm)),
-                                   int(object_space))
-        features = {field: f.key(s, cls, self) for field, f in FEATURES.items()}
-        points = cls == POINT_CLASS and not rasterization.native_points(s)  # (rasterization.py)
-        return make_key(s.shade_model_flat, unfilled, points, lighting, palette,
-                        self._color_current, s.shade_model_phong, texture, **features)
+        return build_key(self, cls, vertex_material, unfilled, palette)
 
     def _texcoords_constant(self, units):
         """Whether every enabled unit's coordinates are the current value, not

@@ -458,7 +458,7 @@ class StreamSource:
     # a constant then, not interpolated (program.make_key's color_current).
     color_current = False
     # Whether the colors come from an enabled color array: then color
-    # material tracks them whatever glPopAttrib restored (lighting.key_fields).
+    # material tracks them whatever glPopAttrib restored (statekey.lighting_key).
     array_colors = False
     # Columns that, when one value throughout (a broadcast array), bind()
     # leaves to the renderer's current values (Renderer._constants reads the

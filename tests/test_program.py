@@ -1,4 +1,8 @@
 """State key, GLSL composition and the program cache."""
+import shutil
+import subprocess
+
+import numpy as np
 import pytest
 
 import fixedfunc
@@ -47,6 +51,69 @@ def test_keys_are_canonical():
     assert program.make_key(True, program.GL_POINT) == program.make_key(1, program.GL_POINT, points=True)
     assert program.make_key(False) == program.make_key(0, 0, False)
     assert hash(program.make_key(1)) == hash(program.make_key(True))
+
+
+def _preprocessed(source):
+    """``source`` through the C preprocessor (GLSL's is the same for what
+    the chunks use), without #version / #extension and blank lines."""
+    body = "\n".join(line for line in source.splitlines()
+                     if not line.startswith(("#version", "#extension")))
+    out = subprocess.run(["cpp", "-P", "-undef", "-nostdinc"], input=body, text=True,
+                         capture_output=True, check=True).stdout
+    return [" ".join(line.split()) for line in out.splitlines() if line.strip()]
+
+
+def _sources(key):
+    return [s for s in program.compose(key, 4)[:3] if s is not None]
+
+
+@pytest.mark.skipif(shutil.which("cpp") is None, reason="needs cpp")
+def test_dropped_key_fields_give_the_same_code():
+    """statekey.build_key drops the local viewer where no exponent is lit:
+    the programs are the same code, compared here after preprocessing."""
+    lights = ((0, 0, 0, 1), (1, 1, 1, 0))
+    for phong in (False, True):
+        for two_side in (0, 1):
+            lit = program.LightingKey(lights, 1, two_side, 0, 0, 0, 2, 1, 0)
+            viewer = program.make_key(False, lighting=lit, phong=phong)
+            plain = program.make_key(False, lighting=lit._replace(local_viewer=0), phong=phong)
+            assert "#define FF_LOCAL_VIEWER 1" in program.defines(viewer)
+            assert list(map(_preprocessed, _sources(viewer))) == \
+                list(map(_preprocessed, _sources(plain)))
+            # (it does matter with an exponent: the comparison can fail)
+            viewer, plain = (k._replace(lighting=k.lighting._replace(shininess_zero=0))
+                             for k in (viewer, plain))
+            assert list(map(_preprocessed, _sources(viewer))) != \
+                list(map(_preprocessed, _sources(plain)))
+
+
+@pytest.mark.parametrize("kind", ["snapped", "sprite"])
+def test_flat_points_keep_their_key(check, kind):
+    """Flat and smooth points under a perspective, with colors whose last
+    bit an interpolation moves (0.5): exact against Mesa.  ``flat`` cannot
+    leave the key for points (issue 14 asked it): with the smooth program a
+    flat point's 0.5 comes out 127 where Mesa's constant gives 128 (measured,
+    statekey.py).  (Smooth points are left out: their blended edges are 1 off
+    already, not traced.)"""
+
+    def scene(gl, glu):
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glFrustum(-0.4, 0.4, -0.4, 0.4, 1.0, 7.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glTranslatef(0.0, 0.0, -2.5)
+        gl.glRotatef(-61.0, -0.391, 0.196, 0.289)
+        gl.glPointSize(4.0)
+        if kind == "sprite":
+            gl.glEnable(gl.GL_POINT_SPRITE)
+        for k, shade in enumerate((gl.GL_FLAT, gl.GL_SMOOTH)):
+            gl.glShadeModel(shade)
+            gl.glBegin(gl.GL_POINTS)
+            for i in range(24):
+                a = i * 0.7 + k * 0.35
+                gl.glColor4f(0.5, 0.5 + 0.02 * i, 0.25 + 0.5 * np.sin(a) ** 2, 0.5)
+                gl.glVertex3f(0.9 * np.cos(a), 0.9 * np.sin(a), 0.6 * np.sin(3 * a))
+            gl.glEnd()
+    check(scene, 48, 48, off_threshold=0, max_off_fraction=0.0)
 
 
 def test_defines_one_line_per_feature():
