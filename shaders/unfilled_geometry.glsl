@@ -81,6 +81,23 @@ uniform int u_front_ccw;   // glFrontFace(GL_CCW)
 
 bool ff_back_facing;
 
+// The window z Mesa's unfilled stage hands on to its stipple and aapoint
+// stages for a vertex at clip position ``p``: the draw module's viewport
+// transform (a multiply and an add for a vertex the clipper made, fused for
+// the others), then SATURATE(z + the polygon offset) when offset is on.
+float ff_unfilled_z(vec4 p, bool made_by_clipper) {
+    FF_EXACT float rhw = 1.0 / p.w;
+    FF_EXACT float nz = p.z * rhw;
+    FF_EXACT float sz = nz * u_depth_xform.x;
+    FF_EXACT float cz = sz + u_depth_xform.y;
+    float z = made_by_clipper ? cz : ff_fma(nz, u_depth_xform.x, u_depth_xform.y);
+#ifdef FF_POLYGON_OFFSET
+    FF_EXACT float moved = z + ff_zoffset;
+    z = clamp(moved, 0.0, 1.0);
+#endif
+    return z;
+}
+
 void ff_emit(int i, int provoking) {
 #if FF_UNFILLED == FF_MODE_LINE
     gl_Position = ff_emitted(gl_in[i].gl_Position);
@@ -100,13 +117,8 @@ void ff_emit(int i, int provoking) {
 #ifdef FF_OUTLINE_STIPPLE
     {
         vec4 p = gl_in[i].gl_Position;
+        float z = ff_unfilled_z(p, false);
         FF_EXACT float rhw = 1.0 / p.w;
-        FF_EXACT float nz = p.z * rhw;
-        float z = ff_fma(nz, u_depth_xform.x, u_depth_xform.y);
-#ifdef FF_POLYGON_OFFSET
-        FF_EXACT float moved = z + ff_zoffset;
-        z = clamp(moved, 0.0, 1.0);
-#endif
         ff_end_window = vec4(ff_window(p), z, rhw);
     }
 #endif
@@ -128,13 +140,7 @@ void ff_emit(int i, int provoking) {
 #elif defined(FF_UNFILLED_SMOOTH)
     {
         vec4 p = gl_in[i].gl_Position;
-        FF_EXACT float rhw = 1.0 / p.w;
-        FF_EXACT float nz = p.z * rhw;
-        float z = ff_fma(nz, u_depth_xform.x, u_depth_xform.y);
-#ifdef FF_POLYGON_OFFSET
-        FF_EXACT float moved = z + ff_zoffset;
-        z = clamp(moved, 0.0, 1.0);
-#endif
+        float z = ff_unfilled_z(p, false);
         ff_aapoint(vec3(ff_window(p), z), p.w, FF_POINT_SIZE);
     }
 #else
@@ -204,15 +210,8 @@ void ff_emit_clipped(int j) {
 #ifdef FF_OUTLINE_STIPPLE
     {
         vec4 q = ff_clip_pos[j];
+        float z = ff_unfilled_z(q, ff_clip_new[j]);
         FF_EXACT float rhw = 1.0 / q.w;
-        FF_EXACT float nz = q.z * rhw;
-        FF_EXACT float sz = nz * u_depth_xform.x;
-        FF_EXACT float cz = sz + u_depth_xform.y;
-        float z = ff_clip_new[j] ? cz : ff_fma(nz, u_depth_xform.x, u_depth_xform.y);
-#ifdef FF_POLYGON_OFFSET
-        FF_EXACT float moved = z + ff_zoffset;
-        z = clamp(moved, 0.0, 1.0);
-#endif
         ff_end_window = vec4(ff_clip_window(j), z, rhw);
     }
 #endif
@@ -232,15 +231,7 @@ void ff_emit_clipped(int j) {
 #elif defined(FF_UNFILLED_SMOOTH)
     {
         vec4 q = ff_clip_pos[j];
-        FF_EXACT float rhw = 1.0 / q.w;
-        FF_EXACT float nz = q.z * rhw;
-        FF_EXACT float sz = nz * u_depth_xform.x;
-        FF_EXACT float cz = sz + u_depth_xform.y;
-        float z = ff_clip_new[j] ? cz : ff_fma(nz, u_depth_xform.x, u_depth_xform.y);
-#ifdef FF_POLYGON_OFFSET
-        FF_EXACT float moved = z + ff_zoffset;
-        z = clamp(moved, 0.0, 1.0);
-#endif
+        float z = ff_unfilled_z(q, ff_clip_new[j]);
         ff_aapoint(vec3(ff_clip_window(j), z), q.w, FF_POINT_SIZE);
     }
 #else
