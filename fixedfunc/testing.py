@@ -51,8 +51,36 @@ def image_is_blank(img):
 
 def _save(img, path):
     from PIL import Image
+    path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    Image.fromarray(np.ascontiguousarray(img, dtype=np.uint8), "RGBA").save(path)
+    Image.fromarray(np.ascontiguousarray(img, dtype=np.uint8), "RGBA").save(path, format="PNG")
+
+
+# Every image comparison that failed in this process, for the pytest plugin's
+# summary: (name, report, {"expected": path, "actual": path, "diff": path,
+# "side_by_side": path}).
+FAILURES = []
+
+
+def _failure_images(expected, actual, name, out):
+    """name-expected.png, name.png, and where the sizes agree name-failed-diff.png
+    (the difference x10, any differing pixel at least 64) and name-side-by-side.png
+    (expected | actual | difference) in ``out``; their paths."""
+    paths = {"expected": out / f"{name}-expected.png", "actual": out / f"{name}.png"}
+    _save(expected, paths["expected"])
+    _save(actual if actual.shape[-1:] == (4,) else expected * 0, paths["actual"])
+    if expected.shape == actual.shape:
+        diff = np.abs(expected.astype(np.int16) - actual.astype(np.int16))
+        amp = np.clip(diff * 10, 0, 255).astype(np.uint8)
+        differs = diff.max(axis=-1) > 0
+        amp[differs] = np.maximum(amp[differs], 64)
+        amp[..., 3] = 255
+        paths["diff"] = out / f"{name}-failed-diff.png"
+        _save(amp, paths["diff"])
+        gap = np.full((expected.shape[0], 2, 4), 255, np.uint8)
+        paths["side_by_side"] = out / f"{name}-side-by-side.png"
+        _save(np.concatenate([expected, gap, actual, gap, amp], axis=1), paths["side_by_side"])
+    return paths
 
 
 def _allowance(tol, off_threshold, max_off_fraction, why):
@@ -124,13 +152,10 @@ def compare_images(expected, actual, name="image", *, tol=None, why=None, max_of
     if not problems:
         return None
     out = Path(results_dir) if results_dir is not None else RESULTS_DIR
-    _save(expected, out / f"{name}-expected.png")
-    _save(actual if actual.shape[-1:] == (4,) else expected * 0, out / f"{name}.png")
-    if expected.shape == actual.shape:
-        amp = np.clip(np.abs(expected.astype(np.int16) - actual.astype(np.int16)) * 10, 0, 255)
-        amp[..., 3] = 255
-        _save(amp, out / f"{name}-failed-diff.png")
-    return f"{name}: " + "; ".join(problems) + f" (images in {out}/)"
+    paths = _failure_images(expected, actual, name, out)
+    report = f"{name}: " + "; ".join(problems)
+    FAILURES.append((name, report, {k: str(v) for k, v in paths.items()}))
+    return report + f" (images in {out}/: {paths.get('side_by_side', paths['actual']).name})"
 
 
 def assert_images_match(expected, actual, name="image", **kw):
@@ -325,11 +350,6 @@ class BaselineMissing(ImageMismatch):
 # FIXEDFUNC_UPDATE_BASELINES from the environment.
 UPDATE_BASELINES = None
 
-# Every image comparison that failed in this process, for the plugin's summary:
-# (name, report, {"expected": path, "actual": path, "diff": path, "side_by_side": path}).
-FAILURES = []
-
-
 def update_baselines():
     """Whether baselines are being written (the plugin's option, or the
     FIXEDFUNC_UPDATE_BASELINES environment variable set to anything but 0)."""
@@ -373,55 +393,10 @@ def _caller_dir(depth):
     return Path(sys._getframe(depth + 1).f_code.co_filename).resolve().parent
 
 
-def _write_png(img, path):
-    from PIL import Image
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    Image.fromarray(np.ascontiguousarray(img, dtype=np.uint8), "RGBA").save(path, format="PNG")
-
-
-def _failure_images(expected, actual, name, out):
-    """name.png, name-expected.png, name-failed-diff.png and
-    name-side-by-side.png (expected | actual | diff, amplified) in ``out``."""
-    paths = {"expected": out / f"{name}-expected.png", "actual": out / f"{name}.png"}
-    _write_png(expected, paths["expected"])
-    _write_png(actual, paths["actual"])
-    if expected.shape == actual.shape:
-        diff = np.abs(expected.astype(np.int16) - actual.astype(np.int16))
-        amp = np.clip(diff * 10, 0, 255).astype(np.uint8)
-        amp[diff.max(axis=-1) > 0] = np.maximum(amp[diff.max(axis=-1) > 0], 64)
-        amp[..., 3] = 255
-        paths["diff"] = out / f"{name}-failed-diff.png"
-        _write_png(amp, paths["diff"])
-        gap = np.full((expected.shape[0], 2, 4), 255, np.uint8)
-        paths["side_by_side"] = out / f"{name}-side-by-side.png"
-        _write_png(np.concatenate([expected, gap, actual, gap, amp], axis=1),
-                   paths["side_by_side"])
-    return paths
-
-
-def _difference_report(expected, actual, tol, name="image"):
-    """None when every channel of every pixel is within ``tol``; else what differs."""
-    if expected.shape != actual.shape:
-        return (f"sizes differ: the baseline is {expected.shape[1]}x{expected.shape[0]}, the "
-                f"frame {actual.shape[1]}x{actual.shape[0]}")
-    diff = np.abs(expected.astype(np.int16) - actual.astype(np.int16))
-    _log_comparison(name, diff, expected, tol)
-    off = diff.max(axis=-1) > tol
-    if not off.any():
-        return None
-    y, x = (int(v) for v in np.argwhere(off)[0])
-    return (f"{int(off.sum())} of {off.size} pixels differ by more than {tol}/255 (max "
-            f"{int(diff.max())}); first at x={x}, y={y} (top row 0): expected "
-            f"{tuple(int(v) for v in expected[y, x])}, got {tuple(int(v) for v in actual[y, x])}")
-
-
-def _fail(name, report, expected, actual, results_dir):
-    out = Path(results_dir) if results_dir is not None else RESULTS_DIR
-    paths = _failure_images(expected, actual, name, out)
-    FAILURES.append((name, report, {k: str(v) for k, v in paths.items()}))
-    shown = paths.get("side_by_side", paths["actual"])
-    raise ImageMismatch(f"{name}: {report}\n  images: {shown} (expected | actual | diff)")
+def _user_tol(tol):
+    """A user's ``tol`` as compare_images takes it: the caller asked for it,
+    which is its reason."""
+    return {"tol": tol, "why": f"the caller's tol={tol}"} if tol else {}
 
 
 def assert_render_matches(frame, baseline, tol=0, *, name=None, allow_blank=False,
@@ -450,23 +425,25 @@ def assert_render_matches(frame, baseline, tol=0, *, name=None, allow_blank=Fals
                             "(pass allow_blank=True if that is what is meant)")
     if not path.exists():
         if update_baselines():
-            _write_png(actual, path)
+            _save(actual, path)
             _skip(f"baseline written: {path}")
             return
         out = Path(results_dir) if results_dir is not None else RESULTS_DIR
-        _write_png(actual, out / f"{name}.png")
+        _save(actual, out / f"{name}.png")
         raise BaselineMissing(f"{name}: no baseline {path}; the frame is in {out / (name + '.png')}."
                               " Run pytest --fixedfunc-update-baselines (or set "
                               "FIXEDFUNC_UPDATE_BASELINES=1) to write it")
     expected = _as_frame(path)
-    report = _difference_report(expected, actual, tol, name)
-    if report is None:
-        return
     if update_baselines():
-        _write_png(actual, path)
-        _skip(f"baseline updated: {path} ({report})")
+        if expected.shape != actual.shape or int(
+                np.abs(expected.astype(np.int16) - actual.astype(np.int16)).max()) > tol:
+            _save(actual, path)
+            _skip(f"baseline updated: {path}")
         return
-    _fail(name, report, expected, actual, results_dir)
+    report = compare_images(expected, actual, name, **_user_tol(tol), allow_blank=True,
+                            results_dir=results_dir)
+    if report is not None:
+        raise ImageMismatch(report)
 
 
 def check_gl_equal(reference="mesa", *, width=64, height=64, tol=0, backend="auto",
@@ -507,14 +484,10 @@ def check_gl_equal(reference="mesa", *, width=64, height=64, tol=0, backend="aut
                                    width, height, samples)
             actual = render_fixedfunc(lambda gl, glu: test(gl, glu, *args, **kwargs),
                                       width, height, backend, samples)
-            if not allow_blank:
-                for side, img in (("Mesa", expected), ("fixedfunc", actual)):
-                    if image_is_blank(img):
-                        raise ImageMismatch(f"{name}: the {side} frame is blank (one color):"
-                                            " the scene tests nothing")
-            report = _difference_report(expected, actual, tol, name)
+            report = compare_images(expected, actual, name, **_user_tol(tol),
+                                    allow_blank=allow_blank)
             if report is not None:
-                _fail(name, report + " (expected: Mesa)", expected, actual, None)
+                raise ImageMismatch(report + " (expected: Mesa)")
 
         wrapper.__signature__ = sig.replace(parameters=params[2:])
         del wrapper.__wrapped__  # pytest reads __wrapped__'s signature otherwise
