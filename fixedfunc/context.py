@@ -296,6 +296,25 @@ class Context:
         self._mgl.copy_framebuffer(self._resolve_fbo, self.fbo)
         return self._resolve_fbo
 
+    def _show_frame(self, target, dw, dh):
+        """Blit the frame onto framebuffer ``target`` (a GL name) of ``dw`` x
+        ``dh`` pixels, flipped to GL's bottom-up rows (the frame is stored top
+        row first) and scaled (nearest when the sizes agree, linear
+        otherwise), unscissored.  The read and draw bindings are left on the
+        frame and ``target``: the caller rebinds what it needs."""
+        src = self._read_fbo()  # current, pending drawing flushed, resolved
+        raw = self.raw
+        scissor = raw.glIsEnabled(GL_SCISSOR_TEST)
+        if scissor:
+            raw.glDisable(GL_SCISSOR_TEST)
+        raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, src.glo)
+        raw.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target)
+        same = (dw, dh) == (self.width, self.height)
+        raw.glBlitFramebuffer(0, 0, self.width, self.height, 0, dh, dw, 0, GL_COLOR_BUFFER_BIT,
+                              GL_NEAREST if same else GL_LINEAR)
+        if scissor:
+            raw.glEnable(GL_SCISSOR_TEST)
+
     def read_pixels(self, x, y, width, height, components=4, dtype="f1", depth=False):
         """Raw bottom-up pixel rows, as glReadPixels returns them."""
         fbo = self._read_fbo()
@@ -506,19 +525,7 @@ class EmbeddedContext(Context):
         from .interop import unwrap
         target = unwrap(framebuffer if framebuffer is not None else self._target)
         previous = self._ext_mgl.fbo
-        src = self._read_fbo()
-        raw = self.raw
-        dw, dh = target.size
-        scissor = raw.glIsEnabled(GL_SCISSOR_TEST)
-        if scissor:
-            raw.glDisable(GL_SCISSOR_TEST)
-        raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, src.glo)
-        raw.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.glo)
-        same = (dw, dh) == (self.width, self.height)
-        raw.glBlitFramebuffer(0, 0, self.width, self.height, 0, dh, dw, 0, GL_COLOR_BUFFER_BIT,
-                              GL_NEAREST if same else GL_LINEAR)
-        if scissor:
-            raw.glEnable(GL_SCISSOR_TEST)
+        self._show_frame(target.glo, *target.size)
         if self._handed:  # inside `with ctx:`: fixedfunc's bindings again at its next draw
             self.renderer.stale = True
             self.fbo.use()

@@ -19,13 +19,7 @@ receive them.
 """
 from .context import Context
 
-GL_READ_FRAMEBUFFER = 0x8CA8
-GL_DRAW_FRAMEBUFFER = 0x8CA9
 GL_FRAMEBUFFER = 0x8D40
-GL_COLOR_BUFFER_BIT = 0x4000
-GL_NEAREST = 0x2600
-GL_LINEAR = 0x2601
-GL_SCISSOR_TEST = 0x0C11
 
 
 class Window(Context):
@@ -76,26 +70,14 @@ class Window(Context):
         was resized and :meth:`resize` was not called), the rest of the
         window's framebuffer is undefined, as in GL.
         """
-        src = self._read_fbo()  # current, pending drawing flushed, resolved
-        raw = self.raw
         win = self.glfw_window
         fw, fh = self._glfw.get_framebuffer_size(win)
         ww, wh = self._glfw.get_window_size(win)
         if fw > 0 and fh > 0 and ww > 0 and wh > 0:
-            dw = round(self.width * fw / ww)
-            dh = round(self.height * fh / wh)
-            scissor = raw.glIsEnabled(GL_SCISSOR_TEST)
-            if scissor:
-                raw.glDisable(GL_SCISSOR_TEST)
-            raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, src.glo)
-            raw.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0)
-            same = (dw, dh) == (self.width, self.height)
-            # (the frame is stored top row first: flip it onto the window)
-            raw.glBlitFramebuffer(0, 0, self.width, self.height, 0, dh, dw, 0,
-                                  GL_COLOR_BUFFER_BIT, GL_NEAREST if same else GL_LINEAR)
-            raw.glBindFramebuffer(GL_FRAMEBUFFER, self.fbo.glo)
-            if scissor:
-                raw.glEnable(GL_SCISSOR_TEST)
+            self._show_frame(0, round(self.width * fw / ww), round(self.height * fh / wh))
+            self.raw.glBindFramebuffer(GL_FRAMEBUFFER, self.fbo.glo)
+        else:  # (a minimized window shows nothing; pending drawing is drawn all the same)
+            self._read_fbo()
         self._glfw.swap_buffers(win)
 
     def resize(self, width, height):
