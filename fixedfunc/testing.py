@@ -415,6 +415,7 @@ def assert_render_matches(frame, baseline, tol=0, *, name=None, allow_blank=Fals
     ``name-side-by-side.png`` go to ``results_dir`` (default ``test-results/``,
     or ``FIXEDFUNC_RESULTS``).
     """
+    __tracebackhide__ = True  # (pytest shows the test's line, not these)
     actual = _as_frame(frame)
     path = Path(baseline)
     if not path.is_absolute():
@@ -446,6 +447,54 @@ def assert_render_matches(frame, baseline, tol=0, *, name=None, allow_blank=Fals
         raise ImageMismatch(report)
 
 
+def import_legacy(name, gl=None):
+    """A fresh import of the module ``name`` (``"myapp.render"``) whose
+    ``OpenGL`` imports are fixedfunc's, as under ``fixedfunc run``: legacy code
+    written against PyOpenGL (``from OpenGL.GL import *``) draws into the
+    current fixedfunc context, unmodified.
+
+    The module and every module of its top-level package it imports are
+    imported anew; ``sys.modules`` is left as it was (the real PyOpenGL, and
+    the package as imported elsewhere, are untouched).  ``gl`` picks the
+    binding: fixedfunc's (None, or ``fixedfunc.gl``) or, given PyOpenGL's
+    ``OpenGL.GL`` (as :func:`check_gl_equal` passes on its Mesa pass), the
+    real PyOpenGL, so one test draws the same legacy module both ways::
+
+        @check_gl_equal()
+        def test_same_as_mesa(gl, glu):
+            import_legacy("myapp.render", gl).draw()
+    """
+    import importlib
+    import sys
+    from . import gl as ff_gl
+    from . import run
+    if gl is not None and gl is not ff_gl and \
+            not getattr(gl, "__name__", "").startswith("OpenGL"):
+        raise TypeError(f"import_legacy: gl is fixedfunc.gl or PyOpenGL's OpenGL.GL, "
+                        f"not {gl!r}")
+    fixed = gl is None or gl is ff_gl
+    top = name.split(".")[0]
+
+    def ours(key):
+        return key == top or key.startswith(top + ".") or (
+            fixed and (key == "OpenGL" or key.startswith("OpenGL.")))
+    saved = {key: mod for key, mod in sys.modules.items() if ours(key)}
+    for key in saved:
+        del sys.modules[key]
+    finder = None
+    if fixed:
+        finder = run.OpenGLFinder()
+        sys.meta_path.insert(0, finder)
+    try:
+        return importlib.import_module(name)
+    finally:
+        if finder is not None:
+            sys.meta_path.remove(finder)
+        for key in [key for key in sys.modules if ours(key)]:
+            del sys.modules[key]
+        sys.modules.update(saved)
+
+
 def check_gl_equal(reference="mesa", *, width=64, height=64, tol=0, backend="auto",
                    samples=0, allow_blank=False):
     """Decorate ``test(gl, glu, ...)``: its scene is drawn through fixedfunc and
@@ -467,6 +516,7 @@ def check_gl_equal(reference="mesa", *, width=64, height=64, tol=0, backend="aut
 
         @functools.wraps(test)
         def wrapper(*args, **kwargs):
+            __tracebackhide__ = True
             try:
                 import OpenGL  # noqa: F401
             except ImportError:

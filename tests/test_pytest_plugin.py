@@ -147,10 +147,59 @@ def test_drawn_differently(gl, glu):
 '''
 
 
+# A legacy renderer written against PyOpenGL, unmodified: a package whose
+# module star-imports OpenGL.GL and uses a helper module of its own.
+LEGACY_SCENE = """
+from OpenGL.GL import *
+from OpenGL.GLU import *
+from legacyapp.shapes import ball
+
+
+def draw():
+    glEnable(GL_LIGHTING)
+    glEnable(GL_LIGHT0)
+    glEnable(GL_CULL_FACE)  # (the default projection keeps +z far: no depth test)
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, (0.9, 0.4, 0.2, 1.0))
+    ball(0.8)
+"""
+LEGACY_SHAPES = """
+from OpenGL.GLU import gluNewQuadric, gluSphere
+
+
+def ball(radius):
+    gluSphere(gluNewQuadric(), radius, 16, 12)
+"""
+LEGACY_CHECK = '''
+import sys
+from fixedfunc.testing import check_gl_equal, import_legacy
+
+
+@check_gl_equal(width=32, height=32)
+def test_legacy_module_both_ways(gl, glu):
+    import_legacy("legacyapp.scene", gl).draw()
+
+
+def test_legacy_module_in_gl_context(gl_context):
+    import OpenGL.GL
+    real = sys.modules["OpenGL.GL"]
+    scene = import_legacy("legacyapp.scene")
+    assert scene.glEnable.__module__.startswith("fixedfunc")
+    scene.draw()
+    import numpy as np
+    frame = gl_context.read_array()
+    assert len(np.unique(frame.reshape(-1, 4), axis=0)) > 20   # a lit, shaded ball
+    # sys.modules is as it was: the real PyOpenGL, no legacyapp left imported
+    assert sys.modules["OpenGL.GL"] is real and "legacyapp.scene" not in sys.modules
+'''
+
+
 def test_check_gl_equal_renders_on_mesa_and_fixedfunc(pytester, project):
-    pytester.makepyfile(test_mesa=MESA_CHECK)
-    r = project("test_mesa.py", subprocess=True)
-    r.assert_outcomes(passed=3, failed=1)
+    pytester.makepyfile(test_mesa=MESA_CHECK, test_legacy=LEGACY_CHECK)
+    pytester.mkpydir("legacyapp")
+    (pytester.path / "legacyapp" / "scene.py").write_text(LEGACY_SCENE)
+    (pytester.path / "legacyapp" / "shapes.py").write_text(LEGACY_SHAPES)
+    r = project("test_mesa.py", "test_legacy.py", subprocess=True)
+    r.assert_outcomes(passed=5, failed=1)
     r.stdout.fnmatch_lines(["*test_drawn_differently*(expected: Mesa)*"])
 
 
