@@ -1,10 +1,18 @@
-"""GL enums as named ints.
+"""GL enums as named ints: the one source of every GL enum fixedfunc uses.
 
 Every constant is a :class:`GLenum`: an ``int`` whose ``repr`` is its name, so
-error messages read ``GL_LIGHT0`` rather than ``16384``.  The table itself is
-generated (see ``_enums.py``); this module only wraps it.
+error messages read ``GL_LIGHT0`` rather than ``16384``.  The tables themselves
+are generated (see ``_enums.py``); this module only wraps them.  Modules take
+their enums from here (``from .constants import GL_LIGHT0``), never as a number
+of their own (tests/test_enum_source.py).
+
+:data:`CONSTANTS` is PyOpenGL's GL 2.1 surface, what ``fixedfunc.gl`` exports.
+The GL 3+ and extension names fixedfunc uses itself (raw calls on the core
+context beneath, formats and pnames the 2.1 calls take) are module attributes
+here too, but only in :data:`INTERNAL_CONSTANTS`: not exported, and not what
+:func:`enum_name` reads.
 """
-from ._enums import ENUMS
+from ._enums import ENUMS, INTERNAL
 
 
 class GLenum(int):
@@ -25,6 +33,7 @@ class GLenum(int):
 
 
 CONSTANTS = {name: GLenum(name, value) for name, value in ENUMS}
+INTERNAL_CONSTANTS = {name: GLenum(name, value) for name, value in INTERNAL}
 
 # Reverse lookup for messages.  Many names share a value (GL_ZERO, GL_POINTS,
 # GL_NONE, GL_FALSE are all 0); the first name in the table wins unless a
@@ -49,3 +58,4 @@ def enum_name(value, candidates=None):
 
 
 globals().update(CONSTANTS)
+globals().update(INTERNAL_CONSTANTS)

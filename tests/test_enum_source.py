@@ -1,0 +1,126 @@
+"""One enum source (issue 14): every GL enum fixedfunc/ uses comes from
+fixedfunc/constants.py (its generated tables, fixedfunc/_enums.py).  No module
+binds a GL_ name of its own (``GL_FOO = 0x1234``, ``GL_FOO = int(C["GL_FOO"])``)
+and no known enum value is written as a hex literal; the internal GL 3+ names
+carry PyOpenGL's values and stay out of fixedfunc.gl's surface.  A static scan:
+no context, no rendering."""
+import ast
+import importlib
+import io
+import pathlib
+import re
+import tokenize
+
+import pytest
+
+from fixedfunc import constants
+
+PACKAGE = pathlib.Path(constants.__file__).parent
+SOURCE = {"constants.py", "_enums.py"}
+GL_NAME = re.compile(r"^_?(GL_[A-Za-z0-9_]+?)_?$")
+# 4+ hex digits (0x0B50, 0x8D40): how enums are written; 0xFF, 0x100 are masks and sizes.
+ENUM_VALUES = {int(v) for v in list(constants.CONSTANTS.values())
+               + list(constants.INTERNAL_CONSTANTS.values())}
+# Hex literals that are numbers, not enums, though an enum has the value: (file, value): why.
+NOT_ENUMS = {
+}
+# GL_ names a module binds on purpose: (file, name): why.
+OWN_NAMES = {
+}
+
+
+def _literal_ints(node):
+    """The ints a literal value holds (a number, a tuple of them, range(...)), or None."""
+    if isinstance(node, ast.Constant) and type(node.value) is int:
+        return [node.value]
+    if isinstance(node, ast.Tuple) and node.elts and all(_literal_ints(e) for e in node.elts):
+        return [v for e in node.elts for v in _literal_ints(e)]
+    if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) \
+            and node.func.id in ("range", "int"):
+        return [0]
+    return None
+
+
+def scan(source, filename="<module>"):
+    """The enum re-declarations and hex enum literals in ``source``: (line, what)."""
+    found = []
+    for node in ast.walk(ast.parse(source)):
+        targets = []
+        if isinstance(node, ast.Assign):
+            targets, value = node.targets, node.value
+        elif isinstance(node, ast.AnnAssign) and node.value is not None:
+            targets, value = [node.target], node.value
+        names = [t.id for target in targets
+                 for t in (target.elts if isinstance(target, ast.Tuple) else [target])
+                 if isinstance(t, ast.Name) and GL_NAME.match(t.id)]
+        if names and _literal_ints(value) is not None:
+            for name in names:
+                if (filename, name) not in OWN_NAMES:
+                    found.append((node.lineno, f"binds {name}"))
+    for tok in tokenize.generate_tokens(io.StringIO(source).readline):
+        if tok.type == tokenize.NUMBER and tok.string[:2].lower() == "0x" and len(tok.string) >= 6:
+            value = int(tok.string, 16)
+            if value in ENUM_VALUES and (filename, value) not in NOT_ENUMS:
+                found.append((tok.start[0], f"hex literal {tok.string}"))
+    return found
+
+
+# Modules still to convert (issue 14, in progress): each commit takes some off.
+NOT_YET = {
+    "texture.py", "pixels.py", "pixelrect.py", "glsl.py", "texgl.py", "glu_nurbs.py",
+    "fragment.py", "arrays.py", "lighting.py", "state.py", "context.py", "buffers.py",
+    "rasterization.py", "fog.py", "attribs.py", "fuzz.py", "evaluators.py", "drawpipe.py",
+    "feedback.py", "queries.py", "raster.py", "errors.py", "gl.py", "clip.py", "foggl.py",
+    "queryobj.py", "primitives.py", "selection.py", "glu_tess.py", "program.py",
+    "glu_mipmap.py", "glu.py", "dlist.py", "glut_shapes.py", "colorsum.py", "glut_fonts.py",
+    "evalgl.py", "backends.py", "window.py", "secondarygl.py", "glut.py", "demo.py",
+    "fragmentgl.py",
+}
+
+
+def _modules():
+    return sorted(p for p in PACKAGE.glob("*.py") if p.name not in SOURCE | NOT_YET)
+
+
+def test_no_module_declares_or_spells_an_enum():
+    found = [f"{path.name}:{line}: {what}" for path in _modules()
+             for line, what in scan(path.read_text(), path.name)]
+    assert not found, "GL enums outside fixedfunc/constants.py:\n" + "\n".join(found)
+
+
+def test_the_scan_catches_what_it_is_for():
+    """The scan fails on each kind of violation (and passes the import form)."""
+    bad = ("GL_LIGHTING = 0x0B50\n"
+           "GL_FRONT, GL_BACK = 0x0404, 0x0405\n"
+           "_GL_FOG = int(C['GL_FOG'])\n"
+           "def f(r):\n"
+           "    r.enable(0x0C11, 0x8D40)\n")
+    # lines 1 and 2 twice each: the binding and its hex values
+    assert sorted(line for line, _ in scan(bad)) == [1, 1, 2, 2, 2, 2, 3, 5, 5]
+    good = ("from .constants import GL_LIGHTING, GL_FRAMEBUFFER\n"
+            "MASK = 0xFF\n"
+            "def f(r):\n"
+            "    r.enable(GL_LIGHTING, 0x1234)\n")
+    assert scan(good) == []
+
+
+def test_internal_names_are_pyopengls_and_not_exported():
+    import fixedfunc.gl as gl
+    from tools import gen_enums
+    internal = constants.INTERNAL_CONSTANTS
+    assert internal and not set(internal) & set(constants.CONSTANTS)
+    assert not set(internal) & set(gl.__all__)
+    for name, value in internal.items():
+        module = importlib.import_module(gen_enums.INTERNAL_MODULES.get(name, "OpenGL.GL"))
+        assert int(getattr(module, name)) == value, name
+        assert getattr(constants, name) is value and repr(value) == name
+
+
+def test_generated_table_is_current():
+    pytest.importorskip("OpenGL.GL")
+    import contextlib
+    from tools import gen_enums
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        gen_enums.main()
+    assert out.getvalue() == (PACKAGE / "_enums.py").read_text()
