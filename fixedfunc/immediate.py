@@ -23,6 +23,8 @@ from struct import Struct
 
 import numpy as np
 
+from .constants import (GL_LINE_STRIP, GL_LINES, GL_POINTS, GL_QUAD_STRIP, GL_QUADS,
+                        GL_TRIANGLE_STRIP, GL_TRIANGLES)
 from .primitives import PRIMITIVE_CLASS
 from .vertexdata import TEXCOORD_COLUMNS  # each unit's vertex column
 
@@ -114,17 +116,17 @@ STEADY_RUNS = True
 def _copied(mode, n):
     """Vertices vbo_exec copies when it wraps a primitive of ``mode`` after
     ``n`` of its vertices (vbo_exec_draw.c vbo_copy_vertices)."""
-    if mode == 0:  # GL_POINTS
+    if mode == GL_POINTS:
         return 0
-    if mode == 1:  # GL_LINES
+    if mode == GL_LINES:
         return n % 2
-    if mode == 4:  # GL_TRIANGLES
+    if mode == GL_TRIANGLES:
         return n % 3
-    if mode == 7:  # GL_QUADS
+    if mode == GL_QUADS:
         return n % 4
-    if mode == 3:  # GL_LINE_STRIP
+    if mode == GL_LINE_STRIP:
         return min(n, 1)
-    if mode in (5, 8):  # GL_TRIANGLE_STRIP, GL_QUAD_STRIP
+    if mode in (GL_TRIANGLE_STRIP, GL_QUAD_STRIP):
         return n if n <= 1 else 2 + n % 2
     return min(n, 2)  # GL_LINE_LOOP, GL_TRIANGLE_FAN, GL_POLYGON: the first and the last
 

@@ -26,19 +26,16 @@ from .matrix import MATRIX_IDENTITY
 from .texture import TEXTURE_SLOTS, TexturingKey
 from .texture_program import needs_eye as _texgen_needs_eye
 from .vertexdata import StreamSource, facing_runs
-
-GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_LIGHTING = 0x0B71, 0x0BE2, 0x0B44, 0x0B50
-GL_PROGRAM_POINT_SIZE = 0x8642
-GL_LINE_SMOOTH, GL_POLYGON_OFFSET_FILL = 0x0B20, 0x8037
-GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
-GL_CCW = 0x0901
-GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT = 0x4000, 0x0100
-GL_STENCIL_BUFFER_BIT = 0x0400
+from .constants import (
+    GL_BACK, GL_BLEND, GL_CCW, GL_COLOR_BUFFER_BIT, GL_COLOR_MATERIAL, GL_CULL_FACE,
+    GL_DEPTH_BUFFER_BIT, GL_DEPTH_TEST, GL_FRONT, GL_FRONT_AND_BACK, GL_LIGHTING, GL_LINE_SMOOTH,
+    GL_NEAREST, GL_NEGATIVE_ONE_TO_ONE, GL_POLYGON_OFFSET_FILL, GL_PROGRAM_POINT_SIZE,
+    GL_STENCIL_BUFFER_BIT, GL_UPPER_LEFT,
+)
 
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2}
 _FILLED = (GL_FILL, GL_FILL)
 _D4 = struct.Struct("4d")
-GL_COLOR_MATERIAL = 0x0B57
 # The current values a draw reads where its source has no column (_constants),
 # by stream tag: the column's name, and how the record's four values become it.
 _CURRENT = {NORMAL: ("a_normal", "normal"),
@@ -87,7 +84,7 @@ class Renderer:
         # depths come out differently in an FBO.  GL_UPPER_LEFT clip control
         # makes Mesa's state tracker draw our FBO the same way (it inverts
         # the viewport, the winding and the edge rule, as for a window).
-        raw.glClipControl(0x8CA2, 0x935E)  # GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE
+        raw.glClipControl(GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE)
         self.asm = state.asm
         self.programs = ProgramCache(mgl, raw)
         self.vbo = mgl.buffer(reserve=1 << 16, dynamic=True)
@@ -1139,7 +1136,7 @@ class GlyphAtlas:
         from .program import resolve_includes
         self.mgl = mgl
         self.texture = mgl.texture((self.SIZE, self.SIZE), 1, dtype="f1")
-        self.texture.filter = (0x2600, 0x2600)  # GL_NEAREST (texelFetch anyway)
+        self.texture.filter = (GL_NEAREST, GL_NEAREST)  # (texelFetch anyway)
         self.vbo = mgl.buffer(reserve=1 << 14, dynamic=True)
         self.tex_vbo = mgl.buffer(reserve=1 << 14, dynamic=True)
         self.programs = {}  # texturing key (None: untextured) -> (program, vao)
