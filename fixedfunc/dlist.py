@@ -86,26 +86,33 @@ def _refused(inside, *args):
 
 class StateItem(Item):
     """A state command: ``method(*args)`` on the state, or inside
-    glBegin/glEnd on what the state allows there.  Both functions are
-    resolved when the list is compiled; only a command the state holds as
-    an instance attribute (the matrix commands, which glMatrixMode rebinds
-    to the current stack) is looked up by name when run."""
-    __slots__ = ("method", "args", "outside", "inside")
+    glBegin/glEnd on what the state allows there.  Both are resolved when
+    the list is compiled: the state's command bound to it (its class's
+    function, or a part's method the state holds: lighting's glLight...),
+    and the InsideBeginEnd function."""
+    __slots__ = ("command", "args", "inside")
 
     def __init__(self, state, method, args):
-        self.method = method
         self.args = args
-        self.outside = None if method in vars(state) else _function(type(state), method)
+        function = _function(type(state), method)
+        self.command = function.__get__(state) if function is not None else \
+            getattr(state, method, None) or _late(state, method)
         self.inside = _function(type(state.inside), method) or _refused
 
     def run(self, lists):
         state = lists.state
         if state.asm.mode is not None:
             self.inside(state.inside, *self.args)
-        elif self.outside is not None:
-            self.outside(state, *self.args)
         else:
-            getattr(state, self.method)(*self.args)
+            self.command(*self.args)
+
+
+def _late(state, method):
+    """A command the state does not have: looked up when run (and failing
+    there, as a call of it outside a list would)."""
+    def command(*args):
+        return getattr(state, method)(*args)
+    return command
 
 
 class ErrorItem(Item):
@@ -120,16 +127,21 @@ class ErrorItem(Item):
 
 
 class GlslItem(Item):
-    """glUseProgram / glUniform* / glVertexAttrib (glsl.py), checked when run."""
-    __slots__ = ("method", "args")
+    """glUseProgram / glUniform* / glVertexAttrib: the context's GLSLState
+    command (glsl.py), resolved when compiled, checked when run."""
+    __slots__ = ("command", "args", "anywhere")
 
-    def __init__(self, method, args):
-        self.method = method
+    def __init__(self, state, method, args):
+        from .glsl import glsl_state
+        self.command = getattr(glsl_state(state), method)
         self.args = args
+        self.anywhere = method == "vertex_attrib"  # (allowed inside glBegin/glEnd)
 
     def run(self, lists):
-        from .glsl import run_listed
-        run_listed(lists.state, self.method, self.args)
+        """(glsl.run_listed's check, then the command)"""
+        if lists.state.asm.mode is not None and not self.anywhere:
+            return lists.state.error(GL_INVALID_OPERATION)
+        self.command(*self.args)
 
 
 class CallItem(Item):
@@ -170,9 +182,8 @@ def _error_step(lists, code):
     lists.state.error(code)
 
 
-def _generic_step(lists, index, values):
-    from .glsl import run_listed
-    run_listed(lists.state, "vertex_attrib", (index, values))
+def _generic_step(lists, vertex_attrib, index, values):
+    vertex_attrib(index, values)  # (GLSLState.vertex_attrib, bound when compiled)
 
 
 # What each kind of chunk event does when the chunk is replayed.
@@ -203,14 +214,20 @@ class Chunk(Item):
         """Whether a glBegin of ``mode`` cannot join this chunk's draw."""
         return self.cls is not None and PRIMITIVE_CLASS.get(mode) != self.cls
 
-    def compile(self, mgl, stream):
+    def compile(self, mgl, stream, state):
         """Take the chunk's records out of ``stream`` (flat) and prebuild."""
         # Event positions become relative to the chunk.
         s0 = self.start
         self.events = [(e[0], e[1] - s0) + tuple(e[2:]) for e in self.events]
         self.errors = tuple(e[2] for e in self.events if e[0] == "error")
-        # The events as replay runs them: (record index, step, its arguments).
-        self.steps = tuple((e[1], _STEPS[e[0]], e[2:]) for e in self.events)
+        # The events as replay runs them: (record index, step, its arguments);
+        # a glVertexAttrib's step gets the command it runs.
+        generic = ()
+        if any(e[0] == "generic" for e in self.events):
+            from .glsl import glsl_state
+            generic = (glsl_state(state).vertex_attrib,)
+        self.steps = tuple((e[1], _STEPS[e[0]], generic + e[2:] if e[0] == "generic" else e[2:])
+                           for e in self.events)
         self.begins = bool(self.events) and self.events[0][0] == "begin"
         self.draws = any(e[0] == "begin" for e in self.events)
         self.records = np.array(stream, np.float32).reshape(-1, RECORD) if stream else \
@@ -453,7 +470,7 @@ class ListRecorder:
     def _close_chunk(self):
         chunk = self.chunk
         if chunk.events or len(self.stream) // RECORD > chunk.start:
-            chunk.compile(self.state.renderer.mgl, self.stream[chunk.start * RECORD:])
+            chunk.compile(self.state.renderer.mgl, self.stream[chunk.start * RECORD:], self.state)
             self.items.append(chunk)
         self._open_chunk()
 
@@ -588,16 +605,16 @@ class ListRecorder:
             return self.compile_glsl("vertex_attrib", (index, values))
         self.chunk.events.append(("generic", len(self.stream) // RECORD, index, values))
         if self.execute:
-            from .glsl import run_listed
-            run_listed(self.state, "vertex_attrib", (index, values))
+            from .glsl import glsl_state
+            glsl_state(self.state).vertex_attrib(index, values)
 
     def compile_glsl(self, method, args):
         """glUseProgram / glUniform* (glsl.py): compiled, checked when run."""
-        from .glsl import run_listed
         self._close_chunk()
-        self.items.append(GlslItem(method, args))
+        item = GlslItem(self.state, method, args)
+        self.items.append(item)
         if self.execute:
-            run_listed(self.state, method, args)
+            item.run(self.lists)
 
     def new_list(self, name, mode):
         return self.state.error(GL_INVALID_OPERATION)  # no nesting of glNewList

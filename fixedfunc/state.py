@@ -92,6 +92,15 @@ def legacy_point_size(size, largest):
     return float(min(max(1, math.ceil(size - 0.5)), int(largest)))
 
 
+# The matrix commands: State's name for each, and the MatrixStack method
+# that does it (State._select_stack binds these on the current stack).
+MATRIX_COMMANDS = {
+    "load_identity": "load_identity", "load_matrix": "load", "mult_matrix": "multiply",
+    "translate": "translate", "scale": "scale", "rotate": "rotate", "frustum": "frustum",
+    "ortho": "ortho", "push_matrix": "push", "pop_matrix": "pop",
+}
+
+
 class NotEmulatedWarning(UserWarning):
     """A GL feature is accepted and recorded but not rendered (yet)."""
 
@@ -230,54 +239,85 @@ class State:
             self._select_stack(GL_TEXTURE)
 
     def _select_stack(self, mode):
-        """Expose the stack of ``mode``'s calls as this state's own, so that
-        glTranslatef is one call deep (matrix calls are frequent)."""
+        """Make ``mode``'s stack current.  The modelview's and projection's
+        commands are then the stack's own methods, bound as this state's
+        attributes, so that glTranslatef is one call deep (matrix calls are
+        frequent); in GL_TEXTURE mode (and for glRotate) the class-level
+        commands act (MATRIX_COMMANDS)."""
         stack = self.stacks[mode]
-        if mode == GL_TEXTURE:
-            return self._select_texture_stack(stack)
         self.matrix_mode_value = mode
         self.current_stack = stack
-        self.load_identity = stack.load_identity
-        self.load_matrix = stack.load
-        self.mult_matrix = stack.multiply
-        self.translate = stack.translate
-        self.scale = stack.scale
-        rotate, asm = stack.rotate, self.asm
-
-        def rotate_(angle, x, y, z):
-            # Mesa flushes vbo_exec even for a rotation that changes nothing
-            # (which bumps no serial): note it for the next glBegin.
-            asm.flushed = True
-            rotate(angle, x, y, z)
-        self.rotate = rotate_
-        self.frustum = stack.frustum
-        self.ortho = stack.ortho
-        self.push_matrix = stack.push
-        self.pop_matrix = stack.pop
-
-    def _select_texture_stack(self, stack):
-        """The texture matrix is a uniform of the draw: a change draws the
-        pending batch first (the other matrices go by matrix slots)."""
-        self.matrix_mode_value = GL_TEXTURE
-        self.current_stack = stack
-        touch = self._touch
-
-        def touching(op):
-            def call(*args):
-                touch()
-                return op(*args)
-            return call
-        for name, op in (("load_identity", stack.load_identity), ("load_matrix", stack.load),
-                         ("mult_matrix", stack.multiply), ("translate", stack.translate),
-                         ("scale", stack.scale), ("rotate", stack.rotate),
-                         ("frustum", stack.frustum), ("ortho", stack.ortho),
-                         ("push_matrix", stack.push), ("pop_matrix", stack.pop)):
-            setattr(self, name, touching(op))
+        attrs = self.__dict__
+        if mode == GL_TEXTURE:
+            for name in MATRIX_COMMANDS:
+                attrs.pop(name, None)
+            return
+        for name, op in MATRIX_COMMANDS.items():
+            if name != "rotate":
+                attrs[name] = getattr(stack, op)
 
     def matrix_mode(self, mode):
         if mode not in self.stacks:
             return self.error(GL_INVALID_ENUM)
         self._select_stack(mode)
+
+    # The matrix commands on the current stack, whatever the mode (a display
+    # list resolves these when compiled: dlist.StateItem).  The texture
+    # matrix is a uniform of the draw: a change draws the pending batch
+    # first (the other matrices go by matrix slots).  Mesa flushes vbo_exec
+    # even for a rotation that changes nothing (which bumps no serial):
+    # glRotate notes it for the next glBegin.
+    def load_identity(self):
+        if self.matrix_mode_value == GL_TEXTURE:
+            self._touch()
+        self.current_stack.load_identity()
+
+    def load_matrix(self, m):
+        if self.matrix_mode_value == GL_TEXTURE:
+            self._touch()
+        self.current_stack.load(m)
+
+    def mult_matrix(self, m):
+        if self.matrix_mode_value == GL_TEXTURE:
+            self._touch()
+        self.current_stack.multiply(m)
+
+    def translate(self, x, y, z):
+        if self.matrix_mode_value == GL_TEXTURE:
+            self._touch()
+        self.current_stack.translate(x, y, z)
+
+    def scale(self, x, y, z):
+        if self.matrix_mode_value == GL_TEXTURE:
+            self._touch()
+        self.current_stack.scale(x, y, z)
+
+    def rotate(self, angle, x, y, z):
+        if self.matrix_mode_value == GL_TEXTURE:
+            self._touch()
+        else:
+            self.asm.flushed = True
+        self.current_stack.rotate(angle, x, y, z)
+
+    def frustum(self, l, r, b, t, n, f):
+        if self.matrix_mode_value == GL_TEXTURE:
+            self._touch()
+        self.current_stack.frustum(l, r, b, t, n, f)
+
+    def ortho(self, l, r, b, t, n, f):
+        if self.matrix_mode_value == GL_TEXTURE:
+            self._touch()
+        self.current_stack.ortho(l, r, b, t, n, f)
+
+    def push_matrix(self):
+        if self.matrix_mode_value == GL_TEXTURE:
+            self._touch()
+        self.current_stack.push()
+
+    def pop_matrix(self):
+        if self.matrix_mode_value == GL_TEXTURE:
+            self._touch()
+        self.current_stack.pop()
 
     # -- enables ------------------------------------------------------------
     def set_capability(self, cap, on):

@@ -524,3 +524,49 @@ def test_compile_and_execute_runs_commands_with_the_callers_values():
     assert expected[0] != expected[1]  # the executed values are not the compiled ones
     for backend in ("egl", "osmesa"):
         assert testing.run_fixedfunc(fn, backend) == expected
+
+
+def test_matrix_commands_act_on_the_stack_current_when_the_list_runs(check):
+    """A list's matrix commands, resolved when it is compiled (in
+    GL_MODELVIEW), act on the stack current when it runs: the texture
+    matrix (the quad drawn before it keeps the matrix it was drawn with),
+    the projection, and the one a glMatrixMode inside the list picks."""
+    image = np.random.default_rng(14).integers(0, 256, (4, 4, 4), dtype=np.uint8)
+
+    def scene(gl, glu):
+        gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, image)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        move = gl.glGenLists(2)
+        gl.glNewList(move, gl.GL_COMPILE)
+        gl.glTranslatef(0.25, 0.1, 0)
+        gl.glRotatef(20, 0, 0, 1)
+        gl.glScalef(1.5, 1.2, 1)
+        gl.glEndList()
+        gl.glNewList(move + 1, gl.GL_COMPILE)
+        gl.glMatrixMode(gl.GL_TEXTURE)
+        gl.glScalef(0.5, 2.0, 1)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glTranslatef(0, -0.5, 0)
+        gl.glEndList()
+
+        def quad(x, y):
+            gl.glBegin(gl.GL_QUADS)
+            for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                gl.glTexCoord2f(s, t)
+                gl.glVertex2f(x + 0.4 * s, y + 0.4 * t)
+            gl.glEnd()
+        quad(-0.9, 0.5)
+        gl.glMatrixMode(gl.GL_TEXTURE)
+        gl.glCallList(move)
+        quad(-0.4, 0.5)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glCallList(move)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        quad(0.1, 0.5)
+        gl.glCallList(move + 1)
+        quad(-0.4, 0.0)
+    check(scene)
