@@ -37,8 +37,9 @@ from .immediate import (ATTRIBUTE_TAGS, COLOR, EDGE, FOGCOORD, RECORD, SECONDARY
                         VERTEX, Assembler, emit_element, new_stream)
 from .primitives import PRIMITIVE_CLASS
 from .vertexdata import StaticSource
-
-GL_COMPILE, GL_COMPILE_AND_EXECUTE = 0x1300, 0x1301
+from .constants import (
+    GL_COMPILE, GL_COMPILE_AND_EXECUTE, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT,
+)
 
 # State methods GL never compiles into a list: they act when called.
 IMMEDIATE = frozenset({
@@ -51,7 +52,7 @@ IMMEDIATE = frozenset({
     "get_pointer",
 })
 
-_ELEMENT_TYPES = (0x1401, 0x1403, 0x1405)  # GL_UNSIGNED_BYTE, _SHORT, _INT
+_ELEMENT_TYPES = (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT)
 
 
 # -- the items of a compiled list ---------------------------------------------

@@ -19,8 +19,7 @@ from pathlib import Path
 from . import texture_program
 from .errors import ShaderCompileError
 from .vertexdata import ATTRIBUTES  # vertex attributes in packing order, with widths
-
-GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
+from .constants import GL_FILL, GL_FLOAT_MAT4 as _GL_FLOAT_MAT4, GL_LINE, GL_POINT
 
 # flat: glShadeModel(GL_FLAT).  unfilled: 0, or GL_LINE / GL_POINT for a
 # pass drawing polygons in that glPolygonMode (needs the geometry stage).
@@ -87,7 +86,6 @@ LightingKey = namedtuple("LightingKey", "lights local_viewer two_side separate_s
 
 MAX_MATRIX_SLOTS = 128
 MAX_INSTANCE_SLOTS = 192  # (a list call's instances: renderer.draw_list)
-_GL_FLOAT_MAT4 = 0x8B5C
 MATERIAL_PROPERTIES = ("EMISSION", "AMBIENT", "DIFFUSE", "SPECULAR", "SHININESS")
 _UNIFORM_MATERIAL = ("u_mat_emission[{f}]", "u_mat_ambient[{f}]", "u_mat_diffuse[{f}]",
                      "u_mat_specular[{f}]", "u_mat_shininess[{f}]")

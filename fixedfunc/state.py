@@ -27,7 +27,15 @@ from .buffers import GL_ELEMENT_ARRAY_BUFFER, BufferObjects, is_offset, offset_o
 from .dlist import DisplayLists, ListRecorder
 from .capabilities import (MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH,
                            MAX_TEXTURE_STACK_DEPTH)
-from .constants import CONSTANTS as C
+from .constants import (
+    CONSTANTS as C, GL_ACCUM_BUFFER_BIT, GL_ALWAYS, GL_BACK, GL_CCW, GL_COLOR_BUFFER_BIT,
+    GL_COLOR_MATERIAL, GL_CW, GL_DEPTH_BUFFER_BIT, GL_EXTENSIONS,
+    GL_FEEDBACK_BUFFER_POINTER, GL_FILL, GL_FLAT, GL_FRONT, GL_FRONT_AND_BACK, GL_LESS, GL_LINE,
+    GL_MODELVIEW, GL_NEVER, GL_ONE, GL_PHONG_WIN, GL_POINT, GL_PROJECTION, GL_RENDERER,
+    GL_SELECTION_BUFFER_POINTER, GL_SHADING_LANGUAGE_VERSION, GL_SMOOTH, GL_STENCIL_BUFFER_BIT,
+    GL_TEXTURE,
+    GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT, GL_VENDOR, GL_VERSION, GL_ZERO,
+)
 from .constants import enum_name
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE,
                      GL_NO_ERROR)
@@ -40,25 +48,18 @@ from .matrix import MatrixStack, f32
 from .primitives import PRIMITIVE_CLASS
 from .vertexdata import StreamSource
 
-GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE = 0x1700, 0x1701, 0x1702
-GL_FLAT, GL_SMOOTH = 0x1D00, 0x1D01
-GL_PHONG_WIN = 0x80EA  # GL_WIN_phong_shading
 # glGetString(GL_EXTENSIONS): what fixedfunc adds to GL 2.1.
 EXTENSIONS = "GL_WIN_phong_shading"
-GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
-GL_CW, GL_CCW = 0x0900, 0x0901
-GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
-GL_COLOR_MATERIAL = 0x0B57
 
-DEPTH_FUNCS = frozenset(range(0x0200, 0x0208))  # GL_NEVER .. GL_ALWAYS
+DEPTH_FUNCS = frozenset(range(GL_NEVER, GL_ALWAYS + 1))
 BLEND_FACTORS = frozenset(int(C[n]) for n in (
     "GL_ZERO", "GL_ONE", "GL_SRC_COLOR", "GL_ONE_MINUS_SRC_COLOR", "GL_DST_COLOR",
     "GL_ONE_MINUS_DST_COLOR", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA", "GL_DST_ALPHA",
     "GL_ONE_MINUS_DST_ALPHA", "GL_CONSTANT_COLOR", "GL_ONE_MINUS_CONSTANT_COLOR",
     "GL_CONSTANT_ALPHA", "GL_ONE_MINUS_CONSTANT_ALPHA", "GL_SRC_ALPHA_SATURATE"))
-CLEAR_BITS = 0x4000 | 0x0100 | 0x0400 | 0x0200  # color, depth, stencil, accum
+CLEAR_BITS = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT
 FACES = (GL_FRONT, GL_BACK, GL_FRONT_AND_BACK)
-ELEMENT_TYPES = (0x1401, 0x1403, 0x1405)  # GL_UNSIGNED_BYTE, _SHORT, _INT
+ELEMENT_TYPES = (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT)
 
 # Mesa's glReadPixels checks: what GL 2.1 defines, so the error matches even
 # where fixedfunc cannot (yet) deliver the pixels.
@@ -149,9 +150,9 @@ class State:
         self.depth_range = (0.0, 1.0)
         self.clear_color = (0.0, 0.0, 0.0, 0.0)
         self.clear_depth = 1.0
-        self.depth_func = 0x0201  # GL_LESS
+        self.depth_func = GL_LESS
         self.depth_mask = 1
-        self.blend_func = (1, 0, 1, 0)  # GL_ONE, GL_ZERO for RGB, then alpha
+        self.blend_func = (GL_ONE, GL_ZERO, GL_ONE, GL_ZERO)  # RGB, then alpha
         self.cull_face_mode = GL_BACK
         self.front_face = GL_CCW
         self.point_size = 1.0
@@ -393,7 +394,7 @@ class State:
             return self.error(GL_INVALID_VALUE)
         self.asm.mesa_flush()
         self.renderer.clear(mask)
-        if mask & 0x0200:  # GL_ACCUM_BUFFER_BIT (pixelrect.py)
+        if mask & GL_ACCUM_BUFFER_BIT:  # (pixelrect.py)
             self.pixel.clear_accum_buffer()
 
     def set_depth_func(self, func):
@@ -509,8 +510,8 @@ class State:
         array = arrays.POINTER_PNAMES.get(pname)
         if array is not None:
             return np.uint64(self.client.pointer_address(array))
-        if pname in (0x0DF3, 0x0DF0):  # GL_SELECTION_BUFFER_POINTER, GL_FEEDBACK_BUFFER_POINTER
-            view = (self.select if pname == 0x0DF3 else self.feedback).view
+        if pname in (GL_SELECTION_BUFFER_POINTER, GL_FEEDBACK_BUFFER_POINTER):
+            view = (self.select if pname == GL_SELECTION_BUFFER_POINTER else self.feedback).view
             return np.uint64(0 if view is None else view.ctypes.data)
         self.error(GL_INVALID_ENUM)
         return np.uint64(0)
@@ -735,11 +736,11 @@ class State:
     def get_string(self, name, version):
         info = self.context.info
         strings = {
-            0x1F00: "fixedfunc",                                         # GL_VENDOR
-            0x1F01: info["GL_RENDERER"],                                 # GL_RENDERER
-            0x1F02: f"2.1 fixedfunc {version} (on {info['GL_VERSION']})",  # GL_VERSION
-            0x8B8C: "1.20",                                  # GL_SHADING_LANGUAGE_VERSION
-            0x1F03: EXTENSIONS,                                          # GL_EXTENSIONS
+            GL_VENDOR: "fixedfunc",
+            GL_RENDERER: info["GL_RENDERER"],
+            GL_VERSION: f"2.1 fixedfunc {version} (on {info['GL_VERSION']})",
+            GL_SHADING_LANGUAGE_VERSION: "1.20",
+            GL_EXTENSIONS: EXTENSIONS,
         }
         if name not in strings:
             return self.error(GL_INVALID_ENUM)

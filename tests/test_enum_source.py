@@ -68,11 +68,11 @@ def scan(source, filename="<module>"):
 # Modules still to convert (issue 14, in progress): each commit takes some off.
 NOT_YET = {
     "texture.py", "pixels.py", "pixelrect.py", "glsl.py", "texgl.py", "glu_nurbs.py",
-    "fragment.py", "arrays.py", "lighting.py", "state.py", "context.py", "buffers.py",
+    "fragment.py", "arrays.py", "lighting.py", "context.py", "buffers.py",
     "rasterization.py", "fog.py", "attribs.py", "fuzz.py", "evaluators.py", "drawpipe.py",
     "feedback.py", "queries.py", "raster.py", "errors.py", "gl.py", "clip.py", "foggl.py",
-    "queryobj.py", "primitives.py", "selection.py", "glu_tess.py", "program.py",
-    "glu_mipmap.py", "glu.py", "dlist.py", "glut_shapes.py", "colorsum.py", "glut_fonts.py",
+    "queryobj.py", "primitives.py", "selection.py", "glu_tess.py",
+    "glu_mipmap.py", "glu.py", "glut_shapes.py", "colorsum.py", "glut_fonts.py",
     "evalgl.py", "backends.py", "window.py", "secondarygl.py", "glut.py", "demo.py",
     "fragmentgl.py",
 }
