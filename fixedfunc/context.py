@@ -12,9 +12,16 @@ import ctypes
 import numpy as np
 
 from . import backends
-from .constants import (GL_COLOR_BUFFER_BIT, GL_LINEAR, GL_LOWER_LEFT, GL_NEAREST,
-                        GL_PIXEL_PACK_BUFFER, GL_PIXEL_UNPACK_BUFFER, GL_SCISSOR_TEST,
-                        GL_UPPER_LEFT)
+from .constants import (
+    GL_ALIASED_LINE_WIDTH_RANGE, GL_ALIASED_POINT_SIZE_RANGE, GL_ALPHA, GL_BLUE, GL_COLOR,
+    GL_COLOR_ATTACHMENT1, GL_COLOR_BUFFER_BIT, GL_DEPTH24_STENCIL8, GL_DEPTH_BUFFER_BIT,
+    GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL_ATTACHMENT, GL_DRAW_FRAMEBUFFER, GL_FLOAT,
+    GL_FRAMEBUFFER, GL_FRONT, GL_GREEN, GL_LINEAR, GL_LOWER_LEFT, GL_MAX_VIEWPORT_DIMS,
+    GL_NEAREST, GL_NEGATIVE_ONE_TO_ONE, GL_PIXEL_PACK_BUFFER, GL_PIXEL_UNPACK_BUFFER,
+    GL_READ_FRAMEBUFFER, GL_RED, GL_RENDERBUFFER, GL_RENDERER, GL_RGB, GL_RGBA, GL_RGBA8,
+    GL_SCISSOR_TEST, GL_STENCIL_BUFFER_BIT, GL_UNSIGNED_BYTE, GL_UPPER_LEFT, GL_VENDOR,
+    GL_VERSION,
+)
 from .rawgl import RawGL
 from .renderer import Renderer
 from .state import State
@@ -62,7 +69,7 @@ class Context:
         self.renderer.invalidate()
         self.make_current()
         # Start with the GL defaults on screen: glClear's default values.
-        self.renderer.clear(0x4000 | 0x0100 | 0x0400)
+        self.renderer.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT)
 
     def _open_backend(self, backend, width, height):
         if backend == "glfw":
@@ -100,11 +107,13 @@ class Context:
         name = (ctypes.c_uint * 1)()
         raw.glGenRenderbuffers(1, name)
         self._depth_stencil_rb = name[0]
-        raw.glBindRenderbuffer(0x8D41, name[0])  # GL_RENDERBUFFER
-        raw.glRenderbufferStorageMultisample(0x8D41, self.samples, 0x88F0, width, height)
-        raw.glBindRenderbuffer(0x8D41, 0)
-        raw.glBindFramebuffer(0x8D40, self.fbo.glo)  # GL_FRAMEBUFFER
-        raw.glFramebufferRenderbuffer(0x8D40, 0x821A, 0x8D41, name[0])  # DEPTH_STENCIL_ATTACHMENT
+        raw.glBindRenderbuffer(GL_RENDERBUFFER, name[0])
+        raw.glRenderbufferStorageMultisample(GL_RENDERBUFFER, self.samples, GL_DEPTH24_STENCIL8,
+                                             width, height)
+        raw.glBindRenderbuffer(GL_RENDERBUFFER, 0)
+        raw.glBindFramebuffer(GL_FRAMEBUFFER, self.fbo.glo)
+        raw.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                                      name[0])
 
     def attach_front_buffer(self):
         """A double-buffered surface's front color buffer (GLUT_DOUBLE): an
@@ -119,13 +128,14 @@ class Context:
         name = (ctypes.c_uint * 1)()
         raw.glGenRenderbuffers(1, name)
         self._front_rb = name[0]
-        raw.glBindRenderbuffer(0x8D41, name[0])
-        raw.glRenderbufferStorageMultisample(0x8D41, self.samples, 0x8058, self.width,
-                                             self.height)  # GL_RGBA8
-        raw.glBindRenderbuffer(0x8D41, 0)
-        raw.glBindFramebuffer(0x8D40, self.fbo.glo)
-        raw.glFramebufferRenderbuffer(0x8D40, 0x8CE1, 0x8D41, name[0])  # COLOR_ATTACHMENT1
-        raw.glClearBufferfv(0x1800, 1, (ctypes.c_float * 4)())  # (it starts as the back: 0)
+        raw.glBindRenderbuffer(GL_RENDERBUFFER, name[0])
+        raw.glRenderbufferStorageMultisample(GL_RENDERBUFFER, self.samples, GL_RGBA8, self.width,
+                                             self.height)
+        raw.glBindRenderbuffer(GL_RENDERBUFFER, 0)
+        raw.glBindFramebuffer(GL_FRAMEBUFFER, self.fbo.glo)
+        raw.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER,
+                                      name[0])
+        raw.glClearBufferfv(GL_COLOR, 1, (ctypes.c_float * 4)())  # (it starts as the back: 0)
 
     def _release_framebuffers(self):
         if getattr(self, "_front_rb", None) is not None:
@@ -157,16 +167,16 @@ class Context:
         """The new frame's stencil to 0 (as its color and depth), through the
         state mirror: unscissored, all bits written."""
         raw, r = self.raw, self.renderer
-        r._enable(0x0C11, False)  # GL_SCISSOR_TEST
-        r._set(("stencil_mask", 0), 0xFF, lambda v: raw.glStencilMaskSeparate(0x0404, v))
+        r._enable(GL_SCISSOR_TEST, False)
+        r._set(("stencil_mask", 0), 0xFF, lambda v: raw.glStencilMaskSeparate(GL_FRONT, v))
         r._set("clear_stencil", 0, raw.glClearStencil)
-        raw.glClear(0x0400)
+        raw.glClear(GL_STENCIL_BUFFER_BIT)
 
     def _query_limits(self):
         raw, s = self.raw, self.state
-        s.max_viewport = tuple(raw.get_integers(0x0D3A, 2))  # GL_MAX_VIEWPORT_DIMS
-        s.point_size_range = tuple(raw.get_floats(0x846D, 2))  # ALIASED_POINT_SIZE_RANGE
-        s.line_width_range = tuple(raw.get_floats(0x846E, 2))  # ALIASED_LINE_WIDTH_RANGE
+        s.max_viewport = tuple(raw.get_integers(GL_MAX_VIEWPORT_DIMS, 2))
+        s.point_size_range = tuple(raw.get_floats(GL_ALIASED_POINT_SIZE_RANGE, 2))
+        s.line_width_range = tuple(raw.get_floats(GL_ALIASED_LINE_WIDTH_RANGE, 2))
 
     # -- current context ----------------------------------------------------
     @property
@@ -276,8 +286,8 @@ class Context:
         """GL_RENDERER, GL_VERSION and GL_VENDOR of the core context."""
         raw = self.raw
         return {name: (raw.glGetString(code) or b"").decode()
-                for name, code in (("GL_RENDERER", 0x1F01), ("GL_VERSION", 0x1F02),
-                                   ("GL_VENDOR", 0x1F00))}
+                for name, code in (("GL_RENDERER", GL_RENDERER), ("GL_VERSION", GL_VERSION),
+                                   ("GL_VENDOR", GL_VENDOR))}
 
     # -- reading the frame --------------------------------------------------
     def _read_fbo(self):
@@ -333,14 +343,14 @@ class Context:
 
     # glReadPixels formats fixedfunc delivers: format -> (components read,
     # the channels kept).
-    _READ_FORMATS = {0x1908: (4, slice(0, 4)), 0x1907: (3, slice(0, 3)),  # RGBA, RGB
-                     0x1903: (4, slice(0, 1)), 0x1904: (4, slice(1, 2)),  # RED, GREEN
-                     0x1905: (4, slice(2, 3)), 0x1906: (4, slice(3, 4))}  # BLUE, ALPHA
-    _READ_TYPES = {0x1401: "f1", 0x1406: "f4"}  # GL_UNSIGNED_BYTE, GL_FLOAT
+    _READ_FORMATS = {GL_RGBA: (4, slice(0, 4)), GL_RGB: (3, slice(0, 3)),
+                     GL_RED: (4, slice(0, 1)), GL_GREEN: (4, slice(1, 2)),
+                     GL_BLUE: (4, slice(2, 3)), GL_ALPHA: (4, slice(3, 4))}
+    _READ_TYPES = {GL_UNSIGNED_BYTE: "f1", GL_FLOAT: "f4"}
 
     def read_pixels_as(self, x, y, width, height, format, type):
         """glReadPixels' pixels as an (n, components) numpy array, bottom-up."""
-        if format == 0x1902 and type == 0x1406:  # GL_DEPTH_COMPONENT, GL_FLOAT
+        if format == GL_DEPTH_COMPONENT and type == GL_FLOAT:
             data = self.read_pixels(x, y, width, height, depth=True)
             return np.frombuffer(data, np.float32).reshape(-1, 1).copy()
         if format not in self._READ_FORMATS or type not in self._READ_TYPES:
@@ -416,10 +426,6 @@ def _proc_loader():
     raise backends.BackendUnavailable(
         "fixedfunc.Context.from_moderngl: no current EGL, GLX or WGL context on this thread; "
         "make the moderngl context's window current first")
-
-
-GL_NEGATIVE_ONE_TO_ONE = 0x935E  # (GL 4.5 names constants.py does not hold)
-GL_READ_FRAMEBUFFER, GL_DRAW_FRAMEBUFFER = 0x8CA8, 0x8CA9
 
 
 class _ExternalBackend(backends.Backend):

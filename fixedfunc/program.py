@@ -19,7 +19,7 @@ from pathlib import Path
 from . import texture_program
 from .errors import ShaderCompileError
 from .vertexdata import ATTRIBUTES  # vertex attributes in packing order, with widths
-from .constants import GL_FILL, GL_FLOAT_MAT4 as _GL_FLOAT_MAT4, GL_LINE, GL_POINT
+from .constants import GL_FLOAT_MAT4 as _GL_FLOAT_MAT4, GL_LINE, GL_POINT
 
 # flat: glShadeModel(GL_FLAT).  unfilled: 0, or GL_LINE / GL_POINT for a
 # pass drawing polygons in that glPolygonMode (needs the geometry stage).

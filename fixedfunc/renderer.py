@@ -19,7 +19,7 @@ from . import rasterization
 from . import fog  # (bitmaps: fog.py)
 from . import colorsum  # (bitmaps: colorsum.py)
 from . import clip
-from .program import FEATURES, GL_FILL, ProgramCache
+from .program import FEATURES, ProgramCache
 from .statekey import build_key
 from .immediate import TEXCOORD_COLUMNS as _TEXCOORD_COLUMNS
 from .matrix import MATRIX_IDENTITY
@@ -28,8 +28,8 @@ from .texture_program import needs_eye as _texgen_needs_eye
 from .vertexdata import StreamSource, facing_runs
 from .constants import (
     GL_BACK, GL_BLEND, GL_CCW, GL_COLOR_BUFFER_BIT, GL_COLOR_MATERIAL, GL_CULL_FACE,
-    GL_DEPTH_BUFFER_BIT, GL_DEPTH_TEST, GL_FRONT, GL_FRONT_AND_BACK, GL_LIGHTING, GL_LINE_SMOOTH,
-    GL_NEAREST, GL_NEGATIVE_ONE_TO_ONE, GL_POLYGON_OFFSET_FILL, GL_PROGRAM_POINT_SIZE,
+    GL_DEPTH_BUFFER_BIT, GL_DEPTH_TEST, GL_FILL, GL_FRONT, GL_FRONT_AND_BACK, GL_LIGHTING,
+    GL_LINE_SMOOTH, GL_NEAREST, GL_NEGATIVE_ONE_TO_ONE, GL_POLYGON_OFFSET_FILL, GL_PROGRAM_POINT_SIZE,
     GL_STENCIL_BUFFER_BIT, GL_UPPER_LEFT,
 )
 

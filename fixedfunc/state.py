@@ -23,18 +23,18 @@ from . import evaluators  # (glMap*, glMapGrid*, glEvalCoord*, glEvalPoint*, glE
 from . import selection  # (glRenderMode, glSelectBuffer, the name stack)
 from . import feedback  # (glFeedbackBuffer, glPassThrough)
 from .arrays import ClientArrays
-from .buffers import GL_ELEMENT_ARRAY_BUFFER, BufferObjects, is_offset, offset_of
+from .buffers import BufferObjects, is_offset, offset_of
 from .dlist import DisplayLists, ListRecorder
 from .capabilities import (MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH,
                            MAX_TEXTURE_STACK_DEPTH)
 from .constants import (
-    CONSTANTS as C, GL_ACCUM_BUFFER_BIT, GL_ALWAYS, GL_BACK, GL_CCW, GL_COLOR_BUFFER_BIT,
-    GL_COLOR_MATERIAL, GL_CW, GL_DEPTH_BUFFER_BIT, GL_EXTENSIONS,
-    GL_FEEDBACK_BUFFER_POINTER, GL_FILL, GL_FLAT, GL_FRONT, GL_FRONT_AND_BACK, GL_LESS, GL_LINE,
-    GL_MODELVIEW, GL_NEVER, GL_ONE, GL_PHONG_WIN, GL_POINT, GL_PROJECTION, GL_RENDERER,
-    GL_SELECTION_BUFFER_POINTER, GL_SHADING_LANGUAGE_VERSION, GL_SMOOTH, GL_STENCIL_BUFFER_BIT,
-    GL_TEXTURE,
-    GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT, GL_VENDOR, GL_VERSION, GL_ZERO,
+    CONSTANTS as C, GL_ACCUM_BUFFER_BIT, GL_ALWAYS, GL_BACK, GL_CCW, GL_COLOR_ARRAY,
+    GL_COLOR_BUFFER_BIT, GL_COLOR_MATERIAL, GL_CW, GL_DEPTH_BUFFER_BIT, GL_ELEMENT_ARRAY_BUFFER,
+    GL_EXTENSIONS, GL_FEEDBACK_BUFFER_POINTER, GL_FILL, GL_FLAT, GL_FRONT, GL_FRONT_AND_BACK,
+    GL_LESS, GL_LINE, GL_MODELVIEW, GL_NEVER, GL_ONE, GL_PHONG_WIN, GL_POINT, GL_PROJECTION,
+    GL_RENDERER, GL_SELECTION_BUFFER_POINTER, GL_SHADING_LANGUAGE_VERSION, GL_SMOOTH,
+    GL_STENCIL_BUFFER_BIT, GL_TEXTURE, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT,
+    GL_VENDOR, GL_VERSION, GL_ZERO,
 )
 from .constants import enum_name
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE,
@@ -535,7 +535,7 @@ class State:
         source = StreamSource(columns, [(int(mode), 0, len(indices))], quads_split_last=indexed,
                               edge_flags=edge_flags)
         # The color is a varying input of the draw only with the color array.
-        source.color_current = not self.client.enabled[arrays.GL_COLOR_ARRAY]
+        source.color_current = not self.client.enabled[GL_COLOR_ARRAY]
         source.array_colors = not source.color_current
         self.renderer.draw_now(PRIMITIVE_CLASS[mode], source)
 

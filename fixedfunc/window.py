@@ -18,8 +18,7 @@ callbacks installed with glfw's own functions on :attr:`Window.glfw_window`
 receive them.
 """
 from .context import Context
-
-GL_FRAMEBUFFER = 0x8D40
+from .constants import GL_FRAMEBUFFER
 
 
 class Window(Context):

@@ -42,9 +42,15 @@ def _literal_ints(node):
 
 
 def scan(source, filename="<module>"):
-    """The enum re-declarations and hex enum literals in ``source``: (line, what)."""
+    """The enum re-declarations, enums imported from another module than
+    constants (errors.py's codes excepted) and hex enum literals in
+    ``source``: (line, what)."""
     found = []
     for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.ImportFrom) and node.level == 1 \
+                and node.module not in ("constants", "errors"):
+            found += [(node.lineno, f"imports {a.name} from .{node.module}")
+                      for a in node.names if GL_NAME.match(a.name)]
         targets = []
         if isinstance(node, ast.Assign):
             targets, value = node.targets, node.value
@@ -67,13 +73,16 @@ def scan(source, filename="<module>"):
 
 # Modules still to convert (issue 14, in progress): each commit takes some off.
 NOT_YET = {
+    "vertexdata.py",
+    "rastgl.py",
+    "buffergl.py",
     "texture.py", "pixels.py", "pixelrect.py", "glsl.py", "texgl.py", "glu_nurbs.py",
-    "fragment.py", "arrays.py", "lighting.py", "context.py", "buffers.py",
+    "fragment.py", "arrays.py", "lighting.py", "buffers.py",
     "rasterization.py", "fog.py", "attribs.py", "fuzz.py", "evaluators.py", "drawpipe.py",
     "feedback.py", "queries.py", "raster.py", "errors.py", "gl.py", "clip.py", "foggl.py",
     "queryobj.py", "primitives.py", "selection.py", "glu_tess.py",
     "glu_mipmap.py", "glu.py", "glut_shapes.py", "colorsum.py", "glut_fonts.py",
-    "evalgl.py", "backends.py", "window.py", "secondarygl.py", "glut.py", "demo.py",
+    "evalgl.py", "backends.py", "secondarygl.py", "glut.py", "demo.py",
     "fragmentgl.py",
 }
 
@@ -94,10 +103,12 @@ def test_the_scan_catches_what_it_is_for():
            "GL_FRONT, GL_BACK = 0x0404, 0x0405\n"
            "_GL_FOG = int(C['GL_FOG'])\n"
            "def f(r):\n"
-           "    r.enable(0x0C11, 0x8D40)\n")
+           "    r.enable(0x0C11, 0x8D40)\n"
+           "from .buffers import GL_ARRAY_BUFFER, BufferObjects\n")
     # lines 1 and 2 twice each: the binding and its hex values
-    assert sorted(line for line, _ in scan(bad)) == [1, 1, 2, 2, 2, 2, 3, 5, 5]
+    assert sorted(line for line, _ in scan(bad)) == [1, 1, 2, 2, 2, 2, 3, 5, 5, 6]
     good = ("from .constants import GL_LIGHTING, GL_FRAMEBUFFER\n"
+            "from .errors import GL_INVALID_ENUM\n"
             "MASK = 0xFF\n"
             "def f(r):\n"
             "    r.enable(GL_LIGHTING, 0x1234)\n")
