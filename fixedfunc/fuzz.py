@@ -671,6 +671,8 @@ class _Issue11:
             mode = r.choice(("GL_LINE", "GL_POINT"))
             cap = {"GL_LINE": "GL_POLYGON_OFFSET_LINE", "GL_POINT": "GL_POLYGON_OFFSET_POINT"}[mode]
             first = r.random() < 0.5
+            if first:  # (see _steer_smooth_offset)
+                self._offset_groups[id(g)] = (g, len(g), prim)
             g += ([("glEnable", ("GL_POLYGON_OFFSET_FILL",))] if first else []) + prim
             g += [("glDisable", ("GL_POLYGON_OFFSET_FILL",)), ("glEnable", (cap,)),
                   ("glPolygonMode", ("GL_FRONT_AND_BACK", mode)), self._color4(r)]
@@ -678,6 +680,9 @@ class _Issue11:
         else:
             for _ in range(r.randint(1, 2)):
                 g += self._prim11(r, modes)
+            if ("glEnable", ("GL_LINE_SMOOTH",)) in state or \
+                    ("glEnable", ("GL_POINT_SMOOTH",)) in state:
+                self._smooth_groups.add(id(g))
         if r.random() < 0.3:
             g.append(r.choice([("glGetFloatv", ("GL_POINT_SIZE",)), ("glGetFloatv", ("GL_LINE_WIDTH",)),
                                ("glGetIntegerv", ("GL_LINE_STIPPLE_PATTERN",)),
@@ -925,6 +930,8 @@ class _Gen(_Issue11):
         # every color with four components, or keeps every alpha at 1.
         self.rgba = self.rng.random() < 0.5
         self.lists = set()
+        # raster11_group's smooth groups and offset groups (_steer_smooth_offset)
+        self._smooth_groups, self._offset_groups = set(), {}
         self.graph = {}  # list -> the lists it calls
         # Inside a list, every glColor has the size Mesa's vbo gives it (3 for
         # glColor3f, 4 for the other forms, see _vbo_sizes): a color that grows
@@ -1842,7 +1849,22 @@ class _Gen(_Issue11):
             for _ in range(self.erng.randint(1, 3)):
                 where = self.erng.randint(1 if groups else 0, len(groups))
                 groups.insert(where, self.eval_group())
+        self._steer_smooth_offset(groups)
         return [g for g in groups if g]
+
+    def _steer_smooth_offset(self, groups):
+        """An offset group that draws with GL_POLYGON_OFFSET_FILL first, after
+        a smooth lines/points group: draw its polygon once without the offset
+        first (the first draw after a smooth one loses its offset in Mesa,
+        KNOWN["smooth_draw_loses_offset"]).  No random numbers are drawn."""
+        after_smooth = False
+        for g in groups:
+            if id(g) in self._smooth_groups:
+                after_smooth = True
+            elif after_smooth and id(g) in self._offset_groups:
+                group, at, prim = self._offset_groups[id(g)]
+                group[at:at] = prim
+                after_smooth = False
 
     # -- evaluators ------------------------------------------------------------------
     def eval_group(self):
@@ -2706,6 +2728,45 @@ def _pred_pop_enable_lights(program):
         (n in ("glEnable", "glDisable") and str(a[0]).startswith("GL_LIGHT") and a[0] != "GL_LIGHTING")
         or n in ("glCallList", "glCallLists") for n, a in inner)
         for mask, inner in _attrib_blocks(program))
+
+
+_SMOOTH_CAPS = ("GL_POINT_SMOOTH", "GL_LINE_SMOOTH")
+_OFFSET_CAPS = ("GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT")
+_DRAWS = ("glBegin", "glRect", "glDrawArrays", "glDrawElements", "glDrawRangeElements",
+          "glMultiDraw", "glCallList", "glEvalMesh", "glu", "glArrayElement")
+
+
+def _pred_smooth_draw_offset(program):
+    """A draw with a polygon offset on, the first after smooth points or
+    lines were turned off following a draw with them: Mesa 22.3 loses the
+    offset from there until a draw under another rasterization state
+    (README).  The calls are followed in order, glPushAttrib/glPopAttrib's
+    enables too."""
+    on, stack = set(), []
+    armed = pending = False  # (a draw under the smooth state; then turned off)
+    smooth = set(_SMOOTH_CAPS)
+    compiling = False  # (inside glNewList(..., GL_COMPILE): not executed)
+    for n, a in _flat(program):
+        if n == "glNewList":
+            compiling = len(a) > 1 and a[1] == "GL_COMPILE"
+        elif n == "glEndList":
+            compiling = False
+        if compiling:
+            continue
+        before = bool(on & smooth)
+        if n in ("glEnable", "glDisable") and a:
+            (on.add if n == "glEnable" else on.discard)(a[0])
+        elif n == "glPushAttrib":
+            stack.append(set(on))
+        elif n == "glPopAttrib" and stack:
+            on = stack.pop()
+        elif n.startswith(_DRAWS):
+            if pending and on & set(_OFFSET_CAPS):
+                return True
+            armed, pending = before, False
+        if before and not on & smooth and armed:
+            armed, pending = False, True
+    return False
 
 
 _MATERIAL_CHANGERS = ("glMaterial", "glCallList", "glDrawArrays", "glDrawElements",
@@ -4115,6 +4176,10 @@ KNOWN = {k.name: k for k in [
           "saturated green and blue", _pred_color_material_back),
     Known("pop_enable_lights", "glPopAttrib of GL_ENABLE_BIT restores the GL_LIGHTi enables "
           "(the spec); Mesa leaves them", _pred_pop_enable_lights),
+    Known("smooth_draw_loses_offset", "smooth points or lines turned off right after a "
+          "draw with them: Mesa 22.3 (llvmpipe) applies no polygon offset to the next filled "
+          "draws, until another rasterization state changes; fixedfunc does",
+          _pred_smooth_draw_offset),
     Known("negative_stride", "a negative stride is GL_INVALID_VALUE in both, but Mesa still "
           "stores the size and type", _pred_negative_stride),
     Known("list_new_attribute_mid_strip", "a list that sets a new attribute in the middle of a "

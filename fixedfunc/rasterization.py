@@ -30,6 +30,7 @@ GL_POLYGON_STIPPLE = int(C["GL_POLYGON_STIPPLE"])
 GL_LINE_STIPPLE = int(C["GL_LINE_STIPPLE"])
 GL_POINT_SPRITE = int(C["GL_POINT_SPRITE"])
 GL_POINT_SMOOTH = int(C["GL_POINT_SMOOTH"])
+GL_LIGHTING = int(C["GL_LIGHTING"])
 GL_MULTISAMPLE = int(C["GL_MULTISAMPLE"])
 POINT_CLASS = 0  # (primitives.POINT_CLASS)
 GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP = 0x0001, 0x0002, 0x0003
@@ -172,10 +173,26 @@ _register_queries()
 # -- drawing --------------------------------------------------------------------
 def uses_pipeline(state, cls):
     """Whether llvmpipe's draw pipeline takes this primitive class's draws
-    for a rasterization state of ours (draw_pipe_validate.c
-    draw_need_pipeline): the polygon stipple for triangles.  It splits quads
-    provoking-last then (see renderer.draw)."""
-    return cls == TRIANGLE_CLASS and state.caps[GL_POLYGON_STIPPLE]
+    for a rasterization state of ours.  It splits quads provoking-last then
+    (see renderer.draw).  For filled triangles (unfilled ones the renderer
+    knows): the polygon stipple (draw_pipe_validate.c draw_need_pipeline);
+    and, when smooth points or lines make llvmpipe leave its rasterizer state
+    to the draw module (lp_state_rasterizer.c: need_pipeline keeps
+    offset_tri/line/point and light_twoside in the draw state instead of
+    clearing them), any polygon offset enable or two-sided lighting, each of
+    which draw_need_pipeline then answers with the pipeline.  (Measured with
+    a quad whose (1, 2, 3) and (1, 3, 4) halves have no area: Mesa draws its
+    (1, 2, 4) half exactly under these states.)"""
+    if cls != TRIANGLE_CLASS:
+        return False
+    caps = state.caps
+    if caps[GL_POLYGON_STIPPLE]:
+        return True
+    if not (caps[GL_POINT_SMOOTH] or caps[GL_LINE_SMOOTH]):
+        return False
+    return bool(caps[GL_POLYGON_OFFSET_FILL] or caps[GL_POLYGON_OFFSET_LINE]
+                or caps[GL_POLYGON_OFFSET_POINT]
+                or (caps[GL_LIGHTING] and state.lighting.two_side))
 
 
 def line_stipple_on(state):

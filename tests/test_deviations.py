@@ -795,3 +795,40 @@ def test_list_strips_outlined_apart(backend):
     the next's first.  The reference compiles each strip in a list of its own."""
     _matches_reference(backend, "list-strips-joined", _two_strips(1), _two_strips(2),
                        query=False)
+
+
+# -- polygon offset after a smooth point or line draw -----------------------------
+def _offset_after_smooth(smooth, points_first):
+    def scene(gl, glu):
+        def points():
+            gl.glEnable(getattr(gl, smooth))
+            gl.glPointSize(3.0)
+            gl.glColor3f(1.0, 1.0, 1.0)
+            gl.glBegin(gl.GL_POINTS if smooth == "GL_POINT_SMOOTH" else gl.GL_LINES)
+            gl.glVertex2f(-0.8, 0.8)
+            gl.glVertex2f(-0.5, 0.8)
+            gl.glEnd()
+            gl.glDisable(getattr(gl, smooth))
+
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glColor3f(1.0, 0.0, 0.0)
+        gl.glRectf(-0.5, -0.5, 0.5, 0.5)
+        if points_first:
+            points()
+        gl.glPolygonOffset(0.0, -4.0)  # (pulled forward: it passes GL_LESS only offset)
+        gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+        gl.glColor3f(0.0, 1.0, 0.0)
+        gl.glRectf(-0.5, -0.5, 0.5, 0.5)
+        gl.glDisable(gl.GL_POLYGON_OFFSET_FILL)
+        if not points_first:
+            points()
+    return scene
+
+
+@pytest.mark.parametrize("smooth", ["GL_POINT_SMOOTH", "GL_LINE_SMOOTH"])
+def test_polygon_offset_after_a_smooth_draw(backend, smooth):
+    """Mesa 22.3 loses the polygon offset of the filled draws made straight
+    after a draw with smooth points or lines on (the green square stays red
+    there); the reference draws the same smooth primitives last."""
+    _matches_reference(backend, f"offset-after-{smooth}", _offset_after_smooth(smooth, True),
+                       _offset_after_smooth(smooth, False), query=False)

@@ -235,6 +235,15 @@ _LIT_RASTER = [("gluPerspective", (45.0, 1.0, 0.0, 10.0)),
                ("glLightfv", ("GL_LIGHT0", "GL_POSITION", [1.6, 0.3, 1.2, 1.0])),
                ("glRasterPos4f", (0.0, -1.0, 0.0, 1.0))]
 KNOWN_EXAMPLES = {
+    # (fuzz seed 9139: a smooth point drawn in a pushed GL_ENABLE_BIT, then
+    # a quad with GL_POLYGON_OFFSET_FILL: Mesa's depth has no offset)
+    "smooth_draw_loses_offset": [[
+        ("glPushAttrib", (8478,)), ("glEnable", ("GL_POINT_SMOOTH",)),
+        ("glBegin", ("GL_POINTS",)), ("glVertex3f", (0.0, 1.0, 0.0)), ("glEnd", ()),
+        ("glPopAttrib", ()), ("glEnable", ("GL_DEPTH_TEST",)),
+        ("glEnable", ("GL_POLYGON_OFFSET_FILL",)), ("glBegin", ("GL_QUADS",)),
+        ("glVertex3f", (0.0, 0.0, 0.0)), ("glVertex3f", (0.0, 1.0, 0.0)),
+        ("glVertex3f", (0.0, 0.1, 0.0)), ("glVertex3f", (0.2, 0.0, 0.0)), ("glEnd", ())]],
     "bitmap_cache": [_BITMAPS],
     "copy_depth_color": [_COPY_DEPTH],
     # (fuzz seed 35: unit 1's rotation stops applying after a draw and a

@@ -354,6 +354,70 @@ def test_quads_split_like_mesa_clipped_or_not(backend, poke, mode, how):
     check_exact(scene, backend, f"quad-split-{poke}-{mode}-{how}")
 
 
+# States under which llvmpipe hands filled triangles to its draw pipeline
+# (rasterization.uses_pipeline), and controls that leave them on its direct path.
+PIPELINE_STATES = {
+    "point_smooth+offset_fill": (True, ["GL_POINT_SMOOTH", "GL_POLYGON_OFFSET_FILL"]),
+    "line_smooth+offset_line": (True, ["GL_LINE_SMOOTH", "GL_POLYGON_OFFSET_LINE"]),
+    "point_smooth+offset_point": (True, ["GL_POINT_SMOOTH", "GL_POLYGON_OFFSET_POINT"]),
+    "line_smooth+two_side": (True, ["GL_LINE_SMOOTH", "two_side"]),
+    "offset_fill": (False, ["GL_POLYGON_OFFSET_FILL"]),
+    "point_smooth": (False, ["GL_POINT_SMOOTH"]),
+    "point_smooth+two_side_unlit": (False, ["GL_POINT_SMOOTH", "two_side_unlit"]),
+}
+
+
+@pytest.mark.parametrize("how", ["immediate", "list", "arrays"])
+@pytest.mark.parametrize("state", sorted(PIPELINE_STATES))
+def test_quads_split_the_pipeline_way_under_smooth_points_or_lines(backend, state, how):
+    """Smooth points or lines make llvmpipe leave polygon offset and two-sided
+    lighting to the draw module, whose pipeline then splits quads (1, 2, 4),
+    (2, 3, 4): a quad whose (1, 2, 3) and (1, 3, 4) halves have no area is
+    drawn then (fuzz seed 9139: 60 pixels and their depth), and bow-tie quad
+    strips show which half lands last."""
+    import numpy as np
+    pipeline, enables = PIPELINE_STATES[state]
+    strips = _quad_grid()
+
+    def scene(gl, glu):
+        for name in enables:
+            if name.startswith("two_side"):
+                if name == "two_side":
+                    gl.glEnable(gl.GL_LIGHTING)
+                    gl.glEnable(gl.GL_LIGHT0)
+                gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, gl.GL_TRUE)
+            else:
+                gl.glEnable(getattr(gl, name))
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        degenerate = [(0.0, 0.0, 0.0, 1.0), (0.0, 0.9, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0),
+                      (0.5, 0.0, 0.0, 1.0)]
+        gl.glColor3f(1.0, 0.5, 0.2)
+        if how == "arrays":
+            gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+            gl.glVertexPointer(4, gl.GL_FLOAT, 0, np.array(degenerate, np.float32))
+            gl.glDrawArrays(gl.GL_QUADS, 0, 4)
+            gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+        else:
+            if how == "list":
+                n = gl.glGenLists(1)
+                gl.glNewList(n, gl.GL_COMPILE)
+            gl.glBegin(gl.GL_QUADS)
+            for v in degenerate:
+                gl.glVertex4f(*v)
+            gl.glEnd()
+            if how == "list":
+                gl.glEndList()
+                gl.glCallList(n)
+        _draw_quads(gl, strips[:6], "GL_QUAD_STRIP", "pairs" if how != "arrays" else how)
+    check_exact(scene, backend, f"pipeline-split-{state}-{how}", 48, 48)
+    # Mesa draws the degenerate quad's (1, 2, 4) half (the top right quarter)
+    # exactly when the pipeline is engaged (always for a list: Mesa replays it
+    # as an indexed draw): the cases tell the two paths apart.
+    from fixedfunc import testing
+    drawn = int((testing.render_mesa(scene, 48, 48)[:24, 24:, :3] != 0).any(-1).sum())
+    assert (drawn > 20) if pipeline or how == "list" else (drawn == 0)
+
+
 _A = [(-0.9, -0.9, 0, 1), (-0.1, -0.8, 0, 1), (-0.2, -0.1, 0, 1), (-0.8, -0.2, 0, 1)]
 _B = [(0.1, 0.1, 0, 1), (0.9, 0.2, 0, 1), (0.8, 1.3, 0, 1), (0.2, 0.8, 0, 1)]  # y = 1.3: clipped
 _B_INSIDE = [(0.1, 0.1, 0, 1), (0.9, 0.2, 0, 1), (0.8, 0.9, 0, 1), (0.2, 0.8, 0, 1)]
