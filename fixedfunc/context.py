@@ -29,6 +29,37 @@ from .state import State
 _current = None  # the fixedfunc context the gl functions talk to
 
 
+def _raise_malloc_thresholds():
+    """Free one 16 MiB block of malloc's, once per process: glibc raises its
+    dynamic thresholds then, as after any such free (mallopt(3): the mmap
+    threshold becomes the freed block's size, the trim threshold twice
+    that), so that a frame's few MB of transient memory (llvmpipe's
+    scene and draw buffers, a batch's arrays) stay in the heap between
+    frames.  With glibc's starting thresholds (128 KiB, or whatever this
+    process freed so far) the heap's top was returned to the system after a
+    frame and faulted in afresh during the next: ~700 page faults, ~1 ms of
+    a 10 ms frame of the immediate benchmark, in 3 processes of 4.  No
+    mallopt: the thresholds stay glibc's dynamic ones (other allocators:
+    a malloc and a free, nothing else)."""
+    global _MALLOC_RAISED
+    if _MALLOC_RAISED:
+        return
+    _MALLOC_RAISED = True
+    try:
+        libc = ctypes.CDLL(None)
+        malloc, free = libc.malloc, libc.free
+    except (OSError, AttributeError, TypeError):  # (no C library to load by name)
+        return
+    malloc.restype, malloc.argtypes = ctypes.c_void_p, [ctypes.c_size_t]
+    free.restype, free.argtypes = None, [ctypes.c_void_p]
+    block = malloc(16 << 20)  # (above every threshold: mapped, never touched)
+    if block:
+        free(block)
+
+
+_MALLOC_RAISED = False
+
+
 def current():
     return _current
 
@@ -46,6 +77,7 @@ class Context:
             raise ValueError(f"width and height must be positive, not {width}x{height}")
         if samples < 0 or samples & (samples - 1):
             raise ValueError(f"samples must be 0 or a power of two (1, 2, 4, 8...), not {samples}")
+        _raise_malloc_thresholds()
         self._backend = self._open_backend(backend, width, height)
         self._released = False
         self.width, self.height, self.samples = width, height, samples

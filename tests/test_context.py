@@ -163,3 +163,28 @@ def test_missing_libraries_cli_message():
     assert r.returncode == 1
     assert "apt-get install libegl1 libgl1-mesa-dri libosmesa6" in r.stderr
     assert "Traceback" not in r.stderr
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux") or
+                    __import__("platform").libc_ver()[0] != "glibc", reason="glibc's malloc")
+def test_frame_sized_memory_stays_in_the_heap():
+    """After a context is made, freeing and allocating again a few MB (a
+    frame's transient memory) reuses the same pages: glibc's thresholds were
+    raised (context._raise_malloc_thresholds), so the block is neither
+    mapped afresh nor trimmed off the heap's top.  In a fresh process, since
+    the thresholds only grow."""
+    code = """if 1:
+        import resource, numpy as np, fixedfunc
+        ctx = fixedfunc.headless(8, 8)
+        faults = []
+        for _ in range(3):
+            before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+            block = np.ones(6 << 20, np.uint8)
+            faults.append(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before)
+            del block
+        print(faults[1:])
+        ctx.release()
+    """
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout
+    assert max(eval(out)) < 100, out  # (1536 pages when mapped afresh)
