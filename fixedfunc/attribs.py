@@ -6,18 +6,15 @@ snapshots for the groups in the mask.  Which state belongs to which group
 follows GL 2.1 tables 6.5 - 6.32.
 """
 from .capabilities import CLIP_PLANES, MAX_ATTRIB_STACK_DEPTH
-from .constants import CONSTANTS as C
+from .constants import (
+    CONSTANTS as C, GL_ACCUM_BUFFER_BIT, GL_COLOR_BUFFER_BIT, GL_CURRENT_BIT, GL_DEPTH_BUFFER_BIT,
+    GL_ENABLE_BIT, GL_EVAL_BIT, GL_FOG_BIT, GL_HINT_BIT, GL_LIGHTING_BIT, GL_LINE_BIT,
+    GL_MULTISAMPLE_BIT, GL_PIXEL_MODE_BIT, GL_POINT_BIT, GL_POLYGON_BIT, GL_POLYGON_STIPPLE_BIT,
+    GL_SCISSOR_BIT, GL_STENCIL_BUFFER_BIT, GL_TEXTURE_BIT, GL_TRANSFORM_BIT, GL_VIEWPORT_BIT,
+)
 from .errors import GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
 from .immediate import ATTRIBUTE_TAGS, EDGE, FOGCOORD, SECONDARY, TEXCOORD_TAGS
 from .queries import HINT_TARGETS
-
-GL_CURRENT_BIT, GL_POINT_BIT, GL_LINE_BIT, GL_POLYGON_BIT = 0x1, 0x2, 0x4, 0x8
-GL_POLYGON_STIPPLE_BIT = 0x10
-GL_LIGHTING_BIT, GL_FOG_BIT, GL_DEPTH_BUFFER_BIT = 0x40, 0x80, 0x100
-GL_STENCIL_BUFFER_BIT, GL_VIEWPORT_BIT, GL_TRANSFORM_BIT = 0x400, 0x800, 0x1000
-GL_ENABLE_BIT, GL_COLOR_BUFFER_BIT, GL_HINT_BIT, GL_SCISSOR_BIT = 0x2000, 0x4000, 0x8000, 0x80000
-GL_TEXTURE_BIT, GL_MULTISAMPLE_BIT = 0x40000, 0x20000000
-GL_EVAL_BIT = 0x10000
 
 
 def _caps(*names):
@@ -67,8 +64,8 @@ GROUP_FIELDS = {
     GL_TRANSFORM_BIT: ("matrix_mode_value",),
     GL_EVAL_BIT: ("eval_grid1", "eval_grid2"),  # (the maps are no attribute state: evaluators.py)
     GL_COLOR_BUFFER_BIT: ("blend_func", "color_mask", "clear_color", "clear_index", "index_mask"),
-    0x0020: ("pixel_zoom", "pixel_transfer"),  # GL_PIXEL_MODE_BIT (pixelrect.py)
-    0x0200: ("clear_accum",),  # GL_ACCUM_BUFFER_BIT (pixelrect.py)
+    GL_PIXEL_MODE_BIT: ("pixel_zoom", "pixel_transfer"),  # (pixelrect.py)
+    GL_ACCUM_BUFFER_BIT: ("clear_accum",),  # (pixelrect.py)
 }
 
 # Mesa's glPopAttrib(GL_HINT_BIT) sets these hints back and leaves the others

@@ -51,9 +51,10 @@ from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION
 from .matrix import analysed, f32, inverse_of
 from .primitives import POINT_CLASS
 from .texture import transform_plane
+from .constants import (GL_CLIP_DISTANCE0, GL_CLIP_DISTANCE1, GL_CLIP_DISTANCE2, GL_CLIP_DISTANCE3,
+                        GL_CLIP_DISTANCE4, GL_CLIP_DISTANCE5, GL_CLIP_DISTANCE6, GL_CLIP_DISTANCE7,
+                        GL_CLIP_PLANE0)
 
-GL_CLIP_PLANE0 = 0x3000
-GL_CLIP_DISTANCE0 = 0x3000  # (core GL's name for the same enables)
 _ZERO = (0.0, 0.0, 0.0, 0.0)
 assert CLIP_PLANES == tuple(range(GL_CLIP_PLANE0, GL_CLIP_PLANE0 + 8))  # (ClipPlanes.mask)
 
@@ -76,8 +77,9 @@ class ClipPlanes:
     def mask(self):
         """The enabled planes (bit i: GL_CLIP_PLANE0 + i)."""
         c = self.state.caps  # (per draw: spelled out)
-        return (c[0x3000] | c[0x3001] << 1 | c[0x3002] << 2 | c[0x3003] << 3 | c[0x3004] << 4
-                | c[0x3005] << 5 | c[0x3006] << 6 | c[0x3007] << 7)
+        return (c[GL_CLIP_DISTANCE0] | c[GL_CLIP_DISTANCE1] << 1 | c[GL_CLIP_DISTANCE2] << 2
+                | c[GL_CLIP_DISTANCE3] << 3 | c[GL_CLIP_DISTANCE4] << 4
+                | c[GL_CLIP_DISTANCE5] << 5 | c[GL_CLIP_DISTANCE6] << 6 | c[GL_CLIP_DISTANCE7] << 7)
 
     # -- the calls -------------------------------------------------------------
     def clip_plane(self, plane, equation):

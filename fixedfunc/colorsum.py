@@ -22,12 +22,11 @@ value is handed on flat.  The key holds (kind,) only: 1 varying, 2 the
 current value.
 """
 from . import program, queries
-from .constants import CONSTANTS as C
+from .constants import (
+    GL_COLOR_SUM, GL_LIGHTING, GL_SECONDARY_COLOR_ARRAY, GL_SEPARATE_SPECULAR_COLOR,
+)
 from .immediate import SECONDARY  # noqa: F401  (the record tag, for readers)
 
-GL_COLOR_SUM = int(C["GL_COLOR_SUM"])
-GL_LIGHTING = int(C["GL_LIGHTING"])
-GL_SECONDARY_COLOR_ARRAY = 0x845E
 VARYING, CURRENT = 1, 2
 
 
@@ -53,7 +52,6 @@ program.register_feature(program.Feature("color_sum", _key, _defines, _attribute
 
 
 # -- glBitmap ------------------------------------------------------------------------
-GL_SEPARATE_SPECULAR_COLOR = 0x81FA
 
 
 def bitmap_defines(state):

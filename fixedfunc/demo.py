@@ -28,6 +28,7 @@ import math
 import sys
 import time
 from pathlib import Path
+from .constants import GL_PHONG_WIN
 
 #: name -> one-line description; ``lighting`` is this file, the others demos/NAME.py.
 DEMOS = {
@@ -78,7 +79,6 @@ def list_demos(file=sys.stdout):
 # -- the lighting demo ---------------------------------------------------------------------
 #: glShadeModel's per-pixel mode (WIN_phong_shading); PyOpenGL has it only in
 #: OpenGL.GL.WIN.phong_shading, so the value is spelled out as a C program would.
-GL_PHONG_WIN = 0x80EA
 
 #: The Red Book's teapots.c materials: name, ambient, diffuse, specular, shininess
 #: (teapots.c's "shine", times 128 as renderTeapot passes it to glMaterialf).

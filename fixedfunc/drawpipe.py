@@ -27,13 +27,14 @@ import struct
 
 import numpy as np
 
-from .primitives import (GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POLYGON, GL_QUAD_STRIP,
-                         GL_QUADS, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP, GL_TRIANGLES,
-                         LINE_CLASS, POINT_CLASS, decompose)
+from .primitives import LINE_CLASS, POINT_CLASS, decompose
+from .constants import (
+    GL_BACK, GL_CCW, GL_CULL_FACE, GL_FILL, GL_FRONT, GL_FRONT_AND_BACK, GL_LIGHTING, GL_LINE,
+    GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP, GL_POINT, GL_POINTS, GL_POLYGON_OFFSET_FILL,
+    GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT, GL_QUADS, GL_QUAD_STRIP, GL_TRIANGLES,
+    GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP,
+)
 
-GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
-GL_CCW, GL_CULL_FACE = 0x0901, 0x0B44
-GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
 _F = np.float32
 
 
@@ -189,14 +190,15 @@ class _Faces:
         # The color stages, when the vertices carry (color, texcoord, back
         # color): the twoside stage (two-sided lighting) and the flatshade
         # stage (flat shading with a face unfilled: precalc_flat).
-        self.twoside = colored and state.caps[0x0B50] and state.lighting.two_side  # LIGHTING
+        self.twoside = colored and state.caps[GL_LIGHTING] and state.lighting.two_side
         # The offset stage (draw_pipe_offset.c): on for the modes whose
         # GL_POLYGON_OFFSET_* is enabled; its units times the draw
         # context's minimum resolvable depth, which the state tracker never
         # sets for its feedback draw module (0: the units do nothing).
         caps = state.caps
-        self.offset_modes = {GL_FILL: caps.get(0x8037, False), GL_LINE: caps.get(0x2A02, False),
-                             GL_POINT: caps.get(0x2A01, False)}
+        self.offset_modes = {GL_FILL: caps.get(GL_POLYGON_OFFSET_FILL, False),
+                             GL_LINE: caps.get(GL_POLYGON_OFFSET_LINE, False),
+                             GL_POINT: caps.get(GL_POLYGON_OFFSET_POINT, False)}
         self.offset_on = any(self.offset_modes.values())
         self.offset_scale = _F(state.polygon_offset[0])
         self.offset_latched = None  # (offset_first_tri: decided by a draw's first triangle)
@@ -287,7 +289,7 @@ def _resets(segments):
     for mode, _, count in segments:
         idx, _ = decompose(mode, count, True)
         k = len(idx) // (2 if mode in (GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP) else 3)
-        if mode == GL_POINTS_MODE:
+        if mode == GL_POINTS:
             k = len(idx)
             out += [False] * k
         elif mode in (GL_LINES, GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN):
@@ -297,9 +299,6 @@ def _resets(segments):
         else:  # strips, loops, polygons
             out += [i == 0 for i in range(k)]
     return out
-
-
-GL_POINTS_MODE = 0
 
 
 def run_pipeline(renderer, cls, source, slots, attributes=(), fast_z=None):

@@ -13,6 +13,7 @@ compile them and glBegin/glEnd allows only glEvalCoord and glEvalPoint
 import ctypes
 
 import numpy as np
+from .errors import GL_INVALID_OPERATION
 
 __all__ = []
 
@@ -122,7 +123,7 @@ def _get_map(target, query, v, dtype):
     fit is not written).  Queries run at once, also while compiling a list."""
     state = _gl._ctx.state
     if state.asm.mode is not None:
-        state.error(0x0502)  # GL_INVALID_OPERATION (inside glBegin/glEnd)
+        state.error(GL_INVALID_OPERATION)  # (inside glBegin/glEnd)
         return None
     values = state.get_map(int(target), int(query))
     if values is None:
@@ -182,12 +183,12 @@ def _get_n_map(target, query, buf_size, v, dtype, allocate):
                                  f"will write {count * out.itemsize}. Pass a larger array, or "
                                  f"None to have one allocated.")
     if state.asm.mode is not None:
-        state.error(0x0502)  # GL_INVALID_OPERATION (inside glBegin/glEnd)
+        state.error(GL_INVALID_OPERATION)  # (inside glBegin/glEnd)
     else:
         values = state.get_map(int(target), int(query))
         if values is not None:
             if len(values) * np.dtype(dtype).itemsize > buf_size:
-                state.error(0x0502)  # (out of bounds: bufSize)
+                state.error(GL_INVALID_OPERATION)  # (out of bounds: bufSize)
             else:
                 _get_map(target, query, out, dtype)
     if not allocate:

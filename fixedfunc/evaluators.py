@@ -23,7 +23,10 @@ list runs.
 import numpy as np
 
 from . import queries
-from .constants import CONSTANTS as C
+from .constants import (
+    CONSTANTS as C, GL_AUTO_NORMAL, GL_COEFF, GL_DOMAIN, GL_FILL, GL_LINE, GL_LINE_STRIP,
+    GL_MAP1_COLOR_4, GL_MAP2_COLOR_4, GL_ORDER, GL_POINT, GL_POINTS, GL_TRIANGLE_STRIP,
+)
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 from .evalmath import (MAX_EVAL_ORDER, auto_normal, auto_normal1, de_casteljau_surface,
                        de_casteljau_surface1, horner_curve, horner_curve1, horner_surface,
@@ -31,10 +34,6 @@ from .evalmath import (MAX_EVAL_ORDER, auto_normal, auto_normal1, de_casteljau_s
 from .immediate import COLOR, NORMAL, RECORD, TEXCOORD, VERTEX
 
 f32 = np.float32
-GL_COEFF, GL_ORDER, GL_DOMAIN = 0x0A00, 0x0A01, 0x0A02
-GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
-GL_POINTS, GL_LINE_STRIP, GL_TRIANGLE_STRIP = 0x0000, 0x0003, 0x0005
-GL_AUTO_NORMAL = int(C["GL_AUTO_NORMAL"])
 _KINDS = ("COLOR_4", "INDEX", "NORMAL", "TEXTURE_COORD_1", "TEXTURE_COORD_2",
           "TEXTURE_COORD_3", "TEXTURE_COORD_4", "VERTEX_3", "VERTEX_4")
 _SIZES = (4, 1, 3, 1, 2, 3, 4, 3, 4)
@@ -75,7 +74,7 @@ class Map:
 
 
 def _default_map(target, dims):
-    kind = _KINDS[(target - (0x0D90 if dims == 1 else 0x0DB0))]
+    kind = _KINDS[(target - (GL_MAP1_COLOR_4 if dims == 1 else GL_MAP2_COLOR_4))]
     values = _DEFAULT.get(kind, (0.0, 0.0, 0.0, 1.0)[:COMPONENTS[target]])
     points = np.array(values, np.float32).reshape(1, 1, -1)
     # (Mesa never sets du/dv for the initial maps: its context is zeroed.)

@@ -11,6 +11,10 @@ import ctypes
 import numpy as np
 
 from .immediate import FOGCOORD, pack_record as _rec
+from .constants import (
+    GL_FOG_COLOR as _GL_FOG_COLOR, GL_FOG_COORD_ARRAY as _GL_FOG_COORD_ARRAY, GL_FOG_DENSITY,
+    GL_FOG_COORD_SRC, GL_FOG_DISTANCE_MODE_NV, GL_FOG_END, GL_FOG_INDEX, GL_FOG_MODE, GL_FOG_START,
+)
 
 __all__ = []
 
@@ -45,9 +49,8 @@ def _int_color(v):
     return float(np.float32(float(f) * (1.0 / 4294967294.0)))
 
 
-_GL_FOG_COLOR = 0x0B66
-_GL_FOG_COORD_ARRAY = 0x8457
-_SCALAR_PNAMES = frozenset((0x0B65, 0x0B62, 0x0B63, 0x0B64, 0x0B61, 0x8450, 0x855A))
+_SCALAR_PNAMES = frozenset((GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, GL_FOG_INDEX,
+                            GL_FOG_COORD_SRC, GL_FOG_DISTANCE_MODE_NV))
 
 
 @_export

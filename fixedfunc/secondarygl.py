@@ -12,9 +12,9 @@ puts the EXT ones (:func:`ext_names`) in its _EXTENSION_NAMES, which
 ``fixedfunc run`` serves as OpenGL.GL.EXT.secondary_color.
 """
 from .immediate import SECONDARY
+from .constants import GL_SECONDARY_COLOR_ARRAY as _GL_SECONDARY_COLOR_ARRAY
 
 __all__ = []
-_GL_SECONDARY_COLOR_ARRAY = 0x845E
 
 # suffix -> (argument codes, the conversion of one checked value ``c``), as
 # gl.py's glColor3<suffix> converts.

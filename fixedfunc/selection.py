@@ -28,8 +28,8 @@ import numpy as np
 
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE,
                      GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW)
+from .constants import GL_FEEDBACK, GL_RENDER, GL_SELECT
 
-GL_RENDER, GL_FEEDBACK, GL_SELECT = 0x1C00, 0x1C01, 0x1C02
 MAX_NAME_STACK_DEPTH = 64
 _F = np.float32
 _ZSCALE = _F(4294967295.0)  # ((GLfloat) ~0u: 2^32)

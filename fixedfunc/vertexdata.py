@@ -35,8 +35,8 @@ import struct
 import numpy as np
 
 from . import matrix
-from .primitives import (GL_QUAD_STRIP, GL_QUADS, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP,
-                         decompose)
+from .constants import GL_QUAD_STRIP, GL_QUADS, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP
+from .primitives import decompose
 
 # Every column a program may read, with its width, in packing order.  The
 # static layout always holds the first four; materials only when present.

@@ -21,6 +21,8 @@ GL_NAME = re.compile(r"^_?(GL_[A-Za-z0-9_]+?)_?$")
 # 4+ hex digits (0x0B50, 0x8D40): how enums are written; 0xFF, 0x100 are masks and sizes.
 ENUM_VALUES = {int(v) for v in list(constants.CONSTANTS.values())
                + list(constants.INTERNAL_CONSTANTS.values())}
+# Integer masks (GL_ALL_ATTRIB_BITS is 0xFFFFFFFF too): numbers wherever they are.
+MASKS = {0xFFFF, 0xFFFFFFFF}
 # Hex literals that are numbers, not enums, though an enum has the value: (file, value): why.
 NOT_ENUMS = {
 }
@@ -66,23 +68,23 @@ def scan(source, filename="<module>"):
     for tok in tokenize.generate_tokens(io.StringIO(source).readline):
         if tok.type == tokenize.NUMBER and tok.string[:2].lower() == "0x" and len(tok.string) >= 6:
             value = int(tok.string, 16)
-            if value in ENUM_VALUES and (filename, value) not in NOT_ENUMS:
+            if value in ENUM_VALUES and value not in MASKS and (filename, value) not in NOT_ENUMS:
                 found.append((tok.start[0], f"hex literal {tok.string}"))
     return found
 
 
 # Modules still to convert (issue 14, in progress): each commit takes some off.
 NOT_YET = {
-    "vertexdata.py",
+   
     "rastgl.py",
     "buffergl.py",
     "texture.py", "pixels.py", "pixelrect.py", "glsl.py", "texgl.py", "glu_nurbs.py",
-    "fragment.py", "arrays.py", "lighting.py", "buffers.py",
-    "rasterization.py", "fog.py", "attribs.py", "fuzz.py", "evaluators.py", "drawpipe.py",
-    "feedback.py", "queries.py", "raster.py", "errors.py", "gl.py", "clip.py", "foggl.py",
-    "queryobj.py", "primitives.py", "selection.py", "glu_tess.py",
-    "glu_mipmap.py", "glu.py", "glut_shapes.py", "colorsum.py", "glut_fonts.py",
-    "evalgl.py", "backends.py", "secondarygl.py", "glut.py", "demo.py",
+    "fragment.py", "arrays.py", "lighting.py",
+    "rasterization.py", "fuzz.py",
+    "queries.py", "raster.py", "errors.py", "gl.py",
+    "glu_tess.py",
+    "glu_mipmap.py", "glu.py", "glut_shapes.py", "glut_fonts.py",
+    "backends.py", "glut.py",
     "fragmentgl.py",
 }
 
