@@ -90,12 +90,7 @@ class Context:
             if samples > max_samples:
                 raise ValueError(f"samples={samples} exceeds this context's limit of {max_samples}")
         self._make_framebuffers(width, height)
-        self.state = State(width, height)
-        self.state.context = self
-        self._query_limits()
-        self.renderer = Renderer(mgl, self.raw, self.state)
-        self.renderer.on_stale = self._resync
-        self.state.renderer = self.renderer
+        self.state = State(width, height, self._make_driver)
         from .interop import Guarded
         self._guard = Guarded(mgl, self)
         self.renderer.invalidate()
@@ -204,8 +199,15 @@ class Context:
         r._set("clear_stencil", 0, raw.glClearStencil)
         raw.glClear(GL_STENCIL_BUFFER_BIT)
 
-    def _query_limits(self):
-        raw, s = self.raw, self.state
+    def _make_driver(self, state):
+        """The driver of ``state`` (driver.py), made as the state is: the
+        core context's limits into it, then the renderer that draws it."""
+        self._query_limits(state)
+        self.renderer = Renderer(self._mgl, self.raw, state, self)
+        return self.renderer
+
+    def _query_limits(self, s):
+        raw = self.raw
         s.max_viewport = tuple(raw.get_integers(GL_MAX_VIEWPORT_DIMS, 2))
         s.point_size_range = tuple(raw.get_floats(GL_ALIASED_POINT_SIZE_RANGE, 2))
         s.line_width_range = tuple(raw.get_floats(GL_ALIASED_LINE_WIDTH_RANGE, 2))

@@ -12,6 +12,7 @@ import struct
 import numpy as np
 
 from . import fragment, uniforms
+from .driver import Driver
 from .immediate import (COLOR, FOGCOORD, NORMAL, RECORD, SECONDARY, TEXCOORD,
                         TEXCOORD_TAGS)
 from .primitives import TRIANGLE_CLASS
@@ -70,11 +71,17 @@ def depth_xform(depth_range):
     return struct.pack("2f", (f - n) / 2.0, (n + f) / 2.0)
 
 
-class Renderer:
-    def __init__(self, mgl, raw, state):
+class Renderer(Driver):
+    """The driver of one context's state (driver.py): it draws ``state``
+    with moderngl ``mgl`` and the GL functions ``raw`` into the frame of
+    ``frame`` (the Context: its _resync sets fixedfunc's GL state again
+    after moderngl code ran)."""
+
+    def __init__(self, mgl, raw, state, frame):
         self.mgl = mgl
         self.raw = raw
         self.state = state
+        self.frame = frame
         # The frame's height: Mesa draws into a window with y flipped, and
         # points land where that arithmetic puts them (window_xform).
         self.frame_width, self.frame_height = state.viewport[2:]
@@ -97,7 +104,7 @@ class Renderer:
         # moderngl code ran (fixedfunc.interop): set every piece of GL state
         # again before the next draw, clear or read (on_stale does it).
         self.stale = False
-        self.on_stale = None
+        self.on_stale = frame._resync
         # llvmpipe's stale rasterizer after smooth lines (_aaline_rebind)
         self._aaline_chain = False
         self._offset_drawn = None

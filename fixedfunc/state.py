@@ -109,13 +109,13 @@ class NotEmulatedWarning(UserWarning):
 class State:
     """All the fixed-function state of one context."""
 
-    def __init__(self, width, height):
+    def __init__(self, width, height, make_driver):
+        """``make_driver(state)``: the driver that draws this state
+        (driver.py), made once, when the rest of the state is."""
         self.error_flag = GL_NO_ERROR
         self.on_error = _ignore  # the gl surface's hook: an error is pending
         self.asm = Assembler()
         self.inside = InsideBeginEnd(self)
-        self.renderer = None  # set by the context
-        self.context = None  # set by the context
         self.modelview = MatrixStack(MAX_MODELVIEW_STACK_DEPTH, self.error)
         self.projection = MatrixStack(MAX_PROJECTION_STACK_DEPTH, self.error)
         # One texture matrix stack per texture unit; ``texture`` is the
@@ -177,6 +177,12 @@ class State:
         evaluators.init(self)  # (the maps and the grids)
         self.select = selection.Selection()  # (glRenderMode, the name stack)
         self.feedback = feedback.Feedback()  # (glFeedbackBuffer)
+        self.driver = make_driver(self)
+        # The renderer-side modules (texture uploads, the pixel drawer, GLSL
+        # uniforms, selection and feedback capture) reach the renderer and
+        # its frame through these; state.py uses only the driver's interface.
+        self.renderer = self.driver
+        self.context = self.driver.frame
 
     # -- errors -------------------------------------------------------------
     def error(self, code):
@@ -204,16 +210,16 @@ class State:
         ``values``: a change that pending list instances carry per instance
         (glMaterial: renderer.draw_list), which they need not be drawn for."""
         self.asm.mesa_flush()
-        renderer = self.renderer
-        if self.asm.segments or renderer.bitmaps or (renderer.instances is not None
-                                                     and not values):
-            renderer.flush()
+        driver = self.driver
+        if self.asm.segments or driver.bitmaps or (driver.instances is not None
+                                                   and not values):
+            driver.flush()
 
     def material(self, face, pname, params):
         """glMaterial outside glBegin/glEnd: for vbo_exec an attribute (it
         joins the vertex format), no FLUSH_VERTICES."""
         asm = self.asm
-        if not asm.segments and not self.renderer.bitmaps and \
+        if not asm.segments and not self.driver.bitmaps and \
                 self.lighting.store_color(face, pname, params):
             asm.outside_attribute(MATERIAL_BIT)  # (what follows does, in short)
             return
@@ -393,7 +399,7 @@ class State:
         if mask & ~CLEAR_BITS:
             return self.error(GL_INVALID_VALUE)
         self.asm.mesa_flush()
-        self.renderer.clear(mask)
+        self.driver.clear(mask)
         if mask & GL_ACCUM_BUFFER_BIT:  # (pixelrect.py)
             self.pixel.clear_accum_buffer()
 
@@ -472,9 +478,10 @@ class State:
         if cls is None:
             return self.error(GL_INVALID_ENUM)
         asm = self.asm
-        if (asm.segments and asm.batch_class != cls) or self.renderer.bitmaps \
-                or self.renderer.instances is not None:
-            self.renderer.flush()
+        driver = self.driver
+        if (asm.segments and asm.batch_class != cls) or driver.bitmaps \
+                or driver.instances is not None:
+            driver.flush()
         asm.compact()
         # Every matrix call is a FLUSH_VERTICES in Mesa, even one that
         # changes nothing (the serials count calls that may change a matrix).
@@ -484,7 +491,7 @@ class State:
             asm.begin_serial = serial
             asm.flushed = False
             note = asm.FLUSH_BEFORE
-        asm.begin(int(mode), self.renderer.matrix_slot(), note)
+        asm.begin(int(mode), driver.matrix_slot(), note)
         return True
 
     def end(self):
@@ -537,7 +544,7 @@ class State:
         # The color is a varying input of the draw only with the color array.
         source.color_current = not self.client.enabled[GL_COLOR_ARRAY]
         source.array_colors = not source.color_current
-        self.renderer.draw_now(PRIMITIVE_CLASS[mode], source)
+        self.driver.draw_now(PRIMITIVE_CLASS[mode], source)
 
     def draw_arrays(self, mode, first, count):
         if mode not in PRIMITIVE_CLASS:
@@ -734,7 +741,7 @@ class State:
         return queries.get_material(self, face, pname, integer)
 
     def get_string(self, name, version):
-        info = self.context.info
+        info = self.driver.info
         strings = {
             GL_VENDOR: "fixedfunc",
             GL_RENDERER: info["GL_RENDERER"],
@@ -756,18 +763,16 @@ class State:
             return self.error(GL_INVALID_OPERATION)
         if type not in READ_TYPES:
             return self.error(GL_INVALID_ENUM)
-        return self.context.read_pixels_as(x, y, width, height, int(format), int(type))
+        return self.driver.read_pixels_as(x, y, width, height, int(format), int(type))
 
     # -- synchronisation ----------------------------------------------------
     def finish(self):
         self.asm.mesa_flush()
-        self.renderer.flush()
-        self.renderer.raw.glFinish()
+        self.driver.finish()
 
     def flush(self):
         self.asm.mesa_flush()
-        self.renderer.flush()
-        self.renderer.raw.glFlush()
+        self.driver.gl_flush()
 
 
 fragment.install(State)  # glAlphaFunc, glScissor, glStencil*, glBlend*, glLogicOp... (fragment.py)

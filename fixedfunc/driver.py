@@ -1,0 +1,85 @@
+"""The driver: what the GL state asks of the GL that draws it.
+
+A call goes gl.py (PyOpenGL's argument forms) -> :class:`~fixedfunc.state.State`
+(validated as Mesa validates, the state changed, dirty flags set) -> the
+state's driver when it must reach the GL below (draw what is pending, draw
+arrays or a list's geometry, clear, finish) -> the renderer (program key,
+uniforms, batched draws on the core profile).  This is Mesa's
+``ctx->Driver`` (the dd_function_table the state tracker fills in); here the
+:class:`~fixedfunc.renderer.Renderer` is the driver, and :class:`Driver` is
+the part of it the state may use.
+
+The context hands the state a factory, ``State(width, height, make_driver)``;
+the state calls it once, at the end of its own construction, and keeps what
+it returns as ``state.driver``: nothing is wired into the state afterwards.
+state.py reaches the GL below through the members of :data:`INTERFACE`
+only (tests/test_driver.py checks its source).
+"""
+
+
+class Driver:
+    """The operations and the queued drawing a State sees of its renderer.
+
+    Queued drawing, read by the state (the driver empties them as it draws):
+
+    ``bitmaps``
+        glBitmap quads waiting to be drawn (a list: true when any wait).
+    ``instances``
+        the pending instanced draw of display-list geometry, or None.
+
+    ``mgl`` is the moderngl context the driver draws with (display lists
+    make their vertex buffers with it), ``frame`` the Context it draws
+    into (its samples, stencil bits and front buffer, which parts of the
+    state read); ``raw``, its GL functions (rawgl.RawGL), is its own.
+    """
+
+    # -- drawing (the Renderer's) -------------------------------------------------
+    def flush(self, list_draw=False):
+        """Draw whatever is pending: the immediate-mode batch, the bitmaps,
+        the instanced list draw.  ``list_draw``: the batch is a display
+        list's replayed geometry (drawn as Mesa draws a list's)."""
+        raise NotImplementedError
+
+    def draw_now(self, cls, source):
+        """Draw vertex source ``source`` (primitive class ``cls``) with the
+        current state, after what is pending."""
+        raise NotImplementedError
+
+    def draw_list(self, cls, source):
+        """Draw a display list's prebuilt geometry (a StaticSource); it may
+        join a pending instanced draw."""
+        raise NotImplementedError
+
+    def clear(self, mask):
+        """glClear of the buffers in ``mask``, after what is pending."""
+        raise NotImplementedError
+
+    def matrix_slot(self):
+        """The matrix slot of the pending batch a glBegin's primitive takes
+        (the current modelview and projection)."""
+        raise NotImplementedError
+
+    # -- synchronisation and the frame ---------------------------------------------
+    def finish(self):
+        """glFinish: what is pending drawn, and the GL below finished."""
+        self.flush()
+        self.raw.glFinish()
+
+    def gl_flush(self):
+        """glFlush: what is pending drawn, and the GL below flushed."""
+        self.flush()
+        self.raw.glFlush()
+
+    @property
+    def info(self):
+        """GL_RENDERER, GL_VERSION and GL_VENDOR of the GL below."""
+        return self.frame.info
+
+    def read_pixels_as(self, x, y, width, height, format, type):
+        """glReadPixels' rows of the frame, in ``format`` and ``type``."""
+        return self.frame.read_pixels_as(x, y, width, height, format, type)
+
+
+# What state.py may use of its driver.
+INTERFACE = frozenset({"bitmaps", "instances", "mgl", "frame"} |
+                      {name for name in vars(Driver) if not name.startswith("_")})
