@@ -31,6 +31,7 @@ GL_LINE_STIPPLE = int(C["GL_LINE_STIPPLE"])
 GL_POINT_SPRITE = int(C["GL_POINT_SPRITE"])
 GL_POINT_SMOOTH = int(C["GL_POINT_SMOOTH"])
 GL_LIGHTING = int(C["GL_LIGHTING"])
+GL_SCISSOR_TEST = int(C["GL_SCISSOR_TEST"])
 GL_MULTISAMPLE = int(C["GL_MULTISAMPLE"])
 POINT_CLASS = 0  # (primitives.POINT_CLASS)
 GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP = 0x0001, 0x0002, 0x0003
@@ -284,7 +285,7 @@ def _key(state, cls, renderer):
             units = state.textures.key()
             mask = state.textures.coord_replace & ((1 << len(units)) - 1)
             return ("point_sprite", f"replace{mask}") + atten
-        return atten or None
+        return atten + _point_scissor(state) or None
     if cls == TRIANGLE_CLASS:
         # (the offsets of the unfilled passes: their geometry stage offsets
         # the lines and points of a polygon as Mesa's offset stage does)
@@ -303,6 +304,8 @@ def _key(state, cls, renderer):
             flags += ("point_smooth_unfilled",)  # (unfilled_aapoint.glsl)
         if state.point_attenuation != (1.0, 0.0, 0.0) and GL_POINT_MODE in state.polygon_mode:
             flags += ("point_atten",)  # (the points of GL_POINT polygons: per-vertex sizes)
+        if GL_POINT_MODE in state.polygon_mode:
+            flags += _point_scissor(state)
         if outline_stipple_on(state, renderer):
             # (the outlines' stipple: unfilled_geometry.glsl with
             # outline_stipple_geometry.glsl)
@@ -316,8 +319,17 @@ def _key(state, cls, renderer):
     return None
 
 
+def _point_scissor(state):
+    """("point_scissor",) when GL 1.x points (snapped squares drawn as
+    sprites) are scissored: point_scissor_pars_fragment.glsl."""
+    return ("point_scissor",) if state.caps[GL_SCISSOR_TEST] and \
+        not native_points(state) else ()
+
+
 def _defines(value, key):
     lines = []
+    if "point_scissor" in value and (key.points or key.unfilled == GL_POINT_MODE):
+        lines.append("#define FF_POINT_SCISSOR 1")
     # (only filled polygons are stippled: not the unfilled pass's lines and points)
     if "polygon_stipple" in value and not key.unfilled:
         lines.append("#define FF_POLYGON_STIPPLE 1")
@@ -412,6 +424,9 @@ def stipple_viewport(renderer):
 
 def _upload(renderer, prog, key):
     s = renderer.state
+    if "point_scissor" in key.raster and (key.points or key.unfilled == GL_POINT_MODE):
+        end = float(renderer.frame_height - s.scissor_box[1])
+        prog.set("u_point_scissor_end", end, struct.pack("f", end))
     if "polygon_stipple" in key.raster and not key.unfilled:
         bits = s.polygon_stipple
         prog.set("u_polygon_stipple", bits, _stipple_rows(bits))

@@ -12,6 +12,9 @@
 #ifdef FF_POLYGON_STIPPLE
 #include <stipple_pars_fragment>
 #endif
+#ifdef FF_POINT_SCISSOR
+#include <point_scissor_pars_fragment>
+#endif
 
 #ifdef FF_ALPHA_TEST
 uniform float u_alpha_ref;  // (in 8 bits, as llvmpipe compares: fragment.py)
@@ -86,6 +89,9 @@ void main() {
 #endif
 #ifdef FF_POLYGON_STIPPLE
 #include <stipple_fragment>
+#endif
+#ifdef FF_POINT_SCISSOR
+#include <point_scissor_fragment>
 #endif
 #ifdef FF_PHONG
 #include <lighting_fragment>
