@@ -37,9 +37,8 @@ from .immediate import (ATTRIBUTE_TAGS, COLOR, EDGE, FOGCOORD, RECORD, SECONDARY
                         VERTEX, Assembler, emit_element, new_stream)
 from .primitives import PRIMITIVE_CLASS
 from .vertexdata import StaticSource
-from .constants import (
-    GL_COMPILE, GL_COMPILE_AND_EXECUTE, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT,
-)
+from .constants import GL_COMPILE, GL_COMPILE_AND_EXECUTE
+from .drawarrays import ELEMENT_TYPES
 
 # State methods GL never compiles into a list: they act when called.
 IMMEDIATE = frozenset({
@@ -51,8 +50,6 @@ IMMEDIATE = frozenset({
     "buffer_op", "buffer_query", "query_op",  # (glBeginQuery/glEndQuery are compiled)
     "get_pointer",
 })
-
-_ELEMENT_TYPES = (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT)
 
 
 # -- the items of a compiled list ---------------------------------------------
@@ -569,7 +566,7 @@ class ListRecorder:
             return self._compile_error(GL_INVALID_ENUM)
         if count < 0:
             return self._compile_error(GL_INVALID_VALUE)
-        if method == "draw_elements" and args[2] not in _ELEMENT_TYPES:
+        if method == "draw_elements" and args[2] not in ELEMENT_TYPES:
             return self._compile_error(GL_INVALID_VALUE)
         chunk = self.chunk
         if chunk.open is not None:

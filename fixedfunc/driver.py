@@ -15,6 +15,11 @@ it returns as ``state.driver``: nothing is wired into the state afterwards.
 state.py reaches the GL below through the members of :data:`INTERFACE`
 only (tests/test_driver.py checks its source).
 """
+import numpy as np
+
+from .constants import GL_COLOR_ARRAY
+from .primitives import PRIMITIVE_CLASS
+from .vertexdata import StreamSource
 
 
 class Driver:
@@ -49,6 +54,27 @@ class Driver:
         """Draw a display list's prebuilt geometry (a StaticSource); it may
         join a pending instanced draw."""
         raise NotImplementedError
+
+    def draw_arrays(self, mode, indices, indexed=False):
+        """Draw the enabled client arrays' elements ``indices`` as one
+        primitive of ``mode`` (a validated glDrawArrays, or glDrawElements:
+        ``indexed``, whose quads split as Mesa's indexed draws do), their
+        vertices fetched now."""
+        client = self.state.client
+        if not client.has_vertices:
+            return  # GL draws nothing without the vertex array (or generic array 0)
+        columns = client.columns(indices)
+        # Without an edge flag array every vertex takes the current edge flag
+        # (glArrayElement sets none).
+        edge_flags = client.edge_flags(indices)
+        if edge_flags is None and not self.state.asm.current_edge_flag():
+            edge_flags = np.zeros(len(indices), np.float32)
+        source = StreamSource(columns, [(int(mode), 0, len(indices))], quads_split_last=indexed,
+                              edge_flags=edge_flags)
+        # The color is a varying input of the draw only with the color array.
+        source.color_current = not client.enabled[GL_COLOR_ARRAY]
+        source.array_colors = not source.color_current
+        self.draw_now(PRIMITIVE_CLASS[mode], source)
 
     def clear(self, mask):
         """glClear of the buffers in ``mask``, after what is pending."""

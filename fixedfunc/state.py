@@ -22,19 +22,19 @@ from . import fragment  # (glAlphaFunc, glScissor, glStencil*, glBlend*, glLogic
 from . import evaluators  # (glMap*, glMapGrid*, glEvalCoord*, glEvalPoint*, glEvalMesh*, glGetMap*)
 from . import selection  # (glRenderMode, glSelectBuffer, the name stack)
 from . import feedback  # (glFeedbackBuffer, glPassThrough)
+from . import drawarrays  # (glDrawArrays, glDrawElements and their multi and range forms)
 from .arrays import ClientArrays
-from .buffers import BufferObjects, is_offset, offset_of
+from .buffers import BufferObjects
 from .dlist import DisplayLists, ListRecorder
 from .capabilities import (MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH,
                            MAX_TEXTURE_STACK_DEPTH)
 from .constants import (
-    CONSTANTS as C, GL_ACCUM_BUFFER_BIT, GL_ALWAYS, GL_BACK, GL_CCW, GL_COLOR_ARRAY,
-    GL_COLOR_BUFFER_BIT, GL_COLOR_MATERIAL, GL_CW, GL_DEPTH_BUFFER_BIT, GL_ELEMENT_ARRAY_BUFFER,
+    CONSTANTS as C, GL_ACCUM_BUFFER_BIT, GL_ALWAYS, GL_BACK, GL_CCW,
+    GL_COLOR_BUFFER_BIT, GL_COLOR_MATERIAL, GL_CW, GL_DEPTH_BUFFER_BIT,
     GL_EXTENSIONS, GL_FEEDBACK_BUFFER_POINTER, GL_FILL, GL_FLAT, GL_FRONT, GL_FRONT_AND_BACK,
     GL_LESS, GL_LINE, GL_MODELVIEW, GL_NEVER, GL_ONE, GL_PHONG_WIN, GL_POINT, GL_PROJECTION,
     GL_RENDERER, GL_SELECTION_BUFFER_POINTER, GL_SHADING_LANGUAGE_VERSION, GL_SMOOTH,
-    GL_STENCIL_BUFFER_BIT, GL_TEXTURE, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT,
-    GL_VENDOR, GL_VERSION, GL_ZERO,
+    GL_STENCIL_BUFFER_BIT, GL_TEXTURE, GL_VENDOR, GL_VERSION, GL_ZERO,
 )
 from .constants import enum_name
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE,
@@ -46,7 +46,6 @@ INDEX_BIT = 1 << 30  # glIndex's (the color index attribute)
 from .lighting import LightingState
 from .matrix import MatrixStack, f32
 from .primitives import PRIMITIVE_CLASS
-from .vertexdata import StreamSource
 
 # glGetString(GL_EXTENSIONS): what fixedfunc adds to GL 2.1.
 EXTENSIONS = "GL_WIN_phong_shading"
@@ -59,7 +58,6 @@ BLEND_FACTORS = frozenset(int(C[n]) for n in (
     "GL_CONSTANT_ALPHA", "GL_ONE_MINUS_CONSTANT_ALPHA", "GL_SRC_ALPHA_SATURATE"))
 CLEAR_BITS = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT
 FACES = (GL_FRONT, GL_BACK, GL_FRONT_AND_BACK)
-ELEMENT_TYPES = (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT)
 
 # Mesa's glReadPixels checks: what GL 2.1 defines, so the error matches even
 # where fixedfunc cannot (yet) deliver the pixels.
@@ -529,85 +527,6 @@ class State:
     def pop_client_attrib(self):
         self.client.pop()
 
-    def _draw_vertices(self, mode, indices, indexed=False):
-        """Draw the enabled arrays' elements ``indices`` as one primitive."""
-        if not self.client.has_vertices:
-            return  # GL draws nothing without the vertex array (or generic array 0)
-        columns = self.client.columns(indices)
-        # Without an edge flag array every vertex takes the current edge flag
-        # (glArrayElement sets none).
-        edge_flags = self.client.edge_flags(indices)
-        if edge_flags is None and not self.asm.current_edge_flag():
-            edge_flags = np.zeros(len(indices), np.float32)
-        source = StreamSource(columns, [(int(mode), 0, len(indices))], quads_split_last=indexed,
-                              edge_flags=edge_flags)
-        # The color is a varying input of the draw only with the color array.
-        source.color_current = not self.client.enabled[GL_COLOR_ARRAY]
-        source.array_colors = not source.color_current
-        self.driver.draw_now(PRIMITIVE_CLASS[mode], source)
-
-    def draw_arrays(self, mode, first, count):
-        if mode not in PRIMITIVE_CLASS:
-            return self.error(GL_INVALID_ENUM)
-        if count < 0:
-            return self.error(GL_INVALID_VALUE)
-        # A negative first is no GL error in Mesa; reading before the array
-        # is an IndexError here (see arrays.Array.fetch).
-        self._draw_vertices(mode, np.arange(first, first + count))
-
-    def multi_draw_arrays(self, mode, firsts, counts):
-        if mode not in PRIMITIVE_CLASS:
-            return self.error(GL_INVALID_ENUM)
-        if any(c < 0 for c in counts):
-            return self.error(GL_INVALID_VALUE)
-        for first, count in zip(firsts, counts):
-            self._draw_vertices(mode, np.arange(first, first + count))
-
-    def draw_elements(self, mode, count, type_, indices):
-        if mode not in PRIMITIVE_CLASS or type_ not in ELEMENT_TYPES:
-            return self.error(GL_INVALID_ENUM)
-        if count < 0:
-            return self.error(GL_INVALID_VALUE)
-        self._draw_vertices(mode, self.element_indices(count, type_, indices), indexed=True)
-
-    def element_indices(self, count, type_, indices):
-        """The ``count`` indices of a glDrawElements: the caller's, or read
-        from the GL_ELEMENT_ARRAY_BUFFER binding at the offset ``indices``."""
-        buf = self.buffers.bound[GL_ELEMENT_ARRAY_BUFFER]
-        if buf is not None and is_offset(indices):
-            offset, dtype = offset_of(indices), np.dtype(arrays.DTYPES[type_])
-            have = max(len(buf.data) - offset, 0) // dtype.itemsize
-            if have < count:
-                raise IndexError(f"glDrawElements: count is {count} but the element array "
-                                 f"buffer holds {have} indices from offset {offset}; "
-                                 "nothing was drawn")
-            return np.frombuffer(buf.data, dtype, count, offset).astype(np.int64)
-        picked = arrays.as_client_array(indices, type_).reshape(-1)
-        if isinstance(indices, (bytes, bytearray, memoryview)):
-            picked = picked.view(arrays.DTYPES[type_])
-        if len(picked) < count:
-            raise IndexError(f"glDrawElements: count is {count} but only {len(picked)} "
-                             "indices were given; nothing was drawn")
-        return picked[:count].astype(np.int64)
-
-    def draw_range_elements(self, mode, start, end, count, type_, indices):
-        """glDrawRangeElements: glDrawElements once Mesa's
-        _mesa_validate_DrawRangeElements has checked end >= start (indices
-        outside the range are drawn, as llvmpipe draws them)."""
-        if end < start:
-            return self.error(GL_INVALID_VALUE)
-        return self.draw_elements(mode, count, type_, indices)
-
-    def multi_draw_elements(self, mode, counts, type_, indices):
-        """glMultiDrawElements: Mesa checks every count, the mode and the type
-        first (_mesa_validate_MultiDrawElements), then draws each."""
-        if any(c < 0 for c in counts):
-            return self.error(GL_INVALID_VALUE)
-        if mode not in PRIMITIVE_CLASS or type_ not in ELEMENT_TYPES:
-            return self.error(GL_INVALID_ENUM)
-        for count, pointer in zip(counts, indices):
-            self.draw_elements(mode, count, type_, pointer)
-
     def array_element(self, i):
         """glArrayElement outside glBegin/glEnd: the attribute arrays set the
         current values (the vertex array, if on, has no effect)."""
@@ -618,26 +537,6 @@ class State:
         if self.client.generic_on:
             _generic_elements(self, values)
         self.asm.emit_element(values)
-
-    def compile_arrays(self, method, args):
-        """A glDrawArrays/glDrawElements met while compiling a list (the
-        recorder has checked it as Mesa does): its vertices, read now.
-        (mode, columns), or None when it draws nothing."""
-        if method == "draw_arrays":
-            mode, first, count = args
-            indices = np.arange(first, first + count)
-        else:
-            mode, count, type_, indices = args
-            indices = self.element_indices(count, type_, indices)
-        if not self.client.has_vertices or not len(indices):
-            return None
-        # Read now, converted as Mesa's display lists convert (vbo_save replays
-        # arrays element by element: GL 2.1's signed normalized rule).
-        columns = self.client.columns(indices, snorm=False)
-        flags = self.client.edge_flags(indices)  # (kept per vertex, as vbo_save keeps them)
-        if flags is not None:
-            columns["a_edgeflag"] = flags
-        return int(mode), columns
 
     # -- display lists ------------------------------------------------------
     def dispatch(self):
@@ -775,6 +674,7 @@ class State:
         self.driver.gl_flush()
 
 
+drawarrays.install(State)  # glDrawArrays, glDrawElements... (drawarrays.py)
 fragment.install(State)  # glAlphaFunc, glScissor, glStencil*, glBlend*, glLogicOp... (fragment.py)
 
 

@@ -2,11 +2,15 @@
 import ast
 import os
 
+import pytest
+
 import fixedfunc
 from fixedfunc import driver, state
 from fixedfunc.renderer import Renderer
 
-SOURCE = os.path.join(os.path.dirname(state.__file__), "state.py")
+# The state's modules that talk to the driver.
+SOURCES = [os.path.join(os.path.dirname(state.__file__), name)
+           for name in ("state.py", "drawarrays.py")]
 
 
 def _attributes(tree, base):
@@ -23,17 +27,18 @@ def _loads(tree, name):
             and isinstance(node.ctx, ast.Load)]
 
 
-def test_state_py_uses_only_the_driver_interface():
-    with open(SOURCE) as f:
+@pytest.mark.parametrize("source", SOURCES, ids=os.path.basename)
+def test_the_state_uses_only_the_driver_interface(source):
+    with open(source) as f:
         tree = ast.parse(f.read())
     used = _attributes(tree, "driver")
     driver_locals = [(n.attr, n.lineno) for n in ast.walk(tree)
                      if isinstance(n, ast.Attribute) and isinstance(n.value, ast.Name)
                      and n.value.id == "driver"]
-    assert used and driver_locals  # (the scan sees the state's calls)
+    assert used  # (the scan sees the state's calls)
     outside = sorted({(a, line) for a, line in used + driver_locals
                       if a not in driver.INTERFACE})
-    assert not outside, f"state.py uses what the Driver interface lacks: {outside}"
+    assert not outside, f"{source} uses what the Driver interface lacks: {outside}"
     # ...and never the renderer or the context behind it.
     assert not _loads(tree, "renderer") and not _loads(tree, "context")
 
