@@ -351,7 +351,7 @@ class Chunk(Item):
                 state.error(code)
             # (a prebuilt chunk sets no edge flag: its vertices take the
             # current one, which draw_list reads where it matters)
-            state.renderer.draw_list(chunk.cls, chunk.static)
+            state.driver.draw_list(chunk.cls, chunk.static)
             for record in chunk.finals:
                 asm.stream.extend(record)
             return
@@ -360,7 +360,7 @@ class Chunk(Item):
         # draws whatever they hold (vbo_save), so they split as those do.
         replay_alone = asm.mode is None and chunk.draws
         if replay_alone:
-            state.renderer.flush()
+            state.driver.flush()
             asm.reset_format()  # FLUSH_FOR_DRAW, as the list's vertices are drawn
         first_segment = len(asm.segments)
         records = chunk.records
@@ -374,7 +374,7 @@ class Chunk(Item):
             asm.note_list_segments(first_segment, chunk.segment_current,
                                    chunk.segment_secondary_current)
         if replay_alone and asm.mode is None:
-            state.renderer.flush(list_draw=True)
+            state.driver.flush(list_draw=True)
             asm.reset_format()  # (what the replay did to the model is no vbo_exec format)
 
     def release(self):
@@ -421,7 +421,7 @@ class ArraysItem(Item):
         if state.asm.mode is not None:
             return state.error(GL_INVALID_OPERATION)
         self.source.edge_flag = 1.0 if state.asm.current_edge_flag() else 0.0
-        state.renderer.draw_now(self.cls, self.source)
+        state.driver.draw_now(self.cls, self.source)
 
     def release(self):
         self.source.release()
@@ -468,7 +468,7 @@ class ListRecorder:
     def _close_chunk(self):
         chunk = self.chunk
         if chunk.events or len(self.stream) // RECORD > chunk.start:
-            chunk.compile(self.state.renderer.mgl, self.stream[chunk.start * RECORD:], self.state)
+            chunk.compile(self.state.driver.mgl, self.stream[chunk.start * RECORD:], self.state)
             self.items.append(chunk)
         self._open_chunk()
 
@@ -580,7 +580,7 @@ class ListRecorder:
         if compiled is not None:
             self._close_chunk()
             mode, columns = compiled
-            self.items.append(ArraysItem(self.state.renderer.mgl, mode, columns))
+            self.items.append(ArraysItem(self.state.driver.mgl, mode, columns))
         if self.execute:
             getattr(self._target(), method)(*args)
 
@@ -683,7 +683,7 @@ class DisplayLists:
     def delete(self, first, count):
         if count < 0:
             return self.state.error(GL_INVALID_VALUE)
-        self.state.renderer.flush()  # (pending instances may draw what goes: draw_list)
+        self.state.driver.flush()  # (pending instances may draw what goes: draw_list)
         for name in range(first, first + count):
             lst = self.lists.pop(name, None)
             if lst is not None:
@@ -706,8 +706,8 @@ class DisplayLists:
 
     def finish_compile(self, recorder):
         old = self.lists.get(recorder.name)
-        if old is not None and self.state.renderer.instances is not None:
-            self.state.renderer.flush()  # (what it replaces may be pending: draw_list)
+        if old is not None and self.state.driver.instances is not None:
+            self.state.driver.flush()  # (what it replaces may be pending: draw_list)
         self.lists[recorder.name] = CompiledList(recorder.items)
         self.highest = max(self.highest, recorder.name)
         if old is not None and old is not self.lists[recorder.name]:
@@ -725,7 +725,7 @@ class DisplayLists:
         chunk = lst.chunk
         if chunk is not None and self.state.asm.mode is None:  # (_run_chunk, straight)
             state = self.state
-            state.renderer.draw_list(chunk.cls, chunk.static)
+            state.driver.draw_list(chunk.cls, chunk.static)
             state.asm.append_current(lst.finals)
             return True
         self.depth += 1

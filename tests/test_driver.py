@@ -10,7 +10,7 @@ from fixedfunc.renderer import Renderer
 
 # The state's modules that talk to the driver.
 SOURCES = [os.path.join(os.path.dirname(state.__file__), name)
-           for name in ("state.py", "drawarrays.py")]
+           for name in ("state.py", "drawarrays.py", "dlist.py")]
 
 
 def _attributes(tree, base):
