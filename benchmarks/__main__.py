@@ -71,8 +71,15 @@ CASES = {c.name: c for c in (
 )}
 # first_frame's configurations: Mesa's shader disk cache in a fresh folder
 # (the first run cold, the second warm), or off.  Both sides' drivers use it.
-LATENCY_CONFIGS = {"Mesa shader cache on": {},
-                   "MESA_SHADER_CACHE_DISABLE=true": {"MESA_SHADER_CACHE_DISABLE": "true"}}
+# fixedfunc's program cache (programcache.py) off, or in a fresh folder of
+# its own beside Mesa's (PROGRAM_CACHE); it needs Mesa's on (the binaries).
+PROGRAM_CACHE = "(a fresh folder)"
+LATENCY_CONFIGS = {"Mesa shader cache on": {"FIXEDFUNC_PROGRAM_CACHE": "0"},
+                   "Mesa shader cache on, fixedfunc program cache on": {
+                       "FIXEDFUNC_PROGRAM_CACHE": PROGRAM_CACHE},
+                   "MESA_SHADER_CACHE_DISABLE=true": {"MESA_SHADER_CACHE_DISABLE": "true",
+                                                      "FIXEDFUNC_PROGRAM_CACHE": "0"}}
+QUICK_CONFIG = "Mesa shader cache on"  # (--quick's one)
 SIDES = ("fixedfunc", "mesa")
 
 
@@ -137,7 +144,10 @@ def _latency(case, rounds, backends, workdir, progress, configs):
         for name, extra in configs.items():
             for side in (SIDES if r % 2 == 0 else SIDES[::-1]):
                 cache = tempfile.mkdtemp(prefix="cache-", dir=workdir)
-                env = _child_env(workdir, dict(extra, MESA_SHADER_CACHE_DIR=cache))
+                run_env = dict(extra, MESA_SHADER_CACHE_DIR=cache)
+                if run_env.get("FIXEDFUNC_PROGRAM_CACHE") == PROGRAM_CACHE:
+                    run_env["FIXEDFUNC_PROGRAM_CACHE"] = os.path.join(cache, "fixedfunc")
+                env = _child_env(workdir, run_env)
                 for temp in ("cold", "warm"):
                     progress.running(f"round {r + 1} first frame {side} {temp}")
                     outdir = os.path.join(workdir, f"latency-{r}-{side}-{temp}")
@@ -146,10 +156,11 @@ def _latency(case, rounds, backends, workdir, progress, configs):
                                  env=env, tag=f"-lat{r}")["results"][0]
                     entry = out.setdefault(name, {}).setdefault(side, {}).setdefault(
                         temp, {"first_frame_s": [], "cpu_s": [], "context_s": [],
-                               "blank": False})
+                               "disk_hits": [], "blank": False})
                     entry["first_frame_s"].append(res["spawn_to_first_frame_s"])
                     entry["cpu_s"].append(res["cpu_to_first_frame_s"])
                     entry["context_s"].append(res["spawn_to_context_s"])
+                    entry["disk_hits"].append((res.get("stats") or {}).get("disk_hits"))
                     entry["blank"] |= res["blank"]
                     progress.step(f"round {r + 1} first frame {side} {temp}")
     for config in out.values():
@@ -175,7 +186,7 @@ def run(args):
     # process per case and side, so that no case inherits another's state.
     groups = ([cases] if cases else []) if args.quick else [[c] for c in cases]
     rounds_of = [min(rounds, g[0].max_rounds or rounds) for g in groups]
-    configs = ({k: v for k, v in LATENCY_CONFIGS.items() if not v} if args.quick
+    configs = ({QUICK_CONFIG: LATENCY_CONFIGS[QUICK_CONFIG]} if args.quick
                else LATENCY_CONFIGS)
     progress = Progress(2 * sum(rounds_of) + rounds * len(latency) * len(configs) * 4)
     # (one process first, so that the bytecode cache is warm for every run)

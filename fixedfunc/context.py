@@ -302,9 +302,14 @@ class Context:
         """Counters: ``programs`` cached, ``compiles`` (cache misses) and
         ``hits`` of the program cache, ``uploads`` (uniform writes) and
         ``redundant_uploads`` (writes skipped: the uniform held those bytes
-        already) of the generated programs, ``batches`` and ``draws``."""
+        already) of the generated programs, ``batches`` and ``draws``; of
+        the on-disk program cache (programcache.py; all 0 while it is off)
+        ``disk_hits`` (programs loaded from their binaries), ``disk_misses``
+        (no entry), ``disk_rejected`` (an entry refused: corrupt, stale or
+        not linking; compiled and written again) and ``disk_writes``."""
         r = self.renderer
         programs = r.programs.values()
+        disk = r.programs.disk
         return {
             "programs": len(r.programs),
             "hits": r.programs.hits,
@@ -313,6 +318,10 @@ class Context:
             "redundant_uploads": sum(p.redundant for p in programs),
             "batches": r.batches,
             "draws": r.draws,
+            "disk_hits": disk.hits if disk else 0,
+            "disk_misses": disk.misses if disk else 0,
+            "disk_rejected": disk.rejected if disk else 0,
+            "disk_writes": disk.writes if disk else 0,
         }
 
     @property

@@ -11,6 +11,7 @@ GLSL comes from the chunks in ``shaders/`` (shipped as ``fixedfunc.shaders``):
 a template per stage that is mostly ``#include <chunk>`` lines, preceded by a
 ``#define`` block generated from the key, one line per feature.
 """
+import os
 import re
 from collections import namedtuple
 from importlib import resources
@@ -249,6 +250,7 @@ def attributes(key):
 
 _INCLUDE = re.compile(r"^[ \t]*#include\s+<([\w.]+)>[ \t]*$", re.M)
 _chunk_cache = {}
+_chunk_files = {}  # name -> the text read from its file (a chunk replaced in the cache is not)
 
 
 def package_data_dir(package, folder, probe):
@@ -285,7 +287,7 @@ def load_chunk(name):
     if name not in _chunk_cache:
         path = _shader_dir().joinpath(name + ".glsl")
         try:
-            _chunk_cache[name] = path.read_text(encoding="utf-8")
+            _chunk_cache[name] = _chunk_files[name] = path.read_text(encoding="utf-8")
         except FileNotFoundError:
             raise ShaderCompileError(f"no GLSL chunk named {name!r} in shaders/") from None
     return _chunk_cache[name]
@@ -413,6 +415,7 @@ class ProgramBase:
     program (glsl.Variant)."""
 
     uploads = 0  # uniform writes made (ctx.stats)
+    binary = None  # (format, bytes) where loaded from the disk cache (programcache.py)
     raw = None  # rawgl.RawGL: mat4 arrays written only as far as a draw needs (set)
     redundant = 0  # writes skipped: a new serial, but the bytes it last wrote
 
@@ -449,7 +452,11 @@ class ProgramBase:
         coverage attribute that every later smooth draw adds (README, Lines).
         A new link gives the driver new shader objects; it keeps the
         locations and clears the uniforms, so everything is uploaded again."""
-        raw.glLinkProgram(self.mgl.glo)
+        if self.binary is not None:  # (its stand-in's shader is attached: programcache.py)
+            fmt, data = self.binary
+            raw.glProgramBinary(self.mgl.glo, fmt, data, len(data))
+        else:
+            raw.glLinkProgram(self.mgl.glo)
         self.uploaded.clear()
         self.written.clear()
         self._relinked()
@@ -466,18 +473,26 @@ class ProgramBase:
 class Program(ProgramBase):
     """A compiled program and what the renderer needs to feed it."""
 
-    def __init__(self, mgl, key, matrix_slots, varyings=None):
+    def __init__(self, mgl, key, matrix_slots, varyings=None, disk=None):
         """``varyings``: the vertex stage alone, its outputs of those names
-        captured by transform feedback (feedback.py)."""
-        vs, gs, fs = compose(key, matrix_slots)
-        try:
-            if varyings:
-                self.mgl = mgl.program(vertex_shader=vs, varyings=varyings)
-            else:
-                self.mgl = mgl.program(vertex_shader=vs, geometry_shader=gs, fragment_shader=fs)
-        except Exception as exc:  # moderngl raises a plain Error
-            sources = {"vertex": vs, "geometry": gs, "fragment": fs}
-            raise ShaderCompileError(format_compile_error(str(exc), sources, key)) from None
+        captured by transform feedback (feedback.py).  ``disk``: the
+        on-disk cache (programcache.DiskCache) to load it from or save it to."""
+        entry = disk.entry(key, matrix_slots) if disk is not None and not varyings else None
+        loaded = disk.load(entry) if entry is not None else None
+        if loaded is not None:
+            self.mgl, has_geometry, self.binary = loaded
+        else:
+            vs, gs, fs = compose(key, matrix_slots)
+            try:
+                if varyings:
+                    self.mgl = mgl.program(vertex_shader=vs, varyings=varyings)
+                else:
+                    self.mgl = mgl.program(vertex_shader=vs, geometry_shader=gs,
+                                           fragment_shader=fs)
+            except Exception as exc:  # moderngl raises a plain Error
+                sources = {"vertex": vs, "geometry": gs, "fragment": fs}
+                raise ShaderCompileError(format_compile_error(str(exc), sources, key)) from None
+            has_geometry = gs is not None and not varyings
         self.key = key
         self.attributes = attributes(key)
         # Locations of the attributes the linker kept (for constant values).
@@ -493,9 +508,11 @@ class Program(ProgramBase):
         self.uploaded = {}  # uniform name -> serial/value last written
         self.written = {}  # uniform name -> the bytes last written
         self.vaos = {}
-        self.has_geometry = gs is not None and not varyings
+        self.has_geometry = has_geometry
         self.smooth_drawn = False  # (see ProgramBase.relink)
         self._relinked()
+        if entry is not None and loaded is None:
+            disk.store(entry, self.mgl, has_geometry)
 
     def _relinked(self):
         for name in self.mgl:  # each unit's sampler reads the texture unit of its number
@@ -529,7 +546,11 @@ class ProgramCache:
         self._last_key = None
         self._last = None
         self.hits = 0
-        self.compiles = 0
+        self.compiles = 0  # (programs built: compiled, or loaded from the disk cache)
+        self.disk = None  # (the on-disk cache, where FIXEDFUNC_PROGRAM_CACHE is set)
+        if raw is not None and os.environ.get("FIXEDFUNC_PROGRAM_CACHE"):
+            from .programcache import DiskCache, cache_dir
+            self.disk = DiskCache(mgl, raw, cache_dir())
 
     def get(self, key):
         if key == self._last_key:
@@ -538,7 +559,9 @@ class ProgramCache:
         program = self._programs.get(key)
         if program is None:
             program = Program(self._mgl, key,
-                              self.instance_slots if key.palette == 2 else self.matrix_slots)
+                              self.instance_slots if key.palette == 2 else self.matrix_slots,
+                              disk=self.disk if self.disk is not None and self.disk.enabled
+                              else None)
             program.raw = self.raw
             self.compiles += 1
             self._programs[key] = program

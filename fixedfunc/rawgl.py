@@ -103,6 +103,15 @@ _SIGNATURES = {
     "glSamplerParameterf": (None, c_uint, c_uint, c_float),
     "glSamplerParameterfv": (None, c_uint, c_uint, c_void_p),
 }
+# Entry points a context may lack (None then): program binaries (GL 4.1,
+# GL_ARB_get_program_binary), for the on-disk program cache (programcache.py).
+_OPTIONAL = {
+    "glGetProgramiv": (None, c_uint, c_uint, c_void_p),
+    "glGetProgramBinary": (None, c_uint, c_int, c_void_p, c_void_p, c_void_p),
+    "glProgramBinary": (None, c_uint, c_uint, c_void_p, c_int),
+    "glGetUniformLocation": (c_int, c_uint, ctypes.c_char_p),
+    "glGetAttribLocation": (c_int, c_uint, ctypes.c_char_p),
+}
 
 
 class RawGL:
@@ -115,6 +124,9 @@ class RawGL:
                 raise RuntimeError(f"the GL context does not provide {name}")
             proto = ctypes.CFUNCTYPE(restype, *argtypes)
             setattr(self, name, proto(addr))
+        for name, (restype, *argtypes) in _OPTIONAL.items():
+            addr = get_proc_address(name)
+            setattr(self, name, ctypes.CFUNCTYPE(restype, *argtypes)(addr) if addr else None)
 
     def get_integers(self, pname, count=1):
         out = (c_int * max(count, 4))()
