@@ -891,7 +891,10 @@ def glMateriali(face, pname, param):
 
 
 def glMaterialfv(face, pname, params):
-    _s.material(face, pname, _seq(params))
+    s = _s
+    if s.__class__ is _State and s.material_color(face, pname, params):
+        return  # (a color, outside glBegin/glEnd, not compiling: in one step)
+    s.material(face, pname, _seq(params))
 
 
 def glMaterialiv(face, pname, params):
@@ -1269,6 +1272,7 @@ del _t
 # -- glRect ------------------------------------------------------------------------
 from .dlist import ListRecorder as _ListRecorder  # noqa: E402
 from .state import InsideBeginEnd as _InsideBeginEnd  # noqa: E402
+from .state import State as _State  # noqa: E402
 
 
 def glRectf(x1, y1, x2, y2):

@@ -442,11 +442,12 @@ class Assembler:
         if self._fmt_segment == len(self.segments) and nrec - self._fmt_record <= 16:
             # Only records outside glBegin/glEnd since the model last ran (list
             # calls in a row): of them the reset keeps only the newest color.
-            stream = self.stream
-            start = self._fmt_record * RECORD
-            color = _gap_summary(stream, start, nrec * RECORD)[2]
-            if color is not None:
-                self._color_before = tuple(stream[start + color + 1:start + color + RECORD])
+            if nrec != self._fmt_record:
+                stream = self.stream
+                start = self._fmt_record * RECORD
+                color = _gap_summary(stream, start, nrec * RECORD)[2]
+                if color is not None:
+                    self._color_before = tuple(stream[start + color + 1:start + color + RECORD])
             self._fmt_record = nrec
             self.flushed = False
             self.material_color = self._color_before

@@ -357,6 +357,36 @@ class Renderer(Driver):
         s = self.state
         asm = self.asm
         pending = self.instances
+        if pending is not None and pending.source is source:
+            # The same geometry again with nothing appended to the stream
+            # since the last call (no new current values: the same length, no
+            # reset) and the projection as it was: what the full path below
+            # reads is what it read then, but the modelview and the material.
+            stream_at, proj = pending.stream_at, s.projection
+            if (stream_at[0] == len(asm.stream) and stream_at[1] == asm.resets
+                    and stream_at[2] == proj.serial and stream_at[3] == proj.flags
+                    and len(pending.modelviews) < self.max_instances
+                    and not asm.segments and not self.bitmaps):
+                material = None
+                if s.caps[GL_LIGHTING]:
+                    lt = s.lighting
+                    if self._mat_snap_for != lt.material_serial:
+                        front, back = lt.materials
+                        self._mat_snap = tuple(front.props) + tuple(back.props)
+                        self._mat_snap_for = lt.material_serial
+                    material = self._mat_snap
+                    shininess = pending.shininess
+                    if (material[4] != shininess[0] or material[9] != shininess[1]
+                            or shininess[2] != (s.caps[GL_COLOR_MATERIAL]
+                                                and asm.color_set_since_freeze)):
+                        material = False  # (the full path draws the pending ones)
+                if material is not False:
+                    asm.reset_format()  # FLUSH_FOR_DRAW
+                    pending.modelviews.append(s.modelview.snapshot())
+                    pending.projections.append(pending.projections[-1])
+                    pending.materials.append(material)
+                    pending.colors.append(pending.colors[-1])
+                    return
         # (while instances of ``source`` are pending, what lets it be drawn
         # so holds: each change of it draws them first)
         if pending is None or pending.source is not source:
@@ -401,6 +431,8 @@ class Renderer(Driver):
         pending.projections.append(projection)
         pending.materials.append(material)
         pending.colors.append(None if "a_color" in source.present else self._current_color)
+        proj = s.projection
+        pending.stream_at = (len(asm.stream), asm.resets, proj.serial, proj.flags)
 
     def _current_columns(self, source):
         """The current values the draw of ``source`` reads as constants (the
@@ -474,17 +506,16 @@ class Renderer(Driver):
             # property varies when its values differ, -0.0 and 0.0 counting as
             # one: lit colors are sums of products clamped, which no sign of
             # zero changes)
-            distinct = list({id(m): m for m in materials}.values())
-            for i, values in enumerate(zip(*distinct)) if len(distinct) > 1 else ():
-                if values.count(values[0]) != len(values):  # (unchanged ones: identical)
+            for i, values in enumerate(zip(*materials)) if n > 1 else ():
+                if values.count(values[0]) != n:  # (unchanged ones: identical)
                     varying |= 1 << i
                     names.append((f"a_mat{i}", 4))
                     if len(first[i]) == 4:
-                        column = np.array([m[i] for m in materials], np.float32)
+                        column = np.array(values, np.float32)
                     else:  # (the shininess: (s, 0, 0, 1), as _constants gives it)
                         column = np.zeros((n, 4), np.float32)
                         column[:, 3] = 1.0
-                        column[:, :1] = [m[i] for m in materials]
+                        column[:, :1] = values
                     columns.append(column)
             if tuple(lt.materials[0].props) + tuple(lt.materials[1].props) != first:
                 # The material of the instances, not the one current now: the
@@ -1088,7 +1119,7 @@ class _Instances:
     user clip planes are on), and per call the matrices and the material."""
 
     __slots__ = ("cls", "source", "current", "shininess", "clipping", "serial",
-                 "modelviews", "projections", "materials", "colors")
+                 "modelviews", "projections", "materials", "colors", "stream_at")
 
     def __init__(self, cls, source, current, shininess, clipping, state):
         self.cls, self.source, self.current = cls, source, current

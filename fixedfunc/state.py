@@ -213,6 +213,18 @@ class State:
                                                    and not values):
             driver.flush()
 
+    def material_color(self, face, pname, params):
+        """glMaterialfv's params as given (gl.py), for a color of four numbers
+        with GL_COLOR_MATERIAL off and nothing waiting to be drawn: material()'s
+        effect with no _seq copy first (a glMaterialfv per object is frequent).
+        False, having changed nothing, where material() must run."""
+        asm = self.asm
+        if asm.segments or self.renderer.bitmaps or \
+                not self.lighting.store_color(face, pname, params):
+            return False
+        asm.outside_attribute(MATERIAL_BIT)
+        return True
+
     def material(self, face, pname, params):
         """glMaterial outside glBegin/glEnd: for vbo_exec an attribute (it
         joins the vertex format), no FLUSH_VERTICES."""

@@ -5,6 +5,8 @@ the lighting values once per change of the lighting state (its serial).
 Where Mesa precomputes a value on the CPU (normalized light directions, the
 infinite half vector, cos(cutoff)), so does this module, the same way.
 """
+import functools
+import operator
 import struct
 
 import numpy as np
@@ -14,6 +16,9 @@ from .lighting import (AMBIENT, DIFFUSE, EMISSION, SHININESS, SPECULAR)
 
 
 _MAT4 = struct.Struct("16f")
+_FLAGS = operator.attrgetter("flags")
+_KIND = operator.attrgetter("type", "flags", "_inv_flags")  # (with _inv: how u_normal is formed)
+_INV = operator.attrgetter("_inv")
 
 
 _S9 = struct.Struct("9f")
@@ -83,9 +88,10 @@ def slot_matrices(modelviews, projections, max_slots, lighting):
     k = len(modelviews)
     if k == 1:
         return single_slot_matrices(modelviews[0], projections[0], lighting)
-    mvs = [matrix.snapshot(m) for m in modelviews]
+    analysed = matrix.Analysed
+    mvs = [m if m.__class__ is analysed else matrix.snapshot(m) for m in modelviews]
     first = projections[0]
-    if all(p is first for p in projections):  # (usually: one projection for all)
+    if len(set(map(id, projections))) == 1:  # (usually: one projection for all)
         ps = [matrix.snapshot(first)]
     else:
         ps = [matrix.snapshot(m) for m in projections]
@@ -103,9 +109,8 @@ def _normals_bytes(mvs, mv_bytes):
     """u_normal[] packed: at once where every slot's modelview has the same
     upper 3x3 bits and analysis (objects placed by glTranslate alone)."""
     first = mvs[0]
-    kind = first.type, first.flags, first._inv_flags
-    if kind[0] in _AFFINE and first._inv is None and all(
-            m._inv is None and (m.type, m.flags, m._inv_flags) == kind for m in mvs):
+    if first.type in _AFFINE and len(set(map(_KIND, mvs))) == 1 \
+            and list(map(_INV, mvs)).count(None) == len(mvs):
         rows = np.frombuffer(mv_bytes, np.uint32).reshape(len(mvs), 16)[:, :11]
         if (rows == rows[0]).all():
             return normal_bytes(first, mv_bytes, 0) * len(mvs)
@@ -143,7 +148,11 @@ def _products(ps, mvs, mv_bytes):
     full = three + terms[3]
     if len(ps) == 1:
         p_flags = ps[0].flags
-        affine = [not (p_flags | m.flags) & matrix.NOT_3D for m in mvs]
+        flags = set(map(_FLAGS, mvs))
+        if not (p_flags | functools.reduce(operator.or_, flags)) & matrix.NOT_3D:
+            affine = (True,)  # (all: no flag of any outside 3D)
+        else:
+            affine = [not (p_flags | m.flags) & matrix.NOT_3D for m in mvs]
     else:
         affine = [not (p.flags | m.flags) & matrix.NOT_3D for p, m in zip(ps, mvs)]
     if all(affine):  # (the usual case: in place, no selection)
