@@ -131,14 +131,15 @@ def _copied(mode, n):
     return min(n, 2)  # GL_LINE_LOOP, GL_TRIANGLE_FAN, GL_POLYGON: the first and the last
 
 
-def _gap_summary(stream, start, end):
+def _gap_summary(stream, start, end, records=None):
     """What the format model reads of records [start, end) of ``stream``
     outside glBegin/glEnd (Assembler._sync_gap, reset_format): the bits of
     their tags, how many are vertices, the offset of the last color (or
     None).  Cached by the records' bytes: between list calls they are the
     same few again and again (a list's final values, which append_current
     issues anew)."""
-    records = stream[start:end].tobytes()
+    if records is None:  # (or the records' bytes, given)
+        records = stream[start:end].tobytes()
     summary = _GAP_SUMMARIES.get(records)
     if summary is None:
         gap = held = 0
@@ -816,7 +817,18 @@ class Assembler:
         if (n and self._fmt_record * RECORD == len(stream) and not self.segments
                 and self.color_frozen_at is None and len(stream) > n
                 and stream[-n:].tobytes() == records):
-            self._fmt_record -= n // RECORD
+            if (self.fmt or self.fmt_count or self.fmt_need or self.flushed
+                    or self._fmt_pending is not None):
+                self._fmt_record -= n // RECORD
+                return
+            # The model is as a reset left it (FLUSH_FOR_DRAW, no flush
+            # since): the records take it where _sync_gap would, now.
+            start = len(stream) - n
+            gap, held, color = _gap_summary(stream, start, len(stream), records)
+            if color is not None:
+                self._color_before = tuple(stream[start + color + 1:start + color + RECORD])
+            self.fmt = gap
+            self.fmt_count = held if gap & 1 else 0
         else:
             stream.frombytes(records)
 
