@@ -814,8 +814,9 @@ class Assembler:
         the same, and the stream does not grow by a record per list call."""
         stream = self.stream
         n = len(records) // 8
-        if (n and self._fmt_record * RECORD == len(stream) and not self.segments
-                and self.color_frozen_at is None and len(stream) > n
+        end = len(stream)
+        if (n and self._fmt_record * RECORD == end and not self.segments
+                and self.color_frozen_at is None and end > n
                 and stream[-n:].tobytes() == records):
             if (self.fmt or self.fmt_count or self.fmt_need or self.flushed
                     or self._fmt_pending is not None):
@@ -823,9 +824,10 @@ class Assembler:
                 return
             # The model is as a reset left it (FLUSH_FOR_DRAW, no flush
             # since): the records take it where _sync_gap would, now.
-            start = len(stream) - n
-            gap, held, color = _gap_summary(stream, start, len(stream), records)
+            gap, held, color = (_GAP_SUMMARIES.get(records)
+                                or _gap_summary(stream, end - n, end, records))
             if color is not None:
+                start = end - n
                 self._color_before = tuple(stream[start + color + 1:start + color + RECORD])
             self.fmt = gap
             self.fmt_count = held if gap & 1 else 0

@@ -272,17 +272,14 @@ class LightingState:
         waits to be drawn (State.material): its effect in fewer steps, a
         glMaterialfv per object being frequent.  False where material()
         must run (any other call, bad values: it reports them)."""
-        if type(params) not in (list, tuple) or len(params) < 4:
+        if params.__class__ is not tuple and params.__class__ is not list:
             return False
         try:
-            targets = _COLOR_TARGETS.get((face, pname))
-        except TypeError:
-            return False
-        if targets is None or self.state.caps[0x0B57]:  # GL_COLOR_MATERIAL
-            return False
-        try:
-            values = _S4.unpack(_S4.pack(*params[:4]))
-        except (struct.error, OverflowError, TypeError):
+            targets = _COLOR_TARGETS[face, pname]
+            values = _S4.unpack(_S4.pack(*params) if len(params) == 4 else _S4.pack(*params[:4]))
+        except (KeyError, struct.error, OverflowError, TypeError):
+            return False  # (not a color, unhashable arguments, fewer or bad values)
+        if self.state.caps[0x0B57]:  # GL_COLOR_MATERIAL
             return False
         materials = self.materials
         for f, p in targets:

@@ -39,6 +39,8 @@ IDENTITY = (1.0, 0.0, 0.0, 0.0,
 _F32 = struct.Struct("f")
 _S3, _S4, _S8, _S9, _S12 = (struct.Struct(f"{n}f") for n in (3, 4, 8, 9, 12))
 _S6, _S16, _S36, _S64 = (struct.Struct(f"{n}f") for n in (6, 16, 36, 64))
+_S3_pack, _S3_unpack, _S4_pack, _S4_unpack = _S3.pack, _S3.unpack, _S4.pack, _S4.unpack
+_S8_pack, _S8_unpack = _S8.pack, _S8.unpack
 
 
 def f32(x):
@@ -693,6 +695,12 @@ def analysed(m, flags=FLAG_GENERAL | DIRTY, mtype=MATRIX_GENERAL, inv=None, inv_
     return flags & ~(DIRTY_FLAGS | DIRTY_TYPE), mtype, inv, inv_flags
 
 
+# MatrixStack.snapshot's shortcut: a rotation, maybe translated, stale in
+# type and inverse only (no DIRTY_FLAGS, no other geometry flag).
+_STEADY_MASK = DIRTY | FLAGS_GEOMETRY
+_STEADY = DIRTY_TYPE | DIRTY_INVERSE | FLAG_ROTATION | FLAG_TRANSLATION
+
+
 def inverse_of(m, mtype, inv, inv_flags):
     """The inverse Mesa holds for an analysed matrix (the identity where it
     found the matrix singular)."""
@@ -842,9 +850,22 @@ class MatrixStack:
         """The matrix as the draw being issued now sees it, copied: analysed
         (as Mesa's state validation analyses the modelview), or not (the
         projection: Mesa 22 analyses it only for user clip planes)."""
-        if analyse and self.flags & DIRTY:
-            self.flags, self.type, self.inv, self.inv_flags = analysed(
-                self.top, self.flags, self.type, self.inv, self.inv_flags)
+        flags = self.flags
+        if analyse and flags & DIRTY:
+            if flags & _STEADY_MASK | FLAG_TRANSLATION == _STEADY:
+                # A rotation (and translation) whose type and inverse are
+                # stale, glTranslate after an analysis the usual way: what
+                # analysed() finds, without its calls (_analyse_from_flags:
+                # 2D or 3D by the entries below; _singular: never singular).
+                m = self.top
+                self.type = MATRIX_2D if (m[8] == 0.0 and m[9] == 0.0 and m[2] == 0.0
+                                          and m[6] == 0.0 and m[10] == 1.0
+                                          and m[14] == 0.0) else MATRIX_3D
+                self.inv, self.inv_flags = None, flags
+                self.flags = flags & ~(FLAG_SINGULAR | DIRTY)
+            else:
+                self.flags, self.type, self.inv, self.inv_flags = analysed(
+                    self.top, flags, self.type, self.inv, self.inv_flags)
         out = self._snap
         if out is not None and self._snap_for == (self.serial, self.flags):
             return out  # unchanged since the last draw (readers do not change it)
@@ -884,32 +905,33 @@ class MatrixStack:
         self.serial += 1
 
     def translate(self, x, y, z):
-        """top @ T(x, y, z): only the last column changes."""
+        """top @ T(x, y, z): only the last column changes (the entries in
+        locals: a glTranslate per object is frequent)."""
         m = self.top
         try:
-            x, y, z = _S3.unpack(_S3.pack(x, y, z))
+            x, y, z = _S3_unpack(_S3_pack(x, y, z))
         except struct.error:
             raise _not_numbers(x, y, z) from None
+        m0, m1, m2, m3, m4, m5, m6, m7, m8, m9, m10, m11, m12, m13, m14, m15 = m
         if z == 0.0:
             # Adding a product with a zero argument (+-0, or NaN) is exact:
             # left to double arithmetic, one rounding stage fewer each.
             if y == 0.0:
-                p = _S4.unpack(_S4.pack(m[0] * x, m[1] * x, m[2] * x, m[3] * x))
-                s = (p[0] + m[4] * y, p[1] + m[5] * y, p[2] + m[6] * y, p[3] + m[7] * y)
+                s0, s1, s2, s3 = _S4_unpack(_S4_pack(m0 * x, m1 * x, m2 * x, m3 * x))
+                s0, s1, s2, s3 = s0 + m4 * y, s1 + m5 * y, s2 + m6 * y, s3 + m7 * y
             else:
-                p = _S8.unpack(_S8.pack(m[0] * x, m[1] * x, m[2] * x, m[3] * x,
-                                        m[4] * y, m[5] * y, m[6] * y, m[7] * y))
-                s = _S4.unpack(_S4.pack(p[0] + p[4], p[1] + p[5], p[2] + p[6], p[3] + p[7]))
-            m[12:16] = _S4.unpack(_S4.pack((s[0] + m[8] * z) + m[12], (s[1] + m[9] * z) + m[13],
-                                           (s[2] + m[10] * z) + m[14], (s[3] + m[11] * z) + m[15]))
+                p0, p1, p2, p3, p4, p5, p6, p7 = _S8_unpack(_S8_pack(
+                    m0 * x, m1 * x, m2 * x, m3 * x, m4 * y, m5 * y, m6 * y, m7 * y))
+                s0, s1, s2, s3 = _S4_unpack(_S4_pack(p0 + p4, p1 + p5, p2 + p6, p3 + p7))
+            m[12:16] = _S4_unpack(_S4_pack((s0 + m8 * z) + m12, (s1 + m9 * z) + m13,
+                                           (s2 + m10 * z) + m14, (s3 + m11 * z) + m15))
         else:
-            p = _S12.unpack(_S12.pack(m[0] * x, m[1] * x, m[2] * x, m[3] * x,
-                                      m[4] * y, m[5] * y, m[6] * y, m[7] * y,
-                                      m[8] * z, m[9] * z, m[10] * z, m[11] * z))
-            s = _S4.unpack(_S4.pack(p[0] + p[4], p[1] + p[5], p[2] + p[6], p[3] + p[7]))
-            s = _S4.unpack(_S4.pack(s[0] + p[8], s[1] + p[9], s[2] + p[10], s[3] + p[11]))
-            m[12:16] = _S4.unpack(_S4.pack(s[0] + m[12], s[1] + m[13], s[2] + m[14],
-                                           s[3] + m[15]))
+            p0, p1, p2, p3, p4, p5, p6, p7, p8, p9, p10, p11 = _S12.unpack(_S12.pack(
+                m0 * x, m1 * x, m2 * x, m3 * x, m4 * y, m5 * y, m6 * y, m7 * y,
+                m8 * z, m9 * z, m10 * z, m11 * z))
+            s0, s1, s2, s3 = _S4_unpack(_S4_pack(p0 + p4, p1 + p5, p2 + p6, p3 + p7))
+            s0, s1, s2, s3 = _S4_unpack(_S4_pack(s0 + p8, s1 + p9, s2 + p10, s3 + p11))
+            m[12:16] = _S4_unpack(_S4_pack(s0 + m12, s1 + m13, s2 + m14, s3 + m15))
         self.flags |= FLAG_TRANSLATION | DIRTY_TYPE | DIRTY_INVERSE
         self.serial += 1
 

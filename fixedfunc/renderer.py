@@ -354,39 +354,41 @@ class Renderer(Driver):
         What cannot be drawn so (unfilled or non-triangle geometry, quad
         strips, whose split depends on each call's clip test, a user program,
         GL_SELECT/GL_FEEDBACK) is drawn now."""
-        s = self.state
-        asm = self.asm
         pending = self.instances
         if pending is not None and pending.source is source:
             # The same geometry again with nothing appended to the stream
             # since the last call (no new current values: the same length, no
             # reset) and the projection as it was: what the full path below
-            # reads is what it read then, but the modelview and the material.
-            stream_at, proj = pending.stream_at, s.projection
-            if (stream_at[0] == len(asm.stream) and stream_at[1] == asm.resets
-                    and stream_at[2] == proj.serial and stream_at[3] == proj.flags
+            # reads is what it read then, but the modelview and the material
+            # (and the lighting is on where the instances have a shininess).
+            asm, s = self.asm, self.state
+            proj = s.projection
+            if (pending.stream_at == (len(asm.stream), asm.resets, proj.serial, proj.flags)
                     and len(pending.modelviews) < self.max_instances
                     and not asm.segments and not self.bitmaps):
                 material = None
-                if s.caps[GL_LIGHTING]:
+                shininess = pending.shininess
+                if shininess is not None:
                     lt = s.lighting
                     if self._mat_snap_for != lt.material_serial:
                         front, back = lt.materials
                         self._mat_snap = tuple(front.props) + tuple(back.props)
                         self._mat_snap_for = lt.material_serial
                     material = self._mat_snap
-                    shininess = pending.shininess
-                    if (material[4] != shininess[0] or material[9] != shininess[1]
-                            or shininess[2] != (s.caps[GL_COLOR_MATERIAL]
-                                                and asm.color_set_since_freeze)):
+                    # (whether glColor came since a glPopAttrib, shininess[2],
+                    # changes only with the stream or by a glPopAttrib, which
+                    # draws the pending ones)
+                    if material[4] != shininess[0] or material[9] != shininess[1]:
                         material = False  # (the full path draws the pending ones)
                 if material is not False:
                     asm.reset_format()  # FLUSH_FOR_DRAW
+                    # (the projection and the current color are the last
+                    # call's: _Instances.fill repeats them)
                     pending.modelviews.append(s.modelview.snapshot())
-                    pending.projections.append(pending.projections[-1])
                     pending.materials.append(material)
-                    pending.colors.append(pending.colors[-1])
                     return
+        s = self.state
+        asm = self.asm
         # (while instances of ``source`` are pending, what lets it be drawn
         # so holds: each change of it draws them first)
         if pending is None or pending.source is not source:
@@ -427,6 +429,8 @@ class Renderer(Driver):
         if pending is None:
             pending = self.instances = _Instances(cls, source, current, shininess,
                                                   bool(s.clip.mask()), s)
+        else:
+            pending.fill()
         pending.modelviews.append(s.modelview.snapshot())
         pending.projections.append(projection)
         pending.materials.append(material)
@@ -492,6 +496,7 @@ class Renderer(Driver):
         of one source, their matrices in the slots, a_slot per instance, the
         material properties that differ between them per instance."""
         pending, self.instances = self.instances, None
+        pending.fill()
         cls, source, serial = pending.cls, pending.source, pending.serial
         modelviews, projections, materials = (pending.modelviews, pending.projections,
                                               pending.materials)
@@ -1128,6 +1133,14 @@ class _Instances:
         # (one instance: the matrices draw_now would name so, uploaded once)
         self.serial = ("now", state.modelview.serial, state.projection.serial)
         self.modelviews, self.projections, self.materials = [], [], []
+
+    def fill(self):
+        """Repeat the last projection and current color for the instances
+        draw_list appended with neither (its shortcut: the same as the last)."""
+        n = len(self.modelviews)
+        for values in (self.projections, self.colors):
+            if len(values) < n:
+                values.extend([values[-1]] * (n - len(values)))
 
     def same_current(self, current):
         """Whether ``current`` (a new tuple) holds the same bits as the
