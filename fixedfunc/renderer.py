@@ -6,6 +6,7 @@ the one last applied, and the whole mirror is forgotten (``invalidate``)
 when user code may have touched GL behind fixedfunc's back through
 ``ctx.mgl``.
 """
+import itertools
 import math
 import struct
 
@@ -516,7 +517,7 @@ class Renderer(Driver):
                     varying |= 1 << i
                     names.append((f"a_mat{i}", 4))
                     if len(first[i]) == 4:
-                        column = np.array(values, np.float32)
+                        column = _float32_rows(values, 4)
                     else:  # (the shininess: (s, 0, 0, 1), as _constants gives it)
                         column = np.zeros((n, 4), np.float32)
                         column[:, 3] = 1.0
@@ -1095,6 +1096,27 @@ class Renderer(Driver):
         self.unfilled_vbo.release()
         self.ibo.release()
         self.instance_vbo.release()
+
+
+def _float32_rows(rows, width):
+    """``rows`` (tuples of ``width`` floats) as an (n, width) float32 array,
+    packed by one struct call: np.array's discovery of a nested sequence
+    costs several times more.  Values float32 holds come out the same; the
+    others (out of its range) as np.array converts them."""
+    n = len(rows) * width
+    pack = _ROW_PACKS.get(n)
+    if pack is None:
+        if len(_ROW_PACKS) > 16:
+            _ROW_PACKS.clear()
+        pack = _ROW_PACKS[n] = struct.Struct(f"{n}f").pack
+    try:
+        return np.frombuffer(pack(*itertools.chain.from_iterable(rows)),
+                             np.float32).reshape(-1, width)
+    except (struct.error, OverflowError):
+        return np.array(rows, np.float32)
+
+
+_ROW_PACKS = {}
 
 
 def _changed_value(values, kept, name, value):
