@@ -17,7 +17,7 @@ only (tests/test_driver.py checks its source).
 """
 import numpy as np
 
-from .constants import GL_COLOR_ARRAY
+from .constants import GL_COLOR_ARRAY, GL_FEEDBACK, GL_RENDER, GL_SELECT
 from .primitives import PRIMITIVE_CLASS
 from .vertexdata import StreamSource
 
@@ -79,6 +79,24 @@ class Driver:
     def clear(self, mask):
         """glClear of the buffers in ``mask``, after what is pending."""
         raise NotImplementedError
+
+    def bitmap(self, x, y, width, height, bits, color, z, texcoords=None,
+               secondary=(0.0, 0.0, 0.0, 1.0)):
+        """Queue one glBitmap at window (x, y): its set bits (``bits``,
+        ``width`` x ``height``) in ``color`` at depth ``z``, with the raster
+        position's texture coordinates and secondary color."""
+        raise NotImplementedError
+
+    def render_mode(self, mode):
+        """glRenderMode's new mode: in GL_SELECT and GL_FEEDBACK every draw
+        goes through the CPU pipeline to the selection's or the feedback
+        buffer's stage (selection.select_draw, feedback.feedback_draw), as
+        Mesa's st_RenderMode plugs its draw module's last stage; in
+        GL_RENDER to the frame."""
+        from .feedback import feedback_draw
+        from .selection import select_draw
+        self.capture = {GL_RENDER: None, GL_SELECT: select_draw,
+                        GL_FEEDBACK: feedback_draw}[mode]
 
     def matrix_slot(self):
         """The matrix slot of the pending batch a glBegin's primitive takes

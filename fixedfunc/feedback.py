@@ -90,7 +90,7 @@ class FeedbackCommands:
             return self.error(GL_INVALID_VALUE)
         if type_ not in _MASKS:
             return self.error(GL_INVALID_ENUM)
-        self.renderer.flush()
+        self.driver.flush()
         fb.mask = _MASKS[type_]
         fb.type = int(type_)
         fb.size = int(size)
@@ -99,7 +99,7 @@ class FeedbackCommands:
 
     def pass_through(self, token):
         if self.select.mode == GL_FEEDBACK:
-            self.renderer.flush()
+            self.driver.flush()
             self.feedback.token(_F(GL_PASS_THROUGH_TOKEN))
             self.feedback.token(_F(token))
 
@@ -110,7 +110,7 @@ def raster_token(state, token):
     valid; in GL_SELECT nothing."""
     if state.select.mode != GL_FEEDBACK or not state.raster.valid:
         return
-    state.renderer.flush()
+    state.driver.flush()
     r = state.raster
     fb = state.feedback
     fb.token(_F(token))

@@ -427,7 +427,7 @@ class PixelState:
         sx, sy = rx0 + x0 - ox, ry0 + y0 - oy
         if sx < x0 + w and x0 < sx + w and sy < y0 + h and y0 < sy + h:
             return False  # (_mesa_regions_overlap: drawn as a textured quad)
-        s.renderer.flush()
+        s.driver.flush()
         rows = np.frombuffer(ctx.read_pixels(sx, sy, w, h), np.uint8).reshape(h, w, 4)
         self._write_frame(x0, y0, rows)
         return True

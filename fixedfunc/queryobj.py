@@ -51,7 +51,7 @@ class QueryObjects:
 
     def _flush(self):
         self.state.asm.mesa_flush()
-        self.state.renderer.flush()
+        self.state.driver.flush()
 
     # -- compiled into lists (State.query_command) ------------------------------
     def command(self, name, *args):

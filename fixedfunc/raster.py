@@ -322,8 +322,8 @@ class Raster:
             # Mesa's pixel rounding: floor(raster + 0.0001 - origin), in GLfloat.
             wx = math.floor(f32(f32(x + f32(0.0001)) - xorig))
             wy = math.floor(f32(f32(y + f32(0.0001)) - yorig))
-            self.state.renderer.bitmap(wx, wy, int(width), int(height), bits, self.color,
-                                       self.position[2], self.texcoords, self.secondary)
+            self.state.driver.bitmap(wx, wy, int(width), int(height), bits, self.color,
+                                     self.position[2], self.texcoords, self.secondary)
         self.position = (f32(x + xmove), f32(y + ymove)) + self.position[2:]
 
     # -- glPixelStore ---------------------------------------------------------------

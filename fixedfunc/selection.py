@@ -108,7 +108,7 @@ class SelectCommands:
     def render_mode(self, mode):
         """glRenderMode: the hits (or -1) of the mode being left."""
         sel = self.select
-        self.renderer.flush()
+        self.driver.flush()
         old = sel.mode
         if old == GL_SELECT:
             if sel.hit_flag:
@@ -132,9 +132,7 @@ class SelectCommands:
             self.error(GL_INVALID_ENUM)
             return 0
         sel.mode = int(mode)
-        from .feedback import feedback_draw
-        self.renderer.capture = {GL_RENDER: None, GL_SELECT: select_draw,
-                                 GL_FEEDBACK: feedback_draw}[int(mode)]
+        self.driver.render_mode(sel.mode)
         return result
 
     def select_buffer(self, size, buffer):
@@ -143,7 +141,7 @@ class SelectCommands:
             return self.error(GL_INVALID_VALUE)
         if sel.mode == GL_SELECT:
             return self.error(GL_INVALID_OPERATION)
-        self.renderer.flush()
+        self.driver.flush()
         sel.buffer, sel.view, sel.size = buffer, _uint32_view(buffer), int(size)
         sel.count = 0
         sel.hit_flag = False
@@ -151,7 +149,7 @@ class SelectCommands:
 
     def init_names(self):
         sel = self.select
-        self.renderer.flush()
+        self.driver.flush()
         if sel.mode == GL_SELECT and sel.hit_flag:
             sel.write_hit_record()
         sel.names = []
@@ -164,7 +162,7 @@ class SelectCommands:
             return
         if not sel.names:
             return self.error(GL_INVALID_OPERATION)
-        self.renderer.flush()
+        self.driver.flush()
         if sel.hit_flag:
             sel.write_hit_record()
         sel.names[-1] = int(name) & 0xFFFFFFFF
@@ -173,7 +171,7 @@ class SelectCommands:
         sel = self.select
         if sel.mode != GL_SELECT:
             return
-        self.renderer.flush()
+        self.driver.flush()
         if sel.hit_flag:
             sel.write_hit_record()
         if len(sel.names) >= MAX_NAME_STACK_DEPTH:
@@ -184,7 +182,7 @@ class SelectCommands:
         sel = self.select
         if sel.mode != GL_SELECT:
             return
-        self.renderer.flush()
+        self.driver.flush()
         if sel.hit_flag:
             sel.write_hit_record()
         if not sel.names:

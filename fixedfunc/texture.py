@@ -1375,7 +1375,7 @@ class _Images:
             size = None if size is None else size[0]
         if size is None:
             return err(GL_INVALID_OPERATION)
-        self.state.renderer.flush()
+        self.state.driver.flush()
         buf = (ctypes.c_ubyte * size)()
         raw = self._raw()
         self.core_texture(obj)
@@ -1488,7 +1488,7 @@ class _Images:
         h = height if dims == 2 else 1
         if width < 0 or h < 0 or not _legal_dimensions(target, level, width, h, 1, border):
             return err(GL_INVALID_VALUE)
-        self.state.renderer.flush()
+        self.state.driver.flush()
         rgba = self._read_frame(x, y, width, h)
         self.state._touch()
         # (Mesa's fallback_copy_texsubimage: the frame as RGBA float through
@@ -1529,7 +1529,7 @@ class _Images:
                 return err(GL_INVALID_VALUE)
         if width == 0 or h == 0:
             return
-        self.state.renderer.flush()
+        self.state.driver.flush()
         rgba = self._read_frame(x, y, width, h)
         self.tex_sub_image(dims, target, level, offsets, (width, h, 1)[:dims], GL_RGBA, 0x1401,
                            (rgba, _TIGHT))
@@ -1562,7 +1562,7 @@ class _Images:
         if limit is not False and (limit is None or pixels.image_size(
                 w, h, d, format, type_, self.state.raster.pixel_store[0], DIMS[obj.target]) > limit):
             return err(GL_INVALID_OPERATION)  # (Mesa's pbo_error_check)
-        self.state.renderer.flush()
+        self.state.driver.flush()
         core_type = pixels.readback_type(format, type_)
         raw = self._raw()
         self.core_texture(obj)
