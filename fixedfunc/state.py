@@ -219,7 +219,7 @@ class State:
         effect with no _seq copy first (a glMaterialfv per object is frequent).
         False, having changed nothing, where material() must run."""
         asm = self.asm
-        if asm.segments or self.renderer.bitmaps or \
+        if asm.segments or self.driver.bitmaps or \
                 not self.lighting.store_color(face, pname, params):
             return False
         asm.outside_attribute(MATERIAL_BIT)
