@@ -86,10 +86,12 @@ SIDES = ("fixedfunc", "mesa")
 def _child_env(workdir, extra=None):
     """The workers' environment: Python's bytecode cached (in the work
     folder, so that the checkout stays clean) as an installed package's is,
-    even where PYTHONDONTWRITEBYTECODE is set."""
+    even where PYTHONDONTWRITEBYTECODE is set, and so is the code fixedfunc
+    generates at import (codecache.py)."""
     env = dict(os.environ)
     env.pop("PYTHONDONTWRITEBYTECODE", None)
     env["PYTHONPYCACHEPREFIX"] = os.path.join(workdir, "pycache")
+    env["FIXEDFUNC_CODE_CACHE"] = os.path.join(workdir, "codecache")  # (fixedfunc.codecache)
     env.update(extra or {})
     return env
 

@@ -159,6 +159,11 @@ from struct import Struct as _Struct  # noqa: E402
 from struct import error as _StructError  # noqa: E402
 
 from .immediate import pack_record as _rec  # noqa: E402
+from . import codecache as _codecache  # noqa: E402
+
+# The code of the functions generated below, kept between processes (~30 ms
+# of CPU compiling them, ~3 ms loading them back: codecache.py).
+_CODE = _codecache.CodeCache("gl")
 
 _CTYPE = {"f": _ctypes.c_float, "d": _ctypes.c_double, "i": _ctypes.c_int,
           "I": _ctypes.c_uint, "z": _ctypes.c_uint, "h": _ctypes.c_short,
@@ -648,7 +653,7 @@ def _integer_forms(base, tag, n, fill, t):
         f"        _emit(_rec({record}))\n"
         f"    return {base}{n}{t}, {base}{n}{t}v\n")
     scope = {}
-    exec(compile(source, f"<{base}{n}{t}>", "exec"), globals(), scope)  # noqa: S102
+    exec(_CODE.compile(source, f"<{base}{n}{t}>"), globals(), scope)  # noqa: S102
     return scope["_make"](_packer(_SUFFIX[t] * n))
 
 
@@ -724,7 +729,7 @@ def _multi_texcoord_forms(n, t):
         f"        _emit(_rec({record}))\n"
         f"    return glMultiTexCoord{n}{t}, glMultiTexCoord{n}{t}v\n")
     scope = {}
-    exec(compile(source, f"<glMultiTexCoord{n}{t}>", "exec"), globals(), scope)  # noqa: S102
+    exec(_CODE.compile(source, f"<glMultiTexCoord{n}{t}>"), globals(), scope)  # noqa: S102
     return scope["_make"](_packer("I" + code * n))
 
 
@@ -1514,7 +1519,7 @@ def _checked(func, always, codes="", check=True):
     # compiles instead of 621, ~20 ms less CPU before a process's first frame.
     code = _TEMPLATES.get(source)
     if code is None:
-        code = _TEMPLATES[source] = compile(source, "<checked>", "exec")
+        code = _TEMPLATES[source] = _CODE.compile(source, "<checked>")
     scope = {}
     # The module's globals, so that _pending and _check are read at each call.
     exec(_renamed(code, name), globals(), scope)  # noqa: S102
@@ -2000,3 +2005,6 @@ def __getattr__(name):
     if name in _glsl.ARB:  # ARB_shader_objects (OpenGL.GL.ARB.shader_objects' names)
         return _glsl.ARB[name]
     raise AttributeError(f"module 'fixedfunc.gl' has no attribute {name!r}")
+
+
+_CODE.save()  # (after the last function generated at import)
