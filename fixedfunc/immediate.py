@@ -177,32 +177,59 @@ def _held_after_upgrades(stream, first, end, new, mode):
     return held + int(np.count_nonzero(vertex[last:]))
 
 
-def _newest_before(tag, vertex_at, t):
-    """Each vertex's newest record of attribute ``t``.
+def _newest_before(tag, vertex_at, t, even=False):
+    """Each vertex's newest record of attribute ``t``, and whether those are
+    the vertices' records shifted by one distance.
 
     The common streams repeat a pattern, glNormal + glVertex or glColor +
     glNormal + glVertex: when every vertex has the attribute's record k
     places before it and none nearer, that is its newest one, a gather
-    with no scan of the stream.  Otherwise a forward fill finds it."""
+    with no scan of the stream.  Otherwise a forward fill finds it.
+    ``even``: the vertices are evenly spaced (_vertex_records), so those
+    records are a strided slice of the tags, read without a gather."""
     first = int(vertex_at[0]) if len(vertex_at) else 0
+    step = int(vertex_at[1] - vertex_at[0]) if even and len(vertex_at) > 1 else 0
     for k in (1, 2, 3):
         if first < k:
             break
-        at = vertex_at - k
-        if (tag[at] == t).all():
-            return at
-        if k < 3 and (tag[at] == t).any():
+        if step:
+            hit = tag[first - k:int(vertex_at[-1]) - k + 1:step] == t
+        else:
+            hit = tag[vertex_at - k] == t
+        if hit.all():
+            return vertex_at - k, True
+        if k < 3 and hit.any():
             break  # (some vertex has it nearer: no fixed distance)
     newest = np.zeros(len(tag), np.intp)
     hits = np.flatnonzero(tag == t)
     newest[hits] = hits
     np.maximum.accumulate(newest, out=newest)
-    return newest[vertex_at]
+    return newest[vertex_at], False
 
 
-def _rows(rec, at):
+def _vertex_records(is_vertex):
+    """(flatnonzero(is_vertex), whether those records are evenly spaced).
+
+    A stream of one repeating record pattern (glNormal + glVertex...) has
+    its vertices every k records: then they are an arange, found with no
+    scan for them (a quarter of a 20,000-vertex batch's format model)."""
+    n = int(np.count_nonzero(is_vertex))
+    if n > 2:
+        first = int(is_vertex.argmax())
+        for step in (1, 2, 3, 4):
+            last = first + step * (n - 1)
+            if last < len(is_vertex) and is_vertex[first:last + 1:step].all():
+                # (n of them there, and n in all: these are all of them)
+                return np.arange(first, last + 1, step), True
+    return np.flatnonzero(is_vertex), False
+
+
+def _rows(rec, at, even=False):
     """``rec[at, 1:]``: a strided view when ``at`` steps evenly (a stream
-    of one repeating record pattern), which the upload copies once."""
+    of one repeating record pattern), which the upload copies once
+    (``even``: it is known to, see _vertex_records)."""
+    if even and len(at) > 1 and at[1] > at[0]:
+        return rec[int(at[0]):int(at[-1]) + 1:int(at[1] - at[0]), 1:]
     if len(at) > 2:
         step = int(at[1] - at[0])
         if step > 0 and int(at[-1] - at[0]) == step * (len(at) - 1) \
@@ -479,9 +506,10 @@ class Assembler:
             self.fmt_count = _held_after_upgrades(*pending)
         return self.fmt_count
 
-    def sync_format(self):
+    def sync_format(self, tags=None):
         """Run the format model over what was issued since it last ran:
-        each new segment's entry in segment_current."""
+        each new segment's entry in segment_current.  ``tags``: every
+        record's tag, as build has them at hand (float32)."""
         nrec = len(self.stream) // RECORD
         segments = self.segments
         k0 = self._fmt_segment
@@ -496,8 +524,15 @@ class Assembler:
         if k0 == len(segments) and nrec - self._fmt_record <= 16:
             return self._sync_gap(nrec)  # (between list calls: a few records, no numpy)
         a = self._fmt_record
-        tags = np.frombuffer(self.stream, np.float64)[a * RECORD::RECORD].astype(np.int64)
-        bits = np.left_shift(1, tags)
+        if tags is None:
+            tags = np.frombuffer(self.stream, np.float64)[a * RECORD::RECORD]
+        else:
+            tags = tags[a:]  # (contiguous: cheaper to convert than the stream's every fifth)
+        tags = tags.astype(np.int64)
+        # (with a trailing 0 beyond them, for the reduceat below)
+        padded = np.empty(len(tags) + 1, np.int64)
+        padded[-1] = 0
+        bits = np.left_shift(1, tags, out=padded[:-1])
         colors = np.flatnonzero(tags == int(COLOR))
         del tags
         stream = self.stream
@@ -514,26 +549,26 @@ class Assembler:
         mats = self.segment_material
         is_vertex = bits == 1
         # Interval bounds: the gap before each segment, the segment, ..., the last gap.
-        bounds = [a]
-        for seg in segments[k0:]:
-            bounds.append(seg[1])
-            bounds.append(seg[2])
-        starts = np.array(bounds, np.intp) - a
-        ends = np.append(starts[1:], nrec - a)
+        m = len(segments) - k0
+        starts = np.empty(2 * m + 2, np.intp)
+        starts[0], starts[-1] = 0, nrec - a
+        starts[1:-1] = np.array(segments[k0:], np.intp).reshape(-1, 4)[:, 1:3].reshape(-1) - a
+        ends = starts[1:]
+        starts = starts[:-1]
+        bounds = (starts + a).tolist()
         if len(bits):
             # (a trailing 0, so that an interval that ends at the end of the
             # stream reduces all of its records: clipping its start to the
             # last record dropped the one before it, a glEnd's last vertex)
-            ored = np.bitwise_or.reduceat(np.append(bits, 0), starts)
+            ored = np.bitwise_or.reduceat(padded, starts)
             ored[starts == ends] = 0
-            vertex_at = np.flatnonzero(is_vertex)  # (cheaper than a cumulative sum)
+            vertex_at, even = _vertex_records(is_vertex)  # (cheaper than a cumulative sum)
             counts = np.searchsorted(vertex_at, ends) - np.searchsorted(vertex_at, starts)
             # (for build, which draws these records next: their tags' bits
-            # and vertices, from record a on)
-            self._synced = (a, nrec, bits, vertex_at)
+            # and vertices, from record a on, and whether those are evenly spaced)
+            self._synced = (a, nrec, bits, vertex_at, even)
         else:
             ored = counts = np.zeros(len(starts), np.int64)
-        m = len(segments) - k0
         # From each segment on: the bits of its gaps and insides, and whether
         # a note comes (for the steady run below).
         combined = np.asarray(ored[:2 * m]).reshape(m, 2)
@@ -658,11 +693,12 @@ class Assembler:
     # -- draw time ------------------------------------------------------
     def build(self):
         """The pending batch as arrays (see :class:`Batch`)."""
-        self.sync_format()
         stream = self.stream
         # (a copy: a view would keep the stream from growing)
         rec = np.frombuffer(stream, np.float64).astype(np.float32).reshape(-1, RECORD)
-        tag = rec[:, 0]
+        # The tags contiguous: compared and gathered below, and by the model.
+        tag = np.ascontiguousarray(rec[:, 0])
+        self.sync_format(tag)
         # Which tags the records after the seeds have, in one pass (a bit
         # each): most have none, and an attribute with no record but its
         # seed is constant over the batch.
@@ -672,12 +708,12 @@ class Assembler:
         if synced is not None and synced[:2] == (seeds, len(rec)) and VERTEX not in head:
             # The format model has just read the records after the seeds.
             after_seeds = int(np.bitwise_or.reduce(synced[2]))
-            vertex_at = synced[3] + seeds
+            vertex_at, even = synced[3] + seeds, synced[4]
         else:
             bits = np.left_shift(1, tag.astype(np.int64))
             after_seeds = int(np.bitwise_or.reduce(bits[seeds:]))
             del bits
-            vertex_at = np.flatnonzero(tag == VERTEX)
+            vertex_at, even = _vertex_records(tag == VERTEX)
         present = after_seeds
         for t in head:
             present |= 1 << t
@@ -692,7 +728,8 @@ class Assembler:
                 continue
             last = self.newest(t)
             self._newest[t] = stream[last:last + RECORD]
-            attributes[t] = _rows(rec, _newest_before(tag, vertex_at, t))
+            at, shifted = _newest_before(tag, vertex_at, t, even)
+            attributes[t] = _rows(rec, at, even and shifted)
 
         def per_vertex(record_tag, start):
             # Each vertex's newest record of ``record_tag``; ``start`` for
@@ -730,12 +767,12 @@ class Assembler:
         elif self.edge_flag != 1.0:
             edge_flags = np.zeros(n, np.float32)
             edge_culls = True
-        positions = _rows(rec, vertex_at)
+        positions = _rows(rec, vertex_at, even)
         # Vertices before each record, to turn record ranges into vertex ranges.
-        bounds = np.array([seg[1:3] for seg in self.segments], np.intp).reshape(-1)
-        before = np.searchsorted(vertex_at, bounds).tolist()
-        segments = [(mode, before[2 * k], before[2 * k + 1] - before[2 * k], slot)
-                    for k, (mode, _, _, slot) in enumerate(self.segments)]
+        table = np.array(self.segments, np.intp).reshape(-1, 4)  # (mode, first, end, slot)
+        before = np.searchsorted(vertex_at, table[:, 1:3])
+        segments = list(zip(table[:, 0].tolist(), before[:, 0].tolist(),
+                            (before[:, 1] - before[:, 0]).tolist(), table[:, 3].tolist()))
         batch = Batch(positions, attributes, materials, segments, edge_flags, generics, texcoords)
         batch.edge_flag_culls = edge_culls
         self._fog_newest = self.fog_start
