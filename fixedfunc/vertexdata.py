@@ -143,19 +143,21 @@ def surely_inside(positions, modelviews, projections, ranges=None):
     False when that does not show it (say a draw near the volume's sides):
     the vertices must be tested one by one then.  With ``ranges``, (first,
     count) pairs in order, not overlapping: the answer for each range's
-    vertices, a bool array (or False for all when no bound applies)."""
+    vertices, a bool array (or False for all when no bound applies); the
+    pairs may be an (n, 2) array."""
     if USER_PLANES or len(modelviews) != 1 or not len(positions):
         return False
     pos = np.ascontiguousarray(np.asarray(positions).T)  # (a reduction along rows of 4 is slow)
     if ranges is None:
         lo, hi = pos.min(axis=1)[None], pos.max(axis=1)[None]
     else:
-        bounds = []
-        for first, count in ranges:
-            bounds += (first, first + max(count, 1))
+        pairs = np.asarray(ranges, np.intp).reshape(-1, 2)
+        bounds = np.empty(2 * len(pairs), np.intp)
+        bounds[0::2] = pairs[:, 0]
+        bounds[1::2] = pairs[:, 0] + np.maximum(pairs[:, 1], 1)
         if bounds[-1] >= pos.shape[1]:
-            bounds.pop()  # (the last range reduces to the end)
-        at = np.minimum(np.array(bounds, np.intp), pos.shape[1] - 1)
+            bounds = bounds[:-1]  # (the last range reduces to the end)
+        at = np.minimum(bounds, pos.shape[1] - 1)
         lo = np.minimum.reduceat(pos, at, axis=1)[:, ::2].T  # (ranges, 4)
         hi = np.maximum.reduceat(pos, at, axis=1)[:, ::2].T
     lo, hi = lo.astype(np.float64), hi.astype(np.float64)
@@ -500,14 +502,15 @@ class StreamSource:
         None when all are inside: only the segments whose bounding box does
         not show it inside (surely_inside) are tested vertex by vertex."""
         positions = self.columns["a_position"]
-        sure = surely_inside(positions, *slots, [seg[1:3] for seg in self.segments])
+        ranges = np.array(self.segments, np.intp).reshape(-1, 3)[:, 1:]
+        sure = surely_inside(positions, *slots, ranges)
         if sure is False:
             return outside_clip_volume(positions, self.columns.get("a_slot"), *slots)
         if sure.all():
             return None
         outside = np.zeros(len(positions), bool)
-        for (_, first, count), inside in zip(self.segments, sure.tolist()):
-            if not inside and count:
+        for first, count in ranges[~sure].tolist():
+            if count:
                 outside[first:first + count] = outside_clip_volume(
                     positions[first:first + count], None, *slots)
         return outside
