@@ -159,6 +159,7 @@ from struct import Struct as _Struct  # noqa: E402
 from struct import error as _StructError  # noqa: E402
 
 from .immediate import pack_record as _rec  # noqa: E402
+from .immediate import pack_normal as _rec_n, pack_vertex2 as _rec_v2, pack_vertex3 as _rec_v3  # noqa: E402
 from . import codecache as _codecache  # noqa: E402
 
 # The code of the functions generated below, kept between processes (~30 ms
@@ -316,17 +317,18 @@ def glEnd():
 # scalars (ctypes.ArgumentError, as PyOpenGL) and _elements for the elements
 # of a vector (TypeError, as PyOpenGL's list handler).  Plain numbers pay
 # nothing for it: packing the record is cheaper than the conversion the
-# batch build made of a list of Python floats.
+# batch build made of a list of Python floats.  (The hottest pack their
+# zeros as pad bytes: _rec_v2, _rec_v3, _rec_n.)
 def glVertex2f(x, y):
     try:
-        _emit(_rec(0.0, x, y, 0.0, 1.0))
+        _emit(_rec_v2(x, y, 1.0))
     except _BAD:
         _emit(_rec(0.0, *_reals((x, y)), 0.0, 1.0))
 
 
 def glVertex3f(x, y, z):
     try:
-        _emit(_rec(0.0, x, y, z, 1.0))
+        _emit(_rec_v3(x, y, z, 1.0))
     except _BAD:
         _emit(_rec(0.0, *_reals((x, y, z)), 1.0))
 
@@ -344,7 +346,7 @@ def glVertex2fv(v):
     except (TypeError, ValueError):
         x, y = _flat(v, 2)
     try:
-        _emit(_rec(0.0, x, y, 0.0, 1.0))
+        _emit(_rec_v2(x, y, 1.0))
     except _BAD:
         _emit(_rec(0.0, *_elements((x, y)), 0.0, 1.0))
 
@@ -355,7 +357,7 @@ def glVertex3fv(v):
     except (TypeError, ValueError):
         x, y, z = _flat(v, 3)
     try:
-        _emit(_rec(0.0, x, y, z, 1.0))
+        _emit(_rec_v3(x, y, z, 1.0))
     except _BAD:
         _emit(_rec(0.0, *_elements((x, y, z)), 1.0))
 
@@ -373,7 +375,7 @@ def glVertex4fv(v):
 
 def glNormal3f(nx, ny, nz):
     try:
-        _emit(_rec(2.0, nx, ny, nz, 0.0))
+        _emit(_rec_n(2.0, nx, ny, nz))
     except _BAD:
         _emit(_rec(2.0, *_reals((nx, ny, nz)), 0.0))
 
@@ -384,7 +386,7 @@ def glNormal3fv(v):
     except (TypeError, ValueError):
         x, y, z = _flat(v, 3)
     try:
-        _emit(_rec(2.0, x, y, z, 0.0))
+        _emit(_rec_n(2.0, x, y, z))
     except _BAD:
         _emit(_rec(2.0, *_elements((x, y, z)), 0.0))
 

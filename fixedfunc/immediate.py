@@ -31,6 +31,13 @@ from .vertexdata import TEXCOORD_COLUMNS  # each unit's vertex column
 RECORD = 5  # floats per stream record
 #: One record as the stream stores it: ``stream.frombytes(pack_record(...))``.
 pack_record = Struct("5d").pack
+#: The hot calls' records with their zeros as pad bytes (+0.0 is eight zero
+#: bytes): one argument fewer to pack, the same bytes.  glVertex3f's
+#: (VERTEX, x, y, z, w), glVertex2f's (VERTEX, x, y, 0.0, w) and glNormal3f's
+#: (NORMAL, x, y, z, 0.0), VERTEX being 0.0.
+pack_vertex3 = Struct("8x4d").pack
+pack_vertex2 = Struct("8x2d8xd").pack
+pack_normal = Struct("4d8x").pack
 
 
 def new_stream():
