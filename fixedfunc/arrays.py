@@ -14,14 +14,23 @@ import ctypes
 
 import numpy as np
 
-from .buffers import (GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER, GL_PIXEL_PACK_BUFFER,
-                      GL_PIXEL_UNPACK_BUFFER, is_offset, offset_of)
+from .buffers import is_offset, offset_of
 from .capabilities import MAX_CLIENT_ATTRIB_STACK_DEPTH
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW
 from .vertexdata import TEXCOORD_COLUMNS
+from .constants import (
+    GL_ARRAY_BUFFER, GL_BGRA, GL_BYTE, GL_C3F_V3F, GL_C4F_N3F_V3F, GL_C4UB_V2F, GL_C4UB_V3F,
+    GL_CLIENT_PIXEL_STORE_BIT, GL_CLIENT_VERTEX_ARRAY_BIT, GL_COLOR_ARRAY, GL_COLOR_ARRAY_POINTER,
+    GL_DOUBLE, GL_EDGE_FLAG_ARRAY, GL_EDGE_FLAG_ARRAY_POINTER, GL_ELEMENT_ARRAY_BUFFER, GL_FLOAT,
+    GL_FOG_COORD_ARRAY, GL_FOG_COORD_ARRAY_POINTER, GL_INDEX_ARRAY, GL_INDEX_ARRAY_POINTER, GL_INT,
+    GL_N3F_V3F, GL_NORMAL_ARRAY, GL_NORMAL_ARRAY_POINTER, GL_PIXEL_PACK_BUFFER,
+    GL_PIXEL_UNPACK_BUFFER, GL_SECONDARY_COLOR_ARRAY, GL_SECONDARY_COLOR_ARRAY_POINTER, GL_SHORT,
+    GL_T2F_C3F_V3F, GL_T2F_C4F_N3F_V3F, GL_T2F_C4UB_V3F, GL_T2F_N3F_V3F, GL_T2F_V3F,
+    GL_T4F_C4F_N3F_V4F, GL_T4F_V4F, GL_TEXTURE0, GL_TEXTURE_COORD_ARRAY,
+    GL_TEXTURE_COORD_ARRAY_POINTER, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT, GL_V2F,
+    GL_V3F, GL_VERTEX_ARRAY, GL_VERTEX_ARRAY_POINTER,
+)
 
-GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT = 0x1400, 0x1401, 0x1402, 0x1403
-GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE = 0x1404, 0x1405, 0x1406, 0x140A
 DTYPES = {GL_BYTE: np.int8, GL_UNSIGNED_BYTE: np.uint8, GL_SHORT: np.int16,
           GL_UNSIGNED_SHORT: np.uint16, GL_INT: np.int32, GL_UNSIGNED_INT: np.uint32,
           GL_FLOAT: np.float32, GL_DOUBLE: np.float64}
@@ -40,14 +49,14 @@ UNSIGNED_MAX = {GL_UNSIGNED_BYTE: 255.0, GL_UNSIGNED_SHORT: 65535.0,
                 GL_UNSIGNED_INT: 4294967295.0}
 SIGNED_MAX = {GL_BYTE: 127.0, GL_SHORT: 32767.0, GL_INT: 2147483647.0}
 
-GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY = 0x8074, 0x8075, 0x8076
-GL_INDEX_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_EDGE_FLAG_ARRAY = 0x8077, 0x8078, 0x8079
-GL_FOG_COORD_ARRAY, GL_SECONDARY_COLOR_ARRAY = 0x8457, 0x845E
 # glGetPointerv's array pnames (GL_*_ARRAY_POINTER) -> the array.
-POINTER_PNAMES = {0x808E: GL_VERTEX_ARRAY, 0x808F: GL_NORMAL_ARRAY, 0x8090: GL_COLOR_ARRAY,
-                  0x8091: GL_INDEX_ARRAY, 0x8092: GL_TEXTURE_COORD_ARRAY,
-                  0x8093: GL_EDGE_FLAG_ARRAY, 0x8456: GL_FOG_COORD_ARRAY,
-                  0x845D: GL_SECONDARY_COLOR_ARRAY}
+POINTER_PNAMES = {GL_VERTEX_ARRAY_POINTER: GL_VERTEX_ARRAY,
+                  GL_NORMAL_ARRAY_POINTER: GL_NORMAL_ARRAY,
+                  GL_COLOR_ARRAY_POINTER: GL_COLOR_ARRAY, GL_INDEX_ARRAY_POINTER: GL_INDEX_ARRAY,
+                  GL_TEXTURE_COORD_ARRAY_POINTER: GL_TEXTURE_COORD_ARRAY,
+                  GL_EDGE_FLAG_ARRAY_POINTER: GL_EDGE_FLAG_ARRAY,
+                  GL_FOG_COORD_ARRAY_POINTER: GL_FOG_COORD_ARRAY,
+                  GL_SECONDARY_COLOR_ARRAY_POINTER: GL_SECONDARY_COLOR_ARRAY}
 CLIENT_CAPS = (GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_INDEX_ARRAY,
                GL_TEXTURE_COORD_ARRAY, GL_EDGE_FLAG_ARRAY, GL_FOG_COORD_ARRAY,
                GL_SECONDARY_COLOR_ARRAY)
@@ -85,9 +94,7 @@ MAX_VERTEX_ATTRIBS = 16
 # and GL_TEXTURE_COORD_ARRAY act on the client active unit's
 # (glClientActiveTexture), and a draw reads every enabled one.
 MAX_TEXTURE_COORDS = 8  # Mesa's GL_MAX_TEXTURE_COORDS
-GL_TEXTURE0 = 0x84C0
 MAX_VERTEX_ATTRIB_STRIDE = 2048  # Mesa's, checked since GL 4.4 (its 4.5 compatibility profile)
-GL_BGRA = 0x80E1
 
 
 class Array:
@@ -417,7 +424,7 @@ class ClientArrays:
         if len(self.stack) >= MAX_CLIENT_ATTRIB_STACK_DEPTH:
             return self.state.error(GL_STACK_OVERFLOW)
         saved = None
-        if mask & 0x2:  # GL_CLIENT_VERTEX_ARRAY_BIT (the generic arrays too)
+        if mask & GL_CLIENT_VERTEX_ARRAY_BIT:  # (the generic arrays too)
             # Every unit's texture coordinate array and the client active
             # unit too, as Mesa's copy_array_attrib (attrib.c) saves them.
             saved = ({k: a.copy() for k, a in self.arrays.items()}, dict(self.enabled),
@@ -425,7 +432,8 @@ class ClientArrays:
                      [a.copy() for a in self.texcoords], list(self.texcoords_on),
                      self.active_texture,
                      self.state.buffers.snapshot((GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER)))
-        pixel_store = self.state.raster.snapshot_pixel_store() if mask & 0x1 else None
+        pixel_store = self.state.raster.snapshot_pixel_store() \
+            if mask & GL_CLIENT_PIXEL_STORE_BIT else None
         if pixel_store is not None:  # (Mesa's copy_pixelstore: the pack/unpack buffers too)
             pixel_store = (pixel_store, self.state.buffers.snapshot(
                 (GL_PIXEL_PACK_BUFFER, GL_PIXEL_UNPACK_BUFFER)))
@@ -457,20 +465,20 @@ _ARRAY_NAMES = {GL_VERTEX_ARRAY: "vertex array", GL_NORMAL_ARRAY: "normal array"
 # and type, normal?, vertex size.
 _F, _UB = GL_FLOAT, GL_UNSIGNED_BYTE
 INTERLEAVED = {
-    0x2A20: (0, 0, None, False, 2),  # GL_V2F
-    0x2A21: (0, 0, None, False, 3),  # GL_V3F
-    0x2A22: (0, 4, _UB, False, 2),  # GL_C4UB_V2F
-    0x2A23: (0, 4, _UB, False, 3),  # GL_C4UB_V3F
-    0x2A24: (0, 3, _F, False, 3),  # GL_C3F_V3F
-    0x2A25: (0, 0, None, True, 3),  # GL_N3F_V3F
-    0x2A26: (0, 4, _F, True, 3),  # GL_C4F_N3F_V3F
-    0x2A27: (2, 0, None, False, 3),  # GL_T2F_V3F
-    0x2A28: (4, 0, None, False, 4),  # GL_T4F_V4F
-    0x2A29: (2, 4, _UB, False, 3),  # GL_T2F_C4UB_V3F
-    0x2A2A: (2, 3, _F, False, 3),  # GL_T2F_C3F_V3F
-    0x2A2B: (2, 0, None, True, 3),  # GL_T2F_N3F_V3F
-    0x2A2C: (2, 4, _F, True, 3),  # GL_T2F_C4F_N3F_V3F
-    0x2A2D: (4, 4, _F, True, 4),  # GL_T4F_C4F_N3F_V4F
+    GL_V2F: (0, 0, None, False, 2),
+    GL_V3F: (0, 0, None, False, 3),
+    GL_C4UB_V2F: (0, 4, _UB, False, 2),
+    GL_C4UB_V3F: (0, 4, _UB, False, 3),
+    GL_C3F_V3F: (0, 3, _F, False, 3),
+    GL_N3F_V3F: (0, 0, None, True, 3),
+    GL_C4F_N3F_V3F: (0, 4, _F, True, 3),
+    GL_T2F_V3F: (2, 0, None, False, 3),
+    GL_T4F_V4F: (4, 0, None, False, 4),
+    GL_T2F_C4UB_V3F: (2, 4, _UB, False, 3),
+    GL_T2F_C3F_V3F: (2, 3, _F, False, 3),
+    GL_T2F_N3F_V3F: (2, 0, None, True, 3),
+    GL_T2F_C4F_N3F_V3F: (2, 4, _F, True, 3),
+    GL_T4F_C4F_N3F_V4F: (4, 4, _F, True, 4),
 }
 
 

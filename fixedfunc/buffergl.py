@@ -154,7 +154,7 @@ def glMultiDrawElements(mode, count, type, indices, drawcount):
         pointers = [int(p or 0) for p in indices[:int(drawcount)]]
     else:
         pointers = [int(p) for p in np.ravel(np.asarray(indices, np.int64))[:int(drawcount)]]
-    from .buffers import GL_ELEMENT_ARRAY_BUFFER
+    from .constants import GL_ELEMENT_ARRAY_BUFFER
     state = _gl._ctx.state
     if state.buffers.bound[GL_ELEMENT_ARRAY_BUFFER] is None and int(type) in _gl._DTYPES:
         # Client memory: read each array at its address, as C does.

@@ -27,7 +27,15 @@ import struct
 
 import numpy as np
 
-from .constants import CONSTANTS as C
+from .constants import (
+    CONSTANTS as C, GL_ALPHA_TEST, GL_ALWAYS, GL_AUX0, GL_BACK, GL_BACK_LEFT, GL_BACK_RIGHT,
+    GL_CLEAR, GL_COLOR_ATTACHMENT0, GL_COLOR_BUFFER_BIT, GL_COLOR_LOGIC_OP, GL_COPY, GL_DITHER,
+    GL_EQUAL, GL_FRONT, GL_FRONT_AND_BACK, GL_FRONT_LEFT, GL_FRONT_RIGHT, GL_FUNC_ADD, GL_GEQUAL,
+    GL_GREATER, GL_KEEP, GL_LEFT, GL_LEQUAL, GL_LESS, GL_MULTISAMPLE, GL_MULTISAMPLE_BIT, GL_NEVER,
+    GL_NONE, GL_NOTEQUAL, GL_PIXEL_MODE_BIT, GL_RIGHT, GL_SAMPLE_ALPHA_TO_COVERAGE,
+    GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE, GL_SCISSOR_BIT, GL_SCISSOR_TEST, GL_SET,
+    GL_STENCIL_BUFFER_BIT, GL_STENCIL_TEST, GL_ZERO,
+)
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 
 
@@ -35,27 +43,14 @@ def _e(name):
     return int(C[name])
 
 
-GL_NEVER, GL_ALWAYS = 0x0200, 0x0207
-COMPARE_FUNCS = frozenset(range(0x0200, 0x0208))
-GL_KEEP, GL_ZERO = 0x1E00, 0
+COMPARE_FUNCS = frozenset(range(GL_NEVER, GL_ALWAYS + 1))
 STENCIL_OPS = frozenset((GL_KEEP, GL_ZERO, _e("GL_REPLACE"), _e("GL_INCR"), _e("GL_DECR"),
                          _e("GL_INVERT"), _e("GL_INCR_WRAP"), _e("GL_DECR_WRAP")))
-GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
 FACES = (GL_FRONT, GL_BACK, GL_FRONT_AND_BACK)
-GL_FUNC_ADD = 0x8006
 BLEND_EQUATIONS = frozenset((GL_FUNC_ADD, _e("GL_FUNC_SUBTRACT"), _e("GL_FUNC_REVERSE_SUBTRACT"),
                              _e("GL_MIN"), _e("GL_MAX")))
-GL_COPY = 0x1503
-LOGIC_OPS = frozenset(range(0x1500, 0x1510))  # GL_CLEAR .. GL_SET
-GL_NONE = 0
-GL_FRONT_LEFT, GL_FRONT_RIGHT, GL_BACK_LEFT, GL_BACK_RIGHT = 0x0400, 0x0401, 0x0402, 0x0403
-GL_LEFT, GL_RIGHT = 0x0406, 0x0407
-GL_AUX0 = 0x0409
-GL_COLOR_ATTACHMENT0 = 0x8CE0
+LOGIC_OPS = frozenset(range(GL_CLEAR, GL_SET + 1))
 
-GL_ALPHA_TEST, GL_SCISSOR_TEST, GL_STENCIL_TEST = 0x0BC0, 0x0C11, 0x0B90
-GL_COLOR_LOGIC_OP, GL_DITHER, GL_MULTISAMPLE = 0x0BF2, 0x0BD0, 0x809D
-GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE = 0x809E, 0x809F, 0x80A0
 STENCIL_BITS = 8
 _INT_MAX = 0x7FFFFFFF
 MAX_DRAW_BUFFERS = 8
@@ -401,8 +396,8 @@ def no_scissor(renderer):
 
 
 # -- the alpha test in the program key ----------------------------------------------------
-_COMPARE = {0x0200: "false", 0x0201: "<", 0x0202: "==", 0x0203: "<=", 0x0204: ">",
-            0x0205: "!=", 0x0206: ">=", 0x0207: "true"}
+_COMPARE = {GL_NEVER: "false", GL_LESS: "<", GL_EQUAL: "==", GL_LEQUAL: "<=", GL_GREATER: ">",
+            GL_NOTEQUAL: "!=", GL_GEQUAL: ">=", GL_ALWAYS: "true"}
 
 
 def _alpha_key(state, cls, renderer):
@@ -486,12 +481,12 @@ def _register():
     queries.register(entries)
     # glPushAttrib: where Mesa's attrib.c keeps each (GL 2.1 tables 6.20-6.24).
     extra = {
-        attribs.GL_COLOR_BUFFER_BIT: ("alpha_func", "blend_equation", "blend_color",
-                                      "logic_op", "draw_buffer", "draw_buffers_rest"),
-        attribs.GL_STENCIL_BUFFER_BIT: ("stencil_funcs", "stencil_ops", "stencil_writemasks"),
-        attribs.GL_SCISSOR_BIT: ("scissor_box",),
-        attribs.GL_MULTISAMPLE_BIT: ("sample_coverage",),
-        0x20: ("read_buffer",),  # GL_PIXEL_MODE_BIT
+        GL_COLOR_BUFFER_BIT: ("alpha_func", "blend_equation", "blend_color",
+                              "logic_op", "draw_buffer", "draw_buffers_rest"),
+        GL_STENCIL_BUFFER_BIT: ("stencil_funcs", "stencil_ops", "stencil_writemasks"),
+        GL_SCISSOR_BIT: ("scissor_box",),
+        GL_MULTISAMPLE_BIT: ("sample_coverage",),
+        GL_PIXEL_MODE_BIT: ("read_buffer",),
     }
     for bit, fields in extra.items():
         have = attribs.GROUP_FIELDS.get(bit, ())

@@ -1852,14 +1852,18 @@ def _check_buffer_functions():
     # The bindings (glGetIntegerv): the targets', and each array's buffer.
     entries = {pname: ("i", lambda s, t=target: (s.buffers.binding(t),))
                for pname, target in buffers.BINDINGS.items()}
-    from .arrays import GL_COLOR_ARRAY, GL_FOG_COORD_ARRAY, GL_NORMAL_ARRAY, GL_VERTEX_ARRAY
 
     def array_binding(s, cap):
         buf = s.client.arrays[cap].buffer
         return (0 if buf is None else buf.name,)
-    for pname, cap in ((0x8896, GL_VERTEX_ARRAY), (0x8897, GL_NORMAL_ARRAY),
-                       (0x8898, GL_COLOR_ARRAY), (0x889A, 0x8078), (0x889C, 0x845E),
-                       (0x889D, GL_FOG_COORD_ARRAY), (0x8899, 0x8077), (0x889B, 0x8079)):
+    for pname, cap in ((GL_VERTEX_ARRAY_BUFFER_BINDING, GL_VERTEX_ARRAY),
+                       (GL_NORMAL_ARRAY_BUFFER_BINDING, GL_NORMAL_ARRAY),
+                       (GL_COLOR_ARRAY_BUFFER_BINDING, GL_COLOR_ARRAY),
+                       (GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING, GL_TEXTURE_COORD_ARRAY),
+                       (GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING, GL_SECONDARY_COLOR_ARRAY),
+                       (GL_FOG_COORD_ARRAY_BUFFER_BINDING, GL_FOG_COORD_ARRAY),
+                       (GL_INDEX_ARRAY_BUFFER_BINDING, GL_INDEX_ARRAY),
+                       (GL_EDGE_FLAG_ARRAY_BUFFER_BINDING, GL_EDGE_FLAG_ARRAY)):
         entries[pname] = ("i", lambda s, c=cap: array_binding(s, c))
     queries.register(entries)
 

@@ -14,16 +14,14 @@ import struct
 from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE
 from .immediate import COLOR
 from .matrix import f32, transform_direction, transform_point
-
-GL_LIGHT0 = 0x4000
-GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION = 0x1200, 0x1201, 0x1202, 0x1203
-GL_SPOT_DIRECTION, GL_SPOT_EXPONENT, GL_SPOT_CUTOFF = 0x1204, 0x1205, 0x1206
-GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION = 0x1207, 0x1208, 0x1209
-GL_EMISSION, GL_SHININESS, GL_AMBIENT_AND_DIFFUSE, GL_COLOR_INDEXES = 0x1600, 0x1601, 0x1602, 0x1603
-GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE = 0x0B51, 0x0B52
-GL_LIGHT_MODEL_AMBIENT, GL_LIGHT_MODEL_COLOR_CONTROL = 0x0B53, 0x81F8
-GL_SINGLE_COLOR, GL_SEPARATE_SPECULAR_COLOR = 0x81F9, 0x81FA
-GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
+from .constants import (
+    GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_COLOR_INDEXES, GL_COLOR_MATERIAL,
+    GL_CONSTANT_ATTENUATION, GL_DIFFUSE, GL_EMISSION, GL_FRONT, GL_FRONT_AND_BACK, GL_LIGHT0,
+    GL_LIGHT_MODEL_AMBIENT, GL_LIGHT_MODEL_COLOR_CONTROL, GL_LIGHT_MODEL_LOCAL_VIEWER,
+    GL_LIGHT_MODEL_TWO_SIDE, GL_LINEAR_ATTENUATION, GL_POSITION, GL_QUADRATIC_ATTENUATION,
+    GL_SEPARATE_SPECULAR_COLOR, GL_SHININESS, GL_SINGLE_COLOR, GL_SPECULAR, GL_SPOT_CUTOFF,
+    GL_SPOT_DIRECTION, GL_SPOT_EXPONENT,
+)
 
 MAX_LIGHTS = 8
 _S4 = struct.Struct("4f")
@@ -145,7 +143,7 @@ class LightingState:
 
     def tracked(self):
         """(face index, property) pairs GL_COLOR_MATERIAL currently drives."""
-        if not self.state.caps[0x0B57]:  # GL_COLOR_MATERIAL
+        if not self.state.caps[GL_COLOR_MATERIAL]:
             return ()
         return tuple((f, p) for f in FACE_INDEXES[self.color_material_face]
                      for p in PROPERTY[self.color_material_mode])
@@ -279,7 +277,7 @@ class LightingState:
             values = _S4.unpack(_S4.pack(*params) if len(params) == 4 else _S4.pack(*params[:4]))
         except (KeyError, struct.error, OverflowError, TypeError):
             return False  # (not a color, unhashable arguments, fewer or bad values)
-        if self.state.caps[0x0B57]:  # GL_COLOR_MATERIAL
+        if self.state.caps[GL_COLOR_MATERIAL]:
             return False
         materials = self.materials
         for f, p in targets:

@@ -42,7 +42,8 @@ import numpy as np
 from . import fragment
 from . import pixels as P
 from . import queries
-from .buffers import GL_PIXEL_PACK_BUFFER, PixelBufferError
+from .constants import GL_PIXEL_PACK_BUFFER
+from .buffers import PixelBufferError
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 
 # -- enums ---------------------------------------------------------------------------
@@ -307,7 +308,8 @@ class PixelState:
         if isinstance(data, tuple) and isinstance(data[0], Exception):
             raise data[0]
         if s.select.mode != 0x1C00:  # (drawpix.c: drawn in GL_RENDER only)
-            from .feedback import GL_DRAW_PIXEL_TOKEN, raster_token
+            from .constants import GL_DRAW_PIXEL_TOKEN
+            from .feedback import raster_token
             return raster_token(s, GL_DRAW_PIXEL_TOKEN)
         if not s.raster.valid or width == 0 or height == 0 or data is None:
             return
@@ -352,7 +354,8 @@ class PixelState:
         if type in (GL_STENCIL, P.GL_DEPTH_STENCIL) and not self.has_stencil():
             return s.error(GL_INVALID_OPERATION)  # (missing source or dest buffer)
         if s.select.mode != 0x1C00:  # (drawpix.c: copied in GL_RENDER only)
-            from .feedback import GL_COPY_PIXEL_TOKEN, raster_token
+            from .constants import GL_COPY_PIXEL_TOKEN
+            from .feedback import raster_token
             return raster_token(s, GL_COPY_PIXEL_TOKEN)
         if not s.raster.valid or width == 0 or height == 0:
             return
@@ -1436,7 +1439,7 @@ def _ushort_pointer_check(values, dtype, argument):
 def _map_values(mapsize, values, dtype, map=None):
     mapsize = int(mapsize)
     _ushort_pointer_check(values, dtype, 3)
-    from .buffers import GL_PIXEL_UNPACK_BUFFER
+    from .constants import GL_PIXEL_UNPACK_BUFFER
     state = _gl._ctx.state
     buf = state.buffers.bound[GL_PIXEL_UNPACK_BUFFER]
     if buf is not None:
@@ -1519,7 +1522,7 @@ def glPixelMapusv(map, mapsize, values=None):
 
 def _get_pixel_map(map, values, kind, dtype):
     _ushort_pointer_check(values, dtype, 2)
-    from .buffers import GL_PIXEL_PACK_BUFFER
+    from .constants import GL_PIXEL_PACK_BUFFER
     buf = _gl._ctx.state.buffers.bound[GL_PIXEL_PACK_BUFFER]
     if values is None and int(map) not in PIXEL_MAPS:
         # PyOpenGL sizes its output from GL_PIXEL_MAP_*_SIZE: no such pname

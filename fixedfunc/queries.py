@@ -18,7 +18,10 @@ import math
 
 import numpy as np
 
-from .constants import CONSTANTS as C
+from .constants import (
+    CONSTANTS as C, GL_COLOR_ARRAY, GL_DONT_CARE, GL_EDGE_FLAG_ARRAY, GL_INDEX_ARRAY,
+    GL_NORMAL_ARRAY, GL_TEXTURE0, GL_TEXTURE_COORD_ARRAY, GL_VERTEX_ARRAY,
+)
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION
 
 
@@ -92,7 +95,6 @@ HINT_TARGETS = tuple(int(C[n]) for n in (
     "GL_TEXTURE_COMPRESSION_HINT", "GL_FRAGMENT_SHADER_DERIVATIVE_HINT",
     "GL_PHONG_HINT_WIN"))  # GL_WIN_phong_shading (Mesa lacks it: GL_INVALID_ENUM there)
 HINT_MODES = frozenset(int(C[n]) for n in ("GL_FASTEST", "GL_NICEST", "GL_DONT_CARE"))
-GL_DONT_CARE = int(C["GL_DONT_CARE"])
 
 
 def init_held(state):
@@ -216,24 +218,25 @@ def _table():
     add("GL_COLOR_MATERIAL_PARAMETER", "e", lambda s: (s.lighting.color_material_mode,))
     add("GL_MAX_ATTRIB_STACK_DEPTH", "i", lambda s: (MAX_ATTRIB_STACK_DEPTH,))
     add("GL_ATTRIB_STACK_DEPTH", "i", lambda s: (len(s.attrib_stack),))
-    for cap, prefix in ((0x8074, "GL_VERTEX_ARRAY"), (0x8075, "GL_NORMAL_ARRAY"),
-                        (0x8076, "GL_COLOR_ARRAY"), (0x8078, "GL_TEXTURE_COORD_ARRAY")):
+    for cap, prefix in ((GL_VERTEX_ARRAY, "GL_VERTEX_ARRAY"), (GL_NORMAL_ARRAY, "GL_NORMAL_ARRAY"),
+                        (GL_COLOR_ARRAY, "GL_COLOR_ARRAY"),
+                        (GL_TEXTURE_COORD_ARRAY, "GL_TEXTURE_COORD_ARRAY")):
         add(prefix, "b", lambda s, cap=cap: (s.client.enabled[cap],))
-        if cap != 0x8075:
+        if cap != GL_NORMAL_ARRAY:
             add(prefix + "_SIZE", "i", lambda s, cap=cap: (s.client.size_of(cap),))
         add(prefix + "_TYPE", "e", lambda s, cap=cap: (s.client.arrays[cap].type,))
         add(prefix + "_STRIDE", "i", lambda s, cap=cap: (s.client.arrays[cap].stride,))
-    add("GL_INDEX_ARRAY", "b", lambda s: (s.client.enabled[0x8077],))
-    add("GL_INDEX_ARRAY_TYPE", "e", lambda s: (s.client.arrays[0x8077].type,))
-    add("GL_INDEX_ARRAY_STRIDE", "i", lambda s: (s.client.arrays[0x8077].stride,))
-    add("GL_EDGE_FLAG_ARRAY", "b", lambda s: (s.client.enabled[0x8079],))
-    add("GL_EDGE_FLAG_ARRAY_STRIDE", "i", lambda s: (s.client.arrays[0x8079].stride,))
+    add("GL_INDEX_ARRAY", "b", lambda s: (s.client.enabled[GL_INDEX_ARRAY],))
+    add("GL_INDEX_ARRAY_TYPE", "e", lambda s: (s.client.arrays[GL_INDEX_ARRAY].type,))
+    add("GL_INDEX_ARRAY_STRIDE", "i", lambda s: (s.client.arrays[GL_INDEX_ARRAY].stride,))
+    add("GL_EDGE_FLAG_ARRAY", "b", lambda s: (s.client.enabled[GL_EDGE_FLAG_ARRAY],))
+    add("GL_EDGE_FLAG_ARRAY_STRIDE", "i", lambda s: (s.client.arrays[GL_EDGE_FLAG_ARRAY].stride,))
     add("GL_LIST_BASE", "i", lambda s: (s.lists.base,))
     add("GL_LIST_INDEX", "i", lambda s: (s.lists.recorder.name if s.lists.recorder else 0,))
     add("GL_LIST_MODE", "e", lambda s: (s.lists.recorder.mode if s.lists.recorder else 0,))
     add("GL_MAX_LIST_NESTING", "i", lambda s: (MAX_LIST_NESTING,))
     add("GL_CLIENT_ATTRIB_STACK_DEPTH", "i", lambda s: (len(s.client.stack),))
-    add("GL_CLIENT_ACTIVE_TEXTURE", "e", lambda s: (0x84C0 + s.client.active_texture,))
+    add("GL_CLIENT_ACTIVE_TEXTURE", "e", lambda s: (GL_TEXTURE0 + s.client.active_texture,))
     add("GL_MAX_CLIENT_ATTRIB_STACK_DEPTH", "i", lambda s: (MAX_CLIENT_ATTRIB_STACK_DEPTH,))
     for name, (kind, value) in LIMITS.items():
         add(name, kind, lambda s, v=value: v if isinstance(v, tuple) else (v,))

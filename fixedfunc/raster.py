@@ -27,15 +27,13 @@ import numpy as np
 
 from . import queries
 from .clip import raster_clipped
-from .constants import CONSTANTS as C
+from .constants import (
+    CONSTANTS as C, GL_FOG_COORD, GL_LIGHT0, GL_LIGHTING, GL_NORMALIZE, GL_RENDER,
+    GL_RESCALE_NORMAL, GL_SELECT, GL_SEPARATE_SPECULAR_COLOR,
+)
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 from .immediate import COLOR, NORMAL, TEXCOORD
 from .matrix import f32
-
-GL_LIGHTING, GL_NORMALIZE, GL_RESCALE_NORMAL = 0x0B50, 0x0BA1, 0x803A
-GL_FOG_COORD = 0x8451  # (GL_FOG_COORD_SRC's value: fog.py)
-GL_SEPARATE_SPECULAR_COLOR = 0x81FA
-GL_LIGHT0 = 0x4000
 
 
 def _round(values):
@@ -178,7 +176,7 @@ class Raster:
             tuple(_transform(stacks[u].top, _round(asm.current_texcoord(u)))) for u in range(8))
         self.texcoord = self.texcoords[0]
         self.valid = True
-        if s.select.mode == 0x1C02:  # GL_SELECT: rastpos.c's _mesa_update_hitflag
+        if s.select.mode == GL_SELECT:  # rastpos.c's _mesa_update_hitflag
             s.select.update_hit(self.position[2], self.position[2])
 
     def _window(self, ndc):
@@ -205,7 +203,7 @@ class Raster:
         self.secondary = tuple(min(max(v, 0.0), 1.0) for v in _round(s.asm.current_secondary()))
         self.texcoords = tuple(tuple(_round(s.asm.current_texcoord(u))) for u in range(8))
         self.texcoord = self.texcoords[0]
-        if s.select.mode == 0x1C02:  # GL_SELECT: rastpos.c's _mesa_update_hitflag
+        if s.select.mode == GL_SELECT:  # rastpos.c's _mesa_update_hitflag
             s.select.update_hit(z2, z2)
 
     # -- lighting the raster position ------------------------------------------------
@@ -313,8 +311,9 @@ class Raster:
         self.state.modelview.analyse()  # _mesa_valid_to_render validates state
         self.state.texture.analyse()
         x, y = self.position[0], self.position[1]
-        if self.state.select.mode != 0x1C00:  # (drawpix.c: feedback's token, or nothing)
-            from .feedback import GL_BITMAP_TOKEN, raster_token
+        if self.state.select.mode != GL_RENDER:  # (drawpix.c: feedback's token, or nothing)
+            from .constants import GL_BITMAP_TOKEN
+            from .feedback import raster_token
             raster_token(self.state, GL_BITMAP_TOKEN)
         elif width > 0 and height > 0:
             if not isinstance(bits, (bytes, bytearray)):  # (buffers.PixelBufferError)
@@ -503,7 +502,8 @@ def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
     list: GL 2.1 section 5.4)."""
     bits = b""
     state = _gl._ctx.state
-    from .buffers import GL_PIXEL_UNPACK_BUFFER, PixelBufferError
+    from .constants import GL_PIXEL_UNPACK_BUFFER
+    from .buffers import PixelBufferError
     buf = state.buffers.bound[GL_PIXEL_UNPACK_BUFFER]
     if buf is not None and (bitmap is None or isinstance(bitmap, _ctypes.c_void_p)):
         # An offset into the pixel unpack buffer; past its end or mapped, the

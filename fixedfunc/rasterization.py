@@ -23,35 +23,24 @@ import struct
 import numpy as np
 
 from . import program
-from .constants import CONSTANTS as C
+from .constants import (
+    CONSTANTS as C, GL_BACK, GL_CCW, GL_CULL_FACE, GL_FRONT, GL_FRONT_AND_BACK, GL_LIGHTING,
+    GL_LINE, GL_LINES, GL_LINE_LOOP, GL_LINE_SMOOTH, GL_LINE_STIPPLE, GL_LINE_STRIP, GL_LOWER_LEFT,
+    GL_MULTISAMPLE, GL_NEAREST, GL_POINT, GL_POINTS, GL_POINT_DISTANCE_ATTENUATION,
+    GL_POINT_FADE_THRESHOLD_SIZE, GL_POINT_SIZE_MAX, GL_POINT_SIZE_MIN, GL_POINT_SMOOTH,
+    GL_POINT_SPRITE, GL_POINT_SPRITE_COORD_ORIGIN, GL_POLYGON, GL_POLYGON_OFFSET_FILL,
+    GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT, GL_POLYGON_STIPPLE, GL_QUADS, GL_QUAD_STRIP,
+    GL_SCISSOR_TEST, GL_TRIANGLES, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP, GL_UPPER_LEFT,
+)
 from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE
 
-GL_POLYGON_STIPPLE = int(C["GL_POLYGON_STIPPLE"])
-GL_LINE_STIPPLE = int(C["GL_LINE_STIPPLE"])
-GL_POINT_SPRITE = int(C["GL_POINT_SPRITE"])
-GL_POINT_SMOOTH = int(C["GL_POINT_SMOOTH"])
-GL_LIGHTING = int(C["GL_LIGHTING"])
-GL_SCISSOR_TEST = int(C["GL_SCISSOR_TEST"])
-GL_MULTISAMPLE = int(C["GL_MULTISAMPLE"])
-POINT_CLASS = 0  # (primitives.POINT_CLASS)
-GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP = 0x0001, 0x0002, 0x0003
-LINE_CLASS = 1  # (primitives.LINE_CLASS)
+POINT_CLASS = GL_POINTS  # (primitives.POINT_CLASS)
+LINE_CLASS = GL_LINES  # (primitives.LINE_CLASS)
 COUNTER_UNIT = 24  # the texture unit of the line stipple's counters (16-23: texture slots)
-GL_LINE_SMOOTH = int(C["GL_LINE_SMOOTH"])
-GL_POLYGON_OFFSET_FILL = int(C["GL_POLYGON_OFFSET_FILL"])
-GL_POLYGON_OFFSET_LINE = int(C["GL_POLYGON_OFFSET_LINE"])
-GL_POLYGON_OFFSET_POINT = int(C["GL_POLYGON_OFFSET_POINT"])
-GL_POINT_MODE, GL_LINE_MODE = 0x1B00, 0x1B01
 # The minimum resolvable difference of the frame's 24-bit depth
 # (util_get_depth_format_mrd), a double as the draw module keeps it.
 DEPTH_MRD = 1.0 / ((1 << 24) - 1)
-GL_POINT_SIZE_MIN = int(C["GL_POINT_SIZE_MIN"])
-GL_POINT_SIZE_MAX = int(C["GL_POINT_SIZE_MAX"])
-GL_POINT_FADE_THRESHOLD_SIZE = int(C["GL_POINT_FADE_THRESHOLD_SIZE"])
-GL_POINT_DISTANCE_ATTENUATION = int(C["GL_POINT_DISTANCE_ATTENUATION"])
-GL_POINT_SPRITE_COORD_ORIGIN = int(C["GL_POINT_SPRITE_COORD_ORIGIN"])
-GL_LOWER_LEFT, GL_UPPER_LEFT = int(C["GL_LOWER_LEFT"]), int(C["GL_UPPER_LEFT"])
-TRIANGLE_CLASS = 4  # (primitives.TRIANGLE_CLASS: GL_TRIANGLES)
+TRIANGLE_CLASS = GL_TRIANGLES  # (primitives.TRIANGLE_CLASS)
 
 _f32 = np.float32
 SOLID_STIPPLE = b"\xff" * 128  # 32 rows of 4 bytes, bottom row first, MSB = leftmost
@@ -204,7 +193,7 @@ def line_stipple_on(state):
 def outline_stipple_on(state, renderer=None):
     """The line stipple on glPolygonMode(GL_LINE) outlines: the generated
     program's unfilled pass stipples them (a user program's does not)."""
-    if not line_stipple_on(state) or GL_LINE_MODE not in state.polygon_mode:
+    if not line_stipple_on(state) or GL_LINE not in state.polygon_mode:
         return False
     return renderer is None or renderer.user_program is None
 
@@ -213,7 +202,7 @@ def outline_stipple_pass(key):
     """Whether the pass of ``key`` stipples its lines (the unfilled pass of
     GL_LINE under outline_stipple_on)."""
     return bool(key.raster) and "outline_stipple" in key.raster and \
-        key.unfilled == GL_LINE_MODE
+        key.unfilled == GL_LINE
 
 
 def smooth_line_geometry(key, state):
@@ -222,14 +211,14 @@ def smooth_line_geometry(key, state):
     outlines): llvmpipe draws those right only on a program object's first
     smooth draw (the renderer relinks it before each later one; README)."""
     return state.caps[GL_LINE_SMOOTH] and (
-        key.unfilled == GL_LINE_MODE or bool(key.raster) and "line_stipple" in key.raster)
+        key.unfilled == GL_LINE or bool(key.raster) and "line_stipple" in key.raster)
 
 
 def smooth_point_pass(key):
     """Whether the pass of ``key`` draws GL_POINT polygons' points smooth
     (unfilled_aapoint.glsl), under the stipple's native viewport."""
     return bool(key.raster) and "point_smooth_unfilled" in key.raster and \
-        key.unfilled == GL_POINT_MODE
+        key.unfilled == GL_POINT
 
 
 def sprites_on(state):
@@ -293,18 +282,18 @@ def _key(state, cls, renderer):
                                              ("offset_line", GL_POLYGON_OFFSET_LINE),
                                              ("offset_point", GL_POLYGON_OFFSET_POINT))
                       if state.caps[cap])
-        if sprites_on(state) and GL_POINT_MODE in state.polygon_mode and (
+        if sprites_on(state) and GL_POINT in state.polygon_mode and (
                 renderer is None or renderer.user_program is None):
             # (glPolygonMode(GL_POINT) polygons' points as sprites: unfilled_geometry.glsl)
             units = state.textures.key()
             mask = state.textures.coord_replace & ((1 << len(units)) - 1)
             flags += ("point_sprite_unfilled", f"replace{mask}")
-        if smooth_points_on(state) and GL_POINT_MODE in state.polygon_mode and (
+        if smooth_points_on(state) and GL_POINT in state.polygon_mode and (
                 renderer is None or renderer.user_program is None):
             flags += ("point_smooth_unfilled",)  # (unfilled_aapoint.glsl)
-        if state.point_attenuation != (1.0, 0.0, 0.0) and GL_POINT_MODE in state.polygon_mode:
+        if state.point_attenuation != (1.0, 0.0, 0.0) and GL_POINT in state.polygon_mode:
             flags += ("point_atten",)  # (the points of GL_POINT polygons: per-vertex sizes)
-        if GL_POINT_MODE in state.polygon_mode:
+        if GL_POINT in state.polygon_mode:
             flags += _point_scissor(state)
         if outline_stipple_on(state, renderer):
             # (the outlines' stipple: unfilled_geometry.glsl with
@@ -328,27 +317,27 @@ def _point_scissor(state):
 
 def _defines(value, key):
     lines = []
-    if "point_scissor" in value and (key.points or key.unfilled == GL_POINT_MODE):
+    if "point_scissor" in value and (key.points or key.unfilled == GL_POINT):
         lines.append("#define FF_POINT_SCISSOR 1")
     # (only filled polygons are stippled: not the unfilled pass's lines and points)
     if "polygon_stipple" in value and not key.unfilled:
         lines.append("#define FF_POLYGON_STIPPLE 1")
     if "point_smooth" in value:
         lines.append("#define FF_POINT_SMOOTH 1")
-    if "point_smooth_unfilled" in value and key.unfilled == GL_POINT_MODE:
+    if "point_smooth_unfilled" in value and key.unfilled == GL_POINT:
         lines.append("#define FF_UNFILLED_SMOOTH 1")
         lines.append("#define FF_POINT_SMOOTH 1")
-    if "point_atten" in value and key.unfilled == GL_POINT_MODE:
+    if "point_atten" in value and key.unfilled == GL_POINT:
         lines.append("#define FF_UNFILLED_ATTEN 1")
-    if "point_atten" in value and key.unfilled in (0, GL_POINT_MODE):
+    if "point_atten" in value and key.unfilled in (0, GL_POINT):
         # (its fused multiply-adds are exact arithmetic: `precise`, as the
         # point and unfilled stages have it from program.compose)
         lines.append("#extension GL_ARB_gpu_shader5 : enable")
         lines.append("#define FF_POINT_ATTENUATION 1")
-    if ("offset_line" in value and key.unfilled == GL_LINE_MODE) or \
-            ("offset_point" in value and key.unfilled == GL_POINT_MODE):
+    if ("offset_line" in value and key.unfilled == GL_LINE) or \
+            ("offset_point" in value and key.unfilled == GL_POINT):
         lines.append("#define FF_POLYGON_OFFSET 1")
-    if "point_sprite_unfilled" in value and key.unfilled == GL_POINT_MODE:
+    if "point_sprite_unfilled" in value and key.unfilled == GL_POINT:
         lines.append("#define FF_UNFILLED_SPRITE 1")
         mask = next(int(v[7:]) for v in value if v.startswith("replace"))
         if mask and key.texture is not None:
@@ -359,7 +348,7 @@ def _defines(value, key):
         if mask and key.texture is not None:
             lines.append(f"#define FF_COORD_REPLACE {mask}")
             lines.append("#define FF_TEXCOORD(i) ff_sprite_texcoord(i)")
-    if "outline_stipple" in value and key.unfilled == GL_LINE_MODE:
+    if "outline_stipple" in value and key.unfilled == GL_LINE:
         lines.append("#define FF_OUTLINE_STIPPLE 1")
         lines.append(f"#define FF_STIPPLE_MAX_VERTICES {_max_vertices(key)}")
         lines.append(MANUAL_PERSPECTIVE)
@@ -396,7 +385,7 @@ def per_vertex_size(key):
     """Whether the draw's points take their size from gl_PointSize (the
     attenuation): core GL's GL_PROGRAM_POINT_SIZE then (renderer._render)."""
     return bool(key.raster) and "point_atten" in key.raster and \
-        key.unfilled in (0, GL_POINT_MODE)
+        key.unfilled in (0, GL_POINT)
 
 
 def _geometry(value, key):
@@ -424,7 +413,7 @@ def stipple_viewport(renderer):
 
 def _upload(renderer, prog, key):
     s = renderer.state
-    if "point_scissor" in key.raster and (key.points or key.unfilled == GL_POINT_MODE):
+    if "point_scissor" in key.raster and (key.points or key.unfilled == GL_POINT):
         end = float(renderer.frame_height - s.scissor_box[1])
         prog.set("u_point_scissor_end", end, struct.pack("f", end))
     if "polygon_stipple" in key.raster and not key.unfilled:
@@ -439,7 +428,7 @@ def _upload(renderer, prog, key):
         value = struct.pack("2f", factor, float(_f32(units * DEPTH_MRD * 2)))
         prog.set("u_polygon_offset", value, value)
     if "point_sprite" in key.raster or (
-            "point_sprite_unfilled" in key.raster and key.unfilled == GL_POINT_MODE):
+            "point_sprite_unfilled" in key.raster and key.unfilled == GL_POINT):
         # Mesa's sprite origin in its y-down window (st_atom_rasterizer.c:
         # UPPER_LEFT ^ Y_0_BOTTOM); the frame here is drawn the same way up.
         flip = 1 if s.point_sprite_origin == GL_LOWER_LEFT else 0
@@ -497,13 +486,13 @@ def prepare_outlines(renderer, source, slots, indices, edges):
     n = len(indices) // 3
     resets = []
     for mode, _, count in source.segments:
-        if mode in (4, 5, 6):  # GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN
-            k = count // 3 if mode == 4 else max(count - 2, 0)
+        if mode in (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN):
+            k = count // 3 if mode == GL_TRIANGLES else max(count - 2, 0)
             resets += [True] * k
-        elif mode in (7, 8):  # GL_QUADS, GL_QUAD_STRIP
-            k = count // 4 if mode == 7 else max((count - 2) // 2, 0)
+        elif mode in (GL_QUADS, GL_QUAD_STRIP):
+            k = count // 4 if mode == GL_QUADS else max((count - 2) // 2, 0)
             resets += [True, False] * k
-        elif mode == 9 and count >= 3:  # GL_POLYGON
+        elif mode == GL_POLYGON and count >= 3:
             resets += [True] + [False] * (count - 3)
     if len(resets) != n:
         resets = [True] * n
@@ -526,17 +515,17 @@ def prepare_outlines(renderer, source, slots, indices, edges):
         fx, fy = x[:, 1] - x[:, 2], y[:, 1] - y[:, 2]
         det = ex * fy - ey * fx
         ccw = ~(det >= 0)
-        front = ccw == (s.front_face == GL_CCW_)
+        front = ccw == (s.front_face == GL_CCW)
         zero = det == 0
-        cw_mode = s.polygon_mode[0] if s.front_face != GL_CCW_ else s.polygon_mode[1]
+        cw_mode = s.polygon_mode[0] if s.front_face != GL_CCW else s.polygon_mode[1]
         mode = np.where(front, s.polygon_mode[0], s.polygon_mode[1])
         mode = np.where(zero, cw_mode, mode)
         culled = np.zeros(n, bool)
-        if s.enabled(GL_CULL_FACE_):
+        if s.enabled(GL_CULL_FACE):
             cull = s.cull_face_mode
             back = ~front | zero
-            culled = ((cull in (GL_FRONT_, GL_FRONT_AND_BACK_)) & ~back) | \
-                ((cull in (GL_BACK_, GL_FRONT_AND_BACK_)) & back)
+            culled = ((cull in (GL_FRONT, GL_FRONT_AND_BACK)) & ~back) | \
+                ((cull in (GL_BACK, GL_FRONT_AND_BACK)) & back)
         total = np.zeros(n, np.int64)
         for a, b, corner in ((2, 0, 2), (0, 1, 0), (1, 2, 1)):
             dx, dy = x[:, b] - x[:, a], y[:, b] - y[:, a]
@@ -546,16 +535,16 @@ def prepare_outlines(renderer, source, slots, indices, edges):
                 length = np.maximum(np.abs(dx), np.abs(dy))
             steps = np.where(np.isfinite(length), np.ceil(length), 0).astype(np.int64)
             total += np.where(flags[:, corner], steps, 0)
-    line = (mode == GL_LINE_MODE) & ~culled & ~clipped
+    line = (mode == GL_LINE) & ~culled & ~clipped
     total = np.where(line, total, 0)
     if clipped.any():
         planes = vertexdata.USER_PLANES
-        faces = (s.polygon_mode, s.front_face == GL_CCW_,
-                 s.cull_face_mode if s.enabled(GL_CULL_FACE_) else None)
+        faces = (s.polygon_mode, s.front_face == GL_CCW,
+                 s.cull_face_mode if s.enabled(GL_CULL_FACE) else None)
         for t in np.flatnonzero(clipped):
             total[t] = _clipped_outline_steps(clip[:, idx[t]], flags[t], planes, xform, faces,
                                               bool(s.caps[GL_LINE_SMOOTH]))
-    restart = (resets & ~culled & ~clipped) | (~culled & ~clipped & (mode != GL_LINE_MODE)) \
+    restart = (resets & ~culled & ~clipped) | (~culled & ~clipped & (mode != GL_LINE)) \
         | clipped
     before = np.cumsum(total) - total
     starts = np.maximum.accumulate(np.where(restart, before, 0))
@@ -577,7 +566,7 @@ def _fan_mode(a, b, c, faces):
         front = (not det >= 0) == front_ccw
         back = not front
         mode = front_mode if front else back_mode
-    if cull is not None and (cull == GL_FRONT_AND_BACK_ or (cull == GL_BACK_) == back):
+    if cull is not None and (cull == GL_FRONT_AND_BACK or (cull == GL_BACK) == back):
         return None
     return mode
 
@@ -672,7 +661,7 @@ def _clipped_outline_steps(corners, edge_flags, planes, xform, faces, smooth):
             if not edge[k]:
                 continue
             i = min(max(k + 1, 2), n - 1)
-            if _fan_mode(win[i - 1], win[i], win[0], faces) != GL_LINE_MODE:
+            if _fan_mode(win[i - 1], win[i], win[0], faces) != GL_LINE:
                 continue
             a, b = win[k], win[(k + 1) % n]
             dx, dy = f32(b[0] - a[0]), f32(b[1] - a[1])
@@ -682,9 +671,6 @@ def _clipped_outline_steps(corners, edge_flags, planes, xform, faces, smooth):
                 steps += int(np.ceil(length))
         return steps
 
-
-GL_CCW_, GL_CULL_FACE_ = 0x0901, 0x0B44
-GL_FRONT_, GL_BACK_, GL_FRONT_AND_BACK_ = 0x0404, 0x0405, 0x0408
 
 
 def prepare(renderer, cls, source, slots, indices, edges=None):
@@ -806,7 +792,7 @@ def _upload_counters(renderer, counters):
         if tex is not None:
             tex.release()
         tex = renderer.mgl.texture((width, max(rows, 4)), 1, dtype="f4")
-        tex.filter = (0x2600, 0x2600)  # GL_NEAREST (texelFetch anyway)
+        tex.filter = (GL_NEAREST, GL_NEAREST)  # (texelFetch anyway)
         renderer._stipple_counters = tex
     tex.write(data.tobytes(), viewport=(0, 0, width, rows))
     tex.use(COUNTER_UNIT)

@@ -66,7 +66,7 @@ def glPolygonStipple(mask):
     pattern shorter than the store makes Mesa read is a ValueError, before
     anything is read or stored."""
     from .raster import unpack_bitmap
-    from .buffers import GL_PIXEL_UNPACK_BUFFER
+    from .constants import GL_PIXEL_UNPACK_BUFFER
     state = _gl._ctx.state
     store = state.raster.pixel_store[1]
     buf = state.buffers.bound[GL_PIXEL_UNPACK_BUFFER]
@@ -98,7 +98,7 @@ def glGetPolygonStipple(mask=None):
         state.error(GL_INVALID_OPERATION)
         return None
     data = pack_stipple(state.polygon_stipple, state.raster.pixel_store[0])
-    from .buffers import GL_PIXEL_PACK_BUFFER
+    from .constants import GL_PIXEL_PACK_BUFFER
     buf = state.buffers.bound[GL_PIXEL_PACK_BUFFER]
     if buf is not None and mask is None:
         # PyOpenGL passes its new array's address: an offset far past the end

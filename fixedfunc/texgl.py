@@ -167,7 +167,8 @@ def _pixels(data, width, height, depth, format, type_, dims, name):
     # PyOpenGL's ImageInputConverter sizes the pixels from the type before
     # GL sees the call: a type it does not know is its KeyError.
     _IMAGE_DTYPES[int(type_)]
-    from .buffers import GL_PIXEL_UNPACK_BUFFER, PixelBufferError
+    from .constants import GL_PIXEL_UNPACK_BUFFER
+    from .buffers import PixelBufferError
     buf = state.buffers.bound[GL_PIXEL_UNPACK_BUFFER]
     if data is None and buf is None:
         return None
@@ -316,7 +317,7 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
         return None
     state = _gl._ctx.state
     target, level, format, type = int(target), int(level), int(format), int(type)
-    from .buffers import GL_PIXEL_PACK_BUFFER
+    from .constants import GL_PIXEL_PACK_BUFFER
     buffer = state.buffers.bound[GL_PIXEL_PACK_BUFFER]
     if buffer is not None and isinstance(array, (int, ctypes.c_void_p)):
         # An offset into the pixel pack buffer (returned, as PyOpenGL does).
@@ -400,7 +401,8 @@ def _compressed_data(data):
     With a pixel unpack buffer bound, None is its offset 0 (PyOpenGL's
     imageSize 0): b"", or a PixelBufferError when the buffer is mapped."""
     if data is None:
-        from .buffers import GL_PIXEL_UNPACK_BUFFER, PixelBufferError
+        from .constants import GL_PIXEL_UNPACK_BUFFER
+        from .buffers import PixelBufferError
         buf = _gl._ctx.state.buffers.bound[GL_PIXEL_UNPACK_BUFFER]
         if buf is not None:
             return (PixelBufferError("glCompressedTexImage") if buf.mapped else b""), 0
@@ -465,7 +467,7 @@ def glGetCompressedTexImage(target, level, img=None):
     t = _now()
     if t is None:
         return None
-    from .buffers import GL_PIXEL_PACK_BUFFER
+    from .constants import GL_PIXEL_PACK_BUFFER
     buf = _gl._ctx.state.buffers.bound[GL_PIXEL_PACK_BUFFER]
     if buf is not None:
         # Into the pixel pack buffer at a ctypes.c_void_p offset; anything

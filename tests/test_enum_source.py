@@ -75,17 +75,9 @@ def scan(source, filename="<module>"):
 
 # Modules still to convert (issue 14, in progress): each commit takes some off.
 NOT_YET = {
-   
-    "rastgl.py",
-    "buffergl.py",
-    "texture.py", "pixels.py", "pixelrect.py", "glsl.py", "texgl.py", "glu_nurbs.py",
-    "fragment.py", "arrays.py", "lighting.py",
-    "rasterization.py", "fuzz.py",
-    "queries.py", "raster.py", "errors.py", "gl.py",
-    "glu_tess.py",
-    "glu_mipmap.py", "glu.py", "glut_shapes.py", "glut_fonts.py",
-    "backends.py", "glut.py",
-    "fragmentgl.py",
+    "backends.py", "errors.py", "fuzz.py", "glsl.py", "glu.py", "glu_mipmap.py", "glu_nurbs.py",
+    "glu_tess.py", "glut.py", "glut_fonts.py", "glut_shapes.py", "pixelrect.py", "pixels.py",
+    "texgl.py", "texture.py",
 }
 
 
