@@ -29,6 +29,7 @@ import ctypes.util
 import os
 import sys
 
+from .constants import GL_RGBA, GL_UNSIGNED_BYTE
 from .errors import BackendUnavailable
 
 #: The backends ``fixedfunc.headless`` tries for "auto", in order.
@@ -146,16 +147,15 @@ class EGLBackend(Backend):
         super().destroy()
 
 
-# OSMesa's attribute names (GL/osmesa.h).
+# OSMesa's attribute names (GL/osmesa.h, where OSMESA_RGBA is GL_RGBA).
 OSMESA_FORMAT = 0x22
-OSMESA_RGBA = 0x1908
+OSMESA_RGBA = GL_RGBA
 OSMESA_DEPTH_BITS = 0x30
 OSMESA_STENCIL_BITS = 0x31
 OSMESA_PROFILE = 0x33
 OSMESA_CORE_PROFILE = 0x34
 OSMESA_CONTEXT_MAJOR_VERSION = 0x36
 OSMESA_CONTEXT_MINOR_VERSION = 0x37
-GL_UNSIGNED_BYTE = 0x1401
 
 _osmesa_lib = None
 

@@ -8,15 +8,19 @@ glEnd for errors made between glBegin and glEnd, as PyOpenGL); with checking
 off the code stays recorded for glGetError.  Either way the call changes no
 state: every state method validates fully before it writes anything.
 """
+from . import constants
 from .constants import CONSTANTS
 
-GL_NO_ERROR = 0
-GL_INVALID_ENUM = 0x0500
-GL_INVALID_VALUE = 0x0501
-GL_INVALID_OPERATION = 0x0502
-GL_STACK_OVERFLOW = 0x0503
-GL_STACK_UNDERFLOW = 0x0504
-GL_OUT_OF_MEMORY = 0x0505
+# The codes as plain ints, constants' values: what the state records and
+# glGetError returns (PyOpenGL's glGetError returns an int too; GLError.err is
+# the named GLenum, CONSTANTS_BY_CODE).
+GL_NO_ERROR = int(constants.GL_NO_ERROR)
+GL_INVALID_ENUM = int(constants.GL_INVALID_ENUM)
+GL_INVALID_VALUE = int(constants.GL_INVALID_VALUE)
+GL_INVALID_OPERATION = int(constants.GL_INVALID_OPERATION)
+GL_STACK_OVERFLOW = int(constants.GL_STACK_OVERFLOW)
+GL_STACK_UNDERFLOW = int(constants.GL_STACK_UNDERFLOW)
+GL_OUT_OF_MEMORY = int(constants.GL_OUT_OF_MEMORY)
 
 # gluErrorString's wording, which PyOpenGL puts in GLError.description.
 DESCRIPTIONS = {

@@ -32,39 +32,43 @@ import struct
 import numpy as np
 
 from . import matrix
-from .constants import CONSTANTS as C
+from .constants import (
+    GL_ACTIVE_ATTRIBUTES, GL_ACTIVE_ATTRIBUTE_MAX_LENGTH, GL_ACTIVE_UNIFORMS,
+    GL_ACTIVE_UNIFORM_MAX_LENGTH, GL_ATTACHED_SHADERS, GL_BGRA, GL_BOOL, GL_BOOL_VEC2,
+    GL_BOOL_VEC3, GL_BOOL_VEC4, GL_COLOR_SUM, GL_COMPILE_STATUS, GL_CURRENT_VERTEX_ATTRIB,
+    GL_DELETE_STATUS, GL_FLOAT, GL_FLOAT_MAT2, GL_FLOAT_MAT2x3, GL_FLOAT_MAT2x4, GL_FLOAT_MAT3,
+    GL_FLOAT_MAT3x2, GL_FLOAT_MAT3x4, GL_FLOAT_MAT4, GL_FLOAT_MAT4x2, GL_FLOAT_MAT4x3,
+    GL_FLOAT_VEC2, GL_FLOAT_VEC3, GL_FLOAT_VEC4, GL_FRAGMENT_SHADER, GL_INFO_LOG_LENGTH, GL_INT,
+    GL_INT_VEC2, GL_INT_VEC3, GL_INT_VEC4, GL_LIGHT0, GL_LIGHTING, GL_LINE, GL_LINK_STATUS,
+    GL_OBJECT_SUBTYPE_ARB, GL_OBJECT_TYPE_ARB, GL_PROGRAM_OBJECT_ARB, GL_PROGRAM_POINT_SIZE,
+    GL_SAMPLER_1D, GL_SAMPLER_1D_SHADOW, GL_SAMPLER_2D, GL_SAMPLER_2D_SHADOW, GL_SAMPLER_3D,
+    GL_SAMPLER_CUBE, GL_SHADER_OBJECT_ARB, GL_SHADER_SOURCE_LENGTH, GL_SHADER_TYPE, GL_TEXTURE_1D,
+    GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_VALIDATE_STATUS,
+    GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING, GL_VERTEX_ATTRIB_ARRAY_DIVISOR,
+    GL_VERTEX_ATTRIB_ARRAY_ENABLED, GL_VERTEX_ATTRIB_ARRAY_INTEGER, GL_VERTEX_ATTRIB_ARRAY_LONG,
+    GL_VERTEX_ATTRIB_ARRAY_NORMALIZED, GL_VERTEX_ATTRIB_ARRAY_POINTER, GL_VERTEX_ATTRIB_ARRAY_SIZE,
+    GL_VERTEX_ATTRIB_ARRAY_STRIDE, GL_VERTEX_ATTRIB_ARRAY_TYPE, GL_VERTEX_ATTRIB_BINDING,
+    GL_VERTEX_ATTRIB_RELATIVE_OFFSET, GL_VERTEX_PROGRAM_POINT_SIZE, GL_VERTEX_PROGRAM_TWO_SIDE,
+    GL_VERTEX_SHADER,
+)
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
-from .program import ATTRIBUTES, GL_LINE, ProgramBase, compose, resolve_includes
+from .program import ATTRIBUTES, ProgramBase, compose, resolve_includes
 
-GL_VERTEX_SHADER, GL_FRAGMENT_SHADER = 0x8B31, 0x8B30
-GL_DELETE_STATUS, GL_COMPILE_STATUS, GL_LINK_STATUS = 0x8B80, 0x8B81, 0x8B82
-GL_VALIDATE_STATUS, GL_INFO_LOG_LENGTH, GL_ATTACHED_SHADERS = 0x8B83, 0x8B84, 0x8B85
-GL_ACTIVE_UNIFORMS, GL_ACTIVE_UNIFORM_MAX_LENGTH = 0x8B86, 0x8B87
-GL_SHADER_SOURCE_LENGTH, GL_ACTIVE_ATTRIBUTES = 0x8B88, 0x8B89
-GL_ACTIVE_ATTRIBUTE_MAX_LENGTH, GL_SHADER_TYPE = 0x8B8A, 0x8B4F
-GL_CURRENT_PROGRAM = 0x8B8D
-GL_OBJECT_TYPE_ARB, GL_OBJECT_SUBTYPE_ARB = 0x8B4E, 0x8B4F
-GL_PROGRAM_OBJECT_ARB, GL_SHADER_OBJECT_ARB = 0x8B40, 0x8B48
-GL_VERTEX_PROGRAM_TWO_SIDE = 0x8643
-GL_COLOR_SUM = 0x8458
-GL_VERTEX_PROGRAM_POINT_SIZE = GL_PROGRAM_POINT_SIZE = 0x8642
-GL_LIGHTING, GL_SEPARATE_SPECULAR_COLOR = 0x0B50, 0x81FA
-GL_LIGHT0 = 0x4000
 MAX_VERTEX_ATTRIBS = 16
 
-GL_FLOAT, GL_INT, GL_BOOL = 0x1406, 0x1404, 0x8B56
-_FLOAT_TYPES = {0x1406: 1, 0x8B50: 2, 0x8B51: 3, 0x8B52: 4}  # float, vec2-4
-_INT_TYPES = {0x1404: 1, 0x8B53: 2, 0x8B54: 3, 0x8B55: 4}
-_BOOL_TYPES = {0x8B56: 1, 0x8B57: 2, 0x8B58: 3, 0x8B59: 4}
-_MATRIX_TYPES = {0x8B5A: 2, 0x8B5B: 3, 0x8B5C: 4}  # mat2-4
+_FLOAT_TYPES = {GL_FLOAT: 1, GL_FLOAT_VEC2: 2, GL_FLOAT_VEC3: 3, GL_FLOAT_VEC4: 4}  # float, vec2-4
+_INT_TYPES = {GL_INT: 1, GL_INT_VEC2: 2, GL_INT_VEC3: 3, GL_INT_VEC4: 4}
+_BOOL_TYPES = {GL_BOOL: 1, GL_BOOL_VEC2: 2, GL_BOOL_VEC3: 3, GL_BOOL_VEC4: 4}
+_MATRIX_TYPES = {GL_FLOAT_MAT2: 2, GL_FLOAT_MAT3: 3, GL_FLOAT_MAT4: 4}  # mat2-4
 # GLSL 1.20's non-square matrices (GL_FLOAT_MAT2x3...): (columns, rows).
-_NONSQUARE_TYPES = {0x8B65: (2, 3), 0x8B66: (2, 4), 0x8B67: (3, 2), 0x8B68: (3, 4),
-                    0x8B69: (4, 2), 0x8B6A: (4, 3)}
+_NONSQUARE_TYPES = {GL_FLOAT_MAT2x3: (2, 3), GL_FLOAT_MAT2x4: (2, 4), GL_FLOAT_MAT3x2: (3, 2),
+                    GL_FLOAT_MAT3x4: (3, 4), GL_FLOAT_MAT4x2: (4, 2), GL_FLOAT_MAT4x3: (4, 3)}
 # Samplers: set with glUniform1i.
-_SAMPLER_TYPES = frozenset(range(0x8B5D, 0x8B65))
+_SAMPLER_TYPES = frozenset(range(GL_SAMPLER_1D, GL_SAMPLER_2D_SHADOW + 1))
 # sampler1D, 2D, 3D, Cube, 1DShadow, 2DShadow -> the texture target they read
-_SAMPLER_TARGETS = {0x8B5D: 0x0DE0, 0x8B5E: 0x0DE1, 0x8B5F: 0x806F, 0x8B60: 0x8513,
-                    0x8B61: 0x0DE0, 0x8B62: 0x0DE1}
+_SAMPLER_TARGETS = {GL_SAMPLER_1D: GL_TEXTURE_1D, GL_SAMPLER_2D: GL_TEXTURE_2D,
+                    GL_SAMPLER_3D: GL_TEXTURE_3D, GL_SAMPLER_CUBE: GL_TEXTURE_CUBE_MAP,
+                    GL_SAMPLER_1D_SHADOW: GL_TEXTURE_1D, GL_SAMPLER_2D_SHADOW: GL_TEXTURE_2D}
 
 
 # -- translation ----------------------------------------------------------------
@@ -1869,10 +1873,13 @@ del _n, _t, _dtype, _f, _bits, _signed
 # -- generic attribute arrays (arrays.py holds them) -------------------------------------
 # Client state: executed at once, never compiled (GL 2.1 section 5.4);
 # between glBegin and glEnd GL_INVALID_OPERATION.
-GL_VERTEX_ATTRIB_ARRAY_POINTER = 0x8645
-_ARRAY_PNAMES = {0x8622: "enabled", 0x8623: "size", 0x8624: "stride", 0x8625: "type",
-                 0x886A: "normalized", 0x88FD: "integer", 0x889F: "buffer", 0x88FE: "divisor",
-                 0x82D4: "binding", 0x82D5: "offset", 0x874E: "long"}
+_ARRAY_PNAMES = {GL_VERTEX_ATTRIB_ARRAY_ENABLED: "enabled", GL_VERTEX_ATTRIB_ARRAY_SIZE: "size",
+                 GL_VERTEX_ATTRIB_ARRAY_STRIDE: "stride", GL_VERTEX_ATTRIB_ARRAY_TYPE: "type",
+                 GL_VERTEX_ATTRIB_ARRAY_NORMALIZED: "normalized",
+                 GL_VERTEX_ATTRIB_ARRAY_INTEGER: "integer",
+                 GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING: "buffer",
+                 GL_VERTEX_ATTRIB_ARRAY_DIVISOR: "divisor", GL_VERTEX_ATTRIB_BINDING: "binding",
+                 GL_VERTEX_ATTRIB_RELATIVE_OFFSET: "offset", GL_VERTEX_ATTRIB_ARRAY_LONG: "long"}
 
 
 def _client():
@@ -1916,7 +1923,7 @@ def _vertex_attrib_values(index, pname):
     index, pname = int(index), int(pname)
     if not 0 <= index < MAX_VERTEX_ATTRIBS:
         return state.error(GL_INVALID_VALUE)
-    if pname == 0x8626:  # GL_CURRENT_VERTEX_ATTRIB: attribute 0 is gl_Vertex's
+    if pname == GL_CURRENT_VERTEX_ATTRIB:  # attribute 0 is gl_Vertex's
         if index == 0:
             return state.error(GL_INVALID_OPERATION)
         return glsl_state(state).generic[index]
@@ -1924,7 +1931,7 @@ def _vertex_attrib_values(index, pname):
     if what is None:
         return state.error(GL_INVALID_ENUM)
     a = client.generic[index]
-    value = {"enabled": index in client.generic_on, "size": 0x80E1 if a.bgra else a.size,
+    value = {"enabled": index in client.generic_on, "size": GL_BGRA if a.bgra else a.size,
              "stride": a.stride, "type": a.type, "normalized": a.normalized,
              "binding": index, "buffer": 0 if a.buffer is None else a.buffer.name}.get(what, 0)
     return (int(value), 0, 0, 0)
@@ -2039,18 +2046,17 @@ for _arb, _core in _ARB.items():
 del _arb, _core, _f, _clone
 
 
-# ARB_shader_objects' own enums (the GL 2.0 values under their ARB names).
-from .constants import GLenum as _GLenum  # noqa: E402
+# ARB_shader_objects' own enums (the GL 2.0 values under their ARB names), from
+# constants' internal table.
+from .constants import INTERNAL_CONSTANTS as _INTERNAL  # noqa: E402
 
-ARB_CONSTANTS = {name: _GLenum(name, value) for name, value in (
-    ("GL_PROGRAM_OBJECT_ARB", 0x8B40), ("GL_SHADER_OBJECT_ARB", 0x8B48),
-    ("GL_OBJECT_TYPE_ARB", 0x8B4E), ("GL_OBJECT_SUBTYPE_ARB", 0x8B4F),
-    ("GL_OBJECT_DELETE_STATUS_ARB", 0x8B80), ("GL_OBJECT_COMPILE_STATUS_ARB", 0x8B81),
-    ("GL_OBJECT_LINK_STATUS_ARB", 0x8B82), ("GL_OBJECT_VALIDATE_STATUS_ARB", 0x8B83),
-    ("GL_OBJECT_INFO_LOG_LENGTH_ARB", 0x8B84), ("GL_OBJECT_ATTACHED_OBJECTS_ARB", 0x8B85),
-    ("GL_OBJECT_ACTIVE_UNIFORMS_ARB", 0x8B86), ("GL_OBJECT_ACTIVE_UNIFORM_MAX_LENGTH_ARB", 0x8B87),
-    ("GL_OBJECT_SHADER_SOURCE_LENGTH_ARB", 0x8B88), ("GL_VERTEX_SHADER_ARB", 0x8B31),
-    ("GL_FRAGMENT_SHADER_ARB", 0x8B30))}
+ARB_CONSTANTS = {name: _INTERNAL[name] for name in (
+    "GL_PROGRAM_OBJECT_ARB", "GL_SHADER_OBJECT_ARB", "GL_OBJECT_TYPE_ARB", "GL_OBJECT_SUBTYPE_ARB",
+    "GL_OBJECT_DELETE_STATUS_ARB", "GL_OBJECT_COMPILE_STATUS_ARB", "GL_OBJECT_LINK_STATUS_ARB",
+    "GL_OBJECT_VALIDATE_STATUS_ARB", "GL_OBJECT_INFO_LOG_LENGTH_ARB",
+    "GL_OBJECT_ATTACHED_OBJECTS_ARB", "GL_OBJECT_ACTIVE_UNIFORMS_ARB",
+    "GL_OBJECT_ACTIVE_UNIFORM_MAX_LENGTH_ARB", "GL_OBJECT_SHADER_SOURCE_LENGTH_ARB",
+    "GL_VERTEX_SHADER_ARB", "GL_FRAGMENT_SHADER_ARB")}
 globals().update(ARB_CONSTANTS)
 
 

@@ -25,6 +25,7 @@ from .glu_quadrics import (GLU_ERROR, GLU_EXTENSIONS, GLU_FALSE, GLU_FILL,  # no
                         gluCylinder, gluDeleteQuadric, gluDisk, gluNewQuadric, gluPartialDisk,
                         gluQuadricCallback, gluQuadricDrawStyle, gluQuadricNormals,
                         gluQuadricOrientation, gluQuadricTexture, gluSphere)
+from . import constants as _constants, errors as _errors
 
 
 # -- matrices -----------------------------------------------------------------
@@ -187,9 +188,11 @@ def gluCheckExtension(extName, extString):
 
 # -- error strings ----------------------------------------------------------------
 _ERRORS = {
-    0: b"no error", 0x0500: b"invalid enumerant", 0x0501: b"invalid value",
-    0x0502: b"invalid operation", 0x0503: b"stack overflow", 0x0504: b"stack underflow",
-    0x0505: b"out of memory", 0x0506: b"invalid framebuffer operation",
+    _errors.GL_NO_ERROR: b"no error", _errors.GL_INVALID_ENUM: b"invalid enumerant",
+    _errors.GL_INVALID_VALUE: b"invalid value", _errors.GL_INVALID_OPERATION: b"invalid operation",
+    _errors.GL_STACK_OVERFLOW: b"stack overflow", _errors.GL_STACK_UNDERFLOW: b"stack underflow",
+    _errors.GL_OUT_OF_MEMORY: b"out of memory",
+    _constants.GL_INVALID_FRAMEBUFFER_OPERATION: b"invalid framebuffer operation",
     GLU_INVALID_ENUM: b"invalid enumerant", GLU_INVALID_VALUE: b"invalid value",
     GLU_OUT_OF_MEMORY: b"out of memory", GLU_INCOMPATIBLE_GL_VERSION: b"incompatible gl version",
     GLU_INVALID_OPERATION: b"invalid operation",

@@ -34,6 +34,18 @@ from . import evalgl as _evalgl
 from . import gl as _gl
 from .errors import Error
 from .gl import _unchecked as _plain
+from .constants import (
+    GL_BACK as _GL_BACK, GL_EVAL_BIT as _GL_EVAL_BIT, GL_FILL as _GL_FILL, GL_FRONT as _GL_FRONT,
+    GL_FRONT_AND_BACK as _GL_FRONT_AND_BACK, GL_LINE as _GL_LINE, GL_LINE_STRIP as _GL_LINE_STRIP,
+    GL_MAP1_COLOR_4, GL_MAP1_INDEX, GL_MAP1_NORMAL, GL_MAP1_TEXTURE_COORD_1,
+    GL_MAP1_TEXTURE_COORD_2, GL_MAP1_TEXTURE_COORD_3, GL_MAP1_TEXTURE_COORD_4, GL_MAP1_VERTEX_3,
+    GL_MAP1_VERTEX_4, GL_MAP2_COLOR_4, GL_MAP2_INDEX, GL_MAP2_NORMAL, GL_MAP2_TEXTURE_COORD_1,
+    GL_MAP2_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_3,
+    GL_MAP2_VERTEX_4, GL_MODELVIEW_MATRIX as _GL_MODELVIEW_MATRIX,
+    GL_POLYGON_MODE as _GL_POLYGON_MODE, GL_PROJECTION_MATRIX as _GL_PROJECTION_MATRIX,
+    GL_QUAD_STRIP as _GL_QUAD_STRIP, GL_TRIANGLE_FAN as _GL_TRIANGLE_FAN,
+    GL_VIEWPORT as _GL_VIEWPORT,
+)
 
 __all__ = []
 
@@ -103,26 +115,21 @@ del _i
 _GLU_INVALID_ENUM, _GLU_INVALID_VALUE, _GLU_FILL = 100900, 100901, 100012
 
 # GL enums libGLU uses.
-_GL_LINE, _GL_FILL = 0x1B01, 0x1B02
-_GL_FRONT, _GL_BACK, _GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
-_GL_POLYGON_MODE, _GL_VIEWPORT = 0x0B40, 0x0BA2
-_GL_MODELVIEW_MATRIX, _GL_PROJECTION_MATRIX = 0x0BA6, 0x0BA7
-_GL_EVAL_BIT = 0x00010000
-_GL_TRIANGLE_FAN, _GL_QUAD_STRIP, _GL_LINE_STRIP = 0x0006, 0x0008, 0x0003
 # (target, rational, ncoords): GLUnurbs' defineMap calls (glrenderer.cc), and
 # Maplist::initialize's two trimming-curve types (N_P2D, N_P2DR).
 _N_P2D, _N_P2DR = 0x8, 0xD
-_MAPS = ((0x0DB2, 0, 3), (0x0D92, 0, 3),            # MAP2_NORMAL, MAP1_NORMAL
-         (0x0DB3, 0, 1), (0x0D93, 0, 1),            # TEXTURE_COORD_1
-         (0x0DB4, 0, 2), (0x0D94, 0, 2),            # TEXTURE_COORD_2
-         (0x0DB5, 0, 3), (0x0D95, 0, 3),            # TEXTURE_COORD_3
-         (0x0DB6, 1, 4), (0x0D96, 1, 4),            # TEXTURE_COORD_4
-         (0x0DB8, 1, 4), (0x0D98, 1, 4),            # VERTEX_4
-         (0x0DB7, 0, 3), (0x0D97, 0, 3),            # VERTEX_3
-         (0x0DB0, 0, 4), (0x0D90, 0, 4),            # COLOR_4
-         (0x0DB1, 0, 1), (0x0D91, 0, 1),            # INDEX
+_MAPS = ((GL_MAP2_NORMAL, 0, 3), (GL_MAP1_NORMAL, 0, 3),
+         (GL_MAP2_TEXTURE_COORD_1, 0, 1), (GL_MAP1_TEXTURE_COORD_1, 0, 1),
+         (GL_MAP2_TEXTURE_COORD_2, 0, 2), (GL_MAP1_TEXTURE_COORD_2, 0, 2),
+         (GL_MAP2_TEXTURE_COORD_3, 0, 3), (GL_MAP1_TEXTURE_COORD_3, 0, 3),
+         (GL_MAP2_TEXTURE_COORD_4, 1, 4), (GL_MAP1_TEXTURE_COORD_4, 1, 4),
+         (GL_MAP2_VERTEX_4, 1, 4), (GL_MAP1_VERTEX_4, 1, 4),
+         (GL_MAP2_VERTEX_3, 0, 3), (GL_MAP1_VERTEX_3, 0, 3),
+         (GL_MAP2_COLOR_4, 0, 4), (GL_MAP1_COLOR_4, 0, 4),
+         (GL_MAP2_INDEX, 0, 1), (GL_MAP1_INDEX, 0, 1),
          (_N_P2D, 0, 2), (_N_P2DR, 1, 3))
-_VERTEX_MAPS = (0x0DB7, 0x0DB8, 0x0D97, 0x0D98)      # the four every property goes to
+# the four every property goes to
+_VERTEX_MAPS = (GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4)
 
 # nurbsconsts.h
 _N_NOSAMPLING, _N_FIXEDRATE, _N_DOMAINDISTANCE = 0.0, 3.0, 2.0
@@ -2456,10 +2463,14 @@ def _crosses_open(a, b, cell):
 
 # -- GLU_NURBS_TESSELLATOR mode: glcurveval.cc/glsurfeval.cc with output_triangles,
 # incurveeval.cc and insurfeval.cc's own evaluator, bezierPatchMesh.cc ------------------
-_SLOT = {0x0DB7: (0, 3), 0x0DB8: (0, 4), 0x0DB2: (1, 3), 0x0DB1: (2, 1), 0x0DB0: (2, 4),
-         0x0DB3: (3, 1), 0x0DB4: (3, 2), 0x0DB5: (3, 3), 0x0DB6: (3, 4),
-         0x0D97: (0, 3), 0x0D98: (0, 4), 0x0D92: (1, 3), 0x0D91: (2, 1), 0x0D90: (2, 4),
-         0x0D93: (3, 1), 0x0D94: (3, 2), 0x0D95: (3, 3), 0x0D96: (3, 4)}
+_SLOT = {GL_MAP2_VERTEX_3: (0, 3), GL_MAP2_VERTEX_4: (0, 4), GL_MAP2_NORMAL: (1, 3),
+         GL_MAP2_INDEX: (2, 1), GL_MAP2_COLOR_4: (2, 4), GL_MAP2_TEXTURE_COORD_1: (3, 1),
+         GL_MAP2_TEXTURE_COORD_2: (3, 2), GL_MAP2_TEXTURE_COORD_3: (3, 3),
+         GL_MAP2_TEXTURE_COORD_4: (3, 4),
+         GL_MAP1_VERTEX_3: (0, 3), GL_MAP1_VERTEX_4: (0, 4), GL_MAP1_NORMAL: (1, 3),
+         GL_MAP1_INDEX: (2, 1), GL_MAP1_COLOR_4: (2, 4), GL_MAP1_TEXTURE_COORD_1: (3, 1),
+         GL_MAP1_TEXTURE_COORD_2: (3, 2), GL_MAP1_TEXTURE_COORD_3: (3, 3),
+         GL_MAP1_TEXTURE_COORD_4: (3, 4)}
 
 
 def _pre_evaluate(order, t):
@@ -3164,7 +3175,7 @@ class GLUnurbs:
             self._post(_GLU_INVALID_ENUM)
 
     def get_property(self, prop):
-        md = self._maps[0x0DB7]
+        md = self._maps[GL_MAP2_VERTEX_3]
         if prop == GLU_AUTO_LOAD_MATRIX:
             return 1.0 if self._autoload else 0.0
         if prop == GLU_CULLING:

@@ -17,6 +17,7 @@ glutStrokeHeight floats (GLfloat values).
 import numpy as np
 
 from ._glut_font_data import BITMAP_FONTS, STROKE_FONTS
+from .constants import GL_LINE_STRIP, GL_POINTS
 
 __all__ = [
     "GLUT_STROKE_ROMAN", "GLUT_STROKE_MONO_ROMAN", "GLUT_BITMAP_9_BY_15", "GLUT_BITMAP_8_BY_13",
@@ -26,8 +27,6 @@ __all__ = [
     "glutBitmapHeight", "glutStrokeCharacter", "glutStrokeString", "glutStrokeWidth",
     "glutStrokeWidthf", "glutStrokeLength", "glutStrokeLengthf", "glutStrokeHeight",
 ]
-
-GL_LINE_STRIP, GL_POINTS = 0x0003, 0x0000
 
 
 def _f32(x):

@@ -42,6 +42,9 @@ import sys
 import numpy as np
 
 from .gl import _unchecked as _gl
+from .constants import (GL_CURRENT_COLOR, GL_FLOAT, GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES,
+                        GL_NORMAL_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_TRIANGLE_STRIP, GL_TRIANGLES,
+                        GL_UNSIGNED_SHORT, GL_VERTEX_ARRAY)
 
 __all__ = [
     "glutSolidCone", "glutSolidCube", "glutSolidCylinder", "glutSolidDodecahedron",
@@ -54,10 +57,6 @@ __all__ = [
     "glutWireTeaspoon", "glutWireTetrahedron", "glutWireTorus",
 ]
 
-_LINES, _LINE_LOOP, _LINE_STRIP, _TRIANGLES, _TRIANGLE_STRIP = 0x1, 0x2, 0x3, 0x4, 0x5
-_UNSIGNED_SHORT, _FLOAT = 0x1403, 0x1406
-_VERTEX_ARRAY, _NORMAL_ARRAY, _TEXTURE_COORD_ARRAY = 0x8074, 0x8075, 0x8078
-_CURRENT_COLOR = 0x0B00
 
 _f = np.float32
 _PI_F = _f(math.pi)                 # (GLfloat)M_PI
@@ -230,29 +229,29 @@ class _Draw:
         self.calls = tuple(calls)
         #: what freeglut warns each time it builds these arrays (every call)
         self.warning = warning
-        self.solid = bool(self.calls) and self.calls[0][0] in (_TRIANGLES, _TRIANGLE_STRIP)
+        self.solid = bool(self.calls) and self.calls[0][0] in (GL_TRIANGLES, GL_TRIANGLE_STRIP)
         self._normal_lines = None
 
     def run(self, gl):
         """fghDrawGeometrySolid11/fghDrawGeometryWire11 on ``gl``."""
-        gl.glEnableClientState(_VERTEX_ARRAY)
-        gl.glEnableClientState(_NORMAL_ARRAY)
-        gl.glVertexPointer(3, _FLOAT, 0, self.vertices)
-        gl.glNormalPointer(_FLOAT, 0, self.normals)
+        gl.glEnableClientState(GL_VERTEX_ARRAY)
+        gl.glEnableClientState(GL_NORMAL_ARRAY)
+        gl.glVertexPointer(3, GL_FLOAT, 0, self.vertices)
+        gl.glNormalPointer(GL_FLOAT, 0, self.normals)
         texcoords = self.texcoords
         if texcoords is not None:
-            gl.glEnableClientState(_TEXTURE_COORD_ARRAY)
-            gl.glTexCoordPointer(2, _FLOAT, 0, texcoords)
+            gl.glEnableClientState(GL_TEXTURE_COORD_ARRAY)
+            gl.glTexCoordPointer(2, GL_FLOAT, 0, texcoords)
         draw_arrays, draw_elements = gl.glDrawArrays, gl.glDrawElements
         for mode, first, count, indices in self.calls:
             if indices is None:
                 draw_arrays(mode, first, count)
             else:
-                draw_elements(mode, count, _UNSIGNED_SHORT, indices)
-        gl.glDisableClientState(_VERTEX_ARRAY)
-        gl.glDisableClientState(_NORMAL_ARRAY)
+                draw_elements(mode, count, GL_UNSIGNED_SHORT, indices)
+        gl.glDisableClientState(GL_VERTEX_ARRAY)
+        gl.glDisableClientState(GL_NORMAL_ARRAY)
         if texcoords is not None:
-            gl.glDisableClientState(_TEXTURE_COORD_ARRAY)
+            gl.glDisableClientState(GL_TEXTURE_COORD_ARRAY)
         if self.solid and _visualize_normals():
             self._draw_normals(gl)
 
@@ -268,13 +267,13 @@ class _Draw:
                 lines[:, 1] = self.vertices + self.normals / _f(4.0)
             self._normal_lines = lines
         red, green, blue, alpha = (_f(c) for c in np.asarray(
-            gl.glGetFloatv(_CURRENT_COLOR), np.float32).reshape(-1)[:4])
+            gl.glGetFloatv(GL_CURRENT_COLOR), np.float32).reshape(-1)[:4])
         one = _f(1.0)
         gl.glColor4f(float(one - red), float(one - green), float(one - blue), float(alpha))
-        gl.glEnableClientState(_VERTEX_ARRAY)
-        gl.glVertexPointer(3, _FLOAT, 0, lines)
-        gl.glDrawArrays(_LINES, 0, len(lines) * 2)
-        gl.glDisableClientState(_VERTEX_ARRAY)
+        gl.glEnableClientState(GL_VERTEX_ARRAY)
+        gl.glVertexPointer(3, GL_FLOAT, 0, lines)
+        gl.glDrawArrays(GL_LINES, 0, len(lines) * 2)
+        gl.glDisableClientState(GL_VERTEX_ARRAY)
         gl.glColor4f(float(red), float(green), float(blue), float(alpha))
 
 
@@ -364,13 +363,13 @@ def _sphere(radius, slices, stacks, wire):
         slice_idx[:, 0] = 0
         slice_idx[:, 1:stacks] = 1 + np.arange(slices)[:, None] + np.arange(stacks - 1) * slices
         slice_idx[:, stacks] = n_vert - 1
-        calls = (_parts(_LINE_STRIP, _indices(slice_idx), slices, stacks + 1)
-                 + _parts(_LINE_LOOP, stack_idx, stacks - 1, slices))
+        calls = (_parts(GL_LINE_STRIP, _indices(slice_idx), slices, stacks + 1)
+                 + _parts(GL_LINE_LOOP, stack_idx, stacks - 1, slices))
         return _Draw(vertices, normals, calls, warning=warning)
     _alloc(_i32((slices + 1) * 2 * stacks), 2, "fghSphere")
     per_part = (slices + 1) * 2
     if slices < 0:              # slices == -1: freeglut draws empty strips
-        calls = _parts(_TRIANGLE_STRIP, _indices([]), stacks, 0)
+        calls = _parts(GL_TRIANGLE_STRIP, _indices([]), stacks, 0)
         return _Draw(vertices, normals, calls, warning=warning)
     around = np.r_[np.arange(slices), 0]        # each strip closes on its first slice
     strips = np.empty((stacks, slices + 1, 2), np.int64)
@@ -380,7 +379,7 @@ def _sphere(radius, slices, stacks, wire):
     strips[1:stacks - 1, :, 1] = offsets + around
     strips[stacks - 1, :, 0] = n_vert - 1
     strips[stacks - 1, :, 1] = 1 + (stacks - 2) * slices + around
-    calls = _parts(_TRIANGLE_STRIP, _indices(strips), stacks, per_part)
+    calls = _parts(GL_TRIANGLE_STRIP, _indices(strips), stacks, per_part)
     return _Draw(vertices, normals, calls, warning=warning)
 
 
@@ -439,7 +438,7 @@ def _cone(base, height, slices, stacks, wire):
         return _Draw(vertices, normals, _side_lines(slices, stacks, stacks), warning=warning)
     _alloc(_i32((slices + 1) * 2 * (stacks + 1)), 2, "fghCone")
     strips = np.vstack([_cap_strip(slices, 0, 1, True), _ring_strips(slices, stacks, 1 + slices)])
-    calls = _parts(_TRIANGLE_STRIP, _indices(strips), stacks + 1, (slices + 1) * 2)
+    calls = _parts(GL_TRIANGLE_STRIP, _indices(strips), stacks + 1, (slices + 1) * 2)
     return _Draw(vertices, normals, calls, warning=warning)
 
 
@@ -449,7 +448,7 @@ def _side_lines(slices, stacks, loops):
     first = 1 + np.arange(slices)
     lines = _indices(np.stack([first + slices, first + (stacks + 1) * slices], -1))
     rings = _indices(1 + (np.arange(loops)[:, None] + 1) * slices + np.arange(slices))
-    return [(_LINES, 0, slices * 2, lines)] + _parts(_LINE_LOOP, rings, loops, slices)
+    return [(GL_LINES, 0, slices * 2, lines)] + _parts(GL_LINE_LOOP, rings, loops, slices)
 
 
 def _cylinder(radius, height, slices, stacks, wire):
@@ -485,7 +484,7 @@ def _cylinder(radius, height, slices, stacks, wire):
     _alloc(_i32((slices + 1) * 2 * (stacks + 2)), 2, "fghCylinder")
     strips = np.vstack([_cap_strip(slices, 0, 1, True), _ring_strips(slices, stacks, 1 + slices),
                         _cap_strip(slices, n_vert - 1, 1 + (stacks + 2) * slices, False)])
-    calls = _parts(_TRIANGLE_STRIP, _indices(strips), stacks + 2, (slices + 1) * 2)
+    calls = _parts(GL_TRIANGLE_STRIP, _indices(strips), stacks + 2, (slices + 1) * 2)
     return _Draw(vertices, normals, calls, warning=warning)
 
 
@@ -507,8 +506,8 @@ def _torus(inner, outer, sides, rings, wire):
     if wire:
         _alloc(_i32(rings * sides), 2, "fghTorus")
         grid = np.arange(rings)[:, None] * sides + np.arange(sides)     # [j, i]
-        calls = (_parts(_LINE_LOOP, _indices(grid), rings, sides)
-                 + _parts(_LINE_LOOP, _indices(grid.T), sides, rings))
+        calls = (_parts(GL_LINE_LOOP, _indices(grid), rings, sides)
+                 + _parts(GL_LINE_LOOP, _indices(grid.T), sides, rings))
         return _Draw(vertices, normals, calls, warning=warning)
     _alloc(_i32((rings + 1) * 2 * sides), 2, "fghTorus")
     strips = np.empty((sides, rings + 1, 2), np.int64)
@@ -517,7 +516,7 @@ def _torus(inner, outer, sides, rings, wire):
     around = np.r_[np.arange(rings), 0]
     strips[:, :, 0] = around * sides + side
     strips[:, :, 1] = around * sides + side + step
-    calls = _parts(_TRIANGLE_STRIP, _indices(strips), sides, (rings + 1) * 2)
+    calls = _parts(GL_TRIANGLE_STRIP, _indices(strips), sides, (rings + 1) * 2)
     return _Draw(vertices, normals, calls, warning=warning)
 
 
@@ -544,11 +543,11 @@ def _polyhedron_arrays(name):
 
 def _polyhedron_calls(faces, edges, wire):
     if wire:
-        return [(_LINE_LOOP, i * edges, edges, None) for i in range(faces)]
+        return [(GL_LINE_LOOP, i * edges, edges, None) for i in range(faces)]
     if edges == 3:
-        return [(_TRIANGLES, 0, faces * 3, None)]
+        return [(GL_TRIANGLES, 0, faces * 3, None)]
     indices = _indices(np.arange(faces)[:, None] * edges + np.array(_DECOMPOSE[edges]))
-    return [(_TRIANGLES, 0, len(indices), indices)]
+    return [(GL_TRIANGLES, 0, len(indices), indices)]
 
 
 def _polyhedron(name, wire):
@@ -591,9 +590,9 @@ def _sponge(levels, offset, scale, wire):
     normals = np.broadcast_to(np.repeat(face_normals, 3, axis=0)[None], vertices.shape)
     vertices, normals = vertices.reshape(-1, 3), normals.reshape(-1, 3)
     if wire:
-        calls = [(_LINE_LOOP, i * 3, 3, None) for i in range(tetrahedra * 4)]
+        calls = [(GL_LINE_LOOP, i * 3, 3, None) for i in range(tetrahedra * 4)]
     else:
-        calls = [(_TRIANGLES, 0, n_vert, None)]
+        calls = [(GL_TRIANGLES, 0, n_vert, None)]
     return _Draw(vertices, normals, calls)
 
 
@@ -700,7 +699,7 @@ def _teaset(name, size, wire):
     if wire:
         # strips along u at each v, then along v at each u, for every patch
         indices = np.concatenate([(first + grid.T).reshape(-1), (first + grid).reshape(-1)])
-        calls = _parts(_LINE_STRIP, _indices(indices), n_patches * n * 2, n)
+        calls = _parts(GL_LINE_STRIP, _indices(indices), n_patches * n * 2, n)
         return _Draw(verts, normals, calls)
     row1 = first + grid[:-1, :-1]
     row2 = row1 + n
@@ -709,7 +708,7 @@ def _teaset(name, size, wire):
     steps = (np.arange(n, dtype=np.float32) / _f(n - 1.0)).astype(np.float32)
     texcoords = np.stack(np.broadcast_arrays(steps[:, None], steps[None, :]), -1)
     texcoords = np.broadcast_to(texcoords.reshape(1, -1, 2), (n_patches, n * n, 2)).reshape(-1, 2)
-    return _Draw(verts, normals, [(_TRIANGLES, 0, len(indices), indices)], texcoords)
+    return _Draw(verts, normals, [(GL_TRIANGLES, 0, len(indices), indices)], texcoords)
 
 
 # -- the GLUT entry points -------------------------------------------------------------

@@ -25,9 +25,14 @@ ENUM_VALUES = {int(v) for v in list(constants.CONSTANTS.values())
 MASKS = {0xFFFF, 0xFFFFFFFF}
 # Hex literals that are numbers, not enums, though an enum has the value: (file, value): why.
 NOT_ENUMS = {
+    ("glut.py", 0x0203): "freeglut_ext.h's GLUT_INIT_PROFILE, a GLUT code",
+    ("glut.py", 0x0080): "freeglut_ext.h's GLUT_MULTISAMPLE option, a GLUT code",
 }
 # GL_ names a module binds on purpose: (file, name): why.
 OWN_NAMES = {
+    ("errors.py", name): "the error codes as plain ints (constants' values): glGetError's return"
+    for name in ("GL_NO_ERROR", "GL_INVALID_ENUM", "GL_INVALID_VALUE", "GL_INVALID_OPERATION",
+                 "GL_STACK_OVERFLOW", "GL_STACK_UNDERFLOW", "GL_OUT_OF_MEMORY")
 }
 
 
@@ -75,9 +80,8 @@ def scan(source, filename="<module>"):
 
 # Modules still to convert (issue 14, in progress): each commit takes some off.
 NOT_YET = {
-    "backends.py", "errors.py", "fuzz.py", "glsl.py", "glu.py", "glu_mipmap.py", "glu_nurbs.py",
-    "glu_tess.py", "glut.py", "glut_fonts.py", "glut_shapes.py", "pixelrect.py", "pixels.py",
-    "texgl.py", "texture.py",
+    "fuzz.py", "glu_mipmap.py", "pixelrect.py", "pixels.py", "texgl.py",
+    "texture.py",
 }
 
 
