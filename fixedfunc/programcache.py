@@ -45,12 +45,15 @@ import struct
 import tempfile
 from pathlib import Path
 
+from .constants import (
+    GL_LINK_STATUS as _GL_LINK_STATUS,
+    GL_NUM_PROGRAM_BINARY_FORMATS as _GL_NUM_PROGRAM_BINARY_FORMATS,
+    GL_PROGRAM_BINARY_FORMATS as _GL_PROGRAM_BINARY_FORMATS,
+    GL_PROGRAM_BINARY_LENGTH as _GL_PROGRAM_BINARY_LENGTH,
+)
+
 MAGIC = b"FFPROG1\n"
 LAYOUT = 1  # (the file's layout: part of every entry's name)
-_GL_LINK_STATUS = 0x8B82
-_GL_PROGRAM_BINARY_LENGTH = 0x8741
-_GL_NUM_PROGRAM_BINARY_FORMATS = 0x87FE
-_GL_PROGRAM_BINARY_FORMATS = 0x87FF
 _OFF = ("0", "off", "false", "no", "")
 _ON = ("1", "on", "true", "yes")
 _STAND_IN = "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n"
