@@ -33,9 +33,9 @@ class Driver:
         the pending instanced draw of display-list geometry, or None.
 
     ``mgl`` is the moderngl context the driver draws with (display lists
-    make their vertex buffers with it), ``frame`` the Context it draws
-    into (its samples, stencil bits and front buffer, which parts of the
-    state read); ``raw``, its GL functions (rawgl.RawGL), is its own.
+    make their vertex buffers with it), ``raw`` its GL functions
+    (rawgl.RawGL: query objects), ``frame`` the Context it draws into (its
+    samples, stencil bits and front buffer, which parts of the state read).
     """
 
     # -- drawing (the Renderer's) -------------------------------------------------
@@ -98,6 +98,12 @@ class Driver:
         self.capture = {GL_RENDER: None, GL_SELECT: select_draw,
                         GL_FEEDBACK: feedback_draw}[mode]
 
+    def texture_rebound(self, obj):
+        """glBindTexture of ``obj`` on unit 0 in a batch, with the program's
+        shape kept: whether the pending batch takes it in a texture slot
+        (the primitives after it sampling ``obj``) instead of being drawn."""
+        raise NotImplementedError
+
     def matrix_slot(self):
         """The matrix slot of the pending batch a glBegin's primitive takes
         (the current modelview and projection)."""
@@ -114,6 +120,18 @@ class Driver:
         self.flush()
         self.raw.glFlush()
 
+    def gl(self):
+        """The GL functions, for the objects the state keeps in the GL below
+        (textures, samplers); fixedfunc's GL state is set again first where
+        moderngl code ran since (fixedfunc.interop)."""
+        if self.stale:
+            self.on_stale()
+        return self.raw
+
+    def read_frame(self):
+        """The frame's pixels, uint8 RGBA rows top first (glCopyTexImage)."""
+        return self.frame.read_array()
+
     @property
     def info(self):
         """GL_RENDERER, GL_VERSION and GL_VENDOR of the GL below."""
@@ -125,5 +143,5 @@ class Driver:
 
 
 # What state.py may use of its driver.
-INTERFACE = frozenset({"bitmaps", "instances", "mgl", "frame"} |
+INTERFACE = frozenset({"bitmaps", "instances", "mgl", "raw", "frame"} |
                       {name for name in vars(Driver) if not name.startswith("_")})

@@ -47,7 +47,7 @@ class QueryObjects:
 
     @property
     def raw(self):
-        return self.state.renderer.raw
+        return self.state.driver.raw
 
     def _flush(self):
         self.state.asm.mesa_flush()

@@ -480,10 +480,7 @@ class TextureState:
         return self.units + list(self.image_units.values())
 
     def _raw(self):
-        renderer = self.state.renderer
-        if renderer.stale:  # (moderngl code ran: its bindings first, fixedfunc.interop)
-            renderer.on_stale()
-        return renderer.raw
+        return self.state.driver.gl()
 
     # -- glActiveTexture ------------------------------------------------------------
     def active_texture(self, texture):
@@ -685,7 +682,7 @@ class TextureState:
         old_key = self._unit_key(unit, old)
         if old_key.shadow or old_key.clamp or self._unit_key(unit, obj) != old_key:
             return False
-        if not self.state.renderer.texture_rebound(obj):
+        if not self.state.driver.texture_rebound(obj):
             return False
         self.state.asm.mesa_flush()
         return True
@@ -699,8 +696,7 @@ class TextureState:
         profiles do: EXT_texture_mirror_clamp)."""
         have = self.__dict__.get("_have_mirror_clamp")
         if have is None:
-            mgl = getattr(self.state.renderer, "mgl", None)
-            have = bool(mgl is not None and "GL_EXT_texture_mirror_clamp" in mgl.extensions)
+            have = "GL_EXT_texture_mirror_clamp" in self.state.driver.mgl.extensions
             self._have_mirror_clamp = have
         return have
 
@@ -1502,8 +1498,7 @@ class _Images:
     def _read_frame(self, x, y, width, height):
         """uint8 RGBA of the frame's window rectangle, bottom row first;
         outside the frame reads as zero (undefined in GL)."""
-        ctx = self.state.context
-        frame = ctx.read_array()[::-1]  # bottom row first
+        frame = self.state.driver.read_frame()[::-1]  # bottom row first
         out = np.zeros((height, width, 4), np.uint8)
         fh, fw = frame.shape[:2]
         x0, y0 = max(x, 0), max(y, 0)

@@ -11,7 +11,7 @@ from fixedfunc.renderer import Renderer
 # The state's modules that talk to the driver.
 SOURCES = [os.path.join(os.path.dirname(state.__file__), name)
            for name in ("state.py", "drawarrays.py", "dlist.py", "selection.py", "feedback.py",
-                        "raster.py")]
+                        "raster.py", "texture.py", "queryobj.py")]
 
 
 def _attributes(tree, base):
@@ -53,7 +53,8 @@ def test_the_scan_sees_a_call_outside_the_interface():
 def test_the_renderer_implements_the_interface_the_state_was_made_with():
     methods = [n for n in driver.INTERFACE if callable(getattr(driver.Driver, n, None))]
     assert all(getattr(Renderer, n) is not getattr(driver.Driver, n) for n in
-               ("flush", "draw_now", "draw_list", "clear", "matrix_slot", "bitmap"))
+               ("flush", "draw_now", "draw_list", "clear", "matrix_slot", "bitmap",
+                "texture_rebound"))
     with fixedfunc.headless(8, 8) as ctx:
         assert ctx.state.driver is ctx.renderer and isinstance(ctx.renderer, driver.Driver)
         assert ctx.renderer.frame is ctx and ctx.state.context is ctx
