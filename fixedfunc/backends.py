@@ -88,7 +88,8 @@ class EGLBackend(Backend):
 
     def __init__(self):
         moderngl = _load_moderngl()
-        libegl = os.environ.get("FIXEDFUNC_EGL_LIBRARY") or ctypes.util.find_library("EGL")
+        from .clibs import find
+        libegl = os.environ.get("FIXEDFUNC_EGL_LIBRARY") or find("EGL", "libEGL.so.1")
         if libegl is None:
             raise BackendUnavailable("libEGL.so was not found. " + _FIX)
         try:
@@ -100,8 +101,9 @@ class EGLBackend(Backend):
         # current on this thread: release it before EGL makes its own current.
         _switch_to(None)
         try:
-            self.mgl = moderngl.create_standalone_context(backend="egl", require=330,
-                                                          libegl=libegl)
+            self.mgl = moderngl.create_standalone_context(
+                backend="egl", require=330, libegl=libegl,
+                libgl=find("GL", "libGL.so.1"))  # (else glcontext runs find_library)
         except Exception as exc:
             if previous is not None:
                 previous.make_current()

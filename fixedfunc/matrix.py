@@ -25,7 +25,6 @@ matmul34 or matmul4 for products and the inverse that lights normals, so
 where Mesa does (glPushMatrix, draws, glRasterPos).
 """
 import ctypes
-import ctypes.util
 import math
 import struct
 
@@ -249,7 +248,8 @@ def cos_cutoff(cutoff):
 
 # -- the matrices of glRotate, glFrustum and glOrtho ------------------------------------
 def _libm():
-    lib = ctypes.CDLL(ctypes.util.find_library("m") or "libm.so.6")
+    from .clibs import find
+    lib = ctypes.CDLL(find("m", "libm.so.6") or "libm.so.6")
     for name in ("sinf", "cosf"):
         fn = getattr(lib, name)
         fn.restype, fn.argtypes = ctypes.c_float, [ctypes.c_float]

@@ -356,9 +356,10 @@ def _transform(m, p):
 
 def _libm_powf():
     import ctypes
-    import ctypes.util
+
+    from .clibs import find
     try:
-        powf = ctypes.CDLL(ctypes.util.find_library("m") or "libm.so.6").powf
+        powf = ctypes.CDLL(find("m", "libm.so.6") or "libm.so.6").powf
     except (OSError, AttributeError):
         return None
     powf.restype, powf.argtypes = ctypes.c_float, [ctypes.c_float, ctypes.c_float]
