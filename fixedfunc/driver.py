@@ -17,7 +17,7 @@ only (tests/test_driver.py checks its source).
 """
 import numpy as np
 
-from .constants import GL_COLOR_ARRAY, GL_FEEDBACK, GL_RENDER, GL_SELECT
+from .constants import GL_COLOR_ARRAY, GL_FEEDBACK, GL_PROGRAM_POINT_SIZE, GL_RENDER, GL_SELECT
 from .primitives import PRIMITIVE_CLASS
 from .vertexdata import StreamSource
 
@@ -98,6 +98,21 @@ class Driver:
         self.capture = {GL_RENDER: None, GL_SELECT: select_draw,
                         GL_FEEDBACK: feedback_draw}[mode]
 
+    def use_program(self, program):
+        """glUseProgram's outcome: the draws go through ``program`` (the
+        GLSLState, while a program is current: glsl.py) or, with None, the
+        generated programs, which size points by glPointSize."""
+        self.user_program = program
+        if program is None:
+            self.program_point_size(False)
+
+    def program_point_size(self, on):
+        """GL_PROGRAM_POINT_SIZE on the GL below: a vertex program's
+        gl_PointSize sizes the points (GL_VERTEX_PROGRAM_POINT_SIZE)."""
+        raw = self.raw
+        self._set("program_point_size", on, lambda v: (
+            raw.glEnable if v else raw.glDisable)(GL_PROGRAM_POINT_SIZE))
+
     def texture_rebound(self, obj):
         """glBindTexture of ``obj`` on unit 0 in a batch, with the program's
         shape kept: whether the pending batch takes it in a texture slot
@@ -127,6 +142,11 @@ class Driver:
         if self.stale:
             self.on_stale()
         return self.raw
+
+    def get_proc_address(self, name):
+        """The address of GL function ``name`` in the GL below (glsl.py
+        compiles shaders with the core context's own glCompileShader)."""
+        return self.frame._backend.get_proc_address(name)
 
     def read_frame(self):
         """The frame's pixels, uint8 RGBA rows top first (glCopyTexImage)."""

@@ -40,7 +40,7 @@ from .constants import (
     GL_FLOAT_MAT3x2, GL_FLOAT_MAT3x4, GL_FLOAT_MAT4, GL_FLOAT_MAT4x2, GL_FLOAT_MAT4x3,
     GL_FLOAT_VEC2, GL_FLOAT_VEC3, GL_FLOAT_VEC4, GL_FRAGMENT_SHADER, GL_INFO_LOG_LENGTH, GL_INT,
     GL_INT_VEC2, GL_INT_VEC3, GL_INT_VEC4, GL_LIGHT0, GL_LIGHTING, GL_LINE, GL_LINK_STATUS,
-    GL_OBJECT_SUBTYPE_ARB, GL_OBJECT_TYPE_ARB, GL_PROGRAM_OBJECT_ARB, GL_PROGRAM_POINT_SIZE,
+    GL_OBJECT_SUBTYPE_ARB, GL_OBJECT_TYPE_ARB, GL_PROGRAM_OBJECT_ARB,
     GL_SAMPLER_1D, GL_SAMPLER_1D_SHADOW, GL_SAMPLER_2D, GL_SAMPLER_2D_SHADOW, GL_SAMPLER_3D,
     GL_SAMPLER_CUBE, GL_SHADER_OBJECT_ARB, GL_SHADER_SOURCE_LENGTH, GL_SHADER_TYPE, GL_TEXTURE_1D,
     GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_VALIDATE_STATUS,
@@ -1040,7 +1040,7 @@ class GLSLState:
         self.next_name = 1
         self.current = None  # the Program in use
         self.executable = None  # its Linked (kept when a relink fails)
-        self.compiler = _Compiler(state.context._backend.get_proc_address)
+        self.compiler = _Compiler(state.driver.get_proc_address)
         self.generic = [(0.0, 0.0, 0.0, 1.0)] * MAX_VERTEX_ATTRIBS
 
     # -- lookups ------------------------------------------------------------------
@@ -1246,15 +1246,10 @@ class GLSLState:
 
     def _set_executable(self, link):
         self.executable = link
-        renderer = self.state.renderer
-        renderer.user_program = self if self.current is not None else None
-        if self.current is None:
-            self._program_point_size(False)  # (the generated programs: glPointSize)
+        self.state.driver.use_program(self if self.current is not None else None)
 
     def _program_point_size(self, on):
-        raw = self.state.renderer.raw
-        self.state.renderer._set("program_point_size", on, lambda v: (
-            raw.glEnable if v else raw.glDisable)(GL_PROGRAM_POINT_SIZE))
+        self.state.driver.program_point_size(on)
 
     def _maybe_delete(self, p):
         if p.delete_pending and p is not self.current:
