@@ -42,22 +42,36 @@ import numpy as np
 from . import fragment
 from . import pixels as P
 from . import queries
-from .constants import GL_PIXEL_PACK_BUFFER
+from .constants import (
+    GL_ABGR_EXT, GL_ACCUM, GL_ADD, GL_ALPHA, GL_ALPHA_BIAS, GL_ALPHA_SCALE, GL_ALPHA_TEST,
+    GL_ALWAYS, GL_BGR, GL_BGRA, GL_BITMAP, GL_BLEND, GL_BLUE, GL_BLUE_BIAS, GL_BLUE_SCALE, GL_BYTE,
+    GL_CLAMP_TO_EDGE, GL_COLOR, GL_COLOR_BUFFER_BIT, GL_COLOR_INDEX, GL_COLOR_LOGIC_OP, GL_COPY,
+    GL_CW, GL_DEPTH, GL_DEPTH24_STENCIL8, GL_DEPTH32F_STENCIL8, GL_DEPTH_BIAS, GL_DEPTH_COMPONENT,
+    GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32, GL_DEPTH_COMPONENT32F,
+    GL_DEPTH_SCALE, GL_DEPTH_STENCIL, GL_DEPTH_TEST, GL_DOUBLE, GL_DRAW_FRAMEBUFFER, GL_FLOAT,
+    GL_FOG, GL_FRAMEBUFFER, GL_FRONT_AND_BACK, GL_GREEN, GL_GREEN_BIAS, GL_GREEN_SCALE,
+    GL_HALF_FLOAT, GL_INDEX_OFFSET, GL_INDEX_SHIFT, GL_INT, GL_KEEP, GL_LOAD, GL_LUMINANCE,
+    GL_LUMINANCE_ALPHA, GL_LUMINANCE_ALPHA_INTEGER_EXT, GL_MAP_COLOR, GL_MAP_STENCIL, GL_MULT,
+    GL_NEAREST, GL_PACK_ALIGNMENT, GL_PIXEL_MAP_A_TO_A, GL_PIXEL_MAP_I_TO_A, GL_PIXEL_MAP_I_TO_I,
+    GL_PIXEL_MAP_I_TO_I_SIZE, GL_PIXEL_MAP_R_TO_R, GL_PIXEL_MAP_S_TO_S, GL_PIXEL_PACK_BUFFER,
+    GL_R3_G3_B2, GL_R8, GL_READ_FRAMEBUFFER, GL_RED, GL_RED_BIAS, GL_RED_INTEGER, GL_RED_SCALE,
+    GL_RENDER, GL_REPLACE, GL_RETURN, GL_RG, GL_RGB, GL_RGB10_A2, GL_RGB565, GL_RGB5_A1, GL_RGBA,
+    GL_RGBA16, GL_RGBA16F, GL_RGBA16_SNORM, GL_RGBA32F, GL_RGBA4, GL_RGBA8, GL_RGBA8_SNORM,
+    GL_RG_INTEGER, GL_SCISSOR_TEST, GL_SHORT, GL_STENCIL, GL_STENCIL_BITS, GL_STENCIL_INDEX,
+    GL_STENCIL_TEST, GL_TEXTURE0, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER,
+    GL_TEXTURE_MIN_FILTER, GL_TEXTURE_WRAP_R, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TRIANGLES,
+    GL_UNPACK_ALIGNMENT, GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE_2_3_3_REV, GL_UNSIGNED_BYTE_3_3_2,
+    GL_UNSIGNED_INT, GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_24_8,
+    GL_UNSIGNED_INT_2_10_10_10_REV, GL_UNSIGNED_SHORT, GL_UNSIGNED_SHORT_1_5_5_5_REV,
+    GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_SHORT_4_4_4_4_REV, GL_UNSIGNED_SHORT_5_5_5_1,
+    GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_5_6_5_REV, GL_ZOOM_X, GL_ZOOM_Y,
+)
 from .buffers import PixelBufferError
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 
 # -- enums ---------------------------------------------------------------------------
-GL_ACCUM, GL_LOAD, GL_RETURN, GL_MULT, GL_ADD = 0x0100, 0x0101, 0x0102, 0x0103, 0x0104
-GL_PIXEL_MAP_I_TO_I, GL_PIXEL_MAP_S_TO_S = 0x0C70, 0x0C71
-GL_PIXEL_MAP_I_TO_A, GL_PIXEL_MAP_A_TO_A = 0x0C75, 0x0C79
-PIXEL_MAPS = tuple(range(0x0C70, 0x0C7A))  # I_TO_I, S_TO_S, I_TO_R/G/B/A, R/G/B/A_TO_R/G/B/A
+PIXEL_MAPS = tuple(range(GL_PIXEL_MAP_I_TO_I, GL_PIXEL_MAP_A_TO_A + 1))  # I_TO_I .. A_TO_A
 MAX_PIXEL_MAP_TABLE = 256
-GL_MAP_COLOR, GL_MAP_STENCIL, GL_INDEX_SHIFT, GL_INDEX_OFFSET = 0x0D10, 0x0D11, 0x0D12, 0x0D13
-GL_RED_SCALE, GL_RED_BIAS, GL_ZOOM_X, GL_ZOOM_Y = 0x0D14, 0x0D15, 0x0D16, 0x0D17
-GL_GREEN_SCALE, GL_GREEN_BIAS, GL_BLUE_SCALE, GL_BLUE_BIAS = 0x0D18, 0x0D19, 0x0D1A, 0x0D1B
-GL_ALPHA_SCALE, GL_ALPHA_BIAS, GL_DEPTH_SCALE, GL_DEPTH_BIAS = 0x0D1C, 0x0D1D, 0x0D1E, 0x0D1F
-GL_STENCIL_BITS = 0x0D57
-GL_COLOR, GL_DEPTH, GL_STENCIL = 0x1800, 0x1801, 0x1802
 
 # glPixelTransfer: pname -> index into State.pixel_transfer, and its default.
 # (MAP_COLOR, MAP_STENCIL are flags, INDEX_SHIFT / OFFSET ints, the rest floats.)
@@ -184,7 +198,7 @@ class PixelState:
         ctx = self.state.context
         x0, y0, x1, y1 = 0, 0, ctx.width, ctx.height
         s = self.state
-        if s.caps.get(0x0C11) and hasattr(s, "scissor_box"):  # GL_SCISSOR_TEST (fragment.py)
+        if s.caps.get(GL_SCISSOR_TEST) and hasattr(s, "scissor_box"):  # (fragment.py)
             sx, sy, sw, sh = s.scissor_box
             x0, y0 = max(x0, sx), max(y0, sy)
             x1, y1 = min(x1, sx + sw), min(y1, sy + sh)
@@ -272,17 +286,17 @@ class PixelState:
         fbo = mgl.framebuffer([tex])
         raw = ctx.raw
         top = ctx.height - y - height
-        raw.glBindFramebuffer(0x8CA8, fbo.glo)      # GL_READ_FRAMEBUFFER
-        raw.glBindFramebuffer(0x8CA9, ctx.fbo.glo)  # GL_DRAW_FRAMEBUFFER
-        scissor = raw.glIsEnabled(0x0C11)
+        raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.glo)
+        raw.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ctx.fbo.glo)
+        scissor = raw.glIsEnabled(GL_SCISSOR_TEST)
         if scissor:
-            raw.glDisable(0x0C11)
+            raw.glDisable(GL_SCISSOR_TEST)
         raw.glColorMask(1, 1, 1, 1)
         raw.glBlitFramebuffer(0, 0, width, height, x, top, x + width, top + height,
-                              0x4000, 0x2600)
+                              GL_COLOR_BUFFER_BIT, GL_NEAREST)
         if scissor:
-            raw.glEnable(0x0C11)
-        raw.glBindFramebuffer(0x8D40, ctx.fbo.glo)  # GL_FRAMEBUFFER
+            raw.glEnable(GL_SCISSOR_TEST)
+        raw.glBindFramebuffer(GL_FRAMEBUFFER, ctx.fbo.glo)
         renderer.invalidate()
         fbo.release()
         tex.release()
@@ -300,14 +314,14 @@ class PixelState:
         err = P.check_format_type(format, type)
         if err:
             return s.error(err)
-        if (format == P.GL_STENCIL_INDEX and not self.has_stencil()) or \
-                format == P.GL_DEPTH_STENCIL and not self.has_stencil():
+        if (format == GL_STENCIL_INDEX and not self.has_stencil()) or \
+                format == GL_DEPTH_STENCIL and not self.has_stencil():
             return s.error(GL_INVALID_OPERATION)  # (missing dest buffer)
         if isinstance(data, tuple) and isinstance(data[0], PixelBufferError):
             return s.error(GL_INVALID_OPERATION)  # (the unpack buffer's bounds)
         if isinstance(data, tuple) and isinstance(data[0], Exception):
             raise data[0]
-        if s.select.mode != 0x1C00:  # (drawpix.c: drawn in GL_RENDER only)
+        if s.select.mode != GL_RENDER:  # (drawpix.c: drawn in GL_RENDER only)
             from .constants import GL_DRAW_PIXEL_TOKEN
             from .feedback import raster_token
             return raster_token(s, GL_DRAW_PIXEL_TOKEN)
@@ -315,32 +329,32 @@ class PixelState:
             return
         raw, store = data
         x, y = _lroundf(s.raster.position[0]), _lroundf(s.raster.position[1])
-        if format == P.GL_DEPTH_COMPONENT:
+        if format == GL_DEPTH_COMPONENT:
             t = s.pixel_transfer
-            intformat = _DEPTH_INTERNAL.get(type, 0x81A6)
-            core = P.unpack(raw, width, height, 1, format, type, store, P.GL_DEPTH_COMPONENT,
+            intformat = _DEPTH_INTERNAL.get(type, GL_DEPTH_COMPONENT24)
+            core = P.unpack(raw, width, height, 1, format, type, store, GL_DEPTH_COMPONENT,
                             "glDrawPixels", dims=2)
             if t[12] != 1.0 or t[13] != 0.0:
                 # _mesa_unpack_depth_span: to GLfloat with Mesa's macros, then
                 # scaled, biased and clamped; core stores the floats as Mesa's
                 # texstore stores them (the same function, from GL_FLOAT)
                 d = _depth_to_float(np.frombuffer(core[0], np.uint8), type)
-                core = (self._scale_bias_depth(d).tobytes(), P.GL_DEPTH_COMPONENT, P.GL_FLOAT)
+                core = (self._scale_bias_depth(d).tobytes(), GL_DEPTH_COMPONENT, GL_FLOAT)
             return self._draw_image(x, y, width, height, intformat, core, depth=True)
-        if format == P.GL_STENCIL_INDEX:
+        if format == GL_STENCIL_INDEX:
             index = self._stencil_indices(raw, width, height, type, store)
-            return self._draw_image(x, y, width, height, 0x8229,
-                                    (index.tobytes(), P.GL_RED, P.GL_UNSIGNED_BYTE),
+            return self._draw_image(x, y, width, height, GL_R8,
+                                    (index.tobytes(), GL_RED, GL_UNSIGNED_BYTE),
                                     stencil=True)
-        if format == P.GL_DEPTH_STENCIL:
-            data = P.unpack(raw, width, height, 1, format, type, store, P.GL_DEPTH_COMPONENT,
+        if format == GL_DEPTH_STENCIL:
+            data = P.unpack(raw, width, height, 1, format, type, store, GL_DEPTH_COMPONENT,
                             "glDrawPixels", dims=2)[0]
             data, stencil = self._depth_stencil_texels(np.frombuffer(data, np.uint32), type,
                                                        bool(store[0]))
             return self._draw_depth_stencil(x, y, width, height, data, type, stencil,
                                             invert=False)
         intformat = _drawpix_internal_format(type)
-        core = P.unpack(raw, width, height, 1, format, type, store, P.GL_RGBA, "glDrawPixels",
+        core = P.unpack(raw, width, height, 1, format, type, store, GL_RGBA, "glDrawPixels",
                         internalformat=intformat, dims=2)
         self._draw_image(x, y, width, height, intformat, core)
 
@@ -349,11 +363,11 @@ class PixelState:
         s.asm.mesa_flush()
         if width < 0 or height < 0:
             return s.error(GL_INVALID_VALUE)
-        if type not in (GL_COLOR, GL_DEPTH, GL_STENCIL, P.GL_DEPTH_STENCIL):
+        if type not in (GL_COLOR, GL_DEPTH, GL_STENCIL, GL_DEPTH_STENCIL):
             return s.error(GL_INVALID_ENUM)
-        if type in (GL_STENCIL, P.GL_DEPTH_STENCIL) and not self.has_stencil():
+        if type in (GL_STENCIL, GL_DEPTH_STENCIL) and not self.has_stencil():
             return s.error(GL_INVALID_OPERATION)  # (missing source or dest buffer)
-        if s.select.mode != 0x1C00:  # (drawpix.c: copied in GL_RENDER only)
+        if s.select.mode != GL_RENDER:  # (drawpix.c: copied in GL_RENDER only)
             from .constants import GL_COPY_PIXEL_TOKEN
             from .feedback import raster_token
             return raster_token(s, GL_COPY_PIXEL_TOKEN)
@@ -362,7 +376,7 @@ class PixelState:
         dx, dy = _lroundf(s.raster.position[0]), _lroundf(s.raster.position[1])
         if type == GL_COLOR and self._blit_copy(x, y, width, height, dx, dy):
             return
-        if type == P.GL_DEPTH_STENCIL:
+        if type == GL_DEPTH_STENCIL:
             return self._copy_depth_stencil(x, y, width, height, dx, dy)
         # st_CopyPixels: the source region blitted into a texture of its size
         # as the frame stores it (first row at the top; what lies outside the
@@ -373,20 +387,20 @@ class PixelState:
         x0, t0 = max(x, 0), max(top, 0)
         x1, t1 = min(x + width, ctx.width), min(top + height, ctx.height)
         depth, stencil = type == GL_DEPTH, type == GL_STENCIL
-        shape, fmt, typ, dtype = (((height, width), P.GL_DEPTH_COMPONENT, P.GL_UNSIGNED_INT,
+        shape, fmt, typ, dtype = (((height, width), GL_DEPTH_COMPONENT, GL_UNSIGNED_INT,
                                    np.uint32) if depth else
-                                  ((height, width), P.GL_STENCIL_INDEX, P.GL_UNSIGNED_BYTE,
+                                  ((height, width), GL_STENCIL_INDEX, GL_UNSIGNED_BYTE,
                                    np.uint8) if stencil else
-                                  ((height, width, 4), P.GL_RGBA, P.GL_UNSIGNED_BYTE, np.uint8))
+                                  ((height, width, 4), GL_RGBA, GL_UNSIGNED_BYTE, np.uint8))
         image = np.zeros(shape, dtype)
         if x1 > x0 and t1 > t0:
             rows = _core_read(ctx, x0, ctx.height - t1, x1 - x0, t1 - t0, fmt, typ, dtype)
             rows = rows.reshape((t1 - t0, x1 - x0) + shape[2:])
             image[t0 - top:t1 - top, x0 - x:x1 - x] = rows[::-1]
         if stencil:
-            fmt = P.GL_RED
+            fmt = GL_RED
         self._draw_image(dx, dy, width, height,
-                         0x81A6 if depth else 0x8229 if stencil else 0x8058,
+                         GL_DEPTH_COMPONENT24 if depth else GL_R8 if stencil else GL_RGBA8,
                          (image.tobytes(), fmt, typ), invert=True, depth=depth, stencil=stencil)
 
     def _blit_copy(self, x, y, width, height, dx, dy):
@@ -402,11 +416,11 @@ class PixelState:
         t = s.pixel_transfer
         glsl = s.__dict__.get("glsl")
         if (s.pixel_zoom != (1.0, 1.0) or self._transfer_active() or t[2] or t[3]
-                or on(0x0BE2) or on(0x0BC0)  # GL_BLEND, GL_ALPHA_TEST
-                or (on(0x0BF2) and s.logic_op != 0x1503)  # GL_COLOR_LOGIC_OP, GL_COPY
-                or (on(0x0B71) and (s.depth_func != 0x0207 or s.depth_mask))  # ALWAYS
-                or on(0x0B60)  # GL_FOG
-                or (on(0x0B90) and s.stencil_ops[0] != (0x1E00,) * 3)  # GL_KEEP
+                or on(GL_BLEND) or on(GL_ALPHA_TEST)
+                or (on(GL_COLOR_LOGIC_OP) and s.logic_op != GL_COPY)
+                or (on(GL_DEPTH_TEST) and (s.depth_func != GL_ALWAYS or s.depth_mask))
+                or on(GL_FOG)
+                or (on(GL_STENCIL_TEST) and s.stencil_ops[0] != (GL_KEEP,) * 3)
                 or (glsl is not None and glsl.current is not None)
                 or s.query_objects.current is not None
                 or fragment.num_color_draw_buffers(s) != 1):
@@ -419,7 +433,7 @@ class PixelState:
         if rx1 <= rx0 or ry1 <= ry0:
             return True
         bx0, by0, bx1, by1 = 0, 0, ctx.width, ctx.height
-        if on(0x0C11):  # GL_SCISSOR_TEST
+        if on(GL_SCISSOR_TEST):
             sx, sy, sw, sh = s.scissor_box
             bx0, by0, bx1, by1 = max(bx0, sx), max(by0, sy), min(bx1, sx + sw), min(by1, sy + sh)
         ox, oy = dx + rx0 - x, dy + ry0 - y
@@ -442,11 +456,11 @@ class PixelState:
         x1, t1 = min(x + width, ctx.width), min(top + height, ctx.height)
         words = np.zeros((height, width), np.uint32)
         if x1 > x0 and t1 > t0:
-            rows = _core_read(ctx, x0, ctx.height - t1, x1 - x0, t1 - t0, P.GL_DEPTH_STENCIL,
-                              P.GL_UNSIGNED_INT_24_8, np.uint32).reshape(t1 - t0, x1 - x0)
+            rows = _core_read(ctx, x0, ctx.height - t1, x1 - x0, t1 - t0, GL_DEPTH_STENCIL,
+                              GL_UNSIGNED_INT_24_8, np.uint32).reshape(t1 - t0, x1 - x0)
             words[t0 - top:t1 - top, x0 - x:x1 - x] = rows[::-1]
         stencil = (words & 0xFF).astype(np.uint8)
-        self._draw_depth_stencil(dx, dy, width, height, words.tobytes(), P.GL_UNSIGNED_INT_24_8,
+        self._draw_depth_stencil(dx, dy, width, height, words.tobytes(), GL_UNSIGNED_INT_24_8,
                                  stencil, invert=True)
 
     def _stencil_indices(self, raw, width, height, type, store):
@@ -458,21 +472,21 @@ class PixelState:
         (_mesa_texstore_can_use_memcpy); (height, width) uint8, rows bottom
         first."""
         n = width * height
-        if type == P.GL_BITMAP:
+        if type == GL_BITMAP:
             from .raster import unpack_bitmap
             bits = unpack_bitmap(width, height, raw, store)
             rows = np.frombuffer(bits, np.uint8).reshape(height, -1)
             values = np.unpackbits(rows, axis=1)[:, :width].astype(np.int64).reshape(-1)
         else:
-            tight = np.frombuffer(P.unpack(raw, width, height, 1, P.GL_STENCIL_INDEX, type,
-                                           store, P.GL_DEPTH_COMPONENT, "glDrawPixels",
+            tight = np.frombuffer(P.unpack(raw, width, height, 1, GL_STENCIL_INDEX, type,
+                                           store, GL_DEPTH_COMPONENT, "glDrawPixels",
                                            dims=2)[0], np.uint8)
-            dtype = P._DTYPES[type][0] if type != P.GL_HALF_FLOAT else np.float16
+            dtype = P._DTYPES[type][0] if type != GL_HALF_FLOAT else np.float16
             vals = tight.view(dtype)[:n]
             if np.issubdtype(vals.dtype, np.floating):
                 vals = np.nan_to_num(vals.astype(np.float64)).clip(-2**31, 2**32 - 1)
             values = vals.astype(np.int64)
-            if type == P.GL_UNSIGNED_BYTE:
+            if type == GL_UNSIGNED_BYTE:
                 return vals.astype(np.uint8).reshape(height, width)
         return self._map_stencil(values).reshape(height, width)
 
@@ -485,7 +499,7 @@ class PixelState:
         the stencil through GL_PIXEL_MAP_S_TO_S.  (bytes, uint8 stencil)."""
         t = self.state.pixel_transfer
         scaled = t[12] != 1.0 or t[13] != 0.0
-        if type == P.GL_UNSIGNED_INT_24_8:
+        if type == GL_UNSIGNED_INT_24_8:
             stencil = (words & 0xFF).astype(np.int64)
             if not scaled and not swapped:
                 return words.tobytes(), stencil.astype(np.uint8)
@@ -536,10 +550,10 @@ class PixelState:
             drawer = renderer._pixel_drawer = PixelDrawer(renderer)
         zx, zy = s.pixel_zoom
         x1, y1 = float(F32(x + F32(width * F32(zx)))), float(F32(y + F32(height * F32(zy))))
-        intformat = 0x88F0 if type == P.GL_UNSIGNED_INT_24_8 else 0x8CAD  # D24S8, D32FS8
+        intformat = GL_DEPTH24_STENCIL8 if type == GL_UNSIGNED_INT_24_8 else GL_DEPTH32F_STENCIL8
         drawer.draw_depth_stencil(float(x), float(y), x1, y1, s.raster.position[2], width,
-                                  height, (data, P.GL_DEPTH_STENCIL, type), intformat,
-                                  (stencil.tobytes(), P.GL_RED, P.GL_UNSIGNED_BYTE), invert)
+                                  height, (data, GL_DEPTH_STENCIL, type), intformat,
+                                  (stencil.tobytes(), GL_RED, GL_UNSIGNED_BYTE), invert)
 
     def _draw_image(self, x, y, width, height, intformat, core, invert=False, depth=False,
                     stencil=False):
@@ -582,12 +596,12 @@ class PixelState:
         if width < 0 or height < 0:
             return s.error(GL_INVALID_VALUE)
         color = format in _COLOR_FORMATS
-        if not color and format != P.GL_DEPTH_COMPONENT and not self.has_stencil():
+        if not color and format != GL_DEPTH_COMPONENT and not self.has_stencil():
             return s.error(GL_INVALID_OPERATION)  # no buffer to read for the format
         err = P.check_format_type(format, type)
         if err:
             return s.error(err)
-        if format == P.GL_COLOR_INDEX:
+        if format == GL_COLOR_INDEX:
             return s.error(GL_INVALID_OPERATION)  # (no color index buffer)
         store = s.raster.pixel_store[0]
         size = P.image_size(width, height, 1, format, type, store, 2)
@@ -619,7 +633,7 @@ class PixelState:
         B maps along S, G and A along T (util_pack_color rounding)."""
         size = 256
         idx = np.arange(size)
-        r, g, b, a = (np.array(self.maps[0x0C76 + c], np.float32) for c in range(4))
+        r, g, b, a = (np.array(self.maps[GL_PIXEL_MAP_R_TO_R + c], np.float32) for c in range(4))
         out = np.empty((size, size, 4), np.float32)
         out[..., 0] = r[idx * len(r) // size][None, :]
         out[..., 1] = g[idx * len(g) // size][:, None]
@@ -635,14 +649,14 @@ class PixelState:
         """The rows (bottom first, tight) of the frame's pixels in the client's
         format and type, as flat uint8."""
         ctx = self.state.context
-        if format == P.GL_DEPTH_COMPONENT:
+        if format == GL_DEPTH_COMPONENT:
             t = self.state.pixel_transfer
             if t[12] == 1.0 and t[13] == 0.0:
                 return _core_read(ctx, x, y, width, height, format, type, np.uint8)
-            depth = _core_read(ctx, x, y, width, height, format, P.GL_FLOAT, np.float32)
+            depth = _core_read(ctx, x, y, width, height, format, GL_FLOAT, np.float32)
             depth = np.clip(depth * F32(t[12]) + F32(t[13]), F32(0.0), F32(1.0))
             return _pack_depth(depth, type).view(np.uint8)
-        if format == P.GL_DEPTH_STENCIL:
+        if format == GL_DEPTH_STENCIL:
             t = self.state.pixel_transfer
             scaled = t[12] != 1.0 or t[13] != 0.0
             if not (scaled or t[1] or t[2] or t[3]):
@@ -650,46 +664,46 @@ class PixelState:
             # slow_read_depth_stencil_pixels_separate: the depth as float
             # (z24_unorm_to_z32_float, in double), the stencil as GLubyte, then
             # _mesa_pack_depth_stencil_span's scale and bias and stencil ops
-            words = _core_read(ctx, x, y, width, height, format, P.GL_UNSIGNED_INT_24_8,
+            words = _core_read(ctx, x, y, width, height, format, GL_UNSIGNED_INT_24_8,
                                np.uint32)
             d = ((words >> 8).astype(np.float64) * (1.0 / 0xFFFFFF)).astype(np.float32)
             if scaled:
                 d = np.clip(d * F32(t[12]) + F32(t[13]), F32(0.0), F32(1.0))
             stencil = self._stencil_ops((words & 0xFF).astype(np.int64)).astype(np.uint32)
-            if type == P.GL_UNSIGNED_INT_24_8:
+            if type == GL_UNSIGNED_INT_24_8:
                 z = (d.astype(np.float32) * F32(0xFFFFFF)).astype(np.uint32)
                 return ((z << np.uint32(8)) | stencil).view(np.uint8)
             pairs = np.empty((len(words), 2), np.uint32)
             pairs[:, 0] = d.astype(np.float32).view(np.uint32)
             pairs[:, 1] = stencil
             return pairs.reshape(-1).view(np.uint8)
-        if format == P.GL_STENCIL_INDEX:
+        if format == GL_STENCIL_INDEX:
             t = self.state.pixel_transfer
             if not (t[1] or t[2] or t[3]):
                 return _core_read(ctx, x, y, width, height, format, type, np.uint8)
             # _mesa_pack_stencil_span: shift, offset, GL_PIXEL_MAP_S_TO_S, then
             # the type's C cast
             v = self._stencil_ops(_core_read(ctx, x, y, width, height, format,
-                                             P.GL_UNSIGNED_BYTE, np.uint8).astype(np.int64))
-            if type == P.GL_BYTE:
+                                             GL_UNSIGNED_BYTE, np.uint8).astype(np.int64))
+            if type == GL_BYTE:
                 v = v & 0x7F  # ((GLbyte) (s & 0x7f))
-            if type in (P.GL_FLOAT, P.GL_HALF_FLOAT):
-                out = v.astype(np.float32 if type == P.GL_FLOAT else np.float16)
+            if type in (GL_FLOAT, GL_HALF_FLOAT):
+                out = v.astype(np.float32 if type == GL_FLOAT else np.float16)
             else:
                 out = v.astype(P._DTYPES[type][0])
             return np.ascontiguousarray(out).view(np.uint8)
         if format in _CORE_READ and not self._transfer_active() and type not in _VIA_FLOAT:
             return _core_read(ctx, x, y, width, height, format, type, np.uint8)
-        if format == P.GL_ALPHA and not self._transfer_active():
+        if format == GL_ALPHA and not self._transfer_active():
             dtype = P._DTYPES[type][0]
-            rgba = _core_read(ctx, x, y, width, height, P.GL_RGBA, type, dtype)
+            rgba = _core_read(ctx, x, y, width, height, GL_RGBA, type, dtype)
             return np.ascontiguousarray(rgba.reshape(-1, 4)[:, 3]).view(np.uint8)
         # through RGBA float (read_rgba_pixels): transfer ops, luminance, clamping
-        ub = _core_read(ctx, x, y, width, height, P.GL_RGBA, P.GL_UNSIGNED_BYTE, np.uint8)
+        ub = _core_read(ctx, x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, np.uint8)
         rgba = ub.reshape(-1, 4).astype(np.float32) * F32(1.0 / 255.0)
         if self._transfer_active():
             rgba = self.apply_transfer(rgba)
-        if format in (P.GL_LUMINANCE, P.GL_LUMINANCE_ALPHA):
+        if format in (GL_LUMINANCE, GL_LUMINANCE_ALPHA):
             # IMAGE_CLAMP (the RGB to luminance conversion of an unorm buffer)
             rgba = np.clip(rgba, F32(0.0), F32(1.0))
             lum = np.clip(rgba[:, 0] + rgba[:, 1] + rgba[:, 2], F32(0.0), F32(1.0))
@@ -715,17 +729,17 @@ class PixelState:
         bias goes to float through _mesa_unpack_depth_span, which core's
         texstore then stores as Mesa's does (the same function, from
         GL_FLOAT); texture.py's hook."""
-        if base == P.GL_DEPTH_COMPONENT and format == P.GL_DEPTH_COMPONENT and \
+        if base == GL_DEPTH_COMPONENT and format == GL_DEPTH_COMPONENT and \
                 self.depth_transfer_active():
             core = P.unpack(blob, width, height, depth, format, type, store, base, name,
                             internal, dims)
             if core is None or not core[0]:
                 return core
             d = self._scale_bias_depth(_depth_to_float(np.frombuffer(core[0], np.uint8), type))
-            return d.tobytes(), P.GL_DEPTH_COMPONENT, P.GL_FLOAT
-        if (not self._transfer_active() or format in (P.GL_COLOR_INDEX, P.GL_STENCIL_INDEX,
-                                                       P.GL_DEPTH_COMPONENT, P.GL_DEPTH_STENCIL)
-                or base in (P.GL_DEPTH_COMPONENT,) or blob is None):
+            return d.tobytes(), GL_DEPTH_COMPONENT, GL_FLOAT
+        if (not self._transfer_active() or format in (GL_COLOR_INDEX, GL_STENCIL_INDEX,
+                                                       GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL)
+                or base in (GL_DEPTH_COMPONENT,) or blob is None):
             return P.unpack(blob, width, height, depth, format, type, store, base, name,
                             internal, dims)
         need = P.image_size(width, height, depth, format, type, store, dims)
@@ -740,7 +754,7 @@ class PixelState:
         rgba = self.apply_transfer(rgba)
         tight = (0, 0, 0, 0, 0, 0, 0, 1)
         return P.unpack(np.ascontiguousarray(rgba, np.float32).tobytes(), width, height, depth,
-                        P.GL_RGBA, P.GL_FLOAT, tight, base, name, internal, dims)
+                        GL_RGBA, GL_FLOAT, tight, base, name, internal, dims)
 
     def apply_transfer(self, rgba):
         """_mesa_apply_rgba_transfer_ops on (n, 4) float32: scale and bias,
@@ -752,7 +766,7 @@ class PixelState:
                 rgba[:, c] = rgba[:, c] * F32(t[4 + 2 * c]) + F32(t[5 + 2 * c])
         if t[0]:
             for c in range(4):
-                table = np.array(self.maps[0x0C76 + c], np.float32)
+                table = np.array(self.maps[GL_PIXEL_MAP_R_TO_R + c], np.float32)
                 scale = F32(len(table) - 1)
                 v = np.clip(rgba[:, c], F32(0.0), F32(1.0))
                 index = np.rint(v * scale).astype(np.int64)  # _mesa_lroundevenf
@@ -761,9 +775,10 @@ class PixelState:
 
 
 # st_cb_drawpixels.c internal_format() for GL_DEPTH_COMPONENT
-_DEPTH_INTERNAL = {P.GL_UNSIGNED_SHORT: P.GL_DEPTH_COMPONENT16,
-                   P.GL_UNSIGNED_INT: P.GL_DEPTH_COMPONENT32, P.GL_FLOAT: 0x8CAC}  # 32F
-_INTEGER_FORMATS = frozenset(range(0x8D94, 0x8D9E)) | {0x8228}  # RED_INTEGER.., RG_INTEGER
+_DEPTH_INTERNAL = {GL_UNSIGNED_SHORT: GL_DEPTH_COMPONENT16,
+                   GL_UNSIGNED_INT: GL_DEPTH_COMPONENT32, GL_FLOAT: GL_DEPTH_COMPONENT32F}
+_INTEGER_FORMATS = frozenset(range(GL_RED_INTEGER, GL_LUMINANCE_ALPHA_INTEGER_EXT + 1)) | {
+    GL_RG_INTEGER}
 
 
 def _lroundf(v):
@@ -774,16 +789,16 @@ def _lroundf(v):
 
 def _drawpix_internal_format(type):
     """st_cb_drawpixels.c internal_format(): the texture Mesa stores the image in."""
-    return {P.GL_UNSIGNED_BYTE_3_3_2: P.GL_R3_G3_B2, P.GL_UNSIGNED_BYTE_2_3_3_REV: P.GL_R3_G3_B2,
-            P.GL_UNSIGNED_SHORT_4_4_4_4: P.GL_RGBA4, P.GL_UNSIGNED_SHORT_4_4_4_4_REV: P.GL_RGBA4,
-            P.GL_UNSIGNED_SHORT_5_6_5: P.GL_RGB565, P.GL_UNSIGNED_SHORT_5_6_5_REV: P.GL_RGB565,
-            P.GL_UNSIGNED_SHORT_5_5_5_1: P.GL_RGB5_A1, P.GL_UNSIGNED_SHORT_1_5_5_5_REV: P.GL_RGB5_A1,
-            P.GL_UNSIGNED_INT_10_10_10_2: P.GL_RGB10_A2,
-            P.GL_UNSIGNED_INT_2_10_10_10_REV: P.GL_RGB10_A2,
-            P.GL_UNSIGNED_SHORT: P.GL_RGBA16, P.GL_UNSIGNED_INT: P.GL_RGBA16,
-            P.GL_BYTE: 0x8F97, P.GL_SHORT: 0x8F9B, P.GL_INT: 0x8F9B,  # RGBA8/16_SNORM
-            P.GL_HALF_FLOAT: 0x881A, P.GL_FLOAT: 0x8814,  # RGBA16F, RGBA32F
-            }.get(type, P.GL_RGBA8)
+    return {GL_UNSIGNED_BYTE_3_3_2: GL_R3_G3_B2, GL_UNSIGNED_BYTE_2_3_3_REV: GL_R3_G3_B2,
+            GL_UNSIGNED_SHORT_4_4_4_4: GL_RGBA4, GL_UNSIGNED_SHORT_4_4_4_4_REV: GL_RGBA4,
+            GL_UNSIGNED_SHORT_5_6_5: GL_RGB565, GL_UNSIGNED_SHORT_5_6_5_REV: GL_RGB565,
+            GL_UNSIGNED_SHORT_5_5_5_1: GL_RGB5_A1, GL_UNSIGNED_SHORT_1_5_5_5_REV: GL_RGB5_A1,
+            GL_UNSIGNED_INT_10_10_10_2: GL_RGB10_A2,
+            GL_UNSIGNED_INT_2_10_10_10_REV: GL_RGB10_A2,
+            GL_UNSIGNED_SHORT: GL_RGBA16, GL_UNSIGNED_INT: GL_RGBA16,
+            GL_BYTE: GL_RGBA8_SNORM, GL_SHORT: GL_RGBA16_SNORM, GL_INT: GL_RGBA16_SNORM,
+            GL_HALF_FLOAT: GL_RGBA16F, GL_FLOAT: GL_RGBA32F,
+            }.get(type, GL_RGBA8)
 
 
 MAP_LINES = ("#define FF_PIXEL_MAPS 1",)
@@ -795,7 +810,8 @@ def _sampler0_unit(units):
     unit's sampler at the head of its IR, and the linker numbers them in
     that order; measured with one, two and three units)."""
     return max(i for i, u in enumerate(units) if u is not None)
-_TEX0_LINES = {0x0DE1: "#define FF_PIXEL_MAP_TEX0_2D 1", 0x0DE0: "#define FF_PIXEL_MAP_TEX0_1D 1"}
+_TEX0_LINES = {GL_TEXTURE_2D: "#define FF_PIXEL_MAP_TEX0_2D 1",
+               GL_TEXTURE_1D: "#define FF_PIXEL_MAP_TEX0_1D 1"}
 
 
 class PixelDrawer:
@@ -873,22 +889,22 @@ class PixelDrawer:
         state = renderer.state
         program, vao = self.stencil_program()
         self.vbo.write(self._quad(x0, y0, x1, y1, 0.0, invert).tobytes())
-        self._upload(width, height, 0x8229, core)  # GL_R8
+        self._upload(width, height, GL_R8, core)
         renderer._sync_draw()
         renderer._set_cull(None)
         frame = (0, 0, renderer.frame_width, renderer.frame_height)
         renderer._set("viewport", frame, renderer._raw_viewport)
         mask = state.stencil_writemasks[0] & 0xFF
         raw.glColorMask(0, 0, 0, 0)
-        raw.glDisable(0x0B71)  # GL_DEPTH_TEST
-        raw.glEnable(0x0B90)  # GL_STENCIL_TEST
-        raw.glStencilOpSeparate(0x0408, 0x1E00, 0x1E00, 0x1E01)  # KEEP, KEEP, REPLACE
+        raw.glDisable(GL_DEPTH_TEST)
+        raw.glEnable(GL_STENCIL_TEST)
+        raw.glStencilOpSeparate(GL_FRONT_AND_BACK, GL_KEEP, GL_KEEP, GL_REPLACE)
         for bit in (0, 1, 2, 4, 8, 16, 32, 64, 128):
             write = mask if bit == 0 else mask & bit
             if bit and not write:
                 continue
-            raw.glStencilFuncSeparate(0x0408, 0x0207, 0 if bit == 0 else 0xFF, 0xFF)  # ALWAYS
-            raw.glStencilMaskSeparate(0x0408, write)
+            raw.glStencilFuncSeparate(GL_FRONT_AND_BACK, GL_ALWAYS, 0 if bit == 0 else 0xFF, 0xFF)
+            raw.glStencilMaskSeparate(GL_FRONT_AND_BACK, write)
             program["u_bit"].value = bit
             vao.render(4, vertices=6)
         renderer.draws += 1
@@ -906,27 +922,27 @@ class PixelDrawer:
         renderer._set("depth_range", (0.0, 1.0), lambda v: raw.glDepthRange(*v))
         mask = state.stencil_writemasks[0] & 0xFF
         raw.glColorMask(0, 0, 0, 0)
-        raw.glEnable(0x0B71)  # GL_DEPTH_TEST, GL_ALWAYS, the depth write mask as it is
-        raw.glDepthFunc(0x0207)
-        raw.glEnable(0x0B90)  # GL_STENCIL_TEST
-        raw.glStencilOpSeparate(0x0408, 0x1E00, 0x1E00, 0x1E01)
+        raw.glEnable(GL_DEPTH_TEST)  # (always passing, the depth write mask as it is)
+        raw.glDepthFunc(GL_ALWAYS)
+        raw.glEnable(GL_STENCIL_TEST)
+        raw.glStencilOpSeparate(GL_FRONT_AND_BACK, GL_KEEP, GL_KEEP, GL_REPLACE)
         # the depth, and the stencil cleared where the quad covers
         program, vao = self.depth_program()
         program["u_raster_color"].value = (0.0, 0.0, 0.0, 0.0)
         self.vbo.write(quad)
         self._upload(width, height, intformat, depth_core)
-        raw.glStencilFuncSeparate(0x0408, 0x0207, 0, 0xFF)
-        raw.glStencilMaskSeparate(0x0408, mask)
+        raw.glStencilFuncSeparate(GL_FRONT_AND_BACK, GL_ALWAYS, 0, 0xFF)
+        raw.glStencilMaskSeparate(GL_FRONT_AND_BACK, mask)
         vao.render(4, vertices=6)
         # then each bit of the stencil
         raw.glDepthMask(0)
         program, vao = self.stencil_program()
-        self._upload(width, height, 0x8229, stencil_core)
+        self._upload(width, height, GL_R8, stencil_core)
         for bit in (1, 2, 4, 8, 16, 32, 64, 128):
             if not mask & bit:
                 continue
-            raw.glStencilFuncSeparate(0x0408, 0x0207, 0xFF, 0xFF)
-            raw.glStencilMaskSeparate(0x0408, mask & bit)
+            raw.glStencilFuncSeparate(GL_FRONT_AND_BACK, GL_ALWAYS, 0xFF, 0xFF)
+            raw.glStencilMaskSeparate(GL_FRONT_AND_BACK, mask & bit)
             program["u_bit"].value = bit
             vao.render(4, vertices=6)
         renderer.draws += 1
@@ -959,15 +975,15 @@ class PixelDrawer:
             ids = (ctypes.c_uint * 1)()
             raw.glGenTextures(1, ids)
             self.map_texture = ids[0]
-        raw.glActiveTexture(0x84C0 + self.MAP_UNIT)
-        raw.glBindTexture(0x0DE1, self.map_texture)
-        raw.glPixelStorei(0x0CF5, 1)
+        raw.glActiveTexture(GL_TEXTURE0 + self.MAP_UNIT)
+        raw.glBindTexture(GL_TEXTURE_2D, self.map_texture)
+        raw.glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
         buf = (ctypes.c_ubyte * texels.size).from_buffer_copy(texels.tobytes())
-        raw.glTexImage2D(0x0DE1, 0, 0x8058, 256, 256, 0, 0x1908, 0x1401, buf)
-        for pname in (0x2801, 0x2800):
-            raw.glTexParameteri(0x0DE1, pname, 0x2600)
-        for pname in (0x2802, 0x2803):
-            raw.glTexParameteri(0x0DE1, pname, 0x812F)
+        raw.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 256, 256, 0, GL_RGBA, GL_UNSIGNED_BYTE, buf)
+        for pname in (GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER):
+            raw.glTexParameteri(GL_TEXTURE_2D, pname, GL_NEAREST)
+        for pname in (GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T):
+            raw.glTexParameteri(GL_TEXTURE_2D, pname, GL_CLAMP_TO_EDGE)
         raw.glBindSampler(self.MAP_UNIT, 0)
 
     def _bind_tex0(self, obj):
@@ -979,11 +995,11 @@ class PixelDrawer:
             ids = (ctypes.c_uint * 1)()
             raw.glGenSamplers(1, ids)
             self.tex0_sampler = ids[0]
-            for pname in (0x2801, 0x2800):  # MIN, MAG filter: nearest
-                raw.glSamplerParameteri(self.tex0_sampler, pname, 0x2600)
-            for pname in (0x2802, 0x2803, 0x8072):  # wrap S, T, R: clamp to edge
-                raw.glSamplerParameteri(self.tex0_sampler, pname, 0x812F)
-        raw.glActiveTexture(0x84C0 + self.TEX0_UNIT)
+            for pname in (GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER):
+                raw.glSamplerParameteri(self.tex0_sampler, pname, GL_NEAREST)
+            for pname in (GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R):
+                raw.glSamplerParameteri(self.tex0_sampler, pname, GL_CLAMP_TO_EDGE)
+        raw.glActiveTexture(GL_TEXTURE0 + self.TEX0_UNIT)
         raw.glBindTexture(obj.target, obj.core)
         raw.glBindSampler(self.TEX0_UNIT, self.tex0_sampler)
 
@@ -994,15 +1010,15 @@ class PixelDrawer:
             ids = (ctypes.c_uint * 1)()
             raw.glGenTextures(1, ids)
             self.texture = ids[0]
-        raw.glActiveTexture(0x84C0 + self.UNIT)
-        raw.glBindTexture(0x0DE1, self.texture)
-        raw.glPixelStorei(0x0CF5, 1)  # GL_UNPACK_ALIGNMENT
+        raw.glActiveTexture(GL_TEXTURE0 + self.UNIT)
+        raw.glBindTexture(GL_TEXTURE_2D, self.texture)
+        raw.glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
         buf = (ctypes.c_ubyte * max(len(data), 1)).from_buffer_copy(data or b"\0")
-        raw.glTexImage2D(0x0DE1, 0, intformat, width, height, 0, cformat, ctype, buf)
-        for pname in (0x2801, 0x2800):  # MIN, MAG filter: nearest
-            raw.glTexParameteri(0x0DE1, pname, 0x2600)
-        for pname in (0x2802, 0x2803):  # wrap: clamp to edge
-            raw.glTexParameteri(0x0DE1, pname, 0x812F)
+        raw.glTexImage2D(GL_TEXTURE_2D, 0, intformat, width, height, 0, cformat, ctype, buf)
+        for pname in (GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER):
+            raw.glTexParameteri(GL_TEXTURE_2D, pname, GL_NEAREST)
+        for pname in (GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T):
+            raw.glTexParameteri(GL_TEXTURE_2D, pname, GL_CLAMP_TO_EDGE)
         raw.glBindSampler(self.UNIT, 0)
 
     def draw(self, x0, y0, x1, y1, z, width, height, intformat, core, scale, bias,
@@ -1083,25 +1099,25 @@ class PixelDrawer:
         # Their fragments face front whatever glFrontFace says, as in Mesa
         # (two-sided stencil; draw_textured_quad's rasterizer state is its
         # own): st_draw_quad's fan winds clockwise here (fuzz seed 88).
-        renderer._set("front_face", 0x0900, renderer.raw.glFrontFace)  # GL_CW
+        renderer._set("front_face", GL_CW, renderer.raw.glFrontFace)
         frame = (0, 0, renderer.frame_width, renderer.frame_height)
         renderer._set("viewport", frame, renderer._raw_viewport)
         renderer._set("depth_range", (0.0, 1.0), lambda v: renderer.raw.glDepthRange(*v))
-        vao.render(4, vertices=6)  # GL_TRIANGLES
+        vao.render(GL_TRIANGLES, vertices=6)
         renderer.draws += 1
 
 
-_COLOR_FORMATS = frozenset((P.GL_RED, P.GL_GREEN, P.GL_BLUE, P.GL_ALPHA, P.GL_RGB, P.GL_RGBA,
-                            P.GL_BGR, P.GL_BGRA, P.GL_LUMINANCE, P.GL_LUMINANCE_ALPHA,
-                            P.GL_ABGR_EXT, P.GL_RG, P.GL_COLOR_INDEX))
+_COLOR_FORMATS = frozenset((GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_RGB, GL_RGBA,
+                            GL_BGR, GL_BGRA, GL_LUMINANCE, GL_LUMINANCE_ALPHA,
+                            GL_ABGR_EXT, GL_RG, GL_COLOR_INDEX))
 # formats the core profile reads itself, with every type Mesa takes for them
-_CORE_READ = frozenset((P.GL_RED, P.GL_GREEN, P.GL_BLUE, P.GL_RGB, P.GL_RGBA, P.GL_BGR,
-                        P.GL_BGRA, P.GL_RG))
+_CORE_READ = frozenset((GL_RED, GL_GREEN, GL_BLUE, GL_RGB, GL_RGBA, GL_BGR,
+                        GL_BGRA, GL_RG))
 
 
 # types whose conversion from the RGBA8 frame compat Mesa does on the CPU through
 # float (the core profile's reading of them rounds differently)
-_VIA_FLOAT = frozenset((P.GL_UNSIGNED_INT_10_10_10_2, P.GL_UNSIGNED_INT_2_10_10_10_REV))
+_VIA_FLOAT = frozenset((GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_2_10_10_10_REV))
 
 
 def _core_read(ctx, x, y, width, height, format, type, dtype):
@@ -1112,10 +1128,10 @@ def _core_read(ctx, x, y, width, height, format, type, dtype):
     raw = ctx.raw
     bpp = P._bytes_per_pixel(format, type)
     buf = (ctypes.c_ubyte * (width * height * bpp))()
-    raw.glBindFramebuffer(0x8CA8, fbo.glo)  # GL_READ_FRAMEBUFFER
-    raw.glPixelStorei(0x0D05, 1)  # GL_PACK_ALIGNMENT
+    raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.glo)
+    raw.glPixelStorei(GL_PACK_ALIGNMENT, 1)
     raw.glReadPixels(x, ctx.height - y - height, width, height, format, type, buf)
-    raw.glBindFramebuffer(0x8CA8, ctx.fbo.glo)
+    raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, ctx.fbo.glo)
     data = np.frombuffer(buf, np.uint8).reshape(height, width * bpp)[::-1]
     return np.ascontiguousarray(data).reshape(-1).view(dtype)
 
@@ -1203,7 +1219,7 @@ def _client_rgba_float(raw, count, format, type, swap):
     if swap and P._swap_size(type) > 1:
         raw = raw.view(P._DTYPES[type][0]).byteswap().view(np.uint8)
     if (format, type) in P._BYTE_ORDER:
-        format, type = P._BYTE_ORDER[format, type], P.GL_UNSIGNED_BYTE
+        format, type = P._BYTE_ORDER[format, type], GL_UNSIGNED_BYTE
     if type in P._FIELDS:
         words = raw.view(P._DTYPES[type][0])
         fields, bits = P._unpack_fields(words, type)
@@ -1211,14 +1227,14 @@ def _client_rgba_float(raw, count, format, type, swap):
         for slot in range(4):
             if bits[slot]:
                 rgba[:, slot] = fields[:, slot].astype(np.float32) * F32(1.0 / ((1 << bits[slot]) - 1))
-        if format == P.GL_BGRA:
+        if format == GL_BGRA:
             rgba = rgba[:, [2, 1, 0, 3]]
-        elif format == P.GL_ABGR_EXT:
+        elif format == GL_ABGR_EXT:
             rgba = rgba[:, [3, 2, 1, 0]]
         return rgba
-    if type == P.GL_FLOAT:
+    if type == GL_FLOAT:
         values = raw.view(np.float32).astype(np.float32)
-    elif type == P.GL_HALF_FLOAT:
+    elif type == GL_HALF_FLOAT:
         values = raw.view(np.float16).astype(np.float32)
     else:
         dtype = P._DTYPES[type][0]
@@ -1242,20 +1258,20 @@ def _depth_to_float(raw, type):
     """_mesa_unpack_depth_span's conversion of depth values to GLfloat
     (UBYTE_TO_FLOAT, BYTE_TO_FLOATZ, USHORT_TO_FLOAT, SHORT_TO_FLOATZ,
     INT_TO_FLOAT, UINT_TO_FLOAT), flat float32."""
-    if type == P.GL_FLOAT:
+    if type == GL_FLOAT:
         return raw.view(np.float32).astype(np.float32)
-    if type == P.GL_HALF_FLOAT:
+    if type == GL_HALF_FLOAT:
         return raw.view(np.float16).astype(np.float32)
     v = raw.view(P._DTYPES[type][0])
-    if type == P.GL_UNSIGNED_BYTE:
+    if type == GL_UNSIGNED_BYTE:
         return (v.astype(np.float32) / F32(255.0)).astype(np.float32)
-    if type == P.GL_UNSIGNED_SHORT:
+    if type == GL_UNSIGNED_SHORT:
         return v.astype(np.float32) * F32(F32(1.0) / F32(65535.0))
-    if type in (P.GL_BYTE, P.GL_SHORT):
-        m = F32(F32(1.0) / F32(255.0 if type == P.GL_BYTE else 65535.0))
+    if type in (GL_BYTE, GL_SHORT):
+        m = F32(F32(1.0) / F32(255.0 if type == GL_BYTE else 65535.0))
         f = (F32(2.0) * v.astype(np.float32) + F32(1.0)) * m
         return np.where(v == 0, F32(0.0), f).astype(np.float32)
-    if type == P.GL_UNSIGNED_INT:
+    if type == GL_UNSIGNED_INT:
         return (v.astype(np.float64) * (1.0 / 4294967295.0)).astype(np.float32)
     # GL_INT: ((2.0F * I + 1.0F) * (1.0F / 4294967294.0)), the product in double
     f = (F32(2.0) * v.astype(np.float32) + F32(1.0)).astype(np.float64)
@@ -1285,9 +1301,9 @@ def _float_to_snorm(x, bits):
 def _float_to_type(values, type):
     """(n, k) float32 as the type's (n, k) array (_mesa_format_convert from
     float, basic types)."""
-    if type == P.GL_FLOAT:
+    if type == GL_FLOAT:
         return np.ascontiguousarray(values, np.float32)
-    if type == P.GL_HALF_FLOAT:
+    if type == GL_HALF_FLOAT:
         return np.ascontiguousarray(values, np.float16).view(np.uint16)
     dtype = P._DTYPES[type][0]
     bits = np.dtype(dtype).itemsize * 8
@@ -1300,21 +1316,21 @@ def _pack_depth(depth, type):
     """_mesa_pack_depth_span: the depth values (float32) in ``type``, with
     Mesa's macros (FLOAT_TO_UBYTE truncates, FLOAT_TO_BYTE ...)."""
     d = np.asarray(depth, np.float32)
-    if type == P.GL_UNSIGNED_BYTE:
+    if type == GL_UNSIGNED_BYTE:
         return np.trunc(d * F32(255.0)).astype(np.int64).astype(np.uint8)
-    if type == P.GL_BYTE:
+    if type == GL_BYTE:
         i = np.trunc(F32(255.0) * d).astype(np.int64) - 1
         return (np.sign(i) * (np.abs(i) // 2)).astype(np.int8)
-    if type == P.GL_UNSIGNED_SHORT:
+    if type == GL_UNSIGNED_SHORT:
         return np.rint(d * F32(65535.0)).astype(np.int64).astype(np.uint16)
-    if type == P.GL_SHORT:
+    if type == GL_SHORT:
         i = np.trunc(F32(65535.0) * d).astype(np.int64) - 1
         return (np.sign(i) * (np.abs(i) // 2)).astype(np.int16)
-    if type == P.GL_INT:
+    if type == GL_INT:
         return np.trunc(2147483647.0 * d.astype(np.float64)).astype(np.int64).astype(np.int32)
-    if type == P.GL_UNSIGNED_INT:
+    if type == GL_UNSIGNED_INT:
         return np.trunc(d.astype(np.float64) * 4294967295.0).astype(np.uint64).astype(np.uint32)
-    if type == P.GL_HALF_FLOAT:
+    if type == GL_HALF_FLOAT:
         return d.astype(np.float16).view(np.uint16)
     return d
 
@@ -1322,9 +1338,9 @@ def _pack_depth(depth, type):
 def _pack_fields(rgba, format, type):
     """Packed-type pixels from RGBA float as util_format packs them: each
     field clamped and rounded half away from zero (util_iround)."""
-    if format == P.GL_BGRA:
+    if format == GL_BGRA:
         rgba = rgba[:, [2, 1, 0, 3]]
-    elif format == P.GL_ABGR_EXT:
+    elif format == GL_ABGR_EXT:
         rgba = rgba[:, [3, 2, 1, 0]]
     dtype = P._DTYPES[type][0]
     shift = np.dtype(dtype).itemsize * 8
@@ -1340,10 +1356,10 @@ def _pack_fields(rgba, format, type):
 def _pack_rgba_float(rgba, format, type):
     """(n, 4) float32 RGBA as the client's format and type, tight, flat uint8."""
     if (format, type) in P._BYTE_ORDER:  # arrays of bytes to Mesa
-        format, type = P._BYTE_ORDER[format, type], P.GL_UNSIGNED_BYTE
+        format, type = P._BYTE_ORDER[format, type], GL_UNSIGNED_BYTE
     if type in P._FIELDS:
         return _pack_fields(rgba, format, type).view(np.uint8)
-    if format == P.GL_ABGR_EXT:
+    if format == GL_ABGR_EXT:
         picked = rgba[:, [3, 2, 1, 0]]
     else:
         picked = rgba[:, list(P._FROM_RGBA[format])]
@@ -1381,7 +1397,7 @@ def _register_queries():
                               "DEPTH_SCALE", "DEPTH_BIAS")):
         entries["GL_" + name] = ("f", lambda s, i=i: (s.pixel_transfer[4 + i],))
     for i, m in enumerate(PIXEL_MAPS):
-        entries[0x0CB0 + i] = ("i", lambda s, m=m: (len(s.pixel.maps[m]),))
+        entries[GL_PIXEL_MAP_I_TO_I_SIZE + i] = ("i", lambda s, m=m: (len(s.pixel.maps[m]),))
     # Mesa's visual with an accumulation buffer (RGBA16_SNORM): 16 bits a channel
     for c in ("RED", "GREEN", "BLUE", "ALPHA"):
         entries[f"GL_ACCUM_{c}_BITS"] = ("i", lambda s: (s.pixel.accum_bits,))
@@ -1646,7 +1662,7 @@ def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes
     if data:
         n = min(len(data), buf.size)
         buf[:n] = np.frombuffer(data, np.uint8, n)
-    if owned and outputType is bytes and type == P.GL_UNSIGNED_BYTE:
+    if owned and outputType is bytes and type == GL_UNSIGNED_BYTE:
         return array.tobytes()
     return array
 
@@ -1681,9 +1697,9 @@ def glCopyPixels(x, y, width, height, type):
     _gl._s.copy_pixels(int(x), int(y), int(width), int(height), int(type))
 
 
-_TYPED = (("b", 0x1400, np.int8), ("d", 0x140A, np.float64), ("f", 0x1406, np.float32),
-          ("i", 0x1404, np.int32), ("s", 0x1402, np.int16), ("ub", 0x1401, np.uint8),
-          ("ui", 0x1405, np.uint32), ("us", 0x1403, np.uint16))
+_TYPED = (("b", GL_BYTE, np.int8), ("d", GL_DOUBLE, np.float64), ("f", GL_FLOAT, np.float32),
+          ("i", GL_INT, np.int32), ("s", GL_SHORT, np.int16), ("ub", GL_UNSIGNED_BYTE, np.uint8),
+          ("ui", GL_UNSIGNED_INT, np.uint32), ("us", GL_UNSIGNED_SHORT, np.uint16))
 
 
 def _typed_functions():

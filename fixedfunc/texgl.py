@@ -14,6 +14,23 @@ import ctypes
 import numpy as np
 
 from .errors import GL_INVALID_OPERATION
+from .constants import (
+    GL_ALPHA, GL_ALPHA_INTEGER, GL_BGR, GL_BGRA, GL_BGRA_INTEGER, GL_BGR_INTEGER, GL_BITMAP,
+    GL_BLUE, GL_BLUE_INTEGER, GL_BYTE, GL_COLOR_INDEX, GL_DEPTH_COMPONENT, GL_DOUBLE, GL_FLOAT,
+    GL_GREEN, GL_GREEN_INTEGER, GL_HALF_FLOAT, GL_INT, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_RED,
+    GL_RED_INTEGER, GL_RG, GL_RGB, GL_RGB16F, GL_RGB16I, GL_RGB16UI, GL_RGB32F, GL_RGB32I,
+    GL_RGB32UI, GL_RGB8I, GL_RGB8UI, GL_RGB9_E5, GL_RGBA, GL_RGBA16F, GL_RGBA16I, GL_RGBA16UI,
+    GL_RGBA32F, GL_RGBA32I, GL_RGBA32UI, GL_RGBA8I, GL_RGBA8UI, GL_RGBA_INTEGER, GL_RGB_INTEGER,
+    GL_RG_INTEGER, GL_SHORT, GL_STENCIL_INDEX, GL_TEXTURE0, GL_TEXTURE_1D, GL_TEXTURE_2D,
+    GL_TEXTURE_3D, GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_DEPTH,
+    GL_TEXTURE_ENV_COLOR, GL_TEXTURE_HEIGHT, GL_TEXTURE_LOD_BIAS, GL_TEXTURE_MAX_LOD,
+    GL_TEXTURE_MIN_LOD, GL_TEXTURE_PRIORITY, GL_TEXTURE_WIDTH, GL_UNSIGNED_BYTE,
+    GL_UNSIGNED_BYTE_2_3_3_REV, GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_INT,
+    GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_2_10_10_10_REV, GL_UNSIGNED_INT_8_8_8_8,
+    GL_UNSIGNED_INT_8_8_8_8_REV, GL_UNSIGNED_SHORT, GL_UNSIGNED_SHORT_1_5_5_5_REV,
+    GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_SHORT_4_4_4_4_REV, GL_UNSIGNED_SHORT_5_5_5_1,
+    GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_5_6_5_REV,
+)
 
 __all__ = []
 
@@ -275,19 +292,30 @@ def glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, h
 # PyOpenGL's image tables (OpenGL/GL/images.py, as OpenGL.GL loads them): the
 # components of each format, the array dtype of each type, and the packed
 # types whose pixel is one element (with the components they hold).
-_COMPONENTS = {0x1900: 1, 0x1901: 1, 0x1902: 1, 0x1903: 1, 0x1904: 1, 0x1905: 1, 0x1906: 1,
-               0x1907: 3, 0x1908: 4, 0x1909: 1, 0x190A: 2, 0x1A00: 1, 0x80E0: 3, 0x80E1: 4,
-               0x8227: 2, 0x8228: 2, 0x8814: 4, 0x8815: 3, 0x881A: 4, 0x881B: 3, 0x8C3D: 3,
-               0x8D70: 4, 0x8D71: 3, 0x8D76: 4, 0x8D77: 3, 0x8D7C: 4, 0x8D7D: 3, 0x8D82: 4,
-               0x8D83: 3, 0x8D88: 4, 0x8D89: 3, 0x8D8E: 4, 0x8D8F: 3, 0x8D94: 1, 0x8D95: 1,
-               0x8D96: 1, 0x8D97: 1, 0x8D98: 3, 0x8D99: 4, 0x8D9A: 3, 0x8D9B: 4}
-_IMAGE_DTYPES = {0x1400: "i1", 0x1401: "u1", 0x1402: "<i2", 0x1403: "<u2", 0x1404: "<i4",
-                 0x1405: "<u4", 0x1406: "<f4", 0x140A: "<f8", 0x140B: "<f2", 0x1A00: "u1",
-                 0x8032: "u1", 0x8033: "<u2", 0x8034: "<u2", 0x8035: "<u4", 0x8036: "<u4",
-                 0x8362: "u1", 0x8363: "<u2", 0x8364: "<u2", 0x8365: "<u2", 0x8366: "<u2",
-                 0x8367: "<u4", 0x8368: "<u4"}
-_TIGHT_PACK = {0x8032: 3, 0x8362: 3, 0x8033: 4, 0x8365: 4, 0x8034: 4, 0x8366: 4, 0x8363: 3,
-               0x8364: 3, 0x8035: 4, 0x8367: 4, 0x8036: 4, 0x8368: 4, 0x1A00: 8}
+_COMPONENTS = {GL_COLOR_INDEX: 1, GL_STENCIL_INDEX: 1, GL_DEPTH_COMPONENT: 1, GL_RED: 1,
+               GL_GREEN: 1, GL_BLUE: 1, GL_ALPHA: 1, GL_RGB: 3, GL_RGBA: 4, GL_LUMINANCE: 1,
+               GL_LUMINANCE_ALPHA: 2, GL_BITMAP: 1, GL_BGR: 3, GL_BGRA: 4, GL_RG: 2,
+               GL_RG_INTEGER: 2, GL_RGBA32F: 4, GL_RGB32F: 3, GL_RGBA16F: 4, GL_RGB16F: 3,
+               GL_RGB9_E5: 3, GL_RGBA32UI: 4, GL_RGB32UI: 3, GL_RGBA16UI: 4, GL_RGB16UI: 3,
+               GL_RGBA8UI: 4, GL_RGB8UI: 3, GL_RGBA32I: 4, GL_RGB32I: 3, GL_RGBA16I: 4,
+               GL_RGB16I: 3, GL_RGBA8I: 4, GL_RGB8I: 3, GL_RED_INTEGER: 1, GL_GREEN_INTEGER: 1,
+               GL_BLUE_INTEGER: 1, GL_ALPHA_INTEGER: 1, GL_RGB_INTEGER: 3, GL_RGBA_INTEGER: 4,
+               GL_BGR_INTEGER: 3, GL_BGRA_INTEGER: 4}
+_IMAGE_DTYPES = {GL_BYTE: "i1", GL_UNSIGNED_BYTE: "u1", GL_SHORT: "<i2", GL_UNSIGNED_SHORT: "<u2",
+                 GL_INT: "<i4", GL_UNSIGNED_INT: "<u4", GL_FLOAT: "<f4", GL_DOUBLE: "<f8",
+                 GL_HALF_FLOAT: "<f2", GL_BITMAP: "u1", GL_UNSIGNED_BYTE_3_3_2: "u1",
+                 GL_UNSIGNED_SHORT_4_4_4_4: "<u2", GL_UNSIGNED_SHORT_5_5_5_1: "<u2",
+                 GL_UNSIGNED_INT_8_8_8_8: "<u4", GL_UNSIGNED_INT_10_10_10_2: "<u4",
+                 GL_UNSIGNED_BYTE_2_3_3_REV: "u1", GL_UNSIGNED_SHORT_5_6_5: "<u2",
+                 GL_UNSIGNED_SHORT_5_6_5_REV: "<u2", GL_UNSIGNED_SHORT_4_4_4_4_REV: "<u2",
+                 GL_UNSIGNED_SHORT_1_5_5_5_REV: "<u2", GL_UNSIGNED_INT_8_8_8_8_REV: "<u4",
+                 GL_UNSIGNED_INT_2_10_10_10_REV: "<u4"}
+_TIGHT_PACK = {GL_UNSIGNED_BYTE_3_3_2: 3, GL_UNSIGNED_BYTE_2_3_3_REV: 3,
+               GL_UNSIGNED_SHORT_4_4_4_4: 4, GL_UNSIGNED_SHORT_4_4_4_4_REV: 4,
+               GL_UNSIGNED_SHORT_5_5_5_1: 4, GL_UNSIGNED_SHORT_1_5_5_5_REV: 4,
+               GL_UNSIGNED_SHORT_5_6_5: 3, GL_UNSIGNED_SHORT_5_6_5_REV: 3,
+               GL_UNSIGNED_INT_8_8_8_8: 4, GL_UNSIGNED_INT_8_8_8_8_REV: 4,
+               GL_UNSIGNED_INT_10_10_10_2: 4, GL_UNSIGNED_INT_2_10_10_10_REV: 4, GL_BITMAP: 8}
 _RANK_PACKING = {4: (7,), 3: (6, 3, 7), 2: (2, 5, 7), 1: (4, 7)}  # pack store slots reset
 
 
@@ -331,7 +359,8 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
         return array
     if array is None:
         dims = []
-        for pname, skip in ((0x1000, None), (0x1001, 0x0DE0), (0x8071, 0x0DE1)):
+        for pname, skip in ((GL_TEXTURE_WIDTH, None), (GL_TEXTURE_HEIGHT, GL_TEXTURE_1D),
+                            (GL_TEXTURE_DEPTH, GL_TEXTURE_2D)):
             if skip is not None and target == skip:
                 break
             value = t.level_parameter(target, level, pname)
@@ -367,7 +396,7 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
                              f"needs {len(data)} bytes with this level, format, type and pack "
                              f"store")
         buf[:len(data)] = np.frombuffer(data, np.uint8)
-    if outputType is bytes and type == 0x1401:
+    if outputType is bytes and type == GL_UNSIGNED_BYTE:
         return array.tobytes()
     return array
 
@@ -490,7 +519,7 @@ def glGetCompressedTexImage(target, level, img=None):
 
 
 # -- parameters ------------------------------------------------------------------------
-_COLOR_PNAMES = (0x1004,)  # GL_TEXTURE_BORDER_COLOR
+_COLOR_PNAMES = (GL_TEXTURE_BORDER_COLOR,)
 
 
 def _int_pnames():
@@ -574,8 +603,9 @@ def _lclampf(v):
 
 
 # glGetTexParameteriv's conversions of the float state (get_tex_parameteriv)
-_GET_INT = {0x1004: _float_to_int, 0x8066: _float_to_int,  # border color, priority
-            0x813A: _lclampf, 0x813B: _lclampf, 0x8501: _lclampf}  # min/max LOD, LOD bias
+_GET_INT = {GL_TEXTURE_BORDER_COLOR: _float_to_int, GL_TEXTURE_PRIORITY: _float_to_int,
+            GL_TEXTURE_MIN_LOD: _lclampf, GL_TEXTURE_MAX_LOD: _lclampf,
+            GL_TEXTURE_LOD_BIAS: _lclampf}
 
 
 @_export
@@ -618,7 +648,7 @@ def glTexEnvfv(target, pname, params):
 @_export
 def glTexEnviv(target, pname, params):
     values = tuple(int(v) for v in _values(params))
-    if pname == 0x2201:  # GL_TEXTURE_ENV_COLOR
+    if pname == GL_TEXTURE_ENV_COLOR:
         _gl._s.tex_env(int(target), int(pname), tuple(_int_color(v) for v in values))
     else:
         _gl._s.tex_env(int(target), int(pname), tuple(float(v) for v in values))
@@ -641,7 +671,7 @@ def glGetTexEnviv(target, pname, params=None):
     values = t.get_tex_env(int(target), int(pname))
     if values is None:
         return None
-    if pname == 0x2201:
+    if pname == GL_TEXTURE_ENV_COLOR:
         values = [_float_to_int(v) for v in values]
     else:
         values = [int(v) for v in values]
@@ -723,11 +753,11 @@ def _register_queries():
 
     def enabled(cap):
         return lambda s: (s.textures.is_enabled(cap, "glGet"),)
-    entries = {"GL_ACTIVE_TEXTURE": ("e", lambda s: (T.GL_TEXTURE0 + s.textures.active,))}
-    for name, target in (("GL_TEXTURE_BINDING_1D", T.GL_TEXTURE_1D),
-                         ("GL_TEXTURE_BINDING_2D", T.GL_TEXTURE_2D),
-                         ("GL_TEXTURE_BINDING_3D", T.GL_TEXTURE_3D),
-                         ("GL_TEXTURE_BINDING_CUBE_MAP", T.GL_TEXTURE_CUBE_MAP)):
+    entries = {"GL_ACTIVE_TEXTURE": ("e", lambda s: (GL_TEXTURE0 + s.textures.active,))}
+    for name, target in (("GL_TEXTURE_BINDING_1D", GL_TEXTURE_1D),
+                         ("GL_TEXTURE_BINDING_2D", GL_TEXTURE_2D),
+                         ("GL_TEXTURE_BINDING_3D", GL_TEXTURE_3D),
+                         ("GL_TEXTURE_BINDING_CUBE_MAP", GL_TEXTURE_CUBE_MAP)):
         entries[name] = ("i", binding(target))
     for cap in T.TEXTURE_CAPS:
         entries[cap] = ("b", enabled(cap))
@@ -756,9 +786,9 @@ _register_queries()
 # pixels converted to the suffix's array type, the sizes taken from the
 # array's dimensions as PyOpenGL's array handlers give them (width first:
 # an (a, b, c) numpy array is a wide, b high), the type implied.
-_TYPED = (("b", 0x1400, np.int8), ("f", 0x1406, np.float32), ("i", 0x1404, np.int32),
-          ("s", 0x1402, np.int16), ("ub", 0x1401, np.uint8), ("ui", 0x1405, np.uint32),
-          ("us", 0x1403, np.uint16))
+_TYPED = (("b", GL_BYTE, np.int8), ("f", GL_FLOAT, np.float32), ("i", GL_INT, np.int32),
+          ("s", GL_SHORT, np.int16), ("ub", GL_UNSIGNED_BYTE, np.uint8),
+          ("ui", GL_UNSIGNED_INT, np.uint32), ("us", GL_UNSIGNED_SHORT, np.uint16))
 
 
 def _typed_array(pixels, dtype):
@@ -810,7 +840,7 @@ def _typed_functions():
             name = base + suffix
             made[name] = _named(func, name)
     for name in ("glGetTexImaged",):  # (PyOpenGL also has a GLdouble read-back)
-        def get_image_d(target, level, format, type=0x140A, array=None, outputType=bytes):
+        def get_image_d(target, level, format, type=GL_DOUBLE, array=None, outputType=bytes):
             return glGetTexImage(target, level, format, type, array, outputType)
         made[name] = _named(get_image_d, name)
     return made

@@ -23,7 +23,55 @@ from collections import namedtuple
 import numpy as np
 
 from .buffers import PixelBufferError
-from .constants import CONSTANTS as C
+from .constants import (
+    CONSTANTS as C, GL_ADD, GL_ADD_SIGNED, GL_ALPHA, GL_ALPHA_SCALE, GL_ALWAYS, GL_BGR, GL_BGRA,
+    GL_BLEND, GL_BLUE, GL_BYTE, GL_CLAMP, GL_CLAMP_TO_BORDER, GL_CLAMP_TO_EDGE, GL_COMBINE,
+    GL_COMBINE_ALPHA, GL_COMBINE_RGB, GL_COMPARE_R_TO_TEXTURE, GL_COMPRESSED_ALPHA,
+    GL_COMPRESSED_INTENSITY, GL_COMPRESSED_LUMINANCE, GL_COMPRESSED_LUMINANCE_ALPHA,
+    GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT, GL_COMPRESSED_LUMINANCE_LATC1_EXT,
+    GL_COMPRESSED_R11_EAC, GL_COMPRESSED_RED, GL_COMPRESSED_RED_RGTC1, GL_COMPRESSED_RG,
+    GL_COMPRESSED_RG11_EAC, GL_COMPRESSED_RGB, GL_COMPRESSED_RGB8_ETC2,
+    GL_COMPRESSED_RGB8_PUNCHTHROUGH_ALPHA1_ETC2, GL_COMPRESSED_RGBA, GL_COMPRESSED_RGBA8_ETC2_EAC,
+    GL_COMPRESSED_RGBA_ASTC_4x4_KHR, GL_COMPRESSED_RGBA_BPTC_UNORM, GL_COMPRESSED_RGBA_FXT1_3DFX,
+    GL_COMPRESSED_RGBA_S3TC_DXT1_EXT, GL_COMPRESSED_RGBA_S3TC_DXT3_EXT,
+    GL_COMPRESSED_RGBA_S3TC_DXT5_EXT, GL_COMPRESSED_RGB_BPTC_SIGNED_FLOAT,
+    GL_COMPRESSED_RGB_BPTC_UNSIGNED_FLOAT, GL_COMPRESSED_RGB_FXT1_3DFX,
+    GL_COMPRESSED_RGB_S3TC_DXT1_EXT, GL_COMPRESSED_RG_RGTC2, GL_COMPRESSED_SIGNED_R11_EAC,
+    GL_COMPRESSED_SIGNED_RED_RGTC1, GL_COMPRESSED_SIGNED_RG11_EAC, GL_COMPRESSED_SIGNED_RG_RGTC2,
+    GL_COMPRESSED_SLUMINANCE, GL_COMPRESSED_SLUMINANCE_ALPHA, GL_COMPRESSED_SRGB,
+    GL_COMPRESSED_SRGB8_ALPHA8_ASTC_12x12_KHR, GL_COMPRESSED_SRGB8_ALPHA8_ASTC_4x4_KHR,
+    GL_COMPRESSED_SRGB8_ALPHA8_ETC2_EAC, GL_COMPRESSED_SRGB8_ETC2,
+    GL_COMPRESSED_SRGB8_PUNCHTHROUGH_ALPHA1_ETC2, GL_COMPRESSED_SRGB_ALPHA,
+    GL_COMPRESSED_SRGB_ALPHA_BPTC_UNORM, GL_CONSTANT, GL_COORD_REPLACE, GL_DECAL,
+    GL_DEPTH24_STENCIL8, GL_DEPTH32F_STENCIL8, GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL,
+    GL_DEPTH_TEXTURE_MODE, GL_DONT_CARE, GL_DOT3_RGB, GL_DOT3_RGBA, GL_EYE_LINEAR, GL_EYE_PLANE,
+    GL_FLOAT, GL_GENERATE_MIPMAP, GL_GREEN, GL_HALF_FLOAT, GL_INT, GL_INTENSITY, GL_INTERPOLATE,
+    GL_LEQUAL, GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LUMINANCE,
+    GL_LUMINANCE_ALPHA, GL_MIRRORED_REPEAT, GL_MIRROR_CLAMP_EXT, GL_MODULATE, GL_NEAREST,
+    GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_NEVER, GL_NONE, GL_NORMAL_MAP,
+    GL_OBJECT_LINEAR, GL_OBJECT_PLANE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE_MINUS_SRC_COLOR,
+    GL_OPERAND0_ALPHA, GL_OPERAND0_RGB, GL_PACK_ALIGNMENT, GL_POINT_SPRITE, GL_PREVIOUS,
+    GL_PRIMARY_COLOR, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_PROXY_TEXTURE_3D,
+    GL_PROXY_TEXTURE_CUBE_MAP, GL_Q, GL_R, GL_RED, GL_REFLECTION_MAP, GL_REPEAT, GL_REPLACE,
+    GL_REPLACE_EXT, GL_RG, GL_RGB, GL_RGBA, GL_RGB_SCALE, GL_S, GL_SHORT, GL_SOURCE0_ALPHA,
+    GL_SOURCE0_RGB, GL_SPHERE_MAP, GL_SRC_ALPHA, GL_SRC_COLOR, GL_SUBTRACT, GL_T, GL_TEXTURE,
+    GL_TEXTURE0, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_ALPHA_SIZE,
+    GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_BLUE_SIZE, GL_TEXTURE_BORDER, GL_TEXTURE_BORDER_COLOR,
+    GL_TEXTURE_COMPARE_FUNC, GL_TEXTURE_COMPARE_MODE, GL_TEXTURE_COMPRESSED,
+    GL_TEXTURE_COMPRESSED_IMAGE_SIZE, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_NEGATIVE_Z,
+    GL_TEXTURE_CUBE_MAP_POSITIVE_X, GL_TEXTURE_CUBE_MAP_SEAMLESS, GL_TEXTURE_DEPTH,
+    GL_TEXTURE_DEPTH_SIZE, GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, GL_TEXTURE_ENV_MODE,
+    GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_GEN_MODE, GL_TEXTURE_GEN_Q, GL_TEXTURE_GEN_R,
+    GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GREEN_SIZE, GL_TEXTURE_HEIGHT,
+    GL_TEXTURE_INTENSITY_SIZE, GL_TEXTURE_INTERNAL_FORMAT, GL_TEXTURE_LOD_BIAS,
+    GL_TEXTURE_LUMINANCE_SIZE, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_MAX_LEVEL, GL_TEXTURE_MAX_LOD,
+    GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MIN_LOD, GL_TEXTURE_PRIORITY, GL_TEXTURE_RED_SIZE,
+    GL_TEXTURE_RESIDENT, GL_TEXTURE_STENCIL_SIZE, GL_TEXTURE_SWIZZLE_RGBA, GL_TEXTURE_WIDTH,
+    GL_TEXTURE_WRAP_R, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_UNPACK_ALIGNMENT, GL_UNSIGNED_BYTE,
+    GL_UNSIGNED_BYTE_2_3_3_REV, GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_INT, GL_UNSIGNED_INT_8_8_8_8,
+    GL_UNSIGNED_SHORT, GL_UNSIGNED_SHORT_1_5_5_5_REV, GL_UNSIGNED_SHORT_4_4_4_4_REV,
+    GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_5_6_5_REV,
+)
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 from .matrix import f32
 
@@ -39,14 +87,7 @@ MAX_TEXTURE_IMAGE_UNITS = 16
 # units past the fixed-function ones hold bindings and a LOD bias only.
 MAX_COMBINED_TEXTURE_IMAGE_UNITS = 192
 
-GL_TEXTURE0 = 0x84C0
-GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D = 0x0DE0, 0x0DE1, 0x806F
-GL_TEXTURE_CUBE_MAP = 0x8513
-GL_TEXTURE_CUBE_MAP_SEAMLESS = 0x884F
-GL_TEXTURE_CUBE_MAP_POSITIVE_X = 0x8515
-CUBE_FACES = tuple(range(0x8515, 0x851B))
-GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_PROXY_TEXTURE_3D = 0x8063, 0x8064, 0x8070
-GL_PROXY_TEXTURE_CUBE_MAP = 0x851B
+CUBE_FACES = tuple(range(GL_TEXTURE_CUBE_MAP_POSITIVE_X, GL_TEXTURE_CUBE_MAP_NEGATIVE_Z + 1))
 # Target indices in Mesa's priority order (TEXTURE_CUBE_INDEX < 3D < 2D < 1D:
 # a unit with several enabled uses the first, section 3.8.15).
 TARGETS = (GL_TEXTURE_CUBE_MAP, GL_TEXTURE_3D, GL_TEXTURE_2D, GL_TEXTURE_1D)
@@ -55,47 +96,13 @@ PROXY_OF = {GL_PROXY_TEXTURE_1D: GL_TEXTURE_1D, GL_PROXY_TEXTURE_2D: GL_TEXTURE_
             GL_PROXY_TEXTURE_3D: GL_TEXTURE_3D, GL_PROXY_TEXTURE_CUBE_MAP: GL_TEXTURE_CUBE_MAP}
 DIMS = {GL_TEXTURE_1D: 1, GL_TEXTURE_2D: 2, GL_TEXTURE_3D: 3, GL_TEXTURE_CUBE_MAP: 2}
 
-GL_NEAREST, GL_LINEAR = 0x2600, 0x2601
-GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST = 0x2700, 0x2701
-GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR = 0x2702, 0x2703
 MIN_FILTERS = (GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
                GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR)
-GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE = 0x2901, 0x2900, 0x812F
-GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT = 0x812D, 0x8370
-GL_MIRROR_CLAMP_EXT = 0x8742  # (EXT_texture_mirror_clamp: the core side of GL_CLAMP)
 WRAPS = (GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT)
 
-GL_TEXTURE_MAG_FILTER, GL_TEXTURE_MIN_FILTER = 0x2800, 0x2801
-GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R = 0x2802, 0x2803, 0x8072
-GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_PRIORITY, GL_TEXTURE_RESIDENT = 0x1004, 0x8066, 0x8067
-GL_TEXTURE_MIN_LOD, GL_TEXTURE_MAX_LOD = 0x813A, 0x813B
-GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL = 0x813C, 0x813D
-GL_TEXTURE_LOD_BIAS, GL_GENERATE_MIPMAP = 0x8501, 0x8191
-GL_DEPTH_TEXTURE_MODE, GL_TEXTURE_COMPARE_MODE = 0x884B, 0x884C
-GL_TEXTURE_COMPARE_FUNC, GL_COMPARE_R_TO_TEXTURE = 0x884D, 0x884E
-GL_TEXTURE_SWIZZLE_R, GL_TEXTURE_SWIZZLE_RGBA = 0x8E42, 0x8E46
-
-GL_ALPHA, GL_RGB, GL_RGBA, GL_LUMINANCE = 0x1906, 0x1907, 0x1908, 0x1909
-GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RED = 0x190A, 0x8049, 0x1903
-GL_RG = 0x8227
-GL_DEPTH_COMPONENT = 0x1902
-GL_NONE, GL_LEQUAL = 0, 0x0203
-COMPARE_FUNCS = tuple(range(0x0200, 0x0208))
+COMPARE_FUNCS = tuple(range(GL_NEVER, GL_ALWAYS + 1))
 
 # glTexEnv (GL 2.1 section 3.13, ARB_texture_env_combine / crossbar / dot3)
-GL_TEXTURE_ENV, GL_TEXTURE_FILTER_CONTROL = 0x2300, 0x8500
-GL_POINT_SPRITE, GL_COORD_REPLACE, GL_REPLACE_EXT = 0x8861, 0x8862, 0x8062
-GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR = 0x2200, 0x2201
-GL_MODULATE, GL_DECAL, GL_BLEND, GL_REPLACE, GL_ADD = 0x2100, 0x2101, 0x0BE2, 0x1E01, 0x0104
-GL_COMBINE, GL_COMBINE_RGB, GL_COMBINE_ALPHA = 0x8570, 0x8571, 0x8572
-GL_RGB_SCALE, GL_ALPHA_SCALE = 0x8573, 0x0D1C
-GL_ADD_SIGNED, GL_INTERPOLATE, GL_SUBTRACT = 0x8574, 0x8575, 0x84E7
-GL_DOT3_RGB, GL_DOT3_RGBA = 0x86AE, 0x86AF
-GL_CONSTANT, GL_PRIMARY_COLOR, GL_PREVIOUS, GL_TEXTURE = 0x8576, 0x8577, 0x8578, 0x1702
-GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA = \
-    0x0300, 0x0301, 0x0302, 0x0303
-GL_SOURCE0_RGB, GL_SOURCE0_ALPHA = 0x8580, 0x8588
-GL_OPERAND0_RGB, GL_OPERAND0_ALPHA = 0x8590, 0x8598
 ENV_MODES = (GL_MODULATE, GL_DECAL, GL_BLEND, GL_REPLACE, GL_ADD, GL_COMBINE)
 COMBINE_RGB_MODES = (GL_REPLACE, GL_MODULATE, GL_ADD, GL_ADD_SIGNED, GL_INTERPOLATE,
                      GL_SUBTRACT, GL_DOT3_RGB, GL_DOT3_RGBA)
@@ -106,12 +113,6 @@ NUM_ARGS = {GL_REPLACE: 1, GL_MODULATE: 2, GL_ADD: 2, GL_ADD_SIGNED: 2, GL_INTER
             GL_SUBTRACT: 2, GL_DOT3_RGB: 2, GL_DOT3_RGBA: 2}
 
 # glTexGen
-GL_S, GL_T, GL_R, GL_Q = 0x2000, 0x2001, 0x2002, 0x2003
-GL_TEXTURE_GEN_MODE, GL_OBJECT_PLANE, GL_EYE_PLANE = 0x2500, 0x2501, 0x2502
-GL_EYE_LINEAR, GL_OBJECT_LINEAR, GL_SPHERE_MAP = 0x2400, 0x2401, 0x2402
-GL_NORMAL_MAP, GL_REFLECTION_MAP = 0x8511, 0x8512
-GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q = \
-    0x0C60, 0x0C61, 0x0C62, 0x0C63
 GEN_CAPS = (GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q)
 # Texgen modes as the program key numbers them (0: off).
 TEXGEN_CODES = {GL_OBJECT_LINEAR: 1, GL_EYE_LINEAR: 2, GL_SPHERE_MAP: 3, GL_NORMAL_MAP: 4,
@@ -410,10 +411,10 @@ def _core_border(color, base):
     r, g, b, a = color
     translated = {GL_ALPHA: (0.0, 0.0, 0.0, a), GL_LUMINANCE: (r, r, r, 1.0),
                   GL_LUMINANCE_ALPHA: (r, r, r, a), GL_INTENSITY: (r, r, r, r),
-                  GL_RED: (r, 0.0, 0.0, 1.0), 0x8227: (r, g, 0.0, 1.0),
+                  GL_RED: (r, 0.0, 0.0, 1.0), GL_RG: (r, g, 0.0, 1.0),
                   GL_RGB: (r, g, b, 1.0)}.get(base, color)
     out = [0.0, 0.0, 0.0, 0.0]
-    channels = (GL_RED, 0x1904, 0x1905, GL_ALPHA)  # GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA
+    channels = (GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA)
     for k, source in enumerate(pixels.swizzle(base)):
         if source in channels:
             out[channels.index(source)] = translated[k]
@@ -454,7 +455,7 @@ class TextureState:
         self._samplers = None  # core sampler objects, one per unit
         self._sampler_applied = [None] * MAX_TEXTURE_UNITS
         self._bound_core = [None] * MAX_TEXTURE_UNITS
-        self.hint_generate_mipmap = 0x1100  # GL_DONT_CARE
+        self.hint_generate_mipmap = GL_DONT_CARE
         self._seamless_off = False
         # units 8..191 (made when first made active), the highest name
         # ever used (Mesa's MaxKey: glGenTextures goes on after it), the
@@ -754,7 +755,8 @@ class TextureState:
         if any(border) and obj.base_image().base != GL_DEPTH_COMPONENT:
             border = _core_border(border, obj.base_image().base)
         return (obj.min_filter, obj.mag_filter, tuple(wraps), border, obj.min_lod,
-                obj.max_lod, bias, 0x884E if compare else 0, obj.compare_func, mip)
+                obj.max_lod, bias, GL_COMPARE_R_TO_TEXTURE if compare else 0, obj.compare_func,
+                mip)
 
     def bind_for_draw(self, key, objects=None):
         """Bind each enabled unit's core texture and sampler (``objects``:
@@ -840,17 +842,17 @@ class TextureState:
             # a state change would flush)
             raw = self._raw()
             self.core_texture(obj)
-            raw.glPixelStorei(0x0CF5, 1)
+            raw.glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
             texel = (ctypes.c_ubyte * 4)(0, 0, 0, 255)
-            core = pixels.core_internal_format(GL_RGBA, GL_RGBA, 0x1401)
+            core = pixels.core_internal_format(GL_RGBA, GL_RGBA, GL_UNSIGNED_BYTE)
             for face in range(6 if target == GL_TEXTURE_CUBE_MAP else 1):
                 if target == GL_TEXTURE_1D:
-                    raw.glTexImage1D(target, 0, core, 1, 0, GL_RGBA, 0x1401, texel)
+                    raw.glTexImage1D(target, 0, core, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel)
                 elif target == GL_TEXTURE_3D:
-                    raw.glTexImage3D(target, 0, core, 1, 1, 1, 0, GL_RGBA, 0x1401, texel)
+                    raw.glTexImage3D(target, 0, core, 1, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel)
                 else:
                     t = target if target != GL_TEXTURE_CUBE_MAP else CUBE_FACES[face]
-                    raw.glTexImage2D(t, 0, core, 1, 1, 0, GL_RGBA, 0x1401, texel)
+                    raw.glTexImage2D(t, 0, core, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel)
                 obj.images[face][0] = TexImage(1, 1, 1, 0, GL_RGBA, GL_RGBA, core)
         return obj
 
@@ -1087,12 +1089,9 @@ _DEPTH_SWIZZLE = {GL_LUMINANCE: (GL_RED, GL_RED, GL_RED, 1),
 
 
 # -- images ----------------------------------------------------------------------
-GL_TEXTURE_WIDTH, GL_TEXTURE_HEIGHT, GL_TEXTURE_DEPTH = 0x1000, 0x1001, 0x8071
-GL_TEXTURE_INTERNAL_FORMAT, GL_TEXTURE_BORDER = 0x1003, 0x1005
-GL_TEXTURE_RED_SIZE, GL_TEXTURE_DEPTH_SIZE = 0x805C, 0x884A
-GL_TEXTURE_COMPRESSED = 0x86A1
-GL_TEXTURE_STENCIL_SIZE = 0x88F1
-LEVEL_SIZE_PNAMES = (0x805C, 0x805D, 0x805E, 0x805F, 0x8060, 0x8061, 0x884A)  # R G B A L I D
+LEVEL_SIZE_PNAMES = (GL_TEXTURE_RED_SIZE, GL_TEXTURE_GREEN_SIZE, GL_TEXTURE_BLUE_SIZE,
+                     GL_TEXTURE_ALPHA_SIZE, GL_TEXTURE_LUMINANCE_SIZE, GL_TEXTURE_INTENSITY_SIZE,
+                     GL_TEXTURE_DEPTH_SIZE)
 _MAX_LEVELS = {GL_TEXTURE_1D: 15, GL_TEXTURE_2D: 15, GL_TEXTURE_3D: 12, GL_TEXTURE_CUBE_MAP: 15}
 _MAX_SIZE = {GL_TEXTURE_1D: 16384, GL_TEXTURE_2D: 16384, GL_TEXTURE_3D: 2048,
              GL_TEXTURE_CUBE_MAP: 16384}
@@ -1222,9 +1221,9 @@ class _Images:
             h = 1
         raw = self._raw()
         self.core_texture(obj)
-        raw.glPixelStorei(0x0CF5, 1)  # GL_UNPACK_ALIGNMENT (core side: tightly packed)
+        raw.glPixelStorei(GL_UNPACK_ALIGNMENT, 1)  # (core side: tightly packed)
         if unpacked is None:
-            data, cfmt, ctype = None, _core_null_format(base), 0x1401
+            data, cfmt, ctype = None, _core_null_format(base), GL_UNSIGNED_BYTE
         else:
             data, cfmt, ctype = unpacked
             if border:
@@ -1366,8 +1365,8 @@ class _Images:
         if img.internal in COMPRESSED:
             size = compressed_size(img.internal, img.width, img.height, img.depth)
         elif img.internal in CORE_COMPRESSED_GENERIC:  # (what core chose, as compat)
-            size = self.level_parameter(target, level, 0x86A0) if self.level_parameter(
-                target, level, GL_TEXTURE_COMPRESSED) == (1,) else None
+            size = self.level_parameter(target, level, GL_TEXTURE_COMPRESSED_IMAGE_SIZE) \
+                if self.level_parameter(target, level, GL_TEXTURE_COMPRESSED) == (1,) else None
             size = None if size is None else size[0]
         if size is None:
             return err(GL_INVALID_OPERATION)
@@ -1444,7 +1443,7 @@ class _Images:
         blob, cfmt, ctype = unpacked
         raw = self._raw()
         self.core_texture(obj)
-        raw.glPixelStorei(0x0CF5, 1)
+        raw.glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
         # (offsets in the stripped image: the border is gone)
         x, y, z = (tuple(o + b for o in offsets) + (0, 0))[:3]
         x -= b
@@ -1490,10 +1489,11 @@ class _Images:
         # (Mesa's fallback_copy_texsubimage: the frame as RGBA float through
         # _mesa_texstore, with the pixel transfer; pixelrect.py's hook)
         self._store_image(obj, face, level, dims, internal, base, width, h, 1, border,
-                          self.state.pixel.texture_unpack(rgba, width, h, 1, GL_RGBA, 0x1401,
-                                                          _TIGHT, base, "glCopyTexImage",
+                          self.state.pixel.texture_unpack(rgba, width, h, 1, GL_RGBA,
+                                                          GL_UNSIGNED_BYTE, _TIGHT, base,
+                                                          "glCopyTexImage",
                                                           internal, dims),
-                          pixels.core_internal_format(internal, GL_RGBA, 0x1401))
+                          pixels.core_internal_format(internal, GL_RGBA, GL_UNSIGNED_BYTE))
 
     def _read_frame(self, x, y, width, height):
         """uint8 RGBA of the frame's window rectangle, bottom row first;
@@ -1526,8 +1526,8 @@ class _Images:
             return
         self.state.driver.flush()
         rgba = self._read_frame(x, y, width, h)
-        self.tex_sub_image(dims, target, level, offsets, (width, h, 1)[:dims], GL_RGBA, 0x1401,
-                           (rgba, _TIGHT))
+        self.tex_sub_image(dims, target, level, offsets, (width, h, 1)[:dims], GL_RGBA,
+                           GL_UNSIGNED_BYTE, (rgba, _TIGHT))
 
     def get_tex_image(self, target, level, format, type_, into=None, limit=False):
         """glGetTexImage: the image packed with the GL_PACK_* state, or None.
@@ -1561,10 +1561,10 @@ class _Images:
         core_type = pixels.readback_type(format, type_)
         raw = self._raw()
         self.core_texture(obj)
-        size = w * h * d * 4 * (4 if core_type == 0x1406 else
-                                {0x1401: 1, 0x1403: 2, 0x1405: 4}.get(core_type, 4))
+        size = w * h * d * 4 * (4 if core_type == GL_FLOAT else {
+            GL_UNSIGNED_BYTE: 1, GL_UNSIGNED_SHORT: 2, GL_UNSIGNED_INT: 4}.get(core_type, 4))
         buf = (ctypes.c_ubyte * size)()
-        raw.glPixelStorei(0x0D05, 1)  # GL_PACK_ALIGNMENT
+        raw.glPixelStorei(GL_PACK_ALIGNMENT, 1)
         tgt = obj.target if obj.target != GL_TEXTURE_CUBE_MAP else CUBE_FACES[face]
         fmt = GL_RGBA if img.base != GL_DEPTH_COMPONENT else GL_DEPTH_COMPONENT
         raw.glGetTexImage(tgt, level, fmt, core_type, buf)
@@ -1599,7 +1599,8 @@ class _Images:
         if pname == GL_TEXTURE_DEPTH:
             return (img.depth - (2 * b if dims == 3 and img.depth >= 3 else 0) if img else 0,)
         if img is not None and target not in PROXY_OF and pname in (
-                GL_TEXTURE_INTERNAL_FORMAT, GL_TEXTURE_COMPRESSED, 0x86A0) and (
+                GL_TEXTURE_INTERNAL_FORMAT, GL_TEXTURE_COMPRESSED,
+                GL_TEXTURE_COMPRESSED_IMAGE_SIZE) and (
                     img.internal in COMPRESSED or img.internal in CORE_COMPRESSED_GENERIC):
             # (stored compressed, or maybe: core chose as compat chooses, and
             # reports the compressed format it picked, or the base one)
@@ -1610,7 +1611,7 @@ class _Images:
             raw.glGetTexLevelParameteriv(t, level, GL_TEXTURE_COMPRESSED, out)
             if pname == GL_TEXTURE_COMPRESSED:
                 return (out[0],)
-            if pname == 0x86A0 and not out[0]:
+            if pname == GL_TEXTURE_COMPRESSED_IMAGE_SIZE and not out[0]:
                 return err(GL_INVALID_OPERATION)
             raw.glGetTexLevelParameteriv(t, level, pname, out)
             if pname == GL_TEXTURE_INTERNAL_FORMAT:
@@ -1619,7 +1620,8 @@ class _Images:
                 return (CORE_TO_COMPAT_COMPRESSED.get(img.internal, {}).get(out[0], out[0]),)
             return (out[0],)
         if pname == GL_TEXTURE_INTERNAL_FORMAT:  # (a missing image: GL_RGBA, GL 4.0's default)
-            if img is not None and img.internal in (0x84E9, 0x84EC) and target not in PROXY_OF:
+            if img is not None and img.internal in (GL_COMPRESSED_ALPHA, GL_COMPRESSED_INTENSITY) \
+                    and target not in PROXY_OF:
                 return (img.base,)  # (COMPRESSED_ALPHA/INTENSITY: stored uncompressed)
             return (img.internal if img else GL_RGBA,)
         if pname == GL_TEXTURE_BORDER:
@@ -1627,12 +1629,13 @@ class _Images:
         compressed = img is not None and img.internal in COMPRESSED
         if pname == GL_TEXTURE_COMPRESSED:
             return (int(compressed),)
-        if pname == 0x86A0:  # GL_TEXTURE_COMPRESSED_IMAGE_SIZE
+        if pname == GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
             if not compressed:
                 return err(GL_INVALID_OPERATION)
             return (compressed_size(img.internal, img.width, img.height, img.depth),)
         if pname == GL_TEXTURE_STENCIL_SIZE:  # (the depth-stencil formats' 8 bits)
-            return (8 if img is not None and img.internal in (0x84F9, 0x88F0, 0x8CAD) else 0,)
+            return (8 if img is not None and img.internal in (
+                GL_DEPTH_STENCIL, GL_DEPTH24_STENCIL8, GL_DEPTH32F_STENCIL8) else 0,)
         if pname in LEVEL_SIZE_PNAMES:
             if img is None:
                 return (0,)
@@ -1657,36 +1660,54 @@ _TIGHT = (0, 0, 0, 0, 0, 0, 0, 1)  # a pixel store with nothing to skip or pad
 # core profile stores the same way, with their base format and block
 # (width, height, bytes).  S3TC, RGTC, BPTC and FXT1.
 COMPRESSED = {
-    0x83F0: (GL_RGB, 4, 4, 8), 0x83F1: (GL_RGBA, 4, 4, 8),        # DXT1 RGB, RGBA
-    0x83F2: (GL_RGBA, 4, 4, 16), 0x83F3: (GL_RGBA, 4, 4, 16),     # DXT3, DXT5
-    0x8DBB: (GL_RED, 4, 4, 8), 0x8DBC: (GL_RED, 4, 4, 8),         # RGTC1 (signed)
-    0x8DBD: (0x8227, 4, 4, 16), 0x8DBE: (0x8227, 4, 4, 16),       # RGTC2 (signed): GL_RG
-    0x8E8C: (GL_RGBA, 4, 4, 16), 0x8E8D: (GL_RGBA, 4, 4, 16),     # BPTC unorm, sRGB
-    0x8E8E: (GL_RGB, 4, 4, 16), 0x8E8F: (GL_RGB, 4, 4, 16),       # BPTC float
-    0x86B0: (GL_RGB, 8, 4, 16), 0x86B1: (GL_RGBA, 8, 4, 16),      # FXT1
-    0x9274: (GL_RGB, 4, 4, 8), 0x9275: (GL_RGB, 4, 4, 8),         # ETC2 RGB8, SRGB8
-    0x9276: (GL_RGBA, 4, 4, 8), 0x9277: (GL_RGBA, 4, 4, 8),       # ETC2 punchthrough alpha
-    0x9278: (GL_RGBA, 4, 4, 16), 0x9279: (GL_RGBA, 4, 4, 16),     # ETC2 RGBA8 EAC, SRGB8
-    0x9270: (GL_RED, 4, 4, 8), 0x9271: (GL_RED, 4, 4, 8),         # EAC R11 (signed)
-    0x9272: (GL_RG, 4, 4, 16), 0x9273: (GL_RG, 4, 4, 16),         # EAC RG11 (signed)
+    GL_COMPRESSED_RGB_S3TC_DXT1_EXT: (GL_RGB, 4, 4, 8),
+    GL_COMPRESSED_RGBA_S3TC_DXT1_EXT: (GL_RGBA, 4, 4, 8),
+    GL_COMPRESSED_RGBA_S3TC_DXT3_EXT: (GL_RGBA, 4, 4, 16),
+    GL_COMPRESSED_RGBA_S3TC_DXT5_EXT: (GL_RGBA, 4, 4, 16),
+    GL_COMPRESSED_RED_RGTC1: (GL_RED, 4, 4, 8),
+    GL_COMPRESSED_SIGNED_RED_RGTC1: (GL_RED, 4, 4, 8),
+    GL_COMPRESSED_RG_RGTC2: (GL_RG, 4, 4, 16),
+    GL_COMPRESSED_SIGNED_RG_RGTC2: (GL_RG, 4, 4, 16),
+    GL_COMPRESSED_RGBA_BPTC_UNORM: (GL_RGBA, 4, 4, 16),
+    GL_COMPRESSED_SRGB_ALPHA_BPTC_UNORM: (GL_RGBA, 4, 4, 16),
+    GL_COMPRESSED_RGB_BPTC_SIGNED_FLOAT: (GL_RGB, 4, 4, 16),
+    GL_COMPRESSED_RGB_BPTC_UNSIGNED_FLOAT: (GL_RGB, 4, 4, 16),
+    GL_COMPRESSED_RGB_FXT1_3DFX: (GL_RGB, 8, 4, 16),
+    GL_COMPRESSED_RGBA_FXT1_3DFX: (GL_RGBA, 8, 4, 16),
+    GL_COMPRESSED_RGB8_ETC2: (GL_RGB, 4, 4, 8),
+    GL_COMPRESSED_SRGB8_ETC2: (GL_RGB, 4, 4, 8),
+    GL_COMPRESSED_RGB8_PUNCHTHROUGH_ALPHA1_ETC2: (GL_RGBA, 4, 4, 8),
+    GL_COMPRESSED_SRGB8_PUNCHTHROUGH_ALPHA1_ETC2: (GL_RGBA, 4, 4, 8),
+    GL_COMPRESSED_RGBA8_ETC2_EAC: (GL_RGBA, 4, 4, 16),
+    GL_COMPRESSED_SRGB8_ALPHA8_ETC2_EAC: (GL_RGBA, 4, 4, 16),
+    GL_COMPRESSED_R11_EAC: (GL_RED, 4, 4, 8),
+    GL_COMPRESSED_SIGNED_R11_EAC: (GL_RED, 4, 4, 8),
+    GL_COMPRESSED_RG11_EAC: (GL_RG, 4, 4, 16),
+    GL_COMPRESSED_SIGNED_RG11_EAC: (GL_RG, 4, 4, 16),
 }
 # ASTC (llvmpipe has KHR_texture_compression_astc_ldr and _sliced_3d): RGBA and
 # SRGB8_ALPHA8, 16 bytes a block of 4x4 ... 12x12
 _ASTC_BLOCKS = ((4, 4), (5, 4), (5, 5), (6, 5), (6, 6), (8, 5), (8, 6), (8, 8), (10, 5),
                 (10, 6), (10, 8), (10, 10), (12, 10), (12, 12))
-COMPRESSED.update({first + i: (GL_RGBA, bw, bh, 16) for first in (0x93B0, 0x93D0)
+COMPRESSED.update({first + i: (GL_RGBA, bw, bh, 16)
+                   for first in (GL_COMPRESSED_RGBA_ASTC_4x4_KHR,
+                                 GL_COMPRESSED_SRGB8_ALPHA8_ASTC_4x4_KHR)
                    for i, (bw, bh) in enumerate(_ASTC_BLOCKS)})
 # GL_COMPRESSED_TEXTURE_FORMATS as Mesa's compatibility profile lists them
 # (_mesa_get_compressed_formats on llvmpipe).
-COMPRESSED_FORMATS = (0x86B0, 0x86B1, 0x83F0, 0x83F2, 0x83F3, 0x9274, 0x9278, 0x9270,
-                      0x9272, 0x9271, 0x9273, 0x9276)
+COMPRESSED_FORMATS = (GL_COMPRESSED_RGB_FXT1_3DFX, GL_COMPRESSED_RGBA_FXT1_3DFX,
+                      GL_COMPRESSED_RGB_S3TC_DXT1_EXT, GL_COMPRESSED_RGBA_S3TC_DXT3_EXT,
+                      GL_COMPRESSED_RGBA_S3TC_DXT5_EXT, GL_COMPRESSED_RGB8_ETC2,
+                      GL_COMPRESSED_RGBA8_ETC2_EAC, GL_COMPRESSED_R11_EAC, GL_COMPRESSED_RG11_EAC,
+                      GL_COMPRESSED_SIGNED_R11_EAC, GL_COMPRESSED_SIGNED_RG11_EAC,
+                      GL_COMPRESSED_RGB8_PUNCHTHROUGH_ALPHA1_ETC2)
 
 
 def _s3tc_names():
-    from .constants import GLenum
-    return {name: GLenum(name, value) for name, value in (
-        ("GL_COMPRESSED_RGB_S3TC_DXT1_EXT", 0x83F0), ("GL_COMPRESSED_RGBA_S3TC_DXT1_EXT", 0x83F1),
-        ("GL_COMPRESSED_RGBA_S3TC_DXT3_EXT", 0x83F2), ("GL_COMPRESSED_RGBA_S3TC_DXT5_EXT", 0x83F3))}
+    from .constants import INTERNAL_CONSTANTS
+    return {name: INTERNAL_CONSTANTS[name] for name in (
+        "GL_COMPRESSED_RGB_S3TC_DXT1_EXT", "GL_COMPRESSED_RGBA_S3TC_DXT1_EXT",
+        "GL_COMPRESSED_RGBA_S3TC_DXT3_EXT", "GL_COMPRESSED_RGBA_S3TC_DXT5_EXT")}
 
 
 #: OpenGL.GL.EXT.texture_compression_s3tc's constants (fixedfunc run serves them).
@@ -1695,22 +1716,34 @@ S3TC_NAMES = _s3tc_names()
 
 # glCompressedTexImage only (compressedteximage_only_format, and llvmpipe has
 # no encoder for ASTC): glTexImage with them is GL_INVALID_OPERATION.
-COMPRESSED_ONLY = frozenset(f for f in COMPRESSED if 0x9270 <= f <= 0x9279 or 0x93B0 <= f <= 0x93DD)
+COMPRESSED_ONLY = frozenset(
+    f for f in COMPRESSED if GL_COMPRESSED_R11_EAC <= f <= GL_COMPRESSED_SRGB8_ALPHA8_ETC2_EAC
+    or GL_COMPRESSED_RGBA_ASTC_4x4_KHR <= f <= GL_COMPRESSED_SRGB8_ALPHA8_ASTC_12x12_KHR)
 # The generic compressed formats core stores as given (pixels._INTERNAL
 # "same"): core picks the block format compat picks; GL_COMPRESSED_LUMINANCE
 # and _ALPHA are stored as RGTC (compat: LATC, the README), reported as LATC.
-CORE_COMPRESSED_GENERIC = frozenset((0x84ED, 0x84EE, 0x8C48, 0x8C49, 0x8225, 0x8226, 0x84EA,
-                                     0x84EB))
-CORE_TO_COMPAT_COMPRESSED = {0x84EA: {0x8DBB: 0x8C70, 0x1903: 0x1909},   # RGTC1 -> LATC1, RED -> L
-                             0x84EB: {0x8DBD: 0x8C72, 0x8227: 0x190A}}   # RGTC2 -> LATC2, RG -> LA
+CORE_COMPRESSED_GENERIC = frozenset((GL_COMPRESSED_RGB, GL_COMPRESSED_RGBA, GL_COMPRESSED_SRGB,
+                                     GL_COMPRESSED_SRGB_ALPHA, GL_COMPRESSED_RED, GL_COMPRESSED_RG,
+                                     GL_COMPRESSED_LUMINANCE, GL_COMPRESSED_LUMINANCE_ALPHA))
+CORE_TO_COMPAT_COMPRESSED = {
+    GL_COMPRESSED_LUMINANCE: {GL_COMPRESSED_RED_RGTC1: GL_COMPRESSED_LUMINANCE_LATC1_EXT,
+                              GL_RED: GL_LUMINANCE},
+    GL_COMPRESSED_LUMINANCE_ALPHA: {GL_COMPRESSED_RG_RGTC2: GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT,
+                                    GL_RG: GL_LUMINANCE_ALPHA}}
 # The formats Mesa 22.3 takes for 3D images (_mesa_target_can_be_compressed):
 # BPTC and ASTC.
-COMPRESSED_3D = frozenset((0x8E8C, 0x8E8D, 0x8E8E, 0x8E8F)) | frozenset(
-    f for f in COMPRESSED if 0x93B0 <= f <= 0x93DD)
+COMPRESSED_3D = frozenset((GL_COMPRESSED_RGBA_BPTC_UNORM, GL_COMPRESSED_SRGB_ALPHA_BPTC_UNORM,
+                           GL_COMPRESSED_RGB_BPTC_SIGNED_FLOAT,
+                           GL_COMPRESSED_RGB_BPTC_UNSIGNED_FLOAT)) | frozenset(
+    f for f in COMPRESSED
+    if GL_COMPRESSED_RGBA_ASTC_4x4_KHR <= f <= GL_COMPRESSED_SRGB8_ALPHA8_ASTC_12x12_KHR)
 # glCompressedTexSubImage's GL_INVALID_ENUM formats (_mesa_generic_compressed_format_to_
 # uncompressed_format): COMPRESSED_ALPHA .. RGBA, RED, RG, SRGB(_ALPHA), SLUMINANCE(_ALPHA)
-GENERIC_COMPRESSED = frozenset((0x84E9, 0x84EA, 0x84EB, 0x84EC, 0x84ED, 0x84EE, 0x8225,
-                                0x8226, 0x8C48, 0x8C49, 0x8C4A, 0x8C4B))
+GENERIC_COMPRESSED = frozenset((GL_COMPRESSED_ALPHA, GL_COMPRESSED_LUMINANCE,
+                                GL_COMPRESSED_LUMINANCE_ALPHA, GL_COMPRESSED_INTENSITY,
+                                GL_COMPRESSED_RGB, GL_COMPRESSED_RGBA, GL_COMPRESSED_RED,
+                                GL_COMPRESSED_RG, GL_COMPRESSED_SRGB, GL_COMPRESSED_SRGB_ALPHA,
+                                GL_COMPRESSED_SLUMINANCE, GL_COMPRESSED_SLUMINANCE_ALPHA))
 
 
 def compressed_size(internal, width, height, depth=1):
@@ -1730,18 +1763,21 @@ def _c_compressed_size(internal, width, height, depth):
 
 def _core_null_format(base):
     return {GL_DEPTH_COMPONENT: GL_DEPTH_COMPONENT, GL_LUMINANCE: GL_RED, GL_ALPHA: GL_RED,
-            GL_INTENSITY: GL_RED, GL_LUMINANCE_ALPHA: 0x8227}.get(base, GL_RGBA)
+            GL_INTENSITY: GL_RED, GL_LUMINANCE_ALPHA: GL_RG}.get(base, GL_RGBA)
 
 
 def _strip_border(data, width, height, depth, dims, cfmt, ctype):
     """The image without its one-texel border (tightly packed rows)."""
-    comps = {GL_RED: 1, 0x8227: 2, GL_RGB: 3, 0x80E0: 3, GL_RGBA: 4, 0x80E1: 4,
-             GL_DEPTH_COMPONENT: 1, 0x1904: 1, 0x1905: 1}.get(cfmt, 4)
-    size = {0x1400: 1, 0x1401: 1, 0x1402: 2, 0x1403: 2, 0x1404: 4, 0x1405: 4, 0x1406: 4,
-            0x140B: 2}.get(ctype)
+    comps = {GL_RED: 1, GL_RG: 2, GL_RGB: 3, GL_BGR: 3, GL_RGBA: 4, GL_BGRA: 4,
+             GL_DEPTH_COMPONENT: 1, GL_GREEN: 1, GL_BLUE: 1}.get(cfmt, 4)
+    size = {GL_BYTE: 1, GL_UNSIGNED_BYTE: 1, GL_SHORT: 2, GL_UNSIGNED_SHORT: 2, GL_INT: 4,
+            GL_UNSIGNED_INT: 4, GL_FLOAT: 4, GL_HALF_FLOAT: 2}.get(ctype)
     if size is None:  # a packed type: one value per pixel
-        size, comps = (1 if ctype in (0x8032, 0x8362) else 2 if ctype < 0x8035 or
-                       ctype in (0x8363, 0x8364, 0x8365, 0x8366) else 4), 1
+        size, comps = (1 if ctype in (GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_BYTE_2_3_3_REV)
+                       else 2 if ctype < GL_UNSIGNED_INT_8_8_8_8 or ctype in (
+                           GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_5_6_5_REV,
+                           GL_UNSIGNED_SHORT_4_4_4_4_REV, GL_UNSIGNED_SHORT_1_5_5_5_REV)
+                       else 4), 1
     pixel = size * comps
     a = np.frombuffer(data, np.uint8)
     shape = [depth if dims == 3 else 1, height if dims >= 2 else 1, width * pixel]

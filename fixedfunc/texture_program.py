@@ -13,6 +13,12 @@ Everything is emitted as one-line ``#define`` bodies that the chunks in
 shaders/texture_*.glsl expand.
 """
 from . import texture as T
+from .constants import (
+    GL_ADD, GL_ADD_SIGNED, GL_ALPHA, GL_CONSTANT, GL_DOT3_RGB, GL_DOT3_RGBA, GL_INTENSITY,
+    GL_INTERPOLATE, GL_LUMINANCE, GL_MODULATE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE_MINUS_SRC_COLOR,
+    GL_PRIMARY_COLOR, GL_RED, GL_REPLACE, GL_SRC_ALPHA, GL_SRC_COLOR, GL_SUBTRACT, GL_TEXTURE,
+    GL_TEXTURE0,
+)
 
 SAMPLER_TYPES = ("samplerCube", "sampler3D", "sampler2D", "sampler1D")
 SHADOW_TYPES = ("samplerCubeShadow", None, "sampler2DShadow", "sampler1DShadow")
@@ -85,7 +91,7 @@ def vertex_defines(tex):
 
 
 # -- the fragment side --------------------------------------------------------------
-_SATURATED = {T.GL_ADD, T.GL_ADD_SIGNED, T.GL_SUBTRACT, T.GL_DOT3_RGB, T.GL_DOT3_RGBA}
+_SATURATED = {GL_ADD, GL_ADD_SIGNED, GL_SUBTRACT, GL_DOT3_RGB, GL_DOT3_RGBA}
 
 
 def _sample(i, u):
@@ -98,9 +104,9 @@ def _sample(i, u):
             r = f"texture(u_sampler{i}, vec4({tc}.xyz * (1.0 / {tc}.w), 1.0))"
         else:
             r = f"textureProj(u_sampler{i}, {tc})"
-        return {T.GL_LUMINANCE: f"vec4(vec3({r}), 1.0)", T.GL_INTENSITY: f"vec4({r})",
-                T.GL_ALPHA: f"vec4(0.0, 0.0, 0.0, {r})",
-                T.GL_RED: f"vec4({r}, 0.0, 0.0, 1.0)"}[u.shadow]
+        return {GL_LUMINANCE: f"vec4(vec3({r}), 1.0)", GL_INTENSITY: f"vec4({r})",
+                GL_ALPHA: f"vec4(0.0, 0.0, 0.0, {r})",
+                GL_RED: f"vec4({r}, 0.0, 0.0, 1.0)"}[u.shadow]
     if u.target == 0:
         return f"texture(u_sampler{i}, {tc}.xyz * (1.0 / {tc}.w))"
     return f"textureProj(u_sampler{i}, {tc})"
@@ -153,23 +159,23 @@ def _clamped_sample(i, u, tc):
         coord = f"vec3({clamped}, {ref})" if n == 2 else f"vec3({clamped}, 0.0, {ref})"
         r = f"ff_r{i}"
         body.append(f"float {r} = texture{'Grad' if grad else ''}(u_sampler{i}, {coord}{grad});")
-        body.append("return " + {T.GL_LUMINANCE: f"vec4(vec3({r}), 1.0)",
-                                 T.GL_INTENSITY: f"vec4({r})",
-                                 T.GL_ALPHA: f"vec4(0.0, 0.0, 0.0, {r})",
-                                 T.GL_RED: f"vec4({r}, 0.0, 0.0, 1.0)"}[u.shadow] + ";")
+        body.append("return " + {GL_LUMINANCE: f"vec4(vec3({r}), 1.0)",
+                                 GL_INTENSITY: f"vec4({r})",
+                                 GL_ALPHA: f"vec4(0.0, 0.0, 0.0, {r})",
+                                 GL_RED: f"vec4({r}, 0.0, 0.0, 1.0)"}[u.shadow] + ";")
     else:
         body.append(f"return texture{'Grad' if grad else ''}(u_sampler{i}, {clamped}{grad});")
     return f"ff_clamped{i}({tc})", ("vec4", " ".join(body))
 
 
 def _source(src, unit, prev):
-    if src == T.GL_TEXTURE:
+    if src == GL_TEXTURE:
         return f"ff_tex{unit}", False
-    if T.GL_TEXTURE0 <= src < T.GL_TEXTURE0 + 8:
-        return f"ff_tex{src - T.GL_TEXTURE0}", False
-    if src == T.GL_CONSTANT:
+    if GL_TEXTURE0 <= src < GL_TEXTURE0 + 8:
+        return f"ff_tex{src - GL_TEXTURE0}", False
+    if src == GL_CONSTANT:
         return f"u_env_color[{unit}]", False
-    if src == T.GL_PRIMARY_COLOR:
+    if src == GL_PRIMARY_COLOR:
         return "ff_primary", False
     return prev, False  # GL_PREVIOUS
 
@@ -177,11 +183,11 @@ def _source(src, unit, prev):
 def _operand(src, operand, unit, prev):
     """emit_combine_source: (expression, is scalar)."""
     s, _ = _source(src, unit, prev)
-    if operand == T.GL_ONE_MINUS_SRC_COLOR:
+    if operand == GL_ONE_MINUS_SRC_COLOR:
         return f"(1.0 - {s})", False
-    if operand == T.GL_SRC_ALPHA:
+    if operand == GL_SRC_ALPHA:
         return f"{s}.w", True
-    if operand == T.GL_ONE_MINUS_SRC_ALPHA:
+    if operand == GL_ONE_MINUS_SRC_ALPHA:
         return f"(1.0 - {s}.w)", True
     return s, False
 
@@ -195,17 +201,17 @@ def _combine(mode, args, unit, prev):
     src = [_operand(s, o, unit, prev) for s, o in args]
     e = [x for x, _ in src]
     scalar = all(sc for _, sc in src)
-    if mode == T.GL_REPLACE:
+    if mode == GL_REPLACE:
         return e[0], src[0][1]
-    if mode == T.GL_MODULATE:
+    if mode == GL_MODULATE:
         return f"({e[0]} * {e[1]})", scalar
-    if mode == T.GL_ADD:
+    if mode == GL_ADD:
         return f"({e[0]} + {e[1]})", scalar
-    if mode == T.GL_ADD_SIGNED:
+    if mode == GL_ADD_SIGNED:
         return f"(({e[0]} + {e[1]}) + -0.5)", scalar
-    if mode == T.GL_INTERPOLATE:
+    if mode == GL_INTERPOLATE:
         return f"(({e[0]} * {e[2]}) + ({e[1]} * (1.0 - {e[2]})))", scalar
-    if mode == T.GL_SUBTRACT:
+    if mode == GL_SUBTRACT:
         return f"({e[0]} - {e[1]})", scalar
     # DOT3_RGB / DOT3_RGBA
     t0 = _smear(f"(({e[0]} * 2.0) + -1.0)", src[0][1])
@@ -218,10 +224,10 @@ def _args_match(combine):
     for (src_rgb, op_rgb), (src_a, op_a) in zip(args_rgb, args_a):
         if src_rgb != src_a:
             return False
-        if op_a == T.GL_SRC_ALPHA and op_rgb not in (T.GL_SRC_COLOR, T.GL_SRC_ALPHA):
+        if op_a == GL_SRC_ALPHA and op_rgb not in (GL_SRC_COLOR, GL_SRC_ALPHA):
             return False
-        if op_a == T.GL_ONE_MINUS_SRC_ALPHA and op_rgb not in (T.GL_ONE_MINUS_SRC_COLOR,
-                                                              T.GL_ONE_MINUS_SRC_ALPHA):
+        if op_a == GL_ONE_MINUS_SRC_ALPHA and op_rgb not in (GL_ONE_MINUS_SRC_COLOR,
+                                                              GL_ONE_MINUS_SRC_ALPHA):
             return False
     return True
 
@@ -241,7 +247,7 @@ def _texenv(i, u, prev, out):
     if mode_rgb == mode_a and _args_match(combine):
         e, sc = _combine(mode_rgb, combine[4], i, prev)
         out.append(f"vec4 {name} = {_sat(_smear(e, sc), sat_rgb)};")
-    elif mode_rgb == T.GL_DOT3_RGBA:
+    elif mode_rgb == GL_DOT3_RGBA:
         e, sc = _combine(mode_rgb, combine[4], i, prev)
         out.append(f"vec4 {name} = {_sat(_smear(e, sc), sat_rgb)};")
     else:
@@ -279,8 +285,8 @@ def fragment_defines(tex):
         if u is None:
             continue
         for src, _ in u.combine[4] + u.combine[5]:
-            n = i if src == T.GL_TEXTURE else (src - T.GL_TEXTURE0 if T.GL_TEXTURE0 <= src
-                                               < T.GL_TEXTURE0 + 8 else None)
+            n = i if src == GL_TEXTURE else (src - GL_TEXTURE0 if GL_TEXTURE0 <= src
+                                               < GL_TEXTURE0 + 8 else None)
             if n is None or n in loaded:
                 continue
             loaded.append(n)

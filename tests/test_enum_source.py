@@ -80,8 +80,7 @@ def scan(source, filename="<module>"):
 
 # Modules still to convert (issue 14, in progress): each commit takes some off.
 NOT_YET = {
-    "fuzz.py", "glu_mipmap.py", "pixelrect.py", "pixels.py", "texgl.py",
-    "texture.py",
+    "fuzz.py", "glu_mipmap.py",
 }
 
 
