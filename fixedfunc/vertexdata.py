@@ -543,11 +543,15 @@ class StreamSource:
             columns["a_edge"] = flags.reshape(-1, 1)
         layout = [(n, w) for n, w in program.attributes if n in columns]
         n = len(columns["a_position"])
-        data = interleave(columns, layout, n, scratch=True)
+        rows = None if unfilled else _shared_rows(columns, layout, n)
+        if rows is not None:
+            data, layout = rows
+        else:
+            data = interleave(columns, layout, n, scratch=True)
         vbo = renderer.unfilled_vbo if unfilled else renderer.vbo
         vbo.orphan(data.nbytes)
         vbo.write(data)
-        key = (tuple(name for name, _ in layout), not unfilled)
+        key = (tuple(layout), not unfilled)
         vao = program.vaos.get(key)
         if vao is None:
             vao = renderer.make_vao(program, vbo, layout, None if unfilled else renderer.ibo)
@@ -557,6 +561,54 @@ class StreamSource:
         renderer.ibo.orphan(indices.nbytes)
         renderer.ibo.write(indices)
         return vao, len(indices), columns.keys()
+
+
+def _root(array):
+    while isinstance(array.base, np.ndarray):
+        array = array.base
+    return array
+
+
+def _shared_rows(columns, layout, n):
+    """(bytes to upload, layout with padding) when every column of
+    ``layout`` is a strided view of one float32 array with one row stride
+    (an immediate batch's records in one repeating pattern: build's
+    views): its rows are already interleaved, so they are uploaded as they
+    are, no copy made first.  None otherwise."""
+    if n < 2 or not layout:
+        return None
+    cols = [columns[name] for name, _ in layout]
+    first = cols[0]
+    if not isinstance(first, np.ndarray) or first.dtype != np.float32 or first.ndim != 2:
+        return None
+    stride = first.strides[0]
+    root = _root(first)
+    if not root.flags.c_contiguous or root.dtype != np.float32 or stride <= 0 or stride % 4:
+        return None
+    base = root.__array_interface__["data"][0]
+    placed = []
+    for (name, width), col in zip(layout, cols):
+        if not isinstance(col, np.ndarray) or col.dtype != np.float32 or col.ndim != 2 \
+                or col.shape != (n, width) or col.strides != (stride, 4) or _root(col) is not root:
+            return None
+        placed.append((col.__array_interface__["data"][0] - base, name, width))
+    placed.sort()
+    origin = placed[0][0]
+    used = placed[-1][0] + 4 * placed[-1][2] - origin  # (bytes of a row the columns span)
+    size = (n - 1) * stride + used  # (the last row ends with its last column)
+    if used > stride or origin + size > root.nbytes:
+        return None
+    padded, at = [], origin
+    for offset, name, width in placed:
+        if offset < at:
+            return None  # (overlapping columns)
+        if offset > at:
+            padded.append(("", (offset - at) // 4))
+        padded.append((name, width))
+        at = offset + 4 * width
+    if origin + stride > at:
+        padded.append(("", (origin + stride - at) // 4))
+    return memoryview(root).cast("B")[origin:origin + size], padded
 
 
 def _native_indices(segments):

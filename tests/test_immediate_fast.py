@@ -163,3 +163,21 @@ def test_object_space_lights_per_draw(backend, slots):
                     gl.glVertex3f(x, y, z)
             gl.glEnd()
     check_exact(scene, backend, f"object-lights-{slots}", 48, 48)
+
+
+def test_shared_rows_upload_the_records_as_they_are():
+    """A batch whose columns are strided views of its records (one record
+    pattern: build's views) is uploaded as those rows, padding between the
+    columns; a column copied out of them is interleaved instead.  (Exact
+    against Mesa through test_record_patterns, whose patterns take it.)"""
+    rec = np.arange(5 * 9, dtype=np.float32).reshape(-1, 5)  # 3 seeds, then (normal, vertex) x 3
+    normals, positions = rec[3:9:2, 1:4], rec[4:9:2, 1:]
+    layout = [("a_position", 4), ("a_normal", 3)]
+    data, padded = vertexdata._shared_rows({"a_position": positions, "a_normal": normals},
+                                           layout, 3)
+    assert padded == [("a_normal", 3), ("", 2), ("a_position", 4), ("", 1)]
+    rows = np.frombuffer(bytes(data) + bytes(4), np.float32).reshape(3, 10)  # (+ the last row's pad)
+    np.testing.assert_array_equal(rows[:, 0:3], normals)
+    np.testing.assert_array_equal(rows[:, 5:9], positions)
+    assert vertexdata._shared_rows({"a_position": positions.copy(), "a_normal": normals},
+                                   layout, 3) is None
