@@ -858,11 +858,16 @@ class MatrixStack:
                 # analysed() finds, without its calls (_analyse_from_flags:
                 # 2D or 3D by the entries below; _singular: never singular).
                 m = self.top
-                self.type = MATRIX_2D if (m[8] == 0.0 and m[9] == 0.0 and m[2] == 0.0
-                                          and m[6] == 0.0 and m[10] == 1.0
-                                          and m[14] == 0.0) else MATRIX_3D
-                self.inv, self.inv_flags = None, flags
-                self.flags = flags & ~(FLAG_SINGULAR | DIRTY)
+                # (a new copy: the flags changed, so no copy made holds them)
+                out = self._snap = Analysed(m)
+                out.type = self.type = MATRIX_2D if (
+                    m[8] == 0.0 and m[9] == 0.0 and m[2] == 0.0 and m[6] == 0.0
+                    and m[10] == 1.0 and m[14] == 0.0) else MATRIX_3D
+                out._inv = self.inv = None
+                out._inv_flags = self.inv_flags = flags
+                out.flags = self.flags = flags = flags & ~(FLAG_SINGULAR | DIRTY)
+                self._snap_for = (self.serial, flags)
+                return out
             else:
                 self.flags, self.type, self.inv, self.inv_flags = analysed(
                     self.top, flags, self.type, self.inv, self.inv_flags)

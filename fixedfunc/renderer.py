@@ -536,7 +536,7 @@ class Renderer(Driver):
         colors = pending.colors
         color = colors[0]
         if color is not None:
-            if all(c is color for c in colors) or len({repr(c) for c in colors}) == 1:
+            if len(set(map(id, colors))) == 1 or len({repr(c) for c in colors}) == 1:
                 override["a_color"] = color  # (one current color for all: a constant)
             else:
                 names.append(("a_color", 4))
