@@ -499,7 +499,9 @@ class Assembler:
     def outside_attribute(self, bit):
         """An attribute set outside glBegin/glEnd by a call that writes no
         record (glMaterial): vbo_exec takes it into the format."""
-        self.sync_format()
+        if (self.flushed or self._fmt_record * RECORD != len(self.stream)
+                or self._fmt_segment != len(self.segments)):
+            self.sync_format()  # (else the model is up to date: between list calls)
         if not self.fmt & bit:
             if self._count() > 8 and self.fmt:
                 self.fmt = 0

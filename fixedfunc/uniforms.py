@@ -141,10 +141,6 @@ def _products(ps, mvs, mv_bytes):
     """(k, 16) float32: P x MV per slot as Mesa forms it, column-major (one
     P for all slots when ``ps`` holds one)."""
     k = len(mvs)
-    if len(ps) == 1 and k > 1:
-        same = _same_but_translation(ps[0], mvs, mv_bytes)
-        if same is not None:
-            return same
     # a[s, c, r] = A(r, c): a flat column-major matrix as (column, row)
     a = np.array(ps, np.float32).reshape(len(ps), 4, 4)
     b = np.frombuffer(mv_bytes, np.float32).reshape(k, 4, 4)
@@ -173,32 +169,6 @@ def _products(ps, mvs, mv_bytes):
         out34[:, :, 3] = (0.0, 0.0, 0.0, 1.0)
         full[sel] = out34
     return full.reshape(k, 16)
-
-
-def _same_but_translation(p, mvs, mv_bytes):
-    """_products for one P and modelviews that differ in their last column
-    only (objects placed by glTranslate under one parent matrix), all of
-    one product kind: columns 0-2 are the first slot's for all, column 3
-    formed for all at once, term by term as _products forms it; None for
-    other modelviews."""
-    k = len(mvs)
-    flags = functools.reduce(operator.or_, set(map(_FLAGS, mvs)))
-    affine = not (p.flags | flags) & matrix.NOT_3D
-    if not affine and any(not (p.flags | m.flags) & matrix.NOT_3D for m in mvs):
-        return None  # (both kinds: _products picks per slot)
-    words = np.frombuffer(mv_bytes, np.uint32).reshape(k, 16)
-    if not (words[:, :12] == words[0, :12]).all():
-        return None
-    out = np.repeat(_products([p], mvs[:1], mv_bytes[:64]), k, axis=0)
-    a = np.array(p, np.float32).reshape(4, 4)  # a[q, i] = P(i, q)
-    b = words.view(np.float32)[:, 12:].T.copy()  # b[q, s] = MV_s(q, 3)
-    # t[q][s, i] = P(i, q) MV_s(q, 3), the operands in _products' order (a NaN's sign)
-    t = [a[q][None, :] * b[q][:, None] for q in range(4)]
-    column = ((t[0] + t[1]) + t[2]) + t[3]
-    if affine:
-        column[:, 3] = 1.0  # (matmul34's last row)
-    out[:, 12:] = column
-    return out
 
 
 def light_values(lt):
