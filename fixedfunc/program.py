@@ -86,7 +86,7 @@ LightingKey = namedtuple("LightingKey", "lights local_viewer two_side separate_s
                                         "object_space", defaults=(0,))
 
 MAX_MATRIX_SLOTS = 128
-MAX_INSTANCE_SLOTS = 192  # (a list call's instances: renderer.draw_list)
+MAX_INSTANCE_SLOTS = 200  # (a list call's instances: renderer.draw_list)
 MATERIAL_PROPERTIES = ("EMISSION", "AMBIENT", "DIFFUSE", "SPECULAR", "SHININESS")
 _UNIFORM_MATERIAL = ("u_mat_emission[{f}]", "u_mat_ambient[{f}]", "u_mat_diffuse[{f}]",
                      "u_mat_specular[{f}]", "u_mat_shininess[{f}]")
@@ -538,10 +538,11 @@ class ProgramCache:
         # programs' own (immediate-mode batches draw a little slower with
         # longer arrays).  At most 76 components a slot: four mat4 (MVP,
         # modelview, normal matrix, fog's modelview), u_fog_eye_z,
-        # u_point_eye_z and u_slot_texture (a vec4's room each); 80 leaves
-        # a margin.
+        # u_point_eye_z and u_slot_texture (a vec4's room each); the 1024
+        # kept for the rest leave the margin (200 on llvmpipe: 400 list
+        # calls in a row draw in two draws).
         self.instance_slots = max(self.matrix_slots,
-                                  min(MAX_INSTANCE_SLOTS, (components - 1024) // 80))
+                                  min(MAX_INSTANCE_SLOTS, (components - 1024) // 76))
         self._programs = {}
         self._last_key = None
         self._last = None

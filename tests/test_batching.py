@@ -435,7 +435,7 @@ def test_counters_batch_breaks_only_on_state():
 
 def test_slot_arrays_fit_the_uniform_space():
     """The instances a context gives an instanced list draw
-    (ProgramCache.instance_slots, 192 on llvmpipe) leave room for every per-slot array at once: a slot
+    (ProgramCache.instance_slots, 200 on llvmpipe) leave room for every per-slot array at once: a slot
     program (palette) with eight lights, fog, point attenuation, a clip
     plane and texture slots links, its arrays as long as the slots; and a
     draw of fewer slots writes only those (ProgramBase.set), the frame
@@ -463,7 +463,7 @@ def test_slot_arrays_fit_the_uniform_space():
         heavy = key._replace(palette=2, texture=key.texture._replace(slots=1),
                              lighting=key.lighting._replace(object_space=0))
         slots = ctx.renderer.max_instances
-        assert slots == 192 and ctx.renderer.max_slots == 128
+        assert slots == 200 and ctx.renderer.max_slots == 128
         program = ctx.renderer.programs.get(heavy)  # (a link failure raises)
         for name in ("u_mvp", "u_normal", "u_point_eye_z", "u_fog_eye_z"):
             assert program.uniforms[name][1] == 4 * program.uniforms[name][0].dimension * slots
