@@ -46,6 +46,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import constants as _C
+
 WIDTH = HEIGHT = 48
 SIDES = ("mesa", "egl", "osmesa")
 BAD = 0x1234  # no GL enum has this value
@@ -83,12 +85,17 @@ DEPTH_FUNCS = ("GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER", "GL
                "GL_GEQUAL", "GL_ALWAYS")
 MATERIAL_COLOR_PNAMES = ("GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_EMISSION",
                          "GL_AMBIENT_AND_DIFFUSE")
-ATTRIB_BITS = {"GL_CURRENT_BIT": 0x1, "GL_POINT_BIT": 0x2, "GL_LINE_BIT": 0x4,
-               "GL_POLYGON_BIT": 0x8, "GL_LIGHTING_BIT": 0x40, "GL_DEPTH_BUFFER_BIT": 0x100,
-               "GL_VIEWPORT_BIT": 0x800, "GL_TRANSFORM_BIT": 0x1000, "GL_ENABLE_BIT": 0x2000,
-               "GL_COLOR_BUFFER_BIT": 0x4000}
+# The programs carry bits (and the few enums PyOpenGL's GL 2.1 does not name) as
+# numbers: constants' values as plain ints, so a printed program reads as before.
+ATTRIB_BITS = {name: int(_C.CONSTANTS[name]) for name in (
+    "GL_CURRENT_BIT", "GL_POINT_BIT", "GL_LINE_BIT", "GL_POLYGON_BIT", "GL_LIGHTING_BIT",
+    "GL_DEPTH_BUFFER_BIT", "GL_VIEWPORT_BIT", "GL_TRANSFORM_BIT", "GL_ENABLE_BIT",
+    "GL_COLOR_BUFFER_BIT")}
 ALL_ATTRIB_BITS = 0x000FFFFF
-LIGHTING_BIT, ENABLE_BIT = 0x40, 0x2000
+LIGHTING_BIT, ENABLE_BIT = ATTRIB_BITS["GL_LIGHTING_BIT"], ATTRIB_BITS["GL_ENABLE_BIT"]
+COLOR_BUFFER_BIT = ATTRIB_BITS["GL_COLOR_BUFFER_BIT"]
+CLIP_PLANES_6_7 = (int(_C.GL_CLIP_DISTANCE6), int(_C.GL_CLIP_DISTANCE7))  # (unnamed in GL 2.1)
+DEPTH_STENCIL, UNSIGNED_INT_24_8 = int(_C.GL_DEPTH_STENCIL), int(_C.GL_UNSIGNED_INT_24_8)
 # glInterleavedArrays formats: (texcoord, color, normal, vertex) as (dtype, count).
 INTERLEAVED = {
     "GL_V2F": [("f4", 2)], "GL_V3F": [("f4", 3)],
@@ -216,9 +223,11 @@ PACKED_TYPES = {"GL_UNSIGNED_SHORT_5_6_5": ("u2", "GL_RGB"),
 TRANSFER_FLOATS = ("GL_RED_SCALE", "GL_RED_BIAS", "GL_GREEN_SCALE", "GL_GREEN_BIAS",
                    "GL_BLUE_SCALE", "GL_BLUE_BIAS", "GL_ALPHA_SCALE", "GL_ALPHA_BIAS",
                    "GL_DEPTH_SCALE", "GL_DEPTH_BIAS")
-POINT_BIT, LINE_BIT, POLYGON_BIT, POLYGON_STIPPLE_BIT = 0x2, 0x4, 0x8, 0x10
-DEPTH_BUFFER_BIT, FOG_BIT, STENCIL_BUFFER_BIT, SCISSOR_BIT = 0x100, 0x80, 0x400, 0x80000
-PIXEL_MODE_BIT, TRANSFORM_BIT = 0x20, 0x1000
+POINT_BIT, LINE_BIT, POLYGON_BIT, POLYGON_STIPPLE_BIT = (int(b) for b in (
+    _C.GL_POINT_BIT, _C.GL_LINE_BIT, _C.GL_POLYGON_BIT, _C.GL_POLYGON_STIPPLE_BIT))
+DEPTH_BUFFER_BIT, FOG_BIT, STENCIL_BUFFER_BIT, SCISSOR_BIT = (int(b) for b in (
+    _C.GL_DEPTH_BUFFER_BIT, _C.GL_FOG_BIT, _C.GL_STENCIL_BUFFER_BIT, _C.GL_SCISSOR_BIT))
+PIXEL_MODE_BIT, TRANSFORM_BIT = int(_C.GL_PIXEL_MODE_BIT), int(_C.GL_TRANSFORM_BIT)
 # The pname each issue-11 list number is compiled under (apart from the
 # main stream's 1-8 and the bad calls' 20-21).
 _LIST11 = {"fog": 40, "clip": 42, "fragment": 44, "raster": 46, "pixels": 48}
@@ -453,7 +462,7 @@ class _Issue11:
         pushed = r.random() < 0.2
         if pushed:
             g.append(("glPushAttrib", (TRANSFORM_BIT,)))
-        planes = [r.choice(CLIP_PLANES + (0x3006, 0x3007)) for _ in range(r.randint(1, 3))]
+        planes = [r.choice(CLIP_PLANES + CLIP_PLANES_6_7) for _ in range(r.randint(1, 3))]
         for plane in planes:
             eq = self._vals(r, 3, -1, 1) + [round(r.uniform(-0.4, 0.6), 3)]
             push = r.random() < 0.6
@@ -486,8 +495,8 @@ class _Issue11:
         state = []
         mask = 0
         if r.random() < 0.2:
-            mask = r.choice((STENCIL_BUFFER_BIT, SCISSOR_BIT, DEPTH_BUFFER_BIT, 0x4000,
-                             STENCIL_BUFFER_BIT | 0x4000 | DEPTH_BUFFER_BIT | SCISSOR_BIT,
+            mask = r.choice((STENCIL_BUFFER_BIT, SCISSOR_BIT, DEPTH_BUFFER_BIT, COLOR_BUFFER_BIT,
+                             STENCIL_BUFFER_BIT | COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT | SCISSOR_BIT,
                              ENABLE_BIT))
         for _ in range(r.randint(1, 5)):
             k = r.random()
@@ -587,7 +596,8 @@ class _Issue11:
             # no size for the type)
             w, h = r.randint(1, 6), r.randint(1, 6)
             return ("glReadPixels", (r.randint(0, WIDTH - w), r.randint(0, HEIGHT - h), w, h,
-                                     0x84F9, 0x84FA, ("np", "u4", [h, w], [0] * (w * h))))
+                                     DEPTH_STENCIL, UNSIGNED_INT_24_8,
+                                     ("np", "u4", [h, w], [0] * (w * h))))
         if fmt in COLOR_FORMATS and r.random() < 0.2:
             gltype = r.choice([t for t, (_, f) in PACKED_TYPES.items() if f == fmt] or ["GL_FLOAT"])
         else:
@@ -714,7 +724,7 @@ class _Issue11:
         with the state of its flush)."""
         r = self.r11["pixels"]
         textures_off = r.random() < 0.6
-        g = [("glPushAttrib", (ENABLE_BIT | PIXEL_MODE_BIT | 0x4000,)),  # (| GL_COLOR_BUFFER_BIT)
+        g = [("glPushAttrib", (ENABLE_BIT | PIXEL_MODE_BIT | COLOR_BUFFER_BIT,)),
              ("glSecondaryColor3f", (0.0, 0.0, 0.0))]  # KNOWN["bitmap_secondary_color"]
         for unit in ("GL_TEXTURE1", "GL_TEXTURE0"):
             g.append(("glActiveTexture", (unit,)))
@@ -1201,7 +1211,7 @@ class _Gen(_Issue11):
                           ("glColorMaterial", ("GL_FRONT", "GL_DIFFUSE")),
                           ("glLightModeli", ("GL_LIGHT_MODEL_TWO_SIDE", 1)),
                           ("glNewList", (30, "GL_COMPILE")), ("glEndList", ()),
-                          ("glClear", (0x4000,)), ("glBlendFunc", ("GL_ONE", "GL_ONE"))])
+                          ("glClear", (COLOR_BUFFER_BIT,)), ("glBlendFunc", ("GL_ONE", "GL_ONE"))])
 
     # groups
     def setup(self):
@@ -1357,7 +1367,9 @@ class _Gen(_Issue11):
                 out.append(("glColorMask", tuple(1 if self.chance(0.8) else 0 for _ in range(4))))
             elif r < 0.9:
                 out.append(("glClearColor", (self.f(0, 1), self.f(0, 1), self.f(0, 1), self.f(0, 1))))
-                out.append(("glClear", (self.pick((0x4000, 0x4100, 0x100)),)))
+                out.append(("glClear", (self.pick((COLOR_BUFFER_BIT,
+                                                   COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT,
+                                                   DEPTH_BUFFER_BIT)),)))
             elif r < 0.95:
                 out.append(("glDepthRange", (self.f(0, 0.3), self.f(0.7, 1))))
             else:
@@ -1771,7 +1783,7 @@ class _Gen(_Issue11):
                 ("glMatrixMode", ("GL_LIGHT0",)), ("glPopMatrix", ()),
                 ("glFrustum", (-1, 1, -1, 1, 0, 10)), ("glFrustum", (1, 1, -1, 1, 1, 10)),
                 ("glOrtho", (-1, 1, -1, 1, 2, 2)), ("glPointSize", (0.0,)), ("glLineWidth", (-1.0,)),
-                ("glClear", (0x4001,)), ("glViewport", (0, 0, -1, 10)), ("glDepthFunc", ("GL_LINES",)),
+                ("glClear", (COLOR_BUFFER_BIT | 0x1,)), ("glViewport", (0, 0, -1, 10)), ("glDepthFunc", ("GL_LINES",)),
                 ("glBlendFunc", (BAD, "GL_ONE")), ("glCullFace", ("GL_CW",)),
                 ("glFrontFace", ("GL_FRONT",)), ("glShadeModel", ("GL_FILL",)),
                 ("glPolygonMode", ("GL_LEFT", "GL_LINE")), ("glPolygonMode", ("GL_FRONT", "GL_FLAT")),
@@ -2584,7 +2596,7 @@ DEPTH_TOLERANCE = 8
 def _depth_slack(program):
     """DEPTH_TOLERANCE where the program has one of its causes, else 0."""
     for n, a in _flat(program):
-        if n == "glEnable" and (str(a[0]).startswith("GL_CLIP_PLANE") or a[0] in (0x3006, 0x3007)):
+        if n == "glEnable" and (str(a[0]).startswith("GL_CLIP_PLANE") or a[0] in CLIP_PLANES_6_7):
             return DEPTH_TOLERANCE
         if n == "glPolygonMode" and len(a) > 1 and a[1] in ("GL_LINE", "GL_POINT"):
             return DEPTH_TOLERANCE

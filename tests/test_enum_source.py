@@ -27,6 +27,8 @@ MASKS = {0xFFFF, 0xFFFFFFFF}
 NOT_ENUMS = {
     ("glut.py", 0x0203): "freeglut_ext.h's GLUT_INIT_PROFILE, a GLUT code",
     ("glut.py", 0x0080): "freeglut_ext.h's GLUT_MULTISAMPLE option, a GLUT code",
+    **{("glu_mipmap.py", v): "a packed pixel type's component mask (libGLU's mipmap.c)"
+       for v in (0x0001, 0x0003, 0x8000)},
 }
 # GL_ names a module binds on purpose: (file, name): why.
 OWN_NAMES = {
@@ -78,14 +80,8 @@ def scan(source, filename="<module>"):
     return found
 
 
-# Modules still to convert (issue 14, in progress): each commit takes some off.
-NOT_YET = {
-    "fuzz.py", "glu_mipmap.py",
-}
-
-
 def _modules():
-    return sorted(p for p in PACKAGE.glob("*.py") if p.name not in SOURCE | NOT_YET)
+    return sorted(p for p in PACKAGE.glob("*.py") if p.name not in SOURCE)
 
 
 def test_no_module_declares_or_spells_an_enum():
