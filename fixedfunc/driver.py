@@ -15,9 +15,14 @@ it returns as ``state.driver``: nothing is wired into the state afterwards.
 state.py reaches the GL below through the members of :data:`INTERFACE`
 only (tests/test_driver.py checks its source).
 """
+import ctypes
+
 import numpy as np
 
-from .constants import GL_COLOR_ARRAY, GL_FEEDBACK, GL_PROGRAM_POINT_SIZE, GL_RENDER, GL_SELECT
+from . import pixels
+from .constants import (GL_COLOR_ARRAY, GL_COLOR_BUFFER_BIT, GL_DRAW_FRAMEBUFFER, GL_FEEDBACK,
+                        GL_FRAMEBUFFER, GL_NEAREST, GL_PACK_ALIGNMENT, GL_PROGRAM_POINT_SIZE,
+                        GL_READ_FRAMEBUFFER, GL_RENDER, GL_SCISSOR_TEST, GL_SELECT)
 from .primitives import PRIMITIVE_CLASS
 from .vertexdata import StreamSource
 
@@ -35,7 +40,8 @@ class Driver:
     ``mgl`` is the moderngl context the driver draws with (display lists
     make their vertex buffers with it), ``raw`` its GL functions
     (rawgl.RawGL: query objects), ``frame`` the Context it draws into (its
-    samples, stencil bits and front buffer, which parts of the state read).
+    samples, stencil bits and front buffer, which parts of the state read)
+    and ``frame_width`` x ``frame_height`` the frame's size.
     """
 
     # -- drawing (the Renderer's) -------------------------------------------------
@@ -152,6 +158,65 @@ class Driver:
         """The frame's pixels, uint8 RGBA rows top first (glCopyTexImage)."""
         return self.frame.read_array()
 
+    # -- the pixel path (pixelrect.py: glDrawPixels, glCopyPixels, glReadPixels,
+    # glAccum) ----------------------------------------------------------------------
+    def read_pixels(self, x, y, width, height):
+        """The frame's RGBA8 rows of window rectangle (x, y, width, height),
+        bottom first, as bytes."""
+        return self.frame.read_pixels(x, y, width, height)
+
+    def read_core(self, x, y, width, height, format, type, dtype):
+        """Core glReadPixels of window rectangle (x, y, w, h) with a tight PACK
+        store, rows flipped to GL's bottom-first order; a flat array of dtype."""
+        ctx = self.frame
+        ctx.make_current()
+        fbo = ctx._read_fbo()
+        raw = ctx.raw
+        bpp = pixels._bytes_per_pixel(format, type)
+        buf = (ctypes.c_ubyte * (width * height * bpp))()
+        raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.glo)
+        raw.glPixelStorei(GL_PACK_ALIGNMENT, 1)
+        raw.glReadPixels(x, ctx.height - y - height, width, height, format, type, buf)
+        raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, ctx.fbo.glo)
+        data = np.frombuffer(buf, np.uint8).reshape(height, width * bpp)[::-1]
+        return np.ascontiguousarray(data).reshape(-1).view(dtype)
+
+    def write_frame(self, x, y, rgba8):
+        """Put (height, width, 4) uint8 rows (bottom first) into the frame at
+        window (x, y), bypassing every fragment operation (a blit)."""
+        ctx = self.frame
+        self.flush()
+        height, width = rgba8.shape[:2]
+        mgl = ctx._mgl
+        tex = mgl.texture((width, height), 4, np.ascontiguousarray(rgba8[::-1]).tobytes(),
+                          alignment=1)
+        fbo = mgl.framebuffer([tex])
+        raw = ctx.raw
+        top = ctx.height - y - height
+        raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.glo)
+        raw.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ctx.fbo.glo)
+        scissor = raw.glIsEnabled(GL_SCISSOR_TEST)
+        if scissor:
+            raw.glDisable(GL_SCISSOR_TEST)
+        raw.glColorMask(1, 1, 1, 1)
+        raw.glBlitFramebuffer(0, 0, width, height, x, top, x + width, top + height,
+                              GL_COLOR_BUFFER_BIT, GL_NEAREST)
+        if scissor:
+            raw.glEnable(GL_SCISSOR_TEST)
+        raw.glBindFramebuffer(GL_FRAMEBUFFER, ctx.fbo.glo)
+        self.invalidate()
+        fbo.release()
+        tex.release()
+
+    def pixel_drawer(self):
+        """The program and buffers glDrawPixels draws with (pixelrect.PixelDrawer),
+        made on first use."""
+        drawer = self.__dict__.get("_pixel_drawer")
+        if drawer is None:
+            from .pixelrect import PixelDrawer
+            drawer = self._pixel_drawer = PixelDrawer(self)
+        return drawer
+
     @property
     def info(self):
         """GL_RENDERER, GL_VERSION and GL_VENDOR of the GL below."""
@@ -163,5 +228,6 @@ class Driver:
 
 
 # What state.py may use of its driver.
-INTERFACE = frozenset({"bitmaps", "instances", "mgl", "raw", "frame"} |
+INTERFACE = frozenset({"bitmaps", "instances", "mgl", "raw", "frame", "frame_width",
+                       "frame_height"} |
                       {name for name in vars(Driver) if not name.startswith("_")})

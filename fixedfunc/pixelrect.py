@@ -45,26 +45,26 @@ from . import queries
 from .constants import (
     GL_ABGR_EXT, GL_ACCUM, GL_ADD, GL_ALPHA, GL_ALPHA_BIAS, GL_ALPHA_SCALE, GL_ALPHA_TEST,
     GL_ALWAYS, GL_BGR, GL_BGRA, GL_BITMAP, GL_BLEND, GL_BLUE, GL_BLUE_BIAS, GL_BLUE_SCALE, GL_BYTE,
-    GL_CLAMP_TO_EDGE, GL_COLOR, GL_COLOR_BUFFER_BIT, GL_COLOR_INDEX, GL_COLOR_LOGIC_OP, GL_COPY,
-    GL_CW, GL_DEPTH, GL_DEPTH24_STENCIL8, GL_DEPTH32F_STENCIL8, GL_DEPTH_BIAS, GL_DEPTH_COMPONENT,
+    GL_CLAMP_TO_EDGE, GL_COLOR, GL_COLOR_INDEX, GL_COLOR_LOGIC_OP, GL_COPY, GL_CW, GL_DEPTH,
+    GL_DEPTH24_STENCIL8, GL_DEPTH32F_STENCIL8, GL_DEPTH_BIAS, GL_DEPTH_COMPONENT,
     GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32, GL_DEPTH_COMPONENT32F,
-    GL_DEPTH_SCALE, GL_DEPTH_STENCIL, GL_DEPTH_TEST, GL_DOUBLE, GL_DRAW_FRAMEBUFFER, GL_FLOAT,
-    GL_FOG, GL_FRAMEBUFFER, GL_FRONT_AND_BACK, GL_GREEN, GL_GREEN_BIAS, GL_GREEN_SCALE,
-    GL_HALF_FLOAT, GL_INDEX_OFFSET, GL_INDEX_SHIFT, GL_INT, GL_KEEP, GL_LOAD, GL_LUMINANCE,
-    GL_LUMINANCE_ALPHA, GL_LUMINANCE_ALPHA_INTEGER_EXT, GL_MAP_COLOR, GL_MAP_STENCIL, GL_MULT,
-    GL_NEAREST, GL_PACK_ALIGNMENT, GL_PIXEL_MAP_A_TO_A, GL_PIXEL_MAP_I_TO_A, GL_PIXEL_MAP_I_TO_I,
-    GL_PIXEL_MAP_I_TO_I_SIZE, GL_PIXEL_MAP_R_TO_R, GL_PIXEL_MAP_S_TO_S, GL_PIXEL_PACK_BUFFER,
-    GL_R3_G3_B2, GL_R8, GL_READ_FRAMEBUFFER, GL_RED, GL_RED_BIAS, GL_RED_INTEGER, GL_RED_SCALE,
-    GL_RENDER, GL_REPLACE, GL_RETURN, GL_RG, GL_RGB, GL_RGB10_A2, GL_RGB565, GL_RGB5_A1, GL_RGBA,
-    GL_RGBA16, GL_RGBA16F, GL_RGBA16_SNORM, GL_RGBA32F, GL_RGBA4, GL_RGBA8, GL_RGBA8_SNORM,
-    GL_RG_INTEGER, GL_SCISSOR_TEST, GL_SHORT, GL_STENCIL, GL_STENCIL_BITS, GL_STENCIL_INDEX,
-    GL_STENCIL_TEST, GL_TEXTURE0, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER,
-    GL_TEXTURE_MIN_FILTER, GL_TEXTURE_WRAP_R, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TRIANGLES,
-    GL_UNPACK_ALIGNMENT, GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE_2_3_3_REV, GL_UNSIGNED_BYTE_3_3_2,
-    GL_UNSIGNED_INT, GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_24_8,
-    GL_UNSIGNED_INT_2_10_10_10_REV, GL_UNSIGNED_SHORT, GL_UNSIGNED_SHORT_1_5_5_5_REV,
-    GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_SHORT_4_4_4_4_REV, GL_UNSIGNED_SHORT_5_5_5_1,
-    GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_5_6_5_REV, GL_ZOOM_X, GL_ZOOM_Y,
+    GL_DEPTH_SCALE, GL_DEPTH_STENCIL, GL_DEPTH_TEST, GL_DOUBLE, GL_FLOAT, GL_FOG,
+    GL_FRONT_AND_BACK, GL_GREEN, GL_GREEN_BIAS, GL_GREEN_SCALE, GL_HALF_FLOAT, GL_INDEX_OFFSET,
+    GL_INDEX_SHIFT, GL_INT, GL_KEEP, GL_LOAD, GL_LUMINANCE, GL_LUMINANCE_ALPHA,
+    GL_LUMINANCE_ALPHA_INTEGER_EXT, GL_MAP_COLOR, GL_MAP_STENCIL, GL_MULT, GL_NEAREST,
+    GL_PIXEL_MAP_A_TO_A, GL_PIXEL_MAP_I_TO_A, GL_PIXEL_MAP_I_TO_I, GL_PIXEL_MAP_I_TO_I_SIZE,
+    GL_PIXEL_MAP_R_TO_R, GL_PIXEL_MAP_S_TO_S, GL_PIXEL_PACK_BUFFER, GL_R3_G3_B2, GL_R8, GL_RED,
+    GL_RED_BIAS, GL_RED_INTEGER, GL_RED_SCALE, GL_RENDER, GL_REPLACE, GL_RETURN, GL_RG, GL_RGB,
+    GL_RGB10_A2, GL_RGB565, GL_RGB5_A1, GL_RGBA, GL_RGBA16, GL_RGBA16F, GL_RGBA16_SNORM,
+    GL_RGBA32F, GL_RGBA4, GL_RGBA8, GL_RGBA8_SNORM, GL_RG_INTEGER, GL_SCISSOR_TEST, GL_SHORT,
+    GL_STENCIL, GL_STENCIL_BITS, GL_STENCIL_INDEX, GL_STENCIL_TEST, GL_TEXTURE0, GL_TEXTURE_1D,
+    GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_MIN_FILTER, GL_TEXTURE_WRAP_R,
+    GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TRIANGLES, GL_UNPACK_ALIGNMENT, GL_UNSIGNED_BYTE,
+    GL_UNSIGNED_BYTE_2_3_3_REV, GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_INT,
+    GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_24_8, GL_UNSIGNED_INT_2_10_10_10_REV,
+    GL_UNSIGNED_SHORT, GL_UNSIGNED_SHORT_1_5_5_5_REV, GL_UNSIGNED_SHORT_4_4_4_4,
+    GL_UNSIGNED_SHORT_4_4_4_4_REV, GL_UNSIGNED_SHORT_5_5_5_1, GL_UNSIGNED_SHORT_5_6_5,
+    GL_UNSIGNED_SHORT_5_6_5_REV, GL_ZOOM_X, GL_ZOOM_Y,
 )
 from .buffers import PixelBufferError
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
@@ -185,8 +185,8 @@ class PixelState:
         self.state.clear_accum = tuple(_f32(min(max(-1.0, _f32(v)), 1.0)) for v in (r, g, b, a))
 
     def _accum_buffer(self):
-        ctx = self.state.context
-        shape = (ctx.height, ctx.width, 4)
+        driver = self.state.driver
+        shape = (driver.frame_height, driver.frame_width, 4)
         if self.accum is None or self.accum.shape != shape:
             # (a new or resized frame: undefined in GL; zero here, as Mesa's
             # renderbuffer starts)
@@ -195,8 +195,8 @@ class PixelState:
 
     def _bounds(self):
         """The draw buffer's bounds with the scissor (_mesa_update_draw_buffer_bounds)."""
-        ctx = self.state.context
-        x0, y0, x1, y1 = 0, 0, ctx.width, ctx.height
+        driver = self.state.driver
+        x0, y0, x1, y1 = 0, 0, driver.frame_width, driver.frame_height
         s = self.state
         if s.caps.get(GL_SCISSOR_TEST) and hasattr(s, "scissor_box"):  # (fragment.py)
             sx, sy, sw, sh = s.scissor_box
@@ -266,7 +266,7 @@ class PixelState:
     def _read_frame_float(self, x, y, width, height):
         """The frame's RGBA as Mesa's _mesa_unpack_rgba_row gives it: x / 255
         in float32, (height, width, 4), rows bottom first."""
-        raw = self.state.context.read_pixels(x, y, width, height)
+        raw = self.state.driver.read_pixels(x, y, width, height)
         ub = np.frombuffer(raw, np.uint8).reshape(height, width, 4)
         rgba = ub.astype(np.float32) * F32(1.0 / 255.0)
         if self.srgb:  # (util_format_srgb_8unorm_to_linear_float_table)
@@ -276,30 +276,7 @@ class PixelState:
     def _write_frame(self, x, y, rgba8):
         """Put (height, width, 4) uint8 rows (bottom first) into the frame at
         window (x, y), bypassing every fragment operation (a blit)."""
-        ctx = self.state.context
-        renderer = self.state.renderer
-        renderer.flush()
-        height, width = rgba8.shape[:2]
-        mgl = ctx._mgl
-        tex = mgl.texture((width, height), 4, np.ascontiguousarray(rgba8[::-1]).tobytes(),
-                          alignment=1)
-        fbo = mgl.framebuffer([tex])
-        raw = ctx.raw
-        top = ctx.height - y - height
-        raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.glo)
-        raw.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ctx.fbo.glo)
-        scissor = raw.glIsEnabled(GL_SCISSOR_TEST)
-        if scissor:
-            raw.glDisable(GL_SCISSOR_TEST)
-        raw.glColorMask(1, 1, 1, 1)
-        raw.glBlitFramebuffer(0, 0, width, height, x, top, x + width, top + height,
-                              GL_COLOR_BUFFER_BIT, GL_NEAREST)
-        if scissor:
-            raw.glEnable(GL_SCISSOR_TEST)
-        raw.glBindFramebuffer(GL_FRAMEBUFFER, ctx.fbo.glo)
-        renderer.invalidate()
-        fbo.release()
-        tex.release()
+        self.state.driver.write_frame(x, y, rgba8)
 
     # -- glDrawPixels / glCopyPixels --------------------------------------------------
     def draw_pixels(self, width, height, format, type, data):
@@ -382,10 +359,10 @@ class PixelState:
         # as the frame stores it (first row at the top; what lies outside the
         # frame is undefined in GL, zero here), drawn as glDrawPixels draws with
         # the texture's t running the other way (invertTex)
-        ctx = s.context
-        top = ctx.height - y - height  # (the region in the frame's rows)
+        driver = s.driver
+        top = driver.frame_height - y - height  # (the region in the frame's rows)
         x0, t0 = max(x, 0), max(top, 0)
-        x1, t1 = min(x + width, ctx.width), min(top + height, ctx.height)
+        x1, t1 = min(x + width, driver.frame_width), min(top + height, driver.frame_height)
         depth, stencil = type == GL_DEPTH, type == GL_STENCIL
         shape, fmt, typ, dtype = (((height, width), GL_DEPTH_COMPONENT, GL_UNSIGNED_INT,
                                    np.uint32) if depth else
@@ -394,7 +371,8 @@ class PixelState:
                                   ((height, width, 4), GL_RGBA, GL_UNSIGNED_BYTE, np.uint8))
         image = np.zeros(shape, dtype)
         if x1 > x0 and t1 > t0:
-            rows = _core_read(ctx, x0, ctx.height - t1, x1 - x0, t1 - t0, fmt, typ, dtype)
+            rows = driver.read_core(x0, driver.frame_height - t1, x1 - x0, t1 - t0, fmt, typ,
+                                    dtype)
             rows = rows.reshape((t1 - t0, x1 - x0) + shape[2:])
             image[t0 - top:t1 - top, x0 - x:x1 - x] = rows[::-1]
         if stencil:
@@ -425,14 +403,14 @@ class PixelState:
                 or s.query_objects.current is not None
                 or fragment.num_color_draw_buffers(s) != 1):
             return False
-        ctx = s.context
+        driver = s.driver
         # _mesa_clip_readpixels against the frame, then _mesa_clip_drawpixels
         # against the draw bounds (the scissor box's where it is on)
         rx0, ry0 = max(x, 0), max(y, 0)
-        rx1, ry1 = min(x + width, ctx.width), min(y + height, ctx.height)
+        rx1, ry1 = min(x + width, driver.frame_width), min(y + height, driver.frame_height)
         if rx1 <= rx0 or ry1 <= ry0:
             return True
-        bx0, by0, bx1, by1 = 0, 0, ctx.width, ctx.height
+        bx0, by0, bx1, by1 = 0, 0, driver.frame_width, driver.frame_height
         if on(GL_SCISSOR_TEST):
             sx, sy, sw, sh = s.scissor_box
             bx0, by0, bx1, by1 = max(bx0, sx), max(by0, sy), min(bx1, sx + sw), min(by1, sy + sh)
@@ -445,19 +423,20 @@ class PixelState:
         if sx < x0 + w and x0 < sx + w and sy < y0 + h and y0 < sy + h:
             return False  # (_mesa_regions_overlap: drawn as a textured quad)
         s.driver.flush()
-        rows = np.frombuffer(ctx.read_pixels(sx, sy, w, h), np.uint8).reshape(h, w, 4)
+        rows = np.frombuffer(driver.read_pixels(sx, sy, w, h), np.uint8).reshape(h, w, 4)
         self._write_frame(x0, y0, rows)
         return True
 
     def _copy_depth_stencil(self, x, y, width, height, dx, dy):
-        ctx = self.state.context
-        top = ctx.height - y - height
+        driver = self.state.driver
+        top = driver.frame_height - y - height
         x0, t0 = max(x, 0), max(top, 0)
-        x1, t1 = min(x + width, ctx.width), min(top + height, ctx.height)
+        x1, t1 = min(x + width, driver.frame_width), min(top + height, driver.frame_height)
         words = np.zeros((height, width), np.uint32)
         if x1 > x0 and t1 > t0:
-            rows = _core_read(ctx, x0, ctx.height - t1, x1 - x0, t1 - t0, GL_DEPTH_STENCIL,
-                              GL_UNSIGNED_INT_24_8, np.uint32).reshape(t1 - t0, x1 - x0)
+            rows = driver.read_core(x0, driver.frame_height - t1, x1 - x0, t1 - t0,
+                                    GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8,
+                                    np.uint32).reshape(t1 - t0, x1 - x0)
             words[t0 - top:t1 - top, x0 - x:x1 - x] = rows[::-1]
         stencil = (words & 0xFF).astype(np.uint8)
         self._draw_depth_stencil(dx, dy, width, height, words.tobytes(), GL_UNSIGNED_INT_24_8,
@@ -543,11 +522,8 @@ class PixelState:
         """Depth and stencil written together, as Mesa's drawpix ZS program:
         depth ALWAYS under the depth write mask, stencil REPLACE, no color."""
         s = self.state
-        renderer = s.renderer
-        renderer.flush()
-        drawer = getattr(renderer, "_pixel_drawer", None)
-        if drawer is None:
-            drawer = renderer._pixel_drawer = PixelDrawer(renderer)
+        s.driver.flush()
+        drawer = s.driver.pixel_drawer()
         zx, zy = s.pixel_zoom
         x1, y1 = float(F32(x + F32(width * F32(zx)))), float(F32(y + F32(height * F32(zy))))
         intformat = GL_DEPTH24_STENCIL8 if type == GL_UNSIGNED_INT_24_8 else GL_DEPTH32F_STENCIL8
@@ -561,11 +537,8 @@ class PixelState:
         draw_textured_quad: ``core`` = (bytes, format, type) for a core
         texture of ``intformat``."""
         s = self.state
-        renderer = s.renderer
-        renderer.flush()
-        drawer = getattr(renderer, "_pixel_drawer", None)
-        if drawer is None:
-            drawer = renderer._pixel_drawer = PixelDrawer(renderer)
+        s.driver.flush()
+        drawer = s.driver.pixel_drawer()
         zx, zy = s.pixel_zoom
         x1, y1 = float(F32(x + F32(width * F32(zx)))), float(F32(y + F32(height * F32(zy))))
         t = s.pixel_transfer
@@ -609,10 +582,10 @@ class PixelState:
         if into is not None:
             prior = np.frombuffer(bytes(into), np.uint8)[:size]
             out[:len(prior)] = prior
-        ctx = s.context
+        driver = s.driver
         # _mesa_clip_readpixels: only the part inside the frame is written
         cx0, cy0 = max(x, 0), max(y, 0)
-        cx1, cy1 = min(x + width, ctx.width), min(y + height, ctx.height)
+        cx1, cy1 = min(x + width, driver.frame_width), min(y + height, driver.frame_height)
         if size == 0 or cx1 <= cx0 or cy1 <= cy0:
             return out.tobytes()
         w, h = cx1 - cx0, cy1 - cy0
@@ -648,24 +621,24 @@ class PixelState:
     def _read_converted(self, x, y, width, height, format, type):
         """The rows (bottom first, tight) of the frame's pixels in the client's
         format and type, as flat uint8."""
-        ctx = self.state.context
+        driver = self.state.driver
         if format == GL_DEPTH_COMPONENT:
             t = self.state.pixel_transfer
             if t[12] == 1.0 and t[13] == 0.0:
-                return _core_read(ctx, x, y, width, height, format, type, np.uint8)
-            depth = _core_read(ctx, x, y, width, height, format, GL_FLOAT, np.float32)
+                return driver.read_core(x, y, width, height, format, type, np.uint8)
+            depth = driver.read_core(x, y, width, height, format, GL_FLOAT, np.float32)
             depth = np.clip(depth * F32(t[12]) + F32(t[13]), F32(0.0), F32(1.0))
             return _pack_depth(depth, type).view(np.uint8)
         if format == GL_DEPTH_STENCIL:
             t = self.state.pixel_transfer
             scaled = t[12] != 1.0 or t[13] != 0.0
             if not (scaled or t[1] or t[2] or t[3]):
-                return _core_read(ctx, x, y, width, height, format, type, np.uint8)
+                return driver.read_core(x, y, width, height, format, type, np.uint8)
             # slow_read_depth_stencil_pixels_separate: the depth as float
             # (z24_unorm_to_z32_float, in double), the stencil as GLubyte, then
             # _mesa_pack_depth_stencil_span's scale and bias and stencil ops
-            words = _core_read(ctx, x, y, width, height, format, GL_UNSIGNED_INT_24_8,
-                               np.uint32)
+            words = driver.read_core(x, y, width, height, format, GL_UNSIGNED_INT_24_8,
+                                     np.uint32)
             d = ((words >> 8).astype(np.float64) * (1.0 / 0xFFFFFF)).astype(np.float32)
             if scaled:
                 d = np.clip(d * F32(t[12]) + F32(t[13]), F32(0.0), F32(1.0))
@@ -680,11 +653,11 @@ class PixelState:
         if format == GL_STENCIL_INDEX:
             t = self.state.pixel_transfer
             if not (t[1] or t[2] or t[3]):
-                return _core_read(ctx, x, y, width, height, format, type, np.uint8)
+                return driver.read_core(x, y, width, height, format, type, np.uint8)
             # _mesa_pack_stencil_span: shift, offset, GL_PIXEL_MAP_S_TO_S, then
             # the type's C cast
-            v = self._stencil_ops(_core_read(ctx, x, y, width, height, format,
-                                             GL_UNSIGNED_BYTE, np.uint8).astype(np.int64))
+            v = self._stencil_ops(driver.read_core(x, y, width, height, format,
+                                                   GL_UNSIGNED_BYTE, np.uint8).astype(np.int64))
             if type == GL_BYTE:
                 v = v & 0x7F  # ((GLbyte) (s & 0x7f))
             if type in (GL_FLOAT, GL_HALF_FLOAT):
@@ -693,13 +666,13 @@ class PixelState:
                 out = v.astype(P._DTYPES[type][0])
             return np.ascontiguousarray(out).view(np.uint8)
         if format in _CORE_READ and not self._transfer_active() and type not in _VIA_FLOAT:
-            return _core_read(ctx, x, y, width, height, format, type, np.uint8)
+            return driver.read_core(x, y, width, height, format, type, np.uint8)
         if format == GL_ALPHA and not self._transfer_active():
             dtype = P._DTYPES[type][0]
-            rgba = _core_read(ctx, x, y, width, height, GL_RGBA, type, dtype)
+            rgba = driver.read_core(x, y, width, height, GL_RGBA, type, dtype)
             return np.ascontiguousarray(rgba.reshape(-1, 4)[:, 3]).view(np.uint8)
         # through RGBA float (read_rgba_pixels): transfer ops, luminance, clamping
-        ub = _core_read(ctx, x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, np.uint8)
+        ub = driver.read_core(x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, np.uint8)
         rgba = ub.reshape(-1, 4).astype(np.float32) * F32(1.0 / 255.0)
         if self._transfer_active():
             rgba = self.apply_transfer(rgba)
@@ -1118,22 +1091,6 @@ _CORE_READ = frozenset((GL_RED, GL_GREEN, GL_BLUE, GL_RGB, GL_RGBA, GL_BGR,
 # types whose conversion from the RGBA8 frame compat Mesa does on the CPU through
 # float (the core profile's reading of them rounds differently)
 _VIA_FLOAT = frozenset((GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_2_10_10_10_REV))
-
-
-def _core_read(ctx, x, y, width, height, format, type, dtype):
-    """Core glReadPixels of window rectangle (x, y, w, h) with a tight PACK
-    store, rows flipped to GL's bottom-first order; a flat array of dtype."""
-    ctx.make_current()
-    fbo = ctx._read_fbo()
-    raw = ctx.raw
-    bpp = P._bytes_per_pixel(format, type)
-    buf = (ctypes.c_ubyte * (width * height * bpp))()
-    raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.glo)
-    raw.glPixelStorei(GL_PACK_ALIGNMENT, 1)
-    raw.glReadPixels(x, ctx.height - y - height, width, height, format, type, buf)
-    raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, ctx.fbo.glo)
-    data = np.frombuffer(buf, np.uint8).reshape(height, width * bpp)[::-1]
-    return np.ascontiguousarray(data).reshape(-1).view(dtype)
 
 
 @functools.lru_cache(maxsize=None)

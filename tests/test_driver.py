@@ -8,10 +8,19 @@ import fixedfunc
 from fixedfunc import driver, state
 from fixedfunc.renderer import Renderer
 
-# The state's modules that talk to the driver.
-SOURCES = [os.path.join(os.path.dirname(state.__file__), name)
-           for name in ("state.py", "drawarrays.py", "dlist.py", "selection.py", "feedback.py",
-                        "raster.py", "texture.py", "queryobj.py")]
+# The state's modules that talk to the driver (and, where a module holds
+# renderer-side code too, the class that is the state's).
+SOURCES = [(name, None) for name in ("state.py", "drawarrays.py", "dlist.py", "selection.py",
+                                     "feedback.py", "raster.py", "texture.py", "queryobj.py")]
+SOURCES.append(("pixelrect.py", "PixelState"))
+
+
+def _tree(name, cls):
+    with open(os.path.join(os.path.dirname(state.__file__), name)) as f:
+        tree = ast.parse(f.read())
+    if cls is None:
+        return tree
+    return next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == cls)
 
 
 def _attributes(tree, base):
@@ -28,10 +37,9 @@ def _loads(tree, name):
             and isinstance(node.ctx, ast.Load)]
 
 
-@pytest.mark.parametrize("source", SOURCES, ids=os.path.basename)
+@pytest.mark.parametrize("source", SOURCES, ids=lambda s: s[0])
 def test_the_state_uses_only_the_driver_interface(source):
-    with open(source) as f:
-        tree = ast.parse(f.read())
+    tree = _tree(*source)
     used = _attributes(tree, "driver")
     driver_locals = [(n.attr, n.lineno) for n in ast.walk(tree)
                      if isinstance(n, ast.Attribute) and isinstance(n.value, ast.Name)
@@ -39,9 +47,12 @@ def test_the_state_uses_only_the_driver_interface(source):
     assert used  # (the scan sees the state's calls)
     outside = sorted({(a, line) for a, line in used + driver_locals
                       if a not in driver.INTERFACE})
-    assert not outside, f"{source} uses what the Driver interface lacks: {outside}"
+    assert not outside, (f"{source} uses what the Driver interface lacks: {outside} "
+                         "(add the operation to driver.Driver)")
     # ...and never the renderer or the context behind it.
-    assert not _loads(tree, "renderer") and not _loads(tree, "context")
+    behind = _loads(tree, "renderer") + _loads(tree, "context")
+    assert not behind, (f"{source} reaches past its driver at lines {behind}: ask "
+                        "state.driver (driver.Driver), not state.renderer or state.context")
 
 
 def test_the_scan_sees_a_call_outside_the_interface():
