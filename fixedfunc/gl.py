@@ -159,7 +159,8 @@ from struct import Struct as _Struct  # noqa: E402
 from struct import error as _StructError  # noqa: E402
 
 from .immediate import pack_record as _rec  # noqa: E402
-from .immediate import pack_normal as _rec_n, pack_vertex2 as _rec_v2, pack_vertex3 as _rec_v3  # noqa: E402
+from .immediate import pack_normal as _rec_n  # noqa: E402
+from .immediate import pack_vertex2 as _rec_v2, pack_vertex3 as _rec_v3  # noqa: E402
 from . import codecache as _codecache  # noqa: E402
 
 # The code of the functions generated below, kept between processes (~30 ms

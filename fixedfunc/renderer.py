@@ -275,11 +275,16 @@ class Renderer(Driver):
             # current values: their varyings differ the same way)
             tex_current = asm.segment_texcoord_current
             sec_current = asm.segment_secondary_current  # (and the secondary color's)
-            runs = [0] + [i for i in range(1, len(current)) if current[i] != current[i - 1]
-                          or material[i] != material[i - 1]
-                          or tex_current[i] != tex_current[i - 1]
-                          or sec_current[i] != sec_current[i - 1]]
-            runs.append(len(current))
+            n = len(current)
+            if n and all(flags.count(flags[0]) == n for flags in (current, material, tex_current,
+                                                           sec_current)):
+                runs = [0, n]  # (one run, found at C speed: a batch's usual case)
+            else:
+                runs = [0] + [i for i in range(1, n) if current[i] != current[i - 1]
+                              or material[i] != material[i - 1]
+                              or tex_current[i] != tex_current[i - 1]
+                              or sec_current[i] != sec_current[i - 1]]
+                runs.append(n)
             self._texture_slots = self._batch_texture_slots()
             for a, b in zip(runs, runs[1:]):
                 # glEdgeFlag: the spec keeps edge flags to polygons, triangles and
