@@ -130,9 +130,6 @@ def outside_clip_volume(positions, vertex_slots, modelviews, projections):
     return outside
 
 
-_CORNERS = ((np.arange(16)[:, None] >> np.arange(4)) & 1).astype(bool)  # (16, 4)
-
-
 def surely_inside(positions, modelviews, projections, ranges=None):
     """True when every vertex is inside the clip volume by
     :func:`outside_clip_volume`'s test, shown without transforming them:
@@ -162,18 +159,18 @@ def surely_inside(positions, modelviews, projections, ranges=None):
         hi = np.maximum.reduceat(pos, at, axis=1)[:, ::2].T
     lo, hi = lo.astype(np.float64), hi.astype(np.float64)
     m = _mvp_transposed(modelviews[0], projections[0])
-    count = len(lo)
     with np.errstate(over="ignore", invalid="ignore"):
-        # (ranges, 16, 4), as one product; the largest of |x|, |y|, |z| by
-        # two maximums (a reduction along an axis of 3 is slow)
-        clip = (np.where(_CORNERS[None], hi[:, None], lo[:, None]).reshape(-1, 4)
-                @ m).reshape(count, 16, 4)
+        # A corner is inside when |c| + err_c < w - err_w for c = x, y, z:
+        # w - c and w + c exceed err_c + err_w.  These six are linear, so
+        # their least values over a box are at its corners: each one's
+        # positive coefficients times lo, its negative ones times hi.  (A
+        # NaN or an infinite bound makes a NaN or -inf: not inside.)
+        w, c = m[:, 3:], m[:, :3]
+        planes = np.concatenate((w - c, w + c), axis=1)  # (4, 6)
+        least = lo @ np.maximum(planes, 0.0) + hi @ np.minimum(planes, 0.0)  # (ranges, 6)
         err = 1e-6 * (np.maximum(np.abs(lo), np.abs(hi)) @ np.abs(m))  # (ranges, 4)
-        size = np.abs(clip)
-        largest = np.maximum(np.maximum(size[..., 0] + err[:, None, 0],
-                                        size[..., 1] + err[:, None, 1]),
-                             size[..., 2] + err[:, None, 2])
-        inside = (largest < clip[..., 3] - err[:, None, 3]).all(axis=1)
+        margin = err[:, :3] + err[:, 3:]
+        inside = ((least[:, :3] > margin) & (least[:, 3:] > margin)).all(axis=1)
     return bool(inside[0]) if ranges is None else inside
 
 
