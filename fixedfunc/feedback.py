@@ -21,7 +21,7 @@ from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 from .constants import (
     GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE, GL_4D_COLOR_TEXTURE, GL_BITMAP_TOKEN,
     GL_COPY_PIXEL_TOKEN, GL_DRAW_PIXEL_TOKEN, GL_FEEDBACK, GL_LINE_RESET_TOKEN, GL_LINE_TOKEN,
-    GL_PASS_THROUGH_TOKEN, GL_POINT_TOKEN, GL_POLYGON_TOKEN,
+    GL_PASS_THROUGH_TOKEN, GL_POINTS, GL_POINT_TOKEN, GL_POLYGON_TOKEN,
 )
 
 _F = np.float32
@@ -132,8 +132,6 @@ def _vertex_outputs(r, cls, source, slots, slot_serial):
     """(colors, texcoords or None), (n, 4) float32 each: the vertex stage's
     color and unit-0 texture coordinate outputs for every vertex of
     ``source``, by transform feedback of the program the draw would use."""
-    import moderngl
-
     from .program import Program
     from .renderer import _TEXCOORD_COLUMNS
     from .vertexdata import interleave
@@ -164,7 +162,7 @@ def _vertex_outputs(r, cls, source, slots, slot_serial):
     try:
         r._upload(prog, key, 0)
         r._constants(prog, columns.keys())
-        vao.transform(out, mode=moderngl.POINTS, vertices=n)
+        vao.transform(out, mode=GL_POINTS, vertices=n)
         values = np.frombuffer(out.read(), np.float32)[:n * 4 * len(varyings)]
     finally:
         vao.release()

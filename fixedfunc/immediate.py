@@ -135,7 +135,7 @@ def _copied(mode, n):
         return min(n, 1)
     if mode in (GL_TRIANGLE_STRIP, GL_QUAD_STRIP):
         return n if n <= 1 else 2 + n % 2
-    return min(n, 2)  # GL_LINE_LOOP, GL_TRIANGLE_FAN, GL_POLYGON: the first and the last
+    return min(n, 2)  # loops, fans, polygons: the first and the last
 
 
 def _gap_summary(stream, start, end, records=None):

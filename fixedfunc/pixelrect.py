@@ -879,7 +879,7 @@ class PixelDrawer:
             raw.glStencilFuncSeparate(GL_FRONT_AND_BACK, GL_ALWAYS, 0 if bit == 0 else 0xFF, 0xFF)
             raw.glStencilMaskSeparate(GL_FRONT_AND_BACK, write)
             program["u_bit"].value = bit
-            vao.render(4, vertices=6)
+            vao.render(GL_TRIANGLES, vertices=6)
         renderer.draws += 1
         renderer.invalidate()  # (the raster state is set again at the next draw)
 
@@ -906,7 +906,7 @@ class PixelDrawer:
         self._upload(width, height, intformat, depth_core)
         raw.glStencilFuncSeparate(GL_FRONT_AND_BACK, GL_ALWAYS, 0, 0xFF)
         raw.glStencilMaskSeparate(GL_FRONT_AND_BACK, mask)
-        vao.render(4, vertices=6)
+        vao.render(GL_TRIANGLES, vertices=6)
         # then each bit of the stencil
         raw.glDepthMask(0)
         program, vao = self.stencil_program()
@@ -917,7 +917,7 @@ class PixelDrawer:
             raw.glStencilFuncSeparate(GL_FRONT_AND_BACK, GL_ALWAYS, 0xFF, 0xFF)
             raw.glStencilMaskSeparate(GL_FRONT_AND_BACK, mask & bit)
             program["u_bit"].value = bit
-            vao.render(4, vertices=6)
+            vao.render(GL_TRIANGLES, vertices=6)
         renderer.draws += 1
         renderer.invalidate()
 

@@ -31,8 +31,8 @@ from .vertexdata import StreamSource, facing_runs
 from .constants import (
     GL_BACK, GL_BLEND, GL_CCW, GL_COLOR_BUFFER_BIT, GL_COLOR_MATERIAL, GL_CULL_FACE,
     GL_DEPTH_BUFFER_BIT, GL_DEPTH_TEST, GL_FILL, GL_FRONT, GL_FRONT_AND_BACK, GL_LIGHTING,
-    GL_LINE_SMOOTH, GL_NEAREST, GL_NEGATIVE_ONE_TO_ONE, GL_POLYGON_OFFSET_FILL, GL_PROGRAM_POINT_SIZE,
-    GL_STENCIL_BUFFER_BIT, GL_UPPER_LEFT,
+    GL_LINE_SMOOTH, GL_NEAREST, GL_NEGATIVE_ONE_TO_ONE, GL_POINTS, GL_POLYGON_OFFSET_FILL,
+    GL_PROGRAM_POINT_SIZE, GL_STENCIL_BUFFER_BIT, GL_UPPER_LEFT,
 )
 
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2}
@@ -998,7 +998,7 @@ class Renderer(Driver):
                     fragment_shader="#version 330\nout vec4 c;\n"
                                     "void main() { c = vec4(0.0); }\n")
                 self._rebind_draw = (prog, self.mgl.vertex_array(prog, []))
-            self._rebind_draw[1].render(0, vertices=1)  # (GL_POINTS, outside the volume)
+            self._rebind_draw[1].render(GL_POINTS, vertices=1)  # (outside the volume)
         self._offset_drawn = offset
         self._aaline_chain = self._aaline_chain or smooth
 

@@ -19,8 +19,8 @@ PACKAGE = pathlib.Path(constants.__file__).parent
 SOURCE = {"constants.py", "_enums.py"}
 GL_NAME = re.compile(r"^_?(GL_[A-Za-z0-9_]+?)_?$")
 # 4+ hex digits (0x0B50, 0x8D40): how enums are written; 0xFF, 0x100 are masks and sizes.
-ENUM_VALUES = {int(v) for v in list(constants.CONSTANTS.values())
-               + list(constants.INTERNAL_CONSTANTS.values())}
+ENUMS = {**constants.CONSTANTS, **constants.INTERNAL_CONSTANTS}
+ENUM_VALUES = set(map(int, ENUMS.values()))
 # Integer masks (GL_ALL_ATTRIB_BITS is 0xFFFFFFFF too): numbers wherever they are.
 MASKS = {0xFFFF, 0xFFFFFFFF}
 # Hex literals that are numbers, not enums, though an enum has the value: (file, value): why.
@@ -72,16 +72,28 @@ def scan(source, filename="<module>"):
             for name in names:
                 if (filename, name) not in OWN_NAMES:
                     found.append((node.lineno, f"binds {name}"))
-    for tok in tokenize.generate_tokens(io.StringIO(source).readline):
-        if tok.type == tokenize.NUMBER and tok.string[:2].lower() == "0x" and len(tok.string) >= 6:
-            value = int(tok.string, 16)
+    tokens = list(tokenize.generate_tokens(io.StringIO(source).readline))
+    comments = {tok.start[0]: tok.string for tok in tokens if tok.type == tokenize.COMMENT}
+    for tok in tokens:
+        if tok.type != tokenize.NUMBER or not re.fullmatch(r"0[xX][0-9a-fA-F]+|\d+", tok.string):
+            continue
+        value = int(tok.string, 0)
+        if tok.string[:2].lower() == "0x" and len(tok.string) >= 6:
             if value in ENUM_VALUES and value not in MASKS and (filename, value) not in NOT_ENUMS:
                 found.append((tok.start[0], f"hex literal {tok.string}"))
+        elif any(ENUMS.get(name) == value for name in
+                 re.findall(r"GL_\w+", comments.get(tok.start[0], ""))):
+            # a bare number its comment names: mode == 4  # GL_TRIANGLES
+            found.append((tok.start[0], f"number {tok.string} named in its comment"))
     return found
 
 
 def _modules():
-    return sorted(p for p in PACKAGE.glob("*.py") if p.name not in SOURCE)
+    """fixedfunc/*.py, and benchmarks/ and tools/ (gen_enums.py is the table's source)."""
+    root = PACKAGE.parent
+    return sorted([p for p in PACKAGE.glob("*.py") if p.name not in SOURCE]
+                  + list((root / "benchmarks").rglob("*.py"))
+                  + [p for p in (root / "tools").glob("*.py") if p.name != "gen_enums.py"])
 
 
 def test_no_module_declares_or_spells_an_enum():
@@ -97,14 +109,16 @@ def test_the_scan_catches_what_it_is_for():
            "_GL_FOG = int(C['GL_FOG'])\n"
            "def f(r):\n"
            "    r.enable(0x0C11, 0x8D40)\n"
-           "from .buffers import GL_ARRAY_BUFFER, BufferObjects\n")
+           "from .buffers import GL_ARRAY_BUFFER, BufferObjects\n"
+           "strip = mode in (4, 5)  # GL_TRIANGLES, GL_TRIANGLE_STRIP\n")
     # lines 1 and 2 twice each: the binding and its hex values
-    assert sorted(line for line, _ in scan(bad)) == [1, 1, 2, 2, 2, 2, 3, 5, 5, 6]
+    assert sorted(line for line, _ in scan(bad)) == [1, 1, 2, 2, 2, 2, 3, 5, 5, 6, 7, 7]
     good = ("from .constants import GL_LIGHTING, GL_FRAMEBUFFER\n"
             "from .errors import GL_INVALID_ENUM\n"
             "MASK = 0xFF\n"
             "def f(r):\n"
-            "    r.enable(GL_LIGHTING, 0x1234)\n")
+            "    r.enable(GL_LIGHTING, 0x1234)\n"
+            "    return min(n, 2)  # loops: the first and the last\n")
     assert scan(good) == []
 
 
@@ -118,6 +132,9 @@ def test_internal_names_are_pyopengls_and_not_exported():
         module = importlib.import_module(gen_enums.INTERNAL_MODULES.get(name, "OpenGL.GL"))
         assert int(getattr(module, name)) == value, name
         assert getattr(constants, name) is value and repr(value) == name
+    # and each is used (the table holds what fixedfunc needs, no more)
+    text = "\n".join(p.read_text() for p in _modules())
+    assert not [name for name in internal if not re.search(rf"\b{name}\b", text)]
 
 
 def test_generated_table_is_current():
