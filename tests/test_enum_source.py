@@ -1,9 +1,11 @@
-"""One enum source (issue 14): every GL enum fixedfunc/ uses comes from
-fixedfunc/constants.py (its generated tables, fixedfunc/_enums.py).  No module
-binds a GL_ name of its own (``GL_FOO = 0x1234``, ``GL_FOO = int(C["GL_FOO"])``)
-and no known enum value is written as a hex literal; the internal GL 3+ names
-carry PyOpenGL's values and stay out of fixedfunc.gl's surface.  A static scan:
-no context, no rendering."""
+"""One enum source (issue 14): every GL enum fixedfunc/ (and benchmarks/, tools/)
+uses comes from fixedfunc/constants.py (its generated tables, fixedfunc/_enums.py).
+No module binds a GL_ name of its own (``GL_FOO = 0x1234``, ``GL_FOO =
+int(C["GL_FOO"])``) or imports one from another module than constants (errors.py
+for the error codes), no known enum value is written as a hex literal, and no
+number stands for the enum its comment names; the internal GL 3+ names carry
+PyOpenGL's values, are all used, and stay out of fixedfunc.gl's surface.  A static
+scan: no context, no rendering."""
 import ast
 import importlib
 import io
@@ -39,7 +41,8 @@ OWN_NAMES = {
 
 
 def _literal_ints(node):
-    """The ints a literal value holds (a number, a tuple of them, range(...)), or None."""
+    """The ints a literal value holds (a number, a tuple of them; range(...) and
+    int(...) count as one), or None."""
     if isinstance(node, ast.Constant) and type(node.value) is int:
         return [node.value]
     if isinstance(node, ast.Tuple) and node.elts and all(_literal_ints(e) for e in node.elts):
@@ -52,8 +55,8 @@ def _literal_ints(node):
 
 def scan(source, filename="<module>"):
     """The enum re-declarations, enums imported from another module than
-    constants (errors.py's codes excepted) and hex enum literals in
-    ``source``: (line, what)."""
+    constants (errors.py's codes excepted), hex enum literals and numbers
+    their comment names in ``source``: (line, what)."""
     found = []
     for node in ast.walk(ast.parse(source)):
         if isinstance(node, ast.ImportFrom) and node.level == 1 \
@@ -133,8 +136,8 @@ def test_internal_names_are_pyopengls_and_not_exported():
         assert int(getattr(module, name)) == value, name
         assert getattr(constants, name) is value and repr(value) == name
     # and each is used (the table holds what fixedfunc needs, no more)
-    text = "\n".join(p.read_text() for p in _modules())
-    assert not [name for name in internal if not re.search(rf"\b{name}\b", text)]
+    used = {word for p in _modules() for word in re.findall(r"\bGL_\w+", p.read_text())}
+    assert not set(internal) - used
 
 
 def test_generated_table_is_current():
