@@ -502,10 +502,11 @@ class Assembler:
         if (self.flushed or self._fmt_record * RECORD != len(self.stream)
                 or self._fmt_segment != len(self.segments)):
             self.sync_format()  # (else the model is up to date: between list calls)
-        if not self.fmt & bit:
-            if self._count() > 8 and self.fmt:
-                self.fmt = 0
-            self.fmt |= bit
+        fmt = self.fmt
+        if not fmt & bit:
+            if fmt and (self.fmt_count if self._fmt_pending is None else self._count()) > 8:
+                fmt = 0
+            self.fmt = fmt | bit
             self.fmt_count, self._fmt_pending = 0, None
 
     def _count(self):

@@ -6,6 +6,7 @@ Where Mesa precomputes a value on the CPU (normalized light directions, the
 infinite half vector, cos(cutoff)), so does this module, the same way.
 """
 import functools
+import itertools
 import operator
 import struct
 
@@ -93,7 +94,7 @@ def slot_matrices(modelviews, projections, max_slots, lighting):
     else:
         mvs = [matrix.snapshot(m) for m in modelviews]
     first = projections[0]
-    if len(set(map(id, projections))) == 1:  # (usually: one projection for all)
+    if all(map(operator.is_, projections, itertools.repeat(first))):  # (usually: one for all)
         ps = [matrix.snapshot(first)]
     else:
         ps = [matrix.snapshot(m) for m in projections]
