@@ -378,7 +378,7 @@ class Renderer(Driver):
                     lt = s.lighting
                     if self._mat_snap_for != lt.material_serial:
                         front, back = lt.materials
-                        self._mat_snap = tuple(front.props) + tuple(back.props)
+                        self._mat_snap = front.props + back.props  # (a new list, never changed)
                         self._mat_snap_for = lt.material_serial
                     material = self._mat_snap
                     # (whether glColor came since a glPopAttrib, shininess[2],
@@ -415,7 +415,7 @@ class Renderer(Driver):
             lt = s.lighting
             if self._mat_snap_for != lt.material_serial:
                 front, back = lt.materials
-                self._mat_snap = tuple(front.props) + tuple(back.props)
+                self._mat_snap = front.props + back.props  # (a new list, never changed)
                 self._mat_snap_for = lt.material_serial
             material = self._mat_snap
             # (the shininess shapes the program: materials.shininess_is_zero;
@@ -528,7 +528,7 @@ class Renderer(Driver):
                         column[:, 3] = 1.0
                         column[:, :1] = values
                     columns.append(column)
-            if tuple(lt.materials[0].props) + tuple(lt.materials[1].props) != first:
+            if lt.materials[0].props + lt.materials[1].props != first:
                 # The material of the instances, not the one current now: the
                 # uniforms (and the key: shininess) take the first instance's.
                 from .lighting import Material

@@ -112,8 +112,9 @@ def _normals_bytes(mvs, mv_bytes):
     """u_normal[] packed: at once where every slot's modelview has the same
     upper 3x3 bits and analysis (objects placed by glTranslate alone)."""
     first = mvs[0]
-    if first.type in _AFFINE and len(set(map(_KIND, mvs))) == 1 \
-            and list(map(_INV, mvs)).count(None) == len(mvs):
+    k = len(mvs)
+    if first.type in _AFFINE and list(map(_INV, mvs)).count(None) == k \
+            and list(map(_KIND, mvs)).count(_KIND(first)) == k:
         rows = np.frombuffer(mv_bytes, np.uint32).reshape(len(mvs), 16)[:, :11]
         if (rows == rows[0]).all():
             return normal_bytes(first, mv_bytes, 0) * len(mvs)
@@ -151,8 +152,7 @@ def _products(ps, mvs, mv_bytes):
     full = three + terms[3]
     if len(ps) == 1:
         p_flags = ps[0].flags
-        flags = set(map(_FLAGS, mvs))
-        if not (p_flags | functools.reduce(operator.or_, flags)) & matrix.NOT_3D:
+        if not (p_flags | functools.reduce(operator.or_, map(_FLAGS, mvs))) & matrix.NOT_3D:
             affine = (True,)  # (all: no flag of any outside 3D)
         else:
             affine = [not (p_flags | m.flags) & matrix.NOT_3D for m in mvs]
