@@ -271,6 +271,7 @@ class Context:
         """moderngl is about to be used: fixedfunc's pending drawing first."""
         self.make_current()
         self.renderer.flush()
+        self.renderer.modern_state()
 
     def _after_modern(self):
         """moderngl may have changed any GL state: set it all before the next draw."""
@@ -563,6 +564,7 @@ class EmbeddedContext(Context):
     def _hand_back(self, fbo):
         """The GL state to its owner: lower-left clip control, its framebuffer."""
         self.raw.glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE)
+        self.renderer.modern_state()
         if fbo is not None:
             fbo.use()
         self.renderer.stale = True

@@ -52,7 +52,7 @@ from .constants import (
     GL_VERTEX_SHADER,
 )
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
-from .program import ATTRIBUTES, ProgramBase, compose, resolve_includes
+from .program import ATTRIBUTES, PRECISE, ProgramBase, compose, resolve_includes
 
 MAX_VERTEX_ATTRIBS = 16
 
@@ -522,7 +522,7 @@ def _expand(text):
 
 def variant_source(translation, defines, exact=False):
     """The translation's full source for a variant's #define block."""
-    ext = "#extension GL_ARB_gpu_shader5 : enable\n" if exact else ""
+    ext = PRECISE if exact else ""
     return ("#version 330 core\n" + ext + "#define FF_MATRIX_SLOTS 1\n" + defines + "\n"
             + _expand(translation.text))
 

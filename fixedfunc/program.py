@@ -149,6 +149,8 @@ def _material_source(face, prop, lighting, phong):
         if phong:
             slot = PHONG_MATERIALS + _vertex_materials(lighting).index(index)
             name = f"ff_in.phong[{slot}]"
+            if prop == 4:  # (interpolated: it may round past 128, ff_lit)
+                return f"clamp({name}.x, -128.0, 128.0)"
         else:
             name = f"a_mat{index}"
         return name + (".x" if prop == 4 else "")
@@ -211,6 +213,11 @@ def defines(key):
         lines.append("#define FF_PRODUCTS " + ", ".join(
             "true" if _material_source(face, prop, lt, key.phong).startswith("u_mat")
             else "false" for face in (0, 1) for prop in (1, 2, 3)))
+        # (the scene colors formed on the CPU: emission and ambient from
+        # uniforms, lighting_pars.glsl ff_scene_color)
+        lines.append("#define FF_SCENE_COLORS " + ", ".join(
+            "true" if all(_material_source(face, prop, lt, key.phong).startswith("u_mat")
+                          for prop in (0, 1)) else "false" for face in (0, 1)))
     if key.texture is not None:
         if lt is None and texture_program.needs_eye(key.texture):
             lines.append(f"#define FF_NORMALS {key.texture.normals}")
@@ -312,23 +319,27 @@ def resolve_includes(name, _stack=()):
     return _INCLUDE.sub(expand, text)
 
 
+# GLSL's `precise` for the stages that want exact arithmetic (FF_PRECISE).
+PRECISE = ("#extension GL_ARB_gpu_shader5 : enable\n"
+           "#ifdef GL_ARB_gpu_shader5\n#define FF_PRECISE precise\n#endif\n")
+
+
 def compose(key, matrix_slots=1):
     """GLSL sources (vertex, geometry or None, fragment) for ``key``.
 
     ``matrix_slots`` is a property of the context (how many matrices one
     draw can use), not of the state, so it is not part of the key.
     """
-    # Points compute where they land, and the unfilled pass clips polygons
-    # as Mesa does, with exact float arithmetic, which needs GLSL's `precise`
-    # (point_pars_vertex.glsl, unfilled_clip.glsl); where the extension is
-    # missing they still compile, without the guarantee.
+    # Points compute where they land, the unfilled pass clips polygons and
+    # the clip distances and the line stipple's pieces are formed as Mesa
+    # does, with exact float arithmetic, and the vertex colors are clamped
+    # as llvmpipe clamps (common.glsl ff_clamp_color): that needs GLSL's
+    # `precise` (FF_PRECISE); where the extension is missing they still
+    # compile, without the guarantee.
     feature_gs = None if key.unfilled else next(
         (chunk for field, f in FEATURES.items() if getattr(key, field)
          for chunk in (f.geometry(getattr(key, field), key),) if chunk), None)
-    exact = key.points or key.unfilled or key.clip_planes  # (clip.py: distances as in C)
-    exact = exact or feature_gs  # (the line stipple's pieces, as in C)
-    extensions = "#extension GL_ARB_gpu_shader5 : enable\n" if exact else ""
-    head = (f"#version 330 core\n{extensions}#define FF_MATRIX_SLOTS {int(matrix_slots)}\n"
+    head = (f"#version 330 core\n{PRECISE}#define FF_MATRIX_SLOTS {int(matrix_slots)}\n"
             + defines(key) + "\n")
     vs = head + resolve_includes("ff_vertex")
     gs = None

@@ -34,6 +34,7 @@ from .constants import (
     GL_LINE_SMOOTH, GL_NEAREST, GL_NEGATIVE_ONE_TO_ONE, GL_POINTS, GL_POLYGON_OFFSET_FILL,
     GL_PROGRAM_POINT_SIZE, GL_STENCIL_BUFFER_BIT, GL_UPPER_LEFT,
 )
+GL_PRIMITIVE_RESTART = 0x8F9D  # (GL 3.1: not in constants' table)
 
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2}
 _FILLED = (GL_FILL, GL_FILL)
@@ -165,6 +166,24 @@ class Renderer(Driver):
     def _init_gl(self):
         # Points take their size from glPointSize, as in GL 1.x.
         self.raw.glDisable(GL_PROGRAM_POINT_SIZE)
+        # moderngl turns primitive restart on when it makes a context; no
+        # index list of fixedfunc holds the restart index, and while it is on
+        # llvmpipe's draw module reads every index of a draw looking for it
+        # (draw_pt_arrays_restart: ~2% of a large display list's frame).  Off
+        # for fixedfunc's draws, as moderngl had it for moderngl's code
+        # (modern_state).
+        if self.primitive_restart is None:
+            self.primitive_restart = bool(self.raw.glIsEnabled(GL_PRIMITIVE_RESTART))
+        self.raw.glDisable(GL_PRIMITIVE_RESTART)
+
+    primitive_restart = None  # (whether moderngl had it on)
+
+    def modern_state(self):
+        """Put back what fixedfunc's draws change of the state moderngl's
+        code relies on (before moderngl code runs, or the state goes back to
+        its owner); the next draw sets fixedfunc's again (invalidate)."""
+        if self.primitive_restart:
+            self.raw.glEnable(GL_PRIMITIVE_RESTART)
 
     def invalidate(self):
         """Forget what GL state was applied; the next draw sets it all."""
@@ -893,8 +912,10 @@ class Renderer(Driver):
             serial = ("products", lt.serial, lt.material_serial)
             if self._products_for != serial:
                 self._products = uniforms.light_products(lt)
+                self._scene_colors = uniforms.scene_colors(lt)
                 self._products_for = serial
             program.set("u_light_product", serial, self._products)
+            program.set("u_scene_color", serial, self._scene_colors)
         if key.points:
             native = self._point_viewport()
             if self._point_for != (s.viewport, s.point_size_int, native):

@@ -258,6 +258,16 @@ def light_products(lt):
     return (mats[:, :, None, :] * lights.transpose(1, 0, 2)[None]).tobytes()  # (2, 3, 8, 4)
 
 
+def scene_colors(lt):
+    """u_scene_color: each face's emission plus the light model's ambient
+    times the material's, as Mesa's state tracker forms them on the CPU
+    (prog_statevars.c STATE_LIGHTMODEL_SCENECOLOR: a GLfloat product, then
+    a GLfloat sum; lighting_pars.glsl ff_scene_color)."""
+    model = np.array(lt.model_ambient, np.float32)
+    mats = np.array([[m.props[AMBIENT], m.props[EMISSION]] for m in lt.materials], np.float32)
+    return (model * mats[:, 0] + mats[:, 1]).tobytes()  # (2, 4); w unused
+
+
 def material_values(lt):
     """The front and back material uniforms, as bytes by name."""
     mats = lt.materials

@@ -129,6 +129,18 @@ struct FFVertexValues {
 // color comes from the lighting equation, e.g. an overflowing specular
 // power (+inf) times a zero specular product, or from glColor itself.
 // Phong shading clamps its per-fragment colors the same way.
+// max(min(c, 1), 0) is that clamp on llvmpipe (its min() returns the other
+// operand for a NaN), in 8 operations where picking out the NaNs takes 16;
+// `precise` keeps the compiler from folding it into a saturate, which makes
+// a NaN 0.0.  FF_PRECISE is `precise` where the stage enables
+// GL_ARB_gpu_shader5 (program.compose; a user's shader may not).
+#ifdef FF_PRECISE
+vec4 ff_clamp_color(vec4 c) {
+    FF_PRECISE vec4 clamped = max(min(c, 1.0), 0.0);
+    return clamped;
+}
+#else
 vec4 ff_clamp_color(vec4 c) {
     return mix(clamp(c, 0.0, 1.0), vec4(1.0), isnan(c));
 }
+#endif

@@ -78,10 +78,11 @@ vec4 ff_front_secondary;
 vec4 ff_back_primary;
 vec4 ff_back_secondary;
 
-// Mesa's LIT: (1, max(n.l, 0), n.l > 0 ? max(n.h, 0)^clamp(s, -128, 128) : 0).
-vec3 ff_lit(float n_dot_l, float n_dot_h, float shininess) {
-    float specular = n_dot_l > 0.0
-        ? pow(max(n_dot_h, 0.0), clamp(shininess, -128.0, 128.0)) : 0.0;
+// Mesa's LIT: (1, max(n.l, 0), n.l > 0 ? max(n.h, 0)^clamp(s, -128, 128) : 0),
+// the exponent clamped by the caller where it can be out of that range (a
+// material's shininess is in [0, 128]: glMaterial refuses others).
+vec3 ff_lit(float n_dot_l, float n_dot_h, float exponent) {
+    float specular = n_dot_l > 0.0 ? pow(max(n_dot_h, 0.0), exponent) : 0.0;
     return vec3(1.0, max(n_dot_l, 0.0), specular);
 }
 
@@ -104,7 +105,7 @@ vec3 ff_face(int face, FFMaterial m, int i, float n_dot_l, float n_dot_h, bool h
     // No specular exponent: Mesa skips the half vector.  Attenuated lights
     // still go through LIT, with n.l standing in for n.h and the exponent.
     if (has_att)
-        lit = ff_lit(n_dot_l, n_dot_l, n_dot_l);
+        lit = ff_lit(n_dot_l, n_dot_l, clamp(n_dot_l, -128.0, 128.0));
     else
         lit = vec3(1.0, max(n_dot_l, 0.0), n_dot_l > 0.0 ? 1.0 : 0.0);
 #else
@@ -175,13 +176,23 @@ void ff_light(int i, bool directional, bool spot, bool attenuated,
 #endif
 }
 
+// e + a * a_cs, the color with no lights at all (Mesa's scene color): formed
+// once on the CPU (uniforms.scene_colors, STATE_LIGHTMODEL_SCENECOLOR's
+// GLfloat arithmetic) where the face's emission and ambient are uniforms
+// (FF_SCENE_COLORS, program.defines), else here.
+uniform vec4 u_scene_color[2];
+const bool ff_scene_colors[2] = bool[2](FF_SCENE_COLORS);
+
+vec3 ff_scene_color(int face, FFMaterial m) {
+    return ff_scene_colors[face] ? u_scene_color[face].rgb
+                                 : m.emission.rgb + u_scene_ambient.rgb * m.ambient.rgb;
+}
+
 void ff_lighting(vec3 eye, vec3 n, FFMaterial front, FFMaterial back) {
-    // e + a * a_cs, with the diffuse alpha: the color with no lights at all.
-    ff_front_primary = vec4(front.emission.rgb + u_scene_ambient.rgb * front.ambient.rgb,
-                            front.diffuse.a);
+    // The scene color, with the diffuse alpha.
+    ff_front_primary = vec4(ff_scene_color(0, front), front.diffuse.a);
     ff_front_secondary = vec4(0.0, 0.0, 0.0, 1.0);
-    ff_back_primary = vec4(back.emission.rgb + u_scene_ambient.rgb * back.ambient.rgb,
-                           back.diffuse.a);
+    ff_back_primary = vec4(ff_scene_color(1, back), back.diffuse.a);
     ff_back_secondary = vec4(0.0, 0.0, 0.0, 1.0);
     FF_LIGHTS
 }
