@@ -798,7 +798,7 @@ class Linked:
         return found
 
     def _build(self, key):
-        from .program import defines as ff_defines, make_key
+        from .program import FRAGMENT, make_key, stage_defines
         if key is None:
             key = make_key(False)
         vkey = self.variant_key(key)
@@ -806,8 +806,8 @@ class Linked:
         slots = self.glsl.state.renderer.programs.matrix_slots
         gs_text = None
         if self.vs is None:
-            vs_text, gs_text, _ = compose(key, slots)  # (defines(key) carries FF_TWO_SIDE)
-            head = ff_defines(key)
+            vs_text, gs_text, _ = compose(key, slots)  # (the defines carry FF_TWO_SIDE)
+            head = stage_defines(key)[FRAGMENT]
             # (the user's fragment shader reads its inputs as they come: no
             # divide by the line stipple's 1/w, rasterization.py)
             from .rasterization import MANUAL_PERSPECTIVE

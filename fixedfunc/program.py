@@ -8,8 +8,9 @@ cannot matter in a state are zeroed by :func:`make_key`, so equivalent states
 share a program (the approach of Mesa's ffvertex_prog.c).
 
 GLSL comes from the chunks in ``shaders/`` (shipped as ``fixedfunc.shaders``):
-a template per stage that is mostly ``#include <chunk>`` lines, preceded by a
-``#define`` block generated from the key, one line per feature.
+a template per stage that is mostly ``#include <chunk>`` lines, preceded by
+the stage's ``#define`` block generated from the key, one line per feature
+(stage_defines).
 """
 import os
 import re
@@ -72,7 +73,8 @@ FEATURES = {}  # field -> Feature
 def register_feature(feature):
     FEATURES[feature.field] = feature
 
-# lights: (GL light number, directional, spot, attenuated) per enabled light.
+# lights: (GL light number, directional, spot, attenuated) per enabled light
+# (the FF_LIGHTS* masks of lighting_pars.glsl's light loop).
 # color_material / vertex_material: bitmasks of (face * 5 + property) taken
 # from the current color / from per-vertex glMaterial calls.  normals: 0 as
 # given, 1 GL_RESCALE_NORMAL, 2 GL_NORMALIZE.  shininess_zero: no specular
@@ -157,77 +159,112 @@ def _material_source(face, prop, lighting, phong):
     return _UNIFORM_MATERIAL[prop].format(f=face)
 
 
+VERTEX, GEOMETRY, FRAGMENT = "vertex", "geometry", "fragment"
+STAGES = (VERTEX, GEOMETRY, FRAGMENT)
+_TEXTURE_LAYOUT = ("#define FF_TEXCOORDS ", "#define FF_TEXCOORD_FLAT ", "#define FF_TEXSLOTS ")
+
+
+def stage_defines(key):
+    """The #define block of each stage for ``key``, {stage: text}: one line
+    per feature that is on, in the stages that read it, as three.js gives
+    each stage its own prefix (WebGLProgram's prefixVertex, prefixFragment).
+    What the FFVertex block between the stages carries and what every stage
+    tests (the shade model, the unfilled mode, two-sided lighting, Phong's
+    varyings, the texture coordinates' layout, the features' lines) goes to
+    all three; the lighting equation's lines go to the stage that evaluates
+    it (the vertex stage, the fragment stage under Phong shading)."""
+    entries = _define_lines(key)
+    return {stage: "\n".join(line for line, stages in entries if stage in stages)
+            for stage in STAGES}
+
+
 def defines(key):
-    """The #define block for ``key``: one line per feature that is on."""
-    lines = []
+    """Every stage's lines for ``key``, each once (stage_defines)."""
+    return "\n".join(line for line, _ in _define_lines(key))
+
+
+def _define_lines(key):
+    """[(line, stages)] for ``key``, in order."""
+    entries = []
+
+    def add(line, *stages):
+        entries.append((line, stages or STAGES))
+
     if key.flat:
-        lines.append("#define FF_FLAT 1")
+        add("#define FF_FLAT 1")
     if key.unfilled:
-        lines.append("#define FF_MODE_LINE 1")
-        lines.append("#define FF_MODE_POINT 2")
-        lines.append("#define FF_UNFILLED " + ("1" if key.unfilled == GL_LINE else "2"))
+        add("#define FF_MODE_LINE 1")
+        add("#define FF_MODE_POINT 2")
+        add("#define FF_UNFILLED " + ("1" if key.unfilled == GL_LINE else "2"))
     if key.points:
-        lines.append("#define FF_POINTS 1")
+        add("#define FF_POINTS 1")
     if key.palette:
-        lines.append("#define FF_PALETTE 1")
+        add("#define FF_PALETTE 1")
     if key.palette == 2:  # (instances, one slot each: renderer.draw_list)
-        lines.append("#define FF_INSTANCED 1")
+        add("#define FF_INSTANCED 1")
     if key.color_current:
-        lines.append("#define FF_COLOR_CURRENT 1")
+        add("#define FF_COLOR_CURRENT 1")
     lt = key.lighting
     if lt is not None:
-        lines.append("#define FF_LIGHTING 1")
-        calls = " ".join(
-            f"ff_light({i}, {'true' if d else 'false'}, {'true' if sp else 'false'}, "
-            f"{'true' if at else 'false'}, eye, n, front, back);"
-            for i, d, sp, at in lt.lights)
-        lines.append("#define FF_LIGHTS " + calls)
-        if lt.local_viewer:
-            lines.append("#define FF_LOCAL_VIEWER 1")
+        lit = FRAGMENT if key.phong else VERTEX  # (the stage evaluating the equation)
+        add("#define FF_LIGHTING 1", VERTEX)
+        add(f"#define FF_NORMALS {lt.normals}", VERTEX)
         if lt.two_side:
-            lines.append("#define FF_TWO_SIDE 1")
+            add("#define FF_TWO_SIDE 1")
         if lt.separate_specular:
-            lines.append("#define FF_SEPARATE_SPECULAR 1")
-        if lt.shininess_zero:
-            lines.append("#define FF_SHININESS_ZERO 1")
-        if lt.object_space:
-            lines.append("#define FF_OBJECT_SPACE 1")
-            if not key.palette and not key.phong:  # (renderer._upload: u_light_object)
-                lines.append("#define FF_OBJECT_LIGHTS 1")
+            add("#define FF_SEPARATE_SPECULAR 1")
         if lt.vertex_material:
-            lines.append("#define FF_VERTEX_MATERIAL 1")
-        lines.append(f"#define FF_NORMALS {lt.normals}")
+            add("#define FF_VERTEX_MATERIAL 1", VERTEX)
         if key.phong:
             materials = _vertex_materials(lt)
-            lines.append("#define FF_PHONG 1")
-            lines.append(f"#define FF_PHONG_VARYINGS {PHONG_MATERIALS + len(materials)}")
-            lines.append("#define FF_PHONG_MATERIALS " + " ".join(
+            add("#define FF_PHONG 1")
+            add(f"#define FF_PHONG_VARYINGS {PHONG_MATERIALS + len(materials)}")
+            add("#define FF_PHONG_MATERIALS " + " ".join(
                 f"ff_out.phong[{PHONG_MATERIALS + k}] = a_mat{i};"
-                for k, i in enumerate(materials)))
+                for k, i in enumerate(materials)), VERTEX)
+        # The enabled lights and those directional, spots and attenuated, as
+        # bit masks (lighting_pars.glsl ff_lighting): FF_LIGHTS is what says
+        # that a stage evaluates the equation.
+        for name, field in (("", None), ("_DIRECTIONAL", 1), ("_SPOT", 2), ("_ATTENUATED", 3)):
+            mask = sum(1 << light[0] for light in lt.lights if field is None or light[field])
+            add(f"#define FF_LIGHTS{name} 0x{mask:02x}", lit)
+        if lt.local_viewer:
+            add("#define FF_LOCAL_VIEWER 1", lit)
+        if lt.shininess_zero:
+            add("#define FF_SHININESS_ZERO 1", lit)
+        if lt.object_space:  # (never under Phong: statekey.lighting_key)
+            add("#define FF_OBJECT_SPACE 1", VERTEX)
+            if not key.palette and not key.phong:  # (renderer._upload: u_light_object)
+                add("#define FF_OBJECT_LIGHTS 1", VERTEX)
         for face, face_name in ((0, "FRONT"), (1, "BACK")):
             for prop, prop_name in enumerate(MATERIAL_PROPERTIES):
-                lines.append(f"#define FF_{face_name}_{prop_name} "
-                             + _material_source(face, prop, lt, key.phong))
+                add(f"#define FF_{face_name}_{prop_name} "
+                    + _material_source(face, prop, lt, key.phong), lit)
         # (the ambient, diffuse and specular products formed on the CPU: the
         # properties read from uniforms, lighting_pars.glsl ff_product)
-        lines.append("#define FF_PRODUCTS " + ", ".join(
+        add("#define FF_PRODUCTS " + ", ".join(
             "true" if _material_source(face, prop, lt, key.phong).startswith("u_mat")
-            else "false" for face in (0, 1) for prop in (1, 2, 3)))
+            else "false" for face in (0, 1) for prop in (1, 2, 3)), lit)
         # (the scene colors formed on the CPU: emission and ambient from
         # uniforms, lighting_pars.glsl ff_scene_color)
-        lines.append("#define FF_SCENE_COLORS " + ", ".join(
+        add("#define FF_SCENE_COLORS " + ", ".join(
             "true" if all(_material_source(face, prop, lt, key.phong).startswith("u_mat")
-                          for prop in (0, 1)) else "false" for face in (0, 1)))
+                          for prop in (0, 1)) else "false" for face in (0, 1)), lit)
     if key.texture is not None:
         if lt is None and texture_program.needs_eye(key.texture):
-            lines.append(f"#define FF_NORMALS {key.texture.normals}")
-        lines += texture_program.vertex_defines(key.texture)
-        lines += texture_program.fragment_defines(key.texture)[1:]
+            add(f"#define FF_NORMALS {key.texture.normals}", VERTEX)
+        # (the units' count, flat coordinates and slots shape the FFVertex
+        # block; texgen and the environments are one stage's)
+        for line in texture_program.vertex_defines(key.texture):
+            add(line, *(() if line.startswith(_TEXTURE_LAYOUT) else (VERTEX,)))
+        for line in texture_program.fragment_defines(key.texture)[1:]:
+            add(line, FRAGMENT)
     for field, feature in FEATURES.items():
         value = getattr(key, field)
         if value:
-            lines += feature.defines(value, key)
-    return "\n".join(lines)
+            for line in feature.defines(value, key):
+                add(line)
+    return entries
 
 
 def attributes(key):
@@ -339,15 +376,15 @@ def compose(key, matrix_slots=1):
     feature_gs = None if key.unfilled else next(
         (chunk for field, f in FEATURES.items() if getattr(key, field)
          for chunk in (f.geometry(getattr(key, field), key),) if chunk), None)
-    head = (f"#version 330 core\n{PRECISE}#define FF_MATRIX_SLOTS {int(matrix_slots)}\n"
-            + defines(key) + "\n")
-    vs = head + resolve_includes("ff_vertex")
+    top = f"#version 330 core\n{PRECISE}#define FF_MATRIX_SLOTS {int(matrix_slots)}\n"
+    head = {stage: top + lines + "\n" for stage, lines in stage_defines(key).items()}
+    vs = head[VERTEX] + resolve_includes("ff_vertex")
     gs = None
     if key.unfilled:
-        gs = head + _texcoord_hooks(key) + resolve_includes("unfilled_geometry")
+        gs = head[GEOMETRY] + _texcoord_hooks(key) + resolve_includes("unfilled_geometry")
     elif feature_gs:
-        gs = head + resolve_includes(feature_gs)
-    fs = head + resolve_includes("ff_fragment")
+        gs = head[GEOMETRY] + resolve_includes(feature_gs)
+    fs = head[FRAGMENT] + resolve_includes("ff_fragment")
     return vs, gs, fs
 
 

@@ -4,7 +4,7 @@
     ff_out.secondary = vec4(0.0);
     ff_out.back_color = vec4(0.0);
     ff_out.back_secondary = vec4(0.0);
-#elif defined(FF_LIGHTING)
+#elif defined(FF_LIGHTS)
     ff_out.color = ff_clamp_color(ff_front_primary);
     ff_out.secondary = ff_clamp_color(ff_front_secondary);
 #ifdef FF_TWO_SIDE

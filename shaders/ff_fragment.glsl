@@ -1,5 +1,5 @@
 #include <common>
-#ifdef FF_PHONG
+#ifdef FF_LIGHTS
 #include <material_pars>
 #include <lighting_pars>
 #endif
@@ -93,7 +93,7 @@ void main() {
 #ifdef FF_POINT_SCISSOR
 #include <point_scissor_fragment>
 #endif
-#ifdef FF_PHONG
+#ifdef FF_LIGHTS
 #include <lighting_fragment>
 #else
     vec4 primary = ff_in.color;

@@ -1,7 +1,7 @@
 #include <common>
 #include <transform_pars_vertex>
 #include <color_pars_vertex>
-#if defined(FF_LIGHTING) || defined(FF_TEXGEN_EYE)
+#ifdef FF_NORMALS
 #include <normal_pars_vertex>
 #endif
 #ifdef FF_TEXCOORDS
@@ -9,9 +9,9 @@
 #endif
 #ifdef FF_LIGHTING
 #include <material_pars_vertex>
-#ifndef FF_PHONG
-#include <lighting_pars>
 #endif
+#ifdef FF_LIGHTS
+#include <lighting_pars>
 #endif
 #ifdef FF_UNFILLED
 #include <edge_pars_vertex>
@@ -34,15 +34,14 @@ void main() {
 #ifdef FF_CLIP_PLANES
 #include <clip_vertex>
 #endif
-#if defined(FF_LIGHTING) || defined(FF_TEXGEN_EYE)
+#ifdef FF_NORMALS
 #include <normal_vertex>
 #endif
-#ifdef FF_LIGHTING
-#ifdef FF_PHONG
-#include <phong_vertex>
-#else
+#ifdef FF_LIGHTS
 #include <lighting_vertex>
 #endif
+#ifdef FF_PHONG
+#include <phong_vertex>
 #endif
 #include <color_vertex>
 #ifdef FF_FOG

@@ -3,11 +3,14 @@
 // that results match it to the last bit where the arithmetic is the same.
 // Written for any stage: the vertex stage calls it for flat and Gouraud
 // shading (lighting_vertex.glsl), the fragment stage for Phong shading
-// (lighting_fragment.glsl).
+// (lighting_fragment.glsl); the lighting defines go to that stage only
+// (program.stage_defines).
 //
-// The generated FF_LIGHTS define expands to one ff_light() call per enabled
-// light, with constant flags, so each program holds only the code its
-// lights need (directional or positional, spot or not, attenuated or not).
+// ff_lighting loops over the lights as Mesa's build_lighting does; the
+// generated FF_LIGHTS* defines are bit masks (bit i: GL_LIGHTi) of the
+// enabled lights and of those that are directional, spots and attenuated,
+// so with the loop's constant bounds the compiler unrolls it into only the
+// code each enabled light needs.
 
 struct FFMaterial {
     vec4 emission;
@@ -26,16 +29,7 @@ uniform vec4 u_light_half[8];             // directional lights: normalize(VP + 
 uniform vec4 u_light_spot[8];             // unit eye-space spot direction, cos(cutoff)
 uniform vec4 u_light_attenuation[8];      // constant, linear, quadratic, spot exponent
 
-#if defined(FF_OBJECT_SPACE) && defined(FF_OBJECT_LIGHTS)
-// One matrix slot: the renderer computes what the per-vertex functions
-// below would, once a draw (uniforms.object_lights): the same values.
-uniform vec4 u_light_object[16];          // directions 0-7, half vectors 8-15
-bool ff_object_space;
-mat3 ff_object_inverse;
-vec3 ff_object_eye_z;
-#define ff_light_direction(i) u_light_object[i].xyz
-#define ff_light_half(i) u_light_object[8 + (i)].xyz
-#elif defined(FF_OBJECT_SPACE)
+#ifdef FF_OBJECT_SPACE
 // Mesa's lighting in object space (ffvertex_prog.c without need_eye_coords,
 // light.c compute_light_positions): with directional lights only, no spot,
 // no local viewer and no separate specular, and a length-preserving
@@ -45,10 +39,17 @@ vec3 ff_object_eye_z;
 // normalized (NORMALIZE_3FV), the half vector normalize(that + the eye's
 // z axis in object space).  The same products and sums, in C's order,
 // here: they round alike (no fused multiply-adds on llvmpipe).
-uniform vec4 u_light_eye[8];              // eye-space positions as glLight stored them
 bool ff_object_space;                     // this vertex's slot lights in object space
 mat3 ff_object_inverse;                   // the upper 3x3 of the inverse modelview
 vec3 ff_object_eye_z;                     // TRANSFORM_NORMAL((0, 0, 1), modelview)
+#ifdef FF_OBJECT_LIGHTS
+// One matrix slot: the renderer computes what the per-vertex functions
+// below would, once a draw (uniforms.object_lights): the same values.
+uniform vec4 u_light_object[16];          // directions 0-7, half vectors 8-15
+#define ff_light_direction(i) u_light_object[i].xyz
+#define ff_light_half(i) u_light_object[8 + (i)].xyz
+#else
+uniform vec4 u_light_eye[8];              // eye-space positions as glLight stored them
 
 vec3 ff_normalize3fv(vec3 v) {
     float len = v.x * v.x + v.y * v.y + v.z * v.z;
@@ -68,6 +69,7 @@ vec3 ff_light_half(int i) {
         return u_light_half[i].xyz;
     return ff_normalize3fv(ff_light_direction(i) + ff_object_eye_z);
 }
+#endif
 #else
 #define ff_light_direction(i) u_light_position[i].xyz
 #define ff_light_half(i) u_light_half[i].xyz
@@ -98,22 +100,41 @@ vec3 ff_product(int face, int term, int i, vec3 light, vec3 material) {
                                         : light * material;
 }
 
-vec3 ff_face(int face, FFMaterial m, int i, float n_dot_l, float n_dot_h, bool has_att,
-             float att, inout vec4 primary) {
-    vec3 lit;
 #ifdef FF_SHININESS_ZERO
-    // No specular exponent: Mesa skips the half vector.  Attenuated lights
-    // still go through LIT, with n.l standing in for n.h and the exponent.
+// No specular exponent: Mesa skips the half vector.  Attenuated lights
+// still go through LIT, with n.l standing in for n.h and the exponent.
+vec3 ff_half(int i, bool directional, vec3 VP, vec3 eye) {
+    return vec3(0.0);
+}
+
+vec3 ff_face_lit(float n_dot_l, float n_dot_h, bool has_att, FFMaterial m) {
     if (has_att)
-        lit = ff_lit(n_dot_l, n_dot_l, clamp(n_dot_l, -128.0, 128.0));
-    else
-        lit = vec3(1.0, max(n_dot_l, 0.0), n_dot_l > 0.0 ? 1.0 : 0.0);
+        return ff_lit(n_dot_l, n_dot_l, clamp(n_dot_l, -128.0, 128.0));
+    return vec3(1.0, max(n_dot_l, 0.0), n_dot_l > 0.0 ? 1.0 : 0.0);
+}
 #else
-    lit = ff_lit(n_dot_l, n_dot_h, m.shininess);
+// The half vector: towards the eye at the vertex with a local viewer, else
+// towards +z (the directional lights' formed on the CPU).
+vec3 ff_half(int i, bool directional, vec3 VP, vec3 eye) {
+#ifdef FF_LOCAL_VIEWER
+    return normalize(VP - normalize(eye));
+#else
+    return directional ? ff_light_half(i) : normalize(VP + vec3(0.0, 0.0, 1.0));
 #endif
-    // Summed in Mesa's order, one rounding per operation (llvmpipe fuses
-    // no multiply-add): the ambient term into the color, then the diffuse
-    // term; the caller adds the specular term the same way.
+}
+
+vec3 ff_face_lit(float n_dot_l, float n_dot_h, bool has_att, FFMaterial m) {
+    return ff_lit(n_dot_l, n_dot_h, m.shininess);
+}
+#endif
+
+// One face's terms of one light, summed into its colors in Mesa's order,
+// one rounding per operation (llvmpipe fuses no multiply-add): the ambient
+// term into the primary color, then the diffuse term, then the specular
+// term into the secondary color (GL_SEPARATE_SPECULAR_COLOR) or the primary.
+void ff_face(int face, FFMaterial m, int i, float n_dot_l, float n_dot_h, bool has_att,
+             float att, inout vec4 primary, inout vec4 secondary) {
+    vec3 lit = ff_face_lit(n_dot_l, n_dot_h, has_att, m);
     vec3 ambient = ff_product(face, 0, i, u_light_ambient[i].rgb, m.ambient.rgb);
     if (has_att) {
         lit *= att;
@@ -123,11 +144,21 @@ vec3 ff_face(int face, FFMaterial m, int i, float n_dot_l, float n_dot_h, bool h
     }
     primary.rgb = lit.y * ff_product(face, 1, i, u_light_diffuse[i].rgb, m.diffuse.rgb)
                   + primary.rgb;
-    return lit.z * ff_product(face, 2, i, u_light_specular[i].rgb, m.specular.rgb);
+    vec3 specular = lit.z * ff_product(face, 2, i, u_light_specular[i].rgb, m.specular.rgb);
+#ifdef FF_SEPARATE_SPECULAR
+    secondary.rgb += specular;
+#else
+    primary.rgb += specular;
+#endif
 }
 
-void ff_light(int i, bool directional, bool spot, bool attenuated,
-              vec3 eye, vec3 n, FFMaterial front, FFMaterial back) {
+// Whether bit i of a light mask is set.
+#define FF_LIGHT_BIT(mask, i) ((((mask) >> (i)) & 1) != 0)
+
+void ff_light(int i, vec3 eye, vec3 n, FFMaterial front, FFMaterial back) {
+    bool directional = FF_LIGHT_BIT(FF_LIGHTS_DIRECTIONAL, i);
+    bool spot = FF_LIGHT_BIT(FF_LIGHTS_SPOT, i);
+    bool attenuated = FF_LIGHT_BIT(FF_LIGHTS_ATTENUATED, i);
     vec3 VP;
     float dist_rsq = 0.0;
     if (directional) {
@@ -149,30 +180,13 @@ void ff_light(int i, bool directional, bool spot, bool attenuated,
         float k = dot(u_light_attenuation[i].xyz, vec3(dist_rsq * dist, dist, dist * dist));
         att = spot ? att * (1.0 / k) : 1.0 / k;
     }
-    vec3 h = vec3(0.0);
-#ifndef FF_SHININESS_ZERO
-#ifdef FF_LOCAL_VIEWER
-    h = normalize(VP - normalize(eye));
-#else
-    h = directional ? ff_light_half(i) : normalize(VP + vec3(0.0, 0.0, 1.0));
-#endif
-#endif
+    vec3 h = ff_half(i, directional, VP, eye);
     float n_dot_l = dot(n, VP);
     float n_dot_h = dot(n, h);
-    vec3 spec = ff_face(0, front, i, n_dot_l, n_dot_h, has_att, att, ff_front_primary);
-#ifdef FF_SEPARATE_SPECULAR
-    ff_front_secondary.rgb += spec;
-#else
-    ff_front_primary.rgb += spec;
-#endif
+    ff_face(0, front, i, n_dot_l, n_dot_h, has_att, att, ff_front_primary, ff_front_secondary);
 #ifdef FF_TWO_SIDE
     // The back face: the back material and the negated normal.
-    spec = ff_face(1, back, i, -n_dot_l, -n_dot_h, has_att, att, ff_back_primary);
-#ifdef FF_SEPARATE_SPECULAR
-    ff_back_secondary.rgb += spec;
-#else
-    ff_back_primary.rgb += spec;
-#endif
+    ff_face(1, back, i, -n_dot_l, -n_dot_h, has_att, att, ff_back_primary, ff_back_secondary);
 #endif
 }
 
@@ -194,5 +208,9 @@ void ff_lighting(vec3 eye, vec3 n, FFMaterial front, FFMaterial back) {
     ff_front_secondary = vec4(0.0, 0.0, 0.0, 1.0);
     ff_back_primary = vec4(ff_scene_color(1, back), back.diffuse.a);
     ff_back_secondary = vec4(0.0, 0.0, 0.0, 1.0);
-    FF_LIGHTS
+    // Each enabled light in GL's order (the sums round in that order).
+    for (int i = 0; i < 8; ++i) {
+        if (FF_LIGHT_BIT(FF_LIGHTS, i))
+            ff_light(i, eye, n, front, back);
+    }
 }

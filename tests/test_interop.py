@@ -174,6 +174,26 @@ def test_a_viewport_set_through_a_held_handle_is_not_fixedfuncs():
     assert red == 256
 
 
+def test_primitive_restart_for_moderngl_code_only():
+    """moderngl turns GL_PRIMITIVE_RESTART on; fixedfunc's draws go without
+    it (no index list of fixedfunc holds the restart index, and llvmpipe
+    would read every index for it), moderngl code finds it on again."""
+    restart = 0x8F9D  # GL_PRIMITIVE_RESTART
+    ctx = fixedfunc.headless(8, 8)
+    try:
+        ffgl.glRectf(-1, -1, 1, 1)
+        ffgl.glFinish()
+        assert not ctx.raw.glIsEnabled(restart)
+        with ctx.modern() as mgl:
+            mgl.clear(0.0, 0.0, 0.0, 1.0)  # (a call through the guard)
+            assert ctx.raw.glIsEnabled(restart)
+        ffgl.glRectf(-1, -1, 1, 1)
+        ffgl.glFinish()
+        assert not ctx.raw.glIsEnabled(restart)
+    finally:
+        ctx.release()
+
+
 def test_guarded_objects_pass_for_moderngl_ones():
     ctx = fixedfunc.headless(8, 8)
     try:

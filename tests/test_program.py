@@ -87,6 +87,35 @@ def test_dropped_key_fields_give_the_same_code():
                 list(map(_preprocessed, _sources(plain)))
 
 
+def test_lighting_defines_go_to_the_stage_that_lights():
+    """Each stage has its own #define block (program.stage_defines): the
+    lighting equation's lines (the light masks of lighting_pars.glsl's loop,
+    the material sources) go to the vertex stage under Gouraud shading and to
+    the fragment stage under Phong shading; what the FFVertex block carries
+    goes to every stage; defines() is their union."""
+    lights = ((1, 1, 0, 0), (4, 0, 1, 1))  # GL_LIGHT1 directional, GL_LIGHT4 an attenuated spot
+    lit = program.LightingKey(lights, 0, 1, 0, 0, 0, 2, 0, 0)
+    masks = ["#define FF_LIGHTS 0x12", "#define FF_LIGHTS_DIRECTIONAL 0x02",
+             "#define FF_LIGHTS_SPOT 0x10", "#define FF_LIGHTS_ATTENUATED 0x10"]
+    for phong in (False, True):
+        key = program.make_key(False, lighting=lit, phong=phong)
+        blocks = {stage: text.splitlines() for stage, text in program.stage_defines(key).items()}
+        lighting, other = (program.FRAGMENT, program.VERTEX) if phong else \
+            (program.VERTEX, program.FRAGMENT)
+        assert all(line in blocks[lighting] for line in masks)
+        assert "#define FF_FRONT_DIFFUSE u_mat_diffuse[0]" in blocks[lighting]
+        for stage in (other, program.GEOMETRY):
+            assert not any(line.startswith(("#define FF_LIGHTS", "#define FF_FRONT_"))
+                           for line in blocks[stage])
+        for stage in program.STAGES:
+            assert "#define FF_TWO_SIDE 1" in blocks[stage]
+            assert ("#define FF_PHONG 1" in blocks[stage]) == phong
+        assert "#define FF_NORMALS 2" in blocks[program.VERTEX]
+        assert "#define FF_NORMALS 2" not in blocks[program.FRAGMENT]
+        union = set(program.defines(key).splitlines())
+        assert union == set().union(*map(set, blocks.values()))
+
+
 @pytest.mark.parametrize("kind", ["snapped", "sprite"])
 def test_flat_points_keep_their_key(check, kind):
     """Flat and smooth points under a perspective, with colors whose last
