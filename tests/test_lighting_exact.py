@@ -151,16 +151,16 @@ def test_eye_space_lighting_would_differ(backend):
     scene's colors differ from Mesa's in the last bit somewhere."""
     name = "directional, rotated, normalize"
     expected = _mesa_colors(name)
-    original = program.defines
+    original = program.stage_defines
 
     def eye_space(key):
         if key.lighting is not None:
             key = key._replace(lighting=key.lighting._replace(object_space=0))
         return original(key)
-    program.defines = eye_space
+    program.stage_defines = eye_space
     try:
         _, actual = _fixedfunc_colors(name, backend)
     finally:
-        program.defines = original
+        program.stage_defines = original
     assert (expected[:, :3] != actual[:, :3]).any()
     assert np.abs(expected[:, :3] - actual[:, :3]).max() < 1e-6 * math.sqrt(3)
