@@ -506,10 +506,12 @@ class StreamSource:
         if sure.all():
             return None
         outside = np.zeros(len(positions), bool)
-        for first, count in ranges[~sure].tolist():
-            if count:
-                outside[first:first + count] = outside_clip_volume(
-                    positions[first:first + count], None, *slots)
+        unsure = ranges[~sure]
+        # (their vertices tested in one call: the test is vertex by vertex)
+        at = np.concatenate([np.arange(first, first + count, dtype=np.intp)
+                             for first, count in unsure.tolist()] or [np.empty(0, np.intp)])
+        if len(at):
+            outside[at] = outside_clip_volume(positions[at], None, *slots)
         return outside
 
     def clip_coordinates(self, slots):
