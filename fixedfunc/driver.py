@@ -20,6 +20,7 @@ import ctypes
 import numpy as np
 
 from . import pixels
+from .fragment import STENCIL_BITS
 from .constants import (GL_COLOR_ARRAY, GL_COLOR_BUFFER_BIT, GL_DRAW_FRAMEBUFFER, GL_FEEDBACK,
                         GL_FRAMEBUFFER, GL_NEAREST, GL_PACK_ALIGNMENT, GL_PROGRAM_POINT_SIZE,
                         GL_READ_FRAMEBUFFER, GL_RENDER, GL_SCISSOR_TEST, GL_SELECT)
@@ -39,9 +40,10 @@ class Driver:
 
     ``mgl`` is the moderngl context the driver draws with (display lists
     make their vertex buffers with it), ``raw`` its GL functions
-    (rawgl.RawGL: query objects), ``frame`` the Context it draws into (its
-    samples, stencil bits and front buffer, which parts of the state read)
-    and ``frame_width`` x ``frame_height`` the frame's size.
+    (rawgl.RawGL: query objects), ``programs`` its program cache (the
+    generated programs, which glsl.py's programs compose with), ``frame``
+    the Context it draws into and ``frame_width`` x ``frame_height`` the
+    frame's size.
     """
 
     # -- drawing (the Renderer's) -------------------------------------------------
@@ -217,6 +219,28 @@ class Driver:
             drawer = self._pixel_drawer = PixelDrawer(self)
         return drawer
 
+    # -- the frame's visual (a GLUT window's set by fragment.configure_window) ------------
+    @property
+    def samples(self):
+        """The frame's samples per pixel (0: not multisampled)."""
+        return self.frame.samples
+
+    @property
+    def stencil_bits(self):
+        """The frame's stencil bits: 8, or 0 for a GLUT window without."""
+        return getattr(self.frame, "stencil_bits", STENCIL_BITS)
+
+    @property
+    def double_buffered(self):
+        """Whether the frame is a double-buffered window's."""
+        return bool(getattr(self.frame, "double_buffered", False))
+
+    @property
+    def front_buffer(self):
+        """Whether the frame has a front color buffer of its own (a
+        double-buffered window's, on color attachment 1)."""
+        return getattr(self.frame, "_front_rb", None) is not None
+
     @property
     def info(self):
         """GL_RENDERER, GL_VERSION and GL_VENDOR of the GL below."""
@@ -228,6 +252,6 @@ class Driver:
 
 
 # What state.py may use of its driver.
-INTERFACE = frozenset({"bitmaps", "instances", "mgl", "raw", "frame", "frame_width",
-                       "frame_height"} |
+INTERFACE = frozenset({"bitmaps", "instances", "mgl", "raw", "programs", "frame",
+                       "frame_width", "frame_height"} |
                       {name for name in vars(Driver) if not name.startswith("_")})

@@ -83,14 +83,13 @@ def init(state):
 
 
 def double_buffered(state):
-    ctx = state.context
-    return bool(getattr(ctx, "double_buffered", False))
+    return state.driver.double_buffered
 
 
 def stencil_bits(state):
     """8, or 0 for a GLUT window that asked for no stencil (its visual has
     none on Mesa's GLX: the stencil test is then off, the reference 0)."""
-    return getattr(state.context, "stencil_bits", STENCIL_BITS)
+    return state.driver.stencil_bits
 
 
 def configure_window(ctx, double, stencil):
@@ -363,7 +362,7 @@ def read_attachment(state):
     GL_FRONT_AND_BACK (buffers.c reads the front left one for those), else
     the back (or only) buffer."""
     if state.read_buffer in (GL_FRONT, GL_FRONT_LEFT, GL_LEFT, GL_FRONT_AND_BACK) and \
-            getattr(state.context, "_front_rb", None) is not None:
+            state.driver.front_buffer:
         return GL_COLOR_ATTACHMENT0 + 1
     return GL_COLOR_ATTACHMENT0
 
@@ -379,8 +378,7 @@ def _attachment(state):
     buffer = next((b for b in draw_buffer_list(state) if b != GL_NONE), GL_NONE)
     if buffer == GL_NONE:
         return GL_NONE
-    if buffer in (GL_FRONT, GL_FRONT_LEFT) and \
-            getattr(state.context, "_front_rb", None) is not None:
+    if buffer in (GL_FRONT, GL_FRONT_LEFT) and state.driver.front_buffer:
         return GL_COLOR_ATTACHMENT0 + 1
     return GL_COLOR_ATTACHMENT0
 

@@ -802,8 +802,8 @@ class Linked:
         if key is None:
             key = make_key(False)
         vkey = self.variant_key(key)
-        mgl = self.glsl.state.renderer.mgl
-        slots = self.glsl.state.renderer.programs.matrix_slots
+        mgl = self.glsl.state.driver.mgl
+        slots = self.glsl.state.driver.programs.matrix_slots
         gs_text = None
         if self.vs is None:
             vs_text, gs_text, _ = compose(key, slots)  # (the defines carry FF_TWO_SIDE)
@@ -1442,7 +1442,7 @@ class GLSLState:
         """The program the renderer draws with for its key ``key``."""
         link = self.executable
         if link is None:  # a linked program with no shaders: fixed function
-            return self.state.renderer.programs.get(key)
+            return self.state.driver.programs.get(key)
         return link.variant(key)
 
     def upload(self, program, renderer):

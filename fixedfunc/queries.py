@@ -240,8 +240,8 @@ def _table():
     add("GL_MAX_CLIENT_ATTRIB_STACK_DEPTH", "i", lambda s: (MAX_CLIENT_ATTRIB_STACK_DEPTH,))
     for name, (kind, value) in LIMITS.items():
         add(name, kind, lambda s, v=value: v if isinstance(v, tuple) else (v,))
-    add("GL_SAMPLE_BUFFERS", "i", lambda s: (1 if s.context is not None and s.context.samples else 0,))
-    add("GL_SAMPLES", "i", lambda s: (s.context.samples if s.context is not None else 0,))
+    add("GL_SAMPLE_BUFFERS", "i", lambda s: (1 if s.driver.samples else 0,))
+    add("GL_SAMPLES", "i", lambda s: (s.driver.samples,))
     for i, target in enumerate(HINT_TARGETS):
         t[target] = ("e", lambda s, i=i: (s.hints[i],))
     add("GL_STENCIL_CLEAR_VALUE", "i", lambda s: (_as_signed(s.clear_stencil),))

@@ -228,7 +228,7 @@ def sprites_on(state):
 
 def multisampling(state):
     """_mesa_is_multisample_enabled: GL_MULTISAMPLE on a multisampled frame."""
-    return state.caps[GL_MULTISAMPLE] and getattr(state.context, "samples", 0) > 0
+    return state.caps[GL_MULTISAMPLE] and state.driver.samples > 0
 
 
 def smooth_points_on(state):

@@ -175,12 +175,9 @@ class State:
         evaluators.init(self)  # (the maps and the grids)
         self.select = selection.Selection()  # (glRenderMode, the name stack)
         self.feedback = feedback.Feedback()  # (glFeedbackBuffer)
+        # What draws this state (driver.py): every part of the state reaches
+        # the GL below through it.
         self.driver = make_driver(self)
-        # The renderer-side modules (texture uploads, the pixel drawer, GLSL
-        # uniforms, selection and feedback capture) reach the renderer and
-        # its frame through these; state.py uses only the driver's interface.
-        self.renderer = self.driver
-        self.context = self.driver.frame
 
     # -- errors -------------------------------------------------------------
     def error(self, code):

@@ -10,8 +10,9 @@ from fixedfunc.renderer import Renderer
 
 # The state's modules that talk to the driver (and, where a module holds
 # renderer-side code too, the class that is the state's).
-SOURCES = [(name, None) for name in ("state.py", "drawarrays.py", "dlist.py", "selection.py",
-                                     "feedback.py", "raster.py", "texture.py", "queryobj.py")]
+SOURCES = [(name, None) for name in (
+    "state.py", "drawarrays.py", "dlist.py", "selection.py", "feedback.py", "raster.py",
+    "texture.py", "queryobj.py", "fragment.py", "queries.py", "rasterization.py", "glsl.py")]
 SOURCES.append(("pixelrect.py", "PixelState"))
 
 
@@ -68,7 +69,9 @@ def test_the_renderer_implements_the_interface_the_state_was_made_with():
                 "texture_rebound"))
     with fixedfunc.headless(8, 8) as ctx:
         assert ctx.state.driver is ctx.renderer and isinstance(ctx.renderer, driver.Driver)
-        assert ctx.renderer.frame is ctx and ctx.state.context is ctx
+        assert ctx.renderer.frame is ctx
+        # (nothing else of the context or the renderer is the state's)
+        assert not hasattr(ctx.state, "renderer") and not hasattr(ctx.state, "context")
         for name in driver.INTERFACE:
             assert hasattr(ctx.state.driver, name), name
         assert methods
