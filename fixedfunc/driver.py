@@ -11,9 +11,12 @@ the part of it the state may use.
 
 The context hands the state a factory, ``State(width, height, make_driver)``;
 the state calls it once, at the end of its own construction, and keeps what
-it returns as ``state.driver``: nothing is wired into the state afterwards.
-state.py reaches the GL below through the members of :data:`INTERFACE`
-only (tests/test_driver.py checks its source).
+it returns as ``state.driver``: nothing is wired into the state afterwards,
+and the state holds no renderer or context.  state.py and the modules that
+keep parts of the state (dlist, drawarrays, texture, pixelrect's PixelState,
+glsl, selection, feedback, raster, queryobj, fragment, queries,
+rasterization) reach the GL below through the members of :data:`INTERFACE`
+only (tests/test_driver.py checks their source).
 """
 import ctypes
 
@@ -41,9 +44,9 @@ class Driver:
     ``mgl`` is the moderngl context the driver draws with (display lists
     make their vertex buffers with it), ``raw`` its GL functions
     (rawgl.RawGL: query objects), ``programs`` its program cache (the
-    generated programs, which glsl.py's programs compose with), ``frame``
-    the Context it draws into and ``frame_width`` x ``frame_height`` the
-    frame's size.
+    generated programs, which glsl.py's programs compose with), and
+    ``frame_width`` x ``frame_height`` the frame's size.  ``frame``, the
+    Context it draws into, is its own.
     """
 
     # -- drawing (the Renderer's) -------------------------------------------------
@@ -251,7 +254,7 @@ class Driver:
         return self.frame.read_pixels_as(x, y, width, height, format, type)
 
 
-# What state.py may use of its driver.
-INTERFACE = frozenset({"bitmaps", "instances", "mgl", "raw", "programs", "frame",
-                       "frame_width", "frame_height"} |
+# What the state may use of its driver.
+INTERFACE = frozenset({"bitmaps", "instances", "mgl", "raw", "programs", "frame_width",
+                       "frame_height"} |
                       {name for name in vars(Driver) if not name.startswith("_")})
