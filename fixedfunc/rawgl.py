@@ -115,7 +115,7 @@ _OPTIONAL = {
 
 
 class RawGL:
-    """Attribute access gives a ctypes function: ``raw.glEnable(0x0B71)``."""
+    """Attribute access gives a ctypes function: ``raw.glEnable(GL_DEPTH_TEST)``."""
 
     def __init__(self, get_proc_address):
         for name, (restype, *argtypes) in _SIGNATURES.items():
