@@ -1503,6 +1503,15 @@ def _checked(func, always, codes="", check=True):
                        f"            {targets}= _unpack(_pack({names}))\n"
                        f"        except _BAD:\n"
                        f"            {targets}= {slow}\n")
+            if all(c == "I" for _, _, c in scalars):
+                # (GLenum, GLuint: a Python int in range is what ctypes
+                # passes, no struct round trip; the rest go through it)
+                fast = " and ".join(f"{n}.__class__ is int and -1 < {n} < 4294967296"
+                                    for _, n, _ in scalars)
+                convert = (f"        if {fast}:\n"
+                           f"            {targets}= {names}\n"
+                           f"        else:\n"
+                           + "".join("    " + line + "\n" for line in convert.splitlines()))
             converted = {i for i, _, _ in scalars}
             call = "".join(f"_{i}, " if i in converted else f"{p.name}, "
                            for i, p in enumerate(params))
