@@ -28,7 +28,6 @@ import math
 import sys
 import time
 from pathlib import Path
-from .constants import GL_PHONG_WIN
 
 #: name -> one-line description; ``lighting`` is this file, the others demos/NAME.py.
 DEMOS = {
@@ -77,8 +76,15 @@ def list_demos(file=sys.stdout):
 
 
 # -- the lighting demo ---------------------------------------------------------------------
-#: glShadeModel's per-pixel mode (WIN_phong_shading); PyOpenGL has it only in
-#: OpenGL.GL.WIN.phong_shading, so the value is spelled out as a C program would.
+def _phong_win(gl):
+    """glShadeModel's per-pixel mode (WIN_phong_shading): fixedfunc's GL module
+    has it, PyOpenGL's only in OpenGL.GL.WIN.phong_shading.  (This file runs as
+    a program, on either: no import of fixedfunc's own modules here.)"""
+    value = getattr(gl, "GL_PHONG_WIN", None)
+    if value is None:
+        from OpenGL.GL.WIN.phong_shading import GL_PHONG_WIN as value
+    return value
+
 
 #: The Red Book's teapots.c materials: name, ambient, diffuse, specular, shininess
 #: (teapots.c's "shine", times 128 as renderTeapot passes it to glMaterialf).
@@ -303,7 +309,7 @@ class LightingDemo:
             shading = "Gouraud"
         if shading == "Phong" and "Phong" not in self.notes:
             try:
-                gl.glShadeModel(GL_PHONG_WIN)
+                gl.glShadeModel(_phong_win(gl))
             except gl.GLError:
                 self.notes["Phong"] = "GL_PHONG_WIN unsupported here, Gouraud shown"
         if shading == "Phong" and "Phong" in self.notes:
