@@ -832,3 +832,53 @@ def test_polygon_offset_after_a_smooth_draw(backend, smooth):
     there); the reference draws the same smooth primitives last."""
     _matches_reference(backend, f"offset-after-{smooth}", _offset_after_smooth(smooth, True),
                        _offset_after_smooth(smooth, False), query=False)
+
+
+# -- the texture matrix after push, glLoadIdentity, a draw, pop -----------------------
+def _texture_matrix_push_identity(push):
+    image = np.random.default_rng(14).integers(0, 256, (4, 4, 4), dtype=np.uint8)
+
+    def scene(gl, glu):
+        gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, image)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+
+        def quad(x, y):
+            gl.glBegin(gl.GL_QUADS)
+            for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                gl.glTexCoord2f(s, t)
+                gl.glVertex2f(x + 0.4 * s, y + 0.4 * t)
+            gl.glEnd()
+
+        def textured_matrix():
+            gl.glTranslatef(0.25, 0.1, 0)
+            gl.glRotatef(20, 0, 0, 1)
+            gl.glScalef(1.5, 1.2, 1)
+
+        gl.glMatrixMode(gl.GL_TEXTURE)
+        textured_matrix()
+        if push:
+            gl.glPushMatrix()
+            gl.glLoadIdentity()
+        else:  # (the reference: the same matrices set without the stack)
+            gl.glLoadIdentity()
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        quad(-0.6, 0.0)
+        gl.glMatrixMode(gl.GL_TEXTURE)
+        if push:
+            gl.glPopMatrix()
+        else:
+            textured_matrix()
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        quad(0.2, 0.0)
+    return scene
+
+
+def test_texture_matrix_restored_by_pop_after_a_draw(backend):
+    """Mesa 22.3 draws the second quad with no texture matrix: the popped
+    matrix is not dirty, so _TexMatEnabled keeps the identity's answer."""
+    _matches_reference(backend, "texmat-pop", _texture_matrix_push_identity(True),
+                       _texture_matrix_push_identity(False), query=False, size=64)
