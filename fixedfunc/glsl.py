@@ -40,7 +40,7 @@ from .constants import (
     GL_FLOAT_MAT3x2, GL_FLOAT_MAT3x4, GL_FLOAT_MAT4, GL_FLOAT_MAT4x2, GL_FLOAT_MAT4x3,
     GL_FLOAT_VEC2, GL_FLOAT_VEC3, GL_FLOAT_VEC4, GL_FRAGMENT_SHADER, GL_INFO_LOG_LENGTH, GL_INT,
     GL_INT_VEC2, GL_INT_VEC3, GL_INT_VEC4, GL_LIGHT0, GL_LIGHTING, GL_LINE, GL_LINK_STATUS,
-    GL_OBJECT_SUBTYPE_ARB, GL_OBJECT_TYPE_ARB, GL_PROGRAM_OBJECT_ARB,
+    GL_POINT, GL_OBJECT_SUBTYPE_ARB, GL_OBJECT_TYPE_ARB, GL_PROGRAM_OBJECT_ARB,
     GL_SAMPLER_1D, GL_SAMPLER_1D_SHADOW, GL_SAMPLER_2D, GL_SAMPLER_2D_SHADOW, GL_SAMPLER_3D,
     GL_SAMPLER_CUBE, GL_SHADER_OBJECT_ARB, GL_SHADER_SOURCE_LENGTH, GL_SHADER_TYPE, GL_TEXTURE_1D,
     GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_VALIDATE_STATUS,
@@ -469,12 +469,15 @@ def _prelude(stage, used):
 def _epilogue(stage, used):
     if stage != GL_VERTEX_SHADER:
         # The alpha test (fragment.py) on the color output, as llvmpipe's.
-        if not used & {"gl_FragColor", "gl_FragData"}:
-            return "void main() { ff_main(); }\n"  # (no color: nothing to test)
+        # (and GL 1.x points' scissor row, rasterization._point_scissor)
+        scissor = ("#ifdef FF_POINT_SCISSOR\n#include <point_scissor_pars_fragment>\n#endif\n",
+                   "#ifdef FF_POINT_SCISSOR\n#include <point_scissor_fragment>\n#endif\n")
+        if not used & {"gl_FragColor", "gl_FragData"}:  # (no color: no alpha to test)
+            return scissor[0] + "void main() {\n" + scissor[1] + "    ff_main();\n}\n"
         value = "ff_FragData[0].a" if "gl_FragData" in used else "ff_FragColor.a"
         return ("#ifdef FF_ALPHA_TEST\nuniform float u_alpha_ref;\n"
-                f"#define FF_ALPHA_VALUE {value}\n#endif\n"
-                "void main() {\n    ff_main();\n"
+                f"#define FF_ALPHA_VALUE {value}\n#endif\n" + scissor[0] +
+                "void main() {\n" + scissor[1] + "    ff_main();\n"
                 "#ifdef FF_ALPHA_TEST\n#include <alpha_test_fragment>\n#endif\n}\n")
     out = ["void main() {"]
     if "gl_BackColor" not in used:
@@ -786,8 +789,10 @@ class Linked:
         # (the alpha test: llvmpipe tests a program's color output too, fragment.py)
         alpha = key.alpha_test or 0 if self.fs is None or self.fs.used & {
             "gl_FragColor", "gl_FragData"} else 0
+        # (GL 1.x points stop at the scissor box: rasterization._point_scissor)
+        scissor = (points or key.unfilled == GL_POINT) and "point_scissor" in (key.raster or ())
         return (int(key.flat), two_side, points, color_sum, int(key.unfilled), psize,
-                key.clip_planes or 0, alpha)
+                key.clip_planes or 0, alpha, scissor)
 
     def variant(self, key):
         vkey = self.variant_key(key) if key is not None else None
@@ -816,8 +821,10 @@ class Linked:
             gs_text = gs_text and gs_text.replace(MANUAL_PERSPECTIVE, "")
             fs_text = variant_source(self.fs, head, exact=False)
         else:
-            flat, two_side, points, color_sum, unfilled, psize, clip_planes, alpha = vkey
+            flat, two_side, points, color_sum, unfilled, psize, clip_planes, alpha, scissor = vkey
             lines = [f"#define FF_CLIP_PLANES {clip_planes}"] if clip_planes else []
+            if scissor:
+                lines.append("#define FF_POINT_SCISSOR 1")
             if alpha:
                 from .fragment import alpha_defines
                 lines += alpha_defines(alpha)
