@@ -90,7 +90,8 @@ class Context:
             if samples > max_samples:
                 raise ValueError(f"samples={samples} exceeds this context's limit of {max_samples}")
         self._make_framebuffers(width, height)
-        self.state = State(width, height, self._make_driver)
+        from . import gl  # (its error sink: gl.py's check after each call)
+        self.state = State(width, height, self._make_driver, gl._mark_pending)
         from .interop import Guarded
         self._guard = Guarded(mgl, self)
         self.renderer.invalidate()

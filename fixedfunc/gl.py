@@ -51,7 +51,6 @@ def _bind(ctx):
         return
     _ctx = ctx
     _s, _emit = ctx.state.dispatch()
-    ctx.state.on_error = _mark_pending
     global _pending
     _pending = ctx.state.error_flag != 0
 
@@ -258,6 +257,7 @@ _suspended = False  # from glBegin (even a failing one) to glEnd, as PyOpenGL
 
 
 def _mark_pending():
+    """Every state's error sink (State's on_error, given by context.py)."""
     global _pending
     _pending = True
 

@@ -107,11 +107,13 @@ class NotEmulatedWarning(UserWarning):
 class State:
     """All the fixed-function state of one context."""
 
-    def __init__(self, width, height, make_driver):
+    def __init__(self, width, height, make_driver, on_error=_ignore):
         """``make_driver(state)``: the driver that draws this state
-        (driver.py), made once, when the rest of the state is."""
+        (driver.py), made once, when the rest of the state is.
+        ``on_error()``: the gl surface's error sink, called as each error is
+        recorded (gl.py's check after the call: an error is pending)."""
         self.error_flag = GL_NO_ERROR
-        self.on_error = _ignore  # the gl surface's hook: an error is pending
+        self.on_error = on_error
         self.asm = Assembler()
         self.inside = InsideBeginEnd(self)
         self.modelview = MatrixStack(MAX_MODELVIEW_STACK_DEPTH, self.error)
