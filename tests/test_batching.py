@@ -303,6 +303,25 @@ def test_overlapping_translucent_instances_in_order(check):
     check(scene, 48, 48, **EXACT)
 
 
+def test_more_calls_than_one_draw_holds(check):
+    """430 calls in a row (more than two draws' worth of instances on
+    llvmpipe), each its own color at its own place in a grid: the draws
+    split where the instances run out, every instance with its call's
+    matrix and material (draw_list's shortcut included)."""
+    def scene(gl, glu):
+        _view(gl, glu)
+        _lit(gl)
+        cube = _cube_list(gl)
+        for k in range(430):
+            gl.glPushMatrix()
+            gl.glTranslatef(-3.3 + 0.3 * (k % 22), -3.2 + 0.33 * (k // 22), 0.0)
+            gl.glScalef(0.11, 0.11, 0.11)
+            gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, _color(k))
+            gl.glCallList(cube)
+            gl.glPopMatrix()
+    check(scene, 64, 64, **EXACT)
+
+
 def test_nested_and_plural_calls_match_mesa(check):
     """A list calling the object's list, glCallLists with a base, and a
     list redefined and deleted while calls of it are pending."""
