@@ -13,10 +13,10 @@ import numpy as np
 
 from . import backends
 from .constants import (
-    GL_ALIASED_LINE_WIDTH_RANGE, GL_ALIASED_POINT_SIZE_RANGE, GL_ALPHA, GL_BLUE, GL_COLOR,
+    GL_ALPHA, GL_BLUE, GL_COLOR,
     GL_COLOR_ATTACHMENT1, GL_COLOR_BUFFER_BIT, GL_DEPTH24_STENCIL8, GL_DEPTH_BUFFER_BIT,
     GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL_ATTACHMENT, GL_DRAW_FRAMEBUFFER, GL_FLOAT,
-    GL_FRAMEBUFFER, GL_FRONT, GL_GREEN, GL_LINEAR, GL_LOWER_LEFT, GL_MAX_VIEWPORT_DIMS,
+    GL_FRAMEBUFFER, GL_FRONT, GL_GREEN, GL_LINEAR, GL_LOWER_LEFT,
     GL_NEAREST, GL_NEGATIVE_ONE_TO_ONE, GL_PIXEL_PACK_BUFFER, GL_PIXEL_UNPACK_BUFFER,
     GL_READ_FRAMEBUFFER, GL_RED, GL_RENDERBUFFER, GL_RENDERER, GL_RGB, GL_RGBA, GL_RGBA8,
     GL_SCISSOR_TEST, GL_STENCIL_BUFFER_BIT, GL_UNSIGNED_BYTE, GL_UPPER_LEFT, GL_VENDOR,
@@ -185,7 +185,7 @@ class Context:
         self._release_framebuffers()
         self._make_framebuffers(width, height)
         self.width, self.height = width, height
-        self.renderer.frame_width, self.renderer.frame_height = width, height
+        self.renderer.resize(width, height)
         self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
         # moderngl set its own viewport, masks and clear values: re-apply ours.
         self.renderer.invalidate()
@@ -202,16 +202,9 @@ class Context:
 
     def _make_driver(self, state):
         """The driver of ``state`` (driver.py), made as the state is: the
-        core context's limits into it, then the renderer that draws it."""
-        self._query_limits(state)
+        renderer that draws it."""
         self.renderer = Renderer(self._mgl, self.raw, state, self)
         return self.renderer
-
-    def _query_limits(self, s):
-        raw = self.raw
-        s.max_viewport = tuple(raw.get_integers(GL_MAX_VIEWPORT_DIMS, 2))
-        s.point_size_range = tuple(raw.get_floats(GL_ALIASED_POINT_SIZE_RANGE, 2))
-        s.line_width_range = tuple(raw.get_floats(GL_ALIASED_LINE_WIDTH_RANGE, 2))
 
     # -- current context ----------------------------------------------------
     @property
@@ -276,17 +269,13 @@ class Context:
 
     def _after_modern(self):
         """moderngl may have changed any GL state: set it all before the next draw."""
-        self.renderer.stale = True
+        self.renderer.mark_stale()
 
     def _resync(self):
         """Re-apply every piece of GL state fixedfunc relies on, forgetting
         what it had recorded (moderngl code may have changed any of it)."""
-        r = self.renderer
-        r.stale = False
-        r.invalidate()
-        textures = self.state.textures
-        textures._bound_core = [None] * len(textures._bound_core)
-        textures._seamless_off = False
+        self.renderer.resynced()
+        self.state.textures.forget_core_bindings()
         raw = self.raw
         raw.glClipControl(GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE)
         self.fbo.use()  # (through moderngl, which records what is bound and rebinds it)
@@ -568,7 +557,7 @@ class EmbeddedContext(Context):
         self.renderer.modern_state()
         if fbo is not None:
             fbo.use()
-        self.renderer.stale = True
+        self.renderer.mark_stale()
 
     def blit(self, framebuffer=None):
         """Copy the frame onto ``framebuffer`` (default: the one given at
@@ -579,7 +568,7 @@ class EmbeddedContext(Context):
         previous = self._ext_mgl.fbo
         self._show_frame(target.glo, *target.size)
         if self._handed:  # inside `with ctx:`: fixedfunc's bindings again at its next draw
-            self.renderer.stale = True
+            self.renderer.mark_stale()
             self.fbo.use()
         else:  # the state back to its owner, as it was
             self._hand_back(previous)

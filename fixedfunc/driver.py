@@ -24,9 +24,11 @@ import numpy as np
 
 from . import pixels
 from .fragment import STENCIL_BITS
-from .constants import (GL_COLOR_ARRAY, GL_COLOR_BUFFER_BIT, GL_DRAW_FRAMEBUFFER, GL_FEEDBACK,
-                        GL_FRAMEBUFFER, GL_NEAREST, GL_PACK_ALIGNMENT, GL_PROGRAM_POINT_SIZE,
-                        GL_READ_FRAMEBUFFER, GL_RENDER, GL_SCISSOR_TEST, GL_SELECT)
+from .constants import (GL_ALIASED_LINE_WIDTH_RANGE, GL_ALIASED_POINT_SIZE_RANGE, GL_COLOR_ARRAY,
+                        GL_COLOR_BUFFER_BIT, GL_DRAW_FRAMEBUFFER, GL_FEEDBACK, GL_FRAMEBUFFER,
+                        GL_MAX_VIEWPORT_DIMS, GL_NEAREST, GL_PACK_ALIGNMENT,
+                        GL_PROGRAM_POINT_SIZE, GL_READ_FRAMEBUFFER, GL_RENDER, GL_SCISSOR_TEST,
+                        GL_SELECT)
 from .primitives import PRIMITIVE_CLASS
 from .vertexdata import StreamSource
 
@@ -221,6 +223,15 @@ class Driver:
             from .pixelrect import PixelDrawer
             drawer = self._pixel_drawer = PixelDrawer(self)
         return drawer
+
+    def limits(self):
+        """The GL below's GL_MAX_VIEWPORT_DIMS, GL_ALIASED_POINT_SIZE_RANGE
+        and GL_ALIASED_LINE_WIDTH_RANGE, as tuples (the state's, from its
+        construction on)."""
+        raw = self.raw
+        return (tuple(raw.get_integers(GL_MAX_VIEWPORT_DIMS, 2)),
+                tuple(raw.get_floats(GL_ALIASED_POINT_SIZE_RANGE, 2)),
+                tuple(raw.get_floats(GL_ALIASED_LINE_WIDTH_RANGE, 2)))
 
     # -- the frame's visual (a GLUT window's set by fragment.configure_window) ------------
     @property

@@ -189,6 +189,22 @@ class Renderer(Driver):
         self._applied.clear()
         self._init_gl()
 
+    # -- the frame (the Context's calls) -------------------------------------------
+    def resize(self, width, height):
+        """The frame is now ``width`` x ``height`` (Context._resize_frame)."""
+        self.frame_width, self.frame_height = width, height
+
+    def mark_stale(self):
+        """moderngl code ran, or may have (fixedfunc.interop): every piece of
+        GL state is set again before the next draw, clear or read (on_stale)."""
+        self.stale = True
+
+    def resynced(self):
+        """The context set fixedfunc's GL state again (Context._resync): not
+        stale, and what was applied forgotten, so the next draw sets it all."""
+        self.stale = False
+        self.invalidate()
+
     # -- raster state mirror ----------------------------------------------
     def _set(self, name, value, apply):
         if self._applied.get(name) != value:

@@ -180,6 +180,8 @@ class State:
         # What draws this state (driver.py): every part of the state reaches
         # the GL below through it.
         self.driver = make_driver(self)
+        # The GL below's limits (the viewport's, the aliased point and line sizes').
+        self.max_viewport, self.point_size_range, self.line_width_range = self.driver.limits()
 
     # -- errors -------------------------------------------------------------
     def error(self, code):

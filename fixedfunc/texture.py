@@ -464,6 +464,13 @@ class TextureState:
         self.max_name = 0
         self.coord_replace = 0
 
+    def forget_core_bindings(self):
+        """The GL below's texture bindings and seamless-cube setting are no
+        longer the ones recorded (moderngl code ran: Context._resync): bind
+        and set them again at the next draw."""
+        self._bound_core = [None] * len(self._bound_core)
+        self._seamless_off = False
+
     # -- helpers ----------------------------------------------------------------
     def _changed(self):
         """A change that may change the draw's key or values: the pending batch first."""
