@@ -797,6 +797,10 @@ def glMultTransposeMatrixf(m):
 
 
 def glTranslatef(x, y, z):
+    _s.translate_f32(x, y, z)  # (its checked wrapper converted them to GLfloat)
+
+
+def glTranslated(x, y, z):
     _s.translate(x, y, z)
 
 
@@ -825,7 +829,7 @@ def glPopMatrix():
 
 
 for _f in ("glLoadMatrix", "glMultMatrix", "glLoadTransposeMatrix", "glMultTransposeMatrix",
-           "glTranslate", "glScale", "glRotate"):
+           "glScale", "glRotate"):
     globals()[_f + "d"] = _alias(globals()[_f + "f"], _f + "d")
 del _f
 
@@ -1557,6 +1561,9 @@ def _install_checks():
 #: The gl functions without PyOpenGL's checks, for GLU (whose C functions
 #: PyOpenGL does not check either).
 _unchecked = _install_checks()
+# (GLU's and GLUT's glTranslatef passes doubles, as their C code does before
+# the C call converts them: without the wrapper's conversion, translate's)
+_unchecked.glTranslatef = _alias(_unchecked.glTranslated, "glTranslatef")
 
 
 # -- PyOpenGL's polymorphic names (OpenGL/GL/__init__.py, exceptional.py) ----------

@@ -910,13 +910,18 @@ class MatrixStack:
         self.serial += 1
 
     def translate(self, x, y, z):
-        """top @ T(x, y, z): only the last column changes (the entries in
-        locals: a glTranslate per object is frequent)."""
-        m = self.top
+        """top @ T(x, y, z): only the last column changes."""
         try:
             x, y, z = _S3_unpack(_S3_pack(x, y, z))
         except struct.error:
             raise _not_numbers(x, y, z) from None
+        self.translate_f32(x, y, z)
+
+    def translate_f32(self, x, y, z):
+        """translate() of floats that are GLfloat values already (glTranslatef's,
+        converted by its checked wrapper), the entries in locals: a
+        glTranslate per object is frequent."""
+        m = self.top
         m0, m1, m2, m3, m4, m5, m6, m7, m8, m9, m10, m11, m12, m13, m14, m15 = m
         if z == 0.0:
             # Adding a product with a zero argument (+-0, or NaN) is exact:

@@ -95,7 +95,8 @@ def legacy_point_size(size, largest):
 # that does it (State._select_stack binds these on the current stack).
 MATRIX_COMMANDS = {
     "load_identity": "load_identity", "load_matrix": "load", "mult_matrix": "multiply",
-    "translate": "translate", "scale": "scale", "rotate": "rotate", "frustum": "frustum",
+    "translate": "translate", "translate_f32": "translate_f32", "scale": "scale",
+    "rotate": "rotate", "frustum": "frustum",
     "ortho": "ortho", "push_matrix": "push", "pop_matrix": "pop",
 }
 
@@ -304,6 +305,11 @@ class State:
         if self.matrix_mode_value == GL_TEXTURE:
             self._touch()
         self.current_stack.translate(x, y, z)
+
+    def translate_f32(self, x, y, z):  # (glTranslatef: GLfloat values already)
+        if self.matrix_mode_value == GL_TEXTURE:
+            self._touch()
+        self.current_stack.translate_f32(x, y, z)
 
     def scale(self, x, y, z):
         if self.matrix_mode_value == GL_TEXTURE:
