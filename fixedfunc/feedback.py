@@ -125,7 +125,15 @@ def install(state_cls):
 
 
 # -- the feedback stage ---------------------------------------------------------------------
-_PROGRAMS = "_feedback_programs"
+class FeedbackStage:
+    """What a renderer keeps of the feedback stage across draws
+    (renderer.feedback_stage)."""
+
+    def __init__(self):
+        self.programs = {}  # program key -> its transform feedback Program
+        # The stage's stipple-reset flag (feedback_reset_stipple_counter): set
+        # by the unfilled stage only, kept across draws.
+        self.reset = False
 
 
 def _vertex_outputs(r, cls, source, slots, slot_serial):
@@ -133,26 +141,15 @@ def _vertex_outputs(r, cls, source, slots, slot_serial):
     color and unit-0 texture coordinate outputs for every vertex of
     ``source``, by transform feedback of the program the draw would use."""
     from .program import Program
-    from .renderer import _TEXCOORD_COLUMNS
     from .vertexdata import interleave
-    # (as Renderer.draw sets them up for the key)
-    r._color_current = source.color_current
-    r._array_colors = getattr(source, "array_colors", False)
-    current = getattr(source, "texcoord_current", None)
-    if current is None:
-        current = sum(1 << u for u, name in enumerate(_TEXCOORD_COLUMNS)
-                      if name not in source.present)
-    r._texcoord_current = current
-    r.material_color = getattr(source, "material_color", None)
-    key = r._key(cls, source.vertex_material_mask, palette=len(slots[0]) > 1)
+    key = r.capture_key(cls, source, slots, slot_serial)
     tex0 = key.texture is not None and key.texture.units[0] is not None
     varyings = ["FFVertex.color", "FFVertex.back_color"] + (["FFVertex.texcoord[0]"]
                                                             if tex0 else [])
-    programs = r.__dict__.setdefault(_PROGRAMS, {})
+    programs = r.feedback_stage.programs
     prog = programs.get(key)
     if prog is None:
         prog = programs[key] = Program(r.mgl, key, r.programs.matrix_slots, varyings)
-    r._slots, r._slots_serial = slots, slot_serial
     columns = getattr(source, "columns", None) or source._columns
     n = len(columns["a_position"])
     layout = [(name, w) for name, w in prog.attributes if name in columns]
@@ -197,9 +194,8 @@ def feedback_draw(renderer, cls, source, slots, slot_serial):
                                         colors.shape)
     attributes = (colors, texcoords, back)
     height = _F(renderer.frame_height)
-    # The stage's stipple-reset flag (feedback_reset_stipple_counter): set
-    # by the unfilled stage only, kept across draws.
-    reset = getattr(renderer, "_feedback_reset", False)
+    stage = renderer.feedback_stage
+    reset = stage.reset
     for kind, verts, _ in run_pipeline(renderer, cls, source, slots, attributes):
         if kind == "reset":
             reset = True
@@ -215,7 +211,7 @@ def feedback_draw(renderer, cls, source, slots, slot_serial):
         for v in verts:
             win = (v.win[0], _F(height - v.win[1]), v.win[2], _F(_F(1) / v.win[3]))
             fb.vertex(win, v.attrs[0], v.attrs[1])
-    renderer._feedback_reset = reset
+    stage.reset = reset
 
 
 # -- the gl functions, with PyOpenGL's forms (OpenGL/GL/pointers.py, feedback.py) -----------

@@ -880,7 +880,7 @@ class PixelDrawer:
             raw.glStencilMaskSeparate(GL_FRONT_AND_BACK, write)
             program["u_bit"].value = bit
             vao.render(GL_TRIANGLES, vertices=6)
-        renderer.draws += 1
+        renderer.count_draw()
         renderer.invalidate()  # (the raster state is set again at the next draw)
 
     def draw_depth_stencil(self, x0, y0, x1, y1, z, width, height, depth_core, intformat,
@@ -918,7 +918,7 @@ class PixelDrawer:
             raw.glStencilMaskSeparate(GL_FRONT_AND_BACK, mask & bit)
             program["u_bit"].value = bit
             vao.render(GL_TRIANGLES, vertices=6)
-        renderer.draws += 1
+        renderer.count_draw()
         renderer.invalidate()
 
     def stencil_program(self):
@@ -1077,7 +1077,7 @@ class PixelDrawer:
         renderer._set("viewport", frame, renderer._raw_viewport)
         renderer._set("depth_range", (0.0, 1.0), lambda v: renderer.raw.glDepthRange(*v))
         vao.render(GL_TRIANGLES, vertices=6)
-        renderer.draws += 1
+        renderer.count_draw()
 
 
 _COLOR_FORMATS = frozenset((GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_RGB, GL_RGBA,

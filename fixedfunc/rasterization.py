@@ -782,20 +782,33 @@ def clipped_lines(clip, i0, i1, planes, xform):
     return drawn, ends[0], ends[1]
 
 
+class StippleCounters:
+    """A renderer's texture of the line stipple's counters (renderer.
+    stipple_counters), made on first use and grown as needed."""
+
+    def __init__(self, mgl):
+        self.mgl = mgl
+        self.tex = None
+
+    def upload(self, counters):
+        """``counters`` into the texture, bound on COUNTER_UNIT."""
+        width = 1024
+        rows = max(1, -(-len(counters) // width))
+        data = np.zeros(width * rows, np.float32)
+        data[:len(counters)] = counters
+        tex = self.tex
+        if tex is None or tex.size[1] < rows:
+            if tex is not None:
+                tex.release()
+            tex = self.mgl.texture((width, max(rows, 4)), 1, dtype="f4")
+            tex.filter = (GL_NEAREST, GL_NEAREST)  # (texelFetch anyway)
+            self.tex = tex
+        tex.write(data.tobytes(), viewport=(0, 0, width, rows))
+        tex.use(COUNTER_UNIT)
+
+
 def _upload_counters(renderer, counters):
-    width = 1024
-    rows = max(1, -(-len(counters) // width))
-    data = np.zeros(width * rows, np.float32)
-    data[:len(counters)] = counters
-    tex = getattr(renderer, "_stipple_counters", None)
-    if tex is None or tex.size[1] < rows:
-        if tex is not None:
-            tex.release()
-        tex = renderer.mgl.texture((width, max(rows, 4)), 1, dtype="f4")
-        tex.filter = (GL_NEAREST, GL_NEAREST)  # (texelFetch anyway)
-        renderer._stipple_counters = tex
-    tex.write(data.tobytes(), viewport=(0, 0, width, rows))
-    tex.use(COUNTER_UNIT)
+    renderer.stipple_counters.upload(counters)
 
 
 program.register_feature(program.Feature("raster", key=_key, defines=_defines, upload=_upload,

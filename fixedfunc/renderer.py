@@ -17,6 +17,7 @@ from .driver import Driver
 from .immediate import (COLOR, FOGCOORD, NORMAL, RECORD, SECONDARY, TEXCOORD,
                         TEXCOORD_TAGS)
 from .primitives import TRIANGLE_CLASS
+from .feedback import FeedbackStage
 from . import rasterization
 from . import fog  # (bitmaps: fog.py)
 from . import colorsum  # (bitmaps: colorsum.py)
@@ -118,6 +119,7 @@ class Renderer(Driver):
         self._slot_projection = []  # per slot: a copy of the projection matrix
         self._slot_count = 0
         self._slot_serial = None
+        self._slots = self._slots_serial = None  # the draw's slots (see draw, capture_key)
         # Texture slots (texture.TextureState._rebind_in_batch): per matrix
         # slot, unit 0's texture when its glBegin came; a glBindTexture that
         # keeps the program's shape takes a new slot instead of a draw.
@@ -160,6 +162,9 @@ class Renderer(Driver):
         self._current_for, self._current_values = None, None
         self._current_made = (None, None, ())
         self._current_color = None
+        # The renderer-side parts of other modules' stages, one each.
+        self.stipple_counters = rasterization.StippleCounters(mgl)  # (the line stipple's)
+        self.feedback_stage = FeedbackStage()  # (GL_FEEDBACK's programs, its reset flag)
         self._init_gl()
 
     def _init_gl(self):
@@ -671,6 +676,28 @@ class Renderer(Driver):
             if stack.type != MATRIX_IDENTITY:
                 return False
         return True
+
+    def capture_key(self, cls, source, slots, slot_serial):
+        """The program key of ``source``'s draw, its inputs set up as draw()
+        sets them (the color, texture coordinates and material color that
+        are current, the slots' matrices) for a draw made elsewhere: the
+        feedback stage's transform feedback of the vertex stage."""
+        self._color_current = source.color_current
+        self._array_colors = getattr(source, "array_colors", False)
+        current = getattr(source, "texcoord_current", None)
+        if current is None:
+            current = sum(1 << u for u, name in enumerate(_TEXCOORD_COLUMNS)
+                          if name not in source.present)
+        self._texcoord_current = current
+        self.material_color = getattr(source, "material_color", None)
+        key = self._key(cls, source.vertex_material_mask, palette=len(slots[0]) > 1)
+        self._slots, self._slots_serial = slots, slot_serial
+        return key
+
+    def count_draw(self):
+        """One more draw made (the stats' ``draws``) by a renderer-side
+        helper drawing itself (pixelrect.PixelDrawer)."""
+        self.draws += 1
 
     def draw(self, cls, source, slots, slot_serial):
         """Draw ``source`` as primitive class ``cls`` with the current state."""
