@@ -143,6 +143,12 @@ class Context:
         raw.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                                       name[0])
 
+    def set_visual(self, double_buffered, stencil_bits):
+        """A GLUT window's visual (fragment.configure_window): whether it is
+        double-buffered, and its stencil bits (the driver's, driver.py)."""
+        self.double_buffered = double_buffered
+        self.stencil_bits = stencil_bits
+
     def attach_front_buffer(self):
         """A double-buffered surface's front color buffer (GLUT_DOUBLE): an
         RGBA8 renderbuffer on color attachment 1, beside the back buffer on

@@ -98,8 +98,7 @@ def configure_window(ctx, double, stencil):
     GL_BACK, single-buffered ones GL_FRONT; GLUT_STENCIL or no stencil bits.
     A double-buffered one (not multisampled) gets a front buffer of its own
     (context.attach_front_buffer)."""
-    ctx.double_buffered = bool(double)
-    ctx.stencil_bits = STENCIL_BITS if stencil else 0
+    ctx.set_visual(bool(double), STENCIL_BITS if stencil else 0)
     s = ctx.state
     s.draw_buffer = s.read_buffer = GL_BACK if double else GL_FRONT
     s.draw_buffers_rest = NO_MORE_BUFFERS
