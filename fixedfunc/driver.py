@@ -16,7 +16,10 @@ and the state holds no renderer or context.  state.py and the modules that
 keep parts of the state (dlist, drawarrays, texture, pixelrect's PixelState,
 glsl, selection, feedback, raster, queryobj, fragment, queries,
 rasterization) reach the GL below through the members of :data:`INTERFACE`
-only (tests/test_driver.py checks their source).
+only (tests/test_driver.py checks their source).  No module assigns the
+attributes of another module's objects (the renderer's, the state's, the
+context's): it calls their methods, or hands them values as they are made
+(test_driver's write scan).
 """
 import ctypes
 
@@ -42,6 +45,14 @@ class Driver:
         glBitmap quads waiting to be drawn (a list: true when any wait).
     ``instances``
         the pending instanced draw of display-list geometry, or None.
+
+    State._touch, begin, material and material_color read these two
+    directly, not through a method: those are glMaterialfv's and glBegin's
+    paths, and a ``driver.pending(values)`` call there (tried) made 100k
+    glMaterialfv outside glBegin ~5% slower (timeit, 3 alternating runs:
+    91.7-93.7 ms against 85.6-89.8 ms; glBegin/glVertex/glEnd within noise;
+    the objects case's CPU ratio 0.92-0.93 against 0.90-0.92 in the same
+    period).
 
     ``mgl`` is the moderngl context the driver draws with (display lists
     make their vertex buffers with it), ``raw`` its GL functions
