@@ -180,8 +180,6 @@ def pop(state):
             state.clip.restore(saved)
         elif kind == "fog":
             state.fog.restore(saved)
-        elif kind == "coord_replace":
-            state.textures.coord_replace = saved
         elif kind == "textures":
             from . import texture
             texture.restore(state.textures, saved)
