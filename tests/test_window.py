@@ -542,3 +542,46 @@ def test_info_lists_glfw_with_its_renderer(xdisplay):
     assert lines[i + 1].startswith("  GL_RENDERER: llvmpipe")
     assert "Core Profile" in lines[i + 2]
     assert lines[-1] == "backends available: egl, osmesa, glfw"
+
+
+# -- fixedfunc inside a user's own glfw window --------------------------------------
+def test_from_moderngl_in_a_users_own_glfw_window(xclient):
+    """A user's glfw window and moderngl context (not fixedfunc's): fixedfunc
+    draws in it through Context.from_moderngl, blits onto the window's
+    framebuffer, the user's moderngl clear goes on top, and the X server
+    shows Mesa's frame (the scene drawn by Mesa's fixed-function pipeline)."""
+    import moderngl
+    W, H = 64, 48
+    expected = testing.render_mesa(_scene, W, H)
+    assert glfw.init()
+    for hint, value in ((glfw.CONTEXT_VERSION_MAJOR, 3), (glfw.CONTEXT_VERSION_MINOR, 3),
+                        (glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE),
+                        (glfw.OPENGL_FORWARD_COMPAT, True), (glfw.RESIZABLE, False)):
+        glfw.window_hint(hint, value)
+    window = glfw.create_window(W, H, "a user's window", None, None)
+    assert window
+    try:
+        glfw.make_context_current(window)
+        mgl = moderngl.create_context()
+        ctx = fixedfunc.Context.from_moderngl(mgl)  # (framebuffer: mgl.screen)
+        try:
+            mgl.screen.use()
+            mgl.clear(0.0, 0.0, 0.0, 1.0)
+            with ctx:
+                _scene(gl, None)
+            ctx.blit()
+            mgl.scissor = (W - 8, 0, 8, 8)  # the user's own pass: a square, bottom right
+            mgl.clear(1.0, 1.0, 1.0, 1.0)
+            mgl.scissor = None
+            glfw.swap_buffers(window)
+            shown = xclient.image(glfw.get_x11_window(window), W, H)
+            np.testing.assert_array_equal(ctx.read_array(), expected)
+        finally:
+            ctx.release()
+    finally:
+        glfw.destroy_window(window)
+    assert not testing.image_is_blank(expected)
+    square = np.zeros((H, W), bool)
+    square[H - 8:, W - 8:] = True
+    np.testing.assert_array_equal(shown[~square], expected[..., :3][~square])
+    assert (shown[square] == 255).all()
