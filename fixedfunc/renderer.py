@@ -383,6 +383,14 @@ class Renderer(Driver):
                   ("now", s.modelview.serial, s.projection.serial))
 
     # -- display-list geometry as instances ---------------------------------
+    def _material_snapshot(self, lt):
+        """Both faces' material properties as one list, taken once per change
+        of the materials (a new list, never changed: instances keep it)."""
+        front, back = lt.materials
+        self._mat_snap = front.props + back.props
+        self._mat_snap_for = lt.material_serial
+        return self._mat_snap
+
     def draw_list(self, cls, source):
         """A display list's prebuilt geometry (a StaticSource), drawn with the
         current state: as one instance of a pending instanced draw.
@@ -415,11 +423,8 @@ class Renderer(Driver):
                 shininess = pending.shininess
                 if shininess is not None:
                     lt = s.lighting
-                    if self._mat_snap_for != lt.material_serial:
-                        front, back = lt.materials
-                        self._mat_snap = front.props + back.props  # (a new list, never changed)
-                        self._mat_snap_for = lt.material_serial
-                    material = self._mat_snap
+                    material = self._mat_snap if self._mat_snap_for == lt.material_serial \
+                        else self._material_snapshot(lt)
                     # (whether glColor came since a glPopAttrib, shininess[2],
                     # changes only with the stream or by a glPopAttrib, which
                     # draws the pending ones)
@@ -452,11 +457,8 @@ class Renderer(Driver):
         caps = s.caps
         if caps[GL_LIGHTING]:
             lt = s.lighting
-            if self._mat_snap_for != lt.material_serial:
-                front, back = lt.materials
-                self._mat_snap = front.props + back.props  # (a new list, never changed)
-                self._mat_snap_for = lt.material_serial
-            material = self._mat_snap
+            material = self._mat_snap if self._mat_snap_for == lt.material_serial \
+                else self._material_snapshot(lt)
             # (the shininess shapes the program: materials.shininess_is_zero;
             # with color material, whether glColor came since a glPopAttrib)
             shininess = (material[4], material[9],

@@ -57,3 +57,46 @@ def draw_by(gl, how, draw):
     draw()
     gl.glEndList()
     gl.glCallList(n)
+
+
+def nearest_texture(gl, name, image, fmt="GL_RGBA"):
+    """Texture ``name`` (GL_TEXTURE_2D) holding the uint8 (h, w, n) ``image``,
+    GL_NEAREST both ways, bound and enabled."""
+    height, width = image.shape[:2]
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    f = getattr(gl, fmt)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, f, width, height, 0, f, gl.GL_UNSIGNED_BYTE, image)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+
+
+def points_around_scissor_rows(gl, polygons=False, size=64):
+    """Points (or GL_POINT triangles' corners) on the window rows around a
+    scissor box from y = 20 to 31: 17-21 and 30-33, every other column."""
+    def px(i):
+        return (i + 0.5) / (size / 2.0) - 1.0
+    rows = (17, 18, 19, 20, 21, 30, 31, 32, 33)
+    if polygons:
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_POINT)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for i in range(0, size, 4):
+            for j in rows:
+                gl.glVertex2f(px(i), px(j))
+                gl.glVertex2f(px(i + 2), px(j))
+                gl.glVertex2f(px(i + 1), px(j) + 0.0001)
+    else:
+        gl.glBegin(gl.GL_POINTS)
+        for i in range(0, size, 2):
+            for j in rows:
+                gl.glVertex2f(px(i) + 0.3 / size, px(j) + 0.2 / size)
+    gl.glEnd()
+
+
+def textured_quad(gl, x, y, size=0.4):
+    """A square from (x, y), texture coordinates 0-1 across it."""
+    gl.glBegin(gl.GL_QUADS)
+    for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+        gl.glTexCoord2f(s, t)
+        gl.glVertex2f(x + size * s, y + size * t)
+    gl.glEnd()

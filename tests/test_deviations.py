@@ -9,6 +9,8 @@ import pytest
 
 from fixedfunc import testing
 
+import geometry
+
 
 def _lit_scene(gl):
     gl.glEnable(gl.GL_LIGHTING)
@@ -839,19 +841,10 @@ def _texture_matrix_push_identity(push):
     image = np.random.default_rng(14).integers(0, 256, (4, 4, 4), dtype=np.uint8)
 
     def scene(gl, glu):
-        gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
-        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
-        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
-        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA,
-                        gl.GL_UNSIGNED_BYTE, image)
-        gl.glEnable(gl.GL_TEXTURE_2D)
+        geometry.nearest_texture(gl, 1, image)
 
         def quad(x, y):
-            gl.glBegin(gl.GL_QUADS)
-            for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
-                gl.glTexCoord2f(s, t)
-                gl.glVertex2f(x + 0.4 * s, y + 0.4 * t)
-            gl.glEnd()
+            geometry.textured_quad(gl, x, y)
 
         def textured_matrix():
             gl.glTranslatef(0.25, 0.1, 0)

@@ -8,6 +8,8 @@ import pytest
 
 from fixedfunc import testing
 
+import geometry
+
 EXACT = dict(off_threshold=0, max_off_fraction=0.0)
 FUNCS = ["GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER", "GL_NOTEQUAL",
          "GL_GEQUAL", "GL_ALWAYS"]
@@ -267,9 +269,6 @@ def test_scissored_points_stop_at_the_box(check, kind, height):
     fixedfunc's legacy points are sprites, which llvmpipe lets through one
     row below the box where Mesa's legacy points stop (its sprites pass
     there too: the "sprite" case)."""
-    def px(i):
-        return (i + 0.5) / 32.0 - 1.0
-
     def scene(gl, glu):
         gl.glEnable(gl.GL_SCISSOR_TEST)
         gl.glScissor(10, 20, 30, height)
@@ -280,23 +279,8 @@ def test_scissored_points_stop_at_the_box(check, kind, height):
             gl.glEnable(gl.GL_POINT_SMOOTH)
         elif kind == "sprite":
             gl.glEnable(gl.GL_POINT_SPRITE)
-        rows = (17, 18, 19, 20, 21, 30, 31, 32, 33)
         gl.glColor3f(1.0, 0.8, 0.2)
-        if kind == "polygon_point":
-            gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_POINT)
-            gl.glBegin(gl.GL_TRIANGLES)
-            for i in range(0, 64, 4):
-                for j in rows:
-                    gl.glVertex2f(px(i), px(j))
-                    gl.glVertex2f(px(i + 2), px(j))
-                    gl.glVertex2f(px(i + 1), px(j) + 0.0001)
-            gl.glEnd()
-            return
-        gl.glBegin(gl.GL_POINTS)
-        for i in range(0, 64, 2):
-            for j in rows:
-                gl.glVertex2f(px(i) + 0.3 / 64, px(j) + 0.2 / 64)
-        gl.glEnd()
+        geometry.points_around_scissor_rows(gl, polygons=kind == "polygon_point")
     check(scene)
 
 

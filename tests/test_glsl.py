@@ -6,6 +6,8 @@ import pytest
 
 from fixedfunc import testing
 
+import geometry
+
 VS = """varying vec3 N;
 attribute vec4 extra;
 void main() {
@@ -1297,9 +1299,6 @@ def test_program_points_stop_at_the_scissor_box(check, stages, primitive):
     """A program's GL 1.x points stop at the scissor box's bottom edge as
     Mesa's legacy points do (their sprites would pass one row below it:
     rasterization._point_scissor)."""
-    def px(i):
-        return (i + 0.5) / 32.0 - 1.0
-
     def scene(GL, GLU):
         GL.glUseProgram(_program(GL, vs=_POINT_VS if stages != "fragment" else None,
                                  fs=_POINT_FS if stages != "vertex" else None))
@@ -1307,19 +1306,5 @@ def test_program_points_stop_at_the_scissor_box(check, stages, primitive):
         GL.glScissor(10, 20, 30, 12)
         GL.glPointSize(3.0)
         GL.glColor3f(1.0, 0.5, 0.2)
-        rows = (17, 18, 19, 20, 21, 30, 31, 32, 33)
-        if primitive == "polygon_points":
-            GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_POINT)
-            GL.glBegin(GL.GL_TRIANGLES)
-            for i in range(0, 64, 4):
-                for j in rows:
-                    GL.glVertex2f(px(i), px(j))
-                    GL.glVertex2f(px(i + 2), px(j))
-                    GL.glVertex2f(px(i + 1), px(j) + 0.0001)
-        else:
-            GL.glBegin(GL.GL_POINTS)
-            for i in range(0, 64, 2):
-                for j in rows:
-                    GL.glVertex2f(px(i) + 0.3 / 64, px(j) + 0.2 / 64)
-        GL.glEnd()
+        geometry.points_around_scissor_rows(GL, polygons=primitive == "polygon_points")
     check(scene)

@@ -7,7 +7,7 @@ import pytest
 import fixedfunc
 from fixedfunc import testing
 
-from geometry import lights_on, sphere
+from geometry import lights_on, nearest_texture, sphere, textured_quad
 from test_queries import _snapshot, assert_same_values
 
 
@@ -534,12 +534,7 @@ def test_matrix_commands_act_on_the_stack_current_when_the_list_runs(check):
     image = np.random.default_rng(14).integers(0, 256, (4, 4, 4), dtype=np.uint8)
 
     def scene(gl, glu):
-        gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
-        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
-        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
-        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA,
-                        gl.GL_UNSIGNED_BYTE, image)
-        gl.glEnable(gl.GL_TEXTURE_2D)
+        nearest_texture(gl, 1, image)
         move = gl.glGenLists(2)
         gl.glNewList(move, gl.GL_COMPILE)
         gl.glTranslatef(0.25, 0.1, 0)
@@ -554,11 +549,7 @@ def test_matrix_commands_act_on_the_stack_current_when_the_list_runs(check):
         gl.glEndList()
 
         def quad(x, y):
-            gl.glBegin(gl.GL_QUADS)
-            for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
-                gl.glTexCoord2f(s, t)
-                gl.glVertex2f(x + 0.4 * s, y + 0.4 * t)
-            gl.glEnd()
+            textured_quad(gl, x, y)
         quad(-0.9, 0.5)
         gl.glMatrixMode(gl.GL_TEXTURE)
         gl.glCallList(move)
