@@ -16,7 +16,7 @@ from .constants import (
     GL_ALPHA, GL_BLUE, GL_COLOR,
     GL_COLOR_ATTACHMENT1, GL_COLOR_BUFFER_BIT, GL_DEPTH24_STENCIL8, GL_DEPTH_BUFFER_BIT,
     GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL_ATTACHMENT, GL_DRAW_FRAMEBUFFER, GL_FLOAT,
-    GL_FRAMEBUFFER, GL_FRONT, GL_GREEN, GL_LINEAR, GL_LOWER_LEFT,
+    GL_FRAMEBUFFER, GL_GREEN, GL_LINEAR, GL_LOWER_LEFT,
     GL_NEAREST, GL_NEGATIVE_ONE_TO_ONE, GL_PIXEL_PACK_BUFFER, GL_PIXEL_UNPACK_BUFFER,
     GL_READ_FRAMEBUFFER, GL_RED, GL_RENDERBUFFER, GL_RENDERER, GL_RGB, GL_RGBA, GL_RGBA8,
     GL_SCISSOR_TEST, GL_STENCIL_BUFFER_BIT, GL_UNSIGNED_BYTE, GL_UPPER_LEFT, GL_VENDOR,
@@ -195,16 +195,7 @@ class Context:
         self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
         # moderngl set its own viewport, masks and clear values: re-apply ours.
         self.renderer.invalidate()
-        self._clear_stencil()
-
-    def _clear_stencil(self):
-        """The new frame's stencil to 0 (as its color and depth), through the
-        state mirror: unscissored, all bits written."""
-        raw, r = self.raw, self.renderer
-        r._enable(GL_SCISSOR_TEST, False)
-        r._set(("stencil_mask", 0), 0xFF, lambda v: raw.glStencilMaskSeparate(GL_FRONT, v))
-        r._set("clear_stencil", 0, raw.glClearStencil)
-        raw.glClear(GL_STENCIL_BUFFER_BIT)
+        self.renderer.clear_new_stencil()
 
     def _make_driver(self, state):
         """The driver of ``state`` (driver.py), made as the state is: the

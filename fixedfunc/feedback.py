@@ -157,8 +157,7 @@ def _vertex_outputs(r, cls, source, slots, slot_serial):
     out = r.mgl.buffer(reserve=max(n, 1) * 16 * len(varyings))
     vao = r.make_vao(prog, vbo, layout, None)
     try:
-        r._upload(prog, key, 0)
-        r._constants(prog, columns.keys())
+        r.upload_for(prog, key, columns.keys())
         vao.transform(out, mode=GL_POINTS, vertices=n)
         values = np.frombuffer(out.read(), np.float32)[:n * 4 * len(varyings)]
     finally:

@@ -324,7 +324,7 @@ def install(cls):
 def sync(renderer):
     """Mirror the per-fragment state into core GL (renderer.sync_common:
     draws and clears)."""
-    s, raw, _set, _enable = renderer.state, renderer.raw, renderer._set, renderer._enable
+    s, raw, _set, _enable = renderer.state, renderer.raw, renderer.mirror, renderer.mirror_enable
     caps = s.caps
     _enable(GL_SCISSOR_TEST, caps[GL_SCISSOR_TEST])
     if caps[GL_SCISSOR_TEST]:
@@ -389,7 +389,7 @@ def _raw_scissor(raw, value):
 
 def no_scissor(renderer):
     """Scissoring off for a copy of the whole frame (a blit honours it)."""
-    renderer._enable(GL_SCISSOR_TEST, False)
+    renderer.mirror_enable(GL_SCISSOR_TEST, False)
 
 
 # -- the alpha test in the program key ----------------------------------------------------

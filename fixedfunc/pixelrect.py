@@ -863,10 +863,7 @@ class PixelDrawer:
         program, vao = self.stencil_program()
         self.vbo.write(self._quad(x0, y0, x1, y1, 0.0, invert).tobytes())
         self._upload(width, height, GL_R8, core)
-        renderer._sync_draw()
-        renderer._set_cull(None)
-        frame = (0, 0, renderer.frame_width, renderer.frame_height)
-        renderer._set("viewport", frame, renderer._raw_viewport)
+        renderer.sync_window_quad(depth_range=False)  # (no depth test)
         mask = state.stencil_writemasks[0] & 0xFF
         raw.glColorMask(0, 0, 0, 0)
         raw.glDisable(GL_DEPTH_TEST)
@@ -888,11 +885,7 @@ class PixelDrawer:
         renderer, raw = self.renderer, self.renderer.raw
         state = renderer.state
         quad = self._quad(x0, y0, x1, y1, z, invert).tobytes()
-        renderer._sync_draw()
-        renderer._set_cull(None)
-        frame = (0, 0, renderer.frame_width, renderer.frame_height)
-        renderer._set("viewport", frame, renderer._raw_viewport)
-        renderer._set("depth_range", (0.0, 1.0), lambda v: raw.glDepthRange(*v))
+        renderer.sync_window_quad()
         mask = state.stencil_writemasks[0] & 0xFF
         raw.glColorMask(0, 0, 0, 0)
         raw.glEnable(GL_DEPTH_TEST)  # (always passing, the depth write mask as it is)
@@ -1067,15 +1060,10 @@ class PixelDrawer:
             program["u_pt_scale"].value = tuple(scale)
             program["u_pt_bias"].value = tuple(bias)
         self._upload(width, height, intformat, core)
-        renderer._sync_draw()
-        renderer._set_cull(None)
         # Their fragments face front whatever glFrontFace says, as in Mesa
         # (two-sided stencil; draw_textured_quad's rasterizer state is its
         # own): st_draw_quad's fan winds clockwise here (fuzz seed 88).
-        renderer._set("front_face", GL_CW, renderer.raw.glFrontFace)
-        frame = (0, 0, renderer.frame_width, renderer.frame_height)
-        renderer._set("viewport", frame, renderer._raw_viewport)
-        renderer._set("depth_range", (0.0, 1.0), lambda v: renderer.raw.glDepthRange(*v))
+        renderer.sync_window_quad(GL_CW)
         vao.render(GL_TRIANGLES, vertices=6)
         renderer.count_draw()
 

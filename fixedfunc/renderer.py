@@ -33,7 +33,8 @@ from .constants import (
     GL_BACK, GL_BLEND, GL_CCW, GL_COLOR_BUFFER_BIT, GL_COLOR_MATERIAL, GL_CULL_FACE,
     GL_DEPTH_BUFFER_BIT, GL_DEPTH_TEST, GL_FILL, GL_FRONT, GL_FRONT_AND_BACK, GL_LIGHTING,
     GL_LINE_SMOOTH, GL_NEAREST, GL_NEGATIVE_ONE_TO_ONE, GL_POINTS, GL_POLYGON_OFFSET_FILL,
-    GL_PRIMITIVE_RESTART, GL_PROGRAM_POINT_SIZE, GL_STENCIL_BUFFER_BIT, GL_UPPER_LEFT,
+    GL_PRIMITIVE_RESTART, GL_PROGRAM_POINT_SIZE, GL_SCISSOR_TEST, GL_STENCIL_BUFFER_BIT,
+    GL_UPPER_LEFT,
 )
 
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2}
@@ -211,15 +212,24 @@ class Renderer(Driver):
         self.invalidate()
 
     # -- raster state mirror ----------------------------------------------
-    def _set(self, name, value, apply):
+    def mirror(self, name, value, apply):
+        """Set a piece of the GL below's state through the mirror:
+        ``apply(value)`` unless ``name`` (a key of the renderer's choosing:
+        "viewport", ("stencil_mask", 0), ...) last had ``value`` (forgotten
+        by invalidate).  For renderer-side code in other modules
+        (fragment.sync, pixelrect.PixelDrawer)."""
         if self._applied.get(name) != value:
             apply(value)
             self._applied[name] = value
 
-    def _enable(self, cap, on):
+    def mirror_enable(self, cap, on):
+        """glEnable/glDisable of ``cap`` on the GL below through the mirror
+        (see mirror)."""
         if self._applied.get(cap) != on:
             (self.raw.glEnable if on else self.raw.glDisable)(cap)
             self._applied[cap] = on
+
+    _set, _enable = mirror, mirror_enable  # (the renderer's own calls' names)
 
     def sync_common(self):
         """Apply the state every draw and clear shares."""
@@ -260,7 +270,31 @@ class Renderer(Driver):
         if face is not None:
             self._set("cull_face", face, self.raw.glCullFace)
 
+    def sync_window_quad(self, front_face=None, depth_range=True):
+        """The raster state for a quad in window coordinates over the whole
+        frame (glBitmap's, pixelrect.PixelDrawer's glDrawPixels quads): a
+        draw's state (_sync_draw), no culling, winding ``front_face`` if
+        given, the viewport the whole frame, and with ``depth_range`` the
+        depth range [0, 1] (the quad's z is a depth)."""
+        self._sync_draw()
+        self._set_cull(None)
+        if front_face is not None:
+            self._set("front_face", front_face, self.raw.glFrontFace)
+        frame = (0, 0, self.frame_width, self.frame_height)
+        self._set("viewport", frame, self._raw_viewport)
+        if depth_range:
+            self._set("depth_range", (0.0, 1.0), lambda v: self.raw.glDepthRange(*v))
+
     # -- clearing -----------------------------------------------------------
+    def clear_new_stencil(self):
+        """A new frame's stencil to 0 (as its color and depth: the Context's
+        resize), through the state mirror: unscissored, all bits written."""
+        raw = self.raw
+        self._enable(GL_SCISSOR_TEST, False)
+        self._set(("stencil_mask", 0), 0xFF, lambda v: raw.glStencilMaskSeparate(GL_FRONT, v))
+        self._set("clear_stencil", 0, raw.glClearStencil)
+        raw.glClear(GL_STENCIL_BUFFER_BIT)
+
     def clear(self, mask):
         self.flush()
         if self.capture is not None:  # (_mesa_Clear clears in GL_RENDER only)
@@ -659,7 +693,7 @@ class Renderer(Driver):
         """The canonical program key for drawing this primitive class now."""
         return build_key(self, cls, vertex_material, unfilled, palette)
 
-    def _texcoords_constant(self, units):
+    def texcoords_constant(self, units):
         """Whether every enabled unit's coordinates are the current value, not
         varying: none generated, the texture matrix the identity (Mesa's
         filter_fp_input_mask: _TexGenEnabled | _TexMatEnabled | the vertex
@@ -898,6 +932,14 @@ class Renderer(Driver):
                 props = self.state.lighting.materials[index // 5].props[index % 5]
                 value = tuple(props) + (0.0, 0.0, 0.0, 1.0)[len(props):]
             self.raw.glVertexAttrib4f(program.locations[name], *value)
+
+    def upload_for(self, program, key, present):
+        """What a draw through ``program`` (made for ``key``) of a source
+        with the attributes ``present`` reads, set as a draw sets it: the
+        uniforms that changed, the current values of the attributes the
+        source lacks (feedback's transform feedback pass)."""
+        self._upload(program, key, 0)
+        self._constants(program, present)
 
     def _upload(self, program, key, face_mask):
         """Write the uniforms ``program`` needs that changed since it last had them."""
@@ -1143,16 +1185,10 @@ class Renderer(Driver):
             textures.bind_for_draw(units)
             program["u_env_color"].write(textures.uniforms(units)["u_env_color"]) \
                 if "u_env_color" in program else None
-        self._sync_draw()
-        self._set_cull(None)
         # Raster fragments face front whatever glFrontFace says (two-sided
         # stencil; Mesa's bitmap rasterizer state is its own): these quads
-        # wind counter-clockwise.
-        self._set("front_face", GL_CCW, self.raw.glFrontFace)
-        # Window coordinates over the whole frame; the raster z is a depth.
-        frame = (0, 0, self.frame_width, self.frame_height)
-        self._set("viewport", frame, self._raw_viewport)
-        self._set("depth_range", (0.0, 1.0), lambda v: self.raw.glDepthRange(*v))
+        # wind counter-clockwise.  The raster z is a depth.
+        self.sync_window_quad(GL_CCW)
         program["u_frame"].value = (float(self.frame_width), float(self.frame_height))
         glyphs.texture.use(GlyphAtlas.UNIT)
         vao.render(TRIANGLE_CLASS, vertices=len(data) // 13)

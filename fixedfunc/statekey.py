@@ -35,7 +35,7 @@ def texture_key(renderer):
     if not units:
         return None
     return TexturingKey(units, _normals(renderer.state.caps),
-                        int(renderer._texcoords_constant(units)),
+                        int(renderer.texcoords_constant(units)),
                         int(renderer._texture_slots is not None and units[0] is not None))
 
 

@@ -130,7 +130,7 @@ TEXTURE_CAPS = (GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP
 # TEXGEN_CODES (S, T, R, Q).
 UnitKey = namedtuple("UnitKey", "target combine shadow clamp texgen")
 # flat: every enabled unit's coordinates are the current value (renderer.
-# _texcoords_constant): not interpolated, as Mesa reads them as a constant.
+# texcoords_constant): not interpolated, as Mesa reads them as a constant.
 # slots: unit 0 samples one of TEXTURE_SLOTS textures by the primitive's
 # matrix slot (a batch across glBindTexture calls: renderer.texture_rebound).
 TexturingKey = namedtuple("TexturingKey", "units normals flat slots", defaults=(0, 0))
