@@ -11,13 +11,13 @@ import ctypes
 
 import numpy as np
 
-from . import backends
+from . import backends, pixels
 from .constants import (
     GL_ALPHA, GL_BLUE, GL_COLOR,
     GL_COLOR_ATTACHMENT1, GL_COLOR_BUFFER_BIT, GL_DEPTH24_STENCIL8, GL_DEPTH_BUFFER_BIT,
     GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL_ATTACHMENT, GL_DRAW_FRAMEBUFFER, GL_FLOAT,
-    GL_FRAMEBUFFER, GL_GREEN, GL_LINEAR, GL_LOWER_LEFT,
-    GL_NEAREST, GL_NEGATIVE_ONE_TO_ONE, GL_PIXEL_PACK_BUFFER, GL_PIXEL_UNPACK_BUFFER,
+    GL_FRAMEBUFFER, GL_GREEN, GL_LINEAR, GL_LOWER_LEFT, GL_NEAREST, GL_NEGATIVE_ONE_TO_ONE,
+    GL_PACK_ALIGNMENT, GL_PIXEL_PACK_BUFFER, GL_PIXEL_UNPACK_BUFFER,
     GL_READ_FRAMEBUFFER, GL_RED, GL_RENDERBUFFER, GL_RENDERER, GL_RGB, GL_RGBA, GL_RGBA8,
     GL_SCISSOR_TEST, GL_STENCIL_BUFFER_BIT, GL_UNSIGNED_BYTE, GL_UPPER_LEFT, GL_VENDOR,
     GL_VERSION,
@@ -200,7 +200,7 @@ class Context:
     def _make_driver(self, state):
         """The driver of ``state`` (driver.py), made as the state is: the
         renderer that draws it."""
-        self.renderer = Renderer(self._mgl, self.raw, state, self)
+        self.renderer = Renderer(self._mgl, self.raw, state, self, self._resync)
         return self.renderer
 
     # -- current context ----------------------------------------------------
@@ -378,6 +378,22 @@ class Context:
                      GL_RED: (4, slice(0, 1)), GL_GREEN: (4, slice(1, 2)),
                      GL_BLUE: (4, slice(2, 3)), GL_ALPHA: (4, slice(3, 4))}
     _READ_TYPES = {GL_UNSIGNED_BYTE: "f1", GL_FLOAT: "f4"}
+
+    def read_core(self, x, y, width, height, format, type, dtype):
+        """Core glReadPixels of window rectangle (x, y, w, h) with a tight PACK
+        store, rows flipped to GL's bottom-first order; a flat array of dtype
+        (the driver's, for pixelrect's glReadPixels)."""
+        self.make_current()
+        fbo = self._read_fbo()
+        raw = self.raw
+        bpp = pixels._bytes_per_pixel(format, type)
+        buf = (ctypes.c_ubyte * (width * height * bpp))()
+        raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.glo)
+        raw.glPixelStorei(GL_PACK_ALIGNMENT, 1)
+        raw.glReadPixels(x, self.height - y - height, width, height, format, type, buf)
+        raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, self.fbo.glo)
+        data = np.frombuffer(buf, np.uint8).reshape(height, width * bpp)[::-1]
+        return np.ascontiguousarray(data).reshape(-1).view(dtype)
 
     def read_pixels_as(self, x, y, width, height, format, type):
         """glReadPixels' pixels as an (n, components) numpy array, bottom-up."""

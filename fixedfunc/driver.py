@@ -19,19 +19,16 @@ rasterization) reach the GL below through the members of :data:`INTERFACE`
 only (tests/test_driver.py checks their source).  No module assigns the
 attributes of another module's objects (the renderer's, the state's, the
 context's): it calls their methods, or hands them values as they are made
-(test_driver's write scan).
+(test_driver's write scan); and it calls only their public methods, never
+their underscore ones (test_driver's call scan, whose two exceptions say why).
 """
-import ctypes
-
 import numpy as np
 
-from . import pixels
 from .fragment import STENCIL_BITS
 from .constants import (GL_ALIASED_LINE_WIDTH_RANGE, GL_ALIASED_POINT_SIZE_RANGE, GL_COLOR_ARRAY,
                         GL_COLOR_BUFFER_BIT, GL_DRAW_FRAMEBUFFER, GL_FEEDBACK, GL_FRAMEBUFFER,
-                        GL_MAX_VIEWPORT_DIMS, GL_NEAREST, GL_PACK_ALIGNMENT,
-                        GL_PROGRAM_POINT_SIZE, GL_READ_FRAMEBUFFER, GL_RENDER, GL_SCISSOR_TEST,
-                        GL_SELECT)
+                        GL_MAX_VIEWPORT_DIMS, GL_NEAREST, GL_PROGRAM_POINT_SIZE,
+                        GL_READ_FRAMEBUFFER, GL_RENDER, GL_SCISSOR_TEST, GL_SELECT)
 from .primitives import PRIMITIVE_CLASS
 from .vertexdata import StreamSource
 
@@ -186,18 +183,7 @@ class Driver:
     def read_core(self, x, y, width, height, format, type, dtype):
         """Core glReadPixels of window rectangle (x, y, w, h) with a tight PACK
         store, rows flipped to GL's bottom-first order; a flat array of dtype."""
-        ctx = self.frame
-        ctx.make_current()
-        fbo = ctx._read_fbo()
-        raw = ctx.raw
-        bpp = pixels._bytes_per_pixel(format, type)
-        buf = (ctypes.c_ubyte * (width * height * bpp))()
-        raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.glo)
-        raw.glPixelStorei(GL_PACK_ALIGNMENT, 1)
-        raw.glReadPixels(x, ctx.height - y - height, width, height, format, type, buf)
-        raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, ctx.fbo.glo)
-        data = np.frombuffer(buf, np.uint8).reshape(height, width * bpp)[::-1]
-        return np.ascontiguousarray(data).reshape(-1).view(dtype)
+        return self.frame.read_core(x, y, width, height, format, type, dtype)
 
     def write_frame(self, x, y, rgba8):
         """Put (height, width, 4) uint8 rows (bottom first) into the frame at

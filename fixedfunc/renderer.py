@@ -77,10 +77,10 @@ def depth_xform(depth_range):
 class Renderer(Driver):
     """The driver of one context's state (driver.py): it draws ``state``
     with moderngl ``mgl`` and the GL functions ``raw`` into the frame of
-    ``frame`` (the Context: its _resync sets fixedfunc's GL state again
-    after moderngl code ran)."""
+    ``frame`` (the Context); ``on_stale``, the Context's, sets fixedfunc's
+    GL state again after moderngl code ran."""
 
-    def __init__(self, mgl, raw, state, frame):
+    def __init__(self, mgl, raw, state, frame, on_stale):
         self.mgl = mgl
         self.raw = raw
         self.state = state
@@ -107,7 +107,7 @@ class Renderer(Driver):
         # moderngl code ran (fixedfunc.interop): set every piece of GL state
         # again before the next draw, clear or read (on_stale does it).
         self.stale = False
-        self.on_stale = frame._resync
+        self.on_stale = on_stale
         # llvmpipe's stale rasterizer after smooth lines (_aaline_rebind)
         self._aaline_chain = False
         self._offset_drawn = None

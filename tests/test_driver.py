@@ -82,11 +82,12 @@ def test_the_renderer_implements_the_interface_the_state_was_made_with():
 # The names that stand for each kind of object in fixedfunc's modules, and the
 # modules that may assign its attributes: its class's own.  A State's parts
 # are kept by the modules of SOURCES and a few more (their init functions run
-# in State.__init__, their commands are State methods): they are the State's
+# in State.__init__ or their classes are made there, as clip.py's ClipPlanes and
+# lighting.py's LightingState; their commands are State methods): they are the State's
 # code, so they write its attributes.  Everything else asks the owner (a
 # method, or a constructor argument).
 _STATE_MODULES = frozenset(name for name, _ in SOURCES) | {"attribs.py", "evaluators.py",
-                                                           "fog.py"}
+                                                           "fog.py", "clip.py", "lighting.py"}
 _RENDERER_MODULES = frozenset({"renderer.py", "driver.py"})
 OWNERS = {"renderer": _RENDERER_MODULES, "r": _RENDERER_MODULES, "driver": _RENDERER_MODULES,
           "state": _STATE_MODULES, "s": _STATE_MODULES,
@@ -175,3 +176,87 @@ def test_the_write_scan_sees_each_form():
     assert [what for _, what in _foreign_writes("renderer.py", ast.parse(source))] == [
         "ctx.state.on_error", "s.__dict__[]", "ctx.<setattr>"]
     assert not [w for w in _foreign_writes("glu_nurbs.py", ast.parse("s.needs = 1\n"))]
+
+
+# -- no module calls another's private methods ---------------------------------------------
+# (module, name): why its calls of that object's underscore methods are its owner's own.
+CALLS_ALLOWED = {
+    ("interop.py", "ctx"): "the Context's moderngl interop (Context.mgl, Context.modern), kept "
+                           "apart from context.py: the Context's own code",
+    ("glut.py", "ctx"): "a GLUT window resizes its headless frame as window.Window.resize "
+                        "does (a headless Context's size is fixed for users: no public resize)",
+}
+
+
+def _private_methods(modules):
+    """The names of the underscore methods the classes of ``modules`` define."""
+    names = set()
+    for module in modules:
+        for node in ast.walk(_tree(module, None)):
+            if isinstance(node, ast.ClassDef):
+                names.update(n.name for n in node.body
+                             if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef))
+                             and n.name.startswith("_") and not n.name.endswith("__"))
+                # (and its aliases of them: Renderer's _set = mirror)
+                names.update(t.id for n in node.body if isinstance(n, ast.Assign)
+                             and all(isinstance(v, ast.Name) for v in ast.walk(n.value)
+                                     if not isinstance(v, (ast.Tuple, ast.Load)))
+                             for t in ast.walk(n.targets[0]) if isinstance(t, ast.Name)
+                             and t.id.startswith("_") and not t.id.endswith("__"))
+    return names
+
+
+def _foreign_calls(module, tree, methods=None):
+    """(line, what) of every call X._name(...) in ``tree`` (module ``module``)
+    where X is an object of OWNERS that ``module`` does not own, and of every
+    X._name read that is one of its owner's methods (``f = X._name``, called
+    later; ``methods``: name -> its owner's underscore methods).  Data
+    attributes read are not calls (renderer._slots)."""
+    called = {id(node.func) for node in ast.walk(tree)
+              if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)}
+    found = []
+    for node in ast.walk(tree):
+        if not (isinstance(node, ast.Attribute) and isinstance(node.ctx, ast.Load)
+                and node.attr.startswith("_") and not node.attr.endswith("__")):
+            continue
+        name = _object_name(node.value)
+        if name not in OWNERS or module in OWNERS[name] or (module, name) in CALLS_ALLOWED:
+            continue
+        if id(node) in called or (methods is not None and node.attr in methods[name]):
+            found.append((node.lineno, f"{ast.unparse(node.value)}.{node.attr}"))
+    return sorted(found)
+
+
+@pytest.fixture(scope="module")
+def owners_methods():
+    return {name: _private_methods(modules) for name, modules in OWNERS.items()}
+
+
+@pytest.mark.parametrize("module", _modules())
+def test_no_module_calls_another_modules_private_methods(module, owners_methods):
+    found = _foreign_calls(module, _tree(module, None), owners_methods)
+    assert not found, (f"{module} calls underscore methods of objects it does not own: {found} "
+                       "(give their class a public, documented method, or move the code there)")
+
+
+def test_the_call_scan_sees_each_form():
+    source = ("def f(ctx, renderer, s, self):\n"
+              "    renderer._set('viewport', v, apply)\n"
+              "    ctx.renderer._sync_draw()\n"
+              "    _set, _enable = self.renderer._set, renderer._enable\n"
+              "    x = renderer._slots[0]\n"
+              "    s._touch(1)\n"
+              "    local._set(1)\n"
+              "    renderer.__len__()\n")
+    methods = {name: set() for name in OWNERS}
+    methods["renderer"] = {"_set", "_enable", "_sync_draw"}
+    found = _foreign_calls("gl.py", ast.parse(source), methods)
+    assert found == [(2, "renderer._set"), (3, "ctx.renderer._sync_draw"),
+                     (4, "renderer._enable"), (4, "self.renderer._set"), (6, "s._touch")]
+    # ...the renderer's own module calls them, the state's its State's.
+    assert _foreign_calls("renderer.py", ast.parse(source), methods) == [(6, "s._touch")]
+    assert _foreign_calls("state.py", ast.parse(source), methods) == [
+        (2, "renderer._set"), (3, "ctx.renderer._sync_draw"), (4, "renderer._enable"),
+        (4, "self.renderer._set")]
+    # (and the renderer's private methods are found where they are defined)
+    assert {"_set", "_sync_draw", "_upload", "_constants"} <= _private_methods(_RENDERER_MODULES)
