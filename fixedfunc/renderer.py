@@ -715,9 +715,10 @@ class Renderer(Driver):
 
     def capture_key(self, cls, source, slots, slot_serial):
         """The program key of ``source``'s draw, its inputs set up as draw()
-        sets them (the color, texture coordinates and material color that
-        are current, the slots' matrices) for a draw made elsewhere: the
-        feedback stage's transform feedback of the vertex stage."""
+        sets them (the color, secondary color, texture coordinates and
+        material color that are current, the slots' matrices) for a draw made
+        elsewhere: the feedback stage's transform feedback of the vertex
+        stage."""
         self._color_current = source.color_current
         self._array_colors = getattr(source, "array_colors", False)
         current = getattr(source, "texcoord_current", None)
@@ -725,6 +726,9 @@ class Renderer(Driver):
             current = sum(1 << u for u, name in enumerate(_TEXCOORD_COLUMNS)
                           if name not in source.present)
         self._texcoord_current = current
+        self.secondary_current = getattr(source, "secondary_current", None)
+        if self.secondary_current is None:
+            self.secondary_current = "a_secondary" not in source.present
         self.material_color = getattr(source, "material_color", None)
         key = self._key(cls, source.vertex_material_mask, palette=len(slots[0]) > 1)
         self._slots, self._slots_serial = slots, slot_serial

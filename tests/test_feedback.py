@@ -114,7 +114,23 @@ def unfilled(gl, glu):
     gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
 
 
-SCENES = [colors, lit, textured, unfilled, primitives]
+def color_sum(gl, glu):
+    """GL_COLOR_SUM on from the first draw (the key's secondary color, current
+    or varying: a fixedfunc program's inputs, no feedback value): the current
+    secondary color, then one per vertex; the primary colors as Mesa's."""
+    _frustum(gl)
+    gl.glEnable(gl.GL_COLOR_SUM)
+    gl.glSecondaryColor3f(0.5, 0.25, 0.125)
+    _prim(gl, gl.GL_TRIANGLES, TRI)
+    gl.glBegin(gl.GL_QUADS)
+    for k, v in enumerate(QUAD):
+        gl.glSecondaryColor3f(k / 4, 0.5, 1 - k / 4)
+        gl.glColor3f(0.25, k / 5, 0.75)
+        gl.glVertex3f(*v)
+    gl.glEnd()
+
+
+SCENES = [colors, lit, textured, unfilled, primitives, color_sum]
 TYPES = ["GL_2D", "GL_3D", "GL_3D_COLOR", "GL_3D_COLOR_TEXTURE", "GL_4D_COLOR_TEXTURE"]
 
 
