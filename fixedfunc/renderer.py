@@ -136,11 +136,14 @@ class Renderer(Driver):
         self._matrices = {}
         self._lights_for = self._materials_for = None
         self._object_lights_for = self._products_for = None
+        # (their values, made when those serials change: see _upload)
+        self._object_lights = self._products = self._scene_colors = None
         self._object_lights_inputs = None
         self._point_for, self._point_values = None, {}
         self._window_for, self._window_values = None, (b"", b"")
         self._texture_for, self._texture_values = None, {}
         self._color_current = False  # the draw's (see draw)
+        self.secondary_current = None  # the draw's (see draw, capture_key; colorsum.py)
         self._array_colors = False  # the draw's (see draw)
         self._texcoord_current = 0  # the draw's (see draw)
         self._lights = self._materials = {}

@@ -260,3 +260,39 @@ def test_the_call_scan_sees_each_form():
         (4, "self.renderer._set")]
     # (and the renderer's private methods are found where they are defined)
     assert {"_set", "_sync_draw", "_upload", "_constants"} <= _private_methods(_RENDERER_MODULES)
+
+
+# -- the renderer's attributes are declared where it is made ---------------------------------
+def _undeclared(cls):
+    """{attribute: method} of every self.<attribute> a method of class node
+    ``cls`` assigns that neither its __init__ nor its class body does."""
+    declared = {t.id for n in cls.body if isinstance(n, ast.Assign)
+                for t in ast.walk(n.targets[0]) if isinstance(t, ast.Name)}
+    found = {}
+    for method in cls.body:
+        if not isinstance(method, ast.FunctionDef):
+            continue
+        for node in ast.walk(method):
+            targets = (node.targets if isinstance(node, ast.Assign) else
+                       [node.target] if isinstance(node, (ast.AugAssign, ast.AnnAssign)) else [])
+            for target in targets:
+                for t in ast.walk(target):
+                    if isinstance(t, ast.Attribute) and isinstance(t.value, ast.Name) \
+                            and t.value.id == "self":
+                        if method.name == "__init__":
+                            declared.add(t.attr)
+                        else:
+                            found.setdefault(t.attr, method.name)
+    return {a: m for a, m in found.items() if a not in declared}
+
+
+def test_the_renderer_declares_its_attributes_in_init():
+    found = _undeclared(_tree("renderer.py", "Renderer"))
+    assert not found, f"Renderer methods set attributes __init__ does not: {found}"
+
+
+def test_the_declaration_scan_sees_an_undeclared_attribute():
+    cls = ast.parse("class R:\n    k = 1\n    def __init__(self):\n        self.a = 1\n"
+                    "    def draw(self):\n        self.a, self.b = 2, 3\n        self.k += 1\n"
+                    "        self.c += 1\n").body[0]
+    assert _undeclared(cls) == {"b": "draw", "c": "draw"}
