@@ -436,7 +436,7 @@ def _alpha_upload(renderer, program, key):
 def _register():
     from . import attribs, program, queries
     program.register_feature(program.Feature("alpha_test", _alpha_key, _alpha_defines,
-                                             upload=_alpha_upload))
+                                             upload=_alpha_upload, stages=(program.FRAGMENT,)))
 
     def clamp01(values):
         return [min(max(0.0, v), 1.0) for v in values]  # (NaN: 0, as Mesa's CLAMP)

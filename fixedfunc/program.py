@@ -57,11 +57,14 @@ class Feature:
     ``defines(value, key)`` its #define lines; ``attributes(value, key)``
     the vertex attributes it reads; ``upload(renderer, program, key)`` its
     uniforms (values only, never code); ``geometry(value, key)`` the chunk
-    of a geometry stage it needs, or None (rasterization.py's line stipple)."""
+    of a geometry stage it needs, or None (rasterization.py's line stipple);
+    ``stages`` the stages its #define lines go to (default: all three; a
+    line given as ``(line, stages)`` names its own, stage_defines)."""
 
-    def __init__(self, field, key, defines, attributes=None, upload=None, geometry=None):
+    def __init__(self, field, key, defines, attributes=None, upload=None, geometry=None,
+                 stages=()):
         assert field in FEATURE_FIELDS, field
-        self.field, self.key, self.defines = field, key, defines
+        self.field, self.key, self.defines, self.stages = field, key, defines, tuple(stages)
         self.attributes = attributes or (lambda value, key: ())
         self.upload = upload or (lambda renderer, program, key: None)
         self.geometry = geometry or (lambda value, key: None)
@@ -263,7 +266,10 @@ def _define_lines(key):
         value = getattr(key, field)
         if value:
             for line in feature.defines(value, key):
-                add(line)
+                if isinstance(line, tuple):
+                    add(line[0], *line[1])
+                else:
+                    add(line, *feature.stages)
     return entries
 
 

@@ -318,10 +318,10 @@ def _point_scissor(state):
 def _defines(value, key):
     lines = []
     if "point_scissor" in value and (key.points or key.unfilled == GL_POINT):
-        lines.append("#define FF_POINT_SCISSOR 1")
+        lines.append(("#define FF_POINT_SCISSOR 1", (program.FRAGMENT,)))
     # (only filled polygons are stippled: not the unfilled pass's lines and points)
     if "polygon_stipple" in value and not key.unfilled:
-        lines.append("#define FF_POLYGON_STIPPLE 1")
+        lines.append(("#define FF_POLYGON_STIPPLE 1", (program.FRAGMENT,)))
     if "point_smooth" in value:
         lines.append("#define FF_POINT_SMOOTH 1")
     if "point_smooth_unfilled" in value and key.unfilled == GL_POINT:

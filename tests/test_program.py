@@ -116,6 +116,21 @@ def test_lighting_defines_go_to_the_stage_that_lights():
         assert union == set().union(*map(set, blocks.values()))
 
 
+def test_fragment_feature_defines_go_to_the_fragment_stage():
+    """A feature's #define lines go to the stages it names (Feature.stages,
+    or a (line, stages) pair): the alpha test, the polygon stipple and the
+    points' scissor row are the fragment stage's alone."""
+    from fixedfunc.constants import GL_GREATER
+    key = program.make_key(False, alpha_test=GL_GREATER, raster=("polygon_stipple",))
+    blocks = program.stage_defines(key)
+    for line in ("#define FF_ALPHA_TEST 1", "#define FF_POLYGON_STIPPLE 1"):
+        assert line in blocks[program.FRAGMENT].splitlines()
+        assert line not in blocks[program.VERTEX] and line not in blocks[program.GEOMETRY]
+    points = program.make_key(False, points=True, raster=("point_scissor",))
+    assert "#define FF_POINT_SCISSOR 1" in program.stage_defines(points)[program.FRAGMENT]
+    assert "FF_POINT_SCISSOR" not in program.stage_defines(points)[program.VERTEX]
+
+
 @pytest.mark.parametrize("kind", ["snapped", "sprite"])
 def test_flat_points_keep_their_key(check, kind):
     """Flat and smooth points under a perspective, with colors whose last
