@@ -8,6 +8,7 @@ when user code may have touched GL behind fixedfunc's back through
 """
 import itertools
 import math
+import os
 import struct
 
 import numpy as np
@@ -38,6 +39,9 @@ from .constants import (
 )
 
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2}
+# Renderer._key builds each key afresh too and fails on a cached key that
+# differs (a change of state that forgot its State.key_serial bump).
+CHECK_KEYS = os.environ.get("FIXEDFUNC_CHECK_KEYS") == "1"
 _FILLED = (GL_FILL, GL_FILL)
 _D4 = struct.Struct("4d")
 # The current values a draw reads where its source has no column (_constants),
@@ -163,6 +167,7 @@ class Renderer(Driver):
         self._constant_override = None  # its current values (see _constants)
         self.instance_vbo = mgl.buffer(reserve=4 * self.max_instances * 45, dynamic=True)
         self._mat_snap_for, self._mat_snap = None, None
+        self._key_for = self._key_made = None  # (the last key and what it read: _key)
         self._current_for, self._current_values = None, None
         self._current_made = (None, None, ())
         self._current_color = None
@@ -693,8 +698,35 @@ class Renderer(Driver):
         return self._slot_count - 1
 
     def _key(self, cls, vertex_material=0, unfilled=0, palette=False):
-        """The canonical program key for drawing this primitive class now."""
-        return build_key(self, cls, vertex_material, unfilled, palette)
+        """The canonical program key for drawing this primitive class now:
+        the last one built while nothing it reads changed (issue 13).  The
+        state's part is ``state.key_serial``, bumped by each State._touch and
+        enable; the rest, which moves without one, is named here: the draw's
+        shape and inputs, the bound textures (textures.key(), a rebind in a
+        batch) and texture stacks, the shininess (list instances' materials,
+        glMaterial outside a batch), glColor since a glPopAttrib, a user
+        program, the frame's samples.  CHECK_KEYS builds every key afresh
+        and compares (tests/test_program.py runs files so)."""
+        s = self.state
+        units = s.textures.key()
+        props = s.lighting.materials
+        caps = s.caps
+        inputs = (s.key_serial, cls, vertex_material, unfilled, palette, self._color_current,
+                  self._array_colors, self._texcoord_current, self.secondary_current,
+                  self._texture_slots is None, units, props[0].props[4][0] == 0.0,
+                  props[1].props[4][0] == 0.0,
+                  caps[GL_COLOR_MATERIAL] and self.asm.color_set_since_freeze,
+                  self.user_program is None, self.frame.samples,
+                  units and tuple(stack.serial for stack in s.texture_stacks[:len(units)]))
+        if inputs == self._key_for:
+            key = self._key_made
+            if CHECK_KEYS:
+                fresh = build_key(self, cls, vertex_material, unfilled, palette)
+                assert fresh == key, f"stale program key: cached {key}, built {fresh}"
+            return key
+        key = self._key_made = build_key(self, cls, vertex_material, unfilled, palette)
+        self._key_for = inputs
+        return key
 
     def texcoords_constant(self, units):
         """Whether every enabled unit's coordinates are the current value, not

@@ -115,6 +115,10 @@ class State:
         recorded (gl.py's check after the call: an error is pending)."""
         self.error_flag = GL_NO_ERROR
         self.on_error = on_error
+        # Bumped by every change of state the program key reads (each _touch,
+        # each enable): the renderer keeps a draw's key until it moves
+        # (renderer.Renderer._key).
+        self.key_serial = 0
         self.asm = Assembler()
         self.inside = InsideBeginEnd(self)
         self.modelview = MatrixStack(MAX_MODELVIEW_STACK_DEPTH, self.error)
@@ -214,6 +218,7 @@ class State:
         if self.asm.segments or driver.bitmaps or (driver.instances is not None
                                                    and not values):
             driver.flush()
+        self.key_serial += 1  # (after the flush: its draws' keys are the old state's)
 
     def material_color(self, face, pname, params):
         """glMaterialfv's params as given (gl.py), for a color of four numbers
@@ -354,6 +359,7 @@ class State:
         if self.caps[cap] == on:
             return
         self.asm.mesa_flush()
+        self.key_serial += 1  # (a recorded cap may feed the key: GL_MULTISAMPLE)
         if cap in capabilities.RENDERED:
             self._touch()
         elif on and cap not in self._warned:

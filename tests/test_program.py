@@ -257,3 +257,129 @@ def test_lighting_keys_are_canonical(backend):
         assert lit.lights == ((0, 1, 0, 0),) and lit.two_side == 1
         assert r._key(LINE_CLASS).lighting.two_side == 0  # lines show the front color
     ctx.release()
+
+
+def _key_changes_scene(gl, glu):
+    """One prebuilt lit list called 16 times, each kind of state the program
+    key reads changed between two calls (and a call with no change)."""
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for x, y in ((-1, -1), (1, -1), (0, 1), (-1, 1), (-0.2, 0.8), (-1, -0.2)):
+        gl.glNormal3f(0.3 * x, 0.3 * y, 1.0)
+        gl.glTexCoord2f(0.5 * x + 0.5, 0.5 * y + 0.5)
+        gl.glVertex3f(0.1 * x, 0.1 * y, 0.05 * x * y)
+    gl.glEnd()
+    gl.glEndList()
+    texture = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, texture)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    bytes((255, 255, 255, 255, 60, 200, 90, 255, 200, 60, 90, 255,
+                           255, 255, 255, 255)))
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (0.8, 0.8, 0.8, 1.0))
+    gl.glFogf(gl.GL_FOG_END, 3.0)
+    changes = [
+        lambda: None,
+        lambda: gl.glShadeModel(gl.GL_FLAT),
+        lambda: gl.glShadeModel(gl.GL_SMOOTH),
+        lambda: gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 20.0),  # (the half vector)
+        lambda: gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, 1),
+        lambda: gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.2, 0.3, 1.0, 1.0)),
+        lambda: gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 60.0),
+        lambda: gl.glEnable(gl.GL_LIGHT1),
+        lambda: gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL,
+                                 gl.GL_SEPARATE_SPECULAR_COLOR),
+        lambda: gl.glEnable(gl.GL_COLOR_MATERIAL),
+        lambda: gl.glEnable(gl.GL_FOG),
+        lambda: gl.glEnable(gl.GL_TEXTURE_2D),
+        lambda: gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_DECAL),
+        lambda: (gl.glMatrixMode(gl.GL_TEXTURE), gl.glScalef(2.0, 2.0, 1.0),
+                 gl.glMatrixMode(gl.GL_MODELVIEW)),
+        lambda: gl.glDisable(gl.GL_LIGHTING),
+        lambda: (gl.glAlphaFunc(gl.GL_GREATER, 0.5), gl.glEnable(gl.GL_ALPHA_TEST),
+                 gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)),
+    ]
+    for k, change in enumerate(changes):
+        change()
+        gl.glColor4f(0.2 + 0.05 * k, 0.9 - 0.05 * k, 0.5, 0.4 + 0.04 * k)
+        gl.glPushMatrix()
+        gl.glTranslatef(-0.75 + 0.5 * (k % 4), 0.75 - 0.5 * (k // 4), 0.0)
+        gl.glCallList(lst)
+        gl.glPopMatrix()
+
+
+def test_cached_keys_follow_every_change_between_list_calls(check, monkeypatch):
+    """The renderer keeps a draw's program key while nothing it reads changed
+    (Renderer._key, State.key_serial): calls of one list with each kind of
+    key-fed state changed in between (shade model, shininess, local viewer,
+    positional light, spot, another light, separate specular, color
+    material, fog, texturing, env mode, texture matrix, lighting off, alpha
+    test, polygon mode) render as Mesa's, every cached key compared with a
+    fresh one (CHECK_KEYS)."""
+    from fixedfunc import renderer
+    monkeypatch.setattr(renderer, "CHECK_KEYS", True)
+    check(_key_changes_scene, 64, 64)
+
+
+def test_the_key_check_sees_a_missing_bump(backend, monkeypatch):
+    """CHECK_KEYS fails where a change forgets its key_serial bump (here:
+    State._touch's, undone), so the test above can fail."""
+    from fixedfunc import renderer, state, testing
+    monkeypatch.setattr(renderer, "CHECK_KEYS", True)
+    touch = state.State._touch
+
+    def forgetful(self, values=False):
+        serial = self.key_serial
+        touch(self, values)
+        self.key_serial = serial
+    monkeypatch.setattr(state.State, "_touch", forgetful)
+    monkeypatch.setattr(state.State, "set_capability", _unbumped(state.State.set_capability))
+    with pytest.raises(AssertionError, match="stale program key"):
+        testing.render_fixedfunc(_key_changes_scene, 32, 32, backend)
+
+
+def _unbumped(method):
+    def call(self, *args):
+        serial = self.key_serial
+        method(self, *args)
+        self.key_serial = serial
+    return call
+
+
+def test_an_unchanged_state_builds_no_key(backend, monkeypatch):
+    """Issue 13: a draw whose state did not change reuses its key, never
+    building it again (frames of 30 list calls: the instanced draws of
+    each frame after the first build none)."""
+    from fixedfunc import renderer
+    built = []
+    build = renderer.build_key
+    monkeypatch.setattr(renderer, "build_key", lambda *a: built.append(1) or build(*a))
+    with fixedfunc.headless(32, 32, backend=backend) as ctx:
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glNormal3f(0, 0, 1)
+        for x, y in ((-1, -1), (1, -1), (0, 1)):
+            gl.glVertex2f(0.05 * x, 0.05 * y)
+        gl.glEnd()
+        gl.glEndList()
+        for frame in range(3):
+            if frame == 1:
+                first = len(built)
+            gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+            for k in range(30):
+                gl.glPushMatrix()
+                gl.glTranslatef(-0.9 + 0.06 * k, 0.0, 0.0)
+                gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (k / 30, 0.5, 0.2, 1.0))
+                gl.glCallList(lst)
+                gl.glPopMatrix()
+            gl.glFinish()
+        assert first >= 1 and ctx.stats["draws"] >= 3
+        assert len(built) == first
+    ctx.release()
