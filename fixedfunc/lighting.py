@@ -25,6 +25,7 @@ from .constants import (
 
 MAX_LIGHTS = 8
 _S4 = struct.Struct("4f")
+_S4_pack, _S4_unpack = _S4.pack, _S4.unpack  # (glMaterialfv per object: store_color)
 LIGHT_PNAMES = {  # pname -> number of values
     GL_AMBIENT: 4, GL_DIFFUSE: 4, GL_SPECULAR: 4, GL_POSITION: 4, GL_SPOT_DIRECTION: 3,
     GL_SPOT_EXPONENT: 1, GL_SPOT_CUTOFF: 1, GL_CONSTANT_ATTENUATION: 1,
@@ -270,12 +271,20 @@ class LightingState:
         waits to be drawn (State.material): its effect in fewer steps, a
         glMaterialfv per object being frequent.  False where material()
         must run (any other call, bad values: it reports them)."""
-        if params.__class__ is not tuple and params.__class__ is not list:
+        kind = params.__class__
+        if kind is not tuple and kind is not list:
             return False
         try:
             targets = _COLOR_TARGETS[face, pname]
-            values = _S4.unpack(_S4.pack(*params) if len(params) == 4 else _S4.pack(*params[:4]))
-        except (KeyError, struct.error, OverflowError, TypeError):
+            values = _S4_unpack(_S4_pack(*params))
+        except struct.error:  # (not four values: the first four of more count)
+            try:
+                values = _S4_unpack(_S4_pack(*params[:4])) if len(params) > 4 else None
+            except (struct.error, OverflowError, TypeError):
+                return False
+            if values is None:
+                return False
+        except (KeyError, OverflowError, TypeError):
             return False  # (not a color, unhashable arguments, fewer or bad values)
         if self.state.caps[GL_COLOR_MATERIAL]:
             return False
