@@ -355,6 +355,7 @@ def test_an_unchanged_state_builds_no_key(backend, monkeypatch):
     building it again (frames of 30 list calls: the instanced draws of
     each frame after the first build none)."""
     from fixedfunc import renderer
+    monkeypatch.setattr(renderer, "CHECK_KEYS", False)  # (its fresh keys would count)
     built = []
     build = renderer.build_key
     monkeypatch.setattr(renderer, "build_key", lambda *a: built.append(1) or build(*a))
