@@ -724,9 +724,7 @@ class DisplayLists:
             return  # an undefined list does nothing; too deep nesting stops
         chunk = lst.chunk
         if chunk is not None and self.state.asm.mode is None:  # (_run_chunk, straight)
-            state = self.state
-            state.driver.draw_list(chunk.cls, chunk.static)
-            state.asm.append_current(lst.finals)
+            self.state.driver.draw_list(chunk.cls, chunk.static, lst.finals)
             return True
         self.depth += 1
         try:

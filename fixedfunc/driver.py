@@ -71,9 +71,11 @@ class Driver:
         current state, after what is pending."""
         raise NotImplementedError
 
-    def draw_list(self, cls, source):
+    def draw_list(self, cls, source, finals=None):
         """Draw a display list's prebuilt geometry (a StaticSource); it may
-        join a pending instanced draw."""
+        join a pending instanced draw.  ``finals``: the records (bytes) that
+        set the current values the list leaves, issued after the draw
+        (Assembler.append_current)."""
         raise NotImplementedError
 
     def draw_arrays(self, mode, indices, indexed=False):

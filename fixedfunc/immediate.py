@@ -881,6 +881,33 @@ class Assembler:
         else:
             stream.frombytes(records)
 
+    def list_called(self, records):
+        """reset_format(), then append_current(records): a display list's
+        call drawn (FLUSH_FOR_DRAW), its final values issued after it.  In one
+        step where nothing was issued since the format model last ran and
+        the stream ends with ``records`` (the same list called again, as
+        append_current finds it), the reset then having nothing to summarize
+        and append_current reissuing them into the model the reset left."""
+        stream = self.stream
+        end = len(stream)
+        n = len(records) // 8
+        if (self._fmt_record * RECORD == end and self._fmt_segment == len(self.segments)
+                and n and not self.segments and self.color_frozen_at is None and end > n
+                and stream[-n:].tobytes() == records):
+            self.flushed = False
+            self.material_color = self._color_before  # (the reset's, before the records)
+            gap, held, color = (_GAP_SUMMARIES.get(records)
+                                or _gap_summary(stream, end - n, end, records))
+            if color is not None:
+                start = end - n
+                self._color_before = tuple(stream[start + color + 1:start + color + RECORD])
+            self.fmt = gap
+            self.fmt_count = held if gap & 1 else 0
+            self.fmt_need, self._fmt_pending = False, None
+            return
+        self.reset_format()
+        self.append_current(records)
+
     def compact(self):
         """Drop what accumulated outside glBegin/glEnd with nothing to draw.
 

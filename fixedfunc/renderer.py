@@ -433,9 +433,10 @@ class Renderer(Driver):
         self._mat_snap_for = lt.material_serial
         return self._mat_snap
 
-    def draw_list(self, cls, source):
+    def draw_list(self, cls, source, finals=None):
         """A display list's prebuilt geometry (a StaticSource), drawn with the
-        current state: as one instance of a pending instanced draw.
+        current state: as one instance of a pending instanced draw; then the
+        records ``finals`` (the list's last current values) issued.
 
         Consecutive calls of the same geometry whose state differs only in
         values that go per instance (the modelview and projection, by matrix
@@ -473,11 +474,14 @@ class Renderer(Driver):
                     if material[4] != shininess[0] or material[9] != shininess[1]:
                         material = False  # (the full path draws the pending ones)
                 if material is not False:
-                    asm.reset_format()  # FLUSH_FOR_DRAW
                     # (the projection and the current color are the last
                     # call's: _Instances.fill repeats them)
                     pending.modelviews.append(s.modelview.snapshot())
                     pending.materials.append(material)
+                    if finals is None:
+                        asm.reset_format()  # FLUSH_FOR_DRAW
+                    else:  # (and the records after it, in one step)
+                        asm.list_called(finals)
                     return
         s = self.state
         asm = self.asm
@@ -488,7 +492,10 @@ class Renderer(Driver):
                     or self.user_program is not None or self.capture is not None
                     or s.polygon_mode != _FILLED):
                 source.edge_flag = 1.0 if asm.current_edge_flag() else 0.0
-                return self.draw_now(cls, source)
+                self.draw_now(cls, source)
+                if finals is not None:
+                    asm.append_current(finals)
+                return
         if asm.segments or self.bitmaps:
             self.flush()
             pending = None
@@ -526,6 +533,8 @@ class Renderer(Driver):
         pending.colors.append(None if "a_color" in source.present else self._current_color)
         proj = s.projection
         pending.stream_at = (len(asm.stream), asm.resets, proj.serial, proj.flags)
+        if finals is not None:
+            asm.append_current(finals)
 
     def _current_columns(self, source):
         """The current values the draw of ``source`` reads as constants (the

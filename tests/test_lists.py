@@ -561,3 +561,60 @@ def test_matrix_commands_act_on_the_stack_current_when_the_list_runs(check):
         gl.glCallList(move + 1)
         quad(-0.4, 0.0)
     check(scene)
+
+
+def test_list_called_is_the_reset_and_the_reissue(backend, monkeypatch):
+    """Assembler.list_called (a list's call drawn, its final values issued)
+    leaves the format model as reset_format() then append_current() do:
+    list calls with glColor, glMaterial, glNormal, a glBegin/glEnd and
+    glColorMaterial between them, the model's state after each call
+    compared with the two-step path's."""
+    import fixedfunc
+    from fixedfunc import gl, immediate
+
+    fields = ("fmt", "fmt_count", "fmt_need", "_fmt_pending", "_fmt_record", "flushed",
+              "material_color", "_color_before", "_fmt_segment", "color_frozen_at")
+
+    def run():
+        seen = []
+        with fixedfunc.headless(32, 32, backend=backend) as ctx:
+            asm = ctx.state.asm
+            gl.glEnable(gl.GL_LIGHTING)
+            gl.glEnable(gl.GL_LIGHT0)
+            lst = gl.glGenLists(2)
+            for name, color in ((lst, True), (lst + 1, False)):
+                gl.glNewList(name, gl.GL_COMPILE)
+                gl.glBegin(gl.GL_TRIANGLES)
+                if color:
+                    gl.glColor3f(0.2, 0.7, 0.4)
+                for x, y in ((-1, -1), (1, -1), (0, 1)):
+                    gl.glNormal3f(0.1 * x, 0.2 * y, 1.0)
+                    gl.glVertex2f(0.1 * x, 0.1 * y)
+                gl.glEnd()
+                gl.glEndList()
+            between = [lambda k: None, lambda k: gl.glColor3f(k / 40, 0.5, 0.5),
+                       lambda k: gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (k / 40, 1, 0, 1)),
+                       lambda k: gl.glNormal3f(0, k / 40, 1),
+                       lambda k: (gl.glBegin(gl.GL_POINTS), gl.glVertex2f(0.5, k / 40),
+                                  gl.glEnd()),
+                       lambda k: gl.glEnable(gl.GL_COLOR_MATERIAL) if k == 20 else None]
+            for k in range(40):
+                between[k % len(between)](k)
+                gl.glTranslatef(0.01, 0.0, 0.0)
+                gl.glCallList(lst + (k // 7) % 2)
+                seen.append(tuple(getattr(asm, f) for f in fields) + (asm.stream.tobytes(),))
+            gl.glFinish()
+            frame = ctx.read_array()
+        ctx.release()
+        return seen, frame
+
+    fused, frame = run()
+    assert not (frame == frame[0, 0]).all()
+
+    def two_steps(self, records):
+        self.reset_format()
+        self.append_current(records)
+    monkeypatch.setattr(immediate.Assembler, "list_called", two_steps)
+    steps, frame2 = run()
+    assert fused == steps
+    assert (frame == frame2).all()
