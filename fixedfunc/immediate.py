@@ -871,15 +871,21 @@ class Assembler:
                 return
             # The model is as a reset left it (FLUSH_FOR_DRAW, no flush
             # since): the records take it where _sync_gap would, now.
-            gap, held, color = (_GAP_SUMMARIES.get(records)
-                                or _gap_summary(stream, end - n, end, records))
-            if color is not None:
-                start = end - n
-                self._color_before = tuple(stream[start + color + 1:start + color + RECORD])
-            self.fmt = gap
-            self.fmt_count = held if gap & 1 else 0
+            self._take_in(stream, end, n, records)
         else:
             stream.frombytes(records)
+
+    def _take_in(self, stream, end, n, records):
+        """The format model takes in the ``n`` records (``records``) that end
+        the stream, from the state a reset left it in: where _sync_gap
+        would put it (their cached gap summary)."""
+        gap, held, color = (_GAP_SUMMARIES.get(records)
+                            or _gap_summary(stream, end - n, end, records))
+        if color is not None:
+            start = end - n
+            self._color_before = tuple(stream[start + color + 1:start + color + RECORD])
+        self.fmt = gap
+        self.fmt_count = held if gap & 1 else 0
 
     def list_called(self, records):
         """reset_format(), then append_current(records): a display list's
@@ -896,13 +902,7 @@ class Assembler:
                 and stream[-n:].tobytes() == records):
             self.flushed = False
             self.material_color = self._color_before  # (the reset's, before the records)
-            gap, held, color = (_GAP_SUMMARIES.get(records)
-                                or _gap_summary(stream, end - n, end, records))
-            if color is not None:
-                start = end - n
-                self._color_before = tuple(stream[start + color + 1:start + color + RECORD])
-            self.fmt = gap
-            self.fmt_count = held if gap & 1 else 0
+            self._take_in(stream, end, n, records)
             self.fmt_need, self._fmt_pending = False, None
             return
         self.reset_format()
