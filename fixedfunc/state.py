@@ -12,6 +12,7 @@ instead, which refuses everything GL refuses there.  That is Mesa's approach
 method and off the hot path.
 """
 import math
+import struct
 import warnings
 
 import numpy as np
@@ -39,11 +40,11 @@ from .constants import (
 from .constants import enum_name
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE,
                      GL_NO_ERROR)
-from .immediate import Assembler
+from .immediate import RECORD, Assembler
 
 MATERIAL_BIT = 1 << 16  # glMaterial's place in immediate.Assembler.fmt (any material tag)
 INDEX_BIT = 1 << 30  # glIndex's (the color index attribute)
-from .lighting import LightingState
+from .lighting import _COLOR_TARGETS, _S4_pack, _S4_unpack, LightingState
 from .matrix import MatrixStack, f32
 from .primitives import PRIMITIVE_CLASS
 
@@ -226,8 +227,35 @@ class State:
         effect with no _seq copy first (a glMaterialfv per object is frequent).
         False, having changed nothing, where material() must run."""
         asm = self.asm
-        if asm.segments or self.driver.bitmaps or \
-                not self.lighting.store_color(face, pname, params):
+        if asm.segments or self.driver.bitmaps:
+            return False
+        kind = params.__class__
+        if (kind is tuple or kind is list) and not self.caps[GL_COLOR_MATERIAL]:
+            # The usual case in one step: store_color's store of four values,
+            # then outside_attribute's bookkeeping, without their calls.
+            try:
+                targets = _COLOR_TARGETS[face, pname]
+                values = _S4_unpack(_S4_pack(*params))
+            except (KeyError, struct.error, OverflowError, TypeError):
+                pass  # (more or fewer values, bad ones, not a color: the steps below)
+            else:
+                lighting = self.lighting
+                materials = lighting.materials
+                for f, p in targets:
+                    materials[f].props[p] = values
+                lighting.material_serial += 2  # (as store_color)
+                if asm.flushed or asm._fmt_record * RECORD != len(asm.stream) \
+                        or asm._fmt_segment:  # (no segments: see above)
+                    asm.sync_format()
+                fmt = asm.fmt
+                if not fmt & MATERIAL_BIT:
+                    if fmt and (asm.fmt_count if asm._fmt_pending is None
+                                else asm._count()) > 8:
+                        fmt = 0
+                    asm.fmt = fmt | MATERIAL_BIT
+                    asm.fmt_count, asm._fmt_pending = 0, None
+                return True
+        if not self.lighting.store_color(face, pname, params):
             return False
         asm.outside_attribute(MATERIAL_BIT)
         return True
