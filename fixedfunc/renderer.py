@@ -466,8 +466,13 @@ class Renderer(Driver):
                 shininess = pending.shininess
                 if shininess is not None:
                     lt = s.lighting
-                    material = self._mat_snap if self._mat_snap_for == lt.material_serial \
-                        else self._material_snapshot(lt)
+                    material = self._mat_snap
+                    if self._mat_snap_for != lt.material_serial:
+                        # (_material_snapshot's, without its call: a
+                        # glMaterial per object is frequent)
+                        front, back = lt.materials
+                        material = self._mat_snap = front.props + back.props
+                        self._mat_snap_for = lt.material_serial
                     # (whether glColor came since a glPopAttrib, shininess[2],
                     # changes only with the stream or by a glPopAttrib, which
                     # draws the pending ones)
