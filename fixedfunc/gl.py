@@ -1510,8 +1510,9 @@ def _checked(func, always, codes="", check=True):
             if all(c == "I" for _, _, c in scalars):
                 # (GLenum, GLuint: a Python int in range is what ctypes
                 # passes, no struct round trip; the rest go through it)
-                fast = " and ".join(f"{n}.__class__ is int and -1 < {n} < 4294967296"
-                                    for _, n, _ in scalars)
+                # (all of them in range: their bitwise or is, as none is negative)
+                fast = "".join(f"{n}.__class__ is int and " for _, n, _ in scalars) + \
+                    "not (" + " | ".join(n for _, n, _ in scalars) + ") >> 32"
                 convert = (f"        if {fast}:\n"
                            f"            {targets}= {names}\n"
                            f"        else:\n"
