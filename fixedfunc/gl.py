@@ -1461,17 +1461,20 @@ del _SIGNATURES_BY_CODE
 
 
 _NAME = "_checked_function_"  # the generated function's name in its source
+_METHOD = "_state_method_"  # the State method a direct wrapper calls, in its source
 _TEMPLATES = {}  # source with _NAME for the name -> its code object
 
 
-def _renamed(code, name):
+def _renamed(code, name, method=None):
     """``code`` (of a source naming the function _NAME) with ``name`` in
     _NAME's place wherever a name is kept (the function's, its closure
-    cell's), from the file ``<checked name>``."""
+    cell's), from the file ``<checked name>``; ``method`` in _METHOD's."""
     swap = lambda names: tuple(name if n == _NAME else n for n in names)  # noqa: E731
-    consts = tuple(_renamed(c, name) if isinstance(c, _types.CodeType) else c
+    consts = tuple(_renamed(c, name, method) if isinstance(c, _types.CodeType) else c
                    for c in code.co_consts)
-    return code.replace(co_consts=consts, co_names=swap(code.co_names),
+    attrs = code.co_names if method is None else \
+        tuple(method if n == _METHOD else n for n in code.co_names)
+    return code.replace(co_consts=consts, co_names=swap(attrs),
                         co_varnames=swap(code.co_varnames),
                         co_cellvars=swap(code.co_cellvars),
                         co_freevars=swap(code.co_freevars),
@@ -1480,10 +1483,37 @@ def _renamed(code, name):
                         co_filename=f"<checked {name}>")
 
 
-def _checked(func, always, codes="", check=True):
+# The bodies that are one call of the current state's method with the
+# parameters as they are (glTranslatef's ``_s.translate_f32(x, y, z)``), one
+# for each count of parameters: their checked wrappers make that call
+# themselves, one Python call fewer (matrix calls are frequent).
+_DIRECT_SHAPES = {}
+
+
+def _direct(func):
+    """The method ``func``'s body calls as ``_s.NAME(its parameters)`` and
+    does nothing else (no docstring, no defaults), or None."""
+    code = func.__code__
+    n = code.co_argcount
+    if n > 6 or func.__globals__ is not globals() or func.__closure__ or func.__defaults__ \
+            or code.co_flags & 0x0C or code.co_kwonlyargcount or len(code.co_names) != 2 \
+            or code.co_names[0] != "_s" or code.co_consts != (None,):
+        return None
+    shape = _DIRECT_SHAPES.get(n)
+    if shape is None:
+        params = ", ".join(f"a{i}" for i in range(n))
+        scope = {}
+        exec(_CODE.compile(f"def f({params}):\n    _s.m({params})\n", "<direct>"), {}, scope)  # noqa: S102
+        shape = _DIRECT_SHAPES[n] = scope["f"].__code__.co_code
+    return code.co_names[1] if code.co_code == shape else None
+
+
+def _checked(func, always, codes="", check=True, method=None):
     """``func`` with PyOpenGL's check after it, under the same signature, its
     scalar arguments (``codes``, see :data:`_SIGNATURES`) converted first as
     ctypes converts them: the function gets what Mesa's C function gets.
+    ``method``: what ``func`` does is ``_s.method(its parameters)`` (see
+    _direct), which the wrapper then calls itself.
 
     Generated with the parameters spelled out, because packing ``*args``
     costs about as much as glTranslatef itself.
@@ -1528,7 +1558,7 @@ def _checked(func, always, codes="", check=True):
     source = (f"def _make(_func, _d, _pack, _unpack):\n"
               f"    def {_NAME}({signature}):\n"
               f"{convert}"
-              f"        result = _func({call})\n"
+              f"        result = {'_func' if method is None else '_s.' + _METHOD}({call})\n"
               f"{checking}"
               f"        return result\n"
               f"    return {_NAME}\n")
@@ -1539,7 +1569,7 @@ def _checked(func, always, codes="", check=True):
         code = _TEMPLATES[source] = _CODE.compile(source, "<checked>")
     scope = {}
     # The module's globals, so that _pending and _check are read at each call.
-    exec(_renamed(code, name), globals(), scope)  # noqa: S102
+    exec(_renamed(code, name, method), globals(), scope)  # noqa: S102
     defaults = [p.default for p in params]
     scalar_format = _Struct("".join(_FORMAT[c] for c in codes if c != "*"))
     return functools.wraps(func)(scope["_make"](func, defaults, scalar_format.pack,
@@ -1554,7 +1584,8 @@ def _install_checks():
             continue
         plain[name] = value
         if not _UNCHECKED.match(name):
-            g[name] = _checked(value, name in _ALWAYS_CHECKED, _SIGNATURES.get(name, ""))
+            g[name] = _checked(value, name in _ALWAYS_CHECKED, _SIGNATURES.get(name, ""),
+                               method=_direct(value))
     plain.update(glBegin=_begin, glEnd=_end)
     return _types.SimpleNamespace(**_CONSTANTS, **plain)
 
