@@ -897,8 +897,8 @@ class Assembler:
         stream = self.stream
         end = len(stream)
         n = len(records) // 8
-        if (self._fmt_record * RECORD == end and self._fmt_segment == len(self.segments)
-                and n and not self.segments and self.color_frozen_at is None and end > n
+        if (not self.segments and not self._fmt_segment and self._fmt_record * RECORD == end
+                and n and self.color_frozen_at is None and end > n
                 and stream[-n:].tobytes() == records):
             self.flushed = False
             self.material_color = self._color_before  # (the reset's, before the records)

@@ -699,6 +699,7 @@ def analysed(m, flags=FLAG_GENERAL | DIRTY, mtype=MATRIX_GENERAL, inv=None, inv_
 # type and inverse only (no DIRTY_FLAGS, no other geometry flag).
 _STEADY_MASK = DIRTY | FLAGS_GEOMETRY
 _STEADY = DIRTY_TYPE | DIRTY_INVERSE | FLAG_ROTATION | FLAG_TRANSLATION
+_ANALYSED_MASK = ~(FLAG_SINGULAR | DIRTY)  # (what snapshot's inline analysis clears)
 
 
 def inverse_of(m, mtype, inv, inv_flags):
@@ -865,7 +866,7 @@ class MatrixStack:
                     and m[10] == 1.0 and m[14] == 0.0) else MATRIX_3D
                 out._inv = self.inv = None
                 out._inv_flags = self.inv_flags = flags
-                out.flags = self.flags = flags = flags & ~(FLAG_SINGULAR | DIRTY)
+                out.flags = self.flags = flags = flags & _ANALYSED_MASK
                 self._snap_for = (self.serial, flags)
                 return out
             else:
