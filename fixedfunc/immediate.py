@@ -498,7 +498,9 @@ class Assembler:
 
     def outside_attribute(self, bit):
         """An attribute set outside glBegin/glEnd by a call that writes no
-        record (glMaterial): vbo_exec takes it into the format."""
+        record (glMaterial): vbo_exec takes it into the format.  (State.
+        material_color inlines this for glMaterialfv's colors, a call a
+        object: change both; tests/test_lighting_state.py compares them.)"""
         if (self.flushed or self._fmt_record * RECORD != len(self.stream)
                 or self._fmt_segment != len(self.segments)):
             self.sync_format()  # (else the model is up to date: between list calls)

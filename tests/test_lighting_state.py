@@ -271,3 +271,44 @@ def test_push_pop_attrib_restores_rendering(check):
         gl.glTranslatef(0.9, 0.0, 0.0)
         sphere(gl, radius=0.4)
     check(scene)
+
+
+_BEFORE = {
+    "fresh": lambda gl: None,
+    "normal": lambda gl: gl.glNormal3f(0.0, 0.0, 1.0),
+    "colors": lambda gl: (gl.glColor3f(0.2, 0.4, 0.6), gl.glColor4f(0.1, 0.2, 0.3, 0.4)),
+    "drawn": lambda gl: (gl.glBegin(gl.GL_TRIANGLES), gl.glVertex2f(0, 0), gl.glVertex2f(1, 0),
+                         gl.glVertex2f(0, 1), gl.glEnd()),
+    "material": lambda gl: gl.glMaterialfv(gl.GL_BACK, gl.GL_SPECULAR, np.ones(4, np.float32)),
+    "list": lambda gl: (gl.glNewList(1, gl.GL_COMPILE), gl.glBegin(gl.GL_POINTS),
+                        gl.glColor3f(1, 0, 0), gl.glVertex2f(0, 0), gl.glEnd(), gl.glEndList(),
+                        gl.glCallList(1), gl.glCallList(1)),
+}
+
+
+@pytest.mark.parametrize("before", sorted(_BEFORE))
+def test_material_color_fast_path_equals_the_general_one(before):
+    """glMaterialfv of a color tuple takes State.material_color's inline step;
+    a numpy array takes store_color + Assembler.outside_attribute: the
+    materials and the vertex-format model come out the same, call after call."""
+    from fixedfunc import gl
+    seen = []
+    for as_array in (False, True):
+        ctx = fixedfunc.headless(8, 8)
+        try:
+            _BEFORE[before](gl)
+            out = []
+            for face in (gl.GL_FRONT, gl.GL_BACK, gl.GL_FRONT_AND_BACK):
+                for pname in (gl.GL_AMBIENT, gl.GL_DIFFUSE, gl.GL_SPECULAR, gl.GL_EMISSION,
+                              gl.GL_AMBIENT_AND_DIFFUSE):
+                    color = (0.1 * face % 1.0, 0.25, 0.5, 1.0)
+                    gl.glMaterialfv(face, pname, np.array(color, np.float32) if as_array
+                                    else color)
+                    s = ctx.state
+                    asm = s.asm
+                    out.append((asm.fmt, asm._count(), s.lighting.material_serial,
+                                [m.props[:4] for m in s.lighting.materials]))
+            seen.append(out)
+        finally:
+            ctx.release()
+    assert seen[0] == seen[1]
