@@ -1018,7 +1018,7 @@ class PixelDrawer:
                 program["u_pixelmap"].value = self.MAP_UNIT
             if tex0 is not None and "u_pixelmap_tex0" in program:
                 program["u_pixelmap_tex0"].value = self.TEX0_UNIT
-        if alpha_lines:
+        if alpha_lines and "u_alpha_ref" in program:  # (GL_NEVER tests no reference)
             program["u_alpha_ref"].value = fragment.alpha_ref_8bit(state.alpha_func[1])
         if fog_lines:
             fog.bitmap_upload(state, program)

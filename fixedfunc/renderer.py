@@ -1220,7 +1220,7 @@ class Renderer(Driver):
         alpha_lines = fragment.bitmap_defines(self.state)  # (alpha tested too, as on Mesa)
         sum_lines = colorsum.bitmap_defines(self.state)  # (the raster secondary color)
         program, vao = glyphs.program_for(tex, fog_lines + alpha_lines + sum_lines)
-        if alpha_lines:
+        if alpha_lines and "u_alpha_ref" in program:  # (GL_NEVER tests no reference)
             program["u_alpha_ref"].value = fragment.alpha_ref_8bit(self.state.alpha_func[1])
         if fog_lines:
             fog.bitmap_upload(self.state, program)

@@ -742,6 +742,29 @@ def test_glbitmap_is_alpha_tested(check):
     _exact(check, scene)
 
 
+@pytest.mark.parametrize("func", ["GL_NEVER", "GL_ALWAYS"])
+def test_pixel_paths_under_an_alpha_test_with_no_reference(check, func):
+    """glBitmap, glDrawPixels and glCopyPixels under GL_NEVER / GL_ALWAYS
+    (fuzz seeds 20044, 20080): their programs test no reference value, so
+    it has no uniform to set (a KeyError before); what draws matches Mesa."""
+    def scene(gl, glu):
+        gl.glColor4f(0.9, 0.5, 0.2, 0.9)
+        gl.glRectf(-1, -1, 0, 0)  # (something for glCopyPixels to copy)
+        gl.glEnable(gl.GL_ALPHA_TEST)
+        gl.glAlphaFunc(getattr(gl, func), 0.5)
+        gl.glColor4f(0.2, 1, 1, 0.7)
+        gl.glRasterPos2f(0.1, 0.1)
+        gl.glBitmap(32, 8, 0, 0, 0, 0, bytes([0xAA, 0x55, 0xF0, 0x0F] * 8))
+        gl.glRasterPos2f(0.1, -0.6)
+        gl.glDrawPixels(4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(range(64)))
+        gl.glRasterPos2f(-0.9, 0.3)
+        gl.glCopyPixels(8, 8, 12, 12, gl.GL_COLOR)
+        gl.glDisable(gl.GL_ALPHA_TEST)
+        gl.glColor3f(0.3, 0.3, 0.9)
+        gl.glRectf(0.5, 0.5, 0.9, 0.9)  # (the frame is never blank)
+    _exact(check, scene)
+
+
 GLUT_QUERY = '''
 import sys
 from OpenGL.GL import *
