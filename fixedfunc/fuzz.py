@@ -2745,7 +2745,9 @@ def _pred_pop_enable_lights(program):
 _SMOOTH_CAPS = ("GL_POINT_SMOOTH", "GL_LINE_SMOOTH")
 _OFFSET_CAPS = ("GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT")
 _DRAWS = ("glBegin", "glRect", "glDrawArrays", "glDrawElements", "glDrawRangeElements",
-          "glMultiDraw", "glCallList", "glEvalMesh", "glu", "glArrayElement")
+          "glMultiDraw", "glCallList", "glEvalMesh", "glArrayElement", "gluSphere",
+          "gluCylinder", "gluDisk", "gluPartialDisk", "gluEndSurface", "gluEndCurve",
+          "gluTessEndPolygon", "gluEndPolygon")  # (what draws: gluPerspective does not)
 
 
 def _pred_smooth_draw_offset(program):
