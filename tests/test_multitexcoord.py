@@ -177,7 +177,13 @@ INDICES = np.array([i + 5 * j + d for j in range(4) for i in range(4)
 
 
 def _coords(size, type_):
-    """Per vertex of VERTS: ``size`` coordinates in ``type_`` (integers 0, 1)."""
+    """Per vertex of VERTS: ``size`` coordinates in ``type_`` (integers 0, 1).
+
+    A scene keeps every array it hands to glTexCoordPointer alive itself:
+    PyOpenGL keeps one texture coordinate array per context, not one per
+    unit, so a temporary given to one unit is freed when the next unit's is
+    set, and Mesa then reads freed memory (test_display_lists failed so, now
+    and then, in CI: Mesa's frame took another allocation's bytes)."""
     x, y = VERTS[:, 0], VERTS[:, 1]
     if type_ in ("GL_SHORT", "GL_INT"):
         cols = [(x > 0), (y > 0), (x < 0), (y < 0.5)]
@@ -236,9 +242,11 @@ def test_array_element_sets_current_values(check):
     value; a primitive after it without arrays draws with them."""
     def scene(GL, GLU):
         GL.glUseProgram(_pair_program(GL, 4, 1))
+        kept = []  # (PyOpenGL keeps one texture coordinate array alive, not one a unit)
         for unit, size in ((4, 2), (1, 4)):
             GL.glClientActiveTexture(GL.GL_TEXTURE0 + unit)
-            GL.glTexCoordPointer(size, GL.GL_FLOAT, 0, _coords(size, "GL_FLOAT"))
+            kept.append(_coords(size, "GL_FLOAT"))
+            GL.glTexCoordPointer(size, GL.GL_FLOAT, 0, kept[-1])
             GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         GL.glArrayElement(7)
         GL.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)  # unit 1 only
@@ -264,7 +272,8 @@ def test_interleaved_arrays_on_unit_2(check, fmt):
 
     def scene(GL, GLU):
         GL.glUseProgram(_pair_program(GL, 2, 0))
-        GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, _coords(2, "GL_FLOAT")[::-1].copy())
+        unit0 = _coords(2, "GL_FLOAT")[::-1].copy()  # (kept: see _coords)
+        GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, unit0)
         GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)  # unit 0's
         GL.glClientActiveTexture(GL.GL_TEXTURE2)
         GL.glInterleavedArrays(getattr(GL, fmt), 0, data)
@@ -293,11 +302,12 @@ def test_display_lists(check):
             GL.glMultiTexCoord2f(GL.GL_TEXTURE3, 0.5 * sx, 0.25 + 0.5 * sy),
             GL.glMultiTexCoord4f(GL.GL_TEXTURE6, 0.25 * k, 0, 0, 1.0)))
         GL.glEndList()
+        unit6, unit3 = _coords(4, "GL_FLOAT"), _coords(2, "GL_SHORT")  # (kept: see _coords)
         GL.glClientActiveTexture(GL.GL_TEXTURE6)
-        GL.glTexCoordPointer(4, GL.GL_FLOAT, 0, _coords(4, "GL_FLOAT"))
+        GL.glTexCoordPointer(4, GL.GL_FLOAT, 0, unit6)
         GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         GL.glClientActiveTexture(GL.GL_TEXTURE3)
-        GL.glTexCoordPointer(2, GL.GL_SHORT, 0, _coords(2, "GL_SHORT"))
+        GL.glTexCoordPointer(2, GL.GL_SHORT, 0, unit3)
         GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
         GL.glVertexPointer(2, GL.GL_FLOAT, 0, VERTS * 0.25 + 0.25)
@@ -347,13 +357,15 @@ def test_push_pop_current_and_client_attribs(check):
         _quad(GL, 0, -1, 0.5, 0.5)
         GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
         GL.glVertexPointer(2, GL.GL_FLOAT, 0, VERTS * 0.5)
+        kept = [_coords(2, "GL_FLOAT"), _coords(2, "GL_FLOAT")[::-1].copy(),
+                _coords(4, "GL_FLOAT"), _coords(1, "GL_SHORT")]  # (see _coords)
         GL.glClientActiveTexture(GL.GL_TEXTURE2)
-        GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, _coords(2, "GL_FLOAT"))
+        GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, kept[0])
         GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         GL.glPushClientAttrib(GL.GL_CLIENT_VERTEX_ARRAY_BIT)
-        GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, _coords(2, "GL_FLOAT")[::-1].copy())
+        GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, kept[1])
         GL.glClientActiveTexture(GL.GL_TEXTURE5)
-        GL.glTexCoordPointer(4, GL.GL_FLOAT, 0, _coords(4, "GL_FLOAT"))
+        GL.glTexCoordPointer(4, GL.GL_FLOAT, 0, kept[2])
         GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         GL.glTranslatef(-0.5, 0.5, 0.0)
         GL.glDrawElements(GL.GL_TRIANGLES, len(INDICES), GL.GL_UNSIGNED_INT, INDICES)
@@ -362,7 +374,7 @@ def test_push_pop_current_and_client_attribs(check):
         GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         GL.glTranslatef(1.0, 0.0, 0.0)
         GL.glDrawElements(GL.GL_TRIANGLES, len(INDICES), GL.GL_UNSIGNED_INT, INDICES)
-        GL.glTexCoordPointer(1, GL.GL_SHORT, 0, _coords(1, "GL_SHORT"))  # unit 2's again
+        GL.glTexCoordPointer(1, GL.GL_SHORT, 0, kept[3])  # unit 2's again
         GL.glTranslatef(0.0, -1.0, 0.0)
         GL.glDrawElements(GL.GL_TRIANGLES, len(INDICES), GL.GL_UNSIGNED_INT, INDICES)
     check(scene, 64, 64, **EXACT)
