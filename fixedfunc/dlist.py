@@ -719,7 +719,9 @@ class DisplayLists:
     def call(self, name):
         """Run list ``name``; True when it was one prebuilt chunk, drawn
         (nothing then changes who the gl calls talk to)."""
-        lst = self.lists.get(int(name))
+        lst = self.lists.get(name)  # (an int from the checked glCallList: no int() first)
+        if lst is None:
+            lst = self.lists.get(int(name))
         if lst is None or self.depth >= MAX_LIST_NESTING:
             return  # an undefined list does nothing; too deep nesting stops
         chunk = lst.chunk

@@ -889,19 +889,22 @@ class Assembler:
         self.fmt = gap
         self.fmt_count = held if gap & 1 else 0
 
-    def list_called(self, records):
+    def list_called(self, records, ends=False):
         """reset_format(), then append_current(records): a display list's
         call drawn (FLUSH_FOR_DRAW), its final values issued after it.  In one
         step where nothing was issued since the format model last ran and
         the stream ends with ``records`` (the same list called again, as
         append_current finds it), the reset then having nothing to summarize
-        and append_current reissuing them into the model the reset left."""
+        and append_current reissuing them into the model the reset left.
+        ``ends``: the caller knows the stream ends with ``records`` (the
+        renderer's repeated-call shortcut: nothing appended since the same
+        list's call left them there), so they are not compared."""
         stream = self.stream
         end = len(stream)
         n = len(records) // 8
         if (not self.segments and not self._fmt_segment and self._fmt_record * RECORD == end
                 and n and self.color_frozen_at is None and end > n
-                and stream[-n:].tobytes() == records):
+                and (ends or stream[-n:].tobytes() == records)):
             self.flushed = False
             self.material_color = self._color_before  # (the reset's, before the records)
             self._take_in(stream, end, n, records)

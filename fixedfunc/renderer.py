@@ -486,7 +486,15 @@ class Renderer(Driver):
                     if finals is None:
                         asm.reset_format()  # FLUSH_FOR_DRAW
                     else:  # (and the records after it, in one step)
-                        asm.list_called(finals)
+                        # The stream ends with ``finals`` where they are the
+                        # full path's: it left them there (append_current
+                        # appends, or finds them there), as each shortcut
+                        # since (list_called), with nothing appended since.
+                        ends = finals is pending.finals
+                        if CHECK_KEYS and ends and finals:  # (the check mode tests it)
+                            assert asm.stream[-(len(finals) // 8):].tobytes() == finals, \
+                                "the shortcut's stream does not end with the list's records"
+                        asm.list_called(finals, ends)
                     return
         s = self.state
         asm = self.asm
@@ -538,6 +546,7 @@ class Renderer(Driver):
         pending.colors.append(None if "a_color" in source.present else self._current_color)
         proj = s.projection
         pending.stream_at = (len(asm.stream), asm.resets, proj.serial, proj.flags)
+        pending.finals = finals
         if finals is not None:
             asm.append_current(finals)
 
@@ -1305,7 +1314,7 @@ class _Instances:
     user clip planes are on), and per call the matrices and the material."""
 
     __slots__ = ("cls", "source", "current", "shininess", "clipping", "serial",
-                 "modelviews", "projections", "materials", "colors", "stream_at")
+                 "modelviews", "projections", "materials", "colors", "stream_at", "finals")
 
     def __init__(self, cls, source, current, shininess, clipping, state):
         self.cls, self.source, self.current = cls, source, current

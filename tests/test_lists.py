@@ -611,7 +611,7 @@ def test_list_called_is_the_reset_and_the_reissue(backend, monkeypatch):
     fused, frame = run()
     assert not (frame == frame[0, 0]).all()
 
-    def two_steps(self, records):
+    def two_steps(self, records, ends=False):
         self.reset_format()
         self.append_current(records)
     monkeypatch.setattr(immediate.Assembler, "list_called", two_steps)
