@@ -141,15 +141,21 @@ _normal_bytes = {}
 
 def _products(ps, mvs, mv_bytes):
     """(k, 16) float32: P x MV per slot as Mesa forms it, column-major (one
-    P for all slots when ``ps`` holds one)."""
+    P for all slots when ``ps`` holds one).
+
+    Formed as t[q, i, s, j] = A(i, q) B(q, j), slot s's A and B (one product
+    each), summed over q in matmul4's order: the last two axes run together
+    over the slots, so each numpy operation is one long loop (not one of four
+    elements a slot), and the sums are transposed to column-major at the end.
+    """
     k = len(mvs)
-    # a[s, c, r] = A(r, c): a flat column-major matrix as (column, row)
-    a = np.array(ps, np.float32).reshape(len(ps), 4, 4)
-    b = np.frombuffer(mv_bytes, np.float32).reshape(k, 4, 4)
-    # term q: t[s, j, i] = A(i, q) B(q, j)
-    terms = [a[:, q, None, :] * b[:, :, q, None] for q in range(4)]
-    three = (terms[0] + terms[1]) + terms[2]
-    full = three + terms[3]
+    # a[q, i, s, 0] = A(i, q): the flat column-major P as (column, row)
+    a = np.array(ps, np.float32).reshape(len(ps), 4, 4).transpose(1, 2, 0)[:, :, :, None]
+    # b[q, 0, s, j] = B(q, j)
+    b = np.frombuffer(mv_bytes, np.float32).reshape(k, 4, 4).transpose(2, 0, 1).reshape(4, 1, k, 4)
+    t = a * b
+    three = (t[0] + t[1]) + t[2]  # [i, s, j]
+    full = three + t[3]
     if len(ps) == 1:
         p_flags = ps[0].flags
         if not (p_flags | functools.reduce(operator.or_, map(_FLAGS, mvs))) & matrix.NOT_3D:
@@ -158,18 +164,17 @@ def _products(ps, mvs, mv_bytes):
             affine = [not (p_flags | m.flags) & matrix.NOT_3D for m in mvs]
     else:
         affine = [not (p.flags | m.flags) & matrix.NOT_3D for p, m in zip(ps, mvs)]
-    if all(affine):  # (the usual case: in place, no selection)
-        full[:, :3, :3] = three[:, :3, :3]
-        full[:, :, 3] = (0.0, 0.0, 0.0, 1.0)
+    # matmul34 where both are 3D: rows 0-2 without the A(i,3)B(3,j) term in
+    # columns 0-2 (column 3 adds A(i,3), which is A(i,3) B(3,3)), row 3
+    # (0, 0, 0, 1).
+    if all(affine):  # (the usual case: no selection)
+        full[:3, :, :3] = three[:3, :, :3]
+        full[3] = (0.0, 0.0, 0.0, 1.0)
     elif any(affine):
-        # matmul34: rows 0-2 without the A(i,3)B(3,j) term in columns 0-2
-        # (column 3 adds A(i,3), which is A(i,3) B(3,3)), row 3 (0, 0, 0, 1).
         sel = np.array(affine)
-        out34 = full[sel]
-        out34[:, :3, :3] = three[sel][:, :3, :3]
-        out34[:, :, 3] = (0.0, 0.0, 0.0, 1.0)
-        full[sel] = out34
-    return full.reshape(k, 16)
+        full[:3, sel, :3] = three[:3][:, sel, :3]
+        full[3, sel] = (0.0, 0.0, 0.0, 1.0)
+    return full.transpose(1, 2, 0).reshape(k, 16)
 
 
 def light_values(lt):

@@ -500,3 +500,40 @@ def test_inverse_and_mvp_after_random_programs(backend, seed):
             getattr(glu if name.startswith("glu") else gl, name)(*args)
     expected, actual = _mesa_rows(setup), _fixedfunc_rows(setup, backend)
     assert expected.tobytes() == actual.tobytes(), (calls, expected, actual)
+
+
+def test_slot_products_are_mesas_products():
+    """uniforms._products (P x MV for many slots at once, numpy) gives the
+    bits matrix.mul_matrix gives slot by slot (matmul34 where both are 3D,
+    else matmul4): one P for all slots or one a slot, all slots affine,
+    some, or none; an infinite entry where matmul34 leaves its term out."""
+    from fixedfunc import matrix, uniforms
+    rng = np.random.default_rng(13)
+
+    def analysed(flags):
+        values = rng.standard_normal(16)
+        if not flags & matrix.NOT_3D:
+            values[[3, 7, 11]], values[15] = 0.0, 1.0
+        m = matrix.Analysed(np.float32(values).tolist())
+        m.flags, m.type, m._inv, m._inv_flags = flags, matrix.MATRIX_GENERAL, None, None
+        return m
+
+    kinds = (matrix.FLAG_ROTATION | matrix.FLAG_TRANSLATION, matrix.FLAG_GENERAL,
+             matrix.FLAG_PERSPECTIVE)
+    for trial in range(24):
+        k = 2 + trial % 7
+        pick = [kinds[0]] * k if trial % 3 == 0 else [kinds[i % 3] for i in rng.permutation(k)]
+        mvs = [analysed(f) for f in pick]
+        ps = [analysed(kinds[trial % 2 * 2] if trial % 4 else kinds[0])
+              for _ in range(1 if trial % 2 else k)]
+        # Infinite entries, whose products with a 0 are NaN: matmul34 leaves
+        # out P's A(i,3) B(3,j) terms in columns 0-2 and forms no row 3.
+        inf = trial // 3 % 3
+        for m in ps if inf == 1 else mvs if inf == 2 else ():
+            m[12 if m in ps else 0] = float("inf")
+        mv_bytes = b"".join(matrix._S16.pack(*m) for m in mvs)
+        with np.errstate(invalid="ignore"):
+            got = uniforms._products(ps, mvs, mv_bytes).tobytes()
+        want = b"".join(matrix._S16.pack(*matrix.mul_matrix(ps[i % len(ps)], mv))
+                        for i, mv in enumerate(mvs))
+        assert got == want, trial
