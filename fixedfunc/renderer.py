@@ -138,7 +138,8 @@ class Renderer(Driver):
         self._batch_id = 0
         self._matrices_for = None
         self._matrices = {}
-        self._lights_for = self._materials_for = None
+        self._lights_for = None
+        self._material_uniforms = {}  # (lt.serial, material_bits) -> (materials, products, scene)
         self._object_lights_for = self._products_for = None
         # (their values, made when those serials change: see _upload)
         self._object_lights = self._products = self._scene_colors = None
@@ -1052,16 +1053,24 @@ class Renderer(Driver):
                         self._object_lights_inputs = inputs
                     self._object_lights_for = serial
                 program.set("u_light_object", serial, self._object_lights)
-            if self._materials_for != lt.material_serial:
-                self._materials = uniforms.material_values(lt)
-                self._materials_for = lt.material_serial
-            for name, data in self._materials.items():
-                program.set(name, lt.material_serial, data)
             serial = ("products", lt.serial, lt.material_serial)
             if self._products_for != serial:
-                self._products = uniforms.light_products(lt)
-                self._scene_colors = uniforms.scene_colors(lt)
+                # Formed once per materials' and lights' values: an instanced
+                # draw puts its first instance's material in place and back
+                # (_draw_instances), a new material_serial each draw.
+                bits = uniforms.material_bits(lt)
+                made = self._material_uniforms.get((lt.serial, bits)) if bits else None
+                if made is None:
+                    made = (uniforms.material_values(lt), uniforms.light_products(lt),
+                            uniforms.scene_colors(lt))
+                    if bits is not None:
+                        if len(self._material_uniforms) > 16:
+                            self._material_uniforms.clear()
+                        self._material_uniforms[lt.serial, bits] = made
+                self._materials, self._products, self._scene_colors = made
                 self._products_for = serial
+            for name, data in self._materials.items():
+                program.set(name, lt.material_serial, data)
             program.set("u_light_product", serial, self._products)
             program.set("u_scene_color", serial, self._scene_colors)
         if key.points:

@@ -273,6 +273,20 @@ def scene_colors(lt):
     return (model * mats[:, 0] + mats[:, 1]).tobytes()  # (2, 4); w unused
 
 
+_MATERIAL_BITS = struct.Struct("34f")  # (both faces: four colors and the shininess each)
+
+
+def material_bits(lt):
+    """Both faces' material properties as float32 bits: what material_values,
+    light_products and scene_colors read of them (GLfloat state), or None
+    where they do not pack so."""
+    front, back = lt.materials
+    try:
+        return _MATERIAL_BITS.pack(*itertools.chain.from_iterable(front.props + back.props))
+    except (struct.error, OverflowError, TypeError):
+        return None
+
+
 def material_values(lt):
     """The front and back material uniforms, as bytes by name."""
     mats = lt.materials

@@ -312,3 +312,42 @@ def test_material_color_fast_path_equals_the_general_one(before):
         finally:
             ctx.release()
     assert seen[0] == seen[1]
+
+
+def test_material_uniforms_by_value(check):
+    """The material uniforms (and the light products, the scene colors) are
+    formed once per materials' and lights' values (Renderer._upload): the
+    same materials again after other lights, immediate mode and instanced
+    list calls (whose first instance's material is the draw's), give Mesa's."""
+    def scene(gl, glu):
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.3, 0.1, 0.2, 1.0))
+        quad = gl.glGenLists(1)
+        gl.glNewList(quad, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_QUADS)
+        gl.glNormal3f(0.0, 0.0, 1.0)
+        for x, y in ((0, 0), (1, 0), (1, 1), (0, 1)):
+            gl.glVertex2f(0.2 * x, 0.2 * y)
+        gl.glEnd()
+        gl.glEndList()
+        colors = [(0.9, 0.2, 0.1, 1.0), (0.1, 0.8, 0.3, 1.0), (0.9, 0.2, 0.1, 1.0)]
+        for row, light in enumerate(((1.0, 1.0, 1.0, 1.0), (0.4, 0.9, 0.6, 1.0),
+                                     (1.0, 1.0, 1.0, 1.0))):
+            gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, light)
+            for k, color in enumerate(colors * 2):
+                gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, color)
+                gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT, color[::-1])
+                gl.glPushMatrix()
+                gl.glTranslatef(-0.95 + 0.3 * k, -0.9 + 0.6 * row, 0.0)
+                if k < 3:
+                    gl.glCallList(quad)
+                else:
+                    gl.glBegin(gl.GL_TRIANGLES)
+                    gl.glNormal3f(0.0, 0.0, 1.0)
+                    gl.glVertex2f(0.0, 0.3)
+                    gl.glVertex2f(0.2, 0.3)
+                    gl.glVertex2f(0.1, 0.5)
+                    gl.glEnd()
+                gl.glPopMatrix()
+    check(scene)
