@@ -8,6 +8,7 @@ when user code may have touched GL behind fixedfunc's back through
 """
 import itertools
 import math
+import operator
 import os
 import struct
 
@@ -19,6 +20,7 @@ from .immediate import (COLOR, FOGCOORD, NORMAL, RECORD, SECONDARY, TEXCOORD,
                         TEXCOORD_TAGS)
 from .primitives import TRIANGLE_CLASS
 from .feedback import FeedbackStage
+from .lighting import Material
 from . import rasterization
 from . import fog  # (bitmaps: fog.py)
 from . import colorsum  # (bitmaps: colorsum.py)
@@ -609,6 +611,13 @@ class Renderer(Driver):
         of one source, their matrices in the slots, a_slot per instance, the
         material properties that differ between them per instance."""
         pending, self.instances = self.instances, None
+        # (the calls' own current colors: fill() repeats the last one for the
+        # shortcut's calls, which leaves the distinct ones as they are)
+        colors = pending.colors
+        color = colors[0]
+        one_color = color is not None and (
+            all(map(operator.is_, colors, itertools.repeat(color)))
+            or len({repr(c) for c in colors}) == 1)
         pending.fill()
         cls, source, serial = pending.cls, pending.source, pending.serial
         modelviews, projections, materials = (pending.modelviews, pending.projections,
@@ -638,22 +647,18 @@ class Renderer(Driver):
             if lt.materials[0].props + lt.materials[1].props != first:
                 # The material of the instances, not the one current now: the
                 # uniforms (and the key: shininess) take the first instance's.
-                from .lighting import Material
                 saved = lt.materials
                 front, back = Material(), Material()
                 front.props, back.props = list(first[:5]), list(first[5:])
                 lt.materials = [front, back]
                 lt.material_serial += 1
         override = dict(pending.current)
-        colors = pending.colors
-        color = colors[0]
-        if color is not None:
-            if len(set(map(id, colors))) == 1 or len({repr(c) for c in colors}) == 1:
-                override["a_color"] = color  # (one current color for all: a constant)
-            else:
-                names.append(("a_color", 4))
-                columns.append(np.array(colors, np.float32))
-        self.instance_vbo.write(np.hstack(columns).tobytes())
+        if one_color:
+            override["a_color"] = color  # (one current color for all: a constant)
+        elif color is not None:
+            names.append(("a_color", 4))
+            columns.append(np.array(pending.colors, np.float32))
+        self.instance_vbo.write(np.concatenate(columns, axis=1).tobytes())
         self._texture_slots = None
         s.texture.analyse()
         self._instances = n
