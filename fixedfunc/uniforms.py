@@ -18,8 +18,6 @@ from .lighting import (AMBIENT, DIFFUSE, EMISSION, SHININESS, SPECULAR)
 
 _MAT4 = struct.Struct("16f")
 _FLAGS = operator.attrgetter("flags")
-_KIND = operator.attrgetter("type", "flags", "_inv_flags")  # (with _inv: how u_normal is formed)
-_INV = operator.attrgetter("_inv")
 
 
 _S9 = struct.Struct("9f")
@@ -89,7 +87,8 @@ def slot_matrices(modelviews, projections, max_slots, lighting):
     k = len(modelviews)
     if k == 1:
         return single_slot_matrices(modelviews[0], projections[0], lighting)
-    if len(set(map(type, modelviews))) == 1 and type(modelviews[0]) is matrix.Analysed:
+    alike = _alike(modelviews)
+    if alike or (len(set(map(type, modelviews))) == 1 and type(modelviews[0]) is matrix.Analysed):
         mvs = modelviews  # (the renderer's: snapshots all)
     else:
         mvs = [matrix.snapshot(m) for m in modelviews]
@@ -100,21 +99,38 @@ def slot_matrices(modelviews, projections, max_slots, lighting):
         ps = [matrix.snapshot(m) for m in projections]
     pack = _MAT4.pack
     mv_bytes = b"".join([pack(*m) for m in mvs])
-    out = {"u_mvp": _products(ps, mvs, mv_bytes).tobytes()}
+    out = {"u_mvp": _products(ps, mvs, mv_bytes, alike).tobytes()}
     if lighting:
         # (the program pads the arrays' other slots with zeros: ProgramBase.set)
         out["u_modelview"] = mv_bytes
-        out["u_normal"] = _normals_bytes(mvs, mv_bytes)
+        out["u_normal"] = _normals_bytes(mvs, mv_bytes, alike)
     return out
 
 
-def _normals_bytes(mvs, mv_bytes):
-    """u_normal[] packed: at once where every slot's modelview has the same
-    upper 3x3 bits and analysis (objects placed by glTranslate alone)."""
+def _alike(mvs):
+    """Whether ``mvs`` are all Analysed snapshots of one analysis (the
+    first's type, flags and inverse flags) with no inverse formed: objects
+    placed by glTranslate under one parent matrix.  (A loop: reading three
+    attributes of each in one pass costs less than an attrgetter map each.)"""
     first = mvs[0]
-    k = len(mvs)
-    if first.type in _AFFINE and list(map(_INV, mvs)).count(None) == k \
-            and list(map(_KIND, mvs)).count(_KIND(first)) == k:
+    if first.__class__ is not matrix.Analysed:
+        return False
+    kind, flags, inv_flags = first.type, first.flags, first._inv_flags
+    for m in mvs:
+        if (m.__class__ is not matrix.Analysed or m._inv is not None or m.flags != flags
+                or m.type != kind or m._inv_flags != inv_flags):
+            return False
+    return True
+
+
+def _normals_bytes(mvs, mv_bytes, alike=None):
+    """u_normal[] packed: at once where every slot's modelview has the same
+    upper 3x3 bits and analysis (objects placed by glTranslate alone);
+    ``alike``: _alike(mvs), where the caller has it."""
+    first = mvs[0]
+    if alike is None:
+        alike = _alike(mvs)
+    if alike and first.type in _AFFINE:
         rows = np.frombuffer(mv_bytes, np.uint32).reshape(len(mvs), 16)[:, :11]
         if (rows == rows[0]).all():
             return normal_bytes(first, mv_bytes, 0) * len(mvs)
@@ -139,7 +155,7 @@ def normal_bytes(mv, packed, at):
 _normal_bytes = {}
 
 
-def _products(ps, mvs, mv_bytes):
+def _products(ps, mvs, mv_bytes, alike=False):
     """(k, 16) float32: P x MV per slot as Mesa forms it, column-major (one
     P for all slots when ``ps`` holds one).
 
@@ -147,6 +163,7 @@ def _products(ps, mvs, mv_bytes):
     each), summed over q in matmul4's order: the last two axes run together
     over the slots, so each numpy operation is one long loop (not one of four
     elements a slot), and the sums are transposed to column-major at the end.
+    ``alike``: the modelviews' flags are all the first's (_alike).
     """
     k = len(mvs)
     # a[q, i, s, 0] = A(i, q): the flat column-major P as (column, row)
@@ -158,7 +175,8 @@ def _products(ps, mvs, mv_bytes):
     full = three + t[3]
     if len(ps) == 1:
         p_flags = ps[0].flags
-        if not (p_flags | functools.reduce(operator.or_, map(_FLAGS, mvs))) & matrix.NOT_3D:
+        mv_flags = mvs[0].flags if alike else functools.reduce(operator.or_, map(_FLAGS, mvs))
+        if not (p_flags | mv_flags) & matrix.NOT_3D:
             affine = (True,)  # (all: no flag of any outside 3D)
         else:
             affine = [not (p_flags | m.flags) & matrix.NOT_3D for m in mvs]

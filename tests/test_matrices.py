@@ -537,3 +537,38 @@ def test_slot_products_are_mesas_products():
         want = b"".join(matrix._S16.pack(*matrix.mul_matrix(ps[i % len(ps)], mv))
                         for i, mv in enumerate(mvs))
         assert got == want, trial
+
+
+def test_slot_normals_shared_or_not():
+    """uniforms._normals_bytes forms u_normal[] once for all slots where
+    _alike finds every modelview analysed alike (objects placed by
+    glTranslate under one rotation) and their upper 3x3 bits are one: the
+    bytes slot by slot's _normal_uniform gives, there and where one slot
+    differs (scaled, rotated, its inverse formed)."""
+    from fixedfunc import matrix, uniforms
+    stack = matrix.MatrixStack(32, lambda code: None)
+    stack.rotate(30.0, 1.0, 1.0, 0.0)
+    stack.analyse()
+
+    def placed(k, odd=None):
+        out = []
+        for i in range(k):
+            stack.push()
+            stack.translate(0.1 * i - 0.3, 0.05 * i, 0.0)
+            if i == odd:
+                (stack.scale(1.0, 2.0, 1.0) if k % 2 else stack.rotate(10.0, 0.0, 0.0, 1.0))
+            out.append(stack.snapshot())
+            stack.pop()
+        return out
+
+    # (a rotated slot is analysed alike: its upper 3x3 bits differ)
+    cases = [(placed(6), True), (placed(5, odd=3), False), (placed(6, odd=0), True)]
+    inverted = placed(4)
+    inverted[2].inv  # (its inverse formed: normal_bytes takes it)
+    cases.append((inverted, False))
+    for mvs, alike in cases:
+        assert uniforms._alike(mvs) is alike
+        mv_bytes = b"".join(matrix._S16.pack(*m) for m in mvs)
+        want = b"".join(matrix._S16.pack(*uniforms._normal_uniform(m)) for m in mvs)
+        assert uniforms._normals_bytes(mvs, mv_bytes, alike) == want
+        assert uniforms._normals_bytes(mvs, mv_bytes) == want
