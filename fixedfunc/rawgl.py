@@ -48,6 +48,11 @@ _SIGNATURES = {
     "glFramebufferRenderbuffer": (None, c_uint, c_uint, c_uint, c_uint),
     "glFinish": (None,),
     "glLinkProgram": (None, c_uint),  # (program.Program.relink)
+    # A list's strips as ranged draws (renderer._render, vertexdata.ranged_strips).
+    "glUseProgram": (None, c_uint),
+    "glBindVertexArray": (None, c_uint),
+    "glDrawRangeElementsBaseVertex": (None, c_uint, c_uint, c_uint, c_int, c_uint, c_void_p,
+                                      c_int),
     # The first elements of a mat4 array uniform (program.ProgramBase.set).
     "glProgramUniformMatrix4fv": (None, c_uint, c_int, c_int, c_ubyte, c_void_p),
     # Occlusion queries (queryobj.py).

@@ -37,7 +37,7 @@ from .constants import (
     GL_DEPTH_BUFFER_BIT, GL_DEPTH_TEST, GL_FILL, GL_FRONT, GL_FRONT_AND_BACK, GL_LIGHTING,
     GL_LINE_SMOOTH, GL_NEAREST, GL_NEGATIVE_ONE_TO_ONE, GL_POINTS, GL_POLYGON_OFFSET_FILL,
     GL_PRIMITIVE_RESTART, GL_PROGRAM_POINT_SIZE, GL_SCISSOR_TEST, GL_STENCIL_BUFFER_BIT,
-    GL_UPPER_LEFT,
+    GL_TRIANGLE_STRIP, GL_UNSIGNED_SHORT, GL_UPPER_LEFT,
 )
 
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2}
@@ -947,10 +947,11 @@ class Renderer(Driver):
         owner = np.maximum(np.searchsorted(firsts, np.arange(n), side="right") - 1, 0)
         return slots[owner].reshape(n, 1)
 
-    def make_vao(self, program, vbo, layout, ibo, instanced=None):
+    def make_vao(self, program, vbo, layout, ibo, instanced=None, index_size=4):
         """A vertex array reading ``layout`` from ``vbo`` for ``program``;
         columns the program does not read are skipped as padding.
-        ``instanced``: (buffer, layout) of per-instance columns as well."""
+        ``instanced``: (buffer, layout) of per-instance columns as well;
+        ``index_size``: the bytes of an index in ``ibo``."""
         used = {name for name, _ in program.attributes}
         aliases = getattr(program, "aliases", None) or {}  # (a user program's generic arrays)
         content = []
@@ -969,7 +970,7 @@ class Renderer(Driver):
                 content.append((buffer, " ".join(fmt) + suffix, *names))
         if ibo is None:
             return self.mgl.vertex_array(program.mgl, content, skip_errors=True)
-        return self.mgl.vertex_array(program.mgl, content, ibo, index_element_size=4,
+        return self.mgl.vertex_array(program.mgl, content, ibo, index_element_size=index_size,
                                      skip_errors=True)
 
     def _constants(self, program, present):
@@ -1114,6 +1115,13 @@ class Renderer(Driver):
         program = self._program(key)
         if cls == TRIANGLE_CLASS and not unfilled and not program.has_geometry \
                 and self.user_program is None and hasattr(source, "bind_native"):
+            if self._instances == 1:  # (a list's strips, a vertex shaded once: vertexdata.py)
+                ranged = source.bind_ranged(self, program)
+                if ranged is not None:
+                    vao, draws, present = ranged
+                    self._render(key, GL_TRIANGLE_STRIP, program, vao, present, face_mask, 0, 0,
+                                 draws)
+                    return
             native = source.bind_native(self, program)  # (a list's strips: vertexdata.py)
             if native is not None:
                 vao, count, present, mode = native
@@ -1129,7 +1137,7 @@ class Renderer(Driver):
             return self.user_program.variant(key)
         return self.programs.get(key)
 
-    def _render(self, key, cls, program, vao, present, face_mask, first, count):
+    def _render(self, key, cls, program, vao, present, face_mask, first, count, ranges=None):
         # Point passes draw under their own viewport; the other passes of the
         # same draw (glPolygonMode(GL_FRONT, GL_POINT)) under the GL one.
         viewport = self._point_viewport() if key.points else self.state.viewport
@@ -1153,7 +1161,15 @@ class Renderer(Driver):
         if rasterization.outline_stipple_pass(key):  # (the counters' triangle numbers)
             program.set("u_prim_base", first // 3, struct.pack("i", first // 3))
         self._aaline_rebind()
-        vao.render(cls, vertices=count, first=first, instances=self._instances)
+        if ranges is None:
+            vao.render(cls, vertices=count, first=first, instances=self._instances)
+        else:  # (StaticSource.bind_ranged: what vao.render binds, then each draw)
+            raw = self.raw
+            raw.glUseProgram(program.mgl.glo)
+            raw.glBindVertexArray(vao.glo)
+            draw = raw.glDrawRangeElementsBaseVertex
+            for low, high, n, offset, base in ranges:
+                draw(cls, low, high, n, GL_UNSIGNED_SHORT, offset, base)
         self.draws += 1
 
     def _aaline_rebind(self):
@@ -1377,6 +1393,9 @@ class InstancedSource:
 
     def bind_native(self, renderer, program):
         return self.static.bind_native(renderer, program, self.layout)
+
+    def bind_ranged(self, renderer, program):
+        return self.static.bind_ranged(renderer, program, self.layout)
 
 
 class GlyphAtlas:

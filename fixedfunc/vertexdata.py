@@ -623,18 +623,88 @@ def _native_indices(segments):
         return GL_TRIANGLE_FAN, np.arange(first, first + count, dtype=np.uint32)
     if modes != {GL_TRIANGLE_STRIP}:
         return None
+    return GL_TRIANGLE_STRIP, _joined_strips(drawn)
+
+
+def _joined_strips(strips):
+    """The indices of triangle strips ((mode, first, count) each) as one
+    strip, joined as vbo_save joins a list's strips: the last index again,
+    the next strip's first (twice after an odd count of triangles, to keep
+    the winding)."""
     parts = []
     length = 0
-    for _, first, count in drawn:
+    for _, first, count in strips:
         if parts:
-            # vbo_save: the last index again, the next strip's first (twice
-            # after an odd count of triangles, to keep the winding)
             join = [parts[-1][-1], first] + ([first] if (length - 2) % 2 else [])
             parts.append(np.array(join, np.uint32))
             length += len(join)
         parts.append(np.arange(first, first + count, dtype=np.uint32))
         length += count
-    return GL_TRIANGLE_STRIP, np.concatenate(parts)
+    return np.concatenate(parts)
+
+
+# llvmpipe's draw module shades an indexed draw's vertices once each, in one
+# run over its index range (draw_pt_vsplit_tmp.h, vsplit_primitive: the
+# middle end's run_linear_elts), when the draw names that range
+# (glDrawRangeElements: st/mesa's index_bounds_valid; without it draw_vbo
+# takes 0 to ~0), its indices are GL_UNSIGNED_SHORT from 0 (the base vertex
+# adds the rest), there are at most max_vertices of them (4096,
+# llvm_middle_end_prepare), the range holds no more vertices than that,
+# the draw ends before the index buffer does (end < eltMax) and no attribute
+# is per instance.  Any other indexed draw shades each miss of a 256-entry
+# cache cleared every 1024 indices (vsplit_segment_cache): a vertex two
+# neighbouring strips share comes back ~2 strips' length later and is
+# shaded again.
+RANGE_LIMIT = 4096
+
+
+def ranged_strips(strips, rows):
+    """A strips-only geometry as draws that llvmpipe shades vertex by vertex
+    (RANGE_LIMIT): (rows, indices, draws) or None where a strip alone is
+    longer than a draw may be.  ``strips``: (mode, first, count) each, all
+    GL_TRIANGLE_STRIP with 3 vertices or more; ``rows``: (n, stride)
+    float32, a vertex a row.
+
+    Consecutive strips go into one draw as long as their joined indices
+    (_joined_strips, the parity counted from the draw's first strip, which
+    begins an even triangle as each strip does) fit; a draw keeps each of
+    its distinct vertices once (identical bytes, as vbo_save's add_vertex:
+    -0.0 and 0.0 apart), numbered in the order of first use, its indices
+    uint16 from its base vertex.  The same triangles in the same order, of
+    vertices with the same inputs: the pixels of the joined strip drawn at
+    once (no shader reads gl_VertexID).  ``draws``: (lowest index, highest
+    index, count, byte offset of its first index, base vertex) each; the
+    index list ends with two spare indices (end < eltMax)."""
+    groups, group, length = [], [], 0
+    for strip in strips:
+        count = strip[2]
+        if count > RANGE_LIMIT:
+            return None
+        extra = count + (3 if group else 0)  # (a join takes 2 or 3 indices)
+        if group and length + extra > RANGE_LIMIT:
+            groups.append(group)
+            group, length = [], 0
+            extra = count
+        group.append(strip)
+        length += extra
+    groups.append(group)
+    out_rows, out_indices, draws = [], [], []
+    base = at = 0
+    void = np.dtype((np.void, rows.shape[1] * rows.itemsize))
+    for group in groups:
+        joined = _joined_strips(group)
+        keys = np.ascontiguousarray(rows[joined]).view(void).ravel()
+        _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+        order = np.argsort(first, kind="stable")  # (the order of first use)
+        rank = np.empty(len(first), np.uint16)
+        rank[order] = np.arange(len(first), dtype=np.uint16)
+        out_rows.append(rows[joined[first[order]]])
+        out_indices.append(rank[inverse.ravel()])
+        draws.append((0, len(first) - 1, len(joined), 2 * at, base))
+        base += len(first)
+        at += len(joined)
+    out_indices.append(np.zeros(2, np.uint16))
+    return np.concatenate(out_rows), np.concatenate(out_indices), tuple(draws)
 
 
 class StaticSource:
@@ -684,6 +754,7 @@ class StaticSource:
         self.vertex_edge_flags = None
         self._native = None  # (mode, indices) for bind_native, False: not drawable so
         self._native_ibo = None
+        self._ranged = None  # (vbo, ibo, draws) for bind_ranged, False: not drawable so
         if self._strips:
             pos = np.asarray(columns["a_position"], np.float64)
             lo = np.array([pos[f:f + c].min(axis=0) for _, f, c in
@@ -819,12 +890,47 @@ class StaticSource:
                                                       self._native_ibo, instances)
         return vao, len(indices), self.present, mode
 
+    def bind_ranged(self, renderer, program, instance_layout=None):
+        """(vertex array, draws, columns) drawing a strips-only geometry as
+        ranged draws (ranged_strips: each vertex shaded once a draw, where the
+        joined strip of bind_native shades most twice), or None for other
+        geometry.  For what bind_native draws, one instance at a time: the
+        renderer's _draw (an instance attribute would put llvmpipe back on
+        its cached path: the same pixels, no gain)."""
+        ranged = self._ranged
+        if ranged is None:
+            ranged = False
+            if self.bind_native(renderer, program, instance_layout) is not None \
+                    and self._native[0] == GL_TRIANGLE_STRIP:
+                strips = [seg for seg in self.segments if seg[2] >= 3]
+                made = ranged_strips(strips, interleave(self._columns, self.layout, self.n))
+                if made is not None:
+                    rows, indices, draws = made
+                    ranged = (self.mgl.buffer(rows.tobytes()),
+                              self.mgl.buffer(indices.tobytes()), draws)
+            self._ranged = ranged
+        if ranged is False:
+            return None
+        vbo, ibo, draws = ranged
+        key = (program.key, "ranged", instance_layout)
+        vao = self._vaos.get(key)
+        if vao is None:
+            instances = None if instance_layout is None else (renderer.instance_vbo,
+                                                              instance_layout)
+            vao = self._vaos[key] = renderer.make_vao(program, vbo, self.layout, ibo,
+                                                      instances, index_size=2)
+        return vao, draws, self.present
+
     def release(self):
         for vao in self._vaos.values():
             vao.release()
         if self._native_ibo is not None:
             self._native_ibo.release()
             self._native_ibo = None
+        if self._ranged:
+            self._ranged[0].release()
+            self._ranged[1].release()
+        self._ranged = None
         for _, _, ibo in self._indices.values():
             if ibo is not None:
                 ibo.release()

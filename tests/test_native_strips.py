@@ -168,3 +168,113 @@ def test_list_strips(backend, monkeypatch, state, geometry, native):
             gl.glCallList(n)
     check_exact(scene, backend, f"native-{state}-{geometry}", 48, 48)
     assert any(answers) == native
+
+
+def _grid(gl, cols=(5, 6, 4, 6, 6, 3, 5)):
+    """A lit height field's strips, a strip a row of quads: each strip's
+    upper vertices are the next one's lower (the same calls: the same
+    bytes), some strips one vertex short (an odd count of triangles)."""
+    y = [-0.9 + 1.8 * i / len(cols) for i in range(len(cols) + 1)]
+    for i, n in enumerate(cols):
+        gl.glBegin(gl.GL_TRIANGLE_STRIP)
+        for k in range(2 * (n + 1) - (i % 2)):
+            x = -0.9 + 1.8 * (k // 2) / 6
+            yy = y[i + 1] if k % 2 == 0 else y[i]
+            z = 0.2 * math.sin(4.0 * x) * math.cos(3.0 * yy)
+            gl.glColor3f(0.5 + 0.5 * x, 0.5 + 0.5 * yy, 0.6)
+            gl.glNormal3f(-0.8 * math.cos(4.0 * x), 0.6 * math.sin(3.0 * yy), 1.0)
+            gl.glVertex3f(x, yy, z)
+        gl.glEnd()
+
+
+@pytest.mark.parametrize("limit,ranged", [(30, True), (12, False)])
+def test_ranged_strips(backend, monkeypatch, limit, ranged):
+    """A strips-only list drawn as ranged draws (StaticSource.bind_ranged,
+    vertexdata.ranged_strips), several a call under a lowered RANGE_LIMIT
+    (so that strips of ~12 vertices fill several draws, each keeping the
+    vertices it shares with the strip after once), exact against Mesa's one
+    indexed draw of the joined strips; a strip longer than a draw may be
+    (limit 12) draws the joined strip instead."""
+    monkeypatch.setattr(vertexdata, "RANGE_LIMIT", limit)
+    draws = []
+    bind_ranged = vertexdata.StaticSource.bind_ranged
+
+    def spy(self, *args):
+        out = bind_ranged(self, *args)
+        draws.append(None if out is None else len(out[1]))
+        return out
+    monkeypatch.setattr(vertexdata.StaticSource, "bind_ranged", spy)
+
+    def scene(gl, glu):
+        _view(gl)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        _lit(gl)
+        n = gl.glGenLists(1)
+        gl.glNewList(n, gl.GL_COMPILE)
+        _grid(gl)
+        gl.glEndList()
+        gl.glCallList(n)
+    check_exact(scene, backend, f"ranged-{limit}", 48, 48)
+    assert draws and all((d is not None and d > 2) if ranged else d is None for d in draws)
+
+
+def _triangles(rows, strip):
+    """The triangles of one strip of indices into ``rows``, as GL orders
+    each one's vertices (the odd ones' first two swapped), as bytes; those
+    with two equal vertices (no pixel: a join's or a repeated vertex) left
+    out."""
+    out = []
+    for k in range(len(strip) - 2):
+        a, b, c = strip[k:k + 3]
+        if k % 2:
+            a, b = b, a
+        tri = tuple(rows[v].tobytes() for v in (a, b, c))
+        if len(set(tri)) == 3:
+            out.append(tri)
+    return out
+
+
+def test_ranged_strips_same_triangles():
+    """ranged_strips pinned to the joined strip bind_native draws: the same
+    triangles, in the same order and winding, of vertices with the same
+    bytes; each draw within the limit, its indices naming its own vertices
+    only, each of them once; -0.0 and 0.0 kept apart."""
+    import numpy as np
+    rng = np.random.default_rng(7)
+    pool = rng.integers(0, 4, (40, 7)).astype(np.float32) * 0.5
+    pool[5, 1] = -0.0  # (pool[4] may equal it but for the sign)
+    pool[4] = pool[5]
+    pool[4, 1] = 0.0
+    rows = pool[rng.integers(0, 40, 400)]
+    counts = [9, 8, 2, 13, 7, 40, 11, 12, 3, 6]
+    strips, first = [], 0
+    for c in counts:
+        strips.append((vertexdata.GL_TRIANGLE_STRIP, first, c))
+        first += c
+    drawn = [s for s in strips if s[2] >= 3]
+    expected = _triangles(rows, vertexdata._joined_strips(drawn))
+    for limit in (45, 60, 4096):
+        out_rows, indices, draws = vertexdata.ranged_strips(drawn, rows) if limit == 4096 else \
+            _with_limit(limit, drawn, rows)
+        got = []
+        for low, high, n, offset, base in draws:
+            assert n <= limit and low == 0
+            local = indices[offset // 2:offset // 2 + n].astype(np.int64)
+            assert local.max() == high and len(set(local.tolist())) == high + 1
+            part = out_rows[base:base + high + 1]
+            assert len({r.tobytes() for r in part}) == len(part)  # (each vertex once)
+            got += _triangles(part, local)
+        assert got == expected
+        assert len(draws) > 1 or limit == 4096
+        end = draws[-1][3] // 2 + draws[-1][2]
+        assert len(indices) == end + 2  # (end < eltMax)
+    assert _with_limit(12, drawn, rows) is None  # (the 40-vertex strip)
+
+
+def _with_limit(limit, drawn, rows):
+    saved = vertexdata.RANGE_LIMIT
+    vertexdata.RANGE_LIMIT = limit
+    try:
+        return vertexdata.ranged_strips(drawn, rows)
+    finally:
+        vertexdata.RANGE_LIMIT = saved
