@@ -316,7 +316,7 @@ class Chunk(Item):
                 seeds.extend((tag,) + _NEUTRAL[tag])
         offset = len(seeds) // RECORD
         asm.stream.extend(seeds)
-        asm.stream.frombytes(self.records.astype(np.float64).tobytes())
+        asm.stream.frombytes(self.records.tobytes())  # (float32, as the stream)
         for event in self.events:
             if event[0] == "begin":
                 mode, start = event[2], event[1] + offset
@@ -397,7 +397,7 @@ class CompiledList:
             chunk = self.items[0]
             if chunk.static is not None and not chunk.errors:
                 self.chunk = chunk
-                self.finals = array("d", [v for record in chunk.finals for v in record]).tobytes()
+                self.finals = array("f", [v for record in chunk.finals for v in record]).tobytes()
 
     def release(self):
         for item in self.items:

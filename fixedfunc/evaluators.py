@@ -31,7 +31,7 @@ from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 from .evalmath import (MAX_EVAL_ORDER, auto_normal, auto_normal1, de_casteljau_surface,
                        de_casteljau_surface1, horner_curve, horner_curve1, horner_surface,
                        horner_surface1, scalar_rows)
-from .immediate import COLOR, NORMAL, RECORD, TEXCOORD, VERTEX
+from .immediate import COLOR, NORMAL, RECORD, STREAM_DTYPE, TEXCOORD, VERTEX
 
 f32 = np.float32
 _KINDS = ("COLOR_4", "INDEX", "NORMAL", "TEXTURE_COORD_1", "TEXTURE_COORD_2",
@@ -192,10 +192,11 @@ def _evaluate2(state, u, v):
 
 def _records(values, order):
     """The stream records of the evaluated points ``order`` (indices into the
-    values): per point its attributes, then its vertex. (m, RECORD) float64."""
+    values): per point its attributes, then its vertex. (m, RECORD), the
+    stream's float32."""
     tags = [t for t in (NORMAL, COLOR, TEXCOORD, VERTEX) if t in values]
     n = len(order)
-    rec = np.empty((n, len(tags), RECORD), np.float64)
+    rec = np.empty((n, len(tags), RECORD), STREAM_DTYPE)
     for a, tag in enumerate(tags):
         rec[:, a, 0] = tag
         rec[:, a, 1:] = values[tag][order]
@@ -206,7 +207,7 @@ def _restore(state, values):
     """The attributes an evaluation sets, put back as they were (records)."""
     asm = state.asm
     return np.array([(tag,) + asm.current(tag) for tag in (NORMAL, COLOR, TEXCOORD)
-                     if tag in values], np.float64).reshape(-1, RECORD)
+                     if tag in values], STREAM_DTYPE).reshape(-1, RECORD)
 
 
 def _emit(state, values, order, restore):

@@ -396,7 +396,7 @@ def glNormal3fv(v):
 # (main/macros.h), which are GL 2.1 table 2.9: c / (2^b - 1) unsigned, (2c + 1)
 # / (2^b - 1) signed, computed operation for operation: in GLfloat for bytes
 # and shorts -- a product with the GLfloat reciprocal, exact in a Python
-# float and rounded to float32 where the batch is converted -- and in double
+# float and rounded to float32 where the call packs its record -- and in double
 # for 32-bit integers.  (arrays._CPU_CONVERSIONS are the same macros over
 # whole arrays; these stay scalar, since numpy per call would cost more.)
 # (GLubyte colors are a division, (float) u / 255.0F, as Mesa's table has it.)
@@ -662,7 +662,8 @@ def _integer_forms(base, tag, n, fill, t):
 
 def _register_variants():
     g = globals()
-    # The d forms are the f functions (the record is doubles either way;
+    # The d forms are the f functions (the record is GLfloats either way, a
+    # double rounded at the call as Mesa's glVertex3d casts it to GLfloat;
     # only the slow path, by the name, tells a GLfloat from a GLdouble).
     for base, tag in (("glVertex", 0.0), ("glTexCoord", 3.0)):
         for n in ((2, 3, 4) if base == "glVertex" else (1, 2, 3, 4)):

@@ -2,7 +2,7 @@
 
 The hot path is Python function calls, so each call does the least possible:
 every glVertex*, glColor*, glNormal* and glTexCoord* appends one record
-``(tag, a, b, c, d)`` to the *command stream*, a flat ``array('d')``.  The gl
+``(tag, a, b, c, d)`` to the *command stream*, a flat ``array('f')``.  The gl
 functions pack the record with one ``struct`` call (:data:`pack_record`),
 which is also what checks their arguments at the call: it converts numbers
 as ctypes does for PyOpenGL (``PyFloat_AsDouble``) and refuses anything
@@ -29,20 +29,30 @@ from .primitives import PRIMITIVE_CLASS
 from .vertexdata import TEXCOORD_COLUMNS  # each unit's vertex column
 
 RECORD = 5  # floats per stream record
+# The stream holds GLfloats, as Mesa's current values and vertex stores do
+# (vbo_attrib_tmp.h: glVertex3d is ATTR3F of (GLfloat) x...): a value is
+# rounded to float32 when its call packs it, where the batch build rounded it
+# before (the same rounding: round to nearest), and every reader of the
+# stream (the current-value queries, glPushAttrib, the display-list compiler,
+# the build) sees the float32 values Mesa holds.
+STREAM_DTYPE = np.float32
+ITEMSIZE = 4  # bytes a stream value
 #: One record as the stream stores it: ``stream.frombytes(pack_record(...))``.
-pack_record = Struct("5d").pack
-#: The hot calls' records with their zeros as pad bytes (+0.0 is eight zero
+#: (struct's native "f" is C's (float) cast: no range check, an overflow is
+#: an infinity, as ctypes' c_float gives PyOpenGL's glVertex3f.)
+pack_record = Struct("5f").pack
+#: The hot calls' records with their zeros as pad bytes (+0.0 is four zero
 #: bytes): one argument fewer to pack, the same bytes.  glVertex3f's
 #: (VERTEX, x, y, z, w), glVertex2f's (VERTEX, x, y, 0.0, w) and glNormal3f's
 #: (NORMAL, x, y, z, 0.0), VERTEX being 0.0.
-pack_vertex3 = Struct("8x4d").pack
-pack_vertex2 = Struct("8x2d8xd").pack
-pack_normal = Struct("4d8x").pack
+pack_vertex3 = Struct("4x4f").pack
+pack_vertex2 = Struct("4x2f4xf").pack
+pack_normal = Struct("4f4x").pack
 
 
 def new_stream():
-    """An empty command stream (doubles; extend it with records' bytes)."""
-    return array("d")
+    """An empty command stream (GLfloats; extend it with records' bytes)."""
+    return array("f")
 VERTEX, COLOR, NORMAL, TEXCOORD, EDGE = 0.0, 1.0, 2.0, 3.0, 4.0
 ATTRIBUTE_TAGS = (COLOR, NORMAL, TEXCOORD)
 # glEdgeFlag records are rare, so they are not among the seeded attributes:
@@ -172,7 +182,7 @@ def _held_after_upgrades(stream, first, end, new, mode):
     [first, end) of ``stream``) in which the attributes ``new`` joined the
     format (each at its first record): those since the last one joined,
     and the ones the wrap copied."""
-    tags = np.frombuffer(stream, np.float64)[first * RECORD:end * RECORD:RECORD]
+    tags = np.frombuffer(stream, STREAM_DTYPE)[first * RECORD:end * RECORD:RECORD]
     vertex = tags == VERTEX
     held = 0
     last = 0
@@ -354,7 +364,7 @@ class Assembler:
         for i in range(len(stream) - RECORD, stop - 1, -RECORD):
             if stream[i] == tag:
                 return i
-        tags = np.frombuffer(stream, np.float64, stop)[::RECORD]
+        tags = np.frombuffer(stream, STREAM_DTYPE, stop)[::RECORD]
         hits = np.flatnonzero(tags == tag)
         del tags  # a view: the stream cannot grow while it lives
         return RECORD * int(hits[-1]) if len(hits) else None
@@ -395,7 +405,7 @@ class Assembler:
         """{unit: its newest record} for the units 1-7 the stream has
         records of (``tag``: the stream's tags as float32, if at hand)."""
         stream = self.stream
-        tags = np.frombuffer(stream, np.float64)[::RECORD] if tag is None else tag
+        tags = np.frombuffer(stream, STREAM_DTYPE)[::RECORD] if tag is None else tag
         found = {}
         if len(tags) and tags.max() > TEXUNIT_TAG0:  # (usually not: one comparison)
             for unit in range(1, MAX_TEXTURE_COORDS):
@@ -537,7 +547,7 @@ class Assembler:
             return self._sync_gap(nrec)  # (between list calls: a few records, no numpy)
         a = self._fmt_record
         if tags is None:
-            tags = np.frombuffer(self.stream, np.float64)[a * RECORD::RECORD]
+            tags = np.frombuffer(self.stream, STREAM_DTYPE)[a * RECORD::RECORD]
         else:
             tags = tags[a:]  # (contiguous: cheaper to convert than the stream's every fifth)
         tags = tags.astype(np.int64)
@@ -706,8 +716,8 @@ class Assembler:
     def build(self):
         """The pending batch as arrays (see :class:`Batch`)."""
         stream = self.stream
-        # (a copy: a view would keep the stream from growing)
-        rec = np.frombuffer(stream, np.float64).astype(np.float32).reshape(-1, RECORD)
+        # (a copy: a view would keep the stream from being reset)
+        rec = np.frombuffer(stream, STREAM_DTYPE).copy().reshape(-1, RECORD)
         # The tags contiguous: compared and gathered below, and by the model.
         tag = np.ascontiguousarray(rec[:, 0])
         self.sync_format(tag)
@@ -840,7 +850,7 @@ class Assembler:
     def replay_records(self, records):
         """Append records a display list recorded (float32, (n, RECORD)):
         its vertices and attributes, replayed as if their calls ran."""
-        self.stream.frombytes(records.astype(np.float64).tobytes())
+        self.stream.frombytes(records.astype(STREAM_DTYPE, copy=False).tobytes())
 
     def note_list_segments(self, first, current, secondary_current):
         """A display list's replay drew the segments from ``first`` on: the
@@ -862,7 +872,7 @@ class Assembler:
         they are instead: the model takes them in anew, the newest values are
         the same, and the stream does not grow by a record per list call."""
         stream = self.stream
-        n = len(records) // 8
+        n = len(records) // ITEMSIZE
         end = len(stream)
         if (n and self._fmt_record * RECORD == end and not self.segments
                 and self.color_frozen_at is None and end > n
@@ -901,7 +911,7 @@ class Assembler:
         list's call left them there), so they are not compared."""
         stream = self.stream
         end = len(stream)
-        n = len(records) // 8
+        n = len(records) // ITEMSIZE
         if (not self.segments and not self._fmt_segment and self._fmt_record * RECORD == end
                 and n and self.color_frozen_at is None and end > n
                 and (ends or stream[-n:].tobytes() == records)):

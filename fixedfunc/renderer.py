@@ -16,7 +16,7 @@ import numpy as np
 
 from . import fragment, uniforms
 from .driver import Driver
-from .immediate import (COLOR, FOGCOORD, NORMAL, RECORD, SECONDARY, TEXCOORD,
+from .immediate import (COLOR, FOGCOORD, ITEMSIZE, NORMAL, RECORD, SECONDARY, TEXCOORD,
                         TEXCOORD_TAGS)
 from .primitives import TRIANGLE_CLASS
 from .feedback import FeedbackStage
@@ -495,7 +495,7 @@ class Renderer(Driver):
                         # since (list_called), with nothing appended since.
                         ends = finals is pending.finals
                         if CHECK_KEYS and ends and finals:  # (the check mode tests it)
-                            assert asm.stream[-(len(finals) // 8):].tobytes() == finals, \
+                            assert asm.stream[-(len(finals) // ITEMSIZE):].tobytes() == finals, \
                                 "the shortcut's stream does not end with the list's records"
                         asm.list_called(finals, ends)
                     return

@@ -676,14 +676,14 @@ def test_evaluated_values_are_mesas(backend, single):
 
     def ours(gl, glu):
         from fixedfunc import context
-        from fixedfunc.immediate import COLOR, RECORD, TEXCOORD, VERTEX
+        from fixedfunc.immediate import COLOR, RECORD, STREAM_DTYPE, TEXCOORD, VERTEX
         asm = context.current().state.asm
         out = []
         for k in range(len(VALUE_CASES)):
             gl.glFinish()
             start = len(asm.stream)
             _value_meshes(gl, k, single)
-            view = np.frombuffer(asm.stream, np.float64)
+            view = np.frombuffer(asm.stream, STREAM_DTYPE)
             rec = view[start:].reshape(-1, RECORD).copy()
             del view  # (the stream cannot grow while a view of it lives)
             vertex = np.flatnonzero(rec[:, 0] == VERTEX)

@@ -181,3 +181,58 @@ def test_shared_rows_upload_the_records_as_they_are():
     np.testing.assert_array_equal(rows[:, 5:9], positions)
     assert vertexdata._shared_rows({"a_position": positions.copy(), "a_normal": normals},
                                    layout, 3) is None
+
+
+# Doubles that are no GLfloat: rounded to nearest, past FLT_MAX to an
+# infinity, under half the least subnormal to a signed zero, to a subnormal.
+_DOUBLES = (0.1, 1.0 / 3.0, 3.5e38, -1e-46, 1e-40, 2.0 ** 0.5)
+
+
+def test_double_calls_store_glfloats(backend):
+    """The stream holds GLfloats: a double given to glColor4d, glNormal3d,
+    glTexCoord4dv, glVertex4d... is rounded when the call records it, as
+    Mesa's vbo casts it (vbo_attrib_tmp.h: ATTR of (GLfloat) x): the current
+    values (glGetDoublev), after glPushAttrib/glPopAttrib and after a list's
+    glCallList, and the feedback buffer's vertices are Mesa's."""
+    from fixedfunc import testing
+
+    def run(gl, glu):
+        a, b, c, d, e, f = _DOUBLES
+        out = []
+
+        def current():
+            out.append([np.asarray(gl.glGetDoublev(p), np.float64).tolist() for p in (
+                gl.GL_CURRENT_COLOR, gl.GL_CURRENT_NORMAL, gl.GL_CURRENT_TEXTURE_COORDS)])
+        gl.glColor4d(a, b, e, f)
+        gl.glNormal3d(b, c, d)
+        gl.glTexCoord4dv([c, d, e, a])
+        current()
+        gl.glPushAttrib(gl.GL_CURRENT_BIT)
+        gl.glColor3d(f, f, f)
+        gl.glPopAttrib()
+        current()
+        name = gl.glGenLists(1)
+        gl.glNewList(name, gl.GL_COMPILE)
+        gl.glColor4dv([f, e, b, a])
+        gl.glNormal3dv([d, a, b])
+        gl.glBegin(gl.GL_POINTS)
+        gl.glVertex3d(a, b, 0.0)
+        gl.glEnd()
+        gl.glEndList()
+        gl.glCallList(name)
+        current()
+        buf = gl.glFeedbackBuffer(64, gl.GL_4D_COLOR_TEXTURE)
+        gl.glRenderMode(gl.GL_FEEDBACK)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glColor4d(a, b, e, f)
+        gl.glTexCoord2d(b, a)
+        gl.glVertex4d(a, b, d, 1.0)
+        gl.glVertex2dv([b * 0.5, e])
+        gl.glEnd()
+        gl.glRenderMode(gl.GL_RENDER)
+        out.append(np.array(buf).tolist())
+        return out
+    expected = testing.run_mesa(run)
+    assert np.isinf(expected[0][1][1])  # (the normal's FLT_MAX-passing y)
+    assert testing.run_fixedfunc(run, backend) == expected
+
