@@ -281,6 +281,8 @@ class Batch:
 class Assembler:
     resets = 0  # how many times the stream started afresh (reset)
 
+    on_new_stream = None  # called when reset() replaces the stream (State: rebinds gl)
+
     def __init__(self):
         self.stream = new_stream()
         for tag in ATTRIBUTE_TAGS:
@@ -716,8 +718,13 @@ class Assembler:
     def build(self):
         """The pending batch as arrays (see :class:`Batch`)."""
         stream = self.stream
-        # (a copy: a view would keep the stream from being reset)
-        rec = np.frombuffer(stream, STREAM_DTYPE).copy().reshape(-1, RECORD)
+        # A read-only view, no copy: the batch's columns and the upload read
+        # the records where the calls packed them.  While the batch lives the
+        # stream cannot grow or shrink (a buffer export): the renderer draws
+        # it and drops it before reset() (else reset gives the assembler a
+        # fresh stream, see there).
+        rec = np.frombuffer(stream, STREAM_DTYPE).reshape(-1, RECORD)
+        rec.flags.writeable = False
         # The tags contiguous: compared and gathered below, and by the model.
         tag = np.ascontiguousarray(rec[:, 0])
         self.sync_format(tag)
@@ -831,7 +838,16 @@ class Assembler:
         if self.color_frozen_at is not None:
             # Re-seeded records count as older than the freeze point.
             self.color_frozen_at = None if self.color_set_since_freeze else RECORD * 3
-        del self.stream[:]
+        try:
+            del self.stream[:]
+        except BufferError:
+            # A view of the records still lives (a batch that build() made,
+            # kept by a traceback or a caller): the stream cannot shrink, so
+            # the assembler takes a fresh one and whoever packs records into
+            # it binds to that (on_new_stream).
+            self.stream = new_stream()
+            if self.on_new_stream is not None:
+                self.on_new_stream()
         for tag in ATTRIBUTE_TAGS:
             self.stream.extend(newest[tag])
         self.segments.clear()

@@ -331,60 +331,10 @@ class Renderer(Driver):
         if not asm.segments:
             return
         try:
-            batch = asm.build()
-            columns = {"a_position": batch.positions, "a_color": batch.attributes[COLOR],
-                       "a_normal": batch.attributes[NORMAL][:, :3],
-                       "a_texcoord": batch.attributes[TEXCOORD]}
-            for index, values in batch.materials.items():
-                columns[f"a_mat{index}"] = values
-            for index, values in batch.generics.items():
-                columns[f"a_generic{index}"] = values
-            for unit, values in batch.texcoords.items():  # texcoord units 1-7 the batch set
-                columns[f"a_texcoord{unit}"] = values
-            if batch.fogcoord is not None:  # (glFogCoord in the batch: fog.py)
-                columns["a_fogcoord"] = batch.fogcoord
-            if batch.secondary is not None:  # (glSecondaryColor in the batch: colorsum.py)
-                columns["a_secondary"] = batch.secondary
-            segments = [seg[:3] for seg in batch.segments]
-            columns["a_slot"] = self._slot_column(batch)
-            slots = [seg[3] for seg in batch.segments]
-            # Each run of segments whose color is (or is not) the current
-            # color is drawn on its own, in order: in Mesa they are different
-            # draws of vbo_exec (its vertex format changes between them).
-            current = asm.segment_current
-            # (and, for a user program, each run of segments whose draw sees
-            # one color-material color: glsl.py's material uniforms)
-            material = asm.segment_material if self.user_program is not None else current
-            # (and each run whose texture coordinates are, or are not, the
-            # current values: their varyings differ the same way)
-            tex_current = asm.segment_texcoord_current
-            sec_current = asm.segment_secondary_current  # (and the secondary color's)
-            n = len(current)
-            if n and all(flags.count(flags[0]) == n for flags in (current, material, tex_current,
-                                                           sec_current)):
-                runs = [0, n]  # (one run, found at C speed: a batch's usual case)
-            else:
-                runs = [0] + [i for i in range(1, n) if current[i] != current[i - 1]
-                              or material[i] != material[i - 1]
-                              or tex_current[i] != tex_current[i - 1]
-                              or sec_current[i] != sec_current[i - 1]]
-                runs.append(n)
-            self._texture_slots = self._batch_texture_slots()
-            for a, b in zip(runs, runs[1:]):
-                # glEdgeFlag: the spec keeps edge flags to polygons, triangles and
-                # quads, but Mesa applies them to strips and fans too: so do we.
-                source = StreamSource(columns, segments[a:b], asm.vertex_material_mask,
-                                      quads_split_last=list_draw, edge_flags=batch.edge_flags,
-                                      segment_slots=slots[a:b])
-                source.color_current = current[a]
-                source.constant_columns = _SEEDED_COLUMNS
-                source.edge_flag_culls = batch.edge_flag_culls
-                source.texcoord_current = tex_current[a]
-                source.secondary_current = sec_current[a]
-                source.material_color = material[a] if material is not current else None
-                self.draw(asm.batch_class, source,
-                          (self._slot_modelview, self._slot_projection), ("batch", self._batch_id))
+            self._draw_batch(asm, list_draw)
         finally:
+            # (the batch's views of the stream are gone with _draw_batch's
+            # frame: the stream is reset in place)
             asm.reset()
             self._slot_count = 0
             self._slot_modelview = []
@@ -392,6 +342,62 @@ class Renderer(Driver):
             self._slot_textures = []
             self._texture_slots = None
             self._batch_id += 1
+
+    def _draw_batch(self, asm, list_draw):
+        """flush's draws of the pending batch, in runs."""
+        batch = asm.build()
+        columns = {"a_position": batch.positions, "a_color": batch.attributes[COLOR],
+                   "a_normal": batch.attributes[NORMAL][:, :3],
+                   "a_texcoord": batch.attributes[TEXCOORD]}
+        for index, values in batch.materials.items():
+            columns[f"a_mat{index}"] = values
+        for index, values in batch.generics.items():
+            columns[f"a_generic{index}"] = values
+        for unit, values in batch.texcoords.items():  # texcoord units 1-7 the batch set
+            columns[f"a_texcoord{unit}"] = values
+        if batch.fogcoord is not None:  # (glFogCoord in the batch: fog.py)
+            columns["a_fogcoord"] = batch.fogcoord
+        if batch.secondary is not None:  # (glSecondaryColor in the batch: colorsum.py)
+            columns["a_secondary"] = batch.secondary
+        segments = [seg[:3] for seg in batch.segments]
+        columns["a_slot"] = self._slot_column(batch)
+        slots = [seg[3] for seg in batch.segments]
+        # Each run of segments whose color is (or is not) the current
+        # color is drawn on its own, in order: in Mesa they are different
+        # draws of vbo_exec (its vertex format changes between them).
+        current = asm.segment_current
+        # (and, for a user program, each run of segments whose draw sees
+        # one color-material color: glsl.py's material uniforms)
+        material = asm.segment_material if self.user_program is not None else current
+        # (and each run whose texture coordinates are, or are not, the
+        # current values: their varyings differ the same way)
+        tex_current = asm.segment_texcoord_current
+        sec_current = asm.segment_secondary_current  # (and the secondary color's)
+        n = len(current)
+        if n and all(flags.count(flags[0]) == n for flags in (current, material, tex_current,
+                                                              sec_current)):
+            runs = [0, n]  # (one run, found at C speed: a batch's usual case)
+        else:
+            runs = [0] + [i for i in range(1, n) if current[i] != current[i - 1]
+                          or material[i] != material[i - 1]
+                          or tex_current[i] != tex_current[i - 1]
+                          or sec_current[i] != sec_current[i - 1]]
+            runs.append(n)
+        self._texture_slots = self._batch_texture_slots()
+        for a, b in zip(runs, runs[1:]):
+            # glEdgeFlag: the spec keeps edge flags to polygons, triangles and
+            # quads, but Mesa applies them to strips and fans too: so do we.
+            source = StreamSource(columns, segments[a:b], asm.vertex_material_mask,
+                                  quads_split_last=list_draw, edge_flags=batch.edge_flags,
+                                  segment_slots=slots[a:b])
+            source.color_current = current[a]
+            source.constant_columns = _SEEDED_COLUMNS
+            source.edge_flag_culls = batch.edge_flag_culls
+            source.texcoord_current = tex_current[a]
+            source.secondary_current = sec_current[a]
+            source.material_color = material[a] if material is not current else None
+            self.draw(asm.batch_class, source,
+                      (self._slot_modelview, self._slot_projection), ("batch", self._batch_id))
 
     def _batch_texture_slots(self):
         """(distinct textures, each slot's index among them) when the batch's

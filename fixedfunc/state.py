@@ -121,6 +121,7 @@ class State:
         # (renderer.Renderer._key).
         self.key_serial = 0
         self.asm = Assembler()
+        self.asm.on_new_stream = self._new_stream
         self.inside = InsideBeginEnd(self)
         self.modelview = MatrixStack(MAX_MODELVIEW_STACK_DEPTH, self.error)
         self.projection = MatrixStack(MAX_PROJECTION_STACK_DEPTH, self.error)
@@ -592,6 +593,13 @@ class State:
         self.asm.emit_element(values)
 
     # -- display lists ------------------------------------------------------
+    def _new_stream(self):
+        """The assembler took a fresh stream (Assembler.reset): the gl calls
+        of the current context pack their records into it from now on."""
+        from . import gl
+        if gl._ctx is not gl._NONE and gl._ctx.state is self:
+            gl._rebind()
+
     def dispatch(self):
         """(what the gl functions call, where vertex records go) right now."""
         recorder = self.lists.recorder

@@ -236,3 +236,51 @@ def test_double_calls_store_glfloats(backend):
     assert np.isinf(expected[0][1][1])  # (the normal's FLT_MAX-passing y)
     assert testing.run_fixedfunc(run, backend) == expected
 
+
+def test_a_batch_kept_alive_gives_the_assembler_a_fresh_stream(check):
+    """build()'s batch views the stream's records (no copy), so a reset
+    while one lives (a traceback's, a caller's: here the scene's) cannot
+    shrink the stream: the assembler takes a fresh one and the gl calls,
+    and a GL_COMPILE_AND_EXECUTE list's recorder, pack into it; the frame
+    and the list are Mesa's.  A flush that keeps no batch resets the
+    stream in place."""
+    kept = []
+
+    def strip(gl, x0, y0, color):
+        gl.glColor3f(*color)
+        gl.glBegin(gl.GL_QUAD_STRIP)
+        for j in range(4):
+            for dx in (0.0, 0.25):
+                gl.glVertex2f(x0 + dx, y0 + 0.2 * j)
+        gl.glEnd()
+
+    def scene(gl, glu):
+        asm = None
+        if gl.__name__ == "fixedfunc.gl":
+            from fixedfunc import context
+            asm = context.current().state.asm
+
+        def keep_and_finish():
+            stream = asm and asm.stream
+            if asm is not None:
+                kept.append(asm.build())
+            gl.glFinish()
+            assert asm is None or (asm.stream is not stream and len(kept[-1].positions) >= 8)
+        strip(gl, -0.9, -0.9, (1.0, 0.5, 0.25))
+        if asm is not None:
+            stream = asm.stream
+            gl.glFinish()
+            assert asm.stream is stream  # (in place)
+        strip(gl, -0.5, -0.9, (0.25, 1.0, 0.5))
+        keep_and_finish()
+        strip(gl, -0.1, -0.9, (0.5, 0.25, 1.0))  # (the gl calls pack into the fresh stream)
+        name = gl.glGenLists(1)
+        gl.glNewList(name, gl.GL_COMPILE_AND_EXECUTE)
+        strip(gl, 0.3, -0.9, (0.25, 0.5, 1.0))
+        keep_and_finish()
+        strip(gl, 0.6, -0.9, (1.0, 1.0, 0.25))  # (and the recorder's executed calls)
+        gl.glEndList()
+        gl.glTranslatef(0.0, 1.0, 0.0)
+        gl.glCallList(name)
+    check(scene, 48, 48)
+    assert len(kept) == 2
