@@ -933,7 +933,15 @@ class Assembler:
                 and (ends or stream[-n:].tobytes() == records)):
             self.flushed = False
             self.material_color = self._color_before  # (the reset's, before the records)
-            self._take_in(stream, end, n, records)
+            # (_take_in's, inline: a list call per object is frequent;
+            # tests/test_lists.py compares this path with the two steps)
+            gap, held, color = (_GAP_SUMMARIES.get(records)
+                                or _gap_summary(stream, end - n, end, records))
+            if color is not None:
+                start = end - n
+                self._color_before = tuple(stream[start + color + 1:start + color + RECORD])
+            self.fmt = gap
+            self.fmt_count = held if gap & 1 else 0
             self.fmt_need, self._fmt_pending = False, None
             return
         self.reset_format()
