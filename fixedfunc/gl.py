@@ -1108,12 +1108,18 @@ def glEndList():
         _rebind()
 
 
+def _list_ran():
+    """After a glCallList that ran the list's commands (not one prebuilt
+    object drawn): a list may open or close a glBegin; then checked even
+    with no error recorded (a glBegin the list left open makes PyOpenGL's own
+    glGetError an error, see _check)."""
+    _rebind()
+    _mark_pending()
+
+
 def glCallList(list):
     if not _s.call_list(list):  # (True: one prebuilt object drawn, see DisplayLists.call)
-        _rebind()  # a list may open or close a glBegin
-        # (then checked even with no error recorded: a glBegin the list left
-        # open makes PyOpenGL's own glGetError an error, see _check)
-        _mark_pending()
+        _list_ran()
 
 
 def glCallLists(*args):
@@ -1463,18 +1469,21 @@ del _SIGNATURES_BY_CODE
 
 _NAME = "_checked_function_"  # the generated function's name in its source
 _METHOD = "_state_method_"  # the State method a direct wrapper calls, in its source
+_TAIL = "_tail_function_"  # the function it calls where that method returns false
 _TEMPLATES = {}  # source with _NAME for the name -> its code object
 
 
 def _renamed(code, name, method=None):
     """``code`` (of a source naming the function _NAME) with ``name`` in
     _NAME's place wherever a name is kept (the function's, its closure
-    cell's), from the file ``<checked name>``; ``method`` in _METHOD's."""
+    cell's), from the file ``<checked name>``; ``method`` (a name, or the
+    (name, tail) _direct gives) in _METHOD's and _TAIL's."""
     swap = lambda names: tuple(name if n == _NAME else n for n in names)  # noqa: E731
     consts = tuple(_renamed(c, name, method) if isinstance(c, _types.CodeType) else c
                    for c in code.co_consts)
+    method, tail = method if isinstance(method, tuple) else (method, None)
     attrs = code.co_names if method is None else \
-        tuple(method if n == _METHOD else n for n in code.co_names)
+        tuple(method if n == _METHOD else tail if n == _TAIL else n for n in code.co_names)
     return code.replace(co_consts=consts, co_names=swap(attrs),
                         co_varnames=swap(code.co_varnames),
                         co_cellvars=swap(code.co_cellvars),
@@ -1485,36 +1494,44 @@ def _renamed(code, name, method=None):
 
 
 # The bodies that are one call of the current state's method with the
-# parameters as they are (glTranslatef's ``_s.translate_f32(x, y, z)``), one
-# for each count of parameters: their checked wrappers make that call
-# themselves, one Python call fewer (matrix calls are frequent).
+# parameters as they are (glTranslatef's ``_s.translate_f32(x, y, z)``), or
+# that and a call of a module function where it returns false (glCallList's
+# ``if not _s.call_list(list): _list_ran()``), by count of parameters: their
+# checked wrappers do that themselves, one Python call fewer (matrix calls
+# and list calls are frequent).
 _DIRECT_SHAPES = {}
 
 
 def _direct(func):
     """The method ``func``'s body calls as ``_s.NAME(its parameters)`` and
-    does nothing else (no docstring, no defaults), or None."""
+    does nothing else (no docstring, no defaults): NAME; or (NAME, TAIL)
+    where the body is ``if not _s.NAME(its parameters): TAIL()``; or None."""
     code = func.__code__
     n = code.co_argcount
     if n > 6 or func.__globals__ is not globals() or func.__closure__ or func.__defaults__ \
-            or code.co_flags & 0x0C or code.co_kwonlyargcount or len(code.co_names) != 2 \
+            or code.co_flags & 0x0C or code.co_kwonlyargcount or len(code.co_names) not in (2, 3) \
             or code.co_names[0] != "_s" or code.co_consts != (None,):
         return None
-    shape = _DIRECT_SHAPES.get(n)
+    tail = len(code.co_names) == 3
+    shape = _DIRECT_SHAPES.get((n, tail))
     if shape is None:
         params = ", ".join(f"a{i}" for i in range(n))
+        body = f"    if not _s.m({params}):\n        _t()\n" if tail else f"    _s.m({params})\n"
         scope = {}
-        exec(_CODE.compile(f"def f({params}):\n    _s.m({params})\n", "<direct>"), {}, scope)  # noqa: S102
-        shape = _DIRECT_SHAPES[n] = scope["f"].__code__.co_code
-    return code.co_names[1] if code.co_code == shape else None
+        exec(_CODE.compile(f"def f({params}):\n{body}", "<direct>"), {}, scope)  # noqa: S102
+        shape = _DIRECT_SHAPES[n, tail] = scope["f"].__code__.co_code
+    if code.co_code != shape:
+        return None
+    return tuple(code.co_names[1:]) if tail else code.co_names[1]
 
 
 def _checked(func, always, codes="", check=True, method=None):
     """``func`` with PyOpenGL's check after it, under the same signature, its
     scalar arguments (``codes``, see :data:`_SIGNATURES`) converted first as
     ctypes converts them: the function gets what Mesa's C function gets.
-    ``method``: what ``func`` does is ``_s.method(its parameters)`` (see
-    _direct), which the wrapper then calls itself.
+    ``method``: what ``func`` does is ``_s.method(its parameters)``, or with
+    (method, tail) ``if not _s.method(its parameters): tail()`` (see _direct),
+    which the wrapper then does itself (returning None, as ``func`` does).
 
     Generated with the parameters spelled out, because packing ``*args``
     costs about as much as glTranslatef itself.
@@ -1556,10 +1573,16 @@ def _checked(func, always, codes="", check=True, method=None):
     name = func.__name__
     test = "" if always else "if _pending:\n            "
     checking = f"        {test}_check({_NAME}, {packed}, result)\n" if check else ""
+    if isinstance(method, tuple):  # (if not _s.method(...): tail(), see _direct)
+        calling = (f"        result = None\n"
+                   f"        if not _s.{_METHOD}({call}):\n"
+                   f"            {_TAIL}()\n")
+    else:
+        calling = f"        result = {'_func' if method is None else '_s.' + _METHOD}({call})\n"
     source = (f"def _make(_func, _d, _pack, _unpack):\n"
               f"    def {_NAME}({signature}):\n"
               f"{convert}"
-              f"        result = {'_func' if method is None else '_s.' + _METHOD}({call})\n"
+              f"{calling}"
               f"{checking}"
               f"        return result\n"
               f"    return {_NAME}\n")

@@ -259,6 +259,29 @@ def test_list_opening_a_primitive_the_caller_closes(check):
     check(scene)
 
 
+def test_call_list_wrapper_does_what_gl_call_list_does():
+    """The checked glCallList makes gl.glCallList's body itself (gl._direct's
+    second shape: ``if not _s.call_list(list): _list_ran()``) and returns
+    None, as PyOpenGL's does, for a prebuilt object and for a list that runs
+    its commands (one leaving a glBegin open, which the next calls are in)."""
+    from fixedfunc import gl
+    assert gl._direct(gl._unchecked.glCallList) == ("call_list", "_list_ran")
+    with fixedfunc.headless(16, 16) as ctx:
+        gl.glNewList(1, gl.GL_COMPILE)
+        _triangle(gl, 0.0, 0.0, 0.5)
+        gl.glEndList()
+        gl.glNewList(2, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glEndList()
+        assert gl.glCallList(1) is None
+        assert gl.glCallList(2) is None
+        assert ctx.state.asm.mode is not None  # (the list's glBegin is open)
+        gl.glVertex2f(0.0, 0.0)
+        gl.glEnd()
+        assert gl.glGetError() == gl.GL_NO_ERROR
+    ctx.release()
+
+
 @pytest.mark.parametrize("type_", ["GL_BYTE", "GL_UNSIGNED_BYTE", "GL_SHORT", "GL_UNSIGNED_SHORT",
                                    "GL_INT", "GL_UNSIGNED_INT", "GL_FLOAT", "GL_2_BYTES",
                                    "GL_3_BYTES", "GL_4_BYTES"])
