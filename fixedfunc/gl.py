@@ -11,6 +11,7 @@ context becomes current, so a glVertex3f or a glColor3f is one five-float
 record tuple and one list.extend (see immediate.py for the record format).
 """
 from .constants import CONSTANTS as _CONSTANTS
+from .constants import GLenum as _GLenum
 from .errors import NoCurrentContextError as _NoCurrentContextError
 from numpy import float32 as _f32
 from .pytypes import *  # noqa: F401,F403  PyOpenGL's GLfloat, GLfloat_3, sizeof, as_8_bit...
@@ -1559,10 +1560,17 @@ def _checked(func, always, codes="", check=True, method=None):
                 # (GLenum, GLuint: a Python int in range is what ctypes
                 # passes, no struct round trip; the rest go through it)
                 # (all of them in range: their bitwise or is, as none is negative)
-                fast = "".join(f"{n}.__class__ is int and " for _, n, _ in scalars) + \
-                    "not (" + " | ".join(n for _, n, _ in scalars) + ") >> 32"
+                in_range = "not (" + " | ".join(n for _, n, _ in scalars) + ") >> 32"
+                fast = "".join(f"{n}.__class__ is int and " for _, n, _ in scalars) + in_range
+                # GL constants (GLenum, an int subclass) pass as their plain
+                # ints, the struct's: +x is int(x) without a call.
+                enums = "".join(f"{n}.__class__ is _GLenum and " for _, n, _ in scalars) + \
+                    in_range
+                plain = "".join(f"+{n}, " for _, n, _ in scalars)
                 convert = (f"        if {fast}:\n"
                            f"            {targets}= {names}\n"
+                           f"        elif {enums}:\n"
+                           f"            {targets}= {plain}\n"
                            f"        else:\n"
                            + "".join("    " + line + "\n" for line in convert.splitlines()))
             converted = {i for i, _, _ in scalars}

@@ -572,6 +572,32 @@ def test_scalar_arguments_as_pyopengl(backend):
     _same_outcomes(expected, actual)
 
 
+def test_enum_constants_reach_the_state_as_plain_ints(monkeypatch):
+    """A checked wrapper's GLenum fast path (GL constants, an int subclass)
+    hands the state what its struct path does for the same values: plain
+    ints; a GLenum out of GLenum's range goes through the struct path and
+    is refused as a plain int of that value is."""
+    import fixedfunc
+    from fixedfunc import state as state_module
+    from fixedfunc.constants import GLenum
+    seen = []
+    real = state_module.State.material_color
+
+    def material_color(self, face, pname, params):
+        seen.append((type(face), face, type(pname), pname))
+        return real(self, face, pname, params)
+    monkeypatch.setattr(state_module.State, "material_color", material_color)
+    with fixedfunc.headless(8, 8) as ctx:
+        color = (0.25, 0.5, 0.75, 1.0)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, color)  # (both GLenum: the fast path)
+        gl.glMaterialfv(int(gl.GL_FRONT), gl.GL_DIFFUSE, color)  # (mixed: the struct's)
+        gl.glMaterialfv(np.uint32(gl.GL_FRONT), np.int64(gl.GL_DIFFUSE), color)
+        assert seen == [(int, int(gl.GL_FRONT), int, int(gl.GL_DIFFUSE))] * 3
+        outcomes = [_outcome(lambda: gl.glEnable(v)) for v in (GLenum("BIG", 2 ** 32), 2 ** 32)]
+        assert outcomes[0] == outcomes[1] and outcomes[0][0] == "raised", outcomes
+    ctx.release()
+
+
 # PyOpenGL's wrappers of these take no imageSize (it counts the data's
 # bytes), so their Python parameters are not the C function's.
 _SIZE_FROM_DATA = {"glCompressedTexImage1D", "glCompressedTexImage2D",
