@@ -203,7 +203,8 @@ def _newest_before(tag, vertex_at, t, even=False):
     places before it and none nearer, that is its newest one, a gather
     with no scan of the stream.  Otherwise a forward fill finds it.
     ``even``: the vertices are evenly spaced (_vertex_records), so those
-    records are a strided slice of the tags, read without a gather."""
+    records are a strided slice of the tags, read without a gather (and
+    the records found are given as a range)."""
     first = int(vertex_at[0]) if len(vertex_at) else 0
     step = int(vertex_at[1] - vertex_at[0]) if even and len(vertex_at) > 1 else 0
     for k in (1, 2, 3):
@@ -214,6 +215,8 @@ def _newest_before(tag, vertex_at, t, even=False):
         else:
             hit = tag[vertex_at - k] == t
         if hit.all():
+            if step:  # (evenly spaced: a range, which _rows reads as a strided slice)
+                return range(first - k, int(vertex_at[-1]) - k + 1, step), True
             return vertex_at - k, True
         if k < 3 and hit.any():
             break  # (some vertex has it nearer: no fixed distance)
@@ -222,6 +225,9 @@ def _newest_before(tag, vertex_at, t, even=False):
     newest[hits] = hits
     np.maximum.accumulate(newest, out=newest)
     return newest[vertex_at], False
+
+
+_NO_RECORDS = np.zeros(0, np.intp)
 
 
 def _vertex_records(is_vertex):
@@ -233,11 +239,13 @@ def _vertex_records(is_vertex):
     n = int(np.count_nonzero(is_vertex))
     if n > 2:
         first = int(is_vertex.argmax())
-        for step in (1, 2, 3, 4):
-            last = first + step * (n - 1)
-            if last < len(is_vertex) and is_vertex[first:last + 1:step].all():
-                # (n of them there, and n in all: these are all of them)
-                return np.arange(first, last + 1, step), True
+        # (the only step they can have: the distance to the second one)
+        step = int(is_vertex[first + 1:first + 5].argmax()) + 1
+        last = first + step * (n - 1)
+        if is_vertex[first + step] and last < len(is_vertex) \
+                and is_vertex[first:last + 1:step].all():
+            # (n of them there, and n in all: these are all of them)
+            return np.arange(first, last + 1, step), True
     return np.flatnonzero(is_vertex), False
 
 
@@ -259,7 +267,7 @@ class Batch:
     """One batch as arrays: what the renderer draws."""
 
     __slots__ = ("positions", "attributes", "materials", "segments", "edge_flags", "generics",
-                 "texcoords", "fogcoord", "secondary", "edge_flag_culls")
+                 "texcoords", "fogcoord", "secondary", "edge_flag_culls", "segment_table")
 
     def __init__(self, positions, attributes, materials, segments, edge_flags=None,
                  generics=None, texcoords=None):
@@ -267,6 +275,7 @@ class Batch:
         self.attributes = attributes  # tag -> (n, 4) float32
         self.materials = materials  # face * 5 + property -> (n, 4), per-vertex glMaterial
         self.segments = segments  # (mode, first vertex, vertex count, slot)
+        self.segment_table = None  # their first three as an (n, 3) intp array, if at hand
         self.edge_flags = edge_flags  # (n,) float32 from glEdgeFlag, or None if all set
         # A false edge flag that no vertex of the batch changes (Mesa's
         # st edgeflag_culls_prims: see Renderer.draw)
@@ -288,6 +297,7 @@ class Assembler:
         for tag in ATTRIBUTE_TAGS:
             self.stream.extend(DEFAULTS[tag])
         self.segments = []  # (mode, first record, end record, slot) per glEnd
+        self._table = None  # their array (_segment_table)
         self.batch_class = None
         self.mode = None  # the glBegin mode while inside glBegin/glEnd
         self.slot = 0  # the matrix slot of the open glBegin
@@ -557,13 +567,17 @@ class Assembler:
         padded = np.empty(len(tags) + 1, np.int64)
         padded[-1] = 0
         bits = np.left_shift(1, tags, out=padded[:-1])
-        colors = np.flatnonzero(tags == int(COLOR))
         del tags
         stream = self.stream
         carried = self._color_before
+        colors = None  # (the color records' offsets from a, found when first asked)
 
         def color_before(record):
             """The newest color before stream record ``record``."""
+            nonlocal colors
+            if colors is None:
+                # (most batches have no glColor: the intervals' bits show it)
+                colors = np.flatnonzero(bits == 2) if int(ored_all) & 2 else _NO_RECORDS
             i = int(np.searchsorted(colors, record - a)) - 1
             if i < 0:
                 return carried
@@ -576,7 +590,7 @@ class Assembler:
         m = len(segments) - k0
         starts = np.empty(2 * m + 2, np.intp)
         starts[0], starts[-1] = 0, nrec - a
-        starts[1:-1] = np.array(segments[k0:], np.intp).reshape(-1, 4)[:, 1:3].reshape(-1) - a
+        starts[1:-1] = self._segment_table()[k0:, 1:3].reshape(-1) - a
         ends = starts[1:]
         starts = starts[:-1]
         bounds = (starts + a).tolist()
@@ -586,6 +600,7 @@ class Assembler:
             # last record dropped the one before it, a glEnd's last vertex)
             ored = np.bitwise_or.reduceat(padded, starts)
             ored[starts == ends] = 0
+            ored_all = np.bitwise_or.reduce(ored)  # (every record's bits, from a on)
             vertex_at, even = _vertex_records(is_vertex)  # (cheaper than a cumulative sum)
             counts = np.searchsorted(vertex_at, ends) - np.searchsorted(vertex_at, starts)
             # (for build, which draws these records next: their tags' bits
@@ -593,6 +608,7 @@ class Assembler:
             self._synced = (a, nrec, bits, vertex_at, even)
         else:
             ored = counts = np.zeros(len(starts), np.int64)
+            ored_all = 0
         # From each segment on: the bits of its gaps and insides, and whether
         # a note comes (for the steady run below).
         combined = np.asarray(ored[:2 * m]).reshape(m, 2)
@@ -714,6 +730,15 @@ class Assembler:
         self._fmt_segment = len(self.segments)
         self._fmt_record = nrec
 
+    def _segment_table(self):
+        """``segments`` as an (n, 4) intp array (mode, first record, end
+        record, slot): made once for sync_format and build.  (Segments are
+        only appended between resets: a table as long is theirs.)"""
+        table = self._table
+        if table is None or len(table) != len(self.segments):
+            table = self._table = np.array(self.segments, np.intp).reshape(-1, 4)
+        return table
+
     # -- draw time ------------------------------------------------------
     def build(self):
         """The pending batch as arrays (see :class:`Batch`)."""
@@ -798,11 +823,15 @@ class Assembler:
             edge_culls = True
         positions = _rows(rec, vertex_at, even)
         # Vertices before each record, to turn record ranges into vertex ranges.
-        table = np.array(self.segments, np.intp).reshape(-1, 4)  # (mode, first, end, slot)
+        table = self._segment_table()  # (mode, first, end, slot)
         before = np.searchsorted(vertex_at, table[:, 1:3])
-        segments = list(zip(table[:, 0].tolist(), before[:, 0].tolist(),
-                            (before[:, 1] - before[:, 0]).tolist(), table[:, 3].tolist()))
+        vertex_table = np.empty((len(table), 3), np.intp)  # (mode, first vertex, count)
+        vertex_table[:, 0] = table[:, 0]
+        vertex_table[:, 1] = before[:, 0]
+        np.subtract(before[:, 1], before[:, 0], out=vertex_table[:, 2])
+        segments = list(zip(*vertex_table.T.tolist(), table[:, 3].tolist()))
         batch = Batch(positions, attributes, materials, segments, edge_flags, generics, texcoords)
+        batch.segment_table = vertex_table
         batch.edge_flag_culls = edge_culls
         self._fog_newest = self.fog_start
         self._secondary_newest = self.secondary_start
@@ -851,6 +880,7 @@ class Assembler:
         for tag in ATTRIBUTE_TAGS:
             self.stream.extend(newest[tag])
         self.segments.clear()
+        self._table = None
         self.segment_notes.clear()
         self.segment_current.clear()
         self.segment_texcoord_current.clear()

@@ -390,6 +390,7 @@ class Renderer(Driver):
             source = StreamSource(columns, segments[a:b], asm.vertex_material_mask,
                                   quads_split_last=list_draw, edge_flags=batch.edge_flags,
                                   segment_slots=slots[a:b])
+            source.segment_table = batch.segment_table[a:b]
             source.color_current = current[a]
             source.constant_columns = _SEEDED_COLUMNS
             source.edge_flag_culls = batch.edge_flag_culls

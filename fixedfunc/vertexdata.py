@@ -259,7 +259,7 @@ def facing_runs(indices, clip, front_ccw, xform):
             for a, b in zip(starts, ends)]
 
 
-def mesa_quad_splits(segments, segment_slots, outside, indexed=False):
+def mesa_quad_splits(segments, segment_slots, outside, indexed=False, table=None):
     """How Mesa splits the quads of a smooth, filled batch.
 
     Per segment: None (not quads, or indexed GL_QUADS: decompose as usual),
@@ -280,10 +280,11 @@ def mesa_quad_splits(segments, segment_slots, outside, indexed=False):
       drawn directly.
     """
     chunk = INDEXED_CHUNK if indexed else LINEAR_CHUNK
-    if segments and (indexed or all(seg[0] != GL_QUADS for seg in segments)):
+    if table is None:  # (``table``: ``segments`` as an (n, 3) integer array, if at hand)
+        table = np.array(segments, np.int64).reshape(-1, 3)
+    if segments and (indexed or not (table[:, 0] == GL_QUADS).any()):
         # No GL_QUADS to merge: each quad strip is a draw of its own; when
         # each fits one chunk, its split is whether it has a vertex outside.
-        table = np.array(segments, np.int64).reshape(-1, 3)
         strip = table[:, 0] == GL_QUAD_STRIP
         count = table[:, 2]
         n = np.where(count >= 4, count - count % 2, 0)
@@ -476,6 +477,15 @@ class StreamSource:
         # provoking-last (see the module docstring).
         self.quads_split_last = quads_split_last
         self._decomposed = {}
+        # ``segments`` as an (n, 3) intp array, when the maker has it at hand
+        # (an immediate batch's: Assembler.build), else made when needed.
+        self.segment_table = None
+
+    def _segment_table(self):
+        table = self.segment_table
+        if table is None:
+            table = self.segment_table = np.array(self.segments, np.intp).reshape(-1, 3)
+        return table
 
     def indices(self, provoking_last, slots=None):
         """(indices, edges) for the split in force; ``slots`` holds the
@@ -489,7 +499,7 @@ class StreamSource:
                 outside = self._outside(slots)
                 if outside is not None and outside.any():
                     splits = mesa_quad_splits(self.segments, self.segment_slots, outside,
-                                              indexed)
+                                              indexed, self._segment_table())
             self._decomposed[provoking_last] = decompose_segments(
                 self.segments, provoking_last, splits, indexed)
         return self._decomposed[provoking_last]
@@ -499,7 +509,7 @@ class StreamSource:
         None when all are inside: only the segments whose bounding box does
         not show it inside (surely_inside) are tested vertex by vertex."""
         positions = self.columns["a_position"]
-        ranges = np.array(self.segments, np.intp).reshape(-1, 3)[:, 1:]
+        ranges = self._segment_table()[:, 1:]
         sure = surely_inside(positions, *slots, ranges)
         if sure is False:
             return outside_clip_volume(positions, self.columns.get("a_slot"), *slots)
