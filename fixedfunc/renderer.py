@@ -107,6 +107,7 @@ class Renderer(Driver):
         # The unfilled pass's de-indexed vertices (see StreamSource.bind).
         self.unfilled_vbo = mgl.buffer(reserve=1 << 16, dynamic=True)
         self.ibo = mgl.buffer(reserve=1 << 14, dynamic=True)
+        self.ibo_indices = None  # the read-only index list ibo holds (StreamSource.bind)
         self.draws = 0
         self.batches = 0
         self._applied = {}

@@ -284,3 +284,35 @@ def test_a_batch_kept_alive_gives_the_assembler_a_fresh_stream(check):
         gl.glCallList(name)
     check(scene, 48, 48)
     assert len(kept) == 2
+
+
+def test_an_index_list_the_buffer_holds_is_not_uploaded_again(check):
+    """The quad strips' index list, decompose_segments' cached (read-only)
+    one, stays in the renderer's index buffer: the same strips drawn again
+    upload none, other strips between them upload theirs, and every draw
+    reads its own (frames exact against Mesa)."""
+    lists = []
+
+    def strips(gl, count, x0, color):
+        gl.glColor3f(*color)
+        for k in range(count):
+            gl.glBegin(gl.GL_QUAD_STRIP)
+            for j in range(3):
+                for dx in (0.0, 0.12):
+                    gl.glVertex2f(x0 + 0.3 * k + dx, -0.8 + 0.5 * j)
+            gl.glEnd()
+
+    def scene(gl, glu):
+        renderer = None
+        if gl.__name__ == "fixedfunc.gl":
+            from fixedfunc import context
+            renderer = context.current().renderer
+        for count, x0, color in ((2, -0.9, (1.0, 0.5, 0.25)), (3, -0.75, (0.25, 1.0, 0.5)),
+                                 (2, -0.3, (0.5, 0.25, 1.0)), (2, 0.3, (1.0, 1.0, 0.25))):
+            strips(gl, count, x0, color)
+            gl.glFinish()
+            if renderer is not None:
+                lists.append(renderer.ibo_indices)
+    check(scene, 48, 48)
+    first, other, again, last = lists
+    assert first is not None and other is not first and again is first and last is first
