@@ -836,7 +836,8 @@ class PixelDrawer:
                     program[name].value = int(name[9:])
             fmt = " ".join("4f" if f"a_btex{i}" in program else "16x" for i in range(n))
             names = [f"a_btex{i}" for i in range(n) if f"a_btex{i}" in program]
-            content.append((self.tex_vbo, fmt, *names))
+            if names:  # (none where no unit samples: GL_DECAL of GL_LUMINANCE_ALPHA...)
+                content.append((self.tex_vbo, fmt, *names))
         vao = self.mgl.vertex_array(program, content, skip_errors=True)
         made = self.programs[(tex, scale_bias, lines)] = (program, vao)
         return made

@@ -1453,7 +1453,8 @@ class GlyphAtlas:
                     program[name].value = int(name[9:])
             fmt = " ".join("4f" if f"a_btex{i}" in program else "16x" for i in range(n))
             names = [f"a_btex{i}" for i in range(n) if f"a_btex{i}" in program]
-            content.append((self.tex_vbo, fmt, *names))
+            if names:  # (none where no unit samples: GL_DECAL of GL_LUMINANCE_ALPHA...)
+                content.append((self.tex_vbo, fmt, *names))
         vao = self.mgl.vertex_array(program, content, skip_errors=True)  # (GL_REPLACE: no color)
         made = self.programs[(tex, defines)] = (program, vao)
         return made

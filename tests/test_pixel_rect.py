@@ -454,6 +454,30 @@ def test_draw_pixels_replaced_by_the_texture(check):
     assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 50
 
 
+
+def test_draw_pixels_and_bitmap_where_no_unit_samples(check):
+    """GL_DECAL of a GL_LUMINANCE_ALPHA texture leaves the fragment's color
+    as it is (GL 2.1 table 3.21 has no entry: Mesa's texenv passes it), so
+    the program reads no texture coordinate: glDrawPixels and glBitmap made
+    a vertex array of none and raised moderngl's 'content[1][2] must not be
+    empty' (fuzz seed 80038; predates this session)."""
+    def scene(gl, glu):
+        gl.glClearColor(0.1, 0.2, 0.3, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_LUMINANCE_ALPHA, 2, 2, 0, gl.GL_RGB,
+                        gl.GL_UNSIGNED_BYTE, np.arange(12, dtype=np.uint8) * 20)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_DECAL)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glColor4f(0.9, 0.6, 0.3, 1.0)
+        gl.glRasterPos2f(-0.9, -0.9)
+        img = (np.arange(9 * 6 * 4, dtype=np.uint32) * 7 % 256).astype(np.uint8)
+        gl.glDrawPixels(9, 6, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+        gl.glRasterPos2f(0.1, 0.1)
+        gl.glBitmap(8, 4, 0, 0, 0, 0, bytes([0xA5, 0x3C, 0xFF, 0x81]))
+    check(scene, 32, 32)
+
 def _textured_other_units(GL):
     """glDrawPixels and glCopyPixels with texture units 1 and 2 enabled: a
     linear and a nearest 2D texture, alone and with unit 0's, a cube map,
