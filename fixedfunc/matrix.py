@@ -815,7 +815,7 @@ class MatrixStack:
     """
 
     __slots__ = ("top", "flags", "type", "inv", "inv_flags", "saved", "max_depth", "serial",
-                 "error", "_snap", "_snap_for")
+                 "error", "_snap", "_snap_serial")
 
     def __init__(self, max_depth, error):
         self.top = list(IDENTITY)
@@ -823,7 +823,7 @@ class MatrixStack:
         self.type = MATRIX_IDENTITY
         self.inv = IDENTITY
         self.inv_flags = None
-        self._snap = self._snap_for = None
+        self._snap = self._snap_serial = None  # (the last snapshot: its serial; its flags its own)
         self.saved = []
         self.max_depth = max_depth
         self.serial = 0
@@ -866,17 +866,17 @@ class MatrixStack:
                     and m[10] == 1.0 and m[14] == 0.0) else MATRIX_3D
                 out._inv = self.inv = None
                 out._inv_flags = self.inv_flags = flags
-                out.flags = self.flags = flags = flags & _ANALYSED_MASK
-                self._snap_for = (self.serial, flags)
+                out.flags = self.flags = flags & _ANALYSED_MASK
+                self._snap_serial = self.serial
                 return out
             else:
                 self.flags, self.type, self.inv, self.inv_flags = analysed(
                     self.top, flags, self.type, self.inv, self.inv_flags)
         out = self._snap
-        if out is not None and self._snap_for == (self.serial, self.flags):
+        if out is not None and self._snap_serial == self.serial and out.flags == self.flags:
             return out  # unchanged since the last draw (readers do not change it)
         out = self._snap = Analysed(self.top)
-        self._snap_for = (self.serial, self.flags)
+        self._snap_serial = self.serial
         out.flags = self.flags
         out.type = self.type
         out._inv = self.inv
