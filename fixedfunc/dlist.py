@@ -513,6 +513,9 @@ class ListRecorder:
             self._target().end()
         return None
 
+    def material_color(self, face, pname, params):
+        return False  # (State's one step is not compiled: material() records it)
+
     def material(self, face, pname, params):
         if self.chunk.open is not None:
             self.chunk.events.append(("material", len(self.stream) // RECORD, face, pname,

@@ -904,11 +904,15 @@ def glMateriali(face, pname, param):
     _s.material(face, pname, _ints((param, 0, 0, 0), _MATERIAL_COLOR_PNAMES, pname))
 
 
+def _material_vector(face, pname, params):
+    _s.material(face, pname, _seq(params))
+
+
 def glMaterialfv(face, pname, params):
-    s = _s
-    if s.__class__ is _State and s.material_color(face, pname, params):
-        return  # (a color, outside glBegin/glEnd, not compiling: in one step)
-    s.material(face, pname, _seq(params))
+    # (a color, outside glBegin/glEnd, not compiling: in one step, State's;
+    # InsideBeginEnd's and ListRecorder's material_color decline)
+    if not _s.material_color(face, pname, params):
+        _material_vector(face, pname, params)
 
 
 def glMaterialiv(face, pname, params):
@@ -1292,7 +1296,6 @@ del _t
 # -- glRect ------------------------------------------------------------------------
 from .dlist import ListRecorder as _ListRecorder  # noqa: E402
 from .state import InsideBeginEnd as _InsideBeginEnd  # noqa: E402
-from .state import State as _State  # noqa: E402
 
 
 def glRectf(x1, y1, x2, y2):
@@ -1482,7 +1485,7 @@ def _renamed(code, name, method=None):
     swap = lambda names: tuple(name if n == _NAME else n for n in names)  # noqa: E731
     consts = tuple(_renamed(c, name, method) if isinstance(c, _types.CodeType) else c
                    for c in code.co_consts)
-    method, tail = method if isinstance(method, tuple) else (method, None)
+    method, tail = method[:2] if isinstance(method, tuple) else (method, None)
     attrs = code.co_names if method is None else \
         tuple(method if n == _METHOD else tail if n == _TAIL else n for n in code.co_names)
     return code.replace(co_consts=consts, co_names=swap(attrs),
@@ -1497,7 +1500,9 @@ def _renamed(code, name, method=None):
 # The bodies that are one call of the current state's method with the
 # parameters as they are (glTranslatef's ``_s.translate_f32(x, y, z)``), or
 # that and a call of a module function where it returns false (glCallList's
-# ``if not _s.call_list(list): _list_ran()``), by count of parameters: their
+# ``if not _s.call_list(list): _list_ran()``, glMaterialfv's
+# ``if not _s.material_color(...): _material_vector(...)``, the parameters
+# again), by count of parameters: their
 # checked wrappers do that themselves, one Python call fewer (matrix calls
 # and list calls are frequent).
 _DIRECT_SHAPES = {}
@@ -1505,8 +1510,9 @@ _DIRECT_SHAPES = {}
 
 def _direct(func):
     """The method ``func``'s body calls as ``_s.NAME(its parameters)`` and
-    does nothing else (no docstring, no defaults): NAME; or (NAME, TAIL)
-    where the body is ``if not _s.NAME(its parameters): TAIL()``; or None."""
+    does nothing else (no docstring, no defaults): NAME; or (NAME, TAIL, passed)
+    where the body is ``if not _s.NAME(its parameters): TAIL()`` (passed
+    False) or ``TAIL(its parameters)`` (True); or None."""
     code = func.__code__
     n = code.co_argcount
     if n > 6 or func.__globals__ is not globals() or func.__closure__ or func.__defaults__ \
@@ -1514,16 +1520,18 @@ def _direct(func):
             or code.co_names[0] != "_s" or code.co_consts != (None,):
         return None
     tail = len(code.co_names) == 3
-    shape = _DIRECT_SHAPES.get((n, tail))
-    if shape is None:
-        params = ", ".join(f"a{i}" for i in range(n))
-        body = f"    if not _s.m({params}):\n        _t()\n" if tail else f"    _s.m({params})\n"
-        scope = {}
-        exec(_CODE.compile(f"def f({params}):\n{body}", "<direct>"), {}, scope)  # noqa: S102
-        shape = _DIRECT_SHAPES[n, tail] = scope["f"].__code__.co_code
-    if code.co_code != shape:
-        return None
-    return tuple(code.co_names[1:]) if tail else code.co_names[1]
+    for passed in (False, True) if tail else (None,):
+        shape = _DIRECT_SHAPES.get((n, passed))
+        if shape is None:
+            params = ", ".join(f"a{i}" for i in range(n))
+            body = (f"    _s.m({params})\n" if passed is None else
+                    f"    if not _s.m({params}):\n        _t({params if passed else ''})\n")
+            scope = {}
+            exec(_CODE.compile(f"def f({params}):\n{body}", "<direct>"), {}, scope)  # noqa: S102
+            shape = _DIRECT_SHAPES[n, passed] = scope["f"].__code__.co_code
+        if code.co_code == shape:
+            return (*code.co_names[1:], passed) if tail else code.co_names[1]
+    return None
 
 
 def _checked(func, always, codes="", check=True, method=None):
@@ -1531,7 +1539,8 @@ def _checked(func, always, codes="", check=True, method=None):
     scalar arguments (``codes``, see :data:`_SIGNATURES`) converted first as
     ctypes converts them: the function gets what Mesa's C function gets.
     ``method``: what ``func`` does is ``_s.method(its parameters)``, or with
-    (method, tail) ``if not _s.method(its parameters): tail()`` (see _direct),
+    (method, tail, passed) ``if not _s.method(its parameters): tail()`` (or
+    ``tail(its parameters)``, see _direct),
     which the wrapper then does itself (returning None, as ``func`` does).
 
     Generated with the parameters spelled out, because packing ``*args``
@@ -1581,10 +1590,10 @@ def _checked(func, always, codes="", check=True, method=None):
     name = func.__name__
     test = "" if always else "if _pending:\n            "
     checking = f"        {test}_check({_NAME}, {packed}, result)\n" if check else ""
-    if isinstance(method, tuple):  # (if not _s.method(...): tail(), see _direct)
+    if isinstance(method, tuple):  # (if not _s.method(...): tail(...), see _direct)
         calling = (f"        result = None\n"
                    f"        if not _s.{_METHOD}({call}):\n"
-                   f"            {_TAIL}()\n")
+                   f"            {_TAIL}({call if method[2] else ''})\n")
     else:
         calling = f"        result = {'_func' if method is None else '_s.' + _METHOD}({call})\n"
     source = (f"def _make(_func, _d, _pack, _unpack):\n"

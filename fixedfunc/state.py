@@ -765,6 +765,9 @@ class InsideBeginEnd:
     def material(self, face, pname, params):
         self.outside.lighting.material_inside(face, pname, params)
 
+    def material_color(self, face, pname, params):
+        return False  # (State's one step is for outside glBegin/glEnd: material())
+
     def array_element(self, i):
         """glArrayElement: one vertex from the enabled arrays."""
         values = self.outside.client.element(i)

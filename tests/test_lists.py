@@ -261,11 +261,13 @@ def test_list_opening_a_primitive_the_caller_closes(check):
 
 def test_call_list_wrapper_does_what_gl_call_list_does():
     """The checked glCallList makes gl.glCallList's body itself (gl._direct's
-    second shape: ``if not _s.call_list(list): _list_ran()``) and returns
-    None, as PyOpenGL's does, for a prebuilt object and for a list that runs
-    its commands (one leaving a glBegin open, which the next calls are in)."""
+    second shape: ``if not _s.call_list(list): _list_ran()``; glMaterialfv
+    its third, the parameters passed on) and returns None, as PyOpenGL's
+    does, for a prebuilt object and for a list that runs its commands (one
+    leaving a glBegin open, which the next calls are in)."""
     from fixedfunc import gl
-    assert gl._direct(gl._unchecked.glCallList) == ("call_list", "_list_ran")
+    assert gl._direct(gl._unchecked.glCallList) == ("call_list", "_list_ran", False)
+    assert gl._direct(gl._unchecked.glMaterialfv) == ("material_color", "_material_vector", True)
     with fixedfunc.headless(16, 16) as ctx:
         gl.glNewList(1, gl.GL_COMPILE)
         _triangle(gl, 0.0, 0.0, 0.5)
