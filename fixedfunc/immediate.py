@@ -952,15 +952,16 @@ class Assembler:
         the stream ends with ``records`` (the same list called again, as
         append_current finds it), the reset then having nothing to summarize
         and append_current reissuing them into the model the reset left.
-        ``ends``: the caller knows the stream ends with ``records`` (the
+        ``ends``: the caller knows that the stream ends with ``records``, which
+        are not empty, after other records, and that there are no segments (the
         renderer's repeated-call shortcut: nothing appended since the same
-        list's call left them there), so they are not compared."""
+        list's call left them there), so that is not tested."""
         stream = self.stream
         end = len(stream)
         n = len(records) // ITEMSIZE
-        if (not self.segments and not self._fmt_segment and self._fmt_record * RECORD == end
-                and n and self.color_frozen_at is None and end > n
-                and (ends or stream[-n:].tobytes() == records)):
+        if ((ends or (not self.segments and n and end > n and stream[-n:].tobytes() == records))
+                and not self._fmt_segment and self._fmt_record * RECORD == end
+                and self.color_frozen_at is None):
             self.flushed = False
             self.material_color = self._color_before  # (the reset's, before the records)
             # (_take_in's, inline: a list call per object is frequent;

@@ -501,8 +501,10 @@ class Renderer(Driver):
                         # full path's: it left them there (append_current
                         # appends, or finds them there), as each shortcut
                         # since (list_called), with nothing appended since.
+                        # (not empty: pending.finals; after the stream's
+                        # seeds; no segments: see above)
                         ends = finals is pending.finals
-                        if CHECK_KEYS and ends and finals:  # (the check mode tests it)
+                        if CHECK_KEYS and ends:  # (the check mode tests it)
                             assert asm.stream[-(len(finals) // ITEMSIZE):].tobytes() == finals, \
                                 "the shortcut's stream does not end with the list's records"
                         asm.list_called(finals, ends)
@@ -557,7 +559,7 @@ class Renderer(Driver):
         pending.colors.append(None if "a_color" in source.present else self._current_color)
         proj = s.projection
         pending.stream_at = (len(asm.stream), asm.resets, proj.serial, proj.flags)
-        pending.finals = finals
+        pending.finals = finals or None  # (records, not empty: the shortcut's list_called)
         if finals is not None:
             asm.append_current(finals)
 
