@@ -299,14 +299,16 @@ def _end():
 
 
 def glBegin(mode):
-    global _suspended
+    global _suspended, _s
     _suspended = True  # PyOpenGL's onBegin, whether or not glBegin succeeds
-    _begin(mode)
+    if _s.begin(mode):  # (_begin's body: one call fewer a primitive)
+        _s = _s.inside
 
 
 def glEnd():
-    global _suspended
-    _end()
+    global _suspended, _s
+    if _s.end():  # (_end's)
+        _s = _s.outside
     _suspended = False
     if _pending:
         _check(glEnd, ())

@@ -28,7 +28,7 @@ from . import clip
 from .program import FEATURES, ProgramCache
 from .statekey import build_key
 from .immediate import TEXCOORD_COLUMNS as _TEXCOORD_COLUMNS
-from .matrix import MATRIX_IDENTITY
+from .matrix import DIRTY as _MATRIX_DIRTY, MATRIX_IDENTITY
 from .texture import TEXTURE_SLOTS, TexturingKey
 from .texture_program import needs_eye as _texgen_needs_eye
 from .vertexdata import StreamSource, facing_runs
@@ -713,7 +713,8 @@ class Renderer(Driver):
         all are taken, the batch is drawn first.
         """
         s = self.state
-        s.texture.analyse()  # as Mesa's draw validation does
+        if s.texture.flags & _MATRIX_DIRTY:  # (MatrixStack.analyse's test, inline)
+            s.texture.analyse()  # as Mesa's draw validation does
         serial = (s.modelview.serial, s.projection.serial)
         if serial != self._slot_serial or not self._slot_count:
             # (a user program reads one matrix state per draw: glsl.py)

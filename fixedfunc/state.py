@@ -534,7 +534,8 @@ class State:
         if (asm.segments and asm.batch_class != cls) or driver.bitmaps \
                 or driver.instances is not None:
             driver.flush()
-        asm.compact()
+        if not asm.segments:
+            asm.compact()  # (it has nothing to do while primitives are pending)
         # Every matrix call is a FLUSH_VERTICES in Mesa, even one that
         # changes nothing (the serials count calls that may change a matrix).
         serial = (self.modelview.serial, self.projection.serial, self.texture.serial)
