@@ -1435,7 +1435,8 @@ class GLSLState:
     def vertex_attrib(self, index, values):
         if not 0 <= index < MAX_VERTEX_ATTRIBS:
             return self.state.error(GL_INVALID_VALUE)
-        v = tuple(float(np.float32(x)) for x in values) + (0.0, 0.0, 0.0, 1.0)[len(values):]
+        with np.errstate(over="ignore"):  # (past FLT_MAX: an infinity, as C's cast)
+            v = tuple(float(np.float32(x)) for x in values) + (0.0, 0.0, 0.0, 1.0)[len(values):]
         asm = self.state.asm
         if asm.mode is not None:  # between glBegin and glEnd: per vertex
             asm.generic(index, v, self.generic[index])
