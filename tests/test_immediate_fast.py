@@ -237,6 +237,142 @@ def test_double_calls_store_glfloats(backend):
     assert testing.run_fixedfunc(run, backend) == expected
 
 
+
+def _currents(gl, out):
+    """The sparse attributes' current values as doubles, floats and
+    integers (Mesa's FLOAT_TO_INT of its GLfloats for the colors)."""
+    for get in (gl.glGetDoublev, gl.glGetFloatv, gl.glGetIntegerv):
+        out.append([np.asarray(get(p), np.float64).tolist() for p in (
+            gl.GL_CURRENT_SECONDARY_COLOR, gl.GL_CURRENT_FOG_COORD, gl.GL_CURRENT_COLOR)])
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    out.append(np.asarray(gl.glGetDoublev(gl.GL_CURRENT_TEXTURE_COORDS), np.float64).tolist())
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    out.append(np.asarray(gl.glGetVertexAttribdv(3, gl.GL_CURRENT_VERTEX_ATTRIB),
+                          np.float64).tolist())
+
+
+def test_double_sparse_attributes_store_glfloats(backend):
+    """The sparse attributes' d forms (glMultiTexCoord of unit 1,
+    glSecondaryColor3d, glFogCoordd, glVertexAttrib4d) are GLfloats too, as
+    Mesa's ATTR of (GLfloat) x: outside and inside glBegin/glEnd, after
+    glPushAttrib/glPopAttrib, in a GL_COMPILE_AND_EXECUTE list and its
+    replay.  (glFogCoordd's 1/3 was a double before the stream held
+    GLfloats.)"""
+    from fixedfunc import testing
+
+    def run(gl, glu):
+        a, b, c, d, e, f = _DOUBLES
+        out = []
+
+        def calls(a, b, c, d, e, f):
+            gl.glMultiTexCoord4d(gl.GL_TEXTURE1, a, b, e, f)
+            gl.glSecondaryColor3d(b, a, f)
+            gl.glFogCoordd(b)
+            gl.glColor4d(b, a, f, 1e-8)
+            gl.glVertexAttrib4d(3, a, b, e, f)
+        calls(a, b, c, d, e, f)
+        _currents(gl, out)
+        gl.glPushAttrib(gl.GL_CURRENT_BIT)
+        gl.glFogCoorddv([a])
+        gl.glSecondaryColor3dv([f, f, f])
+        gl.glPopAttrib()
+        _currents(gl, out)
+        gl.glBegin(gl.GL_POINTS)
+        calls(f, e, b, a, c, b)
+        gl.glVertex2d(b, a)
+        gl.glMultiTexCoord2dv(gl.GL_TEXTURE1, [a / 3, d])
+        gl.glFogCoordd(a / 3)
+        gl.glEnd()
+        _currents(gl, out)
+        name = gl.glGenLists(1)
+        gl.glNewList(name, gl.GL_COMPILE_AND_EXECUTE)
+        calls(a / 3, f, a, b, e, c)
+        gl.glEndList()
+        _currents(gl, out)
+        calls(0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+        gl.glCallList(name)
+        _currents(gl, out)
+        return out
+    expected = testing.run_mesa(run)
+    assert expected[0][1] != 1.0 / 3.0 and expected[2][0][0] > 0  # (GLfloats; FLOAT_TO_INT)
+    assert testing.run_fixedfunc(run, backend) == expected
+
+
+def test_double_positions_off_glvertex_are_glfloats(backend):
+    """Positions and attributes given as doubles other than by glVertex:
+    glRectd, glArrayElement, glDrawArrays and glDrawElements of GL_DOUBLE
+    arrays (also replayed from a list), glMap1d's curve by glEvalCoord1d and
+    glEvalMesh1 (with a double color map): the feedback buffer and the
+    selection's hit depths are Mesa's, computed from its GLfloats.  (A
+    glPassThrough between the draws: a list's vertex list of several
+    primitives is a README deviation in feedback.)"""
+    from fixedfunc import testing
+
+    def run(gl, glu):
+        a, b = 0.1, 1.0 / 3.0
+        pos = np.array([[a, b, -a], [b, a, 1 / 7], [-b, 2 / 3, a / 3], [2 / 7, -b, 0.3]])
+        col = np.array([[a, b, 0.7, 1 / 3], [b, a, 1 / 7, 1.0], [2 / 3, a / 3, b, 0.9],
+                        [1 / 9, 0.3, 0.6, 0.1]])
+
+        def draws():
+            gl.glRectd(a, b, 1 / 7, -a)
+            gl.glPassThrough(1.0)
+            gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+            gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+            gl.glVertexPointer(3, gl.GL_DOUBLE, 0, pos)
+            gl.glColorPointer(4, gl.GL_DOUBLE, 0, col)
+            gl.glBegin(gl.GL_TRIANGLES)
+            for i in (0, 1, 2):
+                gl.glArrayElement(i)
+            gl.glEnd()
+            gl.glPassThrough(2.0)
+            gl.glDrawArrays(gl.GL_POINTS, 0, 4)
+            gl.glPassThrough(3.0)
+            gl.glDrawElements(gl.GL_LINES, 4, gl.GL_UNSIGNED_INT,
+                              np.array([3, 0, 2, 1], np.uint32))
+            gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+            gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+            gl.glMap1d(gl.GL_MAP1_VERTEX_3, b, 1.0 + a, pos[:3])
+            gl.glMap1d(gl.GL_MAP1_COLOR_4, b, 1.0 + a, col[:3])
+            gl.glEnable(gl.GL_MAP1_VERTEX_3)
+            gl.glEnable(gl.GL_MAP1_COLOR_4)
+            gl.glPassThrough(4.0)
+            gl.glBegin(gl.GL_POINTS)
+            for u in (0.5, b, 0.77):
+                gl.glEvalCoord1d(u)
+            gl.glEnd()
+            gl.glMapGrid1d(7, b, 1.0 + a)
+            gl.glPassThrough(5.0)
+            gl.glEvalMesh1(gl.GL_LINE, 1, 5)
+            gl.glDisable(gl.GL_MAP1_VERTEX_3)
+            gl.glDisable(gl.GL_MAP1_COLOR_4)
+        name = gl.glGenLists(1)
+        gl.glNewList(name, gl.GL_COMPILE)
+        draws()
+        gl.glEndList()
+        out = []
+        buf = gl.glFeedbackBuffer(1024, gl.GL_3D_COLOR)
+        gl.glRenderMode(gl.GL_FEEDBACK)
+        draws()
+        gl.glCallList(name)
+        gl.glRenderMode(gl.GL_RENDER)
+        out.append(np.array(buf).tolist())
+        sel = gl.glSelectBuffer(64)
+        gl.glRenderMode(gl.GL_SELECT)
+        gl.glInitNames()
+        for i, draw in enumerate((lambda: gl.glRectd(a, b, 1 / 7, -a), draws,
+                                  lambda: gl.glCallList(name))):
+            gl.glPushName(i)
+            draw()
+            gl.glPopName()
+        hits = gl.glRenderMode(gl.GL_RENDER)
+        out.append([(h.near, h.far, list(h.names)) for h in hits])
+        out.append(np.array(sel).tolist())
+        return out
+    expected = testing.run_mesa(run)
+    assert len(expected[1]) == 3 and sum(v != 0.0 for v in expected[0]) > 200
+    assert testing.run_fixedfunc(run, backend) == expected
+
 def test_a_batch_kept_alive_gives_the_assembler_a_fresh_stream(check):
     """build()'s batch views the stream's records (no copy), so a reset
     while one lives (a traceback's, a caller's: here the scene's) cannot
