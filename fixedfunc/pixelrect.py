@@ -1054,7 +1054,9 @@ class PixelDrawer:
             textures = state.textures
             textures.bind_for_draw(units)
             if "u_env_color" in program:
-                program["u_env_color"].write(textures.uniforms(units)["u_env_color"])
+                env = program["u_env_color"]  # (as long as the program kept it: the
+                # units up to the last whose environment reads its color)
+                env.write(textures.uniforms(units)["u_env_color"][:16 * env.array_length])
             if maps is not None:
                 self._bind_tex0(textures.units[_sampler0_unit(units)].current())
         if scale_bias and "u_pt_scale" in program:

@@ -1286,8 +1286,9 @@ class Renderer(Driver):
             glyphs.tex_vbo.write(tdata)
             textures = self.state.textures
             textures.bind_for_draw(units)
-            program["u_env_color"].write(textures.uniforms(units)["u_env_color"]) \
-                if "u_env_color" in program else None
+            if "u_env_color" in program:
+                env = program["u_env_color"]  # (as long as the program kept it)
+                env.write(textures.uniforms(units)["u_env_color"][:16 * env.array_length])
         # Raster fragments face front whatever glFrontFace says (two-sided
         # stencil; Mesa's bitmap rasterizer state is its own): these quads
         # wind counter-clockwise.  The raster z is a depth.

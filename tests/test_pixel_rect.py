@@ -478,6 +478,36 @@ def test_draw_pixels_and_bitmap_where_no_unit_samples(check):
         gl.glBitmap(8, 4, 0, 0, 0, 0, bytes([0xA5, 0x3C, 0xFF, 0x81]))
     check(scene, 32, 32)
 
+
+def test_draw_pixels_and_bitmap_env_color_of_the_first_unit_only(check):
+    """GL_BLEND on unit 0 and GL_MODULATE on unit 1: the program keeps one
+    u_env_color element of two, and glDrawPixels and glBitmap wrote both
+    (moderngl's 'invalid uniform size'; fuzz seed 80173, predates this
+    session)."""
+    def scene(gl, glu):
+        gl.glClearColor(0.1, 0.2, 0.3, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, 2)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, np.arange(16, dtype=np.uint8) * 15)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_BLEND)
+        gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, [0.2, 0.9, 0.4, 0.6])
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glActiveTexture(gl.GL_TEXTURE1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, 2)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glActiveTexture(gl.GL_TEXTURE0)
+        gl.glTexCoord2f(0.75, 0.25)
+        gl.glColor4f(0.9, 0.6, 0.3, 1.0)
+        gl.glRasterPos2f(-0.9, -0.9)
+        img = (np.arange(9 * 6 * 4, dtype=np.uint32) * 7 % 256).astype(np.uint8)
+        gl.glDrawPixels(9, 6, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+        gl.glRasterPos2f(0.1, 0.1)
+        gl.glBitmap(8, 4, 0, 0, 0, 0, bytes([0xA5, 0x3C, 0xFF, 0x81]))
+    check(scene, 32, 32)
+
 def _textured_other_units(GL):
     """glDrawPixels and glCopyPixels with texture units 1 and 2 enabled: a
     linear and a nearest 2D texture, alone and with unit 0's, a cube map,
