@@ -875,3 +875,41 @@ def test_texture_matrix_restored_by_pop_after_a_draw(backend):
     matrix is not dirty, so _TexMatEnabled keeps the identity's answer."""
     _matches_reference(backend, "texmat-pop", _texture_matrix_push_identity(True),
                        _texture_matrix_push_identity(False), query=False, size=64)
+
+
+def _pop_current(how):
+    """glPushAttrib(GL_CURRENT_BIT), current values set with no vertex after
+    them (``how``: by calls, by a list's trailing calls, or not at all: the
+    reference), glPopAttrib, a flush, then a quad in the current color."""
+    def scene(gl, glu):
+        name = gl.glGenLists(1)
+        gl.glNewList(name, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glEnd()
+        gl.glColor4f(0.607, 0.948, 0.215, 0.801)
+        gl.glTexCoord2f(0.25, 0.5)
+        gl.glEndList()
+        gl.glPushAttrib(gl.GL_CURRENT_BIT)
+        if how == "calls":
+            gl.glColor4f(0.9, 0.1, 0.3, 0.5)
+            gl.glNormal3f(0.6, 0.8, 0.0)
+        elif how == "list":
+            gl.glCallList(name)
+        gl.glPopAttrib()
+        gl.glFinish()
+        _quad(gl, -0.9, -0.9, 0.9, 0.9)
+        return [np.asarray(gl.glGetFloatv(p)).tolist() for p in (
+            gl.GL_CURRENT_COLOR, gl.GL_CURRENT_NORMAL, gl.GL_CURRENT_TEXTURE_COORDS)]
+    return scene
+
+
+@pytest.mark.parametrize("how", ["calls", "list"])
+def test_pop_attrib_current_bit_holds_past_the_next_flush(backend, how):
+    """glPopAttrib(GL_CURRENT_BIT) restores the current values (GL 2.1
+    table 6.5).  Mesa 22.3 copies those set since the push with no vertex
+    after them (in immediate mode or by a list) back over the restored ones
+    at its next flush (here glFinish; glGetMaterialfv, glLight or a draw
+    alike) where vbo_exec held none at the push (a fresh context: a color
+    set before the push and not flushed hides it); the reference sets none
+    (found by a list-call fuzzer, older than this session)."""
+    _matches_reference(backend, f"pop-current-{how}", _pop_current(how), _pop_current(None))
