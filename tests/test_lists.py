@@ -431,6 +431,7 @@ def test_list_errors_match_mesa(backend, name):
 def test_calling_a_200k_triangle_list_runs_no_python_per_vertex(backend):
     """The geometry is on the GPU: the call's Python work does not grow with it."""
     import cProfile
+    import gc
     import pstats
     from fixedfunc import gl
     n = 100_000  # quads: 200k triangles
@@ -448,15 +449,26 @@ def test_calling_a_200k_triangle_list_runs_no_python_per_vertex(backend):
         gl.glEndList()
         gl.glCallList(1)  # the first call makes the index list and program
         gl.glFinish()
-        profile = cProfile.Profile()
-        profile.enable()
-        gl.glCallList(1)
-        gl.glFinish()
-        profile.disable()
-        calls = pstats.Stats(profile).total_calls
+        # (no collection inside: a finalizer run by the collector is not the
+        # call's work; one run counted 503 calls, unexplained, not reproduced)
+        gc.collect()
+        gc.disable()
+        try:
+            profile = cProfile.Profile()
+            profile.enable()
+            gl.glCallList(1)
+            gl.glFinish()
+            profile.disable()
+        finally:
+            gc.enable()
+        stats = pstats.Stats(profile)
+        calls = stats.total_calls
+        # (the most called functions, for the message)
+        most = sorted(((n, f"{f[0].rsplit('/', 1)[-1]}:{f[1]} {f[2]}")
+                       for f, (_, n, *_) in stats.stats.items()), reverse=True)[:12]
         frame = ctx.read_array()
     ctx.release()
-    assert calls < 300, f"{calls} Python function calls for one glCallList"
+    assert calls < 300, f"{calls} Python function calls for one glCallList: {most}"
     assert not testing.image_is_blank(frame)
 
 
