@@ -844,7 +844,13 @@ class Renderer(Driver):
         # llvmpipe splits quads differently when its draw pipeline is engaged
         # (unfilled polygons, or vertices outside the clip volume: the clip
         # test needs the slots' matrices) than when it is not; see vertexdata.py.
-        provoking_last = bool(key.flat or not filled or rasterization.uses_pipeline(s, cls))
+        # Under GL_FLAT only where Mesa's fragment program reads a color
+        # varying (a flat input for llvmpipe): with the primary color the
+        # current value (color_current) and no secondary color varying summed,
+        # it has none, and quads take the direct split (fuzz seed 80228).
+        flat = key.flat and not (key.color_current and (self.secondary_current
+                                                        or not key.color_sum))
+        provoking_last = bool(flat or not filled or rasterization.uses_pipeline(s, cls))
         clip.prepare(self, key, slots)  # (the user planes' clip test too: clip.py)
         indices, edges = source.indices(provoking_last, slots)
         if indices is None:

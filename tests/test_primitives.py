@@ -418,6 +418,78 @@ def test_quads_split_the_pipeline_way_under_smooth_points_or_lines(backend, stat
     assert (drawn > 20) if pipeline or how == "list" else (drawn == 0)
 
 
+
+FLAT_QUAD_COLORS = {
+    # state: whether Mesa's fragment program reads a color varying (a flat
+    # input: the provoking-last split) or none (the direct split)
+    "current_color": False, "secondary_unsummed": False, "fog_coords": False,
+    "color_array_off": False, "vertex_colors": True, "secondary_summed": True,
+}
+
+
+@pytest.mark.parametrize("how", ["immediate", "arrays"])
+def test_flat_quads_split_by_their_color_varyings(backend, how):
+    """Under GL_FLAT a quad is split provoking-last, (1, 2, 4), (2, 3, 4),
+    only where Mesa's fragment program reads a color varying: with the
+    primary color the current value (glColor before glBegin, no color
+    array, unlit) and no secondary color summed per vertex, llvmpipe sees no
+    flat input and splits it (1, 2, 3), (1, 3, 4) as smooth quads.  The
+    texture coordinates interpolate across that diagonal (fuzz seed 80228:
+    684 pixels, predates this session)."""
+    import numpy as np
+    corners = [(-0.9, -0.85), (0.8, -0.9), (0.9, 0.8), (-0.8, 0.9)]
+    coords = [(0.0, 0.0), (0.9, 0.1), (0.1, 0.8), (0.266, 0.32)]
+    colors = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 0)]
+
+    def scene(gl, glu):
+        gl.glShadeModel(gl.GL_FLAT)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 3, 8, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                        (np.arange(96) * 37 % 256).astype(np.uint8))
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glFogi(gl.GL_FOG_COORD_SRC, gl.GL_FOG_COORD)
+        gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+        for k, state in enumerate(sorted(FLAT_QUAD_COLORS)):
+            gl.glLoadIdentity()
+            gl.glTranslatef(-2.0 / 3 + (k % 3) * 2.0 / 3, -0.5 + (k // 3), 0.0)
+            gl.glScalef(0.3, 0.45, 1.0)
+            gl.glColor3f(0.9, 0.8, 0.7)
+            for cap in ("GL_FOG", "GL_COLOR_SUM"):
+                gl.glDisable(getattr(gl, cap))
+            if state == "fog_coords":
+                gl.glEnable(gl.GL_FOG)
+            if state == "secondary_summed":
+                gl.glEnable(gl.GL_COLOR_SUM)
+            vertex_colors = state == "vertex_colors"
+            if how == "arrays" and state != "secondary_unsummed" and state != "fog_coords":
+                scene.keep = arrays = [np.array(a, np.float32) for a in (corners, coords, colors)]
+                gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+                gl.glEnableClientState(gl.GL_TEXTURE_COORD_ARRAY)
+                gl.glVertexPointer(2, gl.GL_FLOAT, 0, arrays[0])
+                gl.glTexCoordPointer(2, gl.GL_FLOAT, 0, arrays[1])
+                if vertex_colors or state == "secondary_summed":
+                    array = gl.GL_COLOR_ARRAY if vertex_colors else gl.GL_SECONDARY_COLOR_ARRAY
+                    gl.glEnableClientState(array)
+                    (gl.glColorPointer if vertex_colors else gl.glSecondaryColorPointer)(
+                        3, gl.GL_FLOAT, 0, arrays[2])
+                gl.glDrawArrays(gl.GL_QUADS, 0, 4)
+                for array in (gl.GL_VERTEX_ARRAY, gl.GL_TEXTURE_COORD_ARRAY, gl.GL_COLOR_ARRAY,
+                              gl.GL_SECONDARY_COLOR_ARRAY):
+                    gl.glDisableClientState(array)
+                continue
+            gl.glBegin(gl.GL_QUADS)
+            for i in range(4):
+                if vertex_colors:
+                    gl.glColor3f(*colors[i])
+                if state.startswith("secondary"):
+                    gl.glSecondaryColor3f(*colors[i])
+                if state == "fog_coords":
+                    gl.glFogCoordf(0.3 * i)
+                gl.glTexCoord2f(*coords[i])
+                gl.glVertex2f(*corners[i])
+            gl.glEnd()
+    check_exact(scene, backend, f"flat-quad-split-{how}", 48, 32)
+
 _A = [(-0.9, -0.9, 0, 1), (-0.1, -0.8, 0, 1), (-0.2, -0.1, 0, 1), (-0.8, -0.2, 0, 1)]
 _B = [(0.1, 0.1, 0, 1), (0.9, 0.2, 0, 1), (0.8, 1.3, 0, 1), (0.2, 0.8, 0, 1)]  # y = 1.3: clipped
 _B_INSIDE = [(0.1, 0.1, 0, 1), (0.9, 0.2, 0, 1), (0.8, 0.9, 0, 1), (0.2, 0.8, 0, 1)]
