@@ -4170,14 +4170,16 @@ def _pred_rastpos_object_space(program):
 
 def _pred_copy_depth_color(program):
     """glCopyPixels(GL_DEPTH) with color writes on (the color mask as last
-    set; a glPopAttrib may turn them back on)."""
+    set; a glPopAttrib may turn them back on) or the alpha test enabled
+    (ever, in the program: conservative across glPopAttrib and lists)."""
     on = True
+    tested = any(n == "glEnable" and a and a[0] == "GL_ALPHA_TEST" for n, a in _flat(program))
     for n, a in _flat(program):
         if n == "glColorMask" and len(a) == 4:
             on = any(bool(v) for v in a)
         elif n == "glPopAttrib":
             on = True
-        elif n == "glCopyPixels" and len(a) == 5 and a[4] == "GL_DEPTH" and on:
+        elif n == "glCopyPixels" and len(a) == 5 and a[4] == "GL_DEPTH" and (on or tested):
             return True
     return False
 
@@ -4344,7 +4346,8 @@ KNOWN = {k.name: k for k in [
           "seed 282)", _pred_rastpos_object_space),
     Known("copy_depth_color", "glCopyPixels(GL_DEPTH): its fragments take the current raster "
           "color (GL 2.1 section 4.3.3, as glDrawPixels(GL_DEPTH_COMPONENT)'s); Mesa colors "
-          "them with the current color (fuzz seed 1001)", _pred_copy_depth_color),
+          "them with the current color (fuzz seed 1001), and alpha tests that color's alpha, "
+          "so the depth it writes differs too, color writes off or not", _pred_copy_depth_color),
     # Undefined by the spec, so not compared:
     Known("current_after_array_draw", "the current values of enabled arrays are indeterminate "
           "after glDrawArrays/glDrawElements (GL 2.1 section 2.8); Mesa leaves the last "

@@ -918,22 +918,23 @@ class PixelDrawer:
     def stencil_program(self):
         return self._plain_program("drawpixels_stencil_fragment")
 
-    def depth_program(self):
-        return self._plain_program("drawpixels_depth_fragment")
+    def depth_program(self, lines=()):
+        return self._plain_program("drawpixels_depth_fragment", lines)
 
-    def _plain_program(self, fragment_chunk):
-        """The fixed program (no colour path) that writes stencil or depth."""
-        made = self.programs.get(fragment_chunk)
+    def _plain_program(self, fragment_chunk, lines=()):
+        """The fixed program (no colour path) that writes stencil or depth;
+        ``lines``: #defines (the depth one's alpha test)."""
+        made = self.programs.get((fragment_chunk, lines))
         if made is None:
             from .program import resolve_includes
-            head = "#version 330 core\n"
+            head = "#version 330 core\n" + "".join(line + "\n" for line in lines)
             program = self.mgl.program(
                 vertex_shader=head + resolve_includes("drawpixels_vertex"),
                 fragment_shader=head + resolve_includes(fragment_chunk))
             program["u_pixels"].value = self.UNIT
             vao = self.mgl.vertex_array(program, [(self.vbo, "3f 2f", "a_clip", "a_uv")],
                                         skip_errors=True)
-            made = self.programs[fragment_chunk] = (program, vao)
+            made = self.programs[(fragment_chunk, lines)] = (program, vao)
         return made
 
     def _upload_maps(self, texels):
@@ -998,9 +999,12 @@ class PixelDrawer:
         scale_bias = scale != (1.0, 1.0, 1.0, 1.0) or bias != (0.0, 0.0, 0.0, 0.0)
         from . import fog, fragment
         fog_lines = () if depth else fog.bitmap_defines(state)  # (as glBitmap's: fog.py)
-        alpha_lines = () if depth else fragment.bitmap_defines(state)  # (the alpha test)
+        # the alpha test, depth images too: their fragments keep the raster
+        # color's alpha, and draw_textured_quad leaves llvmpipe's depth-stencil-
+        # alpha state as it is unless it writes stencil (fuzz seed 71028)
+        alpha_lines = fragment.bitmap_defines(state)
         if depth:
-            program, vao = self.depth_program()
+            program, vao = self.depth_program(alpha_lines)
             program["u_raster_color"].value = tuple(state.raster.color)
         else:
             map_lines = () if maps is None else MAP_LINES

@@ -560,6 +560,25 @@ def test_copy_depth_color_is_mesas_current_color(fuzzer):
     assert not fuzzer.divergences(twin, "on", ("egl",)).get("egl")
 
 
+def test_copy_depth_alpha_test_is_mesas_current_color(fuzzer):
+    """The same under the alpha test with color writes off: Mesa tests the
+    current color's alpha (fixedfunc the raster color's), so it writes the
+    depth the spec discards; with the raster color's alpha the current
+    one's, they agree (the depth buffer is in the final snapshot)."""
+    def prog(raster_alpha):
+        return [[("glEnable", ("GL_DEPTH_TEST",)), ("glDepthFunc", ("GL_ALWAYS",)),
+                 ("glWindowPos2i", (0, 0)),
+                 ("glDrawPixels", (4, 4, "GL_DEPTH_COMPONENT", "GL_FLOAT",
+                                   ("np", "f4", [16], [0.25] * 16))),
+                 ("glEnable", ("GL_ALPHA_TEST",)), ("glAlphaFunc", ("GL_GREATER", 0.5)),
+                 ("glColorMask", (0, 0, 0, 0)), ("glColor4f", (1, 1, 1, raster_alpha)),
+                 ("glWindowPos2i", (10, 10)), ("glColor4f", (1, 1, 1, 0.8)),
+                 ("glCopyPixels", (0, 0, 4, 4, "GL_DEPTH"))]]
+    assert "copy_depth_color" in fuzz.known_deviations(prog(0.2))
+    assert fuzzer.divergences(prog(0.2), "on", ("egl",)).get("egl"), "Mesa tests the raster alpha now"
+    assert not fuzzer.divergences(prog(0.8), "on", ("egl",)).get("egl")
+
+
 def test_every_known_deviation_has_an_example():
     assert sorted(KNOWN_EXAMPLES) == sorted(fuzz.KNOWN)
 

@@ -809,6 +809,48 @@ def test_draw_and_copy_depth_pixels(check):
     assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 100
 
 
+def _alpha_tested_depth(GL, copy=False):
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glClearColor(0.1, 0.2, 0.3, 1)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glDepthFunc(GL.GL_ALWAYS)
+    data = np.linspace(0.05, 0.95, 6 * 7, dtype=np.float32).reshape(6, 7)
+    GL.glWindowPos2i(1, 1)
+    GL.glDrawPixels(7, 6, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT, data)  # (copy's source)
+    GL.glColor4f(0.9, 0.6, 0.3, 0.7)  # (alpha 178.5 of 255: 178, as the references)
+    GL.glEnable(GL.GL_ALPHA_TEST)
+    for i, (func, ref) in enumerate((("GL_GEQUAL", 1.124), ("GL_LESS", 0.8), ("GL_GREATER", 0.7),
+                                     ("GL_GEQUAL", 0.7), ("GL_NEVER", 0.0), ("GL_LEQUAL", -0.3))):
+        GL.glAlphaFunc(getattr(GL, func), ref)
+        GL.glWindowPos2i(1 + (i % 3) * 10, 9 + (i // 3) * 10)
+        if copy:
+            GL.glCopyPixels(1, 1, 7, 6, GL.GL_DEPTH)
+        else:
+            GL.glDrawPixels(7, 6, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT, data)
+    GL.glDisable(GL.GL_ALPHA_TEST)
+    # the depth buffer shown in the blue channel (read, then drawn as luminance)
+    GL.glDisable(GL.GL_DEPTH_TEST)
+    d = np.asarray(GL.glReadPixels(0, 0, 32, 32, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT), np.float32)
+    GL.glColorMask(0, 0, 1, 0)
+    GL.glWindowPos2i(0, 0)
+    GL.glDrawPixels(32, 32, GL.GL_LUMINANCE, GL.GL_FLOAT, np.ascontiguousarray(d.T))
+    GL.glColorMask(1, 1, 1, 1)
+
+
+@pytest.mark.parametrize("copy", [False, True], ids=["draw", "copy"])
+def test_depth_pixels_alpha_tested(check, copy):
+    """glDrawPixels(GL_DEPTH_COMPONENT)'s and glCopyPixels(GL_DEPTH)'s
+    fragments are alpha tested with the raster color's alpha (GL 2.1
+    section 4.1.4; Mesa's draw_textured_quad keeps llvmpipe's
+    depth-stencil-alpha state), a reference above 1 clamped: what fails
+    writes neither color nor depth (fuzz seed 71028).  (The copy's current
+    color is the raster color here: README's deviations.)"""
+    expected, _ = check(lambda gl, glu: _alpha_tested_depth(gl, copy), 32, 32, off_threshold=0,
+                        max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 30
+
+
 def _fogged_alpha_tested(GL):
     GL.glClearColor(0.1, 0.2, 0.3, 1.0)
     GL.glClear(GL.GL_COLOR_BUFFER_BIT)
