@@ -30,12 +30,12 @@ from .statekey import build_key
 from .immediate import TEXCOORD_COLUMNS as _TEXCOORD_COLUMNS
 from .matrix import DIRTY as _MATRIX_DIRTY, MATRIX_IDENTITY
 from .texture import TEXTURE_SLOTS, TexturingKey
-from .texture_program import needs_eye as _texgen_needs_eye
+from .texture_program import needs_eye as _texgen_needs_eye, reads_primary as _texenv_reads_primary
 from .vertexdata import StreamSource, facing_runs
 from .constants import (
-    GL_BACK, GL_BLEND, GL_CCW, GL_COLOR_BUFFER_BIT, GL_COLOR_MATERIAL, GL_CULL_FACE,
-    GL_DEPTH_BUFFER_BIT, GL_DEPTH_TEST, GL_FILL, GL_FRONT, GL_FRONT_AND_BACK, GL_LIGHTING,
-    GL_LINE_SMOOTH, GL_NEAREST, GL_NEGATIVE_ONE_TO_ONE, GL_POINTS, GL_POLYGON_OFFSET_FILL,
+    GL_BACK, GL_BLEND, GL_CCW, GL_COLOR_BUFFER_BIT, GL_COLOR_MATERIAL, GL_COLOR_SUM,
+    GL_CULL_FACE, GL_DEPTH_BUFFER_BIT, GL_DEPTH_TEST, GL_FILL, GL_FRONT, GL_FRONT_AND_BACK,
+    GL_LIGHTING, GL_LINE_SMOOTH, GL_NEAREST, GL_NEGATIVE_ONE_TO_ONE, GL_POINTS, GL_POLYGON_OFFSET_FILL,
     GL_PRIMITIVE_RESTART, GL_PROGRAM_POINT_SIZE, GL_SCISSOR_TEST, GL_STENCIL_BUFFER_BIT,
     GL_TRIANGLE_STRIP, GL_UNSIGNED_SHORT, GL_UPPER_LEFT,
 )
@@ -845,11 +845,15 @@ class Renderer(Driver):
         # (unfilled polygons, or vertices outside the clip volume: the clip
         # test needs the slots' matrices) than when it is not; see vertexdata.py.
         # Under GL_FLAT only where Mesa's fragment program reads a color
-        # varying (a flat input for llvmpipe): with the primary color the
-        # current value (color_current) and no secondary color varying summed,
-        # it has none, and quads take the direct split (fuzz seed 80228).
-        flat = key.flat and not (key.color_current and (self.secondary_current
-                                                        or not key.color_sum))
+        # varying (a flat input for llvmpipe): the primary color where it is
+        # no current value (color_current) and the texture environments read
+        # it, or a secondary color summed, lit or varying; with none, quads
+        # take the direct split (fuzz seeds 80228, 71034).
+        flat = key.flat and (
+            (not key.color_current and _texenv_reads_primary(key.texture))
+            or key.color_sum == colorsum.VARYING
+            or (key.lighting is not None and (key.lighting.separate_specular
+                                              or s.caps[GL_COLOR_SUM])))
         provoking_last = bool(flat or not filled or rasterization.uses_pipeline(s, cls))
         clip.prepare(self, key, slots)  # (the user planes' clip test too: clip.py)
         indices, edges = source.indices(provoking_last, slots)

@@ -12,12 +12,14 @@ the same way.
 Everything is emitted as one-line ``#define`` bodies that the chunks in
 shaders/texture_*.glsl expand.
 """
+from functools import lru_cache
+
 from . import texture as T
 from .constants import (
     GL_ADD, GL_ADD_SIGNED, GL_ALPHA, GL_CONSTANT, GL_DOT3_RGB, GL_DOT3_RGBA, GL_INTENSITY,
     GL_INTERPOLATE, GL_LUMINANCE, GL_MODULATE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE_MINUS_SRC_COLOR,
-    GL_PRIMARY_COLOR, GL_RED, GL_REPLACE, GL_SRC_ALPHA, GL_SRC_COLOR, GL_SUBTRACT, GL_TEXTURE,
-    GL_TEXTURE0,
+    GL_PREVIOUS, GL_PRIMARY_COLOR, GL_RED, GL_REPLACE, GL_SRC_ALPHA, GL_SRC_COLOR, GL_SUBTRACT,
+    GL_TEXTURE, GL_TEXTURE0,
 )
 
 SAMPLER_TYPES = ("samplerCube", "sampler3D", "sampler2D", "sampler1D")
@@ -31,6 +33,32 @@ _EYE_CODES = (2, 3, 4, 5)
 def needs_eye(tex):
     return tex is not None and any(u is not None and any(m in _EYE_CODES for m in u.texgen)
                                    for u in tex.units)
+
+
+@lru_cache(maxsize=256)
+def reads_primary(tex):
+    """Whether the fragment side's result depends on the primary color
+    (``tex`` a TexturingKey or None): where it does not (GL_REPLACE of an
+    RGBA texture, a combiner of textures and constants only...), Mesa's
+    fixed-function fragment program has no primary color input at all, so
+    llvmpipe sees no flat input under GL_FLAT (renderer.draw's quad split)."""
+    if tex is None:
+        return True
+    rgb = alpha = True  # (what the previous stage's RGB and alpha depend on)
+    for u in tex.units:
+        if u is None:
+            continue
+        if u.combine is None:
+            return True
+        mode_rgb, mode_a, _, _, args_rgb, args_a = u.combine
+
+        def depends(args, scalar):
+            return any((src == GL_PRIMARY_COLOR or src == GL_PREVIOUS) and (
+                (alpha if scalar or op in (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) else rgb)
+                if src == GL_PREVIOUS else True) for src, op in args)
+        new_rgb = depends(args_rgb, False)
+        rgb, alpha = new_rgb, new_rgb if mode_rgb == GL_DOT3_RGBA else depends(args_a, True)
+    return rgb or alpha
 
 
 def inputs(tex):

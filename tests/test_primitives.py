@@ -490,6 +490,73 @@ def test_flat_quads_split_by_their_color_varyings(backend, how):
             gl.glEnd()
     check_exact(scene, backend, f"flat-quad-split-{how}", 48, 32)
 
+FLAT_QUAD_TEXENVS = {
+    # state: whether Mesa's fragment program still reads the primary color
+    # (per vertex here, or lit), or a secondary color (the provoking-last split)
+    "rgba_replace": False, "rgb_replace": True, "textures_combined": False,
+    "unit1_replace": False, "lit_replace": False, "lit_color_sum_replace": True,
+}
+
+
+def test_flat_quads_split_by_what_the_texenv_reads(backend):
+    """The same where the texture environments decide: Mesa's fixed-function
+    fragment program has no primary color input when its result does not
+    depend on it (GL_REPLACE of an RGBA texture, a combiner of textures
+    only, a later unit's GL_REPLACE), per-vertex or lit colors or not, and
+    then llvmpipe splits flat quads (1, 2, 3), (1, 3, 4); a summed
+    secondary color (lit: GL_COLOR_SUM or the separate specular color) is
+    an input still (fuzz seed 71034's split, predates this session)."""
+    import numpy as np
+    corners = [(-0.9, -0.85), (0.8, -0.9), (0.9, 0.8), (-0.8, 0.9)]
+    coords = [(0.0, 0.0), (0.9, 0.1), (0.1, 0.8), (0.266, 0.32)]
+    colors = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 0)]
+    texels = (np.arange(96) * 37 % 256).astype(np.uint8)
+
+    def scene(gl, glu):
+        gl.glShadeModel(gl.GL_FLAT)
+        for unit in (1, 0):
+            gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
+            for name, fmt in ((1, gl.GL_RGBA), (2, gl.GL_RGB)):
+                gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+                gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+                gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, fmt, 3, 8 if fmt == gl.GL_RGBA else 4, 0,
+                                fmt, gl.GL_UNSIGNED_BYTE, texels)
+            gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glEnable(gl.GL_LIGHT0)
+        for k, state in enumerate(sorted(FLAT_QUAD_TEXENVS)):
+            gl.glLoadIdentity()
+            gl.glTranslatef(-2.0 / 3 + (k % 3) * 2.0 / 3, -0.5 + (k // 3), 0.0)
+            gl.glScalef(0.3, 0.45, 1.0)
+            lit = state.startswith("lit")
+            (gl.glEnable if lit else gl.glDisable)(gl.GL_LIGHTING)
+            (gl.glEnable if state == "lit_color_sum_replace" else gl.glDisable)(gl.GL_COLOR_SUM)
+            gl.glActiveTexture(gl.GL_TEXTURE1)
+            (gl.glEnable if state == "unit1_replace" else gl.glDisable)(gl.GL_TEXTURE_2D)
+            gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+            gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+            gl.glActiveTexture(gl.GL_TEXTURE0)
+            gl.glBindTexture(gl.GL_TEXTURE_2D, 2 if state == "rgb_replace" else 1)
+            if state == "textures_combined":
+                gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_COMBINE)
+                for pname, value in (("COMBINE_RGB", "MODULATE"), ("COMBINE_ALPHA", "ADD"),
+                                     ("SOURCE1_RGB", "CONSTANT"), ("SOURCE1_ALPHA", "TEXTURE")):
+                    gl.glTexEnvi(gl.GL_TEXTURE_ENV, getattr(gl, "GL_" + pname),
+                                 getattr(gl, "GL_" + value))
+                gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.9, 0.5, 0.7, 0.2))
+            else:
+                gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE,
+                             gl.GL_MODULATE if state == "unit1_replace" else gl.GL_REPLACE)
+            gl.glBegin(gl.GL_QUADS)
+            for i in range(4):
+                if not lit:
+                    gl.glColor3f(*colors[i])
+                gl.glMultiTexCoord2f(gl.GL_TEXTURE0, *coords[i])
+                gl.glMultiTexCoord2f(gl.GL_TEXTURE1, *coords[3 - i])
+                gl.glVertex2f(*corners[i])
+            gl.glEnd()
+    check_exact(scene, backend, "flat-quad-split-texenv", 48, 32)
+
+
 _A = [(-0.9, -0.9, 0, 1), (-0.1, -0.8, 0, 1), (-0.2, -0.1, 0, 1), (-0.8, -0.2, 0, 1)]
 _B = [(0.1, 0.1, 0, 1), (0.9, 0.2, 0, 1), (0.8, 1.3, 0, 1), (0.2, 0.8, 0, 1)]  # y = 1.3: clipped
 _B_INSIDE = [(0.1, 0.1, 0, 1), (0.9, 0.2, 0, 1), (0.8, 0.9, 0, 1), (0.2, 0.8, 0, 1)]
