@@ -4171,14 +4171,17 @@ def _pred_rastpos_object_space(program):
 def _pred_copy_depth_color(program):
     """glCopyPixels(GL_DEPTH) with color writes on (the color mask as last
     set; a glPopAttrib may turn them back on) or the alpha test enabled
-    (ever, in the program: conservative across glPopAttrib and lists)."""
-    on = True
-    tested = any(n == "glEnable" and a and a[0] == "GL_ALPHA_TEST" for n, a in _flat(program))
+    (conservative across glPopAttrib and lists: on there once ever enabled)."""
+    on, tested, ever = True, False, False
     for n, a in _flat(program):
         if n == "glColorMask" and len(a) == 4:
             on = any(bool(v) for v in a)
-        elif n == "glPopAttrib":
-            on = True
+        elif n in ("glEnable", "glDisable") and a and a[0] == "GL_ALPHA_TEST":
+            tested = n == "glEnable"
+            ever = ever or tested
+        elif n in ("glPopAttrib", "glEndList", "glCallList", "glCallLists"):
+            on = on or n == "glPopAttrib"
+            tested = tested or ever
         elif n == "glCopyPixels" and len(a) == 5 and a[4] == "GL_DEPTH" and (on or tested):
             return True
     return False
