@@ -360,6 +360,12 @@ class Assembler:
         # program's gl_FrontMaterial and light products; glsl.py).
         self.material_color = DEFAULTS[COLOR][1:]
         self.segment_material = []
+        # Per segment, after sync_format: which of vbo_exec's draws it is in
+        # (a count of the flushes that drew what it held: an attribute new
+        # to the format between primitives, a FLUSH_VERTICES, glBegin's
+        # heuristic), so that mesa_quad_splits merges no GL_QUADS across one.
+        self.segment_draw = []
+        self._draw = 0
         self._color_before = DEFAULTS[COLOR][1:]  # newest color before _fmt_record
 
     # -- current values -------------------------------------------------
@@ -554,6 +560,7 @@ class Assembler:
                 if self.fmt_need:
                     self.fmt, self.fmt_count, self.fmt_need, self._fmt_pending = 0, 0, False, None
                     self.material_color = self._color_before
+                    self._draw += 1
             return
         if k0 == len(segments) and nrec - self._fmt_record <= 16:
             return self._sync_gap(nrec)  # (between list calls: a few records, no numpy)
@@ -623,6 +630,7 @@ class Assembler:
         ored, counts = ored.tolist(), counts.tolist()
         fmt, need, count, pending = self.fmt, self.fmt_need, self.fmt_count, self._fmt_pending
         out = self.segment_current
+        draws, draw = self.segment_draw, self._draw
         for j, k in enumerate(range(k0, len(segments))):
             if steady and fmt & 1 and not rest_bits[j] & ~fmt and not noted[j]:
                 # The rest adds nothing to the format and has no notes: each
@@ -633,6 +641,7 @@ class Assembler:
                 out.extend([not fmt & 2] * rest)
                 self.segment_texcoord_current.extend([_texcoord_current(fmt)] * rest)
                 self.segment_secondary_current.extend([not fmt & _SECONDARY_BIT] * rest)
+                draws.extend([draw] * rest)
                 held = sum(counts[2 * j + 1:2 * m:2])
                 if held:
                     need = True
@@ -641,6 +650,7 @@ class Assembler:
             gap, inside, held = ored[2 * j], ored[2 * j + 1], counts[2 * j + 1]
             note = notes[k] if k < len(notes) else 0  # (a list's own assembler notes none)
             if gap & ~fmt:
+                draw += 1  # (vbo_exec_wrap_upgrade_vertex draws what is held)
                 if pending is not None:
                     count, pending = _held_after_upgrades(*pending) + count, None
                 if gap & 1:  # a glVertex outside glBegin/glEnd: held, in the format
@@ -653,10 +663,13 @@ class Assembler:
             if note == 1 and need:
                 fmt, count, need, pending = 0, 0, False, None
                 mat = color_before(segments[k][1])
+                draw += 1
             if fmt and not fmt & 1:  # glBegin's heuristic
                 fmt, count, need, pending = 0, 0, False, None
                 mat = color_before(segments[k][1])
+                draw += 1
             mats.append(mat)
+            draws.append(draw)
             new = inside & ~fmt
             fmt |= inside
             if note >= 2:
@@ -678,6 +691,7 @@ class Assembler:
                 count += held  # (with a pending upgrade: added to what it leaves)
         gap = ored[-1]
         if gap & ~fmt:
+            draw += 1
             if pending is not None:
                 count, pending = _held_after_upgrades(*pending) + count, None
             if count > 8 and fmt:
@@ -691,6 +705,8 @@ class Assembler:
             if need:
                 fmt, count, need, pending = 0, 0, False, None
                 mat = self._color_before
+                draw += 1
+        self._draw = draw
         self.material_color = mat
         if pending is not None:  # the stream is about to be reset
             count, pending = _held_after_upgrades(*pending) + count, None
@@ -709,6 +725,7 @@ class Assembler:
         fmt, need, count, pending = self.fmt, self.fmt_need, self.fmt_count, self._fmt_pending
         mat = self.material_color
         if gap & ~fmt:
+            self._draw += 1
             if pending is not None:
                 count, pending = _held_after_upgrades(*pending) + count, None
             if count > 8 and fmt:
@@ -723,6 +740,7 @@ class Assembler:
             if need:
                 fmt, count, need, pending = 0, 0, False, None
                 mat = self._color_before
+                self._draw += 1
         self.material_color = mat
         if pending is not None:
             count, pending = _held_after_upgrades(*pending) + count, None
@@ -887,6 +905,7 @@ class Assembler:
         self.segment_secondary_current.clear()
         self.secondary_notes.clear()
         self.segment_material.clear()
+        self.segment_draw.clear()
         self._fmt_segment = 0
         self._fmt_record = len(self.stream) // RECORD
         self.batch_class = None

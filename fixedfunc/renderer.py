@@ -392,6 +392,7 @@ class Renderer(Driver):
                                   quads_split_last=list_draw, edge_flags=batch.edge_flags,
                                   segment_slots=slots[a:b])
             source.segment_table = batch.segment_table[a:b]
+            source.segment_draws = asm.segment_draw[a:b]
             source.color_current = current[a]
             source.constant_columns = _SEEDED_COLUMNS
             source.edge_flag_culls = batch.edge_flag_culls

@@ -259,7 +259,7 @@ def facing_runs(indices, clip, front_ccw, xform):
             for a, b in zip(starts, ends)]
 
 
-def mesa_quad_splits(segments, segment_slots, outside, indexed=False, table=None):
+def mesa_quad_splits(segments, segment_slots, outside, indexed=False, table=None, draws=None):
     """How Mesa splits the quads of a smooth, filled batch.
 
     Per segment: None (not quads, or indexed GL_QUADS: decompose as usual),
@@ -270,8 +270,10 @@ def mesa_quad_splits(segments, segment_slots, outside, indexed=False, table=None
       glBegin/glEnd pair, except that consecutive GL_QUADS pairs merge into
       one draw when contiguous and the earlier holds a multiple of 4 vertices
       (vbo_merge_draws).  A matrix change flushes, so segments of different
-      matrix slots never merge.  A display list's glBegin/glEnd pairs are
-      draws of their own.
+      matrix slots never merge, and so does whatever drew vbo_exec's
+      vertices between two pairs (``draws``, per segment: Assembler.
+      segment_draw; an attribute new to its format, say).  A display list's
+      glBegin/glEnd pairs are draws of their own.
     * A draw's complete primitives (draw_pt_trim_count) are cut into chunks
       from its first vertex: LINEAR_CHUNK vertices, or INDEXED_CHUNK indices,
       a quad strip's chunks overlapping the previous by two vertices.
@@ -294,10 +296,10 @@ def mesa_quad_splits(segments, segment_slots, outside, indexed=False, table=None
             flags = (np.searchsorted(hits, first + n) > np.searchsorted(hits, first)).tolist()
             return [flag if s else None for flag, s in zip(flags, strip.tolist())]
     cumulative = np.concatenate(([0], np.cumsum(outside, dtype=np.int64)))
-    return _merged_quad_splits(segments, segment_slots, cumulative, chunk, indexed)
+    return _merged_quad_splits(segments, segment_slots, cumulative, chunk, indexed, draws)
 
 
-def _merged_quad_splits(segments, segment_slots, cumulative, chunk, indexed):
+def _merged_quad_splits(segments, segment_slots, cumulative, chunk, indexed, draws=None):
     """mesa_quad_splits' general case: GL_QUADS draws merged, long draws cut
     into chunks (``cumulative``: the count of outside vertices before each)."""
     splits = [None] * len(segments)
@@ -310,7 +312,8 @@ def _merged_quad_splits(segments, segment_slots, cumulative, chunk, indexed):
             continue
         slot = segment_slots[i] if segment_slots is not None else 0
         if (run is not None and not indexed and mode == GL_QUADS and run[0] == GL_QUADS
-                and run[4] == slot and run[1] + run[2] == first and last_count % 4 == 0):
+                and run[4] == slot and run[1] + run[2] == first and last_count % 4 == 0
+                and (draws is None or draws[i] == draws[i - 1])):
             run[2] += count
             run[3].append(i)
         else:
@@ -471,6 +474,7 @@ class StreamSource:
         self.edge_flags = edge_flags  # per vertex, from glEdgeFlag (None: all boundary)
         self.segments = segments
         self.segment_slots = segment_slots  # each segment's matrix slot (None: all 0)
+        self.segment_draws = None  # each segment's vbo_exec draw (None: no flush between)
         self.vertex_material_mask = vertex_material_mask
         self.present = frozenset(columns)
         # Indexed in Mesa (glDrawElements): GL_QUADS always split
@@ -499,7 +503,8 @@ class StreamSource:
                 outside = self._outside(slots)
                 if outside is not None and outside.any():
                     splits = mesa_quad_splits(self.segments, self.segment_slots, outside,
-                                              indexed, self._segment_table())
+                                              indexed, self._segment_table(),
+                                              self.segment_draws)
             self._decomposed[provoking_last] = decompose_segments(
                 self.segments, provoking_last, splits, indexed)
         return self._decomposed[provoking_last]

@@ -627,6 +627,18 @@ def _matrix_change_flushes(gl):
     _quads(gl, _B, 3)
 
 
+def _new_attribute_between(gl):  # vbo_exec draws A before the normal joins its format
+    _quads(gl, _A)
+    gl.glNormal3f(0.0, 0.0, 1.0)  # (fuzz seeds 80601, 80686: merged, A split as B)
+    _quads(gl, _B, 3)
+
+
+def _new_fog_coordinate_between(gl):
+    _quads(gl, _A)
+    gl.glFogCoordf(0.5)
+    _quads(gl, _B, 3)
+
+
 def _other_mode_between(gl):
     _quads(gl, _A)
     gl.glBegin(gl.GL_TRIANGLES)
@@ -706,7 +718,8 @@ def _list_called_inside_begin_end(gl):  # Mesa replays it as immediate mode
     gl.glEnd()
 
 
-DRAW_RULES = [_merged, _leftover_breaks_merge, _matrix_change_flushes, _other_mode_between,
+DRAW_RULES = [_merged, _leftover_breaks_merge, _matrix_change_flushes, _new_attribute_between,
+              _new_fog_coordinate_between, _other_mode_between,
               _leftover_outside, _own_matrix_moves_out, _own_matrix_moves_in, _perspective,
               _multi_draw, _one_draw_arrays, _array_elements, _lit, _list_called_inside_begin_end]
 
@@ -715,7 +728,8 @@ DRAW_RULES = [_merged, _leftover_breaks_merge, _matrix_change_flushes, _other_mo
 def test_clip_test_decides_per_mesa_draw(backend, scene):
     """The clip test that picks a quad's split covers one Mesa draw: a
     glDrawArrays, or a glBegin/glEnd pair merged with the GL_QUADS pairs
-    before it (vbo_merge_draws), under its own matrices."""
+    before it (vbo_merge_draws) unless vbo_exec drew those first (an
+    attribute new to its format), under its own matrices."""
     check_exact(lambda gl, glu: scene(gl), backend, f"clip-draw-{scene.__name__}")
 
 
