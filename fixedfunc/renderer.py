@@ -80,6 +80,10 @@ def depth_xform(depth_range):
     return struct.pack("2f", (f - n) / 2.0, (n + f) / 2.0)
 
 
+# The inputs a user fragment shader reads flat under GL_FLAT (Renderer.draw).
+_FLAT_INPUTS = frozenset(("gl_Color", "gl_SecondaryColor"))  # (a user fragment shader's)
+
+
 class Renderer(Driver):
     """The driver of one context's state (driver.py): it draws ``state``
     with moderngl ``mgl`` and the GL functions ``raw`` into the frame of
@@ -849,12 +853,16 @@ class Renderer(Driver):
         # varying (a flat input for llvmpipe): the primary color where it is
         # no current value (color_current) and the texture environments read
         # it, or a secondary color summed, lit or varying; with none, quads
-        # take the direct split (fuzz seeds 80228, 71034).
+        # take the direct split (fuzz seeds 80228, 71034).  A user fragment
+        # shader has them where it names gl_Color or gl_SecondaryColor.
+        user = self.user_program
+        fs = user.executable.fs if user is not None and user.executable is not None else None
         flat = key.flat and (
-            (not key.color_current and _texenv_reads_primary(key.texture))
-            or key.color_sum == colorsum.VARYING
-            or (key.lighting is not None and (key.lighting.separate_specular
-                                              or s.caps[GL_COLOR_SUM])))
+            bool(fs.used & _FLAT_INPUTS) if fs is not None else (
+                (not key.color_current and _texenv_reads_primary(key.texture))
+                or key.color_sum == colorsum.VARYING
+                or (key.lighting is not None and (key.lighting.separate_specular
+                                                  or s.caps[GL_COLOR_SUM]))))
         provoking_last = bool(flat or not filled or rasterization.uses_pipeline(s, cls))
         clip.prepare(self, key, slots)  # (the user planes' clip test too: clip.py)
         indices, edges = source.indices(provoking_last, slots)

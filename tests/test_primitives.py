@@ -557,6 +557,51 @@ def test_flat_quads_split_by_what_the_texenv_reads(backend):
     check_exact(scene, backend, "flat-quad-split-texenv", 48, 32)
 
 
+_FLAT_VS = """varying vec4 t;
+void main() {
+    gl_Position = ftransform(); gl_FrontColor = gl_Color; gl_FrontSecondaryColor = 0.25 * gl_Color;
+    t = gl_MultiTexCoord0;
+}"""
+FLAT_FRAGMENT_SHADERS = {  # reads a flat input: the provoking-last split
+    "color": ("varying vec4 t; void main() { gl_FragColor = vec4(t.xy, 0.5, 1.0) * gl_Color; }",
+              True),
+    "secondary": ("varying vec4 t;\n"
+                  "void main() { gl_FragColor = vec4(t.xy, 0.5, 1.0) + gl_SecondaryColor; }", True),
+    "neither": ("varying vec4 t; void main() { gl_FragColor = vec4(t.xy, 0.5, 1.0); }", False),
+}
+
+
+def test_flat_quads_split_by_what_a_user_fragment_shader_reads(backend):
+    """Under GL_FLAT, a user program's quads split provoking-last where its
+    fragment shader reads gl_Color or gl_SecondaryColor (flat inputs), and
+    (1, 2, 3), (1, 3, 4) where it reads neither, whatever the current color
+    (fixedfunc gave every user program the fixed-function rule, then
+    provoking-last: both predate this session); the texture coordinate
+    varying shows the diagonal."""
+    corners = [(-0.9, -0.85), (0.8, -0.9), (0.9, 0.8), (-0.8, 0.9)]
+    coords = [(0.0, 0.0), (0.9, 0.1), (0.1, 0.8), (0.266, 0.32)]
+
+    def scene(gl, glu):
+        from test_glsl import _program
+        gl.glShadeModel(gl.GL_FLAT)
+        gl.glColor3f(0.9, 0.8, 0.7)
+        for k, name in enumerate(sorted(FLAT_FRAGMENT_SHADERS)):
+            for vertex_colors in (False, True):
+                gl.glUseProgram(_program(gl, _FLAT_VS, FLAT_FRAGMENT_SHADERS[name][0]))
+                gl.glLoadIdentity()
+                gl.glTranslatef(-2.0 / 3 + k * 2.0 / 3, -0.5 + vertex_colors, 0.0)
+                gl.glScalef(0.3, 0.45, 1.0)
+                gl.glBegin(gl.GL_QUADS)
+                for i in range(4):
+                    if vertex_colors:
+                        gl.glColor3f(0.9, 0.8 - 0.2 * i, 0.7)
+                    gl.glTexCoord2f(*coords[i])
+                    gl.glVertex2f(*corners[i])
+                gl.glEnd()
+        gl.glUseProgram(0)
+    check_exact(scene, backend, "flat-quad-split-user-fs", 48, 32)
+
+
 _A = [(-0.9, -0.9, 0, 1), (-0.1, -0.8, 0, 1), (-0.2, -0.1, 0, 1), (-0.8, -0.2, 0, 1)]
 _B = [(0.1, 0.1, 0, 1), (0.9, 0.2, 0, 1), (0.8, 1.3, 0, 1), (0.2, 0.8, 0, 1)]  # y = 1.3: clipped
 _B_INSIDE = [(0.1, 0.1, 0, 1), (0.9, 0.2, 0, 1), (0.8, 0.9, 0, 1), (0.2, 0.8, 0, 1)]
