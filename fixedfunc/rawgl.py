@@ -62,6 +62,10 @@ _SIGNATURES = {
     "glEndQuery": (None, c_uint),
     "glGetQueryObjectuiv": (None, c_uint, c_uint, c_void_p),
     "glFlush": (None,),
+    # The frames in flight (renderer.Renderer.clear's throttle).
+    "glFenceSync": (c_void_p, c_uint, c_uint),
+    "glClientWaitSync": (c_uint, c_void_p, c_uint, ctypes.c_uint64),
+    "glDeleteSync": (None, c_void_p),
     "glGetError": (c_uint,),
     "glGetIntegerv": (None, c_uint, c_void_p),
     "glGetFloatv": (None, c_uint, c_void_p),

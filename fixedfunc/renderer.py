@@ -83,6 +83,10 @@ def depth_xform(depth_range):
 # The inputs a user fragment shader reads flat under GL_FLAT (Renderer.draw).
 _FLAT_INPUTS = frozenset(("gl_Color", "gl_SecondaryColor"))  # (a user fragment shader's)
 
+# Sync objects (GL 3.2), core GL's own: fixedfunc's GL 2.1 has no such names.
+_SYNC_GPU_COMMANDS_COMPLETE, _SYNC_FLUSH_COMMANDS_BIT = 0x9117, 0x1
+_TIMEOUT_IGNORED = 0xFFFFFFFFFFFFFFFF
+
 
 class Renderer(Driver):
     """The driver of one context's state (driver.py): it draws ``state``
@@ -316,11 +320,32 @@ class Renderer(Driver):
         if self.capture is not None:  # (_mesa_Clear clears in GL_RENDER only)
             return
         s, raw = self.state, self.raw
+        if mask & GL_COLOR_BUFFER_BIT and not s.caps[GL_SCISSOR_TEST]:
+            self._throttle(raw)
         self.sync_common()
         self._set("clear_color", s.clear_color, lambda v: raw.glClearColor(*v))
         self._set("clear_depth", s.clear_depth, raw.glClearDepth)
         self._set("clear_stencil", s.clear_stencil, raw.glClearStencil)
         raw.glClear(mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT))
+
+    _frame_fence = None  # (the fence of the last whole-frame clear)
+
+    def _throttle(self, raw):
+        """A whole-frame color clear starts a frame: keep at most one frame
+        in llvmpipe's queue behind it, as Mesa's DRI frontend does at each
+        SwapBuffers (dri_flush: a new fence, then the previous frame's
+        waited for).  A headless program has no swap: without this, a loop
+        that never reads back piles its frames into llvmpipe's scenes (each
+        holds up to 36 MB of bins, lp_scene.h LP_SCENE_MAX_SIZE; up to 64
+        of them, lp_setup_context.h MAX_SCENES), and a scene keeps its
+        blocks until it is reused (lp_setup_get_empty_scene ->
+        lp_scene_end_rasterization): RSS grew by 1 GB.  The fence flushes
+        the frame before (pipe->flush); nothing else changes."""
+        fence = raw.glFenceSync(_SYNC_GPU_COMMANDS_COMPLETE, 0)
+        previous, self._frame_fence = self._frame_fence, fence
+        if previous:
+            raw.glClientWaitSync(previous, _SYNC_FLUSH_COMMANDS_BIT, _TIMEOUT_IGNORED)
+            raw.glDeleteSync(previous)
 
     # -- drawing ----------------------------------------------------------
     def flush(self, list_draw=False):

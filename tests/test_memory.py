@@ -125,3 +125,42 @@ def test_no_growth_over_thousands_of_frames(make, backend):
         assert np.array_equal(ctx.read_array(), img)
     finally:
         ctx.release()
+
+
+def test_frames_never_read_back_stay_bounded(backend):
+    """A loop that never reads back (no glFinish, no glReadPixels): llvmpipe
+    bins each frame into its current scene until the scene holds 36 MB,
+    queues it, and starts another while the rasterizer threads lag behind
+    (up to 64 scenes, each keeping its blocks until it is reused): RSS grew
+    by ~40 MB over these 200 frames of a 32x32 sphere (1 GB over 10,000
+    frames of the gouraud benchmark).  A whole-frame color clear waits for
+    the frame before the last one (renderer.Renderer._throttle)."""
+    from fixedfunc import glu
+    ctx = fixedfunc.headless(32, 32, backend=backend)
+    try:
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        quadric = glu.gluNewQuadric()
+        name = gl.glGenLists(1)
+        gl.glNewList(name, gl.GL_COMPILE)
+        glu.gluSphere(quadric, 0.9, 64, 48)  # (~0.26 MB of llvmpipe's bins a frame)
+        gl.glEndList()
+        glu.gluDeleteQuadric(quadric)
+
+        def frame():
+            gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+            gl.glCallList(name)
+        for _ in range(10):
+            frame()
+        gl.glFinish()
+        img = ctx.read_array()
+        assert img.any(), "the scene drew nothing"
+        rss0 = _rss()
+        for _ in range(200):
+            frame()
+        rss1 = _rss()
+        assert rss1 - rss0 < 8 << 20, f"RSS grew {(rss1 - rss0) / 2**20:.1f} MiB over 200 frames"
+        assert np.array_equal(ctx.read_array(), img)
+    finally:
+        ctx.release()
