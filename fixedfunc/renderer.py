@@ -115,7 +115,7 @@ class Renderer(Driver):
         # The unfilled pass's de-indexed vertices (see StreamSource.bind).
         self.unfilled_vbo = mgl.buffer(reserve=1 << 16, dynamic=True)
         self.ibo = mgl.buffer(reserve=1 << 14, dynamic=True)
-        self.ibo_indices = None  # the read-only index list ibo holds (StreamSource.bind)
+        self.ibo_indices = None  # the read-only index list ibo holds (upload_indices)
         self.draws = 0
         self.batches = 0
         self._applied = {}
@@ -1001,6 +1001,16 @@ class Renderer(Driver):
         # Vertices outside any segment (never drawn) take a neighbour's slot.
         owner = np.maximum(np.searchsorted(firsts, np.arange(n), side="right") - 1, 0)
         return slots[owner].reshape(n, 1)
+
+    def upload_indices(self, indices):
+        """Put ``indices`` (uint32) in the stream's index buffer, unless it
+        holds that list already: a read-only list (decompose_segments'
+        cached one) is what the buffer holds until the next is written, so
+        the same strips drawn again, frame after frame, upload none."""
+        if self.ibo_indices is not indices:
+            self.ibo.orphan(indices.nbytes)
+            self.ibo.write(indices)
+            self.ibo_indices = None if indices.flags.writeable else indices
 
     def make_vao(self, program, vbo, layout, ibo, instanced=None, index_size=4):
         """A vertex array reading ``layout`` from ``vbo`` for ``program``;

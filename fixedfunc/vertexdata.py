@@ -572,13 +572,7 @@ class StreamSource:
             program.vaos[key] = vao
         if unfilled:
             return vao, n, columns.keys()
-        if renderer.ibo_indices is not indices:
-            renderer.ibo.orphan(indices.nbytes)
-            renderer.ibo.write(indices)
-            # (a read-only list, decompose_segments' cached one, is what the
-            # buffer holds until the next list is written: the same strips
-            # drawn again, frame after frame, upload none)
-            renderer.ibo_indices = None if indices.flags.writeable else indices
+        renderer.upload_indices(indices)
         return vao, len(indices), columns.keys()
 
 
