@@ -851,6 +851,63 @@ def test_depth_pixels_alpha_tested(check, copy):
     assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 30
 
 
+def _fogged_textured_depth(GL, copy):
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glClearColor(0.1, 0.2, 0.3, 1)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glDepthFunc(GL.GL_ALWAYS)
+    data = np.linspace(0.05, 0.95, 6 * 7, dtype=np.float32).reshape(6, 7)
+    GL.glWindowPos2i(1, 1)
+    GL.glDrawPixels(7, 6, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT, data)  # (copy's source)
+    texels = np.array([[[255, 0, 0, 255], [0, 255, 0, 128]],
+                       [[0, 0, 255, 64], [255, 255, 0, 255]]], np.uint8)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 2, 2, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                    texels)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_REPLACE)
+    GL.glTexCoord2f(0.75, 0.25)
+    GL.glEnable(GL.GL_FOG)
+    GL.glFogi(GL.GL_FOG_MODE, GL.GL_LINEAR)
+    GL.glFogf(GL.GL_FOG_START, -1.0)
+    GL.glFogf(GL.GL_FOG_END, 0.5)
+    GL.glFogfv(GL.GL_FOG_COLOR, [0.2, 0.9, 0.4, 1.0])
+    GL.glColor4ub(230, 153, 77, 255)  # (bytes: the frame's own)
+    for i, textured in enumerate((False, True)):
+        if textured:
+            GL.glEnable(GL.GL_TEXTURE_2D)
+        GL.glWindowPos2i(1 + 10 * i, 12)
+        if copy:
+            GL.glCopyPixels(1, 1, 7, 6, GL.GL_DEPTH)
+        else:
+            GL.glDrawPixels(7, 6, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT, data)
+    GL.glDisable(GL.GL_TEXTURE_2D)
+    GL.glDisable(GL.GL_FOG)
+    GL.glRasterPos2f(0.2, 0.2)  # (a color image beside, fogged and textured: the scene's fog
+    GL.glEnable(GL.GL_FOG)      # and texture are on for what uses them)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glDrawPixels(2, 2, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, texels)
+    GL.glDisable(GL.GL_TEXTURE_2D)
+    GL.glDisable(GL.GL_FOG)
+
+
+@pytest.mark.parametrize("copy", [False, True], ids=["draw", "copy"])
+def test_depth_pixels_neither_textured_nor_fogged(check, copy):
+    """glDrawPixels(GL_DEPTH_COMPONENT) and glCopyPixels(GL_DEPTH) under
+    fog and a texture: their fragments keep the raster color, in Mesa and
+    here (GL 2.1 section 4.3.2 would texture and fog them: README), while a
+    color image beside them is fogged and textured."""
+    expected, _ = check(lambda gl, glu: _fogged_textured_depth(gl, copy), 32, 32,
+                        off_threshold=0, max_off_fraction=0.0)
+    color = np.array([230, 153, 77], np.uint8)  # (the raster color)
+    rows = expected[::-1]  # (bottom row first, as the window positions)
+    for x in (1, 11):
+        assert np.array_equal(rows[12:18, x:x + 7, :3], np.broadcast_to(color, (6, 7, 3)))
+    assert not np.array_equal(rows[19, 19, :3], [255, 0, 0])  # (the color image: fogged)
+
+
 def _fogged_alpha_tested(GL):
     GL.glClearColor(0.1, 0.2, 0.3, 1.0)
     GL.glClear(GL.GL_COLOR_BUFFER_BIT)
