@@ -455,6 +455,16 @@ def test_draw_pixels_replaced_by_the_texture(check):
 
 
 
+def _image_and_bitmap(gl):
+    """A color image and a bitmap, drawn in the current color."""
+    gl.glColor4f(0.9, 0.6, 0.3, 1.0)
+    gl.glRasterPos2f(-0.9, -0.9)
+    img = (np.arange(9 * 6 * 4, dtype=np.uint32) * 7 % 256).astype(np.uint8)
+    gl.glDrawPixels(9, 6, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    gl.glRasterPos2f(0.1, 0.1)
+    gl.glBitmap(8, 4, 0, 0, 0, 0, bytes([0xA5, 0x3C, 0xFF, 0x81]))
+
+
 def test_draw_pixels_and_bitmap_where_no_unit_samples(check):
     """GL_DECAL of a GL_LUMINANCE_ALPHA texture leaves the fragment's color
     as it is (GL 2.1 table 3.21 has no entry: Mesa's texenv passes it), so
@@ -470,12 +480,7 @@ def test_draw_pixels_and_bitmap_where_no_unit_samples(check):
                         gl.GL_UNSIGNED_BYTE, np.arange(12, dtype=np.uint8) * 20)
         gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_DECAL)
         gl.glEnable(gl.GL_TEXTURE_2D)
-        gl.glColor4f(0.9, 0.6, 0.3, 1.0)
-        gl.glRasterPos2f(-0.9, -0.9)
-        img = (np.arange(9 * 6 * 4, dtype=np.uint32) * 7 % 256).astype(np.uint8)
-        gl.glDrawPixels(9, 6, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
-        gl.glRasterPos2f(0.1, 0.1)
-        gl.glBitmap(8, 4, 0, 0, 0, 0, bytes([0xA5, 0x3C, 0xFF, 0x81]))
+        _image_and_bitmap(gl)
     check(scene, 32, 32)
 
 
@@ -500,12 +505,7 @@ def test_draw_pixels_and_bitmap_env_color_of_the_first_unit_only(check):
         gl.glEnable(gl.GL_TEXTURE_2D)
         gl.glActiveTexture(gl.GL_TEXTURE0)
         gl.glTexCoord2f(0.75, 0.25)
-        gl.glColor4f(0.9, 0.6, 0.3, 1.0)
-        gl.glRasterPos2f(-0.9, -0.9)
-        img = (np.arange(9 * 6 * 4, dtype=np.uint32) * 7 % 256).astype(np.uint8)
-        gl.glDrawPixels(9, 6, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
-        gl.glRasterPos2f(0.1, 0.1)
-        gl.glBitmap(8, 4, 0, 0, 0, 0, bytes([0xA5, 0x3C, 0xFF, 0x81]))
+        _image_and_bitmap(gl)
     check(scene, 32, 32)
 
 def _textured_other_units(GL):
