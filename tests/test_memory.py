@@ -120,13 +120,7 @@ def test_no_growth_over_thousands_of_frames(make, backend):
         grown = {k: (sizes0.get(k), n) for k, n in sizes1.items()
                  if n > sizes0.get(k, 0) + 4 and k != "asm.stream"}
         assert not grown, grown
-        # (the stream and the containers above are bounded exactly; the
-        # resident set is a backstop against leaks of megabytes, llvmpipe's
-        # 36 MB scenes among them: a block of ~1 MB that numpy 2.4 replaces
-        # every few tens of thousands of __array_interface__ reads, or one of
-        # Mesa's, landing on fresh pages once moves it by ~1 MB, depending on
-        # what the process did before: 0.88 MB after test_interop's imports)
-        assert rss1 - rss0 < 4 << 20, f"RSS grew {(rss1 - rss0) / 1e6:.2f} MB over {FRAMES} frames"
+        assert rss1 - rss0 < 1 << 19, f"RSS grew {(rss1 - rss0) / 1e6:.2f} MB over {FRAMES} frames"
         # (the frame still drawn: the same image as after the warm-up)
         assert np.array_equal(ctx.read_array(), img)
     finally:
