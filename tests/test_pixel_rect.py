@@ -809,7 +809,9 @@ def test_draw_and_copy_depth_pixels(check):
     assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 100
 
 
-def _alpha_tested_depth(GL, copy=False):
+def _depth_image(GL):
+    """A cleared frame, the depth test passing all, and a 7x6 depth image
+    at (1, 1) (a copy's source): the image, (7, 6) GLfloat depths."""
     GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
     GL.glClearColor(0.1, 0.2, 0.3, 1)
     GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
@@ -818,6 +820,11 @@ def _alpha_tested_depth(GL, copy=False):
     data = np.linspace(0.05, 0.95, 6 * 7, dtype=np.float32).reshape(6, 7)
     GL.glWindowPos2i(1, 1)
     GL.glDrawPixels(7, 6, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT, data)  # (copy's source)
+    return data
+
+
+def _alpha_tested_depth(GL, copy=False):
+    data = _depth_image(GL)
     GL.glColor4f(0.9, 0.6, 0.3, 0.7)  # (alpha 178.5 of 255: 178, as the references)
     GL.glEnable(GL.GL_ALPHA_TEST)
     for i, (func, ref) in enumerate((("GL_GEQUAL", 1.124), ("GL_LESS", 0.8), ("GL_GREATER", 0.7),
@@ -852,14 +859,7 @@ def test_depth_pixels_alpha_tested(check, copy):
 
 
 def _fogged_textured_depth(GL, copy):
-    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
-    GL.glClearColor(0.1, 0.2, 0.3, 1)
-    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
-    GL.glEnable(GL.GL_DEPTH_TEST)
-    GL.glDepthFunc(GL.GL_ALWAYS)
-    data = np.linspace(0.05, 0.95, 6 * 7, dtype=np.float32).reshape(6, 7)
-    GL.glWindowPos2i(1, 1)
-    GL.glDrawPixels(7, 6, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT, data)  # (copy's source)
+    data = _depth_image(GL)
     texels = np.array([[[255, 0, 0, 255], [0, 255, 0, 128]],
                        [[0, 0, 255, 64], [255, 255, 0, 255]]], np.uint8)
     GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
