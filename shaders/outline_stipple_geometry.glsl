@@ -76,11 +76,13 @@ vec4 ff_os_pre(vec4 v) {
 void ff_os_vertex(float t) {
     vec4 win = ff_lerp_v(t, ff_e_win[0], ff_e_win[1]);
     float zn = u_depth_xform.y - u_depth_xform.x, zf = u_depth_xform.y + u_depth_xform.x;
-    float w = ff_w_for_rhw(win.w);
-    gl_Position = vec4(ff_c_for_window(win.x, w, u_stipple_xform.x, u_stipple_xform.y),
-                       ff_c_for_window(win.y, w, u_stipple_xform.z, u_stipple_xform.w),
-                       ff_c_for_window(clamp(win.z, min(zn, zf), max(zn, zf)), w,
-                                          u_depth_xform.x, u_depth_xform.y), w);
+#if defined(FF_MANUAL_PERSPECTIVE) && !defined(FF_LINE_RECTANGULAR)
+    bool any_w = true;   // (the position's 1/w unused: ff_clip_for_window)
+#else
+    bool any_w = false;
+#endif
+    gl_Position = ff_clip_for_window(vec3(win.xy, clamp(win.z, min(zn, zf), max(zn, zf))), win.w,
+                                     u_stipple_xform, any_w);
 #ifdef FF_MANUAL_PERSPECTIVE
     ff_os_rhw = win.w;
     ff_out.rhw = win.w;

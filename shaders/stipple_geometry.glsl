@@ -153,7 +153,11 @@ void ff_stipple_vertex(float t) {
     // (the w core GL divides by: one whose 1/w is the piece's where there
     // is one, which the smooth lines' coverage interpolates with; the
     // values themselves are divided by the piece's own 1/w, ff_pre)
-    float w = ff_w_for_rhw(rhw);
+#if defined(FF_MANUAL_PERSPECTIVE) && !defined(FF_LINE_RECTANGULAR)
+    bool any_w = true;   // (the position's 1/w unused: ff_clip_for_window)
+#else
+    bool any_w = false;
+#endif
 #ifdef FF_MANUAL_PERSPECTIVE
     ff_piece_rhw = rhw;
     ff_out.rhw = rhw;
@@ -163,9 +167,7 @@ void ff_stipple_vertex(float t) {
     // to the depth range, as llvmpipe clamps each fragment's)
     float zn = u_depth_xform.y - u_depth_xform.x, zf = u_depth_xform.y + u_depth_xform.x;
     win.z = clamp(win.z, min(zn, zf), max(zn, zf));
-    gl_Position = vec4(ff_c_for_window(win.x, w, u_stipple_xform.x, u_stipple_xform.y),
-                       ff_c_for_window(win.y, w, u_stipple_xform.z, u_stipple_xform.w),
-                       ff_c_for_window(win.z, w, u_depth_xform.x, u_depth_xform.y), w);
+    gl_Position = ff_clip_for_window(win, rhw, u_stipple_xform, any_w);
 #ifdef FF_FLAT
     ff_out.color = ff_in[c].color;
     ff_out.secondary = ff_in[c].secondary;

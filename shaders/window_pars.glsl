@@ -164,6 +164,50 @@ float ff_w_for_rhw(float rhw) {
     return w;
 }
 
+// Whether the C viewport transform maps clip coordinate ``c`` (clip w
+// ``w``) exactly onto ``win``.
+bool ff_c_reaches(float c, float w, float s, float t, float win) {
+    FF_EXACT float inv_w = 1.0 / w;
+    FF_EXACT float m = c * inv_w;
+    FF_EXACT float ms = m * s;
+    FF_EXACT float v = ms + t;
+    return v == win;
+}
+
+// A clip position the C viewport transform maps exactly onto ``win``
+// (x and y under ``xy`` = scale x, translate x, scale y, translate y; z
+// under u_depth_xform), its w one whose reciprocal is ``rhw``.  For a
+// given 1/w some window positions have no preimage (c * (1/w) skips
+// values where it drops a binade), and a piece's ends a few ulps off move
+// the rasterizer's interpolation of its depth and 1/w by as many: the w's
+// a few ulps on either side are tried in turn until one reaches all three
+// coordinates.  Only with ``any_w``: where no one looks at the position's
+// own 1/w (the fragment stage divides by the ``rhw`` varying; the smooth
+// lines' coverage interpolates with the position's w, so they keep it).
+vec4 ff_clip_for_window(vec3 win, float rhw, vec4 xy, bool any_w) {
+    float w0 = ff_w_for_rhw(rhw);
+    vec4 first = vec4(0.0);
+    float up = w0, down = w0;
+    for (int k = 0; k < 33; ++k) {
+        float w = k == 0 ? w0 : (k & 1) != 0 ? (up = ff_step_ulp(up, true))
+                                             : (down = ff_step_ulp(down, false));
+        if (k > 0 && !any_w) {
+            FF_EXACT float r = 1.0 / w;
+            if (r != rhw)
+                continue;
+        }
+        vec4 c = vec4(ff_c_for_window(win.x, w, xy.x, xy.y), ff_c_for_window(win.y, w, xy.z, xy.w),
+                      ff_c_for_window(win.z, w, u_depth_xform.x, u_depth_xform.y), w);
+        if (k == 0)
+            first = c;
+        if (ff_not_finite(w) || (ff_c_reaches(c.x, w, xy.x, xy.y, win.x)
+                                 && ff_c_reaches(c.y, w, xy.z, xy.w, win.y)
+                                 && ff_c_reaches(c.z, w, u_depth_xform.x, u_depth_xform.y, win.z)))
+            return c;
+    }
+    return first;
+}
+
 // generate_clipmask's six volume planes (draw_cliptest_tmp.h): bit i set
 // when the clip position is outside plane i (the user planes follow from
 // bit 6: clip_pars.glsl), for the geometry stages that clip as Mesa does.

@@ -231,14 +231,15 @@ def test_line_stipple_flat_perspective_depth(check):
                 gl.glVertex3f(0.9 * np.cos(a), 0.9 * np.sin(a), 0.3 * np.sin(3 * a))
             gl.glEnd()
     # A channel constant along the line at a half 8-bit level (0.5) takes
-    # its last bit from the pieces' 1/w, which no core w always has: the
-    # fragment stage divides by it itself (FF_MANUAL_PERSPECTIVE), which
-    # matches Mesa on all but one pixel of the smooth loop (127 where Mesa
-    # has 128; not traced yet).  Coverage, depth and the flat loop are exact.
-    why = "one pixel of the smooth loop rounds to 127 where Mesa has 128 (1/w, not traced)"
-    expected, _ = check(scene, 64, 64, tol=1, why=why)
+    # its last bit from the pieces' 1/w (the fragment stage divides by it
+    # itself: FF_MANUAL_PERSPECTIVE).  One piece of the smooth loop has an
+    # end whose window y no clip y reaches through core GL's viewport
+    # transform under the w of its own 1/w (c * (1/w) skips values): that
+    # end an ulp off moved the piece's interpolated 1/w and depth by ulps,
+    # and its green from 128 to Mesa's 127.  A w a few ulps away reaches it
+    # (window_pars.glsl ff_clip_for_window): exact.
+    expected, _ = check(scene, 64, 64)
     _not_uniform(expected)
-    check(scene, 64, 64, max_off_fraction=1.5 / (64 * 64), why=why)
 
 
 @pytest.mark.parametrize("smooth", [False, True])
