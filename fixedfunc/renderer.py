@@ -31,7 +31,7 @@ from .immediate import TEXCOORD_COLUMNS as _TEXCOORD_COLUMNS
 from .matrix import DIRTY as _MATRIX_DIRTY, MATRIX_IDENTITY
 from .texture import TEXTURE_SLOTS, TexturingKey
 from .texture_program import needs_eye as _texgen_needs_eye, reads_primary as _texenv_reads_primary
-from .vertexdata import StreamSource, facing_runs
+from .vertexdata import STRIPS_DIRECT, StreamSource, facing_runs
 from .constants import (
     GL_BACK, GL_BLEND, GL_CCW, GL_COLOR_BUFFER_BIT, GL_COLOR_MATERIAL, GL_COLOR_SUM,
     GL_CULL_FACE, GL_DEPTH_BUFFER_BIT, GL_DEPTH_TEST, GL_FILL, GL_FRONT, GL_FRONT_AND_BACK,
@@ -888,7 +888,12 @@ class Renderer(Driver):
                 or key.color_sum == colorsum.VARYING
                 or (key.lighting is not None and (key.lighting.separate_specular
                                                   or s.caps[GL_COLOR_SUM]))))
-        provoking_last = bool(flat or not filled or rasterization.uses_pipeline(s, cls))
+        if not filled:
+            provoking_last = True
+        elif flat:  # (quad strips split as unflat on the direct path: vertexdata.py)
+            provoking_last = True if rasterization.uses_pipeline(s, cls) else STRIPS_DIRECT
+        else:
+            provoking_last = rasterization.uses_pipeline(s, cls)
         clip.prepare(self, key, slots)  # (the user planes' clip test too: clip.py)
         indices, edges = source.indices(provoking_last, slots)
         if indices is None:

@@ -63,6 +63,36 @@ INDEXED_CHUNK = 1024
 _QUAD_MODES = frozenset((GL_QUADS, GL_QUAD_STRIP))
 
 
+#: The ``provoking_last`` of a flat, filled draw on llvmpipe's direct path:
+#: GL_QUADS split provoking-last (lp_setup_vbuf.c, with constant inputs),
+#: quad strips as under smooth shading, (1, 2, 4) then (3, 1, 4), unless
+#: the clip test sends the chunk down the pipeline: both orders end each
+#: triangle with the provoking vertex, and which half of a quad is drawn
+#: last shows where texture coordinates are interpolated over a strip that
+#: overlaps itself.  Truthy: every other consumer takes it as True.
+STRIPS_DIRECT = 2
+
+
+def strips_direct_splits(segments, splits):
+    """STRIPS_DIRECT's splits from mesa_quad_splits' (None: none clipped):
+    a quad strip's as decided (the direct split where undecided), None for
+    every other segment (provoking-last)."""
+    out = []
+    for i, segment in enumerate(segments):
+        split = None
+        if segment[0] == GL_QUAD_STRIP:
+            split = False if splits is None or splits[i] is None else splits[i]
+        out.append(split)
+    return out
+
+
+def has_quad_strips(segments):
+    for segment in segments:
+        if segment[0] == GL_QUAD_STRIP:
+            return True
+    return False
+
+
 def needs_clip_test(segments, indexed):
     """Whether a smooth, filled draw of ``segments`` has quads whose split
     depends on the clip test."""
@@ -495,18 +525,22 @@ class StreamSource:
         """(indices, edges) for the split in force; ``slots`` holds the
         (modelviews, projections) of the matrix slots the draw uses, for the
         clip test that decides a smooth quad's split."""
+        if provoking_last == STRIPS_DIRECT and not has_quad_strips(self.segments):
+            provoking_last = True
         if provoking_last not in self._decomposed:
             indexed = self.quads_split_last
             splits = None
-            if not provoking_last and slots is not None \
+            if provoking_last is not True and slots is not None \
                     and needs_clip_test(self.segments, indexed):
                 outside = self._outside(slots)
                 if outside is not None and outside.any():
                     splits = mesa_quad_splits(self.segments, self.segment_slots, outside,
                                               indexed, self._segment_table(),
                                               self.segment_draws)
+            if provoking_last == STRIPS_DIRECT:
+                splits = strips_direct_splits(self.segments, splits)
             self._decomposed[provoking_last] = decompose_segments(
-                self.segments, provoking_last, splits, indexed)
+                self.segments, bool(provoking_last), splits, indexed)
         return self._decomposed[provoking_last]
 
     def _outside(self, slots):
@@ -809,18 +843,25 @@ class StaticSource:
         return mesa_quad_splits(self.segments, None, outside, indexed=True)
 
     def indices(self, provoking_last, slots=None):
+        if provoking_last == STRIPS_DIRECT and not self._strips:
+            provoking_last = True
         key = provoking_last
         splits = None
-        if not provoking_last and self._strips and slots is not None:
-            splits = self._strip_splits(slots)
+        if provoking_last is not True and self._strips:
+            if slots is not None:
+                splits = self._strip_splits(slots)
+            if provoking_last == STRIPS_DIRECT:
+                splits = strips_direct_splits(self.segments, splits)
             if splits is not None:
                 key = tuple(None if v is None else v if isinstance(v, bool) else v.tobytes()
                             for v in splits)
+                if provoking_last == STRIPS_DIRECT:
+                    key = (STRIPS_DIRECT,) + key
         entry = self._indices.get(key)
         if entry is None:
             if not isinstance(key, bool) and len(self._indices) >= self.MAX_PATTERNS + 2:
                 self._forget_patterns()
-            indices, edges = decompose_segments(self.segments, provoking_last, splits,
+            indices, edges = decompose_segments(self.segments, bool(provoking_last), splits,
                                                 self.quads_split_last)
             ibo = self.mgl.buffer(indices.tobytes()) if indices is not None else None
             entry = self._indices[key] = (indices, edges, ibo)

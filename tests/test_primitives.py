@@ -826,6 +826,57 @@ def test_quad_strip_triangle_order_unclipped(backend, how, seed):
     check_exact(scene, backend, f"strip-order-{how}-{seed}")
 
 
+@pytest.mark.parametrize("clipped", [False, True])
+@pytest.mark.parametrize("how", ["immediate", "list", "arrays"])
+def test_flat_quad_strip_triangle_order(backend, how, clipped):
+    """Under GL_FLAT too llvmpipe's direct path draws a quad strip's quad as
+    (1, 2, 4) then (3, 1, 4) (lp_setup_vbuf.c: both end with the provoking
+    vertex 4), the pipeline's order reversed (taken when a vertex is outside
+    the clip volume): flat colours are one per quad, but texture coordinates
+    are interpolated, and where a strip overlaps itself the texels of the
+    half drawn last show."""
+    import numpy as np
+    rng = np.random.default_rng(7)
+    verts = rng.uniform(-0.95, 0.95, (12, 4)).astype(np.float32)
+    verts[:, 2], verts[:, 3] = 0.0, 1.0
+    if clipped:  # (one quad more, half outside)
+        verts = np.vstack([verts, [(0.5, 0.9, 0, 1), (1.4, 0.5, 0, 1)]]).astype(np.float32)
+    colours = rng.uniform(0.5, 1, (14, 3)).astype(np.float32)
+    coords = rng.uniform(0, 1, (14, 2)).astype(np.float32)
+    texels = rng.integers(0, 256, (4, 4, 3), dtype=np.uint8)
+
+    def scene(gl, glu):
+        gl.glShadeModel(gl.GL_FLAT)
+        tex = gl.glGenTextures(1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 4, 4, 0, gl.GL_RGB,
+                        gl.GL_UNSIGNED_BYTE, texels)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        if how == "arrays":
+            gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+            gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+            gl.glEnableClientState(gl.GL_TEXTURE_COORD_ARRAY)
+            gl.glVertexPointer(4, gl.GL_FLOAT, 0, verts)
+            gl.glColorPointer(3, gl.GL_FLOAT, 0, colours)
+            gl.glTexCoordPointer(2, gl.GL_FLOAT, 0, coords)
+            gl.glDrawArrays(gl.GL_QUAD_STRIP, 0, len(verts))
+            return
+        if how == "list":
+            gl.glNewList(1, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_QUAD_STRIP)
+        for c, t, v in zip(colours, coords, verts):
+            gl.glColor3f(*c)
+            gl.glTexCoord2f(*t)
+            gl.glVertex4f(*v)
+        gl.glEnd()
+        if how == "list":
+            gl.glEndList()
+            gl.glCallList(1)
+    check_exact(scene, backend, f"flat-strip-order-{how}", 48, 48)
+
+
 # -- where a legacy point lands, to the pixel ----------------------------------
 #
 # llvmpipe places a non-sprite point from its window position in 1/256 pixel
