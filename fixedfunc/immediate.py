@@ -19,6 +19,7 @@ issued under (see renderer.py), and the vertex stage picks its matrix by slot.
 """
 from array import array
 from functools import lru_cache
+from itertools import chain
 from struct import Struct
 
 import numpy as np
@@ -128,6 +129,24 @@ def _texcoord_current(fmt):
 # sync_format fast-forwards a run of segments that cannot change the format
 # (tests turn it off to compare with the segment-by-segment model).
 STEADY_RUNS = True
+# sync_format reads a stream of one repeating record unit (glNormal +
+# glVertex, ...) by arithmetic on its segments' bounds (tests turn it off to
+# compare with the general path, which reads every record's tag).
+PERIODIC_STREAMS = True
+
+
+def _periodic(tags):
+    """(k, the unit's tags) when ``tags`` (float32, contiguous) are one unit
+    of k records repeated, the unit ending in its only vertex record
+    (glNormal + glVertex: k = 2), more than twice over; else None."""
+    n = len(tags)
+    head = tags[:8].tolist()
+    if VERTEX not in head:
+        return None
+    k = head.index(VERTEX) + 1
+    if n % k or n // k <= 2 or not (tags[k:] == tags[:-k]).all():
+        return None
+    return k, head[:k]
 
 
 def _copied(mode, n):
@@ -228,6 +247,14 @@ def _newest_before(tag, vertex_at, t, even=False):
 
 
 _NO_RECORDS = np.zeros(0, np.intp)
+
+
+def _constant_rows(rec, seed, n):
+    """``np.broadcast_to(rec[seed, 1:], (n, RECORD - 1))``: record ``seed``'s
+    values as n rows, a read-only view of stride 0 (made directly: ~10x
+    cheaper than broadcast_to)."""
+    return np.ndarray((n, RECORD - 1), STREAM_DTYPE, rec, rec.strides[0] * seed + rec.strides[1],
+                      (0, rec.strides[1]))
 
 
 def _vertex_records(is_vertex):
@@ -566,15 +593,10 @@ class Assembler:
             return self._sync_gap(nrec)  # (between list calls: a few records, no numpy)
         a = self._fmt_record
         if tags is None:
-            tags = np.frombuffer(self.stream, STREAM_DTYPE)[a * RECORD::RECORD]
+            tags = np.ascontiguousarray(
+                np.frombuffer(self.stream, STREAM_DTYPE)[a * RECORD::RECORD])
         else:
             tags = tags[a:]  # (contiguous: cheaper to convert than the stream's every fifth)
-        tags = tags.astype(np.int64)
-        # (with a trailing 0 beyond them, for the reduceat below)
-        padded = np.empty(len(tags) + 1, np.int64)
-        padded[-1] = 0
-        bits = np.left_shift(1, tags, out=padded[:-1])
-        del tags
         stream = self.stream
         carried = self._color_before
         colors = None  # (the color records' offsets from a, found when first asked)
@@ -584,7 +606,7 @@ class Assembler:
             nonlocal colors
             if colors is None:
                 # (most batches have no glColor: the intervals' bits show it)
-                colors = np.flatnonzero(bits == 2) if int(ored_all) & 2 else _NO_RECORDS
+                colors = np.flatnonzero(tags == COLOR) if int(ored_all) & 2 else _NO_RECORDS
             i = int(np.searchsorted(colors, record - a)) - 1
             if i < 0:
                 return carried
@@ -592,7 +614,6 @@ class Assembler:
             return tuple(stream[o + 1:o + RECORD])
         mat = self.material_color
         mats = self.segment_material
-        is_vertex = bits == 1
         # Interval bounds: the gap before each segment, the segment, ..., the last gap.
         m = len(segments) - k0
         starts = np.empty(2 * m + 2, np.intp)
@@ -601,18 +622,42 @@ class Assembler:
         ends = starts[1:]
         starts = starts[:-1]
         bounds = (starts + a).tolist()
-        if len(bits):
-            # (a trailing 0, so that an interval that ends at the end of the
-            # stream reduces all of its records: clipping its start to the
-            # last record dropped the one before it, a glEnd's last vertex)
+        periodic = _periodic(tags) if PERIODIC_STREAMS and len(tags) else None
+        if periodic is not None:
+            k, unit = periodic
+            lengths = ends - starts
+            if ((lengths > 0) & (lengths < k)).any():
+                periodic = None  # (an interval shorter than the unit: read as any stream)
+        if periodic is not None:
+            # The general path's values, by arithmetic: an interval of k
+            # records or more holds every tag of the unit (its bits: ored),
+            # the vertices are the unit's last records (counts: those in
+            # [s, e), the multiples of k in [s + 1, e]).
+            ored_all = 0
+            for t in unit:
+                ored_all |= 1 << int(t)
+            ored = np.where(lengths > 0, ored_all, 0)
+            vertex_at, even = np.arange(k - 1, len(tags), k), True
+            counts = ends // k - starts // k
+            self._synced = (a, nrec, ored_all, vertex_at, even, unit)
+        elif len(tags):
+            # (with a trailing 0 beyond them, for the reduceat below: so that
+            # an interval that ends at the end of the stream reduces all of its
+            # records: clipping its start to the last record dropped the one
+            # before it, a glEnd's last vertex)
+            padded = np.empty(len(tags) + 1, np.int64)
+            padded[-1] = 0
+            bits = np.left_shift(1, tags.astype(np.int64), out=padded[:-1])
             ored = np.bitwise_or.reduceat(padded, starts)
             ored[starts == ends] = 0
-            ored_all = np.bitwise_or.reduce(ored)  # (every record's bits, from a on)
-            vertex_at, even = _vertex_records(is_vertex)  # (cheaper than a cumulative sum)
+            ored_all = int(np.bitwise_or.reduce(ored))  # (every record's bits, from a on)
+            vertex_at, even = _vertex_records(bits == 1)  # (cheaper than a cumulative sum)
+            del bits, padded
             counts = np.searchsorted(vertex_at, ends) - np.searchsorted(vertex_at, starts)
             # (for build, which draws these records next: their tags' bits
-            # and vertices, from record a on, and whether those are evenly spaced)
-            self._synced = (a, nrec, bits, vertex_at, even)
+            # ORed, their vertices, from record a on, whether those are evenly
+            # spaced, and the repeating unit if any)
+            self._synced = (a, nrec, ored_all, vertex_at, even, None)
         else:
             ored = counts = np.zeros(len(starts), np.int64)
             ored_all = 0
@@ -753,8 +798,11 @@ class Assembler:
         record, slot): made once for sync_format and build.  (Segments are
         only appended between resets: a table as long is theirs.)"""
         table = self._table
-        if table is None or len(table) != len(self.segments):
-            table = self._table = np.array(self.segments, np.intp).reshape(-1, 4)
+        segments = self.segments
+        if table is None or len(table) != len(segments):
+            # (np.array(segments, np.intp).reshape(-1, 4), from the flat ints: ~2x cheaper)
+            table = self._table = np.fromiter(chain.from_iterable(segments), np.intp,
+                                              4 * len(segments)).reshape(-1, 4)
         return table
 
     # -- draw time ------------------------------------------------------
@@ -779,13 +827,13 @@ class Assembler:
         head = tag[:seeds].astype(np.int64).tolist()
         if synced is not None and synced[:2] == (seeds, len(rec)) and VERTEX not in head:
             # The format model has just read the records after the seeds.
-            after_seeds = int(np.bitwise_or.reduce(synced[2]))
-            vertex_at, even = synced[3] + seeds, synced[4]
+            after_seeds, vertex_at, even, unit = synced[2], synced[3] + seeds, synced[4], synced[5]
         else:
             bits = np.left_shift(1, tag.astype(np.int64))
             after_seeds = int(np.bitwise_or.reduce(bits[seeds:]))
             del bits
             vertex_at, even = _vertex_records(tag == VERTEX)
+            unit = None
         present = after_seeds
         for t in head:
             present |= 1 << t
@@ -796,11 +844,18 @@ class Assembler:
             if not after_seeds >> int(t) & 1 and tag[seed] == t:
                 # constant over the batch (often: colors, texcoords)
                 self._newest[t] = stream[RECORD * seed:RECORD * seed + RECORD]
-                attributes[t] = np.broadcast_to(rec[seed, 1:], (n, RECORD - 1))
+                attributes[t] = _constant_rows(rec, seed, n)
                 continue
             last = self.newest(t)
             self._newest[t] = stream[last:last + RECORD]
-            at, shifted = _newest_before(tag, vertex_at, t, even)
+            d = unit[::-1].index(t) if unit is not None and t in unit else 4
+            if d <= 3:
+                # A repeating unit whose newest record of t is d records before
+                # its vertex: what _newest_before finds by the tags, there.
+                at = range(int(vertex_at[0]) - d, int(vertex_at[-1]) - d + 1, len(unit))
+                shifted = True
+            else:
+                at, shifted = _newest_before(tag, vertex_at, t, even)
             attributes[t] = _rows(rec, at, even and shifted)
 
         def per_vertex(record_tag, start):

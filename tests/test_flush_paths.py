@@ -97,6 +97,65 @@ def test_format_model_steady_runs_equal_the_segment_by_segment_model(monkeypatch
         assert models[0] == models[1], seed
 
 
+_UNITS = ("v", "nv", "cv", "cnv", "ncv", "tnv", "nnv", "cntsv", "nctnsnv")
+
+
+def _periodic_stream(rng, asm):
+    """glBegin/glEnd pairs of one repeating record unit (glNormal + glVertex,
+    ...; sync_format's arithmetic path), now and then broken: a pair that
+    ends inside a unit, records or whole units between pairs, empty pairs."""
+    pack = immediate.pack_record
+    tags = {"v": immediate.VERTEX, "n": immediate.NORMAL, "c": immediate.COLOR,
+            "t": immediate.TEXCOORD, "s": immediate.SECONDARY}
+    unit = rng.choice(_UNITS)
+    for _ in range(rng.randint(1, 12)):
+        if rng.random() < 0.05:
+            asm.stream.frombytes(pack(tags[rng.choice("nc")], 0.5, 0.25, 0.0, 1.0))
+        if rng.random() < 0.05:  # (a whole unit between pairs: a vertex outside them)
+            for t in unit:
+                asm.stream.frombytes(pack(tags[t], rng.random(), 0.0, 0.0, 1.0))
+        if rng.random() < 0.1:
+            asm.mesa_flush()
+        asm.begin(rng.choice((GL_QUAD_STRIP, GL_TRIANGLES, GL_QUADS)), 0,
+                  rng.choice((0, 0, 0, 0, 1, 2, 3)))
+        for _ in range(rng.choice((0, 1, 2, 3, 5, 8, 40))):
+            for t in unit:
+                asm.stream.frombytes(pack(tags[t], rng.random(), rng.random(), 0.0, 1.0))
+        if rng.random() < 0.05:
+            asm.stream.frombytes(pack(tags[unit[0]], 0.5, 0.0, 0.0, 1.0))
+        asm.end()
+
+
+def _built(asm):
+    batch = asm.build()
+    return (_model(asm)[:-2] + (batch.segments, batch.positions.tobytes(),
+            {t: (a.tobytes(), a.strides[0] == 0) for t, a in batch.attributes.items()},
+            None if batch.secondary is None else batch.secondary.tobytes()))
+
+
+def test_periodic_streams_equal_the_general_path(monkeypatch):
+    """sync_format's and build's arithmetic for a stream of one repeating
+    record unit give what reading every record's tag gives."""
+    taken = 0
+    for seed in range(300):
+        results = []
+        for periodic in (True, False):
+            monkeypatch.setattr(immediate, "PERIODIC_STREAMS", periodic)
+            rng = random.Random(seed)
+            asm = immediate.Assembler()
+            out = []
+            for _ in range(2):  # (the second stream starts from the first's format)
+                _periodic_stream(rng, asm)
+                if periodic:
+                    tags = np.frombuffer(asm.stream, immediate.STREAM_DTYPE)[3 * 5::5].copy()
+                    taken += immediate._periodic(tags) is not None
+                out.append(_built(asm))
+                asm.reset()
+            results.append(out)
+        assert results[0] == results[1], seed
+    assert taken > 200  # (the arithmetic path answers most of them)
+
+
 def test_interleave_rows_at_once_equal_column_copies():
     rng = np.random.default_rng(5)
     rec = rng.random((41, 5)).astype(np.float32)
