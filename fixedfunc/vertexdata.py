@@ -815,6 +815,16 @@ class StaticSource:
             pick = ((np.arange(16)[:, None] >> np.arange(4)) & 1).astype(bool)  # (16, 4)
             self._corners = np.where(pick[None], hi[:, None, :], lo[:, None, :]).reshape(-1, 4)
 
+    @property
+    def edge_flag_culls(self):
+        """A false current edge flag culls the faces drawn unfilled whole, as
+        for an immediate-mode batch (Renderer.draw): Mesa's list holds no
+        edge flag of its own (vbo_save_draw.c: the node's enabled attribs
+        decide _PerVertexEdgeFlagsEnabled), so st's edgeflag_culls_prims
+        applies, the clipper's edges along a user plane going too (fuzz seed
+        91060).  Not with the edge flag array compiled in."""
+        return self.edge_flag == 0.0 and self.vertex_edge_flags is None
+
     def _strip_splits(self, slots):
         """mesa_quad_splits for this call's matrices, or None when no quad
         strip crosses the clip volume.  Lists are called with the same

@@ -729,37 +729,52 @@ def test_depth_of_a_polygon_cut_only_by_a_user_plane(backend, projective):
 
 
 @pytest.mark.parametrize("mode", ["GL_POINT", "GL_LINE"])
-@pytest.mark.parametrize("inside", [False, True], ids=["current", "per_vertex"])
-def test_false_edge_flag_and_a_user_plane(backend, mode, inside):
+@pytest.mark.parametrize("how", ["current", "per_vertex", "list", "list_flag_array"])
+def test_false_edge_flag_and_a_user_plane(backend, mode, how):
     """A triangle drawn unfilled with its edge flags false, cut by a user
     plane: the clipper's vertex where an edge leaves the plane starts an
     edge along it, drawn (a point, a line) when the flag is per vertex (set
-    inside glBegin/glEnd); a false flag that is only the current value
-    culls the unfilled faces whole in Mesa (st edgeflag_culls_prims), the
-    clipper's edge with them (fuzz seed 6139).  A filled quad in a corner
-    keeps the frame from being blank."""
+    inside glBegin/glEnd, or by an edge flag array compiled into a list); a
+    false flag that is only the current value culls the unfilled faces
+    whole in Mesa (st edgeflag_culls_prims), the clipper's edge with them
+    (fuzz seed 6139), for a display list's triangle too (its vertex store
+    holds no edge flag: fuzz seed 91060).  A filled quad in a corner keeps
+    the frame from being blank."""
     def scene(gl, glu, cut=True):
         gl.glBegin(gl.GL_QUADS)
         for x, y in ((-1.0, -1.0), (-0.6, -1.0), (-0.6, -0.6), (-1.0, -0.6)):
             gl.glVertex2f(x, y)
         gl.glEnd()
         gl.glPolygonMode(gl.GL_FRONT, getattr(gl, mode))
-        if not inside:
+        if how != "per_vertex":
             gl.glEdgeFlag(0)
         gl.glClipPlane(gl.GL_CLIP_PLANE4, [-0.172, 0.508, 0.043, -0.115])
         if cut:
             gl.glEnable(gl.GL_CLIP_PLANE4)
-        gl.glBegin(gl.GL_TRIANGLES)
-        if inside:
-            gl.glEdgeFlag(0)
-        gl.glVertex3f(-0.084, -0.515, 0.536)
-        gl.glVertex3f(0.247, 0.55, -0.033)
-        gl.glVertex3f(-0.097, -0.059, -0.257)
-        gl.glEnd()
+        corners = [(-0.084, -0.515, 0.536), (0.247, 0.55, -0.033), (-0.097, -0.059, -0.257)]
+        if how.startswith("list"):
+            gl.glNewList(1, gl.GL_COMPILE)
+        if how == "list_flag_array":
+            gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+            gl.glEnableClientState(gl.GL_EDGE_FLAG_ARRAY)
+            gl.glVertexPointer(3, gl.GL_FLOAT, 0, np.array(corners, np.float32))
+            gl.glEdgeFlagPointer(0, np.zeros(3, np.uint8))
+            gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+        else:
+            gl.glBegin(gl.GL_TRIANGLES)
+            if how == "per_vertex":
+                gl.glEdgeFlag(0)
+            for corner in corners:
+                gl.glVertex3f(*corner)
+            gl.glEnd()
+        if how.startswith("list"):
+            gl.glEndList()
+            gl.glCallList(1)
     expected = testing.render_mesa(scene, 48, 48)
     corner = testing.render_mesa(lambda gl, glu: scene(gl, glu, False), 48, 48)
-    assert (expected != corner).any() == inside, "the clipper's edge is drawn where expected"
+    drawn = how in ("per_vertex", "list_flag_array")
+    assert (expected != corner).any() == drawn, "the clipper's edge is drawn where expected"
     assert expected.any(), "Mesa's frame is blank"
     actual = testing.render_fixedfunc(scene, 48, 48, backend)
-    testing.assert_images_match(expected, actual, f"edge-flag-{mode}-{inside}-{backend}",
+    testing.assert_images_match(expected, actual, f"edge-flag-{mode}-{how}-{backend}",
                                 off_threshold=0, max_off_fraction=0.0)
