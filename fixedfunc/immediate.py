@@ -92,6 +92,7 @@ _UNIT_BITS = sum(1 << (TEXUNIT_TAG0 + u) for u in range(1, MAX_TEXTURE_COORDS)) 
 SECONDARY = FOGCOORD + 1.0
 SECONDARY_DEFAULT = (0.0, 0.0, 0.0, 1.0)
 _SECONDARY_BIT = 1 << int(SECONDARY)  # (its bit in a vertex format)
+_EDGE_BIT = 1 << int(EDGE)
 TAG_COUNT = int(SECONDARY) + 1
 #: Each unit's record tag (unit 0's is TEXCOORD): glMultiTexCoord's record.
 TEXCOORD_TAGS = (TEXCOORD,) + tuple(float(TEXUNIT_TAG0 + u) for u in range(1, MAX_TEXTURE_COORDS))
@@ -316,6 +317,9 @@ class Batch:
 
 class Assembler:
     resets = 0  # how many times the stream started afresh (reset)
+    # Whether the edge flag was in the format at a segment since the last
+    # build: the batch's edge flags are then vertex data (build).
+    _edge_in_format = False
 
     on_new_stream = None  # called when reset() replaces the stream (State: rebinds gl)
 
@@ -682,6 +686,8 @@ class Assembler:
                 # of its segments sees what this one sees (a glBegin/glEnd
                 # loop of one vertex format); only the held count grows.
                 rest = m - j
+                if fmt & _EDGE_BIT:
+                    self._edge_in_format = True
                 mats.extend([mat] * rest)
                 out.extend([not fmt & 2] * rest)
                 self.segment_texcoord_current.extend([_texcoord_current(fmt)] * rest)
@@ -717,6 +723,8 @@ class Assembler:
             draws.append(draw)
             new = inside & ~fmt
             fmt |= inside
+            if fmt & _EDGE_BIT:
+                self._edge_in_format = True
             if note >= 2:
                 out.append(note == 2)
             else:
@@ -886,14 +894,17 @@ class Assembler:
             picked = newest[vertex_at]
             edge_flags = np.where(picked < 0, np.float32(self.edge_flag),
                                   rec[np.maximum(picked, 0), 1])
-            if not edge_flags.any():
-                # (false throughout, set outside glBegin/glEnd only: vbo_exec
-                # keeps it a current value, not a vertex attribute)
-                at = np.flatnonzero(tag == EDGE)
-                edge_culls = not any(((at >= a) & (at < b)).any() for _, a, b, _ in self.segments)
+            # (false throughout and not in vbo_exec's format at any of the
+            # batch's primitives: a current value, not a vertex attribute.
+            # A glEdgeFlag outside glBegin/glEnd enters the format, which
+            # glBegin resets only when it holds no position: a glVertex
+            # outside glBegin/glEnd after it, or a primitive before it with
+            # no state change between, keeps it there; fuzz seed 81360)
+            edge_culls = not edge_flags.any() and not self._edge_in_format
         elif self.edge_flag != 1.0:
             edge_flags = np.zeros(n, np.float32)
-            edge_culls = True
+            edge_culls = not self._edge_in_format
+        self._edge_in_format = False
         positions = _rows(rec, vertex_at, even)
         # Vertices before each record, to turn record ranges into vertex ranges.
         table = self._segment_table()  # (mode, first, end, slot)

@@ -729,7 +729,8 @@ def test_depth_of_a_polygon_cut_only_by_a_user_plane(backend, projective):
 
 
 @pytest.mark.parametrize("mode", ["GL_POINT", "GL_LINE"])
-@pytest.mark.parametrize("how", ["current", "per_vertex", "list", "list_flag_array"])
+@pytest.mark.parametrize("how", ["current", "per_vertex", "list", "list_flag_array",
+                                 "stray_vertex", "after_primitive"])
 def test_false_edge_flag_and_a_user_plane(backend, mode, how):
     """A triangle drawn unfilled with its edge flags false, cut by a user
     plane: the clipper's vertex where an edge leaves the plane starts an
@@ -738,19 +739,30 @@ def test_false_edge_flag_and_a_user_plane(backend, mode, how):
     false flag that is only the current value culls the unfilled faces
     whole in Mesa (st edgeflag_culls_prims), the clipper's edge with them
     (fuzz seed 6139), for a display list's triangle too (its vertex store
-    holds no edge flag: fuzz seed 91060).  A filled quad in a corner keeps
-    the frame from being blank."""
+    holds no edge flag: fuzz seed 91060).  vbo_exec's vertex format decides
+    "per vertex": a glEdgeFlag outside glBegin/glEnd enters it, and glBegin
+    drops it only from a format without a position, so a glVertex outside
+    glBegin/glEnd after it (fuzz seed 81360), or a primitive before it with
+    no state change between, makes the flag vertex data.  A filled quad in
+    a corner keeps the frame from being blank."""
     def scene(gl, glu, cut=True):
         gl.glBegin(gl.GL_QUADS)
         for x, y in ((-1.0, -1.0), (-0.6, -1.0), (-0.6, -0.6), (-1.0, -0.6)):
             gl.glVertex2f(x, y)
         gl.glEnd()
         gl.glPolygonMode(gl.GL_FRONT, getattr(gl, mode))
-        if how != "per_vertex":
+        if how not in ("per_vertex", "after_primitive"):
             gl.glEdgeFlag(0)
+        if how == "stray_vertex":
+            gl.glVertex3f(0.5, 0.5, 0.0)  # (outside glBegin/glEnd: draws nothing)
         gl.glClipPlane(gl.GL_CLIP_PLANE4, [-0.172, 0.508, 0.043, -0.115])
         if cut:
             gl.glEnable(gl.GL_CLIP_PLANE4)
+        if how == "after_primitive":
+            gl.glBegin(gl.GL_POINTS)
+            gl.glVertex3f(3.0, 3.0, 0.0)  # (outside the view)
+            gl.glEnd()
+            gl.glEdgeFlag(0)
         corners = [(-0.084, -0.515, 0.536), (0.247, 0.55, -0.033), (-0.097, -0.059, -0.257)]
         if how.startswith("list"):
             gl.glNewList(1, gl.GL_COMPILE)
@@ -772,7 +784,7 @@ def test_false_edge_flag_and_a_user_plane(backend, mode, how):
             gl.glCallList(1)
     expected = testing.render_mesa(scene, 48, 48)
     corner = testing.render_mesa(lambda gl, glu: scene(gl, glu, False), 48, 48)
-    drawn = how in ("per_vertex", "list_flag_array")
+    drawn = how in ("per_vertex", "list_flag_array", "stray_vertex", "after_primitive")
     assert (expected != corner).any() == drawn, "the clipper's edge is drawn where expected"
     assert expected.any(), "Mesa's frame is blank"
     actual = testing.render_fixedfunc(scene, 48, 48, backend)
