@@ -21,6 +21,15 @@ attribute has the location the table says; anything else rejects the entry
 written again.  Writes go to a temporary file renamed over the entry; an
 unreadable or unwritable folder only costs the cache (no error).
 
+The folder is bounded: ``FIXEDFUNC_PROGRAM_CACHE_MAX_SIZE`` bytes of
+entries (a number, with an optional ``K``, ``M`` or ``G`` suffix: KiB, MiB,
+GiB; 64M unless set, or where set to anything else).  A write that takes
+the entries past it removes the least recently used ones (by modification
+time, which loading an entry renews) until they fit again.  The total is
+counted by scanning the folder at the first write of a process, then kept
+up to date by what it writes: a write rescans only when the count passes
+the bound (other processes may have written or removed entries meanwhile).
+
 The cache is off unless ``FIXEDFUNC_PROGRAM_CACHE`` turns it on: ``1`` (or
 ``on``, ``true``, ``yes``) keeps the entries in ``fixedfunc/programs`` in
 ``$XDG_CACHE_HOME`` (else ``~/.cache``), any other value but ``0``,
@@ -58,6 +67,52 @@ _OFF = ("0", "off", "false", "no", "")
 _ON = ("1", "on", "true", "yes")
 _STAND_IN = "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n"
 _MEMBER_SKIP = ("program_obj", "ctx", "extra")
+DEFAULT_MAX_SIZE = 64 << 20
+_UNITS = {"K": 1 << 10, "M": 1 << 20, "G": 1 << 30}
+
+
+def max_size(environ=os.environ):
+    """The bound on the entries' total size, in bytes
+    (FIXEDFUNC_PROGRAM_CACHE_MAX_SIZE; see the module's text)."""
+    value = environ.get("FIXEDFUNC_PROGRAM_CACHE_MAX_SIZE", "").strip().upper()
+    unit = _UNITS.get(value[-1:], 1)
+    digits = value[:-1] if unit != 1 else value
+    if not digits.isdigit() or int(digits) <= 0:
+        return DEFAULT_MAX_SIZE
+    return int(digits) * unit
+
+
+def evict(folder, limit):
+    """Remove the least recently used entries (oldest modification time
+    first) of ``folder`` until their total size is at most ``limit``; the
+    total left, and how many were removed."""
+    entries = []
+    try:
+        with os.scandir(folder) as it:
+            for entry in it:
+                if entry.name.endswith(".bin"):
+                    try:
+                        st = entry.stat()
+                    except OSError:
+                        continue  # (removed meanwhile)
+                    entries.append((st.st_mtime_ns, entry.name, st.st_size))
+    except OSError:
+        return 0, 0
+    total = sum(size for _, _, size in entries)
+    removed = 0
+    if total > limit:
+        for _, name, size in sorted(entries):
+            try:
+                os.unlink(os.path.join(folder, name))
+            except FileNotFoundError:
+                pass  # (another process removed it: it counts as gone)
+            except OSError:
+                continue
+            total -= size
+            removed += 1
+            if total <= limit:
+                break
+    return total, removed
 
 
 def cache_dir(environ=os.environ):
@@ -153,7 +208,10 @@ class DiskCache:
     def __init__(self, mgl, raw, folder):
         self.mgl, self.raw, self.folder = mgl, raw, folder
         self.hits = self.misses = self.rejected = self.writes = 0
+        self.evicted = 0  # (entries this cache removed to stay within max_size)
         self.formats = ()
+        self.max_size = max_size()
+        self._total = None  # (the entries' total size as last counted, plus writes since)
         fns = (raw.glGetProgramiv, raw.glGetProgramBinary, raw.glProgramBinary,
                raw.glGetUniformLocation, raw.glGetAttribLocation)
         if folder is None or not all(fns):
@@ -194,8 +252,9 @@ class DiskCache:
         """(moderngl Program, has_geometry, (format, binary)) from the entry
         ``header`` names, or None: a miss, or a rejected entry (compile it,
         then :meth:`store` it)."""
+        path = self._path(header)
         try:
-            data = self._path(header).read_bytes()
+            data = path.read_bytes()
         except OSError:
             self.misses += 1
             return None
@@ -204,6 +263,10 @@ class DiskCache:
             self.rejected += 1
         else:
             self.hits += 1
+            try:
+                os.utime(path)  # (used now: the last to be evicted)
+            except OSError:
+                pass
         return made
 
     def _from_entry(self, data, header):
@@ -297,6 +360,15 @@ class DiskCache:
         body = struct.pack("<I", len(meta)) + meta + buf.raw[:got[0]]
         self._write(self._path(header), MAGIC + hashlib.sha256(body).digest() + body)
 
+    def _bound(self, added):
+        """Keep the entries within max_size after a write of ``added`` bytes."""
+        if self._total is not None:
+            self._total += added
+            if self._total <= self.max_size:
+                return
+        self._total, removed = evict(self.folder, self.max_size)
+        self.evicted += removed
+
     def _write(self, path, data):
         tmp = None
         try:
@@ -307,6 +379,7 @@ class DiskCache:
             os.replace(tmp, path)
             tmp = None
             self.writes += 1
+            self._bound(len(data))
         except OSError:
             pass  # (a read-only or full disk: the cache is only skipped)
         finally:

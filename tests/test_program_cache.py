@@ -238,3 +238,56 @@ def test_no_binary_formats_no_cache(tmp_path):
         assert stats["formats"] == [] and not stats["enabled"], stats
         assert stats["colors"] == 2 and stats["compiles"] == 1, stats
         assert stats["disk_misses"] == stats["disk_writes"] == 0, stats
+
+
+def test_max_size_parsed():
+    parse = programcache.max_size
+    assert parse({}) == programcache.DEFAULT_MAX_SIZE == 64 << 20
+    for value, size in (("4096", 4096), ("10K", 10 << 10), (" 3m ", 3 << 20), ("1G", 1 << 30)):
+        assert parse({"FIXEDFUNC_PROGRAM_CACHE_MAX_SIZE": value}) == size
+    for value in ("", "0", "-5", "K", "2.5M", "lots"):
+        assert parse({"FIXEDFUNC_PROGRAM_CACHE_MAX_SIZE": value}) == 64 << 20
+
+
+def test_evict_removes_the_least_recently_used(tmp_path):
+    import os
+    for i, (name, size) in enumerate((("c", 300), ("a", 200), ("d", 100), ("b", 400))):
+        path = tmp_path / f"{name}.bin"
+        path.write_bytes(b"x" * size)
+        os.utime(path, ns=(10**18 + i * 10**9,) * 2)  # (used in the order c, a, d, b)
+    (tmp_path / ".tmp-x").write_bytes(b"y" * 5000)  # (not an entry)
+    assert programcache.evict(tmp_path, 1000) == (1000, 0)
+    assert programcache.evict(tmp_path, 999) == (700, 1)  # c goes
+    assert programcache.evict(tmp_path, 450) == (400, 2)  # then a, d
+    assert [p.name for p in _entries(tmp_path)] == ["b.bin"]
+    assert programcache.evict(tmp_path / "none", 10) == (0, 0)
+
+
+def test_folder_kept_within_its_bound(tmp_path, monkeypatch, mesa_frame):
+    """Past FIXEDFUNC_PROGRAM_CACHE_MAX_SIZE a write removes the least
+    recently used entries (two old ones here, junk no key names: the older
+    goes); loading an entry renews it."""
+    import os
+    import time
+    monkeypatch.setenv("FIXEDFUNC_PROGRAM_CACHE", str(tmp_path))
+    _, s1 = _render("egl")
+    entries = _entries(tmp_path)
+    n = s1["disk_writes"]
+    assert len(entries) == n >= 4
+    total = sum(p.stat().st_size for p in entries)
+    day_ago = time.time_ns() - 86400 * 10**9
+    for i, path in enumerate(entries):
+        os.utime(path, ns=(day_ago + (i + 10) * 10**9,) * 2)
+    for i, name in enumerate(("older", "old")):
+        (tmp_path / f"{name}.bin").write_bytes(b"x" * 1000)
+        os.utime(tmp_path / f"{name}.bin", ns=(day_ago + i * 10**9,) * 2)
+    entries[-1].unlink()  # (written again: the bound is checked then)
+    monkeypatch.setenv("FIXEDFUNC_PROGRAM_CACHE_MAX_SIZE", str(total + 1000))
+    start = time.time_ns() - 10**9
+    frame, s2 = _render("egl")
+    _drawn(mesa_frame, frame, "cache-bounded")
+    assert (s2["disk_hits"], s2["disk_writes"]) == (n - 1, 1), s2
+    left = _entries(tmp_path)
+    assert sum(p.stat().st_size for p in left) <= total + 1000
+    assert sorted(p.name for p in left) == sorted([p.name for p in entries] + ["old.bin"])
+    assert all(p.stat().st_mtime_ns >= start for p in entries)  # (renewed, or written)
