@@ -700,6 +700,14 @@ def analysed(m, flags=FLAG_GENERAL | DIRTY, mtype=MATRIX_GENERAL, inv=None, inv_
 _STEADY_MASK = DIRTY | FLAGS_GEOMETRY
 _STEADY = DIRTY_TYPE | DIRTY_INVERSE | FLAG_ROTATION | FLAG_TRANSLATION
 _ANALYSED_MASK = ~(FLAG_SINGULAR | DIRTY)  # (what snapshot's inline analysis clears)
+# The flags that take the shortcut (dirty, and steady: flags & DIRTY and
+# flags & _STEADY_MASK | FLAG_TRANSLATION == _STEADY, of every value the
+# flags can hold) -> their flags analysed, looked up: the three int & of
+# the test cost ~190 instructions each (generic calls in Python 3.11), the
+# look-up less than one.  (Flags outside it take analysed(), which finds the same.)
+_STEADY_ANALYSED = {f: f & _ANALYSED_MASK for f in range(DIRTY_INVERSE << 1)
+                    if f & DIRTY and f & _STEADY_MASK | FLAG_TRANSLATION == _STEADY}
+_TRANSLATED = FLAG_TRANSLATION | DIRTY_TYPE | DIRTY_INVERSE  # (what glTranslate sets)
 
 
 def inverse_of(m, mtype, inv, inv_flags):
@@ -852,26 +860,26 @@ class MatrixStack:
         (as Mesa's state validation analyses the modelview), or not (the
         projection: Mesa 22 analyses it only for user clip planes)."""
         flags = self.flags
+        steady = _STEADY_ANALYSED.get(flags)
+        if steady is not None and analyse:
+            # A rotation (and translation) whose type and inverse are
+            # stale, glTranslate after an analysis the usual way: what
+            # analysed() finds, without its calls (_analyse_from_flags:
+            # 2D or 3D by the entries below; _singular: never singular).
+            m = self.top
+            # (a new copy: the flags changed, so no copy made holds them)
+            out = self._snap = Analysed(m)
+            out.type = self.type = MATRIX_2D if (
+                m[8] == 0.0 and m[9] == 0.0 and m[2] == 0.0 and m[6] == 0.0
+                and m[10] == 1.0 and m[14] == 0.0) else MATRIX_3D
+            out._inv = self.inv = None
+            out._inv_flags = self.inv_flags = flags
+            out.flags = self.flags = steady
+            self._snap_serial = self.serial
+            return out
         if analyse and flags & DIRTY:
-            if flags & _STEADY_MASK | FLAG_TRANSLATION == _STEADY:
-                # A rotation (and translation) whose type and inverse are
-                # stale, glTranslate after an analysis the usual way: what
-                # analysed() finds, without its calls (_analyse_from_flags:
-                # 2D or 3D by the entries below; _singular: never singular).
-                m = self.top
-                # (a new copy: the flags changed, so no copy made holds them)
-                out = self._snap = Analysed(m)
-                out.type = self.type = MATRIX_2D if (
-                    m[8] == 0.0 and m[9] == 0.0 and m[2] == 0.0 and m[6] == 0.0
-                    and m[10] == 1.0 and m[14] == 0.0) else MATRIX_3D
-                out._inv = self.inv = None
-                out._inv_flags = self.inv_flags = flags
-                out.flags = self.flags = flags & _ANALYSED_MASK
-                self._snap_serial = self.serial
-                return out
-            else:
-                self.flags, self.type, self.inv, self.inv_flags = analysed(
-                    self.top, flags, self.type, self.inv, self.inv_flags)
+            self.flags, self.type, self.inv, self.inv_flags = analysed(
+                self.top, flags, self.type, self.inv, self.inv_flags)
         out = self._snap
         if out is not None and self._snap_serial == self.serial and out.flags == self.flags:
             return out  # unchanged since the last draw (readers do not change it)
@@ -943,7 +951,7 @@ class MatrixStack:
             s0, s1, s2, s3 = _S4_unpack(_S4_pack(p0 + p4, p1 + p5, p2 + p6, p3 + p7))
             s0, s1, s2, s3 = _S4_unpack(_S4_pack(s0 + p8, s1 + p9, s2 + p10, s3 + p11))
             m[12:16] = _S4_unpack(_S4_pack(s0 + m12, s1 + m13, s2 + m14, s3 + m15))
-        self.flags |= FLAG_TRANSLATION | DIRTY_TYPE | DIRTY_INVERSE
+        self.flags |= _TRANSLATED  # (one constant: an int | is a generic call in Python 3.11)
         self.serial += 1
 
     def scale(self, x, y, z):

@@ -572,3 +572,32 @@ def test_slot_normals_shared_or_not():
         want = b"".join(matrix._S16.pack(*uniforms._normal_uniform(m)) for m in mvs)
         assert uniforms._normals_bytes(mvs, mv_bytes, alike) == want
         assert uniforms._normals_bytes(mvs, mv_bytes) == want
+
+
+def test_snapshot_shortcut_is_analysed():
+    """MatrixStack.snapshot's shortcut (a rotation, maybe translated, stale in
+    type and inverse only: matrix._STEADY_ANALYSED) gives what analysed()
+    gives for the same matrix and flags: the flags, the type, the inverse
+    flags and, formed from them, the inverse, bit for bit; the other flags
+    take analysed() itself."""
+    from fixedfunc import matrix
+    taken = 0
+    for axis in ((0.0, 0.0, 1.0), (1.0, 0.0, 0.0), (1.0, 1.0, 0.0)):
+        for move in ((0.25, -0.5, 0.0), (0.1, 0.2, 0.3), (0.0, 0.0, 0.0)):
+            for analyse_first in (True, False):
+                stack = matrix.MatrixStack(32, lambda code: None)
+                stack.rotate(33.0, *axis)
+                if analyse_first:
+                    stack.analyse()
+                stack.push()
+                stack.translate(*move)
+                before = (list(stack.top), stack.flags, stack.type, stack.inv, stack.inv_flags)
+                taken += before[1] in matrix._STEADY_ANALYSED
+                flags, mtype, inv, inv_flags = matrix.analysed(*before)
+                out = stack.snapshot()
+                assert out == before[0]
+                assert (out.flags, out.type, out._inv_flags) == (flags, mtype, inv_flags)
+                assert (stack.flags, stack.type) == (flags, mtype)
+                want = matrix.inverse_of(before[0], mtype, inv, inv_flags)
+                assert matrix._S16.pack(*out.inv) == matrix._S16.pack(*want)
+    assert taken >= 6  # (the shortcut's cases are among them)
