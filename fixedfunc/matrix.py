@@ -40,6 +40,7 @@ _S3, _S4, _S8, _S9, _S12 = (struct.Struct(f"{n}f") for n in (3, 4, 8, 9, 12))
 _S6, _S16, _S36, _S64 = (struct.Struct(f"{n}f") for n in (6, 16, 36, 64))
 _S3_pack, _S3_unpack, _S4_pack, _S4_unpack = _S3.pack, _S3.unpack, _S4.pack, _S4.unpack
 _S8_pack, _S8_unpack = _S8.pack, _S8.unpack
+_S16_pack = _S16.pack
 
 
 def f32(x):
@@ -720,9 +721,13 @@ def inverse_of(m, mtype, inv, inv_flags):
 
 class Analysed(list):
     """A copy of a matrix as a draw sees it: its values, with the flags
-    (after analysis) and the inverse Mesa holds for it then (``inv``)."""
+    (after analysis) and the inverse Mesa holds for it then (``inv``);
+    ``packed``: its values as 16 float32 (``_S16.pack(*self)``), where the
+    copy was made with them (a glTranslate'd object's, MatrixStack.snapshot's
+    shortcut: packed there from the stack's plain list, which costs half
+    what packing the copy, a list subclass, costs at the draw), else None."""
 
-    __slots__ = ("flags", "type", "_inv", "_inv_flags")
+    __slots__ = ("flags", "type", "_inv", "_inv_flags", "packed")
 
     @property
     def inv(self):
@@ -737,6 +742,7 @@ def snapshot(m):
         return m
     out = Analysed(m)
     out.flags, out.type, out._inv, out._inv_flags = analysed(out)
+    out.packed = None
     return out
 
 
@@ -875,6 +881,7 @@ class MatrixStack:
             out._inv = self.inv = None
             out._inv_flags = self.inv_flags = flags
             out.flags = self.flags = steady
+            out.packed = _S16_pack(*m)  # (objects placed by glTranslate: their slots)
             self._snap_serial = self.serial
             return out
         if analyse and flags & DIRTY:
@@ -889,6 +896,7 @@ class MatrixStack:
         out.type = self.type
         out._inv = self.inv
         out._inv_flags = self.inv_flags
+        out.packed = None
         return out
 
     # -- the calls ---------------------------------------------------------------

@@ -71,7 +71,7 @@ def single_slot_matrices(modelview, projection, lighting):
     mv, p = matrix.snapshot(modelview), matrix.snapshot(projection)
     out = {"u_mvp": _MAT4.pack(*matrix.mul_matrix(p, mv))}
     if lighting:
-        out["u_modelview"] = _MAT4.pack(*mv)
+        out["u_modelview"] = mv.packed or _MAT4.pack(*mv)
         out["u_normal"] = _MAT4.pack(*normal_uniform(mv))
     return out
 
@@ -98,7 +98,7 @@ def slot_matrices(modelviews, projections, max_slots, lighting):
     else:
         ps = [matrix.snapshot(m) for m in projections]
     pack = _MAT4.pack
-    mv_bytes = b"".join([pack(*m) for m in mvs])
+    mv_bytes = b"".join([m.packed or pack(*m) for m in mvs])  # (Analysed.packed)
     out = {"u_mvp": _products(ps, mvs, mv_bytes, alike).tobytes()}
     if lighting:
         # (the program pads the arrays' other slots with zeros: ProgramBase.set)

@@ -581,7 +581,7 @@ def test_snapshot_shortcut_is_analysed():
     flags and, formed from them, the inverse, bit for bit; the other flags
     take analysed() itself."""
     from fixedfunc import matrix
-    taken = 0
+    taken = packed = 0
     for axis in ((0.0, 0.0, 1.0), (1.0, 0.0, 0.0), (1.0, 1.0, 0.0)):
         for move in ((0.25, -0.5, 0.0), (0.1, 0.2, 0.3), (0.0, 0.0, 0.0)):
             for analyse_first in (True, False):
@@ -596,8 +596,10 @@ def test_snapshot_shortcut_is_analysed():
                 flags, mtype, inv, inv_flags = matrix.analysed(*before)
                 out = stack.snapshot()
                 assert out == before[0]
+                assert out.packed in (None, matrix._S16.pack(*out))
+                packed += out.packed is not None
                 assert (out.flags, out.type, out._inv_flags) == (flags, mtype, inv_flags)
                 assert (stack.flags, stack.type) == (flags, mtype)
                 want = matrix.inverse_of(before[0], mtype, inv, inv_flags)
                 assert matrix._S16.pack(*out.inv) == matrix._S16.pack(*want)
-    assert taken >= 6  # (the shortcut's cases are among them)
+    assert taken >= 6 and packed == taken  # (the shortcut's cases are among them)
