@@ -19,6 +19,8 @@ class GLenum(int):
     """An int that remembers its GL name (like PyOpenGL's IntConstant)."""
 
     def __new__(cls, name, value):
+        if not 0 <= value < 1 << 32:  # (a GLenum, GLbitfield or GLuint: gl._checked relies on it)
+            raise ValueError(f"{name}: {value} is not a 32-bit unsigned value")
         self = int.__new__(cls, value)
         self.name = name
         return self

@@ -1574,9 +1574,10 @@ def _checked(func, always, codes="", check=True, method=None):
                 in_range = "not (" + " | ".join(n for _, n, _ in scalars) + ") >> 32"
                 fast = "".join(f"{n}.__class__ is int and " for _, n, _ in scalars) + in_range
                 # GL constants (GLenum, an int subclass) pass as their plain
-                # ints, the struct's: +x is int(x) without a call.
-                enums = "".join(f"{n}.__class__ is _GLenum and " for _, n, _ in scalars) + \
-                    in_range
+                # ints, the struct's: +x is int(x) without a call.  (No range
+                # test: a GLenum is in range, constants.GLenum checks; an int
+                # | or >> is a generic call in Python 3.11, ~190 instructions.)
+                enums = " and ".join(f"{n}.__class__ is _GLenum" for _, n, _ in scalars)
                 plain = "".join(f"+{n}, " for _, n, _ in scalars)
                 convert = (f"        if {fast}:\n"
                            f"            {targets}= {names}\n"

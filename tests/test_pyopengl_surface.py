@@ -575,8 +575,8 @@ def test_scalar_arguments_as_pyopengl(backend):
 def test_enum_constants_reach_the_state_as_plain_ints(monkeypatch):
     """A checked wrapper's GLenum fast path (GL constants, an int subclass)
     hands the state what its struct path does for the same values: plain
-    ints; a GLenum out of GLenum's range goes through the struct path and
-    is refused as a plain int of that value is."""
+    ints.  No GLenum is out of GLenum's range (its constructor refuses one,
+    so the fast path tests none), and a plain int out of it is refused."""
     import fixedfunc
     from fixedfunc import state as state_module
     from fixedfunc.constants import GLenum
@@ -593,8 +593,10 @@ def test_enum_constants_reach_the_state_as_plain_ints(monkeypatch):
         gl.glMaterialfv(int(gl.GL_FRONT), gl.GL_DIFFUSE, color)  # (mixed: the struct's)
         gl.glMaterialfv(np.uint32(gl.GL_FRONT), np.int64(gl.GL_DIFFUSE), color)
         assert seen == [(int, int(gl.GL_FRONT), int, int(gl.GL_DIFFUSE))] * 3
-        outcomes = [_outcome(lambda: gl.glEnable(v)) for v in (GLenum("BIG", 2 ** 32), 2 ** 32)]
-        assert outcomes[0] == outcomes[1] and outcomes[0][0] == "raised", outcomes
+        for value in (2 ** 32, -1):
+            with pytest.raises(ValueError):
+                GLenum("BIG", value)
+        assert _outcome(lambda: gl.glEnable(2 ** 32))[0] == "raised"
     ctx.release()
 
 
