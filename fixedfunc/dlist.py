@@ -728,9 +728,8 @@ class DisplayLists:
         if lst is None or self.depth >= MAX_LIST_NESTING:
             return  # an undefined list does nothing; too deep nesting stops
         chunk = lst.chunk
-        state = self.state
-        if chunk is not None and state.asm.mode is None:  # (_run_chunk, straight)
-            state.driver.draw_list(chunk.cls, chunk.static, lst.finals)
+        if chunk is not None and self.state.asm.mode is None:  # (_run_chunk, straight)
+            self.state.driver.draw_list(chunk.cls, chunk.static, lst.finals)
             return True
         self.depth += 1
         try:

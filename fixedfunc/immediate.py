@@ -1043,8 +1043,9 @@ class Assembler:
         list's call left them there), so that is not tested."""
         stream = self.stream
         end = len(stream)
-        n = len(records) // ITEMSIZE
-        if ((ends or (not self.segments and n and end > n and stream[-n:].tobytes() == records))
+        # (the records' count, n, only where it is read: not on the shortcut's way)
+        if ((ends or (not self.segments and (n := len(records) // ITEMSIZE) and end > n
+                      and stream[-n:].tobytes() == records))
                 and not self._fmt_segment and self._fmt_record * RECORD == end
                 and self.color_frozen_at is None):
             self.flushed = False
@@ -1052,9 +1053,10 @@ class Assembler:
             # (_take_in's, inline: a list call per object is frequent;
             # tests/test_lists.py compares this path with the two steps)
             gap, held, color = (_GAP_SUMMARIES.get(records)
-                                or _gap_summary(stream, end - n, end, records))
+                                or _gap_summary(stream, end - len(records) // ITEMSIZE, end,
+                                                records))
             if color is not None:
-                start = end - n
+                start = end - len(records) // ITEMSIZE
                 self._color_before = tuple(stream[start + color + 1:start + color + RECORD])
             self.fmt = gap
             self.fmt_count = held if gap & 1 else 0
