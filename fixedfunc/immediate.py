@@ -641,9 +641,9 @@ class Assembler:
             for t in unit:
                 ored_all |= 1 << int(t)
             ored = np.where(lengths > 0, ored_all, 0)
-            vertex_at, even = np.arange(k - 1, len(tags), k), True
             counts = ends // k - starts // k
-            self._synced = (a, nrec, ored_all, vertex_at, even, unit)
+            # (the vertices as the stream numbers them, from record a on)
+            self._synced = (a, nrec, ored_all, np.arange(a + k - 1, nrec, k), True, unit)
         elif len(tags):
             # (with a trailing 0 beyond them, for the reduceat below: so that
             # an interval that ends at the end of the stream reduces all of its
@@ -661,7 +661,7 @@ class Assembler:
             # (for build, which draws these records next: their tags' bits
             # ORed, their vertices, from record a on, whether those are evenly
             # spaced, and the repeating unit if any)
-            self._synced = (a, nrec, ored_all, vertex_at, even, None)
+            self._synced = (a, nrec, ored_all, vertex_at + a, even, None)
         else:
             ored = counts = np.zeros(len(starts), np.int64)
             ored_all = 0
@@ -834,8 +834,9 @@ class Assembler:
         synced, self._synced = self._synced, None
         head = tag[:seeds].astype(np.int64).tolist()
         if synced is not None and synced[:2] == (seeds, len(rec)) and VERTEX not in head:
-            # The format model has just read the records after the seeds.
-            after_seeds, vertex_at, even, unit = synced[2], synced[3] + seeds, synced[4], synced[5]
+            # The format model has just read the records after the seeds
+            # (the vertices' records as the stream numbers them).
+            after_seeds, vertex_at, even, unit = synced[2:]
         else:
             bits = np.left_shift(1, tag.astype(np.int64))
             after_seeds = int(np.bitwise_or.reduce(bits[seeds:]))
@@ -908,7 +909,12 @@ class Assembler:
         positions = _rows(rec, vertex_at, even)
         # Vertices before each record, to turn record ranges into vertex ranges.
         table = self._segment_table()  # (mode, first, end, slot)
-        before = np.searchsorted(vertex_at, table[:, 1:3])
+        if unit is not None:
+            # (the unit's vertices end its k records from the seeds on: as
+            # many before record r as whole units before it, r >= seeds)
+            before = (table[:, 1:3] - seeds) // len(unit)
+        else:
+            before = np.searchsorted(vertex_at, table[:, 1:3])
         vertex_table = np.empty((len(table), 3), np.intp)  # (mode, first vertex, count)
         vertex_table[:, 0] = table[:, 0]
         vertex_table[:, 1] = before[:, 0]
