@@ -116,6 +116,12 @@ class Renderer(Driver):
         self.unfilled_vbo = mgl.buffer(reserve=1 << 16, dynamic=True)
         self.ibo = mgl.buffer(reserve=1 << 14, dynamic=True)
         self.ibo_indices = None  # the read-only index list ibo holds (upload_indices)
+        # llvmpipe's draw module reads a draw's vertex buffers while the draw
+        # call runs (no binned scene refers to them), so rewriting one in
+        # place never waits; orphaning it instead costs a fresh allocation
+        # that llvmpipe zeroes (llvmpipe_resource_create).  Other GLs get
+        # the usual orphaning (stream_upload).
+        self.rewrite_vertices = "llvmpipe" in mgl.info.get("GL_RENDERER", "")
         self.draws = 0
         self.batches = 0
         self._applied = {}
@@ -1006,6 +1012,15 @@ class Renderer(Driver):
         # Vertices outside any segment (never drawn) take a neighbour's slot.
         owner = np.maximum(np.searchsorted(firsts, np.arange(n), side="right") - 1, 0)
         return slots[owner].reshape(n, 1)
+
+    def stream_upload(self, buffer, data):
+        """Put ``data`` at the start of a streaming vertex buffer (vbo,
+        unfilled_vbo): in place where the buffer holds it and is not far
+        larger (rewrite_vertices), else into fresh storage (orphaned)."""
+        size = data.nbytes
+        if not (self.rewrite_vertices and size <= buffer.size <= max(4 * size, 1 << 20)):
+            buffer.orphan(size)
+        buffer.write(data)
 
     def upload_indices(self, indices):
         """Put ``indices`` (uint32) in the stream's index buffer, unless it

@@ -597,8 +597,7 @@ class StreamSource:
         else:
             data = interleave(columns, layout, n, scratch=True)
         vbo = renderer.unfilled_vbo if unfilled else renderer.vbo
-        vbo.orphan(data.nbytes)
-        vbo.write(data)
+        renderer.stream_upload(vbo, data)
         key = (tuple(layout), not unfilled)
         vao = program.vaos.get(key)
         if vao is None:
