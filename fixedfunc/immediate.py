@@ -24,7 +24,7 @@ from struct import Struct
 
 import numpy as np
 
-from .constants import (GL_LINE_STRIP, GL_LINES, GL_POINTS, GL_QUAD_STRIP, GL_QUADS,
+from .constants import (GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS, GL_QUAD_STRIP, GL_QUADS,
                         GL_TRIANGLE_STRIP, GL_TRIANGLES)
 from .primitives import PRIMITIVE_CLASS
 from .vertexdata import TEXCOORD_COLUMNS  # each unit's vertex column
@@ -197,6 +197,24 @@ def _gap_summary(stream, start, end, records=None):
 _GAP_SUMMARIES = {}
 
 
+def _strip_resets(tags, new, mode):
+    """The lines of a GL_LINE_STRIP or GL_LINE_LOOP (record tags ``tags``)
+    that start a draw of vbo_exec's own: each attribute in ``new`` joins the
+    format at its first record, where vbo_exec_wrap_upgrade_vertex draws
+    what it holds and goes on from a copy of the last vertex, so the line
+    from that vertex starts a draw (DRAW_PIPE_RESET_STIPPLE: the stipple
+    counter restarts).  A loop's does so from its third vertex on (measured:
+    after two, Mesa's counter runs on)."""
+    vertex = tags == VERTEX
+    lines = []
+    least = 3 if mode == GL_LINE_LOOP else 2
+    for up in sorted(int(np.argmax(tags == t)) for t in range(TAG_COUNT) if new >> t & 1):
+        before = int(np.count_nonzero(vertex[:up]))
+        if before >= least:
+            lines.append(before - 1)
+    return lines
+
+
 def _held_after_upgrades(stream, first, end, new, mode):
     """The vertices vbo_exec holds at the end of a primitive (records
     [first, end) of ``stream``) in which the attributes ``new`` joined the
@@ -295,7 +313,8 @@ class Batch:
     """One batch as arrays: what the renderer draws."""
 
     __slots__ = ("positions", "attributes", "materials", "segments", "edge_flags", "generics",
-                 "texcoords", "fogcoord", "secondary", "edge_flag_culls", "segment_table")
+                 "texcoords", "fogcoord", "secondary", "edge_flag_culls", "segment_table",
+                 "line_resets")
 
     def __init__(self, positions, attributes, materials, segments, edge_flags=None,
                  generics=None, texcoords=None):
@@ -308,6 +327,10 @@ class Batch:
         # A false edge flag that no vertex of the batch changes (Mesa's
         # st edgeflag_culls_prims: see Renderer.draw)
         self.edge_flag_culls = False
+        # Per segment (or None for all): the lines of a line strip or loop
+        # that start a draw of vbo_exec's own (a new attribute mid-strip), whose
+        # stipple counter restarts (rasterization.prepare)
+        self.line_resets = None
         self.generics = generics or {}  # generic index -> (n, 4), per-vertex glVertexAttrib
         # texture unit 1-7 -> (n, 4), for the units the batch has records of
         self.texcoords = texcoords or {}
@@ -320,6 +343,9 @@ class Assembler:
     # Whether the edge flag was in the format at a segment since the last
     # build: the batch's edge flags are then vertex data (build).
     _edge_in_format = False
+    # (segment, first record, end record, new bits) of the line strips and
+    # loops since the last build in which attributes joined the format (build)
+    _strip_upgrades = ()
 
     on_new_stream = None  # called when reset() replaces the stream (State: rebinds gl)
 
@@ -739,6 +765,8 @@ class Assembler:
             if new:
                 mode, first, end = segments[k][:3]
                 pending = (stream, first, end, new, mode)
+                if mode in (GL_LINE_STRIP, GL_LINE_LOOP):
+                    self._strip_upgrades += ((k, first, end, new),)
                 count = 0
             else:
                 count += held  # (with a pending upgrade: added to what it leaves)
@@ -766,6 +794,16 @@ class Assembler:
         self.fmt, self.fmt_need, self.fmt_count, self._fmt_pending = fmt, need, count, pending
         self._fmt_segment = len(segments)
         self._fmt_record = nrec
+
+    def _line_resets(self, tag):
+        """Batch.line_resets for the strips sync_format found upgraded."""
+        upgrades, self._strip_upgrades = self._strip_upgrades, ()
+        segments = self.segments
+        resets = [None] * len(segments)
+        for k, first, end, new in upgrades:
+            if k < len(segments) and segments[k][1:3] == (first, end):
+                resets[k] = _strip_resets(tag[first:end], new, segments[k][0]) or None
+        return resets if any(resets) else None
 
     def _sync_gap(self, nrec):
         """sync_format when only records outside glBegin/glEnd came since it
@@ -923,6 +961,8 @@ class Assembler:
         batch = Batch(positions, attributes, materials, segments, edge_flags, generics, texcoords)
         batch.segment_table = vertex_table
         batch.edge_flag_culls = edge_culls
+        if self._strip_upgrades:
+            batch.line_resets = self._line_resets(tag)
         self._fog_newest = self.fog_start
         self._secondary_newest = self.secondary_start
         if present >> FOGCOORD_TAG:  # (usually not)

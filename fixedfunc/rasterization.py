@@ -702,12 +702,21 @@ def prepare(renderer, cls, source, slots, indices, edges=None):
             length = np.maximum(np.abs(dx), np.abs(dy))
         steps = np.where(np.isfinite(length) & drawn, np.ceil(length), 0).astype(np.int64)
     resets = []
-    for mode, _, count in source.segments:
+    # (and at the lines of a strip or loop where vbo_exec starts a draw of
+    # its own: a new attribute mid-strip, immediate.Batch.line_resets; fuzz
+    # seed 95124)
+    strip_resets = getattr(source, "line_resets", None)
+    for k, (mode, _, count) in enumerate(source.segments):
         if mode == GL_LINES:
             resets += [True] * (count // 2)
         elif mode in (GL_LINE_STRIP, GL_LINE_LOOP) and count >= 2:
             lines = count - 1 + (mode == GL_LINE_LOOP)
-            resets += [True] + [False] * (lines - 1)
+            flags = [True] + [False] * (lines - 1)
+            if strip_resets is not None and strip_resets[k]:
+                for i in strip_resets[k]:
+                    if i < lines:
+                        flags[i] = True
+            resets += flags
     # (a line the clipper drops takes its DRAW_PIPE_RESET_STIPPLE flag with it)
     resets = np.array(resets[:len(steps)], bool) & drawn
     total = np.cumsum(steps) - steps  # exclusive prefix sums...

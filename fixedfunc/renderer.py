@@ -431,6 +431,8 @@ class Renderer(Driver):
             source.color_current = current[a]
             source.constant_columns = _SEEDED_COLUMNS
             source.edge_flag_culls = batch.edge_flag_culls
+            if batch.line_resets is not None:
+                source.line_resets = batch.line_resets[a:b]
             source.texcoord_current = tex_current[a]
             source.secondary_current = sec_current[a]
             source.material_color = material[a] if material is not current else None

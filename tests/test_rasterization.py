@@ -242,6 +242,53 @@ def test_line_stipple_flat_perspective_depth(check):
     _not_uniform(expected)
 
 
+def test_line_stipple_restarts_where_a_new_attribute_joins_a_strip(check):
+    """An attribute new to vbo_exec's vertex format in the middle of an
+    immediate-mode GL_LINE_STRIP makes Mesa draw the strip so far and go on
+    from a copy of its last vertex in a draw of its own
+    (vbo_exec_wrap_upgrade_vertex), whose first line restarts the stipple
+    counter (fuzz seed 95124): a glColor after two vertices, a glNormal and
+    a glTexCoord later in another strip (two restarts), and a glFogCoord
+    after the first vertex (no line drawn before it: no change); a
+    GL_LINE_LOOP restarts so after its third vertex, not after its second
+    (measured), its closing line going on from there."""
+    def scene(gl, glu):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glLineStipple(1, 0xF140)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glBegin(gl.GL_LINE_STRIP)
+        gl.glVertex3f(-0.139, -0.494, -0.422)
+        gl.glVertex3f(-0.048, 0.753, -0.433)
+        gl.glColor4f(0.189, 0.634, 0.255, 1.0)
+        gl.glVertex3f(-0.832, -0.144, 0.274)
+        gl.glVertex3f(-0.2, -0.9, 0.1)
+        gl.glEnd()
+        gl.glBegin(gl.GL_LINE_STRIP)
+        for i in range(7):
+            if i == 3:
+                gl.glNormal3f(0.0, 1.0, 0.0)
+            elif i == 5:
+                gl.glTexCoord2f(0.5, 0.5)
+            gl.glVertex2f(0.1 + 0.13 * i, 0.9 * np.cos(1.7 * i))
+        gl.glEnd()
+        gl.glBegin(gl.GL_LINE_STRIP)
+        gl.glVertex2f(-0.95, 0.95)
+        gl.glFogCoordf(0.5)
+        gl.glVertex2f(-0.1, 0.6)
+        gl.glVertex2f(-0.9, 0.2)
+        gl.glEnd()
+        for at, size, r in ((3, 2.0, 0.45), (2, 3.0, 0.85)):
+            gl.glPointSize(size)  # (a state change: vbo_exec's format starts afresh)
+            gl.glBegin(gl.GL_LINE_LOOP)
+            for i in range(8):
+                if i == at:
+                    gl.glColor4f(0.9, 0.3 * at, 0.2, 1.0)
+                a = 2.4 * i
+                gl.glVertex2f(r * np.cos(a), r * np.sin(1.3 * a))
+            gl.glEnd()
+    _check(check, scene, 48, 48)
+
+
 @pytest.mark.parametrize("smooth", [False, True])
 def test_line_stipple_crossing_the_view_volume(check, smooth):
     """Stippled lines that leave the view volume (its sides, under a
