@@ -290,7 +290,9 @@ class Context:
         """Counters: ``programs`` cached, ``compiles`` (cache misses) and
         ``hits`` of the program cache, ``uploads`` (uniform writes) and
         ``redundant_uploads`` (writes skipped: the uniform held those bytes
-        already) of the generated programs, ``batches`` and ``draws``; of
+        already) of the generated programs, ``batches`` and ``draws``,
+        ``scene_flushes`` (the glFlushes of the scene-flush policy,
+        renderer.SCENE_WORK: llvmpipe and softpipe only); of
         the on-disk program cache (programcache.py; all 0 while it is off)
         ``disk_hits`` (programs loaded from their binaries), ``disk_misses``
         (no entry), ``disk_rejected`` (an entry refused: corrupt, stale or
@@ -306,6 +308,7 @@ class Context:
             "redundant_uploads": sum(p.redundant for p in programs),
             "batches": r.batches,
             "draws": r.draws,
+            "scene_flushes": r.scene_flushes,
             "disk_hits": disk.hits if disk else 0,
             "disk_misses": disk.misses if disk else 0,
             "disk_rejected": disk.rejected if disk else 0,
@@ -325,6 +328,7 @@ class Context:
         """The framebuffer to read from, resolved when multisampled."""
         self.make_current()
         self.renderer.flush()
+        self.renderer.gl_flushed()  # (the read flushes the GL below)
         if self.renderer.stale:  # (moderngl code ran since: fixedfunc's bindings again)
             self._resync()
         if self._resolve_fbo is None:

@@ -152,11 +152,17 @@ class Driver:
         """glFinish: what is pending drawn, and the GL below finished."""
         self.flush()
         self.raw.glFinish()
+        self.gl_flushed()
 
     def gl_flush(self):
         """glFlush: what is pending drawn, and the GL below flushed."""
         self.flush()
         self.raw.glFlush()
+        self.gl_flushed()
+
+    def gl_flushed(self):
+        """The GL below flushed what was issued (glFlush, glFinish, a
+        readback): a renderer counting the work queued since starts again."""
 
     def gl(self):
         """The GL functions, for the objects the state keeps in the GL below

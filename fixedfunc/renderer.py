@@ -37,10 +37,30 @@ from .constants import (
     GL_CULL_FACE, GL_DEPTH_BUFFER_BIT, GL_DEPTH_TEST, GL_FILL, GL_FRONT, GL_FRONT_AND_BACK,
     GL_LIGHTING, GL_LINE_SMOOTH, GL_NEAREST, GL_NEGATIVE_ONE_TO_ONE, GL_POINTS, GL_POLYGON_OFFSET_FILL,
     GL_PRIMITIVE_RESTART, GL_PROGRAM_POINT_SIZE, GL_SCISSOR_TEST, GL_STENCIL_BUFFER_BIT,
-    GL_TRIANGLE_STRIP, GL_UNSIGNED_SHORT, GL_UPPER_LEFT,
+    GL_RENDERER, GL_TRIANGLE_STRIP, GL_UNSIGNED_SHORT, GL_UPPER_LEFT,
 )
 
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2}
+# The scene-flush policy (Renderer.scene_limit).  llvmpipe bins every draw
+# into one scene and rasterizes it only when the scene is flushed (glFlush,
+# glFinish, a fence, a readback: lp_setup_flush -> lp_setup_rasterize_scene
+# -> lp_rast_queue_scene), so a frame drawn at once is binned whole on the
+# calling thread and only then rasterized, its rasterizer threads idle until
+# the end and the scene's bins large.  A glFlush once SCENE_WORK vertices (an
+# index each, times the instances) were issued since the last one hands each
+# part to the rasterizer threads while the next is binned; the pixels are the
+# same (the scenes are rasterized in order, straight into the buffers).
+# The count is llvmpipe's work, roughly: its binning is per triangle, and a
+# triangle is about one index of a strip, three of a list.  Measured
+# (dlist_lights, 200k strip triangles, 2 CPUs, the machine otherwise idle):
+# wall 23.0 ms a frame unflushed; 14.0 at 16K, 13.5 at 32K, 14.4 at 64K
+# vertices a scene; CPU 25.3 -> 22.3 / 20.4 / 20.6 ms: the instructions are
+# the same (callgrind), the bins are read while still in cache, and smaller
+# scenes cost more per scene.  None: no flushes.
+SCENE_WORK = 32768
+# The renderers whose rasterizer runs on the CPU, by GL_RENDERER: the policy's
+# only ones (a GPU's driver flushes on its own).
+_CPU_RASTERIZERS = (b"llvmpipe", b"softpipe")
 # Renderer._key builds each key afresh too and fails on a cached key that
 # differs (a change of state that forgot its State.key_serial bump).
 CHECK_KEYS = os.environ.get("FIXEDFUNC_CHECK_KEYS") == "1"
@@ -124,6 +144,13 @@ class Renderer(Driver):
         self.rewrite_vertices = "llvmpipe" in mgl.info.get("GL_RENDERER", "")
         self.draws = 0
         self.batches = 0
+        # The scene-flush policy (SCENE_WORK): the vertices issued since the
+        # GL below last flushed, the limit (None where the rasterizer is no
+        # CPU's: never), and the glFlushes it made (ctx.stats' scene_flushes).
+        self.scene_work = 0
+        self.scene_limit = SCENE_WORK if (raw.glGetString(GL_RENDERER) or b"").startswith(
+            _CPU_RASTERIZERS) else None
+        self.scene_flushes = 0
         self._applied = {}
         # moderngl code ran (fixedfunc.interop): set every piece of GL state
         # again before the next draw, clear or read (on_stale does it).
@@ -348,6 +375,7 @@ class Renderer(Driver):
         lp_scene_end_rasterization): RSS grew by 1 GB.  The fence flushes
         the frame before (pipe->flush); nothing else changes."""
         fence = raw.glFenceSync(_SYNC_GPU_COMMANDS_COMPLETE, 0)
+        self.scene_work = 0  # (the fence flushed: gl_flushed)
         previous, self._frame_fence = self._frame_fence, fence
         if previous:
             raw.glClientWaitSync(previous, _SYNC_FLUSH_COMMANDS_BIT, _TIMEOUT_IGNORED)
@@ -1248,8 +1276,19 @@ class Renderer(Driver):
         if rasterization.outline_stipple_pass(key):  # (the counters' triangle numbers)
             program.set("u_prim_base", first // 3, struct.pack("i", first // 3))
         self._aaline_rebind()
+        limit = self.scene_limit
         if ranges is None:
-            vao.render(cls, vertices=count, first=first, instances=self._instances)
+            if limit is None:
+                vao.render(cls, vertices=count, first=first, instances=self._instances)
+            elif self.scene_work + count >= limit and cls == TRIANGLE_CLASS \
+                    and self._instances == 1 and not face_mask and not program.has_geometry \
+                    and self.user_program is None:
+                self._render_in_scenes(vao, first, count, limit)
+            else:
+                vao.render(cls, vertices=count, first=first, instances=self._instances)
+                self.scene_work += count * self._instances
+                if self.scene_work >= limit:
+                    self.scene_flush()
         else:  # (StaticSource.bind_ranged: what vao.render binds, then each draw)
             raw = self.raw
             raw.glUseProgram(program.mgl.glo)
@@ -1257,7 +1296,48 @@ class Renderer(Driver):
             draw = raw.glDrawRangeElementsBaseVertex
             for low, high, n, offset, base in ranges:
                 draw(cls, low, high, n, GL_UNSIGNED_SHORT, offset, base)
+                if limit is not None:
+                    self.scene_work += n
+                    if self.scene_work >= limit:
+                        self.scene_flush()  # (binds nothing: the next draw as bound)
         self.draws += 1
+
+    def _render_in_scenes(self, vao, first, count, limit):
+        """vao.render of ``count`` triangles' vertices from ``first``, in
+        pieces that fill the scene up to ``limit``, each scene flushed (the
+        scene-flush policy): a large batch's first scene is rasterized while
+        the next is binned.  The same triangles in the same order, as the
+        ranged draws of a list are (StaticSource.bind_ranged): filled, one
+        instance, no geometry stage or user program (which could count
+        primitives), so that no piece can tell where it began."""
+        end = first + count
+        render = vao.mglo.render  # (vao.render's call, without its wrapper: a piece is 2 calls)
+        gl_flush = self.raw.glFlush
+        work = self.scene_work
+        while first < end:
+            n = (limit - work) // 3 * 3 or 3
+            if n > end - first:
+                n = end - first
+            render(TRIANGLE_CLASS, n, first, 1)
+            first += n
+            work += n
+            if work >= limit:
+                gl_flush()  # (scene_flush's)
+                work = 0
+                self.scene_flushes += 1
+        self.scene_work = work
+
+    def scene_flush(self):
+        """The scene-flush policy's glFlush (SCENE_WORK): what was issued
+        goes to the rasterizer threads now."""
+        self.raw.glFlush()
+        self.scene_work = 0
+        self.scene_flushes += 1
+
+    def gl_flushed(self):
+        """The GL below flushed what was issued (a glFlush or glFinish, a
+        fence, a readback): the scene-flush policy counts from nothing."""
+        self.scene_work = 0
 
     def _aaline_rebind(self):
         """Once core has drawn smooth lines, llvmpipe's draw module keeps
@@ -1373,6 +1453,8 @@ class Renderer(Driver):
         glyphs.texture.use(GlyphAtlas.UNIT)
         vao.render(TRIANGLE_CLASS, vertices=len(data) // 13)
         self.draws += 1
+        if self.scene_limit is not None:
+            self.scene_work += len(data) // 13
 
     def release(self):
         if self._glyphs is not None:
