@@ -400,15 +400,19 @@ def _stipple_rows(bits):
 
 
 def stipple_viewport(renderer):
-    """The native viewport of a stippled line draw: twice the frame, its
-    centre at the window origin.  The geometry stage places each piece's
-    ends at Mesa's window positions, and core GL's viewport transform
-    (c * (1/w) * scale + translate) can reach any window position only
-    with a zero translation: near a window edge, a translation of half the
-    frame leaves steps of several ulps.  (llvmpipe clips lines by the frame,
-    not the viewport: draw_set_driver_clipping's guard band.)"""
+    """The native viewport of a stippled line draw: its centre at the
+    window origin, its half sizes the powers of two at or above the
+    frame's.  The geometry stage places each piece's ends at Mesa's window
+    positions, and core GL's viewport transform (c * (1/w) * scale +
+    translate) can reach any window position only with a zero translation
+    (near a window edge, a translation of half the frame leaves steps of
+    several ulps) and, under w = 1, a power-of-two scale (a product with
+    another one skips values: a smooth stippled line's piece an ulp off,
+    fuzz seed 95124).  (llvmpipe clips lines by the frame, not the
+    viewport: draw_set_driver_clipping's guard band.)"""
     w, h = renderer.frame_width, renderer.frame_height
-    return (-w, 0, 2 * w, 2 * h)
+    pw, ph = 1 << max(w - 1, 0).bit_length(), 1 << max(h - 1, 0).bit_length()
+    return (-pw, h - ph, 2 * pw, 2 * ph)
 
 
 def _upload(renderer, prog, key):

@@ -242,6 +242,25 @@ def test_line_stipple_flat_perspective_depth(check):
     _not_uniform(expected)
 
 
+def test_smooth_stippled_pieces_in_a_frame_not_a_power_of_two(check):
+    """A smooth stippled line's pieces keep w = 1 (their coverage is
+    interpolated with it), so core GL's viewport transform reaches their
+    window positions only under a power-of-two scale: in a 48x48 frame one
+    piece landed an ulp off, a coverage of 81 where Mesa has 82 (fuzz seed
+    95124; rasterization.stipple_viewport)."""
+    def scene(gl, glu):
+        gl.glLineWidth(2.5)
+        gl.glEnable(gl.GL_LINE_SMOOTH)
+        gl.glLineStipple(1, 0xF140)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glBegin(gl.GL_LINE_STRIP)
+        gl.glVertex3f(-0.139, -0.494, -0.422)
+        gl.glVertex3f(-0.048, 0.753, -0.433)
+        gl.glVertex3f(0.429, -0.393, 0.235)
+        gl.glEnd()
+    _check(check, scene, 48, 48)
+
+
 def test_line_stipple_restarts_where_a_new_attribute_joins_a_strip(check):
     """An attribute new to vbo_exec's vertex format in the middle of an
     immediate-mode GL_LINE_STRIP makes Mesa draw the strip so far and go on
