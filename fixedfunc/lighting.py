@@ -53,6 +53,10 @@ FACE_INDEXES = {GL_FRONT: (0,), GL_BACK: (1,), GL_FRONT_AND_BACK: (0, 1)}
 # (face, color pname): the (face index, property) pairs glMaterial sets.
 _COLOR_TARGETS = {(face, pname): tuple((f, p) for f in FACE_INDEXES[face] for p in PROPERTY[pname])
                   for face in FACES for pname in MATERIAL_COLORS}
+# The same by pname, then face (State.material_color's, per object: two int
+# look-ups cost less than building, hashing and comparing a tuple key).
+_COLOR_TARGETS_BY_PNAME = {pname: {face: _COLOR_TARGETS[face, pname] for face in FACES}
+                           for pname in MATERIAL_COLORS}
 
 
 def _f32(x):

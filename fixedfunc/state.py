@@ -44,7 +44,7 @@ from .immediate import RECORD, Assembler
 
 MATERIAL_BIT = 1 << 16  # glMaterial's place in immediate.Assembler.fmt (any material tag)
 INDEX_BIT = 1 << 30  # glIndex's (the color index attribute)
-from .lighting import _COLOR_TARGETS, _S4_pack, _S4_unpack, LightingState
+from .lighting import _COLOR_TARGETS_BY_PNAME, _S4_pack, _S4_unpack, LightingState
 from .matrix import MatrixStack, f32
 from .primitives import PRIMITIVE_CLASS
 
@@ -235,7 +235,7 @@ class State:
             # The usual case in one step: store_color's store of four values,
             # then outside_attribute's bookkeeping, without their calls.
             try:
-                targets = _COLOR_TARGETS[face, pname]
+                targets = _COLOR_TARGETS_BY_PNAME[pname][face]  # (_COLOR_TARGETS[face, pname])
                 values = _S4_unpack(_S4_pack(*params))
             except (KeyError, struct.error, OverflowError, TypeError):
                 pass  # (more or fewer values, bad ones, not a color: the steps below)
