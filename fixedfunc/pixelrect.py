@@ -333,7 +333,42 @@ class PixelState:
         intformat = _drawpix_internal_format(type)
         core = P.unpack(raw, width, height, 1, format, type, store, GL_RGBA, "glDrawPixels",
                         internalformat=intformat, dims=2)
+        if s.pixel_transfer[0] and s.pixel_zoom == (1.0, 1.0):
+            # st_DrawPixels clips an unzoomed image to the draw bounds first
+            # (_mesa_clip_drawpixels): its texture holds the part inside
+            # only, which GL_MAP_COLOR's (B, A) lookup reads (drawpixels_
+            # fragment.glsl; fuzz seeds 80681, 95218).  (Elsewhere the
+            # crop shows nowhere: each pixel takes the texel it had.)
+            clipped = self._clipped_image(x, y, width, height, core)
+            if clipped is None:
+                return
+            x, y, width, height, core = clipped
         self._draw_image(x, y, width, height, intformat, core)
+
+    def _clipped_image(self, x, y, width, height, core):
+        """_mesa_clip_drawpixels: (x, y, width, height, core) of the part of
+        the image inside the frame and the scissor box where it is on, or
+        None where nothing is; ``core`` as P.unpack gives it (tight rows,
+        bottom first)."""
+        s = self.state
+        driver = s.driver
+        bx0, by0, bx1, by1 = 0, 0, driver.frame_width, driver.frame_height
+        if s.caps[GL_SCISSOR_TEST]:
+            sx, sy, sw, sh = s.scissor_box
+            bx0, by0, bx1, by1 = max(bx0, sx), max(by0, sy), min(bx1, sx + sw), min(by1, sy + sh)
+        x0, y0 = max(x, bx0), max(y, by0)
+        x1, y1 = min(x + width, bx1), min(y + height, by1)
+        if x1 <= x0 or y1 <= y0:
+            return None
+        if (x0, y0, x1, y1) == (x, y, x + width, y + height) or core is None:
+            return x, y, width, height, core
+        data, fmt, typ = core
+        bpp, rest = divmod(len(data), width * height)
+        if rest or not bpp:
+            return x, y, width, height, core
+        image = np.frombuffer(data, np.uint8).reshape(height, width, bpp)
+        part = image[y0 - y:y1 - y, x0 - x:x1 - x]
+        return x0, y0, x1 - x0, y1 - y0, (part.tobytes(), fmt, typ)
 
     def copy_pixels(self, x, y, width, height, type):
         s = self.state

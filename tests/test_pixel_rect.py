@@ -663,6 +663,34 @@ def _map_color_then_read(GL, GLU=None):
     return bytes(mapped), bytes(frame)
 
 
+@pytest.mark.parametrize("where", ["bottom_left", "top_right", "scissor", "inside"])
+def test_map_color_lookup_reads_the_clipped_image(check, where):
+    """Mesa 22.3's second GL_MAP_COLOR lookup reads B and A from the image
+    itself at (B, A), and st_DrawPixels clips an unzoomed image to the draw
+    bounds (the frame, the scissor box where it is on) before making its
+    texture: the lookup reads the part inside only (fuzz seeds 80681,
+    95218: an image cut by the frame's top edge)."""
+    img = np.random.default_rng(5).integers(0, 256, (7, 6, 4), dtype=np.uint8)
+    pos = {"bottom_left": (-2, -3), "top_right": (12, 13), "scissor": (3, 4),
+           "inside": (5, 5)}[where]
+
+    def scene(gl, glu):
+        gl.glClearColor(0.1, 0.2, 0.3, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        if where == "scissor":
+            gl.glEnable(gl.GL_SCISSOR_TEST)
+            gl.glScissor(5, 6, 3, 4)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glPixelMapfv(gl.GL_PIXEL_MAP_R_TO_R, 4, [0.9, 0.1, 0.6, 0.3])
+        gl.glPixelMapfv(gl.GL_PIXEL_MAP_G_TO_G, 2, [1.0, 0.2])
+        gl.glPixelTransferi(gl.GL_MAP_COLOR, gl.GL_TRUE)
+        gl.glWindowPos2i(*pos)
+        gl.glDrawPixels(6, 7, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+        gl.glPixelTransferi(gl.GL_MAP_COLOR, gl.GL_FALSE)  # (the frame read unmapped)
+    expected, _ = check(scene, 16, 16, off_threshold=0, max_off_fraction=0.0)
+    assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 4
+
+
 def test_map_color_draw_read_back_under_the_flag(backend):
     expected = testing.run_mesa(_map_color_then_read)
     mapped, frame = expected
