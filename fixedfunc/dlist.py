@@ -92,7 +92,9 @@ class StateItem(Item):
 
     def __init__(self, state, method, args):
         self.args = args
-        function = _function(type(state), method)
+        # (a command the state holds only as an attribute acts through its
+        # class's _mode_ function: state.ATTRIBUTE_COMMANDS)
+        function = _function(type(state), method) or _function(type(state), "_mode_" + method)
         self.command = function.__get__(state) if function is not None else \
             getattr(state, method, None) or _late(state, method)
         self.inside = _function(type(state.inside), method) or _refused

@@ -1298,6 +1298,7 @@ del _t
 # -- glRect ------------------------------------------------------------------------
 from .dlist import ListRecorder as _ListRecorder  # noqa: E402
 from .state import InsideBeginEnd as _InsideBeginEnd  # noqa: E402
+from .state import ATTRIBUTE_COMMANDS as _ATTRIBUTE_COMMANDS  # noqa: E402
 
 
 def glRectf(x1, y1, x2, y2):
@@ -1593,12 +1594,18 @@ def _checked(func, always, codes="", check=True, method=None):
     name = func.__name__
     test = "" if always else "if _pending:\n            "
     checking = f"        {test}_check({_NAME}, {packed}, result)\n" if check else ""
+    # (a command the state holds only as an attribute is loaded as one, then
+    # called: see state.ATTRIBUTE_COMMANDS)
+    bound = method is not None and (method[0] if isinstance(method, tuple) else method) \
+        in _ATTRIBUTE_COMMANDS
+    load = f"        _m = _s.{_METHOD}\n" if bound else ""
+    target = "_m" if bound else f"_s.{_METHOD}"
     if isinstance(method, tuple):  # (if not _s.method(...): tail(...), see _direct)
-        calling = (f"        result = None\n"
-                   f"        if not _s.{_METHOD}({call}):\n"
+        calling = (f"        result = None\n{load}"
+                   f"        if not {target}({call}):\n"
                    f"            {_TAIL}({call if method[2] else ''})\n")
     else:
-        calling = f"        result = {'_func' if method is None else '_s.' + _METHOD}({call})\n"
+        calling = f"{load}        result = {'_func' if method is None else target}({call})\n"
     source = (f"def _make(_func, _d, _pack, _unpack):\n"
               f"    def {_NAME}({signature}):\n"
               f"{convert}"

@@ -100,6 +100,16 @@ MATRIX_COMMANDS = {
     "rotate": "rotate", "frustum": "frustum",
     "ortho": "ortho", "push_matrix": "push", "pop_matrix": "pop",
 }
+# The commands a State holds only as instance attributes, in every matrix
+# mode (the current stack's methods; in GL_TEXTURE mode the class's
+# ``_mode_`` functions, bound), never on the class: glPushMatrix,
+# glTranslatef and glPopMatrix (per object, frequent) and glCallList (the
+# lists' call).  The gl wrappers read them with a plain attribute load
+# (gl._checked): Python 3.11 specializes that where the class has no
+# attribute of the name, while a method call on a State (whose attribute
+# dict is materialized) is never specialized, ~150 instructions more a call.
+# (A list's StateItem resolves the class's ``_mode_`` function: dlist.py.)
+ATTRIBUTE_COMMANDS = frozenset({"translate_f32", "push_matrix", "pop_matrix", "call_list"})
 
 
 class NotEmulatedWarning(UserWarning):
@@ -303,7 +313,10 @@ class State:
         attrs = self.__dict__
         if mode == GL_TEXTURE:
             for name in MATRIX_COMMANDS:
-                attrs.pop(name, None)
+                if name in ATTRIBUTE_COMMANDS:
+                    attrs[name] = getattr(self, "_mode_" + name)
+                else:
+                    attrs.pop(name, None)
             return
         for name, op in MATRIX_COMMANDS.items():
             if name != "rotate":
@@ -340,7 +353,7 @@ class State:
             self._touch()
         self.current_stack.translate(x, y, z)
 
-    def translate_f32(self, x, y, z):  # (glTranslatef: GLfloat values already)
+    def _mode_translate_f32(self, x, y, z):  # (glTranslatef: GLfloat values already)
         if self.matrix_mode_value == GL_TEXTURE:
             self._touch()
         self.current_stack.translate_f32(x, y, z)
@@ -367,12 +380,12 @@ class State:
             self._touch()
         self.current_stack.ortho(l, r, b, t, n, f)
 
-    def push_matrix(self):
+    def _mode_push_matrix(self):
         if self.matrix_mode_value == GL_TEXTURE:
             self._touch()
         self.current_stack.push()
 
-    def pop_matrix(self):
+    def _mode_pop_matrix(self):
         if self.matrix_mode_value == GL_TEXTURE:
             self._touch()
         self.current_stack.pop()
@@ -615,9 +628,7 @@ class State:
     def end_list(self):
         return self.error(GL_INVALID_OPERATION)  # not compiling a list
 
-    def call_list(self, name):
-        return self.lists.call(name)
-
+    # (glCallList: self.call_list, the lists' call, bound in __init__)
     def call_lists(self, names):
         self.lists.call_many(names)
 

@@ -603,3 +603,39 @@ def test_snapshot_shortcut_is_analysed():
                 want = matrix.inverse_of(before[0], mtype, inv, inv_flags)
                 assert matrix._S16.pack(*out.inv) == matrix._S16.pack(*want)
     assert taken >= 6 and packed == taken  # (the shortcut's cases are among them)
+
+
+def test_attribute_commands_in_every_mode_and_in_lists(backend):
+    """glPushMatrix, glTranslatef, glPopMatrix (and glCallList) are a
+    State's instance attributes only (state.ATTRIBUTE_COMMANDS: the gl
+    wrappers load them as attributes), in every matrix mode; a list compiled
+    in one mode and called in another acts on the stack current then, with
+    the same matrices and depths as Mesa's."""
+    from fixedfunc import state as state_module
+
+    def fn(gl, glu):
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glTranslatef(0.125, -0.5, 0.0)
+        gl.glPushMatrix()
+        gl.glTranslatef(0.25, 0.75, 1.5)
+        gl.glEndList()
+        out = {}
+        for mode in ("GL_MODELVIEW", "GL_TEXTURE", "GL_PROJECTION"):
+            gl.glMatrixMode(getattr(gl, mode))
+            if hasattr(gl, "_ctx"):  # (fixedfunc: what the wrappers find on the state)
+                st = gl._ctx.state
+                for name in state_module.ATTRIBUTE_COMMANDS:
+                    assert name in vars(st) and not hasattr(type(st), name), (mode, name)
+            gl.glRotatef(30.0, 0.0, 0.0, 1.0)
+            gl.glCallList(lst)
+            gl.glTranslatef(-0.5, 0.0, 0.25)
+            out[mode] = gl.glGetFloatv(getattr(gl, mode + "_MATRIX"))
+            out[mode + " depth"] = gl.glGetIntegerv(getattr(gl, mode + "_STACK_DEPTH"))
+            gl.glPopMatrix()
+            out[mode + " popped"] = gl.glGetFloatv(getattr(gl, mode + "_MATRIX"))
+        return out
+    expected = testing.run_mesa(fn)
+    actual = testing.run_fixedfunc(fn, backend)
+    for key in expected:
+        np.testing.assert_array_equal(actual[key], expected[key], err_msg=key)
