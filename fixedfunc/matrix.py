@@ -1025,7 +1025,10 @@ class MatrixStack:
     def push(self):
         if len(self.saved) + 1 >= self.max_depth:
             return self.error(GL_STACK_OVERFLOW)
-        if self.flags & DIRTY:  # _math_matrix_push_copy
+        # _math_matrix_push_copy.  (flags & DIRTY, as a comparison: the
+        # dirty bits are the ones above the geometry flags, and an int & is
+        # a generic call in Python 3.11; analyse() tests the bits itself.)
+        if self.flags > FLAGS_GEOMETRY:
             self.analyse()
         self.saved.append((list(self.top), self.flags, self.type, self.inv, self.inv_flags))
 
