@@ -691,6 +691,38 @@ def test_map_color_lookup_reads_the_clipped_image(check, where):
     assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 4
 
 
+@pytest.mark.parametrize("where", ["source_out", "dest_out", "scissor", "zoomed_source_out"])
+def test_map_color_copy_lookup_reads_the_whole_source(check, where):
+    """st_CopyPixels clips neither to the destination nor to the scissor box
+    (unlike st_DrawPixels): its texture is the source region's size, the
+    part inside the frame read into it (_mesa_clip_readpixels), the rest
+    zero (llvmpipe's fresh texture), and GL_MAP_COLOR's (B, A) lookup reads
+    all of it, first row at the top (invertTex).  Clipping the texture to
+    the destination as glDrawPixels does fails dest_out and scissor; other
+    texels outside the frame fail source_out and zoomed_source_out."""
+    img = np.random.default_rng(5).integers(0, 256, (16, 16, 4), dtype=np.uint8)
+    src, dst, zoom = {"source_out": ((-2, -3), (8, 8), (1, 1)),
+                      "dest_out": ((2, 2), (12, 11), (1, 1)),
+                      "scissor": ((2, 2), (8, 8), (1, 1)),
+                      "zoomed_source_out": ((-2, 12), (3, 2), (2, 1.5))}[where]
+
+    def scene(gl, glu):
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glWindowPos2i(0, 0)
+        gl.glDrawPixels(16, 16, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+        if where == "scissor":
+            gl.glEnable(gl.GL_SCISSOR_TEST)
+            gl.glScissor(9, 10, 3, 4)
+        gl.glPixelMapfv(gl.GL_PIXEL_MAP_R_TO_R, 4, [0.9, 0.1, 0.6, 0.3])
+        gl.glPixelMapfv(gl.GL_PIXEL_MAP_G_TO_G, 2, [1.0, 0.2])
+        gl.glPixelTransferi(gl.GL_MAP_COLOR, gl.GL_TRUE)
+        gl.glPixelZoom(*zoom)
+        gl.glWindowPos2i(*dst)
+        gl.glCopyPixels(*src, 6, 7, gl.GL_COLOR)
+        gl.glPixelTransferi(gl.GL_MAP_COLOR, gl.GL_FALSE)  # (the frame read unmapped)
+    check(scene, 16, 16, off_threshold=0, max_off_fraction=0.0)
+
+
 def test_map_color_draw_read_back_under_the_flag(backend):
     expected = testing.run_mesa(_map_color_then_read)
     mapped, frame = expected
