@@ -385,6 +385,9 @@ class PixelState:
             return raster_token(s, GL_COPY_PIXEL_TOKEN)
         if not s.raster.valid or width == 0 or height == 0:
             return
+        driver = s.driver
+        if x >= driver.frame_width or y >= driver.frame_height or x + width <= 0 or y + height <= 0:
+            return  # (st_CopyPixels: _mesa_clip_readpixels left none of the source, "Do nothing")
         dx, dy = _lroundf(s.raster.position[0]), _lroundf(s.raster.position[1])
         if type == GL_COLOR and self._blit_copy(x, y, width, height, dx, dy):
             return
@@ -394,7 +397,6 @@ class PixelState:
         # as the frame stores it (first row at the top; what lies outside the
         # frame is undefined in GL, zero here), drawn as glDrawPixels draws with
         # the texture's t running the other way (invertTex)
-        driver = s.driver
         top = driver.frame_height - y - height  # (the region in the frame's rows)
         x0, t0 = max(x, 0), max(top, 0)
         x1, t1 = min(x + width, driver.frame_width), min(top + height, driver.frame_height)

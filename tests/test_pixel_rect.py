@@ -723,6 +723,66 @@ def test_map_color_copy_lookup_reads_the_whole_source(check, where):
     check(scene, 16, 16, off_threshold=0, max_off_fraction=0.0)
 
 
+def _copies_from_outside(GL, kinds):
+    """Copies whose source lies wholly outside the frame, drawn (not
+    blitted: zoomed, transferred, mapped), on a frame whose color, depth and
+    stencil a drawn copy of zeros would change; then the depth and stencil
+    shown in color (a quad where the stencil is 0, one where the depth is below
+    the cleared 0.5) on an image drawn first."""
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glClearColor(0.1, 0.2, 0.3, 1.0)
+    GL.glClearDepth(0.5)
+    GL.glClearStencil(3)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
+    GL.glWindowPos2i(0, 0)
+    GL.glDrawPixels(16, 16, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                    np.random.default_rng(9).integers(0, 256, (16, 16, 4), dtype=np.uint8))
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glDepthFunc(GL.GL_ALWAYS)
+    copies = {"color_mapped": ((-7, 4, 6, 5), (1.0, 1.0), "GL_MAP_COLOR", (2, 2), "GL_COLOR"),
+              "color_zoomed": ((3, 16, 5, 4), (2.0, 1.5), None, (8, 1), "GL_COLOR"),
+              "color_scaled": ((16, -9, 4, 8), (1.0, 1.0), "GL_RED_SCALE", (1, 8), "GL_COLOR"),
+              "depth": ((-5, -6, 5, 6), (1.0, 1.0), None, (9, 9), "GL_DEPTH"),
+              "stencil": ((20, 3, 4, 4), (1.0, 1.0), None, (3, 10), "GL_STENCIL"),
+              "depth_stencil": ((2, -4, 6, 4), (-1.0, 1.0), None, (14, 3), "GL_DEPTH_STENCIL")}
+    for kind in kinds:
+        src, zoom, transfer, pos, what = copies[kind]
+        if transfer == "GL_MAP_COLOR":
+            GL.glPixelMapfv(GL.GL_PIXEL_MAP_R_TO_R, 2, [0.9, 0.4])
+            GL.glPixelTransferi(GL.GL_MAP_COLOR, GL.GL_TRUE)
+        elif transfer:
+            GL.glPixelTransferf(GL.GL_RED_SCALE, 0.5)
+        GL.glPixelZoom(*zoom)
+        GL.glWindowPos2i(*pos)
+        if what == "GL_DEPTH":  # (the copy's color is not Mesa's: README)
+            GL.glColorMask(0, 0, 0, 0)
+        GL.glCopyPixels(*src, getattr(GL, what))
+        GL.glColorMask(1, 1, 1, 1)
+        GL.glPixelTransferi(GL.GL_MAP_COLOR, GL.GL_FALSE)
+        GL.glPixelTransferf(GL.GL_RED_SCALE, 1.0)
+    GL.glPixelZoom(1.0, 1.0)
+    GL.glEnable(GL.GL_STENCIL_TEST)
+    GL.glStencilFunc(GL.GL_EQUAL, 0, 0xFF)
+    GL.glColor3f(1.0, 0.0, 0.0)
+    GL.glRectf(-1, -1, 1, 1)
+    GL.glDisable(GL.GL_STENCIL_TEST)
+    GL.glDepthFunc(GL.GL_GREATER)
+    GL.glColor3f(0.0, 1.0, 0.0)
+    GL.glRectf(-1, -1, 1, 1)  # (depth 0.5: drawn only where a copy wrote less)
+
+
+@pytest.mark.parametrize("kinds", [("color_mapped", "color_zoomed", "color_scaled"),
+                                   ("depth", "stencil", "depth_stencil")],
+                         ids=["color", "depth_stencil"])
+def test_copy_pixels_from_wholly_outside_the_frame_draws_nothing(check, kinds):
+    """st_CopyPixels draws nothing where _mesa_clip_readpixels leaves none of
+    the source ("completely out of bounds.  Do nothing"), on its drawn path
+    too: fixedfunc drew a source-sized image of zeros, as for a source partly
+    outside."""
+    check(lambda gl, glu: _copies_from_outside(gl, kinds), 16, 16, off_threshold=0,
+          max_off_fraction=0.0)
+
+
 def test_map_color_draw_read_back_under_the_flag(backend):
     expected = testing.run_mesa(_map_color_then_read)
     mapped, frame = expected
