@@ -389,8 +389,12 @@ class PixelState:
         if x >= driver.frame_width or y >= driver.frame_height or x + width <= 0 or y + height <= 0:
             return  # (st_CopyPixels: _mesa_clip_readpixels left none of the source, "Do nothing")
         dx, dy = _lroundf(s.raster.position[0]), _lroundf(s.raster.position[1])
-        if type == GL_COLOR and self._blit_copy(x, y, width, height, dx, dy):
-            return
+        if type == GL_COLOR:
+            if self._blit_copy(x, y, width, height, dx, dy):
+                return
+        elif (s.pixel_zoom == (1.0, 1.0) and s.query_objects.current is None
+              and self._blit_regions(x, y, width, height, dx, dy) is None):
+            return  # (blit_copy_pixels clipped it away, then found it cannot blit)
         if type == GL_DEPTH_STENCIL:
             return self._copy_depth_stencil(x, y, width, height, dx, dy)
         # st_CopyPixels: the source region blitted into a texture of its size
@@ -440,29 +444,40 @@ class PixelState:
                 or s.query_objects.current is not None
                 or fragment.num_color_draw_buffers(s) != 1):
             return False
+        regions = self._blit_regions(x, y, width, height, dx, dy)
+        if regions is None:
+            return True
+        sx, sy, x0, y0, w, h = regions
+        if sx < x0 + w and x0 < sx + w and sy < y0 + h and y0 < sy + h:
+            return False  # (_mesa_regions_overlap: drawn as a textured quad)
         driver = s.driver
-        # _mesa_clip_readpixels against the frame, then _mesa_clip_drawpixels
-        # against the draw bounds (the scissor box's where it is on)
+        driver.flush()
+        rows = np.frombuffer(driver.read_pixels(sx, sy, w, h), np.uint8).reshape(h, w, 4)
+        self._write_frame(x0, y0, rows)
+        return True
+
+    def _blit_regions(self, x, y, width, height, dx, dy):
+        """blit_copy_pixels' clipping: the source to the frame
+        (_mesa_clip_readpixels), then that part's destination to the draw
+        bounds, the scissor box's where it is on (_mesa_clip_drawpixels);
+        (sx, sy, x0, y0, w, h), source and destination corners and the size,
+        or None where nothing is left."""
+        s = self.state
+        driver = s.driver
         rx0, ry0 = max(x, 0), max(y, 0)
         rx1, ry1 = min(x + width, driver.frame_width), min(y + height, driver.frame_height)
         if rx1 <= rx0 or ry1 <= ry0:
-            return True
+            return None
         bx0, by0, bx1, by1 = 0, 0, driver.frame_width, driver.frame_height
-        if on(GL_SCISSOR_TEST):
+        if s.caps[GL_SCISSOR_TEST]:
             sx, sy, sw, sh = s.scissor_box
             bx0, by0, bx1, by1 = max(bx0, sx), max(by0, sy), min(bx1, sx + sw), min(by1, sy + sh)
         ox, oy = dx + rx0 - x, dy + ry0 - y
         x0, y0 = max(ox, bx0), max(oy, by0)
         w, h = min(ox + rx1 - rx0, bx1) - x0, min(oy + ry1 - ry0, by1) - y0
         if w <= 0 or h <= 0:
-            return True
-        sx, sy = rx0 + x0 - ox, ry0 + y0 - oy
-        if sx < x0 + w and x0 < sx + w and sy < y0 + h and y0 < sy + h:
-            return False  # (_mesa_regions_overlap: drawn as a textured quad)
-        s.driver.flush()
-        rows = np.frombuffer(driver.read_pixels(sx, sy, w, h), np.uint8).reshape(h, w, 4)
-        self._write_frame(x0, y0, rows)
-        return True
+            return None
+        return rx0 + x0 - ox, ry0 + y0 - oy, x0, y0, w, h
 
     def _copy_depth_stencil(self, x, y, width, height, dx, dy):
         driver = self.state.driver

@@ -783,6 +783,61 @@ def test_copy_pixels_from_wholly_outside_the_frame_draws_nothing(check, kinds):
           max_off_fraction=0.0)
 
 
+def _copies_clipped_at_the_destination(GL, zoom):
+    """Depth, stencil and depth-stencil copies (and, as a control, a biased
+    color one) whose source's part inside the frame lands outside the frame
+    or the scissor box, its part outside (zeros) inside them; the depth and
+    stencil then shown in color."""
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glClearColor(0.1, 0.2, 0.3, 1.0)
+    GL.glClearDepth(0.5)
+    GL.glClearStencil(3)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
+    GL.glWindowPos2i(0, 0)
+    GL.glDrawPixels(16, 16, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                    np.random.default_rng(9).integers(0, 256, (16, 16, 4), dtype=np.uint8))
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glDepthFunc(GL.GL_ALWAYS)
+    GL.glColor4f(0.9, 0.6, 0.3, 0.7)  # (current and raster color alike: README)
+    GL.glPixelZoom(*zoom)
+    for src, pos, scissor, what in (((-6, 2, 8, 4), (12, 1), None, "GL_DEPTH"),
+                                    ((8, -7, 6, 12), (1, -4), (1, 0, 8, 3), "GL_DEPTH"),
+                                    ((2, -3, 3, 6), (6, 8), (0, 0, 16, 10), "GL_STENCIL"),
+                                    ((14, 1, 4, 3), (-2, 12), None, "GL_DEPTH_STENCIL"),
+                                    ((-6, 9, 8, 4), (12, 9), None, "GL_COLOR")):
+        if scissor:
+            GL.glEnable(GL.GL_SCISSOR_TEST)
+            GL.glScissor(*scissor)
+        GL.glPixelTransferf(GL.GL_RED_BIAS, 0.5)  # (color: not blit_copy_pixels' to do)
+        GL.glWindowPos2i(*pos)
+        GL.glCopyPixels(*src, getattr(GL, what))
+        GL.glPixelTransferf(GL.GL_RED_BIAS, 0.0)
+        GL.glDisable(GL.GL_SCISSOR_TEST)
+    GL.glPixelZoom(1.0, 1.0)
+    GL.glEnable(GL.GL_STENCIL_TEST)
+    GL.glStencilFunc(GL.GL_EQUAL, 0, 0xFF)
+    GL.glColor3f(1.0, 0.0, 0.0)
+    GL.glRectf(-1, -1, 1, 1)
+    GL.glDisable(GL.GL_STENCIL_TEST)
+    GL.glDepthFunc(GL.GL_GREATER)
+    GL.glColor3f(0.0, 1.0, 0.0)
+    GL.glRectf(-1, -1, 1, 1)  # (depth 0.5: drawn only where a copy wrote less)
+
+
+@pytest.mark.parametrize("zoom", [(1.0, 1.0), (2.0, 1.0)], ids=["unzoomed", "zoomed"])
+def test_copy_pixels_clipped_at_the_destination(check, zoom):
+    """st_CopyPixels tries blit_copy_pixels first for depth and stencil
+    whenever there is no zoom and no occlusion query: it clips the source
+    to the frame, then that part's destination to the frame and the scissor
+    box, and draws nothing where none is left, before finding llvmpipe
+    cannot blit depth or stencil; the drawn path then draws the whole
+    source region, its part outside the frame zeros (zoomed, and the
+    biased color copy, so).  fixedfunc drew the zeros of the unzoomed
+    depth, stencil and depth-stencil copies too."""
+    expected, _ = check(lambda gl, glu: _copies_clipped_at_the_destination(gl, zoom), 16, 16,
+                        off_threshold=0, max_off_fraction=0.0)
+
+
 def test_map_color_draw_read_back_under_the_flag(backend):
     expected = testing.run_mesa(_map_color_then_read)
     mapped, frame = expected
