@@ -7,6 +7,7 @@ infinite half vector, cos(cutoff)), so does this module, the same way.
 """
 import functools
 import itertools
+import math
 import operator
 import struct
 
@@ -257,16 +258,44 @@ def object_lights(lights, matrices, enabled=range(8)):
         out[:8] = np.frombuffer(lights["u_light_position"], np.float32).reshape(8, 4)
         out[8:] = np.frombuffer(lights["u_light_half"], np.float32).reshape(8, 4)
         return out.tobytes()
-    f32, normalize = matrix.f32, matrix.normalize3fv
     mv = struct.unpack("16f", matrices["u_modelview"][:64])
-    z = (mv[2], mv[6], mv[10])
+    z0, z1, z2 = mv[2], mv[6], mv[10]
+    n = normal
+    r3 = _round3
     for i in enabled:
-        e = eye[4 * i:4 * i + 3]
-        d = normalize(tuple(f32(f32(f32(normal[4 * r] * e[0]) + f32(normal[4 * r + 1] * e[1]))
-                                + f32(normal[4 * r + 2] * e[2])) for r in range(3)))
+        e0, e1, e2 = eye[4 * i:4 * i + 3]
+        # Row r: f32(f32(f32(n[4r] e0) + f32(n[4r+1] e1)) + f32(n[4r+2] e2)),
+        # the three rows rounded by one struct call a step (_round3)
+        a = r3(n[0] * e0, n[4] * e0, n[8] * e0)
+        b = r3(n[1] * e1, n[5] * e1, n[9] * e1)
+        a = r3(a[0] + b[0], a[1] + b[1], a[2] + b[2])
+        b = r3(n[2] * e2, n[6] * e2, n[10] * e2)
+        d = _normalize3(a[0] + b[0], a[1] + b[1], a[2] + b[2])
         out[i, :3] = d
-        out[8 + i, :3] = normalize(tuple(f32(d[r] + z[r]) for r in range(3)))
+        out[8 + i, :3] = _normalize3(d[0] + z0, d[1] + z1, d[2] + z2)
     return out.tobytes()
+
+
+_S3 = struct.Struct("3f")
+
+
+def _round3(x, y, z, _pack=_S3.pack, _unpack=_S3.unpack):
+    """(f32(x), f32(y), f32(z)) in one struct call (matrix.f32 each)."""
+    return _unpack(_pack(x, y, z))
+
+
+def _normalize3(x, y, z, _pack=_S3.pack, _unpack=_S3.unpack, _f32=matrix.f32,
+                _sqrt=math.sqrt):
+    """matrix.normalize3fv((x, y, z)) (Mesa's NORMALIZE_3FV in GLfloat),
+    the three components' roundings of each step in one struct call:
+    the same operations in the same order (tests/test_lighting.py pins it)."""
+    x, y, z = _unpack(_pack(x, y, z))
+    xx, yy, zz = _unpack(_pack(x * x, y * y, z * z))
+    length = _f32(_f32(xx + yy) + zz)
+    if not length:
+        return (x, y, z)
+    inv = _f32(1.0 / _f32(_sqrt(length)))
+    return _unpack(_pack(x * inv, y * inv, z * inv))
 
 
 def light_products(lt):

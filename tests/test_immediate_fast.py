@@ -165,6 +165,48 @@ def test_object_space_lights_per_draw(backend, slots):
     check_exact(scene, backend, f"object-lights-{slots}", 48, 48)
 
 
+def test_object_lights_round_as_the_scalar_forms():
+    """uniforms.object_lights forms each step's three roundings by one
+    struct call (_round3, _normalize3): pinned to the scalar form it
+    replaced (matrix.f32 term by term, matrix.normalize3fv) on random
+    modelviews and lights, zero vectors and tiny and huge values included."""
+    import struct
+    from fixedfunc import matrix, uniforms
+    f32, normalize = matrix.f32, matrix.normalize3fv
+
+    def scalar(lights, matrices, enabled):
+        normal = struct.unpack("16f", matrices["u_normal"][:64])
+        eye = struct.unpack("32f", lights["u_light_eye"])
+        out = np.zeros((16, 4), np.float32)
+        mv = struct.unpack("16f", matrices["u_modelview"][:64])
+        z = (mv[2], mv[6], mv[10])
+        for i in enabled:
+            e = eye[4 * i:4 * i + 3]
+            d = normalize(tuple(f32(f32(f32(normal[4 * r] * e[0]) + f32(normal[4 * r + 1] * e[1]))
+                                    + f32(normal[4 * r + 2] * e[2])) for r in range(3)))
+            out[i, :3] = d
+            out[8 + i, :3] = normalize(tuple(f32(d[r] + z[r]) for r in range(3)))
+        return out.tobytes()
+
+    rng = np.random.default_rng(1313)
+    for trial in range(200):
+        scale = (1.0, 1e-20, 1e18, 0.0)[trial % 4]
+        normal = rng.standard_normal(16).astype(np.float32)
+        normal[12] = 1.0  # (length-preserving: lit in object space)
+        eye = (rng.standard_normal(32) * scale).astype(np.float32)
+        mv = (rng.standard_normal(16) * (1.0, scale)[trial % 2]).astype(np.float32)
+        if trial % 5 == 0:
+            eye[:3] = 0.0
+        lights = {"u_light_eye": eye.tobytes()}
+        matrices = {"u_normal": normal.tobytes(), "u_modelview": mv.tobytes()}
+        enabled = range(8) if trial % 3 else [0, 5]
+        assert uniforms.object_lights(lights, matrices, enabled) == \
+            scalar(lights, matrices, enabled), trial
+    for v in [(0.0, 0.0, 0.0), (-0.0, 0.0, 0.0), (1e-30, 0.0, 0.0), (3.0, -4.0, 12.0),
+              (1e19, 1.0, 0.0)] + [tuple(rng.standard_normal(3)) for _ in range(200)]:
+        assert struct.pack("3f", *uniforms._normalize3(*v)) == struct.pack("3f", *normalize(v)), v
+
+
 def test_shared_rows_upload_the_records_as_they_are():
     """A batch whose columns are strided views of its records (one record
     pattern: build's views) is uploaded as those rows, padding between the
