@@ -211,6 +211,7 @@ class Renderer(Driver):
         self._instances = 1  # the instance count of the draw being made
         self._constant_override = None  # its current values (see _constants)
         self.instance_vbo = mgl.buffer(reserve=4 * self.max_instances * 45, dynamic=True)
+        self._instance_data = None  # (what instance_vbo holds from its start: _draw_instances)
         self._mat_snap_for, self._mat_snap = None, None
         self._key_for = self._key_made = None  # (the last key and what it read: _key)
         self._current_for, self._current_values = None, None
@@ -701,7 +702,7 @@ class Renderer(Driver):
         s = self.state
         n = len(modelviews)
         names, varying, lt, saved = [("a_slot", 1)], 0, None, None
-        columns = [np.arange(n, dtype=np.float32).reshape(n, 1)]
+        columns = []  # (after the a_slot column: its values 0..n-1, _slot_column_bytes)
         first = materials[0]
         if first is not None:
             lt = s.lighting
@@ -734,7 +735,14 @@ class Renderer(Driver):
         elif color is not None:
             names.append(("a_color", 4))
             columns.append(np.array(pending.colors, np.float32))
-        self.instance_vbo.write(np.concatenate(columns, axis=1).tobytes())
+        if columns:
+            columns.insert(0, np.frombuffer(_slot_column_bytes(n), np.float32).reshape(n, 1))
+            data = np.concatenate(columns, axis=1).tobytes()
+        else:  # (the slot column alone: the concatenation of it alone)
+            data = _slot_column_bytes(n)
+        if data != self._instance_data:  # (a buffer holding these bytes is not written again)
+            self.instance_vbo.write(data)
+            self._instance_data = data
         self._texture_slots = None
         s.texture.analyse()
         self._instances = n
@@ -1485,6 +1493,18 @@ def _float32_rows(rows, width):
 
 
 _ROW_PACKS = {}
+
+
+def _slot_column_bytes(n):
+    """The instances' a_slot column, 0.0 .. n - 1 as float32 (an
+    np.arange's bytes), made once a count."""
+    out = _SLOT_COLUMNS.get(n)
+    if out is None:
+        out = _SLOT_COLUMNS[n] = np.arange(n, dtype=np.float32).tobytes()
+    return out
+
+
+_SLOT_COLUMNS = {}
 
 
 def _changed_value(values, kept, name, value):
