@@ -289,28 +289,71 @@ class Renderer(Driver):
         """Apply the state every draw and clear shares."""
         if self.stale:
             self.on_stale()
-        s, raw = self.state, self.raw
-        self._set("viewport", s.viewport, self._raw_viewport)
-        self._set("color_mask", s.color_mask, lambda v: raw.glColorMask(*v))
-        self._set("depth_mask", s.depth_mask, raw.glDepthMask)
+        s, raw, a = self.state, self.raw, self._applied
+        # (each piece as mirror() sets it, its test written out: a draw's
+        # fixed cost, ~25 pieces; the same tests, calls and order)
+        v = s.viewport
+        if a.get("viewport") != v:
+            self._raw_viewport(v)
+            a["viewport"] = v
+        v = s.color_mask
+        if a.get("color_mask") != v:
+            raw.glColorMask(*v)
+            a["color_mask"] = v
+        v = s.depth_mask
+        if a.get("depth_mask") != v:
+            raw.glDepthMask(v)
+            a["depth_mask"] = v
         fragment.sync(self)  # (scissor, stencil, blend equations, logic op, ...)
 
     def _sync_draw(self):
         s, raw = self.state, self.raw
         self.sync_common()
-        self._set("depth_range", s.depth_range, lambda v: raw.glDepthRange(*v))
-        self._enable(GL_DEPTH_TEST, s.enabled(GL_DEPTH_TEST))
-        self._set("depth_func", s.depth_func, raw.glDepthFunc)
-        self._enable(GL_BLEND, s.enabled(GL_BLEND))
-        self._set("blend_func", s.blend_func, lambda v: raw.glBlendFuncSeparate(*v))
-        self._set("front_face", s.front_face, raw.glFrontFace)
-        self._set("point_size", rasterization.native_point_size(s), raw.glPointSize)
-        self._set("line_width", s.line_width, raw.glLineWidth)
+        a, caps = self._applied, s.caps
+        # (as sync_common: mirror's and mirror_enable's tests written out)
+        v = s.depth_range
+        if a.get("depth_range") != v:
+            raw.glDepthRange(*v)
+            a["depth_range"] = v
+        on = caps[GL_DEPTH_TEST]
+        if a.get(GL_DEPTH_TEST) != on:
+            (raw.glEnable if on else raw.glDisable)(GL_DEPTH_TEST)
+            a[GL_DEPTH_TEST] = on
+        v = s.depth_func
+        if a.get("depth_func") != v:
+            raw.glDepthFunc(v)
+            a["depth_func"] = v
+        on = caps[GL_BLEND]
+        if a.get(GL_BLEND) != on:
+            (raw.glEnable if on else raw.glDisable)(GL_BLEND)
+            a[GL_BLEND] = on
+        v = s.blend_func
+        if a.get("blend_func") != v:
+            raw.glBlendFuncSeparate(*v)
+            a["blend_func"] = v
+        v = s.front_face
+        if a.get("front_face") != v:
+            raw.glFrontFace(v)
+            a["front_face"] = v
+        v = rasterization.native_point_size(s)
+        if a.get("point_size") != v:
+            raw.glPointSize(v)
+            a["point_size"] = v
+        v = s.line_width
+        if a.get("line_width") != v:
+            raw.glLineWidth(v)
+            a["line_width"] = v
         clip.native(self, 0)  # (a clipping pass enables its planes: clip.py)
         # (core keeps these: the same llvmpipe stages as Mesa's compatibility profile)
-        self._enable(GL_LINE_SMOOTH, s.caps[GL_LINE_SMOOTH])
-        self._enable(GL_POLYGON_OFFSET_FILL, s.caps[GL_POLYGON_OFFSET_FILL])
-        self._set("polygon_offset", s.polygon_offset, lambda v: raw.glPolygonOffset(*v))
+        for cap in (GL_LINE_SMOOTH, GL_POLYGON_OFFSET_FILL):
+            on = caps[cap]
+            if a.get(cap) != on:
+                (raw.glEnable if on else raw.glDisable)(cap)
+                a[cap] = on
+        v = s.polygon_offset
+        if a.get("polygon_offset") != v:
+            raw.glPolygonOffset(*v)
+            a["polygon_offset"] = v
 
     def _raw_viewport(self, v):
         """glViewport in the frame's rows: the frame is drawn upside down
