@@ -1208,8 +1208,14 @@ class Renderer(Driver):
             if self._lights_for != lt.serial:
                 self._lights = uniforms.light_values(lt)
                 self._lights_for = lt.serial
-            for name, data in self._lights.items():
-                program.set(name, lt.serial, data)
+            # (each program.set(name, lt.serial, data) of the loop is a no-op
+            # where the loop's last name has lt.serial: only this loop sets
+            # these names, each to its serial, so the last one has it only
+            # where the loop ran to its end with it; fog.py's test the same)
+            lights = self._lights
+            if program.uploaded.get(next(reversed(lights))) != lt.serial:
+                for name, data in lights.items():
+                    program.set(name, lt.serial, data)
             if key.lighting.object_space and not key.palette and not key.phong:
                 serial = ("object", self._slots_serial, lt.serial, key.lighting.lights)
                 if self._object_lights_for != serial:
@@ -1241,8 +1247,10 @@ class Renderer(Driver):
                         self._material_uniforms[lt.serial, bits] = made
                 self._materials, self._products, self._scene_colors = made
                 self._products_for = serial
-            for name, data in self._materials.items():
-                program.set(name, lt.material_serial, data)
+            materials = self._materials  # (the loop skipped as the lights' above)
+            if program.uploaded.get(next(reversed(materials))) != lt.material_serial:
+                for name, data in materials.items():
+                    program.set(name, lt.material_serial, data)
             program.set("u_light_product", serial, self._products)
             program.set("u_scene_color", serial, self._scene_colors)
         if key.points:

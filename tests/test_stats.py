@@ -110,3 +110,23 @@ def test_skipped_uploads_draw_as_mesa(check):
         for k in (0, 0, 3, 1, 3):
             _scene(GL, cube, k)
     check(scene)
+
+
+def test_light_and_material_uploads_skipped_whole(ctx):
+    """Renderer._upload skips the lights' (and materials') set() loop where
+    the loop's last name holds the serial: pinned to what each set() would
+    find, every name of the group holding that serial in every program
+    drawn, through light, material and program changes (a test of the
+    premise: only that loop sets those names, and whole)."""
+    cube = _cube_list()
+    r = ctx.renderer
+    for k, green in ((0, None), (0, 0.5), (1, None), (1, None), (2, 0.3)):
+        _scene(gl, cube, k, objects=2, light_green=green)
+        lit = [p for p in r.programs._programs.values() if "u_light_diffuse" in p.uploaded]
+        assert lit
+        for p in lit:
+            for group in (r._lights, r._materials):
+                serials = {p.uploaded.get(name) for name in group}
+                assert len(serials) == 1, (k, serials)
+        assert r._lights_for == ctx.state.lighting.serial
+        assert ctx.read_array()[..., :3].any()
