@@ -323,14 +323,23 @@ def install(cls):
 # -- draw time ----------------------------------------------------------------------------
 def sync(renderer):
     """Mirror the per-fragment state into core GL (renderer.sync_common:
-    draws and clears)."""
+    draws and clears).  Each piece is set through the renderer's mirror
+    where the mirror's own test (``applied.get(name) != value``, written out
+    here, as clip.native reads it) finds it changed: a draw's fixed cost,
+    no call or applier made for the pieces that hold."""
     s, raw, _set, _enable = renderer.state, renderer.raw, renderer.mirror, renderer.mirror_enable
+    a = renderer._applied
     caps = s.caps
-    _enable(GL_SCISSOR_TEST, caps[GL_SCISSOR_TEST])
-    if caps[GL_SCISSOR_TEST]:
-        _set("scissor", (s.scissor_box, renderer.frame_height), lambda v: _raw_scissor(raw, v))
+    on = caps[GL_SCISSOR_TEST]
+    if a.get(GL_SCISSOR_TEST) != on:
+        _enable(GL_SCISSOR_TEST, on)
+    if on:
+        v = (s.scissor_box, renderer.frame_height)
+        if a.get("scissor") != v:
+            _set("scissor", v, lambda v: _raw_scissor(raw, v))
     stencil = caps[GL_STENCIL_TEST] and stencil_bits(s) > 0  # (as st_atom_depth.c)
-    _enable(GL_STENCIL_TEST, stencil)
+    if a.get(GL_STENCIL_TEST) != stencil:
+        _enable(GL_STENCIL_TEST, stencil)
     if stencil:
         for i, face in ((0, GL_FRONT), (1, GL_BACK)):
             func, _, mask = s.stencil_funcs[i]
@@ -338,21 +347,36 @@ def sync(renderer):
                  lambda v, face=face: raw.glStencilFuncSeparate(face, *v))
             _set(("stencil_op", i), s.stencil_ops[i],
                  lambda v, face=face: raw.glStencilOpSeparate(face, *v))
-    for i, face in ((0, GL_FRONT), (1, GL_BACK)):
-        _set(("stencil_mask", i), s.stencil_writemasks[i] & 0xFF,
-             lambda v, face=face: raw.glStencilMaskSeparate(face, v))
-    _set("blend_equation", s.blend_equation, lambda v: raw.glBlendEquationSeparate(*v))
-    _set("blend_color", tuple(min(max(c, 0.0), 1.0) for c in s.blend_color),
-         lambda v: raw.glBlendColor(*v))
-    _enable(GL_COLOR_LOGIC_OP, caps[GL_COLOR_LOGIC_OP])
-    _set("logic_op", s.logic_op, raw.glLogicOp)
-    _enable(GL_DITHER, caps[GL_DITHER])
-    _enable(GL_MULTISAMPLE, caps[GL_MULTISAMPLE])
-    _enable(GL_SAMPLE_ALPHA_TO_COVERAGE, caps[GL_SAMPLE_ALPHA_TO_COVERAGE])
-    _enable(GL_SAMPLE_ALPHA_TO_ONE, caps[GL_SAMPLE_ALPHA_TO_ONE])
-    _enable(GL_SAMPLE_COVERAGE, caps[GL_SAMPLE_COVERAGE])
-    _set("sample_coverage", s.sample_coverage, lambda v: raw.glSampleCoverage(*v))
+    masks = s.stencil_writemasks
+    if a.get(_STENCIL_MASK_FRONT) != masks[0] & 0xFF or a.get(_STENCIL_MASK_BACK) != masks[1] & 0xFF:
+        for i, face in ((0, GL_FRONT), (1, GL_BACK)):
+            _set(("stencil_mask", i), masks[i] & 0xFF,
+                 lambda v, face=face: raw.glStencilMaskSeparate(face, v))
+    v = s.blend_equation
+    if a.get("blend_equation") != v:
+        _set("blend_equation", v, lambda v: raw.glBlendEquationSeparate(*v))
+    v = tuple(min(max(c, 0.0), 1.0) for c in s.blend_color)
+    if a.get("blend_color") != v:
+        _set("blend_color", v, lambda v: raw.glBlendColor(*v))
+    on = caps[GL_COLOR_LOGIC_OP]
+    if a.get(GL_COLOR_LOGIC_OP) != on:
+        _enable(GL_COLOR_LOGIC_OP, on)
+    v = s.logic_op
+    if a.get("logic_op") != v:
+        _set("logic_op", v, raw.glLogicOp)
+    for cap in _SAMPLE_CAPS:
+        on = caps[cap]
+        if a.get(cap) != on:
+            _enable(cap, on)
+    v = s.sample_coverage
+    if a.get("sample_coverage") != v:
+        _set("sample_coverage", v, lambda v: raw.glSampleCoverage(*v))
     _set("draw_buffer", _attachment(s), raw.glDrawBuffer)
+
+
+_STENCIL_MASK_FRONT, _STENCIL_MASK_BACK = ("stencil_mask", 0), ("stencil_mask", 1)
+_SAMPLE_CAPS = (GL_DITHER, GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE,
+                GL_SAMPLE_COVERAGE)  # (sync's enables, in its order)
 
 
 def read_attachment(state):
