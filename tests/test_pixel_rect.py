@@ -723,12 +723,10 @@ def test_map_color_copy_lookup_reads_the_whole_source(check, where):
     check(scene, 16, 16, off_threshold=0, max_off_fraction=0.0)
 
 
-def _copies_from_outside(GL, kinds):
-    """Copies whose source lies wholly outside the frame, drawn (not
-    blitted: zoomed, transferred, mapped), on a frame whose color, depth and
-    stencil a drawn copy of zeros would change; then the depth and stencil
-    shown in color (a quad where the stencil is 0, one where the depth is below
-    the cleared 0.5) on an image drawn first."""
+def _copy_test_frame(GL):
+    """The copy tests' 16x16 frame: cleared to a color, depth 0.5 and
+    stencil 3 that a drawn copy of zeros would change, an image drawn over
+    it, the depth test on and passing always."""
     GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
     GL.glClearColor(0.1, 0.2, 0.3, 1.0)
     GL.glClearDepth(0.5)
@@ -739,6 +737,26 @@ def _copies_from_outside(GL, kinds):
                     np.random.default_rng(9).integers(0, 256, (16, 16, 4), dtype=np.uint8))
     GL.glEnable(GL.GL_DEPTH_TEST)
     GL.glDepthFunc(GL.GL_ALWAYS)
+
+
+def _show_depth_and_stencil(GL):
+    """The frame's stencil and depth shown in color: a red quad where the
+    stencil is 0, a green one where the depth is below the cleared 0.5."""
+    GL.glEnable(GL.GL_STENCIL_TEST)
+    GL.glStencilFunc(GL.GL_EQUAL, 0, 0xFF)
+    GL.glColor3f(1.0, 0.0, 0.0)
+    GL.glRectf(-1, -1, 1, 1)
+    GL.glDisable(GL.GL_STENCIL_TEST)
+    GL.glDepthFunc(GL.GL_GREATER)
+    GL.glColor3f(0.0, 1.0, 0.0)
+    GL.glRectf(-1, -1, 1, 1)  # (depth 0.5: drawn only where a copy wrote less)
+
+
+def _copies_from_outside(GL, kinds):
+    """Copies whose source lies wholly outside the frame, drawn (not
+    blitted: zoomed, transferred, mapped), on _copy_test_frame; then the
+    depth and stencil shown in color."""
+    _copy_test_frame(GL)
     copies = {"color_mapped": ((-7, 4, 6, 5), (1.0, 1.0), "GL_MAP_COLOR", (2, 2), "GL_COLOR"),
               "color_zoomed": ((3, 16, 5, 4), (2.0, 1.5), None, (8, 1), "GL_COLOR"),
               "color_scaled": ((16, -9, 4, 8), (1.0, 1.0), "GL_RED_SCALE", (1, 8), "GL_COLOR"),
@@ -761,14 +779,7 @@ def _copies_from_outside(GL, kinds):
         GL.glPixelTransferi(GL.GL_MAP_COLOR, GL.GL_FALSE)
         GL.glPixelTransferf(GL.GL_RED_SCALE, 1.0)
     GL.glPixelZoom(1.0, 1.0)
-    GL.glEnable(GL.GL_STENCIL_TEST)
-    GL.glStencilFunc(GL.GL_EQUAL, 0, 0xFF)
-    GL.glColor3f(1.0, 0.0, 0.0)
-    GL.glRectf(-1, -1, 1, 1)
-    GL.glDisable(GL.GL_STENCIL_TEST)
-    GL.glDepthFunc(GL.GL_GREATER)
-    GL.glColor3f(0.0, 1.0, 0.0)
-    GL.glRectf(-1, -1, 1, 1)  # (depth 0.5: drawn only where a copy wrote less)
+    _show_depth_and_stencil(GL)
 
 
 @pytest.mark.parametrize("kinds", [("color_mapped", "color_zoomed", "color_scaled"),
@@ -788,16 +799,7 @@ def _copies_clipped_at_the_destination(GL, zoom):
     color one) whose source's part inside the frame lands outside the frame
     or the scissor box, its part outside (zeros) inside them; the depth and
     stencil then shown in color."""
-    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
-    GL.glClearColor(0.1, 0.2, 0.3, 1.0)
-    GL.glClearDepth(0.5)
-    GL.glClearStencil(3)
-    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
-    GL.glWindowPos2i(0, 0)
-    GL.glDrawPixels(16, 16, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
-                    np.random.default_rng(9).integers(0, 256, (16, 16, 4), dtype=np.uint8))
-    GL.glEnable(GL.GL_DEPTH_TEST)
-    GL.glDepthFunc(GL.GL_ALWAYS)
+    _copy_test_frame(GL)
     GL.glColor4f(0.9, 0.6, 0.3, 0.7)  # (current and raster color alike: README)
     GL.glPixelZoom(*zoom)
     for src, pos, scissor, what in (((-6, 2, 8, 4), (12, 1), None, "GL_DEPTH"),
@@ -814,14 +816,7 @@ def _copies_clipped_at_the_destination(GL, zoom):
         GL.glPixelTransferf(GL.GL_RED_BIAS, 0.0)
         GL.glDisable(GL.GL_SCISSOR_TEST)
     GL.glPixelZoom(1.0, 1.0)
-    GL.glEnable(GL.GL_STENCIL_TEST)
-    GL.glStencilFunc(GL.GL_EQUAL, 0, 0xFF)
-    GL.glColor3f(1.0, 0.0, 0.0)
-    GL.glRectf(-1, -1, 1, 1)
-    GL.glDisable(GL.GL_STENCIL_TEST)
-    GL.glDepthFunc(GL.GL_GREATER)
-    GL.glColor3f(0.0, 1.0, 0.0)
-    GL.glRectf(-1, -1, 1, 1)  # (depth 0.5: drawn only where a copy wrote less)
+    _show_depth_and_stencil(GL)
 
 
 @pytest.mark.parametrize("zoom", [(1.0, 1.0), (2.0, 1.0)], ids=["unzoomed", "zoomed"])
