@@ -993,6 +993,15 @@ def _depth_image(GL):
     return data
 
 
+def _put_depth_image(GL, copy, data):
+    """_depth_image's image again at the raster position: copied from
+    (1, 1) (glCopyPixels) or drawn (glDrawPixels)."""
+    if copy:
+        GL.glCopyPixels(1, 1, 7, 6, GL.GL_DEPTH)
+    else:
+        GL.glDrawPixels(7, 6, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT, data)
+
+
 def _alpha_tested_depth(GL, copy=False):
     data = _depth_image(GL)
     GL.glColor4f(0.9, 0.6, 0.3, 0.7)  # (alpha 178.5 of 255: 178, as the references)
@@ -1001,10 +1010,7 @@ def _alpha_tested_depth(GL, copy=False):
                                      ("GL_GEQUAL", 0.7), ("GL_NEVER", 0.0), ("GL_LEQUAL", -0.3))):
         GL.glAlphaFunc(getattr(GL, func), ref)
         GL.glWindowPos2i(1 + (i % 3) * 10, 9 + (i // 3) * 10)
-        if copy:
-            GL.glCopyPixels(1, 1, 7, 6, GL.GL_DEPTH)
-        else:
-            GL.glDrawPixels(7, 6, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT, data)
+        _put_depth_image(GL, copy, data)
     GL.glDisable(GL.GL_ALPHA_TEST)
     # the depth buffer shown in the blue channel (read, then drawn as luminance)
     GL.glDisable(GL.GL_DEPTH_TEST)
@@ -1049,10 +1055,7 @@ def _fogged_textured_depth(GL, copy):
         if textured:
             GL.glEnable(GL.GL_TEXTURE_2D)
         GL.glWindowPos2i(1 + 10 * i, 12)
-        if copy:
-            GL.glCopyPixels(1, 1, 7, 6, GL.GL_DEPTH)
-        else:
-            GL.glDrawPixels(7, 6, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT, data)
+        _put_depth_image(GL, copy, data)
     GL.glDisable(GL.GL_TEXTURE_2D)
     GL.glDisable(GL.GL_FOG)
     GL.glRasterPos2f(0.2, 0.2)  # (a color image beside, fogged and textured: the scene's fog
